@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(solidray VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SOLIDRAY_BUILD_TESTS "Build the test suite" ON)
+option(SOLIDRAY_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(PNG REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Where the standard POV-Ray include files live (Debian's povray-includes).
+set(SOLIDRAY_POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include" CACHE PATH
+    "Folder of the standard POV-Ray include files")
+
+if(SOLIDRAY_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# solidray_add_tests(NAME LIBRARY SOURCES...): one test binary per library.
+function(solidray_add_tests name library)
+  if(SOLIDRAY_BUILD_TESTS)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      SOLIDRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      SOLIDRAY_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+add_subdirectory(src/core)
+add_subdirectory(src/geometry)
+add_subdirectory(src/accel)
+add_subdirectory(src/image)
+add_subdirectory(src/scene)
+add_subdirectory(src/render)
+add_subdirectory(app)
+add_subdirectory(tools)
+if(SOLIDRAY_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(SOLIDRAY_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

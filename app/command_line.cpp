@@ -1,0 +1,118 @@
+#include "command_line.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cctype>
+
+namespace solidray {
+
+namespace {
+
+bool starts_with_ci(const std::string& s, const char* prefix) {
+  for (std::size_t i = 0; prefix[i]; ++i)
+    if (i >= s.size() || std::toupper(static_cast<unsigned char>(s[i])) != prefix[i]) return false;
+  return true;
+}
+
+// Rewrites POV-Ray's `+X…` / `-X…` switches into solidray's own options, so one parser
+// (CLI11) validates everything. POV-Ray switches are case-insensitive and take their value
+// attached (+W320). Switches that POV-Ray users pass out of habit but that mean nothing here
+// (display, no antialiasing) are accepted; ones we cannot honour yet give a warning.
+std::vector<std::string> translate_povray_switches(const std::vector<std::string>& args,
+                                                   std::vector<std::string>& warnings) {
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    const bool plus = !a.empty() && a[0] == '+';
+    const bool minus = a.size() > 1 && a[0] == '-' && a[1] != '-';
+    if (!plus && !minus) {
+      out.push_back(a);
+      continue;
+    }
+    const std::string body = a.substr(1);
+    auto value = [&](std::size_t n) { return body.substr(n); };
+    if (plus && starts_with_ci(body, "WT") && body.size() > 2) {
+      out.insert(out.end(), {"--threads", value(2)});
+    } else if (plus && starts_with_ci(body, "W") && body.size() > 1) {
+      out.insert(out.end(), {"-W", value(1)});
+    } else if (plus && starts_with_ci(body, "H") && body.size() > 1) {
+      out.insert(out.end(), {"-H", value(1)});
+    } else if (plus && starts_with_ci(body, "O") && body.size() > 1) {
+      out.insert(out.end(), {"-o", value(1)});
+    } else if (plus && starts_with_ci(body, "L") && body.size() > 1) {
+      out.insert(out.end(), {"-L", value(1)});
+    } else if (plus && starts_with_ci(body, "I") && body.size() > 1) {
+      out.push_back(value(1));
+    } else if (body == "D" || body == "d" || (minus && (body == "A" || body == "a"))) {
+      // +D/-D (preview window) and -A (no antialiasing, our default): nothing to do.
+    } else if (plus && (body[0] == 'A' || body[0] == 'a')) {
+      warnings.push_back(fmt::format("'{}': antialiasing is not supported yet; rendering without it", a));
+    } else if (plus) {
+      throw UsageError{fmt::format("unknown or unsupported POV-Ray switch '{}'", a)};
+    } else {
+      out.push_back(a);  // one of our own short options (-W 320, -o out.png, -q, -L dir)
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string help_text() {
+  return R"(solidray — a ray tracer for implicit surfaces and constructive solid geometry
+
+Usage: solidray [SCENE.pov] [options]
+
+  SCENE.pov              the scene to render (POV-Ray scene language); without it,
+                         the bundled demo scene (scenes/golfball.pov) is rendered
+  -o, --output FILE      output image (.png or .ppm); default: SCENE.png beside the scene
+  -W, --width N          image width in pixels (default 800)
+  -H, --height N         image height in pixels (default 600)
+  -t, --threads N        render threads (default: all cores)
+  -L, --library-path DIR folder searched for #include files (repeatable); searched after the
+                         scene's folder and before /usr/share/povray-3.7/include
+  -q, --quiet            no progress bar, no statistics, no warnings
+  -h, --help             this text
+      --version          the version
+
+POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
+and -D / +D and -A are accepted (no preview window; antialiasing is off by default).
+
+Exit status: 0 success, 1 scene, file or render error, 2 interrupted (Ctrl-C),
+64 command-line usage error. A failed or interrupted render writes no image and leaves an
+existing image in place.
+)";
+}
+
+CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
+  CommandLine cl;
+  std::vector<std::string> args = translate_povray_switches(raw_args, cl.warnings);
+
+  CLI::App app{"solidray", "solidray"};
+  app.set_help_flag();  // help is handled by us, with our own text
+  std::string scene, output;
+  std::vector<std::string> libraries;
+  app.add_option("scene", scene);
+  app.add_option("-o,--output", output);
+  app.add_option("-W,--width", cl.width)->check(CLI::Range(1, 65535));
+  app.add_option("-H,--height", cl.height)->check(CLI::Range(1, 65535));
+  app.add_option("-t,--threads", cl.threads)->check(CLI::Range(1, 1024));
+  app.add_option("-L,--library-path", libraries);
+  app.add_flag("-q,--quiet", cl.quiet);
+  app.add_flag("-h,--help", cl.help);
+  app.add_flag("--version", cl.version);
+  try {
+    // CLI11 wants the arguments in reverse order when given as a vector.
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    std::string what = e.what();
+    throw UsageError{what.empty() ? "invalid command line" : what};
+  }
+  if (!scene.empty()) cl.scene = scene;
+  if (!output.empty()) cl.output = output;
+  for (const auto& l : libraries) cl.library_paths.emplace_back(l);
+  return cl;
+}
+
+}  // namespace solidray

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace solidray {
+
+// Exit statuses, as POV-Ray users know them, plus the sysexits value for a usage error.
+enum ExitStatus : int {
+  exit_success = 0,
+  exit_error = 1,        // a scene, input/output or render error
+  exit_interrupted = 2,  // Ctrl-C
+  exit_usage = 64,       // a bad command line
+};
+
+struct CommandLine {
+  std::optional<std::filesystem::path> scene;   // absent: the bundled demo
+  std::optional<std::filesystem::path> output;  // absent: SCENE.png beside the scene
+  int width = 800;
+  int height = 600;
+  int threads = 0;  // 0: all cores
+  std::vector<std::filesystem::path> library_paths;
+  bool quiet = false;
+  bool help = false;
+  bool version = false;
+  std::vector<std::string> warnings;  // POV-Ray switches accepted but not acted on
+};
+
+// Thrown for a command line that cannot be used; the message says why.
+struct UsageError {
+  std::string message;
+};
+
+// Parses solidray's options and POV-Ray's spellings of the same (+W320 +H240 +Oout.png
+// +L/dir +WT2 +Iscene.pov, -D, -A). Throws UsageError.
+CommandLine parse_command_line(const std::vector<std::string>& args);
+
+std::string help_text();
+
+}  // namespace solidray

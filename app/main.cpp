@@ -1,0 +1,149 @@
+// solidray: the command-line program. It reads a scene, builds it, renders it on every
+// core and writes the image atomically; see help_text() for the options and exit statuses.
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <optional>
+
+#include "command_line.hpp"
+#include "core/error.hpp"
+#include "image/image.hpp"
+#include "progress.hpp"
+#include "render/renderer.hpp"
+#include "scene/parser.hpp"
+#include "scene/scene.hpp"
+
+namespace fs = std::filesystem;
+using namespace solidray;
+
+namespace {
+
+// Ctrl-C: while parsing or building there is nothing to save, so the program ends at once;
+// while rendering the flag stops the render threads, and no image is written.
+std::atomic<bool> interrupted{false};
+std::atomic<bool> rendering{false};
+
+void on_interrupt(int) {
+  if (!rendering.load()) _exit(exit_interrupted);
+  interrupted.store(true);
+}
+
+fs::path bundled_demo() {
+  // The demo is found beside the executable's source tree (build/app/solidray →
+  // scenes/golfball.pov), or where the build was configured from.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
+      if (fs::exists(dir / "scenes/golfball.pov")) return dir / "scenes/golfball.pov";
+  }
+  return fs::path(SOLIDRAY_SOURCE_DIR) / "scenes/golfball.pov";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int run(const CommandLine& cl) {
+  const fs::path scene_path = cl.scene.value_or(bundled_demo());
+  if (!fs::exists(scene_path)) throw InputError(fmt::format("cannot open scene file '{}': no such file", scene_path.string()));
+  if (fs::is_directory(scene_path)) throw InputError(fmt::format("'{}' is a folder, not a scene file", scene_path.string()));
+  fs::path output = cl.output.value_or(fs::path(scene_path).replace_extension(".png"));
+  const ImageFormat format = format_from_extension(output);
+  check_writable(output);  // before any work: a bad output path is not found after a long render
+  if (!cl.quiet)
+    for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
+
+  const int threads = cl.threads > 0 ? cl.threads : tbb::info::default_concurrency();
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
+
+  ParseOptions parse_options;
+  parse_options.library_paths = cl.library_paths;
+  parse_options.image_width = cl.width;
+  parse_options.image_height = cl.height;
+
+  auto start = std::chrono::steady_clock::now();
+  const SceneDescription description = parse_scene_file(scene_path, parse_options);
+  const double parse_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  const Scene scene = build_scene(description);
+  const double build_seconds = seconds_since(start);
+  if (!cl.quiet)
+    for (const auto& w : scene.warnings) fmt::print(stderr, "{}", w.ends_with('\n') ? w : w + "\n");
+
+  std::atomic<std::int64_t> pixels_done{0};
+  RenderOptions render_options;
+  render_options.width = cl.width;
+  render_options.height = cl.height;
+  render_options.pixels_done = &pixels_done;
+  render_options.cancel = &interrupted;
+
+  start = std::chrono::steady_clock::now();
+  rendering = true;
+  std::optional<RenderResult> result;
+  {
+    std::optional<ProgressBar> bar;
+    if (!cl.quiet && isatty(STDERR_FILENO)) bar.emplace(pixels_done, std::int64_t(cl.width) * cl.height);
+    result = render(scene, render_options);
+  }
+  const double render_seconds = seconds_since(start);
+  if (result->cancelled) {
+    fmt::print(stderr, "solidray: interrupted; no image written\n");
+    return exit_interrupted;
+  }
+  // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
+  write_image(encode_film(result->film, scene.encoding), output, format);
+  if (interrupted) return exit_interrupted;
+
+  if (!cl.quiet) {
+    const auto& rays = result->rays;
+    fmt::print(stderr,
+               "{}: {}x{} pixels, {} threads\n"
+               "  objects   {} finite, {} infinite; {} lights\n"
+               "  rays      {} camera, {} shadow, {} in all\n"
+               "  time      parse {:.3f}s, build {:.3f}s, render {:.3f}s\n"
+               "  speed     {:.2f} Mrays/s\n"
+               "  wrote     {}\n",
+               scene_path.filename().string(), cl.width, cl.height, threads, scene.finite_objects,
+               scene.infinite_objects, scene.lights.size(), rays.camera, rays.shadow, rays.total(), parse_seconds,
+               build_seconds, render_seconds, rays.total() / std::max(render_seconds, 1e-9) / 1e6, output.string());
+  }
+  return exit_success;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_interrupt);
+  CommandLine cl;
+  try {
+    cl = parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    fmt::print(stderr, "solidray: {}\nRun 'solidray --help' for the options.\n", e.message);
+    return exit_usage;
+  }
+  if (cl.help) {
+    fmt::print("{}", help_text());
+    return exit_success;
+  }
+  if (cl.version) {
+    fmt::print("solidray {}\n", SOLIDRAY_VERSION);
+    return exit_success;
+  }
+  try {
+    return run(cl);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "{}", format_error(e));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "solidray: error: {}\n", e.what());
+  }
+  return exit_error;
+}

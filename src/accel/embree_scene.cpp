@@ -1,0 +1,227 @@
+#include "accel/embree_scene.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace solidray {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// What the user geometry's callbacks read through Embree's user pointer.
+struct UserShapes {
+  std::vector<const Shape*> shapes;
+  // Added around every box: covers the float rounding of the ray Embree traverses with,
+  // a few ulps of the scene's magnitude (see EmbreeScene::Impl::float_ray).
+  double pad = 0;
+};
+
+// Extends Embree's context with our double-precision query. Embree hands the context
+// pointer back to every callback, so the callbacks read the exact ray from here rather
+// than the float copy Embree traverses with. Standard layout: `rtc` must come first.
+struct QueryContext {
+  RTCIntersectContext rtc;
+  const Ray* ray;
+  double t_min;
+  double t_max;     // shrinks to the nearest hit found so far
+  double t_offset;  // Embree's float ray starts at ray->at(t_offset), see float_ray()
+  const UserShapes* user;
+  std::optional<Hit> best;
+  bool occluded = false;
+  bool failed = false;
+};
+
+// A float t for Embree, rounded up so that Embree's interval never cuts off a hit that
+// the double-precision test would still accept; the exact bound is in the context.
+float float_above(double t) {
+  if (!std::isfinite(t)) return static_cast<float>(t);
+  const float f = static_cast<float>(t);
+  return static_cast<double>(f) >= t ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+float float_below(double t) {
+  if (!std::isfinite(t)) return static_cast<float>(t);
+  const float f = static_cast<float>(t);
+  return static_cast<double>(f) <= t ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+}
+
+void bounds_callback(const RTCBoundsFunctionArguments* args) {
+  const auto* user = static_cast<const UserShapes*>(args->geometryUserPtr);
+  Bounds3 b = user->shapes[args->primID]->bounds();
+  b.lo -= Vec3(user->pad);
+  b.hi += Vec3(user->pad);
+  RTCBounds* out = args->bounds_o;
+  out->lower_x = float_below(b.lo.x);
+  out->lower_y = float_below(b.lo.y);
+  out->lower_z = float_below(b.lo.z);
+  out->upper_x = float_above(b.hi.x);
+  out->upper_y = float_above(b.hi.y);
+  out->upper_z = float_above(b.hi.z);
+}
+
+void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+  try {
+    const Shape* shape = ctx->user->shapes[args->primID];
+    if (auto hit = shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
+      ctx->best = hit;
+      ctx->t_max = hit->t;
+      RTCRayN_tfar(RTCRayHitN_RayN(args->rayhit, args->N), args->N, 0) = float_above(hit->t - ctx->t_offset);
+      RTCHitN_geomID(RTCRayHitN_HitN(args->rayhit, args->N), args->N, 0) = args->geomID;
+      RTCHitN_primID(RTCRayHitN_HitN(args->rayhit, args->N), args->N, 0) = args->primID;
+    }
+  } catch (...) {
+    ctx->failed = true;  // no exception may cross into Embree
+  }
+}
+
+void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+  try {
+    const Shape* shape = ctx->user->shapes[args->primID];
+    if (shape->attributes.casts_shadow && shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
+      ctx->occluded = true;
+      RTCRayN_tfar(args->ray, args->N, 0) = -std::numeric_limits<float>::infinity();
+    }
+  } catch (...) {
+    ctx->failed = true;
+  }
+}
+
+void error_callback(void* user, RTCError code, const char* message) {
+  auto* last_error = static_cast<std::string*>(user);
+  *last_error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
+}
+
+}  // namespace
+
+struct EmbreeScene::Impl {
+  UserShapes bounded;
+  std::vector<const Shape*> unbounded;
+  Bounds3 finite_bounds;
+  std::string last_error;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+
+  // Embree traverses a float copy of the ray. To keep its rounding error relative to the
+  // scene's own size (not to a far-away eye), the float ray starts where the double ray
+  // enters the scene's bounding box: origin ray.at(t_offset), parameters shifted by t_offset.
+  bool float_ray(const Ray& ray, double t_min, double t_max, RTCRay& out, double& t_offset) const {
+    double t0 = t_min, t1 = t_max;
+    if (!finite_bounds.clip(ray, t0, t1)) return false;
+    t_offset = t0 > 0 ? t0 : 0;
+    const Vec3 o = ray.at(t_offset);
+    out.org_x = static_cast<float>(o.x);
+    out.org_y = static_cast<float>(o.y);
+    out.org_z = static_cast<float>(o.z);
+    out.dir_x = static_cast<float>(ray.direction.x);
+    out.dir_y = static_cast<float>(ray.direction.y);
+    out.dir_z = static_cast<float>(ray.direction.z);
+    out.tnear = std::max(0.0f, float_below(t_min - t_offset));
+    out.tfar = float_above(t_max - t_offset);
+    out.time = 0;
+    out.mask = 0xFFFFFFFFu;
+    out.id = 0;
+    out.flags = 0;
+    return true;
+  }
+};
+
+EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_unique<Impl>()) {
+  for (const Shape* s : shapes) {
+    const Bounds3 b = s->bounds();
+    if (b.is_finite()) {
+      impl_->bounded.shapes.push_back(s);
+      impl_->finite_bounds.grow(b);
+    } else {
+      impl_->unbounded.push_back(s);
+    }
+  }
+  // Pad the scene box: Embree's float boxes are rounded outward, and the float ray may sit
+  // a few ulps of the scene's magnitude away from the exact one.
+  if (!impl_->finite_bounds.empty()) {
+    const Bounds3& b = impl_->finite_bounds;
+    const double magnitude = std::max(max_component(abs(b.lo)), max_component(abs(b.hi)));
+    impl_->bounded.pad = 1e-6 * magnitude + 1e-9;
+    impl_->finite_bounds = Bounds3{b.lo - Vec3(2 * impl_->bounded.pad), b.hi + Vec3(2 * impl_->bounded.pad)};
+  }
+
+  impl_->device = rtcNewDevice(nullptr);
+  if (!impl_->device) throw std::runtime_error("cannot create the Embree device");
+  rtcSetDeviceErrorFunction(impl_->device, error_callback, &impl_->last_error);
+  impl_->scene = rtcNewScene(impl_->device);
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  if (!impl_->bounded.shapes.empty()) {
+    RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(impl_->bounded.shapes.size()));
+    rtcSetGeometryUserData(geometry, &impl_->bounded);
+    rtcSetGeometryBoundsFunction(geometry, bounds_callback, &impl_->bounded);
+    rtcSetGeometryIntersectFunction(geometry, intersect_callback);
+    rtcSetGeometryOccludedFunction(geometry, occluded_callback);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(impl_->scene, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(impl_->scene);
+  if (!impl_->last_error.empty()) throw std::runtime_error(impl_->last_error);
+}
+
+EmbreeScene::~EmbreeScene() {
+  if (impl_->scene) rtcReleaseScene(impl_->scene);
+  if (impl_->device) rtcReleaseDevice(impl_->device);
+}
+
+const Bounds3& EmbreeScene::finite_bounds() const { return impl_->finite_bounds; }
+
+std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double t_max) const {
+  std::optional<Hit> best;
+  // Unbounded shapes first: their hit, if any, narrows the interval Embree searches.
+  for (const Shape* s : impl_->unbounded) {
+    if (auto hit = s->intersect(ray, t_min, t_max)) {
+      best = hit;
+      t_max = hit->t;
+    }
+  }
+  if (impl_->bounded.shapes.empty()) return best;
+
+  QueryContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.ray = &ray;
+  ctx.t_min = t_min;
+  ctx.t_max = t_max;
+  ctx.user = &impl_->bounded;
+  RTCRayHit rayhit;
+  if (!impl_->float_ray(ray, t_min, t_max, rayhit.ray, ctx.t_offset)) return best;
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx.rtc, &rayhit);
+  if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
+  return ctx.best ? ctx.best : best;
+}
+
+bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
+  for (const Shape* s : impl_->unbounded)
+    if (s->attributes.casts_shadow && s->intersect(ray, t_min, t_max)) return true;
+  if (impl_->bounded.shapes.empty()) return false;
+
+  QueryContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.ray = &ray;
+  ctx.t_min = t_min;
+  ctx.t_max = t_max;
+  ctx.user = &impl_->bounded;
+  RTCRay embree_ray;
+  if (!impl_->float_ray(ray, t_min, t_max, embree_ray, ctx.t_offset)) return false;
+  rtcOccluded1(impl_->scene, &ctx.rtc, &embree_ray);
+  if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
+  return ctx.occluded;
+}
+
+}  // namespace solidray

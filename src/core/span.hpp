@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace solidray {
+
+class Shape;
+
+// One end of a span: where the ray crosses the surface of `shape` at parameter t.
+// `part` is shape-private (which face of a box, which cap of a cylinder) so that the
+// normal of the winning hit can be computed afterwards without re-intersecting.
+struct SpanEnd {
+  double t = 0;
+  const Shape* shape = nullptr;
+  std::int32_t part = 0;
+};
+
+// An interval [enter.t, exit.t] of the ray inside a solid. enter.t may be −∞ (the ray
+// starts inside) and exit.t +∞ (an unbounded solid such as a plane's half-space).
+struct Span {
+  SpanEnd enter;
+  SpanEnd exit;
+};
+
+// Ordered, disjoint spans along one ray. Kept as a std::vector whose capacity is reused
+// between rays (per-thread scratch), so the per-ray path does not allocate once warm.
+using SpanList = std::vector<Span>;
+
+}  // namespace solidray

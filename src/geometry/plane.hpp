@@ -1,0 +1,27 @@
+#pragma once
+
+#include "geometry/shape.hpp"
+
+namespace solidray {
+
+// plane { <n>, d }: the surface n·p = d with n normalised. Like POV-Ray's plane it is a
+// solid, the half-space n·p < d on the side away from the normal; it has no finite bounds.
+// POV-Ray keeps d as written when it normalises n (checked against its renders).
+class Plane final : public TransformedShape {
+ public:
+  Plane(const Vec3& normal, double distance, const Transform& world_from_object = {}, bool inverted = false);
+
+  Bounds3 bounds() const override { return Bounds3::infinite(); }
+  std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
+
+ protected:
+  Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
+  bool object_inside(const Vec3& p) const override;
+  void object_spans(const Ray& object_ray, SpanList& out) const override;
+
+ private:
+  Vec3 normal_;
+  double distance_;
+};
+
+}  // namespace solidray

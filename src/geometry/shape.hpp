@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "core/bounds3.hpp"
+#include "core/ray.hpp"
+#include "core/span.hpp"
+#include "core/transform.hpp"
+
+namespace solidray {
+
+// The winner of a nearest-hit query: enough to compute the surface details afterwards.
+// Traversal keeps only t, the shape and a few bytes of shape-private data (`part`);
+// normal() and the texture are evaluated once, for the hit that wins.
+struct Hit {
+  double t = 0;
+  const Shape* shape = nullptr;
+  std::int32_t part = 0;
+};
+
+// Per-object attributes the renderer needs and geometry carries unchanged.
+struct ObjectAttributes {
+  std::uint32_t material = 0;  // index into the built scene's materials
+  bool casts_shadow = true;    // false for `no_shadow`
+};
+
+// A solid or surface in world space. Every primitive implements the same five queries.
+// Shapes are immutable after construction and safe to query from many threads.
+class Shape {
+ public:
+  virtual ~Shape() = default;
+
+  // World-space bounding box; Bounds3::infinite() for unbounded shapes (planes).
+  virtual Bounds3 bounds() const = 0;
+  // Nearest surface crossing with t in (t_min, t_max), if any.
+  virtual std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const = 0;
+  // Every crossing, as the ordered spans where the ray is inside the solid (appended to
+  // `out`). A span may begin at −∞ or end at +∞; spans are not clipped to any interval.
+  virtual void spans(const Ray& ray, SpanList& out) const = 0;
+  // Unit outward world-space normal (the gradient of f) at ray.at(hit.t).
+  virtual Vec3 normal(const Ray& ray, const Hit& hit) const = 0;
+  // Whether a world-space point is inside the solid.
+  virtual bool inside(const Vec3& p) const = 0;
+
+  ObjectAttributes attributes;
+};
+
+// Base for primitives defined in a canonical object space (unit sphere, plane) and placed
+// by an affine transform. Rays go into object space with their direction unnormalised,
+// so the object-space t equals the world-space t; normals come back by the inverse
+// transpose. `inverted` (POV-Ray's `inverse`) swaps inside and outside.
+class TransformedShape : public Shape {
+ public:
+  TransformedShape(const Transform& world_from_object, bool inverted)
+      : world_from_object_(world_from_object), inverted_(inverted) {}
+
+  Vec3 normal(const Ray& ray, const Hit& hit) const final {
+    const Vec3 n = world_from_object_.normal(object_normal(object_ray(ray).at(hit.t), hit.part));
+    return normalize(inverted_ ? -n : n);
+  }
+  bool inside(const Vec3& p) const final { return object_inside(world_from_object_.inverse_point(p)) != inverted_; }
+  void spans(const Ray& ray, SpanList& out) const final;
+
+  const Transform& world_from_object() const { return world_from_object_; }
+  bool inverted() const { return inverted_; }
+
+ protected:
+  Ray object_ray(const Ray& ray) const { return world_from_object_.inverse_ray(ray); }
+  // The object-space gradient of f at p (not necessarily unit), outward.
+  virtual Vec3 object_normal(const Vec3& p, std::int32_t part) const = 0;
+  virtual bool object_inside(const Vec3& p) const = 0;
+  // Spans of the solid before inversion, in object space (t is shared with world space).
+  virtual void object_spans(const Ray& object_ray, SpanList& out) const = 0;
+
+ private:
+  Transform world_from_object_;
+  bool inverted_;
+};
+
+}  // namespace solidray

@@ -1,0 +1,57 @@
+#include "geometry/sphere.hpp"
+
+#include <cmath>
+
+namespace solidray {
+
+Sphere::Sphere(const Vec3& centre, double radius, const Transform& world_from_object, bool inverted)
+    : TransformedShape(Transform::scale(Vec3(radius)).then(Transform::translate(centre)).then(world_from_object),
+                       inverted) {}
+
+Bounds3 Sphere::bounds() const {
+  if (inverted()) return Bounds3::infinite();
+  return world_from_object().bounds(Bounds3{Vec3(-1), Vec3(1)});
+}
+
+bool Sphere::roots(const Ray& r, double& t0, double& t1) {
+  // |o + t·d|² = 1  ⇔  a·t² + 2h·t + c = 0 with a = d·d, h = o·d, c = o·o − 1.
+  // The discriminant h² − a·c is computed as a·(1 − |o − (h/a)·d|²) (Lagrange's identity):
+  // o − (h/a)·d is the ray's closest point to the centre, so no large terms cancel for
+  // far-away spheres or grazing rays.
+  const double a = dot(r.direction, r.direction);
+  const double h = dot(r.origin, r.direction);
+  const Vec3 closest = r.origin - (h / a) * r.direction;
+  const double disc = a * (1.0 - dot(closest, closest));
+  if (disc < 0) return false;
+  const double c = dot(r.origin, r.origin) - 1.0;
+  // q has the sign of −h, so −h − sign(h)·√disc adds magnitudes; the other root is c/q.
+  const double q = -(h + std::copysign(std::sqrt(disc), h));
+  if (q == 0) {  // h == 0 and disc == 0: tangent at t = 0
+    t0 = t1 = 0;
+    return true;
+  }
+  t0 = q / a;
+  t1 = c / q;
+  if (t0 > t1) std::swap(t0, t1);
+  return true;
+}
+
+std::optional<Hit> Sphere::intersect(const Ray& ray, double t_min, double t_max) const {
+  double t0, t1;
+  if (!roots(object_ray(ray), t0, t1)) return std::nullopt;
+  if (t0 > t_min && t0 < t_max) return Hit{t0, this, 0};
+  if (t1 > t_min && t1 < t_max) return Hit{t1, this, 1};
+  return std::nullopt;
+}
+
+void Sphere::object_spans(const Ray& r, SpanList& out) const {
+  double t0, t1;
+  if (!roots(r, t0, t1) || !(t0 < t1)) return;  // a tangent ray touches no volume
+  out.push_back({{t0, this, 0}, {t1, this, 1}});
+}
+
+Vec3 Sphere::object_normal(const Vec3& p, std::int32_t) const { return p; }
+
+bool Sphere::object_inside(const Vec3& p) const { return dot(p, p) <= 1.0; }
+
+}  // namespace solidray

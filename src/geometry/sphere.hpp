@@ -1,0 +1,26 @@
+#pragma once
+
+#include "geometry/shape.hpp"
+
+namespace solidray {
+
+// sphere { <centre>, radius }: the unit sphere |p|² = 1 in object space, placed by
+// world_from_object = (scale radius, translate centre, then the object's transforms).
+class Sphere final : public TransformedShape {
+ public:
+  Sphere(const Vec3& centre, double radius, const Transform& world_from_object = {}, bool inverted = false);
+
+  Bounds3 bounds() const override;
+  std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
+
+ protected:
+  Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
+  bool object_inside(const Vec3& p) const override;
+  void object_spans(const Ray& object_ray, SpanList& out) const override;
+
+ private:
+  // Both roots of the unit-sphere quadratic for an object-space ray; false if it misses.
+  static bool roots(const Ray& r, double& t0, double& t1);
+};
+
+}  // namespace solidray

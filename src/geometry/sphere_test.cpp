@@ -1,0 +1,102 @@
+#include "geometry/sphere.hpp"
+
+#include <gtest/gtest.h>
+
+#include "geometry/shape_properties.hpp"
+
+namespace solidray {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+TEST(Sphere, HitFromOutside) {
+  const Sphere s({0, 0, 5}, 1);
+  const auto hit = s.intersect({{0, 0, 0}, {0, 0, 1}}, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_DOUBLE_EQ(hit->t, 4);
+  const Vec3 n = s.normal({{0, 0, 0}, {0, 0, 1}}, *hit);
+  EXPECT_NEAR(n.z, -1, 1e-15);
+}
+
+TEST(Sphere, HitFromInsideIsTheFarWall) {
+  const Sphere s({0, 0, 0}, 2);
+  const auto hit = s.intersect({{0, 0, 0}, {1, 0, 0}}, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_DOUBLE_EQ(hit->t, 2);
+  EXPECT_TRUE(s.inside({0.5, 0.5, 0.5}));
+  EXPECT_FALSE(s.inside({1.5, 1.5, 0}));
+}
+
+TEST(Sphere, MissAndBehindTheEye) {
+  const Sphere s({0, 0, 5}, 1);
+  EXPECT_FALSE(s.intersect({{0, 2, 0}, {0, 0, 1}}, 0, inf));   // passes above
+  EXPECT_FALSE(s.intersect({{0, 0, 0}, {0, 0, -1}}, 0, inf));  // sphere behind the eye
+  EXPECT_FALSE(s.intersect({{0, 0, 0}, {0, 0, 1}}, 0, 3.9));    // beyond t_max
+}
+
+TEST(Sphere, TangentRayHasNoVolume) {
+  const Sphere s({0, 1, 5}, 1);
+  SpanList spans;
+  s.spans({{0, 0, 0}, {0, 0, 1}}, spans);
+  EXPECT_TRUE(spans.empty());
+}
+
+TEST(Sphere, SpansAreEnterThenExit) {
+  const Sphere s({0, 0, 5}, 1);
+  SpanList spans;
+  s.spans({{0, 0, 0}, {0, 0, 2}}, spans);  // t is in units of the direction's length
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_DOUBLE_EQ(spans[0].enter.t, 2);
+  EXPECT_DOUBLE_EQ(spans[0].exit.t, 3);
+}
+
+TEST(Sphere, InverseIsTheOutside) {
+  const Sphere s({0, 0, 5}, 1, {}, true);
+  EXPECT_FALSE(s.inside({0, 0, 5}));
+  EXPECT_TRUE(s.inside({0, 0, 0}));
+  SpanList spans;
+  s.spans({{0, 0, 0}, {0, 0, 1}}, spans);
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_EQ(spans[0].enter.t, -inf);
+  EXPECT_DOUBLE_EQ(spans[0].exit.t, 4);
+  EXPECT_DOUBLE_EQ(spans[1].enter.t, 6);
+  EXPECT_EQ(spans[1].exit.t, inf);
+  // The normal of an inverted solid points into the original sphere.
+  const auto hit = s.intersect({{0, 0, 0}, {0, 0, 1}}, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(s.normal({{0, 0, 0}, {0, 0, 1}}, *hit).z, 1, 1e-15);
+}
+
+TEST(Sphere, FarAwaySphereIsHitPrecisely) {
+  // A unit sphere 1e6 units away: the stable discriminant keeps the hit on the surface.
+  const Sphere s({0, 0, 1e6}, 1);
+  const auto hit = s.intersect({{0, 0.5, 0}, {0, 0, 1}}, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->t, 1e6 - std::sqrt(0.75), 1e-9);
+}
+
+TEST(Sphere, Properties) {
+  const Vec3 c{0.5, -1, 2};
+  const double r = 1.5;
+  const Sphere s(c, r);
+  auto f = [&](const Vec3& p) { return length_squared(p - c) - r * r; };
+  testing::check_shape_properties(s, f, {{c - Vec3(r), c + Vec3(r)}});
+}
+
+TEST(Sphere, PropertiesOfATransformedEllipsoid) {
+  // An ellipsoid: the unit sphere scaled (3, 1, 0.5), rotated, translated.
+  const Transform t = Transform::scale({3, 1, 0.5}).then(Transform::rotate_degrees({20, 35, -10})).then(
+      Transform::translate({1, 2, 3}));
+  const Sphere s({0, 0, 0}, 1, t);
+  auto f = [&](const Vec3& p) { return length_squared(t.inverse_point(p)) - 1; };
+  testing::check_shape_properties(s, f, {s.bounds(), 20, 20000, 1e-9, 2});
+}
+
+TEST(Sphere, PropertiesOfATinySphere) {
+  const Sphere s({1e-3, 0, 0}, 1e-4);
+  auto f = [&](const Vec3& p) { return (length_squared(p - Vec3(1e-3, 0, 0)) - 1e-8) * 1e8; };
+  testing::check_shape_properties(s, f, {s.bounds(), 1e-3, 10000, 1e-9, 3});
+}
+
+}  // namespace
+}  // namespace solidray

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace solidray {
+
+// An encoded image ready for a file: 8- or 16-bit RGB samples, row 0 at the top.
+// Values are already gamma-encoded; this layer never changes them.
+struct Image {
+  int width = 0;
+  int height = 0;
+  int bits = 8;                        // 8 or 16
+  std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
+
+  std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }
+  std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }
+};
+
+enum class ImageFormat { png, ppm };
+
+// The format named by a file extension (.png, .ppm); throws InputError for anything else.
+ImageFormat format_from_extension(const std::filesystem::path& path);
+
+// Writes atomically: the bytes go to a temporary file in the same folder, which is renamed
+// over `path` only once complete, so an existing good image is never replaced by a partial
+// one. Throws std::runtime_error (with the reason) on failure, leaving no temporary behind.
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format);
+
+// Checks, before rendering starts, that `path` can be written (its folder exists and is
+// writable, and `path` is not a folder). Throws InputError with the reason otherwise.
+void check_writable(const std::filesystem::path& path);
+
+// Reads an 8- or 16-bit PNG (grey, grey+alpha, RGB, RGBA, palette → RGB; alpha dropped).
+// Throws std::runtime_error on failure.
+Image read_png(const std::filesystem::path& path);
+
+}  // namespace solidray

@@ -1,0 +1,19 @@
+#pragma once
+
+#include "image/image.hpp"
+
+namespace solidray {
+
+// How two images of the same size differ, measured on a 0–255 scale per channel.
+struct ImageDifference {
+  double psnr_db = 0;           // 10·log10(255² / MSE) over all channels; +inf for identical images
+  double visible_share = 0;     // share of pixels where some channel differs by more than the threshold
+  int max_difference = 0;       // largest per-channel difference
+  double mean_difference = 0;   // mean absolute per-channel difference
+};
+
+// Compares two images of equal size (different sizes: throws std::invalid_argument).
+// `visible_threshold` (0–255 scale) is the per-channel difference counted as visible.
+ImageDifference compare_images(const Image& a, const Image& b, int visible_threshold = 8);
+
+}  // namespace solidray

@@ -1,0 +1,10 @@
+add_library(solidray_render
+  film.cpp
+  renderer.cpp
+  shading.cpp)
+target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVATE TBB::tbb)
+
+solidray_add_tests(render_test solidray_render
+  film_test.cpp
+  shading_test.cpp
+  renderer_test.cpp)

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <cstdint>
+
+namespace solidray {
+
+// Rays traced, by kind. Each thread counts into its own copy; the copies are summed at
+// the end, so counting costs no synchronisation.
+struct RayCounters {
+  std::uint64_t camera = 0;
+  std::uint64_t shadow = 0;
+
+  RayCounters& operator+=(const RayCounters& o) {
+    camera += o.camera;
+    shadow += o.shadow;
+    return *this;
+  }
+  std::uint64_t total() const { return camera + shadow; }
+};
+
+}  // namespace solidray

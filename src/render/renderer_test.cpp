@@ -1,0 +1,89 @@
+#include "render/renderer.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace solidray {
+namespace {
+
+SceneDescription spheres_on_a_floor() {
+  SceneDescription d;
+  for (int i = 0; i < 5; ++i) {
+    ObjectDesc s{SphereDesc{{-2.0 + i, 0.5 * i - 0.5, 6 + i}, 0.6}};
+    s.texture = Texture{};
+    s.texture->pigment.colors = {ColorFT{Color(0.2 * i, 0.5, 1 - 0.2 * i)}};
+    s.texture->finish.phong = 0.8;
+    s.texture->finish.specular = 0.3;
+    d.objects.push_back(s);
+  }
+  ObjectDesc floor{PlaneDesc{{0, 1, 0}, -1}};
+  floor.texture = Texture{};
+  floor.texture->pigment.kind = Pigment::Kind::checker;
+  floor.texture->pigment.colors = {ColorFT{Color(1)}, ColorFT{Color(0.1)}};
+  d.objects.push_back(floor);
+  d.lights.push_back({{-10, 10, -5}, Color(1, 0.9, 0.8), false});
+  d.lights.push_back({{10, 5, -5}, Color(0.3, 0.3, 0.5), true});
+  d.assumed_gamma = 1.0;
+  return d;
+}
+
+TEST(Renderer, SameBytesForOneAndTwoThreads) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  const RenderOptions options{97, 61};  // sizes that are not multiples of the tile size
+  std::vector<Color> one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = render(scene, options).film.pixels;
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = render(scene, options).film.pixels;
+  }
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color)));
+}
+
+TEST(Renderer, SphereSilhouetteCoversTheProjectedArea) {
+  // A sphere of radius r at distance D on the view axis projects onto the view plane
+  // (z = 1) as a disc of radius tan(asin(r/D)) = r/√(D² − r²). POV-Ray's default view
+  // plane is 1.33 × 1, so the disc covers π·ρ²/1.33 of the image.
+  SceneDescription d;
+  ObjectDesc s{SphereDesc{{0, 0, 5}, 1}};
+  s.texture = Texture{};
+  s.texture->pigment.colors = {ColorFT{Color(1)}};
+  d.objects.push_back(s);
+  d.assumed_gamma = 1.0;
+  const Scene scene = build_scene(d);
+  const RenderOptions options{532, 400};
+  const Film film = render(scene, options).film;
+  long covered = 0;
+  for (const Color& c : film.pixels) covered += c.r > 0;
+  const double rho2 = 1.0 / 24.0;
+  const double expected = std::numbers::pi * rho2 / 1.33 * options.width * options.height;
+  EXPECT_NEAR(covered / expected, 1.0, 0.01);
+}
+
+TEST(Renderer, CancelStopsEarly) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  std::atomic<bool> cancel{true};
+  RenderOptions options{64, 64};
+  options.cancel = &cancel;
+  EXPECT_TRUE(render(scene, options).cancelled);
+}
+
+TEST(Renderer, CountsEveryCameraRayAndReportsProgress) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  std::atomic<std::int64_t> done{0};
+  RenderOptions options{50, 40};
+  options.pixels_done = &done;
+  const RenderResult r = render(scene, options);
+  EXPECT_EQ(r.rays.camera, 2000u);
+  EXPECT_GT(r.rays.shadow, 0u);
+  EXPECT_EQ(done.load(), 2000);
+}
+
+}  // namespace
+}  // namespace solidray

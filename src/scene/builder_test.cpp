@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "scene/scene.hpp"
+
+namespace solidray {
+namespace {
+
+TEST(Builder, ShapesMaterialsAndCounts) {
+  SceneDescription d;
+  ObjectDesc sphere{SphereDesc{{0, 0, 5}, 1}};
+  sphere.texture = Texture{};
+  sphere.texture->pigment.colors = {ColorFT{Color(1, 0, 0)}};
+  d.objects.push_back(sphere);
+  ObjectDesc floor{PlaneDesc{{0, 1, 0}, -1}};
+  floor.no_shadow = true;
+  d.objects.push_back(floor);
+  d.lights.push_back({{0, 10, 0}, Color(1), false});
+  const Scene s = build_scene(d);
+  EXPECT_EQ(s.finite_objects, 1);
+  EXPECT_EQ(s.infinite_objects, 1);
+  ASSERT_EQ(s.materials.size(), 2u);
+  EXPECT_EQ(s.materials[0].pigment.colors[0].rgb, Color(1, 0, 0));
+  EXPECT_EQ(s.materials[1].pigment.colors[0].rgb, Color(0));  // POV-Ray's default pigment is black
+  EXPECT_FALSE(s.shapes[1]->attributes.casts_shadow);
+  const auto hit = s.accel->closest_hit({{0, 0, 0}, {0, 0, 1}}, 0, 1e30);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->shape, s.shapes[0].get());
+}
+
+TEST(Builder, BadGeometryIsAnInputErrorAtTheObject) {
+  SceneDescription d;
+  auto file = std::make_shared<SourceFile>(SourceFile{"s.pov", "sphere { 0, -1 }\n"});
+  ObjectDesc sphere{SphereDesc{{0, 0, 0}, -1}};
+  sphere.loc = {file, 1, 1};
+  d.objects.push_back(sphere);
+  try {
+    build_scene(d);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 1u);
+    EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos);
+  }
+}
+
+TEST(Builder, GammaFollowsPovRay37) {
+  SceneDescription d;
+  d.assumed_gamma = 1.0;
+  Scene s = build_scene(d);
+  EXPECT_TRUE(s.encoding.gamma_correct);
+  // research/povray.md §2: rgb 0.5 with assumed_gamma 1 is written as 188.
+  EXPECT_EQ(std::lround(s.encoding.encode(0.5) * 255), 188);
+  d.assumed_gamma = 2.2;
+  s = build_scene(d);
+  EXPECT_EQ(std::lround(s.encoding.encode(0.5) * 255), 128);
+  d.assumed_gamma.reset();
+  d.language_version = 3.6;  // no assumed_gamma in an old scene: linear output
+  s = build_scene(d);
+  EXPECT_EQ(std::lround(s.encoding.encode(0.5) * 255), 128);
+  d.language_version = 3.7;  // a 3.7 scene without it: 1.0, with a warning
+  s = build_scene(d);
+  EXPECT_EQ(std::lround(s.encoding.encode(0.5) * 255), 188);
+  EXPECT_FALSE(s.warnings.empty());
+}
+
+}  // namespace
+}  // namespace solidray

@@ -1,0 +1,48 @@
+#include "scene/camera.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace solidray {
+
+namespace {
+double tan_half_degrees(double degrees) { return std::tan(degrees * std::numbers::pi / 360.0); }
+}  // namespace
+
+Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3& up_hint, double horizontal_fov,
+                                   double vertical_fov) {
+  const Vec3 v = normalize(view);
+  // Left-handed: right = up × view (the usual formula on left-handed coordinates).
+  const Vec3 r = normalize(cross(up_hint, v));
+  const Vec3 u = cross(v, r);
+  return {eye, v, r * tan_half_degrees(horizontal_fov), u * tan_half_degrees(vertical_fov)};
+}
+
+Camera camera_from_povray(const CameraDesc& desc) {
+  Vec3 direction = desc.direction, up = desc.up, right = desc.right;
+  if (desc.angle) direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
+  if (desc.vertical_angle) up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
+  if (desc.look_at) {
+    const double ld = length(direction), lu = length(up), lr = length(right);
+    const double handedness = dot(cross(up, direction), right) < 0 ? -1.0 : 1.0;
+    const Vec3 d = normalize(*desc.look_at - desc.location);
+    const Vec3 sky_cross = cross(desc.sky, d);
+    // Looking straight along the sky vector leaves right undefined: POV-Ray keeps the old one.
+    const Vec3 r = length_squared(sky_cross) > 0 ? normalize(sky_cross) : normalize(right);
+    const Vec3 u = cross(d, r);
+    direction = d * ld;
+    right = r * (lr * handedness);
+    up = u * lu;
+  }
+  const Transform& t = desc.transform;
+  const Vec3 location = t.point(desc.location);
+  direction = t.vector(direction);
+  right = t.vector(right);
+  up = t.vector(up);
+  // POV-Ray's ray is normalize(direction + x0·right + y0·up) with x0, y0 in [−0.5, 0.5];
+  // dividing by |direction| gives the same ray with a unit view vector and half-axes.
+  const double ld = length(direction);
+  return {location, direction / ld, right / (2 * ld), up / (2 * ld)};
+}
+
+}  // namespace solidray

@@ -1,0 +1,97 @@
+#include "scene/camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace solidray {
+namespace {
+
+void expect_near(const Vec3& a, const Vec3& b, double eps = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, eps);
+  EXPECT_NEAR(a.y, b.y, eps);
+  EXPECT_NEAR(a.z, b.z, eps);
+}
+
+TEST(Camera, RaysStepEquallyAcrossTheViewPlane) {
+  // DESIGN.md: ray(i, j) = normalize(v + ((i+0.5)/W·2−1)·right + (1−(j+0.5)/H·2)·up).
+  const Camera cam{{1, 2, 3}, {0, 0, 1}, {0.5, 0, 0}, {0, 0.25, 0}};
+  const int w = 8, h = 4;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const Ray r = cam.ray_through(i + 0.5, j + 0.5, w, h);
+      expect_near(r.origin, {1, 2, 3});
+      const Vec3 expected = normalize(Vec3((2.0 * (i + 0.5) / w - 1) * 0.5, (1 - 2.0 * (j + 0.5) / h) * 0.25, 1));
+      expect_near(r.direction, expected);
+      // Equal steps on the plane z = 1: the x intercepts are evenly spaced.
+      EXPECT_NEAR(r.direction.x / r.direction.z, (2.0 * (i + 0.5) / w - 1) * 0.5, 1e-12);
+    }
+}
+
+TEST(Camera, FromFieldsOfView) {
+  const Camera cam = Camera::from_fields_of_view({0, 0, 0}, {0, 0, 2}, {0, 1, 0}, 90, 60);
+  expect_near(cam.right, {1, 0, 0});
+  expect_near(cam.up, {0, std::tan(std::numbers::pi / 6), 0});
+  // The ray through the right edge's middle is 45° off the view axis.
+  const Ray r = cam.ray_through(100, 50, 100, 100);
+  EXPECT_NEAR(std::atan2(r.direction.x, r.direction.z), std::numbers::pi / 4, 1e-12);
+}
+
+TEST(Camera, PovRayDefaults) {
+  // location 0, direction z, up y, right 1.33x: half-axes 0.665 and 0.5.
+  const Camera cam = camera_from_povray({});
+  expect_near(cam.view, {0, 0, 1});
+  expect_near(cam.right, {0.665, 0, 0});
+  expect_near(cam.up, {0, 0.5, 0});
+}
+
+TEST(Camera, PovRayAngleIsHorizontalAcrossRight) {
+  CameraDesc d;
+  d.right = {4.0 / 3.0, 0, 0};
+  d.angle = 60;
+  const Camera cam = camera_from_povray(d);
+  // The image's left and right edges are ±30° from the view direction.
+  EXPECT_NEAR(std::atan(length(cam.right)), std::numbers::pi / 6, 1e-12);
+  // The vertical extent keeps the aspect ratio |right| / |up|.
+  EXPECT_NEAR(length(cam.right) / length(cam.up), 4.0 / 3.0, 1e-12);
+}
+
+TEST(Camera, PovRayLookAtKeepsLengthsAndHandedness) {
+  CameraDesc d;
+  d.location = {0, 2, -5};
+  d.look_at = Vec3{0, 2, 0};
+  d.direction = {0, 0, 2};
+  Camera cam = camera_from_povray(d);
+  expect_near(cam.view, {0, 0, 1});
+  expect_near(cam.right, {0.665 / 2, 0, 0});  // |right| / (2·|direction|)
+  d.look_at = Vec3{5, 2, -5};                 // look along +x: right turns to −z
+  cam = camera_from_povray(d);
+  expect_near(cam.view, {1, 0, 0});
+  expect_near(normalize(cam.right), {0, 0, -1});
+  expect_near(normalize(cam.up), {0, 1, 0});
+  d.right = {-1.33, 0, 0};  // right-handed camera: right flips, like POV-Ray's `right -x`
+  cam = camera_from_povray(d);
+  expect_near(normalize(cam.right), {0, 0, 1});
+}
+
+TEST(Camera, PovRayLookAtDownwards) {
+  CameraDesc d;
+  d.location = {0, 10, -10};
+  d.look_at = Vec3{0, 0, 0};
+  const Camera cam = camera_from_povray(d);
+  expect_near(cam.view, normalize(Vec3(0, -1, 1)));
+  expect_near(normalize(cam.right), {1, 0, 0});
+  expect_near(normalize(cam.up), normalize(Vec3(0, 1, 1)));
+}
+
+TEST(Camera, TransformsApplyLast) {
+  CameraDesc d;
+  d.transform = Transform::rotate_degrees({0, 90, 0}).then(Transform::translate({1, 0, 0}));
+  const Camera cam = camera_from_povray(d);
+  expect_near(cam.eye, {1, 0, 0});
+  expect_near(cam.view, {1, 0, 0});
+}
+
+}  // namespace
+}  // namespace solidray

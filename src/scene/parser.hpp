@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/scene_description.hpp"
+
+namespace solidray {
+
+struct ParseOptions {
+  // Searched in this order for #include after the including file's own folder: each -L/+L
+  // folder, then the standard POV-Ray include folder.
+  std::vector<std::filesystem::path> library_paths;
+  std::filesystem::path standard_include_dir = "/usr/share/povray-3.7/include";
+  // Values of the built-in identifiers image_width, image_height and clock.
+  int image_width = 800;
+  int image_height = 600;
+  double clock = 0.0;
+};
+
+// Reads, evaluates and describes a scene. Throws InputError (with a source location and
+// include/macro notes) on the first error; warnings are collected in the result.
+SceneDescription parse_scene_file(const std::filesystem::path& path, const ParseOptions& options);
+
+// The same for text held in memory; `name` is the file name shown in diagnostics and the
+// folder of relative #include paths is the current directory.
+SceneDescription parse_scene_text(const std::string& name, const std::string& text, const ParseOptions& options);
+
+}  // namespace solidray

@@ -1,0 +1,5 @@
+# Google Benchmark micro-benchmarks: `build/bench/solidray-microbench`.
+add_executable(solidray-microbench
+  intersection_bench.cpp
+  render_bench.cpp)
+target_link_libraries(solidray-microbench PRIVATE solidray_render benchmark::benchmark_main)

@@ -1,0 +1,53 @@
+#include "image/image_compare.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace solidray {
+
+// Both images are brought to one 0–255 scale (a 16-bit sample s counts as s·255/65535), so an
+// 8-bit reference can be compared with a 16-bit render; for two 8-bit images every difference
+// is an exact integer.
+ImageDifference compare_images(const Image& a, const Image& b, int visible_threshold) {
+  if (a.width != b.width || a.height != b.height)
+    throw std::invalid_argument("image sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                                " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
+  const std::size_t pixels = std::size_t(a.width) * std::size_t(a.height);
+  if (a.samples.size() < pixels * 3 || b.samples.size() < pixels * 3)
+    throw std::invalid_argument("image has fewer samples than its size needs");
+
+  const double scale_a = 255.0 / a.max_value();
+  const double scale_b = 255.0 / b.max_value();
+  double sum_squares = 0;
+  double sum_absolute = 0;
+  double largest = 0;
+  std::size_t visible_pixels = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    bool visible = false;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double difference = std::abs(a.samples[p * 3 + c] * scale_a - b.samples[p * 3 + c] * scale_b);
+      sum_squares += difference * difference;
+      sum_absolute += difference;
+      if (difference > largest) largest = difference;
+      if (difference > visible_threshold) visible = true;
+    }
+    if (visible) ++visible_pixels;
+  }
+
+  ImageDifference result;
+  if (pixels == 0) {
+    result.psnr_db = std::numeric_limits<double>::infinity();
+    return result;
+  }
+  const double channel_count = double(pixels) * 3;
+  const double mse = sum_squares / channel_count;
+  result.psnr_db = mse == 0 ? std::numeric_limits<double>::infinity() : 10 * std::log10(255.0 * 255.0 / mse);
+  result.visible_share = double(visible_pixels) / double(pixels);
+  result.max_difference = int(std::lround(largest));
+  result.mean_difference = sum_absolute / channel_count;
+  return result;
+}
+
+}  // namespace solidray

@@ -1,0 +1,224 @@
+// PNG encoding and decoding with libpng's classic API.
+//
+// libpng reports errors by longjmp. setjmp/longjmp is only defined behaviour in C++ when the
+// jump skips no non-trivial destructor, so every function below that calls setjmp holds only
+// trivial locals and does nothing but call libpng; buffers, guards and exceptions live in the
+// callers, which never see a longjmp.
+
+#include <fmt/format.h>
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <string>
+
+#include "image/image.hpp"
+#include "image/image_codecs.hpp"
+
+namespace solidray {
+namespace {
+
+// What the error and write callbacks record for the C++ side.
+struct PngContext {
+  char message[256] = "";
+  std::vector<std::uint8_t>* output = nullptr;
+  bool out_of_memory = false;
+};
+
+[[noreturn]] void on_png_error(png_structp png, png_const_charp message) {
+  auto* context = static_cast<PngContext*>(png_get_error_ptr(png));
+  std::snprintf(context->message, sizeof context->message, "%s", message ? message : "libpng error");
+  png_longjmp(png, 1);
+}
+
+// Warnings (unknown chunks, odd ICC profiles) do not affect the samples: ignore them.
+void on_png_warning(png_structp, png_const_charp) {}
+
+void append_png_bytes(png_structp png, png_bytep data, std::size_t length) {
+  auto* context = static_cast<PngContext*>(png_get_error_ptr(png));
+  try {
+    context->output->insert(context->output->end(), data, data + length);
+  } catch (const std::bad_alloc&) {
+    context->out_of_memory = true;
+  }
+  // png_error longjmps, so it must not be called from inside the catch handler.
+  if (context->out_of_memory) png_error(png, "out of memory");
+}
+
+void flush_png_bytes(png_structp) {}
+
+struct PngWriteGuard {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngWriteGuard() { png_destroy_write_struct(&png, info ? &info : nullptr); }
+};
+
+struct PngReadGuard {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  std::FILE* file = nullptr;
+  ~PngReadGuard() {
+    png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+    if (file) std::fclose(file);
+  }
+};
+
+// Colour metadata: the samples are sRGB-encoded (POV-Ray 3.7's default File_Gamma, and what
+// the film step produces), so the file carries an sRGB chunk, plus the gAMA (1/2.2 as
+// 45455) and cHRM chunks that the PNG specification recommends beside it for decoders that do
+// not know sRGB. POV-Ray 3.7 writes sRGB and gAMA the same way. The chunks only label the
+// data; the samples themselves are written unchanged.
+bool write_png_stream(png_structp png, png_infop info, const Image& image, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, nullptr, append_png_bytes, flush_png_bytes);
+  png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), image.bits, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  static char software_key[] = "Software";
+  static char software_text[] = "solidray";
+  png_text text{};
+  text.compression = PNG_TEXT_COMPRESSION_NONE;
+  text.key = software_key;
+  text.text = software_text;
+  png_set_text(png, info, &text, 1);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+struct PngLayout {
+  png_uint_32 width = 0;
+  png_uint_32 height = 0;
+  int bit_depth = 0;
+  int channels = 0;
+  std::size_t row_bytes = 0;
+};
+
+// Reads the header and sets up the conversions to 8- or 16-bit RGB: palette → RGB, grey of
+// 1/2/4 bits → 8 bits, grey → RGB, alpha (a channel or a tRNS chunk) dropped. No gamma
+// transform: the samples arrive exactly as stored.
+bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout* layout) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  // Refuse absurd sizes before allocating (a corrupt header must not ask for terabytes).
+  png_set_user_limits(png, 100000, 100000);
+  png_read_info(png, info);
+  const int color_type = png_get_color_type(png, info);
+  const int bit_depth = png_get_bit_depth(png, info);
+  if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+  if ((color_type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) png_set_strip_alpha(png);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  layout->width = png_get_image_width(png, info);
+  layout->height = png_get_image_height(png, info);
+  layout->bit_depth = png_get_bit_depth(png, info);
+  layout->channels = png_get_channels(png, info);
+  layout->row_bytes = png_get_rowbytes(png, info);
+  return true;
+}
+
+bool read_png_rows(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  // png_read_end is left out on purpose: once the pixels are in, damage in trailing chunks
+  // (or a missing IEND) does not make the image unusable.
+  png_read_image(png, rows);
+  return true;
+}
+
+}  // namespace
+
+namespace detail {
+
+std::vector<std::uint8_t> encode_png(const Image& image) {
+  validate_image(image);
+  const std::size_t bytes_per_sample = image.bits == 16 ? 2 : 1;
+  const std::size_t row_bytes = std::size_t(image.width) * 3 * bytes_per_sample;
+  // PNG stores 16-bit samples most significant byte first.
+  std::vector<std::uint8_t> pixels(row_bytes * std::size_t(image.height));
+  for (std::size_t i = 0; i < image.samples.size(); ++i) {
+    const std::uint16_t sample = image.samples[i];
+    if (bytes_per_sample == 2) {
+      pixels[2 * i] = std::uint8_t(sample >> 8);
+      pixels[2 * i + 1] = std::uint8_t(sample & 0xff);
+    } else {
+      pixels[i] = std::uint8_t(sample);
+    }
+  }
+  std::vector<png_bytep> rows(std::size_t(image.height));
+  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * row_bytes;
+
+  std::vector<std::uint8_t> output;
+  output.reserve(pixels.size() / 2 + 1024);
+  PngContext context;
+  context.output = &output;
+  PngWriteGuard guard;
+  guard.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, on_png_error, on_png_warning);
+  if (!guard.png) throw std::runtime_error("cannot create a PNG encoder (out of memory)");
+  guard.info = png_create_info_struct(guard.png);
+  if (!guard.info) throw std::runtime_error("cannot create a PNG encoder (out of memory)");
+  // png_set_write_fn reads the io pointer from the error pointer above (see append_png_bytes).
+  if (!write_png_stream(guard.png, guard.info, image, rows.data()))
+    throw std::runtime_error(std::string("PNG encoding failed: ") + context.message);
+  return output;
+}
+
+}  // namespace detail
+
+Image read_png(const std::filesystem::path& path) {
+  const std::string name = fmt::format("'{}'", path.string());
+  PngReadGuard guard;
+  guard.file = std::fopen(path.c_str(), "rb");
+  if (!guard.file) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
+
+  png_byte signature[8];
+  const std::size_t got = std::fread(signature, 1, sizeof signature, guard.file);
+  if (got != sizeof signature) {
+    if (std::ferror(guard.file)) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot read " + name + ": not a PNG file (too short)");
+  }
+  if (png_sig_cmp(signature, 0, sizeof signature) != 0)
+    throw std::runtime_error("cannot read " + name + ": not a PNG file");
+
+  PngContext context;
+  guard.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, on_png_error, on_png_warning);
+  if (!guard.png) throw std::runtime_error("cannot read " + name + ": out of memory");
+  guard.info = png_create_info_struct(guard.png);
+  if (!guard.info) throw std::runtime_error("cannot read " + name + ": out of memory");
+
+  PngLayout layout;
+  if (!read_png_header(guard.png, guard.info, guard.file, &layout))
+    throw std::runtime_error("cannot read " + name + ": " + context.message);
+  if (layout.channels != 3 || (layout.bit_depth != 8 && layout.bit_depth != 16))
+    throw std::runtime_error("cannot read " + name + ": unsupported PNG layout (" + std::to_string(layout.channels) +
+                             " channels of " + std::to_string(layout.bit_depth) + " bits after conversion)");
+
+  std::vector<png_byte> pixels;
+  std::vector<png_bytep> rows;
+  try {
+    pixels.resize(layout.row_bytes * layout.height);
+    rows.resize(layout.height);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("cannot read " + name + ": image too large for memory");
+  }
+  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * layout.row_bytes;
+  if (!read_png_rows(guard.png, rows.data())) throw std::runtime_error("cannot read " + name + ": " + context.message);
+
+  Image image;
+  image.width = int(layout.width);
+  image.height = int(layout.height);
+  image.bits = layout.bit_depth;
+  image.samples.resize(std::size_t(layout.width) * layout.height * 3);
+  for (std::size_t i = 0; i < image.samples.size(); ++i)
+    image.samples[i] = image.bits == 16 ? std::uint16_t(pixels[2 * i] << 8 | pixels[2 * i + 1]) : pixels[i];
+  return image;
+}
+
+}  // namespace solidray

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# cli_test.sh SOLIDRAY SOURCE_TESTS_DIR OUT_DIR
+# The command line's contract: exit statuses, error messages with a caret, no partial or
+# clobbered output files.
+set -uo pipefail
+solidray=$1 tests=$2 out=$3
+rm -rf "$out" && mkdir -p "$out"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect_status() {  # expect_status WANT DESCRIPTION -- COMMAND...
+  local want=$1 what=$2; shift 3
+  "$@" >"$out/stdout" 2>"$out/stderr"
+  local got=$?
+  [ "$got" -eq "$want" ] || fail "$what: exit status $got, expected $want; stderr: $(head -c 600 "$out/stderr")"
+}
+
+cat >"$out/good.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0, -4> look_at 0 }
+light_source { <5, 5, -5> color rgb 1 }
+sphere { 0, 1 pigment { color rgb <1, 0, 0> } }
+POV
+cat >"$out/broken.pov" <<'POV'
+#version 3.7;
+camera { location <0, 0, -4> look_at 0 }
+sphere { <0, 0, 0> 1 pigment { color rgb <1, 0, 0> } }
+POV
+
+# Success; the default output is SCENE.png beside the scene.
+expect_status 0 "good scene" -- "$solidray" "$out/good.pov" -W 32 -H 24 -q
+[ -s "$out/good.png" ] || fail "good scene: no good.png beside the scene"
+[ -s "$out/stdout" ] && fail "good scene: stdout should stay empty"
+expect_status 0 "POV-Ray spellings" -- "$solidray" +W32 +H24 "+O$out/pov.png" +WT1 -D -A "$out/good.pov" -q
+[ -s "$out/pov.png" ] || fail "POV-Ray spellings: no output"
+expect_status 0 "statistics" -- "$solidray" "$out/good.pov" -W 32 -H 24 -o "$out/stats.png"
+grep -q "Mrays/s" "$out/stderr" || fail "statistics: no statistics block on stderr"
+grep -q "camera" "$out/stderr" || fail "statistics: no ray counts"
+
+# A broken scene: file:line:column, the source line, a caret; exit 1; no image.
+expect_status 1 "broken scene" -- "$solidray" "$out/broken.pov" -W 32 -H 24 -o "$out/broken.png"
+grep -q "broken.pov:3:" "$out/stderr" || fail "broken scene: no file:line: in '$(cat "$out/stderr")'"
+grep -q "error:" "$out/stderr" || fail "broken scene: no 'error:'"
+grep -q '\^' "$out/stderr" || fail "broken scene: no caret"
+[ -e "$out/broken.png" ] && fail "broken scene: an image was written"
+
+# A broken scene never replaces an existing good image.
+cp "$out/good.png" "$out/keep.png"
+expect_status 1 "broken scene over a good image" -- "$solidray" "$out/broken.pov" -W 32 -H 24 -o "$out/keep.png" -q
+cmp -s "$out/good.png" "$out/keep.png" || fail "broken scene: the existing image was changed"
+
+# Problems found before rendering.
+expect_status 1 "missing scene" -- "$solidray" "$out/no-such.pov" -q
+grep -q "no-such.pov" "$out/stderr" || fail "missing scene: the message does not name the file"
+expect_status 1 "unwritable output" -- "$solidray" "$out/good.pov" -o "$out/no/such/dir/x.png" -q
+expect_status 1 "unknown output format" -- "$solidray" "$out/good.pov" -o "$out/x.tiff" -q
+expect_status 64 "width 0" -- "$solidray" "$out/good.pov" -W 0
+expect_status 64 "unknown option" -- "$solidray" --frobnicate
+expect_status 0 "--help" -- "$solidray" --help
+grep -q "Exit status" "$out/stdout" || fail "--help does not document the exit statuses"
+expect_status 0 "--version" -- "$solidray" --version
+
+# Ctrl-C during a render: exit 2, no image, the existing image untouched.
+cp "$out/good.png" "$out/interrupted.png"
+"$solidray" "$out/good.pov" -W 6000 -H 6000 -o "$out/interrupted.png" -q &
+pid=$!
+sleep 1.5
+kill -INT "$pid"
+wait "$pid"
+status=$?
+[ "$status" -eq 2 ] || fail "Ctrl-C: exit status $status, expected 2"
+cmp -s "$out/good.png" "$out/interrupted.png" || fail "Ctrl-C: the existing image was changed"
+ls "$out" | grep -q tmp && fail "Ctrl-C: a temporary file was left behind"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures CLI check(s) failed"
+  exit 1
+fi
+echo "all CLI checks passed"

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# image_test.sh SOLIDRAY IMGDIFF SCENE REFERENCE OUT_DIR WIDTH HEIGHT MIN_PSNR MAX_VISIBLE_SHARE
+# Renders SCENE with solidray and compares it with the reference image within the tolerances.
+set -euo pipefail
+solidray=$1 imgdiff=$2 scene=$3 reference=$4 out_dir=$5 width=$6 height=$7 min_psnr=$8 max_share=$9
+mkdir -p "$out_dir"
+name=$(basename "$scene" .pov)
+out="$out_dir/$name.png"
+rm -f "$out"
+(cd "$(dirname "$scene")" && "$solidray" "$scene" -W "$width" -H "$height" -o "$out" -q)
+"$imgdiff" "$out" "$reference" --min-psnr "$min_psnr" --max-visible-share "$max_share"

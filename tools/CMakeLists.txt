@@ -1,0 +1,30 @@
+# Developer tools: image comparison (also used by the image tests) and the POV-Ray scripts
+# (compare-povray, bless-references), which are run from the source tree.
+
+add_executable(solidray-imgdiff imgdiff.cpp)
+target_link_libraries(solidray-imgdiff PRIVATE solidray_image CLI11::CLI11 fmt::fmt)
+
+if(SOLIDRAY_BUILD_TESTS)
+  # Output and exit status (0 / 1 / 2) of solidray-imgdiff on tiny fixtures: b.png differs
+  # from a.png in one channel of one pixel by 10, c.png has another size. Each test prints
+  # "rc=N" after the tool's output so that one regular expression checks both.
+  set(_data ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
+  function(_imgdiff_test name expected)
+    add_test(NAME imgdiff.${name}
+      COMMAND sh -c "\"$0\" \"$@\" 2>&1; echo rc=$?" $<TARGET_FILE:solidray-imgdiff> ${ARGN})
+    set_tests_properties(imgdiff.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+  endfunction()
+  _imgdiff_test(identical
+    "^psnr_db=inf visible_share=0.000000 max_difference=0 mean_difference=0.0000\nrc=0\n$"
+    ${_data}/a.png ${_data}/a.png --min-psnr 99 --max-visible-share 0)
+  _imgdiff_test(within_limits
+    "^psnr_db=[0-9.]+ visible_share=0.250000 max_difference=10 mean_difference=[0-9.]+\nrc=0\n$"
+    ${_data}/a.png ${_data}/b.png --min-psnr 30 --max-visible-share 0.3)
+  _imgdiff_test(psnr_limit_not_met "PSNR [0-9.]+ dB is below the minimum 40 dB\nrc=1\n$"
+    ${_data}/a.png ${_data}/b.png --min-psnr 40)
+  _imgdiff_test(share_limit_not_met "more than the allowed 0.1\nrc=1\n$"
+    ${_data}/a.png ${_data}/b.png --max-visible-share 0.1)
+  _imgdiff_test(size_mismatch "image sizes differ: 2x2 vs 3x1\nrc=2\n$" ${_data}/a.png ${_data}/c.png)
+  _imgdiff_test(missing_file "No such file or directory\nrc=2\n$" ${_data}/a.png ${_data}/missing.png)
+  _imgdiff_test(bad_option "rc=2\n$" ${_data}/a.png ${_data}/b.png --threshold 300)
+endif()

@@ -18,7 +18,8 @@ find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# Partial aggregate initialisation (`ObjectDesc{SphereDesc{…}}`) is idiomatic here.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # Where the standard POV-Ray include files live (Debian's povray-includes).
 set(SOLIDRAY_POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include" CACHE PATH

@@ -24,7 +24,7 @@ POV
 cat >"$out/broken.pov" <<'POV'
 #version 3.7;
 camera { location <0, 0, -4> look_at 0 }
-sphere { <0, 0, 0> 1 pigment { color rgb <1, 0, 0> } }
+sphere { <0, 0, 0>, 1 pigment { color Reddish } }
 POV
 
 # Success; the default output is SCENE.png beside the scene.
@@ -60,11 +60,20 @@ expect_status 0 "--help" -- "$solidray" --help
 grep -q "Exit status" "$out/stdout" || fail "--help does not document the exit statuses"
 expect_status 0 "--version" -- "$solidray" --version
 
-# Ctrl-C during a render: exit 2, no image, the existing image untouched.
+# Ctrl-C during a render: exit 2, no image, the existing image untouched. The scene is slow
+# on purpose (24 lights, so 25 rays a pixel) so that the render is still running.
+cat >"$out/slow.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0, -4> look_at 0 }
+#for (I, 1, 24) light_source { <I, 5, -5> color rgb 0.04 } #end
+sphere { 0, 1 pigment { color rgb <1, 0, 0> } }
+plane { y, -1 pigment { color rgb 1 } }
+POV
 cp "$out/good.png" "$out/interrupted.png"
-"$solidray" "$out/good.pov" -W 6000 -H 6000 -o "$out/interrupted.png" -q &
+"$solidray" "$out/slow.pov" -W 3500 -H 3500 -o "$out/interrupted.png" -q &
 pid=$!
-sleep 1.5
+sleep 1
 kill -INT "$pid"
 wait "$pid"
 status=$?

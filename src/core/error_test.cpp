@@ -17,7 +17,9 @@ TEST(Diagnostic, FileLineColumnSourceLineAndCaret) {
 TEST(Diagnostic, NotesFollowTheMessage) {
   auto inc = std::make_shared<SourceFile>(SourceFile{"a.inc", "#declare X = ;\n"});
   auto top = std::make_shared<SourceFile>(SourceFile{"top.pov", "#include \"a.inc\"\n"});
-  const InputError e({inc, 1, 14}, "expected an expression", {{{top, 1, 1}, "included from here"}});
+  std::vector<DiagnosticNote> notes;
+  notes.push_back({SourceLoc{top, 1, 1}, "included from here"});
+  const InputError e(SourceLoc{inc, 1, 14}, "expected an expression", notes);
   const std::string text = format_error(e);
   EXPECT_NE(text.find("a.inc:1:14: error: expected an expression\n"), std::string::npos);
   EXPECT_NE(text.find("top.pov:1:1: note: included from here\n"), std::string::npos);

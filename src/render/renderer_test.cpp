@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 namespace solidray {
@@ -12,7 +13,7 @@ namespace {
 SceneDescription spheres_on_a_floor() {
   SceneDescription d;
   for (int i = 0; i < 5; ++i) {
-    ObjectDesc s{SphereDesc{{-2.0 + i, 0.5 * i - 0.5, 6 + i}, 0.6}};
+    ObjectDesc s{SphereDesc{{-2.0 + i, 0.5 * i - 0.5, 6.0 + i}, 0.6}};
     s.texture = Texture{};
     s.texture->pigment.colors = {ColorFT{Color(0.2 * i, 0.5, 1 - 0.2 * i)}};
     s.texture->finish.phong = 0.8;

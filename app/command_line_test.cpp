@@ -1,0 +1,71 @@
+#include "command_line.hpp"
+
+#include <gtest/gtest.h>
+
+namespace solidray {
+namespace {
+
+TEST(CommandLine, Defaults) {
+  const CommandLine cl = parse_command_line({});
+  EXPECT_FALSE(cl.scene);
+  EXPECT_FALSE(cl.output);
+  EXPECT_EQ(cl.width, 800);
+  EXPECT_EQ(cl.height, 600);
+  EXPECT_EQ(cl.threads, 0);
+  EXPECT_FALSE(cl.quiet);
+}
+
+TEST(CommandLine, OwnOptions) {
+  const CommandLine cl =
+      parse_command_line({"scene.pov", "-o", "out.png", "-W", "320", "-H", "240", "--threads", "2", "-L", "a", "-L", "b", "-q"});
+  EXPECT_EQ(cl.scene->string(), "scene.pov");
+  EXPECT_EQ(cl.output->string(), "out.png");
+  EXPECT_EQ(cl.width, 320);
+  EXPECT_EQ(cl.height, 240);
+  EXPECT_EQ(cl.threads, 2);
+  ASSERT_EQ(cl.library_paths.size(), 2u);
+  EXPECT_EQ(cl.library_paths[1].string(), "b");
+  EXPECT_TRUE(cl.quiet);
+}
+
+TEST(CommandLine, PovRaySpellings) {
+  const CommandLine cl = parse_command_line({"+W320", "+h240", "+Oout.png", "+L/usr/share/x", "+WT1", "-D", "-A", "+Iscene.pov"});
+  EXPECT_EQ(cl.width, 320);
+  EXPECT_EQ(cl.height, 240);
+  EXPECT_EQ(cl.output->string(), "out.png");
+  EXPECT_EQ(cl.library_paths.at(0).string(), "/usr/share/x");
+  EXPECT_EQ(cl.threads, 1);
+  EXPECT_EQ(cl.scene->string(), "scene.pov");
+  EXPECT_TRUE(cl.warnings.empty());
+}
+
+TEST(CommandLine, AttachedShortValues) {
+  const CommandLine cl = parse_command_line({"-W320", "-H240"});
+  EXPECT_EQ(cl.width, 320);
+  EXPECT_EQ(cl.height, 240);
+}
+
+TEST(CommandLine, AntialiasingSwitchWarns) {
+  const CommandLine cl = parse_command_line({"+A0.3"});
+  ASSERT_EQ(cl.warnings.size(), 1u);
+  EXPECT_NE(cl.warnings[0].find("antialiasing"), std::string::npos);
+}
+
+TEST(CommandLine, UsageErrors) {
+  EXPECT_THROW(parse_command_line({"-W", "0"}), UsageError);
+  EXPECT_THROW(parse_command_line({"+W0"}), UsageError);
+  EXPECT_THROW(parse_command_line({"-W", "abc"}), UsageError);
+  EXPECT_THROW(parse_command_line({"--threads", "0"}), UsageError);
+  EXPECT_THROW(parse_command_line({"--no-such-option"}), UsageError);
+  EXPECT_THROW(parse_command_line({"a.pov", "b.pov"}), UsageError);
+  EXPECT_THROW(parse_command_line({"+Zfoo"}), UsageError);
+}
+
+TEST(CommandLine, HelpMentionsExitStatuses) {
+  EXPECT_TRUE(parse_command_line({"--help"}).help);
+  EXPECT_TRUE(parse_command_line({"--version"}).version);
+  EXPECT_NE(help_text().find("64"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace solidray

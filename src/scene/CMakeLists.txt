@@ -1,0 +1,27 @@
+add_library(solidray_scene
+  # scene description and construction
+  material.cpp
+  camera.cpp
+  builder.cpp
+  # the scene language
+  lexer.cpp
+  value.cpp
+  parser.cpp
+  parser_construction.cpp
+  parser_diagnostics.cpp
+  parser_directives.cpp
+  parser_expressions.cpp
+  parser_functions.cpp
+  parser_input.cpp
+  parser_keywords.cpp
+  parser_materials.cpp
+  parser_scene.cpp)
+target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core)
+target_compile_definitions(solidray_scene PRIVATE
+  SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
+
+solidray_add_tests(scene_test solidray_scene
+  camera_test.cpp
+  builder_test.cpp
+  lexer_test.cpp
+  parser_test.cpp)

@@ -1,0 +1,91 @@
+#include "scene/parser.hpp"
+
+#include <fmt/format.h>
+#include <pthread.h>
+
+#include <exception>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "scene/parser_impl.hpp"
+
+namespace solidray {
+
+Parser::Parser(const ParseOptions& options) : options_(options) {}
+
+SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std::filesystem::path dir) {
+  Frame main;
+  main.kind = FrameKind::main;
+  main.file = load(std::move(main_file)).get();
+  main.dir = std::move(dir);
+  push_frame(std::move(main));
+  while (peek()->kind != TokenKind::end_of_file) parse_statement();
+  // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An
+  // include file that saves `version` and restores it counts as having set it.
+  scene_.language_version = version_set_ ? version_ : 3.62;
+  return std::move(scene_);
+}
+
+namespace {
+
+// The evaluator recurses for nested expressions, object blocks and macro calls (bounded by
+// Parser::max_nesting_depth and max_macro_depth). It runs on a thread whose stack fits those
+// bounds in any build type, rather than on the caller's stack (often 8 MiB, which a debug
+// build exhausts first). The pages are only committed when touched.
+constexpr std::size_t parser_stack_bytes = std::size_t{256} << 20;
+
+SceneDescription parse_on_large_stack(std::shared_ptr<const SourceFile> file, std::filesystem::path dir,
+                                      const ParseOptions& options) {
+  struct Job {
+    std::shared_ptr<const SourceFile> file;
+    std::filesystem::path dir;
+    const ParseOptions* options;
+    std::optional<SceneDescription> result;
+    std::exception_ptr error;
+  } job{std::move(file), std::move(dir), &options, std::nullopt, nullptr};
+  auto run = [](void* arg) -> void* {
+    auto* j = static_cast<Job*>(arg);
+    try {
+      j->result = Parser(*j->options).parse(std::move(j->file), std::move(j->dir));
+    } catch (...) {
+      j->error = std::current_exception();
+    }
+    return nullptr;
+  };
+  pthread_attr_t attr;
+  pthread_t thread;
+  bool started = pthread_attr_init(&attr) == 0;
+  started = started && pthread_attr_setstacksize(&attr, parser_stack_bytes) == 0 &&
+            pthread_create(&thread, &attr, run, &job) == 0;
+  pthread_attr_destroy(&attr);
+  if (started) {
+    pthread_join(thread, nullptr);
+  } else {
+    run(&job);  // no thread available: parse here, with the caller's stack
+  }
+  if (job.error) std::rethrow_exception(job.error);
+  return std::move(*job.result);
+}
+
+}  // namespace
+
+SceneDescription parse_scene_file(const std::filesystem::path& path, const ParseOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("cannot open scene file '{}'", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto file = std::make_shared<SourceFile>();
+  file->path = path.string();
+  file->text = text.str();
+  return parse_on_large_stack(std::move(file), path.parent_path(), options);
+}
+
+SceneDescription parse_scene_text(const std::string& name, const std::string& text, const ParseOptions& options) {
+  auto file = std::make_shared<SourceFile>();
+  file->path = name;
+  file->text = text;
+  return parse_on_large_stack(std::move(file), std::filesystem::path(), options);
+}
+
+}  // namespace solidray

@@ -1,0 +1,55 @@
+#include "scene/parser_construction.hpp"
+
+#include <cmath>
+
+namespace solidray {
+
+Texture& texture_of(ObjectDesc& object) {
+  if (!object.texture) object.texture = Texture{};
+  return *object.texture;
+}
+
+void transform_object(ObjectDesc& object, const Transform& t) {
+  object.world_from_object = object.world_from_object.then(t);
+  if (object.texture) transform_texture(*object.texture, t);
+}
+
+void transform_light(LightDesc& light, const Transform& t) { light.position = t.point(light.position); }
+
+void transform_scene_object(SceneObject& object, const Transform& t) {
+  if (auto* o = std::get_if<ObjectDesc>(&object))
+    transform_object(*o, t);
+  else
+    transform_light(std::get<LightDesc>(object), t);
+}
+
+void transform_texture(Texture& texture, const Transform& t) { transform_pigment(texture.pigment, t); }
+
+void transform_pigment(Pigment& pigment, const Transform& t) {
+  pigment.world_from_pattern = pigment.world_from_pattern.then(t);
+}
+
+Vec3 nonzero_scale(const Vec3& s, bool& fixed) {
+  Vec3 out = s;
+  fixed = false;
+  for (int i = 0; i < 3; ++i) {
+    if (out[i] == 0) {
+      out[i] = 1;
+      fixed = true;
+    }
+  }
+  return out;
+}
+
+std::optional<Transform> povray_matrix(const std::array<double, 12>& v) {
+  const Matrix4 m = Matrix4::from_povray_rows(v);
+  if (std::abs(m.determinant3()) < 1e-14) return std::nullopt;
+  return Transform(m);
+}
+
+void make_checker(Pigment& pigment) {
+  pigment.kind = Pigment::Kind::checker;
+  pigment.colors = {ColorFT{Color(0, 0, 1)}, ColorFT{Color(0, 1, 0)}};
+}
+
+}  // namespace solidray

@@ -1,0 +1,99 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+
+namespace {
+
+// Edit distance counting an insertion, deletion, substitution or swap of two neighbours as
+// one edit (optimal string alignment).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::vector<DiagnosticNote> Parser::notes(const std::shared_ptr<const CallContext>& context) {
+  std::vector<DiagnosticNote> out;
+  for (const CallContext* c = context.get(); c; c = c->parent.get()) {
+    out.push_back({c->loc, c->macro_name.empty() ? std::string("included from here")
+                                                 : fmt::format("in macro '{}' called here", c->macro_name)});
+  }
+  return out;
+}
+
+Parser::NestingGuard::NestingGuard(Parser& parser, const Where& where) : parser_(parser) {
+  if (++parser_.nesting_depth_ > max_nesting_depth) {
+    --parser_.nesting_depth_;
+    parser_.error(where, fmt::format("nested more than {} levels deep", max_nesting_depth));
+  }
+}
+
+std::string Parser::fill(std::string_view what, std::string_view detail) {
+  const std::size_t at = what.find("{}");
+  if (at == std::string_view::npos) return std::string(what);
+  return std::string(what.substr(0, at)) + std::string(detail) + std::string(what.substr(at + 2));
+}
+
+void Parser::error(const Where& loc, const std::string& message) const {
+  throw InputError(loc.loc, message, notes(loc.context));
+}
+
+void Parser::error_expected(std::string_view expected, TokenRef found) const {
+  error(found.where(), fmt::format("expected {} but found {}", expected, describe(*found)));
+}
+
+void Parser::error_undefined(TokenRef name) const {
+  std::string message = fmt::format("undefined identifier '{}'", name->text);
+  const std::string hint = suggestion(name->text);
+  if (!hint.empty()) message += fmt::format("; did you mean '{}'?", hint);
+  error(name.where(), message);
+}
+
+void Parser::warn(const Where& loc, const std::string& message) {
+  scene_.warnings.push_back(format_diagnostic(loc.loc, "warning", message, notes(loc.context)));
+}
+
+void Parser::warn_once(const std::string& feature, const Where& loc, const std::string& message) {
+  if (warned_features_.insert(feature).second) warn(loc, message);
+}
+
+// The closest declared identifier or keyword: within one edit for names of up to four
+// characters, two for longer ones. Ties go to identifiers, then alphabetical order.
+std::string Parser::suggestion(const std::string& name) const {
+  const std::size_t limit = name.size() <= 4 ? 1 : 2;
+  if (name.size() < 2) return {};
+  std::string best;
+  std::size_t best_distance = limit + 1;
+  auto consider = [&](std::string_view candidate) {
+    if (candidate == name) return;
+    const std::size_t longer = std::max(candidate.size(), name.size());
+    if (longer - std::min(candidate.size(), name.size()) > limit) return;
+    const std::size_t d = edit_distance(name, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = std::string(candidate);
+    }
+  };
+  auto names = symbols_.names();
+  std::sort(names.begin(), names.end());
+  for (const auto& n : names) consider(n);
+  for (const auto& k : reserved_words()) consider(k);
+  return best;
+}
+
+}  // namespace solidray

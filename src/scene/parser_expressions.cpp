@@ -1,0 +1,451 @@
+// Expressions, POV-Ray precedence from loosest to tightest:
+//   c ? a : b  →  & |  →  < <= = != >= >  →  + -  →  * /  →  unary + - !  →  .x  →  primary
+// Vector literal components are read at the + - level, as POV-Ray does: a relational
+// operator inside <…> needs parentheses, and '>' always closes the vector.
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+
+namespace {
+
+constexpr double equality_epsilon = 1e-10;
+
+bool is_color_keyword(const Token& t) {
+  if (t.kind != TokenKind::identifier) return false;
+  const std::string& w = t.text;
+  return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "srgb" || w == "srgbf" || w == "srgbt" ||
+         w == "srgbft" || w == "red" || w == "green" || w == "blue" || w == "filter" || w == "transmit";
+}
+
+bool is_color_word(const Token& t) { return t.is_word("color") || t.is_word("colour") || is_color_keyword(t); }
+
+Numeric::Kind wider(Numeric::Kind a, Numeric::Kind b) { return a > b ? a : b; }
+
+template <class Op>
+Numeric combine(const Numeric& a, const Numeric& b, Op op) {
+  Numeric r;
+  r.kind = wider(a.kind, b.kind);
+  r.size = r.kind == Numeric::Kind::color ? 5 : std::max(a.size, b.size);
+  for (int i = 0; i < r.size; ++i) r.c[i] = op(a.component(i), b.component(i));
+  return r;
+}
+
+double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
+}  // namespace
+
+Numeric Parser::numeric_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail) {
+  if (const auto* n = std::get_if<Numeric>(&v)) return *n;
+  error(loc, fmt::format("expected {} but found a {}", fill(what, detail), type_name(v)));
+}
+
+double Parser::scalar_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail) {
+  const Numeric n = numeric_of(v, loc, what, detail);
+  if (!n.is_scalar()) error(loc, fmt::format("expected {} but found a {}", fill(what, detail), type_name(v)));
+  return n.value();
+}
+
+Value Parser::parse_rvalue() {
+  const TokenRef t = peek();
+  if (t->kind == TokenKind::identifier) {
+    const std::string& w = t->text;
+    if (w == "sphere" || w == "plane" || w == "object" || w == "light_source") {
+      next();
+      auto object = parse_object(t);
+      if (!object) return UnsupportedValue{w};
+      return make_value(std::move(*object));
+    }
+    if (w == "pigment") {
+      next();
+      Pigment p;
+      parse_pigment_body(p);
+      return make_value(std::move(p));
+    }
+    if (w == "finish") {
+      next();
+      Finish f;
+      parse_finish_body(f);
+      return make_value(std::move(f));
+    }
+    if (w == "texture") {
+      next();
+      Texture tex;
+      parse_texture_body(tex);
+      skip_extra_textures();
+      return make_value(std::move(tex));
+    }
+    if (w == "transform") {
+      next();
+      return make_value(*parse_transform_item(t));
+    }
+    if (w == "camera") {
+      next();
+      CameraDesc camera;
+      camera.loc = t.loc();
+      parse_camera_body(camera);
+      return make_value(std::move(camera));
+    }
+    if (w == "array") error(t.where(), "arrays are not supported yet");
+    if (is_reserved_word(w) && !starts_expression(t)) {
+      next();
+      skip_unsupported(t, "declaration");
+      return UnsupportedValue{w};
+    }
+    if (auto value = symbols_.find(w);
+        value && !std::holds_alternative<Numeric>(*value) && !std::holds_alternative<std::string>(*value)) {
+      next();
+      return *value;
+    }
+  }
+  return parse_expression();
+}
+
+Value Parser::parse_expression() {
+  const NestingGuard guard(*this, peek().where());
+  return parse_ternary();
+}
+
+Numeric Parser::parse_numeric(std::string_view what, std::string_view detail) {
+  const Where loc = peek().where();
+  return numeric_of(parse_expression(), loc, what, detail);
+}
+
+double Parser::parse_float(std::string_view what) {
+  const Where loc = peek().where();
+  const Value v = parse_expression();
+  return scalar_of(v, loc, "a float for {}", what);
+}
+
+Vec3 Parser::parse_vector(std::string_view what) { return parse_numeric("a vector for {}", what).as_vec3(); }
+
+ColorFT Parser::parse_color(std::string_view what) {
+  (void)what;
+  return parse_color_value(std::nullopt).as_color();
+}
+
+// A string where the token after it must not be read yet (#include, #debug): a literal, a
+// string identifier or a string function call.
+std::string Parser::parse_string(std::string_view what) {
+  const TokenRef t = next();
+  if (t->kind == TokenKind::string) return t->text;
+  Value v;
+  if (t->kind == TokenKind::identifier && !is_reserved_word(t->text)) {
+    const auto found = symbols_.find(t->text);
+    if (!found) error_undefined(t);
+    v = *found;
+  } else if (t->kind == TokenKind::identifier) {
+    v = parse_function_call(t);
+  } else {
+    error(t.where(), fmt::format("expected a string {} but found {}", what, describe(*t)));
+  }
+  if (auto* s = std::get_if<std::string>(&v)) return *s;
+  error(t.where(), fmt::format("expected a string {} but found a {}", what, type_name(v)));
+}
+
+Value Parser::parse_ternary() {
+  const Where loc = peek().where();
+  Value condition = parse_logical();
+  if (!accept("?")) return condition;
+  const bool chosen = scalar_of(condition, loc, "a float condition before '?'") != 0;
+  Value a = parse_ternary();
+  expect(":", "the first branch of '?'");
+  Value b = parse_ternary();
+  return chosen ? a : b;
+}
+
+Value Parser::parse_logical() {
+  const Where loc = peek().where();
+  Value left = parse_relational();
+  while (peek()->is_symbol("&") || peek()->is_symbol("|")) {
+    const bool is_and = next()->is_symbol("&");
+    const Where rloc = peek().where();
+    const Value right = parse_relational();
+    const bool a = scalar_of(left, loc, "a float operand of a logical operator") != 0;
+    const bool b = scalar_of(right, rloc, "a float operand of a logical operator") != 0;
+    left = Numeric::scalar(is_and ? (a && b) : (a || b));
+  }
+  return left;
+}
+
+Value Parser::parse_relational() {
+  const Where loc = peek().where();
+  Value left = parse_additive();
+  while (true) {
+    const TokenRef op = peek();
+    if (op->kind != TokenKind::symbol) return left;
+    const std::string& s = op->text;
+    if (s != "<" && s != "<=" && s != "=" && s != "!=" && s != ">=" && s != ">") return left;
+    next();
+    const Where rloc = peek().where();
+    const Value right = parse_additive();
+    const Numeric a = numeric_of(left, loc, "a number before '{}'", s);
+    const Numeric b = numeric_of(right, rloc, "a number after '{}'", s);
+    bool result = false;
+    if (s == "=" || s == "!=") {
+      const int n = std::max(a.is_scalar() ? 1 : a.size, b.is_scalar() ? 1 : b.size);
+      bool equal = true;
+      for (int i = 0; i < n; ++i) equal = equal && std::abs(a.component(i) - b.component(i)) < equality_epsilon;
+      result = (s == "=") == equal;
+    } else {
+      if (!a.is_scalar() || !b.is_scalar())
+        error(op.where(), fmt::format("'{}' compares floats, not vectors or colours", s));
+      const double x = a.value(), y = b.value();
+      result = s == "<" ? x < y : s == "<=" ? x <= y : s == ">" ? x > y : x >= y;
+    }
+    left = Numeric::scalar(result ? 1 : 0);
+  }
+}
+
+Value Parser::parse_additive() {
+  const Where loc = peek().where();
+  Value left = parse_term();
+  while (peek()->is_symbol("+") || peek()->is_symbol("-")) {
+    const TokenRef op = next();
+    const Where rloc = peek().where();
+    const Value right = parse_term();
+    const Numeric a = numeric_of(left, loc, "a number before '{}'", op->text);
+    const Numeric b = numeric_of(right, rloc, "a number after '{}'", op->text);
+    left = op->is_symbol("+") ? combine(a, b, [](double x, double y) { return x + y; })
+                              : combine(a, b, [](double x, double y) { return x - y; });
+  }
+  return left;
+}
+
+Value Parser::parse_term() {
+  const Where loc = peek().where();
+  Value left = parse_unary();
+  while (peek()->is_symbol("*") || peek()->is_symbol("/")) {
+    const TokenRef op = next();
+    const Where rloc = peek().where();
+    const Value right = parse_unary();
+    const Numeric a = numeric_of(left, loc, "a number before '{}'", op->text);
+    const Numeric b = numeric_of(right, rloc, "a number after '{}'", op->text);
+    if (op->is_symbol("*")) {
+      left = combine(a, b, [](double x, double y) { return x * y; });
+      continue;
+    }
+    const Numeric quotient = combine(a, b, [](double x, double y) { return x / y; });
+    for (int i = 0; i < quotient.size; ++i)
+      if (b.component(i) == 0) error(op.where(), "division by zero");
+    left = quotient;
+  }
+  return left;
+}
+
+Value Parser::parse_unary() {
+  const TokenRef t = peek();
+  if (t->is_symbol("-") || t->is_symbol("+") || t->is_symbol("!")) {
+    next();
+    const Where loc = peek().where();
+    const Value operand = parse_unary();
+    Numeric n = numeric_of(operand, loc, "a number after '{}'", t->text);
+    if (t->is_symbol("-")) {
+      for (double& c : n.c) c = -c;
+    } else if (t->is_symbol("!")) {
+      if (!n.is_scalar()) error(loc, "'!' needs a float");
+      n = Numeric::scalar(n.value() == 0 ? 1 : 0);
+    }
+    return n;
+  }
+  return parse_postfix();
+}
+
+// `.x .y .z .t .u .v` and `.red .green .blue .filter .transmit .gray` after any value.
+Value Parser::parse_postfix() {
+  const Where loc = peek().where();
+  Value v = parse_primary();
+  while (peek()->is_symbol(".")) {
+    next();
+    const TokenRef member = next();
+    if (member->kind != TokenKind::identifier) error_expected("a component name after '.'", member);
+    const Numeric n = numeric_of(v, loc, "a vector or colour before '.{}'", member->text);
+    const std::string& m = member->text;
+    if (n.is_scalar()) error(member.where(), fmt::format("a float has no component '.{}'", m));
+    int index = -1;
+    if (m == "x" || m == "u" || m == "red")
+      index = 0;
+    else if (m == "y" || m == "v" || m == "green")
+      index = 1;
+    else if (m == "z" || m == "blue")
+      index = 2;
+    else if (m == "t" || m == "filter")
+      index = 3;
+    else if (m == "transmit")
+      index = 4;
+    if (m == "gray" || m == "grey") {
+      v = Numeric::scalar(0.297 * n.component(0) + 0.589 * n.component(1) + 0.114 * n.component(2));
+      continue;
+    }
+    if (index < 0) error(member.where(), fmt::format("unknown component '.{}'", m));
+    if (n.kind == Numeric::Kind::vector && index >= n.size)
+      error(member.where(), fmt::format("a {}-component vector has no component '.{}'", n.size, m));
+    v = Numeric::scalar(n.c[index]);
+  }
+  return v;
+}
+
+std::optional<Value> Parser::builtin_constant(std::string_view w) const {
+  if (w == "x") return Numeric::vector({1, 0, 0});
+  if (w == "y") return Numeric::vector({0, 1, 0});
+  if (w == "z") return Numeric::vector({0, 0, 1});
+  if (w == "u") return Numeric{Numeric::Kind::vector, 2, {1, 0, 0, 0, 0}};
+  if (w == "v") return Numeric{Numeric::Kind::vector, 2, {0, 1, 0, 0, 0}};
+  if (w == "t") return Numeric{Numeric::Kind::vector, 4, {0, 0, 0, 1, 0}};
+  if (w == "pi") return Numeric::scalar(3.14159265358979323846);
+  if (w == "true" || w == "yes" || w == "on") return Numeric::scalar(1);
+  if (w == "false" || w == "no" || w == "off") return Numeric::scalar(0);
+  if (w == "version") return Numeric::scalar(version_);
+  if (w == "clock") return Numeric::scalar(options_.clock);
+  if (w == "clock_delta") return Numeric::scalar(1);
+  if (w == "clock_on" || w == "frame_number" || w == "initial_frame" || w == "final_frame") return Numeric::scalar(0);
+  if (w == "initial_clock" || w == "final_clock") return Numeric::scalar(options_.clock);
+  if (w == "image_width") return Numeric::scalar(options_.image_width);
+  if (w == "image_height") return Numeric::scalar(options_.image_height);
+  return std::nullopt;
+}
+
+Value Parser::parse_primary() {
+  const TokenRef t = next();
+  switch (t->kind) {
+    case TokenKind::number:
+      return Numeric::scalar(t->number);
+    case TokenKind::string:
+      return t->text;
+    case TokenKind::symbol:
+      if (t->is_symbol("(")) {
+        Value v = parse_expression();
+        expect(")", "a parenthesised expression");
+        return v;
+      }
+      if (t->is_symbol("<")) return parse_vector_literal(t);
+      break;
+    case TokenKind::identifier:
+      return identifier_value(t);
+    default:
+      break;
+  }
+  error_expected("an expression", t);
+}
+
+Value Parser::identifier_value(TokenRef t) {
+  const std::string& w = t->text;
+  if (auto constant = builtin_constant(w)) return *constant;
+  if (is_color_word(*t)) return parse_color_value(t);
+  if (is_reserved_word(w)) {
+    // A built-in function, or a keyword that cannot start an expression.
+    if (peek()->is_symbol("(")) return parse_function_call(t);
+    error(t.where(), fmt::format("expected an expression but found the keyword '{}'", w));
+  }
+  const auto value = symbols_.find(w);
+  if (!value) error_undefined(t);
+  return *value;
+}
+
+Numeric Parser::parse_vector_literal(TokenRef open) {
+  Numeric v;
+  v.kind = Numeric::Kind::vector;
+  v.size = 0;
+  while (true) {
+    const Where loc = peek().where();
+    const Value component = parse_additive();
+    if (v.size == 5) error(open.where(), "a vector has at most 5 components");
+    v.c[v.size++] = scalar_of(component, loc, "a float vector component");
+    const TokenRef sep = next();
+    if (sep->is_symbol(">")) break;
+    if (!sep->is_symbol(",")) error_expected("',' or '>' in a vector", sep);
+  }
+  if (v.size < 2) error(open.where(), "a vector needs at least 2 components");
+  return v;
+}
+
+// POV-Ray's colour syntax: `color`/`colour` are optional; then a colour expression
+// (`Red`, `<1,0,0>`, `0.5` — which sets all five components) and/or component keywords,
+// later ones overriding earlier ones: `rgb <…>`, `rgbf`, `rgbt`, `rgbft`, `srgb…`,
+// `red r`, `green g`, `blue b`, `filter f`, `transmit t`.
+Numeric Parser::parse_color_value(std::optional<TokenRef> first) {
+  if (!first && (peek()->is_word("color") || peek()->is_word("colour"))) first = next();
+  if (first && !is_color_keyword(**first)) first.reset();  // the optional `color` keyword
+  ColorFT col;
+  if (!first && !is_color_keyword(*peek())) col = parse_numeric("a colour").as_color();
+  while (true) {
+    TokenRef k;
+    if (first) {
+      k = *first;
+      first.reset();
+    } else if (is_color_keyword(*peek())) {
+      k = next();
+    } else {
+      break;
+    }
+    const std::string& w = k->text;
+    const Numeric n = parse_numeric("a value after '{}'", w);
+    auto single = [&]() {
+      if (!n.is_scalar()) error(k.where(), fmt::format("'{}' takes a float", w));
+      return n.value();
+    };
+    if (w == "red")
+      col.rgb.r = single();
+    else if (w == "green")
+      col.rgb.g = single();
+    else if (w == "blue")
+      col.rgb.b = single();
+    else if (w == "filter")
+      col.filter = single();
+    else if (w == "transmit")
+      col.transmit = single();
+    else {
+      const bool srgb = w.starts_with("srgb");
+      const std::string_view form = std::string_view(w).substr(srgb ? 4 : 3);  // "", "f", "t", "ft"
+      col.rgb = Color(n.component(0), n.component(1), n.component(2));
+      if (form == "f") col.filter = n.component(3);
+      if (form == "t") col.transmit = n.component(3);
+      if (form == "ft") {
+        col.filter = n.component(3);
+        col.transmit = n.component(4);
+      }
+      if (srgb) col.rgb = Color(srgb_decode(col.rgb.r), srgb_decode(col.rgb.g), srgb_decode(col.rgb.b));
+    }
+  }
+  return Numeric::color(col);
+}
+
+bool Parser::starts_expression(TokenRef t) {
+  switch (t->kind) {
+    case TokenKind::number:
+    case TokenKind::string:
+      return true;
+    case TokenKind::symbol:
+      return t->is_symbol("<") || t->is_symbol("(") || t->is_symbol("-") || t->is_symbol("+") || t->is_symbol("!");
+    case TokenKind::identifier: {
+      if (builtin_constant(t->text) || is_color_word(*t)) return true;
+      if (is_reserved_word(t->text)) {
+        // Built-in functions are reserved words followed by '('; peeking further is not
+        // possible here, so list the ones that return values.
+        static const std::set<std::string, std::less<>> functions = {
+            "abs",          "acos",   "acosh",  "asin",    "asinh",      "atan",    "atan2",  "atanh", "ceil", "chr",
+            "concat",       "cos",    "cosh",   "defined", "degrees",    "div",     "exp",    "floor", "int",  "ln",
+            "log",          "max",    "min",    "mod",     "pow",        "radians", "select", "sin",   "sinh", "sqr",
+            "sqrt",         "str",    "strcmp", "strlen",  "strlwr",     "strupr",  "substr", "tan",   "tanh", "val",
+            "vaxis_rotate", "vcross", "vdot",   "vlength", "vnormalize", "vrotate"};
+        return functions.contains(t->text);
+      }
+      const auto value = symbols_.find(t->text);
+      return value && (std::holds_alternative<Numeric>(*value) || std::holds_alternative<std::string>(*value));
+    }
+    default:
+      return false;
+  }
+}
+
+bool Parser::starts_color(TokenRef t) {
+  if (t->kind == TokenKind::string) return false;
+  return starts_expression(t);
+}
+
+}  // namespace solidray

@@ -1,0 +1,246 @@
+#pragma once
+
+// The parser/evaluator behind parse_scene_file. Internal to src/scene.
+//
+// POV-Ray's language is evaluated as it is read, so the parser is a recursive-descent
+// evaluator over a cursor into pre-lexed tokens. Its methods are split by layer:
+//   parser_input.cpp        the token cursor: a stack of frames (main file, include files,
+//                           macro bodies), one token of lookahead, skipping of #if branches
+//   parser_directives.cpp   #declare, #if, #while, #for, #switch, #macro, #include, … and
+//                           macro calls — run by the input layer, so they work anywhere
+//   parser_expressions.cpp  numeric/string expressions and colours
+//   parser_functions.cpp    built-in functions (sin, vcross, concat, …)
+//   parser_scene.cpp        scene statements and object modifiers
+//   parser_materials.cpp    pigment, finish, texture and transform blocks
+//   parser_diagnostics.cpp  errors, warnings, notes, "did you mean"
+// Construction of description objects (texture rules, transforms) is in
+// parser_construction.cpp, apart from the grammar.
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+#include "scene/parser.hpp"
+#include "scene/symbol_table.hpp"
+#include "scene/token.hpp"
+#include "scene/value.hpp"
+
+namespace solidray {
+
+// The chain of include files and macro calls a token was read through, innermost first:
+// the notes under a diagnostic.
+struct CallContext {
+  SourceLoc loc;           // the #include directive or the macro call
+  std::string macro_name;  // empty for an include file
+  std::shared_ptr<const CallContext> parent;
+};
+
+// A position with the context it was read in, for diagnostics.
+struct Where {
+  SourceLoc loc;
+  std::shared_ptr<const CallContext> context;
+};
+
+// A token, the file it came from and its context. Files stay alive for the whole parse, so
+// the pointers are stable.
+struct TokenRef {
+  const Token* token = nullptr;
+  const TokenizedFile* file = nullptr;
+  std::shared_ptr<const CallContext> context;
+
+  const Token* operator->() const { return token; }
+  const Token& operator*() const { return *token; }
+  SourceLoc loc() const { return file->loc(*token); }
+  Where where() const { return Where{loc(), context}; }
+};
+
+class Parser {
+ public:
+  static constexpr int max_macro_depth = 1000;
+  static constexpr int max_include_depth = 200;
+  // Nested expressions and object blocks, all together; keeps the evaluator's recursion
+  // within the thread's stack.
+  static constexpr int max_nesting_depth = 2000;
+
+  explicit Parser(const ParseOptions& options);
+
+  // Reads the whole scene. `dir` is the folder relative #include names start from.
+  SceneDescription parse(std::shared_ptr<const SourceFile> main_file, std::filesystem::path dir);
+
+ private:
+  // ---- input layer (parser_input.cpp) -------------------------------------------------
+  enum class BlockKind { if_, while_, for_, switch_ };
+  // An open #if/#while/#for/#switch in one frame.
+  struct Block {
+    Block(BlockKind k, Where l) : kind(k), loc(std::move(l)) {}
+    BlockKind kind;
+    Where loc;                  // the directive that opened it
+    std::size_t restart = 0;    // #while: index of the #while token; #for: first body token
+    std::string loop_variable;  // #for
+    double loop_end = 0, loop_step = 1;
+    double switch_value = 0;
+    bool switch_running = false;  // a #case matched (or #else reached): its tokens are read
+  };
+  enum class FrameKind { main, include, macro };
+  struct Frame {
+    FrameKind kind = FrameKind::main;
+    const TokenizedFile* file = nullptr;
+    std::size_t pos = 0;
+    std::vector<Block> blocks;
+    std::filesystem::path dir;                   // folder of the file, for relative #include names
+    std::shared_ptr<const CallContext> context;  // null for the main file
+  };
+  enum class SkipStop { else_or_end, end_only, case_or_end };
+
+  TokenRef next();  // the next token after directives and macro calls have run
+  TokenRef peek();
+  TokenRef fetch();
+  TokenRef next_raw();            // the next token of the current frame, nothing run
+  const Token& raw_peek() const;  // likewise, not consumed (requires no lookahead)
+  bool accept(std::string_view symbol);
+  // `after` describes what came before, for the message; a "{}" in it stands for `detail`
+  // (formatted only when the error happens).
+  void expect(std::string_view symbol, std::string_view after = {}, std::string_view detail = {});
+  bool accept_word(std::string_view word);
+  std::string expect_raw_identifier(std::string_view after);
+  void push_frame(Frame frame);
+  void pop_frame();
+  Frame& frame() { return frames_.back(); }
+  // Skips raw tokens of the current frame up to the directive that ends the region, at
+  // nesting depth 0, and returns it (consumed).
+  TokenRef skip_region(SkipStop stop, const Where& opened_at, std::string_view opener);
+  void skip_nested_ends(int levels, const Where& opened_at);
+  std::shared_ptr<const TokenizedFile> load(std::shared_ptr<const SourceFile> file);
+
+  // ---- directives (parser_directives.cpp) -----------------------------------------------
+  void run_directive(TokenRef directive);
+  void directive_declare(TokenRef directive, bool local);
+  void directive_undef(TokenRef directive);
+  void directive_include(TokenRef directive);
+  void directive_version(TokenRef directive);
+  void directive_if(TokenRef directive);
+  void directive_ifdef(TokenRef directive, bool want_defined);
+  void enter_if(bool condition, const Where& loc, std::string_view opener);
+  void directive_else(TokenRef directive);
+  void directive_end(TokenRef directive);
+  void directive_while(TokenRef directive);
+  void directive_for(TokenRef directive);
+  void directive_switch(TokenRef directive);
+  void directive_case(TokenRef directive, bool range);
+  void directive_break(TokenRef directive);
+  void directive_macro(TokenRef directive);
+  void directive_message(TokenRef directive);
+  void call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& macro);
+  double parse_condition(std::string_view directive);
+  std::filesystem::path find_include(const std::string& name, const Where& at) const;
+
+  // ---- expressions (parser_expressions.cpp) ---------------------------------------------
+ public:
+  Value parse_rvalue();  // the right side of #declare and a macro argument
+  Value parse_expression();
+  Numeric parse_numeric(std::string_view what, std::string_view detail = {});
+  double parse_float(std::string_view what);
+  Vec3 parse_vector(std::string_view what);
+  ColorFT parse_color(std::string_view what);
+  std::string parse_string(std::string_view what);
+
+ private:
+  Value parse_ternary();
+  Value parse_logical();
+  Value parse_relational();
+  Value parse_additive();
+  Value parse_term();
+  Value parse_unary();
+  Value parse_postfix();
+  Value parse_primary();
+  Numeric parse_vector_literal(TokenRef open);
+  // Reads a colour; `first` is an already consumed `color`/`rgb`/`red`/… keyword, if any.
+  Numeric parse_color_value(std::optional<TokenRef> first);
+  Value identifier_value(TokenRef name);
+  std::optional<Value> builtin_constant(std::string_view name) const;
+  // The value as a number (a float for scalar_of), else an error "expected <what> but found
+  // a <type>", where a "{}" in `what` stands for `detail`.
+  Numeric numeric_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail = {});
+  double scalar_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail = {});
+  bool starts_expression(TokenRef t);
+  bool starts_color(TokenRef t);
+
+  // ---- built-in functions (parser_functions.cpp) ----------------------------------------
+  Value parse_function_call(TokenRef name);
+
+  // ---- scene statements (parser_scene.cpp) ----------------------------------------------
+  void parse_statement();
+  void parse_camera_body(CameraDesc& camera);
+  void parse_background();
+  void parse_global_settings();
+  // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
+  // an unsupported feature (already warned about).
+  std::optional<SceneObject> parse_object(TokenRef keyword);
+  void parse_object_modifiers(ObjectDesc& object);
+  void parse_light_modifiers(LightDesc& light);
+  void add_to_scene(SceneObject object);
+
+  // ---- materials and transforms (parser_materials.cpp) ----------------------------------
+  void parse_pigment_body(Pigment& pigment);
+  void parse_finish_body(Finish& finish);
+  void parse_texture_body(Texture& texture);
+  // A transform keyword's value (translate/rotate/scale/matrix/transform); nullopt when
+  // `keyword` is not one. The keyword is already consumed.
+  std::optional<Transform> parse_transform_item(TokenRef keyword);
+  Transform parse_transform_block();
+  void skip_unsupported(TokenRef keyword, std::string_view where);
+  void skip_arguments();
+  void skip_balanced_block();
+  void skip_to_block_end(std::string_view block);
+  void skip_extra_textures();
+
+  // ---- diagnostics (parser_diagnostics.cpp) ---------------------------------------------
+ public:
+  static std::vector<DiagnosticNote> notes(const std::shared_ptr<const CallContext>& context);
+  [[noreturn]] void error(const Where& loc, const std::string& message) const;
+  [[noreturn]] void error_expected(std::string_view expected, TokenRef found) const;
+  [[noreturn]] void error_undefined(TokenRef name) const;
+  void warn(const Where& loc, const std::string& message);
+  // Warns once per `feature` for the whole parse.
+  void warn_once(const std::string& feature, const Where& loc, const std::string& message);
+  std::string suggestion(const std::string& name) const;
+  bool warned(const std::string& feature) const { return warned_features_.contains(feature); }
+  // `what` with "{}" replaced by `detail`.
+  static std::string fill(std::string_view what, std::string_view detail);
+
+ private:
+  const ParseOptions& options_;
+  SceneDescription scene_;
+  SymbolTable symbols_;
+  std::vector<Frame> frames_;
+  std::optional<TokenRef> lookahead_;
+  std::vector<std::shared_ptr<const TokenizedFile>> files_;  // every file read, kept alive
+  std::map<std::string, std::shared_ptr<const TokenizedFile>> file_cache_;
+  std::set<std::string> warned_features_;
+  double version_ = 3.7;  // what `version` reads; POV-Ray 3.7's own when never set
+  bool version_set_ = false;
+  int macro_depth_ = 0;
+  int include_depth_ = 0;
+  int nesting_depth_ = 0;
+
+  // Counts one level of nesting for as long as it lives.
+  class NestingGuard {
+   public:
+    NestingGuard(Parser& parser, const Where& where);
+    ~NestingGuard() { --parser_.nesting_depth_; }
+    NestingGuard(const NestingGuard&) = delete;
+    NestingGuard& operator=(const NestingGuard&) = delete;
+
+   private:
+    Parser& parser_;
+  };
+};
+
+}  // namespace solidray

@@ -1,0 +1,162 @@
+// The token cursor: frames, lookahead, directive dispatch and the skipping of inactive
+// regions. Everything above this layer sees one flat stream of tokens.
+
+#include <fmt/format.h>
+
+#include "scene/lexer.hpp"
+#include "scene/parser_impl.hpp"
+
+namespace solidray {
+
+namespace {
+
+bool opens_block(const Token& t) {
+  return t.text == "if" || t.text == "ifdef" || t.text == "ifndef" || t.text == "while" || t.text == "for" ||
+         t.text == "switch" || t.text == "macro";
+}
+
+}  // namespace
+
+TokenRef Parser::next() {
+  if (lookahead_) {
+    const TokenRef t = *lookahead_;
+    lookahead_.reset();
+    return t;
+  }
+  return fetch();
+}
+
+TokenRef Parser::peek() {
+  if (!lookahead_) lookahead_ = fetch();
+  return *lookahead_;
+}
+
+// Runs directives and macro calls until an ordinary token comes up. A directive may itself
+// read ahead (an expression without its ';'); the token it left in the lookahead is then
+// the next one of the stream.
+TokenRef Parser::fetch() {
+  while (true) {
+    Frame& f = frame();
+    const Token& t = f.file->tokens[f.pos];
+    const TokenRef ref{&t, f.file, f.context};
+    if (t.kind == TokenKind::end_of_file) {
+      if (!f.blocks.empty()) {
+        const Block& open = f.blocks.back();
+        const char* name = open.kind == BlockKind::if_      ? "#if"
+                           : open.kind == BlockKind::while_ ? "#while"
+                           : open.kind == BlockKind::for_   ? "#for"
+                                                            : "#switch";
+        error(open.loc, fmt::format("missing #end: the {} opened here is never closed", name));
+      }
+      if (frames_.size() == 1) return ref;  // the main file stays at its end
+      pop_frame();
+      continue;
+    }
+    ++f.pos;
+    if (t.kind == TokenKind::directive) {
+      run_directive(ref);
+    } else if (t.kind == TokenKind::identifier) {
+      const auto value = symbols_.find(t.text);
+      const auto* macro = value ? std::get_if<Shared<MacroDef>>(value.get()) : nullptr;
+      if (!macro) return ref;
+      call_macro(ref, *macro);
+    } else {
+      return ref;
+    }
+    if (lookahead_) {
+      const TokenRef r = *lookahead_;
+      lookahead_.reset();
+      return r;
+    }
+  }
+}
+
+TokenRef Parser::next_raw() {
+  Frame& f = frame();
+  const Token& t = f.file->tokens[f.pos];
+  if (t.kind != TokenKind::end_of_file) ++f.pos;
+  return TokenRef{&t, f.file, f.context};
+}
+
+const Token& Parser::raw_peek() const {
+  const Frame& f = frames_.back();
+  return f.file->tokens[f.pos];
+}
+
+bool Parser::accept(std::string_view symbol) {
+  if (!peek()->is_symbol(symbol)) return false;
+  next();
+  return true;
+}
+
+void Parser::expect(std::string_view symbol, std::string_view after, std::string_view detail) {
+  const TokenRef t = next();
+  if (t->is_symbol(symbol)) return;
+  if (after.empty()) error(t.where(), fmt::format("expected '{}' but found {}", symbol, describe(*t)));
+  error(t.where(), fmt::format("expected '{}' after {} but found {}", symbol, fill(after, detail), describe(*t)));
+}
+
+bool Parser::accept_word(std::string_view word) {
+  if (!peek()->is_word(word)) return false;
+  next();
+  return true;
+}
+
+std::string Parser::expect_raw_identifier(std::string_view after) {
+  const TokenRef t = lookahead_ ? next() : next_raw();
+  if (t->kind != TokenKind::identifier)
+    error(t.where(), fmt::format("expected an identifier after {} but found {}", after, describe(*t)));
+  return t->text;
+}
+
+void Parser::push_frame(Frame frame) {
+  if (frame.kind != FrameKind::main) symbols_.push_scope();
+  if (frame.kind == FrameKind::macro) ++macro_depth_;
+  if (frame.kind == FrameKind::include) ++include_depth_;
+  frames_.push_back(std::move(frame));
+}
+
+void Parser::pop_frame() {
+  const FrameKind kind = frames_.back().kind;
+  frames_.pop_back();
+  symbols_.pop_scope();
+  if (kind == FrameKind::macro) --macro_depth_;
+  if (kind == FrameKind::include) --include_depth_;
+}
+
+TokenRef Parser::skip_region(SkipStop stop, const Where& opened_at, std::string_view opener) {
+  int depth = 0;
+  while (true) {
+    Frame& f = frame();
+    const Token& t = f.file->tokens[f.pos];
+    if (t.kind == TokenKind::end_of_file)
+      error(opened_at, fmt::format("missing #end: the {} opened here is never closed", opener));
+    ++f.pos;
+    if (t.kind != TokenKind::directive) continue;
+    const TokenRef ref{&t, f.file, f.context};
+    if (opens_block(t)) {
+      ++depth;
+    } else if (t.text == "end") {
+      if (depth == 0) return ref;
+      --depth;
+    } else if (depth == 0) {
+      if (stop == SkipStop::else_or_end && (t.text == "else" || t.text == "elseif")) return ref;
+      if (stop == SkipStop::case_or_end && (t.text == "case" || t.text == "range" || t.text == "else")) return ref;
+    }
+  }
+}
+
+void Parser::skip_nested_ends(int levels, const Where& opened_at) {
+  while (levels > 0) {
+    skip_region(SkipStop::end_only, opened_at, "block");
+    --levels;
+  }
+}
+
+std::shared_ptr<const TokenizedFile> Parser::load(std::shared_ptr<const SourceFile> file) {
+  auto tokens = tokenize(std::move(file));
+  files_.push_back(tokens);
+  return tokens;
+}
+
+}  // namespace solidray

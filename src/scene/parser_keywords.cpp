@@ -1,0 +1,88 @@
+#include "scene/parser_keywords.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace solidray {
+
+namespace {
+
+// Sorted, so that lookup is a binary search.
+// clang-format off
+constexpr std::array kReservedWords = std::to_array<std::string_view>({
+    "aa_level", "aa_threshold", "abs", "absorption", "accuracy", "acos", "acosh", "adaptive", "adc_bailout",
+    "agate", "agate_turb", "all", "all_intersections", "alpha", "altitude", "always_sample", "ambient",
+    "ambient_light", "angle", "aperture", "append", "arc_angle", "area_illumination", "area_light", "array",
+    "asc", "ascii", "asin", "asinh", "assumed_gamma", "atan", "atan2", "atanh", "autostop", "average",
+    "b_spline", "background", "bezier_spline", "bicubic_patch", "black_hole", "blob", "blue", "blur_samples",
+    "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness", "brilliance", "bump_map",
+    "bump_size", "bumps", "camera", "caustics", "ceil", "cells", "charset", "checker", "chr", "circular",
+    "clipped_by", "clock", "clock_delta", "clock_on", "collect", "color", "color_map", "colour", "colour_map",
+    "component", "composite", "concat", "cone", "confidence", "conic_sweep", "conserve_energy", "contained_by",
+    "control0", "control1", "coords", "cos", "cosh", "count", "crackle", "crand", "cube", "cubic",
+    "cubic_spline", "cubic_wave", "cutaway_textures", "cylinder", "cylindrical", "defined", "degrees",
+    "density", "density_file", "density_map", "dents", "df3", "difference", "diffuse", "dimension_size",
+    "dimensions", "direction", "disc", "dispersion", "dispersion_samples", "dist_exp", "distance", "div",
+    "double_illuminate", "eccentricity", "emission", "error_bound", "evaluate", "exp", "expand_thresholds",
+    "exponent", "exterior", "extinction", "face_indices", "facets", "fade_color", "fade_colour",
+    "fade_distance", "fade_power", "falloff", "falloff_angle", "false", "file_exists", "filter", "final_clock",
+    "final_frame", "finish", "fisheye", "flatness", "flip", "floor", "focal_point", "fog", "fog_alt",
+    "fog_offset", "fog_type", "form", "frame_number", "frequency", "fresnel", "function", "gather", "gif",
+    "global_lights", "global_settings", "gradient", "granite", "gray", "gray_threshold", "green", "grey",
+    "height_field", "hexagon", "hf_gray_16", "hierarchy", "hollow", "hypercomplex", "iff", "image_height",
+    "image_map", "image_pattern", "image_width", "initial_clock", "initial_frame", "inside", "inside_vector",
+    "int", "interior", "interior_texture", "internal", "interpolate", "intersection", "intervals", "inverse",
+    "ior", "irid", "irid_wavelength", "isosurface", "jitter", "jpeg", "julia", "julia_fractal", "lambda",
+    "lathe", "lemon", "leopard", "light_group", "light_source", "linear_spline", "linear_sweep", "ln", "load_file",
+    "location", "log", "look_at", "looks_like", "low_error_factor", "magnet", "major_radius", "mandel",
+    "map_type", "marble", "material", "material_map", "matrix", "max", "max_extent", "max_gradient",
+    "max_intersections", "max_iteration", "max_sample", "max_trace", "max_trace_level", "media",
+    "media_attenuation", "media_interaction", "merge", "mesh", "mesh2", "metallic", "method", "metric", "min",
+    "min_extent", "minimum_reuse", "mod", "mortar", "natural_spline", "nearest_count", "no", "no_bump_scale",
+    "no_image", "no_radiosity", "no_reflection", "no_shadow", "noise_generator", "normal", "normal_indices",
+    "normal_map", "normal_vectors", "now", "number_of_waves", "object", "octaves", "off", "offset", "omega",
+    "omnimax", "on", "once", "onion", "open", "orient", "orientation", "orthographic", "ovus", "panoramic",
+    "parallel", "parametric", "pass_through", "pattern", "perspective", "pgm", "phase", "phong", "phong_size",
+    "photons", "pi", "pigment", "pigment_map", "pigment_pattern", "planar", "plane", "png", "point_at", "poly",
+    "poly_wave", "polygon", "polynomial", "pot", "pow", "ppm", "precision", "precompute", "pretrace_end",
+    "pretrace_start", "prism", "prod", "projected_through", "pwr", "quadratic_spline", "quadric", "quartic",
+    "quaternion", "quick_color", "quick_colour", "quilted", "radial", "radians", "radiosity", "radius",
+    "rainbow", "ramp_wave", "rand", "range", "ratio", "reciprocal", "recursion_limit", "red", "reflection",
+    "reflection_exponent", "refraction", "repeat", "rgb", "rgbf", "rgbft", "rgbt", "right", "ripples", "rotate",
+    "roughness", "samples", "save_file", "scale", "scallop_wave", "scattering", "seed", "select", "shadowless",
+    "sin", "sine_wave", "sinh", "size", "sky", "sky_sphere", "slice", "slope", "slope_map", "smooth",
+    "smooth_triangle", "solid", "sor", "spacing", "specular", "sphere", "sphere_sweep", "spherical", "spiral1",
+    "spiral2", "spline", "split_union", "spotlight", "spotted", "sqr", "sqrt", "srgb", "srgbf", "srgbft",
+    "srgbt", "str", "strcmp", "strength", "strlen", "strlwr", "strupr", "sturm", "substr", "sum",
+    "superellipsoid", "sys", "t", "tan", "tanh", "target", "text", "texture", "texture_list", "texture_map",
+    "tga", "thickness", "threshold", "tiff", "tightness", "tile2", "tiles", "tolerance", "toroidal", "torus",
+    "trace", "transform", "translate", "transmit", "triangle", "triangle_wave", "true", "ttf", "turb_depth",
+    "turbulence", "type", "u", "u_steps", "ultra_wide_angle", "union", "up", "use_alpha", "use_color",
+    "use_colour", "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v", "v_steps", "val",
+    "variance", "vaxis_rotate", "vcross", "vdot", "version", "vertex_vectors", "vertical_angle", "vlength",
+    "vnormalize", "vrotate", "vstr", "vturbulence", "warp", "water_level", "waves", "width", "wood", "wrinkles",
+    "x", "y", "yes", "z",
+});
+// clang-format on
+
+// clang-format off
+constexpr std::array kDirectiveNames = std::to_array<std::string_view>({
+    "break", "case", "debug", "declare", "default", "else", "elseif", "end", "error", "fclose", "fopen", "for",
+    "if", "ifdef", "ifndef", "include", "local", "macro", "range", "read", "render", "statistics", "switch",
+    "undef", "version", "warning", "while", "write",
+});
+// clang-format on
+
+}  // namespace
+
+bool is_reserved_word(std::string_view word) {
+  return std::binary_search(kReservedWords.begin(), kReservedWords.end(), word);
+}
+
+std::span<const std::string_view> reserved_words() { return kReservedWords; }
+
+bool is_directive_name(std::string_view word) {
+  return std::find(kDirectiveNames.begin(), kDirectiveNames.end(), word) != kDirectiveNames.end();
+}
+
+}  // namespace solidray

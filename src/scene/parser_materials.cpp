@@ -1,0 +1,324 @@
+// pigment, finish, texture and transform blocks, and the skipping of features that are
+// parsed but not supported yet.
+
+#include <fmt/format.h>
+
+#include <array>
+#include <set>
+
+#include "scene/parser_construction.hpp"
+#include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+
+namespace {
+
+// Pigment patterns solidray does not render yet. A pigment using one becomes a solid mid
+// grey (the mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
+bool is_unsupported_pattern(std::string_view w) {
+  static const std::set<std::string, std::less<>> patterns = {
+      "agate",   "average",     "boxed",        "bozo",          "brick",    "bumps",           "cells",
+      "crackle", "cylindrical", "density_file", "dents",         "facets",   "function",        "gradient",
+      "granite", "hexagon",     "image_map",    "image_pattern", "julia",    "leopard",         "magnet",
+      "mandel",  "marble",      "object",       "onion",         "pavement", "pigment_pattern", "planar",
+      "quilted", "radial",      "ripples",      "spherical",     "spiral1",  "spiral2",         "spotted",
+      "square",  "tiling",      "triangular",   "waves",         "wood",     "wrinkles"};
+  return patterns.contains(w);
+}
+
+// Keywords that begin a statement or an object: met inside a block they mean a missing '}'.
+bool is_statement_keyword(std::string_view w) {
+  static const std::set<std::string, std::less<>> words = {"background",   "bicubic_patch",
+                                                           "blob",         "box",
+                                                           "camera",       "cone",
+                                                           "cubic",        "cylinder",
+                                                           "difference",   "disc",
+                                                           "fog",          "global_settings",
+                                                           "height_field", "intersection",
+                                                           "isosurface",   "julia_fractal",
+                                                           "lathe",        "light_group",
+                                                           "light_source", "merge",
+                                                           "mesh",         "mesh2",
+                                                           "ovus",         "parametric",
+                                                           "plane",        "poly",
+                                                           "polygon",      "polynomial",
+                                                           "prism",        "quadric",
+                                                           "quartic",      "rainbow",
+                                                           "sky_sphere",   "smooth_triangle",
+                                                           "sor",          "sphere",
+                                                           "sphere_sweep", "superellipsoid",
+                                                           "text",         "torus",
+                                                           "triangle",     "union"};
+  return words.contains(w);
+}
+
+}  // namespace
+
+std::optional<Transform> Parser::parse_transform_item(TokenRef keyword) {
+  const std::string& w = keyword->text;
+  if (w == "translate") return Transform::translate(parse_vector("translate"));
+  if (w == "rotate") return Transform::rotate_degrees(parse_vector("rotate"));
+  if (w == "scale") {
+    bool fixed = false;
+    const Vec3 s = nonzero_scale(parse_vector("scale"), fixed);
+    if (fixed) warn(keyword.where(), "scale with a zero component: that component is replaced by 1");
+    return Transform::scale(s);
+  }
+  if (w == "matrix") {
+    expect("<", "matrix");
+    std::array<double, 12> v{};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i > 0) expect(",", "a matrix element");
+      const Where loc = peek().where();
+      v[i] = scalar_of(parse_additive(), loc, "a float matrix element");
+    }
+    expect(">", "the 12 matrix elements");
+    const auto m = povray_matrix(v);
+    if (!m) error(keyword.where(), "singular matrix: it flattens space and cannot be inverted");
+    return *m;
+  }
+  if (w == "transform") {
+    if (peek()->is_symbol("{")) return parse_transform_block();
+    const TokenRef name = next();
+    const auto value = name->kind == TokenKind::identifier ? symbols_.find(name->text) : nullptr;
+    if (!value && name->kind == TokenKind::identifier && !is_reserved_word(name->text)) error_undefined(name);
+    if (const auto* t = value ? value_as<Transform>(*value) : nullptr) return *t;
+    error_expected("'{' or a transform identifier after 'transform'", name);
+  }
+  return std::nullopt;
+}
+
+// transform { [Ident] translate … rotate … scale … matrix … transform … [inverse] }
+Transform Parser::parse_transform_block() {
+  expect("{", "transform");
+  Transform total;
+  bool inverse = false;
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) break;
+    if (t->is_word("inverse")) {
+      inverse = !inverse;
+      continue;
+    }
+    if (t->kind == TokenKind::identifier) {
+      if (auto item = parse_transform_item(t)) {
+        total = total.then(*item);
+        continue;
+      }
+      if (const auto value = symbols_.find(t->text)) {
+        if (const auto* tr = value_as<Transform>(*value)) {
+          total = total.then(*tr);
+          continue;
+        }
+      }
+    }
+    error_expected("a transformation or '}' in transform { }", t);
+  }
+  return inverse ? total.inverse() : total;
+}
+
+// pigment { [Ident] [colour | checker [c1 [,] c2]] [transformations] }. Modifies `pigment`
+// in place, as POV-Ray does for a pigment written on an object.
+void Parser::parse_pigment_body(Pigment& pigment) {
+  expect("{", "pigment");
+  while (true) {
+    const TokenRef t = peek();
+    if (t->is_symbol("}")) {
+      next();
+      return;
+    }
+    if (t->is_word("checker")) {
+      next();
+      make_checker(pigment);
+      if (peek()->is_word("pigment")) {
+        warn_once("checker pigment list", peek().where(), "checker with pigments is not supported yet; using colours");
+        while (accept_word("pigment")) {
+          skip_balanced_block();
+          accept(",");
+        }
+        continue;
+      }
+      if (starts_color(peek())) {
+        pigment.colors[0] = parse_color("checker");
+        accept(",");
+        if (starts_color(peek())) pigment.colors[1] = parse_color("checker");
+      }
+      continue;
+    }
+    if (t->kind == TokenKind::identifier) {
+      const auto value = symbols_.find(t->text);
+      if (value && value_as<Pigment>(*value)) {
+        next();
+        pigment = *value_as<Pigment>(*value);
+        continue;
+      }
+      if (!value && !is_reserved_word(t->text)) error_undefined(next());
+      if (is_reserved_word(t->text) && !starts_color(t)) {
+        next();
+        if (auto tr = parse_transform_item(t)) {
+          transform_pigment(pigment, *tr);
+        } else if (is_unsupported_pattern(t->text)) {
+          if (!warned("pattern " + t->text))
+            warn_once("pattern " + t->text, t.where(),
+                      fmt::format("pigment pattern '{}' is not supported yet; using a solid mid grey", t->text));
+          pigment.kind = Pigment::Kind::solid;
+          pigment.colors = {ColorFT{Color(0.5)}};
+          skip_to_block_end("pigment");
+        } else if (is_statement_keyword(t->text)) {
+          error_expected("'}'", t);
+        } else {
+          skip_unsupported(t, "pigment");
+        }
+        continue;
+      }
+    }
+    if (!starts_color(t)) error_expected("a colour, a pattern or '}' in pigment", t);
+    pigment.kind = Pigment::Kind::solid;
+    pigment.colors = {parse_color("pigment")};
+  }
+}
+
+// finish { [Ident] ambient … emission … diffuse … brilliance … phong … phong_size …
+//          specular … roughness … }
+void Parser::parse_finish_body(Finish& finish) {
+  expect("{", "finish");
+  auto color_or_float = [&](std::string_view what) {
+    const Numeric n = parse_numeric("a float or colour for {}", what);
+    return n.is_scalar() ? Color(n.value()) : n.as_color().rgb;
+  };
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("a finish item or '}'", t);
+    const std::string& w = t->text;
+    if (w == "ambient")
+      finish.ambient = color_or_float("ambient");
+    else if (w == "emission")
+      finish.emission = color_or_float("emission");
+    else if (w == "diffuse") {
+      if (peek()->is_word("albedo")) {
+        warn_once("albedo", peek().where(), "'albedo' is not supported yet; ignored");
+        next();
+      }
+      finish.diffuse = parse_float("diffuse");
+    } else if (w == "brilliance")
+      finish.brilliance = parse_float("brilliance");
+    else if (w == "phong") {
+      if (peek()->is_word("albedo")) {
+        warn_once("albedo", peek().where(), "'albedo' is not supported yet; ignored");
+        next();
+      }
+      finish.phong = parse_float("phong");
+    } else if (w == "phong_size")
+      finish.phong_size = parse_float("phong_size");
+    else if (w == "specular")
+      finish.specular = parse_float("specular");
+    else if (w == "roughness")
+      finish.roughness = parse_float("roughness");
+    else if (const auto value = symbols_.find(w); value && value_as<Finish>(*value))
+      finish = *value_as<Finish>(*value);
+    else if (is_statement_keyword(w))
+      error_expected("'}'", t);
+    else if (is_reserved_word(w))
+      skip_unsupported(t, "finish");
+    else if (!value)
+      error_undefined(t);
+    else
+      error(t.where(), fmt::format("expected a finish identifier but '{}' is a {}", w, type_name(*value)));
+  }
+}
+
+// texture { [Ident] pigment {…} finish {…} [transformations] }
+void Parser::parse_texture_body(Texture& texture) {
+  expect("{", "texture");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("a texture item or '}'", t);
+    const std::string& w = t->text;
+    if (w == "pigment") {
+      parse_pigment_body(texture.pigment);
+    } else if (w == "finish") {
+      parse_finish_body(texture.finish);
+    } else if (auto tr = parse_transform_item(t)) {
+      transform_texture(texture, *tr);
+    } else if (const auto value = symbols_.find(w); value && value_as<Texture>(*value)) {
+      texture = *value_as<Texture>(*value);
+    } else if (is_statement_keyword(w)) {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      skip_unsupported(t, "texture");
+    } else if (!value) {
+      error_undefined(t);
+    } else {
+      error(t.where(), fmt::format("expected a texture identifier but '{}' is a {}", w, type_name(*value)));
+    }
+  }
+}
+
+// Layered textures (several texture blocks in a row) are not supported: the first layer is
+// kept. Looks at the raw next token so no directive runs before the caller stores its value.
+void Parser::skip_extra_textures() {
+  while (!lookahead_ && raw_peek().is_word("texture")) {
+    const TokenRef t = next();
+    warn_once("layered texture", t.where(), "layered textures are not supported yet; only the first layer is used");
+    Texture ignored;
+    parse_texture_body(ignored);
+  }
+}
+
+// A keyword solidray knows but does not support: one warning per feature, then its block
+// `{ … }` (balanced) or its values are skipped.
+void Parser::skip_unsupported(TokenRef keyword, std::string_view where) {
+  const std::string& w = keyword->text;
+  if (!warned(w)) {
+    warn_once(w, keyword.where(),
+              where == "global_settings" ? fmt::format("global setting '{}' is not supported yet; ignored", w)
+                                         : fmt::format("'{}' is not supported yet; ignored", w));
+  }
+  if (w == "function" && peek()->is_symbol("(")) {
+    // function(a, b) { … }: the parameter list, then the body.
+    while (!next()->is_symbol(")")) {
+    }
+  }
+  skip_arguments();
+}
+
+void Parser::skip_arguments() {
+  if (peek()->is_symbol("{")) {
+    skip_balanced_block();
+    return;
+  }
+  while (starts_expression(peek())) {
+    parse_expression();
+    if (!accept(",")) break;
+  }
+}
+
+// Skips the rest of the current block up to (not including) its closing '}'.
+void Parser::skip_to_block_end(std::string_view block) {
+  while (!peek()->is_symbol("}")) {
+    if (peek()->is_symbol("{"))
+      skip_balanced_block();
+    else if (peek()->kind == TokenKind::end_of_file)
+      error_expected(fmt::format("'}}' to close the {}", block), peek());
+    else
+      next();
+  }
+}
+
+void Parser::skip_balanced_block() {
+  const TokenRef open = next();
+  if (!open->is_symbol("{")) error_expected("'{'", open);
+  int depth = 1;
+  while (depth > 0) {
+    const TokenRef t = next();
+    if (t->kind == TokenKind::end_of_file)
+      error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
+    if (t->is_symbol("{")) ++depth;
+    if (t->is_symbol("}")) --depth;
+  }
+}
+
+}  // namespace solidray

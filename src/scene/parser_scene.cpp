@@ -1,0 +1,289 @@
+// Scene statements: camera, light_source, background, global_settings and objects with
+// their modifiers.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "scene/parser_construction.hpp"
+#include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+
+namespace {
+
+// POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
+bool is_unsupported_object(std::string_view w) {
+  static const std::set<std::string, std::less<>> words = {"bicubic_patch", "blob",         "box",
+                                                           "cone",          "cubic",        "cylinder",
+                                                           "difference",    "disc",         "height_field",
+                                                           "intersection",  "isosurface",   "julia_fractal",
+                                                           "lathe",         "lemon",        "light_group",
+                                                           "merge",         "mesh",         "mesh2",
+                                                           "ovus",          "parametric",   "poly",
+                                                           "polygon",       "polynomial",   "prism",
+                                                           "quadric",       "quartic",      "smooth_triangle",
+                                                           "sor",           "sphere_sweep", "superellipsoid",
+                                                           "text",          "torus",        "triangle",
+                                                           "union"};
+  return words.contains(w);
+}
+
+// Scene-level statements other than objects that are not supported yet.
+bool is_unsupported_statement(std::string_view w) {
+  return w == "fog" || w == "rainbow" || w == "sky_sphere" || w == "media";
+}
+
+bool is_object_keyword(std::string_view w) {
+  return w == "sphere" || w == "plane" || w == "object" || w == "light_source";
+}
+
+}  // namespace
+
+void Parser::parse_statement() {
+  const TokenRef t = next();
+  if (t->kind != TokenKind::identifier)
+    error_expected("an object, light_source, camera, background or global_settings", t);
+  const std::string& w = t->text;
+  if (w == "camera") {
+    CameraDesc camera;
+    camera.loc = t.loc();
+    parse_camera_body(camera);
+    scene_.camera = camera;
+  } else if (is_object_keyword(w)) {
+    if (auto object = parse_object(t)) add_to_scene(std::move(*object));
+  } else if (w == "background") {
+    parse_background();
+  } else if (w == "global_settings") {
+    parse_global_settings();
+  } else if (is_unsupported_object(w) || is_unsupported_statement(w)) {
+    skip_unsupported(t, "scene");
+  } else if (is_reserved_word(w)) {
+    error(t.where(), fmt::format("'{}' cannot start a statement; expected an object, light_source, camera, background "
+                                 "or global_settings",
+                                 w));
+  } else if (const auto value = symbols_.find(w)) {
+    error(t.where(),
+          fmt::format("a {} identifier cannot stand alone as a statement{}", type_name(*value),
+                      value_as<SceneObject>(*value) ? fmt::format("; write object {{ {} }}", w) : std::string()));
+  } else {
+    error_undefined(t);
+  }
+}
+
+void Parser::add_to_scene(SceneObject object) {
+  if (auto* o = std::get_if<ObjectDesc>(&object))
+    scene_.objects.push_back(std::move(*o));
+  else
+    scene_.lights.push_back(std::move(std::get<LightDesc>(object)));
+}
+
+// camera { [Ident] location look_at direction up right sky angle vertical_angle
+//          [transformations] } — stored as written; the builder applies POV-Ray's fixed order.
+void Parser::parse_camera_body(CameraDesc& camera) {
+  expect("{", "camera");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("a camera item or '}'", t);
+    const std::string& w = t->text;
+    if (w == "location")
+      camera.location = parse_vector("location");
+    else if (w == "look_at")
+      camera.look_at = parse_vector("look_at");
+    else if (w == "direction")
+      camera.direction = parse_vector("direction");
+    else if (w == "up")
+      camera.up = parse_vector("up");
+    else if (w == "right")
+      camera.right = parse_vector("right");
+    else if (w == "sky")
+      camera.sky = parse_vector("sky");
+    else if (w == "angle")
+      camera.angle = parse_float("angle");
+    else if (w == "vertical_angle")
+      camera.vertical_angle = parse_float("vertical_angle");
+    else if (w == "perspective")
+      continue;
+    else if (auto tr = parse_transform_item(t))
+      camera.transform = camera.transform.then(*tr);
+    else if (const auto value = symbols_.find(w); value && value_as<CameraDesc>(*value)) {
+      const SourceLoc loc = camera.loc;
+      camera = *value_as<CameraDesc>(*value);
+      camera.loc = loc;
+    } else if (is_reserved_word(w) && !is_object_keyword(w))
+      skip_unsupported(t, "camera");
+    else if (!value && !is_reserved_word(w))
+      error_undefined(t);
+    else
+      error_expected("a camera item or '}'", t);
+  }
+}
+
+void Parser::parse_background() {
+  expect("{", "background");
+  scene_.background = parse_color("background");
+  expect("}", "the background colour");
+}
+
+// global_settings { assumed_gamma G  ambient_light C  max_trace_level N }; any other
+// setting is skipped with one warning.
+void Parser::parse_global_settings() {
+  expect("{", "global_settings");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("a global setting or '}'", t);
+    const std::string& w = t->text;
+    if (w == "assumed_gamma") {
+      scene_.assumed_gamma = parse_float("assumed_gamma");
+    } else if (w == "ambient_light") {
+      scene_.ambient_light = parse_color("ambient_light").rgb;
+    } else if (w == "max_trace_level") {
+      const double n = parse_float("max_trace_level");
+      if (n < 1 || n > 256) warn(t.where(), "max_trace_level outside 1…256; clamped");
+      scene_.max_trace_level = static_cast<int>(std::clamp(n, 1.0, 256.0));
+    } else if (is_reserved_word(w) && !is_object_keyword(w)) {
+      skip_unsupported(t, "global_settings");
+    } else if (!is_reserved_word(w) && !symbols_.find(w)) {
+      error_undefined(t);
+    } else {
+      error_expected("a global setting or '}'", t);
+    }
+  }
+}
+
+std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
+  const std::string& w = keyword->text;
+  if (!is_object_keyword(w)) {
+    skip_unsupported(keyword, "object");
+    return std::nullopt;
+  }
+  const NestingGuard guard(*this, keyword.where());
+  expect("{", w);
+  SceneObject object;
+  if (w == "light_source") {
+    LightDesc light;
+    light.loc = keyword.loc();
+    light.position = parse_vector("the light position");
+    accept(",");
+    light.color = parse_color("the light colour").rgb;
+    object = light;
+  } else if (w == "sphere") {
+    ObjectDesc o;
+    o.loc = keyword.loc();
+    SphereDesc s;
+    s.centre = parse_vector("the sphere centre");
+    accept(",");
+    s.radius = parse_float("the sphere radius");
+    o.primitive = s;
+    object = std::move(o);
+  } else if (w == "plane") {
+    ObjectDesc o;
+    o.loc = keyword.loc();
+    PlaneDesc p;
+    p.normal = parse_vector("the plane normal");
+    accept(",");
+    p.distance = parse_float("the plane distance");
+    o.primitive = p;
+    object = std::move(o);
+  } else {
+    // object { Ident | object-statement  modifiers }
+    const TokenRef first = next();
+    const auto value = first->kind == TokenKind::identifier ? symbols_.find(first->text) : nullptr;
+    if (value && value_as<SceneObject>(*value)) {
+      object = *value_as<SceneObject>(*value);
+    } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
+      skip_to_block_end("object");  // warned about where it was declared
+      next();
+      return std::nullopt;
+    } else if (first->kind == TokenKind::identifier &&
+               (is_object_keyword(first->text) || is_unsupported_object(first->text))) {
+      auto inner = parse_object(first);
+      if (!inner) {
+        skip_to_block_end("object");
+        next();
+        return std::nullopt;
+      }
+      object = std::move(*inner);
+    } else if (first->kind == TokenKind::identifier && !value && !is_reserved_word(first->text)) {
+      error_undefined(first);
+    } else {
+      error_expected("an object identifier or an object after 'object {'", first);
+    }
+    // The instance is reported where it is written.
+    std::visit([&](auto& o) { o.loc = keyword.loc(); }, object);
+  }
+  if (auto* light = std::get_if<LightDesc>(&object))
+    parse_light_modifiers(*light);
+  else
+    parse_object_modifiers(std::get<ObjectDesc>(object));
+  return object;
+}
+
+void Parser::parse_object_modifiers(ObjectDesc& object) {
+  bool has_texture_statement = false;
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("an object modifier or '}'", t);
+    const std::string& w = t->text;
+    if (auto tr = parse_transform_item(t)) {
+      transform_object(object, *tr);
+    } else if (w == "pigment") {
+      parse_pigment_body(texture_of(object).pigment);
+    } else if (w == "finish") {
+      parse_finish_body(texture_of(object).finish);
+    } else if (w == "texture") {
+      Texture texture;
+      parse_texture_body(texture);
+      if (has_texture_statement) {
+        warn_once("layered texture", t.where(), "layered textures are not supported yet; only the first layer is used");
+      } else {
+        object.texture = texture;
+        has_texture_statement = true;
+      }
+    } else if (w == "no_shadow") {
+      object.no_shadow = true;
+    } else if (w == "inverse") {
+      object.inverse = !object.inverse;
+    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+               w == "global_settings") {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      skip_unsupported(t, "object");
+    } else if (!symbols_.find(w)) {
+      error_undefined(t);
+    } else {
+      error_expected("an object modifier or '}'", t);
+    }
+  }
+}
+
+void Parser::parse_light_modifiers(LightDesc& light) {
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("a light_source modifier or '}'", t);
+    const std::string& w = t->text;
+    if (auto tr = parse_transform_item(t)) {
+      transform_light(light, *tr);
+    } else if (w == "shadowless") {
+      light.shadowless = true;
+    } else if (w == "color" || w == "colour") {
+      light.color = parse_color_value(t).as_color().rgb;
+    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera") {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      skip_unsupported(t, "light_source");
+    } else if (!symbols_.find(w)) {
+      error_undefined(t);
+    } else {
+      error_expected("a light_source modifier or '}'", t);
+    }
+  }
+}
+
+}  // namespace solidray

@@ -1,0 +1,713 @@
+#include "scene/parser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+namespace {
+
+namespace fs = std::filesystem;
+
+SceneDescription parse(const std::string& text, const ParseOptions& options = {}) {
+  return parse_scene_text("test.pov", text, options);
+}
+
+InputError parse_error(const std::string& text, const ParseOptions& options = {}) {
+  try {
+    parse(text, options);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return InputError("none");
+}
+
+// Evaluates a float expression through a sphere radius.
+double eval(const std::string& prelude, const std::string& expr) {
+  const auto scene = parse(prelude + "\nsphere { 0, " + expr + " }");
+  return std::get<SphereDesc>(scene.objects.at(0).primitive).radius;
+}
+double eval(const std::string& expr) { return eval("", expr); }
+
+// Evaluates a vector expression through a sphere centre.
+Vec3 eval_vector(const std::string& prelude, const std::string& expr) {
+  const auto scene = parse(prelude + "\nsphere { " + expr + ", 1 }");
+  return std::get<SphereDesc>(scene.objects.at(0).primitive).centre;
+}
+
+// Evaluates a colour through the background.
+ColorFT eval_color(const std::string& prelude, const std::string& expr) {
+  return parse(prelude + "\nbackground { " + expr + " }").background;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+void expect_vec(const Vec3& v, double x, double y, double z) {
+  EXPECT_NEAR(v.x, x, 1e-12);
+  EXPECT_NEAR(v.y, y, 1e-12);
+  EXPECT_NEAR(v.z, z, 1e-12);
+}
+
+// ---- expressions -------------------------------------------------------------------------
+
+TEST(ParserExpressions, Precedence) {
+  EXPECT_DOUBLE_EQ(eval("1 + 2 * 3"), 7);
+  EXPECT_DOUBLE_EQ(eval("(1 + 2) * 3"), 9);
+  EXPECT_DOUBLE_EQ(eval("10 - 4 - 3"), 3);
+  EXPECT_DOUBLE_EQ(eval("12 / 3 / 2"), 2);
+  EXPECT_DOUBLE_EQ(eval("-2 * -3"), 6);
+  EXPECT_DOUBLE_EQ(eval("- (1 + 1)"), -2);
+  EXPECT_DOUBLE_EQ(eval("(1 < 2) + (2 <= 2) + (3 = 3) + (3 != 3) + (1 >= 2) + (2 > 1)"), 4);
+  EXPECT_DOUBLE_EQ(eval("(1 < 2 & 2 < 1) + 2 * (0 | 1)"), 2);
+  EXPECT_DOUBLE_EQ(eval("(!0) + (!5)"), 1);
+  EXPECT_DOUBLE_EQ(eval("(1 ? 2 : 3) + (0 ? 10 : 20)"), 22);
+  EXPECT_DOUBLE_EQ(eval("(1 + 1 = 2 ? 5 : 6)"), 5);
+  EXPECT_DOUBLE_EQ(eval("(0.1 + 0.2 = 0.3)"), 1);  // '=' within POV-Ray's epsilon
+}
+
+TEST(ParserExpressions, BuiltinConstants) {
+  EXPECT_DOUBLE_EQ(eval("pi"), 3.14159265358979323846);
+  EXPECT_DOUBLE_EQ(eval("true + yes + on + false + no + off"), 3);
+  ParseOptions options;
+  options.image_width = 320;
+  options.image_height = 240;
+  options.clock = 0.25;
+  const auto scene = parse("sphere { 0, image_width / image_height + clock }", options);
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects[0].primitive).radius, 320.0 / 240.0 + 0.25);
+  expect_vec(eval_vector("", "x + 2*y - 3*z"), 1, 2, -3);
+}
+
+TEST(ParserExpressions, Functions) {
+  EXPECT_NEAR(eval("sin(pi/2) + cos(0) + tan(0)"), 2, 1e-12);
+  EXPECT_NEAR(eval("asin(1) + acos(1) + atan(0)"), M_PI / 2, 1e-12);
+  EXPECT_NEAR(eval("atan2(1, 1)"), M_PI / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(eval("sqrt(16) + pow(2, 10)"), 1028);
+  EXPECT_NEAR(eval("exp(ln(5)) + log(1000)"), 8, 1e-12);
+  EXPECT_DOUBLE_EQ(eval("abs(-3) + floor(2.7) + ceil(2.1) + int(-2.7)"), 6);
+  EXPECT_DOUBLE_EQ(eval("mod(7, 3) + div(7, 2) + mod(-7, 3)"), 3);
+  EXPECT_DOUBLE_EQ(eval("min(3, 1, 2) + max(3, 1, 2)"), 4);
+  EXPECT_NEAR(eval("degrees(pi) + radians(180)"), 180 + M_PI, 1e-12);
+  EXPECT_DOUBLE_EQ(eval("select(-1, 10, 20) + select(1, 100, 200) + select(0, 1, 2, 3)"), 212);
+  EXPECT_DOUBLE_EQ(eval("vlength(<3, 4, 0>) + vdot(x, <2, 3, 4>)"), 7);
+  expect_vec(eval_vector("", "vnormalize(<0, 0, 5>)"), 0, 0, 1);
+  expect_vec(eval_vector("", "vcross(x, y)"), 0, 0, 1);
+  expect_vec(eval_vector("", "vrotate(x, <0, 0, 90>)"), 0, 1, 0);
+  EXPECT_DOUBLE_EQ(eval("strlen(concat(\"ab\", str(12.5, 0, 1), chr(65)))"), 7);
+  EXPECT_DOUBLE_EQ(eval("#declare U = 1;", "defined(U) + defined(Nope)"), 1);
+}
+
+TEST(ParserExpressions, VectorsAndPromotion) {
+  expect_vec(eval_vector("", "<1, 2, 3> * 2"), 2, 4, 6);
+  expect_vec(eval_vector("", "2 * <1, 2, 3> + 1"), 3, 5, 7);
+  expect_vec(eval_vector("", "<1, 2, 3> * <2, 3, 4>"), 2, 6, 12);
+  expect_vec(eval_vector("", "<1, 2, 3> / 2"), 0.5, 1, 1.5);
+  expect_vec(eval_vector("", "-<1, 2, 3>"), -1, -2, -3);
+  expect_vec(eval_vector("", "5"), 5, 5, 5);  // a float where a vector is expected
+  expect_vec(eval_vector("#declare A = 1;", "<A + 1, -A, (A < 2)>"), 2, -1, 1);
+  EXPECT_DOUBLE_EQ(eval("#declare V = <1, 2, 3>;", "V.x + V.y * V.z"), 7);
+  EXPECT_DOUBLE_EQ(eval("<4, 5, 6>.z"), 6);
+  EXPECT_DOUBLE_EQ(eval("(<1,2,3> = <1,2,3>) + (<1,2,3> != <1,2,4>)"), 2);
+  EXPECT_DOUBLE_EQ(eval("#declare V4 = <1, 2, 3, 4>;", "V4.t"), 4);
+}
+
+TEST(ParserExpressions, Colours) {
+  EXPECT_EQ(eval_color("", "rgb <1, 0.5, 0>"), (ColorFT{Color(1, 0.5, 0), 0, 0}));
+  EXPECT_EQ(eval_color("", "rgb 0.5"), (ColorFT{Color(0.5), 0, 0}));
+  EXPECT_EQ(eval_color("", "rgbf <1, 0, 0, 0.5>"), (ColorFT{Color(1, 0, 0), 0.5, 0}));
+  EXPECT_EQ(eval_color("", "rgbt <1, 0, 0, 0.25>"), (ColorFT{Color(1, 0, 0), 0, 0.25}));
+  EXPECT_EQ(eval_color("", "rgbft <1, 0, 0, 0.5, 0.25>"), (ColorFT{Color(1, 0, 0), 0.5, 0.25}));
+  EXPECT_EQ(eval_color("", "rgbf 1"), (ColorFT{Color(1), 1, 0}));
+  EXPECT_EQ(eval_color("", "color red 0.25 green 0.5 blue 1 filter 0.1 transmit 0.2"),
+            (ColorFT{Color(0.25, 0.5, 1), 0.1, 0.2}));
+  EXPECT_EQ(eval_color("", "colour <0, 1, 0>"), (ColorFT{Color(0, 1, 0), 0, 0}));
+  EXPECT_EQ(eval_color("", "color <0, 1, 0, 0.5, 0.25>"), (ColorFT{Color(0, 1, 0), 0.5, 0.25}));
+  // POV-Ray's pitfall: a lone float sets all five components.
+  EXPECT_EQ(eval_color("", "color 0.5"), (ColorFT{Color(0.5), 0.5, 0.5}));
+  EXPECT_EQ(eval_color("#declare C = rgb <1, 0, 0>;", "C * 0.5 + rgb <0, 0.5, 0>"),
+            (ColorFT{Color(0.5, 0.5, 0), 0, 0}));
+  EXPECT_EQ(eval_color("#declare C = rgb <1, 0, 0>;", "color C filter 0.5 green 1"), (ColorFT{Color(1, 1, 0), 0.5, 0}));
+  EXPECT_DOUBLE_EQ(
+      eval("#declare C = rgbft <0.1, 0.2, 0.3, 0.4, 0.5>;", "C.red + C.green + C.blue + C.filter + C.transmit"), 1.5);
+  EXPECT_NEAR(eval_color("", "srgb 0.5").rgb.r, 0.21404114, 1e-7);
+}
+
+TEST(ParserExpressions, Strings) {
+  EXPECT_DOUBLE_EQ(eval("#declare S = \"hello\";", "strlen(S) + strcmp(S, \"help\")"), 4);
+  EXPECT_DOUBLE_EQ(eval("val(substr(strupr(\"x12.5y\"), 2, 4))"), 12.5);
+}
+
+// ---- directives ------------------------------------------------------------------------
+
+TEST(ParserDirectives, DeclareLocalUndef) {
+  EXPECT_DOUBLE_EQ(eval("#declare A = 2; #declare A = A * 3; #local B = A + 1;", "B"), 7);
+  EXPECT_DOUBLE_EQ(eval("#declare A = 2; #undef A", "defined(A)"), 0);
+  EXPECT_DOUBLE_EQ(eval("#declare A = 1 #declare B = 2", "A + B"), 3);  // ';' is optional
+}
+
+TEST(ParserDirectives, IfElseifElse) {
+  const std::string prelude = R"(
+    #macro Pick(N)
+      #if (N < 0) 1
+      #elseif (N = 0) 2
+      #elseif (N < 10) 3
+      #else 4
+      #end
+    #end)";
+  EXPECT_DOUBLE_EQ(eval(prelude, "Pick(-1)"), 1);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Pick(0)"), 2);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Pick(5)"), 3);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Pick(50)"), 4);
+  EXPECT_DOUBLE_EQ(eval("#declare A = 0; #ifdef (A) #declare A = 5; #end #ifndef (Q) #declare A = A + 1; #end", "A"),
+                   6);
+  EXPECT_DOUBLE_EQ(eval("#declare A = 1; #if (0) #if (1) #declare A = 2; #else #declare A = 3; #end #end", "A"), 1);
+}
+
+TEST(ParserDirectives, DirectivesInsideBlocks) {
+  const auto scene = parse("sphere { 0, 1 #if (1) translate x #else translate y #end }");
+  expect_vec(scene.objects[0].world_from_object.point({0, 0, 0}), 1, 0, 0);
+}
+
+TEST(ParserDirectives, While) {
+  const auto scene = parse(R"(
+    #declare I = 0;
+    #while (I < 5)
+      sphere { <I, 0, 0>, 0.5 }
+      #declare I = I + 1;
+    #end)");
+  ASSERT_EQ(scene.objects.size(), 5u);
+  expect_vec(std::get<SphereDesc>(scene.objects[4].primitive).centre, 4, 0, 0);
+}
+
+TEST(ParserDirectives, For) {
+  EXPECT_DOUBLE_EQ(eval("#declare S = 0; #for (I, 1, 10) #declare S = S + I; #end", "S"), 55);
+  EXPECT_DOUBLE_EQ(eval("#declare S = 0; #for (I, 10, 1, -3) #declare S = S + I; #end", "S"), 22);  // 10 7 4 1
+  EXPECT_DOUBLE_EQ(eval("#declare S = 0; #for (I, 0, 1, 0.25) #declare S = S + 1; #end", "S"), 5);
+  EXPECT_DOUBLE_EQ(eval("#declare S = 7; #for (I, 5, 1) #declare S = 0; #end", "S"), 7);
+}
+
+TEST(ParserDirectives, Switch) {
+  const std::string prelude = R"(
+    #macro Classify(V)
+      #switch (V)
+        #case (1) 10 #break
+        #range (2, 4) 20 #break
+        #case (5)
+        #case (6) 30 #break
+        #else 40
+      #end
+    #end)";
+  EXPECT_DOUBLE_EQ(eval(prelude, "Classify(1)"), 10);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Classify(3)"), 20);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Classify(5)"), 30);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Classify(6)"), 30);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Classify(9)"), 40);
+}
+
+TEST(ParserDirectives, BreakLeavesLoop) {
+  EXPECT_DOUBLE_EQ(eval("#declare S = 0; #for (I, 1, 100) #if (I > 3) #break #end #declare S = S + I; #end", "S"), 6);
+}
+
+TEST(ParserDirectives, MacroParametersLocalsAndReturn) {
+  const std::string prelude = R"(
+    #declare L = 100;
+    #macro Add(A, B) #local L = A + B; L #end
+    #macro Double(V) V * 2 #end)";
+  EXPECT_DOUBLE_EQ(eval(prelude, "Add(1, 2) + L"), 103);  // #local did not touch the global L
+  expect_vec(eval_vector(prelude, "Double(<1, 2, 3>)"), 2, 4, 6);
+  EXPECT_DOUBLE_EQ(eval(prelude, "Double(Add(2, 3))"), 10);
+}
+
+TEST(ParserDirectives, MacroIdentifierArgumentIsByReference) {
+  EXPECT_DOUBLE_EQ(eval("#macro Inc(V) #declare V = V + 1; #end #declare N = 1; Inc(N) Inc(N)", "N"), 3);
+}
+
+TEST(ParserDirectives, MacroRecursion) {
+  const std::string prelude = "#macro Fact(N) #if (N <= 1) 1 #else N * Fact(N - 1) #end #end";
+  EXPECT_DOUBLE_EQ(eval(prelude, "Fact(10)"), 3628800);
+  const auto scene = parse(R"(
+    #macro Row(N) #if (N > 0) sphere { <N, 0, 0>, 0.1 } Row(N - 1) #end #end
+    Row(20))");
+  EXPECT_EQ(scene.objects.size(), 20u);
+}
+
+TEST(ParserDirectives, MacroEmitsObjectsAndModifiers) {
+  const auto scene = parse(R"(
+    #macro Ball(P) sphere { P, 1 Shiny() } #end
+    #macro Shiny() finish { phong 0.9 } #end
+    Ball(<1, 2, 3>))");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.objects[0].texture->finish.phong, 0.9);
+}
+
+TEST(ParserDirectives, Version) {
+  EXPECT_DOUBLE_EQ(parse("sphere { 0, 1 }").language_version, 3.62);
+  EXPECT_DOUBLE_EQ(parse("#version 3.7;").language_version, 3.7);
+  EXPECT_DOUBLE_EQ(parse("#version 3.6; #version 3.5;").language_version, 3.5);
+  EXPECT_DOUBLE_EQ(eval("version"), 3.7);  // what `version` reads when never set
+  EXPECT_DOUBLE_EQ(eval("#version 3.5;", "version"), 3.5);
+}
+
+TEST(ParserDirectives, WarningAndDebug) {
+  const auto scene = parse("#debug \"\"\n#warning concat(\"look \", str(2, 0, 0))\n");
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_EQ(scene.warnings[0], "test.pov:2:1: warning: look 2\n  #warning concat(\"look \", str(2, 0, 0))\n  ^\n");
+}
+
+// ---- include files ---------------------------------------------------------------------
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() /
+            ("solidray_parser_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+TEST(ParserInclude, ColorsIncGivesRedAndVersion37) {
+  const auto scene = parse("#include \"colors.inc\"\nbackground { Red }\nsphere { 0, 1 pigment { color Gray50 } }");
+  EXPECT_EQ(scene.background, (ColorFT{Color(1, 0, 0), 0, 0}));
+  EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
+  // colors.inc saves `version` (3.7), switches to 3.5 and restores it: that counts as set.
+  EXPECT_DOUBLE_EQ(scene.language_version, 3.7);
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings[0];
+}
+
+TEST(ParserInclude, ColorsIncMacros) {
+  const auto c = eval_color("#include \"colors.inc\"", "CHSV2RGB(<120, 1, 1>)");
+  EXPECT_NEAR(c.rgb.r, 0, 1e-12);
+  EXPECT_NEAR(c.rgb.g, 1, 1e-12);
+  EXPECT_NEAR(c.rgb.b, 0, 1e-12);
+  const auto h = eval_color("#include \"colors.inc\"", "CRGB2HSV(rgb <0, 0, 1>)");
+  EXPECT_NEAR(h.rgb.r, 240, 1e-9);
+}
+
+TEST(ParserInclude, SearchOrderAndErrors) {
+  TempDir dir;
+  dir.write("scene.pov", "#include \"part.inc\"\nsphere { 0, R }");
+  dir.write("part.inc", "#declare R = 2;");
+  dir.write("lib/part.inc", "#declare R = 3;");
+  dir.write("lib/only.inc", "#declare R = 4;");
+  ParseOptions options;
+  options.library_paths = {dir.path() / "lib"};
+  // The including file's folder comes first.
+  auto scene = parse_scene_file(dir.path() / "scene.pov", options);
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects[0].primitive).radius, 2);
+  dir.write("scene2.pov", "#include \"only.inc\"\nsphere { 0, R }");
+  scene = parse_scene_file(dir.path() / "scene2.pov", options);
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects[0].primitive).radius, 4);
+
+  dir.write("scene3.pov", "\n  #include \"missing.inc\"");
+  try {
+    parse_scene_file(dir.path() / "scene3.pov", options);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 2u);
+    EXPECT_EQ(e.loc().column, 3u);
+    EXPECT_TRUE(contains(e.what(), "cannot find include file \"missing.inc\"")) << e.what();
+    EXPECT_TRUE(contains(e.what(), (dir.path() / "lib").string())) << e.what();
+    EXPECT_TRUE(contains(e.what(), "/usr/share/povray-3.7/include")) << e.what();
+  }
+}
+
+TEST(ParserInclude, ErrorsInIncludedFilesCarryNotes) {
+  TempDir dir;
+  dir.write("bad.inc", "#declare A = 1;\n#declare B = A / 0;\n");
+  const fs::path scene = dir.write("scene.pov", "// scene\n#include \"bad.inc\"\n");
+  try {
+    parse_scene_file(scene, {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "division by zero");
+    EXPECT_EQ(e.loc().file->path, (dir.path() / "bad.inc").string());
+    EXPECT_EQ(e.loc().line, 2u);
+    EXPECT_EQ(e.loc().column, 16u);
+    ASSERT_EQ(e.notes().size(), 1u);
+    EXPECT_EQ(e.notes()[0].text, "included from here");
+    EXPECT_EQ(e.notes()[0].loc.line, 2u);
+    EXPECT_EQ(format_error(e), (dir.path() / "bad.inc").string() +
+                                   ":2:16: error: division by zero\n"
+                                   "  #declare B = A / 0;\n"
+                                   "                 ^\n" +
+                                   scene.string() + ":2:1: note: included from here\n");
+  }
+}
+
+// ---- scene statements ------------------------------------------------------------------
+
+TEST(ParserScene, Camera) {
+  const auto scene = parse(R"(
+    camera {
+      location <0, 2, -5>
+      look_at <0, 1, 0>
+      right x * 4/3
+      up y
+      direction z
+      sky <0, 1, 0.1>
+      angle 50
+      vertical_angle 40
+      translate <1, 0, 0>
+    })");
+  ASSERT_TRUE(scene.camera);
+  const CameraDesc& c = *scene.camera;
+  expect_vec(c.location, 0, 2, -5);
+  ASSERT_TRUE(c.look_at);
+  expect_vec(*c.look_at, 0, 1, 0);
+  expect_vec(c.right, 4.0 / 3.0, 0, 0);
+  expect_vec(c.sky, 0, 1, 0.1);
+  EXPECT_EQ(c.angle, 50);
+  EXPECT_EQ(c.vertical_angle, 40);
+  expect_vec(c.transform.point({0, 0, 0}), 1, 0, 0);
+  EXPECT_EQ(c.loc.line, 2u);
+  EXPECT_EQ(c.loc.column, 5u);
+}
+
+TEST(ParserScene, CameraDefaultsAndDeclared) {
+  const auto scene = parse("#declare Cam = camera { location <1, 2, 3> }\ncamera { Cam angle 30 }");
+  const CameraDesc& c = *scene.camera;
+  expect_vec(c.location, 1, 2, 3);
+  expect_vec(c.right, 1.33, 0, 0);
+  EXPECT_FALSE(c.look_at);
+  EXPECT_EQ(c.angle, 30);
+  EXPECT_FALSE(parse("").camera);
+}
+
+TEST(ParserScene, LightSources) {
+  const auto scene = parse(R"(
+    light_source { <1, 2, 3>, rgb <1, 0.5, 0.25> }
+    light_source { <0, 0, 0> color red 1 shadowless translate <0, 10, 0> })");
+  ASSERT_EQ(scene.lights.size(), 2u);
+  expect_vec(scene.lights[0].position, 1, 2, 3);
+  EXPECT_EQ(scene.lights[0].color, Color(1, 0.5, 0.25));
+  EXPECT_FALSE(scene.lights[0].shadowless);
+  expect_vec(scene.lights[1].position, 0, 10, 0);
+  EXPECT_EQ(scene.lights[1].color, Color(1, 0, 0));
+  EXPECT_TRUE(scene.lights[1].shadowless);
+}
+
+TEST(ParserScene, BackgroundAndGlobalSettings) {
+  const auto scene = parse(R"(
+    background { color rgb <0.1, 0.2, 0.3> }
+    global_settings { assumed_gamma 1.0 ambient_light rgb <0.5, 0.5, 0.5> max_trace_level 10
+                      adc_bailout 0.01 radiosity { count 100 } })");
+  EXPECT_EQ(scene.background, (ColorFT{Color(0.1, 0.2, 0.3), 0, 0}));
+  EXPECT_EQ(scene.assumed_gamma, 1.0);
+  EXPECT_EQ(scene.ambient_light, Color(0.5));
+  EXPECT_EQ(scene.max_trace_level, 10);
+  ASSERT_EQ(scene.warnings.size(), 2u);
+  EXPECT_TRUE(contains(scene.warnings[0], "global setting 'adc_bailout' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[1], "global setting 'radiosity' is not supported yet; ignored"));
+}
+
+TEST(ParserScene, SphereAndPlane) {
+  const auto scene = parse("sphere { <1, 2, 3>, 0.5 no_shadow }\nplane { y, -1 inverse }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& s = std::get<SphereDesc>(scene.objects[0].primitive);
+  expect_vec(s.centre, 1, 2, 3);
+  EXPECT_EQ(s.radius, 0.5);
+  EXPECT_TRUE(scene.objects[0].no_shadow);
+  EXPECT_FALSE(scene.objects[0].texture);
+  EXPECT_EQ(scene.objects[0].loc.line, 1u);
+  const auto& p = std::get<PlaneDesc>(scene.objects[1].primitive);
+  expect_vec(p.normal, 0, 1, 0);
+  EXPECT_EQ(p.distance, -1);
+  EXPECT_TRUE(scene.objects[1].inverse);
+  EXPECT_EQ(scene.objects[1].loc.line, 2u);
+}
+
+TEST(ParserScene, Transforms) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 scale 2 rotate <0, 0, 90> translate <1, 0, 0> }
+    sphere { 0, 1 matrix <1,0,0, 0,1,0, 0,0,1, 4,5,6> }
+    #declare T = transform { translate x scale 3 }
+    sphere { 0, 1 transform T transform { T inverse } scale <1, 0, 1> })");
+  // x → scale 2 → (2,0,0) → rotate z 90 → (0,2,0) → translate → (1,2,0)
+  expect_vec(scene.objects[0].world_from_object.point({1, 0, 0}), 1, 2, 0);
+  expect_vec(scene.objects[1].world_from_object.point({1, 1, 1}), 5, 6, 7);
+  expect_vec(scene.objects[2].world_from_object.point({1, 2, 3}), 1, 2, 3);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "scale with a zero component"));
+}
+
+TEST(ParserScene, PigmentFinishTexture) {
+  const auto scene = parse(R"(
+    sphere { 0, 1
+      pigment { rgb <1, 0, 0> }
+      finish { ambient 0.2 emission rgb <0, 0, 1> diffuse 0.7 brilliance 2 phong 0.5 phong_size 20
+               specular 0.3 roughness 0.01 }
+    }
+    #declare F = finish { ambient <0.1, 0.2, 0.3> }
+    #declare P = pigment { checker color rgb 1, color rgb 0 scale 0.5 }
+    #declare Tex = texture { pigment { P } finish { F diffuse 0.9 } }
+    sphere { 0, 1 texture { Tex } }
+    plane { y, 0 pigment { checker } })");
+  const Texture& t0 = *scene.objects[0].texture;
+  EXPECT_EQ(t0.pigment.kind, Pigment::Kind::solid);
+  EXPECT_EQ(t0.pigment.colors[0], (ColorFT{Color(1, 0, 0), 0, 0}));
+  EXPECT_EQ(t0.finish.ambient, Color(0.2));
+  EXPECT_EQ(t0.finish.emission, Color(0, 0, 1));
+  EXPECT_EQ(t0.finish.diffuse, 0.7);
+  EXPECT_EQ(t0.finish.brilliance, 2);
+  EXPECT_EQ(t0.finish.phong, 0.5);
+  EXPECT_EQ(t0.finish.phong_size, 20);
+  EXPECT_EQ(t0.finish.specular, 0.3);
+  EXPECT_EQ(t0.finish.roughness, 0.01);
+  const Texture& t1 = *scene.objects[1].texture;
+  EXPECT_EQ(t1.pigment.kind, Pigment::Kind::checker);
+  EXPECT_EQ(t1.pigment.colors[0], (ColorFT{Color(1), 0, 0}));
+  EXPECT_EQ(t1.pigment.colors[1], (ColorFT{Color(0), 0, 0}));
+  expect_vec(t1.pigment.world_from_pattern.point({1, 1, 1}), 0.5, 0.5, 0.5);
+  EXPECT_EQ(t1.finish.ambient, Color(0.1, 0.2, 0.3));
+  EXPECT_EQ(t1.finish.diffuse, 0.9);
+  // Checker's default colours: blue, then green.
+  const Pigment& p2 = scene.objects[2].texture->pigment;
+  EXPECT_EQ(p2.colors[0], (ColorFT{Color(0, 0, 1), 0, 0}));
+  EXPECT_EQ(p2.colors[1], (ColorFT{Color(0, 1, 0), 0, 0}));
+  // A pigment written on an object keeps the default finish.
+  EXPECT_EQ(scene.objects[2].texture->finish, Finish{});
+}
+
+TEST(ParserScene, TextureMovesWithLaterTransformsOnly) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 translate <5, 0, 0> pigment { checker } }
+    sphere { 0, 1 pigment { checker } translate <5, 0, 0> }
+    #declare Ball = sphere { 0, 1 pigment { checker scale 2 } }
+    object { Ball translate <0, 3, 0> })");
+  // Attached after the transform: not moved.
+  expect_vec(scene.objects[0].texture->pigment.world_from_pattern.point({0, 0, 0}), 0, 0, 0);
+  expect_vec(scene.objects[0].world_from_object.point({0, 0, 0}), 5, 0, 0);
+  // Attached before: moved with the object.
+  expect_vec(scene.objects[1].texture->pigment.world_from_pattern.point({0, 0, 0}), 5, 0, 0);
+  // A declared object's texture moves with the transforms of its instance.
+  expect_vec(scene.objects[2].texture->pigment.world_from_pattern.point({1, 1, 1}), 2, 5, 2);
+  expect_vec(scene.objects[2].world_from_object.point({0, 0, 0}), 0, 3, 0);
+}
+
+TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
+  const auto scene = parse(R"(
+    #declare Lamp = light_source { <0, 5, 0> rgb 1 }
+    #declare Ball = sphere { <0, 1, 0>, 1 }
+    object { Lamp translate x }
+    object { Ball scale 2 pigment { rgb 1 } }
+    object { sphere { 0, 2 } })");
+  ASSERT_EQ(scene.lights.size(), 1u);
+  expect_vec(scene.lights[0].position, 1, 5, 0);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  expect_vec(scene.objects[0].world_from_object.point(std::get<SphereDesc>(scene.objects[0].primitive).centre), 0, 2,
+             0);
+  EXPECT_EQ(scene.objects[0].loc.line, 5u);
+}
+
+TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
+  const auto scene = parse(R"(
+    box { <0, 0, 0>, <1, 1, 1> pigment { rgb 1 } }
+    box { <0, 0, 0>, <2, 2, 2> }
+    union { sphere { 0, 1 } sphere { x, 1 } }
+    #declare B = cylinder { 0, y, 1 }
+    object { B }
+    sphere { 0, 1
+      normal { bumps 0.5 scale 0.1 }
+      interior { ior 1.5 }
+      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic }
+      pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
+      hollow
+    }
+    fog { distance 10 color rgb 1 }
+    sphere { 0, 2 })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  std::vector<std::string> expected = {"'box'",        "'union'",    "'cylinder'", "'normal'", "'interior'",
+                                       "'reflection'", "'metallic'", "'bozo'",     "'hollow'", "'fog'"};
+  ASSERT_EQ(scene.warnings.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'box' is not supported yet; ignored"));
+  EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
+  EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
+}
+
+// ---- errors ----------------------------------------------------------------------------
+
+TEST(ParserErrors, ExpectedBraceWithPositionAndCaret) {
+  const InputError e = parse_error("sphere { <0,0,0>, 1\nsphere { 0, 1 }");
+  EXPECT_EQ(std::string(e.what()), "expected '}' but found 'sphere'");
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 1u);
+  EXPECT_EQ(format_error(e), "test.pov:2:1: error: expected '}' but found 'sphere'\n  sphere { 0, 1 }\n  ^\n");
+}
+
+TEST(ParserErrors, UndefinedIdentifierSuggests) {
+  InputError e = parse_error("#include \"colors.inc\"\nsphere { 0, 1 pigment { color Rde } }");
+  EXPECT_EQ(std::string(e.what()), "undefined identifier 'Rde'; did you mean 'Red'?");
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 31u);
+  e = parse_error("sphere { 0, 1 }\nspher { 0, 1 }");
+  EXPECT_EQ(std::string(e.what()), "undefined identifier 'spher'; did you mean 'sphere'?");
+  e = parse_error("sphere { 0, Zork }");
+  EXPECT_EQ(std::string(e.what()), "undefined identifier 'Zork'");
+}
+
+TEST(ParserErrors, DivisionByZero) {
+  const InputError e = parse_error("#declare A = 0;\nsphere { 0, 1 / A }");
+  EXPECT_EQ(std::string(e.what()), "division by zero");
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 15u);
+  EXPECT_EQ(std::string(parse_error("sphere { 0, mod(1, 0) }").what()), "division by zero in 'mod'");
+}
+
+TEST(ParserErrors, UnmatchedAndMissingEnd) {
+  InputError e = parse_error("sphere { 0, 1 }\n#end");
+  EXPECT_EQ(std::string(e.what()), "#end without a matching #if, #while, #for, #switch or #macro");
+  EXPECT_EQ(e.loc().line, 2u);
+  e = parse_error("#if (1)\n sphere { 0, 1 }\n");
+  EXPECT_EQ(std::string(e.what()), "missing #end: the #if opened here is never closed");
+  EXPECT_EQ(e.loc().line, 1u);
+  EXPECT_EQ(e.loc().column, 1u);
+  e = parse_error("\n#while (0)\n");
+  EXPECT_EQ(std::string(e.what()), "missing #end: the #while opened here is never closed");
+  EXPECT_EQ(e.loc().line, 2u);
+  e = parse_error("#macro M()\n 1\n");
+  EXPECT_EQ(std::string(e.what()), "missing #end: the #macro opened here is never closed");
+  e = parse_error("#else\n");
+  EXPECT_EQ(std::string(e.what()), "#else without a matching #if");
+}
+
+TEST(ParserErrors, ErrorDirective) {
+  const InputError e = parse_error("#declare N = 3;\n  #error concat(\"bad N: \", str(N, 0, 0))");
+  EXPECT_EQ(std::string(e.what()), "bad N: 3");
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 3u);
+}
+
+TEST(ParserErrors, MacroArgumentCountAndNotes) {
+  InputError e = parse_error("#macro Two(A, B) A + B #end\nsphere { 0, Two(1) }");
+  EXPECT_EQ(std::string(e.what()), "macro 'Two' takes 2 arguments but 1 was given");
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 13u);
+  ASSERT_EQ(e.notes().size(), 1u);
+  EXPECT_EQ(e.notes()[0].text, "macro 'Two' is defined here");
+  EXPECT_EQ(e.notes()[0].loc.line, 1u);
+
+  e = parse_error("#macro Inner() 1 / 0 #end\n#macro Outer() Inner() #end\nsphere { 0, Outer() }");
+  EXPECT_EQ(std::string(e.what()), "division by zero");
+  EXPECT_EQ(e.loc().line, 1u);
+  EXPECT_EQ(e.loc().column, 18u);
+  ASSERT_EQ(e.notes().size(), 2u);
+  EXPECT_EQ(e.notes()[0].text, "in macro 'Inner' called here");
+  EXPECT_EQ(e.notes()[0].loc.line, 2u);
+  EXPECT_EQ(e.notes()[0].loc.column, 16u);
+  EXPECT_EQ(e.notes()[1].text, "in macro 'Outer' called here");
+  EXPECT_EQ(e.notes()[1].loc.line, 3u);
+  EXPECT_EQ(format_error(e),
+            "test.pov:1:18: error: division by zero\n"
+            "  #macro Inner() 1 / 0 #end\n"
+            "                   ^\n"
+            "test.pov:2:16: note: in macro 'Inner' called here\n"
+            "test.pov:3:13: note: in macro 'Outer' called here\n");
+}
+
+TEST(ParserErrors, EndlessMacroRecursionIsStopped) {
+  const InputError e = parse_error("#macro Deep(N) Deep(N + 1) #end\nDeep(0)");
+  EXPECT_TRUE(contains(e.what(), "nested more than 1000 deep")) << e.what();
+  EXPECT_EQ(e.notes().size(), 1000u);
+}
+
+TEST(ParserErrors, DeepNestingIsAnErrorNotACrash) {
+  const std::string deep = std::string(3000, '(') + "1" + std::string(3000, ')');
+  EXPECT_EQ(std::string(parse_error("sphere { 0, " + deep + " }").what()), "nested more than 2000 levels deep");
+  // Recursion through parentheses stays within the limits.
+  EXPECT_DOUBLE_EQ(eval("#macro F(N) #if (N > 0) (1 + F(N - 1)) #else 0 #end #end", "F(900)"), 900);
+}
+
+TEST(ParserErrors, LexicalErrorInIncludedFile) {
+  TempDir dir;
+  dir.write("bad.inc", "#declare S = \"open;\n");
+  const fs::path scene = dir.write("scene.pov", "#include \"bad.inc\"\n");
+  try {
+    parse_scene_file(scene, {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(e.what(), "unterminated string"));
+    EXPECT_EQ(e.loc().line, 1u);
+    EXPECT_EQ(e.loc().column, 14u);
+    ASSERT_EQ(e.notes().size(), 1u);
+    EXPECT_EQ(e.notes()[0].loc.file->path, scene.string());
+  }
+}
+
+TEST(ParserErrors, MissingBraceAtEndOfFile) {
+  const InputError e = parse_error("sphere { 0, 1\n  pigment { rgb 1 }\n");
+  EXPECT_EQ(std::string(e.what()), "expected an object modifier or '}' but found end of file");
+  EXPECT_EQ(e.loc().line, 3u);
+}
+
+TEST(ParserErrors, TypeErrors) {
+  EXPECT_EQ(std::string(parse_error("#declare P = pigment { rgb 1 }\nsphere { 0, P }").what()),
+            "expected a float for the sphere radius but found a pigment");
+  EXPECT_EQ(std::string(parse_error("sphere { 0, <1, 2> }").what()),
+            "expected a float for the sphere radius but found a vector");
+  EXPECT_EQ(std::string(parse_error("sphere { <1, 2, 3, 4, 5, 6>, 1 }").what()), "a vector has at most 5 components");
+  EXPECT_EQ(std::string(parse_error("#declare sphere = 1;").what()),
+            "'sphere' is a reserved word and cannot be declared");
+  EXPECT_EQ(std::string(parse_error("#frobnicate").what()), "unknown directive '#frobnicate'");
+  EXPECT_EQ(std::string(parse_error("translate x").what()),
+            "'translate' cannot start a statement; expected an object, light_source, camera, background or "
+            "global_settings");
+  EXPECT_EQ(std::string(parse_error("sphere { 0, sqrt(-1) }").what()), "argument of 'sqrt' out of its domain");
+}
+
+TEST(ParserKeywords, ReservedWordsAreSortedForBinarySearch) {
+  const auto words = reserved_words();
+  EXPECT_TRUE(std::is_sorted(words.begin(), words.end()));
+  EXPECT_TRUE(is_reserved_word("sphere"));
+  EXPECT_TRUE(is_reserved_word("vertical_angle"));
+  EXPECT_FALSE(is_reserved_word("Sphere"));
+}
+
+// ---- the language reference ------------------------------------------------------------
+
+TEST(ParserDocs, EveryExampleInSceneLanguageMdParses) {
+  const fs::path doc = fs::path(SOLIDRAY_SOURCE_DIR) / "docs" / "scene-language.md";
+  std::ifstream in(doc);
+  ASSERT_TRUE(in) << doc;
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string md = text.str();
+  const std::regex fence("```pov\n([\\s\\S]*?)```");
+  int examples = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), fence); it != std::sregex_iterator(); ++it) {
+    ++examples;
+    const std::string source = (*it)[1].str();
+    try {
+      parse_scene_text("scene-language.md example " + std::to_string(examples), source, {});
+    } catch (const InputError& e) {
+      ADD_FAILURE() << "example " << examples << " failed:\n" << format_error(e) << "\n" << source;
+    }
+  }
+  EXPECT_GE(examples, 5);
+}
+
+}  // namespace
+}  // namespace solidray

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "scene/value.hpp"
+
+namespace solidray {
+
+// POV-Ray's identifiers: one global scope plus one local scope per include file and macro
+// call being read. Lookup is dynamic, innermost scope first (a macro sees its caller's
+// locals). Values are shared so that a macro parameter can alias the caller's identifier
+// (POV-Ray passes a plain identifier argument by reference).
+class SymbolTable {
+ public:
+  SymbolTable() : scopes_(1) {}
+
+  std::shared_ptr<Value> find(const std::string& name) const {
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
+      const auto it = s->find(name);
+      if (it != s->end()) return it->second;
+    }
+    return nullptr;
+  }
+
+  // #declare: changes the innermost existing identifier of that name (which may be a
+  // by-reference macro parameter), or creates a global one.
+  void declare(const std::string& name, Value value) {
+    if (auto existing = find(name)) {
+      *existing = std::move(value);
+      return;
+    }
+    scopes_.front()[name] = std::make_shared<Value>(std::move(value));
+  }
+
+  // #local: creates or replaces the identifier in the innermost scope.
+  void declare_local(const std::string& name, Value value) {
+    scopes_.back()[name] = std::make_shared<Value>(std::move(value));
+  }
+
+  // Binds a name in the innermost scope to an existing value (by-reference parameter).
+  void bind_local(const std::string& name, std::shared_ptr<Value> value) { scopes_.back()[name] = std::move(value); }
+
+  // #undef: removes the innermost identifier of that name; false when there is none.
+  bool undefine(const std::string& name) {
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+      if (s->erase(name) > 0) return true;
+    return false;
+  }
+
+  void push_scope() { scopes_.emplace_back(); }
+  void pop_scope() {
+    if (scopes_.size() > 1) scopes_.pop_back();
+  }
+
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& s : scopes_)
+      for (const auto& [name, value] : s) out.push_back(name);
+    return out;
+  }
+
+ private:
+  std::vector<std::unordered_map<std::string, std::shared_ptr<Value>>> scopes_;
+};
+
+}  // namespace solidray

@@ -1,0 +1,46 @@
+#include "scene/value.hpp"
+
+namespace solidray {
+
+ColorFT Numeric::as_color() const {
+  switch (kind) {
+    case Kind::scalar:
+      // POV-Ray: a lone float used as a colour sets all five components (`color 0.5`).
+      return ColorFT{Color(c[0]), c[0], c[0]};
+    case Kind::vector:
+      return ColorFT{Color(c[0], c[1], size > 2 ? c[2] : 0.0), size > 3 ? c[3] : 0.0, size > 4 ? c[4] : 0.0};
+    case Kind::color:
+      break;
+  }
+  return ColorFT{Color(c[0], c[1], c[2]), c[3], c[4]};
+}
+
+std::string_view type_name(const Value& v) {
+  struct Namer {
+    std::string_view operator()(const Numeric& n) const {
+      switch (n.kind) {
+        case Numeric::Kind::scalar:
+          return "float";
+        case Numeric::Kind::vector:
+          return "vector";
+        case Numeric::Kind::color:
+          return "colour";
+      }
+      return "number";
+    }
+    std::string_view operator()(const std::string&) const { return "string"; }
+    std::string_view operator()(const Shared<SceneObject>& o) const {
+      return std::holds_alternative<LightDesc>(*o) ? "light_source" : "object";
+    }
+    std::string_view operator()(const Shared<Pigment>&) const { return "pigment"; }
+    std::string_view operator()(const Shared<Finish>&) const { return "finish"; }
+    std::string_view operator()(const Shared<Texture>&) const { return "texture"; }
+    std::string_view operator()(const Shared<Transform>&) const { return "transform"; }
+    std::string_view operator()(const Shared<CameraDesc>&) const { return "camera"; }
+    std::string_view operator()(const Shared<MacroDef>&) const { return "macro"; }
+    std::string_view operator()(const UnsupportedValue&) const { return "placeholder for an unsupported feature"; }
+  };
+  return std::visit(Namer{}, v);
+}
+
+}  // namespace solidray

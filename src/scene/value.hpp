@@ -1,0 +1,101 @@
+#pragma once
+
+// The values of the scene language: what an expression evaluates to and what an identifier
+// can hold.
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "core/color.hpp"
+#include "core/transform.hpp"
+#include "core/vec3.hpp"
+#include "scene/material.hpp"
+#include "scene/scene_description.hpp"
+#include "scene/token.hpp"
+
+namespace solidray {
+
+// A float, a vector of 2 to 5 components, or a colour (five components: red, green, blue,
+// filter, transmit). Arithmetic mixes them the way POV-Ray does: a float is promoted to every
+// component, and anything combined with a colour is a colour.
+struct Numeric {
+  enum class Kind : std::uint8_t { scalar, vector, color };
+  Kind kind = Kind::scalar;
+  int size = 1;  // components in use: 1 for a float, 2–5 for a vector, 5 for a colour
+  std::array<double, 5> c{};
+
+  static Numeric scalar(double v) { return Numeric{Kind::scalar, 1, {v, 0, 0, 0, 0}}; }
+  static Numeric vector(const Vec3& v) { return Numeric{Kind::vector, 3, {v.x, v.y, v.z, 0, 0}}; }
+  static Numeric color(const ColorFT& col) {
+    return Numeric{Kind::color, 5, {col.rgb.r, col.rgb.g, col.rgb.b, col.filter, col.transmit}};
+  }
+
+  bool is_scalar() const { return kind == Kind::scalar; }
+  double value() const { return c[0]; }
+  // Component i of the value read as a vector: a float fills every component, missing
+  // components of a short vector are 0.
+  double component(int i) const { return kind == Kind::scalar ? c[0] : (i < size ? c[i] : 0.0); }
+  Vec3 as_vec3() const { return {component(0), component(1), component(2)}; }
+  ColorFT as_color() const;
+};
+
+// A macro: its parameters and where its body starts in the file that defined it.
+struct MacroDef {
+  std::string name;
+  std::vector<std::string> params;
+  const TokenizedFile* file = nullptr;
+  std::size_t body_begin = 0;  // index of the first token after the parameter list
+  SourceLoc loc;
+};
+
+// An object statement evaluated: a shape or a light (POV-Ray lets both be declared and
+// reused with `object { Name }`).
+using SceneObject = std::variant<ObjectDesc, LightDesc>;
+
+// The placeholder a declaration of a not-yet-supported feature holds, so that using it later
+// is silently skipped (the warning was given at the declaration).
+struct UnsupportedValue {
+  std::string feature;
+};
+
+// Large values are held through shared immutable pointers, so that a Value stays small
+// (the evaluator keeps many on the stack) and copying one is cheap.
+template <class T>
+using Shared = std::shared_ptr<const T>;
+
+using Value = std::variant<Numeric, std::string, Shared<SceneObject>, Shared<Pigment>, Shared<Finish>, Shared<Texture>,
+                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, UnsupportedValue>;
+
+template <class T>
+inline constexpr bool is_inline_value =
+    std::is_same_v<T, Numeric> || std::is_same_v<T, std::string> || std::is_same_v<T, UnsupportedValue>;
+
+// The value as a T, or null when it holds something else.
+template <class T>
+const T* value_as(const Value& v) {
+  if constexpr (is_inline_value<T>) {
+    return std::get_if<T>(&v);
+  } else {
+    const auto* p = std::get_if<Shared<T>>(&v);
+    return p ? p->get() : nullptr;
+  }
+}
+
+template <class T>
+Value make_value(T x) {
+  if constexpr (is_inline_value<T>)
+    return Value(std::move(x));
+  else
+    return Value(std::make_shared<const T>(std::move(x)));
+}
+
+// "float", "vector", "colour", "string", "object", "pigment", … for messages.
+std::string_view type_name(const Value& v);
+
+}  // namespace solidray

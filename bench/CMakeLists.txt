@@ -1,5 +1,7 @@
 # Google Benchmark micro-benchmarks: `build/bench/solidray-microbench`.
 add_executable(solidray-microbench
   intersection_bench.cpp
+  primitives_bench.cpp
+  csg_bench.cpp
   render_bench.cpp)
 target_link_libraries(solidray-microbench PRIVATE solidray_render benchmark::benchmark_main)

@@ -13,10 +13,15 @@ namespace solidray {
 // The winner of a nearest-hit query: enough to compute the surface details afterwards.
 // Traversal keeps only t, the shape and a few bytes of shape-private data (`part`);
 // normal() and the texture are evaluated once, for the hit that wins.
+// `shape` is always the primitive that was hit (its attributes give the material), also
+// when the hit comes from a CSG tree; `flip` says that the primitive is a subtracted or
+// inverted operand there, so the solid's outward normal is −shape->normal(): use
+// surface_normal() below.
 struct Hit {
   double t = 0;
   const Shape* shape = nullptr;
   std::int32_t part = 0;
+  bool flip = false;
 };
 
 // Per-object attributes the renderer needs and geometry carries unchanged.
@@ -45,6 +50,12 @@ class Shape {
 
   ObjectAttributes attributes;
 };
+
+// The outward normal of the solid whose hit this is: hit.shape's normal, flipped if hit.flip.
+inline Vec3 surface_normal(const Ray& ray, const Hit& hit) {
+  const Vec3 n = hit.shape->normal(ray, hit);
+  return hit.flip ? -n : n;
+}
 
 // Base for primitives defined in a canonical object space (unit sphere, plane) and placed
 // by an affine transform. Rays go into object space with their direction unnormalised,

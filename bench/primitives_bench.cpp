@@ -1,0 +1,198 @@
+// Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
+// shape and a miss set that passes close by), and of the polynomial root solvers.
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Solve'
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "core/polynomial_roots.hpp"
+#include "geometry/box.hpp"
+#include "geometry/cone.hpp"
+#include "geometry/cylinder.hpp"
+#include "geometry/disc.hpp"
+#include "geometry/quadric.hpp"
+#include "geometry/torus.hpp"
+
+namespace solidray {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kRays = 1024;
+
+// Camera-like rays from (0, 0, −10) towards target ± spread in x and y.
+std::vector<Ray> camera_rays(const Vec3& target, double spread) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-spread, spread);
+  std::vector<Ray> rays;
+  const Vec3 eye{0, 0, -10};
+  for (std::size_t i = 0; i < kRays; ++i) rays.push_back({eye, normalize(target + Vec3(u(rng), u(rng), 0) - eye)});
+  return rays;
+}
+
+// Reports the fraction of rays that hit as a counter, so a "hit" benchmark that mostly
+// misses (or the reverse) shows.
+void run(benchmark::State& state, const Shape& shape, const std::vector<Ray>& rays) {
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const auto hit = shape.intersect(rays[i++ & (kRays - 1)], 0, inf);
+    hits += hit.has_value();
+    benchmark::DoNotOptimize(hit);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(i, 1));
+}
+
+const Transform kTilt = Transform::rotate_degrees({20, 30, 10});
+
+void BM_BoxHit(benchmark::State& state) {
+  const Box b({-1, -1, -1}, {1, 1, 1}, kTilt);
+  run(state, b, camera_rays({0, 0, 0}, 0.6));
+}
+BENCHMARK(BM_BoxHit);
+
+void BM_BoxMiss(benchmark::State& state) {
+  const Box b({-1, -1, -1}, {1, 1, 1}, kTilt);
+  run(state, b, camera_rays({2.5, 2.5, 0}, 0.3));
+}
+BENCHMARK(BM_BoxMiss);
+
+void BM_DiscHit(benchmark::State& state) {
+  const Disc d({0, 0, 0}, {0.2, 0.3, -1}, 1, 0.2);
+  run(state, d, camera_rays({0, 0.6, 0}, 0.3));
+}
+BENCHMARK(BM_DiscHit);
+
+void BM_DiscMiss(benchmark::State& state) {
+  const Disc d({0, 0, 0}, {0.2, 0.3, -1}, 1, 0.2);
+  run(state, d, camera_rays({1.8, 0, 0}, 0.3));
+}
+BENCHMARK(BM_DiscMiss);
+
+void BM_CylinderHit(benchmark::State& state) {
+  const Cylinder c({0, -1, 0}, {0.3, 1, 0.2}, 0.7);
+  run(state, c, camera_rays({0, 0, 0}, 0.5));
+}
+BENCHMARK(BM_CylinderHit);
+
+void BM_CylinderMiss(benchmark::State& state) {
+  const Cylinder c({0, -1, 0}, {0.3, 1, 0.2}, 0.7);
+  run(state, c, camera_rays({2, 0, 0}, 0.3));
+}
+BENCHMARK(BM_CylinderMiss);
+
+void BM_ConeHit(benchmark::State& state) {
+  const Cone c({0, -1, 0}, 1, {0.3, 1, 0.2}, 0.3);
+  run(state, c, camera_rays({0, 0, 0}, 0.5));
+}
+BENCHMARK(BM_ConeHit);
+
+void BM_ConeMiss(benchmark::State& state) {
+  const Cone c({0, -1, 0}, 1, {0.3, 1, 0.2}, 0.3);
+  run(state, c, camera_rays({2, 0.8, 0}, 0.3));
+}
+BENCHMARK(BM_ConeMiss);
+
+void BM_QuadricHit(benchmark::State& state) {
+  const Quadric q({1, 2, 0.5}, {0.2, 0, 0.1}, {0, 0, 0}, -1, kTilt);  // an ellipsoid
+  run(state, q, camera_rays({0, 0, 0}, 0.5));
+}
+BENCHMARK(BM_QuadricHit);
+
+void BM_QuadricMiss(benchmark::State& state) {
+  const Quadric q({1, 2, 0.5}, {0.2, 0, 0.1}, {0, 0, 0}, -1, kTilt);
+  run(state, q, camera_rays({3, 3, 0}, 0.3));
+}
+BENCHMARK(BM_QuadricMiss);
+
+// The torus faces the camera (rotated 90° about x) so that rays can pass through its hole.
+const Transform kFacing = Transform::rotate_degrees({90, 0, 0}).then(Transform::rotate_degrees({10, 20, 0}));
+
+void BM_TorusHit(benchmark::State& state) {
+  const Torus t(1, 0.35, false, kFacing);
+  run(state, t, camera_rays({1, 0, 0}, 0.25));
+}
+BENCHMARK(BM_TorusHit);
+
+void BM_TorusMissThroughTheHole(benchmark::State& state) {
+  const Torus t(1, 0.35, false, kFacing);  // inside the bounds: the quartic is solved
+  run(state, t, camera_rays({0, 0, 0}, 0.2));
+}
+BENCHMARK(BM_TorusMissThroughTheHole);
+
+void BM_TorusMissOutside(benchmark::State& state) {
+  const Torus t(1, 0.35, false, kFacing);  // rejected by the bounding sphere
+  run(state, t, camera_rays({2, 2, 0}, 0.3));
+}
+BENCHMARK(BM_TorusMissOutside);
+
+void BM_TorusSturmHit(benchmark::State& state) {
+  const Torus t(1, 0.35, true, kFacing);
+  run(state, t, camera_rays({1, 0, 0}, 0.25));
+}
+BENCHMARK(BM_TorusSturmHit);
+
+void BM_TorusSturmMissThroughTheHole(benchmark::State& state) {
+  const Torus t(1, 0.35, true, kFacing);
+  run(state, t, camera_rays({0, 0, 0}, 0.2));
+}
+BENCHMARK(BM_TorusSturmMissThroughTheHole);
+
+void BM_TorusSpans(benchmark::State& state) {
+  const Torus t(1, 0.35, false, kFacing);
+  const auto rays = camera_rays({0.5, 0, 0}, 0.8);
+  SpanList spans;
+  spans.reserve(8);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    spans.clear();
+    t.spans(rays[i++ & (kRays - 1)], spans);
+    benchmark::DoNotOptimize(spans.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TorusSpans);
+
+// Root solvers on varied coefficients (from random roots), so the branches vary as in use.
+std::vector<std::array<double, 5>> random_quartics() {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-2, 2);
+  std::vector<std::array<double, 5>> out;
+  for (std::size_t i = 0; i < kRays; ++i) {
+    // (t² + b1 t + c1)(t² + b2 t + c2): 0, 2 or 4 real roots.
+    const double b1 = u(rng), c1 = u(rng), b2 = u(rng), c2 = u(rng);
+    out.push_back({1, b1 + b2, c1 + c2 + b1 * b2, b1 * c2 + b2 * c1, c1 * c2});
+  }
+  return out;
+}
+
+void BM_SolveCubic(benchmark::State& state) {
+  const auto q = random_quartics();
+  double roots[3];
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_cubic(q[i++ & (kRays - 1)].data() + 1, roots));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SolveCubic);
+
+void BM_SolveQuartic(benchmark::State& state) {
+  const auto q = random_quartics();
+  double roots[4];
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_quartic(q[i++ & (kRays - 1)].data(), roots));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SolveQuartic);
+
+void BM_SolveQuarticSturm(benchmark::State& state) {
+  const auto q = random_quartics();
+  double roots[4];
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(solve_polynomial_sturm(q[i++ & (kRays - 1)].data(), 4, -inf, inf, roots));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SolveQuarticSturm);
+
+}  // namespace
+}  // namespace solidray

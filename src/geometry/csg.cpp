@@ -1,0 +1,237 @@
+#include "geometry/csg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/span_algebra.hpp"
+
+namespace solidray {
+namespace csg_detail {
+
+Operand::Operand(const Shape* s) : shape(s), composite(dynamic_cast<const CompositeShape*>(s)) {}
+
+namespace {
+
+constexpr std::uint32_t leaf_size = 4;
+constexpr int max_depth = 48;  // the traversal stacks hold 64 entries
+
+// A box grown by a hair, so that a ray grazing a child's box still reaches the child, whose
+// own roots carry rounding error of their own.
+Bounds3 padded(const Bounds3& b) {
+  const double pad = 1e-9 * (max_component(b.hi - b.lo) + max_component(abs(b.lo)) + max_component(abs(b.hi)));
+  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+}
+
+}  // namespace
+
+OperandBvh::OperandBvh(const std::vector<Operand>& operands) {
+  std::vector<std::pair<Bounds3, Operand>> boxed;
+  for (const Operand& o : operands) {
+    const Bounds3 b = o.shape->bounds();
+    if (b.empty()) continue;  // no volume: contributes nothing to a union
+    if (!b.is_finite())
+      unbounded_.push_back(o);
+    else
+      boxed.emplace_back(padded(b), o);
+  }
+  if (boxed.empty()) return;
+  nodes_.reserve(2 * boxed.size() / leaf_size + 1);
+  items_.reserve(boxed.size());
+  build(boxed, 0, boxed.size(), 0);
+}
+
+std::uint32_t OperandBvh::build(std::vector<std::pair<Bounds3, Operand>>& boxed, std::size_t begin, std::size_t end,
+                                int depth) {
+  const auto index = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.emplace_back();
+  Bounds3 box, centres;
+  for (std::size_t i = begin; i < end; ++i) {
+    box.grow(boxed[i].first);
+    centres.grow(boxed[i].first.centre());
+  }
+  nodes_[index].box = box;
+  if (end - begin <= leaf_size || depth >= max_depth) {
+    nodes_[index].offset = static_cast<std::uint32_t>(items_.size());
+    nodes_[index].count = static_cast<std::uint32_t>(end - begin);
+    for (std::size_t i = begin; i < end; ++i) items_.push_back(boxed[i].second);
+    return index;
+  }
+  const Vec3 extent = centres.hi - centres.lo;
+  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+  const std::size_t middle = begin + (end - begin) / 2;
+  std::nth_element(boxed.begin() + static_cast<std::ptrdiff_t>(begin),
+                   boxed.begin() + static_cast<std::ptrdiff_t>(middle),
+                   boxed.begin() + static_cast<std::ptrdiff_t>(end),
+                   [axis](const auto& a, const auto& b) { return a.first.centre()[axis] < b.first.centre()[axis]; });
+  build(boxed, begin, middle, depth + 1);  // lands at index + 1
+  const std::uint32_t second = build(boxed, middle, end, depth + 1);
+  nodes_[index].offset = second;
+  return index;
+}
+
+}  // namespace csg_detail
+
+using csg_detail::Operand;
+
+Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, bool inverted)
+    : operation_(operation), inverted_(inverted), children_(std::move(children)) {
+  if (children_.empty()) throw std::invalid_argument("a CSG node needs at least one child");
+  for (const auto& c : children_)
+    if (!c) throw std::invalid_argument("a CSG child is null");
+
+  std::vector<Operand> operands;
+  for (const auto& c : children_) operands.emplace_back(c.get());
+
+  switch (operation_) {
+    case CsgOperation::union_:
+    case CsgOperation::merge:
+      bvh_ = csg_detail::OperandBvh(operands);
+      for (const auto& c : children_) bounds_.grow(c->bounds());
+      break;
+    case CsgOperation::intersection: {
+      bounds_ = Bounds3::infinite();
+      for (const Operand& o : operands) {
+        const Bounds3 b = o.shape->bounds();
+        bounds_.lo = max(bounds_.lo, b.lo);
+        bounds_.hi = min(bounds_.hi, b.hi);
+        factors_.emplace_back(b.is_finite() ? csg_detail::padded(b) : b, o);
+      }
+      // Bounded children first: their boxes are the cheap test that usually ends a miss.
+      std::stable_partition(factors_.begin(), factors_.end(), [](const auto& f) { return f.first.is_finite(); });
+      if (bounds_.empty()) bounds_ = Bounds3{};
+      break;
+    }
+    case CsgOperation::difference:
+      base_ = operands.front();
+      bvh_ = csg_detail::OperandBvh(std::vector<Operand>(operands.begin() + 1, operands.end()));
+      bounds_ = base_.shape->bounds();
+      break;
+  }
+  if (inverted_) bounds_ = Bounds3::infinite();  // the complement of a bounded solid is not bounded
+}
+
+void Csg::operator_spans(const Ray& ray, const Vec3& inv_direction, double t0, double t1, SpanList& out) const {
+  switch (operation_) {
+    case CsgOperation::union_:
+    case CsgOperation::merge: {
+      const std::size_t first = out.size();
+      bvh_.visit(ray, inv_direction, t0, t1, [&](const Operand& o) { o.spans(ray, t0, t1, out); });
+      unite_in_place(out, first);
+      return;
+    }
+    case CsgOperation::intersection: {
+      // Every factor's box must meet the window, which shrinks to the boxes' common part.
+      double lo = t0, hi = t1;
+      for (const auto& [box, operand] : factors_) {
+        if (!box.is_finite()) break;  // the unbounded factors come last
+        if (!csg_detail::clip_to_box(box, ray.origin, inv_direction, lo, hi)) return;
+      }
+      ScratchSpans product, factor, next;
+      factors_.front().second.spans(ray, lo, hi, *product);
+      for (std::size_t i = 1; i < factors_.size() && !product->empty(); ++i) {
+        lo = std::max(lo, product->front().enter.t);
+        hi = std::min(hi, product->back().exit.t);
+        factor->clear();
+        factors_[i].second.spans(ray, lo, hi, *factor);
+        next->clear();
+        intersect_spans(*product, *factor, *next);
+        std::swap(*product, *next);
+      }
+      out.insert(out.end(), product->begin(), product->end());
+      return;
+    }
+    case CsgOperation::difference: {
+      ScratchSpans base, cutters;
+      base_.spans(ray, t0, t1, *base);
+      if (base->empty()) return;
+      // Only cutters that reach into the base's spans matter.
+      const double lo = std::max(t0, base->front().enter.t), hi = std::min(t1, base->back().exit.t);
+      bvh_.visit(ray, inv_direction, lo, hi, [&](const Operand& o) { o.spans(ray, lo, hi, *cutters); });
+      unite_in_place(*cutters);
+      subtract_spans(*base, *cutters, out);
+      return;
+    }
+  }
+}
+
+void Csg::window_spans(const Ray& ray, double t0, double t1, SpanList& out) const {
+  const std::size_t first = out.size();
+  operator_spans(ray, reciprocal(ray.direction), t0, t1, out);
+  if (inverted_) complement_spans(out, first);
+}
+
+std::optional<Hit> Csg::nearest_child_hit(const Ray& ray, double t_min, double t_max) const {
+  std::optional<Hit> best;
+  bvh_.nearest(ray, reciprocal(ray.direction), t_min, t_max, [&](const Operand& o, double& t_limit) {
+    if (auto hit = o.shape->intersect(ray, t_min, t_limit)) {
+      best = hit;
+      t_limit = hit->t;
+    }
+  });
+  return best;
+}
+
+std::optional<Hit> Csg::nearest_difference_hit(const Ray& ray, double t_min, double t_max) const {
+  const Vec3 inv_direction = reciprocal(ray.direction);
+  ScratchSpans base, cutters, rest;
+  base_.spans(ray, t_min, t_max, *base);
+  // The spans of the base solid in order: the first whose remains have a surface end in
+  // (t_min, t_max) holds the hit, and the cutters near later spans are never looked at.
+  // A span that the ray enters is searched near part first (its first quarter), as the hit
+  // usually lies there, and the far part only if that finds nothing.
+  // The remains are exact on the closed segment searched, because the box tests that
+  // pick the cutters are inclusive, so a boundary at the seam is found by the near part.
+  for (const Span& s : *base) {
+    if (s.enter.t >= t_max) break;
+    if (s.exit.t <= t_min) continue;
+    const double lo = std::max(t_min, s.enter.t), hi = std::min(t_max, s.exit.t);
+    // (Rays that start inside the span, shadow rays leaving a surface, search it whole.)
+    const double seam = s.enter.t > t_min && std::isfinite(hi - lo) ? lo + 0.25 * (hi - lo) : hi;
+    for (const auto& [a, b] : {std::pair{lo, seam}, std::pair{seam, hi}}) {
+      if (a >= hi) break;
+      cutters->clear();
+      bvh_.visit(ray, inv_direction, a, b, [&](const Operand& o) { o.spans(ray, a, b, *cutters); });
+      unite_in_place(*cutters);
+      rest->clear();
+      subtract_spans(std::span<const Span>(&s, 1), *cutters, *rest);
+      const double accept_below = b < hi ? std::nextafter(b, hi) : t_max;
+      if (const SpanEnd* e = first_surface_end(*rest, std::max(t_min, a == lo ? t_min : a), accept_below))
+        return hit_at(*e);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Hit> Csg::intersect(const Ray& ray, double t_min, double t_max) const {
+  if (!inverted_) {
+    // A union keeps its inner surfaces: its nearest hit is the nearest hit of any child.
+    if (operation_ == CsgOperation::union_) return nearest_child_hit(ray, t_min, t_max);
+    if (operation_ == CsgOperation::difference) return nearest_difference_hit(ray, t_min, t_max);
+  }
+  ScratchSpans spans;
+  window_spans(ray, t_min, t_max, *spans);
+  if (const SpanEnd* e = first_surface_end(*spans, t_min, t_max)) return hit_at(*e);
+  return std::nullopt;
+}
+
+bool Csg::inside(const Vec3& p) const {
+  bool in = false;
+  switch (operation_) {
+    case CsgOperation::union_:
+    case CsgOperation::merge:
+      in = bvh_.any_containing(p, [&](const Operand& o) { return o.shape->inside(p); });
+      break;
+    case CsgOperation::intersection:
+      in = std::all_of(factors_.begin(), factors_.end(), [&](const auto& f) {
+        return (!f.first.is_finite() || f.first.contains(p)) && f.second.shape->inside(p);
+      });
+      break;
+    case CsgOperation::difference:
+      in = base_.shape->inside(p) && !bvh_.any_containing(p, [&](const Operand& o) { return o.shape->inside(p); });
+      break;
+  }
+  return in != inverted_;
+}
+
+}  // namespace solidray

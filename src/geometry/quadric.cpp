@@ -1,0 +1,95 @@
+#include "geometry/quadric.hpp"
+
+#include <limits>
+
+#include "core/polynomial_roots.hpp"
+
+namespace solidray {
+
+namespace {
+
+Matrix4 matrix_from_coefficients(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j) {
+  Matrix4 q;
+  q.m[0][0] = abc.x;
+  q.m[1][1] = abc.y;
+  q.m[2][2] = abc.z;
+  q.m[0][1] = q.m[1][0] = 0.5 * def.x;  // D xy
+  q.m[0][2] = q.m[2][0] = 0.5 * def.y;  // E xz
+  q.m[1][2] = q.m[2][1] = 0.5 * def.z;  // F yz
+  q.m[0][3] = q.m[3][0] = 0.5 * ghi.x;  // G x
+  q.m[1][3] = q.m[3][1] = 0.5 * ghi.y;  // H y
+  q.m[2][3] = q.m[3][2] = 0.5 * ghi.z;  // I z
+  q.m[3][3] = j;
+  return q;
+}
+
+}  // namespace
+
+Quadric::Quadric(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j, const Transform& world_from_object,
+                 bool inverted)
+    : Quadric(matrix_from_coefficients(abc, def, ghi, j), world_from_object, inverted) {}
+
+Quadric::Quadric(const Matrix4& q, const Transform& world_from_object, bool inverted)
+    : TransformedShape(world_from_object, inverted) {
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) q_[i][k] = 0.5 * (q.m[i][k] + q.m[k][i]);
+}
+
+double Quadric::object_value(const Vec3& p) const {
+  double f = q_[3][3];
+  for (int i = 0; i < 3; ++i) {
+    f += 2 * q_[i][3] * p[i];
+    for (int k = 0; k < 3; ++k) f += q_[i][k] * p[i] * p[k];
+  }
+  return f;
+}
+
+int Quadric::intervals(const Ray& r, double lo[2], double hi[2]) const {
+  // Start from the ray's closest approach to the object-space origin: a far-away origin
+  // would make pᵀQp large and cancel against the other terms.
+  const double vv = dot(r.direction, r.direction);
+  if (vv == 0) return 0;
+  const double shift = -dot(r.origin, r.direction) / vv;
+  const Vec3 p = r.origin + shift * r.direction;
+  const Vec3& v = r.direction;
+  // Qp for the homogeneous point (p, 1) and Qv for the direction (v, 0).
+  double qp[4], qv[3];
+  for (int i = 0; i < 4; ++i) qp[i] = q_[i][0] * p.x + q_[i][1] * p.y + q_[i][2] * p.z + q_[i][3];
+  for (int i = 0; i < 3; ++i) qv[i] = q_[i][0] * v.x + q_[i][1] * v.y + q_[i][2] * v.z;
+  const double a = v.x * qv[0] + v.y * qv[1] + v.z * qv[2];
+  const double half_b = v.x * qp[0] + v.y * qp[1] + v.z * qp[2];
+  const double c = p.x * qp[0] + p.y * qp[1] + p.z * qp[2] + qp[3];
+  const int n = quadratic_nonpositive_intervals(a, 2 * half_b, c, lo, hi);
+  for (int i = 0; i < n; ++i) {
+    lo[i] += shift;  // ±∞ stays ±∞
+    hi[i] += shift;
+  }
+  return n;
+}
+
+std::optional<Hit> Quadric::intersect(const Ray& ray, double t_min, double t_max) const {
+  double lo[2], hi[2];
+  const int n = intervals(object_ray(ray), lo, hi);
+  // The interval ends in ascending order; infinite ends are not surfaces.
+  for (int i = 0; i < n; ++i)
+    for (double t : {lo[i], hi[i]})
+      if (t > t_min && t < t_max && t != std::numeric_limits<double>::infinity()) return Hit{t, this, 0};
+  return std::nullopt;
+}
+
+void Quadric::object_spans(const Ray& r, SpanList& out) const {
+  double lo[2], hi[2];
+  const int n = intervals(r, lo, hi);
+  for (int i = 0; i < n; ++i) out.push_back({{lo[i], this, 0}, {hi[i], this, 0}});
+}
+
+Vec3 Quadric::object_normal(const Vec3& p, std::int32_t) const {
+  // ½∇f = the first three rows of Q·(p, 1).
+  Vec3 g;
+  for (int i = 0; i < 3; ++i) g[i] = q_[i][0] * p.x + q_[i][1] * p.y + q_[i][2] * p.z + q_[i][3];
+  return g;
+}
+
+bool Quadric::object_inside(const Vec3& p) const { return object_value(p) <= 0; }
+
+}  // namespace solidray

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "geometry/shape.hpp"
+
+namespace solidray {
+
+// quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }: the solid where
+//   f(x,y,z) = A x² + B y² + C z² + D xy + E xz + F yz + G x + H y + I z + J ≤ 0
+// (POV-Ray's order of the mixed terms: xy, xz, yz), in object space, placed by
+// world_from_object (the object's transforms). Equivalently f = xᵀQx with x = (x,y,z,1) and
+// Q the symmetric 4×4 matrix of the ray-casting notes; the second constructor takes Q.
+//
+// Along a ray p + t·v, f = (vᵀQv)t² + 2(vᵀQp)t + pᵀQp; the solid's spans are where this
+// quadratic is ≤ 0: between the roots, outside them, everything or nothing, decided by
+// the sign of vᵀQv (quadratic_nonpositive_intervals). A quadric may be unbounded, so
+// bounds() are infinite. The normal is the gradient 2Qx.
+class Quadric final : public TransformedShape {
+ public:
+  Quadric(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j, const Transform& world_from_object = {},
+          bool inverted = false);
+  // f = xᵀQx; only the symmetric part (Q + Qᵀ)/2 matters, so any Q with that part works.
+  explicit Quadric(const Matrix4& q, const Transform& world_from_object = {}, bool inverted = false);
+
+  Bounds3 bounds() const override { return Bounds3::infinite(); }
+  std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
+
+  // f at an object-space point.
+  double object_value(const Vec3& p) const;
+
+ protected:
+  Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
+  bool object_inside(const Vec3& p) const override;
+  void object_spans(const Ray& object_ray, SpanList& out) const override;
+
+ private:
+  // The intervals where f ≤ 0 along an object-space ray (see quadratic_nonpositive_intervals).
+  int intervals(const Ray& r, double lo[2], double hi[2]) const;
+
+  double q_[4][4];  // symmetric
+};
+
+}  // namespace solidray

@@ -1,0 +1,125 @@
+#include "geometry/torus.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/polynomial_roots.hpp"
+
+namespace solidray {
+
+Torus::Torus(double major_radius, double minor_radius, bool sturm, const Transform& world_from_object, bool inverted)
+    : TransformedShape(world_from_object, inverted), major_(major_radius), minor_(minor_radius), sturm_(sturm) {
+  if (!(major_radius > 0) || !(minor_radius > 0)) throw InputError("torus: both radii must be positive");
+}
+
+Bounds3 Torus::bounds() const {
+  if (inverted()) return Bounds3::infinite();
+  const double outer = major_ + minor_;
+  return world_from_object().bounds(Bounds3{Vec3(-outer, -minor_, -outer), Vec3(outer, minor_, outer)});
+}
+
+int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
+  const double len2 = dot(r.direction, r.direction);
+  if (len2 == 0) return 0;
+  const double inv_len = 1 / std::sqrt(len2);
+  const Vec3 u = r.direction * inv_len;
+  // s measures unit length along the ray from its closest approach p to the centre.
+  const double s0 = -dot(r.origin, u);
+  const Vec3 p = r.origin + s0 * u;
+  const double pp = dot(p, p);
+  const double outer = major_ + minor_;
+  if (pp >= outer * outer) return 0;  // misses (or touches) the bounding sphere
+  const double half_chord = std::sqrt(outer * outer - pp);
+  double s_lo = -half_chord, s_hi = half_chord;
+  // And the slab |y| ≤ r that holds the tube.
+  if (u.y != 0) {
+    double a = (-minor_ - p.y) / u.y, b = (minor_ - p.y) / u.y;
+    if (a > b) std::swap(a, b);
+    s_lo = std::max(s_lo, a);
+    s_hi = std::min(s_hi, b);
+    if (!(s_lo < s_hi)) return 0;
+  } else if (std::abs(p.y) >= minor_) {
+    return 0;
+  }
+
+  // With |p + s·u|² = s² + 2m·s + pp (m = p·u, zero up to rounding) and k = pp + R² − r²:
+  //   (s² + 2m·s + k)² − 4R²((p_x + s·u_x)² + (p_z + s·u_z)²) = 0.
+  const double R2 = major_ * major_;
+  const double m = dot(p, u);
+  const double k = pp + R2 - minor_ * minor_;
+  const double c[5] = {1, 4 * m, 4 * m * m + 2 * k - 4 * R2 * (u.x * u.x + u.z * u.z),
+                       4 * m * k - 8 * R2 * (p.x * u.x + p.z * u.z), k * k - 4 * R2 * (p.x * p.x + p.z * p.z)};
+  double s[4];
+  int n;
+  if (sturm_) {
+    // A little margin: a root on the bound itself must not fall outside by rounding.
+    const double margin = 1e-9 * outer;
+    n = solve_polynomial_sturm(c, 4, s_lo - margin, s_hi + margin, s);
+  } else {
+    n = solve_quartic(c, s);
+  }
+  if (n < 2) return 0;
+
+  // Keep the gaps between consecutive roots whose midpoint is inside the tube, merging
+  // neighbours (an inner surface of a self-intersecting torus separates two inside gaps).
+  const double r2 = minor_ * minor_;
+  auto inside_at = [&](double t) {
+    const Vec3 q = p + t * u;
+    const double radial = std::sqrt(q.x * q.x + q.z * q.z) - major_;
+    return radial * radial + q.y * q.y <= r2;
+  };
+  int count = 0;
+  bool open = false;
+  for (int i = 0; i + 1 < n; ++i) {
+    const bool inside = s[i] < s[i + 1] && inside_at(0.5 * (s[i] + s[i + 1]));
+    if (inside && !open) {
+      enter[count] = s[i];
+      open = true;
+    } else if (!inside && open) {
+      exit[count++] = s[i];
+      open = false;
+    }
+  }
+  if (open) exit[count++] = s[n - 1];
+  for (int i = 0; i < count; ++i) {
+    enter[i] = (s0 + enter[i]) * inv_len;
+    exit[i] = (s0 + exit[i]) * inv_len;
+  }
+  return count;
+}
+
+std::optional<Hit> Torus::intersect(const Ray& ray, double t_min, double t_max) const {
+  double enter[2], exit[2];
+  const int n = solid_spans(object_ray(ray), enter, exit);
+  for (int i = 0; i < n; ++i) {
+    if (enter[i] > t_min && enter[i] < t_max) return Hit{enter[i], this, 0};
+    if (exit[i] > t_min && exit[i] < t_max) return Hit{exit[i], this, 0};
+  }
+  return std::nullopt;
+}
+
+void Torus::object_spans(const Ray& r, SpanList& out) const {
+  double enter[2], exit[2];
+  const int n = solid_spans(r, enter, exit);
+  for (int i = 0; i < n; ++i) out.push_back({{enter[i], this, 0}, {exit[i], this, 0}});
+}
+
+Vec3 Torus::object_normal(const Vec3& p, std::int32_t) const {
+  // From the nearest point of the tube's centre circle to p: the gradient's direction on
+  // the surface, without the quartic's large cancelling terms.
+  const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+  if (rho == 0) {  // on the axis (only on the surface when R < r): the quartic's gradient
+    const double g = dot(p, p) + major_ * major_ - minor_ * minor_;
+    return {0, p.y * g, 0};
+  }
+  const double f = 1 - major_ / rho;
+  return {p.x * f, p.y, p.z * f};
+}
+
+bool Torus::object_inside(const Vec3& p) const {
+  const double radial = std::sqrt(p.x * p.x + p.z * p.z) - major_;
+  return radial * radial + p.y * p.y <= minor_ * minor_;
+}
+
+}  // namespace solidray

@@ -14,6 +14,9 @@ endfunction()
 
 # The core renderer's acceptance test: the same picture as POV-Ray 3.7 (PSNR ≥ 35 dB).
 image_test(lights_and_highlights 320 240 35 0.01)
+# Every primitive and CSG with cut textures, and the demo's golf ball (sphere − 332 dimples).
+image_test(primitives_and_csg 320 240 35 0.01)
+image_test(golf_ball 320 240 35 0.01)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

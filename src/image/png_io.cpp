@@ -78,6 +78,11 @@ bool write_png_stream(png_structp png, png_infop info, const Image& image, png_b
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), image.bits, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
+  // longer: one cheap row filter and a fast zlib level cost ~10% in size against libpng's
+  // defaults (all five filters tried per row, level 6) at a fraction of the time.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, 2);
   static char software_key[] = "Software";
   static char software_text[] = "solidray";
   png_text text{};

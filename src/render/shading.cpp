@@ -30,7 +30,7 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
   const Finish& finish = texture.finish;
   const Vec3 p = ray.at(hit.t);
   const Vec3 d = normalize(ray.direction);
-  Vec3 n = shape.normal(ray, hit);
+  Vec3 n = surface_normal(ray, hit);
   if (dot(n, d) > 0) n = -n;  // shade the side the ray sees
 
   const ColorFT pigment = texture.pigment.at(p);

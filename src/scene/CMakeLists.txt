@@ -15,7 +15,8 @@ add_library(solidray_scene
   parser_input.cpp
   parser_keywords.cpp
   parser_materials.cpp
-  parser_scene.cpp)
+  parser_scene.cpp
+  parser_shapes.cpp)
 target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core)
 target_compile_definitions(solidray_scene PRIVATE
   SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")

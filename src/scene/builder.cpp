@@ -1,8 +1,18 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include <fmt/format.h>
+
+#include "geometry/box.hpp"
+#include "geometry/clipped.hpp"
+#include "geometry/cone.hpp"
+#include "geometry/csg.hpp"
+#include "geometry/cylinder.hpp"
+#include "geometry/disc.hpp"
 #include "geometry/plane.hpp"
+#include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
+#include "geometry/torus.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -22,20 +32,115 @@ struct Overloaded : F... {
   using F::operator()...;
 };
 
-std::unique_ptr<Shape> build_shape(const ObjectDesc& object) {
-  return std::visit(
-      Overloaded{
-          [&](const SphereDesc& s) -> std::unique_ptr<Shape> {
-            if (!(s.radius > 0)) throw InputError(object.loc, "sphere radius must be positive");
-            return std::make_unique<Sphere>(s.centre, s.radius, object.world_from_object, object.inverse);
-          },
-          [&](const PlaneDesc& p) -> std::unique_ptr<Shape> {
-            if (length_squared(p.normal) == 0) throw InputError(object.loc, "plane normal must not be zero");
-            return std::make_unique<Plane>(p.normal, p.distance, object.world_from_object, object.inverse);
-          },
-      },
-      object.primitive);
-}
+// Builds the shapes of a scene description, depth first. Each object's transform and
+// texture are relative to its parent; `parent_world` maps the parent's space to the world.
+// A child without a texture takes its nearest textured ancestor's, already in world space.
+class ShapeBuilder {
+ public:
+  explicit ShapeBuilder(Scene& scene) : scene_(scene) {}
+
+  std::unique_ptr<Shape> build(const ObjectDesc& object, const Transform& parent_world,
+                               const std::optional<Texture>& inherited, bool no_shadow) {
+    const Transform world = object.world_from_object.then(parent_world);
+    std::optional<Texture> texture = inherited;
+    if (object.texture) {
+      texture = *object.texture;
+      texture->pigment.world_from_pattern = texture->pigment.world_from_pattern.then(parent_world);
+    }
+    no_shadow = no_shadow || object.no_shadow;
+    std::unique_ptr<Shape> shape;
+    try {
+      shape = build_primitive(object, world, texture, no_shadow);
+    } catch (const InputError& e) {
+      if (e.loc().valid()) throw;
+      throw InputError(object.loc, e.what());  // a shape's own check: report it at the object
+    }
+    if (!object.clipped_by.empty()) {
+      std::vector<std::unique_ptr<Shape>> clips;
+      for (const ObjectDesc& clip : object.clipped_by) clips.push_back(build(clip, world, texture, no_shadow));
+      shape = std::make_unique<Clipped>(std::move(shape), std::move(clips));
+    }
+    shape->attributes.casts_shadow = !no_shadow;
+    return shape;
+  }
+
+ private:
+  std::unique_ptr<Shape> build_primitive(const ObjectDesc& object, const Transform& world,
+                                         const std::optional<Texture>& texture, bool no_shadow) {
+    const bool inv = object.inverse;
+    auto primitive = [&](std::unique_ptr<Shape> shape) {
+      // The primitive carries the material: a hit reports the primitive, even inside CSG.
+      shape->attributes.material = material(texture);
+      return shape;
+    };
+    auto positive = [&](double v, const char* what) {
+      if (!(v > 0)) throw InputError(object.loc, fmt::format("{} must be positive", what));
+    };
+    return std::visit(
+        Overloaded{
+            [&](const SphereDesc& s) {
+              positive(s.radius, "sphere radius");
+              return primitive(std::make_unique<Sphere>(s.centre, s.radius, world, inv));
+            },
+            [&](const PlaneDesc& p) {
+              if (length_squared(p.normal) == 0) throw InputError(object.loc, "plane normal must not be zero");
+              return primitive(std::make_unique<Plane>(p.normal, p.distance, world, inv));
+            },
+            [&](const BoxDesc& b) { return primitive(std::make_unique<Box>(b.corner1, b.corner2, world, inv)); },
+            [&](const CylinderDesc& c) {
+              positive(c.radius, "cylinder radius");
+              if (c.base == c.cap) throw InputError(object.loc, "cylinder base and cap points are the same");
+              return primitive(std::make_unique<Cylinder>(c.base, c.cap, c.radius, c.open, world, inv));
+            },
+            [&](const ConeDesc& c) {
+              if (c.base == c.cap) throw InputError(object.loc, "cone base and cap points are the same");
+              if (c.base_radius < 0 || c.cap_radius < 0 || (c.base_radius == 0 && c.cap_radius == 0))
+                throw InputError(object.loc, "cone radii must not be negative, nor both zero");
+              return primitive(std::make_unique<Cone>(c.base, c.base_radius, c.cap, c.cap_radius, c.open, world, inv));
+            },
+            [&](const DiscDesc& d) {
+              positive(d.radius, "disc radius");
+              if (length_squared(d.normal) == 0) throw InputError(object.loc, "disc normal must not be zero");
+              return primitive(std::make_unique<Disc>(d.centre, d.normal, d.radius, d.hole_radius, world, inv));
+            },
+            [&](const QuadricDesc& q) {
+              Matrix4 m;
+              for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) m.m[r][c] = q.q[4 * r + c];
+              return primitive(std::make_unique<Quadric>(m, world, inv));
+            },
+            [&](const TorusDesc& t) {
+              positive(t.major, "torus major radius");
+              positive(t.minor, "torus minor radius");
+              return primitive(std::make_unique<Torus>(t.major, t.minor, t.sturm, world, inv));
+            },
+            [&](const CsgDesc& c) -> std::unique_ptr<Shape> {
+              if (c.children.empty()) throw InputError(object.loc, "a CSG object needs at least one object inside");
+              std::vector<std::unique_ptr<Shape>> children;
+              for (const ObjectDesc& child : c.children) children.push_back(build(child, world, texture, no_shadow));
+              return std::make_unique<Csg>(csg_operation(c.kind), std::move(children), inv);
+            },
+        },
+        object.primitive);
+  }
+
+  static CsgOperation csg_operation(CsgDesc::Kind kind) {
+    switch (kind) {
+      case CsgDesc::Kind::union_: return CsgOperation::union_;
+      case CsgDesc::Kind::merge: return CsgOperation::merge;
+      case CsgDesc::Kind::intersection: return CsgOperation::intersection;
+      case CsgDesc::Kind::difference: return CsgOperation::difference;
+    }
+    return CsgOperation::union_;
+  }
+
+  std::uint32_t material(const std::optional<Texture>& texture) {
+    scene_.materials.push_back(texture.value_or(Texture{}));
+    return static_cast<std::uint32_t>(scene_.materials.size() - 1);
+  }
+
+  Scene& scene_;
+};
 
 OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::string>& warnings) {
   // POV-Ray 3.7: assumed_gamma G means a film value v stands for v^G, written sRGB-encoded.
@@ -63,12 +168,9 @@ Scene build_scene(const SceneDescription& desc) {
 
   for (const LightDesc& l : desc.lights) scene.lights.push_back({l.position, l.color, l.shadowless});
 
-  const Texture default_texture;
+  ShapeBuilder builder(scene);
   for (const ObjectDesc& object : desc.objects) {
-    auto shape = build_shape(object);
-    shape->attributes.material = static_cast<std::uint32_t>(scene.materials.size());
-    shape->attributes.casts_shadow = !object.no_shadow;
-    scene.materials.push_back(object.texture.value_or(default_texture));
+    auto shape = builder.build(object, Transform{}, std::nullopt, false);
     (shape->bounds().is_finite() ? scene.finite_objects : scene.infinite_objects) += 1;
     scene.shapes.push_back(std::move(shape));
   }

@@ -55,7 +55,7 @@ Value Parser::parse_rvalue() {
   const TokenRef t = peek();
   if (t->kind == TokenKind::identifier) {
     const std::string& w = t->text;
-    if (w == "sphere" || w == "plane" || w == "object" || w == "light_source") {
+    if (is_object_keyword(w)) {
       next();
       auto object = parse_object(t);
       if (!object) return UnsupportedValue{w};

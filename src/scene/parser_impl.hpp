@@ -43,6 +43,12 @@ struct CallContext {
 };
 
 // A position with the context it was read in, for diagnostics.
+// Object keywords: those solidray builds (shapes and CSG), and those it skips with a warning.
+bool is_shape_keyword(std::string_view w);
+bool is_csg_keyword(std::string_view w);
+bool is_object_keyword(std::string_view w);  // a shape, `object` or `light_source`
+bool is_unsupported_object(std::string_view w);
+
 struct Where {
   SourceLoc loc;
   std::shared_ptr<const CallContext> context;
@@ -184,6 +190,10 @@ class Parser {
   // an unsupported feature (already warned about).
   std::optional<SceneObject> parse_object(TokenRef keyword);
   void parse_object_modifiers(ObjectDesc& object);
+  void parse_shape_parameters(TokenRef keyword, ObjectDesc& object);
+  std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent);
+  // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
+  void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
   void parse_light_modifiers(LightDesc& light);
   void add_to_scene(SceneObject object);
 

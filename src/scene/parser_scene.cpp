@@ -14,33 +14,28 @@ namespace solidray {
 
 namespace {
 
+}  // namespace
+
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
-  static const std::set<std::string, std::less<>> words = {"bicubic_patch", "blob",         "box",
-                                                           "cone",          "cubic",        "cylinder",
-                                                           "difference",    "disc",         "height_field",
-                                                           "intersection",  "isosurface",   "julia_fractal",
-                                                           "lathe",         "lemon",        "light_group",
-                                                           "merge",         "mesh",         "mesh2",
-                                                           "ovus",          "parametric",   "poly",
-                                                           "polygon",       "polynomial",   "prism",
-                                                           "quadric",       "quartic",      "smooth_triangle",
-                                                           "sor",           "sphere_sweep", "superellipsoid",
-                                                           "text",          "torus",        "triangle",
-                                                           "union"};
+  static const std::set<std::string, std::less<>> words = {
+      "bicubic_patch", "blob",       "cubic",        "height_field", "isosurface", "julia_fractal",
+      "lathe",         "lemon",      "light_group",  "mesh",         "mesh2",      "ovus",
+      "parametric",    "poly",       "polygon",      "polynomial",   "prism",      "quartic",
+      "smooth_triangle", "sor",      "sphere_sweep", "superellipsoid", "text",     "triangle"};
   return words.contains(w);
 }
+
+namespace {
 
 // Scene-level statements other than objects that are not supported yet.
 bool is_unsupported_statement(std::string_view w) {
   return w == "fog" || w == "rainbow" || w == "sky_sphere" || w == "media";
 }
 
-bool is_object_keyword(std::string_view w) {
-  return w == "sphere" || w == "plane" || w == "object" || w == "light_source";
-}
-
 }  // namespace
+
+bool is_object_keyword(std::string_view w) { return is_shape_keyword(w) || w == "object" || w == "light_source"; }
 
 void Parser::parse_statement() {
   const TokenRef t = next();
@@ -171,23 +166,10 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     accept(",");
     light.color = parse_color("the light colour").rgb;
     object = light;
-  } else if (w == "sphere") {
+  } else if (is_shape_keyword(w)) {
     ObjectDesc o;
     o.loc = keyword.loc();
-    SphereDesc s;
-    s.centre = parse_vector("the sphere centre");
-    accept(",");
-    s.radius = parse_float("the sphere radius");
-    o.primitive = s;
-    object = std::move(o);
-  } else if (w == "plane") {
-    ObjectDesc o;
-    o.loc = keyword.loc();
-    PlaneDesc p;
-    p.normal = parse_vector("the plane normal");
-    accept(",");
-    p.distance = parse_float("the plane distance");
-    o.primitive = p;
+    parse_shape_parameters(keyword, o);
     object = std::move(o);
   } else {
     // object { Ident | object-statement  modifiers }
@@ -249,6 +231,26 @@ void Parser::parse_object_modifiers(ObjectDesc& object) {
       object.no_shadow = true;
     } else if (w == "inverse") {
       object.inverse = !object.inverse;
+    } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);
+               csg && (is_object_keyword(w) || is_unsupported_object(w))) {
+      if (auto child = parse_child_object(t, object)) csg->children.push_back(std::move(*child));
+    } else if (w == "clipped_by") {
+      parse_object_list(t, object, &object.clipped_by);
+    } else if (w == "bounded_by") {
+      parse_object_list(t, object, nullptr);  // only a hint: solidray bounds every object itself
+    } else if (w == "open") {
+      if (auto* c = std::get_if<CylinderDesc>(&object.primitive))
+        c->open = true;
+      else if (auto* k = std::get_if<ConeDesc>(&object.primitive))
+        k->open = true;
+      else
+        warn(t.where(), "'open' has no effect on this object; ignored");
+    } else if (w == "sturm") {
+      if (auto* torus = std::get_if<TorusDesc>(&object.primitive)) torus->sturm = true;
+      if (peek()->kind == TokenKind::number) parse_float("sturm");  // sturm on|off
+    } else if (w == "hollow") {
+      // Matters only for media and fog inside the object, which solidray does not have yet.
+      if (starts_expression(peek())) parse_float("hollow");
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
                w == "global_settings") {
       error_expected("'}'", t);

@@ -523,10 +523,10 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    box { <0, 0, 0>, <1, 1, 1> pigment { rgb 1 } }
-    box { <0, 0, 0>, <2, 2, 2> }
-    union { sphere { 0, 1 } sphere { x, 1 } }
-    #declare B = cylinder { 0, y, 1 }
+    blob { threshold 0.5 sphere { 0, 1, 1 } pigment { rgb 1 } }
+    blob { threshold 0.5 sphere { 0, 2, 1 } }
+    mesh { triangle { 0, x, y } }
+    #declare B = sor { 2, <0, 0>, <1, 1> }
     object { B }
     sphere { 0, 1
       normal { bumps 0.5 scale 0.1 }
@@ -538,14 +538,84 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'box'",        "'union'",    "'cylinder'", "'normal'", "'interior'",
-                                       "'reflection'", "'metallic'", "'bozo'",     "'hollow'", "'fog'"};
+  std::vector<std::string> expected = {"'blob'",       "'mesh'",     "'sor'",  "'normal'", "'interior'",
+                                       "'reflection'", "'metallic'", "'bozo'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'box' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'blob' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
+}
+
+TEST(ParserScene, PrimitiveParameters) {
+  const auto scene = parse(R"(
+    box { <1, 2, 3>, <-1, -2, -3> }
+    cylinder { <0, 0, 0>, <0, 2, 0>, 0.5 open }
+    cone { 0, 1, <0, 3, 0>, 0.25 }
+    disc { <0, 1, 0>, y, 2, 0.5 }
+    torus { 2, 0.5 sturm }
+    quadric { <1, 2, 3>, <4, 5, 6>, <7, 8, 9>, 10 }
+    quadric { matrix <1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, -1> })");
+  ASSERT_EQ(scene.objects.size(), 7u);
+  const auto& box = std::get<BoxDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(box.corner2, Vec3(-1, -2, -3));
+  const auto& cyl = std::get<CylinderDesc>(scene.objects[1].primitive);
+  EXPECT_EQ(cyl.cap, Vec3(0, 2, 0));
+  EXPECT_EQ(cyl.radius, 0.5);
+  EXPECT_TRUE(cyl.open);
+  const auto& cone = std::get<ConeDesc>(scene.objects[2].primitive);
+  EXPECT_EQ(cone.base_radius, 1);
+  EXPECT_EQ(cone.cap_radius, 0.25);
+  EXPECT_FALSE(cone.open);
+  const auto& disc = std::get<DiscDesc>(scene.objects[3].primitive);
+  EXPECT_EQ(disc.hole_radius, 0.5);
+  EXPECT_TRUE(std::get<TorusDesc>(scene.objects[4].primitive).sturm);
+  // A x² + … + D xy + E xz + F yz + G x + H y + I z + J: the mixed and linear terms are split
+  // across the symmetric matrix's two halves.
+  const auto& q = std::get<QuadricDesc>(scene.objects[5].primitive).q;
+  EXPECT_EQ(q[0], 1);
+  EXPECT_EQ(q[5], 2);
+  EXPECT_EQ(q[10], 3);
+  EXPECT_EQ(q[1], 2);   // D / 2 at (0, 1)
+  EXPECT_EQ(q[4], 2);   // and (1, 0)
+  EXPECT_EQ(q[2], 2.5); // E / 2
+  EXPECT_EQ(q[6], 3);   // F / 2
+  EXPECT_EQ(q[3], 3.5); // G / 2
+  EXPECT_EQ(q[7], 4);   // H / 2
+  EXPECT_EQ(q[11], 4.5);
+  EXPECT_EQ(q[15], 10);
+  EXPECT_EQ(std::get<QuadricDesc>(scene.objects[6].primitive).q[15], -1);
+}
+
+TEST(ParserScene, CsgChildrenAndClipping) {
+  const auto scene = parse(R"(
+    difference {
+      box { -1, 1 pigment { rgb <1, 0, 0> } }
+      sphere { 0, 1.2 }
+      pigment { rgb 1 }
+      translate x
+    }
+    sphere { 0, 1 clipped_by { plane { y, 0 } } bounded_by { box { -1, 1 } } })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& csg = std::get<CsgDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(csg.kind, CsgDesc::Kind::difference);
+  ASSERT_EQ(csg.children.size(), 2u);
+  EXPECT_TRUE(csg.children[0].texture);
+  EXPECT_FALSE(csg.children[1].texture);  // inherits the difference's at build time
+  // Children are relative to the CSG: the translate is the CSG's, not theirs.
+  EXPECT_TRUE(csg.children[0].world_from_object.is_identity());
+  EXPECT_EQ(scene.objects[0].world_from_object.point({0, 0, 0}), Vec3(1, 0, 0));
+  EXPECT_EQ(scene.objects[1].clipped_by.size(), 1u);  // bounded_by is dropped
+}
+
+TEST(ParserScene, TransformBeforeAChildDoesNotMoveIt) {
+  // As in POV-Ray, a transform applies to what is attached so far: the clip written after
+  // `translate` is not moved by it.
+  const auto scene = parse("sphere { 0, 1 translate <5, 0, 0> clipped_by { plane { x, 5 } } }");
+  const ObjectDesc& clip = scene.objects[0].clipped_by.at(0);
+  const Transform world = clip.world_from_object.then(scene.objects[0].world_from_object);
+  EXPECT_NEAR(world.point({0, 0, 0}).x, 0, 1e-12);
 }
 
 // ---- errors ----------------------------------------------------------------------------

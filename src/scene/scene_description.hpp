@@ -3,6 +3,7 @@
 // The scene description: plain data produced by the parser/evaluator and consumed by the
 // builder. Nothing here knows about Embree or rendering; a test can construct one by hand.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <variant>
@@ -28,8 +29,67 @@ struct PlaneDesc {
   double distance = 0;
 };
 
-using PrimitiveDesc = std::variant<SphereDesc, PlaneDesc>;
+// box { <corner1>, <corner2> }: any two opposite corners.
+struct BoxDesc {
+  Vec3 corner1{-1, -1, -1};
+  Vec3 corner2{1, 1, 1};
+};
 
+// cylinder { <base>, <cap>, radius [open] }
+struct CylinderDesc {
+  Vec3 base{0, 0, 0};
+  Vec3 cap{0, 1, 0};
+  double radius = 1;
+  bool open = false;
+};
+
+// cone { <base>, base_radius, <cap>, cap_radius [open] }
+struct ConeDesc {
+  Vec3 base{0, 0, 0};
+  double base_radius = 1;
+  Vec3 cap{0, 1, 0};
+  double cap_radius = 0;
+  bool open = false;
+};
+
+// disc { <centre>, <normal>, radius [, hole_radius] }: a flat surface, not a solid.
+struct DiscDesc {
+  Vec3 centre{0, 0, 0};
+  Vec3 normal{0, 1, 0};
+  double radius = 1;
+  double hole_radius = 0;
+};
+
+// A general quadric xᵀQx = 0 with x = (x, y, z, 1) and Q symmetric (row-major 4×4); the
+// solid is xᵀQx ≤ 0. POV-Ray's quadric { <A,B,C>, <D,E,F>, <G,H,I>, J } and solidray's
+// extension quadric { matrix <16 numbers> } both become this form.
+struct QuadricDesc {
+  std::array<double, 16> q{};
+};
+
+// torus { major, minor [sturm] }: in the x-z plane around the y axis.
+struct TorusDesc {
+  double major = 1;
+  double minor = 0.25;
+  bool sturm = false;
+};
+
+struct ObjectDesc;
+
+// union / merge / intersection / difference { children }. The children's transforms and
+// textures are relative to the CSG object's own space.
+struct CsgDesc {
+  enum class Kind { union_, merge, intersection, difference };
+  Kind kind = Kind::union_;
+  std::vector<ObjectDesc> children;
+};
+
+using PrimitiveDesc =
+    std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc, CsgDesc>;
+
+// An object as written. Its transform and texture are relative to its parent's space (the
+// world for a top-level object). The texture already includes the transforms written after
+// it in the object; a child without a texture inherits its nearest textured ancestor's.
 struct ObjectDesc {
   PrimitiveDesc primitive;
   Transform world_from_object;
@@ -38,6 +98,8 @@ struct ObjectDesc {
   std::optional<Texture> texture;
   bool no_shadow = false;
   bool inverse = false;
+  // clipped_by { … }: only the parts of this object's surface inside all of these remain.
+  std::vector<ObjectDesc> clipped_by;
   SourceLoc loc;
 };
 

@@ -17,6 +17,8 @@ image_test(lights_and_highlights 320 240 35 0.01)
 # Every primitive and CSG with cut textures, and the demo's golf ball (sphere − 332 dimples).
 image_test(primitives_and_csg 320 240 35 0.01)
 image_test(golf_ball 320 240 35 0.01)
+# union, merge, intersection, difference, inverse, clipped_by, nested (issue: PSNR ≥ 30 dB).
+image_test(csg_operations 320 240 30 0.01)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -7,8 +7,10 @@
 #include <random>
 
 #include "core/span_algebra.hpp"
+#include "geometry/box.hpp"
 #include "geometry/cylinder.hpp"
 #include "geometry/plane.hpp"
+#include "geometry/quadric.hpp"
 #include "geometry/shape_properties.hpp"
 #include "geometry/sphere.hpp"
 
@@ -110,6 +112,25 @@ TEST(CsgVolume, SphereMinusSphere) {
 TEST(CsgVolume, Lens) {
   Csg lens(CsgOperation::intersection, children(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
   expect_volume(lens, lens_volume(0.8, 0.7, 0.7));
+}
+
+TEST(CsgVolume, InfiniteCylinderCutByTwoPlanes) {
+  // The notes' finite cylinder: the quadric x² + z² − r² ≤ 0 between the planes y = −0.4 and
+  // y = 0.7, so the volume is πr²h.
+  const double r = 0.6;
+  Csg cylinder(CsgOperation::intersection,
+               children(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -r * r),
+                        std::make_unique<Plane>(Vec3(0, 1, 0), 0.7), std::make_unique<Plane>(Vec3(0, -1, 0), 0.4)));
+  expect_volume(cylinder, pi * r * r * 1.1);
+}
+
+TEST(CsgVolume, CylinderPrimitiveMinusBox) {
+  // A capped cylinder (radius 0.8, height 1.6) with a box cut out of its top half:
+  // the box spans x ∈ [0, 2], so it removes the half of the top 0.6 with x > 0.
+  Csg notched(CsgOperation::difference,
+              children(std::make_unique<Cylinder>(Vec3(0, -0.8, 0), Vec3(0, 0.8, 0), 0.8),
+                       std::make_unique<Box>(Vec3(0, 0.2, -2), Vec3(2, 2, 2))));
+  expect_volume(notched, pi * 0.64 * 1.6 - 0.5 * pi * 0.64 * 0.6);
 }
 
 TEST(CsgVolume, MergeAndUnionHaveTheSameSolid) {

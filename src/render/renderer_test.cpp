@@ -88,3 +88,51 @@ TEST(Renderer, CountsEveryCameraRayAndReportsProgress) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+TEST(Renderer, CoincidentFacesOfADifferenceShowNoSpeckles) {
+  // A box with a slot cut by a box that shares its top and bottom faces. Whether the shared
+  // faces are kept or removed, every pixel over the slot must give the same answer.
+  SceneDescription d;
+  ObjectDesc solid{BoxDesc{{-1, 0, -1}, {1, 1, 1}}};
+  ObjectDesc cutter{BoxDesc{{-0.5, 0, -2}, {0.5, 1, 2}}};
+  ObjectDesc slotted;
+  slotted.texture = Texture{};
+  slotted.texture->pigment.colors = {ColorFT{Color(0.8, 0.7, 0.6)}};
+  slotted.primitive = CsgDesc{CsgDesc::Kind::difference, {solid, cutter}};
+  d.objects.push_back(slotted);
+  ObjectDesc floor{PlaneDesc{{0, 1, 0}, -0.5}};
+  floor.texture = Texture{};
+  floor.texture->pigment.colors = {ColorFT{Color(0.2, 0.3, 0.9)}};
+  d.objects.push_back(floor);
+  // The light sits on the line of sight, so whatever is seen through the slot is lit: any
+  // difference between pixels would be noise from the coincident faces.
+  d.lights.push_back({{0.01, 6, 0.02}, Color(1), false});
+  d.assumed_gamma = 1.0;
+  Scene scene = build_scene(d);
+  // Straight down on the slot, rotated a little so the slot's edges are not pixel-aligned.
+  scene.camera = Camera::from_fields_of_view({0.01, 4, 0.02}, {0, -1, 0}, normalize(Vec3(0.1, 0, 1)), 40, 40);
+  const RenderOptions options{200, 200};
+  const Film film = render(scene, options).film;
+  // The floor is blue, the box warm: each pixel over the slot shows one or the other.
+  auto shows_floor = [](const Color& c) { return c.b > c.r; };
+  std::optional<bool> first;
+  int pixels = 0;
+  for (int y = 0; y < options.height; ++y)
+    for (int x = 0; x < options.width; ++x) {
+      // Where the pixel's ray crosses the plane y = 1: over the slot, and far enough from its
+      // walls that (removed faces) it reaches the floor without meeting a wall.
+      const Ray r = scene.camera.ray_through(x + 0.5, y + 0.5, options.width, options.height);
+      const Vec3 p = r.at((1 - r.origin.y) / r.direction.y);
+      if (std::abs(p.x) > 0.25 || std::abs(p.z) > 0.5) continue;
+      ++pixels;
+      if (!first) first = shows_floor(film.at(x, y));
+      ASSERT_EQ(shows_floor(film.at(x, y)), *first) << "pixel " << x << "," << y;
+    }
+  EXPECT_GT(pixels, 1000);
+}
+
+}  // namespace
+}  // namespace solidray

@@ -12,10 +12,6 @@
 
 namespace solidray {
 
-namespace {
-
-}  // namespace
-
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
@@ -27,6 +23,11 @@ bool is_unsupported_object(std::string_view w) {
 }
 
 namespace {
+
+std::size_t children_of(const ObjectDesc& o) {
+  const auto* csg = std::get_if<CsgDesc>(&o.primitive);
+  return csg ? csg->children.size() : 0;
+}
 
 // Scene-level statements other than objects that are not supported yet.
 bool is_unsupported_statement(std::string_view w) {
@@ -198,10 +199,19 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     // The instance is reported where it is written.
     std::visit([&](auto& o) { o.loc = keyword.loc(); }, object);
   }
-  if (auto* light = std::get_if<LightDesc>(&object))
+  if (auto* light = std::get_if<LightDesc>(&object)) {
     parse_light_modifiers(*light);
-  else
-    parse_object_modifiers(std::get<ObjectDesc>(object));
+  } else {
+    ObjectDesc& o = std::get<ObjectDesc>(object);
+    const std::size_t children_before = children_of(o);
+    parse_object_modifiers(o);
+    // A CSG object needs objects to combine (an `object { Ident }` copy may add none).
+    if (const auto* csg = std::get_if<CsgDesc>(&o.primitive); csg && is_csg_keyword(w)) {
+      if (csg->children.empty()) error(keyword.where(), fmt::format("'{}' needs at least one object inside", w));
+      if (csg->children.size() == 1 && children_before == 0)
+        warn(keyword.where(), fmt::format("'{}' of a single object: it is just that object", w));
+    }
+  }
   return object;
 }
 

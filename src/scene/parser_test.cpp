@@ -609,6 +609,15 @@ TEST(ParserScene, CsgChildrenAndClipping) {
   EXPECT_EQ(scene.objects[1].clipped_by.size(), 1u);  // bounded_by is dropped
 }
 
+TEST(ParserScene, CsgNeedsObjects) {
+  const auto one = parse("union { sphere { 0, 1 } }");
+  ASSERT_EQ(one.warnings.size(), 1u);
+  EXPECT_TRUE(contains(one.warnings[0], "test.pov:1:1: warning: 'union' of a single object"));
+  const InputError e = parse_error("sphere { 0, 1 }\ndifference { pigment { rgb 1 } }");
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(std::string(e.what()), "'difference' needs at least one object inside");
+}
+
 TEST(ParserScene, TransformBeforeAChildDoesNotMoveIt) {
   // As in POV-Ray, a transform applies to what is attached so far: the clip written after
   // `translate` is not moved by it.

@@ -1,18 +1,21 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Solve'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Poly|Triangle|Patch|Solve'
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <vector>
 
 #include "core/polynomial_roots.hpp"
+#include "geometry/bicubic_patch.hpp"
 #include "geometry/box.hpp"
 #include "geometry/cone.hpp"
 #include "geometry/cylinder.hpp"
 #include "geometry/disc.hpp"
+#include "geometry/poly.hpp"
 #include "geometry/quadric.hpp"
 #include "geometry/torus.hpp"
+#include "geometry/triangle.hpp"
 
 namespace solidray {
 namespace {
@@ -193,6 +196,108 @@ void BM_SolveQuarticSturm(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SolveQuarticSturm);
+
+// POV-Ray's torus written as a quartic poly (the same surface as BM_Torus*), and a sextic.
+std::vector<double> torus_as_poly(double R, double r) {
+  std::vector<double> c(static_cast<std::size_t>(Poly::term_count(4)), 0.0);
+  const double k = R * R - r * r;
+  auto set = [&](int i, int j, int l, double v) { c[static_cast<std::size_t>(Poly::povray_term_index(4, i, j, l))] = v; };
+  set(4, 0, 0, 1), set(0, 4, 0, 1), set(0, 0, 4, 1), set(2, 2, 0, 2), set(2, 0, 2, 2), set(0, 2, 2, 2);
+  set(2, 0, 0, 2 * k - 4 * R * R), set(0, 2, 0, 2 * k), set(0, 0, 2, 2 * k - 4 * R * R), set(0, 0, 0, k * k);
+  return c;
+}
+std::vector<double> rounded_cube_sextic() {
+  std::vector<double> c(static_cast<std::size_t>(Poly::term_count(6)), 0.0);
+  c[static_cast<std::size_t>(Poly::povray_term_index(6, 6, 0, 0))] = 1;
+  c[static_cast<std::size_t>(Poly::povray_term_index(6, 0, 6, 0))] = 1;
+  c[static_cast<std::size_t>(Poly::povray_term_index(6, 0, 0, 6))] = 1;
+  c[static_cast<std::size_t>(Poly::povray_term_index(6, 0, 0, 0))] = -1;
+  return c;
+}
+
+void BM_PolyQuarticTorusHit(benchmark::State& state) {
+  const Poly p(4, torus_as_poly(1, 0.35), false, kFacing);
+  run(state, p, camera_rays({1, 0, 0}, 0.25));
+}
+BENCHMARK(BM_PolyQuarticTorusHit);
+
+void BM_PolyQuarticTorusMiss(benchmark::State& state) {
+  const Poly p(4, torus_as_poly(1, 0.35), false, kFacing);  // unbounded: every miss solves the quartic
+  run(state, p, camera_rays({2, 2, 0}, 0.3));
+}
+BENCHMARK(BM_PolyQuarticTorusMiss);
+
+void BM_PolyQuarticSturmHit(benchmark::State& state) {
+  const Poly p(4, torus_as_poly(1, 0.35), true, kFacing);
+  run(state, p, camera_rays({1, 0, 0}, 0.25));
+}
+BENCHMARK(BM_PolyQuarticSturmHit);
+
+void BM_PolySexticHit(benchmark::State& state) {
+  const Poly p(6, rounded_cube_sextic(), false, kTilt);
+  run(state, p, camera_rays({0, 0, 0}, 0.6));
+}
+BENCHMARK(BM_PolySexticHit);
+
+void BM_PolySexticMiss(benchmark::State& state) {
+  const Poly p(6, rounded_cube_sextic(), false, kTilt);
+  run(state, p, camera_rays({2.5, 2.5, 0}, 0.3));
+}
+BENCHMARK(BM_PolySexticMiss);
+
+void BM_TriangleHit(benchmark::State& state) {
+  const Triangle t({-1, -1, 0}, {1.5, -1, 0.2}, {0, 1.5, -0.2}, kTilt);
+  run(state, t, camera_rays({0, 0, 0}, 0.4));
+}
+BENCHMARK(BM_TriangleHit);
+
+void BM_TriangleMiss(benchmark::State& state) {
+  const Triangle t({-1, -1, 0}, {1.5, -1, 0.2}, {0, 1.5, -0.2}, kTilt);
+  run(state, t, camera_rays({2.5, 2.5, 0}, 0.3));
+}
+BENCHMARK(BM_TriangleMiss);
+
+void BM_SmoothTriangleHit(benchmark::State& state) {
+  const Triangle t({-1, -1, 0}, {0, 0, -1}, {1.5, -1, 0.2}, {0.3, 0, -1}, {0, 1.5, -0.2}, {0, 0.3, -1}, kTilt);
+  run(state, t, camera_rays({0, 0, 0}, 0.4));
+}
+BENCHMARK(BM_SmoothTriangleHit);
+
+std::array<Vec3, 16> wavy_patch() {
+  const double h[16] = {0, 1, -1, 0.5, 1, -2, 2.5, 0, -0.5, 2, -1.5, 1, 0.3, -1, 1, 0};
+  std::array<Vec3, 16> c;
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col)
+      c[static_cast<std::size_t>(4 * row + col)] = Vec3(col - 1.5, 0.3 * h[4 * row + col], row - 1.5);
+  return c;
+}
+
+void BM_BicubicPatchHit(benchmark::State& state) {
+  const BicubicPatch p(wavy_patch(), Transform::rotate_degrees({-70, 0, 0}));  // faces the camera
+  run(state, p, camera_rays({0, 0, 0}, 0.12));
+}
+BENCHMARK(BM_BicubicPatchHit);
+
+void BM_BicubicPatchMiss(benchmark::State& state) {
+  const BicubicPatch p(wavy_patch(), Transform::rotate_degrees({-70, 0, 0}));
+  run(state, p, camera_rays({2.5, 2.5, 0}, 0.3));
+}
+BENCHMARK(BM_BicubicPatchMiss);
+
+void BM_BicubicPatchNormal(benchmark::State& state) {
+  const BicubicPatch p(wavy_patch(), Transform::rotate_degrees({-70, 0, 0}));
+  const auto rays = camera_rays({0, 0, 0}, 0.12);
+  std::vector<std::pair<Ray, Hit>> hits;
+  for (const Ray& r : rays)
+    if (auto h = p.intersect(r, 0, inf)) hits.emplace_back(r, *h);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [ray, hit] = hits[i++ % hits.size()];
+    benchmark::DoNotOptimize(p.normal(ray, hit));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BicubicPatchNormal);
 
 }  // namespace
 }  // namespace solidray

@@ -8,6 +8,9 @@ add_library(solidray_geometry
   cone.cpp
   quadric.cpp
   torus.cpp
+  poly.cpp
+  triangle.cpp
+  bicubic_patch.cpp
   csg.cpp
   clipped.cpp)
 target_link_libraries(solidray_geometry PUBLIC solidray_core)
@@ -21,5 +24,8 @@ solidray_add_tests(geometry_test solidray_geometry
   cone_test.cpp
   quadric_test.cpp
   torus_test.cpp
+  poly_test.cpp
+  triangle_test.cpp
+  bicubic_patch_test.cpp
   csg_test.cpp
   clipped_test.cpp)

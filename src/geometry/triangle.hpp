@@ -1,0 +1,52 @@
+#pragma once
+
+#include "geometry/shape.hpp"
+
+namespace solidray {
+
+// triangle { a, b, c } and smooth_triangle { a, na, b, nb, c, nc }: a flat triangle in object
+// space, placed by world_from_object. Intersected by Möller–Trumbore in double (edges and
+// vertices count as hits, so a shared edge between two triangles never leaks a ray).
+//
+// A triangle is an open surface, not a solid. As in POV-Ray its inside test is always false
+// (true when inverted), so spans() is empty (or the whole line when inverted): inside a
+// union it shows (the union's nearest hit is any child's), inside an intersection or as the
+// base of a difference it contributes nothing, and as a cutter it removes nothing — POV-Ray
+// 3.7 behaves the same way.
+//
+// The normal of a flat triangle is (b − a) × (c − a) normalised. A smooth triangle
+// interpolates its vertex normals barycentrically; Hit has no room for the barycentric
+// coordinates, so normal() recomputes them from the hit point. A degenerate triangle (its
+// three points on one line) has no surface: it is never hit (POV-Ray drops it with a warning).
+class Triangle final : public TransformedShape {
+ public:
+  Triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Transform& world_from_object = {}, bool inverted = false);
+  Triangle(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb, const Vec3& c, const Vec3& nc,
+           const Transform& world_from_object = {}, bool inverted = false);
+
+  Bounds3 bounds() const override;
+  std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
+
+  bool smooth() const { return smooth_; }
+  bool degenerate() const { return degenerate_; }
+  // The barycentric weights (of a, b, c) of an object-space point on the triangle's plane.
+  Vec3 barycentric(const Vec3& p) const;
+
+ protected:
+  Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
+  bool object_inside(const Vec3&) const override { return false; }
+  void object_spans(const Ray&, SpanList&) const override {}
+
+ private:
+  void prepare();
+
+  Vec3 a_, b_, c_;
+  Vec3 na_, nb_, nc_;
+  Vec3 e1_, e2_;      // b − a, c − a
+  Vec3 face_normal_;  // e1 × e2
+  double d00_ = 0, d01_ = 0, d11_ = 0, inv_denominator_ = 0;
+  bool smooth_ = false;
+  bool degenerate_ = false;
+};
+
+}  // namespace solidray

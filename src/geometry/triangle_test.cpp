@@ -1,0 +1,117 @@
+#include "geometry/triangle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "geometry/shape_properties.hpp"
+
+namespace solidray {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+TEST(Triangle, HitsInsideAndOnTheEdgesOnly) {
+  const Triangle t({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  const Ray ray{{0.25, 0.25, -2}, {0, 0, 2}};
+  const auto hit = t.intersect(ray, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_DOUBLE_EQ(hit->t, 1);
+  EXPECT_EQ(t.normal(ray, *hit), Vec3(0, 0, 1));                   // (b − a) × (c − a)
+  EXPECT_FALSE(t.intersect({{0.6, 0.6, -2}, {0, 0, 1}}, 0, inf));  // beyond the hypotenuse
+  EXPECT_FALSE(t.intersect({{-0.1, 0.5, -2}, {0, 0, 1}}, 0, inf));
+  EXPECT_TRUE(t.intersect({{0.5, 0.5, -2}, {0, 0, 1}}, 0, inf));  // on the hypotenuse
+  EXPECT_TRUE(t.intersect({{0, 0, -2}, {0, 0, 1}}, 0, inf));      // on a vertex
+  EXPECT_TRUE(t.intersect({{0.2, 0.2, 2}, {0, 0, -1}}, 0, inf));  // from behind
+  EXPECT_FALSE(t.intersect({{0.2, 0.2, 2}, {0, 0, 1}}, 0, inf));  // behind the eye
+  EXPECT_FALSE(t.intersect({{-1, 0.2, 0}, {1, 0, 0}}, 0, inf));   // in its plane
+  EXPECT_FALSE(t.intersect(ray, 0, 0.5));
+}
+
+TEST(Triangle, IsNotASolid) {
+  const Triangle t({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+  EXPECT_FALSE(t.inside({0.2, 0.2, 0}));
+  SpanList spans;
+  t.spans({{0.25, 0.25, -2}, {0, 0, 1}}, spans);
+  EXPECT_TRUE(spans.empty());
+  const Triangle inverted({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {}, true);
+  EXPECT_TRUE(inverted.inside({5, 5, 5}));
+  inverted.spans({{0.25, 0.25, -2}, {0, 0, 1}}, spans);
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_EQ(spans[0].enter.t, -inf);
+  EXPECT_EQ(spans[0].exit.t, inf);
+}
+
+TEST(Triangle, DegenerateIsNeverHit) {
+  const Triangle t({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
+  EXPECT_TRUE(t.degenerate());
+  EXPECT_FALSE(t.intersect({{1, 1, -2}, {0, 0, 1}}, 0, inf));
+}
+
+TEST(Triangle, SmoothNormalsInterpolate) {
+  const Vec3 na = normalize(Vec3(-1, 0, 1)), nb = normalize(Vec3(1, 0, 1)), nc = Vec3(0, 1, 1);
+  const Triangle t({0, 0, 0}, na, {1, 0, 0}, nb, {0, 1, 0}, nc);
+  auto normal_at = [&](double x, double y) {
+    const Ray ray{{x, y, -1}, {0, 0, 1}};
+    const auto hit = t.intersect(ray, 0, inf);
+    EXPECT_TRUE(hit);
+    return hit ? t.normal(ray, *hit) : Vec3(0, 0, 0);
+  };
+  EXPECT_NEAR(dot(normal_at(0, 0), na), 1, 1e-12);
+  EXPECT_NEAR(dot(normal_at(1, 0), nb), 1, 1e-12);
+  EXPECT_NEAR(dot(normal_at(0, 1), normalize(nc)), 1, 1e-12);
+  const Vec3 mid = normalize(na + nb);
+  EXPECT_NEAR(dot(normal_at(0.5, 0), mid), 1, 1e-12);
+  // Transformed: normals go through the inverse transpose.
+  const Triangle scaled({0, 0, 0}, na, {1, 0, 0}, nb, {0, 1, 0}, nc, Transform::scale({2, 1, 1}));
+  const Ray ray{{0, 0, -1}, {0, 0, 1}};
+  const auto hit = scaled.intersect(ray, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(dot(scaled.normal(ray, *hit), normalize(Vec3(-0.5, 0, 1))), 1, 1e-12);
+}
+
+// The seeded property checks adapted to an open surface with no spans: every hit lies on
+// the triangle's plane within the triangle, every ray that a direct plane-crossing test says
+// crosses the triangle (away from its edges) is hit at the same t, the normal is the plane's,
+// re-shooting past a hit finds nothing, and inside() is always false.
+TEST(Triangle, Properties) {
+  std::mt19937_64 rng(81);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Transform placed = Transform::rotate_degrees({30, 40, 50}).then(Transform::translate({1, 2, 3}));
+  const Vec3 a(-1, -0.5, 0.2), b(1.5, -0.3, -0.1), c(0.1, 1.2, 0.4);
+  const Triangle t(a, b, c, placed);
+  const Vec3 wa = placed.point(a), wb = placed.point(b), wc = placed.point(c);
+  const Vec3 n = normalize(cross(wb - wa, wc - wa));
+  int hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 target = wa + u(rng) * 1.5 * (wb - wa) + u(rng) * 1.5 * (wc - wa);
+    const Vec3 origin = i % 2 ? target + 10 * testing::random_unit(rng) : target + 0.5 * testing::random_unit(rng);
+    const Ray ray{origin, (target - origin) * (0.25 + 2 * u(rng))};
+    // Reference: the plane crossing, and its barycentric coordinates by areas.
+    const double rate = dot(n, ray.direction);
+    const double tp = dot(n, wa - ray.origin) / rate;
+    const Vec3 p = ray.at(tp);
+    const double area = dot(cross(wb - wa, wc - wa), n);
+    const double w0 = dot(cross(wb - p, wc - p), n) / area, w1 = dot(cross(wc - p, wa - p), n) / area;
+    const double w2 = 1 - w0 - w1;
+    const double margin = 1e-9;
+    const bool clearly_in = tp > 1e-9 && w0 > margin && w1 > margin && w2 > margin;
+    const bool clearly_out = tp < -1e-9 || w0 < -margin || w1 < -margin || w2 < -margin;
+    const auto hit = t.intersect(ray, 0, inf);
+    EXPECT_FALSE(t.inside(p));
+    if (clearly_in) {
+      ASSERT_TRUE(hit) << "missed ray " << i;
+      ++hits;
+      ASSERT_NEAR(hit->t, tp, 1e-9 * (1 + tp));
+      ASSERT_NEAR(std::abs(dot(t.normal(ray, *hit), n)), 1, 1e-12);
+      const double past = hit->t + 1e-7 / length(ray.direction);
+      ASSERT_FALSE(t.intersect(ray, past, inf)) << "re-shot ray hit again " << i;
+    } else if (clearly_out) {
+      ASSERT_FALSE(hit) << "hit outside the triangle on ray " << i;
+    }
+  }
+  EXPECT_GT(hits, 2000);
+}
+
+}  // namespace
+}  // namespace solidray

@@ -160,7 +160,9 @@ class Lexer {
     advance();  // opening quote
     t.kind = TokenKind::string;
     while (true) {
-      if (at_end() || peek() == '\n') fail(t.line, t.column, "unterminated string: missing closing '\"'");
+      // A string may run over several lines (POV-Ray allows it; shapes3.inc does it), so an
+      // unclosed one is found at the end of the file and reported where it opens.
+      if (at_end()) fail(t.line, t.column, "unterminated string: missing closing '\"' before the end of the file");
       const char c = peek();
       if (c == '"') {
         advance();

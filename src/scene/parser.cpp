@@ -8,11 +8,12 @@
 #include <optional>
 #include <sstream>
 
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
 
-Parser::Parser(const ParseOptions& options) : options_(options) {}
+Parser::Parser(const ParseOptions& options) : options_(options) { set_default_texture(Texture{}); }
 
 SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std::filesystem::path dir) {
   Frame main;

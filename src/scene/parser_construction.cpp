@@ -4,8 +4,17 @@
 
 namespace solidray {
 
+namespace {
+
+thread_local Texture default_texture_value;  // the parse running on this thread
+
+}  // namespace
+
+const Texture& default_texture() { return default_texture_value; }
+void set_default_texture(const Texture& texture) { default_texture_value = texture; }
+
 Texture& texture_of(ObjectDesc& object) {
-  if (!object.texture) object.texture = Texture{};
+  if (!object.texture) object.texture = default_texture_value;
   return *object.texture;
 }
 
@@ -14,7 +23,14 @@ void transform_object(ObjectDesc& object, const Transform& t) {
   if (object.texture) transform_texture(*object.texture, t);
 }
 
-void transform_light(LightDesc& light, const Transform& t) { light.position = t.point(light.position); }
+void transform_light(LightDesc& light, const Transform& t) {
+  light.position = t.point(light.position);
+  light.point_at = t.point(light.point_at);
+  if (light.area) {
+    light.area->axis1 = t.vector(light.area->axis1);
+    light.area->axis2 = t.vector(light.area->axis2);
+  }
+}
 
 void transform_scene_object(SceneObject& object, const Transform& t) {
   if (auto* o = std::get_if<ObjectDesc>(&object))

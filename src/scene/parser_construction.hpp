@@ -14,6 +14,11 @@ namespace solidray {
 // when it has none yet: a pigment or finish written directly on an object modifies it.
 Texture& texture_of(ObjectDesc& object);
 
+// The default texture: POV-Ray's (black pigment, default finish) until `#default { … }`
+// changes it for the rest of the parse. Per thread; the parser resets it when it starts.
+const Texture& default_texture();
+void set_default_texture(const Texture& texture);
+
 // A transform written in an object (or a declared object being reused): moves the shape, and
 // the texture already attached to it — a texture attached later is not moved.
 void transform_object(ObjectDesc& object, const Transform& t);

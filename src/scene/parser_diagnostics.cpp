@@ -65,11 +65,39 @@ void Parser::error_undefined(TokenRef name) const {
 }
 
 void Parser::warn(const Where& loc, const std::string& message) {
+  if (deferring_) {
+    deferring_->push_back({{}, loc, message});
+    return;
+  }
   scene_.warnings.push_back(format_diagnostic(loc.loc, "warning", message, notes(loc.context)));
 }
 
 void Parser::warn_once(const std::string& feature, const Where& loc, const std::string& message) {
+  if (deferring_) {
+    for (const auto& d : *deferring_)
+      if (d.feature == feature) return;
+    deferring_->push_back({feature, loc, message});
+    return;
+  }
   if (warned_features_.insert(feature).second) warn(loc, message);
+}
+
+void Parser::use_deferred_warnings(TokenRef name) {
+  const auto it = deferred_warnings_.find(name->text);
+  if (it == deferred_warnings_.end()) return;
+  std::vector<DeferredWarning> pending = std::move(it->second);
+  deferred_warnings_.erase(it);
+  for (auto& d : pending) {
+    if (deferring_) {
+      // Used by another declaration in an include file: that one carries it on.
+      deferring_->push_back(std::move(d));
+      continue;
+    }
+    if (!d.feature.empty() && !warned_features_.insert(d.feature).second) continue;
+    auto chain = notes(name.context);
+    chain.insert(chain.begin(), DiagnosticNote{d.loc.loc, fmt::format("in '{}', declared here", name->text)});
+    scene_.warnings.push_back(format_diagnostic(name.loc(), "warning", d.message, chain));
+  }
 }
 
 // The closest declared identifier or keyword: within one edit for names of up to four

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
 
@@ -40,11 +41,7 @@ void Parser::run_directive(TokenRef d) {
   if (name == "break") return directive_break(d);
   if (name == "macro") return directive_macro(d);
   if (name == "debug" || name == "warning" || name == "error") return directive_message(d);
-  if (name == "default") {
-    warn_once("#default", d.where(), "#default is not supported yet; ignored");
-    skip_balanced_block();
-    return;
-  }
+  if (name == "default") return directive_default(d);
   if (is_directive_name(name)) error(d.where(), fmt::format("#{} is not supported yet", name));
   error(d.where(), fmt::format("unknown directive '#{}'", name));
 }
@@ -61,9 +58,30 @@ void Parser::directive_declare(TokenRef d, bool local) {
     error(name.where(), fmt::format("expected an identifier after #{} but found {}", d->text, describe(*name)));
   if (is_reserved_word(name->text))
     error(name.where(), fmt::format("'{}' is a reserved word and cannot be declared", name->text));
-  if (raw_peek().is_symbol("[") && !lookahead_) error(name.where(), "arrays are not supported yet");
+  if (!lookahead_ && raw_peek().is_symbol("[")) {
+    assign_array_element(name);  // #declare A[i] = …, #local likewise changes the array
+    accept(";");
+    return;
+  }
   expect("=", "the name {}", name->text);
-  Value value = parse_rvalue();
+  // In an include file, warnings about the value wait until the scene uses the identifier.
+  std::vector<DeferredWarning> deferred;
+  std::vector<DeferredWarning>* const outer = deferring_;
+  const bool defer = outer || frame().kind == FrameKind::include;
+  if (defer) deferring_ = &deferred;
+  Value value;
+  try {
+    value = parse_rvalue();
+  } catch (...) {
+    deferring_ = outer;
+    throw;
+  }
+  deferring_ = outer;
+  if (outer) outer->insert(outer->end(), deferred.begin(), deferred.end());
+  if (deferred.empty())
+    deferred_warnings_.erase(name->text);
+  else
+    deferred_warnings_[name->text] = std::move(deferred);
   if (local)
     symbols_.declare_local(name->text, std::move(value));
   else
@@ -71,6 +89,29 @@ void Parser::directive_declare(TokenRef d, bool local) {
   // The value is stored before looking for the optional ';', so that a directive read
   // while looking already sees it.
   accept(";");
+}
+
+// #default { texture { … } | pigment { … } | finish { … } | normal { … } }: changes the
+// texture that objects, textures, pigments and finishes declared afterwards start from.
+void Parser::directive_default(TokenRef d) {
+  expect("{", "#default");
+  Texture texture = default_texture();
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) break;
+    if (t->is_word("texture"))
+      parse_texture_body(texture);
+    else if (t->is_word("pigment"))
+      parse_pigment_body(texture.pigment);
+    else if (t->is_word("finish"))
+      parse_finish_body(texture.finish);
+    else if (t->kind == TokenKind::identifier && is_reserved_word(t->text))
+      skip_unsupported(t, "#default");
+    else
+      error_expected("texture, pigment, finish, normal or '}' in #default", t);
+  }
+  (void)d;
+  set_default_texture(texture);
 }
 
 void Parser::directive_undef(TokenRef d) {
@@ -82,7 +123,7 @@ void Parser::directive_undef(TokenRef d) {
   (void)d;
 }
 
-std::filesystem::path Parser::find_include(const std::string& name, const Where& at) const {
+std::vector<std::filesystem::path> Parser::include_candidates(const std::string& name) const {
   namespace fs = std::filesystem;
   const fs::path wanted(name);
   std::vector<fs::path> candidates;
@@ -93,18 +134,30 @@ std::filesystem::path Parser::find_include(const std::string& name, const Where&
     for (const auto& dir : options_.library_paths) candidates.push_back(dir / wanted);
     if (!options_.standard_include_dir.empty()) candidates.push_back(options_.standard_include_dir / wanted);
   }
+  return candidates;
+}
+
+std::filesystem::path Parser::find_file(const std::string& name) const {
+  namespace fs = std::filesystem;
+  const bool has_extension = fs::path(name).has_extension();
   std::error_code ec;
-  for (const auto& c : candidates) {
+  for (const auto& c : include_candidates(name)) {
     if (fs::is_regular_file(c, ec)) return c;
-    if (!wanted.has_extension()) {
+    if (!has_extension) {
       fs::path with_inc = c;
       with_inc += ".inc";
       if (fs::is_regular_file(with_inc, ec)) return with_inc;
     }
   }
+  return {};
+}
+
+std::filesystem::path Parser::find_include(const std::string& name, const Where& at) const {
+  if (auto found = find_file(name); !found.empty()) return found;
+  const auto candidates = include_candidates(name);
   std::string looked;
   for (const auto& c : candidates) {
-    const fs::path folder = c.parent_path();
+    const std::filesystem::path folder = c.parent_path();
     looked += fmt::format("{}'{}'", looked.empty() ? "" : ", ", folder.empty() ? "." : folder.string());
   }
   error(at, fmt::format("cannot find include file \"{}\" (looked in {})", name, looked));
@@ -175,9 +228,12 @@ void Parser::directive_if(TokenRef d) { enter_if(parse_condition("#if") != 0, d.
 void Parser::directive_ifdef(TokenRef d, bool want_defined) {
   const std::string directive = want_defined ? "#ifdef" : "#ifndef";
   expect("(", directive);
-  const std::string name = expect_raw_identifier("'" + directive + " ('");
+  const TokenRef id = lookahead_ ? next() : next_raw();
+  if (id->kind != TokenKind::identifier)
+    error(id.where(), fmt::format("expected an identifier after '{} (' but found {}", directive, describe(*id)));
+  const std::string name = id->text;
+  const bool defined = !lookahead_ && raw_peek().is_symbol("[") ? element_defined(id) : symbols_.find(name) != nullptr;
   expect(")", directive + " (" + name);
-  const bool defined = symbols_.find(name) != nullptr;
   enter_if(defined == want_defined, d.where(), directive);
 }
 
@@ -334,11 +390,17 @@ void Parser::directive_macro(TokenRef d) {
   if (is_reserved_word(macro->name))
     error(d.where(), fmt::format("'{}' is a reserved word and cannot name a macro", macro->name));
   expect("(", "#macro " + macro->name);
-  if (!accept(")")) {
-    do {
-      macro->params.push_back(expect_raw_identifier("a macro parameter list"));
-    } while (accept(","));
-    expect(")", "the parameters of macro " + macro->name);
+  // Read raw, so that a parameter named like an existing macro is not called. As in POV-Ray
+  // the commas are optional and a trailing one is allowed: shapes3.inc has both a missing
+  // comma (Half_Hollowed_Rounded_Cylinder2) and a trailing one (Rounded_Tube).
+  while (true) {
+    const TokenRef p = lookahead_ ? next() : next_raw();
+    if (p->is_symbol(")")) break;
+    if (p->is_symbol(",") && !macro->params.empty()) continue;
+    if (p->kind != TokenKind::identifier)
+      error(p.where(), fmt::format("expected a parameter name or ')' in the parameters of macro {} but found {}",
+                                   macro->name, describe(*p)));
+    macro->params.push_back(p->text);
   }
   macro->file = frame().file;
   macro->body_begin = frame().pos;

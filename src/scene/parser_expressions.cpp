@@ -5,8 +5,10 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
 
@@ -63,22 +65,34 @@ Value Parser::parse_rvalue() {
     }
     if (w == "pigment") {
       next();
-      Pigment p;
+      Pigment p = default_texture().pigment;
       parse_pigment_body(p);
       return make_value(std::move(p));
     }
     if (w == "finish") {
       next();
-      Finish f;
+      Finish f = default_texture().finish;
       parse_finish_body(f);
       return make_value(std::move(f));
     }
     if (w == "texture") {
       next();
-      Texture tex;
+      Texture tex = default_texture();
       parse_texture_body(tex);
       skip_extra_textures();
       return make_value(std::move(tex));
+    }
+    if (w == "interior") {
+      next();
+      Interior interior;
+      parse_interior_body(interior);
+      return make_value(std::move(interior));
+    }
+    if (w == "material") {
+      next();
+      Material material;
+      parse_material_body(material);
+      return make_value(std::move(material));
     }
     if (w == "transform") {
       next();
@@ -91,7 +105,10 @@ Value Parser::parse_rvalue() {
       parse_camera_body(camera);
       return make_value(std::move(camera));
     }
-    if (w == "array") error(t.where(), "arrays are not supported yet");
+    if (w == "array") {
+      next();
+      return parse_array(t);
+    }
     if (is_reserved_word(w) && !starts_expression(t)) {
       next();
       skip_unsupported(t, "declaration");
@@ -307,6 +324,12 @@ std::optional<Value> Parser::builtin_constant(std::string_view w) const {
   if (w == "initial_clock" || w == "final_clock") return Numeric::scalar(options_.clock);
   if (w == "image_width") return Numeric::scalar(options_.image_width);
   if (w == "image_height") return Numeric::scalar(options_.image_height);
+  if (w == "now") {
+    // Days since 2000-01-01 00:00 UTC, as POV-Ray defines it.
+    const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+    const double seconds = std::chrono::duration<double>(since_epoch).count();
+    return Numeric::scalar((seconds - 946684800.0) / 86400.0);
+  }
   return std::nullopt;
 }
 
@@ -344,6 +367,9 @@ Value Parser::identifier_value(TokenRef t) {
   }
   const auto value = symbols_.find(w);
   if (!value) error_undefined(t);
+  if (const auto* placeholder = std::get_if<UnsupportedValue>(value.get()); placeholder && peek()->is_symbol("("))
+    error(t.where(), fmt::format("'{}' is a user-defined {}: calling one is not supported yet", w,
+                                 placeholder->feature == "function" ? "function" : placeholder->feature));
   return *value;
 }
 
@@ -428,11 +454,15 @@ bool Parser::starts_expression(TokenRef t) {
         // Built-in functions are reserved words followed by '('; peeking further is not
         // possible here, so list the ones that return values.
         static const std::set<std::string, std::less<>> functions = {
-            "abs",          "acos",   "acosh",  "asin",    "asinh",      "atan",    "atan2",  "atanh", "ceil", "chr",
-            "concat",       "cos",    "cosh",   "defined", "degrees",    "div",     "exp",    "floor", "int",  "ln",
-            "log",          "max",    "min",    "mod",     "pow",        "radians", "select", "sin",   "sinh", "sqr",
-            "sqrt",         "str",    "strcmp", "strlen",  "strlwr",     "strupr",  "substr", "tan",   "tanh", "val",
-            "vaxis_rotate", "vcross", "vdot",   "vlength", "vnormalize", "vrotate"};
+            "abs",        "acos",        "acosh",       "asin",       "asinh",       "atan",         "atan2",
+            "atanh",      "ceil",        "chr",         "concat",     "cos",         "cosh",         "defined",
+            "degrees",    "div",         "exp",         "floor",      "int",         "ln",           "log",
+            "max",        "min",         "mod",         "pow",        "radians",     "select",       "sin",
+            "sinh",       "sqr",         "sqrt",        "str",        "strcmp",      "strlen",       "strlwr",
+            "strupr",     "substr",      "tan",         "tanh",       "val",         "vaxis_rotate", "vcross",
+            "vdot",       "vlength",     "vnormalize",  "vrotate",    "seed",        "rand",         "vstr",
+            "asc",        "file_exists", "bitwise_and", "bitwise_or", "bitwise_xor", "dimensions",   "dimension_size",
+            "vturbulence"};
         return functions.contains(t->text);
       }
       const auto value = symbols_.find(t->text);

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 #include "scene/parser_impl.hpp"
 
@@ -16,15 +17,34 @@ namespace {
 
 constexpr double degrees_per_radian = 57.29577951308232;
 
+// str()'s formatting: `precision` digits after the point (6 when negative); at least |width|
+// characters, padded with zeros after the sign when width < 0, else with spaces.
+std::string format_float(double value, int width, int precision) {
+  std::string s = fmt::format("{:.{}f}", value, precision < 0 ? 6 : std::min(precision, 40));
+  const std::size_t w = static_cast<std::size_t>(std::min(std::abs(width), 1000));
+  if (s.size() < w) {
+    if (width < 0) {
+      const std::size_t sign = (!s.empty() && s[0] == '-') ? 1 : 0;
+      s.insert(sign, w - s.size(), '0');
+    } else {
+      s.insert(0, w - s.size(), ' ');
+    }
+  }
+  return s;
+}
+
 }  // namespace
 
 Value Parser::parse_function_call(TokenRef name) {
   const std::string& f = name->text;
   expect("(", "'{}'", f);
   if (f == "defined") {
-    const std::string id = expect_raw_identifier("'defined('");
-    expect(")", "defined(" + id);
-    return Numeric::scalar(symbols_.find(id) ? 1 : 0);
+    const TokenRef id = lookahead_ ? next() : next_raw();
+    if (id->kind != TokenKind::identifier) error_expected("an identifier after 'defined('", id);
+    const bool defined =
+        !lookahead_ && raw_peek().is_symbol("[") ? element_defined(id) : symbols_.find(id->text) != nullptr;
+    expect(")", "defined(" + id->text);
+    return Numeric::scalar(defined ? 1 : 0);
   }
   std::vector<Value> args;
   std::vector<Where> locs;
@@ -156,19 +176,7 @@ Value Parser::parse_function_call(TokenRef name) {
   if (f == "str") {
     // str(value, width, precision): width < 0 pads with zeros; precision < 0 means 6.
     arity(3, 3);
-    const int width = static_cast<int>(num(1));
-    const int precision = num(2) < 0 ? 6 : static_cast<int>(num(2));
-    std::string s = fmt::format("{:.{}f}", num(0), precision);
-    const std::size_t w = static_cast<std::size_t>(std::abs(width));
-    if (s.size() < w) {
-      if (width < 0) {
-        const std::size_t sign = (!s.empty() && s[0] == '-') ? 1 : 0;
-        s.insert(sign, w - s.size(), '0');
-      } else {
-        s.insert(0, w - s.size(), ' ');
-      }
-    }
-    return s;
+    return format_float(num(0), static_cast<int>(num(1)), static_cast<int>(num(2)));
   }
   if (f == "chr") {
     arity(1, 1);
@@ -206,6 +214,75 @@ Value Parser::parse_function_call(TokenRef name) {
     const std::string& s = str(0);
     std::from_chars(s.data(), s.data() + s.size(), v);
     return scalar(v);
+  }
+  if (f == "seed") {
+    // A new random stream; the value is its number, which rand() takes.
+    arity(1, 1);
+    // POV-Ray converts the seed to a 32-bit int; out of that range x86 gives 0x80000000.
+    const double n = std::trunc(num(0));
+    const std::uint32_t state = n >= -2147483648.0 && n <= 2147483647.0
+                                    ? static_cast<std::uint32_t>(static_cast<std::int32_t>(n))
+                                    : 0x80000000U;
+    rng_streams_.push_back(state);
+    return scalar(static_cast<double>(rng_streams_.size() - 1));
+  }
+  if (f == "rand") {
+    // POV-Ray's generator: state = state * 1812433253 + 12345 (mod 2^32), state / (2^32 - 1).
+    arity(1, 1);
+    const double s = num(0);
+    if (!(s >= 0 && s < static_cast<double>(rng_streams_.size())))
+      error(locs[0], "the argument of 'rand' is not a random stream: make one with seed()");
+    std::uint32_t& state = rng_streams_[static_cast<std::size_t>(s)];
+    state = state * 1812433253U + 12345U;
+    return scalar(static_cast<double>(state) / 4294967295.0);
+  }
+  if (f == "vstr") {
+    // vstr(components, vector, separator, width, precision)
+    arity(5, 5);
+    const Numeric v = numeric_of(args[1], locs[1], "a vector argument of '{}'", f);
+    const int n = static_cast<int>(num(0));
+    if (n < 1 || n > 5) error(locs[0], "vstr: the number of components must be 1 to 5");
+    const std::string& sep = str(2);
+    std::string out;
+    for (int i = 0; i < n; ++i) {
+      if (i > 0) out += sep;
+      out += format_float(v.component(i), static_cast<int>(num(3)), static_cast<int>(num(4)));
+    }
+    return out;
+  }
+  if (f == "asc") {
+    arity(1, 1);
+    const std::string& s = str(0);
+    return scalar(s.empty() ? 0.0 : static_cast<double>(static_cast<unsigned char>(s[0])));
+  }
+  if (f == "file_exists") {
+    arity(1, 1);
+    return scalar(find_file(str(0)).empty() ? 0 : 1);
+  }
+  if (f == "bitwise_and" || f == "bitwise_or" || f == "bitwise_xor") {
+    arity(2, 1000);
+    auto r = static_cast<std::int64_t>(num(0));
+    for (std::size_t i = 1; i < args.size(); ++i) {
+      const auto b = static_cast<std::int64_t>(num(i));
+      r = f == "bitwise_and" ? (r & b) : f == "bitwise_or" ? (r | b) : (r ^ b);
+    }
+    return scalar(static_cast<double>(r));
+  }
+  if (f == "dimensions" || f == "dimension_size") {
+    arity(f == "dimensions" ? 1 : 2, f == "dimensions" ? 1 : 2);
+    const auto* array = value_as<ArrayValue>(args[0]);
+    if (!array) error(locs[0], fmt::format("expected an array argument of '{}' but found a {}", f, type_name(args[0])));
+    if (f == "dimensions") return scalar(static_cast<double>(array->sizes.size()));
+    const double d = std::trunc(num(1));
+    if (!(d >= 1 && d <= static_cast<double>(array->sizes.size())))
+      error(locs[1], fmt::format("dimension_size: the array has {} dimension{}, not {}", array->sizes.size(),
+                                 array->sizes.size() == 1 ? "" : "s", d));
+    return scalar(array->sizes[static_cast<std::size_t>(d) - 1]);
+  }
+  if (f == "vturbulence") {
+    arity(4, 4);
+    warn_once("vturbulence", at, "vturbulence is not supported yet; it returns <0, 0, 0>");
+    return Numeric::vector({0, 0, 0});
   }
   error(at, fmt::format("'{}' is not supported yet", f));
 }

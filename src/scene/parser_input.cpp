@@ -56,7 +56,13 @@ TokenRef Parser::fetch() {
     if (t.kind == TokenKind::directive) {
       run_directive(ref);
     } else if (t.kind == TokenKind::identifier) {
+      if (!deferred_warnings_.empty()) use_deferred_warnings(ref);
       const auto value = symbols_.find(t.text);
+      if (const auto* array = value ? std::get_if<ArrayRef>(value.get()) : nullptr;
+          array && raw_peek().is_symbol("[")) {
+        const ArrayRef held = *array;
+        return array_element_token(ref, *held);
+      }
       const auto* macro = value ? std::get_if<Shared<MacroDef>>(value.get()) : nullptr;
       if (!macro) return ref;
       call_macro(ref, *macro);

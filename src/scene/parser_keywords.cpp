@@ -14,7 +14,7 @@ constexpr std::array kReservedWords = std::to_array<std::string_view>({
     "agate", "agate_turb", "all", "all_intersections", "alpha", "altitude", "always_sample", "ambient",
     "ambient_light", "angle", "aperture", "append", "arc_angle", "area_illumination", "area_light", "array",
     "asc", "ascii", "asin", "asinh", "assumed_gamma", "atan", "atan2", "atanh", "autostop", "average",
-    "b_spline", "background", "bezier_spline", "bicubic_patch", "black_hole", "blob", "blue", "blur_samples",
+    "b_spline", "background", "bezier_spline", "bicubic_patch", "bitwise_and", "bitwise_or", "bitwise_xor", "black_hole", "blob", "blue", "blur_samples",
     "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness", "brilliance", "bump_map",
     "bump_size", "bumps", "camera", "caustics", "ceil", "cells", "charset", "checker", "chr", "circular",
     "clipped_by", "clock", "clock_delta", "clock_on", "collect", "color", "color_map", "colour", "colour_map",

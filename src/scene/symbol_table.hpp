@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -18,6 +20,10 @@ class SymbolTable {
   SymbolTable() : scopes_(1) {}
 
   std::shared_ptr<Value> find(const std::string& name) const {
+    if (!name.empty() && name.back() == ']') {
+      const auto it = elements_.find(name);
+      if (it != elements_.end()) return it->second.value;
+    }
     for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
       const auto it = s->find(name);
       if (it != s->end()) return it->second;
@@ -55,6 +61,20 @@ class SymbolTable {
     if (scopes_.size() > 1) scopes_.pop_back();
   }
 
+  // An array element read as `A[i]`: the input layer hands the parser one identifier token
+  // spelt "A[i]", which names the element's value here. The most recent few are kept.
+  void bind_element(const std::string& name, Value value) {
+    const std::uint64_t generation = ++element_generation_;
+    elements_[name] = Element{std::make_shared<Value>(std::move(value)), generation};
+    element_order_.emplace_back(name, generation);
+    if (element_order_.size() > max_elements) {
+      const auto& [old, old_generation] = element_order_.front();
+      const auto it = elements_.find(old);
+      if (it != elements_.end() && it->second.generation == old_generation) elements_.erase(it);
+      element_order_.pop_front();
+    }
+  }
+
   std::vector<std::string> names() const {
     std::vector<std::string> out;
     for (const auto& s : scopes_)
@@ -63,7 +83,15 @@ class SymbolTable {
   }
 
  private:
+  static constexpr std::size_t max_elements = 256;
+  struct Element {
+    std::shared_ptr<Value> value;
+    std::uint64_t generation = 0;
+  };
   std::vector<std::unordered_map<std::string, std::shared_ptr<Value>>> scopes_;
+  std::unordered_map<std::string, Element> elements_;
+  std::deque<std::pair<std::string, std::uint64_t>> element_order_;
+  std::uint64_t element_generation_ = 0;
 };
 
 }  // namespace solidray

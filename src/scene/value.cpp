@@ -39,6 +39,9 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const Shared<CameraDesc>&) const { return "camera"; }
     std::string_view operator()(const Shared<MacroDef>&) const { return "macro"; }
     std::string_view operator()(const UnsupportedValue&) const { return "placeholder for an unsupported feature"; }
+    std::string_view operator()(const ArrayRef&) const { return "array"; }
+    std::string_view operator()(const Shared<Interior>&) const { return "interior"; }
+    std::string_view operator()(const Shared<Material>&) const { return "material"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -69,8 +70,25 @@ struct UnsupportedValue {
 template <class T>
 using Shared = std::shared_ptr<const T>;
 
+struct ArrayValue;
+
+// Arrays are the one mutable value (`#declare A[i] = …`): held through a non-const pointer
+// and copied on write when shared (`#declare B = A;` copies, as in POV-Ray).
+using ArrayRef = std::shared_ptr<ArrayValue>;
+
 using Value = std::variant<Numeric, std::string, Shared<SceneObject>, Shared<Pigment>, Shared<Finish>, Shared<Texture>,
-                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, UnsupportedValue>;
+                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, UnsupportedValue, ArrayRef,
+                           Shared<Interior>, Shared<Material>>;
+
+// `array[N][M]…`: its sizes and its elements in row-major order; an element never given a
+// value is empty.
+struct ArrayValue {
+  std::vector<int> sizes;
+  std::vector<std::optional<Value>> elements;
+  // Value::index() of the elements: an array holds one type, set by its first element (a
+  // float, vector and colour are all numbers); npos while it has none.
+  std::size_t element_type = std::variant_npos;
+};
 
 template <class T>
 inline constexpr bool is_inline_value =
@@ -81,6 +99,9 @@ template <class T>
 const T* value_as(const Value& v) {
   if constexpr (is_inline_value<T>) {
     return std::get_if<T>(&v);
+  } else if constexpr (std::is_same_v<T, ArrayValue>) {
+    const auto* p = std::get_if<ArrayRef>(&v);
+    return p ? p->get() : nullptr;
   } else {
     const auto* p = std::get_if<Shared<T>>(&v);
     return p ? p->get() : nullptr;

@@ -1,0 +1,312 @@
+// The scene language beyond the first slice: POV-Ray's random numbers, arrays, string
+// functions, the standard include files and the deferral of their warnings.
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "core/error.hpp"
+#include "scene/parser.hpp"
+
+namespace solidray {
+namespace {
+
+namespace fs = std::filesystem;
+
+SceneDescription parse(const std::string& text, const ParseOptions& options = {}) {
+  return parse_scene_text("test.pov", text, options);
+}
+
+InputError parse_error(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return InputError("none");
+}
+
+// A float through a sphere radius.
+double eval(const std::string& prelude, const std::string& expr) {
+  const auto scene = parse(prelude + "\nsphere { 0, " + expr + " }");
+  return std::get<SphereDesc>(scene.objects.at(0).primitive).radius;
+}
+
+// A string, through the message of #error.
+std::string eval_string(const std::string& prelude, const std::string& expr) {
+  return parse_error(prelude + "\n#error " + expr).what();
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+// ---- rand / seed ---------------------------------------------------------------------------
+
+// The digits POV-Ray 3.7.0.10 (Debian 12) printed with str(rand(S), 0, 10) for these seeds.
+TEST(ParserRandom, SequencesEqualPovRays) {
+  struct Case {
+    const char* seed;
+    std::vector<double> values;
+  };
+  const Case cases[] = {
+      {"0", {0.0000028743, 0.4665636845, 0.2490702288}},
+      {"12345", {0.4665636845, 0.2490702288, 0.9658760421, 0.6365040330}},
+      {"-7", {0.0460728682, 0.3226610886}},
+      {"3.7", {0.2659728770, 0.5282362256}},  // the seed is truncated to an integer
+      {"3e9", {0.5000028744}},                // beyond a 32-bit int: POV-Ray (on x86) gets 0x80000000
+      {"-2147483648", {0.5000028744}},
+  };
+  for (const auto& c : cases) {
+    std::string prelude = std::string("#declare S = seed(") + c.seed + ");\n";
+    for (std::size_t i = 0; i < c.values.size(); ++i) prelude += "#declare R" + std::to_string(i) + " = rand(S);\n";
+    for (std::size_t i = 0; i < c.values.size(); ++i)
+      EXPECT_NEAR(eval(prelude, "R" + std::to_string(i)), c.values[i], 6e-11) << "seed " << c.seed << " #" << i;
+    // And through str(), digit for digit.
+    EXPECT_EQ(eval_string(std::string("#declare S = seed(") + c.seed + ");", "str(rand(S), 0, 10)"),
+              fmt::format("{:.10f}", c.values[0]));
+  }
+}
+
+TEST(ParserRandom, StreamsAreIndependentAndCopiesShareState) {
+  // POV-Ray: a copy of a stream identifier draws from the same stream.
+  EXPECT_NEAR(eval("#declare S = seed(0); #declare T = S; #declare A = rand(S);", "rand(T)"), 0.4665636845, 6e-11);
+  EXPECT_NEAR(eval("#declare S = seed(0); #declare U = seed(0); #declare A = rand(S);", "rand(U)"), 0.0000028743,
+              6e-11);
+  const InputError e = parse_error("#declare S = seed(1);\nsphere { 0, rand(S + 5) }");
+  EXPECT_TRUE(contains(e.what(), "not a random stream")) << e.what();
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 18u);
+}
+
+// ---- arrays ------------------------------------------------------------------------------
+
+TEST(ParserArrays, InitialisersElementsAndDimensions) {
+  const std::string prelude = R"(
+    #declare A = array[3] { 1, 2, 3 }
+    #declare M = array[2][3] { { 1, 2, 3 }, { 4, 5, 6 }, }
+    #declare E = array[4];
+    #declare E[2] = 7;
+    #declare V = array[2] { <1, 2, 3>, x }
+    #declare I = 1;)";
+  EXPECT_EQ(eval(prelude, "A[0] + A[2]"), 4);
+  EXPECT_EQ(eval(prelude, "M[1][2] + M[0][1] * 10"), 26);
+  EXPECT_EQ(eval(prelude, "M[I][I + 1]"), 6);
+  EXPECT_EQ(eval(prelude, "E[2]"), 7);
+  EXPECT_EQ(eval(prelude, "V[0].y + V[1].x"), 3);
+  EXPECT_EQ(eval(prelude, "dimensions(M) * 10 + dimensions(A)"), 21);
+  EXPECT_EQ(eval(prelude, "dimension_size(M, 1) * 10 + dimension_size(M, 2)"), 23);
+  EXPECT_EQ(eval(prelude, "A[2.9]"), 3);  // indices are truncated
+  EXPECT_EQ(eval(prelude, "(defined(E[2]) ? 1 : 0) + (defined(E[1]) ? 10 : 0)"), 1);
+  EXPECT_EQ(eval(prelude + "\n#ifdef (E[1]) #declare R = 1; #else #declare R = 2; #end", "R"), 2);
+}
+
+TEST(ParserArrays, ElementsInLoopsAndOfEveryType) {
+  const auto scene = parse(R"(
+    #declare Objects = array[3] { sphere { 0, 1 }, box { 0, 1 }, sphere { x, 2 } }
+    #declare Textures = array[2] { texture { pigment { rgb <1, 0, 0> } }, texture { pigment { rgb <0, 0, 1> } } }
+    #declare Names = array[2] { "a", "bc" }
+    #declare Sizes = array[3];
+    #for (I, 0, 2) #declare Sizes[I] = I * 2; #end
+    #for (I, 0, 2)
+      object { Objects[I] texture { Textures[mod(I, 2)] } translate Sizes[I] * y }
+    #end
+    #if (strlen(concat(Names[1], Names[0])) != 3) #error "strings" #end)");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(scene.objects[2].texture->pigment.colors[0].rgb, Color(1, 0, 0));
+  EXPECT_EQ(scene.objects[1].texture->pigment.colors[0].rgb, Color(0, 0, 1));
+  EXPECT_NEAR(scene.objects[2].world_from_object.point({0, 0, 0}).y, 4, 1e-12);
+}
+
+TEST(ParserArrays, CopiesAreValuesAndMacrosTakeThemByReference) {
+  const std::string prelude = R"(
+    #declare A = array[2] { 1, 2 }
+    #declare B = A;
+    #declare B[0] = 9;
+    #macro Set(Arr, N) #declare Arr[1] = N; #end
+    Set(A, 7))";
+  EXPECT_EQ(eval(prelude, "A[0]"), 1);
+  EXPECT_EQ(eval(prelude, "B[0]"), 9);
+  EXPECT_EQ(eval(prelude, "A[1]"), 7);
+  EXPECT_EQ(eval(prelude, "B[1]"), 2);
+}
+
+TEST(ParserArrays, ErrorsNameThePlace) {
+  struct Case {
+    const char* text;
+    unsigned line, column;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"#declare A = array[3];\nsphere { 0, A[1] }", 2, 13, "array element A[1] is used before it is given a value"},
+      {"#declare A = array[3];\n#declare A[3] = 1;", 2, 12, "index 3 is out of range for 'A'"},
+      {"#declare A = array[2] { 1, 2 }\nsphere { 0, A[-1] }", 2, 15, "index -1 is out of range"},
+      {"#declare A = array[2][2];\nsphere { 0, A[1] }", 2, 18, "'A' has 2 dimensions"},
+      {"#declare A = array[3] { 1, 2 }", 1, 30, "the array initialiser has 2 elements where dimension 1 has size 3"},
+      {"#declare A = array[1] { 1, 2 }", 1, 28, "more than 1 element"},
+      {"#declare A = array[2] { 1, \"s\" }", 1, 28, "an array of floats: it cannot hold a string"},
+      {"#declare A = array[2];\n#declare A[0] = 1;\n#declare A[1] = \"s\";", 3, 10, "A[1] is an array of floats"},
+      {"#declare N = 1;\n#declare N[0] = 1;", 2, 10, "'N' is a float, not an array"},
+      {"#declare A = array[0];", 1, 20, "an array size must be at least 1"},
+      {"#declare A = array[2] { 1, 2 }\nsphere { 0, dimension_size(A, 2) }", 2, 31, "the array has 1 dimension, not 2"},
+  };
+  for (const auto& c : cases) {
+    const InputError e = parse_error(c.text);
+    EXPECT_TRUE(contains(e.what(), c.message)) << c.text << "\n -> " << e.what();
+    EXPECT_EQ(e.loc().line, c.line) << c.text;
+    EXPECT_EQ(e.loc().column, c.column) << c.text;
+  }
+}
+
+// ---- strings and other functions -----------------------------------------------------------
+
+TEST(ParserStrings, FunctionsMatchPovRay) {
+  // Each expected string is what POV-Ray 3.7 printed for the same expression.
+  const std::pair<const char*, const char*> cases[] = {
+      {"str(3.14159, 8, 2)", "    3.14"},
+      {"str(3.14159, -8, 2)", "00003.14"},
+      {"str(2, 0, -1)", "2.000000"},
+      {"str(-2.5, -8, 3)", "-002.500"},
+      {"str(1.5, 0, 0)", "2"},
+      {"str(123.456, 5, 1)", "123.5"},
+      {"str(0.000012345, 0, -1)", "0.000012"},
+      {"vstr(3, <1, 2, 3>, \", \", 0, 1)", "1.0, 2.0, 3.0"},
+      {"vstr(2, <1, 2>, \",\", 0, -1)", "1.000000,2.000000"},
+      {"substr(\"hello\", 2, 3)", "ell"},
+      {"strupr(\"abc\")", "ABC"},
+      {"strlwr(\"AbC\")", "abc"},
+      {"chr(65)", "A"},
+      {"concat(\"a\", \"b\", str(asc(\"A\"), 0, 0))", "ab65"},
+      {"str(val(\"12.5e1\"), 0, 3)", "125.000"},
+      {"str(strcmp(\"a\", \"b\"), 0, 0)", "-1"},
+      {"str(bitwise_and(12, 10), 0, 0)", "8"},
+      {"str(bitwise_or(12, 10), 0, 0)", "14"},
+      {"str(bitwise_xor(12, 10), 0, 0)", "6"},
+      {"str(mod(-7, 3), 0, 3)", "-1.000"},
+      {"str(div(-7, 2), 0, 3)", "-3.000"},
+      {"str(strlen(\"two\nlines\"), 0, 0)", "9"},  // a string may run over lines
+  };
+  for (const auto& [expr, expected] : cases) EXPECT_EQ(eval_string("", expr), expected) << expr;
+  EXPECT_EQ(eval("", "file_exists(\"colors.inc\") + 2 * file_exists(\"no such file.inc\")"),
+            fs::is_directory("/usr/share/povray-3.7/include") ? 1 : 0);
+}
+
+TEST(ParserStrings, MacroParameterCommasAreOptional) {
+  // shapes3.inc writes both forms.
+  EXPECT_EQ(eval("#macro F(A B, C,) (A + B * C) #end", "F(1, 2, 3)"), 7);
+}
+
+TEST(ParserDefault, ChangesTheTextureLaterObjectsStartFrom) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 pigment { rgb 1 } }
+    #default { finish { ambient 0.3 phong 0.7 } pigment { rgb <0, 1, 0> } }
+    sphere { 0, 1 pigment { rgb <1, 0, 0> } }
+    sphere { 0, 1 translate x }
+    #declare T = texture { pigment { rgb 0.5 } }
+    sphere { 0, 1 texture { T } }
+    #default { texture { finish { phong 0.2 } } })");
+  ASSERT_EQ(scene.objects.size(), 4u);
+  EXPECT_EQ(scene.objects[0].texture->finish.phong, 0);
+  EXPECT_EQ(scene.objects[1].texture->finish.phong, 0.7);
+  EXPECT_EQ(scene.objects[1].texture->pigment.colors[0].rgb, Color(1, 0, 0));
+  EXPECT_EQ(scene.objects[3].texture->finish.phong, 0.7);  // a declared texture starts from it too
+  EXPECT_EQ(scene.objects[3].texture->finish.ambient, Color(0.3));
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.at(0);
+  // The next parse starts from POV-Ray's default again.
+  EXPECT_EQ(parse("sphere { 0, 1 pigment { rgb 1 } }").objects[0].texture->finish.phong, 0);
+}
+
+// ---- the standard include files ----------------------------------------------------------
+
+constexpr const char* standard_includes = "/usr/share/povray-3.7/include";
+
+TEST(ParserStandardIncludes, EachParsesWithoutErrorsOrWarnings) {
+  if (!fs::is_directory(standard_includes)) GTEST_SKIP() << standard_includes << " is not installed";
+  // shapes2.inc uses shapes.inc, and stones1.inc uses colors.inc, without including them;
+  // POV-Ray fails on them alone as well.
+  const std::pair<const char*, const char*> files[] = {
+      {"colors.inc", ""},
+      {"shapes.inc", ""},
+      {"shapes2.inc", "shapes.inc"},
+      {"shapes3.inc", ""},
+      {"textures.inc", ""},
+      {"finish.inc", ""},
+      {"metals.inc", ""},
+      {"glass.inc", ""},
+      {"golds.inc", ""},
+      {"woods.inc", ""},
+      {"stones.inc", "colors.inc"},
+      {"skies.inc", ""},
+      {"math.inc", ""},
+      {"transforms.inc", ""},
+      {"functions.inc", ""},
+      {"consts.inc", ""},
+      {"strings.inc", ""},
+      {"arrays.inc", ""},
+      {"rand.inc", ""},
+      {"stdinc.inc", ""},
+  };
+  for (const auto& [file, needs] : files) {
+    std::string text = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n";
+    if (*needs) text += fmt::format("#include \"{}\"\n", needs);
+    text += fmt::format("#include \"{}\"\n", file);
+    try {
+      const auto scene = parse(text);
+      // What they declare but solidray cannot draw is warned about only where it is used.
+      EXPECT_TRUE(scene.warnings.empty()) << file << ": " << scene.warnings.at(0);
+    } catch (const InputError& e) {
+      ADD_FAILURE() << file << ": " << format_error(e);
+    }
+  }
+}
+
+TEST(ParserStandardIncludes, RandIncAndArraysIncMacrosGivePovRaysNumbers) {
+  if (!fs::is_directory(standard_includes)) GTEST_SKIP() << standard_includes << " is not installed";
+  // POV-Ray 3.7 printed these lines for the same scene.
+  const std::string prelude = R"(#version 3.7;
+#include "arrays.inc"
+#include "rand.inc"
+#include "strings.inc"
+#declare S = seed(7);
+#declare A = array[6];
+#for (I, 0, 5) #declare A[I] = RRand(0, 10, S); #end
+Sort_Array(A)
+#declare Out = "";
+#for (I, 0, 5) #declare Out = concat(Out, str(A[I], 0, 6), " "); #end
+#declare V = VRand_In_Sphere(S);
+#declare Out = concat(Out, "| ", vstr(3, V, ",", 0, 6));
+#declare Out = concat(Out, " | ", vstr(3, VRand_On_Sphere(S), ",", 0, 6), " ", str(Rand_Normal(0, 1, S), 0, 6),
+                      " ", str(Rand_Gauss(0, 1, S), 0, 6));
+#declare Out = concat(Out, " | ", Str(3.25), " ", VStr(<1, 2, 3>), " ", CRGBStr(<0.1, 0.2, 0.3>, 0, 2));)";
+  EXPECT_EQ(eval_string(prelude, "Out"),
+            "0.348671 1.668521 3.829758 6.104663 7.393466 9.539329 | 0.189713,-0.563139,0.511525 | "
+            "0.158257,-0.539496,-0.826982 1.038388 -2.990199 | 3.250000 <1.000000,2.000000,3.000000> "
+            "color rgb <   0.10, 0.20, 0.30>");
+}
+
+TEST(ParserStandardIncludes, UnsupportedDeclarationsWarnWhereUsed) {
+  if (!fs::is_directory(standard_includes)) GTEST_SKIP() << standard_includes << " is not installed";
+  const auto scene = parse(R"(#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "textures.inc"
+sphere { 0, 1 pigment { Jade } }
+sphere { 0, 1 pigment { Jade } })");
+  ASSERT_FALSE(scene.warnings.empty());
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:25: warning: pigment pattern 'marble' is not supported yet"))
+      << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "textures.inc:")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "in 'Jade', declared here")) << scene.warnings[0];
+  for (const auto& w : scene.warnings) EXPECT_FALSE(contains(w, "test.pov:5:")) << w;  // once each
+}
+
+TEST(ParserStandardIncludes, MisspeltColourNamesGetSuggestions) {
+  if (!fs::is_directory(standard_includes)) GTEST_SKIP() << standard_includes << " is not installed";
+  const InputError e = parse_error("#include \"colors.inc\"\nsphere { 0, 1 pigment { MediumAquamarin } }");
+  EXPECT_TRUE(contains(e.what(), "did you mean 'MediumAquamarine'?")) << e.what();
+}
+
+}  // namespace
+}  // namespace solidray

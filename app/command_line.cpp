@@ -45,8 +45,15 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
       out.push_back(value(1));
     } else if (body == "D" || body == "d" || (minus && (body == "A" || body == "a"))) {
       // +D/-D (preview window) and -A (no antialiasing, our default): nothing to do.
+    } else if (starts_with_ci(body, "AM") && body.size() > 2) {
+      // +AM1 is the method solidray implements; +AM2 (adaptive) falls back to it.
+      if (value(2) != "1") warnings.push_back(fmt::format("'{}': only antialiasing method 1 is supported; using it", a));
     } else if (plus && (body[0] == 'A' || body[0] == 'a')) {
-      warnings.push_back(fmt::format("'{}': antialiasing is not supported yet; rendering without it", a));
+      out.insert(out.end(), {"--antialias", body.size() > 1 ? value(1) : "0.3"});
+    } else if (plus && (body[0] == 'R' || body[0] == 'r') && body.size() > 1) {
+      out.insert(out.end(), {"--aa-depth", value(1)});
+    } else if ((body[0] == 'J' || body[0] == 'j') && body.size() >= 1) {
+      out.insert(out.end(), {"--jitter", minus ? "0" : (body.size() > 1 ? value(1) : "1")});
     } else if (plus) {
       throw UsageError{fmt::format("unknown or unsupported POV-Ray switch '{}'", a)};
     } else {
@@ -71,12 +78,18 @@ Usage: solidray [SCENE.pov] [options]
   -t, --threads N        render threads (default: all cores)
   -L, --library-path DIR folder searched for #include files (repeatable); searched after the
                          scene's folder and before /usr/share/povray-3.7/include
+      --antialias T      POV-Ray's antialiasing (method 1) with threshold T (+A0.3)
+      --aa-depth N       antialiasing samples per refined pixel: N × N (+R3, default 3)
+      --jitter J         sub-pixel jitter, 0…1 of a sample cell (+J1 default, -J = 0);
+                         deterministic: the same image for any thread count
+      --samples N        N × N stratified samples in every pixel (ignored with --antialias)
   -q, --quiet            no progress bar, no statistics, no warnings
   -h, --help             this text
       --version          the version
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
-and -D / +D and -A are accepted (no preview window; antialiasing is off by default).
++A[threshold] +AM1 +R<depth> +J[amount] -J, and -D / +D and -A are accepted (no preview
+window; antialiasing is off by default).
 
 Exit status: 0 success, 1 scene, file or render error, 2 interrupted (Ctrl-C),
 64 command-line usage error. A failed or interrupted render writes no image and leaves an
@@ -98,6 +111,10 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("-H,--height", cl.height)->check(CLI::Range(1, 65535));
   app.add_option("-t,--threads", cl.threads)->check(CLI::Range(1, 1024));
   app.add_option("-L,--library-path", libraries);
+  app.add_option("--antialias", cl.antialias_threshold)->check(CLI::Range(0.0, 3.0));
+  app.add_option("--aa-depth", cl.antialias_depth)->check(CLI::Range(1, 9));
+  app.add_option("--jitter", cl.jitter)->check(CLI::Range(0.0, 1.0));
+  app.add_option("--samples", cl.samples)->check(CLI::Range(1, 64));
   app.add_flag("-q,--quiet", cl.quiet);
   app.add_flag("-h,--help", cl.help);
   app.add_flag("--version", cl.version);

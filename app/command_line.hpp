@@ -22,6 +22,10 @@ struct CommandLine {
   int height = 600;
   int threads = 0;  // 0: all cores
   std::vector<std::filesystem::path> library_paths;
+  std::optional<double> antialias_threshold;  // set: antialiasing method 1 is on
+  int antialias_depth = 3;
+  double jitter = 1.0;
+  int samples = 1;
   bool quiet = false;
   bool help = false;
   bool version = false;

@@ -45,10 +45,22 @@ TEST(CommandLine, AttachedShortValues) {
   EXPECT_EQ(cl.height, 240);
 }
 
-TEST(CommandLine, AntialiasingSwitchWarns) {
-  const CommandLine cl = parse_command_line({"+A0.3"});
-  ASSERT_EQ(cl.warnings.size(), 1u);
-  EXPECT_NE(cl.warnings[0].find("antialiasing"), std::string::npos);
+TEST(CommandLine, AntialiasingSwitches) {
+  CommandLine cl = parse_command_line({"+A0.2", "+R4", "-J"});
+  EXPECT_TRUE(cl.warnings.empty());
+  EXPECT_EQ(cl.antialias_threshold, 0.2);
+  EXPECT_EQ(cl.antialias_depth, 4);
+  EXPECT_EQ(cl.jitter, 0.0);
+  cl = parse_command_line({"+A", "+J0.5"});
+  EXPECT_EQ(cl.antialias_threshold, 0.3);  // POV-Ray's default threshold
+  EXPECT_EQ(cl.jitter, 0.5);
+  cl = parse_command_line({"-A", "--samples", "3"});
+  EXPECT_FALSE(cl.antialias_threshold);
+  EXPECT_EQ(cl.samples, 3);
+  cl = parse_command_line({"+A0.3", "+AM2"});
+  ASSERT_EQ(cl.warnings.size(), 1u);  // adaptive method 2 falls back to method 1
+  EXPECT_NE(cl.warnings[0].find("method 1"), std::string::npos);
+  EXPECT_THROW(parse_command_line({"+R0"}), UsageError);
 }
 
 TEST(CommandLine, UsageErrors) {

@@ -83,6 +83,11 @@ int run(const CommandLine& cl) {
   RenderOptions render_options;
   render_options.width = cl.width;
   render_options.height = cl.height;
+  render_options.antialiasing.enabled = cl.antialias_threshold.has_value();
+  render_options.antialiasing.threshold = cl.antialias_threshold.value_or(0.3);
+  render_options.antialiasing.depth = cl.antialias_depth;
+  render_options.antialiasing.jitter = cl.jitter;
+  render_options.samples = cl.samples;
   render_options.pixels_done = &pixels_done;
   render_options.cancel = &interrupted;
 
@@ -100,7 +105,9 @@ int run(const CommandLine& cl) {
     return exit_interrupted;
   }
   // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
+  start = std::chrono::steady_clock::now();
   write_image(encode_film(result->film, scene.encoding), output, format);
+  const double write_seconds = seconds_since(start);
   if (interrupted) return exit_interrupted;
 
   if (!cl.quiet) {
@@ -108,13 +115,14 @@ int run(const CommandLine& cl) {
     fmt::print(stderr,
                "{}: {}x{} pixels, {} threads\n"
                "  objects   {} finite, {} infinite; {} lights\n"
-               "  rays      {} camera, {} shadow, {} in all\n"
-               "  time      parse {:.3f}s, build {:.3f}s, render {:.3f}s\n"
+               "  rays      {} camera, {} shadow, {} reflected, {} transmitted, {} in all\n"
+               "  time      parse {:.3f}s, build {:.3f}s, render {:.3f}s, write {:.3f}s\n"
                "  speed     {:.2f} Mrays/s\n"
                "  wrote     {}\n",
                scene_path.filename().string(), cl.width, cl.height, threads, scene.finite_objects,
-               scene.infinite_objects, scene.lights.size(), rays.camera, rays.shadow, rays.total(), parse_seconds,
-               build_seconds, render_seconds, rays.total() / std::max(render_seconds, 1e-9) / 1e6, output.string());
+               scene.infinite_objects, scene.lights.size(), rays.camera, rays.shadow, rays.reflected,
+               rays.transmitted, rays.total(), parse_seconds,
+               build_seconds, render_seconds, write_seconds, rays.total() / std::max(render_seconds, 1e-9) / 1e6, output.string());
   }
   return exit_success;
 }

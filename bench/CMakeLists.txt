@@ -5,3 +5,7 @@ add_executable(solidray-microbench
   csg_bench.cpp
   render_bench.cpp)
 target_link_libraries(solidray-microbench PRIVATE solidray_render benchmark::benchmark_main)
+
+# The Embree floor: bare camera + shadow queries against the full render (docs/performance.md).
+add_executable(solidray-embree-floor embree_floor.cpp)
+target_link_libraries(solidray-embree-floor PRIVATE solidray_render TBB::tbb fmt::fmt)

@@ -50,3 +50,19 @@ BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// Encoding an 800×600 film to 8-bit sRGB (before the PNG encoder runs).
+void BM_EncodeFilm(benchmark::State& state) {
+  Film film(800, 600);
+  for (std::size_t i = 0; i < film.pixels.size(); ++i) film.pixels[i] = Color((i % 997) / 996.0, (i % 13) / 12.0, 0.3);
+  const OutputEncoding encoding{true, 1.0};
+  for (auto _ : state) benchmark::DoNotOptimize(encode_film(film, encoding).samples.data());
+  state.SetItemsProcessed(state.iterations() * film.pixels.size());
+}
+BENCHMARK(BM_EncodeFilm)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace solidray

@@ -19,9 +19,33 @@ image_test(primitives_and_csg 320 240 35 0.01)
 image_test(golf_ball 320 240 35 0.01)
 # union, merge, intersection, difference, inverse, clipped_by, nested (issue: PSNR ≥ 30 dB).
 image_test(csg_operations 320 240 30 0.01)
+# Materials and light transport (issue 6): mirrors with plain, variable, Fresnel and metallic
+# reflection (the same rays as POV-Ray: ≥ 35 dB); glass with refraction, fade and coloured
+# shadows; spot, parallel, fading and area lights; jittered circular area lights (POV-Ray
+# jitters with a random number generator, so that one is compared loosely).
+image_test(mirrors 240 180 35 0.01)
+image_test(glass 240 180 35 0.01)
+image_test(spot_and_area_lights 240 180 35 0.01)
+image_test(soft_shadows 240 180 30 0.05)
+image_test(include_materials 200 150 35 0.01)
+# Antialiasing method 1 (+A0.3 -J from the scene's reference line): the refined pixels may
+# differ from POV-Ray's at its 32-pixel block borders.
+image_test(mirrors_antialiased 240 180 35 0.02)
+# poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).
+image_test(poly_surfaces 320 240 35 0.01)
+# polys as CSG operands: intersection, difference, inverse (75 dB when added).
+image_test(poly_csg 320 240 40 0.005)
+# triangle, smooth_triangle, mesh of triangles, a triangle in a union (80 dB when added).
+image_test(triangles 320 240 40 0.005)
+# bicubic_patch intersected exactly against POV-Ray's 32×32 tessellation (51 dB when added).
+image_test(bicubic_patches 320 240 35 0.01)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)
 add_test(NAME render.same_bytes_for_1_and_2_threads
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/golfball.pov
           ${TEST_OUT}/threads)
+# The same with antialiasing, sub-pixel jitter and a jittered area light.
+add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/soft_shadows.pov
+          ${TEST_OUT}/threads_aa +A0.1 +R2 +J)

@@ -7,5 +7,8 @@ mkdir -p "$out_dir"
 name=$(basename "$scene" .pov)
 out="$out_dir/$name.png"
 rm -f "$out"
-(cd "$(dirname "$scene")" && "$solidray" "$scene" -W "$width" -H "$height" -o "$out" -q)
+# POV-Ray switches after the size on the scene's "// reference: povray WxH" line (+A0.3 -J)
+# were given to POV-Ray for the reference; solidray gets the same.
+read -r -a switches <<<"$(sed -n -E 's|^[[:space:]]*//[[:space:]]*reference:[[:space:]]*povray[[:space:]]+[0-9]+[xX][0-9]+[[:space:]]+(.*)$|\1|p' -- "$scene" | head -n 1)"
+(cd "$(dirname "$scene")" && "$solidray" "$scene" -W "$width" -H "$height" "${switches[@]}" -o "$out" -q)
 "$imgdiff" "$out" "$reference" --min-psnr "$min_psnr" --max-visible-share "$max_share"

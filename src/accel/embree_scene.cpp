@@ -32,6 +32,7 @@ struct QueryContext {
   double t_offset;  // Embree's float ray starts at ray->at(t_offset), see float_ray()
   const UserShapes* user;
   std::optional<Hit> best;
+  bool transmitting_only = false;  // closest hit among transmitting shadow casters only
   bool occluded = false;
   bool failed = false;
 };
@@ -68,6 +69,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   try {
     const Shape* shape = ctx->user->shapes[args->primID];
+    if (ctx->transmitting_only && !(shape->attributes.casts_shadow && shape->attributes.transmits_light)) return;
     if (auto hit = shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->best = hit;
       ctx->t_max = hit->t;
@@ -85,7 +87,8 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   try {
     const Shape* shape = ctx->user->shapes[args->primID];
-    if (shape->attributes.casts_shadow && shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
+    if (shape->attributes.casts_shadow && !shape->attributes.transmits_light &&
+        shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->occluded = true;
       RTCRayN_tfar(args->ray, args->N, 0) = -std::numeric_limits<float>::infinity();
     }
@@ -136,6 +139,7 @@ struct EmbreeScene::Impl {
 EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_unique<Impl>()) {
   for (const Shape* s : shapes) {
     const Bounds3 b = s->bounds();
+    if (b.empty()) continue;  // nothing to hit (an intersection of disjoint solids)
     if (b.is_finite()) {
       impl_->bounded.shapes.push_back(s);
       impl_->finite_bounds.grow(b);
@@ -180,10 +184,21 @@ EmbreeScene::~EmbreeScene() {
 
 const Bounds3& EmbreeScene::finite_bounds() const { return impl_->finite_bounds; }
 
-std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double t_max) const {
+double EmbreeScene::next_t_min(const Ray& ray, double t) {
+  // The root solvers place a hit within a few ulps of the hit point's magnitude; step a
+  // million times that (as offset_from_surface does), measured along this ray.
+  const Vec3 p = ray.at(t);
+  const double scale = std::max(1.0, max_component(abs(p)));
+  const double len = length(ray.direction);
+  return t + (len > 0 ? 1e-9 * scale / len : 0.0);
+}
+
+std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
   std::optional<Hit> best;
+  const bool transmitting_only = filter == HitFilter::transmitting_shadow_casters;
   // Unbounded shapes first: their hit, if any, narrows the interval Embree searches.
   for (const Shape* s : impl_->unbounded) {
+    if (transmitting_only && !(s->attributes.casts_shadow && s->attributes.transmits_light)) continue;
     if (auto hit = s->intersect(ray, t_min, t_max)) {
       best = hit;
       t_max = hit->t;
@@ -197,6 +212,7 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
   ctx.t_min = t_min;
   ctx.t_max = t_max;
   ctx.user = &impl_->bounded;
+  ctx.transmitting_only = transmitting_only;
   RTCRayHit rayhit;
   if (!impl_->float_ray(ray, t_min, t_max, rayhit.ray, ctx.t_offset)) return best;
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -208,7 +224,7 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
   for (const Shape* s : impl_->unbounded)
-    if (s->attributes.casts_shadow && s->intersect(ray, t_min, t_max)) return true;
+    if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) return true;
   if (impl_->bounded.shapes.empty()) return false;
 
   QueryContext ctx;

@@ -19,10 +19,33 @@ class EmbreeScene {
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-  // Nearest hit with t in (t_min, t_max).
-  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max) const;
-  // Whether a shadow-casting shape is hit with t in (t_min, t_max).
+  // Which shapes a closest-hit query considers.
+  enum class HitFilter {
+    all,
+    // Shadow-casting shapes that may let light through (attributes.transmits_light): what
+    // a shadow ray must look at one crossing after another once occluded() said no.
+    transmitting_shadow_casters,
+  };
+
+  // Nearest hit with t in (t_min, t_max) among the shapes the filter admits.
+  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter = HitFilter::all) const;
+  // Whether an opaque shadow-casting shape (casts_shadow and not transmits_light) is hit with
+  // t in (t_min, t_max): the fast any-hit test.
   bool occluded(const Ray& ray, double t_min, double t_max) const;
+
+  // Calls visit(hit) for each crossing of a transmitting shadow caster with t in
+  // (t_min, t_max), nearest first, until visit returns false. Each step is a closest-hit
+  // query from just past the previous hit, so crossings of the same surface come once each.
+  template <class Visit>
+  void for_each_transmitting_hit(const Ray& ray, double t_min, double t_max, Visit&& visit) const {
+    while (auto hit = closest_hit(ray, t_min, t_max, HitFilter::transmitting_shadow_casters)) {
+      if (!visit(*hit)) return;
+      t_min = next_t_min(ray, hit->t);
+    }
+  }
+
+  // A t just past `t` on `ray`: far enough that the same root is not found again.
+  static double next_t_min(const Ray& ray, double t);
 
   const Bounds3& finite_bounds() const;
 

@@ -28,6 +28,9 @@ struct Hit {
 struct ObjectAttributes {
   std::uint32_t material = 0;  // index into the built scene's materials
   bool casts_shadow = true;    // false for `no_shadow`
+  // Some part may let light through (filter/transmit): shadow rays then look at each
+  // crossing instead of stopping at the first (EmbreeScene::occluded skips such shapes).
+  bool transmits_light = false;
 };
 
 // A solid or surface in world space. Every primitive implements the same five queries.

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace solidray {
 namespace {
 
@@ -21,6 +24,25 @@ TEST(Film, EncodeClampsRoundsAndGammaEncodes) {
   const Image sixteen = encode_film(film, OutputEncoding{false, 1.0}, 16);
   EXPECT_EQ(sixteen.bits, 16);
   EXPECT_EQ(sixteen.at(2, 0, 0), 13107);  // 0.2·65535
+}
+
+TEST(Film, TableEncodingEqualsTheDirectFormula) {
+  // The 8-bit path looks codes up in a table of thresholds; it must give exactly the codes
+  // of round(encode(v)·255), including at the boundaries between codes.
+  for (const OutputEncoding encoding : {OutputEncoding{true, 1.0}, OutputEncoding{true, 2.2}, OutputEncoding{false, 1.0}}) {
+    Film film(4096, 1);
+    for (int i = 0; i < 4096; ++i) film.at(i, 0) = Color(i / 4095.0, std::pow(i / 4095.0, 3), (i - 100) / 3000.0);
+    const Image table = encode_film(film, encoding, 8);
+    for (int i = 0; i < 4096; ++i) {
+      const Color& c = film.at(i, 0);
+      const double v[3] = {c.r, c.g, c.b};
+      for (int ch = 0; ch < 3; ++ch) {
+        const double clamped = std::clamp(v[ch], 0.0, 1.0);
+        const long direct = std::lround(std::clamp(encoding.encode(clamped), 0.0, 1.0) * 255);
+        ASSERT_EQ(table.at(i, 0, ch), direct) << "value " << v[ch];
+      }
+    }
+  }
 }
 
 }  // namespace

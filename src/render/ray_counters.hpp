@@ -9,13 +9,17 @@ namespace solidray {
 struct RayCounters {
   std::uint64_t camera = 0;
   std::uint64_t shadow = 0;
+  std::uint64_t reflected = 0;    // mirror rays, including total internal reflection
+  std::uint64_t transmitted = 0;  // rays through filter/transmit surfaces, refracted or not
 
   RayCounters& operator+=(const RayCounters& o) {
     camera += o.camera;
     shadow += o.shadow;
+    reflected += o.reflected;
+    transmitted += o.transmitted;
     return *this;
   }
-  std::uint64_t total() const { return camera + shadow; }
+  std::uint64_t total() const { return camera + shadow + reflected + transmitted; }
 };
 
 }  // namespace solidray

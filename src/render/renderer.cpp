@@ -6,6 +6,9 @@
 #include <pmmintrin.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
 #include <exception>
 #include <mutex>
 
@@ -15,6 +18,94 @@ namespace solidray {
 
 namespace {
 constexpr int tile_size = 16;
+
+std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// A number in [−0.5, 0.5) that depends only on the pixel and the sample (and which of the
+// two axes): sub-pixel jitter that is the same for any thread count or tile order.
+double jitter_of(int x, int y, int sample, int axis) {
+  const std::uint64_t key = (std::uint64_t(std::uint32_t(x)) << 32) ^ std::uint64_t(std::uint32_t(y));
+  const std::uint64_t h = mix64(mix64(key) ^ (std::uint64_t(sample) << 1 | std::uint64_t(axis)));
+  return static_cast<double>(h >> 11) * 0x1.0p-53 - 0.5;
+}
+
+class PixelSampler {
+ public:
+  PixelSampler(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {}
+
+  Color centre(int x, int y, RayCounters& counters) const { return at(x, y, 0.5, 0.5, counters); }
+
+  // The mean of n × n samples in cells of 1/n, each moved by up to ±jitter/2 of a cell.
+  Color grid_sum(int x, int y, int n, double jitter, RayCounters& counters) const {
+    Color sum;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int k = j * n + i;
+        const double dx = (i + 0.5 + jitter * jitter_of(x, y, k, 0)) / n;
+        const double dy = (j + 0.5 + jitter * jitter_of(x, y, k, 1)) / n;
+        sum += at(x, y, dx, dy, counters);
+      }
+    return sum;
+  }
+
+ private:
+  Color at(int x, int y, double dx, double dy, RayCounters& counters) const {
+    const Ray ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
+    return trace(scene_, ray, counters);
+  }
+  const Scene& scene_;
+  const RenderOptions& options_;
+};
+
+// POV-Ray compares neighbours after encoding with the antialias gamma relative to the
+// working gamma.
+Color aa_encoded(const Color& c, double exponent) {
+  auto e = [&](double v) { return std::pow(std::max(v, 0.0), exponent); };
+  return {e(c.r), e(c.g), e(c.b)};
+}
+
+double colour_distance(const Color& a, const Color& b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
+
+// Renders one tile with antialiasing method 1. The centre samples of the tile and of a
+// one-pixel frame around it decide which pixels are refined; a pixel is refined when it
+// differs from any of its four neighbours (POV-Ray compares each pixel with its left and
+// top neighbours and refines both), so the decision does not depend on tile borders.
+void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& options, const Scene& scene, Film& film,
+                             int x0, int y0, int x1, int y1, RayCounters& counters) {
+  const Antialiasing& aa = options.antialiasing;
+  const int fx0 = std::max(x0 - 1, 0), fy0 = std::max(y0 - 1, 0);
+  const int fx1 = std::min(x1 + 1, options.width), fy1 = std::min(y1 + 1, options.height);
+  const int fw = fx1 - fx0;
+  std::vector<Color> centre(std::size_t(fw) * (fy1 - fy0)), encoded(centre.size());
+  const double exponent = scene.encoding.working_gamma / aa.gamma;
+  for (int y = fy0; y < fy1; ++y)
+    for (int x = fx0; x < fx1; ++x) {
+      const std::size_t i = std::size_t(y - fy0) * fw + (x - fx0);
+      centre[i] = sampler.centre(x, y, counters);
+      encoded[i] = aa_encoded(centre[i], exponent);
+    }
+  auto idx = [&](int x, int y) { return std::size_t(y - fy0) * fw + (x - fx0); };
+  const int n = aa.depth;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const Color& e = encoded[idx(x, y)];
+      bool refine = false;
+      if (x > fx0) refine |= colour_distance(e, encoded[idx(x - 1, y)]) >= aa.threshold;
+      if (x + 1 < fx1) refine |= colour_distance(e, encoded[idx(x + 1, y)]) >= aa.threshold;
+      if (y > fy0) refine |= colour_distance(e, encoded[idx(x, y - 1)]) >= aa.threshold;
+      if (y + 1 < fy1) refine |= colour_distance(e, encoded[idx(x, y + 1)]) >= aa.threshold;
+      const Color c = centre[idx(x, y)];
+      film.at(x, y) = refine ? (c + sampler.grid_sum(x, y, n, aa.jitter, counters)) * (1.0 / (n * n + 1)) : c;
+    }
+}
+
 }  // namespace
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
@@ -39,11 +130,17 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     const int x0 = (tile % tiles_x) * tile_size, y0 = (tile / tiles_x) * tile_size;
     const int x1 = std::min(x0 + tile_size, options.width), y1 = std::min(y0 + tile_size, options.height);
     try {  // no exception may escape a TBB task
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const Ray ray = scene.camera.ray_through(x + 0.5, y + 0.5, options.width, options.height);
-          result.film.at(x, y) = trace(scene, ray, local);
-        }
+      const PixelSampler sampler(scene, options);
+      if (options.antialiasing.enabled) {
+        render_tile_antialiased(sampler, options, scene, result.film, x0, y0, x1, y1, local);
+      } else if (options.samples > 1) {
+        const int n = options.samples;
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) result.film.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
+      } else {
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) result.film.at(x, y) = sampler.centre(x, y, local);
+      }
     } catch (...) {
       std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();

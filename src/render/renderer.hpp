@@ -9,9 +9,25 @@
 
 namespace solidray {
 
+// POV-Ray's antialiasing method 1 (+A): each pixel is traced at its centre; where its colour
+// (AA-gamma encoded) differs from its left or top neighbour's by at least `threshold`
+// (|Δr|+|Δg|+|Δb|), both pixels get depth × depth more samples, jittered by `jitter` of a
+// cell from a hash of (pixel, sample), and the pixel is the mean of the 1 + depth² samples.
+struct Antialiasing {
+  bool enabled = false;
+  double threshold = 0.3;
+  int depth = 3;        // +R
+  double jitter = 1.0;  // +J amount (0: -J)
+  double gamma = 2.5;   // Antialias_Gamma
+};
+
 struct RenderOptions {
   int width = 800;
   int height = 600;
+  Antialiasing antialiasing;
+  // --samples N: every pixel is the mean of N × N stratified samples (jittered within their
+  // cells by a hash of pixel and sample). 1: one sample at the centre. Ignored under +A.
+  int samples = 1;
   // Optional: advanced by the number of pixels finished (for a progress display), and a
   // flag that stops the render early when set (Ctrl-C). Both may be null.
   std::atomic<std::int64_t>* pixels_done = nullptr;

@@ -47,6 +47,47 @@ TEST(Renderer, SameBytesForOneAndTwoThreads) {
   EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color)));
 }
 
+TEST(Renderer, SameBytesForOneAndTwoThreadsWithAntialiasingAndJitteredAreaLights) {
+  SceneDescription d = spheres_on_a_floor();
+  AreaLightDesc area;
+  area.axis1 = {2, 0, 0};
+  area.axis2 = {0, 0, 2};
+  area.size1 = area.size2 = 4;
+  area.jitter = true;
+  d.lights[0].area = area;
+  const Scene scene = build_scene(d);
+  for (const bool adaptive : {true, false}) {
+    RenderOptions options{53, 41};
+    options.antialiasing.enabled = adaptive;
+    options.antialiasing.threshold = 0.1;
+    options.samples = adaptive ? 1 : 2;
+    std::vector<Color> one, two;
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+      one = render(scene, options).film.pixels;
+    }
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+      two = render(scene, options).film.pixels;
+    }
+    ASSERT_EQ(one.size(), two.size());
+    EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color))) << "antialiasing " << adaptive;
+  }
+}
+
+TEST(Renderer, AntialiasingRefinesOnlyWhereNeighboursDiffer) {
+  SceneDescription d;  // nothing but a uniform background
+  d.background.rgb = Color(0.5);
+  d.assumed_gamma = 1.0;
+  const Scene scene = build_scene(d);
+  RenderOptions options{32, 32};
+  options.antialiasing.enabled = true;
+  const RenderResult flat = render(scene, options);
+  // Each 16-pixel tile traces its pixels and a one-pixel frame, and refines nothing.
+  EXPECT_EQ(flat.rays.camera, 4u * 17 * 17);
+  EXPECT_EQ(flat.film.at(5, 5), Color(0.5));
+}
+
 TEST(Renderer, SphereSilhouetteCoversTheProjectedArea) {
   // A sphere of radius r at distance D on the view axis projects onto the view plane
   // (z = 1) as a disc of radius tan(asin(r/D)) = r/√(D² − r²). POV-Ray's default view

@@ -1,6 +1,10 @@
 #include "render/shading.hpp"
 
+#include <bit>
 #include <cmath>
+#include <limits>
+
+#include "render/optics.hpp"
 
 namespace solidray {
 
@@ -14,19 +18,140 @@ Vec3 offset_from_surface(const Vec3& p, const Vec3& side) {
 
 namespace {
 
-// Whether the segment from a surface point towards a light is blocked. The shadow ray's
-// direction is the unnormalised vector to the light, so the light sits at t = 1.
-bool in_shadow(const Scene& scene, const Vec3& from, const Vec3& light_position, RayCounters& counters) {
-  ++counters.shadow;
-  const Ray shadow_ray{from, light_position - from};
-  return scene.accel->occluded(shadow_ray, 0.0, 1.0);
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
 }
 
-}  // namespace
+// A number in [−0.5, 0.5) that depends only on the shaded point and the sample: area-light
+// jitter that is the same for any thread count or tile order.
+double jitter_offset(const Vec3& p, std::uint64_t sample) {
+  std::uint64_t h = mix64(std::bit_cast<std::uint64_t>(p.x));
+  h = mix64(h ^ std::bit_cast<std::uint64_t>(p.y));
+  h = mix64(h ^ std::bit_cast<std::uint64_t>(p.z));
+  h = mix64(h ^ sample);
+  return static_cast<double>(h >> 11) * 0x1.0p-53 - 0.5;
+}
 
-Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters& counters) {
+// Shirley's concentric map of the square [−½, ½]² onto the disc of diameter 1 (area_light
+// circular).
+void square_to_disc(double& su, double& sv) {
+  const double a = 2 * su, b = 2 * sv;
+  if (a == 0 && b == 0) return;
+  double r, phi;
+  if (std::abs(a) > std::abs(b)) {
+    r = a;
+    phi = (M_PI / 4) * (b / a);
+  } else {
+    r = b;
+    phi = M_PI / 2 - (M_PI / 4) * (a / b);
+  }
+  su = 0.5 * r * std::cos(phi);
+  sv = 0.5 * r * std::sin(phi);
+}
+
+class Tracer {
+ public:
+  Tracer(const Scene& scene, RayCounters& counters) : scene_(scene), counters_(counters) {}
+
+  // The colour along a ray (not counted here: the caller counts it by kind). Inside an
+  // interior, the colour is faded over the distance to the hit.
+  Color trace(const Ray& ray, const RayState& state) {
+    const auto hit = scene_.accel->closest_hit(ray, 0.0, infinity);
+    if (!hit) return scene_.background.rgb;
+    Color c = shade(ray, *hit, state);
+    if (state.interiors.size > 0) {
+      const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
+      c *= interior_fade(inside, hit->t * length(ray.direction));
+    }
+    return c;
+  }
+
+  Color shade(const Ray& ray, const Hit& hit, const RayState& state);
+
+ private:
+  // The light that passes along the segment from `from` to `to`: 0 behind an opaque
+  // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
+  // transmitting one. Shadow rays go straight (no refraction), as in POV-Ray.
+  Color shadow_filter(const Vec3& from, const Vec3& to) {
+    ++counters_.shadow;
+    const Ray shadow_ray{from, to - from};  // the light sits at t = 1
+    if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) return Color(0.0);
+    Color filter(1.0);
+    if (!scene_.any_transparent) return filter;
+    // Where the ray entered the fading interiors it is inside (POV-Ray fades shadow rays
+    // too, over the distance travelled inside; one that starts inside counts from t = 0).
+    struct Entry {
+      std::uint32_t interior;
+      double t;
+    };
+    std::array<Entry, InteriorStack::capacity> entries;
+    int entered = 0;
+    scene_.accel->for_each_transmitting_hit(shadow_ray, 0.0, 1.0, [&](const Hit& h) {
+      const std::uint32_t material = h.shape->attributes.material;
+      const ColorFT c = scene_.materials[material].pigment.at(shadow_ray.at(h.t));
+      filter *= c.rgb * c.filter + Color(c.transmit);
+      const std::uint32_t id = scene_.material_interior[material];
+      const Interior& interior = scene_.interiors[id];
+      if (interior.fade_power > 0 && interior.fade_distance != 0) {
+        if (dot(surface_normal(shadow_ray, h), shadow_ray.direction) > 0) {  // leaving it
+          double t0 = 0;
+          for (int i = entered - 1; i >= 0; --i)
+            if (entries[i].interior == id) {
+              t0 = entries[i].t;
+              entries[i] = entries[--entered];
+              break;
+            }
+          filter *= interior_fade(interior, (h.t - t0) * length(shadow_ray.direction));
+        } else if (entered < InteriorStack::capacity) {
+          entries[entered++] = {id, h.t};
+        }
+      }
+      return max_component(filter) > 0;
+    });
+    return filter;
+  }
+
+  // The share of an area light that reaches `from`: POV-Ray's adaptive grid of lightlets.
+  Color area_shadow(const Light& light, std::size_t index, const Vec3& p, const Vec3& from) {
+    Vec3 a1 = light.area_axis1, a2 = light.area_axis2;
+    if (light.orient) {
+      // Turn the grid to face the point, keeping the axes' lengths.
+      const Vec3 toward = normalize(light.position - p);
+      Vec3 side = cross(toward, a2);
+      if (length_squared(side) == 0) side = cross(toward, a1);
+      if (length_squared(side) > 0) {
+        const Vec3 u = normalize(side);
+        a1 = u * length(light.area_axis1);
+        a2 = normalize(cross(toward, u)) * length(light.area_axis2);
+      }
+    }
+    const int n1 = light.size1, n2 = light.size2;
+    return area_light_mean(n1, n2, light.adaptive, [&](int u, int v) {
+      double su = n1 > 1 ? double(u) / (n1 - 1) - 0.5 : 0.0;
+      double sv = n2 > 1 ? double(v) / (n2 - 1) - 0.5 : 0.0;
+      if (light.jitter) {
+        const std::uint64_t sample = (std::uint64_t(index) << 40) ^ (std::uint64_t(u) << 20) ^ std::uint64_t(v);
+        if (n1 > 1) su += jitter_offset(p, 2 * sample) / (n1 - 1);
+        if (n2 > 1) sv += jitter_offset(p, 2 * sample + 1) / (n2 - 1);
+      }
+      if (light.circular) square_to_disc(su, sv);
+      return shadow_filter(from, light.position + a1 * su + a2 * sv);
+    });
+  }
+
+  const Scene& scene_;
+  RayCounters& counters_;
+};
+
+Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
   const Shape& shape = *hit.shape;
-  const Texture& texture = scene.materials[shape.attributes.material];
+  const std::uint32_t material = shape.attributes.material;
+  const Texture& texture = scene_.materials[material];
   const Finish& finish = texture.finish;
   const Vec3 p = ray.at(hit.t);
   const Vec3 d = normalize(ray.direction);
@@ -36,44 +161,150 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
   const ColorFT pigment = texture.pigment.at(p);
   // POV-Ray 3.7: the share of light the surface itself scatters; the rest is filtered or
   // transmitted (older scenes weight the filter by the brightest channel).
-  const double att = scene.language_version >= 3.7
+  const double att = scene_.language_version >= 3.7
                          ? 1.0 - pigment.filter - pigment.transmit
                          : 1.0 - (pigment.filter * max_component(pigment.rgb) + pigment.transmit);
   const Color surface = pigment.rgb * att;
 
-  Color result = surface * finish.ambient * scene.ambient_light + surface * finish.emission;
+  Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
   const Vec3 from = offset_from_surface(p, n);
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
-  for (const PointLight& light : scene.lights) {
-    const Vec3 to_light = light.position - p;
-    const Vec3 l = normalize(to_light);
+  for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+    const Light& light = scene_.lights[i];
+    Vec3 l;
+    double distance;
+    Vec3 target;  // where the shadow ray ends
+    if (light.kind == LightKind::parallel) {
+      // Parallel rays along the axis; the shadow ray ends on the plane through the light.
+      l = -light.axis;
+      distance = dot(light.position - p, l);
+      target = p + l * distance;
+    } else {
+      const Vec3 to_light = light.position - p;
+      distance = length(to_light);
+      l = to_light / distance;
+      target = light.position;
+    }
     const double n_dot_l = dot(n, l);
     if (!(n_dot_l > 1e-10)) continue;  // the light is behind the surface
-    if (!light.shadowless && in_shadow(scene, from, light.position, counters)) continue;
+
+    Color intensity = light.color;
+    if (light.kind == LightKind::spotlight) {
+      const double k = spotlight_factor(light, -l);
+      if (!(k > 0)) continue;
+      intensity *= k;
+    }
+    if (light.fade_power > 0) intensity *= light_fade(light, distance);
+    if (!light.shadowless && !(light.kind == LightKind::parallel && distance <= 0)) {
+      const Color passed = light.is_area() ? area_shadow(light, i, p, from) : shadow_filter(from, target);
+      if (max_component(passed) <= 0) continue;
+      intensity *= passed;
+    }
 
     const double diffuse = finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
-    result += diffuse * surface * light.color;
+    result += diffuse * surface * intensity;
     if (light.shadowless) continue;  // fill lights make no highlights
 
-    // Highlights are the light's colour, not the pigment's (no metallic yet).
+    // Highlights are the light's colour, tinted towards the pigment by `metallic`.
+    const Color highlight =
+        finish.metallic > 0 ? intensity * metallic_tint(finish.metallic, n_dot_l, pigment.rgb) : intensity;
     if (finish.phong > 0) {
       const double r_dot_l = dot(reflected, l);
-      if (r_dot_l > 0) result += finish.phong * std::pow(r_dot_l, finish.phong_size) * light.color;
+      if (r_dot_l > 0) result += finish.phong * std::pow(r_dot_l, finish.phong_size) * highlight;
     }
     if (finish.specular > 0) {
       const Vec3 h = normalize(l - d);  // Blinn's half vector between the light and the eye
       const double n_dot_h = dot(n, h);
-      if (n_dot_h > 0) result += finish.specular * std::pow(n_dot_h, 1.0 / finish.roughness) * light.color;
+      if (n_dot_h > 0) result += finish.specular * std::pow(n_dot_h, 1.0 / finish.roughness) * highlight;
+    }
+  }
+
+  const Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
+  const bool transmits = greyscale(filtered) > scene_.adc_bailout;
+  if (!finish.reflects() && !transmits) return result;
+
+  // The ior stack: a ray that is inside this object's interior leaves it, else enters.
+  const std::uint32_t interior = scene_.material_interior[material];
+  auto ior_of = [&](const InteriorStack& s) { return s.size > 0 ? scene_.interiors[s.ids[s.size - 1]].ior : 1.0; };
+  InteriorStack beyond = state.interiors;
+  double ior_from, ior_to;
+  if (state.interiors.contains(interior)) {
+    ior_from = scene_.interiors[interior].ior;
+    beyond.remove(interior);
+    ior_to = ior_of(beyond);
+  } else {
+    ior_from = ior_of(state.interiors);
+    beyond.push(interior);
+    ior_to = scene_.interiors[interior].ior;
+  }
+  const double cos_i = std::min(1.0, -dot(d, n));
+  const bool deeper = state.level < scene_.max_trace_level;
+
+  auto trace_mirror = [&](double weight) {
+    ++counters_.reflected;
+    RayState next{state.level + 1, weight, state.interiors};
+    return trace(Ray{from, reflected}, next);
+  };
+
+  if (finish.reflects() && deeper) {
+    Color refl;
+    if (finish.reflection_fresnel) {
+      const double fr = fresnel_reflectance(cos_i, ior_to / ior_from);
+      refl = fr * finish.reflection_max + (1 - fr) * finish.reflection_min;
+    } else if (finish.reflection_min == finish.reflection_max) {
+      refl = finish.reflection_max;
+    } else {
+      const double frac = finish.reflection_falloff == 1.0 ? 1.0 - cos_i : std::pow(1.0 - cos_i, finish.reflection_falloff);
+      refl = frac * finish.reflection_max + (1 - frac) * finish.reflection_min;
+    }
+    if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
+    // POV-Ray weighs a falloff-variable mirror ray by the strongest reflection the finish
+    // can give, not by this angle's (checked against its renders); a Fresnel one by its own.
+    const double weight =
+        state.weight * (finish.reflection_fresnel
+                            ? max_component(refl)
+                            : std::max(max_component(finish.reflection_max), max_component(finish.reflection_min)));
+    if (weight >= scene_.adc_bailout) {
+      Color c = trace_mirror(weight);
+      if (finish.reflection_exponent != 1.0) {
+        const double e = 1.0 / finish.reflection_exponent;
+        c = Color(std::pow(std::max(c.r, 0.0), e), std::pow(std::max(c.g, 0.0), e), std::pow(std::max(c.b, 0.0), e));
+      }
+      result += refl * c;
+    }
+  }
+
+  if (transmits) {
+    const double weight = state.weight * max_component(filtered);
+    if (weight < scene_.adc_bailout) return result;
+    const double eta = ior_from / ior_to;
+    if (eta == 1.0) {
+      // Straight on, and at the same trace level (POV-Ray counts only bends).
+      ++counters_.transmitted;
+      RayState next{state.level, weight, beyond};
+      result += filtered * trace(Ray{offset_from_surface(p, -n), d}, next);
+    } else if (deeper) {
+      if (const auto dir = refract_direction(d, n, eta)) {
+        ++counters_.transmitted;
+        RayState next{state.level + 1, weight, beyond};
+        result += filtered * trace(Ray{offset_from_surface(p, -n), *dir}, next);
+      } else {
+        result += trace_mirror(weight);  // total internal reflection, added unfiltered
+      }
     }
   }
   return result;
 }
 
+}  // namespace
+
+Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters& counters, const RayState& state) {
+  return Tracer(scene, counters).shade(ray, hit, state);
+}
+
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters) {
   ++counters.camera;
-  const auto hit = scene.accel->closest_hit(ray, 0.0, std::numeric_limits<double>::infinity());
-  if (!hit) return scene.background.rgb;
-  return shade_hit(scene, ray, *hit, counters);
+  return Tracer(scene, counters).trace(ray, RayState{});
 }
 
 }  // namespace solidray

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include "core/color.hpp"
 #include "core/ray.hpp"
 #include "geometry/shape.hpp"
@@ -8,12 +11,47 @@
 
 namespace solidray {
 
-// The colour seen along `ray`: the shaded nearest hit, or the background.
+// The interiors a ray travels inside, innermost last (ids index Scene::interiors). Deeper
+// nesting than the capacity is ignored (the ray is then treated as outside the extra ones).
+struct InteriorStack {
+  static constexpr int capacity = 16;
+  std::array<std::uint32_t, capacity> ids{};
+  int size = 0;
+
+  bool contains(std::uint32_t id) const {
+    for (int i = 0; i < size; ++i)
+      if (ids[i] == id) return true;
+    return false;
+  }
+  void push(std::uint32_t id) {
+    if (size < capacity) ids[size++] = id;
+  }
+  void remove(std::uint32_t id) {
+    for (int i = size - 1; i >= 0; --i)
+      if (ids[i] == id) {
+        for (int j = i; j + 1 < size; ++j) ids[j] = ids[j + 1];
+        --size;
+        return;
+      }
+  }
+};
+
+// Where a ray sits in the ray tree: POV-Ray's trace level (the camera ray is level 1), its
+// weight (the most it can still add to the pixel), and the interiors it is inside.
+struct RayState {
+  int level = 1;
+  double weight = 1.0;
+  InteriorStack interiors;
+};
+
+// The colour seen along a camera ray: the shaded nearest hit, or the background.
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters);
 
-// POV-Ray 3.7's local illumination at a hit (ambient, emission, and per light: diffuse
-// with brilliance, Phong and Blinn specular highlights, shadows by occlusion rays).
-Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters& counters);
+// POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
+// Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then
+// reflection and transmission/refraction traced recursively up to max_trace_level.
+Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters& counters,
+                const RayState& state = RayState{});
 
 // Where a ray leaving a surface point should start so that it cannot find the surface it
 // leaves: `p` moved off the surface along `side` (the unit normal on the side the new ray

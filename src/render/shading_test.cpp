@@ -101,5 +101,96 @@ TEST(Shading, NoAcneOnALitFloor) {
   }
 }
 
+// A mirror sphere facing the eye, with a white emitting sphere behind the eye: the centre
+// ray comes back along itself and sees it.
+SceneDescription mirror_facing_lamp(double reflection) {
+  Finish mirror;
+  mirror.ambient = Color(0);
+  mirror.diffuse = 0;
+  mirror.reflection_min = mirror.reflection_max = Color(reflection);
+  SceneDescription d = one_sphere(mirror, {0, 0, 0});
+  d.lights.clear();
+  ObjectDesc lamp{SphereDesc{{0, 0, -5}, 1}};
+  lamp.texture = Texture{};
+  lamp.texture->pigment.colors = {ColorFT{Color(0.25, 0.5, 1)}};
+  lamp.texture->finish.ambient = Color(1);
+  d.objects.push_back(lamp);
+  return d;
+}
+
+TEST(Shading, ReflectionAddsTheMirrorRayWithoutDimmingTheSurface) {
+  SceneDescription d = mirror_facing_lamp(0.5);
+  d.objects[0].texture->finish.ambient = Color(0.2);  // the surface keeps its own ambient
+  RayCounters counters;
+  const Color c = trace(build_scene(d), centre_ray, counters);
+  // 0.2·pigment + 0.5·lamp, no (1 − reflection) factor.
+  EXPECT_NEAR(c.r, 0.2 * 1 + 0.5 * 0.25, 1e-12);
+  EXPECT_NEAR(c.b, 0.2 * 0.25 + 0.5 * 1, 1e-12);
+  EXPECT_EQ(counters.reflected, 1u);
+}
+
+TEST(Shading, MaxTraceLevelStopsWithBlackAndAdcBailoutWithWeight) {
+  SceneDescription d = mirror_facing_lamp(0.5);
+  d.max_trace_level = 1;  // only the camera ray
+  RayCounters counters;
+  EXPECT_EQ(trace(build_scene(d), centre_ray, counters), Color(0));
+  EXPECT_EQ(counters.reflected, 0u);
+  d.max_trace_level = 5;
+  d.adc_bailout = 0.6;  // the mirror ray's weight 0.5 is below it
+  EXPECT_EQ(trace(build_scene(d), centre_ray, counters), Color(0));
+}
+
+TEST(Shading, TransmitWithoutRefractionKeepsTheTraceLevel) {
+  // A transmitting sphere (ior 1) in front of a red wall: the ray passes it twice and still
+  // sees the wall with max_trace_level 1, filtered by (rgb·f + t) at both crossings.
+  SceneDescription d;
+  ObjectDesc glass{SphereDesc{{0, 0, 5}, 1}};
+  glass.texture = Texture{};
+  glass.texture->pigment.colors = {ColorFT{Color(1, 0.5, 0.5), 0.5, 0.25}};
+  glass.texture->finish.ambient = Color(0);
+  glass.texture->finish.diffuse = 0;
+  d.objects.push_back(glass);
+  ObjectDesc wall{PlaneDesc{{0, 0, 1}, 10}};
+  wall.texture = Texture{};
+  wall.texture->pigment.colors = {ColorFT{Color(1, 0, 0)}};
+  wall.texture->finish.ambient = Color(1);
+  d.objects.push_back(wall);
+  d.max_trace_level = 1;
+  RayCounters counters;
+  const Color c = trace(build_scene(d), centre_ray, counters);
+  const double f = 1 * 0.5 + 0.25;  // red channel of rgb·filter + transmit
+  EXPECT_NEAR(c.r, f * f, 1e-12);
+  EXPECT_EQ(counters.transmitted, 2u);
+}
+
+TEST(Shading, RefractionNeedsATraceLevelAndGlassCastsAColouredShadow) {
+  SceneDescription d = one_sphere(Finish{}, {0, 0, -10});
+  ObjectDesc filter_sheet{BoxDesc{{-1, -1, -5}, {1, 1, -4.9}}};  // behind the eye
+  filter_sheet.texture = Texture{};
+  filter_sheet.texture->pigment.colors = {ColorFT{Color(1, 0.5, 0), 1.0, 0}};
+  filter_sheet.interior = Interior{1.5};  // shadow rays do not refract
+  d.objects.push_back(filter_sheet);
+  RayCounters counters;
+  const Color c = trace(build_scene(d), centre_ray, counters);
+  // ambient 0.1 + diffuse 0.6 × (light × filter colour at two crossings).
+  EXPECT_NEAR(c.r, 0.1 + 0.6 * 1, 1e-12);
+  EXPECT_NEAR(c.g, (0.1 + 0.6 * 0.25) * 0.5, 1e-12);
+  EXPECT_NEAR(c.b, 0.1 * 0.25, 1e-12);
+}
+
+TEST(Shading, SpotlightAndParallelLights) {
+  SceneDescription d = one_sphere(Finish{}, {0, 0, 0});
+  d.lights[0].kind = LightKind::spotlight;
+  d.lights[0].point_at = {0, 0, 4};  // straight at the hit: full light
+  RayCounters counters;
+  EXPECT_NEAR(trace(build_scene(d), centre_ray, counters).r, 0.7, 1e-12);
+  d.lights[0].point_at = {0, 10, 4};  // far outside the cone
+  EXPECT_NEAR(trace(build_scene(d), centre_ray, counters).r, 0.1, 1e-12);
+  d.lights[0].kind = LightKind::parallel;
+  d.lights[0].position = {0, 0, -100};
+  d.lights[0].point_at = {0, -100, 0};  // light along (0, −1, 1)/√2: N·L = √½
+  EXPECT_NEAR(trace(build_scene(d), centre_ray, counters).r, 0.1 + 0.6 * std::sqrt(0.5), 1e-12);
+}
+
 }  // namespace
 }  // namespace solidray

@@ -7,6 +7,7 @@ add_library(solidray_scene
   lexer.cpp
   value.cpp
   parser.cpp
+  parser_arrays.cpp
   parser_construction.cpp
   parser_diagnostics.cpp
   parser_directives.cpp
@@ -25,4 +26,5 @@ solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
   builder_test.cpp
   lexer_test.cpp
-  parser_test.cpp)
+  parser_test.cpp
+  parser_language_test.cpp)

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include <fmt/format.h>
 
+#include "geometry/bicubic_patch.hpp"
 #include "geometry/box.hpp"
 #include "geometry/clipped.hpp"
 #include "geometry/cone.hpp"
@@ -10,9 +11,11 @@
 #include "geometry/cylinder.hpp"
 #include "geometry/disc.hpp"
 #include "geometry/plane.hpp"
+#include "geometry/poly.hpp"
 #include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
 #include "geometry/torus.hpp"
+#include "geometry/triangle.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -39,9 +42,23 @@ class ShapeBuilder {
  public:
   explicit ShapeBuilder(Scene& scene) : scene_(scene) {}
 
+  // `interior`: the parent's interior index, or none for a top-level object.
   std::unique_ptr<Shape> build(const ObjectDesc& object, const Transform& parent_world,
-                               const std::optional<Texture>& inherited, bool no_shadow) {
+                               const std::optional<Texture>& inherited, bool no_shadow,
+                               std::optional<std::uint32_t> interior = std::nullopt) {
     const Transform world = object.world_from_object.then(parent_world);
+    const std::size_t first_material = scene_.materials.size();
+    const std::optional<std::uint32_t> parent_interior = interior_;
+    // An object's own interior, else its parent's; every top-level object has one of its
+    // own, so that a ray's ior stack can tell the objects apart.
+    if (object.interior || !interior) {
+      if (object.interior && !(object.interior->ior > 0))
+        throw InputError(object.loc, "interior ior must be positive");
+      scene_.interiors.push_back(object.interior.value_or(Interior{}));
+      interior_ = static_cast<std::uint32_t>(scene_.interiors.size() - 1);
+    } else {
+      interior_ = interior;
+    }
     std::optional<Texture> texture = inherited;
     if (object.texture) {
       texture = *object.texture;
@@ -57,10 +74,15 @@ class ShapeBuilder {
     }
     if (!object.clipped_by.empty()) {
       std::vector<std::unique_ptr<Shape>> clips;
-      for (const ObjectDesc& clip : object.clipped_by) clips.push_back(build(clip, world, texture, no_shadow));
+      for (const ObjectDesc& clip : object.clipped_by)
+        clips.push_back(build(clip, world, texture, no_shadow, interior_));
       shape = std::make_unique<Clipped>(std::move(shape), std::move(clips));
     }
     shape->attributes.casts_shadow = !no_shadow;
+    // The primitives below this object added their materials from first_material on.
+    for (std::size_t m = first_material; m < scene_.materials.size(); ++m)
+      if (scene_.materials[m].pigment.can_transmit()) shape->attributes.transmits_light = true;
+    interior_ = parent_interior;
     return shape;
   }
 
@@ -114,14 +136,62 @@ class ShapeBuilder {
               positive(t.minor, "torus minor radius");
               return primitive(std::make_unique<Torus>(t.major, t.minor, t.sturm, world, inv));
             },
+            [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },
+            [&](const TriangleDesc& t) {
+              auto triangle = make_triangle(t, world, inv);
+              if (static_cast<const Triangle&>(*triangle).degenerate())
+                scene_.warnings.push_back(format_diagnostic(
+                    object.loc, "warning", "degenerate triangle (its corners lie on one line): it is never seen"));
+              return primitive(std::move(triangle));
+            },
+            [&](const BicubicPatchDesc& b) { return primitive(std::make_unique<BicubicPatch>(b.points, world, inv)); },
+            [&](const MeshDesc& m) -> std::unique_ptr<Shape> {
+              // Not yet native Embree triangles: a union of triangle shapes (the union's BVH
+              // keeps a ray to the few triangles whose boxes it crosses).
+              if (m.triangles.empty()) throw InputError(object.loc, "a mesh needs at least one triangle");
+              const std::uint32_t mesh_material = material(texture);
+              std::vector<std::unique_ptr<Shape>> triangles;
+              triangles.reserve(m.triangles.size());
+              std::size_t degenerate = 0;
+              for (const TriangleDesc& t : m.triangles) {
+                auto triangle = make_triangle(t, world, false);
+                if (static_cast<const Triangle&>(*triangle).degenerate()) {
+                  ++degenerate;  // dropped, as POV-Ray does
+                  continue;
+                }
+                triangle->attributes.material = mesh_material;
+                triangle->attributes.casts_shadow = !no_shadow;
+                triangles.push_back(std::move(triangle));
+              }
+              if (degenerate > 0)
+                scene_.warnings.push_back(format_diagnostic(
+                    object.loc, "warning", fmt::format("{} degenerate triangle(s) of this mesh dropped", degenerate)));
+              if (triangles.empty()) {  // all degenerate: an object that is never seen
+                auto none = make_triangle(m.triangles.front(), world, inv);
+                none->attributes.material = mesh_material;
+                return none;
+              }
+              if (triangles.size() == 1 && !inv) return std::move(triangles.front());
+              return std::make_unique<Csg>(CsgOperation::union_, std::move(triangles), inv);
+            },
             [&](const CsgDesc& c) -> std::unique_ptr<Shape> {
               if (c.children.empty()) throw InputError(object.loc, "a CSG object needs at least one object inside");
               std::vector<std::unique_ptr<Shape>> children;
-              for (const ObjectDesc& child : c.children) children.push_back(build(child, world, texture, no_shadow));
-              return std::make_unique<Csg>(csg_operation(c.kind), std::move(children), inv);
+              for (const ObjectDesc& child : c.children)
+                children.push_back(build(child, world, texture, no_shadow, interior_));
+              auto csg = std::make_unique<Csg>(csg_operation(c.kind), std::move(children), inv);
+              if (csg->bounds().empty())
+                scene_.warnings.push_back(format_diagnostic(
+                    object.loc, "warning", "this intersection is empty: the bounding boxes of its objects do not overlap"));
+              return csg;
             },
         },
         object.primitive);
+  }
+
+  static std::unique_ptr<Shape> make_triangle(const TriangleDesc& t, const Transform& world, bool inv) {
+    if (t.smooth) return std::make_unique<Triangle>(t.a, t.na, t.b, t.nb, t.c, t.nc, world, inv);
+    return std::make_unique<Triangle>(t.a, t.b, t.c, world, inv);
   }
 
   static CsgOperation csg_operation(CsgDesc::Kind kind) {
@@ -136,10 +206,13 @@ class ShapeBuilder {
 
   std::uint32_t material(const std::optional<Texture>& texture) {
     scene_.materials.push_back(texture.value_or(Texture{}));
+    scene_.material_interior.push_back(interior_.value_or(0));
+    if (scene_.materials.back().pigment.can_transmit()) scene_.any_transparent = true;
     return static_cast<std::uint32_t>(scene_.materials.size() - 1);
   }
 
   Scene& scene_;
+  std::optional<std::uint32_t> interior_;  // the interior of the object being built
 };
 
 OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::string>& warnings) {
@@ -151,6 +224,38 @@ OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::st
     return {true, 1.0};
   }
   return {false, 1.0};
+}
+
+Light build_light(const LightDesc& l) {
+  constexpr double degrees = 3.14159265358979323846 / 180;
+  Light light;
+  light.position = l.position;
+  light.color = l.color;
+  light.shadowless = l.shadowless;
+  light.kind = l.kind;
+  if (l.kind != LightKind::point) {
+    if (length_squared(l.point_at - l.position) == 0)
+      throw InputError(l.loc, "light point_at is the same point as its position");
+    light.axis = normalize(l.point_at - l.position);
+  }
+  light.cos_radius = std::cos(l.radius * degrees);
+  light.cos_falloff = std::cos(l.falloff * degrees);
+  light.tightness = l.tightness;
+  light.fade_distance = l.fade_distance;
+  light.fade_power = l.fade_power;
+  if (l.area) {
+    const AreaLightDesc& a = *l.area;
+    if (a.size1 < 1 || a.size2 < 1) throw InputError(l.loc, "area_light sample counts must be at least 1");
+    light.area_axis1 = a.axis1;
+    light.area_axis2 = a.axis2;
+    light.size1 = a.size1;
+    light.size2 = a.size2;
+    light.adaptive = a.adaptive;
+    light.jitter = a.jitter;
+    light.circular = a.circular;
+    light.orient = a.orient;
+  }
+  return light;
 }
 
 }  // namespace
@@ -166,7 +271,7 @@ Scene build_scene(const SceneDescription& desc) {
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
   scene.camera = camera_from_povray(camera);
 
-  for (const LightDesc& l : desc.lights) scene.lights.push_back({l.position, l.color, l.shadowless});
+  for (const LightDesc& l : desc.lights) scene.lights.push_back(build_light(l));
 
   ShapeBuilder builder(scene);
   for (const ObjectDesc& object : desc.objects) {
@@ -178,6 +283,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.background = desc.background;
   scene.ambient_light = desc.ambient_light;
   scene.max_trace_level = desc.max_trace_level;
+  scene.adc_bailout = desc.adc_bailout;
   scene.language_version = desc.language_version;
   scene.encoding = output_encoding(desc, scene.warnings);
 

@@ -45,6 +45,19 @@ TEST(Builder, BadGeometryIsAnInputErrorAtTheObject) {
   }
 }
 
+TEST(Builder, EmptyIntersectionWarnsAndIsNeverHit) {
+  SceneDescription d;
+  auto file = std::make_shared<SourceFile>(SourceFile{"s.pov", "intersection { … }\n"});
+  ObjectDesc a{SphereDesc{{0, 0, 5}, 1}}, b{SphereDesc{{5, 0, 5}, 1}};
+  ObjectDesc empty{CsgDesc{CsgDesc::Kind::intersection, {a, b}}};
+  empty.loc = {file, 1, 1};
+  d.objects.push_back(empty);
+  const Scene s = build_scene(d);
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings[0].find("s.pov:1:1: warning: this intersection is empty"), std::string::npos);
+  EXPECT_FALSE(s.accel->closest_hit({{0, 0, 0}, {0, 0, 1}}, 0, 1e30));
+}
+
 TEST(Builder, GammaFollowsPovRay37) {
   SceneDescription d;
   d.assumed_gamma = 1.0;

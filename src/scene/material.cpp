@@ -22,4 +22,10 @@ ColorFT Pigment::at(const Vec3& world_point) const {
   return colors[0];
 }
 
+bool Pigment::can_transmit() const {
+  for (const ColorFT& c : colors)
+    if (c.filter > 0 || c.transmit > 0) return true;
+  return false;
+}
+
 }  // namespace solidray

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/color.hpp"
@@ -18,7 +19,27 @@ struct Finish {
   double phong_size = 40.0;
   double specular = 0.0;
   double roughness = 0.05;
+  // Highlights tinted by the pigment (0: the light's colour, 1: the pigment's).
+  double metallic = 0.0;
+  // reflection: the share of the mirror ray added, from reflection_min at normal incidence
+  // to reflection_max at grazing incidence (by (1 − cos θ)^falloff, or by Fresnel).
+  Color reflection_min{0.0};
+  Color reflection_max{0.0};
+  bool reflection_fresnel = false;
+  double reflection_falloff = 1.0;
+  double reflection_exponent = 1.0;
+  double reflection_metallic = 0.0;
+  bool reflects() const { return max_component(reflection_min) > 0 || max_component(reflection_max) > 0; }
   bool operator==(const Finish&) const = default;
+};
+
+// POV-Ray's `interior { … }`: what is inside an object's surface.
+struct Interior {
+  double ior = 1.0;
+  double fade_distance = 0.0;
+  double fade_power = 0.0;
+  Color fade_color{0.0};
+  bool operator==(const Interior&) const = default;
 };
 
 // A pigment: a pattern over space mapped to colours. The first slice knows a solid colour
@@ -34,11 +55,19 @@ struct Pigment {
   Transform world_from_pattern;
 
   ColorFT at(const Vec3& world_point) const;
+  // Whether some point of the pigment lets light through (filter or transmit above 0).
+  bool can_transmit() const;
 };
 
 struct Texture {
   Pigment pigment;
   Finish finish;
+};
+
+// material { texture {…} interior {…} }: either part may be absent (the object keeps its own).
+struct Material {
+  std::optional<Texture> texture;
+  std::optional<Interior> interior;
 };
 
 }  // namespace solidray

@@ -17,6 +17,8 @@
 // parser_construction.cpp, apart from the grammar.
 
 #include <cstddef>
+#include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -24,6 +26,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "core/error.hpp"
@@ -129,6 +132,7 @@ class Parser {
   void run_directive(TokenRef directive);
   void directive_declare(TokenRef directive, bool local);
   void directive_undef(TokenRef directive);
+  void directive_default(TokenRef directive);
   void directive_include(TokenRef directive);
   void directive_version(TokenRef directive);
   void directive_if(TokenRef directive);
@@ -146,6 +150,10 @@ class Parser {
   void call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& macro);
   double parse_condition(std::string_view directive);
   std::filesystem::path find_include(const std::string& name, const Where& at) const;
+  // Where #include would find `name` (the current file's folder, -L folders, the standard
+  // include folder; ".inc" tried when it has no extension); empty when nowhere.
+  std::filesystem::path find_file(const std::string& name) const;
+  std::vector<std::filesystem::path> include_candidates(const std::string& name) const;
 
   // ---- expressions (parser_expressions.cpp) ---------------------------------------------
  public:
@@ -181,6 +189,23 @@ class Parser {
   // ---- built-in functions (parser_functions.cpp) ----------------------------------------
   Value parse_function_call(TokenRef name);
 
+  // ---- arrays (parser_arrays.cpp) --------------------------------------------------------
+  // `array[N]…[M] [{ … }]` after its keyword.
+  Value parse_array(TokenRef keyword);
+  void parse_array_initialiser(ArrayValue& array, std::size_t dimension, std::size_t& index, const Where& at);
+  // Reads `[i]…` (raw: nothing after the last ']' is read) for every dimension of `array`
+  // and returns the flat index; `spelling` gets "Name[i][j]".
+  std::size_t parse_subscripts(const ArrayValue& array, TokenRef name, std::string& spelling);
+  // The identifier token for `Name[i]…` read by the input layer (its subscripts are read).
+  TokenRef array_element_token(TokenRef name, const ArrayValue& array);
+  // `#declare Name[i]… = value`, the name token read and '[' next.
+  void assign_array_element(TokenRef name);
+  // `defined(Name[i])` / `#ifdef (Name[i])`: whether `name` is an array whose element is set.
+  bool element_defined(TokenRef name);
+  // Sets an element, checking that the array keeps one type (POV-Ray's rule).
+  void store_element(ArrayValue& array, std::size_t index, Value value, const Where& at,
+                     const std::string& spelling = {});
+
   // ---- scene statements (parser_scene.cpp) ----------------------------------------------
   void parse_statement();
   void parse_camera_body(CameraDesc& camera);
@@ -201,6 +226,9 @@ class Parser {
   void parse_pigment_body(Pigment& pigment);
   void parse_finish_body(Finish& finish);
   void parse_texture_body(Texture& texture);
+  void parse_interior_body(Interior& interior);
+  void parse_material_body(Material& material);
+  void parse_reflection(Finish& finish);
   // A transform keyword's value (translate/rotate/scale/matrix/transform); nullopt when
   // `keyword` is not one. The keyword is already consumed.
   std::optional<Transform> parse_transform_item(TokenRef keyword);
@@ -221,6 +249,15 @@ class Parser {
   // Warns once per `feature` for the whole parse.
   void warn_once(const std::string& feature, const Where& loc, const std::string& message);
   std::string suggestion(const std::string& name) const;
+  // A warning met while an include file declares an identifier is kept with the identifier
+  // and given where the scene uses it (issue 5: what the include files declare but solidray
+  // cannot draw is warned about only where used).
+  struct DeferredWarning {
+    std::string feature;  // for warn_once; empty for a plain warning
+    Where loc;
+    std::string message;
+  };
+  void use_deferred_warnings(TokenRef name);
   bool warned(const std::string& feature) const { return warned_features_.contains(feature); }
   // `what` with "{}" replaced by `detail`.
   static std::string fill(std::string_view what, std::string_view detail);
@@ -234,6 +271,10 @@ class Parser {
   std::vector<std::shared_ptr<const TokenizedFile>> files_;  // every file read, kept alive
   std::map<std::string, std::shared_ptr<const TokenizedFile>> file_cache_;
   std::set<std::string> warned_features_;
+  std::vector<DeferredWarning>* deferring_ = nullptr;  // where warnings go while deferred
+  std::unordered_map<std::string, std::vector<DeferredWarning>> deferred_warnings_;  // by identifier
+  std::vector<std::uint32_t> rng_streams_;  // seed(): POV-Ray's random streams
+  std::deque<Token> element_tokens_;        // identifier tokens standing for array elements
   double version_ = 3.7;  // what `version` reads; POV-Ray 3.7's own when never set
   bool version_set_ = false;
   int macro_depth_ = 0;

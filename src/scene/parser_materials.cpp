@@ -216,6 +216,10 @@ void Parser::parse_finish_body(Finish& finish) {
       finish.specular = parse_float("specular");
     else if (w == "roughness")
       finish.roughness = parse_float("roughness");
+    else if (w == "metallic")
+      finish.metallic = starts_expression(peek()) ? parse_float("metallic") : 1.0;
+    else if (w == "reflection")
+      parse_reflection(finish);
     else if (const auto value = symbols_.find(w); value && value_as<Finish>(*value))
       finish = *value_as<Finish>(*value);
     else if (is_statement_keyword(w))
@@ -226,6 +230,115 @@ void Parser::parse_finish_body(Finish& finish) {
       error_undefined(t);
     else
       error(t.where(), fmt::format("expected a finish identifier but '{}' is a {}", w, type_name(*value)));
+  }
+}
+
+// reflection C  |  reflection { [C_min,] C_max [fresnel [on]] [falloff F] [exponent E] [metallic [M]] }
+void Parser::parse_reflection(Finish& finish) {
+  auto color_or_float = [&](std::string_view what) {
+    const Numeric n = parse_numeric("a float or colour for {}", what);
+    return n.is_scalar() ? Color(n.value()) : n.as_color().rgb;
+  };
+  if (!peek()->is_symbol("{")) {
+    finish.reflection_min = finish.reflection_max = color_or_float("reflection");
+    return;
+  }
+  next();
+  const Color first = color_or_float("reflection");
+  const bool two_colours = accept(",") || (starts_expression(peek()) && !peek()->is_word("fresnel"));
+  if (two_colours) {
+    finish.reflection_min = first;
+    finish.reflection_max = color_or_float("reflection");
+  } else {
+    // One colour: POV-Ray uses it as both the minimum and the maximum, except with
+    // fresnel, where it is the maximum and the minimum is 0.
+    finish.reflection_min = finish.reflection_max = first;
+  }
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) {
+      if (!two_colours && finish.reflection_fresnel) finish.reflection_min = Color(0.0);
+      return;
+    }
+    const std::string& w = t->text;
+    if (w == "fresnel")
+      finish.reflection_fresnel = starts_expression(peek()) ? parse_float("fresnel") != 0 : true;
+    else if (w == "falloff")
+      finish.reflection_falloff = parse_float("falloff");
+    else if (w == "exponent") {
+      finish.reflection_exponent = parse_float("exponent");
+      if (!(finish.reflection_exponent > 0)) error(t.where(), "reflection exponent must be positive");
+    } else if (w == "metallic")
+      finish.reflection_metallic = starts_expression(peek()) ? parse_float("metallic") : 1.0;
+    else
+      error_expected("fresnel, falloff, exponent, metallic or '}' in reflection { }", t);
+  }
+}
+
+// interior { ior F  fade_distance F  fade_power F  fade_color C  [unsupported items] }
+void Parser::parse_interior_body(Interior& interior) {
+  expect("{", "interior");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("an interior item or '}'", t);
+    const std::string& w = t->text;
+    if (w == "ior") {
+      interior.ior = parse_float("ior");
+      if (!(interior.ior > 0)) error(t.where(), "ior must be positive");
+    } else if (w == "fade_distance") {
+      interior.fade_distance = parse_float("fade_distance");
+    } else if (w == "fade_power") {
+      interior.fade_power = parse_float("fade_power");
+    } else if (w == "fade_color" || w == "fade_colour") {
+      interior.fade_color = parse_color(w).rgb;
+    } else if (is_statement_keyword(w)) {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      skip_unsupported(t, "interior");
+    } else if (const auto value = symbols_.find(w); value && value_as<Interior>(*value)) {
+      interior = *value_as<Interior>(*value);
+    } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
+      // warned about where it was declared
+    } else if (value) {
+      error(t.where(), fmt::format("expected an interior identifier but '{}' is a {}", w, type_name(*value)));
+    } else {
+      error_undefined(t);
+    }
+  }
+}
+
+// material { [Ident] [texture { … }] [interior { … }] [transformations] }
+void Parser::parse_material_body(Material& material) {
+  expect("{", "material");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->kind != TokenKind::identifier) error_expected("texture, interior, a transformation or '}' in material", t);
+    const std::string& w = t->text;
+    if (w == "texture") {
+      Texture texture;
+      parse_texture_body(texture);
+      material.texture = texture;
+    } else if (w == "interior") {
+      Interior interior = material.interior.value_or(Interior{});
+      parse_interior_body(interior);
+      material.interior = interior;
+    } else if (auto tr = parse_transform_item(t)) {
+      if (material.texture) transform_texture(*material.texture, *tr);
+    } else if (const auto value = symbols_.find(w); value && value_as<Material>(*value)) {
+      material = *value_as<Material>(*value);
+    } else if (is_statement_keyword(w)) {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      skip_unsupported(t, "material");
+    } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
+      // warned about where it was declared
+    } else if (value) {
+      error(t.where(), fmt::format("expected a material identifier but '{}' is a {}", w, type_name(*value)));
+    } else {
+      error_undefined(t);
+    }
   }
 }
 

@@ -15,10 +15,9 @@ namespace solidray {
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
-      "bicubic_patch", "blob",       "cubic",        "height_field", "isosurface", "julia_fractal",
-      "lathe",         "lemon",      "light_group",  "mesh",         "mesh2",      "ovus",
-      "parametric",    "poly",       "polygon",      "polynomial",   "prism",      "quartic",
-      "smooth_triangle", "sor",      "sphere_sweep", "superellipsoid", "text",     "triangle"};
+      "blob",   "height_field", "isosurface",   "julia_fractal",  "lathe", "lemon",
+      "light_group",   "mesh2",  "ovus",         "parametric",   "polygon",        "prism", "sor",
+      "sphere_sweep",  "superellipsoid", "text"};
   return words.contains(w);
 }
 
@@ -137,6 +136,8 @@ void Parser::parse_global_settings() {
       scene_.assumed_gamma = parse_float("assumed_gamma");
     } else if (w == "ambient_light") {
       scene_.ambient_light = parse_color("ambient_light").rgb;
+    } else if (w == "adc_bailout") {
+      scene_.adc_bailout = parse_float("adc_bailout");
     } else if (w == "max_trace_level") {
       const double n = parse_float("max_trace_level");
       if (n < 1 || n > 256) warn(t.where(), "max_trace_level outside 1…256; clamped");
@@ -229,7 +230,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object) {
     } else if (w == "finish") {
       parse_finish_body(texture_of(object).finish);
     } else if (w == "texture") {
-      Texture texture;
+      Texture texture = default_texture();
       parse_texture_body(texture);
       if (has_texture_statement) {
         warn_once("layered texture", t.where(), "layered textures are not supported yet; only the first layer is used");
@@ -237,6 +238,18 @@ void Parser::parse_object_modifiers(ObjectDesc& object) {
         object.texture = texture;
         has_texture_statement = true;
       }
+    } else if (w == "interior") {
+      Interior interior = object.interior.value_or(Interior{});
+      parse_interior_body(interior);
+      object.interior = interior;
+    } else if (w == "material") {
+      Material material;
+      parse_material_body(material);
+      if (material.texture) {
+        object.texture = material.texture;
+        has_texture_statement = true;
+      }
+      if (material.interior) object.interior = material.interior;
     } else if (w == "no_shadow") {
       object.no_shadow = true;
     } else if (w == "inverse") {
@@ -257,6 +270,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object) {
         warn(t.where(), "'open' has no effect on this object; ignored");
     } else if (w == "sturm") {
       if (auto* torus = std::get_if<TorusDesc>(&object.primitive)) torus->sturm = true;
+      if (auto* poly = std::get_if<PolyDesc>(&object.primitive)) poly->sturm = true;
       if (peek()->kind == TokenKind::number) parse_float("sturm");  // sturm on|off
     } else if (w == "hollow") {
       // Matters only for media and fog inside the object, which solidray does not have yet.
@@ -284,6 +298,50 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       transform_light(light, *tr);
     } else if (w == "shadowless") {
       light.shadowless = true;
+    } else if (w == "spotlight") {
+      light.kind = LightKind::spotlight;
+    } else if (w == "parallel") {
+      light.kind = LightKind::parallel;
+    } else if (w == "point_at") {
+      light.point_at = parse_vector("point_at");
+    } else if (w == "radius") {
+      light.radius = parse_float("radius");
+    } else if (w == "falloff") {
+      light.falloff = parse_float("falloff");
+    } else if (w == "tightness") {
+      light.tightness = parse_float("tightness");
+    } else if (w == "fade_distance") {
+      light.fade_distance = parse_float("fade_distance");
+    } else if (w == "fade_power") {
+      light.fade_power = parse_float("fade_power");
+    } else if (w == "area_light") {
+      AreaLightDesc area = light.area.value_or(AreaLightDesc{});
+      area.axis1 = parse_vector("area_light");
+      accept(",");
+      area.axis2 = parse_vector("area_light");
+      accept(",");
+      const Where at = peek().where();
+      const double n1 = parse_float("area_light");
+      accept(",");
+      const double n2 = parse_float("area_light");
+      if (!(n1 >= 1 && n2 >= 1)) error(at, "area_light needs at least one sample along each axis");
+      area.size1 = static_cast<int>(std::min(n1, 64.0));
+      area.size2 = static_cast<int>(std::min(n2, 64.0));
+      if (n1 > 64 || n2 > 64) warn(at, "area_light sample counts above 64 are reduced to 64");
+      light.area = area;
+    } else if (w == "adaptive" || w == "jitter" || w == "circular" || w == "orient") {
+      AreaLightDesc area = light.area.value_or(AreaLightDesc{});
+      if (w == "adaptive") area.adaptive = static_cast<int>(parse_float("adaptive"));
+      if (w == "jitter") area.jitter = true;
+      if (w == "circular") area.circular = true;
+      if (w == "orient") area.orient = true;
+      light.area = area;
+    } else if (w == "cylinder") {
+      warn_once("cylinder light", t.where(), "cylinder lights are not supported yet; rendered as a spotlight");
+      light.kind = LightKind::spotlight;
+    } else if (w == "looks_like") {
+      warn_once("looks_like", t.where(), "'looks_like' is not supported yet; the light's object is not drawn");
+      skip_arguments();
     } else if (w == "color" || w == "colour") {
       light.color = parse_color_value(t).as_color().rgb;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera") {

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
@@ -10,7 +12,8 @@ namespace solidray {
 
 bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
-         w == "quadric" || w == "torus" || is_csg_keyword(w);
+         w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
+         w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "bicubic_patch" || is_csg_keyword(w);
 }
 
 bool is_csg_keyword(std::string_view w) {
@@ -37,10 +40,62 @@ QuadricDesc quadric_from_povray(const Vec3& abc, const Vec3& def, const Vec3& gh
   return d;
 }
 
+// The position of x^i y^j z^k in POV-Ray's poly coefficient list (i descending, then j, then
+// k; geometry/poly.hpp has the same rule and a test of it).
+int poly_term_index(int order, int i, int j, int k) {
+  int index = 0;
+  for (int a = order; a > i; --a) index += (order - a + 1) * (order - a + 2) / 2;
+  const int m = order - i;
+  for (int b = m; b > j; --b) index += m - b + 1;
+  return index + (m - j) - k;
+}
+
+constexpr int kMaxPolyOrder = 12;  // Poly::kMaxOrder: the Sturm solver's limit
+
 }  // namespace
 
 void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
   const std::string& w = keyword->text;
+  // <c1, c2, …, cn>: exactly `count` numbers (a poly's coefficients).
+  auto parse_coefficient_list = [&](int count, const std::string& what) {
+    expect("<", what);
+    std::vector<double> values;
+    values.reserve(static_cast<std::size_t>(count));
+    while (true) {
+      // Like a vector literal's components: no relational operators, so '>' ends the list.
+      const Where loc = peek().where();
+      values.push_back(scalar_of(parse_additive(), loc, what));
+      if (!accept(",")) break;
+    }
+    const Where end = peek().where();
+    expect(">", what);
+    if (static_cast<int>(values.size()) != count)
+      error(end, fmt::format("{} need {} numbers, but {} were given", what, count, values.size()));
+    return values;
+  };
+  auto parse_triangle_parameters = [&](bool smooth) {
+    TriangleDesc t;
+    t.smooth = smooth;
+    const char* name = smooth ? "smooth_triangle" : "triangle";
+    t.a = parse_vector(fmt::format("the first {} corner", name));
+    accept(",");
+    if (smooth) {
+      t.na = parse_vector("the first smooth_triangle normal");
+      accept(",");
+    }
+    t.b = parse_vector(fmt::format("the second {} corner", name));
+    accept(",");
+    if (smooth) {
+      t.nb = parse_vector("the second smooth_triangle normal");
+      accept(",");
+    }
+    t.c = parse_vector(fmt::format("the third {} corner", name));
+    if (smooth) {
+      accept(",");
+      t.nc = parse_vector("the third smooth_triangle normal");
+    }
+    return t;
+  };
   if (w == "sphere") {
     SphereDesc s;
     s.centre = parse_vector("the sphere centre");
@@ -119,6 +174,127 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     accept(",");
     t.minor = parse_float("the torus minor radius");
     o.primitive = t;
+  } else if (w == "poly" || w == "cubic" || w == "quartic") {
+    PolyDesc p;
+    if (w == "poly") {
+      const Where at = peek().where();
+      const double order = parse_float("the poly order");
+      if (order != std::floor(order) || order < 2 || order > kMaxPolyOrder)
+        error(at, fmt::format("the poly order must be a whole number from 2 to {}", kMaxPolyOrder));
+      p.order = static_cast<int>(order);
+      accept(",");
+    } else {
+      p.order = w == "cubic" ? 3 : 4;
+    }
+    const int count = (p.order + 1) * (p.order + 2) * (p.order + 3) / 6;
+    p.coefficients = parse_coefficient_list(count, fmt::format("the {} coefficients", w));
+    o.primitive = std::move(p);
+  } else if (w == "polynomial") {
+    // polynomial { N, xyz(i, j, k): c, … }: coefficients by exponent, the others zero.
+    PolyDesc p;
+    const Where at = peek().where();
+    const double order = parse_float("the polynomial order");
+    if (order != std::floor(order) || order < 2 || order > kMaxPolyOrder)
+      error(at, fmt::format("the polynomial order must be a whole number from 2 to {}", kMaxPolyOrder));
+    p.order = static_cast<int>(order);
+    p.coefficients.assign(static_cast<std::size_t>((p.order + 1) * (p.order + 2) * (p.order + 3) / 6), 0.0);
+    while (true) {
+      accept(",");
+      if (!accept_word("xyz")) break;
+      expect("(", "xyz");
+      const Where exponents = peek().where();
+      double e[3];
+      for (int n = 0; n < 3; ++n) {
+        if (n > 0) expect(",", "an xyz exponent");
+        e[n] = parse_float("an xyz exponent");
+      }
+      expect(")", "the xyz exponents");
+      expect(":", "xyz(i, j, k)");
+      const double c = parse_float("the xyz coefficient");
+      for (double v : e)
+        if (v != std::floor(v) || v < 0) error(exponents, "xyz exponents must be whole numbers ≥ 0");
+      if (e[0] + e[1] + e[2] > p.order)
+        error(exponents, fmt::format("xyz exponents add up to more than the order {}", p.order));
+      p.coefficients[static_cast<std::size_t>(
+          poly_term_index(p.order, static_cast<int>(e[0]), static_cast<int>(e[1]), static_cast<int>(e[2])))] = c;
+    }
+    o.primitive = std::move(p);
+  } else if (w == "triangle" || w == "smooth_triangle") {
+    o.primitive = parse_triangle_parameters(w == "smooth_triangle");
+  } else if (w == "mesh") {
+    // mesh { triangle { … } smooth_triangle { … } … [inside_vector <v>] [hierarchy b] modifiers }
+    MeshDesc m;
+    while (peek()->kind == TokenKind::identifier) {
+      const std::string& item = peek()->text;
+      if (item == "triangle" || item == "smooth_triangle") {
+        const TokenRef t = next();
+        expect("{", item);
+        m.triangles.push_back(parse_triangle_parameters(t->text == "smooth_triangle"));
+        while (!accept("}")) {
+          const TokenRef mod = next();
+          if (mod->kind == TokenKind::identifier && mod->text == "texture") {
+            warn_once("mesh triangle texture", mod.where(),
+                      "textures of single mesh triangles are not supported yet; the mesh's texture is used");
+            Texture ignored;
+            parse_texture_body(ignored);
+          } else {
+            error_expected("'texture' or '}' in a mesh triangle", mod);
+          }
+        }
+      } else if (item == "inside_vector") {
+        const TokenRef t = next();
+        parse_vector("inside_vector");
+        warn_once("inside_vector", t.where(),
+                  "inside_vector is not supported yet: the mesh stays a surface, not a solid");
+      } else if (item == "hierarchy") {
+        next();
+        if (starts_expression(peek())) parse_float("hierarchy");
+      } else {
+        break;
+      }
+    }
+    if (m.triangles.empty()) error(keyword.where(), "a mesh needs at least one triangle");
+    o.primitive = std::move(m);
+  } else if (w == "bicubic_patch") {
+    // bicubic_patch { [type 0|1] [flatness f] [u_steps n] [v_steps m] [accuracy a] <P1>, … <P16> }
+    BicubicPatchDesc b;
+    // A setting's value is followed by the first control point's '<': read it without
+    // relational operators, as a vector component is, so that `u_steps 4 <0, 0, 0>` is 4.
+    auto patch_setting = [&](std::string_view what) {
+      const Where loc = peek().where();
+      return scalar_of(parse_additive(), loc, what);
+    };
+    while (peek()->kind == TokenKind::identifier) {
+      const std::string& item = peek()->text;
+      if (item == "type") {
+        next();
+        b.type = static_cast<int>(patch_setting("the patch type"));
+      } else if (item == "flatness") {
+        next();
+        b.flatness = patch_setting("flatness");
+      } else if (item == "u_steps") {
+        next();
+        b.u_steps = static_cast<int>(patch_setting("u_steps"));
+      } else if (item == "v_steps") {
+        next();
+        b.v_steps = static_cast<int>(patch_setting("v_steps"));
+      } else if (item == "accuracy") {
+        next();
+        patch_setting("accuracy");
+      } else {
+        break;  // a declared vector: the first control point
+      }
+    }
+    for (int i = 0; i < 16; ++i) {
+      if (i > 0) accept(",");
+      if (peek()->is_symbol("}"))
+        error(peek().where(), fmt::format("a bicubic_patch needs 16 control points, but has only {} (expected "
+                                          "control point {} of 16)",
+                                          i, i + 1));
+      b.points[static_cast<std::size_t>(i)] =
+          parse_vector(fmt::format("control point {} of 16 of the bicubic_patch", i + 1));
+    }
+    o.primitive = b;
   } else if (is_csg_keyword(w)) {
     CsgDesc c;
     c.kind = w == "union"          ? CsgDesc::Kind::union_

@@ -417,9 +417,9 @@ TEST(ParserScene, BackgroundAndGlobalSettings) {
   EXPECT_EQ(scene.assumed_gamma, 1.0);
   EXPECT_EQ(scene.ambient_light, Color(0.5));
   EXPECT_EQ(scene.max_trace_level, 10);
-  ASSERT_EQ(scene.warnings.size(), 2u);
-  EXPECT_TRUE(contains(scene.warnings[0], "global setting 'adc_bailout' is not supported yet; ignored"));
-  EXPECT_TRUE(contains(scene.warnings[1], "global setting 'radiosity' is not supported yet; ignored"));
+  EXPECT_EQ(scene.adc_bailout, 0.01);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "global setting 'radiosity' is not supported yet; ignored"));
 }
 
 TEST(ParserScene, SphereAndPlane) {
@@ -525,27 +525,97 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
     blob { threshold 0.5 sphere { 0, 1, 1 } pigment { rgb 1 } }
     blob { threshold 0.5 sphere { 0, 2, 1 } }
-    mesh { triangle { 0, x, y } }
+    mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } }
     #declare B = sor { 2, <0, 0>, <1, 1> }
     object { B }
     sphere { 0, 1
       normal { bumps 0.5 scale 0.1 }
-      interior { ior 1.5 }
-      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic }
+      interior { ior 1.5 caustics 1 }
+      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic irid { 0.3 } conserve_energy }
       pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'blob'",       "'mesh'",     "'sor'",  "'normal'", "'interior'",
-                                       "'reflection'", "'metallic'", "'bozo'", "'fog'"};
+  std::vector<std::string> expected = {"'blob'", "'mesh2'",           "'sor'",  "'normal'", "'caustics'",
+                                       "'irid'", "'conserve_energy'", "'bozo'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
   EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'blob' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
+  EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
+}
+
+TEST(ParserScene, ReflectionInteriorMaterialAndLights) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 finish { reflection 0.4 metallic 0.5 } }
+    sphere { 0, 1 finish { reflection { 0.1, <0.9, 0.8, 0.7> falloff 2 exponent 0.5 metallic } } }
+    sphere { 0, 1 finish { reflection { 0.6 fresnel } } }
+    sphere { 0, 1 material { texture { pigment { rgbf <1, 1, 1, 0.9> } }
+                             interior { ior 1.33 fade_distance 2 fade_power 1001 fade_color <0.5, 1, 1> } } }
+    light_source { <0, 10, 0> color rgb 1 spotlight point_at <0, 0, 1> radius 10 falloff 20 tightness 3
+                   fade_distance 5 fade_power 2 translate x }
+    light_source { <0, 10, 0> color rgb 1 parallel point_at 0
+                   area_light <2, 0, 0>, <0, 0, 2>, 5, 3 adaptive 1 jitter circular orient })");
+  ASSERT_EQ(scene.objects.size(), 4u);
+  const Finish& plain = scene.objects[0].texture->finish;
+  EXPECT_EQ(plain.reflection_min, Color(0.4));
+  EXPECT_EQ(plain.reflection_max, Color(0.4));
+  EXPECT_EQ(plain.metallic, 0.5);
+  const Finish& variable = scene.objects[1].texture->finish;
+  EXPECT_EQ(variable.reflection_min, Color(0.1));
+  EXPECT_EQ(variable.reflection_max, Color(0.9, 0.8, 0.7));
+  EXPECT_EQ(variable.reflection_falloff, 2);
+  EXPECT_EQ(variable.reflection_exponent, 0.5);
+  EXPECT_EQ(variable.reflection_metallic, 1);
+  const Finish& fresnel = scene.objects[2].texture->finish;
+  EXPECT_TRUE(fresnel.reflection_fresnel);
+  EXPECT_EQ(fresnel.reflection_min, Color(0.0));  // one colour with fresnel: the maximum
+  EXPECT_EQ(fresnel.reflection_max, Color(0.6));
+  EXPECT_EQ(scene.objects[3].texture->pigment.colors[0].filter, 0.9);
+  ASSERT_TRUE(scene.objects[3].interior);
+  EXPECT_EQ(scene.objects[3].interior->ior, 1.33);
+  EXPECT_EQ(scene.objects[3].interior->fade_power, 1001);
+  EXPECT_EQ(scene.objects[3].interior->fade_color, Color(0.5, 1, 1));
+  ASSERT_EQ(scene.lights.size(), 2u);
+  const LightDesc& spot = scene.lights[0];
+  EXPECT_EQ(spot.kind, LightKind::spotlight);
+  expect_vec(spot.point_at, 1, 0, 1);  // moved with the light
+  EXPECT_EQ(spot.radius, 10);
+  EXPECT_EQ(spot.falloff, 20);
+  EXPECT_EQ(spot.tightness, 3);
+  EXPECT_EQ(spot.fade_distance, 5);
+  EXPECT_EQ(spot.fade_power, 2);
+  const LightDesc& area = scene.lights[1];
+  EXPECT_EQ(area.kind, LightKind::parallel);
+  ASSERT_TRUE(area.area);
+  EXPECT_EQ(area.area->size1, 5);
+  EXPECT_EQ(area.area->size2, 3);
+  EXPECT_EQ(area.area->adaptive, 1);
+  EXPECT_TRUE(area.area->jitter && area.area->circular && area.area->orient);
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings[0];
+}
+
+TEST(ParserScene, DeclaredInteriorsAndMaterials) {
+  const auto scene = parse(R"(
+    #declare Water = interior { ior 1.33 }
+    #declare Glass = material { texture { pigment { rgbf <1, 1, 1, 0.9> } } interior { ior 1.5 } }
+    sphere { 0, 1 interior { Water fade_power 2 } }
+    sphere { 0, 1 material { Glass } })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].interior->ior, 1.33);
+  EXPECT_EQ(scene.objects[0].interior->fade_power, 2);
+  EXPECT_EQ(scene.objects[1].interior->ior, 1.5);
+  EXPECT_EQ(scene.objects[1].texture->pigment.colors[0].filter, 0.9);
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
+TEST(ParserScene, BadInteriorAndAreaLight) {
+  EXPECT_THROW(parse("sphere { 0, 1 interior { ior 0 } }"), InputError);
+  EXPECT_THROW(parse("light_source { 0, 1 area_light x, z, 0, 2 }"), InputError);
 }
 
 TEST(ParserScene, PrimitiveParameters) {
@@ -586,6 +656,75 @@ TEST(ParserScene, PrimitiveParameters) {
   EXPECT_EQ(q[11], 4.5);
   EXPECT_EQ(q[15], 10);
   EXPECT_EQ(std::get<QuadricDesc>(scene.objects[6].primitive).q[15], -1);
+}
+
+TEST(ParserScene, PolynomialsAndTriangles) {
+  const auto scene = parse(R"(
+    poly { 2, <1, 0, 0, 0, 4, 0, 0, 9, 0, -1> sturm }
+    cubic { <0,0,0,1, 0,0,0,0,0,0, 0,0,0,0,0, 0,0,0,0,-2> }
+    quartic { <1, 0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0,0, 0,0,0,0, -1> }
+    polynomial { 4, xyz(4, 0, 0): 1, xyz(0,0,1):2, xyz(0, 0, 0): -1 }
+    triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }
+    smooth_triangle { 0, z, x, z, y, -z }
+    mesh { triangle { 0, x, y } smooth_triangle { 0, z, x, z, y, z texture { pigment { rgb 1 } } }
+           inside_vector z pigment { rgb 1 } })");
+  ASSERT_EQ(scene.objects.size(), 7u);
+  const auto& p = std::get<PolyDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(p.order, 2);
+  EXPECT_TRUE(p.sturm);
+  ASSERT_EQ(p.coefficients.size(), 10u);
+  EXPECT_EQ(p.coefficients[4], 4);
+  const auto& cubic = std::get<PolyDesc>(scene.objects[1].primitive);
+  EXPECT_EQ(cubic.order, 3);
+  EXPECT_EQ(cubic.coefficients[3], 1);  // x³, x²y, x²z, x², …
+  EXPECT_FALSE(cubic.sturm);
+  EXPECT_EQ(std::get<PolyDesc>(scene.objects[2].primitive).coefficients.size(), 35u);
+  const auto& poly = std::get<PolyDesc>(scene.objects[3].primitive);
+  ASSERT_EQ(poly.coefficients.size(), 35u);
+  EXPECT_EQ(poly.coefficients[0], 1);
+  EXPECT_EQ(poly.coefficients[33], 2);  // z
+  EXPECT_EQ(poly.coefficients[34], -1);
+  const auto& t = std::get<TriangleDesc>(scene.objects[4].primitive);
+  EXPECT_FALSE(t.smooth);
+  EXPECT_EQ(t.b, Vec3(1, 0, 0));
+  const auto& st = std::get<TriangleDesc>(scene.objects[5].primitive);
+  EXPECT_TRUE(st.smooth);
+  EXPECT_EQ(st.b, Vec3(1, 0, 0));
+  EXPECT_EQ(st.nc, Vec3(0, 0, -1));
+  EXPECT_EQ(std::get<MeshDesc>(scene.objects[6].primitive).triangles.size(), 2u);
+  EXPECT_TRUE(scene.objects[6].texture);
+  ASSERT_EQ(scene.warnings.size(), 2u);  // the triangle's texture, inside_vector
+}
+
+TEST(ParserScene, BicubicPatch) {
+  const auto scene = parse(R"(
+    #declare P = <3, 0, 3>;
+    bicubic_patch { type 1 flatness 0.01 u_steps 4 v_steps 3 accuracy 0.001
+      <0, 0, 0>, <1, 0, 0>, <2, 0, 0>, <3, 0, 0>,
+      <0, 0, 1>, <1, 1, 1>, <2, 1, 1>, <3, 0, 1>,
+      <0, 0, 2>, <1, 1, 2>, <2, 1, 2>, <3, 0, 2>,
+      <0, 0, 3>, <1, 0, 3>, <2, 0, 3>, P
+      pigment { rgb 1 } }
+    bicubic_patch { type 0 0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,x })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& b = std::get<BicubicPatchDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(b.type, 1);
+  EXPECT_EQ(b.u_steps, 4);
+  EXPECT_EQ(b.v_steps, 3);
+  EXPECT_EQ(b.points[5], Vec3(1, 1, 1));
+  EXPECT_EQ(b.points[15], Vec3(3, 0, 3));
+  EXPECT_EQ(std::get<BicubicPatchDesc>(scene.objects[1].primitive).points[15], Vec3(1, 0, 0));
+  EXPECT_TRUE(contains(parse_error("bicubic_patch { type 1 <0, 0, 0>, <1, 0, 0> }").what(), "control point 3 of 16"));
+}
+
+TEST(ParserErrors, PolyCoefficientCountAndOrder) {
+  EXPECT_EQ(std::string(parse_error("poly { 2, <1, 2, 3> }").what()),
+            "the poly coefficients need 10 numbers, but 3 were given");
+  EXPECT_EQ(std::string(parse_error("poly { 1, <1, 2, 3, 4> }").what()),
+            "the poly order must be a whole number from 2 to 12");
+  EXPECT_EQ(std::string(parse_error("polynomial { 2, xyz(2, 1, 0): 1 }").what()),
+            "xyz exponents add up to more than the order 2");
+  EXPECT_EQ(std::string(parse_error("mesh { pigment { rgb 1 } }").what()), "a mesh needs at least one triangle");
 }
 
 TEST(ParserScene, CsgChildrenAndClipping) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -8,14 +10,30 @@
 #include "geometry/shape.hpp"
 #include "scene/camera.hpp"
 #include "scene/material.hpp"
+#include "scene/scene_description.hpp"
 
 namespace solidray {
 
-struct PointLight {
+// A light source ready to shade with: angles as cosines, axes normalised.
+struct Light {
   Vec3 position;
   Color color{1.0};
   bool shadowless = false;  // a fill light: diffuse only, no shadow test, no highlights
+  LightKind kind = LightKind::point;
+  Vec3 axis{0, 0, 1};  // spotlight and parallel: unit direction from position to point_at
+  double cos_radius = std::cos(30.0 * 3.14159265358979323846 / 180);
+  double cos_falloff = std::cos(45.0 * 3.14159265358979323846 / 180);
+  double tightness = 0;
+  double fade_distance = 0;
+  double fade_power = 0;
+  // area_light: a grid of size1 × size2 lightlets spanning axis1 × axis2 around position.
+  Vec3 area_axis1, area_axis2;
+  int size1 = 1, size2 = 1;
+  int adaptive = 100;
+  bool jitter = false, circular = false, orient = false;
+  bool is_area() const { return size1 > 1 || size2 > 1; }
 };
+using PointLight = Light;
 
 // How linear film values become the numbers in the file (POV-Ray 3.7's gamma rules).
 struct OutputEncoding {
@@ -30,12 +48,18 @@ struct OutputEncoding {
 // A scene ready to render: shapes in an Embree scene, their materials, lights, camera.
 struct Scene {
   Camera camera;
-  std::vector<PointLight> lights;
+  std::vector<Light> lights;
   std::vector<std::unique_ptr<Shape>> shapes;
   std::vector<Texture> materials;  // Shape::attributes.material indexes this
+  // The interior of each material's object (CSG children share their parent's): the
+  // index into `interiors`, which also identifies the interior on a ray's ior stack.
+  std::vector<std::uint32_t> material_interior;
+  std::vector<Interior> interiors;
+  bool any_transparent = false;  // some material can let light through
   ColorFT background;
   Color ambient_light{1.0};
   int max_trace_level = 5;
+  double adc_bailout = 1.0 / 255.0;
   double language_version = 3.7;
   OutputEncoding encoding;
   std::unique_ptr<EmbreeScene> accel;

@@ -74,6 +74,35 @@ struct TorusDesc {
   bool sturm = false;
 };
 
+// poly { N, <coefficients> [sturm] }, cubic { <20> }, quartic { <35> } and
+// polynomial { N, xyz(i,j,k):c … }: coefficients in POV-Ray's order (geometry/poly.hpp).
+struct PolyDesc {
+  int order = 2;
+  std::vector<double> coefficients;
+  bool sturm = false;
+};
+
+// triangle { a, b, c } and smooth_triangle { a, na, b, nb, c, nc }: open surfaces.
+struct TriangleDesc {
+  Vec3 a, b, c;
+  bool smooth = false;
+  Vec3 na, nb, nc;  // smooth only
+};
+
+// mesh { triangle { … } smooth_triangle { … } … }: built as a union of triangles for now.
+struct MeshDesc {
+  std::vector<TriangleDesc> triangles;
+};
+
+// bicubic_patch { type … <P1> … <P16> }: 16 control points, row by row. POV-Ray's
+// tessellation settings are kept as written (solidray intersects the patch exactly).
+struct BicubicPatchDesc {
+  std::array<Vec3, 16> points{};
+  int type = 0;
+  double flatness = 0;
+  int u_steps = 0, v_steps = 0;
+};
+
 struct ObjectDesc;
 
 // union / merge / intersection / difference { children }. The children's transforms and
@@ -85,7 +114,8 @@ struct CsgDesc {
 };
 
 using PrimitiveDesc =
-    std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc, CsgDesc>;
+    std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc, PolyDesc,
+                 TriangleDesc, MeshDesc, BicubicPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the
 // world for a top-level object). The texture already includes the transforms written after
@@ -96,6 +126,8 @@ struct ObjectDesc {
   // Absent: the object has no texture of its own and gets the default one (black pigment,
   // default finish) — or, once CSG lands, its parent's.
   std::optional<Texture> texture;
+  // Absent: the parent's interior (a CSG's children share it), else the default (ior 1).
+  std::optional<Interior> interior;
   bool no_shadow = false;
   bool inverse = false;
   // clipped_by { … }: only the parts of this object's surface inside all of these remain.
@@ -103,11 +135,33 @@ struct ObjectDesc {
   SourceLoc loc;
 };
 
+enum class LightKind { point, spotlight, parallel };
+
+// area_light <axis1>, <axis2>, size1, size2 [adaptive a] [jitter] [circular] [orient]
+struct AreaLightDesc {
+  Vec3 axis1{1, 0, 0};
+  Vec3 axis2{0, 0, 1};
+  int size1 = 1;
+  int size2 = 1;
+  int adaptive = 100;  // POV-Ray's default: without `adaptive` the whole grid is sampled
+  bool jitter = false;
+  bool circular = false;
+  bool orient = false;
+};
+
 struct LightDesc {
   Vec3 position;
   Color color{1.0};
   bool shadowless = false;
   SourceLoc loc;
+  LightKind kind = LightKind::point;
+  Vec3 point_at{0, 0, 1};  // spotlight and parallel: the axis points from position to here
+  double radius = 30;      // spotlight hotspot half-angle, degrees
+  double falloff = 45;     // spotlight outer half-angle, degrees
+  double tightness = 0;
+  double fade_distance = 0;
+  double fade_power = 0;
+  std::optional<AreaLightDesc> area;
 };
 
 // POV-Ray's camera as written (its defaults); the builder converts it to eye, view direction,
@@ -133,6 +187,7 @@ struct SceneDescription {
   std::optional<double> assumed_gamma;
   Color ambient_light{1.0};
   int max_trace_level = 5;
+  double adc_bailout = 1.0 / 255.0;
   // The effective language version at the end of parsing: the last #version, or 3.62
   // when the scene never set one (POV-Ray's rule; it decides the gamma handling).
   double language_version = 3.62;

@@ -1,0 +1,133 @@
+#pragma once
+
+// The formulas of POV-Ray 3.7's light transport (research/povray.md §2), free of scene and
+// ray bookkeeping so that tests can check each against hand-computed values.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "core/color.hpp"
+#include "core/vec3.hpp"
+#include "scene/material.hpp"
+#include "scene/scene.hpp"
+
+namespace solidray {
+
+// Unpolarised Fresnel reflectance of a dielectric boundary for light arriving at angle θ
+// (cos_i = cos θ ≥ 0) where n = n_to / n_from. 1 under total internal reflection.
+inline double fresnel_reflectance(double cos_i, double n) {
+  const double g2 = n * n + cos_i * cos_i - 1.0;
+  if (g2 < 0) return 1.0;
+  const double g = std::sqrt(g2);
+  const double a = (g - cos_i) / (g + cos_i);
+  const double b = (cos_i * (g + cos_i) - 1.0) / (cos_i * (g - cos_i) + 1.0);
+  return std::clamp(0.5 * a * a * (1.0 + b * b), 0.0, 1.0);
+}
+
+// Heckbert's refraction: unit direction d through a surface with unit normal n facing the
+// incoming ray (dot(d, n) < 0), eta = n_from / n_to. Empty under total internal reflection.
+inline std::optional<Vec3> refract_direction(const Vec3& d, const Vec3& n, double eta) {
+  const double c = -dot(d, n);
+  const double t = 1.0 + eta * eta * (c * c - 1.0);
+  if (t < 0) return std::nullopt;
+  return eta * d + (eta * c - std::sqrt(t)) * n;
+}
+
+// POV-Ray's empirical metallic curve F(x), x = angle / (π/2) in [0, 1].
+inline double metallic_curve(double x) {
+  const double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+  return std::clamp(f, 0.0, 1.0);
+}
+
+// The factor `metallic m` gives a highlight or reflection: 1 + m·(1 − F)·(C − 1).
+inline Color metallic_tint(double m, double cos_angle, const Color& pigment) {
+  const double x = std::acos(std::clamp(cos_angle, -1.0, 1.0)) / (M_PI / 2);
+  const double k = m * (1.0 - metallic_curve(x));
+  return Color(1.0) + k * (pigment - Color(1.0));
+}
+
+// What an interior lets through over a distance travelled inside it.
+inline Color interior_fade(const Interior& interior, double distance) {
+  if (!(interior.fade_power > 0) || !(std::abs(interior.fade_distance) > 1e-10)) return Color(1.0);
+  const Color& fc = interior.fade_color;
+  if (interior.fade_power >= 1000) {
+    const double k = -distance / interior.fade_distance;
+    return Color(std::exp(k * (1 - fc.r)), std::exp(k * (1 - fc.g)), std::exp(k * (1 - fc.b)));
+  }
+  const double s = 1.0 / (1.0 + std::pow(distance / interior.fade_distance, interior.fade_power));
+  return fc + (Color(1.0) - fc) * s;
+}
+
+// A light's distance attenuation: 2 / (1 + (d/D)^P) when fade_power P > 0 and D ≠ 0.
+inline double light_fade(const Light& light, double distance) {
+  if (!(light.fade_power > 0) || light.fade_distance == 0) return 1.0;
+  return 2.0 / (1.0 + std::pow(distance / light.fade_distance, light.fade_power));
+}
+
+// A spotlight's cone: cos φ^tightness, smoothed between the radius and falloff cones, 0
+// outside. `from_light` is the unit direction from the light to the lit point.
+inline double spotlight_factor(const Light& light, const Vec3& from_light) {
+  const double cos_phi = dot(light.axis, from_light);
+  if (cos_phi <= light.cos_falloff) return 0.0;
+  double k = light.tightness == 0 ? 1.0 : std::pow(cos_phi, light.tightness);
+  if (cos_phi < light.cos_radius) {
+    const double u = std::clamp((cos_phi - light.cos_falloff) / (light.cos_radius - light.cos_falloff), 0.0, 1.0);
+    k *= u * u * (3.0 - 2.0 * u);
+  }
+  return k;
+}
+
+// POV-Ray's adaptive area-light sampling over the lightlet grid [0, size1) × [0, size2):
+// the four corners of a block are sampled; the block is split into quadrants (at the floor
+// and ceiling of its midpoint) while the level is below `adaptive` or any two neighbouring
+// corners differ by more than 0.1 (sum of channel differences); the result is the mean of
+// the four quadrant results. `sample(u, v)` is called at most once per lightlet.
+template <class Sample>
+Color area_light_mean(int size1, int size2, int adaptive, Sample&& sample) {
+  size1 = std::clamp(size1, 1, 64);  // the parser limits the grid to 64 × 64
+  size2 = std::clamp(size2, 1, 64);
+  // The lightlets sampled so far: on the stack for grids up to 16 × 16, else on the heap.
+  constexpr int inline_cells = 16 * 16;
+  struct Cell {
+    Color colour;
+    bool done = false;
+  };
+  std::array<Cell, inline_cells> inline_grid{};
+  std::vector<Cell> heap_grid;
+  Cell* grid = inline_grid.data();
+  if (size1 * size2 > inline_cells) {
+    heap_grid.resize(std::size_t(size1) * size2);
+    grid = heap_grid.data();
+  }
+  auto at = [&](int u, int v) -> const Color& {
+    Cell& cell = grid[v * size1 + u];
+    if (!cell.done) {
+      cell.colour = sample(u, v);
+      cell.done = true;
+    }
+    return cell.colour;
+  };
+  auto distance = [](const Color& a, const Color& b) {
+    return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+  };
+  auto block = [&](auto& self, int u1, int v1, int u2, int v2, int level) -> Color {
+    Color c[4] = {at(u1, v1), at(u2, v1), at(u1, v2), at(u2, v2)};
+    if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+        (level < adaptive || distance(c[0], c[1]) > 0.1 || distance(c[1], c[3]) > 0.1 ||
+         distance(c[3], c[2]) > 0.1 || distance(c[2], c[0]) > 0.1)) {
+      const int ul = (u1 + u2) / 2, uh = (u1 + u2 + 1) / 2;  // floor and ceil of the midpoint
+      const int vl = (v1 + v2) / 2, vh = (v1 + v2 + 1) / 2;
+      c[0] = self(self, u1, v1, ul, vl, level + 1);
+      c[1] = self(self, uh, v1, u2, vl, level + 1);
+      c[2] = self(self, u1, vh, ul, v2, level + 1);
+      c[3] = self(self, uh, vh, u2, v2, level + 1);
+    }
+    return 0.25 * (c[0] + c[1] + c[2] + c[3]);
+  };
+  return block(block, 0, 0, size1 - 1, size2 - 1, 0);
+}
+
+}  // namespace solidray

@@ -1,0 +1,139 @@
+#include "render/optics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace solidray {
+namespace {
+
+TEST(Optics, FresnelAtNormalIncidenceGrazingAndTotalInternalReflection) {
+  // Head on: ((n − 1)/(n + 1))², 0.04 for glass.
+  EXPECT_NEAR(fresnel_reflectance(1.0, 1.5), 0.04, 1e-12);
+  EXPECT_NEAR(fresnel_reflectance(1.0, 1.0 / 1.5), 0.04, 1e-12);
+  EXPECT_NEAR(fresnel_reflectance(1.0, 1.0), 0.0, 1e-12);
+  // Grazing incidence reflects everything.
+  EXPECT_NEAR(fresnel_reflectance(0.0, 1.5), 1.0, 1e-12);
+  // Beyond the critical angle (41.8° from glass to air) all light is reflected.
+  EXPECT_EQ(fresnel_reflectance(std::cos(50 * M_PI / 180), 1.0 / 1.5), 1.0);
+  // At 45° into glass: the mean of the s and p reflectances from Snell's law.
+  const double ci = std::cos(M_PI / 4), st = std::sin(M_PI / 4) / 1.5, ct = std::sqrt(1 - st * st);
+  const double rs = (ci - 1.5 * ct) / (ci + 1.5 * ct), rp = (ct - 1.5 * ci) / (ct + 1.5 * ci);
+  EXPECT_NEAR(fresnel_reflectance(ci, 1.5), 0.5 * (rs * rs + rp * rp), 1e-12);
+}
+
+TEST(Optics, RefractionFollowsSnellsLaw) {
+  const double theta = 30 * M_PI / 180;
+  const Vec3 d{std::sin(theta), -std::cos(theta), 0};
+  const Vec3 n{0, 1, 0};
+  const double eta = 1.0 / 1.5;
+  const auto t = refract_direction(d, n, eta);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(length(*t), 1.0, 1e-12);
+  EXPECT_NEAR(t->x, eta * std::sin(theta), 1e-12);  // sin θt = η sin θi
+  EXPECT_LT(t->y, 0);
+  EXPECT_NEAR(t->z, 0, 1e-15);
+  // Head on it goes straight through.
+  const auto straight = refract_direction({0, -1, 0}, n, eta);
+  EXPECT_NEAR(straight->y, -1, 1e-12);
+}
+
+TEST(Optics, TotalInternalReflectionBeyondTheCriticalAngle) {
+  const Vec3 n{0, 1, 0};
+  const double critical = std::asin(1 / 1.5);
+  auto dir = [](double a) { return Vec3{std::sin(a), -std::cos(a), 0}; };
+  EXPECT_TRUE(refract_direction(dir(critical - 1e-6), n, 1.5));
+  EXPECT_FALSE(refract_direction(dir(critical + 1e-6), n, 1.5));
+}
+
+TEST(Optics, InteriorFadePolynomialAndExponential) {
+  Interior i;
+  EXPECT_EQ(interior_fade(i, 5.0), Color(1.0));  // no fade_power: no fade
+  i.fade_distance = 2;
+  i.fade_power = 2;
+  i.fade_color = Color(0.2, 0.5, 1.0);
+  // fade_color + (1 − fade_color) / (1 + (d/D)^P); at d = D half the way to fade_color.
+  const Color at_d = interior_fade(i, 2.0);
+  EXPECT_NEAR(at_d.r, 0.2 + 0.8 / 2, 1e-12);
+  EXPECT_NEAR(at_d.g, 0.5 + 0.5 / 2, 1e-12);
+  EXPECT_NEAR(at_d.b, 1.0, 1e-12);
+  EXPECT_NEAR(interior_fade(i, 4.0).r, 0.2 + 0.8 / 5, 1e-12);
+  i.fade_power = 1001;  // exponential: exp(−(1 − fade_color)·d/D)
+  EXPECT_NEAR(interior_fade(i, 3.0).r, std::exp(-0.8 * 1.5), 1e-12);
+  EXPECT_NEAR(interior_fade(i, 3.0).b, 1.0, 1e-12);
+}
+
+TEST(Optics, LightFade) {
+  Light l;
+  EXPECT_EQ(light_fade(l, 100), 1.0);
+  l.fade_distance = 2;
+  l.fade_power = 2;
+  EXPECT_NEAR(light_fade(l, 2), 1.0, 1e-12);  // 2 / (1 + 1)
+  EXPECT_NEAR(light_fade(l, 0), 2.0, 1e-12);
+  EXPECT_NEAR(light_fade(l, 4), 2.0 / 5, 1e-12);
+}
+
+TEST(Optics, SpotlightHotspotSmoothEdgeAndOutside) {
+  Light l;
+  l.kind = LightKind::spotlight;
+  l.axis = {0, -1, 0};
+  l.cos_radius = std::cos(10 * M_PI / 180);
+  l.cos_falloff = std::cos(20 * M_PI / 180);
+  auto at = [](double deg) { return Vec3{std::sin(deg * M_PI / 180), -std::cos(deg * M_PI / 180), 0}; };
+  EXPECT_NEAR(spotlight_factor(l, at(0)), 1.0, 1e-12);
+  EXPECT_NEAR(spotlight_factor(l, at(9)), 1.0, 1e-12);
+  EXPECT_EQ(spotlight_factor(l, at(21)), 0.0);
+  const double c = std::cos(15 * M_PI / 180);
+  const double u = (c - l.cos_falloff) / (l.cos_radius - l.cos_falloff);
+  EXPECT_NEAR(spotlight_factor(l, at(15)), 3 * u * u - 2 * u * u * u, 1e-12);
+  l.tightness = 10;  // cos φ^tightness inside the hotspot too
+  EXPECT_NEAR(spotlight_factor(l, at(5)), std::pow(std::cos(5 * M_PI / 180), 10), 1e-12);
+}
+
+// The weight each lightlet gets in the mean, from a sample that is 1 at one lightlet.
+double lightlet_weight(int n1, int n2, int adaptive, int u0, int v0) {
+  return area_light_mean(n1, n2, adaptive, [&](int u, int v) { return Color(u == u0 && v == v0 ? 1.0 : 0.0); }).r;
+}
+
+TEST(Optics, AreaLightWeightsAreUniformForPowersOfTwo) {
+  for (int u = 0; u < 4; ++u)
+    for (int v = 0; v < 4; ++v) EXPECT_NEAR(lightlet_weight(4, 4, 100, u, v), 1.0 / 16, 1e-12);
+  EXPECT_NEAR(lightlet_weight(2, 1, 100, 0, 0), 0.5, 1e-12);
+}
+
+TEST(Optics, AreaLightSplitsOddGridsUnevenly) {
+  // 3 × 1: the blocks [0,1] and [1,2] share the middle lightlet, which counts twice:
+  // weights ¼, ½, ¼.
+  EXPECT_NEAR(lightlet_weight(3, 1, 100, 0, 0), 0.25, 1e-12);
+  EXPECT_NEAR(lightlet_weight(3, 1, 100, 1, 0), 0.5, 1e-12);
+  EXPECT_NEAR(lightlet_weight(3, 1, 100, 2, 0), 0.25, 1e-12);
+}
+
+TEST(Optics, AdaptiveAreaLightSamplesOnlyCornersWhereTheyAgree) {
+  int calls = 0;
+  const Color c = area_light_mean(8, 8, 0, [&](int, int) {
+    ++calls;
+    return Color(0.5);
+  });
+  EXPECT_EQ(calls, 4);  // adaptive 0 and equal corners: no subdivision
+  EXPECT_NEAR(c.r, 0.5, 1e-12);
+  calls = 0;
+  area_light_mean(8, 8, 0, [&](int u, int) {
+    ++calls;
+    return Color(u < 4 ? 0.0 : 1.0);
+  });
+  EXPECT_GT(calls, 4);  // the corners differ: the grid is refined
+}
+
+TEST(Optics, MetallicTint) {
+  // Face on, F(0) ≈ 0: the highlight takes the pigment's colour in proportion to m.
+  const Color c = metallic_tint(1.0, 1.0, Color(1, 0.5, 0));
+  const double f0 = metallic_curve(0);
+  EXPECT_NEAR(c.r, 1.0, 1e-12);
+  EXPECT_NEAR(c.g, 1 + (1 - f0) * (0.5 - 1), 1e-12);
+  EXPECT_NEAR(metallic_curve(1.0), 1.0, 1e-6);   // grazing: F clamps to 1, no tint
+  EXPECT_EQ(metallic_tint(0.0, 0.3, Color(0.2)), Color(1.0));
+}
+
+}  // namespace
+}  // namespace solidray

@@ -9,3 +9,9 @@ target_link_libraries(solidray-microbench PRIVATE solidray_render benchmark::ben
 # The Embree floor: bare camera + shadow queries against the full render (docs/performance.md).
 add_executable(solidray-embree-floor embree_floor.cpp)
 target_link_libraries(solidray-embree-floor PRIVATE solidray_render TBB::tbb fmt::fmt)
+
+if(SOLIDRAY_BUILD_TESTS)
+  # Every micro-benchmark once, in a short mode: they keep compiling and running. No timing
+  # is asserted (CI machines are shared and noisy); the figures live in docs/performance.md.
+  add_test(NAME bench.microbenchmarks_run COMMAND solidray-microbench --benchmark_min_time=0.001)
+endif()

@@ -1,7 +1,7 @@
 #include "render/film.hpp"
 
 #include <algorithm>
-#include <bit>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -16,26 +16,46 @@ std::uint16_t direct_code(double v, const OutputEncoding& encoding, double max) 
   return static_cast<std::uint16_t>(std::lround(std::clamp(encoded, 0.0, 1.0) * max));
 }
 
-// For 8-bit output, the code of v is the number of thresholds b_1 … b_255 that v reaches,
-// where b_k is the smallest double whose direct_code is ≥ k. The encoding is monotonic, so a
-// binary search over the bit patterns of non-negative doubles (ordered like the values)
-// finds each b_k exactly, and the table gives the same codes as direct_code — without the
-// two pow() calls per channel.
-std::array<double, 255> thresholds_8bit(const OutputEncoding& encoding) {
-  std::array<double, 255> b{};
-  for (int k = 1; k <= 255; ++k) {
-    std::uint64_t lo = 0, hi = std::bit_cast<std::uint64_t>(1.0);  // code(lo) < k ≤ code(hi)
-    while (hi - lo > 1) {
-      const std::uint64_t mid = lo + (hi - lo) / 2;
-      if (direct_code(std::bit_cast<double>(mid), encoding, 255) >= k)
-        hi = mid;
-      else
-        lo = mid;
-    }
-    b[k - 1] = std::bit_cast<double>(hi);
-  }
-  return b;
+// The inverse of OutputEncoding::encode, up to rounding: the linear value written as y.
+double decode(double y, const OutputEncoding& encoding) {
+  if (!encoding.gamma_correct) return y;
+  const double linear = y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
+  return encoding.working_gamma == 1.0 ? linear : std::pow(linear, 1.0 / encoding.working_gamma);
 }
+
+// For 8-bit output the code of v is the number of thresholds b_1 … b_255 that v reaches,
+// b_k being the smallest double whose direct_code is ≥ k. Each b_k starts from the inverse
+// of the encoding at the code boundary (k − ½)/255 and is moved ulp by ulp until it is exact,
+// so the table gives exactly direct_code's answers without two pow() calls per channel.
+struct EightBitTable {
+  std::array<double, 256> threshold{};  // threshold[k] = b_k; threshold[0] = 0
+  // bucket[i]: the code of i/buckets, where each lookup starts before stepping up.
+  static constexpr int buckets = 4096;
+  std::array<std::uint8_t, buckets + 1> bucket{};
+
+  explicit EightBitTable(const OutputEncoding& encoding) {
+    for (int k = 1; k <= 255; ++k) {
+      double b = std::clamp(decode((k - 0.5) / 255.0, encoding), 0.0, 1.0);
+      while (b > 0 && direct_code(b, encoding, 255) >= k) b = std::nextafter(b, 0.0);
+      while (direct_code(b, encoding, 255) < k) b = std::nextafter(b, 2.0);
+      threshold[k] = b;
+    }
+    int code = 0;
+    for (int i = 0; i <= buckets; ++i) {
+      const double v = static_cast<double>(i) / buckets;
+      while (code < 255 && v >= threshold[code + 1]) ++code;
+      bucket[i] = static_cast<std::uint8_t>(code);
+    }
+  }
+
+  std::uint16_t code(double v) const {
+    if (!(v > 0)) return 0;  // also NaN
+    if (v >= 1) return 255;
+    int c = bucket[static_cast<int>(v * buckets)];
+    while (c < 255 && v >= threshold[c + 1]) ++c;  // rarely more than one step
+    return static_cast<std::uint16_t>(c);
+  }
+};
 
 }  // namespace
 
@@ -47,10 +67,9 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   image.samples.resize(film.pixels.size() * 3);
   std::size_t k = 0;
   if (bits == 8) {
-    const auto b = thresholds_8bit(encoding);
+    const EightBitTable table(encoding);
     for (const Color& c : film.pixels)
-      for (double v : {c.r, c.g, c.b})
-        image.samples[k++] = v > 0 ? static_cast<std::uint16_t>(std::upper_bound(b.begin(), b.end(), v) - b.begin()) : 0;
+      for (double v : {c.r, c.g, c.b}) image.samples[k++] = table.code(v);
     return image;
   }
   const double max = image.max_value();

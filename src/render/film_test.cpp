@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace solidray {
 namespace {
@@ -30,10 +31,23 @@ TEST(Film, TableEncodingEqualsTheDirectFormula) {
   // The 8-bit path looks codes up in a table of thresholds; it must give exactly the codes
   // of round(encode(v)·255), including at the boundaries between codes.
   for (const OutputEncoding encoding : {OutputEncoding{true, 1.0}, OutputEncoding{true, 2.2}, OutputEncoding{false, 1.0}}) {
-    Film film(4096, 1);
-    for (int i = 0; i < 4096; ++i) film.at(i, 0) = Color(i / 4095.0, std::pow(i / 4095.0, 3), (i - 100) / 3000.0);
+    // Evenly spaced values, values crowded near black (where codes are densest), and values
+    // exactly on and one ulp below each code boundary of the direct formula.
+    std::vector<double> values;
+    for (int i = 0; i < 4096; ++i) values.push_back(i / 4095.0);
+    for (int i = 0; i < 4096; ++i) values.push_back(std::pow(i / 4095.0, 3));
+    for (int k = 1; k < 256; ++k) {
+      double lo = 0, hi = 1;  // bisection for the boundary of code k, then both sides of it
+      for (int step = 0; step < 80; ++step) {
+        const double mid = 0.5 * (lo + hi);
+        (std::lround(std::clamp(encoding.encode(mid), 0.0, 1.0) * 255) >= k ? hi : lo) = mid;
+      }
+      values.insert(values.end(), {hi, lo, std::nextafter(hi, 0.0)});
+    }
+    Film film(static_cast<int>(values.size()), 1);
+    for (std::size_t i = 0; i < values.size(); ++i) film.pixels[i] = Color(values[i], values[i], -values[i]);
     const Image table = encode_film(film, encoding, 8);
-    for (int i = 0; i < 4096; ++i) {
+    for (int i = 0; i < film.width; ++i) {
       const Color& c = film.at(i, 0);
       const double v[3] = {c.r, c.g, c.b};
       for (int ch = 0; ch < 3; ++ch) {

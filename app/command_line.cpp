@@ -84,6 +84,13 @@ Usage: solidray [SCENE.pov] [options]
                          deterministic: the same image for any thread count
       --samples N        N × N stratified samples in every pixel (ignored with --antialias)
   -q, --quiet            no progress bar, no statistics, no warnings
+      --parse-only       parse and build the scene, print statistics and warnings, render
+                         nothing (exit 0 when the scene is valid)
+  -w, --no-warnings      do not print warnings
+      --werror           treat warnings as errors (exit 1 before rendering)
+      --max-iterations N #while/#for iterations allowed in all (default 100000000)
+      --allow-path DIR   let the scene read files in DIR too (repeatable); by default a scene
+                         reads only its own folder, the -L folders and the standard includes
   -h, --help             this text
       --version          the version
 
@@ -116,6 +123,12 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("--jitter", cl.jitter)->check(CLI::Range(0.0, 1.0));
   app.add_option("--samples", cl.samples)->check(CLI::Range(1, 64));
   app.add_flag("-q,--quiet", cl.quiet);
+  app.add_flag("--parse-only", cl.parse_only);
+  app.add_flag("-w,--no-warnings", cl.no_warnings);
+  app.add_flag("--werror", cl.warnings_are_errors);
+  app.add_option("--max-iterations", cl.max_iterations)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
+  std::vector<std::string> allowed;
+  app.add_option("--allow-path", allowed);
   app.add_flag("-h,--help", cl.help);
   app.add_flag("--version", cl.version);
   try {
@@ -129,6 +142,7 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   if (!scene.empty()) cl.scene = scene;
   if (!output.empty()) cl.output = output;
   for (const auto& l : libraries) cl.library_paths.emplace_back(l);
+  for (const auto& a : allowed) cl.allowed_paths.emplace_back(a);
   return cl;
 }
 

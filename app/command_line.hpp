@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +28,11 @@ struct CommandLine {
   double jitter = 1.0;
   int samples = 1;
   bool quiet = false;
+  bool parse_only = false;     // parse and build, print statistics and warnings, render nothing
+  bool no_warnings = false;    // -w
+  bool warnings_are_errors = false;  // --werror
+  std::uint64_t max_iterations = 100'000'000;
+  std::vector<std::filesystem::path> allowed_paths;
   bool help = false;
   bool version = false;
   std::vector<std::string> warnings;  // POV-Ray switches accepted but not acted on

@@ -57,8 +57,10 @@ int run(const CommandLine& cl) {
   if (fs::is_directory(scene_path)) throw InputError(fmt::format("'{}' is a folder, not a scene file", scene_path.string()));
   fs::path output = cl.output.value_or(fs::path(scene_path).replace_extension(".png"));
   const ImageFormat format = format_from_extension(output);
-  check_writable(output);  // before any work: a bad output path is not found after a long render
-  if (!cl.quiet)
+  // Before any work: a bad output path is not found after a long render.
+  if (!cl.parse_only) check_writable(output);
+  const bool show_warnings = !cl.quiet && !cl.no_warnings;
+  if (show_warnings)
     for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
 
   const int threads = cl.threads > 0 ? cl.threads : tbb::info::default_concurrency();
@@ -68,6 +70,8 @@ int run(const CommandLine& cl) {
   parse_options.library_paths = cl.library_paths;
   parse_options.image_width = cl.width;
   parse_options.image_height = cl.height;
+  parse_options.max_iterations = cl.max_iterations;
+  parse_options.allowed_paths = cl.allowed_paths;
 
   auto start = std::chrono::steady_clock::now();
   const SceneDescription description = parse_scene_file(scene_path, parse_options);
@@ -76,8 +80,23 @@ int run(const CommandLine& cl) {
   start = std::chrono::steady_clock::now();
   const Scene scene = build_scene(description);
   const double build_seconds = seconds_since(start);
-  if (!cl.quiet)
+  if (show_warnings || cl.warnings_are_errors)
     for (const auto& w : scene.warnings) fmt::print(stderr, "{}", w.ends_with('\n') ? w : w + "\n");
+  if (cl.warnings_are_errors && !(scene.warnings.empty() && cl.warnings.empty())) {
+    fmt::print(stderr, "solidray: error: {} warning(s) and --werror; nothing rendered\n",
+               scene.warnings.size() + cl.warnings.size());
+    return exit_error;
+  }
+  if (cl.parse_only) {
+    if (!cl.quiet)
+      fmt::print(stderr,
+                 "{}: parsed and built\n"
+                 "  objects   {} finite, {} infinite; {} lights; {} warnings\n"
+                 "  time      parse {:.3f}s, build {:.3f}s\n",
+                 scene_path.filename().string(), scene.finite_objects, scene.infinite_objects, scene.lights.size(),
+                 scene.warnings.size(), parse_seconds, build_seconds);
+    return exit_success;
+  }
 
   std::atomic<std::int64_t> pixels_done{0};
   RenderOptions render_options;

@@ -60,6 +60,32 @@ expect_status 0 "--help" -- "$solidray" --help
 grep -q "Exit status" "$out/stdout" || fail "--help does not document the exit statuses"
 expect_status 0 "--version" -- "$solidray" --version
 
+# --parse-only: parse and build, statistics, no image; -w / --werror for warnings.
+expect_status 0 "--parse-only" -- "$solidray" "$out/good.pov" --parse-only -o "$out/parse-only.png"
+[ -e "$out/parse-only.png" ] && fail "--parse-only wrote an image"
+grep -q "parsed and built" "$out/stderr" || fail "--parse-only printed no statistics"
+cat >"$out/warns.pov" <<'POV'
+#version 3.7;
+camera { location <0, 0, -4> look_at 0 }
+sphere { 0, 1 pigment { color rgb 1 } finish { irid { 0.3 } } }
+POV
+expect_status 0 "a scene with warnings" -- "$solidray" "$out/warns.pov" -W 16 -H 12 -o "$out/warns.png"
+grep -q "warning:" "$out/stderr" || fail "warnings were not printed"
+expect_status 0 "-w" -- "$solidray" "$out/warns.pov" -W 16 -H 12 -o "$out/warns.png" -w
+grep -q "warning:" "$out/stderr" && fail "-w did not silence the warnings"
+rm -f "$out/werror.png"
+expect_status 1 "--werror" -- "$solidray" "$out/warns.pov" -W 16 -H 12 -o "$out/werror.png" --werror
+[ -e "$out/werror.png" ] && fail "--werror: an image was written"
+
+# A runaway loop stops with an error naming it; a scene cannot read outside its folders.
+printf '#while (1)\n#end\n' >"$out/endless.pov"
+expect_status 1 "endless loop" -- timeout 20 "$solidray" "$out/endless.pov" --max-iterations 100000 -q
+grep -q "endless.pov:1:1: error: more than 100000 loop iterations" "$out/stderr" ||
+  fail "endless loop: unexpected message '$(head -c 300 "$out/stderr")'"
+printf '#include "/etc/passwd"\n' >"$out/snoop.pov"
+expect_status 1 "reading /etc/passwd" -- "$solidray" "$out/snoop.pov" -q
+grep -q "is not allowed" "$out/stderr" || fail "reading /etc/passwd: not refused as expected"
+
 # Ctrl-C during a render: exit 2, no image, the existing image untouched. The scene is slow
 # on purpose (24 lights, so 25 rays a pixel) so that the render is still running.
 cat >"$out/slow.pov" <<'POV'

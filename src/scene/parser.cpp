@@ -20,6 +20,15 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   main.kind = FrameKind::main;
   main.file = load(std::move(main_file)).get();
   main.dir = std::move(dir);
+  std::error_code ec;
+  auto add_root = [&](const std::filesystem::path& folder) {
+    const auto canonical = std::filesystem::weakly_canonical(folder.empty() ? "." : folder, ec);
+    if (!ec) readable_roots_.push_back(canonical);
+  };
+  add_root(main.dir);
+  for (const auto& p : options_.library_paths) add_root(p);
+  if (!options_.standard_include_dir.empty()) add_root(options_.standard_include_dir);
+  for (const auto& p : options_.allowed_paths) add_root(p);
   push_frame(std::move(main));
   while (peek()->kind != TokenKind::end_of_file) parse_statement();
   // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ struct ParseOptions {
   int image_width = 800;
   int image_height = 600;
   double clock = 0.0;
+  // #while and #for iterations allowed in all (a runaway loop stops with an error naming it).
+  std::uint64_t max_iterations = 100'000'000;
+  // File access: a scene reads files (#include, file_exists) only inside its own folder, the
+  // library paths, the standard include folder and these extra folders (--allow-path).
+  std::vector<std::filesystem::path> allowed_paths;
 };
 
 // Reads, evaluates and describes a scene. Throws InputError (with a source location and

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -152,8 +154,33 @@ std::filesystem::path Parser::find_file(const std::string& name) const {
   return {};
 }
 
+bool Parser::may_read(const std::filesystem::path& path) const {
+  std::error_code ec;
+  const auto canonical = std::filesystem::weakly_canonical(path, ec);
+  if (ec) return false;
+  for (const auto& root : readable_roots_) {
+    // `canonical` lies below `root` when root's components are a prefix of its components.
+    auto [r, c] = std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
+    if (r == root.end() || (std::next(r) == root.end() && r->empty())) return true;
+  }
+  return false;
+}
+
+void Parser::count_loop_iteration(const Where& loop) {
+  if (++loop_iterations_ > options_.max_iterations)
+    error(loop, fmt::format("more than {} loop iterations in all: is this loop endless? (raise the limit with "
+                            "--max-iterations)",
+                            options_.max_iterations));
+}
+
 std::filesystem::path Parser::find_include(const std::string& name, const Where& at) const {
-  if (auto found = find_file(name); !found.empty()) return found;
+  if (auto found = find_file(name); !found.empty()) {
+    if (!may_read(found))
+      error(at, fmt::format("reading '{}' is not allowed: a scene reads files only in its own folder, the library "
+                            "paths and the standard include folder (--allow-path DIR permits another folder)",
+                            found.string()));
+    return found;
+  }
   const auto candidates = include_candidates(name);
   std::string looked;
   for (const auto& c : candidates) {
@@ -270,6 +297,7 @@ void Parser::directive_end(TokenRef d) {
       return;
     case BlockKind::while_:
       // Back to the #while itself, which tests its condition again.
+      count_loop_iteration(b.loc);
       f.pos = b.restart;
       f.blocks.pop_back();
       return;
@@ -282,10 +310,12 @@ void Parser::directive_end(TokenRef d) {
       *variable = Numeric::scalar(value);
       const bool more =
           b.loop_step > 0 ? value <= b.loop_end + equality_epsilon : value >= b.loop_end - equality_epsilon;
-      if (more)
+      if (more) {
+        count_loop_iteration(b.loc);
         f.pos = b.restart;
-      else
+      } else {
         f.blocks.pop_back();
+      }
       return;
     }
   }

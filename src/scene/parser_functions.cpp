@@ -257,7 +257,9 @@ Value Parser::parse_function_call(TokenRef name) {
   }
   if (f == "file_exists") {
     arity(1, 1);
-    return scalar(find_file(str(0)).empty() ? 0 : 1);
+    // A file the scene may not read does not exist for it (no probing outside its folders).
+    const auto found = find_file(str(0));
+    return scalar(!found.empty() && may_read(found) ? 1 : 0);
   }
   if (f == "bitwise_and" || f == "bitwise_or" || f == "bitwise_xor") {
     arity(2, 1000);

@@ -150,6 +150,10 @@ class Parser {
   void call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& macro);
   double parse_condition(std::string_view directive);
   std::filesystem::path find_include(const std::string& name, const Where& at) const;
+  // Whether the scene may read `path`: inside the main scene's folder, a library path, the
+  // standard include folder or an --allow-path folder (symbolic links resolved).
+  bool may_read(const std::filesystem::path& path) const;
+  void count_loop_iteration(const Where& loop);
   // Where #include would find `name` (the current file's folder, -L folders, the standard
   // include folder; ".inc" tried when it has no extension); empty when nowhere.
   std::filesystem::path find_file(const std::string& name) const;
@@ -279,6 +283,8 @@ class Parser {
   bool version_set_ = false;
   int macro_depth_ = 0;
   int include_depth_ = 0;
+  std::uint64_t loop_iterations_ = 0;
+  std::vector<std::filesystem::path> readable_roots_;  // canonical folders a scene may read below
   int nesting_depth_ = 0;
 
   // Counts one level of nesting for as long as it lives.

@@ -929,3 +929,42 @@ TEST(ParserDocs, EveryExampleInSceneLanguageMdParses) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+TEST(ParserLimits, RunawayLoopStopsWithAnErrorAtTheLoop) {
+  ParseOptions options;
+  options.max_iterations = 1000;
+  const InputError e = parse_error("#declare I = 0;\n#while (1)\n  #declare I = I + 1;\n#end\n", options);
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_NE(std::string(e.what()).find("more than 1000 loop iterations"), std::string::npos);
+  // #for loops count too, and a loop within the limit is fine.
+  EXPECT_NO_THROW(parse("#for (I, 1, 999) #end", options));
+  EXPECT_THROW(parse("#for (I, 1, 2000) #end", options), InputError);
+}
+
+TEST(ParserFileAccess, IncludesOutsideTheAllowedFoldersAreRefused) {
+  // The scene (text, so its folder is the current one) may not read /etc/hostname-like files.
+  const InputError e = parse_error("#include \"/etc/passwd\"\n");
+  EXPECT_NE(std::string(e.what()).find("is not allowed"), std::string::npos);
+  EXPECT_EQ(e.loc().line, 1u);
+  // file_exists does not reveal files outside them either.
+  auto scene = parse("#if (file_exists(\"/etc/passwd\")) sphere { 0, 1 } #end");
+  EXPECT_TRUE(scene.objects.empty());
+  // --allow-path opens a folder.
+  ParseOptions options;
+  options.allowed_paths = {"/etc"};
+  scene = parse("#if (file_exists(\"/etc/passwd\")) sphere { 0, 1 } #end", options);
+  EXPECT_EQ(scene.objects.size(), 1u);
+}
+
+TEST(ParserFileAccess, RelativeEscapesAreRefused) {
+  // A relative path that climbs out of the scene's folder is outside it too.
+  const std::string up = "../../../../../../../../etc/passwd";
+  const InputError e = parse_error("#include \"" + up + "\"\n");
+  EXPECT_NE(std::string(e.what()).find("is not allowed"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace solidray

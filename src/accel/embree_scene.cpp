@@ -6,6 +6,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+
+#include "geometry/mesh.hpp"
 
 namespace solidray {
 
@@ -31,6 +34,7 @@ struct QueryContext {
   double t_max;     // shrinks to the nearest hit found so far
   double t_offset;  // Embree's float ray starts at ray->at(t_offset), see float_ray()
   const UserShapes* user;
+  const std::vector<const Mesh*>* instances;  // by top-level geometry id: the mesh an instance shows
   std::optional<Hit> best;
   bool transmitting_only = false;  // closest hit among transmitting shadow casters only
   bool occluded = false;
@@ -97,6 +101,60 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+// Native triangles: Embree finds the candidate triangle with its float ray; this filter
+// recomputes t exactly (double Möller–Trumbore on the same float vertices, in the mesh's
+// object space, against the double ray) and accepts the hit only when that t lies in the
+// query's exact interval, so t means the same as on the user-geometry path.
+const Mesh* filtered_mesh(const QueryContext* ctx, RTCHitN* hit, unsigned N, unsigned i) {
+  const unsigned inst = RTCHitN_instID(hit, N, i, 0);
+  return inst < ctx->instances->size() ? (*ctx->instances)[inst] : nullptr;
+}
+
+void mesh_intersect_filter(const RTCFilterFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    try {
+      const Mesh* mesh = filtered_mesh(ctx, args->hit, args->N, i);
+      const auto& a = mesh ? mesh->attributes : ObjectAttributes{};
+      if (!mesh || (ctx->transmitting_only && !(a.casts_shadow && a.transmits_light))) {
+        args->valid[i] = 0;
+        continue;
+      }
+      const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+      const auto t = mesh->triangle_t(*ctx->ray, prim, ctx->t_min, ctx->t_max, true);
+      if (!t) {
+        args->valid[i] = 0;
+        continue;
+      }
+      ctx->best = Hit{*t, mesh, static_cast<std::int32_t>(prim), false};
+      ctx->t_max = *t;
+    } catch (...) {
+      ctx->failed = true;
+      args->valid[i] = 0;
+    }
+  }
+}
+
+void mesh_occluded_filter(const RTCFilterFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    try {
+      const Mesh* mesh = filtered_mesh(ctx, args->hit, args->N, i);
+      if (!mesh || !mesh->attributes.casts_shadow || mesh->attributes.transmits_light ||
+          !mesh->triangle_t(*ctx->ray, RTCHitN_primID(args->hit, args->N, i), ctx->t_min, ctx->t_max, true)) {
+        args->valid[i] = 0;
+        continue;
+      }
+      ctx->occluded = true;
+    } catch (...) {
+      ctx->failed = true;
+      args->valid[i] = 0;
+    }
+  }
+}
+
 void error_callback(void* user, RTCError code, const char* message) {
   auto* last_error = static_cast<std::string*>(user);
   *last_error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
@@ -107,6 +165,9 @@ void error_callback(void* user, RTCError code, const char* message) {
 struct EmbreeScene::Impl {
   UserShapes bounded;
   std::vector<const Shape*> unbounded;
+  std::vector<const Mesh*> meshes;     // drawn as native Embree triangles
+  std::vector<const Mesh*> instances;  // by top-level geometry id (null for the user geometry)
+  std::unordered_map<const MeshData*, RTCScene> mesh_scenes;  // one Embree scene per shared buffer
   Bounds3 finite_bounds;
   std::string last_error;
   RTCDevice device = nullptr;
@@ -140,7 +201,11 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
   for (const Shape* s : shapes) {
     const Bounds3 b = s->bounds();
     if (b.empty()) continue;  // nothing to hit (an intersection of disjoint solids)
-    if (b.is_finite()) {
+    const auto* mesh = dynamic_cast<const Mesh*>(s);
+    if (mesh && b.is_finite() && mesh->data()->triangle_count() > 0) {
+      impl_->meshes.push_back(mesh);
+      impl_->finite_bounds.grow(b);
+    } else if (b.is_finite()) {
       impl_->bounded.shapes.push_back(s);
       impl_->finite_bounds.grow(b);
     } else {
@@ -173,16 +238,54 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
     rtcAttachGeometry(impl_->scene, geometry);
     rtcReleaseGeometry(geometry);
   }
+  for (const Mesh* mesh : impl_->meshes) {
+    // A mesh buffer used by several objects is one Embree scene, instanced by each object.
+    const MeshData& data = *mesh->data();
+    RTCScene& mesh_scene = impl_->mesh_scenes[&data];
+    if (!mesh_scene) {
+      mesh_scene = rtcNewScene(impl_->device);
+      rtcSetSceneFlags(mesh_scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT);
+      rtcSetSceneBuildQuality(mesh_scene, RTC_BUILD_QUALITY_MEDIUM);
+      RTCGeometry triangles = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      // Our own buffers, not copies (the vertex buffer ends with the padding float Embree needs).
+      rtcSetSharedGeometryBuffer(triangles, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, data.vertices.data(), 0,
+                                 3 * sizeof(float), data.vertex_count());
+      rtcSetSharedGeometryBuffer(triangles, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, data.indices.data(), 0,
+                                 3 * sizeof(std::uint32_t), data.triangle_count());
+      rtcSetGeometryIntersectFilterFunction(triangles, mesh_intersect_filter);
+      rtcSetGeometryOccludedFilterFunction(triangles, mesh_occluded_filter);
+      rtcCommitGeometry(triangles);
+      rtcAttachGeometry(mesh_scene, triangles);
+      rtcReleaseGeometry(triangles);
+      rtcCommitScene(mesh_scene);
+    }
+    RTCGeometry instance = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(instance, mesh_scene);
+    rtcSetGeometryTimeStepCount(instance, 1);
+    const Matrix4& m = mesh->world_from_object().matrix();
+    float xfm[12];
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) xfm[3 * c + r] = static_cast<float>(m.m[r][c]);
+    rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    rtcCommitGeometry(instance);
+    const unsigned id = rtcAttachGeometry(impl_->scene, instance);
+    rtcReleaseGeometry(instance);
+    if (impl_->instances.size() <= id) impl_->instances.resize(id + 1, nullptr);
+    impl_->instances[id] = mesh;
+  }
   rtcCommitScene(impl_->scene);
   if (!impl_->last_error.empty()) throw std::runtime_error(impl_->last_error);
 }
 
 EmbreeScene::~EmbreeScene() {
   if (impl_->scene) rtcReleaseScene(impl_->scene);
+  for (auto& [data, mesh_scene] : impl_->mesh_scenes) rtcReleaseScene(mesh_scene);
   if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
 const Bounds3& EmbreeScene::finite_bounds() const { return impl_->finite_bounds; }
+std::size_t EmbreeScene::native_mesh_count() const { return impl_->mesh_scenes.size(); }
+std::size_t EmbreeScene::native_instance_count() const { return impl_->meshes.size(); }
 
 double EmbreeScene::next_t_min(const Ray& ray, double t) {
   // The root solvers place a hit within a few ulps of the hit point's magnitude; step a
@@ -204,7 +307,7 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
       t_max = hit->t;
     }
   }
-  if (impl_->bounded.shapes.empty()) return best;
+  if (impl_->bounded.shapes.empty() && impl_->meshes.empty()) return best;
 
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
@@ -212,6 +315,7 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
   ctx.t_min = t_min;
   ctx.t_max = t_max;
   ctx.user = &impl_->bounded;
+  ctx.instances = &impl_->instances;
   ctx.transmitting_only = transmitting_only;
   RTCRayHit rayhit;
   if (!impl_->float_ray(ray, t_min, t_max, rayhit.ray, ctx.t_offset)) return best;
@@ -225,7 +329,7 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
   for (const Shape* s : impl_->unbounded)
     if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) return true;
-  if (impl_->bounded.shapes.empty()) return false;
+  if (impl_->bounded.shapes.empty() && impl_->meshes.empty()) return false;
 
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
@@ -233,6 +337,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
   ctx.t_min = t_min;
   ctx.t_max = t_max;
   ctx.user = &impl_->bounded;
+  ctx.instances = &impl_->instances;
   RTCRay embree_ray;
   if (!impl_->float_ray(ray, t_min, t_max, embree_ray, ctx.t_offset)) return false;
   rtcOccluded1(impl_->scene, &ctx.rtc, &embree_ray);

@@ -10,7 +10,7 @@
 namespace solidray {
 
 // The top-level acceleration structure: an Embree scene whose user geometry delegates to
-// Shape. Bounded shapes live in Embree's BVH; unbounded ones (planes) are few and are
+// Shape, plus native triangles for meshes. Bounded shapes live in Embree's BVH; unbounded ones (planes) are few and are
 // tested directly. The shapes must outlive this object. Queries are thread-safe.
 class EmbreeScene {
  public:
@@ -48,6 +48,10 @@ class EmbreeScene {
   static double next_t_min(const Ray& ray, double t);
 
   const Bounds3& finite_bounds() const;
+  // Meshes (geometry/mesh.hpp) are native Embree triangles: one Embree scene per shared
+  // MeshData, instanced once per object that uses it.
+  std::size_t native_mesh_count() const;
+  std::size_t native_instance_count() const;
 
  private:
   struct Impl;

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "geometry/mesh.hpp"
 #include "geometry/plane.hpp"
 #include "geometry/sphere.hpp"
 
@@ -70,4 +71,86 @@ TEST(EmbreeScene, AgreesWithBruteForceOnManySpheres) {
 }
 
 }  // namespace
+namespace {
+
+std::shared_ptr<MeshData> bumpy_sphere_mesh(int n) {
+  auto m = std::make_shared<MeshData>();
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j < 2 * n; ++j) {
+      const double th = M_PI * i / n, ph = M_PI * j / n;
+      const double r = 1 + 0.1 * std::sin(5 * th) * std::cos(3 * ph);
+      m->add_vertex({r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph)});
+    }
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(i * 2 * n + (j % (2 * n))); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < 2 * n; ++j) {
+      m->indices.insert(m->indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m->indices.insert(m->indices.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  m->finish();
+  return m;
+}
+
+}  // namespace
+
+// The native Embree triangles and the mesh's own BVH find the same hits (t exactly, the
+// same triangle), for two instances of one shared buffer under different transforms.
+TEST(EmbreeScene, NativeMeshAgreesWithTheMeshShapesOwnBvh) {
+  auto data = bumpy_sphere_mesh(60);
+  const Mesh a(data, Transform::rotate_degrees({10, 20, 30}).then(Transform::translate({-1.2, 0, 0})));
+  const Mesh b(data, Transform::scale({0.7, 1.3, 0.9}).then(Transform::translate({1.3, 0.2, 0.5})));
+  const Sphere s({0, 2, 0}, 0.5);
+  const EmbreeScene scene({&a, &b, &s});
+  EXPECT_EQ(scene.native_mesh_count(), 1u);  // one buffer, one Embree mesh scene
+  EXPECT_EQ(scene.native_instance_count(), 2u);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  int hits = 0, mesh_hits = 0, same_part = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 o(u(rng), u(rng), -8 + u(rng));
+    const Ray ray{o, (Vec3(u(rng), u(rng) * 0.6, u(rng) * 0.6) - o) * 0.5};
+    std::optional<Hit> expected;
+    for (const Shape* sh : {static_cast<const Shape*>(&a), static_cast<const Shape*>(&b), static_cast<const Shape*>(&s)})
+      if (auto h = sh->intersect(ray, 0, expected ? expected->t : inf)) expected = h;
+    const auto hit = scene.closest_hit(ray, 0, inf);
+    ASSERT_EQ(hit.has_value(), expected.has_value()) << "ray " << i;
+    EXPECT_EQ(scene.occluded(ray, 0, inf), expected.has_value());
+    if (!hit) continue;
+    ++hits;
+    EXPECT_EQ(hit->shape, expected->shape);
+    EXPECT_NEAR(hit->t, expected->t, 1e-12 * (1 + expected->t));
+    if (hit->shape != &s) {
+      ++mesh_hits;
+      same_part += hit->part == expected->part;
+      EXPECT_NEAR(dot(surface_normal(ray, *hit), surface_normal(ray, *expected)), 1, 1e-6);
+    }
+    // Occlusion honours the exact interval: nothing between the origin and just before the hit.
+    EXPECT_FALSE(scene.occluded(ray, 0, hit->t * (1 - 1e-9)));
+  }
+  EXPECT_GT(mesh_hits, 5000);
+  EXPECT_GE(same_part, mesh_hits - 2);  // only exact ties on a shared edge may differ
+  EXPECT_GT(hits, mesh_hits);
+}
+
+TEST(EmbreeScene, NativeMeshHonoursShadowAttributes) {
+  auto data = bumpy_sphere_mesh(20);
+  Mesh glass(data);
+  glass.attributes.transmits_light = true;
+  Mesh hidden(data, Transform::translate({0, 0, 3}));
+  hidden.attributes.casts_shadow = false;
+  const EmbreeScene scene({&glass, &hidden});
+  const Ray ray{{0, 0, -5}, {0, 0, 1}};
+  EXPECT_FALSE(scene.occluded(ray, 0, inf));
+  int crossings = 0;
+  scene.for_each_transmitting_hit(ray, 0, inf, [&](const Hit& h) {
+    EXPECT_EQ(h.shape, &glass);
+    ++crossings;
+    return true;
+  });
+  EXPECT_EQ(crossings, 2);
+  const auto hit = scene.closest_hit(ray, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->shape, &glass);
+}
+
 }  // namespace solidray

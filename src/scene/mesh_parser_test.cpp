@@ -1,0 +1,96 @@
+// mesh2 and obj_mesh: parsing into shared MeshData, and building them into Mesh shapes that
+// the Embree scene draws as native, instanced triangles.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "accel/embree_scene.hpp"
+#include "core/error.hpp"
+#include "scene/parser.hpp"
+#include "scene/scene.hpp"
+
+namespace solidray {
+namespace {
+
+namespace fs = std::filesystem;
+
+SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
+
+const MeshDesc& mesh_of(const SceneDescription& s, std::size_t i) { return std::get<MeshDesc>(s.objects.at(i).primitive); }
+
+TEST(ParserMesh2, VerticesNormalsFacesAndInsideVector) {
+  const auto scene = parse(R"(
+    mesh2 {
+      vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, <0, 0, 1> }
+      normal_vectors { 4, -x-y-z, x, y, z }
+      uv_vectors { 2, <0, 0>, <1, 1> }
+      face_indices { 4, <0, 2, 1>, <0, 1, 3>, 0, <0, 3, 2>, <1, 2, 3> }
+      normal_indices { 4, <0, 2, 1>, <0, 1, 3>, <0, 3, 2>, <1, 2, 3> }
+      inside_vector <1, 2, 3>
+      pigment { rgb 1 } translate x
+    })");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const MeshData& m = *mesh_of(scene, 0).data;
+  EXPECT_EQ(m.vertex_count(), 4u);
+  EXPECT_EQ(m.triangle_count(), 4u);
+  EXPECT_EQ(m.normal_indices.size(), 12u);
+  ASSERT_TRUE(m.inside_vector);
+  EXPECT_EQ(*m.inside_vector, Vec3(1, 2, 3));
+  EXPECT_EQ(scene.warnings.size(), 1u);  // uv_vectors ignored
+}
+
+TEST(ParserMesh2, CountsAndIndicesAreChecked) {
+  EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x } face_indices { 1, <0, 1, 2> } }"), InputError);
+  EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 3> } }"), InputError);
+  EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x, y } }"), InputError);
+  EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 2, <0, 1, 2> } }"), InputError);
+}
+
+TEST(ParserMesh2, DeclaredOnceUsedTwiceSharesOneBufferAndOneEmbreeScene) {
+  const auto scene = parse(R"(
+    #declare M = mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } }
+    object { M pigment { rgb 1 } }
+    object { M translate z pigment { rgb 0.5 } }
+    mesh { triangle { 0, x, y } translate -z })");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(mesh_of(scene, 0).data.get(), mesh_of(scene, 1).data.get());
+  const Scene built = build_scene(scene);
+  ASSERT_TRUE(built.accel);
+  EXPECT_EQ(built.accel->native_instance_count(), 3u);
+  EXPECT_EQ(built.accel->native_mesh_count(), 2u);
+  const auto hit = built.accel->closest_hit(Ray{{0.2, 0.2, 5}, {0, 0, -1}}, 0, 1e9);
+  ASSERT_TRUE(hit);
+  EXPECT_DOUBLE_EQ(hit->t, 4);  // the translated instance at z = 1
+}
+
+TEST(ParserObjMesh, ReadsAnObjFileInTheScenesFolderOnly) {
+  const fs::path dir = fs::temp_directory_path() / ("solidray_obj_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "scene");
+  {
+    std::ofstream obj(dir / "scene" / "quad.obj");
+    obj << "# a unit quad and a triangle with normals\n"
+           "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 -1\n"
+           "f 1 2 3 4\nf 1//1 2//1 3//1\n";
+    std::ofstream outside(dir / "outside.obj");
+    outside << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    std::ofstream pov(dir / "scene" / "scene.pov");
+    pov << "obj_mesh { \"quad.obj\" pigment { rgb 1 } }\n";
+    std::ofstream bad(dir / "scene" / "bad.pov");
+    bad << "obj_mesh { \"../outside.obj\" }\n";
+  }
+  const auto scene = parse_scene_file(dir / "scene" / "scene.pov", {});
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const MeshData& m = *mesh_of(scene, 0).data;
+  EXPECT_EQ(m.vertex_count(), 4u);
+  EXPECT_EQ(m.triangle_count(), 3u);  // the quad as a fan of two, and the triangle
+  EXPECT_EQ(m.normal_indices.size(), 9u);
+  EXPECT_THROW(parse_scene_file(dir / "scene" / "bad.pov", {}), InputError);
+  ParseOptions allowed;
+  allowed.allowed_paths = {dir};
+  EXPECT_EQ(parse_scene_file(dir / "scene" / "bad.pov", allowed).objects.size(), 1u);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace solidray

@@ -1,0 +1,224 @@
+// mesh2 { … } and solidray's obj_mesh { "file.obj" } extension: both fill a MeshData
+// (geometry/mesh.hpp) that every copy of the object shares.
+
+#include <fmt/format.h>
+#include <tiny_obj_loader.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "scene/parser_impl.hpp"
+
+namespace solidray {
+
+MeshDesc Parser::finish_mesh(std::shared_ptr<MeshData> data, const Where& at) {
+  MeshDesc m;
+  try {
+    m.degenerate = data->finish();
+  } catch (const std::invalid_argument& e) {
+    error(at, e.what());
+  }
+  if (data->triangle_count() == 0) error(at, "this mesh has no triangle that is not degenerate");
+  m.data = std::move(data);
+  return m;
+}
+
+
+// mesh2 { vertex_vectors { n, <v>… } [normal_vectors { n, <n>… }] [uv_vectors { n, <uv>… }]
+//         [texture_list { n, texture { … }… }] face_indices { n, <a,b,c> [, t [, t, t]]… }
+//         [normal_indices { n, <a,b,c>… }] [uv_indices { … }] [inside_vector <v>] modifiers }
+MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
+  auto data = std::make_shared<MeshData>();
+  std::size_t normal_count = 0;
+  bool have_faces = false, have_normal_indices = false;
+  auto count_of = [&](const char* block) {
+    const Where at = peek().where();
+    const double n = parse_float(fmt::format("the number of {}", block));
+    if (!(n >= 0) || n != std::floor(n) || n > 1e9) error(at, fmt::format("the number of {} must be a whole number ≥ 0", block));
+    return static_cast<std::size_t>(n);
+  };
+  auto close_block = [&](const char* block, std::size_t expected, std::size_t got) {
+    const Where at = peek().where();
+    if (!peek()->is_symbol("}") || got != expected)
+      error(at, fmt::format("{} says {} entries but {} were given", block, expected,
+                            peek()->is_symbol("}") ? got : got + 1));
+    next();
+  };
+  auto index_vector = [&](const char* what, std::size_t range) {
+    const Where at = peek().where();
+    const Vec3 v = parse_vector(what);
+    std::array<std::uint32_t, 3> r{};
+    for (int k = 0; k < 3; ++k) {
+      const double x = v[k];
+      if (!(x >= 0) || x != std::floor(x) || x >= static_cast<double>(range))
+        error(at, fmt::format("{} {} is out of range (0 to {})", what, x, range == 0 ? 0 : range - 1));
+      r[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(x);
+    }
+    return r;
+  };
+  while (peek()->kind == TokenKind::identifier) {
+    const std::string item = peek()->text;
+    if (item == "vertex_vectors") {
+      next();
+      expect("{", item);
+      const std::size_t n = count_of("vertex_vectors");
+      data->vertices.reserve(3 * n + 1);
+      std::size_t i = 0;
+      for (; i < n && !peek()->is_symbol("}"); ++i) {
+        accept(",");
+        data->add_vertex(parse_vector("a mesh2 vertex"));
+      }
+      accept(",");
+      close_block("vertex_vectors", n, i);
+    } else if (item == "normal_vectors") {
+      next();
+      expect("{", item);
+      const std::size_t n = count_of("normal_vectors");
+      data->normals.reserve(3 * n);
+      std::size_t i = 0;
+      for (; i < n && !peek()->is_symbol("}"); ++i) {
+        accept(",");
+        const Vec3 v = parse_vector("a mesh2 normal");
+        data->normals.insert(data->normals.end(),
+                             {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
+      }
+      accept(",");
+      close_block("normal_vectors", n, i);
+      normal_count = n;
+    } else if (item == "uv_vectors" || item == "uv_indices") {
+      const TokenRef t = next();
+      warn_once("mesh2 uv", t.where(), fmt::format("{} is not supported yet: read and ignored", item));
+      expect("{", item);
+      const std::size_t n = count_of(item.c_str());
+      for (std::size_t i = 0; i < n && !peek()->is_symbol("}"); ++i) {
+        accept(",");
+        parse_expression();
+      }
+      accept(",");
+      expect("}", item);
+    } else if (item == "texture_list") {
+      const TokenRef t = next();
+      warn_once("mesh2 texture_list", t.where(),
+                "mesh2 texture_list is not supported yet: the mesh's own texture is used for every triangle");
+      expect("{", item);
+      const std::size_t n = count_of("texture_list");
+      for (std::size_t i = 0; i < n; ++i) {
+        accept(",");
+        const TokenRef tex = next();
+        if (!(tex->kind == TokenKind::identifier && tex->text == "texture")) error_expected("'texture'", tex);
+        Texture ignored;
+        parse_texture_body(ignored);
+      }
+      accept(",");
+      expect("}", item);
+    } else if (item == "face_indices") {
+      next();
+      expect("{", item);
+      const std::size_t n = count_of("face_indices");
+      data->indices.reserve(3 * n);
+      const std::size_t vertices = data->vertex_count();
+      std::size_t i = 0;
+      for (; i < n && !peek()->is_symbol("}"); ++i) {
+        accept(",");
+        const auto f = index_vector("a mesh2 face index", vertices);
+        data->indices.insert(data->indices.end(), f.begin(), f.end());
+        // Up to three texture indices may follow (into texture_list): read and ignored.
+        for (int k = 0; k < 3 && accept(","); ++k)
+          if (starts_expression(peek()) && !peek()->is_symbol("<")) parse_float("a mesh2 texture index");
+          else break;
+      }
+      accept(",");
+      close_block("face_indices", n, i);
+      have_faces = true;
+    } else if (item == "normal_indices") {
+      next();
+      expect("{", item);
+      const std::size_t n = count_of("normal_indices");
+      data->normal_indices.reserve(3 * n);
+      std::size_t i = 0;
+      for (; i < n && !peek()->is_symbol("}"); ++i) {
+        accept(",");
+        const auto f = index_vector("a mesh2 normal index", normal_count);
+        data->normal_indices.insert(data->normal_indices.end(), f.begin(), f.end());
+      }
+      accept(",");
+      close_block("normal_indices", n, i);
+      have_normal_indices = true;
+    } else if (item == "inside_vector") {
+      next();
+      data->inside_vector = parse_vector("inside_vector");
+    } else {
+      break;
+    }
+  }
+  if (data->vertex_count() == 0) error(keyword.where(), "a mesh2 needs vertex_vectors");
+  if (!have_faces || data->indices.empty()) error(keyword.where(), "a mesh2 needs face_indices");
+  if (have_normal_indices && data->normal_indices.size() != data->indices.size())
+    error(keyword.where(), "a mesh2 needs as many normal_indices as face_indices");
+  if (!have_normal_indices && normal_count > 0) {
+    // As POV-Ray: without normal_indices, the face indices pick the normals too.
+    if (normal_count != data->vertex_count())
+      error(keyword.where(), "mesh2 normal_vectors without normal_indices need one normal per vertex");
+    data->normal_indices = data->indices;
+  }
+  return finish_mesh(std::move(data), keyword.where());
+}
+
+// obj_mesh { "file.obj" [inside_vector <v>] modifiers }: a Wavefront OBJ file's faces
+// (polygons are split into fans by tinyobjloader), with its vertex normals when it has them.
+// Materials (.mtl) are not read; the object's own texture applies.
+MeshDesc Parser::parse_obj_mesh_body(TokenRef keyword) {
+  const Where at = peek().where();
+  const std::string name = parse_string("the OBJ file name");
+  const std::filesystem::path path = find_file(name);
+  if (path.empty()) error(at, fmt::format("cannot find the OBJ file \"{}\"", name));
+  if (!may_read(path))
+    error(at, fmt::format("reading '{}' is not allowed: a scene reads files only in its own folder, the library "
+                          "paths and the standard include folder (--allow-path DIR permits another folder)",
+                          path.string()));
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  config.mtl_search_path = "/nonexistent";  // materials are not read
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromFile(path.string(), config))
+    error(at, fmt::format("cannot read the OBJ file '{}': {}", path.string(), reader.Error()));
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  auto data = std::make_shared<MeshData>();
+  data->vertices.reserve(attrib.vertices.size() + 1);
+  for (std::size_t i = 0; i + 2 < attrib.vertices.size(); i += 3)
+    data->add_vertex({attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]});
+  data->normals.assign(attrib.normals.begin(), attrib.normals.end());
+  bool any_normal = false;
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const auto& idx = shape.mesh.indices;
+    std::size_t offset = 0;
+    for (unsigned char fv : shape.mesh.num_face_vertices) {
+      if (fv == 3) {
+        bool smooth = true;
+        for (int k = 0; k < 3; ++k) {
+          const tinyobj::index_t& v = idx[offset + k];
+          if (v.vertex_index < 0) error(at, fmt::format("'{}': a face without a vertex index", path.string()));
+          data->indices.push_back(static_cast<std::uint32_t>(v.vertex_index));
+          smooth = smooth && v.normal_index >= 0;
+        }
+        for (int k = 0; k < 3; ++k)
+          data->normal_indices.push_back(smooth ? static_cast<std::uint32_t>(idx[offset + k].normal_index)
+                                                : MeshData::flat);
+        any_normal = any_normal || smooth;
+      }
+      offset += fv;
+    }
+  }
+  if (!any_normal) data->normal_indices.clear();
+  if (!reader.Warning().empty())
+    warn_once("obj warning", at, fmt::format("'{}': {}", path.string(), reader.Warning()));
+  if (data->indices.empty()) error(at, fmt::format("the OBJ file '{}' has no faces", path.string()));
+  while (peek()->kind == TokenKind::identifier && peek()->text == "inside_vector") {
+    next();
+    data->inside_vector = parse_vector("inside_vector");
+  }
+  return finish_mesh(std::move(data), keyword.where());
+}
+
+}  // namespace solidray

@@ -11,15 +11,34 @@ endif()
 
 option(SOLIDRAY_BUILD_TESTS "Build the test suite" ON)
 option(SOLIDRAY_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# scripts/test-sanitizers: every library, program and test built with ASan + UBSan (build-asan/).
+option(SOLIDRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# scripts/fuzz: the libFuzzer target fuzz/solidray-fuzz-parser (clang only; build-fuzz/).
+option(SOLIDRAY_FUZZ "Build the libFuzzer target over the scene language (needs clang)" OFF)
 
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(tinyobjloader REQUIRED)  # Debian: libtinyobjloader-dev (obj_mesh)
 
 # Partial aggregate initialisation (`ObjectDesc{SphereDesc{…}}`) is idiomatic here.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
+# Sanitizers: a finding stops the program (no recovery), so a test or the fuzzer fails on it.
+if(SOLIDRAY_FUZZ OR SOLIDRAY_SANITIZE)
+  set(solidray_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${solidray_sanitizers})
+  add_link_options(${solidray_sanitizers})
+endif()
+if(SOLIDRAY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOLIDRAY_FUZZ needs clang (configure with CXX=clang++, see scripts/fuzz)")
+  endif()
+  # Coverage instrumentation everywhere; the fuzz target alone links libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Where the standard POV-Ray include files live (Debian's povray-includes).
 set(SOLIDRAY_POVRAY_INCLUDE_DIR "/usr/share/povray-3.7/include" CACHE PATH
@@ -54,6 +73,8 @@ add_subdirectory(tools)
 if(SOLIDRAY_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# The fuzz target (SOLIDRAY_FUZZ) and the test replaying the inputs it found (always).
+add_subdirectory(fuzz)
 if(SOLIDRAY_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -15,3 +15,7 @@ if(SOLIDRAY_BUILD_TESTS)
   # is asserted (CI machines are shared and noisy); the figures live in docs/performance.md.
   add_test(NAME bench.microbenchmarks_run COMMAND solidray-microbench --benchmark_min_time=0.001)
 endif()
+
+# The mesh layer's share of the one-million-triangle target (bench/mesh-million runs it).
+add_executable(solidray-mesh-build mesh_build.cpp)
+target_link_libraries(solidray-mesh-build PRIVATE solidray_accel fmt::fmt)

@@ -37,6 +37,9 @@ image_test(poly_surfaces 320 240 35 0.01)
 image_test(poly_csg 320 240 40 0.005)
 # triangle, smooth_triangle, mesh of triangles, a triangle in a union (80 dB when added).
 image_test(triangles 320 240 40 0.005)
+# mesh2 (smooth, declared once and instanced twice), a closed mesh2 with inside_vector in a
+# difference, a mesh { } of flat and smooth triangles (58 dB when added).
+image_test(meshes 320 240 40 0.005)
 # bicubic_patch intersected exactly against POV-Ray's 32×32 tessellation (51 dB when added).
 image_test(bicubic_patches 320 240 35 0.01)
 
@@ -45,7 +48,17 @@ add_test(NAME cli.exit_codes_and_errors
 add_test(NAME render.same_bytes_for_1_and_2_threads
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/golfball.pov
           ${TEST_OUT}/threads)
+# Native Embree triangles, instanced meshes and a mesh solid in CSG.
+add_test(NAME render.same_bytes_for_1_and_2_threads_meshes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/meshes.pov
+          ${TEST_OUT}/threads_meshes)
 # The same with antialiasing, sub-pixel jitter and a jittered area light.
 add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/soft_shadows.pov
           ${TEST_OUT}/threads_aa +A0.1 +R2 +J)
+
+# Debian's povray-examples package (issue 5): at least 90% of its scenes parse with
+# --parse-only. Skipped when the package is not installed (scripts/install-deps installs it).
+add_test(NAME language.povray_examples_parse
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/povray_examples.sh ${SOLIDRAY_BIN} 90 /usr/share/doc/povray/examples 2)
+set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

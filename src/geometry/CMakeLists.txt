@@ -12,7 +12,8 @@ add_library(solidray_geometry
   triangle.cpp
   bicubic_patch.cpp
   csg.cpp
-  clipped.cpp)
+  clipped.cpp
+  mesh.cpp)
 target_link_libraries(solidray_geometry PUBLIC solidray_core)
 
 solidray_add_tests(geometry_test solidray_geometry
@@ -28,4 +29,5 @@ solidray_add_tests(geometry_test solidray_geometry
   triangle_test.cpp
   bicubic_patch_test.cpp
   csg_test.cpp
-  clipped_test.cpp)
+  clipped_test.cpp
+  mesh_test.cpp)

@@ -191,7 +191,8 @@ std::optional<Hit> Csg::nearest_difference_hit(const Ray& ray, double t_min, dou
     for (const auto& [a, b] : {std::pair{lo, seam}, std::pair{seam, hi}}) {
       if (a >= hi) break;
       cutters->clear();
-      bvh_.visit(ray, inv_direction, a, b, [&](const Operand& o) { o.spans(ray, a, b, *cutters); });
+      // (Copies of the bindings: clang 14, which builds the fuzzer, cannot capture them.)
+      bvh_.visit(ray, inv_direction, a, b, [&, a0 = a, b0 = b](const Operand& o) { o.spans(ray, a0, b0, *cutters); });
       unite_in_place(*cutters);
       rest->clear();
       subtract_spans(std::span<const Span>(&s, 1), *cutters, *rest);

@@ -16,9 +16,10 @@ add_library(solidray_scene
   parser_input.cpp
   parser_keywords.cpp
   parser_materials.cpp
+  parser_meshes.cpp
   parser_scene.cpp
   parser_shapes.cpp)
-target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core)
+target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE tinyobjloader::tinyobjloader)
 target_compile_definitions(solidray_scene PRIVATE
   SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
 
@@ -27,4 +28,5 @@ solidray_add_tests(scene_test solidray_scene
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp
-  parser_language_test.cpp)
+  parser_language_test.cpp
+  mesh_parser_test.cpp)

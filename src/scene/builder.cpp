@@ -1,4 +1,5 @@
 #include <cmath>
+#include <set>
 
 #include "core/error.hpp"
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "geometry/csg.hpp"
 #include "geometry/cylinder.hpp"
 #include "geometry/disc.hpp"
+#include "geometry/mesh.hpp"
 #include "geometry/plane.hpp"
 #include "geometry/poly.hpp"
 #include "geometry/quadric.hpp"
@@ -34,6 +36,9 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+// (Spelled out: clang 14, which builds the fuzzer, does not deduce aggregates' arguments.)
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 // Builds the shapes of a scene description, depth first. Each object's transform and
 // texture are relative to its parent; `parent_world` maps the parent's space to the world.
@@ -41,6 +46,7 @@ struct Overloaded : F... {
 class ShapeBuilder {
  public:
   explicit ShapeBuilder(Scene& scene) : scene_(scene) {}
+  std::set<const MeshData*> warned_meshes_;  // one degenerate-triangle warning per shared mesh
 
   // `interior`: the parent's interior index, or none for a top-level object.
   std::unique_ptr<Shape> build(const ObjectDesc& object, const Transform& parent_world,
@@ -146,33 +152,14 @@ class ShapeBuilder {
             },
             [&](const BicubicPatchDesc& b) { return primitive(std::make_unique<BicubicPatch>(b.points, world, inv)); },
             [&](const MeshDesc& m) -> std::unique_ptr<Shape> {
-              // Not yet native Embree triangles: a union of triangle shapes (the union's BVH
-              // keeps a ray to the few triangles whose boxes it crosses).
-              if (m.triangles.empty()) throw InputError(object.loc, "a mesh needs at least one triangle");
-              const std::uint32_t mesh_material = material(texture);
-              std::vector<std::unique_ptr<Shape>> triangles;
-              triangles.reserve(m.triangles.size());
-              std::size_t degenerate = 0;
-              for (const TriangleDesc& t : m.triangles) {
-                auto triangle = make_triangle(t, world, false);
-                if (static_cast<const Triangle&>(*triangle).degenerate()) {
-                  ++degenerate;  // dropped, as POV-Ray does
-                  continue;
-                }
-                triangle->attributes.material = mesh_material;
-                triangle->attributes.casts_shadow = !no_shadow;
-                triangles.push_back(std::move(triangle));
-              }
-              if (degenerate > 0)
+              // The buffers are shared with every other object made from the same declared
+              // mesh; the accel layer draws it as native Embree triangles, one instance each.
+              if (!m.data || m.data->triangle_count() == 0)
+                throw InputError(object.loc, "a mesh needs at least one triangle");
+              if (m.degenerate > 0 && warned_meshes_.insert(m.data.get()).second)
                 scene_.warnings.push_back(format_diagnostic(
-                    object.loc, "warning", fmt::format("{} degenerate triangle(s) of this mesh dropped", degenerate)));
-              if (triangles.empty()) {  // all degenerate: an object that is never seen
-                auto none = make_triangle(m.triangles.front(), world, inv);
-                none->attributes.material = mesh_material;
-                return none;
-              }
-              if (triangles.size() == 1 && !inv) return std::move(triangles.front());
-              return std::make_unique<Csg>(CsgOperation::union_, std::move(triangles), inv);
+                    object.loc, "warning", fmt::format("{} degenerate triangle(s) of this mesh dropped", m.degenerate)));
+              return primitive(std::make_unique<Mesh>(m.data, world, inv));
             },
             [&](const CsgDesc& c) -> std::unique_ptr<Shape> {
               if (c.children.empty()) throw InputError(object.loc, "a CSG object needs at least one object inside");
@@ -263,7 +250,10 @@ Light build_light(const LightDesc& l) {
 Scene build_scene(const SceneDescription& desc) {
   Scene scene;
   scene.warnings = desc.warnings;
-  const CameraDesc camera = desc.camera.value_or(CameraDesc{});
+  CameraDesc camera = desc.camera.value_or(CameraDesc{});
+  // An unsupported projection is drawn as a perspective one; its angle may be any (a
+  // fisheye's 360°): only one a perspective camera can have is kept.
+  if (camera.type && camera.angle && !(*camera.angle > 0 && *camera.angle < 180)) camera.angle.reset();
   if (length_squared(camera.direction) == 0) throw InputError(camera.loc, "camera direction must not be zero");
   if (camera.look_at && length_squared(*camera.look_at - camera.location) == 0)
     throw InputError(camera.loc, "camera look_at is the same point as its location");

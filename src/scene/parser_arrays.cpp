@@ -23,6 +23,12 @@ constexpr std::size_t kept_element_tokens = 64;
 
 void Parser::store_element(ArrayValue& array, std::size_t index, Value value, const Where& at,
                            const std::string& spelling) {
+  // A placeholder for an unsupported feature fits any array (it was warned about where it
+  // was made, and is skipped where it is used).
+  if (std::holds_alternative<UnsupportedValue>(value)) {
+    array.elements[index] = std::move(value);
+    return;
+  }
   if (array.element_type != std::variant_npos && value.index() != array.element_type) {
     Value previous;
     for (const auto& e : array.elements)
@@ -64,11 +70,15 @@ void Parser::parse_array_initialiser(ArrayValue& array, std::size_t dimension, s
   const int size = array.sizes[dimension];
   for (int i = 0; i < size; ++i) {
     if (i > 0) {
-      const TokenRef sep = next();
+      // The commas between elements are optional in POV-Ray (`"a" "b"`, `<1,2> <3,4>`).
+      const TokenRef sep = peek();
       if (sep->is_symbol("}"))
         error(sep.where(), fmt::format("the array initialiser has {} element{} where dimension {} has size {}", i,
                                        i == 1 ? "" : "s", dimension + 1, size));
-      if (!sep->is_symbol(",")) error_expected("',' or '}' in the array initialiser", sep);
+      if (sep->is_symbol(","))
+        next();
+      else if (!starts_expression(sep) && !sep->is_symbol("{") && sep->kind != TokenKind::identifier)
+        error_expected("',' or '}' in the array initialiser", next());
     }
     if (peek()->is_symbol("}"))
       error(peek().where(), fmt::format("the array initialiser has {} element{} where dimension {} has size {}", i,
@@ -138,7 +148,17 @@ void Parser::assign_array_element(TokenRef name) {
     index = parse_subscripts(*held, name, spelling);
   }
   expect("=", "{}", spelling);
-  Value value = parse_rvalue();
+  // As for #declare: a directive right after the value runs after the element is stored.
+  const int outer_defer = defer_directives_;
+  defer_directives_ = 1;
+  Value value;
+  try {
+    value = parse_rvalue();
+  } catch (...) {
+    defer_directives_ = outer_defer;
+    throw;
+  }
+  defer_directives_ = outer_defer;
   slot = symbols_.find(name->text);
   auto* array = slot ? std::get_if<ArrayRef>(slot.get()) : nullptr;
   if (!array || index >= (*array)->elements.size())

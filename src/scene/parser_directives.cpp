@@ -44,6 +44,10 @@ void Parser::run_directive(TokenRef d) {
   if (name == "macro") return directive_macro(d);
   if (name == "debug" || name == "warning" || name == "error") return directive_message(d);
   if (name == "default") return directive_default(d);
+  if (name == "fopen") return directive_fopen(d);
+  if (name == "read") return directive_read(d);
+  if (name == "write") return directive_write(d);
+  if (name == "fclose") return directive_close(d);
   if (is_directive_name(name)) error(d.where(), fmt::format("#{} is not supported yet", name));
   error(d.where(), fmt::format("unknown directive '#{}'", name));
 }
@@ -72,12 +76,16 @@ void Parser::directive_declare(TokenRef d, bool local) {
   const bool defer = outer || frame().kind == FrameKind::include;
   if (defer) deferring_ = &deferred;
   Value value;
+  const int outer_defer = defer_directives_;
   try {
+    defer_directives_ = 1;
     value = parse_rvalue();
   } catch (...) {
     deferring_ = outer;
+    defer_directives_ = outer_defer;
     throw;
   }
+  defer_directives_ = outer_defer;
   deferring_ = outer;
   if (outer) outer->insert(outer->end(), deferred.begin(), deferred.end());
   if (deferred.empty())
@@ -500,6 +508,140 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
   f.context = std::make_shared<CallContext>(CallContext{name.loc(), macro->name, name.context});
   push_frame(std::move(f));
   for (std::size_t i = 0; i < args.size(); ++i) symbols_.bind_local(macro->params[i], std::move(args[i]));
+}
+
+// ---- #fopen, #read, #write, #fclose ---------------------------------------------------------
+// Reading is real, within the folders a scene may read. Writing creates no file: what a
+// scene writes is kept in memory under the file's name (one warning), so that a scene that
+// writes a file and reads it back parses as in POV-Ray.
+
+// #fopen Id "name" read|write|append
+void Parser::directive_fopen(TokenRef d) {
+  const std::string id = expect_raw_identifier("#fopen");
+  if (is_reserved_word(id)) error(d.where(), fmt::format("'{}' is a reserved word and cannot name a file", id));
+  const std::string name = parse_string("after #fopen " + id);
+  const TokenRef mode = next();
+  if (!mode->is_word("read") && !mode->is_word("write") && !mode->is_word("append"))
+    error_expected("'read', 'write' or 'append' after the file name", mode);
+  OpenFile file;
+  file.name = name;
+  if (mode->is_word("read")) {
+    file.reading = true;
+    std::string text;
+    if (auto it = written_files_.find(name); it != written_files_.end()) {
+      text = it->second;
+    } else {
+      const std::filesystem::path path = find_include(name, d.where());
+      std::ifstream in(path, std::ios::binary);
+      if (!in) error(d.where(), fmt::format("cannot read '{}'", path.string()));
+      std::ostringstream buffer;
+      buffer << in.rdbuf();
+      text = buffer.str();
+    }
+    auto source = std::make_shared<SourceFile>();
+    source->path = name;
+    source->text = std::move(text);
+    file.tokens = load(std::move(source));
+  } else {
+    warn_once("#write", d.where(),
+              "#write creates no file yet: what the scene writes is kept for #read in this parse only");
+    if (mode->is_word("write")) written_files_[name].clear();
+  }
+  open_files_[id] = std::move(file);
+  symbols_.declare(id, UnsupportedValue{"file"});
+}
+
+// #read (Id, Var, …): each variable gets the next float, vector or string of the file; at
+// the end of the file the file identifier becomes undefined (POV-Ray's rule).
+void Parser::directive_read(TokenRef d) {
+  expect("(", "#read");
+  const TokenRef id = next();
+  auto it = open_files_.find(id->text);
+  if (id->kind != TokenKind::identifier || it == open_files_.end() || !it->second.reading)
+    error(id.where(), fmt::format("#read needs a file opened with #fopen … read, not {}", describe(*id)));
+  OpenFile& file = it->second;
+  const auto& tokens = file.tokens->tokens;
+  auto at = [&]() -> const Token& { return tokens[std::min(file.pos, tokens.size() - 1)]; };
+  auto read_number = [&]() {
+    double sign = 1;
+    while (at().is_symbol("-") || at().is_symbol("+")) {
+      if (at().is_symbol("-")) sign = -sign;
+      ++file.pos;
+    }
+    if (at().kind != TokenKind::number)
+      error(id.where(), fmt::format("#read: expected a number in '{}' but found {}", file.name, describe(at())));
+    return sign * tokens[file.pos++].number;
+  };
+  while (accept(",")) {
+    const TokenRef var = lookahead_ ? next() : next_raw();
+    if (var->kind != TokenKind::identifier || is_reserved_word(var->text))
+      error_expected("an identifier to #read into", var);
+    if (at().is_symbol(",")) ++file.pos;
+    if (at().kind == TokenKind::end_of_file) {
+      symbols_.undefine(id->text);
+      open_files_.erase(it);
+      while (!next()->is_symbol(")")) {
+      }
+      return;
+    }
+    Value value;
+    if (at().kind == TokenKind::string) {
+      value = tokens[file.pos++].text;
+    } else if (at().is_symbol("<")) {
+      ++file.pos;
+      Numeric v;
+      v.kind = Numeric::Kind::vector;
+      v.size = 0;
+      while (!at().is_symbol(">")) {
+        if (v.size == 5) error(id.where(), fmt::format("#read: a vector in '{}' has more than 5 components", file.name));
+        v.c[v.size++] = read_number();
+        if (at().is_symbol(",")) ++file.pos;
+      }
+      ++file.pos;
+      if (v.size < 2) error(id.where(), fmt::format("#read: a vector in '{}' needs 2 components", file.name));
+      value = v;
+    } else {
+      value = Numeric::scalar(read_number());
+    }
+    symbols_.declare(var->text, std::move(value));
+  }
+  expect(")", "the variables of #read");
+  (void)d;
+}
+
+// #write (Id, value, …): strings as they are, floats and vectors as POV-Ray writes them.
+void Parser::directive_write(TokenRef d) {
+  expect("(", "#write");
+  const TokenRef id = next();
+  auto it = open_files_.find(id->text);
+  if (id->kind != TokenKind::identifier || it == open_files_.end() || it->second.reading)
+    error(id.where(), fmt::format("#write needs a file opened with #fopen … write, not {}", describe(*id)));
+  std::string& out = written_files_[it->second.name];
+  while (!peek()->is_symbol(")")) {  // commas between the values are optional
+    if (accept(",")) continue;
+    const Where loc = peek().where();
+    const Value v = parse_expression();
+    if (const auto* s = std::get_if<std::string>(&v)) {
+      out += *s;
+    } else {
+      const Numeric n = numeric_of(v, loc, "a string, float or vector to #write");
+      if (n.is_scalar()) {
+        out += fmt::format("{:g}", n.value());
+      } else {
+        out += "<";
+        for (int i = 0; i < n.size; ++i) out += fmt::format("{}{:g}", i ? "," : "", n.c[i]);
+        out += ">";
+      }
+    }
+  }
+  next();
+  (void)d;
+}
+
+void Parser::directive_close(TokenRef d) {
+  const std::string id = expect_raw_identifier("#fclose");
+  if (open_files_.erase(id) == 0) warn(d.where(), fmt::format("#close of '{}', which is not an open file", id));
+  symbols_.undefine(id);
 }
 
 }  // namespace solidray

@@ -109,6 +109,32 @@ Value Parser::parse_rvalue() {
       next();
       return parse_array(t);
     }
+    if (w == "function" || w == "spline") {
+      // Kept as a placeholder; what a call returns depends on the kind of function:
+      // function { pigment { … } } gives a colour, function { transform { … } } and
+      // splines a vector, any other function a float.
+      next();
+      if (!warned(w)) warn_once(w, t.where(), fmt::format("'{}' is not supported yet; ignored", w));
+      if (w == "function" && peek()->is_symbol("(")) {
+        const TokenRef paren = next();
+        for (TokenRef p = next(); !p->is_symbol(")"); p = next())
+          if (p->kind == TokenKind::end_of_file)
+            error(paren.where(), "this '(' is never closed: expected ')' before the end of the file");
+      }
+      const TokenRef open = next();
+      if (!open->is_symbol("{")) error_expected(fmt::format("'{{' after '{}'", w), open);
+      int components = w == "spline" ? 3 : 1;
+      if (peek()->is_word("pigment")) components = 5;
+      if (peek()->is_word("transform")) components = 3;
+      for (int depth = 1; depth > 0;) {
+        const TokenRef b = next();
+        if (b->kind == TokenKind::end_of_file)
+          error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
+        if (b->is_symbol("{")) ++depth;
+        if (b->is_symbol("}")) --depth;
+      }
+      return UnsupportedValue{w, components};
+    }
     if (is_reserved_word(w) && !starts_expression(t)) {
       next();
       skip_unsupported(t, "declaration");
@@ -168,7 +194,8 @@ std::string Parser::parse_string(std::string_view what) {
 Value Parser::parse_ternary() {
   const Where loc = peek().where();
   Value condition = parse_logical();
-  if (!accept("?")) return condition;
+  if (!peek_operator()->is_symbol("?")) return condition;
+  next();
   const bool chosen = scalar_of(condition, loc, "a float condition before '?'") != 0;
   Value a = parse_ternary();
   expect(":", "the first branch of '?'");
@@ -179,7 +206,7 @@ Value Parser::parse_ternary() {
 Value Parser::parse_logical() {
   const Where loc = peek().where();
   Value left = parse_relational();
-  while (peek()->is_symbol("&") || peek()->is_symbol("|")) {
+  while (peek_operator()->is_symbol("&") || peek_operator()->is_symbol("|")) {
     const bool is_and = next()->is_symbol("&");
     const Where rloc = peek().where();
     const Value right = parse_relational();
@@ -194,13 +221,26 @@ Value Parser::parse_relational() {
   const Where loc = peek().where();
   Value left = parse_additive();
   while (true) {
-    const TokenRef op = peek();
+    const TokenRef op = peek_operator();
     if (op->kind != TokenKind::symbol) return left;
     const std::string& s = op->text;
     if (s != "<" && s != "<=" && s != "=" && s != "!=" && s != ">=" && s != ">") return left;
+    // A vector followed by '<' is two vectors in a row (`box { <0,0,0> <1,1,1> }`, commas
+    // being optional in POV-Ray): '<' only compares floats, so it starts the next value.
+    if (s == "<") {
+      const auto* n = std::get_if<Numeric>(&left);
+      if ((n && !n->is_scalar()) || std::holds_alternative<std::string>(left)) return left;
+    }
     next();
     const Where rloc = peek().where();
     const Value right = parse_additive();
+    // Strings: equal or not (`#if (Name != "")`); strcmp orders them.
+    if (const auto* sa = std::get_if<std::string>(&left); sa && (s == "=" || s == "!=")) {
+      const auto* sb = std::get_if<std::string>(&right);
+      if (!sb) error(rloc, fmt::format("expected a string after '{}' but found a {}", s, type_name(right)));
+      left = Numeric::scalar(((*sa == *sb) == (s == "=")) ? 1 : 0);
+      continue;
+    }
     const Numeric a = numeric_of(left, loc, "a number before '{}'", s);
     const Numeric b = numeric_of(right, rloc, "a number after '{}'", s);
     bool result = false;
@@ -222,7 +262,7 @@ Value Parser::parse_relational() {
 Value Parser::parse_additive() {
   const Where loc = peek().where();
   Value left = parse_term();
-  while (peek()->is_symbol("+") || peek()->is_symbol("-")) {
+  while (peek_operator()->is_symbol("+") || peek_operator()->is_symbol("-")) {
     const TokenRef op = next();
     const Where rloc = peek().where();
     const Value right = parse_term();
@@ -237,7 +277,7 @@ Value Parser::parse_additive() {
 Value Parser::parse_term() {
   const Where loc = peek().where();
   Value left = parse_unary();
-  while (peek()->is_symbol("*") || peek()->is_symbol("/")) {
+  while (peek_operator()->is_symbol("*") || peek_operator()->is_symbol("/")) {
     const TokenRef op = next();
     const Where rloc = peek().where();
     const Value right = parse_unary();
@@ -277,7 +317,7 @@ Value Parser::parse_unary() {
 Value Parser::parse_postfix() {
   const Where loc = peek().where();
   Value v = parse_primary();
-  while (peek()->is_symbol(".")) {
+  while (peek_operator()->is_symbol(".")) {
     next();
     const TokenRef member = next();
     if (member->kind != TokenKind::identifier) error_expected("a component name after '.'", member);
@@ -367,9 +407,27 @@ Value Parser::identifier_value(TokenRef t) {
   }
   const auto value = symbols_.find(w);
   if (!value) error_undefined(t);
-  if (const auto* placeholder = std::get_if<UnsupportedValue>(value.get()); placeholder && peek()->is_symbol("("))
-    error(t.where(), fmt::format("'{}' is a user-defined {}: calling one is not supported yet", w,
-                                 placeholder->feature == "function" ? "function" : placeholder->feature));
+  if (const auto* placeholder = std::get_if<UnsupportedValue>(value.get()); placeholder && peek()->is_symbol("(")) {
+    // A user-defined function or spline is parsed but not evaluated: the call's arguments
+    // are read and it returns zero (a float, vector or colour, as the function would).
+    const int components = placeholder->call_components;
+    const std::string feature = placeholder->feature;
+    const TokenRef open = next();
+    for (int depth = 1; depth > 0;) {
+      const TokenRef a = next();
+      if (a->kind == TokenKind::end_of_file) error(open.where(), "this '(' is never closed");
+      if (a->is_symbol("(")) ++depth;
+      if (a->is_symbol(")")) --depth;
+    }
+    warn_once("call of " + w, t.where(),
+              fmt::format("calling the user-defined {} '{}' is not supported yet; it returns {}", feature, w,
+                          components == 1   ? "0"
+                          : components == 5 ? "rgb 0"
+                                            : "<0, 0, 0>"));
+    if (components == 1) return Numeric::scalar(0);
+    if (components == 5) return Numeric::color(ColorFT{});
+    return Numeric::vector({0, 0, 0});
+  }
   return *value;
 }
 
@@ -382,9 +440,14 @@ Numeric Parser::parse_vector_literal(TokenRef open) {
     const Value component = parse_additive();
     if (v.size == 5) error(open.where(), "a vector has at most 5 components");
     v.c[v.size++] = scalar_of(component, loc, "a float vector component");
-    const TokenRef sep = next();
-    if (sep->is_symbol(">")) break;
-    if (!sep->is_symbol(",")) error_expected("',' or '>' in a vector", sep);
+    // POV-Ray's commas between components are optional (`<1 0 0>`), and one may follow
+    // the last component (`<1, 0, 0,>`).
+    if (accept(">")) break;
+    if (accept(",")) {
+      if (accept(">")) break;
+      continue;
+    }
+    if (!starts_expression(peek())) error_expected("',' or '>' in a vector", next());
   }
   if (v.size < 2) error(open.where(), "a vector needs at least 2 components");
   return v;
@@ -462,7 +525,7 @@ bool Parser::starts_expression(TokenRef t) {
             "strupr",     "substr",      "tan",         "tanh",       "val",         "vaxis_rotate", "vcross",
             "vdot",       "vlength",     "vnormalize",  "vrotate",    "seed",        "rand",         "vstr",
             "asc",        "file_exists", "bitwise_and", "bitwise_or", "bitwise_xor", "dimensions",   "dimension_size",
-            "vturbulence"};
+            "vturbulence", "trace",       "inside",      "min_extent", "max_extent"};
         return functions.contains(t->text);
       }
       const auto value = symbols_.find(t->text);

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
 
 namespace solidray {
 
@@ -45,6 +46,38 @@ Value Parser::parse_function_call(TokenRef name) {
         !lookahead_ && raw_peek().is_symbol("[") ? element_defined(id) : symbols_.find(id->text) != nullptr;
     expect(")", "defined(" + id->text);
     return Numeric::scalar(defined ? 1 : 0);
+  }
+  if (f == "trace") {
+    // trace(Object, Start, Direction [, Normal]) needs the built geometry, which the parser
+    // does not have: it reports no intersection (<0, 0, 0>, and the normal <0, 0, 0>).
+    parse_rvalue();
+    expect(",", "the object of 'trace'");
+    parse_vector("the start of 'trace'");
+    expect(",", "the start of 'trace'");
+    parse_vector("the direction of 'trace'");
+    if (accept(",")) {
+      const TokenRef id = lookahead_ ? next() : next_raw();
+      if (id->kind != TokenKind::identifier || is_reserved_word(id->text))
+        error_expected("an identifier for the normal of 'trace'", id);
+      symbols_.declare(id->text, Numeric::vector({0, 0, 0}));
+    }
+    expect(")", "the arguments of 'trace'");
+    warn_once("trace", name.where(),
+              "trace() is not supported yet; it returns <0, 0, 0> (no intersection) and the normal <0, 0, 0>");
+    return Numeric::vector({0, 0, 0});
+  }
+  if (f == "inside" || f == "min_extent" || f == "max_extent") {
+    // These need the built geometry too: inside() is false, the extents are <0, 0, 0>.
+    parse_rvalue();
+    if (f == "inside") {
+      expect(",", "the object of 'inside'");
+      parse_vector("the point of 'inside'");
+    }
+    expect(")", "the arguments of '{}'", f);
+    warn_once(f, name.where(),
+              f == "inside" ? std::string("inside() is not supported yet; it returns 0 (outside)")
+                            : fmt::format("{}() is not supported yet; it returns <0, 0, 0>", f));
+    return f == "inside" ? Numeric::scalar(0) : Numeric::vector({0, 0, 0});
   }
   std::vector<Value> args;
   std::vector<Where> locs;

@@ -110,7 +110,8 @@ class Parser {
 
   TokenRef next();  // the next token after directives and macro calls have run
   TokenRef peek();
-  TokenRef fetch();
+  TokenRef peek_operator();  // peek() for an operator after an operand (see parser_input.cpp)
+  TokenRef fetch(bool defer_directives = false);
   TokenRef next_raw();            // the next token of the current frame, nothing run
   const Token& raw_peek() const;  // likewise, not consumed (requires no lookahead)
   bool accept(std::string_view symbol);
@@ -147,6 +148,10 @@ class Parser {
   void directive_break(TokenRef directive);
   void directive_macro(TokenRef directive);
   void directive_message(TokenRef directive);
+  void directive_fopen(TokenRef directive);
+  void directive_read(TokenRef directive);
+  void directive_write(TokenRef directive);
+  void directive_close(TokenRef directive);  // #fclose
   void call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& macro);
   double parse_condition(std::string_view directive);
   std::filesystem::path find_include(const std::string& name, const Where& at) const;
@@ -218,8 +223,13 @@ class Parser {
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).
   std::optional<SceneObject> parse_object(TokenRef keyword);
-  void parse_object_modifiers(ObjectDesc& object);
+  // `skipped_children`, when given, counts CSG children that were placeholders or lights.
+  void parse_object_modifiers(ObjectDesc& object, int* skipped_children = nullptr);
   void parse_shape_parameters(TokenRef keyword, ObjectDesc& object);
+  // mesh2 { … } and obj_mesh { "file.obj" … } up to their modifiers (parser_meshes.cpp).
+  MeshDesc parse_mesh2_body(TokenRef keyword);
+  MeshDesc parse_obj_mesh_body(TokenRef keyword);
+  MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
   std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent);
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
@@ -286,6 +296,18 @@ class Parser {
   std::uint64_t loop_iterations_ = 0;
   std::vector<std::filesystem::path> readable_roots_;  // canonical folders a scene may read below
   int nesting_depth_ = 0;
+  // #fopen files by identifier; what #write wrote, by file name (never written to disk).
+  struct OpenFile {
+    std::string name;
+    bool reading = false;
+    std::shared_ptr<const TokenizedFile> tokens;  // reading: the file lexed
+    std::size_t pos = 0;
+  };
+  std::map<std::string, OpenFile> open_files_;
+  std::map<std::string, std::string> written_files_;
+  int defer_directives_ = 0;  // > 0 while a #declare reads its value (see peek_operator)
+  bool fetch_deferred_ = false;      // fetch() returned a directive or macro call unrun
+  bool lookahead_deferred_ = false;  // the lookahead is such a token
 
   // Counts one level of nesting for as long as it lives.
   class NestingGuard {

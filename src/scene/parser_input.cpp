@@ -21,20 +21,39 @@ TokenRef Parser::next() {
   if (lookahead_) {
     const TokenRef t = *lookahead_;
     lookahead_.reset();
-    return t;
+    // A directive or macro call seen by peek_operator() has not run yet.
+    if (!lookahead_deferred_) return t;
+    lookahead_deferred_ = false;
   }
   return fetch();
 }
 
 TokenRef Parser::peek() {
+  if (lookahead_deferred_) {
+    lookahead_.reset();
+    lookahead_deferred_ = false;
+  }
   if (!lookahead_) lookahead_ = fetch();
+  return *lookahead_;
+}
+
+// While a #declare reads its value, looking for an operator after an operand stops at a
+// directive or macro call without running it: the value ends there (`#declare A = 1
+// #declare B = A`, `#declare S = "" Macro(S)`) and is stored before it runs, as in POV-Ray.
+// Its first token stands in the lookahead, not consumed, until next() or peek() runs it.
+TokenRef Parser::peek_operator() {
+  if (!lookahead_) {
+    lookahead_ = fetch(defer_directives_ > 0);
+    lookahead_deferred_ = fetch_deferred_;
+    fetch_deferred_ = false;
+  }
   return *lookahead_;
 }
 
 // Runs directives and macro calls until an ordinary token comes up. A directive may itself
 // read ahead (an expression without its ';'); the token it left in the lookahead is then
 // the next one of the stream.
-TokenRef Parser::fetch() {
+TokenRef Parser::fetch(bool defer_directives) {
   while (true) {
     Frame& f = frame();
     const Token& t = f.file->tokens[f.pos];
@@ -52,6 +71,13 @@ TokenRef Parser::fetch() {
       pop_frame();
       continue;
     }
+    // peek_operator() in a #declare's value: the directive runs later. Not the ends of
+    // blocks: a macro's #end closes the scope the value must not be stored in.
+    if (t.kind == TokenKind::directive && defer_directives && t.text != "end" && t.text != "else" &&
+        t.text != "elseif" && t.text != "break") {
+      fetch_deferred_ = true;
+      return ref;
+    }
     ++f.pos;
     if (t.kind == TokenKind::directive) {
       run_directive(ref);
@@ -65,6 +91,11 @@ TokenRef Parser::fetch() {
       }
       const auto* macro = value ? std::get_if<Shared<MacroDef>>(value.get()) : nullptr;
       if (!macro) return ref;
+      if (defer_directives) {  // likewise the macro call
+        --f.pos;
+        fetch_deferred_ = true;
+        return ref;
+      }
       call_macro(ref, *macro);
     } else {
       return ref;

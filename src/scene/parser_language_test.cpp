@@ -308,5 +308,99 @@ TEST(ParserStandardIncludes, MisspeltColourNamesGetSuggestions) {
   EXPECT_TRUE(contains(e.what(), "did you mean 'MediumAquamarine'?")) << e.what();
 }
 
+
+// ---- what the povray-examples scenes need (tests/povray_examples.sh) -------------------------
+
+// A #declare without ';' ends where the next directive or macro call starts: the value is
+// stored before that runs (POV-Ray's portfolio scenes rely on it).
+TEST(ParserExamples, DeclareWithoutSemicolonIsStoredBeforeTheNextDirective) {
+  EXPECT_DOUBLE_EQ(eval("#declare A = 2\n#declare B = A + 1\n#declare C = 3", "B"), 3);
+  EXPECT_EQ(eval_string("#declare S = \"ab\"\n#macro M(X) concat(X, S) #end\n#declare T = \"\"\n#declare U = M(\"c\")",
+                        "U"),
+            "cab");
+  // An array element likewise, in a loop that redeclares the array.
+  EXPECT_DOUBLE_EQ(eval("#declare I = 0;\n#while (I < 2)\n#local A = array[2]\n#local A[I] = I + 1\n"
+                        "#declare R = A[I]\n#declare I = I + 1;\n#end",
+                        "R"),
+                   2);
+  // A macro's value is computed before its #end closes the macro's scope.
+  EXPECT_DOUBLE_EQ(eval("#macro Two() #local T = 2; T #end\n#macro F() #local V = Two() V #end", "F()"), 2);
+}
+
+// Commas are optional between vector components, vectors, array elements and texture items.
+TEST(ParserExamples, OptionalCommas) {
+  auto scene = parse("box { <-1, -1, -1> <1 2 3,> }");
+  const auto& box = std::get<BoxDesc>(scene.objects.at(0).primitive);
+  EXPECT_DOUBLE_EQ(box.corner1.x, -1);
+  EXPECT_DOUBLE_EQ(box.corner2.z, 3);
+  // `<1 -1>` is one component: the '-' subtracts, as in POV-Ray.
+  EXPECT_TRUE(contains(parse_error("sphere { <1 -1>, 1 }").what(), "at least 2 components"));
+  scene = parse("box { <0, 0, 0> <1, 2, 3> }");
+  EXPECT_DOUBLE_EQ(std::get<BoxDesc>(scene.objects.at(0).primitive).corner2.y, 2);
+  EXPECT_DOUBLE_EQ(eval("#declare A = array[3] { 1 2, 3 }", "A[1] + A[2]"), 5);
+  EXPECT_EQ(eval_string("#declare A = array[2] { \"a\" \"b\" }", "A[1]"), "b");
+  scene = parse("sphere { 0, 1 finish { diffuse 0.7, 0.2 } }");
+  EXPECT_DOUBLE_EQ(scene.objects.at(0).texture->finish.diffuse, 0.7);
+  EXPECT_NO_THROW(parse("poly { 2 <1, 0, 0, 0, 1, 0, 0, 1, 0, -1> }"));      // the order, then '<'
+  EXPECT_NO_THROW(parse("quartic { <1 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1> }"));
+  // A '<' after a vector starts the next vector; it still compares floats.
+  EXPECT_DOUBLE_EQ(eval("", "(1 < 2) + 1"), 2);
+}
+
+TEST(ParserExamples, StringComparisons) {
+  EXPECT_DOUBLE_EQ(eval("#declare S = \"abc\";", "(S = \"abc\") + (S != \"\") + (S = \"ab\") + 1"), 3);
+  EXPECT_TRUE(contains(parse_error("#if (\"a\" = 1) #end").what(), "expected a string after '='"));
+}
+
+// User functions, splines, trace() and friends are parsed; their values are placeholders.
+TEST(ParserExamples, FunctionsSplinesAndTraceArePlaceholders) {
+  auto scene = parse(
+      "#declare F = function(a, b) { a * b }\n"
+      "#declare P = function { pigment { rgb 1 } }\n"
+      "#declare S = spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> }\n"
+      "#declare O = sphere { 0, 1 }\n"
+      "#declare V = trace(O, <0, 5, 0>, -y, N) + S(0.5) + F(1, 2) + P(1, 2, 3).red;\n"
+      "#declare I = inside(O, <0, 0, 0>) + max_extent(O).x;\n"
+      "sphere { V + N, I + 1 }");
+  const auto& s = std::get<SphereDesc>(scene.objects.at(0).primitive);
+  EXPECT_DOUBLE_EQ(s.centre.x, 0);
+  EXPECT_DOUBLE_EQ(s.radius, 1);
+  std::string all;
+  for (const auto& w : scene.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "trace() is not supported yet")) << all;
+  EXPECT_TRUE(contains(all, "calling the user-defined function 'F' is not supported yet; it returns 0")) << all;
+  EXPECT_TRUE(contains(all, "calling the user-defined spline 'S' is not supported yet; it returns <0, 0, 0>")) << all;
+}
+
+TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
+  // A union of unsupported objects only is a placeholder, and fits an array of objects.
+  auto scene = parse("#declare U = union { text { ttf \"a.ttf\" \"A\" 1, 0 } }\n"
+                     "#declare A = array[2]\n#declare A[0] = sphere { 0, 1 }\n#declare A[1] = U\n"
+                     "object { U }\nsphere { 0, 1 }");
+  EXPECT_EQ(scene.objects.size(), 1u);
+  EXPECT_TRUE(contains(parse_error("union { }").what(), "needs at least one object"));
+  // Other camera projections are parsed (a fisheye's angle may be 360) and drawn as perspective.
+  scene = parse("camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\n"
+                "camera { cylinder 1 angle 90 }\ncamera { spherical angle 360, 180 }");
+  ASSERT_TRUE(scene.camera && scene.camera->type);
+  EXPECT_EQ(*scene.camera->type, "spherical");
+  // `default { }` without '#', and light_source { DeclaredLight }.
+  scene = parse("default { finish { ambient 0 } }\n#declare L = light_source { <1, 2, 3> rgb 1 }\n"
+                "light_source { L translate x }");
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_DOUBLE_EQ(scene.lights[0].position.x, 2);
+}
+
+// #fopen/#read/#write/#fclose: reading real files in the scene's folders; writing only into
+// memory, for reading back in the same parse.
+TEST(ParserExamples, FileInputAndOutput) {
+  const auto message = eval_string(
+      "#fopen F \"data.txt\" write\n#write (F, \"\\\"s\\\",\", 5 \",\", <1, 2, 3>, \"\\n\")\n#fclose F\n"
+      "#fopen F \"data.txt\" read\n#read (F, S, N, V)\n#read (F, X)\n",
+      "concat(S, str(N, 0, 0), str(V.z, 0, 0), str(defined(F), 0, 0), str(defined(X), 0, 0))");
+  EXPECT_EQ(message, "s5300");  // the second #read met the end: F and X undefined
+  EXPECT_TRUE(contains(parse_error("#fopen F \"/etc/passwd\" read").what(), "not allowed")) ;
+}
+
 }  // namespace
 }  // namespace solidray

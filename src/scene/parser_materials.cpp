@@ -190,6 +190,7 @@ void Parser::parse_finish_body(Finish& finish) {
   while (true) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
+    if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (`diffuse 0.7, 0.2`, texture lists)
     if (t->kind != TokenKind::identifier) error_expected("a finish item or '}'", t);
     const std::string& w = t->text;
     if (w == "ambient")
@@ -202,6 +203,10 @@ void Parser::parse_finish_body(Finish& finish) {
         next();
       }
       finish.diffuse = parse_float("diffuse");
+      if (accept(",")) {  // diffuse Front, Back: the back side's diffuse
+        warn_once("diffuse backside", peek().where(), "the backside diffuse amount is not supported yet; ignored");
+        parse_float("the backside diffuse");
+      }
     } else if (w == "brilliance")
       finish.brilliance = parse_float("brilliance");
     else if (w == "phong") {
@@ -348,6 +353,7 @@ void Parser::parse_texture_body(Texture& texture) {
   while (true) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
+    if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (`diffuse 0.7, 0.2`, texture lists)
     if (t->kind != TokenKind::identifier) error_expected("a texture item or '}'", t);
     const std::string& w = t->text;
     if (w == "pigment") {

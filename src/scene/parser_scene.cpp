@@ -16,7 +16,7 @@ namespace solidray {
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
       "blob",   "height_field", "isosurface",   "julia_fractal",  "lathe", "lemon",
-      "light_group",   "mesh2",  "ovus",         "parametric",   "polygon",        "prism", "sor",
+      "light_group",   "ovus",         "parametric",   "polygon",        "prism", "sor",
       "sphere_sweep",  "superellipsoid", "text"};
   return words.contains(w);
 }
@@ -53,6 +53,8 @@ void Parser::parse_statement() {
     parse_background();
   } else if (w == "global_settings") {
     parse_global_settings();
+  } else if (w == "default" && peek()->is_symbol("{")) {
+    directive_default(t);  // the old form of #default, which POV-Ray 3.7 still accepts
   } else if (is_unsupported_object(w) || is_unsupported_statement(w)) {
     skip_unsupported(t, "scene");
   } else if (is_reserved_word(w)) {
@@ -96,12 +98,23 @@ void Parser::parse_camera_body(CameraDesc& camera) {
       camera.right = parse_vector("right");
     else if (w == "sky")
       camera.sky = parse_vector("sky");
-    else if (w == "angle")
+    else if (w == "angle") {
       camera.angle = parse_float("angle");
+      if (accept(",")) parse_float("the vertical angle");  // spherical camera: angle H, V (ignored)
+    }
     else if (w == "vertical_angle")
       camera.vertical_angle = parse_float("vertical_angle");
     else if (w == "perspective")
-      continue;
+      camera.type.reset();
+    else if (w == "orthographic" || w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
+             w == "panoramic" || w == "spherical" || w == "cylinder" || w == "mesh_camera") {
+      // Other projections: parsed, rendered as a perspective camera (one warning).
+      camera.type = w;
+      warn_once("camera " + w, t.where(),
+                fmt::format("the '{}' camera is not supported yet; rendered as a perspective camera", w));
+      if (w == "cylinder") parse_float("the cylinder camera type");
+      if (w == "mesh_camera") skip_arguments();
+    }
     else if (auto tr = parse_transform_item(t))
       camera.transform = camera.transform.then(*tr);
     else if (const auto value = symbols_.find(w); value && value_as<CameraDesc>(*value)) {
@@ -164,9 +177,18 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
   if (w == "light_source") {
     LightDesc light;
     light.loc = keyword.loc();
-    light.position = parse_vector("the light position");
-    accept(",");
-    light.color = parse_color("the light colour").rgb;
+    const TokenRef first = peek();
+    const auto value = first->kind == TokenKind::identifier ? symbols_.find(first->text) : nullptr;
+    const auto* declared = value ? value_as<SceneObject>(*value) : nullptr;
+    if (declared && std::holds_alternative<LightDesc>(*declared)) {
+      next();  // light_source { DeclaredLight modifiers }
+      light = std::get<LightDesc>(*declared);
+      light.loc = keyword.loc();
+    } else {
+      light.position = parse_vector("the light position");
+      accept(",");
+      light.color = parse_color("the light colour").rgb;
+    }
     object = light;
   } else if (is_shape_keyword(w)) {
     ObjectDesc o;
@@ -205,9 +227,15 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
   } else {
     ObjectDesc& o = std::get<ObjectDesc>(object);
     const std::size_t children_before = children_of(o);
-    parse_object_modifiers(o);
+    int skipped = 0;
+    parse_object_modifiers(o, &skipped);
     // A CSG object needs objects to combine (an `object { Ident }` copy may add none).
     if (const auto* csg = std::get_if<CsgDesc>(&o.primitive); csg && is_csg_keyword(w)) {
+      if (csg->children.empty() && skipped > 0) {
+        // Only unsupported objects (already warned about) or lights: a placeholder.
+        warn(keyword.where(), fmt::format("'{}' holds no object solidray can build yet; ignored", w));
+        return std::nullopt;
+      }
       if (csg->children.empty()) error(keyword.where(), fmt::format("'{}' needs at least one object inside", w));
       if (csg->children.size() == 1 && children_before == 0)
         warn(keyword.where(), fmt::format("'{}' of a single object: it is just that object", w));
@@ -216,7 +244,7 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
   return object;
 }
 
-void Parser::parse_object_modifiers(ObjectDesc& object) {
+void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
   bool has_texture_statement = false;
   while (true) {
     const TokenRef t = next();
@@ -256,7 +284,10 @@ void Parser::parse_object_modifiers(ObjectDesc& object) {
       object.inverse = !object.inverse;
     } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);
                csg && (is_object_keyword(w) || is_unsupported_object(w))) {
-      if (auto child = parse_child_object(t, object)) csg->children.push_back(std::move(*child));
+      if (auto child = parse_child_object(t, object))
+        csg->children.push_back(std::move(*child));
+      else if (skipped_children)
+        ++*skipped_children;
     } else if (w == "clipped_by") {
       parse_object_list(t, object, &object.clipped_by);
     } else if (w == "bounded_by") {

@@ -13,7 +13,8 @@ namespace solidray {
 bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
-         w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "bicubic_patch" || is_csg_keyword(w);
+         w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
+         w == "bicubic_patch" || is_csg_keyword(w);
 }
 
 bool is_csg_keyword(std::string_view w) {
@@ -65,7 +66,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
       // Like a vector literal's components: no relational operators, so '>' ends the list.
       const Where loc = peek().where();
       values.push_back(scalar_of(parse_additive(), loc, what));
-      if (!accept(",")) break;
+      if (accept(",")) continue;
+      if (peek()->is_symbol(">") || !starts_expression(peek())) break;  // commas are optional
     }
     const Where end = peek().where();
     expect(">", what);
@@ -178,7 +180,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     PolyDesc p;
     if (w == "poly") {
       const Where at = peek().where();
-      const double order = parse_float("the poly order");
+      // Read like a vector component, so that `poly { 4 <…> }` (no comma) is not 4 < <…>.
+      const double order = scalar_of(parse_additive(), at, "a float for the poly order");
       if (order != std::floor(order) || order < 2 || order > kMaxPolyOrder)
         error(at, fmt::format("the poly order must be a whole number from 2 to {}", kMaxPolyOrder));
       p.order = static_cast<int>(order);
@@ -223,13 +226,29 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_triangle_parameters(w == "smooth_triangle");
   } else if (w == "mesh") {
     // mesh { triangle { … } smooth_triangle { … } … [inside_vector <v>] [hierarchy b] modifiers }
-    MeshDesc m;
+    auto data = std::make_shared<MeshData>();
+    bool any_smooth = false;
+    std::size_t triangles = 0;
     while (peek()->kind == TokenKind::identifier) {
       const std::string& item = peek()->text;
       if (item == "triangle" || item == "smooth_triangle") {
         const TokenRef t = next();
         expect("{", item);
-        m.triangles.push_back(parse_triangle_parameters(t->text == "smooth_triangle"));
+        const TriangleDesc tri = parse_triangle_parameters(t->text == "smooth_triangle");
+        const auto base = static_cast<std::uint32_t>(data->vertex_count());
+        for (const Vec3& v : {tri.a, tri.b, tri.c}) data->add_vertex(v);
+        data->indices.insert(data->indices.end(), {base, base + 1, base + 2});
+        if (tri.smooth) {
+          const auto nbase = static_cast<std::uint32_t>(data->normals.size() / 3);
+          for (const Vec3& n : {tri.na, tri.nb, tri.nc})
+            data->normals.insert(data->normals.end(),
+                                 {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)});
+          data->normal_indices.insert(data->normal_indices.end(), {nbase, nbase + 1, nbase + 2});
+          any_smooth = true;
+        } else {
+          data->normal_indices.insert(data->normal_indices.end(), {MeshData::flat, MeshData::flat, MeshData::flat});
+        }
+        ++triangles;
         while (!accept("}")) {
           const TokenRef mod = next();
           if (mod->kind == TokenKind::identifier && mod->text == "texture") {
@@ -242,10 +261,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
           }
         }
       } else if (item == "inside_vector") {
-        const TokenRef t = next();
-        parse_vector("inside_vector");
-        warn_once("inside_vector", t.where(),
-                  "inside_vector is not supported yet: the mesh stays a surface, not a solid");
+        next();
+        data->inside_vector = parse_vector("inside_vector");
       } else if (item == "hierarchy") {
         next();
         if (starts_expression(peek())) parse_float("hierarchy");
@@ -253,8 +270,13 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
         break;
       }
     }
-    if (m.triangles.empty()) error(keyword.where(), "a mesh needs at least one triangle");
-    o.primitive = std::move(m);
+    if (triangles == 0) error(keyword.where(), "a mesh needs at least one triangle");
+    if (!any_smooth) data->normal_indices.clear();
+    o.primitive = finish_mesh(std::move(data), keyword.where());
+  } else if (w == "mesh2") {
+    o.primitive = parse_mesh2_body(keyword);
+  } else if (w == "obj_mesh") {
+    o.primitive = parse_obj_mesh_body(keyword);
   } else if (w == "bicubic_patch") {
     // bicubic_patch { [type 0|1] [flatness f] [u_steps n] [v_steps m] [accuracy a] <P1>, … <P16> }
     BicubicPatchDesc b;
@@ -285,6 +307,7 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
         break;  // a declared vector: the first control point
       }
     }
+    accept(",");  // `v_steps 4, <…>`
     for (int i = 0; i < 16; ++i) {
       if (i > 0) accept(",");
       if (peek()->is_symbol("}"))

@@ -525,7 +525,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
     blob { threshold 0.5 sphere { 0, 1, 1 } pigment { rgb 1 } }
     blob { threshold 0.5 sphere { 0, 2, 1 } }
-    mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } }
+    polygon { 3, <0, 0>, <1, 0>, <0, 1> }
     #declare B = sor { 2, <0, 0>, <1, 1> }
     object { B }
     sphere { 0, 1
@@ -538,7 +538,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'blob'", "'mesh2'",           "'sor'",  "'normal'", "'caustics'",
+  std::vector<std::string> expected = {"'blob'", "'polygon'",         "'sor'",  "'normal'", "'caustics'",
                                        "'irid'", "'conserve_energy'", "'bozo'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -691,9 +691,9 @@ TEST(ParserScene, PolynomialsAndTriangles) {
   EXPECT_TRUE(st.smooth);
   EXPECT_EQ(st.b, Vec3(1, 0, 0));
   EXPECT_EQ(st.nc, Vec3(0, 0, -1));
-  EXPECT_EQ(std::get<MeshDesc>(scene.objects[6].primitive).triangles.size(), 2u);
+  EXPECT_EQ(std::get<MeshDesc>(scene.objects[6].primitive).data->triangle_count(), 2u);
   EXPECT_TRUE(scene.objects[6].texture);
-  ASSERT_EQ(scene.warnings.size(), 2u);  // the triangle's texture, inside_vector
+  ASSERT_EQ(scene.warnings.size(), 1u);  // the triangle's texture (inside_vector is supported)
 }
 
 TEST(ParserScene, BicubicPatch) {

@@ -4,6 +4,7 @@
 // builder. Nothing here knows about Embree or rendering; a test can construct one by hand.
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -13,6 +14,7 @@
 #include "core/source_loc.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "geometry/mesh.hpp"
 #include "scene/material.hpp"
 
 namespace solidray {
@@ -89,9 +91,12 @@ struct TriangleDesc {
   Vec3 na, nb, nc;  // smooth only
 };
 
-// mesh { triangle { … } smooth_triangle { … } … }: built as a union of triangles for now.
+// mesh { … }, mesh2 { … } and obj_mesh { "file.obj" }: the finished buffers (geometry/mesh.hpp),
+// shared by every copy of the description, so that a mesh declared once and used many
+// times is one buffer (and one Embree scene, instanced).
 struct MeshDesc {
-  std::vector<TriangleDesc> triangles;
+  std::shared_ptr<const MeshData> data;
+  std::size_t degenerate = 0;  // triangles dropped by MeshData::finish()
 };
 
 // bicubic_patch { type … <P1> … <P16> }: 16 control points, row by row. POV-Ray's
@@ -176,6 +181,9 @@ struct CameraDesc {
   std::optional<double> angle;           // horizontal field of view in degrees, across `right`
   std::optional<double> vertical_angle;  // extension: vertical field of view in degrees, across `up`
   Transform transform;                   // translate/rotate/scale/matrix inside the camera block
+  // A projection other than perspective (orthographic, fisheye, …): parsed but not supported
+  // yet, rendered as a perspective camera; its `angle` is then not checked.
+  std::optional<std::string> type;
   SourceLoc loc;
 };
 

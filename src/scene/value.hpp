@@ -63,6 +63,9 @@ using SceneObject = std::variant<ObjectDesc, LightDesc>;
 // is silently skipped (the warning was given at the declaration).
 struct UnsupportedValue {
   std::string feature;
+  // A user-defined function or spline: what calling it returns in place of its value (1: a
+  // float, 3: a vector, 5: a colour).
+  int call_components = 1;
 };
 
 // Large values are held through shared immutable pointers, so that a Value stays small

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# povray_examples.sh SOLIDRAY [MIN_PERCENT] [EXAMPLES_DIR] [JOBS]
+# Parses every .pov file of Debian's povray-examples package with `solidray --parse-only`
+# (from the scene's folder, as POV-Ray users run them; animations at clock 0), prints each
+# failure with its first error line, and fails when fewer than MIN_PERCENT (default 90) of
+# the scenes pass. Exits 77 (skipped) when the examples are not installed.
+# Examples that are gzipped (.pov.gz) are decompressed into a temporary folder first.
+set -uo pipefail
+solidray=$(realpath "$1")
+min_percent=${2:-90}
+examples=${3:-/usr/share/doc/povray/examples}
+jobs=${4:-2}
+
+if [ ! -d "$examples" ]; then
+  echo "povray_examples: $examples not found (apt-get install povray-examples); skipped"
+  exit 77
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# A gzipped copy of the examples (Debian has shipped both forms): decompress the whole tree,
+# so that scenes find their include files and images beside them.
+if [ -n "$(find "$examples" -name '*.pov.gz' -print -quit)" ]; then
+  cp -r "$examples" "$work/examples"
+  find "$work/examples" -name '*.gz' -exec gunzip -f {} +
+  examples=$work/examples
+fi
+
+mapfile -t scenes < <(find "$examples" -name '*.pov' | LC_ALL=C sort)
+if [ "${#scenes[@]}" -eq 0 ]; then
+  echo "povray_examples: no .pov files in $examples; skipped"
+  exit 77
+fi
+
+# One scene: prints "PASS<TAB>scene" or "FAIL<TAB>scene<TAB>first error line".
+parse_one() {
+  local scene=$1 dir log
+  dir=$(dirname "$scene")
+  log=$(mktemp -p "$work")
+  (cd "$dir" && timeout 20 "$solidray" "$scene" --parse-only -q -L "$dir" -W 320 -H 240 \
+      -o "$work/out.png" >"$log" 2>&1)
+  local status=$?
+  if [ "$status" -eq 0 ]; then
+    printf 'PASS\t%s\n' "$scene"
+  else
+    local why
+    if [ "$status" -eq 124 ]; then why="timed out after 20 s"
+    else why=$(grep -m1 -E ': error: ' "$log" || head -n1 "$log"); fi
+    printf 'FAIL\t%s\t%s\n' "$scene" "${why:-exit status $status, no message}"
+  fi
+  rm -f "$log"
+}
+export -f parse_one
+export solidray work
+
+printf '%s\0' "${scenes[@]}" | xargs -0 -n1 -P"$jobs" bash -c 'parse_one "$1"' _ >"$work/results"
+
+total=${#scenes[@]}
+passed=$(grep -c '^PASS' "$work/results")
+failed=$((total - passed))
+if [ "$failed" -gt 0 ]; then
+  echo "Failures:"
+  grep '^FAIL' "$work/results" | LC_ALL=C sort | while IFS=$'\t' read -r _ scene why; do
+    printf '  %s\n      %s\n' "${scene#"$examples"/}" "$why"
+  done
+fi
+percent=$(awk -v p="$passed" -v t="$total" 'BEGIN { printf "%.1f", 100 * p / t }')
+echo "povray_examples: $passed of $total scenes parse ($percent%; required: $min_percent%)"
+awk -v p="$passed" -v t="$total" -v m="$min_percent" 'BEGIN { exit !(100 * p >= m * t) }'

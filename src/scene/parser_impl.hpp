@@ -73,7 +73,7 @@ struct TokenRef {
 class Parser {
  public:
   static constexpr int max_macro_depth = 1000;
-  static constexpr int max_include_depth = 200;
+  static constexpr int max_include_depth = 100;
   // Nested expressions and object blocks, all together; keeps the evaluator's recursion
   // within the thread's stack.
   static constexpr int max_nesting_depth = 2000;

@@ -968,3 +968,24 @@ TEST(ParserFileAccess, RelativeEscapesAreRefused) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+TEST(ParserLimits, IncludeNestingDeeperThan100IsAnError) {
+  // A file that includes itself: stopped at depth 100 with an error at the #include.
+  const auto dir = std::filesystem::temp_directory_path() / "solidray_include_depth_test";
+  std::filesystem::create_directories(dir);
+  const auto self = dir / "self.inc";
+  { std::ofstream(self) << "#include \"self.inc\"\n"; }
+  ParseOptions options;
+  options.library_paths = {dir};
+  options.allowed_paths = {dir};
+  const InputError e = parse_error("#include \"self.inc\"\n", options);
+  EXPECT_NE(std::string(e.what()).find("#include nested more than 100 deep"), std::string::npos) << e.what();
+  EXPECT_EQ(e.loc().line, 1u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace solidray

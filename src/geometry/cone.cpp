@@ -79,9 +79,7 @@ bool Cone::solid_span(const Ray& r, SpanEnd& enter, SpanEnd& exit) const {
 std::optional<Hit> Cone::intersect(const Ray& ray, double t_min, double t_max) const {
   SpanEnd enter, exit;
   if (!solid_span(object_ray(ray), enter, exit)) return std::nullopt;
-  if (enter.part >= 0 && enter.t > t_min && enter.t < t_max) return Hit{enter.t, this, enter.part};
-  if (exit.part >= 0 && exit.t > t_min && exit.t < t_max) return Hit{exit.t, this, exit.part};
-  return std::nullopt;
+  return nearest_surface_end(this, enter, exit, t_min, t_max);
 }
 
 void Cone::object_spans(const Ray& r, SpanList& out) const {

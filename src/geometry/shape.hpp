@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 
 #include "core/bounds3.hpp"
@@ -58,6 +59,16 @@ class Shape {
 inline Vec3 surface_normal(const Ray& ray, const Hit& hit) {
   const Vec3 n = hit.shape->normal(ray, hit);
   return hit.flip ? -n : n;
+}
+
+// The nearest end of one solid span [enter, exit] that lies on a surface of `shape` (ends with
+// a negative part, such as an open cylinder's missing cap, bound the solid but are not
+// surfaces) with t in (t_min, t_max). For primitives whose solid is a single span per ray.
+inline std::optional<Hit> nearest_surface_end(const Shape* shape, const SpanEnd& enter, const SpanEnd& exit,
+                                              double t_min, double t_max) {
+  for (const SpanEnd* e : {&enter, &exit})
+    if (e->part >= 0 && e->t > t_min && e->t < t_max) return Hit{e->t, shape, e->part};
+  return std::nullopt;
 }
 
 // Base for primitives defined in a canonical object space (unit sphere, plane) and placed

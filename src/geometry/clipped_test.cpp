@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/csg_test_support.hpp"
+
 #include <numbers>
 #include <random>
 
@@ -15,28 +17,14 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double pi = std::numbers::pi;
 
-// Every hit along the ray, each query starting at the previous hit.
-std::vector<double> all_hits(const Shape& shape, const Ray& ray) {
-  std::vector<double> hits;
-  double t = 0;
-  while (const auto hit = shape.intersect(ray, t, inf)) hits.push_back(t = hit->t);
-  return hits;
-}
-
-using Shapes = std::vector<std::unique_ptr<Shape>>;
-
-template <class... S>
-Shapes shapes(std::unique_ptr<S>... s) {
-  Shapes c;
-  (c.push_back(std::move(s)), ...);
-  return c;
-}
+using Shapes = testing::Shapes;
+using testing::all_hits;
 
 // The unit sphere clipped to the band |z| < a by two planes.
 std::unique_ptr<Clipped> banded_sphere(double a) {
   return std::make_unique<Clipped>(
       std::make_unique<Sphere>(Vec3(0), 1),
-      shapes(std::make_unique<Plane>(Vec3(0, 0, 1), a), std::make_unique<Plane>(Vec3(0, 0, -1), a)));
+      testing::owned(std::make_unique<Plane>(Vec3(0, 0, 1), a), std::make_unique<Plane>(Vec3(0, 0, -1), a)));
 }
 
 TEST(Clipped, VolumeOfASphereClippedByPlanes) {
@@ -68,7 +56,7 @@ TEST(Clipped, TheCutStaysOpen) {
   // hits the inside of the bowl.
   auto ball = std::make_unique<Sphere>(Vec3(0), 1);
   const Shape* surface = ball.get();
-  Clipped bowl(std::move(ball), shapes(std::make_unique<Plane>(Vec3(0, 0, 1), 0)));
+  Clipped bowl(std::move(ball), testing::owned(std::make_unique<Plane>(Vec3(0, 0, 1), 0)));
   const Ray down{{0, 0, 5}, {0, 0, -1}};
   const auto hit = bowl.intersect(down, 0, inf);
   ASSERT_TRUE(hit);
@@ -94,8 +82,8 @@ TEST(Clipped, TheCutStaysOpen) {
 TEST(Clipped, ClippedUnionKeepsItsInnerSurfacesInsideTheClip) {
   // Two overlapping spheres over x ∈ [-1, 1] and [0, 2], clipped to x < 1.5.
   auto u = std::make_unique<Csg>(
-      CsgOperation::union_, shapes(std::make_unique<Sphere>(Vec3(0), 1), std::make_unique<Sphere>(Vec3(1, 0, 0), 1)));
-  Clipped c(std::move(u), shapes(std::make_unique<Plane>(Vec3(1, 0, 0), 1.5)));
+      CsgOperation::union_, testing::owned(std::make_unique<Sphere>(Vec3(0), 1), std::make_unique<Sphere>(Vec3(1, 0, 0), 1)));
+  Clipped c(std::move(u), testing::owned(std::make_unique<Plane>(Vec3(1, 0, 0), 1.5)));
   const Ray ray{{-5, 0, 0}, {1, 0, 0}};
   EXPECT_EQ(all_hits(c, ray), (std::vector<double>{4, 5, 6}));  // the far wall at x = 2 is clipped away
 }

@@ -11,6 +11,7 @@
 #include "geometry/cylinder.hpp"
 #include "geometry/plane.hpp"
 #include "geometry/quadric.hpp"
+#include "geometry/csg_test_support.hpp"
 #include "geometry/shape_properties.hpp"
 #include "geometry/sphere.hpp"
 
@@ -20,22 +21,8 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double pi = std::numbers::pi;
 
-// Every hit along the ray, each query starting at the previous hit.
-std::vector<double> all_hits(const Shape& shape, const Ray& ray) {
-  std::vector<double> hits;
-  double t = 0;
-  while (const auto hit = shape.intersect(ray, t, inf)) hits.push_back(t = hit->t);
-  return hits;
-}
-
-using Children = std::vector<std::unique_ptr<Shape>>;
-
-template <class... S>
-Children children(std::unique_ptr<S>... s) {
-  Children c;
-  (c.push_back(std::move(s)), ...);
-  return c;
-}
+using Children = testing::Shapes;
+using testing::all_hits;
 
 std::unique_ptr<Sphere> sphere(const Vec3& c, double r, bool inverted = false) {
   return std::make_unique<Sphere>(c, r, Transform{}, inverted);
@@ -93,24 +80,24 @@ void expect_volume(const Shape& shape, double expected, double extent = 1.05) {
 
 TEST(CsgVolume, SphereIntersectBoxSlab) {
   // |z| < 0.5 cuts a band out of the unit sphere; the other four faces lie outside it.
-  Csg band(CsgOperation::intersection, children(sphere({0, 0, 0}, 1), box({-2, -2, -0.5}, {2, 2, 0.5})));
+  Csg band(CsgOperation::intersection, testing::owned(sphere({0, 0, 0}, 1), box({-2, -2, -0.5}, {2, 2, 0.5})));
   const double a = 0.5;
   expect_volume(band, pi * (2 * a - 2 * a * a * a / 3));
 }
 
 TEST(CsgVolume, SphereIntersectBoxCap) {
   const double c = 0.3, h = 1 - c;
-  Csg cap(CsgOperation::intersection, children(box({c, -2, -2}, {2, 2, 2}), sphere({0, 0, 0}, 1)));
+  Csg cap(CsgOperation::intersection, testing::owned(box({c, -2, -2}, {2, 2, 2}), sphere({0, 0, 0}, 1)));
   expect_volume(cap, pi * h * h * (3 - h) / 3);
 }
 
 TEST(CsgVolume, SphereMinusSphere) {
-  Csg bitten(CsgOperation::difference, children(sphere({0, 0, 0}, 1), sphere({0.8, 0.1, 0}, 0.5)));
+  Csg bitten(CsgOperation::difference, testing::owned(sphere({0, 0, 0}, 1), sphere({0.8, 0.1, 0}, 0.5)));
   expect_volume(bitten, sphere_volume(1) - lens_volume(1, 0.5, std::hypot(0.8, 0.1)));
 }
 
 TEST(CsgVolume, Lens) {
-  Csg lens(CsgOperation::intersection, children(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
+  Csg lens(CsgOperation::intersection, testing::owned(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
   expect_volume(lens, lens_volume(0.8, 0.7, 0.7));
 }
 
@@ -119,7 +106,7 @@ TEST(CsgVolume, InfiniteCylinderCutByTwoPlanes) {
   // y = 0.7, so the volume is πr²h.
   const double r = 0.6;
   Csg cylinder(CsgOperation::intersection,
-               children(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -r * r),
+               testing::owned(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -r * r),
                         std::make_unique<Plane>(Vec3(0, 1, 0), 0.7), std::make_unique<Plane>(Vec3(0, -1, 0), 0.4)));
   expect_volume(cylinder, pi * r * r * 1.1);
 }
@@ -128,7 +115,7 @@ TEST(CsgVolume, CylinderPrimitiveMinusBox) {
   // A capped cylinder (radius 0.8, height 1.6) with a box cut out of its top half:
   // the box spans x ∈ [0, 2], so it removes the half of the top 0.6 with x > 0.
   Csg notched(CsgOperation::difference,
-              children(std::make_unique<Cylinder>(Vec3(0, -0.8, 0), Vec3(0, 0.8, 0), 0.8),
+              testing::owned(std::make_unique<Cylinder>(Vec3(0, -0.8, 0), Vec3(0, 0.8, 0), 0.8),
                        std::make_unique<Box>(Vec3(0, 0.2, -2), Vec3(2, 2, 2))));
   expect_volume(notched, pi * 0.64 * 1.6 - 0.5 * pi * 0.64 * 0.6);
 }
@@ -136,7 +123,7 @@ TEST(CsgVolume, CylinderPrimitiveMinusBox) {
 TEST(CsgVolume, MergeAndUnionHaveTheSameSolid) {
   const double expected = sphere_volume(0.8) + sphere_volume(0.7) - lens_volume(0.8, 0.7, 0.7);
   for (CsgOperation op : {CsgOperation::merge, CsgOperation::union_}) {
-    Csg blob(op, children(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
+    Csg blob(op, testing::owned(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
     expect_volume(blob, expected, 1.2);
   }
 }
@@ -171,8 +158,8 @@ TEST(CsgVolume, NestedDifferences) {
   // A − (B − C) with concentric spheres of radii 2, 1.5, 1: a ball inside a shell.
   Csg inner(
       CsgOperation::difference,
-      children(sphere({0, 0, 0}, 2), std::make_unique<Csg>(CsgOperation::difference,
-                                                           children(sphere({0, 0, 0}, 1.5), sphere({0, 0, 0}, 1)))));
+      testing::owned(sphere({0, 0, 0}, 2), std::make_unique<Csg>(CsgOperation::difference,
+                                                           testing::owned(sphere({0, 0, 0}, 1.5), sphere({0, 0, 0}, 1)))));
   expect_volume(inner, sphere_volume(2) - sphere_volume(1.5) + sphere_volume(1), 2.05);
 
   SpanList spans;
@@ -202,7 +189,7 @@ TEST(CsgVolume, NestedDifferences) {
 TEST(Csg, HoleWallNormalPointsOutOfTheRemainingSolid) {
   auto cutter = sphere({0, 0, 0}, 1);
   const Shape* cutter_surface = cutter.get();
-  Csg shell(CsgOperation::difference, children(sphere({0, 0, 0}, 2), std::move(cutter)));
+  Csg shell(CsgOperation::difference, testing::owned(sphere({0, 0, 0}, 2), std::move(cutter)));
   const Ray ray{{0, 0, -5}, {0, 0, 1}};
   auto hit = shell.intersect(ray, 0, inf);
   ASSERT_TRUE(hit);
@@ -222,7 +209,7 @@ TEST(Csg, HoleWallNormalPointsOutOfTheRemainingSolid) {
 }
 
 TEST(Csg, RaysFromInside) {
-  Csg shell(CsgOperation::difference, children(sphere({0, 0, 0}, 2), sphere({0, 0, 0}, 1)));
+  Csg shell(CsgOperation::difference, testing::owned(sphere({0, 0, 0}, 2), sphere({0, 0, 0}, 1)));
   // From inside the shell material: the hole's wall ahead, leaving the solid.
   Ray ray{{0, 0, -1.5}, {0, 0, 1}};
   auto hit = shell.intersect(ray, 0, inf);
@@ -244,7 +231,7 @@ TEST(Csg, RaysFromInside) {
   EXPECT_DOUBLE_EQ(spans[1].enter.t, 0.5);
 
   // A half-space: the ray starts inside and the spans reach −∞.
-  Csg ground(CsgOperation::difference, children(std::make_unique<Plane>(Vec3(0, 1, 0), 0), sphere({0, -1, 0}, 0.5)));
+  Csg ground(CsgOperation::difference, testing::owned(std::make_unique<Plane>(Vec3(0, 1, 0), 0), sphere({0, -1, 0}, 0.5)));
   ray = {{0, -3, 0}, {0, 1, 0}};
   spans.clear();
   ground.spans(ray, spans);
@@ -261,8 +248,8 @@ TEST(Csg, RaysFromInside) {
 TEST(Csg, UnionKeepsInnerSurfacesMergeDoesNot) {
   const Ray ray{{-5, 0, 0}, {1, 0, 0}};
   // Spheres over [-1, 1] and [0, 2] along x.
-  Csg u(CsgOperation::union_, children(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)));
-  Csg m(CsgOperation::merge, children(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)));
+  Csg u(CsgOperation::union_, testing::owned(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)));
+  Csg m(CsgOperation::merge, testing::owned(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)));
   EXPECT_EQ(all_hits(u, ray), (std::vector<double>{4, 5, 6, 7}));
   EXPECT_EQ(all_hits(m, ray), (std::vector<double>{4, 7}));
   SpanList a, b;
@@ -277,11 +264,11 @@ TEST(Csg, UnionKeepsInnerSurfacesMergeDoesNot) {
 
 TEST(Csg, InverseIsDeMorgan) {
   // inverse union {A B} = intersection {inverse A, inverse B}, and the reverse.
-  Csg inverted_union(CsgOperation::union_, children(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)), true);
+  Csg inverted_union(CsgOperation::union_, testing::owned(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)), true);
   Csg intersection_of_inverses(CsgOperation::intersection,
-                               children(sphere({0, 0, 0}, 1, true), sphere({1, 0, 0}, 1, true)));
-  Csg inverted_intersection(CsgOperation::intersection, children(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)), true);
-  Csg merge_of_inverses(CsgOperation::merge, children(sphere({0, 0, 0}, 1, true), sphere({1, 0, 0}, 1, true)));
+                               testing::owned(sphere({0, 0, 0}, 1, true), sphere({1, 0, 0}, 1, true)));
+  Csg inverted_intersection(CsgOperation::intersection, testing::owned(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 1)), true);
+  Csg merge_of_inverses(CsgOperation::merge, testing::owned(sphere({0, 0, 0}, 1, true), sphere({1, 0, 0}, 1, true)));
   EXPECT_EQ(inverted_union.bounds().lo.x, -inf);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-2, 2);
@@ -309,15 +296,15 @@ TEST(Csg, InverseIsDeMorgan) {
 }
 
 TEST(Csg, Bounds) {
-  Csg u(CsgOperation::union_, children(sphere({0, 0, 0}, 1), sphere({3, 0, 0}, 1)));
+  Csg u(CsgOperation::union_, testing::owned(sphere({0, 0, 0}, 1), sphere({3, 0, 0}, 1)));
   EXPECT_NEAR(u.bounds().lo.x, -1, 1e-12);
   EXPECT_NEAR(u.bounds().hi.x, 4, 1e-12);
-  Csg i(CsgOperation::intersection, children(sphere({0, 0, 0}, 1), sphere({1.5, 0, 0}, 1)));
+  Csg i(CsgOperation::intersection, testing::owned(sphere({0, 0, 0}, 1), sphere({1.5, 0, 0}, 1)));
   EXPECT_NEAR(i.bounds().lo.x, 0.5, 1e-12);
   EXPECT_NEAR(i.bounds().hi.x, 1, 1e-12);
-  Csg d(CsgOperation::difference, children(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 5)));
+  Csg d(CsgOperation::difference, testing::owned(sphere({0, 0, 0}, 1), sphere({1, 0, 0}, 5)));
   EXPECT_NEAR(d.bounds().hi.x, 1, 1e-12);
-  Csg apart(CsgOperation::intersection, children(sphere({0, 0, 0}, 1), sphere({5, 0, 0}, 1)));
+  Csg apart(CsgOperation::intersection, testing::owned(sphere({0, 0, 0}, 1), sphere({5, 0, 0}, 1)));
   EXPECT_TRUE(apart.bounds().empty());
   EXPECT_FALSE(apart.intersect({{0, 0, -5}, {0, 0, 1}}, 0, inf));
   EXPECT_THROW(Csg(CsgOperation::union_, {}), std::invalid_argument);
@@ -328,7 +315,7 @@ TEST(Csg, OpenCapsOfAPrimitiveAreNeverHit) {
   // surface there: inside a big sphere, a ray along the axis sees nothing.
   const Ray axis{{0, 0, -20}, {0, 0, 1}};
   Csg tube(CsgOperation::intersection,
-           children(sphere({0, 0, 0}, 10), std::make_unique<Cylinder>(Vec3(0, 0, -5), Vec3(0, 0, 5), 1, true)));
+           testing::owned(sphere({0, 0, 0}, 10), std::make_unique<Cylinder>(Vec3(0, 0, -5), Vec3(0, 0, 5), 1, true)));
   SpanList spans;
   tube.spans(axis, spans);
   ASSERT_EQ(spans.size(), 1u);
@@ -336,7 +323,7 @@ TEST(Csg, OpenCapsOfAPrimitiveAreNeverHit) {
   EXPECT_FALSE(tube.intersect(axis, 0, inf));
   // Cut short by a smaller sphere, the sphere's surface is what the ray meets.
   Csg capped(CsgOperation::intersection,
-             children(sphere({0, 0, 0}, 2), std::make_unique<Cylinder>(Vec3(0, 0, -5), Vec3(0, 0, 5), 1, true)));
+             testing::owned(sphere({0, 0, 0}, 2), std::make_unique<Cylinder>(Vec3(0, 0, -5), Vec3(0, 0, 5), 1, true)));
   const auto hit = capped.intersect(axis, 0, inf);
   ASSERT_TRUE(hit);
   EXPECT_DOUBLE_EQ(hit->t, 18);
@@ -424,7 +411,7 @@ testing::ImplicitFunction sphere_f(const Vec3& c, double r) {
 }
 
 TEST(CsgProperties, Merge) {
-  Csg m(CsgOperation::merge, children(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0.1, 0}, 0.7)));
+  Csg m(CsgOperation::merge, testing::owned(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0.1, 0}, 0.7)));
   auto f1 = sphere_f({-0.3, 0, 0}, 0.8), f2 = sphere_f({0.4, 0.1, 0}, 0.7);
   testing::check_shape_properties(m, [&](const Vec3& p) { return std::min(f1(p), f2(p)); },
                                   {.aim = {Vec3(-1.2), Vec3(1.2)}, .rays = 5000});
@@ -433,21 +420,21 @@ TEST(CsgProperties, Merge) {
 // A union's nearest hit is a child's nearest hit, which is the first span boundary only
 // when the children do not overlap: the property test takes disjoint children.
 TEST(CsgProperties, UnionOfDisjointChildren) {
-  Csg u(CsgOperation::union_, children(sphere({-0.6, 0, 0}, 0.5), sphere({0.6, 0.1, 0}, 0.5)));
+  Csg u(CsgOperation::union_, testing::owned(sphere({-0.6, 0, 0}, 0.5), sphere({0.6, 0.1, 0}, 0.5)));
   auto f1 = sphere_f({-0.6, 0, 0}, 0.5), f2 = sphere_f({0.6, 0.1, 0}, 0.5);
   testing::check_shape_properties(u, [&](const Vec3& p) { return std::min(f1(p), f2(p)); },
                                   {.aim = {Vec3(-1.2), Vec3(1.2)}, .rays = 5000});
 }
 
 TEST(CsgProperties, LensIntersection) {
-  Csg lens(CsgOperation::intersection, children(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
+  Csg lens(CsgOperation::intersection, testing::owned(sphere({-0.3, 0, 0}, 0.8), sphere({0.4, 0, 0}, 0.7)));
   auto f1 = sphere_f({-0.3, 0, 0}, 0.8), f2 = sphere_f({0.4, 0, 0}, 0.7);
   testing::check_shape_properties(lens, [&](const Vec3& p) { return std::max(f1(p), f2(p)); },
                                   {.aim = {Vec3(-1), Vec3(1)}, .rays = 5000});
 }
 
 TEST(CsgProperties, Difference) {
-  Csg d(CsgOperation::difference, children(sphere({0, 0, 0}, 1), sphere({0.8, 0.1, 0}, 0.5)));
+  Csg d(CsgOperation::difference, testing::owned(sphere({0, 0, 0}, 1), sphere({0.8, 0.1, 0}, 0.5)));
   auto f1 = sphere_f({0, 0, 0}, 1), f2 = sphere_f({0.8, 0.1, 0}, 0.5);
   testing::check_shape_properties(d, [&](const Vec3& p) { return std::max(f1(p), -f2(p)); },
                                   {.aim = {Vec3(-1.2), Vec3(1.2)}, .rays = 5000});
@@ -469,7 +456,7 @@ TEST(CsgProperties, GolfBall) {
 
 TEST(CsgProperties, InvertedNestedTree) {
   // inverse (box − sphere): everything outside a box, plus the sphere's inside.
-  Csg node(CsgOperation::difference, children(box({-1, -1, -1}, {1, 1, 1}), sphere({0.5, 0, 0}, 0.7)), true);
+  Csg node(CsgOperation::difference, testing::owned(box({-1, -1, -1}, {1, 1, 1}), sphere({0.5, 0, 0}, 0.7)), true);
   const auto s = sphere_f({0.5, 0, 0}, 0.7);
   testing::check_shape_properties(node,
                                   [&](const Vec3& p) {

@@ -31,6 +31,9 @@ image_test(include_materials 200 150 35 0.01)
 # Antialiasing method 1 (+A0.3 -J from the scene's reference line): the refined pixels may
 # differ from POV-Ray's at its 32-pixel block borders.
 image_test(mirrors_antialiased 240 180 35 0.02)
+# General quadrics: ellipsoid, hyperboloid, saddle, cone, cylinder and paraboloid, clipped and
+# in CSG (byte-identical to POV-Ray when added).
+image_test(quadrics 320 240 35 0.01)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).
 image_test(poly_surfaces 320 240 35 0.01)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).

@@ -56,6 +56,18 @@ inline void polish(const double* c, int n, double& x) {
   }
 }
 
+// solve_quadratic(1, b, c, roots) inlined (same formulas, so the same roots): the quartic
+// calls it twice per ray and the call itself is a measurable part of a torus hit.
+inline int monic_quadratic(double b, double c, double roots[2]) {
+  const double disc = b * b - 4 * c;
+  if (disc < 0) return 0;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  const double r0 = q, r1 = q != 0 ? c / q : r0;
+  roots[0] = std::min(r0, r1);
+  roots[1] = std::max(r0, r1);
+  return 2;
+}
+
 // The real cube root, for non-negative v: glibc's cbrt costs about 20 ns, most of a
 // torus hit's resolvent. A bit-level first guess (exponent divided by three, about 5 %
 // off) and three Halley steps (cubic convergence: 1e-4, 1e-12, full precision).
@@ -75,9 +87,11 @@ inline double cube_root(double v) {
 // what the quartic needs from its resolvent, for one cosine or one cube root instead of
 // all three roots.
 double largest_monic_cubic_root(double a, double b, double d) {
-  const double a3 = a / 3;
-  const double Q = (a * a - 3 * b) / 9;
-  const double R = (a * (2 * a * a - 9 * b) + 27 * d) / 54;
+  // Products with rounded reciprocals instead of divisions (each division is ~15 cycles on
+  // the torus's critical path); the Newton polish below absorbs the last-bit differences.
+  const double a3 = a * (1.0 / 3);
+  const double Q = (a * a - 3 * b) * (1.0 / 9);
+  const double R = (a * (2 * a * a - 9 * b) + 27 * d) * (1.0 / 54);
   const double Q3 = Q * Q * Q, R2 = R * R;
   double x;
   if (R2 < Q3) {
@@ -136,7 +150,10 @@ int solve_cubic(const double c[4], double roots[3]) {
 
 int solve_quartic(const double c[5], double roots[4]) {
   if (c[0] == 0) return solve_cubic(c + 1, roots);
-  const double a = c[1] / c[0], b = c[2] / c[0], cc = c[3] / c[0], d = c[4] / c[0];
+  // Callers that form a monic quartic (the torus) skip four divisions.
+  const bool monic_input = c[0] == 1;
+  const double a = monic_input ? c[1] : c[1] / c[0], b = monic_input ? c[2] : c[2] / c[0],
+               cc = monic_input ? c[3] : c[3] / c[0], d = monic_input ? c[4] : c[4] / c[0];
   const double monic[5] = {1, a, b, cc, d};
   // Depressed quartic in x = t + a/4:  x⁴ + p·x² + q·x + r = 0.
   const double a2 = a * a;
@@ -179,8 +196,8 @@ int solve_quartic(const double c[5], double roots[4]) {
         w = wb;
       }
     }
-    n += solve_quadratic(1, u, v, x + n);
-    n += solve_quadratic(1, -u, w, x + n);
+    n += monic_quadratic(u, v, x + n);
+    n += monic_quadratic(-u, w, x + n);
   } else {
     // u = 0 (q = 0): the biquadratic (x² + v)(x² + w) with v + w = p, v·w = r.
     double y[2];
@@ -198,7 +215,25 @@ int solve_quartic(const double c[5], double roots[4]) {
     roots[i] = x[i] - shift;
     polish(monic, 4, roots[i]);
   }
-  std::sort(roots, roots + n);
+  // n is 0, 2 or 4: a sorting network of min/max pairs instead of std::sort, whose
+  // data-dependent branches mispredict about half the time on rays (the roots arrive as two
+  // ascending pairs, in either order and possibly interleaved).
+  auto order = [](double& lo, double& hi) {
+    const double l = std::min(lo, hi), h = std::max(lo, hi);
+    lo = l;
+    hi = h;
+  };
+  if (n == 4) {
+    order(roots[0], roots[1]);
+    order(roots[2], roots[3]);
+    order(roots[0], roots[2]);
+    order(roots[1], roots[3]);
+    order(roots[1], roots[2]);
+  } else if (n == 2) {
+    order(roots[0], roots[1]);
+  } else {
+    std::sort(roots, roots + n);
+  }
   return n;
 }
 

@@ -34,13 +34,26 @@ int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
   double s_lo = -half_chord, s_hi = half_chord;
   // And the slab |y| ≤ r that holds the tube.
   if (u.y != 0) {
-    double a = (-minor_ - p.y) / u.y, b = (minor_ - p.y) / u.y;
+    const double inv_uy = 1 / u.y;
+    double a = (-minor_ - p.y) * inv_uy, b = (minor_ - p.y) * inv_uy;
     if (a > b) std::swap(a, b);
     s_lo = std::max(s_lo, a);
     s_hi = std::min(s_hi, b);
     if (!(s_lo < s_hi)) return 0;
   } else if (std::abs(p.y) >= minor_) {
     return 0;
+  }
+  // Through the hole: every solid point has ρ = √(x² + z²) ≥ R − r, and the set ρ < R − r
+  // (a solid cylinder) is convex, so a chord whose two ends lie in it lies in it and meets
+  // no solid. The small margin keeps a ray that grazes the inner equator (ρ = R − r at
+  // y = 0) going to the quartic whatever the rounding of the ends.
+  if (major_ > minor_) {
+    const double hole = (major_ - minor_) * (major_ - minor_) * (1 - 1e-9);
+    auto rho2 = [&](double t) {
+      const double x = p.x + t * u.x, z = p.z + t * u.z;
+      return x * x + z * z;
+    };
+    if (rho2(s_lo) < hole && rho2(s_hi) < hole) return 0;
   }
 
   // With |p + s·u|² = s² + 2m·s + pp (m = p·u, zero up to rounding) and k = pp + R² − r²:

@@ -70,6 +70,41 @@ TEST(Torus, FromInsideTheTubeThroughTheHoleAndMisses) {
   EXPECT_FALSE(t.intersect({{-10, 0, 0}, {1, 0, 0}}, 0, 7));       // before t_max
 }
 
+// The hole early-out (both ends of the slab chord inside the cylinder ρ < R − r) must not
+// eat rays that dip into the tube: steep rays through points just outside the inner
+// equator (ρ = R − r + δ, y = 0) hit it at every tilt and azimuth, vertical ones just
+// inside it (ρ = R − r − δ) miss; and the spans agree.
+TEST(Torus, SteepRaysBesideTheInnerEquator) {
+  const double R = 2, r = 0.5;
+  const Torus t(R, r);
+  SpanList spans;
+  for (int k = 0; k < 64; ++k) {
+    const double phi = 0.1 + k * 0.7, tilt = 0.02 * (k % 8);
+    const Vec3 radial(std::cos(phi), 0, std::sin(phi));
+    const Vec3 along(-std::sin(phi), 0, std::cos(phi));
+    for (double delta : {1e-3, 1e-6}) {
+      for (int side : {+1, -1}) {
+        const Vec3 q = (R - r + side * delta) * radial;
+        // Mostly along y, leaning along the equator's tangent (so ρ grows away from q on both
+        // sides) or towards the axis.
+        const Vec3 dir = normalize(Vec3(0, 1, 0) + tilt * ((k & 1) ? along : -radial));
+        const Ray ray{q - 5 * dir, dir};
+        const auto hit = t.intersect(ray, 0, inf);
+        spans.clear();
+        t.spans(ray, spans);
+        if (side > 0) {
+          ASSERT_TRUE(hit) << "k=" << k << " delta=" << delta;
+          EXPECT_LT(hit->t, 5.0);
+          EXPECT_FALSE(spans.empty());
+        } else if (tilt == 0) {  // straight up through the hole: a clean miss
+          EXPECT_FALSE(hit) << "k=" << k << " delta=" << delta;
+          EXPECT_TRUE(spans.empty());
+        }
+      }
+    }
+  }
+}
+
 TEST(Torus, TangentAndGrazingRays) {
   const Torus t(2, 0.5);
   // Tangent to the top of the tube, y = 0.5: it touches the ring circle, no volume.

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +19,7 @@
 
 #include "image/image.hpp"
 #include "image/image_codecs.hpp"
+#include "image/zlib_bands.hpp"
 
 namespace solidray {
 namespace {
@@ -72,17 +74,13 @@ struct PngReadGuard {
 // 45455) and cHRM chunks that the PNG specification recommends beside it for decoders that do
 // not know sRGB. POV-Ray 3.7 writes sRGB and gAMA the same way. The chunks only label the
 // data; the samples themselves are written unchanged.
-bool write_png_stream(png_structp png, png_infop info, const Image& image, png_bytepp rows) {
+bool write_png_stream(png_structp png, png_infop info, const Image& image, const std::uint8_t* idat,
+                      std::size_t idat_size) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, nullptr, append_png_bytes, flush_png_bytes);
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), image.bits, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
-  // longer: one cheap row filter and a fast zlib level cost ~10% in size against libpng's
-  // defaults (all five filters tried per row, level 6) at a fraction of the time.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_compression_level(png, 2);
   static char software_key[] = "Software";
   static char software_text[] = "solidray";
   png_text text{};
@@ -91,8 +89,12 @@ bool write_png_stream(png_structp png, png_infop info, const Image& image, png_b
   text.text = software_text;
   png_set_text(png, info, &text, 1);
   png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, nullptr);
+  // The image data comes compressed already (see encode_png): IDAT chunks of at most 1 MiB,
+  // then IEND, as libpng's own writer would end the file.
+  constexpr std::size_t kIdatChunk = std::size_t(1) << 20;
+  for (std::size_t done = 0; done < idat_size; done += kIdatChunk)
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat + done, std::min(kIdatChunk, idat_size - done));
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
   return true;
 }
 
@@ -157,11 +159,26 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
       pixels[i] = std::uint8_t(sample);
     }
   }
-  std::vector<png_bytep> rows(std::size_t(image.height));
-  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * row_bytes;
+  // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
+  // longer: one cheap row filter (SUB: each byte minus the same channel of the pixel to its
+  // left) and a fast zlib level cost ~10% in size against libpng's defaults (all five filters
+  // tried per row, level 6) at a fraction of the time; and the rows are compressed in bands
+  // of ~128 KiB on all threads (zlib_bands.hpp), whose size depends only on the image, so
+  // the file is the same for any thread count.
+  const std::size_t pixel_bytes = 3 * bytes_per_sample, line_bytes = row_bytes + 1;
+  std::vector<std::uint8_t> filtered(line_bytes * std::size_t(image.height));
+  for (std::size_t y = 0; y < std::size_t(image.height); ++y) {
+    const std::uint8_t* in = pixels.data() + y * row_bytes;
+    std::uint8_t* out = filtered.data() + y * line_bytes;
+    out[0] = PNG_FILTER_VALUE_SUB;
+    for (std::size_t x = 0; x < std::min(pixel_bytes, row_bytes); ++x) out[1 + x] = in[x];
+    for (std::size_t x = pixel_bytes; x < row_bytes; ++x) out[1 + x] = std::uint8_t(in[x] - in[x - pixel_bytes]);
+  }
+  const std::size_t band_rows = std::max<std::size_t>(1, (std::size_t(128) << 10) / line_bytes);
+  const std::vector<std::uint8_t> idat = compress_zlib_in_bands(filtered.data(), filtered.size(), band_rows * line_bytes, 2);
 
   std::vector<std::uint8_t> output;
-  output.reserve(pixels.size() / 2 + 1024);
+  output.reserve(idat.size() + 1024);
   PngContext context;
   context.output = &output;
   PngWriteGuard guard;
@@ -170,7 +187,7 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   guard.info = png_create_info_struct(guard.png);
   if (!guard.info) throw std::runtime_error("cannot create a PNG encoder (out of memory)");
   // png_set_write_fn reads the io pointer from the error pointer above (see append_png_bytes).
-  if (!write_png_stream(guard.png, guard.info, image, rows.data()))
+  if (!write_png_stream(guard.png, guard.info, image, idat.data(), idat.size()))
     throw std::runtime_error(std::string("PNG encoding failed: ") + context.message);
   return output;
 }

@@ -1,0 +1,92 @@
+#include "image/zlib_bands.hpp"
+
+#include <tbb/parallel_for.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace solidray::detail {
+namespace {
+
+struct Band {
+  std::vector<std::uint8_t> compressed;
+  uLong adler = 1;  // adler32 of no bytes
+  std::size_t size = 0;
+  bool failed = false;
+};
+
+// Raw deflate of one band; the last band finishes the stream (BFINAL), the others end with
+// Z_SYNC_FLUSH so that the next band's blocks start on a byte boundary.
+void compress_band(const std::uint8_t* in, std::size_t size, int level, bool last, Band& band) {
+  z_stream z{};
+  // windowBits −15: raw deflate (no zlib header or trailer), a 32 KiB window.
+  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+    band.failed = true;
+    return;
+  }
+  // deflateBound covers Z_FINISH; a sync flush adds at most an empty stored block (5 bytes)
+  // and a few bits of padding.
+  band.compressed.resize(deflateBound(&z, uLong(size)) + 16);
+  z.next_in = const_cast<Bytef*>(in);
+  z.avail_in = uInt(size);
+  z.next_out = band.compressed.data();
+  z.avail_out = uInt(band.compressed.size());
+  const int flush = last ? Z_FINISH : Z_SYNC_FLUSH;
+  int status = deflate(&z, flush);
+  // With the buffer above one call does it all; the loop only guards against a zlib that
+  // needs another call to drain its pending output.
+  while (status == Z_OK && (last || z.avail_in > 0 || z.avail_out == 0)) {
+    if (z.avail_out == 0) {
+      const std::size_t used = band.compressed.size();
+      band.compressed.resize(used * 2);
+      z.next_out = band.compressed.data() + used;
+      z.avail_out = uInt(band.compressed.size() - used);
+    }
+    status = deflate(&z, flush);
+  }
+  band.failed = last ? status != Z_STREAM_END : status != Z_OK && status != Z_BUF_ERROR;
+  band.compressed.resize(band.compressed.size() - z.avail_out);
+  deflateEnd(&z);
+  band.adler = adler32(1, in, uInt(size));
+  band.size = size;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::size_t size, std::size_t band_bytes,
+                                                 int level) {
+  band_bytes = std::max<std::size_t>(band_bytes, 1);
+  // Bands are kept well below 4 GiB so zlib's 32-bit counters hold them.
+  band_bytes = std::min<std::size_t>(band_bytes, std::size_t(1) << 30);
+  const std::size_t count = std::max<std::size_t>(1, (size + band_bytes - 1) / band_bytes);
+  std::vector<Band> bands(count);
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t i) {
+    const std::size_t first = i * band_bytes, n = std::min(band_bytes, size - std::min(size, first));
+    compress_band(data + first, n, level, i + 1 == count, bands[i]);
+  });
+
+  // The zlib header: CM = 8 (deflate), CINFO = 7 (32 KiB window), FLEVEL as zlib writes it
+  // for this level (informative only), and FCHECK making the 16-bit header a multiple of 31.
+  const unsigned flevel = level < 2 ? 0 : level < 6 ? 1 : level == 6 ? 2 : 3;
+  unsigned header = 0x78u << 8 | flevel << 6;
+  header += 31 - header % 31;
+  std::size_t total = 2 + 4;
+  for (const Band& b : bands) {
+    if (b.failed) throw std::runtime_error("zlib compression failed (out of memory)");
+    total += b.compressed.size();
+  }
+  std::vector<std::uint8_t> out;
+  out.reserve(total);
+  out.push_back(std::uint8_t(header >> 8));
+  out.push_back(std::uint8_t(header & 0xff));
+  uLong adler = 1;
+  for (const Band& b : bands) {
+    out.insert(out.end(), b.compressed.begin(), b.compressed.end());
+    adler = adler32_combine(adler, b.adler, z_off_t(b.size));
+  }
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(std::uint8_t((adler >> shift) & 0xff));
+  return out;
+}
+
+}  // namespace solidray::detail

@@ -37,14 +37,16 @@ inline double evaluate(const double* c, int n, double t) {
 // already at the rounding level of evaluating p (about Σ|c_i|·|x|^i·ε) costs one
 // evaluation and no step: the common case for well-scaled quartics such as the torus's.
 inline void polish(const double* c, int n, double& x) {
-  double p = c[0], dp = 0, magnitude = std::abs(c[0]);
+  double p = c[0], magnitude = std::abs(c[0]);
   const double ax = std::abs(x);
   for (int i = 1; i <= n; ++i) {
-    dp = dp * x + p;
     p = p * x + c[i];
     magnitude = magnitude * ax + std::abs(c[i]);
   }
   const double noise = 2 * n * std::numeric_limits<double>::epsilon() * magnitude;
+  if (!(std::abs(p) > noise)) return;  // the common case: no derivative needed
+  double dp;
+  evaluate(c, n, x, p, dp);
   for (int k = 0; k < 4 && std::abs(p) > noise && dp != 0; ++k) {
     const double next = x - p / dp;
     double p_next, dp_next;

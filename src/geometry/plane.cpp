@@ -5,13 +5,19 @@
 namespace solidray {
 
 Plane::Plane(const Vec3& normal, double distance, const Transform& world_from_object, bool inverted)
-    : TransformedShape(world_from_object, inverted), normal_(normalize(normal)), distance_(distance) {}
+    : TransformedShape(world_from_object, inverted), normal_(normalize(normal)), distance_(distance) {
+  const Transform& m = this->world_from_object();
+  world_normal_ = {dot(normal_, m.inverse_vector({1, 0, 0})), dot(normal_, m.inverse_vector({0, 1, 0})),
+                   dot(normal_, m.inverse_vector({0, 0, 1}))};
+  world_distance_ = distance_ - dot(normal_, m.inverse_point({0, 0, 0}));
+}
 
+// In world space (see world_normal_): every ray of a scene with a floor meets the plane,
+// and the object-space ray cost more than the test itself. t is the same parameter.
 std::optional<Hit> Plane::intersect(const Ray& ray, double t_min, double t_max) const {
-  const Ray r = object_ray(ray);
-  const double rate = dot(normal_, r.direction);
+  const double rate = dot(world_normal_, ray.direction);
   if (rate == 0) return std::nullopt;  // parallel: on the plane counts as no crossing
-  const double t = (distance_ - dot(normal_, r.origin)) / rate;
+  const double t = (world_distance_ - dot(world_normal_, ray.origin)) / rate;
   if (t > t_min && t < t_max) return Hit{t, this, 0};
   return std::nullopt;
 }

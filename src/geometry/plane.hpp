@@ -22,6 +22,11 @@ class Plane final : public TransformedShape {
  private:
   Vec3 normal_;
   double distance_;
+  // The same surface as world_normal_·p = world_distance_ in world space (world_normal_
+  // not normalised), so intersect() needs no object-space ray: with object point
+  // A·p + b for world point p, n·(A·p + b) − d = (Aᵀn)·p − (d − n·b).
+  Vec3 world_normal_;
+  double world_distance_;
 };
 
 }  // namespace solidray

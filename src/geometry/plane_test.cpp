@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -63,6 +65,36 @@ TEST(Plane, PropertiesWhenRotatedAndTranslated) {
   const Plane p({0, 1, 0}, 0, t);
   auto f = [&](const Vec3& q) { return t.inverse_point(q).y; };
   testing::check_shape_properties(p, f, {{Vec3(-2), Vec3(5)}, 10, 20000, 1e-9, 5});
+}
+
+// intersect() works on the world-space plane equation; spans() on the object-space one.
+// Under a sheared, non-uniformly scaled, rotated and translated transform both must give
+// the same crossing for every ray, and the crossing must lie on the transformed plane.
+TEST(Plane, WorldSpaceIntersectAgreesWithTheObjectSpaceSpans) {
+  const Transform t = Transform::scale({2, 0.5, 3})
+                          .then(Transform::rotate_degrees({20, -35, 50}))
+                          .then(Transform::translate({1, -4, 2.5}));
+  const Vec3 n = normalize(Vec3(0.3, 1, -0.2));
+  const Plane p(n, 1.5, t);
+  std::mt19937_64 rng(11);
+  int hits = 0;
+  SpanList spans;
+  for (int i = 0; i < 2000; ++i) {
+    const Ray ray{testing::random_unit(rng) * 8.0, testing::random_unit(rng) * (0.5 + (i % 5))};
+    const auto hit = p.intersect(ray, 0, inf);
+    spans.clear();
+    p.spans(ray, spans);
+    double crossing = inf;
+    for (const Span& s : spans)
+      for (const SpanEnd& e : {s.enter, s.exit})
+        if (std::isfinite(e.t) && e.t > 0) crossing = std::min(crossing, e.t);
+    ASSERT_EQ(hit.has_value(), std::isfinite(crossing)) << i;
+    if (!hit) continue;
+    ++hits;
+    EXPECT_NEAR(hit->t, crossing, 1e-12 * (1 + crossing)) << i;
+    EXPECT_NEAR(dot(n, t.inverse_point(ray.at(hit->t))), 1.5, 1e-11) << i;
+  }
+  EXPECT_GT(hits, 500);
 }
 
 }  // namespace

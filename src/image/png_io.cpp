@@ -148,17 +148,6 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   validate_image(image);
   const std::size_t bytes_per_sample = image.bits == 16 ? 2 : 1;
   const std::size_t row_bytes = std::size_t(image.width) * 3 * bytes_per_sample;
-  // PNG stores 16-bit samples most significant byte first.
-  std::vector<std::uint8_t> pixels(row_bytes * std::size_t(image.height));
-  for (std::size_t i = 0; i < image.samples.size(); ++i) {
-    const std::uint16_t sample = image.samples[i];
-    if (bytes_per_sample == 2) {
-      pixels[2 * i] = std::uint8_t(sample >> 8);
-      pixels[2 * i + 1] = std::uint8_t(sample & 0xff);
-    } else {
-      pixels[i] = std::uint8_t(sample);
-    }
-  }
   // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
   // longer: one cheap row filter (SUB: each byte minus the same channel of the pixel to its
   // left) and a fast zlib level cost ~10% in size against libpng's defaults (all five filters
@@ -166,16 +155,28 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   // of ~128 KiB on all threads (zlib_bands.hpp), whose size depends only on the image, so
   // the file is the same for any thread count.
   const std::size_t pixel_bytes = 3 * bytes_per_sample, line_bytes = row_bytes + 1;
+  const std::size_t samples_per_row = std::size_t(image.width) * 3;
   std::vector<std::uint8_t> filtered(line_bytes * std::size_t(image.height));
   for (std::size_t y = 0; y < std::size_t(image.height); ++y) {
-    const std::uint8_t* in = pixels.data() + y * row_bytes;
+    const std::uint16_t* in = image.samples.data() + y * samples_per_row;
     std::uint8_t* out = filtered.data() + y * line_bytes;
     out[0] = PNG_FILTER_VALUE_SUB;
-    for (std::size_t x = 0; x < std::min(pixel_bytes, row_bytes); ++x) out[1 + x] = in[x];
-    for (std::size_t x = pixel_bytes; x < row_bytes; ++x) out[1 + x] = std::uint8_t(in[x] - in[x - pixel_bytes]);
+    std::uint8_t* row = out + 1;
+    // The row's bytes (16-bit samples most significant byte first, as PNG stores them),
+    // then SUB in place from the right, so each byte's left neighbour is still unfiltered.
+    if (bytes_per_sample == 2) {
+      for (std::size_t i = 0; i < samples_per_row; ++i) {
+        row[2 * i] = std::uint8_t(in[i] >> 8);
+        row[2 * i + 1] = std::uint8_t(in[i] & 0xff);
+      }
+    } else {
+      for (std::size_t i = 0; i < samples_per_row; ++i) row[i] = std::uint8_t(in[i]);
+    }
+    for (std::size_t x = row_bytes; x-- > pixel_bytes;) row[x] = std::uint8_t(row[x] - row[x - pixel_bytes]);
   }
   const std::size_t band_rows = std::max<std::size_t>(1, (std::size_t(128) << 10) / line_bytes);
   const std::vector<std::uint8_t> idat = compress_zlib_in_bands(filtered.data(), filtered.size(), band_rows * line_bytes, 2);
+  std::vector<std::uint8_t>().swap(filtered);  // freed before the file is assembled: peak memory
 
   std::vector<std::uint8_t> output;
   output.reserve(idat.size() + 1024);

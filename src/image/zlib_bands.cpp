@@ -47,6 +47,7 @@ void compress_band(const std::uint8_t* in, std::size_t size, int level, bool las
   }
   band.failed = last ? status != Z_STREAM_END : status != Z_OK && status != Z_BUF_ERROR;
   band.compressed.resize(band.compressed.size() - z.avail_out);
+  band.compressed.shrink_to_fit();  // the bound above is about the input's size: give it back
   deflateEnd(&z);
   band.adler = adler32(1, in, uInt(size));
   band.size = size;

@@ -6,6 +6,7 @@ target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVA
 
 solidray_add_tests(render_test solidray_render
   film_test.cpp
+  highlight_power_test.cpp
   optics_test.cpp
   shading_test.cpp
   renderer_test.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "render/highlight_power.hpp"
 #include "render/optics.hpp"
 
 namespace solidray {
@@ -210,12 +211,12 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
         finish.metallic > 0 ? intensity * metallic_tint(finish.metallic, n_dot_l, pigment.rgb) : intensity;
     if (finish.phong > 0) {
       const double r_dot_l = dot(reflected, l);
-      if (r_dot_l > 0) result += finish.phong * std::pow(r_dot_l, finish.phong_size) * highlight;
+      if (r_dot_l > 0) result += finish.phong * highlight_power(r_dot_l, finish.phong_size) * highlight;
     }
     if (finish.specular > 0) {
       const Vec3 h = normalize(l - d);  // Blinn's half vector between the light and the eye
       const double n_dot_h = dot(n, h);
-      if (n_dot_h > 0) result += finish.specular * std::pow(n_dot_h, 1.0 / finish.roughness) * highlight;
+      if (n_dot_h > 0) result += finish.specular * highlight_power(n_dot_h, 1.0 / finish.roughness) * highlight;
     }
   }
 

@@ -6,7 +6,14 @@ namespace solidray {
 
 Sphere::Sphere(const Vec3& centre, double radius, const Transform& world_from_object, bool inverted)
     : TransformedShape(Transform::scale(Vec3(radius)).then(Transform::translate(centre)).then(world_from_object),
-                       inverted) {}
+                       inverted) {
+  const auto& m = this->world_from_object().inverse_matrix().m;
+  const double k = m[0][0];
+  uniform_ = m[1][1] == k && m[2][2] == k && m[0][1] == 0 && m[0][2] == 0 && m[1][0] == 0 && m[1][2] == 0 &&
+             m[2][0] == 0 && m[2][1] == 0;
+  inv_scale_ = k;
+  inv_offset_ = {m[0][3], m[1][3], m[2][3]};
+}
 
 Bounds3 Sphere::bounds() const {
   if (inverted()) return Bounds3::infinite();
@@ -38,7 +45,8 @@ bool Sphere::roots(const Ray& r, double& t0, double& t1) {
 
 std::optional<Hit> Sphere::intersect(const Ray& ray, double t_min, double t_max) const {
   double t0, t1;
-  if (!roots(object_ray(ray), t0, t1)) return std::nullopt;
+  const Ray r = uniform_ ? Ray{inv_scale_ * ray.origin + inv_offset_, inv_scale_ * ray.direction} : object_ray(ray);
+  if (!roots(r, t0, t1)) return std::nullopt;
   if (t0 > t_min && t0 < t_max) return Hit{t0, this, 0};
   if (t1 > t_min && t1 < t_max) return Hit{t1, this, 1};
   return std::nullopt;

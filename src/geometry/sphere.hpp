@@ -21,6 +21,14 @@ class Sphere final : public TransformedShape {
  private:
   // Both roots of the unit-sphere quadratic for an object-space ray; false if it misses.
   static bool roots(const Ray& r, double& t0, double& t1);
+
+  // When object space is world space scaled and shifted only (a sphere without rotation
+  // or non-uniform scale: nearly all of them), the inverse transform is p ↦ k·p + b and
+  // intersect() applies just that: the same operations the full matrix does once its zero
+  // entries drop out, so the same bits, for a third of the instructions.
+  bool uniform_ = false;
+  double inv_scale_ = 1;
+  Vec3 inv_offset_;
 };
 
 }  // namespace solidray

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -96,6 +98,38 @@ TEST(Sphere, PropertiesOfATinySphere) {
   const Sphere s({1e-3, 0, 0}, 1e-4);
   auto f = [&](const Vec3& p) { return (length_squared(p - Vec3(1e-3, 0, 0)) - 1e-8) * 1e8; };
   testing::check_shape_properties(s, f, {s.bounds(), 1e-3, 10000, 1e-9, 3});
+}
+
+// intersect() takes a shortcut for spheres that are only scaled uniformly and moved (the
+// inverse transform k·p + b instead of the full matrix); spans() always use the matrix.
+// The shortcut must give the very same bits, so the two agree exactly, for a shifted and
+// scaled sphere (the shortcut) and for a rotated one (the matrix, as a control).
+TEST(Sphere, UniformShortcutGivesTheSameBitsAsTheMatrix) {
+  std::mt19937_64 rng(21);
+  const Sphere plain({1.5, -2, 0.25}, 0.7, Transform::scale(Vec3(3)).then(Transform::translate({-4, 1, 2})));
+  const Sphere turned({1.5, -2, 0.25}, 0.7, Transform::rotate_degrees({10, 20, 30}));
+  int hits = 0;
+  SpanList spans;
+  for (const Sphere* s : {&plain, &turned}) {
+    const Vec3 centre = s->bounds().centre();
+    for (int i = 0; i < 5000; ++i) {
+      const Vec3 origin = centre + testing::random_unit(rng) * 8.0;
+      const Vec3 target = centre + testing::random_unit(rng) * 2.0;
+      const Ray ray{origin, (target - origin) * (0.3 + (i % 7))};
+      const auto hit = s->intersect(ray, 0, inf);
+      spans.clear();
+      s->spans(ray, spans);
+      double first = inf;
+      for (const Span& sp : spans)
+        for (const SpanEnd& e : {sp.enter, sp.exit})
+          if (e.t > 0 && e.t < first) first = e.t;
+      ASSERT_EQ(hit.has_value(), first < inf) << i;
+      if (!hit) continue;
+      ++hits;
+      EXPECT_EQ(hit->t, first) << i;  // exactly: the same operations
+    }
+  }
+  EXPECT_GT(hits, 2000);
 }
 
 }  // namespace

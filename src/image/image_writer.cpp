@@ -1,7 +1,11 @@
 // Output files: choosing the format, checking the destination before a render, and writing
-// atomically (temporary file in the same folder, flushed to disk, then renamed over the
-// target, so a reader never sees a half-written image and a failed write never destroys the
-// previous one).
+// atomically (temporary file in the same folder, then renamed over the target, so a reader
+// never sees a half-written image and a failed write never destroys the previous one).
+//
+// The file is not fsync'ed: that guards only against power loss in the seconds after a
+// write, and it cost 11 ms per image (bench: as much as encoding an 800×600 frame), the
+// largest fixed cost of a small interactive render. Renderers (POV-Ray included) do not
+// sync their output; the rename still protects against every failure of the process.
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -65,20 +69,10 @@ int write_new_file(const fs::path& path, const std::vector<std::uint8_t>& bytes,
     }
     done += std::size_t(n);
   }
-  // EINVAL: the file system cannot sync (some FUSE and special file systems); not a failure.
-  if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL) error = errno;
   // close reports deferred write errors on network file systems.
   if (::close(fd) != 0 && error == 0 && errno != EINTR) error = errno;
   if (error != 0) ::unlink(path.c_str());
   return error;
-}
-
-// Makes the rename itself durable; best effort, as some file systems refuse to sync folders.
-void sync_folder(const fs::path& folder) {
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
 }
 
 // Why `path` cannot be the destination, or an empty string when it can.
@@ -170,7 +164,6 @@ void write_image(const Image& image, const fs::path& path, ImageFormat format) {
     ::unlink(temporary.c_str());
     throw std::runtime_error("cannot write " + quoted(path) + ": " + ec.message());
   }
-  sync_folder(folder_of(target));
 }
 
 }  // namespace solidray

@@ -11,6 +11,7 @@ add_library(solidray_geometry
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
+  nurbs_patch.cpp
   csg.cpp
   clipped.cpp
   mesh.cpp)
@@ -28,6 +29,7 @@ solidray_add_tests(geometry_test solidray_geometry
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp
+  nurbs_patch_test.cpp
   csg_test.cpp
   clipped_test.cpp
   mesh_test.cpp)

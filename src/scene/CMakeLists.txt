@@ -17,6 +17,7 @@ add_library(solidray_scene
   parser_keywords.cpp
   parser_materials.cpp
   parser_meshes.cpp
+  parser_nurbs.cpp
   parser_scene.cpp
   parser_shapes.cpp)
 target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE tinyobjloader::tinyobjloader)
@@ -29,4 +30,5 @@ solidray_add_tests(scene_test solidray_scene
   lexer_test.cpp
   parser_test.cpp
   parser_language_test.cpp
-  mesh_parser_test.cpp)
+  mesh_parser_test.cpp
+  nurbs_parser_test.cpp)

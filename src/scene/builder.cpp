@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "geometry/bicubic_patch.hpp"
+#include "geometry/nurbs_patch.hpp"
 #include "geometry/box.hpp"
 #include "geometry/clipped.hpp"
 #include "geometry/cone.hpp"
@@ -151,6 +152,7 @@ class ShapeBuilder {
               return primitive(std::move(triangle));
             },
             [&](const BicubicPatchDesc& b) { return primitive(std::make_unique<BicubicPatch>(b.points, world, inv)); },
+            [&](const NurbsPatchDesc& n) { return primitive(std::make_unique<NurbsPatch>(n.surface, world, inv)); },
             [&](const MeshDesc& m) -> std::unique_ptr<Shape> {
               // The buffers are shared with every other object made from the same declared
               // mesh; the accel layer draws it as native Embree triangles, one instance each.

@@ -230,6 +230,8 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // nurbs_patch { … } up to its modifiers (parser_nurbs.cpp).
+  NurbsPatchDesc parse_nurbs_patch_body(TokenRef keyword);
   std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent);
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);

@@ -40,7 +40,7 @@ constexpr std::array kReservedWords = std::to_array<std::string_view>({
     "media_attenuation", "media_interaction", "merge", "mesh", "mesh2", "metallic", "method", "metric", "min",
     "min_extent", "minimum_reuse", "mod", "mortar", "natural_spline", "nearest_count", "no", "no_bump_scale",
     "no_image", "no_radiosity", "no_reflection", "no_shadow", "noise_generator", "normal", "normal_indices",
-    "normal_map", "normal_vectors", "now", "number_of_waves", "object", "octaves", "off", "offset", "omega",
+    "normal_map", "normal_vectors", "now", "number_of_waves", "nurbs_patch", "object", "octaves", "off", "offset", "omega",
     "omnimax", "on", "once", "onion", "open", "orient", "orientation", "orthographic", "ovus", "panoramic",
     "parallel", "parametric", "pass_through", "pattern", "perspective", "pgm", "phase", "phong", "phong_size",
     "photons", "pi", "pigment", "pigment_map", "pigment_pattern", "planar", "plane", "png", "point_at", "poly",

@@ -14,7 +14,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || is_csg_keyword(w);
+         w == "bicubic_patch" || w == "nurbs_patch" || is_csg_keyword(w);
 }
 
 bool is_csg_keyword(std::string_view w) {
@@ -318,6 +318,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
           parse_vector(fmt::format("control point {} of 16 of the bicubic_patch", i + 1));
     }
     o.primitive = b;
+  } else if (w == "nurbs_patch") {
+    o.primitive = parse_nurbs_patch_body(keyword);
   } else if (is_csg_keyword(w)) {
     CsgDesc c;
     c.kind = w == "union"          ? CsgDesc::Kind::union_

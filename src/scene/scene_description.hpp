@@ -15,6 +15,7 @@
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
 #include "geometry/mesh.hpp"
+#include "geometry/nurbs_patch.hpp"
 #include "scene/material.hpp"
 
 namespace solidray {
@@ -108,6 +109,12 @@ struct BicubicPatchDesc {
   int u_steps = 0, v_steps = 0;
 };
 
+// nurbs_patch { … } (a solidray extension): the surface as written, already checked
+// (geometry/nurbs_patch.hpp's nurbs_problem finds nothing wrong with it).
+struct NurbsPatchDesc {
+  NurbsSurface surface;
+};
+
 struct ObjectDesc;
 
 // union / merge / intersection / difference { children }. The children's transforms and
@@ -120,7 +127,7 @@ struct CsgDesc {
 
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc, PolyDesc,
-                 TriangleDesc, MeshDesc, BicubicPatchDesc, CsgDesc>;
+                 TriangleDesc, MeshDesc, BicubicPatchDesc, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the
 // world for a top-level object). The texture already includes the transforms written after

@@ -48,6 +48,10 @@ add_test(NAME cli.exit_codes_and_errors
 add_test(NAME render.same_bytes_for_1_and_2_threads
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/golfball.pov
           ${TEST_OUT}/threads)
+# The nurbs_patch example scene (rational and free-form NURBS) renders, the same with 1 and 2 threads.
+add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/nurbs.pov
+          ${TEST_OUT}/threads_nurbs)
 # Native Embree triangles, instanced meshes and a mesh solid in CSG.
 add_test(NAME render.same_bytes_for_1_and_2_threads_meshes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/meshes.pov

@@ -3,6 +3,7 @@
 // Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Poly|Triangle|Patch|Solve'
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "geometry/cone.hpp"
 #include "geometry/cylinder.hpp"
 #include "geometry/disc.hpp"
+#include "geometry/nurbs_patch.hpp"
 #include "geometry/poly.hpp"
 #include "geometry/quadric.hpp"
 #include "geometry/torus.hpp"
@@ -298,6 +300,53 @@ void BM_BicubicPatchNormal(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_BicubicPatchNormal);
+
+// The wavy bicubic patch above as a NURBS with Bézier knots (one piece): the cost of the
+// general-degree rational code against BicubicPatch's cubic one, on the same rays.
+NurbsSurface wavy_bezier_nurbs() {
+  NurbsSurface s;
+  s.u_count = s.v_count = 4;
+  s.u_knots = s.v_knots = {0, 0, 0, 0, 1, 1, 1, 1};
+  for (const Vec3& c : wavy_patch()) s.points.push_back({c, 1});
+  return s;
+}
+
+// A rational bicubic surface of 6 × 6 points with weights 0.5 to 2 and two interior knots
+// each way (3 × 3 Bézier pieces), about as large on screen as the wavy patch.
+NurbsSurface freeform_nurbs() {
+  NurbsSurface s;
+  s.u_count = s.v_count = 6;
+  s.u_knots = s.v_knots = {0, 0, 0, 0, 0.3, 0.6, 1, 1, 1, 1};
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i)
+      s.points.push_back({Vec3(0.6 * i - 1.5, 0.3 * std::sin(1.7 * i + 2.3 * j), 0.6 * j - 1.5),
+                          0.5 + 0.375 * ((3 * i + 5 * j) % 5)});
+  return s;
+}
+
+void BM_NurbsPatchBezierHit(benchmark::State& state) {
+  const NurbsPatch p(wavy_bezier_nurbs(), Transform::rotate_degrees({-70, 0, 0}));
+  run(state, p, camera_rays({0, 0, 0}, 0.12));
+}
+BENCHMARK(BM_NurbsPatchBezierHit);
+
+void BM_NurbsPatchBezierMiss(benchmark::State& state) {
+  const NurbsPatch p(wavy_bezier_nurbs(), Transform::rotate_degrees({-70, 0, 0}));
+  run(state, p, camera_rays({2.5, 2.5, 0}, 0.3));
+}
+BENCHMARK(BM_NurbsPatchBezierMiss);
+
+void BM_NurbsPatchRationalHit(benchmark::State& state) {
+  const NurbsPatch p(freeform_nurbs(), Transform::rotate_degrees({-70, 0, 0}));
+  run(state, p, camera_rays({0, 0, 0}, 0.12));
+}
+BENCHMARK(BM_NurbsPatchRationalHit);
+
+void BM_NurbsPatchRationalMiss(benchmark::State& state) {
+  const NurbsPatch p(freeform_nurbs(), Transform::rotate_degrees({-70, 0, 0}));
+  run(state, p, camera_rays({2.5, 2.5, 0}, 0.3));
+}
+BENCHMARK(BM_NurbsPatchRationalMiss);
 
 }  // namespace
 }  // namespace solidray

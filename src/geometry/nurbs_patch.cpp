@@ -403,18 +403,23 @@ void NurbsPatch::solve_piece(int piece, const Homogeneous* c, double s0, double 
     // The Newton system's Jacobian determinant is d·(S_s × S_t) (d = n1 × n2, the ray's
     // direction). Where it changes sign across the leaf, the leaf holds a silhouette and may
     // hold two roots (a grazing ray enters and leaves in it), and Newton may have found the far
-    // one: split instead, while there are levels left. The corners and the root stand in for
-    // the whole leaf.
+    // one: split instead, while there are levels left. The leaf's corners and the root stand in
+    // for the whole leaf; at a corner of a rational Bézier net the tangents point along the
+    // edges of the net's corner (by positive factors), so no evaluation is needed there.
     if (refine > 0) {
       const Vec3 d = cross(planes.n1, planes.n2);
       const bool front = dot(d, cross(ps, pt)) > 0;
-      bool silhouette = false;
-      for (int corner = 0; corner < 4 && !silhouette; ++corner) {
-        Vec3 cp, cs, ct;
-        evaluate_piece(net, s0 + (corner / 2) * size, t0 + (corner % 2) * size, cp, cs, ct);
-        silhouette = (dot(d, cross(cs, ct)) > 0) != front;
+      const int row = p_ + 1;
+      auto at = [&](int i, int j) { return c[j * row + i].wp / c[j * row + i].w; };
+      // Corner (i, j) with its neighbours along s and t (di, dj: +1 or −1 into the net).
+      const int corners[4][4] = {{0, 0, 1, 1}, {p_, 0, -1, 1}, {0, q_, 1, -1}, {p_, q_, -1, -1}};
+      for (const auto& k : corners) {
+        const Vec3 corner = at(k[0], k[1]);
+        const Vec3 along_s = (at(k[0] + k[2], k[1]) - corner) * k[2];
+        const Vec3 along_t = (at(k[0], k[1] + k[3]) - corner) * k[3];
+        const double side = dot(d, cross(along_s, along_t));
+        if (side != 0 && (side > 0) != front) keep = false;
       }
-      keep = !silhouette;
     }
     if (keep) {
       const Ray& r = planes.ray;
@@ -464,6 +469,10 @@ std::optional<Hit> NurbsPatch::intersect(const Ray& ray, double t_min, double t_
   const Ray r = object_ray(ray);
   const double len2 = dot(r.direction, r.direction);
   if (!(len2 > 0)) return std::nullopt;
+  {
+    double t0 = t_min, t1 = t_max;
+    if (!tree_.front().box.clip(r, t0, t1)) return std::nullopt;  // most misses end here
+  }
   const Vec3 d = r.direction * (1 / std::sqrt(len2));
   // Two unit normals perpendicular to the ray (and to each other).
   const Vec3 helper = std::abs(d.x) < 0.6 ? Vec3(1, 0, 0) : (std::abs(d.y) < 0.6 ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
@@ -475,9 +484,10 @@ std::optional<Hit> NurbsPatch::intersect(const Ray& ray, double t_min, double t_
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
-    const TreeNode& node = tree_[stack[--top]];
+    const std::size_t index = stack[--top];
+    const TreeNode& node = tree_[index];
     double t0 = t_min, t1 = best.t;
-    if (!node.box.clip(r, t0, t1)) continue;
+    if (index != 0 && !node.box.clip(r, t0, t1)) continue;
     if (node.leaf) {
       intersect_piece(node.first, planes, best);
       continue;

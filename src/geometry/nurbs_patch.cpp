@@ -72,6 +72,8 @@ std::string nurbs_problem(const NurbsSurface& s) {
     if (!finite(s.points[i].p)) return fmt::format("control point {} is not finite", i + 1);
     if (!(s.points[i].w > 0) || !std::isfinite(s.points[i].w))
       return fmt::format("the weight of control point {} must be positive and finite", i + 1);
+    if (!finite(s.points[i].w * s.points[i].p))  // the homogeneous point the code works with
+      return fmt::format("control point {} times its weight is too large", i + 1);
   }
   const std::size_t pieces = (breaks_of(s.u_knots, s.u_degree, s.u_count).size() - 1) *
                              (breaks_of(s.v_knots, s.v_degree, s.v_count).size() - 1);

@@ -302,6 +302,8 @@ TEST(NurbsPatch, RejectsInvalidDefinitions) {
   EXPECT_NE(problem([](NurbsSurface& s) { s.points[3].p.y = std::nan(""); }).find("not finite"), std::string::npos);
   EXPECT_NE(problem([](NurbsSurface& s) { s.u_degree = 0; }).find("degree must be 1"), std::string::npos);
   EXPECT_NE(problem([](NurbsSurface& s) { s.v_degree = 5; }).find("at least 6 control points"), std::string::npos);
+  EXPECT_NE(problem([](NurbsSurface& s) { s.points[2] = {Vec3(1e300, 0, 0), 1e10}; }).find("too large"),
+            std::string::npos);
   NurbsSurface bad = freeform();
   bad.points[0].w = -1;
   EXPECT_THROW(NurbsPatch{bad}, InputError);

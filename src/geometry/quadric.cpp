@@ -1,5 +1,6 @@
 #include "geometry/quadric.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "core/polynomial_roots.hpp"
@@ -33,6 +34,57 @@ Quadric::Quadric(const Matrix4& q, const Transform& world_from_object, bool inve
     : TransformedShape(world_from_object, inverted) {
   for (int i = 0; i < 4; ++i)
     for (int k = 0; k < 4; ++k) q_[i][k] = 0.5 * (q.m[i][k] + q.m[k][i]);
+  // With f = xᵀAx + 2bᵀx + c (A the upper 3 × 3 block, b the last column) and σ = −1 when
+  // inverted (the solid {f ≥ 0} is then {σf ≤ 0}), the solid is bounded when σA is positive
+  // definite (Sylvester: its leading minors are positive). Completing the square about the
+  // centre x0 = −A⁻¹b, σf = σ((x − x0)ᵀA(x − x0) − k) with k = bᵀA⁻¹b − c, so the solid is
+  // the ellipsoid (x − x0)ᵀ(σA)(x − x0) ≤ σk — nothing when σk < 0 — and its extent along
+  // axis i is √(σk·(σA)⁻¹_ii) (the support function of an ellipsoid {yᵀMy ≤ 1} along e_i is
+  // √(M⁻¹_ii)).
+  const double sigma = inverted ? -1 : 1;
+  double a[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) a[i][k] = sigma * q_[i][k];
+  const double minor2 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+  double inv[3][3];  // the adjugate, then divided by the determinant
+  inv[0][0] = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+  inv[0][1] = a[0][2] * a[2][1] - a[0][1] * a[2][2];
+  inv[0][2] = a[0][1] * a[1][2] - a[0][2] * a[1][1];
+  inv[1][1] = a[0][0] * a[2][2] - a[0][2] * a[2][0];
+  inv[1][2] = a[0][2] * a[1][0] - a[0][0] * a[1][2];
+  inv[2][2] = minor2;
+  inv[1][0] = inv[0][1];
+  inv[2][0] = inv[0][2];
+  inv[2][1] = inv[1][2];
+  const double det = a[0][0] * inv[0][0] + a[0][1] * inv[1][0] + a[0][2] * inv[2][0];
+  if (a[0][0] > 0 && minor2 > 0 && det > 0) {
+    for (auto& row : inv)
+      for (double& x : row) x /= det;
+    const double b[3] = {sigma * q_[0][3], sigma * q_[1][3], sigma * q_[2][3]};
+    Vec3 centre;
+    double k = -sigma * q_[3][3];
+    for (int i = 0; i < 3; ++i) {
+      centre[i] = -(inv[i][0] * b[0] + inv[i][1] * b[1] + inv[i][2] * b[2]);
+      k -= b[i] * centre[i];  // bᵀA⁻¹b = −bᵀx0
+    }
+    if (k < 0) {
+      object_bounds_ = Bounds3{};  // empty: σf > 0 everywhere, no surface either
+    } else {
+      Vec3 half;
+      for (int i = 0; i < 3; ++i) half[i] = std::sqrt(k * inv[i][i]);
+      // A little slack for the rounding of the roots found on the surface.
+      const Vec3 pad = 1e-9 * (abs(centre) + half) + Vec3(1e-300);
+      const Bounds3 box{centre - half - pad, centre + half + pad};
+      if (std::isfinite(box.lo.x) && std::isfinite(box.lo.y) && std::isfinite(box.lo.z) && std::isfinite(box.hi.x) &&
+          std::isfinite(box.hi.y) && std::isfinite(box.hi.z))
+        object_bounds_ = box;
+    }
+  }
+}
+
+Bounds3 Quadric::bounds() const {
+  if (object_bounds_.empty() || !object_bounds_.is_finite()) return object_bounds_;
+  return world_from_object().bounds(object_bounds_);
 }
 
 double Quadric::object_value(const Vec3& p) const {

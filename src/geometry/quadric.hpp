@@ -12,8 +12,9 @@ namespace solidray {
 //
 // Along a ray p + t·v, f = (vᵀQv)t² + 2(vᵀQp)t + pᵀQp; the solid's spans are where this
 // quadratic is ≤ 0: between the roots, outside them, everything or nothing, decided by
-// the sign of vᵀQv (quadratic_nonpositive_intervals). A quadric may be unbounded, so
-// bounds() are infinite. The normal is the gradient 2Qx.
+// the sign of vᵀQv (quadratic_nonpositive_intervals). A quadric may be unbounded: bounds()
+// are infinite except for an ellipsoid (the solid bounded: see object_bounds_). The normal is
+// the gradient 2Qx.
 class Quadric final : public TransformedShape {
  public:
   Quadric(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j, const Transform& world_from_object = {},
@@ -21,7 +22,7 @@ class Quadric final : public TransformedShape {
   // f = xᵀQx; only the symmetric part (Q + Qᵀ)/2 matters, so any Q with that part works.
   explicit Quadric(const Matrix4& q, const Transform& world_from_object = {}, bool inverted = false);
 
-  Bounds3 bounds() const override { return Bounds3::infinite(); }
+  Bounds3 bounds() const override;
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
 
   // f at an object-space point.
@@ -37,6 +38,9 @@ class Quadric final : public TransformedShape {
   int intervals(const Ray& r, double lo[2], double hi[2]) const;
 
   double q_[4][4];  // symmetric
+  // Where the solid is bounded (an ellipsoid, or nothing), its object-space box; else
+  // Bounds3::infinite(). Computed once at construction.
+  Bounds3 object_bounds_ = Bounds3::infinite();
 };
 
 }  // namespace solidray

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -141,6 +143,67 @@ INSTANTIATE_TEST_SUITE_P(
                       QuadricCase{"paraboloid", {1, 0, 1}, {0, 0, 0}, {0, -1, 0}, 0},
                       QuadricCase{"rotated_by_mixed_terms", {1, 1, -1}, {0.5, -0.4, 0.7}, {0.1, 0.2, -0.3}, -0.2}),
     [](const ::testing::TestParamInfo<QuadricCase>& info) { return std::string(info.param.name); });
+
+
+// An ellipsoid (the quadratic part positive definite) has finite bounds, tight: the extreme
+// points of the surface along each axis touch the box. Its complement (inverse), hyperboloids,
+// paraboloids and planes stay infinite; an inverted "negative" ellipsoid is bounded, and a
+// quadric whose solid is empty has empty bounds.
+TEST(Quadric, EllipsoidBoundsAreFiniteAndTight) {
+  // A tilted ellipsoid: mixed terms, linear terms (off-centre) and placed by a transform.
+  const Vec3 abc{2, 1, 3}, def{0.8, -0.6, 0.5}, ghi{0.4, -1, 0.6};
+  const double j = -2;
+  const Transform placed = Transform::rotate_degrees({10, 40, -20}).then(Transform::translate({3, -1, 2}));
+  const Quadric q(abc, def, ghi, j, placed);
+  const Bounds3 b = q.bounds();
+  ASSERT_TRUE(b.is_finite());
+  // Sample the surface densely (rays from the object-space centre's neighbourhood outwards).
+  const Quadric local(abc, def, ghi, j);
+  std::mt19937_64 rng(3);
+  Bounds3 seen;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 origin = placed.point({-0.1, 0.5, -0.1});
+    const Ray ray{origin, testing::random_unit(rng)};
+    ASSERT_TRUE(q.inside(origin));
+    const auto hit = q.intersect(ray, 0, inf);
+    ASSERT_TRUE(hit);
+    const Vec3 p = ray.at(hit->t);
+    EXPECT_TRUE(b.contains(p)) << p.x << " " << p.y << " " << p.z;
+    seen.grow(p);
+  }
+  // The box of the sampled points approaches the bounds (the world box of a rotated
+  // object-space box is looser than the points', so compare in object space).
+  const Bounds3 object_box = local.bounds();
+  Bounds3 seen_local;
+  std::mt19937_64 rng2(4);
+  for (int i = 0; i < 200000; ++i) {
+    const Ray ray{{-0.1, 0.5, -0.1}, testing::random_unit(rng2)};
+    seen_local.grow(ray.at(local.intersect(ray, 0, inf)->t));
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_LE(object_box.lo[axis], seen_local.lo[axis]);
+    EXPECT_GE(object_box.hi[axis], seen_local.hi[axis]);
+    EXPECT_NEAR(object_box.lo[axis], seen_local.lo[axis], 2e-2);
+    EXPECT_NEAR(object_box.hi[axis], seen_local.hi[axis], 2e-2);
+  }
+  // Axis-aligned: x²/4 + y² + z²/9 = 1 about (1, 2, 3) is exactly [−1, 3] × [1, 3] × [0, 6].
+  const Quadric e({0.25, 1, 1.0 / 9}, {0, 0, 0}, {-0.5, -4, -2.0 / 3}, 0.25 + 4 + 1 - 1);
+  const Bounds3 eb = e.bounds();
+  EXPECT_NEAR(eb.lo.x, -1, 1e-8);
+  EXPECT_NEAR(eb.hi.x, 3, 1e-8);
+  EXPECT_NEAR(eb.lo.y, 1, 1e-8);
+  EXPECT_NEAR(eb.hi.y, 3, 1e-8);
+  EXPECT_NEAR(eb.lo.z, 0, 1e-8);
+  EXPECT_NEAR(eb.hi.z, 6, 1e-8);
+
+  EXPECT_FALSE(Quadric(abc, def, ghi, j, {}, /*inverted=*/true).bounds().is_finite());  // all but the ellipsoid
+  EXPECT_FALSE(Quadric({1, -1, 1}, {0, 0, 0}, {0, 0, 0}, -1).bounds().is_finite());   // hyperboloid
+  EXPECT_FALSE(Quadric({1, 0, 1}, {0, 0, 0}, {0, -1, 0}, 0).bounds().is_finite());    // paraboloid
+  EXPECT_FALSE(Quadric({-1, -1, -1}, {0, 0, 0}, {0, 0, 0}, 1).bounds().is_finite());  // outside a sphere
+  const Quadric inside_out({-1, -1, -1}, {0, 0, 0}, {0, 0, 0}, 1, {}, /*inverted=*/true);  // the unit ball again
+  EXPECT_NEAR(inside_out.bounds().hi.x, 1, 1e-8);
+  EXPECT_TRUE(Quadric({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1).bounds().empty());  // x² + y² + z² + 1 ≤ 0: nothing
+}
 
 }  // namespace
 }  // namespace solidray

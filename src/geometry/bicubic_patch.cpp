@@ -158,17 +158,52 @@ bool BicubicPatch::newton(const RayPlanes& planes, double& u, double& v) const {
 
 void BicubicPatch::solve_piece(const Control& c, double u0, double v0, double size, int refine, const Ray& r,
                                const RayPlanes& planes, Best& best) const {
-  double u = u0 + 0.5 * size, v = v0 + 0.5 * size;
   constexpr double eps = 1e-9;
-  if (newton(planes, u, v) && u >= u0 - eps && u <= u0 + size + eps && v >= v0 - eps && v <= v0 + size + eps &&
-      u >= -eps && u <= 1 + eps && v >= -eps && v <= 1 + eps) {
+  // Newton from (u, v); a root inside this piece (and the patch) is returned in (u, v).
+  auto root_from = [&](double& u, double& v) {
+    return newton(planes, u, v) && u >= u0 - eps && u <= u0 + size + eps && v >= v0 - eps && v <= v0 + size + eps &&
+           u >= -eps && u <= 1 + eps && v >= -eps && v <= 1 + eps;
+  };
+  auto keep_root = [&](double u, double v) {
     u = std::clamp(u, 0.0, 1.0);
     v = std::clamp(v, 0.0, 1.0);
     const double t = dot(point(u, v) - r.origin, r.direction) / dot(r.direction, r.direction);
     if (t > planes.t_min && t < best.t) best = {t, u, v, true};
+  };
+  double u = u0 + 0.5 * size, v = v0 + 0.5 * size;
+  if (root_from(u, v)) {
+    Vec3 p, pu, pv;
+    evaluate(std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0), p, pu, pv);
+    // Newton's Jacobian determinant is d·(P_u × P_v) (d = n1 × n2, along the ray). If its sign
+    // at a corner of the piece differs from the root's, the piece holds a silhouette and may
+    // hold a second, nearer root (a grazing ray enters and leaves in it): split it while levels
+    // are left, and at the last level also start Newton from the piece's corners and keep the
+    // nearest root. At a Bézier net's corner the tangents run along the net's corner edges.
+    const Vec3 d = cross(planes.n1, planes.n2);
+    const bool front = dot(d, cross(pu, pv)) > 0;
+    bool silhouette = false;
+    const int corners[4][4] = {{0, 0, 1, 1}, {3, 0, -1, 1}, {0, 3, 1, -1}, {3, 3, -1, -1}};  // column, row, steps
+    for (const auto& k : corners) {
+      const Vec3 corner = c[static_cast<std::size_t>(4 * k[1] + k[0])];
+      const Vec3 along_u = (c[static_cast<std::size_t>(4 * k[1] + k[0] + k[2])] - corner) * k[2];
+      const Vec3 along_v = (c[static_cast<std::size_t>(4 * (k[1] + k[3]) + k[0])] - corner) * k[3];
+      const double side = dot(d, cross(along_u, along_v));
+      if (side != 0 && (side > 0) != front) silhouette = true;
+    }
+    if (!silhouette || refine == 0) {
+      keep_root(u, v);
+      if (!silhouette) return;
+    }
+  }
+  if (refine == 0) {
+    // The last level, and Newton from the centre found no root here or one beside a
+    // silhouette (it may have gone to the other of two close roots): start from the corners too.
+    for (int k = 0; k < 4; ++k) {
+      double cu = u0 + (k / 2) * size, cv = v0 + (k % 2) * size;
+      if (root_from(cu, cv)) keep_root(cu, cv);
+    }
     return;
   }
-  if (refine == 0) return;
   Control quarters[4];
   split_patch(c, quarters);
   const double half = 0.5 * size;

@@ -140,5 +140,51 @@ TEST(BicubicPatch, MatchesADenseTessellation) {
   EXPECT_LT(disagreements, rays / 200) << "hits: " << hits;
 }
 
+
+// The parabolic arch y = 1 − x², −1 ≤ x ≤ 1, 0 ≤ z ≤ 2, exactly (the parabola's quadratic
+// Bézier net elevated to a cubic one), hit by rays that graze its crest: each enters and leaves
+// within a short stretch, often inside one leaf, where Newton may converge to either root. The
+// hit must be the nearer root (a leaf with a silhouette is split until it is unambiguous).
+TEST(BicubicPatch, GrazingRayFindsTheNearerRoot) {
+  std::array<Vec3, 16> c;
+  const double xs[4] = {-1, -1.0 / 3, 1.0 / 3, 1}, ys[4] = {0, 4.0 / 3, 4.0 / 3, 0};
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) c[static_cast<std::size_t>(4 * row + col)] = Vec3(xs[col], ys[col], 2.0 * row / 3);
+  const BicubicPatch arch(c);
+  EXPECT_NEAR(arch.point(0.3, 0.5).y, 1 - std::pow(2 * 0.3 - 1, 2), 1e-15);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int checked = 0;
+  for (int k = 0; k < 4000; ++k) {
+    // Through a point just below the crest near x0, along the tangent there tilted a little.
+    const double x0 = 1.6 * u(rng) - 0.8, z0 = 0.2 + 1.6 * u(rng);
+    const Vec3 target(x0, 1 - x0 * x0 - 0.002 * u(rng), z0);
+    const Vec3 tangent = normalize(Vec3(1, -2 * x0, 0.3 * (u(rng) - 0.5)));
+    const Vec3 origin = target - 3 * tangent;
+    const Ray ray{origin, tangent};
+    // y = 1 − x² along the ray: a t² + b t + c = 0.
+    const double a = tangent.x * tangent.x, b = 2 * origin.x * tangent.x + tangent.y,
+                 cc = origin.x * origin.x + origin.y - 1;
+    const double disc = b * b - 4 * a * cc;
+    if (!(disc > 0)) continue;
+    double expected = inf;
+    bool near_edge = false;
+    for (double t : {(-b - std::sqrt(disc)) / (2 * a), (-b + std::sqrt(disc)) / (2 * a)}) {
+      const Vec3 p = ray.at(t);
+      if (std::abs(std::abs(p.x) - 1) < 1e-6 || std::abs(p.z) < 1e-6 || std::abs(p.z - 2) < 1e-6) near_edge = true;
+      if (t > 0 && std::abs(p.x) <= 1 && p.z >= 0 && p.z <= 2 && t < expected) expected = t;
+    }
+    if (near_edge || disc < 1e-14) continue;
+    ++checked;
+    const auto hit = arch.intersect(ray, 0, inf);
+    ASSERT_EQ(bool(hit), std::isfinite(expected)) << "ray " << k;
+    if (hit) {
+      // Newton stops 1e-11 from the ray's planes; along a grazing ray that is a larger error in t.
+      EXPECT_NEAR(hit->t, expected, 1e-7) << "ray " << k << ", chord " << std::sqrt(disc) / a;
+    }
+  }
+  EXPECT_GT(checked, 3000);
+}
+
 }  // namespace
 }  // namespace solidray

@@ -393,44 +393,60 @@ bool NurbsPatch::newton(const Homogeneous* c, const RayPlanes& planes, double& s
 void NurbsPatch::solve_piece(int piece, const Homogeneous* c, double s0, double t0, double size, int refine,
                              const RayPlanes& planes, Best& best) const {
   const Homogeneous* net = &control_[pieces_[static_cast<std::size_t>(piece)].first_control];
-  double s = s0 + 0.5 * size, t = t0 + 0.5 * size;
   constexpr double eps = 1e-9;
-  if (newton(net, planes, s, t) && s >= s0 - eps && s <= s0 + size + eps && t >= t0 - eps && t <= t0 + size + eps &&
-      s >= -eps && s <= 1 + eps && t >= -eps && t <= 1 + eps) {
+  // Newton from (s, t); a root inside this leaf (and the piece) is returned in (s, t).
+  auto root_from = [&](double& s, double& t) {
+    return newton(net, planes, s, t) && s >= s0 - eps && s <= s0 + size + eps && t >= t0 - eps &&
+           t <= t0 + size + eps && s >= -eps && s <= 1 + eps && t >= -eps && t <= 1 + eps;
+  };
+  auto keep_root = [&](double s, double t) {
     s = std::clamp(s, 0.0, 1.0);
     t = std::clamp(t, 0.0, 1.0);
     Vec3 p, ps, pt;
     evaluate_piece(net, s, t, p, ps, pt);
-    bool keep = true;
+    const Ray& r = planes.ray;
+    const double ray_t = dot(p - r.origin, r.direction) / dot(r.direction, r.direction);
+    if (ray_t > planes.t_min && ray_t < best.t) best = {ray_t, piece, s, t, true};
+  };
+  double s = s0 + 0.5 * size, t = t0 + 0.5 * size;
+  if (root_from(s, t)) {
+    Vec3 p, ps, pt;
+    evaluate_piece(net, std::clamp(s, 0.0, 1.0), std::clamp(t, 0.0, 1.0), p, ps, pt);
     // The Newton system's Jacobian determinant is d·(S_s × S_t) (d = n1 × n2, the ray's
     // direction). Where it changes sign across the leaf, the leaf holds a silhouette and may
     // hold two roots (a grazing ray enters and leaves in it), and Newton may have found the far
-    // one: split instead, while there are levels left. The leaf's corners and the root stand in
-    // for the whole leaf; at a corner of a rational Bézier net the tangents point along the
+    // one: split instead while there are levels left, and at the last level also start Newton
+    // from the leaf's corners and keep the nearest root. The leaf's corners and the root stand
+    // in for the whole leaf; at a corner of a rational Bézier net the tangents point along the
     // edges of the net's corner (by positive factors), so no evaluation is needed there.
-    if (refine > 0) {
-      const Vec3 d = cross(planes.n1, planes.n2);
-      const bool front = dot(d, cross(ps, pt)) > 0;
-      const int row = p_ + 1;
-      auto at = [&](int i, int j) { return c[j * row + i].wp / c[j * row + i].w; };
-      // Corner (i, j) with its neighbours along s and t (di, dj: +1 or −1 into the net).
-      const int corners[4][4] = {{0, 0, 1, 1}, {p_, 0, -1, 1}, {0, q_, 1, -1}, {p_, q_, -1, -1}};
-      for (const auto& k : corners) {
-        const Vec3 corner = at(k[0], k[1]);
-        const Vec3 along_s = (at(k[0] + k[2], k[1]) - corner) * k[2];
-        const Vec3 along_t = (at(k[0], k[1] + k[3]) - corner) * k[3];
-        const double side = dot(d, cross(along_s, along_t));
-        if (side != 0 && (side > 0) != front) keep = false;
-      }
+    const Vec3 d = cross(planes.n1, planes.n2);
+    const bool front = dot(d, cross(ps, pt)) > 0;
+    const int row = p_ + 1;
+    auto at = [&](int i, int j) { return c[j * row + i].wp / c[j * row + i].w; };
+    // Corner (i, j) with its neighbours along s and t (di, dj: +1 or −1 into the net).
+    const int corners[4][4] = {{0, 0, 1, 1}, {p_, 0, -1, 1}, {0, q_, 1, -1}, {p_, q_, -1, -1}};
+    bool silhouette = false;
+    for (const auto& k : corners) {
+      const Vec3 corner = at(k[0], k[1]);
+      const Vec3 along_s = (at(k[0] + k[2], k[1]) - corner) * k[2];
+      const Vec3 along_t = (at(k[0], k[1] + k[3]) - corner) * k[3];
+      const double side = dot(d, cross(along_s, along_t));
+      if (side != 0 && (side > 0) != front) silhouette = true;
     }
-    if (keep) {
-      const Ray& r = planes.ray;
-      const double ray_t = dot(p - r.origin, r.direction) / dot(r.direction, r.direction);
-      if (ray_t > planes.t_min && ray_t < best.t) best = {ray_t, piece, s, t, true};
-      return;
+    if (!silhouette || refine == 0) {
+      keep_root(s, t);
+      if (!silhouette) return;
     }
   }
-  if (refine == 0) return;
+  if (refine == 0) {
+    // The last level, and Newton from the centre found no root here or one beside a
+    // silhouette (it may have gone to the other of two close roots): start from the corners too.
+    for (int k = 0; k < 4; ++k) {
+      double cs = s0 + (k / 2) * size, ct = t0 + (k % 2) * size;
+      if (root_from(cs, ct)) keep_root(cs, ct);
+    }
+    return;
+  }
   Homogeneous quarters[4 * kMaxOrder * kMaxOrder];
   split(c, quarters);
   const double half = 0.5 * size;

@@ -127,7 +127,7 @@ TEST(NurbsPatch, BezierKnotsGiveTheBicubicPatch) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
   const Bounds3 box = bicubic.bounds();
-  int hits = 0, nearer = 0;
+  int hits = 0;
   for (int k = 0; k < 3000; ++k) {
     const Vec3 target(box.lo.x + u(rng) * (box.hi.x - box.lo.x), box.lo.y + u(rng) * (box.hi.y - box.lo.y),
                       box.lo.z + u(rng) * (box.hi.z - box.lo.z));
@@ -138,18 +138,10 @@ TEST(NurbsPatch, BezierKnotsGiveTheBicubicPatch) {
     ASSERT_EQ(bool(a), bool(b)) << "ray " << k;
     if (!a) continue;
     ++hits;
-    // BicubicPatch keeps the root Newton finds first in a leaf; NurbsPatch splits leaves that
-    // hold a silhouette, so on a grazing ray with two roots in one leaf it finds the nearer
-    // one where BicubicPatch may report the farther. Otherwise the two agree.
-    if (std::abs(a->t - b->t) > 1e-9) {
-      EXPECT_LT(a->t, b->t) << "ray " << k;
-      ++nearer;
-      continue;
-    }
+    EXPECT_NEAR(a->t, b->t, 1e-9) << "ray " << k;
     EXPECT_GT(dot(nurbs.normal(ray, *a), bicubic.normal(ray, *b)), 1 - 1e-9) << "ray " << k;
   }
   EXPECT_GT(hits, 500);
-  EXPECT_LT(nearer, hits / 100);
   for (int i = 0; i <= 16; ++i)
     for (int j = 0; j <= 16; ++j) {
       const Vec3 a = NurbsPatch(s).point(i / 16.0, j / 16.0), b = BicubicPatch(wavy_bicubic()).point(i / 16.0, j / 16.0);

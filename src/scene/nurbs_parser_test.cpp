@@ -111,6 +111,9 @@ TEST(ParserNurbs, BadInputIsAnErrorAtItsPlace) {
       {"nurbs_patch {\n  size <2, 2>\n" + points, "needs its degree", 4, 1},
       {"nurbs_patch {\n  degree 1\n" + points, "size <u, v> must come before its points", 3, 10},
       {head + "}", "needs its control points", 3, 1},
+      {"nurbs_patch {\n  degree 1 size 2 degree 2\n" + points, "the nurbs_patch degree is given twice", 2, 19},
+      {head + "  points { <0, 0, 0>, <1, 0, 0>, <0, 0, 1>, <1e300, 0, 1, 1e300> }\n}", "control point 4 times its weight",
+       3, 45},
   };
   for (const Case& c : cases) {
     const InputError e = parse_error(c.text);

@@ -36,8 +36,8 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
   std::optional<Where> degree_at, size_at, u_knots_at, v_knots_at;
   // `degree <p, q>` or `degree p`: whole numbers.
   auto pair_of = [&](const char* what, int low, int high, std::optional<Where>& at, int& a, int& b) {
-    next();
-    if (at) error(peek().where(), fmt::format("the nurbs_patch {} is given twice", what));
+    const Where item_at = next().where();
+    if (at) error(item_at, fmt::format("the nurbs_patch {} is given twice", what));
     at = peek().where();
     const Numeric n = parse_numeric("the nurbs_patch {} (<u, v> or one number)", what);
     if (!n.is_scalar() && n.size != 2)
@@ -50,8 +50,8 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
     }
   };
   auto knot_list = [&](const char* name, std::optional<Where>& at, std::vector<double>& knots) {
-    next();
-    if (at) error(peek().where(), fmt::format("the nurbs_patch {} are given twice", name));
+    const Where item_at = next().where();
+    if (at) error(item_at, fmt::format("the nurbs_patch {} are given twice", name));
     at = peek().where();
     expect("{", name);
     while (!peek()->is_symbol("}")) {
@@ -79,8 +79,8 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
     } else if (item == "v_knots") {
       knot_list("v_knots", v_knots_at, s.v_knots);
     } else if (item == "points") {
-      next();
-      if (points_end) error(peek().where(), "the nurbs_patch points are given twice");
+      const Where item_at = next().where();
+      if (points_end) error(item_at, "the nurbs_patch points are given twice");
       if (!size_at) error(peek().where(), "the nurbs_patch size <u, v> must come before its points");
       expect("{", "points");
       while (!peek()->is_symbol("}")) {
@@ -94,6 +94,8 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
           error(loc, fmt::format("control point {} is not finite", index));
         if (!(p.w > 0) || !std::isfinite(p.w))
           error(loc, fmt::format("the weight of control point {} must be positive, not {}", index, p.w));
+        if (!std::isfinite(p.w * p.p.x) || !std::isfinite(p.w * p.p.y) || !std::isfinite(p.w * p.p.z))
+          error(loc, fmt::format("control point {} times its weight is too large", index));
         s.points.push_back(p);
         if (!accept(",")) break;
       }

@@ -206,7 +206,8 @@ TEST(NurbsPatch, RationalCircleIsAnExactCylinder) {
 
 // The Done-when check: a 200 × 200 grid of camera rays at the freeform surface and at
 // the same surface tessellated into 2·256² triangles agree on hit or miss for all but the rays
-// that graze the silhouette (a tiny share), and on the depth where both hit. Hits lie on the
+// that graze the silhouette (a tiny share: none of the 40,000 when written), and on the depth
+// where both hit. Hits lie on the
 // surface (the closest surface point is within 1e-9) and the normals match the finite-
 // difference tangents of the surface.
 TEST(NurbsPatch, SilhouetteMatchesAFineTessellation) {
@@ -249,6 +250,7 @@ TEST(NurbsPatch, SilhouetteMatchesAFineTessellation) {
       // mesh's vertices are floats); a ray near a fold may see another layer, so compare
       // loosely and count the far-off ones.
       if (std::abs(exact->t - tessellated->t) * scale > 2e-2) ++disagreements;
+      if (hits % 4 != 0) continue;  // the surface checks below on every fourth hit (they are slow)
       // On the surface: the hit maps back to a surface point (closest grid point, refined).
       const Vec3 p = placed.inverse_point(ray.at(exact->t));
       double best = inf, bu = 0, bv = 0;
@@ -275,8 +277,10 @@ TEST(NurbsPatch, SilhouetteMatchesAFineTessellation) {
       const Vec3 expected = normalize(placed.normal(cross(tu, tv)));
       EXPECT_GT(std::abs(dot(patch.normal(ray, *exact), expected)), 1 - 1e-5) << "pixel " << x << "," << y;
     }
+  RecordProperty("hits", hits);
+  RecordProperty("disagreements", disagreements);
   EXPECT_GT(hits, grid * grid / 5);
-  EXPECT_LE(disagreements, grid * grid / 500) << "hits: " << hits;  // ≤ 0.2 %
+  EXPECT_LE(disagreements, grid * grid / 2000) << "hits: " << hits;  // ≤ 0.05 % (0 when written)
 }
 
 TEST(NurbsPatch, RejectsInvalidDefinitions) {

@@ -51,8 +51,8 @@ std::string nurbs_problem(const NurbsSurface& s) {
     if (degree < 1 || degree > NurbsPatch::kMaxDegree)
       return fmt::format("the {} degree must be 1 to {}, not {}", name, NurbsPatch::kMaxDegree, degree);
     if (count < degree + 1)
-      return fmt::format("a degree {} surface needs at least {} control points in {}, not {}", degree, degree + 1,
-                         name, count);
+      return fmt::format("a degree {} surface needs at least {} control points in {}, not {}", degree, degree + 1, name,
+                         count);
     const std::size_t want = static_cast<std::size_t>(count + degree + 1);
     if (knots->size() != want)
       return fmt::format("the {} knot vector needs {} knots ({} points + degree {} + 1), not {}", name, want, count,
@@ -66,8 +66,8 @@ std::string nurbs_problem(const NurbsSurface& s) {
       return fmt::format("the {} parameter range [knot {}, knot {}] is empty", name, degree + 1, count + 1);
   }
   if (s.points.size() != static_cast<std::size_t>(s.u_count) * static_cast<std::size_t>(s.v_count))
-    return fmt::format("a {} × {} surface needs {} control points, not {}", s.u_count, s.v_count,
-                       s.u_count * s.v_count, s.points.size());
+    return fmt::format("a {} × {} surface needs {} control points, not {}", s.u_count, s.v_count, s.u_count * s.v_count,
+                       s.points.size());
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     if (!finite(s.points[i].p)) return fmt::format("control point {} is not finite", i + 1);
     if (!(s.points[i].w > 0) || !std::isfinite(s.points[i].w))
@@ -191,7 +191,8 @@ NurbsPatch::NurbsPatch(const NurbsSurface& surface, const Transform& world_from_
   Curves<H4> columns{surface.v_knots, {}};
   for (int i = 0; i < nu2; ++i) {
     std::vector<H4> column;
-    for (int j = 0; j < nv; ++j) column.push_back(rows.points[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
+    for (int j = 0; j < nv; ++j)
+      column.push_back(rows.points[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
     columns.points.push_back(std::move(column));
   }
   insert_to_bezier(columns, q_);
@@ -245,16 +246,18 @@ NurbsPatch::NurbsPatch(const NurbsSurface& surface, const Transform& world_from_
         boxes_[piece.first_box + node_offset(item.level) + static_cast<std::size_t>(item.ca * side + item.cb)] =
             hull_box(item.c.data());
         if (item.level == levels_) {
-          std::copy(item.c.begin(), item.c.end(),
-                    leaves_.begin() + static_cast<std::ptrdiff_t>(
-                                          piece.first_leaf + static_cast<std::size_t>((item.ca * side + item.cb) * stride_)));
+          std::copy(
+              item.c.begin(), item.c.end(),
+              leaves_.begin() + static_cast<std::ptrdiff_t>(
+                                    piece.first_leaf + static_cast<std::size_t>((item.ca * side + item.cb) * stride_)));
           continue;
         }
         std::vector<Homogeneous> quarters(4 * static_cast<std::size_t>(stride_));
         split(item.c.data(), quarters.data());
         for (int k = 0; k < 4; ++k)
-          stack.push_back({std::vector<Homogeneous>(quarters.begin() + k * stride_, quarters.begin() + (k + 1) * stride_),
-                           item.level + 1, 2 * item.ca + k / 2, 2 * item.cb + k % 2});
+          stack.push_back(
+              {std::vector<Homogeneous>(quarters.begin() + k * stride_, quarters.begin() + (k + 1) * stride_),
+               item.level + 1, 2 * item.ca + k / 2, 2 * item.cb + k % 2});
       }
       pieces_.push_back(piece);
     }
@@ -353,10 +356,12 @@ void NurbsPatch::evaluate_piece(const Homogeneous* c, double s, double t, Vec3& 
 void NurbsPatch::evaluate(double u, double v, Vec3& p, Vec3& dp_du, Vec3& dp_dv) const {
   u = std::clamp(u, u_min_, u_max_);
   v = std::clamp(v, v_min_, v_max_);
-  const int a = std::clamp(static_cast<int>(std::upper_bound(u_breaks_.begin(), u_breaks_.end(), u) - u_breaks_.begin()) - 1,
-                           0, pieces_u_ - 1);
-  const int b = std::clamp(static_cast<int>(std::upper_bound(v_breaks_.begin(), v_breaks_.end(), v) - v_breaks_.begin()) - 1,
-                           0, pieces_v_ - 1);
+  const int a =
+      std::clamp(static_cast<int>(std::upper_bound(u_breaks_.begin(), u_breaks_.end(), u) - u_breaks_.begin()) - 1, 0,
+                 pieces_u_ - 1);
+  const int b =
+      std::clamp(static_cast<int>(std::upper_bound(v_breaks_.begin(), v_breaks_.end(), v) - v_breaks_.begin()) - 1, 0,
+                 pieces_v_ - 1);
   const Piece& piece = pieces_[static_cast<std::size_t>(a * pieces_v_ + b)];
   const double su = piece.u1 - piece.u0, sv = piece.v1 - piece.v0;
   evaluate_piece(&control_[piece.first_control], (u - piece.u0) / su, (v - piece.v0) / sv, p, dp_du, dp_dv);

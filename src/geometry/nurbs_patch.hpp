@@ -111,15 +111,15 @@ class NurbsPatch final : public TransformedShape {
   Bounds3 hull_box(const Homogeneous* c) const;
   void split(const Homogeneous* c, Homogeneous* quarters) const;
 
-  int p_ = 3, q_ = 3;            // degrees in u and v
-  int stride_ = 16;              // (p+1)·(q+1): the size of one control net
-  int levels_ = 3;               // quadtree depth per piece (fewer when there are many pieces)
+  int p_ = 3, q_ = 3;  // degrees in u and v
+  int stride_ = 16;    // (p+1)·(q+1): the size of one control net
+  int levels_ = 3;     // quadtree depth per piece (fewer when there are many pieces)
   int pieces_u_ = 0, pieces_v_ = 0;
   int piece_bits_ = 0, coord_bits_ = 15;  // Hit::part: piece << 2·coord_bits | s << coord_bits | t
   double u_min_ = 0, u_max_ = 1, v_min_ = 0, v_max_ = 1;
   std::vector<double> u_breaks_, v_breaks_;  // the distinct knots of the range: piece edges
-  std::vector<Homogeneous> control_;          // every piece's Bézier net
-  std::vector<Homogeneous> leaves_;           // every piece's leaf nets
+  std::vector<Homogeneous> control_;         // every piece's Bézier net
+  std::vector<Homogeneous> leaves_;          // every piece's leaf nets
   std::vector<Bounds3> boxes_;
   std::vector<Piece> pieces_;  // a·pieces_v_ + b for the a-th span in u and the b-th in v
   std::vector<TreeNode> tree_;

@@ -57,8 +57,8 @@ NurbsSurface freeform() {
   s.v_count = 4;
   s.u_knots = {-1, -0.5, 0, 0.5, 1.2, 1.2, 2, 2.5, 3, 3.6, 4};  // range [0.5, 2.5]
   s.v_knots = {0, 0, 0, 0.4, 1, 1, 1};                          // range [0, 1]
-  const double h[28] = {0,   1,  -1, 0.5, 1,   -0.5, 0.2, 1, -2,  2.5, 0,  -1, 0.5, -0.3, -0.5, 2,
-                        -1.5, 1, 0.4, 0,   0.6, 0.3, -1, 1,   0, 1.5, -1, 0.2};
+  const double h[28] = {0,    1, -1,   0.5, 1,   -0.5, 0.2, 1,   -2, 2.5, 0, -1,  0.5, -0.3,
+                        -0.5, 2, -1.5, 1,   0.4, 0,    0.6, 0.3, -1, 1,   0, 1.5, -1,  0.2};
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 7; ++i)
       s.points.push_back({Vec3(i - 3, h[7 * j + i], 1.5 * j - 2.2), 0.5 + 0.3 * ((i * 7 + j * 3) % 5)});
@@ -78,7 +78,7 @@ NurbsSurface cylinder() {
   s.u_knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
   s.v_knots = {0, 0, 1, 1};
   const double r = std::sqrt(0.5);
-  const double xy[9][3] = {{1, 0, 1}, {1, 1, r}, {0, 1, 1}, {-1, 1, r}, {-1, 0, 1},
+  const double xy[9][3] = {{1, 0, 1},   {1, 1, r},  {0, 1, 1},  {-1, 1, r}, {-1, 0, 1},
                            {-1, -1, r}, {0, -1, 1}, {1, -1, r}, {1, 0, 1}};
   for (double z : {0.0, 2.0})
     for (const auto& c : xy) s.points.push_back({Vec3(c[0], c[1], z), c[2]});
@@ -144,7 +144,8 @@ TEST(NurbsPatch, BezierKnotsGiveTheBicubicPatch) {
   EXPECT_GT(hits, 500);
   for (int i = 0; i <= 16; ++i)
     for (int j = 0; j <= 16; ++j) {
-      const Vec3 a = NurbsPatch(s).point(i / 16.0, j / 16.0), b = BicubicPatch(wavy_bicubic()).point(i / 16.0, j / 16.0);
+      const Vec3 a = NurbsPatch(s).point(i / 16.0, j / 16.0),
+                 b = BicubicPatch(wavy_bicubic()).point(i / 16.0, j / 16.0);
       EXPECT_LT(length(a - b), 1e-12);
     }
   EXPECT_NEAR(length(nurbs.bounds().lo - box.lo), 0, 1e-6);
@@ -298,7 +299,9 @@ TEST(NurbsPatch, RejectsInvalidDefinitions) {
   EXPECT_NE(problem([](NurbsSurface& s) { s.points[3].p.y = std::nan(""); }).find("not finite"), std::string::npos);
   EXPECT_NE(problem([](NurbsSurface& s) { s.u_degree = 0; }).find("degree must be 1"), std::string::npos);
   EXPECT_NE(problem([](NurbsSurface& s) { s.v_degree = 5; }).find("at least 6 control points"), std::string::npos);
-  EXPECT_NE(problem([](NurbsSurface& s) { s.points[2] = {Vec3(1e300, 0, 0), 1e10}; }).find("too large"),
+  EXPECT_NE(problem([](NurbsSurface& s) {
+              s.points[2] = {Vec3(1e300, 0, 0), 1e10};
+            }).find("too large"),
             std::string::npos);
   NurbsSurface bad = freeform();
   bad.points[0].w = -1;

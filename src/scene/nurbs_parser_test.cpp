@@ -95,9 +95,10 @@ TEST(ParserNurbs, BadInputIsAnErrorAtItsPlace) {
     unsigned line, column;
   };
   const Case cases[] = {
-      {head + "  u_knots { 0, 0, 1 }\n" + points, "the u_knots need 4 knots (2 points + degree 1 + 1), but 3 were given",
-       3, 21},
-      {head + "  u_knots { 0, 0.5, 0.2, 1 }\n" + points, "must not decrease, but knot 3 (0.2) is less than knot 2", 3, 21},
+      {head + "  u_knots { 0, 0, 1 }\n" + points,
+       "the u_knots need 4 knots (2 points + degree 1 + 1), but 3 were given", 3, 21},
+      {head + "  u_knots { 0, 0.5, 0.2, 1 }\n" + points, "must not decrease, but knot 3 (0.2) is less than knot 2", 3,
+       21},
       {head + "  v_knots { 0, 1, 1, 2 }\n" + points, "leave an empty parameter range", 3, 24},
       {head + "  points { <0, 0, 0>, <1, 0, 0>, <0, 0, 1> }\n}", "needs 4 control points, but has 3", 3, 44},
       {head + "  points { <0, 0, 0>, <1, 0, 0, 0>, <0, 0, 1>, <1, 0, 1> }\n}",
@@ -112,8 +113,8 @@ TEST(ParserNurbs, BadInputIsAnErrorAtItsPlace) {
       {"nurbs_patch {\n  degree 1\n" + points, "size <u, v> must come before its points", 3, 10},
       {head + "}", "needs its control points", 3, 1},
       {"nurbs_patch {\n  degree 1 size 2 degree 2\n" + points, "the nurbs_patch degree is given twice", 2, 19},
-      {head + "  points { <0, 0, 0>, <1, 0, 0>, <0, 0, 1>, <1e300, 0, 1, 1e300> }\n}", "control point 4 times its weight",
-       3, 45},
+      {head + "  points { <0, 0, 0>, <1, 0, 0>, <0, 0, 1>, <1e300, 0, 1, 1e300> }\n}",
+       "control point 4 times its weight", 3, 45},
   };
   for (const Case& c : cases) {
     const InputError e = parse_error(c.text);

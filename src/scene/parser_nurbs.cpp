@@ -107,7 +107,8 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
   }
   if (!degree_at) error(peek().where(), "a nurbs_patch needs its degree <u, v> (expected 'degree')");
   if (!points_end) error(peek().where(), "a nurbs_patch needs its control points (expected 'points { … }')");
-  for (const auto& [degree, count, name] : {std::tuple{s.u_degree, s.u_count, "u"}, std::tuple{s.v_degree, s.v_count, "v"}})
+  for (const auto& [degree, count, name] :
+       {std::tuple{s.u_degree, s.u_count, "u"}, std::tuple{s.v_degree, s.v_count, "v"}})
     if (count < degree + 1)
       error(*size_at, fmt::format("a degree {} nurbs_patch needs at least {} control points in {}, not {}", degree,
                                   degree + 1, name, count));

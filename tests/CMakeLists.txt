@@ -3,12 +3,17 @@ set(SOLIDRAY_BIN $<TARGET_FILE:solidray>)
 set(IMGDIFF_BIN $<TARGET_FILE:solidray-imgdiff>)
 set(TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 
-# image_test(NAME WIDTH HEIGHT MIN_PSNR MAX_VISIBLE_SHARE): renders tests/scenes/NAME.pov and
-# compares it with tests/reference/NAME.png (rendered by POV-Ray 3.7, see tools/bless-references).
+# image_test(NAME WIDTH HEIGHT MIN_PSNR MAX_VISIBLE_SHARE [REFERENCE]): renders tests/scenes/NAME.pov and
+# compares it with tests/reference/NAME.png (rendered by POV-Ray 3.7, see tools/bless-references),
+# or with tests/reference/REFERENCE.png: POV-Ray's render of another scene that draws the same.
 function(image_test name width height min_psnr max_visible_share)
+  set(reference ${name})
+  if(ARGC GREATER 5)
+    set(reference ${ARGV5})
+  endif()
   add_test(NAME image.${name}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/image_test.sh ${SOLIDRAY_BIN} ${IMGDIFF_BIN}
-            ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${name}.pov ${CMAKE_CURRENT_SOURCE_DIR}/reference/${name}.png
+            ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${name}.pov ${CMAKE_CURRENT_SOURCE_DIR}/reference/${reference}.png
             ${TEST_OUT} ${width} ${height} ${min_psnr} ${max_visible_share})
 endfunction()
 
@@ -42,6 +47,10 @@ image_test(triangles 320 240 40 0.005)
 image_test(meshes 320 240 40 0.005)
 # bicubic_patch intersected exactly against POV-Ray's 32×32 tessellation (51 dB when added).
 image_test(bicubic_patches 320 240 35 0.01)
+# nurbs_patch (a solidray extension): a rational NURBS sphere, open cylinder and torus against
+# POV-Ray's own sphere, cylinder and torus (tests/scenes/nurbs_quadrics_povray.pov; 53.5 dB
+# when added).
+image_test(nurbs_quadrics 240 180 40 0.005 nurbs_quadrics_povray)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

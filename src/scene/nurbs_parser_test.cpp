@@ -112,6 +112,8 @@ TEST(ParserNurbs, BadInputIsAnErrorAtItsPlace) {
       {"nurbs_patch {\n  size <2, 2>\n" + points, "needs its degree", 4, 1},
       {"nurbs_patch {\n  degree 1\n" + points, "size <u, v> must come before its points", 3, 10},
       {head + "}", "needs its control points", 3, 1},
+      {head + "  points { <0, 0, 0>, <1, 0, 0>, <0, 0, 1>, <1, 0, 1>, <1, 1, 1> }\n}", "this is one more", 3, 56},
+      {"nurbs_patch {\n  degree 1 size <1000, 1001>\n" + points, "at most 1000000 control points", 2, 17},
       {"nurbs_patch {\n  degree 1 size 2 degree 2\n" + points, "the nurbs_patch degree is given twice", 2, 19},
       {head + "  points { <0, 0, 0>, <1, 0, 0>, <0, 0, 1>, <1e300, 0, 1, 1e300> }\n}",
        "control point 4 times its weight", 3, 45},

@@ -14,6 +14,8 @@ namespace solidray {
 
 namespace {
 
+constexpr long long kMaxPoints = 1'000'000;  // far beyond any hand-made net; keeps a runaway loop small
+
 // Clamped uniform knots on [0, 1]: degree + 1 zeros, evenly spaced interior knots, degree + 1
 // ones, so that the surface passes through its corner control points.
 std::vector<double> clamped_uniform_knots(int degree, int count) {
@@ -74,6 +76,9 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
       pair_of("degree", 1, NurbsPatch::kMaxDegree, degree_at, s.u_degree, s.v_degree);
     } else if (item == "size") {
       pair_of("size", 2, 100000, size_at, s.u_count, s.v_count);
+      if (static_cast<long long>(s.u_count) * s.v_count > kMaxPoints)
+        error(*size_at, fmt::format("a nurbs_patch has at most {} control points, not {} × {}", kMaxPoints, s.u_count,
+                                    s.v_count));
     } else if (item == "u_knots") {
       knot_list("u_knots", u_knots_at, s.u_knots);
     } else if (item == "v_knots") {
@@ -86,6 +91,9 @@ NurbsPatchDesc Parser::parse_nurbs_patch_body(TokenRef keyword) {
       while (!peek()->is_symbol("}")) {
         const Where loc = peek().where();
         const std::size_t index = s.points.size() + 1;
+        if (index > static_cast<std::size_t>(s.u_count) * static_cast<std::size_t>(s.v_count))
+          error(loc, fmt::format("a nurbs_patch of size <{}, {}> has {} control points, and this is one more",
+                                 s.u_count, s.v_count, index - 1));
         const Numeric n = parse_numeric(fmt::format("control point {} of the nurbs_patch", index));
         if (n.kind != Numeric::Kind::vector || (n.size != 3 && n.size != 4))
           error(loc, fmt::format("control point {} must be <x, y, z> or <x, y, z, weight>", index));

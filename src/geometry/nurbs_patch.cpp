@@ -65,8 +65,9 @@ std::string nurbs_problem(const NurbsSurface& s) {
     if (!((*knots)[static_cast<std::size_t>(degree)] < (*knots)[static_cast<std::size_t>(count)]))
       return fmt::format("the {} parameter range [knot {}, knot {}] is empty", name, degree + 1, count + 1);
   }
-  if (s.points.size() != static_cast<std::size_t>(s.u_count) * static_cast<std::size_t>(s.v_count))
-    return fmt::format("a {} × {} surface needs {} control points, not {}", s.u_count, s.v_count, s.u_count * s.v_count,
+  const std::size_t want = static_cast<std::size_t>(s.u_count) * static_cast<std::size_t>(s.v_count);
+  if (s.points.size() != want)
+    return fmt::format("a {} × {} surface needs {} control points, not {}", s.u_count, s.v_count, want,
                        s.points.size());
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     if (!finite(s.points[i].p)) return fmt::format("control point {} is not finite", i + 1);

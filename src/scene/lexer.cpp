@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <cctype>
+#include <algorithm>
 #include <charconv>
+#include <cstring>
+#include <limits>
 #include <string_view>
 
 #include "core/error.hpp"
@@ -23,67 +25,69 @@ std::string describe(const Token& t) {
   }
 }
 
+TokenSource::TokenSource(std::shared_ptr<const SourceFile> file) : file_(std::move(file)), text_(file_->text) {
+  if (text_.size() >= std::numeric_limits<TextPos>::max())
+    throw InputError(SourceLoc{file_, 1, 1}, "the file is too large (4 GiB or more)");
+  // A UTF-8 byte order mark is not part of the scene; columns on line 1 count after it.
+  if (text_.substr(0, 3) == "\xEF\xBB\xBF") begin_ = 3;
+  line_starts_.push_back(begin_);
+  const char* const data = text_.data();
+  const char* const last = data + text_.size();
+  for (const char* p = data; (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(last - p))));)
+    line_starts_.push_back(static_cast<TextPos>(++p - data));
+}
+
+SourceLoc TokenSource::loc(TextPos pos) const {
+  // The last line starting at or before pos.
+  const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), pos);
+  const auto line = static_cast<std::uint32_t>(after - line_starts_.begin());
+  return SourceLoc{file_, line, pos - *(after - 1) + 1};
+}
+
 namespace {
 
-bool is_identifier_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+// Character classes for the C locale, without <cctype>'s locale look-ups.
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_identifier_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool is_identifier_char(char c) { return is_identifier_start(c) || is_digit(c); }
 
+}  // namespace
+
+// Lexes one token from a position. Holds only the position; everything it returns views
+// the TokenSource's text.
 class Lexer {
  public:
-  explicit Lexer(std::shared_ptr<const SourceFile> file) : file_(std::move(file)), text_(file_->text) {}
+  Lexer(const TokenSource& source, TextPos pos) : source_(source), text_(source.text_), pos_(pos) {}
 
-  std::shared_ptr<const TokenizedFile> run() {
-    auto out = std::make_shared<TokenizedFile>();
-    out->file = file_;
-    // A UTF-8 byte order mark is not part of the scene.
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF") {
-      advance(3);
-      column_ = 1;
+  Token run() {
+    skip_space_and_comments();
+    Token t;
+    t.offset = pos_;
+    if (pos_ >= text_.size()) {
+      t.kind = TokenKind::end_of_file;
+      t.offset = t.end = static_cast<TextPos>(text_.size());
+      return t;
     }
-    while (true) {
-      skip_space_and_comments();
-      Token t;
-      t.line = line_;
-      t.column = column_;
-      if (at_end()) {
-        t.kind = TokenKind::end_of_file;
-        out->tokens.push_back(std::move(t));
-        break;
-      }
-      lex_token(t);
-      out->tokens.push_back(std::move(t));
-    }
-    return out;
+    lex_token(t);
+    t.end = pos_;
+    return t;
   }
 
  private:
-  bool at_end() const { return pos_ >= text_.size(); }
   char peek(std::size_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
+  bool at_end() const { return pos_ >= text_.size(); }
 
-  void advance(std::size_t n = 1) {
-    for (std::size_t i = 0; i < n && pos_ < text_.size(); ++i, ++pos_) {
-      if (text_[pos_] == '\n') {
-        ++line_;
-        column_ = 1;
-      } else {
-        ++column_;
-      }
-    }
-  }
-
-  [[noreturn]] void fail(std::uint32_t line, std::uint32_t column, const std::string& message) const {
-    throw InputError(SourceLoc{file_, line, column}, message);
-  }
+  [[noreturn]] void fail(TextPos at, const std::string& message) const { throw InputError(source_.loc(at), message); }
 
   void skip_space_and_comments() {
     while (!at_end()) {
-      const char c = peek();
+      const char c = text_[pos_];
       // 0x1A is the DOS end-of-file mark some old scene files still carry.
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '\x1a') {
-        advance();
+      if (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v' || c == '\x1a') {
+        ++pos_;
       } else if (c == '/' && peek(1) == '/') {
-        while (!at_end() && peek() != '\n') advance();
+        const auto newline = text_.find('\n', pos_);
+        pos_ = newline == std::string_view::npos ? static_cast<TextPos>(text_.size()) : static_cast<TextPos>(newline);
       } else if (c == '/' && peek(1) == '*') {
         skip_block_comment();
       } else {
@@ -94,24 +98,24 @@ class Lexer {
 
   // Block comments nest in POV-Ray: each "/*" needs its own "*/".
   void skip_block_comment() {
-    const std::uint32_t line = line_, column = column_;
+    const TextPos start = pos_;
     int depth = 0;
     do {
-      if (at_end()) fail(line, column, "unterminated comment: '/*' without a matching '*/'");
+      if (at_end()) fail(start, "unterminated comment: '/*' without a matching '*/'");
       if (peek() == '/' && peek(1) == '*') {
         ++depth;
-        advance(2);
+        pos_ += 2;
       } else if (peek() == '*' && peek(1) == '/') {
         --depth;
-        advance(2);
+        pos_ += 2;
       } else {
-        advance();
+        ++pos_;
       }
     } while (depth > 0);
   }
 
   void lex_token(Token& t) {
-    const char c = peek();
+    const char c = text_[pos_];
     if (is_identifier_start(c)) {
       t.kind = TokenKind::identifier;
       t.text = read_word();
@@ -120,9 +124,9 @@ class Lexer {
     } else if (c == '"') {
       lex_string(t);
     } else if (c == '#') {
-      advance();
-      while (peek() == ' ' || peek() == '\t') advance();
-      if (!is_identifier_start(peek())) fail(t.line, t.column, "expected a directive name after '#'");
+      ++pos_;
+      while (peek() == ' ' || peek() == '\t') ++pos_;
+      if (!is_identifier_start(peek())) fail(t.offset, "expected a directive name after '#'");
       t.kind = TokenKind::directive;
       t.text = read_word();
     } else {
@@ -130,122 +134,121 @@ class Lexer {
     }
   }
 
-  std::string read_word() {
-    const std::size_t start = pos_;
-    while (!at_end() && is_identifier_char(peek())) advance();
-    return std::string(text_.substr(start, pos_ - start));
+  std::string_view read_word() {
+    const TextPos start = pos_;
+    while (!at_end() && is_identifier_char(text_[pos_])) ++pos_;
+    return text_.substr(start, pos_ - start);
   }
 
   void lex_number(Token& t) {
-    const std::size_t start = pos_;
-    while (is_digit(peek())) advance();
+    const TextPos start = pos_;
+    while (is_digit(peek())) ++pos_;
     if (peek() == '.') {
-      advance();
-      while (is_digit(peek())) advance();
+      ++pos_;
+      while (is_digit(peek())) ++pos_;
     }
     // An exponent only when digits follow: `2e` is not a number with an exponent.
     if ((peek() == 'e' || peek() == 'E') &&
         (is_digit(peek(1)) || ((peek(1) == '+' || peek(1) == '-') && is_digit(peek(2))))) {
-      advance(2);
-      while (is_digit(peek())) advance();
+      pos_ += 2;
+      while (is_digit(peek())) ++pos_;
     }
     t.kind = TokenKind::number;
-    t.text = std::string(text_.substr(start, pos_ - start));
-    const char* first = t.text.data();
-    const auto result = std::from_chars(first, first + t.text.size(), t.number);
-    if (result.ec != std::errc()) fail(t.line, t.column, fmt::format("invalid number '{}'", t.text));
+    t.text = text_.substr(start, pos_ - start);
+    const auto result = std::from_chars(t.text.data(), t.text.data() + t.text.size(), t.number);
+    if (result.ec != std::errc()) fail(t.offset, fmt::format("invalid number '{}'", t.text));
   }
 
   void lex_string(Token& t) {
-    advance();  // opening quote
+    ++pos_;  // opening quote
     t.kind = TokenKind::string;
+    const TextPos first = pos_;
+    // A string may run over several lines (POV-Ray allows it; shapes3.inc does it), so an
+    // unclosed one is found at the end of the file and reported where it opens.
+    while (!at_end() && text_[pos_] != '"' && text_[pos_] != '\\') ++pos_;
+    if (at_end()) fail(t.offset, "unterminated string: missing closing '\"' before the end of the file");
+    if (text_[pos_] == '"') {  // no escapes: the text is the file's own
+      t.text = text_.substr(first, pos_ - first);
+      ++pos_;
+      return;
+    }
+    // Escapes: decode into the source's store (once per string, however often it is read).
+    auto [slot, fresh] = source_.decoded_strings_.try_emplace(t.offset);
+    std::string decoded(text_.substr(first, pos_ - first));
     while (true) {
-      // A string may run over several lines (POV-Ray allows it; shapes3.inc does it), so an
-      // unclosed one is found at the end of the file and reported where it opens.
-      if (at_end()) fail(t.line, t.column, "unterminated string: missing closing '\"' before the end of the file");
-      const char c = peek();
+      if (at_end()) fail(t.offset, "unterminated string: missing closing '\"' before the end of the file");
+      const char c = text_[pos_];
       if (c == '"') {
-        advance();
-        return;
+        ++pos_;
+        break;
       }
       if (c == '\\') {
-        const char e = peek(1);
-        switch (e) {
-          case 'n':
-            t.text += '\n';
-            break;
-          case 't':
-            t.text += '\t';
-            break;
-          case 'r':
-            t.text += '\r';
-            break;
-          case 'a':
-            t.text += '\a';
-            break;
-          case 'b':
-            t.text += '\b';
-            break;
-          case 'f':
-            t.text += '\f';
-            break;
-          case 'v':
-            t.text += '\v';
-            break;
-          case '\\':
-            t.text += '\\';
-            break;
-          case '"':
-            t.text += '"';
-            break;
-          case '\'':
-            t.text += '\'';
-            break;
-          default:
-            if (e == '\n' || e == '\0') fail(t.line, t.column, "unterminated string: missing closing '\"'");
-            // Unknown escapes (Windows paths such as "C:\scenes") keep their backslash.
-            t.text += '\\';
-            t.text += e;
-            break;
-        }
-        advance(2);
+        decode_escape(t, decoded);
         continue;
       }
-      t.text += c;
-      advance();
+      decoded += c;
+      ++pos_;
     }
+    if (fresh) slot->second = std::move(decoded);
+    t.text = std::string_view(slot->second);
+  }
+
+  void decode_escape(const Token& t, std::string& out) {
+    const char e = peek(1);
+    switch (e) {
+      case 'n': out += '\n'; break;
+      case 't': out += '\t'; break;
+      case 'r': out += '\r'; break;
+      case 'a': out += '\a'; break;
+      case 'b': out += '\b'; break;
+      case 'f': out += '\f'; break;
+      case 'v': out += '\v'; break;
+      case '\\': out += '\\'; break;
+      case '"': out += '"'; break;
+      case '\'': out += '\''; break;
+      default:
+        if (e == '\n' || e == '\0') fail(t.offset, "unterminated string: missing closing '\"'");
+        // Unknown escapes (Windows paths such as "C:\scenes") keep their backslash.
+        out += '\\';
+        out += e;
+        break;
+    }
+    pos_ += 2;
   }
 
   void lex_symbol(Token& t) {
-    const char c = peek();
+    const char c = text_[pos_];
     t.kind = TokenKind::symbol;
     if ((c == '<' || c == '>' || c == '!') && peek(1) == '=') {
-      t.text.assign({c, '='});
-      advance(2);
+      t.text = text_.substr(pos_, 2);
+      pos_ += 2;
       return;
     }
     static constexpr std::string_view singles = "{}<>()[],;:?!=+-*/.&|";
     if (singles.find(c) == std::string_view::npos) {
       const auto byte = static_cast<unsigned char>(c);
-      if (byte < 0x20 || byte >= 0x7f)
-        fail(t.line, t.column, fmt::format("unexpected character (byte 0x{:02x})", byte));
-      fail(t.line, t.column, fmt::format("unexpected character '{}'", c));
+      if (byte < 0x20 || byte >= 0x7f) fail(t.offset, fmt::format("unexpected character (byte 0x{:02x})", byte));
+      fail(t.offset, fmt::format("unexpected character '{}'", c));
     }
-    t.text.assign(1, c);
-    advance();
+    t.text = text_.substr(pos_, 1);
+    ++pos_;
   }
 
-  std::shared_ptr<const SourceFile> file_;
+  const TokenSource& source_;
   std::string_view text_;
-  std::size_t pos_ = 0;
-  std::uint32_t line_ = 1;
-  std::uint32_t column_ = 1;
+  TextPos pos_;
 };
 
-}  // namespace
+Token TokenSource::lex(TextPos pos) const { return Lexer(*this, pos).run(); }
 
-std::shared_ptr<const TokenizedFile> tokenize(std::shared_ptr<const SourceFile> file) {
-  return Lexer(std::move(file)).run();
+std::vector<Token> tokenize(const TokenSource& source) {
+  std::vector<Token> tokens;
+  TextPos pos = source.begin();
+  while (true) {
+    tokens.push_back(source.lex(pos));
+    if (tokens.back().kind == TokenKind::end_of_file) return tokens;
+    pos = tokens.back().end;
+  }
 }
 
 }  // namespace solidray

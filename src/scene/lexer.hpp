@@ -1,14 +1,52 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
 
+#include "core/source_loc.hpp"
 #include "scene/token.hpp"
 
 namespace solidray {
 
-// Splits a whole source file into tokens. Comments (`//` to the end of the line and `/* */`,
-// which nest) and white space are dropped. Throws InputError at the offending position for
-// an unterminated comment or string, a stray character or a '#' without a directive name.
-std::shared_ptr<const TokenizedFile> tokenize(std::shared_ptr<const SourceFile> file);
+// A source file the parser reads tokens from, one at a time and on demand: nothing is lexed
+// ahead, so a file of any size costs its text plus a table of line starts (4 bytes a line),
+// not a stored token stream. Comments (`//` to the end of the line and `/* */`, which nest)
+// and white space are skipped. A lexing error (an unterminated comment or string, a stray
+// character, a '#' without a directive name) throws InputError at the offending position
+// when the parser reaches it — in reading order, as POV-Ray reports it.
+class TokenSource {
+ public:
+  // Throws InputError for a file of 4 GiB or more (offsets are 32 bits).
+  explicit TokenSource(std::shared_ptr<const SourceFile> file);
+
+  // Where the first token is looked for: 0, or 3 after a UTF-8 byte order mark.
+  TextPos begin() const { return begin_; }
+  // The token at or after `pos` (a position from begin(), a Token's `offset` or `end`);
+  // end_of_file, with offset = end = the text's size, once only white space and comments
+  // are left. The same position always gives the same token.
+  Token lex(TextPos pos) const;
+
+  // 1-based line and column (in bytes) of a position, from the line-start table.
+  SourceLoc loc(TextPos pos) const;
+  SourceLoc loc(const Token& t) const { return loc(t.offset); }
+  const std::shared_ptr<const SourceFile>& file() const { return file_; }
+
+ private:
+  friend class Lexer;
+  std::shared_ptr<const SourceFile> file_;
+  std::string_view text_;
+  TextPos begin_ = 0;
+  std::vector<TextPos> line_starts_;  // offset of each line's first byte; [0] is begin_
+  // Strings with escapes, decoded, by the offset of their opening quote: Token::text views
+  // these (the nodes of an unordered_map never move). Filled as the lexer meets them, which
+  // is why lex() is const but this is mutable; a string re-read in a loop is decoded once.
+  mutable std::unordered_map<TextPos, std::string> decoded_strings_;
+};
+
+// Every token of a file up to and including end_of_file: for tests and tools. The parser
+// itself lexes on demand.
+std::vector<Token> tokenize(const TokenSource& source);
 
 }  // namespace solidray

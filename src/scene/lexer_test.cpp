@@ -7,11 +7,26 @@
 namespace solidray {
 namespace {
 
-std::shared_ptr<const TokenizedFile> lex(const std::string& text) {
+// A file lexed whole, with the line and column of each token.
+struct Lexed {
+  std::shared_ptr<const TokenSource> source;
+  std::vector<Token> tokens;
+  std::uint32_t line(std::size_t i) const { return source->loc(tokens.at(i)).line; }
+  std::uint32_t column(std::size_t i) const { return source->loc(tokens.at(i)).column; }
+};
+
+std::shared_ptr<const TokenSource> source_of(const std::string& text) {
   auto file = std::make_shared<SourceFile>();
   file->path = "test.pov";
   file->text = text;
-  return tokenize(file);
+  return std::make_shared<const TokenSource>(file);
+}
+
+std::shared_ptr<const Lexed> lex(const std::string& text) {
+  auto out = std::make_shared<Lexed>();
+  out->source = source_of(text);
+  out->tokens = tokenize(*out->source);
+  return out;
 }
 
 InputError lex_error(const std::string& text) {
@@ -30,21 +45,21 @@ TEST(Lexer, KindsTextAndPositions) {
   ASSERT_EQ(t.size(), 13u);
   EXPECT_EQ(t[0].kind, TokenKind::identifier);
   EXPECT_EQ(t[0].text, "sphere");
-  EXPECT_EQ(t[0].line, 1u);
-  EXPECT_EQ(t[0].column, 1u);
+  EXPECT_EQ(f->line(0), 1u);
+  EXPECT_EQ(f->column(0), 1u);
   EXPECT_TRUE(t[1].is_symbol("{"));
-  EXPECT_EQ(t[1].column, 8u);
+  EXPECT_EQ(f->column(1), 8u);
   EXPECT_TRUE(t[2].is_symbol("<"));
-  EXPECT_EQ(t[2].line, 2u);
-  EXPECT_EQ(t[2].column, 3u);
+  EXPECT_EQ(f->line(2), 2u);
+  EXPECT_EQ(f->column(2), 3u);
   EXPECT_EQ(t[3].kind, TokenKind::number);
   EXPECT_EQ(t[3].number, 0);
   EXPECT_EQ(t[5].number, 0.5);
-  EXPECT_EQ(t[5].column, 7u);
+  EXPECT_EQ(f->column(5), 7u);
   EXPECT_DOUBLE_EQ(t[7].number, 1e-3);
   EXPECT_EQ(t[7].text, "1e-3");
   EXPECT_TRUE(t[11].is_symbol("}"));
-  EXPECT_EQ(t[11].line, 3u);
+  EXPECT_EQ(f->line(11), 3u);
   EXPECT_EQ(t.back().kind, TokenKind::end_of_file);
 }
 
@@ -75,8 +90,8 @@ TEST(Lexer, CommentsNest) {
   ASSERT_EQ(f->tokens.size(), 3u);
   EXPECT_EQ(f->tokens[0].text, "a");
   EXPECT_EQ(f->tokens[1].text, "b");
-  EXPECT_EQ(f->tokens[1].line, 2u);
-  EXPECT_EQ(f->tokens[1].column, 39u);
+  EXPECT_EQ(f->line(1), 2u);
+  EXPECT_EQ(f->column(1), 39u);
 }
 
 TEST(Lexer, StringsWithEscapes) {
@@ -93,8 +108,8 @@ TEST(Lexer, Directives) {
   EXPECT_EQ(f->tokens[0].text, "declare");
   EXPECT_EQ(describe(f->tokens[0]), "'#declare'");
   EXPECT_TRUE(f->tokens[5].is_directive("if"));
-  EXPECT_EQ(f->tokens[5].line, 2u);
-  EXPECT_EQ(f->tokens[5].column, 3u);
+  EXPECT_EQ(f->line(5), 2u);
+  EXPECT_EQ(f->column(5), 3u);
   EXPECT_TRUE(f->tokens[9].is_directive("end"));
 }
 
@@ -127,7 +142,72 @@ TEST(Lexer, HashWithoutNameIsAnError) {
 TEST(Lexer, ByteOrderMarkIsSkipped) {
   const auto f = lex("\xEF\xBB\xBFsphere");
   EXPECT_EQ(f->tokens[0].text, "sphere");
-  EXPECT_EQ(f->tokens[0].column, 1u);
+  EXPECT_EQ(f->column(0), 1u);
+}
+
+// The parser saves positions (Token::offset, Token::end) and lexes from them again: loops
+// and macro calls re-read their source that way.
+TEST(Lexer, ASavedPositionGivesTheSameTokenAgain) {
+  const auto source = source_of("#while (I < 3) /* c */ \"a\\tb\" <1, 2.5e1> // x\n #end");
+  const std::vector<Token> first = tokenize(*source);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    const Token again = source->lex(first[i].offset);
+    EXPECT_EQ(again.kind, first[i].kind) << i;
+    EXPECT_EQ(again.text, first[i].text) << i;
+    EXPECT_EQ(again.end, first[i].end) << i;
+    EXPECT_EQ(again.number, first[i].number) << i;
+    // From the end of the previous token (white space and comments before it) too.
+    if (i > 0) {
+      EXPECT_EQ(source->lex(first[i - 1].end).offset, first[i].offset) << i;
+    }
+  }
+  // A decoded string is decoded once: reading it again views the same characters.
+  const Token s = first[6];
+  ASSERT_EQ(s.kind, TokenKind::string);
+  EXPECT_EQ(s.text, "a\tb");
+  EXPECT_EQ(source->lex(s.offset).text.data(), s.text.data());
+  // A string without escapes views the file's own text.
+  const auto plain = source_of("\"plain\"");
+  const Token p = plain->lex(0);
+  EXPECT_EQ(p.text, "plain");
+  EXPECT_EQ(p.text.data(), plain->file()->text.data() + 1);
+}
+
+TEST(Lexer, EndOfFileStaysAtTheEnd) {
+  const auto source = source_of("a /* trailing */ \n");
+  const Token a = source->lex(source->begin());
+  const Token eof = source->lex(a.end);
+  EXPECT_EQ(eof.kind, TokenKind::end_of_file);
+  EXPECT_EQ(eof.offset, source->file()->text.size());
+  EXPECT_EQ(source->lex(eof.end).kind, TokenKind::end_of_file);
+  EXPECT_EQ(source->loc(eof).line, 2u);
+  EXPECT_EQ(source->loc(eof).column, 1u);
+}
+
+// Lines and columns come from the table of line starts, not from counting as the lexer
+// goes: check them at the end of a large file and on every kind of line ending.
+TEST(Lexer, PositionsAtTheEndOfALargeFile) {
+  std::string text;
+  for (int i = 0; i < 200000; ++i) text += ",<1.5,2,3>\n";
+  text += "\t  $";
+  const InputError e = lex_error(text);
+  EXPECT_EQ(e.loc().line, 200001u);
+  EXPECT_EQ(e.loc().column, 4u);
+  EXPECT_EQ(format_error(e), "test.pov:200001:4: error: unexpected character '$'\n  \t  $\n  \t  ^\n");
+  const auto source = source_of(text);
+  const Token last_comma = source->lex(static_cast<TextPos>(text.size() - 16));
+  EXPECT_TRUE(last_comma.is_symbol(","));
+  EXPECT_EQ(source->loc(last_comma).line, 200000u);
+  EXPECT_EQ(source->loc(last_comma).column, 1u);
+  EXPECT_EQ(source->loc(source->lex(last_comma.end)).column, 2u);
+}
+
+TEST(Lexer, ByteOrderMarkColumnsCountAfterIt) {
+  const auto f = lex("\xEF\xBB\xBF a\nb");
+  EXPECT_EQ(f->source->begin(), 3u);
+  EXPECT_EQ(f->column(0), 2u);
+  EXPECT_EQ(f->line(1), 2u);
+  EXPECT_EQ(f->column(1), 1u);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   Frame main;
   main.kind = FrameKind::main;
   main.file = load(std::move(main_file)).get();
+  main.pos = main.file->begin();
   main.dir = std::move(dir);
   std::error_code ec;
   auto add_root = [&](const std::filesystem::path& folder) {

@@ -129,11 +129,11 @@ TokenRef Parser::array_element_token(TokenRef name, const ArrayValue& array) {
   const auto& element = array.elements[index];
   if (!element) error(name.where(), fmt::format("array element {} is used before it is given a value", spelling));
   symbols_.bind_element(spelling, *element);
-  Token token = *name.token;
-  token.text = std::move(spelling);
-  element_tokens_.push_back(std::move(token));
+  element_tokens_.push_back(std::move(spelling));
   if (element_tokens_.size() > kept_element_tokens) element_tokens_.pop_front();
-  return TokenRef{&element_tokens_.back(), name.file, name.context};
+  TokenRef token = name;  // at the name's position, for diagnostics
+  token.token.text = std::string_view(element_tokens_.back());
+  return token;
 }
 
 void Parser::assign_array_element(TokenRef name) {

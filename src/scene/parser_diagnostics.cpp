@@ -50,7 +50,7 @@ std::string Parser::fill(std::string_view what, std::string_view detail) {
 }
 
 void Parser::error(const Where& loc, const std::string& message) const {
-  throw InputError(loc.loc, message, notes(loc.context));
+  throw InputError(loc.loc(), message, notes(loc.context));
 }
 
 void Parser::error_expected(std::string_view expected, TokenRef found) const {
@@ -69,7 +69,7 @@ void Parser::warn(const Where& loc, const std::string& message) {
     deferring_->push_back({{}, loc, message});
     return;
   }
-  scene_.warnings.push_back(format_diagnostic(loc.loc, "warning", message, notes(loc.context)));
+  scene_.warnings.push_back(format_diagnostic(loc.loc(), "warning", message, notes(loc.context)));
 }
 
 void Parser::warn_once(const std::string& feature, const Where& loc, const std::string& message) {
@@ -95,7 +95,7 @@ void Parser::use_deferred_warnings(TokenRef name) {
     }
     if (!d.feature.empty() && !warned_features_.insert(d.feature).second) continue;
     auto chain = notes(name.context);
-    chain.insert(chain.begin(), DiagnosticNote{d.loc.loc, fmt::format("in '{}', declared here", name->text)});
+    chain.insert(chain.begin(), DiagnosticNote{d.loc.loc(), fmt::format("in '{}', declared here", name->text)});
     scene_.warnings.push_back(format_diagnostic(name.loc(), "warning", d.message, chain));
   }
 }

@@ -206,7 +206,7 @@ void Parser::directive_include(TokenRef d) {
   std::error_code ec;
   std::string key = std::filesystem::weakly_canonical(path, ec).string();
   if (ec) key = path.string();
-  std::shared_ptr<const TokenizedFile> tokens;
+  std::shared_ptr<const TokenSource> tokens;
   if (auto it = file_cache_.find(key); it != file_cache_.end()) {
     tokens = it->second;
   } else {
@@ -220,7 +220,7 @@ void Parser::directive_include(TokenRef d) {
     try {
       tokens = load(std::move(file));
     } catch (const InputError& e) {
-      // A lexical error inside the included file: add where it was included from.
+      // A file the lexer cannot take (too large): add where it was included from.
       auto chain = notes(d.context);
       chain.insert(chain.begin(), DiagnosticNote{d.loc(), "included from here"});
       throw InputError(e.loc(), e.what(), chain);
@@ -230,6 +230,7 @@ void Parser::directive_include(TokenRef d) {
   Frame f;
   f.kind = FrameKind::include;
   f.file = tokens.get();
+  f.pos = tokens->begin();
   f.dir = path.parent_path();
   f.context = std::make_shared<CallContext>(CallContext{d.loc(), {}, d.context});
   push_frame(std::move(f));
@@ -330,7 +331,7 @@ void Parser::directive_end(TokenRef d) {
 }
 
 void Parser::directive_while(TokenRef d) {
-  const std::size_t restart = frame().pos - 1;  // the #while token itself
+  const TextPos restart = d->offset;  // the #while token itself
   if (parse_condition("#while") != 0) {
     Block b(BlockKind::while_, d.where());
     b.restart = restart;
@@ -375,8 +376,7 @@ void Parser::directive_switch(TokenRef d) {
   b.switch_value = parse_condition("#switch");
   frame().blocks.push_back(std::move(b));
   const TokenRef stop = skip_region(SkipStop::case_or_end, d.where(), "#switch");
-  --frame().pos;  // let the #case/#range/#else/#end run as usual
-  (void)stop;
+  frame().pos = stop->offset;  // let the #case/#range/#else/#end run as usual
 }
 
 void Parser::directive_case(TokenRef d, bool range) {
@@ -402,8 +402,8 @@ void Parser::directive_case(TokenRef d, bool range) {
     return;
   }
   const Where opened = sw.loc;
-  skip_region(SkipStop::case_or_end, opened, "#switch");
-  --frame().pos;
+  const TokenRef stop = skip_region(SkipStop::case_or_end, opened, "#switch");
+  frame().pos = stop->offset;
 }
 
 void Parser::directive_break(TokenRef d) {
@@ -471,8 +471,8 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
     while (true) {
       // The next two tokens, without running anything: the lookahead (if any) then raw ones.
       const Frame& f = frames_.back();
-      const Token& first = lookahead_ ? **lookahead_ : raw_peek();
-      const Token& second = lookahead_ ? raw_peek() : f.file->tokens[std::min(f.pos + 1, f.file->tokens.size() - 1)];
+      const Token first = lookahead_ ? **lookahead_ : raw_peek();
+      const Token second = lex(f, lookahead_ ? f.pos : first.end);
       std::shared_ptr<Value> by_reference;
       if (first.kind == TokenKind::identifier && (second.is_symbol(",") || second.is_symbol(")"))) {
         by_reference = symbols_.find(first.text);
@@ -542,6 +542,7 @@ void Parser::directive_fopen(TokenRef d) {
     source->path = name;
     source->text = std::move(text);
     file.tokens = load(std::move(source));
+    file.pos = file.tokens->begin();
   } else {
     warn_once("#write", d.where(),
               "#write creates no file yet: what the scene writes is kept for #read in this parse only");
@@ -560,23 +561,28 @@ void Parser::directive_read(TokenRef d) {
   if (id->kind != TokenKind::identifier || it == open_files_.end() || !it->second.reading)
     error(id.where(), fmt::format("#read needs a file opened with #fopen … read, not {}", describe(*id)));
   OpenFile& file = it->second;
-  const auto& tokens = file.tokens->tokens;
-  auto at = [&]() -> const Token& { return tokens[std::min(file.pos, tokens.size() - 1)]; };
+  const TokenSource& source = *file.tokens;
+  // The file's next token, not consumed; take() consumes it.
+  auto at = [&] { return source.lex(file.pos); };
+  auto take = [&] {
+    const Token t = at();
+    file.pos = t.end;
+    return t;
+  };
   auto read_number = [&]() {
     double sign = 1;
     while (at().is_symbol("-") || at().is_symbol("+")) {
-      if (at().is_symbol("-")) sign = -sign;
-      ++file.pos;
+      if (take().is_symbol("-")) sign = -sign;
     }
     if (at().kind != TokenKind::number)
       error(id.where(), fmt::format("#read: expected a number in '{}' but found {}", file.name, describe(at())));
-    return sign * tokens[file.pos++].number;
+    return sign * take().number;
   };
   while (accept(",")) {
     const TokenRef var = lookahead_ ? next() : next_raw();
     if (var->kind != TokenKind::identifier || is_reserved_word(var->text))
       error_expected("an identifier to #read into", var);
-    if (at().is_symbol(",")) ++file.pos;
+    if (at().is_symbol(",")) take();
     if (at().kind == TokenKind::end_of_file) {
       symbols_.undefine(id->text);
       open_files_.erase(it);
@@ -586,18 +592,18 @@ void Parser::directive_read(TokenRef d) {
     }
     Value value;
     if (at().kind == TokenKind::string) {
-      value = tokens[file.pos++].text;
+      value = std::string(take().text);
     } else if (at().is_symbol("<")) {
-      ++file.pos;
+      take();
       Numeric v;
       v.kind = Numeric::Kind::vector;
       v.size = 0;
       while (!at().is_symbol(">")) {
         if (v.size == 5) error(id.where(), fmt::format("#read: a vector in '{}' has more than 5 components", file.name));
         v.c[v.size++] = read_number();
-        if (at().is_symbol(",")) ++file.pos;
+        if (at().is_symbol(",")) take();
       }
-      ++file.pos;
+      take();
       if (v.size < 2) error(id.where(), fmt::format("#read: a vector in '{}' needs 2 components", file.name));
       value = v;
     } else {

@@ -3,7 +3,7 @@
 // The parser/evaluator behind parse_scene_file. Internal to src/scene.
 //
 // POV-Ray's language is evaluated as it is read, so the parser is a recursive-descent
-// evaluator over a cursor into pre-lexed tokens. Its methods are split by layer:
+// evaluator over a cursor that lexes its tokens on demand (lexer.hpp). Its methods are split by layer:
 //   parser_input.cpp        the token cursor: a stack of frames (main file, include files,
 //                           macro bodies), one token of lookahead, skipping of #if branches
 //   parser_directives.cpp   #declare, #if, #while, #for, #switch, #macro, #include, … and
@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "scene/lexer.hpp"
 #include "scene/parser.hpp"
 #include "scene/symbol_table.hpp"
 #include "scene/token.hpp"
@@ -45,29 +46,35 @@ struct CallContext {
   std::shared_ptr<const CallContext> parent;
 };
 
-// A position with the context it was read in, for diagnostics.
 // Object keywords: those solidray builds (shapes and CSG), and those it skips with a warning.
 bool is_shape_keyword(std::string_view w);
 bool is_csg_keyword(std::string_view w);
 bool is_object_keyword(std::string_view w);  // a shape, `object` or `light_source`
 bool is_unsupported_object(std::string_view w);
 
+// A position with the context it was read in, for diagnostics. It holds the file and the
+// byte offset, not the line and column: the parser takes a Where at the start of most
+// values in case a type error must point there, and looks the line up (loc()) only when a
+// diagnostic is made. The file stays alive for the whole parse.
 struct Where {
-  SourceLoc loc;
+  const TokenSource* file = nullptr;
+  TextPos offset = 0;
   std::shared_ptr<const CallContext> context;
+
+  SourceLoc loc() const { return file ? file->loc(offset) : SourceLoc{}; }
 };
 
-// A token, the file it came from and its context. Files stay alive for the whole parse, so
-// the pointers are stable.
+// A token, the file it came from and its context. The token is a copy (see token.hpp); its
+// text views the file, which stays alive for the whole parse.
 struct TokenRef {
-  const Token* token = nullptr;
-  const TokenizedFile* file = nullptr;
+  Token token;
+  const TokenSource* file = nullptr;
   std::shared_ptr<const CallContext> context;
 
-  const Token* operator->() const { return token; }
-  const Token& operator*() const { return *token; }
-  SourceLoc loc() const { return file->loc(*token); }
-  Where where() const { return Where{loc(), context}; }
+  const Token* operator->() const { return &token; }
+  const Token& operator*() const { return token; }
+  SourceLoc loc() const { return file->loc(token); }
+  Where where() const { return Where{file, token.offset, context}; }
 };
 
 class Parser {
@@ -91,7 +98,7 @@ class Parser {
     Block(BlockKind k, Where l) : kind(k), loc(std::move(l)) {}
     BlockKind kind;
     Where loc;                  // the directive that opened it
-    std::size_t restart = 0;    // #while: index of the #while token; #for: first body token
+    TextPos restart = 0;        // #while: where the #while token starts; #for: its body
     std::string loop_variable;  // #for
     double loop_end = 0, loop_step = 1;
     double switch_value = 0;
@@ -100,8 +107,8 @@ class Parser {
   enum class FrameKind { main, include, macro };
   struct Frame {
     FrameKind kind = FrameKind::main;
-    const TokenizedFile* file = nullptr;
-    std::size_t pos = 0;
+    const TokenSource* file = nullptr;
+    TextPos pos = 0;  // where the frame's next token is lexed from
     std::vector<Block> blocks;
     std::filesystem::path dir;                   // folder of the file, for relative #include names
     std::shared_ptr<const CallContext> context;  // null for the main file
@@ -112,8 +119,9 @@ class Parser {
   TokenRef peek();
   TokenRef peek_operator();  // peek() for an operator after an operand (see parser_input.cpp)
   TokenRef fetch(bool defer_directives = false);
+  Token lex(const Frame& f, TextPos pos) const;  // f's token at pos (errors with f's context)
   TokenRef next_raw();            // the next token of the current frame, nothing run
-  const Token& raw_peek() const;  // likewise, not consumed (requires no lookahead)
+  Token raw_peek() const;         // likewise, not consumed (requires no lookahead)
   bool accept(std::string_view symbol);
   // `after` describes what came before, for the message; a "{}" in it stands for `detail`
   // (formatted only when the error happens).
@@ -127,7 +135,7 @@ class Parser {
   // nesting depth 0, and returns it (consumed).
   TokenRef skip_region(SkipStop stop, const Where& opened_at, std::string_view opener);
   void skip_nested_ends(int levels, const Where& opened_at);
-  std::shared_ptr<const TokenizedFile> load(std::shared_ptr<const SourceFile> file);
+  std::shared_ptr<const TokenSource> load(std::shared_ptr<const SourceFile> file);
 
   // ---- directives (parser_directives.cpp) -----------------------------------------------
   void run_directive(TokenRef directive);
@@ -282,13 +290,16 @@ class Parser {
   SymbolTable symbols_;
   std::vector<Frame> frames_;
   std::optional<TokenRef> lookahead_;
-  std::vector<std::shared_ptr<const TokenizedFile>> files_;  // every file read, kept alive
-  std::map<std::string, std::shared_ptr<const TokenizedFile>> file_cache_;
+  std::vector<std::shared_ptr<const TokenSource>> files_;  // every file read, kept alive
+  std::map<std::string, std::shared_ptr<const TokenSource>> file_cache_;
   std::set<std::string> warned_features_;
   std::vector<DeferredWarning>* deferring_ = nullptr;  // where warnings go while deferred
   std::unordered_map<std::string, std::vector<DeferredWarning>> deferred_warnings_;  // by identifier
   std::vector<std::uint32_t> rng_streams_;  // seed(): POV-Ray's random streams
-  std::deque<Token> element_tokens_;        // identifier tokens standing for array elements
+  // The text ("Name[i]") of the identifier tokens that stand for array elements: their
+  // Token::text views these (a deque never moves its elements when it grows or shrinks at
+  // its ends); the oldest are dropped (see parser_arrays.cpp).
+  std::deque<std::string> element_tokens_;
   double version_ = 3.7;  // what `version` reads; POV-Ray 3.7's own when never set
   bool version_set_ = false;
   int macro_depth_ = 0;
@@ -300,8 +311,8 @@ class Parser {
   struct OpenFile {
     std::string name;
     bool reading = false;
-    std::shared_ptr<const TokenizedFile> tokens;  // reading: the file lexed
-    std::size_t pos = 0;
+    std::shared_ptr<const TokenSource> tokens;  // reading: the file
+    TextPos pos = 0;
   };
   std::map<std::string, OpenFile> open_files_;
   std::map<std::string, std::string> written_files_;

@@ -1,5 +1,11 @@
 // The token cursor: frames, lookahead, directive dispatch and the skipping of inactive
 // regions. Everything above this layer sees one flat stream of tokens.
+//
+// Each frame holds a byte offset into its file (Frame::pos) and lexes the token there when
+// it is asked for one; consuming a token moves pos to the token's end. Going back — a loop
+// to its start, a macro call to its body, a deferred directive to itself — sets pos to a
+// saved offset. No token outlives the step that reads it except as a copy (TokenRef), whose
+// text views the file's text.
 
 #include <fmt/format.h>
 
@@ -56,8 +62,8 @@ TokenRef Parser::peek_operator() {
 TokenRef Parser::fetch(bool defer_directives) {
   while (true) {
     Frame& f = frame();
-    const Token& t = f.file->tokens[f.pos];
-    const TokenRef ref{&t, f.file, f.context};
+    const TokenRef ref{lex(f, f.pos), f.file, f.context};
+    const Token& t = ref.token;
     if (t.kind == TokenKind::end_of_file) {
       if (!f.blocks.empty()) {
         const Block& open = f.blocks.back();
@@ -78,7 +84,7 @@ TokenRef Parser::fetch(bool defer_directives) {
       fetch_deferred_ = true;
       return ref;
     }
-    ++f.pos;
+    f.pos = t.end;
     if (t.kind == TokenKind::directive) {
       run_directive(ref);
     } else if (t.kind == TokenKind::identifier) {
@@ -92,7 +98,7 @@ TokenRef Parser::fetch(bool defer_directives) {
       const auto* macro = value ? std::get_if<Shared<MacroDef>>(value.get()) : nullptr;
       if (!macro) return ref;
       if (defer_directives) {  // likewise the macro call
-        --f.pos;
+        f.pos = t.offset;
         fetch_deferred_ = true;
         return ref;
       }
@@ -108,16 +114,26 @@ TokenRef Parser::fetch(bool defer_directives) {
   }
 }
 
-TokenRef Parser::next_raw() {
-  Frame& f = frame();
-  const Token& t = f.file->tokens[f.pos];
-  if (t.kind != TokenKind::end_of_file) ++f.pos;
-  return TokenRef{&t, f.file, f.context};
+// A lexing error is reported like a parse error: with the include files and macro calls
+// the frame was entered through.
+Token Parser::lex(const Frame& f, TextPos pos) const {
+  try {
+    return f.file->lex(pos);
+  } catch (const InputError& e) {
+    throw InputError(e.loc(), e.what(), notes(f.context));
+  }
 }
 
-const Token& Parser::raw_peek() const {
+TokenRef Parser::next_raw() {
+  Frame& f = frame();
+  TokenRef ref{lex(f, f.pos), f.file, f.context};
+  f.pos = ref.token.end;  // end_of_file's end is the end of the text: it stays there
+  return ref;
+}
+
+Token Parser::raw_peek() const {
   const Frame& f = frames_.back();
-  return f.file->tokens[f.pos];
+  return lex(f, f.pos);
 }
 
 bool Parser::accept(std::string_view symbol) {
@@ -165,12 +181,12 @@ TokenRef Parser::skip_region(SkipStop stop, const Where& opened_at, std::string_
   int depth = 0;
   while (true) {
     Frame& f = frame();
-    const Token& t = f.file->tokens[f.pos];
+    const Token t = lex(f, f.pos);
     if (t.kind == TokenKind::end_of_file)
       error(opened_at, fmt::format("missing #end: the {} opened here is never closed", opener));
-    ++f.pos;
+    f.pos = t.end;
     if (t.kind != TokenKind::directive) continue;
-    const TokenRef ref{&t, f.file, f.context};
+    const TokenRef ref{t, f.file, f.context};
     if (opens_block(t)) {
       ++depth;
     } else if (t.text == "end") {
@@ -190,10 +206,10 @@ void Parser::skip_nested_ends(int levels, const Where& opened_at) {
   }
 }
 
-std::shared_ptr<const TokenizedFile> Parser::load(std::shared_ptr<const SourceFile> file) {
-  auto tokens = tokenize(std::move(file));
-  files_.push_back(tokens);
-  return tokens;
+std::shared_ptr<const TokenSource> Parser::load(std::shared_ptr<const SourceFile> file) {
+  auto source = std::make_shared<const TokenSource>(std::move(file));
+  files_.push_back(source);
+  return source;
 }
 
 }  // namespace solidray

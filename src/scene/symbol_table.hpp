@@ -4,6 +4,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -19,7 +20,8 @@ class SymbolTable {
  public:
   SymbolTable() : scopes_(1) {}
 
-  std::shared_ptr<Value> find(const std::string& name) const {
+  // Names are looked up as string_views (a token's text) without building a std::string.
+  std::shared_ptr<Value> find(std::string_view name) const {
     if (!name.empty() && name.back() == ']') {
       const auto it = elements_.find(name);
       if (it != elements_.end()) return it->second.value;
@@ -33,26 +35,32 @@ class SymbolTable {
 
   // #declare: changes the innermost existing identifier of that name (which may be a
   // by-reference macro parameter), or creates a global one.
-  void declare(const std::string& name, Value value) {
+  void declare(std::string_view name, Value value) {
     if (auto existing = find(name)) {
       *existing = std::move(value);
       return;
     }
-    scopes_.front()[name] = std::make_shared<Value>(std::move(value));
+    scopes_.front()[std::string(name)] = std::make_shared<Value>(std::move(value));
   }
 
   // #local: creates or replaces the identifier in the innermost scope.
-  void declare_local(const std::string& name, Value value) {
-    scopes_.back()[name] = std::make_shared<Value>(std::move(value));
+  void declare_local(std::string_view name, Value value) {
+    scopes_.back()[std::string(name)] = std::make_shared<Value>(std::move(value));
   }
 
   // Binds a name in the innermost scope to an existing value (by-reference parameter).
-  void bind_local(const std::string& name, std::shared_ptr<Value> value) { scopes_.back()[name] = std::move(value); }
+  void bind_local(std::string_view name, std::shared_ptr<Value> value) {
+    scopes_.back()[std::string(name)] = std::move(value);
+  }
 
   // #undef: removes the innermost identifier of that name; false when there is none.
-  bool undefine(const std::string& name) {
-    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
-      if (s->erase(name) > 0) return true;
+  bool undefine(std::string_view name) {
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
+      if (const auto it = s->find(name); it != s->end()) {
+        s->erase(it);
+        return true;
+      }
+    }
     return false;
   }
 
@@ -84,12 +92,19 @@ class SymbolTable {
 
  private:
   static constexpr std::size_t max_elements = 256;
+  // Hashing that lets a std::string key be found by a string_view.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  template <class T>
+  using NameMap = std::unordered_map<std::string, T, NameHash, std::equal_to<>>;
   struct Element {
     std::shared_ptr<Value> value;
     std::uint64_t generation = 0;
   };
-  std::vector<std::unordered_map<std::string, std::shared_ptr<Value>>> scopes_;
-  std::unordered_map<std::string, Element> elements_;
+  std::vector<NameMap<std::shared_ptr<Value>>> scopes_;
+  NameMap<Element> elements_;
   std::deque<std::pair<std::string, std::uint64_t>> element_order_;
   std::uint64_t element_generation_ = 0;
 };

@@ -1,11 +1,10 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <string>
-#include <vector>
+#include <string_view>
 
-#include "core/source_loc.hpp"
+#include <fmt/format.h>
 
 namespace solidray {
 
@@ -18,30 +17,53 @@ enum class TokenKind : std::uint8_t {
   end_of_file,
 };
 
-// One token. The file it comes from is held once by its TokenizedFile, not by each token,
-// so a token is cheap to copy; `loc()` on the file rebuilds the full SourceLoc.
+// A byte offset into a file's text: where a token starts, or where lexing resumes (white
+// space and comments before the next token included). The text of a file never changes
+// while it is parsed, so a saved offset is a position that can be read from again — this is
+// how #while/#for loops go back to their start and macro calls to their body.
+using TextPos = std::uint32_t;
+
+// A token's text: a view (see Token::text) that also converts to a std::string — a copy —
+// where the parser keeps a name or builds a message ("pattern " + t->text).
+class TokenText : public std::string_view {
+ public:
+  constexpr TokenText() = default;
+  constexpr TokenText(std::string_view s) : std::string_view(s) {}
+  operator std::string() const { return std::string(data(), size()); }
+};
+inline std::string operator+(std::string_view a, TokenText b) { return std::string(a).append(b); }
+inline std::string operator+(const char* a, TokenText b) { return std::string(a).append(b); }
+inline std::string operator+(const std::string& a, TokenText b) { return std::string(a).append(b); }
+inline std::string operator+(TokenText a, std::string_view b) { return std::string(a).append(b); }
+inline std::string operator+(TokenText a, const char* b) { return std::string(a).append(b); }
+inline std::string operator+(TokenText a, const std::string& b) { return std::string(a).append(b); }
+
+// One token, as the lexer (lexer.hpp) reads it on demand. It is small and cheap to copy; it
+// holds no file and no line/column: `TokenSource::loc()` computes those from `offset` when a
+// diagnostic needs them.
 struct Token {
   TokenKind kind = TokenKind::end_of_file;
-  std::string text;
+  TextPos offset = 0;  // its first byte (for end_of_file: the end of the text)
+  TextPos end = 0;     // just past its last byte: the position to lex the next token from
+  // Views the file's text — or, for a string with escapes, the decoded copy its TokenSource
+  // keeps. Valid for as long as the TokenSource lives (the parser keeps every file it reads
+  // alive for the whole parse). Copy it into a std::string to keep it longer.
+  TokenText text;
   double number = 0;
-  std::uint32_t line = 0;
-  std::uint32_t column = 0;
 
   bool is_symbol(std::string_view s) const { return kind == TokenKind::symbol && text == s; }
   bool is_word(std::string_view w) const { return kind == TokenKind::identifier && text == w; }
   bool is_directive(std::string_view d) const { return kind == TokenKind::directive && text == d; }
 };
 
-// A file lexed once. Loops, macros and repeated includes point back into `tokens` by index;
-// the vector always ends with an end_of_file token.
-struct TokenizedFile {
-  std::shared_ptr<const SourceFile> file;
-  std::vector<Token> tokens;
-
-  SourceLoc loc(const Token& t) const { return SourceLoc{file, t.line, t.column}; }
-};
-
 // How a token reads in a message: 'sphere', '{', "a string", end of file.
 std::string describe(const Token& t);
 
 }  // namespace solidray
+
+template <>
+struct fmt::formatter<solidray::TokenText> : fmt::formatter<std::string_view> {
+  auto format(const solidray::TokenText& t, format_context& ctx) const {
+    return fmt::formatter<std::string_view>::format(std::string_view(t), ctx);
+  }
+};

@@ -47,11 +47,12 @@ struct Numeric {
 };
 
 // A macro: its parameters and where its body starts in the file that defined it.
+class TokenSource;
 struct MacroDef {
   std::string name;
   std::vector<std::string> params;
-  const TokenizedFile* file = nullptr;
-  std::size_t body_begin = 0;  // index of the first token after the parameter list
+  const TokenSource* file = nullptr;  // alive for the whole parse
+  TextPos body_begin = 0;             // where the body is lexed from: just after the parameters
   SourceLoc loc;
 };
 

@@ -239,7 +239,16 @@ class Lexer {
   TextPos pos_;
 };
 
-Token TokenSource::lex(TextPos pos) const { return Lexer(*this, pos).run(); }
+Token TokenSource::lex(TextPos pos) const {
+  if (!cache_) cache_ = std::make_unique<std::array<CachedToken, cache_size>>();
+  // Fibonacci hashing spreads nearby offsets over the slots: the top bits of pos · 2³²/φ.
+  CachedToken& slot = (*cache_)[static_cast<TextPos>(pos * 2654435761u) >> (32 - cache_bits)];
+  if (slot.from == pos) return slot.token;
+  const Token t = Lexer(*this, pos).run();
+  slot.from = pos;
+  slot.token = t;
+  return t;
+}
 
 std::vector<Token> tokenize(const TokenSource& source) {
   std::vector<Token> tokens;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -43,6 +44,17 @@ class TokenSource {
   // these (the nodes of an unordered_map never move). Filled as the lexer meets them, which
   // is why lex() is const but this is mutable; a string re-read in a loop is decoded once.
   mutable std::unordered_map<TextPos, std::string> decoded_strings_;
+  // The tokens lexed most recently, by the position they were lexed from: a loop body or a
+  // macro read again and again is lexed once while it fits (a direct-mapped cache; a file
+  // read straight through, such as a large mesh, just misses). Allocated on first use.
+  struct CachedToken {
+    TextPos from = invalid_pos;
+    Token token;
+  };
+  static constexpr TextPos invalid_pos = ~TextPos{0};
+  static constexpr int cache_bits = 9;
+  static constexpr std::size_t cache_size = std::size_t{1} << cache_bits;
+  mutable std::unique_ptr<std::array<CachedToken, cache_size>> cache_;
 };
 
 // Every token of a file up to and including end_of_file: for tests and tools. The parser

@@ -47,6 +47,51 @@ TEST(ParserMesh2, CountsAndIndicesAreChecked) {
   EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 2, <0, 1, 2> } }"), InputError);
 }
 
+// Plain literal vectors in mesh2 lists are read by a fast path (parser_meshes.cpp); anything
+// else must fall back to the expression parser and give what it always gave.
+TEST(ParserMesh2, LiteralVectorsAndExpressionsGiveTheSameMesh) {
+  const auto scene = parse(R"(
+    #declare V = <0, 1, 0>;
+    #macro Corner() <1, 1, 1> #end
+    mesh2 {
+      vertex_vectors { 9,
+        <0, 0, 0>, <-1.5, +2, 1e-1>,  // literals, signs, an exponent
+        <2, 3>,                       // two components: z is 0
+        <1, 2, 3> * 2,                // an operator after the '>'
+        <4, 5, 6>.y,                  // a component: a float for all three
+        <1, V.y, 3>,                  // an identifier inside
+        Corner(),                     // a macro call
+        #if (1) <7, 8, 9> #else <0, 0, 0> #end,
+        <- 1, 2, 3 + 1>
+      }
+      face_indices { 3, <0, 1, 2>, <0, 2 + 1, 4>, <6, 7, 8> }
+    })");
+  const MeshData& m = *mesh_of(scene, 0).data;
+  ASSERT_EQ(m.vertex_count(), 9u);
+  const Vec3 expected[] = {{0, 0, 0}, {-1.5, 2, 0.1}, {2, 3, 0}, {2, 4, 6}, {5, 5, 5},
+                           {1, 1, 3}, {1, 1, 1},      {7, 8, 9}, {-1, 2, 4}};
+  for (std::uint32_t i = 0; i < 9; ++i) {
+    EXPECT_FLOAT_EQ(m.vertex(i).x, expected[i].x) << i;
+    EXPECT_FLOAT_EQ(m.vertex(i).y, expected[i].y) << i;
+    EXPECT_FLOAT_EQ(m.vertex(i).z, expected[i].z) << i;
+  }
+  EXPECT_EQ(m.triangle_count(), 3u);
+}
+
+TEST(ParserMesh2, LiteralFaceIndicesAreRangeCheckedWhereTheyStand) {
+  try {
+    parse("mesh2 {\n vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n face_indices { 2, <0,1,2>,\n   <0,1,3> }\n}");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 4u);
+    EXPECT_EQ(e.loc().column, 4u);
+    EXPECT_EQ(std::string(e.what()), "a mesh2 face index 3 is out of range (0 to 2)");
+  }
+  // A count that says more entries than the list holds.
+  EXPECT_THROW(parse("mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> } }"),
+               InputError);
+}
+
 TEST(ParserMesh2, DeclaredOnceUsedTwiceSharesOneBufferAndOneEmbreeScene) {
   const auto scene = parse(R"(
     #declare M = mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } }

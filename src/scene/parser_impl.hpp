@@ -116,8 +116,10 @@ class Parser {
   enum class SkipStop { else_or_end, end_only, case_or_end };
 
   TokenRef next();  // the next token after directives and macro calls have run
-  TokenRef peek();
-  TokenRef peek_operator();  // peek() for an operator after an operand (see parser_input.cpp)
+  // The lookahead, not consumed. The reference is valid until the next call of the input
+  // layer: copy the TokenRef to keep it.
+  const TokenRef& peek();
+  const TokenRef& peek_operator();  // peek() for an operator after an operand (see parser_input.cpp)
   TokenRef fetch(bool defer_directives = false);
   Token lex(const Frame& f, TextPos pos) const;  // f's token at pos (errors with f's context)
   TokenRef next_raw();            // the next token of the current frame, nothing run
@@ -238,6 +240,9 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // parse_vector() with a fast path for the long lists of a mesh2 (see parser_meshes.cpp).
+  Vec3 parse_mesh_vector(std::string_view what);
+  std::optional<Vec3> literal_vector();
   std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent);
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);

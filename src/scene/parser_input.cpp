@@ -34,7 +34,7 @@ TokenRef Parser::next() {
   return fetch();
 }
 
-TokenRef Parser::peek() {
+const TokenRef& Parser::peek() {
   if (lookahead_deferred_) {
     lookahead_.reset();
     lookahead_deferred_ = false;
@@ -47,7 +47,7 @@ TokenRef Parser::peek() {
 // directive or macro call without running it: the value ends there (`#declare A = 1
 // #declare B = A`, `#declare S = "" Macro(S)`) and is stored before it runs, as in POV-Ray.
 // Its first token stands in the lookahead, not consumed, until next() or peek() runs it.
-TokenRef Parser::peek_operator() {
+const TokenRef& Parser::peek_operator() {
   if (!lookahead_) {
     lookahead_ = fetch(defer_directives_ > 0);
     lookahead_deferred_ = fetch_deferred_;

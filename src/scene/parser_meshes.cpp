@@ -23,6 +23,44 @@ MeshDesc Parser::finish_mesh(std::shared_ptr<MeshData> data, const Where& at) {
   return m;
 }
 
+// The fast path for the lists of a large mesh2. A literal vector of 2 or 3 plain numbers,
+// each with an optional sign — `<n, n, n>` — followed by ',' or '}' is read straight from
+// the lexer, without the expression evaluator. It gives what the full parser gives, because
+// numbers and symbols are never directives, macro calls or array names (so reading them
+// raw from the current frame is what fetch() would do), `-x` is negated as parse_unary()
+// negates it, and neither ',' nor '}' can continue an expression after the '>'. Anything
+// else — an identifier, an operator, a fourth component, the end of a macro body or include
+// file — makes it return nullopt having consumed nothing beyond peek(), and the caller
+// reads the vector with the full parser.
+std::optional<Vec3> Parser::literal_vector() {
+  if (!peek()->is_symbol("<") || lookahead_deferred_) return std::nullopt;
+  const Frame& f = frame();
+  TextPos pos = f.pos;  // just after the '<' in the lookahead
+  double c[3] = {0, 0, 0};
+  int n = 0;
+  while (true) {
+    Token t = lex(f, pos);
+    const bool negative = t.is_symbol("-");
+    if (negative || t.is_symbol("+")) t = lex(f, t.end);
+    if (t.kind != TokenKind::number || n == 3) return std::nullopt;
+    c[n++] = negative ? -t.number : t.number;
+    const Token separator = lex(f, t.end);
+    pos = separator.end;
+    if (separator.is_symbol(">")) break;
+    if (!separator.is_symbol(",")) return std::nullopt;
+  }
+  if (n < 2) return std::nullopt;
+  const Token after = lex(f, pos);
+  if (!after.is_symbol(",") && !after.is_symbol("}")) return std::nullopt;
+  frame().pos = pos;
+  lookahead_.reset();
+  return Vec3{c[0], c[1], c[2]};  // a 2-vector's z is 0, as Numeric::as_vec3 has it
+}
+
+Vec3 Parser::parse_mesh_vector(std::string_view what) {
+  if (const auto v = literal_vector()) return *v;
+  return parse_vector(what);
+}
 
 // mesh2 { vertex_vectors { n, <v>… } [normal_vectors { n, <n>… }] [uv_vectors { n, <uv>… }]
 //         [texture_list { n, texture { … }… }] face_indices { n, <a,b,c> [, t [, t, t]]… }
@@ -46,7 +84,7 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
   };
   auto index_vector = [&](const char* what, std::size_t range) {
     const Where at = peek().where();
-    const Vec3 v = parse_vector(what);
+    const Vec3 v = parse_mesh_vector(what);
     std::array<std::uint32_t, 3> r{};
     for (int k = 0; k < 3; ++k) {
       const double x = v[k];
@@ -66,7 +104,7 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
       std::size_t i = 0;
       for (; i < n && !peek()->is_symbol("}"); ++i) {
         accept(",");
-        data->add_vertex(parse_vector("a mesh2 vertex"));
+        data->add_vertex(parse_mesh_vector("a mesh2 vertex"));
       }
       accept(",");
       close_block("vertex_vectors", n, i);
@@ -78,7 +116,7 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
       std::size_t i = 0;
       for (; i < n && !peek()->is_symbol("}"); ++i) {
         accept(",");
-        const Vec3 v = parse_vector("a mesh2 normal");
+        const Vec3 v = parse_mesh_vector("a mesh2 normal");
         data->normals.insert(data->normals.end(),
                              {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
       }

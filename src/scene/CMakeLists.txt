@@ -18,7 +18,8 @@ add_library(solidray_scene
   parser_materials.cpp
   parser_meshes.cpp
   parser_scene.cpp
-  parser_shapes.cpp)
+  parser_shapes.cpp
+  source_reader.cpp)
 target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE tinyobjloader::tinyobjloader)
 target_compile_definitions(solidray_scene PRIVATE
   SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")

@@ -4,12 +4,11 @@
 #include <pthread.h>
 
 #include <exception>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
+#include "scene/source_reader.hpp"
 
 namespace solidray {
 
@@ -82,13 +81,11 @@ SceneDescription parse_on_large_stack(std::shared_ptr<const SourceFile> file, st
 }  // namespace
 
 SceneDescription parse_scene_file(const std::filesystem::path& path, const ParseOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot open scene file '{}'", path.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
+  auto text = read_whole_file(path);
+  if (!text) throw InputError(fmt::format("cannot open scene file '{}'", path.string()));
   auto file = std::make_shared<SourceFile>();
   file->path = path.string();
-  file->text = text.str();
+  file->text = std::move(*text);
   return parse_on_large_stack(std::move(file), path.parent_path(), options);
 }
 

@@ -6,12 +6,11 @@
 #include <algorithm>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
+#include "scene/source_reader.hpp"
 #include "scene/parser_keywords.hpp"
 
 namespace solidray {
@@ -210,13 +209,11 @@ void Parser::directive_include(TokenRef d) {
   if (auto it = file_cache_.find(key); it != file_cache_.end()) {
     tokens = it->second;
   } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) error(d.where(), fmt::format("cannot read include file '{}'", path.string()));
-    std::ostringstream text;
-    text << in.rdbuf();
+    auto text = read_whole_file(path);
+    if (!text) error(d.where(), fmt::format("cannot read include file '{}'", path.string()));
     auto file = std::make_shared<SourceFile>();
     file->path = path.lexically_normal().string();
-    file->text = text.str();
+    file->text = std::move(*text);
     try {
       tokens = load(std::move(file));
     } catch (const InputError& e) {
@@ -532,11 +529,9 @@ void Parser::directive_fopen(TokenRef d) {
       text = it->second;
     } else {
       const std::filesystem::path path = find_include(name, d.where());
-      std::ifstream in(path, std::ios::binary);
-      if (!in) error(d.where(), fmt::format("cannot read '{}'", path.string()));
-      std::ostringstream buffer;
-      buffer << in.rdbuf();
-      text = buffer.str();
+      auto content = read_whole_file(path);
+      if (!content) error(d.where(), fmt::format("cannot read '{}'", path.string()));
+      text = std::move(*content);
     }
     auto source = std::make_shared<SourceFile>();
     source->path = name;

@@ -239,6 +239,8 @@ class Lexer {
   TextPos pos_;
 };
 
+Token TokenSource::lex_once(TextPos pos) const { return Lexer(*this, pos).run(); }
+
 Token TokenSource::lex(TextPos pos) const {
   if (!cache_) cache_ = std::make_unique<std::array<CachedToken, cache_size>>();
   // Fibonacci hashing spreads nearby offsets over the slots: the top bits of pos · 2³²/φ.

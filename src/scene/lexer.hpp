@@ -28,6 +28,9 @@ class TokenSource {
   // end_of_file, with offset = end = the text's size, once only white space and comments
   // are left. The same position always gives the same token.
   Token lex(TextPos pos) const;
+  // lex() without the cache of recent tokens (below), for a reader that goes straight
+  // through a long run of text it will not read again.
+  Token lex_once(TextPos pos) const;
 
   // 1-based line and column (in bytes) of a position, from the line-start table.
   SourceLoc loc(TextPos pos) const;

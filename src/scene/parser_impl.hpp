@@ -121,7 +121,8 @@ class Parser {
   const TokenRef& peek();
   const TokenRef& peek_operator();  // peek() for an operator after an operand (see parser_input.cpp)
   TokenRef fetch(bool defer_directives = false);
-  Token lex(const Frame& f, TextPos pos) const;  // f's token at pos (errors with f's context)
+  // f's token at pos, with f's context in a lexing error; `once`: TokenSource::lex_once.
+  Token lex(const Frame& f, TextPos pos, bool once = false) const;
   TokenRef next_raw();            // the next token of the current frame, nothing run
   Token raw_peek() const;         // likewise, not consumed (requires no lookahead)
   bool accept(std::string_view symbol);

@@ -116,9 +116,9 @@ TokenRef Parser::fetch(bool defer_directives) {
 
 // A lexing error is reported like a parse error: with the include files and macro calls
 // the frame was entered through.
-Token Parser::lex(const Frame& f, TextPos pos) const {
+Token Parser::lex(const Frame& f, TextPos pos, bool once) const {
   try {
-    return f.file->lex(pos);
+    return once ? f.file->lex_once(pos) : f.file->lex(pos);
   } catch (const InputError& e) {
     throw InputError(e.loc(), e.what(), notes(f.context));
   }

@@ -39,12 +39,14 @@ std::optional<Vec3> Parser::literal_vector() {
   double c[3] = {0, 0, 0};
   int n = 0;
   while (true) {
-    Token t = lex(f, pos);
+    // Lexed without the token cache: these are read once, and storing each would cost more
+    // than the lexing.
+    Token t = lex(f, pos, true);
     const bool negative = t.is_symbol("-");
-    if (negative || t.is_symbol("+")) t = lex(f, t.end);
+    if (negative || t.is_symbol("+")) t = lex(f, t.end, true);
     if (t.kind != TokenKind::number || n == 3) return std::nullopt;
     c[n++] = negative ? -t.number : t.number;
-    const Token separator = lex(f, t.end);
+    const Token separator = lex(f, t.end, true);
     pos = separator.end;
     if (separator.is_symbol(">")) break;
     if (!separator.is_symbol(",")) return std::nullopt;

@@ -38,7 +38,8 @@ TokenSource::TokenSource(std::shared_ptr<const SourceFile> file) : file_(std::mo
 }
 
 SourceLoc TokenSource::loc(TextPos pos) const {
-  // The last line starting at or before pos.
+  // The last line starting at or before pos (inside a byte order mark: the first).
+  pos = std::max(pos, begin_);
   const auto after = std::upper_bound(line_starts_.begin(), line_starts_.end(), pos);
   const auto line = static_cast<std::uint32_t>(after - line_starts_.begin());
   return SourceLoc{file_, line, pos - *(after - 1) + 1};

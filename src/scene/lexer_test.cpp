@@ -205,6 +205,8 @@ TEST(Lexer, PositionsAtTheEndOfALargeFile) {
 TEST(Lexer, ByteOrderMarkColumnsCountAfterIt) {
   const auto f = lex("\xEF\xBB\xBF a\nb");
   EXPECT_EQ(f->source->begin(), 3u);
+  EXPECT_EQ(f->source->loc(0).line, 1u);  // inside the mark itself
+  EXPECT_EQ(f->source->loc(0).column, 1u);
   EXPECT_EQ(f->column(0), 2u);
   EXPECT_EQ(f->line(1), 2u);
   EXPECT_EQ(f->column(1), 1u);

@@ -19,7 +19,8 @@ add_library(solidray_scene
   parser_meshes.cpp
   parser_nurbs.cpp
   parser_scene.cpp
-  parser_shapes.cpp)
+  parser_shapes.cpp
+  source_reader.cpp)
 target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE tinyobjloader::tinyobjloader)
 target_compile_definitions(solidray_scene PRIVATE
   SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
@@ -30,5 +31,6 @@ solidray_add_tests(scene_test solidray_scene
   lexer_test.cpp
   parser_test.cpp
   parser_language_test.cpp
+  parser_input_test.cpp
   mesh_parser_test.cpp
   nurbs_parser_test.cpp)

@@ -31,6 +31,10 @@ image_test(include_materials 200 150 35 0.01)
 # Antialiasing method 1 (+A0.3 -J from the scene's reference line): the refined pixels may
 # differ from POV-Ray's at its 32-pixel block borders.
 image_test(mirrors_antialiased 240 180 35 0.02)
+# sky_sphere: layered pigments with the sky's own transformations, seen directly, in a mirror
+# and through glass; a transparent sky over the background (identical to POV-Ray when added).
+image_test(sky_sphere 240 180 40 0.005)
+image_test(sky_sphere_over_background 160 120 40 0.005)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).
 image_test(poly_surfaces 320 240 35 0.01)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).

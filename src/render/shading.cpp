@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "render/optics.hpp"
+#include "render/sky.hpp"
 
 namespace solidray {
 
@@ -62,7 +63,7 @@ class Tracer {
   // interior, the colour is faded over the distance to the hit.
   Color trace(const Ray& ray, const RayState& state) {
     const auto hit = scene_.accel->closest_hit(ray, 0.0, infinity);
-    if (!hit) return scene_.background.rgb;
+    if (!hit) return sky_colour(scene_, ray.direction);
     Color c = shade(ray, *hit, state);
     if (state.interiors.size > 0) {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];

@@ -192,5 +192,38 @@ TEST(Shading, SpotlightAndParallelLights) {
   EXPECT_NEAR(trace(build_scene(d), centre_ray, counters).r, 0.1 + 0.6 * std::sqrt(0.5), 1e-12);
 }
 
+// A ray that leaves the scene sees the sky's layers, the last on top, over the background.
+TEST(Sky, LayersOverTheBackgroundAtTheRaysDirection) {
+  SceneDescription d;
+  d.assumed_gamma = 1.0;
+  d.background = ColorFT{Color(0, 1, 0)};
+  SkySphereDesc sky;
+  Pigment bottom;  // a checker in direction space: Forward is in cell 0 (even), Backward in −1
+  bottom.kind = Pigment::Kind::checker;
+  bottom.colors = {ColorFT{Color(1, 0, 0)}, ColorFT{Color(0, 0, 1), 0, 0.5}};
+  Pigment top;
+  top.colors = {ColorFT{Color(0.5, 0.5, 0.5), 0.5, 0.25}};  // lets through rgb·0.5 + 0.25
+  sky.pigments = {bottom, top};
+  d.sky_sphere = sky;
+  const Scene s = build_scene(d);
+  RayCounters counters;
+  // Forward: the top adds 0.5·(1 − 0.75) = 0.125 and passes 0.5; the opaque red below adds 0.5.
+  const Vec3 forward{0.1, 0.2, 0.9}, backward{0.1, 0.2, -0.9};
+  Color c = trace(s, Ray{{0, 0, 0}, forward * 7}, counters);  // the length does not matter
+  EXPECT_NEAR(c.r, 0.625, 1e-12);
+  EXPECT_NEAR(c.g, 0.125, 1e-12);
+  EXPECT_NEAR(c.b, 0.125, 1e-12);
+  // Backward: the bottom is half-transmitting blue, so the green background shows through.
+  c = trace(s, Ray{{0, 0, 0}, backward}, counters);
+  EXPECT_NEAR(c.r, 0.125, 1e-12);
+  EXPECT_NEAR(c.g, 0.125 + 0.5 * 0.5, 1e-12);
+  EXPECT_NEAR(c.b, 0.125 + 0.5 * 0.5 * 1, 1e-12);
+  // The sky's transformations move the pattern: scaled by ½, the unit forward direction
+  // maps to z ≈ 1.96, an odd cell (blue, like backward).
+  d.sky_sphere->world_from_sky = Transform::scale({0.5, 0.5, 0.5});
+  c = trace(build_scene(d), Ray{{0, 0, 0}, forward}, counters);
+  EXPECT_NEAR(c.g, 0.375, 1e-12);
+}
+
 }  // namespace
 }  // namespace solidray

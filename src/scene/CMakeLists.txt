@@ -29,4 +29,5 @@ solidray_add_tests(scene_test solidray_scene
   lexer_test.cpp
   parser_test.cpp
   parser_language_test.cpp
-  mesh_parser_test.cpp)
+  mesh_parser_test.cpp
+  parser_sky_and_lights_test.cpp)

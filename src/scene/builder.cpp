@@ -271,6 +271,11 @@ Scene build_scene(const SceneDescription& desc) {
   }
 
   scene.background = desc.background;
+  if (desc.sky_sphere)
+    for (Pigment pigment : desc.sky_sphere->pigments) {
+      pigment.world_from_pattern = pigment.world_from_pattern.then(desc.sky_sphere->world_from_sky);
+      scene.sky.push_back(std::move(pigment));
+    }
   scene.ambient_light = desc.ambient_light;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;

@@ -219,6 +219,7 @@ class Parser {
   void parse_statement();
   void parse_camera_body(CameraDesc& camera);
   void parse_background();
+  void parse_sky_sphere(TokenRef keyword);
   void parse_global_settings();
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).

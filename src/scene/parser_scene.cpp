@@ -30,7 +30,7 @@ std::size_t children_of(const ObjectDesc& o) {
 
 // Scene-level statements other than objects that are not supported yet.
 bool is_unsupported_statement(std::string_view w) {
-  return w == "fog" || w == "rainbow" || w == "sky_sphere" || w == "media";
+  return w == "fog" || w == "rainbow" || w == "media";
 }
 
 }  // namespace
@@ -51,6 +51,8 @@ void Parser::parse_statement() {
     if (auto object = parse_object(t)) add_to_scene(std::move(*object));
   } else if (w == "background") {
     parse_background();
+  } else if (w == "sky_sphere") {
+    parse_sky_sphere(t);
   } else if (w == "global_settings") {
     parse_global_settings();
   } else if (w == "default" && peek()->is_symbol("{")) {
@@ -134,6 +136,48 @@ void Parser::parse_background() {
   expect("{", "background");
   scene_.background = parse_color("background");
   expect("}", "the background colour");
+}
+
+// sky_sphere { [pigment {…}]… [transformations] }. A later sky_sphere replaces an earlier one,
+// as in POV-Ray. Its `emission` (POV-Ray 3.8) is not in 3.7 and not accepted.
+void Parser::parse_sky_sphere(TokenRef keyword) {
+  expect("{", "sky_sphere");
+  SkySphereDesc sky;
+  sky.loc = keyword.loc();
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) break;
+    if (t->kind != TokenKind::identifier) error_expected("a pigment, a transformation or '}' in sky_sphere", t);
+    const std::string& w = t->text;
+    if (w == "pigment") {
+      Pigment pigment;
+      parse_pigment_body(pigment);
+      sky.pigments.push_back(std::move(pigment));
+    } else if (auto tr = parse_transform_item(t)) {
+      sky.world_from_sky = sky.world_from_sky.then(*tr);
+    } else if (const auto value = symbols_.find(w); value && std::holds_alternative<UnsupportedValue>(*value)) {
+      // A declared sky_sphere (skies.inc's S_Cloud1): declarations of sky spheres are not
+      // kept yet, so the identifier is a placeholder, already warned about where declared.
+      warn_once("declared sky_sphere", t.where(), "declared sky_sphere identifiers are not supported yet; ignored");
+      skip_to_block_end("sky_sphere");
+      next();
+      return;
+    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+               w == "global_settings" || w == "sky_sphere") {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      skip_unsupported(t, "sky_sphere");
+    } else if (!value) {
+      error_undefined(t);
+    } else {
+      error_expected("a pigment, a transformation or '}' in sky_sphere", t);
+    }
+  }
+  if (sky.pigments.empty()) {
+    warn(keyword.where(), "sky_sphere without a pigment has no effect; ignored");
+    return;
+  }
+  scene_.sky_sphere = std::move(sky);
 }
 
 // global_settings { assumed_gamma G  ambient_light C  max_trace_level N }; any other

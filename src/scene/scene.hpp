@@ -57,6 +57,10 @@ struct Scene {
   std::vector<Interior> interiors;
   bool any_transparent = false;  // some material can let light through
   ColorFT background;
+  // sky_sphere: its pigments, bottom layer first, each with the sky's transformations
+  // composed after its own, evaluated at the unit direction of a ray that escapes (as a
+  // point). Empty: such rays see `background`.
+  std::vector<Pigment> sky;
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;

@@ -187,8 +187,19 @@ struct CameraDesc {
   SourceLoc loc;
 };
 
+// sky_sphere { pigment {…} [pigment {…}]… [transformations] }: the colour of rays that leave
+// the scene, from the pigments evaluated at the ray's unit direction (a point on the unit
+// sphere around the origin). The first pigment is the bottom layer, as in a layered texture.
+// The sky's transformations move all of its pigments, wherever they are written.
+struct SkySphereDesc {
+  std::vector<Pigment> pigments;
+  Transform world_from_sky;
+  SourceLoc loc;
+};
+
 struct SceneDescription {
   std::optional<CameraDesc> camera;  // absent: POV-Ray's default camera
+  std::optional<SkySphereDesc> sky_sphere;
   std::vector<LightDesc> lights;
   std::vector<ObjectDesc> objects;
   ColorFT background;  // default black

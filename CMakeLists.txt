@@ -22,6 +22,9 @@ find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tinyobjloader REQUIRED)  # Debian: libtinyobjloader-dev (obj_mesh)
+# Debian: libopenexr-dev (linear HDR output and the depth AOV). Its config looks for the
+# optional PyImath library and says so; that message is harmless.
+find_package(OpenEXR 3 REQUIRED CONFIG)
 
 # Partial aggregate initialisation (`ObjectDesc{SphereDesc{…}}`) is idiomatic here.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

@@ -39,6 +39,13 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
       out.insert(out.end(), {"-H", value(1)});
     } else if (plus && starts_with_ci(body, "O") && body.size() > 1) {
       out.insert(out.end(), {"-o", value(1)});
+    } else if (plus && (body[0] == 'F' || body[0] == 'f') && body.size() > 1) {
+      // +F<type>[bits]: N PNG, P PPM, E OpenEXR (POV-Ray's letters); bits 8 or 16.
+      const char type = char(std::toupper(static_cast<unsigned char>(body[1])));
+      const char* format = type == 'N' ? "png" : type == 'P' ? "ppm" : type == 'E' ? "exr" : nullptr;
+      if (!format) throw UsageError{fmt::format("'{}': solidray writes PNG (+FN), PPM (+FP) and OpenEXR (+FE)", a)};
+      out.insert(out.end(), {"--format", format});
+      if (body.size() > 2) out.insert(out.end(), {"--bit-depth", value(2)});
     } else if (plus && starts_with_ci(body, "L") && body.size() > 1) {
       out.insert(out.end(), {"-L", value(1)});
     } else if (plus && starts_with_ci(body, "I") && body.size() > 1) {
@@ -72,7 +79,15 @@ Usage: solidray [SCENE.pov] [options]
 
   SCENE.pov              the scene to render (POV-Ray scene language); without it,
                          the bundled demo scene (scenes/golfball.pov) is rendered
-  -o, --output FILE      output image (.png or .ppm); default: SCENE.png beside the scene
+  -o, --output FILE      output image (.png, .ppm or .exr); default: SCENE.png (or the
+                         --format's extension) beside the scene
+      --format F         png, ppm or exr (default: from the output's extension); OpenEXR
+                         holds linear 32-bit float RGB, unclamped (+FN, +FP, +FE)
+      --bit-depth N      8 or 16 bits per channel for PNG and PPM (default 8; +FN16)
+      --aov LIST         also write first-hit images beside the output, LIST from albedo,
+                         normal, depth: OUT.albedo.png (pigment colour), OUT.normal.png
+                         (world normal mapped to 0…1), OUT.depth.exr (ray distance); with
+                         an .exr output all three are raw floats in .exr files
   -W, --width N          image width in pixels (default 800)
   -H, --height N         image height in pixels (default 600)
   -t, --threads N        render threads (default: all cores)
@@ -95,7 +110,7 @@ Usage: solidray [SCENE.pov] [options]
       --version          the version
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
-+A[threshold] +AM1 +R<depth> +J[amount] -J, and -D / +D and -A are accepted (no preview
++A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FE, and -D / +D and -A are accepted (no preview
 window; antialiasing is off by default).
 
 Exit status: 0 success, 1 scene, file or render error, 2 interrupted (Ctrl-C),
@@ -122,6 +137,11 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("--aa-depth", cl.antialias_depth)->check(CLI::Range(1, 9));
   app.add_option("--jitter", cl.jitter)->check(CLI::Range(0.0, 1.0));
   app.add_option("--samples", cl.samples)->check(CLI::Range(1, 64));
+  std::string format;
+  app.add_option("--format", format)->check(CLI::IsMember({"png", "ppm", "exr"}));
+  app.add_option("--bit-depth", cl.bit_depth)->check(CLI::IsMember({8, 16}));
+  std::vector<std::string> aovs;
+  app.add_option("--aov", aovs)->delimiter(',')->check(CLI::IsMember({"albedo", "normal", "depth"}));
   app.add_flag("-q,--quiet", cl.quiet);
   app.add_flag("--parse-only", cl.parse_only);
   app.add_flag("-w,--no-warnings", cl.no_warnings);
@@ -141,6 +161,12 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   }
   if (!scene.empty()) cl.scene = scene;
   if (!output.empty()) cl.output = output;
+  if (!format.empty()) cl.format = format;
+  for (const auto& aov : aovs) {
+    cl.aov_albedo |= aov == "albedo";
+    cl.aov_normal |= aov == "normal";
+    cl.aov_depth |= aov == "depth";
+  }
   for (const auto& l : libraries) cl.library_paths.emplace_back(l);
   for (const auto& a : allowed) cl.allowed_paths.emplace_back(a);
   return cl;

@@ -27,6 +27,10 @@ struct CommandLine {
   int antialias_depth = 3;
   double jitter = 1.0;
   int samples = 1;
+  std::optional<std::string> format;  // png, ppm or exr; absent: from the output's extension
+  int bit_depth = 8;                  // 8 or 16 for PNG and PPM (EXR is always 32-bit float)
+  // --aov: extra images of the first hit beside the output (albedo, normal, depth).
+  bool aov_albedo = false, aov_normal = false, aov_depth = false;
   bool quiet = false;
   bool parse_only = false;     // parse and build, print statistics and warnings, render nothing
   bool no_warnings = false;    // -w

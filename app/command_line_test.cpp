@@ -79,5 +79,27 @@ TEST(CommandLine, HelpMentionsExitStatuses) {
   EXPECT_NE(help_text().find("64"), std::string::npos);
 }
 
+TEST(CommandLine, OutputFormatsBitDepthAndAovs) {
+  CommandLine cl = parse_command_line({"s.pov", "--format", "exr", "--aov", "albedo,depth"});
+  EXPECT_EQ(cl.format, "exr");
+  EXPECT_EQ(cl.bit_depth, 8);
+  EXPECT_TRUE(cl.aov_albedo);
+  EXPECT_FALSE(cl.aov_normal);
+  EXPECT_TRUE(cl.aov_depth);
+  cl = parse_command_line({"s.pov", "+FN16", "--aov", "normal"});
+  EXPECT_EQ(cl.format, "png");
+  EXPECT_EQ(cl.bit_depth, 16);
+  EXPECT_TRUE(cl.aov_normal);
+  cl = parse_command_line({"s.pov", "+fp", "--bit-depth", "16"});
+  EXPECT_EQ(cl.format, "ppm");
+  EXPECT_EQ(cl.bit_depth, 16);
+  EXPECT_EQ(parse_command_line({"+FE"}).format, "exr");
+  EXPECT_THROW(parse_command_line({"--bit-depth", "12"}), UsageError);
+  EXPECT_THROW(parse_command_line({"+FN12"}), UsageError);
+  EXPECT_THROW(parse_command_line({"+FT"}), UsageError);
+  EXPECT_THROW(parse_command_line({"--format", "tiff"}), UsageError);
+  EXPECT_THROW(parse_command_line({"--aov", "albedo,colour"}), UsageError);
+}
+
 }  // namespace
 }  // namespace solidray

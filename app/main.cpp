@@ -14,8 +14,10 @@
 
 #include "command_line.hpp"
 #include "core/error.hpp"
+#include "image/float_image.hpp"
 #include "image/image.hpp"
 #include "progress.hpp"
+#include "render/aov.hpp"
 #include "render/renderer.hpp"
 #include "scene/parser.hpp"
 #include "scene/scene.hpp"
@@ -47,6 +49,49 @@ fs::path bundled_demo() {
   return fs::path(SOLIDRAY_SOURCE_DIR) / "scenes/golfball.pov";
 }
 
+ImageFormat format_named(const std::string& name) {
+  return name == "exr" ? ImageFormat::exr : name == "ppm" ? ImageFormat::ppm : ImageFormat::png;
+}
+
+const char* extension_of(ImageFormat format) {
+  return format == ImageFormat::exr ? ".exr" : format == ImageFormat::ppm ? ".ppm" : ".png";
+}
+
+// OUT.png → OUT.albedo.png: the first-hit images sit beside the image, named after it.
+fs::path aov_path(const fs::path& output, const char* aov, ImageFormat format) {
+  return fs::path(output).replace_extension(std::string(".") + aov + extension_of(format));
+}
+
+Film film_of(const FloatImage& image) {
+  Film film(image.width, image.height);
+  for (std::size_t i = 0; i < film.pixels.size(); ++i)
+    film.pixels[i] = Color(image.samples[3 * i], image.samples[3 * i + 1], image.samples[3 * i + 2]);
+  return film;
+}
+
+// Writes the requested first-hit images. In PNG/PPM the albedo is encoded like the image and
+// the normal is mapped from [−1, 1] to [0, 1] without gamma; with an EXR image they are raw
+// floats. The depth is always an EXR file (a distance is not a colour, and misses are +∞).
+void write_aovs(const AovImages& aovs, const fs::path& output, ImageFormat format, int bits, const Scene& scene) {
+  if (aovs.albedo) {
+    const Film film = film_of(*aovs.albedo);
+    if (format == ImageFormat::exr)
+      write_exr(linear_film(film, scene.encoding), aov_path(output, "albedo", format));
+    else
+      write_image(encode_film(film, scene.encoding, bits), aov_path(output, "albedo", format), format);
+  }
+  if (aovs.normal) {
+    if (format == ImageFormat::exr) {
+      write_exr(*aovs.normal, aov_path(output, "normal", format));
+    } else {
+      Film film = film_of(*aovs.normal);
+      for (Color& c : film.pixels) c = Color(0.5 * c.r + 0.5, 0.5 * c.g + 0.5, 0.5 * c.b + 0.5);
+      write_image(encode_film(film, OutputEncoding{false, 1.0}, bits), aov_path(output, "normal", format), format);
+    }
+  }
+  if (aovs.depth) write_exr(*aovs.depth, aov_path(output, "depth", ImageFormat::exr));
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -55,10 +100,18 @@ int run(const CommandLine& cl) {
   const fs::path scene_path = cl.scene.value_or(bundled_demo());
   if (!fs::exists(scene_path)) throw InputError(fmt::format("cannot open scene file '{}': no such file", scene_path.string()));
   if (fs::is_directory(scene_path)) throw InputError(fmt::format("'{}' is a folder, not a scene file", scene_path.string()));
-  fs::path output = cl.output.value_or(fs::path(scene_path).replace_extension(".png"));
-  const ImageFormat format = format_from_extension(output);
+  const std::optional<ImageFormat> chosen = cl.format ? std::optional(format_named(*cl.format)) : std::nullopt;
+  fs::path output =
+      cl.output.value_or(fs::path(scene_path).replace_extension(extension_of(chosen.value_or(ImageFormat::png))));
+  const ImageFormat format = chosen ? *chosen : format_from_extension(output);
+  const AovRequest aov_request{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
   // Before any work: a bad output path is not found after a long render.
-  if (!cl.parse_only) check_writable(output);
+  if (!cl.parse_only) {
+    check_writable(output);
+    if (aov_request.albedo) check_writable(aov_path(output, "albedo", format));
+    if (aov_request.normal) check_writable(aov_path(output, "normal", format));
+    if (aov_request.depth) check_writable(aov_path(output, "depth", ImageFormat::exr));
+  }
   const bool show_warnings = !cl.quiet && !cl.no_warnings;
   if (show_warnings)
     for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
@@ -118,14 +171,20 @@ int run(const CommandLine& cl) {
     if (!cl.quiet && isatty(STDERR_FILENO)) bar.emplace(pixels_done, std::int64_t(cl.width) * cl.height);
     result = render(scene, render_options);
   }
+  AovImages aovs;
+  if (!result->cancelled) aovs = render_aovs(scene, render_options, aov_request);
   const double render_seconds = seconds_since(start);
-  if (result->cancelled) {
+  if (result->cancelled || interrupted) {
     fmt::print(stderr, "solidray: interrupted; no image written\n");
     return exit_interrupted;
   }
   // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
   start = std::chrono::steady_clock::now();
-  write_image(encode_film(result->film, scene.encoding), output, format);
+  if (format == ImageFormat::exr)
+    write_exr(linear_film(result->film, scene.encoding), output);
+  else
+    write_image(encode_film(result->film, scene.encoding, cl.bit_depth), output, format);
+  write_aovs(aovs, output, format, cl.bit_depth, scene);
   const double write_seconds = seconds_since(start);
   if (interrupted) return exit_interrupted;
 

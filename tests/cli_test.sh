@@ -49,6 +49,33 @@ cp "$out/good.png" "$out/keep.png"
 expect_status 1 "broken scene over a good image" -- "$solidray" "$out/broken.pov" -W 32 -H 24 -o "$out/keep.png" -q
 cmp -s "$out/good.png" "$out/keep.png" || fail "broken scene: the existing image was changed"
 
+# Output formats: 16-bit PNG (+FN16 / --bit-depth 16), OpenEXR by extension or --format, and
+# the first-hit images (--aov) beside the output, the same bytes for 1 and 2 threads.
+png_depth() { od -An -tu1 -j24 -N1 "$1" | tr -d ' '; }
+exr_magic() { od -An -tx1 -N4 "$1" | tr -d ' '; }
+expect_status 0 "+FN16" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FN16 -o "$out/deep.png" -q
+[ "$(png_depth "$out/deep.png")" = 16 ] || fail "+FN16: the PNG is not 16-bit"
+expect_status 0 "--bit-depth 16 ppm" -- "$solidray" "$out/good.pov" -W 32 -H 24 --bit-depth 16 -o "$out/deep.ppm" -q
+head -c 20 "$out/deep.ppm" | grep -q 65535 || fail "--bit-depth 16: the PPM's maxval is not 65535"
+expect_status 0 ".exr output" -- "$solidray" "$out/good.pov" -W 32 -H 24 -o "$out/hdr.exr" -q
+[ "$(exr_magic "$out/hdr.exr")" = 762f3101 ] || fail ".exr output: not an OpenEXR file"
+expect_status 0 "--format exr" -- "$solidray" "$out/good.pov" -W 32 -H 24 --format exr -q
+[ "$(exr_magic "$out/good.exr")" = 762f3101 ] || fail "--format exr: no SCENE.exr beside the scene"
+for threads in 1 2; do
+  expect_status 0 "--aov with $threads threads" -- "$solidray" "$out/good.pov" -W 40 -H 30 +A0.3 --threads $threads \
+    --aov albedo,normal,depth -o "$out/aov$threads.png" -q
+done
+for aov in albedo.png normal.png depth.exr; do
+  [ -s "$out/aov1.$aov" ] || fail "--aov: no aov1.$aov"
+  cmp -s "$out/aov1.$aov" "$out/aov2.$aov" || fail "--aov: aov1.$aov differs between 1 and 2 threads"
+done
+[ "$(exr_magic "$out/aov1.depth.exr")" = 762f3101 ] || fail "--aov: the depth image is not OpenEXR"
+expect_status 0 "--aov with an .exr image" -- "$solidray" "$out/good.pov" -W 20 -H 15 --aov normal -o "$out/aov.exr" -q
+[ "$(exr_magic "$out/aov.normal.exr")" = 762f3101 ] || fail "--aov with .exr: no aov.normal.exr"
+expect_status 64 "--aov with an unknown image" -- "$solidray" "$out/good.pov" --aov albedo,colour
+expect_status 64 "+FT (TGA)" -- "$solidray" "$out/good.pov" +FT
+expect_status 1 "--aov into a missing folder" -- "$solidray" "$out/good.pov" --aov depth -o "$out/none/x.png" -q
+
 # Problems found before rendering.
 expect_status 1 "missing scene" -- "$solidray" "$out/no-such.pov" -q
 grep -q "no-such.pov" "$out/stderr" || fail "missing scene: the message does not name the file"

@@ -2,8 +2,9 @@ add_library(solidray_image
   image_writer.cpp
   png_io.cpp
   ppm_writer.cpp
+  exr_io.cpp
   image_compare.cpp)
-target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG)
+target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG OpenEXR::OpenEXR)
 
 solidray_add_tests(image_test solidray_image
   image_test.cpp

@@ -19,12 +19,12 @@ struct Image {
   std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }
 };
 
-enum class ImageFormat { png, ppm };
+enum class ImageFormat { png, ppm, exr };
 
-// The format named by a file extension (.png, .ppm); throws InputError for anything else.
+// The format named by a file extension (.png, .ppm, .exr); throws InputError for anything else.
 ImageFormat format_from_extension(const std::filesystem::path& path);
 
-// Writes atomically: the bytes go to a temporary file in the same folder, which is renamed
+// Writes a PNG or PPM (exr: see float_image.hpp's write_exr) atomically: the bytes go to a temporary file in the same folder, which is renamed
 // over `path` only once complete, so an existing good image is never replaced by a partial
 // one. Throws std::runtime_error (with the reason) on failure, leaving no temporary behind.
 void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format);

@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <vector>
 
+#include <filesystem>
+
+#include "image/float_image.hpp"
 #include "image/image.hpp"
 
 namespace solidray::detail {
@@ -17,5 +20,10 @@ void validate_image(const Image& image);
 
 std::vector<std::uint8_t> encode_png(const Image& image);
 std::vector<std::uint8_t> encode_ppm(const Image& image);
+std::vector<std::uint8_t> encode_exr(const FloatImage& image);
+
+// The one place files are written: `bytes` go to a temporary file beside `path`, flushed,
+// then renamed over it. Throws std::runtime_error (with the reason), leaving no temporary.
+void write_file_atomically(const std::vector<std::uint8_t>& bytes, const std::filesystem::path& path);
 
 }  // namespace solidray::detail

@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <string>
 
 #include "core/error.hpp"
+#include "image/float_image.hpp"
 
 namespace solidray {
 namespace {
@@ -157,12 +159,13 @@ TEST(ImageFormat, FromExtensionIgnoresCase) {
   EXPECT_EQ(format_from_extension("out.png"), ImageFormat::png);
   EXPECT_EQ(format_from_extension("dir.d/OUT.PNG"), ImageFormat::png);
   EXPECT_EQ(format_from_extension("a.Ppm"), ImageFormat::ppm);
+  EXPECT_EQ(format_from_extension("hdr.EXR"), ImageFormat::exr);
 }
 
 TEST(ImageFormat, RejectsOtherExtensions) {
   EXPECT_THROW(format_from_extension("x.jpg"), InputError);
   EXPECT_EQ(error_message([] { format_from_extension("x.xyz"); }),
-            "unsupported output format '.xyz' (use .png or .ppm)");
+            "unsupported output format '.xyz' (use .png, .ppm or .exr)");
   EXPECT_THROW(format_from_extension("noextension"), InputError);
 }
 
@@ -407,6 +410,83 @@ TEST_F(ImageFiles, CheckWritableReportsReadOnlyFolderAndFile) {
   EXPECT_NE(error_message([&] { check_writable(file("kept.png")); }).find("read-only"), std::string::npos);
   EXPECT_THROW(write_image(noise_image(2, 2, 8, 12), file("kept.png"), ImageFormat::png), std::runtime_error);
   EXPECT_EQ(read_bytes(file("kept.png")), Bytes{'x'});
+}
+
+// ---- OpenEXR
+
+FloatImage float_noise(int width, int height, std::vector<std::string> channels, unsigned seed) {
+  FloatImage image(width, height, std::move(channels));
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> value(-0.5f, 40.0f);  // HDR: far above 1, and below 0
+  for (float& v : image.samples) v = value(random);
+  return image;
+}
+
+// Every float comes back bit for bit (32-bit channels, lossless ZIP), in any size, with the
+// channels by name; +∞ (the depth of a miss) survives.
+TEST_F(ImageFiles, ExrRoundTripIsExact) {
+  FloatImage rgb = float_noise(37, 19, {"R", "G", "B"}, 11);
+  rgb.at(0, 0, 0) = std::numeric_limits<float>::infinity();
+  rgb.at(36, 18, 2) = 1e-30f;
+  write_exr(rgb, file("a.exr"));
+  const FloatImage back = read_exr(file("a.exr"));
+  EXPECT_EQ(back.width, 37);
+  EXPECT_EQ(back.height, 19);
+  // OpenEXR stores channels alphabetically: B, G, R.
+  ASSERT_EQ(back.channels, (std::vector<std::string>{"B", "G", "R"}));
+  for (int y = 0; y < 19; ++y)
+    for (int x = 0; x < 37; ++x)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(back.at(x, y, 2 - c), rgb.at(x, y, c)) << x << "," << y << "," << c;
+
+  const FloatImage depth = float_noise(5, 3, {"Z"}, 12);
+  write_exr(depth, file("z.exr"));
+  const FloatImage z = read_exr(file("z.exr"));
+  EXPECT_EQ(z.channels, std::vector<std::string>{"Z"});
+  EXPECT_EQ(z.samples, depth.samples);
+  EXPECT_EQ(folder_entries(), (std::vector<std::string>{"a.exr", "z.exr"}));
+}
+
+// The file is a real OpenEXR file: its magic number and version, then the header's
+// attributes (channels, compression), as the specification lays them out.
+TEST_F(ImageFiles, ExrHeader) {
+  write_exr(float_noise(4, 2, {"R", "G", "B"}, 13), file("a.exr"));
+  const Bytes exr = read_bytes(file("a.exr"));
+  ASSERT_GT(exr.size(), 8u);
+  EXPECT_EQ(Bytes(exr.begin(), exr.begin() + 4), (Bytes{0x76, 0x2f, 0x31, 0x01}));
+  EXPECT_EQ(exr[4], 2);  // version 2, single-part scan lines
+  const std::string text(exr.begin(), exr.end());
+  EXPECT_NE(text.find(std::string("channels\0chlist", 15)), std::string::npos);
+  EXPECT_NE(text.find(std::string("compression\0compression", 23)), std::string::npos);
+}
+
+TEST_F(ImageFiles, ExrFailedWriteKeepsTheOldFile) {
+  const Bytes old_content = {'o', 'l', 'd'};
+  write_bytes(file("a.exr"), old_content);
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto saved_handler = ::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = 100;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string message = error_message([&] { write_exr(float_noise(64, 64, {"R", "G", "B"}, 14), file("a.exr")); });
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  ::signal(SIGXFSZ, saved_handler);
+  EXPECT_NE(message.find("File too large"), std::string::npos) << message;
+  EXPECT_EQ(read_bytes(file("a.exr")), old_content);
+  EXPECT_EQ(folder_entries(), std::vector<std::string>{"a.exr"});
+}
+
+TEST_F(ImageFiles, ExrProblemsAreReported) {
+  EXPECT_THROW(write_exr(FloatImage(0, 3, {"R"}), file("a.exr")), std::invalid_argument);
+  FloatImage wrong(2, 2, {"R"});
+  wrong.samples.pop_back();
+  EXPECT_THROW(write_exr(wrong, file("a.exr")), std::invalid_argument);
+  EXPECT_NE(error_message([&] { write_exr(FloatImage(2, 2, {"R"}), file("no/such/a.exr")); }).find("does not exist"),
+            std::string::npos);
+  write_bytes(file("bad.exr"), Bytes{'n', 'o', 't'});
+  EXPECT_NE(error_message([&] { read_exr(file("bad.exr")); }).find("cannot read"), std::string::npos);
+  EXPECT_THROW(write_image(noise_image(2, 2, 8, 1), file("a.exr"), ImageFormat::exr), std::invalid_argument);
+  EXPECT_EQ(folder_entries(), std::vector<std::string>{"bad.exr"});
 }
 
 }  // namespace

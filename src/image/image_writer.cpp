@@ -126,8 +126,10 @@ ImageFormat format_from_extension(const fs::path& path) {
   const std::string extension = lowercase(path.extension().string());
   if (extension == ".png") return ImageFormat::png;
   if (extension == ".ppm") return ImageFormat::ppm;
-  if (extension.empty()) throw InputError("output file " + quoted(path) + " has no extension (use .png or .ppm)");
-  throw InputError("unsupported output format '" + path.extension().string() + "' (use .png or .ppm)");
+  if (extension == ".exr") return ImageFormat::exr;
+  if (extension.empty())
+    throw InputError("output file " + quoted(path) + " has no extension (use .png, .ppm or .exr)");
+  throw InputError("unsupported output format '" + path.extension().string() + "' (use .png, .ppm or .exr)");
 }
 
 void check_writable(const fs::path& path) {
@@ -144,10 +146,9 @@ void check_writable(const fs::path& path) {
   ::unlink(probe.c_str());
 }
 
-void write_image(const Image& image, const fs::path& path, ImageFormat format) {
-  const std::vector<std::uint8_t> bytes =
-      format == ImageFormat::png ? detail::encode_png(image) : detail::encode_ppm(image);
+namespace detail {
 
+void write_file_atomically(const std::vector<std::uint8_t>& bytes, const fs::path& path) {
   if (const std::string problem = destination_problem(path); !problem.empty()) throw std::runtime_error(problem);
   // Writing through a symbolic link replaces the file it points to, not the link.
   fs::path target = path;
@@ -171,6 +172,15 @@ void write_image(const Image& image, const fs::path& path, ImageFormat format) {
     throw std::runtime_error("cannot write " + quoted(path) + ": " + ec.message());
   }
   sync_folder(folder_of(target));
+}
+
+}  // namespace detail
+
+void write_image(const Image& image, const fs::path& path, ImageFormat format) {
+  if (format == ImageFormat::exr)
+    throw std::invalid_argument("write_image writes PNG and PPM; OpenEXR files are written by write_exr");
+  detail::write_file_atomically(format == ImageFormat::png ? detail::encode_png(image) : detail::encode_ppm(image),
+                                path);
 }
 
 }  // namespace solidray

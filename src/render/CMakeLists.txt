@@ -2,6 +2,7 @@ add_library(solidray_render
   film.cpp
   renderer.cpp
   sky.cpp
+  aov.cpp
   shading.cpp)
 target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVATE TBB::tbb)
 

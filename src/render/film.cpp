@@ -78,4 +78,17 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   return image;
 }
 
+FloatImage linear_film(const Film& film, const OutputEncoding& encoding) {
+  FloatImage image(film.width, film.height, {"R", "G", "B"});
+  const bool power = encoding.gamma_correct && encoding.working_gamma != 1.0;
+  auto linear = [&](double v) {
+    if (!(v > 0)) return 0.0f;  // also NaN
+    return static_cast<float>(power ? std::pow(v, encoding.working_gamma) : v);
+  };
+  std::size_t k = 0;
+  for (const Color& c : film.pixels)
+    for (double v : {c.r, c.g, c.b}) image.samples[k++] = linear(v);
+  return image;
+}
+
 }  // namespace solidray

@@ -59,5 +59,43 @@ TEST(Film, TableEncodingEqualsTheDirectFormula) {
   }
 }
 
+// 16-bit output encodes exactly like 8-bit, with 65535 levels: round(encode(clamp(v))·65535).
+TEST(Film, SixteenBitsUseTheSameGammaEncoding) {
+  for (const OutputEncoding encoding : {OutputEncoding{true, 1.0}, OutputEncoding{true, 2.2}, OutputEncoding{false, 1.0}}) {
+    Film film(1001, 1);
+    for (int i = 0; i < film.width; ++i) film.pixels[std::size_t(i)] = Color(i / 1000.0, std::pow(i / 1000.0, 4), 1.5);
+    const Image sixteen = encode_film(film, encoding, 16);
+    const Image eight = encode_film(film, encoding, 8);
+    for (int i = 0; i < film.width; ++i)
+      for (int ch = 0; ch < 3; ++ch) {
+        const Color& c = film.at(i, 0);
+        const double v = std::clamp(ch == 0 ? c.r : ch == 1 ? c.g : c.b, 0.0, 1.0);
+        const long direct = std::lround(std::clamp(encoding.encode(v), 0.0, 1.0) * 65535);
+        ASSERT_EQ(sixteen.at(i, 0, ch), direct) << v;
+        // The two depths agree to within rounding: code16/257 lies within ½ of code8.
+        ASSERT_LE(std::abs(sixteen.at(i, 0, ch) / 257.0 - eight.at(i, 0, ch)), 0.5 + 1e-9) << v;
+      }
+  }
+  Film grey(1, 1);
+  grey.at(0, 0) = Color(0.5);
+  EXPECT_EQ(encode_film(grey, OutputEncoding{true, 1.0}, 16).at(0, 0, 0), 48192);  // sRGB(0.5)·65535
+}
+
+TEST(Film, LinearFilmForHdrKeepsValuesAboveOne) {
+  Film film(3, 1);
+  film.at(0, 0) = Color(0.5, 2.5, -1);
+  film.at(1, 0) = Color(std::nan(""), 0, 1);
+  film.at(2, 0) = Color(0.5);
+  const FloatImage linear = linear_film(film, OutputEncoding{true, 1.0});
+  EXPECT_EQ(linear.channels, (std::vector<std::string>{"R", "G", "B"}));
+  EXPECT_EQ(linear.at(0, 0, 0), 0.5f);
+  EXPECT_EQ(linear.at(0, 0, 1), 2.5f);
+  EXPECT_EQ(linear.at(0, 0, 2), 0.0f);
+  EXPECT_EQ(linear.at(1, 0, 0), 0.0f);
+  // assumed_gamma 2.2: the scene's 0.5 stands for 0.5^2.2 of full light.
+  EXPECT_FLOAT_EQ(linear_film(film, OutputEncoding{true, 2.2}).at(2, 0, 1), std::pow(0.5f, 2.2f));
+  EXPECT_EQ(linear_film(film, OutputEncoding{false, 2.2}).at(2, 0, 1), 0.5f);
+}
+
 }  // namespace
 }  // namespace solidray

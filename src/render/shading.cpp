@@ -165,7 +165,44 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
   const double att = scene_.language_version >= 3.7
                          ? 1.0 - pigment.filter - pigment.transmit
                          : 1.0 - (pigment.filter * max_component(pigment.rgb) + pigment.transmit);
-  const Color surface = pigment.rgb * att;
+  Color surface = pigment.rgb * att;
+  Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
+
+  // The ior stack: a ray that is inside this object's interior leaves it, else enters.
+  const std::uint32_t interior = scene_.material_interior[material];
+  auto ior_of = [&](const InteriorStack& s) { return s.size > 0 ? scene_.interiors[s.ids[s.size - 1]].ior : 1.0; };
+  InteriorStack beyond = state.interiors;
+  double ior_from, ior_to;
+  if (state.interiors.contains(interior)) {
+    ior_from = scene_.interiors[interior].ior;
+    beyond.remove(interior);
+    ior_to = ior_of(beyond);
+  } else {
+    ior_from = ior_of(state.interiors);
+    beyond.push(interior);
+    ior_to = scene_.interiors[interior].ior;
+  }
+  const double cos_i = std::min(1.0, -dot(d, n));
+
+  // The share of the mirror ray this surface adds at this angle.
+  Color refl(0.0);
+  if (finish.reflects()) {
+    if (finish.reflection_fresnel) {
+      const double fr = fresnel_reflectance(cos_i, ior_to / ior_from);
+      refl = fr * finish.reflection_max + (1 - fr) * finish.reflection_min;
+    } else if (finish.reflection_min == finish.reflection_max) {
+      refl = finish.reflection_max;
+    } else {
+      const double frac = finish.reflection_falloff == 1.0 ? 1.0 - cos_i : std::pow(1.0 - cos_i, finish.reflection_falloff);
+      refl = frac * finish.reflection_max + (1 - frac) * finish.reflection_min;
+    }
+    if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
+    if (finish.conserve_energy) {
+      // What is reflected is not also transmitted.
+      const Color keep(std::max(0.0, 1 - refl.r), std::max(0.0, 1 - refl.g), std::max(0.0, 1 - refl.b));
+      filtered *= keep;
+    }
+  }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
   const Vec3 from = offset_from_surface(p, n);
@@ -202,7 +239,13 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
       intensity *= passed;
     }
 
-    const double diffuse = finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
+    double diffuse = finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
+    if (finish.crand > 0) {
+      // crand: grain, the diffuse light of each light darkened by up to crand. POV-Ray draws
+      // the amount at random; here it comes from a hash of the point and the light.
+      const double u = jitter_offset(p, (std::uint64_t(i) << 8) ^ 0x63ull) + 0.5;
+      diffuse = std::max(0.0, diffuse - finish.crand * u);
+    }
     result += diffuse * surface * intensity;
     if (light.shadowless) continue;  // fill lights make no highlights
 
@@ -220,25 +263,9 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
     }
   }
 
-  const Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
   const bool transmits = greyscale(filtered) > scene_.adc_bailout;
   if (!finish.reflects() && !transmits) return result;
 
-  // The ior stack: a ray that is inside this object's interior leaves it, else enters.
-  const std::uint32_t interior = scene_.material_interior[material];
-  auto ior_of = [&](const InteriorStack& s) { return s.size > 0 ? scene_.interiors[s.ids[s.size - 1]].ior : 1.0; };
-  InteriorStack beyond = state.interiors;
-  double ior_from, ior_to;
-  if (state.interiors.contains(interior)) {
-    ior_from = scene_.interiors[interior].ior;
-    beyond.remove(interior);
-    ior_to = ior_of(beyond);
-  } else {
-    ior_from = ior_of(state.interiors);
-    beyond.push(interior);
-    ior_to = scene_.interiors[interior].ior;
-  }
-  const double cos_i = std::min(1.0, -dot(d, n));
   const bool deeper = state.level < scene_.max_trace_level;
 
   auto trace_mirror = [&](double weight) {
@@ -248,17 +275,6 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
   };
 
   if (finish.reflects() && deeper) {
-    Color refl;
-    if (finish.reflection_fresnel) {
-      const double fr = fresnel_reflectance(cos_i, ior_to / ior_from);
-      refl = fr * finish.reflection_max + (1 - fr) * finish.reflection_min;
-    } else if (finish.reflection_min == finish.reflection_max) {
-      refl = finish.reflection_max;
-    } else {
-      const double frac = finish.reflection_falloff == 1.0 ? 1.0 - cos_i : std::pow(1.0 - cos_i, finish.reflection_falloff);
-      refl = frac * finish.reflection_max + (1 - frac) * finish.reflection_min;
-    }
-    if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
     // POV-Ray weighs a falloff-variable mirror ray by the strongest reflection the finish
     // can give, not by this angle's (checked against its renders); a Fresnel one by its own.
     const double weight =

@@ -225,5 +225,60 @@ TEST(Sky, LayersOverTheBackgroundAtTheRaysDirection) {
   EXPECT_NEAR(c.g, 0.375, 1e-12);
 }
 
+// conserve_energy takes the reflected share from the transmitted light (POV-Ray 3.7): a clear
+// pane that reflects half then lets half through, so it shows the background unchanged.
+TEST(Shading, ConserveEnergyDimsTheTransmittedLight) {
+  SceneDescription d;
+  d.assumed_gamma = 1.0;
+  d.background = ColorFT{Color(0.2, 0.4, 0.6)};
+  ObjectDesc pane{PlaneDesc{{0, 0, -1}, -5}};  // the plane z = 5, facing the camera
+  pane.texture = Texture{};
+  pane.texture->pigment.colors = {ColorFT{Color(1, 1, 1), 0, 1}};
+  pane.texture->finish.ambient = Color(0);
+  pane.texture->finish.diffuse = 0;
+  pane.texture->finish.reflection_min = pane.texture->finish.reflection_max = Color(0.5);
+  d.objects.push_back(pane);
+  RayCounters counters;
+  Color c = trace(build_scene(d), centre_ray, counters);
+  EXPECT_NEAR(c.g, 0.4 * 1.5, 1e-12);  // reflection added on top of full transmission
+  d.objects[0].texture->finish.conserve_energy = true;
+  c = trace(build_scene(d), centre_ray, counters);
+  EXPECT_NEAR(c.r, 0.2, 1e-12);
+  EXPECT_NEAR(c.g, 0.4, 1e-12);
+  EXPECT_NEAR(c.b, 0.6, 1e-12);
+}
+
+TEST(Shading, ConserveEnergyLeavesOpaqueDiffuseAlone) {
+  Finish f;
+  f.reflection_min = f.reflection_max = Color(0.5);
+  const Scene plain = build_scene(one_sphere(f, {0, 0, 0}));
+  f.conserve_energy = true;
+  const Scene conserving = build_scene(one_sphere(f, {0, 0, 0}));
+  RayCounters counters;
+  EXPECT_EQ(trace(plain, centre_ray, counters), trace(conserving, centre_ray, counters));
+}
+
+// crand darkens the diffuse light by up to crand, by a hash of the point: the same every
+// time, different from point to point, never below the ambient part.
+TEST(Shading, CrandIsDeterministicGrain) {
+  Finish f;
+  f.crand = 0.3;
+  const Scene grainy = build_scene(one_sphere(f, {0, 0, 0}));
+  const Scene smooth = build_scene(one_sphere(Finish{}, {0, 0, 0}));
+  RayCounters counters;
+  int different = 0;
+  for (int i = 0; i < 50; ++i) {
+    const Ray ray{{0, 0, 0}, {0.003 * i, 0.002 * i, 1}};
+    const Color a = trace(grainy, ray, counters);
+    EXPECT_EQ(a, trace(grainy, ray, counters));
+    const Color full = trace(smooth, ray, counters);
+    EXPECT_LE(a.r, full.r + 1e-12);
+    EXPECT_GE(a.r, full.r - 0.3 - 1e-12);
+    EXPECT_GE(a.r, 0.1 - 1e-12);  // ambient 0.1 × red 1
+    different += std::abs(a.r - full.r) > 1e-6;
+  }
+  EXPECT_GT(different, 40);
+}
+
 }  // namespace
 }  // namespace solidray

@@ -29,6 +29,14 @@ struct Finish {
   double reflection_falloff = 1.0;
   double reflection_exponent = 1.0;
   double reflection_metallic = 0.0;
+  // conserve_energy: the reflected share is taken from the light the surface lets through
+  // (filter and transmit scaled by 1 − reflection, per channel, at the ray's angle). As in
+  // POV-Ray 3.7 (checked against its renders), the diffuse part is not dimmed.
+  bool conserve_energy = false;
+  // crand: grain, the diffuse light of each light darkened by up to crand, varying from point
+  // to point (POV-Ray draws it at random; solidray from a hash of the point and the light,
+  // so renders are reproducible and do not depend on threads).
+  double crand = 0.0;
   bool reflects() const { return max_component(reflection_min) > 0 || max_component(reflection_max) > 0; }
   bool operator==(const Finish&) const = default;
 };

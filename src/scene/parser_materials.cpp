@@ -225,6 +225,10 @@ void Parser::parse_finish_body(Finish& finish) {
       finish.metallic = starts_expression(peek()) ? parse_float("metallic") : 1.0;
     else if (w == "reflection")
       parse_reflection(finish);
+    else if (w == "conserve_energy")
+      finish.conserve_energy = starts_expression(peek()) ? parse_float("conserve_energy") != 0 : true;
+    else if (w == "crand")
+      finish.crand = parse_float("crand");
     else if (const auto value = symbols_.find(w); value && value_as<Finish>(*value))
       finish = *value_as<Finish>(*value);
     else if (is_statement_keyword(w))

@@ -55,5 +55,20 @@ TEST(SkySphere, BadItemsAreErrorsWithTheirPlace) {
   EXPECT_THROW(parse("sky_sphere { pigment { rgb 1 }"), InputError);
 }
 
+TEST(FinishItems, ConserveEnergyCrandAndIrid) {
+  const auto d = parse(
+      "sphere { 0, 1 finish { reflection 0.3 conserve_energy crand 0.05 irid { 0.35 thickness 0.5 turbulence 0.5 } "
+      "diffuse 0.4 } }\n"
+      "sphere { 0, 1 finish { conserve_energy off } }");
+  const Finish& f = d.objects.at(0).texture->finish;
+  EXPECT_TRUE(f.conserve_energy);
+  EXPECT_DOUBLE_EQ(f.crand, 0.05);
+  EXPECT_DOUBLE_EQ(f.diffuse, 0.4);  // read after the skipped irid block
+  EXPECT_FALSE(d.objects.at(1).texture->finish.conserve_energy);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("test.pov:1:66: warning: 'irid' is not supported yet; ignored"), std::string::npos)
+      << d.warnings[0];
+}
+
 }  // namespace
 }  // namespace solidray

@@ -38,6 +38,9 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # conserve_energy on opaque, glass, coloured-reflection and half-transparent balls (77 dB when
 # added: POV-Ray 3.7 dims only the transmitted light by the reflection).
 image_test(conserve_energy 240 180 40 0.005)
+# A cylinder light's beam (radius, falloff, tightness in units) and a looks_like bulb that
+# casts no shadow (99 dB when added).
+image_test(cylinder_and_looks_like_lights 240 180 40 0.005)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).
 image_test(poly_surfaces 320 240 35 0.01)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).

@@ -80,6 +80,20 @@ inline double spotlight_factor(const Light& light, const Vec3& from_light) {
   return k;
 }
 
+// A cylinder light's beam at distance `d` from its axis line: (1 − d/falloff)^tightness,
+// smoothed between the radius and the falloff, 0 at and beyond the falloff; points behind
+// the light (`along` ≤ 0, the distance along the axis) are not lit.
+inline double cylinder_factor(const Light& light, double along, double d) {
+  if (!(along > 0) || !(d < light.beam_falloff)) return 0.0;
+  const double x = 1.0 - d / light.beam_falloff;
+  double k = light.tightness == 0 ? 1.0 : std::pow(x, light.tightness);
+  if (d > light.beam_radius) {
+    const double u = std::clamp((light.beam_falloff - d) / (light.beam_falloff - light.beam_radius), 0.0, 1.0);
+    k *= u * u * (3.0 - 2.0 * u);
+  }
+  return k;
+}
+
 // POV-Ray's adaptive area-light sampling over the lightlet grid [0, size1) × [0, size2):
 // the four corners of a block are sampled; the block is split into quadrants (at the floor
 // and ceiling of its midpoint) while the level is below `adaptive` or any two neighbouring

@@ -95,6 +95,22 @@ double lightlet_weight(int n1, int n2, int adaptive, int u0, int v0) {
   return area_light_mean(n1, n2, adaptive, [&](int u, int v) { return Color(u == u0 && v == v0 ? 1.0 : 0.0); }).r;
 }
 
+TEST(Optics, CylinderLightBeam) {
+  Light light;
+  light.kind = LightKind::cylinder;
+  light.beam_radius = 1;
+  light.beam_falloff = 3;
+  EXPECT_EQ(cylinder_factor(light, 5, 0), 1.0);    // on the axis
+  EXPECT_EQ(cylinder_factor(light, 5, 0.99), 1.0);  // inside the hotspot (tightness 0)
+  EXPECT_NEAR(cylinder_factor(light, 5, 2), 0.5, 1e-12);  // halfway: smoothstep(½) = ½
+  EXPECT_EQ(cylinder_factor(light, 5, 3), 0.0);
+  EXPECT_EQ(cylinder_factor(light, -1, 0), 0.0);  // behind the light
+  light.tightness = 2;
+  EXPECT_NEAR(cylinder_factor(light, 5, 0.6), 0.8 * 0.8, 1e-12);  // (1 − 0.6/3)²
+  EXPECT_NEAR(cylinder_factor(light, 5, 2), (1.0 / 9) * 0.5, 1e-12);
+  EXPECT_EQ(cylinder_factor(light, 5, std::nan("")), 0.0);
+}
+
 TEST(Optics, AreaLightWeightsAreUniformForPowersOfTwo) {
   for (int u = 0; u < 4; ++u)
     for (int v = 0; v < 4; ++v) EXPECT_NEAR(lightlet_weight(4, 4, 100, u, v), 1.0 / 16, 1e-12);

@@ -212,7 +212,7 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
     Vec3 l;
     double distance;
     Vec3 target;  // where the shadow ray ends
-    if (light.kind == LightKind::parallel) {
+    if (light.kind == LightKind::parallel || light.kind == LightKind::cylinder) {
       // Parallel rays along the axis; the shadow ray ends on the plane through the light.
       l = -light.axis;
       distance = dot(light.position - p, l);
@@ -231,9 +231,15 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
       const double k = spotlight_factor(light, -l);
       if (!(k > 0)) continue;
       intensity *= k;
+    } else if (light.kind == LightKind::cylinder) {
+      const Vec3 from_light = p - light.position;
+      const double along = dot(from_light, light.axis);
+      const double k = cylinder_factor(light, along, length(from_light - light.axis * along));
+      if (!(k > 0)) continue;
+      intensity *= k;
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if (!light.shadowless && !(light.kind == LightKind::parallel && distance <= 0)) {
+    if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
       const Color passed = light.is_area() ? area_shadow(light, i, p, from) : shadow_filter(from, target);
       if (max_component(passed) <= 0) continue;
       intensity *= passed;

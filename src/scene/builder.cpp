@@ -228,6 +228,8 @@ Light build_light(const LightDesc& l) {
   light.cos_radius = std::cos(l.radius * degrees);
   light.cos_falloff = std::cos(l.falloff * degrees);
   light.tightness = l.tightness;
+  light.beam_radius = l.radius;
+  light.beam_falloff = l.falloff;
   light.fade_distance = l.fade_distance;
   light.fade_power = l.fade_power;
   if (l.area) {

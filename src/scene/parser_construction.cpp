@@ -30,6 +30,7 @@ void transform_light(LightDesc& light, const Transform& t) {
     light.area->axis1 = t.vector(light.area->axis1);
     light.area->axis2 = t.vector(light.area->axis2);
   }
+  for (ObjectDesc& shape : light.looks_like) transform_object(shape, t);
 }
 
 void transform_scene_object(SceneObject& object, const Transform& t) {

@@ -235,6 +235,7 @@ class Parser {
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
   void parse_light_modifiers(LightDesc& light);
+  void parse_looks_like(TokenRef keyword, LightDesc& light);
   void add_to_scene(SceneObject object);
 
   // ---- materials and transforms (parser_materials.cpp) ----------------------------------

@@ -73,10 +73,46 @@ void Parser::parse_statement() {
 }
 
 void Parser::add_to_scene(SceneObject object) {
-  if (auto* o = std::get_if<ObjectDesc>(&object))
+  if (auto* o = std::get_if<ObjectDesc>(&object)) {
     scene_.objects.push_back(std::move(*o));
-  else
-    scene_.lights.push_back(std::move(std::get<LightDesc>(object)));
+    return;
+  }
+  LightDesc& light = std::get<LightDesc>(object);
+  // The light's visible shape never shadows (POV-Ray sets no_shadow on it).
+  for (ObjectDesc& shape : light.looks_like) {
+    shape.no_shadow = true;
+    scene_.objects.push_back(std::move(shape));
+  }
+  light.looks_like.clear();
+  scene_.lights.push_back(std::move(light));
+}
+
+// looks_like { object-statement | Ident }: the object is written around the origin and moved
+// to where the light is now; transformations written after it move both.
+void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
+  if (!light.looks_like.empty()) error(keyword.where(), "a light_source has at most one looks_like");
+  expect("{", "looks_like");
+  const TokenRef first = next();
+  const auto value = first->kind == TokenKind::identifier ? symbols_.find(first->text) : nullptr;
+  std::optional<ObjectDesc> shape;
+  if (value && value_as<SceneObject>(*value) && std::holds_alternative<ObjectDesc>(*value_as<SceneObject>(*value))) {
+    shape = std::get<ObjectDesc>(*value_as<SceneObject>(*value));
+    shape->loc = first.loc();
+  } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
+    skip_to_block_end("looks_like");  // a placeholder, warned about where it was declared
+  } else if (first->kind == TokenKind::identifier && first->text != "light_source" &&
+             (is_object_keyword(first->text) || is_unsupported_object(first->text))) {
+    if (auto parsed = parse_object(first); parsed && std::holds_alternative<ObjectDesc>(*parsed))
+      shape = std::get<ObjectDesc>(std::move(*parsed));
+  } else if (first->kind == TokenKind::identifier && !value && !is_reserved_word(first->text)) {
+    error_undefined(first);
+  } else {
+    error_expected("an object in looks_like { }", first);
+  }
+  expect("}", "the looks_like object");
+  if (!shape) return;
+  transform_object(*shape, Transform::translate(light.position));
+  light.looks_like.push_back(std::move(*shape));
 }
 
 // camera { [Ident] location look_at direction up right sky angle vertical_angle
@@ -412,11 +448,9 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       if (w == "orient") area.orient = true;
       light.area = area;
     } else if (w == "cylinder") {
-      warn_once("cylinder light", t.where(), "cylinder lights are not supported yet; rendered as a spotlight");
-      light.kind = LightKind::spotlight;
+      light.kind = LightKind::cylinder;
     } else if (w == "looks_like") {
-      warn_once("looks_like", t.where(), "'looks_like' is not supported yet; the light's object is not drawn");
-      skip_arguments();
+      parse_looks_like(t, light);
     } else if (w == "color" || w == "colour") {
       light.color = parse_color_value(t).as_color().rgb;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera") {

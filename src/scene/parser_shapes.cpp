@@ -337,7 +337,7 @@ std::optional<ObjectDesc> Parser::parse_child_object(TokenRef keyword, const Obj
   if (auto* light = std::get_if<LightDesc>(&*child)) {
     warn_once("light in CSG", keyword.where(),
               "a light_source inside an object is not supported yet; it is added to the scene where it stands");
-    scene_.lights.push_back(*light);
+    add_to_scene(std::move(*light));  // with its looks_like shape, if any
     return std::nullopt;
   }
   ObjectDesc object = std::move(std::get<ObjectDesc>(*child));

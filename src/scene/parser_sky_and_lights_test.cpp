@@ -70,5 +70,51 @@ TEST(FinishItems, ConserveEnergyCrandAndIrid) {
       << d.warnings[0];
 }
 
+TEST(Lights, CylinderLightsKeepTheirBeamInUnits) {
+  const auto d = parse("light_source { <0, 5, 0> rgb 1 cylinder point_at 0 radius 1.5 falloff 2.5 tightness 3 }");
+  ASSERT_EQ(d.lights.size(), 1u);
+  EXPECT_EQ(d.lights[0].kind, LightKind::cylinder);
+  EXPECT_DOUBLE_EQ(d.lights[0].radius, 1.5);
+  EXPECT_DOUBLE_EQ(d.lights[0].falloff, 2.5);
+  EXPECT_TRUE(d.warnings.empty());
+}
+
+// The looks_like shape is moved to the light, then with the light; it becomes an object of
+// its own that casts no shadow, and the light itself is unchanged.
+TEST(Lights, LooksLikeAddsAShadowlessShapeThatMovesWithTheLight) {
+  const auto d = parse(
+      "#declare Bulb = sphere { 0, 0.5 pigment { rgb 1 } }\n"
+      "light_source { <1, 2, 3> rgb 1 looks_like { Bulb } translate <10, 0, 0> }\n"
+      "light_source { 0, rgb 1 looks_like { box { -1, 1 } } }");
+  ASSERT_EQ(d.lights.size(), 2u);
+  EXPECT_EQ(d.lights[0].position.x, 11);
+  ASSERT_EQ(d.objects.size(), 2u);
+  const Vec3 centre = d.objects[0].world_from_object.point({0, 0, 0});
+  EXPECT_DOUBLE_EQ(centre.x, 11);
+  EXPECT_DOUBLE_EQ(centre.y, 2);
+  EXPECT_DOUBLE_EQ(centre.z, 3);
+  EXPECT_TRUE(d.objects[0].no_shadow);
+  EXPECT_TRUE(std::holds_alternative<BoxDesc>(d.objects[1].primitive));
+  EXPECT_TRUE(d.warnings.empty());
+  EXPECT_THROW(parse("light_source { 0, 1 looks_like { sphere { 0, 1 } } looks_like { sphere { 0, 1 } } }"),
+               InputError);
+  EXPECT_THROW(parse("light_source { 0, 1 looks_like { Nothing } }"), InputError);
+  EXPECT_THROW(parse("light_source { 0, 1 looks_like { 3 } }"), InputError);
+}
+
+// Bad area lights are errors at the numbers' place, never a crash or NaN pixels.
+TEST(Lights, AreaLightWithoutSamplesIsAnErrorWithItsPosition) {
+  for (const char* counts : {"0, 4", "4, 0", "-2, 3"}) {
+    try {
+      parse(std::string("light_source {\n  <0, 9, 0> rgb 1\n  area_light x, z, ") + counts + "\n}");
+      ADD_FAILURE() << counts;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.loc().line, 3u);
+      EXPECT_EQ(e.loc().column, 20u);  // the first count
+      EXPECT_NE(std::string(e.what()).find("at least one sample"), std::string::npos);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace solidray

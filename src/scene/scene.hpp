@@ -20,10 +20,12 @@ struct Light {
   Color color{1.0};
   bool shadowless = false;  // a fill light: diffuse only, no shadow test, no highlights
   LightKind kind = LightKind::point;
-  Vec3 axis{0, 0, 1};  // spotlight and parallel: unit direction from position to point_at
+  Vec3 axis{0, 0, 1};  // spotlight, parallel, cylinder: unit direction from position to point_at
   double cos_radius = std::cos(30.0 * 3.14159265358979323846 / 180);
   double cos_falloff = std::cos(45.0 * 3.14159265358979323846 / 180);
   double tightness = 0;
+  // cylinder: the hotspot and outer radii of the beam around the axis line, in units.
+  double beam_radius = 0, beam_falloff = 0;
   double fade_distance = 0;
   double fade_power = 0;
   // area_light: a grid of size1 × size2 lightlets spanning axis1 × axis2 around position.

@@ -140,7 +140,7 @@ struct ObjectDesc {
   SourceLoc loc;
 };
 
-enum class LightKind { point, spotlight, parallel };
+enum class LightKind { point, spotlight, parallel, cylinder };
 
 // area_light <axis1>, <axis2>, size1, size2 [adaptive a] [jitter] [circular] [orient]
 struct AreaLightDesc {
@@ -161,12 +161,16 @@ struct LightDesc {
   SourceLoc loc;
   LightKind kind = LightKind::point;
   Vec3 point_at{0, 0, 1};  // spotlight and parallel: the axis points from position to here
-  double radius = 30;      // spotlight hotspot half-angle, degrees
-  double falloff = 45;     // spotlight outer half-angle, degrees
+  double radius = 30;      // spotlight hotspot half-angle, degrees; cylinder: hotspot radius
+  double falloff = 45;     // spotlight outer half-angle, degrees; cylinder: outer radius
   double tightness = 0;
   double fade_distance = 0;
   double fade_power = 0;
   std::optional<AreaLightDesc> area;
+  // looks_like { object }: the light's visible shape, already moved to the light (and by the
+  // light's later transformations). Added to the scene as an object that casts no shadow.
+  // Zero or one element (a vector because ObjectDesc is large and often absent).
+  std::vector<ObjectDesc> looks_like;
 };
 
 // POV-Ray's camera as written (its defaults); the builder converts it to eye, view direction,

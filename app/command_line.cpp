@@ -23,6 +23,15 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
                                                    std::vector<std::string>& warnings) {
   std::vector<std::string> out;
   for (const std::string& a : args) {
+    // POV-Ray's INI options, which its command line also takes.
+    if (starts_with_ci(a, "FILE_GAMMA=")) {
+      out.insert(out.end(), {"--file-gamma", a.substr(11)});
+      continue;
+    }
+    if (starts_with_ci(a, "DISPLAY_GAMMA=")) {
+      warnings.push_back(fmt::format("'{}': solidray has no preview display; ignored", a));
+      continue;
+    }
     const bool plus = !a.empty() && a[0] == '+';
     const bool minus = a.size() > 1 && a[0] == '-' && a[1] != '-';
     if (!plus && !minus) {
@@ -84,6 +93,8 @@ Usage: solidray [SCENE.pov] [options]
       --format F         png, ppm or exr (default: from the output's extension); OpenEXR
                          holds linear 32-bit float RGB, unclamped (+FN, +FP, +FE)
       --bit-depth N      8 or 16 bits per channel for PNG and PPM (default 8; +FN16)
+      --file-gamma G     the gamma PNG and PPM samples are encoded for: srgb (default) or a
+                         power-law gamma such as 2.2 (POV-Ray's File_Gamma=G)
       --aov LIST         also write first-hit images beside the output, LIST from albedo,
                          normal, depth: OUT.albedo.png (pigment colour), OUT.normal.png
                          (world normal mapped to 0…1), OUT.depth.exr (ray distance); with
@@ -140,6 +151,8 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   std::string format;
   app.add_option("--format", format)->check(CLI::IsMember({"png", "ppm", "exr"}));
   app.add_option("--bit-depth", cl.bit_depth)->check(CLI::IsMember({8, 16}));
+  std::string file_gamma;
+  app.add_option("--file-gamma", file_gamma);
   std::vector<std::string> aovs;
   app.add_option("--aov", aovs)->delimiter(',')->check(CLI::IsMember({"albedo", "normal", "depth"}));
   app.add_flag("-q,--quiet", cl.quiet);
@@ -162,6 +175,20 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   if (!scene.empty()) cl.scene = scene;
   if (!output.empty()) cl.output = output;
   if (!format.empty()) cl.format = format;
+  if (!file_gamma.empty()) {
+    std::string lower;
+    for (char c : file_gamma) lower += char(std::tolower(static_cast<unsigned char>(c)));
+    if (lower != "srgb") {
+      std::size_t used = 0;
+      try {
+        cl.file_gamma = std::stod(file_gamma, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != file_gamma.size() || !(cl.file_gamma >= 0.1 && cl.file_gamma <= 10))
+        throw UsageError{fmt::format("--file-gamma: '{}' is neither srgb nor a gamma from 0.1 to 10", file_gamma)};
+    }
+  }
   for (const auto& aov : aovs) {
     cl.aov_albedo |= aov == "albedo";
     cl.aov_normal |= aov == "normal";

@@ -29,6 +29,7 @@ struct CommandLine {
   int samples = 1;
   std::optional<std::string> format;  // png, ppm or exr; absent: from the output's extension
   int bit_depth = 8;                  // 8 or 16 for PNG and PPM (EXR is always 32-bit float)
+  double file_gamma = 0.0;            // 0: sRGB (POV-Ray's File_Gamma default); else power-law γ
   // --aov: extra images of the first hit beside the output (albedo, normal, depth).
   bool aov_albedo = false, aov_normal = false, aov_depth = false;
   bool quiet = false;

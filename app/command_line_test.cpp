@@ -94,6 +94,12 @@ TEST(CommandLine, OutputFormatsBitDepthAndAovs) {
   EXPECT_EQ(cl.format, "ppm");
   EXPECT_EQ(cl.bit_depth, 16);
   EXPECT_EQ(parse_command_line({"+FE"}).format, "exr");
+  EXPECT_EQ(parse_command_line({"--file-gamma", "2.2"}).file_gamma, 2.2);
+  EXPECT_EQ(parse_command_line({"--file-gamma", "sRGB"}).file_gamma, 0.0);
+  EXPECT_EQ(parse_command_line({"File_Gamma=1.8"}).file_gamma, 1.8);
+  EXPECT_EQ(parse_command_line({"Display_Gamma=2.2"}).warnings.size(), 1u);
+  EXPECT_THROW(parse_command_line({"--file-gamma", "0"}), UsageError);
+  EXPECT_THROW(parse_command_line({"--file-gamma", "2.2x"}), UsageError);
   EXPECT_THROW(parse_command_line({"--bit-depth", "12"}), UsageError);
   EXPECT_THROW(parse_command_line({"+FN12"}), UsageError);
   EXPECT_THROW(parse_command_line({"+FT"}), UsageError);

@@ -72,13 +72,14 @@ Film film_of(const FloatImage& image) {
 // Writes the requested first-hit images. In PNG/PPM the albedo is encoded like the image and
 // the normal is mapped from [−1, 1] to [0, 1] without gamma; with an EXR image they are raw
 // floats. The depth is always an EXR file (a distance is not a colour, and misses are +∞).
-void write_aovs(const AovImages& aovs, const fs::path& output, ImageFormat format, int bits, const Scene& scene) {
+void write_aovs(const AovImages& aovs, const fs::path& output, ImageFormat format, int bits,
+                const OutputEncoding& encoding) {
   if (aovs.albedo) {
     const Film film = film_of(*aovs.albedo);
     if (format == ImageFormat::exr)
-      write_exr(linear_film(film, scene.encoding), aov_path(output, "albedo", format));
+      write_exr(linear_film(film, encoding), aov_path(output, "albedo", format));
     else
-      write_image(encode_film(film, scene.encoding, bits), aov_path(output, "albedo", format), format);
+      write_image(encode_film(film, encoding, bits), aov_path(output, "albedo", format), format);
   }
   if (aovs.normal) {
     if (format == ImageFormat::exr) {
@@ -151,6 +152,10 @@ int run(const CommandLine& cl) {
     return exit_success;
   }
 
+  // The file's encoding: the scene's gamma rules, and the file gamma of the command line.
+  OutputEncoding encoding = scene.encoding;
+  encoding.file_gamma = cl.file_gamma;
+
   std::atomic<std::int64_t> pixels_done{0};
   RenderOptions render_options;
   render_options.width = cl.width;
@@ -181,10 +186,10 @@ int run(const CommandLine& cl) {
   // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
   start = std::chrono::steady_clock::now();
   if (format == ImageFormat::exr)
-    write_exr(linear_film(result->film, scene.encoding), output);
+    write_exr(linear_film(result->film, encoding), output);
   else
-    write_image(encode_film(result->film, scene.encoding, cl.bit_depth), output, format);
-  write_aovs(aovs, output, format, cl.bit_depth, scene);
+    write_image(encode_film(result->film, encoding, cl.bit_depth), output, format);
+  write_aovs(aovs, output, format, cl.bit_depth, encoding);
   const double write_seconds = seconds_since(start);
   if (interrupted) return exit_interrupted;
 

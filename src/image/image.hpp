@@ -13,6 +13,7 @@ struct Image {
   int width = 0;
   int height = 0;
   int bits = 8;                        // 8 or 16
+  double file_gamma = 0.0;             // the encoding the samples carry: 0 sRGB, else power-law γ
   std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
 
   std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }

@@ -412,6 +412,21 @@ TEST_F(ImageFiles, CheckWritableReportsReadOnlyFolderAndFile) {
   EXPECT_EQ(read_bytes(file("kept.png")), Bytes{'x'});
 }
 
+// Samples encoded for a power-law file gamma γ are labelled by gAMA = 1/γ alone (no sRGB).
+TEST_F(ImageFiles, PngWithAPowerLawFileGamma) {
+  Image image = noise_image(3, 2, 8, 4);
+  image.file_gamma = 1.8;
+  write_image(image, file("a.png"), ImageFormat::png);
+  const Bytes png = read_bytes(file("a.png"));
+  const std::string text(png.begin(), png.end());
+  EXPECT_EQ(text.find("sRGB"), std::string::npos);
+  EXPECT_EQ(text.find("cHRM"), std::string::npos);
+  const std::size_t gama = text.find("gAMA");
+  ASSERT_NE(gama, std::string::npos);
+  EXPECT_EQ(Bytes(png.begin() + long(gama) + 4, png.begin() + long(gama) + 8), (Bytes{0, 0, 0xd9, 0x04}));  // 55556 = round(100000 / 1.8)
+  EXPECT_EQ(read_png(file("a.png")).samples, image.samples);
+}
+
 // ---- OpenEXR
 
 FloatImage float_noise(int width, int height, std::vector<std::string> channels, unsigned seed) {

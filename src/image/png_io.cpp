@@ -71,13 +71,17 @@ struct PngReadGuard {
 // the film step produces), so the file carries an sRGB chunk, plus the gAMA (1/2.2 as
 // 45455) and cHRM chunks that the PNG specification recommends beside it for decoders that do
 // not know sRGB. POV-Ray 3.7 writes sRGB and gAMA the same way. The chunks only label the
-// data; the samples themselves are written unchanged.
+// data; the samples themselves are written unchanged. Samples encoded for a power-law
+// File_Gamma g (Image::file_gamma) carry only a gAMA chunk of 1/g.
 bool write_png_stream(png_structp png, png_infop info, const Image& image, png_bytepp rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, nullptr, append_png_bytes, flush_png_bytes);
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), image.bits, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  if (image.file_gamma > 0)
+    png_set_gAMA(png, info, 1.0 / image.file_gamma);  // a power-law file gamma: gAMA alone
+  else
+    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
   // longer: one cheap row filter and a fast zlib level cost ~10% in size against libpng's
   // defaults (all five filters tried per row, level 6) at a fraction of the time.

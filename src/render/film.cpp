@@ -19,7 +19,8 @@ std::uint16_t direct_code(double v, const OutputEncoding& encoding, double max) 
 // The inverse of OutputEncoding::encode, up to rounding: the linear value written as y.
 double decode(double y, const OutputEncoding& encoding) {
   if (!encoding.gamma_correct) return y;
-  const double linear = y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
+  const double linear = encoding.file_gamma > 0 ? std::pow(y, encoding.file_gamma)
+                        : y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
   return encoding.working_gamma == 1.0 ? linear : std::pow(linear, 1.0 / encoding.working_gamma);
 }
 
@@ -64,6 +65,7 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   image.width = film.width;
   image.height = film.height;
   image.bits = bits;
+  if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
   std::size_t k = 0;
   if (bits == 8) {

@@ -61,7 +61,8 @@ TEST(Film, TableEncodingEqualsTheDirectFormula) {
 
 // 16-bit output encodes exactly like 8-bit, with 65535 levels: round(encode(clamp(v))·65535).
 TEST(Film, SixteenBitsUseTheSameGammaEncoding) {
-  for (const OutputEncoding encoding : {OutputEncoding{true, 1.0}, OutputEncoding{true, 2.2}, OutputEncoding{false, 1.0}}) {
+  for (const OutputEncoding encoding : {OutputEncoding{true, 1.0}, OutputEncoding{true, 2.2}, OutputEncoding{false, 1.0},
+                                        OutputEncoding{true, 1.0, 2.2}, OutputEncoding{true, 2.2, 1.8}}) {
     Film film(1001, 1);
     for (int i = 0; i < film.width; ++i) film.pixels[std::size_t(i)] = Color(i / 1000.0, std::pow(i / 1000.0, 4), 1.5);
     const Image sixteen = encode_film(film, encoding, 16);
@@ -79,6 +80,18 @@ TEST(Film, SixteenBitsUseTheSameGammaEncoding) {
   Film grey(1, 1);
   grey.at(0, 0) = Color(0.5);
   EXPECT_EQ(encode_film(grey, OutputEncoding{true, 1.0}, 16).at(0, 0, 0), 48192);  // sRGB(0.5)·65535
+}
+
+// File_Gamma 2.2: light L is written as L^(1/2.2), and the PNG is told so.
+TEST(Film, PowerLawFileGamma) {
+  Film film(1, 1);
+  film.at(0, 0) = Color(0.5, 0.25, 0.0031308);
+  const Image image = encode_film(film, OutputEncoding{true, 1.0, 2.2});
+  EXPECT_EQ(image.file_gamma, 2.2);
+  EXPECT_EQ(image.at(0, 0, 0), std::lround(std::pow(0.5, 1 / 2.2) * 255));  // 186, not sRGB's 188
+  EXPECT_EQ(image.at(0, 0, 1), std::lround(std::pow(0.25, 1 / 2.2) * 255));
+  EXPECT_EQ(image.at(0, 0, 2), std::lround(std::pow(0.0031308, 1 / 2.2) * 255));  // no linear toe
+  EXPECT_EQ(encode_film(film, OutputEncoding{true, 1.0}).file_gamma, 0.0);
 }
 
 TEST(Film, LinearFilmForHdrKeepsValuesAboveOne) {

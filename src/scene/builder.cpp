@@ -25,6 +25,7 @@ namespace solidray {
 double OutputEncoding::encode(double v) const {
   if (!gamma_correct) return v;
   const double linear = working_gamma == 1.0 ? v : std::pow(v, working_gamma);
+  if (file_gamma > 0) return std::pow(linear, 1.0 / file_gamma);
   // The sRGB transfer function (POV-Ray 3.7's default File_Gamma).
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }

@@ -42,6 +42,9 @@ struct OutputEncoding {
   // false: values are written as they are (scenes older than 3.7 without assumed_gamma).
   bool gamma_correct = true;
   double working_gamma = 1.0;  // assumed_gamma: the film value v stands for v^G
+  // POV-Ray's File_Gamma: 0 for sRGB (its default), else the power-law gamma g the file is
+  // encoded for (light L written as L^(1/g)). Set from the command line, not the scene.
+  double file_gamma = 0.0;
 
   // A linear value in [0, 1] to the value written (sRGB-encoded v^G), before quantising.
   double encode(double v) const;

@@ -25,9 +25,10 @@ struct AovRequest {
 //   camera (the side that is seen); 0 where nothing is hit.
 // - depth (Z): the distance along the camera ray from the eye to the first hit (world
 //   units); +∞ where nothing is hit. Never averaged: the pixel centre's ray.
-// Albedo and normal are the mean of the same n × n unjittered sub-pixel grid for every
-// pixel, n being the antialiasing depth when antialiasing is on, else `samples` — so edges
-// are smoothed as in the image. Every pixel depends only on the scene and its position, so
+// At edges (a pixel whose centre sample differs from a neighbour's in surface, albedo,
+// normal or distance) albedo and normal are the mean of an n × n unjittered sub-pixel grid,
+// n being the antialiasing depth when antialiasing is on, else `samples` — so edges are
+// smoothed as in the image; elsewhere they are the centre sample's. Every pixel depends only on the scene and its position, so
 // the images are the same for any thread count.
 struct AovImages {
   std::optional<FloatImage> albedo, normal, depth;

@@ -39,6 +39,18 @@ image_test(mirrors_antialiased 240 180 35 0.02)
 # General quadrics: ellipsoid, hyperboloid, saddle, cone, cylinder and paraboloid, clipped and
 # in CSG (byte-identical to POV-Ray when added).
 image_test(quadrics 320 240 35 0.01)
+# sky_sphere: layered pigments with the sky's own transformations, seen directly, in a mirror
+# and through glass; a transparent sky over the background (identical to POV-Ray when added).
+image_test(sky_sphere 240 180 40 0.005)
+image_test(sky_sphere_over_background 160 120 40 0.005)
+# conserve_energy on opaque, glass, coloured-reflection and half-transparent balls (77 dB when
+# added: POV-Ray 3.7 dims only the transmitted light by the reflection).
+image_test(conserve_energy 240 180 40 0.005)
+# A cylinder light's beam (radius, falloff, tightness in units) and a looks_like bulb that
+# casts no shadow (99 dB when added).
+image_test(cylinder_and_looks_like_lights 240 180 40 0.005)
+# File_Gamma=2.2: a power-law encoding of the file instead of sRGB (identical when added).
+image_test(file_gamma 160 120 45 0.001)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).
 image_test(poly_surfaces 320 240 35 0.01)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).

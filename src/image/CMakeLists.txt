@@ -3,8 +3,9 @@ add_library(solidray_image
   png_io.cpp
   zlib_bands.cpp
   ppm_writer.cpp
+  exr_io.cpp
   image_compare.cpp)
-target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb)
+target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb OpenEXR::OpenEXR)
 
 solidray_add_tests(image_test solidray_image
   image_test.cpp

@@ -19,7 +19,8 @@ std::uint16_t direct_code(double v, const OutputEncoding& encoding, double max) 
 // The inverse of OutputEncoding::encode, up to rounding: the linear value written as y.
 double decode(double y, const OutputEncoding& encoding) {
   if (!encoding.gamma_correct) return y;
-  const double linear = y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
+  const double linear = encoding.file_gamma > 0 ? std::pow(y, encoding.file_gamma)
+                        : y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
   return encoding.working_gamma == 1.0 ? linear : std::pow(linear, 1.0 / encoding.working_gamma);
 }
 
@@ -64,6 +65,7 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   image.width = film.width;
   image.height = film.height;
   image.bits = bits;
+  if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
   std::size_t k = 0;
   if (bits == 8) {
@@ -75,6 +77,19 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   const double max = image.max_value();
   for (const Color& c : film.pixels)
     for (double v : {c.r, c.g, c.b}) image.samples[k++] = direct_code(v, encoding, max);
+  return image;
+}
+
+FloatImage linear_film(const Film& film, const OutputEncoding& encoding) {
+  FloatImage image(film.width, film.height, {"R", "G", "B"});
+  const bool power = encoding.gamma_correct && encoding.working_gamma != 1.0;
+  auto linear = [&](double v) {
+    if (!(v > 0)) return 0.0f;  // also NaN
+    return static_cast<float>(power ? std::pow(v, encoding.working_gamma) : v);
+  };
+  std::size_t k = 0;
+  for (const Color& c : film.pixels)
+    for (double v : {c.r, c.g, c.b}) image.samples[k++] = linear(v);
   return image;
 }
 

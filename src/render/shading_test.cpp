@@ -192,5 +192,93 @@ TEST(Shading, SpotlightAndParallelLights) {
   EXPECT_NEAR(trace(build_scene(d), centre_ray, counters).r, 0.1 + 0.6 * std::sqrt(0.5), 1e-12);
 }
 
+// A ray that leaves the scene sees the sky's layers, the last on top, over the background.
+TEST(Sky, LayersOverTheBackgroundAtTheRaysDirection) {
+  SceneDescription d;
+  d.assumed_gamma = 1.0;
+  d.background = ColorFT{Color(0, 1, 0)};
+  SkySphereDesc sky;
+  Pigment bottom;  // a checker in direction space: Forward is in cell 0 (even), Backward in −1
+  bottom.kind = Pigment::Kind::checker;
+  bottom.colors = {ColorFT{Color(1, 0, 0)}, ColorFT{Color(0, 0, 1), 0, 0.5}};
+  Pigment top;
+  top.colors = {ColorFT{Color(0.5, 0.5, 0.5), 0.5, 0.25}};  // lets through rgb·0.5 + 0.25
+  sky.pigments = {bottom, top};
+  d.sky_sphere = sky;
+  const Scene s = build_scene(d);
+  RayCounters counters;
+  // Forward: the top adds 0.5·(1 − 0.75) = 0.125 and passes 0.5; the opaque red below adds 0.5.
+  const Vec3 forward{0.1, 0.2, 0.9}, backward{0.1, 0.2, -0.9};
+  Color c = trace(s, Ray{{0, 0, 0}, forward * 7}, counters);  // the length does not matter
+  EXPECT_NEAR(c.r, 0.625, 1e-12);
+  EXPECT_NEAR(c.g, 0.125, 1e-12);
+  EXPECT_NEAR(c.b, 0.125, 1e-12);
+  // Backward: the bottom is half-transmitting blue, so the green background shows through.
+  c = trace(s, Ray{{0, 0, 0}, backward}, counters);
+  EXPECT_NEAR(c.r, 0.125, 1e-12);
+  EXPECT_NEAR(c.g, 0.125 + 0.5 * 0.5, 1e-12);
+  EXPECT_NEAR(c.b, 0.125 + 0.5 * 0.5 * 1, 1e-12);
+  // The sky's transformations move the pattern: scaled by ½, the unit forward direction
+  // maps to z ≈ 1.96, an odd cell (blue, like backward).
+  d.sky_sphere->world_from_sky = Transform::scale({0.5, 0.5, 0.5});
+  c = trace(build_scene(d), Ray{{0, 0, 0}, forward}, counters);
+  EXPECT_NEAR(c.g, 0.375, 1e-12);
+}
+
+// conserve_energy takes the reflected share from the transmitted light (POV-Ray 3.7): a clear
+// pane that reflects half then lets half through, so it shows the background unchanged.
+TEST(Shading, ConserveEnergyDimsTheTransmittedLight) {
+  SceneDescription d;
+  d.assumed_gamma = 1.0;
+  d.background = ColorFT{Color(0.2, 0.4, 0.6)};
+  ObjectDesc pane{PlaneDesc{{0, 0, -1}, -5}};  // the plane z = 5, facing the camera
+  pane.texture = Texture{};
+  pane.texture->pigment.colors = {ColorFT{Color(1, 1, 1), 0, 1}};
+  pane.texture->finish.ambient = Color(0);
+  pane.texture->finish.diffuse = 0;
+  pane.texture->finish.reflection_min = pane.texture->finish.reflection_max = Color(0.5);
+  d.objects.push_back(pane);
+  RayCounters counters;
+  Color c = trace(build_scene(d), centre_ray, counters);
+  EXPECT_NEAR(c.g, 0.4 * 1.5, 1e-12);  // reflection added on top of full transmission
+  d.objects[0].texture->finish.conserve_energy = true;
+  c = trace(build_scene(d), centre_ray, counters);
+  EXPECT_NEAR(c.r, 0.2, 1e-12);
+  EXPECT_NEAR(c.g, 0.4, 1e-12);
+  EXPECT_NEAR(c.b, 0.6, 1e-12);
+}
+
+TEST(Shading, ConserveEnergyLeavesOpaqueDiffuseAlone) {
+  Finish f;
+  f.reflection_min = f.reflection_max = Color(0.5);
+  const Scene plain = build_scene(one_sphere(f, {0, 0, 0}));
+  f.conserve_energy = true;
+  const Scene conserving = build_scene(one_sphere(f, {0, 0, 0}));
+  RayCounters counters;
+  EXPECT_EQ(trace(plain, centre_ray, counters), trace(conserving, centre_ray, counters));
+}
+
+// crand darkens the diffuse light by up to crand, by a hash of the point: the same every
+// time, different from point to point, never below the ambient part.
+TEST(Shading, CrandIsDeterministicGrain) {
+  Finish f;
+  f.crand = 0.3;
+  const Scene grainy = build_scene(one_sphere(f, {0, 0, 0}));
+  const Scene smooth = build_scene(one_sphere(Finish{}, {0, 0, 0}));
+  RayCounters counters;
+  int different = 0;
+  for (int i = 0; i < 50; ++i) {
+    const Ray ray{{0, 0, 0}, {0.003 * i, 0.002 * i, 1}};
+    const Color a = trace(grainy, ray, counters);
+    EXPECT_EQ(a, trace(grainy, ray, counters));
+    const Color full = trace(smooth, ray, counters);
+    EXPECT_LE(a.r, full.r + 1e-12);
+    EXPECT_GE(a.r, full.r - 0.3 - 1e-12);
+    EXPECT_GE(a.r, 0.1 - 1e-12);  // ambient 0.1 × red 1
+    different += std::abs(a.r - full.r) > 1e-6;
+  }
+  EXPECT_GT(different, 40);
+}
+
 }  // namespace
 }  // namespace solidray

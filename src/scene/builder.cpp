@@ -26,6 +26,7 @@ namespace solidray {
 double OutputEncoding::encode(double v) const {
   if (!gamma_correct) return v;
   const double linear = working_gamma == 1.0 ? v : std::pow(v, working_gamma);
+  if (file_gamma > 0) return std::pow(linear, 1.0 / file_gamma);
   // The sRGB transfer function (POV-Ray 3.7's default File_Gamma).
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
@@ -230,6 +231,8 @@ Light build_light(const LightDesc& l) {
   light.cos_radius = std::cos(l.radius * degrees);
   light.cos_falloff = std::cos(l.falloff * degrees);
   light.tightness = l.tightness;
+  light.beam_radius = l.radius;
+  light.beam_falloff = l.falloff;
   light.fade_distance = l.fade_distance;
   light.fade_power = l.fade_power;
   if (l.area) {
@@ -273,6 +276,11 @@ Scene build_scene(const SceneDescription& desc) {
   }
 
   scene.background = desc.background;
+  if (desc.sky_sphere)
+    for (Pigment pigment : desc.sky_sphere->pigments) {
+      pigment.world_from_pattern = pigment.world_from_pattern.then(desc.sky_sphere->world_from_sky);
+      scene.sky.push_back(std::move(pigment));
+    }
   scene.ambient_light = desc.ambient_light;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;

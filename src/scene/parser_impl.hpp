@@ -230,6 +230,7 @@ class Parser {
   void parse_statement();
   void parse_camera_body(CameraDesc& camera);
   void parse_background();
+  void parse_sky_sphere(TokenRef keyword);
   void parse_global_settings();
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).
@@ -250,6 +251,7 @@ class Parser {
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
   void parse_light_modifiers(LightDesc& light);
+  void parse_looks_like(TokenRef keyword, LightDesc& light);
   void add_to_scene(SceneObject object);
 
   // ---- materials and transforms (parser_materials.cpp) ----------------------------------

@@ -20,10 +20,12 @@ struct Light {
   Color color{1.0};
   bool shadowless = false;  // a fill light: diffuse only, no shadow test, no highlights
   LightKind kind = LightKind::point;
-  Vec3 axis{0, 0, 1};  // spotlight and parallel: unit direction from position to point_at
+  Vec3 axis{0, 0, 1};  // spotlight, parallel, cylinder: unit direction from position to point_at
   double cos_radius = std::cos(30.0 * 3.14159265358979323846 / 180);
   double cos_falloff = std::cos(45.0 * 3.14159265358979323846 / 180);
   double tightness = 0;
+  // cylinder: the hotspot and outer radii of the beam around the axis line, in units.
+  double beam_radius = 0, beam_falloff = 0;
   double fade_distance = 0;
   double fade_power = 0;
   // area_light: a grid of size1 × size2 lightlets spanning axis1 × axis2 around position.
@@ -40,6 +42,9 @@ struct OutputEncoding {
   // false: values are written as they are (scenes older than 3.7 without assumed_gamma).
   bool gamma_correct = true;
   double working_gamma = 1.0;  // assumed_gamma: the film value v stands for v^G
+  // POV-Ray's File_Gamma: 0 for sRGB (its default), else the power-law gamma g the file is
+  // encoded for (light L written as L^(1/g)). Set from the command line, not the scene.
+  double file_gamma = 0.0;
 
   // A linear value in [0, 1] to the value written (sRGB-encoded v^G), before quantising.
   double encode(double v) const;
@@ -57,6 +62,10 @@ struct Scene {
   std::vector<Interior> interiors;
   bool any_transparent = false;  // some material can let light through
   ColorFT background;
+  // sky_sphere: its pigments, bottom layer first, each with the sky's transformations
+  // composed after its own, evaluated at the unit direction of a ray that escapes (as a
+  // point). Empty: such rays see `background`.
+  std::vector<Pigment> sky;
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;

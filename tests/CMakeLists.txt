@@ -42,6 +42,10 @@ image_test(triangles 320 240 40 0.005)
 image_test(meshes 320 240 40 0.005)
 # bicubic_patch intersected exactly against POV-Ray's 32×32 tessellation (51 dB when added).
 image_test(bicubic_patches 320 240 35 0.01)
+# Pigment patterns without noise (checker, hexagon, brick, gradient, radial, onion, leopard,
+# spherical, cylindrical, planar, boxed), wave types, frequency and phase, colour maps with
+# filter/transmit, pigment_map and checker of pigments (80 dB when added).
+image_test(patterns 320 240 40 0.005)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

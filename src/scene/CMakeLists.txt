@@ -1,6 +1,10 @@
 add_library(solidray_scene
   # scene description and construction
   material.cpp
+  color_map.cpp
+  pattern.cpp
+  noise.cpp
+  noise_patterns.cpp
   camera.cpp
   builder.cpp
   # the scene language
@@ -16,6 +20,7 @@ add_library(solidray_scene
   parser_input.cpp
   parser_keywords.cpp
   parser_materials.cpp
+  parser_pigments.cpp
   parser_meshes.cpp
   parser_scene.cpp
   parser_shapes.cpp)

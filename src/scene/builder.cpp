@@ -68,7 +68,7 @@ class ShapeBuilder {
     std::optional<Texture> texture = inherited;
     if (object.texture) {
       texture = *object.texture;
-      texture->pigment.world_from_pattern = texture->pigment.world_from_pattern.then(parent_world);
+      texture->pigment.transform(parent_world);
     }
     no_shadow = no_shadow || object.no_shadow;
     std::unique_ptr<Shape> shape;

@@ -1,31 +1,94 @@
 #include "scene/material.hpp"
 
-#include <cmath>
+#include <algorithm>
 
 namespace solidray {
 
-ColorFT Pigment::at(const Vec3& world_point) const {
+const ColorMap& default_color_map(PatternKind kind) {
+  auto rgb = [](double r, double g, double b) { return ColorFT{Color(r, g, b)}; };
+  static const ColorMap grey_ramp{{{0, rgb(0, 0, 0)}, {1, rgb(1, 1, 1)}}};
+  // bozo: white up to 0.4, then hard bands of green, blue and red.
+  static const ColorMap bozo{{{0.0, rgb(1, 1, 1)},
+                              {0.4, rgb(1, 1, 1)},
+                              {0.4, rgb(0, 1, 0)},
+                              {0.6, rgb(0, 1, 0)},
+                              {0.6, rgb(0, 0, 1)},
+                              {0.8, rgb(0, 0, 1)},
+                              {0.8, rgb(1, 0, 0)},
+                              {1.0, rgb(1, 0, 0)}}};
+  // marble: pale pink to red at 0.9, then black.
+  static const ColorMap marble{{{0.0, rgb(0.9, 0.8, 0.8)}, {0.9, rgb(0.9, 0.08, 0.08)}, {1.0, rgb(0, 0, 0)}}};
+  // wood: two browns with a sharp step at 0.6.
+  static const ColorMap wood{{{0.0, rgb(0.666, 0.312, 0.2)},
+                              {0.6, rgb(0.666, 0.312, 0.2)},
+                              {0.6, rgb(0.4, 0.133, 0.066)},
+                              {1.0, rgb(0.4, 0.133, 0.066)}}};
+  // agate: from white through tans to brown.
+  static const ColorMap agate{{{0.0, rgb(1, 1, 1)},
+                               {0.5, rgb(0.95, 0.75, 0.5)},
+                               {0.5, rgb(0.9, 0.7, 0.5)},
+                               {0.6, rgb(0.9, 0.7, 0.4)},
+                               {0.6, rgb(1.0, 0.7, 0.4)},
+                               {1.0, rgb(0.6, 0.3, 0.0)}}};
   switch (kind) {
-    case Kind::solid:
-      return colors[0];
-    case Kind::checker: {
-      const Vec3 p = world_from_pattern.inverse_point(world_point);
-      // The small bias keeps points exactly on a cell boundary (a floor at y = 0) on one
-      // side consistently, as POV-Ray does with its 1e-10 epsilon.
-      constexpr double eps = 1e-10;
-      const long long sum = static_cast<long long>(std::floor(p.x + eps)) +
-                            static_cast<long long>(std::floor(p.y + eps)) +
-                            static_cast<long long>(std::floor(p.z + eps));
-      return colors[(sum & 1) ? 1 : 0];
-    }
+    case PatternKind::bozo:
+      return bozo;
+    case PatternKind::marble:
+      return marble;
+    case PatternKind::wood:
+      return wood;
+    case PatternKind::agate:
+      return agate;
+    default:
+      return grey_ramp;
   }
-  return colors[0];
+}
+
+namespace {
+
+// The blend of a pigment map's two entries around v (the same search as ColorMap::at).
+ColorFT pigment_map_at(const PigmentMap& map, double v, const Vec3& world_point) {
+  const auto& values = map.values;
+  if (v <= values.front()) return map.pigments.front().at(world_point);
+  if (v >= values.back()) return map.pigments.back().at(world_point);
+  const auto upper = std::upper_bound(values.begin(), values.end(), v);
+  const std::size_t hi = static_cast<std::size_t>(upper - values.begin());
+  const std::size_t lo = hi - 1;
+  const double t = (v - values[lo]) / (values[hi] - values[lo]);
+  return mix(map.pigments[lo].at(world_point), map.pigments[hi].at(world_point), t);
+}
+
+}  // namespace
+
+ColorFT Pigment::at(const Vec3& world_point) const {
+  if (kind == PatternKind::solid) return colors[0];
+  if (is_list()) {
+    const std::size_t i = static_cast<std::size_t>(index(world_point));
+    if (!list_pigments.empty()) return list_pigments[std::min(i, list_pigments.size() - 1)].at(world_point);
+    return colors[std::min(i, colors.size() - 1)];
+  }
+  const double v = value(world_point);
+  if (!pigment_map.empty()) return pigment_map_at(pigment_map, v, world_point);
+  return (color_map.empty() ? default_color_map(kind) : color_map).at(v);
 }
 
 bool Pigment::can_transmit() const {
-  for (const ColorFT& c : colors)
-    if (c.filter > 0 || c.transmit > 0) return true;
-  return false;
+  if (kind == PatternKind::solid) return colors[0].filter > 0 || colors[0].transmit > 0;
+  if (is_list()) {
+    if (!list_pigments.empty())
+      return std::any_of(list_pigments.begin(), list_pigments.end(), [](const Pigment& p) { return p.can_transmit(); });
+    return std::any_of(colors.begin(), colors.end(), [](const ColorFT& c) { return c.filter > 0 || c.transmit > 0; });
+  }
+  if (!pigment_map.empty())
+    return std::any_of(pigment_map.pigments.begin(), pigment_map.pigments.end(),
+                       [](const Pigment& p) { return p.can_transmit(); });
+  return (color_map.empty() ? default_color_map(kind) : color_map).can_transmit();
+}
+
+void Pigment::transform(const Transform& t) {
+  Pattern::transform(t);
+  for (Pigment& p : list_pigments) p.transform(t);
+  for (Pigment& p : pigment_map.pigments) p.transform(t);
 }
 
 }  // namespace solidray

@@ -6,6 +6,8 @@
 #include "core/color.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "scene/color_map.hpp"
+#include "scene/pattern.hpp"
 
 namespace solidray {
 
@@ -42,22 +44,39 @@ struct Interior {
   bool operator==(const Interior&) const = default;
 };
 
-// A pigment: a pattern over space mapped to colours. The first slice knows a solid colour
-// and `checker`; later patterns add kinds here.
-struct Pigment {
-  enum class Kind { solid, checker };
-  Kind kind = Kind::solid;
-  // solid: colors[0]. checker: colors[0] where ⌊x⌋+⌊y⌋+⌊z⌋ is even, colors[1] where odd.
+struct Pigment;
+
+// `pigment_map { [v0 P0] [v1 P1] … }`: whole pigments at pattern values, blended like the
+// colours of a colour map (sorted by value; the first below, the last above the range).
+struct PigmentMap {
+  std::vector<double> values;
+  std::vector<Pigment> pigments;
+  bool empty() const { return values.empty(); }
+};
+
+// A pigment: a pattern over space mapped to colours. The pattern (its kind, parameters,
+// transform, turbulence and wave) is the base; what it maps to is one of
+//  - solid: colors[0];
+//  - a list pattern (checker, hexagon, brick): entry `index` of list_pigments when those are
+//    given (`checker pigment {…} pigment {…}`), else of colors;
+//  - a value pattern: pigment_map when given, else color_map, else the pattern's default map.
+struct Pigment : Pattern {
   // POV-Ray's default pigment is black; its default checker colours are blue then green.
   std::vector<ColorFT> colors{ColorFT{}};
-  // Maps pattern space to world space: the pigment's own transforms, then those of the
-  // texture, then the object transforms written after the texture was attached.
-  Transform world_from_pattern;
+  std::vector<Pigment> list_pigments;
+  ColorMap color_map;
+  PigmentMap pigment_map;
 
   ColorFT at(const Vec3& world_point) const;
   // Whether some point of the pigment lets light through (filter or transmit above 0).
   bool can_transmit() const;
+  // Moves the pigment and every pigment inside it (a transformation written after it).
+  void transform(const Transform& t);
 };
+
+// The colour map POV-Ray uses for a pattern given none: a grey ramp from black to white for
+// most, a pattern's own for bozo, marble, wood and agate.
+const ColorMap& default_color_map(PatternKind kind);
 
 struct Texture {
   Pigment pigment;

@@ -42,7 +42,7 @@ void transform_scene_object(SceneObject& object, const Transform& t) {
 void transform_texture(Texture& texture, const Transform& t) { transform_pigment(texture.pigment, t); }
 
 void transform_pigment(Pigment& pigment, const Transform& t) {
-  pigment.world_from_pattern = pigment.world_from_pattern.then(t);
+  pigment.transform(t);
 }
 
 Vec3 nonzero_scale(const Vec3& s, bool& fixed) {
@@ -63,9 +63,5 @@ std::optional<Transform> povray_matrix(const std::array<double, 12>& v) {
   return Transform(m);
 }
 
-void make_checker(Pigment& pigment) {
-  pigment.kind = Pigment::Kind::checker;
-  pigment.colors = {ColorFT{Color(0, 0, 1)}, ColorFT{Color(0, 1, 0)}};
-}
 
 }  // namespace solidray

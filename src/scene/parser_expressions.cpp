@@ -69,6 +69,18 @@ Value Parser::parse_rvalue() {
       parse_pigment_body(p);
       return make_value(std::move(p));
     }
+    if (w == "color_map" || w == "colour_map") {
+      next();
+      ColorMap map;
+      parse_color_map(map);
+      return make_value(std::move(map));
+    }
+    if (w == "pigment_map") {
+      next();
+      PigmentMap map;
+      parse_pigment_map(map);
+      return make_value(std::move(map));
+    }
     if (w == "finish") {
       next();
       Finish f = default_texture().finish;

@@ -238,6 +238,14 @@ class Parser {
 
   // ---- materials and transforms (parser_materials.cpp) ----------------------------------
   void parse_pigment_body(Pigment& pigment);
+  // pigments, patterns and maps (parser_pigments.cpp)
+  void parse_pigment_items(Pigment& pigment, std::string_view closer);
+  void parse_list_entries(Pigment& pigment);
+  void parse_turbulence_item(Turbulence& turbulence);
+  void parse_warp(Pigment& pigment);
+  void parse_color_map(ColorMap& map);
+  void parse_pigment_map(PigmentMap& map);
+  void skip_balanced_group();
   void parse_finish_body(Finish& finish);
   void parse_texture_body(Texture& texture);
   void parse_interior_body(Interior& interior);

@@ -239,7 +239,7 @@ TEST(ParserStandardIncludes, EachParsesWithoutErrorsOrWarnings) {
       {"golds.inc", ""},
       {"woods.inc", ""},
       {"stones.inc", "colors.inc"},
-      {"skies.inc", ""},
+      {"skies.inc", "colors.inc"},  // its cloud colour maps use Clear, as POV-Ray also requires
       {"math.inc", ""},
       {"transforms.inc", ""},
       {"functions.inc", ""},
@@ -292,13 +292,13 @@ TEST(ParserStandardIncludes, UnsupportedDeclarationsWarnWhereUsed) {
   const auto scene = parse(R"(#version 3.7;
 global_settings { assumed_gamma 1 }
 #include "textures.inc"
-sphere { 0, 1 pigment { Jade } }
-sphere { 0, 1 pigment { Jade } })");
+sphere { 0, 1 texture { EMBWood1 } }
+sphere { 0, 1 texture { EMBWood1 } })");
+  // EMBWood1's wood pigment is supported; its crand (and normal, and second layer) is not.
   ASSERT_FALSE(scene.warnings.empty());
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:25: warning: pigment pattern 'marble' is not supported yet"))
-      << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:25: warning: 'crand' is not supported yet")) << scene.warnings[0];
   EXPECT_TRUE(contains(scene.warnings[0], "textures.inc:")) << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "in 'Jade', declared here")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "in 'EMBWood1', declared here")) << scene.warnings[0];
   for (const auto& w : scene.warnings) EXPECT_FALSE(contains(w, "test.pov:5:")) << w;  // once each
 }
 

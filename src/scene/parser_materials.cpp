@@ -14,19 +14,6 @@ namespace solidray {
 
 namespace {
 
-// Pigment patterns solidray does not render yet. A pigment using one becomes a solid mid
-// grey (the mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
-bool is_unsupported_pattern(std::string_view w) {
-  static const std::set<std::string, std::less<>> patterns = {
-      "agate",   "average",     "boxed",        "bozo",          "brick",    "bumps",           "cells",
-      "crackle", "cylindrical", "density_file", "dents",         "facets",   "function",        "gradient",
-      "granite", "hexagon",     "image_map",    "image_pattern", "julia",    "leopard",         "magnet",
-      "mandel",  "marble",      "object",       "onion",         "pavement", "pigment_pattern", "planar",
-      "quilted", "radial",      "ripples",      "spherical",     "spiral1",  "spiral2",         "spotted",
-      "square",  "tiling",      "triangular",   "waves",         "wood",     "wrinkles"};
-  return patterns.contains(w);
-}
-
 // Keywords that begin a statement or an object: met inside a block they mean a missing '}'.
 bool is_statement_keyword(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {"background",   "bicubic_patch",
@@ -116,67 +103,6 @@ Transform Parser::parse_transform_block() {
     error_expected("a transformation or '}' in transform { }", t);
   }
   return inverse ? total.inverse() : total;
-}
-
-// pigment { [Ident] [colour | checker [c1 [,] c2]] [transformations] }. Modifies `pigment`
-// in place, as POV-Ray does for a pigment written on an object.
-void Parser::parse_pigment_body(Pigment& pigment) {
-  expect("{", "pigment");
-  while (true) {
-    const TokenRef t = peek();
-    if (t->is_symbol("}")) {
-      next();
-      return;
-    }
-    if (t->is_word("checker")) {
-      next();
-      make_checker(pigment);
-      if (peek()->is_word("pigment")) {
-        warn_once("checker pigment list", peek().where(), "checker with pigments is not supported yet; using colours");
-        while (accept_word("pigment")) {
-          skip_balanced_block();
-          accept(",");
-        }
-        continue;
-      }
-      if (starts_color(peek())) {
-        pigment.colors[0] = parse_color("checker");
-        accept(",");
-        if (starts_color(peek())) pigment.colors[1] = parse_color("checker");
-      }
-      continue;
-    }
-    if (t->kind == TokenKind::identifier) {
-      const auto value = symbols_.find(t->text);
-      if (value && value_as<Pigment>(*value)) {
-        next();
-        pigment = *value_as<Pigment>(*value);
-        continue;
-      }
-      if (!value && !is_reserved_word(t->text)) error_undefined(next());
-      if (is_reserved_word(t->text) && !starts_color(t)) {
-        next();
-        if (auto tr = parse_transform_item(t)) {
-          transform_pigment(pigment, *tr);
-        } else if (is_unsupported_pattern(t->text)) {
-          if (!warned("pattern " + t->text))
-            warn_once("pattern " + t->text, t.where(),
-                      fmt::format("pigment pattern '{}' is not supported yet; using a solid mid grey", t->text));
-          pigment.kind = Pigment::Kind::solid;
-          pigment.colors = {ColorFT{Color(0.5)}};
-          skip_to_block_end("pigment");
-        } else if (is_statement_keyword(t->text)) {
-          error_expected("'}'", t);
-        } else {
-          skip_unsupported(t, "pigment");
-        }
-        continue;
-      }
-    }
-    if (!starts_color(t)) error_expected("a colour, a pattern or '}' in pigment", t);
-    pigment.kind = Pigment::Kind::solid;
-    pigment.colors = {parse_color("pigment")};
-  }
 }
 
 // finish { [Ident] ambient … emission … diffuse … brilliance … phong … phong_size …

@@ -532,14 +532,14 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
       normal { bumps 0.5 scale 0.1 }
       interior { ior 1.5 caustics 1 }
       finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic irid { 0.3 } conserve_energy }
-      pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
+      pigment { mandel 50 color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
   std::vector<std::string> expected = {"'blob'", "'polygon'",         "'sor'",  "'normal'", "'caustics'",
-                                       "'irid'", "'conserve_energy'", "'bozo'", "'fog'"};
+                                       "'irid'", "'conserve_energy'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];

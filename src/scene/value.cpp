@@ -42,6 +42,8 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const ArrayRef&) const { return "array"; }
     std::string_view operator()(const Shared<Interior>&) const { return "interior"; }
     std::string_view operator()(const Shared<Material>&) const { return "material"; }
+    std::string_view operator()(const Shared<ColorMap>&) const { return "color_map"; }
+    std::string_view operator()(const Shared<PigmentMap>&) const { return "pigment_map"; }
   };
   return std::visit(Namer{}, v);
 }

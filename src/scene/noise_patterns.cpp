@@ -1,0 +1,132 @@
+// The noise-based patterns, from the formulas in POV-Ray's documentation and Perlin's and
+// Worley's published algorithms, on solidray's own noise (noise.hpp).
+
+#include "scene/noise_patterns.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "scene/noise.hpp"
+#include "scene/pattern.hpp"
+
+namespace solidray {
+
+namespace {
+
+constexpr double two_pi = 2 * std::numbers::pi;
+constexpr int wave_sources = 10;  // POV-Ray's default number_of_waves
+
+// The centre of wave source i of ripples and waves: a pseudo-random point on the unit sphere.
+Vec3 wave_source(int i) {
+  const Vec3 c = cell_point(i, 0, 0, 77) - Vec3(0.5, 0.5, 0.5);
+  const double len = length(c);
+  return len > 1e-6 ? c * (1 / len) : Vec3(1, 0, 0);
+}
+
+// Each wave source of `waves` has its own frequency in [0.5, 1.5).
+double wave_frequency(int i) { return 0.5 + cell_point(i, 1, 0, 78).x; }
+
+}  // namespace
+
+void crackle_distances(const Vec3& p, double& nearest, double& second) {
+  const double cx = std::floor(p.x), cy = std::floor(p.y), cz = std::floor(p.z);
+  nearest = second = INFINITY;
+  // One feature point per unit cube: the two nearest lie in the 3×3×3 block around p's cube
+  // (a point further out is more than one unit away, and some point of the block is nearer).
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const double ix = cx + dx, iy = cy + dy, iz = cz + dz;
+        const Vec3 f = Vec3(ix, iy, iz) +
+                       cell_point(static_cast<long long>(ix), static_cast<long long>(iy), static_cast<long long>(iz), 5);
+        const double d = length_squared(f - p);
+        if (d < nearest) {
+          second = nearest;
+          nearest = d;
+        } else if (d < second) {
+          second = d;
+        }
+      }
+  nearest = std::sqrt(nearest);
+  second = std::sqrt(second);
+}
+
+double noise_pattern_value(const Pattern& pattern, const Vec3& p) {
+  const Vec3& t = pattern.turbulence.amount;
+  const TurbulenceParams& tp = pattern.turbulence.params;
+  switch (pattern.kind) {
+    case PatternKind::bozo:
+    case PatternKind::spotted:
+      return noise(p);
+    case PatternKind::marble:
+      // Stripes across x, bent by the scalar turbulence (its x amount).
+      return p.x + t.x * turbulence(p, tp);
+    case PatternKind::wood: {
+      // Rings around the z axis; turbulence bends x and y.
+      double px = p.x, py = p.y;
+      if (pattern.turbulence.active()) {
+        const Vec3 d = vector_turbulence(p, tp);
+        px += t.x * d.x;
+        py += t.y * d.y;
+      }
+      return std::sqrt(px * px + py * py);
+    }
+    case PatternKind::agate: {
+      // Bands along z, strongly bent by turbulence that agate always has.
+      const double tv = pattern.agate_turb * turbulence(p, tp);
+      const double s = 0.5 * (std::sin(two_pi * (1.3 * tv + 1.1 * p.z)) + 1);
+      return std::pow(std::clamp(s, 0.0, 1.0), 0.77);
+    }
+    case PatternKind::granite: {
+      // Six octaves of folded noise, each half as strong as the one below, at 4× scale.
+      double sum = 0, f = 1;
+      for (int i = 0; i < 6; ++i) {
+        const double n = 2 * (noise(p * (4 * f)) - 0.5);
+        sum += std::min(std::abs(n), 0.5) / f;
+        f *= 2;
+      }
+      return sum;
+    }
+    case PatternKind::wrinkles: {
+      // Ten octaves of signed noise, each half as strong and twice as fine as the one below.
+      double sum = 0.5, weight = 1;
+      Vec3 q = p;
+      for (int i = 0; i < 10; ++i) {
+        sum += weight * (noise(q) - 0.5);
+        weight *= 0.5;
+        q = q * 2.0;
+      }
+      return std::clamp(sum, 0.0, 1.0);
+    }
+    case PatternKind::ripples: {
+      // Concentric rings of unit spacing around each source, averaged.
+      double sum = 0;
+      for (int i = 0; i < wave_sources; ++i) {
+        const double d = length(p - wave_source(i));
+        sum += d - std::floor(d);
+      }
+      return sum / wave_sources;
+    }
+    case PatternKind::waves: {
+      // Smooth cosine waves around each source, each with its own frequency, averaged.
+      double sum = 0;
+      for (int i = 0; i < wave_sources; ++i) {
+        const double d = length(p - wave_source(i));
+        sum += 0.5 * (1 + std::cos(two_pi * d * wave_frequency(i)));
+      }
+      return sum / wave_sources;
+    }
+    case PatternKind::crackle: {
+      // POV-Ray's default form <−1, 1, 0> with the Euclidean metric: second-nearest minus
+      // nearest distance, 0 on the cell borders.
+      double d1 = 0, d2 = 0;
+      crackle_distances(p, d1, d2);
+      return std::clamp(d2 - d1, 0.0, 1.0);
+    }
+    default:
+      return 0;
+  }
+}
+
+}  // namespace solidray

@@ -1,0 +1,406 @@
+// pigment { … }: patterns, their parameters and modifiers, colour maps, pigment maps and the
+// entries of list patterns.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "scene/parser_construction.hpp"
+#include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+
+namespace {
+
+// Patterns solidray does not render yet. A pigment using one becomes a solid mid grey (the
+// mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
+bool is_unsupported_pattern(std::string_view w) {
+  static const std::set<std::string, std::less<>> patterns = {
+      "average",  "bumps",    "cells",    "density_file", "dents",   "facets",          "function",
+      "image_map", "image_pattern", "julia", "magnet",    "mandel",  "object",          "pavement",
+      "pigment_pattern", "quilted", "spiral1", "spiral2", "square",  "tiling",          "triangular"};
+  return patterns.contains(w);
+}
+
+// The value patterns solidray renders, by keyword.
+std::optional<PatternKind> value_pattern(std::string_view w) {
+  static const std::map<std::string, PatternKind, std::less<>> patterns = {
+      {"gradient", PatternKind::gradient}, {"radial", PatternKind::radial},       {"onion", PatternKind::onion},
+      {"leopard", PatternKind::leopard},   {"spherical", PatternKind::spherical}, {"cylindrical", PatternKind::cylindrical},
+      {"planar", PatternKind::planar},     {"boxed", PatternKind::boxed},         {"bozo", PatternKind::bozo},
+      {"spotted", PatternKind::spotted},   {"marble", PatternKind::marble},       {"wood", PatternKind::wood},
+      {"agate", PatternKind::agate},       {"granite", PatternKind::granite},     {"wrinkles", PatternKind::wrinkles},
+      {"ripples", PatternKind::ripples},   {"waves", PatternKind::waves},         {"crackle", PatternKind::crackle}};
+  const auto it = patterns.find(w);
+  if (it == patterns.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<WaveType> wave_keyword(std::string_view w) {
+  if (w == "ramp_wave") return WaveType::ramp;
+  if (w == "sine_wave") return WaveType::sine;
+  if (w == "triangle_wave") return WaveType::triangle;
+  if (w == "scallop_wave") return WaveType::scallop;
+  if (w == "cubic_wave") return WaveType::cubic;
+  if (w == "poly_wave") return WaveType::poly;
+  return std::nullopt;
+}
+
+// Keywords that begin a statement or an object: met inside a pigment they mean a missing '}'.
+bool starts_statement(std::string_view w) {
+  static const std::set<std::string, std::less<>> words = {
+      "background", "box",    "camera", "cone",   "cylinder", "difference",   "disc",     "global_settings",
+      "intersection", "light_source", "merge", "mesh", "mesh2", "plane", "sphere", "torus", "union"};
+  return words.contains(w);
+}
+
+// Switches a pigment to a pattern, with the pattern's POV-Ray defaults.
+void set_list_pattern(Pigment& pigment, PatternKind kind) {
+  pigment.kind = kind;
+  pigment.list_pigments.clear();
+  auto rgb = [](double r, double g, double b) { return ColorFT{Color(r, g, b)}; };
+  switch (kind) {
+    case PatternKind::checker:
+      pigment.colors = {rgb(0, 0, 1), rgb(0, 1, 0)};
+      break;
+    case PatternKind::hexagon:
+      pigment.colors = {rgb(0, 0, 1), rgb(0, 1, 0), rgb(1, 0, 0)};
+      break;
+    default:  // brick: grey mortar, red-brown bricks
+      pigment.colors = {rgb(0.5, 0.5, 0.5), rgb(0.6, 0.15, 0.15)};
+      break;
+  }
+}
+
+}  // namespace
+
+void make_checker(Pigment& pigment) { set_list_pattern(pigment, PatternKind::checker); }
+
+// pigment { [Ident] [colour | pattern [entries] | pattern modifiers | map | transformations]… }.
+// Modifies `pigment` in place, as POV-Ray does for a pigment written on an object.
+void Parser::parse_pigment_body(Pigment& pigment) {
+  expect("{", "pigment");
+  parse_pigment_items(pigment, "}");
+  next();
+}
+
+// The items of a pigment up to (not including) `closer`: '}' for a pigment block, ']' for a
+// pigment_map entry.
+void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
+  while (true) {
+    const TokenRef t = peek();
+    if (t->is_symbol(closer)) return;
+    if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'{}' to close the pigment", closer), t);
+    if (t->is_symbol(",")) {
+      next();
+      continue;
+    }
+    if (t->kind == TokenKind::identifier) {
+      const std::string& w = t->text;
+      if (w == "checker" || w == "hexagon" || w == "brick") {
+        next();
+        set_list_pattern(pigment,
+                         w == "checker" ? PatternKind::checker : (w == "hexagon" ? PatternKind::hexagon : PatternKind::brick));
+        parse_list_entries(pigment);
+        continue;
+      }
+      if (const auto kind = value_pattern(w)) {
+        next();
+        pigment.kind = *kind;
+        // marble and wood default to a triangle wave (POV-Ray's documented defaults).
+        pigment.wave = (*kind == PatternKind::marble || *kind == PatternKind::wood) ? WaveType::triangle : WaveType::ramp;
+        if (*kind == PatternKind::gradient) {
+          const Where at = peek().where();
+          const Vec3 axis = parse_vector("gradient");
+          if (length(axis) == 0) {
+            warn(at, "gradient with a zero vector: using <1, 0, 0>");
+            pigment.gradient_axis = {1, 0, 0};
+          } else {
+            pigment.gradient_axis = normalize(axis);
+          }
+        }
+        continue;
+      }
+      if (w == "color_map" || w == "colour_map") {
+        next();
+        parse_color_map(pigment.color_map);
+        pigment.pigment_map = {};
+        continue;
+      }
+      if (w == "pigment_map") {
+        next();
+        parse_pigment_map(pigment.pigment_map);
+        continue;
+      }
+      if (const auto wave = wave_keyword(w)) {
+        next();
+        pigment.wave = *wave;
+        if (*wave == WaveType::poly) pigment.wave_exponent = starts_expression(peek()) ? parse_float("poly_wave") : 1.0;
+        continue;
+      }
+      if (w == "frequency") {
+        next();
+        pigment.frequency = parse_float("frequency");
+        continue;
+      }
+      if (w == "phase") {
+        next();
+        pigment.phase = parse_float("phase");
+        continue;
+      }
+      if (w == "turbulence" || w == "octaves" || w == "omega" || w == "lambda") {
+        parse_turbulence_item(pigment.turbulence);
+        continue;
+      }
+      if (w == "warp") {
+        next();
+        parse_warp(pigment);
+        continue;
+      }
+      if (w == "brick_size") {
+        next();
+        const Vec3 s = parse_vector("brick_size");
+        if (!(s.x > 0 && s.y > 0 && s.z > 0)) error(t.where(), "brick_size must be positive in x, y and z");
+        pigment.brick_size = s;
+        continue;
+      }
+      if (w == "mortar") {
+        next();
+        pigment.mortar = parse_float("mortar");
+        continue;
+      }
+      if (w == "agate_turb") {
+        next();
+        pigment.agate_turb = parse_float("agate_turb");
+        continue;
+      }
+      if (w == "quick_color" || w == "quick_colour") {
+        next();  // the colour of POV-Ray's low-quality previews; never used here
+        parse_color(w);
+        continue;
+      }
+      const auto value = symbols_.find(w);
+      if (value && value_as<Pigment>(*value)) {
+        next();
+        pigment = *value_as<Pigment>(*value);
+        continue;
+      }
+      if (!value && !is_reserved_word(w)) error_undefined(next());
+      if (is_reserved_word(w) && !starts_color(t)) {
+        next();
+        if (auto tr = parse_transform_item(t)) {
+          transform_pigment(pigment, *tr);
+        } else if (is_unsupported_pattern(w)) {
+          if (!warned("pattern " + w))
+            warn_once("pattern " + w, t.where(),
+                      fmt::format("pigment pattern '{}' is not supported yet; using a solid mid grey", w));
+          pigment.kind = PatternKind::solid;
+          pigment.colors = {ColorFT{Color(0.5)}};
+          while (!peek()->is_symbol(closer)) {
+            if (peek()->is_symbol("{") || peek()->is_symbol("["))
+              skip_balanced_group();
+            else if (peek()->kind == TokenKind::end_of_file)
+              error_expected(fmt::format("'{}' to close the pigment", closer), peek());
+            else
+              next();
+          }
+        } else if (starts_statement(w)) {
+          error_expected("'}'", t);
+        } else {
+          skip_unsupported(t, "pigment");
+        }
+        continue;
+      }
+    }
+    if (!starts_color(t)) error_expected("a colour, a pattern or '}' in pigment", t);
+    pigment.kind = PatternKind::solid;
+    pigment.colors = {parse_color("pigment")};
+  }
+}
+
+// The entries after checker, hexagon or brick: up to 2 (3 for hexagon) colours, or as many
+// `pigment { … }` blocks, commas optional. Entries not given keep their defaults.
+void Parser::parse_list_entries(Pigment& pigment) {
+  const std::size_t n = static_cast<std::size_t>(pigment.list_size());
+  if (peek()->is_word("pigment")) {
+    // Pigment entries: the missing ones take the default colours as solid pigments.
+    std::vector<Pigment> entries;
+    for (const ColorFT& c : pigment.colors) {
+      Pigment solid;
+      solid.colors = {c};
+      entries.push_back(solid);
+    }
+    for (std::size_t i = 0; i < n && peek()->is_word("pigment"); ++i) {
+      next();
+      Pigment entry = default_texture().pigment;
+      parse_pigment_body(entry);
+      entries[i] = std::move(entry);
+      accept(",");
+    }
+    pigment.list_pigments = std::move(entries);
+    return;
+  }
+  for (std::size_t i = 0; i < n && starts_color(peek()); ++i) {
+    pigment.colors[i] = parse_color("a list pattern entry");
+    accept(",");
+  }
+}
+
+// turbulence T | octaves N | omega F | lambda F (the keyword is next).
+void Parser::parse_turbulence_item(Turbulence& turbulence) {
+  const TokenRef t = next();
+  const std::string& w = t->text;
+  if (w == "turbulence") {
+    const Numeric n = parse_numeric("a float or vector for {}", "turbulence");
+    turbulence.amount = n.is_scalar() ? Vec3(n.value(), n.value(), n.value()) : n.as_vec3();
+  } else if (w == "octaves") {
+    const double o = parse_float("octaves");
+    if (!(o >= 1 && o <= 10)) warn(t.where(), "octaves is limited to 1 … 10");
+    turbulence.params.octaves = static_cast<int>(std::clamp(o, 1.0, 10.0));
+  } else if (w == "omega") {
+    turbulence.params.omega = parse_float("omega");
+  } else {
+    turbulence.params.lambda = parse_float("lambda");
+  }
+}
+
+// warp { turbulence T [octaves N] [omega F] [lambda F] }. Other warps are parsed and ignored.
+void Parser::parse_warp(Pigment& pigment) {
+  const TokenRef open = peek();
+  expect("{", "warp");
+  PatternWarp warp;
+  warp.warp_from_pattern = pigment.world_from_pattern;
+  bool turbulence = false;
+  while (true) {
+    const TokenRef t = peek();
+    if (t->is_symbol("}")) {
+      next();
+      break;
+    }
+    if (t->is_word("turbulence") || t->is_word("octaves") || t->is_word("omega") || t->is_word("lambda")) {
+      turbulence = true;
+      parse_turbulence_item(warp.turbulence);
+      continue;
+    }
+    if (t->kind == TokenKind::identifier && is_reserved_word(t->text)) {
+      next();
+      if (!warned("warp " + t->text))
+        warn_once("warp " + t->text, t.where(), fmt::format("warp '{}' is not supported yet; ignored", t->text));
+      skip_to_block_end("warp");
+      next();
+      return;
+    }
+    error_expected("turbulence, octaves, omega, lambda or '}' in warp { }", t);
+  }
+  (void)open;
+  if (turbulence && warp.turbulence.active()) pigment.warps.push_back(warp);
+}
+
+// color_map { [v colour] … } | color_map { Ident } | the old form [v0 v1 colour0 colour1].
+// Unsorted entries are sorted (stable) with a warning.
+void Parser::parse_color_map(ColorMap& map) {
+  const Where at = peek().where();
+  expect("{", "color_map");
+  if (peek()->kind == TokenKind::identifier && !is_reserved_word(peek()->text)) {
+    const TokenRef name = next();
+    const auto value = symbols_.find(name->text);
+    if (!value) error_undefined(name);
+    const auto* declared = value_as<ColorMap>(*value);
+    if (!declared) error(name.where(), fmt::format("expected a color_map identifier but '{}' is a {}", name->text, type_name(*value)));
+    map = *declared;
+    expect("}", "color_map");
+    return;
+  }
+  ColorMap out;
+  while (!accept("}")) {
+    const TokenRef open = next();
+    if (!open->is_symbol("[")) error_expected("'[' or '}' in color_map", open);
+    const double v0 = parse_float("a color_map entry's value");
+    accept(",");
+    // A number (or an expression in parentheses) here is the old form's second value;
+    // a colour starts with a keyword, an identifier or '<'.
+    const TokenRef after = peek();
+    const bool second_value = starts_expression(after) && after->kind != TokenKind::identifier && !after->is_symbol("<");
+    if (!second_value) {
+      out.entries.push_back({v0, parse_color("a color_map entry")});
+    } else {
+      // [v0 v1 colour0 colour1]: POV-Ray's old form, a band from v0 to v1.
+      const double v1 = parse_float("a color_map entry's second value");
+      accept(",");
+      const ColorFT c0 = parse_color("a color_map entry");
+      accept(",");
+      const ColorFT c1 = parse_color("a color_map entry");
+      out.entries.push_back({v0, c0});
+      out.entries.push_back({v1, c1});
+    }
+    expect("]", "a color_map entry");
+  }
+  if (out.entries.empty()) error(at, "a color_map needs at least one entry");
+  if (out.entries.size() > 256) error(at, "a color_map has at most 256 entries");
+  if (!std::is_sorted(out.entries.begin(), out.entries.end(),
+                      [](const ColorMapEntry& a, const ColorMapEntry& b) { return a.value < b.value; })) {
+    warn(at, "color_map entries are not in increasing order of their values; sorting them");
+    std::stable_sort(out.entries.begin(), out.entries.end(),
+                     [](const ColorMapEntry& a, const ColorMapEntry& b) { return a.value < b.value; });
+  }
+  map = std::move(out);
+}
+
+// pigment_map { [v pigment items] … } | pigment_map { Ident }.
+void Parser::parse_pigment_map(PigmentMap& map) {
+  const Where at = peek().where();
+  expect("{", "pigment_map");
+  if (peek()->kind == TokenKind::identifier && !is_reserved_word(peek()->text)) {
+    const TokenRef name = next();
+    const auto value = symbols_.find(name->text);
+    if (!value) error_undefined(name);
+    const auto* declared = value_as<PigmentMap>(*value);
+    if (!declared) error(name.where(), fmt::format("expected a pigment_map identifier but '{}' is a {}", name->text, type_name(*value)));
+    map = *declared;
+    expect("}", "pigment_map");
+    return;
+  }
+  std::vector<std::pair<double, Pigment>> entries;
+  while (!accept("}")) {
+    const TokenRef open = next();
+    if (!open->is_symbol("[")) error_expected("'[' or '}' in pigment_map", open);
+    const double v = parse_float("a pigment_map entry's value");
+    accept(",");
+    Pigment entry = default_texture().pigment;
+    parse_pigment_items(entry, "]");
+    next();
+    entries.emplace_back(v, std::move(entry));
+  }
+  if (entries.empty()) error(at, "a pigment_map needs at least one entry");
+  if (!std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
+    warn(at, "pigment_map entries are not in increasing order of their values; sorting them");
+    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
+  PigmentMap out;
+  for (auto& [v, p] : entries) {
+    out.values.push_back(v);
+    out.pigments.push_back(std::move(p));
+  }
+  map = std::move(out);
+}
+
+// Skips a balanced { … } or [ … ] group.
+void Parser::skip_balanced_group() {
+  const TokenRef open = next();
+  const bool brace = open->is_symbol("{");
+  const std::string_view close = brace ? "}" : "]";
+  int depth = 1;
+  while (depth > 0) {
+    const TokenRef t = next();
+    if (t->kind == TokenKind::end_of_file)
+      error(open.where(), fmt::format("this '{}' is never closed: expected '{}' before the end of the file",
+                                      open->text, close));
+    if (t->is_symbol(open->text)) ++depth;
+    if (t->is_symbol(close)) --depth;
+  }
+}
+
+}  // namespace solidray

@@ -1,0 +1,110 @@
+#pragma once
+
+#include <vector>
+
+#include "core/transform.hpp"
+#include "core/vec3.hpp"
+#include "scene/noise.hpp"
+
+namespace solidray {
+
+// The patterns of POV-Ray's pigments (and later normals): a function of the point in pattern
+// space. Most give a value in [0, 1] that a colour or pigment map turns into a colour; the
+// list patterns (checker, hexagon, brick) pick one of 2–3 entries instead.
+enum class PatternKind {
+  solid,  // no pattern: a single colour
+  // list patterns
+  checker,
+  hexagon,
+  brick,
+  // value patterns without noise
+  gradient,
+  radial,
+  onion,
+  leopard,
+  spherical,
+  cylindrical,
+  planar,
+  boxed,
+  // value patterns built on noise
+  bozo,
+  spotted,
+  marble,
+  wood,
+  agate,
+  granite,
+  wrinkles,
+  ripples,
+  waves,
+  crackle,
+};
+
+// How the pattern's value v ∈ [0, 1) is shaped before the map: ramp v, sine ½(1 + sin 2πv),
+// triangle 2v then 2(1 − v), scallop |sin πv|, cubic 3v² − 2v³, poly vᵉ.
+enum class WaveType { ramp, sine, triangle, scallop, cubic, poly };
+
+// `turbulence <t> octaves n omega ω lambda λ`: the point is displaced by t ⊙ Σ ωᵏ·noise(λᵏ p).
+struct Turbulence {
+  Vec3 amount{0, 0, 0};
+  TurbulenceParams params;
+  bool active() const { return amount.x != 0 || amount.y != 0 || amount.z != 0; }
+  Vec3 displace(const Vec3& p) const { return p + amount * vector_turbulence(p, params); }
+};
+
+// `warp { turbulence … }`: a displacement applied at its place among the pattern's
+// transformations. `warp_from_pattern` holds the transformations written before the warp,
+// so that later ones move the warped pattern as a whole.
+struct PatternWarp {
+  Transform warp_from_pattern;
+  Turbulence turbulence;
+};
+
+struct Pattern {
+  using Kind = PatternKind;
+  Kind kind = Kind::solid;
+  // Maps pattern space to world space: the pattern's own transforms, then those of what
+  // holds it (texture, object).
+  Transform world_from_pattern;
+
+  // Pattern parameters (only the kind's own are used).
+  Vec3 gradient_axis{1, 0, 0};  // unit
+  Vec3 brick_size{8, 3, 4.5};
+  double mortar = 0.5;
+  double agate_turb = 1.0;
+
+  // Classic turbulence: the last displacement before the pattern is evaluated (marble, wood
+  // and agate use it inside their own formulas instead).
+  Turbulence turbulence;
+  std::vector<PatternWarp> warps;  // in the order written
+
+  double frequency = 1.0;
+  double phase = 0.0;
+  WaveType wave = WaveType::ramp;
+  double wave_exponent = 1.0;  // poly_wave
+
+  bool is_list() const { return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick; }
+  // How many entries a list pattern selects among (0 for the others).
+  int list_size() const;
+
+  // The world point taken into pattern space, through the warps and classic turbulence.
+  Vec3 pattern_point(const Vec3& world_point) const;
+  // The shaped value in [0, 1] (frequency, phase and wave applied) of a value pattern.
+  double value(const Vec3& world_point) const;
+  // The entry a list pattern selects: 0 … list_size() − 1.
+  int index(const Vec3& world_point) const;
+
+  // Moves the pattern as a whole (a transformation written after it).
+  void transform(const Transform& t) { world_from_pattern = world_from_pattern.then(t); }
+};
+
+// The raw pattern functions at a point of pattern space, before frequency and wave: exposed
+// for tests. checker, hexagon and brick give their entry index.
+double raw_pattern_value(const Pattern& pattern, const Vec3& p);
+int checker_index(const Vec3& p);
+int hexagon_index(const Vec3& p);
+int brick_index(const Vec3& p, const Vec3& brick_size, double mortar);
+
+// frequency, phase and the wave shape applied to a raw value.
+double shape_value(double raw, double frequency, double phase, WaveType wave, double exponent);
+
+}  // namespace solidray

@@ -12,6 +12,17 @@ function(image_test name width height min_psnr max_visible_share)
             ${TEST_OUT} ${width} ${height} ${min_psnr} ${max_visible_share})
 endfunction()
 
+# noise_image_test(NAME WIDTH HEIGHT BLUR MIN_PSNR MAX_MEAN_DIFFERENCE): the same for scenes
+# of noise patterns, whose noise is solidray's own: both images are box-blurred by BLUR
+# pixels before the PSNR, and the mean colours may differ by at most MAX_MEAN_DIFFERENCE
+# (0-255) per channel; the share of visibly different pixels is not limited.
+function(noise_image_test name width height blur min_psnr max_mean)
+  add_test(NAME image.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/image_test.sh ${SOLIDRAY_BIN} ${IMGDIFF_BIN}
+            ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${name}.pov ${CMAKE_CURRENT_SOURCE_DIR}/reference/${name}.png
+            ${TEST_OUT} ${width} ${height} ${min_psnr} 1 --blur ${blur} --max-mean-difference ${max_mean})
+endfunction()
+
 # The core renderer's acceptance test: the same picture as POV-Ray 3.7 (PSNR ≥ 35 dB).
 image_test(lights_and_highlights 320 240 35 0.01)
 # Every primitive and CSG with cut textures, and the demo's golf ball (sphere − 332 dimples).
@@ -46,6 +57,11 @@ image_test(bicubic_patches 320 240 35 0.01)
 # spherical, cylindrical, planar, boxed), wave types, frequency and phase, colour maps with
 # filter/transmit, pigment_map and checker of pigments (80 dB when added).
 image_test(patterns 320 240 40 0.005)
+# Noise patterns (bozo, spotted, marble, wood, agate, granite, wrinkles, crackle, ripples,
+# waves, warp { turbulence }, turbulence with octaves/omega/lambda) on solidray's own noise:
+# compared blurred by 8 pixels (28.1 dB when added; unblurred 16.7 dB) and by mean colour
+# (1.2 of 255 when added).
+noise_image_test(noise_patterns 320 240 8 26 3)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -15,15 +15,19 @@ if(SOLIDRAY_BUILD_TESTS)
     set_tests_properties(imgdiff.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
   endfunction()
   _imgdiff_test(identical
-    "^psnr_db=inf visible_share=0.000000 max_difference=0 mean_difference=0.0000\nrc=0\n$"
+    "^psnr_db=inf visible_share=0.000000 max_difference=0 mean_difference=0.0000 mean_color_difference=0.000\nrc=0\n$"
     ${_data}/a.png ${_data}/a.png --min-psnr 99 --max-visible-share 0)
   _imgdiff_test(within_limits
-    "^psnr_db=[0-9.]+ visible_share=0.250000 max_difference=10 mean_difference=[0-9.]+\nrc=0\n$"
+    "^psnr_db=[0-9.]+ visible_share=0.250000 max_difference=10 mean_difference=[0-9.]+ mean_color_difference=[0-9.]+\nrc=0\n$"
     ${_data}/a.png ${_data}/b.png --min-psnr 30 --max-visible-share 0.3)
   _imgdiff_test(psnr_limit_not_met "PSNR [0-9.]+ dB is below the minimum 40 dB\nrc=1\n$"
     ${_data}/a.png ${_data}/b.png --min-psnr 40)
   _imgdiff_test(share_limit_not_met "more than the allowed 0.1\nrc=1\n$"
     ${_data}/a.png ${_data}/b.png --max-visible-share 0.1)
+  # Blurred comparison and the mean-colour limit: one channel of one of 4 pixels by 10 moves
+  # that channel's mean by 2.5.
+  _imgdiff_test(blurred_mean_limit_not_met "psnr_db=[0-9.]+ .*mean_color_difference=[0-9.]+\n.*more than the allowed 2\nrc=1\n$"
+    ${_data}/a.png ${_data}/b.png --blur 1 --max-mean-difference 2)
   _imgdiff_test(size_mismatch "image sizes differ: 2x2 vs 3x1\nrc=2\n$" ${_data}/a.png ${_data}/c.png)
   _imgdiff_test(missing_file "No such file or directory\nrc=2\n$" ${_data}/a.png ${_data}/missing.png)
   _imgdiff_test(bad_option "rc=2\n$" ${_data}/a.png ${_data}/b.png --threshold 300)

@@ -1,7 +1,11 @@
 // solidray-imgdiff: compares two PNG images and checks the difference against limits.
 //
 //   solidray-imgdiff A.png B.png [--threshold N] [--min-psnr DB] [--max-visible-share F]
-//                    [--diff-image OUT.png]
+//                    [--diff-image OUT.png] [--blur RADIUS] [--max-mean-difference D]
+//
+// --blur box-blurs both images (a (2R+1)² box) before comparing: renders of noise patterns made
+// with a different noise than POV-Ray's compare by structure, not pixel for pixel.
+// mean_color_difference is the largest per-channel difference of the two mean colours.
 //
 // Prints one line, `psnr_db=… visible_share=… max_difference=… mean_difference=…`, on stdout.
 // Exit status: 0 when every given limit is met, 1 when one is not (the reasons go to stderr),
@@ -51,6 +55,8 @@ int main(int argc, char** argv) {
   std::optional<double> max_visible_share;
   std::string diff_image;
   double diff_gain = 4;
+  int blur = 0;
+  std::optional<double> max_mean_difference;
   app.add_option("A", path_a, "First image (PNG)")->required();
   app.add_option("B", path_b, "Second image (PNG)")->required();
   app.add_option("--threshold", threshold,
@@ -62,6 +68,11 @@ int main(int argc, char** argv) {
                  "Fail (exit 1) when the share (0-1) of visibly different pixels is above this")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--diff-image", diff_image, "Write |A-B|, amplified by --diff-gain, to this PNG");
+  app.add_option("--blur", blur, "Box-blur both images by this radius (pixels) before comparing")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--max-mean-difference", max_mean_difference,
+                 "Fail (exit 1) when the mean colours differ by more than this (0-255) in some channel");
   app.add_option("--diff-gain", diff_gain, "Amplification of the difference image")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -72,8 +83,8 @@ int main(int argc, char** argv) {
 
   solidray::ImageDifference difference;
   try {
-    const solidray::Image a = solidray::read_png(path_a);
-    const solidray::Image b = solidray::read_png(path_b);
+    const solidray::Image a = solidray::box_blur(solidray::read_png(path_a), blur);
+    const solidray::Image b = solidray::box_blur(solidray::read_png(path_b), blur);
     difference = solidray::compare_images(a, b, threshold);
     if (!diff_image.empty()) {
       solidray::check_writable(diff_image);
@@ -84,8 +95,9 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
 
-  fmt::print("psnr_db={:.2f} visible_share={:.6f} max_difference={} mean_difference={:.4f}\n", difference.psnr_db,
-             difference.visible_share, difference.max_difference, difference.mean_difference);
+  fmt::print("psnr_db={:.2f} visible_share={:.6f} max_difference={} mean_difference={:.4f} mean_color_difference={:.3f}\n",
+             difference.psnr_db, difference.visible_share, difference.max_difference, difference.mean_difference,
+             difference.mean_color_difference);
   std::fflush(stdout);  // the measurements first, then any verdict on stderr
 
   bool met = true;
@@ -97,6 +109,11 @@ int main(int argc, char** argv) {
     fmt::print(stderr,
                "solidray-imgdiff: {:.6f} of the pixels differ visibly (threshold {}), more than the allowed {}\n",
                difference.visible_share, threshold, *max_visible_share);
+    met = false;
+  }
+  if (max_mean_difference && difference.mean_color_difference > *max_mean_difference) {
+    fmt::print(stderr, "solidray-imgdiff: the mean colours differ by {:.3f}, more than the allowed {}\n",
+               difference.mean_color_difference, *max_mean_difference);
     met = false;
   }
   return met ? 0 : exit_limit_not_met;

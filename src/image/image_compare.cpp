@@ -1,5 +1,6 @@
 #include "image/image_compare.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -24,10 +25,14 @@ ImageDifference compare_images(const Image& a, const Image& b, int visible_thres
   double sum_absolute = 0;
   double largest = 0;
   std::size_t visible_pixels = 0;
+  double channel_sum_a[3] = {0, 0, 0}, channel_sum_b[3] = {0, 0, 0};
   for (std::size_t p = 0; p < pixels; ++p) {
     bool visible = false;
     for (std::size_t c = 0; c < 3; ++c) {
-      const double difference = std::abs(a.samples[p * 3 + c] * scale_a - b.samples[p * 3 + c] * scale_b);
+      const double va = a.samples[p * 3 + c] * scale_a, vb = b.samples[p * 3 + c] * scale_b;
+      channel_sum_a[c] += va;
+      channel_sum_b[c] += vb;
+      const double difference = std::abs(va - vb);
       sum_squares += difference * difference;
       sum_absolute += difference;
       if (difference > largest) largest = difference;
@@ -47,7 +52,37 @@ ImageDifference compare_images(const Image& a, const Image& b, int visible_thres
   result.visible_share = double(visible_pixels) / double(pixels);
   result.max_difference = int(std::lround(largest));
   result.mean_difference = sum_absolute / channel_count;
+  for (std::size_t c = 0; c < 3; ++c)
+    result.mean_color_difference =
+        std::max(result.mean_color_difference, std::abs(channel_sum_a[c] - channel_sum_b[c]) / double(pixels));
   return result;
+}
+
+Image box_blur(const Image& image, int radius) {
+  if (radius <= 0) return image;
+  const int w = image.width, h = image.height;
+  Image out = image;
+  // Separable: a running box sum along rows, then along columns, in doubles.
+  std::vector<double> rows(std::size_t(w) * h * 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int x0 = std::max(0, x - radius), x1 = std::min(w - 1, x + radius);
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0;
+        for (int i = x0; i <= x1; ++i) sum += image.at(i, y, c);
+        rows[(std::size_t(y) * w + x) * 3 + c] = sum / (x1 - x0 + 1);
+      }
+    }
+  for (int y = 0; y < h; ++y) {
+    const int y0 = std::max(0, y - radius), y1 = std::min(h - 1, y + radius);
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0;
+        for (int j = y0; j <= y1; ++j) sum += rows[(std::size_t(j) * w + x) * 3 + c];
+        out.samples[(std::size_t(y) * w + x) * 3 + c] = std::uint16_t(std::lround(sum / (y1 - y0 + 1)));
+      }
+  }
+  return out;
 }
 
 }  // namespace solidray

@@ -10,10 +10,19 @@ struct ImageDifference {
   double visible_share = 0;     // share of pixels where some channel differs by more than the threshold
   int max_difference = 0;       // largest per-channel difference
   double mean_difference = 0;   // mean absolute per-channel difference
+  // The largest difference, over the three channels, of the two images' mean colours: how far
+  // apart they are overall, whatever their detail (for structural comparisons of noise).
+  double mean_color_difference = 0;
 };
 
 // Compares two images of equal size (different sizes: throws std::invalid_argument).
 // `visible_threshold` (0–255 scale) is the per-channel difference counted as visible.
 ImageDifference compare_images(const Image& a, const Image& b, int visible_threshold = 8);
+
+// The image averaged over a (2·radius + 1)² box around each pixel (the box clipped at the
+// borders), at the same bit depth: detail finer than the box is removed, so two renders of
+// noise patterns with the same character but not the same noise compare by their structure.
+// radius 0 returns a copy.
+Image box_blur(const Image& image, int radius);
 
 }  // namespace solidray

@@ -64,5 +64,25 @@ TEST(CompareImages, SizeMismatchThrows) {
   EXPECT_THROW(compare_images(flat_image(3, 2, 8, 0), flat_image(2, 3, 8, 0)), std::invalid_argument);
 }
 
+TEST(CompareImages, MeanColourDifference) {
+  Image a = flat_image(2, 1, 8, 100);
+  a.samples[0] = 200;  // pixel 0 red: mean red 150 against 100
+  const ImageDifference d = compare_images(a, flat_image(2, 1, 8, 100));
+  EXPECT_DOUBLE_EQ(d.mean_color_difference, 50);
+}
+
+TEST(BoxBlur, AveragesOverTheClippedBox) {
+  // A checker of 0 and 255 blurs to an even grey inside; radius 0 is a copy.
+  Image checker = flat_image(4, 4, 8, 0);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 4; ++x)
+      for (int c = 0; c < 3; ++c) checker.samples[(std::size_t(y) * 4 + x) * 3 + c] = (x + y) % 2 ? 255 : 0;
+  EXPECT_EQ(box_blur(checker, 0).samples, checker.samples);
+  const Image blurred = box_blur(checker, 1);
+  EXPECT_EQ(blurred.at(1, 1, 0), 113);  // 4 of 9 white: 255·4/9 = 113.3
+  EXPECT_EQ(blurred.at(2, 1, 0), 142);  // 5 of 9 white
+  EXPECT_EQ(blurred.at(0, 0, 0), 128);  // corner: 2 of 4 white (127.5 rounds up)
+}
+
 }  // namespace
 }  // namespace solidray

@@ -30,6 +30,7 @@ target_compile_definitions(solidray_scene PRIVATE
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
+  pattern_test.cpp
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp

@@ -55,10 +55,10 @@ int lattice(double floor_x) {
   return static_cast<int>(wrapped) & 255;
 }
 
-// The signed noise's standard deviation is about 0.19 (measured over many points); POV-Ray's
-// default noise (generator 2) has a standard deviation of about 0.14 on its [0, 1] scale
-// around 0.5, measured from its renders of `spotted`. noise() scales to match.
-constexpr double noise_gain = 0.14 / 0.19;
+// The gain from the signed noise to noise()'s spread around 0.5, calibrated against POV-Ray's
+// renders of `spotted` (tests/scenes/noise_patterns.pov): the same standard deviation of the
+// rendered values (POV-Ray's default noise_generator 2).
+constexpr double noise_gain = 0.457;
 
 }  // namespace
 

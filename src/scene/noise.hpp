@@ -15,7 +15,8 @@ namespace solidray {
 double gradient_noise(const Vec3& p);
 
 // POV-Ray's noise character: in [0, 1], centred on 0.5, features about one unit across.
-// The signed noise is scaled so that its spread matches POV-Ray's default noise generator.
+// The signed noise is scaled so that its spread matches POV-Ray's default noise generator
+// (a standard deviation of about 0.125).
 double noise(const Vec3& p);
 
 // Vector noise: three decorrelated signed noises, each roughly in [−1, 1].

@@ -1,0 +1,196 @@
+// Pattern values at hand-computed points, the wave shapes, colour-map interpolation and the
+// noise's range and character.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scene/material.hpp"
+#include "scene/noise.hpp"
+#include "scene/noise_patterns.hpp"
+#include "scene/pattern.hpp"
+
+namespace solidray {
+namespace {
+
+double raw(PatternKind kind, const Vec3& p) {
+  Pattern pattern;
+  pattern.kind = kind;
+  return raw_pattern_value(pattern, p);
+}
+
+TEST(Pattern, CheckerCellsAlternateInAllThreeAxes) {
+  EXPECT_EQ(checker_index({0.5, 0.5, 0.5}), 0);
+  EXPECT_EQ(checker_index({1.5, 0.5, 0.5}), 1);
+  EXPECT_EQ(checker_index({1.5, 1.5, 0.5}), 0);
+  EXPECT_EQ(checker_index({-0.5, 0.5, 0.5}), 1);
+  EXPECT_EQ(checker_index({0.5, 0, 0.5}), 0);  // on a face: the cell above (the 1e-10 bias)
+}
+
+TEST(Pattern, HexagonCellsAndTheirEntries) {
+  constexpr double r = std::numbers::sqrt3 / 2;
+  EXPECT_EQ(hexagon_index({0, 0, 0}), 0);
+  EXPECT_EQ(hexagon_index({0.95, 5, 0}), 0);        // near the corner on +x, any y
+  EXPECT_EQ(hexagon_index({0, 0, 2 * r}), 1);      // the cell above along +z
+  EXPECT_EQ(hexagon_index({0, 0, -2 * r}), 2);
+  EXPECT_EQ(hexagon_index({1.5, 0, r}), 2);
+  EXPECT_EQ(hexagon_index({1.5, 0, -r}), 1);
+  EXPECT_EQ(hexagon_index({0, 0, 0.8}), 0);        // inside the flat top edge at z = √3/2
+  EXPECT_EQ(hexagon_index({0, 0, 0.9}), 1);
+}
+
+TEST(Pattern, BrickMortarAndCourseOffsets) {
+  const Vec3 size{8, 3, 4.5};
+  EXPECT_EQ(brick_index({1, 1, 1}, size, 0.5), 1);
+  EXPECT_EQ(brick_index({7.8, 1, 1}, size, 0.5), 0);   // vertical joint at the end of the brick
+  EXPECT_EQ(brick_index({1, 2.7, 1}, size, 0.5), 0);   // the bed joint on top of the course
+  EXPECT_EQ(brick_index({3.8, 4, 1}, size, 0.5), 0);   // the next course is shifted by 4 in x
+  EXPECT_EQ(brick_index({7.8, 4, 1}, size, 0.5), 1);
+  EXPECT_EQ(brick_index({1, 1, 2.0}, size, 0.5), 0);   // even courses: z joints shifted by 2.25
+  EXPECT_EQ(brick_index({1, 4, 4.3}, size, 0.5), 0);   // odd courses: at the end of the period
+  EXPECT_EQ(brick_index({1, 1, 0}, size, 0.5), 1);     // a face on z = 0 is brick
+}
+
+TEST(Pattern, ValuePatternsWithoutNoise) {
+  EXPECT_NEAR(raw(PatternKind::onion, {3, 4, 0}), 5, 1e-12);
+  EXPECT_NEAR(raw(PatternKind::radial, {1, 0, 0}), 0, 1e-12);
+  EXPECT_NEAR(raw(PatternKind::radial, {0, 7, -1}), 0.25, 1e-12);  // growing towards −z
+  EXPECT_NEAR(raw(PatternKind::radial, {-1, 0, 0}), 0.5, 1e-12);
+  EXPECT_NEAR(raw(PatternKind::radial, {0, 0, 1}), 0.75, 1e-12);
+  const double s = (std::sin(1.0) + std::sin(2.0) + std::sin(3.0)) / 3;
+  EXPECT_NEAR(raw(PatternKind::leopard, {1, 2, 3}), s * s, 1e-12);
+  EXPECT_NEAR(raw(PatternKind::spherical, {0.3, 0.4, 0}), 0.5, 1e-12);
+  EXPECT_EQ(raw(PatternKind::spherical, {2, 0, 0}), 0);
+  EXPECT_NEAR(raw(PatternKind::cylindrical, {0.6, 9, 0}), 0.4, 1e-12);
+  EXPECT_NEAR(raw(PatternKind::planar, {5, -0.25, 5}), 0.75, 1e-12);
+  EXPECT_NEAR(raw(PatternKind::boxed, {0.1, -0.6, 0.2}), 0.4, 1e-12);
+  Pattern gradient;
+  gradient.kind = PatternKind::gradient;
+  gradient.gradient_axis = normalize(Vec3(0, 0, 2));
+  EXPECT_NEAR(gradient.value({5, 5, 0.25}), 0.25, 1e-9);
+  EXPECT_NEAR(gradient.value({5, 5, 3.25}), 0.25, 1e-9);
+  EXPECT_NEAR(gradient.value({5, 5, -0.25}), 0.75, 1e-9);  // negative values wrap
+}
+
+TEST(Pattern, FrequencyPhaseAndWaves) {
+  EXPECT_NEAR(shape_value(0.3, 2, 0, WaveType::ramp, 1), 0.6, 1e-9);
+  EXPECT_NEAR(shape_value(0.3, 2, 0.5, WaveType::ramp, 1), 0.1, 1e-4);
+  EXPECT_NEAR(shape_value(1.0, 1, 0, WaveType::ramp, 1), 1.0, 1e-9);  // 1 stays 1 (mod 1.00001)
+  EXPECT_NEAR(shape_value(0.25, 1, 0, WaveType::sine, 1), 1.0, 1e-12);
+  EXPECT_NEAR(shape_value(0.25, 1, 0, WaveType::triangle, 1), 0.5, 1e-12);
+  EXPECT_NEAR(shape_value(0.75, 1, 0, WaveType::triangle, 1), 0.5, 1e-12);
+  EXPECT_NEAR(shape_value(0.5, 1, 0, WaveType::scallop, 1), 1.0, 1e-12);
+  EXPECT_NEAR(shape_value(0.25, 1, 0, WaveType::cubic, 1), 0.15625, 1e-12);
+  EXPECT_NEAR(shape_value(0.5, 1, 0, WaveType::poly, 3), 0.125, 1e-12);
+  EXPECT_NEAR(shape_value(2.5, 0, 0, WaveType::ramp, 1), 2.5, 1e-12);  // frequency 0: no modulo
+}
+
+TEST(Pattern, WarpsApplyInTheirPlaceAmongTransforms) {
+  Pattern p;
+  p.kind = PatternKind::gradient;
+  p.transform(Transform::scale({2, 2, 2}));
+  // Without warps the point is just taken into pattern space.
+  EXPECT_NEAR(p.pattern_point({1, 0, 0}).x, 0.5, 1e-12);
+  PatternWarp warp;
+  warp.warp_from_pattern = p.world_from_pattern;
+  warp.turbulence.amount = {0.5, 0.5, 0.5};
+  p.warps.push_back(warp);
+  const Vec3 q = p.pattern_point({1, 0, 0});
+  const Vec3 expected = Transform::scale({2, 2, 2}).inverse_point(warp.turbulence.displace({1, 0, 0}));
+  EXPECT_NEAR(q.x, expected.x, 1e-12);
+  EXPECT_NEAR(q.y, expected.y, 1e-12);
+}
+
+TEST(ColorMap, InterpolatesAllChannelsAndClampsOutside) {
+  ColorMap map{{{0.2, ColorFT{Color(0, 0, 0), 0, 0}}, {0.6, ColorFT{Color(1, 0.5, 0), 0.4, 0.8}}, {0.6, ColorFT{Color(0, 0, 1)}}}};
+  EXPECT_EQ(map.at(-1.0).rgb, Color(0, 0, 0));
+  EXPECT_EQ(map.at(0.2).rgb, Color(0, 0, 0));
+  const ColorFT mid = map.at(0.4);
+  EXPECT_NEAR(mid.rgb.r, 0.5, 1e-12);
+  EXPECT_NEAR(mid.rgb.g, 0.25, 1e-12);
+  EXPECT_NEAR(mid.filter, 0.2, 1e-12);
+  EXPECT_NEAR(mid.transmit, 0.4, 1e-12);
+  EXPECT_EQ(map.at(0.6).rgb, Color(0, 0, 1));  // the hard step takes the upper entry at 0.6
+  EXPECT_EQ(map.at(5.0).rgb, Color(0, 0, 1));
+  EXPECT_TRUE(map.can_transmit());
+}
+
+TEST(Pigment, ListPatternsSelectColoursOrPigments) {
+  Pigment checker;
+  checker.kind = PatternKind::checker;
+  checker.colors = {ColorFT{Color(1, 0, 0)}, ColorFT{Color(0, 1, 0)}};
+  EXPECT_EQ(checker.at({0.5, 0.5, 0.5}).rgb, Color(1, 0, 0));
+  EXPECT_EQ(checker.at({1.5, 0.5, 0.5}).rgb, Color(0, 1, 0));
+  Pigment inner;
+  inner.kind = PatternKind::gradient;
+  inner.color_map = ColorMap{{{0, ColorFT{Color(0)}}, {1, ColorFT{Color(1)}}}};
+  Pigment solid;
+  solid.colors = {ColorFT{Color(0, 0, 1), 0, 0.5}};
+  checker.list_pigments = {inner, solid};
+  EXPECT_NEAR(checker.at({0.25, 0.5, 0.5}).rgb.r, 0.25, 1e-9);
+  EXPECT_EQ(checker.at({1.5, 0.5, 0.5}).rgb, Color(0, 0, 1));
+  EXPECT_TRUE(checker.can_transmit());
+  // Transforming the outer pigment moves the inner ones with it.
+  checker.transform(Transform::scale({2, 2, 2}));
+  EXPECT_NEAR(checker.at({0.5, 1, 1}).rgb.r, 0.25, 1e-9);
+}
+
+TEST(Pigment, PigmentMapBlendsSubPigments) {
+  Pigment p;
+  p.kind = PatternKind::gradient;
+  Pigment red, blue;
+  red.colors = {ColorFT{Color(1, 0, 0)}};
+  blue.colors = {ColorFT{Color(0, 0, 1)}};
+  p.pigment_map.values = {0.0, 1.0};
+  p.pigment_map.pigments = {red, blue};
+  const ColorFT c = p.at({0.25, 0, 0});
+  EXPECT_NEAR(c.rgb.r, 0.75, 1e-9);
+  EXPECT_NEAR(c.rgb.b, 0.25, 1e-9);
+}
+
+TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
+  Pigment p;
+  p.kind = PatternKind::gradient;
+  EXPECT_NEAR(p.at({0.5, 0, 0}).rgb.g, 0.5, 1e-9);  // grey ramp
+  EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.1).rgb, Color(1, 1, 1));
+  EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.9).rgb, Color(1, 0, 0));
+}
+
+TEST(Noise, RangeMeanAndSpread) {
+  double sum = 0, sum2 = 0, lo = 1, hi = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p{i * 0.6180339 - 3000, i * 0.3819660 + 17.3, i * 0.1234567 - 55.5};
+    const double v = noise(p);
+    ASSERT_GE(v, 0);
+    ASSERT_LE(v, 1);
+    sum += v;
+    sum2 += v * v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.5, 0.02);
+  EXPECT_NEAR(sd, 0.125, 0.02);  // the calibrated spread (noise.cpp)
+  EXPECT_LT(lo, 0.2);
+  EXPECT_GT(hi, 0.8);
+  EXPECT_NEAR(gradient_noise({3, -4, 5}), 0, 1e-12);  // zero on the lattice
+  EXPECT_EQ(noise({1e300, 0, 0}), noise({1e300, 0, 0}));  // finite far away
+}
+
+TEST(Noise, TurbulenceAndCrackle) {
+  TurbulenceParams params;
+  const double t = turbulence({0.3, 0.7, 1.1}, params);
+  EXPECT_GE(t, 0);
+  EXPECT_LT(t, 2);
+  params.octaves = 1;
+  EXPECT_NEAR(turbulence({0.3, 0.7, 1.1}, params), std::abs(gradient_noise({0.3, 0.7, 1.1})), 1e-12);
+  double d1 = 0, d2 = 0;
+  crackle_distances({0.5, 0.5, 0.5}, d1, d2);
+  EXPECT_LE(d1, d2);
+  EXPECT_LT(d1, 1.8);
+}
+
+}  // namespace
+}  // namespace solidray

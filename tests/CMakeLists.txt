@@ -62,6 +62,9 @@ image_test(patterns 320 240 40 0.005)
 # compared blurred by 8 pixels (28.1 dB when added; unblurred 16.7 dB) and by mean colour
 # (1.2 of 255 when added).
 noise_image_test(noise_patterns 320 240 8 26 3)
+# Normals: bumps, dents, wrinkles, ripples, waves, a gradient normal, amounts and bump_size,
+# lit (34.4 dB blurred by 8 pixels, unblurred 24.3 dB; mean colour 0.3 of 255 when added).
+noise_image_test(normals 320 240 8 31 2)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -157,6 +157,9 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
   const Vec3 d = normalize(ray.direction);
   Vec3 n = surface_normal(ray, hit);
   if (dot(n, d) > 0) n = -n;  // shade the side the ray sees
+  // `normal { … }` tilts the shading normal; rays leave from the geometric surface.
+  const Vec3 geometric_n = n;
+  if (texture.normal.active()) n = texture.normal.perturb(n, ray.at(hit.t));
 
   const ColorFT pigment = texture.pigment.at(p);
   // POV-Ray 3.7: the share of light the surface itself scatters; the rest is filtered or
@@ -167,7 +170,7 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
   const Color surface = pigment.rgb * att;
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
-  const Vec3 from = offset_from_surface(p, n);
+  const Vec3 from = offset_from_surface(p, geometric_n);
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
   for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
     const Light& light = scene_.lights[i];
@@ -282,12 +285,12 @@ Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond};
-      result += filtered * trace(Ray{offset_from_surface(p, -n), d}, next);
+      result += filtered * trace(Ray{offset_from_surface(p, -geometric_n), d}, next);
     } else if (deeper) {
       if (const auto dir = refract_direction(d, n, eta)) {
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond};
-        result += filtered * trace(Ray{offset_from_surface(p, -n), *dir}, next);
+        result += filtered * trace(Ray{offset_from_surface(p, -geometric_n), *dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
       }

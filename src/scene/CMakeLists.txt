@@ -5,6 +5,7 @@ add_library(solidray_scene
   pattern.cpp
   noise.cpp
   noise_patterns.cpp
+  normal.cpp
   camera.cpp
   builder.cpp
   # the scene language

@@ -78,9 +78,25 @@ struct Pigment : Pattern {
 // most, a pattern's own for bozo, marble, wood and agate.
 const ColorMap& default_color_map(PatternKind kind);
 
+// `normal { PATTERN [amount] … }`: perturbs the shading normal by the slope of a pattern.
+//  - bumps, dents, wrinkles and any other value pattern (gradient, onion, …): the normal is
+//    tilted against the gradient of the pattern's value, taken numerically in pattern space
+//    (four tetrahedral samples, as POV-Ray does for patterns without a formula of their own);
+//  - ripples and waves: POV-Ray's formula, waves of sin(2π(d·frequency + phase)) around ten
+//    sources, whose slope tilts the normal along the direction from each source.
+// The amount is `bump_size` or the float after the pattern; 0 (or no pattern) leaves the
+// normal alone.
+struct Normal : Pattern {
+  double amount = 0;
+  bool active() const { return kind != PatternKind::solid && amount != 0; }
+  // The perturbed unit normal at a world point; `n` is the unit geometric normal.
+  Vec3 perturb(const Vec3& n, const Vec3& world_point) const;
+};
+
 struct Texture {
   Pigment pigment;
   Finish finish;
+  Normal normal;
 };
 
 // material { texture {…} interior {…} }: either part may be absent (the object keeps its own).

@@ -15,7 +15,8 @@ namespace solidray {
 namespace {
 
 constexpr double two_pi = 2 * std::numbers::pi;
-constexpr int wave_sources = 10;  // POV-Ray's default number_of_waves
+
+}  // namespace
 
 // The centre of wave source i of ripples and waves: a pseudo-random point on the unit sphere.
 Vec3 wave_source(int i) {
@@ -26,8 +27,6 @@ Vec3 wave_source(int i) {
 
 // Each wave source of `waves` has its own frequency in [0.5, 1.5).
 double wave_frequency(int i) { return 0.5 + cell_point(i, 1, 0, 78).x; }
-
-}  // namespace
 
 void crackle_distances(const Vec3& p, double& nearest, double& second) {
   const double cx = std::floor(p.x), cy = std::floor(p.y), cz = std::floor(p.z);
@@ -58,7 +57,12 @@ double noise_pattern_value(const Pattern& pattern, const Vec3& p) {
   switch (pattern.kind) {
     case PatternKind::bozo:
     case PatternKind::spotted:
+    case PatternKind::bumps:
       return noise(p);
+    case PatternKind::dents: {
+      const double n = noise(p);
+      return n * n * n;
+    }
     case PatternKind::marble:
       // Stripes across x, bent by the scalar turbulence (its x amount).
       return p.x + t.x * turbulence(p, tp);

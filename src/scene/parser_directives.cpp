@@ -115,6 +115,8 @@ void Parser::directive_default(TokenRef d) {
       parse_pigment_body(texture.pigment);
     else if (t->is_word("finish"))
       parse_finish_body(texture.finish);
+    else if (t->is_word("normal"))
+      parse_normal_body(texture.normal);
     else if (t->kind == TokenKind::identifier && is_reserved_word(t->text))
       skip_unsupported(t, "#default");
     else

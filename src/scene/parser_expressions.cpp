@@ -75,6 +75,12 @@ Value Parser::parse_rvalue() {
       parse_color_map(map);
       return make_value(std::move(map));
     }
+    if (w == "normal") {
+      next();
+      Normal normal = default_texture().normal;
+      parse_normal_body(normal);
+      return make_value(std::move(normal));
+    }
     if (w == "pigment_map") {
       next();
       PigmentMap map;

@@ -242,7 +242,9 @@ class Parser {
   void parse_pigment_items(Pigment& pigment, std::string_view closer);
   void parse_list_entries(Pigment& pigment);
   void parse_turbulence_item(Turbulence& turbulence);
-  void parse_warp(Pigment& pigment);
+  void parse_warp(Pattern& pattern);
+  bool parse_pattern_modifier(Pattern& pattern);
+  void parse_normal_body(Normal& normal);
   void parse_color_map(ColorMap& map);
   void parse_pigment_map(PigmentMap& map);
   void skip_balanced_group();

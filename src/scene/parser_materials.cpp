@@ -286,6 +286,8 @@ void Parser::parse_texture_body(Texture& texture) {
       parse_pigment_body(texture.pigment);
     } else if (w == "finish") {
       parse_finish_body(texture.finish);
+    } else if (w == "normal") {
+      parse_normal_body(texture.normal);
     } else if (auto tr = parse_transform_item(t)) {
       transform_texture(texture, *tr);
     } else if (const auto value = symbols_.find(w); value && value_as<Texture>(*value)) {

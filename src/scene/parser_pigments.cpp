@@ -19,7 +19,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "average",  "bumps",    "cells",    "density_file", "dents",   "facets",          "function",
+      "average",  "cells",    "density_file", "facets",   "function",
       "image_map", "image_pattern", "julia", "magnet",    "mandel",  "object",          "pavement",
       "pigment_pattern", "quilted", "spiral1", "spiral2", "square",  "tiling",          "triangular"};
   return patterns.contains(w);
@@ -33,7 +33,8 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"planar", PatternKind::planar},     {"boxed", PatternKind::boxed},         {"bozo", PatternKind::bozo},
       {"spotted", PatternKind::spotted},   {"marble", PatternKind::marble},       {"wood", PatternKind::wood},
       {"agate", PatternKind::agate},       {"granite", PatternKind::granite},     {"wrinkles", PatternKind::wrinkles},
-      {"ripples", PatternKind::ripples},   {"waves", PatternKind::waves},         {"crackle", PatternKind::crackle}};
+      {"ripples", PatternKind::ripples},   {"waves", PatternKind::waves},         {"crackle", PatternKind::crackle},
+      {"bumps", PatternKind::bumps},       {"dents", PatternKind::dents}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -135,48 +136,7 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
         parse_pigment_map(pigment.pigment_map);
         continue;
       }
-      if (const auto wave = wave_keyword(w)) {
-        next();
-        pigment.wave = *wave;
-        if (*wave == WaveType::poly) pigment.wave_exponent = starts_expression(peek()) ? parse_float("poly_wave") : 1.0;
-        continue;
-      }
-      if (w == "frequency") {
-        next();
-        pigment.frequency = parse_float("frequency");
-        continue;
-      }
-      if (w == "phase") {
-        next();
-        pigment.phase = parse_float("phase");
-        continue;
-      }
-      if (w == "turbulence" || w == "octaves" || w == "omega" || w == "lambda") {
-        parse_turbulence_item(pigment.turbulence);
-        continue;
-      }
-      if (w == "warp") {
-        next();
-        parse_warp(pigment);
-        continue;
-      }
-      if (w == "brick_size") {
-        next();
-        const Vec3 s = parse_vector("brick_size");
-        if (!(s.x > 0 && s.y > 0 && s.z > 0)) error(t.where(), "brick_size must be positive in x, y and z");
-        pigment.brick_size = s;
-        continue;
-      }
-      if (w == "mortar") {
-        next();
-        pigment.mortar = parse_float("mortar");
-        continue;
-      }
-      if (w == "agate_turb") {
-        next();
-        pigment.agate_turb = parse_float("agate_turb");
-        continue;
-      }
+      if (parse_pattern_modifier(pigment)) continue;
       if (w == "quick_color" || w == "quick_colour") {
         next();  // the colour of POV-Ray's low-quality previews; never used here
         parse_color(w);
@@ -219,6 +179,57 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
     pigment.kind = PatternKind::solid;
     pigment.colors = {parse_color("pigment")};
   }
+}
+
+// A modifier any pattern takes (wave type, frequency, phase, turbulence, warp, the brick and
+// agate parameters), when the next token starts one: read it and return true.
+bool Parser::parse_pattern_modifier(Pattern& pattern) {
+  const TokenRef t = peek();
+  if (t->kind != TokenKind::identifier) return false;
+  const std::string& w = t->text;
+  if (const auto wave = wave_keyword(w)) {
+    next();
+    pattern.wave = *wave;
+    if (*wave == WaveType::poly) pattern.wave_exponent = starts_expression(peek()) ? parse_float("poly_wave") : 1.0;
+    return true;
+  }
+  if (w == "frequency") {
+    next();
+    pattern.frequency = parse_float("frequency");
+    return true;
+  }
+  if (w == "phase") {
+    next();
+    pattern.phase = parse_float("phase");
+    return true;
+  }
+  if (w == "turbulence" || w == "octaves" || w == "omega" || w == "lambda") {
+    parse_turbulence_item(pattern.turbulence);
+    return true;
+  }
+  if (w == "warp") {
+    next();
+    parse_warp(pattern);
+    return true;
+  }
+  if (w == "brick_size") {
+    next();
+    const Vec3 s = parse_vector("brick_size");
+    if (!(s.x > 0 && s.y > 0 && s.z > 0)) error(t.where(), "brick_size must be positive in x, y and z");
+    pattern.brick_size = s;
+    return true;
+  }
+  if (w == "mortar") {
+    next();
+    pattern.mortar = parse_float("mortar");
+    return true;
+  }
+  if (w == "agate_turb") {
+    next();
+    pattern.agate_turb = parse_float("agate_turb");
+    return true;
+  }
+  return false;
 }
 
 // The entries after checker, hexagon or brick: up to 2 (3 for hexagon) colours, or as many
@@ -268,7 +279,7 @@ void Parser::parse_turbulence_item(Turbulence& turbulence) {
 }
 
 // warp { turbulence T [octaves N] [omega F] [lambda F] }. Other warps are parsed and ignored.
-void Parser::parse_warp(Pigment& pigment) {
+void Parser::parse_warp(Pattern& pigment) {
   const TokenRef open = peek();
   expect("{", "warp");
   PatternWarp warp;
@@ -400,6 +411,70 @@ void Parser::skip_balanced_group() {
                                       open->text, close));
     if (t->is_symbol(open->text)) ++depth;
     if (t->is_symbol(close)) --depth;
+  }
+}
+
+// normal { [Ident] PATTERN [amount] [bump_size F] [pattern modifiers] [transformations] }.
+// Patterns solidray cannot use as a normal (and normal_map, slope_map) are ignored with a
+// warning: the surface stays smooth.
+void Parser::parse_normal_body(Normal& normal) {
+  expect("{", "normal");
+  while (true) {
+    const TokenRef t = peek();
+    if (t->is_symbol("}")) {
+      next();
+      return;
+    }
+    if (t->kind == TokenKind::end_of_file) error_expected("'}' to close the normal", t);
+    if (t->is_symbol(",")) {
+      next();
+      continue;
+    }
+    if (t->kind != TokenKind::identifier) error_expected("a normal pattern, a modifier or '}' in normal", t);
+    const std::string& w = t->text;
+    const std::optional<PatternKind> kind = value_pattern(w);
+    if (kind) {
+      next();
+      normal.kind = *kind;
+      normal.wave = WaveType::ramp;
+      if (*kind == PatternKind::gradient) normal.gradient_axis = normalize(parse_vector("gradient"));
+      // The amount after the pattern is optional (POV-Ray's default is 0.5).
+      normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
+      continue;
+    }
+    if (w == "bump_size") {
+      next();
+      normal.amount = parse_float("bump_size");
+      continue;
+    }
+    if (parse_pattern_modifier(normal)) continue;
+    const auto value = symbols_.find(w);
+    if (value && value_as<Normal>(*value)) {
+      next();
+      normal = *value_as<Normal>(*value);
+      continue;
+    }
+    if (!value && !is_reserved_word(w)) error_undefined(next());
+    next();
+    if (auto tr = parse_transform_item(t)) {
+      normal.transform(*tr);
+    } else if (starts_statement(w)) {
+      error_expected("'}'", t);
+    } else if (is_reserved_word(w)) {
+      if (!warned("normal " + w))
+        warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
+      if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" || w == "normal_map" ||
+          w == "slope_map" || is_unsupported_pattern(w)) {
+        normal.kind = PatternKind::solid;  // an unsupported normal pattern: smooth
+        skip_to_block_end("normal");
+      } else {
+        skip_arguments();
+      }
+    } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
+      // warned about where it was declared
+    } else {
+      error(t.where(), fmt::format("expected a normal identifier but '{}' is a {}", w, type_name(*value)));
+    }
   }
 }
 

@@ -257,6 +257,8 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       parse_pigment_body(texture_of(object).pigment);
     } else if (w == "finish") {
       parse_finish_body(texture_of(object).finish);
+    } else if (w == "normal") {
+      parse_normal_body(texture_of(object).normal);
     } else if (w == "texture") {
       Texture texture = default_texture();
       parse_texture_body(texture);

@@ -529,7 +529,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     #declare B = sor { 2, <0, 0>, <1, 1> }
     object { B }
     sphere { 0, 1
-      normal { bumps 0.5 scale 0.1 }
+      normal { facets 0.5 scale 0.1 }
       interior { ior 1.5 caustics 1 }
       finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic irid { 0.3 } conserve_energy }
       pigment { mandel 50 color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
@@ -538,7 +538,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'blob'", "'polygon'",         "'sor'",  "'normal'", "'caustics'",
+  std::vector<std::string> expected = {"'blob'", "'polygon'",         "'sor'",  "'facets'", "'caustics'",
                                        "'irid'", "'conserve_energy'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -547,6 +547,49 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
+}
+
+TEST(ParserScene, PatternsMapsAndNormals) {
+  const auto scene = parse(R"(
+    #declare M = color_map { [0 rgb 0] [0.5 rgb <1, 0, 0>] [1 rgb 1] }
+    #declare N = normal { bumps 0.4 scale 0.2 }
+    sphere { 0, 1 pigment { gradient <0, 2, 0> color_map { M } frequency 2 phase 0.1 sine_wave turbulence 0.3 octaves 3 } }
+    sphere { 0, 1 pigment { hexagon rgb 1, rgb 0.5 } normal { N bump_size 0.7 } }
+    sphere { 0, 1 texture { pigment { brick brick_size <1, 2, 3> mortar 0.1 warp { turbulence 0.5 } } normal { ripples } } }
+    sphere { 0, 1 pigment { onion color_map { [0.9 rgb 1] [0.1 rgb 0] } } })");
+  ASSERT_EQ(scene.objects.size(), 4u);
+  const Pigment& g = scene.objects[0].texture->pigment;
+  EXPECT_EQ(g.kind, PatternKind::gradient);
+  expect_vec(g.gradient_axis, 0, 1, 0);
+  EXPECT_EQ(g.color_map.entries.size(), 3u);
+  EXPECT_EQ(g.frequency, 2);
+  EXPECT_EQ(g.phase, 0.1);
+  EXPECT_EQ(g.wave, WaveType::sine);
+  EXPECT_EQ(g.turbulence.amount.x, 0.3);
+  EXPECT_EQ(g.turbulence.params.octaves, 3);
+  const Texture& h = *scene.objects[1].texture;
+  EXPECT_EQ(h.pigment.kind, PatternKind::hexagon);
+  EXPECT_EQ(h.pigment.colors[1].rgb, Color(0.5));
+  EXPECT_EQ(h.pigment.colors[2].rgb, Color(1, 0, 0));  // the default third colour
+  EXPECT_EQ(h.normal.kind, PatternKind::bumps);
+  EXPECT_EQ(h.normal.amount, 0.7);
+  const Texture& b = *scene.objects[2].texture;
+  expect_vec(b.pigment.brick_size, 1, 2, 3);
+  EXPECT_EQ(b.pigment.warps.size(), 1u);
+  EXPECT_EQ(b.normal.kind, PatternKind::ripples);
+  EXPECT_EQ(b.normal.amount, 0.5);  // POV-Ray's default amount
+  // Unsorted colour map entries: sorted, with a warning at the map.
+  const ColorMap& o = scene.objects[3].texture->pigment.color_map;
+  EXPECT_EQ(o.entries[0].value, 0.1);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:7:45: warning: color_map entries are not in increasing order"))
+      << scene.warnings[0];
+}
+
+TEST(ParserScene, BadPatternInput) {
+  EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { brick brick_size <1, 0, 1> } }").what(), "brick_size must be positive"));
+  EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { bozo color_map { } } }").what(), "at least one entry"));
+  EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { bozo color_map { [0 rgb 1 } } }").what(), "expected ']'"));
 }
 
 TEST(ParserScene, ReflectionInteriorMaterialAndLights) {

@@ -37,6 +37,8 @@ enum class PatternKind {
   ripples,
   waves,
   crackle,
+  bumps,  // noise, as a normal's bumps (also a pigment, like bozo)
+  dents,  // noise cubed: sharp dents
 };
 
 // How the pattern's value v ∈ [0, 1) is shaped before the map: ramp v, sine ½(1 + sin 2πv),

@@ -192,5 +192,30 @@ TEST(Noise, TurbulenceAndCrackle) {
   EXPECT_LT(d1, 1.8);
 }
 
+TEST(Normal, TiltsAgainstTheSlopeIndependentlyOfScale) {
+  Normal flat;
+  EXPECT_EQ(flat.perturb({0, 1, 0}, {0.3, 0, 0.2}).y, 1);  // no pattern: unchanged
+  Normal n;
+  n.kind = PatternKind::gradient;  // v = x: slope 1 along x
+  n.amount = 0.5;
+  const Vec3 a = n.perturb({0, 1, 0}, {0.3, 0, 0.2});
+  // 0.4 · 0.5 · ∇v = 0.2 against +x.
+  EXPECT_NEAR(a.x, -0.2 / std::sqrt(1.04), 1e-6);
+  EXPECT_NEAR(a.y, 1 / std::sqrt(1.04), 1e-6);
+  EXPECT_NEAR(length(a), 1, 1e-12);
+  // A uniformly scaled pattern tilts as much (POV-Ray normalises in pattern space).
+  n.transform(Transform::scale({4, 4, 4}));
+  const Vec3 b = n.perturb({0, 1, 0}, {1.2, 0, 0.8});
+  EXPECT_NEAR(b.x, a.x, 1e-6);
+  Normal bumps;
+  bumps.kind = PatternKind::bumps;
+  bumps.amount = 1;
+  for (int i = 0; i < 50; ++i) {
+    const Vec3 c = bumps.perturb({0, 0, -1}, {i * 0.37, i * 0.11, 0});
+    EXPECT_NEAR(length(c), 1, 1e-9);
+    EXPECT_TRUE(std::isfinite(c.x));
+  }
+}
+
 }  // namespace
 }  // namespace solidray

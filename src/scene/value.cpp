@@ -44,6 +44,7 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const Shared<Material>&) const { return "material"; }
     std::string_view operator()(const Shared<ColorMap>&) const { return "color_map"; }
     std::string_view operator()(const Shared<PigmentMap>&) const { return "pigment_map"; }
+    std::string_view operator()(const Shared<Normal>&) const { return "normal"; }
   };
   return std::visit(Namer{}, v);
 }

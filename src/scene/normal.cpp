@@ -1,0 +1,66 @@
+// Normal perturbation (`normal { … }`).
+
+#include <cmath>
+#include <numbers>
+
+#include "scene/material.hpp"
+#include "scene/noise_patterns.hpp"
+
+namespace solidray {
+
+namespace {
+
+constexpr double two_pi = 2 * std::numbers::pi;
+
+// The slope of ripples or waves in pattern space: for each source s at distance d, the wave
+// sin(2π(d·f + phase)) pushes the normal along (p − s)/d; averaged over the sources
+// (POV-Ray's formula for these two normal patterns).
+Vec3 wave_slope(const Normal& normal, const Vec3& p, bool own_frequencies) {
+  Vec3 sum{0, 0, 0};
+  for (int i = 0; i < wave_sources; ++i) {
+    const Vec3 r = p - wave_source(i);
+    const double d = length(r);
+    if (d < 1e-12) continue;
+    const double f = normal.frequency * (own_frequencies ? wave_frequency(i) : 1.0);
+    sum = sum + r * (std::sin(two_pi * (d * f + normal.phase)) / d);
+  }
+  return sum * (1.0 / wave_sources);
+}
+
+}  // namespace
+
+Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
+  if (!active()) return n;
+  Vec3 slope;  // in pattern space
+  if (kind == PatternKind::ripples || kind == PatternKind::waves) {
+    slope = wave_slope(*this, pattern_point(world_point), kind == PatternKind::waves);
+  } else {
+    // The gradient of the value from four samples at the corners of a tetrahedron around the
+    // point, δ = 0.02 pattern units away: Σ tᵢ·v(p + δ tᵢ) ≈ 4δ·∇v for tᵢ = (±1, ±1, ±1).
+    constexpr double delta = 0.02;
+    static constexpr Vec3 corners[4] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+    Vec3 sum{0, 0, 0};
+    for (const Vec3& t : corners) {
+      const Vec3 sample = world_from_pattern.point(world_from_pattern.inverse_point(world_point) + t * delta);
+      sum = sum + t * value(sample);
+    }
+    // A bump of height v pushes the normal down its slope: n − k·∇v. k for the noise normals
+    // was chosen so that they tilt about as much as POV-Ray's own formulas do (compared in
+    // tests/scenes/normals.pov); other patterns take POV-Ray's generic factor 5·4δ = 0.4.
+    double k = 0.4;
+    if (kind == PatternKind::bumps) k = 0.7;
+    if (kind == PatternKind::dents) k = 0.35;
+    if (kind == PatternKind::wrinkles) k = 0.5;
+    slope = sum * (-k / (4 * delta));
+  }
+  // As POV-Ray does: the unit normal is taken into pattern space (normals go by the inverse
+  // transpose, here of pattern_from_world) and normalised there, tilted, and brought back, so
+  // the strength of the bumps does not depend on the pattern's scale.
+  const Vec3 in_pattern = normalize(world_from_pattern.inverse().normal(n));
+  const Vec3 tilted = in_pattern + slope * amount;
+  const Vec3 out = world_from_pattern.normal(tilted);
+  const double len = length(out);
+  return len > 1e-12 && std::isfinite(len) ? out * (1 / len) : n;
+}
+
+}  // namespace solidray

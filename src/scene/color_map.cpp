@@ -11,7 +11,7 @@ ColorFT mix(const ColorFT& a, const ColorFT& b, double t) {
 
 ColorFT ColorMap::at(double v) const {
   if (entries.empty()) return {};
-  if (v <= entries.front().value) return entries.front().color;
+  if (!(v > entries.front().value)) return entries.front().color;  // also NaN
   if (v >= entries.back().value) return entries.back().color;
   // The first entry above v; its predecessor is at or below v (the front is below v).
   const auto upper =

@@ -49,7 +49,7 @@ namespace {
 // The blend of a pigment map's two entries around v (the same search as ColorMap::at).
 ColorFT pigment_map_at(const PigmentMap& map, double v, const Vec3& world_point) {
   const auto& values = map.values;
-  if (v <= values.front()) return map.pigments.front().at(world_point);
+  if (!(v > values.front())) return map.pigments.front().at(world_point);  // also NaN
   if (v >= values.back()) return map.pigments.back().at(world_point);
   const auto upper = std::upper_bound(values.begin(), values.end(), v);
   const std::size_t hi = static_cast<std::size_t>(upper - values.begin());

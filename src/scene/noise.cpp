@@ -63,6 +63,7 @@ constexpr double noise_gain = 0.457;
 }  // namespace
 
 double gradient_noise(const Vec3& p) {
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return 0;
   // Points far from the origin lose precision in floor/fraction; the lattice wraps anyway.
   const double fx = std::floor(p.x), fy = std::floor(p.y), fz = std::floor(p.z);
   const int xi = lattice(fx), yi = lattice(fy), zi = lattice(fz);

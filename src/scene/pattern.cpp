@@ -19,6 +19,14 @@ constexpr double two_pi = 2 * std::numbers::pi;
 // x − size·⌊x/size⌋: the position inside a period, in [0, size).
 double wrap(double x, double size) { return x - size * std::floor(x / size); }
 
+// Beyond 10¹⁵ units a double has no fractional digits left (and cell indices would overflow
+// the integers they are cast to); turbulence with huge lambda can also produce infinities.
+// Such points get the pattern's value 0 instead of undefined behaviour or NaN.
+bool usable(const Vec3& p) {
+  constexpr double limit = 1e15;
+  return std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit;
+}
+
 }  // namespace
 
 int checker_index(const Vec3& p) {
@@ -74,6 +82,7 @@ int brick_index(const Vec3& q, const Vec3& size, double mortar) {
 }
 
 double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
+  if (!usable(p)) return 0;
   switch (pattern.kind) {
     case PatternKind::solid:
       return 0;
@@ -168,6 +177,7 @@ double Pattern::value(const Vec3& world_point) const {
 
 int Pattern::index(const Vec3& world_point) const {
   const Vec3 p = pattern_point(world_point);
+  if (!usable(p)) return 0;
   switch (kind) {
     case PatternKind::checker:
       return checker_index(p);

@@ -179,6 +179,19 @@ TEST(Noise, RangeMeanAndSpread) {
   EXPECT_EQ(noise({1e300, 0, 0}), noise({1e300, 0, 0}));  // finite far away
 }
 
+TEST(Pattern, HugeAndInfiniteCoordinatesGiveZeroNotNaN) {
+  for (PatternKind kind : {PatternKind::hexagon, PatternKind::crackle, PatternKind::bozo, PatternKind::radial}) {
+    EXPECT_EQ(raw(kind, {1e300, 0, 0}), 0);
+    EXPECT_EQ(raw(kind, {INFINITY, 0, 0}), 0);
+  }
+  EXPECT_EQ(gradient_noise({NAN, 0, 0}), 0);
+  Pattern bozo;
+  bozo.kind = PatternKind::bozo;
+  bozo.turbulence.amount = {1, 1, 1};
+  bozo.turbulence.params.lambda = 1e300;  // octaves overflow to infinity
+  EXPECT_TRUE(std::isfinite(bozo.value({0.3, 0.2, 0.1})));
+}
+
 TEST(Noise, TurbulenceAndCrackle) {
   TurbulenceParams params;
   const double t = turbulence({0.3, 0.7, 1.1}, params);

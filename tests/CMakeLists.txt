@@ -65,6 +65,9 @@ noise_image_test(noise_patterns 320 240 8 26 3)
 # Normals: bumps, dents, wrinkles, ripples, waves, a gradient normal, amounts and bump_size,
 # lit (34.4 dB blurred by 8 pixels, unblurred 24.3 dB; mean colour 0.3 of 255 when added).
 noise_image_test(normals 320 240 8 31 2)
+# Layered textures: filter and transmit layers over opaque ones, a declared layered texture,
+# woods.inc's T_Wood3 (51 dB when added).
+image_test(layered_textures 240 180 40 0.01)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

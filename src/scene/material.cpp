@@ -58,10 +58,42 @@ ColorFT pigment_map_at(const PigmentMap& map, double v, const Vec3& world_point)
   return mix(map.pigments[lo].at(world_point), map.pigments[hi].at(world_point), t);
 }
 
+// The layers composited, top down: what each contributes is its scattering colour
+// rgb·(1 − f − t) weighted by what the layers above let through; `through` ends as the
+// product of all layers' rgb·f + t.
+ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point) {
+  Color surface(0.0), through(1.0);
+  for (auto layer = layers.rbegin(); layer != layers.rend(); ++layer) {
+    const ColorFT c = layer->at(world_point);
+    surface += through * c.rgb * (1 - c.filter - c.transmit);
+    through *= c.rgb * c.filter + Color(c.transmit);
+    if (max_component(through) <= 0) break;
+  }
+  if (max_component(through) <= 0) return {surface, 0, 0};
+  // Some light passes the whole stack: rgb = surface + through with a scalar filter
+  // share f = grey(through)/grey(rgb), so rgb·(1 − f) ≈ surface and rgb·f ≈ through.
+  const Color rgb = surface + through;
+  const double total = greyscale(rgb);
+  const double f = total > 0 ? std::clamp(greyscale(through) / total, 0.0, 1.0) : 1.0;
+  return {rgb, f, 0};
+}
+
 }  // namespace
+
+void add_texture_layer(Texture& base, const Texture& layer) {
+  if (base.pigment.kind != PatternKind::layered) {
+    Pigment stack;
+    stack.kind = PatternKind::layered;
+    stack.list_pigments = {base.pigment};
+    base.pigment = std::move(stack);
+  }
+  base.pigment.list_pigments.push_back(layer.pigment);
+  if (!base.normal.active() && layer.normal.active()) base.normal = layer.normal;
+}
 
 ColorFT Pigment::at(const Vec3& world_point) const {
   if (kind == PatternKind::solid) return colors[0];
+  if (kind == PatternKind::layered) return layered_at(list_pigments, world_point);
   if (is_list()) {
     const std::size_t i = static_cast<std::size_t>(index(world_point));
     if (!list_pigments.empty()) return list_pigments[std::min(i, list_pigments.size() - 1)].at(world_point);
@@ -74,6 +106,8 @@ ColorFT Pigment::at(const Vec3& world_point) const {
 
 bool Pigment::can_transmit() const {
   if (kind == PatternKind::solid) return colors[0].filter > 0 || colors[0].transmit > 0;
+  if (kind == PatternKind::layered)  // light passes only where every layer lets it through
+    return std::all_of(list_pigments.begin(), list_pigments.end(), [](const Pigment& p) { return p.can_transmit(); });
   if (is_list()) {
     if (!list_pigments.empty())
       return std::any_of(list_pigments.begin(), list_pigments.end(), [](const Pigment& p) { return p.can_transmit(); });

@@ -74,6 +74,7 @@ struct Pigment : Pattern {
   void transform(const Transform& t);
 };
 
+
 // The colour map POV-Ray uses for a pattern given none: a grey ramp from black to white for
 // most, a pattern's own for bozo, marble, wood and agate.
 const ColorMap& default_color_map(PatternKind kind);
@@ -98,6 +99,18 @@ struct Texture {
   Finish finish;
   Normal normal;
 };
+
+// A layered texture (`texture { A } texture { B } …`, B on top of A) as one texture: its
+// pigment becomes `layered`, whose list_pigments are the layers from the bottom up. POV-Ray
+// lights each layer with its own finish and adds them, each weighted by the filter/transmit
+// colour (rgb·filter + transmit) of the layers above it. With one finish for all layers the
+// ambient and diffuse light are linear in the surface colour, so the layers composite into
+// one pigment colour Σᵢ rgbᵢ·(1 − fᵢ − tᵢ)·Πⱼ₍above i₎(rgbⱼ fⱼ + tⱼ), exactly POV-Ray's sum
+// when the bottom layer is opaque. The differences, documented: all layers use the bottom
+// layer's finish (and highlights are added once, not once per layer), the normal is the
+// bottom layer's (or the first layer's that has one), and a composite that still lets
+// light through is approximated with a scalar filter.
+void add_texture_layer(Texture& base, const Texture& layer);
 
 // material { texture {…} interior {…} }: either part may be absent (the object keeps its own).
 struct Material {

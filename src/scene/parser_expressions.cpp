@@ -97,7 +97,7 @@ Value Parser::parse_rvalue() {
       next();
       Texture tex = default_texture();
       parse_texture_body(tex);
-      skip_extra_textures();
+      skip_extra_textures(tex);
       return make_value(std::move(tex));
     }
     if (w == "interior") {
@@ -479,13 +479,22 @@ Numeric Parser::parse_color_value(std::optional<TokenRef> first) {
   if (!first && (peek()->is_word("color") || peek()->is_word("colour"))) first = next();
   if (first && !is_color_keyword(**first)) first.reset();  // the optional `color` keyword
   ColorFT col;
-  if (!first && !is_color_keyword(*peek())) col = parse_numeric("a colour").as_color();
+  bool whole = false;
+  if (!first && !is_color_keyword(*peek())) {
+    col = parse_numeric("a colour").as_color();
+    whole = true;
+  }
+  // After a whole colour (rgb…, or a colour expression), only component keywords (red, green,
+  // blue, filter, transmit) modify it; another rgb… starts the next colour, as in
+  // `checker rgb <1, 1, 1> rgb <0, 0, 0>`.
+  auto is_whole_form = [](const Token& t) { return t.text.starts_with("rgb") || t.text.starts_with("srgb"); };
   while (true) {
     TokenRef k;
     if (first) {
       k = *first;
       first.reset();
     } else if (is_color_keyword(*peek())) {
+      if (whole && is_whole_form(*peek())) break;
       k = next();
     } else {
       break;
@@ -507,6 +516,7 @@ Numeric Parser::parse_color_value(std::optional<TokenRef> first) {
     else if (w == "transmit")
       col.transmit = single();
     else {
+      whole = true;
       const bool srgb = w.starts_with("srgb");
       const std::string_view form = std::string_view(w).substr(srgb ? 4 : 3);  // "", "f", "t", "ft"
       col.rgb = Color(n.component(0), n.component(1), n.component(2));

@@ -261,7 +261,7 @@ class Parser {
   void skip_arguments();
   void skip_balanced_block();
   void skip_to_block_end(std::string_view block);
-  void skip_extra_textures();
+  void skip_extra_textures(Texture& texture);
 
   // ---- diagnostics (parser_diagnostics.cpp) ---------------------------------------------
  public:

@@ -304,14 +304,15 @@ void Parser::parse_texture_body(Texture& texture) {
   }
 }
 
-// Layered textures (several texture blocks in a row) are not supported: the first layer is
-// kept. Looks at the raw next token so no directive runs before the caller stores its value.
-void Parser::skip_extra_textures() {
+// A declared layered texture (`#declare T = texture {…} texture {…}`): the further layers
+// go on top of `texture` (add_texture_layer). Looks at the raw next token so no directive
+// runs before the caller stores its value.
+void Parser::skip_extra_textures(Texture& texture) {
   while (!lookahead_ && raw_peek().is_word("texture")) {
-    const TokenRef t = next();
-    warn_once("layered texture", t.where(), "layered textures are not supported yet; only the first layer is used");
-    Texture ignored;
-    parse_texture_body(ignored);
+    next();
+    Texture layer = default_texture();
+    parse_texture_body(layer);
+    add_texture_layer(texture, layer);
   }
 }
 

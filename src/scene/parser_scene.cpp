@@ -262,8 +262,8 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
     } else if (w == "texture") {
       Texture texture = default_texture();
       parse_texture_body(texture);
-      if (has_texture_statement) {
-        warn_once("layered texture", t.where(), "layered textures are not supported yet; only the first layer is used");
+      if (has_texture_statement && object.texture) {
+        add_texture_layer(*object.texture, texture);
       } else {
         object.texture = texture;
         has_texture_statement = true;

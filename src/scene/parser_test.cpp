@@ -586,6 +586,39 @@ TEST(ParserScene, PatternsMapsAndNormals) {
       << scene.warnings[0];
 }
 
+TEST(ParserScene, ListEntriesWithoutCommas) {
+  // A second rgb starts the next colour; component keywords still modify the one before.
+  const auto scene = parse(R"(#version 3.7;
+    plane { y, 0 pigment { checker rgb <0.9, 0.9, 0.8> rgb <0.2, 0.3, 0.4> } }
+    plane { y, 0 pigment { checker color rgb 1 filter 0.5 color red 0.5 } })");
+  const Pigment& a = scene.objects[0].texture->pigment;
+  EXPECT_EQ(a.colors[0].rgb, Color(0.9, 0.9, 0.8));
+  EXPECT_EQ(a.colors[1].rgb, Color(0.2, 0.3, 0.4));
+  const Pigment& b = scene.objects[1].texture->pigment;
+  EXPECT_EQ(b.colors[0], (ColorFT{Color(1), 0.5, 0}));
+  EXPECT_EQ(b.colors[1].rgb, Color(0.5, 0, 0));
+}
+
+TEST(ParserScene, LayeredTextures) {
+  const auto scene = parse(R"(
+    #declare T = texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgbt <0, 0, 1, 0.5> } };
+    sphere { 0, 1 texture { T } }
+    sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbf <0, 1, 0, 1> } } })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_TRUE(scene.warnings.empty());
+  const Pigment& t = scene.objects[0].texture->pigment;
+  ASSERT_EQ(t.kind, PatternKind::layered);
+  // Blue at half transmit over red: 0.5·blue + 0.5·red.
+  const ColorFT c = t.at({0, 0, 0});
+  EXPECT_NEAR(c.rgb.r, 0.5, 1e-12);
+  EXPECT_NEAR(c.rgb.b, 0.5, 1e-12);
+  EXPECT_EQ(c.filter + c.transmit, 0);
+  // A full green filter over white: green.
+  const ColorFT g = scene.objects[1].texture->pigment.at({0, 0, 0});
+  EXPECT_NEAR(g.rgb.r, 0, 1e-12);
+  EXPECT_NEAR(g.rgb.g, 1, 1e-12);
+}
+
 TEST(ParserScene, BadPatternInput) {
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { brick brick_size <1, 0, 1> } }").what(), "brick_size must be positive"));
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { bozo color_map { } } }").what(), "at least one entry"));

@@ -39,6 +39,8 @@ enum class PatternKind {
   crackle,
   bumps,  // noise, as a normal's bumps (also a pigment, like bozo)
   dents,  // noise cubed: sharp dents
+  // pigments only: the pigments of a layered texture's layers, composited (material.hpp)
+  layered,
 };
 
 // How the pattern's value v ∈ [0, 1) is shaped before the map: ramp v, sine ½(1 + sin 2πv),

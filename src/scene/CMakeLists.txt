@@ -1,6 +1,11 @@
 add_library(solidray_scene
   # scene description and construction
   material.cpp
+  color_map.cpp
+  pattern.cpp
+  noise.cpp
+  noise_patterns.cpp
+  normal.cpp
   camera.cpp
   builder.cpp
   # the scene language
@@ -16,6 +21,7 @@ add_library(solidray_scene
   parser_input.cpp
   parser_keywords.cpp
   parser_materials.cpp
+  parser_pigments.cpp
   parser_meshes.cpp
   parser_nurbs.cpp
   parser_scene.cpp
@@ -27,6 +33,7 @@ target_compile_definitions(solidray_scene PRIVATE
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
+  pattern_test.cpp
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp

@@ -6,6 +6,8 @@
 #include "core/color.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "scene/color_map.hpp"
+#include "scene/pattern.hpp"
 
 namespace solidray {
 
@@ -50,27 +52,73 @@ struct Interior {
   bool operator==(const Interior&) const = default;
 };
 
-// A pigment: a pattern over space mapped to colours. The first slice knows a solid colour
-// and `checker`; later patterns add kinds here.
-struct Pigment {
-  enum class Kind { solid, checker };
-  Kind kind = Kind::solid;
-  // solid: colors[0]. checker: colors[0] where ⌊x⌋+⌊y⌋+⌊z⌋ is even, colors[1] where odd.
+struct Pigment;
+
+// `pigment_map { [v0 P0] [v1 P1] … }`: whole pigments at pattern values, blended like the
+// colours of a colour map (sorted by value; the first below, the last above the range).
+struct PigmentMap {
+  std::vector<double> values;
+  std::vector<Pigment> pigments;
+  bool empty() const { return values.empty(); }
+};
+
+// A pigment: a pattern over space mapped to colours. The pattern (its kind, parameters,
+// transform, turbulence and wave) is the base; what it maps to is one of
+//  - solid: colors[0];
+//  - a list pattern (checker, hexagon, brick): entry `index` of list_pigments when those are
+//    given (`checker pigment {…} pigment {…}`), else of colors;
+//  - a value pattern: pigment_map when given, else color_map, else the pattern's default map.
+struct Pigment : Pattern {
   // POV-Ray's default pigment is black; its default checker colours are blue then green.
   std::vector<ColorFT> colors{ColorFT{}};
-  // Maps pattern space to world space: the pigment's own transforms, then those of the
-  // texture, then the object transforms written after the texture was attached.
-  Transform world_from_pattern;
+  std::vector<Pigment> list_pigments;
+  ColorMap color_map;
+  PigmentMap pigment_map;
 
   ColorFT at(const Vec3& world_point) const;
   // Whether some point of the pigment lets light through (filter or transmit above 0).
   bool can_transmit() const;
+  // Moves the pigment and every pigment inside it (a transformation written after it).
+  void transform(const Transform& t);
+};
+
+
+// The colour map POV-Ray uses for a pattern given none: a grey ramp from black to white for
+// most, a pattern's own for bozo, marble, wood and agate.
+const ColorMap& default_color_map(PatternKind kind);
+
+// `normal { PATTERN [amount] … }`: perturbs the shading normal by the slope of a pattern.
+//  - bumps, dents, wrinkles and any other value pattern (gradient, onion, …): the normal is
+//    tilted against the gradient of the pattern's value, taken numerically in pattern space
+//    (four tetrahedral samples, as POV-Ray does for patterns without a formula of their own);
+//  - ripples and waves: POV-Ray's formula, waves of sin(2π(d·frequency + phase)) around ten
+//    sources, whose slope tilts the normal along the direction from each source.
+// The amount is `bump_size` or the float after the pattern; 0 (or no pattern) leaves the
+// normal alone.
+struct Normal : Pattern {
+  double amount = 0;
+  bool active() const { return kind != PatternKind::solid && amount != 0; }
+  // The perturbed unit normal at a world point; `n` is the unit geometric normal.
+  Vec3 perturb(const Vec3& n, const Vec3& world_point) const;
 };
 
 struct Texture {
   Pigment pigment;
   Finish finish;
+  Normal normal;
 };
+
+// A layered texture (`texture { A } texture { B } …`, B on top of A) as one texture: its
+// pigment becomes `layered`, whose list_pigments are the layers from the bottom up. POV-Ray
+// lights each layer with its own finish and adds them, each weighted by the filter/transmit
+// colour (rgb·filter + transmit) of the layers above it. With one finish for all layers the
+// ambient and diffuse light are linear in the surface colour, so the layers composite into
+// one pigment colour Σᵢ rgbᵢ·(1 − fᵢ − tᵢ)·Πⱼ₍above i₎(rgbⱼ fⱼ + tⱼ), exactly POV-Ray's sum
+// when the bottom layer is opaque. The differences, documented: all layers use the bottom
+// layer's finish (and highlights are added once, not once per layer), the normal is the
+// bottom layer's (or the first layer's that has one), and a composite that still lets
+// light through is approximated with a scalar filter.
+void add_texture_layer(Texture& base, const Texture& layer);
 
 // material { texture {…} interior {…} }: either part may be absent (the object keeps its own).
 struct Material {

@@ -256,6 +256,16 @@ class Parser {
 
   // ---- materials and transforms (parser_materials.cpp) ----------------------------------
   void parse_pigment_body(Pigment& pigment);
+  // pigments, patterns and maps (parser_pigments.cpp)
+  void parse_pigment_items(Pigment& pigment, std::string_view closer);
+  void parse_list_entries(Pigment& pigment);
+  void parse_turbulence_item(Turbulence& turbulence);
+  void parse_warp(Pattern& pattern);
+  bool parse_pattern_modifier(Pattern& pattern);
+  void parse_normal_body(Normal& normal);
+  void parse_color_map(ColorMap& map);
+  void parse_pigment_map(PigmentMap& map);
+  void skip_balanced_group();
   void parse_finish_body(Finish& finish);
   void parse_texture_body(Texture& texture);
   void parse_interior_body(Interior& interior);
@@ -269,7 +279,7 @@ class Parser {
   void skip_arguments();
   void skip_balanced_block();
   void skip_to_block_end(std::string_view block);
-  void skip_extra_textures();
+  void skip_extra_textures(Texture& texture);
 
   // ---- diagnostics (parser_diagnostics.cpp) ---------------------------------------------
  public:

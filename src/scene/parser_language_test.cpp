@@ -291,14 +291,14 @@ TEST(ParserStandardIncludes, UnsupportedDeclarationsWarnWhereUsed) {
   if (!fs::is_directory(standard_includes)) GTEST_SKIP() << standard_includes << " is not installed";
   const auto scene = parse(R"(#version 3.7;
 global_settings { assumed_gamma 1 }
-#include "textures.inc"
-sphere { 0, 1 texture { EMBWood1 } }
-sphere { 0, 1 texture { EMBWood1 } })");
-  // EMBWood1's wood pigment is supported; its crand (and normal, and second layer) is not.
+#include "glass.inc"
+sphere { 0, 1 interior { I_Glass_Caustics1 } }
+sphere { 0, 1 interior { I_Glass_Caustics1 } })");
+  // I_Glass_Caustics1's ior is supported; its caustics (photon-free fake caustics) are not.
   ASSERT_FALSE(scene.warnings.empty());
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:25: warning: 'crand' is not supported yet")) << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "textures.inc:")) << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "in 'EMBWood1', declared here")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:26: warning: 'caustics' is not supported yet")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "glass.inc:")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "in 'I_Glass_Caustics1', declared here")) << scene.warnings[0];
   for (const auto& w : scene.warnings) EXPECT_FALSE(contains(w, "test.pov:5:")) << w;  // once each
 }
 

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "geometry/box.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/plane.hpp"
 #include "geometry/sphere.hpp"
@@ -151,6 +152,115 @@ TEST(EmbreeScene, NativeMeshHonoursShadowAttributes) {
   const auto hit = scene.closest_hit(ray, 0, inf);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->shape, &glass);
+}
+
+namespace {
+
+// The exact answers the native-sphere path must reproduce: every shape's own double test.
+std::optional<Hit> brute_closest(const std::vector<const Shape*>& shapes, const Ray& ray, double t_min, double t_max,
+                                 bool transmitting_only = false) {
+  std::optional<Hit> best;
+  for (const Shape* s : shapes) {
+    if (transmitting_only && !(s->attributes.casts_shadow && s->attributes.transmits_light)) continue;
+    if (auto h = s->intersect(ray, t_min, best ? best->t : t_max)) best = h;
+  }
+  return best;
+}
+bool brute_occluded(const std::vector<const Shape*>& shapes, const Ray& ray, double t_min, double t_max) {
+  for (const Shape* s : shapes)
+    if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) return true;
+  return false;
+}
+
+}  // namespace
+
+// The query answers exactly what each shape's own double test answers (the same shape, the
+// same t bits, the same part), whatever Embree's float traversal does: for camera-like
+// rays, for rays that start on a
+// sphere offset by 1e-9·|p| along the normal (shadow and secondary rays, both ways), for
+// rays grazing a sphere's silhouette to within 1e-7 of its radius, and among overlapping
+// spheres, a rotated (user-geometry) sphere and boxes.
+TEST(EmbreeScene, NativeSpheresAgreeExactlyWithTheDoubleTest) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::unique_ptr<Shape>> owned;
+  std::vector<std::pair<Vec3, double>> balls;  // centre and radius of each sphere
+  std::vector<const Sphere*> spheres;
+  std::vector<const Shape*> shapes;
+  for (int i = 0; i < 600; ++i) {
+    // Radii from 0.002 to 2 in a box of ±20: small spheres next to big ones, many overlaps.
+    const double r = 0.002 * std::pow(1000.0, 0.5 * (u(rng) + 1));
+    const Vec3 c(20 * u(rng), 20 * u(rng), 20 * u(rng));
+    balls.emplace_back(c, r);
+    auto s = std::make_unique<Sphere>(c, r);
+    if (i % 7 == 0) s->attributes.transmits_light = true;
+    if (i % 11 == 0) s->attributes.casts_shadow = false;
+    spheres.push_back(s.get());
+    shapes.push_back(s.get());
+    owned.push_back(std::move(s));
+  }
+  owned.push_back(std::make_unique<Sphere>(Vec3(0, 0, 0), 1.5,
+                                           Transform::scale({1, 2, 1}).then(Transform::rotate_degrees({30, 0, 10}))));
+  shapes.push_back(owned.back().get());
+  owned.push_back(std::make_unique<Box>(Vec3(-3, -3, -3), Vec3(2, 1, 0.5)));
+  shapes.push_back(owned.back().get());
+  owned.push_back(std::make_unique<Box>(Vec3(5, -20, 5), Vec3(6, 20, 6)));
+  shapes.push_back(owned.back().get());
+  const EmbreeScene scene(shapes);
+
+  int hits = 0, surface_rays = 0, grazing_hits = 0;
+  auto check = [&](const Ray& ray, double t_min, double t_max, const char* kind, int i) {
+    const auto expected = brute_closest(shapes, ray, t_min, t_max);
+    const auto got = scene.closest_hit(ray, t_min, t_max);
+    ASSERT_EQ(bool(expected), bool(got)) << kind << " ray " << i;
+    if (expected) {
+      ++hits;
+      EXPECT_EQ(expected->shape, got->shape) << kind << " ray " << i;
+      EXPECT_EQ(expected->t, got->t) << kind << " ray " << i;
+      EXPECT_EQ(expected->part, got->part) << kind << " ray " << i;
+    }
+    EXPECT_EQ(brute_occluded(shapes, ray, t_min, t_max), scene.occluded(ray, t_min, t_max)) << kind << " ray " << i;
+    const auto et = brute_closest(shapes, ray, t_min, t_max, true);
+    const auto gt = scene.closest_hit(ray, t_min, t_max, EmbreeScene::HitFilter::transmitting_shadow_casters);
+    ASSERT_EQ(bool(et), bool(gt)) << kind << " transmitting ray " << i;
+    if (et) {
+      EXPECT_EQ(et->t, gt->t) << kind << " transmitting ray " << i;
+    }
+  };
+  for (int i = 0; i < 4000; ++i) {
+    // Camera-like rays from outside the scene box and from far away.
+    const Vec3 eye = (i % 3 == 0 ? 1e4 : 40.0) * normalize(Vec3(u(rng), u(rng), u(rng)));
+    const Ray ray{eye, Vec3(15 * u(rng), 15 * u(rng), 15 * u(rng)) - eye};
+    check(ray, 0, inf, "camera", i);
+    if (const auto hit = scene.closest_hit(ray, 0, inf)) {
+      // A secondary ray from the hit point, offset as the shader does, in a random
+      // direction on either side of the surface, to a light or to infinity.
+      const Vec3 p = ray.at(hit->t);
+      const Vec3 n = surface_normal(ray, *hit);
+      const double side = i % 2 ? 1 : -1;
+      const Vec3 start = p + side * 1e-9 * std::max(1.0, max_component(abs(p))) * n;
+      Vec3 dir(u(rng), u(rng), u(rng));
+      if (dot(dir, n) * side < 0) dir = dir - 2 * dot(dir, n) * n;
+      ++surface_rays;
+      check({start, dir}, 0, i % 4 < 2 ? inf : 1.0 + 30 * std::abs(u(rng)), "surface", i);
+    }
+  }
+  for (int i = 0; i < 4000; ++i) {
+    // Grazing rays: tangent to a sphere's silhouette, moved in or out by up to 1e-7·r.
+    const Sphere& s = *spheres[i % spheres.size()];
+    const auto [c, r] = balls[i % spheres.size()];
+    const Vec3 dir = normalize(Vec3(u(rng), u(rng), u(rng)));
+    Vec3 side = cross(dir, Vec3(u(rng), u(rng), u(rng)));
+    side = normalize(side);
+    const double miss = r * (1 + 1e-7 * u(rng));
+    const Vec3 eye = c + miss * side - 50 * dir;
+    const auto expected = brute_closest(shapes, {eye, dir}, 0, inf);
+    grazing_hits += expected && expected->shape == &s;
+    check({eye, dir}, 0, inf, "grazing", i);
+  }
+  EXPECT_GT(hits, 3000);
+  EXPECT_GT(surface_rays, 1000);
+  EXPECT_GT(grazing_hits, 500);  // the silhouette cases were really exercised
 }
 
 }  // namespace solidray

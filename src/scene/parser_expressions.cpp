@@ -21,8 +21,19 @@ constexpr double equality_epsilon = 1e-10;
 bool is_color_keyword(const Token& t) {
   if (t.kind != TokenKind::identifier) return false;
   const std::string& w = t.text;
-  return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "srgb" || w == "srgbf" || w == "srgbt" ||
-         w == "srgbft" || w == "red" || w == "green" || w == "blue" || w == "filter" || w == "transmit";
+  // Asked of nearly every token of a colour or an expression (165,000 times for the
+  // 1,000-sphere bench scene): the first letter rules out almost every identifier before
+  // any string comparison.
+  if (w.empty()) return false;
+  switch (w[0]) {
+    case 'r': return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "red";
+    case 's': return w == "srgb" || w == "srgbf" || w == "srgbt" || w == "srgbft";
+    case 'g': return w == "green";
+    case 'b': return w == "blue";
+    case 'f': return w == "filter";
+    case 't': return w == "transmit";
+    default: return false;
+  }
 }
 
 bool is_color_word(const Token& t) { return t.is_word("color") || t.is_word("colour") || is_color_keyword(t); }

@@ -140,6 +140,11 @@ TEST(ParserExpressions, Colours) {
   EXPECT_DOUBLE_EQ(
       eval("#declare C = rgbft <0.1, 0.2, 0.3, 0.4, 0.5>;", "C.red + C.green + C.blue + C.filter + C.transmit"), 1.5);
   EXPECT_NEAR(eval_color("", "srgb 0.5").rgb.r, 0.21404114, 1e-7);
+  // Every colour keyword is recognised (they are matched by first letter, then by name).
+  EXPECT_EQ(eval_color("", "srgbf <1, 1, 1, 0.5>"), (ColorFT{Color(1), 0.5, 0}));
+  EXPECT_EQ(eval_color("", "srgbt <1, 1, 1, 0.25>"), (ColorFT{Color(1), 0, 0.25}));
+  EXPECT_EQ(eval_color("", "srgbft <0, 0, 0, 0.5, 0.25>"), (ColorFT{Color(0), 0.5, 0.25}));
+  EXPECT_EQ(eval_color("", "rgb 0 green 1 transmit 0.5"), (ColorFT{Color(0, 1, 0), 0, 0.5}));
 }
 
 TEST(ParserExpressions, Strings) {

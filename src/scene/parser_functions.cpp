@@ -37,7 +37,10 @@ std::string format_float(double value, int width, int precision) {
 }  // namespace
 
 Value Parser::parse_function_call(TokenRef name) {
-  const std::string& f = name->text;
+  // A view, so that each of the many `f == "name"` tests below compares lengths first and
+  // runs memcmp only on a length match (std::string == const char* calls strlen and
+  // compare every time): the chain is walked for every call of a built-in function.
+  const std::string_view f = name->text;
   expect("(", "'{}'", f);
   if (f == "defined") {
     const TokenRef id = lookahead_ ? next() : next_raw();
@@ -74,7 +77,7 @@ Value Parser::parse_function_call(TokenRef name) {
       parse_vector("the point of 'inside'");
     }
     expect(")", "the arguments of '{}'", f);
-    warn_once(f, name.where(),
+    warn_once(name->text, name.where(),
               f == "inside" ? std::string("inside() is not supported yet; it returns 0 (outside)")
                             : fmt::format("{}() is not supported yet; it returns <0, 0, 0>", f));
     return f == "inside" ? Numeric::scalar(0) : Numeric::vector({0, 0, 0});

@@ -26,13 +26,20 @@ bool is_color_keyword(const Token& t) {
   // any string comparison.
   if (w.empty()) return false;
   switch (w[0]) {
-    case 'r': return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "red";
-    case 's': return w == "srgb" || w == "srgbf" || w == "srgbt" || w == "srgbft";
-    case 'g': return w == "green";
-    case 'b': return w == "blue";
-    case 'f': return w == "filter";
-    case 't': return w == "transmit";
-    default: return false;
+    case 'r':
+      return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "red";
+    case 's':
+      return w == "srgb" || w == "srgbf" || w == "srgbt" || w == "srgbft";
+    case 'g':
+      return w == "green";
+    case 'b':
+      return w == "blue";
+    case 'f':
+      return w == "filter";
+    case 't':
+      return w == "transmit";
+    default:
+      return false;
   }
 }
 

@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "image/float_image.hpp"
 #include "image/image.hpp"
+#include "image/png_stream.hpp"
 #include "progress.hpp"
 #include "render/aov.hpp"
 #include "render/renderer.hpp"
@@ -168,6 +169,21 @@ int run(const CommandLine& cl) {
   render_options.pixels_done = &pixels_done;
   render_options.cancel = &interrupted;
 
+  // A PNG is encoded while the render runs: each row of tiles, once finished, is quantised
+  // and handed to the band encoder, which deflates every band as soon as it is complete. The
+  // bytes are those write_image would give for the finished film.
+  std::optional<FilmEncoder> film_encoder;
+  std::optional<PngStreamEncoder> png;
+  if (format == ImageFormat::png) {
+    film_encoder.emplace(encoding, cl.bit_depth);
+    png.emplace(cl.width, cl.height, cl.bit_depth, encoding.gamma_correct ? encoding.file_gamma : 0.0);
+    render_options.rows_done = [&](const Film& film, int y0, int y1) {
+      std::vector<std::uint16_t> samples(std::size_t(y1 - y0) * std::size_t(film.width) * 3);
+      film_encoder->encode_rows(film, y0, y1, samples.data());
+      png->add_rows(y0, y1, samples.data());
+    };
+  }
+
   start = std::chrono::steady_clock::now();
   rendering = true;
   std::optional<RenderResult> result;
@@ -185,7 +201,9 @@ int run(const CommandLine& cl) {
   }
   // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
   start = std::chrono::steady_clock::now();
-  if (format == ImageFormat::exr)
+  if (png)
+    png->write(output);
+  else if (format == ImageFormat::exr)
     write_exr(linear_film(result->film, encoding), output);
   else
     write_image(encode_film(result->film, encoding, cl.bit_depth), output, format);

@@ -19,6 +19,19 @@ namespace solidray::detail {
 void validate_image(const Image& image);
 
 std::vector<std::uint8_t> encode_png(const Image& image);
+
+// The pieces of encode_png that the band encoder (png_stream.hpp) puts together.
+struct PngHeader {
+  int width = 0;
+  int height = 0;
+  int bits = 8;
+  double file_gamma = 0.0;  // 0: sRGB chunks; else a gAMA of 1/file_gamma
+};
+// `rows` rows of `width` RGB samples of `bits` (8 or 16) → PNG scanlines, each the SUB
+// filter byte then the row filtered with SUB: (width·3·bytes + 1) bytes per row.
+void filter_png_rows(const std::uint16_t* in, int width, int bits, std::size_t rows, std::uint8_t* out);
+// Signature, IHDR, colour chunks, text, `idat` (one zlib stream) as IDAT chunks, IEND.
+std::vector<std::uint8_t> assemble_png(const PngHeader& header, const std::vector<std::uint8_t>& idat);
 std::vector<std::uint8_t> encode_ppm(const Image& image);
 std::vector<std::uint8_t> encode_exr(const FloatImage& image);
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <png.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <csetjmp>
@@ -19,10 +20,12 @@
 
 #include "image/image.hpp"
 #include "image/image_codecs.hpp"
-#include "image/zlib_bands.hpp"
+#include "image/png_stream.hpp"
 
 namespace solidray {
 namespace {
+
+using detail::PngHeader;
 
 // What the error and write callbacks record for the C++ side.
 struct PngContext {
@@ -75,7 +78,7 @@ struct PngReadGuard {
 // not know sRGB. POV-Ray 3.7 writes sRGB and gAMA the same way. The chunks only label the
 // data; the samples themselves are written unchanged. Samples encoded for a power-law
 // File_Gamma g (Image::file_gamma) carry only a gAMA chunk of 1/g.
-bool write_png_stream(png_structp png, png_infop info, const Image& image, const std::uint8_t* idat,
+bool write_png_stream(png_structp png, png_infop info, const PngHeader& image, const std::uint8_t* idat,
                       std::size_t idat_size) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, nullptr, append_png_bytes, flush_png_bytes);
@@ -148,22 +151,12 @@ bool read_png_rows(png_structp png, png_bytepp rows) {
 
 namespace detail {
 
-std::vector<std::uint8_t> encode_png(const Image& image) {
-  validate_image(image);
-  const std::size_t bytes_per_sample = image.bits == 16 ? 2 : 1;
-  const std::size_t row_bytes = std::size_t(image.width) * 3 * bytes_per_sample;
-  // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
-  // longer: one cheap row filter (SUB: each byte minus the same channel of the pixel to its
-  // left) and a fast zlib level cost ~10% in size against libpng's defaults (all five filters
-  // tried per row, level 6) at a fraction of the time; and the rows are compressed in bands
-  // of ~128 KiB on all threads (zlib_bands.hpp), whose size depends only on the image, so
-  // the file is the same for any thread count.
-  const std::size_t pixel_bytes = 3 * bytes_per_sample, line_bytes = row_bytes + 1;
-  const std::size_t samples_per_row = std::size_t(image.width) * 3;
-  std::vector<std::uint8_t> filtered(line_bytes * std::size_t(image.height));
-  for (std::size_t y = 0; y < std::size_t(image.height); ++y) {
-    const std::uint16_t* in = image.samples.data() + y * samples_per_row;
-    std::uint8_t* out = filtered.data() + y * line_bytes;
+void filter_png_rows(const std::uint16_t* in, int width, int bits, std::size_t rows, std::uint8_t* out) {
+  const std::size_t bytes_per_sample = bits == 16 ? 2 : 1;
+  const std::size_t samples_per_row = std::size_t(width) * 3;
+  const std::size_t row_bytes = samples_per_row * bytes_per_sample, pixel_bytes = 3 * bytes_per_sample;
+  const std::size_t line_bytes = row_bytes + 1;
+  for (std::size_t y = 0; y < rows; ++y, in += samples_per_row, out += line_bytes) {
     out[0] = PNG_FILTER_VALUE_SUB;
     std::uint8_t* row = out + 1;
     // The row's bytes (16-bit samples most significant byte first, as PNG stores them),
@@ -178,10 +171,9 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
     }
     for (std::size_t x = row_bytes; x-- > pixel_bytes;) row[x] = std::uint8_t(row[x] - row[x - pixel_bytes]);
   }
-  const std::size_t band_rows = std::max<std::size_t>(1, (std::size_t(128) << 10) / line_bytes);
-  const std::vector<std::uint8_t> idat = compress_zlib_in_bands(filtered.data(), filtered.size(), band_rows * line_bytes, 2);
-  std::vector<std::uint8_t>().swap(filtered);  // freed before the file is assembled: peak memory
+}
 
+std::vector<std::uint8_t> assemble_png(const PngHeader& header, const std::vector<std::uint8_t>& idat) {
   std::vector<std::uint8_t> output;
   output.reserve(idat.size() + 1024);
   PngContext context;
@@ -192,9 +184,23 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
   guard.info = png_create_info_struct(guard.png);
   if (!guard.info) throw std::runtime_error("cannot create a PNG encoder (out of memory)");
   // png_set_write_fn reads the io pointer from the error pointer above (see append_png_bytes).
-  if (!write_png_stream(guard.png, guard.info, image, idat.data(), idat.size()))
+  if (!write_png_stream(guard.png, guard.info, header, idat.data(), idat.size()))
     throw std::runtime_error(std::string("PNG encoding failed: ") + context.message);
   return output;
+}
+
+// The whole image at once goes through the same band encoder as a render's rows do (so the
+// two give the same bytes), its bands on all threads.
+std::vector<std::uint8_t> encode_png(const Image& image) {
+  validate_image(image);
+  PngStreamEncoder encoder(image.width, image.height, image.bits, image.file_gamma);
+  const int band_rows = encoder.band_rows();
+  const int bands = (image.height + band_rows - 1) / band_rows;
+  tbb::parallel_for(0, bands, [&](int i) {
+    const int y0 = i * band_rows, y1 = std::min(y0 + band_rows, image.height);
+    encoder.add_rows(y0, y1, image.samples.data() + std::size_t(y0) * std::size_t(image.width) * 3);
+  });
+  return encoder.finish();
 }
 
 }  // namespace detail

@@ -7,18 +7,9 @@
 #include <stdexcept>
 
 namespace solidray::detail {
-namespace {
-
-struct Band {
-  std::vector<std::uint8_t> compressed;
-  uLong adler = 1;  // adler32 of no bytes
-  std::size_t size = 0;
-  bool failed = false;
-};
-
 // Raw deflate of one band; the last band finishes the stream (BFINAL), the others end with
 // Z_SYNC_FLUSH so that the next band's blocks start on a byte boundary.
-void compress_band(const std::uint8_t* in, std::size_t size, int level, bool last, Band& band) {
+void compress_zlib_band(const std::uint8_t* in, std::size_t size, int level, bool last, ZlibBand& band) {
   z_stream z{};
   // windowBits −15: raw deflate (no zlib header or trailer), a 32 KiB window.
   if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
@@ -49,11 +40,9 @@ void compress_band(const std::uint8_t* in, std::size_t size, int level, bool las
   band.compressed.resize(band.compressed.size() - z.avail_out);
   band.compressed.shrink_to_fit();  // the bound above is about the input's size: give it back
   deflateEnd(&z);
-  band.adler = adler32(1, in, uInt(size));
+  band.adler = std::uint32_t(adler32(1, in, uInt(size)));
   band.size = size;
 }
-
-}  // namespace
 
 std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::size_t size, std::size_t band_bytes,
                                                  int level) {
@@ -61,11 +50,15 @@ std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::
   // Bands are kept well below 4 GiB so zlib's 32-bit counters hold them.
   band_bytes = std::min<std::size_t>(band_bytes, std::size_t(1) << 30);
   const std::size_t count = std::max<std::size_t>(1, (size + band_bytes - 1) / band_bytes);
-  std::vector<Band> bands(count);
+  std::vector<ZlibBand> bands(count);
   tbb::parallel_for(std::size_t(0), count, [&](std::size_t i) {
     const std::size_t first = i * band_bytes, n = std::min(band_bytes, size - std::min(size, first));
-    compress_band(data + first, n, level, i + 1 == count, bands[i]);
+    compress_zlib_band(data + first, n, level, i + 1 == count, bands[i]);
   });
+  return join_zlib_bands(bands, level);
+}
+
+std::vector<std::uint8_t> join_zlib_bands(const std::vector<ZlibBand>& bands, int level) {
 
   // The zlib header: CM = 8 (deflate), CINFO = 7 (32 KiB window), FLEVEL as zlib writes it
   // for this level (informative only), and FCHECK making the 16-bit header a multiple of 31.
@@ -73,7 +66,7 @@ std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::
   unsigned header = 0x78u << 8 | flevel << 6;
   header += 31 - header % 31;
   std::size_t total = 2 + 4;
-  for (const Band& b : bands) {
+  for (const ZlibBand& b : bands) {
     if (b.failed) throw std::runtime_error("zlib compression failed (out of memory)");
     total += b.compressed.size();
   }
@@ -82,7 +75,7 @@ std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::
   out.push_back(std::uint8_t(header >> 8));
   out.push_back(std::uint8_t(header & 0xff));
   uLong adler = 1;
-  for (const Band& b : bands) {
+  for (const ZlibBand& b : bands) {
     out.insert(out.end(), b.compressed.begin(), b.compressed.end());
     adler = adler32_combine(adler, b.adler, z_off_t(b.size));
   }

@@ -21,4 +21,21 @@ namespace solidray::detail {
 std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::size_t size, std::size_t band_bytes,
                                                  int level);
 
+// The two halves of compress_zlib_in_bands, for a caller that compresses each band as soon
+// as its input is ready (the PNG encoder that runs beside the render).
+struct ZlibBand {
+  std::vector<std::uint8_t> compressed;
+  std::uint32_t adler = 1;  // adler32 of the band's input (1: of no bytes)
+  std::size_t size = 0;     // the band's input size
+  bool failed = false;
+};
+
+// Raw deflate of one band at `level`; `last` ends the stream (BFINAL), otherwise the band
+// ends with a sync flush. Never throws for zlib's failures: it sets `failed`.
+void compress_zlib_band(const std::uint8_t* in, std::size_t size, int level, bool last, ZlibBand& band);
+
+// The zlib header, the bands in order and the combined adler32: one stream. Throws
+// std::runtime_error if any band failed.
+std::vector<std::uint8_t> join_zlib_bands(const std::vector<ZlibBand>& bands, int level);
+
 }  // namespace solidray::detail

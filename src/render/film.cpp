@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 
 namespace solidray {
 
@@ -60,6 +61,28 @@ struct EightBitTable {
 
 }  // namespace
 
+struct FilmEncoder::Table : EightBitTable {
+  using EightBitTable::EightBitTable;
+};
+
+FilmEncoder::FilmEncoder(const OutputEncoding& encoding, int bits)
+    : encoding_(encoding), bits_(bits), table_(bits == 8 ? std::make_unique<const Table>(encoding) : nullptr) {}
+
+FilmEncoder::~FilmEncoder() = default;
+
+void FilmEncoder::encode_rows(const Film& film, int y0, int y1, std::uint16_t* out) const {
+  const Color* first = film.pixels.data() + std::size_t(y0) * std::size_t(film.width);
+  const Color* last = film.pixels.data() + std::size_t(y1) * std::size_t(film.width);
+  if (table_) {
+    for (const Color* c = first; c != last; ++c)
+      for (double v : {c->r, c->g, c->b}) *out++ = table_->code(v);
+    return;
+  }
+  const double max = bits_ == 16 ? 65535.0 : 255.0;  // Image::max_value()
+  for (const Color* c = first; c != last; ++c)
+    for (double v : {c->r, c->g, c->b}) *out++ = direct_code(v, encoding_, max);
+}
+
 Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   Image image;
   image.width = film.width;
@@ -67,16 +90,7 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   image.bits = bits;
   if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
-  std::size_t k = 0;
-  if (bits == 8) {
-    const EightBitTable table(encoding);
-    for (const Color& c : film.pixels)
-      for (double v : {c.r, c.g, c.b}) image.samples[k++] = table.code(v);
-    return image;
-  }
-  const double max = image.max_value();
-  for (const Color& c : film.pixels)
-    for (double v : {c.r, c.g, c.b}) image.samples[k++] = direct_code(v, encoding, max);
+  FilmEncoder(encoding, bits).encode_rows(film, 0, film.height, image.samples.data());
   return image;
 }
 

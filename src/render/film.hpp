@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/color.hpp"
@@ -23,6 +25,24 @@ struct Film {
 // Clamps each colour to [0, 1], encodes it (gamma) and quantises it to `bits` (8 or 16),
 // rounding to nearest as POV-Ray does.
 Image encode_film(const Film& film, const OutputEncoding& encoding, int bits = 8);
+
+// encode_film for some rows at a time (what a render hands to an encoder as rows finish),
+// with its 8-bit table built once. encode_rows may run on several threads at once.
+class FilmEncoder {
+ public:
+  FilmEncoder(const OutputEncoding& encoding, int bits);
+  ~FilmEncoder();
+  FilmEncoder(const FilmEncoder&) = delete;
+  FilmEncoder& operator=(const FilmEncoder&) = delete;
+  // Rows [y0, y1) of `film` → (y1 − y0)·width·3 samples at `out`, exactly encode_film's.
+  void encode_rows(const Film& film, int y0, int y1, std::uint16_t* out) const;
+
+ private:
+  struct Table;
+  OutputEncoding encoding_;
+  int bits_;
+  std::unique_ptr<const Table> table_;
+};
 
 // The film as linear light for an HDR file (R, G, B floats, nothing clamped): the value v a
 // scene works with stands for v^assumed_gamma, so that is what is written (v itself when the

@@ -83,6 +83,22 @@ TEST(Film, SixteenBitsUseTheSameGammaEncoding) {
 }
 
 // File_Gamma 2.2: light L is written as L^(1/2.2), and the PNG is told so.
+TEST(Film, RowsEncodedApartEqualTheWholeFilm) {
+  Film film(7, 5);
+  for (std::size_t i = 0; i < film.pixels.size(); ++i)
+    film.pixels[i] = Color(0.013 * double(i), 1.2 - 0.03 * double(i), i % 3 == 0 ? -0.1 : 0.5);
+  for (int bits : {8, 16})
+    for (const OutputEncoding& encoding : {OutputEncoding{true, 1.0}, OutputEncoding{true, 2.2, 1.8}, OutputEncoding{false, 1.0}}) {
+      const Image whole = encode_film(film, encoding, bits);
+      const FilmEncoder encoder(encoding, bits);
+      std::vector<std::uint16_t> rows(whole.samples.size());
+      encoder.encode_rows(film, 3, 5, rows.data() + 3 * 7 * 3);  // out of order, and split
+      encoder.encode_rows(film, 0, 1, rows.data());
+      encoder.encode_rows(film, 1, 3, rows.data() + 1 * 7 * 3);
+      EXPECT_EQ(rows, whole.samples) << bits << " bits";
+    }
+}
+
 TEST(Film, PowerLawFileGamma) {
   Film film(1, 1);
   film.at(0, 0) = Color(0.5, 0.25, 0.0031308);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 #include <exception>
+#include <memory>
 #include <mutex>
 
 #include "render/shading.hpp"
@@ -116,6 +117,13 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
   std::exception_ptr failure;
   std::mutex failure_mutex;
   std::atomic<bool> stop{false};
+  // Tiles still to finish in each row of tiles; the tile that brings a row to zero reports
+  // it (the acquire-release decrement makes the other tiles' pixels visible to that thread).
+  std::unique_ptr<std::atomic<int>[]> tiles_missing;
+  if (options.rows_done) {
+    tiles_missing = std::make_unique<std::atomic<int>[]>(std::size_t(tiles_y));
+    for (int ty = 0; ty < tiles_y; ++ty) tiles_missing[ty].store(tiles_x, std::memory_order_relaxed);
+  }
 
   tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
     if (stop.load(std::memory_order_relaxed)) return;
@@ -141,6 +149,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) result.film.at(x, y) = sampler.centre(x, y, local);
       }
+      if (tiles_missing && tiles_missing[tile / tiles_x].fetch_sub(1, std::memory_order_acq_rel) == 1)
+        options.rows_done(result.film, y0, y1);
     } catch (...) {
       std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();

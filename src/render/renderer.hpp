@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 
 #include "render/film.hpp"
 #include "render/ray_counters.hpp"
@@ -32,6 +33,12 @@ struct RenderOptions {
   // flag that stops the render early when set (Ctrl-C). Both may be null.
   std::atomic<std::int64_t>* pixels_done = nullptr;
   const std::atomic<bool>* cancel = nullptr;
+  // Optional: called once for each row of tiles, rows [y0, y1) of the film, as soon as every
+  // tile of it is finished (those rows of the film are then final), on the render thread
+  // that finished the last of them; calls for different rows may run at the same time. An
+  // encoder can so compress the image while the rest renders. Rows of a cancelled or failed
+  // render may never be reported; an exception thrown here fails the render.
+  std::function<void(const Film& film, int y0, int y1)> rows_done;
 };
 
 struct RenderResult {

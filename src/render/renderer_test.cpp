@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <mutex>
+#include <stdexcept>
 #include <numbers>
 
 namespace solidray {
@@ -114,6 +116,36 @@ TEST(Renderer, CancelStopsEarly) {
   RenderOptions options{64, 64};
   options.cancel = &cancel;
   EXPECT_TRUE(render(scene, options).cancelled);
+}
+
+TEST(Renderer, ReportsEveryRowOnceWithItsFinalPixels) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+  RenderOptions options{97, 61};  // a last row and column of partial tiles
+  std::mutex mutex;
+  std::vector<int> times_reported(61, 0);
+  std::vector<Color> seen(97 * 61);
+  options.rows_done = [&](const Film& film, int y0, int y1) {
+    ASSERT_LE(0, y0);
+    ASSERT_LT(y0, y1);
+    ASSERT_LE(y1, 61);
+    std::lock_guard lock(mutex);
+    for (int y = y0; y < y1; ++y) {
+      ++times_reported[std::size_t(y)];
+      for (int x = 0; x < 97; ++x) seen[std::size_t(y) * 97 + x] = film.at(x, y);
+    }
+  };
+  const RenderResult r = render(scene, options);
+  EXPECT_EQ(times_reported, std::vector<int>(61, 1));
+  // What a row held when reported is what the finished film holds.
+  EXPECT_EQ(0, std::memcmp(seen.data(), r.film.pixels.data(), seen.size() * sizeof(Color)));
+}
+
+TEST(Renderer, AnExceptionFromTheRowCallbackFailsTheRender) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  RenderOptions options{40, 40};
+  options.rows_done = [](const Film&, int, int) { throw std::runtime_error("encoder out of memory"); };
+  EXPECT_THROW(render(scene, options), std::runtime_error);
 }
 
 TEST(Renderer, CountsEveryCameraRayAndReportsProgress) {

@@ -1,0 +1,59 @@
+#pragma once
+// A PNG encoded while its rows arrive, so that a render's file is mostly compressed by the
+// time its last tile is done.
+//
+// The rows are cut into bands of ~128 KiB of scanlines (a whole number of rows; the count
+// depends only on the width and bit depth). Each add_rows SUB-filters its rows at once; the
+// call that brings in a band's last row deflates that band on its own dictionary
+// (zlib_bands.hpp); finish() joins the bands into one zlib stream and adds the chunks. The bytes depend only
+// on the samples, never on the order the rows came in, how they were split between calls,
+// or the threads: encode_png (image_codecs.hpp) uses this same encoder for a whole Image.
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "image/zlib_bands.hpp"
+
+namespace solidray {
+
+class PngStreamEncoder {
+ public:
+  // An 8- or 16-bit RGB image of width × height (both > 0); file_gamma as Image::file_gamma.
+  // Throws std::invalid_argument for a bad size or depth.
+  PngStreamEncoder(int width, int height, int bits, double file_gamma);
+  ~PngStreamEncoder();
+  PngStreamEncoder(const PngStreamEncoder&) = delete;
+  PngStreamEncoder& operator=(const PngStreamEncoder&) = delete;
+
+  // Rows [y0, y1): (y1 − y0)·width·3 samples, interleaved RGB, each ≤ 2^bits − 1 (checked).
+  // Every row must be given exactly once (a band that gets more rows than it has throws
+  // std::logic_error; the encoder is then unusable). Calls for disjoint rows may run at the
+  // same time on different threads. The call that completes a band compresses it.
+  void add_rows(int y0, int y1, const std::uint16_t* samples);
+
+  // Rows per band (the last band may be shorter).
+  int band_rows() const { return band_rows_; }
+
+  // Once every row has been given (std::logic_error otherwise; runs on the calling thread
+  // after all add_rows calls have returned): the complete file's bytes.
+  std::vector<std::uint8_t> finish();
+
+  // finish(), then the bytes written atomically to `path` (as write_image does).
+  void write(const std::filesystem::path& path);
+
+ private:
+  void compress_band(int band);
+
+  int width_, height_, bits_;
+  double file_gamma_;
+  std::size_t line_bytes_;
+  int band_rows_, band_count_;
+  std::vector<std::uint8_t> filtered_;                // height × line_bytes scanlines
+  std::unique_ptr<std::atomic<int>[]> rows_missing_;  // per band
+  std::vector<detail::ZlibBand> bands_;
+};
+
+}  // namespace solidray

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <future>
 #include <optional>
 
 #include "command_line.hpp"
@@ -128,6 +129,12 @@ int run(const CommandLine& cl) {
   parse_options.max_iterations = cl.max_iterations;
   parse_options.allowed_paths = cl.allowed_paths;
 
+  // The film is allocated (and its pages faulted in, the slow part) on another thread while
+  // the scene is parsed on this one; see render() in renderer.hpp.
+  std::future<Film> film_ahead;
+  if (!cl.parse_only)
+    film_ahead = std::async(std::launch::async, [w = cl.width, h = cl.height] { return Film(w, h); });
+
   auto start = std::chrono::steady_clock::now();
   const SceneDescription description = parse_scene_file(scene_path, parse_options);
   const double parse_seconds = seconds_since(start);
@@ -190,7 +197,7 @@ int run(const CommandLine& cl) {
   {
     std::optional<ProgressBar> bar;
     if (!cl.quiet && isatty(STDERR_FILENO)) bar.emplace(pixels_done, std::int64_t(cl.width) * cl.height);
-    result = render(scene, render_options);
+    result = render(scene, render_options, film_ahead.get());
   }
   AovImages aovs;
   if (!result->cancelled) aovs = render_aovs(scene, render_options, aov_request);

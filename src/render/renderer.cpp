@@ -12,6 +12,8 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
+#include <utility>
 
 #include "render/shading.hpp"
 
@@ -110,7 +112,14 @@ void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& o
 }  // namespace
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
-  RenderResult result{Film(options.width, options.height), {}, false};
+  return render(scene, options, Film(options.width, options.height));
+}
+
+RenderResult render(const Scene& scene, const RenderOptions& options, Film film) {
+  if (film.width != options.width || film.height != options.height ||
+      film.pixels.size() != std::size_t(options.width) * std::size_t(options.height))
+    throw std::invalid_argument("render: the film is not the size of the image");
+  RenderResult result{std::move(film), {}, false};
   const int tiles_x = (options.width + tile_size - 1) / tile_size;
   const int tiles_y = (options.height + tile_size - 1) / tile_size;
   tbb::enumerable_thread_specific<RayCounters> counters;

@@ -53,4 +53,10 @@ struct RenderResult {
 // Throws std::runtime_error if tracing failed (the film is then not usable).
 RenderResult render(const Scene& scene, const RenderOptions& options);
 
+// The same into a film the caller made beforehand (width × height of the options, else
+// std::invalid_argument; its old pixels are all overwritten). A film is 24 bytes a pixel, and
+// fresh memory is slow to fault in (~4 ms per MB on the 2-core VM measured: 25–60 ms for
+// 800×600, all serial), so the program allocates it on another thread while it parses.
+RenderResult render(const Scene& scene, const RenderOptions& options, Film film);
+
 }  // namespace solidray

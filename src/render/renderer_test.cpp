@@ -141,6 +141,18 @@ TEST(Renderer, ReportsEveryRowOnceWithItsFinalPixels) {
   EXPECT_EQ(0, std::memcmp(seen.data(), r.film.pixels.data(), seen.size() * sizeof(Color)));
 }
 
+TEST(Renderer, AFilmMadeAheadGivesTheSameImageAndMustFit) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  const RenderOptions options{37, 23};
+  Film used(37, 23);
+  for (Color& c : used.pixels) c = Color(7.0);  // old pixels: all overwritten
+  const RenderResult ahead = render(scene, options, std::move(used));
+  const RenderResult fresh = render(scene, options);
+  ASSERT_EQ(ahead.film.pixels.size(), fresh.film.pixels.size());
+  EXPECT_EQ(0, std::memcmp(ahead.film.pixels.data(), fresh.film.pixels.data(), fresh.film.pixels.size() * sizeof(Color)));
+  EXPECT_THROW(render(scene, options, Film(37, 24)), std::invalid_argument);
+}
+
 TEST(Renderer, AnExceptionFromTheRowCallbackFailsTheRender) {
   const Scene scene = build_scene(spheres_on_a_floor());
   RenderOptions options{40, 40};

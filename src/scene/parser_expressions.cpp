@@ -384,6 +384,17 @@ Value Parser::parse_postfix() {
 }
 
 std::optional<Value> Parser::builtin_constant(std::string_view w) const {
+  // Asked of every identifier in an expression (twice for a loop variable such as I in
+  // mod(I * 0.618, 1)): every built-in name starts with a lower-case letter from this set, so
+  // one test rules out nearly all user identifiers before the comparisons below.
+  if (w.empty()) return std::nullopt;
+  switch (w[0]) {
+    case 'c': case 'f': case 'i': case 'n': case 'o': case 'p': case 't': case 'u': case 'v': case 'x': case 'y':
+    case 'z':
+      break;
+    default:
+      return std::nullopt;
+  }
   if (w == "x") return Numeric::vector({1, 0, 0});
   if (w == "y") return Numeric::vector({0, 1, 0});
   if (w == "z") return Numeric::vector({0, 0, 1});

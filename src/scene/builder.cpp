@@ -269,6 +269,12 @@ Scene build_scene(const SceneDescription& desc) {
 
   for (const LightDesc& l : desc.lights) scene.lights.push_back(build_light(l));
 
+  // At least one material per object (a CSG's children add theirs): reserved, because a
+  // material is ~1.2 KB and growing the vector by doubling moves them all and faults in
+  // twice the memory (fresh pages cost ~10 µs each on the VM measured).
+  scene.shapes.reserve(desc.objects.size());
+  scene.materials.reserve(desc.objects.size());
+  scene.material_interior.reserve(desc.objects.size());
   ShapeBuilder builder(scene);
   for (const ObjectDesc& object : desc.objects) {
     auto shape = builder.build(object, Transform{}, std::nullopt, false);

@@ -51,7 +51,11 @@ class PngStreamEncoder {
   double file_gamma_;
   std::size_t line_bytes_;
   int band_rows_, band_count_;
-  std::vector<std::uint8_t> filtered_;                // height × line_bytes scanlines
+  // height × line_bytes scanlines, left uninitialised (every byte is written by add_rows):
+  // zeroing 1.4 MB for 800×600 cost ~340 page faults serially before the render, which now
+  // fall on the render threads as their rows arrive.
+  std::unique_ptr<std::uint8_t[]> filtered_;
+  std::size_t filtered_size_ = 0;
   std::unique_ptr<std::atomic<int>[]> rows_missing_;  // per band
   std::vector<detail::ZlibBand> bands_;
 };

@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <memory>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace solidray {
 
 namespace {
@@ -81,6 +85,19 @@ void FilmEncoder::encode_rows(const Film& film, int y0, int y1, std::uint16_t* o
   const double max = bits_ == 16 ? 65535.0 : 255.0;  // Image::max_value()
   for (const Color* c = first; c != last; ++c)
     for (double v : {c->r, c->g, c->b}) *out++ = direct_code(v, encoding_, max);
+}
+
+Film::Film(int w, int h) : width(w), height(h) {
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  pixels.reserve(n);  // allocated, not yet touched
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  // Only the whole 2 MB pages inside the buffer; a hint, so its failure changes nothing.
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(pixels.data());
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + n * sizeof(Color)) & ~(huge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+  pixels.resize(n);  // zeroes, faulting the pages in
 }
 
 Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {

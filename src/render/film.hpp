@@ -17,7 +17,10 @@ struct Film {
   int height = 0;
   std::vector<Color> pixels;
 
-  Film(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h) {}
+  // All pixels black. The storage is asked to be backed by transparent huge pages (Linux,
+  // where enabled): an 800×600 film is 11.5 MB, and faulting it in 4 KB pages (~2,800
+  // faults at 10–25 µs each on the VMs measured) cost more than zeroing it.
+  Film(int w, int h);
   Color& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
   const Color& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };

@@ -10,12 +10,14 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <future>
 #include <optional>
 
 #include "command_line.hpp"
 #include "core/error.hpp"
 #include "image/float_image.hpp"
 #include "image/image.hpp"
+#include "image/png_stream.hpp"
 #include "progress.hpp"
 #include "render/aov.hpp"
 #include "render/renderer.hpp"
@@ -127,6 +129,12 @@ int run(const CommandLine& cl) {
   parse_options.max_iterations = cl.max_iterations;
   parse_options.allowed_paths = cl.allowed_paths;
 
+  // The film is allocated (and its pages faulted in, the slow part) on another thread while
+  // the scene is parsed on this one; see render() in renderer.hpp.
+  std::future<Film> film_ahead;
+  if (!cl.parse_only)
+    film_ahead = std::async(std::launch::async, [w = cl.width, h = cl.height] { return Film(w, h); });
+
   auto start = std::chrono::steady_clock::now();
   const SceneDescription description = parse_scene_file(scene_path, parse_options);
   const double parse_seconds = seconds_since(start);
@@ -168,13 +176,28 @@ int run(const CommandLine& cl) {
   render_options.pixels_done = &pixels_done;
   render_options.cancel = &interrupted;
 
+  // A PNG is encoded while the render runs: each row of tiles, once finished, is quantised
+  // and handed to the band encoder, which deflates every band as soon as it is complete. The
+  // bytes are those write_image would give for the finished film.
+  std::optional<FilmEncoder> film_encoder;
+  std::optional<PngStreamEncoder> png;
+  if (format == ImageFormat::png) {
+    film_encoder.emplace(encoding, cl.bit_depth);
+    png.emplace(cl.width, cl.height, cl.bit_depth, encoding.gamma_correct ? encoding.file_gamma : 0.0);
+    render_options.rows_done = [&](const Film& film, int y0, int y1) {
+      std::vector<std::uint16_t> samples(std::size_t(y1 - y0) * std::size_t(film.width) * 3);
+      film_encoder->encode_rows(film, y0, y1, samples.data());
+      png->add_rows(y0, y1, samples.data());
+    };
+  }
+
   start = std::chrono::steady_clock::now();
   rendering = true;
   std::optional<RenderResult> result;
   {
     std::optional<ProgressBar> bar;
     if (!cl.quiet && isatty(STDERR_FILENO)) bar.emplace(pixels_done, std::int64_t(cl.width) * cl.height);
-    result = render(scene, render_options);
+    result = render(scene, render_options, film_ahead.get());
   }
   AovImages aovs;
   if (!result->cancelled) aovs = render_aovs(scene, render_options, aov_request);
@@ -185,7 +208,9 @@ int run(const CommandLine& cl) {
   }
   // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
   start = std::chrono::steady_clock::now();
-  if (format == ImageFormat::exr)
+  if (png)
+    png->write(output);
+  else if (format == ImageFormat::exr)
     write_exr(linear_film(result->film, encoding), output);
   else
     write_image(encode_film(result->film, encoding, cl.bit_depth), output, format);

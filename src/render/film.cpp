@@ -4,6 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace solidray {
 
@@ -60,6 +65,41 @@ struct EightBitTable {
 
 }  // namespace
 
+struct FilmEncoder::Table : EightBitTable {
+  using EightBitTable::EightBitTable;
+};
+
+FilmEncoder::FilmEncoder(const OutputEncoding& encoding, int bits)
+    : encoding_(encoding), bits_(bits), table_(bits == 8 ? std::make_unique<const Table>(encoding) : nullptr) {}
+
+FilmEncoder::~FilmEncoder() = default;
+
+void FilmEncoder::encode_rows(const Film& film, int y0, int y1, std::uint16_t* out) const {
+  const Color* first = film.pixels.data() + std::size_t(y0) * std::size_t(film.width);
+  const Color* last = film.pixels.data() + std::size_t(y1) * std::size_t(film.width);
+  if (table_) {
+    for (const Color* c = first; c != last; ++c)
+      for (double v : {c->r, c->g, c->b}) *out++ = table_->code(v);
+    return;
+  }
+  const double max = bits_ == 16 ? 65535.0 : 255.0;  // Image::max_value()
+  for (const Color* c = first; c != last; ++c)
+    for (double v : {c->r, c->g, c->b}) *out++ = direct_code(v, encoding_, max);
+}
+
+Film::Film(int w, int h) : width(w), height(h) {
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  pixels.reserve(n);  // allocated, not yet touched
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  // Only the whole 2 MB pages inside the buffer; a hint, so its failure changes nothing.
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(pixels.data());
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + n * sizeof(Color)) & ~(huge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+  pixels.resize(n);  // zeroes, faulting the pages in
+}
+
 Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   Image image;
   image.width = film.width;
@@ -67,16 +107,7 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   image.bits = bits;
   if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
-  std::size_t k = 0;
-  if (bits == 8) {
-    const EightBitTable table(encoding);
-    for (const Color& c : film.pixels)
-      for (double v : {c.r, c.g, c.b}) image.samples[k++] = table.code(v);
-    return image;
-  }
-  const double max = image.max_value();
-  for (const Color& c : film.pixels)
-    for (double v : {c.r, c.g, c.b}) image.samples[k++] = direct_code(v, encoding, max);
+  FilmEncoder(encoding, bits).encode_rows(film, 0, film.height, image.samples.data());
   return image;
 }
 

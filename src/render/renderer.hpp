@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 
 #include "render/film.hpp"
 #include "render/ray_counters.hpp"
@@ -32,6 +33,12 @@ struct RenderOptions {
   // flag that stops the render early when set (Ctrl-C). Both may be null.
   std::atomic<std::int64_t>* pixels_done = nullptr;
   const std::atomic<bool>* cancel = nullptr;
+  // Optional: called once for each row of tiles, rows [y0, y1) of the film, as soon as every
+  // tile of it is finished (those rows of the film are then final), on the render thread
+  // that finished the last of them; calls for different rows may run at the same time. An
+  // encoder can so compress the image while the rest renders. Rows of a cancelled or failed
+  // render may never be reported; an exception thrown here fails the render.
+  std::function<void(const Film& film, int y0, int y1)> rows_done;
 };
 
 struct RenderResult {
@@ -45,5 +52,11 @@ struct RenderResult {
 // position, so the film is the same for any thread count or schedule.
 // Throws std::runtime_error if tracing failed (the film is then not usable).
 RenderResult render(const Scene& scene, const RenderOptions& options);
+
+// The same into a film the caller made beforehand (width × height of the options, else
+// std::invalid_argument; its old pixels are all overwritten). A film is 24 bytes a pixel, and
+// fresh memory is slow to fault in (~4 ms per MB on the 2-core VM measured: 25–60 ms for
+// 800×600, all serial), so the program allocates it on another thread while it parses.
+RenderResult render(const Scene& scene, const RenderOptions& options, Film film);
 
 }  // namespace solidray

@@ -54,6 +54,9 @@ image_test(quadrics 320 240 35 0.01)
 # and through glass; a transparent sky over the background (identical to POV-Ray when added).
 image_test(sky_sphere 240 180 40 0.005)
 image_test(sky_sphere_over_background 160 120 40 0.005)
+# Orthographic camera: the view given by right and up, and by angle and the look_at distance.
+image_test(orthographic_camera 240 180 35 0.01)
+image_test(orthographic_camera_angle 240 180 35 0.01)
 # conserve_energy on opaque, glass, coloured-reflection and half-transparent balls (77 dB when
 # added: POV-Ray 3.7 dims only the transmitted light by the reflection).
 image_test(conserve_energy 240 180 40 0.005)

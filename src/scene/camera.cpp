@@ -34,6 +34,18 @@ Camera camera_from_povray(const CameraDesc& desc) {
     right = r * (lr * handedness);
     up = u * lu;
   }
+  if (desc.orthographic && (desc.angle || (!desc.had_right && !desc.had_up))) {
+    // POV-Ray's orthographic camera with `angle`, or with neither right nor up written,
+    // shows the area a perspective camera would show at the look_at distance: the view is
+    // |right|·k by |up|·k with k = |look_at − location| / |direction|. With `angle`,
+    // |direction| = |right| / (2·tan(angle/2)) (above), so the width is 2·dist·tan(angle/2).
+    const double dist = length(desc.look_at.value_or(Vec3(0, 0, 1)) - desc.location);
+    const double k = dist / length(direction);
+    if (dist > 0) {
+      right = right * k;
+      up = up * k;
+    }
+  }
   const Transform& t = desc.transform;
   const Vec3 location = t.point(desc.location);
   direction = t.vector(direction);
@@ -42,6 +54,9 @@ Camera camera_from_povray(const CameraDesc& desc) {
   // POV-Ray's ray is normalize(direction + x0·right + y0·up) with x0, y0 in [−0.5, 0.5];
   // dividing by |direction| gives the same ray with a unit view vector and half-axes.
   const double ld = length(direction);
+  // Orthographic: POV-Ray's ray starts at location + x0·right + y0·up and runs along
+  // direction, so the half-axes are half of right and up, in scene units.
+  if (desc.orthographic) return {location, direction / ld, right / 2, up / 2, true};
   return {location, direction / ld, right / (2 * ld), up / (2 * ld)};
 }
 

@@ -10,11 +10,16 @@ namespace solidray {
 // half-axes `right` and `up` at unit distance (|right| = tan(horizontal fov / 2), likewise
 // up). Rays pass through pixel centres in equal steps across the view plane — not equal
 // angles. The frame may be left- or right-handed (POV-Ray's `right -x`).
+//
+// An orthographic camera casts parallel rays along `view` from points on the plane through
+// `eye`: there `right` and `up` are the half-axes of the visible rectangle in scene units
+// (not at unit distance), and the ray through (sx, sy) starts at eye + sx·right + sy·up.
 struct Camera {
   Vec3 eye{0, 0, 0};
   Vec3 view{0, 0, 1};
   Vec3 right{0.665, 0, 0};
   Vec3 up{0, 0.5, 0};
+  bool orthographic = false;
 
   // The notes' camera from eye, view direction, up direction and the two fields of view
   // (degrees). `up_hint` need not be perpendicular to the view; it is orthogonalised.
@@ -26,11 +31,12 @@ struct Camera {
   Ray ray_through(double px, double py, int width, int height) const {
     const double sx = 2.0 * px / width - 1.0;   // −1 at the left edge, +1 at the right
     const double sy = 1.0 - 2.0 * py / height;  // +1 at the top, −1 at the bottom
+    if (orthographic) return {eye + sx * right + sy * up, view};
     return {eye, normalize(view + sx * right + sy * up)};
   }
 };
 
-// POV-Ray's perspective camera, converted with POV-Ray 3.7's fixed modifier order
+// POV-Ray's perspective or orthographic camera, converted with POV-Ray 3.7's fixed modifier order
 // (right → direction → angle → up → sky → location → look_at → transforms), so that each
 // pixel's ray is the one POV-Ray traces.
 Camera camera_from_povray(const CameraDesc& desc);

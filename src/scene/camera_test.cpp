@@ -93,5 +93,45 @@ TEST(Camera, TransformsApplyLast) {
   expect_near(cam.view, {1, 0, 0});
 }
 
+TEST(Camera, OrthographicRaysAreParallelFromTheViewRectangle) {
+  // right 8x, up 6y: the view is 8 by 6 units; each ray starts on the camera plane at its
+  // pixel's place and runs along the view direction.
+  CameraDesc d;
+  d.orthographic = true;
+  d.location = {0, 0, -5};
+  d.look_at = Vec3{0, 0, 0};
+  d.right = {8, 0, 0};
+  d.up = {0, 6, 0};
+  d.had_right = d.had_up = true;
+  const Camera cam = camera_from_povray(d);
+  EXPECT_TRUE(cam.orthographic);
+  expect_near(cam.right, {4, 0, 0});
+  expect_near(cam.up, {0, 3, 0});
+  const Ray corner = cam.ray_through(0, 0, 80, 60);  // the top-left corner
+  expect_near(corner.origin, {-4, 3, -5});
+  expect_near(corner.direction, {0, 0, 1});
+  const Ray centre = cam.ray_through(40, 30, 80, 60);
+  expect_near(centre.origin, {0, 0, -5});
+  expect_near(centre.direction, {0, 0, 1});
+}
+
+TEST(Camera, OrthographicAngleSizesTheViewAtTheLookAtDistance) {
+  // angle 90 at distance 5: the view is 2·5·tan(45°) = 10 wide; up keeps |right| : |up|.
+  CameraDesc d;
+  d.orthographic = true;
+  d.location = {0, 0, -5};
+  d.look_at = Vec3{0, 0, 0};
+  d.angle = 90;
+  const Camera cam = camera_from_povray(d);
+  EXPECT_NEAR(length(cam.right), 5, 1e-12);
+  EXPECT_NEAR(length(cam.up), 5 / 1.33, 1e-12);
+  // Without angle and without right/up written, the default right and up are scaled by
+  // |look_at − location| / |direction| = 5; with right written they are taken as they are.
+  d.angle.reset();
+  EXPECT_NEAR(length(camera_from_povray(d).right), 1.33 * 5 / 2, 1e-12);
+  d.had_right = true;
+  EXPECT_NEAR(length(camera_from_povray(d).right), 1.33 / 2, 1e-12);
+}
+
 }  // namespace
 }  // namespace solidray

@@ -130,10 +130,13 @@ void Parser::parse_camera_body(CameraDesc& camera) {
       camera.look_at = parse_vector("look_at");
     else if (w == "direction")
       camera.direction = parse_vector("direction");
-    else if (w == "up")
+    else if (w == "up") {
       camera.up = parse_vector("up");
-    else if (w == "right")
+      camera.had_up = true;
+    } else if (w == "right") {
       camera.right = parse_vector("right");
+      camera.had_right = true;
+    }
     else if (w == "sky")
       camera.sky = parse_vector("sky");
     else if (w == "angle") {
@@ -142,12 +145,14 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     }
     else if (w == "vertical_angle")
       camera.vertical_angle = parse_float("vertical_angle");
-    else if (w == "perspective")
+    else if (w == "perspective" || w == "orthographic") {
       camera.type.reset();
-    else if (w == "orthographic" || w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
+      camera.orthographic = w == "orthographic";
+    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
              w == "panoramic" || w == "spherical" || w == "cylinder" || w == "mesh_camera") {
       // Other projections: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
+      camera.orthographic = false;
       warn_once("camera " + w, t.where(),
                 fmt::format("the '{}' camera is not supported yet; rendered as a perspective camera", w));
       if (w == "cylinder") parse_float("the cylinder camera type");

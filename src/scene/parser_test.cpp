@@ -390,6 +390,23 @@ TEST(ParserScene, Camera) {
   EXPECT_EQ(c.loc.column, 5u);
 }
 
+TEST(ParserScene, OrthographicCamera) {
+  // orthographic is supported (no warning); whether right and up were written is kept, for
+  // POV-Ray's rule that sizes an orthographic view without them from the look_at distance.
+  auto scene = parse("camera { orthographic location <0, 0, -5> look_at 0 right 8*x }");
+  ASSERT_TRUE(scene.camera);
+  EXPECT_TRUE(scene.camera->orthographic);
+  EXPECT_FALSE(scene.camera->type);
+  EXPECT_TRUE(scene.camera->had_right);
+  EXPECT_FALSE(scene.camera->had_up);
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings[0];
+  scene = parse("camera { orthographic perspective }");
+  EXPECT_FALSE(scene.camera->orthographic);
+  scene = parse("camera { orthographic fisheye }");
+  EXPECT_FALSE(scene.camera->orthographic);
+  EXPECT_EQ(scene.camera->type, "fisheye");
+}
+
 TEST(ParserScene, CameraDefaultsAndDeclared) {
   const auto scene = parse("#declare Cam = camera { location <1, 2, 3> }\ncamera { Cam angle 30 }");
   const CameraDesc& c = *scene.camera;

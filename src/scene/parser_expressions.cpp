@@ -75,6 +75,13 @@ Value Parser::parse_rvalue() {
   const TokenRef t = peek();
   if (t->kind == TokenKind::identifier) {
     const std::string& w = t->text;
+    if (w == "sky_sphere") {  // before the object keywords, whose list it is in
+      next();
+      SkySphereDesc sky;
+      sky.loc = t.loc();
+      parse_sky_sphere_body(sky);
+      return make_value(std::move(sky));
+    }
     if (is_object_keyword(w)) {
       next();
       auto object = parse_object(t);

@@ -231,6 +231,7 @@ class Parser {
   void parse_camera_body(CameraDesc& camera);
   void parse_background();
   void parse_sky_sphere(TokenRef keyword);
+  void parse_sky_sphere_body(SkySphereDesc& sky);
   void parse_global_settings();
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).

@@ -179,12 +179,24 @@ void Parser::parse_background() {
   expect("}", "the background colour");
 }
 
-// sky_sphere { [pigment {…}]… [transformations] }. A later sky_sphere replaces an earlier one,
-// as in POV-Ray. Its `emission` (POV-Ray 3.8) is not in 3.7 and not accepted.
+// sky_sphere { [Ident] [pigment {…}]… [transformations] }. A later sky_sphere replaces an
+// earlier one, as in POV-Ray. Its `emission` (POV-Ray 3.8) is not in 3.7 and not accepted.
 void Parser::parse_sky_sphere(TokenRef keyword) {
-  expect("{", "sky_sphere");
   SkySphereDesc sky;
   sky.loc = keyword.loc();
+  parse_sky_sphere_body(sky);
+  if (sky.pigments.empty()) {
+    warn(keyword.where(), "sky_sphere without a pigment has no effect; ignored");
+    return;
+  }
+  scene_.sky_sphere = std::move(sky);
+}
+
+// The block of a sky_sphere statement or declaration. A declared sky (skies.inc's S_Cloud1)
+// named inside replaces what came before it; later pigments are layered on top of its
+// pigments and later transformations move them all, as every sky transformation does.
+void Parser::parse_sky_sphere_body(SkySphereDesc& sky) {
+  expect("{", "sky_sphere");
   while (true) {
     const TokenRef t = next();
     if (t->is_symbol("}")) break;
@@ -196,13 +208,10 @@ void Parser::parse_sky_sphere(TokenRef keyword) {
       sky.pigments.push_back(std::move(pigment));
     } else if (auto tr = parse_transform_item(t)) {
       sky.world_from_sky = sky.world_from_sky.then(*tr);
-    } else if (const auto value = symbols_.find(w); value && std::holds_alternative<UnsupportedValue>(*value)) {
-      // A declared sky_sphere (skies.inc's S_Cloud1): declarations of sky spheres are not
-      // kept yet, so the identifier is a placeholder, already warned about where declared.
-      warn_once("declared sky_sphere", t.where(), "declared sky_sphere identifiers are not supported yet; ignored");
-      skip_to_block_end("sky_sphere");
-      next();
-      return;
+    } else if (const auto value = symbols_.find(w); value && value_as<SkySphereDesc>(*value)) {
+      const SourceLoc loc = sky.loc;
+      sky = *value_as<SkySphereDesc>(*value);
+      sky.loc = loc;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "sky_sphere") {
       error_expected("'}'", t);
@@ -214,11 +223,6 @@ void Parser::parse_sky_sphere(TokenRef keyword) {
       error_expected("a pigment, a transformation or '}' in sky_sphere", t);
     }
   }
-  if (sky.pigments.empty()) {
-    warn(keyword.where(), "sky_sphere without a pigment has no effect; ignored");
-    return;
-  }
-  scene_.sky_sphere = std::move(sky);
 }
 
 // global_settings { assumed_gamma G  ambient_light C  max_trace_level N }; any other

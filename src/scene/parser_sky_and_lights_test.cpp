@@ -38,6 +38,39 @@ TEST(SkySphere, ALaterOneReplacesAnEarlierOne) {
   EXPECT_EQ(d.sky_sphere->pigments[0].colors[0].rgb, Color(0.5));
 }
 
+TEST(SkySphere, ADeclaredSkyIsCopiedAndExtended) {
+  // skies.inc's use: #declare S = sky_sphere {…}, then sky_sphere { S … }. The declared
+  // pigments come first (the bottom layers), a later pigment goes on top, and every
+  // transformation — the declared sky's and the new ones — moves them all.
+  const auto d = parse(
+      "#declare S = sky_sphere { pigment { rgb <1, 0, 0> } scale 2 }\n"
+      "sky_sphere { S pigment { rgbt <0, 0, 1, 0.5> } translate x }");
+  ASSERT_TRUE(d.sky_sphere);
+  ASSERT_EQ(d.sky_sphere->pigments.size(), 2u);
+  EXPECT_EQ(d.sky_sphere->pigments[0].colors[0].rgb, Color(1, 0, 0));
+  EXPECT_EQ(d.sky_sphere->pigments[1].colors[0].rgb, Color(0, 0, 1));
+  const Vec3 p = d.sky_sphere->world_from_sky.point({1, 1, 1});
+  EXPECT_DOUBLE_EQ(p.x, 3);
+  EXPECT_DOUBLE_EQ(p.y, 2);
+  EXPECT_EQ(d.sky_sphere->loc.line, 2u);  // errors point at the statement, not the declaration
+  EXPECT_TRUE(d.warnings.empty()) << d.warnings[0];
+  // The declaration itself sets no sky; naming it alone does.
+  EXPECT_FALSE(parse("#declare S = sky_sphere { pigment { rgb 1 } }").sky_sphere);
+  const auto alone = parse("#declare S = sky_sphere { pigment { rgb 1 } } sky_sphere { S }");
+  ASSERT_TRUE(alone.sky_sphere);
+  EXPECT_EQ(alone.sky_sphere->pigments.size(), 1u);
+}
+
+TEST(SkySphere, AnotherKindOfIdentifierIsAnError) {
+  try {
+    parse("#declare P = pigment { rgb 1 }\nsky_sphere { P }");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 2u);
+    EXPECT_EQ(e.loc().column, 14u);
+  }
+}
+
 TEST(SkySphere, WithoutAPigmentItIsIgnoredWithAWarning) {
   const auto d = parse("sky_sphere { rotate y * 30 }");
   EXPECT_FALSE(d.sky_sphere);

@@ -82,7 +82,7 @@ using ArrayRef = std::shared_ptr<ArrayValue>;
 
 using Value = std::variant<Numeric, std::string, Shared<SceneObject>, Shared<Pigment>, Shared<Finish>, Shared<Texture>,
                            Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, UnsupportedValue, ArrayRef,
-                           Shared<Interior>, Shared<Material>, Shared<ColorMap>, Shared<PigmentMap>, Shared<Normal>>;
+                           Shared<Interior>, Shared<Material>, Shared<ColorMap>, Shared<PigmentMap>, Shared<Normal>, Shared<SkySphereDesc>>;
 
 // `array[N][M]…`: its sizes and its elements in row-major order; an element never given a
 // value is empty.

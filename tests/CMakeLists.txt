@@ -57,6 +57,9 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
+# texture_map and list patterns of textures, each entry lit with its own finish and normal
+# and the results blended (40.8 dB when added; the rest is the ripples normal).
+image_test(texture_maps 320 240 35 0.02)
 # Orthographic camera: the view given by right and up, and by angle and the look_at distance.
 image_test(orthographic_camera 240 180 35 0.01)
 image_test(orthographic_camera_angle 240 180 35 0.01)

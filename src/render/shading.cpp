@@ -73,9 +73,14 @@ class Tracer {
     return c;
   }
 
-  Color shade(const Ray& ray, const Hit& hit, const RayState& state);
+  Color shade(const Ray& ray, const Hit& hit, const RayState& state) {
+    return shade_with(ray, hit, state, scene_.materials[hit.shape->attributes.material]);
+  }
 
  private:
+  // shade() with the given texture (the object's, or an entry of its texture_map).
+  Color shade_with(const Ray& ray, const Hit& hit, const RayState& state, const Texture& texture);
+
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
   // transmitting one. Shadow rays go straight (no refraction), as in POV-Ray.
@@ -150,12 +155,24 @@ class Tracer {
   RayCounters& counters_;
 };
 
-Color Tracer::shade(const Ray& ray, const Hit& hit, const RayState& state) {
+Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, const Texture& texture) {
   const Shape& shape = *hit.shape;
   const std::uint32_t material = shape.attributes.material;
-  const Texture& texture = scene_.materials[material];
-  const Finish& finish = texture.finish;
   const Vec3 p = ray.at(hit.t);
+  if (texture.mapped()) {
+    // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
+    // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
+    // and the colours are blended by the pattern's weights. A nested map recurses.
+    const Texture::Blend blend = texture.blend_at(p);
+    if (blend.t <= 0) return shade_with(ray, hit, state, *blend.first);
+    if (blend.t >= 1) return shade_with(ray, hit, state, *blend.second);
+    RayState first = state, second = state;
+    first.weight *= 1 - blend.t;
+    second.weight *= blend.t;
+    return (1 - blend.t) * shade_with(ray, hit, first, *blend.first) +
+           blend.t * shade_with(ray, hit, second, *blend.second);
+  }
+  const Finish& finish = texture.finish;
   const Vec3 d = normalize(ray.direction);
   Vec3 n = surface_normal(ray, hit);
   if (dot(n, d) > 0) n = -n;  // shade the side the ray sees

@@ -26,6 +26,7 @@ add_library(solidray_scene
   parser_nurbs.cpp
   parser_scene.cpp
   parser_shapes.cpp
+  parser_texture_maps.cpp
   source_reader.cpp)
 target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE tinyobjloader::tinyobjloader)
 target_compile_definitions(solidray_scene PRIVATE
@@ -41,4 +42,5 @@ solidray_add_tests(scene_test solidray_scene
   parser_input_test.cpp
   mesh_parser_test.cpp
   nurbs_parser_test.cpp
-  parser_sky_and_lights_test.cpp)
+  parser_sky_and_lights_test.cpp
+  texture_map_test.cpp)

@@ -70,8 +70,7 @@ class ShapeBuilder {
     std::optional<Texture> texture = inherited;
     if (object.texture) {
       texture = *object.texture;
-      texture->pigment.transform(parent_world);
-      texture->normal.transform(parent_world);
+      texture->transform(parent_world);
     }
     no_shadow = no_shadow || object.no_shadow;
     std::unique_ptr<Shape> shape;

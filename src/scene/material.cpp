@@ -80,7 +80,47 @@ ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point) 
 
 }  // namespace
 
+Texture::Blend Texture::blend_at(const Vec3& world_point) const {
+  if (map_pattern.is_list()) {
+    const std::size_t i = static_cast<std::size_t>(map_pattern.index(world_point));
+    const Texture* entry = &map_textures[std::min(i, map_textures.size() - 1)];
+    return {entry, entry, 0.0};
+  }
+  const double v = map_pattern.value(world_point);
+  if (!(v > map_values.front())) return {&map_textures.front(), &map_textures.front(), 0.0};  // also NaN
+  if (v >= map_values.back()) return {&map_textures.back(), &map_textures.back(), 0.0};
+  const auto upper = std::upper_bound(map_values.begin(), map_values.end(), v);
+  const std::size_t hi = static_cast<std::size_t>(upper - map_values.begin());
+  const std::size_t lo = hi - 1;
+  return {&map_textures[lo], &map_textures[hi], (v - map_values[lo]) / (map_values[hi] - map_values[lo])};
+}
+
+void Texture::update_blended_pigment() {
+  if (!mapped()) return;
+  Pigment blended;
+  static_cast<Pattern&>(blended) = map_pattern;
+  std::vector<Pigment> pigments;
+  for (const Texture& entry : map_textures) pigments.push_back(entry.pigment);
+  if (map_pattern.is_list()) {
+    blended.list_pigments = std::move(pigments);
+  } else {
+    blended.pigment_map.values = map_values;
+    blended.pigment_map.pigments = std::move(pigments);
+  }
+  pigment = std::move(blended);
+}
+
+void Texture::transform(const Transform& t) {
+  pigment.transform(t);
+  normal.transform(t);
+  map_pattern.transform(t);
+  for (Texture& entry : map_textures) entry.transform(t);
+}
+
 void add_texture_layer(Texture& base, const Texture& layer) {
+  // A texture_map under further layers is reduced to its blended pigment, lit with the
+  // bottom finish like every layer (the documented approximation below).
+  base.map_textures.clear();
   if (base.pigment.kind != PatternKind::layered) {
     Pigment stack;
     stack.kind = PatternKind::layered;

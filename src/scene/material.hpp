@@ -102,10 +102,36 @@ struct Normal : Pattern {
   Vec3 perturb(const Vec3& n, const Vec3& world_point) const;
 };
 
+// A texture. A `texture_map` or list pattern of textures (`texture { gradient y texture_map
+// { [0 T0] [1 T1] } }`, `texture { checker texture {A} texture {B} }`) keeps its pattern in
+// map_pattern and its entries in map_textures; POV-Ray then lights each of the (at most two)
+// entries around the pattern value with its own pigment, finish and normal and blends the
+// results by the pattern's weights (see blend_at). `pigment` of a mapped texture is the
+// same blend of the entries' pigments (a pigment_map or list pigment), what shadow rays,
+// the albedo output and the transparency checks see.
 struct Texture {
   Pigment pigment;
   Finish finish;
   Normal normal;
+  Pattern map_pattern;              // kind solid while not mapped
+  std::vector<double> map_values;   // a value pattern's entry values, sorted; empty for a list
+  std::vector<Texture> map_textures;
+
+  bool mapped() const { return !map_textures.empty(); }
+  // The entries to light at a world point: `first` with weight 1 − t and `second` with t
+  // (t = 0 and second = first where one entry decides: a list pattern, or a value at or
+  // beyond the map's ends). Neighbouring entries blend linearly, as colours in a colour map.
+  struct Blend {
+    const Texture* first;
+    const Texture* second;
+    double t;
+  };
+  Blend blend_at(const Vec3& world_point) const;
+  // Sets `pigment` to the pattern's blend of the entries' pigments (after the entries or
+  // map_pattern change).
+  void update_blended_pigment();
+  // Moves the texture as a whole: its pigment, normal, pattern and every entry.
+  void transform(const Transform& t);
 };
 
 // A layered texture (`texture { A } texture { B } …`, B on top of A) as one texture: its

@@ -40,10 +40,7 @@ void transform_scene_object(SceneObject& object, const Transform& t) {
     transform_light(std::get<LightDesc>(object), t);
 }
 
-void transform_texture(Texture& texture, const Transform& t) {
-  transform_pigment(texture.pigment, t);
-  texture.normal.transform(t);
-}
+void transform_texture(Texture& texture, const Transform& t) { texture.transform(t); }
 
 void transform_pigment(Pigment& pigment, const Transform& t) {
   pigment.transform(t);

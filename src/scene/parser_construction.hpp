@@ -35,5 +35,7 @@ std::optional<Transform> povray_matrix(const std::array<double, 12>& v);
 
 // POV-Ray's default checker: blue where ⌊x⌋+⌊y⌋+⌊z⌋ is even, green where odd.
 void make_checker(Pigment& pigment);
+// The value pattern a keyword names (gradient, bozo, …), or nullopt (parser_pigments.cpp).
+std::optional<PatternKind> value_pattern(std::string_view w);
 
 }  // namespace solidray

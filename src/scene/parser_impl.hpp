@@ -269,6 +269,10 @@ class Parser {
   void skip_balanced_group();
   void parse_finish_body(Finish& finish);
   void parse_texture_body(Texture& texture);
+  void parse_texture_items(Texture& texture, std::string_view closer);
+  // texture patterns and texture_map (parser_texture_maps.cpp)
+  void parse_texture_pattern(Texture& texture, TokenRef keyword);
+  void parse_texture_map(Texture& texture, TokenRef keyword);
   void parse_interior_body(Interior& interior);
   void parse_material_body(Material& material);
   void parse_reflection(Finish& finish);

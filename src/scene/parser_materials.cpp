@@ -299,14 +299,24 @@ void Parser::parse_material_body(Material& material) {
   }
 }
 
-// texture { [Ident] pigment {…} finish {…} [transformations] }
+// texture { [Ident] pigment {…} finish {…} [transformations] }, or a pattern of textures
+// (parse_texture_pattern, parser_texture_maps.cpp).
 void Parser::parse_texture_body(Texture& texture) {
   expect("{", "texture");
+  parse_texture_items(texture, "}");
+  next();
+}
+
+// The items of a texture up to (not including) `closer`: '}' for a texture block, ']' for a
+// texture_map entry.
+void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
   while (true) {
+    if (peek()->is_symbol(closer)) break;
+    // After a texture's pattern: the pattern's own modifiers (turbulence, frequency, warp…).
+    if (texture.map_pattern.kind != PatternKind::solid && parse_pattern_modifier(texture.map_pattern)) continue;
     const TokenRef t = next();
-    if (t->is_symbol("}")) return;
     if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (`diffuse 0.7, 0.2`, texture lists)
-    if (t->kind != TokenKind::identifier) error_expected("a texture item or '}'", t);
+    if (t->kind != TokenKind::identifier) error_expected(fmt::format("a texture item or '{}'", closer), t);
     const std::string& w = t->text;
     if (w == "pigment") {
       parse_pigment_body(texture.pigment);
@@ -314,12 +324,16 @@ void Parser::parse_texture_body(Texture& texture) {
       parse_finish_body(texture.finish);
     } else if (w == "normal") {
       parse_normal_body(texture.normal);
+    } else if (w == "checker" || w == "hexagon" || w == "brick" || value_pattern(w)) {
+      parse_texture_pattern(texture, t);
+    } else if (w == "texture_map") {
+      parse_texture_map(texture, t);
     } else if (auto tr = parse_transform_item(t)) {
       transform_texture(texture, *tr);
     } else if (const auto value = symbols_.find(w); value && value_as<Texture>(*value)) {
       texture = *value_as<Texture>(*value);
     } else if (is_statement_keyword(w)) {
-      error_expected("'}'", t);
+      error_expected(fmt::format("'{}'", closer), t);
     } else if (is_reserved_word(w)) {
       skip_unsupported(t, "texture");
     } else if (!value) {
@@ -328,6 +342,10 @@ void Parser::parse_texture_body(Texture& texture) {
       error(t.where(), fmt::format("expected a texture identifier but '{}' is a {}", w, type_name(*value)));
     }
   }
+  if (texture.map_pattern.kind != PatternKind::solid && !texture.mapped())
+    error(peek().where(), fmt::format("a texture with a {} pattern needs a texture_map before this '{}'",
+                                      texture.map_pattern.is_list() ? "list" : "value", closer));
+  texture.update_blended_pigment();
 }
 
 // A declared layered texture (`#declare T = texture {…} texture {…}`): the further layers

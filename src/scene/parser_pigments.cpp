@@ -25,6 +25,8 @@ bool is_unsupported_pattern(std::string_view w) {
   return patterns.contains(w);
 }
 
+}  // namespace
+
 // The value patterns solidray renders, by keyword.
 std::optional<PatternKind> value_pattern(std::string_view w) {
   static const std::map<std::string, PatternKind, std::less<>> patterns = {
@@ -39,6 +41,8 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
   if (it == patterns.end()) return std::nullopt;
   return it->second;
 }
+
+namespace {
 
 std::optional<WaveType> wave_keyword(std::string_view w) {
   if (w == "ramp_wave") return WaveType::ramp;

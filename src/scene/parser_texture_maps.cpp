@@ -1,0 +1,89 @@
+// Patterns of textures: texture { PATTERN texture_map { [v TEXTURE] … } [modifiers] } and
+// texture { checker|hexagon|brick texture {…} texture {…} … }. The entries are whole textures,
+// lit one by one where the pattern selects them (Texture::blend_at, render/shading.cpp).
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "scene/parser_construction.hpp"
+#include "scene/parser_impl.hpp"
+#include "scene/parser_keywords.hpp"
+
+namespace solidray {
+
+// The pattern keyword (already read) and, for a list pattern, its texture entries.
+void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
+  const std::string& w = keyword->text;
+  Pattern pattern;
+  texture.map_textures.clear();
+  texture.map_values.clear();
+  if (w == "checker" || w == "hexagon" || w == "brick") {
+    pattern.kind = w == "checker" ? PatternKind::checker : (w == "hexagon" ? PatternKind::hexagon : PatternKind::brick);
+    // Up to list_size() textures, commas optional; missing ones are the default texture.
+    const std::size_t n = static_cast<std::size_t>(pattern.list_size());
+    std::vector<Texture> entries(n, default_texture());
+    for (std::size_t i = 0; i < n && peek()->is_word("texture"); ++i) {
+      next();
+      parse_texture_body(entries[i]);
+      accept(",");
+    }
+    texture.map_pattern = pattern;
+    texture.map_textures = std::move(entries);
+    return;
+  }
+  pattern.kind = *value_pattern(w);
+  // marble and wood default to a triangle wave (POV-Ray's documented defaults, as for pigments).
+  pattern.wave = (pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood) ? WaveType::triangle
+                                                                                          : WaveType::ramp;
+  if (pattern.kind == PatternKind::gradient) {
+    const Where at = peek().where();
+    const Vec3 axis = parse_vector("gradient");
+    if (length(axis) == 0) {
+      warn(at, "gradient with a zero vector: using <1, 0, 0>");
+      pattern.gradient_axis = {1, 0, 0};
+    } else {
+      pattern.gradient_axis = normalize(axis);
+    }
+  }
+  texture.map_pattern = pattern;
+}
+
+// texture_map { [v texture items] … } | texture_map { Ident }: the textures at pattern
+// values, sorted by value like a pigment_map. An entry holds texture items (`[0.5 T_Stone1]`,
+// `[0 pigment {…} finish {…}]`) or a `texture {…}` block.
+void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
+  if (texture.map_pattern.kind == PatternKind::solid || texture.map_pattern.is_list())
+    error(keyword.where(), "texture_map needs a value pattern (gradient, bozo, …) before it in the texture");
+  const Where at = peek().where();
+  expect("{", "texture_map");
+  std::vector<std::pair<double, Texture>> entries;
+  while (!accept("}")) {
+    const TokenRef open = next();
+    if (!open->is_symbol("[")) error_expected("'[' or '}' in texture_map", open);
+    const double v = parse_float("a texture_map entry's value");
+    accept(",");
+    Texture entry = default_texture();
+    if (peek()->is_word("texture")) {
+      next();
+      parse_texture_body(entry);
+    }
+    parse_texture_items(entry, "]");
+    next();
+    entries.emplace_back(v, std::move(entry));
+  }
+  if (entries.empty()) error(at, "a texture_map needs at least one entry");
+  const auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
+  if (!std::is_sorted(entries.begin(), entries.end(), by_value)) {
+    warn(at, "texture_map entries are not in increasing order of their values; sorting them");
+    std::stable_sort(entries.begin(), entries.end(), by_value);
+  }
+  texture.map_values.clear();
+  texture.map_textures.clear();
+  for (auto& [v, t] : entries) {
+    texture.map_values.push_back(v);
+    texture.map_textures.push_back(std::move(t));
+  }
+}
+
+}  // namespace solidray

@@ -53,8 +53,16 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
 // values, sorted by value like a pigment_map. An entry holds texture items (`[0.5 T_Stone1]`,
 // `[0 pigment {…} finish {…}]`) or a `texture {…}` block.
 void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
-  if (texture.map_pattern.kind == PatternKind::solid || texture.map_pattern.is_list())
-    error(keyword.where(), "texture_map needs a value pattern (gradient, bozo, …) before it in the texture");
+  if (texture.map_pattern.kind == PatternKind::solid) {
+    // No pattern, or one solidray does not render (cells, facets, …: skipped with their own
+    // warning): the map is skipped too and the texture keeps its other items.
+    warn_once("texture_map without pattern", keyword.where(),
+              "texture_map without a pattern solidray supports before it; ignored");
+    skip_balanced_block();
+    return;
+  }
+  if (texture.map_pattern.is_list())
+    error(keyword.where(), "a list pattern (checker, hexagon, brick) takes textures, not a texture_map");
   const Where at = peek().where();
   expect("{", "texture_map");
   std::vector<std::pair<double, Texture>> entries;

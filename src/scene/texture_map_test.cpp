@@ -82,9 +82,8 @@ TEST(TextureMap, DeclaredEntriesAndPatternModifiers) {
 }
 
 TEST(TextureMap, BadInputIsAnErrorAtItsPlace) {
-  // A value pattern without a texture_map, a texture_map without a pattern, an empty map.
-  for (const char* text : {"sphere { 0, 1 texture { gradient y } }", "sphere { 0, 1 texture { texture_map { [0 pigment { rgb 1 }] } } }",
-                           "sphere { 0, 1 texture { bozo texture_map { } } }",
+  // A value pattern without a texture_map, an empty map, a texture_map after a list pattern.
+  for (const char* text : {"sphere { 0, 1 texture { gradient y } }", "sphere { 0, 1 texture { bozo texture_map { } } }",
                            "sphere { 0, 1 texture { checker texture_map { [0 pigment { rgb 1 }] } } }"}) {
     try {
       parse(text);
@@ -93,6 +92,17 @@ TEST(TextureMap, BadInputIsAnErrorAtItsPlace) {
       EXPECT_EQ(e.loc().line, 1u) << text;
     }
   }
+}
+
+TEST(TextureMap, AfterAnUnsupportedPatternItIsIgnoredWithAWarning) {
+  // `cells` is skipped with its own warning; the map after it then has no pattern and is
+  // skipped too, the texture keeping its pigment.
+  const auto d = parse("sphere { 0, 1 texture { pigment { rgb 0.5 } cells texture_map { [0 pigment { rgb 1 }] } } }");
+  const Texture& t = first_texture(d);
+  EXPECT_FALSE(t.mapped());
+  EXPECT_EQ(t.pigment.at({0, 0, 0}).rgb, Color(0.5));
+  ASSERT_EQ(d.warnings.size(), 2u);
+  EXPECT_NE(d.warnings[1].find("texture_map without a pattern"), std::string::npos) << d.warnings[1];
 }
 
 }  // namespace

@@ -227,6 +227,41 @@ TEST(Sky, LayersOverTheBackgroundAtTheRaysDirection) {
 
 // conserve_energy takes the reflected share from the transmitted light (POV-Ray 3.7): a clear
 // pane that reflects half then lets half through, so it shows the background unchanged.
+TEST(Shading, TextureMapLightsEachEntryAndBlendsTheColours) {
+  // Two entries with different pigments and finishes (one with brilliance 3, not linear in
+  // the finish): POV-Ray lights each and blends the colours by the pattern's weight, which
+  // differs from lighting one blended finish.
+  Finish a, b;
+  a.brilliance = 3;
+  a.phong = 0.8;
+  b.ambient = Color(0.4);
+  b.diffuse = 0.2;
+  const Vec3 light{0, 4, 0};
+  const Scene sa = build_scene(one_sphere(a, light));
+  const Scene sb = build_scene(one_sphere(b, light));
+  SceneDescription d = one_sphere(a, light);
+  Texture& t = *d.objects[0].texture;
+  t.map_pattern.kind = PatternKind::gradient;
+  t.map_pattern.gradient_axis = {0, 0, 1};
+  t.map_pattern.world_from_pattern = Transform::translate({0, 0, 3.3});
+  t.map_values = {0, 1};
+  t.map_textures = {sa.materials[0], sb.materials[0]};
+  t.map_textures[1].pigment.colors = {ColorFT{Color(0.2, 0.9, 0.4)}};
+  t.update_blended_pigment();
+  const double w = t.map_pattern.value({0, 0, 4});
+  ASSERT_GT(w, 0.1);
+  ASSERT_LT(w, 0.9);
+  SceneDescription db = one_sphere(b, light);
+  db.objects[0].texture->pigment.colors = {ColorFT{Color(0.2, 0.9, 0.4)}};
+  RayCounters counters;
+  const Color ca = trace(sa, centre_ray, counters), cb = trace(build_scene(db), centre_ray, counters);
+  const Color c = trace(build_scene(d), centre_ray, counters);
+  EXPECT_NEAR(c.r, (1 - w) * ca.r + w * cb.r, 1e-12);
+  EXPECT_NEAR(c.g, (1 - w) * ca.g + w * cb.g, 1e-12);
+  EXPECT_NEAR(c.b, (1 - w) * ca.b + w * cb.b, 1e-12);
+  EXPECT_GT(std::abs(ca.g - cb.g), 0.1);  // the entries do differ
+}
+
 TEST(Shading, ConserveEnergyDimsTheTransmittedLight) {
   SceneDescription d;
   d.assumed_gamma = 1.0;

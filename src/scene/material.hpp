@@ -113,8 +113,8 @@ struct Texture {
   Pigment pigment;
   Finish finish;
   Normal normal;
-  Pattern map_pattern;              // kind solid while not mapped
-  std::vector<double> map_values;   // a value pattern's entry values, sorted; empty for a list
+  Pattern map_pattern;             // kind solid while not mapped
+  std::vector<double> map_values;  // a value pattern's entry values, sorted; empty for a list
   std::vector<Texture> map_textures;
 
   bool mapped() const { return !map_textures.empty(); }

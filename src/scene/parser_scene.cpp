@@ -136,8 +136,7 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     } else if (w == "right") {
       camera.right = parse_vector("right");
       camera.had_right = true;
-    }
-    else if (w == "sky")
+    } else if (w == "sky")
       camera.sky = parse_vector("sky");
     else if (w == "angle") {
       camera.angle = parse_float("angle");
@@ -148,8 +147,8 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     else if (w == "perspective" || w == "orthographic") {
       camera.type.reset();
       camera.orthographic = w == "orthographic";
-    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
-             w == "panoramic" || w == "spherical" || w == "cylinder" || w == "mesh_camera") {
+    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "spherical" ||
+               w == "cylinder" || w == "mesh_camera") {
       // Other projections: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
       camera.orthographic = false;

@@ -34,8 +34,8 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
   }
   pattern.kind = *value_pattern(w);
   // marble and wood default to a triangle wave (POV-Ray's documented defaults, as for pigments).
-  pattern.wave = (pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood) ? WaveType::triangle
-                                                                                          : WaveType::ramp;
+  pattern.wave =
+      (pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood) ? WaveType::triangle : WaveType::ramp;
   if (pattern.kind == PatternKind::gradient) {
     const Where at = peek().where();
     const Vec3 axis = parse_vector("gradient");

@@ -60,6 +60,8 @@ noise_image_test(sky_sphere_declared 240 180 8 27 2)
 # texture_map and list patterns of textures, each entry lit with its own finish and normal
 # and the results blended (40.8 dB when added; the rest is the ripples normal).
 image_test(texture_maps 320 240 35 0.02)
+# radial without a colour map: POV-Ray's own hue wheel (54.6 dB when added; it was a grey ramp).
+image_test(radial_default_map 160 160 40 0.005)
 # Orthographic camera: the view given by right and up, and by angle and the look_at distance.
 image_test(orthographic_camera 240 180 35 0.01)
 image_test(orthographic_camera_angle 240 180 35 0.01)

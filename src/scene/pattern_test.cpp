@@ -155,6 +155,9 @@ TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
   EXPECT_NEAR(p.at({0.5, 0, 0}).rgb.g, 0.5, 1e-9);  // grey ramp
   EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.1).rgb, Color(1, 1, 1));
   EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.9).rgb, Color(1, 0, 0));
+  // radial's own map (POV-Ray 3.7): yellow, cyan, magenta at 1/6, 1/2, 5/6, not a grey ramp.
+  EXPECT_EQ(default_color_map(PatternKind::radial).at(0.5).rgb, Color(0, 1, 1));
+  EXPECT_EQ(default_color_map(PatternKind::radial).at(0.0).rgb, Color(1, 0.5, 0.5));
 }
 
 TEST(Noise, RangeMeanAndSpread) {

@@ -54,6 +54,17 @@ image_test(quadrics 320 240 35 0.01)
 # and through glass; a transparent sky over the background (identical to POV-Ray when added).
 image_test(sky_sphere 240 180 40 0.005)
 image_test(sky_sphere_over_background 160 120 40 0.005)
+# A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
+# 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
+noise_image_test(sky_sphere_declared 240 180 8 27 2)
+# texture_map and list patterns of textures, each entry lit with its own finish and normal
+# and the results blended (40.8 dB when added; the rest is the ripples normal).
+image_test(texture_maps 320 240 35 0.02)
+# radial without a colour map: POV-Ray's own hue wheel (54.6 dB when added; it was a grey ramp).
+image_test(radial_default_map 160 160 40 0.005)
+# Orthographic camera: the view given by right and up, and by angle and the look_at distance.
+image_test(orthographic_camera 240 180 35 0.01)
+image_test(orthographic_camera_angle 240 180 35 0.01)
 # conserve_energy on opaque, glass, coloured-reflection and half-transparent balls (77 dB when
 # added: POV-Ray 3.7 dims only the transmitted light by the reflection).
 image_test(conserve_energy 240 180 40 0.005)

@@ -30,7 +30,16 @@ const ColorMap& default_color_map(PatternKind kind) {
                                {0.6, rgb(0.9, 0.7, 0.4)},
                                {0.6, rgb(1.0, 0.7, 0.4)},
                                {1.0, rgb(0.6, 0.3, 0.0)}}};
+  // radial: a hue wheel, yellow at 1/6, cyan at 1/2 and magenta at 5/6, closing through
+  // <1, 0.5, 0.5> at 0 and 1 (measured from POV-Ray 3.7's render of a bare `radial`).
+  static const ColorMap radial{{{0.0, rgb(1, 0.5, 0.5)},
+                                {1.0 / 6, rgb(1, 1, 0)},
+                                {0.5, rgb(0, 1, 1)},
+                                {5.0 / 6, rgb(1, 0, 1)},
+                                {1.0, rgb(1, 0.5, 0.5)}}};
   switch (kind) {
+    case PatternKind::radial:
+      return radial;
     case PatternKind::bozo:
       return bozo;
     case PatternKind::marble:
@@ -80,7 +89,47 @@ ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point) 
 
 }  // namespace
 
+Texture::Blend Texture::blend_at(const Vec3& world_point) const {
+  if (map_pattern.is_list()) {
+    const std::size_t i = static_cast<std::size_t>(map_pattern.index(world_point));
+    const Texture* entry = &map_textures[std::min(i, map_textures.size() - 1)];
+    return {entry, entry, 0.0};
+  }
+  const double v = map_pattern.value(world_point);
+  if (!(v > map_values.front())) return {&map_textures.front(), &map_textures.front(), 0.0};  // also NaN
+  if (v >= map_values.back()) return {&map_textures.back(), &map_textures.back(), 0.0};
+  const auto upper = std::upper_bound(map_values.begin(), map_values.end(), v);
+  const std::size_t hi = static_cast<std::size_t>(upper - map_values.begin());
+  const std::size_t lo = hi - 1;
+  return {&map_textures[lo], &map_textures[hi], (v - map_values[lo]) / (map_values[hi] - map_values[lo])};
+}
+
+void Texture::update_blended_pigment() {
+  if (!mapped()) return;
+  Pigment blended;
+  static_cast<Pattern&>(blended) = map_pattern;
+  std::vector<Pigment> pigments;
+  for (const Texture& entry : map_textures) pigments.push_back(entry.pigment);
+  if (map_pattern.is_list()) {
+    blended.list_pigments = std::move(pigments);
+  } else {
+    blended.pigment_map.values = map_values;
+    blended.pigment_map.pigments = std::move(pigments);
+  }
+  pigment = std::move(blended);
+}
+
+void Texture::transform(const Transform& t) {
+  pigment.transform(t);
+  normal.transform(t);
+  map_pattern.transform(t);
+  for (Texture& entry : map_textures) entry.transform(t);
+}
+
 void add_texture_layer(Texture& base, const Texture& layer) {
+  // A texture_map under further layers is reduced to its blended pigment, lit with the
+  // bottom finish like every layer (the documented approximation below).
+  base.map_textures.clear();
   if (base.pigment.kind != PatternKind::layered) {
     Pigment stack;
     stack.kind = PatternKind::layered;

@@ -130,11 +130,13 @@ void Parser::parse_camera_body(CameraDesc& camera) {
       camera.look_at = parse_vector("look_at");
     else if (w == "direction")
       camera.direction = parse_vector("direction");
-    else if (w == "up")
+    else if (w == "up") {
       camera.up = parse_vector("up");
-    else if (w == "right")
+      camera.had_up = true;
+    } else if (w == "right") {
       camera.right = parse_vector("right");
-    else if (w == "sky")
+      camera.had_right = true;
+    } else if (w == "sky")
       camera.sky = parse_vector("sky");
     else if (w == "angle") {
       camera.angle = parse_float("angle");
@@ -142,12 +144,14 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     }
     else if (w == "vertical_angle")
       camera.vertical_angle = parse_float("vertical_angle");
-    else if (w == "perspective")
+    else if (w == "perspective" || w == "orthographic") {
       camera.type.reset();
-    else if (w == "orthographic" || w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" ||
-             w == "panoramic" || w == "spherical" || w == "cylinder" || w == "mesh_camera") {
+      camera.orthographic = w == "orthographic";
+    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "spherical" ||
+               w == "cylinder" || w == "mesh_camera") {
       // Other projections: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
+      camera.orthographic = false;
       warn_once("camera " + w, t.where(),
                 fmt::format("the '{}' camera is not supported yet; rendered as a perspective camera", w));
       if (w == "cylinder") parse_float("the cylinder camera type");
@@ -174,12 +178,24 @@ void Parser::parse_background() {
   expect("}", "the background colour");
 }
 
-// sky_sphere { [pigment {…}]… [transformations] }. A later sky_sphere replaces an earlier one,
-// as in POV-Ray. Its `emission` (POV-Ray 3.8) is not in 3.7 and not accepted.
+// sky_sphere { [Ident] [pigment {…}]… [transformations] }. A later sky_sphere replaces an
+// earlier one, as in POV-Ray. Its `emission` (POV-Ray 3.8) is not in 3.7 and not accepted.
 void Parser::parse_sky_sphere(TokenRef keyword) {
-  expect("{", "sky_sphere");
   SkySphereDesc sky;
   sky.loc = keyword.loc();
+  parse_sky_sphere_body(sky);
+  if (sky.pigments.empty()) {
+    warn(keyword.where(), "sky_sphere without a pigment has no effect; ignored");
+    return;
+  }
+  scene_.sky_sphere = std::move(sky);
+}
+
+// The block of a sky_sphere statement or declaration. A declared sky (skies.inc's S_Cloud1)
+// named inside replaces what came before it; later pigments are layered on top of its
+// pigments and later transformations move them all, as every sky transformation does.
+void Parser::parse_sky_sphere_body(SkySphereDesc& sky) {
+  expect("{", "sky_sphere");
   while (true) {
     const TokenRef t = next();
     if (t->is_symbol("}")) break;
@@ -191,13 +207,10 @@ void Parser::parse_sky_sphere(TokenRef keyword) {
       sky.pigments.push_back(std::move(pigment));
     } else if (auto tr = parse_transform_item(t)) {
       sky.world_from_sky = sky.world_from_sky.then(*tr);
-    } else if (const auto value = symbols_.find(w); value && std::holds_alternative<UnsupportedValue>(*value)) {
-      // A declared sky_sphere (skies.inc's S_Cloud1): declarations of sky spheres are not
-      // kept yet, so the identifier is a placeholder, already warned about where declared.
-      warn_once("declared sky_sphere", t.where(), "declared sky_sphere identifiers are not supported yet; ignored");
-      skip_to_block_end("sky_sphere");
-      next();
-      return;
+    } else if (const auto value = symbols_.find(w); value && value_as<SkySphereDesc>(*value)) {
+      const SourceLoc loc = sky.loc;
+      sky = *value_as<SkySphereDesc>(*value);
+      sky.loc = loc;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "sky_sphere") {
       error_expected("'}'", t);
@@ -209,11 +222,6 @@ void Parser::parse_sky_sphere(TokenRef keyword) {
       error_expected("a pigment, a transformation or '}' in sky_sphere", t);
     }
   }
-  if (sky.pigments.empty()) {
-    warn(keyword.where(), "sky_sphere without a pigment has no effect; ignored");
-    return;
-  }
-  scene_.sky_sphere = std::move(sky);
 }
 
 // global_settings { assumed_gamma G  ambient_light C  max_trace_level N }; any other

@@ -116,3 +116,7 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
 add_test(NAME language.povray_examples_parse
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/povray_examples.sh ${SOLIDRAY_BIN} 90 /usr/share/doc/povray/examples 2)
 set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# image_map pigments: planar (repeating, once, interpolate 2, transmit all), spherical and
+# cylindrical maps of a small PNG (tests/scenes/make_image_map_png.py); identical to POV-Ray
+# when added.
+image_test(image_map 320 240 40 0.005)

@@ -35,6 +35,8 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
 void check_writable(const std::filesystem::path& path);
 
 // Reads an 8- or 16-bit PNG (grey, grey+alpha, RGB, RGBA, palette → RGB; alpha dropped).
+// file_gamma is the file's encoding: 0 (sRGB) unless a gAMA chunk without an sRGB chunk gives
+// another (a gAMA of 0.4545 gives 2.2).
 // Throws std::runtime_error on failure.
 Image read_png(const std::filesystem::path& path);
 

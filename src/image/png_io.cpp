@@ -108,6 +108,7 @@ struct PngLayout {
   int bit_depth = 0;
   int channels = 0;
   std::size_t row_bytes = 0;
+  double file_gamma = 0.0;  // as Image::file_gamma: 0 sRGB (also when the file says nothing)
 };
 
 // Reads the header and sets up the conversions to 8- or 16-bit RGB: palette → RGB, grey of
@@ -120,6 +121,11 @@ bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout
   // Refuse absurd sizes before allocating (a corrupt header must not ask for terabytes).
   png_set_user_limits(png, 100000, 100000);
   png_read_info(png, info);
+  // The encoding: an sRGB chunk wins; else a gAMA chunk's value g (the file stores
+  // sample = linear^g, so the encoding exponent is 1/g); else sRGB, as POV-Ray 3.7 assumes.
+  double file_gamma = 0;
+  if (!png_get_valid(png, info, PNG_INFO_sRGB) && png_get_gAMA(png, info, &file_gamma) && file_gamma > 0)
+    layout->file_gamma = 1 / file_gamma;
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
   if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
@@ -242,6 +248,7 @@ Image read_png(const std::filesystem::path& path) {
   image.width = int(layout.width);
   image.height = int(layout.height);
   image.bits = layout.bit_depth;
+  image.file_gamma = layout.file_gamma;
   image.samples.resize(std::size_t(layout.width) * layout.height * 3);
   for (std::size_t i = 0; i < image.samples.size(); ++i)
     image.samples[i] = image.bits == 16 ? std::uint16_t(pixels[2 * i] << 8 | pixels[2 * i + 1]) : pixels[i];

@@ -1,6 +1,7 @@
 add_library(solidray_scene
   # scene description and construction
   material.cpp
+  image_map.cpp
   color_map.cpp
   pattern.cpp
   noise.cpp
@@ -22,18 +23,20 @@ add_library(solidray_scene
   parser_keywords.cpp
   parser_materials.cpp
   parser_pigments.cpp
+  parser_image_map.cpp
   parser_meshes.cpp
   parser_nurbs.cpp
   parser_scene.cpp
   parser_shapes.cpp
   source_reader.cpp)
-target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE tinyobjloader::tinyobjloader)
+target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE solidray_image tinyobjloader::tinyobjloader)
 target_compile_definitions(solidray_scene PRIVATE
   SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
   pattern_test.cpp
+  image_map_test.cpp
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp
@@ -42,3 +45,6 @@ solidray_add_tests(scene_test solidray_scene
   mesh_parser_test.cpp
   nurbs_parser_test.cpp
   parser_sky_and_lights_test.cpp)
+if(SOLIDRAY_BUILD_TESTS)
+  target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
+endif()

@@ -94,6 +94,7 @@ void add_texture_layer(Texture& base, const Texture& layer) {
 ColorFT Pigment::at(const Vec3& world_point) const {
   if (kind == PatternKind::solid) return colors[0];
   if (kind == PatternKind::layered) return layered_at(list_pigments, world_point);
+  if (kind == PatternKind::image_map) return image_map.at(pattern_point(world_point));
   if (is_list()) {
     const std::size_t i = static_cast<std::size_t>(index(world_point));
     if (!list_pigments.empty()) return list_pigments[std::min(i, list_pigments.size() - 1)].at(world_point);
@@ -108,6 +109,7 @@ bool Pigment::can_transmit() const {
   if (kind == PatternKind::solid) return colors[0].filter > 0 || colors[0].transmit > 0;
   if (kind == PatternKind::layered)  // light passes only where every layer lets it through
     return std::all_of(list_pigments.begin(), list_pigments.end(), [](const Pigment& p) { return p.can_transmit(); });
+  if (kind == PatternKind::image_map) return image_map.can_transmit();
   if (is_list()) {
     if (!list_pigments.empty())
       return std::any_of(list_pigments.begin(), list_pigments.end(), [](const Pigment& p) { return p.can_transmit(); });

@@ -7,6 +7,7 @@
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
 #include "scene/color_map.hpp"
+#include "scene/image_map.hpp"
 #include "scene/pattern.hpp"
 
 namespace solidray {
@@ -67,13 +68,15 @@ struct PigmentMap {
 //  - solid: colors[0];
 //  - a list pattern (checker, hexagon, brick): entry `index` of list_pigments when those are
 //    given (`checker pigment {…} pigment {…}`), else of colors;
-//  - a value pattern: pigment_map when given, else color_map, else the pattern's default map.
+//  - a value pattern: pigment_map when given, else color_map, else the pattern's default map;
+//  - image_map: the image's colour at the point in pattern space.
 struct Pigment : Pattern {
   // POV-Ray's default pigment is black; its default checker colours are blue then green.
   std::vector<ColorFT> colors{ColorFT{}};
   std::vector<Pigment> list_pigments;
   ColorMap color_map;
   PigmentMap pigment_map;
+  ImageMap image_map;
 
   ColorFT at(const Vec3& world_point) const;
   // Whether some point of the pigment lets light through (filter or transmit above 0).

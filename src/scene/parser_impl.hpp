@@ -259,6 +259,8 @@ class Parser {
   // pigments, patterns and maps (parser_pigments.cpp)
   void parse_pigment_items(Pigment& pigment, std::string_view closer);
   void parse_list_entries(Pigment& pigment);
+  // image_map { … } (parser_image_map.cpp); the keyword has been read
+  void parse_image_map(Pigment& pigment);
   void parse_turbulence_item(Turbulence& turbulence);
   void parse_warp(Pattern& pattern);
   bool parse_pattern_modifier(Pattern& pattern);
@@ -312,6 +314,8 @@ class Parser {
   std::optional<TokenRef> lookahead_;
   std::vector<std::shared_ptr<const TokenSource>> files_;  // every file read, kept alive
   std::map<std::string, std::shared_ptr<const TokenSource>> file_cache_;
+  // Decoded image maps by canonical path and decoding gamma: each file is read once.
+  std::map<std::pair<std::string, double>, std::shared_ptr<const ImageMapPixels>> image_cache_;
   std::set<std::string> warned_features_;
   std::vector<DeferredWarning>* deferring_ = nullptr;  // where warnings go while deferred
   std::unordered_map<std::string, std::vector<DeferredWarning>> deferred_warnings_;  // by identifier

@@ -20,7 +20,7 @@ namespace {
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
       "average",  "cells",    "density_file", "facets",   "function",
-      "image_map", "image_pattern", "julia", "magnet",    "mandel",  "object",          "pavement",
+      "image_pattern", "julia", "magnet",    "mandel",  "object",          "pavement",
       "pigment_pattern", "quilted", "spiral1", "spiral2", "square",  "tiling",          "triangular"};
   return patterns.contains(w);
 }
@@ -123,6 +123,11 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
             pigment.gradient_axis = normalize(axis);
           }
         }
+        continue;
+      }
+      if (w == "image_map") {
+        next();
+        parse_image_map(pigment);
         continue;
       }
       if (w == "color_map" || w == "colour_map") {

@@ -41,6 +41,8 @@ enum class PatternKind {
   dents,  // noise cubed: sharp dents
   // pigments only: the pigments of a layered texture's layers, composited (material.hpp)
   layered,
+  // pigments only: the colours of an image file (image_map.hpp)
+  image_map,
 };
 
 // How the pattern's value v ∈ [0, 1) is shaped before the map: ramp v, sine ½(1 + sin 2πv),

@@ -1,0 +1,110 @@
+// image_map pigments: decoding a file's samples to linear light, the three mappings from
+// pattern space to the image's unit square and the pixel lookup. The conventions (image
+// orientation, pixel centres, wrapping and clamping, what lies outside a `once` image) follow
+// POV-Ray 3.7, checked against its renders (tests/scenes/image_map.pov).
+
+#include "scene/image_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "image/image.hpp"
+
+namespace solidray {
+
+namespace {
+
+// The sRGB transfer curve, encoded value → linear.
+double srgb_to_linear(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
+// The longitude around y as a fraction of a turn in [0, 1): 0 on +x, ¼ on +z.
+double longitude(const Vec3& p) {
+  if (p.x == 0 && p.z == 0) return 0;
+  const double a = std::atan2(p.z, p.x) / (2 * std::numbers::pi);
+  return a < 0 ? a + 1 : a;
+}
+
+// i mod n in [0, n).
+int wrap_index(long long i, int n) { return static_cast<int>(((i % n) + n) % n); }
+
+}  // namespace
+
+ImageMapPixels decode_image_map(const Image& image, double gamma) {
+  ImageMapPixels out;
+  out.width = image.width;
+  out.height = image.height;
+  // A table per sample value: at most 65536 entries, far fewer than the pixels of most maps.
+  const std::size_t levels = static_cast<std::size_t>(image.max_value()) + 1;
+  std::vector<double> linear(levels);
+  for (std::size_t s = 0; s < levels; ++s) {
+    const double v = static_cast<double>(s) / image.max_value();
+    linear[s] = gamma == 0 ? srgb_to_linear(v) : std::pow(v, gamma);
+  }
+  out.rgb.resize(static_cast<std::size_t>(image.width) * image.height);
+  for (int row = 0; row < image.height; ++row) {
+    const int j = image.height - 1 - row;  // the file's top row is v ≈ 1
+    for (int i = 0; i < image.width; ++i)
+      out.rgb[static_cast<std::size_t>(j) * image.width + i] =
+          Color(linear[image.at(i, row, 0)], linear[image.at(i, row, 1)], linear[image.at(i, row, 2)]);
+  }
+  return out;
+}
+
+bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v) {
+  // Beyond this the repeat is meaningless (no fractional digits) and integer pixel indices
+  // would overflow; infinities and NaN (from huge turbulence) fail the test too.
+  constexpr double limit = 1e15;
+  if (!(std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit)) return false;
+  switch (mapping) {
+    case ImageMapping::planar:
+      u = p.x;
+      v = p.y;
+      return true;
+    case ImageMapping::spherical: {
+      const double r = length(p);
+      if (r == 0) return false;
+      u = longitude(p);
+      v = 0.5 + std::asin(std::clamp(p.y / r, -1.0, 1.0)) / std::numbers::pi;
+      return true;
+    }
+    case ImageMapping::cylindrical:
+      u = longitude(p);
+      v = p.y;
+      return true;
+  }
+  return false;
+}
+
+ColorFT ImageMap::at(const Vec3& p) const {
+  const ColorFT clear{Color(1.0), 0, 1};
+  double u = 0, v = 0;
+  if (!pixels || pixels->width == 0 || !image_map_uv(mapping, p, u, v)) return clear;
+  if (once && (u < 0 || u > 1 || v < 0 || v > 1)) return clear;
+  const int w = pixels->width, h = pixels->height;
+  // Image coordinates: x ∈ [0, W) across, y ∈ [0, H) up (before wrapping).
+  const double x = u * w, y = v * h;
+  Color rgb;
+  if (!interpolate) {
+    // The pixel containing the point; u = 1 exactly (the right edge of a `once` image)
+    // belongs to the last pixel.
+    const long long fi = static_cast<long long>(std::floor(x)), fj = static_cast<long long>(std::floor(y));
+    const int i = once ? static_cast<int>(std::clamp<long long>(fi, 0, w - 1)) : wrap_index(fi, w);
+    const int j = once ? static_cast<int>(std::clamp<long long>(fj, 0, h - 1)) : wrap_index(fj, h);
+    rgb = pixels->at(i, j);
+  } else {
+    // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½.
+    const double cx = x - 0.5, cy = y - 0.5;
+    const double fx = std::floor(cx), fy = std::floor(cy);
+    const double tx = cx - fx, ty = cy - fy;
+    const long long i0 = static_cast<long long>(fx), j0 = static_cast<long long>(fy);
+    auto column = [&](long long i) { return once ? static_cast<int>(std::clamp<long long>(i, 0, w - 1)) : wrap_index(i, w); };
+    auto row = [&](long long j) { return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h); };
+    const int a = column(i0), b = column(i0 + 1), c = row(j0), d = row(j0 + 1);
+    rgb = (pixels->at(a, c) * (1 - tx) + pixels->at(b, c) * tx) * (1 - ty) +
+          (pixels->at(a, d) * (1 - tx) + pixels->at(b, d) * tx) * ty;
+  }
+  return {rgb, filter_all, transmit_all};
+}
+
+}  // namespace solidray

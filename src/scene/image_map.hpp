@@ -1,0 +1,64 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/color.hpp"
+#include "core/vec3.hpp"
+
+namespace solidray {
+
+struct Image;
+
+// The pixels of an image map decoded to linear RGB, row 0 at the BOTTOM: pixel (i, j) covers
+// u ∈ [i/W, (i+1)/W), v ∈ [j/H, (j+1)/H) of the image's unit square, so the file's first
+// (top) row lies at v ≈ 1, as in POV-Ray. Built once per file and shared by every pigment that
+// maps it (the parser caches them by resolved path).
+struct ImageMapPixels {
+  int width = 0;
+  int height = 0;
+  std::vector<Color> rgb;  // width·height
+  const Color& at(int i, int j) const { return rgb[static_cast<std::size_t>(j) * width + i]; }
+};
+
+// The file's samples decoded to linear light: `gamma` 0 means the sRGB curve, else the power
+// law v^gamma (POV-Ray 3.7's `gamma G` and a PNG's gAMA chunk, as the encoding exponent).
+ImageMapPixels decode_image_map(const Image& image, double gamma);
+
+// How a point of pattern space finds its (u, v) in the image (POV-Ray's map_type):
+//  - planar (0): u = x, v = y: the image spans the unit square of the x–y plane, projected
+//    along z;
+//  - spherical (1): u the longitude around y, 0 on +x, growing towards +z (u = θ/2π with
+//    θ = atan2(z, x) in [0, 2π)); v = ½ + asin(y/|p|)/π, the latitude from the south pole
+//    (0) to the north pole (1);
+//  - cylindrical (2): u as for spherical, v = y: the image wraps once round the y axis
+//    between y = 0 and 1.
+enum class ImageMapping { planar = 0, spherical = 1, cylindrical = 2 };
+
+// (u, v) of a point of pattern space; false where the mapping has none (the centre of a
+// spherical map) or the point is unusable (non-finite, far beyond the image).
+bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v);
+
+// `image_map { png "file" [map_type M] [once] [interpolate I] [filter all F] [transmit all T] }`.
+struct ImageMap {
+  std::shared_ptr<const ImageMapPixels> pixels;
+  ImageMapping mapping = ImageMapping::planar;
+  // Without `once` the image repeats over u and v (every integer unit); with it, points
+  // outside the unit square are clear: white with transmit 1, as in POV-Ray, so what lies
+  // behind shows through.
+  bool once = false;
+  // interpolate 2 (bilinear) and 4 (POV-Ray's normalised distance, drawn here as bilinear):
+  // linear mixing of the four pixels around the point, whose colours sit at their centres
+  // ((i + ½)/W, (j + ½)/H). Neighbours wrap round the edges of a repeating image and are
+  // clamped at the edges of a `once` image (both measured from POV-Ray 3.7's renders).
+  // Without it, the pixel containing the point.
+  bool interpolate = false;
+  double filter_all = 0;
+  double transmit_all = 0;
+
+  // The colour at a point of pattern space. No allocation: a lookup and at most 4 pixels.
+  ColorFT at(const Vec3& p) const;
+  bool can_transmit() const { return once || filter_all > 0 || transmit_all > 0; }
+};
+
+}  // namespace solidray

@@ -1,0 +1,255 @@
+// image_map pigments: the three mappings, once, the pixel lookup with and without
+// interpolation, decoding to linear light, and the parser's file handling (search, access
+// rule, errors with their position, one decode per file).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "image/image.hpp"
+#include "scene/image_map.hpp"
+#include "scene/parser.hpp"
+
+namespace solidray {
+namespace {
+
+// A W×H map whose pixel (i, j) (row j from the bottom) has the colour (i, j, 0).
+std::shared_ptr<const ImageMapPixels> index_pixels(int w, int h) {
+  auto p = std::make_shared<ImageMapPixels>();
+  p->width = w;
+  p->height = h;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) p->rgb.push_back(Color(i, j, 0));
+  return p;
+}
+
+ImageMap index_map(int w, int h) {
+  ImageMap m;
+  m.pixels = index_pixels(w, h);
+  return m;
+}
+
+TEST(ImageMap, PlanarPicksThePixelAndRepeats) {
+  const ImageMap m = index_map(4, 2);
+  EXPECT_EQ(m.at({0.1, 0.1, 5}).rgb, Color(0, 0, 0));  // z does not matter
+  EXPECT_EQ(m.at({0.9, 0.9, -3}).rgb, Color(3, 1, 0));
+  EXPECT_EQ(m.at({0.3, 0.6, 0}).rgb, Color(1, 1, 0));
+  // Repeats every unit, negative coordinates included.
+  EXPECT_EQ(m.at({2.3, 5.6, 0}).rgb, Color(1, 1, 0));
+  EXPECT_EQ(m.at({-0.1, -0.1, 0}).rgb, Color(3, 1, 0));
+  EXPECT_EQ(m.at({0.5, 0.5, 0}).transmit, 0);
+}
+
+TEST(ImageMap, OnceIsClearOutsideTheUnitSquare) {
+  ImageMap m = index_map(4, 2);
+  m.once = true;
+  EXPECT_EQ(m.at({0.3, 0.6, 0}).rgb, Color(1, 1, 0));
+  const ColorFT outside = m.at({1.2, 0.5, 0});
+  EXPECT_EQ(outside.rgb, Color(1));
+  EXPECT_EQ(outside.transmit, 1);
+  EXPECT_EQ(m.at({0.5, -0.01, 0}).transmit, 1);
+  // The right and top edges belong to the last pixels.
+  EXPECT_EQ(m.at({1, 1, 0}).rgb, Color(3, 1, 0));
+  EXPECT_TRUE(m.can_transmit());
+  EXPECT_FALSE(index_map(4, 2).can_transmit());
+}
+
+TEST(ImageMap, SphericalAndCylindricalCoordinates) {
+  double u = -1, v = -1;
+  ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {2, 0, 0}, u, v));
+  EXPECT_NEAR(u, 0, 1e-12);
+  EXPECT_NEAR(v, 0.5, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {0, 0, 1}, u, v));  // a quarter turn towards +z
+  EXPECT_NEAR(u, 0.25, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {-1, 0, -1e-9}, u, v));
+  EXPECT_NEAR(u, 0.5, 1e-9);
+  ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {0, 0, -3}, u, v));
+  EXPECT_NEAR(u, 0.75, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {0, 5, 0}, u, v));  // north pole
+  EXPECT_NEAR(v, 1, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {1, -1, 0}, u, v));  // 45° south
+  EXPECT_NEAR(v, 0.25, 1e-12);
+  EXPECT_FALSE(image_map_uv(ImageMapping::spherical, {0, 0, 0}, u, v));
+  // Cylindrical: the same longitude, v = y without scaling.
+  ASSERT_TRUE(image_map_uv(ImageMapping::cylindrical, {0, 0.3, 2}, u, v));
+  EXPECT_NEAR(u, 0.25, 1e-12);
+  EXPECT_NEAR(v, 0.3, 1e-12);
+  EXPECT_FALSE(image_map_uv(ImageMapping::planar, {INFINITY, 0, 0}, u, v));
+  EXPECT_FALSE(image_map_uv(ImageMapping::cylindrical, {NAN, 0, 0}, u, v));
+
+  ImageMap m = index_map(4, 2);
+  m.mapping = ImageMapping::spherical;
+  EXPECT_EQ(m.at({0, 0.1, 1}).rgb, Color(1, 1, 0));   // u = ¼, just north of the equator
+  EXPECT_EQ(m.at({0, -0.1, -1}).rgb, Color(3, 0, 0));  // u = ¾, south
+  m.mapping = ImageMapping::cylindrical;
+  m.once = true;
+  EXPECT_EQ(m.at({0, 1.5, 1}).transmit, 1);  // once limits v to [0, 1]
+  EXPECT_EQ(m.at({0, 0.2, 1}).rgb, Color(1, 0, 0));
+  EXPECT_EQ(m.at({0, 0, 0}).rgb, Color(0, 0, 0));  // the axis: u = 0
+}
+
+TEST(ImageMap, BilinearInterpolationBetweenPixelCentres) {
+  ImageMap m = index_map(4, 2);
+  m.interpolate = true;
+  // At a pixel centre, the pixel itself.
+  const ColorFT c = m.at({(1 + 0.5) / 4, (0 + 0.5) / 2, 0});
+  EXPECT_NEAR(c.rgb.r, 1, 1e-12);
+  EXPECT_NEAR(c.rgb.g, 0, 1e-12);
+  // A quarter of the way from centre (1, 0) to (2, 1) in both directions.
+  const ColorFT q = m.at({(1.75) / 4, (0.75) / 2, 0});
+  EXPECT_NEAR(q.rgb.r, 1.25, 1e-12);
+  EXPECT_NEAR(q.rgb.g, 0.25, 1e-12);
+  // Left of the first centre a repeating map blends with the last column (r = 3) ...
+  const ColorFT wrapped = m.at({0.25 / 4, 0.5 / 2, 0});
+  EXPECT_NEAR(wrapped.rgb.r, 0.25 * 3 + 0.75 * 0, 1e-12);
+  // ... and a `once` map keeps the first column.
+  m.once = true;
+  EXPECT_NEAR(m.at({0.25 / 4, 0.5 / 2, 0}).rgb.r, 0, 1e-12);
+  EXPECT_NEAR(m.at({3.9 / 4, 1.9 / 2, 0}).rgb.r, 3, 1e-12);
+}
+
+TEST(ImageMap, FilterAndTransmitAll) {
+  ImageMap m = index_map(2, 2);
+  m.filter_all = 0.25;
+  m.transmit_all = 0.5;
+  const ColorFT c = m.at({0.75, 0.25, 0});
+  EXPECT_EQ(c.rgb, Color(1, 0, 0));
+  EXPECT_EQ(c.filter, 0.25);
+  EXPECT_EQ(c.transmit, 0.5);
+  EXPECT_TRUE(m.can_transmit());
+}
+
+TEST(ImageMap, DecodesSrgbAndPowerLawToLinearWithRowZeroAtTheBottom) {
+  Image image;
+  image.width = 1;
+  image.height = 2;
+  image.samples = {255, 188, 0,  // top row
+                   0, 128, 255};
+  const ImageMapPixels srgb = decode_image_map(image, 0);
+  EXPECT_NEAR(srgb.at(0, 1).r, 1, 1e-12);
+  EXPECT_NEAR(srgb.at(0, 1).g, 0.5, 0.003);  // sRGB 188 ≈ linear 0.5
+  EXPECT_NEAR(srgb.at(0, 0).g, 0.2158605, 1e-6);  // sRGB 128
+  const ImageMapPixels power = decode_image_map(image, 2.2);
+  EXPECT_NEAR(power.at(0, 0).g, std::pow(128.0 / 255, 2.2), 1e-12);
+  const ImageMapPixels linear = decode_image_map(image, 1);
+  EXPECT_NEAR(linear.at(0, 0).g, 128.0 / 255, 1e-12);
+}
+
+// ---- the parser ------------------------------------------------------------------------
+
+class ImageMapParser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() / ("solidray_image_map_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    Image image;  // 2×1: red, then blue
+    image.width = 2;
+    image.height = 1;
+    image.samples = {255, 0, 0, 0, 0, 255};
+    write_image(image, dir / "two.png", ImageFormat::png);
+    std::ofstream(dir / "fake.png") << "not a png at all";
+    std::ofstream(dir / "picture.gif") << "GIF89a";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+  SceneDescription parse(const std::string& text) {
+    std::ofstream(dir / "scene.pov") << text;
+    return parse_scene_file(dir / "scene.pov", {});
+  }
+  InputError parse_error(const std::string& text) {
+    try {
+      parse(text);
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no error for:\n" << text;
+    return InputError("none");
+  }
+  std::filesystem::path dir;
+};
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+TEST_F(ImageMapParser, ReadsAPngWithItsOptionsAndTransforms) {
+  const auto scene = parse(
+      "plane { z, 0 pigment { image_map { png \"two.png\" map_type 0 once interpolate 2 filter all 0.25 transmit all 0.5 }"
+      " scale 2 } }\n"
+      "sphere { 0, 1 pigment { image_map { \"two.png\" map_type 1 } } }\n");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_TRUE(scene.warnings.empty());
+  const Pigment& p = scene.objects[0].texture->pigment;
+  ASSERT_EQ(p.kind, PatternKind::image_map);
+  EXPECT_TRUE(p.image_map.once);
+  EXPECT_TRUE(p.image_map.interpolate);
+  EXPECT_EQ(p.image_map.filter_all, 0.25);
+  EXPECT_EQ(p.image_map.transmit_all, 0.5);
+  // scale 2: the image covers [0, 2]²; red on the left half, blue on the right (interpolated
+  // between the centres at x = 0.5 and 1.5).
+  EXPECT_NEAR(p.at({0.2, 1, 0}).rgb.r, 1, 1e-12);
+  EXPECT_NEAR(p.at({1.8, 1, 0}).rgb.b, 1, 1e-12);
+  EXPECT_NEAR(p.at({1.0, 1, 0}).rgb.r, 0.5, 1e-12);
+  EXPECT_EQ(p.at({2.5, 1, 0}).transmit, 1);
+  const Pigment& s = scene.objects[1].texture->pigment;
+  EXPECT_EQ(s.image_map.mapping, ImageMapping::spherical);
+  EXPECT_FALSE(s.image_map.interpolate);
+  // The same file is decoded once and shared.
+  EXPECT_EQ(p.image_map.pixels.get(), s.image_map.pixels.get());
+  EXPECT_EQ(s.at({1, 0, 0.1}).rgb, Color(1, 0, 0));   // u ≈ 0: the left pixel
+  EXPECT_EQ(s.at({-1, 0, -0.1}).rgb, Color(0, 0, 1));  // u ≈ ½⁺: the right pixel
+}
+
+TEST_F(ImageMapParser, GammaDecidesTheDecoding) {
+  Image image;
+  image.width = image.height = 1;
+  image.samples = {128, 128, 128};
+  write_image(image, dir / "grey.png", ImageFormat::png);
+  const auto scene = parse(
+      "plane { z, 0 pigment { image_map { png \"grey.png\" } } }\n"
+      "plane { z, 0 pigment { image_map { png \"grey.png\" gamma 1 } } }\n"
+      "plane { z, 0 pigment { image_map { png \"grey.png\" gamma 2.2 } } }\n");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_NEAR(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).rgb.g, 0.2158605, 1e-6);
+  EXPECT_NEAR(scene.objects[1].texture->pigment.at({0.5, 0.5, 0}).rgb.g, 128.0 / 255, 1e-12);
+  EXPECT_NEAR(scene.objects[2].texture->pigment.at({0.5, 0.5, 0}).rgb.g, std::pow(128.0 / 255, 2.2), 1e-12);
+}
+
+TEST_F(ImageMapParser, AMissingFileIsAnErrorAtItsName) {
+  const InputError e = parse_error("\nplane { z, 0 pigment { image_map { png \"missing.png\" } } }\n");
+  EXPECT_TRUE(contains(e.what(), "cannot find the image_map file \"missing.png\"")) << e.what();
+  EXPECT_EQ(e.loc().line, 2u);
+  EXPECT_EQ(e.loc().column, 40u);  // the file name
+}
+
+TEST_F(ImageMapParser, AFileThatIsNotAPngIsAnError) {
+  const InputError e = parse_error("plane { z, 0 pigment { image_map { png \"fake.png\" } } }\n");
+  EXPECT_TRUE(contains(e.what(), "not a PNG file")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "fake.png")) << e.what();
+  EXPECT_EQ(e.loc().column, 40u);
+}
+
+TEST_F(ImageMapParser, OtherFormatsAreRefusedClearly) {
+  const InputError gif = parse_error("plane { z, 0 pigment { image_map { gif \"picture.gif\" } } }\n");
+  EXPECT_TRUE(contains(gif.what(), "only PNG files are supported")) << gif.what();
+  EXPECT_EQ(gif.loc().column, 36u);
+  const InputError by_name = parse_error("plane { z, 0 pigment { image_map { \"picture.gif\" } } }\n");
+  EXPECT_TRUE(contains(by_name.what(), "only PNG files are supported")) << by_name.what();
+  const InputError bad_type = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 5 } } }\n");
+  EXPECT_TRUE(contains(bad_type.what(), "map_type 5 is not supported")) << bad_type.what();
+}
+
+TEST_F(ImageMapParser, FilesOutsideTheAllowedFoldersAreRefused) {
+  const InputError e = parse_error("plane { z, 0 pigment { image_map { png \"/etc/passwd.png\" } } }\n");
+  // Not found (it does not exist) or not allowed: never read.
+  EXPECT_TRUE(contains(e.what(), "cannot find") || contains(e.what(), "not allowed")) << e.what();
+  const auto outside = dir.parent_path() / ("solidray_image_map_outside_" + std::to_string(::getpid()) + ".png");
+  std::filesystem::copy_file(dir / "two.png", outside, std::filesystem::copy_options::overwrite_existing);
+  const InputError refused = parse_error("plane { z, 0 pigment { image_map { png \"../" + outside.filename().string() + "\" } } }\n");
+  std::filesystem::remove(outside);
+  EXPECT_TRUE(contains(refused.what(), "is not allowed")) << refused.what();
+}
+
+}  // namespace
+}  // namespace solidray

@@ -1,0 +1,138 @@
+// image_map { [png] "file.png" [gamma G | gamma srgb] [map_type 0|1|2] [once]
+//             [interpolate 0|2|4] [filter all F] [transmit all T] }
+// The file is found like an #include file (the scene's folder, the library paths, the
+// standard include folder) and must pass the same file-access rule; it is read and decoded
+// once per file and gamma, and shared by every pigment that maps it.
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include "image/image.hpp"
+#include "scene/parser_impl.hpp"
+
+namespace solidray {
+
+namespace {
+
+// The file types POV-Ray 3.7 reads as image maps; solidray reads PNG only.
+bool is_image_type(std::string_view w) {
+  static const std::set<std::string, std::less<>> types = {"exr", "gif",  "hdr", "iff", "jpeg",
+                                                           "pgm", "png", "ppm", "sys", "tga", "tiff"};
+  return types.contains(w);
+}
+
+}  // namespace
+
+void Parser::parse_image_map(Pigment& pigment) {
+  expect("{", "image_map");
+  // The file type, optional when the name ends in .png.
+  std::string type;
+  if (peek()->kind == TokenKind::identifier && is_image_type(peek()->text)) {
+    const TokenRef t = next();
+    type = t->text;
+    if (type != "png")
+      error(t.where(), fmt::format("image_map: only PNG files are supported, not '{}' (convert the image to PNG)", type));
+  }
+  const Where at = peek().where();
+  const std::string name = parse_string("naming the image_map file");
+  if (type.empty()) {
+    std::string ext = std::filesystem::path(name).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".png")
+      error(at, fmt::format("image_map: only PNG files are supported; \"{}\" does not end in .png (write 'png' "
+                            "before the name if it is one)",
+                            name));
+  }
+
+  ImageMap map;
+  std::optional<double> gamma;  // the file's own unless given
+  while (!accept("}")) {
+    const TokenRef t = next();
+    if (t->kind == TokenKind::end_of_file) error_expected("'}' to close the image_map", t);
+    const std::string& w = t->text;
+    if (t->is_symbol(",")) continue;
+    if (t->is_word("gamma")) {
+      if (peek()->is_word("srgb")) {
+        next();
+        gamma = 0.0;
+      } else {
+        const double g = parse_float("gamma");
+        if (!(g > 0)) error(t.where(), "an image_map's gamma must be above 0");
+        gamma = g;
+      }
+    } else if (t->is_word("map_type")) {
+      const Where m = peek().where();
+      const double type_number = parse_float("map_type");
+      if (type_number != 0 && type_number != 1 && type_number != 2)
+        error(m, fmt::format("image_map: map_type {} is not supported (0 planar, 1 spherical, 2 cylindrical)", type_number));
+      map.mapping = static_cast<ImageMapping>(static_cast<int>(type_number));
+    } else if (t->is_word("once")) {
+      map.once = true;
+    } else if (t->is_word("interpolate")) {
+      const Where m = peek().where();
+      const double i = parse_float("interpolate");
+      if (i != 0 && i != 2 && i != 4) error(m, "image_map: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)");
+      map.interpolate = i != 0;
+    } else if (t->is_word("filter") || t->is_word("transmit")) {
+      double& target = t->is_word("filter") ? map.filter_all : map.transmit_all;
+      if (accept_word("all")) {
+        target = parse_float(w);
+      } else {
+        // filter/transmit of one palette index: palettes are expanded to RGB when read.
+        parse_float(w);
+        accept(",");
+        parse_float(w);
+        if (!warned("image_map palette " + w))
+          warn_once("image_map palette " + w, t.where(),
+                    fmt::format("image_map: {} of a palette index is not supported; ignored (use '{} all')", w, w));
+      }
+    } else if (t->is_word("use_color") || t->is_word("use_colour") || t->is_word("use_index") ||
+               t->is_word("premultiplied") || t->is_word("use_alpha")) {
+      // POV-Ray's colour-use switches: RGB colours are what solidray uses anyway.
+      if (t->is_word("premultiplied")) parse_float("premultiplied");
+    } else {
+      error_expected("gamma, map_type, once, interpolate, filter, transmit or '}' in image_map", t);
+    }
+  }
+
+  const std::filesystem::path path = find_file(name);
+  if (path.empty()) {
+    std::string looked;
+    for (const auto& c : include_candidates(name)) {
+      const std::filesystem::path folder = c.parent_path();
+      looked += fmt::format("{}'{}'", looked.empty() ? "" : ", ", folder.empty() ? "." : folder.string());
+    }
+    error(at, fmt::format("cannot find the image_map file \"{}\" (looked in {})", name, looked));
+  }
+  if (!may_read(path))
+    error(at, fmt::format("reading '{}' is not allowed: a scene reads files only in its own folder, the library "
+                          "paths and the standard include folder (--allow-path DIR permits another folder)",
+                          path.string()));
+  std::error_code ec;
+  std::string key = std::filesystem::weakly_canonical(path, ec).string();
+  if (ec) key = path.string();
+  // The decoded pixels depend on the gamma: the cache is keyed by the path and the gamma
+  // given, −1 standing for the file's own.
+  const std::pair<std::string, double> cache_key{key, gamma.value_or(-1.0)};
+  auto cached = image_cache_.find(cache_key);
+  if (cached == image_cache_.end()) {
+    Image image;
+    try {
+      image = read_png(path);
+    } catch (const std::exception& e) {
+      error(at, fmt::format("image_map: {}", e.what()));
+    }
+    auto pixels = std::make_shared<const ImageMapPixels>(decode_image_map(image, gamma.value_or(image.file_gamma)));
+    cached = image_cache_.emplace(cache_key, std::move(pixels)).first;
+  }
+  map.pixels = cached->second;
+  pigment.kind = PatternKind::image_map;
+  pigment.list_pigments.clear();
+  pigment.image_map = std::move(map);
+}
+
+}  // namespace solidray

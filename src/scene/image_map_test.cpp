@@ -216,6 +216,16 @@ TEST_F(ImageMapParser, GammaDecidesTheDecoding) {
   EXPECT_NEAR(scene.objects[2].texture->pigment.at({0.5, 0.5, 0}).rgb.g, std::pow(128.0 / 255, 2.2), 1e-12);
 }
 
+TEST_F(ImageMapParser, AnImageMapAsANormalIsIgnoredWithAWarning) {
+  // A bump map is not drawn yet: the surface stays smooth and the scene goes on.
+  const auto scene = parse("plane { z, 0 normal { image_map { png \"two.png\" } scale 2 } pigment { rgb 1 } }\n"
+                           "sphere { 0, 1 }\n");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "'image_map' in a normal is not supported yet")) << scene.warnings[0];
+  EXPECT_FALSE(scene.objects[0].texture->normal.active());
+}
+
 TEST_F(ImageMapParser, AMissingFileIsAnErrorAtItsName) {
   const InputError e = parse_error("\nplane { z, 0 pigment { image_map { png \"missing.png\" } } }\n");
   EXPECT_TRUE(contains(e.what(), "cannot find the image_map file \"missing.png\"")) << e.what();
@@ -236,8 +246,13 @@ TEST_F(ImageMapParser, OtherFormatsAreRefusedClearly) {
   EXPECT_EQ(gif.loc().column, 36u);
   const InputError by_name = parse_error("plane { z, 0 pigment { image_map { \"picture.gif\" } } }\n");
   EXPECT_TRUE(contains(by_name.what(), "only PNG files are supported")) << by_name.what();
-  const InputError bad_type = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 5 } } }\n");
-  EXPECT_TRUE(contains(bad_type.what(), "map_type 5 is not supported")) << bad_type.what();
+  const InputError bad_type = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 3.5 } } }\n");
+  EXPECT_TRUE(contains(bad_type.what(), "there is no map_type 3.5")) << bad_type.what();
+  // POV-Ray's torus map: planar, with a warning.
+  const auto torus = parse("plane { z, 0 pigment { image_map { png \"two.png\" map_type 5 } } }\n");
+  ASSERT_EQ(torus.warnings.size(), 1u);
+  EXPECT_TRUE(contains(torus.warnings[0], "map_type 5 is not supported yet")) << torus.warnings[0];
+  EXPECT_EQ(torus.objects[0].texture->pigment.image_map.mapping, ImageMapping::planar);
 }
 
 TEST_F(ImageMapParser, FilesOutsideTheAllowedFoldersAreRefused) {

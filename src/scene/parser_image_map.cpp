@@ -67,9 +67,17 @@ void Parser::parse_image_map(Pigment& pigment) {
     } else if (t->is_word("map_type")) {
       const Where m = peek().where();
       const double type_number = parse_float("map_type");
-      if (type_number != 0 && type_number != 1 && type_number != 2)
-        error(m, fmt::format("image_map: map_type {} is not supported (0 planar, 1 spherical, 2 cylindrical)", type_number));
-      map.mapping = static_cast<ImageMapping>(static_cast<int>(type_number));
+      if (type_number == 0 || type_number == 1 || type_number == 2) {
+        map.mapping = static_cast<ImageMapping>(static_cast<int>(type_number));
+      } else if (type_number == 5 || type_number == 7) {
+        // POV-Ray's torus (5) and omnimax (7) mappings: not drawn yet.
+        map.mapping = ImageMapping::planar;
+        if (!warned("image_map map_type"))
+          warn_once("image_map map_type", m,
+                    fmt::format("image_map: map_type {} is not supported yet; using the planar map_type 0", type_number));
+      } else {
+        error(m, fmt::format("image_map: there is no map_type {} (0 planar, 1 spherical, 2 cylindrical)", type_number));
+      }
     } else if (t->is_word("once")) {
       map.once = true;
     } else if (t->is_word("interpolate")) {

@@ -469,7 +469,7 @@ void Parser::parse_normal_body(Normal& normal) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
       if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" || w == "normal_map" ||
-          w == "slope_map" || is_unsupported_pattern(w)) {
+          w == "slope_map" || w == "image_map" || is_unsupported_pattern(w)) {
         normal.kind = PatternKind::solid;  // an unsupported normal pattern: smooth
         skip_to_block_end("normal");
       } else {

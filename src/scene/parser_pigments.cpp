@@ -443,7 +443,9 @@ void Parser::parse_normal_body(Normal& normal) {
       normal.kind = *kind;
       normal.wave = WaveType::ramp;
       if (*kind == PatternKind::gradient) normal.gradient_axis = normalize(parse_vector("gradient"));
-      // The amount after the pattern is optional (POV-Ray's default is 0.5).
+      // The amount after the pattern is optional (POV-Ray's default is 0.5), and may follow
+      // a comma (`gradient x, 0.5`, as POV-Ray's example gradient.pov writes it).
+      accept(",");
       normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
       continue;
     }

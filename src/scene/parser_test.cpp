@@ -561,8 +561,12 @@ TEST(ParserScene, PatternsMapsAndNormals) {
     sphere { 0, 1 pigment { gradient <0, 2, 0> color_map { M } frequency 2 phase 0.1 sine_wave turbulence 0.3 octaves 3 } }
     sphere { 0, 1 pigment { hexagon rgb 1, rgb 0.5 } normal { N bump_size 0.7 } }
     sphere { 0, 1 texture { pigment { brick brick_size <1, 2, 3> mortar 0.1 warp { turbulence 0.5 } } normal { ripples } } }
-    sphere { 0, 1 pigment { onion color_map { [0.9 rgb 1] [0.1 rgb 0] } } })");
-  ASSERT_EQ(scene.objects.size(), 4u);
+    sphere { 0, 1 pigment { onion color_map { [0.9 rgb 1] [0.1 rgb 0] } } }
+    sphere { 0, 1 normal { gradient x, 5.6 scale 0.24 } })");
+  ASSERT_EQ(scene.objects.size(), 5u);
+  // A comma may stand between a normal's pattern and its amount.
+  EXPECT_EQ(scene.objects[4].texture->normal.kind, PatternKind::gradient);
+  EXPECT_EQ(scene.objects[4].texture->normal.amount, 5.6);
   const Pigment& g = scene.objects[0].texture->pigment;
   EXPECT_EQ(g.kind, PatternKind::gradient);
   expect_vec(g.gradient_axis, 0, 1, 0);

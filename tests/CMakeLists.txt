@@ -120,3 +120,6 @@ set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 
 # cylindrical maps of a small PNG (tests/scenes/make_image_map_png.py); identical to POV-Ray
 # when added.
 image_test(image_map 320 240 40 0.005)
+# image_pattern: the brightness of the same PNG through a colour map and a pigment map
+# (identical to POV-Ray when added).
+image_test(image_pattern 240 120 40 0.005)

@@ -76,15 +76,13 @@ bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v) {
   return false;
 }
 
-ColorFT ImageMap::at(const Vec3& p) const {
-  const ColorFT clear{Color(1.0), 0, 1};
+bool ImageMap::lookup(const Vec3& p, Color& rgb) const {
   double u = 0, v = 0;
-  if (!pixels || pixels->width == 0 || !image_map_uv(mapping, p, u, v)) return clear;
-  if (once && (u < 0 || u > 1 || v < 0 || v > 1)) return clear;
+  if (!pixels || pixels->width == 0 || !image_map_uv(mapping, p, u, v)) return false;
+  if (once && (u < 0 || u > 1 || v < 0 || v > 1)) return false;
   const int w = pixels->width, h = pixels->height;
   // Image coordinates: x ∈ [0, W) across, y ∈ [0, H) up (before wrapping).
   const double x = u * w, y = v * h;
-  Color rgb;
   if (!interpolate) {
     // The pixel containing the point; u = 1 exactly (the right edge of a `once` image)
     // belongs to the last pixel.
@@ -92,19 +90,30 @@ ColorFT ImageMap::at(const Vec3& p) const {
     const int i = once ? static_cast<int>(std::clamp<long long>(fi, 0, w - 1)) : wrap_index(fi, w);
     const int j = once ? static_cast<int>(std::clamp<long long>(fj, 0, h - 1)) : wrap_index(fj, h);
     rgb = pixels->at(i, j);
-  } else {
-    // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½.
-    const double cx = x - 0.5, cy = y - 0.5;
-    const double fx = std::floor(cx), fy = std::floor(cy);
-    const double tx = cx - fx, ty = cy - fy;
-    const long long i0 = static_cast<long long>(fx), j0 = static_cast<long long>(fy);
-    auto column = [&](long long i) { return once ? static_cast<int>(std::clamp<long long>(i, 0, w - 1)) : wrap_index(i, w); };
-    auto row = [&](long long j) { return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h); };
-    const int a = column(i0), b = column(i0 + 1), c = row(j0), d = row(j0 + 1);
-    rgb = (pixels->at(a, c) * (1 - tx) + pixels->at(b, c) * tx) * (1 - ty) +
-          (pixels->at(a, d) * (1 - tx) + pixels->at(b, d) * tx) * ty;
+    return true;
   }
+  // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½.
+  const double cx = x - 0.5, cy = y - 0.5;
+  const double fx = std::floor(cx), fy = std::floor(cy);
+  const double tx = cx - fx, ty = cy - fy;
+  const long long i0 = static_cast<long long>(fx), j0 = static_cast<long long>(fy);
+  auto column = [&](long long i) { return once ? static_cast<int>(std::clamp<long long>(i, 0, w - 1)) : wrap_index(i, w); };
+  auto row = [&](long long j) { return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h); };
+  const int a = column(i0), b = column(i0 + 1), c = row(j0), d = row(j0 + 1);
+  rgb = (pixels->at(a, c) * (1 - tx) + pixels->at(b, c) * tx) * (1 - ty) +
+        (pixels->at(a, d) * (1 - tx) + pixels->at(b, d) * tx) * ty;
+  return true;
+}
+
+ColorFT ImageMap::at(const Vec3& p) const {
+  Color rgb;
+  if (!lookup(p, rgb)) return {Color(1.0), 0, 1};  // clear
   return {rgb, filter_all, transmit_all};
+}
+
+double ImageMap::brightness(const Vec3& p) const {
+  Color rgb;
+  return lookup(p, rgb) ? greyscale(rgb) : 0.0;
 }
 
 }  // namespace solidray

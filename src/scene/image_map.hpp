@@ -58,7 +58,15 @@ struct ImageMap {
 
   // The colour at a point of pattern space. No allocation: a lookup and at most 4 pixels.
   ColorFT at(const Vec3& p) const;
+  // image_pattern's value: the brightness of the colour there (POV-Ray's greyscale weights
+  // 0.297, 0.589, 0.114); 0 outside a `once` image. image_pattern decodes its file with
+  // gamma 1 unless told otherwise, so this is the brightness of the file's values.
+  double brightness(const Vec3& p) const;
   bool can_transmit() const { return once || filter_all > 0 || transmit_all > 0; }
+
+ private:
+  // The linear colour at p; false where there is none (outside a `once` image).
+  bool lookup(const Vec3& p, Color& rgb) const;
 };
 
 }  // namespace solidray

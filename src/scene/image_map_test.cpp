@@ -226,6 +226,28 @@ TEST_F(ImageMapParser, AnImageMapAsANormalIsIgnoredWithAWarning) {
   EXPECT_FALSE(scene.objects[0].texture->normal.active());
 }
 
+TEST_F(ImageMapParser, ImagePatternIsTheBrightnessOfTheFilesValues) {
+  Image image;  // 2×1: mid grey, then pure green
+  image.width = 2;
+  image.height = 1;
+  image.samples = {128, 128, 128, 0, 255, 0};
+  write_image(image, dir / "pattern.png", ImageFormat::png);
+  const auto scene = parse(
+      "plane { z, 0 pigment { image_pattern { png \"pattern.png\" once } color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+      "plane { z, 0 pigment { image_pattern { png \"pattern.png\" gamma 2.2 } } }\n");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_TRUE(scene.warnings.empty());
+  const Pigment& p = scene.objects[0].texture->pigment;
+  ASSERT_EQ(p.kind, PatternKind::image_pattern);
+  // The file's values as they are (POV-Ray's gamma 1 for patterns), greyscale-weighted.
+  EXPECT_NEAR(p.at({0.25, 0.5, 0}).rgb.r, 128.0 / 255, 1e-9);
+  EXPECT_NEAR(p.at({0.75, 0.5, 0}).rgb.r, 0.589, 1e-9);
+  EXPECT_NEAR(p.at({1.5, 0.5, 0}).rgb.r, 0, 1e-12);  // outside a once image: 0
+  EXPECT_FALSE(p.can_transmit());
+  // An explicit gamma decodes the values first.
+  EXPECT_NEAR(scene.objects[1].texture->pigment.value({0.25, 0.5, 0}), std::pow(128.0 / 255, 2.2), 1e-9);
+}
+
 TEST_F(ImageMapParser, AMissingFileIsAnErrorAtItsName) {
   const InputError e = parse_error("\nplane { z, 0 pigment { image_map { png \"missing.png\" } } }\n");
   EXPECT_TRUE(contains(e.what(), "cannot find the image_map file \"missing.png\"")) << e.what();

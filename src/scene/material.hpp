@@ -7,7 +7,6 @@
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
 #include "scene/color_map.hpp"
-#include "scene/image_map.hpp"
 #include "scene/pattern.hpp"
 
 namespace solidray {
@@ -76,7 +75,6 @@ struct Pigment : Pattern {
   std::vector<Pigment> list_pigments;
   ColorMap color_map;
   PigmentMap pigment_map;
-  ImageMap image_map;
 
   ColorFT at(const Vec3& world_point) const;
   // Whether some point of the pigment lets light through (filter or transmit above 0).

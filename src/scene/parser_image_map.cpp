@@ -1,5 +1,6 @@
 // image_map { [png] "file.png" [gamma G | gamma srgb] [map_type 0|1|2] [once]
-//             [interpolate 0|2|4] [filter all F] [transmit all T] }
+//             [interpolate 0|2|4] [filter all F] [transmit all T] }, and image_pattern { … }
+// with the same items (filter and transmit do not matter to its brightness).
 // The file is found like an #include file (the scene's folder, the library paths, the
 // standard include folder) and must pass the same file-access rule; it is read and decoded
 // once per file and gamma, and shared by every pigment that maps it.
@@ -27,32 +28,37 @@ bool is_image_type(std::string_view w) {
 
 }  // namespace
 
-void Parser::parse_image_map(Pigment& pigment) {
-  expect("{", "image_map");
+ImageMap Parser::parse_image_map(std::string_view keyword) {
+  const std::string kw(keyword);
+  expect("{", kw);
   // The file type, optional when the name ends in .png.
   std::string type;
   if (peek()->kind == TokenKind::identifier && is_image_type(peek()->text)) {
     const TokenRef t = next();
     type = t->text;
     if (type != "png")
-      error(t.where(), fmt::format("image_map: only PNG files are supported, not '{}' (convert the image to PNG)", type));
+      error(t.where(), fmt::format("{}: only PNG files are supported, not '{}' (convert the image to PNG)", kw, type));
   }
   const Where at = peek().where();
-  const std::string name = parse_string("naming the image_map file");
+  const std::string name = parse_string("naming the image file");
   if (type.empty()) {
     std::string ext = std::filesystem::path(name).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext != ".png")
-      error(at, fmt::format("image_map: only PNG files are supported; \"{}\" does not end in .png (write 'png' "
+      error(at, fmt::format("{}: only PNG files are supported; \"{}\" does not end in .png (write 'png' "
                             "before the name if it is one)",
-                            name));
+                            kw, name));
   }
 
   ImageMap map;
-  std::optional<double> gamma;  // the file's own unless given
+  // The decoding: the file's own unless given. image_pattern takes the file's values as
+  // they are (gamma 1), whatever the file says: measured from POV-Ray 3.7's renders, where
+  // a grey of 128 gives the value 0.502.
+  std::optional<double> gamma;
+  if (keyword == "image_pattern") gamma = 1.0;
   while (!accept("}")) {
     const TokenRef t = next();
-    if (t->kind == TokenKind::end_of_file) error_expected("'}' to close the image_map", t);
+    if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'}}' to close the {}", kw), t);
     const std::string& w = t->text;
     if (t->is_symbol(",")) continue;
     if (t->is_word("gamma")) {
@@ -61,7 +67,7 @@ void Parser::parse_image_map(Pigment& pigment) {
         gamma = 0.0;
       } else {
         const double g = parse_float("gamma");
-        if (!(g > 0)) error(t.where(), "an image_map's gamma must be above 0");
+        if (!(g > 0)) error(t.where(), fmt::format("an {}'s gamma must be above 0", kw));
         gamma = g;
       }
     } else if (t->is_word("map_type")) {
@@ -74,16 +80,16 @@ void Parser::parse_image_map(Pigment& pigment) {
         map.mapping = ImageMapping::planar;
         if (!warned("image_map map_type"))
           warn_once("image_map map_type", m,
-                    fmt::format("image_map: map_type {} is not supported yet; using the planar map_type 0", type_number));
+                    fmt::format("{}: map_type {} is not supported yet; using the planar map_type 0", kw, type_number));
       } else {
-        error(m, fmt::format("image_map: there is no map_type {} (0 planar, 1 spherical, 2 cylindrical)", type_number));
+        error(m, fmt::format("{}: there is no map_type {} (0 planar, 1 spherical, 2 cylindrical)", kw, type_number));
       }
     } else if (t->is_word("once")) {
       map.once = true;
     } else if (t->is_word("interpolate")) {
       const Where m = peek().where();
       const double i = parse_float("interpolate");
-      if (i != 0 && i != 2 && i != 4) error(m, "image_map: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)");
+      if (i != 0 && i != 2 && i != 4) error(m, fmt::format("{}: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)", kw));
       map.interpolate = i != 0;
     } else if (t->is_word("filter") || t->is_word("transmit")) {
       double& target = t->is_word("filter") ? map.filter_all : map.transmit_all;
@@ -96,14 +102,18 @@ void Parser::parse_image_map(Pigment& pigment) {
         parse_float(w);
         if (!warned("image_map palette " + w))
           warn_once("image_map palette " + w, t.where(),
-                    fmt::format("image_map: {} of a palette index is not supported; ignored (use '{} all')", w, w));
+                    fmt::format("{}: {} of a palette index is not supported; ignored (use '{} all')", kw, w, w));
       }
     } else if (t->is_word("use_color") || t->is_word("use_colour") || t->is_word("use_index") ||
                t->is_word("premultiplied") || t->is_word("use_alpha")) {
-      // POV-Ray's colour-use switches: RGB colours are what solidray uses anyway.
+      // POV-Ray's colour-use switches: RGB colours are what solidray uses anyway. The alpha
+      // channel is dropped when the file is read, so use_alpha cannot be honoured.
       if (t->is_word("premultiplied")) parse_float("premultiplied");
+      if (t->is_word("use_alpha") && !warned("image use_alpha"))
+        warn_once("image use_alpha", t.where(),
+                  fmt::format("{}: use_alpha is not supported yet (the alpha channel is not read); ignored", kw));
     } else {
-      error_expected("gamma, map_type, once, interpolate, filter, transmit or '}' in image_map", t);
+      error_expected(fmt::format("gamma, map_type, once, interpolate, filter, transmit or '}}' in {}", kw), t);
     }
   }
 
@@ -114,7 +124,7 @@ void Parser::parse_image_map(Pigment& pigment) {
       const std::filesystem::path folder = c.parent_path();
       looked += fmt::format("{}'{}'", looked.empty() ? "" : ", ", folder.empty() ? "." : folder.string());
     }
-    error(at, fmt::format("cannot find the image_map file \"{}\" (looked in {})", name, looked));
+    error(at, fmt::format("cannot find the {} file \"{}\" (looked in {})", kw, name, looked));
   }
   if (!may_read(path))
     error(at, fmt::format("reading '{}' is not allowed: a scene reads files only in its own folder, the library "
@@ -132,15 +142,13 @@ void Parser::parse_image_map(Pigment& pigment) {
     try {
       image = read_png(path);
     } catch (const std::exception& e) {
-      error(at, fmt::format("image_map: {}", e.what()));
+      error(at, fmt::format("{}: {}", kw, e.what()));
     }
     auto pixels = std::make_shared<const ImageMapPixels>(decode_image_map(image, gamma.value_or(image.file_gamma)));
     cached = image_cache_.emplace(cache_key, std::move(pixels)).first;
   }
   map.pixels = cached->second;
-  pigment.kind = PatternKind::image_map;
-  pigment.list_pigments.clear();
-  pigment.image_map = std::move(map);
+  return map;
 }
 
 }  // namespace solidray

@@ -259,8 +259,8 @@ class Parser {
   // pigments, patterns and maps (parser_pigments.cpp)
   void parse_pigment_items(Pigment& pigment, std::string_view closer);
   void parse_list_entries(Pigment& pigment);
-  // image_map { … } (parser_image_map.cpp); the keyword has been read
-  void parse_image_map(Pigment& pigment);
+  // image_map { … } or image_pattern { … } (parser_image_map.cpp); the keyword has been read
+  ImageMap parse_image_map(std::string_view keyword);
   void parse_turbulence_item(Turbulence& turbulence);
   void parse_warp(Pattern& pattern);
   bool parse_pattern_modifier(Pattern& pattern);

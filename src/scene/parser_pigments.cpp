@@ -19,9 +19,9 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "average",  "cells",    "density_file", "facets",   "function",
-      "image_pattern", "julia", "magnet",    "mandel",  "object",          "pavement",
-      "pigment_pattern", "quilted", "spiral1", "spiral2", "square",  "tiling",          "triangular"};
+      "average",         "cells",   "density_file", "facets",  "function", "julia",  "magnet",    "mandel",
+      "object",          "pavement", "pigment_pattern", "quilted", "spiral1", "spiral2", "square", "tiling",
+      "triangular"};
   return patterns.contains(w);
 }
 
@@ -127,7 +127,17 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
       }
       if (w == "image_map") {
         next();
-        parse_image_map(pigment);
+        pigment.image_map = parse_image_map(w);
+        pigment.kind = PatternKind::image_map;
+        pigment.list_pigments.clear();
+        continue;
+      }
+      if (w == "image_pattern") {
+        // A value pattern: the image's brightness, through the colour or pigment map.
+        next();
+        pigment.image_map = parse_image_map(w);
+        pigment.kind = PatternKind::image_pattern;
+        pigment.wave = WaveType::ramp;
         continue;
       }
       if (w == "color_map" || w == "colour_map") {
@@ -471,7 +481,7 @@ void Parser::parse_normal_body(Normal& normal) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
       if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" || w == "normal_map" ||
-          w == "slope_map" || w == "image_map" || is_unsupported_pattern(w)) {
+          w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         normal.kind = PatternKind::solid;  // an unsupported normal pattern: smooth
         skip_to_block_end("normal");
       } else {

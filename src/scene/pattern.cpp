@@ -116,6 +116,8 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
       return std::max(0.0, 1 - std::abs(p.y));
     case PatternKind::boxed:
       return std::max(0.0, 1 - std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
+    case PatternKind::image_pattern:
+      return pattern.image_map.brightness(p);
     default:
       return noise_pattern_value(pattern, p);
   }

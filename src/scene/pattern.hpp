@@ -4,6 +4,7 @@
 
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "scene/image_map.hpp"
 #include "scene/noise.hpp"
 
 namespace solidray {
@@ -38,6 +39,8 @@ enum class PatternKind {
   waves,
   crackle,
   bumps,  // noise, as a normal's bumps (also a pigment, like bozo)
+  // the brightness of an image (image_map.hpp)
+  image_pattern,
   dents,  // noise cubed: sharp dents
   // pigments only: the pigments of a layered texture's layers, composited (material.hpp)
   layered,
@@ -77,6 +80,7 @@ struct Pattern {
   Vec3 brick_size{8, 3, 4.5};
   double mortar = 0.5;
   double agate_turb = 1.0;
+  ImageMap image_map;  // image_map pigments and image_pattern
 
   // Classic turbulence: the last displacement before the pattern is evaluated (marble, wood
   // and agate use it inside their own formulas instead).

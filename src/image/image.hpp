@@ -15,6 +15,7 @@ struct Image {
   int bits = 8;                        // 8 or 16
   double file_gamma = 0.0;             // the encoding the samples carry: 0 sRGB, else power-law γ
   std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
+  bool alpha_dropped = false;          // read_png: the file had alpha (or tRNS), not kept
 
   std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }
   std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }

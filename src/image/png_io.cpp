@@ -109,6 +109,7 @@ struct PngLayout {
   int channels = 0;
   std::size_t row_bytes = 0;
   double file_gamma = 0.0;  // as Image::file_gamma: 0 sRGB (also when the file says nothing)
+  bool alpha_dropped = false;
 };
 
 // Reads the header and sets up the conversions to 8- or 16-bit RGB: palette → RGB, grey of
@@ -131,7 +132,10 @@ bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout
   if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-  if ((color_type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) png_set_strip_alpha(png);
+  if ((color_type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) {
+    png_set_strip_alpha(png);
+    layout->alpha_dropped = true;
+  }
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
   layout->width = png_get_image_width(png, info);
@@ -249,6 +253,7 @@ Image read_png(const std::filesystem::path& path) {
   image.height = int(layout.height);
   image.bits = layout.bit_depth;
   image.file_gamma = layout.file_gamma;
+  image.alpha_dropped = layout.alpha_dropped;
   image.samples.resize(std::size_t(layout.width) * layout.height * 3);
   for (std::size_t i = 0; i < image.samples.size(); ++i)
     image.samples[i] = image.bits == 16 ? std::uint16_t(pixels[2 * i] << 8 | pixels[2 * i + 1]) : pixels[i];

@@ -34,6 +34,7 @@ ImageMapPixels decode_image_map(const Image& image, double gamma) {
   ImageMapPixels out;
   out.width = image.width;
   out.height = image.height;
+  out.alpha_dropped = image.alpha_dropped;
   // A table per sample value: at most 65536 entries, far fewer than the pixels of most maps.
   const std::size_t levels = static_cast<std::size_t>(image.max_value()) + 1;
   std::vector<double> linear(levels);

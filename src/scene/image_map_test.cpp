@@ -248,6 +248,24 @@ TEST_F(ImageMapParser, ImagePatternIsTheBrightnessOfTheFilesValues) {
   EXPECT_NEAR(scene.objects[1].texture->pigment.value({0.25, 0.5, 0}), std::pow(128.0 / 255, 2.2), 1e-9);
 }
 
+TEST_F(ImageMapParser, AnAlphaChannelIsReportedAsNotUsed) {
+  // A grey+alpha PNG (colour type 4), 1×1, written by hand: grey 200, alpha 0.
+  const unsigned char png[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00,
+      0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x04, 0x00, 0x00, 0x00, 0xb5, 0x1c, 0x0c, 0x02, 0x00,
+      0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x38, 0xc1, 0x00, 0x00, 0x01, 0x93, 0x00,
+      0xc9, 0x0f, 0xa2, 0x9f, 0xdd, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  std::ofstream(dir / "alpha.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+  const auto scene = parse(
+      "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n"
+      "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  ASSERT_EQ(scene.warnings.size(), 1u);  // once per file
+  EXPECT_TRUE(contains(scene.warnings[0], "alpha channel")) << scene.warnings[0];
+  EXPECT_NEAR(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).rgb.r, 0.5776, 1e-3);  // sRGB 200
+  EXPECT_EQ(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).transmit, 0);
+}
+
 TEST_F(ImageMapParser, AMissingFileIsAnErrorAtItsName) {
   const InputError e = parse_error("\nplane { z, 0 pigment { image_map { png \"missing.png\" } } }\n");
   EXPECT_TRUE(contains(e.what(), "cannot find the image_map file \"missing.png\"")) << e.what();

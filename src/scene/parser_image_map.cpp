@@ -148,6 +148,12 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     cached = image_cache_.emplace(cache_key, std::move(pixels)).first;
   }
   map.pixels = cached->second;
+  // POV-Ray makes an image_map transparent where its alpha channel says so; solidray does
+  // not read alpha yet, so say that such an image is drawn opaque.
+  if (keyword == "image_map" && map.pixels->alpha_dropped && !warned("image alpha " + key))
+    warn_once("image alpha " + key, at,
+              fmt::format("image_map: the alpha channel of '{}' is not supported yet; the image is drawn opaque",
+                          path.string()));
   return map;
 }
 

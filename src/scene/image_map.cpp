@@ -98,8 +98,12 @@ bool ImageMap::lookup(const Vec3& p, Color& rgb) const {
   const double fx = std::floor(cx), fy = std::floor(cy);
   const double tx = cx - fx, ty = cy - fy;
   const long long i0 = static_cast<long long>(fx), j0 = static_cast<long long>(fy);
-  auto column = [&](long long i) { return once ? static_cast<int>(std::clamp<long long>(i, 0, w - 1)) : wrap_index(i, w); };
-  auto row = [&](long long j) { return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h); };
+  auto column = [&](long long i) {
+    return once ? static_cast<int>(std::clamp<long long>(i, 0, w - 1)) : wrap_index(i, w);
+  };
+  auto row = [&](long long j) {
+    return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h);
+  };
   const int a = column(i0), b = column(i0 + 1), c = row(j0), d = row(j0 + 1);
   rgb = (pixels->at(a, c) * (1 - tx) + pixels->at(b, c) * tx) * (1 - ty) +
         (pixels->at(a, d) * (1 - tx) + pixels->at(b, d) * tx) * ty;

@@ -17,7 +17,7 @@ struct Image;
 struct ImageMapPixels {
   int width = 0;
   int height = 0;
-  std::vector<Color> rgb;  // width·height
+  std::vector<Color> rgb;      // width·height
   bool alpha_dropped = false;  // the file's alpha channel, not used (Image::alpha_dropped)
   const Color& at(int i, int j) const { return rgb[static_cast<std::size_t>(j) * width + i]; }
 };

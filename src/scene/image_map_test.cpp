@@ -1,16 +1,17 @@
 // image_map pigments: the three mappings, once, the pixel lookup with and without
 // interpolation, decoding to linear light, and the parser's file handling (search, access
 // rule, errors with their position, one decode per file).
+#include "scene/image_map.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "image/image.hpp"
-#include "scene/image_map.hpp"
 #include "scene/parser.hpp"
 
 namespace solidray {
@@ -82,7 +83,7 @@ TEST(ImageMap, SphericalAndCylindricalCoordinates) {
 
   ImageMap m = index_map(4, 2);
   m.mapping = ImageMapping::spherical;
-  EXPECT_EQ(m.at({0, 0.1, 1}).rgb, Color(1, 1, 0));   // u = ¼, just north of the equator
+  EXPECT_EQ(m.at({0, 0.1, 1}).rgb, Color(1, 1, 0));    // u = ¼, just north of the equator
   EXPECT_EQ(m.at({0, -0.1, -1}).rgb, Color(3, 0, 0));  // u = ¾, south
   m.mapping = ImageMapping::cylindrical;
   m.once = true;
@@ -127,10 +128,10 @@ TEST(ImageMap, DecodesSrgbAndPowerLawToLinearWithRowZeroAtTheBottom) {
   image.width = 1;
   image.height = 2;
   image.samples = {255, 188, 0,  // top row
-                   0, 128, 255};
+                   0,   128, 255};
   const ImageMapPixels srgb = decode_image_map(image, 0);
   EXPECT_NEAR(srgb.at(0, 1).r, 1, 1e-12);
-  EXPECT_NEAR(srgb.at(0, 1).g, 0.5, 0.003);  // sRGB 188 ≈ linear 0.5
+  EXPECT_NEAR(srgb.at(0, 1).g, 0.5, 0.003);       // sRGB 188 ≈ linear 0.5
   EXPECT_NEAR(srgb.at(0, 0).g, 0.2158605, 1e-6);  // sRGB 128
   const ImageMapPixels power = decode_image_map(image, 2.2);
   EXPECT_NEAR(power.at(0, 0).g, std::pow(128.0 / 255, 2.2), 1e-12);
@@ -175,7 +176,8 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 TEST_F(ImageMapParser, ReadsAPngWithItsOptionsAndTransforms) {
   const auto scene = parse(
-      "plane { z, 0 pigment { image_map { png \"two.png\" map_type 0 once interpolate 2 filter all 0.25 transmit all 0.5 }"
+      "plane { z, 0 pigment { image_map { png \"two.png\" map_type 0 once interpolate 2 filter all 0.25 transmit all "
+      "0.5 }"
       " scale 2 } }\n"
       "sphere { 0, 1 pigment { image_map { \"two.png\" map_type 1 } } }\n");
   ASSERT_EQ(scene.objects.size(), 2u);
@@ -197,7 +199,7 @@ TEST_F(ImageMapParser, ReadsAPngWithItsOptionsAndTransforms) {
   EXPECT_FALSE(s.image_map.interpolate);
   // The same file is decoded once and shared.
   EXPECT_EQ(p.image_map.pixels.get(), s.image_map.pixels.get());
-  EXPECT_EQ(s.at({1, 0, 0.1}).rgb, Color(1, 0, 0));   // u ≈ 0: the left pixel
+  EXPECT_EQ(s.at({1, 0, 0.1}).rgb, Color(1, 0, 0));    // u ≈ 0: the left pixel
   EXPECT_EQ(s.at({-1, 0, -0.1}).rgb, Color(0, 0, 1));  // u ≈ ½⁺: the right pixel
 }
 
@@ -218,8 +220,9 @@ TEST_F(ImageMapParser, GammaDecidesTheDecoding) {
 
 TEST_F(ImageMapParser, AnImageMapAsANormalIsIgnoredWithAWarning) {
   // A bump map is not drawn yet: the surface stays smooth and the scene goes on.
-  const auto scene = parse("plane { z, 0 normal { image_map { png \"two.png\" } scale 2 } pigment { rgb 1 } }\n"
-                           "sphere { 0, 1 }\n");
+  const auto scene = parse(
+      "plane { z, 0 normal { image_map { png \"two.png\" } scale 2 } pigment { rgb 1 } }\n"
+      "sphere { 0, 1 }\n");
   ASSERT_EQ(scene.objects.size(), 2u);
   ASSERT_EQ(scene.warnings.size(), 1u);
   EXPECT_TRUE(contains(scene.warnings[0], "'image_map' in a normal is not supported yet")) << scene.warnings[0];
@@ -250,11 +253,11 @@ TEST_F(ImageMapParser, ImagePatternIsTheBrightnessOfTheFilesValues) {
 
 TEST_F(ImageMapParser, AnAlphaChannelIsReportedAsNotUsed) {
   // A grey+alpha PNG (colour type 4), 1×1, written by hand: grey 200, alpha 0.
-  const unsigned char png[] = {
-      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00,
-      0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x04, 0x00, 0x00, 0x00, 0xb5, 0x1c, 0x0c, 0x02, 0x00,
-      0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x38, 0xc1, 0x00, 0x00, 0x01, 0x93, 0x00,
-      0xc9, 0x0f, 0xa2, 0x9f, 0xdd, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  const unsigned char png[] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+                               0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x04, 0x00, 0x00,
+                               0x00, 0xb5, 0x1c, 0x0c, 0x02, 0x00, 0x00, 0x00, 0x0b, 0x49, 0x44, 0x41, 0x54, 0x78,
+                               0x9c, 0x63, 0x38, 0xc1, 0x00, 0x00, 0x01, 0x93, 0x00, 0xc9, 0x0f, 0xa2, 0x9f, 0xdd,
+                               0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
   std::ofstream(dir / "alpha.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
   const auto scene = parse(
       "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n"
@@ -301,7 +304,8 @@ TEST_F(ImageMapParser, FilesOutsideTheAllowedFoldersAreRefused) {
   EXPECT_TRUE(contains(e.what(), "cannot find") || contains(e.what(), "not allowed")) << e.what();
   const auto outside = dir.parent_path() / ("solidray_image_map_outside_" + std::to_string(::getpid()) + ".png");
   std::filesystem::copy_file(dir / "two.png", outside, std::filesystem::copy_options::overwrite_existing);
-  const InputError refused = parse_error("plane { z, 0 pigment { image_map { png \"../" + outside.filename().string() + "\" } } }\n");
+  const InputError refused =
+      parse_error("plane { z, 0 pigment { image_map { png \"../" + outside.filename().string() + "\" } } }\n");
   std::filesystem::remove(outside);
   EXPECT_TRUE(contains(refused.what(), "is not allowed")) << refused.what();
 }

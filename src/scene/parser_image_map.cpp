@@ -21,8 +21,8 @@ namespace {
 
 // The file types POV-Ray 3.7 reads as image maps; solidray reads PNG only.
 bool is_image_type(std::string_view w) {
-  static const std::set<std::string, std::less<>> types = {"exr", "gif",  "hdr", "iff", "jpeg",
-                                                           "pgm", "png", "ppm", "sys", "tga", "tiff"};
+  static const std::set<std::string, std::less<>> types = {"exr", "gif", "hdr", "iff", "jpeg", "pgm",
+                                                           "png", "ppm", "sys", "tga", "tiff"};
   return types.contains(w);
 }
 
@@ -89,7 +89,8 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     } else if (t->is_word("interpolate")) {
       const Where m = peek().where();
       const double i = parse_float("interpolate");
-      if (i != 0 && i != 2 && i != 4) error(m, fmt::format("{}: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)", kw));
+      if (i != 0 && i != 2 && i != 4)
+        error(m, fmt::format("{}: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)", kw));
       map.interpolate = i != 0;
     } else if (t->is_word("filter") || t->is_word("transmit")) {
       double& target = t->is_word("filter") ? map.filter_all : map.transmit_all;

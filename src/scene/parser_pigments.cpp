@@ -19,9 +19,8 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "average",         "cells",   "density_file", "facets",  "function", "julia",  "magnet",    "mandel",
-      "object",          "pavement", "pigment_pattern", "quilted", "spiral1", "spiral2", "square", "tiling",
-      "triangular"};
+      "average",  "cells",           "density_file", "facets",  "function", "julia",  "magnet", "mandel",    "object",
+      "pavement", "pigment_pattern", "quilted",      "spiral1", "spiral2",  "square", "tiling", "triangular"};
   return patterns.contains(w);
 }
 

@@ -15,6 +15,7 @@ struct Image {
   int bits = 8;                        // 8 or 16
   double file_gamma = 0.0;             // the encoding the samples carry: 0 sRGB, else power-law γ
   std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
+  bool alpha_dropped = false;          // read_png: the file had alpha (or tRNS), not kept
 
   std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }
   std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }
@@ -35,6 +36,8 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
 void check_writable(const std::filesystem::path& path);
 
 // Reads an 8- or 16-bit PNG (grey, grey+alpha, RGB, RGBA, palette → RGB; alpha dropped).
+// file_gamma is the file's encoding: 0 (sRGB) unless a gAMA chunk without an sRGB chunk gives
+// another (a gAMA of 0.4545 gives 2.2).
 // Throws std::runtime_error on failure.
 Image read_png(const std::filesystem::path& path);
 

@@ -67,7 +67,8 @@ struct PigmentMap {
 //  - solid: colors[0];
 //  - a list pattern (checker, hexagon, brick): entry `index` of list_pigments when those are
 //    given (`checker pigment {…} pigment {…}`), else of colors;
-//  - a value pattern: pigment_map when given, else color_map, else the pattern's default map.
+//  - a value pattern: pigment_map when given, else color_map, else the pattern's default map;
+//  - image_map: the image's colour at the point in pattern space.
 struct Pigment : Pattern {
   // POV-Ray's default pigment is black; its default checker colours are blue then green.
   std::vector<ColorFT> colors{ColorFT{}};

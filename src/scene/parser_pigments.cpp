@@ -19,9 +19,8 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "average",  "cells",    "density_file", "facets",   "function",
-      "image_map", "image_pattern", "julia", "magnet",    "mandel",  "object",          "pavement",
-      "pigment_pattern", "quilted", "spiral1", "spiral2", "square",  "tiling",          "triangular"};
+      "average",  "cells",           "density_file", "facets",  "function", "julia",  "magnet", "mandel",    "object",
+      "pavement", "pigment_pattern", "quilted",      "spiral1", "spiral2",  "square", "tiling", "triangular"};
   return patterns.contains(w);
 }
 
@@ -127,6 +126,21 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
             pigment.gradient_axis = normalize(axis);
           }
         }
+        continue;
+      }
+      if (w == "image_map") {
+        next();
+        pigment.image_map = parse_image_map(w);
+        pigment.kind = PatternKind::image_map;
+        pigment.list_pigments.clear();
+        continue;
+      }
+      if (w == "image_pattern") {
+        // A value pattern: the image's brightness, through the colour or pigment map.
+        next();
+        pigment.image_map = parse_image_map(w);
+        pigment.kind = PatternKind::image_pattern;
+        pigment.wave = WaveType::ramp;
         continue;
       }
       if (w == "color_map" || w == "colour_map") {
@@ -442,7 +456,9 @@ void Parser::parse_normal_body(Normal& normal) {
       normal.kind = *kind;
       normal.wave = WaveType::ramp;
       if (*kind == PatternKind::gradient) normal.gradient_axis = normalize(parse_vector("gradient"));
-      // The amount after the pattern is optional (POV-Ray's default is 0.5).
+      // The amount after the pattern is optional (POV-Ray's default is 0.5), and may follow
+      // a comma (`gradient x, 0.5`, as POV-Ray's example gradient.pov writes it).
+      accept(",");
       normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
       continue;
     }
@@ -468,7 +484,7 @@ void Parser::parse_normal_body(Normal& normal) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
       if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" || w == "normal_map" ||
-          w == "slope_map" || is_unsupported_pattern(w)) {
+          w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         normal.kind = PatternKind::solid;  // an unsupported normal pattern: smooth
         skip_to_block_end("normal");
       } else {

@@ -96,11 +96,21 @@ const ColorMap& default_color_map(PatternKind kind);
 //    sources, whose slope tilts the normal along the direction from each source.
 // The amount is `bump_size` or the float after the pattern; 0 (or no pattern) leaves the
 // normal alone.
+//  - `normal_map { [v0 N0] [v1 N1] … }` after a value pattern: whole normals at pattern values
+//    (map_values sorted, map_normals beside them). As POV-Ray does, the two entries around
+//    the pattern value each perturb the normal, and the two results are blended linearly by
+//    the value's place between theirs and normalised; below the first value the first entry
+//    decides alone, at or above the last the last. The outer amount is then unused.
 struct Normal : Pattern {
   double amount = 0;
-  bool active() const { return kind != PatternKind::solid && amount != 0; }
+  std::vector<double> map_values;
+  std::vector<Normal> map_normals;
+  bool mapped() const { return !map_normals.empty(); }
+  bool active() const { return mapped() || (kind != PatternKind::solid && amount != 0); }
   // The perturbed unit normal at a world point; `n` is the unit geometric normal.
   Vec3 perturb(const Vec3& n, const Vec3& world_point) const;
+  // Moves the normal as a whole: its pattern and every normal_map entry.
+  void transform(const Transform& t);
 };
 
 // A texture. A `texture_map` or list pattern of textures (`texture { gradient y texture_map

@@ -1,5 +1,6 @@
 // Normal perturbation (`normal { … }`).
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -29,8 +30,27 @@ Vec3 wave_slope(const Normal& normal, const Vec3& p, bool own_frequencies) {
 
 }  // namespace
 
+void Normal::transform(const Transform& t) {
+  Pattern::transform(t);
+  for (Normal& entry : map_normals) entry.transform(t);
+}
+
 Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
   if (!active()) return n;
+  if (mapped()) {
+    // The entries around the pattern value (the same search as a colour map's).
+    const double v = value(world_point);
+    if (!(v > map_values.front())) return map_normals.front().perturb(n, world_point);  // also NaN
+    if (v >= map_values.back()) return map_normals.back().perturb(n, world_point);
+    const auto upper = std::upper_bound(map_values.begin(), map_values.end(), v);
+    const std::size_t hi = static_cast<std::size_t>(upper - map_values.begin());
+    const std::size_t lo = hi - 1;
+    const double t = (v - map_values[lo]) / (map_values[hi] - map_values[lo]);
+    const Vec3 mixed = map_normals[lo].perturb(n, world_point) * (1 - t) + map_normals[hi].perturb(n, world_point) * t;
+    const double len = length(mixed);
+    // Two opposite tilts can cancel: the geometric normal is then the only sensible answer.
+    return len > 1e-12 && std::isfinite(len) ? mixed * (1 / len) : n;
+  }
   Vec3 slope;  // in pattern space
   if (kind == PatternKind::ripples || kind == PatternKind::waves) {
     slope = wave_slope(*this, pattern_point(world_point), kind == PatternKind::waves);

@@ -266,6 +266,8 @@ class Parser {
   void parse_warp(Pattern& pattern);
   bool parse_pattern_modifier(Pattern& pattern);
   void parse_normal_body(Normal& normal);
+  void parse_normal_items(Normal& normal, std::string_view closer);
+  void parse_normal_map(Normal& normal);
   void parse_color_map(ColorMap& map);
   void parse_pigment_map(PigmentMap& map);
   void skip_balanced_group();

@@ -432,23 +432,27 @@ void Parser::skip_balanced_group() {
   }
 }
 
-// normal { [Ident] PATTERN [amount] [bump_size F] [pattern modifiers] [transformations] }.
-// Patterns solidray cannot use as a normal (and normal_map, slope_map) are ignored with a
-// warning: the surface stays smooth.
+// normal { [Ident] PATTERN [amount] [bump_size F] [normal_map {…}] [pattern modifiers]
+// [transformations] }. Patterns solidray cannot use as a normal (and slope_map) are ignored
+// with a warning: the surface stays smooth.
 void Parser::parse_normal_body(Normal& normal) {
   expect("{", "normal");
+  parse_normal_items(normal, "}");
+  next();
+}
+
+// The items of a normal up to `closer` (left unread): the body of `normal { … }` or of a
+// normal_map entry.
+void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
   while (true) {
     const TokenRef t = peek();
-    if (t->is_symbol("}")) {
-      next();
-      return;
-    }
-    if (t->kind == TokenKind::end_of_file) error_expected("'}' to close the normal", t);
+    if (t->is_symbol(closer)) return;
+    if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'{}' to close the normal", closer), t);
     if (t->is_symbol(",")) {
       next();
       continue;
     }
-    if (t->kind != TokenKind::identifier) error_expected("a normal pattern, a modifier or '}' in normal", t);
+    if (t->kind != TokenKind::identifier) error_expected(fmt::format("a normal pattern, a modifier or '{}' in normal", closer), t);
     const std::string& w = t->text;
     const std::optional<PatternKind> kind = value_pattern(w);
     if (kind) {
@@ -460,6 +464,19 @@ void Parser::parse_normal_body(Normal& normal) {
       // a comma (`gradient x, 0.5`, as POV-Ray's example gradient.pov writes it).
       accept(",");
       normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
+      continue;
+    }
+    if (w == "normal_map") {
+      next();
+      if (normal.kind == PatternKind::solid) {
+        // No pattern before it (as in texture_map, the surface keeps whatever else it has).
+        warn_once("normal_map without pattern", t.where(), "normal_map without a pattern before it; ignored");
+        Normal ignored;
+        ignored.kind = PatternKind::gradient;
+        parse_normal_map(ignored);  // still checked
+        continue;
+      }
+      parse_normal_map(normal);
       continue;
     }
     if (w == "bump_size") {
@@ -483,10 +500,18 @@ void Parser::parse_normal_body(Normal& normal) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" || w == "normal_map" ||
+      if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" ||
           w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         normal.kind = PatternKind::solid;  // an unsupported normal pattern: smooth
-        skip_to_block_end("normal");
+        normal.map_normals.clear();
+        while (!peek()->is_symbol(closer)) {
+          if (peek()->is_symbol("{") || peek()->is_symbol("["))
+            skip_balanced_group();
+          else if (peek()->kind == TokenKind::end_of_file)
+            error_expected(fmt::format("'{}' to close the normal", closer), peek());
+          else
+            next();
+        }
       } else {
         skip_arguments();
       }
@@ -495,6 +520,35 @@ void Parser::parse_normal_body(Normal& normal) {
     } else {
       error(t.where(), fmt::format("expected a normal identifier but '{}' is a {}", w, type_name(*value)));
     }
+  }
+}
+
+// normal_map { [v normal items] … }: entries sorted by value (stable, with a warning when
+// they were not), each starting from the default normal as POV-Ray's do.
+void Parser::parse_normal_map(Normal& normal) {
+  const Where at = peek().where();
+  expect("{", "normal_map");
+  std::vector<std::pair<double, Normal>> entries;
+  while (!accept("}")) {
+    const TokenRef open = next();
+    if (!open->is_symbol("[")) error_expected("'[' or '}' in normal_map", open);
+    const double v = parse_float("a normal_map entry's value");
+    accept(",");
+    Normal entry = default_texture().normal;
+    parse_normal_items(entry, "]");
+    next();
+    entries.emplace_back(v, std::move(entry));
+  }
+  if (entries.empty()) error(at, "a normal_map needs at least one entry");
+  if (!std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
+    warn(at, "normal_map entries are not in increasing order of their values; sorting them");
+    std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
+  normal.map_values.clear();
+  normal.map_normals.clear();
+  for (auto& [v, n] : entries) {
+    normal.map_values.push_back(v);
+    normal.map_normals.push_back(std::move(n));
   }
 }
 

@@ -1,0 +1,128 @@
+// normal_map: the entries a pattern value selects, the blend of their perturbed normals, and
+// parsing (declared entries, sorting, transformations, bad input).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "scene/parser.hpp"
+
+namespace solidray {
+namespace {
+
+SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
+
+// gradient x normal_map { [0.2 gradient y 1] [0.6 gradient z 1] }, built by hand.
+Normal two_gradients() {
+  Normal a, b, m;
+  a.kind = PatternKind::gradient;
+  a.gradient_axis = {0, 1, 0};
+  a.amount = 1;
+  b = a;
+  b.gradient_axis = {0, 0, 1};
+  m.kind = PatternKind::gradient;  // v = x
+  m.map_values = {0.2, 0.6};
+  m.map_normals = {a, b};
+  return m;
+}
+
+void expect_near(const Vec3& a, const Vec3& b) {
+  EXPECT_NEAR(a.x, b.x, 1e-9);
+  EXPECT_NEAR(a.y, b.y, 1e-9);
+  EXPECT_NEAR(a.z, b.z, 1e-9);
+}
+
+TEST(NormalMap, OneEntryDecidesAtAndBeyondItsValue) {
+  const Normal m = two_gradients();
+  ASSERT_TRUE(m.active());  // the outer amount (0) does not switch a map off
+  const Vec3 n = normalize(Vec3{1, 1, 1});
+  // Below the first value and at it: the first entry alone; at and above the last: the last.
+  for (double x : {0.05, 0.2}) {
+    const Vec3 p{x, 0.3, 0.7};
+    expect_near(m.perturb(n, p), m.map_normals[0].perturb(n, p));
+  }
+  for (double x : {0.6, 0.9}) {
+    const Vec3 p{x, 0.3, 0.7};
+    expect_near(m.perturb(n, p), m.map_normals[1].perturb(n, p));
+  }
+  // The two entries do tilt differently (else the test above proves nothing).
+  const Vec3 p{0.4, 0.3, 0.7};
+  EXPECT_GT(length(m.map_normals[0].perturb(n, p) - m.map_normals[1].perturb(n, p)), 0.1);
+}
+
+TEST(NormalMap, BetweenTwoEntriesTheirNormalsBlendLinearly) {
+  const Normal m = two_gradients();
+  const Vec3 n{1, 0, 0};
+  // x = 0.3 is a quarter of the way from 0.2 to 0.6.
+  const Vec3 p{0.3, 0.1, 0.1};
+  const Vec3 a = m.map_normals[0].perturb(n, p), b = m.map_normals[1].perturb(n, p);
+  expect_near(m.perturb(n, p), normalize(a * 0.75 + b * 0.25));
+  // gradient y tilts against +y by 0.4: a = (1, −0.4, 0)/|…|, b = (1, 0, −0.4)/|…|.
+  expect_near(a, normalize(Vec3{1, -0.4, 0}));
+  const Vec3 mid = m.perturb(n, {0.4, 0.1, 0.1});
+  EXPECT_NEAR(mid.y, mid.z, 1e-9);
+  EXPECT_LT(mid.y, 0);
+  EXPECT_NEAR(length(mid), 1, 1e-12);
+}
+
+TEST(NormalMap, TransformationsMoveThePatternAndTheEntries) {
+  Normal m = two_gradients();
+  const Normal original = m;
+  m.transform(Transform::translate({1, 0, 0}));
+  const Vec3 n = normalize(Vec3{0, 1, 1});
+  expect_near(m.perturb(n, {1.3, 0.2, 0.5}), original.perturb(n, {0.3, 0.2, 0.5}));
+}
+
+TEST(NormalMap, ParsesEntriesDeclaredNormalsAndSorts) {
+  const auto d = parse(
+      "#declare W = normal { waves 0.8 }\n"
+      "sphere { 0, 1 normal { gradient x normal_map {\n"
+      "  [1 W]\n"
+      "  [0 ripples 0.5 scale 2] } translate y } }");
+  ASSERT_EQ(d.objects.size(), 1u);
+  const Normal& n = d.objects[0].texture->normal;
+  ASSERT_TRUE(n.mapped());
+  EXPECT_EQ(n.kind, PatternKind::gradient);
+  EXPECT_EQ(n.map_values, (std::vector<double>{0, 1}));
+  EXPECT_EQ(n.map_normals[0].kind, PatternKind::ripples);
+  EXPECT_EQ(n.map_normals[0].amount, 0.5);
+  EXPECT_EQ(n.map_normals[1].kind, PatternKind::waves);
+  EXPECT_EQ(n.map_normals[1].amount, 0.8);
+  // `translate y` after the map moved the entries too (the ripples' own scale 2 first).
+  const Vec3 p = n.map_normals[0].world_from_pattern.point({0, 0, 0});
+  EXPECT_NEAR(p.y, 1, 1e-12);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("test.pov:2:46: warning: normal_map entries are not in increasing order"),
+            std::string::npos)
+      << d.warnings[0];
+}
+
+TEST(NormalMap, BadInputIsAnErrorAtItsPlace) {
+  struct Case {
+    const char* text;
+    unsigned column;
+  };
+  for (const Case& c : {Case{"sphere { 0, 1 normal { bozo normal_map { } } }", 40},
+                        Case{"sphere { 0, 1 normal { bozo normal_map { 0.5 bumps } } }", 42},
+                        Case{"sphere { 0, 1 normal { bozo normal_map { [0.5 bumps } } }", 53},
+                        Case{"sphere { 0, 1 normal { bozo normal_map { [0.5 undeclared_thing] } } }", 47}}) {
+    try {
+      parse(c.text);
+      ADD_FAILURE() << "no error: " << c.text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.loc().line, 1u) << c.text;
+      EXPECT_EQ(e.loc().column, c.column) << c.text << ": " << e.what();
+    }
+  }
+}
+
+TEST(NormalMap, WithoutAPatternItIsIgnoredWithAWarning) {
+  const auto d = parse("sphere { 0, 1 normal { normal_map { [0 bumps] [1 dents] } } }");
+  EXPECT_FALSE(d.objects[0].texture->normal.mapped());
+  EXPECT_FALSE(d.objects[0].texture->normal.active());
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("normal_map without a pattern"), std::string::npos) << d.warnings[0];
+}
+
+}  // namespace
+}  // namespace solidray

@@ -101,6 +101,8 @@ const ColorMap& default_color_map(PatternKind kind);
 //    the pattern value each perturb the normal, and the two results are blended linearly by
 //    the value's place between theirs and normalised; below the first value the first entry
 //    decides alone, at or above the last the last. The outer amount is then unused.
+//  - `checker normal {A} normal {B}` (hexagon: three, brick: two): the list pattern selects
+//    the entry that perturbs; map_values is then empty.
 struct Normal : Pattern {
   double amount = 0;
   std::vector<double> map_values;

@@ -37,6 +37,11 @@ void Normal::transform(const Transform& t) {
 
 Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
   if (!active()) return n;
+  if (mapped() && is_list()) {
+    // checker normal {A} normal {B}: the selected entry alone.
+    const std::size_t i = static_cast<std::size_t>(index(world_point));
+    return map_normals[std::min(i, map_normals.size() - 1)].perturb(n, world_point);
+  }
   if (mapped()) {
     // The entries around the pattern value (the same search as a colour map's).
     const double v = value(world_point);

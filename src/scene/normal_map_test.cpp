@@ -1,5 +1,5 @@
 // normal_map: the entries a pattern value selects, the blend of their perturbed normals, and
-// parsing (declared entries, sorting, transformations, bad input).
+// parsing (declared entries, sorting, transformations, bad input); list patterns of normals.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -122,6 +122,41 @@ TEST(NormalMap, WithoutAPatternItIsIgnoredWithAWarning) {
   EXPECT_FALSE(d.objects[0].texture->normal.active());
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_NE(d.warnings[0].find("normal_map without a pattern"), std::string::npos) << d.warnings[0];
+}
+
+}  // namespace
+}  // namespace solidray
+
+namespace solidray {
+namespace {
+
+TEST(NormalList, TheSelectedEntryPerturbsAlone) {
+  const auto d = parse(
+      "#declare A = normal { gradient y 1 }\n"
+      "sphere { 0, 1 normal { checker normal { A } normal { gradient z 1 } translate x } }\n"
+      "sphere { 0, 1 normal { hexagon normal { A } } }\n"
+      "sphere { 0, 1 normal { checker 0.5 } }");
+  const Normal& c = d.objects[0].texture->normal;
+  ASSERT_EQ(c.kind, PatternKind::checker);
+  ASSERT_EQ(c.map_normals.size(), 2u);
+  EXPECT_TRUE(c.map_values.empty());
+  const Vec3 n{1, 0, 0};
+  // p and q lie in neighbouring cells of the checker, so they select different entries.
+  const Vec3 p{1.5, 0.5, 0.5}, q{0.5, 0.5, 0.5};
+  const Vec3 a = c.perturb(n, p), b = c.perturb(n, q);
+  EXPECT_NEAR(a.x, b.x, 1e-9);
+  EXPECT_GT(length(a - b), 0.1);  // different entries
+  const Vec3 ea = c.map_normals[0].perturb(n, p), eb = c.map_normals[1].perturb(n, p);
+  EXPECT_TRUE(length(a - ea) < 1e-12 || length(a - eb) < 1e-12);
+  // hexagon: three entries, the missing ones the default normal (smooth).
+  const Normal& h = d.objects[1].texture->normal;
+  ASSERT_EQ(h.map_normals.size(), 3u);
+  EXPECT_FALSE(h.map_normals[2].active());
+  // checker without entries (POV-Ray's checker bumps) is still ignored with a warning.
+  EXPECT_FALSE(d.objects[2].texture->normal.active());
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("'checker' in a normal is not supported yet"), std::string::npos) << d.warnings[0];
+  EXPECT_THROW(parse("sphere { 0, 1 normal { checker normal { bumps } normal_map { [0 bumps] } } }"), InputError);
 }
 
 }  // namespace

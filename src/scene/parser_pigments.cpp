@@ -454,9 +454,48 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     }
     if (t->kind != TokenKind::identifier) error_expected(fmt::format("a normal pattern, a modifier or '{}' in normal", closer), t);
     const std::string& w = t->text;
+    // Skips the rest of the normal after a pattern solidray cannot use: the surface stays smooth.
+    auto skip_unsupported = [&] {
+      normal.kind = PatternKind::solid;
+      normal.map_normals.clear();
+      while (!peek()->is_symbol(closer)) {
+        if (peek()->is_symbol("{") || peek()->is_symbol("["))
+          skip_balanced_group();
+        else if (peek()->kind == TokenKind::end_of_file)
+          error_expected(fmt::format("'{}' to close the normal", closer), peek());
+        else
+          next();
+      }
+    };
+    if (w == "checker" || w == "hexagon" || w == "brick") {
+      next();
+      if (!peek()->is_word("normal")) {
+        // POV-Ray's own bump shapes of these patterns (`checker 0.5`) are not supported.
+        if (!warned("normal " + w))
+          warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
+        skip_unsupported();
+        continue;
+      }
+      // `checker normal {A} normal {B}`: the entry the list pattern selects perturbs alone;
+      // entries not written are the default normal.
+      normal.kind = w == "checker" ? PatternKind::checker : (w == "hexagon" ? PatternKind::hexagon : PatternKind::brick);
+      normal.map_values.clear();
+      normal.map_normals.clear();
+      const std::size_t size = normal.kind == PatternKind::hexagon ? 3 : 2;
+      while (normal.map_normals.size() < size && peek()->is_word("normal")) {
+        next();
+        Normal entry = default_texture().normal;
+        parse_normal_body(entry);
+        normal.map_normals.push_back(std::move(entry));
+        accept(",");
+      }
+      while (normal.map_normals.size() < size) normal.map_normals.push_back(default_texture().normal);
+      continue;
+    }
     const std::optional<PatternKind> kind = value_pattern(w);
     if (kind) {
       next();
+      if (normal.is_list()) normal.map_normals.clear();  // a value pattern replaces a list
       normal.kind = *kind;
       normal.wave = WaveType::ramp;
       if (*kind == PatternKind::gradient) normal.gradient_axis = normalize(parse_vector("gradient"));
@@ -468,6 +507,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     }
     if (w == "normal_map") {
       next();
+      if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick); give its normals as 'normal {…}' entries");
       if (normal.kind == PatternKind::solid) {
         // No pattern before it (as in texture_map, the surface keeps whatever else it has).
         warn_once("normal_map without pattern", t.where(), "normal_map without a pattern before it; ignored");
@@ -500,18 +540,9 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "checker" || w == "hexagon" || w == "brick" || w == "facets" || w == "quilted" ||
+      if (w == "facets" || w == "quilted" ||
           w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
-        normal.kind = PatternKind::solid;  // an unsupported normal pattern: smooth
-        normal.map_normals.clear();
-        while (!peek()->is_symbol(closer)) {
-          if (peek()->is_symbol("{") || peek()->is_symbol("["))
-            skip_balanced_group();
-          else if (peek()->kind == TokenKind::end_of_file)
-            error_expected(fmt::format("'{}' to close the normal", closer), peek());
-          else
-            next();
-        }
+        skip_unsupported();  // an unsupported normal pattern: smooth
       } else {
         skip_arguments();
       }

@@ -9,13 +9,12 @@
 #include "core/error.hpp"
 #include "scene/parser.hpp"
 #include "scene/scene.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
 
 namespace fs = std::filesystem;
-
-SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
 
 const MeshDesc& mesh_of(const SceneDescription& s, std::size_t i) { return std::get<MeshDesc>(s.objects.at(i).primitive); }
 

@@ -6,11 +6,10 @@
 
 #include "core/error.hpp"
 #include "scene/parser.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
-
-SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
 
 // gradient x normal_map { [0.2 gradient y 1] [0.6 gradient z 1] }, built by hand.
 Normal two_gradients() {

@@ -5,25 +5,10 @@
 #include "core/error.hpp"
 #include "scene/parser.hpp"
 #include "scene/scene.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
-
-SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
-
-InputError parse_error(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return InputError("none");
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
 
 const NurbsSurface& surface_of(const SceneDescription& s, std::size_t i) {
   return std::get<NurbsPatchDesc>(s.objects.at(i).primitive).surface;

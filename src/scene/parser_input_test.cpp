@@ -9,21 +9,10 @@
 
 #include "core/error.hpp"
 #include "scene/parser.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
-
-SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
-
-InputError parse_error(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return InputError("none");
-}
 
 // A string, through the message of #error.
 std::string eval_string(const std::string& prelude, const std::string& expr) {

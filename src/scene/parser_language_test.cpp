@@ -9,25 +9,12 @@
 
 #include "core/error.hpp"
 #include "scene/parser.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
 
 namespace fs = std::filesystem;
-
-SceneDescription parse(const std::string& text, const ParseOptions& options = {}) {
-  return parse_scene_text("test.pov", text, options);
-}
-
-InputError parse_error(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return InputError("none");
-}
 
 // A float through a sphere radius.
 double eval(const std::string& prelude, const std::string& expr) {
@@ -38,10 +25,6 @@ double eval(const std::string& prelude, const std::string& expr) {
 // A string, through the message of #error.
 std::string eval_string(const std::string& prelude, const std::string& expr) {
   return parse_error(prelude + "\n#error " + expr).what();
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
 }
 
 // ---- rand / seed ---------------------------------------------------------------------------

@@ -4,11 +4,10 @@
 
 #include "core/error.hpp"
 #include "scene/parser.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
-
-SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
 
 bool any_warning_contains(const SceneDescription& d, const std::string& needle) {
   for (const auto& w : d.warnings)

@@ -11,25 +11,12 @@
 
 #include "core/error.hpp"
 #include "scene/parser_keywords.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
 
 namespace fs = std::filesystem;
-
-SceneDescription parse(const std::string& text, const ParseOptions& options = {}) {
-  return parse_scene_text("test.pov", text, options);
-}
-
-InputError parse_error(const std::string& text, const ParseOptions& options = {}) {
-  try {
-    parse(text, options);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return InputError("none");
-}
 
 // Evaluates a float expression through a sphere radius.
 double eval(const std::string& prelude, const std::string& expr) {
@@ -47,10 +34,6 @@ Vec3 eval_vector(const std::string& prelude, const std::string& expr) {
 // Evaluates a colour through the background.
 ColorFT eval_color(const std::string& prelude, const std::string& expr) {
   return parse(prelude + "\nbackground { " + expr + " }").background;
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
 }
 
 void expect_vec(const Vec3& v, double x, double y, double z) {

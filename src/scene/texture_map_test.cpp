@@ -4,11 +4,10 @@
 
 #include "core/error.hpp"
 #include "scene/parser.hpp"
+#include "scene/parser_test_support.hpp"
 
 namespace solidray {
 namespace {
-
-SceneDescription parse(const std::string& text) { return parse_scene_text("test.pov", text, {}); }
 
 const Texture& first_texture(const SceneDescription& d) {
   EXPECT_FALSE(d.objects.empty());

@@ -1,0 +1,34 @@
+#pragma once
+// Helpers shared by the parser's tests: a scene text parsed as the file "test.pov" (so
+// diagnostics read "test.pov:LINE:COLUMN: …"), the InputError a bad text must raise, and a
+// substring check for messages.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "scene/parser.hpp"
+
+namespace solidray {
+
+inline SceneDescription parse(const std::string& text, const ParseOptions& options = {}) {
+  return parse_scene_text("test.pov", text, options);
+}
+
+// The error parsing `text` raises; a test failure (and an empty error) when it parses.
+inline InputError parse_error(const std::string& text, const ParseOptions& options = {}) {
+  try {
+    parse(text, options);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return InputError("none");
+}
+
+inline bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+}  // namespace solidray

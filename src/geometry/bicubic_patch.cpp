@@ -62,14 +62,6 @@ constexpr int node_offset(int level) { return ((1 << (2 * level)) - 1) / 3; }
 
 }  // namespace
 
-// The ray as two planes n1·x = d1, n2·x = d2, both containing it.
-struct BicubicPatch::RayPlanes {
-  Ray ray;
-  Vec3 n1, n2;
-  double d1, d2;
-  double t_min;
-};
-
 struct BicubicPatch::Best {
   double t;
   double u = 0, v = 0;
@@ -138,22 +130,8 @@ Vec3 BicubicPatch::point(double u, double v) const {
 }
 
 bool BicubicPatch::newton(const RayPlanes& planes, double& u, double& v) const {
-  const double tolerance = 1e-11 * scale_;
-  for (int iteration = 0; iteration < 24; ++iteration) {
-    Vec3 p, pu, pv;
-    evaluate(u, v, p, pu, pv);
-    const double f1 = dot(planes.n1, p) - planes.d1, f2 = dot(planes.n2, p) - planes.d2;
-    if (std::abs(f1) <= tolerance && std::abs(f2) <= tolerance) return true;
-    const double j00 = dot(planes.n1, pu), j01 = dot(planes.n1, pv);
-    const double j10 = dot(planes.n2, pu), j11 = dot(planes.n2, pv);
-    const double det = j00 * j11 - j01 * j10;
-    if (!(std::abs(det) > 1e-300)) return false;
-    u -= (j11 * f1 - j01 * f2) / det;
-    v -= (j00 * f2 - j10 * f1) / det;
-    // Far outside the patch: this start belongs to no root of it.
-    if (!(u > -0.5 && u < 1.5 && v > -0.5 && v < 1.5)) return false;
-  }
-  return false;
+  const auto surface = [this](double a, double b, Vec3& p, Vec3& pa, Vec3& pb) { evaluate(a, b, p, pa, pb); };
+  return newton_on_ray_planes(planes, 1e-11 * scale_, surface, u, v);
 }
 
 void BicubicPatch::solve_piece(const Control& c, double u0, double v0, double size, int refine, const Ray& r,
@@ -224,11 +202,7 @@ std::optional<Hit> BicubicPatch::intersect(const Ray& ray, double t_min, double 
     if (!boxes_.front().clip(r, t0, t1)) return std::nullopt;
   }
   const Vec3 d = r.direction * (1 / std::sqrt(len2));
-  // Two unit normals perpendicular to the ray (and to each other).
-  const Vec3 helper = std::abs(d.x) < 0.6 ? Vec3(1, 0, 0) : (std::abs(d.y) < 0.6 ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
-  const Vec3 n1 = normalize(cross(d, helper));
-  const Vec3 n2 = cross(d, n1);
-  const RayPlanes planes{r, n1, n2, dot(n1, r.origin), dot(n2, r.origin), t_min};
+  const RayPlanes planes = RayPlanes::through(r, d, t_min);
   Best best{t_max};
 
   constexpr int n = 1 << kLevels;

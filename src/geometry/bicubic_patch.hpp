@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "geometry/ray_planes.hpp"
 #include "geometry/shape.hpp"
 
 namespace solidray {
@@ -53,7 +54,6 @@ class BicubicPatch final : public TransformedShape {
 
  private:
   using Control = std::array<Vec3, 16>;
-  struct RayPlanes;
   struct Best;
 
   // The leaf (or refined piece) covering [u0, u0 + size] × [v0, v0 + size].

@@ -149,13 +149,6 @@ struct H4 {  // homogeneous point with the arithmetic insert_to_bezier needs
 
 }  // namespace
 
-struct NurbsPatch::RayPlanes {
-  Ray ray;
-  Vec3 n1, n2;
-  double d1, d2;
-  double t_min;
-};
-
 struct NurbsPatch::Best {
   double t;
   int piece = 0;
@@ -377,23 +370,8 @@ Vec3 NurbsPatch::point(double u, double v) const {
 }
 
 bool NurbsPatch::newton(const Homogeneous* c, const RayPlanes& planes, double& s, double& t) const {
-  const double tolerance = 1e-11 * scale_;
-  for (int iteration = 0; iteration < 24; ++iteration) {
-    Vec3 p, ps, pt;
-    evaluate_piece(c, s, t, p, ps, pt);
-    const double f1 = dot(planes.n1, p) - planes.d1, f2 = dot(planes.n2, p) - planes.d2;
-    if (std::abs(f1) <= tolerance && std::abs(f2) <= tolerance) return true;
-    const double j00 = dot(planes.n1, ps), j01 = dot(planes.n1, pt);
-    const double j10 = dot(planes.n2, ps), j11 = dot(planes.n2, pt);
-    const double det = j00 * j11 - j01 * j10;
-    if (!(std::abs(det) > 1e-300)) return false;
-    s -= (j11 * f1 - j01 * f2) / det;
-    t -= (j00 * f2 - j10 * f1) / det;
-    // Far outside the piece: this start belongs to no root of it (and the rational form may
-    // have a pole out there, where the weights' sum vanishes).
-    if (!(s > -0.5 && s < 1.5 && t > -0.5 && t < 1.5)) return false;
-  }
-  return false;
+  const auto piece = [this, c](double a, double b, Vec3& p, Vec3& pa, Vec3& pb) { evaluate_piece(c, a, b, p, pa, pb); };
+  return newton_on_ray_planes(planes, 1e-11 * scale_, piece, s, t);
 }
 
 void NurbsPatch::solve_piece(int piece, const Homogeneous* c, double s0, double t0, double size, int refine,
@@ -498,11 +476,7 @@ std::optional<Hit> NurbsPatch::intersect(const Ray& ray, double t_min, double t_
     if (!tree_.front().box.clip(r, t0, t1)) return std::nullopt;  // most misses end here
   }
   const Vec3 d = r.direction * (1 / std::sqrt(len2));
-  // Two unit normals perpendicular to the ray (and to each other).
-  const Vec3 helper = std::abs(d.x) < 0.6 ? Vec3(1, 0, 0) : (std::abs(d.y) < 0.6 ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
-  const Vec3 n1 = normalize(cross(d, helper));
-  const Vec3 n2 = cross(d, n1);
-  const RayPlanes planes{r, n1, n2, dot(n1, r.origin), dot(n2, r.origin), t_min};
+  const RayPlanes planes = RayPlanes::through(r, d, t_min);
   Best best{t_max};
   std::size_t stack[64];
   int top = 0;

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/ray_planes.hpp"
 #include "geometry/shape.hpp"
 
 namespace solidray {
@@ -83,7 +84,6 @@ class NurbsPatch final : public TransformedShape {
     Vec3 wp;
     double w;
   };
-  struct RayPlanes;
   struct Best;
   // One rational Bézier piece: its control net (homogeneous, (p+1)·(q+1) values from
   // control_[first_control], index j·(p+1) + i), its parameter rectangle, and its quadtree.

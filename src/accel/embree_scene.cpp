@@ -2,7 +2,10 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -41,17 +44,44 @@ struct QueryContext {
   bool failed = false;
 };
 
+// The context of a packet query (closest_hits): up to eight exact rays, each with its own
+// interval and nearest hit so far. The callbacks tell it from QueryContext by the packet
+// size Embree passes them: Embree 3 calls back with the size and lane order of the query
+// (rtcIntersect8 → N = 8, rtcIntersect1 → N = 1).
+struct PacketContext {
+  static constexpr unsigned size = EmbreeScene::packet_size;
+  RTCIntersectContext rtc;
+  const Ray* rays;
+  std::optional<Hit>* best;  // one per lane, in and out
+  double t_min[size];
+  double t_max[size];  // each shrinks to its lane's nearest hit
+  double t_offset[size];
+  const UserShapes* user;
+  bool failed = false;
+};
+
+// The next float above / below a finite f (std::nextafter towards ±infinity, without the
+// library call: these run for every query). Adjacent floats of one sign have adjacent bit
+// patterns, so a step away from zero adds 1 to the magnitude's bits and one towards zero
+// subtracts 1; from ±0 the step is to the smallest subnormal.
+float float_up(float f) {
+  if (f == 0) return std::numeric_limits<float>::denorm_min();
+  const auto bits = std::bit_cast<std::uint32_t>(f);
+  return std::bit_cast<float>(f > 0 ? bits + 1 : bits - 1);
+}
+float float_down(float f) { return -float_up(-f); }
+
 // A float t for Embree, rounded up so that Embree's interval never cuts off a hit that
 // the double-precision test would still accept; the exact bound is in the context.
 float float_above(double t) {
   if (!std::isfinite(t)) return static_cast<float>(t);
   const float f = static_cast<float>(t);
-  return static_cast<double>(f) >= t ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) >= t ? f : float_up(f);
 }
 float float_below(double t) {
   if (!std::isfinite(t)) return static_cast<float>(t);
   const float f = static_cast<float>(t);
-  return static_cast<double>(f) <= t ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return static_cast<double>(f) <= t ? f : float_down(f);
 }
 
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
@@ -68,7 +98,30 @@ void bounds_callback(const RTCBoundsFunctionArguments* args) {
   out->upper_z = float_above(b.hi.z);
 }
 
+// A user primitive against the lanes of a packet query.
+void intersect_packet(const RTCIntersectFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<PacketContext*>(args->context);
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  try {
+    const Shape* shape = ctx->user->shapes[args->primID];
+    for (unsigned i = 0; i < args->N; ++i) {
+      if (!args->valid[i]) continue;
+      if (auto hit = shape->intersect(ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
+        ctx->best[i] = hit;
+        ctx->t_max[i] = hit->t;
+        RTCRayN_tfar(rays, args->N, i) = float_above(hit->t - ctx->t_offset[i]);
+        RTCHitN_geomID(hits, args->N, i) = args->geomID;
+        RTCHitN_primID(hits, args->N, i) = args->primID;
+      }
+    }
+  } catch (...) {
+    ctx->failed = true;  // no exception may cross into Embree
+  }
+}
+
 void intersect_callback(const RTCIntersectFunctionNArguments* args) {
+  if (args->N != 1) return intersect_packet(args);
   if (!args->valid[0]) return;
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   try {
@@ -177,9 +230,13 @@ struct EmbreeScene::Impl {
   // scene's own size (not to a far-away eye), the float ray starts where the double ray
   // enters the scene's bounding box: origin ray.at(t_offset), parameters shifted by t_offset.
   bool float_ray(const Ray& ray, double t_min, double t_max, RTCRay& out, double& t_offset) const {
-    double t0 = t_min, t1 = t_max;
-    if (!finite_bounds.clip(ray, t0, t1)) return false;
-    t_offset = t0 > 0 ? t0 : 0;
+    if (t_min <= 0 && finite_bounds.contains(ray.origin)) {
+      t_offset = 0;  // what the clip below gives a ray that starts inside the box (most do)
+    } else {
+      double t0 = t_min, t1 = t_max;
+      if (!finite_bounds.clip(ray, t0, t1)) return false;
+      t_offset = t0 > 0 ? t0 : 0;
+    }
     const Vec3 o = ray.at(t_offset);
     out.org_x = static_cast<float>(o.x);
     out.org_y = static_cast<float>(o.y);
@@ -324,6 +381,60 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
   rtcIntersect1(impl_->scene, &ctx.rtc, &rayhit);
   if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
   return ctx.best ? ctx.best : best;
+}
+
+void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::span<std::optional<Hit>> hits) const {
+  const std::size_t n = std::min(rays.size(), hits.size());
+  if (n > packet_size) throw std::invalid_argument("closest_hits: more rays than a packet holds");
+  // Native meshes filter their hits per single ray (mesh_intersect_filter); scenes with
+  // meshes, and a lone ray, take the single-ray query.
+  if (!impl_->meshes.empty() || n == 1) {
+    for (std::size_t i = 0; i < n; ++i) hits[i] = closest_hit(rays[i], t_min, infinity);
+    return;
+  }
+  PacketContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  ctx.rays = rays.data();
+  ctx.best = hits.data();
+  ctx.user = &impl_->bounded;
+  alignas(32) int valid[packet_size] = {};
+  RTCRayHit8 packet;
+  bool any = false;
+  for (std::size_t i = 0; i < packet_size; ++i) {
+    packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    packet.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    if (i >= n) continue;
+    hits[i].reset();
+    double t_max = infinity;
+    // As closest_hit: the unbounded shapes first, their hit narrowing the lane's interval.
+    for (const Shape* s : impl_->unbounded)
+      if (auto hit = s->intersect(rays[i], t_min, t_max)) {
+        hits[i] = hit;
+        t_max = hit->t;
+      }
+    ctx.t_min[i] = t_min;
+    ctx.t_max[i] = t_max;
+    RTCRay one;
+    if (impl_->bounded.shapes.empty() || !impl_->float_ray(rays[i], t_min, t_max, one, ctx.t_offset[i])) continue;
+    packet.ray.org_x[i] = one.org_x;
+    packet.ray.org_y[i] = one.org_y;
+    packet.ray.org_z[i] = one.org_z;
+    packet.ray.dir_x[i] = one.dir_x;
+    packet.ray.dir_y[i] = one.dir_y;
+    packet.ray.dir_z[i] = one.dir_z;
+    packet.ray.tnear[i] = one.tnear;
+    packet.ray.tfar[i] = one.tfar;
+    packet.ray.time[i] = 0;
+    packet.ray.mask[i] = 0xFFFFFFFFu;
+    packet.ray.id[i] = static_cast<unsigned>(i);
+    packet.ray.flags[i] = 0;
+    valid[i] = -1;
+    any = true;
+  }
+  if (!any) return;
+  rtcIntersect8(valid, impl_->scene, &ctx.rtc, &packet);
+  if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {

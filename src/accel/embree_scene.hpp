@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/bounds3.hpp"
@@ -29,6 +30,11 @@ class EmbreeScene {
 
   // Nearest hit with t in (t_min, t_max) among the shapes the filter admits.
   std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter = HitFilter::all) const;
+  // closest_hit(rays[i], t_min, ∞) for up to packet_size rays at once, into hits[i]: Embree
+  // traverses them as one packet, which pays for coherent rays (neighbouring camera rays).
+  // The hits are the same as the single-ray query's.
+  static constexpr std::size_t packet_size = 8;
+  void closest_hits(std::span<const Ray> rays, double t_min, std::span<std::optional<Hit>> hits) const;
   // Whether an opaque shadow-casting shape (casts_shadow and not transmits_light) is hit with
   // t in (t_min, t_max): the fast any-hit test.
   bool occluded(const Ray& ray, double t_min, double t_max) const;

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
+#include <span>
 
 #include "geometry/box.hpp"
 #include "geometry/mesh.hpp"
@@ -131,6 +133,66 @@ TEST(EmbreeScene, NativeMeshAgreesWithTheMeshShapesOwnBvh) {
   EXPECT_GT(mesh_hits, 5000);
   EXPECT_GE(same_part, mesh_hits - 2);  // only exact ties on a shared edge may differ
   EXPECT_GT(hits, mesh_hits);
+}
+
+// Packets: closest_hits must give each lane exactly what closest_hit gives that ray alone,
+// whatever the packet's other rays do — coherent camera-like packets, packets whose rays
+// scatter, far eyes (the re-centred float ray per lane), partial packets, and a plane (the
+// unbounded shapes are tested per lane before Embree).
+TEST(EmbreeScene, PacketsAgreeWithSingleRays) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<std::unique_ptr<Sphere>> spheres;
+  std::vector<const Shape*> shapes;
+  for (int i = 0; i < 400; ++i) {
+    spheres.push_back(std::make_unique<Sphere>(Vec3(u(rng), u(rng), u(rng)), 0.2 + 0.05 * std::abs(u(rng))));
+    shapes.push_back(spheres.back().get());
+  }
+  const Box box({-3, -3, -3}, {-1, 2, 1});
+  const Plane floor({0, 1, 0}, -9);
+  shapes.push_back(&box);
+  shapes.push_back(&floor);
+  const EmbreeScene scene(shapes);
+  int hits = 0, lanes = 0;
+  for (int packet = 0; packet < 600; ++packet) {
+    const std::size_t n = 1 + packet % EmbreeScene::packet_size;
+    const bool coherent = packet % 3 != 0;
+    const Vec3 eye = (packet % 5 == 0 ? 1e4 : 18.0) * normalize(Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 aim(u(rng) * 0.5, u(rng) * 0.5, u(rng) * 0.5);
+    std::array<Ray, EmbreeScene::packet_size> rays;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 spread = coherent ? Vec3(0.01 * double(i % 4), 0.01 * double(i / 4), 0) : Vec3(u(rng), u(rng), u(rng));
+      rays[i] = Ray{coherent ? eye : eye + Vec3(u(rng), u(rng), u(rng)), aim + spread - eye};
+    }
+    std::array<std::optional<Hit>, EmbreeScene::packet_size> found;
+    found.fill(Hit{-1, nullptr, 0, false});  // stale values must be replaced, hit or miss
+    scene.closest_hits(std::span<const Ray>(rays.data(), n), 0, std::span(found.data(), n));
+    for (std::size_t i = 0; i < n; ++i, ++lanes) {
+      const auto single = scene.closest_hit(rays[i], 0, inf);
+      ASSERT_EQ(bool(single), bool(found[i])) << "packet " << packet << " lane " << i;
+      if (!single) continue;
+      ++hits;
+      EXPECT_EQ(single->shape, found[i]->shape);
+      EXPECT_EQ(single->t, found[i]->t);
+      EXPECT_EQ(single->part, found[i]->part);
+    }
+  }
+  EXPECT_GT(hits, lanes / 4);
+  EXPECT_LT(hits, lanes);
+}
+
+TEST(EmbreeScene, PacketsOfAMeshSceneTakeTheSingleRayPath) {
+  auto data = bumpy_sphere_mesh(20);
+  const Mesh mesh(data, Transform::translate({0, 0, 5}));
+  const Sphere s({2, 0, 5}, 0.5);
+  const EmbreeScene scene({&mesh, &s});
+  std::array<Ray, 3> rays{Ray{{0, 0, 0}, {0, 0, 1}}, Ray{{0, 0, 0}, {2, 0, 5}}, Ray{{0, 0, 0}, {0, 5, 1}}};
+  std::array<std::optional<Hit>, 3> found;
+  scene.closest_hits(rays, 0, found);
+  ASSERT_TRUE(found[0] && found[1]);
+  EXPECT_EQ(found[0]->shape, &mesh);
+  EXPECT_EQ(found[1]->shape, &s);
+  EXPECT_FALSE(found[2]);
 }
 
 TEST(EmbreeScene, NativeMeshHonoursShadowAttributes) {

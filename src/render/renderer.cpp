@@ -6,6 +6,9 @@
 #include <pmmintrin.h>
 
 #include <algorithm>
+#include <array>
+#include <optional>
+#include <span>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -42,6 +45,28 @@ class PixelSampler {
   PixelSampler(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {}
 
   Color centre(int x, int y, RayCounters& counters) const { return at(x, y, 0.5, 0.5, counters); }
+
+  // centre() for every pixel of the tile [x0, x1) × [y0, y1), the nearest hits found for
+  // blocks of packet_width × packet_height neighbouring pixels at once (one Embree packet).
+  void centres(Film& film, int x0, int y0, int x1, int y1, RayCounters& counters) const {
+    constexpr int packet_width = 4, packet_height = 2;
+    static_assert(packet_width * packet_height == EmbreeScene::packet_size);
+    std::array<Ray, EmbreeScene::packet_size> rays;
+    std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
+    std::array<std::pair<int, int>, EmbreeScene::packet_size> pixels;
+    for (int by = y0; by < y1; by += packet_height)
+      for (int bx = x0; bx < x1; bx += packet_width) {
+        std::size_t n = 0;
+        for (int y = by; y < std::min(by + packet_height, y1); ++y)
+          for (int x = bx; x < std::min(bx + packet_width, x1); ++x) {
+            rays[n] = scene_.camera.ray_through(x + 0.5, y + 0.5, options_.width, options_.height);
+            pixels[n++] = {x, y};
+          }
+        scene_.accel->closest_hits(std::span<const Ray>(rays.data(), n), 0.0, std::span(hits.data(), n));
+        for (std::size_t i = 0; i < n; ++i)
+          film.at(pixels[i].first, pixels[i].second) = trace_found(scene_, rays[i], hits[i], counters);
+      }
+  }
 
   // The mean of n × n samples in cells of 1/n, each moved by up to ±jitter/2 of a cell.
   Color grid_sum(int x, int y, int n, double jitter, RayCounters& counters) const {
@@ -155,8 +180,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options, Film film)
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) result.film.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
       } else {
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) result.film.at(x, y) = sampler.centre(x, y, local);
+        sampler.centres(result.film, x0, y0, x1, y1, local);
       }
       if (tiles_missing && tiles_missing[tile / tiles_x].fetch_sub(1, std::memory_order_acq_rel) == 1)
         options.rows_done(result.film, y0, y1);

@@ -62,8 +62,10 @@ class Tracer {
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
-  Color trace(const Ray& ray, const RayState& state) {
-    const auto hit = scene_.accel->closest_hit(ray, 0.0, infinity);
+  Color trace(const Ray& ray, const RayState& state) { return shade_found(ray, scene_.accel->closest_hit(ray, 0.0, infinity), state); }
+
+  // trace() once the nearest hit is known.
+  Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state) {
     if (!hit) return sky_colour(scene_, ray.direction);
     Color c = shade(ray, *hit, state);
     if (state.interiors.size > 0) {
@@ -349,6 +351,11 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters) {
   ++counters.camera;
   return Tracer(scene, counters).trace(ray, RayState{});
+}
+
+Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters) {
+  ++counters.camera;
+  return Tracer(scene, counters).shade_found(ray, hit, RayState{});
 }
 
 }  // namespace solidray

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "core/color.hpp"
 #include "core/ray.hpp"
@@ -46,6 +47,9 @@ struct RayState {
 
 // The colour seen along a camera ray: the shaded nearest hit, or the background.
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters);
+// trace() for a camera ray whose nearest hit (closest_hit(ray, 0, ∞)) is already known, as a
+// packet query finds it for several rays at once.
+Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters);
 
 // POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
 // Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then

@@ -239,6 +239,111 @@ int solve_quartic(const double c[5], double roots[4]) {
   return n;
 }
 
+// Why the Newton iterations below cannot step over a root. Let g = σ·f with σ chosen so that
+// g > 0 where the search stands (σ = sign f(lo)), and [p, q] a piece on which g'' keeps one
+// sign.
+//  • g convex (g'' ≥ 0), g(x) > 0: the tangent at x lies below g, so where the tangent is
+//    positive so is g. A step x − g/g' with g' < 0 lands at the tangent's zero, which is at
+//    or before g's first root past x; g > 0 on everything stepped over. With g' ≥ 0 the
+//    tangent, and so g, stays positive up to q: no root on [x, q]. The iterates increase
+//    towards the first root; if they reach past q there is none on the piece.
+//  • g concave (g'' ≤ 0), g(p) > 0: g lies above its chord, so g(q) > 0 means no root on
+//    [p, q]. Otherwise there is exactly one, and Newton from q (g(q) ≤ 0, g'(q) < 0 by the
+//    chord) stays at or after it, since the tangent now lies above g, and decreases onto it.
+// In rounded arithmetic g may change sign a few ulps early at a root: the iteration stops
+// there, at the root to rounding. It also stops when a step becomes tiny next to the
+// interval (quadratic convergence: the error after a step of δ is O(δ²)). The budget only
+// matters for near-double roots, where Newton converges linearly.
+int first_quartic_root(const double c[5], double lo, double hi, double& root) {
+  if (c[0] == 0 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) return -1;
+  double fx = evaluate(c, 4, lo);
+  if (fx == 0) {
+    root = lo;
+    return 1;
+  }
+  if (!std::isfinite(fx)) return -1;
+  const double sigma = fx > 0 ? 1 : -1;
+  // Inflection points: f''/2 = 6c0·t² + 3c1·t + c2 (the stable form of the quadratic).
+  double split[2];
+  int n_split = 0;
+  {
+    const double A = 6 * c[0], B = 3 * c[1], C = c[2];
+    const double disc = B * B - 4 * A * C;
+    if (disc > 0) {
+      const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+      split[0] = std::min(q / A, C / q);
+      split[1] = std::max(q / A, C / q);
+      n_split = 2;
+    }
+  }
+  // g = σf is convex on the outer pieces when σ·c0 > 0, and on the middle one otherwise.
+  const bool outer_convex = sigma * c[0] > 0;
+  const double tol = 1e-10 * (hi - lo);
+  double x = lo, gx = sigma * fx;  // gx > 0 throughout
+  int budget = 64;
+  for (int piece = 0; piece <= n_split; ++piece) {
+    const double q = piece < n_split ? std::min(split[piece], hi) : hi;
+    if (q <= x) continue;  // the piece ends before the search point
+    const bool convex = (piece == 1) != outer_convex;
+    if (convex) {
+      double f, df;
+      evaluate(c, 4, x, f, df);
+      double dg = sigma * df;
+      // Until g rises (no root from x to q) or the next step would pass q (none either).
+      while (dg < 0) {
+        const double step = gx / dg;  // negative
+        const double next = x - step;
+        if (!(next < q)) break;
+        x = next;
+        evaluate(c, 4, x, f, df);
+        gx = sigma * f;
+        dg = sigma * df;
+        if (!(gx > 0) || -step <= tol) {
+          root = x;
+          return 1;
+        }
+        if (--budget == 0) return -1;
+      }
+      x = q;
+      gx = sigma * evaluate(c, 4, q);
+      if (!(gx > 0)) {  // a root at q to rounding (a crossing exactly at the piece's end)
+        if (!std::isfinite(gx)) return -1;
+        root = q;
+        return 1;
+      }
+    } else {
+      const double gq = sigma * evaluate(c, 4, q);
+      if (gq > 0) {  // above the chord: no root on the piece
+        x = q;
+        gx = gq;
+        continue;
+      }
+      if (gq == 0 || !std::isfinite(gq)) {
+        if (!std::isfinite(gq)) return -1;
+        root = q;
+        return 1;
+      }
+      double y = q, f, df;  // g(y) < 0: Newton leftwards onto the piece's one root
+      evaluate(c, 4, y, f, df);
+      for (;;) {
+        const double dg = sigma * df;
+        if (!(dg < 0)) return -1;  // only by rounding
+        const double step = sigma * f / dg;  // positive
+        const double next = y - step;
+        if (!(next > x)) return -1;  // only by rounding
+        y = next;
+        evaluate(c, 4, y, f, df);
+        if (!(sigma * f < 0) || step <= tol) {
+          root = y;
+          return 1;
+        }
+        if (--budget == 0) return -1;
+      }
+    }
+  }
+  return 0;
+}
+
 namespace {
 
 // One member of a Sturm sequence: degree n, c[0] the leading coefficient.

@@ -22,6 +22,19 @@ int solve_cubic(const double c[4], double roots[3]);
 // surface and normalise the direction first (as Torus does).
 int solve_quartic(const double c[5], double roots[4]);
 
+// The first point of [lo, hi] (finite, lo ≤ hi) where c[0]·t⁴ + … + c[4] (c[0] ≠ 0) changes
+// sign: `lo` itself if the quartic is zero there, else its first root of odd multiplicity
+// past lo (a root of even multiplicity, a touch without a crossing, is found or not as
+// rounding decides). Returns 1 and writes `root`, 0 when the sign never changes, and −1
+// when undecided (c[0] == 0, or a near-double root the iteration budget did not settle):
+// the caller then solves the whole quartic instead. For a ray that needs only its nearest
+// crossing this is several times cheaper than solve_quartic: no resolvent, no cos/acos/cbrt.
+// Method: the quartic's inflection points (roots of the quadratic f'') cut [lo, hi] into at
+// most three pieces on each of which f is convex or concave, and there one Newton iteration
+// started at the right end converges monotonically onto the piece's first crossing, or
+// proves there is none, without ever stepping over a root.
+int first_quartic_root(const double c[5], double lo, double hi, double& root);
+
 // The largest degree solve_polynomial_sturm accepts.
 inline constexpr int kMaxSturmDegree = 12;
 

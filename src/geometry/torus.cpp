@@ -19,17 +19,18 @@ Bounds3 Torus::bounds() const {
   return world_from_object().bounds(Bounds3{Vec3(-outer, -minor_, -outer), Vec3(outer, minor_, outer)});
 }
 
-int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
+bool Torus::chord(const Ray& r, Chord& ch) const {
   const double len2 = dot(r.direction, r.direction);
-  if (len2 == 0) return 0;
-  const double inv_len = 1 / std::sqrt(len2);
-  const Vec3 u = r.direction * inv_len;
+  if (len2 == 0) return false;
+  ch.len = std::sqrt(len2);
+  ch.inv_len = 1 / ch.len;
+  const Vec3 u = r.direction * ch.inv_len;
   // s measures unit length along the ray from its closest approach p to the centre.
   const double s0 = -dot(r.origin, u);
   const Vec3 p = r.origin + s0 * u;
   const double pp = dot(p, p);
   const double outer = major_ + minor_;
-  if (pp >= outer * outer) return 0;  // misses (or touches) the bounding sphere
+  if (pp >= outer * outer) return false;  // misses (or touches) the bounding sphere
   const double half_chord = std::sqrt(outer * outer - pp);
   double s_lo = -half_chord, s_hi = half_chord;
   // And the slab |y| ≤ r that holds the tube.
@@ -39,9 +40,9 @@ int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
     if (a > b) std::swap(a, b);
     s_lo = std::max(s_lo, a);
     s_hi = std::min(s_hi, b);
-    if (!(s_lo < s_hi)) return 0;
+    if (!(s_lo < s_hi)) return false;
   } else if (std::abs(p.y) >= minor_) {
-    return 0;
+    return false;
   }
   // Through the hole: every solid point has ρ = √(x² + z²) ≥ R − r, and the set ρ < R − r
   // (a solid cylinder) is convex, so a chord whose two ends lie in it lies in it and meets
@@ -53,7 +54,7 @@ int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
       const double x = p.x + t * u.x, z = p.z + t * u.z;
       return x * x + z * z;
     };
-    if (rho2(s_lo) < hole && rho2(s_hi) < hole) return 0;
+    if (rho2(s_lo) < hole && rho2(s_hi) < hole) return false;
   }
 
   // With |p + s·u|² = s² + 2m·s + pp (m = p·u, zero up to rounding) and k = pp + R² − r²:
@@ -61,16 +62,28 @@ int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
   const double R2 = major_ * major_;
   const double m = dot(p, u);
   const double k = pp + R2 - minor_ * minor_;
-  const double c[5] = {1, 4 * m, 4 * m * m + 2 * k - 4 * R2 * (u.x * u.x + u.z * u.z),
-                       4 * m * k - 8 * R2 * (p.x * u.x + p.z * u.z), k * k - 4 * R2 * (p.x * p.x + p.z * p.z)};
+  ch.c[0] = 1;
+  ch.c[1] = 4 * m;
+  ch.c[2] = 4 * m * m + 2 * k - 4 * R2 * (u.x * u.x + u.z * u.z);
+  ch.c[3] = 4 * m * k - 8 * R2 * (p.x * u.x + p.z * u.z);
+  ch.c[4] = k * k - 4 * R2 * (p.x * p.x + p.z * p.z);
+  ch.p = p;
+  ch.u = u;
+  ch.s0 = s0;
+  ch.s_lo = s_lo;
+  ch.s_hi = s_hi;
+  return true;
+}
+
+int Torus::solid_spans(const Chord& ch, double enter[2], double exit[2]) const {
   double s[4];
   int n;
   if (sturm_) {
     // A little margin: a root on the bound itself must not fall outside by rounding.
-    const double margin = 1e-9 * outer;
-    n = solve_polynomial_sturm(c, 4, s_lo - margin, s_hi + margin, s);
+    const double margin = 1e-9 * (major_ + minor_);
+    n = solve_polynomial_sturm(ch.c, 4, ch.s_lo - margin, ch.s_hi + margin, s);
   } else {
-    n = solve_quartic(c, s);
+    n = solve_quartic(ch.c, s);
   }
   if (n < 2) return 0;
 
@@ -78,7 +91,7 @@ int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
   // neighbours (an inner surface of a self-intersecting torus separates two inside gaps).
   const double r2 = minor_ * minor_;
   auto inside_at = [&](double t) {
-    const Vec3 q = p + t * u;
+    const Vec3 q = ch.p + t * ch.u;
     const double radial = std::sqrt(q.x * q.x + q.z * q.z) - major_;
     return radial * radial + q.y * q.y <= r2;
   };
@@ -96,15 +109,30 @@ int Torus::solid_spans(const Ray& r, double enter[2], double exit[2]) const {
   }
   if (open) exit[count++] = s[n - 1];
   for (int i = 0; i < count; ++i) {
-    enter[i] = (s0 + enter[i]) * inv_len;
-    exit[i] = (s0 + exit[i]) * inv_len;
+    enter[i] = (ch.s0 + enter[i]) * ch.inv_len;
+    exit[i] = (ch.s0 + exit[i]) * ch.inv_len;
   }
   return count;
 }
 
 std::optional<Hit> Torus::intersect(const Ray& ray, double t_min, double t_max) const {
+  Chord ch;
+  if (!chord(object_ray(ray), ch)) return std::nullopt;
+  if (!sturm_ && major_ > minor_) {
+    // Only the first crossing in (t_min, t_max) matters: search that part of the chord.
+    const double lo = std::max(ch.s_lo, t_min * ch.len - ch.s0), hi = std::min(ch.s_hi, t_max * ch.len - ch.s0);
+    if (!(lo < hi)) return std::nullopt;
+    double s;
+    const int found = first_quartic_root(ch.c, lo, hi, s);
+    if (found == 0) return std::nullopt;
+    if (found > 0) {
+      const double t = (ch.s0 + s) * ch.inv_len;
+      if (t > t_min && t < t_max) return Hit{t, this, 0};
+    }
+    // Undecided, or a crossing that rounds onto t_min: all the roots, as below.
+  }
   double enter[2], exit[2];
-  const int n = solid_spans(object_ray(ray), enter, exit);
+  const int n = solid_spans(ch, enter, exit);
   for (int i = 0; i < n; ++i) {
     if (enter[i] > t_min && enter[i] < t_max) return Hit{enter[i], this, 0};
     if (exit[i] > t_min && exit[i] < t_max) return Hit{exit[i], this, 0};
@@ -113,8 +141,10 @@ std::optional<Hit> Torus::intersect(const Ray& ray, double t_min, double t_max) 
 }
 
 void Torus::object_spans(const Ray& r, SpanList& out) const {
+  Chord ch;
+  if (!chord(r, ch)) return;
   double enter[2], exit[2];
-  const int n = solid_spans(r, enter, exit);
+  const int n = solid_spans(ch, enter, exit);
   for (int i = 0; i < n; ++i) out.push_back({{enter[i], this, 0}, {exit[i], this, 0}});
 }
 

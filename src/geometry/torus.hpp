@@ -17,8 +17,11 @@ namespace solidray {
 // solve_quartic (closed form, Newton-polished) or, with `sturm`, from Sturm sequences over
 // the part of the ray inside the bounds. Spans are the gaps between consecutive roots
 // whose midpoint is inside the solid, so a double root, a pair lost to rounding or a
-// hidden inner surface (R < r) never breaks the inside/outside bookkeeping; intersect()
-// returns the first end of those spans, so both agree.
+// hidden inner surface (R < r) never breaks the inside/outside bookkeeping. intersect()
+// needs only the first crossing past t_min: for R > r (the quartic is negative exactly
+// inside the tube, so crossings are its sign changes) and without `sturm` it takes
+// first_quartic_root over the chord's part in (t_min, t_max), a few Newton steps instead
+// of all four roots; otherwise, and where that search is undecided, the first span end.
 class Torus final : public TransformedShape {
  public:
   Torus(double major_radius, double minor_radius, bool sturm = false, const Transform& world_from_object = {},
@@ -37,8 +40,18 @@ class Torus final : public TransformedShape {
   void object_spans(const Ray& object_ray, SpanList& out) const override;
 
  private:
-  // The solid spans (at most two) along an object-space ray, ascending; returns how many.
-  int solid_spans(const Ray& r, double enter[2], double exit[2]) const;
+  // An object-space ray in the quartic's frame: s = t·|d| − s0 measures unit length from
+  // the ray's closest approach p to the centre along the unit direction u; [s_lo, s_hi] is
+  // the part inside the bounding sphere and the slab; c the monic quartic in s.
+  struct Chord {
+    Vec3 p, u;
+    double s0, len, inv_len, s_lo, s_hi;
+    double c[5];
+  };
+  // False when the ray cannot meet the solid (outside the bounds, or through the hole).
+  bool chord(const Ray& r, Chord& out) const;
+  // The solid spans (at most two) along the chord, ascending, in the ray's t; returns how many.
+  int solid_spans(const Chord& ch, double enter[2], double exit[2]) const;
 
   double major_, minor_;
   bool sturm_;

@@ -239,6 +239,27 @@ int solve_quartic(const double c[5], double roots[4]) {
   return n;
 }
 
+namespace {
+
+// p(t) and p'(t) of a quartic by Estrin's scheme: the same operation count as Horner's rule
+// but three dependent multiply-adds deep instead of four (and p' two instead of four), which
+// is what a Newton iteration waits on.
+inline void evaluate4(const double* c, double t, double& p, double& dp) {
+  const double t2 = t * t;
+  p = (c[0] * t2 + (c[1] * t + c[2])) * t2 + (c[3] * t + c[4]);
+  dp = (4 * c[0] * t + 3 * c[1]) * t2 + (2 * c[2] * t + c[3]);
+}
+
+// Whether Newton's iterate x + step is the root to rounding, so that no evaluation is spent
+// on confirming it. Its error is about K·step² with K = p''/(2p') near the root, and K is
+// estimated by step/previous² from the last two steps (quadratic convergence); `tol` is the
+// absolute floor (near a double root convergence is only linear and K's estimate grows).
+inline bool converged(double step, double previous, double tol) {
+  return step <= tol || step * step * step <= 1e-6 * tol * previous * previous;
+}
+
+}  // namespace
+
 // Why the Newton iterations below cannot step over a root. Let g = σ·f with σ chosen so that
 // g > 0 where the search stands (σ = sign f(lo)), and [p, q] a piece on which g'' keeps one
 // sign.
@@ -256,13 +277,16 @@ int solve_quartic(const double c[5], double roots[4]) {
 // matters for near-double roots, where Newton converges linearly.
 int first_quartic_root(const double c[5], double lo, double hi, double& root) {
   if (c[0] == 0 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) return -1;
-  double fx = evaluate(c, 4, lo);
-  if (fx == 0) {
+  double f, df;
+  evaluate4(c, lo, f, df);
+  if (f == 0) {
     root = lo;
     return 1;
   }
-  if (!std::isfinite(fx)) return -1;
-  const double sigma = fx > 0 ? 1 : -1;
+  if (!std::isfinite(f)) return -1;
+  // g = σf, with σ = ±1 folded into the coefficients (exactly: a sign flip rounds alike).
+  const double sigma = f > 0 ? 1 : -1;
+  const double g[5] = {sigma * c[0], sigma * c[1], sigma * c[2], sigma * c[3], sigma * c[4]};
   // Inflection points: f''/2 = 6c0·t² + 3c1·t + c2 (the stable form of the quadratic).
   double split[2];
   int n_split = 0;
@@ -276,64 +300,75 @@ int first_quartic_root(const double c[5], double lo, double hi, double& root) {
       n_split = 2;
     }
   }
-  // g = σf is convex on the outer pieces when σ·c0 > 0, and on the middle one otherwise.
-  const bool outer_convex = sigma * c[0] > 0;
+  // g is convex on the outer pieces when g's leading coefficient is positive, and on the
+  // middle one otherwise.
+  const bool outer_convex = g[0] > 0;
   const double tol = 1e-10 * (hi - lo);
-  double x = lo, gx = sigma * fx;  // gx > 0 throughout
+  // Invariant: g(x) = gx > 0, and g has no root on [lo, x). dgx = g'(x) while have_dg.
+  double x = lo, gx = sigma * f, dgx = sigma * df;
+  bool have_dg = true;
   int budget = 64;
   for (int piece = 0; piece <= n_split; ++piece) {
     const double q = piece < n_split ? std::min(split[piece], hi) : hi;
     if (q <= x) continue;  // the piece ends before the search point
     const bool convex = (piece == 1) != outer_convex;
     if (convex) {
-      double f, df;
-      evaluate(c, 4, x, f, df);
-      double dg = sigma * df;
+      if (!have_dg) evaluate4(g, x, gx, dgx);
+      double previous = 0;  // no previous step yet: only the floor
       // Until g rises (no root from x to q) or the next step would pass q (none either).
-      while (dg < 0) {
-        const double step = gx / dg;  // negative
-        const double next = x - step;
+      while (dgx < 0) {
+        const double step = -gx / dgx;  // positive
+        const double next = x + step;
         if (!(next < q)) break;
+        if (converged(step, previous, tol)) {
+          root = next;
+          return 1;
+        }
         x = next;
-        evaluate(c, 4, x, f, df);
-        gx = sigma * f;
-        dg = sigma * df;
-        if (!(gx > 0) || -step <= tol) {
+        previous = step;
+        evaluate4(g, x, gx, dgx);
+        if (!(gx > 0)) {  // at the root to rounding
           root = x;
           return 1;
         }
         if (--budget == 0) return -1;
       }
       x = q;
-      gx = sigma * evaluate(c, 4, q);
+      evaluate4(g, q, gx, dgx);
       if (!(gx > 0)) {  // a root at q to rounding (a crossing exactly at the piece's end)
         if (!std::isfinite(gx)) return -1;
         root = q;
         return 1;
       }
     } else {
-      const double gq = sigma * evaluate(c, 4, q);
-      if (gq > 0) {  // above the chord: no root on the piece
+      double gy, dgy;
+      evaluate4(g, q, gy, dgy);
+      if (gy > 0) {  // above the chord: no root on the piece
         x = q;
-        gx = gq;
+        gx = gy;
+        dgx = dgy;
+        have_dg = true;
         continue;
       }
-      if (gq == 0 || !std::isfinite(gq)) {
-        if (!std::isfinite(gq)) return -1;
+      if (!(gy < 0)) {  // zero (the root is q) or not finite
+        if (gy != 0) return -1;
         root = q;
         return 1;
       }
-      double y = q, f, df;  // g(y) < 0: Newton leftwards onto the piece's one root
-      evaluate(c, 4, y, f, df);
+      double y = q, previous = 0;  // g(y) < 0: Newton leftwards onto the piece's one root
       for (;;) {
-        const double dg = sigma * df;
-        if (!(dg < 0)) return -1;  // only by rounding
-        const double step = sigma * f / dg;  // positive
+        if (!(dgy < 0)) return -1;  // only by rounding
+        const double step = gy / dgy;  // positive
         const double next = y - step;
         if (!(next > x)) return -1;  // only by rounding
+        if (converged(step, previous, tol)) {
+          root = next;
+          return 1;
+        }
         y = next;
-        evaluate(c, 4, y, f, df);
-        if (!(sigma * f < 0) || step <= tol) {
+        previous = step;
+        evaluate4(g, y, gy, dgy);
+        if (!(gy < 0)) {  // at the root to rounding
           root = y;
           return 1;
         }

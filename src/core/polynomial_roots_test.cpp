@@ -172,6 +172,125 @@ TEST(SolveQuartic, RandomRootsWithAComplexPair) {
   }
 }
 
+// first_quartic_root against the known roots of random quartics: with four real roots
+// (pairwise at least 1e-3 apart) or two and a complex pair, a random leading coefficient
+// of either sign, and a random interval, it must find exactly the smallest root past lo
+// inside [lo, hi] (all roots here are simple, so each is a crossing), or report none.
+// Tolerance 1e-10·max(1, |root|): the roots of the rounded coefficients move by about
+// ε·Σ|c_i||t|^i / |f'(root)| ≲ 1e-12 for this separation.
+TEST(FirstQuarticRoot, KnownRoots) {
+  double root = 0;
+  const auto c = from_roots({-1, 0.5, 2, 3});
+  ASSERT_EQ(first_quartic_root(c.data(), -5, 5, root), 1);
+  EXPECT_NEAR(root, -1, 1e-14);
+  ASSERT_EQ(first_quartic_root(c.data(), 0, 5, root), 1);  // starts between two roots (f < 0)
+  EXPECT_NEAR(root, 0.5, 1e-14);
+  ASSERT_EQ(first_quartic_root(c.data(), 0.6, 2.5, root), 1);
+  EXPECT_NEAR(root, 2, 1e-14);
+  EXPECT_EQ(first_quartic_root(c.data(), 3.5, 50, root), 0);
+  EXPECT_EQ(first_quartic_root(c.data(), 0.6, 1.9, root), 0);
+  ASSERT_EQ(first_quartic_root(c.data(), 2, 5, root), 1);  // a root at lo is lo
+  EXPECT_EQ(root, 2);
+  // A negative leading coefficient, and no real roots at all.
+  const auto neg = from_roots({-1, 0.5, 2, 3}, -2);
+  ASSERT_EQ(first_quartic_root(neg.data(), 0.6, 5, root), 1);
+  EXPECT_NEAR(root, 2, 1e-14);
+  const double none[5] = {1, 0, 2, 0, 1};  // (t² + 1)²
+  EXPECT_EQ(first_quartic_root(none, -10, 10, root), 0);
+  // Degenerate input is undecided (the caller solves the whole polynomial).
+  const double cubic[5] = {0, 1, 0, 0, -1};
+  EXPECT_EQ(first_quartic_root(cubic, -10, 10, root), -1);
+  EXPECT_EQ(first_quartic_root(c.data(), -inf, 10, root), -1);
+}
+
+TEST(FirstQuarticRoot, RandomRootsAndIntervals) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-3, 3);
+  int found = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::vector<double> real;
+    std::vector<double> c;
+    const double lead = (u(rng) < 0 ? -1 : 1) * (0.2 + std::abs(u(rng)));
+    if (i % 2 == 0) {
+      real = {u(rng), u(rng), u(rng), u(rng)};
+      c = from_roots(real, lead);
+    } else {
+      real = {u(rng), u(rng)};
+      const double re = u(rng), im = 0.05 + std::abs(u(rng));
+      const auto r2 = from_roots(real, lead);
+      const double s = -2 * re, p = re * re + im * im;  // × (t² + s·t + p)
+      c = {r2[0], r2[1] + r2[0] * s, r2[2] + r2[1] * s + r2[0] * p, r2[2] * s + r2[1] * p, r2[2] * p};
+    }
+    std::sort(real.begin(), real.end());
+    bool separated = true;
+    for (std::size_t k = 0; k + 1 < real.size(); ++k) separated = separated && real[k + 1] - real[k] > 1e-3;
+    if (!separated) continue;
+    double lo = u(rng) * 1.3, hi = u(rng) * 1.3;
+    if (lo > hi) std::swap(lo, hi);
+    double want = inf;
+    for (double r : real)
+      if (r >= lo && r <= hi) {
+        want = r;
+        break;
+      }
+    // A root within rounding of an end may fall either side of it: not a fair case.
+    bool near_end = false;
+    for (double r : real) near_end = near_end || std::abs(r - lo) < 1e-9 || std::abs(r - hi) < 1e-9;
+    if (near_end) continue;
+    double root = 0;
+    const int n = first_quartic_root(c.data(), lo, hi, root);
+    if (std::isfinite(want)) {
+      ASSERT_EQ(n, 1) << "i=" << i << " lo=" << lo << " hi=" << hi << " want " << want;
+      ASSERT_NEAR(root, want, 1e-10 * std::max(1.0, std::abs(want))) << "i=" << i << " lo=" << lo << " hi=" << hi;
+      ++found;
+    } else {
+      ASSERT_EQ(n, 0) << "i=" << i << " lo=" << lo << " hi=" << hi << " found " << root;
+    }
+  }
+  EXPECT_GT(found, 20000);
+}
+
+// Two roots δ apart (a ray grazing the torus's tube): the pair must never be missed while
+// the quartic visibly dips below zero between them (δ ≥ 1e-6 here: a dip of about
+// (δ/2)²·|other factors| ≥ 1e-13, well above the rounding of f, ~1e-15). Undecided (−1,
+// the caller then solves the whole quartic) is allowed; a wrong "none" is not.
+TEST(FirstQuarticRoot, CloseRootPairsAreNeverMissed) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-2, 2), e(-6, -3);
+  int undecided = 0, cases = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const double a = u(rng), delta = std::pow(10.0, e(rng));
+    double other0 = u(rng), other1 = u(rng);
+    if (std::abs(other0 - a) < 0.1 || std::abs(other1 - a) < 0.1 || std::abs(other0 - other1) < 1e-3) continue;
+    const double lo = a - 0.05 - 0.5 * std::abs(u(rng)), hi = a + 0.05 + 0.5 * std::abs(u(rng));
+    // the first root at or past lo
+    double want = a;
+    for (double r : {other0, other1})
+      if (r >= lo && r < want) want = r;
+    if (std::abs(want - lo) < 1e-9) continue;
+    const auto c = from_roots({a, a + delta, other0, other1}, 1 + std::abs(u(rng)));
+    ++cases;
+    double root = 0;
+    const int n = first_quartic_root(c.data(), lo, hi, root);
+    ASSERT_NE(n, 0) << "missed a pair " << delta << " apart at " << a << ", lo=" << lo;
+    if (n < 0) {
+      ++undecided;
+      continue;
+    }
+    // No solver can beat the conditioning: the rounded coefficients (and the rounding of f
+    // itself, about ε·Σ|c_i||t|^i) move the root by that over |f'(root)|, which is small
+    // for a close pair. Allowed: 100 times that, plus 1e-12.
+    double magnitude = 0, slope = c[0];
+    for (int k = 0; k <= 4; ++k) magnitude = magnitude * std::abs(want) + std::abs(c[k]);
+    for (double r : {a, a + delta, other0, other1})
+      if (r != want) slope *= want - r;
+    const double tolerance = 1e-12 + 100 * std::numeric_limits<double>::epsilon() * magnitude / std::abs(slope);
+    ASSERT_NEAR(root, want, tolerance) << "δ=" << delta << " lo=" << lo;
+  }
+  EXPECT_GT(cases, 50000);
+  EXPECT_LT(undecided, cases / 100);
+}
+
 TEST(SolvePolynomialSturm, KnownRootsInAnInterval) {
   const auto c = from_roots({-3, -1, 0.5, 2, 4});
   double r[5];

@@ -4,6 +4,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <numbers>
+#include <random>
+#include <utility>
 #include <string>
 
 #include "core/error.hpp"
@@ -350,6 +353,76 @@ TEST(Torus, RandomRaysOnAThinTorusWithTheClosedForm) {
   EXPECT_EQ(res.off_surface, 0) << "worst |distance| " << res.worst_distance;
   EXPECT_EQ(res.missed, 0) << res.first_problems;
   EXPECT_EQ(res.extra, 0) << res.first_problems;
+}
+
+// The nearest-hit search (first_quartic_root) against the independent Sturm path (all
+// roots, then spans) of the same torus, on seeded rays: from afar, grazing the tube
+// (tangent at a random surface point, nudged in or out by 1e-6…1e-3 of r, so that a
+// crossing pair is at least ~1e-3·r long and both paths must see it), exactly and nearly
+// along the axis through the tube, and shadow-like rays leaving a surface point
+// (t_min = 1e-9). Both must agree on hit or miss, and on t within 1e-9·(1 + t).
+TEST(Torus, NearestHitAgreesWithSturm) {
+  for (const auto& [R, r] : {std::pair{1.0, 0.35}, std::pair{2.0, 0.1}, std::pair{1.0, 0.9}}) {
+    const Torus fast(R, r), sturm(R, r, true);
+    const double outer = R + r;
+    std::mt19937_64 rng(81);
+    std::uniform_real_distribution<double> u(0, 1);
+    auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+    int hits = 0, misses = 0;
+    for (int i = 0; i < 200000; ++i) {
+      Vec3 origin, dir;
+      double t_min = 0;
+      const double phi = uniform(0, 2 * std::numbers::pi), theta = uniform(0, 2 * std::numbers::pi);
+      const Vec3 radial(std::cos(phi), 0, std::sin(phi));
+      const Vec3 n = std::cos(theta) * radial + Vec3(0, std::sin(theta), 0);
+      const Vec3 q = R * radial + r * n;  // a surface point, n its normal
+      switch (i % 5) {
+        case 0:  // from afar
+          origin = uniform(2, 10) * outer * testing::random_unit(rng);
+          dir = Vec3(uniform(-outer, outer), uniform(-r, r), uniform(-outer, outer)) - origin;
+          break;
+        case 1: {  // grazing
+          const Vec3 tangent = normalize(cross(n, testing::random_unit(rng)));
+          const double nudge = (u(rng) < 0.5 ? -1 : 1) * std::pow(10.0, uniform(-6, -3)) * r;
+          origin = q + nudge * n - uniform(1, 3) * outer * tangent;
+          dir = tangent;
+          break;
+        }
+        case 2: {  // along the axis, through the tube (exactly, or tilted by up to 1e-3)
+          const double rho = uniform(R - r, R + r);
+          origin = Vec3(rho * std::cos(phi), (u(rng) < 0.5 ? -1 : 1) * uniform(1.5, 5) * outer, rho * std::sin(phi));
+          dir = Vec3(0, origin.y > 0 ? -1 : 1, 0);
+          if (i % 10 == 7) dir = dir + Vec3(uniform(-1e-3, 1e-3), 0, uniform(-1e-3, 1e-3));
+          break;
+        }
+        case 3:  // shadow-like: from a surface point, outwards (and through the torus again)
+          origin = q;
+          dir = testing::random_unit(rng);
+          if (dot(dir, n) < 0) dir = -dir;
+          t_min = 1e-9;
+          break;
+        default:  // from inside the tube
+          origin = R * radial + uniform(0, 0.99) * r * n;
+          dir = testing::random_unit(rng);
+          break;
+      }
+      const Ray ray{origin, normalize(dir) * uniform(0.2, 3)};
+      const auto a = fast.intersect(ray, t_min, inf), b = sturm.intersect(ray, t_min, inf);
+      ASSERT_EQ(a.has_value(), b.has_value())
+          << "R=" << R << " r=" << r << " i=" << i << " t=" << (a ? a->t : b->t) << " origin " << origin.x << ","
+          << origin.y << "," << origin.z << " dir " << ray.direction.x << "," << ray.direction.y << ","
+          << ray.direction.z;
+      if (!a) {
+        ++misses;
+        continue;
+      }
+      ++hits;
+      ASSERT_NEAR(a->t, b->t, 1e-9 * (1 + b->t)) << "R=" << R << " r=" << r << " i=" << i;
+      EXPECT_NEAR(torus_distance(R, r, ray.at(a->t)), 0, 1e-9 * outer);
+    }
+    EXPECT_GT(hits, 50000);
+    EXPECT_GT(misses, 10000);
+  }
 }
 
 }  // namespace

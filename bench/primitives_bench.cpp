@@ -1,9 +1,10 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Poly|Triangle|Patch|Solve'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -119,6 +120,41 @@ void BM_TorusHit(benchmark::State& state) {
 }
 BENCHMARK(BM_TorusHit);
 
+// Seen nearly edge-on (as many of bench/scenes/tori.pov's tori are): long shallow chords
+// through the slab, where the quartic's inflection points split the search.
+void BM_TorusHitEdgeOn(benchmark::State& state) {
+  const Torus t(1, 0.35, false, Transform::rotate_degrees({10, 20, 0}));
+  run(state, t, camera_rays({0.6, 0, 0}, 0.3));
+}
+BENCHMARK(BM_TorusHitEdgeOn);
+
+// Shadow-like queries: from points on the tube outwards (t_min > 0); a few (about 7 %)
+// cross the torus again, the rest leave its bounds after the search.
+void BM_TorusShadow(benchmark::State& state) {
+  const Torus t(1, 0.35, false, kFacing);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 2 * std::numbers::pi), v(-1, 1);
+  std::vector<Ray> rays;
+  for (std::size_t i = 0; i < kRays; ++i) {
+    const double phi = u(rng), theta = u(rng);
+    const Vec3 radial(std::cos(phi), 0, std::sin(phi));
+    const Vec3 n = std::cos(theta) * radial + Vec3(0, std::sin(theta), 0);
+    Vec3 d = normalize(Vec3(v(rng), v(rng), v(rng)));
+    if (dot(d, n) < 0) d = -d;
+    const Vec3 p = radial + 0.35 * n;  // object space; the rays are moved to world space below
+    rays.push_back({kFacing.point(p), kFacing.vector(d)});
+  }
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const auto hit = t.intersect(rays[i++ & (kRays - 1)], 1e-9, inf);
+    hits += hit.has_value();
+    benchmark::DoNotOptimize(hit);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(i, 1));
+}
+BENCHMARK(BM_TorusShadow);
+
 void BM_TorusMissThroughTheHole(benchmark::State& state) {
   const Torus t(1, 0.35, false, kFacing);  // inside the bounds: the quartic is solved
   run(state, t, camera_rays({0, 0, 0}, 0.2));
@@ -188,6 +224,19 @@ void BM_SolveQuartic(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SolveQuartic);
+
+// The nearest root only, over [−1, 1.5] (about half the random quartics have one there).
+void BM_FirstQuarticRoot(benchmark::State& state) {
+  const auto q = random_quartics();
+  double root;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(first_quartic_root(q[i++ & (kRays - 1)].data(), -1, 1.5, root));
+    benchmark::DoNotOptimize(root);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_FirstQuarticRoot);
 
 void BM_SolveQuarticSturm(benchmark::State& state) {
   const auto q = random_quartics();

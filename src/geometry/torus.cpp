@@ -19,7 +19,9 @@ Bounds3 Torus::bounds() const {
   return world_from_object().bounds(Bounds3{Vec3(-outer, -minor_, -outer), Vec3(outer, minor_, outer)});
 }
 
-bool Torus::chord(const Ray& r, Chord& ch) const {
+// Inlined into both callers: the Chord then stays in registers (a call and its stores were
+// ~5 % of a torus hit).
+[[gnu::always_inline]] inline bool Torus::chord(const Ray& r, Chord& ch) const {
   const double len2 = dot(r.direction, r.direction);
   if (len2 == 0) return false;
   ch.len = std::sqrt(len2);

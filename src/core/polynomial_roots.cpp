@@ -272,9 +272,10 @@ inline bool converged(double step, double previous, double tol) {
 //    [p, q]. Otherwise there is exactly one, and Newton from q (g(q) ≤ 0, g'(q) < 0 by the
 //    chord) stays at or after it, since the tangent now lies above g, and decreases onto it.
 // In rounded arithmetic g may change sign a few ulps early at a root: the iteration stops
-// there, at the root to rounding. It also stops when a step becomes tiny next to the
-// interval (quadratic convergence: the error after a step of δ is O(δ²)). The budget only
-// matters for near-double roots, where Newton converges linearly.
+// there, at the root to rounding. It also stops, without evaluating g at the new iterate,
+// when that iterate's estimated error is below rounding (converged(): quadratic
+// convergence, or a step under 1e-10 of the interval). The budget (64 steps) only matters
+// for near-double roots, where Newton converges linearly; the caller then falls back.
 int first_quartic_root(const double c[5], double lo, double hi, double& root) {
   if (c[0] == 0 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) return -1;
   double f, df;
@@ -304,16 +305,14 @@ int first_quartic_root(const double c[5], double lo, double hi, double& root) {
   // middle one otherwise.
   const bool outer_convex = g[0] > 0;
   const double tol = 1e-10 * (hi - lo);
-  // Invariant: g(x) = gx > 0, and g has no root on [lo, x). dgx = g'(x) while have_dg.
+  // Invariant: gx = g(x) > 0, dgx = g'(x), and g has no root on [lo, x).
   double x = lo, gx = sigma * f, dgx = sigma * df;
-  bool have_dg = true;
   int budget = 64;
   for (int piece = 0; piece <= n_split; ++piece) {
     const double q = piece < n_split ? std::min(split[piece], hi) : hi;
     if (q <= x) continue;  // the piece ends before the search point
     const bool convex = (piece == 1) != outer_convex;
     if (convex) {
-      if (!have_dg) evaluate4(g, x, gx, dgx);
       double previous = 0;  // no previous step yet: only the floor
       // Until g rises (no root from x to q) or the next step would pass q (none either).
       while (dgx < 0) {
@@ -347,7 +346,6 @@ int first_quartic_root(const double c[5], double lo, double hi, double& root) {
         x = q;
         gx = gy;
         dgx = dgy;
-        have_dg = true;
         continue;
       }
       if (!(gy < 0)) {  // zero (the root is q) or not finite

@@ -241,6 +241,144 @@ int solve_quartic(const double c[5], double roots[4]) {
 
 namespace {
 
+// p(t) and p'(t) of a quartic by Estrin's scheme: the same operation count as Horner's rule
+// but three dependent multiply-adds deep instead of four (and p' two instead of four), which
+// is what a Newton iteration waits on.
+inline void evaluate4(const double* c, double t, double& p, double& dp) {
+  const double t2 = t * t;
+  p = (c[0] * t2 + (c[1] * t + c[2])) * t2 + (c[3] * t + c[4]);
+  dp = (4 * c[0] * t + 3 * c[1]) * t2 + (2 * c[2] * t + c[3]);
+}
+
+// Whether Newton's iterate x + step is the root to rounding, so that no evaluation is spent
+// on confirming it. Its error is about K·step² with K = p''/(2p') near the root, and K is
+// estimated by step/previous² from the last two steps (quadratic convergence); `tol` is the
+// absolute floor (near a double root convergence is only linear and K's estimate grows).
+inline bool converged(double step, double previous, double tol) {
+  return step <= tol || step * step * step <= 1e-6 * tol * previous * previous;
+}
+
+}  // namespace
+
+// Why the Newton iterations below cannot step over a root. Let g = σ·f with σ chosen so that
+// g > 0 where the search stands (σ = sign f(lo)), and [p, q] a piece on which g'' keeps one
+// sign.
+//  • g convex (g'' ≥ 0), g(x) > 0: the tangent at x lies below g, so where the tangent is
+//    positive so is g. A step x − g/g' with g' < 0 lands at the tangent's zero, which is at
+//    or before g's first root past x; g > 0 on everything stepped over. With g' ≥ 0 the
+//    tangent, and so g, stays positive up to q: no root on [x, q]. The iterates increase
+//    towards the first root; if they reach past q there is none on the piece.
+//  • g concave (g'' ≤ 0), g(p) > 0: g lies above its chord, so g(q) > 0 means no root on
+//    [p, q]. Otherwise there is exactly one, and Newton from q (g(q) ≤ 0, g'(q) < 0 by the
+//    chord) stays at or after it, since the tangent now lies above g, and decreases onto it.
+// In rounded arithmetic g may change sign a few ulps early at a root: the iteration stops
+// there, at the root to rounding. It also stops, without evaluating g at the new iterate,
+// when that iterate's estimated error is below rounding (converged(): quadratic
+// convergence, or a step under 1e-10 of the interval). The budget (64 steps) only matters
+// for near-double roots, where Newton converges linearly; the caller then falls back.
+int first_quartic_root(const double c[5], double lo, double hi, double& root) {
+  if (c[0] == 0 || !(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) return -1;
+  double f, df;
+  evaluate4(c, lo, f, df);
+  if (f == 0) {
+    root = lo;
+    return 1;
+  }
+  if (!std::isfinite(f)) return -1;
+  // g = σf, with σ = ±1 folded into the coefficients (exactly: a sign flip rounds alike).
+  const double sigma = f > 0 ? 1 : -1;
+  const double g[5] = {sigma * c[0], sigma * c[1], sigma * c[2], sigma * c[3], sigma * c[4]};
+  // Inflection points: f''/2 = 6c0·t² + 3c1·t + c2 (the stable form of the quadratic).
+  double split[2];
+  int n_split = 0;
+  {
+    const double A = 6 * c[0], B = 3 * c[1], C = c[2];
+    const double disc = B * B - 4 * A * C;
+    if (disc > 0) {
+      const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+      split[0] = std::min(q / A, C / q);
+      split[1] = std::max(q / A, C / q);
+      n_split = 2;
+    }
+  }
+  // g is convex on the outer pieces when g's leading coefficient is positive, and on the
+  // middle one otherwise.
+  const bool outer_convex = g[0] > 0;
+  const double tol = 1e-10 * (hi - lo);
+  // Invariant: gx = g(x) > 0, dgx = g'(x), and g has no root on [lo, x).
+  double x = lo, gx = sigma * f, dgx = sigma * df;
+  int budget = 64;
+  for (int piece = 0; piece <= n_split; ++piece) {
+    const double q = piece < n_split ? std::min(split[piece], hi) : hi;
+    if (q <= x) continue;  // the piece ends before the search point
+    const bool convex = (piece == 1) != outer_convex;
+    if (convex) {
+      double previous = 0;  // no previous step yet: only the floor
+      // Until g rises (no root from x to q) or the next step would pass q (none either).
+      while (dgx < 0) {
+        const double step = -gx / dgx;  // positive
+        const double next = x + step;
+        if (!(next < q)) break;
+        if (converged(step, previous, tol)) {
+          root = next;
+          return 1;
+        }
+        x = next;
+        previous = step;
+        evaluate4(g, x, gx, dgx);
+        if (!(gx > 0)) {  // at the root to rounding
+          root = x;
+          return 1;
+        }
+        if (--budget == 0) return -1;
+      }
+      x = q;
+      evaluate4(g, q, gx, dgx);
+      if (!(gx > 0)) {  // a root at q to rounding (a crossing exactly at the piece's end)
+        if (!std::isfinite(gx)) return -1;
+        root = q;
+        return 1;
+      }
+    } else {
+      double gy, dgy;
+      evaluate4(g, q, gy, dgy);
+      if (gy > 0) {  // above the chord: no root on the piece
+        x = q;
+        gx = gy;
+        dgx = dgy;
+        continue;
+      }
+      if (!(gy < 0)) {  // zero (the root is q) or not finite
+        if (gy != 0) return -1;
+        root = q;
+        return 1;
+      }
+      double y = q, previous = 0;  // g(y) < 0: Newton leftwards onto the piece's one root
+      for (;;) {
+        if (!(dgy < 0)) return -1;  // only by rounding
+        const double step = gy / dgy;  // positive
+        const double next = y - step;
+        if (!(next > x)) return -1;  // only by rounding
+        if (converged(step, previous, tol)) {
+          root = next;
+          return 1;
+        }
+        y = next;
+        previous = step;
+        evaluate4(g, y, gy, dgy);
+        if (!(gy < 0)) {  // at the root to rounding
+          root = y;
+          return 1;
+        }
+        if (--budget == 0) return -1;
+      }
+    }
+  }
+  return 0;
+}
+
+namespace {
+
 // One member of a Sturm sequence: degree n, c[0] the leading coefficient.
 struct SturmPolynomial {
   int n = -1;

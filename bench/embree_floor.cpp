@@ -5,13 +5,15 @@
 // For the scene's camera rays and one shadow ray per (non-shadowless) light at every hit,
 // it times the bare queries through the scene's Embree scene — closest hit, then occlusion —
 // with no shading, no textures and no image, and then the full render of the same scene at
-// the same size, alternating the two. It prints the medians, the ratio render / floor, and
-// the ratio of the times per ray. (Reflection and refraction rays are not part of the floor:
-// the floor is the primary and shadow rays every renderer of the scene must trace; for
-// scenes with mirrors or glass the per-ray ratio is the comparable one.) Camera rays go
-// through Embree in the renderer's 4 × 2 packets.
+// the same size, alternating them. Camera rays go through Embree in the renderer's 4 × 2
+// packets. It also records every query one render makes of the Embree scene (reflected and
+// transmitted rays, and the crossing-by-crossing shadow queries through transparent objects,
+// included) and replays them with no shading: "the render's queries" is the floor for
+// exactly the render's rays, and render/queries what shading and the renderer add to it.
+// It prints the medians and both ratios.
 
 #include <fmt/format.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -74,6 +76,51 @@ std::uint64_t trace_floor(const Scene& scene, int width, int height) {
   return rays.load();
 }
 
+// Keeps each thread's queries in the order that thread made them.
+class PerThreadLog final : public QueryRecorder {
+ public:
+  void record(const RecordedQuery& query) override { logs_.local().push_back(query); }
+  std::vector<std::vector<RecordedQuery>> take() {
+    std::vector<std::vector<RecordedQuery>> all;
+    for (auto& log : logs_) all.push_back(std::move(log));
+    logs_.clear();
+    return all;
+  }
+
+ private:
+  tbb::enumerable_thread_specific<std::vector<RecordedQuery>> logs_;
+};
+
+// Makes the recorded queries again, each thread's log as one task, packet lanes as their
+// packets; returns the number of queries.
+std::uint64_t replay(const Scene& scene, const std::vector<std::vector<RecordedQuery>>& logs) {
+  std::atomic<std::uint64_t> count{0};
+  tbb::parallel_for(std::size_t(0), logs.size(), [&](std::size_t k) {
+    const auto& log = logs[k];
+    std::array<Ray, EmbreeScene::packet_size> rays;
+    std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
+    for (std::size_t i = 0; i < log.size();) {
+      const RecordedQuery& q = log[i];
+      if (q.kind == RecordedQuery::Kind::packet_lane) {
+        std::size_t n = 0;
+        do rays[n++] = log[i++].ray;
+        while (i < log.size() && n < rays.size() && log[i].kind == RecordedQuery::Kind::packet_lane && log[i].lane != 0);
+        scene.accel->closest_hits(std::span<const Ray>(rays.data(), n), q.t_min, std::span(hits.data(), n));
+        continue;
+      }
+      if (q.kind == RecordedQuery::Kind::occluded)
+        scene.accel->occluded(q.ray, q.t_min, q.t_max);
+      else
+        scene.accel->closest_hit(q.ray, q.t_min, q.t_max,
+                                 q.kind == RecordedQuery::Kind::closest ? EmbreeScene::HitFilter::all
+                                                                        : EmbreeScene::HitFilter::transmitting_shadow_casters);
+      ++i;
+    }
+    count += log.size();
+  });
+  return count.load();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,25 +143,36 @@ int main(int argc, char** argv) {
   ParseOptions options;
   options.image_width = width;
   options.image_height = height;
-  const Scene scene = build_scene(parse_scene_file(scene_path, options));
-  std::vector<double> floor_s, render_s;
-  std::uint64_t floor_rays = 0, render_rays = 0;
+  Scene scene = build_scene(parse_scene_file(scene_path, options));
+  RenderOptions render_options;
+  render_options.width = width;
+  render_options.height = height;
+  // The render's own queries, recorded once (not timed).
+  PerThreadLog log;
+  scene.accel->record_queries(&log);
+  render(scene, render_options);
+  scene.accel->record_queries(nullptr);
+  const auto recorded = log.take();
+
+  std::vector<double> floor_s, replay_s, render_s;
+  std::uint64_t floor_rays = 0, queries = 0, render_rays = 0;
+  auto seconds_since = [](auto start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   for (int run = 0; run < runs; ++run) {
     auto start = std::chrono::steady_clock::now();
     floor_rays = trace_floor(scene, width, height);
-    floor_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    floor_s.push_back(seconds_since(start));
     start = std::chrono::steady_clock::now();
-    RenderOptions render_options;
-    render_options.width = width;
-    render_options.height = height;
+    queries = replay(scene, recorded);
+    replay_s.push_back(seconds_since(start));
+    start = std::chrono::steady_clock::now();
     render_rays = render(scene, render_options).rays.total();
-    render_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    render_s.push_back(seconds_since(start));
   }
-  const double f = median(floor_s), r = median(render_s);
-  // Scenes with mirrors and glass trace more rays than the floor (reflected and transmitted
-  // ones); the time per ray compares like with like there.
-  const double per_ray = (r / double(render_rays)) / (f / double(floor_rays));
-  fmt::print("{}: floor {:.3f}s ({} rays, {:.2f} Mrays/s), render {:.3f}s ({} rays), render/floor {:.2f}, per ray {:.2f}\n",
-             scene_path, f, floor_rays, floor_rays / f / 1e6, r, render_rays, r / f, per_ray);
+  const double f = median(floor_s), q = median(replay_s), r = median(render_s);
+  fmt::print("{}: floor {:.3f}s ({} rays, {:.2f} Mrays/s); the render's {} queries {:.3f}s; render {:.3f}s ({} rays), "
+             "render/floor {:.2f}, render/queries {:.2f}\n",
+             scene_path, f, floor_rays, floor_rays / f / 1e6, queries, q, r, render_rays, r / f, r / q);
   return 0;
 }

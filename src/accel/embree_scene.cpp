@@ -225,6 +225,10 @@ struct EmbreeScene::Impl {
   std::string last_error;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  QueryRecorder* recorder = nullptr;  // almost always null: one predictable test per query
+
+  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const;
+  bool occluded(const Ray& ray, double t_min, double t_max) const;
 
   // Embree traverses a float copy of the ray. To keep its rounding error relative to the
   // scene's own size (not to a far-away eye), the float ray starts where the double ray
@@ -353,32 +357,48 @@ double EmbreeScene::next_t_min(const Ray& ray, double t) {
   return t + (len > 0 ? 1e-9 * scale / len : 0.0);
 }
 
+void EmbreeScene::record_queries(QueryRecorder* recorder) { impl_->recorder = recorder; }
+
 std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
+  if (impl_->recorder) [[unlikely]]
+    impl_->recorder->record({ray, t_min, t_max,
+                             filter == HitFilter::all ? RecordedQuery::Kind::closest
+                                                      : RecordedQuery::Kind::closest_transmitting});
+  return impl_->closest_hit(ray, t_min, t_max, filter);
+}
+
+bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
+  if (impl_->recorder) [[unlikely]]
+    impl_->recorder->record({ray, t_min, t_max, RecordedQuery::Kind::occluded});
+  return impl_->occluded(ray, t_min, t_max);
+}
+
+std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
   std::optional<Hit> best;
   const bool transmitting_only = filter == HitFilter::transmitting_shadow_casters;
   // Unbounded shapes first: their hit, if any, narrows the interval Embree searches.
-  for (const Shape* s : impl_->unbounded) {
+  for (const Shape* s : unbounded) {
     if (transmitting_only && !(s->attributes.casts_shadow && s->attributes.transmits_light)) continue;
     if (auto hit = s->intersect(ray, t_min, t_max)) {
       best = hit;
       t_max = hit->t;
     }
   }
-  if (impl_->bounded.shapes.empty() && impl_->meshes.empty()) return best;
+  if (bounded.shapes.empty() && meshes.empty()) return best;
 
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.ray = &ray;
   ctx.t_min = t_min;
   ctx.t_max = t_max;
-  ctx.user = &impl_->bounded;
-  ctx.instances = &impl_->instances;
+  ctx.user = &bounded;
+  ctx.instances = &instances;
   ctx.transmitting_only = transmitting_only;
   RTCRayHit rayhit;
-  if (!impl_->float_ray(ray, t_min, t_max, rayhit.ray, ctx.t_offset)) return best;
+  if (!float_ray(ray, t_min, t_max, rayhit.ray, ctx.t_offset)) return best;
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &ctx.rtc, &rayhit);
+  rtcIntersect1(scene, &ctx.rtc, &rayhit);
   if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
   return ctx.best ? ctx.best : best;
 }
@@ -388,8 +408,11 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
   if (n > packet_size) throw std::invalid_argument("closest_hits: more rays than a packet holds");
   // Native meshes filter their hits per single ray (mesh_intersect_filter); scenes with
   // meshes, and a lone ray, take the single-ray query.
+  if (impl_->recorder) [[unlikely]]
+    for (std::size_t i = 0; i < n; ++i)
+      impl_->recorder->record({rays[i], t_min, infinity, RecordedQuery::Kind::packet_lane, std::uint8_t(i)});
   if (!impl_->meshes.empty() || n == 1) {
-    for (std::size_t i = 0; i < n; ++i) hits[i] = closest_hit(rays[i], t_min, infinity);
+    for (std::size_t i = 0; i < n; ++i) hits[i] = impl_->closest_hit(rays[i], t_min, infinity, HitFilter::all);
     return;
   }
   PacketContext ctx;
@@ -437,21 +460,21 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
   if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
 }
 
-bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
-  for (const Shape* s : impl_->unbounded)
+bool EmbreeScene::Impl::occluded(const Ray& ray, double t_min, double t_max) const {
+  for (const Shape* s : unbounded)
     if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) return true;
-  if (impl_->bounded.shapes.empty() && impl_->meshes.empty()) return false;
+  if (bounded.shapes.empty() && meshes.empty()) return false;
 
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.ray = &ray;
   ctx.t_min = t_min;
   ctx.t_max = t_max;
-  ctx.user = &impl_->bounded;
-  ctx.instances = &impl_->instances;
+  ctx.user = &bounded;
+  ctx.instances = &instances;
   RTCRay embree_ray;
-  if (!impl_->float_ray(ray, t_min, t_max, embree_ray, ctx.t_offset)) return false;
-  rtcOccluded1(impl_->scene, &ctx.rtc, &embree_ray);
+  if (!float_ray(ray, t_min, t_max, embree_ray, ctx.t_offset)) return false;
+  rtcOccluded1(scene, &ctx.rtc, &embree_ray);
   if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
   return ctx.occluded;
 }

@@ -1,14 +1,34 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "core/bounds3.hpp"
+#include "core/ray.hpp"
 #include "geometry/shape.hpp"
 
 namespace solidray {
+
+// One query a render made of an EmbreeScene, as a QueryRecorder sees it.
+struct RecordedQuery {
+  enum class Kind : std::uint8_t { closest, closest_transmitting, occluded, packet_lane };
+  Ray ray;
+  double t_min = 0, t_max = 0;
+  Kind kind = Kind::closest;
+  std::uint8_t lane = 0;  // packet_lane: the ray's place in its closest_hits packet
+};
+
+// Sees every query while it is set (EmbreeScene::record_queries): bench/embree-floor replays
+// a render's queries through bare Embree, the traversal cost of exactly the render's rays.
+// record() is called on the querying threads, concurrently.
+class QueryRecorder {
+ public:
+  virtual ~QueryRecorder() = default;
+  virtual void record(const RecordedQuery& query) = 0;
+};
 
 // The top-level acceleration structure: an Embree scene whose user geometry delegates to
 // Shape, plus native triangles for meshes. Bounded shapes live in Embree's BVH; unbounded ones (planes) are few and are
@@ -49,6 +69,9 @@ class EmbreeScene {
       t_min = next_t_min(ray, hit->t);
     }
   }
+
+  // Starts (or, with nullptr, stops) handing every query to `recorder`; not while queries run.
+  void record_queries(QueryRecorder* recorder);
 
   // A t just past `t` on `ray`: far enough that the same root is not found again.
   static double next_t_min(const Ray& ray, double t);

@@ -195,6 +195,42 @@ TEST(EmbreeScene, PacketsOfAMeshSceneTakeTheSingleRayPath) {
   EXPECT_FALSE(found[2]);
 }
 
+// The recorder sees every query while set — single rays of each kind and each lane of a
+// packet, with its interval — and nothing once it is cleared.
+TEST(EmbreeScene, RecordsEveryQueryWhileARecorderIsSet) {
+  struct Log final : QueryRecorder {
+    std::vector<RecordedQuery> queries;
+    void record(const RecordedQuery& q) override { queries.push_back(q); }
+  } log;
+  const Sphere a({0, 0, 5}, 1), b({3, 0, 5}, 1);
+  EmbreeScene scene({&a, &b});
+  const Ray r1{{0, 0, 0}, {0, 0, 1}}, r2{{0, 0, 0}, {3, 0, 5}};
+  scene.closest_hit(r1, 0, inf);
+  scene.record_queries(&log);
+  scene.closest_hit(r1, 0.5, 9);
+  scene.closest_hit(r2, 0, inf, EmbreeScene::HitFilter::transmitting_shadow_casters);
+  scene.occluded(r2, 0, 1);
+  std::array<Ray, 2> rays{r1, r2};
+  std::array<std::optional<Hit>, 2> hits;
+  scene.closest_hits(rays, 0, hits);
+  scene.record_queries(nullptr);
+  scene.occluded(r1, 0, 1);
+  using K = RecordedQuery::Kind;
+  ASSERT_EQ(log.queries.size(), 5u);
+  EXPECT_EQ(log.queries[0].kind, K::closest);
+  EXPECT_EQ(log.queries[0].t_min, 0.5);
+  EXPECT_EQ(log.queries[0].t_max, 9);
+  EXPECT_EQ(log.queries[1].kind, K::closest_transmitting);
+  EXPECT_EQ(log.queries[2].kind, K::occluded);
+  EXPECT_EQ(log.queries[2].ray.direction, r2.direction);
+  EXPECT_EQ(log.queries[3].kind, K::packet_lane);
+  EXPECT_EQ(log.queries[3].lane, 0);
+  EXPECT_EQ(log.queries[4].lane, 1);
+  EXPECT_EQ(log.queries[4].ray.direction, r2.direction);
+  ASSERT_TRUE(hits[0] && hits[1]);
+  EXPECT_EQ(hits[1]->shape, &b);
+}
+
 TEST(EmbreeScene, NativeMeshHonoursShadowAttributes) {
   auto data = bumpy_sphere_mesh(20);
   Mesh glass(data);

@@ -5,8 +5,10 @@
 #include <random>
 
 #include "geometry/box.hpp"
+#include "geometry/csg.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/plane.hpp"
+#include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
 
 namespace solidray {
@@ -31,6 +33,38 @@ TEST(EmbreeScene, NearestOfSeveralAndPlanes) {
   EXPECT_EQ(scene.closest_hit({{0, 0, 0}, {0, 0, 1}}, 0, inf)->shape, &near);
   EXPECT_EQ(scene.closest_hit({{0, 0, 0}, {0, -1, 1}}, 0, inf)->shape, &floor);
   EXPECT_EQ(scene.closest_hit({{0, 0, 7}, {0, 0, 1}}, 0, inf)->shape, &far);
+}
+
+// A finite cylinder built as an infinite cylinder between two half-spaces (the golf tee's
+// stem) has a finite box, so it goes into Embree's BVH instead of being tested by every ray;
+// Embree's culling by that box must find what the shape itself finds.
+TEST(EmbreeScene, CylinderBetweenPlanesIsCulledByItsBoxAndStillHit) {
+  std::vector<std::unique_ptr<Shape>> parts;
+  parts.push_back(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -0.09 * 0.09));
+  parts.push_back(std::make_unique<Plane>(Vec3(0, 1, 0), 0.75));
+  parts.push_back(std::make_unique<Plane>(Vec3(0, -1, 0), -0.25));
+  const Csg stem(CsgOperation::intersection, std::move(parts));
+  const EmbreeScene scene({&stem});
+  ASSERT_FALSE(scene.finite_bounds().empty());  // the box of the bounded shapes: the stem's
+  EXPECT_NEAR(scene.finite_bounds().hi.y, 0.75, 1e-5);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int hits = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec3 origin = 3.0 * normalize(Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 target{0.1 * u(rng), 0.5 + 0.3 * u(rng), 0.1 * u(rng)};
+    const Ray ray{origin, target - origin};
+    const auto expected = stem.intersect(ray, 0, inf);
+    const auto got = scene.closest_hit(ray, 0, inf);
+    ASSERT_EQ(got.has_value(), expected.has_value()) << "ray " << i;
+    if (got) {
+      ++hits;
+      EXPECT_EQ(got->t, expected->t);
+      EXPECT_EQ(got->shape, expected->shape);
+    }
+    EXPECT_EQ(scene.occluded(ray, 0, 1), stem.intersect(ray, 0, 1).has_value()) << "ray " << i;
+  }
+  EXPECT_GT(hits, 1000);
 }
 
 TEST(EmbreeScene, OcclusionHonoursIntervalAndNoShadow) {

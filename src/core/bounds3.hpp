@@ -19,6 +19,12 @@ struct Bounds3 {
   }
 
   bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
+  // A box may be finite along some axes only (a half-space, an infinite cylinder): such a
+  // box is neither finite nor infinite. Only is_infinite() boxes bound nothing at all.
+  bool is_infinite() const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return lo.x == -inf && lo.y == -inf && lo.z == -inf && hi.x == inf && hi.y == inf && hi.z == inf;
+  }
   bool is_finite() const {
     for (int i = 0; i < 3; ++i)
       if (!std::isfinite(lo[i]) || !std::isfinite(hi[i])) return false;

@@ -1,5 +1,6 @@
 #include "core/transform.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -129,9 +130,26 @@ Transform Transform::axis_rotate_degrees(const Vec3& axis, double degrees) {
 
 Bounds3 Transform::bounds(const Bounds3& b) const {
   if (b.empty()) return b;
-  if (!b.is_finite()) return Bounds3::infinite();
+  if (b.is_finite()) {
+    Bounds3 r;
+    for (int i = 0; i < 8; ++i) r.grow(point(b.corner(i)));
+    return r;
+  }
+  // A box unbounded along some axes (an infinite cylinder, a half-space): world coordinate
+  // j is t_j + Σ_k m_jk·x_k, so its lower end is t_j + Σ_k min(m_jk·lo_k, m_jk·hi_k) and its
+  // upper end the same with max (the same box as the eight corners give). A lower end sums
+  // only finite terms and −∞, an upper end finite terms and +∞, so neither can be NaN; a
+  // term with m_jk = 0 contributes nothing, also when x_k is unbounded (0·∞ is skipped).
   Bounds3 r;
-  for (int i = 0; i < 8; ++i) r.grow(point(b.corner(i)));
+  for (int j = 0; j < 3; ++j) {
+    r.lo[j] = r.hi[j] = m_.m[j][3];
+    for (int k = 0; k < 3; ++k) {
+      const double a = m_.m[j][k];
+      if (a == 0) continue;
+      r.lo[j] += std::min(a * b.lo[k], a * b.hi[k]);
+      r.hi[j] += std::max(a * b.lo[k], a * b.hi[k]);
+    }
+  }
   return r;
 }
 

@@ -82,5 +82,33 @@ TEST(Transform, BoundsCoverTheTransformedBox) {
   EXPECT_TRUE(t.bounds(Bounds3::infinite()).lo.x < -1e300);
 }
 
+// A box infinite along some axes: a world axis stays bounded exactly when it depends only
+// on bounded object axes, and then it matches the finite box's result.
+TEST(Transform, BoundsOfAPartlyInfiniteBox) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const Bounds3 column{{-1, -inf, -2}, {1, inf, 2}};  // infinite along y only
+  const Bounds3 finite{{-1, -5, -2}, {1, 5, 2}};
+  const Transform turn = Transform::rotate_degrees({0, 45, 0}).then(Transform::translate({3, 4, 5}));
+  const Bounds3 b = turn.bounds(column), f = turn.bounds(finite);
+  for (int axis : {0, 2}) {
+    EXPECT_NEAR(b.lo[axis], f.lo[axis], 1e-12);
+    EXPECT_NEAR(b.hi[axis], f.hi[axis], 1e-12);
+  }
+  EXPECT_EQ(b.lo.y, -inf);
+  EXPECT_EQ(b.hi.y, inf);
+  // Tilted about x, y and z both take some of the object's y: only x stays bounded.
+  const Bounds3 tilted = Transform::rotate_degrees({30, 0, 0}).bounds(column);
+  EXPECT_NEAR(tilted.hi.x, 1, 1e-12);
+  EXPECT_EQ(tilted.hi.z, inf);
+  EXPECT_EQ(tilted.lo.y, -inf);
+  EXPECT_FALSE(std::isnan(tilted.lo.x));
+  // A half-space y ≤ 2 mirrored and moved: y ≥ −2 + 1.
+  const Bounds3 below{{-inf, -inf, -inf}, {inf, 2, inf}};
+  const Bounds3 m = Transform::scale({1, -1, 1}).then(Transform::translate({0, 1, 0})).bounds(below);
+  EXPECT_EQ(m.lo.y, -1);
+  EXPECT_EQ(m.hi.y, inf);
+  EXPECT_TRUE(Transform().bounds(Bounds3{}).empty());
+}
+
 }  // namespace
 }  // namespace solidray

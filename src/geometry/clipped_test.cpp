@@ -75,8 +75,10 @@ TEST(Clipped, TheCutStaysOpen) {
   EXPECT_DOUBLE_EQ(bowl.intersect({{0, 0, -5}, {0, 0, 1}}, 0, inf)->t, 4);
   EXPECT_DOUBLE_EQ(bowl.intersect({{0, 0, -0.5}, {0, 0, 1}}, 0, inf).has_value(), false);
   EXPECT_DOUBLE_EQ(bowl.intersect({{0, 0, -0.5}, {0, 0, -1}}, 0, inf)->t, 0.5);
-  // A plane has no finite bounds, so the box stays the sphere's.
-  EXPECT_NEAR(bowl.bounds().hi.z, 1, 1e-12);
+  // The half-space z ≤ 0 bounds one side of z, so the box is the sphere's lower half.
+  EXPECT_EQ(bowl.bounds().hi.z, 0);
+  EXPECT_NEAR(bowl.bounds().lo.z, -1, 1e-12);
+  EXPECT_NEAR(bowl.bounds().hi.x, 1, 1e-12);
 }
 
 TEST(Clipped, ClippedUnionKeepsItsInnerSurfacesInsideTheClip) {

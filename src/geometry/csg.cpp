@@ -16,11 +16,25 @@ namespace {
 constexpr std::uint32_t leaf_size = 4;
 constexpr int max_depth = 48;  // the traversal stacks hold 64 entries
 
-// A box grown by a hair, so that a ray grazing a child's box still reaches the child, whose
-// own roots carry rounding error of their own.
-Bounds3 padded(const Bounds3& b) {
-  const double pad = 1e-9 * (max_component(b.hi - b.lo) + max_component(abs(b.lo)) + max_component(abs(b.hi)));
-  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+// The pad that padded() adds: 10⁻⁹ of the box's extent and magnitude, over its finite sides.
+double pad_for(const Bounds3& b) {
+  if (b.is_finite())
+    return 1e-9 * (max_component(b.hi - b.lo) + max_component(abs(b.lo)) + max_component(abs(b.hi)));
+  double extent = 0, magnitude = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (std::isfinite(b.hi[i] - b.lo[i])) extent = std::max(extent, b.hi[i] - b.lo[i]);
+    for (double x : {b.lo[i], b.hi[i]})
+      if (std::isfinite(x)) magnitude = std::max(magnitude, std::abs(x));
+  }
+  return 1e-9 * (extent + 2 * magnitude);
+}
+
+// A box grown by a hair (at least min_pad), so that a ray grazing a child's box still
+// reaches the child, whose own roots carry rounding error of their own. Infinite sides stay
+// infinite (a box bounded along some axes only keeps its shape).
+Bounds3 padded(const Bounds3& b, double min_pad = 0) {
+  const double pad = std::max(pad_for(b), min_pad);
+  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};  // ±∞ ∓ pad stays ±∞
 }
 
 }  // namespace
@@ -91,14 +105,26 @@ Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, b
       break;
     case CsgOperation::intersection: {
       bounds_ = Bounds3::infinite();
+      // The solid lies in every child's box, so in their component-wise overlap: finite as
+      // soon as each axis is bounded by some child (an infinite cylinder along y between
+      // the half-spaces y ≤ 0.75 and y ≥ 0.25).
       for (const Operand& o : operands) {
         const Bounds3 b = o.shape->bounds();
         bounds_.lo = max(bounds_.lo, b.lo);
         bounds_.hi = min(bounds_.hi, b.hi);
-        factors_.emplace_back(b.is_finite() ? csg_detail::padded(b) : b, o);
       }
-      // Bounded children first: their boxes are the cheap test that usually ends a miss.
+      // A partly bounded box (a half-space's) is padded at least as much as the overlap:
+      // the points it is asked about lie in the overlap, and the rounding of its child's
+      // inside test grows with their coordinates along its unbounded axes.
+      for (const Operand& o : operands) {
+        const Bounds3 b = o.shape->bounds();
+        const double min_pad = b.is_finite() || bounds_.empty() ? 0 : csg_detail::pad_for(bounds_);
+        factors_.emplace_back(b.is_infinite() ? b : csg_detail::padded(b, min_pad), o);
+      }
+      // Bounded children first, then the partly bounded ones: their boxes are the cheap
+      // test that usually ends a miss. Children with no bounds at all come last.
       std::stable_partition(factors_.begin(), factors_.end(), [](const auto& f) { return f.first.is_finite(); });
+      std::stable_partition(factors_.begin(), factors_.end(), [](const auto& f) { return !f.first.is_infinite(); });
       if (bounds_.empty()) bounds_ = Bounds3{};
       break;
     }
@@ -124,7 +150,7 @@ void Csg::operator_spans(const Ray& ray, const Vec3& inv_direction, double t0, d
       // Every factor's box must meet the window, which shrinks to the boxes' common part.
       double lo = t0, hi = t1;
       for (const auto& [box, operand] : factors_) {
-        if (!box.is_finite()) break;  // the unbounded factors come last
+        if (box.is_infinite()) break;  // the unbounded factors come last
         if (!csg_detail::clip_to_box(box, ray.origin, inv_direction, lo, hi)) return;
       }
       ScratchSpans product, factor, next;
@@ -225,7 +251,7 @@ bool Csg::inside(const Vec3& p) const {
       break;
     case CsgOperation::intersection:
       in = std::all_of(factors_.begin(), factors_.end(), [&](const auto& f) {
-        return (!f.first.is_finite() || f.first.contains(p)) && f.second.shape->inside(p);
+        return (f.first.is_infinite() || f.first.contains(p)) && f.second.shape->inside(p);
       });
       break;
     case CsgOperation::difference:

@@ -7,7 +7,9 @@
 #include <random>
 
 #include "core/span_algebra.hpp"
+#include "geometry/bounds_properties.hpp"
 #include "geometry/box.hpp"
+#include "geometry/cone.hpp"
 #include "geometry/cylinder.hpp"
 #include "geometry/plane.hpp"
 #include "geometry/quadric.hpp"
@@ -308,6 +310,93 @@ TEST(Csg, Bounds) {
   EXPECT_TRUE(apart.bounds().empty());
   EXPECT_FALSE(apart.intersect({{0, 0, -5}, {0, 0, 1}}, 0, inf));
   EXPECT_THROW(Csg(CsgOperation::union_, {}), std::invalid_argument);
+}
+
+// The golf tee's stem (bench/scenes/golfball.pov): an infinite cylinder along y between two
+// half-spaces. Each child is unbounded, but the cylinder bounds x and z and the planes bound
+// y from either side, so their overlap is a finite box that Embree can cull by.
+std::unique_ptr<Csg> tee_stem() {
+  return std::make_unique<Csg>(
+      CsgOperation::intersection,
+      testing::owned(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -0.09 * 0.09),
+                     std::make_unique<Plane>(Vec3(0, 1, 0), 0.75), std::make_unique<Plane>(Vec3(0, -1, 0), -0.25)));
+}
+
+TEST(Csg, GolfTeeGetsFiniteBounds) {
+  const auto stem = tee_stem();
+  const Bounds3 b = stem->bounds();
+  ASSERT_TRUE(b.is_finite());
+  EXPECT_NEAR(b.lo.x, -0.09, 1e-9);
+  EXPECT_NEAR(b.hi.z, 0.09, 1e-9);
+  EXPECT_EQ(b.lo.y, 0.25);
+  EXPECT_EQ(b.hi.y, 0.75);
+  EXPECT_GT(testing::check_bounds_hold_the_solid(*stem, {Vec3(-0.3, 0, -0.3), Vec3(0.3, 1, 0.3)}, 11), 500);
+  testing::check_shape_properties(
+      *stem,
+      [](const Vec3& p) { return std::max({p.x * p.x + p.z * p.z - 0.09 * 0.09, p.y - 0.75, 0.25 - p.y}); },
+      {.aim = {Vec3(-0.12, 0.2, -0.12), Vec3(0.12, 0.8, 0.12)}, .rays = 5000, .seed = 12});
+
+  // The whole tee, turned and moved as an object would be: still finite.
+  Children parts;
+  parts.push_back(tee_stem());
+  parts.push_back(std::make_unique<Cone>(Vec3(0, 0.75, 0), 0.09, Vec3(0, 0.9, 0), 0.24));
+  parts.push_back(std::make_unique<Cone>(Vec3(0, 0.25, 0), 0.09, Vec3(0, 0, 0), 0.01));
+  const Csg tee(CsgOperation::union_, std::move(parts));
+  EXPECT_TRUE(tee.bounds().is_finite());
+  EXPECT_GT(testing::check_bounds_hold_the_solid(tee, {Vec3(-0.3, -0.1, -0.3), Vec3(0.3, 1, 0.3)}, 13), 500);
+
+  // A box made of six planes is bounded by them; an intersection that leaves one axis
+  // open (a cylinder along y cut by a tilted plane) is not.
+  const auto six = box({-1, -2, -3}, {1, 2, 3});
+  EXPECT_EQ(six->bounds().lo.z, -3);
+  EXPECT_EQ(six->bounds().hi.y, 2);
+  const Csg open(CsgOperation::intersection,
+                 testing::owned(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -1),
+                                std::make_unique<Plane>(Vec3(0, 1, 1), 0)));
+  EXPECT_FALSE(open.bounds().is_finite());
+  EXPECT_EQ(open.bounds().hi.y, inf);
+  EXPECT_GT(testing::check_bounds_hold_the_solid(open, {Vec3(-2), Vec3(2)}, 14), 500);
+}
+
+// Partly bounded children inside other nodes: every kind of node over half-spaces, slabs
+// and cylinders, inverted or not, keeps its solid and surface inside its box, and its hits
+// agree with its spans (the property tests), so that no culling by the new boxes cuts
+// anything off.
+TEST(Csg, PartlyBoundedChildrenInEveryKindOfNode) {
+  auto cylinder_y = [] { return std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -0.5); };
+  auto slab_z = [] { return std::make_unique<Quadric>(Vec3(0, 0, 1), Vec3(0), Vec3(0, 0, -0.2), -0.6); };
+  auto below = [](double d) { return std::make_unique<Plane>(Vec3(0, 1, 0), d); };
+  const Bounds3 sample{Vec3(-2), Vec3(2)};
+  unsigned seed = 20;
+  for (const bool inverted : {false, true}) {
+    const Csg capsule(CsgOperation::intersection, testing::owned(cylinder_y(), slab_z(), below(0.8), std::make_unique<Plane>(Vec3(0, -1, 0), 0.9)), inverted);
+    EXPECT_EQ(capsule.bounds().is_finite(), !inverted);
+    EXPECT_GT(testing::check_bounds_hold_the_solid(capsule, sample, ++seed), 100);
+    for (const CsgOperation op : {CsgOperation::union_, CsgOperation::merge, CsgOperation::difference}) {
+      Children c;
+      c.push_back(sphere({0.2, 0, 0}, 0.9));
+      c.push_back(std::make_unique<Csg>(CsgOperation::intersection,
+                                        testing::owned(cylinder_y(), below(0.3), std::make_unique<Plane>(Vec3(0, -1, 0), 0.5))));
+      c.push_back(std::make_unique<Csg>(CsgOperation::intersection, testing::owned(slab_z(), below(-0.4))));
+      const Csg node(op, std::move(c), inverted);
+      EXPECT_GT(testing::check_bounds_hold_the_solid(node, sample, ++seed), 100);
+      // Hits are span ends past t_min, whatever culled what.
+      std::mt19937_64 rng(++seed);
+      std::uniform_real_distribution<double> u(-2, 2);
+      SpanList spans;
+      for (int i = 0; i < 3000; ++i) {
+        const Ray ray{{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}};
+        spans.clear();
+        node.spans(ray, spans);
+        const double t_min = 0.01 * u(rng);
+        const SpanEnd* first = first_surface_end(spans, t_min, inf);
+        const auto hit = node.intersect(ray, t_min, inf);
+        if (op == CsgOperation::union_ && !inverted) continue;  // its inner surfaces are hits too
+        ASSERT_EQ(hit.has_value(), first != nullptr) << "ray " << i;
+        if (hit) EXPECT_NEAR(hit->t, first->t, 1e-9 * (1 + std::abs(first->t))) << "ray " << i;
+      }
+    }
+  }
 }
 
 TEST(Csg, OpenCapsOfAPrimitiveAreNeverHit) {

@@ -1,5 +1,6 @@
 #include "geometry/plane.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace solidray {
@@ -10,6 +11,27 @@ Plane::Plane(const Vec3& normal, double distance, const Transform& world_from_ob
   world_normal_ = {dot(normal_, m.inverse_vector({1, 0, 0})), dot(normal_, m.inverse_vector({0, 1, 0})),
                    dot(normal_, m.inverse_vector({0, 0, 1}))};
   world_distance_ = distance_ - dot(normal_, m.inverse_point({0, 0, 0}));
+  // With the world normal along axis i alone (w = world_normal_[i], its other components
+  // exactly 0), the solid is w·p_i < world_distance_: p_i below the surface's coordinate
+  // when w > 0, above it when w < 0, and the other way round when inverted. The surface
+  // itself lies on that coordinate, so the closed box holds it too. Rounding (the division
+  // here, inside() evaluated in object space) is within the pads every user of a box adds.
+  int axis = -1, nonzero = 0;
+  for (int i = 0; i < 3; ++i)
+    if (world_normal_[i] != 0) {
+      axis = i;
+      ++nonzero;
+    }
+  if (nonzero == 1) {
+    const double w = world_normal_[axis];
+    const double at = world_distance_ / w;
+    if (std::isfinite(at)) {
+      if ((w > 0) != inverted)
+        bounds_.hi[axis] = at;
+      else
+        bounds_.lo[axis] = at;
+    }
+  }
 }
 
 // In world space (see world_normal_): every ray of a scene with a floor meets the plane,

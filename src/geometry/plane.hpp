@@ -6,12 +6,16 @@ namespace solidray {
 
 // plane { <n>, d }: the surface n·p = d with n normalised. Like POV-Ray's plane it is a
 // solid, the half-space n·p < d on the side away from the normal; it has no finite bounds.
+// A half-space whose world normal lies along an axis is bounded on one side of that axis
+// (plane { y, 1 } is y ≤ 1), and bounds() says so: the component-wise overlap that bounds
+// a CSG intersection then becomes finite (a cylinder between two planes), so Embree can
+// cull it. Any other orientation is unbounded along every axis.
 // POV-Ray keeps d as written when it normalises n (checked against its renders).
 class Plane final : public TransformedShape {
  public:
   Plane(const Vec3& normal, double distance, const Transform& world_from_object = {}, bool inverted = false);
 
-  Bounds3 bounds() const override { return Bounds3::infinite(); }
+  Bounds3 bounds() const override { return bounds_; }
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
 
  protected:
@@ -27,6 +31,7 @@ class Plane final : public TransformedShape {
   // A·p + b for world point p, n·(A·p + b) − d = (Aᵀn)·p − (d − n·b).
   Vec3 world_normal_;
   double world_distance_;
+  Bounds3 bounds_ = Bounds3::infinite();
 };
 
 }  // namespace solidray

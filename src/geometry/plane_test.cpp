@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "geometry/bounds_properties.hpp"
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -16,6 +17,44 @@ TEST(Plane, HalfSpaceIsBelowTheNormal) {
   EXPECT_TRUE(p.inside({0, -2, 0}));
   EXPECT_FALSE(p.inside({0, 0, 0}));
   EXPECT_FALSE(p.bounds().is_finite());
+}
+
+// An axis-aligned half-space bounds one side of its axis (after its transform), so that the
+// box of an intersection with it can be finite; any other orientation bounds nothing.
+TEST(Plane, AxisAlignedHalfSpaceIsBoundedOnOneSide) {
+  const Bounds3 below = Plane({0, 1, 0}, 0.75).bounds();  // y ≤ 0.75
+  EXPECT_EQ(below.hi.y, 0.75);
+  EXPECT_EQ(below.lo.y, -inf);
+  EXPECT_EQ(below.lo.x, -inf);
+  EXPECT_EQ(below.hi.x, inf);
+  EXPECT_EQ(below.hi.z, inf);
+  const Bounds3 above = Plane({0, -1, 0}, -0.25).bounds();  // −y ≤ −0.25: y ≥ 0.25
+  EXPECT_EQ(above.lo.y, 0.25);
+  EXPECT_EQ(above.hi.y, inf);
+  const Bounds3 inverted = Plane({0, 1, 0}, 0.75, {}, true).bounds();  // y ≥ 0.75
+  EXPECT_EQ(inverted.lo.y, 0.75);
+  EXPECT_EQ(inverted.hi.y, inf);
+  // x ≤ 1, scaled by 2 and moved by 3: x ≤ 5; rotated about x, still the same slab side.
+  const Transform placed = Transform::scale(Vec3(2)).then(Transform::translate({3, -1, 4}));
+  EXPECT_DOUBLE_EQ(Plane({1, 0, 0}, 1, placed).bounds().hi.x, 5);
+  EXPECT_DOUBLE_EQ(Plane({1, 0, 0}, 1, Transform::rotate_degrees({30, 0, 0})).bounds().hi.x, 1);
+  // A mirror turns the side: x ≤ 1 scaled by −1 is x ≥ −1.
+  EXPECT_DOUBLE_EQ(Plane({1, 0, 0}, 1, Transform::scale({-1, 1, 1})).bounds().lo.x, -1);
+  EXPECT_TRUE(Plane({1, 1, 0}, 0).bounds().is_infinite());
+  EXPECT_TRUE(Plane({0, 1, 0}, 0, Transform::rotate_degrees({0, 0, 30})).bounds().is_infinite());
+}
+
+TEST(Plane, BoundsHoldTheHalfSpace) {
+  const Bounds3 sample{Vec3(-3), Vec3(3)};
+  unsigned seed = 40;
+  for (const bool inverted : {false, true})
+    for (const Transform& placed :
+         {Transform(), Transform::translate({0.3, -0.7, 1.1}), Transform::scale({2, -0.5, 3}),
+          Transform::rotate_degrees({90, 0, 0}), Transform::rotate_degrees({0, 25, 0}).then(Transform::translate({1, 2, 0}))})
+      for (const Vec3& normal : {Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, 0, 2), Vec3(1, -1, 0.5)}) {
+        const Plane p(normal, 0.4, placed, inverted);
+        EXPECT_GT(testing::check_bounds_hold_the_solid(p, sample, ++seed, 4000), 100);
+      }
 }
 
 TEST(Plane, DistanceIsMeasuredAlongTheNormalisedNormal) {

@@ -41,49 +41,79 @@ Quadric::Quadric(const Matrix4& q, const Transform& world_from_object, bool inve
   // the ellipsoid (x − x0)ᵀ(σA)(x − x0) ≤ σk — nothing when σk < 0 — and its extent along
   // axis i is √(σk·(σA)⁻¹_ii) (the support function of an ellipsoid {yᵀMy ≤ 1} along e_i is
   // √(M⁻¹_ii)).
+  //
+  // An axis that f does not depend on at all (its row of Q, linear term included, exactly
+  // zero) leaves the solid unbounded along it, and f is a quadric of the other axes alone:
+  // x² + z² − r² is the disc x² + z² ≤ r² swept along y. The same test on the sub-matrix
+  // of the remaining axes then bounds those axes (an infinite cylinder is finite across
+  // its axis, x² − 1 ≤ 0 is a slab); the free axes stay infinite.
   const double sigma = inverted ? -1 : 1;
-  double a[3][3];
+  int axes[3], m = 0;  // the axes f depends on
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) a[i][k] = sigma * q_[i][k];
-  const double minor2 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    if (q_[i][0] != 0 || q_[i][1] != 0 || q_[i][2] != 0 || q_[i][3] != 0) axes[m++] = i;
+  if (m == 0) return;  // f is constant: everything or nothing, left unbounded
+  double a[3][3];
+  for (int i = 0; i < m; ++i)
+    for (int k = 0; k < m; ++k) a[i][k] = sigma * q_[axes[i]][axes[k]];
   double inv[3][3];  // the adjugate, then divided by the determinant
-  inv[0][0] = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-  inv[0][1] = a[0][2] * a[2][1] - a[0][1] * a[2][2];
-  inv[0][2] = a[0][1] * a[1][2] - a[0][2] * a[1][1];
-  inv[1][1] = a[0][0] * a[2][2] - a[0][2] * a[2][0];
-  inv[1][2] = a[0][2] * a[1][0] - a[0][0] * a[1][2];
-  inv[2][2] = minor2;
-  inv[1][0] = inv[0][1];
-  inv[2][0] = inv[0][2];
-  inv[2][1] = inv[1][2];
-  const double det = a[0][0] * inv[0][0] + a[0][1] * inv[1][0] + a[0][2] * inv[2][0];
-  if (a[0][0] > 0 && minor2 > 0 && det > 0) {
-    for (auto& row : inv)
-      for (double& x : row) x /= det;
-    const double b[3] = {sigma * q_[0][3], sigma * q_[1][3], sigma * q_[2][3]};
-    Vec3 centre;
-    double k = -sigma * q_[3][3];
-    for (int i = 0; i < 3; ++i) {
-      centre[i] = -(inv[i][0] * b[0] + inv[i][1] * b[1] + inv[i][2] * b[2]);
-      k -= b[i] * centre[i];  // bᵀA⁻¹b = −bᵀx0
-    }
-    if (k < 0) {
-      object_bounds_ = Bounds3{};  // empty: σf > 0 everywhere, no surface either
-    } else {
-      Vec3 half;
-      for (int i = 0; i < 3; ++i) half[i] = std::sqrt(k * inv[i][i]);
-      // A little slack for the rounding of the roots found on the surface.
-      const Vec3 pad = 1e-9 * (abs(centre) + half) + Vec3(1e-300);
-      const Bounds3 box{centre - half - pad, centre + half + pad};
-      if (std::isfinite(box.lo.x) && std::isfinite(box.lo.y) && std::isfinite(box.lo.z) && std::isfinite(box.hi.x) &&
-          std::isfinite(box.hi.y) && std::isfinite(box.hi.z))
-        object_bounds_ = box;
-    }
+  double det = 0;
+  bool definite = false;
+  if (m == 3) {
+    const double minor2 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    inv[0][0] = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+    inv[0][1] = a[0][2] * a[2][1] - a[0][1] * a[2][2];
+    inv[0][2] = a[0][1] * a[1][2] - a[0][2] * a[1][1];
+    inv[1][1] = a[0][0] * a[2][2] - a[0][2] * a[2][0];
+    inv[1][2] = a[0][2] * a[1][0] - a[0][0] * a[1][2];
+    inv[2][2] = minor2;
+    inv[1][0] = inv[0][1];
+    inv[2][0] = inv[0][2];
+    inv[2][1] = inv[1][2];
+    det = a[0][0] * inv[0][0] + a[0][1] * inv[1][0] + a[0][2] * inv[2][0];
+    definite = a[0][0] > 0 && minor2 > 0 && det > 0;
+  } else if (m == 2) {
+    inv[0][0] = a[1][1];
+    inv[0][1] = -a[0][1];
+    inv[1][0] = -a[1][0];
+    inv[1][1] = a[0][0];
+    det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    definite = a[0][0] > 0 && det > 0;
+  } else {
+    inv[0][0] = 1;
+    det = a[0][0];
+    definite = det > 0;
   }
+  if (!definite) return;
+  for (int i = 0; i < m; ++i)
+    for (int k = 0; k < m; ++k) inv[i][k] /= det;
+  double b[3], centre[3];
+  for (int i = 0; i < m; ++i) b[i] = sigma * q_[axes[i]][3];
+  double k = -sigma * q_[3][3];
+  for (int i = 0; i < m; ++i) {
+    double sum = 0;
+    for (int l = 0; l < m; ++l) sum += inv[i][l] * b[l];
+    centre[i] = -sum;
+    k -= b[i] * centre[i];  // bᵀA⁻¹b = −bᵀx0
+  }
+  if (k < 0) {
+    object_bounds_ = Bounds3{};  // empty: σf > 0 everywhere, no surface either
+    return;
+  }
+  Bounds3 box = Bounds3::infinite();
+  for (int i = 0; i < m; ++i) {
+    const double half = std::sqrt(k * inv[i][i]);
+    // A little slack for the rounding of the roots found on the surface.
+    const double pad = 1e-9 * (std::abs(centre[i]) + half) + 1e-300;
+    const double lo = centre[i] - half - pad, hi = centre[i] + half + pad;
+    if (!std::isfinite(lo) || !std::isfinite(hi)) return;
+    box.lo[axes[i]] = lo;
+    box.hi[axes[i]] = hi;
+  }
+  object_bounds_ = box;
 }
 
 Bounds3 Quadric::bounds() const {
-  if (object_bounds_.empty() || !object_bounds_.is_finite()) return object_bounds_;
+  if (object_bounds_.empty() || object_bounds_.is_infinite()) return object_bounds_;
   return world_from_object().bounds(object_bounds_);
 }
 

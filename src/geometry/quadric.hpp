@@ -13,8 +13,9 @@ namespace solidray {
 // Along a ray p + t·v, f = (vᵀQv)t² + 2(vᵀQp)t + pᵀQp; the solid's spans are where this
 // quadratic is ≤ 0: between the roots, outside them, everything or nothing, decided by
 // the sign of vᵀQv (quadratic_nonpositive_intervals). A quadric may be unbounded: bounds()
-// are infinite except for an ellipsoid (the solid bounded: see object_bounds_). The normal is
-// the gradient 2Qx.
+// are finite for an ellipsoid, finite across the axis for a cylinder whose axis is an
+// object axis (x² + z² ≤ r², unbounded along y only; likewise a slab x² ≤ r²), and infinite
+// otherwise (see object_bounds_). The normal is the gradient 2Qx.
 class Quadric final : public TransformedShape {
  public:
   Quadric(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j, const Transform& world_from_object = {},
@@ -38,7 +39,8 @@ class Quadric final : public TransformedShape {
   int intervals(const Ray& r, double lo[2], double hi[2]) const;
 
   double q_[4][4];  // symmetric
-  // Where the solid is bounded (an ellipsoid, or nothing), its object-space box; else
+  // The object-space box of the solid: finite for an ellipsoid, empty for nothing, finite
+  // along the axes f depends on for a cylinder or slab along object axes, else
   // Bounds3::infinite(). Computed once at construction.
   Bounds3 object_bounds_ = Bounds3::infinite();
 };

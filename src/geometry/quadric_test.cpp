@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 
+#include "geometry/bounds_properties.hpp"
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -203,6 +206,70 @@ TEST(Quadric, EllipsoidBoundsAreFiniteAndTight) {
   const Quadric inside_out({-1, -1, -1}, {0, 0, 0}, {0, 0, 0}, 1, {}, /*inverted=*/true);  // the unit ball again
   EXPECT_NEAR(inside_out.bounds().hi.x, 1, 1e-8);
   EXPECT_TRUE(Quadric({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1).bounds().empty());  // x² + y² + z² + 1 ≤ 0: nothing
+}
+
+// A quadric that does not depend on some axis is a solid swept along it: an infinite
+// cylinder is bounded across its axis, a slab between two parallel planes along one axis.
+TEST(Quadric, CylinderAndSlabAreBoundedAcrossTheirAxes) {
+  const Bounds3 cyl = Quadric({1, 0, 1}, {0, 0, 0}, {0, 0, 0}, -0.09 * 0.09).bounds();  // the golf tee's stem
+  EXPECT_NEAR(cyl.lo.x, -0.09, 1e-9);  // with the 1e-9 relative slack for the roots' rounding
+  EXPECT_NEAR(cyl.hi.x, 0.09, 1e-9);
+  EXPECT_NEAR(cyl.lo.z, -0.09, 1e-9);
+  EXPECT_NEAR(cyl.hi.z, 0.09, 1e-9);
+  EXPECT_LE(cyl.lo.x, -0.09);
+  EXPECT_GE(cyl.hi.z, 0.09);
+  EXPECT_EQ(cyl.lo.y, -inf);
+  EXPECT_EQ(cyl.hi.y, inf);
+  // (x − 2)² + z²/4 ≤ 1, with an xz term that tilts the ellipse: x² − 4x + z²/4 + xz/4 + 3.
+  const Quadric tilted({1, 0, 0.25}, {0, 0.25, 0}, {-4, 0, 0}, 3);
+  const Bounds3 tb = tilted.bounds();
+  EXPECT_TRUE(std::isfinite(tb.lo.x) && std::isfinite(tb.hi.z));
+  EXPECT_EQ(tb.hi.y, inf);
+  const Bounds3 slab = Quadric({0, 0, 1}, {0, 0, 0}, {0, 0, 0}, -4).bounds();  // −2 ≤ z ≤ 2
+  EXPECT_NEAR(slab.lo.z, -2, 1e-8);
+  EXPECT_NEAR(slab.hi.z, 2, 1e-8);
+  EXPECT_EQ(slab.hi.x, inf);
+  EXPECT_EQ(slab.lo.y, -inf);
+  // Turned about its own axis the cylinder stays bounded across it; tilted, only the axis
+  // that the tilt leaves alone stays bounded.
+  const Bounds3 turned = Quadric({1, 0, 1}, {0, 0, 0}, {0, 0, 0}, -1, Transform::rotate_degrees({0, 30, 0})).bounds();
+  EXPECT_NEAR(turned.hi.x, std::cos(std::numbers::pi / 6) + std::sin(std::numbers::pi / 6), 1e-8);  // the box of the turned box
+  EXPECT_EQ(turned.hi.y, inf);
+  const Bounds3 leaning = Quadric({1, 0, 1}, {0, 0, 0}, {0, 0, 0}, -1, Transform::rotate_degrees({30, 0, 0})).bounds();
+  EXPECT_NEAR(leaning.hi.x, 1, 1e-8);
+  EXPECT_EQ(leaning.hi.z, inf);
+  EXPECT_EQ(leaning.lo.y, -inf);
+  // Not bounded: the outside of a cylinder, a paraboloid (y appears, linearly), a
+  // hyperbolic cylinder, and a cylinder written with an xy term that couples y in.
+  EXPECT_TRUE(Quadric({1, 0, 1}, {0, 0, 0}, {0, 0, 0}, -1, {}, /*inverted=*/true).bounds().is_infinite());
+  EXPECT_TRUE(Quadric({1, 0, 1}, {0, 0, 0}, {0, -1, 0}, 0).bounds().is_infinite());
+  EXPECT_TRUE(Quadric({1, 0, -1}, {0, 0, 0}, {0, 0, 0}, -1).bounds().is_infinite());
+  EXPECT_TRUE(Quadric({1, 1, 1}, {2, 0, 0}, {0, 0, 0}, -1).bounds().is_infinite());  // (x + y)² + z² ≤ 1
+  // No solid at all: x² + z² + 1 ≤ 0.
+  EXPECT_TRUE(Quadric({1, 0, 1}, {0, 0, 0}, {0, 0, 0}, 1).bounds().empty());
+}
+
+TEST(Quadric, BoundsHoldTheSolid) {
+  struct Case {
+    Vec3 abc, def, ghi;
+    double j;
+  };
+  const Case cases[] = {
+      {{1, 0, 1}, {0, 0, 0}, {0, 0, 0}, -0.81},       // cylinder along y
+      {{1, 0, 0.25}, {0, 0.25, 0}, {-4, 0, 0}, 3},    // tilted elliptic cylinder, off-centre
+      {{0, 2, 0}, {0, 0, 0}, {0, 1, 0}, -1},          // slab in y, off-centre
+      {{2, 1, 3}, {0.8, -0.6, 0.5}, {0.4, -1, 0.6}, -2},  // ellipsoid
+      {{1, -1, 1}, {0, 0, 0}, {0, 0, 0}, -0.5},       // hyperboloid (unbounded)
+  };
+  const Bounds3 sample{Vec3(-3), Vec3(3)};
+  unsigned seed = 70;
+  for (const Case& c : cases)
+    for (const bool inverted : {false, true})
+      for (const Transform& placed : {Transform(), Transform::rotate_degrees({0, 35, 0}).then(Transform::translate({0.5, 1, -0.5})),
+                                      Transform::rotate_degrees({20, 0, 10}), Transform::scale({1.5, 0.5, 2})}) {
+        const Quadric q(c.abc, c.def, c.ghi, c.j, placed, inverted);
+        EXPECT_GT(testing::check_bounds_hold_the_solid(q, sample, ++seed, 4000), 10);
+      }
 }
 
 }  // namespace

@@ -119,18 +119,30 @@ const SpanEnd* first_surface_end(std::span<const Span> spans, double t_min, doub
   return nullptr;
 }
 
+namespace scratch_detail {
+
+constinit thread_local ScratchPool scratch_pool;
+
 namespace {
-// Stable addresses: a lease keeps a pointer while later leases may grow the pool.
-thread_local std::vector<std::unique_ptr<SpanList>> scratch_pool;
-thread_local std::size_t scratch_in_use = 0;
+// The owners of this thread's lists (stable addresses: a lease keeps a pointer while later
+// leases grow the pool) and the pointer array that scratch_pool reads.
+struct ScratchOwner {
+  std::vector<std::unique_ptr<SpanList>> lists;
+  std::vector<SpanList*> pointers;
+  ~ScratchOwner() { scratch_pool = {}; }  // the thread ends: no list is left to lease
+};
+thread_local ScratchOwner scratch_owner;
 }  // namespace
 
-ScratchSpans::ScratchSpans() {
-  if (scratch_in_use == scratch_pool.size()) scratch_pool.push_back(std::make_unique<SpanList>());
-  list_ = scratch_pool[scratch_in_use++].get();
-  list_->clear();
+SpanList* grow_scratch_pool() {
+  ScratchOwner& owner = scratch_owner;
+  owner.lists.push_back(std::make_unique<SpanList>());
+  owner.pointers.push_back(owner.lists.back().get());
+  scratch_pool.lists = owner.pointers.data();
+  scratch_pool.size = owner.pointers.size();
+  return owner.pointers.back();
 }
 
-ScratchSpans::~ScratchSpans() { --scratch_in_use; }
+}  // namespace scratch_detail
 
 }  // namespace solidray

@@ -55,13 +55,35 @@ inline bool on_surface(const SpanEnd& e) { return e.shape != nullptr && e.part >
 // spans must be ordered.
 const SpanEnd* first_surface_end(std::span<const Span> spans, double t_min, double t_max);
 
+namespace scratch_detail {
+// This thread's scratch lists: lists[0, size) exist, lists[0, in_use) are on loan, in
+// stack order. Trivially destructible and constant-initialised, so that the hot path
+// reads it straight from the thread's TLS block (no guard, no wrapper call); the lists
+// themselves are owned by a second thread_local that only grow() touches.
+struct ScratchPool {
+  SpanList* const* lists = nullptr;
+  std::size_t size = 0;
+  std::size_t in_use = 0;
+};
+extern constinit thread_local ScratchPool scratch_pool;
+// Adds a list to this thread's pool (the first query of a thread, or a deeper tree than
+// any before) and returns it: lists[size - 1].
+SpanList* grow_scratch_pool();
+}  // namespace scratch_detail
+
 // A span list on loan from a per-thread pool, for the scratch lists of one query. Leases
 // nest (a CSG node inside a CSG node) and end in reverse order, as scopes do; the lists
-// keep their capacity, so a warm thread queries without allocating.
+// keep their capacity, so a warm thread queries without allocating. A lease costs a few
+// instructions (inline, no call once the pool is warm).
 class ScratchSpans {
  public:
-  ScratchSpans();
-  ~ScratchSpans();
+  ScratchSpans() {
+    scratch_detail::ScratchPool& pool = scratch_detail::scratch_pool;
+    list_ = pool.in_use < pool.size ? pool.lists[pool.in_use] : scratch_detail::grow_scratch_pool();
+    ++pool.in_use;
+    list_->clear();
+  }
+  ~ScratchSpans() { --scratch_detail::scratch_pool.in_use; }
   ScratchSpans(const ScratchSpans&) = delete;
   ScratchSpans& operator=(const ScratchSpans&) = delete;
 

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
+#include <thread>
 
 namespace solidray {
 namespace {
@@ -216,6 +218,37 @@ TEST(SpanAlgebra, ScratchListsNest) {
     EXPECT_NE(&*inner, &*outer);
   }
   EXPECT_EQ(outer->size(), 1u);
+}
+
+// Leases deeper than the pool has been grow it without moving the lists already on loan;
+// a second pass at the same depth reuses the same lists (empty, capacity kept), and another
+// thread has lists of its own.
+void lease_nested(int depth, std::vector<SpanList*>& seen) {
+  if (depth == 0) return;
+  ScratchSpans lease;
+  EXPECT_TRUE(lease->empty());
+  for (int i = 0; i < 40; ++i) lease->push_back(span(i, i + 0.5));
+  seen.push_back(&*lease);
+  lease_nested(depth - 1, seen);
+  EXPECT_EQ(lease->size(), 40u);  // not touched by the deeper leases
+  EXPECT_EQ(lease->back().exit.t, 39.5);
+}
+
+TEST(SpanAlgebra, ScratchPoolGrowsAndIsReused) {
+  std::vector<SpanList*> first, second;
+  lease_nested(150, first);
+  lease_nested(150, second);
+  EXPECT_EQ(first, second);
+  std::sort(first.begin(), first.end());
+  EXPECT_EQ(std::unique(first.begin(), first.end()), first.end());  // all distinct
+  {
+    ScratchSpans again;
+    EXPECT_TRUE(again->empty());
+    EXPECT_GE(again->capacity(), 40u);  // warm: no allocation on the next query
+  }
+  std::vector<SpanList*> other;
+  std::thread([&] { lease_nested(3, other); }).join();
+  for (SpanList* l : other) EXPECT_EQ(std::find(second.begin(), second.end(), l), second.end());
 }
 
 }  // namespace

@@ -153,6 +153,10 @@ void Csg::operator_spans(const Ray& ray, const Vec3& inv_direction, double t0, d
         if (box.is_infinite()) break;  // the unbounded factors come last
         if (!csg_detail::clip_to_box(box, ray.origin, inv_direction, lo, hi)) return;
       }
+      if (factors_.size() == 1) {  // (a clip region of one shape): no scratch lists
+        factors_.front().second.spans(ray, lo, hi, out);
+        return;
+      }
       ScratchSpans product, factor, next;
       factors_.front().second.spans(ray, lo, hi, *product);
       for (std::size_t i = 1; i < factors_.size() && !product->empty(); ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "accel/float_rounding.hpp"
 #include "geometry/mesh.hpp"
 
 namespace solidray {
@@ -40,19 +41,6 @@ struct QueryContext {
   bool occluded = false;
   bool failed = false;
 };
-
-// A float t for Embree, rounded up so that Embree's interval never cuts off a hit that
-// the double-precision test would still accept; the exact bound is in the context.
-float float_above(double t) {
-  if (!std::isfinite(t)) return static_cast<float>(t);
-  const float f = static_cast<float>(t);
-  return static_cast<double>(f) >= t ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
-}
-float float_below(double t) {
-  if (!std::isfinite(t)) return static_cast<float>(t);
-  const float f = static_cast<float>(t);
-  return static_cast<double>(f) <= t ? f : std::nextafter(f, -std::numeric_limits<float>::infinity());
-}
 
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
   const auto* user = static_cast<const UserShapes*>(args->geometryUserPtr);

@@ -7,7 +7,12 @@
 #include <numbers>
 #include <random>
 
+#include "core/span_algebra.hpp"
+#include "geometry/box.hpp"
+#include "geometry/clipped.hpp"
 #include "geometry/csg.hpp"
+#include "geometry/plane.hpp"
+#include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
 
 namespace solidray {
@@ -75,6 +80,65 @@ void BM_GolfBallFromSurface(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_GolfBallFromSurface)->Arg(100)->Arg(1000)->Arg(10000);
+
+// bench/scenes/quadrics.pov's shape: a hyperboloid clipped by a box, turned and moved as
+// the scene's are. The clip region is a one-child intersection.
+std::unique_ptr<Clipped> clipped_hyperboloid() {
+  const Transform placed = Transform::rotate_degrees({-12, 70, 0}).then(Transform::translate({0, 0.1, 0}));
+  std::vector<std::unique_ptr<Shape>> clips;
+  clips.push_back(std::make_unique<Box>(Vec3(-0.8, 0, -0.8), Vec3(0.8, 1.8, 0.8), placed));
+  return std::make_unique<Clipped>(std::make_unique<Quadric>(Vec3(1, -1, 1), Vec3(0), Vec3(0), -0.15, placed),
+                                   std::move(clips));
+}
+
+// Rays from (0, 6, −12) towards random points of the clipped shape's box: about half hit.
+std::vector<Ray> rays_at(const Bounds3& box, int count) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Ray> rays;
+  const Vec3 eye{0, 6, -12};
+  for (int i = 0; i < count; ++i) {
+    const Vec3 target{box.lo.x + u(rng) * (box.hi.x - box.lo.x), box.lo.y + u(rng) * (box.hi.y - box.lo.y),
+                      box.lo.z + u(rng) * (box.hi.z - box.lo.z)};
+    rays.push_back({eye, normalize(target - eye)});
+  }
+  return rays;
+}
+
+void BM_ClippedQuadric(benchmark::State& state) {
+  const auto shape = clipped_hyperboloid();
+  const auto rays = rays_at(shape->bounds(), 4096);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(shape->intersect(rays[i++ & 4095], 0, inf));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ClippedQuadric);
+
+// The golf tee's stem: an infinite cylinder (quadric) between two half-spaces.
+void BM_CylinderBetweenPlanes(benchmark::State& state) {
+  std::vector<std::unique_ptr<Shape>> parts;
+  parts.push_back(std::make_unique<Quadric>(Vec3(1, 0, 1), Vec3(0), Vec3(0), -0.09 * 0.09));
+  parts.push_back(std::make_unique<Plane>(Vec3(0, 1, 0), 0.75));
+  parts.push_back(std::make_unique<Plane>(Vec3(0, -1, 0), -0.25));
+  const Csg stem(CsgOperation::intersection, std::move(parts));
+  const auto rays = rays_at(stem.bounds(), 4096);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(stem.intersect(rays[i++ & 4095], 0, inf));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CylinderBetweenPlanes);
+
+// Three nested scratch-list leases, as a difference's nearest-hit query takes.
+void BM_ScratchLeases(benchmark::State& state) {
+  for (auto _ : state) {
+    ScratchSpans a, b, c;
+    benchmark::DoNotOptimize(&*a);
+    benchmark::DoNotOptimize(&*b);
+    benchmark::DoNotOptimize(&*c);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ScratchLeases);
 
 }  // namespace
 }  // namespace solidray

@@ -12,6 +12,7 @@ Clipped::Clipped(std::unique_ptr<Shape> shape, std::vector<std::unique_ptr<Shape
   if (!shape_) throw std::invalid_argument("clipped_by needs a shape to clip");
   if (clips.empty()) throw std::invalid_argument("clipped_by needs at least one clipping shape");
   clip_region_ = std::make_unique<Csg>(CsgOperation::intersection, std::move(clips));
+  if (clip_region_->children().size() == 1) single_clip_ = csg_detail::Operand(clip_region_->children().front().get());
   const Bounds3 a = shape_->bounds(), b = clip_region_->bounds();
   bounds_ = {max(a.lo, b.lo), min(a.hi, b.hi)};
   if (bounds_.empty()) bounds_ = Bounds3{};
@@ -19,7 +20,7 @@ Clipped::Clipped(std::unique_ptr<Shape> shape, std::vector<std::unique_ptr<Shape
 
 void Clipped::window_spans(const Ray& ray, double t0, double t1, SpanList& out) const {
   ScratchSpans region, body;
-  clip_region_->window_spans(ray, t0, t1, *region);
+  region_spans(ray, t0, t1, *region);
   if (region->empty()) return;
   open_ends(*region);  // the cuts have no caps
   const double lo = std::max(t0, region->front().enter.t), hi = std::min(t1, region->back().exit.t);
@@ -32,7 +33,7 @@ std::optional<Hit> Clipped::intersect(const Ray& ray, double t_min, double t_max
   // The nearest hit of the shape's own surface (all of it: a union's inner surfaces too)
   // that lies inside the clip region: searched for span by span of the region, nearest first.
   ScratchSpans region;
-  clip_region_->window_spans(ray, t_min, t_max, *region);
+  region_spans(ray, t_min, t_max, *region);
   for (const Span& s : *region) {
     if (s.enter.t >= t_max) break;
     const double lo = std::max(t_min, s.enter.t), hi = std::min(t_max, s.exit.t);

@@ -35,9 +35,20 @@ class Clipped final : public CompositeShape {
   const Csg& clip_region() const { return *clip_region_; }
 
  private:
+  // The clip region's spans on (t0, t1): the one clip's own when there is one (its box
+  // test is the Clipped's own, which Embree or the parent node has already made: the
+  // Clipped's box lies inside the clip's), else the intersection's.
+  void region_spans(const Ray& ray, double t0, double t1, SpanList& out) const {
+    if (single_clip_.shape)
+      single_clip_.spans(ray, t0, t1, out);
+    else
+      clip_region_->window_spans(ray, t0, t1, out);
+  }
+
   std::unique_ptr<Shape> shape_;
   csg_detail::Operand body_;
   std::unique_ptr<Csg> clip_region_;  // the intersection of the clips
+  csg_detail::Operand single_clip_;    // its only child, if it has one
   Bounds3 bounds_;
 };
 

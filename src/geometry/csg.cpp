@@ -13,7 +13,11 @@ Operand::Operand(const Shape* s) : shape(s), composite(dynamic_cast<const Compos
 
 namespace {
 
-constexpr std::uint32_t leaf_size = 4;
+// One operand per leaf: a node's box test costs less than a child's spans, and a leaf of
+// four dimples had boxes loose enough to make a ray evaluate ~14 dimples per query
+// (golfball.pov at 400×300: 380.6 M instructions with leaves of 4, 374.4 M with 2, 371.0 M
+// with 1).
+constexpr std::uint32_t leaf_size = 1;
 constexpr int max_depth = 48;  // the traversal stacks hold 64 entries
 
 // The pad that padded() adds: 10⁻⁹ of the box's extent and magnitude, over its finite sides.

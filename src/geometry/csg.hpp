@@ -105,13 +105,14 @@ class OperandBvh {
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
+      const std::uint32_t index = stack[--top];
+      const Node& node = nodes_[index];
       double a = t0, b = t1;
       if (!clip_to_box(node.box, ray.origin, inv_direction, a, b)) continue;
       if (node.count > 0) {
         for (std::uint32_t i = 0; i < node.count; ++i) f(items_[node.offset + i]);
       } else {
-        stack[top++] = static_cast<std::uint32_t>(&node - nodes_.data()) + 1;
+        stack[top++] = index + 1;
         stack[top++] = node.offset;
       }
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/span_algebra.hpp"
@@ -15,8 +16,10 @@ namespace {
 
 // One operand per leaf: a node's box test costs less than a child's spans, and a leaf of
 // four dimples had boxes loose enough to make a ray evaluate ~14 dimples per query
-// (golfball.pov at 400×300: 380.6 M instructions with leaves of 4, 374.4 M with 2, 371.0 M
-// with 1).
+// (golfball.pov at 400×300: 380.6 M instructions with leaves of 4 and median splits, 371.0 M
+// with leaves of 1; with the SAH split below 368.8 M, and leaves of 2 370.3 M). Leaves of 1
+// with median splits were worse with 10,000 overlapping dimples (render +6%); with SAH
+// splits they are 5% better than leaves of 4 there.
 constexpr std::uint32_t leaf_size = 1;
 constexpr int max_depth = 48;  // the traversal stacks hold 64 entries
 
@@ -39,6 +42,12 @@ double pad_for(const Bounds3& b) {
 Bounds3 padded(const Bounds3& b, double min_pad = 0) {
   const double pad = std::max(pad_for(b), min_pad);
   return {b.lo - Vec3(pad), b.hi + Vec3(pad)};  // ±∞ ∓ pad stays ±∞
+}
+
+// Half the surface area of a box: the surface area heuristic compares only ratios.
+double half_area(const Bounds3& b) {
+  const Vec3 e = b.hi - b.lo;
+  return e.x * e.y + e.y * e.z + e.z * e.x;
 }
 
 }  // namespace
@@ -77,11 +86,28 @@ std::uint32_t OperandBvh::build(std::vector<std::pair<Bounds3, Operand>>& boxed,
   }
   const Vec3 extent = centres.hi - centres.lo;
   const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-  const std::size_t middle = begin + (end - begin) / 2;
-  std::nth_element(boxed.begin() + static_cast<std::ptrdiff_t>(begin),
-                   boxed.begin() + static_cast<std::ptrdiff_t>(middle),
-                   boxed.begin() + static_cast<std::ptrdiff_t>(end),
-                   [axis](const auto& a, const auto& b) { return a.first.centre()[axis] < b.first.centre()[axis]; });
+  // Sorted along the longest axis of the centres, split where the surface area heuristic
+  // is lowest: the expected number of boxes a random ray crosses, Σ area(side)·count(side).
+  std::sort(boxed.begin() + static_cast<std::ptrdiff_t>(begin), boxed.begin() + static_cast<std::ptrdiff_t>(end),
+            [axis](const auto& a, const auto& b) { return a.first.centre()[axis] < b.first.centre()[axis]; });
+  const std::size_t n = end - begin;
+  std::vector<double> right_area(n + 1, 0.0);
+  Bounds3 grown;
+  for (std::size_t i = n; i-- > 1;) {
+    grown.grow(boxed[begin + i].first);
+    right_area[i] = half_area(grown);
+  }
+  grown = Bounds3{};
+  std::size_t middle = begin + n / 2;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < n; ++i) {
+    grown.grow(boxed[begin + i - 1].first);
+    const double cost = half_area(grown) * static_cast<double>(i) + right_area[i] * static_cast<double>(n - i);
+    if (cost < best) {
+      best = cost;
+      middle = begin + i;
+    }
+  }
   build(boxed, begin, middle, depth + 1);  // lands at index + 1
   const std::uint32_t second = build(boxed, middle, end, depth + 1);
   nodes_[index].offset = second;

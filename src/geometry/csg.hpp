@@ -86,9 +86,10 @@ inline bool clip_to_box(const Bounds3& b, const Vec3& origin, const Vec3& inv_di
   return true;
 }
 
-// A bounding volume hierarchy over the boxes of some operands (binary, median split on the
-// longest axis, small leaves). Operands with infinite bounds are kept aside and always
-// visited; operands with empty bounds are dropped (they have no volume).
+// A bounding volume hierarchy over the boxes of some operands (binary, split on the longest
+// axis of the box centres where the surface area heuristic is lowest, one operand a leaf).
+// Operands whose bounds are not finite (also those bounded along some axes only) are kept
+// aside and always visited; operands with empty bounds are dropped (they have no volume).
 class OperandBvh {
  public:
   OperandBvh() = default;

@@ -86,7 +86,20 @@ void complement_spans(SpanList& spans, std::size_t first) {
 
 void unite_in_place(SpanList& spans, std::size_t first) {
   const auto begin = spans.begin() + static_cast<std::ptrdiff_t>(first);
-  std::sort(begin, spans.end(), [](const Span& x, const Span& y) { return x.enter.t < y.enter.t; });
+  const auto by_entry = [](const Span& x, const Span& y) { return x.enter.t < y.enter.t; };
+  if (spans.end() - begin <= 16) {
+    // The few spans of a typical query (the cutters near a ray): an insertion sort inline,
+    // without std::sort's calls. It is stable, as std::sort is on ranges this short (it
+    // then does only its own insertion sort), so equal entries keep the same order.
+    for (auto i = begin + (begin != spans.end() ? 1 : 0); i < spans.end(); ++i) {
+      const Span s = *i;
+      auto j = i;
+      for (; j > begin && by_entry(s, *(j - 1)); --j) *j = *(j - 1);
+      *j = s;
+    }
+  } else {
+    std::sort(begin, spans.end(), by_entry);
+  }
   // One sweep, writing the merged spans over the sorted ones (the write index never passes
   // the read index).
   std::size_t w = first;

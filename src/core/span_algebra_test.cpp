@@ -209,6 +209,48 @@ TEST(SpanAlgebra, RandomListsMatchPointwiseSetOperations) {
   }
 }
 
+// unite_in_place sorts short lists (≤ 16 spans) itself and longer ones with std::sort: both
+// give the pointwise union in normal form; on short lists, where entries tie, the earlier
+// span's entry is kept (a stable order, the one std::sort gives on ranges that short).
+TEST(SpanAlgebra, UniteInPlaceShortAndLongLists) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> grid(0, 30), length(0, 4);
+  const Shape* const shapes[] = {A, B, reinterpret_cast<const Shape*>(0x3000)};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int count = trial % 41;  // 0 … 40 spans, in no order
+    SpanList l;
+    for (int k = 0; k < count; ++k) {
+      const int t0 = grid(rng);
+      l.push_back(span(t0, t0 + length(rng), shapes[k % 3]));
+    }
+    SpanList united = l;
+    SpanList with_prefix{span(-10, -9, B)};  // a prefix that must stay untouched
+    with_prefix.insert(with_prefix.end(), l.begin(), l.end());
+    unite_in_place(united);
+    unite_in_place(with_prefix, 1);
+    expect_normal(united);
+    ASSERT_GE(with_prefix.size(), 1u);
+    EXPECT_EQ(with_prefix[0].enter.t, -10);
+    for (double t = -0.5; t < 36; t += 1) {  // between the integer ends: touching spans merge
+      bool in = false;
+      for (const Span& s : l) in = in || (t > s.enter.t && t < s.exit.t);
+      EXPECT_EQ(member(united, t), in) << "t = " << t;
+    }
+    // Short lists: each united span starts where the first span (in input order) of its
+    // lowest entry does. (Longer ones go through std::sort, whose order of ties is unspecified.)
+    for (const Span& u : united) {
+      if (count > 16) break;
+      const Span* first = nullptr;
+      for (const Span& s : l)
+        if (s.enter.t == u.enter.t && s.enter.t < s.exit.t && !first) first = &s;
+      ASSERT_NE(first, nullptr);
+      EXPECT_EQ(u.enter.shape, first->enter.shape) << "trial " << trial;
+    }
+    EXPECT_EQ(with_prefix.size(), united.size() + 1);
+    if (HasFailure()) break;
+  }
+}
+
 TEST(SpanAlgebra, ScratchListsNest) {
   ScratchSpans outer;
   outer->push_back(span(0, 1));

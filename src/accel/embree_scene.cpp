@@ -3,7 +3,6 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -11,6 +10,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "accel/float_rounding.hpp"
 #include "geometry/mesh.hpp"
 
 namespace solidray {
@@ -59,30 +59,6 @@ struct PacketContext {
   const UserShapes* user;
   bool failed = false;
 };
-
-// The next float above / below a finite f (std::nextafter towards ±infinity, without the
-// library call: these run for every query). Adjacent floats of one sign have adjacent bit
-// patterns, so a step away from zero adds 1 to the magnitude's bits and one towards zero
-// subtracts 1; from ±0 the step is to the smallest subnormal.
-float float_up(float f) {
-  if (f == 0) return std::numeric_limits<float>::denorm_min();
-  const auto bits = std::bit_cast<std::uint32_t>(f);
-  return std::bit_cast<float>(f > 0 ? bits + 1 : bits - 1);
-}
-float float_down(float f) { return -float_up(-f); }
-
-// A float t for Embree, rounded up so that Embree's interval never cuts off a hit that
-// the double-precision test would still accept; the exact bound is in the context.
-float float_above(double t) {
-  if (!std::isfinite(t)) return static_cast<float>(t);
-  const float f = static_cast<float>(t);
-  return static_cast<double>(f) >= t ? f : float_up(f);
-}
-float float_below(double t) {
-  if (!std::isfinite(t)) return static_cast<float>(t);
-  const float f = static_cast<float>(t);
-  return static_cast<double>(f) <= t ? f : float_down(f);
-}
 
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
   const auto* user = static_cast<const UserShapes*>(args->geometryUserPtr);

@@ -86,7 +86,20 @@ void complement_spans(SpanList& spans, std::size_t first) {
 
 void unite_in_place(SpanList& spans, std::size_t first) {
   const auto begin = spans.begin() + static_cast<std::ptrdiff_t>(first);
-  std::sort(begin, spans.end(), [](const Span& x, const Span& y) { return x.enter.t < y.enter.t; });
+  const auto by_entry = [](const Span& x, const Span& y) { return x.enter.t < y.enter.t; };
+  if (spans.end() - begin <= 16) {
+    // The few spans of a typical query (the cutters near a ray): an insertion sort inline,
+    // without std::sort's calls. It is stable, as std::sort is on ranges this short (it
+    // then does only its own insertion sort), so equal entries keep the same order.
+    for (auto i = begin + (begin != spans.end() ? 1 : 0); i < spans.end(); ++i) {
+      const Span s = *i;
+      auto j = i;
+      for (; j > begin && by_entry(s, *(j - 1)); --j) *j = *(j - 1);
+      *j = s;
+    }
+  } else {
+    std::sort(begin, spans.end(), by_entry);
+  }
   // One sweep, writing the merged spans over the sorted ones (the write index never passes
   // the read index).
   std::size_t w = first;
@@ -119,18 +132,30 @@ const SpanEnd* first_surface_end(std::span<const Span> spans, double t_min, doub
   return nullptr;
 }
 
+namespace scratch_detail {
+
+constinit thread_local ScratchPool scratch_pool;
+
 namespace {
-// Stable addresses: a lease keeps a pointer while later leases may grow the pool.
-thread_local std::vector<std::unique_ptr<SpanList>> scratch_pool;
-thread_local std::size_t scratch_in_use = 0;
+// The owners of this thread's lists (stable addresses: a lease keeps a pointer while later
+// leases grow the pool) and the pointer array that scratch_pool reads.
+struct ScratchOwner {
+  std::vector<std::unique_ptr<SpanList>> lists;
+  std::vector<SpanList*> pointers;
+  ~ScratchOwner() { scratch_pool = {}; }  // the thread ends: no list is left to lease
+};
+thread_local ScratchOwner scratch_owner;
 }  // namespace
 
-ScratchSpans::ScratchSpans() {
-  if (scratch_in_use == scratch_pool.size()) scratch_pool.push_back(std::make_unique<SpanList>());
-  list_ = scratch_pool[scratch_in_use++].get();
-  list_->clear();
+SpanList* grow_scratch_pool() {
+  ScratchOwner& owner = scratch_owner;
+  owner.lists.push_back(std::make_unique<SpanList>());
+  owner.pointers.push_back(owner.lists.back().get());
+  scratch_pool.lists = owner.pointers.data();
+  scratch_pool.size = owner.pointers.size();
+  return owner.pointers.back();
 }
 
-ScratchSpans::~ScratchSpans() { --scratch_in_use; }
+}  // namespace scratch_detail
 
 }  // namespace solidray

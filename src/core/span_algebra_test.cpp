@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
+#include <thread>
 
 namespace solidray {
 namespace {
@@ -207,6 +209,48 @@ TEST(SpanAlgebra, RandomListsMatchPointwiseSetOperations) {
   }
 }
 
+// unite_in_place sorts short lists (≤ 16 spans) itself and longer ones with std::sort: both
+// give the pointwise union in normal form; on short lists, where entries tie, the earlier
+// span's entry is kept (a stable order, the one std::sort gives on ranges that short).
+TEST(SpanAlgebra, UniteInPlaceShortAndLongLists) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> grid(0, 30), length(0, 4);
+  const Shape* const shapes[] = {A, B, reinterpret_cast<const Shape*>(0x3000)};
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int count = trial % 41;  // 0 … 40 spans, in no order
+    SpanList l;
+    for (int k = 0; k < count; ++k) {
+      const int t0 = grid(rng);
+      l.push_back(span(t0, t0 + length(rng), shapes[k % 3]));
+    }
+    SpanList united = l;
+    SpanList with_prefix{span(-10, -9, B)};  // a prefix that must stay untouched
+    with_prefix.insert(with_prefix.end(), l.begin(), l.end());
+    unite_in_place(united);
+    unite_in_place(with_prefix, 1);
+    expect_normal(united);
+    ASSERT_GE(with_prefix.size(), 1u);
+    EXPECT_EQ(with_prefix[0].enter.t, -10);
+    for (double t = -0.5; t < 36; t += 1) {  // between the integer ends: touching spans merge
+      bool in = false;
+      for (const Span& s : l) in = in || (t > s.enter.t && t < s.exit.t);
+      EXPECT_EQ(member(united, t), in) << "t = " << t;
+    }
+    // Short lists: each united span starts where the first span (in input order) of its
+    // lowest entry does. (Longer ones go through std::sort, whose order of ties is unspecified.)
+    for (const Span& u : united) {
+      if (count > 16) break;
+      const Span* first = nullptr;
+      for (const Span& s : l)
+        if (s.enter.t == u.enter.t && s.enter.t < s.exit.t && !first) first = &s;
+      ASSERT_NE(first, nullptr);
+      EXPECT_EQ(u.enter.shape, first->enter.shape) << "trial " << trial;
+    }
+    EXPECT_EQ(with_prefix.size(), united.size() + 1);
+    if (HasFailure()) break;
+  }
+}
+
 TEST(SpanAlgebra, ScratchListsNest) {
   ScratchSpans outer;
   outer->push_back(span(0, 1));
@@ -216,6 +260,37 @@ TEST(SpanAlgebra, ScratchListsNest) {
     EXPECT_NE(&*inner, &*outer);
   }
   EXPECT_EQ(outer->size(), 1u);
+}
+
+// Leases deeper than the pool has been grow it without moving the lists already on loan;
+// a second pass at the same depth reuses the same lists (empty, capacity kept), and another
+// thread has lists of its own.
+void lease_nested(int depth, std::vector<SpanList*>& seen) {
+  if (depth == 0) return;
+  ScratchSpans lease;
+  EXPECT_TRUE(lease->empty());
+  for (int i = 0; i < 40; ++i) lease->push_back(span(i, i + 0.5));
+  seen.push_back(&*lease);
+  lease_nested(depth - 1, seen);
+  EXPECT_EQ(lease->size(), 40u);  // not touched by the deeper leases
+  EXPECT_EQ(lease->back().exit.t, 39.5);
+}
+
+TEST(SpanAlgebra, ScratchPoolGrowsAndIsReused) {
+  std::vector<SpanList*> first, second;
+  lease_nested(150, first);
+  lease_nested(150, second);
+  EXPECT_EQ(first, second);
+  std::sort(first.begin(), first.end());
+  EXPECT_EQ(std::unique(first.begin(), first.end()), first.end());  // all distinct
+  {
+    ScratchSpans again;
+    EXPECT_TRUE(again->empty());
+    EXPECT_GE(again->capacity(), 40u);  // warm: no allocation on the next query
+  }
+  std::vector<SpanList*> other;
+  std::thread([&] { lease_nested(3, other); }).join();
+  for (SpanList* l : other) EXPECT_EQ(std::find(second.begin(), second.end(), l), second.end());
 }
 
 }  // namespace

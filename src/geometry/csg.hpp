@@ -86,9 +86,10 @@ inline bool clip_to_box(const Bounds3& b, const Vec3& origin, const Vec3& inv_di
   return true;
 }
 
-// A bounding volume hierarchy over the boxes of some operands (binary, median split on the
-// longest axis, small leaves). Operands with infinite bounds are kept aside and always
-// visited; operands with empty bounds are dropped (they have no volume).
+// A bounding volume hierarchy over the boxes of some operands (binary, split on the longest
+// axis of the box centres where the surface area heuristic is lowest, one operand a leaf).
+// Operands whose bounds are not finite (also those bounded along some axes only) are kept
+// aside and always visited; operands with empty bounds are dropped (they have no volume).
 class OperandBvh {
  public:
   OperandBvh() = default;
@@ -105,13 +106,14 @@ class OperandBvh {
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
+      const std::uint32_t index = stack[--top];
+      const Node& node = nodes_[index];
       double a = t0, b = t1;
       if (!clip_to_box(node.box, ray.origin, inv_direction, a, b)) continue;
       if (node.count > 0) {
         for (std::uint32_t i = 0; i < node.count; ++i) f(items_[node.offset + i]);
       } else {
-        stack[top++] = static_cast<std::uint32_t>(&node - nodes_.data()) + 1;
+        stack[top++] = index + 1;
         stack[top++] = node.offset;
       }
     }

@@ -72,14 +72,14 @@ void Parser::warn(const Where& loc, const std::string& message) {
   scene_.warnings.push_back(format_diagnostic(loc.loc(), "warning", message, notes(loc.context)));
 }
 
-void Parser::warn_once(const std::string& feature, const Where& loc, const std::string& message) {
+void Parser::warn_once(std::string_view feature, const Where& loc, const std::string& message) {
   if (deferring_) {
     for (const auto& d : *deferring_)
       if (d.feature == feature) return;
-    deferring_->push_back({feature, loc, message});
+    deferring_->push_back({std::string(feature), loc, message});
     return;
   }
-  if (warned_features_.insert(feature).second) warn(loc, message);
+  if (warned_features_.emplace(feature).second) warn(loc, message);
 }
 
 void Parser::use_deferred_warnings(TokenRef name) {

@@ -23,7 +23,7 @@ constexpr double equality_epsilon = 1e-10;
 }  // namespace
 
 void Parser::run_directive(TokenRef d) {
-  const std::string& name = d->text;
+  const std::string_view name = d->text;
   if (name == "declare") return directive_declare(d, false);
   if (name == "local") return directive_declare(d, true);
   if (name == "undef") return directive_undef(d);

@@ -20,7 +20,7 @@ constexpr double equality_epsilon = 1e-10;
 
 bool is_color_keyword(const Token& t) {
   if (t.kind != TokenKind::identifier) return false;
-  const std::string& w = t.text;
+  const std::string_view w = t.text;
   // Asked of nearly every token of a colour or an expression (165,000 times for the
   // 1,000-sphere bench scene): the first letter rules out almost every identifier before
   // any string comparison.
@@ -74,7 +74,7 @@ double Parser::scalar_of(const Value& v, const Where& loc, std::string_view what
 Value Parser::parse_rvalue() {
   const TokenRef t = peek();
   if (t->kind == TokenKind::identifier) {
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "sky_sphere") {  // before the object keywords, whose list it is in
       next();
       SkySphereDesc sky;
@@ -85,7 +85,7 @@ Value Parser::parse_rvalue() {
     if (is_object_keyword(w)) {
       next();
       auto object = parse_object(t);
-      if (!object) return UnsupportedValue{w};
+      if (!object) return UnsupportedValue{std::string(w)};
       return make_value(std::move(*object));
     }
     if (w == "pigment") {
@@ -176,12 +176,12 @@ Value Parser::parse_rvalue() {
         if (b->is_symbol("{")) ++depth;
         if (b->is_symbol("}")) --depth;
       }
-      return UnsupportedValue{w, components};
+      return UnsupportedValue{std::string(w), components};
     }
     if (is_reserved_word(w) && !starts_expression(t)) {
       next();
       skip_unsupported(t, "declaration");
-      return UnsupportedValue{w};
+      return UnsupportedValue{std::string(w)};
     }
     if (auto value = symbols_.find(w);
         value && !std::holds_alternative<Numeric>(*value) && !std::holds_alternative<std::string>(*value)) {
@@ -266,7 +266,7 @@ Value Parser::parse_relational() {
   while (true) {
     const TokenRef op = peek_operator();
     if (op->kind != TokenKind::symbol) return left;
-    const std::string& s = op->text;
+    const std::string_view s = op->text;
     if (s != "<" && s != "<=" && s != "=" && s != "!=" && s != ">=" && s != ">") return left;
     // A vector followed by '<' is two vectors in a row (`box { <0,0,0> <1,1,1> }`, commas
     // being optional in POV-Ray): '<' only compares floats, so it starts the next value.
@@ -365,7 +365,7 @@ Value Parser::parse_postfix() {
     const TokenRef member = next();
     if (member->kind != TokenKind::identifier) error_expected("a component name after '.'", member);
     const Numeric n = numeric_of(v, loc, "a vector or colour before '.{}'", member->text);
-    const std::string& m = member->text;
+    const std::string_view m = member->text;
     if (n.is_scalar()) error(member.where(), fmt::format("a float has no component '.{}'", m));
     int index = -1;
     if (m == "x" || m == "u" || m == "red")
@@ -451,7 +451,7 @@ Value Parser::parse_primary() {
 }
 
 Value Parser::identifier_value(TokenRef t) {
-  const std::string& w = t->text;
+  const std::string_view w = t->text;
   if (auto constant = builtin_constant(w)) return *constant;
   if (is_color_word(*t)) return parse_color_value(t);
   if (is_reserved_word(w)) {
@@ -535,7 +535,7 @@ Numeric Parser::parse_color_value(std::optional<TokenRef> first) {
     } else {
       break;
     }
-    const std::string& w = k->text;
+    const std::string_view w = k->text;
     const Numeric n = parse_numeric("a value after '{}'", w);
     auto single = [&]() {
       if (!n.is_scalar()) error(k.where(), fmt::format("'{}' takes a float", w));

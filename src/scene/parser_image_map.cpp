@@ -59,7 +59,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
   while (!accept("}")) {
     const TokenRef t = next();
     if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'}}' to close the {}", kw), t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (t->is_symbol(",")) continue;
     if (t->is_word("gamma")) {
       if (peek()->is_word("srgb")) {

@@ -298,7 +298,7 @@ class Parser {
   [[noreturn]] void error_undefined(TokenRef name) const;
   void warn(const Where& loc, const std::string& message);
   // Warns once per `feature` for the whole parse.
-  void warn_once(const std::string& feature, const Where& loc, const std::string& message);
+  void warn_once(std::string_view feature, const Where& loc, const std::string& message);
   std::string suggestion(const std::string& name) const;
   // A warning met while an include file declares an identifier is kept with the identifier
   // and given where the scene uses it (issue 5: what the include files declare but solidray
@@ -309,7 +309,7 @@ class Parser {
     std::string message;
   };
   void use_deferred_warnings(TokenRef name);
-  bool warned(const std::string& feature) const { return warned_features_.contains(feature); }
+  bool warned(std::string_view feature) const { return warned_features_.contains(feature); }
   // `what` with "{}" replaced by `detail`.
   static std::string fill(std::string_view what, std::string_view detail);
 
@@ -323,7 +323,7 @@ class Parser {
   std::map<std::string, std::shared_ptr<const TokenSource>> file_cache_;
   // Decoded image maps by canonical path and decoding gamma: each file is read once.
   std::map<std::pair<std::string, double>, std::shared_ptr<const ImageMapPixels>> image_cache_;
-  std::set<std::string> warned_features_;
+  std::set<std::string, std::less<>> warned_features_;  // transparent: looked up by a token's text
   std::vector<DeferredWarning>* deferring_ = nullptr;  // where warnings go while deferred
   std::unordered_map<std::string, std::vector<DeferredWarning>> deferred_warnings_;  // by identifier
   std::vector<std::uint32_t> rng_streams_;  // seed(): POV-Ray's random streams

@@ -65,7 +65,7 @@ bool is_statement_keyword(std::string_view w) {
 }  // namespace
 
 std::optional<Transform> Parser::parse_transform_item(TokenRef keyword) {
-  const std::string& w = keyword->text;
+  const std::string_view w = keyword->text;
   if (w == "translate") return Transform::translate(parse_vector("translate"));
   if (w == "rotate") return Transform::rotate_degrees(parse_vector("rotate"));
   if (w == "scale") {
@@ -140,7 +140,7 @@ void Parser::parse_finish_body(Finish& finish) {
     if (t->is_symbol("}")) return;
     if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (`diffuse 0.7, 0.2`, texture lists)
     if (t->kind != TokenKind::identifier) error_expected("a finish item or '}'", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "ambient")
       finish.ambient = color_or_float("ambient");
     else if (w == "emission")
@@ -217,7 +217,7 @@ void Parser::parse_reflection(Finish& finish) {
       if (!two_colours && finish.reflection_fresnel) finish.reflection_min = Color(0.0);
       return;
     }
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "fresnel")
       finish.reflection_fresnel = starts_expression(peek()) ? parse_float("fresnel") != 0 : true;
     else if (w == "falloff")
@@ -239,7 +239,7 @@ void Parser::parse_interior_body(Interior& interior) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
     if (t->kind != TokenKind::identifier) error_expected("an interior item or '}'", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "ior") {
       interior.ior = parse_float("ior");
       if (!(interior.ior > 0)) error(t.where(), "ior must be positive");
@@ -272,7 +272,7 @@ void Parser::parse_material_body(Material& material) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
     if (t->kind != TokenKind::identifier) error_expected("texture, interior, a transformation or '}' in material", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "texture") {
       Texture texture;
       parse_texture_body(texture);
@@ -317,7 +317,7 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
     const TokenRef t = next();
     if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (`diffuse 0.7, 0.2`, texture lists)
     if (t->kind != TokenKind::identifier) error_expected(fmt::format("a texture item or '{}'", closer), t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "pigment") {
       parse_pigment_body(texture.pigment);
     } else if (w == "finish") {
@@ -363,7 +363,7 @@ void Parser::skip_extra_textures(Texture& texture) {
 // A keyword solidray knows but does not support: one warning per feature, then its block
 // `{ … }` (balanced) or its values are skipped.
 void Parser::skip_unsupported(TokenRef keyword, std::string_view where) {
-  const std::string& w = keyword->text;
+  const std::string_view w = keyword->text;
   if (!warned(w)) {
     warn_once(w, keyword.where(),
               where == "global_settings" ? fmt::format("global setting '{}' is not supported yet; ignored", w)

@@ -103,7 +103,7 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
       continue;
     }
     if (t->kind == TokenKind::identifier) {
-      const std::string& w = t->text;
+      const std::string_view w = t->text;
       if (w == "checker" || w == "hexagon" || w == "brick") {
         next();
         set_list_pattern(pigment,
@@ -204,7 +204,7 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
 bool Parser::parse_pattern_modifier(Pattern& pattern) {
   const TokenRef t = peek();
   if (t->kind != TokenKind::identifier) return false;
-  const std::string& w = t->text;
+  const std::string_view w = t->text;
   if (const auto wave = wave_keyword(w)) {
     next();
     pattern.wave = *wave;
@@ -281,7 +281,7 @@ void Parser::parse_list_entries(Pigment& pigment) {
 // turbulence T | octaves N | omega F | lambda F (the keyword is next).
 void Parser::parse_turbulence_item(Turbulence& turbulence) {
   const TokenRef t = next();
-  const std::string& w = t->text;
+  const std::string_view w = t->text;
   if (w == "turbulence") {
     const Numeric n = parse_numeric("a float or vector for {}", "turbulence");
     turbulence.amount = n.is_scalar() ? Vec3(n.value(), n.value(), n.value()) : n.as_vec3();
@@ -453,7 +453,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       continue;
     }
     if (t->kind != TokenKind::identifier) error_expected(fmt::format("a normal pattern, a modifier or '{}' in normal", closer), t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     // Skips the rest of the normal after a pattern solidray cannot use: the surface stays smooth.
     auto skip_unsupported = [&] {
       normal.kind = PatternKind::solid;

@@ -41,7 +41,7 @@ void Parser::parse_statement() {
   const TokenRef t = next();
   if (t->kind != TokenKind::identifier)
     error_expected("an object, light_source, camera, background or global_settings", t);
-  const std::string& w = t->text;
+  const std::string_view w = t->text;
   if (w == "camera") {
     CameraDesc camera;
     camera.loc = t.loc();
@@ -123,7 +123,7 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
     if (t->kind != TokenKind::identifier) error_expected("a camera item or '}'", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "location")
       camera.location = parse_vector("location");
     else if (w == "look_at")
@@ -200,7 +200,7 @@ void Parser::parse_sky_sphere_body(SkySphereDesc& sky) {
     const TokenRef t = next();
     if (t->is_symbol("}")) break;
     if (t->kind != TokenKind::identifier) error_expected("a pigment, a transformation or '}' in sky_sphere", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "pigment") {
       Pigment pigment;
       parse_pigment_body(pigment);
@@ -232,7 +232,7 @@ void Parser::parse_global_settings() {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
     if (t->kind != TokenKind::identifier) error_expected("a global setting or '}'", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (w == "assumed_gamma") {
       scene_.assumed_gamma = parse_float("assumed_gamma");
     } else if (w == "ambient_light") {
@@ -254,7 +254,7 @@ void Parser::parse_global_settings() {
 }
 
 std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
-  const std::string& w = keyword->text;
+  const std::string_view w = keyword->text;
   if (!is_object_keyword(w)) {
     skip_unsupported(keyword, "object");
     return std::nullopt;
@@ -338,7 +338,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
     if (t->kind != TokenKind::identifier) error_expected("an object modifier or '}'", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (auto tr = parse_transform_item(t)) {
       transform_object(object, *tr);
     } else if (w == "pigment") {
@@ -414,7 +414,7 @@ void Parser::parse_light_modifiers(LightDesc& light) {
     const TokenRef t = next();
     if (t->is_symbol("}")) return;
     if (t->kind != TokenKind::identifier) error_expected("a light_source modifier or '}'", t);
-    const std::string& w = t->text;
+    const std::string_view w = t->text;
     if (auto tr = parse_transform_item(t)) {
       transform_light(light, *tr);
     } else if (w == "shadowless") {

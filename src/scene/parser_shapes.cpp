@@ -56,7 +56,7 @@ constexpr int kMaxPolyOrder = 12;  // Poly::kMaxOrder: the Sturm solver's limit
 }  // namespace
 
 void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
-  const std::string& w = keyword->text;
+  const std::string_view w = keyword->text;
   // <c1, c2, …, cn>: exactly `count` numbers (a poly's coefficients).
   auto parse_coefficient_list = [&](int count, const std::string& what) {
     expect("<", what);

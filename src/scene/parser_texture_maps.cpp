@@ -14,7 +14,7 @@ namespace solidray {
 
 // The pattern keyword (already read) and, for a list pattern, its texture entries.
 void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
-  const std::string& w = keyword->text;
+  const std::string_view w = keyword->text;
   Pattern pattern;
   texture.map_textures.clear();
   texture.map_values.clear();

@@ -84,6 +84,9 @@ Value Parser::parse_function_call(TokenRef name) {
   }
   std::vector<Value> args;
   std::vector<Where> locs;
+  // Most calls take one to three arguments: one allocation each instead of regrowing.
+  args.reserve(4);
+  locs.reserve(4);
   if (!accept(")")) {
     do {
       locs.push_back(peek().where());
@@ -110,7 +113,9 @@ Value Parser::parse_function_call(TokenRef name) {
   auto scalar = [](double v) -> Value { return Numeric::scalar(v); };
 
   using Fn = double (*)(double);
-  static const std::pair<const char*, Fn> unary[] = {
+  // Names as views: a comparison is a length test, then memcmp (a `const char*` name
+  // would be strlen'd for every entry of every call).
+  static const std::pair<std::string_view, Fn> unary[] = {
       {"sin", [](double a) { return std::sin(a); }},
       {"cos", [](double a) { return std::cos(a); }},
       {"tan", [](double a) { return std::tan(a); }},

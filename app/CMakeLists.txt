@@ -9,3 +9,8 @@ target_compile_definitions(solidray PRIVATE
   SOLIDRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 solidray_add_tests(cli_test solidray_cli command_line_test.cpp)
+
+if(SOLIDRAY_BUILD_TESTS)
+  add_test(NAME app.startup_libraries
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.sh $<TARGET_FILE:solidray>)
+endif()

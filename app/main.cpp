@@ -114,6 +114,8 @@ int run(const CommandLine& cl) {
     if (aov_request.albedo) check_writable(aov_path(output, "albedo", format));
     if (aov_request.normal) check_writable(aov_path(output, "normal", format));
     if (aov_request.depth) check_writable(aov_path(output, "depth", ImageFormat::exr));
+    // OpenEXR is a module loaded on demand: a missing one is found now, not after the render.
+    if (format == ImageFormat::exr || aov_request.depth) load_exr_codec();
   }
   const bool show_warnings = !cl.quiet && !cl.no_warnings;
   if (show_warnings)

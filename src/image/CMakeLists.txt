@@ -6,7 +6,19 @@ add_library(solidray_image
   ppm_writer.cpp
   exr_io.cpp
   image_compare.cpp)
-target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb OpenEXR::OpenEXR)
+target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})
+
+# OpenEXR lives in a module that exr_io.cpp loads with dlopen when an EXR file is first
+# written or read, so that programs writing PNG do not load OpenEXR and its three libraries
+# at start-up (docs/performance.md). The build path is compiled in; a copy beside the
+# executable or $SOLIDRAY_EXR_MODULE is looked for first.
+add_library(solidray_exr MODULE exr_codec.cpp)
+target_link_libraries(solidray_exr PRIVATE OpenEXR::OpenEXR)
+target_include_directories(solidray_exr PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_dependencies(solidray_image solidray_exr)
+target_compile_definitions(solidray_image PRIVATE
+  SOLIDRAY_EXR_MODULE_NAME="$<TARGET_FILE_NAME:solidray_exr>"
+  SOLIDRAY_EXR_MODULE_PATH="$<TARGET_FILE:solidray_exr>")
 
 solidray_add_tests(image_test solidray_image
   image_test.cpp

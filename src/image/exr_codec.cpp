@@ -1,5 +1,11 @@
-// OpenEXR output: the image is encoded into memory through an Imf::OStream, so that the file
-// itself is written by the same atomic writer as PNG and PPM (image_writer.cpp).
+// The OpenEXR codec, built as a module of its own (libsolidray_exr.so) that exr_io.cpp loads
+// with dlopen the first time an EXR file is written or read: OpenEXR and the three libraries
+// it needs (Iex, IlmThread, Imath) carry ~3,700 symbol relocations that the dynamic loader
+// would otherwise resolve at every start of the program, EXR or not (see docs/performance.md).
+//
+// The image is encoded into memory through an Imf::OStream, so that the file itself is
+// written by the same atomic writer as PNG and PPM (image_writer.cpp). No exception leaves
+// the module: each entry point reports a failure as a message and returns false.
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -7,13 +13,15 @@
 #include <ImfIO.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
-#include <fmt/format.h>
 
+#include <cstdint>
 #include <cstring>
-#include <stdexcept>
+#include <exception>
+#include <string>
+#include <vector>
 
+#include "image/exr_module.hpp"
 #include "image/float_image.hpp"
-#include "image/image_codecs.hpp"
 
 namespace solidray {
 namespace {
@@ -35,73 +43,62 @@ class MemoryOutput final : public Imf::OStream {
   std::size_t position_ = 0;
 };
 
-void validate(const FloatImage& image) {
-  if (image.width <= 0 || image.height <= 0)
-    throw std::invalid_argument(fmt::format("image size {}x{} is empty", image.width, image.height));
-  if (image.channels.empty()) throw std::invalid_argument("image has no channels");
-  if (image.samples.size() != std::size_t(image.width) * image.height * image.channels.size())
-    throw std::invalid_argument("image sample count does not match its size");
-}
-
 }  // namespace
 
-namespace detail {
+}  // namespace solidray
 
-std::vector<std::uint8_t> encode_exr(const FloatImage& image) {
-  validate(image);
-  std::vector<std::uint8_t> bytes;
+using solidray::FloatImage;
+
+extern "C" bool solidray_exr_encode(const FloatImage* image, std::vector<std::uint8_t>* bytes, std::string* error) {
   try {
-    Imf::Header header(image.width, image.height);
+    Imf::Header header(image->width, image->height);
     header.compression() = Imf::ZIP_COMPRESSION;
-    const std::size_t stride = image.channels.size() * sizeof(float);
+    const std::size_t stride = image->channels.size() * sizeof(float);
     Imf::FrameBuffer frame;
-    auto* base = const_cast<char*>(reinterpret_cast<const char*>(image.samples.data()));
-    for (std::size_t c = 0; c < image.channels.size(); ++c) {
-      header.channels().insert(image.channels[c], Imf::Channel(Imf::FLOAT));
-      frame.insert(image.channels[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), stride,
-                                                 stride * std::size_t(image.width)));
+    auto* base = const_cast<char*>(reinterpret_cast<const char*>(image->samples.data()));
+    for (std::size_t c = 0; c < image->channels.size(); ++c) {
+      header.channels().insert(image->channels[c], Imf::Channel(Imf::FLOAT));
+      frame.insert(image->channels[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), stride,
+                                                  stride * std::size_t(image->width)));
     }
-    MemoryOutput stream(bytes);
+    solidray::MemoryOutput stream(*bytes);
     Imf::OutputFile file(stream, header, 1);
     file.setFrameBuffer(frame);
-    file.writePixels(image.height);
+    file.writePixels(image->height);
+    return true;
   } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("OpenEXR encoding failed: ") + e.what());
+    *error = e.what();
+  } catch (...) {
+    *error = "unknown error";
   }
-  return bytes;
+  return false;
 }
 
-}  // namespace detail
-
-void write_exr(const FloatImage& image, const std::filesystem::path& path) {
-  detail::write_file_atomically(detail::encode_exr(image), path);
-}
-
-FloatImage read_exr(const std::filesystem::path& path) {
+extern "C" bool solidray_exr_read(const char* path, FloatImage* image, std::string* error) {
   try {
-    Imf::InputFile file(path.c_str(), 1);
+    Imf::InputFile file(path, 1);
     const Imath::Box2i window = file.header().dataWindow();
-    FloatImage image;
-    image.width = window.max.x - window.min.x + 1;
-    image.height = window.max.y - window.min.y + 1;
+    image->width = window.max.x - window.min.x + 1;
+    image->height = window.max.y - window.min.y + 1;
     for (auto c = file.header().channels().begin(); c != file.header().channels().end(); ++c)
-      image.channels.emplace_back(c.name());
-    image.samples.resize(std::size_t(image.width) * image.height * image.channels.size());
-    const std::size_t stride = image.channels.size() * sizeof(float);
+      image->channels.emplace_back(c.name());
+    image->samples.resize(std::size_t(image->width) * image->height * image->channels.size());
+    const std::size_t stride = image->channels.size() * sizeof(float);
     Imf::FrameBuffer frame;
     // The slices' base points at pixel (0, 0) of the data window's coordinates.
-    char* origin = reinterpret_cast<char*>(image.samples.data()) -
+    char* origin = reinterpret_cast<char*>(image->samples.data()) -
                    (std::ptrdiff_t(window.min.x) * std::ptrdiff_t(stride) +
-                    std::ptrdiff_t(window.min.y) * std::ptrdiff_t(stride) * image.width);
-    for (std::size_t c = 0; c < image.channels.size(); ++c)
-      frame.insert(image.channels[c],
-                   Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), stride, stride * std::size_t(image.width)));
+                    std::ptrdiff_t(window.min.y) * std::ptrdiff_t(stride) * image->width);
+    for (std::size_t c = 0; c < image->channels.size(); ++c)
+      frame.insert(image->channels[c],
+                   Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), stride, stride * std::size_t(image->width)));
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
-    return image;
+    return true;
   } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("cannot read '{}': {}", path.string(), e.what()));
+    *error = e.what();
+  } catch (...) {
+    *error = "unknown error";
   }
+  return false;
 }
-
-}  // namespace solidray

@@ -29,6 +29,11 @@ struct FloatImage {
 // std::runtime_error on failure, std::invalid_argument for a malformed image.
 void write_exr(const FloatImage& image, const std::filesystem::path& path);
 
+// Loads the OpenEXR codec module now (exr_io.cpp; write_exr and read_exr otherwise load it
+// on first use), so that a program can fail before its work rather than after it. Throws
+// std::runtime_error naming the places it looked when the module cannot be loaded.
+void load_exr_codec();
+
 // Reads every channel of an OpenEXR file as 32-bit floats, in the file's channel order
 // (alphabetical, as OpenEXR stores them). Throws std::runtime_error on failure.
 FloatImage read_exr(const std::filesystem::path& path);

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <future>
 #include <optional>
@@ -95,6 +96,18 @@ void write_aovs(const AovImages& aovs, const fs::path& output, ImageFormat forma
   if (aovs.depth) write_exr(*aovs.depth, aov_path(output, "depth", ImageFormat::exr));
 }
 
+// Ends a successful run without tearing anything down. By the time it is called the image
+// files are complete and renamed into place (the writers rename before they return) and the
+// statistics are printed; what is left — destroying the scene (a few thousand shapes and
+// materials), releasing Embree's device, stopping TBB's worker threads, running the static
+// destructors of every library — gives back memory and threads that the kernel reclaims
+// when the process ends anyway. The streams are flushed here because _exit does not.
+[[noreturn]] void end_process(int status) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  _exit(status);
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -159,7 +172,7 @@ int run(const CommandLine& cl) {
                  "  time      parse {:.3f}s, build {:.3f}s\n",
                  scene_path.filename().string(), scene.finite_objects, scene.infinite_objects, scene.lights.size(),
                  scene.warnings.size(), parse_seconds, build_seconds);
-    return exit_success;
+    end_process(exit_success);
   }
 
   // The file's encoding: the scene's gamma rules, and the file gamma of the command line.
@@ -234,7 +247,7 @@ int run(const CommandLine& cl) {
                rays.transmitted, rays.total(), parse_seconds,
                build_seconds, render_seconds, write_seconds, rays.total() / std::max(render_seconds, 1e-9) / 1e6, output.string());
   }
-  return exit_success;
+  end_process(exit_success);
 }
 
 }  // namespace

@@ -134,6 +134,14 @@ status=$?
 cmp -s "$out/good.png" "$out/interrupted.png" || fail "Ctrl-C: the existing image was changed"
 ls "$out" | grep -q tmp && fail "Ctrl-C: a temporary file was left behind"
 
+# A successful run ends with _exit (app/main.cpp, end_process): what it printed must still
+# arrive through a pipe, and the image must be complete (the same bytes as a second render).
+"$solidray" "$out/good.pov" --parse-only 2>&1 | grep -q "parsed and built" ||
+  fail "--parse-only through a pipe: the summary did not arrive"
+"$solidray" "$out/good.pov" -W 32 -H 24 -o "$out/piped.png" 2>&1 | grep -q "wrote" ||
+  fail "render through a pipe: the statistics did not arrive"
+cmp -s "$out/good.png" "$out/piped.png" || fail "render through a pipe: the image differs from good.png"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -16,6 +16,23 @@ option(SOLIDRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 # scripts/fuzz: the libFuzzer target fuzz/solidray-fuzz-parser (clang only; build-fuzz/).
 option(SOLIDRAY_FUZZ "Build the libFuzzer target over the scene language (needs clang)" OFF)
 
+# Every shared library costs each start of the program its symbol relocations and page
+# faults in the dynamic loader (docs/performance.md). Debian's libpng-dev also ships a static
+# archive built as position-independent code: where it exists FindPNG is pointed at it, so
+# PNG::PNG links statically. (zlib1g-dev's libz.a is not PIC and cannot go into the PIE
+# executable; Embree, oneTBB, fmt, tinyobjloader and OpenEXR come only as shared libraries,
+# and OpenEXR is loaded on demand instead: src/image/exr_io.cpp.)
+option(SOLIDRAY_STATIC_PNG "Link libpng from its static archive when present" ON)
+if(SOLIDRAY_STATIC_PNG)
+  find_library(SOLIDRAY_PNG_ARCHIVE NAMES libpng16.a libpng.a)
+  if(SOLIDRAY_PNG_ARCHIVE)
+    # Normal variables over FindPNG's cache entries (policy CMP0125); its imported target
+    # takes the *_RELEASE location first.
+    set(PNG_LIBRARY ${SOLIDRAY_PNG_ARCHIVE})
+    set(PNG_LIBRARY_RELEASE ${SOLIDRAY_PNG_ARCHIVE})
+  endif()
+endif()
+
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)

@@ -85,6 +85,30 @@ TEST(Lexer, TwoCharacterOperators) {
   EXPECT_EQ(symbols, (std::vector<std::string>{"<=", ">=", "!=", "<", ">", "=", "!"}));
 }
 
+// is_symbol and is_word compare the kind, the length and each character.
+TEST(Lexer, SymbolAndWordTestsCompareKindLengthAndEveryCharacter) {
+  const auto f = lex("<= < sphere spheres \"<\" #if");
+  const auto& t = f->tokens;
+  EXPECT_TRUE(t[0].is_symbol("<="));
+  EXPECT_FALSE(t[0].is_symbol("<"));
+  EXPECT_FALSE(t[0].is_symbol(">="));
+  EXPECT_FALSE(t[0].is_symbol("<=="));
+  EXPECT_TRUE(t[1].is_symbol("<"));
+  EXPECT_FALSE(t[1].is_symbol("<="));
+  EXPECT_FALSE(t[1].is_symbol(""));
+  EXPECT_FALSE(t[1].is_word("<"));
+  EXPECT_TRUE(t[2].is_word("sphere"));
+  EXPECT_FALSE(t[2].is_word("spherf"));
+  EXPECT_FALSE(t[2].is_word("spheres"));
+  EXPECT_FALSE(t[2].is_symbol("sphere"));
+  EXPECT_TRUE(t[3].is_word("spheres"));
+  EXPECT_FALSE(t[3].is_word("sphere"));
+  EXPECT_EQ(t[4].kind, TokenKind::string);
+  EXPECT_FALSE(t[4].is_symbol("<"));  // a string "<" is not the symbol
+  EXPECT_TRUE(t[5].is_directive("if"));
+  EXPECT_FALSE(t[5].is_word("if"));
+}
+
 TEST(Lexer, CommentsNest) {
   const auto f = lex("a // line comment\n/* outer /* inner */ still comment */ b");
   ASSERT_EQ(f->tokens.size(), 3u);

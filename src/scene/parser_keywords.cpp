@@ -76,9 +76,20 @@ constexpr std::array kDirectiveNames = std::to_array<std::string_view>({
 
 }  // namespace
 
+// Every reserved word starts with a lower-case letter, so that the test below can reject
+// other names (POV-Ray's convention for user identifiers is a capital) without hashing them.
+constexpr bool all_start_lower_case() {
+  for (std::string_view w : kReservedWords)
+    if (w.empty() || w[0] < 'a' || w[0] > 'z') return false;
+  return true;
+}
+static_assert(all_start_lower_case());
+
 bool is_reserved_word(std::string_view word) {
   // Asked for every identifier the parser reads (158,000 times for the 1,000-sphere bench
-  // scene): a hash lookup instead of a binary search over 450 names.
+  // scene): a hash lookup instead of a binary search over 450 names, and none at all for a
+  // name that does not start with a lower-case letter (the loop variable I, Red, MyTexture).
+  if (word.empty() || word[0] < 'a' || word[0] > 'z') return false;
   static const std::unordered_set<std::string_view> words(kReservedWords.begin(), kReservedWords.end());
   return words.contains(word);
 }

@@ -989,6 +989,20 @@ TEST(ParserKeywords, ReservedWordsAreSortedForBinarySearch) {
   EXPECT_FALSE(is_reserved_word("Sphere"));
 }
 
+// is_reserved_word rejects names that do not start with a lower-case letter before hashing:
+// every listed word must still be found, and near misses must not be.
+TEST(ParserKeywords, EveryReservedWordIsFoundAndNoOtherName) {
+  for (std::string_view w : reserved_words()) {
+    EXPECT_TRUE(is_reserved_word(w)) << w;
+    std::string capital(w);
+    capital[0] = static_cast<char>(capital[0] - 'a' + 'A');
+    EXPECT_FALSE(is_reserved_word(capital)) << capital;
+    EXPECT_FALSE(is_reserved_word(std::string(w) + "_")) << w;
+  }
+  for (const char* name : {"", "I", "_sphere", "1", "{", "mySphere", "spheres", "sphere "})
+    EXPECT_FALSE(is_reserved_word(name)) << '"' << name << '"';
+}
+
 // ---- the language reference ------------------------------------------------------------
 
 TEST(ParserDocs, EveryExampleInSceneLanguageMdParses) {

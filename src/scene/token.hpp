@@ -51,9 +51,20 @@ struct Token {
   TokenText text;
   double number = 0;
 
-  bool is_symbol(std::string_view s) const { return kind == TokenKind::symbol && text == s; }
-  bool is_word(std::string_view w) const { return kind == TokenKind::identifier && text == w; }
+  // Asked many times of every token (`peek_operator()->is_symbol("+")` at each level of an
+  // expression); with a literal argument these inline into a length test and a character or
+  // two, where string_view's == called an out-of-line compare.
+  bool is_symbol(std::string_view s) const { return kind == TokenKind::symbol && same_text(s); }
+  bool is_word(std::string_view w) const { return kind == TokenKind::identifier && same_text(w); }
   bool is_directive(std::string_view d) const { return kind == TokenKind::directive && text == d; }
+
+ private:
+  bool same_text(std::string_view s) const {
+    if (text.size() != s.size()) return false;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (text[i] != s[i]) return false;
+    return true;
+  }
 };
 
 // How a token reads in a message: 'sphere', '{', "a string", end of file.

@@ -193,6 +193,26 @@ Value Parser::parse_rvalue() {
 }
 
 Value Parser::parse_expression() {
+  // A lone number is the whole expression when the token after it is one that neither
+  // continues an expression nor runs anything: `1` in `mod(I * 0.618, 1)`, `0.2` in
+  // `specular 0.2 }`. Its value is returned without the nine precedence levels below. The
+  // token after is looked at raw (not consumed, nothing run): only a plain , ) } ] or ; in
+  // the same frame qualifies — an operator, an identifier (a macro call), a directive or the
+  // end of a macro body or include file takes the general path, which reads it the same way.
+  if (const TokenRef& t = peek(); t->kind == TokenKind::number) {
+    const Token after = raw_peek();
+    if (after.kind == TokenKind::symbol && after.text.size() == 1) {
+      switch (after.text[0]) {
+        case ',': case ')': case '}': case ']': case ';': {
+          const double value = t->number;
+          next();
+          return Numeric::scalar(value);
+        }
+        default:
+          break;
+      }
+    }
+  }
   const NestingGuard guard(*this, peek().where());
   return parse_ternary();
 }

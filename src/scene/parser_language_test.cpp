@@ -310,6 +310,31 @@ TEST(ParserExamples, DeclareWithoutSemicolonIsStoredBeforeTheNextDirective) {
   EXPECT_DOUBLE_EQ(eval("#macro Two() #local T = 2; T #end\n#macro F() #local V = Two() V #end", "F()"), 2);
 }
 
+// parse_expression returns a lone number at once when a plain , ) } ] or ; follows it; any
+// other next token — an operator, a directive, a macro call, the end of a macro body or of
+// an include file — must still be read by the full expression grammar.
+TEST(ParserExpressions, LoneNumbersAndWhatMayFollowThem) {
+  EXPECT_DOUBLE_EQ(eval("", "mod(7, 3)"), 1);
+  EXPECT_DOUBLE_EQ(eval("", "max(1, 2, 3)"), 3);
+  EXPECT_DOUBLE_EQ(eval("#declare A = array[3] {4, 5, 6};", "A[1]"), 5);
+  EXPECT_DOUBLE_EQ(eval("#declare A = 2;", "A"), 2);
+  EXPECT_DOUBLE_EQ(eval("", "2 + 3"), 5);
+  EXPECT_DOUBLE_EQ(eval("", "2 * 3 - 1"), 5);
+  EXPECT_DOUBLE_EQ(eval("", "(2 > 1) + (1 < 2)"), 2);
+  EXPECT_DOUBLE_EQ(eval("", "1 ? 4 : 5"), 4);
+  EXPECT_DOUBLE_EQ(eval("", "0 | 1"), 1);
+  EXPECT_DOUBLE_EQ(eval("", "1 = 1"), 1);
+  EXPECT_DOUBLE_EQ(eval("#declare V = <1, 2, 3>;", "V.y"), 2);
+  // A directive after the number: the value ends there and is stored before it runs.
+  EXPECT_DOUBLE_EQ(eval("#declare A = 1\n#declare B = A\n#declare A = 7;", "B"), 1);
+  // The number ends a macro body: the caller's operator continues the expression.
+  EXPECT_DOUBLE_EQ(eval("#macro Five() 5 #end", "Five() + 1"), 6);
+  EXPECT_DOUBLE_EQ(eval("#macro Five() 5 #end", "mod(7, Five())"), 2);
+  // A number followed by a macro call in a list: two values.
+  EXPECT_DOUBLE_EQ(eval("#macro One() 1 #end #declare A = array[2] {3 One()};", "A[0] + A[1]"), 4);
+  EXPECT_TRUE(contains(parse_error("#declare A = 1 +;").what(), "expected an expression"));
+}
+
 // Commas are optional between vector components, vectors, array elements and texture items.
 TEST(ParserExamples, OptionalCommas) {
   auto scene = parse("box { <-1, -1, -1> <1 2 3,> }");

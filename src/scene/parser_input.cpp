@@ -25,7 +25,8 @@ bool opens_block(const Token& t) {
 
 TokenRef Parser::next() {
   if (lookahead_) {
-    const TokenRef t = *lookahead_;
+    // Moved out, not copied: no reference count of the context to take and drop.
+    TokenRef t = std::move(*lookahead_);
     lookahead_.reset();
     // A directive or macro call seen by peek_operator() has not run yet.
     if (!lookahead_deferred_) return t;
@@ -107,7 +108,7 @@ TokenRef Parser::fetch(bool defer_directives) {
       return ref;
     }
     if (lookahead_) {
-      const TokenRef r = *lookahead_;
+      TokenRef r = std::move(*lookahead_);
       lookahead_.reset();
       return r;
     }

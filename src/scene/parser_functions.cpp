@@ -134,7 +134,8 @@ Value Parser::parse_function_call(TokenRef name) {
       {"radians", [](double a) { return a / degrees_per_radian; }},
   };
   for (const auto& [fn_name, fn] : unary) {
-    if (f == fn_name) {
+    // The first letter before memcmp: most names of a length share none (mod against sin, cos, …).
+    if (fn_name.size() == f.size() && fn_name[0] == f[0] && fn_name == f) {
       arity(1, 1);
       return scalar(fn(num(0)));
     }

@@ -71,6 +71,22 @@ TEST(ParserExpressions, BuiltinConstants) {
   expect_vec(eval_vector("", "x + 2*y - 3*z"), 1, 2, -3);
 }
 
+// Each one-argument function by name, at an argument where they all differ: the table
+// lookup must find each name's own function (names of one length share letters).
+TEST(ParserExpressions, EveryOneArgumentFunctionIsItself) {
+  const double a = 0.7;
+  const std::pair<const char*, double> expected[] = {
+      {"sin", std::sin(a)},     {"cos", std::cos(a)},     {"tan", std::tan(a)},       {"atan", std::atan(a)},
+      {"sinh", std::sinh(a)},   {"cosh", std::cosh(a)},   {"tanh", std::tanh(a)},     {"asinh", std::asinh(a)},
+      {"exp", std::exp(a)},     {"abs", 0.7},             {"floor", 0.0},             {"ceil", 1.0},
+      {"int", 0.0},             {"sqr", a * a},           {"degrees", a * 180 / M_PI}, {"radians", a * M_PI / 180},
+      {"asin", std::asin(a)},   {"acos", std::acos(a)},   {"atanh", std::atanh(a)},   {"sqrt", std::sqrt(a)},
+      {"ln", std::log(a)},      {"log", std::log10(a)}};
+  for (const auto& [name, value] : expected)
+    EXPECT_NEAR(eval(std::string(name) + "(0.7) + 10"), value + 10, 1e-12) << name;
+  EXPECT_TRUE(contains(parse_error("sphere { 0, sim(1) }").what(), "sim"));
+}
+
 TEST(ParserExpressions, Functions) {
   EXPECT_NEAR(eval("sin(pi/2) + cos(0) + tan(0)"), 2, 1e-12);
   EXPECT_NEAR(eval("asin(1) + acos(1) + atan(0)"), M_PI / 2, 1e-12);

@@ -72,7 +72,7 @@ void Parser::parse_statement() {
   }
 }
 
-void Parser::add_to_scene(SceneObject object) {
+void Parser::add_to_scene(SceneObject&& object) {
   if (auto* o = std::get_if<ObjectDesc>(&object)) {
     scene_.objects.push_back(std::move(*o));
     return;

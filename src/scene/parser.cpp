@@ -30,6 +30,13 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   if (!options_.standard_include_dir.empty()) add_root(options_.standard_include_dir);
   for (const auto& p : options_.allowed_paths) add_root(p);
   push_frame(std::move(main));
+  // Room for the objects of most scenes at once. An ObjectDesc is ~2 KB, and a vector grown
+  // by doubling writes each object again into fresh memory at every growth: for the
+  // 1,000-sphere bench scene ~4 MB of new pages, ~1,000 page faults of 10–25 µs each on
+  // these VMs — more than all the parsing instructions. Reserved memory is only address
+  // space until written (8 MB here; malloc maps it and the kernel faults in what is used),
+  // so a small scene pays one mmap; a larger one grows by doubling from here.
+  scene_.objects.reserve(initial_object_capacity);
   while (peek()->kind != TokenKind::end_of_file) parse_statement();
   // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An
   // include file that saves `version` and restores it counts as having set it.

@@ -84,6 +84,8 @@ class Parser {
   // Nested expressions and object blocks, all together; keeps the evaluator's recursion
   // within the thread's stack.
   static constexpr int max_nesting_depth = 2000;
+  // SceneDescription::objects is reserved this far before the parse (see parse()).
+  static constexpr std::size_t initial_object_capacity = 4096;
 
   explicit Parser(const ParseOptions& options);
 

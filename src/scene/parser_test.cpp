@@ -87,6 +87,17 @@ TEST(ParserExpressions, EveryOneArgumentFunctionIsItself) {
   EXPECT_TRUE(contains(parse_error("sphere { 0, sim(1) }").what(), "sim"));
 }
 
+// The object list is reserved for 4,096 objects before the parse (a ~2 KB ObjectDesc moved
+// at every doubling cost more in page faults than the parse itself); past that it grows,
+// and every object keeps its place.
+TEST(ParserScene, ObjectListIsReservedAndGrowsPastIt) {
+  EXPECT_GE(parse("sphere { 0, 1 }").objects.capacity(), 4096u);
+  const auto scene = parse("#for (I, 1, 5000) sphere { <I, 0, 0>, 1 } #end");
+  ASSERT_EQ(scene.objects.size(), 5000u);
+  for (std::size_t i = 0; i < scene.objects.size(); i += 499)
+    EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects[i].primitive).centre.x, double(i + 1)) << i;
+}
+
 TEST(ParserExpressions, Functions) {
   EXPECT_NEAR(eval("sin(pi/2) + cos(0) + tan(0)"), 2, 1e-12);
   EXPECT_NEAR(eval("asin(1) + acos(1) + atan(0)"), M_PI / 2, 1e-12);

@@ -30,7 +30,9 @@ add_library(solidray_scene
   parser_shapes.cpp
   parser_texture_maps.cpp
   source_reader.cpp)
-target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE solidray_image tinyobjloader::tinyobjloader)
+# tinyobjloader: its header only (parser_meshes.cpp compiles the implementation), so that the
+# program does not load libtinyobjloader.so at every start; find_package still requires it.
+target_link_libraries(solidray_scene PUBLIC solidray_accel solidray_geometry solidray_core PRIVATE solidray_image)
 target_compile_definitions(solidray_scene PRIVATE
   SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
 

@@ -2,6 +2,11 @@
 // (geometry/mesh.hpp) that every copy of the object shares.
 
 #include <fmt/format.h>
+// tinyobjloader's implementation is compiled here, from Debian's header (libtinyobjloader-dev,
+// its documented single-header use), rather than linked from libtinyobjloader.so: one shared
+// library and its 132 symbol relocations fewer at every start of the program, for a reader
+// that only obj_mesh uses (docs/performance.md). This file is its only user.
+#define TINYOBJLOADER_IMPLEMENTATION
 #include <tiny_obj_loader.h>
 
 #include <cmath>

@@ -1,39 +1,73 @@
-// OpenEXR output: the image is encoded into memory through an Imf::OStream, so that the file
-// itself is written by the same atomic writer as PNG and PPM (image_writer.cpp).
+// OpenEXR output and input through the codec module (exr_codec.cpp → libsolidray_exr.so),
+// which is loaded the first time an EXR file is written or read. A program that writes only
+// PNG never maps OpenEXR, Iex, IlmThread and Imath: their ~3,700 symbol relocations (3.6 M
+// instructions and ~47 page faults, measured on the loader alone) are paid by EXR runs only.
+//
+// Where the module is looked for, first found wins:
+//   1. $SOLIDRAY_EXR_MODULE, when set (a test, or an installation elsewhere);
+//   2. beside the running executable (/proc/self/exe's folder), for a copied or installed program;
+//   3. where the build put it (SOLIDRAY_EXR_MODULE_PATH, a build-time absolute path).
 
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfIO.h>
-#include <ImfInputFile.h>
-#include <ImfOutputFile.h>
+#include <dlfcn.h>
 #include <fmt/format.h>
 
-#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
 
+#include "image/exr_module.hpp"
 #include "image/float_image.hpp"
 #include "image/image_codecs.hpp"
 
 namespace solidray {
 namespace {
 
-class MemoryOutput final : public Imf::OStream {
- public:
-  explicit MemoryOutput(std::vector<std::uint8_t>& bytes) : Imf::OStream("memory"), bytes_(bytes) {}
-  void write(const char c[], int n) override {
-    // OpenEXR seeks back to patch the line-offset table, so writes may overwrite.
-    if (position_ + std::size_t(n) > bytes_.size()) bytes_.resize(position_ + std::size_t(n));
-    std::memcpy(bytes_.data() + position_, c, std::size_t(n));
-    position_ += std::size_t(n);
-  }
-  uint64_t tellp() override { return position_; }
-  void seekp(uint64_t pos) override { position_ = pos; }
-
- private:
-  std::vector<std::uint8_t>& bytes_;
-  std::size_t position_ = 0;
+struct ExrModule {
+  detail::ExrEncodeFn encode = nullptr;
+  detail::ExrReadFn read = nullptr;
+  std::string error;  // why it could not be loaded (empty when loaded)
 };
+
+std::vector<std::filesystem::path> module_candidates() {
+  std::vector<std::filesystem::path> out;
+  if (const char* env = std::getenv("SOLIDRAY_EXR_MODULE"); env && *env) out.emplace_back(env);
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) out.push_back(exe.parent_path() / SOLIDRAY_EXR_MODULE_NAME);
+  out.emplace_back(SOLIDRAY_EXR_MODULE_PATH);
+  return out;
+}
+
+// Loaded once per process; the handle is never closed (the codec may be used again, and
+// OpenEXR keeps global state such as its thread pool).
+const ExrModule& exr_module() {
+  static ExrModule module;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::string tried;
+    for (const auto& path : module_candidates()) {
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        const char* why = dlerror();
+        tried += fmt::format("\n  {}: {}", path.string(), why ? why : "not loadable");
+        continue;
+      }
+      module.encode = reinterpret_cast<detail::ExrEncodeFn>(dlsym(handle, "solidray_exr_encode"));
+      module.read = reinterpret_cast<detail::ExrReadFn>(dlsym(handle, "solidray_exr_read"));
+      if (module.encode && module.read) return;
+      tried += fmt::format("\n  {}: not the solidray OpenEXR module", path.string());
+      module.encode = nullptr;
+      module.read = nullptr;
+    }
+    module.error = "the OpenEXR module " SOLIDRAY_EXR_MODULE_NAME " could not be loaded; tried:" + tried;
+  });
+  if (!module.error.empty()) throw std::runtime_error(module.error);
+  return module;
+}
 
 void validate(const FloatImage& image) {
   if (image.width <= 0 || image.height <= 0)
@@ -49,59 +83,28 @@ namespace detail {
 
 std::vector<std::uint8_t> encode_exr(const FloatImage& image) {
   validate(image);
+  const ExrModule& module = exr_module();
   std::vector<std::uint8_t> bytes;
-  try {
-    Imf::Header header(image.width, image.height);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    const std::size_t stride = image.channels.size() * sizeof(float);
-    Imf::FrameBuffer frame;
-    auto* base = const_cast<char*>(reinterpret_cast<const char*>(image.samples.data()));
-    for (std::size_t c = 0; c < image.channels.size(); ++c) {
-      header.channels().insert(image.channels[c], Imf::Channel(Imf::FLOAT));
-      frame.insert(image.channels[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), stride,
-                                                 stride * std::size_t(image.width)));
-    }
-    MemoryOutput stream(bytes);
-    Imf::OutputFile file(stream, header, 1);
-    file.setFrameBuffer(frame);
-    file.writePixels(image.height);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("OpenEXR encoding failed: ") + e.what());
-  }
+  std::string error;
+  if (!module.encode(&image, &bytes, &error)) throw std::runtime_error("OpenEXR encoding failed: " + error);
   return bytes;
 }
 
 }  // namespace detail
+
+void load_exr_codec() { exr_module(); }
 
 void write_exr(const FloatImage& image, const std::filesystem::path& path) {
   detail::write_file_atomically(detail::encode_exr(image), path);
 }
 
 FloatImage read_exr(const std::filesystem::path& path) {
-  try {
-    Imf::InputFile file(path.c_str(), 1);
-    const Imath::Box2i window = file.header().dataWindow();
-    FloatImage image;
-    image.width = window.max.x - window.min.x + 1;
-    image.height = window.max.y - window.min.y + 1;
-    for (auto c = file.header().channels().begin(); c != file.header().channels().end(); ++c)
-      image.channels.emplace_back(c.name());
-    image.samples.resize(std::size_t(image.width) * image.height * image.channels.size());
-    const std::size_t stride = image.channels.size() * sizeof(float);
-    Imf::FrameBuffer frame;
-    // The slices' base points at pixel (0, 0) of the data window's coordinates.
-    char* origin = reinterpret_cast<char*>(image.samples.data()) -
-                   (std::ptrdiff_t(window.min.x) * std::ptrdiff_t(stride) +
-                    std::ptrdiff_t(window.min.y) * std::ptrdiff_t(stride) * image.width);
-    for (std::size_t c = 0; c < image.channels.size(); ++c)
-      frame.insert(image.channels[c],
-                   Imf::Slice(Imf::FLOAT, origin + c * sizeof(float), stride, stride * std::size_t(image.width)));
-    file.setFrameBuffer(frame);
-    file.readPixels(window.min.y, window.max.y);
-    return image;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("cannot read '{}': {}", path.string(), e.what()));
-  }
+  const ExrModule& module = exr_module();
+  FloatImage image;
+  std::string error;
+  if (!module.read(path.c_str(), &image, &error))
+    throw std::runtime_error(fmt::format("cannot read '{}': {}", path.string(), error));
+  return image;
 }
 
 }  // namespace solidray

@@ -71,6 +71,33 @@ TEST(ParserExpressions, BuiltinConstants) {
   expect_vec(eval_vector("", "x + 2*y - 3*z"), 1, 2, -3);
 }
 
+// Each one-argument function by name, at an argument where they all differ: the table
+// lookup must find each name's own function (names of one length share letters).
+TEST(ParserExpressions, EveryOneArgumentFunctionIsItself) {
+  const double a = 0.7;
+  const std::pair<const char*, double> expected[] = {
+      {"sin", std::sin(a)},     {"cos", std::cos(a)},     {"tan", std::tan(a)},       {"atan", std::atan(a)},
+      {"sinh", std::sinh(a)},   {"cosh", std::cosh(a)},   {"tanh", std::tanh(a)},     {"asinh", std::asinh(a)},
+      {"exp", std::exp(a)},     {"abs", 0.7},             {"floor", 0.0},             {"ceil", 1.0},
+      {"int", 0.0},             {"sqr", a * a},           {"degrees", a * 180 / M_PI}, {"radians", a * M_PI / 180},
+      {"asin", std::asin(a)},   {"acos", std::acos(a)},   {"atanh", std::atanh(a)},   {"sqrt", std::sqrt(a)},
+      {"ln", std::log(a)},      {"log", std::log10(a)}};
+  for (const auto& [name, value] : expected)
+    EXPECT_NEAR(eval(std::string(name) + "(0.7) + 10"), value + 10, 1e-12) << name;
+  EXPECT_TRUE(contains(parse_error("sphere { 0, sim(1) }").what(), "sim"));
+}
+
+// The object list is reserved for 4,096 objects before the parse (a ~2 KB ObjectDesc moved
+// at every doubling cost more in page faults than the parse itself); past that it grows,
+// and every object keeps its place.
+TEST(ParserScene, ObjectListIsReservedAndGrowsPastIt) {
+  EXPECT_GE(parse("sphere { 0, 1 }").objects.capacity(), 4096u);
+  const auto scene = parse("#for (I, 1, 5000) sphere { <I, 0, 0>, 1 } #end");
+  ASSERT_EQ(scene.objects.size(), 5000u);
+  for (std::size_t i = 0; i < scene.objects.size(); i += 499)
+    EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects[i].primitive).centre.x, double(i + 1)) << i;
+}
+
 TEST(ParserExpressions, Functions) {
   EXPECT_NEAR(eval("sin(pi/2) + cos(0) + tan(0)"), 2, 1e-12);
   EXPECT_NEAR(eval("asin(1) + acos(1) + atan(0)"), M_PI / 2, 1e-12);
@@ -987,6 +1014,20 @@ TEST(ParserKeywords, ReservedWordsAreSortedForBinarySearch) {
   EXPECT_TRUE(is_reserved_word("sphere"));
   EXPECT_TRUE(is_reserved_word("vertical_angle"));
   EXPECT_FALSE(is_reserved_word("Sphere"));
+}
+
+// is_reserved_word rejects names that do not start with a lower-case letter before hashing:
+// every listed word must still be found, and near misses must not be.
+TEST(ParserKeywords, EveryReservedWordIsFoundAndNoOtherName) {
+  for (std::string_view w : reserved_words()) {
+    EXPECT_TRUE(is_reserved_word(w)) << w;
+    std::string capital(w);
+    capital[0] = static_cast<char>(capital[0] - 'a' + 'A');
+    EXPECT_FALSE(is_reserved_word(capital)) << capital;
+    EXPECT_FALSE(is_reserved_word(std::string(w) + "_")) << w;
+  }
+  for (const char* name : {"", "I", "_sphere", "1", "{", "mySphere", "spheres", "sphere "})
+    EXPECT_FALSE(is_reserved_word(name)) << '"' << name << '"';
 }
 
 // ---- the language reference ------------------------------------------------------------

@@ -13,4 +13,5 @@ solidray_add_tests(core_test solidray_core
   roots_test.cpp
   span_algebra_test.cpp
   polynomial_roots_test.cpp
-  error_test.cpp)
+  error_test.cpp
+  huge_pages_test.cpp)

@@ -7,7 +7,6 @@
 #include <memory>
 
 #if defined(__linux__)
-#include <sys/mman.h>
 #endif
 
 namespace solidray {
@@ -89,14 +88,6 @@ void FilmEncoder::encode_rows(const Film& film, int y0, int y1, std::uint16_t* o
 
 Film::Film(int w, int h) : width(w), height(h) {
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  pixels.reserve(n);  // allocated, not yet touched
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  // Only the whole 2 MB pages inside the buffer; a hint, so its failure changes nothing.
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  const auto begin = reinterpret_cast<std::uintptr_t>(pixels.data());
-  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + n * sizeof(Color)) & ~(huge - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#endif
   pixels.resize(n);  // zeroes, faulting the pages in
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/color.hpp"
+#include "core/huge_pages.hpp"
 #include "image/float_image.hpp"
 #include "image/image.hpp"
 #include "scene/scene.hpp"
@@ -15,11 +16,13 @@ namespace solidray {
 struct Film {
   int width = 0;
   int height = 0;
-  std::vector<Color> pixels;
+  // Backed by transparent huge pages where the system has them (core/huge_pages.hpp): an
+  // 800×600 film is 11.5 MB, and faulting it in 4 KB pages (~2,800 faults at 10–25 µs each
+  // on the VMs measured) cost more than zeroing it.
+  using Pixels = std::vector<Color, HugePageAllocator<Color>>;
+  Pixels pixels;
 
-  // All pixels black. The storage is asked to be backed by transparent huge pages (Linux,
-  // where enabled): an 800×600 film is 11.5 MB, and faulting it in 4 KB pages (~2,800
-  // faults at 10–25 µs each on the VMs measured) cost more than zeroing it.
+  // All pixels black.
   Film(int w, int h);
   Color& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
   const Color& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }

@@ -36,7 +36,7 @@ SceneDescription spheres_on_a_floor() {
 TEST(Renderer, SameBytesForOneAndTwoThreads) {
   const Scene scene = build_scene(spheres_on_a_floor());
   const RenderOptions options{97, 61};  // sizes that are not multiples of the tile size
-  std::vector<Color> one, two;
+  Film::Pixels one, two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     one = render(scene, options).film.pixels;
@@ -63,7 +63,7 @@ TEST(Renderer, SameBytesForOneAndTwoThreadsWithAntialiasingAndJitteredAreaLights
     options.antialiasing.enabled = adaptive;
     options.antialiasing.threshold = 0.1;
     options.samples = adaptive ? 1 : 2;
-    std::vector<Color> one, two;
+    Film::Pixels one, two;
     {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
       one = render(scene, options).film.pixels;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "core/error.hpp"
@@ -50,12 +51,18 @@ class ShapeBuilder {
   explicit ShapeBuilder(Scene& scene) : scene_(scene) {}
   std::set<const MeshData*> warned_meshes_;  // one degenerate-triangle warning per shared mesh
 
+  // A texture in world space that objects use, and an id for it (none: the default texture).
+  struct TextureRef {
+    static constexpr std::uint32_t none = ~std::uint32_t(0);
+    const Texture* texture = nullptr;
+    std::uint32_t id = none;
+  };
+
   // `interior`: the parent's interior index, or none for a top-level object.
-  std::unique_ptr<Shape> build(const ObjectDesc& object, const Transform& parent_world,
-                               const std::optional<Texture>& inherited, bool no_shadow,
-                               std::optional<std::uint32_t> interior = std::nullopt) {
+  std::unique_ptr<Shape> build(const ObjectDesc& object, const Transform& parent_world, TextureRef inherited,
+                               bool no_shadow, std::optional<std::uint32_t> interior = std::nullopt) {
     const Transform world = object.world_from_object.then(parent_world);
-    const std::size_t first_material = scene_.materials.size();
+    const std::size_t transmitting_before = transmitting_uses_;
     const std::optional<std::uint32_t> parent_interior = interior_;
     // An object's own interior, else its parent's; every top-level object has one of its
     // own, so that a ray's ior stack can tell the objects apart.
@@ -67,10 +74,14 @@ class ShapeBuilder {
     } else {
       interior_ = interior;
     }
-    std::optional<Texture> texture = inherited;
+    // The object's own texture in world space lives here while its primitives are built
+    // (their materials copy it); its id, never reused, keys the materials made from it.
+    std::optional<Texture> own;
+    TextureRef texture = inherited;
     if (object.texture) {
-      texture = *object.texture;
-      texture->transform(parent_world);
+      own = *object.texture;
+      own->transform(parent_world);
+      texture = {&*own, next_texture_id_++};
     }
     no_shadow = no_shadow || object.no_shadow;
     std::unique_ptr<Shape> shape;
@@ -87,16 +98,15 @@ class ShapeBuilder {
       shape = std::make_unique<Clipped>(std::move(shape), std::move(clips));
     }
     shape->attributes.casts_shadow = !no_shadow;
-    // The primitives below this object added their materials from first_material on.
-    for (std::size_t m = first_material; m < scene_.materials.size(); ++m)
-      if (scene_.materials[m].pigment.can_transmit()) shape->attributes.transmits_light = true;
+    // Some primitive below this object has a material that may let light through.
+    if (transmitting_uses_ > transmitting_before) shape->attributes.transmits_light = true;
     interior_ = parent_interior;
     return shape;
   }
 
  private:
-  std::unique_ptr<Shape> build_primitive(const ObjectDesc& object, const Transform& world,
-                                         const std::optional<Texture>& texture, bool no_shadow) {
+  std::unique_ptr<Shape> build_primitive(const ObjectDesc& object, const Transform& world, TextureRef texture,
+                                         bool no_shadow) {
     const bool inv = object.inverse;
     auto primitive = [&](std::unique_ptr<Shape> shape) {
       // The primitive carries the material: a hit reports the primitive, even inside CSG.
@@ -194,14 +204,26 @@ class ShapeBuilder {
     return CsgOperation::union_;
   }
 
-  std::uint32_t material(const std::optional<Texture>& texture) {
-    scene_.materials.push_back(texture.value_or(Texture{}));
-    scene_.material_interior.push_back(interior_.value_or(0));
-    if (scene_.materials.back().pigment.can_transmit()) scene_.any_transparent = true;
-    return static_cast<std::uint32_t>(scene_.materials.size() - 1);
+  // The material of a primitive with this texture inside the current interior: one per
+  // (texture, interior) pair, so that the 300 dimples of a golf ball, which inherit the
+  // ball's texture, share one (1.2 KB each, and their page faults, were most of a build).
+  std::uint32_t material(TextureRef texture) {
+    const std::pair key{texture.id, interior_.value_or(0)};
+    auto [it, added] = materials_by_texture_.try_emplace(key, 0);
+    if (added) {
+      scene_.materials.push_back(texture.texture ? *texture.texture : Texture{});
+      scene_.material_interior.push_back(interior_.value_or(0));
+      if (scene_.materials.back().pigment.can_transmit()) scene_.any_transparent = true;
+      it->second = static_cast<std::uint32_t>(scene_.materials.size() - 1);
+    }
+    if (scene_.materials[it->second].pigment.can_transmit()) ++transmitting_uses_;
+    return it->second;
   }
 
   Scene& scene_;
+  std::uint32_t next_texture_id_ = 0;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> materials_by_texture_;
+  std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
 };
 
@@ -276,7 +298,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.material_interior.reserve(desc.objects.size());
   ShapeBuilder builder(scene);
   for (const ObjectDesc& object : desc.objects) {
-    auto shape = builder.build(object, Transform{}, std::nullopt, false);
+    auto shape = builder.build(object, Transform{}, {}, false);
     (shape->bounds().is_finite() ? scene.finite_objects : scene.infinite_objects) += 1;
     scene.shapes.push_back(std::move(shape));
   }

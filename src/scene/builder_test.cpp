@@ -30,6 +30,41 @@ TEST(Builder, ShapesMaterialsAndCounts) {
   EXPECT_EQ(hit->shape, s.shapes[0].get());
 }
 
+// Children without a texture of their own share their parent's material (one per texture
+// and interior), children with their own get theirs, and a shared transparent material
+// still marks every shape that uses it as letting light through.
+TEST(Builder, ChildrenThatInheritATextureShareItsMaterial) {
+  SceneDescription d;
+  CsgDesc dimpled{CsgDesc::Kind::difference, {}};
+  dimpled.children.push_back(ObjectDesc{SphereDesc{{0, 0, 5}, 1}});
+  for (int i = 0; i < 50; ++i) dimpled.children.push_back(ObjectDesc{SphereDesc{{0.02 * i - 0.5, 1, 5}, 0.1}});
+  ObjectDesc painted{SphereDesc{{0, -1, 5}, 0.1}};
+  painted.texture = Texture{};
+  painted.texture->pigment.colors = {ColorFT{Color(0, 1, 0)}};
+  dimpled.children.push_back(painted);
+  ObjectDesc ball{dimpled};
+  ball.texture = Texture{};
+  ball.texture->pigment.colors = {ColorFT{Color(1, 1, 1), 0, 0.5}};  // transmit 0.5
+  d.objects.push_back(ball);
+  ObjectDesc plain{SphereDesc{{5, 0, 5}, 1}};
+  d.objects.push_back(plain);
+  const Scene s = build_scene(d);
+  // The ball's 51 primitives share one material; the painted child and the plain sphere
+  // (no texture, but its own interior as a top-level object) have theirs.
+  ASSERT_EQ(s.materials.size(), 3u);
+  EXPECT_EQ(s.materials[0].pigment.colors[0].transmit, 0.5);
+  EXPECT_EQ(s.materials[1].pigment.colors[0].rgb, Color(0, 1, 0));
+  EXPECT_EQ(s.materials[2].pigment.colors[0].rgb, Color(0));
+  EXPECT_TRUE(s.any_transparent);
+  ASSERT_EQ(s.shapes.size(), 2u);
+  EXPECT_TRUE(s.shapes[0]->attributes.transmits_light);
+  EXPECT_FALSE(s.shapes[1]->attributes.transmits_light);
+  // A ray through a dimple-free part of the ball reports the base sphere with material 0.
+  const auto hit = s.accel->closest_hit({{0, 0, 0}, {0, -0.1, 1}}, 0, 1e30);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->shape->attributes.material, 0u);
+}
+
 TEST(Builder, BadGeometryIsAnInputErrorAtTheObject) {
   SceneDescription d;
   auto file = std::make_shared<SourceFile>(SourceFile{"s.pov", "sphere { 0, -1 }\n"});

@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 #include <pthread.h>
-#include <sys/mman.h>
 
 #include <cstdint>
 #include <exception>
 #include <optional>
 
+#include "core/huge_pages.hpp"
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/source_reader.hpp"
@@ -39,17 +39,7 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   // space until written (8 MB here; malloc maps it and the kernel faults in what is used),
   // so a small scene pays one mmap; a larger one grows by doubling from here.
   scene_.objects.reserve(initial_object_capacity);
-#ifdef MADV_HUGEPAGE
-  {
-    // Transparent huge pages for the 2 MB-aligned part of the reservation (THP is in
-    // `madvise` mode on these machines): one fault per 2 MB written instead of 512.
-    constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-    const auto begin = reinterpret_cast<std::uintptr_t>(scene_.objects.data());
-    const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
-    const std::uintptr_t last = (begin + scene_.objects.capacity() * sizeof(ObjectDesc)) & ~(huge - 1);
-    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-  }
-#endif
+  advise_huge_pages(scene_.objects.data(), scene_.objects.capacity() * sizeof(ObjectDesc));
   while (peek()->kind != TokenKind::end_of_file) parse_statement();
   // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An
   // include file that saves `version` and restores it counts as having set it.

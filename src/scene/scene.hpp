@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "accel/embree_scene.hpp"
+#include "core/huge_pages.hpp"
 #include "core/color.hpp"
 #include "geometry/shape.hpp"
 #include "scene/camera.hpp"
@@ -55,7 +56,9 @@ struct Scene {
   Camera camera;
   std::vector<Light> lights;
   std::vector<std::unique_ptr<Shape>> shapes;
-  std::vector<Texture> materials;  // Shape::attributes.material indexes this
+  // Shape::attributes.material indexes this. ~1.8 KB each, so 1,000 of them are better
+  // written into huge pages (core/huge_pages.hpp).
+  std::vector<Texture, HugePageAllocator<Texture>> materials;
   // The interior of each material's object (CSG children share their parent's): the
   // index into `interiors`, which also identifies the interior on a ray's ior stack.
   std::vector<std::uint32_t> material_interior;

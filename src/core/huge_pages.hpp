@@ -1,0 +1,63 @@
+#pragma once
+// Transparent huge pages for large buffers that are written once (the film, the parser's
+// object list, the built materials). A fresh 4 KB page costs a fault of 10–25 µs on the
+// machines measured, where THP runs in `madvise` mode: a buffer in huge pages pays one
+// fault per 2 MB instead of 512. Hints only: where they are unavailable, nothing changes.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace solidray {
+
+inline constexpr std::size_t huge_page_size = std::size_t(2) << 20;
+
+// Advises huge pages for the whole 2 MB pages inside [data, data + bytes).
+inline void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = huge_page_size;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = (begin + bytes) & ~(huge - 1);
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+}
+
+// A std::allocator that places allocations of 1 MB and more at a 2 MB boundary, rounded up
+// to whole 2 MB pages, and advises huge pages for them — so that the buffer's first bytes,
+// which a vector writes first, are in a huge page too (malloc's own blocks start anywhere).
+// Smaller allocations are plain operator new.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t threshold = std::size_t(1) << 20;
+
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT: rebinding
+
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < threshold) return static_cast<T*>(::operator new(bytes));
+    const std::size_t rounded = (bytes + huge_page_size - 1) / huge_page_size * huge_page_size;
+    void* p = std::aligned_alloc(huge_page_size, rounded);
+    if (!p) throw std::bad_alloc();
+    advise_huge_pages(p, rounded);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < threshold)
+      ::operator delete(p);
+    else
+      std::free(p);
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
+}  // namespace solidray

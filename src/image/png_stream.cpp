@@ -26,7 +26,7 @@ PngStreamEncoder::PngStreamEncoder(int width, int height, int bits, double file_
   band_rows_ = int(std::clamp<std::size_t>(kBandBytes / line_bytes_, 1, std::size_t(height)));
   band_count_ = (height + band_rows_ - 1) / band_rows_;
   filtered_size_ = line_bytes_ * std::size_t(height);
-  filtered_.reset(new std::uint8_t[filtered_size_]);  // default-initialised: not zeroed
+  filtered_.resize(filtered_size_);  // zeroed, but in huge pages that is one fault per 2 MB
   rows_missing_ = std::make_unique<std::atomic<int>[]>(std::size_t(band_count_));
   for (int b = 0; b < band_count_; ++b) rows_missing_[b].store(std::min(band_rows_, height - b * band_rows_));
   bands_.resize(std::size_t(band_count_));
@@ -42,7 +42,7 @@ void PngStreamEncoder::add_rows(int y0, int y1, const std::uint16_t* samples) {
   if (std::any_of(samples, samples + count, [limit](std::uint16_t s) { return s > limit; }))
     throw std::invalid_argument("image sample exceeds " + std::to_string(limit) + " for " + std::to_string(bits_) +
                                 "-bit output");
-  detail::filter_png_rows(samples, width_, bits_, std::size_t(y1 - y0), filtered_.get() + std::size_t(y0) * line_bytes_);
+  detail::filter_png_rows(samples, width_, bits_, std::size_t(y1 - y0), filtered_.data() + std::size_t(y0) * line_bytes_);
   // Each band's count of missing rows: the call that brings it to zero has, through the
   // acquire-release decrement, seen every other call's filtered rows of that band.
   for (int b = y0 / band_rows_; b < band_count_ && b * band_rows_ < y1; ++b) {
@@ -56,13 +56,13 @@ void PngStreamEncoder::add_rows(int y0, int y1, const std::uint16_t* samples) {
 void PngStreamEncoder::compress_band(int band) {
   const std::size_t first = std::size_t(band) * std::size_t(band_rows_) * line_bytes_;
   const std::size_t size = std::min(std::size_t(band_rows_) * line_bytes_, filtered_size_ - first);
-  detail::compress_zlib_band(filtered_.get() + first, size, kLevel, band + 1 == band_count_, bands_[std::size_t(band)]);
+  detail::compress_zlib_band(filtered_.data() + first, size, kLevel, band + 1 == band_count_, bands_[std::size_t(band)]);
 }
 
 std::vector<std::uint8_t> PngStreamEncoder::finish() {
   for (int b = 0; b < band_count_; ++b)
     if (rows_missing_[b].load(std::memory_order_acquire) != 0) throw std::logic_error("PNG rows missing at finish");
-  filtered_.reset();  // freed before the file is assembled: peak memory
+  decltype(filtered_)().swap(filtered_);  // freed before the file is assembled: peak memory
   const std::vector<std::uint8_t> idat = detail::join_zlib_bands(bands_, kLevel);
   std::vector<detail::ZlibBand>().swap(bands_);
   return detail::assemble_png(detail::PngHeader{width_, height_, bits_, file_gamma_}, idat);

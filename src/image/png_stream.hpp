@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "image/zlib_bands.hpp"
 
 namespace solidray {
@@ -54,7 +55,9 @@ class PngStreamEncoder {
   // height × line_bytes scanlines, left uninitialised (every byte is written by add_rows):
   // zeroing 1.4 MB for 800×600 cost ~340 page faults serially before the render, which now
   // fall on the render threads as their rows arrive.
-  std::unique_ptr<std::uint8_t[]> filtered_;
+  // 1.4 MB for 800×600: in huge pages (core/huge_pages.hpp), it was ~350 page faults on the
+  // render threads.
+  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> filtered_;
   std::size_t filtered_size_ = 0;
   std::unique_ptr<std::atomic<int>[]> rows_missing_;  // per band
   std::vector<detail::ZlibBand> bands_;

@@ -144,10 +144,12 @@ int run(const CommandLine& cl) {
   parse_options.max_iterations = cl.max_iterations;
   parse_options.allowed_paths = cl.allowed_paths;
 
-  // The film is allocated (and its pages faulted in, the slow part) on another thread while
-  // the scene is parsed on this one; see render() in renderer.hpp.
+  // A PNG is encoded as the render goes and needs no whole film (RenderOptions::keep_film);
+  // for the other formats the film is allocated (and its pages faulted in, the slow part) on
+  // another thread while the scene is parsed on this one; see render() in renderer.hpp.
+  const bool streamed_png = format == ImageFormat::png;
   std::future<Film> film_ahead;
-  if (!cl.parse_only)
+  if (!cl.parse_only && !streamed_png)
     film_ahead = std::async(std::launch::async, [w = cl.width, h = cl.height] { return Film(w, h); });
 
   auto start = std::chrono::steady_clock::now();
@@ -196,13 +198,14 @@ int run(const CommandLine& cl) {
   // bytes are those write_image would give for the finished film.
   std::optional<FilmEncoder> film_encoder;
   std::optional<PngStreamEncoder> png;
-  if (format == ImageFormat::png) {
+  if (streamed_png) {
     film_encoder.emplace(encoding, cl.bit_depth);
     png.emplace(cl.width, cl.height, cl.bit_depth, encoding.gamma_correct ? encoding.file_gamma : 0.0);
-    render_options.rows_done = [&](const Film& film, int y0, int y1) {
-      std::vector<std::uint16_t> samples(std::size_t(y1 - y0) * std::size_t(film.width) * 3);
-      film_encoder->encode_rows(film, y0, y1, samples.data());
-      png->add_rows(y0, y1, samples.data());
+    render_options.keep_film = false;
+    render_options.rows_done = [&](const FilmRows& rows) {
+      std::vector<std::uint16_t> samples(std::size_t(rows.y1 - rows.y0) * std::size_t(rows.width) * 3);
+      film_encoder->encode_rows(rows, samples.data());
+      png->add_rows(rows.y0, rows.y1, samples.data());
     };
   }
 
@@ -212,7 +215,7 @@ int run(const CommandLine& cl) {
   {
     std::optional<ProgressBar> bar;
     if (!cl.quiet && isatty(STDERR_FILENO)) bar.emplace(pixels_done, std::int64_t(cl.width) * cl.height);
-    result = render(scene, render_options, film_ahead.get());
+    result = streamed_png ? render(scene, render_options) : render(scene, render_options, film_ahead.get());
   }
   AovImages aovs;
   if (!result->cancelled) aovs = render_aovs(scene, render_options, aov_request);

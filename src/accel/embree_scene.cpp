@@ -41,6 +41,7 @@ struct QueryContext {
   std::optional<Hit> best;
   bool transmitting_only = false;  // closest hit among transmitting shadow casters only
   bool occluded = false;
+  const Shape* blocker = nullptr;  // occluded by this user shape (null: by a native mesh)
   bool failed = false;
 };
 
@@ -123,6 +124,7 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
     if (shape->attributes.casts_shadow && !shape->attributes.transmits_light &&
         shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->occluded = true;
+      ctx->blocker = shape;
       RTCRayN_tfar(args->ray, args->N, 0) = -std::numeric_limits<float>::infinity();
     }
   } catch (...) {
@@ -204,7 +206,7 @@ struct EmbreeScene::Impl {
   QueryRecorder* recorder = nullptr;  // almost always null: one predictable test per query
 
   std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const;
-  bool occluded(const Ray& ray, double t_min, double t_max) const;
+  bool occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
 
   // Embree traverses a float copy of the ray. To keep its rounding error relative to the
   // scene's own size (not to a far-away eye), the float ray starts where the double ray
@@ -344,9 +346,18 @@ std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
+  const Shape* blocker = nullptr;
+  return occluded(ray, t_min, t_max, blocker);
+}
+
+bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const {
   if (impl_->recorder) [[unlikely]]
     impl_->recorder->record({ray, t_min, t_max, RecordedQuery::Kind::occluded});
-  return impl_->occluded(ray, t_min, t_max);
+  // The same test the callbacks make, on one shape.
+  if (blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light &&
+      blocker->intersect(ray, t_min, t_max))
+    return true;
+  return impl_->occluded(ray, t_min, t_max, blocker);
 }
 
 std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
@@ -436,9 +447,13 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
   if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
 }
 
-bool EmbreeScene::Impl::occluded(const Ray& ray, double t_min, double t_max) const {
+bool EmbreeScene::Impl::occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const {
+  blocker = nullptr;
   for (const Shape* s : unbounded)
-    if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) return true;
+    if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) {
+      blocker = s;
+      return true;
+    }
   if (bounded.shapes.empty() && meshes.empty()) return false;
 
   QueryContext ctx;
@@ -452,6 +467,7 @@ bool EmbreeScene::Impl::occluded(const Ray& ray, double t_min, double t_max) con
   if (!float_ray(ray, t_min, t_max, embree_ray, ctx.t_offset)) return false;
   rtcOccluded1(scene, &ctx.rtc, &embree_ray);
   if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
+  blocker = ctx.blocker;
   return ctx.occluded;
 }
 

@@ -58,6 +58,12 @@ class EmbreeScene {
   // Whether an opaque shadow-casting shape (casts_shadow and not transmits_light) is hit with
   // t in (t_min, t_max): the fast any-hit test.
   bool occluded(const Ray& ray, double t_min, double t_max) const;
+  // occluded(), trying `blocker` first: a shape this scene's occluded() reported before,
+  // for a neighbouring shadow ray (most are blocked by the same shape as their neighbour),
+  // or null. On return `blocker` is the shape found to block this ray — null when nothing
+  // does, or a native mesh. The answer is the same whatever `blocker` held; only the time
+  // differs (one exact shape test instead of a traversal, when it still blocks).
+  bool occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
 
   // Calls visit(hit) for each crossing of a transmitting shadow caster with t in
   // (t_min, t_max), nearest first, until visit returns false. Each step is a closest-hit

@@ -340,8 +340,26 @@ TEST(EmbreeScene, NativeSpheresAgreeExactlyWithTheDoubleTest) {
   shapes.push_back(owned.back().get());
   const EmbreeScene scene(shapes);
 
-  int hits = 0, surface_rays = 0, grazing_hits = 0;
+  int hits = 0, surface_rays = 0, grazing_hits = 0, hinted_blocks = 0;
+  const Shape* carried = nullptr;  // the blocker of the last blocked ray, as a render's hint
   auto check = [&](const Ray& ray, double t_min, double t_max, const char* kind, int i) {
+    // With a hint — the last blocker, any shape (also one casting no shadow or letting light
+    // through), none — the answer is the brute-force one, and a reported blocker blocks.
+    const bool blocked = brute_occluded(shapes, ray, t_min, t_max);
+    for (const Shape* hint : {carried, shapes[std::size_t(i) % shapes.size()], static_cast<const Shape*>(nullptr)}) {
+      const Shape* blocker = hint;
+      EXPECT_EQ(blocked, scene.occluded(ray, t_min, t_max, blocker)) << kind << " hinted ray " << i;
+      if (!blocked) {
+        EXPECT_EQ(blocker, nullptr) << kind << " hinted ray " << i;
+      }
+      if (blocker) {
+        EXPECT_TRUE(blocker->attributes.casts_shadow && !blocker->attributes.transmits_light &&
+                    blocker->intersect(ray, t_min, t_max))
+            << kind << " hinted ray " << i;
+        hinted_blocks += blocker == hint;
+      }
+      if (hint == carried && blocked) carried = blocker;
+    }
     const auto expected = brute_closest(shapes, ray, t_min, t_max);
     const auto got = scene.closest_hit(ray, t_min, t_max);
     ASSERT_EQ(bool(expected), bool(got)) << kind << " ray " << i;
@@ -393,6 +411,7 @@ TEST(EmbreeScene, NativeSpheresAgreeExactlyWithTheDoubleTest) {
   EXPECT_GT(hits, 3000);
   EXPECT_GT(surface_rays, 1000);
   EXPECT_GT(grazing_hits, 500);  // the silhouette cases were really exercised
+  EXPECT_GT(hinted_blocks, 100);  // and hints that did block
 }
 
 }  // namespace solidray

@@ -73,9 +73,9 @@ FilmEncoder::FilmEncoder(const OutputEncoding& encoding, int bits)
 
 FilmEncoder::~FilmEncoder() = default;
 
-void FilmEncoder::encode_rows(const Film& film, int y0, int y1, std::uint16_t* out) const {
-  const Color* first = film.pixels.data() + std::size_t(y0) * std::size_t(film.width);
-  const Color* last = film.pixels.data() + std::size_t(y1) * std::size_t(film.width);
+void FilmEncoder::encode_rows(const FilmRows& rows, std::uint16_t* out) const {
+  const Color* first = rows.pixels;
+  const Color* last = rows.pixels + std::size_t(rows.y1 - rows.y0) * std::size_t(rows.width);
   if (table_) {
     for (const Color* c = first; c != last; ++c)
       for (double v : {c->r, c->g, c->b}) *out++ = table_->code(v);
@@ -98,7 +98,7 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
   image.bits = bits;
   if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
-  FilmEncoder(encoding, bits).encode_rows(film, 0, film.height, image.samples.data());
+  FilmEncoder(encoding, bits).encode_rows(rows_of(film, 0, film.height), image.samples.data());
   return image;
 }
 

@@ -28,6 +28,21 @@ struct Film {
   const Color& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };
 
+// Rows [y0, y1) of a picture `width` pixels wide, one after the other from row y0's first
+// pixel: a band of a Film, or a buffer that holds only these rows (what a render without a
+// kept film hands over, renderer.hpp).
+struct FilmRows {
+  int width = 0;
+  int y0 = 0, y1 = 0;
+  const Color* pixels = nullptr;
+  const Color& at(int x, int y) const { return pixels[static_cast<std::size_t>(y - y0) * width + x]; }
+};
+
+// The film's rows [y0, y1).
+inline FilmRows rows_of(const Film& film, int y0, int y1) {
+  return {film.width, y0, y1, film.pixels.data() + static_cast<std::size_t>(y0) * film.width};
+}
+
 // Clamps each colour to [0, 1], encodes it (gamma) and quantises it to `bits` (8 or 16),
 // rounding to nearest as POV-Ray does.
 Image encode_film(const Film& film, const OutputEncoding& encoding, int bits = 8);
@@ -40,8 +55,8 @@ class FilmEncoder {
   ~FilmEncoder();
   FilmEncoder(const FilmEncoder&) = delete;
   FilmEncoder& operator=(const FilmEncoder&) = delete;
-  // Rows [y0, y1) of `film` → (y1 − y0)·width·3 samples at `out`, exactly encode_film's.
-  void encode_rows(const Film& film, int y0, int y1, std::uint16_t* out) const;
+  // The rows → (y1 − y0)·width·3 samples at `out`, exactly encode_film's for those rows.
+  void encode_rows(const FilmRows& rows, std::uint16_t* out) const;
 
  private:
   struct Table;

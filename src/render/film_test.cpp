@@ -92,9 +92,9 @@ TEST(Film, RowsEncodedApartEqualTheWholeFilm) {
       const Image whole = encode_film(film, encoding, bits);
       const FilmEncoder encoder(encoding, bits);
       std::vector<std::uint16_t> rows(whole.samples.size());
-      encoder.encode_rows(film, 3, 5, rows.data() + 3 * 7 * 3);  // out of order, and split
-      encoder.encode_rows(film, 0, 1, rows.data());
-      encoder.encode_rows(film, 1, 3, rows.data() + 1 * 7 * 3);
+      encoder.encode_rows(rows_of(film, 3, 5), rows.data() + 3 * 7 * 3);  // out of order, and split
+      encoder.encode_rows(rows_of(film, 0, 1), rows.data());
+      encoder.encode_rows(rows_of(film, 1, 3), rows.data() + 1 * 7 * 3);
       EXPECT_EQ(rows, whole.samples) << bits << " bits";
     }
 }

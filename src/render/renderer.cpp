@@ -40,15 +40,71 @@ double jitter_of(int x, int y, int sample, int axis) {
   return static_cast<double>(h >> 11) * 0x1.0p-53 - 0.5;
 }
 
+// What each render thread keeps: its ray counts and its shadow hints (shading.hpp).
+struct ThreadState {
+  RayCounters counters;
+  ShadowHints hints;
+};
+
+// The pixels of one row of tiles, its rows [y0, y0 + tile_size) clipped to the image, one
+// after the other: where that row's tiles write.
+struct TileRow {
+  Color* pixels;
+  int width;
+  int y0;
+  Color& at(int x, int y) const { return pixels[std::size_t(y - y0) * width + x]; }
+};
+
+// Where each row of tiles is rendered: its rows of the film, or, when no film is kept, a
+// buffer from a pool, taken by the first of the row's tiles to start and given back once
+// rows_done has had the finished row. Rows of tiles finish about in the order they start,
+// so the pool stays at a few buffers a thread, reused (their pages faulted in once).
+class TileRowStore {
+ public:
+  TileRowStore(Film* film, int width, int tiles_y)
+      : film_(film), width_(width), in_use_(film ? 0 : std::size_t(tiles_y), nullptr) {}
+
+  TileRow take(int ty) {
+    const int y0 = ty * tile_size;
+    if (film_) return {film_->pixels.data() + std::size_t(y0) * std::size_t(width_), width_, y0};
+    std::lock_guard lock(mutex_);
+    Color*& buffer = in_use_[std::size_t(ty)];
+    if (!buffer) {
+      if (free_.empty()) {
+        owned_.push_back(std::make_unique<Color[]>(std::size_t(width_) * tile_size));
+        free_.push_back(owned_.back().get());
+      }
+      buffer = free_.back();
+      free_.pop_back();
+    }
+    return {buffer, width_, y0};
+  }
+
+  // After the row's last tile and rows_done: its buffer is free for another row.
+  void give_back(int ty) {
+    if (film_) return;
+    std::lock_guard lock(mutex_);
+    free_.push_back(std::exchange(in_use_[std::size_t(ty)], nullptr));
+  }
+
+ private:
+  Film* film_;
+  int width_;
+  std::mutex mutex_;
+  std::vector<Color*> in_use_;  // per row of tiles: its buffer while it renders
+  std::vector<Color*> free_;
+  std::vector<std::unique_ptr<Color[]>> owned_;
+};
+
 class PixelSampler {
  public:
   PixelSampler(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {}
 
-  Color centre(int x, int y, RayCounters& counters) const { return at(x, y, 0.5, 0.5, counters); }
+  Color centre(int x, int y, ThreadState& thread) const { return at(x, y, 0.5, 0.5, thread); }
 
   // centre() for every pixel of the tile [x0, x1) × [y0, y1), the nearest hits found for
   // blocks of packet_width × packet_height neighbouring pixels at once (one Embree packet).
-  void centres(Film& film, int x0, int y0, int x1, int y1, RayCounters& counters) const {
+  void centres(const TileRow& row, int x0, int y0, int x1, int y1, ThreadState& thread) const {
     constexpr int packet_width = 4, packet_height = 2;
     static_assert(packet_width * packet_height == EmbreeScene::packet_size);
     std::array<Ray, EmbreeScene::packet_size> rays;
@@ -64,27 +120,28 @@ class PixelSampler {
           }
         scene_.accel->closest_hits(std::span<const Ray>(rays.data(), n), 0.0, std::span(hits.data(), n));
         for (std::size_t i = 0; i < n; ++i)
-          film.at(pixels[i].first, pixels[i].second) = trace_found(scene_, rays[i], hits[i], counters);
+          row.at(pixels[i].first, pixels[i].second) =
+              trace_found(scene_, rays[i], hits[i], thread.counters, &thread.hints);
       }
   }
 
   // The mean of n × n samples in cells of 1/n, each moved by up to ±jitter/2 of a cell.
-  Color grid_sum(int x, int y, int n, double jitter, RayCounters& counters) const {
+  Color grid_sum(int x, int y, int n, double jitter, ThreadState& thread) const {
     Color sum;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const int k = j * n + i;
         const double dx = (i + 0.5 + jitter * jitter_of(x, y, k, 0)) / n;
         const double dy = (j + 0.5 + jitter * jitter_of(x, y, k, 1)) / n;
-        sum += at(x, y, dx, dy, counters);
+        sum += at(x, y, dx, dy, thread);
       }
     return sum;
   }
 
  private:
-  Color at(int x, int y, double dx, double dy, RayCounters& counters) const {
+  Color at(int x, int y, double dx, double dy, ThreadState& thread) const {
     const Ray ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
-    return trace(scene_, ray, counters);
+    return trace(scene_, ray, thread.counters, &thread.hints);
   }
   const Scene& scene_;
   const RenderOptions& options_;
@@ -105,8 +162,8 @@ double colour_distance(const Color& a, const Color& b) {
 // one-pixel frame around it decide which pixels are refined; a pixel is refined when it
 // differs from any of its four neighbours (POV-Ray compares each pixel with its left and
 // top neighbours and refines both), so the decision does not depend on tile borders.
-void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& options, const Scene& scene, Film& film,
-                             int x0, int y0, int x1, int y1, RayCounters& counters) {
+void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& options, const Scene& scene, const TileRow& row,
+                             int x0, int y0, int x1, int y1, ThreadState& thread) {
   const Antialiasing& aa = options.antialiasing;
   const int fx0 = std::max(x0 - 1, 0), fy0 = std::max(y0 - 1, 0);
   const int fx1 = std::min(x1 + 1, options.width), fy1 = std::min(y1 + 1, options.height);
@@ -116,7 +173,7 @@ void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& o
   for (int y = fy0; y < fy1; ++y)
     for (int x = fx0; x < fx1; ++x) {
       const std::size_t i = std::size_t(y - fy0) * fw + (x - fx0);
-      centre[i] = sampler.centre(x, y, counters);
+      centre[i] = sampler.centre(x, y, thread);
       encoded[i] = aa_encoded(centre[i], exponent);
     }
   auto idx = [&](int x, int y) { return std::size_t(y - fy0) * fw + (x - fx0); };
@@ -130,24 +187,17 @@ void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& o
       if (y > fy0) refine |= colour_distance(e, encoded[idx(x, y - 1)]) >= aa.threshold;
       if (y + 1 < fy1) refine |= colour_distance(e, encoded[idx(x, y + 1)]) >= aa.threshold;
       const Color c = centre[idx(x, y)];
-      film.at(x, y) = refine ? (c + sampler.grid_sum(x, y, n, aa.jitter, counters)) * (1.0 / (n * n + 1)) : c;
+      row.at(x, y) = refine ? (c + sampler.grid_sum(x, y, n, aa.jitter, thread)) * (1.0 / (n * n + 1)) : c;
     }
 }
 
-}  // namespace
-
-RenderResult render(const Scene& scene, const RenderOptions& options) {
-  return render(scene, options, Film(options.width, options.height));
-}
-
-RenderResult render(const Scene& scene, const RenderOptions& options, Film film) {
-  if (film.width != options.width || film.height != options.height ||
-      film.pixels.size() != std::size_t(options.width) * std::size_t(options.height))
-    throw std::invalid_argument("render: the film is not the size of the image");
-  RenderResult result{std::move(film), {}, false};
+// Renders into `film`, or (null) into a TileRowStore's pool, handing every row to rows_done.
+RenderResult render_into(const Scene& scene, const RenderOptions& options, Film* film) {
+  RenderResult result{film ? std::move(*film) : Film(0, 0), {}, false};
   const int tiles_x = (options.width + tile_size - 1) / tile_size;
   const int tiles_y = (options.height + tile_size - 1) / tile_size;
-  tbb::enumerable_thread_specific<RayCounters> counters;
+  TileRowStore rows(film ? &result.film : nullptr, options.width, tiles_y);
+  tbb::enumerable_thread_specific<ThreadState> threads;
   std::exception_ptr failure;
   std::mutex failure_mutex;
   std::atomic<bool> stop{false};
@@ -168,22 +218,26 @@ RenderResult render(const Scene& scene, const RenderOptions& options, Film film)
     // Embree asks for flush-to-zero and denormals-are-zero on every tracing thread.
     _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    RayCounters& local = counters.local();
+    ThreadState& local = threads.local();
     const int x0 = (tile % tiles_x) * tile_size, y0 = (tile / tiles_x) * tile_size;
     const int x1 = std::min(x0 + tile_size, options.width), y1 = std::min(y0 + tile_size, options.height);
     try {  // no exception may escape a TBB task
       const PixelSampler sampler(scene, options);
+      const int ty = tile / tiles_x;
+      const TileRow row = rows.take(ty);
       if (options.antialiasing.enabled) {
-        render_tile_antialiased(sampler, options, scene, result.film, x0, y0, x1, y1, local);
+        render_tile_antialiased(sampler, options, scene, row, x0, y0, x1, y1, local);
       } else if (options.samples > 1) {
         const int n = options.samples;
         for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) result.film.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
+          for (int x = x0; x < x1; ++x) row.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
       } else {
-        sampler.centres(result.film, x0, y0, x1, y1, local);
+        sampler.centres(row, x0, y0, x1, y1, local);
       }
-      if (tiles_missing && tiles_missing[tile / tiles_x].fetch_sub(1, std::memory_order_acq_rel) == 1)
-        options.rows_done(result.film, y0, y1);
+      if (tiles_missing && tiles_missing[ty].fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        options.rows_done(FilmRows{options.width, y0, y1, row.pixels});
+        rows.give_back(ty);
+      }
     } catch (...) {
       std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();
@@ -193,9 +247,24 @@ RenderResult render(const Scene& scene, const RenderOptions& options, Film film)
   });
 
   if (failure) std::rethrow_exception(failure);
-  for (const RayCounters& c : counters) result.rays += c;
+  for (const ThreadState& t : threads) result.rays += t.counters;
   result.cancelled = stop.load() && !failure;
   return result;
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const RenderOptions& options) {
+  if (options.keep_film) return render(scene, options, Film(options.width, options.height));
+  if (!options.rows_done) throw std::invalid_argument("render: without a kept film the rows must go to rows_done");
+  return render_into(scene, options, nullptr);
+}
+
+RenderResult render(const Scene& scene, const RenderOptions& options, Film film) {
+  if (film.width != options.width || film.height != options.height ||
+      film.pixels.size() != std::size_t(options.width) * std::size_t(options.height))
+    throw std::invalid_argument("render: the film is not the size of the image");
+  return render_into(scene, options, &film);
 }
 
 }  // namespace solidray

@@ -38,7 +38,14 @@ struct RenderOptions {
   // that finished the last of them; calls for different rows may run at the same time. An
   // encoder can so compress the image while the rest renders. Rows of a cancelled or failed
   // render may never be reported; an exception thrown here fails the render.
-  std::function<void(const Film& film, int y0, int y1)> rows_done;
+  std::function<void(const FilmRows& rows)> rows_done;
+  // Whether the render keeps the whole film. Without it (only with rows_done; else
+  // std::invalid_argument) each row of tiles is rendered into a buffer of its own, taken
+  // from a small pool when the row's first tile starts and given back once rows_done has
+  // had it, and RenderResult::film is empty: a program that encodes as it renders then
+  // never touches the 24 bytes a pixel of a whole film (11.5 MB at 800×600; fresh memory
+  // costs ~4–8 µs per 4 KB on the VMs measured). The pixels are the same either way.
+  bool keep_film = true;
 };
 
 struct RenderResult {
@@ -51,6 +58,7 @@ struct RenderResult {
 // caller, e.g. with tbb::global_control). Every pixel depends only on the scene and its
 // position, so the film is the same for any thread count or schedule.
 // Throws std::runtime_error if tracing failed (the film is then not usable).
+// With options.keep_film false the film is not kept (see RenderOptions).
 RenderResult render(const Scene& scene, const RenderOptions& options);
 
 // The same into a film the caller made beforehand (width × height of the options, else

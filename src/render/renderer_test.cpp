@@ -125,20 +125,55 @@ TEST(Renderer, ReportsEveryRowOnceWithItsFinalPixels) {
   std::mutex mutex;
   std::vector<int> times_reported(61, 0);
   std::vector<Color> seen(97 * 61);
-  options.rows_done = [&](const Film& film, int y0, int y1) {
-    ASSERT_LE(0, y0);
-    ASSERT_LT(y0, y1);
-    ASSERT_LE(y1, 61);
+  options.rows_done = [&](const FilmRows& rows) {
+    ASSERT_EQ(rows.width, 97);
+    ASSERT_LE(0, rows.y0);
+    ASSERT_LT(rows.y0, rows.y1);
+    ASSERT_LE(rows.y1, 61);
     std::lock_guard lock(mutex);
-    for (int y = y0; y < y1; ++y) {
+    for (int y = rows.y0; y < rows.y1; ++y) {
       ++times_reported[std::size_t(y)];
-      for (int x = 0; x < 97; ++x) seen[std::size_t(y) * 97 + x] = film.at(x, y);
+      for (int x = 0; x < 97; ++x) seen[std::size_t(y) * 97 + x] = rows.at(x, y);
     }
   };
   const RenderResult r = render(scene, options);
   EXPECT_EQ(times_reported, std::vector<int>(61, 1));
   // What a row held when reported is what the finished film holds.
   EXPECT_EQ(0, std::memcmp(seen.data(), r.film.pixels.data(), seen.size() * sizeof(Color)));
+}
+
+// Without a kept film every row lives in a pooled buffer only until rows_done has had it;
+// the rows must still be exactly the film's, for any thread count, with and without
+// antialiasing (whose tiles read a frame of neighbours).
+TEST(Renderer, RowsWithoutAKeptFilmAreTheFilmsRows) {
+  const Scene scene = build_scene(spheres_on_a_floor());
+  for (bool antialiased : {false, true})
+    for (int threads : {1, 2}) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      RenderOptions options{97, 61};
+      options.antialiasing.enabled = antialiased;
+      const RenderResult kept = render(scene, options);
+      std::mutex mutex;
+      std::vector<int> times_reported(61, 0);
+      std::vector<Color> seen(97 * 61, Color(-1.0));
+      options.keep_film = false;
+      options.rows_done = [&](const FilmRows& rows) {
+        std::lock_guard lock(mutex);
+        for (int y = rows.y0; y < rows.y1; ++y) {
+          ++times_reported[std::size_t(y)];
+          for (int x = 0; x < 97; ++x) seen[std::size_t(y) * 97 + x] = rows.at(x, y);
+        }
+      };
+      const RenderResult streamed = render(scene, options);
+      EXPECT_TRUE(streamed.film.pixels.empty());
+      EXPECT_EQ(streamed.rays.camera, kept.rays.camera);
+      EXPECT_EQ(times_reported, std::vector<int>(61, 1));
+      EXPECT_EQ(0, std::memcmp(seen.data(), kept.film.pixels.data(), seen.size() * sizeof(Color)))
+          << antialiased << " antialiased, " << threads << " threads";
+    }
+  RenderOptions nowhere{8, 8};
+  nowhere.keep_film = false;  // and no rows_done: the pixels would go nowhere
+  EXPECT_THROW(render(scene, nowhere), std::invalid_argument);
 }
 
 TEST(Renderer, AFilmMadeAheadGivesTheSameImageAndMustFit) {
@@ -156,7 +191,7 @@ TEST(Renderer, AFilmMadeAheadGivesTheSameImageAndMustFit) {
 TEST(Renderer, AnExceptionFromTheRowCallbackFailsTheRender) {
   const Scene scene = build_scene(spheres_on_a_floor());
   RenderOptions options{40, 40};
-  options.rows_done = [](const Film&, int, int) { throw std::runtime_error("encoder out of memory"); };
+  options.rows_done = [](const FilmRows&) { throw std::runtime_error("encoder out of memory"); };
   EXPECT_THROW(render(scene, options), std::runtime_error);
 }
 

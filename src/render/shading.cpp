@@ -58,7 +58,8 @@ void square_to_disc(double& su, double& sv) {
 
 class Tracer {
  public:
-  Tracer(const Scene& scene, RayCounters& counters) : scene_(scene), counters_(counters) {}
+  Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr)
+      : scene_(scene), counters_(counters), hints_(hints) {}
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
@@ -86,10 +87,15 @@ class Tracer {
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
   // transmitting one. Shadow rays go straight (no refraction), as in POV-Ray.
-  Color shadow_filter(const Vec3& from, const Vec3& to) {
+  // `light` and `level` choose the ShadowHints entry.
+  Color shadow_filter(const Vec3& from, const Vec3& to, std::size_t light, int level) {
     ++counters_.shadow;
     const Ray shadow_ray{from, to - from};  // the light sits at t = 1
-    if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) return Color(0.0);
+    if (hints_ && light < ShadowHints::lights) {
+      if (scene_.accel->occluded(shadow_ray, 0.0, 1.0, hints_->blocker[2 * light + (level > 1)])) return Color(0.0);
+    } else if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) {
+      return Color(0.0);
+    }
     Color filter(1.0);
     if (!scene_.any_transparent) return filter;
     // Where the ray entered the fading interiors it is inside (POV-Ray fades shadow rays
@@ -126,7 +132,7 @@ class Tracer {
   }
 
   // The share of an area light that reaches `from`: POV-Ray's adaptive grid of lightlets.
-  Color area_shadow(const Light& light, std::size_t index, const Vec3& p, const Vec3& from) {
+  Color area_shadow(const Light& light, std::size_t index, int level, const Vec3& p, const Vec3& from) {
     Vec3 a1 = light.area_axis1, a2 = light.area_axis2;
     if (light.orient) {
       // Turn the grid to face the point, keeping the axes' lengths.
@@ -149,12 +155,13 @@ class Tracer {
         if (n2 > 1) sv += jitter_offset(p, 2 * sample + 1) / (n2 - 1);
       }
       if (light.circular) square_to_disc(su, sv);
-      return shadow_filter(from, light.position + a1 * su + a2 * sv);
+      return shadow_filter(from, light.position + a1 * su + a2 * sv, index, level);
     });
   }
 
   const Scene& scene_;
   RayCounters& counters_;
+  ShadowHints* hints_;  // null: no hints
 };
 
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, const Texture& texture) {
@@ -263,7 +270,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
     if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
-      const Color passed = light.is_area() ? area_shadow(light, i, p, from) : shadow_filter(from, target);
+      const Color passed =
+          light.is_area() ? area_shadow(light, i, state.level, p, from) : shadow_filter(from, target, i, state.level);
       if (max_component(passed) <= 0) continue;
       intensity *= passed;
     }
@@ -348,14 +356,15 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
   return Tracer(scene, counters).shade(ray, hit, state);
 }
 
-Color trace(const Scene& scene, const Ray& ray, RayCounters& counters) {
+Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints) {
   ++counters.camera;
-  return Tracer(scene, counters).trace(ray, RayState{});
+  return Tracer(scene, counters, hints).trace(ray, RayState{});
 }
 
-Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters) {
+Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
+                  ShadowHints* hints) {
   ++counters.camera;
-  return Tracer(scene, counters).shade_found(ray, hit, RayState{});
+  return Tracer(scene, counters, hints).shade_found(ray, hit, RayState{});
 }
 
 }  // namespace solidray

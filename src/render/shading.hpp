@@ -45,11 +45,25 @@ struct RayState {
   InteriorStack interiors;
 };
 
-// The colour seen along a camera ray: the shaded nearest hit, or the background.
-Color trace(const Scene& scene, const Ray& ray, RayCounters& counters);
+// What a render thread keeps from one shadow ray to the next: for each light (the first
+// `lights` of the scene), the shape that blocked the last shadow ray towards it, which
+// EmbreeScene::occluded tries first for the next — neighbouring pixels' shadows mostly fall
+// from the same shape. Camera-level and deeper rays keep apart hints (a mirror's shadow
+// rays go elsewhere). The hints change only the time a shadow test takes, never its
+// answer, so images are the same for any thread count and tile order. For one scene only:
+// the shapes are that scene's.
+struct ShadowHints {
+  static constexpr std::size_t lights = 16;
+  std::array<const Shape*, 2 * lights> blocker{};  // [2·light + (ray deeper than the camera's)]
+};
+
+// The colour seen along a camera ray: the shaded nearest hit, or the background. `hints`,
+// if given, is the calling thread's own (see ShadowHints).
+Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints = nullptr);
 // trace() for a camera ray whose nearest hit (closest_hit(ray, 0, ∞)) is already known, as a
 // packet query finds it for several rays at once.
-Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters);
+Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
+                  ShadowHints* hints = nullptr);
 
 // POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
 // Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then

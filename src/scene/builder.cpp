@@ -162,7 +162,9 @@ class ShapeBuilder {
                     object.loc, "warning", "degenerate triangle (its corners lie on one line): it is never seen"));
               return primitive(std::move(triangle));
             },
-            [&](const BicubicPatchDesc& b) { return primitive(std::make_unique<BicubicPatch>(b.points, world, inv)); },
+            [&](const CopyOnWrite<BicubicPatchDesc>& b) {
+              return primitive(std::make_unique<BicubicPatch>(b->points, world, inv));
+            },
             [&](const NurbsPatchDesc& n) { return primitive(std::make_unique<NurbsPatch>(n.surface, world, inv)); },
             [&](const MeshDesc& m) -> std::unique_ptr<Shape> {
               // The buffers are shared with every other object made from the same declared

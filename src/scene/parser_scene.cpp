@@ -353,7 +353,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       if (has_texture_statement && object.texture) {
         add_texture_layer(*object.texture, texture);
       } else {
-        object.texture = texture;
+        object.texture = std::move(texture);
         has_texture_statement = true;
       }
     } else if (w == "interior") {
@@ -364,7 +364,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       Material material;
       parse_material_body(material);
       if (material.texture) {
-        object.texture = material.texture;
+        object.texture = std::move(*material.texture);
         has_texture_statement = true;
       }
       if (material.interior) object.interior = material.interior;

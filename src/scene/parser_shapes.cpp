@@ -317,7 +317,7 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
       b.points[static_cast<std::size_t>(i)] =
           parse_vector(fmt::format("control point {} of 16 of the bicubic_patch", i + 1));
     }
-    o.primitive = b;
+    o.primitive = CopyOnWrite<BicubicPatchDesc>(std::move(b));
   } else if (w == "nurbs_patch") {
     o.primitive = parse_nurbs_patch_body(keyword);
   } else if (is_csg_keyword(w)) {

@@ -819,13 +819,13 @@ TEST(ParserScene, BicubicPatch) {
       pigment { rgb 1 } }
     bicubic_patch { type 0 0,0,0,0, 0,0,0,0, 0,0,0,0, 0,0,0,x })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  const auto& b = std::get<BicubicPatchDesc>(scene.objects[0].primitive);
+  const BicubicPatchDesc& b = *std::get<CopyOnWrite<BicubicPatchDesc>>(scene.objects[0].primitive);
   EXPECT_EQ(b.type, 1);
   EXPECT_EQ(b.u_steps, 4);
   EXPECT_EQ(b.v_steps, 3);
   EXPECT_EQ(b.points[5], Vec3(1, 1, 1));
   EXPECT_EQ(b.points[15], Vec3(3, 0, 3));
-  EXPECT_EQ(std::get<BicubicPatchDesc>(scene.objects[1].primitive).points[15], Vec3(1, 0, 0));
+  EXPECT_EQ(std::get<CopyOnWrite<BicubicPatchDesc>>(scene.objects[1].primitive)->points[15], Vec3(1, 0, 0));
   EXPECT_TRUE(contains(parse_error("bicubic_patch { type 1 <0, 0, 0>, <1, 0, 0> }").what(), "control point 3 of 16"));
 }
 

@@ -16,6 +16,7 @@
 #include "core/vec3.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
+#include "scene/copy_on_write.hpp"
 #include "scene/material.hpp"
 
 namespace solidray {
@@ -125,9 +126,12 @@ struct CsgDesc {
   std::vector<ObjectDesc> children;
 };
 
+// A variant is as large as its largest alternative and every object carries one, so the
+// rare large patch (408 bytes) is held by pointer: the variant is then 160 bytes (a
+// triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc, PolyDesc,
-                 TriangleDesc, MeshDesc, BicubicPatchDesc, NurbsPatchDesc, CsgDesc>;
+                 TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the
 // world for a top-level object). The texture already includes the transforms written after
@@ -136,8 +140,9 @@ struct ObjectDesc {
   PrimitiveDesc primitive;
   Transform world_from_object;
   // Absent: the object has no texture of its own and gets the default one (black pigment,
-  // default finish) — or, once CSG lands, its parent's.
-  std::optional<Texture> texture;
+  // default finish) — or, inside CSG, its parent's. Shared by the copies of the object
+  // until one of them changes it (a Texture is ~1.8 KB; copy_on_write.hpp).
+  CopyOnWrite<Texture> texture;
   // Absent: the parent's interior (a CSG's children share it), else the default (ior 1).
   std::optional<Interior> interior;
   bool no_shadow = false;

@@ -49,7 +49,8 @@ solidray_add_tests(scene_test solidray_scene
   nurbs_parser_test.cpp
   parser_sky_and_lights_test.cpp
   texture_map_test.cpp
-  normal_map_test.cpp)
+  normal_map_test.cpp
+  copy_on_write_test.cpp)
 if(SOLIDRAY_BUILD_TESTS)
   target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
 endif()

@@ -17,19 +17,20 @@
 
 namespace solidray {
 
-template <class T>
+// `Alloc` allocates the shared storage (std::allocate_shared).
+template <class T, class Alloc = std::allocator<T>>
 class CopyOnWrite {
  public:
   CopyOnWrite() = default;
   CopyOnWrite(std::nullopt_t) {}  // NOLINT: as std::optional
-  CopyOnWrite(T value) : p_(std::make_shared<T>(std::move(value))) {}  // NOLINT: as std::optional
+  CopyOnWrite(T value) : p_(make(std::move(value))) {}  // NOLINT: as std::optional
 
   // A new value; its storage is reused when no other copy shares it.
   CopyOnWrite& operator=(T value) {
     if (p_ && p_.use_count() == 1)
       *p_ = std::move(value);
     else
-      p_ = std::make_shared<T>(std::move(value));
+      p_ = make(std::move(value));
     return *this;
   }
   CopyOnWrite& operator=(std::nullopt_t) {
@@ -48,7 +49,7 @@ class CopyOnWrite {
 
   // The value, made this one's own first (requires has_value()).
   T& mutate() {
-    if (p_.use_count() > 1) p_ = std::make_shared<T>(std::as_const(*p_));
+    if (p_.use_count() > 1) p_ = make(std::as_const(*p_));
     return *p_;
   }
 
@@ -56,6 +57,11 @@ class CopyOnWrite {
   bool shares_with(const CopyOnWrite& other) const { return p_ && p_ == other.p_; }
 
  private:
+  template <class V>
+  static std::shared_ptr<T> make(V&& value) {
+    return std::allocate_shared<T>(Alloc(), std::forward<V>(value));
+  }
+
   std::shared_ptr<T> p_;
 };
 

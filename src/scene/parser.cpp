@@ -7,7 +7,6 @@
 #include <exception>
 #include <optional>
 
-#include "core/huge_pages.hpp"
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/source_reader.hpp"
@@ -32,14 +31,11 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   if (!options_.standard_include_dir.empty()) add_root(options_.standard_include_dir);
   for (const auto& p : options_.allowed_paths) add_root(p);
   push_frame(std::move(main));
-  // Room for the objects of most scenes at once. An ObjectDesc is ~2 KB, and a vector grown
-  // by doubling writes each object again into fresh memory at every growth: for the
-  // 1,000-sphere bench scene ~4 MB of new pages, ~1,000 page faults of 10–25 µs each on
-  // these VMs — more than all the parsing instructions. Reserved memory is only address
-  // space until written (8 MB here; malloc maps it and the kernel faults in what is used),
-  // so a small scene pays one mmap; a larger one grows by doubling from here.
+  // Room for the objects of most scenes at once: a vector grown by doubling writes each
+  // object again into fresh memory at every growth, and a fresh page costs a fault of
+  // ~10 µs on these VMs. Reserved memory is only address space until written; past its
+  // first 256 KB the list is in huge pages (ObjectList), so a small scene touches none.
   scene_.objects.reserve(initial_object_capacity);
-  advise_huge_pages(scene_.objects.data(), scene_.objects.capacity() * sizeof(ObjectDesc));
   while (peek()->kind != TokenKind::end_of_file) parse_statement();
   // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An
   // include file that saves `version` and restores it counts as having set it.

@@ -11,9 +11,12 @@
 // A reference from a non-const accessor stays this value's own until this value is copied:
 // do not keep it across a copy of the value and then write through it.
 
+#include <cstddef>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace solidray {
 
@@ -63,6 +66,41 @@ class CopyOnWrite {
   }
 
   std::shared_ptr<T> p_;
+};
+
+// A vector whose copies share their elements until one of them is changed (the children of
+// a CSG object: `object { Golf_Ball }` copies one pointer, not 301 objects). Reading is
+// through the const members; every change goes through push_back or mutate(), which first
+// make the elements this vector's own. T may be incomplete where the vector is declared.
+template <class T>
+class CopyOnWriteVector {
+ public:
+  CopyOnWriteVector() = default;
+  CopyOnWriteVector(std::initializer_list<T> items) {
+    if (items.size() > 0) p_ = std::make_shared<std::vector<T>>(items);
+  }
+
+  std::size_t size() const { return p_ ? p_->size() : 0; }
+  bool empty() const { return size() == 0; }
+  const T& operator[](std::size_t i) const { return (*p_)[i]; }
+  const T* begin() const { return p_ ? p_->data() : nullptr; }
+  const T* end() const { return p_ ? p_->data() + p_->size() : nullptr; }
+
+  void push_back(const T& item) { mutate().push_back(item); }
+  void push_back(T&& item) { mutate().push_back(std::move(item)); }
+  // The elements, made this vector's own first.
+  std::vector<T>& mutate() {
+    if (!p_)
+      p_ = std::make_shared<std::vector<T>>();
+    else if (p_.use_count() > 1)
+      p_ = std::make_shared<std::vector<T>>(std::as_const(*p_));
+    return *p_;
+  }
+
+  bool shares_with(const CopyOnWriteVector& other) const { return p_ && p_ == other.p_; }
+
+ private:
+  std::shared_ptr<std::vector<T>> p_;
 };
 
 }  // namespace solidray

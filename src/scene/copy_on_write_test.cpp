@@ -60,5 +60,40 @@ TEST(CopyOnWrite, ObjectCopiesShareTheirTextureUntilChanged) {
   EXPECT_EQ(scene.objects[3].texture->pigment.colors[0].rgb, Color(1, 1, 1));
 }
 
+TEST(CopyOnWriteVector, CopiesShareTheirElementsUntilOneIsChanged) {
+  CopyOnWriteVector<int> a{1, 2};
+  EXPECT_EQ(a.size(), 2u);
+  const CopyOnWriteVector<int> b = a;
+  EXPECT_TRUE(b.shares_with(a));
+  a.push_back(3);
+  EXPECT_FALSE(b.shares_with(a));
+  EXPECT_EQ(b.size(), 2u);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[2], 3);
+  int sum = 0;
+  for (int v : b) sum += v;
+  EXPECT_EQ(sum, 3);
+  const CopyOnWriteVector<int> empty;
+  EXPECT_TRUE(empty.empty());
+  EXPECT_EQ(empty.begin(), empty.end());
+}
+
+// A declared CSG object used as written shares its children; one given another child
+// gets its own, and the others keep theirs.
+TEST(CopyOnWriteVector, CsgCopiesShareTheirChildrenUntilChanged) {
+  const SceneDescription scene = parse(
+      "#declare U = union { sphere { 0, 1 } sphere { x, 1 } }\n"
+      "object { U } object { U rotate y * 90 } object { U sphere { y, 1 } }");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  const auto& c0 = std::get<CsgDesc>(scene.objects[0].primitive).children;
+  const auto& c1 = std::get<CsgDesc>(scene.objects[1].primitive).children;
+  const auto& c2 = std::get<CsgDesc>(scene.objects[2].primitive).children;
+  EXPECT_TRUE(c0.shares_with(c1));  // a transformation moves the CSG, not its children
+  EXPECT_FALSE(c2.shares_with(c0));
+  EXPECT_EQ(c0.size(), 2u);
+  ASSERT_EQ(c2.size(), 3u);
+  EXPECT_EQ(std::get<SphereDesc>(c2[2].primitive).centre, Vec3(0, 1, 0));
+}
+
 }  // namespace
 }  // namespace solidray

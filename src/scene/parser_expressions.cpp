@@ -18,6 +18,14 @@ namespace {
 
 constexpr double equality_epsilon = 1e-10;
 
+// Whether `s` is one of POV-Ray's relational operators < <= = != >= >. By its characters:
+// every symbol after an operand (',', '>', ')', '}', …) is tested here, and six string
+// comparisons cost ~25 instructions each where the compiler does not inline them.
+bool is_relational(std::string_view s) {
+  if (s.size() == 1) return s[0] == '<' || s[0] == '=' || s[0] == '>';
+  return s.size() == 2 && s[1] == '=' && (s[0] == '<' || s[0] == '!' || s[0] == '>');
+}
+
 bool is_color_keyword(const Token& t) {
   if (t.kind != TokenKind::identifier) return false;
   const std::string_view w = t.text;
@@ -287,7 +295,7 @@ Value Parser::parse_relational() {
     const TokenRef op = peek_operator();
     if (op->kind != TokenKind::symbol) return left;
     const std::string_view s = op->text;
-    if (s != "<" && s != "<=" && s != "=" && s != "!=" && s != ">=" && s != ">") return left;
+    if (!is_relational(s)) return left;
     // A vector followed by '<' is two vectors in a row (`box { <0,0,0> <1,1,1> }`, commas
     // being optional in POV-Ray): '<' only compares floats, so it starts the next value.
     if (s == "<") {

@@ -121,11 +121,12 @@ struct NurbsPatchDesc {
 struct ObjectDesc;
 
 // union / merge / intersection / difference { children }. The children's transforms and
-// textures are relative to the CSG object's own space.
+// textures are relative to the CSG object's own space. Copies of the object share the
+// children until one of them changes them (a declared CSG used many times).
 struct CsgDesc {
   enum class Kind { union_, merge, intersection, difference };
   Kind kind = Kind::union_;
-  std::vector<ObjectDesc> children;
+  CopyOnWriteVector<ObjectDesc> children;
 };
 
 // A variant is as large as its largest alternative and every object carries one, so the

@@ -16,6 +16,7 @@
 
 #include "command_line.hpp"
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 #include "image/float_image.hpp"
 #include "image/image.hpp"
 #include "image/png_stream.hpp"
@@ -256,6 +257,7 @@ int run(const CommandLine& cl) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  solidray::place_heap_in_huge_pages();
   std::signal(SIGINT, on_interrupt);
   CommandLine cl;
   try {

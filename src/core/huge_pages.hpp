@@ -4,6 +4,7 @@
 // machines measured, where THP runs in `madvise` mode: a buffer in huge pages pays one
 // fault per 2 MB instead of 512. Hints only: where they are unavailable, nothing changes.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +12,10 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
+#endif
+#if defined(__GLIBC__)
+#include <malloc.h>
 #endif
 
 namespace solidray {
@@ -59,5 +64,33 @@ struct HugePageAllocator {
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const { return true; }
 };
+
+// Puts the C heap in transparent huge pages, for a program that is about to allocate most
+// of its memory: glibc's malloc is told to add `reserve` bytes whenever it extends the heap,
+// to keep freed memory instead of trimming it, to serve blocks up to 32 MB from the heap
+// rather than from fresh mmaps, and to give every thread the one heap; the heap is then
+// grown to at least `reserve` bytes of free space and advised as huge pages. On the 2-core
+// VMs measured a 4 KB fault costs ~10 µs and a 2 MB one ~0.1–0.2 ms, so a render's ~600
+// heap faults become a few dozen. What the heap needs beyond this extension comes in
+// ordinary pages. Only for glibc on Linux (elsewhere nothing); call it first thing in
+// main, before other threads exist. `reserve` is at most 30 MB (below the mmap threshold).
+inline void place_heap_in_huge_pages([[maybe_unused]] std::size_t reserve = std::size_t(30) << 20) {
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
+  reserve = std::min(reserve, std::size_t(30) << 20);
+  mallopt(M_ARENA_MAX, 1);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed threshold
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, int(reserve));
+  // A block larger than the heap's free top makes malloc extend the heap by it plus the
+  // pad; freed, it stays as the heap's free top (not trimmed) for what follows. (volatile:
+  // a compiler may drop a malloc whose block is never used.)
+  void* volatile grow = std::malloc(reserve);
+  std::free(grow);
+  // The main heap is one contiguous range ending at the program break, `arena` bytes long.
+  const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  const std::size_t heap = mallinfo2().arena;
+  if (heap > 0 && heap <= top) advise_huge_pages(reinterpret_cast<const void*>(top - heap), heap);
+#endif
+}
 
 }  // namespace solidray

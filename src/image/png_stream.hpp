@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <vector>
 
-#include "core/huge_pages.hpp"
 #include "image/zlib_bands.hpp"
 
 namespace solidray {
@@ -46,19 +46,23 @@ class PngStreamEncoder {
   void write(const std::filesystem::path& path);
 
  private:
+  // The band's buffer for its filtered scanlines: taken from the pool by the first call
+  // that brings rows of it, given back once the band is compressed.
+  std::uint8_t* band_buffer(int band);
   void compress_band(int band);
 
   int width_, height_, bits_;
   double file_gamma_;
   std::size_t line_bytes_;
   int band_rows_, band_count_;
-  // height × line_bytes scanlines, left uninitialised (every byte is written by add_rows):
-  // zeroing 1.4 MB for 800×600 cost ~340 page faults serially before the render, which now
-  // fall on the render threads as their rows arrive.
-  // 1.4 MB for 800×600: in huge pages (core/huge_pages.hpp), it was ~350 page faults on the
-  // render threads.
-  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> filtered_;
-  std::size_t filtered_size_ = 0;
+  // Filtered scanlines live only per band, in band_rows × line_bytes buffers that are reused
+  // once their band is deflated: bands finish about in the order rows arrive, so a few
+  // buffers serve the whole image. (One zeroed buffer for all rows, 1.4 MB at 800×600, cost
+  // ~3 ms of page faults before the render could start.)
+  std::mutex pool_mutex_;
+  std::vector<std::uint8_t*> band_buffers_;  // per band: its buffer while it fills, else null
+  std::vector<std::uint8_t*> free_buffers_;
+  std::vector<std::unique_ptr<std::uint8_t[]>> owned_buffers_;
   std::unique_ptr<std::atomic<int>[]> rows_missing_;  // per band
   std::vector<detail::ZlibBand> bands_;
 };

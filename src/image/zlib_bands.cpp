@@ -9,37 +9,76 @@
 namespace solidray::detail {
 // Raw deflate of one band; the last band finishes the stream (BFINAL), the others end with
 // Z_SYNC_FLUSH so that the next band's blocks start on a byte boundary.
-void compress_zlib_band(const std::uint8_t* in, std::size_t size, int level, bool last, ZlibBand& band) {
+namespace {
+
+// One deflate state and one output buffer per thread, kept from band to band: a fresh
+// deflateInit2 allocates ~260 KB of state and a fresh output vector zero-fills a bound of
+// the input's size, and on the VMs measured every newly touched 4 KB page costs ~8 us.
+// deflateReset gives exactly the stream a fresh state would (zlib documents it as
+// deflateEnd followed by deflateInit without the reallocation).
+struct ThreadDeflater {
   z_stream z{};
-  // windowBits −15: raw deflate (no zlib header or trailer), a 32 KiB window.
-  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+  int level = -1;  // the level `z` was made for; -1: none yet
+  std::vector<std::uint8_t> out;
+
+  ThreadDeflater() = default;
+  ThreadDeflater(const ThreadDeflater&) = delete;
+  ThreadDeflater& operator=(const ThreadDeflater&) = delete;
+  ~ThreadDeflater() {
+    if (level >= 0) deflateEnd(&z);
+  }
+
+  // A state for `level`, reset to the start of a stream; null if zlib is out of memory.
+  z_stream* start(int wanted) {
+    if (level == wanted) {
+      if (deflateReset(&z) == Z_OK) return &z;
+    }
+    if (level >= 0) deflateEnd(&z);
+    level = -1;
+    z = z_stream{};
+    // windowBits −15: raw deflate (no zlib header or trailer), a 32 KiB window.
+    if (deflateInit2(&z, wanted, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return nullptr;
+    level = wanted;
+    return &z;
+  }
+};
+
+}  // namespace
+
+// Raw deflate of one band; the last band finishes the stream (BFINAL), the others end with
+// Z_SYNC_FLUSH so that the next band's blocks start on a byte boundary.
+void compress_zlib_band(const std::uint8_t* in, std::size_t size, int level, bool last, ZlibBand& band) {
+  thread_local ThreadDeflater deflater;
+  z_stream* z = deflater.start(level);
+  if (!z) {
     band.failed = true;
     return;
   }
   // deflateBound covers Z_FINISH; a sync flush adds at most an empty stored block (5 bytes)
-  // and a few bits of padding.
-  band.compressed.resize(deflateBound(&z, uLong(size)) + 16);
-  z.next_in = const_cast<Bytef*>(in);
-  z.avail_in = uInt(size);
-  z.next_out = band.compressed.data();
-  z.avail_out = uInt(band.compressed.size());
+  // and a few bits of padding. The buffer only grows, so its pages are touched once.
+  std::vector<std::uint8_t>& out = deflater.out;
+  const std::size_t bound = deflateBound(z, uLong(size)) + 16;
+  if (out.size() < bound) out.resize(bound);
+  z->next_in = const_cast<Bytef*>(in);
+  z->avail_in = uInt(size);
+  z->next_out = out.data();
+  z->avail_out = uInt(out.size());
   const int flush = last ? Z_FINISH : Z_SYNC_FLUSH;
-  int status = deflate(&z, flush);
+  int status = deflate(z, flush);
   // With the buffer above one call does it all; the loop only guards against a zlib that
   // needs another call to drain its pending output.
-  while (status == Z_OK && (last || z.avail_in > 0 || z.avail_out == 0)) {
-    if (z.avail_out == 0) {
-      const std::size_t used = band.compressed.size();
-      band.compressed.resize(used * 2);
-      z.next_out = band.compressed.data() + used;
-      z.avail_out = uInt(band.compressed.size() - used);
+  while (status == Z_OK && (last || z->avail_in > 0 || z->avail_out == 0)) {
+    if (z->avail_out == 0) {
+      const std::size_t used = out.size();
+      out.resize(used * 2);
+      z->next_out = out.data() + used;
+      z->avail_out = uInt(out.size() - used);
     }
-    status = deflate(&z, flush);
+    status = deflate(z, flush);
   }
   band.failed = last ? status != Z_STREAM_END : status != Z_OK && status != Z_BUF_ERROR;
-  band.compressed.resize(band.compressed.size() - z.avail_out);
-  band.compressed.shrink_to_fit();  // the bound above is about the input's size: give it back
-  deflateEnd(&z);
+  // The band keeps exactly its compressed bytes.
+  band.compressed.assign(out.data(), out.data() + (out.size() - z->avail_out));
   band.adler = std::uint32_t(adler32(1, in, uInt(size)));
   band.size = size;
 }

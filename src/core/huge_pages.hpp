@@ -74,8 +74,18 @@ struct HugePageAllocator {
 // heap faults become a few dozen. What the heap needs beyond this extension comes in
 // ordinary pages. Only for glibc on Linux (elsewhere nothing); call it first thing in
 // main, before other threads exist. `reserve` is at most 30 MB (below the mmap threshold).
+// Under AddressSanitizer, whose allocator replaces glibc's heap, it does nothing.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SOLIDRAY_ASAN 1
+#endif
+#endif
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE) && !defined(__SANITIZE_ADDRESS__) && \
+    !defined(SOLIDRAY_ASAN)
+#define SOLIDRAY_HUGE_PAGE_HEAP 1
+#endif
 inline void place_heap_in_huge_pages([[maybe_unused]] std::size_t reserve = std::size_t(30) << 20) {
-#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
+#if defined(SOLIDRAY_HUGE_PAGE_HEAP)
   reserve = std::min(reserve, std::size_t(30) << 20);
   mallopt(M_ARENA_MAX, 1);
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest allowed threshold

@@ -26,7 +26,7 @@ TEST(HugePageAllocator, LargeBuffersStartOnA2MBBoundaryAndSmallOnesWork) {
   EXPECT_EQ(small[3], 4);
 }
 
-#if defined(__GLIBC__) && defined(__linux__)
+#if defined(SOLIDRAY_HUGE_PAGE_HEAP)
 // The VmFlags line of the mapping of /proc/self/smaps that holds `p` ("" if none).
 std::string vm_flags_of(const void* p) {
   const auto a = reinterpret_cast<std::uintptr_t>(p);

@@ -100,6 +100,17 @@ inline void place_heap_in_huge_pages([[maybe_unused]] std::size_t reserve = std:
   const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0));
   const std::size_t heap = mallinfo2().arena;
   if (heap > 0 && heap <= top) advise_huge_pages(reinterpret_cast<const void*>(top - heap), heap);
+  // The stretch below the heap's first 2 MB boundary cannot be a huge page, and malloc
+  // carves new blocks from the start of its free top, which now begins there: one block
+  // fills the stretch (never used, never freed; untouched, it costs address space, not
+  // memory), so what is allocated next starts on the boundary.
+  void* volatile probe = std::malloc(std::size_t(64) << 10);
+  const auto at = reinterpret_cast<std::uintptr_t>(probe);
+  std::free(probe);
+  const std::uintptr_t boundary = (at + huge_page_size - 1) & ~(huge_page_size - 1);
+  if (boundary - at > (std::size_t(64) << 10)) {
+    [[maybe_unused]] void* volatile plug = std::malloc(boundary - at - 64);
+  }
 #endif
 }
 

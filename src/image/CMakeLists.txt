@@ -3,6 +3,8 @@ add_library(solidray_image
   png_io.cpp
   png_stream.cpp
   zlib_bands.cpp
+  fast_deflate.cpp
+  deflate_huffman.cpp
   ppm_writer.cpp
   exr_io.cpp
   image_compare.cpp)
@@ -24,4 +26,5 @@ solidray_add_tests(image_test solidray_image
   image_test.cpp
   image_compare_test.cpp
   zlib_bands_test.cpp
+  fast_deflate_test.cpp
   png_stream_test.cpp)

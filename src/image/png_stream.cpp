@@ -10,9 +10,10 @@ namespace solidray {
 
 namespace {
 // Rendering an 800×600 frame takes a fraction of a second, so the encoder must not take
-// longer: one cheap row filter (SUB) and a fast zlib level cost ~10% in size against
-// libpng's defaults (all five filters tried per row, level 6) at a fraction of the time.
-constexpr int kLevel = 2;
+// longer: one cheap row filter (SUB) and the scanline deflater (fast_deflate.hpp, a few
+// fixed match distances) instead of zlib's deflate; docs/performance.md has the sizes.
+// kHeaderLevel only fills the zlib header's informative FLEVEL field ("fastest").
+constexpr int kHeaderLevel = 1;
 constexpr std::size_t kBandBytes = std::size_t(128) << 10;
 }  // namespace
 
@@ -75,8 +76,9 @@ void PngStreamEncoder::add_rows(int y0, int y1, const std::uint16_t* samples) {
 void PngStreamEncoder::compress_band(int band) {
   const int rows = std::min(band_rows_, height_ - band * band_rows_);
   std::uint8_t* buffer = band_buffers_[std::size_t(band)];  // set before any of its rows came
-  detail::compress_zlib_band(buffer, std::size_t(rows) * line_bytes_, kLevel, band + 1 == band_count_,
-                             bands_[std::size_t(band)]);
+  const detail::ScanlineLayout layout{std::size_t(bits_ == 16 ? 6 : 3), line_bytes_};
+  detail::compress_scanline_band(buffer, std::size_t(rows) * line_bytes_, layout, band + 1 == band_count_,
+                                 bands_[std::size_t(band)]);
   std::lock_guard lock(pool_mutex_);
   band_buffers_[std::size_t(band)] = nullptr;
   free_buffers_.push_back(buffer);
@@ -86,7 +88,7 @@ std::vector<std::uint8_t> PngStreamEncoder::finish() {
   for (int b = 0; b < band_count_; ++b)
     if (rows_missing_[b].load(std::memory_order_acquire) != 0) throw std::logic_error("PNG rows missing at finish");
   owned_buffers_.clear();  // freed before the file is assembled: peak memory
-  const std::vector<std::uint8_t> idat = detail::join_zlib_bands(bands_, kLevel);
+  const std::vector<std::uint8_t> idat = detail::join_zlib_bands(bands_, kHeaderLevel);
   std::vector<detail::ZlibBand>().swap(bands_);
   return detail::assemble_png(detail::PngHeader{width_, height_, bits_, file_gamma_}, idat);
 }

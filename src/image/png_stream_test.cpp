@@ -34,14 +34,22 @@ Image noisy_image(int width, int height, int bits, unsigned seed) {
   return image;
 }
 
-// What encode_png wrote before it had the band encoder: all rows filtered, then compressed in
-// bands of whole rows on TBB's threads, then the chunks. The encoder must give these bytes.
+// The whole image at once: all rows filtered, then cut into bands of whole rows, each
+// deflated by the scanline deflater, then the chunks. The streamed encoder must give these
+// bytes whatever order its rows come in.
 Bytes whole_image_png(const Image& image) {
   const std::size_t line = std::size_t(image.width) * 3 * (image.bits == 16 ? 2 : 1) + 1;
   Bytes filtered(line * std::size_t(image.height));
   detail::filter_png_rows(image.samples.data(), image.width, image.bits, std::size_t(image.height), filtered.data());
   const std::size_t band_rows = std::max<std::size_t>(1, (std::size_t(128) << 10) / line);
-  const Bytes idat = detail::compress_zlib_in_bands(filtered.data(), filtered.size(), band_rows * line, 2);
+  const std::size_t band_bytes = band_rows * line;
+  const detail::ScanlineLayout layout{std::size_t(image.bits == 16 ? 6 : 3), line};
+  std::vector<detail::ZlibBand> bands((filtered.size() + band_bytes - 1) / band_bytes);
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const std::size_t first = b * band_bytes, n = std::min(band_bytes, filtered.size() - first);
+    detail::compress_scanline_band(filtered.data() + first, n, layout, b + 1 == bands.size(), bands[b]);
+  }
+  const Bytes idat = detail::join_zlib_bands(bands, 1);
   return detail::assemble_png(detail::PngHeader{image.width, image.height, image.bits, image.file_gamma}, idat);
 }
 

@@ -83,6 +83,15 @@ void compress_zlib_band(const std::uint8_t* in, std::size_t size, int level, boo
   band.size = size;
 }
 
+void compress_scanline_band(const std::uint8_t* in, std::size_t size, const ScanlineLayout& layout, bool last,
+                            ZlibBand& band) {
+  thread_local ScanlineDeflater deflater;
+  deflater.deflate(in, size, layout, last, band.compressed);
+  band.adler = std::uint32_t(adler32(1, in, uInt(size)));
+  band.size = size;
+  band.failed = false;
+}
+
 std::vector<std::uint8_t> compress_zlib_in_bands(const std::uint8_t* data, std::size_t size, std::size_t band_bytes,
                                                  int level) {
   band_bytes = std::max<std::size_t>(band_bytes, 1);

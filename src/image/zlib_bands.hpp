@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "image/fast_deflate.hpp"
+
 namespace solidray::detail {
 
 // Compresses `size` bytes at `data` in bands of `band_bytes` (the last one shorter; one
@@ -34,8 +36,15 @@ struct ZlibBand {
 // ends with a sync flush. Never throws for zlib's failures: it sets `failed`.
 void compress_zlib_band(const std::uint8_t* in, std::size_t size, int level, bool last, ZlibBand& band);
 
+// The same band from the scanline deflater (fast_deflate.hpp) instead of zlib's deflate:
+// what the PNG encoder uses. The adler32 is still zlib's.
+void compress_scanline_band(const std::uint8_t* in, std::size_t size, const ScanlineLayout& layout, bool last,
+                            ZlibBand& band);
+
 // The zlib header, the bands in order and the combined adler32: one stream. Throws
 // std::runtime_error if any band failed.
+// `level` only sets the header's informative FLEVEL field (1: "fastest", as zlib writes it
+// for levels 0 and 1).
 std::vector<std::uint8_t> join_zlib_bands(const std::vector<ZlibBand>& bands, int level);
 
 }  // namespace solidray::detail

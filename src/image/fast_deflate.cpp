@@ -1,0 +1,333 @@
+#include "image/fast_deflate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+
+#include "image/deflate_huffman.hpp"
+
+namespace solidray::detail {
+
+namespace {
+
+constexpr std::size_t kBlockSymbols = std::size_t(1) << 14;  // symbols per Huffman block
+constexpr std::size_t kMinMatch = 3, kMaxMatch = 258, kWindow = 32768;
+constexpr std::size_t kStoredMax = 65535;  // the most bytes one stored block holds
+
+// RFC 1951 §3.2.5: length codes 257…285 and distance codes 0…29, their first values and
+// extra bits.
+constexpr std::array<std::uint16_t, 29> kLengthBase = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
+                                                       31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+constexpr std::array<std::uint8_t, 29> kLengthExtra = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
+                                                       2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
+constexpr std::array<std::uint16_t, 30> kDistanceBase = {1,   2,   3,   4,   5,   7,    9,    13,   17,   25,
+                                                         33,  49,  65,  97,  129, 193,  257,  385,  513,  769,
+                                                         1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
+constexpr std::array<std::uint8_t, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
+                                                         6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+// The order the code-length code's lengths are sent in (§3.2.7).
+constexpr std::array<std::uint8_t, 19> kCodeLengthOrder = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
+
+// A block's symbols are 32-bit words: bits 0–8 the literal/length symbol (0…285), 9–13 the
+// length's extra bits, 14–18 the distance code, 19–31 the distance's extra bits.
+constexpr std::uint32_t kSymbolMask = 0x1ff;
+
+// Per match length 3…258: its symbol and extra bits, packed as above.
+constexpr auto kLengthPack = [] {
+  std::array<std::uint32_t, kMaxMatch + 1> pack{};
+  for (std::size_t len = kMinMatch; len <= kMaxMatch; ++len) {
+    std::size_t c = 28;
+    while (kLengthBase[c] > len) --c;
+    pack[len] = std::uint32_t(257 + c) | std::uint32_t(len - kLengthBase[c]) << 9;
+  }
+  return pack;
+}();
+
+// A distance (1…32768) packed as above.
+std::uint32_t distance_pack(std::size_t distance) {
+  std::size_t c = 29;
+  while (kDistanceBase[c] > distance) --c;
+  return std::uint32_t(c) << 14 | std::uint32_t(distance - kDistanceBase[c]) << 19;
+}
+
+std::uint64_t load64(const std::uint8_t* p) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
+
+// How many of the first `limit` bytes at `a` and `b` are equal.
+std::size_t common_prefix(const std::uint8_t* a, const std::uint8_t* b, std::size_t limit) {
+  std::size_t n = 0;
+  for (; n + 8 <= limit; n += 8) {
+    const std::uint64_t diff = load64(a + n) ^ load64(b + n);
+    if (diff != 0) {
+      if constexpr (std::endian::native == std::endian::little) return n + std::size_t(std::countr_zero(diff)) / 8;
+      else return n + std::size_t(std::countl_zero(diff)) / 8;
+    }
+  }
+  while (n < limit && a[n] == b[n]) ++n;
+  return n;
+}
+
+// Bits out least significant first (§3.1.1), through a 64-bit buffer. `put` needs the
+// buffer's bits plus the new ones to fit in 64; `drain` after each symbol (≤ 48 bits) keeps
+// fewer than 8 pending. Drain stores 8 bytes at once, so the output has 8 bytes of slack.
+struct BitWriter {
+  std::uint8_t* out;
+  std::uint64_t bits = 0;
+  unsigned count = 0;
+
+  void put(std::uint64_t value, unsigned n) {
+    bits |= value << count;
+    count += n;
+  }
+  void drain() {
+    std::uint64_t v = bits;
+    if constexpr (std::endian::native == std::endian::big) v = __builtin_bswap64(v);
+    std::memcpy(out, &v, 8);
+    out += count / 8;
+    bits = count >= 8 ? bits >> (count & ~7u) : bits;
+    count &= 7;
+  }
+  // Zero bits up to the next byte boundary, everything drained.
+  void align() {
+    count = (count + 7) & ~7u;
+    drain();
+  }
+};
+
+// Code lengths of the literal/length and distance alphabets, as the run-length coded
+// sequence of §3.2.7: symbols 0–15 (a length), 16 (repeat the previous 3–6 times, 2 extra
+// bits), 17 (3–10 zeros, 3 bits), 18 (11–138 zeros, 7 bits).
+struct CodeLengthRuns {
+  std::array<std::uint8_t, 286 + 30> symbol;
+  std::array<std::uint8_t, 286 + 30> extra;
+  std::size_t size = 0;
+
+  void add(std::uint8_t s, std::uint8_t e = 0) {
+    symbol[size] = s;
+    extra[size++] = e;
+  }
+  explicit CodeLengthRuns(const std::uint8_t* lengths, std::size_t count) {
+    for (std::size_t i = 0; i < count;) {
+      const std::uint8_t v = lengths[i];
+      std::size_t run = 1;
+      while (i + run < count && lengths[i + run] == v) ++run;
+      i += run;
+      if (v == 0) {
+        for (; run >= 11; run -= std::min<std::size_t>(run, 138)) add(18, std::uint8_t(std::min<std::size_t>(run, 138) - 11));
+        if (run >= 3) {
+          add(17, std::uint8_t(run - 3));
+          run = 0;
+        }
+      } else {
+        add(v);
+        --run;
+        for (; run >= 3; run -= std::min<std::size_t>(run, 6)) add(16, std::uint8_t(std::min<std::size_t>(run, 6) - 3));
+      }
+      for (; run > 0; --run) add(v);
+    }
+  }
+};
+
+constexpr std::array<unsigned, 19> kCodeLengthExtraBits = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 3, 7};
+
+// One block's statistics and its encoding, dynamic Huffman or stored.
+struct Block {
+  std::array<std::uint32_t, 286> lit_freq{};
+  std::array<std::uint32_t, 30> dist_freq{};
+
+  // Writes the block of `symbols` covering input [begin, end), BFINAL = `final`.
+  void write(BitWriter& w, const std::uint32_t* symbols, std::size_t n, const std::uint8_t* begin,
+             const std::uint8_t* end, bool final) {
+    lit_freq[256] = 1;  // end of block
+    // Every code gets two symbols at least (dummies of frequency 1 where needed), so all
+    // codes are complete: the simplest form for any inflater. Symbol 256 is always used.
+    auto used = [](const auto& freq) { return std::count_if(freq.begin(), freq.end(), [](std::uint32_t f) { return f; }); };
+    if (used(lit_freq) < 2) lit_freq[0] = 1;
+    for (std::size_t d = 0; used(dist_freq) < 2; ++d)
+      if (dist_freq[d] == 0) dist_freq[d] = 1;
+
+    std::array<std::uint8_t, 286 + 30> lengths{};
+    huffman_lengths(lit_freq.data(), 286, 15, lengths.data());
+    huffman_lengths(dist_freq.data(), 30, 15, lengths.data() + 286);
+    std::size_t hlit = 286, hdist = 30;
+    while (hlit > 257 && lengths[hlit - 1] == 0) --hlit;
+    while (hdist > 1 && lengths[286 + hdist - 1] == 0) --hdist;
+    std::array<std::uint8_t, 286 + 30> sent;  // HLIT literal/length lengths, then HDIST distance ones
+    std::copy_n(lengths.begin(), hlit, sent.begin());
+    std::copy_n(lengths.begin() + 286, hdist, sent.begin() + hlit);
+    const CodeLengthRuns runs(sent.data(), hlit + hdist);
+
+    std::array<std::uint32_t, 19> cl_freq{};
+    for (std::size_t i = 0; i < runs.size; ++i) ++cl_freq[runs.symbol[i]];
+    std::array<std::uint8_t, 19> cl_len{};
+    huffman_lengths(cl_freq.data(), 19, 7, cl_len.data());
+    std::size_t hclen = 19;
+    while (hclen > 4 && cl_len[kCodeLengthOrder[hclen - 1]] == 0) --hclen;
+
+    // The block's size both ways, in bits; the stored estimate is rounded up.
+    std::uint64_t dynamic_bits = 3 + 14 + 3 * hclen;
+    for (std::size_t i = 0; i < runs.size; ++i) dynamic_bits += cl_len[runs.symbol[i]] + kCodeLengthExtraBits[runs.symbol[i]];
+    for (std::size_t s = 0; s < 286; ++s)
+      dynamic_bits += std::uint64_t(lit_freq[s]) * (lengths[s] + (s > 256 ? kLengthExtra[s - 257] : 0));
+    for (std::size_t d = 0; d < 30; ++d) dynamic_bits += std::uint64_t(dist_freq[d]) * (lengths[286 + d] + kDistanceExtra[d]);
+    const std::size_t bytes = std::size_t(end - begin);
+    const std::size_t chunks = std::max<std::size_t>(1, (bytes + kStoredMax - 1) / kStoredMax);
+    const std::uint64_t stored_bits = 8 * (std::uint64_t(bytes) + 5 * chunks) + 8;
+    if (stored_bits <= dynamic_bits) {
+      write_stored(w, begin, bytes, final);
+      return;
+    }
+
+    std::array<std::uint16_t, 286 + 30> codes;
+    canonical_codes(lengths.data(), 286, codes.data());
+    canonical_codes(lengths.data() + 286, 30, codes.data() + 286);
+    std::array<std::uint16_t, 19> cl_codes;
+    canonical_codes(cl_len.data(), 19, cl_codes.data());
+
+    w.put(final ? 1 : 0, 1);
+    w.put(2, 2);  // BTYPE 10: dynamic Huffman codes
+    w.put(hlit - 257, 5);
+    w.put(hdist - 1, 5);
+    w.put(hclen - 4, 4);
+    w.drain();
+    for (std::size_t i = 0; i < hclen; ++i) {
+      w.put(cl_len[kCodeLengthOrder[i]], 3);
+      w.drain();
+    }
+    for (std::size_t i = 0; i < runs.size; ++i) {
+      const std::uint8_t s = runs.symbol[i];
+      w.put(cl_codes[s], cl_len[s]);
+      w.put(runs.extra[i], kCodeLengthExtraBits[s]);
+      w.drain();
+    }
+
+    // Per literal/length symbol its code, length and extra bits' count; per distance code
+    // the same, so the loop below does one table look-up per field.
+    std::array<std::uint8_t, 286> lit_extra{};
+    for (std::size_t s = 257; s < 286; ++s) lit_extra[s] = kLengthExtra[s - 257];
+    const std::uint16_t* dist_codes = codes.data() + 286;
+    const std::uint8_t* dist_lengths = lengths.data() + 286;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t sym = symbols[i];
+      const std::uint32_t lit = sym & kSymbolMask;
+      w.put(codes[lit], lengths[lit]);
+      if (lit > 256) {
+        const std::uint32_t dcode = (sym >> 14) & 31;
+        w.put((sym >> 9) & 31, lit_extra[lit]);
+        w.put(dist_codes[dcode], dist_lengths[dcode]);
+        w.put(sym >> 19, kDistanceExtra[dcode]);
+      }
+      w.drain();
+    }
+    w.put(codes[256], lengths[256]);
+    w.drain();
+  }
+
+  // Stored blocks (BTYPE 00) of at most 65535 bytes each; only the last may be final.
+  static void write_stored(BitWriter& w, const std::uint8_t* data, std::size_t bytes, bool final) {
+    do {
+      const std::size_t n = std::min(bytes, kStoredMax);
+      bytes -= n;
+      w.put(final && bytes == 0 ? 1 : 0, 1);
+      w.put(0, 2);
+      w.align();
+      w.put(n, 16);
+      w.put(~n & 0xffff, 16);
+      w.drain();
+      std::memcpy(w.out, data, n);
+      w.out += n;
+      data += n;
+    } while (bytes > 0);
+  }
+};
+
+}  // namespace
+
+void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const ScanlineLayout& layout, bool last,
+                               std::vector<std::uint8_t>& out) {
+  // Each block is no bigger than its bytes stored plus 5 bytes per 65535 and 1 of
+  // alignment; the blocks number at most size / kBlockSymbols + 1 (a symbol covers at least
+  // a byte); then the ending (≤ 6 bytes) and the bit writer's 8 bytes of slack.
+  const std::size_t bound = size + 6 * (size / kStoredMax + size / kBlockSymbols + 3) + 16;
+  if (buffer_.size() < bound) buffer_.resize(bound);
+  if (symbols_.size() < kBlockSymbols) symbols_.resize(kBlockSymbols);
+  BitWriter w{buffer_.data()};
+
+  // The distances tried, ascending, each once, within the window.
+  std::array<std::size_t, 3> distances{};
+  std::array<std::uint32_t, 3> packs{};
+  std::size_t tried = 0;
+  for (std::size_t d : {std::size_t(1), layout.pixel_bytes, layout.line_bytes}) {
+    if (d == 0 || d > kWindow) continue;
+    std::size_t at = 0;
+    while (at < tried && distances[at] < d) ++at;
+    if (at < tried && distances[at] == d) continue;
+    for (std::size_t k = tried++; k > at; --k) distances[k] = distances[k - 1];
+    distances[at] = d;
+  }
+  for (std::size_t k = 0; k < tried; ++k) packs[k] = distance_pack(distances[k]);
+
+  Block block;
+  std::uint32_t* symbols = symbols_.data();
+  std::size_t n = 0, i = 0, block_begin = 0;
+  while (i < size) {
+    if (n == kBlockSymbols) {
+      block.write(w, symbols, n, in + block_begin, in + i, false);
+      block = Block{};
+      n = 0;
+      block_begin = i;
+    }
+    // Greedy: the longest match at any tried distance, the shortest distance on ties.
+    std::size_t best = 0, best_k = 0;
+    const std::size_t left = size - i;
+    if (left >= kMinMatch) {
+      const std::size_t limit = std::min(left, kMaxMatch);
+      const std::uint8_t* p = in + i;
+      for (std::size_t k = 0; k < tried && distances[k] <= i; ++k) {
+        const std::uint8_t* q = p - distances[k];
+        if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) continue;
+        const std::size_t len = kMinMatch + common_prefix(p + kMinMatch, q + kMinMatch, limit - kMinMatch);
+        if (len > best) {
+          best = len;
+          best_k = k;
+          if (len == limit) break;
+        }
+      }
+    }
+    if (best >= kMinMatch) {
+      const std::uint32_t sym = kLengthPack[best] | packs[best_k];
+      symbols[n++] = sym;
+      ++block.lit_freq[sym & kSymbolMask];
+      ++block.dist_freq[(sym >> 14) & 31];
+      i += best;
+    } else {
+      symbols[n++] = in[i];
+      ++block.lit_freq[in[i]];
+      ++i;
+    }
+  }
+  if (n > 0) {
+    block.write(w, symbols, n, in + block_begin, in + size, last);
+  } else if (last) {
+    // No input: one empty final block with the fixed codes (BTYPE 01, end of block = 7 zero bits).
+    w.put(1, 1);
+    w.put(1, 2);
+    w.put(0, 7);
+    w.drain();
+  }
+  if (!last) {
+    // The sync flush: an empty stored block ending on a byte boundary.
+    w.put(0, 3);
+    w.align();
+    w.put(0xffff0000u, 32);
+    w.drain();
+  }
+  w.align();
+  out.assign(buffer_.data(), w.out);
+}
+
+}  // namespace solidray::detail

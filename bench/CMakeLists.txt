@@ -19,3 +19,9 @@ endif()
 # The mesh layer's share of the one-million-triangle target (bench/mesh-million runs it).
 add_executable(solidray-mesh-build mesh_build.cpp)
 target_link_libraries(solidray-mesh-build PRIVATE solidray_accel fmt::fmt)
+
+# The PNG encoder's compression step on rendered frames: zlib levels 1 and 2 against the
+# scanline deflater (sizes and best-of-N times; docs/performance.md).
+add_executable(solidray-png-deflate png_deflate.cpp)
+target_link_libraries(solidray-png-deflate PRIVATE solidray_image ZLIB::ZLIB fmt::fmt)
+target_include_directories(solidray-png-deflate PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -14,6 +14,7 @@ namespace {
 constexpr std::size_t kBlockSymbols = std::size_t(1) << 14;  // symbols per Huffman block
 constexpr std::size_t kMinMatch = 3, kMaxMatch = 258, kWindow = 32768;
 constexpr std::size_t kStoredMax = 65535;  // the most bytes one stored block holds
+constexpr std::size_t kMinHashMatch = 5;   // shorter matches found through the hash pay too little
 
 // RFC 1951 §3.2.5: length codes 257…285 and distance codes 0…29, their first values and
 // extra bits.
@@ -44,12 +45,29 @@ constexpr auto kLengthPack = [] {
   return pack;
 }();
 
-// A distance (1…32768) packed as above.
+// A distance (1…32768) packed as above. Past 4, each power of two from 4 on holds two
+// codes: for x = distance − 1 with its top bit b, code 2b + (bit b − 1 of x).
 std::uint32_t distance_pack(std::size_t distance) {
-  std::size_t c = 29;
-  while (kDistanceBase[c] > distance) --c;
-  return std::uint32_t(c) << 14 | std::uint32_t(distance - kDistanceBase[c]) << 19;
+  const std::uint32_t x = std::uint32_t(distance - 1);
+  std::uint32_t c = x;
+  if (x >= 4) {
+    const int b = std::bit_width(x) - 1;
+    c = std::uint32_t(2 * b) + ((x >> (b - 1)) & 1);
+  }
+  return c << 14 | std::uint32_t(distance - kDistanceBase[c]) << 19;
 }
+
+std::uint32_t load32(const std::uint8_t* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  if constexpr (std::endian::native == std::endian::big) v = __builtin_bswap32(v);
+  return v;
+}
+
+// The hash table's index for 4 bytes (Knuth's multiplicative hash, top bits).
+constexpr int kHashBits = 14;
+constexpr std::size_t kHashSize = std::size_t(1) << kHashBits;
+std::uint32_t hash4(std::uint32_t v) { return (v * 2654435761u) >> (32 - kHashBits); }
 
 std::uint64_t load64(const std::uint8_t* p) {
   std::uint64_t v;
@@ -271,9 +289,16 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
   }
   for (std::size_t k = 0; k < tried; ++k) packs[k] = distance_pack(distances[k]);
 
+  // The hash table: per hash of 4 bytes, 1 + the last position tried that had them (0: none).
+  if (head_.size() != kHashSize) head_.resize(kHashSize);
+  std::fill(head_.begin(), head_.end(), 0u);
+  std::uint32_t* head = head_.data();
+
   Block block;
   std::uint32_t* symbols = symbols_.data();
   std::size_t n = 0, i = 0, block_begin = 0;
+  // The last 7 bytes are literals: every position tried can load 8 bytes.
+  const std::size_t tried_end = size >= 8 ? size - 7 : 0;
   while (i < size) {
     if (n == kBlockSymbols) {
       block.write(w, symbols, n, in + block_begin, in + i, false);
@@ -281,32 +306,44 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
       n = 0;
       block_begin = i;
     }
-    // Greedy: the longest match at any tried distance, the shortest distance on ties.
-    std::size_t best = 0, best_k = 0;
-    const std::size_t left = size - i;
-    if (left >= kMinMatch) {
-      const std::size_t limit = std::min(left, kMaxMatch);
-      const std::uint8_t* p = in + i;
+    const std::uint8_t* p = in + i;
+    std::size_t best = 0;
+    std::uint32_t best_pack = 0;
+    if (i < tried_end) {
+      // The longest match at a fixed distance, the shortest distance on ties…
+      const std::size_t limit = std::min(size - i, kMaxMatch);
+      const std::uint32_t here = load32(p);
       for (std::size_t k = 0; k < tried && distances[k] <= i; ++k) {
         const std::uint8_t* q = p - distances[k];
-        if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) continue;
+        if (((load32(q) ^ here) & 0xffffffu) != 0) continue;  // the first 3 bytes differ
         const std::size_t len = kMinMatch + common_prefix(p + kMinMatch, q + kMinMatch, limit - kMinMatch);
         if (len > best) {
           best = len;
-          best_k = k;
-          if (len == limit) break;
+          best_pack = packs[k];
+        }
+      }
+      // …unless the last position tried with the same 4 bytes gives a match longer by 2 at
+      // least (its distance's code costs more): repeated structure at any distance.
+      std::uint32_t& slot = head[hash4(here)];
+      const std::size_t seen = slot;
+      slot = std::uint32_t(i + 1);
+      if (seen != 0 && i + 1 - seen <= kWindow && best + 1 < limit && load32(in + seen - 1) == here) {
+        const std::size_t len = 4 + common_prefix(p + 4, in + seen - 1 + 4, limit - 4);
+        if (len >= kMinHashMatch && len > best + 1) {
+          best = len;
+          best_pack = distance_pack(i + 1 - seen);
         }
       }
     }
     if (best >= kMinMatch) {
-      const std::uint32_t sym = kLengthPack[best] | packs[best_k];
+      const std::uint32_t sym = kLengthPack[best] | best_pack;
       symbols[n++] = sym;
       ++block.lit_freq[sym & kSymbolMask];
       ++block.dist_freq[(sym >> 14) & 31];
       i += best;
     } else {
-      symbols[n++] = in[i];
-      ++block.lit_freq[in[i]];
+      symbols[n++] = *p;
+      ++block.lit_freq[*p];
       ++i;
     }
   }

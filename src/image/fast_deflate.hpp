@@ -38,6 +38,7 @@ class ScanlineDeflater {
  private:
   std::vector<std::uint32_t> symbols_;  // one block's literals and matches, packed
   std::vector<std::uint8_t> buffer_;    // the compressed bytes, then copied to `out`
+  std::vector<std::uint32_t> head_;     // the hash table (fast_deflate.cpp)
 };
 
 }  // namespace solidray::detail

@@ -31,8 +31,12 @@ constexpr std::array<std::uint8_t, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,
 constexpr std::array<std::uint8_t, 19> kCodeLengthOrder = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
 
 // A block's symbols are 32-bit words: bits 0–8 the literal/length symbol (0…285), 9–13 the
-// length's extra bits, 14–18 the distance code, 19–31 the distance's extra bits.
+// length's extra bits, 14–18 the distance code, 19–31 the distance's extra bits. A literal
+// has distance code 30, which is no code: its code and extra bits are 0 bits long, so that
+// literals and matches are written by the same branch-free steps.
 constexpr std::uint32_t kSymbolMask = 0x1ff;
+constexpr std::uint32_t kNoDistance = 30;
+constexpr std::uint32_t kLiteral = kNoDistance << 14;
 
 // Per match length 3…258: its symbol and extra bits, packed as above.
 constexpr auto kLengthPack = [] {
@@ -69,10 +73,18 @@ constexpr int kHashBits = 14;
 constexpr std::size_t kHashSize = std::size_t(1) << kHashBits;
 std::uint32_t hash4(std::uint32_t v) { return (v * 2654435761u) >> (32 - kHashBits); }
 
+// 8 bytes, the first in the lowest bits on any machine (so countr_zero of a difference
+// counts equal leading bytes).
 std::uint64_t load64(const std::uint8_t* p) {
   std::uint64_t v;
   std::memcpy(&v, p, 8);
+  if constexpr (std::endian::native == std::endian::big) v = __builtin_bswap64(v);
   return v;
+}
+
+// How many of the 8 bytes at `p` (loaded as `here`) equal those at `q`: 0…8.
+std::size_t equal_bytes8(std::uint64_t here, const std::uint8_t* q) {
+  return std::size_t(std::countr_zero(here ^ load64(q))) / 8;
 }
 
 // How many of the first `limit` bytes at `a` and `b` are equal.
@@ -80,10 +92,7 @@ std::size_t common_prefix(const std::uint8_t* a, const std::uint8_t* b, std::siz
   std::size_t n = 0;
   for (; n + 8 <= limit; n += 8) {
     const std::uint64_t diff = load64(a + n) ^ load64(b + n);
-    if (diff != 0) {
-      if constexpr (std::endian::native == std::endian::little) return n + std::size_t(std::countr_zero(diff)) / 8;
-      else return n + std::size_t(std::countl_zero(diff)) / 8;
-    }
+    if (diff != 0) return n + std::size_t(std::countr_zero(diff)) / 8;
   }
   while (n < limit && a[n] == b[n]) ++n;
   return n;
@@ -106,7 +115,7 @@ struct BitWriter {
     if constexpr (std::endian::native == std::endian::big) v = __builtin_bswap64(v);
     std::memcpy(out, &v, 8);
     out += count / 8;
-    bits = count >= 8 ? bits >> (count & ~7u) : bits;
+    bits >>= count & ~7u;  // < 64: count stays below 64
     count &= 7;
   }
   // Zero bits up to the next byte boundary, everything drained.
@@ -155,7 +164,7 @@ constexpr std::array<unsigned, 19> kCodeLengthExtraBits = {0, 0, 0, 0, 0, 0, 0, 
 // One block's statistics and its encoding, dynamic Huffman or stored.
 struct Block {
   std::array<std::uint32_t, 286> lit_freq{};
-  std::array<std::uint32_t, 30> dist_freq{};
+  std::array<std::uint32_t, 31> dist_freq{};  // [kNoDistance]: the literals, not a code
 
   // Writes the block of `symbols` covering input [begin, end), BFINAL = `final`.
   void write(BitWriter& w, const std::uint32_t* symbols, std::size_t n, const std::uint8_t* begin,
@@ -163,9 +172,11 @@ struct Block {
     lit_freq[256] = 1;  // end of block
     // Every code gets two symbols at least (dummies of frequency 1 where needed), so all
     // codes are complete: the simplest form for any inflater. Symbol 256 is always used.
-    auto used = [](const auto& freq) { return std::count_if(freq.begin(), freq.end(), [](std::uint32_t f) { return f; }); };
-    if (used(lit_freq) < 2) lit_freq[0] = 1;
-    for (std::size_t d = 0; used(dist_freq) < 2; ++d)
+    auto used = [](const std::uint32_t* freq, std::size_t count) {
+      return std::count_if(freq, freq + count, [](std::uint32_t f) { return f != 0; });
+    };
+    if (used(lit_freq.data(), 286) < 2) lit_freq[0] = 1;
+    for (std::size_t d = 0; used(dist_freq.data(), 30) < 2; ++d)
       if (dist_freq[d] == 0) dist_freq[d] = 1;
 
     std::array<std::uint8_t, 286 + 30> lengths{};
@@ -224,21 +235,20 @@ struct Block {
     }
 
     // Per literal/length symbol its code, length and extra bits' count; per distance code
-    // the same, so the loop below does one table look-up per field.
+    // (and kNoDistance, 0 bits) the same. Each symbol is then two writes of code and extra
+    // bits together, whether it is a literal or a match.
     std::array<std::uint8_t, 286> lit_extra{};
     for (std::size_t s = 257; s < 286; ++s) lit_extra[s] = kLengthExtra[s - 257];
-    const std::uint16_t* dist_codes = codes.data() + 286;
-    const std::uint8_t* dist_lengths = lengths.data() + 286;
+    std::array<std::uint16_t, 31> dist_codes{};
+    std::array<std::uint8_t, 31> dist_lengths{}, dist_extra{};
+    std::copy_n(codes.begin() + 286, 30, dist_codes.begin());
+    std::copy_n(lengths.begin() + 286, 30, dist_lengths.begin());
+    std::copy_n(kDistanceExtra.begin(), 30, dist_extra.begin());
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t sym = symbols[i];
-      const std::uint32_t lit = sym & kSymbolMask;
-      w.put(codes[lit], lengths[lit]);
-      if (lit > 256) {
-        const std::uint32_t dcode = (sym >> 14) & 31;
-        w.put((sym >> 9) & 31, lit_extra[lit]);
-        w.put(dist_codes[dcode], dist_lengths[dcode]);
-        w.put(sym >> 19, kDistanceExtra[dcode]);
-      }
+      const std::uint32_t lit = sym & kSymbolMask, dcode = (sym >> 14) & 31;
+      w.put(codes[lit] | ((sym >> 9) & 31) << lengths[lit], lengths[lit] + lit_extra[lit]);
+      w.put(dist_codes[dcode] | std::uint64_t(sym >> 19) << dist_lengths[dcode], dist_lengths[dcode] + dist_extra[dcode]);
       w.drain();
     }
     w.put(codes[256], lengths[256]);
@@ -275,21 +285,33 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
   if (symbols_.size() < kBlockSymbols) symbols_.resize(kBlockSymbols);
   BitWriter w{buffer_.data()};
 
-  // The distances tried, ascending, each once, within the window.
-  std::array<std::size_t, 3> distances{};
+  // The three distances tried, ascending; one not to try (a repeat, or past the window)
+  // is never reached: kNever > any position.
+  constexpr std::size_t kNever = ~std::size_t(0);
+  std::array<std::size_t, 3> distances = {1, layout.pixel_bytes, layout.line_bytes};
+  std::sort(distances.begin(), distances.end());
+  const std::array<std::size_t, 3> sorted = distances;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (sorted[k] == 0 || sorted[k] > kWindow || (k > 0 && sorted[k] == sorted[k - 1]))
+      distances[k] = kNever;
+  std::sort(distances.begin(), distances.end());
   std::array<std::uint32_t, 3> packs{};
-  std::size_t tried = 0;
-  for (std::size_t d : {std::size_t(1), layout.pixel_bytes, layout.line_bytes}) {
-    if (d == 0 || d > kWindow) continue;
-    std::size_t at = 0;
-    while (at < tried && distances[at] < d) ++at;
-    if (at < tried && distances[at] == d) continue;
-    for (std::size_t k = tried++; k > at; --k) distances[k] = distances[k - 1];
-    distances[at] = d;
-  }
-  for (std::size_t k = 0; k < tried; ++k) packs[k] = distance_pack(distances[k]);
+  for (std::size_t k = 0; k < 3; ++k) packs[k] = distances[k] == kNever ? 0 : distance_pack(distances[k]);
 
-  // The hash table: per hash of 4 bytes, 1 + the last position tried that had them (0: none).
+  // The fast steps try every distance without tests: a distance not tried stands in as
+  // a repeat of distance 1 (it never wins a tie), and they start past the longest one.
+  std::array<std::size_t, 3> fast_distances{};
+  std::array<std::uint32_t, 3> fast_packs{};
+  std::size_t fast_from = 1;
+  for (std::size_t k = 0; k < 3; ++k) {
+    fast_distances[k] = distances[k] == kNever ? 1 : distances[k];
+    fast_packs[k] = distance_pack(fast_distances[k]);
+    fast_from = std::max(fast_from, fast_distances[k]);
+  }
+
+  // The hash table: per hash of 4 bytes, the last position tried that had them. Entries
+  // start at 0, a real position: a candidate is only ever a position whose bytes are
+  // compared, so a stale one costs a comparison, never a wrong match.
   if (head_.size() != kHashSize) head_.resize(kHashSize);
   std::fill(head_.begin(), head_.end(), 0u);
   std::uint32_t* head = head_.data();
@@ -297,8 +319,6 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
   Block block;
   std::uint32_t* symbols = symbols_.data();
   std::size_t n = 0, i = 0, block_begin = 0;
-  // The last 7 bytes are literals: every position tried can load 8 bytes.
-  const std::size_t tried_end = size >= 8 ? size - 7 : 0;
   while (i < size) {
     if (n == kBlockSymbols) {
       block.write(w, symbols, n, in + block_begin, in + i, false);
@@ -307,45 +327,60 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
       block_begin = i;
     }
     const std::uint8_t* p = in + i;
+    const std::size_t limit = std::min(size - i, kMaxMatch);
+    // Greedy: the longest match at a fixed distance, the shortest distance on ties; unless
+    // the last position tried with the same first 4 bytes gives a match of kMinHashMatch
+    // and longer by 2 at least (its distance's code costs more): repeated structure at any
+    // distance. The hash table is updated only at the positions tried.
     std::size_t best = 0;
     std::uint32_t best_pack = 0;
-    if (i < tried_end) {
-      // The longest match at a fixed distance, the shortest distance on ties…
-      const std::size_t limit = std::min(size - i, kMaxMatch);
-      const std::uint32_t here = load32(p);
-      for (std::size_t k = 0; k < tried && distances[k] <= i; ++k) {
-        const std::uint8_t* q = p - distances[k];
-        if (((load32(q) ^ here) & 0xffffffu) != 0) continue;  // the first 3 bytes differ
-        const std::size_t len = kMinMatch + common_prefix(p + kMinMatch, q + kMinMatch, limit - kMinMatch);
-        if (len > best) {
-          best = len;
-          best_pack = packs[k];
-        }
+    if (i >= fast_from && limit >= 8) {
+      // Most positions: up to 8 equal bytes at each candidate, with no data-dependent
+      // branch but the rare one for longer matches, so noise does not mispredict.
+      const std::uint64_t here = load64(p);
+      std::uint32_t& slot = head[hash4(std::uint32_t(here))];
+      const std::size_t seen = slot, hash_distance = i - seen;
+      slot = std::uint32_t(i);
+      std::size_t l0 = equal_bytes8(here, p - fast_distances[0]), l1 = equal_bytes8(here, p - fast_distances[1]),
+                  l2 = equal_bytes8(here, p - fast_distances[2]), lh = equal_bytes8(here, in + seen);
+      lh = hash_distance - 1 < kWindow ? lh : 0;
+      if (((l0 | l1 | l2 | lh) & 8) != 0) {  // 8 (the only value with bit 3) at one of them at least
+        auto extend = [&](std::size_t len, const std::uint8_t* q) {
+          return len < 8 ? len : 8 + common_prefix(p + 8, q + 8, limit - 8);
+        };
+        l0 = extend(l0, p - fast_distances[0]);
+        l1 = extend(l1, p - fast_distances[1]);
+        l2 = extend(l2, p - fast_distances[2]);
+        lh = extend(lh, in + seen);
       }
-      // …unless the last position tried with the same 4 bytes gives a match longer by 2 at
-      // least (its distance's code costs more): repeated structure at any distance.
-      std::uint32_t& slot = head[hash4(here)];
-      const std::size_t seen = slot;
-      slot = std::uint32_t(i + 1);
-      if (seen != 0 && i + 1 - seen <= kWindow && best + 1 < limit && load32(in + seen - 1) == here) {
-        const std::size_t len = 4 + common_prefix(p + 4, in + seen - 1 + 4, limit - 4);
-        if (len >= kMinHashMatch && len > best + 1) {
-          best = len;
-          best_pack = distance_pack(i + 1 - seen);
+      best = l0;
+      best_pack = fast_packs[0];
+      if (l1 > best) best = l1, best_pack = fast_packs[1];
+      if (l2 > best) best = l2, best_pack = fast_packs[2];
+      if (lh >= kMinHashMatch && lh > best + 1) best = lh, best_pack = distance_pack(hash_distance);
+    } else if (limit >= kMinMatch) {
+      // The first row or so, where not all distances are in reach, and the last bytes.
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (distances[k] > i) continue;
+        const std::size_t len = common_prefix(p, p - distances[k], limit);
+        if (len > best) best = len, best_pack = packs[k];
+      }
+      if (limit >= 4) {
+        std::uint32_t& slot = head[hash4(load32(p))];
+        const std::size_t seen = slot, hash_distance = i - seen;
+        slot = std::uint32_t(i);
+        if (hash_distance - 1 < kWindow) {
+          const std::size_t len = common_prefix(p, in + seen, limit);
+          if (len >= kMinHashMatch && len > best + 1) best = len, best_pack = distance_pack(hash_distance);
         }
       }
     }
-    if (best >= kMinMatch) {
-      const std::uint32_t sym = kLengthPack[best] | best_pack;
-      symbols[n++] = sym;
-      ++block.lit_freq[sym & kSymbolMask];
-      ++block.dist_freq[(sym >> 14) & 31];
-      i += best;
-    } else {
-      symbols[n++] = *p;
-      ++block.lit_freq[*p];
-      ++i;
-    }
+    const bool match = best >= kMinMatch;
+    const std::uint32_t sym = match ? kLengthPack[best] | best_pack : std::uint32_t(*p) | kLiteral;
+    symbols[n++] = sym;
+    ++block.lit_freq[sym & kSymbolMask];
+    ++block.dist_freq[(sym >> 14) & 31];
+    i += match ? best : 1;
   }
   if (n > 0) {
     block.write(w, symbols, n, in + block_begin, in + size, last);

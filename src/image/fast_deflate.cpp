@@ -49,15 +49,25 @@ constexpr auto kLengthPack = [] {
   return pack;
 }();
 
-// A distance (1…32768) packed as above. Past 4, each power of two from 4 on holds two
-// codes: for x = distance − 1 with its top bit b, code 2b + (bit b − 1 of x).
-std::uint32_t distance_pack(std::size_t distance) {
-  const std::uint32_t x = std::uint32_t(distance - 1);
-  std::uint32_t c = x;
-  if (x >= 4) {
-    const int b = std::bit_width(x) - 1;
-    c = std::uint32_t(2 * b) + ((x >> (b - 1)) & 1);
+// Distance codes by table, as zlib's encoder does: distance − 1 below 256 indexes the first
+// half, otherwise its top bits (distance − 1) >> 7 the second (codes 16 and up change only
+// at multiples of 128 there).
+constexpr auto kDistanceCodes = [] {
+  std::array<std::uint8_t, 512> codes{};
+  for (std::uint32_t c = 0; c < 30; ++c) {
+    const std::uint32_t first = kDistanceBase[c] - 1, end = c + 1 < 30 ? kDistanceBase[c + 1] - 1u : 32768u;
+    for (std::uint32_t x = first; x < end; ++x) {
+      if (x < 256) codes[x] = std::uint8_t(c);
+      else codes[256 + (x >> 7)] = std::uint8_t(c);
+    }
   }
+  return codes;
+}();
+
+// A distance (1…32768) packed as above.
+std::uint32_t distance_pack(std::size_t distance) {
+  const std::size_t x = distance - 1;
+  const std::uint32_t c = x < 256 ? kDistanceCodes[x] : kDistanceCodes[256 + (x >> 7)];
   return c << 14 | std::uint32_t(distance - kDistanceBase[c]) << 19;
 }
 
@@ -343,7 +353,7 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
       slot = std::uint32_t(i);
       std::size_t l0 = equal_bytes8(here, p - fast_distances[0]), l1 = equal_bytes8(here, p - fast_distances[1]),
                   l2 = equal_bytes8(here, p - fast_distances[2]), lh = equal_bytes8(here, in + seen);
-      lh = hash_distance - 1 < kWindow ? lh : 0;
+      lh &= -std::size_t(hash_distance - 1 < kWindow);  // 0 unless 1 ≤ distance ≤ 32768
       if (((l0 | l1 | l2 | lh) & 8) != 0) {  // 8 (the only value with bit 3) at one of them at least
         auto extend = [&](std::size_t len, const std::uint8_t* q) {
           return len < 8 ? len : 8 + common_prefix(p + 8, q + 8, limit - 8);
@@ -353,11 +363,14 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
         l2 = extend(l2, p - fast_distances[2]);
         lh = extend(lh, in + seen);
       }
-      best = l0;
-      best_pack = fast_packs[0];
-      if (l1 > best) best = l1, best_pack = fast_packs[1];
-      if (l2 > best) best = l2, best_pack = fast_packs[2];
-      if (lh >= kMinHashMatch && lh > best + 1) best = lh, best_pack = distance_pack(hash_distance);
+      // The longest as the largest of length·4 + (3 − k): ties go to the lower k.
+      const std::size_t key = std::max({l0 << 2 | 3, l1 << 2 | 2, l2 << 2 | 1});
+      best = key >> 2;
+      best_pack = fast_packs[3 - (key & 3)];
+      const bool hash_wins = (lh >= kMinHashMatch) & (lh > best + 1);
+      const std::uint32_t hash_pack = distance_pack(hash_distance);
+      best = hash_wins ? lh : best;
+      best_pack = hash_wins ? hash_pack : best_pack;
     } else if (limit >= kMinMatch) {
       // The first row or so, where not all distances are in reach, and the last bytes.
       for (std::size_t k = 0; k < 3; ++k) {

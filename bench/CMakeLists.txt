@@ -3,8 +3,9 @@ add_executable(solidray-microbench
   intersection_bench.cpp
   primitives_bench.cpp
   csg_bench.cpp
-  render_bench.cpp)
-target_link_libraries(solidray-microbench PRIVATE solidray_render benchmark::benchmark_main)
+  render_bench.cpp
+  png_bench.cpp)
+target_link_libraries(solidray-microbench PRIVATE solidray_render solidray_image benchmark::benchmark_main)
 
 # The Embree floor: bare camera + shadow queries against the full render (docs/performance.md).
 add_executable(solidray-embree-floor embree_floor.cpp)

@@ -78,7 +78,7 @@ BENCHMARK(BM_PngFrameZlibLevel2)->Unit(benchmark::kMillisecond);
 
 void BM_PngFrameScanlineDeflate(benchmark::State& state) {
   const Frame& f = frame();
-  const detail::ScanlineLayout layout{3, f.line};
+  const detail::ScanlineLayout layout{3, f.line, 1};
   std::vector<detail::ZlibBand> bands;
   for (auto _ : state)
     each_band(f, bands, [&](const std::uint8_t* in, std::size_t n, bool last, detail::ZlibBand& band) {

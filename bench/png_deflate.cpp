@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
       });
       fmt::print("  zlib level {}   {:8.3f} ms {:8} bytes\n", level, ms, joined_size());
     }
-    const detail::ScanlineLayout layout{pixel, line};
+    const detail::ScanlineLayout layout = detail::png_rgb_layout(std::size_t(image.width), image.bits);
     const double ms = best_ms(runs, [&] {
       each_band([&](const std::uint8_t* in, std::size_t n, bool last, detail::ZlibBand& band) {
         detail::compress_scanline_band(in, n, layout, last, band);

@@ -298,7 +298,7 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
   // The three distances tried, ascending; one not to try (a repeat, or past the window)
   // is never reached: kNever > any position.
   constexpr std::size_t kNever = ~std::size_t(0);
-  std::array<std::size_t, 3> distances = {1, layout.pixel_bytes, layout.line_bytes};
+  std::array<std::size_t, 3> distances = {layout.short_distance, layout.pixel_bytes, layout.line_bytes};
   std::sort(distances.begin(), distances.end());
   const std::array<std::size_t, 3> sorted = distances;
   for (std::size_t k = 0; k < 3; ++k)

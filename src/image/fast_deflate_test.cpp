@@ -63,10 +63,7 @@ Bytes synthetic_scanlines(int width, int height, int bits, unsigned seed) {
   return filtered;
 }
 
-detail::ScanlineLayout layout_for(int width, int bits) {
-  const std::size_t pixel = bits == 16 ? 6 : 3;
-  return {pixel, std::size_t(width) * pixel + 1};
-}
+detail::ScanlineLayout layout_for(int width, int bits) { return detail::png_rgb_layout(std::size_t(width), bits); }
 
 Bytes zlib_raw(const Bytes& data, int level) {
   z_stream z{};
@@ -83,7 +80,7 @@ Bytes zlib_raw(const Bytes& data, int level) {
 }
 
 TEST(FastDeflate, SmallAndDegenerateInputsRoundTrip) {
-  const detail::ScanlineLayout layout{3, 301};
+  const detail::ScanlineLayout layout{3, 301, 1};
   std::vector<Bytes> inputs = {Bytes{}, Bytes{42}, Bytes{1, 2}, Bytes(3, 7), Bytes(300, 0), Bytes(259, 9),
                                Bytes(70000, 0)};
   Bytes ramp(100000);
@@ -93,6 +90,11 @@ TEST(FastDeflate, SmallAndDegenerateInputsRoundTrip) {
   for (std::size_t i = 0; i < pattern.size(); ++i) pattern[i] = std::uint8_t(i % 3 * 40 + (i / 3000));
   inputs.push_back(pattern);
   for (const Bytes& in : inputs) EXPECT_EQ(inflate_raw(deflate_last(in, layout), in.size()), in) << in.size();
+  // Any layout is correct, even one whose distances are all repeats, zero or out of reach.
+  const Bytes scan = synthetic_scanlines(200, 40, 8, 2);
+  for (const detail::ScanlineLayout odd : {detail::ScanlineLayout{0, 0, 0}, detail::ScanlineLayout{1, 1, 1},
+                                           detail::ScanlineLayout{40000, 70000, 0}, detail::ScanlineLayout{7, 5, 600}})
+    EXPECT_EQ(inflate_raw(deflate_last(scan, odd), scan.size()), scan) << odd.pixel_bytes << " " << odd.line_bytes;
   // Runs compress: 70,000 zeros take a few hundred bytes at most.
   EXPECT_LT(deflate_last(Bytes(70000, 0), layout).size(), 400u);
 }

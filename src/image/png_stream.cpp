@@ -76,7 +76,7 @@ void PngStreamEncoder::add_rows(int y0, int y1, const std::uint16_t* samples) {
 void PngStreamEncoder::compress_band(int band) {
   const int rows = std::min(band_rows_, height_ - band * band_rows_);
   std::uint8_t* buffer = band_buffers_[std::size_t(band)];  // set before any of its rows came
-  const detail::ScanlineLayout layout{std::size_t(bits_ == 16 ? 6 : 3), line_bytes_};
+  const detail::ScanlineLayout layout = detail::png_rgb_layout(std::size_t(width_), bits_);
   detail::compress_scanline_band(buffer, std::size_t(rows) * line_bytes_, layout, band + 1 == band_count_,
                                  bands_[std::size_t(band)]);
   std::lock_guard lock(pool_mutex_);

@@ -43,7 +43,7 @@ Bytes whole_image_png(const Image& image) {
   detail::filter_png_rows(image.samples.data(), image.width, image.bits, std::size_t(image.height), filtered.data());
   const std::size_t band_rows = std::max<std::size_t>(1, (std::size_t(128) << 10) / line);
   const std::size_t band_bytes = band_rows * line;
-  const detail::ScanlineLayout layout{std::size_t(image.bits == 16 ? 6 : 3), line};
+  const detail::ScanlineLayout layout = detail::png_rgb_layout(std::size_t(image.width), image.bits);
   std::vector<detail::ZlibBand> bands((filtered.size() + band_bytes - 1) / band_bytes);
   for (std::size_t b = 0; b < bands.size(); ++b) {
     const std::size_t first = b * band_bytes, n = std::min(band_bytes, filtered.size() - first);

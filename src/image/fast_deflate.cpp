@@ -309,12 +309,14 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
   for (std::size_t k = 0; k < 3; ++k) packs[k] = distances[k] == kNever ? 0 : distance_pack(distances[k]);
 
   // The fast steps try every distance without tests: a distance not tried stands in as
-  // a repeat of distance 1 (it never wins a tie), and they start past the longest one.
+  // a repeat of the shortest one (which wins ties, coming first), or of 1 when none is
+  // tried; they start past the longest.
+  const std::size_t stand_in = distances[0] == kNever ? 1 : distances[0];
   std::array<std::size_t, 3> fast_distances{};
   std::array<std::uint32_t, 3> fast_packs{};
   std::size_t fast_from = 1;
   for (std::size_t k = 0; k < 3; ++k) {
-    fast_distances[k] = distances[k] == kNever ? 1 : distances[k];
+    fast_distances[k] = distances[k] == kNever ? stand_in : distances[k];
     fast_packs[k] = distance_pack(fast_distances[k]);
     fast_from = std::max(fast_from, fast_distances[k]);
   }

@@ -11,6 +11,8 @@ Plane::Plane(const Vec3& normal, double distance, const Transform& world_from_ob
   world_normal_ = {dot(normal_, m.inverse_vector({1, 0, 0})), dot(normal_, m.inverse_vector({0, 1, 0})),
                    dot(normal_, m.inverse_vector({0, 0, 1}))};
   world_distance_ = distance_ - dot(normal_, m.inverse_point({0, 0, 0}));
+  const Vec3 n = m.normal(normal_);
+  unit_world_normal_ = normalize(inverted ? -n : n);
   // With the world normal along axis i alone (w = world_normal_[i], its other components
   // exactly 0), the solid is w·p_i < world_distance_: p_i below the surface's coordinate
   // when w > 0, above it when w < 0, and the other way round when inverted. The surface

@@ -17,6 +17,9 @@ class Plane final : public TransformedShape {
 
   Bounds3 bounds() const override { return bounds_; }
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
+  // The object normal does not depend on the point, so neither does the world one:
+  // TransformedShape::normal's result, computed once.
+  Vec3 normal(const Ray&, const Hit&) const override { return unit_world_normal_; }
 
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
@@ -31,6 +34,7 @@ class Plane final : public TransformedShape {
   // A·p + b for world point p, n·(A·p + b) − d = (Aᵀn)·p − (d − n·b).
   Vec3 world_normal_;
   double world_distance_;
+  Vec3 unit_world_normal_;  // normalize(±world_from_object().normal(normal_)), − when inverted
   Bounds3 bounds_ = Bounds3::infinite();
 };
 

@@ -136,5 +136,31 @@ TEST(Plane, WorldSpaceIntersectAgreesWithTheObjectSpaceSpans) {
   EXPECT_GT(hits, 500);
 }
 
+// normal() returns the world normal computed once; it must be the very bits the general
+// TransformedShape::normal computes at each hit, for a plain, a transformed and an
+// inverted plane.
+TEST(Plane, PrecomputedNormalIsTheGeneralOne) {
+  const Transform t = Transform::scale({2, 0.5, 3}).then(Transform::rotate_degrees({20, -35, 50}));
+  const Plane plain({0, 1, 0}, 0);
+  const Plane turned(Vec3(0.3, 1, -0.2), 1.5, t);
+  const Plane inverted(Vec3(0.3, 1, -0.2), 1.5, t, true);
+  std::mt19937_64 rng(12);
+  int hits = 0;
+  for (const Plane* p : {&plain, &turned, &inverted})
+    for (int i = 0; i < 500; ++i) {
+      const Ray ray{testing::random_unit(rng) * 8.0, testing::random_unit(rng)};
+      const auto hit = p->intersect(ray, 0, inf);
+      if (!hit) continue;
+      ++hits;
+      const Vec3 general = p->TransformedShape::normal(ray, *hit);
+      const Vec3 n = p->normal(ray, *hit);
+      EXPECT_EQ(n.x, general.x);
+      EXPECT_EQ(n.y, general.y);
+      EXPECT_EQ(n.z, general.z);
+    }
+  EXPECT_GT(hits, 300);
+  EXPECT_LT(inverted.normal({}, {}).y, 0);  // the inverse's outward side is the other one
+}
+
 }  // namespace
 }  // namespace solidray

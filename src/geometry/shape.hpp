@@ -80,7 +80,8 @@ class TransformedShape : public Shape {
   TransformedShape(const Transform& world_from_object, bool inverted)
       : world_from_object_(world_from_object), inverted_(inverted) {}
 
-  Vec3 normal(const Ray& ray, const Hit& hit) const final {
+  // Overridden only by shapes that compute exactly these operations more cheaply.
+  Vec3 normal(const Ray& ray, const Hit& hit) const override {
     const Vec3 n = world_from_object_.normal(object_normal(object_ray(ray).at(hit.t), hit.part));
     return normalize(inverted_ ? -n : n);
   }

@@ -52,6 +52,15 @@ std::optional<Hit> Sphere::intersect(const Ray& ray, double t_min, double t_max)
   return std::nullopt;
 }
 
+Vec3 Sphere::normal(const Ray& ray, const Hit& hit) const {
+  if (!uniform_) return TransformedShape::normal(ray, hit);
+  // TransformedShape::normal with the inverse p ↦ k·p + b: the object-space point
+  // (k·o + b) + t·(k·v) is the object normal, and the inverse transpose scales it by k.
+  const Ray r{inv_scale_ * ray.origin + inv_offset_, inv_scale_ * ray.direction};
+  const Vec3 n = inv_scale_ * r.at(hit.t);
+  return normalize(inverted() ? -n : n);
+}
+
 void Sphere::object_spans(const Ray& r, SpanList& out) const {
   double t0, t1;
   if (!roots(r, t0, t1) || !(t0 < t1)) return;  // a tangent ray touches no volume

@@ -100,17 +100,20 @@ TEST(Sphere, PropertiesOfATinySphere) {
   testing::check_shape_properties(s, f, {s.bounds(), 1e-3, 10000, 1e-9, 3});
 }
 
-// intersect() takes a shortcut for spheres that are only scaled uniformly and moved (the
-// inverse transform k·p + b instead of the full matrix); spans() always use the matrix.
+// intersect() and normal() take a shortcut for spheres that are only scaled uniformly and
+// moved (the inverse transform k·p + b instead of the full matrix); spans() and
+// TransformedShape::normal always use the matrix.
 // The shortcut must give the very same bits, so the two agree exactly, for a shifted and
-// scaled sphere (the shortcut) and for a rotated one (the matrix, as a control).
+// scaled sphere and an inverted one (the shortcut) and for a rotated one (the matrix, as a
+// control).
 TEST(Sphere, UniformShortcutGivesTheSameBitsAsTheMatrix) {
   std::mt19937_64 rng(21);
   const Sphere plain({1.5, -2, 0.25}, 0.7, Transform::scale(Vec3(3)).then(Transform::translate({-4, 1, 2})));
   const Sphere turned({1.5, -2, 0.25}, 0.7, Transform::rotate_degrees({10, 20, 30}));
+  const Sphere hollow({1.5, -2, 0.25}, 0.7, Transform::translate({-4, 1, 2}), true);
   int hits = 0;
   SpanList spans;
-  for (const Sphere* s : {&plain, &turned}) {
+  for (const Sphere* s : {&plain, &turned, &hollow}) {
     const Vec3 centre = s->bounds().centre();
     for (int i = 0; i < 5000; ++i) {
       const Vec3 origin = centre + testing::random_unit(rng) * 8.0;
@@ -127,6 +130,10 @@ TEST(Sphere, UniformShortcutGivesTheSameBitsAsTheMatrix) {
       if (!hit) continue;
       ++hits;
       EXPECT_EQ(hit->t, first) << i;  // exactly: the same operations
+      const Vec3 n = s->normal(ray, *hit), general = s->TransformedShape::normal(ray, *hit);
+      EXPECT_EQ(n.x, general.x) << i;
+      EXPECT_EQ(n.y, general.y) << i;
+      EXPECT_EQ(n.z, general.z) << i;
     }
   }
   EXPECT_GT(hits, 2000);

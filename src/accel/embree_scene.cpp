@@ -12,6 +12,7 @@
 
 #include "accel/float_rounding.hpp"
 #include "geometry/mesh.hpp"
+#include "geometry/plane.hpp"
 
 namespace solidray {
 
@@ -186,6 +187,16 @@ void mesh_occluded_filter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
+// An unbounded shape, with the same pointer as a Plane when it is one (a scene's floor, met
+// by nearly every ray): Plane::crossing is its intersect(), inline and without a virtual call.
+struct UnboundedShape {
+  const Shape* shape;
+  const Plane* plane;  // null if the shape is no plane
+  std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const {
+    return plane ? plane->crossing(ray, t_min, t_max) : shape->intersect(ray, t_min, t_max);
+  }
+};
+
 void error_callback(void* user, RTCError code, const char* message) {
   auto* last_error = static_cast<std::string*>(user);
   *last_error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
@@ -195,7 +206,7 @@ void error_callback(void* user, RTCError code, const char* message) {
 
 struct EmbreeScene::Impl {
   UserShapes bounded;
-  std::vector<const Shape*> unbounded;
+  std::vector<UnboundedShape> unbounded;
   std::vector<const Mesh*> meshes;     // drawn as native Embree triangles
   std::vector<const Mesh*> instances;  // by top-level geometry id (null for the user geometry)
   std::unordered_map<const MeshData*, RTCScene> mesh_scenes;  // one Embree scene per shared buffer
@@ -206,7 +217,6 @@ struct EmbreeScene::Impl {
   QueryRecorder* recorder = nullptr;  // almost always null: one predictable test per query
 
   std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const;
-  bool occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
 
   // Embree traverses a float copy of the ray. To keep its rounding error relative to the
   // scene's own size (not to a far-away eye), the float ray starts where the double ray
@@ -248,7 +258,7 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
       impl_->bounded.shapes.push_back(s);
       impl_->finite_bounds.grow(b);
     } else {
-      impl_->unbounded.push_back(s);
+      impl_->unbounded.push_back({s, dynamic_cast<const Plane*>(s)});
     }
   }
   // Pad the scene box: Embree's float boxes are rounded outward, and the float ray may sit
@@ -351,22 +361,47 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const {
-  if (impl_->recorder) [[unlikely]]
-    impl_->recorder->record({ray, t_min, t_max, RecordedQuery::Kind::occluded});
+  const Impl& impl = *impl_;
+  if (impl.recorder) [[unlikely]]
+    impl.recorder->record({ray, t_min, t_max, RecordedQuery::Kind::occluded});
   // The same test the callbacks make, on one shape.
   if (blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light &&
       blocker->intersect(ray, t_min, t_max))
     return true;
-  return impl_->occluded(ray, t_min, t_max, blocker);
+  blocker = nullptr;
+  for (const UnboundedShape& u : impl.unbounded)
+    if (u.shape->attributes.casts_shadow && !u.shape->attributes.transmits_light && u.intersect(ray, t_min, t_max)) {
+      blocker = u.shape;
+      return true;
+    }
+  if (impl.bounded.shapes.empty() && impl.meshes.empty()) return false;
+
+  // The float ray first: most rays that miss the scene box stop here.
+  RTCRay embree_ray;
+  double t_offset;
+  if (!impl.float_ray(ray, t_min, t_max, embree_ray, t_offset)) return false;
+  QueryContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.ray = &ray;
+  ctx.t_min = t_min;
+  ctx.t_max = t_max;
+  ctx.t_offset = t_offset;
+  ctx.user = &impl.bounded;
+  ctx.instances = &impl.instances;
+  rtcOccluded1(impl.scene, &ctx.rtc, &embree_ray);
+  if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
+  blocker = ctx.blocker;
+  return ctx.occluded;
 }
 
 std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
   std::optional<Hit> best;
   const bool transmitting_only = filter == HitFilter::transmitting_shadow_casters;
   // Unbounded shapes first: their hit, if any, narrows the interval Embree searches.
-  for (const Shape* s : unbounded) {
+  for (const UnboundedShape& u : unbounded) {
+    const Shape* s = u.shape;
     if (transmitting_only && !(s->attributes.casts_shadow && s->attributes.transmits_light)) continue;
-    if (auto hit = s->intersect(ray, t_min, t_max)) {
+    if (auto hit = u.intersect(ray, t_min, t_max)) {
       best = hit;
       t_max = hit->t;
     }
@@ -418,8 +453,8 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
     hits[i].reset();
     double t_max = infinity;
     // As closest_hit: the unbounded shapes first, their hit narrowing the lane's interval.
-    for (const Shape* s : impl_->unbounded)
-      if (auto hit = s->intersect(rays[i], t_min, t_max)) {
+    for (const UnboundedShape& u : impl_->unbounded)
+      if (auto hit = u.intersect(rays[i], t_min, t_max)) {
         hits[i] = hit;
         t_max = hit->t;
       }
@@ -445,30 +480,6 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
   if (!any) return;
   rtcIntersect8(valid, impl_->scene, &ctx.rtc, &packet);
   if (ctx.failed) throw std::runtime_error("a shape failed during intersection");
-}
-
-bool EmbreeScene::Impl::occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const {
-  blocker = nullptr;
-  for (const Shape* s : unbounded)
-    if (s->attributes.casts_shadow && !s->attributes.transmits_light && s->intersect(ray, t_min, t_max)) {
-      blocker = s;
-      return true;
-    }
-  if (bounded.shapes.empty() && meshes.empty()) return false;
-
-  QueryContext ctx;
-  rtcInitIntersectContext(&ctx.rtc);
-  ctx.ray = &ray;
-  ctx.t_min = t_min;
-  ctx.t_max = t_max;
-  ctx.user = &bounded;
-  ctx.instances = &instances;
-  RTCRay embree_ray;
-  if (!float_ray(ray, t_min, t_max, embree_ray, ctx.t_offset)) return false;
-  rtcOccluded1(scene, &ctx.rtc, &embree_ray);
-  if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
-  blocker = ctx.blocker;
-  return ctx.occluded;
 }
 
 }  // namespace solidray

@@ -36,14 +36,8 @@ Plane::Plane(const Vec3& normal, double distance, const Transform& world_from_ob
   }
 }
 
-// In world space (see world_normal_): every ray of a scene with a floor meets the plane,
-// and the object-space ray cost more than the test itself. t is the same parameter.
 std::optional<Hit> Plane::intersect(const Ray& ray, double t_min, double t_max) const {
-  const double rate = dot(world_normal_, ray.direction);
-  if (rate == 0) return std::nullopt;  // parallel: on the plane counts as no crossing
-  const double t = (world_distance_ - dot(world_normal_, ray.origin)) / rate;
-  if (t > t_min && t < t_max) return Hit{t, this, 0};
-  return std::nullopt;
+  return crossing(ray, t_min, t_max);
 }
 
 void Plane::object_spans(const Ray& r, SpanList& out) const {

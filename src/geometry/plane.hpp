@@ -17,6 +17,18 @@ class Plane final : public TransformedShape {
 
   Bounds3 bounds() const override { return bounds_; }
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
+  // intersect(), not virtual and inline, for callers that know they hold a plane. (Not
+  // intersect() itself inline: the compiler would then guess every Shape::intersect call
+  // beside it to be this one and test for it.) In world space (see world_normal_): every
+  // ray of a scene with a floor meets the plane, and the object-space ray cost more than
+  // the test itself. t is the same parameter.
+  std::optional<Hit> crossing(const Ray& ray, double t_min, double t_max) const {
+    const double rate = dot(world_normal_, ray.direction);
+    if (rate == 0) return std::nullopt;  // parallel: on the plane counts as no crossing
+    const double t = (world_distance_ - dot(world_normal_, ray.origin)) / rate;
+    if (t > t_min && t < t_max) return Hit{t, this, 0};
+    return std::nullopt;
+  }
   // The object normal does not depend on the point, so neither does the world one:
   // TransformedShape::normal's result, computed once.
   Vec3 normal(const Ray&, const Hit&) const override { return unit_world_normal_; }

@@ -13,7 +13,9 @@
 namespace solidray {
 
 inline double highlight_power(double x, double e) {
-  if (e >= 1 && e <= 1024 && e == std::floor(e) && x > 0 && x <= 1) {
+  // Within [1, 1024] the conversion truncates exactly, so `e` is an integer iff it survives
+  // the round trip (the same test as e == floor(e), without floor's rounding sequence).
+  if (e >= 1 && e <= 1024 && e == static_cast<double>(static_cast<unsigned>(e)) && x > 0 && x <= 1) {
     auto n = static_cast<unsigned>(e);
     double result = 1, base = x;
     while (true) {

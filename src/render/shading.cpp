@@ -96,8 +96,14 @@ class Tracer {
     } else if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) {
       return Color(0.0);
     }
+    if (!scene_.any_transparent) return Color(1.0);
+    return transmitted_light(shadow_ray);
+  }
+
+  // shadow_filter() past its opaque test (kept out of line: most scenes have nothing
+  // transparent, and the shadow test is inlined into the light loop).
+  [[gnu::noinline]] Color transmitted_light(const Ray& shadow_ray) {
     Color filter(1.0);
-    if (!scene_.any_transparent) return filter;
     // Where the ray entered the fading interiors it is inside (POV-Ray fades shadow rays
     // too, over the distance travelled inside; one that starts inside counts from t = 0).
     struct Entry {
@@ -199,24 +205,27 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
   Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
 
   // The ior stack: a ray that is inside this object's interior leaves it, else enters.
+  // `beyond`, the stack past the surface, is built only for a transmitted ray (below).
   const std::uint32_t interior = scene_.material_interior[material];
-  auto ior_of = [&](const InteriorStack& s) { return s.size > 0 ? scene_.interiors[s.ids[s.size - 1]].ior : 1.0; };
-  InteriorStack beyond = state.interiors;
+  const InteriorStack& inside = state.interiors;
+  const bool leaving = inside.contains(interior);
+  auto ior_at = [&](int depth) { return depth > 0 ? scene_.interiors[inside.ids[depth - 1]].ior : 1.0; };
   double ior_from, ior_to;
-  if (state.interiors.contains(interior)) {
+  if (leaving) {
     ior_from = scene_.interiors[interior].ior;
-    beyond.remove(interior);
-    ior_to = ior_of(beyond);
+    // What InteriorStack::remove leaves on top: it takes out the innermost entry of this
+    // interior, so the top is the one below it if that entry was the top, else unchanged.
+    ior_to = inside.ids[inside.size - 1] == interior ? ior_at(inside.size - 1) : ior_at(inside.size);
   } else {
-    ior_from = ior_of(state.interiors);
-    beyond.push(interior);
+    ior_from = ior_at(inside.size);
     ior_to = scene_.interiors[interior].ior;
   }
   const double cos_i = std::min(1.0, -dot(d, n));
 
   // The share of the mirror ray this surface adds at this angle.
+  const bool reflects = finish.reflects();
   Color refl(0.0);
-  if (finish.reflects()) {
+  if (reflects) {
     if (finish.reflection_fresnel) {
       const double fr = fresnel_reflectance(cos_i, ior_to / ior_from);
       refl = fr * finish.reflection_max + (1 - fr) * finish.reflection_min;
@@ -237,7 +246,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
   const Vec3 from = offset_from_surface(p, geometric_n);
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
-  for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+  // Per light, but the same for all: the Blinn exponent (the light count, read once, as
+  // the loop's stores could alias it for the compiler).
+  const double specular_exponent = finish.specular > 0 ? 1.0 / finish.roughness : 0.0;
+  const std::size_t light_count = scene_.lights.size();
+  for (std::size_t i = 0; i < light_count; ++i) {
     const Light& light = scene_.lights[i];
     Vec3 l;
     double distance;
@@ -296,12 +309,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
     if (finish.specular > 0) {
       const Vec3 h = normalize(l - d);  // Blinn's half vector between the light and the eye
       const double n_dot_h = dot(n, h);
-      if (n_dot_h > 0) result += finish.specular * highlight_power(n_dot_h, 1.0 / finish.roughness) * highlight;
+      if (n_dot_h > 0) result += finish.specular * highlight_power(n_dot_h, specular_exponent) * highlight;
     }
   }
 
   const bool transmits = greyscale(filtered) > scene_.adc_bailout;
-  if (!finish.reflects() && !transmits) return result;
+  if (!reflects && !transmits) return result;
 
   const bool deeper = state.level < scene_.max_trace_level;
 
@@ -311,7 +324,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
     return trace(Ray{from, reflected}, next);
   };
 
-  if (finish.reflects() && deeper) {
+  if (reflects && deeper) {
     // POV-Ray weighs a falloff-variable mirror ray by the strongest reflection the finish
     // can give, not by this angle's (checked against its renders); a Fresnel one by its own.
     const double weight =
@@ -331,6 +344,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
   if (transmits) {
     const double weight = state.weight * max_component(filtered);
     if (weight < scene_.adc_bailout) return result;
+    InteriorStack beyond = inside;
+    if (leaving)
+      beyond.remove(interior);
+    else
+      beyond.push(interior);
     const double eta = ior_from / ior_to;
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
@@ -356,15 +374,18 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
   return Tracer(scene, counters).shade(ray, hit, state);
 }
 
+// A camera ray's state, built once: RayState{} is some 80 bytes to clear per ray.
+constexpr RayState camera_ray_state{};
+
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints) {
   ++counters.camera;
-  return Tracer(scene, counters, hints).trace(ray, RayState{});
+  return Tracer(scene, counters, hints).trace(ray, camera_ray_state);
 }
 
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
                   ShadowHints* hints) {
   ++counters.camera;
-  return Tracer(scene, counters, hints).shade_found(ray, hit, RayState{});
+  return Tracer(scene, counters, hints).shade_found(ray, hit, camera_ray_state);
 }
 
 }  // namespace solidray

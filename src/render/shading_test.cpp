@@ -178,6 +178,46 @@ TEST(Shading, RefractionNeedsATraceLevelAndGlassCastsAColouredShadow) {
   EXPECT_NEAR(c.b, 0.1 * 0.25, 1e-12);
 }
 
+// The ior beyond a surface the ray leaves is the one of the interior that is then innermost
+// on the ray's stack, wherever the interior it leaves sat on it. Three transmitting spheres
+// about one centre: B (radius 1, ior 1.5) inside A (radius 3, ior 1.5) inside C (radius 5,
+// ior 1.2); a ray from the centre meets B first. At max_trace_level it may pass only
+// straight on (ior ratio 1), so `transmitted` tells whether the ior beyond was A's.
+TEST(Shading, LeavingAnInteriorTakesTheIorOfTheInnermostLeft) {
+  SceneDescription d;
+  for (const auto& [radius, ior] : {std::pair{1.0, 1.5}, {3.0, 1.5}, {5.0, 1.2}}) {
+    ObjectDesc glass{SphereDesc{{0, 0, 5}, radius}};
+    glass.texture = Texture{};
+    glass.texture->pigment.colors = {ColorFT{Color(1), 0, 0.9}};
+    glass.interior = Interior{ior, radius};  // fade_distance tells them apart (no fading)
+    d.objects.push_back(glass);
+  }
+  d.max_trace_level = 1;
+  const Scene scene = build_scene(d);
+  const Ray ray{{0, 0, 5}, {0, 0, 1}};
+  const auto hit = scene.accel->closest_hit(ray, 0, 1e9);
+  ASSERT_TRUE(hit);
+  ASSERT_NEAR(hit->t, 1, 1e-12);  // B's wall
+  auto id = [&](double radius) {
+    std::uint32_t i = 0;
+    while (scene.interiors.at(i).fade_distance != radius) ++i;
+    return i;
+  };
+  const std::uint32_t b = id(1), a = id(3), c = id(5);
+  ASSERT_EQ(scene.material_interior[hit->shape->attributes.material], b);
+  auto transmitted = [&](std::initializer_list<std::uint32_t> stack) {
+    RayState state;
+    for (std::uint32_t i : stack) state.interiors.push(i);
+    RayCounters counters;
+    shade_hit(scene, ray, *hit, counters, state);
+    return counters.transmitted;
+  };
+  EXPECT_EQ(transmitted({c, a, b}), 1u);  // B innermost: A is left
+  EXPECT_EQ(transmitted({b, c, a}), 1u);  // B outermost: A stays innermost
+  EXPECT_EQ(transmitted({a, c, b}), 0u);  // into C: a bend, not allowed at this level
+  EXPECT_EQ(transmitted({b}), 0u);        // into the air: a bend too
+}
+
 TEST(Shading, SpotlightAndParallelLights) {
   SceneDescription d = one_sphere(Finish{}, {0, 0, 0});
   d.lights[0].kind = LightKind::spotlight;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "scene/noise_patterns.hpp"
@@ -33,7 +34,20 @@ int checker_index(const Vec3& p) {
   // The small bias keeps points exactly on a cell boundary (a floor at y = 0) on one side
   // consistently, as POV-Ray does with its 1e-10 epsilon.
   constexpr double eps = 1e-10;
-  const double sum = std::floor(p.x + eps) + std::floor(p.y + eps) + std::floor(p.z + eps);
+  const double x = p.x + eps, y = p.y + eps, z = p.z + eps;
+  // The entry is wrap(⌊x⌋ + ⌊y⌋ + ⌊z⌋, 2) ≥ 1: the parity of the sum of the floors. Below
+  // 2⁵⁰ in magnitude every step of that in doubles is exact (integers, their sum, its half),
+  // so the parity of the same floors taken as integers is the same answer, without the
+  // rounding sequences floor() needs on SSE2.
+  constexpr double exact = 0x1p50;
+  if (std::abs(x) < exact && std::abs(y) < exact && std::abs(z) < exact) {
+    auto floor_int = [](double v) {
+      const auto i = static_cast<std::int64_t>(v);  // toward zero
+      return i - (v < static_cast<double>(i) ? 1 : 0);
+    };
+    return static_cast<int>((floor_int(x) + floor_int(y) + floor_int(z)) & 1);
+  }
+  const double sum = std::floor(x) + std::floor(y) + std::floor(z);
   return wrap(sum, 2.0) >= 1 ? 1 : 0;
 }
 
@@ -162,8 +176,7 @@ int Pattern::list_size() const {
   }
 }
 
-Vec3 Pattern::pattern_point(const Vec3& world_point) const {
-  Vec3 p = world_from_pattern.inverse_point(world_point);
+Vec3 Pattern::displaced(Vec3 p) const {
   // The warps act from the outermost (written last) inwards.
   for (auto w = warps.rbegin(); w != warps.rend(); ++w)
     p = w->warp_from_pattern.inverse_point(w->turbulence.displace(w->warp_from_pattern.point(p)));

@@ -97,7 +97,14 @@ struct Pattern {
   int list_size() const;
 
   // The world point taken into pattern space, through the warps and classic turbulence.
-  Vec3 pattern_point(const Vec3& world_point) const;
+  // Inline for the common pattern that has neither (a checker floor, met by most rays).
+  Vec3 pattern_point(const Vec3& world_point) const {
+    const Vec3 p = world_from_pattern.inverse_point(world_point);
+    if (warps.empty() && !turbulence.active()) return p;
+    return displaced(p);
+  }
+  // pattern_point() past the transform: the warps, then classic turbulence.
+  Vec3 displaced(Vec3 p) const;
   // The shaped value in [0, 1] (frequency, phase and wave applied) of a value pattern.
   double value(const Vec3& world_point) const;
   // The entry a list pattern selects: 0 … list_size() − 1.

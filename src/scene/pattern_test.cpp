@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "scene/material.hpp"
 #include "scene/noise.hpp"
@@ -26,6 +27,32 @@ TEST(Pattern, CheckerCellsAlternateInAllThreeAxes) {
   EXPECT_EQ(checker_index({1.5, 1.5, 0.5}), 0);
   EXPECT_EQ(checker_index({-0.5, 0.5, 0.5}), 1);
   EXPECT_EQ(checker_index({0.5, 0, 0.5}), 0);  // on a face: the cell above (the 1e-10 bias)
+}
+
+// checker_index takes the parity of the floors as integers where that is exact (below 2⁵⁰);
+// it must agree with the defining formula wrap(⌊x⌋ + ⌊y⌋ + ⌊z⌋, 2) ≥ 1 everywhere: cell
+// faces, negative and huge coordinates, either side of 2⁵⁰.
+TEST(Pattern, CheckerParityAgreesWithTheFloorFormula) {
+  auto reference = [](const Vec3& p) {
+    const double sum = std::floor(p.x + 1e-10) + std::floor(p.y + 1e-10) + std::floor(p.z + 1e-10);
+    return sum - 2 * std::floor(sum / 2) >= 1 ? 1 : 0;
+  };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const double scales[] = {0.5, 3, 1e3, 1e9, 0x1p49, 0x1p50, 0x1p51, 1e15, 1e17};
+  int odd = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double s = scales[i % std::size(scales)];
+    Vec3 p{unit(rng) * s, unit(rng) * s, unit(rng) * s};
+    if (i % 3 == 0) p.x = std::round(p.x);        // on a face
+    if (i % 5 == 0) p.y = std::round(p.y) - 1e-10;  // at the bias
+    if (i % 7 == 0) p.z = -0.0;
+    const int got = checker_index(p);
+    ASSERT_EQ(got, reference(p)) << p.x << " " << p.y << " " << p.z;
+    odd += got;
+  }
+  EXPECT_GT(odd, 5000);
+  EXPECT_LT(odd, 15000);
 }
 
 TEST(Pattern, HexagonCellsAndTheirEntries) {

@@ -36,47 +36,33 @@ inline void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]
 // to whole 2 MB pages, and advises huge pages for them — so that the buffer's first bytes,
 // which a vector writes first, are in a huge page too (malloc's own blocks start anywhere).
 // Smaller allocations are plain operator new.
-//
-// With HeadBytes > 0 (a multiple of alignof(T), below 2 MB) a large buffer instead starts
-// HeadBytes before the boundary: its first HeadBytes are ordinary pages and the rest huge
-// pages, so that a buffer reserved large but mostly filled little (the parser's object list)
-// touches no huge page until it holds more than the head.
-template <class T, std::size_t HeadBytes = 0>
+template <class T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr std::size_t threshold = std::size_t(1) << 20;
 
-  template <class U>
-  struct rebind {
-    using other = HugePageAllocator<U, HeadBytes>;
-  };
-
   HugePageAllocator() = default;
   template <class U>
-  HugePageAllocator(const HugePageAllocator<U, HeadBytes>&) {}  // NOLINT: rebinding
+  HugePageAllocator(const HugePageAllocator<U>&) {}  // NOLINT: rebinding
 
   T* allocate(std::size_t n) {
     if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
     if (bytes < threshold) return static_cast<T*>(::operator new(bytes));
     const std::size_t rounded = (bytes + huge_page_size - 1) / huge_page_size * huge_page_size;
-    // With a head: one huge page more, of which only the head's last bytes are used.
-    constexpr std::size_t slack = HeadBytes > 0 ? huge_page_size : 0;
-    auto* p = static_cast<unsigned char*>(std::aligned_alloc(huge_page_size, rounded + slack));
+    void* p = std::aligned_alloc(huge_page_size, rounded);
     if (!p) throw std::bad_alloc();
-    advise_huge_pages(p + slack, rounded);
-    return reinterpret_cast<T*>(p + slack - HeadBytes);
+    advise_huge_pages(p, rounded);
+    return static_cast<T*>(p);
   }
   void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < threshold) {
+    if (n * sizeof(T) < threshold)
       ::operator delete(p);
-    } else {
-      constexpr std::size_t slack = HeadBytes > 0 ? huge_page_size : 0;
-      std::free(reinterpret_cast<unsigned char*>(p) + HeadBytes - slack);
-    }
+    else
+      std::free(p);
   }
   template <class U>
-  bool operator==(const HugePageAllocator<U, HeadBytes>&) const { return true; }
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
 };
 
 // Puts the C heap in transparent huge pages, for a program that is about to allocate most

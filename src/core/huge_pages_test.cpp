@@ -1,7 +1,5 @@
 #include "core/huge_pages.hpp"
 
-#include "core/block_pool.hpp"
-#include "core/pooled_allocator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,51 +31,6 @@ TEST(HugePageAllocator, LargeBuffersStartOnA2MBBoundaryAndSmallOnesWork) {
 
 // With a head, a large buffer starts that many bytes before a 2 MB boundary (ordinary pages
 // first, huge pages after), and still holds and grows its contents.
-TEST(HugePageAllocator, AHeadPutsTheBoundaryThatFarIntoTheBuffer) {
-  constexpr std::size_t head = std::size_t(256) << 10;
-  std::vector<double, HugePageAllocator<double, head>> big(300000, 1.5);
-  EXPECT_EQ((reinterpret_cast<std::uintptr_t>(big.data()) + head) % huge_page_size, 0u);
-  big.resize(600000, 2.5);
-  EXPECT_EQ(big[299999], 1.5);
-  EXPECT_EQ(big[599999], 2.5);
-  EXPECT_EQ((reinterpret_cast<std::uintptr_t>(big.data()) + head) % huge_page_size, 0u);
-  std::vector<int, HugePageAllocator<int, head>> small{1, 2, 3};  // below the threshold: plain
-  EXPECT_EQ(small[2], 3);
-}
-
-// A pool hands out distinct, aligned blocks, one head before a 2 MB boundary at first, reuses
-// freed ones first, and takes a new region when one is used up.
-TEST(BlockPool, BlocksAreDistinctAlignedAndReused) {
-  BlockPool pool(1000, 8);
-  EXPECT_EQ(pool.block_size(), 1000u);
-  void* first = pool.allocate();
-  EXPECT_EQ((reinterpret_cast<std::uintptr_t>(first) + BlockPool::head_bytes) % huge_page_size, 0u);
-  void* second = pool.allocate();
-  EXPECT_EQ(static_cast<char*>(second) - static_cast<char*>(first), 1000);
-  pool.deallocate(first);
-  EXPECT_EQ(pool.allocate(), first);  // the freed block comes back first
-  // Past one region (8.25 MB of 1000-byte blocks): every block distinct and writable.
-  std::set<void*> seen{first, second};
-  const std::size_t per_region = (BlockPool::head_bytes + BlockPool::huge_bytes) / 1000;
-  for (std::size_t i = 0; i < per_region + 10; ++i) {
-    auto* p = static_cast<char*>(pool.allocate());
-    p[0] = p[999] = 1;
-    ASSERT_EQ(reinterpret_cast<std::uintptr_t>(p) % 8, 0u);
-    ASSERT_TRUE(seen.insert(p).second) << i;
-  }
-}
-
-TEST(PooledAllocator, SingleObjectsComeFromThePoolArraysFromTheHeap) {
-  PooledAllocator<double> alloc;
-  double* one = alloc.allocate(1);
-  *one = 2.5;
-  alloc.deallocate(one, 1);
-  EXPECT_EQ(alloc.allocate(1), one);  // back from the pool's free list
-  alloc.deallocate(one, 1);
-  std::vector<double, PooledAllocator<double>> many(100, 1.0);
-  EXPECT_EQ(many[99], 1.0);
-}
-
 #if defined(SOLIDRAY_HUGE_PAGE_HEAP)
 // The VmFlags line of the mapping of /proc/self/smaps that holds `p` ("" if none).
 std::string vm_flags_of(const void* p) {

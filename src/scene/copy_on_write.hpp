@@ -20,8 +20,7 @@
 
 namespace solidray {
 
-// `Alloc` allocates the shared storage (std::allocate_shared).
-template <class T, class Alloc = std::allocator<T>>
+template <class T>
 class CopyOnWrite {
  public:
   CopyOnWrite() = default;
@@ -62,7 +61,7 @@ class CopyOnWrite {
  private:
   template <class V>
   static std::shared_ptr<T> make(V&& value) {
-    return std::allocate_shared<T>(Alloc(), std::forward<V>(value));
+    return std::make_shared<T>(std::forward<V>(value));
   }
 
   std::shared_ptr<T> p_;

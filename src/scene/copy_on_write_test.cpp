@@ -4,7 +4,6 @@
 
 #include <string>
 
-#include "core/pooled_allocator.hpp"
 #include "scene/parser_test_support.hpp"
 
 namespace solidray {
@@ -32,7 +31,7 @@ TEST(CopyOnWrite, CopiesShareUntilOneIsChanged) {
 }
 
 TEST(CopyOnWrite, AssigningAValueKeepsOtherCopiesIntact) {
-  CopyOnWrite<std::string, PooledAllocator<std::string>> a = std::string("one");
+  CopyOnWrite<std::string> a = std::string("one");
   const auto b = a;
   a = std::string("two");  // shared: new storage; b keeps the old value
   EXPECT_EQ(*b, "one");

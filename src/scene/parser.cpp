@@ -33,8 +33,8 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   push_frame(std::move(main));
   // Room for the objects of most scenes at once: a vector grown by doubling writes each
   // object again into fresh memory at every growth, and a fresh page costs a fault of
-  // ~10 µs on these VMs. Reserved memory is only address space until written; past its
-  // first 256 KB the list is in huge pages (ObjectList), so a small scene touches none.
+  // ~10 µs on these VMs (~0.2 ms for a 2 MB huge page: the program's heap is in huge pages,
+  // core/huge_pages.hpp). Reserved memory is only address space until written.
   scene_.objects.reserve(initial_object_capacity);
   while (peek()->kind != TokenKind::end_of_file) parse_statement();
   // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An

@@ -11,8 +11,6 @@
 #include <vector>
 
 #include "core/color.hpp"
-#include "core/huge_pages.hpp"
-#include "core/pooled_allocator.hpp"
 #include "core/source_loc.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
@@ -144,10 +142,8 @@ struct ObjectDesc {
   Transform world_from_object;
   // Absent: the object has no texture of its own and gets the default one (black pigment,
   // default finish) — or, inside CSG, its parent's. Shared by the copies of the object
-  // until one of them changes it (a Texture is ~1.8 KB; copy_on_write.hpp), and kept in a
-  // pool (core/block_pool.hpp): a scene of a thousand textured objects faults their
-  // textures in as one huge page instead of ~460 small ones.
-  CopyOnWrite<Texture, PooledAllocator<Texture>> texture;
+  // until one of them changes it (a Texture is ~1.8 KB; copy_on_write.hpp).
+  CopyOnWrite<Texture> texture;
   // Absent: the parent's interior (a CSG's children share it), else the default (ior 1).
   std::optional<Interior> interior;
   bool no_shadow = false;
@@ -222,9 +218,8 @@ struct SkySphereDesc {
   SourceLoc loc;
 };
 
-// The scene's top-level objects: reserved large by the parser (see Parser::parse) and, past
-// its first 256 KB (~480 objects, ordinary pages), in transparent huge pages.
-using ObjectList = std::vector<ObjectDesc, HugePageAllocator<ObjectDesc, std::size_t(256) << 10>>;
+// The scene's top-level objects, reserved large by the parser (see Parser::parse).
+using ObjectList = std::vector<ObjectDesc>;
 
 struct SceneDescription {
   std::optional<CameraDesc> camera;  // absent: POV-Ray's default camera

@@ -114,7 +114,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 int run(const CommandLine& cl) {
-  const fs::path scene_path = cl.scene.value_or(bundled_demo());
+  const fs::path scene_path = cl.scene ? *cl.scene : bundled_demo();  // no demo search when a scene is given
   if (!fs::exists(scene_path)) throw InputError(fmt::format("cannot open scene file '{}': no such file", scene_path.string()));
   if (fs::is_directory(scene_path)) throw InputError(fmt::format("'{}' is a folder, not a scene file", scene_path.string()));
   const std::optional<ImageFormat> chosen = cl.format ? std::optional(format_named(*cl.format)) : std::nullopt;

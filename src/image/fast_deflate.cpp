@@ -64,7 +64,7 @@ constexpr auto kDistanceCodes = [] {
   return codes;
 }();
 
-// A distance (1…32768) packed as above.
+// A distance (1…32768, required: the table has no other entries) packed as above.
 std::uint32_t distance_pack(std::size_t distance) {
   const std::size_t x = distance - 1;
   const std::uint32_t c = x < 256 ? kDistanceCodes[x] : kDistanceCodes[256 + (x >> 7)];
@@ -370,7 +370,9 @@ void ScanlineDeflater::deflate(const std::uint8_t* in, std::size_t size, const S
       best = key >> 2;
       best_pack = fast_packs[3 - (key & 3)];
       const bool hash_wins = (lh >= kMinHashMatch) & (lh > best + 1);
-      const std::uint32_t hash_pack = distance_pack(hash_distance);
+      // Packed whether it wins or not (a select, not a branch), so the distance is kept in
+      // the table's range: one out of the window (lh is then 0) packs as 1, never used.
+      const std::uint32_t hash_pack = distance_pack(hash_distance - 1 < kWindow ? hash_distance : 1);
       best = hash_wins ? lh : best;
       best_pack = hash_wins ? hash_pack : best_pack;
     } else if (limit >= kMinMatch) {

@@ -10,11 +10,13 @@
 #include "image/zlib_bands.hpp"
 #include "render/film.hpp"
 #include "render/renderer.hpp"
+#include "bench_scenes.hpp"
 
 namespace solidray {
 namespace {
 
-// A checkered floor under a grid of shaded spheres, SUB-filtered into scanlines.
+// A checkered floor under a grid of shaded spheres (bench_scenes.hpp), SUB-filtered into
+// scanlines.
 struct Frame {
   std::vector<std::uint8_t> filtered;
   std::size_t line = 0, band = 0;
@@ -22,24 +24,7 @@ struct Frame {
 
 const Frame& frame() {
   static const Frame f = [] {
-    SceneDescription d;
-    for (int i = 0; i < 60; ++i) {
-      ObjectDesc s{SphereDesc{{(i % 10) - 4.5, 0.5, 3.0 + i / 10}, 0.4}};
-      s.texture = Texture{};
-      s.texture->pigment.colors = {ColorFT{Color(0.8, 0.3 + 0.01 * i, 0.2)}};
-      s.texture->finish.phong = 0.5;
-      d.objects.push_back(s);
-    }
-    ObjectDesc floor{PlaneDesc{{0, 1, 0}, 0}};
-    floor.texture = Texture{};
-    floor.texture->pigment.kind = Pigment::Kind::checker;
-    floor.texture->pigment.colors = {ColorFT{Color(1)}, ColorFT{Color(0.2)}};
-    d.objects.push_back(floor);
-    d.lights.push_back({{-5, 10, -5}, Color(1), false});
-    d.camera = CameraDesc{};
-    d.camera->location = {0, 3, -6};
-    d.camera->look_at = Vec3{0, 0.5, 3};
-    d.assumed_gamma = 1.0;
+    const SceneDescription d = bench::spheres_on_a_plane(60);
     const Image image = encode_film(render(build_scene(d), RenderOptions{800, 600}).film, OutputEncoding{true, 1.0});
     Frame out;
     out.line = std::size_t(image.width) * 3 + 1;

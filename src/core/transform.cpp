@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace solidray {
@@ -126,6 +127,21 @@ Transform Transform::axis_rotate_degrees(const Vec3& axis, double degrees) {
   m.m[2][1] = t * a.y * a.z + s * a.x;
   m.m[2][2] = t * a.z * a.z + c;
   return Transform(m, m.transposed());
+}
+
+Bounds3 Transform::round_bounds(const Vec3& centre, double radius, bool x, bool y, bool z) const {
+  const bool flagged[3] = {x, y, z};
+  const Vec3 c = point(centre);
+  Vec3 half;
+  for (int j = 0; j < 3; ++j) {
+    double sum = 0;
+    for (int k = 0; k < 3; ++k)
+      if (flagged[k]) sum += m_.m[j][k] * m_.m[j][k];
+    half[j] = std::abs(radius) * std::sqrt(sum);
+  }
+  // One unit in the last place of the sides for the rounding of the square roots.
+  const Vec3 pad = std::numeric_limits<double>::epsilon() * (half + abs(c));
+  return {c - half - pad, c + half + pad};
 }
 
 Bounds3 Transform::bounds(const Bounds3& b) const {

@@ -58,6 +58,13 @@ class Transform {
   Vec3 inverse_vector(const Vec3& v) const { return apply_vector(inv_, v); }
   Ray inverse_ray(const Ray& r) const { return {inverse_point(r.origin), inverse_vector(r.direction)}; }
   Bounds3 bounds(const Bounds3& b) const;
+  // The box around the image of the object-space disc or ball of radius `radius` centred
+  // at `centre` that spans the object axes flagged in `axes` (a ball: all three; the end
+  // of a cylinder along z: x and y). Over Σ_k x_k² ≤ r² (k flagged), world coordinate j
+  // moves by Σ_k m_jk·x_k, whose largest value is r·|(m_jk)_k| (Cauchy–Schwarz): tight,
+  // where the eight corners of the object box overshoot by up to √3 once it is rotated.
+  // (Grown by an ulp; the users pad boxes for the rounding of the shapes' roots.)
+  Bounds3 round_bounds(const Vec3& centre, double radius, bool x, bool y, bool z) const;
 
  private:
   static Vec3 apply_point(const Matrix4& a, const Vec3& p) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "geometry/shape.hpp"
 
@@ -68,6 +69,29 @@ inline int check_bounds_hold_the_solid(const Shape& shape, const Bounds3& sample
     }
   }
   return inside;
+}
+
+// A tight box: it holds every point of `surface` (samples of the shape's surface, a dense
+// grid of its parameters) and each of its six sides comes within `tolerance` of one of them.
+inline void expect_tight_box(const Bounds3& box, const std::vector<Vec3>& surface, double tolerance) {
+  Bounds3 reached;
+  for (const Vec3& p : surface) {
+    EXPECT_TRUE(in_box(box, p, 1e-12 * (1 + max_component(abs(p))))) << p.x << " " << p.y << " " << p.z;
+    reached.grow(p);
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(box.lo[i], reached.lo[i], tolerance) << "axis " << i;
+    EXPECT_NEAR(box.hi[i], reached.hi[i], tolerance) << "axis " << i;
+  }
+}
+
+// Samples f(u, v) on an n×n grid of [0, 1]², edges included.
+template <class F>
+std::vector<Vec3> parametric_samples(F&& f, int n = 400) {
+  std::vector<Vec3> out;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) out.push_back(f(double(i) / n, double(j) / n));
+  return out;
 }
 
 }  // namespace solidray::testing

@@ -32,7 +32,10 @@ Cone::Cone(const Vec3& base, double base_radius, const Vec3& cap, double cap_rad
 
 Bounds3 Cone::bounds() const {
   if (inverted()) return Bounds3::infinite();
-  return world_from_object().bounds(Bounds3{Vec3(-1, -1, 0), Vec3(1, 1, 1)});
+  // The convex hull of its end discs: radius ρ₀ at z = 0 and ρ₀ + slope at z = 1.
+  const Transform& m = world_from_object();
+  return united(m.round_bounds(Vec3(0, 0, 0), rho0_, true, true, false),
+                m.round_bounds(Vec3(0, 0, 1), rho0_ + slope_, true, true, false));
 }
 
 bool Cone::solid_span(const Ray& r, SpanEnd& enter, SpanEnd& exit) const {

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "core/error.hpp"
+#include "geometry/bounds_properties.hpp"
 #include "geometry/open_surface_properties.hpp"
 #include "geometry/shape_properties.hpp"
 
@@ -135,6 +139,20 @@ TEST(Cone, OpenSurfaceProperties) {
     return length(p - b - along * w) - (1 + (0.25 - 1) * along / len);
   };
   testing::check_open_surface_properties(c, side, {c.bounds(), 10, 20000, 1e-9, 44});
+}
+
+// The box of a slanted cone is the box of its two end discs: tight.
+TEST(Cone, BoundsAreTightUnderRotation) {
+  const Transform t = Transform::scale({1.5, 0.7, 1.2}).then(Transform::rotate_degrees({20, 35, -10})).then(Transform::translate({1, -2, 3}));
+  const Vec3 base{1, 0.5, -1}, cap{-0.5, 2, 0.3};
+  const double r0 = 0.8, r1 = 0.3, pi = std::numbers::pi;
+  const Cone c(base, r0, cap, r1, false, t);
+  const Vec3 axis = normalize(cap - base);
+  const Vec3 u = normalize(cross(axis, Vec3(0, 0, 1))), v = cross(axis, u);
+  testing::expect_tight_box(c.bounds(), testing::parametric_samples([&](double s, double w) {
+    const double a = 2 * pi * w, radius = r0 + s * (r1 - r0);
+    return t.point(base + s * (cap - base) + radius * (std::cos(a) * u + std::sin(a) * v));
+  }), 1e-3);
 }
 
 }  // namespace

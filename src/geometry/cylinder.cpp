@@ -33,7 +33,9 @@ Cylinder::Cylinder(const Vec3& base, const Vec3& cap, double radius, bool open, 
 
 Bounds3 Cylinder::bounds() const {
   if (inverted()) return Bounds3::infinite();
-  return world_from_object().bounds(Bounds3{Vec3(-1, -1, 0), Vec3(1, 1, 1)});
+  // The convex hull of its two end discs (unit radius about the z axis at z = 0 and 1).
+  const Transform& m = world_from_object();
+  return united(m.round_bounds(Vec3(0, 0, 0), 1, true, true, false), m.round_bounds(Vec3(0, 0, 1), 1, true, true, false));
 }
 
 bool Cylinder::solid_span(const Ray& r, SpanEnd& enter, SpanEnd& exit) const {

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "core/error.hpp"
+#include "geometry/bounds_properties.hpp"
 #include "geometry/open_surface_properties.hpp"
 #include "geometry/shape_properties.hpp"
 
@@ -126,6 +130,20 @@ TEST(Cylinder, OpenSurfaceProperties) {
     return length(q - b - dot(q - b, w) * w) - 0.5;
   };
   testing::check_open_surface_properties(c, tube, {c.bounds(), 10, 20000, 1e-9, 33});
+}
+
+// The box of a slanted cylinder is the box of its two end discs: tight.
+TEST(Cylinder, BoundsAreTightUnderRotation) {
+  const Transform t = Transform::scale({1.5, 0.7, 1.2}).then(Transform::rotate_degrees({20, 35, -10})).then(Transform::translate({1, -2, 3}));
+  const Vec3 base{1, 0.5, -1}, cap{-0.5, 2, 0.3};
+  const double radius = 0.6, pi = std::numbers::pi;
+  const Cylinder c(base, cap, radius, false, t);
+  const Vec3 axis = normalize(cap - base);
+  const Vec3 u = normalize(cross(axis, Vec3(0, 0, 1))), v = cross(axis, u);
+  testing::expect_tight_box(c.bounds(), testing::parametric_samples([&](double s, double w) {
+    const double a = 2 * pi * w;
+    return t.point(base + s * (cap - base) + radius * (std::cos(a) * u + std::sin(a) * v));
+  }), 1e-3);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ Sphere::Sphere(const Vec3& centre, double radius, const Transform& world_from_ob
 
 Bounds3 Sphere::bounds() const {
   if (inverted()) return Bounds3::infinite();
-  return world_from_object().bounds(Bounds3{Vec3(-1), Vec3(1)});
+  return world_from_object().round_bounds(Vec3(0), 1, true, true, true);
 }
 
 bool Sphere::roots(const Ray& r, double& t0, double& t1) {

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 
+#include "geometry/bounds_properties.hpp"
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -137,6 +140,17 @@ TEST(Sphere, UniformShortcutGivesTheSameBitsAsTheMatrix) {
     }
   }
   EXPECT_GT(hits, 2000);
+}
+
+// The box of a rotated ellipsoid is the ellipsoid's own box, not the turned cube's.
+TEST(Sphere, BoundsAreTightUnderRotation) {
+  const Transform t = Transform::scale({1.5, 0.7, 1.2}).then(Transform::rotate_degrees({20, 35, -10})).then(Transform::translate({1, -2, 3}));
+  const Sphere s({0.5, 0, -1}, 2, t);
+  const double pi = std::numbers::pi;
+  testing::expect_tight_box(s.bounds(), testing::parametric_samples([&](double u, double v) {
+    const double theta = pi * u, phi = 2 * pi * v;
+    return t.point(Vec3(0.5, 0, -1) + 2 * Vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)));
+  }), 1e-3);
 }
 
 }  // namespace

@@ -15,8 +15,12 @@ Torus::Torus(double major_radius, double minor_radius, bool sturm, const Transfo
 
 Bounds3 Torus::bounds() const {
   if (inverted()) return Bounds3::infinite();
-  const double outer = major_ + minor_;
-  return world_from_object().bounds(Bounds3{Vec3(-outer, -minor_, -outer), Vec3(outer, minor_, outer)});
+  // The tube is the circle of radius R in the xz plane grown by the ball of radius r, so its
+  // box is the sum of theirs (the boxes of a Minkowski sum add).
+  const Bounds3 circle = world_from_object().round_bounds(Vec3(0), major_, true, false, true);
+  const Bounds3 ball = world_from_object().round_bounds(Vec3(0), minor_, true, true, true);
+  const Vec3 centre = world_from_object().point(Vec3(0));
+  return {circle.lo + (ball.lo - centre), circle.hi + (ball.hi - centre)};
 }
 
 // Inlined into both callers: the Chord then stays in registers (a call and its stores were

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "geometry/bounds_properties.hpp"
 #include "geometry/shape_properties.hpp"
 
 namespace solidray {
@@ -423,6 +424,17 @@ TEST(Torus, NearestHitAgreesWithSturm) {
     EXPECT_GT(hits, 50000);
     EXPECT_GT(misses, 10000);
   }
+}
+
+// The box of a turned torus is the sum of its circle's and its tube's boxes: tight.
+TEST(Torus, BoundsAreTightUnderRotation) {
+  const Transform t = Transform::scale({1.5, 0.7, 1.2}).then(Transform::rotate_degrees({20, 35, -10})).then(Transform::translate({1, -2, 3}));
+  const double R = 1.3, r = 0.4, pi = std::numbers::pi;
+  const Torus torus(R, r, false, t);
+  testing::expect_tight_box(torus.bounds(), testing::parametric_samples([&](double u, double v) {
+    const double a = 2 * pi * u, b = 2 * pi * v;
+    return t.point(Vec3((R + r * std::cos(b)) * std::cos(a), r * std::sin(b), (R + r * std::cos(b)) * std::sin(a)));
+  }), 1e-3);
 }
 
 }  // namespace

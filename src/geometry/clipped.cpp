@@ -16,6 +16,10 @@ Clipped::Clipped(std::unique_ptr<Shape> shape, std::vector<std::unique_ptr<Shape
   const Bounds3 a = shape_->bounds(), b = clip_region_->bounds();
   bounds_ = {max(a.lo, b.lo), min(a.hi, b.hi)};
   if (bounds_.empty()) bounds_ = Bounds3{};
+  // The region's spans lie in its box; the body's may reach beyond its bounds (a disc).
+  const Bounds3 s = shape_->solid_bounds();
+  solid_bounds_ = {max(s.lo, b.lo), min(s.hi, b.hi)};
+  if (solid_bounds_.empty()) solid_bounds_ = Bounds3{};
 }
 
 void Clipped::window_spans(const Ray& ray, double t0, double t1, SpanList& out) const {

@@ -27,6 +27,7 @@ class Clipped final : public CompositeShape {
   Clipped(std::unique_ptr<Shape> shape, std::vector<std::unique_ptr<Shape>> clips);
 
   Bounds3 bounds() const override { return bounds_; }
+  Bounds3 solid_bounds() const override { return solid_bounds_; }
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
   bool inside(const Vec3& p) const override;
   void window_spans(const Ray& ray, double t0, double t1, SpanList& out) const override;
@@ -49,7 +50,7 @@ class Clipped final : public CompositeShape {
   csg_detail::Operand body_;
   std::unique_ptr<Csg> clip_region_;  // the intersection of the clips
   csg_detail::Operand single_clip_;    // its only child, if it has one
-  Bounds3 bounds_;
+  Bounds3 bounds_, solid_bounds_;
 };
 
 }  // namespace solidray

@@ -55,7 +55,7 @@ double half_area(const Bounds3& b) {
 OperandBvh::OperandBvh(const std::vector<Operand>& operands) {
   std::vector<std::pair<Bounds3, Operand>> boxed;
   for (const Operand& o : operands) {
-    const Bounds3 b = o.shape->bounds();
+    const Bounds3 b = o.shape->solid_bounds();
     if (b.empty()) continue;  // no volume: contributes nothing to a union
     if (!b.is_finite())
       unbounded_.push_back(o);
@@ -131,7 +131,10 @@ Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, b
     case CsgOperation::union_:
     case CsgOperation::merge:
       bvh_ = csg_detail::OperandBvh(operands);
-      for (const auto& c : children_) bounds_.grow(c->bounds());
+      for (const auto& c : children_) {
+        bounds_.grow(c->bounds());
+        solid_bounds_.grow(c->solid_bounds());
+      }
       break;
     case CsgOperation::intersection: {
       bounds_ = Bounds3::infinite();
@@ -139,7 +142,7 @@ Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, b
       // soon as each axis is bounded by some child (an infinite cylinder along y between
       // the half-spaces y ≤ 0.75 and y ≥ 0.25).
       for (const Operand& o : operands) {
-        const Bounds3 b = o.shape->bounds();
+        const Bounds3 b = o.shape->solid_bounds();
         bounds_.lo = max(bounds_.lo, b.lo);
         bounds_.hi = min(bounds_.hi, b.hi);
       }
@@ -147,7 +150,7 @@ Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, b
       // the points it is asked about lie in the overlap, and the rounding of its child's
       // inside test grows with their coordinates along its unbounded axes.
       for (const Operand& o : operands) {
-        const Bounds3 b = o.shape->bounds();
+        const Bounds3 b = o.shape->solid_bounds();
         const double min_pad = b.is_finite() || bounds_.empty() ? 0 : csg_detail::pad_for(bounds_);
         factors_.emplace_back(b.is_infinite() ? b : csg_detail::padded(b, min_pad), o);
       }
@@ -156,15 +159,17 @@ Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, b
       std::stable_partition(factors_.begin(), factors_.end(), [](const auto& f) { return f.first.is_finite(); });
       std::stable_partition(factors_.begin(), factors_.end(), [](const auto& f) { return !f.first.is_infinite(); });
       if (bounds_.empty()) bounds_ = Bounds3{};
+      solid_bounds_ = bounds_;  // the spans are clipped to every factor's box
       break;
     }
     case CsgOperation::difference:
       base_ = operands.front();
       bvh_ = csg_detail::OperandBvh(std::vector<Operand>(operands.begin() + 1, operands.end()));
       bounds_ = base_.shape->bounds();
+      solid_bounds_ = base_.shape->solid_bounds();
       break;
   }
-  if (inverted_) bounds_ = Bounds3::infinite();  // the complement of a bounded solid is not bounded
+  if (inverted_) bounds_ = solid_bounds_ = Bounds3::infinite();  // the complement of a bounded solid is not bounded
 }
 
 void Csg::operator_spans(const Ray& ray, const Vec3& inv_direction, double t0, double t1, SpanList& out) const {

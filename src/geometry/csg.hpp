@@ -88,8 +88,9 @@ inline bool clip_to_box(const Bounds3& b, const Vec3& origin, const Vec3& inv_di
 
 // A bounding volume hierarchy over the boxes of some operands (binary, split on the longest
 // axis of the box centres where the surface area heuristic is lowest, one operand a leaf).
-// Operands whose bounds are not finite (also those bounded along some axes only) are kept
-// aside and always visited; operands with empty bounds are dropped (they have no volume).
+// The boxes are the operands' solid_bounds(). Operands whose boxes are not finite (also
+// those bounded along some axes only) are kept aside and always visited; operands with
+// empty boxes are dropped (they have no volume).
 class OperandBvh {
  public:
   OperandBvh() = default;
@@ -207,6 +208,7 @@ class Csg final : public CompositeShape {
   Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, bool inverted = false);
 
   Bounds3 bounds() const override { return bounds_; }
+  Bounds3 solid_bounds() const override { return solid_bounds_; }
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
   bool inside(const Vec3& p) const override;
   void window_spans(const Ray& ray, double t0, double t1, SpanList& out) const override;
@@ -225,6 +227,7 @@ class Csg final : public CompositeShape {
   bool inverted_;
   std::vector<std::unique_ptr<Shape>> children_;
   Bounds3 bounds_;
+  Bounds3 solid_bounds_;  // bounds_, grown where a child's spans reach beyond its bounds
   // union, merge: all children; difference: children 1…n-1 (the cutters).
   csg_detail::OperandBvh bvh_;
   // difference: children[0]; intersection: every child with its box, bounded ones first.

@@ -11,6 +11,7 @@
 #include "geometry/box.hpp"
 #include "geometry/cone.hpp"
 #include "geometry/cylinder.hpp"
+#include "geometry/disc.hpp"
 #include "geometry/plane.hpp"
 #include "geometry/quadric.hpp"
 #include "geometry/csg_test_support.hpp"
@@ -418,6 +419,40 @@ TEST(Csg, OpenCapsOfAPrimitiveAreNeverHit) {
   const auto hit = capped.intersect(axis, 0, inf);
   ASSERT_TRUE(hit);
   EXPECT_DOUBLE_EQ(hit->t, 18);
+}
+
+// A disc's inside is the whole half-space behind it (POV-Ray's), so a subtracted disc cuts
+// its base along the whole plane, also far outside the disc's own small box. (The disc was
+// culled by that box, leaving the sphere whole.)
+TEST(Csg, SubtractedDiscCutsAlongTheWholePlane) {
+  auto node = [](CsgOperation op) {
+    return Csg(op, testing::owned(sphere({0, 0, 0}, 1), std::make_unique<Disc>(Vec3(0, 0, 0), Vec3(0, 1, 0), 0.3)));
+  };
+  const Csg cut = node(CsgOperation::difference);
+  // Straight up at x = 0.6: the lower half of the sphere is gone, and the plane has no
+  // surface outside the disc, so the ray first meets the upper half from inside.
+  const Ray up{{0.6, -5, 0}, {0, 1, 0}};
+  const auto hit = cut.intersect(up, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->t, 5 + 0.8, 1e-12);
+  EXPECT_FALSE(cut.inside({0.6, -0.5, 0}));
+  EXPECT_TRUE(cut.inside({0.6, 0.5, 0}));
+  EXPECT_TRUE(std::isinf(cut.solid_bounds().lo.x) || cut.solid_bounds().lo.x <= -1);
+  // Through the disc itself, the ray meets the disc's surface at the cut.
+  const auto centre = cut.intersect(Ray{{0.1, -5, 0}, {0, 1, 0}}, 0, inf);
+  ASSERT_TRUE(centre);
+  EXPECT_NEAR(centre->t, 5, 1e-12);
+  // The same solid from the inverted disc in an intersection, and a disc in a union that
+  // is itself subtracted.
+  const Csg twice(CsgOperation::difference,
+                  testing::owned(sphere({0, 0, 0}, 1),
+                                 std::make_unique<Csg>(CsgOperation::union_,
+                                                       testing::owned(std::make_unique<Disc>(Vec3(0, 0, 0), Vec3(0, 1, 0), 0.3),
+                                                                      sphere({5, 5, 5}, 0.1)))));
+  const auto through_union = twice.intersect(up, 0, inf);
+  ASSERT_TRUE(through_union);
+  EXPECT_NEAR(through_union->t, 5 + 0.8, 1e-12);
+  EXPECT_FALSE(twice.inside({-0.6, -0.5, 0.2}));
 }
 
 // The brute-force reference for a node with many children: every child's spans, combined

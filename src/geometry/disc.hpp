@@ -19,8 +19,8 @@ namespace solidray {
 // boxes, so `intersection { disc {…} sphere {…} }` shows only the disc (checked by
 // rendering with POV-Ray 3.7 here). But the spans reach beyond bounds(), and POV-Ray's
 // inside test ignores boxes: `difference { sphere {…} disc {…} }` cuts the sphere along
-// the whole plane, not only within the disc's box. A CSG node that culls a subtracted
-// (complemented) child by its bounds must not cull a Disc.
+// the whole plane, not only within the disc's box: CSG culls its operands by
+// solid_bounds(), which for a disc is unbounded.
 class Disc final : public TransformedShape {
  public:
   static constexpr std::int32_t kSurface = 0;
@@ -30,6 +30,7 @@ class Disc final : public TransformedShape {
        const Transform& world_from_object = {}, bool inverted = false);
 
   Bounds3 bounds() const override;
+  Bounds3 solid_bounds() const override { return Bounds3::infinite(); }
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
 
  protected:

@@ -42,6 +42,10 @@ class Shape {
 
   // World-space bounding box; Bounds3::infinite() for unbounded shapes (planes).
   virtual Bounds3 bounds() const = 0;
+  // A box holding every span of the solid, which is what CSG culls its operands by. The
+  // same as bounds() except where the inside reaches beyond the surface: a disc's inside is
+  // the whole half-space behind it, its bounds() only the annulus that can be hit.
+  virtual Bounds3 solid_bounds() const { return bounds(); }
   // Nearest surface crossing with t in (t_min, t_max), if any.
   virtual std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const = 0;
   // Every crossing, as the ordered spans where the ray is inside the solid (appended to

@@ -10,7 +10,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "accel/float_rounding.hpp"
+#include "core/float_rounding.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/plane.hpp"
 

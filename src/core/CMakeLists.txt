@@ -14,4 +14,5 @@ solidray_add_tests(core_test solidray_core
   span_algebra_test.cpp
   polynomial_roots_test.cpp
   error_test.cpp
-  huge_pages_test.cpp)
+  huge_pages_test.cpp
+  float_rounding_test.cpp)

@@ -13,6 +13,7 @@ add_library(solidray_geometry
   bicubic_patch.cpp
   nurbs_patch.cpp
   csg.cpp
+  operand_bvh.cpp
   clipped.cpp
   mesh.cpp)
 target_link_libraries(solidray_geometry PUBLIC solidray_core)
@@ -31,5 +32,6 @@ solidray_add_tests(geometry_test solidray_geometry
   bicubic_patch_test.cpp
   nurbs_patch_test.cpp
   csg_test.cpp
+  operand_bvh_test.cpp
   clipped_test.cpp
   mesh_test.cpp)

@@ -8,114 +8,6 @@
 #include "core/span_algebra.hpp"
 
 namespace solidray {
-namespace csg_detail {
-
-Operand::Operand(const Shape* s) : shape(s), composite(dynamic_cast<const CompositeShape*>(s)) {}
-
-namespace {
-
-// One operand per leaf: a node's box test costs less than a child's spans, and a leaf of
-// four dimples had boxes loose enough to make a ray evaluate ~14 dimples per query
-// (golfball.pov at 400×300: 380.6 M instructions with leaves of 4 and median splits, 371.0 M
-// with leaves of 1; with the SAH split below 368.8 M, and leaves of 2 370.3 M). Leaves of 1
-// with median splits were worse with 10,000 overlapping dimples (render +6%); with SAH
-// splits they are 5% better than leaves of 4 there.
-constexpr std::uint32_t leaf_size = 1;
-constexpr int max_depth = 48;  // the traversal stacks hold 64 entries
-
-// The pad that padded() adds: 10⁻⁹ of the box's extent and magnitude, over its finite sides.
-double pad_for(const Bounds3& b) {
-  if (b.is_finite())
-    return 1e-9 * (max_component(b.hi - b.lo) + max_component(abs(b.lo)) + max_component(abs(b.hi)));
-  double extent = 0, magnitude = 0;
-  for (int i = 0; i < 3; ++i) {
-    if (std::isfinite(b.hi[i] - b.lo[i])) extent = std::max(extent, b.hi[i] - b.lo[i]);
-    for (double x : {b.lo[i], b.hi[i]})
-      if (std::isfinite(x)) magnitude = std::max(magnitude, std::abs(x));
-  }
-  return 1e-9 * (extent + 2 * magnitude);
-}
-
-// A box grown by a hair (at least min_pad), so that a ray grazing a child's box still
-// reaches the child, whose own roots carry rounding error of their own. Infinite sides stay
-// infinite (a box bounded along some axes only keeps its shape).
-Bounds3 padded(const Bounds3& b, double min_pad = 0) {
-  const double pad = std::max(pad_for(b), min_pad);
-  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};  // ±∞ ∓ pad stays ±∞
-}
-
-// Half the surface area of a box: the surface area heuristic compares only ratios.
-double half_area(const Bounds3& b) {
-  const Vec3 e = b.hi - b.lo;
-  return e.x * e.y + e.y * e.z + e.z * e.x;
-}
-
-}  // namespace
-
-OperandBvh::OperandBvh(const std::vector<Operand>& operands) {
-  std::vector<std::pair<Bounds3, Operand>> boxed;
-  for (const Operand& o : operands) {
-    const Bounds3 b = o.shape->solid_bounds();
-    if (b.empty()) continue;  // no volume: contributes nothing to a union
-    if (!b.is_finite())
-      unbounded_.push_back(o);
-    else
-      boxed.emplace_back(padded(b), o);
-  }
-  if (boxed.empty()) return;
-  nodes_.reserve(2 * boxed.size() / leaf_size + 1);
-  items_.reserve(boxed.size());
-  build(boxed, 0, boxed.size(), 0);
-}
-
-std::uint32_t OperandBvh::build(std::vector<std::pair<Bounds3, Operand>>& boxed, std::size_t begin, std::size_t end,
-                                int depth) {
-  const auto index = static_cast<std::uint32_t>(nodes_.size());
-  nodes_.emplace_back();
-  Bounds3 box, centres;
-  for (std::size_t i = begin; i < end; ++i) {
-    box.grow(boxed[i].first);
-    centres.grow(boxed[i].first.centre());
-  }
-  nodes_[index].box = box;
-  if (end - begin <= leaf_size || depth >= max_depth) {
-    nodes_[index].offset = static_cast<std::uint32_t>(items_.size());
-    nodes_[index].count = static_cast<std::uint32_t>(end - begin);
-    for (std::size_t i = begin; i < end; ++i) items_.push_back(boxed[i].second);
-    return index;
-  }
-  const Vec3 extent = centres.hi - centres.lo;
-  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-  // Sorted along the longest axis of the centres, split where the surface area heuristic
-  // is lowest: the expected number of boxes a random ray crosses, Σ area(side)·count(side).
-  std::sort(boxed.begin() + static_cast<std::ptrdiff_t>(begin), boxed.begin() + static_cast<std::ptrdiff_t>(end),
-            [axis](const auto& a, const auto& b) { return a.first.centre()[axis] < b.first.centre()[axis]; });
-  const std::size_t n = end - begin;
-  std::vector<double> right_area(n + 1, 0.0);
-  Bounds3 grown;
-  for (std::size_t i = n; i-- > 1;) {
-    grown.grow(boxed[begin + i].first);
-    right_area[i] = half_area(grown);
-  }
-  grown = Bounds3{};
-  std::size_t middle = begin + n / 2;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 1; i < n; ++i) {
-    grown.grow(boxed[begin + i - 1].first);
-    const double cost = half_area(grown) * static_cast<double>(i) + right_area[i] * static_cast<double>(n - i);
-    if (cost < best) {
-      best = cost;
-      middle = begin + i;
-    }
-  }
-  build(boxed, begin, middle, depth + 1);  // lands at index + 1
-  const std::uint32_t second = build(boxed, middle, end, depth + 1);
-  nodes_[index].offset = second;
-  return index;
-}
-
-}  // namespace csg_detail
-
 using csg_detail::Operand;
 
 Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, bool inverted)
@@ -177,7 +69,7 @@ void Csg::operator_spans(const Ray& ray, const Vec3& inv_direction, double t0, d
     case CsgOperation::union_:
     case CsgOperation::merge: {
       const std::size_t first = out.size();
-      bvh_.visit(ray, inv_direction, t0, t1, [&](const Operand& o) { o.spans(ray, t0, t1, out); });
+      bvh_.visit(ray, t0, t1, [&](const Operand& o) { o.spans(ray, t0, t1, out); });
       unite_in_place(out, first);
       return;
     }
@@ -212,7 +104,7 @@ void Csg::operator_spans(const Ray& ray, const Vec3& inv_direction, double t0, d
       if (base->empty()) return;
       // Only cutters that reach into the base's spans matter.
       const double lo = std::max(t0, base->front().enter.t), hi = std::min(t1, base->back().exit.t);
-      bvh_.visit(ray, inv_direction, lo, hi, [&](const Operand& o) { o.spans(ray, lo, hi, *cutters); });
+      bvh_.visit(ray, lo, hi, [&](const Operand& o) { o.spans(ray, lo, hi, *cutters); });
       unite_in_place(*cutters);
       subtract_spans(*base, *cutters, out);
       return;
@@ -228,7 +120,7 @@ void Csg::window_spans(const Ray& ray, double t0, double t1, SpanList& out) cons
 
 std::optional<Hit> Csg::nearest_child_hit(const Ray& ray, double t_min, double t_max) const {
   std::optional<Hit> best;
-  bvh_.nearest(ray, reciprocal(ray.direction), t_min, t_max, [&](const Operand& o, double& t_limit) {
+  bvh_.nearest(ray, t_min, t_max, [&](const Operand& o, double& t_limit) {
     if (auto hit = o.shape->intersect(ray, t_min, t_limit)) {
       best = hit;
       t_limit = hit->t;
@@ -238,7 +130,6 @@ std::optional<Hit> Csg::nearest_child_hit(const Ray& ray, double t_min, double t
 }
 
 std::optional<Hit> Csg::nearest_difference_hit(const Ray& ray, double t_min, double t_max) const {
-  const Vec3 inv_direction = reciprocal(ray.direction);
   ScratchSpans base, cutters, rest;
   base_.spans(ray, t_min, t_max, *base);
   // The spans of the base solid in order: the first whose remains have a surface end in
@@ -257,7 +148,7 @@ std::optional<Hit> Csg::nearest_difference_hit(const Ray& ray, double t_min, dou
       if (a >= hi) break;
       cutters->clear();
       // (Copies of the bindings: clang 14, which builds the fuzzer, cannot capture them.)
-      bvh_.visit(ray, inv_direction, a, b, [&, a0 = a, b0 = b](const Operand& o) { o.spans(ray, a0, b0, *cutters); });
+      bvh_.visit(ray, a, b, [&, a0 = a, b0 = b](const Operand& o) { o.spans(ray, a0, b0, *cutters); });
       unite_in_place(*cutters);
       rest->clear();
       subtract_spans(std::span<const Span>(&s, 1), *cutters, *rest);

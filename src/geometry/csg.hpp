@@ -23,8 +23,9 @@
 // clipped.hpp.
 //
 // Speed: the children of a union, a merge and the subtracted children of a difference sit in
-// a small BVH over their bounding boxes, so a ray only evaluates the children whose boxes
-// its query window crosses (a golf ball with 10,000 dimples tests a handful per ray), and
+// a small BVH over their bounding boxes (operand_bvh.hpp), so a ray only evaluates the
+// children whose boxes its query window crosses (a golf ball with 10,000 dimples tests a
+// handful per ray), and
 // nested composite nodes are queried on that window only. The nearest-hit query of a
 // difference stops at the first span of A that survives. Per-ray scratch span lists are
 // per-thread and reused: no heap allocation per ray once warm.
@@ -34,43 +35,12 @@
 #include <memory>
 #include <vector>
 
-#include "geometry/shape.hpp"
+#include "geometry/composite_shape.hpp"
+#include "geometry/operand_bvh.hpp"
 
 namespace solidray {
 
-// A shape built from other shapes (CSG node, clipped shape). Besides spans() on the whole
-// line it answers for a window of the line, which lets a parent skip work.
-class CompositeShape : public Shape {
- public:
-  // The spans, appended to `out`, correct on the open window (t0, t1): every point of the
-  // window is inside a span exactly when it is inside the solid, and every span end inside
-  // the window is a true one. Outside the window spans may be missing or cut short.
-  virtual void window_spans(const Ray& ray, double t0, double t1, SpanList& out) const = 0;
-
-  void spans(const Ray& ray, SpanList& out) const final {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    window_spans(ray, -inf, inf, out);
-  }
-  // Hits of composite shapes name the primitive that was hit, so the normal is that
-  // primitive's (flipped where the hit says so).
-  Vec3 normal(const Ray& ray, const Hit& hit) const final { return surface_normal(ray, hit); }
-};
-
 namespace csg_detail {
-
-// A child as the node evaluates it: composite children are asked for a window only.
-struct Operand {
-  const Shape* shape = nullptr;
-  const CompositeShape* composite = nullptr;  // shape, if it is one
-
-  explicit Operand(const Shape* s = nullptr);
-  void spans(const Ray& ray, double t0, double t1, SpanList& out) const {
-    if (composite)
-      composite->window_spans(ray, t0, t1, out);
-    else
-      shape->spans(ray, out);
-  }
-};
 
 // The slab test with a precomputed reciprocal direction: narrows [t0, t1] to the box.
 inline bool clip_to_box(const Bounds3& b, const Vec3& origin, const Vec3& inv_direction, double& t0, double& t1) {
@@ -85,117 +55,6 @@ inline bool clip_to_box(const Bounds3& b, const Vec3& origin, const Vec3& inv_di
   }
   return true;
 }
-
-// A bounding volume hierarchy over the boxes of some operands (binary, split on the longest
-// axis of the box centres where the surface area heuristic is lowest, one operand a leaf).
-// The boxes are the operands' solid_bounds(). Operands whose boxes are not finite (also
-// those bounded along some axes only) are kept aside and always visited; operands with
-// empty boxes are dropped (they have no volume).
-class OperandBvh {
- public:
-  OperandBvh() = default;
-  explicit OperandBvh(const std::vector<Operand>& operands);
-
-  bool empty() const { return nodes_.empty() && unbounded_.empty(); }
-
-  // Calls f(operand) for each operand whose box meets the segment [t0, t1] of the line.
-  template <class F>
-  void visit(const Ray& ray, const Vec3& inv_direction, double t0, double t1, F&& f) const {
-    for (const Operand& o : unbounded_) f(o);
-    if (nodes_.empty()) return;
-    std::uint32_t stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const std::uint32_t index = stack[--top];
-      const Node& node = nodes_[index];
-      double a = t0, b = t1;
-      if (!clip_to_box(node.box, ray.origin, inv_direction, a, b)) continue;
-      if (node.count > 0) {
-        for (std::uint32_t i = 0; i < node.count; ++i) f(items_[node.offset + i]);
-      } else {
-        stack[top++] = index + 1;
-        stack[top++] = node.offset;
-      }
-    }
-  }
-
-  // Nearest-first traversal for a closest-hit query: calls f(operand, t_max) for operands
-  // whose boxes meet [t_min, t_max]; f lowers t_max when it finds a nearer hit, and boxes
-  // entered beyond t_max are skipped.
-  template <class F>
-  void nearest(const Ray& ray, const Vec3& inv_direction, double t_min, double& t_max, F&& f) const {
-    for (const Operand& o : unbounded_) f(o, t_max);
-    if (nodes_.empty()) return;
-    struct Entry {
-      std::uint32_t node;
-      double t_enter;
-    };
-    Entry stack[64];
-    int top = 0;
-    {
-      double a = t_min, b = t_max;
-      if (!clip_to_box(nodes_[0].box, ray.origin, inv_direction, a, b)) return;
-      stack[top++] = {0, a};
-    }
-    while (top > 0) {
-      const Entry e = stack[--top];
-      if (e.t_enter > t_max) continue;
-      const Node& node = nodes_[e.node];
-      if (node.count > 0) {
-        for (std::uint32_t i = 0; i < node.count; ++i) f(items_[node.offset + i], t_max);
-        continue;
-      }
-      const std::uint32_t children[2] = {e.node + 1, node.offset};
-      double enter[2];
-      bool crossed[2];
-      for (int k = 0; k < 2; ++k) {
-        double a = t_min, b = t_max;
-        crossed[k] = clip_to_box(nodes_[children[k]].box, ray.origin, inv_direction, a, b);
-        enter[k] = a;
-      }
-      // Push the farther child first so that the nearer one is taken next.
-      const int near = (crossed[0] && crossed[1] && enter[1] < enter[0]) ? 1 : 0;
-      for (int k : {1 - near, near})
-        if (crossed[k]) stack[top++] = {children[k], enter[k]};
-    }
-  }
-
-  // Whether pred(operand) holds for some operand whose box contains p.
-  template <class F>
-  bool any_containing(const Vec3& p, F&& pred) const {
-    for (const Operand& o : unbounded_)
-      if (pred(o)) return true;
-    if (nodes_.empty()) return false;
-    std::uint32_t stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if (!node.box.contains(p)) continue;
-      if (node.count > 0) {
-        for (std::uint32_t i = 0; i < node.count; ++i)
-          if (pred(items_[node.offset + i])) return true;
-      } else {
-        stack[top++] = static_cast<std::uint32_t>(&node - nodes_.data()) + 1;
-        stack[top++] = node.offset;
-      }
-    }
-    return false;
-  }
-
- private:
-  struct Node {
-    Bounds3 box;
-    std::uint32_t offset = 0;  // leaf: first item; inner: the second child (the first is next)
-    std::uint32_t count = 0;   // items in a leaf; 0 for an inner node
-  };
-  std::uint32_t build(std::vector<std::pair<Bounds3, Operand>>& boxed, std::size_t begin, std::size_t end, int depth);
-
-  std::vector<Node> nodes_;
-  std::vector<Operand> items_;
-  std::vector<Operand> unbounded_;
-};
 
 }  // namespace csg_detail
 

@@ -1,7 +1,7 @@
 #pragma once
 // Directed rounding of doubles to floats, for the float copies of rays and boxes that Embree
-// traverses: a bound rounded outward never cuts off what the exact double-precision test
-// would still accept.
+// and the CSG operand trees traverse: a bound rounded outward never cuts off what the exact
+// double-precision test would still accept.
 //
 // The neighbour of a finite float is one step of its bit pattern: IEEE 754 orders floats of
 // one sign like their bit patterns read as integers (magnitude grows with the pattern), so

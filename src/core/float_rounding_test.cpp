@@ -1,4 +1,4 @@
-#include "accel/float_rounding.hpp"
+#include "core/float_rounding.hpp"
 
 #include <gtest/gtest.h>
 

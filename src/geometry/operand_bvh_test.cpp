@@ -103,8 +103,9 @@ TEST(OperandBvh, FloatTestNeverDropsABoxTheExactTestKeeps) {
       }
     }
     if (::testing::Test::HasFailure()) return;
-    // The float test is hardly looser than the exact one.
-    EXPECT_LT(static_cast<double>(visited_total), 1.01 * static_cast<double>(met_total) + 100);
+    // The float test is hardly looser than the exact one (its pad is 2⁻²⁰ of the reach:
+    // ~2% more boxes where they are 10⁻⁸ wide at 10⁻⁴ from the origin).
+    EXPECT_LT(static_cast<double>(visited_total), 1.05 * static_cast<double>(met_total) + 100);
   }
 }
 

@@ -90,7 +90,7 @@ class TransformedShape : public Shape {
     return normalize(inverted_ ? -n : n);
   }
   bool inside(const Vec3& p) const final { return object_inside(world_from_object_.inverse_point(p)) != inverted_; }
-  void spans(const Ray& ray, SpanList& out) const final;
+  void spans(const Ray& ray, SpanList& out) const override;
 
   const Transform& world_from_object() const { return world_from_object_; }
   bool inverted() const { return inverted_; }

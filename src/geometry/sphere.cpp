@@ -13,6 +13,25 @@ Sphere::Sphere(const Vec3& centre, double radius, const Transform& world_from_ob
              m[2][0] == 0 && m[2][1] == 0;
   inv_scale_ = k;
   inv_offset_ = {m[0][3], m[1][3], m[2][3]};
+  if (uniform_) return;
+  // A similarity: the columns of the inverse's linear part L are orthogonal and of one
+  // length k (LᵀL = k²·I, to 10⁻¹² — the rounding of the rotation's sines and cosines).
+  double g[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) g[i][j] = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
+  const double k2 = (g[0][0] + g[1][1] + g[2][2]) / 3;
+  bool similar = k2 > 0 && std::isfinite(k2);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) similar = similar && std::abs(g[i][j] - (i == j ? k2 : 0)) <= 1e-12 * k2;
+  if (!similar) return;
+  uniform_ = true;
+  inv_scale_ = std::sqrt(k2);
+  inv_offset_ = -inv_scale_ * this->world_from_object().point(Vec3(0));
+}
+
+void Sphere::spans(const Ray& ray, SpanList& out) const {
+  if (!uniform_ || inverted()) return TransformedShape::spans(ray, out);
+  object_spans(Ray{inv_scale_ * ray.origin + inv_offset_, inv_scale_ * ray.direction}, out);
 }
 
 Bounds3 Sphere::bounds() const {

@@ -103,12 +103,11 @@ TEST(Sphere, PropertiesOfATinySphere) {
   testing::check_shape_properties(s, f, {s.bounds(), 1e-3, 10000, 1e-9, 3});
 }
 
-// intersect() and normal() take a shortcut for spheres that are only scaled uniformly and
-// moved (the inverse transform k·p + b instead of the full matrix); spans() and
-// TransformedShape::normal always use the matrix.
-// The shortcut must give the very same bits, so the two agree exactly, for a shifted and
-// scaled sphere and an inverted one (the shortcut) and for a rotated one (the matrix, as a
-// control).
+// intersect(), spans() and normal() take a shortcut for spheres that are only scaled
+// uniformly and moved (the inverse transform k·p + b instead of the full matrix), and
+// intersect() and spans() agree exactly; for a shifted and scaled sphere the shortcut gives
+// the very bits of the matrix (TransformedShape::normal and, for the inverted one, the
+// generic spans). A turned sphere takes the shortcut unturned: the same to rounding.
 TEST(Sphere, UniformShortcutGivesTheSameBitsAsTheMatrix) {
   std::mt19937_64 rng(21);
   const Sphere plain({1.5, -2, 0.25}, 0.7, Transform::scale(Vec3(3)).then(Transform::translate({-4, 1, 2})));
@@ -134,6 +133,15 @@ TEST(Sphere, UniformShortcutGivesTheSameBitsAsTheMatrix) {
       ++hits;
       EXPECT_EQ(hit->t, first) << i;  // exactly: the same operations
       const Vec3 n = s->normal(ray, *hit), general = s->TransformedShape::normal(ray, *hit);
+      if (s == &turned) {  // unturned in object space: the same to rounding
+        SpanList by_matrix;
+        s->TransformedShape::spans(ray, by_matrix);
+        ASSERT_EQ(by_matrix.size(), spans.size());
+        EXPECT_NEAR(by_matrix[0].enter.t, spans[0].enter.t, 1e-13 * std::abs(spans[0].enter.t));
+        EXPECT_NEAR(by_matrix[0].exit.t, spans[0].exit.t, 1e-13 * std::abs(spans[0].exit.t));
+        EXPECT_NEAR(length(n - general), 0, 1e-14);
+        continue;
+      }
       EXPECT_EQ(n.x, general.x) << i;
       EXPECT_EQ(n.y, general.y) << i;
       EXPECT_EQ(n.z, general.z) << i;

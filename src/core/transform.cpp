@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 namespace solidray {
@@ -139,9 +138,7 @@ Bounds3 Transform::round_bounds(const Vec3& centre, double radius, bool x, bool 
       if (flagged[k]) sum += m_.m[j][k] * m_.m[j][k];
     half[j] = std::abs(radius) * std::sqrt(sum);
   }
-  // One unit in the last place of the sides for the rounding of the square roots.
-  const Vec3 pad = std::numeric_limits<double>::epsilon() * (half + abs(c));
-  return {c - half - pad, c + half + pad};
+  return {c - half, c + half};
 }
 
 Bounds3 Transform::bounds(const Bounds3& b) const {

@@ -63,7 +63,8 @@ class Transform {
   // of a cylinder along z: x and y). Over Σ_k x_k² ≤ r² (k flagged), world coordinate j
   // moves by Σ_k m_jk·x_k, whose largest value is r·|(m_jk)_k| (Cauchy–Schwarz): tight,
   // where the eight corners of the object box overshoot by up to √3 once it is rotated.
-  // (Grown by an ulp; the users pad boxes for the rounding of the shapes' roots.)
+  // (Not grown: the square roots err by half an ulp, and the users of boxes pad them far
+  // more, for the rounding of the shapes' roots.)
   Bounds3 round_bounds(const Vec3& centre, double radius, bool x, bool y, bool z) const;
 
  private:

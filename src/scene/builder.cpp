@@ -276,6 +276,12 @@ Light build_light(const LightDesc& l) {
 
 }  // namespace
 
+std::unique_ptr<Shape> build_object_shape(const ObjectDesc& object) {
+  Scene scratch;  // the materials the shape's primitives are given: not needed for geometry
+  ShapeBuilder builder(scratch);
+  return builder.build(object, Transform{}, {}, false);
+}
+
 Scene build_scene(const SceneDescription& desc) {
   Scene scene;
   scene.warnings = desc.warnings;

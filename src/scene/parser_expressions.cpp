@@ -193,8 +193,16 @@ Value Parser::parse_rvalue() {
     }
     if (auto value = symbols_.find(w);
         value && !std::holds_alternative<Numeric>(*value) && !std::holds_alternative<std::string>(*value)) {
-      next();
-      return *value;
+      // A call of a user-defined function or spline (`#declare P = S(0.5);`) is an
+      // expression; the token after the identifier is looked at raw, nothing run.
+      const bool call = std::holds_alternative<UnsupportedValue>(*value) && [&] {
+        const Frame& f = frames_.back();
+        return lex(f, lookahead_ ? f.pos : raw_peek().end).is_symbol("(");
+      }();
+      if (!call) {
+        next();
+        return *value;
+      }
     }
   }
   return parse_expression();

@@ -8,8 +8,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "scene/parser_impl.hpp"
+#include "scene/scene.hpp"
 #include "scene/parser_keywords.hpp"
 
 namespace solidray {
@@ -50,37 +52,53 @@ Value Parser::parse_function_call(TokenRef name) {
     expect(")", "defined(" + id->text);
     return Numeric::scalar(defined ? 1 : 0);
   }
-  if (f == "trace") {
-    // trace(Object, Start, Direction [, Normal]) needs the built geometry, which the parser
-    // does not have: it reports no intersection (<0, 0, 0>, and the normal <0, 0, 0>).
-    parse_rvalue();
-    expect(",", "the object of 'trace'");
-    parse_vector("the start of 'trace'");
-    expect(",", "the start of 'trace'");
-    parse_vector("the direction of 'trace'");
-    if (accept(",")) {
-      const TokenRef id = lookahead_ ? next() : next_raw();
-      if (id->kind != TokenKind::identifier || is_reserved_word(id->text))
-        error_expected("an identifier for the normal of 'trace'", id);
-      symbols_.declare(id->text, Numeric::vector({0, 0, 0}));
+  if (f == "trace" || f == "inside" || f == "min_extent" || f == "max_extent") {
+    // These ask about the object's geometry: it is built here as the scene would place it
+    // at the top level (research: POV-Ray 3.7's answers, checked with #debug).
+    const Where object_at = peek().where();
+    const Value object = parse_rvalue();
+    const Shape* shape = geometry_of(object, object_at, f);
+    if (f == "trace") {
+      // trace(Object, Start, Direction [, Normal]): the nearest hit of the ray Start +
+      // t·Direction (t > 0), else <0, 0, 0>; Normal gets the object's outward unit normal
+      // there (out of the solid that remains in CSG; not turned towards the ray, not
+      // perturbed by a normal pattern), else <0, 0, 0>.
+      expect(",", "the object of 'trace'");
+      const Vec3 start = parse_vector("the start of 'trace'");
+      expect(",", "the start of 'trace'");
+      const Vec3 direction = parse_vector("the direction of 'trace'");
+      Vec3 point(0), normal(0);
+      if (shape && length_squared(direction) > 0) {
+        const Ray ray{start, direction};
+        if (const auto hit = shape->intersect(ray, 0, std::numeric_limits<double>::infinity())) {
+          point = ray.at(hit->t);
+          normal = surface_normal(ray, *hit);
+        }
+      }
+      if (accept(",")) {
+        const TokenRef id = lookahead_ ? next() : next_raw();
+        if (id->kind != TokenKind::identifier || is_reserved_word(id->text))
+          error_expected("an identifier for the normal of 'trace'", id);
+        symbols_.declare(id->text, Numeric::vector(normal));
+      }
+      expect(")", "the arguments of 'trace'");
+      return Numeric::vector(point);
     }
-    expect(")", "the arguments of 'trace'");
-    warn_once("trace", name.where(),
-              "trace() is not supported yet; it returns <0, 0, 0> (no intersection) and the normal <0, 0, 0>");
-    return Numeric::vector({0, 0, 0});
-  }
-  if (f == "inside" || f == "min_extent" || f == "max_extent") {
-    // These need the built geometry too: inside() is false, the extents are <0, 0, 0>.
-    parse_rvalue();
     if (f == "inside") {
       expect(",", "the object of 'inside'");
-      parse_vector("the point of 'inside'");
+      const Vec3 p = parse_vector("the point of 'inside'");
+      expect(")", "the arguments of 'inside'");
+      return Numeric::scalar(shape && shape->inside(p) ? 1 : 0);
     }
     expect(")", "the arguments of '{}'", f);
-    warn_once(name->text, name.where(),
-              f == "inside" ? std::string("inside() is not supported yet; it returns 0 (outside)")
-                            : fmt::format("{}() is not supported yet; it returns <0, 0, 0>", f));
-    return f == "inside" ? Numeric::scalar(0) : Numeric::vector({0, 0, 0});
+    // The object's bounding box. One unbounded along some axis (a plane) is ±10¹⁰ along
+    // every axis, as POV-Ray gives: it bounds no half-space.
+    Vec3 v(0);
+    if (shape && !shape->bounds().empty()) {
+      const Bounds3 b = shape->bounds();
+      v = b.is_finite() ? (f == "min_extent" ? b.lo : b.hi) : Vec3(f == "min_extent" ? -1e10 : 1e10);
+    }
+    return Numeric::vector(v);
   }
   std::vector<Value> args;
   std::vector<Where> locs;
@@ -329,6 +347,28 @@ Value Parser::parse_function_call(TokenRef name) {
     return Numeric::vector({0, 0, 0});
   }
   error(at, fmt::format("'{}' is not supported yet", f));
+}
+
+const Shape* Parser::geometry_of(const Value& object, const Where& at, std::string_view function) {
+  const auto* held = std::get_if<Shared<SceneObject>>(&object);
+  const ObjectDesc* desc = held ? std::get_if<ObjectDesc>(held->get()) : nullptr;
+  if (!desc) {
+    if (!std::holds_alternative<UnsupportedValue>(object))
+      error(at, fmt::format("expected an object as the first argument of '{}' but found a {}", function,
+                            held ? "light source" : type_name(object)));
+    // An object solidray does not draw yet (its declaration warned): no geometry.
+    warn_once(std::string(function) + " of an unsupported object", at,
+              fmt::format("{}() of an object solidray cannot draw answers as for an empty object", function));
+    return nullptr;
+  }
+  for (auto it = geometry_cache_.begin(); it != geometry_cache_.end(); ++it)
+    if (it->object == *held) {
+      std::rotate(it, it + 1, geometry_cache_.end());  // now the newest
+      return geometry_cache_.back().shape.get();
+    }
+  if (geometry_cache_.size() == geometry_cache_size) geometry_cache_.erase(geometry_cache_.begin());
+  geometry_cache_.push_back({*held, build_object_shape(*desc)});
+  return geometry_cache_.back().shape.get();
 }
 
 }  // namespace solidray

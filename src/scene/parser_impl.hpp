@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "geometry/shape.hpp"
 #include "scene/lexer.hpp"
 #include "scene/parser.hpp"
 #include "scene/symbol_table.hpp"
@@ -210,6 +211,9 @@ class Parser {
 
   // ---- built-in functions (parser_functions.cpp) ----------------------------------------
   Value parse_function_call(TokenRef name);
+  // The shape of the object argument of trace(), inside(), min_extent() or max_extent(),
+  // placed as at the top level; null for an object solidray cannot draw (a placeholder).
+  const Shape* geometry_of(const Value& object, const Where& at, std::string_view function);
 
   // ---- arrays (parser_arrays.cpp) --------------------------------------------------------
   // `array[N]…[M] [{ … }]` after its keyword.
@@ -349,6 +353,15 @@ class Parser {
   };
   std::map<std::string, OpenFile> open_files_;
   std::map<std::string, std::string> written_files_;
+  // The shapes trace(), inside() and the extents asked about last, built once each (a
+  // scene traces one object many times in a loop); the object is kept alive so that its
+  // address stays its key. Newest last, at most geometry_cache_size.
+  struct BuiltGeometry {
+    Shared<SceneObject> object;
+    std::unique_ptr<Shape> shape;
+  };
+  static constexpr std::size_t geometry_cache_size = 8;
+  std::vector<BuiltGeometry> geometry_cache_;
   int defer_directives_ = 0;  // > 0 while a #declare reads its value (see peek_operator)
   bool fetch_deferred_ = false;      // fetch() returned a directive or macro call unrun
   bool lookahead_deferred_ = false;  // the lookahead is such a token

@@ -360,24 +360,65 @@ TEST(ParserExamples, StringComparisons) {
   EXPECT_TRUE(contains(parse_error("#if (\"a\" = 1) #end").what(), "expected a string after '='"));
 }
 
-// User functions, splines, trace() and friends are parsed; their values are placeholders.
-TEST(ParserExamples, FunctionsSplinesAndTraceArePlaceholders) {
+// User functions and splines are parsed; their values are placeholders.
+TEST(ParserExamples, FunctionsAndSplinesArePlaceholders) {
   auto scene = parse(
       "#declare F = function(a, b) { a * b }\n"
       "#declare P = function { pigment { rgb 1 } }\n"
       "#declare S = spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> }\n"
-      "#declare O = sphere { 0, 1 }\n"
-      "#declare V = trace(O, <0, 5, 0>, -y, N) + S(0.5) + F(1, 2) + P(1, 2, 3).red;\n"
-      "#declare I = inside(O, <0, 0, 0>) + max_extent(O).x;\n"
-      "sphere { V + N, I + 1 }");
+      "#declare V = S(0.5) + F(1, 2) + P(1, 2, 3).red;\n"
+      "sphere { V, 1 }");
   const auto& s = std::get<SphereDesc>(scene.objects.at(0).primitive);
   EXPECT_DOUBLE_EQ(s.centre.x, 0);
-  EXPECT_DOUBLE_EQ(s.radius, 1);
   std::string all;
   for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "trace() is not supported yet")) << all;
   EXPECT_TRUE(contains(all, "calling the user-defined function 'F' is not supported yet; it returns 0")) << all;
   EXPECT_TRUE(contains(all, "calling the user-defined spline 'S' is not supported yet; it returns <0, 0, 0>")) << all;
+}
+
+// trace(), inside(), min_extent() and max_extent() ask the object's geometry, placed as at
+// the top level. Every expected value is POV-Ray 3.7's, printed with #debug (they were
+// placeholder zeros before).
+TEST(ParserExamples, TraceInsideAndExtentsUseTheObjectsGeometry) {
+  const std::string objects =
+      "#declare S = sphere { 0, 1 scale <2, 1, 1> translate y }\n"
+      "#declare D = difference { box { -1, 1 } sphere { y, 0.5 } }\n"
+      "#declare B = box { -1, 1 normal { bumps 1 scale 0.1 } rotate 30 * z }\n"
+      "#declare U = union { sphere { 0, 1 } sphere { 0.5 * y, 1 } }\n"
+      "#declare M = merge { sphere { 0, 1 } sphere { 0.5 * y, 1 } }\n"
+      "#declare IS = sphere { 0, 1 inverse }\n#declare Pl = plane { y, 0 }\n";
+  auto v = [&](const std::string& e) { return eval_string(objects, "vstr(3, " + e + ", \",\", 0, 4)"); };
+  auto normal = [&](const std::string& call) {
+    return eval_string(objects + "#declare P = " + call + ";\n", "vstr(3, N, \",\", 0, 4)");
+  };
+  EXPECT_EQ(v("trace(S, <0, 5, 0>, -y, N)"), "0.0000,2.0000,0.0000");
+  EXPECT_EQ(normal("trace(S, <0, 5, 0>, -y, N)"), "0.0000,1.0000,0.0000");
+  EXPECT_EQ(v("trace(S, <0, 5, 0>, y, N)"), "0.0000,0.0000,0.0000");  // a miss
+  EXPECT_EQ(normal("trace(S, <0, 5, 0>, y, N)"), "0.0000,0.0000,0.0000");
+  EXPECT_EQ(normal("trace(S, <0, 1, 0>, x, N)"), "1.0000,0.0000,0.0000");  // from inside: not turned
+  EXPECT_EQ(v("trace(D, <0, 5, 0>, <0, -3, 0>)"), "0.0000,0.5000,0.0000");  // the hole's floor
+  EXPECT_EQ(normal("trace(D, <0, 5, 0>, <0, -3, 0>, N)"), "-0.0000,1.0000,-0.0000");
+  EXPECT_EQ(v("trace(B, <0, 5, 0.1>, -y, N)"), "0.0000,1.1547,0.1000");
+  EXPECT_EQ(normal("trace(B, <0, 5, 0.1>, -y, N)"), "-0.5000,0.8660,0.0000");  // not perturbed
+  EXPECT_EQ(normal("trace(Pl, <0, -5, 0>, y, N)"), "0.0000,1.0000,0.0000");
+  EXPECT_EQ(v("trace(S, <0, 5, 0>, <0, 0, 0>)"), "0.0000,0.0000,0.0000");  // no direction
+  EXPECT_EQ(v("trace(U, <0, 0, 0>, -y)"), "0.0000,-0.5000,0.0000");  // a union's inner surface
+  EXPECT_EQ(v("trace(M, <0, 0, 0>, -y)"), "0.0000,-1.0000,0.0000");  // a merge has none
+  EXPECT_EQ(normal("trace(IS, <0, 5, 0>, -y, N)"), "-0.0000,-1.0000,-0.0000");
+  EXPECT_EQ(eval_string(objects, "concat(str(inside(S, <0, 1, 0>), 0, 0), str(inside(S, <0, 3, 0>), 0, 0), "
+                                 "str(inside(D, <0, 0.9, 0>), 0, 0), str(inside(Pl, <0, -1, 0>), 0, 0))"),
+            "1001");
+  EXPECT_EQ(v("min_extent(S)"), "-2.0000,0.0000,-1.0000");
+  EXPECT_EQ(v("max_extent(S)"), "2.0000,2.0000,1.0000");
+  EXPECT_EQ(v("min_extent(D)"), "-1.0000,-1.0000,-1.0000");
+  EXPECT_EQ(v("max_extent(Pl)"), "10000000000.0000,10000000000.0000,10000000000.0000");
+  EXPECT_EQ(v("min_extent(intersection { sphere { 0, 1 } box { <0.5, -2, -2>, 2 } })"), "0.5000,-1.0000,-1.0000");
+  // Not an object, and an object solidray cannot draw yet.
+  EXPECT_TRUE(contains(parse_error("#declare V = trace(1, 0, y);").what(), "expected an object")) << "";
+  auto scene = parse("#declare T = text { ttf \"a.ttf\" \"A\" 1, 0 }\n#declare V = trace(T, -z, z);\nsphere { V, 1 }");
+  std::string all;
+  for (const auto& w : scene.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "trace() of an object solidray cannot draw")) << all;
 }
 
 TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {

@@ -84,4 +84,10 @@ struct Scene {
 // that cannot be built (a sphere with a negative radius, a degenerate camera).
 Scene build_scene(const SceneDescription& desc);
 
+// The shape of one object as build_scene places it at the top level (its materials are
+// made and dropped): what the scene language's trace(), inside(), min_extent() and
+// max_extent() ask about while the scene is still being parsed. Throws InputError as
+// build_scene does.
+std::unique_ptr<Shape> build_object_shape(const ObjectDesc& object);
+
 }  // namespace solidray

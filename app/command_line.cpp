@@ -55,6 +55,22 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
       if (!format) throw UsageError{fmt::format("'{}': solidray writes PNG (+FN), PPM (+FP) and OpenEXR (+FE)", a)};
       out.insert(out.end(), {"--format", format});
       if (body.size() > 2) out.insert(out.end(), {"--bit-depth", value(2)});
+    } else if (plus && starts_with_ci(body, "KFI") && body.size() > 3) {
+      out.insert(out.end(), {"--initial-frame", value(3)});
+    } else if (plus && starts_with_ci(body, "KFF") && body.size() > 3) {
+      out.insert(out.end(), {"--final-frame", value(3)});
+    } else if (plus && starts_with_ci(body, "KI") && body.size() > 2) {
+      out.insert(out.end(), {"--initial-clock", value(2)});
+    } else if (plus && starts_with_ci(body, "KF") && body.size() > 2) {
+      out.insert(out.end(), {"--final-clock", value(2)});
+    } else if (body == "KC" || body == "kc" || body == "Kc" || body == "kC") {
+      if (plus) out.push_back("--cyclic");  // -KC: not cyclic, the default
+    } else if (plus && starts_with_ci(body, "K") && body.size() > 1) {
+      out.insert(out.end(), {"--clock", value(1)});
+    } else if (plus && starts_with_ci(body, "SF") && body.size() > 2) {
+      out.insert(out.end(), {"--subset-start", value(2)});
+    } else if (plus && starts_with_ci(body, "EF") && body.size() > 2) {
+      out.insert(out.end(), {"--subset-end", value(2)});
     } else if (plus && starts_with_ci(body, "L") && body.size() > 1) {
       out.insert(out.end(), {"-L", value(1)});
     } else if (plus && starts_with_ci(body, "I") && body.size() > 1) {
@@ -114,6 +130,15 @@ Usage: solidray [SCENE.pov] [options]
                          nothing (exit 0 when the scene is valid)
   -w, --no-warnings      do not print warnings
       --werror           treat warnings as errors (exit 1 before rendering)
+      --clock F          render a still at this clock value (+K F)
+      --initial-frame N  an animation's first frame (+KFI, default 1)
+      --final-frame N    render the animation's frames up to N, each a numbered file
+                         (out.png: out01.png … out12.png) with its own clock (+KFF)
+      --initial-clock F  the clock of the first frame (+KI, default 0)
+      --final-clock F    the clock of the last frame (+KF, default 1)
+      --cyclic           the last frame stops one clock step short of the final clock (+KC)
+      --subset-start N, --subset-end N
+                         render only these frames of the animation (+SF, +EF)
       --max-iterations N #while/#for iterations allowed in all (default 100000000)
       --allow-path DIR   let the scene read files in DIR too (repeatable); by default a scene
                          reads only its own folder, the -L folders and the standard includes
@@ -121,8 +146,9 @@ Usage: solidray [SCENE.pov] [options]
       --version          the version
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
-+A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FE, and -D / +D and -A are accepted (no preview
-window; antialiasing is off by default).
++A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FE, +KFI +KFF +KI +KF +KC
++SF +EF +K, and -D / +D and -A are accepted (no preview window; antialiasing is off by
+default).
 
 Exit status: 0 success, 1 scene, file or render error, 2 interrupted (Ctrl-C),
 64 command-line usage error. A failed or interrupted render writes no image and leaves an
@@ -162,6 +188,14 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("--max-iterations", cl.max_iterations)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   std::vector<std::string> allowed;
   app.add_option("--allow-path", allowed);
+  app.add_option("--clock", cl.animation.clock);
+  app.add_option("--initial-frame", cl.animation.initial_frame)->check(CLI::Range(-999999999, 999999999));
+  app.add_option("--final-frame", cl.animation.final_frame)->check(CLI::Range(-999999999, 999999999));
+  app.add_option("--initial-clock", cl.animation.initial_clock);
+  app.add_option("--final-clock", cl.animation.final_clock);
+  app.add_flag("--cyclic", cl.animation.cyclic);
+  app.add_option("--subset-start", cl.animation.subset_start);
+  app.add_option("--subset-end", cl.animation.subset_end);
   app.add_flag("-h,--help", cl.help);
   app.add_flag("--version", cl.version);
   try {
@@ -196,6 +230,12 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   }
   for (const auto& l : libraries) cl.library_paths.emplace_back(l);
   for (const auto& a : allowed) cl.allowed_paths.emplace_back(a);
+  const AnimationRequest& anim = cl.animation;
+  if (!anim.final_frame && (anim.initial_frame || anim.cyclic || anim.subset_start || anim.subset_end))
+    cl.warnings.push_back("frame options without a final frame (--final-frame, +KFF): one still is rendered");
+  if (anim.final_frame && anim.clock)
+    cl.warnings.push_back("--clock (+K) is ignored in an animation: each frame has its own clock");
+  animation_frames(anim);  // a range that holds no frame is a usage error now, not after a parse
   return cl;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "animation.hpp"
+
 namespace solidray {
 
 // Exit statuses, as POV-Ray users know them, plus the sysexits value for a usage error.
@@ -38,6 +40,7 @@ struct CommandLine {
   bool warnings_are_errors = false;  // --werror
   std::uint64_t max_iterations = 100'000'000;
   std::vector<std::filesystem::path> allowed_paths;
+  AnimationRequest animation;  // frames and clock (+KFI +KFF +KI +KF +KC +SF +EF +K)
   bool help = false;
   bool version = false;
   std::vector<std::string> warnings;  // POV-Ray switches accepted but not acted on
@@ -49,7 +52,7 @@ struct UsageError {
 };
 
 // Parses solidray's options and POV-Ray's spellings of the same (+W320 +H240 +Oout.png
-// +L/dir +WT2 +Iscene.pov, -D, -A). Throws UsageError.
+// +L/dir +WT2 +Iscene.pov, +KFI1 +KFF30, -D, -A). Throws UsageError.
 CommandLine parse_command_line(const std::vector<std::string>& args);
 
 std::string help_text();

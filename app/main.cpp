@@ -109,19 +109,33 @@ void write_aovs(const AovImages& aovs, const fs::path& output, ImageFormat forma
   _exit(status);
 }
 
+// "scene.pov", or "scene.pov frame 7" in an animation: the first line of the statistics.
+std::string frame_title(const fs::path& scene_path, const FrameValues& frame) {
+  const std::string name = scene_path.filename().string();
+  return frame.animated ? fmt::format("{} frame {} (clock {:g})", name, frame.frame_number, frame.clock) : name;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-int run(const CommandLine& cl) {
-  const fs::path scene_path = cl.scene ? *cl.scene : bundled_demo();  // no demo search when a scene is given
-  if (!fs::exists(scene_path)) throw InputError(fmt::format("cannot open scene file '{}': no such file", scene_path.string()));
-  if (fs::is_directory(scene_path)) throw InputError(fmt::format("'{}' is a folder, not a scene file", scene_path.string()));
-  const std::optional<ImageFormat> chosen = cl.format ? std::optional(format_named(*cl.format)) : std::nullopt;
-  fs::path output =
-      cl.output.value_or(fs::path(scene_path).replace_extension(extension_of(chosen.value_or(ImageFormat::png))));
-  const ImageFormat format = chosen ? *chosen : format_from_extension(output);
-  const AovRequest aov_request{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
+// What every frame of a run shares.
+struct RunSetup {
+  fs::path scene_path;
+  ImageFormat format;
+  AovRequest aov_request;
+  int threads;
+  bool show_warnings;
+};
+
+// Parses, builds, renders and writes one frame (the only one of a still); prints its
+// statistics. Returns the exit status.
+int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& output, const FrameValues& frame) {
+  const fs::path& scene_path = setup.scene_path;
+  const ImageFormat format = setup.format;
+  const AovRequest& aov_request = setup.aov_request;
+  const int threads = setup.threads;
+  const bool show_warnings = setup.show_warnings;
   // Before any work: a bad output path is not found after a long render.
   if (!cl.parse_only) {
     check_writable(output);
@@ -131,19 +145,20 @@ int run(const CommandLine& cl) {
     // OpenEXR is a module loaded on demand: a missing one is found now, not after the render.
     if (format == ImageFormat::exr || aov_request.depth) load_exr_codec();
   }
-  const bool show_warnings = !cl.quiet && !cl.no_warnings;
-  if (show_warnings)
-    for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
-
-  const int threads = cl.threads > 0 ? cl.threads : tbb::info::default_concurrency();
-  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, threads);
-
   ParseOptions parse_options;
   parse_options.library_paths = cl.library_paths;
   parse_options.image_width = cl.width;
   parse_options.image_height = cl.height;
   parse_options.max_iterations = cl.max_iterations;
   parse_options.allowed_paths = cl.allowed_paths;
+  parse_options.clock = frame.clock;
+  parse_options.clock_delta = frame.clock_delta;
+  parse_options.clock_on = frame.clock_on;
+  parse_options.frame_number = frame.frame_number;
+  parse_options.initial_frame = frame.initial_frame;
+  parse_options.final_frame = frame.final_frame;
+  parse_options.initial_clock = frame.initial_clock;
+  parse_options.final_clock = frame.final_clock;
 
   // A PNG is encoded as the render goes and needs no whole film (RenderOptions::keep_film);
   // for the other formats the film is allocated (and its pages faulted in, the slow part) on
@@ -173,9 +188,9 @@ int run(const CommandLine& cl) {
                  "{}: parsed and built\n"
                  "  objects   {} finite, {} infinite; {} lights; {} warnings\n"
                  "  time      parse {:.3f}s, build {:.3f}s\n",
-                 scene_path.filename().string(), scene.finite_objects, scene.infinite_objects, scene.lights.size(),
+                 frame_title(scene_path, frame), scene.finite_objects, scene.infinite_objects, scene.lights.size(),
                  scene.warnings.size(), parse_seconds, build_seconds);
-    end_process(exit_success);
+    return exit_success;
   }
 
   // The file's encoding: the scene's gamma rules, and the file gamma of the command line.
@@ -246,10 +261,36 @@ int run(const CommandLine& cl) {
                "  time      parse {:.3f}s, build {:.3f}s, render {:.3f}s, write {:.3f}s\n"
                "  speed     {:.2f} Mrays/s\n"
                "  wrote     {}\n",
-               scene_path.filename().string(), cl.width, cl.height, threads, scene.finite_objects,
+               frame_title(scene_path, frame), cl.width, cl.height, threads, scene.finite_objects,
                scene.infinite_objects, scene.lights.size(), rays.camera, rays.shadow, rays.reflected,
                rays.transmitted, rays.total(), parse_seconds,
                build_seconds, render_seconds, write_seconds, rays.total() / std::max(render_seconds, 1e-9) / 1e6, output.string());
+  }
+  return exit_success;
+}
+
+int run(const CommandLine& cl) {
+  RunSetup setup;
+  setup.scene_path = cl.scene ? *cl.scene : bundled_demo();  // no demo search when a scene is given
+  const fs::path& scene_path = setup.scene_path;
+  if (!fs::exists(scene_path)) throw InputError(fmt::format("cannot open scene file '{}': no such file", scene_path.string()));
+  if (fs::is_directory(scene_path)) throw InputError(fmt::format("'{}' is a folder, not a scene file", scene_path.string()));
+  const std::optional<ImageFormat> chosen = cl.format ? std::optional(format_named(*cl.format)) : std::nullopt;
+  const fs::path output =
+      cl.output.value_or(fs::path(scene_path).replace_extension(extension_of(chosen.value_or(ImageFormat::png))));
+  setup.format = chosen ? *chosen : format_from_extension(output);
+  setup.aov_request = AovRequest{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
+  setup.show_warnings = !cl.quiet && !cl.no_warnings;
+  if (setup.show_warnings)
+    for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
+  setup.threads = cl.threads > 0 ? cl.threads : tbb::info::default_concurrency();
+  tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, setup.threads);
+
+  // Each frame of an animation is parsed, built and rendered on its own (the scene may
+  // change with the clock); the first frame that fails ends the run.
+  for (const FrameValues& frame : animation_frames(cl.animation)) {
+    const int status = render_frame(cl, setup, frame_output(output, frame, cl.animation), frame);
+    if (status != exit_success) return status;
   }
   end_process(exit_success);
 }

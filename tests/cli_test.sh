@@ -142,6 +142,26 @@ ls "$out" | grep -q tmp && fail "Ctrl-C: a temporary file was left behind"
   fail "render through a pipe: the statistics did not arrive"
 cmp -s "$out/good.png" "$out/piped.png" || fail "render through a pipe: the image differs from good.png"
 
+# An animation: one numbered file per frame (padded to the last frame's digits), each
+# parsed with its own clock; a frame range that holds no frame is a usage error.
+cat > "$out/moving.pov" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0, -4> look_at 0 }
+light_source { <2, 5, -5> color rgb 1 }
+#if (frame_number = 10 & clock_on) sphere { <-1 + clock, 0, 0>, 0.5 pigment { rgb 1 } } #end
+sphere { <-1 + 2 * clock, 0, 0>, 0.5 pigment { color rgb <1, 0, 0> } }
+POV
+expect_status 0 "animation" -- "$solidray" "$out/moving.pov" -W 16 -H 12 +KFI9 +KFF11 -o "$out/anim.png" -q
+for f in 09 10 11; do [ -s "$out/anim$f.png" ] || fail "animation: anim$f.png was not written"; done
+[ -e "$out/anim.png" ] && fail "animation: an unnumbered anim.png was written"
+cmp -s "$out/anim09.png" "$out/anim11.png" && fail "animation: frames 9 and 11 are the same image"
+expect_status 0 "animation subset" -- "$solidray" "$out/moving.pov" -W 16 -H 12 --final-frame 11 --initial-frame 9 \
+  --subset-start 10 --subset-end 10 -o "$out/sub.png" -q
+cmp -s "$out/anim10.png" "$out/sub10.png" || fail "animation subset: frame 10 differs from the full run's"
+[ -e "$out/sub09.png" ] && fail "animation subset: frame 9 was rendered"
+expect_status 64 "animation: final frame before the initial one" -- "$solidray" "$out/moving.pov" +KFI5 +KFF2 -q
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -14,10 +14,15 @@ struct ParseOptions {
   // folder, then the standard POV-Ray include folder.
   std::vector<std::filesystem::path> library_paths;
   std::filesystem::path standard_include_dir = "/usr/share/povray-3.7/include";
-  // Values of the built-in identifiers image_width, image_height and clock.
+  // Values of the built-in identifiers image_width, image_height, clock and the other
+  // animation values (POV-Ray's, for one frame of an animation or a still: app/animation.hpp).
   int image_width = 800;
   int image_height = 600;
   double clock = 0.0;
+  double clock_delta = 0.0;
+  bool clock_on = false;
+  int frame_number = 0, initial_frame = 0, final_frame = 0;
+  double initial_clock = 0.0, final_clock = 0.0;
   // #while and #for iterations allowed in all (a runaway loop stops with an error naming it).
   std::uint64_t max_iterations = 100'000'000;
   // File access: a scene reads files (#include, file_exists) only inside its own folder, the

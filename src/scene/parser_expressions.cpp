@@ -449,9 +449,13 @@ std::optional<Value> Parser::builtin_constant(std::string_view w) const {
   if (w == "false" || w == "no" || w == "off") return Numeric::scalar(0);
   if (w == "version") return Numeric::scalar(version_);
   if (w == "clock") return Numeric::scalar(options_.clock);
-  if (w == "clock_delta") return Numeric::scalar(1);
-  if (w == "clock_on" || w == "frame_number" || w == "initial_frame" || w == "final_frame") return Numeric::scalar(0);
-  if (w == "initial_clock" || w == "final_clock") return Numeric::scalar(options_.clock);
+  if (w == "clock_delta") return Numeric::scalar(options_.clock_delta);
+  if (w == "clock_on") return Numeric::scalar(options_.clock_on ? 1 : 0);
+  if (w == "frame_number") return Numeric::scalar(options_.frame_number);
+  if (w == "initial_frame") return Numeric::scalar(options_.initial_frame);
+  if (w == "final_frame") return Numeric::scalar(options_.final_frame);
+  if (w == "initial_clock") return Numeric::scalar(options_.initial_clock);
+  if (w == "final_clock") return Numeric::scalar(options_.final_clock);
   if (w == "image_width") return Numeric::scalar(options_.image_width);
   if (w == "image_height") return Numeric::scalar(options_.image_height);
   if (w == "now") {

@@ -5,6 +5,8 @@
 
 #include <cctype>
 
+#include "ini_file.hpp"
+
 namespace solidray {
 
 namespace {
@@ -100,10 +102,13 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
 std::string help_text() {
   return R"(solidray — a ray tracer for implicit surfaces and constructive solid geometry
 
-Usage: solidray [SCENE.pov] [options]
+Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
 
   SCENE.pov              the scene to render (POV-Ray scene language); without it,
                          the bundled demo scene (scenes/golfball.pov) is rendered
+  SETTINGS.ini           POV-Ray's INI file: its Key=Value options (Input_File_Name, Width,
+                         Final_Frame, …) and +switches, as if given here; later options
+                         override them
   -o, --output FILE      output image (.png, .ppm or .exr); default: SCENE.png (or the
                          --format's extension) beside the scene
       --format F         png, ppm or exr (default: from the output's extension); OpenEXR
@@ -158,10 +163,23 @@ existing image in place.
 
 CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   CommandLine cl;
-  std::vector<std::string> args = translate_povray_switches(raw_args, cl.warnings);
+  // An INI file stands for its options, where it is named: later arguments override them.
+  std::vector<std::string> expanded;
+  for (const std::string& a : raw_args) {
+    if (!is_ini_argument(a)) {
+      expanded.push_back(a);
+      continue;
+    }
+    const std::vector<std::string> from_ini = ini_arguments(a, cl.warnings);
+    expanded.insert(expanded.end(), from_ini.begin(), from_ini.end());
+  }
+  std::vector<std::string> args = translate_povray_switches(expanded, cl.warnings);
 
   CLI::App app{"solidray", "solidray"};
   app.set_help_flag();  // help is handled by us, with our own text
+  // An option given twice takes its last value, as in POV-Ray (an INI file's, then the
+  // command line's); the repeatable ones (-L, --allow-path, --aov) collect every value.
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   std::string scene, output;
   std::vector<std::string> libraries;
   app.add_option("scene", scene);
@@ -169,7 +187,7 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("-W,--width", cl.width)->check(CLI::Range(1, 65535));
   app.add_option("-H,--height", cl.height)->check(CLI::Range(1, 65535));
   app.add_option("-t,--threads", cl.threads)->check(CLI::Range(1, 1024));
-  app.add_option("-L,--library-path", libraries);
+  app.add_option("-L,--library-path", libraries)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--antialias", cl.antialias_threshold)->check(CLI::Range(0.0, 3.0));
   app.add_option("--aa-depth", cl.antialias_depth)->check(CLI::Range(1, 9));
   app.add_option("--jitter", cl.jitter)->check(CLI::Range(0.0, 1.0));
@@ -180,14 +198,14 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   std::string file_gamma;
   app.add_option("--file-gamma", file_gamma);
   std::vector<std::string> aovs;
-  app.add_option("--aov", aovs)->delimiter(',')->check(CLI::IsMember({"albedo", "normal", "depth"}));
+  app.add_option("--aov", aovs)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->delimiter(',')->check(CLI::IsMember({"albedo", "normal", "depth"}));
   app.add_flag("-q,--quiet", cl.quiet);
   app.add_flag("--parse-only", cl.parse_only);
   app.add_flag("-w,--no-warnings", cl.no_warnings);
   app.add_flag("--werror", cl.warnings_are_errors);
   app.add_option("--max-iterations", cl.max_iterations)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   std::vector<std::string> allowed;
-  app.add_option("--allow-path", allowed);
+  app.add_option("--allow-path", allowed)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--clock", cl.animation.clock);
   app.add_option("--initial-frame", cl.animation.initial_frame)->check(CLI::Range(-999999999, 999999999));
   app.add_option("--final-frame", cl.animation.final_frame)->check(CLI::Range(-999999999, 999999999));

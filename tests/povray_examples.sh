@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # povray_examples.sh SOLIDRAY [MIN_PERCENT] [EXAMPLES_DIR] [JOBS]
 # Parses every .pov file of Debian's povray-examples package with `solidray --parse-only`
-# (from the scene's folder, as POV-Ray users run them; animations at clock 0), prints each
+# (from the scene's folder, as POV-Ray users run them; an animation with an INI file beside
+# it that names the scene and a Final_Frame: its first frame through that INI, else clock 0), prints each
 # failure with its first error line, and fails when fewer than MIN_PERCENT (default 90) of
 # the scenes pass. Exits 77 (skipped) when the examples are not installed.
 # Examples that are gzipped (.pov.gz) are decompressed into a temporary folder first.
@@ -35,10 +36,15 @@ fi
 
 # One scene: prints "PASS<TAB>scene" or "FAIL<TAB>scene<TAB>first error line".
 parse_one() {
-  local scene=$1 dir log
+  local scene=$1 dir log ini=${1%.pov}.ini first
+  local args=("$scene")
   dir=$(dirname "$scene")
+  if [ -f "$ini" ] && grep -qi "^ *Input_File_Name *= *$(basename "$scene")" "$ini" && grep -qi '^ *Final_Frame' "$ini"; then
+    first=$(grep -i -m1 '^ *Initial_Frame *=' "$ini" | sed 's/.*= *//; s/[^0-9-].*//')
+    args=("$ini" "+SF${first:-1}" "+EF${first:-1}")
+  fi
   log=$(mktemp -p "$work")
-  (cd "$dir" && timeout 20 "$solidray" "$scene" --parse-only -q -L "$dir" -W 320 -H 240 \
+  (cd "$dir" && timeout 20 "$solidray" "${args[@]}" --parse-only -q -L "$dir" -W 320 -H 240 \
       -o "$work/out.png" >"$log" 2>&1)
   local status=$?
   if [ "$status" -eq 0 ]; then

@@ -1,0 +1,66 @@
+#include "ini_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "command_line.hpp"
+
+namespace solidray {
+namespace {
+
+std::filesystem::path write_ini(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "solidray_ini_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+// A portfolio INI of POV-Ray's examples, with a section that must not be read.
+TEST(IniFile, OptionsBecomeTheCommandLine) {
+  const auto ini = write_ini("stars.ini",
+                             "; Persistence Of Vision raytracer version 3.5 ini file.\n"
+                             "Antialias=On\nAntialias_Threshold=0.2 ; a comment\nAntialias_Depth=2\n"
+                             "+w200\n+h150\nOutput_File_Type=N\n"
+                             "Input_File_Name=t_stars.pov\nOutput_File_Name=t_stars\n"
+                             "Initial_Frame=1\nFinal_Frame=6\nCyclic_Animation=off\nDisplay=On\nVerbose=Off\n"
+                             "Frobnicate=3\n"
+                             "[Other]\nWidth=999\n");
+  const CommandLine cl = parse_command_line({ini.string()});
+  EXPECT_EQ(cl.scene->string(), (ini.parent_path() / "t_stars.pov").string());
+  EXPECT_EQ(cl.output->string(), (ini.parent_path() / "t_stars.png").string());
+  EXPECT_EQ(cl.width, 200);
+  EXPECT_EQ(cl.height, 150);
+  ASSERT_TRUE(cl.antialias_threshold);
+  EXPECT_DOUBLE_EQ(*cl.antialias_threshold, 0.2);
+  EXPECT_EQ(cl.antialias_depth, 2);
+  EXPECT_EQ(cl.animation.initial_frame, 1);
+  EXPECT_EQ(cl.animation.final_frame, 6);
+  EXPECT_FALSE(cl.animation.cyclic);
+  ASSERT_EQ(cl.warnings.size(), 1u);
+  EXPECT_NE(cl.warnings[0].find("'Frobnicate' is not supported"), std::string::npos) << cl.warnings[0];
+  // Later arguments override the INI's; the INI's threshold alone does not turn antialiasing on.
+  const CommandLine later = parse_command_line({ini.string(), "-W", "64", "+KFF2"});
+  EXPECT_EQ(later.width, 64);
+  EXPECT_EQ(later.animation.final_frame, 2);
+  const auto quiet = write_ini("quiet.ini", "Antialias_Threshold=0.1\nOutput_File_Type=E\nOutput_File_Name=out\n"
+                                            "Clock=0.5\nLibrary_Path=inc\n");
+  const CommandLine q = parse_command_line({"scene.pov", quiet.string()});
+  EXPECT_FALSE(q.antialias_threshold);
+  EXPECT_EQ(q.format, "exr");
+  EXPECT_EQ(q.output->filename(), "out.exr");
+  EXPECT_EQ(q.animation.clock, 0.5);
+  ASSERT_EQ(q.library_paths.size(), 1u);
+  EXPECT_EQ(q.library_paths[0], quiet.parent_path() / "inc");
+}
+
+TEST(IniFile, ErrorsAreUsageErrors) {
+  EXPECT_THROW(parse_command_line({"/no/such/folder/x.ini"}), UsageError);
+  EXPECT_THROW(parse_command_line({write_ini("bad.ini", "Cyclic_Animation=maybe\n").string()}), UsageError);
+  EXPECT_TRUE(is_ini_argument("a.INI"));
+  EXPECT_FALSE(is_ini_argument("a.pov"));
+  EXPECT_FALSE(is_ini_argument("+Ia.ini"));
+}
+
+}  // namespace
+}  // namespace solidray

@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include "geometry/nurbs_patch.hpp"
 #include "geometry/poly.hpp"
 #include "geometry/quadric.hpp"
+#include "geometry/superellipsoid.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
 
@@ -166,6 +167,26 @@ void BM_TorusMissOutside(benchmark::State& state) {
   run(state, t, camera_rays({2, 2, 0}, 0.3));
 }
 BENCHMARK(BM_TorusMissOutside);
+
+// A rounded box (convex: Newton from both ends of the chord), a miss that passes its
+// rounded corner inside the bounding cube, and a pinched star (sampled pieces).
+void BM_SuperellipsoidHit(benchmark::State& state) {
+  const Superellipsoid s(0.25, 0.25, kTilt);
+  run(state, s, camera_rays({0, 0, 0}, 0.6));
+}
+BENCHMARK(BM_SuperellipsoidHit);
+
+void BM_SuperellipsoidMissAtTheCorner(benchmark::State& state) {
+  const Superellipsoid s(0.6, 0.6);
+  run(state, s, camera_rays({0.92, 0.92, 0}, 0.02));
+}
+BENCHMARK(BM_SuperellipsoidMissAtTheCorner);
+
+void BM_SuperellipsoidStarHit(benchmark::State& state) {
+  const Superellipsoid s(3, 2.5, kTilt);
+  run(state, s, camera_rays({0, 0, 0}, 0.5));
+}
+BENCHMARK(BM_SuperellipsoidStarHit);
 
 void BM_TorusSturmHit(benchmark::State& state) {
   const Torus t(1, 0.35, true, kFacing);

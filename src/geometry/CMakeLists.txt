@@ -8,6 +8,7 @@ add_library(solidray_geometry
   cone.cpp
   quadric.cpp
   torus.cpp
+  superellipsoid.cpp
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
@@ -27,6 +28,7 @@ solidray_add_tests(geometry_test solidray_geometry
   cone_test.cpp
   quadric_test.cpp
   torus_test.cpp
+  superellipsoid_test.cpp
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp

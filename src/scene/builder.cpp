@@ -18,6 +18,7 @@
 #include "geometry/poly.hpp"
 #include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
+#include "geometry/superellipsoid.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
 #include "scene/scene.hpp"
@@ -153,6 +154,9 @@ class ShapeBuilder {
               positive(t.major, "torus major radius");
               positive(t.minor, "torus minor radius");
               return primitive(std::make_unique<Torus>(t.major, t.minor, t.sturm, world, inv));
+            },
+            [&](const SuperellipsoidDesc& s) {
+              return primitive(std::make_unique<Superellipsoid>(s.e, s.n, world, inv));
             },
             [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },
             [&](const TriangleDesc& t) {

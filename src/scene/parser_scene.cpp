@@ -17,7 +17,7 @@ bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
       "blob",   "height_field", "isosurface",   "julia_fractal",  "lathe", "lemon",
       "light_group",   "ovus",         "parametric",   "polygon",        "prism", "sor",
-      "sphere_sweep",  "superellipsoid", "text"};
+      "sphere_sweep",  "text"};
   return words.contains(w);
 }
 

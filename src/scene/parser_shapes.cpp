@@ -14,7 +14,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || is_csg_keyword(w);
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || is_csg_keyword(w);
 }
 
 bool is_csg_keyword(std::string_view w) {
@@ -176,6 +176,13 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     accept(",");
     t.minor = parse_float("the torus minor radius");
     o.primitive = t;
+  } else if (w == "superellipsoid") {
+    // superellipsoid { <e, n> }: both exponents positive (POV-Ray's order: e for the x-y
+    // cross-sections, n along z).
+    const Where at = peek().where();
+    const Vec3 en = parse_vector("the superellipsoid's <e, n>");
+    if (!(en.x > 0) || !(en.y > 0)) error(at, "the superellipsoid's exponents <e, n> must both be positive");
+    o.primitive = SuperellipsoidDesc{en.x, en.y};
   } else if (w == "poly" || w == "cubic" || w == "quartic") {
     PolyDesc p;
     if (w == "poly") {

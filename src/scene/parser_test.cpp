@@ -730,6 +730,18 @@ TEST(ParserScene, BadInteriorAndAreaLight) {
   EXPECT_THROW(parse("light_source { 0, 1 area_light x, z, 0, 2 }"), InputError);
 }
 
+TEST(ParserScene, Superellipsoid) {
+  const auto scene = parse("superellipsoid { <0.25, 1.5> scale 2 }\nsuperellipsoid { 0.5 }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& s = std::get<SuperellipsoidDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(s.e, 0.25);
+  EXPECT_EQ(s.n, 1.5);
+  EXPECT_EQ(std::get<SuperellipsoidDesc>(scene.objects[1].primitive).n, 0.5);  // a float is <F, F>
+  EXPECT_TRUE(scene.warnings.empty());
+  const std::string what = parse_error("superellipsoid { <0, 1> }").what();
+  EXPECT_NE(what.find("exponents <e, n> must both be positive"), std::string::npos) << what;
+}
+
 TEST(ParserScene, PrimitiveParameters) {
   const auto scene = parse(R"(
     box { <1, 2, 3>, <-1, -2, -3> }

@@ -78,6 +78,11 @@ struct TorusDesc {
   bool sturm = false;
 };
 
+// superellipsoid { <e, n> }: in the cube [−1, 1]³ (geometry/superellipsoid.hpp).
+struct SuperellipsoidDesc {
+  double e = 1, n = 1;
+};
+
 // poly { N, <coefficients> [sturm] }, cubic { <20> }, quartic { <35> } and
 // polynomial { N, xyz(i,j,k):c … }: coefficients in POV-Ray's order (geometry/poly.hpp).
 struct PolyDesc {
@@ -131,7 +136,8 @@ struct CsgDesc {
 // rare large patch (408 bytes) is held by pointer: the variant is then 160 bytes (a
 // triangle's), not 416.
 using PrimitiveDesc =
-    std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc, PolyDesc,
+    std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
+                 SuperellipsoidDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

@@ -57,18 +57,28 @@ std::uint64_t trace_floor(const Scene& scene, int width, int height) {
           camera[n++] = scene.camera.ray_through(x + 0.5, y + 0.5, width, height);
       local += n;
       scene.accel->closest_hits(std::span<const Ray>(camera.data(), n), 0.0, std::span(hits.data(), n));
+      // The shadow rays of the packet's hits, one packet per light (as the renderer traces them).
+      std::array<Vec3, EmbreeScene::packet_size> points, normals, froms;
       for (std::size_t i = 0; i < n; ++i) {
         if (!hits[i]) continue;
         const Ray& ray = camera[i];
-        const Vec3 p = ray.at(hits[i]->t);
-        Vec3 normal = surface_normal(ray, *hits[i]);
-        if (dot(normal, ray.direction) > 0) normal = -normal;
-        const Vec3 from = p + normal * (1e-9 * std::max(1.0, max_component(abs(p))));
-        for (const auto& light : scene.lights) {
-          if (light.shadowless || dot(normal, light.position - p) <= 0) continue;
+        points[i] = ray.at(hits[i]->t);
+        normals[i] = surface_normal(ray, *hits[i]);
+        if (dot(normals[i], ray.direction) > 0) normals[i] = -normals[i];
+        froms[i] = points[i] + normals[i] * (1e-9 * std::max(1.0, max_component(abs(points[i]))));
+      }
+      for (const auto& light : scene.lights) {
+        if (light.shadowless) continue;
+        std::array<Ray, EmbreeScene::packet_size> shadow;
+        std::uint32_t lanes = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!hits[i] || dot(normals[i], light.position - points[i]) <= 0) continue;
+          shadow[i] = Ray{froms[i], light.position - froms[i]};
+          lanes |= 1u << i;
           ++local;
-          scene.accel->occluded({from, light.position - from}, 0.0, 1.0);
         }
+        const Shape* no_hint = nullptr;
+        if (lanes) scene.accel->occluded_lanes(std::span<const Ray>(shadow.data(), n), lanes, 0.0, 1.0, no_hint);
       }
     }
     rays += local;
@@ -106,6 +116,16 @@ std::uint64_t replay(const Scene& scene, const std::vector<std::vector<RecordedQ
         do rays[n++] = log[i++].ray;
         while (i < log.size() && n < rays.size() && log[i].kind == RecordedQuery::Kind::packet_lane && log[i].lane != 0);
         scene.accel->closest_hits(std::span<const Ray>(rays.data(), n), q.t_min, std::span(hits.data(), n));
+        continue;
+      }
+      if (q.kind == RecordedQuery::Kind::occluded_lane) {
+        std::uint32_t lanes = 0;
+        do {
+          rays[log[i].lane] = log[i].ray;
+          lanes |= 1u << log[i++].lane;
+        } while (i < log.size() && log[i].kind == RecordedQuery::Kind::occluded_lane && !log[i].first_of_packet);
+        const Shape* no_hint = nullptr;
+        scene.accel->occluded_lanes(rays, lanes, q.t_min, q.t_max, no_hint);
         continue;
       }
       if (q.kind == RecordedQuery::Kind::occluded)

@@ -117,7 +117,39 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
+// The context of a packet occlusion query (occluded_lanes), told from QueryContext by the
+// packet size as PacketContext is.
+struct PacketOcclusionContext {
+  static constexpr unsigned size = EmbreeScene::packet_size;
+  RTCIntersectContext rtc;
+  const Ray* rays;
+  double t_min, t_max;
+  std::uint32_t blocked = 0;  // bit i: lane i is blocked
+  const Shape* blocker = nullptr;
+  const UserShapes* user;
+  bool failed = false;
+};
+
+void occluded_packet(const RTCOccludedFunctionNArguments* args) {
+  auto* ctx = reinterpret_cast<PacketOcclusionContext*>(args->context);
+  try {
+    const Shape* shape = ctx->user->shapes[args->primID];
+    if (!shape->attributes.casts_shadow || shape->attributes.transmits_light) return;
+    for (unsigned i = 0; i < args->N; ++i) {
+      if (!args->valid[i] || (ctx->blocked >> i & 1u)) continue;
+      if (shape->intersect(ctx->rays[i], ctx->t_min, ctx->t_max)) {
+        ctx->blocked |= 1u << i;
+        ctx->blocker = shape;
+        RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
+      }
+    }
+  } catch (...) {
+    ctx->failed = true;
+  }
+}
+
 void occluded_callback(const RTCOccludedFunctionNArguments* args) {
+  if (args->N != 1) return occluded_packet(args);
   if (!args->valid[0]) return;
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   try {
@@ -217,6 +249,8 @@ struct EmbreeScene::Impl {
   QueryRecorder* recorder = nullptr;  // almost always null: one predictable test per query
 
   std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const;
+  // occluded() past the hint and the unbounded shapes: Embree's single-ray traversal.
+  bool embree_occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
 
   // Embree traverses a float copy of the ray. To keep its rounding error relative to the
   // scene's own size (not to a far-away eye), the float ray starts where the double ray
@@ -375,23 +409,108 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, const Sha
       return true;
     }
   if (impl.bounded.shapes.empty() && impl.meshes.empty()) return false;
+  return impl.embree_occluded(ray, t_min, t_max, blocker);
+}
 
+bool EmbreeScene::Impl::embree_occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const {
   // The float ray first: most rays that miss the scene box stop here.
   RTCRay embree_ray;
   double t_offset;
-  if (!impl.float_ray(ray, t_min, t_max, embree_ray, t_offset)) return false;
+  if (!float_ray(ray, t_min, t_max, embree_ray, t_offset)) return false;
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.ray = &ray;
   ctx.t_min = t_min;
   ctx.t_max = t_max;
   ctx.t_offset = t_offset;
-  ctx.user = &impl.bounded;
-  ctx.instances = &impl.instances;
-  rtcOccluded1(impl.scene, &ctx.rtc, &embree_ray);
+  ctx.user = &bounded;
+  ctx.instances = &instances;
+  rtcOccluded1(scene, &ctx.rtc, &embree_ray);
   if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
   blocker = ctx.blocker;
   return ctx.occluded;
+}
+
+std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32_t lanes, double t_min, double t_max,
+                                          const Shape*& blocker) const {
+  const Impl& impl = *impl_;
+  const std::size_t n = std::min(rays.size(), packet_size);
+  if (impl.recorder) [[unlikely]]
+    for (std::size_t i = 0; i < n; ++i)
+      if (lanes >> i & 1u)
+        impl.recorder->record({rays[i], t_min, t_max, RecordedQuery::Kind::occluded_lane, std::uint8_t(i),
+                               !(lanes & ((1u << i) - 1))});
+  // As occluded(): the hint, then the unbounded shapes, lane by lane; what they leave open
+  // goes to Embree.
+  // The hint passes from lane to lane as from one single-ray query to the next: kept while
+  // it blocks, dropped (or replaced by an unbounded blocker) when it does not.
+  std::uint32_t blocked = 0, open = 0;
+  const Shape* hint =
+      blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light ? blocker : nullptr;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(lanes >> i & 1u)) continue;
+    if (hint && hint->intersect(rays[i], t_min, t_max)) {
+      blocked |= 1u << i;
+      continue;
+    }
+    hint = nullptr;
+    for (const UnboundedShape& u : impl.unbounded)
+      if (u.shape->attributes.casts_shadow && !u.shape->attributes.transmits_light && u.intersect(rays[i], t_min, t_max)) {
+        blocked |= 1u << i;
+        hint = u.shape;
+        break;
+      }
+    if (!(blocked >> i & 1u)) open |= 1u << i;
+  }
+  blocker = hint;
+  if (!open || (impl.bounded.shapes.empty() && impl.meshes.empty())) return blocked;
+  if (!impl.meshes.empty() || !(open & (open - 1))) {  // (one open lane)
+    // Native meshes filter per single ray (as closest_hits); a lone lane is one ray.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(open >> i & 1u)) continue;
+      const Shape* found = nullptr;
+      if (impl.embree_occluded(rays[i], t_min, t_max, found)) {
+        blocked |= 1u << i;
+        blocker = found;
+      }
+    }
+    return blocked;
+  }
+  PacketOcclusionContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  ctx.rays = rays.data();
+  ctx.t_min = t_min;
+  ctx.t_max = t_max;
+  ctx.user = &impl.bounded;
+  alignas(32) int valid[packet_size] = {};
+  RTCRay8 packet;
+  bool any = false;
+  for (std::size_t i = 0; i < packet_size; ++i) {
+    if (!(open >> i & 1u)) continue;
+    RTCRay one;
+    double t_offset;  // the callbacks test the exact ray: the offset only places the float one
+    if (!impl.float_ray(rays[i], t_min, t_max, one, t_offset)) continue;
+    packet.org_x[i] = one.org_x;
+    packet.org_y[i] = one.org_y;
+    packet.org_z[i] = one.org_z;
+    packet.dir_x[i] = one.dir_x;
+    packet.dir_y[i] = one.dir_y;
+    packet.dir_z[i] = one.dir_z;
+    packet.tnear[i] = one.tnear;
+    packet.tfar[i] = one.tfar;
+    packet.time[i] = 0;
+    packet.mask[i] = 0xFFFFFFFFu;
+    packet.id[i] = static_cast<unsigned>(i);
+    packet.flags[i] = 0;
+    valid[i] = -1;
+    any = true;
+  }
+  if (!any) return blocked;
+  rtcOccluded8(valid, impl.scene, &ctx.rtc, &packet);
+  if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
+  if (ctx.blocked) blocker = ctx.blocker;
+  return blocked | ctx.blocked;
 }
 
 std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {

@@ -14,11 +14,14 @@ namespace solidray {
 
 // One query a render made of an EmbreeScene, as a QueryRecorder sees it.
 struct RecordedQuery {
-  enum class Kind : std::uint8_t { closest, closest_transmitting, occluded, packet_lane };
+  enum class Kind : std::uint8_t { closest, closest_transmitting, occluded, packet_lane, occluded_lane };
   Ray ray;
   double t_min = 0, t_max = 0;
   Kind kind = Kind::closest;
-  std::uint8_t lane = 0;  // packet_lane: the ray's place in its closest_hits packet
+  // packet_lane, occluded_lane: the ray's place in its closest_hits or occluded_lanes packet
+  // (a packet's lanes are recorded in order, those outside an occluded_lanes mask left out).
+  std::uint8_t lane = 0;
+  bool first_of_packet = false;  // occluded_lane: the first recorded lane of its packet
 };
 
 // Sees every query while it is set (EmbreeScene::record_queries): bench/embree-floor replays
@@ -64,6 +67,14 @@ class EmbreeScene {
   // does, or a native mesh. The answer is the same whatever `blocker` held; only the time
   // differs (one exact shape test instead of a traversal, when it still blocks).
   bool occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
+  // occluded(rays[i], t_min, t_max, blocker) for each lane i whose bit is set in `lanes`
+  // (up to packet_size rays), into bit i of the result: Embree traverses the lanes that the
+  // shared `blocker` and the unbounded shapes leave open as one packet, which pays for
+  // coherent shadow rays (neighbouring camera hits towards one light). Each answer is the
+  // single-ray query's. On return `blocker` is a shape that blocked a lane (the hint for the next
+  // packet), or null.
+  std::uint32_t occluded_lanes(std::span<const Ray> rays, std::uint32_t lanes, double t_min, double t_max,
+                               const Shape*& blocker) const;
 
   // Calls visit(hit) for each crossing of a transmitting shadow caster with t in
   // (t_min, t_max), nearest first, until visit returns false. Each step is a closest-hit

@@ -215,6 +215,58 @@ TEST(EmbreeScene, PacketsAgreeWithSingleRays) {
   EXPECT_LT(hits, lanes);
 }
 
+// occluded_lanes answers each lane of its mask as occluded() answers that ray alone, and
+// nothing outside the mask: coherent shadow rays from a patch of floor towards a light and
+// scattered ones, lanes dropped at random, hints that block, that do not, or none; spheres in
+// a BVH, a CSG, a plane (tested outside Embree), a shape that casts no shadow and one that
+// lets light through (neither may block).
+TEST(EmbreeScene, PacketOcclusionAgreesWithSingleRays) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-10, 10);
+  std::vector<std::unique_ptr<Sphere>> spheres;
+  std::vector<const Shape*> shapes;
+  for (int i = 0; i < 300; ++i) {
+    spheres.push_back(std::make_unique<Sphere>(Vec3(u(rng), 0.5 * u(rng) + 6, u(rng)), 0.3 + 0.04 * std::abs(u(rng))));
+    shapes.push_back(spheres.back().get());
+  }
+  spheres[7]->attributes.casts_shadow = false;
+  spheres[8]->attributes.transmits_light = true;
+  std::vector<std::unique_ptr<Shape>> cutters;
+  cutters.push_back(std::make_unique<Sphere>(Vec3(0, 3, 0), 1.0));
+  cutters.push_back(std::make_unique<Sphere>(Vec3(0.8, 3.6, 0), 0.6));
+  const Csg csg(CsgOperation::difference, std::move(cutters));
+  const Plane wall({1, 0, 0}, 12);  // x = 12: blocks rays towards lights beyond it
+  shapes.push_back(&csg);
+  shapes.push_back(&wall);
+  const EmbreeScene scene(shapes);
+  const std::array<const Shape*, 5> hints{nullptr, &csg, &wall, spheres[3].get(), spheres[7].get()};
+  int blocked = 0, lanes_tested = 0;
+  for (int packet = 0; packet < 2000; ++packet) {
+    const bool coherent = packet % 4 != 0;
+    const Vec3 light = packet % 7 == 0 ? Vec3(20, 3, 0) : Vec3(u(rng), 14, u(rng));
+    const Vec3 corner(u(rng), 0, u(rng));
+    std::array<Ray, EmbreeScene::packet_size> rays;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const Vec3 from = coherent ? corner + Vec3(0.05 * double(i % 4), 0, 0.05 * double(i / 4))
+                                 : Vec3(u(rng), 0.1 * std::abs(u(rng)), u(rng));
+      rays[i] = Ray{from, light - from};
+    }
+    const std::uint32_t mask = packet % 3 == 0 ? std::uint32_t(rng() & 0xFFu) : 0xFFu;
+    const Shape* hint = hints[packet % hints.size()];
+    const std::uint32_t answers = scene.occluded_lanes(rays, mask, 0.0, 1.0, hint);
+    EXPECT_EQ(answers & ~mask, 0u) << "packet " << packet;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      if (!(mask >> i & 1u)) continue;
+      ++lanes_tested;
+      const bool alone = scene.occluded(rays[i], 0.0, 1.0);
+      EXPECT_EQ(alone, bool(answers >> i & 1u)) << "packet " << packet << " lane " << i;
+      blocked += alone;
+    }
+  }
+  EXPECT_GT(blocked, lanes_tested / 10);
+  EXPECT_LT(blocked, lanes_tested * 9 / 10);
+}
+
 TEST(EmbreeScene, PacketsOfAMeshSceneTakeTheSingleRayPath) {
   auto data = bumpy_sphere_mesh(20);
   const Mesh mesh(data, Transform::translate({0, 0, 5}));
@@ -247,10 +299,12 @@ TEST(EmbreeScene, RecordsEveryQueryWhileARecorderIsSet) {
   std::array<Ray, 2> rays{r1, r2};
   std::array<std::optional<Hit>, 2> hits;
   scene.closest_hits(rays, 0, hits);
+  const Shape* hint = nullptr;
+  scene.occluded_lanes(rays, 0b10u, 0, 1, hint);
   scene.record_queries(nullptr);
   scene.occluded(r1, 0, 1);
   using K = RecordedQuery::Kind;
-  ASSERT_EQ(log.queries.size(), 5u);
+  ASSERT_EQ(log.queries.size(), 6u);
   EXPECT_EQ(log.queries[0].kind, K::closest);
   EXPECT_EQ(log.queries[0].t_min, 0.5);
   EXPECT_EQ(log.queries[0].t_max, 9);
@@ -261,6 +315,10 @@ TEST(EmbreeScene, RecordsEveryQueryWhileARecorderIsSet) {
   EXPECT_EQ(log.queries[3].lane, 0);
   EXPECT_EQ(log.queries[4].lane, 1);
   EXPECT_EQ(log.queries[4].ray.direction, r2.direction);
+  EXPECT_EQ(log.queries[5].kind, K::occluded_lane);  // only the lane in the mask
+  EXPECT_EQ(log.queries[5].lane, 1);
+  EXPECT_TRUE(log.queries[5].first_of_packet);
+  EXPECT_EQ(log.queries[5].ray.direction, r2.direction);
   ASSERT_TRUE(hits[0] && hits[1]);
   EXPECT_EQ(hits[1]->shape, &b);
 }

@@ -110,6 +110,7 @@ class PixelSampler {
     std::array<Ray, EmbreeScene::packet_size> rays;
     std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
     std::array<std::pair<int, int>, EmbreeScene::packet_size> pixels;
+    std::array<Color, EmbreeScene::packet_size> colours;
     for (int by = y0; by < y1; by += packet_height)
       for (int bx = x0; bx < x1; bx += packet_width) {
         std::size_t n = 0;
@@ -119,9 +120,10 @@ class PixelSampler {
             pixels[n++] = {x, y};
           }
         scene_.accel->closest_hits(std::span<const Ray>(rays.data(), n), 0.0, std::span(hits.data(), n));
-        for (std::size_t i = 0; i < n; ++i)
-          row.at(pixels[i].first, pixels[i].second) =
-              trace_found(scene_, rays[i], hits[i], thread.counters, &thread.hints);
+        trace_found_packet(scene_, std::span<const Ray>(rays.data(), n),
+                           std::span<const std::optional<Hit>>(hits.data(), n), std::span(colours.data(), n),
+                           thread.counters, &thread.hints);
+        for (std::size_t i = 0; i < n; ++i) row.at(pixels[i].first, pixels[i].second) = colours[i];
       }
   }
 

@@ -1,5 +1,7 @@
 #include "render/shading.hpp"
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -56,6 +58,34 @@ void square_to_disc(double& su, double& sv) {
   sv = 0.5 * r * std::sin(phi);
 }
 
+// The geometry of a hit that shading starts from, computed once per hit: texture_map
+// entries share it, and a camera packet computes it ahead, for the shadow rays it traces
+// before shading (trace_found_packet).
+struct HitFrame {
+  Vec3 p;     // the hit point
+  Vec3 d;     // the unit ray direction
+  Vec3 n;     // the unit normal on the side the ray sees, before `normal { … }`
+  Vec3 from;  // where rays leave that side: p moved just off the surface along n
+};
+
+[[gnu::always_inline]] inline HitFrame frame_of(const Ray& ray, const Hit& hit) {
+  HitFrame f;
+  f.p = ray.at(hit.t);
+  f.d = normalize(ray.direction);
+  f.n = surface_normal(ray, hit);
+  if (dot(f.n, f.d) > 0) f.n = -f.n;  // shade the side the ray sees
+  f.from = offset_from_surface(f.p, f.n);
+  return f;
+}
+
+// The answers a camera packet found ahead for one hit's shadow rays, from frame.from to
+// point lights (trace_camera_shadows).
+struct KnownShadows {
+  static constexpr std::size_t lights = 32;
+  std::uint32_t traced = 0;   // bit L: the ray to light L was traced
+  std::uint32_t blocked = 0;  // bit L: an opaque shadow caster blocks it
+};
+
 class Tracer {
  public:
   Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr)
@@ -65,10 +95,12 @@ class Tracer {
   // interior, the colour is faded over the distance to the hit.
   Color trace(const Ray& ray, const RayState& state) { return shade_found(ray, scene_.accel->closest_hit(ray, 0.0, infinity), state); }
 
-  // trace() once the nearest hit is known.
-  Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state) {
+  // trace() once the nearest hit is known; `frame` and `known`, if given, are the hit's as a
+  // camera packet found them ahead (trace_camera_shadows).
+  Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
+                    const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
     if (!hit) return sky_colour(scene_, ray.direction);
-    Color c = shade(ray, *hit, state);
+    Color c = frame ? shade_with(ray, *hit, *frame, state, texture_of(*hit), known) : shade(ray, *hit, state);
     if (state.interiors.size > 0) {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
@@ -77,12 +109,21 @@ class Tracer {
   }
 
   Color shade(const Ray& ray, const Hit& hit, const RayState& state) {
-    return shade_with(ray, hit, state, scene_.materials[hit.shape->attributes.material]);
+    return shade_with(ray, hit, frame_of(ray, hit), state, texture_of(hit), nullptr);
   }
 
+  // The frames of the lanes' camera hits (rays[i], hits[i]) into frames[i], and their shadow
+  // rays towards each point light, traced as one packet per light, into known[i].
+  void trace_camera_shadows(std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
+                            std::span<HitFrame> frames, std::span<KnownShadows> known);
+
  private:
-  // shade() with the given texture (the object's, or an entry of its texture_map).
-  Color shade_with(const Ray& ray, const Hit& hit, const RayState& state, const Texture& texture);
+  const Texture& texture_of(const Hit& hit) const { return scene_.materials[hit.shape->attributes.material]; }
+
+  // shade() with the hit's frame and the given texture (the object's, or an entry of its
+  // texture_map); `known` (or null) answers some of the shadow rays.
+  Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
+                   const Texture& texture, const KnownShadows* known);
 
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
@@ -98,6 +139,14 @@ class Tracer {
     }
     if (!scene_.any_transparent) return Color(1.0);
     return transmitted_light(shadow_ray);
+  }
+
+  // shadow_filter() for a ray whose opaque test a packet answered ahead.
+  Color known_shadow_filter(const KnownShadows& known, const Vec3& from, const Vec3& to, std::size_t light) {
+    ++counters_.shadow;
+    if (known.blocked >> light & 1u) return Color(0.0);
+    if (!scene_.any_transparent) return Color(1.0);
+    return transmitted_light(Ray{from, to - from});
   }
 
   // shadow_filter() past its opaque test (kept out of line: most scenes have nothing
@@ -170,30 +219,66 @@ class Tracer {
   ShadowHints* hints_;  // null: no hints
 };
 
-Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, const Texture& texture) {
+void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
+                                  std::span<HitFrame> frames, std::span<KnownShadows> known) {
+  const std::size_t n = std::min({rays.size(), hits.size(), frames.size(), known.size(), EmbreeScene::packet_size});
+  std::uint32_t lit = 0;  // lanes with a hit
+  for (std::size_t i = 0; i < n; ++i) {
+    known[i] = KnownShadows{};
+    if (!hits[i]) continue;
+    frames[i] = frame_of(rays[i], *hits[i]);
+    lit |= 1u << i;
+  }
+  if (!(lit & (lit - 1))) return;  // one lit lane (or none) gains nothing from a packet
+  std::array<Ray, EmbreeScene::packet_size> shadow_rays;
+  const std::size_t light_count = std::min(scene_.lights.size(), KnownShadows::lights);
+  for (std::size_t l = 0; l < light_count; ++l) {
+    const Light& light = scene_.lights[l];
+    if (light.kind != LightKind::point || light.shadowless || light.is_area()) continue;
+    // The lanes that face the light by the unperturbed normal (a perturbed one that turns
+    // towards a light the surface faces away from asks the single-ray way).
+    std::uint32_t lanes = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(lit >> i & 1u) || !(dot(frames[i].n, light.position - frames[i].p) > 0)) continue;
+      shadow_rays[i] = Ray{frames[i].from, light.position - frames[i].from};  // as shadow_filter's
+      lanes |= 1u << i;
+    }
+    if (!lanes) continue;
+    const Shape* no_hint = nullptr;
+    const Shape*& blocker = hints_ && l < ShadowHints::lights ? hints_->blocker[2 * l] : no_hint;
+    const std::uint32_t blocked = scene_.accel->occluded_lanes(shadow_rays, lanes, 0.0, 1.0, blocker);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(lanes >> i & 1u)) continue;
+      known[i].traced |= 1u << l;
+      known[i].blocked |= (blocked >> i & 1u) << l;
+    }
+  }
+}
+
+Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
+                         const Texture& texture, const KnownShadows* known) {
   const Shape& shape = *hit.shape;
   const std::uint32_t material = shape.attributes.material;
-  const Vec3 p = ray.at(hit.t);
+  const Vec3& p = frame.p;
   if (texture.mapped()) {
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
     // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
     // and the colours are blended by the pattern's weights. A nested map recurses.
     const Texture::Blend blend = texture.blend_at(p);
-    if (blend.t <= 0) return shade_with(ray, hit, state, *blend.first);
-    if (blend.t >= 1) return shade_with(ray, hit, state, *blend.second);
+    if (blend.t <= 0) return shade_with(ray, hit, frame, state, *blend.first, known);
+    if (blend.t >= 1) return shade_with(ray, hit, frame, state, *blend.second, known);
     RayState first = state, second = state;
     first.weight *= 1 - blend.t;
     second.weight *= blend.t;
-    return (1 - blend.t) * shade_with(ray, hit, first, *blend.first) +
-           blend.t * shade_with(ray, hit, second, *blend.second);
+    return (1 - blend.t) * shade_with(ray, hit, frame, first, *blend.first, known) +
+           blend.t * shade_with(ray, hit, frame, second, *blend.second, known);
   }
   const Finish& finish = texture.finish;
-  const Vec3 d = normalize(ray.direction);
-  Vec3 n = surface_normal(ray, hit);
-  if (dot(n, d) > 0) n = -n;  // shade the side the ray sees
+  const Vec3& d = frame.d;
   // `normal { … }` tilts the shading normal; rays leave from the geometric surface.
-  const Vec3 geometric_n = n;
-  if (texture.normal.active()) n = texture.normal.perturb(n, ray.at(hit.t));
+  const Vec3& geometric_n = frame.n;
+  Vec3 n = geometric_n;
+  if (texture.normal.active()) n = texture.normal.perturb(n, p);
 
   const ColorFT pigment = texture.pigment.at(p);
   // POV-Ray 3.7: the share of light the surface itself scatters; the rest is filtered or
@@ -244,7 +329,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
   }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
-  const Vec3 from = offset_from_surface(p, geometric_n);
+  const Vec3& from = frame.from;
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as
   // the loop's stores could alias it for the compiler).
@@ -283,8 +368,10 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const RayState& state, 
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
     if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
-      const Color passed =
-          light.is_area() ? area_shadow(light, i, state.level, p, from) : shadow_filter(from, target, i, state.level);
+      const Color passed = light.is_area() ? area_shadow(light, i, state.level, p, from)
+                           : known && i < KnownShadows::lights && (known->traced >> i & 1u)
+                               ? known_shadow_filter(*known, from, target, i)
+                               : shadow_filter(from, target, i, state.level);
       if (max_component(passed) <= 0) continue;
       intensity *= passed;
     }
@@ -386,6 +473,19 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
                   ShadowHints* hints) {
   ++counters.camera;
   return Tracer(scene, counters, hints).shade_found(ray, hit, camera_ray_state);
+}
+
+void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
+                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints) {
+  const std::size_t n = std::min({rays.size(), hits.size(), colours.size(), EmbreeScene::packet_size});
+  std::array<HitFrame, EmbreeScene::packet_size> frames;
+  std::array<KnownShadows, EmbreeScene::packet_size> known;
+  Tracer tracer(scene, counters, hints);
+  tracer.trace_camera_shadows(rays.first(n), hits.first(n), std::span(frames.data(), n), std::span(known.data(), n));
+  for (std::size_t i = 0; i < n; ++i) {
+    ++counters.camera;
+    colours[i] = tracer.shade_found(rays[i], hits[i], camera_ray_state, &frames[i], &known[i]);
+  }
 }
 
 }  // namespace solidray

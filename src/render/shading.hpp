@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "core/color.hpp"
 #include "core/ray.hpp"
@@ -64,6 +65,13 @@ Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHin
 // packet query finds it for several rays at once.
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
                   ShadowHints* hints = nullptr);
+
+// trace_found() for the lanes of a camera packet (up to EmbreeScene::packet_size): colours[i]
+// is trace_found(scene, rays[i], hits[i], …). The lanes' shadow rays towards each point
+// light are traced first as one packet per light (EmbreeScene::occluded_lanes), which pays
+// for neighbouring pixels; the colours are the same bits as trace_found()'s.
+void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
+                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints);
 
 // POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
 // Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
+#include <span>
+
+#include "scene/parser.hpp"
 
 namespace solidray {
 namespace {
@@ -353,6 +358,56 @@ TEST(Shading, CrandIsDeterministicGrain) {
     different += std::abs(a.r - full.r) > 1e-6;
   }
   EXPECT_GT(different, 40);
+}
+
+// A camera packet traces its hits' shadow rays ahead, one packet per point light; the
+// colours and ray counts must be trace_found()'s, bit for bit, whatever the lights and
+// textures: point, spot, area and shadowless lights, a bumpy normal (the perturbed normal may
+// face a light the surface does not), glass (coloured shadows), a mirror, a texture_map.
+TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
+  const std::string text = R"(
+    camera { location <0, 4, -9> look_at <0, 0.5, 0> }
+    light_source { <-6, 9, -5> color rgb <1, 0.9, 0.8> }
+    light_source { <5, 6, -7> color rgb 0.4 }
+    light_source { <2, 8, 3> color rgb 0.3 spotlight point_at <0, 0, 0> radius 15 falloff 25 }
+    light_source { <0, 10, 0> color rgb 0.2 area_light x, z, 3, 3 }
+    light_source { <7, 2, -2> color rgb 0.3 shadowless }
+    plane { y, 0 pigment { checker color rgb 0.9 color rgb 0.2 } normal { bumps 0.8 scale 0.3 } }
+    sphere { <-1.5, 1, 0>, 1 pigment { color rgb <0.9, 0.3, 0.2> } finish { phong 0.6 reflection 0.3 } }
+    sphere { <1.2, 0.8, -0.5>, 0.8 pigment { color rgbf <0.6, 0.9, 0.6, 0.8> } interior { ior 1.4 } }
+    difference {
+      box { <-0.5, 0, 1.5>, <0.5, 1.5, 2.5> }
+      sphere { <0, 1.5, 1.5>, 0.6 }
+      texture { checker texture { pigment { color rgb 1 } } texture { pigment { color rgb <0, 0, 1> } } scale 0.4 }
+    }
+  )";
+  const Scene s = build_scene(parse_scene_text("packets.pov", text, {}));
+  constexpr int width = 48, height = 36;
+  int lit_lanes = 0;
+  for (int by = 0; by < height; by += 2)
+    for (int bx = 0; bx < width; bx += 4) {
+      std::array<Ray, EmbreeScene::packet_size> rays;
+      for (int i = 0; i < 8; ++i)
+        rays[i] = s.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height);
+      std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
+      s.accel->closest_hits(rays, 0.0, hits);
+      std::array<Color, EmbreeScene::packet_size> colours;
+      RayCounters packet_counts, single_counts;
+      ShadowHints packet_hints, single_hints;
+      trace_found_packet(s, rays, hits, colours, packet_counts, &packet_hints);
+      for (int i = 0; i < 8; ++i) {
+        const Color single = trace_found(s, rays[i], hits[i], single_counts, &single_hints);
+        EXPECT_EQ(single.r, colours[i].r) << "pixel " << bx + i % 4 << ", " << by + i / 4;
+        EXPECT_EQ(single.g, colours[i].g);
+        EXPECT_EQ(single.b, colours[i].b);
+        lit_lanes += hits[i].has_value();
+      }
+      EXPECT_EQ(single_counts.camera, packet_counts.camera);
+      EXPECT_EQ(single_counts.shadow, packet_counts.shadow);
+      EXPECT_EQ(single_counts.reflected, packet_counts.reflected);
+      EXPECT_EQ(single_counts.transmitted, packet_counts.transmitted);
+    }
+  EXPECT_GT(lit_lanes, width * height / 2);
 }
 
 }  // namespace

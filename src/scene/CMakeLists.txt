@@ -29,6 +29,7 @@ add_library(solidray_scene
   parser_scene.cpp
   parser_shapes.cpp
   parser_texture_maps.cpp
+  parser_user_functions.cpp
   source_reader.cpp)
 # tinyobjloader: its header only (parser_meshes.cpp compiles the implementation), so that the
 # program does not load libtinyobjloader.so at every start; find_package still requires it.

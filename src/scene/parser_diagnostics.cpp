@@ -29,10 +29,26 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::vector<DiagnosticNote> Parser::notes(const std::shared_ptr<const CallContext>& context) {
   std::vector<DiagnosticNote> out;
+  std::size_t repeats = 0;  // of the last note, beyond it: a recursion says each call once
+  auto flush = [&] {
+    if (repeats > 0)
+      out.push_back({out.back().loc, fmt::format("… and {} more call{} from the same place", repeats,
+                                                 repeats == 1 ? "" : "s")});
+    repeats = 0;
+  };
   for (const CallContext* c = context.get(); c; c = c->parent.get()) {
-    out.push_back({c->loc, c->macro_name.empty() ? std::string("included from here")
-                                                 : fmt::format("in macro '{}' called here", c->macro_name)});
+    std::string text = c->macro_name.empty() ? std::string("included from here")
+                       : c->function         ? fmt::format("in function '{}' called here", c->macro_name)
+                                             : fmt::format("in macro '{}' called here", c->macro_name);
+    if (!out.empty() && out.back().text == text && out.back().loc.line == c->loc.line &&
+        out.back().loc.column == c->loc.column && out.back().loc.file == c->loc.file) {
+      ++repeats;
+      continue;
+    }
+    flush();
+    out.push_back({c->loc, std::move(text)});
   }
+  flush();
   return out;
 }
 

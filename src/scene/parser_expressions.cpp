@@ -160,31 +160,18 @@ Value Parser::parse_rvalue() {
       next();
       return parse_array(t);
     }
-    if (w == "function" || w == "spline") {
-      // Kept as a placeholder; what a call returns depends on the kind of function:
-      // function { pigment { … } } gives a colour, function { transform { … } } and
-      // splines a vector, any other function a float.
+    if (w == "function") {
       next();
-      if (!warned(w)) warn_once(w, t.where(), fmt::format("'{}' is not supported yet; ignored", w));
-      if (w == "function" && peek()->is_symbol("(")) {
-        const TokenRef paren = next();
-        for (TokenRef p = next(); !p->is_symbol(")"); p = next())
-          if (p->kind == TokenKind::end_of_file)
-            error(paren.where(), "this '(' is never closed: expected ')' before the end of the file");
-      }
+      return parse_function_declaration(t);
+    }
+    if (w == "spline") {
+      // Kept as a placeholder: a call returns <0, 0, 0>.
+      next();
+      if (!warned(w)) warn_once(w, t.where(), "'spline' is not supported yet; ignored");
       const TokenRef open = next();
-      if (!open->is_symbol("{")) error_expected(fmt::format("'{{' after '{}'", w), open);
-      int components = w == "spline" ? 3 : 1;
-      if (peek()->is_word("pigment")) components = 5;
-      if (peek()->is_word("transform")) components = 3;
-      for (int depth = 1; depth > 0;) {
-        const TokenRef b = next();
-        if (b->kind == TokenKind::end_of_file)
-          error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
-        if (b->is_symbol("{")) ++depth;
-        if (b->is_symbol("}")) --depth;
-      }
-      return UnsupportedValue{std::string(w), components};
+      if (!open->is_symbol("{")) error_expected("'{' after 'spline'", open);
+      skip_braced_body(open);
+      return UnsupportedValue{"spline", 3};
     }
     if (is_reserved_word(w) && !starts_expression(t)) {
       next();
@@ -195,7 +182,9 @@ Value Parser::parse_rvalue() {
         value && !std::holds_alternative<Numeric>(*value) && !std::holds_alternative<std::string>(*value)) {
       // A call of a user-defined function or spline (`#declare P = S(0.5);`) is an
       // expression; the token after the identifier is looked at raw, nothing run.
-      const bool call = std::holds_alternative<UnsupportedValue>(*value) && [&] {
+      const bool call = (std::holds_alternative<UnsupportedValue>(*value) ||
+                         std::holds_alternative<Shared<FunctionDef>>(*value)) &&
+                        [&] {
         const Frame& f = frames_.back();
         return lex(f, lookahead_ ? f.pos : raw_peek().end).is_symbol("(");
       }();
@@ -492,6 +481,12 @@ Value Parser::parse_primary() {
 
 Value Parser::identifier_value(TokenRef t) {
   const std::string_view w = t->text;
+  if (!functions_.empty()) {
+    // In a function's body its parameters come first (`function { x * y }` reads the
+    // arguments, not the unit vectors).
+    const auto& params = functions_.back()->params;
+    if (std::find(params.begin(), params.end(), w) != params.end()) return *symbols_.find(w);
+  }
   if (auto constant = builtin_constant(w)) return *constant;
   if (is_color_word(*t)) return parse_color_value(t);
   if (is_reserved_word(w)) {
@@ -501,6 +496,10 @@ Value Parser::identifier_value(TokenRef t) {
   }
   const auto value = symbols_.find(w);
   if (!value) error_undefined(t);
+  if (const auto* function = std::get_if<Shared<FunctionDef>>(value.get()); function && peek()->is_symbol("(")) {
+    const Shared<FunctionDef> held = *function;  // the call may rebind the name
+    return call_function(t, held);
+  }
   if (const auto* placeholder = std::get_if<UnsupportedValue>(value.get()); placeholder && peek()->is_symbol("(")) {
     // A user-defined function or spline is parsed but not evaluated: the call's arguments
     // are read and it returns zero (a float, vector or colour, as the function would).

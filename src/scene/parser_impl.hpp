@@ -45,6 +45,7 @@ struct CallContext {
   SourceLoc loc;           // the #include directive or the macro call
   std::string macro_name;  // empty for an include file
   std::shared_ptr<const CallContext> parent;
+  bool function = false;  // a call of a user-defined function (macro_name names it), not a macro
 };
 
 // Object keywords: those solidray builds (shapes and CSG), and those it skips with a warning.
@@ -107,7 +108,7 @@ class Parser {
     double switch_value = 0;
     bool switch_running = false;  // a #case matched (or #else reached): its tokens are read
   };
-  enum class FrameKind { main, include, macro };
+  enum class FrameKind { main, include, macro, function };
   struct Frame {
     FrameKind kind = FrameKind::main;
     const TokenSource* file = nullptr;
@@ -167,6 +168,12 @@ class Parser {
   void directive_write(TokenRef directive);
   void directive_close(TokenRef directive);  // #fclose
   void call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& macro);
+  // After a function's name: its arguments, then its body evaluated with them bound.
+  Numeric call_function(TokenRef name, const std::shared_ptr<const FunctionDef>& function);
+  // After `function`: a float function's parameters and body, or a placeholder for a kind
+  // solidray does not evaluate (pigment, transform, pattern, spline and internal functions).
+  Value parse_function_declaration(TokenRef keyword);
+  void skip_braced_body(TokenRef open);  // after `open`, a '{': up to its matching '}'
   double parse_condition(std::string_view directive);
   std::filesystem::path find_include(const std::string& name, const Where& at) const;
   // Whether the scene may read `path`: inside the main scene's folder, a library path, the
@@ -340,6 +347,9 @@ class Parser {
   double version_ = 3.7;  // what `version` reads; POV-Ray 3.7's own when never set
   bool version_set_ = false;
   int macro_depth_ = 0;
+  // The user-defined functions being evaluated, innermost last: their parameters are found
+  // before the built-in x, y, z, u, v and t.
+  std::vector<const FunctionDef*> functions_;
   int include_depth_ = 0;
   std::uint64_t loop_iterations_ = 0;
   std::vector<std::filesystem::path> readable_roots_;  // canonical folders a scene may read below

@@ -360,19 +360,70 @@ TEST(ParserExamples, StringComparisons) {
   EXPECT_TRUE(contains(parse_error("#if (\"a\" = 1) #end").what(), "expected a string after '='"));
 }
 
-// User functions and splines are parsed; their values are placeholders.
-TEST(ParserExamples, FunctionsAndSplinesArePlaceholders) {
+// User-defined float functions are evaluated; every expected value is POV-Ray 3.7's, printed
+// with #debug. A function keeps the values its body's identifiers had where it was declared.
+TEST(ParserExamples, UserFunctionsGivePovRaysValues) {
+  const std::string functions =
+      "#declare A = 2;\n"
+      "#declare F = function(a, b) { a * b + 1 }\n"
+      "#declare G = function { x * x + y * y + z * z }\n"  // x, y, z: the parameters, not vectors
+      "#declare H = function(x) { F(x, 2) + G(x, 0, 1) }\n"
+      "#declare E = function(n) { select(n, -1, 0, 1) }\n"
+      "#declare Q = function(q) { A * q }\n"
+      "#declare A = 5;\n"
+      "#declare K = function { x + 10 * y + 100 * z }\n"
+      "#declare M = function(a) { max(a, 1) + mod(a, 3) + select(a - 2, 0, 0, 1) + pi }\n";
+  EXPECT_DOUBLE_EQ(eval(functions, "F(3, 4)"), 13);
+  EXPECT_DOUBLE_EQ(eval(functions, "G(1, 2, 3)"), 14);
+  EXPECT_DOUBLE_EQ(eval(functions, "H(2)"), 10);
+  EXPECT_DOUBLE_EQ(eval(functions, "E(-5) + 10 * E(0) + 100 * E(5) + 1000"), 1099);
+  EXPECT_DOUBLE_EQ(eval(functions, "Q(3)"), 6);  // A was 2 at the declaration
+  EXPECT_DOUBLE_EQ(eval(functions, "K(1, 2, 3)"), 321);
+  EXPECT_NEAR(eval(functions, "M(4)"), 9.141593, 5e-7);
+  EXPECT_EQ(eval_string(functions, "vstr(3, <F(1, 1), G(1, 1, 1), 2>, \",\", 0, 2)"), "2.00,3.00,2.00");
+  // math.inc's functions, as scenes use them.
+  EXPECT_DOUBLE_EQ(eval("#include \"math.inc\"", "even(4) + adj_range(0.5, 2, 4)"), 4);
+}
+
+TEST(ParserExamples, UserFunctionErrorsNameTheFunction) {
+  const std::string f = "#declare F = function(a, b) { a * b }\n";
+  InputError e = parse_error(f + "#declare V = F(1);");
+  EXPECT_TRUE(contains(e.what(), "function 'F' takes 2 arguments but 1 was given")) << e.what();
+  ASSERT_EQ(e.notes().size(), 1u);
+  EXPECT_EQ(e.notes()[0].loc.line, 1);
+  EXPECT_TRUE(contains(e.notes()[0].text, "function 'F' is defined here"));
+  e = parse_error(f + "#declare V = F(<1, 2, 3>, 1);");
+  EXPECT_TRUE(contains(e.what(), "expected a float argument of function 'F' but found a vector")) << e.what();
+  e = parse_error("#declare B = function(a) { a + Undefined }\n#declare V = B(1);");
+  EXPECT_TRUE(contains(e.what(), "Undefined")) << e.what();
+  EXPECT_EQ(e.loc().line, 1);  // in the body, where the identifier is
+  ASSERT_FALSE(e.notes().empty());
+  EXPECT_TRUE(contains(e.notes()[0].text, "in function 'B' called here"));
+  EXPECT_EQ(e.notes()[0].loc.line, 2);
+  e = parse_error("#declare T = function(a) { a 2 }\n#declare V = T(1);");
+  EXPECT_TRUE(contains(e.what(), "the body of function 'T'")) << e.what();
+  e = parse_error("#declare R = function(a) { R(a) }\n#declare V = R(1);");
+  EXPECT_TRUE(contains(e.what(), "function 'R': calls nested more than")) << e.what();
+  e = parse_error("#declare D = function(a, a) { a }");
+  EXPECT_TRUE(contains(e.what(), "two parameters named 'a'")) << e.what();
+}
+
+// Pigment, transform, pattern and internal functions and splines are parsed; their calls
+// return placeholder zeros, with a warning.
+TEST(ParserExamples, FunctionKindsNotEvaluatedArePlaceholders) {
   auto scene = parse(
-      "#declare F = function(a, b) { a * b }\n"
       "#declare P = function { pigment { rgb 1 } }\n"
       "#declare S = spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> }\n"
-      "#declare V = S(0.5) + F(1, 2) + P(1, 2, 3).red;\n"
+      "#declare I = function { internal(61) }\n"
+      "#declare V = S(0.5) + P(1, 2, 3).red + I(1, 2, 3);\n"
       "sphere { V, 1 }");
   const auto& s = std::get<SphereDesc>(scene.objects.at(0).primitive);
   EXPECT_DOUBLE_EQ(s.centre.x, 0);
   std::string all;
   for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "calling the user-defined function 'F' is not supported yet; it returns 0")) << all;
+  EXPECT_TRUE(contains(all, "'function { pigment … }' is not supported yet")) << all;
+  EXPECT_TRUE(contains(all, "'function { internal … }' is not supported yet")) << all;
+  EXPECT_TRUE(contains(all, "calling the user-defined function 'P' is not supported yet; it returns rgb 0")) << all;
   EXPECT_TRUE(contains(all, "calling the user-defined spline 'S' is not supported yet; it returns <0, 0, 0>")) << all;
 }
 

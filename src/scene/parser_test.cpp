@@ -973,7 +973,11 @@ TEST(ParserErrors, MacroArgumentCountAndNotes) {
 TEST(ParserErrors, EndlessMacroRecursionIsStopped) {
   const InputError e = parse_error("#macro Deep(N) Deep(N + 1) #end\nDeep(0)");
   EXPECT_TRUE(contains(e.what(), "nested more than 1000 deep")) << e.what();
-  EXPECT_EQ(e.notes().size(), 1000u);
+  // The 999 calls from inside the body are one note and a count, then the outer call.
+  ASSERT_EQ(e.notes().size(), 3u);
+  EXPECT_EQ(e.notes()[0].text, "in macro 'Deep' called here");
+  EXPECT_EQ(e.notes()[1].text, "… and 998 more calls from the same place");
+  EXPECT_EQ(e.notes()[2].loc.line, 2);
 }
 
 TEST(ParserErrors, DeepNestingIsAnErrorNotACrash) {

@@ -56,6 +56,8 @@ struct MacroDef {
   SourceLoc loc;
 };
 
+struct FunctionDef;  // below: it keeps values
+
 // An object statement evaluated: a shape or a light (POV-Ray lets both be declared and
 // reused with `object { Name }`).
 using SceneObject = std::variant<ObjectDesc, LightDesc>;
@@ -81,8 +83,21 @@ struct ArrayValue;
 using ArrayRef = std::shared_ptr<ArrayValue>;
 
 using Value = std::variant<Numeric, std::string, Shared<SceneObject>, Shared<Pigment>, Shared<Finish>, Shared<Texture>,
-                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, UnsupportedValue, ArrayRef,
+                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, Shared<FunctionDef>, UnsupportedValue, ArrayRef,
                            Shared<Interior>, Shared<Material>, Shared<ColorMap>, Shared<PigmentMap>, Shared<Normal>, Shared<SkySphereDesc>>;
+
+// A user-defined float function, `function (a, b) { a * b }` (`function { … }` takes x, y
+// and z): its parameters and where its body starts. A call evaluates the body's expression
+// with the parameters bound, at the call (see Parser::call_function).
+struct FunctionDef {
+  std::vector<std::string> params;
+  const TokenSource* file = nullptr;  // alive for the whole parse
+  TextPos body_begin = 0;             // just after the body's '{'
+  SourceLoc loc;
+  // The identifiers the body names, with their values at the declaration (POV-Ray compiles
+  // a function there): bound again at each call.
+  std::vector<std::pair<std::string, std::shared_ptr<Value>>> captured;
+};
 
 // `array[N][M]…`: its sizes and its elements in row-major order; an element never given a
 // value is empty.

@@ -1,0 +1,132 @@
+// User-defined functions: `#declare F = function (a, b) { a * b + 1 }` and `function { … }`,
+// whose parameters are x, y and z. A float function's body is kept as a place in its file
+// and evaluated at each call, with the arguments bound as local identifiers (and the
+// identifiers it names as they were at the declaration), by the same expression parser as
+// the rest of the scene; pigment, transform, pattern, spline and internal
+// functions (functions.inc's f_* shapes) stay placeholders whose calls return zero.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "scene/parser_impl.hpp"
+
+namespace solidray {
+
+void Parser::skip_braced_body(TokenRef open) {
+  for (int depth = 1; depth > 0;) {
+    const TokenRef b = next();
+    if (b->kind == TokenKind::end_of_file)
+      error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
+    if (b->is_symbol("{")) ++depth;
+    if (b->is_symbol("}")) --depth;
+  }
+}
+
+Value Parser::parse_function_declaration(TokenRef keyword) {
+  auto function = std::make_shared<FunctionDef>();
+  function->loc = keyword.loc();
+  bool named_params = false;
+  if (peek()->is_symbol("(")) {
+    const TokenRef paren = next();
+    named_params = true;
+    while (true) {
+      const TokenRef p = next();
+      if (p->is_symbol(")")) break;
+      if (p->kind == TokenKind::end_of_file)
+        error(paren.where(), "this '(' is never closed: expected ')' before the end of the file");
+      if (p->is_symbol(",") && !function->params.empty()) continue;
+      if (p->kind != TokenKind::identifier)
+        error(p.where(), fmt::format("expected a parameter name or ')' in the parameters of a function but found {}",
+                                     describe(*p)));
+      if (std::find(function->params.begin(), function->params.end(), p->text) != function->params.end())
+        error(p.where(), fmt::format("the function has two parameters named '{}'", p->text));
+      function->params.push_back(p->text);
+    }
+  }
+  if (!named_params) function->params = {"x", "y", "z"};
+  const TokenRef open = next();
+  if (!open->is_symbol("{")) error_expected("'{' after 'function'", open);
+  // Just after the '{', nothing looked ahead: the body starts here in this frame's file.
+  function->file = frame().file;
+  function->body_begin = frame().pos;
+  const TokenRef first = peek();
+  const std::string_view kind = first->is_word("pigment")     ? "pigment"
+                                : first->is_word("transform") ? "transform"
+                                : first->is_word("pattern")   ? "pattern"
+                                : first->is_word("internal")  ? "internal"
+                                : first->is_word("spline")    ? "spline"
+                                                              : "";
+  if (!kind.empty()) {
+    skip_braced_body(open);
+    // A kind solidray does not evaluate: calls return zero of the kind's type.
+    const std::string feature = fmt::format("{} function", kind);
+    if (!warned(feature))
+      warn_once(feature, keyword.where(), fmt::format("'function {{ {} … }}' is not supported yet; ignored", kind));
+    return UnsupportedValue{"function", kind == "pigment" ? 5 : kind == "transform" || kind == "spline" ? 3 : 1};
+  }
+  // POV-Ray compiles a function where it is declared: the identifiers its body names (other
+  // than its parameters) keep the values they have now, whatever is declared later.
+  for (int depth = 1; depth > 0;) {
+    const TokenRef b = next();
+    if (b->kind == TokenKind::end_of_file)
+      error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
+    if (b->is_symbol("{")) ++depth;
+    if (b->is_symbol("}")) --depth;
+    if (b->kind != TokenKind::identifier) continue;
+    const auto& params = function->params;
+    if (std::find(params.begin(), params.end(), b->text) != params.end()) continue;
+    if (std::any_of(function->captured.begin(), function->captured.end(),
+                    [&](const auto& c) { return c.first == b->text; }))
+      continue;
+    if (auto value = symbols_.find(b->text)) function->captured.emplace_back(b->text, std::make_shared<Value>(*value));
+  }
+  return Shared<FunctionDef>(std::move(function));
+}
+
+
+Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const FunctionDef>& function) {
+  if (functions_.size() >= max_macro_depth)
+    error(name.where(), fmt::format("function '{}': calls nested more than {} deep (endless recursion?)", name->text,
+                                    max_macro_depth));
+  expect("(", "the function name '{}'", name->text);
+  // The arguments, in the caller's scope: floats (POV-Ray's functions take and give floats).
+  std::vector<double> args;
+  if (!accept(")")) {
+    while (true) {
+      const TokenRef at = peek();
+      args.push_back(scalar_of(parse_expression(), at.where(), "a float argument of function '{}'", name->text));
+      if (accept(",")) continue;
+      expect(")", "the arguments of function '{}'", name->text);
+      break;
+    }
+  }
+  if (args.size() != function->params.size()) {
+    auto chain = notes(name.context);
+    chain.push_back({function->loc, fmt::format("function '{}' is defined here", name->text)});
+    throw InputError(name.loc(),
+                     fmt::format("function '{}' takes {} argument{} but {} {} given", name->text,
+                                 function->params.size(), function->params.size() == 1 ? "" : "s", args.size(),
+                                 args.size() == 1 ? "was" : "were"),
+                     chain);
+  }
+  Frame f;
+  f.kind = FrameKind::function;
+  f.file = function->file;
+  f.pos = function->body_begin;
+  f.dir = frame().dir;
+  f.context = std::make_shared<CallContext>(CallContext{name.loc(), std::string(name->text), name.context, true});
+  push_frame(std::move(f));
+  for (const auto& [captured_name, value] : function->captured) symbols_.bind_local(captured_name, value);
+  for (std::size_t i = 0; i < args.size(); ++i)
+    symbols_.bind_local(function->params[i], std::make_shared<Value>(Numeric::scalar(args[i])));
+  functions_.push_back(function.get());
+  const TokenRef body = peek();
+  const double result = scalar_of(parse_expression(), body.where(), "a float from function '{}'", name->text);
+  expect("}", "the body of function '{}'", name->text);  // the expression is the whole body
+  functions_.pop_back();
+  pop_frame();
+  return Numeric::scalar(result);
+}
+
+}  // namespace solidray

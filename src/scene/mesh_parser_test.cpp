@@ -39,6 +39,29 @@ TEST(ParserMesh2, VerticesNormalsFacesAndInsideVector) {
   EXPECT_EQ(scene.warnings.size(), 1u);  // uv_vectors ignored
 }
 
+// uv_vectors of a mesh triangle and of a bicubic_patch (for uv_mapping, which solidray does
+// not do yet) are read and ignored, with one warning each, in POV-Ray's syntax.
+TEST(ParserMesh2, UvVectorsOfTrianglesAndPatchesAreReadAndIgnored) {
+  const auto scene = parse(R"(
+    mesh {
+      triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> uv_vectors <0, 0>, <1, 0>, <0, 1> }
+      smooth_triangle { <0, 0, 1>, z, <1, 0, 1>, z, <0, 1, 1>, z uv_vectors <0, 0>, <1, 0>, <0, 1> texture { } }
+    }
+    bicubic_patch {
+      type 1 u_steps 4 v_steps 4
+      uv_vectors <0, 0> <1, 0> <1, 1> <0, 1>
+      <0, 0, 0>, <1, 0, 0>, <2, 0, 0>, <3, 0, 0>, <0, 1, 0>, <1, 1, 1>, <2, 1, 1>, <3, 1, 0>,
+      <0, 2, 0>, <1, 2, 1>, <2, 2, 1>, <3, 2, 0>, <0, 3, 0>, <1, 3, 0>, <2, 3, 0>, <3, 3, 0>
+    })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(mesh_of(scene, 0).data->triangle_count(), 2u);
+  std::string all;
+  for (const auto& w : scene.warnings) all += w + "\n";
+  EXPECT_EQ(scene.warnings.size(), 3u) << all;  // triangle uv, patch uv, the triangle's texture
+  EXPECT_NE(all.find("uv_vectors is not supported yet: read and ignored"), std::string::npos) << all;
+  EXPECT_THROW(parse("mesh { triangle { 0, x, y uv_vectors <0, 0>, <1, 0> } }"), InputError);
+}
+
 TEST(ParserMesh2, CountsAndIndicesAreChecked) {
   EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x } face_indices { 1, <0, 1, 2> } }"), InputError);
   EXPECT_THROW(parse("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 3> } }"), InputError);

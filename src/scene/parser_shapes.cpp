@@ -263,8 +263,15 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
                       "textures of single mesh triangles are not supported yet; the mesh's texture is used");
             Texture ignored;
             parse_texture_body(ignored);
+          } else if (mod->kind == TokenKind::identifier && mod->text == "uv_vectors") {
+            // uv_vectors <uv1>, <uv2>, <uv3>: the corners' uv coordinates, for uv_mapping.
+            warn_once("mesh triangle uv", mod.where(), "uv_vectors is not supported yet: read and ignored");
+            for (int corner = 0; corner < 3; ++corner) {
+              if (corner > 0) expect(",", "a uv vector of uv_vectors");
+              parse_expression();
+            }
           } else {
-            error_expected("'texture' or '}' in a mesh triangle", mod);
+            error_expected("'texture', 'uv_vectors' or '}' in a mesh triangle", mod);
           }
         }
       } else if (item == "inside_vector") {
@@ -285,7 +292,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
   } else if (w == "obj_mesh") {
     o.primitive = parse_obj_mesh_body(keyword);
   } else if (w == "bicubic_patch") {
-    // bicubic_patch { [type 0|1] [flatness f] [u_steps n] [v_steps m] [accuracy a] <P1>, … <P16> }
+    // bicubic_patch { [type 0|1] [flatness f] [u_steps n] [v_steps m] [accuracy a] [uv_vectors <uv>×4]
+    //                 <P1>, … <P16> }
     BicubicPatchDesc b;
     // A setting's value is followed by the first control point's '<': read it without
     // relational operators, as a vector component is, so that `u_steps 4 <0, 0, 0>` is 4.
@@ -310,6 +318,14 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
       } else if (item == "accuracy") {
         next();
         patch_setting("accuracy");
+      } else if (item == "uv_vectors") {
+        // uv_vectors <uv00> <uv10> <uv11> <uv01>: the corners' uv coordinates, for uv_mapping.
+        const TokenRef t = next();
+        warn_once("patch uv", t.where(), "uv_vectors is not supported yet: read and ignored");
+        for (int corner = 0; corner < 4; ++corner) {
+          accept(",");
+          parse_vector("a uv vector of uv_vectors");
+        }
       } else {
         break;  // a declared vector: the first control point
       }

@@ -54,23 +54,10 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
   std::optional<std::string> output_name, output_type, bits;
   std::optional<bool> antialias;
   std::optional<std::string> threshold;
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (const auto semicolon = line.find(';'); semicolon != std::string::npos) line.erase(semicolon);
-    line = trim(line);
-    if (line.empty()) continue;
-    if (line[0] == '[') break;  // the first section: the options before it are the INI's own
-    const auto equals = line.find('=');
-    if (equals == std::string::npos) {
-      // A switch (+W320) or a file name, as on the command line; several may share a line.
-      std::istringstream words(line);
-      for (std::string w; words >> w;) out.push_back(w[0] == '+' || w[0] == '-' ? w : path_value(w));
-      continue;
-    }
-    const std::string key = lower(trim(line.substr(0, equals)));
-    const std::string value = trim(line.substr(equals + 1));
+  int number = 0;  // the line being read
+  // One Key=Value option (keys are case-blind).
+  auto key_value = [&](const std::string& raw_key, const std::string& value) {
+    const std::string key = lower(raw_key);
     auto flag = [&](const char* option) {
       const auto b = boolean(value);
       if (!b) throw UsageError{fmt::format("{}:{}: '{}' is not on or off", file.string(), number, value)};
@@ -106,10 +93,34 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
              key == "light_buffer" || key == "vista_buffer" || key == "all_console" || key == "debug_console" ||
              key == "fatal_console" || key == "render_console" || key == "statistic_console" ||
              key == "warning_console" || key == "histogram_type")
-      continue;  // nothing to do here: a display, messages, POV-Ray's own bounding
+      return;  // nothing to do here: a display, messages, POV-Ray's own bounding
     else
       warnings.push_back(fmt::format("{}:{}: the INI option '{}' is not supported; ignored", file.string(), number,
-                                     trim(line.substr(0, equals))));
+                                     raw_key));
+  };
+  std::string line;
+  while (std::getline(in, line)) {
+    ++number;
+    if (const auto semicolon = line.find(';'); semicolon != std::string::npos) line.erase(semicolon);
+    line = trim(line);
+    if (line.empty()) continue;
+    if (line[0] == '[') break;  // the first section: the options before it are the INI's own
+    const auto equals = line.find('=');
+    if (equals == std::string::npos || line[0] == '+' || line[0] == '-') {
+      // Switches (+W320) or a file name, as on the command line; several may share a line,
+      // and so may a Key=Value among them (`+KFF20 +KC Declare=Fp=0`).
+      std::istringstream words(line);
+      for (std::string w; words >> w;) {
+        if (w[0] == '+' || w[0] == '-')
+          out.push_back(w);
+        else if (const auto eq = w.find('='); eq != std::string::npos)
+          key_value(w.substr(0, eq), w.substr(eq + 1));
+        else
+          out.push_back(path_value(w));
+      }
+      continue;
+    }
+    key_value(trim(line.substr(0, equals)), trim(line.substr(equals + 1)));
   }
   if (output_type) {
     const char t = static_cast<char>(std::toupper(static_cast<unsigned char>(output_type->empty() ? 'N' : (*output_type)[0])));

@@ -54,6 +54,20 @@ TEST(IniFile, OptionsBecomeTheCommandLine) {
   EXPECT_EQ(q.library_paths[0], quiet.parent_path() / "inc");
 }
 
+// A line of switches may hold a Key=Value too, as splinefollow.ini's
+// `+kf0.1666 +kff20 +kc declare=fp=0` does: each word is taken on its own.
+TEST(IniFile, SwitchLinesMayHoldKeyValues) {
+  const auto ini = write_ini("switches.ini", "Input_File_Name=s.pov\n+kf0.1666 +kff20 +kc declare=fp=0 Width=64\n");
+  const CommandLine cl = parse_command_line({ini.string()});
+  EXPECT_EQ(cl.animation.final_frame, 20);
+  EXPECT_TRUE(cl.animation.cyclic);
+  EXPECT_DOUBLE_EQ(cl.animation.final_clock, 0.1666);
+  EXPECT_EQ(cl.width, 64);
+  ASSERT_EQ(cl.warnings.size(), 1u);
+  EXPECT_NE(cl.warnings[0].find("switches.ini:2: the INI option 'declare' is not supported"), std::string::npos)
+      << cl.warnings[0];
+}
+
 TEST(IniFile, ErrorsAreUsageErrors) {
   EXPECT_THROW(parse_command_line({"/no/such/folder/x.ini"}), UsageError);
   EXPECT_THROW(parse_command_line({write_ini("bad.ini", "Cyclic_Animation=maybe\n").string()}), UsageError);

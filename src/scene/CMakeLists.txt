@@ -8,6 +8,7 @@ add_library(solidray_scene
   noise_patterns.cpp
   normal.cpp
   camera.cpp
+  spline.cpp
   builder.cpp
   # the scene language
   lexer.cpp
@@ -28,6 +29,7 @@ add_library(solidray_scene
   parser_nurbs.cpp
   parser_scene.cpp
   parser_shapes.cpp
+  parser_splines.cpp
   parser_texture_maps.cpp
   parser_user_functions.cpp
   source_reader.cpp)
@@ -51,7 +53,8 @@ solidray_add_tests(scene_test solidray_scene
   parser_sky_and_lights_test.cpp
   texture_map_test.cpp
   normal_map_test.cpp
-  copy_on_write_test.cpp)
+  copy_on_write_test.cpp
+  spline_test.cpp)
 if(SOLIDRAY_BUILD_TESTS)
   target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
 endif()

@@ -69,6 +69,7 @@ void Parser::directive_declare(TokenRef d, bool local) {
     return;
   }
   expect("=", "the name {}", name->text);
+  const std::size_t scope = symbols_.scopes();  // #local's, even if the value ends in a macro
   // In an include file, warnings about the value wait until the scene uses the identifier.
   std::vector<DeferredWarning> deferred;
   std::vector<DeferredWarning>* const outer = deferring_;
@@ -92,7 +93,7 @@ void Parser::directive_declare(TokenRef d, bool local) {
   else
     deferred_warnings_[name->text] = std::move(deferred);
   if (local)
-    symbols_.declare_local(name->text, std::move(value));
+    symbols_.declare_local(name->text, std::move(value), scope);
   else
     symbols_.declare(name->text, std::move(value));
   // The value is stored before looking for the optional ';', so that a directive read

@@ -165,13 +165,8 @@ Value Parser::parse_rvalue() {
       return parse_function_declaration(t);
     }
     if (w == "spline") {
-      // Kept as a placeholder: a call returns <0, 0, 0>.
       next();
-      if (!warned(w)) warn_once(w, t.where(), "'spline' is not supported yet; ignored");
-      const TokenRef open = next();
-      if (!open->is_symbol("{")) error_expected("'{' after 'spline'", open);
-      skip_braced_body(open);
-      return UnsupportedValue{"spline", 3};
+      return parse_spline(t);
     }
     if (is_reserved_word(w) && !starts_expression(t)) {
       next();
@@ -183,7 +178,8 @@ Value Parser::parse_rvalue() {
       // A call of a user-defined function or spline (`#declare P = S(0.5);`) is an
       // expression; the token after the identifier is looked at raw, nothing run.
       const bool call = (std::holds_alternative<UnsupportedValue>(*value) ||
-                         std::holds_alternative<Shared<FunctionDef>>(*value)) &&
+                         std::holds_alternative<Shared<FunctionDef>>(*value) ||
+                         std::holds_alternative<Shared<Spline>>(*value)) &&
                         [&] {
         const Frame& f = frames_.back();
         return lex(f, lookahead_ ? f.pos : raw_peek().end).is_symbol("(");
@@ -499,6 +495,10 @@ Value Parser::identifier_value(TokenRef t) {
   if (const auto* function = std::get_if<Shared<FunctionDef>>(value.get()); function && peek()->is_symbol("(")) {
     const Shared<FunctionDef> held = *function;  // the call may rebind the name
     return call_function(t, held);
+  }
+  if (const auto* spline = std::get_if<Shared<Spline>>(value.get()); spline && peek()->is_symbol("(")) {
+    const Shared<Spline> held = *spline;
+    return call_spline(t, *held);
   }
   if (const auto* placeholder = std::get_if<UnsupportedValue>(value.get()); placeholder && peek()->is_symbol("(")) {
     // A user-defined function or spline is parsed but not evaluated: the call's arguments

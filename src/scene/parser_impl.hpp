@@ -35,6 +35,7 @@
 #include "scene/parser.hpp"
 #include "scene/symbol_table.hpp"
 #include "scene/token.hpp"
+#include "scene/spline.hpp"
 #include "scene/value.hpp"
 
 namespace solidray {
@@ -174,6 +175,9 @@ class Parser {
   // solidray does not evaluate (pigment, transform, pattern, spline and internal functions).
   Value parse_function_declaration(TokenRef keyword);
   void skip_braced_body(TokenRef open);  // after `open`, a '{': up to its matching '}'
+  // After `spline`: its block. After a spline's name: `(t [, kind])`, the value there.
+  Value parse_spline(TokenRef keyword);
+  Numeric call_spline(TokenRef name, const Spline& spline);
   double parse_condition(std::string_view directive);
   std::filesystem::path find_include(const std::string& name, const Where& at) const;
   // Whether the scene may read `path`: inside the main scene's folder, a library path, the

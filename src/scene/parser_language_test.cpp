@@ -408,12 +408,12 @@ TEST(ParserExamples, UserFunctionErrorsNameTheFunction) {
   EXPECT_TRUE(contains(e.what(), "two parameters named 'a'")) << e.what();
 }
 
-// Pigment, transform, pattern and internal functions and splines are parsed; their calls
-// return placeholder zeros, with a warning.
+// Pigment, transform, spline, pattern and internal functions are parsed; their calls return
+// placeholder zeros, with a warning.
 TEST(ParserExamples, FunctionKindsNotEvaluatedArePlaceholders) {
   auto scene = parse(
       "#declare P = function { pigment { rgb 1 } }\n"
-      "#declare S = spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> }\n"
+      "#declare S = function { spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> } }\n"
       "#declare I = function { internal(61) }\n"
       "#declare V = S(0.5) + P(1, 2, 3).red + I(1, 2, 3);\n"
       "sphere { V, 1 }");
@@ -424,7 +424,53 @@ TEST(ParserExamples, FunctionKindsNotEvaluatedArePlaceholders) {
   EXPECT_TRUE(contains(all, "'function { pigment … }' is not supported yet")) << all;
   EXPECT_TRUE(contains(all, "'function { internal … }' is not supported yet")) << all;
   EXPECT_TRUE(contains(all, "calling the user-defined function 'P' is not supported yet; it returns rgb 0")) << all;
-  EXPECT_TRUE(contains(all, "calling the user-defined spline 'S' is not supported yet; it returns <0, 0, 0>")) << all;
+  EXPECT_TRUE(contains(all, "calling the user-defined function 'S' is not supported yet; it returns <0, 0, 0>")) << all;
+}
+
+// Splines give POV-Ray 3.7's values (printed with #debug): the four kinds at non-uniform
+// parameters, inside and beyond the ends; points given out of order, without commas, as
+// floats (<V, V>) or 2-D; a parameter given twice keeps its first value; a copy with another
+// kind; a call with the kind as a second argument.
+TEST(ParserExamples, SplinesGivePovRaysValues) {
+  const std::string splines =
+      "#declare L = spline { linear_spline 0, <0,0,0>, 1, <1,2,0>, 3, <2,0,4>, 4, <5,1,1> }\n"
+      "#declare Q = spline { quadratic_spline 0, <0,0,0>, 1, <1,2,0>, 3, <2,0,4>, 4, <5,1,1> }\n"
+      "#declare C = spline { cubic_spline 0, <0,0,0>, 1, <1,2,0>, 3, <2,0,4>, 4, <5,1,1>, 6, <0,3,2> }\n"
+      "#declare N = spline { natural_spline 0, <0,0,0>, 1, <1,2,0>, 3, <2,0,4>, 4, <5,1,1> }\n"
+      "#declare U = spline { linear_spline 1, <1,0,0>, 0, <0,0,0>, 2, <4,4,4> }\n"
+      "#declare F = spline { 0, 1, 1, 3 }\n"
+      "#declare W = spline { 0, <0,0,0> 1, <1,1,1> 2 <3,3,3> }\n"
+      "#declare K = spline { cubic_spline 0, <0,0,0>, 1, <1,1,1>, 2, <3,3,3>, 3, <0,0,0> }\n"
+      "#declare KL = spline { K linear_spline }\n"
+      "#declare D = spline { linear_spline 0, <0,0,0>, 1, <1,1,1>, 1, <5,5,5>, 2, <2,2,2> }\n"
+      "#declare P2 = spline { 0, <0,0>, 1, <1,2> }\n";
+  auto v = [&](const std::string& call) { return eval_string(splines, "vstr(3, " + call + ", \",\", 0, 6)"); };
+  EXPECT_EQ(v("L(-1)"), "0.000000,0.000000,0.000000");
+  EXPECT_EQ(v("L(1.5)"), "1.250000,1.500000,1.000000");
+  EXPECT_EQ(v("L(9)"), "5.000000,1.000000,1.000000");
+  EXPECT_EQ(v("Q(0.5)"), "0.541667,1.250000,-0.166667");
+  EXPECT_EQ(v("Q(2)"), "1.666667,2.000000,1.333333");
+  EXPECT_EQ(v("Q(3.5)"), "3.291667,0.333333,2.916667");
+  EXPECT_EQ(v("C(0.5)"), "1.000000,2.000000,0.000000");  // before the second point: the second
+  EXPECT_EQ(v("C(1.5)"), "1.203125,1.828125,0.953125");
+  EXPECT_EQ(v("C(2.5)"), "1.421875,0.359375,3.609375");
+  EXPECT_EQ(v("C(3.5)"), "3.687500,0.375000,2.593750");
+  EXPECT_EQ(v("C(5)"), "5.000000,1.000000,1.000000");
+  EXPECT_EQ(v("N(0.5)"), "0.593750,1.257812,-0.257812");
+  EXPECT_EQ(v("N(2)"), "1.125000,1.187500,2.562500");
+  EXPECT_EQ(v("N(3.5)"), "3.312500,0.289062,2.898438");
+  EXPECT_EQ(v("U(1.5)"), "2.500000,2.000000,2.000000");
+  EXPECT_EQ(v("F(0.5)"), "2.000000,2.000000,0.000000");
+  EXPECT_EQ(v("W(1.5)"), "2.000000,2.000000,2.000000");
+  EXPECT_EQ(v("K(1.5)"), "2.250000,2.250000,2.250000");
+  EXPECT_EQ(v("K(1.5, linear_spline)"), "2.000000,2.000000,2.000000");
+  EXPECT_EQ(v("KL(1.5)"), "2.000000,2.000000,2.000000");
+  EXPECT_EQ(v("D(1)"), "1.000000,1.000000,1.000000");
+  EXPECT_EQ(v("D(1.5)"), "1.500000,1.500000,1.500000");
+  EXPECT_EQ(eval_string(splines, "vstr(2, P2(0.5), \",\", 0, 4)"), "0.5000,1.0000");
+  EXPECT_TRUE(contains(parse_error("#declare S = spline { }").what(), "a spline needs at least one point"));
+  EXPECT_TRUE(contains(parse_error(splines + "#declare V = L(1, bezier_spline);").what(),
+                       "linear_spline, quadratic_spline, cubic_spline or natural_spline"));
 }
 
 // trace(), inside(), min_extent() and max_extent() ask the object's geometry, placed as at

@@ -243,6 +243,20 @@ TEST(ParserDirectives, MacroParametersLocalsAndReturn) {
   EXPECT_DOUBLE_EQ(eval(prelude, "Double(Add(2, 3))"), 10);
 }
 
+// `#local M = Mac()` where Mac's body ends with the value (no ';' before its #end), as
+// transforms.inc's Spline_Trans does with Matrix_Trans: M belongs to the caller's scope, not to
+// Mac's, which its #end closes right after the value.
+TEST(ParserDirectives, LocalFromAMacroValueStaysInTheCallersScope) {
+  const std::string prelude = R"(
+    #macro Shift() transform { translate <1, 2, 3> } #end
+    #macro Three() 3 #end
+    #macro Placed() #local M = Shift() #local K = Three() sphere { 0, K transform M } #end)";
+  const auto scene = parse(prelude + "\nPlaced()");
+  const auto& s = std::get<SphereDesc>(scene.objects.at(0).primitive);
+  EXPECT_DOUBLE_EQ(s.radius, 3);
+  expect_vec(scene.objects.at(0).world_from_object.point({0, 0, 0}), 1, 2, 3);
+}
+
 TEST(ParserDirectives, MacroIdentifierArgumentIsByReference) {
   EXPECT_DOUBLE_EQ(eval("#macro Inc(V) #declare V = V + 1; #end #declare N = 1; Inc(N) Inc(N)", "N"), 3);
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -43,10 +44,16 @@ class SymbolTable {
     scopes_.front()[std::string(name)] = std::make_shared<Value>(std::move(value));
   }
 
-  // #local: creates or replaces the identifier in the innermost scope.
+  // #local: creates or replaces the identifier in the innermost scope, or in the scope that
+  // was innermost at `depth` (scopes()): a value read from a macro call ends inside the
+  // macro's body, before its #end closes its scope.
   void declare_local(std::string_view name, Value value) {
     scopes_.back()[std::string(name)] = std::make_shared<Value>(std::move(value));
   }
+  void declare_local(std::string_view name, Value value, std::size_t depth) {
+    scopes_[std::min(depth, scopes_.size()) - 1][std::string(name)] = std::make_shared<Value>(std::move(value));
+  }
+  std::size_t scopes() const { return scopes_.size(); }
 
   // Binds a name in the innermost scope to an existing value (by-reference parameter).
   void bind_local(std::string_view name, std::shared_ptr<Value> value) {

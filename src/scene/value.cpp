@@ -39,6 +39,7 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const Shared<CameraDesc>&) const { return "camera"; }
     std::string_view operator()(const Shared<MacroDef>&) const { return "macro"; }
     std::string_view operator()(const Shared<FunctionDef>&) const { return "function"; }
+    std::string_view operator()(const Shared<Spline>&) const { return "spline"; }
     std::string_view operator()(const UnsupportedValue&) const { return "placeholder for an unsupported feature"; }
     std::string_view operator()(const ArrayRef&) const { return "array"; }
     std::string_view operator()(const Shared<Interior>&) const { return "interior"; }

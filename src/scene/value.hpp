@@ -57,6 +57,7 @@ struct MacroDef {
 };
 
 struct FunctionDef;  // below: it keeps values
+class Spline;        // scene/spline.hpp
 
 // An object statement evaluated: a shape or a light (POV-Ray lets both be declared and
 // reused with `object { Name }`).
@@ -83,7 +84,7 @@ struct ArrayValue;
 using ArrayRef = std::shared_ptr<ArrayValue>;
 
 using Value = std::variant<Numeric, std::string, Shared<SceneObject>, Shared<Pigment>, Shared<Finish>, Shared<Texture>,
-                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, Shared<FunctionDef>, UnsupportedValue, ArrayRef,
+                           Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, Shared<FunctionDef>, Shared<Spline>, UnsupportedValue, ArrayRef,
                            Shared<Interior>, Shared<Material>, Shared<ColorMap>, Shared<PigmentMap>, Shared<Normal>, Shared<SkySphereDesc>>;
 
 // A user-defined float function, `function (a, b) { a * b }` (`function { … }` takes x, y

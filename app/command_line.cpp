@@ -3,7 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <string>
 
 #include "ini_file.hpp"
 
@@ -28,6 +31,10 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
     // POV-Ray's INI options, which its command line also takes.
     if (starts_with_ci(a, "FILE_GAMMA=")) {
       out.insert(out.end(), {"--file-gamma", a.substr(11)});
+      continue;
+    }
+    if (starts_with_ci(a, "DECLARE=")) {
+      out.insert(out.end(), {"--declare", a.substr(8)});
       continue;
     }
     if (starts_with_ci(a, "DISPLAY_GAMMA=")) {
@@ -97,6 +104,29 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
   return out;
 }
 
+// NAME=VALUE of --declare (POV-Ray's Declare=NAME=VALUE): an identifier and a float.
+std::pair<std::string, double> parse_declaration(const std::string& d) {
+  const auto eq = d.find('=');
+  const std::string name = d.substr(0, eq == std::string::npos ? 0 : eq);
+  const bool identifier = !name.empty() && (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                          std::all_of(name.begin(), name.end(), [](char c) {
+                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                          });
+  double value = 0;
+  std::size_t used = 0;
+  bool number = false;
+  if (eq != std::string::npos) {
+    try {
+      value = std::stod(d.substr(eq + 1), &used);
+      number = used == d.size() - eq - 1 && std::isfinite(value);
+    } catch (const std::exception&) {
+    }
+  }
+  if (!identifier || !number)
+    throw UsageError{fmt::format("--declare '{}': expected NAME=VALUE, an identifier and a number", d)};
+  return {name, value};
+}
+
 }  // namespace
 
 std::string help_text() {
@@ -145,6 +175,8 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
       --subset-start N, --subset-end N
                          render only these frames of the animation (+SF, +EF)
       --max-iterations N #while/#for iterations allowed in all (default 100000000)
+      --declare NAME=V   declare the float identifier NAME = V before the scene is read
+                         (repeatable; POV-Ray's Declare=NAME=V)
       --allow-path DIR   let the scene read files in DIR too (repeatable); by default a scene
                          reads only its own folder, the -L folders and the standard includes
   -h, --help             this text
@@ -206,6 +238,8 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("--max-iterations", cl.max_iterations)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   std::vector<std::string> allowed;
   app.add_option("--allow-path", allowed)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  std::vector<std::string> declarations;
+  app.add_option("--declare", declarations)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--clock", cl.animation.clock);
   app.add_option("--initial-frame", cl.animation.initial_frame)->check(CLI::Range(-999999999, 999999999));
   app.add_option("--final-frame", cl.animation.final_frame)->check(CLI::Range(-999999999, 999999999));
@@ -248,6 +282,7 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   }
   for (const auto& l : libraries) cl.library_paths.emplace_back(l);
   for (const auto& a : allowed) cl.allowed_paths.emplace_back(a);
+  for (const std::string& d : declarations) cl.declared.push_back(parse_declaration(d));
   const AnimationRequest& anim = cl.animation;
   if (!anim.final_frame && (anim.initial_frame || anim.cyclic || anim.subset_start || anim.subset_end))
     cl.warnings.push_back("frame options without a final frame (--final-frame, +KFF): one still is rendered");

@@ -40,6 +40,7 @@ struct CommandLine {
   bool warnings_are_errors = false;  // --werror
   std::uint64_t max_iterations = 100'000'000;
   std::vector<std::filesystem::path> allowed_paths;
+  std::vector<std::pair<std::string, double>> declared;  // --declare / Declare=Name=Value
   AnimationRequest animation;  // frames and clock (+KFI +KFF +KI +KF +KC +SF +EF +K)
   bool help = false;
   bool version = false;

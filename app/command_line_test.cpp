@@ -73,6 +73,17 @@ TEST(CommandLine, UsageErrors) {
   EXPECT_THROW(parse_command_line({"+Zfoo"}), UsageError);
 }
 
+// POV-Ray's Declare=NAME=VALUE (any case) and --declare: float identifiers for the scene.
+TEST(CommandLine, DeclaredIdentifiers) {
+  const CommandLine cl = parse_command_line({"s.pov", "Declare=Fp=2.5", "--declare", "_n2=-3e2", "declare=Fp=1"});
+  ASSERT_EQ(cl.declared.size(), 3u);
+  EXPECT_EQ(cl.declared[0], (std::pair<std::string, double>{"Fp", 2.5}));
+  EXPECT_EQ(cl.declared[1], (std::pair<std::string, double>{"_n2", -300.0}));
+  EXPECT_EQ(cl.declared[2].second, 1.0);  // given again: the later one is declared last
+  for (const char* bad : {"--declare=1x=3", "--declare=x", "--declare=x=", "--declare=x=2y", "--declare=x=nan"})
+    EXPECT_THROW(parse_command_line({"s.pov", bad}), UsageError) << bad;
+}
+
 TEST(CommandLine, HelpMentionsExitStatuses) {
   EXPECT_TRUE(parse_command_line({"--help"}).help);
   EXPECT_TRUE(parse_command_line({"--version"}).version);

@@ -86,6 +86,7 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
     else if (key == "subset_start_frame") out.insert(out.end(), {"--subset-start", value});
     else if (key == "subset_end_frame") out.insert(out.end(), {"--subset-end", value});
     else if (key == "cyclic_animation") flag("--cyclic");
+    else if (key == "declare") out.insert(out.end(), {"--declare", value});
     else if (key == "display" || key == "display_gamma" || key == "verbose" || key == "pause_when_done" ||
              key == "output_to_file" || key == "test_abort" || key == "test_abort_count" || key == "draw_vistas" ||
              key == "preview_start_size" || key == "preview_end_size" || key == "create_ini" ||

@@ -63,9 +63,10 @@ TEST(IniFile, SwitchLinesMayHoldKeyValues) {
   EXPECT_TRUE(cl.animation.cyclic);
   EXPECT_DOUBLE_EQ(cl.animation.final_clock, 0.1666);
   EXPECT_EQ(cl.width, 64);
-  ASSERT_EQ(cl.warnings.size(), 1u);
-  EXPECT_NE(cl.warnings[0].find("switches.ini:2: the INI option 'declare' is not supported"), std::string::npos)
-      << cl.warnings[0];
+  EXPECT_TRUE(cl.warnings.empty());
+  ASSERT_EQ(cl.declared.size(), 1u);
+  EXPECT_EQ(cl.declared[0].first, "fp");
+  EXPECT_EQ(cl.declared[0].second, 0.0);
 }
 
 TEST(IniFile, ErrorsAreUsageErrors) {

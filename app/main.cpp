@@ -151,6 +151,7 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   parse_options.image_height = cl.height;
   parse_options.max_iterations = cl.max_iterations;
   parse_options.allowed_paths = cl.allowed_paths;
+  parse_options.declared = cl.declared;
   parse_options.clock = frame.clock;
   parse_options.clock_delta = frame.clock_delta;
   parse_options.clock_on = frame.clock_on;

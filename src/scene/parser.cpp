@@ -31,6 +31,7 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   if (!options_.standard_include_dir.empty()) add_root(options_.standard_include_dir);
   for (const auto& p : options_.allowed_paths) add_root(p);
   push_frame(std::move(main));
+  for (const auto& [name, value] : options_.declared) symbols_.declare(name, Numeric::scalar(value));
   // Room for the objects of most scenes at once: a vector grown by doubling writes each
   // object again into fresh memory at every growth, and a fresh page costs a fault of
   // ~10 µs on these VMs (~0.2 ms for a 2 MB huge page: the program's heap is in huge pages,

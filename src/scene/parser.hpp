@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct ParseOptions {
   // File access: a scene reads files (#include, file_exists) only inside its own folder, the
   // library paths, the standard include folder and these extra folders (--allow-path).
   std::vector<std::filesystem::path> allowed_paths;
+  // Identifiers declared before the scene is read, as POV-Ray's Declare=Name=Value does.
+  std::vector<std::pair<std::string, double>> declared;
 };
 
 // Reads, evaluates and describes a scene. Throws InputError (with a source location and

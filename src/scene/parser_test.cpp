@@ -257,6 +257,22 @@ TEST(ParserDirectives, LocalFromAMacroValueStaysInTheCallersScope) {
   expect_vec(scene.objects.at(0).world_from_object.point({0, 0, 0}), 1, 2, 3);
 }
 
+// ParseOptions::declared (the command line's Declare=NAME=VALUE) are globals the scene sees
+// from its first line, and a #declare may change them.
+TEST(ParserDirectives, DeclaredOptionsAreGlobalsBeforeTheScene) {
+  ParseOptions options;
+  options.declared = {{"Radius", 2.5}, {"Unused", 1}};
+  const auto scene = parse("#ifndef (Radius) #declare Radius = 7; #end\nsphere { 0, Radius }", options);
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects.at(0).primitive).radius, 2.5);
+  const auto changed = parse("#declare Radius = Radius * 2;\nsphere { 0, Radius }", options);
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(changed.objects.at(0).primitive).radius, 5);
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(parse("#ifndef (Radius) #declare Radius = 7; #end\nsphere { 0, Radius }")
+                                            .objects.at(0)
+                                            .primitive)
+                       .radius,
+                   7);
+}
+
 TEST(ParserDirectives, MacroIdentifierArgumentIsByReference) {
   EXPECT_DOUBLE_EQ(eval("#macro Inc(V) #declare V = V + 1; #end #declare N = 1; Inc(N) Inc(N)", "N"), 3);
 }

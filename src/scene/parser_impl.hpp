@@ -174,7 +174,8 @@ class Parser {
   // After `function`: a float function's parameters and body, or a placeholder for a kind
   // solidray does not evaluate (pigment, transform, pattern, spline and internal functions).
   Value parse_function_declaration(TokenRef keyword);
-  void skip_braced_body(TokenRef open);  // after `open`, a '{': up to its matching '}'
+  // After `open`, a '{': up to its matching '}', collecting the identifiers met if asked.
+  void skip_braced_body(TokenRef open, std::vector<std::string>* identifiers = nullptr);
   // After `spline`: its block. After a spline's name: `(t [, kind])`, the value there.
   Value parse_spline(TokenRef keyword);
   Numeric call_spline(TokenRef name, const Spline& spline);

@@ -13,13 +13,14 @@
 
 namespace solidray {
 
-void Parser::skip_braced_body(TokenRef open) {
+void Parser::skip_braced_body(TokenRef open, std::vector<std::string>* identifiers) {
   for (int depth = 1; depth > 0;) {
     const TokenRef b = next();
     if (b->kind == TokenKind::end_of_file)
       error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
     if (b->is_symbol("{")) ++depth;
     if (b->is_symbol("}")) --depth;
+    if (identifiers && b->kind == TokenKind::identifier) identifiers->push_back(b->text);
   }
 }
 
@@ -67,19 +68,15 @@ Value Parser::parse_function_declaration(TokenRef keyword) {
   }
   // POV-Ray compiles a function where it is declared: the identifiers its body names (other
   // than its parameters) keep the values they have now, whatever is declared later.
-  for (int depth = 1; depth > 0;) {
-    const TokenRef b = next();
-    if (b->kind == TokenKind::end_of_file)
-      error(open.where(), "this '{' is never closed: expected '}' before the end of the file");
-    if (b->is_symbol("{")) ++depth;
-    if (b->is_symbol("}")) --depth;
-    if (b->kind != TokenKind::identifier) continue;
-    const auto& params = function->params;
-    if (std::find(params.begin(), params.end(), b->text) != params.end()) continue;
+  std::vector<std::string> named;
+  skip_braced_body(open, &named);
+  const auto& params = function->params;
+  for (const std::string& name : named) {
+    if (std::find(params.begin(), params.end(), name) != params.end()) continue;
     if (std::any_of(function->captured.begin(), function->captured.end(),
-                    [&](const auto& c) { return c.first == b->text; }))
+                    [&](const auto& c) { return c.first == name; }))
       continue;
-    if (auto value = symbols_.find(b->text)) function->captured.emplace_back(b->text, std::make_shared<Value>(*value));
+    if (auto value = symbols_.find(name)) function->captured.emplace_back(name, std::make_shared<Value>(*value));
   }
   return Shared<FunctionDef>(std::move(function));
 }

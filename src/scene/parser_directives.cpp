@@ -584,8 +584,10 @@ void Parser::directive_read(TokenRef d) {
     if (at().kind == TokenKind::end_of_file) {
       symbols_.undefine(id->text);
       open_files_.erase(it);
-      while (!next()->is_symbol(")")) {
-      }
+      // The rest of the variables stay unread, up to the ')' (the scene's end never
+      // supplies one: an error, not an endless wait).
+      for (TokenRef t = next(); !t->is_symbol(")"); t = next())
+        if (t->kind == TokenKind::end_of_file) error(d.where(), "this #read is never closed: expected ')'");
       return;
     }
     Value value;
@@ -610,7 +612,6 @@ void Parser::directive_read(TokenRef d) {
     symbols_.declare(var->text, std::move(value));
   }
   expect(")", "the variables of #read");
-  (void)d;
 }
 
 // #write (Id, value, …): strings as they are, floats and vectors as POV-Ray writes them.

@@ -546,6 +546,12 @@ TEST(ParserExamples, FileInputAndOutput) {
       "concat(S, str(N, 0, 0), str(V.z, 0, 0), str(defined(F), 0, 0), str(defined(X), 0, 0))");
   EXPECT_EQ(message, "s5300");  // the second #read met the end: F and X undefined
   EXPECT_TRUE(contains(parse_error("#fopen F \"/etc/passwd\" read").what(), "not allowed")) ;
+  // A #read that meets the end of its file without a ')' before the scene's end: an error
+  // (it waited for the ')' for ever; found by the fuzzer).
+  EXPECT_TRUE(contains(parse_error("#fopen F \"data.txt\" write\n#write (F, \"1\")\n#fclose F\n"
+                                   "#fopen F \"data.txt\" read\n#read (F, A, B, C }")
+                           .what(),
+                       "this #read is never closed"));
 }
 
 }  // namespace

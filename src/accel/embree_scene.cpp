@@ -441,9 +441,8 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
         impl.recorder->record({rays[i], t_min, t_max, RecordedQuery::Kind::occluded_lane, std::uint8_t(i),
                                !(lanes & ((1u << i) - 1))});
   // As occluded(): the hint, then the unbounded shapes, lane by lane; what they leave open
-  // goes to Embree.
-  // The hint passes from lane to lane as from one single-ray query to the next: kept while
-  // it blocks, dropped (or replaced by an unbounded blocker) when it does not.
+  // goes to Embree. The hint passes from lane to lane as from one single-ray query to the
+  // next: kept while it blocks, dropped (or replaced by an unbounded blocker) when it does not.
   std::uint32_t blocked = 0, open = 0;
   const Shape* hint =
       blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light ? blocker : nullptr;

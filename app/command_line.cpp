@@ -174,7 +174,8 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
       --cyclic           the last frame stops one clock step short of the final clock (+KC)
       --subset-start N, --subset-end N
                          render only these frames of the animation (+SF, +EF)
-      --max-iterations N #while/#for iterations allowed in all (default 100000000)
+      --max-iterations N #while/#for iterations allowed in all, and as many calls of user
+                         functions (default 100000000)
       --declare NAME=V   declare the float identifier NAME = V before the scene is read
                          (repeatable; POV-Ray's Declare=NAME=V)
       --allow-path DIR   let the scene read files in DIR too (repeatable); by default a scene

@@ -24,7 +24,8 @@ struct ParseOptions {
   bool clock_on = false;
   int frame_number = 0, initial_frame = 0, final_frame = 0;
   double initial_clock = 0.0, final_clock = 0.0;
-  // #while and #for iterations allowed in all (a runaway loop stops with an error naming it).
+  // #while and #for iterations allowed in all (a runaway loop stops with an error naming it),
+  // and as many calls of user-defined functions.
   std::uint64_t max_iterations = 100'000'000;
   // File access: a scene reads files (#include, file_exists) only inside its own folder, the
   // library paths, the standard include folder and these extra folders (--allow-path).

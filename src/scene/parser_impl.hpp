@@ -355,6 +355,7 @@ class Parser {
   // The user-defined functions being evaluated, innermost last: their parameters are found
   // before the built-in x, y, z, u, v and t.
   std::vector<const FunctionDef*> functions_;
+  std::uint64_t function_calls_ = 0;  // in all, against ParseOptions::max_iterations
   int include_depth_ = 0;
   std::uint64_t loop_iterations_ = 0;
   std::vector<std::filesystem::path> readable_roots_;  // canonical folders a scene may read below

@@ -404,6 +404,14 @@ TEST(ParserExamples, UserFunctionErrorsNameTheFunction) {
   EXPECT_TRUE(contains(e.what(), "the body of function 'T'")) << e.what();
   e = parse_error("#declare R = function(a) { R(a) }\n#declare V = R(1);");
   EXPECT_TRUE(contains(e.what(), "function 'R': calls nested more than")) << e.what();
+  // Exponential work — each function calls the one before twice — stops at the budget.
+  std::string chain = "#declare F0 = function(a) { a + 1 }\n";
+  for (int i = 1; i <= 30; ++i) chain += fmt::format("#declare F{} = function(a) {{ F{}(a) + F{}(a) }}\n", i, i - 1, i - 1);
+  ParseOptions small;
+  small.max_iterations = 1000;
+  e = parse_error(chain + "#declare V = F30(1);", small);
+  EXPECT_TRUE(contains(e.what(), "more than 1000 function calls in all")) << e.what();
+  EXPECT_DOUBLE_EQ(eval(chain, "F5(1)"), 64);  // 2⁵ calls of F0, each 1 + 1
   e = parse_error("#declare D = function(a, a) { a }");
   EXPECT_TRUE(contains(e.what(), "two parameters named 'a'")) << e.what();
 }

@@ -86,6 +86,12 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
   if (functions_.size() >= max_macro_depth)
     error(name.where(), fmt::format("function '{}': calls nested more than {} deep (endless recursion?)", name->text,
                                     max_macro_depth));
+  // Calls count against the same budget as loop iterations: a function whose body calls
+  // another twice, and so on down a chain, does exponential work.
+  if (++function_calls_ > options_.max_iterations)
+    error(name.where(), fmt::format("more than {} function calls in all: does a function call others endlessly "
+                                    "often? (raise the limit with --max-iterations)",
+                                    options_.max_iterations));
   expect("(", "the function name '{}'", name->text);
   // The arguments, in the caller's scope: floats (POV-Ray's functions take and give floats).
   std::vector<double> args;

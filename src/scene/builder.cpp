@@ -292,11 +292,16 @@ Scene build_scene(const SceneDescription& desc) {
   CameraDesc camera = desc.camera.value_or(CameraDesc{});
   // An unsupported projection is drawn as a perspective one; its angle may be any (a
   // fisheye's 360°): only one a perspective camera can have is kept.
-  if (camera.type && camera.angle && !(*camera.angle > 0 && *camera.angle < 180)) camera.angle.reset();
+  const bool spherical = camera.type == "spherical";
+  if (spherical && camera.angle && !(*camera.angle > 0 && *camera.angle <= 360))
+    throw InputError(camera.loc, "a spherical camera's angle must be above 0 and at most 360 degrees");
+  if (spherical && camera.angle2 && !(*camera.angle2 > 0 && *camera.angle2 <= 360))
+    throw InputError(camera.loc, "a spherical camera's vertical angle must be above 0 and at most 360 degrees");
+  if (camera.type && !spherical && camera.angle && !(*camera.angle > 0 && *camera.angle < 180)) camera.angle.reset();
   if (length_squared(camera.direction) == 0) throw InputError(camera.loc, "camera direction must not be zero");
   if (camera.look_at && length_squared(*camera.look_at - camera.location) == 0)
     throw InputError(camera.loc, "camera look_at is the same point as its location");
-  if (camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
+  if (!spherical && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
   scene.camera = camera_from_povray(camera);
 

@@ -18,9 +18,16 @@ Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3
   return {eye, v, r * tan_half_degrees(horizontal_fov), u * tan_half_degrees(vertical_fov)};
 }
 
+Ray Camera::spherical_ray(double sx, double sy) const {
+  const double a = sx * half_angle_h, b = sy * half_angle_v;
+  const Vec3 around = std::sin(a) * right + std::cos(a) * view;  // right and up are unit here
+  return {eye, normalize(std::cos(b) * around + std::sin(b) * up)};
+}
+
 Camera camera_from_povray(const CameraDesc& desc) {
+  const bool spherical = desc.type == "spherical";
   Vec3 direction = desc.direction, up = desc.up, right = desc.right;
-  if (desc.angle) direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
+  if (desc.angle && !spherical) direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
   if (desc.vertical_angle) up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
   if (desc.look_at) {
     const double ld = length(direction), lu = length(up), lr = length(right);
@@ -57,6 +64,15 @@ Camera camera_from_povray(const CameraDesc& desc) {
   // Orthographic: POV-Ray's ray starts at location + x0·right + y0·up and runs along
   // direction, so the half-axes are half of right and up, in scene units.
   if (desc.orthographic) return {location, direction / ld, right / 2, up / 2, true};
+  if (spherical) {
+    // Only the frame counts: unit axes (right keeps its handedness), the two angles.
+    Camera c{location, direction / ld, normalize(right), normalize(up)};
+    c.spherical = true;
+    const double h = desc.angle.value_or(360.0);
+    c.half_angle_h = h * std::numbers::pi / 360.0;
+    c.half_angle_v = desc.angle2.value_or(h / 2) * std::numbers::pi / 360.0;
+    return c;
+  }
   return {location, direction / ld, right / (2 * ld), up / (2 * ld)};
 }
 

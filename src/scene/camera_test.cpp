@@ -115,6 +115,31 @@ TEST(Camera, OrthographicRaysAreParallelFromTheViewRectangle) {
   expect_near(centre.direction, {0, 0, 1});
 }
 
+// The spherical camera: longitude across the image, latitude up it, in the look_at frame;
+// `angle H` alone makes the vertical angle H/2. (Its image against POV-Ray's:
+// tests/scenes/spherical_camera.pov.)
+TEST(Camera, SphericalRaysStepEquallyInLongitudeAndLatitude) {
+  CameraDesc d;
+  d.type = "spherical";
+  d.location = {1, 2, 3};
+  d.look_at = Vec3{1, 2, 10};
+  d.angle = 360;
+  const Camera cam = camera_from_povray(d);
+  ASSERT_TRUE(cam.spherical);
+  const double c = std::sqrt(0.5);
+  expect_near(cam.ray_through(40, 20, 80, 40).origin, {1, 2, 3});
+  expect_near(cam.ray_through(40, 20, 80, 40).direction, {0, 0, 1});   // the centre: along the view
+  expect_near(cam.ray_through(60, 20, 80, 40).direction, {1, 0, 0});   // a quarter across: 90° right
+  expect_near(cam.ray_through(0, 20, 80, 40).direction, {0, 0, -1});   // the left edge: behind
+  expect_near(cam.ray_through(40, 10, 80, 40).direction, {0, c, c});   // a quarter up: 45° of 90
+  expect_near(cam.ray_through(40, 0, 80, 40).direction, {0, 1, 0});    // the top edge: straight up
+  d.angle = 180;
+  d.angle2 = 90;
+  const Camera narrow = camera_from_povray(d);
+  expect_near(narrow.ray_through(80, 20, 80, 40).direction, {1, 0, 0});  // the right edge: 90°
+  expect_near(narrow.ray_through(40, 0, 80, 40).direction, {0, c, c});   // the top: 45°
+}
+
 TEST(Camera, OrthographicAngleSizesTheViewAtTheLookAtDistance) {
   // angle 90 at distance 5: the view is 2·5·tan(45°) = 10 wide; up keeps |right| : |up|.
   CameraDesc d;

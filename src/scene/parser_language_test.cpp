@@ -533,11 +533,15 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
                      "object { U }\nsphere { 0, 1 }");
   EXPECT_EQ(scene.objects.size(), 1u);
   EXPECT_TRUE(contains(parse_error("union { }").what(), "needs at least one object"));
-  // Other camera projections are parsed (a fisheye's angle may be 360) and drawn as perspective.
+  // Other camera projections are parsed (a fisheye's angle may be 360) and drawn as perspective;
+  // the spherical one is drawn, with its two angles.
   scene = parse("camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\n"
                 "camera { cylinder 1 angle 90 }\ncamera { spherical angle 360, 180 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);
   EXPECT_EQ(*scene.camera->type, "spherical");
+  ASSERT_TRUE(scene.camera->angle2);
+  EXPECT_EQ(*scene.camera->angle2, 180);
+  EXPECT_EQ(scene.warnings.size(), 2u);  // fisheye and cylinder, not spherical
   // `default { }` without '#', and light_source { DeclaredLight }.
   scene = parse("default { finish { ambient 0 } }\n#declare L = light_source { <1, 2, 3> rgb 1 }\n"
                 "light_source { L translate x }");

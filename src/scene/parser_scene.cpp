@@ -140,15 +140,18 @@ void Parser::parse_camera_body(CameraDesc& camera) {
       camera.sky = parse_vector("sky");
     else if (w == "angle") {
       camera.angle = parse_float("angle");
-      if (accept(",")) parse_float("the vertical angle");  // spherical camera: angle H, V (ignored)
+      if (accept(",")) camera.angle2 = parse_float("the vertical angle");  // spherical camera: angle H, V
     }
     else if (w == "vertical_angle")
       camera.vertical_angle = parse_float("vertical_angle");
     else if (w == "perspective" || w == "orthographic") {
       camera.type.reset();
       camera.orthographic = w == "orthographic";
-    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "spherical" ||
-               w == "cylinder" || w == "mesh_camera") {
+    } else if (w == "spherical") {
+      camera.type = w;
+      camera.orthographic = false;
+    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "cylinder" ||
+               w == "mesh_camera") {
       // Other projections: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
       camera.orthographic = false;

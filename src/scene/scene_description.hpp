@@ -203,13 +203,15 @@ struct CameraDesc {
   std::optional<Vec3> look_at;
   std::optional<double> angle;           // horizontal field of view in degrees, across `right`
   std::optional<double> vertical_angle;  // extension: vertical field of view in degrees, across `up`
+  std::optional<double> angle2;          // `angle H, V`: a spherical camera's vertical angle
   Transform transform;                   // translate/rotate/scale/matrix inside the camera block
   // Whether `right` / `up` were written: an orthographic camera given neither takes its view
   // size from the distance to look_at (research/povray.md §1).
   bool had_right = false, had_up = false;
   bool orthographic = false;  // parallel rays; else perspective (or `type`)
-  // A projection other than perspective and orthographic (fisheye, …): parsed but not
-  // supported yet, rendered as a perspective camera; its `angle` is then not checked.
+  // A projection other than perspective and orthographic: "spherical", or one that is parsed
+  // but not supported yet (fisheye, …), rendered as a perspective camera; its `angle` is then
+  // not checked.
   std::optional<std::string> type;
   SourceLoc loc;
 };

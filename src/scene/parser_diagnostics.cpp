@@ -52,6 +52,16 @@ std::vector<DiagnosticNote> Parser::notes(const std::shared_ptr<const CallContex
   return out;
 }
 
+void Parser::error_argument_count(TokenRef call, std::string_view kind, const std::string& name,
+                                  const SourceLoc& defined, std::size_t expected, std::size_t given) {
+  auto chain = notes(call.context);
+  chain.push_back({defined, fmt::format("{} '{}' is defined here", kind, name)});
+  throw InputError(call.loc(),
+                   fmt::format("{} '{}' takes {} argument{} but {} {} given", kind, name, expected,
+                               expected == 1 ? "" : "s", given, given == 1 ? "was" : "were"),
+                   chain);
+}
+
 Parser::NestingGuard::NestingGuard(Parser& parser, const Where& where) : parser_(parser) {
   if (++parser_.nesting_depth_ > max_nesting_depth) {
     --parser_.nesting_depth_;

@@ -492,14 +492,8 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
       break;
     }
   }
-  if (args.size() != macro->params.size()) {
-    auto chain = notes(name.context);
-    chain.push_back({macro->loc, fmt::format("macro '{}' is defined here", macro->name)});
-    throw InputError(name.loc(),
-                     fmt::format("macro '{}' takes {} argument{} but {} {} given", macro->name, macro->params.size(),
-                                 macro->params.size() == 1 ? "" : "s", args.size(), args.size() == 1 ? "was" : "were"),
-                     chain);
-  }
+  if (args.size() != macro->params.size())
+    error_argument_count(name, "macro", macro->name, macro->loc, macro->params.size(), args.size());
   Frame f;
   f.kind = FrameKind::macro;
   f.file = macro->file;

@@ -314,6 +314,10 @@ class Parser {
   [[noreturn]] void error(const Where& loc, const std::string& message) const;
   [[noreturn]] void error_expected(std::string_view expected, TokenRef found) const;
   [[noreturn]] void error_undefined(TokenRef name) const;
+  // A macro or function (`kind`) named at `call` and defined at `defined` given the wrong
+  // number of arguments: the error, with a note at the definition.
+  [[noreturn]] void error_argument_count(TokenRef call, std::string_view kind, const std::string& name,
+                                         const SourceLoc& defined, std::size_t expected, std::size_t given);
   void warn(const Where& loc, const std::string& message);
   // Warns once per `feature` for the whole parse.
   void warn_once(std::string_view feature, const Where& loc, const std::string& message);

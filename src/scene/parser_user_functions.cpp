@@ -104,15 +104,8 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
       break;
     }
   }
-  if (args.size() != function->params.size()) {
-    auto chain = notes(name.context);
-    chain.push_back({function->loc, fmt::format("function '{}' is defined here", name->text)});
-    throw InputError(name.loc(),
-                     fmt::format("function '{}' takes {} argument{} but {} {} given", name->text,
-                                 function->params.size(), function->params.size() == 1 ? "" : "s", args.size(),
-                                 args.size() == 1 ? "was" : "were"),
-                     chain);
-  }
+  if (args.size() != function->params.size())
+    error_argument_count(name, "function", std::string(name->text), function->loc, function->params.size(), args.size());
   Frame f;
   f.kind = FrameKind::function;
   f.file = function->file;

@@ -82,6 +82,10 @@ image_test(disc_cutters 240 180 40 0.005)
 # (101.8 dB when added).
 image_test(superellipsoids 320 240 40 0.005)
 image_test(splines 320 240 40 0.005)
+# isosurface { function { … } } with functions.inc's torus, a user function, box and sphere
+# containers, open, threshold (48.3 dB when added; the difference is at silhouettes, where
+# POV-Ray's and solidray's root searches stop within `accuracy` of each other).
+image_test(isosurfaces 320 240 40 0.005)
 image_test(spherical_camera 320 240 40 0.005)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).
 image_test(poly_csg 320 240 40 0.005)

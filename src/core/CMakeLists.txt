@@ -1,5 +1,6 @@
 add_library(solidray_core
   error.cpp
+  function_program.cpp
   roots.cpp
   span_algebra.cpp
   polynomial_roots.cpp

@@ -9,6 +9,7 @@ add_library(solidray_geometry
   quadric.cpp
   torus.cpp
   superellipsoid.cpp
+  isosurface.cpp
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
@@ -29,6 +30,7 @@ solidray_add_tests(geometry_test solidray_geometry
   quadric_test.cpp
   torus_test.cpp
   superellipsoid_test.cpp
+  isosurface_test.cpp
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp

@@ -32,6 +32,8 @@ add_library(solidray_scene
   parser_splines.cpp
   parser_texture_maps.cpp
   parser_user_functions.cpp
+  parser_function_compiler.cpp
+  internal_functions.cpp
   source_reader.cpp)
 # tinyobjloader: its header only (parser_meshes.cpp compiles the implementation), so that the
 # program does not load libtinyobjloader.so at every start; find_package still requires it.
@@ -54,7 +56,8 @@ solidray_add_tests(scene_test solidray_scene
   texture_map_test.cpp
   normal_map_test.cpp
   copy_on_write_test.cpp
-  spline_test.cpp)
+  spline_test.cpp
+  function_compiler_test.cpp)
 if(SOLIDRAY_BUILD_TESTS)
   target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
 endif()

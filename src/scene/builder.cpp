@@ -19,6 +19,7 @@
 #include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
 #include "geometry/superellipsoid.hpp"
+#include "geometry/isosurface.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
 #include "scene/scene.hpp"
@@ -158,6 +159,7 @@ class ShapeBuilder {
             [&](const SuperellipsoidDesc& s) {
               return primitive(std::make_unique<Superellipsoid>(s.e, s.n, world, inv));
             },
+            [&](const IsosurfaceDesc& i) { return primitive(std::make_unique<Isosurface>(i.settings, world, inv)); },
             [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },
             [&](const TriangleDesc& t) {
               auto triangle = make_triangle(t, world, inv);

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/function_program.hpp"
 #include "geometry/shape.hpp"
 #include "scene/lexer.hpp"
 #include "scene/parser.hpp"
@@ -176,6 +177,32 @@ class Parser {
   Value parse_function_declaration(TokenRef keyword);
   // After `open`, a '{': up to its matching '}', collecting the identifiers met if asked.
   void skip_braced_body(TokenRef open, std::vector<std::string>* identifiers = nullptr);
+
+  // ---- functions compiled for the render (parser_function_compiler.cpp) -----------------
+  // What a function needs that cannot be compiled yet (a pigment function, an internal
+  // function solidray lacks): the object or pattern using it is dropped with a warning.
+  struct NotCompiled {
+    Where at;
+    std::string feature;
+  };
+  struct FunctionCompilation;
+  // A function body's expression with these parameters, read from the current token (the
+  // closing '}' is left to the caller).
+  std::shared_ptr<const FunctionProgram> compile_function_body(const std::vector<std::string>& params, const Where& at);
+  // A declared function's program, compiled at its first use and kept with it.
+  std::shared_ptr<const FunctionProgram> compiled(const FunctionDef& def, TokenRef name);
+  // `function { … }` after the keyword (also `function { F }`?): the program of x, y, z.
+  std::shared_ptr<const FunctionProgram> parse_inline_function(TokenRef keyword);
+  std::int32_t compile_ternary(FunctionCompilation& c);
+  std::int32_t compile_logical(FunctionCompilation& c);
+  std::int32_t compile_relational(FunctionCompilation& c);
+  std::int32_t compile_additive(FunctionCompilation& c);
+  std::int32_t compile_term(FunctionCompilation& c);
+  std::int32_t compile_unary(FunctionCompilation& c);
+  std::int32_t compile_primary(FunctionCompilation& c);
+  std::vector<std::int32_t> compile_arguments(FunctionCompilation& c, TokenRef name);
+  std::int32_t compile_builtin_call(FunctionCompilation& c, TokenRef name);
+  std::int32_t compile_user_call(FunctionCompilation& c, TokenRef name, const Shared<FunctionDef>& def);
   // After `spline`: its block. After a spline's name: `(t [, kind])`, the value there.
   Value parse_spline(TokenRef keyword);
   Numeric call_spline(TokenRef name, const Spline& spline);
@@ -261,6 +288,8 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // isosurface { … } up to its modifiers (parser_function_compiler.cpp).
+  IsosurfaceDesc parse_isosurface_parameters();
   // nurbs_patch { … } up to its modifiers (parser_nurbs.cpp).
   NurbsPatchDesc parse_nurbs_patch_body(TokenRef keyword);
   // parse_vector() with a fast path for the long lists of a mesh2 (see parser_meshes.cpp).

@@ -15,7 +15,7 @@ namespace solidray {
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
-      "blob",   "height_field", "isosurface",   "julia_fractal",  "lathe", "lemon",
+      "blob",   "height_field", "julia_fractal",  "lathe", "lemon",
       "light_group",   "ovus",         "parametric",   "polygon",        "prism", "sor",
       "sphere_sweep",  "text"};
   return words.contains(w);
@@ -284,7 +284,16 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
   } else if (is_shape_keyword(w)) {
     ObjectDesc o;
     o.loc = keyword.loc();
-    parse_shape_parameters(keyword, o);
+    try {
+      parse_shape_parameters(keyword, o);
+    } catch (const NotCompiled& e) {
+      // An isosurface whose function solidray cannot compile yet: dropped, as before it
+      // was drawn at all.
+      warn(e.at, fmt::format("{} cannot be compiled for the render yet; this {} is left out", e.feature, w));
+      skip_to_block_end(w);
+      next();
+      return std::nullopt;
+    }
     object = std::move(o);
   } else {
     // object { Ident | object-statement  modifiers }

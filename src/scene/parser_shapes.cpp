@@ -14,7 +14,8 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || is_csg_keyword(w);
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" ||
+         is_csg_keyword(w);
 }
 
 bool is_csg_keyword(std::string_view w) {
@@ -183,6 +184,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     const Vec3 en = parse_vector("the superellipsoid's <e, n>");
     if (!(en.x > 0) || !(en.y > 0)) error(at, "the superellipsoid's exponents <e, n> must both be positive");
     o.primitive = SuperellipsoidDesc{en.x, en.y};
+  } else if (w == "isosurface") {
+    o.primitive = parse_isosurface_parameters();
   } else if (w == "poly" || w == "cubic" || w == "quartic") {
     PolyDesc p;
     if (w == "poly") {

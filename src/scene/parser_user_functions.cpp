@@ -2,13 +2,17 @@
 // whose parameters are x, y and z. A float function's body is kept as a place in its file
 // and evaluated at each call, with the arguments bound as local identifiers (and the
 // identifiers it names as they were at the declaration), by the same expression parser as
-// the rest of the scene; pigment, transform, pattern, spline and internal
-// functions (functions.inc's f_* shapes) stay placeholders whose calls return zero.
+// the rest of the scene. functions.inc's internal functions are evaluated where solidray
+// has them (scene/internal_functions.hpp); pigment, transform, pattern and spline functions,
+// and the other internal ones, stay placeholders whose calls return zero. Isosurfaces and
+// the function pattern compile bodies instead (parser_function_compiler.cpp).
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "scene/internal_functions.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
@@ -58,6 +62,25 @@ Value Parser::parse_function_declaration(TokenRef keyword) {
                                 : first->is_word("internal")  ? "internal"
                                 : first->is_word("spline")    ? "spline"
                                                               : "";
+  if (kind == "internal") {
+    // functions.inc's `function { internal(N) }`: evaluated where solidray has it.
+    next();
+    expect("(", "'internal'");
+    const double n = parse_float("the number of an internal function");
+    expect(")", "the number of an internal function");
+    if (const InternalFunction* f = internal_function(static_cast<int>(n)); f && n == std::floor(n)) {
+      expect("}", "'internal({})'", std::to_string(f->number));
+      function->internal = f->number;
+      function->params = {"x", "y", "z"};
+      for (int i = 3; i < f->parameters; ++i) function->params.push_back(fmt::format("P{}", i - 3));
+      return Shared<FunctionDef>(std::move(function));
+    }
+    skip_braced_body(open);
+    const std::string feature = "internal function";
+    if (!warned(feature))
+      warn_once(feature, keyword.where(), "this internal function is not supported yet; ignored");
+    return UnsupportedValue{"function", 1};
+  }
   if (!kind.empty()) {
     skip_braced_body(open);
     // A kind solidray does not evaluate: calls return zero of the kind's type.
@@ -106,6 +129,7 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
   }
   if (args.size() != function->params.size())
     error_argument_count(name, "function", std::string(name->text), function->loc, function->params.size(), args.size());
+  if (function->internal >= 0) return Numeric::scalar(internal_function(function->internal)->evaluate(args.data()));
   Frame f;
   f.kind = FrameKind::function;
   f.file = function->file;

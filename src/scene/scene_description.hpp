@@ -14,6 +14,7 @@
 #include "core/source_loc.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "geometry/isosurface.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
@@ -83,6 +84,12 @@ struct SuperellipsoidDesc {
   double e = 1, n = 1;
 };
 
+// isosurface { function { … } [contained_by { box | sphere }] [threshold] [accuracy]
+// [max_gradient] [open] … }: the compiled function and the settings (geometry/isosurface.hpp).
+struct IsosurfaceDesc {
+  Isosurface::Settings settings;
+};
+
 // poly { N, <coefficients> [sturm] }, cubic { <20> }, quartic { <35> } and
 // polynomial { N, xyz(i,j,k):c … }: coefficients in POV-Ray's order (geometry/poly.hpp).
 struct PolyDesc {
@@ -137,7 +144,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

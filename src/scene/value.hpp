@@ -98,6 +98,12 @@ struct FunctionDef {
   // The identifiers the body names, with their values at the declaration (POV-Ray compiles
   // a function there): bound again at each call.
   std::vector<std::pair<std::string, std::shared_ptr<Value>>> captured;
+  // functions.inc's `function { internal(N) }`: N (its parameters are the internal
+  // function's own), else −1.
+  int internal = -1;
+  // The body compiled for the render, at the first use that needs it (parse-time calls
+  // read the body instead). Set once, during the single-threaded parse.
+  mutable std::shared_ptr<const FunctionProgram> compiled;
 };
 
 // `array[N][M]…`: its sizes and its elements in row-major order; an element never given a

@@ -54,7 +54,7 @@ std::uint64_t trace_floor(const Scene& scene, int width, int height) {
       std::size_t n = 0;
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < std::min(x0 + packet_width, width); ++x)
-          camera[n++] = scene.camera.ray_through(x + 0.5, y + 0.5, width, height);
+          camera[n++] = scene.camera.ray_through(x + 0.5, y + 0.5, width, height).value();
       local += n;
       scene.accel->closest_hits(std::span<const Ray>(camera.data(), n), 0.0, std::span(hits.data(), n));
       // The shadow rays of the packet's hits, one packet per light (as the renderer traces them).

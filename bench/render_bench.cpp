@@ -12,7 +12,7 @@ using bench::spheres_on_a_plane;
 
 void BM_ShadeOneHit(benchmark::State& state) {
   const Scene scene = build_scene(spheres_on_a_plane(100));
-  const Ray ray = scene.camera.ray_through(400, 300, 800, 600);
+  const Ray ray = scene.camera.ray_through(400, 300, 800, 600).value();
   const auto hit = scene.accel->closest_hit(ray, 0, 1e30);
   RayCounters counters;
   for (auto _ : state) benchmark::DoNotOptimize(shade_hit(scene, ray, *hit, counters));

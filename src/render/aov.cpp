@@ -22,8 +22,11 @@ struct FirstHit {
   double distance = std::numeric_limits<double>::infinity();
 };
 
-FirstHit first_hit(const Scene& scene, const Ray& ray) {
+// A pixel the projection casts no ray through has no surface: black, no normal, no depth.
+FirstHit first_hit(const Scene& scene, const std::optional<Ray>& camera_ray) {
   FirstHit result;
+  if (!camera_ray) return result;
+  const Ray& ray = *camera_ray;
   const auto hit = scene.accel->closest_hit(ray, 0.0, std::numeric_limits<double>::infinity());
   if (!hit) {
     result.albedo = sky_colour(scene, ray.direction);

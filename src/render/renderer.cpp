@@ -116,9 +116,16 @@ class PixelSampler {
         std::size_t n = 0;
         for (int y = by; y < std::min(by + packet_height, y1); ++y)
           for (int x = bx; x < std::min(bx + packet_width, x1); ++x) {
-            rays[n] = scene_.camera.ray_through(x + 0.5, y + 0.5, options_.width, options_.height);
-            pixels[n++] = {x, y};
+            // A pixel the projection casts no ray through is black (POV-Ray's rule).
+            if (const std::optional<Ray> ray =
+                    scene_.camera.ray_through(x + 0.5, y + 0.5, options_.width, options_.height)) [[likely]] {
+              rays[n] = *ray;
+              pixels[n++] = {x, y};
+            } else {
+              row.at(x, y) = Color(0.0);
+            }
           }
+        if (n == 0) continue;
         scene_.accel->closest_hits(std::span<const Ray>(rays.data(), n), 0.0, std::span(hits.data(), n));
         trace_found_packet(scene_, std::span<const Ray>(rays.data(), n),
                            std::span<const std::optional<Hit>>(hits.data(), n), std::span(colours.data(), n),
@@ -142,8 +149,9 @@ class PixelSampler {
 
  private:
   Color at(int x, int y, double dx, double dy, ThreadState& thread) const {
-    const Ray ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
-    return trace(scene_, ray, thread.counters, &thread.hints);
+    const std::optional<Ray> ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
+    if (!ray) return Color(0.0);  // no ray: black, as in the packet path
+    return trace(scene_, *ray, thread.counters, &thread.hints);
   }
   const Scene& scene_;
   const RenderOptions& options_;

@@ -244,7 +244,7 @@ TEST(Renderer, CoincidentFacesOfADifferenceShowNoSpeckles) {
     for (int x = 0; x < options.width; ++x) {
       // Where the pixel's ray crosses the plane y = 1: over the slot, and far enough from its
       // walls that (removed faces) it reaches the floor without meeting a wall.
-      const Ray r = scene.camera.ray_through(x + 0.5, y + 0.5, options.width, options.height);
+      const Ray r = scene.camera.ray_through(x + 0.5, y + 0.5, options.width, options.height).value();
       const Vec3 p = r.at((1 - r.origin.y) / r.direction.y);
       if (std::abs(p.x) > 0.25 || std::abs(p.z) > 0.5) continue;
       ++pixels;

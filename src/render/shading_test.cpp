@@ -388,7 +388,7 @@ TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
     for (int bx = 0; bx < width; bx += 4) {
       std::array<Ray, EmbreeScene::packet_size> rays;
       for (int i = 0; i < 8; ++i)
-        rays[i] = s.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height);
+        rays[i] = s.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height).value();
       std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
       s.accel->closest_hits(rays, 0.0, hits);
       std::array<Color, EmbreeScene::packet_size> colours;

@@ -290,18 +290,26 @@ Scene build_scene(const SceneDescription& desc) {
   Scene scene;
   scene.warnings = desc.warnings;
   CameraDesc camera = desc.camera.value_or(CameraDesc{});
-  // An unsupported projection is drawn as a perspective one; its angle may be any (a
-  // fisheye's 360°): only one a perspective camera can have is kept.
+  // The projections solidray draws check their angle as POV-Ray does: the spherical one's
+  // two angles lie in (0, 360]; the fisheye, ultra_wide_angle and cylinder ones take any
+  // angle that is not negative (a super-fisheye's 360° and more); the panoramic one ignores
+  // it. An unsupported projection (omnimax, mesh_camera) is drawn as a perspective one: only
+  // an angle a perspective camera can have is kept.
   const bool spherical = camera.type == "spherical";
+  const bool sweeps_angle = camera.type == "fisheye" || camera.type == "ultra_wide_angle" || camera.type == "cylinder";
+  const bool drawn_projection = spherical || sweeps_angle || camera.type == "panoramic";
   if (spherical && camera.angle && !(*camera.angle > 0 && *camera.angle <= 360))
     throw InputError(camera.loc, "a spherical camera's angle must be above 0 and at most 360 degrees");
   if (spherical && camera.angle2 && !(*camera.angle2 > 0 && *camera.angle2 <= 360))
     throw InputError(camera.loc, "a spherical camera's vertical angle must be above 0 and at most 360 degrees");
-  if (camera.type && !spherical && camera.angle && !(*camera.angle > 0 && *camera.angle < 180)) camera.angle.reset();
+  if (drawn_projection && !spherical && camera.angle && *camera.angle < 0)
+    throw InputError(camera.loc, fmt::format("a {} camera's angle must not be negative", *camera.type));
+  if (camera.type && !drawn_projection && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
+    camera.angle.reset();
   if (length_squared(camera.direction) == 0) throw InputError(camera.loc, "camera direction must not be zero");
   if (camera.look_at && length_squared(*camera.look_at - camera.location) == 0)
     throw InputError(camera.loc, "camera look_at is the same point as its location");
-  if (!spherical && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
+  if (!drawn_projection && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
   scene.camera = camera_from_povray(camera);
 

@@ -80,6 +80,28 @@ TEST(Builder, BadGeometryIsAnInputErrorAtTheObject) {
   }
 }
 
+// The projections' angles are checked as POV-Ray checks them: a perspective camera's lies in
+// (0, 180); a fisheye, ultra_wide_angle or cylinder camera takes any that is not negative.
+TEST(Builder, CameraAnglesFollowTheProjection) {
+  SceneDescription d;
+  d.camera = CameraDesc{};
+  d.camera->type = "fisheye";
+  d.camera->angle = 400;
+  EXPECT_EQ(build_scene(d).camera.projection, Projection::fisheye);
+  d.camera->angle = 0;
+  EXPECT_NO_THROW(build_scene(d));
+  d.camera->angle = -10;
+  EXPECT_THROW(build_scene(d), InputError);
+  d.camera->type = "cylinder";
+  d.camera->cylinder_type = 3;
+  d.camera->angle = 720;
+  EXPECT_EQ(build_scene(d).camera.projection, Projection::cylinder_3);
+  d.camera->type = "panoramic";
+  EXPECT_EQ(build_scene(d).camera.projection, Projection::panoramic);
+  d.camera->type.reset();
+  EXPECT_THROW(build_scene(d), InputError);  // a perspective camera's 720°
+}
+
 TEST(Builder, EmptyIntersectionWarnsAndIsNeverHit) {
   SceneDescription d;
   auto file = std::make_shared<SourceFile>(SourceFile{"s.pov", "intersection { … }\n"});

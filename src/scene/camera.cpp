@@ -7,6 +7,31 @@ namespace solidray {
 
 namespace {
 double tan_half_degrees(double degrees) { return std::tan(degrees * std::numbers::pi / 360.0); }
+
+Projection projection_of(const CameraDesc& desc) {
+  if (desc.orthographic) return Projection::orthographic;
+  if (!desc.type) return Projection::perspective;
+  const std::string& t = *desc.type;
+  if (t == "spherical") return Projection::spherical;
+  if (t == "fisheye") return Projection::fisheye;
+  if (t == "ultra_wide_angle") return Projection::ultra_wide_angle;
+  if (t == "panoramic") return Projection::panoramic;
+  if (t == "cylinder") {
+    switch (desc.cylinder_type) {
+      case 1:
+        return Projection::cylinder_1;
+      case 2:
+        return Projection::cylinder_2;
+      case 3:
+        return Projection::cylinder_3;
+      case 4:
+        return Projection::cylinder_4;
+      default:
+        break;
+    }
+  }
+  return Projection::perspective;  // omnimax, mesh_camera: not drawn yet (the parser warns)
+}
 }  // namespace
 
 Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3& up_hint, double horizontal_fov,
@@ -18,16 +43,62 @@ Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3
   return {eye, v, r * tan_half_degrees(horizontal_fov), u * tan_half_degrees(vertical_fov)};
 }
 
-Ray Camera::spherical_ray(double sx, double sy) const {
-  const double a = sx * half_angle_h, b = sy * half_angle_v;
-  const Vec3 around = std::sin(a) * right + std::cos(a) * view;  // right and up are unit here
-  return {eye, normalize(std::cos(b) * around + std::sin(b) * up)};
+std::optional<Ray> Camera::projected_ray(double sx, double sy) const {
+  switch (projection) {
+    case Projection::perspective:
+      return Ray{eye, normalize(view + sx * right + sy * up)};
+    case Projection::orthographic:
+      return Ray{eye + sx * right + sy * up, view};
+    case Projection::spherical: {
+      const double a = sx * half_angle_h, b = sy * half_angle_v;
+      const Vec3 around = std::sin(a) * right + std::cos(a) * view;  // right and up are unit here
+      return Ray{eye, normalize(std::cos(b) * around + std::sin(b) * up)};
+    }
+    case Projection::fisheye: {
+      // sx·right + sy·up = x·r̂ + y·û; its length is ρ, the fraction of the image circle.
+      const Vec3 across = sx * right + sy * up;
+      const double rho = length(across);
+      if (rho > 1) return std::nullopt;
+      if (rho == 0) return Ray{eye, view};
+      const double theta = rho * half_angle_h;
+      return Ray{eye, normalize(std::sin(theta) / rho * across + std::cos(theta) * view)};
+    }
+    case Projection::ultra_wide_angle: {
+      const double a = sx * half_angle_h, b = sy * half_angle_v;
+      return Ray{eye, normalize(std::sin(a) * right + std::sin(b) * up + std::cos(a) * std::cos(b) * view)};
+    }
+    case Projection::panoramic: {
+      constexpr double quarter_turn = std::numbers::pi / 2;
+      const double a = sx * quarter_turn;
+      return Ray{eye, normalize(std::cos(a) * view + std::sin(a) * right + std::tan(sy * quarter_turn) * up)};
+    }
+    case Projection::cylinder_1: {
+      const double a = sx * half_angle_h;
+      return Ray{eye, normalize(std::cos(a) * view + std::sin(a) * right + sy * up)};
+    }
+    case Projection::cylinder_2: {
+      const double a = sy * half_angle_h;
+      return Ray{eye, normalize(std::cos(a) * view + std::sin(a) * up + sx * right)};
+    }
+    case Projection::cylinder_3: {
+      const double a = sx * half_angle_h;
+      return Ray{eye + sy * up, normalize(std::cos(a) * view + std::sin(a) * right)};
+    }
+    case Projection::cylinder_4: {
+      const double a = sy * half_angle_h;
+      return Ray{eye + sx * right, normalize(std::cos(a) * view + std::sin(a) * up)};
+    }
+  }
+  return std::nullopt;
 }
 
 Camera camera_from_povray(const CameraDesc& desc) {
-  const bool spherical = desc.type == "spherical";
+  const Projection projection = projection_of(desc);
   Vec3 direction = desc.direction, up = desc.up, right = desc.right;
-  if (desc.angle && !spherical) direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
+  // Only the perspective and orthographic cameras' angle sets the direction's length; the others
+  // sweep their angle directly.
+  if (desc.angle && (projection == Projection::perspective || projection == Projection::orthographic))
+    direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
   if (desc.vertical_angle) up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
   if (desc.look_at) {
     const double ld = length(direction), lu = length(up), lr = length(right);
@@ -58,22 +129,60 @@ Camera camera_from_povray(const CameraDesc& desc) {
   direction = t.vector(direction);
   right = t.vector(right);
   up = t.vector(up);
-  // POV-Ray's ray is normalize(direction + x0·right + y0·up) with x0, y0 in [−0.5, 0.5];
-  // dividing by |direction| gives the same ray with a unit view vector and half-axes.
-  const double ld = length(direction);
-  // Orthographic: POV-Ray's ray starts at location + x0·right + y0·up and runs along
-  // direction, so the half-axes are half of right and up, in scene units.
-  if (desc.orthographic) return {location, direction / ld, right / 2, up / 2, true};
-  if (spherical) {
-    // Only the frame counts: unit axes (right keeps its handedness), the two angles.
-    Camera c{location, direction / ld, normalize(right), normalize(up)};
-    c.spherical = true;
-    const double h = desc.angle.value_or(360.0);
-    c.half_angle_h = h * std::numbers::pi / 360.0;
-    c.half_angle_v = desc.angle2.value_or(h / 2) * std::numbers::pi / 360.0;
-    return c;
+  const double ld = length(direction), lr = length(right), lu = length(up);
+  // Perspective: POV-Ray's ray is normalize(direction + x0·right + y0·up) with x0, y0 in
+  // [−0.5, 0.5]; dividing by |direction| gives the same ray with a unit view vector and
+  // half-axes. The other projections (camera.hpp) keep what their formula needs.
+  Camera c{location, direction / ld, right / (2 * ld), up / (2 * ld), projection};
+  // POV-Ray's angle for the projections that sweep one: 90° unless written.
+  const double half_angle = desc.angle.value_or(90.0) * std::numbers::pi / 360.0;
+  switch (projection) {
+    case Projection::perspective:
+      break;
+    case Projection::orthographic:
+      // POV-Ray's ray starts at location + x0·right + y0·up and runs along direction, so the
+      // half-axes are half of right and up, in scene units.
+      c.right = right / 2;
+      c.up = up / 2;
+      break;
+    case Projection::spherical: {
+      // Only the frame counts: unit axes (right keeps its handedness), the two angles.
+      c.right = right / lr;
+      c.up = up / lu;
+      const double h = desc.angle.value_or(360.0);
+      c.half_angle_h = h * std::numbers::pi / 360.0;
+      c.half_angle_v = desc.angle2.value_or(h / 2) * std::numbers::pi / 360.0;
+      break;
+    }
+    case Projection::fisheye:
+      c.right = right;  // sx·right = 2·x0·|R|·r̂
+      c.up = up;
+      c.half_angle_h = half_angle;
+      break;
+    case Projection::ultra_wide_angle:
+      c.right = right / lr;
+      c.up = up / lu;
+      c.half_angle_h = half_angle;
+      c.half_angle_v = half_angle * lu / lr;  // the vertical angle is A·|U|/|R|
+      break;
+    case Projection::panoramic:
+      c.right = right / ld;
+      c.up = up / ld;
+      break;
+    case Projection::cylinder_1:
+    case Projection::cylinder_3:
+      c.right = right / lr;
+      c.up = up / 2;
+      c.half_angle_h = half_angle;
+      break;
+    case Projection::cylinder_2:
+    case Projection::cylinder_4:
+      c.right = right / 2;
+      c.up = up / lu;
+      c.half_angle_h = half_angle;
+      break;
   }
-  return {location, direction / ld, right / (2 * ld), up / (2 * ld)};
+  return c;
 }
 
 }  // namespace solidray

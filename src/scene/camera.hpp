@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "core/ray.hpp"
 #include "core/vec3.hpp"
 #include "scene/scene_description.hpp"
@@ -20,14 +22,55 @@ namespace solidray {
 // at (sx, sy) ∈ [−1, 1]² looks along cos(b)·(sin(a)·r̂ + cos(a)·view) + sin(b)·û with
 // a = sx·h/2 and b = sy·v/2 for the horizontal and vertical angles h and v (r̂, û the unit
 // right and up; fitted to POV-Ray's rays to 2·10⁻⁵, the 16-bit test image's resolution).
+//
+// POV-Ray's other projections, each fitted the same way to POV-Ray 3.7's own rays (a hollow
+// sphere around the eye whose colour encodes where a ray meets it, read back from a 16-bit
+// render with stretched right/up/direction, an angle and a turned look_at: every pixel
+// agrees to 1.5·10⁻⁵, the image's resolution). In POV-Ray's terms x0 = sx/2, y0 = sy/2;
+// R, U, D are POV-Ray's right, up and direction after look_at (their lengths kept), r̂, û, d̂
+// the same unit length, A the angle (default 90°):
+// - fisheye: x = 2·x0·|R|, y = 2·y0·|U|, ρ = √(x² + y²); no ray where ρ > 1; else
+//   θ = ρ·A/2 and the ray runs along sin θ·(x·r̂ + y·û)/ρ + cos θ·d̂. A circle of the
+//   image when |R| : |U| is the image's aspect ratio.
+// - ultra_wide_angle: a = x0·A, b = y0·A·|U|/|R|: along sin a·r̂ + sin b·û + cos a·cos b·d̂
+//   (a point of the quartic x² + y² + z² = x²y² + 1 of POV-Ray's documentation).
+// - panoramic: along cos(π·x0)·D + sin(π·x0)·R + tan(π·y0)·U, the lengths kept (the axes of
+//   an ellipsoid); the angle is not used.
+// - cylinder 1 (vertical cylinder, fixed eye): a = x0·A; along cos a·d̂ + sin a·r̂ + y0·U.
+// - cylinder 2 (horizontal, fixed eye): a = y0·A; along cos a·d̂ + sin a·û + x0·R.
+// - cylinder 3 (vertical, the eye moves along the axis): from eye + y0·U, along
+//   cos a·d̂ + sin a·r̂ with a = x0·A.
+// - cylinder 4 (horizontal, moving eye): from eye + x0·R, along cos a·d̂ + sin a·û, a = y0·A.
+// The fisheye is the only one with pixels that have no ray; POV-Ray draws them black.
+enum class Projection {
+  perspective,
+  orthographic,
+  spherical,
+  fisheye,
+  ultra_wide_angle,
+  panoramic,
+  cylinder_1,
+  cylinder_2,
+  cylinder_3,
+  cylinder_4,
+};
+
+// How each projection stores its frame. `view` is always the unit view direction.
+// - perspective: right, up are the view plane's half-axes at unit distance.
+// - orthographic: right, up are the half-axes of the visible rectangle, in scene units.
+// - spherical, ultra_wide_angle: unit right and up; half_angle_h/v the half angles.
+// - fisheye: right = r̂·|R|, up = û·|U| (so that x·r̂ + y·û = sx·right + sy·up);
+//   half_angle_h = A/2.
+// - panoramic: right = R/|D|, up = U/|D| (the ellipsoid's axes relative to the view's).
+// - cylinder 1, 3: right unit, up = U/2; cylinder 2, 4: up unit, right = R/2. half_angle_h
+//   is A/2, the angle swept by sx (1, 3) or sy (2, 4) from 0 to 1.
 struct Camera {
   Vec3 eye{0, 0, 0};
   Vec3 view{0, 0, 1};
   Vec3 right{0.665, 0, 0};
   Vec3 up{0, 0.5, 0};
-  bool orthographic = false;
-  bool spherical = false;
-  double half_angle_h = 0, half_angle_v = 0;  // spherical: half the angles, in radians
+  Projection projection = Projection::perspective;
+  double half_angle_h = 0, half_angle_v = 0;  // in radians; see above
 
   // The notes' camera from eye, view direction, up direction and the two fields of view
   // (degrees). `up_hint` need not be perpendicular to the view; it is orthogonalised.
@@ -36,20 +79,21 @@ struct Camera {
 
   // The ray through image position (px, py) in pixels, (0, 0) being the top-left corner of
   // a width×height image: pixel (i, j)'s centre is (i + 0.5, j + 0.5). Unit direction.
-  Ray ray_through(double px, double py, int width, int height) const {
+  // Empty where the projection casts no ray (a fisheye's corners): that pixel is black.
+  std::optional<Ray> ray_through(double px, double py, int width, int height) const {
     const double sx = 2.0 * px / width - 1.0;   // −1 at the left edge, +1 at the right
     const double sy = 1.0 - 2.0 * py / height;  // +1 at the top, −1 at the bottom
-    if (orthographic) return {eye + sx * right + sy * up, view};
-    if (spherical) [[unlikely]]
-      return spherical_ray(sx, sy);
-    return {eye, normalize(view + sx * right + sy * up)};
+    if (projection == Projection::perspective) [[likely]]
+      return Ray{eye, normalize(view + sx * right + sy * up)};
+    if (projection == Projection::orthographic) return Ray{eye + sx * right + sy * up, view};
+    return projected_ray(sx, sy);
   }
 
  private:
-  Ray spherical_ray(double sx, double sy) const;
+  std::optional<Ray> projected_ray(double sx, double sy) const;
 };
 
-// POV-Ray's perspective or orthographic camera, converted with POV-Ray 3.7's fixed modifier order
+// POV-Ray's camera of any projection above, converted with POV-Ray 3.7's fixed modifier order
 // (right → direction → angle → up → sky → location → look_at → transforms), so that each
 // pixel's ray is the one POV-Ray traces.
 Camera camera_from_povray(const CameraDesc& desc);

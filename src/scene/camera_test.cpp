@@ -20,7 +20,7 @@ TEST(Camera, RaysStepEquallyAcrossTheViewPlane) {
   const int w = 8, h = 4;
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
-      const Ray r = cam.ray_through(i + 0.5, j + 0.5, w, h);
+      const Ray r = cam.ray_through(i + 0.5, j + 0.5, w, h).value();
       expect_near(r.origin, {1, 2, 3});
       const Vec3 expected = normalize(Vec3((2.0 * (i + 0.5) / w - 1) * 0.5, (1 - 2.0 * (j + 0.5) / h) * 0.25, 1));
       expect_near(r.direction, expected);
@@ -34,7 +34,7 @@ TEST(Camera, FromFieldsOfView) {
   expect_near(cam.right, {1, 0, 0});
   expect_near(cam.up, {0, std::tan(std::numbers::pi / 6), 0});
   // The ray through the right edge's middle is 45° off the view axis.
-  const Ray r = cam.ray_through(100, 50, 100, 100);
+  const Ray r = cam.ray_through(100, 50, 100, 100).value();
   EXPECT_NEAR(std::atan2(r.direction.x, r.direction.z), std::numbers::pi / 4, 1e-12);
 }
 
@@ -104,13 +104,13 @@ TEST(Camera, OrthographicRaysAreParallelFromTheViewRectangle) {
   d.up = {0, 6, 0};
   d.had_right = d.had_up = true;
   const Camera cam = camera_from_povray(d);
-  EXPECT_TRUE(cam.orthographic);
+  EXPECT_EQ(cam.projection, Projection::orthographic);
   expect_near(cam.right, {4, 0, 0});
   expect_near(cam.up, {0, 3, 0});
-  const Ray corner = cam.ray_through(0, 0, 80, 60);  // the top-left corner
+  const Ray corner = cam.ray_through(0, 0, 80, 60).value();  // the top-left corner
   expect_near(corner.origin, {-4, 3, -5});
   expect_near(corner.direction, {0, 0, 1});
-  const Ray centre = cam.ray_through(40, 30, 80, 60);
+  const Ray centre = cam.ray_through(40, 30, 80, 60).value();
   expect_near(centre.origin, {0, 0, -5});
   expect_near(centre.direction, {0, 0, 1});
 }
@@ -125,19 +125,125 @@ TEST(Camera, SphericalRaysStepEquallyInLongitudeAndLatitude) {
   d.look_at = Vec3{1, 2, 10};
   d.angle = 360;
   const Camera cam = camera_from_povray(d);
-  ASSERT_TRUE(cam.spherical);
+  ASSERT_EQ(cam.projection, Projection::spherical);
   const double c = std::sqrt(0.5);
-  expect_near(cam.ray_through(40, 20, 80, 40).origin, {1, 2, 3});
-  expect_near(cam.ray_through(40, 20, 80, 40).direction, {0, 0, 1});   // the centre: along the view
-  expect_near(cam.ray_through(60, 20, 80, 40).direction, {1, 0, 0});   // a quarter across: 90° right
-  expect_near(cam.ray_through(0, 20, 80, 40).direction, {0, 0, -1});   // the left edge: behind
-  expect_near(cam.ray_through(40, 10, 80, 40).direction, {0, c, c});   // a quarter up: 45° of 90
-  expect_near(cam.ray_through(40, 0, 80, 40).direction, {0, 1, 0});    // the top edge: straight up
+  expect_near(cam.ray_through(40, 20, 80, 40)->origin, {1, 2, 3});
+  expect_near(cam.ray_through(40, 20, 80, 40)->direction, {0, 0, 1});  // the centre: along the view
+  expect_near(cam.ray_through(60, 20, 80, 40)->direction, {1, 0, 0});  // a quarter across: 90° right
+  expect_near(cam.ray_through(0, 20, 80, 40)->direction, {0, 0, -1});  // the left edge: behind
+  expect_near(cam.ray_through(40, 10, 80, 40)->direction, {0, c, c});  // a quarter up: 45° of 90
+  expect_near(cam.ray_through(40, 0, 80, 40)->direction, {0, 1, 0});   // the top edge: straight up
   d.angle = 180;
   d.angle2 = 90;
   const Camera narrow = camera_from_povray(d);
-  expect_near(narrow.ray_through(80, 20, 80, 40).direction, {1, 0, 0});  // the right edge: 90°
-  expect_near(narrow.ray_through(40, 0, 80, 40).direction, {0, c, c});   // the top: 45°
+  expect_near(narrow.ray_through(80, 20, 80, 40)->direction, {1, 0, 0});  // the right edge: 90°
+  expect_near(narrow.ray_through(40, 0, 80, 40)->direction, {0, c, c});   // the top: 45°
+}
+
+// POV-Ray's other projections, against POV-Ray 3.7's own rays. Each row is a pixel of a
+// 64×48 image and two points its POV-Ray ray meets: on the unit sphere and on the sphere of
+// radius 3 around the location, read back from 16-bit renders whose colour encodes the hit
+// point (camera.hpp). The cameras stretch right, up and direction unequally, sweep an angle
+// and look along a turned look_at, so each length's part in the formula is pinned down.
+struct PovRayRay {
+  int i, j;        // the pixel
+  Vec3 near, far;  // where POV-Ray's ray meets the spheres of radius 1 and 3
+};
+
+CameraDesc fitted_camera(const std::string& type, int cylinder_type, double lr, double lu, double ld, double angle) {
+  CameraDesc d;
+  d.type = type;
+  d.cylinder_type = cylinder_type;
+  d.location = {1, 2, 3};
+  d.look_at = Vec3{3, 2.5, 6};
+  d.right = {lr, 0, 0};
+  d.up = {0, lu, 0};
+  d.direction = {0, 0, ld};
+  d.had_right = d.had_up = true;
+  d.angle = angle;
+  return d;
+}
+
+// The ray through the pixel's centre runs from its origin through both of POV-Ray's points
+// (to 10⁻⁴: the 16-bit colours resolve 3·10⁻⁵ of the radius).
+void expect_povray_rays(const Camera& cam, std::initializer_list<PovRayRay> rays) {
+  for (const PovRayRay& p : rays) {
+    SCOPED_TRACE(testing::Message() << "pixel " << p.i << ", " << p.j);
+    const std::optional<Ray> r = cam.ray_through(p.i + 0.5, p.j + 0.5, 64, 48);
+    ASSERT_TRUE(r);
+    expect_near(r->direction, normalize(p.near - r->origin), 1e-4);
+    expect_near(r->direction, normalize(p.far - r->origin), 1e-4);
+  }
+}
+
+TEST(Camera, FisheyeSweepsTheAngleOverTheImageCircle) {
+  const Camera cam = camera_from_povray(fitted_camera("fisheye", 0, 1.6, 1.2, 0.7, 150));
+  ASSERT_EQ(cam.projection, Projection::fisheye);
+  expect_povray_rays(cam, {{40, 24, {1.90797, 2.08581, 3.41014}, {3.72392, 2.25742, 4.23041}},
+                           {32, 10, {1.31324, 2.85261, 3.41826}, {1.93971, 4.55783, 4.25477}},
+                           {50, 30, {1.93278, 1.72406, 2.76810}, {3.79835, 1.17217, 2.30429}}});
+  // Outside the circle |x0·2·right + y0·2·up| ≤ 1 POV-Ray traces nothing (a black pixel).
+  EXPECT_FALSE(cam.ray_through(2.5, 2.5, 64, 48));
+  EXPECT_FALSE(cam.ray_through(63.5, 0.5, 64, 48));
+  // The default angle is 90°: the circle's rim looks 45° off the view.
+  CameraDesc d;
+  d.type = "fisheye";
+  d.right = {1, 0, 0};  // the circle fills a square image: ρ = 1 at the edges' middles
+  const Camera plain = camera_from_povray(d);
+  const Ray rim = plain.ray_through(64, 32, 64, 64).value();
+  EXPECT_NEAR(std::acos(rim.direction.z), std::numbers::pi / 4, 1e-12);
+}
+
+TEST(Camera, UltraWideAngleWrapsTheImageOnAQuartic) {
+  const Camera cam = camera_from_povray(fitted_camera("ultra_wide_angle", 0, 1.0, 1.3, 2.0, 300));
+  ASSERT_EQ(cam.projection, Projection::ultra_wide_angle);
+  expect_povray_rays(cam, {{40, 24, {1.95830, 2.03499, 3.28360}, {3.87490, 2.10497, 3.85081}},
+                           {32, 10, {0.77750, 2.88572, 2.59258}, {0.33249, 4.65717, 1.77774}},
+                           {50, 30, {1.71253, 1.38614, 2.66015}, {3.13758, 0.15843, 1.98045}},
+                           {0, 47, {0.99617, 2.30033, 3.95381}, {0.98851, 2.90098, 5.86144}}});
+}
+
+TEST(Camera, PanoramicUsesTheLengthsNotTheAngle) {
+  const Camera cam = camera_from_povray(fitted_camera("panoramic", 0, 1.6, 1.2, 0.7, 150));
+  ASSERT_EQ(cam.projection, Projection::panoramic);
+  expect_povray_rays(cam, {{40, 24, {1.98052, 2.05373, 3.18890}, {3.94155, 2.16119, 3.56670}},
+                           {32, 10, {1.18857, 2.95250, 3.23920}, {1.56570, 4.85750, 3.71759}},
+                           {50, 30, {1.92226, 1.66696, 2.80368}, {3.76677, 1.00087, 2.41105}},
+                           {0, 47, {1.04012, 1.01048, 3.13876}, {1.12035, -0.96856, 3.41627}}});
+}
+
+TEST(Camera, CylinderTypesOneToFour) {
+  const Camera one = camera_from_povray(fitted_camera("cylinder", 1, 1.6, 1.2, 0.7, 150));
+  ASSERT_EQ(one.projection, Projection::cylinder_1);
+  expect_povray_rays(one, {{40, 24, {1.80097, 2.11675, 3.58721}, {3.40291, 2.35026, 4.76164}},
+                           {32, 10, {1.51226, 2.44688, 3.73343}, {2.53677, 3.34065, 5.20029}},
+                           {50, 30, {1.97038, 1.93971, 3.23389}, {3.91115, 1.81913, 3.70166}},
+                           {0, 47, {0.48152, 1.53123, 3.71515}, {-0.55545, 0.59370, 5.14545}}});
+  const Camera two = camera_from_povray(fitted_camera("cylinder", 2, 1.0, 1.3, 2.0, 300));
+  ASSERT_EQ(two.projection, Projection::cylinder_2);
+  expect_povray_rays(two, {{40, 24, {1.65750, 2.08245, 3.74893}, {2.97250, 2.24735, 5.24680}},
+                           {32, 10, {0.98454, 2.99920, 2.96272}, {0.95363, 4.99759, 2.88816}},
+                           {50, 30, {1.67932, 1.48057, 3.51839}, {3.03796, 0.44172, 4.55517}},
+                           {0, 47, {0.25708, 1.41114, 2.68173}, {-1.22877, 0.23342, 2.04518}}});
+  // Types 3 and 4 move the eye along the cylinder's axis (up for 3, right for 4).
+  const Camera three = camera_from_povray(fitted_camera("cylinder", 3, 1.6, 1.2, 0.7, 150));
+  ASSERT_EQ(three.projection, Projection::cylinder_3);
+  expect_povray_rays(three, {{40, 24, {1.80097, 2.11675, 3.58721}, {3.40117, 2.37507, 4.75889}},
+                             {32, 10, {1.50740, 2.46358, 3.72638}, {2.66257, 2.74369, 5.38387}},
+                             {50, 30, {1.97023, 1.93757, 3.23404}, {3.92031, 2.13821, 3.67273}},
+                             {0, 47, {0.52193, 1.44901, 3.68402}, {-0.85603, 1.53062, 5.30980}}});
+  const Camera four = camera_from_povray(fitted_camera("cylinder", 4, 1.0, 1.3, 2.0, 300));
+  ASSERT_EQ(four.projection, Projection::cylinder_4);
+  expect_povray_rays(four, {{40, 24, {1.65838, 2.08242, 3.74814}, {2.76722, 2.24927, 5.41143}},
+                            {32, 10, {0.98454, 2.99920, 2.96272}, {0.94062, 4.99768, 2.89677}},
+                            {50, 30, {1.68722, 1.48240, 3.50972}, {2.63391, 0.38550, 4.92974}},
+                            {0, 47, {0.22616, 1.42869, 2.72656}, {-0.64801, 0.05772, 1.41526}}});
+  // Without `angle` a cylinder sweeps 90°: type 1's right edge looks 45° to the right.
+  CameraDesc d;
+  d.type = "cylinder";
+  d.cylinder_type = 1;
+  const Ray edge = camera_from_povray(d).ray_through(64, 24, 64, 48).value();
+  EXPECT_NEAR(std::atan2(edge.direction.x, edge.direction.z), std::numbers::pi / 4, 1e-12);
 }
 
 TEST(Camera, OrthographicAngleSizesTheViewAtTheLookAtDistance) {

@@ -533,15 +533,23 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
                      "object { U }\nsphere { 0, 1 }");
   EXPECT_EQ(scene.objects.size(), 1u);
   EXPECT_TRUE(contains(parse_error("union { }").what(), "needs at least one object"));
-  // Other camera projections are parsed (a fisheye's angle may be 360) and drawn as perspective;
-  // the spherical one is drawn, with its two angles.
-  scene = parse("camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\n"
-                "camera { cylinder 1 angle 90 }\ncamera { spherical angle 360, 180 }");
+  // The omnimax projection is parsed and drawn as perspective (one warning); the others are
+  // drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a cylinder's
+  // type is truncated as POV-Ray truncates it.
+  scene = parse(
+      "camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\ncamera { omnimax angle 200 }\n"
+      "camera { cylinder 2.7 angle 90 }");
+  ASSERT_TRUE(scene.camera && scene.camera->type);
+  EXPECT_EQ(*scene.camera->type, "cylinder");
+  EXPECT_EQ(scene.camera->cylinder_type, 2);
+  EXPECT_EQ(scene.warnings.size(), 1u);  // omnimax only
+  scene = parse("camera { spherical angle 360, 180 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);
   EXPECT_EQ(*scene.camera->type, "spherical");
   ASSERT_TRUE(scene.camera->angle2);
   EXPECT_EQ(*scene.camera->angle2, 180);
-  EXPECT_EQ(scene.warnings.size(), 2u);  // fisheye and cylinder, not spherical
+  EXPECT_TRUE(contains(parse_error("camera { cylinder 5 }").what(), "no cylinder camera type 5"));
+  EXPECT_TRUE(contains(parse_error("camera { cylinder 0.5 }").what(), "no cylinder camera type"));
   // `default { }` without '#', and light_source { DeclaredLight }.
   scene = parse("default { finish { ambient 0 } }\n#declare L = light_source { <1, 2, 3> rgb 1 }\n"
                 "light_source { L translate x }");

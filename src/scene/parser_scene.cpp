@@ -115,7 +115,7 @@ void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
   light.looks_like.push_back(std::move(*shape));
 }
 
-// camera { [Ident] location look_at direction up right sky angle vertical_angle
+// camera { [Ident] [projection] location look_at direction up right sky angle vertical_angle
 //          [transformations] } — stored as written; the builder applies POV-Ray's fixed order.
 void Parser::parse_camera_body(CameraDesc& camera) {
   expect("{", "camera");
@@ -147,20 +147,24 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     else if (w == "perspective" || w == "orthographic") {
       camera.type.reset();
       camera.orthographic = w == "orthographic";
-    } else if (w == "spherical") {
+    } else if (w == "spherical" || w == "fisheye" || w == "ultra_wide_angle" || w == "panoramic" || w == "cylinder") {
       camera.type = w;
       camera.orthographic = false;
-    } else if (w == "fisheye" || w == "ultra_wide_angle" || w == "omnimax" || w == "panoramic" || w == "cylinder" ||
-               w == "mesh_camera") {
+      if (w == "cylinder") {
+        // POV-Ray truncates the number: `cylinder 2.7` is type 2.
+        const Where m = peek().where();
+        const double n = parse_float("the cylinder camera type");
+        if (!(n >= 1 && n < 5)) error(m, fmt::format("there is no cylinder camera type {} (1 to 4)", n));
+        camera.cylinder_type = static_cast<int>(n);
+      }
+    } else if (w == "omnimax" || w == "mesh_camera") {
       // Other projections: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
       camera.orthographic = false;
       warn_once("camera " + w, t.where(),
                 fmt::format("the '{}' camera is not supported yet; rendered as a perspective camera", w));
-      if (w == "cylinder") parse_float("the cylinder camera type");
       if (w == "mesh_camera") skip_arguments();
-    }
-    else if (auto tr = parse_transform_item(t))
+    } else if (auto tr = parse_transform_item(t))
       camera.transform = camera.transform.then(*tr);
     else if (const auto value = symbols_.find(w); value && value_as<CameraDesc>(*value)) {
       const SourceLoc loc = camera.loc;

@@ -83,6 +83,13 @@ image_test(disc_cutters 240 180 40 0.005)
 image_test(superellipsoids 320 240 40 0.005)
 image_test(splines 320 240 40 0.005)
 image_test(spherical_camera 320 240 40 0.005)
+image_test(fisheye_camera 320 240 40 0.005)
+image_test(ultra_wide_angle_camera 320 240 40 0.005)
+image_test(panoramic_camera 320 240 40 0.005)
+image_test(cylinder_1_camera 320 240 40 0.005)
+image_test(cylinder_2_camera 320 240 40 0.005)
+image_test(cylinder_3_camera 320 240 40 0.005)
+image_test(cylinder_4_camera 320 240 40 0.005)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).
 image_test(poly_csg 320 240 40 0.005)
 # triangle, smooth_triangle, mesh of triangles, a triangle in a union (80 dB when added).

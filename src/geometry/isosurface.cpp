@@ -99,7 +99,9 @@ template <class F>
 bool Isosurface::walk(const Ray& r, double a, double va, double b, F&& crossed) const {
   const double speed = length(r.direction);
   const double rate = s_.max_gradient * speed;  // the most |g| can change per unit of t
-  const double min_step = s_.accuracy / speed;
+  // At least `accuracy` — and at least 10⁻⁵ of the segment, so that a walk takes at most
+  // 10⁵ steps even in a huge container (a render must not stall on one ray).
+  const double min_step = std::max(s_.accuracy / speed, 1e-5 * (b - a));
   double t = a, v = va;
   while (t < b) {
     // No root lies nearer than |v| / rate; NaN (a function undefined here) steps the least.

@@ -15,7 +15,8 @@ namespace solidray {
 // Roots along a ray are found as POV-Ray promises to find them: given max_gradient G, a
 // bound on |∇f|, g(t) = f(o + t·d) − threshold changes by at most L = G·|d| per unit of t,
 // so no root lies closer than |g(t)|/L to t. The search steps by that distance (at least
-// accuracy/|d|, so that a ray grazing the surface still moves on), and a change of sign
+// accuracy/|d|, so that a ray grazing the surface still moves on, and at least 10⁻⁵ of the
+// container's chord, so that no ray takes more than 10⁵ steps), and a change of sign
 // between two steps is narrowed by bisection to 10⁻¹¹ of the point's magnitude (far below
 // `accuracy`, so that rays leaving the surface, offset by that much, start on the right
 // side of it). Two roots closer than `accuracy`, or any root where G is too small for the

@@ -163,6 +163,18 @@ TEST(Isosurface, TheContainerClosesTheSolid) {
   EXPECT_NEAR(hit->t, 4.5, 1e-12);
 }
 
+// A function that is 0 nowhere and nearly 0 everywhere, in a huge container: each ray's
+// walk is bounded (10⁵ steps), so this finishes at once rather than in hours.
+TEST(Isosurface, AWalkIsBounded) {
+  ProgramBuilder b;
+  Isosurface::Settings s;
+  s.function = b.done(b.op(Op::add, b.op(Op::mul, b.var(0), b.constant(0)), b.constant(1e-12)));
+  s.box_lo = Vec3(-1e12);
+  s.box_hi = Vec3(1e12);
+  const Isosurface iso(s);
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(iso.intersect(Ray{{0, 0, -5e12}, {0.01 * i, 0.3, 1}}, 0, inf));
+}
+
 TEST(Isosurface, ThresholdMovesTheSurface) {
   Isosurface::Settings s;
   s.function = ball(0);

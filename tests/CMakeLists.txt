@@ -86,6 +86,9 @@ image_test(splines 320 240 40 0.005)
 # containers, open, threshold (48.3 dB when added; the difference is at silhouettes, where
 # POV-Ray's and solidray's root searches stop within `accuracy` of each other).
 image_test(isosurfaces 320 240 40 0.005)
+# pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
+# isosurface, a pigment function's components shaping one (64.2 dB when added).
+image_test(function_patterns 320 240 40 0.005)
 image_test(spherical_camera 320 240 40 0.005)
 image_test(fisheye_camera 320 240 40 0.005)
 image_test(ultra_wide_angle_camera 320 240 40 0.005)

@@ -58,7 +58,7 @@ double apply(FunctionProgram::Binary f, double a, double b) {
 std::int32_t FunctionProgram::add(const Node& n) {
   int depth = 0;
   for (std::int32_t child : {n.a, n.b, n.c, n.d})
-    if (child >= 0 && n.op != Op::variable && n.op != Op::call && n.op != Op::native &&
+    if (child >= 0 && n.op != Op::variable && n.op != Op::call && n.op != Op::native && n.op != Op::external &&
         !((n.op == Op::sum || n.op == Op::product) && child == n.c))
       depth = std::max(depth, depths_[static_cast<std::size_t>(child)]);
   for (std::uint32_t k = 0; k < n.argument_count; ++k)
@@ -78,6 +78,11 @@ std::uint32_t FunctionProgram::add_arguments(std::span<const std::int32_t> nodes
 std::int32_t FunctionProgram::add_callee(std::shared_ptr<const FunctionProgram> program) {
   callees_.push_back(std::move(program));
   return static_cast<std::int32_t>(callees_.size() - 1);
+}
+
+std::int32_t FunctionProgram::add_external(std::shared_ptr<const External> f) {
+  externals_.push_back(std::move(f));
+  return static_cast<std::int32_t>(externals_.size() - 1);
 }
 
 std::int32_t FunctionProgram::add_native(NativeFunction f) {
@@ -114,6 +119,7 @@ bool FunctionProgram::is_constant(std::int32_t i) const {
     case Op::variable:
     case Op::call:
     case Op::native:
+    case Op::external:
     case Op::sum:
     case Op::product:
       return false;
@@ -175,10 +181,12 @@ double FunctionProgram::at(std::int32_t i, double* vars, long& loops_left) const
       return total;
     }
     case Op::call:
-    case Op::native: {
+    case Op::native:
+    case Op::external: {
       double args[max_arguments];
       for (std::uint32_t k = 0; k < n.argument_count; ++k) args[k] = at(arguments_[n.first_argument + k], vars, loops_left);
       if (n.op == Op::native) return natives_[static_cast<std::size_t>(n.c)](args);
+      if (n.op == Op::external) return (*externals_[static_cast<std::size_t>(n.c)])(args, n.argument_count);
       return callees_[static_cast<std::size_t>(n.c)]->evaluate(std::span<const double>(args, n.argument_count), loops_left);
     }
   }

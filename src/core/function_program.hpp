@@ -8,7 +8,8 @@
 // POV-Ray's function language: + − * / with the usual precedence, comparisons giving 0 or
 // 1, & and | on "non-zero", ?:, select(), sum() and prod() loops, the float functions
 // (sin … tanh, pow, mod, min, max, …), calls of other compiled functions, and "native"
-// functions the compiler supplies (functions.inc's internal ones, such as f_sphere).
+// functions the compiler supplies (functions.inc's internal ones, such as f_sphere), and
+// external ones that hold state (a pattern function's pattern, a pigment function's pigment).
 
 #include <cstdint>
 #include <memory>
@@ -46,6 +47,7 @@ class FunctionProgram {
     sum, product,                              // vars[c] from a to b (step 1) over arguments[0], accumulated
     call,                                      // callees[c](arguments)
     native,                                    // natives[c](arguments)
+    external,                                  // (*externals[c])(arguments)
   };
   enum class Unary : std::uint8_t {
     abs, acos, acosh, asin, asinh, atan, atanh, ceil, cos, cosh, degrees, exp, floor, int_, ln, log, radians,
@@ -54,6 +56,13 @@ class FunctionProgram {
   enum class Binary : std::uint8_t { atan2, max, min, mod, pow };
 
   using NativeFunction = double (*)(const double* args);
+  // A function with state of its own that the compiler supplies (a pattern, a pigment's
+  // component): immutable, safe to call from many threads.
+  class External {
+   public:
+    virtual ~External() = default;
+    virtual double operator()(const double* args, std::uint32_t count) const = 0;
+  };
 
   struct Node {
     Op op = Op::constant;
@@ -70,6 +79,7 @@ class FunctionProgram {
   std::uint32_t add_arguments(std::span<const std::int32_t> nodes);
   std::int32_t add_callee(std::shared_ptr<const FunctionProgram> program);
   std::int32_t add_native(NativeFunction f);
+  std::int32_t add_external(std::shared_ptr<const External> f);
   void set_root(std::int32_t root, int parameters, int variables);
 
   const Node& node(std::int32_t i) const { return nodes_[static_cast<std::size_t>(i)]; }
@@ -101,6 +111,7 @@ class FunctionProgram {
   std::vector<std::int32_t> arguments_;
   std::vector<std::shared_ptr<const FunctionProgram>> callees_;
   std::vector<NativeFunction> natives_;
+  std::vector<std::shared_ptr<const External>> externals_;
   std::int32_t root_ = -1;
   int parameters_ = 0;
   int variables_ = 0;

@@ -111,6 +111,49 @@ TEST(FunctionCompiler, InternalFunctionsGivePovRaysValues) {
   }
 }
 
+// Pattern functions give their pattern's value (list patterns their entry's number) and
+// pigment functions their pigment's colour, at parse time and compiled; the values are
+// POV-Ray 3.7's (#debug).
+TEST(FunctionCompiler, PatternAndPigmentFunctions) {
+  const std::string prelude =
+      "#declare P = function { pattern { checker } }\n"
+      "#declare Q = function { pattern { gradient x } }\n"
+      "#declare H = function { pattern { hexagon } }\n"
+      "#declare C = function { pigment { rgb <0.2, 0.4, 0.6> } }\n"
+      "#declare G = function { pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }\n";
+  struct Case {
+    const char* expr;
+    double povray;
+  };
+  const Case cases[] = {
+      {"P(0.5, 0.5, 0.5)", 0},    {"P(1.5, 0.5, 0.5)", 1},       {"Q(0.25, 0, 0)", 0.25},
+      {"Q(1.25, 0, 0)", 0.25},    {"Q(-0.25, 0, 0)", 0.75},      {"H(0.5, 0, 1)", 1},
+      {"H(2.1, 0, 0.3)", 2},      {"C(0, 0, 0).red", 0.2},       {"C(0, 0, 0).gray", 0.3634},
+      {"C(0, 0, 0).green", 0.4},  {"G(0.5, 0, 0).green", 0.25},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.expr);
+    EXPECT_NEAR(eval(prelude, c.expr), c.povray, 1e-4);
+    EXPECT_NEAR((*compiled(prelude, c.expr))(0, 0, 0), c.povray, 1e-4);
+  }
+  // A pigment { function { … } }: the value wraps into [0, 1) through the colour map.
+  const auto scene = parse("sphere { 0, 1 pigment { function { x * 2 } color_map { [0 rgb 0] [1 rgb 1] } } }");
+  const Pigment& pigment = scene.objects.at(0).texture->pigment;
+  ASSERT_EQ(pigment.kind, PatternKind::function);
+  EXPECT_NEAR(pigment.at({0.1, 0, 0}).rgb.r, 0.2, 1e-4);
+  EXPECT_NEAR(pigment.at({0.6, 0, 0}).rgb.r, 0.2, 1e-3);
+  EXPECT_NEAR(pigment.at({-0.1, 0, 0}).rgb.r, 0.8, 1e-3);
+  // A normal's function pattern is read and ignored (smooth), with a warning, and the
+  // amount after it is read too.
+  const auto normal = parse("sphere { 0, 1 normal { function { x * y } 0.8 scale 0.3 } }");
+  std::string all;
+  for (const auto& w : normal.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "'function' in a normal is not supported yet")) << all;
+  // A pigment function used whole in a compiled function is an error: it is a colour.
+  const InputError e = parse_error(prelude + "isosurface { function { C(x, y, z) } }");
+  EXPECT_TRUE(contains(e.what(), "'C' gives a colour: a function needs one of its components")) << e.what();
+}
+
 TEST(FunctionCompiler, Errors) {
   InputError e = parse_error("isosurface { function { vlength(x) } }");
   EXPECT_TRUE(contains(e.what(), "'vlength' cannot be used in a function")) << e.what();
@@ -137,13 +180,13 @@ TEST(FunctionCompiler, Errors) {
   EXPECT_TRUE(contains(e.what(), "'sin' takes 1 argument(s), not 2")) << e.what();
 }
 
-// A pigment function (or an internal function solidray lacks) cannot be compiled yet: the
+// A spline function (or an internal function solidray lacks) cannot be compiled yet: the
 // isosurface is left out, with a warning, and the scene goes on.
 TEST(FunctionCompiler, WhatCannotBeCompiledDropsTheObject) {
   const auto scene = parse(
-      "#declare P = function { pigment { rgb 1 } }\n"
+      "#declare P = function { spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> } }\n"
       "#declare C = function { internal(0) }\n"
-      "isosurface { function { P(x, y, z).red - 0.5 } pigment { rgb 1 } }\n"
+      "isosurface { function { P(x).x - 0.5 } pigment { rgb 1 } }\n"
       "isosurface { function { C(x, y, z, 1, 1, 1, 1, 1) } }\n"
       "sphere { 0, 1 }");
   ASSERT_EQ(scene.objects.size(), 1u);

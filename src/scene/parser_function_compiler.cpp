@@ -7,9 +7,11 @@
 // functions, which are compiled in turn and called; identifiers a declared function's body
 // names keep their values from the declaration, as at a parse-time call.
 //
-// What cannot be compiled yet (a pigment, pattern, spline or transform function, an
-// unsupported internal function) throws NotCompiled: the caller drops the object or
-// pattern with a warning. Anything else wrong is an ordinary parse error.
+// Pattern functions are programs of their own (their pattern's value), and a pigment
+// function's colour is read one component at a time (`P(x, y, z).red`). What cannot be
+// compiled yet (a spline or transform function, an unsupported internal function) throws
+// NotCompiled: the caller drops the object or pattern with a warning. Anything else wrong
+// is an ordinary parse error.
 
 #include <fmt/format.h>
 
@@ -17,6 +19,7 @@
 #include <cmath>
 
 #include "scene/internal_functions.hpp"
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
 
@@ -48,7 +51,70 @@ std::optional<Binary> binary_named(std::string_view f) {
   return std::nullopt;
 }
 
+// A pattern function's pattern: its value at the point (list patterns: the entry's number).
+class PatternValue final : public FunctionProgram::External {
+ public:
+  explicit PatternValue(Pigment pattern) : pattern_(std::move(pattern)) {}
+  double operator()(const double* a, std::uint32_t) const override {
+    const Vec3 p(a[0], a[1], a[2]);
+    if (pattern_.is_list()) return pattern_.index(p);
+    if (pattern_.kind == PatternKind::solid || pattern_.kind == PatternKind::image_map ||
+        pattern_.kind == PatternKind::layered)
+      return 0;
+    return pattern_.value(p);
+  }
+
+ private:
+  Pigment pattern_;
+};
+
+// One component of a pigment function's colour: red, green, blue, filter, transmit (0 … 4)
+// or gray (5, POV-Ray's 0.297 r + 0.589 g + 0.114 b).
+class PigmentComponent final : public FunctionProgram::External {
+ public:
+  PigmentComponent(std::shared_ptr<const Pigment> pigment, int component)
+      : pigment_(std::move(pigment)), component_(component) {}
+  double operator()(const double* a, std::uint32_t) const override {
+    const ColorFT c = pigment_->at(Vec3(a[0], a[1], a[2]));
+    switch (component_) {
+      case 0: return c.rgb.r;
+      case 1: return c.rgb.g;
+      case 2: return c.rgb.b;
+      case 3: return c.filter;
+      case 4: return c.transmit;
+      default: return 0.297 * c.rgb.r + 0.589 * c.rgb.g + 0.114 * c.rgb.b;
+    }
+  }
+
+ private:
+  std::shared_ptr<const Pigment> pigment_;
+  int component_;
+};
+
+// The program of x, y, z that calls `external` with them.
+std::shared_ptr<const FunctionProgram> program_calling(std::shared_ptr<const FunctionProgram::External> external) {
+  auto program = std::make_shared<FunctionProgram>();
+  std::vector<std::int32_t> args;
+  for (int i = 0; i < 3; ++i) {
+    FunctionProgram::Node n;
+    n.op = Op::variable;
+    n.a = i;
+    args.push_back(program->add(n));
+  }
+  FunctionProgram::Node call;
+  call.op = Op::external;
+  call.c = program->add_external(std::move(external));
+  call.first_argument = program->add_arguments(args);
+  call.argument_count = 3;
+  program->set_root(program->add(call), 3, 3);
+  return program;
+}
+
 }  // namespace
+
+std::shared_ptr<const FunctionProgram> pattern_function(Pigment pattern) {
+  return program_calling(std::make_shared<PatternValue>(std::move(pattern)));
+}
 
 struct Parser::FunctionCompilation {
   std::shared_ptr<FunctionProgram> program = std::make_shared<FunctionProgram>();
@@ -264,8 +330,8 @@ std::int32_t Parser::compile_primary(FunctionCompilation& c) {
     return compile_user_call(c, t, held);
   }
   if (const auto* placeholder = std::get_if<UnsupportedValue>(&*value))
-    throw NotCompiled{t.where(), placeholder->feature == "function" ? "a pigment, pattern, spline or transform "
-                                                                      "function in a function"
+    throw NotCompiled{t.where(), placeholder->feature == "function" ? "a spline, transform or internal function "
+                                                                      "in a function"
                                                                     : placeholder->feature};
   const auto* n = std::get_if<Numeric>(&*value);
   if (!n) error(t.where(), fmt::format("a function can use floats only, but '{}' is a {}", w, type_name(*value)));
@@ -353,6 +419,31 @@ std::int32_t Parser::compile_builtin_call(FunctionCompilation& c, TokenRef name)
 }
 
 std::int32_t Parser::compile_user_call(FunctionCompilation& c, TokenRef name, const Shared<FunctionDef>& def) {
+  if (def->pigment) {
+    // A pigment function's colour: one of its components is the value.
+    expect("(", "the pigment function '{}'", name->text);
+    const std::vector<std::int32_t> args = compile_arguments(c, name);
+    if (args.size() != 3) error_argument_count(name, "function", std::string(name->text), def->loc, 3, args.size());
+    if (!peek_operator()->is_symbol("."))
+      error(name.where(), fmt::format("'{}' gives a colour: a function needs one of its components (.red, .green, "
+                                      ".blue, .filter, .transmit or .gray)", name->text));
+    next();
+    const TokenRef member = next();
+    const std::string_view m = member->text;
+    const int component = m == "red" || m == "x" ? 0
+                          : m == "green" || m == "y" ? 1
+                          : m == "blue" || m == "z" ? 2
+                          : m == "filter" || m == "t" ? 3
+                          : m == "transmit" ? 4
+                          : m == "gray" || m == "grey" ? 5 : -1;
+    if (component < 0) error(member.where(), fmt::format("a colour has no component '.{}'", m));
+    FunctionProgram::Node n;
+    n.op = Op::external;
+    n.c = c.program->add_external(std::make_shared<PigmentComponent>(def->pigment, component));
+    n.first_argument = c.program->add_arguments(args);
+    n.argument_count = 3;
+    return c.checked(*this, c.program->add(n), name.where());
+  }
   // Compiled first, while no token is looked ahead: the callee's body is read in a frame of
   // its own, which must not start with a token of this one pending.
   const std::shared_ptr<const FunctionProgram> callee = compiled(*def, name);

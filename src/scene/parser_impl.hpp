@@ -50,6 +50,10 @@ struct CallContext {
   bool function = false;  // a call of a user-defined function (macro_name names it), not a macro
 };
 
+// The program of x, y, z that `function { pattern { … } }` declares: the pattern's value
+// (parser_function_compiler.cpp).
+std::shared_ptr<const FunctionProgram> pattern_function(Pigment pattern);
+
 // Object keywords: those solidray builds (shapes and CSG), and those it skips with a warning.
 bool is_shape_keyword(std::string_view w);
 bool is_csg_keyword(std::string_view w);

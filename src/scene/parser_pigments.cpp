@@ -19,7 +19,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "average",  "cells",           "density_file", "facets",  "function", "julia",  "magnet", "mandel",    "object",
+      "average",  "cells",           "density_file", "facets",  "julia",  "magnet", "mandel",    "object",
       "pavement", "pigment_pattern", "quilted",      "spiral1", "spiral2",  "square", "tiling", "triangular"};
   return patterns.contains(w);
 }
@@ -125,6 +125,23 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
           } else {
             pigment.gradient_axis = normalize(axis);
           }
+        }
+        continue;
+      }
+      if (w == "function") {
+        // pigment { function { … } }: the function's value at the point, wrapped into [0, 1)
+        // as other values are, through the colour map.
+        next();
+        try {
+          pigment.function = parse_inline_function(t);
+          pigment.kind = PatternKind::function;
+          pigment.wave = WaveType::ramp;
+          pigment.list_pigments.clear();
+        } catch (const NotCompiled& e) {
+          warn(e.at, fmt::format("{} cannot be compiled for the render yet; the pigment is a solid mid grey",
+                                 e.feature));
+          pigment.kind = PatternKind::solid;
+          pigment.colors = {ColorFT{Color(0.5)}};
         }
         continue;
       }
@@ -540,7 +557,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "facets" || w == "quilted" ||
+      if (w == "facets" || w == "quilted" || w == "function" ||
           w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         skip_unsupported();  // an unsupported normal pattern: smooth
       } else {

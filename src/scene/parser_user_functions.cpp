@@ -3,9 +3,10 @@
 // and evaluated at each call, with the arguments bound as local identifiers (and the
 // identifiers it names as they were at the declaration), by the same expression parser as
 // the rest of the scene. functions.inc's internal functions are evaluated where solidray
-// has them (scene/internal_functions.hpp); pigment, transform, pattern and spline functions,
-// and the other internal ones, stay placeholders whose calls return zero. Isosurfaces and
-// the function pattern compile bodies instead (parser_function_compiler.cpp).
+// has them (scene/internal_functions.hpp); pattern functions give their pattern's value and
+// pigment functions their pigment's colour; transform and spline functions, and the other
+// internal ones, stay placeholders whose calls return zero. Isosurfaces and the function
+// pattern compile bodies instead (parser_function_compiler.cpp).
 
 #include <fmt/format.h>
 
@@ -13,6 +14,7 @@
 #include <cmath>
 
 #include "scene/internal_functions.hpp"
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
@@ -81,6 +83,26 @@ Value Parser::parse_function_declaration(TokenRef keyword) {
       warn_once(feature, keyword.where(), "this internal function is not supported yet; ignored");
     return UnsupportedValue{"function", 1};
   }
+  if (kind == "pattern" || kind == "pigment") {
+    // function { pattern { … } }: the pattern's value at (x, y, z), a float (list patterns
+    // give their entry's number: checker 0 or 1, hexagon 0, 1 or 2); function { pigment { … } }:
+    // the pigment's colour there. Both as POV-Ray 3.7 gives them (#debug).
+    next();
+    Pigment pigment = default_texture().pigment;
+    parse_pigment_body(pigment);
+    expect("}", "the {} of a function", kind);
+    function->params = {"x", "y", "z"};
+    function->file = nullptr;
+    if (kind == "pigment") {
+      function->pigment = std::make_shared<const Pigment>(std::move(pigment));
+    } else {
+      if (pigment.kind == PatternKind::solid || pigment.kind == PatternKind::image_map ||
+          pigment.kind == PatternKind::layered)
+        warn(keyword.where(), "this pattern function has no value pattern: it is 0 everywhere");
+      function->compiled = pattern_function(std::move(pigment));
+    }
+    return Shared<FunctionDef>(std::move(function));
+  }
   if (!kind.empty()) {
     skip_braced_body(open);
     // A kind solidray does not evaluate: calls return zero of the kind's type.
@@ -130,6 +152,8 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
   if (args.size() != function->params.size())
     error_argument_count(name, "function", std::string(name->text), function->loc, function->params.size(), args.size());
   if (function->internal >= 0) return Numeric::scalar(internal_function(function->internal)->evaluate(args.data()));
+  if (function->pigment) return Numeric::color(function->pigment->at(Vec3(args[0], args[1], args[2])));
+  if (!function->file) return Numeric::scalar((*function->compiled)(std::span<const double>(args)));
   Frame f;
   f.kind = FrameKind::function;
   f.file = function->file;

@@ -116,6 +116,8 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
       if (p.x == 0 && p.z == 0) return 0;
       return wrap(std::atan2(-p.z, p.x) / two_pi, 1.0);
     }
+    case PatternKind::function:
+      return pattern.function ? (*pattern.function)(p.x, p.y, p.z) : 0;
     case PatternKind::onion:
       return length(p);
     case PatternKind::leopard: {

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
+#include "core/function_program.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
 #include "scene/image_map.hpp"
@@ -27,6 +29,8 @@ enum class PatternKind {
   cylindrical,
   planar,
   boxed,
+  // a user function of the point (its value wraps as other values do)
+  function,
   // value patterns built on noise
   bozo,
   spotted,
@@ -81,6 +85,7 @@ struct Pattern {
   double mortar = 0.5;
   double agate_turb = 1.0;
   ImageMap image_map;  // image_map pigments and image_pattern
+  std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
 
   // Classic turbulence: the last displacement before the pattern is evaluated (marble, wood
   // and agate use it inside their own formulas instead).

@@ -101,8 +101,12 @@ struct FunctionDef {
   // functions.inc's `function { internal(N) }`: N (its parameters are the internal
   // function's own), else −1.
   int internal = -1;
+  // `function { pigment { … } }`: the pigment, whose colour at (x, y, z) a call gives (file
+  // is then null: there is no body to read).
+  std::shared_ptr<const Pigment> pigment;
   // The body compiled for the render, at the first use that needs it (parse-time calls
-  // read the body instead). Set once, during the single-threaded parse.
+  // read the body instead, when there is one: a `function { pattern { … } }` has only its
+  // program). Set once, during the single-threaded parse.
   mutable std::shared_ptr<const FunctionProgram> compiled;
 };
 

@@ -41,6 +41,25 @@ TEST(ParserMesh2, VerticesNormalsFacesAndInsideVector) {
 
 // uv_vectors of a mesh triangle and of a bicubic_patch (for uv_mapping, which solidray does
 // not do yet) are read and ignored, with one warning each, in POV-Ray's syntax.
+// mesh { DeclaredMesh modifiers } copies the declared mesh (sharing its buffers), with the
+// declared transform and texture, and applies the new modifiers after them.
+TEST(ParserMesh2, AMeshBlockCanNameADeclaredMesh) {
+  const auto scene = parse(
+      "#declare M = mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } translate x pigment { rgb 1 } }\n"
+      "mesh { M translate y }\n"
+      "mesh { M }\n");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(mesh_of(scene, 0).data, mesh_of(scene, 1).data);
+  EXPECT_EQ(scene.objects[0].world_from_object.point({0, 0, 0}), Vec3(1, 1, 0));
+  EXPECT_EQ(scene.objects[1].world_from_object.point({0, 0, 0}), Vec3(1, 0, 0));
+  EXPECT_EQ(scene.objects[0].loc.line, 2);
+  EXPECT_TRUE(scene.objects[0].texture);
+  InputError e = parse_error("#declare S = sphere { 0, 1 }\nmesh { S }");
+  EXPECT_TRUE(contains(e.what(), "'S' is not a mesh")) << e.what();
+  e = parse_error("mesh { Nowhere }");
+  EXPECT_TRUE(contains(e.what(), "Nowhere")) << e.what();
+}
+
 TEST(ParserMesh2, UvVectorsOfTrianglesAndPatchesAreReadAndIgnored) {
   const auto scene = parse(R"(
     mesh {

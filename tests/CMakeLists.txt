@@ -85,6 +85,9 @@ image_test(splines 320 240 40 0.005)
 # isosurface { function { … } } with functions.inc's torus, a user function, box and sphere
 # containers, open, threshold (48.3 dB when added; the difference is at silhouettes, where
 # POV-Ray's and solidray's root searches stop within `accuracy` of each other).
+# blob: merged spheres, a cylinder component, a negative one, turned components, sturm, a
+# blob in CSG (identical to POV-Ray's render when added).
+image_test(blobs 320 240 40 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).

@@ -10,6 +10,7 @@ add_library(solidray_geometry
   torus.cpp
   superellipsoid.cpp
   isosurface.cpp
+  blob.cpp
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
@@ -31,6 +32,7 @@ solidray_add_tests(geometry_test solidray_geometry
   torus_test.cpp
   superellipsoid_test.cpp
   isosurface_test.cpp
+  blob_test.cpp
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp

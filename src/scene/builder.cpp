@@ -19,6 +19,7 @@
 #include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
 #include "geometry/superellipsoid.hpp"
+#include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
@@ -158,6 +159,14 @@ class ShapeBuilder {
             },
             [&](const SuperellipsoidDesc& s) {
               return primitive(std::make_unique<Superellipsoid>(s.e, s.n, world, inv));
+            },
+            [&](const BlobDesc& b) -> std::unique_ptr<Shape> {
+              if (b.components.empty()) throw InputError(object.loc, "a blob needs at least one component");
+              try {
+                return primitive(std::make_unique<Blob>(b.components, b.threshold, b.sturm, world, inv));
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
             },
             [&](const IsosurfaceDesc& i) { return primitive(std::make_unique<Isosurface>(i.settings, world, inv)); },
             [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },

@@ -292,6 +292,8 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // blob { … } up to its modifiers (parser_shapes.cpp).
+  BlobDesc parse_blob_parameters();
   // isosurface { … } up to its modifiers (parser_function_compiler.cpp).
   IsosurfaceDesc parse_isosurface_parameters();
   // nurbs_patch { … } up to its modifiers (parser_nurbs.cpp).

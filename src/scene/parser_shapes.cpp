@@ -15,7 +15,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" ||
          is_csg_keyword(w);
 }
 
@@ -56,6 +56,94 @@ int poly_term_index(int order, int i, int j, int k) {
 constexpr int kMaxPolyOrder = 12;  // Poly::kMaxOrder: the Sturm solver's limit
 
 }  // namespace
+
+BlobDesc Parser::parse_blob_parameters() {
+  BlobDesc d;
+  // A component's own block after its leading numbers: transformations, and textures that
+  // solidray does not give single components yet.
+  auto component_modifiers = [&](Blob::Component& c, std::string_view kind) {
+    while (!accept("}")) {
+      const TokenRef t = next();
+      if (t->kind == TokenKind::identifier) {
+        if (auto tr = parse_transform_item(t)) {
+          c.placement = c.placement.then(*tr);
+          continue;
+        }
+        const std::string_view w = t->text;
+        if (w == "texture" || w == "pigment" || w == "normal" || w == "finish") {
+          warn_once("blob component texture", t.where(),
+                    "textures of single blob components are not supported yet; the blob's texture is used");
+          skip_balanced_block();
+          continue;
+        }
+      }
+      error_expected(fmt::format("a transformation or '}}' in the blob's {}", kind), t);
+    }
+  };
+  auto strength = [&](std::string_view kind) {
+    accept(",");
+    accept_word("strength");
+    return parse_float(fmt::format("the strength of a blob {}", kind));
+  };
+  auto radius = [&](std::string_view kind) {
+    const Where at = peek().where();
+    const double r = parse_float(fmt::format("the radius of a blob {}", kind));
+    if (!(r > 0)) error(at, fmt::format("the radius of a blob {} must be positive", kind));
+    return r;
+  };
+  while (true) {
+    const TokenRef& t = peek();
+    if (t->is_word("threshold")) {
+      next();
+      const Where at = peek().where();
+      d.threshold = parse_float("the blob's threshold");
+      if (!(d.threshold > 0)) error(at, "the blob's threshold must be positive");
+    } else if (t->is_word("sturm")) {
+      next();
+      d.sturm = starts_expression(peek()) ? parse_float("sturm") != 0 : true;
+    } else if (t->is_word("hierarchy")) {
+      next();  // POV-Ray's bounding hierarchy of the components: solidray's own is always on
+      if (starts_expression(peek())) parse_float("hierarchy");
+    } else if (t->is_word("sphere")) {
+      next();
+      expect("{", "'sphere' in a blob");
+      Blob::Component c;
+      c.a = parse_vector("the centre of a blob sphere");
+      accept(",");
+      c.radius = radius("sphere");
+      c.strength = strength("sphere");
+      component_modifiers(c, "sphere");
+      d.components.push_back(std::move(c));
+    } else if (t->is_word("cylinder")) {
+      next();
+      expect("{", "'cylinder' in a blob");
+      Blob::Component c;
+      c.cylinder = true;
+      const Where ends = peek().where();
+      c.a = parse_vector("an end of a blob cylinder");
+      accept(",");
+      c.b = parse_vector("an end of a blob cylinder");
+      if (c.a == c.b) error(ends, "a blob cylinder's two ends are the same point");
+      accept(",");
+      c.radius = radius("cylinder");
+      c.strength = strength("cylinder");
+      component_modifiers(c, "cylinder");
+      d.components.push_back(std::move(c));
+    } else if (t->is_word("component")) {
+      // POV-Ray 1's `component Strength, Radius, <Centre>`.
+      next();
+      Blob::Component c;
+      c.strength = parse_float("the strength of a blob component");
+      accept(",");
+      c.radius = radius("component");
+      accept(",");
+      c.a = parse_vector("the centre of a blob component");
+      d.components.push_back(std::move(c));
+    } else {
+      return d;
+    }
+  }
+}
 
 void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
   const std::string_view w = keyword->text;
@@ -187,6 +275,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = SuperellipsoidDesc{en.x, en.y};
   } else if (w == "isosurface") {
     o.primitive = parse_isosurface_parameters();
+  } else if (w == "blob") {
+    o.primitive = parse_blob_parameters();
   } else if (w == "poly" || w == "cubic" || w == "quartic") {
     PolyDesc p;
     if (w == "poly") {

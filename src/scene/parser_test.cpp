@@ -585,8 +585,8 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    blob { threshold 0.5 sphere { 0, 1, 1 } pigment { rgb 1 } }
-    blob { threshold 0.5 sphere { 0, 2, 1 } }
+    lathe { linear_spline 2, <0, 0>, <1, 1> pigment { rgb 1 } }
+    lathe { linear_spline 2, <0, 0>, <2, 1> }
     polygon { 3, <0, 0>, <1, 0>, <0, 1> }
     #declare B = sor { 2, <0, 0>, <1, 1> }
     object { B }
@@ -600,12 +600,12 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'blob'", "'polygon'", "'sor'",   "'facets'",
+  std::vector<std::string> expected = {"'lathe'", "'polygon'", "'sor'",   "'facets'",
                                        "'caustics'", "'irid'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'blob' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'lathe' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
@@ -1157,6 +1157,46 @@ TEST(ParserLimits, IncludeNestingDeeperThan100IsAnError) {
   EXPECT_NE(std::string(e.what()).find("#include nested more than 100 deep"), std::string::npos) << e.what();
   EXPECT_EQ(e.loc().line, 1u);
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// blob { … }: its components (sphere, cylinder, POV-Ray 1's component), strengths with or
+// without the keyword, a component's own transforms, threshold and sturm; a component's
+// texture is ignored with a warning; wrong values are errors where they stand.
+TEST(ParserShapes, Blobs) {
+  const auto scene = parse(
+      "blob { threshold 0.6\n"
+      "  sphere { <1, 2, 3>, 0.5, 1 }\n"
+      "  sphere { 0, 1, strength -2 scale 2 translate x pigment { rgb 1 } }\n"
+      "  cylinder { -x, x, 0.3, 0.7 }\n"
+      "  component 1.5, 0.4, <0, 1, 0>\n"
+      "  sturm\n"
+      "  pigment { rgb <1, 0, 0> } translate y }");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const auto& b = std::get<BlobDesc>(scene.objects[0].primitive);
+  EXPECT_DOUBLE_EQ(b.threshold, 0.6);
+  EXPECT_TRUE(b.sturm);
+  ASSERT_EQ(b.components.size(), 4u);
+  EXPECT_EQ(b.components[0].a, Vec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(b.components[0].radius, 0.5);
+  EXPECT_DOUBLE_EQ(b.components[1].strength, -2);
+  EXPECT_EQ(b.components[1].placement.point({1, 0, 0}), Vec3(3, 0, 0));
+  EXPECT_TRUE(b.components[2].cylinder);
+  EXPECT_EQ(b.components[2].b, Vec3(1, 0, 0));
+  EXPECT_DOUBLE_EQ(b.components[3].strength, 1.5);
+  EXPECT_EQ(b.components[3].a, Vec3(0, 1, 0));
+  std::string all;
+  for (const auto& w : scene.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "textures of single blob components are not supported yet")) << all;
+  EXPECT_TRUE(contains(parse_error("blob { threshold 0 sphere { 0, 1, 1 } }").what(), "threshold must be positive"));
+  EXPECT_TRUE(contains(parse_error("blob { sphere { 0, -1, 1 } }").what(), "radius of a blob sphere must be positive"));
+  EXPECT_TRUE(contains(parse_error("blob { cylinder { x, x, 1, 1 } }").what(), "two ends are the same point"));
+  EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "core/source_loc.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
@@ -84,6 +85,14 @@ struct SuperellipsoidDesc {
   double e = 1, n = 1;
 };
 
+// blob { [threshold T] sphere { C, R, [strength] S … } cylinder { A, B, R, [strength] S … }
+// component S, R, C … [sturm] [hierarchy] }: the components in blob space (geometry/blob.hpp).
+struct BlobDesc {
+  std::vector<Blob::Component> components;
+  double threshold = 1;
+  bool sturm = false;
+};
+
 // isosurface { function { … } [contained_by { box | sphere }] [threshold] [accuracy]
 // [max_gradient] [open] … }: the compiled function and the settings (geometry/isosurface.hpp).
 struct IsosurfaceDesc {
@@ -144,7 +153,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

@@ -294,12 +294,13 @@ Scene build_scene(const SceneDescription& desc) {
   CameraDesc camera = desc.camera.value_or(CameraDesc{});
   // The projections solidray draws check their angle as POV-Ray does: the spherical one's
   // two angles lie in (0, 360]; the fisheye, ultra_wide_angle and cylinder ones take any
-  // angle that is not negative (a super-fisheye's 360° and more); the panoramic one ignores
-  // it. An unsupported projection (omnimax, mesh_camera) is drawn as a perspective one: only
-  // an angle a perspective camera can have is kept.
+  // angle that is not negative (a super-fisheye's 360° and more); the panoramic and omnimax
+  // ones ignore it, but a negative one is an error there too (POV-Ray's "Negative viewing
+  // angle"). An unsupported projection (mesh_camera) is drawn as a perspective one: only an
+  // angle a perspective camera can have is kept.
   const bool spherical = camera.type == "spherical";
   const bool sweeps_angle = camera.type == "fisheye" || camera.type == "ultra_wide_angle" || camera.type == "cylinder";
-  const bool drawn_projection = spherical || sweeps_angle || camera.type == "panoramic";
+  const bool drawn_projection = spherical || sweeps_angle || camera.type == "panoramic" || camera.type == "omnimax";
   if (spherical && camera.angle && !(*camera.angle > 0 && *camera.angle <= 360))
     throw InputError(camera.loc, "a spherical camera's angle must be above 0 and at most 360 degrees");
   if (spherical && camera.angle2 && !(*camera.angle2 > 0 && *camera.angle2 <= 360))

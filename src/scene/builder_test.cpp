@@ -81,7 +81,8 @@ TEST(Builder, BadGeometryIsAnInputErrorAtTheObject) {
 }
 
 // The projections' angles are checked as POV-Ray checks them: a perspective camera's lies in
-// (0, 180); a fisheye, ultra_wide_angle or cylinder camera takes any that is not negative.
+// (0, 180); a fisheye, ultra_wide_angle, cylinder, panoramic or omnimax camera takes any that
+// is not negative.
 TEST(Builder, CameraAnglesFollowTheProjection) {
   SceneDescription d;
   d.camera = CameraDesc{};
@@ -98,6 +99,11 @@ TEST(Builder, CameraAnglesFollowTheProjection) {
   EXPECT_EQ(build_scene(d).camera.projection, Projection::cylinder_3);
   d.camera->type = "panoramic";
   EXPECT_EQ(build_scene(d).camera.projection, Projection::panoramic);
+  d.camera->type = "omnimax";  // the angle is not used, but may not be negative
+  EXPECT_EQ(build_scene(d).camera.projection, Projection::omnimax);
+  d.camera->angle = -1;
+  EXPECT_THROW(build_scene(d), InputError);
+  d.camera->angle = 720;
   d.camera->type.reset();
   EXPECT_THROW(build_scene(d), InputError);  // a perspective camera's 720°
 }

@@ -1,5 +1,6 @@
 #include "scene/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -7,6 +8,15 @@ namespace solidray {
 
 namespace {
 double tan_half_degrees(double degrees) { return std::tan(degrees * std::numbers::pi / 360.0); }
+
+// The omnimax lens (camera.hpp): the angle off the view at the distance ρ from the image
+// circle's centre (1 at its rim), fitted to POV-Ray 3.7's rays.
+double omnimax_theta(double rho) {
+  const double rho2 = rho * rho;
+  return rho * (1.4112689 + rho2 * (-0.0943896 + rho2 * 0.2567396));
+}
+// The ρ where the lens looks 45° off the view: the bottom of the omnimax frame.
+constexpr double omnimax_frame_bottom = 0.5582906111851952;
 
 Projection projection_of(const CameraDesc& desc) {
   if (desc.orthographic) return Projection::orthographic;
@@ -16,6 +26,7 @@ Projection projection_of(const CameraDesc& desc) {
   if (t == "fisheye") return Projection::fisheye;
   if (t == "ultra_wide_angle") return Projection::ultra_wide_angle;
   if (t == "panoramic") return Projection::panoramic;
+  if (t == "omnimax") return Projection::omnimax;
   if (t == "cylinder") {
     switch (desc.cylinder_type) {
       case 1:
@@ -30,7 +41,7 @@ Projection projection_of(const CameraDesc& desc) {
         break;
     }
   }
-  return Projection::perspective;  // omnimax, mesh_camera: not drawn yet (the parser warns)
+  return Projection::perspective;  // mesh_camera: not drawn yet (the parser warns)
 }
 }  // namespace
 
@@ -62,6 +73,18 @@ std::optional<Ray> Camera::projected_ray(double sx, double sy) const {
       if (rho == 0) return Ray{eye, view};
       const double theta = rho * half_angle_h;
       return Ray{eye, normalize(std::sin(theta) / rho * across + std::cos(theta) * view)};
+    }
+    case Projection::omnimax: {
+      // X·r̂ + Y·û, ρ its length: as the fisheye, with the lens's θ(ρ) and the frame's cut.
+      const double y = sy * scale_v + offset_v;
+      const Vec3 across = sx * right + y * up;
+      const double rho = length(across);
+      if (rho > 1) return std::nullopt;
+      if (rho == 0) return Ray{eye, view};
+      const double theta = omnimax_theta(rho);
+      const double s = std::sin(theta) / rho, c = std::cos(theta);
+      if (y * s < -c) return std::nullopt;  // more than 45° below the view
+      return Ray{eye, normalize(s * across + c * view)};
     }
     case Projection::ultra_wide_angle: {
       const double a = sx * half_angle_h, b = sy * half_angle_v;
@@ -159,6 +182,17 @@ Camera camera_from_povray(const CameraDesc& desc) {
       c.up = up;
       c.half_angle_h = half_angle;
       break;
+    case Projection::omnimax: {
+      // Fit the image to the frame from Y = −c to 1 across X = ±1 (camera.hpp): the width
+      // spans the circle unless the image is wider than the frame, a = |R| / |U|.
+      const double aspect = lr / lu;
+      const double m = std::max(1.0, aspect * (1 + omnimax_frame_bottom) / 2);
+      c.right = right / lr * m;
+      c.up = up / lu;
+      c.scale_v = m / aspect;
+      c.offset_v = std::max(0.0, 1 - c.scale_v);
+      break;
+    }
     case Projection::ultra_wide_angle:
       c.right = right / lr;
       c.up = up / lu;

@@ -41,7 +41,17 @@ namespace solidray {
 // - cylinder 3 (vertical, the eye moves along the axis): from eye + y0·U, along
 //   cos a·d̂ + sin a·r̂ with a = x0·A.
 // - cylinder 4 (horizontal, moving eye): from eye + x0·R, along cos a·d̂ + sin a·û, a = y0·A.
-// The fisheye is the only one with pixels that have no ray; POV-Ray draws them black.
+// - omnimax (a 180° fisheye for a tilted dome's film frame: the view is drawn below the
+//   image's centre and what lies more than 45° below it is cut off): with a = |R|/|U|, m = max(1, a·(1 + c)/2)
+//   and v = m/a, the image point is X = 2·x0·m, Y = 2·y0·v + max(0, 1 − v), so the image
+//   is as wide as the unit circle and centred on it while a ≤ 1, keeps its top edge on the
+//   circle's top while 1 < a ≤ 2/(1 + c), and beyond that is as tall as the frame from
+//   Y = −c to 1 (the circle's sides then black). ρ = √(X² + Y²); no ray where ρ > 1; else
+//   θ = 1.4112689·ρ − 0.0943896·ρ³ + 0.2567396·ρ⁵ (a lens's quintic, θ(1) ≈ 90.16°) and
+//   the ray runs along sin θ·(X·r̂ + Y·û)/ρ + cos θ·d̂ — but no ray where that dips more than
+//   45° below the view (its û part below −(its d̂ part): also the rim's sides, past 90°). c = 0.5582906… is the ρ where
+//   θ = 45°, the frame's bottom. The lengths of D and the angle are not used.
+// The fisheye and omnimax are the ones with pixels that have no ray; POV-Ray draws them black.
 enum class Projection {
   perspective,
   orthographic,
@@ -53,6 +63,7 @@ enum class Projection {
   cylinder_2,
   cylinder_3,
   cylinder_4,
+  omnimax,
 };
 
 // How each projection stores its frame. `view` is always the unit view direction.
@@ -64,6 +75,8 @@ enum class Projection {
 // - panoramic: right = R/|D|, up = U/|D| (the ellipsoid's axes relative to the view's).
 // - cylinder 1, 3: right unit, up = U/2; cylinder 2, 4: up unit, right = R/2. half_angle_h
 //   is A/2, the angle swept by sx (1, 3) or sy (2, 4) from 0 to 1.
+// - omnimax: right = r̂·m (so that X·r̂ = sx·right), up = û (unit); Y = sy·scale_v + offset_v
+//   (scale_v = v, offset_v = max(0, 1 − v)).
 struct Camera {
   Vec3 eye{0, 0, 0};
   Vec3 view{0, 0, 1};
@@ -71,6 +84,7 @@ struct Camera {
   Vec3 up{0, 0.5, 0};
   Projection projection = Projection::perspective;
   double half_angle_h = 0, half_angle_v = 0;  // in radians; see above
+  double scale_v = 1, offset_v = 0;            // omnimax: Y = sy·scale_v + offset_v
 
   // The notes' camera from eye, view direction, up direction and the two fields of view
   // (degrees). `up_hint` need not be perpendicular to the view; it is orthogonalised.
@@ -79,7 +93,8 @@ struct Camera {
 
   // The ray through image position (px, py) in pixels, (0, 0) being the top-left corner of
   // a width×height image: pixel (i, j)'s centre is (i + 0.5, j + 0.5). Unit direction.
-  // Empty where the projection casts no ray (a fisheye's corners): that pixel is black.
+  // Empty where the projection casts no ray (a fisheye's corners, an omnimax frame's
+  // outside): that pixel is black.
   std::optional<Ray> ray_through(double px, double py, int width, int height) const {
     const double sx = 2.0 * px / width - 1.0;   // −1 at the left edge, +1 at the right
     const double sy = 1.0 - 2.0 * py / height;  // +1 at the top, −1 at the bottom

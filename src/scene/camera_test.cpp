@@ -246,6 +246,53 @@ TEST(Camera, CylinderTypesOneToFour) {
   EXPECT_NEAR(std::atan2(edge.direction.x, edge.direction.z), std::numbers::pi / 4, 1e-12);
 }
 
+TEST(Camera, OmnimaxFitsTheImageToTheDomeFrame) {
+  // |right| : |up| = 1.33, wider than the frame (2 by 1 + c): the image is as tall as the
+  // frame, and the circle's sides are cut off.
+  const Camera wide = camera_from_povray(fitted_camera("omnimax", 0, 1.6, 1.2, 0.7, 150));
+  ASSERT_EQ(wide.projection, Projection::omnimax);
+  expect_povray_rays(wide, {{40, 24, {1.77570, 2.39530, 3.49199}, {3.32710, 3.18591, 4.47597}},
+                            {32, 10, {1.28125, 2.87849, 3.38618}, {1.84376, 4.63547, 4.15854}},
+                            {50, 30, {1.98635, 2.10308, 3.12847}, {3.95904, 2.30924, 3.38542}},
+                            {10, 40, {0.59645, 1.69760, 3.86354}, {-0.21064, 1.09279, 5.59061}},
+                            {60, 20, {1.77564, 2.34144, 2.46916}, {3.32692, 3.02431, 1.40747}}});
+  EXPECT_FALSE(wide.ray_through(0.5, 24.5, 64, 48));  // outside the circle
+  EXPECT_FALSE(wide.ray_through(63.5, 0.5, 64, 48));
+  // Taller than wide: the image spans the circle's width, centred on it.
+  const Camera tall = camera_from_povray(fitted_camera("omnimax", 0, 1.0, 1.3, 2.0, 300));
+  expect_povray_rays(tall, {{40, 24, {1.81748, 2.09096, 3.56872}, {3.45245, 2.27289, 4.70615}},
+                            {32, 10, {1.22320, 2.92699, 3.30143}, {1.66961, 4.78096, 3.90428}},
+                            {50, 30, {1.92967, 1.65569, 3.13101}, {3.78902, 0.96708, 3.39302}},
+                            {2, 20, {0.24896, 2.21582, 3.62399}, {-1.25312, 2.64746, 4.87196}}});
+  EXPECT_FALSE(tall.ray_through(32.5, 47.5, 64, 48));
+  // A little wider than high: as wide as the circle, the top edge on the circle's top; the
+  // bottom rows look more than 45° below the view and have no ray.
+  const Camera mid = camera_from_povray(fitted_camera("omnimax", 0, 1.2, 1.0, 1.0, 90));
+  expect_povray_rays(mid, {{40, 24, {1.78544, 2.32642, 3.52587}, {3.35631, 2.97927, 4.57760}},
+                           {32, 4, {1.11877, 2.98204, 3.14651}, {1.35630, 4.94613, 3.43953}},
+                           {50, 30, {1.98546, 2.02037, 3.16861}, {3.95638, 2.06112, 3.50582}},
+                           {5, 28, {0.41044, 2.05950, 3.80552}, {-0.76869, 2.17849, 5.41655}}});
+  EXPECT_FALSE(mid.ray_through(32.5, 45.5, 64, 48));
+  EXPECT_FALSE(mid.ray_through(20.5, 46.5, 64, 48));
+  EXPECT_FALSE(mid.ray_through(0.5, 0.5, 64, 48));
+  // The frame's bottom: straight below the view, the last ray looks 45° down.
+  CameraDesc d;
+  d.type = "omnimax";
+  d.right = {1, 0, 0};  // a square frame: the image is the circle, centred
+  const Camera square = camera_from_povray(d);
+  const double c = 0.5582906111851952;  // (camera.hpp)
+  const double py = 500 * (1 + c) - 1e-9;
+  const Ray bottom = square.ray_through(500, py, 1000, 1000).value();
+  EXPECT_NEAR(std::atan2(-bottom.direction.y, bottom.direction.z), std::numbers::pi / 4, 1e-9);
+  EXPECT_FALSE(square.ray_through(500, py + 2e-9, 1000, 1000));
+  // To the right, ρ = 0.9 looks θ(0.9) off the view.
+  const Ray side = square.ray_through(950, 500, 1000, 1000).value();
+  EXPECT_NEAR(std::acos(side.direction.z), 0.9 * (1.4112689 + 0.81 * (-0.0943896 + 0.81 * 0.2567396)), 1e-12);
+  // At the rim θ(1) ≈ 90.16°: past 90°, straight to the side, the ray is below the plane
+  // 45° under the view, and POV-Ray traces nothing there either (measured at 4000×4000).
+  EXPECT_FALSE(square.ray_through(1000 - 1e-9, 500, 1000, 1000));
+}
+
 TEST(Camera, OrthographicAngleSizesTheViewAtTheLookAtDistance) {
   // angle 90 at distance 5: the view is 2·5·tan(45°) = 10 wide; up keeps |right| : |up|.
   CameraDesc d;

@@ -533,16 +533,20 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
                      "object { U }\nsphere { 0, 1 }");
   EXPECT_EQ(scene.objects.size(), 1u);
   EXPECT_TRUE(contains(parse_error("union { }").what(), "needs at least one object"));
-  // The omnimax projection is parsed and drawn as perspective (one warning); the others are
-  // drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a cylinder's
-  // type is truncated as POV-Ray truncates it.
+  // The mesh_camera projection is parsed and drawn as perspective (one warning); the others
+  // are drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a
+  // cylinder's type is truncated as POV-Ray truncates it.
   scene = parse(
       "camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\ncamera { omnimax angle 200 }\n"
-      "camera { cylinder 2.7 angle 90 }");
+      "camera { mesh_camera { 1, 0 } }\ncamera { cylinder 2.7 angle 90 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);
   EXPECT_EQ(*scene.camera->type, "cylinder");
   EXPECT_EQ(scene.camera->cylinder_type, 2);
-  EXPECT_EQ(scene.warnings.size(), 1u);  // omnimax only
+  EXPECT_EQ(scene.warnings.size(), 1u);  // mesh_camera only
+  scene = parse("camera { omnimax angle 200 }");
+  ASSERT_TRUE(scene.camera && scene.camera->type);
+  EXPECT_EQ(*scene.camera->type, "omnimax");
+  EXPECT_TRUE(scene.warnings.empty());
   scene = parse("camera { spherical angle 360, 180 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);
   EXPECT_EQ(*scene.camera->type, "spherical");

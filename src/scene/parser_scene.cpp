@@ -147,7 +147,8 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     else if (w == "perspective" || w == "orthographic") {
       camera.type.reset();
       camera.orthographic = w == "orthographic";
-    } else if (w == "spherical" || w == "fisheye" || w == "ultra_wide_angle" || w == "panoramic" || w == "cylinder") {
+    } else if (w == "spherical" || w == "fisheye" || w == "ultra_wide_angle" || w == "panoramic" || w == "cylinder" ||
+               w == "omnimax") {
       camera.type = w;
       camera.orthographic = false;
       if (w == "cylinder") {
@@ -157,13 +158,13 @@ void Parser::parse_camera_body(CameraDesc& camera) {
         if (!(n >= 1 && n < 5)) error(m, fmt::format("there is no cylinder camera type {} (1 to 4)", n));
         camera.cylinder_type = static_cast<int>(n);
       }
-    } else if (w == "omnimax" || w == "mesh_camera") {
-      // Other projections: parsed, rendered as a perspective camera (one warning).
+    } else if (w == "mesh_camera") {
+      // Not drawn yet: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
       camera.orthographic = false;
       warn_once("camera " + w, t.where(),
                 fmt::format("the '{}' camera is not supported yet; rendered as a perspective camera", w));
-      if (w == "mesh_camera") skip_arguments();
+      skip_arguments();
     } else if (auto tr = parse_transform_item(t))
       camera.transform = camera.transform.then(*tr);
     else if (const auto value = symbols_.find(w); value && value_as<CameraDesc>(*value)) {

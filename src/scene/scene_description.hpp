@@ -217,8 +217,8 @@ struct CameraDesc {
   bool had_right = false, had_up = false;
   bool orthographic = false;  // parallel rays; else perspective (or `type`)
   // A projection other than perspective and orthographic: "spherical", "fisheye",
-  // "ultra_wide_angle", "panoramic", "cylinder" (with cylinder_type 1–4), or one that is
-  // parsed but not supported yet (omnimax, mesh_camera), rendered as a perspective camera;
+  // "ultra_wide_angle", "panoramic", "cylinder" (with cylinder_type 1–4), "omnimax", or one
+  // that is parsed but not supported yet (mesh_camera), rendered as a perspective camera;
   // its `angle` is then not checked.
   std::optional<std::string> type;
   int cylinder_type = 0;

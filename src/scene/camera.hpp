@@ -42,15 +42,16 @@ namespace solidray {
 //   cos a·d̂ + sin a·r̂ with a = x0·A.
 // - cylinder 4 (horizontal, moving eye): from eye + x0·R, along cos a·d̂ + sin a·û, a = y0·A.
 // - omnimax (a 180° fisheye for a tilted dome's film frame: the view is drawn below the
-//   image's centre and what lies more than 45° below it is cut off): with a = |R|/|U|, m = max(1, a·(1 + c)/2)
-//   and v = m/a, the image point is X = 2·x0·m, Y = 2·y0·v + max(0, 1 − v), so the image
-//   is as wide as the unit circle and centred on it while a ≤ 1, keeps its top edge on the
-//   circle's top while 1 < a ≤ 2/(1 + c), and beyond that is as tall as the frame from
-//   Y = −c to 1 (the circle's sides then black). ρ = √(X² + Y²); no ray where ρ > 1; else
-//   θ = 1.4112689·ρ − 0.0943896·ρ³ + 0.2567396·ρ⁵ (a lens's quintic, θ(1) ≈ 90.16°) and
-//   the ray runs along sin θ·(X·r̂ + Y·û)/ρ + cos θ·d̂ — but no ray where that dips more than
-//   45° below the view (its û part below −(its d̂ part): also the rim's sides, past 90°). c = 0.5582906… is the ρ where
-//   θ = 45°, the frame's bottom. The lengths of D and the angle are not used.
+//   image's centre and what lies more than 45° below it is cut off): with a = |R|/|U|,
+//   m = max(1, a·(1 + c)/2) and v = m/a, the image point is X = 2·x0·m and
+//   Y = 2·y0·v + max(0, 1 − v). So the image is as wide as the unit circle and centred on
+//   it while a ≤ 1, keeps its top edge on the circle's top while 1 < a ≤ 2/(1 + c), and
+//   beyond that is as tall as the frame from Y = −c to 1 (the circle's sides then black).
+//   ρ = √(X² + Y²); no ray where ρ > 1; else θ = 1.4112689·ρ − 0.0943896·ρ³ + 0.2567396·ρ⁵
+//   (a lens's quintic, θ(1) ≈ 90.16°) and the ray runs along sin θ·(X·r̂ + Y·û)/ρ + cos θ·d̂,
+//   but there is no ray where that dips more than 45° below the view (its û part below
+//   −(its d̂ part); so also at the rim's sides, past 90°). c = 0.5582906… is the ρ where
+//   θ = 45°, the frame's bottom. The length of D and the angle are not used.
 // The fisheye and omnimax are the ones with pixels that have no ray; POV-Ray draws them black.
 enum class Projection {
   perspective,
@@ -84,7 +85,7 @@ struct Camera {
   Vec3 up{0, 0.5, 0};
   Projection projection = Projection::perspective;
   double half_angle_h = 0, half_angle_v = 0;  // in radians; see above
-  double scale_v = 1, offset_v = 0;            // omnimax: Y = sy·scale_v + offset_v
+  double scale_v = 1, offset_v = 0;           // omnimax: Y = sy·scale_v + offset_v
 
   // The notes' camera from eye, view direction, up direction and the two fields of view
   // (degrees). `up_hint` need not be perpendicular to the view; it is orthogonalised.

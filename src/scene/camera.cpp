@@ -13,10 +13,10 @@ double tan_half_degrees(double degrees) { return std::tan(degrees * std::numbers
 // circle's centre (1 at its rim), fitted to POV-Ray 3.7's rays.
 double omnimax_theta(double rho) {
   const double rho2 = rho * rho;
-  return rho * (1.4112689 + rho2 * (-0.0943896 + rho2 * 0.2567396));
+  return rho * (1.411269 + rho2 * (-0.09439 + rho2 * 0.25674));
 }
 // The ρ where the lens looks 45° off the view: the bottom of the omnimax frame.
-constexpr double omnimax_frame_bottom = 0.5582906111851952;
+constexpr double omnimax_frame_bottom = 0.5582906057151603;
 
 Projection projection_of(const CameraDesc& desc) {
   if (desc.orthographic) return Projection::orthographic;

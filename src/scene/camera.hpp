@@ -47,11 +47,13 @@ namespace solidray {
 //   Y = 2·y0·v + max(0, 1 − v). So the image is as wide as the unit circle and centred on
 //   it while a ≤ 1, keeps its top edge on the circle's top while 1 < a ≤ 2/(1 + c), and
 //   beyond that is as tall as the frame from Y = −c to 1 (the circle's sides then black).
-//   ρ = √(X² + Y²); no ray where ρ > 1; else θ = 1.4112689·ρ − 0.0943896·ρ³ + 0.2567396·ρ⁵
+//   ρ = √(X² + Y²); no ray where ρ > 1; else θ = 1.411269·ρ − 0.09439·ρ³ + 0.25674·ρ⁵
 //   (a lens's quintic, θ(1) ≈ 90.16°) and the ray runs along sin θ·(X·r̂ + Y·û)/ρ + cos θ·d̂,
 //   but there is no ray where that dips more than 45° below the view (its û part below
 //   −(its d̂ part); so also at the rim's sides, past 90°). c = 0.5582906… is the ρ where
-//   θ = 45°, the frame's bottom. The length of D and the angle are not used.
+//   θ = 45°, the frame's bottom. The length of D and the angle are not used. (The lens: a
+//   least-squares fit over 125 000 pixels gives 1.4112689, −0.0943896, 0.2567396 and no
+//   ρ⁷, ρ⁹ or even terms; these rounded decimals fit it as well, to the colours' noise.)
 // The fisheye and omnimax are the ones with pixels that have no ray; POV-Ray draws them black.
 enum class Projection {
   perspective,

@@ -280,14 +280,14 @@ TEST(Camera, OmnimaxFitsTheImageToTheDomeFrame) {
   d.type = "omnimax";
   d.right = {1, 0, 0};  // a square frame: the image is the circle, centred
   const Camera square = camera_from_povray(d);
-  const double c = 0.5582906111851952;  // (camera.hpp)
+  const double c = 0.5582906057151603;  // (camera.hpp)
   const double py = 500 * (1 + c) - 1e-9;
   const Ray bottom = square.ray_through(500, py, 1000, 1000).value();
   EXPECT_NEAR(std::atan2(-bottom.direction.y, bottom.direction.z), std::numbers::pi / 4, 1e-9);
   EXPECT_FALSE(square.ray_through(500, py + 2e-9, 1000, 1000));
   // To the right, ρ = 0.9 looks θ(0.9) off the view.
   const Ray side = square.ray_through(950, 500, 1000, 1000).value();
-  EXPECT_NEAR(std::acos(side.direction.z), 0.9 * (1.4112689 + 0.81 * (-0.0943896 + 0.81 * 0.2567396)), 1e-12);
+  EXPECT_NEAR(std::acos(side.direction.z), 0.9 * (1.411269 + 0.81 * (-0.09439 + 0.81 * 0.25674)), 1e-12);
   // At the rim θ(1) ≈ 90.16°: past 90°, straight to the side, the ray is below the plane
   // 45° under the view, and POV-Ray traces nothing there either (measured at 4000×4000).
   EXPECT_FALSE(square.ray_through(1000 - 1e-9, 500, 1000, 1000));

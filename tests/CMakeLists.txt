@@ -88,6 +88,8 @@ image_test(splines 320 240 40 0.005)
 # blob: merged spheres, a cylinder component, a negative one, turned components, sturm, a
 # blob in CSG (identical to POV-Ray's render when added).
 image_test(blobs 320 240 40 0.005)
+# sor: a vase, an open goblet, a turned one with sturm in a difference (93.3 dB when added).
+image_test(sors 320 240 40 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).

@@ -11,6 +11,7 @@ add_library(solidray_geometry
   superellipsoid.cpp
   isosurface.cpp
   blob.cpp
+  sor.cpp
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
@@ -33,6 +34,7 @@ solidray_add_tests(geometry_test solidray_geometry
   superellipsoid_test.cpp
   isosurface_test.cpp
   blob_test.cpp
+  sor_test.cpp
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp

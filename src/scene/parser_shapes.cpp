@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
@@ -15,7 +16,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" ||
          is_csg_keyword(w);
 }
 
@@ -277,6 +278,36 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_isosurface_parameters();
   } else if (w == "blob") {
     o.primitive = parse_blob_parameters();
+  } else if (w == "sor") {
+    // sor { n, <r0, y0>, … <r(n−1), y(n−1)> [open] [sturm] }
+    SorDesc d;
+    const Where at = peek().where();
+    const double n = parse_float("the number of points of the sor");
+    if (n != std::floor(n) || n < 4 || n > 1e6) error(at, "a sor needs a whole number of points, at least 4");
+    double last_y = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < static_cast<int>(n); ++i) {
+      accept(",");
+      const Where p_at = peek().where();
+      const Numeric v = parse_numeric("a point <r, y> of the sor");
+      if (v.is_scalar()) error(p_at, "a sor's points are 2-D vectors <r, y>");
+      const Sor::Point p{v.component(0), v.component(1)};
+      if (!(p.r >= 0)) error(p_at, "a sor's radii must not be negative");
+      // POV-Ray's rule: the points the curve passes through (not the first and last) rise.
+      if (i >= 2 && i + 1 < static_cast<int>(n) && !(p.y > last_y))
+        error(p_at, "a sor's points must rise: each y above the one before (the first and last excepted)");
+      last_y = p.y;
+      d.points.push_back(p);
+    }
+    while (true) {
+      if (accept_word("open")) {
+        d.open = true;
+      } else if (accept_word("sturm")) {
+        d.sturm = starts_expression(peek()) ? parse_float("sturm") != 0 : true;
+      } else {
+        break;
+      }
+    }
+    o.primitive = std::move(d);
   } else if (w == "poly" || w == "cubic" || w == "quartic") {
     PolyDesc p;
     if (w == "poly") {

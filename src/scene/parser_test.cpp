@@ -588,7 +588,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     lathe { linear_spline 2, <0, 0>, <1, 1> pigment { rgb 1 } }
     lathe { linear_spline 2, <0, 0>, <2, 1> }
     polygon { 3, <0, 0>, <1, 0>, <0, 1> }
-    #declare B = sor { 2, <0, 0>, <1, 1> }
+    #declare B = prism { 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }
     object { B }
     sphere { 0, 1
       normal { facets 0.5 scale 0.1 }
@@ -600,7 +600,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lathe'", "'polygon'", "'sor'",   "'facets'",
+  std::vector<std::string> expected = {"'lathe'", "'polygon'", "'prism'",   "'facets'",
                                        "'caustics'", "'irid'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -1197,6 +1197,23 @@ TEST(ParserShapes, Blobs) {
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, -1, 1 } }").what(), "radius of a blob sphere must be positive"));
   EXPECT_TRUE(contains(parse_error("blob { cylinder { x, x, 1, 1 } }").what(), "two ends are the same point"));
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
+}
+
+// sor { n, <r, y>, … [open] [sturm] }: POV-Ray's checks — at least 4 points, 2-D, radii not
+// negative, the points the curve passes through rising (the first and last may lie anywhere).
+TEST(ParserShapes, SurfacesOfRevolution) {
+  const auto scene = parse("sor { 5, <0.3, 5>, <0.7, -0.8>, <0.5, 0>, <0.7, 0.8>, <0.3, -3> open sturm }");
+  const auto& d = std::get<SorDesc>(scene.objects.at(0).primitive);
+  ASSERT_EQ(d.points.size(), 5u);
+  EXPECT_DOUBLE_EQ(d.points[1].r, 0.7);
+  EXPECT_DOUBLE_EQ(d.points[1].y, -0.8);
+  EXPECT_TRUE(d.open);
+  EXPECT_TRUE(d.sturm);
+  EXPECT_TRUE(contains(parse_error("sor { 3, <0, 0>, <1, 1>, <0, 2> }").what(), "at least 4"));
+  EXPECT_TRUE(contains(parse_error("sor { 5, <0.3, -1>, <0.7, -0.8>, <0.5, -0.9>, <0.7, 0.8>, <0.3, 1> }").what(),
+                       "a sor's points must rise"));
+  EXPECT_TRUE(contains(parse_error("sor { 4, <0, 0>, <-1, 1>, <1, 2>, <0, 3> }").what(), "must not be negative"));
+  EXPECT_TRUE(contains(parse_error("sor { 4, 0, 1, 2, 3 }").what(), "2-D vectors"));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "core/vec3.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/sor.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
@@ -83,6 +84,13 @@ struct TorusDesc {
 // superellipsoid { <e, n> }: in the cube [−1, 1]³ (geometry/superellipsoid.hpp).
 struct SuperellipsoidDesc {
   double e = 1, n = 1;
+};
+
+// sor { n, <r, y>, … [open] [sturm] }: the points as written (geometry/sor.hpp).
+struct SorDesc {
+  std::vector<Sor::Point> points;
+  bool open = false;
+  bool sturm = false;
 };
 
 // blob { [threshold T] sphere { C, R, [strength] S … } cylinder { A, B, R, [strength] S … }
@@ -153,7 +161,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

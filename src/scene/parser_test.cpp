@@ -277,6 +277,29 @@ TEST(ParserDirectives, MacroIdentifierArgumentIsByReference) {
   EXPECT_DOUBLE_EQ(eval("#macro Inc(V) #declare V = V + 1; #end #declare N = 1; Inc(N) Inc(N)", "N"), 3);
 }
 
+// #local on a parameter bound to the caller's identifier changes that identifier, as
+// #declare does (POV-Ray 3.7); it makes a new local only for a name the macro's own scope
+// lacks. tracevines.pov relies on it: a branch's Grow() moves its caller's NewRoot on, and
+// with a fresh local instead every plant regrew from its branch points until its watchdog ran out.
+TEST(ParserDirectives, LocalOnByReferenceParameterChangesTheArgument) {
+  EXPECT_DOUBLE_EQ(eval("#macro Set(P) #local P = 5; #end #declare A = 1; Set(A)", "A"), 5);
+  EXPECT_DOUBLE_EQ(eval("#macro Set(P) #local P = 5; #end #declare A = 1; Set((A))", "A"), 1);  // a value
+  const std::string nested = R"(
+    #macro Inner(P) #local Q = P; #local P = P + 100; #end
+    #macro Outer() #local X = 1; Inner(X) X #end)";
+  EXPECT_DOUBLE_EQ(eval(nested, "Outer()"), 101);
+  // A name only an outer scope has gets a local of its own.
+  const std::string hiding = R"(
+    #macro Inner() #local X = 7; X #end
+    #macro Outer() #local X = 1; #local Y = Inner(); X + 10 * Y #end)";
+  EXPECT_DOUBLE_EQ(eval(hiding, "Outer()"), 71);
+  // The parameter stays bound for the rest of the body: a loop may change it many times.
+  EXPECT_DOUBLE_EQ(eval("#macro Count(P) #local I = 0; #while (I < 3) #local P = P * 2; #local I = I + 1; #end #end "
+                        "#declare A = 1; Count(A)",
+                        "A"),
+                   8);
+}
+
 TEST(ParserDirectives, MacroRecursion) {
   const std::string prelude = "#macro Fact(N) #if (N <= 1) 1 #else N * Fact(N - 1) #end #end";
   EXPECT_DOUBLE_EQ(eval(prelude, "Fact(10)"), 3628800);

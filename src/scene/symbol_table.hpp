@@ -44,14 +44,15 @@ class SymbolTable {
     scopes_.front()[std::string(name)] = std::make_shared<Value>(std::move(value));
   }
 
-  // #local: creates or replaces the identifier in the innermost scope, or in the scope that
-  // was innermost at `depth` (scopes()): a value read from a macro call ends inside the
-  // macro's body, before its #end closes its scope.
-  void declare_local(std::string_view name, Value value) {
-    scopes_.back()[std::string(name)] = std::make_shared<Value>(std::move(value));
-  }
+  // #local: sets the identifier of the innermost scope, or of the scope that was innermost
+  // at `depth` (scopes()): a value read from a macro call ends inside the macro's body,
+  // before its #end closes its scope. An identifier the scope already has is changed in
+  // place, not replaced: it may be a by-reference macro parameter, and then the caller's
+  // identifier changes, as in POV-Ray (`#macro Set(P) #local P = 5; #end Set(A)` sets A).
+  // One the scope lacks is created there, hiding any of an outer scope.
+  void declare_local(std::string_view name, Value value) { set_in(scopes_.back(), name, std::move(value)); }
   void declare_local(std::string_view name, Value value, std::size_t depth) {
-    scopes_[std::min(depth, scopes_.size()) - 1][std::string(name)] = std::make_shared<Value>(std::move(value));
+    set_in(scopes_[std::min(depth, scopes_.size()) - 1], name, std::move(value));
   }
   std::size_t scopes() const { return scopes_.size(); }
 
@@ -110,7 +111,15 @@ class SymbolTable {
     std::shared_ptr<Value> value;
     std::uint64_t generation = 0;
   };
-  std::vector<NameMap<std::shared_ptr<Value>>> scopes_;
+  using Scope = NameMap<std::shared_ptr<Value>>;
+  static void set_in(Scope& scope, std::string_view name, Value value) {
+    if (const auto it = scope.find(name); it != scope.end())
+      *it->second = std::move(value);
+    else
+      scope.emplace(std::string(name), std::make_shared<Value>(std::move(value)));
+  }
+
+  std::vector<Scope> scopes_;
   NameMap<Element> elements_;
   std::deque<std::pair<std::string, std::uint64_t>> element_order_;
   std::uint64_t element_generation_ = 0;

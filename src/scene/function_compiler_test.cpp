@@ -111,16 +111,20 @@ TEST(FunctionCompiler, InternalFunctionsGivePovRaysValues) {
   }
 }
 
-// Pattern functions give their pattern's value (list patterns their entry's number) and
-// pigment functions their pigment's colour, at parse time and compiled; the values are
-// POV-Ray 3.7's (#debug).
+// Pattern functions give their pattern's value (list patterns their entry's number),
+// pigment functions their pigment's colour, spline and transform functions their vectors,
+// at parse time and compiled; the values are POV-Ray 3.7's (#debug).
 TEST(FunctionCompiler, PatternAndPigmentFunctions) {
   const std::string prelude =
       "#declare P = function { pattern { checker } }\n"
       "#declare Q = function { pattern { gradient x } }\n"
       "#declare H = function { pattern { hexagon } }\n"
       "#declare C = function { pigment { rgb <0.2, 0.4, 0.6> } }\n"
-      "#declare G = function { pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }\n";
+      "#declare G = function { pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } } }\n"
+      "#declare S = function { spline { cubic_spline 0, <0,0,0>, 1, <1,2,0>, 3, <2,0,4>, 4, <5,1,1>, 6, <0,3,2> } }\n"
+      "#declare T = function { transform { rotate <0, 90, 0> translate <1, 2, 3> } }\n"
+      "#declare L = spline { linear_spline 0, <0, 1>, 2, <4, 5> }\n"
+      "#declare F = function { spline { L } }\n";
   struct Case {
     const char* expr;
     double povray;
@@ -130,6 +134,10 @@ TEST(FunctionCompiler, PatternAndPigmentFunctions) {
       {"Q(1.25, 0, 0)", 0.25},    {"Q(-0.25, 0, 0)", 0.75},      {"H(0.5, 0, 1)", 1},
       {"H(2.1, 0, 0.3)", 2},      {"C(0, 0, 0).red", 0.2},       {"C(0, 0, 0).gray", 0.3634},
       {"C(0, 0, 0).green", 0.4},  {"G(0.5, 0, 0).green", 0.25},
+      // Spline and transform functions, one component (POV-Ray: S(2) = <1.25, 1.125, 2.375>,
+      // T(1, 0, 0) = <1, 2, 2>, F(1) = <2, 3>).
+      {"S(2).x", 1.25},           {"S(2).y", 1.125},             {"S(2).z", 2.375},
+      {"T(1, 0, 0).z", 2},        {"F(1).y", 3},                 {"S(2).y + T(2, 0, 0).z", 2.125},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.expr);
@@ -150,8 +158,10 @@ TEST(FunctionCompiler, PatternAndPigmentFunctions) {
   for (const auto& w : normal.warnings) all += w + "\n";
   EXPECT_TRUE(contains(all, "'function' in a normal is not supported yet")) << all;
   // A pigment function used whole in a compiled function is an error: it is a colour.
-  const InputError e = parse_error(prelude + "isosurface { function { C(x, y, z) } }");
+  InputError e = parse_error(prelude + "isosurface { function { C(x, y, z) } }");
   EXPECT_TRUE(contains(e.what(), "'C' gives a colour: a function needs one of its components")) << e.what();
+  e = parse_error(prelude + "isosurface { function { F(x).z } }");
+  EXPECT_TRUE(contains(e.what(), "a vector has no component '.z'")) << e.what();
 }
 
 TEST(FunctionCompiler, Errors) {
@@ -180,13 +190,12 @@ TEST(FunctionCompiler, Errors) {
   EXPECT_TRUE(contains(e.what(), "'sin' takes 1 argument(s), not 2")) << e.what();
 }
 
-// A spline function (or an internal function solidray lacks) cannot be compiled yet: the
-// isosurface is left out, with a warning, and the scene goes on.
+// An internal function solidray lacks cannot be compiled yet: the isosurface is left out,
+// with a warning, and the scene goes on.
 TEST(FunctionCompiler, WhatCannotBeCompiledDropsTheObject) {
   const auto scene = parse(
-      "#declare P = function { spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> } }\n"
       "#declare C = function { internal(0) }\n"
-      "isosurface { function { P(x).x - 0.5 } pigment { rgb 1 } }\n"
+      "isosurface { function { C(x, y, z, 1, 1, 1, 1, 1) - 0.5 } pigment { rgb 1 } }\n"
       "isosurface { function { C(x, y, z, 1, 1, 1, 1, 1) } }\n"
       "sphere { 0, 1 }");
   ASSERT_EQ(scene.objects.size(), 1u);

@@ -7,10 +7,10 @@
 // functions, which are compiled in turn and called; identifiers a declared function's body
 // names keep their values from the declaration, as at a parse-time call.
 //
-// Pattern functions are programs of their own (their pattern's value), and a pigment
-// function's colour is read one component at a time (`P(x, y, z).red`). What cannot be
-// compiled yet (a spline or transform function, an unsupported internal function) throws
-// NotCompiled: the caller drops the object or pattern with a warning. Anything else wrong
+// Pattern functions are programs of their own (their pattern's value), and a pigment,
+// spline or transform function's colour or vector is read one component at a time
+// (`P(x, y, z).red`, `S(t).y`). What cannot be compiled yet (an unsupported internal
+// function) throws NotCompiled: the caller drops the object or pattern with a warning. Anything else wrong
 // is an ordinary parse error.
 
 #include <fmt/format.h>
@@ -88,6 +88,34 @@ class PigmentComponent final : public FunctionProgram::External {
 
  private:
   std::shared_ptr<const Pigment> pigment_;
+  int component_;
+};
+
+// One component (0 … 4) of a spline function's value at t.
+class SplineComponent final : public FunctionProgram::External {
+ public:
+  SplineComponent(std::shared_ptr<const Spline> spline, int component)
+      : spline_(std::move(spline)), component_(component) {}
+  double operator()(const double* a, std::uint32_t) const override {
+    return spline_->at(a[0])[static_cast<std::size_t>(component_)];
+  }
+
+ private:
+  std::shared_ptr<const Spline> spline_;
+  int component_;
+};
+
+// One coordinate of a transform function's image of the point.
+class TransformComponent final : public FunctionProgram::External {
+ public:
+  TransformComponent(std::shared_ptr<const Transform> transform, int component)
+      : transform_(std::move(transform)), component_(component) {}
+  double operator()(const double* a, std::uint32_t) const override {
+    return transform_->point(Vec3(a[0], a[1], a[2]))[component_];
+  }
+
+ private:
+  std::shared_ptr<const Transform> transform_;
   int component_;
 };
 
@@ -330,8 +358,7 @@ std::int32_t Parser::compile_primary(FunctionCompilation& c) {
     return compile_user_call(c, t, held);
   }
   if (const auto* placeholder = std::get_if<UnsupportedValue>(&*value))
-    throw NotCompiled{t.where(), placeholder->feature == "function" ? "a spline, transform or internal function "
-                                                                      "in a function"
+    throw NotCompiled{t.where(), placeholder->feature == "function" ? "an unsupported internal function in a function"
                                                                     : placeholder->feature};
   const auto* n = std::get_if<Numeric>(&*value);
   if (!n) error(t.where(), fmt::format("a function can use floats only, but '{}' is a {}", w, type_name(*value)));
@@ -419,29 +446,34 @@ std::int32_t Parser::compile_builtin_call(FunctionCompilation& c, TokenRef name)
 }
 
 std::int32_t Parser::compile_user_call(FunctionCompilation& c, TokenRef name, const Shared<FunctionDef>& def) {
-  if (def->pigment) {
-    // A pigment function's colour: one of its components is the value.
-    expect("(", "the pigment function '{}'", name->text);
+  if (def->pigment || def->spline || def->transform) {
+    // A pigment, spline or transform function's colour or vector: one component is the value.
+    expect("(", "the function '{}'", name->text);
     const std::vector<std::int32_t> args = compile_arguments(c, name);
-    if (args.size() != 3) error_argument_count(name, "function", std::string(name->text), def->loc, 3, args.size());
+    if (args.size() != def->params.size())
+      error_argument_count(name, "function", std::string(name->text), def->loc, def->params.size(), args.size());
+    const std::string_view what = def->pigment ? "a colour" : "a vector";
     if (!peek_operator()->is_symbol("."))
-      error(name.where(), fmt::format("'{}' gives a colour: a function needs one of its components (.red, .green, "
-                                      ".blue, .filter, .transmit or .gray)", name->text));
+      error(name.where(), fmt::format("'{}' gives {}: a function needs one of its components ({})", name->text, what,
+                                      def->pigment ? ".red, .green, .blue, .filter, .transmit or .gray" : ".x, .y or .z"));
     next();
     const TokenRef member = next();
     const std::string_view m = member->text;
-    const int component = m == "red" || m == "x" ? 0
-                          : m == "green" || m == "y" ? 1
+    const int component = m == "red" || m == "x" || m == "u" ? 0
+                          : m == "green" || m == "y" || m == "v" ? 1
                           : m == "blue" || m == "z" ? 2
                           : m == "filter" || m == "t" ? 3
                           : m == "transmit" ? 4
-                          : m == "gray" || m == "grey" ? 5 : -1;
-    if (component < 0) error(member.where(), fmt::format("a colour has no component '.{}'", m));
+                          : (m == "gray" || m == "grey") && def->pigment ? 5 : -1;
+    const int components = def->pigment ? 6 : def->spline ? def->spline->components() : 3;
+    if (component < 0 || component >= components) error(member.where(), fmt::format("{} has no component '.{}'", what, m));
     FunctionProgram::Node n;
     n.op = Op::external;
-    n.c = c.program->add_external(std::make_shared<PigmentComponent>(def->pigment, component));
+    n.c = def->pigment     ? c.program->add_external(std::make_shared<PigmentComponent>(def->pigment, component))
+          : def->spline    ? c.program->add_external(std::make_shared<SplineComponent>(def->spline, component))
+                           : c.program->add_external(std::make_shared<TransformComponent>(def->transform, component));
     n.first_argument = c.program->add_arguments(args);
-    n.argument_count = 3;
+    n.argument_count = static_cast<std::uint32_t>(args.size());
     return c.checked(*this, c.program->add(n), name.where());
   }
   // Compiled first, while no token is looked ahead: the callee's body is read in a frame of

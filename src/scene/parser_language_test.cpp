@@ -416,23 +416,19 @@ TEST(ParserExamples, UserFunctionErrorsNameTheFunction) {
   EXPECT_TRUE(contains(e.what(), "two parameters named 'a'")) << e.what();
 }
 
-// Transform, spline and unsupported internal functions are parsed; their calls return
-// placeholder zeros, with a warning.
+// Internal functions solidray lacks are parsed; their calls return placeholder zeros, with a
+// warning.
 TEST(ParserExamples, FunctionKindsNotEvaluatedArePlaceholders) {
   auto scene = parse(
-      "#declare P = function { transform { translate <1, 2, 3> } }\n"
-      "#declare S = function { spline { linear_spline 0, <0, 0, 0>, 1, <1, 1, 1> } }\n"
       "#declare I = function { internal(0) }\n"
-      "#declare V = S(0.5) + P(1, 2, 3) + I(1, 2, 3);\n"
+      "#declare V = <0, 0, 0> + I(1, 2, 3);\n"
       "sphere { V, 1 }");
   const auto& s = std::get<SphereDesc>(scene.objects.at(0).primitive);
   EXPECT_DOUBLE_EQ(s.centre.x, 0);
   std::string all;
   for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "'function { transform … }' is not supported yet")) << all;
   EXPECT_TRUE(contains(all, "this internal function is not supported yet")) << all;
-  EXPECT_TRUE(contains(all, "calling the user-defined function 'P' is not supported yet; it returns <0, 0, 0>")) << all;
-  EXPECT_TRUE(contains(all, "calling the user-defined function 'S' is not supported yet; it returns <0, 0, 0>")) << all;
+  EXPECT_TRUE(contains(all, "calling the user-defined function 'I' is not supported yet; it returns 0")) << all;
 }
 
 // Splines give POV-Ray 3.7's values (printed with #debug): the four kinds at non-uniform

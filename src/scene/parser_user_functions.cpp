@@ -3,9 +3,10 @@
 // and evaluated at each call, with the arguments bound as local identifiers (and the
 // identifiers it names as they were at the declaration), by the same expression parser as
 // the rest of the scene. functions.inc's internal functions are evaluated where solidray
-// has them (scene/internal_functions.hpp); pattern functions give their pattern's value and
-// pigment functions their pigment's colour; transform and spline functions, and the other
-// internal ones, stay placeholders whose calls return zero. Isosurfaces and the function
+// has them (scene/internal_functions.hpp); pattern functions give their pattern's value,
+// pigment functions their pigment's colour, spline functions the spline's value and
+// transform functions the transformed point; the other internal functions stay
+// placeholders whose calls return zero. Isosurfaces and the function
 // pattern compile bodies instead (parser_function_compiler.cpp).
 
 #include <fmt/format.h>
@@ -103,6 +104,22 @@ Value Parser::parse_function_declaration(TokenRef keyword) {
     }
     return Shared<FunctionDef>(std::move(function));
   }
+  if (kind == "spline" || kind == "transform") {
+    // function { spline { … } }: the spline's value at t; function { transform { … } }: the
+    // point (x, y, z) transformed. Vector functions: a compiled function takes one component.
+    const TokenRef word = next();
+    function->file = nullptr;
+    if (kind == "spline") {
+      const Value v = parse_spline(word);
+      function->spline = std::get<Shared<Spline>>(v);
+      function->params = {"t"};
+    } else {
+      function->transform = std::make_shared<const Transform>(*parse_transform_item(word));
+      function->params = {"x", "y", "z"};
+    }
+    expect("}", "the {} of a function", kind);
+    return Shared<FunctionDef>(std::move(function));
+  }
   if (!kind.empty()) {
     skip_braced_body(open);
     // A kind solidray does not evaluate: calls return zero of the kind's type.
@@ -153,6 +170,15 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
     error_argument_count(name, "function", std::string(name->text), function->loc, function->params.size(), args.size());
   if (function->internal >= 0) return Numeric::scalar(internal_function(function->internal)->evaluate(args.data()));
   if (function->pigment) return Numeric::color(function->pigment->at(Vec3(args[0], args[1], args[2])));
+  if (function->transform) return Numeric::vector(function->transform->point(Vec3(args[0], args[1], args[2])));
+  if (function->spline) {
+    const Spline::Point p = function->spline->at(args[0]);
+    Numeric r;
+    r.kind = Numeric::Kind::vector;
+    r.size = function->spline->components();
+    for (int k = 0; k < r.size; ++k) r.c[static_cast<std::size_t>(k)] = p[static_cast<std::size_t>(k)];
+    return r;
+  }
   if (!function->file) return Numeric::scalar((*function->compiled)(std::span<const double>(args)));
   Frame f;
   f.kind = FrameKind::function;

@@ -104,6 +104,10 @@ struct FunctionDef {
   // `function { pigment { … } }`: the pigment, whose colour at (x, y, z) a call gives (file
   // is then null: there is no body to read).
   std::shared_ptr<const Pigment> pigment;
+  // `function { spline { … } }` (of t) and `function { transform { … } }` (of x, y, z): their
+  // vector values, the spline's at t and the point transformed (file null, as for pigments).
+  std::shared_ptr<const Spline> spline;
+  std::shared_ptr<const Transform> transform;
   // The body compiled for the render, at the first use that needs it (parse-time calls
   // read the body instead, when there is one: a `function { pattern { … } }` has only its
   // program). Set once, during the single-threaded parse.

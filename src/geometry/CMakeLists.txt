@@ -12,6 +12,7 @@ add_library(solidray_geometry
   isosurface.cpp
   blob.cpp
   sor.cpp
+  prism.cpp
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
@@ -35,6 +36,7 @@ solidray_add_tests(geometry_test solidray_geometry
   isosurface_test.cpp
   blob_test.cpp
   sor_test.cpp
+  prism_test.cpp
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp

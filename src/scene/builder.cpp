@@ -21,6 +21,7 @@
 #include "geometry/superellipsoid.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
@@ -165,6 +166,13 @@ class ShapeBuilder {
               if (b.components.empty()) throw InputError(object.loc, "a blob needs at least one component");
               try {
                 return primitive(std::make_unique<Blob>(b.components, b.threshold, b.sturm, world, inv));
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
+            },
+            [&](const PrismDesc& d) -> std::unique_ptr<Shape> {
+              try {
+                return primitive(std::make_unique<Prism>(d.segments, d.height1, d.height2, d.conic, d.open, world, inv));
               } catch (const InputError& e) {
                 throw InputError(object.loc, e.what());
               }

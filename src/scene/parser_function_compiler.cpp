@@ -206,7 +206,9 @@ std::shared_ptr<const FunctionProgram> Parser::compiled(const FunctionDef& def, 
   if (def.compiled) return def.compiled;
   if (def.internal >= 0) {
     const InternalFunction* f = internal_function(def.internal);
-    if (!f) throw NotCompiled{name.where(), fmt::format("internal function {}", def.internal)};
+    if (!f)
+      throw NotCompiled{name.where(),
+                        fmt::format("internal function {} cannot be compiled for the render yet", def.internal)};
     auto program = std::make_shared<FunctionProgram>();
     std::vector<std::int32_t> args;
     for (int i = 0; i < f->parameters; ++i) {
@@ -358,8 +360,9 @@ std::int32_t Parser::compile_primary(FunctionCompilation& c) {
     return compile_user_call(c, t, held);
   }
   if (const auto* placeholder = std::get_if<UnsupportedValue>(&*value))
-    throw NotCompiled{t.where(), placeholder->feature == "function" ? "an unsupported internal function in a function"
-                                                                    : placeholder->feature};
+    throw NotCompiled{t.where(), fmt::format("{} cannot be compiled for the render yet",
+                                             placeholder->feature == "function" ? "an unsupported internal function"
+                                                                                : placeholder->feature)};
   const auto* n = std::get_if<Numeric>(&*value);
   if (!n) error(t.where(), fmt::format("a function can use floats only, but '{}' is a {}", w, type_name(*value)));
   if (n->is_scalar()) return c.constant(n->value());

@@ -183,11 +183,12 @@ class Parser {
   void skip_braced_body(TokenRef open, std::vector<std::string>* identifiers = nullptr);
 
   // ---- functions compiled for the render (parser_function_compiler.cpp) -----------------
-  // What a function needs that cannot be compiled yet (a pigment function, an internal
-  // function solidray lacks): the object or pattern using it is dropped with a warning.
+  // What an object or pattern needs that solidray cannot draw yet (an internal function it
+  // lacks, in a compiled function; a prism's quadratic spline): the object or pattern is
+  // dropped with a warning, `what` followed by what became of it.
   struct NotCompiled {
     Where at;
-    std::string feature;
+    std::string what;
   };
   struct FunctionCompilation;
   // A function body's expression with these parameters, read from the current token (the
@@ -292,6 +293,8 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // prism { … } up to its modifiers (parser_shapes.cpp).
+  PrismDesc parse_prism_parameters();
   // blob { … } up to its modifiers (parser_shapes.cpp).
   BlobDesc parse_blob_parameters();
   // isosurface { … } up to its modifiers (parser_function_compiler.cpp).

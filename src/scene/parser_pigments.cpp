@@ -138,8 +138,7 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
           pigment.wave = WaveType::ramp;
           pigment.list_pigments.clear();
         } catch (const NotCompiled& e) {
-          warn(e.at, fmt::format("{} cannot be compiled for the render yet; the pigment is a solid mid grey",
-                                 e.feature));
+          warn(e.at, fmt::format("{}; the pigment is a solid mid grey", e.what));
           pigment.kind = PatternKind::solid;
           pigment.colors = {ColorFT{Color(0.5)}};
         }

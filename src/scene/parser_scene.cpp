@@ -16,7 +16,7 @@ namespace solidray {
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
       "height_field", "julia_fractal",  "lathe", "lemon",
-      "light_group",   "ovus",         "parametric",   "polygon",        "prism",
+      "light_group",   "ovus",         "parametric",   "polygon",
       "sphere_sweep",  "text"};
   return words.contains(w);
 }
@@ -292,9 +292,9 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     try {
       parse_shape_parameters(keyword, o);
     } catch (const NotCompiled& e) {
-      // An isosurface whose function solidray cannot compile yet: dropped, as before it
-      // was drawn at all.
-      warn(e.at, fmt::format("{} cannot be compiled for the render yet; this {} is left out", e.feature, w));
+      // An isosurface whose function solidray cannot compile yet, a prism of a spline kind
+      // it does not draw: left out, as such objects were before they were drawn at all.
+      warn(e.at, fmt::format("{}; this {} is left out", e.what, w));
       skip_to_block_end(w);
       next();
       return std::nullopt;

@@ -16,7 +16,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" ||
          is_csg_keyword(w);
 }
 
@@ -57,6 +57,80 @@ int poly_term_index(int order, int i, int j, int k) {
 constexpr int kMaxPolyOrder = 12;  // Poly::kMaxOrder: the Sturm solver's limit
 
 }  // namespace
+
+PrismDesc Parser::parse_prism_parameters() {
+  PrismDesc d;
+  std::string spline = "linear_spline";
+  const Where start = peek().where();
+  while (true) {
+    const TokenRef& t = peek();
+    if (t->is_word("linear_spline") || t->is_word("quadratic_spline") || t->is_word("cubic_spline") ||
+        t->is_word("bezier_spline")) {
+      spline = next()->text;
+    } else if (t->is_word("linear_sweep") || t->is_word("conic_sweep")) {
+      d.conic = next()->is_word("conic_sweep");
+    } else {
+      break;
+    }
+  }
+  d.height1 = parse_float("the prism's first height");
+  accept(",");
+  d.height2 = parse_float("the prism's second height");
+  accept(",");
+  const Where count_at = peek().where();
+  // Read like a vector component, so that `4 <-1, 0>` (no comma) is not 4 < −1.
+  const double n = scalar_of(parse_additive(), count_at, "a float for the number of points of the prism");
+  if (n != std::floor(n) || n < 3 || n > 1e7) error(count_at, "a prism needs a whole number of points, at least 3");
+  std::vector<Prism::Point> points;
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    accept(",");
+    const Where at = peek().where();
+    const Numeric v = parse_numeric("a point <x, z> of the prism");
+    if (v.is_scalar()) error(at, "a prism's points are 2-D vectors <x, z>");
+    points.push_back({v.component(0), v.component(1)});
+  }
+  while (true) {
+    if (accept_word("open")) {
+      d.open = true;
+    } else if (accept_word("sturm")) {
+      if (starts_expression(peek())) parse_float("sturm");  // the cubics are solved in closed form
+    } else {
+      break;
+    }
+  }
+  if (d.height1 == d.height2) error(start, "a prism's two heights must differ");
+  if (spline == "linear_spline") {
+    // Sub-polygons: one closes where its first point comes again; the last closes itself.
+    auto same = [](const Prism::Point& a, const Prism::Point& b) { return a.x == b.x && a.z == b.z; };
+    auto edge = [&](const Prism::Point& a, const Prism::Point& b) {
+      if (!same(a, b)) d.segments.push_back({a, b});
+    };
+    std::size_t first = 0, i = 1;
+    while (i < points.size()) {
+      edge(points[i - 1], points[i]);
+      if (same(points[i], points[first])) {
+        first = i + 1;
+        i = first + 1;
+      } else {
+        ++i;
+      }
+    }
+    if (first + 1 < points.size()) {
+      warn(count_at, "the prism's last sub-prism is not closed (its first point does not come again): closing it");
+      edge(points.back(), points[first]);
+    }
+    if (d.segments.empty()) error(count_at, "this prism's points enclose nothing");
+  } else if (spline == "bezier_spline") {
+    // Four points a segment: an end, two controls, the other end.
+    if (points.size() % 4 != 0)
+      error(count_at, "a bezier_spline prism takes 4 points per segment: the count must be a multiple of 4");
+    for (std::size_t i = 0; i < points.size(); i += 4)
+      d.segments.push_back({points[i], points[i + 1], points[i + 2], points[i + 3]});
+  } else {
+    throw NotCompiled{start, fmt::format("a prism with a {} is not supported yet", spline)};
+  }
+  return d;
+}
 
 BlobDesc Parser::parse_blob_parameters() {
   BlobDesc d;
@@ -278,11 +352,14 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_isosurface_parameters();
   } else if (w == "blob") {
     o.primitive = parse_blob_parameters();
+  } else if (w == "prism") {
+    o.primitive = parse_prism_parameters();
   } else if (w == "sor") {
     // sor { n, <r0, y0>, … <r(n−1), y(n−1)> [open] [sturm] }
     SorDesc d;
     const Where at = peek().where();
-    const double n = parse_float("the number of points of the sor");
+    // Read like a vector component, so that `5 <0, 1>` (no comma) is not 5 < 0.
+    const double n = scalar_of(parse_additive(), at, "a float for the number of points of the sor");
     if (n != std::floor(n) || n < 4 || n > 1e6) error(at, "a sor needs a whole number of points, at least 4");
     double last_y = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < static_cast<int>(n); ++i) {

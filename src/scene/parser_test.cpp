@@ -611,7 +611,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     lathe { linear_spline 2, <0, 0>, <1, 1> pigment { rgb 1 } }
     lathe { linear_spline 2, <0, 0>, <2, 1> }
     polygon { 3, <0, 0>, <1, 0>, <0, 1> }
-    #declare B = prism { 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }
+    #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
     object { B }
     sphere { 0, 1
       normal { facets 0.5 scale 0.1 }
@@ -623,7 +623,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lathe'", "'polygon'", "'prism'",   "'facets'",
+  std::vector<std::string> expected = {"'lathe'", "'polygon'", "'sphere_sweep'",   "'facets'",
                                        "'caustics'", "'irid'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -1222,10 +1222,40 @@ TEST(ParserShapes, Blobs) {
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
 }
 
+// prism { … }: linear sub-prisms closed by repeating their first point (the last closed by
+// itself, with POV-Ray's warning), Bézier segments of 4 points, the sweep kinds, open; the
+// spline kinds solidray does not draw leave the prism out with a warning.
+TEST(ParserShapes, Prisms) {
+  auto scene = parse(
+      "prism { linear_spline 0, 1, 9, <0, 0>, <2, 0>, <2, 2>, <0, 0>, <1, 1>, <1.5, 1>, <1.5, 1.5>, <1, 1>, <3, 3> }\n"
+      "prism { bezier_spline conic_sweep 0.2, 1, 4, <1, 0>, <1, 1>, <0, 1>, <1, 0> open }\n"
+      "prism { quadratic_spline 0, 1, 4, <0, 0>, <1, 0>, <1, 1>, <0, 0> }\n"
+      "prism { -1, 1, 3, <0, 0>, <1, 0>, <0, 1> }\n"
+      "prism { -0.5, 0.5, 4 <-1, -0.3>, <1, 0>, <-1, 0.3>, <-1, -0.3> }");  // no comma after the count
+  ASSERT_EQ(scene.objects.size(), 4u);
+  EXPECT_EQ(std::get<PrismDesc>(scene.objects[3].primitive).segments.size(), 3u);
+  const auto& linear = std::get<PrismDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(linear.segments.size(), 6u);  // two triangles; the lone <3, 3> encloses nothing
+  EXPECT_FALSE(linear.conic);
+  const auto& bezier = std::get<PrismDesc>(scene.objects[1].primitive);
+  ASSERT_EQ(bezier.segments.size(), 1u);
+  EXPECT_EQ(bezier.segments[0].size(), 4u);
+  EXPECT_TRUE(bezier.conic);
+  EXPECT_TRUE(bezier.open);
+  EXPECT_EQ(std::get<PrismDesc>(scene.objects[2].primitive).segments.size(), 3u);  // closed by itself
+  std::string all;
+  for (const auto& w : scene.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "a prism with a quadratic_spline is not supported yet; this prism is left out")) << all;
+  EXPECT_TRUE(contains(all, "the prism's last sub-prism is not closed")) << all;
+  EXPECT_TRUE(contains(parse_error("prism { bezier_spline 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }").what(), "multiple of 4"));
+  EXPECT_TRUE(contains(parse_error("prism { 1, 1, 3, <0, 0>, <1, 0>, <0, 1> }").what(), "two heights must differ"));
+  EXPECT_TRUE(contains(parse_error("prism { 0, 1, 3, 1, 2, 3 }").what(), "2-D vectors"));
+}
+
 // sor { n, <r, y>, … [open] [sturm] }: POV-Ray's checks — at least 4 points, 2-D, radii not
 // negative, the points the curve passes through rising (the first and last may lie anywhere).
 TEST(ParserShapes, SurfacesOfRevolution) {
-  const auto scene = parse("sor { 5, <0.3, 5>, <0.7, -0.8>, <0.5, 0>, <0.7, 0.8>, <0.3, -3> open sturm }");
+  const auto scene = parse("sor { 5 <0.3, 5>, <0.7, -0.8>, <0.5, 0>, <0.7, 0.8>, <0.3, -3> open sturm }");
   const auto& d = std::get<SorDesc>(scene.objects.at(0).primitive);
   ASSERT_EQ(d.points.size(), 5u);
   EXPECT_DOUBLE_EQ(d.points[1].r, 0.7);

@@ -16,6 +16,7 @@
 #include "core/vec3.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
@@ -84,6 +85,15 @@ struct TorusDesc {
 // superellipsoid { <e, n> }: in the cube [−1, 1]³ (geometry/superellipsoid.hpp).
 struct SuperellipsoidDesc {
   double e = 1, n = 1;
+};
+
+// prism { [linear_spline | bezier_spline] [linear_sweep | conic_sweep] h1, h2, n, <x, z>, …
+// [open] [sturm] }: the curves' segments (geometry/prism.hpp).
+struct PrismDesc {
+  std::vector<Prism::Segment> segments;
+  double height1 = 0, height2 = 1;
+  bool conic = false;
+  bool open = false;
 };
 
 // sor { n, <r, y>, … [open] [sturm] }: the points as written (geometry/sor.hpp).
@@ -161,7 +171,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

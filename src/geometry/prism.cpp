@@ -1,0 +1,220 @@
+#include "geometry/prism.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "core/error.hpp"
+#include "core/polynomial_roots.hpp"
+
+namespace solidray {
+
+namespace {
+
+double eval(const std::array<double, 4>& c, double s) { return ((c[0] * s + c[1]) * s + c[2]) * s + c[3]; }
+double slope(const std::array<double, 4>& c, double s) { return (3 * c[0] * s + 2 * c[1]) * s + c[2]; }
+
+// Roots in [0, 1) of c[0]·s³ + … + c[3] (none when it is identically 0: a segment lying on
+// the line, which the neighbouring segments' ends account for).
+int unit_roots(const double c[4], double* out) {
+  if (c[0] == 0 && c[1] == 0 && c[2] == 0) return 0;
+  double r[3];
+  const int n = solve_cubic(c, r);
+  int k = 0;
+  for (int i = 0; i < n; ++i)
+    if (r[i] >= 0 && r[i] < 1 && (k == 0 || r[i] != out[k - 1])) out[k++] = r[i];
+  return k;
+}
+
+}  // namespace
+
+Prism::Prism(std::vector<Segment> segments, double height1, double height2, bool conic, bool open,
+             const Transform& world_from_object, bool inverted)
+    : TransformedShape(world_from_object, inverted),
+      y_lo_(std::min(height1, height2)),
+      y_hi_(std::max(height1, height2)),
+      conic_(conic),
+      open_(open) {
+  if (segments.empty()) throw InputError("a prism needs at least one segment");
+  if (!(y_lo_ < y_hi_)) throw InputError("a prism's two heights must differ");
+  lo_x_ = lo_z_ = std::numeric_limits<double>::infinity();
+  hi_x_ = hi_z_ = -std::numeric_limits<double>::infinity();
+  for (const Segment& s : segments) {
+    Curve c;
+    if (s.size() == 2) {
+      c.cx = {0, 0, s[1].x - s[0].x, s[0].x};
+      c.cz = {0, 0, s[1].z - s[0].z, s[0].z};
+    } else if (s.size() == 4) {
+      // The Bézier (1−s)³P0 + 3s(1−s)²P1 + 3s²(1−s)P2 + s³P3 in powers of s.
+      auto power = [](double p0, double p1, double p2, double p3) {
+        return std::array<double, 4>{-p0 + 3 * p1 - 3 * p2 + p3, 3 * p0 - 6 * p1 + 3 * p2, -3 * p0 + 3 * p1, p0};
+      };
+      c.cx = power(s[0].x, s[1].x, s[2].x, s[3].x);
+      c.cz = power(s[0].z, s[1].z, s[2].z, s[3].z);
+    } else {
+      throw InputError("a prism segment has 2 or 4 control points");
+    }
+    for (const Point& p : s) {
+      lo_x_ = std::min(lo_x_, p.x);
+      hi_x_ = std::max(hi_x_, p.x);
+      lo_z_ = std::min(lo_z_, p.z);
+      hi_z_ = std::max(hi_z_, p.z);
+    }
+    curves_.push_back(c);
+  }
+}
+
+Bounds3 Prism::bounds() const {
+  if (inverted()) return Bounds3::infinite();
+  Bounds3 b;
+  if (!conic_) {
+    b = {{lo_x_, y_lo_, lo_z_}, {hi_x_, y_hi_, hi_z_}};
+  } else {
+    // The curves scaled by y: the extremes lie at the two heights.
+    for (double h : {y_lo_, y_hi_})
+      for (double x : {lo_x_, hi_x_})
+        for (double z : {lo_z_, hi_z_}) b.grow(Vec3(h * x, h, h * z));
+  }
+  return world_from_object().bounds(b);
+}
+
+bool Prism::in_region(double x, double z) const {
+  // Crossings of the ray from (x, z) towards +x: where a curve's z(s) = z, past x.
+  int count = 0;
+  for (const Curve& c : curves_) {
+    const double poly[4] = {c.cz[0], c.cz[1], c.cz[2], c.cz[3] - z};
+    double s[3];
+    const int n = unit_roots(poly, s);
+    for (int i = 0; i < n; ++i)
+      if (eval(c.cx, s[i]) > x) ++count;
+  }
+  return count % 2 == 1;
+}
+
+void Prism::crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const {
+  const Vec3 &o = r.origin, &d = r.direction;
+  // The plane holding the ray: a·x + b·z + c = 0 in the curves' plane.
+  double a, b, c;
+  if (conic_) {
+    a = o.z * d.y - o.y * d.z;
+    b = o.y * d.x - o.x * d.y;
+    c = o.x * d.z - o.z * d.x;
+  } else {
+    a = d.z;
+    b = -d.x;
+    c = d.x * o.z - d.z * o.x;
+  }
+  if (a != 0 || b != 0) {
+    for (std::size_t k = 0; k < curves_.size(); ++k) {
+      const Curve& cv = curves_[k];
+      double poly[4];
+      for (int i = 0; i < 4; ++i) poly[i] = a * cv.cx[i] + b * cv.cz[i];
+      poly[3] += c;
+      double s[3];
+      const int n = unit_roots(poly, s);
+      for (int i = 0; i < n; ++i) {
+        const double bx = eval(cv.cx, s[i]), bz = eval(cv.cz, s[i]);
+        double t;
+        if (!conic_) {
+          t = std::abs(d.x) >= std::abs(d.z) ? (bx - o.x) / d.x : (bz - o.z) / d.z;
+        } else {
+          // x = y·bx, z = y·bz along the ray: the better conditioned of the two.
+          const double dxn = d.x - d.y * bx, dzn = d.z - d.y * bz;
+          if (dxn == 0 && dzn == 0) continue;
+          t = std::abs(dxn) >= std::abs(dzn) ? (o.y * bx - o.x) / dxn : (o.y * bz - o.z) / dzn;
+        }
+        const double y = o.y + t * d.y;
+        if (y >= y_lo_ && y <= y_hi_ && std::isfinite(t)) out.emplace_back(t, static_cast<std::int32_t>(k));
+      }
+    }
+  }
+  if (d.y != 0) {
+    for (const auto& [h, part] : {std::pair{y_lo_, bottom_part()}, std::pair{y_hi_, top_part()}}) {
+      const double t = (h - o.y) / d.y;
+      const Vec3 p = o + t * d;
+      if (conic_ && h == 0) continue;  // the apex: a point
+      const double scale = conic_ ? h : 1;
+      if (in_region(p.x / scale, p.z / scale)) out.emplace_back(t, cap_part(part));
+    }
+  }
+  std::sort(out.begin(), out.end());
+}
+
+void Prism::object_spans(const Ray& r, SpanList& out) const {
+  thread_local std::vector<std::pair<double, std::int32_t>> t;
+  t.clear();
+  crossings(r, t);
+  SpanEnd enter;
+  bool inside = false;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const bool next_inside = i + 1 < t.size() && t[i + 1].first > t[i].first &&
+                             object_inside(r.at(0.5 * (t[i].first + t[i + 1].first)));
+    if (next_inside && !inside) enter = {t[i].first, this, t[i].second};
+    if (!next_inside && inside) out.push_back({enter, {t[i].first, this, t[i].second}});
+    inside = next_inside;
+  }
+}
+
+std::optional<Hit> Prism::intersect(const Ray& ray, double t_min, double t_max) const {
+  // Through the spans, so that a crossing counts only where the inside changes.
+  thread_local SpanList spans;
+  spans.clear();
+  object_spans(object_ray(ray), spans);
+  for (const Span& s : spans)
+    for (const SpanEnd* e : {&s.enter, &s.exit})
+      if (e->part >= 0 && e->t > t_min && e->t < t_max) return Hit{e->t, this, e->part};
+  return std::nullopt;
+}
+
+double Prism::parameter_near(const Curve& c, double x, double z) const {
+  // The nearest of 33 samples, then Newton steps on the squared distance.
+  double best = 0, best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 32; ++i) {
+    const double s = i / 32.0, dx = eval(c.cx, s) - x, dz = eval(c.cz, s) - z;
+    if (dx * dx + dz * dz < best_d) {
+      best_d = dx * dx + dz * dz;
+      best = s;
+    }
+  }
+  for (int i = 0; i < 8; ++i) {
+    const double dx = eval(c.cx, best) - x, dz = eval(c.cz, best) - z;
+    const double tx = slope(c.cx, best), tz = slope(c.cz, best);
+    const double sx = 6 * c.cx[0] * best + 2 * c.cx[1], sz = 6 * c.cz[0] * best + 2 * c.cz[1];
+    const double g = dx * tx + dz * tz, h = tx * tx + tz * tz + dx * sx + dz * sz;
+    if (!(h > 0)) break;
+    best = std::clamp(best - g / h, 0.0, 1.0);
+  }
+  return best;
+}
+
+Vec3 Prism::object_normal(const Vec3& p, std::int32_t part) const {
+  if (part < 0) part = -part - 1;
+  if (part == bottom_part()) return {0, -1, 0};
+  if (part == top_part()) return {0, 1, 0};
+  const Curve& c = curves_[static_cast<std::size_t>(part)];
+  const double scale = conic_ && p.y != 0 ? p.y : 1;
+  const double s = parameter_near(c, p.x / scale, p.z / scale);
+  const double tx = slope(c.cx, s), tz = slope(c.cz, s);
+  Vec3 n;
+  if (!conic_) {
+    n = {tz, 0, -tx};
+  } else {
+    // The wall (y·x(s), y, y·z(s)): the cross product of its two tangents.
+    const double bx = eval(c.cx, s), bz = eval(c.cz, s);
+    n = Vec3(-tz, tz * bx - tx * bz, tx) * p.y;
+  }
+  if (length_squared(n) == 0) return {1, 0, 0};
+  // Outward: the even-odd rule gives the curves no orientation, so ask which side is solid.
+  const Vec3 step = normalize(n) * (1e-7 * std::max(1.0, max_component(abs(p))));
+  return object_inside(p + step) ? -n : n;
+}
+
+bool Prism::object_inside(const Vec3& p) const {
+  if (!(p.y >= y_lo_ && p.y <= y_hi_)) return false;
+  if (!conic_) return in_region(p.x, p.z);
+  if (p.y == 0) return false;
+  return in_region(p.x / p.y, p.z / p.y);
+}
+
+}  // namespace solidray

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/polynomial_roots.hpp"
 #include "core/roots.hpp"
+#include "geometry/crossing_spans.hpp"
 
 namespace solidray {
 
@@ -207,29 +208,20 @@ void Blob::crossings(const Ray& r, std::vector<double>& out) const {
 }
 
 void Blob::object_spans(const Ray& r, SpanList& out) const {
-  thread_local std::vector<double> t;
+  thread_local std::vector<double> roots;
+  thread_local std::vector<Crossing> t;
+  roots.clear();
+  crossings(r, roots);
   t.clear();
-  crossings(r, t);
-  // Inside between two crossings where the field there is above the threshold (a touching,
-  // double root leaves an empty gap; before the first and after the last, the field is 0).
-  double enter = 0;
-  bool inside = false;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const bool next_inside = i + 1 < t.size() && t[i + 1] > t[i] && field(r.at(0.5 * (t[i] + t[i + 1]))) > threshold_;
-    if (next_inside && !inside) enter = t[i];
-    if (!next_inside && inside) out.push_back({{enter, this, 0}, {t[i], this, 0}});
-    inside = next_inside;
-  }
+  for (double v : roots) t.emplace_back(v, 0);
+  spans_from_crossings(this, r, t, [&](const Vec3& p) { return field(p) > threshold_; }, out);
 }
 
 std::optional<Hit> Blob::intersect(const Ray& ray, double t_min, double t_max) const {
   thread_local SpanList spans;
   spans.clear();
   object_spans(object_ray(ray), spans);
-  for (const Span& s : spans)
-    for (double t : {s.enter.t, s.exit.t})
-      if (t > t_min && t < t_max) return Hit{t, this, 0};
-  return std::nullopt;
+  return first_surface_hit(this, spans, t_min, t_max);
 }
 
 Vec3 Blob::object_normal(const Vec3& p, std::int32_t) const {

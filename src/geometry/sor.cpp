@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/polynomial_roots.hpp"
 #include "core/roots.hpp"
+#include "geometry/crossing_spans.hpp"
 
 namespace solidray {
 
@@ -133,19 +134,10 @@ void Sor::crossings(const Ray& ray, std::vector<std::pair<double, std::int32_t>>
 }
 
 void Sor::object_spans(const Ray& r, SpanList& out) const {
-  thread_local std::vector<std::pair<double, std::int32_t>> t;
+  thread_local std::vector<Crossing> t;
   t.clear();
   crossings(r, t);
-  // Inside between two crossings where the midpoint is inside (a tangent leaves an empty gap).
-  SpanEnd enter;
-  bool inside = false;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const bool next_inside = i + 1 < t.size() && t[i + 1].first > t[i].first &&
-                             object_inside(r.at(0.5 * (t[i].first + t[i + 1].first)));
-    if (next_inside && !inside) enter = {t[i].first, this, t[i].second};
-    if (!next_inside && inside) out.push_back({enter, {t[i].first, this, t[i].second}});
-    inside = next_inside;
-  }
+  spans_from_crossings(this, r, t, [&](const Vec3& p) { return object_inside(p); }, out);
 }
 
 std::optional<Hit> Sor::intersect(const Ray& ray, double t_min, double t_max) const {
@@ -154,10 +146,7 @@ std::optional<Hit> Sor::intersect(const Ray& ray, double t_min, double t_max) co
   thread_local SpanList spans;
   spans.clear();
   object_spans(object_ray(ray), spans);
-  for (const Span& s : spans)
-    for (const SpanEnd* e : {&s.enter, &s.exit})
-      if (e->part >= 0 && e->t > t_min && e->t < t_max) return Hit{e->t, this, e->part};
-  return std::nullopt;
+  return first_surface_hit(this, spans, t_min, t_max);
 }
 
 Vec3 Sor::object_normal(const Vec3& p, std::int32_t part) const {

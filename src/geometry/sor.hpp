@@ -47,7 +47,7 @@ class Sor final : public TransformedShape {
   double h(const Segment& s, double y) const;
   double dh(const Segment& s, double y) const;
   // The crossings of the object-space ray with the surface, ascending: t and part.
-  void crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const;
+  void crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const;  // a Crossing each
 
   std::vector<Segment> segments_;
   double y_bottom_, y_top_, r_bottom_, r_top_;

@@ -93,6 +93,9 @@ image_test(sors 320 240 40 0.005)
 # prism: a linear frame (even-odd), an unclosed polygon, a bezier_spline outline, a conic
 # sweep, an open one, one in CSG (97.0 dB when added).
 image_test(prisms 320 240 40 0.005)
+# lathe: a cubic_spline vase with an open mouth, a linear profile, a bezier_spline pod, one in
+# a difference (identical to POV-Ray's render when added).
+image_test(lathes 320 240 40 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).

@@ -13,6 +13,8 @@ add_library(solidray_geometry
   blob.cpp
   sor.cpp
   prism.cpp
+  plane_curve.cpp
+  lathe.cpp
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
@@ -37,6 +39,7 @@ solidray_add_tests(geometry_test solidray_geometry
   blob_test.cpp
   sor_test.cpp
   prism_test.cpp
+  lathe_test.cpp
   poly_test.cpp
   triangle_test.cpp
   bicubic_patch_test.cpp

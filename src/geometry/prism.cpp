@@ -13,20 +13,8 @@ namespace solidray {
 
 namespace {
 
-double eval(const std::array<double, 4>& c, double s) { return ((c[0] * s + c[1]) * s + c[2]) * s + c[3]; }
-double slope(const std::array<double, 4>& c, double s) { return (3 * c[0] * s + 2 * c[1]) * s + c[2]; }
-
-// Roots in [0, 1) of c[0]·s³ + … + c[3] (none when it is identically 0: a segment lying on
-// the line, which the neighbouring segments' ends account for).
-int unit_roots(const double c[4], double* out) {
-  if (c[0] == 0 && c[1] == 0 && c[2] == 0) return 0;
-  double r[3];
-  const int n = solve_cubic(c, r);
-  int k = 0;
-  for (int i = 0; i < n; ++i)
-    if (r[i] >= 0 && r[i] < 1 && (k == 0 || r[i] != out[k - 1])) out[k++] = r[i];
-  return k;
-}
+double eval(const std::array<double, 4>& c, double s) { return PlaneCurve::at(c, s); }
+double slope(const std::array<double, 4>& c, double s) { return PlaneCurve::slope(c, s); }
 
 }  // namespace
 
@@ -44,15 +32,9 @@ Prism::Prism(std::vector<Segment> segments, double height1, double height2, bool
   for (const Segment& s : segments) {
     Curve c;
     if (s.size() == 2) {
-      c.cx = {0, 0, s[1].x - s[0].x, s[0].x};
-      c.cz = {0, 0, s[1].z - s[0].z, s[0].z};
+      c = PlaneCurve::line(s[0].x, s[0].z, s[1].x, s[1].z);
     } else if (s.size() == 4) {
-      // The Bézier (1−s)³P0 + 3s(1−s)²P1 + 3s²(1−s)P2 + s³P3 in powers of s.
-      auto power = [](double p0, double p1, double p2, double p3) {
-        return std::array<double, 4>{-p0 + 3 * p1 - 3 * p2 + p3, 3 * p0 - 6 * p1 + 3 * p2, -3 * p0 + 3 * p1, p0};
-      };
-      c.cx = power(s[0].x, s[1].x, s[2].x, s[3].x);
-      c.cz = power(s[0].z, s[1].z, s[2].z, s[3].z);
+      c = PlaneCurve::bezier({{{s[0].x, s[0].z}, {s[1].x, s[1].z}, {s[2].x, s[2].z}, {s[3].x, s[3].z}}});
     } else {
       throw InputError("a prism segment has 2 or 4 control points");
     }
@@ -84,11 +66,11 @@ bool Prism::in_region(double x, double z) const {
   // Crossings of the ray from (x, z) towards +x: where a curve's z(s) = z, past x.
   int count = 0;
   for (const Curve& c : curves_) {
-    const double poly[4] = {c.cz[0], c.cz[1], c.cz[2], c.cz[3] - z};
+    const double poly[4] = {c.v[0], c.v[1], c.v[2], c.v[3] - z};
     double s[3];
-    const int n = unit_roots(poly, s);
+    const int n = unit_cubic_roots(poly, s);
     for (int i = 0; i < n; ++i)
-      if (eval(c.cx, s[i]) > x) ++count;
+      if (eval(c.u, s[i]) > x) ++count;
   }
   return count % 2 == 1;
 }
@@ -110,12 +92,12 @@ void Prism::crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>
     for (std::size_t k = 0; k < curves_.size(); ++k) {
       const Curve& cv = curves_[k];
       double poly[4];
-      for (int i = 0; i < 4; ++i) poly[i] = a * cv.cx[i] + b * cv.cz[i];
+      for (int i = 0; i < 4; ++i) poly[i] = a * cv.u[i] + b * cv.v[i];
       poly[3] += c;
       double s[3];
-      const int n = unit_roots(poly, s);
+      const int n = unit_cubic_roots(poly, s);
       for (int i = 0; i < n; ++i) {
-        const double bx = eval(cv.cx, s[i]), bz = eval(cv.cz, s[i]);
+        const double bx = eval(cv.u, s[i]), bz = eval(cv.v, s[i]);
         double t;
         if (!conic_) {
           t = std::abs(d.x) >= std::abs(d.z) ? (bx - o.x) / d.x : (bz - o.z) / d.z;
@@ -157,41 +139,20 @@ std::optional<Hit> Prism::intersect(const Ray& ray, double t_min, double t_max) 
   return first_surface_hit(this, spans, t_min, t_max);
 }
 
-double Prism::parameter_near(const Curve& c, double x, double z) const {
-  // The nearest of 33 samples, then Newton steps on the squared distance.
-  double best = 0, best_d = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= 32; ++i) {
-    const double s = i / 32.0, dx = eval(c.cx, s) - x, dz = eval(c.cz, s) - z;
-    if (dx * dx + dz * dz < best_d) {
-      best_d = dx * dx + dz * dz;
-      best = s;
-    }
-  }
-  for (int i = 0; i < 8; ++i) {
-    const double dx = eval(c.cx, best) - x, dz = eval(c.cz, best) - z;
-    const double tx = slope(c.cx, best), tz = slope(c.cz, best);
-    const double sx = 6 * c.cx[0] * best + 2 * c.cx[1], sz = 6 * c.cz[0] * best + 2 * c.cz[1];
-    const double g = dx * tx + dz * tz, h = tx * tx + tz * tz + dx * sx + dz * sz;
-    if (!(h > 0)) break;
-    best = std::clamp(best - g / h, 0.0, 1.0);
-  }
-  return best;
-}
-
 Vec3 Prism::object_normal(const Vec3& p, std::int32_t part) const {
   if (part < 0) part = -part - 1;
   if (part == bottom_part()) return {0, -1, 0};
   if (part == top_part()) return {0, 1, 0};
   const Curve& c = curves_[static_cast<std::size_t>(part)];
   const double scale = conic_ && p.y != 0 ? p.y : 1;
-  const double s = parameter_near(c, p.x / scale, p.z / scale);
-  const double tx = slope(c.cx, s), tz = slope(c.cz, s);
+  const double s = c.nearest(p.x / scale, p.z / scale);
+  const double tx = slope(c.u, s), tz = slope(c.v, s);
   Vec3 n;
   if (!conic_) {
     n = {tz, 0, -tx};
   } else {
     // The wall (y·x(s), y, y·z(s)): the cross product of its two tangents.
-    const double bx = eval(c.cx, s), bz = eval(c.cz, s);
+    const double bx = eval(c.u, s), bz = eval(c.v, s);
     n = Vec3(-tz, tz * bx - tx * bz, tx) * p.y;
   }
   if (length_squared(n) == 0) return {1, 0, 0};

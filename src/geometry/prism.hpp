@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "geometry/plane_curve.hpp"
 #include "geometry/shape.hpp"
 
 namespace solidray {
@@ -40,18 +41,14 @@ class Prism final : public TransformedShape {
   void object_spans(const Ray& object_ray, SpanList& out) const override;
 
  private:
-  // A segment as polynomials in s ∈ [0, 1]: x(s) = cx[0]·s³ + cx[1]·s² + cx[2]·s + cx[3].
-  struct Curve {
-    std::array<double, 4> cx, cz;
-  };
+  // A segment as polynomials in s ∈ [0, 1]: u = x, v = z.
+  using Curve = PlaneCurve;
   std::int32_t bottom_part() const { return static_cast<std::int32_t>(curves_.size()); }
   std::int32_t top_part() const { return bottom_part() + 1; }
   std::int32_t cap_part(std::int32_t part) const { return open_ ? -part - 1 : part; }
   // Whether the 2-D point lies in the region (even-odd).
   bool in_region(double x, double z) const;
   void crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const;
-  // The parameter s on curve k nearest to the 2-D point (for the normal).
-  double parameter_near(const Curve& c, double x, double z) const;
 
   std::vector<Curve> curves_;
   double y_lo_, y_hi_;

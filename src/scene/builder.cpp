@@ -21,6 +21,7 @@
 #include "geometry/superellipsoid.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/lathe.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/torus.hpp"
@@ -170,6 +171,7 @@ class ShapeBuilder {
                 throw InputError(object.loc, e.what());
               }
             },
+            [&](const LatheDesc& d) { return primitive(std::make_unique<Lathe>(d.segments, world, inv)); },
             [&](const PrismDesc& d) -> std::unique_ptr<Shape> {
               try {
                 return primitive(std::make_unique<Prism>(d.segments, d.height1, d.height2, d.conic, d.open, world, inv));

@@ -293,6 +293,8 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // lathe { … } up to its modifiers (parser_shapes.cpp).
+  LatheDesc parse_lathe_parameters();
   // prism { … } up to its modifiers (parser_shapes.cpp).
   PrismDesc parse_prism_parameters();
   // blob { … } up to its modifiers (parser_shapes.cpp).

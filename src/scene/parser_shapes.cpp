@@ -16,7 +16,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" || w == "lathe" ||
          is_csg_keyword(w);
 }
 
@@ -57,6 +57,44 @@ int poly_term_index(int order, int i, int j, int k) {
 constexpr int kMaxPolyOrder = 12;  // Poly::kMaxOrder: the Sturm solver's limit
 
 }  // namespace
+
+LatheDesc Parser::parse_lathe_parameters() {
+  LatheDesc d;
+  std::string spline = "linear_spline";
+  const Where start = peek().where();
+  while (peek()->is_word("linear_spline") || peek()->is_word("quadratic_spline") || peek()->is_word("cubic_spline") ||
+         peek()->is_word("bezier_spline"))
+    spline = next()->text;
+  const Where count_at = peek().where();
+  // Read like a vector component, so that `4 <0, 1>` (no comma) is not 4 < 0.
+  const double n = scalar_of(parse_additive(), count_at, "a float for the number of points of the lathe");
+  const int least = spline == "linear_spline" ? 2 : spline == "quadratic_spline" ? 3 : 4;
+  if (n != std::floor(n) || n < least || n > 1e7)
+    error(count_at, fmt::format("a {} lathe needs a whole number of points, at least {}", spline, least));
+  std::vector<std::array<double, 2>> p;
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    accept(",");
+    const Where at = peek().where();
+    const Numeric v = parse_numeric("a point <r, y> of the lathe");
+    if (v.is_scalar()) error(at, "a lathe's points are 2-D vectors <r, y>");
+    p.push_back({v.component(0), v.component(1)});
+  }
+  while (accept_word("sturm"))
+    if (starts_expression(peek())) parse_float("sturm");  // Sturm sequences are always used
+  if (spline == "linear_spline") {
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) d.segments.push_back(PlaneCurve::line(p[i][0], p[i][1], p[i + 1][0], p[i + 1][1]));
+  } else if (spline == "cubic_spline") {
+    // Between the second point and the one before the last; the ends only set the slopes.
+    for (std::size_t i = 1; i + 2 < p.size(); ++i) d.segments.push_back(PlaneCurve::catmull_rom({p[i - 1], p[i], p[i + 1], p[i + 2]}));
+  } else if (spline == "bezier_spline") {
+    if (p.size() % 4 != 0)
+      error(count_at, "a bezier_spline lathe takes 4 points per segment: the count must be a multiple of 4");
+    for (std::size_t i = 0; i < p.size(); i += 4) d.segments.push_back(PlaneCurve::bezier({p[i], p[i + 1], p[i + 2], p[i + 3]}));
+  } else {
+    throw NotCompiled{start, "a lathe with a quadratic_spline is not supported yet"};
+  }
+  return d;
+}
 
 PrismDesc Parser::parse_prism_parameters() {
   PrismDesc d;
@@ -352,6 +390,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_isosurface_parameters();
   } else if (w == "blob") {
     o.primitive = parse_blob_parameters();
+  } else if (w == "lathe") {
+    o.primitive = parse_lathe_parameters();
   } else if (w == "prism") {
     o.primitive = parse_prism_parameters();
   } else if (w == "sor") {

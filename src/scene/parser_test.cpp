@@ -608,8 +608,8 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    lathe { linear_spline 2, <0, 0>, <1, 1> pigment { rgb 1 } }
-    lathe { linear_spline 2, <0, 0>, <2, 1> }
+    julia_fractal { <-0.08, 0.7, 0, 0> pigment { rgb 1 } }
+    julia_fractal { <-0.08, 0.7, 0, 0> }
     polygon { 3, <0, 0>, <1, 0>, <0, 1> }
     #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
     object { B }
@@ -623,12 +623,12 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lathe'", "'polygon'", "'sphere_sweep'",   "'facets'",
+  std::vector<std::string> expected = {"'julia_fractal'", "'polygon'", "'sphere_sweep'",   "'facets'",
                                        "'caustics'", "'irid'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'lathe' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'julia_fractal' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
@@ -1220,6 +1220,27 @@ TEST(ParserShapes, Blobs) {
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, -1, 1 } }").what(), "radius of a blob sphere must be positive"));
   EXPECT_TRUE(contains(parse_error("blob { cylinder { x, x, 1, 1 } }").what(), "two ends are the same point"));
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
+}
+
+// lathe { … }: linear, cubic (between the second and the last-but-one point) and Bézier
+// profiles; quadratic ones are left out with a warning; counts and point kinds are checked.
+TEST(ParserShapes, Lathes) {
+  auto scene = parse(
+      "lathe { 3 <0, 0>, <1, 0>, <0, 1> }\n"
+      "lathe { cubic_spline 5, <0, 0>, <1, 0>, <1, 1>, <0, 2>, <0, 3> sturm }\n"
+      "lathe { bezier_spline 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> }\n"
+      "lathe { quadratic_spline 3, <0, 0>, <1, 0>, <0, 1> }");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(std::get<LatheDesc>(scene.objects[0].primitive).segments.size(), 2u);
+  EXPECT_EQ(std::get<LatheDesc>(scene.objects[1].primitive).segments.size(), 2u);
+  EXPECT_EQ(std::get<LatheDesc>(scene.objects[2].primitive).segments.size(), 1u);
+  std::string all;
+  for (const auto& w : scene.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "a lathe with a quadratic_spline is not supported yet; this lathe is left out")) << all;
+  EXPECT_TRUE(contains(parse_error("lathe { cubic_spline 3, <0, 0>, <1, 0>, <0, 1> }").what(), "at least 4"));
+  EXPECT_TRUE(contains(parse_error("lathe { bezier_spline 5, <0, 0>, <1, 0>, <1, 1>, <0, 1>, <0, 2> }").what(),
+                       "multiple of 4"));
+  EXPECT_TRUE(contains(parse_error("lathe { 2, 1, 2 }").what(), "2-D vectors"));
 }
 
 // prism { … }: linear sub-prisms closed by repeating their first point (the last closed by

@@ -16,6 +16,7 @@
 #include "core/vec3.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/lathe.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/mesh.hpp"
@@ -85,6 +86,12 @@ struct TorusDesc {
 // superellipsoid { <e, n> }: in the cube [−1, 1]³ (geometry/superellipsoid.hpp).
 struct SuperellipsoidDesc {
   double e = 1, n = 1;
+};
+
+// lathe { [linear_spline | cubic_spline | bezier_spline] n, <r, y>, … [sturm] }: the
+// profile's segments, r as u and y as v (geometry/lathe.hpp).
+struct LatheDesc {
+  std::vector<PlaneCurve> segments;
 };
 
 // prism { [linear_spline | bezier_spline] [linear_sweep | conic_sweep] h1, h2, n, <x, z>, …
@@ -171,7 +178,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

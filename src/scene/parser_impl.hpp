@@ -196,7 +196,8 @@ class Parser {
   std::shared_ptr<const FunctionProgram> compile_function_body(const std::vector<std::string>& params, const Where& at);
   // A declared function's program, compiled at its first use and kept with it.
   std::shared_ptr<const FunctionProgram> compiled(const FunctionDef& def, TokenRef name);
-  // `function { … }` after the keyword (also `function { F }`?): the program of x, y, z.
+  // `function { … }` after the keyword (a body, or a declared function named alone, which
+  // takes x, y, z): the program of x, y, z.
   std::shared_ptr<const FunctionProgram> parse_inline_function(TokenRef keyword);
   std::int32_t compile_ternary(FunctionCompilation& c);
   std::int32_t compile_logical(FunctionCompilation& c);

@@ -120,14 +120,6 @@ Value Parser::parse_function_declaration(TokenRef keyword) {
     expect("}", "the {} of a function", kind);
     return Shared<FunctionDef>(std::move(function));
   }
-  if (!kind.empty()) {
-    skip_braced_body(open);
-    // A kind solidray does not evaluate: calls return zero of the kind's type.
-    const std::string feature = fmt::format("{} function", kind);
-    if (!warned(feature))
-      warn_once(feature, keyword.where(), fmt::format("'function {{ {} … }}' is not supported yet; ignored", kind));
-    return UnsupportedValue{"function", kind == "pigment" ? 5 : kind == "transform" || kind == "spline" ? 3 : 1};
-  }
   // POV-Ray compiles a function where it is declared: the identifiers its body names (other
   // than its parameters) keep the values they have now, whatever is declared later.
   std::vector<std::string> named;

@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Lathe|Isosurface|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -10,6 +10,11 @@
 
 #include "core/polynomial_roots.hpp"
 #include "geometry/bicubic_patch.hpp"
+#include "geometry/blob.hpp"
+#include "geometry/isosurface.hpp"
+#include "geometry/lathe.hpp"
+#include "geometry/prism.hpp"
+#include "geometry/sor.hpp"
 #include "geometry/box.hpp"
 #include "geometry/cone.hpp"
 #include "geometry/cylinder.hpp"
@@ -187,6 +192,82 @@ void BM_SuperellipsoidStarHit(benchmark::State& state) {
   run(state, s, camera_rays({0, 0, 0}, 0.5));
 }
 BENCHMARK(BM_SuperellipsoidStarHit);
+
+// The shapes whose crossings come from polynomial roots or a Lipschitz search, hit and miss.
+Blob three_balls() {
+  std::vector<Blob::Component> parts(3);
+  for (int i = 0; i < 3; ++i) {
+    parts[i].a = Vec3(0.6 * (i - 1), 0.2 * i, 0);
+    parts[i].radius = 0.9;
+  }
+  return Blob(parts, 0.5, false, kTilt);
+}
+void BM_BlobHit(benchmark::State& state) { run(state, three_balls(), camera_rays({0, 0.2, 0}, 0.5)); }
+BENCHMARK(BM_BlobHit);
+void BM_BlobMiss(benchmark::State& state) { run(state, three_balls(), camera_rays({2.2, 2.2, 0}, 0.3)); }
+BENCHMARK(BM_BlobMiss);
+
+Sor vase() { return Sor({{0.2, -1.5}, {0.6, -1}, {0.9, -0.3}, {0.4, 0.5}, {0.7, 1}, {0.3, 1.8}}, false, false, kTilt); }
+void BM_SorHit(benchmark::State& state) { run(state, vase(), camera_rays({0, 0, 0}, 0.5)); }
+BENCHMARK(BM_SorHit);
+void BM_SorMiss(benchmark::State& state) { run(state, vase(), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_SorMiss);
+
+Prism star() {
+  std::vector<Prism::Segment> segments;
+  for (int i = 0; i < 10; ++i) {
+    auto at = [](int k) {
+      const double a = k * std::numbers::pi / 5, r = k % 2 ? 0.45 : 1.0;
+      return Prism::Point{r * std::cos(a), r * std::sin(a)};
+    };
+    segments.push_back({at(i), at(i + 1)});
+  }
+  return Prism(segments, -0.5, 0.5, false, false, kTilt);
+}
+void BM_PrismHit(benchmark::State& state) { run(state, star(), camera_rays({0, 0, 0}, 0.4)); }
+BENCHMARK(BM_PrismHit);
+void BM_PrismMiss(benchmark::State& state) { run(state, star(), camera_rays({2.2, 2.2, 0}, 0.3)); }
+BENCHMARK(BM_PrismMiss);
+
+Lathe bottle() {
+  const std::array<double, 2> p[] = {{0, -1.2}, {0, -1}, {0.7, -0.9}, {0.9, 0}, {0.4, 0.8}, {0.6, 1.5}, {0.5, 1.6}, {0.4, 1.7}};
+  std::vector<PlaneCurve> segments;
+  for (int i = 1; i + 2 < 8; ++i) segments.push_back(PlaneCurve::catmull_rom({p[i - 1], p[i], p[i + 1], p[i + 2]}));
+  return Lathe(segments, kTilt);
+}
+void BM_LatheHit(benchmark::State& state) { run(state, bottle(), camera_rays({0, 0, 0}, 0.5)); }
+BENCHMARK(BM_LatheHit);
+void BM_LatheMiss(benchmark::State& state) { run(state, bottle(), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_LatheMiss);
+
+// The isosurface of a torus function (R 0.6, r 0.25) in its box: the compiled program's
+// cost per step times the steps of the Lipschitz search.
+Isosurface torus_isosurface() {
+  auto f = std::make_shared<FunctionProgram>();
+  auto node = [&](FunctionProgram::Op op, std::int32_t a = -1, std::int32_t b = -1, double v = 0,
+                  std::uint8_t fn = 0) {
+    FunctionProgram::Node n;
+    n.op = op;
+    n.a = a;
+    n.b = b;
+    n.value = v;
+    n.function = fn;
+    return f->add(n);
+  };
+  using Op = FunctionProgram::Op;
+  const auto sqrt_of = [&](std::int32_t a) { return node(Op::unary, a, -1, 0, static_cast<std::uint8_t>(FunctionProgram::Unary::sqrt)); };
+  const auto sq = [&](std::int32_t a) { return node(Op::mul, a, a); };
+  const auto x = node(Op::variable, 0), y = node(Op::variable, 1), z = node(Op::variable, 2);
+  const auto ring = node(Op::sub, sqrt_of(node(Op::add, sq(x), sq(z))), node(Op::constant, -1, -1, 0.6));
+  f->set_root(node(Op::sub, sqrt_of(node(Op::add, sq(ring), sq(y))), node(Op::constant, -1, -1, 0.25)), 3, 3);
+  Isosurface::Settings s;
+  s.function = f;
+  return Isosurface(s, Transform::rotate_degrees({60, 0, 20}));
+}
+void BM_IsosurfaceHit(benchmark::State& state) { run(state, torus_isosurface(), camera_rays({0, 0.5, 0}, 0.3)); }
+BENCHMARK(BM_IsosurfaceHit);
+void BM_IsosurfaceMiss(benchmark::State& state) { run(state, torus_isosurface(), camera_rays({1.4, 1.4, 0}, 0.2)); }
+BENCHMARK(BM_IsosurfaceMiss);
 
 void BM_TorusSturmHit(benchmark::State& state) {
   const Torus t(1, 0.35, true, kFacing);

@@ -76,6 +76,8 @@ std::string Parser::fill(std::string_view what, std::string_view detail) {
 }
 
 void Parser::error(const Where& loc, const std::string& message) const {
+  if (loc.file && loc.file == declined_less_file_ && loc.offset == declined_less_offset_)
+    throw InputError(loc.loc(), message + " (a comparison needs parentheses: (A < B))", notes(loc.context));
   throw InputError(loc.loc(), message, notes(loc.context));
 }
 

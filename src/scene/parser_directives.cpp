@@ -79,6 +79,7 @@ void Parser::directive_declare(TokenRef d, bool local) {
   const int outer_defer = defer_directives_;
   try {
     defer_directives_ = 1;
+    const LessCompares compares(*this, false);  // `#declare N = 14 <…` even inside ( … )
     value = parse_rvalue();
   } catch (...) {
     deferring_ = outer;
@@ -244,6 +245,7 @@ void Parser::directive_version(TokenRef) {
 
 double Parser::parse_condition(std::string_view directive) {
   expect("(", directive);
+  const LessCompares compares(*this, true);
   const double value = parse_float(directive);
   expect(")", "the condition of {}", directive);
   return value;
@@ -485,6 +487,7 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
           next_raw();
         args.push_back(std::move(by_reference));
       } else {
+        const LessCompares compares(*this, true);  // commas end the arguments
         args.push_back(std::make_shared<Value>(parse_rvalue()));
       }
       if (accept(",")) continue;

@@ -1,7 +1,11 @@
 // Expressions, POV-Ray precedence from loosest to tightest:
 //   c ? a : b  →  & |  →  < <= = != >= >  →  + -  →  * /  →  unary + - !  →  .x  →  primary
 // Vector literal components are read at the + - level, as POV-Ray does: a relational
-// operator inside <…> needs parentheses, and '>' always closes the vector.
+// operator inside <…> needs parentheses, and '>' always closes the vector. Outside
+// parentheses (and a directive's condition, and a function's arguments) '<' after a float
+// starts the next value rather than comparing: POV-Ray's `vertex_vectors { 14 <-1, …> }`.
+// (POV-Ray accepts no comparison, & | or ?: outside parentheses at all; solidray takes the
+// others anywhere, where nothing else could be meant.)
 
 #include <fmt/format.h>
 
@@ -292,6 +296,11 @@ Value Parser::parse_relational() {
     // A vector followed by '<' is two vectors in a row (`box { <0,0,0> <1,1,1> }`, commas
     // being optional in POV-Ray): '<' only compares floats, so it starts the next value.
     if (s == "<") {
+      if (!less_compares_) {
+        declined_less_file_ = op.file;
+        declined_less_offset_ = op.where().offset;
+        return left;
+      }
       const auto* n = std::get_if<Numeric>(&left);
       if ((n && !n->is_scalar()) || std::holds_alternative<std::string>(left)) return left;
     }
@@ -461,6 +470,7 @@ Value Parser::parse_primary() {
       return t->text;
     case TokenKind::symbol:
       if (t->is_symbol("(")) {
+        const LessCompares compares(*this, true);
         Value v = parse_expression();
         expect(")", "a parenthesised expression");
         return v;

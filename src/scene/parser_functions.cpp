@@ -106,6 +106,7 @@ Value Parser::parse_function_call(TokenRef name) {
   args.reserve(4);
   locs.reserve(4);
   if (!accept(")")) {
+    const LessCompares compares(*this, true);
     do {
       locs.push_back(peek().where());
       args.push_back(parse_expression());

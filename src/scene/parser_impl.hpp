@@ -405,6 +405,13 @@ class Parser {
   std::uint64_t loop_iterations_ = 0;
   std::vector<std::filesystem::path> readable_roots_;  // canonical folders a scene may read below
   int nesting_depth_ = 0;
+  // Whether '<' after a float compares (inside parentheses, a directive's condition or a
+  // function's arguments) or starts the next value (anywhere else: `14 <-1, -1, -1>` is a
+  // count and a vector, as in POV-Ray, where comparisons need parentheses).
+  bool less_compares_ = false;
+  // The last '<' that did not compare for that reason: an error there says why.
+  const TokenSource* declined_less_file_ = nullptr;
+  TextPos declined_less_offset_ = 0;
   // #fopen files by identifier; what #write wrote, by file name (never written to disk).
   struct OpenFile {
     std::string name;
@@ -426,6 +433,21 @@ class Parser {
   int defer_directives_ = 0;  // > 0 while a #declare reads its value (see peek_operator)
   bool fetch_deferred_ = false;      // fetch() returned a directive or macro call unrun
   bool lookahead_deferred_ = false;  // the lookahead is such a token
+
+  // Sets less_compares_ for as long as it lives.
+  class LessCompares {
+   public:
+    LessCompares(Parser& parser, bool compares) : parser_(parser), saved_(parser.less_compares_) {
+      parser.less_compares_ = compares;
+    }
+    ~LessCompares() { parser_.less_compares_ = saved_; }
+    LessCompares(const LessCompares&) = delete;
+    LessCompares& operator=(const LessCompares&) = delete;
+
+   private:
+    Parser& parser_;
+    bool saved_;
+  };
 
   // Counts one level of nesting for as long as it lives.
   class NestingGuard {

@@ -355,6 +355,29 @@ TEST(ParserExamples, OptionalCommas) {
   EXPECT_DOUBLE_EQ(eval("", "(1 < 2) + 1"), 2);
 }
 
+// Outside parentheses '<' after a float starts the next value, as in POV-Ray, whose
+// comparisons need parentheses: objects/mesh2.pov writes `vertex_vectors { 14 <-1, …> … }`.
+TEST(ParserExpressions, LessAfterAFloatComparesOnlyInParentheses) {
+  auto scene = parse("mesh2 { vertex_vectors { 3 <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } face_indices { 1 <0, 1, 2> } }");
+  EXPECT_EQ(std::get<MeshDesc>(scene.objects.at(0).primitive).data->indices.size(), 3u);  // one triangle
+  EXPECT_DOUBLE_EQ(eval("#declare A = array[2] { 14 <-1, 2, 3> };", "A[0] + A[1].z"), 17);
+  // Where '<' compares: parentheses, a directive's condition, a function's arguments and body.
+  EXPECT_DOUBLE_EQ(eval("", "2 * (1 < 3)"), 2);
+  EXPECT_DOUBLE_EQ(eval("", "(1 + (2 < 1 ? 5 : 6))"), 7);
+  EXPECT_DOUBLE_EQ(eval("#declare A = 0; #if (1 < 2) #declare A = 1; #end", "A"), 1);
+  EXPECT_DOUBLE_EQ(eval("", "abs(1 < 2)"), 1);
+  EXPECT_DOUBLE_EQ(eval("#declare F = function(x) { x < 1 }", "F(0) + F(0 < 1)"), 1);
+  EXPECT_DOUBLE_EQ(eval("#macro M(a) a #end", "M(2 < 3)"), 1);
+  // Inside parentheses an object's values are top-level again.
+  EXPECT_DOUBLE_EQ(eval("#macro N(o) 1 #end", "(N(mesh2 { vertex_vectors { 3 <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } "
+                                              "face_indices { 1 <0, 1, 2> } }))"),
+                   1);
+  // A comparison outside parentheses is an error, as in POV-Ray, that says what to write.
+  EXPECT_TRUE(contains(parse_error("#declare A = 14 < 20;").what(), "a comparison needs parentheses"));
+  // The other operators still work anywhere (no other reading of them exists).
+  EXPECT_DOUBLE_EQ(eval("", "2 > 1"), 1);
+}
+
 TEST(ParserExamples, StringComparisons) {
   EXPECT_DOUBLE_EQ(eval("#declare S = \"abc\";", "(S = \"abc\") + (S != \"\") + (S = \"ab\") + 1"), 3);
   EXPECT_TRUE(contains(parse_error("#if (\"a\" = 1) #end").what(), "expected a string after '='"));

@@ -268,6 +268,7 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     return std::nullopt;
   }
   const NestingGuard guard(*this, keyword.where());
+  const LessCompares compares(*this, false);  // an object's values, even in a macro's arguments
   expect("{", w);
   SceneObject object;
   if (w == "light_source") {

@@ -150,6 +150,7 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
   // The arguments, in the caller's scope: floats (POV-Ray's functions take and give floats).
   std::vector<double> args;
   if (!accept(")")) {
+    const LessCompares compares(*this, true);
     while (true) {
       const TokenRef at = peek();
       args.push_back(scalar_of(parse_expression(), at.where(), "a float argument of function '{}'", name->text));
@@ -184,6 +185,7 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
     symbols_.bind_local(function->params[i], std::make_shared<Value>(Numeric::scalar(args[i])));
   functions_.push_back(function.get());
   const TokenRef body = peek();
+  const LessCompares compares(*this, true);  // a function's body is one whole expression
   const double result = scalar_of(parse_expression(), body.where(), "a float from function '{}'", name->text);
   expect("}", "the body of function '{}'", name->text);  // the expression is the whole body
   functions_.pop_back();

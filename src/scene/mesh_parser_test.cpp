@@ -119,6 +119,24 @@ TEST(ParserMesh2, LiteralVectorsAndExpressionsGiveTheSameMesh) {
   EXPECT_EQ(m.triangle_count(), 3u);
 }
 
+// After a face and a comma, a vector identifier is the next face, not a texture index:
+// shapes.inc's height-field macros write `face_indices { N, F1+A, F2+A, … }`.
+TEST(ParserMesh2, AVectorIdentifierAfterAFaceIsTheNextFace) {
+  const auto scene = parse(R"(
+    #declare F1 = <0, 1, 2>;
+    #declare F2 = <1, 3, 2>;
+    #declare A = 0;
+    #declare T = 0;
+    mesh2 {
+      vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, <1, 1, 0> }
+      face_indices { 3, F1+A, F2+A, <0, 1, 3>, T }
+    })");
+  const MeshData& m = *mesh_of(scene, 0).data;
+  ASSERT_EQ(m.triangle_count(), 3u);
+  EXPECT_EQ(m.indices[3], 1u);
+  EXPECT_EQ(m.indices[4], 3u);
+}
+
 TEST(ParserMesh2, LiteralFaceIndicesAreRangeCheckedWhereTheyStand) {
   try {
     parse("mesh2 {\n vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n face_indices { 2, <0,1,2>,\n   <0,1,3> }\n}");

@@ -490,7 +490,14 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
         const LessCompares compares(*this, true);  // commas end the arguments
         args.push_back(std::make_shared<Value>(parse_rvalue()));
       }
+      // Commas between the arguments are optional, as in POV-Ray (incdemo/shapes.pov:
+      // `Align_Object(Center_Object(…, x) -y, <0, 0, 0>)`).
       if (accept(",")) continue;
+      const TokenRef after = peek();
+      const bool another = after->kind == TokenKind::number || after->kind == TokenKind::string ||
+                           after->kind == TokenKind::identifier || after->is_symbol("<") || after->is_symbol("(") ||
+                           after->is_symbol("-") || after->is_symbol("+") || after->is_symbol("!");
+      if (another) continue;
       expect(")", "the arguments of macro '{}'", macro->name);
       break;
     }

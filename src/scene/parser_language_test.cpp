@@ -182,6 +182,18 @@ TEST(ParserStrings, MacroParameterCommasAreOptional) {
   EXPECT_EQ(eval("#macro F(A B, C,) (A + B * C) #end", "F(1, 2, 3)"), 7);
 }
 
+// A macro's arguments need no commas between them (POV-Ray's incdemo/shapes.pov relies on it
+// after an object argument); each value ends where the next cannot continue it.
+TEST(ParserStrings, MacroArgumentCommasAreOptional) {
+  EXPECT_DOUBLE_EQ(eval("#macro M(a, b) b #end", "M(1 2)"), 2);
+  EXPECT_DOUBLE_EQ(eval("#macro M(a, b) b #end", "M(sphere { 0, 1 } -2) + 3"), 1);
+  EXPECT_DOUBLE_EQ(eval("#macro M(a, b) b #end", "M(\"s\" 3)"), 3);
+  EXPECT_DOUBLE_EQ(eval("#macro M(a, b) b #end", "M(<1, 2, 3> 3)"), 3);
+  // `1 -2` is one argument, 1 − 2, as in POV-Ray.
+  EXPECT_TRUE(contains(parse_error("#macro M(a, b) b #end #declare A = M(1 -2);").what(), "takes 2 arguments but 1"));
+  EXPECT_TRUE(contains(parse_error("#macro M(a) a #end #declare A = M(1 };").what(), "expected ')'"));
+}
+
 TEST(ParserDefault, ChangesTheTextureLaterObjectsStartFrom) {
   const auto scene = parse(R"(
     sphere { 0, 1 pigment { rgb 1 } }

@@ -157,6 +157,16 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
       accept(",");
       expect("}", item);
     } else if (item == "face_indices") {
+      // After a face and a comma: a texture index, or the next face — a vector literal or
+      // a vector identifier (shapes.inc's HF macros write `F1+A, F2+A`).
+      const auto texture_index_follows = [&] {
+        const TokenRef t = peek();
+        if (!starts_expression(t) || t->is_symbol("<")) return false;
+        if (t->kind != TokenKind::identifier) return true;
+        const auto value = symbols_.find(t->text);
+        const auto* n = value ? std::get_if<Numeric>(value.get()) : nullptr;
+        return !n || n->is_scalar();
+      };
       next();
       expect("{", item);
       const std::size_t n = count_of("face_indices");
@@ -169,7 +179,7 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
         data->indices.insert(data->indices.end(), f.begin(), f.end());
         // Up to three texture indices may follow (into texture_list): read and ignored.
         for (int k = 0; k < 3 && accept(","); ++k)
-          if (starts_expression(peek()) && !peek()->is_symbol("<")) parse_float("a mesh2 texture index");
+          if (texture_index_follows()) parse_float("a mesh2 texture index");
           else break;
       }
       accept(",");

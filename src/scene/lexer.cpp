@@ -61,17 +61,30 @@ class Lexer {
   Lexer(const TokenSource& source, TextPos pos) : source_(source), text_(source.text_), pos_(pos) {}
 
   Token run() {
-    skip_space_and_comments();
-    Token t;
-    t.offset = pos_;
-    if (pos_ >= text_.size()) {
-      t.kind = TokenKind::end_of_file;
-      t.offset = t.end = static_cast<TextPos>(text_.size());
+    while (true) {
+      skip_space_and_comments();
+      Token t;
+      t.offset = pos_;
+      if (pos_ >= text_.size()) {
+        t.kind = TokenKind::end_of_file;
+        t.offset = t.end = static_cast<TextPos>(text_.size());
+        return t;
+      }
+      if (text_[pos_] == '#') {
+        // POV-Ray reads a directive's name after '#' across blanks, line ends and comments
+        // (`# declare`), and ignores a '#' with no name after it (examples/language/
+        // image_size.pov ends a line with one).
+        ++pos_;
+        skip_space_and_comments();
+        if (!is_identifier_start(peek())) continue;
+        t.kind = TokenKind::directive;
+        t.text = read_word();
+      } else {
+        lex_token(t);
+      }
+      t.end = pos_;
       return t;
     }
-    lex_token(t);
-    t.end = pos_;
-    return t;
   }
 
  private:
@@ -124,12 +137,6 @@ class Lexer {
       lex_number(t);
     } else if (c == '"') {
       lex_string(t);
-    } else if (c == '#') {
-      ++pos_;
-      while (peek() == ' ' || peek() == '\t') ++pos_;
-      if (!is_identifier_start(peek())) fail(t.offset, "expected a directive name after '#'");
-      t.kind = TokenKind::directive;
-      t.text = read_word();
     } else {
       lex_symbol(t);
     }

@@ -14,8 +14,9 @@ namespace solidray {
 // A source file the parser reads tokens from, one at a time and on demand: nothing is lexed
 // ahead, so a file of any size costs its text plus a table of line starts (4 bytes a line),
 // not a stored token stream. Comments (`//` to the end of the line and `/* */`, which nest)
-// and white space are skipped. A lexing error (an unterminated comment or string, a stray
-// character, a '#' without a directive name) throws InputError at the offending position
+// and white space are skipped, and so is a '#' with no directive name after it, as in
+// POV-Ray. A lexing error (an unterminated comment or string, a stray
+// character) throws InputError at the offending position
 // when the parser reaches it — in reading order, as POV-Ray reports it.
 class TokenSource {
  public:

@@ -158,9 +158,16 @@ TEST(Lexer, StrayCharacterIsAnError) {
   EXPECT_EQ(format_error(e), "test.pov:1:10: error: unexpected character '$'\n  sphere { $ }\n           ^\n");
 }
 
-TEST(Lexer, HashWithoutNameIsAnError) {
-  const InputError e = lex_error("# 1");
-  EXPECT_EQ(e.loc().column, 1u);
+// As in POV-Ray: the name may follow '#' on a later line or after a comment, and a '#'
+// with no name after it is skipped (examples/language/image_size.pov: `look_at <0,2,0>#`).
+TEST(Lexer, HashWithoutNameIsSkipped) {
+  const auto f = lex("# 1 #\n}\n#\n// a comment\ndeclare #");
+  ASSERT_EQ(f->tokens.size(), 4u);  // 1, }, #declare and the end of the file
+  EXPECT_EQ(f->tokens[0].number, 1);
+  EXPECT_TRUE(f->tokens[1].is_symbol("}"));
+  EXPECT_TRUE(f->tokens[2].is_directive("declare"));
+  EXPECT_EQ(f->line(2), 3u);
+  EXPECT_EQ(f->tokens[3].kind, TokenKind::end_of_file);
 }
 
 TEST(Lexer, ByteOrderMarkIsSkipped) {

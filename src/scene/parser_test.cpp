@@ -1085,6 +1085,19 @@ TEST(ParserKeywords, ReservedWordsAreSortedForBinarySearch) {
   EXPECT_FALSE(is_reserved_word("Sphere"));
 }
 
+// POV-Ray 3.7.0's reserved words that solidray had missed (each is an error to #declare in
+// POV-Ray): a scene using one of them as a setting or pattern got "undefined identifier"
+// (subsurface/subsurface.pov's mm_per_unit, textures/patterns/tiling.pov's tiling).
+TEST(ParserKeywords, PovRaysLaterKeywordsAreReservedAndSkippedWithAWarning) {
+  for (const char* w : {"mm_per_unit", "subsurface", "tiling", "pavement", "square", "triangular", "gamma",
+                        "premultiplied", "albedo", "translucency", "uint8", "sint16be"})
+    EXPECT_TRUE(is_reserved_word(w)) << w;
+  const auto scene = parse("global_settings { mm_per_unit 40 subsurface { samples 400, 40 } }\n"
+                           "sphere { 0, 1 pigment { tiling 3 color_map { [0 rgb 1] [1 rgb 0] } } }");
+  EXPECT_EQ(scene.objects.size(), 1u);
+  EXPECT_TRUE(contains(parse_error("#declare tiling = 1;").what(), "tiling"));
+}
+
 // is_reserved_word rejects names that do not start with a lower-case letter before hashing:
 // every listed word must still be found, and near misses must not be.
 TEST(ParserKeywords, EveryReservedWordIsFoundAndNoOtherName) {

@@ -125,7 +125,9 @@ Camera camera_from_povray(const CameraDesc& desc) {
   if (desc.vertical_angle) up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
   if (desc.look_at) {
     const double ld = length(direction), lu = length(up), lr = length(right);
-    const double handedness = dot(cross(up, direction), right) < 0 ? -1.0 : 1.0;
+    // Left-handed only when up × direction points along right: POV-Ray takes 0 (an up
+    // along the direction, as `up z` with the default direction) as right-handed too.
+    const double handedness = dot(cross(up, direction), right) > 0 ? 1.0 : -1.0;
     const Vec3 d = normalize(*desc.look_at - desc.location);
     const Vec3 sky_cross = cross(desc.sky, d);
     // Looking straight along the sky vector leaves right undefined: POV-Ray keeps the old one.

@@ -75,6 +75,20 @@ TEST(Camera, PovRayLookAtKeepsLengthsAndHandedness) {
   expect_near(normalize(cam.right), {0, 0, 1});
 }
 
+// An `up` along the direction (POV-Ray's objects/prism3.inc writes `up z`) leaves the
+// handedness test at 0, which POV-Ray takes as right-handed: its image is mirrored (checked
+// with a sphere at x = 1, drawn left of the centre by POV-Ray 3.7).
+TEST(Camera, PovRayUpAlongTheDirectionIsRightHanded) {
+  CameraDesc d;
+  d.location = {0, 0, -5};
+  d.look_at = Vec3{0, 0, 0};
+  d.up = {0, 0, 1};
+  d.right = {1, 0, 0};
+  const Camera cam = camera_from_povray(d);
+  expect_near(normalize(cam.right), {-1, 0, 0});
+  expect_near(normalize(cam.up), {0, 1, 0});
+}
+
 TEST(Camera, PovRayLookAtDownwards) {
   CameraDesc d;
   d.location = {0, 10, -10};

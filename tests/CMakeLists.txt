@@ -96,6 +96,10 @@ image_test(prisms 320 240 40 0.005)
 # lathe: a cubic_spline vase with an open mouth, a linear profile, a bezier_spline pod, one in
 # a difference (identical to POV-Ray's render when added).
 image_test(lathes 320 240 40 0.005)
+# quadratic_spline and cubic_spline prisms (POV-Ray's documented frame with control points,
+# one in a difference, a conic one) and quadratic_spline lathes (identical to POV-Ray's
+# render when added).
+image_test(spline_prisms 320 240 40 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).

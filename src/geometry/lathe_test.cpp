@@ -32,6 +32,27 @@ TEST(Lathe, CubicSplineMeetsPovRaysTracePoints) {
   }
 }
 
+// Every cubic piece has Bézier control points (prisms take their quadratic and cubic
+// spline pieces that way): bezier(bezier_points(c)) is c again, and POV-Ray's quadratic
+// piece starts along (p2 − p0)/2 and ends at p2.
+TEST(PlaneCurve, BezierPointsGiveTheSameCurve) {
+  const PlaneCurve pieces[] = {PlaneCurve::catmull_rom({{{0.2, -0.5}, {0.6, 0}, {0.9, 0.5}, {0.4, 1.1}}}),
+                               PlaneCurve::quadratic_spline({{{1, 0}, {1.5, 1}, {1, 2}}}), PlaneCurve::line(0, 1, 2, 3)};
+  for (const PlaneCurve& c : pieces) {
+    const PlaneCurve again = PlaneCurve::bezier(c.bezier_points());
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(again.u[k], c.u[k], 1e-14);
+      EXPECT_NEAR(again.v[k], c.v[k], 1e-14);
+    }
+  }
+  const PlaneCurve q = PlaneCurve::quadratic_spline({{{1, 0}, {1.5, 1}, {1, 2}}});
+  EXPECT_DOUBLE_EQ(PlaneCurve::at(q.u, 0), 1.5);
+  EXPECT_DOUBLE_EQ(PlaneCurve::at(q.v, 1), 2);
+  EXPECT_DOUBLE_EQ(PlaneCurve::slope(q.u, 0), 0);  // (1 − 1)/2
+  EXPECT_DOUBLE_EQ(PlaneCurve::slope(q.v, 0), 1);  // (2 − 0)/2
+  EXPECT_EQ(q.u[0], 0);                            // a parabola
+}
+
 // A linear lathe from the axis back to the axis: a cone on a cylinder, checked as a solid.
 TEST(Lathe, Properties) {
   std::vector<PlaneCurve> profile = {PlaneCurve::line(0, 0, 1, 0), PlaneCurve::line(1, 0, 1, 1),

@@ -30,6 +30,30 @@ PlaneCurve PlaneCurve::catmull_rom(const std::array<std::array<double, 2>, 4>& p
   return c;
 }
 
+PlaneCurve PlaneCurve::quadratic_spline(const std::array<std::array<double, 2>, 3>& p) {
+  // p1 + T·s + (p2 − p1 − T)·s², T = (p2 − p0)/2.
+  PlaneCurve c;
+  for (int k = 0; k < 2; ++k) {
+    auto& out = k == 0 ? c.u : c.v;
+    const double t = 0.5 * (p[2][k] - p[0][k]);
+    out = {0, p[2][k] - p[1][k] - t, t, p[1][k]};
+  }
+  return c;
+}
+
+std::array<std::array<double, 2>, 4> PlaneCurve::bezier_points() const {
+  // Inverting bezier(): P0 = c3, P1 = c3 + c2/3, P2 = c3 + 2c2/3 + c1/3, P3 = c0 + c1 + c2 + c3.
+  std::array<std::array<double, 2>, 4> p{};
+  for (int k = 0; k < 2; ++k) {
+    const auto& c = k == 0 ? u : v;
+    p[0][k] = c[3];
+    p[1][k] = c[3] + c[2] / 3;
+    p[2][k] = c[3] + (2 * c[2] + c[1]) / 3;
+    p[3][k] = c[0] + c[1] + c[2] + c[3];
+  }
+  return p;
+}
+
 double PlaneCurve::nearest(double pu, double pv) const {
   double best = 0, best_d = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= 32; ++i) {

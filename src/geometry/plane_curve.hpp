@@ -19,8 +19,15 @@ struct PlaneCurve {
   }
   // The Bézier with control points p0 … p3 (pairs u, v).
   static PlaneCurve bezier(const std::array<std::array<double, 2>, 4>& p);
-  // The uniform Catmull–Rom piece from p1 to p2, its tangents from p0 and p3.
+  // The uniform Catmull–Rom piece from p1 to p2, its tangents from p0 and p3 (POV-Ray's
+  // cubic_spline).
   static PlaneCurve catmull_rom(const std::array<std::array<double, 2>, 4>& p);
+  // POV-Ray's quadratic_spline piece from p1 to p2: the parabola leaving p1 along
+  // (p2 − p0)/2, as Catmull–Rom's tangent, and ending where it ends (fitted to trace()).
+  static PlaneCurve quadratic_spline(const std::array<std::array<double, 2>, 3>& p);
+
+  // The same curve's four Bézier control points (any cubic has them).
+  std::array<std::array<double, 2>, 4> bezier_points() const;
 
   // The parameter of the point of the curve nearest to (pu, pv): the nearest of 33 samples,
   // refined by Newton steps on the squared distance.

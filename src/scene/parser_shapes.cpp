@@ -91,7 +91,8 @@ LatheDesc Parser::parse_lathe_parameters() {
       error(count_at, "a bezier_spline lathe takes 4 points per segment: the count must be a multiple of 4");
     for (std::size_t i = 0; i < p.size(); i += 4) d.segments.push_back(PlaneCurve::bezier({p[i], p[i + 1], p[i + 2], p[i + 3]}));
   } else {
-    throw NotCompiled{start, "a lathe with a quadratic_spline is not supported yet"};
+    // quadratic_spline: between the second point and the last; the first sets a slope.
+    for (std::size_t i = 1; i + 1 < p.size(); ++i) d.segments.push_back(PlaneCurve::quadratic_spline({p[i - 1], p[i], p[i + 1]}));
   }
   return d;
 }
@@ -165,7 +166,38 @@ PrismDesc Parser::parse_prism_parameters() {
     for (std::size_t i = 0; i < points.size(); i += 4)
       d.segments.push_back({points[i], points[i + 1], points[i + 2], points[i + 3]});
   } else {
-    throw NotCompiled{start, fmt::format("a prism with a {} is not supported yet", spline)};
+    // quadratic_spline: each sub-prism is a control point, then its start, …, its start
+    // again; cubic_spline adds an end control point after that. A piece from one point to
+    // the next takes its slopes from the points around it (POV-Ray's rules, fitted to
+    // trace()); both become Bézier segments.
+    const bool cubic = spline == "cubic_spline";
+    auto same = [](const Prism::Point& a, const Prism::Point& b) { return a.x == b.x && a.z == b.z; };
+    auto xy = [](const Prism::Point& q) { return std::array<double, 2>{q.x, q.z}; };
+    auto add = [&](const PlaneCurve& c) {
+      const auto b = c.bezier_points();
+      d.segments.push_back({{b[0][0], b[0][1]}, {b[1][0], b[1][1]}, {b[2][0], b[2][1]}, {b[3][0], b[3][1]}});
+    };
+    std::size_t control = 0;  // the sub-prism's first control point
+    while (control < points.size()) {
+      const std::size_t first = control + 1;
+      std::size_t end = first + 1;  // the start's repeat
+      while (end < points.size() && !same(points[end], points[first])) ++end;
+      if (end >= points.size() || (cubic && end + 1 >= points.size())) {
+        // POV-Ray ignores it too ("Prism not closed").
+        warn(count_at, fmt::format("the {} prism's sub-prism from point {} does not close (its start must come "
+                                   "again{}); ignoring it",
+                                   spline, first + 1, cubic ? ", then an end control point" : ""));
+        break;
+      }
+      for (std::size_t i = first; i < end; ++i) {
+        if (cubic)
+          add(PlaneCurve::catmull_rom({xy(points[i - 1]), xy(points[i]), xy(points[i + 1]), xy(points[i + 2])}));
+        else
+          add(PlaneCurve::quadratic_spline({xy(points[i - 1]), xy(points[i]), xy(points[i + 1])}));
+      }
+      control = cubic ? end + 2 : end + 1;
+    }
+    if (d.segments.empty()) error(count_at, "this prism's points enclose nothing");
   }
   return d;
 }

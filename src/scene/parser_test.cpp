@@ -1,5 +1,6 @@
 #include "scene/parser.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -1235,21 +1236,20 @@ TEST(ParserShapes, Blobs) {
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
 }
 
-// lathe { … }: linear, cubic (between the second and the last-but-one point) and Bézier
-// profiles; quadratic ones are left out with a warning; counts and point kinds are checked.
+// lathe { … }: linear, quadratic (between the second and the last point), cubic (between
+// the second and the last-but-one point) and Bézier profiles; counts and point kinds are
+// checked.
 TEST(ParserShapes, Lathes) {
   auto scene = parse(
       "lathe { 3 <0, 0>, <1, 0>, <0, 1> }\n"
       "lathe { cubic_spline 5, <0, 0>, <1, 0>, <1, 1>, <0, 2>, <0, 3> sturm }\n"
       "lathe { bezier_spline 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> }\n"
       "lathe { quadratic_spline 3, <0, 0>, <1, 0>, <0, 1> }");
-  ASSERT_EQ(scene.objects.size(), 3u);
+  ASSERT_EQ(scene.objects.size(), 4u);
   EXPECT_EQ(std::get<LatheDesc>(scene.objects[0].primitive).segments.size(), 2u);
   EXPECT_EQ(std::get<LatheDesc>(scene.objects[1].primitive).segments.size(), 2u);
   EXPECT_EQ(std::get<LatheDesc>(scene.objects[2].primitive).segments.size(), 1u);
-  std::string all;
-  for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "a lathe with a quadratic_spline is not supported yet; this lathe is left out")) << all;
+  EXPECT_EQ(std::get<LatheDesc>(scene.objects[3].primitive).segments.size(), 1u);
   EXPECT_TRUE(contains(parse_error("lathe { cubic_spline 3, <0, 0>, <1, 0>, <0, 1> }").what(), "at least 4"));
   EXPECT_TRUE(contains(parse_error("lathe { bezier_spline 5, <0, 0>, <1, 0>, <1, 1>, <0, 1>, <0, 2> }").what(),
                        "multiple of 4"));
@@ -1257,17 +1257,22 @@ TEST(ParserShapes, Lathes) {
 }
 
 // prism { … }: linear sub-prisms closed by repeating their first point (the last closed by
-// itself, with POV-Ray's warning), Bézier segments of 4 points, the sweep kinds, open; the
-// spline kinds solidray does not draw leave the prism out with a warning.
+// itself, with POV-Ray's warning), Bézier segments of 4 points, quadratic and cubic splines
+// with their control points, the sweep kinds, open.
 TEST(ParserShapes, Prisms) {
   auto scene = parse(
       "prism { linear_spline 0, 1, 9, <0, 0>, <2, 0>, <2, 2>, <0, 0>, <1, 1>, <1.5, 1>, <1.5, 1.5>, <1, 1>, <3, 3> }\n"
       "prism { bezier_spline conic_sweep 0.2, 1, 4, <1, 0>, <1, 1>, <0, 1>, <1, 0> open }\n"
-      "prism { quadratic_spline 0, 1, 4, <0, 0>, <1, 0>, <1, 1>, <0, 0> }\n"
+      "prism { quadratic_spline 0, 1, 5, <-1, 0>, <0, 0>, <1, 0>, <1, 1>, <0, 0> }\n"
       "prism { -1, 1, 3, <0, 0>, <1, 0>, <0, 1> }\n"
-      "prism { -0.5, 0.5, 4 <-1, -0.3>, <1, 0>, <-1, 0.3>, <-1, -0.3> }");  // no comma after the count
-  ASSERT_EQ(scene.objects.size(), 4u);
+      "prism { -0.5, 0.5, 4 <-1, -0.3>, <1, 0>, <-1, 0.3>, <-1, -0.3> }\n"  // no comma after the count
+      "prism { cubic_spline 0, 1, 14, <1, -1>, <0, 0>, <1, 0>, <0, 1>, <0, 0>, <1, 1>,\n"
+      "                                <3, 2>, <2, 2>, <3, 2.5>, <3, 3>, <2, 2>, <3, 4>, <9, 9>, <8, 8> }");  // not closed
+  ASSERT_EQ(scene.objects.size(), 6u);
   EXPECT_EQ(std::get<PrismDesc>(scene.objects[3].primitive).segments.size(), 3u);
+  const auto& cubic = std::get<PrismDesc>(scene.objects[5].primitive);
+  ASSERT_EQ(cubic.segments.size(), 6u);  // two sub-prisms of 3 pieces, each a Bézier
+  EXPECT_EQ(cubic.segments[0].size(), 4u);
   const auto& linear = std::get<PrismDesc>(scene.objects[0].primitive);
   EXPECT_EQ(linear.segments.size(), 6u);  // two triangles; the lone <3, 3> encloses nothing
   EXPECT_FALSE(linear.conic);
@@ -1279,11 +1284,49 @@ TEST(ParserShapes, Prisms) {
   EXPECT_EQ(std::get<PrismDesc>(scene.objects[2].primitive).segments.size(), 3u);  // closed by itself
   std::string all;
   for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "a prism with a quadratic_spline is not supported yet; this prism is left out")) << all;
   EXPECT_TRUE(contains(all, "the prism's last sub-prism is not closed")) << all;
+  EXPECT_TRUE(contains(all, "the cubic_spline prism's sub-prism from point 14 does not close")) << all;
+  EXPECT_TRUE(contains(parse_error("prism { quadratic_spline 0, 1, 4, <0, 0>, <1, 0>, <1, 1>, <2, 2> }").what(),
+                       "enclose nothing"));  // never closed
   EXPECT_TRUE(contains(parse_error("prism { bezier_spline 0, 1, 3, <0, 0>, <1, 0>, <0, 1> }").what(), "multiple of 4"));
   EXPECT_TRUE(contains(parse_error("prism { 1, 1, 3, <0, 0>, <1, 0>, <0, 1> }").what(), "two heights must differ"));
   EXPECT_TRUE(contains(parse_error("prism { 0, 1, 3, 1, 2, 3 }").what(), "2-D vectors"));
+}
+
+// Quadratic and cubic spline prisms and quadratic lathes meet the points POV-Ray 3.7's
+// trace() found on them (the prisms: rays at y = 0.5 towards <3, 0.5, 4> from 30 units out,
+// every 5° — five of them here; the lathe: horizontal rays from −x, POV-Ray with `sturm`,
+// whose default solver misses parts of this profile).
+TEST(ParserShapes, SplinePrismsAndLathesMeetPovRaysTracePoints) {
+  const std::string prisms =
+      "#declare Q = prism { quadratic_spline 0, 1, 6, <1,-1>, <0,0>, <6,0>, <6,8>, <0,8>, <0,0> }\n"
+      "#declare C = prism { cubic_spline 0, 1, 7, <1,-1>, <0,0>, <6,0>, <6,8>, <0,8>, <0,0>, <-1,1> }\n"
+      "#macro Hit(O, Degrees) #local D = -<cos(radians(Degrees)), 0, sin(radians(Degrees))>;\n"
+      "  trace(O, <3, 0.5, 4> - 30 * D, D) #end\n";
+  const struct {
+    int degrees;
+    double qx, qz, cx, cz;
+  } cases[] = {{0, 6.708203932, 4.0, 6.75, 4.0},
+               {70, 4.768754770, 8.859613792, 4.734132570, 8.764490077},
+               {145, -0.612475800, 6.529482787, -0.397123124, 6.378691219},
+               {220, -0.287365606, 1.241572733, -0.058332809, 1.433754068},
+               {295, 4.839162973, 0.055902276, 5.094488322, -0.491644702}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.degrees);
+    const Vec3 q = eval_vector(prisms, fmt::format("Hit(Q, {})", c.degrees));
+    EXPECT_NEAR(q.x, c.qx, 1e-8);
+    EXPECT_NEAR(q.z, c.qz, 1e-8);
+    const Vec3 k = eval_vector(prisms, fmt::format("Hit(C, {})", c.degrees));
+    EXPECT_NEAR(k.x, c.cx, 1e-8);
+    EXPECT_NEAR(k.z, c.cz, 1e-8);
+  }
+  const std::string lathe = "#declare L = lathe { quadratic_spline 5, <1,0>, <1.5,1>, <1,2>, <1.8,3.2>, <1.2,4> }\n";
+  const std::pair<double, double> radii[] = {
+      {1.22, 1.4758}, {1.77, 1.20355}, {2.32, 1.094817523}, {2.87, 1.468045431}, {3.145, 1.739623998}};
+  for (const auto& [y, r] : radii) {
+    SCOPED_TRACE(y);
+    EXPECT_NEAR(eval_vector(lathe, fmt::format("trace(L, <-10, {}, 0>, x)", y)).x, -r, 1e-7);
+  }
 }
 
 // sor { n, <r, y>, … [open] [sturm] }: POV-Ray's checks — at least 4 points, 2-D, radii not

@@ -67,6 +67,23 @@ ColorFT pigment_map_at(const PigmentMap& map, double v, const Vec3& world_point)
   return mix(map.pigments[lo].at(world_point), map.pigments[hi].at(world_point), t);
 }
 
+// `average`: Σ wᵢ·Pᵢ / Σ wᵢ over the map's entries, every channel (POV-Ray's rule; the
+// values of the map are the weights, in the order written).
+ColorFT average_at(const PigmentMap& map, const Vec3& world_point) {
+  ColorFT sum{Color(0.0), 0, 0};
+  double total = 0;
+  for (std::size_t i = 0; i < map.pigments.size(); ++i) {
+    const double w = map.values[i];
+    const ColorFT c = map.pigments[i].at(world_point);
+    sum.rgb += c.rgb * w;
+    sum.filter += c.filter * w;
+    sum.transmit += c.transmit * w;
+    total += w;
+  }
+  if (total == 0) return sum;
+  return {sum.rgb * (1 / total), sum.filter / total, sum.transmit / total};
+}
+
 // The layers composited, top down: what each contributes is its scattering colour
 // rgb·(1 − f − t) weighted by what the layers above let through; `through` ends as the
 // product of all layers' rgb·f + t.
@@ -143,6 +160,7 @@ void add_texture_layer(Texture& base, const Texture& layer) {
 ColorFT Pigment::at(const Vec3& world_point) const {
   if (kind == PatternKind::solid) return colors[0];
   if (kind == PatternKind::layered) return layered_at(list_pigments, world_point);
+  if (kind == PatternKind::average) return pigment_map.empty() ? colors[0] : average_at(pigment_map, world_point);
   if (kind == PatternKind::image_map) return image_map.at(pattern_point(world_point));
   if (is_list()) {
     const std::size_t i = static_cast<std::size_t>(index(world_point));

@@ -328,7 +328,8 @@ class Parser {
   void parse_normal_items(Normal& normal, std::string_view closer);
   void parse_normal_map(Normal& normal);
   void parse_color_map(ColorMap& map);
-  void parse_pigment_map(PigmentMap& map);
+  // `weights`: an average's map, whose values are optional weights kept in their order.
+  void parse_pigment_map(PigmentMap& map, bool weights = false);
   void skip_balanced_group();
   void parse_finish_body(Finish& finish);
   void parse_texture_body(Texture& texture);

@@ -19,7 +19,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "average",  "cells",           "density_file", "facets",  "julia",  "magnet", "mandel",    "object",
+      "cells",           "density_file", "facets",  "julia",  "magnet", "mandel",    "object",
       "pavement", "pigment_pattern", "quilted",      "spiral1", "spiral2",  "square", "tiling", "triangular"};
   return patterns.contains(w);
 }
@@ -165,9 +165,16 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
         pigment.pigment_map = {};
         continue;
       }
+      if (w == "average") {
+        // The weighted mean of the pigment_map's entries (their values are the weights).
+        next();
+        pigment.kind = PatternKind::average;
+        pigment.list_pigments.clear();
+        continue;
+      }
       if (w == "pigment_map") {
         next();
-        parse_pigment_map(pigment.pigment_map);
+        parse_pigment_map(pigment.pigment_map, pigment.kind == PatternKind::average);
         continue;
       }
       if (parse_pattern_modifier(pigment)) continue;
@@ -395,7 +402,7 @@ void Parser::parse_color_map(ColorMap& map) {
 }
 
 // pigment_map { [v pigment items] … } | pigment_map { Ident }.
-void Parser::parse_pigment_map(PigmentMap& map) {
+void Parser::parse_pigment_map(PigmentMap& map, bool weights) {
   const Where at = peek().where();
   expect("{", "pigment_map");
   if (peek()->kind == TokenKind::identifier && !is_reserved_word(peek()->text)) {
@@ -412,7 +419,10 @@ void Parser::parse_pigment_map(PigmentMap& map) {
   while (!accept("}")) {
     const TokenRef open = next();
     if (!open->is_symbol("[")) error_expected("'[' or '}' in pigment_map", open);
-    const double v = parse_float("a pigment_map entry's value");
+    // An average's weight is optional (1 by default): `[function {…} color_map {…}]`.
+    const bool valued = !weights || peek()->kind == TokenKind::number || peek()->is_symbol("(") ||
+                        (starts_expression(peek()) && !starts_color(peek()));
+    const double v = valued ? parse_float(weights ? "a pigment_map entry's weight" : "a pigment_map entry's value") : 1.0;
     accept(",");
     Pigment entry = default_texture().pigment;
     parse_pigment_items(entry, "]");
@@ -420,7 +430,7 @@ void Parser::parse_pigment_map(PigmentMap& map) {
     entries.emplace_back(v, std::move(entry));
   }
   if (entries.empty()) error(at, "a pigment_map needs at least one entry");
-  if (!std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
+  if (!weights && !std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
     warn(at, "pigment_map entries are not in increasing order of their values; sorting them");
     std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   }
@@ -556,7 +566,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "facets" || w == "quilted" || w == "function" ||
+      if (w == "facets" || w == "quilted" || w == "function" || w == "average" ||
           w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         skip_unsupported();  // an unsupported normal pattern: smooth
       } else {

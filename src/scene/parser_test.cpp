@@ -538,6 +538,19 @@ TEST(ParserScene, Transforms) {
   EXPECT_TRUE(contains(scene.warnings[0], "scale with a zero component"));
 }
 
+// `pigment { average pigment_map { [w P] … } }`: weights optional (1), kept in their order
+// (no "not in increasing order" warning); the weightless form is the one POV-Ray's gamma
+// macros write (`[function {…} color_map {…}]`).
+TEST(ParserScene, AveragePigments) {
+  const auto scene = parse(
+      "sphere { 0, 1 pigment { average pigment_map { [3 rgb 1] [1 rgb 0] [gradient x color_map { [0 rgb 0] [1 rgb 1] }] } } }");
+  const Pigment& p = scene.objects.at(0).texture->pigment;
+  ASSERT_EQ(p.kind, PatternKind::average);
+  EXPECT_EQ(p.pigment_map.values, (std::vector<double>{3, 1, 1}));
+  EXPECT_NEAR(p.at({0.5, 0, 0}).rgb.g, (3 + 0.5) / 5, 1e-12);
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
+}
+
 TEST(ParserScene, PigmentFinishTexture) {
   const auto scene = parse(R"(
     sphere { 0, 1

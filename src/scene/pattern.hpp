@@ -48,6 +48,8 @@ enum class PatternKind {
   dents,  // noise cubed: sharp dents
   // pigments only: the pigments of a layered texture's layers, composited (material.hpp)
   layered,
+  // pigments only: `average pigment_map { [w P] … }`, the weighted mean of the entries
+  average,
   // pigments only: the colours of an image file (image_map.hpp)
   image_map,
 };

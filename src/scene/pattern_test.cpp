@@ -176,6 +176,24 @@ TEST(Pigment, PigmentMapBlendsSubPigments) {
   EXPECT_NEAR(c.rgb.b, 0.25, 1e-9);
 }
 
+// `average`: Σ wᵢ·Pᵢ / Σ wᵢ, every channel (POV-Ray: (1·0 + 3·1 + 0.5·0.3)/4.5 = 0.7 green).
+TEST(Pigment, AverageWeighsTheMapsPigments) {
+  Pigment p;
+  p.kind = PatternKind::average;
+  Pigment a, b, c;
+  a.colors = {ColorFT{Color(1, 0, 0), 0.5, 0}};
+  b.colors = {ColorFT{Color(0, 1, 1)}};
+  c.colors = {ColorFT{Color(0.2, 0.3, 0.9), 0, 0.9}};
+  p.pigment_map.values = {1.0, 3.0, 0.5};
+  p.pigment_map.pigments = {a, b, c};
+  const ColorFT m = p.at({0.3, 0.1, 0});
+  EXPECT_NEAR(m.rgb.r, (1 + 0.1) / 4.5, 1e-12);
+  EXPECT_NEAR(m.rgb.g, (3 + 0.15) / 4.5, 1e-12);
+  EXPECT_NEAR(m.filter, 0.5 / 4.5, 1e-12);
+  EXPECT_NEAR(m.transmit, 0.45 / 4.5, 1e-12);
+  EXPECT_TRUE(p.can_transmit());
+}
+
 TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
   Pigment p;
   p.kind = PatternKind::gradient;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "render/fog.hpp"
 #include "render/highlight_power.hpp"
 #include "render/optics.hpp"
 #include "render/sky.hpp"
@@ -99,12 +100,17 @@ class Tracer {
   // camera packet found them ahead (trace_camera_shadows).
   Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
                     const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
-    if (!hit) return sky_colour(scene_, ray.direction);
+    if (!hit) {
+      const Color sky = sky_colour(scene_, ray.direction);
+      return scene_.fogs.empty() ? sky : fogged(sky, ray, infinity, state);
+    }
     Color c = frame ? shade_with(ray, *hit, *frame, state, texture_of(*hit), known) : shade(ray, *hit, state);
     if (state.interiors.size > 0) {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
     }
+    if (!scene_.fogs.empty()) [[unlikely]]
+      c = fogged(c, ray, hit->t, state);
     return c;
   }
 
@@ -119,6 +125,18 @@ class Tracer {
 
  private:
   const Texture& texture_of(const Hit& hit) const { return scene_.materials[hit.shape->attributes.material]; }
+
+  // The colour c seen at ray.at(t) (t = ∞: the ray left the scene) as the scene's fogs show
+  // it over the ray's segment — unless the ray is inside a non-hollow object, where POV-Ray
+  // has no fog. Each ray of the tree (camera, reflected, refracted) is fogged over its own
+  // segment; shadow rays are not (POV-Ray's light reaches a surface unfogged). Out of line:
+  // scenes without fog pay one test of `fogs` per ray.
+  [[gnu::noinline]] Color fogged(const Color& c, const Ray& ray, double t, const RayState& state) const {
+    for (int i = 0; i < state.interiors.size; ++i)
+      if (!scene_.interior_hollow[state.interiors.ids[i]]) return c;
+    const double speed = length(ray.direction);
+    return apply_fogs(scene_.fogs, c, ray.origin, ray.direction / speed, t * speed);
+  }
 
   // shade() with the hit's frame and the given texture (the object's, or an entry of its
   // texture_map); `known` (or null) answers some of the shadow rays.

@@ -19,6 +19,7 @@ add_library(solidray_scene
   parser_diagnostics.cpp
   parser_directives.cpp
   parser_expressions.cpp
+  parser_fog.cpp
   parser_functions.cpp
   parser_input.cpp
   parser_keywords.cpp

@@ -70,12 +70,15 @@ class ShapeBuilder {
     const Transform world = object.world_from_object.then(parent_world);
     const std::size_t transmitting_before = transmitting_uses_;
     const std::optional<std::uint32_t> parent_interior = interior_;
+    const bool parent_hollow = hollow_;
+    hollow_ = hollow_ || object.hollow;  // a CSG's children are hollow with it
     // An object's own interior, else its parent's; every top-level object has one of its
     // own, so that a ray's ior stack can tell the objects apart.
     if (object.interior || !interior) {
       if (object.interior && !(object.interior->ior > 0))
         throw InputError(object.loc, "interior ior must be positive");
       scene_.interiors.push_back(object.interior.value_or(Interior{}));
+      scene_.interior_hollow.push_back(hollow_);
       interior_ = static_cast<std::uint32_t>(scene_.interiors.size() - 1);
     } else {
       interior_ = interior;
@@ -107,6 +110,7 @@ class ShapeBuilder {
     // Some primitive below this object has a material that may let light through.
     if (transmitting_uses_ > transmitting_before) shape->attributes.transmits_light = true;
     interior_ = parent_interior;
+    hollow_ = parent_hollow;
     return shape;
   }
 
@@ -260,6 +264,7 @@ class ShapeBuilder {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> materials_by_texture_;
   std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
+  bool hollow_ = false;                      // the object being built, or an ancestor, is hollow
 };
 
 OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::string>& warnings) {
@@ -305,6 +310,38 @@ Light build_light(const LightDesc& l) {
     light.orient = a.orient;
   }
   return light;
+}
+
+// The scene's fogs, after its shapes and camera. POV-Ray shows no fog at all when the
+// camera is inside a non-hollow object (a ray inside such an object is not fogged, and
+// every ray starts at the camera): then the fogs are dropped, with a warning, as solidray
+// does not follow the rays out of that object.
+void build_fogs(const SceneDescription& desc, Scene& scene) {
+  if (desc.fogs.empty()) return;
+  for (std::size_t i = 0; i < desc.objects.size(); ++i)
+    if (!desc.objects[i].hollow && scene.shapes[i]->inside(scene.camera.eye)) {
+      scene.warnings.push_back(format_diagnostic(desc.objects[i].loc, "warning",
+                                                 "the camera is inside this object, which is not hollow: fog does not "
+                                                 "show (as in POV-Ray); write `hollow` in the object to see it"));
+      return;
+    }
+  for (const FogDesc& f : desc.fogs) {
+    if (!(f.distance > 0)) throw InputError(f.loc, "fog distance must be positive");
+    Fog fog;
+    fog.ground = f.type == 2;
+    fog.distance = f.distance;
+    fog.colour = f.colour;
+    // Only the transformations' linear part turns `up`; its length does not matter.
+    const Vec3 up = f.world_from_fog.vector(f.up);
+    if (!(length_squared(up) > 0)) throw InputError(f.loc, "fog up must not be the zero vector");
+    fog.up = normalize(up);
+    fog.offset = f.offset;
+    fog.alt = f.alt;
+    fog.turbulence = f.turbulence;
+    fog.turb_depth = f.turb_depth;
+    fog.fog_from_world = f.world_from_fog.inverse();
+    scene.fogs.push_back(fog);
+  }
 }
 
 }  // namespace
@@ -364,6 +401,7 @@ Scene build_scene(const SceneDescription& desc) {
       pigment.world_from_pattern = pigment.world_from_pattern.then(desc.sky_sphere->world_from_sky);
       scene.sky.push_back(std::move(pigment));
     }
+  build_fogs(desc, scene);
   scene.ambient_light = desc.ambient_light;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;

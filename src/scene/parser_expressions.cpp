@@ -90,6 +90,13 @@ Value Parser::parse_rvalue() {
       parse_sky_sphere_body(sky);
       return make_value(std::move(sky));
     }
+    if (w == "fog") {
+      next();
+      FogDesc fog;
+      fog.loc = t.loc();
+      parse_fog_body(fog);
+      return make_value(std::move(fog));
+    }
     if (is_object_keyword(w)) {
       next();
       auto object = parse_object(t);

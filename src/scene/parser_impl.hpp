@@ -283,6 +283,9 @@ class Parser {
   void parse_background();
   void parse_sky_sphere(TokenRef keyword);
   void parse_sky_sphere_body(SkySphereDesc& sky);
+  // fog { … } as a statement, and the block of a statement or a declaration (parser_fog.cpp)
+  void parse_fog(TokenRef keyword);
+  void parse_fog_body(FogDesc& fog);
   void parse_global_settings();
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).

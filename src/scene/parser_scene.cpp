@@ -30,7 +30,7 @@ std::size_t children_of(const ObjectDesc& o) {
 
 // Scene-level statements other than objects that are not supported yet.
 bool is_unsupported_statement(std::string_view w) {
-  return w == "fog" || w == "rainbow" || w == "media";
+  return w == "rainbow" || w == "media";
 }
 
 }  // namespace
@@ -53,6 +53,8 @@ void Parser::parse_statement() {
     parse_background();
   } else if (w == "sky_sphere") {
     parse_sky_sphere(t);
+  } else if (w == "fog") {
+    parse_fog(t);
   } else if (w == "global_settings") {
     parse_global_settings();
   } else if (w == "default" && peek()->is_symbol("{")) {
@@ -411,8 +413,8 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       if (auto* poly = std::get_if<PolyDesc>(&object.primitive)) poly->sturm = true;
       if (peek()->kind == TokenKind::number) parse_float("sturm");  // sturm on|off
     } else if (w == "hollow") {
-      // Matters only for media and fog inside the object, which solidray does not have yet.
-      if (starts_expression(peek())) parse_float("hollow");
+      // Lets fog reach rays inside the object (hollow on|off; alone: on).
+      object.hollow = starts_expression(peek()) ? parse_float("hollow") != 0 : true;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
                w == "global_settings") {
       error_expected("'}'", t);

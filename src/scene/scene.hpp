@@ -38,6 +38,19 @@ struct Light {
 };
 using PointLight = Light;
 
+// A fog ready to apply (the formulas are in render/fog.hpp): `up` is a unit vector, the
+// colour's filter tints what passes the fog and its transmit is the least that passes.
+struct Fog {
+  bool ground = false;  // fog_type 2
+  double distance = 1;  // > 0
+  ColorFT colour;
+  Vec3 up{0, 1, 0};
+  double offset = 0, alt = 0;
+  Turbulence turbulence;  // inactive: no turbulence
+  double turb_depth = 0.5;
+  Transform fog_from_world;  // where the turbulence's noise is sampled
+};
+
 // How linear film values become the numbers in the file (POV-Ray 3.7's gamma rules).
 struct OutputEncoding {
   // false: values are written as they are (scenes older than 3.7 without assumed_gamma).
@@ -63,12 +76,17 @@ struct Scene {
   // index into `interiors`, which also identifies the interior on a ray's ior stack.
   std::vector<std::uint32_t> material_interior;
   std::vector<Interior> interiors;
+  // Per interior: whether its object is hollow (fog reaches rays inside it).
+  std::vector<std::uint8_t> interior_hollow;
   bool any_transparent = false;  // some material can let light through
   ColorFT background;
   // sky_sphere: its pigments, bottom layer first, each with the sky's transformations
   // composed after its own, evaluated at the unit direction of a ray that escapes (as a
   // point). Empty: such rays see `background`.
   std::vector<Pigment> sky;
+  // Every fog, applied to each ray segment outside non-hollow objects; empty when the camera
+  // is inside a non-hollow object (POV-Ray's fog then shows nowhere).
+  std::vector<Fog> fogs;
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;

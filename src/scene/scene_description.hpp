@@ -195,6 +195,9 @@ struct ObjectDesc {
   std::optional<Interior> interior;
   bool no_shadow = false;
   bool inverse = false;
+  // hollow: fog reaches the inside of the object (a ray inside a non-hollow object sees no
+  // fog, as in POV-Ray). A CSG's children inherit it.
+  bool hollow = false;
   // clipped_by { … }: only the parts of this object's surface inside all of these remain.
   std::vector<ObjectDesc> clipped_by;
   SourceLoc loc;
@@ -269,12 +272,29 @@ struct SkySphereDesc {
   SourceLoc loc;
 };
 
+// fog { [fog_type 1|2] distance D colour C [turbulence V] [turb_depth F] [omega F] [lambda F]
+// [octaves N] [fog_offset F] [fog_alt F] [up V] [transformations] }, with POV-Ray's defaults.
+// distance 0 (the default) is POV-Ray's "fog off". The transformations turn `up` (and the
+// turbulence's noise field); translations do not move `up`.
+struct FogDesc {
+  int type = 1;  // 1: constant density, 2: ground fog (dense below fog_offset along up)
+  double distance = 0;
+  ColorFT colour;  // filter tints what the fog lets through, transmit is the least it lets through
+  Turbulence turbulence;  // octaves, omega and lambda with the pattern defaults (6, 0.5, 2)
+  double turb_depth = 0.5;
+  double offset = 0, alt = 0;
+  Vec3 up{0, 1, 0};
+  Transform world_from_fog;
+  SourceLoc loc;
+};
+
 // The scene's top-level objects, reserved large by the parser (see Parser::parse).
 using ObjectList = std::vector<ObjectDesc>;
 
 struct SceneDescription {
   std::optional<CameraDesc> camera;  // absent: POV-Ray's default camera
   std::optional<SkySphereDesc> sky_sphere;
+  std::vector<FogDesc> fogs;  // all apply, in order
   std::vector<LightDesc> lights;
   ObjectList objects;
   ColorFT background;  // default black

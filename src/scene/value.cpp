@@ -48,6 +48,7 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const Shared<PigmentMap>&) const { return "pigment_map"; }
     std::string_view operator()(const Shared<Normal>&) const { return "normal"; }
     std::string_view operator()(const Shared<SkySphereDesc>&) const { return "sky_sphere"; }
+    std::string_view operator()(const Shared<FogDesc>&) const { return "fog"; }
   };
   return std::visit(Namer{}, v);
 }

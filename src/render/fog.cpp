@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scene/noise.hpp"
+
 namespace solidray {
 
 namespace {
@@ -47,7 +49,11 @@ double ground_optical_depth(const Fog& fog, const Vec3& origin, const Vec3& dir,
 }  // namespace
 
 double fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& dir, double depth) {
-  const double tau = fog.ground ? ground_optical_depth(fog, origin, dir, depth) : depth / fog.distance;
+  double tau = fog.ground ? ground_optical_depth(fog, origin, dir, depth) : depth / fog.distance;
+  if (fog.turbulence.active() && std::isfinite(depth)) {
+    const double stir = noise(fog.turbulence.displace(origin + dir * (0.5 * depth)));
+    tau *= 1 - std::min(fog.turb_depth * stir, std::exp(-depth / fog.distance));
+  }
   return std::exp(-tau);  // exp(−∞) = 0
 }
 

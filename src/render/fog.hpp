@@ -22,9 +22,21 @@ namespace solidray {
 // A ray that leaves the scene has d = ∞: k = 0 (a ground fog's k stays positive for a ray
 // that climbs out of it: τ = (H(∞) − H(h₁)) / (D · dot(dir, up))).
 
+//
+// Turbulence (fitted in its form, matched only statistically: solidray's noise is its own).
+// POV-Ray's renders show τ scaled by 1 − r with r = min(turb_depth · T, exp(−d/D)): r is
+// proportional to turb_depth (0 leaves the fog as it is) up to a floor of the stirred τ at
+// τ·(1 − exp(−d/D)), for both fog types, and rays that leave the scene (d = ∞) are not
+// stirred. T, a noise value in [0, 1] around ½, varies from ray to ray with the segment's
+// origin and end; the turbulence amount spreads it (0.1: T ≈ 0.48 ± 0.03; 1 and more:
+// T ≈ 0.6 ± 0.16 over a view), octaves, omega and lambda shape it. solidray takes T as its
+// noise() at the segment's midpoint displaced by the turbulence (as a pattern's
+// `turbulence` displaces it), so the fog's wisps are like POV-Ray's in strength and size,
+// not in place.
+
 // The share of light that passes `fog` along the segment from `origin` in the unit direction
 // `dir` of length `depth` (∞ for a ray that leaves the scene), before the fog colour's
-// transmit (see apply_fogs). `turbulence` off.
+// transmit (see apply_fogs).
 double fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& dir, double depth);
 
 // The colour c seen at the end of that segment as the fogs show it. Each fog i lets through

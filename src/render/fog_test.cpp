@@ -133,5 +133,26 @@ TEST(Fog, SeveralFogsAddTheirColoursAndMultiplyWhatPasses) {
   EXPECT_NEAR(t.b, 0.538369, pov);
 }
 
+TEST(Fog, TurbulenceThinsTheFogUpToPovRaysFloor) {
+  // POV-Ray's stirred optical depth is τ·(1 − min(turb_depth·T, exp(−d/D))): unchanged for
+  // turb_depth 0 and for rays that leave the scene, and never below τ·(1 − exp(−d/D)) — the
+  // floor its renders reach for turb_depth ≥ 1.5 (d = 5, D = 10: 0.3935·τ, for both types).
+  const Vec3 eye(0.3, 0.7, 0), dir = normalize(Vec3(0.1, -0.2, 1));
+  for (Fog fog : {constant_fog(10), ground_fog(10, 1, 2)}) {
+    const Fog calm = fog;
+    const double plain = fog_transmittance(fog, eye, dir, 5);
+    fog.turbulence.amount = Vec3(1, 1, 1);
+    fog.turb_depth = 0;
+    EXPECT_EQ(fog_transmittance(fog, eye, dir, 5), plain);
+    fog.turb_depth = 100;
+    EXPECT_NEAR(std::log(fog_transmittance(fog, eye, dir, 5)), std::log(plain) * (1 - std::exp(-0.5)), 1e-12);
+    fog.turb_depth = 0.5;
+    const double stirred = fog_transmittance(fog, eye, dir, 5);
+    EXPECT_GT(stirred, plain);  // thinner, by at most half the optical depth
+    EXPECT_LE(std::log(stirred), 0.5 * std::log(plain) + 1e-12);
+    EXPECT_EQ(fog_transmittance(fog, eye, {0, 1, 0}, inf), fog_transmittance(calm, eye, {0, 1, 0}, inf));
+  }
+}
+
 }  // namespace
 }  // namespace solidray

@@ -339,7 +339,6 @@ void build_fogs(const SceneDescription& desc, Scene& scene) {
     fog.alt = f.alt;
     fog.turbulence = f.turbulence;
     fog.turb_depth = f.turb_depth;
-    fog.fog_from_world = f.world_from_fog.inverse();
     scene.fogs.push_back(fog);
   }
 }

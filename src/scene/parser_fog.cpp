@@ -23,7 +23,7 @@ void Parser::parse_fog(TokenRef keyword) {
 
 // The block of a fog statement or declaration. A declared fog named inside replaces what
 // came before it; later items change its copy. The transformations turn `up` (applied when
-// the scene is built) and move the turbulence's noise field.
+// the scene is built).
 void Parser::parse_fog_body(FogDesc& fog) {
   expect("{", "fog");
   while (true) {

@@ -46,9 +46,10 @@ struct Fog {
   ColorFT colour;
   Vec3 up{0, 1, 0};
   double offset = 0, alt = 0;
-  Turbulence turbulence;  // inactive: no turbulence
+  // Stirs the fog (render/fog.hpp); inactive: none. POV-Ray's fog transformations do not
+  // move its noise (checked: translate and scale leave its renders unchanged).
+  Turbulence turbulence;
   double turb_depth = 0.5;
-  Transform fog_from_world;  // where the turbulence's noise is sampled
 };
 
 // How linear film values become the numbers in the file (POV-Ray 3.7's gamma rules).

@@ -274,8 +274,8 @@ struct SkySphereDesc {
 
 // fog { [fog_type 1|2] distance D colour C [turbulence V] [turb_depth F] [omega F] [lambda F]
 // [octaves N] [fog_offset F] [fog_alt F] [up V] [transformations] }, with POV-Ray's defaults.
-// distance 0 (the default) is POV-Ray's "fog off". The transformations turn `up` (and the
-// turbulence's noise field); translations do not move `up`.
+// distance 0 (the default) is POV-Ray's "fog off". The transformations turn `up` (only their
+// linear part: translations do not move it) and nothing else.
 struct FogDesc {
   int type = 1;  // 1: constant density, 2: ground fog (dense below fog_offset along up)
   double distance = 0;

@@ -54,6 +54,13 @@ image_test(quadrics 320 240 35 0.01)
 # and through glass; a transparent sky over the background (identical to POV-Ray when added).
 image_test(sky_sphere 240 180 40 0.005)
 image_test(sky_sphere_over_background 160 120 40 0.005)
+# fog: a constant fog with transmit and a filtering ground fog (declared, up tilted) over a
+# checker plane, seen directly, in a mirror, through non-hollow glass and a hollow sphere
+# (byte-identical to POV-Ray when added).
+image_test(fog 240 180 50 0.001)
+# Turbulent fogs, whose noise is solidray's own: 39.8 dB blurred by 4 pixels, 39.1 dB
+# unblurred, mean colour 0.6 of 255 when added (28.2 dB and 6.9 with the turbulence left out).
+noise_image_test(fog_turbulence 240 180 4 37 1.5)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
@@ -155,6 +162,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_meshes
 add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/soft_shadows.pov
           ${TEST_OUT}/threads_aa +A0.1 +R2 +J)
+# Fog and turbulent fog (the turbulence's noise at each ray segment) with antialiasing.
+add_test(NAME render.same_bytes_for_1_and_2_threads_fog
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fog_turbulence.pov
+          ${TEST_OUT}/threads_fog +A0.1 +R2)
 
 # Debian's povray-examples package (issue 5): at least 90% of its scenes parse with
 # --parse-only. Skipped when the package is not installed (scripts/install-deps installs it).

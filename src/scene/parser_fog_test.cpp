@@ -12,7 +12,7 @@
 namespace solidray {
 namespace {
 
-TEST(Fog, EveryItemWithPovRaysDefaults) {
+TEST(FogStatement, EveryItemWithPovRaysDefaults) {
   const auto d = parse("fog { distance 10 colour rgb 1 }");
   ASSERT_EQ(d.fogs.size(), 1u);
   const FogDesc& f = d.fogs[0];
@@ -51,7 +51,7 @@ TEST(Fog, EveryItemWithPovRaysDefaults) {
   EXPECT_EQ(g.fogs[1].loc.line, 4u);
 }
 
-TEST(Fog, ADeclaredFogIsCopiedAndChanged) {
+TEST(FogStatement, ADeclaredFogIsCopiedAndChanged) {
   const auto d = parse(
       "#declare F = fog { distance 10 colour rgb <1, 0, 0> fog_offset 2 }\n"
       "fog { F fog_type 2 fog_alt 1 }\n"
@@ -68,7 +68,7 @@ TEST(Fog, ADeclaredFogIsCopiedAndChanged) {
   EXPECT_TRUE(parse("#declare F = fog { distance 10 colour rgb 1 }").fogs.empty());
 }
 
-TEST(Fog, DistanceZeroIsOffWithAWarning) {
+TEST(FogStatement, DistanceZeroIsOffWithAWarning) {
   // POV-Ray renders no fog for distance 0, the default; solidray says so.
   for (const char* text : {"fog { colour rgb 1 }", "fog { distance 0 colour rgb 1 }"}) {
     const auto d = parse(text);
@@ -78,7 +78,7 @@ TEST(Fog, DistanceZeroIsOffWithAWarning) {
   }
 }
 
-TEST(Fog, BadValuesAreErrorsAtTheValue) {
+TEST(FogStatement, BadValuesAreErrorsAtTheValue) {
   // POV-Ray renders a negative distance (exp(+d/D) brightens the scene) and any fog_type
   // other than 2 as constant fog; solidray refuses both, where they are written.
   const InputError negative = parse_error("fog {\n  distance -10 colour rgb 1 }");
@@ -98,7 +98,7 @@ TEST(Fog, BadValuesAreErrorsAtTheValue) {
   EXPECT_THROW(parse("#declare S = sphere { 0, 1 } fog { S distance 10 }"), InputError);  // not a colour
 }
 
-TEST(Fog, TheBuilderNormalisesUpAndKeepsHollowPerInterior) {
+TEST(FogStatement, TheBuilderNormalisesUpAndKeepsHollowPerInterior) {
   const auto d = parse(
       "fog { fog_type 2 distance 10 colour rgbt <1, 1, 1, 0.3> up 2*y rotate 90*z translate 5 }\n"
       "sphere { 0, 1 hollow }\n"
@@ -117,7 +117,7 @@ TEST(Fog, TheBuilderNormalisesUpAndKeepsHollowPerInterior) {
   EXPECT_EQ(s.interior_hollow[2], 0);
 }
 
-TEST(Fog, ACameraInsideANonHollowObjectSeesNoFog) {
+TEST(FogStatement, ACameraInsideANonHollowObjectSeesNoFog) {
   // POV-Ray shows no fog at all then (the default camera sits at the origin).
   const Scene inside = build_scene(parse("fog { distance 10 colour rgb 1 }\nplane { z, 5 }"));
   EXPECT_TRUE(inside.fogs.empty());

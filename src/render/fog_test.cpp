@@ -62,7 +62,7 @@ TEST(Fog, GroundFogDensityOnLevelRays) {
   EXPECT_NEAR(white_over_black(fog, {0, 5.75, 0}, z, 5), 0.072526, pov);
   EXPECT_NEAR(white_over_black(fog, {0, 3.25, 0}, z, 5), 0.198032, pov);
   EXPECT_NEAR(white_over_black(fog, {0, 1.75, 0}, z, 5), 0.354910, pov);
-  EXPECT_NEAR(white_over_black(fog, {0, 0.75, 0}, z, 5), 0.393469, pov);   // below the offset: density 1
+  EXPECT_NEAR(white_over_black(fog, {0, 0.75, 0}, z, 5), 0.393469, pov);  // below the offset: density 1
   EXPECT_NEAR(white_over_black(fog, {0, -1.75, 0}, z, 5), 0.393469, pov);
 }
 

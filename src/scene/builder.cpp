@@ -264,7 +264,7 @@ class ShapeBuilder {
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> materials_by_texture_;
   std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
-  bool hollow_ = false;                      // the object being built, or an ancestor, is hollow
+  bool hollow_ = false;                    // the object being built, or an ancestor, is hollow
 };
 
 OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::string>& warnings) {

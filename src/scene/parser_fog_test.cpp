@@ -122,7 +122,8 @@ TEST(FogStatement, ACameraInsideANonHollowObjectSeesNoFog) {
   const Scene inside = build_scene(parse("fog { distance 10 colour rgb 1 }\nplane { z, 5 }"));
   EXPECT_TRUE(inside.fogs.empty());
   ASSERT_EQ(inside.warnings.size(), 1u);
-  EXPECT_TRUE(contains(inside.warnings[0], "test.pov:2:1: warning: the camera is inside this object")) << inside.warnings[0];
+  EXPECT_TRUE(contains(inside.warnings[0], "test.pov:2:1: warning: the camera is inside this object"))
+      << inside.warnings[0];
   EXPECT_EQ(build_scene(parse("fog { distance 10 colour rgb 1 }\nplane { z, 5 hollow }")).fogs.size(), 1u);
   EXPECT_EQ(build_scene(parse("fog { distance 10 colour rgb 1 }\nplane { -z, -5 }")).fogs.size(), 1u);
 }

@@ -29,9 +29,7 @@ std::size_t children_of(const ObjectDesc& o) {
 }
 
 // Scene-level statements other than objects that are not supported yet.
-bool is_unsupported_statement(std::string_view w) {
-  return w == "rainbow" || w == "media";
-}
+bool is_unsupported_statement(std::string_view w) { return w == "rainbow" || w == "media"; }
 
 }  // namespace
 

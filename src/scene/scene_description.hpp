@@ -279,7 +279,7 @@ struct SkySphereDesc {
 struct FogDesc {
   int type = 1;  // 1: constant density, 2: ground fog (dense below fog_offset along up)
   double distance = 0;
-  ColorFT colour;  // filter tints what the fog lets through, transmit is the least it lets through
+  ColorFT colour;         // filter tints what the fog lets through, transmit is the least it lets through
   Turbulence turbulence;  // octaves, omega and lambda with the pattern defaults (6, 0.5, 2)
   double turb_depth = 0.5;
   double offset = 0, alt = 0;

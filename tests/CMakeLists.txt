@@ -58,9 +58,9 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # checker plane, seen directly, in a mirror, through non-hollow glass and a hollow sphere
 # (byte-identical to POV-Ray when added).
 image_test(fog 240 180 50 0.001)
-# Turbulent fogs, whose noise is solidray's own: 39.8 dB blurred by 4 pixels, 39.1 dB
-# unblurred, mean colour 0.6 of 255 when added (28.2 dB and 6.9 with the turbulence left out).
-noise_image_test(fog_turbulence 240 180 4 37 1.5)
+# Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
+# unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
+noise_image_test(fog_turbulence 240 180 4 38 1.2)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)

@@ -46,13 +46,31 @@ double ground_optical_depth(const Fog& fog, const Vec3& origin, const Vec3& dir,
   return depth * mean / fog.distance;
 }
 
+// The turbulence value N of a segment (fog.hpp): octaves of noise in [0, 1] at the midpoint
+// scaled by the turbulence amount, octave k at λᵏ times the point and weighted by ωᵏ. The
+// gain spreads one octave as POV-Ray's fog spreads it (a standard deviation of 0.23 over
+// many points, clamped to [0, 1]: twice its patterns' noise).
+constexpr double stir_gain = 0.9;
+
+double stir(const Turbulence& turbulence, const Vec3& midpoint) {
+  const TurbulenceParams& params = turbulence.params;
+  Vec3 q = turbulence.amount * midpoint;
+  double sum = 0, weight = 1;
+  for (int k = 0; k < params.octaves; ++k) {
+    sum += weight * std::clamp(0.5 + stir_gain * gradient_noise(q), 0.0, 1.0);
+    weight *= params.omega;
+    q = q * params.lambda;
+  }
+  return sum;
+}
+
 }  // namespace
 
 double fog_transmittance(const Fog& fog, const Vec3& origin, const Vec3& dir, double depth) {
   double tau = fog.ground ? ground_optical_depth(fog, origin, dir, depth) : depth / fog.distance;
   if (fog.turbulence.active() && std::isfinite(depth)) {
-    const double stir = noise(fog.turbulence.displace(origin + dir * (0.5 * depth)));
-    tau *= 1 - std::min(fog.turb_depth * stir, std::exp(-depth / fog.distance));
+    const double n = stir(fog.turbulence, origin + dir * (0.5 * depth));
+    tau *= 1 - std::exp(-depth / fog.distance) * std::min(1.0, fog.turb_depth * n);
   }
   return std::exp(-tau);  // exp(−∞) = 0
 }

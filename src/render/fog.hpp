@@ -24,15 +24,16 @@ namespace solidray {
 
 //
 // Turbulence (fitted in its form, matched only statistically: solidray's noise is its own).
-// POV-Ray's renders show τ scaled by 1 − r with r = min(turb_depth · T, exp(−d/D)): r is
-// proportional to turb_depth (0 leaves the fog as it is) up to a floor of the stirred τ at
-// τ·(1 − exp(−d/D)), for both fog types, and rays that leave the scene (d = ∞) are not
-// stirred. T, a noise value in [0, 1] around ½, varies from ray to ray with the segment's
-// origin and end; the turbulence amount spreads it (0.1: T ≈ 0.48 ± 0.03; 1 and more:
-// T ≈ 0.6 ± 0.16 over a view), octaves, omega and lambda shape it. solidray takes T as its
-// noise() at the segment's midpoint displaced by the turbulence (as a pattern's
-// `turbulence` displaces it), so the fog's wisps are like POV-Ray's in strength and size,
-// not in place.
+// POV-Ray's renders show τ scaled by 1 − exp(−d/D)·min(1, turb_depth·N), for both fog types:
+// the thinning is proportional to turb_depth (0 leaves the fog as it is) until the stirred τ
+// reaches its floor τ·(1 − exp(−d/D)), and rays that leave the scene (d = ∞) are not stirred.
+// N is a turbulence value of the segment's midpoint m taken at amount ⊙ m (the amount scales
+// the noise's frequency, not its strength; doubling m and halving the amount gives POV-Ray's
+// same N to 4 digits): Σₖ ωᵏ·nₖ over the octaves, nₖ a noise in [0, 1] at λᵏ·amount ⊙ m
+// (one octave: mean 0.52, standard deviation 0.23, clamped at 0 and 1; six octaves with
+// ω = 0.5: mean 1.0, deviation 0.27). The fog's transformations do not move it. solidray's
+// nₖ is its own gradient noise spread to that deviation, so the wisps match POV-Ray's in
+// strength and size, not in place.
 
 // The share of light that passes `fog` along the segment from `origin` in the unit direction
 // `dir` of length `depth` (∞ for a ray that leaves the scene), before the fog colour's

@@ -134,7 +134,7 @@ TEST(Fog, SeveralFogsAddTheirColoursAndMultiplyWhatPasses) {
 }
 
 TEST(Fog, TurbulenceThinsTheFogUpToPovRaysFloor) {
-  // POV-Ray's stirred optical depth is τ·(1 − min(turb_depth·T, exp(−d/D))): unchanged for
+  // POV-Ray's stirred optical depth is τ·(1 − exp(−d/D)·min(1, turb_depth·N)): unchanged for
   // turb_depth 0 and for rays that leave the scene, and never below τ·(1 − exp(−d/D)) — the
   // floor its renders reach for turb_depth ≥ 1.5 (d = 5, D = 10: 0.3935·τ, for both types).
   const Vec3 eye(0.3, 0.7, 0), dir = normalize(Vec3(0.1, -0.2, 1));
@@ -148,9 +148,25 @@ TEST(Fog, TurbulenceThinsTheFogUpToPovRaysFloor) {
     EXPECT_NEAR(std::log(fog_transmittance(fog, eye, dir, 5)), std::log(plain) * (1 - std::exp(-0.5)), 1e-12);
     fog.turb_depth = 0.5;
     const double stirred = fog_transmittance(fog, eye, dir, 5);
-    EXPECT_GT(stirred, plain);  // thinner, by at most half the optical depth
-    EXPECT_LE(std::log(stirred), 0.5 * std::log(plain) + 1e-12);
+    EXPECT_GT(stirred, plain);  // thinner, but not below the floor
+    EXPECT_LE(std::log(stirred), std::log(plain) * (1 - std::exp(-0.5)) + 1e-12);
     EXPECT_EQ(fog_transmittance(fog, eye, {0, 1, 0}, inf), fog_transmittance(calm, eye, {0, 1, 0}, inf));
+  }
+}
+
+TEST(Fog, TurbulenceScalesTheNoisesFrequencyByItsAmount) {
+  // POV-Ray's N at amount a and midpoint m is its N at amount a/2 and midpoint 2m (same to
+  // 4 digits in its renders): the amount multiplies the point, not the strength.
+  Fog fog = constant_fog(100);
+  fog.turbulence.amount = Vec3(1, 1, 1);
+  Fog half = fog;
+  half.turbulence.amount = Vec3(0.5, 0.5, 0.5);
+  for (double d : {1.0, 2.5, 4.0}) {
+    const Vec3 o(0.37, 0.61, 0), z(0, 0, 1);
+    const double a = std::log(fog_transmittance(fog, o, z, d)) / (d / 100);
+    const double b = std::log(fog_transmittance(half, 2 * o, z, 2 * d)) / (2 * d / 100);
+    // Both are −(1 − exp(−d/D)·min(1, ½N)); the floors differ by exp(−d/D), N is the same.
+    EXPECT_NEAR((1 + a) / std::exp(-d / 100), (1 + b) / std::exp(-2 * d / 100), 1e-9) << d;
   }
 }
 

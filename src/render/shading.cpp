@@ -132,8 +132,10 @@ class Tracer {
   // segment; shadow rays are not (POV-Ray's light reaches a surface unfogged). Out of line:
   // scenes without fog pay one test of `fogs` per ray.
   [[gnu::noinline]] Color fogged(const Color& c, const Ray& ray, double t, const RayState& state) const {
-    for (int i = 0; i < state.interiors.size; ++i)
-      if (!scene_.interior_hollow[state.interiors.ids[i]]) return c;
+    for (int i = 0; i < state.interiors.size; ++i) {
+      const std::uint32_t id = state.interiors.ids[i];
+      if (id >= scene_.interior_hollow.size() || !scene_.interior_hollow[id]) return c;  // (unknown: not hollow)
+    }
     const double speed = length(ray.direction);
     return apply_fogs(scene_.fogs, c, ray.origin, ray.direction / speed, t * speed);
   }

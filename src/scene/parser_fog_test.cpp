@@ -95,6 +95,8 @@ TEST(FogStatement, BadValuesAreErrorsAtTheValue) {
   EXPECT_TRUE(contains(parse_error("fog { distance 10 sphere { 0, 1 } }").what(), "expected '}'"));
   EXPECT_TRUE(contains(parse_error("fog { distance 10 Nothing }").what(), "Nothing"));
   EXPECT_THROW(parse("fog { distance 10"), InputError);
+  // A fog belongs to the scene: inside an object it means a missing '}'.
+  EXPECT_TRUE(contains(parse_error("sphere { 0, 1 fog { distance 10 } }").what(), "expected '}'"));
   EXPECT_THROW(parse("#declare S = sphere { 0, 1 } fog { S distance 10 }"), InputError);  // not a colour
 }
 

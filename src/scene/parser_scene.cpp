@@ -414,7 +414,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       // Lets fog reach rays inside the object (hollow on|off; alone: on).
       object.hollow = starts_expression(peek()) ? parse_float("hollow") != 0 : true;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
-               w == "global_settings") {
+               w == "global_settings" || w == "fog") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {
       skip_unsupported(t, "object");

@@ -19,6 +19,7 @@ add_library(solidray_scene
   parser_diagnostics.cpp
   parser_directives.cpp
   parser_expressions.cpp
+  parser_fog.cpp
   parser_functions.cpp
   parser_input.cpp
   parser_keywords.cpp
@@ -53,6 +54,7 @@ solidray_add_tests(scene_test solidray_scene
   mesh_parser_test.cpp
   nurbs_parser_test.cpp
   parser_sky_and_lights_test.cpp
+  parser_fog_test.cpp
   texture_map_test.cpp
   normal_map_test.cpp
   copy_on_write_test.cpp

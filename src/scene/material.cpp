@@ -30,13 +30,13 @@ const ColorMap& default_color_map(PatternKind kind) {
                                {0.6, rgb(0.9, 0.7, 0.4)},
                                {0.6, rgb(1.0, 0.7, 0.4)},
                                {1.0, rgb(0.6, 0.3, 0.0)}}};
-  // radial: a hue wheel, yellow at 1/6, cyan at 1/2 and magenta at 5/6, closing through
-  // <1, 0.5, 0.5> at 0 and 1 (measured from POV-Ray 3.7's render of a bare `radial`).
-  static const ColorMap radial{{{0.0, rgb(1, 0.5, 0.5)},
-                                {1.0 / 6, rgb(1, 1, 0)},
-                                {0.5, rgb(0, 1, 1)},
-                                {5.0 / 6, rgb(1, 0, 1)},
-                                {1.0, rgb(1, 0.5, 0.5)}}};
+  // radial: cyan at 0 and 1, yellow at 1/3, magenta at 2/3, linear between (POV-Ray 3.7's
+  // `function { pigment { radial } }` at 25 values). (A first fit from a render had it half
+  // a turn round: that render's camera was mirrored, which solidray then did not do.)
+  static const ColorMap radial{{{0.0, rgb(0, 1, 1)},
+                                {1.0 / 3, rgb(1, 1, 0)},
+                                {2.0 / 3, rgb(1, 0, 1)},
+                                {1.0, rgb(0, 1, 1)}}};
   switch (kind) {
     case PatternKind::radial:
       return radial;

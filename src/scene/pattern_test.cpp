@@ -200,9 +200,16 @@ TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
   EXPECT_NEAR(p.at({0.5, 0, 0}).rgb.g, 0.5, 1e-9);  // grey ramp
   EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.1).rgb, Color(1, 1, 1));
   EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.9).rgb, Color(1, 0, 0));
-  // radial's own map (POV-Ray 3.7): yellow, cyan, magenta at 1/6, 1/2, 5/6, not a grey ramp.
-  EXPECT_EQ(default_color_map(PatternKind::radial).at(0.5).rgb, Color(0, 1, 1));
-  EXPECT_EQ(default_color_map(PatternKind::radial).at(0.0).rgb, Color(1, 0.5, 0.5));
+  // radial's own map (POV-Ray 3.7's function { pigment { radial } }): cyan at 0, yellow at
+  // 1/3, magenta at 2/3, and <1, 0.5, 0.5> halfway between them at 1/2; not a grey ramp.
+  EXPECT_EQ(default_color_map(PatternKind::radial).at(0.0).rgb, Color(0, 1, 1));
+  const Color half = default_color_map(PatternKind::radial).at(0.5).rgb;
+  EXPECT_NEAR(half.r, 1, 1e-12);
+  EXPECT_NEAR(half.g, 0.5, 1e-12);
+  EXPECT_NEAR(half.b, 0.5, 1e-12);
+  const Color quarter = default_color_map(PatternKind::radial).at(0.25).rgb;  // POV-Ray: 0.751 1 0.249
+  EXPECT_NEAR(quarter.r, 0.75, 1e-12);
+  EXPECT_NEAR(quarter.b, 0.25, 1e-12);
 }
 
 TEST(Noise, RangeMeanAndSpread) {

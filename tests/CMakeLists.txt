@@ -107,6 +107,9 @@ image_test(lathes 320 240 40 0.005)
 # one in a difference, a conic one) and quadratic_spline lathes (identical to POV-Ray's
 # render when added).
 image_test(spline_prisms 320 240 40 0.005)
+# mandel, julia, magnet (exterior and interior types, exponents) and spiral1 (98.8 dB when
+# added: a few pixels one level apart).
+image_test(fractal_patterns 320 240 40 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).

@@ -4,6 +4,7 @@ add_library(solidray_scene
   image_map.cpp
   color_map.cpp
   pattern.cpp
+  fractal_pattern.cpp
   noise.cpp
   noise_patterns.cpp
   normal.cpp
@@ -45,6 +46,7 @@ target_compile_definitions(solidray_scene PRIVATE
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
   pattern_test.cpp
+  fractal_pattern_test.cpp
   image_map_test.cpp
   builder_test.cpp
   lexer_test.cpp

@@ -327,6 +327,10 @@ class Parser {
   void parse_turbulence_item(Turbulence& turbulence);
   void parse_warp(Pattern& pattern);
   bool parse_pattern_modifier(Pattern& pattern);
+  // A value pattern's keyword (read) and the numbers after it: gradient's axis, spiral1's
+  // arms, a fractal's set, constant and iterations. `pigment_waves`: marble, wood and
+  // spiral1 start with a triangle wave (pigments and textures; normals keep a ramp).
+  void parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves);
   void parse_normal_body(Normal& normal);
   void parse_normal_items(Normal& normal, std::string_view closer);
   void parse_normal_map(Normal& normal);

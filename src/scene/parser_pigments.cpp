@@ -19,8 +19,8 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "cells",           "density_file", "facets",  "julia",  "magnet", "mandel",    "object",
-      "pavement", "pigment_pattern", "quilted",      "spiral1", "spiral2",  "square", "tiling", "triangular"};
+      "cells",   "density_file", "facets",  "object", "pavement", "pigment_pattern",
+      "quilted", "spiral2",      "square",  "tiling", "triangular"};
   return patterns.contains(w);
 }
 
@@ -35,7 +35,8 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"spotted", PatternKind::spotted},   {"marble", PatternKind::marble},       {"wood", PatternKind::wood},
       {"agate", PatternKind::agate},       {"granite", PatternKind::granite},     {"wrinkles", PatternKind::wrinkles},
       {"ripples", PatternKind::ripples},   {"waves", PatternKind::waves},         {"crackle", PatternKind::crackle},
-      {"bumps", PatternKind::bumps},       {"dents", PatternKind::dents}};
+      {"bumps", PatternKind::bumps},       {"dents", PatternKind::dents},         {"spiral1", PatternKind::spiral1},
+      {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -111,21 +112,8 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
         parse_list_entries(pigment);
         continue;
       }
-      if (const auto kind = value_pattern(w)) {
-        next();
-        pigment.kind = *kind;
-        // marble and wood default to a triangle wave (POV-Ray's documented defaults).
-        pigment.wave = (*kind == PatternKind::marble || *kind == PatternKind::wood) ? WaveType::triangle : WaveType::ramp;
-        if (*kind == PatternKind::gradient) {
-          const Where at = peek().where();
-          const Vec3 axis = parse_vector("gradient");
-          if (length(axis) == 0) {
-            warn(at, "gradient with a zero vector: using <1, 0, 0>");
-            pigment.gradient_axis = {1, 0, 0};
-          } else {
-            pigment.gradient_axis = normalize(axis);
-          }
-        }
+      if (value_pattern(w)) {
+        parse_value_pattern(pigment, next(), true);
         continue;
       }
       if (w == "function") {
@@ -224,6 +212,56 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
 
 // A modifier any pattern takes (wave type, frequency, phase, turbulence, warp, the brick and
 // agate parameters), when the next token starts one: read it and return true.
+void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves) {
+  const std::string_view w = keyword->text;
+  pattern.kind = *value_pattern(w);
+  // marble and wood default to a triangle wave in pigments (POV-Ray's documented defaults),
+  // and so does spiral1.
+  const bool triangle = pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood ||
+                        pattern.kind == PatternKind::spiral1;
+  pattern.wave = pigment_waves && triangle ? WaveType::triangle : WaveType::ramp;
+  if (pattern.kind == PatternKind::gradient) {
+    const Where at = peek().where();
+    const Vec3 axis = parse_vector("gradient");
+    if (length(axis) == 0) {
+      warn(at, "gradient with a zero vector: using <1, 0, 0>");
+      pattern.gradient_axis = {1, 0, 0};
+    } else {
+      pattern.gradient_axis = normalize(axis);
+    }
+  } else if (pattern.kind == PatternKind::spiral1) {
+    pattern.spiral_arms = parse_float("the number of arms of spiral1");
+  } else if (pattern.kind == PatternKind::fractal) {
+    // mandel N | julia <c>, N | magnet 1|2 (mandel N | julia <c>, N); exponent, exterior and
+    // interior follow among the modifiers.
+    FractalParams f;
+    std::string_view set = w;
+    if (w == "magnet") {
+      const Where at = peek().where();
+      const double type = parse_float("the magnet type");
+      if (type != 1 && type != 2) error(at, "a magnet pattern's type is 1 or 2");
+      f.magnet = static_cast<int>(type);
+      const TokenRef s = next();
+      if (!s->is_word("mandel") && !s->is_word("julia")) error_expected("'mandel' or 'julia' after the magnet type", s);
+      set = s->text;
+    }
+    if (set == "julia") {
+      f.set = FractalParams::Set::julia;
+      const Where at = peek().where();
+      const Numeric c = parse_numeric("the complex constant <re, im> of julia");
+      if (c.is_scalar()) error(at, "julia's constant is a 2-D vector <re, im>");
+      f.cx = c.component(0);
+      f.cy = c.component(1);
+      accept(",");
+    }
+    const Where at = peek().where();
+    const double n = scalar_of(parse_additive(), at, "a float for the number of iterations of {}", set);
+    if (!(n >= 1) || n > 4294967295.0) error(at, fmt::format("{} needs at least 1 iteration (and at most 2³² − 1)", set));
+    f.iterations = static_cast<std::uint32_t>(n);
+    pattern.fractal = f;
+  }
+}
+
 bool Parser::parse_pattern_modifier(Pattern& pattern) {
   const TokenRef t = peek();
   if (t->kind != TokenKind::identifier) return false;
@@ -237,6 +275,30 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
   if (w == "frequency") {
     next();
     pattern.frequency = parse_float("frequency");
+    return true;
+  }
+  if (pattern.kind == PatternKind::fractal && (w == "exponent" || w == "exterior" || w == "interior")) {
+    next();
+    const Where at = peek().where();
+    if (w == "exponent") {
+      const double e = parse_float("the fractal's exponent");
+      if (e != std::floor(e) || e < 2 || e > 33) error(at, "a fractal's exponent is a whole number from 2 to 33");
+      if (pattern.fractal.magnet != 0) warn(at, "a magnet pattern has no exponent; ignored");
+      else pattern.fractal.exponent = static_cast<int>(e);
+      return true;
+    }
+    const double type = parse_float(w == "exterior" ? "the exterior type" : "the interior type");
+    if (type != std::floor(type) || type < 0 || type > 6)
+      error(at, fmt::format("a fractal's {} type is a whole number from 0 to 6", w));
+    accept(",");
+    const double factor = parse_float(w == "exterior" ? "the exterior factor" : "the interior factor");
+    if (w == "exterior") {
+      pattern.fractal.exterior = static_cast<int>(type);
+      pattern.fractal.exterior_factor = factor;
+    } else {
+      pattern.fractal.interior = static_cast<int>(type);
+      pattern.fractal.interior_factor = factor;
+    }
     return true;
   }
   if (w == "phase") {
@@ -518,13 +580,9 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       while (normal.map_normals.size() < size) normal.map_normals.push_back(default_texture().normal);
       continue;
     }
-    const std::optional<PatternKind> kind = value_pattern(w);
-    if (kind) {
-      next();
+    if (value_pattern(w)) {
       if (normal.is_list()) normal.map_normals.clear();  // a value pattern replaces a list
-      normal.kind = *kind;
-      normal.wave = WaveType::ramp;
-      if (*kind == PatternKind::gradient) normal.gradient_axis = normalize(parse_vector("gradient"));
+      parse_value_pattern(normal, next(), false);
       // The amount after the pattern is optional (POV-Ray's default is 0.5), and may follow
       // a comma (`gradient x, 0.5`, as POV-Ray's example gradient.pov writes it).
       accept(",");

@@ -32,20 +32,7 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
     texture.map_textures = std::move(entries);
     return;
   }
-  pattern.kind = *value_pattern(w);
-  // marble and wood default to a triangle wave (POV-Ray's documented defaults, as for pigments).
-  pattern.wave =
-      (pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood) ? WaveType::triangle : WaveType::ramp;
-  if (pattern.kind == PatternKind::gradient) {
-    const Where at = peek().where();
-    const Vec3 axis = parse_vector("gradient");
-    if (length(axis) == 0) {
-      warn(at, "gradient with a zero vector: using <1, 0, 0>");
-      pattern.gradient_axis = {1, 0, 0};
-    } else {
-      pattern.gradient_axis = normalize(axis);
-    }
-  }
+  parse_value_pattern(pattern, keyword, true);  // as for pigments
   texture.map_pattern = pattern;
 }
 

@@ -118,6 +118,15 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
     }
     case PatternKind::function:
       return pattern.function ? (*pattern.function)(p.x, p.y, p.z) : 0;
+    case PatternKind::spiral1: {
+      // Unwrapped (shape_value reduces it as POV-Ray does, modulo 1.00001): fitted to
+      // POV-Ray's pattern function to 6·10⁻⁵ at 40 points.
+      const double r = std::sqrt(p.x * p.x + p.y * p.y);
+      const double turn = r > 0 ? wrap((std::atan2(p.y, p.x) + std::numbers::pi / 2) / two_pi, 1.0) : 0.0;
+      return p.z + r + pattern.spiral_arms * turn;
+    }
+    case PatternKind::fractal:
+      return fractal_value(pattern.fractal, p);
     case PatternKind::onion:
       return length(p);
     case PatternKind::leopard: {

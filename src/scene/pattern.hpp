@@ -6,6 +6,7 @@
 #include "core/function_program.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "scene/fractal_pattern.hpp"
 #include "scene/image_map.hpp"
 #include "scene/noise.hpp"
 
@@ -31,6 +32,10 @@ enum class PatternKind {
   boxed,
   // a user function of the point (its value wraps as other values do)
   function,
+  // spiral1 N: N arms winding around z, z + r + N·(angle from −y)/2π (triangle wave)
+  spiral1,
+  // mandel, julia, magnet: the fractal of the x-y plane (fractal_pattern.hpp)
+  fractal,
   // value patterns built on noise
   bozo,
   spotted,
@@ -88,6 +93,8 @@ struct Pattern {
   double agate_turb = 1.0;
   ImageMap image_map;  // image_map pigments and image_pattern
   std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
+  double spiral_arms = 0;                            // spiral1
+  FractalParams fractal;                             // mandel, julia, magnet
 
   // Classic turbulence: the last displacement before the pattern is evaluated (marble, wood
   // and agate use it inside their own formulas instead).

@@ -2,6 +2,7 @@ add_library(solidray_scene
   # scene description and construction
   material.cpp
   image_map.cpp
+  truetype.cpp
   color_map.cpp
   pattern.cpp
   noise.cpp
@@ -45,6 +46,7 @@ solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
   pattern_test.cpp
   image_map_test.cpp
+  truetype_test.cpp
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp
@@ -60,4 +62,8 @@ solidray_add_tests(scene_test solidray_scene
   function_compiler_test.cpp)
 if(SOLIDRAY_BUILD_TESTS)
   target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
+endif()
+if(SOLIDRAY_BUILD_TESTS)
+  # truetype_test.cpp reads the fonts POV-Ray ships beside its include files.
+  target_compile_definitions(scene_test PRIVATE SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
 endif()

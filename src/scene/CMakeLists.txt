@@ -31,6 +31,7 @@ add_library(solidray_scene
   parser_scene.cpp
   parser_shapes.cpp
   parser_splines.cpp
+  parser_text.cpp
   parser_texture_maps.cpp
   parser_user_functions.cpp
   parser_function_compiler.cpp

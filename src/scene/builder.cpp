@@ -23,6 +23,7 @@
 #include "geometry/isosurface.hpp"
 #include "geometry/lathe.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/text.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
@@ -175,6 +176,13 @@ class ShapeBuilder {
             [&](const PrismDesc& d) -> std::unique_ptr<Shape> {
               try {
                 return primitive(std::make_unique<Prism>(d.segments, d.height1, d.height2, d.conic, d.open, world, inv));
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
+            },
+            [&](const TextDesc& d) -> std::unique_ptr<Shape> {
+              try {
+                return primitive(std::make_unique<Text>(d.glyphs, d.thickness, world, inv));
               } catch (const InputError& e) {
                 throw InputError(object.loc, e.what());
               }

@@ -36,6 +36,7 @@
 #include "scene/parser.hpp"
 #include "scene/symbol_table.hpp"
 #include "scene/token.hpp"
+#include "scene/truetype.hpp"
 #include "scene/spline.hpp"
 #include "scene/value.hpp"
 
@@ -298,6 +299,8 @@ class Parser {
   LatheDesc parse_lathe_parameters();
   // prism { … } up to its modifiers (parser_shapes.cpp).
   PrismDesc parse_prism_parameters();
+  // text { … } up to its modifiers (parser_text.cpp).
+  TextDesc parse_text_parameters();
   // blob { … } up to its modifiers (parser_shapes.cpp).
   BlobDesc parse_blob_parameters();
   // isosurface { … } up to its modifiers (parser_function_compiler.cpp).
@@ -386,6 +389,8 @@ class Parser {
   std::map<std::string, std::shared_ptr<const TokenSource>> file_cache_;
   // Decoded image maps by canonical path and decoding gamma: each file is read once.
   std::map<std::pair<std::string, double>, std::shared_ptr<const ImageMapPixels>> image_cache_;
+  // Fonts read for text objects, by canonical path: each file is read once.
+  std::map<std::string, std::shared_ptr<const TrueTypeFont>> font_cache_;
   std::set<std::string, std::less<>> warned_features_;  // transparent: looked up by a token's text
   std::vector<DeferredWarning>* deferring_ = nullptr;  // where warnings go while deferred
   std::unordered_map<std::string, std::vector<DeferredWarning>> deferred_warnings_;  // by identifier

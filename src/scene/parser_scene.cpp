@@ -17,7 +17,7 @@ bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
       "height_field", "julia_fractal",  "lemon",
       "light_group",   "ovus",         "parametric",   "polygon",
-      "sphere_sweep",  "text"};
+      "sphere_sweep"};
   return words.contains(w);
 }
 

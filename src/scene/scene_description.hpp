@@ -19,6 +19,7 @@
 #include "geometry/lathe.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/text.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
@@ -103,6 +104,13 @@ struct PrismDesc {
   bool open = false;
 };
 
+// text { ttf "font.ttf" "string" thickness, offset }: the glyphs laid out along x, in
+// units of the font's em (geometry/text.hpp).
+struct TextDesc {
+  std::vector<Text::Glyph> glyphs;
+  double thickness = 1;
+};
+
 // sor { n, <r, y>, … [open] [sturm] }: the points as written (geometry/sor.hpp).
 struct SorDesc {
   std::vector<Sor::Point> points;
@@ -178,7 +186,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

@@ -100,6 +100,8 @@ TextDesc Parser::parse_text_parameters() {
   if (d.thickness == 0) throw NotCompiled{thickness_at, "a text of thickness 0 is flat"};
 
   // The font, found like an #include file and read once.
+  // POV-Ray adds ".ttf" to a name without an extension (example scenes write "cyrvetic").
+  if (std::filesystem::path(font_name).extension().empty()) font_name += ".ttf";
   const std::filesystem::path path = find_file(font_name);
   if (path.empty()) {
     std::string looked;

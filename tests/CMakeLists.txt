@@ -93,6 +93,9 @@ image_test(sors 320 240 40 0.005)
 # prism: a linear frame (even-odd), an unclosed polygon, a bezier_spline outline, a conic
 # sweep, an open one, one in CSG (97.0 dB when added).
 image_test(prisms 320 240 40 0.005)
+# text: timrom with kerning, cyrvetic with an offset, crystal rotated, built-in font 0, text in a
+# difference and an intersection, one seen from behind (56.2 dB when added).
+image_test(text 320 240 40 0.005)
 # lathe: a cubic_spline vase with an open mouth, a linear profile, a bezier_spline pod, one in
 # a difference (identical to POV-Ray's render when added).
 image_test(lathes 320 240 40 0.005)
@@ -151,6 +154,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
 add_test(NAME render.same_bytes_for_1_and_2_threads_meshes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/meshes.pov
           ${TEST_OUT}/threads_meshes)
+# Text (glyph spans merged per ray through thread-local scratch) in CSG.
+add_test(NAME render.same_bytes_for_1_and_2_threads_text
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/text.pov
+          ${TEST_OUT}/threads_text)
 # The same with antialiasing, sub-pixel jitter and a jittered area light.
 add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/soft_shadows.pov

@@ -48,6 +48,7 @@ solidray_add_tests(scene_test solidray_scene
   pattern_test.cpp
   image_map_test.cpp
   truetype_test.cpp
+  text_parser_test.cpp
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp

@@ -139,7 +139,14 @@ TextDesc Parser::parse_text_parameters() {
   double pen_x = 0, pen_y = 0, shift = 0;
   std::uint16_t previous = 0;
   bool first = true, any_outline = false;
-  for (const char32_t c : code_points(text)) {
+  const std::vector<char32_t> characters = code_points(text);
+  // A bound on memory, far beyond any scene's captions: a string doubled in a loop must not
+  // turn into millions of extruded glyphs.
+  constexpr std::size_t max_characters = 20'000;
+  if (characters.size() > max_characters)
+    error(text_at, fmt::format("a text of {} characters; at most {} are drawn in one text object", characters.size(),
+                               max_characters));
+  for (const char32_t c : characters) {
     const std::uint16_t g = font.glyph_index(c);
     TrueTypeFont::Outline outline;
     try {

@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Lathe|Isosurface|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Text|Lathe|Isosurface|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -15,6 +15,7 @@
 #include "geometry/lathe.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/text.hpp"
 #include "geometry/box.hpp"
 #include "geometry/cone.hpp"
 #include "geometry/cylinder.hpp"
@@ -25,6 +26,7 @@
 #include "geometry/superellipsoid.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
+#include "scene/truetype.hpp"
 
 namespace solidray {
 namespace {
@@ -228,6 +230,29 @@ void BM_PrismHit(benchmark::State& state) { run(state, star(), camera_rays({0, 0
 BENCHMARK(BM_PrismHit);
 void BM_PrismMiss(benchmark::State& state) { run(state, star(), camera_rays({2.2, 2.2, 0}, 0.3)); }
 BENCHMARK(BM_PrismMiss);
+
+// "Ray" in timrom (Debian's povray-includes), 0.5 thick, centred and turned: 3 glyphs of
+// 19–40 quadratic pieces each.
+Text ray_text() {
+  const TrueTypeFont font = TrueTypeFont::read_file("/usr/share/povray-3.7/include/timrom.ttf");
+  std::vector<Text::Glyph> glyphs;
+  const double scale = 1.0 / font.units_per_em();
+  double pen = 0;
+  for (char32_t c : {U'R', U'a', U'y'}) {
+    const std::uint16_t g = font.glyph_index(c);
+    Text::Glyph glyph;
+    for (const Text::Piece& p : font.outline(g).pieces)
+      glyph.push_back({pen + p.x0 * scale, p.y0 * scale, pen + p.x1 * scale, p.y1 * scale, pen + p.x2 * scale,
+                       p.y2 * scale});
+    glyphs.push_back(glyph);
+    pen += font.advance_width(g) * scale;
+  }
+  return Text(glyphs, 0.5, Transform::translate({-0.8, -0.3, -0.25}).then(kTilt));
+}
+void BM_TextHit(benchmark::State& state) { run(state, ray_text(), camera_rays({0, 0, 0}, 0.4)); }
+BENCHMARK(BM_TextHit);
+void BM_TextMiss(benchmark::State& state) { run(state, ray_text(), camera_rays({2.2, 2.2, 0}, 0.3)); }
+BENCHMARK(BM_TextMiss);
 
 Lathe bottle() {
   const std::array<double, 2> p[] = {{0, -1.2}, {0, -1}, {0.7, -0.9}, {0.9, 0}, {0.4, 0.8}, {0.6, 1.5}, {0.5, 1.6}, {0.4, 1.7}};

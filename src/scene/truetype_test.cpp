@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "core/error.hpp"
@@ -306,6 +308,25 @@ TEST(TrueType, CorruptFilesGiveErrors) {
     }
   }
   EXPECT_GT(errors, 100);
+  // The same on a real font (cmap format 4 with glyph id arrays, a kern table, short loca).
+  std::ifstream in(fonts / "timrom.ttf", std::ios::binary);
+  const std::vector<std::uint8_t> timrom((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(timrom.size(), 10000u);
+  for (int i = 0; i < 300; ++i) {
+    auto damaged = timrom;
+    // Mostly in the first 4 KiB, where the directory and the small tables lie.
+    for (int k = 0; k < 4; ++k) damaged[rng() % (k < 3 ? 4096 : damaged.size())] = static_cast<std::uint8_t>(rng());
+    try {
+      const TrueTypeFont font(damaged);
+      for (char32_t c = U' '; c <= U'~'; ++c) {
+        const std::uint16_t g = font.glyph_index(c);
+        font.advance_width(g);
+        font.kerning(g, font.glyph_index(U'A'));
+        font.outline(g);
+      }
+    } catch (const InputError&) {
+    }
+  }
   EXPECT_THROW(TrueTypeFont::read_file(fonts / "no such font.ttf"), InputError);
   EXPECT_THROW(TrueTypeFont::read_file(fonts / "colors.inc"), InputError);
 }

@@ -167,7 +167,9 @@ void Text::glyph_spans(const GlyphRange& g, const Ray& r, SpanList& out) const {
                        out);
 }
 
-void Text::object_spans(const Ray& r, SpanList& out) const {
+void Text::object_spans(const Ray& r, SpanList& out) const { glyphs_spans(r, out, true); }
+
+void Text::glyphs_spans(const Ray& r, SpanList& out, bool unite) const {
   const Vec3 &o = r.origin, &d = r.direction;
   // The ray's stretch between the two z planes, then each glyph's box within it.
   double z0 = -inf, z1 = inf;
@@ -200,7 +202,7 @@ void Text::object_spans(const Ray& r, SpanList& out) const {
     glyph_spans(g, r, out);
     if (out.size() > before) ++glyphs_met;
   }
-  if (glyphs_met < 2) return;
+  if (glyphs_met < 2 || !unite) return;
   // The union of the glyphs' spans: sorted by entry, overlapping ones merged.
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
             [](const Span& x, const Span& y) { return x.enter.t < y.enter.t; });
@@ -216,11 +218,19 @@ void Text::object_spans(const Ray& r, SpanList& out) const {
 }
 
 std::optional<Hit> Text::intersect(const Ray& ray, double t_min, double t_max) const {
-  // Through the spans, so that a crossing counts only where the inside changes.
+  // Through each glyph's spans, so that a crossing counts only where the inside changes. Not
+  // united: POV-Ray's text is a union, whose nearest hit is the nearest of any of its
+  // objects, so a glyph's wall inside another glyph is hit (and shows through a transparent
+  // text) as in POV-Ray. An inverted union is the intersection of the glyphs' complements,
+  // which has no inner surfaces: there, the united spans.
   thread_local SpanList spans;
   spans.clear();
-  object_spans(object_ray(ray), spans);
-  return first_surface_hit(this, spans, t_min, t_max);
+  glyphs_spans(object_ray(ray), spans, inverted());
+  std::optional<Hit> best;
+  for (const Span& s : spans)
+    for (const SpanEnd* e : {&s.enter, &s.exit})
+      if (e->t > t_min && e->t < t_max && (!best || e->t < best->t)) best = Hit{e->t, this, e->part};  // all surfaces
+  return best;
 }
 
 Vec3 Text::object_normal(const Vec3& p, std::int32_t part) const {

@@ -13,7 +13,9 @@ namespace solidray {
 // TrueType outline; a straight piece has its control point anywhere on the chord). A glyph's
 // region is taken by the even-odd rule; the string is the union of its glyphs, as in
 // POV-Ray, where a text object is a union of one object per character, so glyphs that
-// overlap (tight kerning, a negative offset) stay solid where they overlap.
+// overlap (tight kerning, a negative offset) stay solid where they overlap. Like POV-Ray's
+// union, intersect() keeps the walls of a glyph inside another (its nearest hit is the
+// nearest of any glyph); spans() are the united solid, as for solidray's CSG unions.
 //
 // Exact: a ray meets a glyph's side wall where a curve point lies on the plane that holds
 // the ray and is parallel to z, a·x(s) + b·y(s) + c = 0, a quadratic in the piece's
@@ -63,6 +65,9 @@ class Text final : public TransformedShape {
   std::int32_t front_part(std::size_t g) const { return static_cast<std::int32_t>(curves_.size() + 2 * g); }
   bool in_glyph(const GlyphRange& g, double x, double y) const;
   void glyph_spans(const GlyphRange& g, const Ray& r, SpanList& out) const;
+  // Every glyph's spans; united into ordered, disjoint spans if `unite`, else glyph after
+  // glyph.
+  void glyphs_spans(const Ray& r, SpanList& out, bool unite) const;
 
   std::vector<Curve> curves_;
   std::vector<GlyphRange> glyphs_;

@@ -77,14 +77,37 @@ TEST(Text, CurvedWallsAreMetExactly) {
                                   {{Vec3(-1.1, -0.1, -0.4), Vec3(1.1, 1.1, 0.1)}, 5, 6000});
 }
 
-TEST(Text, OverlappingGlyphsAreAUnion) {
+TEST(Text, GlyphsAreAUnion) {
+  // Two glyphs apart: the spans of both, in order.
+  const Text apart({frame(), arch(2.5)}, 1);
+  auto f = [](const Vec3& p) { return std::max(std::min(frame_f(p), arch_f(p, 2.5)), slab_f(p, 0, 1)); };
+  testing::check_shape_properties(apart, f, {{Vec3(-1.2, -1.2, -0.2), Vec3(3.6, 1.2, 1.2)}, 7, 6000});
+
   // The arch overlaps the frame's right side: solid where both are (the even-odd rule over
   // all contours would make a hole there).
   const Text text({frame(), arch(1.2)}, 1);
   EXPECT_TRUE(text.inside({0.8, 0.2, 0.5}));
-  auto f = [](const Vec3& p) { return std::max(std::min(frame_f(p), arch_f(p, 1.2)), slab_f(p, 0, 1)); };
-  testing::check_shape_properties(text, f, {{Vec3(-1.2, -1.2, -0.2), Vec3(2.3, 1.2, 1.2)}, 7, 6000});
   EXPECT_GT(testing::check_bounds_hold_the_solid(text, {Vec3(-2, -2, -1), Vec3(3, 2, 2)}, 8, 10000), 500);
+  // Its nearest hit is the nearest of either glyph's, as for POV-Ray's union (whose surfaces
+  // inside another object stay, for transparency), also from inside.
+  const Text frame_alone({frame()}, 1), arch_alone({arch(1.2)}, 1);
+  std::mt19937_64 rng(9);
+  int inner = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Ray ray{Vec3(0.5, 0, 0.5) + testing::random_unit(rng) * (i % 2 ? 0.6 : 5), testing::random_unit(rng)};
+    const auto hit = text.intersect(ray, 0, inf);
+    const auto a = frame_alone.intersect(ray, 0, inf), b = arch_alone.intersect(ray, 0, inf);
+    ASSERT_EQ(hit.has_value(), a || b);
+    if (!hit) continue;
+    const double nearest = std::min(a ? a->t : inf, b ? b->t : inf);
+    ASSERT_DOUBLE_EQ(hit->t, nearest);
+    const Vec3 n = text.normal(ray, *hit);
+    const Vec3 expected = a && a->t == nearest ? frame_alone.normal(ray, *a) : arch_alone.normal(ray, *b);
+    EXPECT_NEAR(length(n - expected), 0, 1e-9);
+    const Vec3 p = ray.at(hit->t);
+    if (frame_f(p) < -1e-6 || arch_f(p, 1.2) < -1e-6) ++inner;
+  }
+  EXPECT_GT(inner, 20);  // walls inside the other glyph were met
   // Spans of a ray along the string are disjoint and ordered: one through both glyphs.
   SpanList spans;
   text.spans(Ray{{-3, 0.3, 0.5}, {1, 0, 0}}, spans);

@@ -73,7 +73,11 @@ Text::Text(const std::vector<Glyph>& glyphs, double thickness, const Transform& 
     for (const Piece& p : monotone) {
       if (!std::isfinite(p.x0 + p.y0 + p.x1 + p.y1 + p.x2 + p.y2)) throw InputError("a text glyph has a non-finite point");
       // A piece of zero length is no wall and crosses no height.
-      if (p.x0 == p.x2 && p.y0 == p.y2 && p.x1 == p.x0 && p.y1 == p.y0) continue;
+      if (p.x0 == p.x2 && p.y0 == p.y2 && p.x1 == p.x0 && p.y1 == p.y0) {
+        marks_.grow(Vec3(p.x0, p.y0, z_lo_));
+        marks_.grow(Vec3(p.x0, p.y0, z_hi_));
+        continue;
+      }
       Curve c{power_form(p),
               std::min({p.x0, p.x1, p.x2}),
               std::max({p.x0, p.x1, p.x2}),
@@ -95,7 +99,8 @@ Text::Text(const std::vector<Glyph>& glyphs, double thickness, const Transform& 
 
 Bounds3 Text::bounds() const {
   if (inverted()) return Bounds3::infinite();
-  Bounds3 b;
+  if (glyphs_.empty()) return {};  // nothing to hit, whatever marks its place
+  Bounds3 b = marks_;
   for (const GlyphRange& g : glyphs_) {
     b.grow(Vec3(g.lo_x, g.lo_y, z_lo_));
     b.grow(Vec3(g.hi_x, g.hi_y, z_hi_));

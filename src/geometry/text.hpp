@@ -32,8 +32,10 @@ class Text final : public TransformedShape {
   };
   using Glyph = std::vector<Piece>;
 
-  // Glyphs without pieces (spaces) are dropped. `thickness` may be negative (z from
-  // thickness to 0) but not zero.
+  // Glyphs without pieces are dropped. A glyph whose pieces all have zero length (a space,
+  // placed as one point by the text's layout) is no surface but marks its place in bounds(),
+  // as in POV-Ray, whose max_extent of "A " reaches the space's origin. `thickness` may be
+  // negative (z from thickness to 0) but not zero.
   Text(const std::vector<Glyph>& glyphs, double thickness, const Transform& world_from_object = {},
        bool inverted = false);
 
@@ -72,6 +74,7 @@ class Text final : public TransformedShape {
   std::vector<Curve> curves_;
   std::vector<GlyphRange> glyphs_;
   double z_lo_, z_hi_;
+  Bounds3 marks_;  // the places of glyphs without area (x, y; z spans the thickness)
 };
 
 }  // namespace solidray

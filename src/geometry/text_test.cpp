@@ -131,11 +131,22 @@ TEST(Text, TransformedAndInvertedAsEveryShape) {
       {{Vec3(-2.5), Vec3(2.5)}, 8, 4000, 1e-8});
 }
 
-TEST(Text, SpacesAloneAreEmpty) {
-  const Text text({{}, {}}, 1);
+TEST(Text, SpacesMarkTheirPlaceInTheBoundsOnly) {
+  const Text::Glyph space = {{3, 0.5, 3, 0.5, 3, 0.5}};
+  const Text text({{}, space}, 1);
   EXPECT_EQ(text.glyph_count(), 0u);
   EXPECT_TRUE(text.bounds().empty());
   EXPECT_FALSE(text.intersect(Ray{{0, 0, -5}, {0, 0, 1}}, 0, inf));
+  // After an arch, a space at x = 3 widens the box (POV-Ray's max_extent of "A " does too).
+  const Text arch_space({arch(0), space}, -1);
+  EXPECT_EQ(arch_space.glyph_count(), 1u);
+  const Bounds3 b = arch_space.bounds();
+  EXPECT_DOUBLE_EQ(b.lo.x, -1);
+  EXPECT_DOUBLE_EQ(b.hi.x, 3);
+  EXPECT_DOUBLE_EQ(b.hi.y, 1);  // the arch's top: split there, its halves' control points lie on it
+  EXPECT_DOUBLE_EQ(b.lo.z, -1);
+  EXPECT_DOUBLE_EQ(b.hi.z, 0);
+  EXPECT_FALSE(arch_space.inside({3, 0.5, -0.5}));
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 //    pair (the kern table), plus Offset's x and y after each character (its z is ignored);
 //  - the whole string is moved left by the first glyph's x_min (its header's), so that the
 //    first character starts at the origin ("AV": V's walls at 0.557 = 0.750 − 0.187 − 0.006);
-//  - it is extruded from z = 0 to z = Thickness.
+//  - it is extruded from z = 0 to z = Thickness;
+//  - its box (min_extent, max_extent) holds each blank character's origin too.
 
 #include <fmt/format.h>
 
@@ -164,6 +165,9 @@ TextDesc Parser::parse_text_parameters() {
       glyph.push_back({x + p.x0 * scale, y + p.y0 * scale, x + p.x1 * scale, y + p.y1 * scale, x + p.x2 * scale,
                        y + p.y2 * scale});
     any_outline = any_outline || !glyph.empty();
+    // A glyph without an outline (a space) still marks its place in the text's box, as in
+    // POV-Ray: a point of zero length.
+    if (glyph.empty()) glyph.push_back({x, y, x, y, x, y});
     d.glyphs.push_back(std::move(glyph));
     pen_x += font.advance_width(g) * scale + offset.x;
     pen_y += offset.y;

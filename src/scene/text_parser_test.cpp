@@ -57,7 +57,10 @@ TEST(ParserText, LaysOutAStringAsPovRay) {
   // The offset is added after each character, the space's advance (254) too.
   const TextDesc& spaced = text_of(scene, 1);
   ASSERT_EQ(spaced.glyphs.size(), 3u);
-  EXPECT_TRUE(spaced.glyphs[1].empty());
+  // The space: one point, where it stands (it marks its place in the text's box).
+  ASSERT_EQ(spaced.glyphs[1].size(), 1u);
+  EXPECT_NEAR(spaced.glyphs[1][0].x0, 0.750 + 0.1 - 0.006, 1e-12);
+  EXPECT_NEAR(spaced.glyphs[1][0].y0, 0.2, 1e-12);
   EXPECT_NEAR(min_x(spaced.glyphs[2]), 0.750 + 0.254 + 2 * 0.1, 1e-12);
   EXPECT_NEAR(min_y(spaced.glyphs[2]), 2 * 0.2, 1e-12);
   // internal 1 is timrom; a negative thickness is kept (z from it to 0).

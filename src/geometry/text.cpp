@@ -60,9 +60,7 @@ double unit_root(double a, double b, double c) {
 }  // namespace
 
 Text::Text(const std::vector<Glyph>& glyphs, double thickness, const Transform& world_from_object, bool inverted)
-    : TransformedShape(world_from_object, inverted),
-      z_lo_(std::min(0.0, thickness)),
-      z_hi_(std::max(0.0, thickness)) {
+    : TransformedShape(world_from_object, inverted), z_lo_(std::min(0.0, thickness)), z_hi_(std::max(0.0, thickness)) {
   if (!(thickness != 0) || !std::isfinite(thickness)) throw InputError("a text's thickness must not be zero");
   std::vector<Piece> monotone;
   for (const Glyph& glyph : glyphs) {
@@ -71,7 +69,8 @@ Text::Text(const std::vector<Glyph>& glyphs, double thickness, const Transform& 
     if (monotone.empty()) continue;
     GlyphRange range{static_cast<std::int32_t>(curves_.size()), 0, inf, -inf, inf, -inf};
     for (const Piece& p : monotone) {
-      if (!std::isfinite(p.x0 + p.y0 + p.x1 + p.y1 + p.x2 + p.y2)) throw InputError("a text glyph has a non-finite point");
+      if (!std::isfinite(p.x0 + p.y0 + p.x1 + p.y1 + p.x2 + p.y2))
+        throw InputError("a text glyph has a non-finite point");
       // A piece of zero length is no wall and crosses no height.
       if (p.x0 == p.x2 && p.y0 == p.y2 && p.x1 == p.x0 && p.y1 == p.y0) {
         marks_.grow(Vec3(p.x0, p.y0, z_lo_));
@@ -168,8 +167,8 @@ void Text::glyph_spans(const GlyphRange& g, const Ray& r, SpanList& out) const {
   }
   if (t.empty()) return;
   std::sort(t.begin(), t.end());
-  spans_from_crossings(this, r, t, [&](const Vec3& p) { return p.z >= z_lo_ && p.z <= z_hi_ && in_glyph(g, p.x, p.y); },
-                       out);
+  spans_from_crossings(
+      this, r, t, [&](const Vec3& p) { return p.z >= z_lo_ && p.z <= z_hi_ && in_glyph(g, p.x, p.y); }, out);
 }
 
 void Text::object_spans(const Ray& r, SpanList& out) const { glyphs_spans(r, out, true); }
@@ -190,7 +189,8 @@ void Text::glyphs_spans(const Ray& r, SpanList& out, bool unite) const {
   for (const GlyphRange& g : glyphs_) {
     double t0 = z0, t1 = z1;
     bool miss = false;
-    for (const auto& [origin, direction, lo, hi] : {std::tuple{o.x, d.x, g.lo_x, g.hi_x}, std::tuple{o.y, d.y, g.lo_y, g.hi_y}}) {
+    for (const auto& [origin, direction, lo, hi] :
+         {std::tuple{o.x, d.x, g.lo_x, g.hi_x}, std::tuple{o.y, d.y, g.lo_y, g.hi_y}}) {
       // Padded by a hair: the hits computed on a wall at the box's edge may round outside.
       const double pad = 1e-9 * (1 + std::abs(lo) + std::abs(hi));
       if (direction == 0) {

@@ -33,9 +33,7 @@ Text::Glyph frame() {
 }
 
 // The arch 0 ≤ y ≤ 1 − (x − cx)²: one quadratic piece (the parabola, exactly) and its chord.
-Text::Glyph arch(double cx) {
-  return {{cx - 1, 0, cx, 2, cx + 1, 0}, {cx + 1, 0, cx, 0, cx - 1, 0}};
-}
+Text::Glyph arch(double cx) { return {{cx - 1, 0, cx, 2, cx + 1, 0}, {cx + 1, 0, cx, 0, cx - 1, 0}}; }
 
 double frame_f(const Vec3& p) {
   const double outer = std::max(std::abs(p.x), std::abs(p.y)) - 1;
@@ -123,12 +121,12 @@ TEST(Text, TransformedAndInvertedAsEveryShape) {
   const Transform t = Transform::scale(Vec3(2, 1, 0.5)).then(Transform::rotate_degrees(Vec3(20, 40, 10)));
   const Text text({arch(0), frame()}, 0.8, t, true);
   EXPECT_TRUE(text.bounds().is_infinite());
-  testing::check_shape_properties(
-      text, [&](const Vec3& w) {
-        const Vec3 p = t.inverse_point(w);
-        return -std::max(std::min(arch_f(p, 0), frame_f(p)), slab_f(p, 0, 0.8));
-      },
-      {{Vec3(-2.5), Vec3(2.5)}, 8, 4000, 1e-8});
+  testing::check_shape_properties(text,
+                                  [&](const Vec3& w) {
+                                    const Vec3 p = t.inverse_point(w);
+                                    return -std::max(std::min(arch_f(p, 0), frame_f(p)), slab_f(p, 0, 0.8));
+                                  },
+                                  {{Vec3(-2.5), Vec3(2.5)}, 8, 4000, 1e-8});
 }
 
 TEST(Text, SpacesMarkTheirPlaceInTheBoundsOnly) {

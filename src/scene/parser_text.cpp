@@ -156,14 +156,16 @@ TextDesc Parser::parse_text_parameters() {
       error(text_at, fmt::format("text: font '{}', glyph {} (for U+{:04X}): {}", path.string(), g,
                                  static_cast<std::uint32_t>(c), e.what()));
     }
-    if (first) shift = -outline.x_min * scale;
-    else pen_x += font.kerning(previous, g) * scale;
+    if (first)
+      shift = -outline.x_min * scale;
+    else
+      pen_x += font.kerning(previous, g) * scale;
     const double x = pen_x + shift, y = pen_y;
     Text::Glyph glyph;
     glyph.reserve(outline.pieces.size());
     for (const Text::Piece& p : outline.pieces)
-      glyph.push_back({x + p.x0 * scale, y + p.y0 * scale, x + p.x1 * scale, y + p.y1 * scale, x + p.x2 * scale,
-                       y + p.y2 * scale});
+      glyph.push_back(
+          {x + p.x0 * scale, y + p.y0 * scale, x + p.x1 * scale, y + p.y1 * scale, x + p.x2 * scale, y + p.y2 * scale});
     any_outline = any_outline || !glyph.empty();
     // A glyph without an outline (a space) still marks its place in the text's box, as in
     // POV-Ray: a point of zero length.

@@ -95,7 +95,8 @@ TEST(ParserText, BadFontsAndTextsAreErrorsAtTheStatement) {
   EXPECT_EQ(missing.loc().line, 1u);
   EXPECT_EQ(missing.loc().column, 12u);
   EXPECT_TRUE(contains(parse_error("text { \"timrom.ttf\" \"A\" 1, 0 }").what(), "'ttf \"font.ttf\"' or 'internal N'"));
-  EXPECT_TRUE(contains(parse_error("text { ttf \"timrom.ttf\" \"A\" 1 }").what(), "expected an expression"));  // no offset
+  EXPECT_TRUE(
+      contains(parse_error("text { ttf \"timrom.ttf\" \"A\" 1 }").what(), "expected an expression"));  // no offset
 
   // A corrupt font in the scene's folder: the error names the file and is placed at the
   // font's name.

@@ -43,6 +43,12 @@ class Bytes {
   throw InputError(fmt::format("the font file is corrupt: {}", what));
 }
 
+// A table's tag, four ASCII letters, as the big-endian number the directory holds.
+constexpr std::uint32_t four_cc(const char* s) {
+  return std::uint32_t(std::uint8_t(s[0])) << 24 | std::uint32_t(std::uint8_t(s[1])) << 16 |
+         std::uint32_t(std::uint8_t(s[2])) << 8 | std::uint8_t(s[3]);
+}
+
 // Composite glyphs may refer to composites; deeper than this is a loop or an attack.
 constexpr int max_composite_depth = 8;
 // And components of components multiply: a glyph reads at most this many in all.
@@ -119,49 +125,48 @@ TrueTypeFont::TrueTypeFont(std::vector<std::uint8_t> bytes) : data_(std::move(by
   const Bytes b(data_);
   std::uint64_t directory = 0;
   std::uint32_t version = b.u32(0, "the file's version");
-  if (version == 0x74746366) {  // 'ttcf': a collection; POV-Ray takes its first font
+  if (version == four_cc("ttcf")) {  // a collection: POV-Ray takes its first font
     if (b.u32(8, "the collection's font count") == 0) corrupt("the collection holds no font");
     directory = b.u32(12, "the collection's first font");
     version = b.u32(directory, "the font's version");
   }
-  if (version == 0x4f54544f) throw InputError("this is an OpenType font with PostScript outlines (CFF); only TrueType outlines are supported");
-  if (version != 0x00010000 && version != 0x74727565) corrupt("this is not a TrueType font (its first bytes are wrong)");
+  if (version == four_cc("OTTO"))
+    throw InputError("this is an OpenType font with PostScript outlines (CFF); only TrueType outlines are supported");
+  if (version != 0x00010000 && version != four_cc("true"))
+    corrupt("this is not a TrueType font (its first bytes are wrong)");
   const int tables = b.u16(directory + 4, "the table count");
   for (int i = 0; i < tables; ++i) {
     const std::uint64_t entry = directory + 12 + 16 * std::uint64_t(i);
     const std::uint32_t tag = b.u32(entry, "the table directory");
     const Table t{b.u32(entry + 8, "the table directory"), b.u32(entry + 12, "the table directory")};
     Table* slot = nullptr;
-    switch (tag) {
-      case 0x68656164: slot = &head_; break;  // head
-      case 0x68686561: slot = &hhea_; break;  // hhea
-      case 0x686d7478: slot = &hmtx_; break;  // hmtx
-      case 0x6d617870: slot = &maxp_; break;  // maxp
-      case 0x6c6f6361: slot = &loca_; break;  // loca
-      case 0x676c7966: slot = &glyf_; break;  // glyf
-      case 0x636d6170: slot = &cmap_; break;  // cmap
-      case 0x6b65726e: slot = &kern_; break;  // kern
-      default: continue;
-    }
+    for (const auto& [name, table] :
+         {std::pair{"head", &head_}, std::pair{"hhea", &hhea_}, std::pair{"hmtx", &hmtx_}, std::pair{"maxp", &maxp_},
+          std::pair{"loca", &loca_}, std::pair{"glyf", &glyf_}, std::pair{"cmap", &cmap_}, std::pair{"kern", &kern_}})
+      if (tag == four_cc(name)) slot = table;
+    if (!slot) continue;
     b.need(t.offset, t.length, "a table");
     *slot = t;
   }
-  for (const auto& [t, name] : {std::pair{&head_, "head"}, std::pair{&hhea_, "hhea"}, std::pair{&hmtx_, "hmtx"},
-                                std::pair{&maxp_, "maxp"}, std::pair{&loca_, "loca"}, std::pair{&glyf_, "glyf"},
-                                std::pair{&cmap_, "cmap"}})
+  for (const auto& [t, name] :
+       {std::pair{&head_, "head"}, std::pair{&hhea_, "hhea"}, std::pair{&hmtx_, "hmtx"}, std::pair{&maxp_, "maxp"},
+        std::pair{&loca_, "loca"}, std::pair{&glyf_, "glyf"}, std::pair{&cmap_, "cmap"}})
     if (t->length == 0) corrupt(fmt::format("it has no '{}' table", name));
   if (head_.length < 54 || hhea_.length < 36 || maxp_.length < 6) corrupt("a header table is too short");
 
   units_per_em_ = b.u16(head_.offset + 18, "head");
-  if (units_per_em_ < 16 || units_per_em_ > 16384) corrupt(fmt::format("its em size of {} units is out of range", units_per_em_));
+  if (units_per_em_ < 16 || units_per_em_ > 16384)
+    corrupt(fmt::format("its em size of {} units is out of range", units_per_em_));
   const int loca_format = b.s16(head_.offset + 50, "head");
   if (loca_format != 0 && loca_format != 1) corrupt("its glyph index format is neither 0 nor 1");
   long_loca_ = loca_format == 1;
   glyph_count_ = b.u16(maxp_.offset + 4, "maxp");
   if (glyph_count_ == 0) corrupt("it has no glyphs");
-  if (std::uint64_t(glyph_count_ + 1) * (long_loca_ ? 4 : 2) > loca_.length) corrupt("its glyph index (loca) is too short");
+  if (std::uint64_t(glyph_count_ + 1) * (long_loca_ ? 4 : 2) > loca_.length)
+    corrupt("its glyph index (loca) is too short");
   metrics_count_ = b.u16(hhea_.offset + 34, "hhea");
-  if (metrics_count_ == 0 || std::uint64_t(metrics_count_) * 4 > hmtx_.length) corrupt("its advance widths (hmtx) are too short");
+  if (metrics_count_ == 0 || std::uint64_t(metrics_count_) * 4 > hmtx_.length)
+    corrupt("its advance widths (hmtx) are too short");
   read_cmap();
   if (kern_.length > 0) read_kern();
 }
@@ -180,11 +185,16 @@ void TrueTypeFont::read_cmap() {
     const int format = b.u16(offset, "a cmap subtable");
     int rank = 0;
     const bool unicode = platform == 0 || (platform == 3 && (encoding == 1 || encoding == 10));
-    if (unicode && format == 12) rank = 6;
-    else if (unicode && format == 4) rank = 5;
-    else if (platform == 3 && encoding == 0 && format == 4) rank = 4;
-    else if (unicode && (format == 6 || format == 0)) rank = 3;
-    else if (platform == 1 && encoding == 0 && (format == 0 || format == 6)) rank = 2;
+    if (unicode && format == 12)
+      rank = 6;
+    else if (unicode && format == 4)
+      rank = 5;
+    else if (platform == 3 && encoding == 0 && format == 4)
+      rank = 4;
+    else if (unicode && (format == 6 || format == 0))
+      rank = 3;
+    else if (platform == 1 && encoding == 0 && (format == 0 || format == 6))
+      rank = 2;
     if (rank > best_rank) {
       best_rank = rank;
       cmap_offset_ = static_cast<std::uint32_t>(offset);
@@ -196,15 +206,21 @@ void TrueTypeFont::read_cmap() {
   // The subtable's fixed part, so that lookups only check their own entries.
   const std::uint64_t at = cmap_offset_;
   switch (cmap_format_) {
-    case 0: b.need(at, 6 + 256, "cmap format 0"); break;
+    case 0:
+      b.need(at, 6 + 256, "cmap format 0");
+      break;
     case 4: {
       const int seg_x2 = b.u16(at + 6, "cmap format 4");
       if (seg_x2 == 0 || seg_x2 % 2 != 0) corrupt("cmap format 4 has a bad segment count");
       b.need(at, 16 + 4 * std::uint64_t(seg_x2), "cmap format 4 segments");
       break;
     }
-    case 6: b.need(at, 10 + 2 * std::uint64_t(b.u16(at + 8, "cmap format 6")), "cmap format 6"); break;
-    case 12: b.need(at, 16 + 12 * std::uint64_t(b.u32(at + 12, "cmap format 12")), "cmap format 12 groups"); break;
+    case 6:
+      b.need(at, 10 + 2 * std::uint64_t(b.u16(at + 8, "cmap format 6")), "cmap format 6");
+      break;
+    case 12:
+      b.need(at, 16 + 12 * std::uint64_t(b.u32(at + 12, "cmap format 12")), "cmap format 12 groups");
+      break;
   }
 }
 
@@ -218,7 +234,8 @@ std::uint16_t TrueTypeFont::lookup(std::uint32_t code) const {
       break;
     case 6: {
       const std::uint32_t first = b.u16(at + 6, "cmap format 6"), count = b.u16(at + 8, "cmap format 6");
-      if (code >= first && code - first < count) glyph = b.u16(at + 10 + 2 * std::uint64_t(code - first), "cmap format 6");
+      if (code >= first && code - first < count)
+        glyph = b.u16(at + 10 + 2 * std::uint64_t(code - first), "cmap format 6");
       break;
     }
     case 4: {
@@ -230,8 +247,10 @@ std::uint16_t TrueTypeFont::lookup(std::uint32_t code) const {
       std::uint32_t lo = 0, hi = segments;
       while (lo < hi) {
         const std::uint32_t mid = (lo + hi) / 2;
-        if (b.u16(ends + 2 * mid, "cmap format 4") < code) lo = mid + 1;
-        else hi = mid;
+        if (b.u16(ends + 2 * mid, "cmap format 4") < code)
+          lo = mid + 1;
+        else
+          hi = mid;
       }
       if (lo == segments) break;
       const std::uint32_t start = b.u16(starts + 2 * lo, "cmap format 4");
@@ -253,8 +272,10 @@ std::uint16_t TrueTypeFont::lookup(std::uint32_t code) const {
       std::uint32_t lo = 0, hi = groups;
       while (lo < hi) {  // the groups are sorted: the first whose end is ≥ code
         const std::uint32_t mid = lo + (hi - lo) / 2;
-        if (b.u32(at + 16 + 12 * std::uint64_t(mid) + 4, "cmap format 12") < code) lo = mid + 1;
-        else hi = mid;
+        if (b.u32(at + 16 + 12 * std::uint64_t(mid) + 4, "cmap format 12") < code)
+          lo = mid + 1;
+        else
+          hi = mid;
       }
       if (lo == groups) break;
       const std::uint64_t g = at + 16 + 12 * std::uint64_t(lo);
@@ -304,11 +325,14 @@ void TrueTypeFont::read_kern() {
     at += length;
   }
   // Sorted (fonts should be; several tables add up), duplicates summed.
-  std::sort(kern_pairs_.begin(), kern_pairs_.end(), [](const KernPair& x, const KernPair& y) { return x.pair < y.pair; });
+  std::sort(kern_pairs_.begin(), kern_pairs_.end(),
+            [](const KernPair& x, const KernPair& y) { return x.pair < y.pair; });
   std::size_t kept = 0;
   for (std::size_t i = 0; i < kern_pairs_.size(); ++i) {
-    if (kept > 0 && kern_pairs_[kept - 1].pair == kern_pairs_[i].pair) kern_pairs_[kept - 1].value += kern_pairs_[i].value;
-    else kern_pairs_[kept++] = kern_pairs_[i];
+    if (kept > 0 && kern_pairs_[kept - 1].pair == kern_pairs_[i].pair)
+      kern_pairs_[kept - 1].value += kern_pairs_[i].value;
+    else
+      kern_pairs_[kept++] = kern_pairs_[i];
   }
   kern_pairs_.resize(kept);
 }
@@ -337,7 +361,8 @@ void TrueTypeFont::append_outline(std::uint16_t glyph, const double m[6], int de
   const std::uint64_t entry = loca_.offset + std::uint64_t(glyph) * (long_loca_ ? 4 : 2);
   const std::uint64_t start = long_loca_ ? b.u32(entry, "loca") : 2 * std::uint64_t(b.u16(entry, "loca"));
   const std::uint64_t end = long_loca_ ? b.u32(entry + 4, "loca") : 2 * std::uint64_t(b.u16(entry + 2, "loca"));
-  if (end < start || end > glyf_.length) corrupt(fmt::format("glyph {}'s place in the glyf table is out of range", glyph));
+  if (end < start || end > glyf_.length)
+    corrupt(fmt::format("glyph {}'s place in the glyf table is out of range", glyph));
   if (end == start) return;  // an empty glyph (a space)
   if (end - start < 10) corrupt(fmt::format("glyph {} is shorter than its header", glyph));
   const std::uint64_t at = glyf_.offset + start, limit = glyf_.offset + end;
@@ -352,7 +377,9 @@ void TrueTypeFont::append_outline(std::uint16_t glyph, const double m[6], int de
     out.x_max = b.s16(at + 6, "glyf");
     out.y_max = b.s16(at + 8, "glyf");
   }
-  auto map = [&](double x, double y) { return FontPoint{m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5], true}; };
+  auto map = [&](double x, double y) {
+    return FontPoint{m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5], true};
+  };
 
   if (contours >= 0) {
     need(at + 10, 2 * std::uint64_t(contours) + 2);
@@ -459,8 +486,8 @@ void TrueTypeFont::append_outline(std::uint16_t glyph, const double m[6], int de
       p += 8;
     }
     // The component's transform, then this glyph's: m ∘ (a b c d dx dy).
-    const double composed[6] = {m[0] * a + m[2] * bb,  m[1] * a + m[3] * bb,  m[0] * c + m[2] * d,
-                                m[1] * c + m[3] * d,   m[0] * dx + m[2] * dy + m[4], m[1] * dx + m[3] * dy + m[5]};
+    const double composed[6] = {m[0] * a + m[2] * bb, m[1] * a + m[3] * bb,         m[0] * c + m[2] * d,
+                                m[1] * c + m[3] * d,  m[0] * dx + m[2] * dy + m[4], m[1] * dx + m[3] * dy + m[5]};
     if (++budget > max_components) corrupt("its composite glyphs have too many components");
     append_outline(component, composed, depth + 1, budget, out);
     if (!(flags & more)) break;

@@ -127,8 +127,8 @@ class FontBuilder {
     put16(cmap, 3);
     put16(cmap, 1);
     put32(cmap, 12);
-    const std::vector<std::uint16_t> format4 = {4, 32, 0, 4, 0, 0, 0, 'C', 0xFFFF, 0, 'A', 0xFFFF,
-                                                static_cast<std::uint16_t>(1 - 'A'), 1, 0, 0};
+    const std::vector<std::uint16_t> format4 = {
+        4, 32, 0, 4, 0, 0, 0, 'C', 0xFFFF, 0, 'A', 0xFFFF, static_cast<std::uint16_t>(1 - 'A'), 1, 0, 0};
     for (std::uint16_t w : format4) put16(cmap, w);
     // kern: version 0, one format 0 horizontal subtable with one pair.
     for (std::uint16_t w : {0, 1, 0, 20, 1, 1, 6, 0, 0, 1, 2}) put16(kern, w);

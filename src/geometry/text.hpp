@@ -11,7 +11,8 @@ namespace solidray {
 // POV-Ray's text: glyph outlines in the x-y plane extruded along z between 0 and a
 // thickness. Each glyph is a set of closed contours made of quadratic Bézier pieces (a
 // TrueType outline; a straight piece has its control point anywhere on the chord). A glyph's
-// region is taken by the even-odd rule; the string is the union of its glyphs, as in
+// region is taken by the even-odd rule, as POV-Ray takes it (not TrueType's nonzero rule:
+// where two contours of a glyph overlap, POV-Ray's inside() is 0); the string is the union of its glyphs, as in
 // POV-Ray, where a text object is a union of one object per character, so glyphs that
 // overlap (tight kerning, a negative offset) stay solid where they overlap. Like POV-Ray's
 // union, intersect() keeps the walls of a glyph inside another (its nearest hit is the

@@ -2,6 +2,7 @@ add_library(solidray_scene
   # scene description and construction
   material.cpp
   image_map.cpp
+  truetype.cpp
   color_map.cpp
   pattern.cpp
   fractal_pattern.cpp
@@ -32,6 +33,7 @@ add_library(solidray_scene
   parser_scene.cpp
   parser_shapes.cpp
   parser_splines.cpp
+  parser_text.cpp
   parser_texture_maps.cpp
   parser_user_functions.cpp
   parser_function_compiler.cpp
@@ -48,6 +50,8 @@ solidray_add_tests(scene_test solidray_scene
   pattern_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
+  truetype_test.cpp
+  text_parser_test.cpp
   builder_test.cpp
   lexer_test.cpp
   parser_test.cpp
@@ -64,4 +68,8 @@ solidray_add_tests(scene_test solidray_scene
   function_compiler_test.cpp)
 if(SOLIDRAY_BUILD_TESTS)
   target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
+endif()
+if(SOLIDRAY_BUILD_TESTS)
+  # truetype_test.cpp reads the fonts POV-Ray ships beside its include files.
+  target_compile_definitions(scene_test PRIVATE SOLIDRAY_POVRAY_INCLUDE_DIR="${SOLIDRAY_POVRAY_INCLUDE_DIR}")
 endif()

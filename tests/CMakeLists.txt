@@ -96,6 +96,9 @@ image_test(prisms 320 240 40 0.005)
 # lathe: a cubic_spline vase with an open mouth, a linear profile, a bezier_spline pod, one in
 # a difference (identical to POV-Ray's render when added).
 image_test(lathes 320 240 40 0.005)
+# polygon: a concave star of 2-D points, a frame and two overlapping squares (even-odd), a
+# tilted unclosed one, two in a union (94.0 dB when added).
+image_test(polygons 320 240 40 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).

@@ -13,6 +13,7 @@ add_library(solidray_geometry
   blob.cpp
   sor.cpp
   prism.cpp
+  polygon.cpp
   plane_curve.cpp
   lathe.cpp
   poly.cpp
@@ -39,6 +40,7 @@ solidray_add_tests(geometry_test solidray_geometry
   blob_test.cpp
   sor_test.cpp
   prism_test.cpp
+  polygon_test.cpp
   lathe_test.cpp
   poly_test.cpp
   triangle_test.cpp

@@ -22,6 +22,7 @@
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/lathe.hpp"
+#include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/torus.hpp"
@@ -188,6 +189,18 @@ class ShapeBuilder {
             },
             [&](const IsosurfaceDesc& i) { return primitive(std::make_unique<Isosurface>(i.settings, world, inv)); },
             [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },
+            [&](const PolygonDesc& d) -> std::unique_ptr<Shape> {
+              std::unique_ptr<Polygon> polygon;
+              try {
+                polygon = std::make_unique<Polygon>(d.loops, world, inv);
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
+              if (polygon->degenerate())
+                scene_.warnings.push_back(format_diagnostic(
+                    object.loc, "warning", "degenerate polygon (its points lie on one line): it is never seen"));
+              return primitive(std::move(polygon));
+            },
             [&](const TriangleDesc& t) {
               auto triangle = make_triangle(t, world, inv);
               if (static_cast<const Triangle&>(*triangle).degenerate())

@@ -80,6 +80,28 @@ TEST(Builder, BadGeometryIsAnInputErrorAtTheObject) {
   }
 }
 
+// A polygon's points off one plane are an error at the statement (POV-Ray silently draws
+// nothing); on one line they make a polygon that is never seen, with a warning.
+TEST(Builder, PolygonPointsMustBeCoplanar) {
+  SceneDescription d;
+  auto file = std::make_shared<SourceFile>(SourceFile{"s.pov", "\n  polygon { 4, <0, 0>, <1, 0>, <1, 1>, <0, 1, 0.01> }\n"});
+  ObjectDesc polygon{PolygonDesc{{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0.01}}}}};
+  polygon.loc = {file, 2, 3};
+  d.objects.push_back(polygon);
+  try {
+    build_scene(d);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 2u);
+    EXPECT_EQ(e.loc().column, 3u);
+    EXPECT_NE(std::string(e.what()).find("not coplanar"), std::string::npos) << e.what();
+  }
+  d.objects[0].primitive = PolygonDesc{{{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}}};
+  const Scene s = build_scene(d);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("degenerate polygon"), std::string::npos);
+}
+
 // The projections' angles are checked as POV-Ray checks them: a perspective camera's lies in
 // (0, 180); a fisheye, ultra_wide_angle, cylinder, panoramic or omnimax camera takes any that
 // is not negative.

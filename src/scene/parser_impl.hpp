@@ -296,6 +296,8 @@ class Parser {
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
   // lathe { … } up to its modifiers (parser_shapes.cpp).
   LatheDesc parse_lathe_parameters();
+  // polygon { … } up to its modifiers (parser_shapes.cpp).
+  PolygonDesc parse_polygon_parameters();
   // prism { … } up to its modifiers (parser_shapes.cpp).
   PrismDesc parse_prism_parameters();
   // blob { … } up to its modifiers (parser_shapes.cpp).

@@ -16,7 +16,7 @@ namespace solidray {
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
       "height_field", "julia_fractal",  "lemon",
-      "light_group",   "ovus",         "parametric",   "polygon",
+      "light_group",   "ovus",         "parametric",
       "sphere_sweep",  "text"};
   return words.contains(w);
 }

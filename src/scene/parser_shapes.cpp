@@ -16,7 +16,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" || w == "lathe" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" || w == "lathe" || w == "polygon" ||
          is_csg_keyword(w);
 }
 
@@ -92,6 +92,35 @@ LatheDesc Parser::parse_lathe_parameters() {
     for (std::size_t i = 0; i < p.size(); i += 4) d.segments.push_back(PlaneCurve::bezier({p[i], p[i + 1], p[i + 2], p[i + 3]}));
   } else {
     throw NotCompiled{start, "a lathe with a quadratic_spline is not supported yet"};
+  }
+  return d;
+}
+
+PolygonDesc Parser::parse_polygon_parameters() {
+  PolygonDesc d;
+  const Where count_at = peek().where();
+  // Read like a vector component, so that `4 <0, 0>` (no comma) is not 4 < 0.
+  const double n = scalar_of(parse_additive(), count_at, "a float for the number of points of the polygon");
+  // POV-Ray: "Polygon needs at least three points."
+  if (n != std::floor(n) || n < 3 || n > 1e7) error(count_at, "a polygon needs a whole number of points, at least 3");
+  std::vector<Vec3> points;
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    accept(",");
+    points.push_back(parse_vector("a point of the polygon"));  // <x, y> is <x, y, 0>
+  }
+  // Sub-polygons, as POV-Ray reads them: one closes where its first point comes again (the
+  // exact same vector), the next begins after it; the last closes itself with a warning.
+  std::size_t first = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (i > first && points[i] == points[first]) {
+      d.loops.emplace_back(points.begin() + static_cast<std::ptrdiff_t>(first), points.begin() + static_cast<std::ptrdiff_t>(i));
+      first = i + 1;
+      ++i;  // the point after a closing one starts the next sub-polygon
+    }
+  }
+  if (first < points.size()) {
+    warn(count_at, "the polygon is not closed (its last sub-polygon's first point does not come again): closing it");
+    d.loops.emplace_back(points.begin() + static_cast<std::ptrdiff_t>(first), points.end());
   }
   return d;
 }
@@ -394,6 +423,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_lathe_parameters();
   } else if (w == "prism") {
     o.primitive = parse_prism_parameters();
+  } else if (w == "polygon") {
+    o.primitive = parse_polygon_parameters();
   } else if (w == "sor") {
     // sor { n, <r0, y0>, … <r(n−1), y(n−1)> [open] [sturm] }
     SorDesc d;

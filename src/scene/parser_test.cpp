@@ -610,7 +610,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
     julia_fractal { <-0.08, 0.7, 0, 0> pigment { rgb 1 } }
     julia_fractal { <-0.08, 0.7, 0, 0> }
-    polygon { 3, <0, 0>, <1, 0>, <0, 1> }
+    ovus { 1, 0.5 }
     #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
     object { B }
     sphere { 0, 1
@@ -623,7 +623,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     fog { distance 10 color rgb 1 }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'julia_fractal'", "'polygon'", "'sphere_sweep'",   "'facets'",
+  std::vector<std::string> expected = {"'julia_fractal'", "'ovus'", "'sphere_sweep'",   "'facets'",
                                        "'caustics'", "'irid'", "'mandel'", "'fog'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -1220,6 +1220,27 @@ TEST(ParserShapes, Blobs) {
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, -1, 1 } }").what(), "radius of a blob sphere must be positive"));
   EXPECT_TRUE(contains(parse_error("blob { cylinder { x, x, 1, 1 } }").what(), "two ends are the same point"));
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
+}
+
+// polygon { … }: sub-polygons closed by repeating their first point (the last closed by
+// itself, with POV-Ray's warning), 2-D points with z = 0, at least three points; points off
+// one plane are an error at the statement, points on one line a warning.
+TEST(ParserShapes, Polygons) {
+  auto scene = parse(
+      "polygon { 10, <0, 0>, <4, 0>, <4, 4>, <0, 4>, <0, 0>, <1, 1>, <3, 1>, <3, 3>, <1, 3>, <1, 1> }\n"
+      "polygon { 4 <0, 0, 1>, <1, 0, 1>, <1, 1, 1>, <0, 1, 1> pigment { rgb 1 } }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& frame = std::get<PolygonDesc>(scene.objects[0].primitive);
+  ASSERT_EQ(frame.loops.size(), 2u);
+  EXPECT_EQ(frame.loops[0].size(), 4u);
+  EXPECT_EQ(frame.loops[1][0], Vec3(1, 1, 0));
+  const auto& open = std::get<PolygonDesc>(scene.objects[1].primitive);
+  ASSERT_EQ(open.loops.size(), 1u);
+  EXPECT_EQ(open.loops[0].size(), 4u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:11: warning: the polygon is not closed")) << scene.warnings[0];
+  EXPECT_TRUE(contains(parse_error("polygon { 2, <0, 0>, <1, 0> }").what(), "at least 3"));
+  EXPECT_TRUE(contains(parse_error("polygon { 3.5, <0, 0>, <1, 0>, <1, 1> }").what(), "whole number"));
 }
 
 // lathe { … }: linear, cubic (between the second and the last-but-one point) and Bézier

@@ -17,6 +17,7 @@
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/lathe.hpp"
+#include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/mesh.hpp"
@@ -132,6 +133,12 @@ struct PolyDesc {
   bool sturm = false;
 };
 
+// polygon { n, <p1>, …, <pn> }: the outlines (each without its repeated closing point), in
+// object space (geometry/polygon.hpp).
+struct PolygonDesc {
+  std::vector<std::vector<Vec3>> loops;
+};
+
 // triangle { a, b, c } and smooth_triangle { a, na, b, nb, c, nc }: open surfaces.
 struct TriangleDesc {
   Vec3 a, b, c;
@@ -178,7 +185,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, PolyDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, PolyDesc, PolygonDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

@@ -99,6 +99,11 @@ image_test(lathes 320 240 40 0.005)
 # polygon: a concave star of 2-D points, a frame and two overlapping squares (even-odd), a
 # tilted unclosed one, two in a union (94.0 dB when added).
 image_test(polygons 320 240 40 0.005)
+# height_field: 8-bit grey hills flat and smooth with water_level, a smooth 16-bit ripple, one
+# in an intersection and one cut from a box (images by tests/scenes/make_height_field_png.py;
+# 52.1 dB when added: trace() points and normals agree with POV-Ray's to 3e-8, and what differs
+# is the shading of the smooth normals of the steep 16-bit field).
+image_test(height_field 320 240 45 0.005)
 image_test(isosurfaces 320 240 40 0.005)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).
@@ -150,6 +155,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads
 add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/nurbs.pov
           ${TEST_OUT}/threads_nurbs)
+# Height fields: the grid walk, smooth normals, water_level and CSG.
+add_test(NAME render.same_bytes_for_1_and_2_threads_height_field
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/height_field.pov
+          ${TEST_OUT}/threads_height_field)
 # Native Embree triangles, instanced meshes and a mesh solid in CSG.
 add_test(NAME render.same_bytes_for_1_and_2_threads_meshes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/meshes.pov

@@ -14,6 +14,7 @@ add_library(solidray_geometry
   sor.cpp
   prism.cpp
   polygon.cpp
+  height_field.cpp
   plane_curve.cpp
   lathe.cpp
   poly.cpp
@@ -41,6 +42,7 @@ solidray_add_tests(geometry_test solidray_geometry
   sor_test.cpp
   prism_test.cpp
   polygon_test.cpp
+  height_field_test.cpp
   lathe_test.cpp
   poly_test.cpp
   triangle_test.cpp

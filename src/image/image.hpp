@@ -16,6 +16,8 @@ struct Image {
   double file_gamma = 0.0;             // the encoding the samples carry: 0 sRGB, else power-law γ
   std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
   bool alpha_dropped = false;          // read_png: the file had alpha (or tRNS), not kept
+  bool grey = false;                   // read_png: the file was greyscale (R = G = B here)
+  bool palette = false;                // read_png: the file had a palette (expanded to RGB, or its indices)
 
   std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }
   std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }
@@ -39,6 +41,8 @@ void check_writable(const std::filesystem::path& path);
 // file_gamma is the file's encoding: 0 (sRGB) unless a gAMA chunk without an sRGB chunk gives
 // another (a gAMA of 0.4545 gives 2.2).
 // Throws std::runtime_error on failure.
-Image read_png(const std::filesystem::path& path);
+// With palette_indices, a file with a palette gives its indices instead (in all three
+// channels, 8 bits, `palette` set): what POV-Ray's height fields read.
+Image read_png(const std::filesystem::path& path, bool palette_indices = false);
 
 }  // namespace solidray

@@ -113,12 +113,15 @@ struct PngLayout {
   std::size_t row_bytes = 0;
   double file_gamma = 0.0;  // as Image::file_gamma: 0 sRGB (also when the file says nothing)
   bool alpha_dropped = false;
+  bool grey = false;     // the file's colour type
+  bool palette = false;
+  bool palette_kept = false;  // the indices are read, not the colours
 };
 
 // Reads the header and sets up the conversions to 8- or 16-bit RGB: palette → RGB, grey of
 // 1/2/4 bits → 8 bits, grey → RGB, alpha (a channel or a tRNS chunk) dropped. No gamma
 // transform: the samples arrive exactly as stored.
-bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout* layout) {
+bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout* layout, bool palette_indices) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
   png_set_sig_bytes(png, 8);
@@ -132,10 +135,17 @@ bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout
     layout->file_gamma = 1 / file_gamma;
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
-  if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  layout->grey = color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA;
+  layout->palette = color_type == PNG_COLOR_TYPE_PALETTE;
+  layout->palette_kept = layout->palette && palette_indices;
+  if (color_type == PNG_COLOR_TYPE_PALETTE && palette_indices) {
+    png_set_packing(png);  // 1, 2 and 4-bit indices to one byte each
+  } else if (color_type == PNG_COLOR_TYPE_PALETTE) {
+    png_set_palette_to_rgb(png);
+  }
   if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-  if ((color_type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) {
+  if (((color_type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) && !layout->palette_kept) {
     png_set_strip_alpha(png);
     layout->alpha_dropped = true;
   }
@@ -215,7 +225,7 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
 
 }  // namespace detail
 
-Image read_png(const std::filesystem::path& path) {
+Image read_png(const std::filesystem::path& path, bool palette_indices) {
   const std::string name = fmt::format("'{}'", path.string());
   PngReadGuard guard;
   guard.file = std::fopen(path.c_str(), "rb");
@@ -237,9 +247,9 @@ Image read_png(const std::filesystem::path& path) {
   if (!guard.info) throw std::runtime_error("cannot read " + name + ": out of memory");
 
   PngLayout layout;
-  if (!read_png_header(guard.png, guard.info, guard.file, &layout))
+  if (!read_png_header(guard.png, guard.info, guard.file, &layout, palette_indices))
     throw std::runtime_error("cannot read " + name + ": " + context.message);
-  if (layout.channels != 3 || (layout.bit_depth != 8 && layout.bit_depth != 16))
+  if (layout.channels != (layout.palette_kept ? 1 : 3) || (layout.bit_depth != 8 && layout.bit_depth != 16))
     throw std::runtime_error("cannot read " + name + ": unsupported PNG layout (" + std::to_string(layout.channels) +
                              " channels of " + std::to_string(layout.bit_depth) + " bits after conversion)");
 
@@ -260,9 +270,16 @@ Image read_png(const std::filesystem::path& path) {
   image.bits = layout.bit_depth;
   image.file_gamma = layout.file_gamma;
   image.alpha_dropped = layout.alpha_dropped;
+  image.grey = layout.grey;
+  image.palette = layout.palette;
   image.samples.resize(std::size_t(layout.width) * layout.height * 3);
-  for (std::size_t i = 0; i < image.samples.size(); ++i)
-    image.samples[i] = image.bits == 16 ? std::uint16_t(pixels[2 * i] << 8 | pixels[2 * i + 1]) : pixels[i];
+  if (layout.palette_kept) {
+    // The index in all three channels.
+    for (std::size_t i = 0; i < image.samples.size(); ++i) image.samples[i] = pixels[i / 3];
+  } else {
+    for (std::size_t i = 0; i < image.samples.size(); ++i)
+      image.samples[i] = image.bits == 16 ? std::uint16_t(pixels[2 * i] << 8 | pixels[2 * i + 1]) : pixels[i];
+  }
   return image;
 }
 

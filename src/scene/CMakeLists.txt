@@ -25,6 +25,7 @@ add_library(solidray_scene
   parser_materials.cpp
   parser_pigments.cpp
   parser_image_map.cpp
+  parser_height_field.cpp
   parser_meshes.cpp
   parser_nurbs.cpp
   parser_scene.cpp

@@ -22,6 +22,7 @@
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/lathe.hpp"
+#include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
@@ -200,6 +201,10 @@ class ShapeBuilder {
                 scene_.warnings.push_back(format_diagnostic(
                     object.loc, "warning", "degenerate polygon (its points lie on one line): it is never seen"));
               return primitive(std::move(polygon));
+            },
+            [&](const HeightFieldDesc& h) -> std::unique_ptr<Shape> {
+              if (!h.data) throw InputError(object.loc, "a height_field needs its samples");
+              return primitive(std::make_unique<HeightField>(h.data, world, inv));
             },
             [&](const TriangleDesc& t) {
               auto triangle = make_triangle(t, world, inv);

@@ -28,6 +28,23 @@ bool is_image_type(std::string_view w) {
 
 }  // namespace
 
+std::filesystem::path Parser::resolve_image_file(const std::string& name, const Where& at, std::string_view what) {
+  const std::filesystem::path path = find_file(name);
+  if (path.empty()) {
+    std::string looked;
+    for (const auto& c : include_candidates(name)) {
+      const std::filesystem::path folder = c.parent_path();
+      looked += fmt::format("{}'{}'", looked.empty() ? "" : ", ", folder.empty() ? "." : folder.string());
+    }
+    error(at, fmt::format("cannot find the {} file \"{}\" (looked in {})", what, name, looked));
+  }
+  if (!may_read(path))
+    error(at, fmt::format("reading '{}' is not allowed: a scene reads files only in its own folder, the library "
+                          "paths and the standard include folder (--allow-path DIR permits another folder)",
+                          path.string()));
+  return path;
+}
+
 ImageMap Parser::parse_image_map(std::string_view keyword) {
   const std::string kw(keyword);
   expect("{", kw);
@@ -118,19 +135,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     }
   }
 
-  const std::filesystem::path path = find_file(name);
-  if (path.empty()) {
-    std::string looked;
-    for (const auto& c : include_candidates(name)) {
-      const std::filesystem::path folder = c.parent_path();
-      looked += fmt::format("{}'{}'", looked.empty() ? "" : ", ", folder.empty() ? "." : folder.string());
-    }
-    error(at, fmt::format("cannot find the {} file \"{}\" (looked in {})", kw, name, looked));
-  }
-  if (!may_read(path))
-    error(at, fmt::format("reading '{}' is not allowed: a scene reads files only in its own folder, the library "
-                          "paths and the standard include folder (--allow-path DIR permits another folder)",
-                          path.string()));
+  const std::filesystem::path path = resolve_image_file(name, at, kw);
   std::error_code ec;
   std::string key = std::filesystem::weakly_canonical(path, ec).string();
   if (ec) key = path.string();

@@ -323,6 +323,11 @@ class Parser {
   void parse_list_entries(Pigment& pigment);
   // image_map { … } or image_pattern { … } (parser_image_map.cpp); the keyword has been read
   ImageMap parse_image_map(std::string_view keyword);
+  // The path of an image file named in the scene, found like an #include file and allowed
+  // by the file-access rule; an error at `at` otherwise (parser_image_map.cpp).
+  std::filesystem::path resolve_image_file(const std::string& name, const Where& at, std::string_view what);
+  // height_field { … } up to its modifiers (parser_height_field.cpp).
+  HeightFieldDesc parse_height_field_parameters(TokenRef keyword);
   void parse_turbulence_item(Turbulence& turbulence);
   void parse_warp(Pattern& pattern);
   bool parse_pattern_modifier(Pattern& pattern);

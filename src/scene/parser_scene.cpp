@@ -15,7 +15,7 @@ namespace solidray {
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
-      "height_field", "julia_fractal",  "lemon",
+      "julia_fractal",  "lemon",
       "light_group",   "ovus",         "parametric",
       "sphere_sweep",  "text"};
   return words.contains(w);

@@ -16,7 +16,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" || w == "lathe" || w == "polygon" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "blob" || w == "sor" || w == "prism" || w == "lathe" || w == "polygon" || w == "height_field" ||
          is_csg_keyword(w);
 }
 
@@ -425,6 +425,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_prism_parameters();
   } else if (w == "polygon") {
     o.primitive = parse_polygon_parameters();
+  } else if (w == "height_field") {
+    o.primitive = parse_height_field_parameters(keyword);
   } else if (w == "sor") {
     // sor { n, <r0, y0>, … <r(n−1), y(n−1)> [open] [sturm] }
     SorDesc d;

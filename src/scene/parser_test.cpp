@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "image/image.hpp"
 #include "scene/parser_keywords.hpp"
 #include "scene/parser_test_support.hpp"
 
@@ -371,6 +372,55 @@ TEST(ParserInclude, ColorsIncMacros) {
   EXPECT_NEAR(c.rgb.b, 0, 1e-12);
   const auto h = eval_color("#include \"colors.inc\"", "CRGB2HSV(rgb <0, 0, 1>)");
   EXPECT_NEAR(h.rgb.r, 240, 1e-9);
+}
+
+// height_field { png "file" … }: the samples with the image's top row at z = 1 (an 8-bit
+// colour PNG: red the high byte, green the low one), smooth, water_level and hierarchy;
+// a missing or broken file is an error at the file name; other file types and the function
+// form leave the object out with a warning.
+TEST(ParserShapes, HeightFields) {
+  TempDir dir;
+  Image image;
+  image.width = 3;
+  image.height = 2;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x)
+      for (int c = 0; c < 3; ++c) image.samples.push_back(static_cast<std::uint16_t>(c == 2 ? 0 : 10 * x + 100 * y + c));
+  write_image(image, dir.path() / "hf.png", ImageFormat::png);
+  dir.write("broken.png", "not a PNG at all");
+  const fs::path scene = dir.write("scene.pov",
+                                   "height_field { png \"hf.png\" smooth water_level 0.2 hierarchy off translate y }\n"
+                                   "height_field { \"hf.png\" hierarchy }\n"
+                                   "height_field { tga \"hf.tga\" }\n"
+                                   "height_field { function 20, 20 { x * y } scale 2 }\n");
+  const auto parsed = parse_scene_file(scene, {});
+  ASSERT_EQ(parsed.objects.size(), 2u);
+  const auto& first = std::get<HeightFieldDesc>(parsed.objects[0].primitive);
+  ASSERT_TRUE(first.data);
+  EXPECT_EQ(first.data->width, 3);
+  EXPECT_EQ(first.data->depth, 2);
+  EXPECT_TRUE(first.data->smooth);
+  EXPECT_DOUBLE_EQ(first.data->water_level, 0.2);
+  // Sample (i, j) is the pixel (i, 1 − j): red 10 i + 100 (1 − j), green one more.
+  EXPECT_DOUBLE_EQ(first.data->at(2, 0), (256 * 120 + 121) / 65536.0);
+  EXPECT_DOUBLE_EQ(first.data->at(0, 1), (256 * 0 + 1) / 65536.0);
+  EXPECT_FALSE(std::get<HeightFieldDesc>(parsed.objects[1].primitive).data->smooth);
+  std::string all;
+  for (const auto& w : parsed.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "scene.pov:3:16: warning: a height_field from a 'tga' file is not supported yet")) << all;
+  EXPECT_TRUE(contains(all, "scene.pov:4:16: warning: a height_field made from a function is not supported yet")) << all;
+  auto error_of = [&](const std::string& text) -> std::string {
+    try {
+      parse_scene_file(dir.write("bad.pov", text), {});
+    } catch (const InputError& e) {
+      return format_error(e);
+    }
+    return "no error";
+  };
+  const std::string missing = error_of("\n  height_field { png \"nothere.png\" }");
+  EXPECT_TRUE(contains(missing, "bad.pov:2:22: error: cannot find the height_field file \"nothere.png\"")) << missing;
+  const std::string broken = error_of("height_field { png \"broken.png\" }");
+  EXPECT_TRUE(contains(broken, "bad.pov:1:20: error: height_field: ")) << broken;
 }
 
 TEST(ParserInclude, SearchOrderAndErrors) {

@@ -17,6 +17,7 @@
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/lathe.hpp"
+#include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
@@ -139,6 +140,12 @@ struct PolygonDesc {
   std::vector<std::vector<Vec3>> loops;
 };
 
+// height_field { png "file" [smooth] [water_level F] … }: the samples, shared by the objects
+// made from one declared height field (geometry/height_field.hpp).
+struct HeightFieldDesc {
+  std::shared_ptr<const HeightFieldData> data;
+};
+
 // triangle { a, b, c } and smooth_triangle { a, na, b, nb, c, nc }: open surfaces.
 struct TriangleDesc {
   Vec3 a, b, c;
@@ -185,7 +192,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, PolyDesc, PolygonDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

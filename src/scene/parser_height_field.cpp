@@ -1,0 +1,134 @@
+// height_field { [png] "file" [gamma G] [premultiplied B] [smooth] [water_level F]
+//                [hierarchy [B]] modifiers }: the image's samples as heights
+// (geometry/height_field.hpp). Heights follow POV-Ray 3.7 to the bit, fitted with its trace():
+//   8-bit grey       257 · trunc(255 · g), g the grey value as POV-Ray computes it in single
+//                    precision (0.297 r + 0.589 g + 0.114 b of v/255): for about a third of
+//                    the values this is one step (1/255) below v/255;
+//   16-bit grey      the value itself;
+//   8-bit colour     256 · red + green (red the high byte, green the low one: POV-Ray's
+//                    convention for 16-bit heights in TGA, PPM and colour PNG files);
+//   16-bit colour    trunc(65535 · g), g the single-precision grey of the colour;
+// each out of 65536 (geometry/height_field.hpp). The file is found like an image_map's.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "image/image.hpp"
+#include "scene/parser_impl.hpp"
+
+namespace solidray {
+
+namespace {
+
+// POV-Ray's greyscale of a colour, in single precision as it computes it (each product and
+// sum rounded to float: the rounding is what makes grey 110 come out as 109.99…).
+float povray_grey(float r, float g, float b) {
+  const float a = 0.297f * r, c = 0.589f * g, e = 0.114f * b;
+  const float s = a + c;
+  return s + e;
+}
+
+std::uint16_t height_sample(const Image& image, int x, int y) {
+  const std::uint16_t r = image.at(x, y, 0), g = image.at(x, y, 1), b = image.at(x, y, 2);
+  if (image.palette) return static_cast<std::uint16_t>(256 * r);  // the index (of any bit depth)
+  if (image.bits == 8) {
+    if (image.grey) {
+      const float v = static_cast<float>(r) / 255.0f;
+      return static_cast<std::uint16_t>(257 * static_cast<int>(static_cast<double>(povray_grey(v, v, v)) * 255));
+    }
+    return static_cast<std::uint16_t>(256 * r + g);
+  }
+  if (image.grey) return r;
+  const float grey = povray_grey(r / 65535.0f, g / 65535.0f, b / 65535.0f);
+  return static_cast<std::uint16_t>(std::clamp(static_cast<double>(grey) * 65535, 0.0, 65535.0));
+}
+
+// The file types POV-Ray 3.7 reads as height fields.
+bool is_height_field_type(std::string_view w) {
+  return w == "exr" || w == "gif" || w == "hdr" || w == "iff" || w == "jpeg" || w == "pgm" || w == "png" || w == "pot" ||
+         w == "ppm" || w == "sys" || w == "tga" || w == "tiff";
+}
+
+}  // namespace
+
+HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
+  if (peek()->is_word("function")) {
+    // height_field { function W, H { … } }: not drawn yet. NotCompiled skips the block.
+    throw NotCompiled{peek().where(), "a height_field made from a function is not supported yet"};
+  }
+  std::string type;
+  Where type_at = peek().where();
+  if (peek()->kind == TokenKind::identifier && is_height_field_type(peek()->text)) type = next()->text;
+  const Where at = peek().where();
+  const std::string name = parse_string("naming the height_field's image file");
+  if (type.empty()) {
+    // POV-Ray takes the output file type then; the name's extension says more here.
+    std::string ext = std::filesystem::path(name).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    type = ext == ".png" ? "png" : ext.empty() ? "" : ext.substr(1);
+    type_at = at;
+  }
+  if (type != "png")
+    throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (only PNG files are; "
+                                           "convert the image to a PNG)",
+                                           type.empty() ? "file of unknown type" : "'" + type + "'")};
+  bool smooth = false;
+  double water_level = 0;
+  bool gamma_given = false;
+  Where gamma_at = at;
+  while (true) {
+    const TokenRef t = peek();
+    if (t->is_word("gamma")) {
+      next();
+      gamma_at = t.where();
+      if (accept_word("srgb")) {
+        gamma_given = true;
+      } else {
+        const double g = parse_float("the height_field's gamma");
+        if (!(g > 0)) error(t.where(), "a height_field's gamma must be above 0");
+        gamma_given = gamma_given || g != 1;
+      }
+    } else if (t->is_word("premultiplied")) {
+      next();
+      if (starts_expression(peek())) parse_float("premultiplied");  // alpha is not used
+    } else if (t->is_word("smooth")) {
+      next();
+      smooth = true;
+    } else if (t->is_word("water_level")) {
+      next();
+      water_level = parse_float("the height_field's water_level");
+    } else if (t->is_word("hierarchy")) {
+      next();
+      if (starts_expression(peek())) parse_float("hierarchy");  // the block hierarchy is always used
+    } else {
+      break;
+    }
+  }
+  if (gamma_given)
+    warn(gamma_at, "a height_field's gamma is not supported yet: the file's values are used as they are (gamma 1)");
+
+  const std::filesystem::path path = resolve_image_file(name, at, "height_field");
+  Image image;
+  try {
+    image = read_png(path, true);
+  } catch (const std::exception& e) {
+    error(at, fmt::format("height_field: {}", e.what()));
+  }
+  // Row j of the field (z = j/(depth − 1)) is the image's row depth − 1 − j: the image's top
+  // lies at z = 1.
+  std::vector<std::uint16_t> samples(static_cast<std::size_t>(image.width) * image.height);
+  for (int j = 0; j < image.height; ++j)
+    for (int i = 0; i < image.width; ++i)
+      samples[static_cast<std::size_t>(j) * image.width + i] = height_sample(image, i, image.height - 1 - j);
+  HeightFieldDesc d;
+  try {
+    d.data = HeightFieldData::from_samples(image.width, image.height, samples, smooth, water_level);
+  } catch (const InputError& e) {
+    error(keyword.where(), fmt::format("height_field: {}", e.what()));
+  }
+  return d;
+}
+
+}  // namespace solidray

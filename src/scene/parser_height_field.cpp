@@ -1,5 +1,6 @@
-// height_field { [png] "file" [gamma G] [premultiplied B] [smooth] [water_level F]
-//                [hierarchy [B]] modifiers }: the image's samples as heights
+// height_field { [png] "file" [gamma G] [premultiplied B] | function W, H { f }
+//                [smooth] [water_level F] [hierarchy [B]] modifiers }: the image's samples (or
+// the function's values) as heights
 // (geometry/height_field.hpp). Heights follow POV-Ray 3.7 to the bit, fitted with its trace():
 //   8-bit grey       257 · trunc(255 · g), g the grey value as POV-Ray computes it in single
 //                    precision (0.297 r + 0.589 g + 0.114 b of v/255): for about a third of
@@ -14,8 +15,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "image/image.hpp"
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
@@ -54,26 +57,79 @@ bool is_height_field_type(std::string_view w) {
 }  // namespace
 
 HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
+  // The function form: function W, H { f } gives a W × H field with sample (i, j) =
+  // f(i/(W−1), (H−1−j)/(H−1), 0) · 65535, truncated and wrapped to 16 bits as POV-Ray does
+  // (y runs down the field's rows like an image's, so y = 0 lies at z = 1; a value of −0.5
+  // wraps round to half height: fitted to POV-Ray's trace()).
+  std::vector<std::uint16_t> samples;
+  int width = 0, depth = 0;
+  Where at = peek().where();
+  std::filesystem::path path;
   if (peek()->is_word("function")) {
-    // height_field { function W, H { … } }: not drawn yet. NotCompiled skips the block.
-    throw NotCompiled{peek().where(), "a height_field made from a function is not supported yet"};
+    next();  // function
+    const Where size_at = peek().where();
+    const double w = parse_float("the height_field function's resolution in x");
+    accept(",");
+    const double h = parse_float("the height_field function's resolution in y");
+    if (!(w >= 2 && h >= 2 && w <= 16384 && h <= 16384 && w == std::floor(w) && h == std::floor(h)))
+      error(size_at, "a height_field function's resolution must be two whole numbers from 2 to 16384");
+    width = static_cast<int>(w);
+    depth = static_cast<int>(h);
+    // The body: a float function of x, y, z, or a pigment, whose grey (POV-Ray's weights)
+    // is the value.
+    expect("{", "'function'");
+    std::shared_ptr<const FunctionProgram> program;
+    std::optional<Pigment> pigment;
+    if (accept_word("pigment")) {
+      pigment = default_texture().pigment;
+      parse_pigment_body(*pigment);
+      expect("}", "the height_field's function");
+    } else {
+      const Where body = peek().where();
+      try {
+        program = compile_function_body({"x", "y", "z"}, body);
+      } catch (const NotCompiled&) {
+        skip_to_block_end("function");  // the rest of the body: the caller skips the object
+        next();
+        throw;
+      }
+      expect("}", "the height_field's function");
+    }
+    samples.resize(static_cast<std::size_t>(width) * depth);
+    for (int j = 0; j < depth; ++j)
+      for (int i = 0; i < width; ++i) {
+        const Vec3 p(static_cast<double>(i) / (width - 1), static_cast<double>(depth - 1 - j) / (depth - 1), 0.0);
+        double v;
+        if (pigment) {
+          const Color c = pigment->at(p).rgb;
+          v = povray_grey(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b));
+        } else {
+          v = (*program)(p.x, p.y, p.z);
+        }
+        const double scaled = std::trunc(v * 65535);
+        // (int) then unsigned short in POV-Ray: modulo 2^16; NaN and far values give 0 here.
+        const std::int64_t whole = std::isfinite(scaled) && std::abs(scaled) < 1e15 ? static_cast<std::int64_t>(scaled) : 0;
+        samples[static_cast<std::size_t>(j) * width + i] = static_cast<std::uint16_t>(static_cast<std::uint64_t>(whole) & 0xFFFF);
+      }
+  } else {
+    std::string type;
+    Where type_at = peek().where();
+    if (peek()->kind == TokenKind::identifier && is_height_field_type(peek()->text)) type = next()->text;
+    at = peek().where();
+    const std::string name = parse_string("naming the height_field's image file");
+    if (type.empty()) {
+      // POV-Ray takes the output file type then; the name's extension says more here.
+      std::string ext = std::filesystem::path(name).extension().string();
+      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      type = ext == ".png" ? "png" : ext.empty() ? "" : ext.substr(1);
+      type_at = at;
+    }
+    if (type != "png")
+      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (only PNG files are; "
+                                             "convert the image to a PNG)",
+                                             type.empty() ? "file of unknown type" : "'" + type + "'")};
+    path = resolve_image_file(name, at, "height_field");
   }
-  std::string type;
-  Where type_at = peek().where();
-  if (peek()->kind == TokenKind::identifier && is_height_field_type(peek()->text)) type = next()->text;
-  const Where at = peek().where();
-  const std::string name = parse_string("naming the height_field's image file");
-  if (type.empty()) {
-    // POV-Ray takes the output file type then; the name's extension says more here.
-    std::string ext = std::filesystem::path(name).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    type = ext == ".png" ? "png" : ext.empty() ? "" : ext.substr(1);
-    type_at = at;
-  }
-  if (type != "png")
-    throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (only PNG files are; "
-                                           "convert the image to a PNG)",
-                                           type.empty() ? "file of unknown type" : "'" + type + "'")};
   bool smooth = false;
   double water_level = 0;
   bool gamma_given = false;
@@ -109,22 +165,25 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   if (gamma_given)
     warn(gamma_at, "a height_field's gamma is not supported yet: the file's values are used as they are (gamma 1)");
 
-  const std::filesystem::path path = resolve_image_file(name, at, "height_field");
-  Image image;
-  try {
-    image = read_png(path, true);
-  } catch (const std::exception& e) {
-    error(at, fmt::format("height_field: {}", e.what()));
+  if (!path.empty()) {
+    Image image;
+    try {
+      image = read_png(path, true);
+    } catch (const std::exception& e) {
+      error(at, fmt::format("height_field: {}", e.what()));
+    }
+    // Row j of the field (z = j/(depth − 1)) is the image's row depth − 1 − j: the image's
+    // top lies at z = 1.
+    width = image.width;
+    depth = image.height;
+    samples.resize(static_cast<std::size_t>(width) * depth);
+    for (int j = 0; j < depth; ++j)
+      for (int i = 0; i < width; ++i)
+        samples[static_cast<std::size_t>(j) * width + i] = height_sample(image, i, depth - 1 - j);
   }
-  // Row j of the field (z = j/(depth − 1)) is the image's row depth − 1 − j: the image's top
-  // lies at z = 1.
-  std::vector<std::uint16_t> samples(static_cast<std::size_t>(image.width) * image.height);
-  for (int j = 0; j < image.height; ++j)
-    for (int i = 0; i < image.width; ++i)
-      samples[static_cast<std::size_t>(j) * image.width + i] = height_sample(image, i, image.height - 1 - j);
   HeightFieldDesc d;
   try {
-    d.data = HeightFieldData::from_samples(image.width, image.height, samples, smooth, water_level);
+    d.data = HeightFieldData::from_samples(width, depth, samples, smooth, water_level);
   } catch (const InputError& e) {
     error(keyword.where(), fmt::format("height_field: {}", e.what()));
   }

@@ -376,8 +376,8 @@ TEST(ParserInclude, ColorsIncMacros) {
 
 // height_field { png "file" … }: the samples with the image's top row at z = 1 (an 8-bit
 // colour PNG: red the high byte, green the low one), smooth, water_level and hierarchy;
-// a missing or broken file is an error at the file name; other file types and the function
-// form leave the object out with a warning.
+// the function form; a missing or broken file is an error at the file name; other file types
+// leave the object out with a warning.
 TEST(ParserShapes, HeightFields) {
   TempDir dir;
   Image image;
@@ -392,9 +392,19 @@ TEST(ParserShapes, HeightFields) {
                                    "height_field { png \"hf.png\" smooth water_level 0.2 hierarchy off translate y }\n"
                                    "height_field { \"hf.png\" hierarchy }\n"
                                    "height_field { tga \"hf.tga\" }\n"
-                                   "height_field { function 20, 20 { x * y } scale 2 }\n");
+                                   "height_field { function 5, 3 { x * 2 - 0.5 } smooth scale 2 }\n"
+                                   "height_field { function 2, 2 { pigment { rgb <0.2, 0.5, 0.9> } } }\n");
   const auto parsed = parse_scene_file(scene, {});
-  ASSERT_EQ(parsed.objects.size(), 2u);
+  ASSERT_EQ(parsed.objects.size(), 4u);
+  // function W, H: f(i/(W−1), (H−1−j)/(H−1), 0)·65535 truncated and wrapped to 16 bits, as in
+  // POV-Ray (−0.5 wraps to 32769); a pigment gives its grey (0.4565 here).
+  const auto& function = *std::get<HeightFieldDesc>(parsed.objects[2].primitive).data;
+  EXPECT_EQ(function.width, 5);
+  EXPECT_EQ(function.depth, 3);
+  EXPECT_DOUBLE_EQ(function.at(0, 1), 32769 / 65536.0);
+  EXPECT_DOUBLE_EQ(function.at(2, 2), 32767 / 65536.0);
+  EXPECT_DOUBLE_EQ(function.at(3, 0), 65535 / 65536.0);
+  EXPECT_NEAR(std::get<HeightFieldDesc>(parsed.objects[3].primitive).data->at(1, 1), 0.4565 * 65535 / 65536, 1 / 65536.0);
   const auto& first = std::get<HeightFieldDesc>(parsed.objects[0].primitive);
   ASSERT_TRUE(first.data);
   EXPECT_EQ(first.data->width, 3);
@@ -408,7 +418,6 @@ TEST(ParserShapes, HeightFields) {
   std::string all;
   for (const auto& w : parsed.warnings) all += w + "\n";
   EXPECT_TRUE(contains(all, "scene.pov:3:16: warning: a height_field from a 'tga' file is not supported yet")) << all;
-  EXPECT_TRUE(contains(all, "scene.pov:4:16: warning: a height_field made from a function is not supported yet")) << all;
   auto error_of = [&](const std::string& text) -> std::string {
     try {
       parse_scene_file(dir.write("bad.pov", text), {});

@@ -1,7 +1,7 @@
 // Height fields from tests/scenes/make_height_field_png.py's images: 8-bit grey hills, flat
 // and smooth; the same with water_level; a 16-bit ripple, smooth; one in CSG (an
-// intersection with a sphere: the field is a solid column below its surface) and one in a
-// difference.
+// intersection with a sphere: the field is a solid column below its surface), one in a
+// difference, and one made from a function.
 // reference: povray 320x240
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
@@ -28,4 +28,7 @@ difference {
   box { <-0.9, -0.5, -0.9>, <0.9, 0.5, 0.9> }
   height_field { png "height_field16.png" translate <-0.5, -0.2, -0.5> scale <2.2, 0.8, 2.2> }
   pigment { color rgb <0.85, 0.5, 0.85> } rotate y * 20 translate <1.4, 0, -1.6>
+}
+height_field { function 30, 20 { 0.5 + 0.45 * sin(x * 9) * cos(y * 7) } smooth
+  pigment { color rgb <0.9, 0.9, 0.9> } translate <-0.5, 0, -0.5> scale <1.2, 0.4, 0.7> translate <0.05, -0.3, -0.25>
 }

@@ -100,8 +100,8 @@ image_test(lathes 320 240 40 0.005)
 # tilted unclosed one, two in a union (94.0 dB when added).
 image_test(polygons 320 240 40 0.005)
 # height_field: 8-bit grey hills flat and smooth with water_level, a smooth 16-bit ripple, one
-# in an intersection, one cut from a box, one from a function (images by
-# tests/scenes/make_height_field_png.py; 50.1 dB when added: trace() points and normals agree
+# in an intersection (from a PGM), one cut from a box, one from a function (images by
+# tests/scenes/make_height_field_png.py; 50.0 dB when added: trace() points and normals agree
 # with POV-Ray's to 3e-8, and what differs is the shading of smooth normals on steep fields).
 image_test(height_field 320 240 45 0.005)
 image_test(isosurfaces 320 240 40 0.005)

@@ -45,4 +45,8 @@ void check_writable(const std::filesystem::path& path);
 // channels, 8 bits, `palette` set): what POV-Ray's height fields read.
 Image read_png(const std::filesystem::path& path, bool palette_indices = false);
 
+// Reads a Netpbm PGM or PPM file (P2, P3, P5, P6; maxval up to 65535: 8-bit samples up to
+// 255, else 16-bit; other maxvals rescaled). grey is set for PGM. Throws std::runtime_error.
+Image read_pnm(const std::filesystem::path& path);
+
 }  // namespace solidray

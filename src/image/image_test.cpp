@@ -506,3 +506,43 @@ TEST_F(ImageFiles, ExrProblemsAreReported) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// PGM and PPM, as height fields read them: binary and ASCII, 8 and 16 bits, other maxvals
+// rescaled; damaged files are errors that name the file.
+TEST_F(ImageFiles, PnmReader) {
+  auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(file(name), std::ios::binary) << bytes;
+    return file(name);
+  };
+  auto bytes = [](std::initializer_list<int> b) {
+    std::string s;
+    for (int v : b) s += static_cast<char>(v);
+    return s;
+  };
+  const Image grey = read_pnm(write("g.pgm", "P5\n# a comment\n3 2\n255\n" + bytes({0x00, 0x10, 0x20, 0x30, 0x40, 0xff})));
+  EXPECT_EQ(grey.width, 3);
+  EXPECT_EQ(grey.height, 2);
+  EXPECT_EQ(grey.bits, 8);
+  EXPECT_TRUE(grey.grey);
+  EXPECT_EQ(grey.at(1, 0, 0), 0x10);
+  EXPECT_EQ(grey.at(2, 1, 2), 0xff);
+  const Image deep = read_pnm(write("d.ppm", "P6 1 1 65535\n" + bytes({0x12, 0x34, 0x00, 0x01, 0xff, 0xfe})));
+  EXPECT_EQ(deep.bits, 16);
+  EXPECT_FALSE(deep.grey);
+  EXPECT_EQ(deep.at(0, 0, 0), 0x1234);
+  EXPECT_EQ(deep.at(0, 0, 2), 0xfffe);
+  const Image ascii = read_pnm(write("a.pgm", "P2\n2 1\n100\n50 100\n"));
+  EXPECT_EQ(ascii.bits, 8);
+  EXPECT_EQ(ascii.at(0, 0, 0), 128);  // 50/100 of 255, rounded
+  EXPECT_EQ(ascii.at(1, 0, 0), 255);
+  EXPECT_NE(error_message([&] { read_pnm(write("t.pgm", "P5\n4 4\n255\n\x01\x02")); }).find("truncated"), std::string::npos);
+  EXPECT_NE(error_message([&] { read_pnm(write("x.pgm", "P7\n")); }).find("not a PGM or PPM"), std::string::npos);
+  EXPECT_NE(error_message([&] { read_pnm(write("h.pgm", "P5\n0 4\n255\n")); }).find("header"), std::string::npos);
+  EXPECT_NE(error_message([&] { read_pnm(file("missing.pgm")); }).find("missing.pgm"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace solidray

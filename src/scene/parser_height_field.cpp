@@ -1,14 +1,15 @@
-// height_field { [png] "file" [gamma G] [premultiplied B] | function W, H { f }
+// height_field { [png | pgm | ppm] "file" [gamma G] [premultiplied B] | function W, H { f }
 //                [smooth] [water_level F] [hierarchy [B]] modifiers }: the image's samples (or
 // the function's values) as heights
 // (geometry/height_field.hpp). Heights follow POV-Ray 3.7 to the bit, fitted with its trace():
-//   8-bit grey       257 · trunc(255 · g), g the grey value as POV-Ray computes it in single
+//   8-bit grey PNG   257 · trunc(255 · g), g the grey value as POV-Ray computes it in single
 //                    precision (0.297 r + 0.589 g + 0.114 b of v/255): for about a third of
 //                    the values this is one step (1/255) below v/255;
-//   16-bit grey      the value itself;
-//   8-bit colour     256 · red + green (red the high byte, green the low one: POV-Ray's
+//   8-bit PGM        257 · v (exactly: POV-Ray's PGM reader takes another path);
+//   16-bit grey      the value itself (PNG and PGM);
+//   8-bit colour     (PNG and PPM) 256 · red + green (red the high byte, green the low one: POV-Ray's
 //                    convention for 16-bit heights in TGA, PPM and colour PNG files);
-//   16-bit colour    trunc(65535 · g), g the single-precision grey of the colour;
+//   16-bit colour    (PNG and PPM) trunc(65535 · g), g the single-precision grey of the colour;
 // each out of 65536 (geometry/height_field.hpp). The file is found like an image_map's.
 
 #include <fmt/format.h>
@@ -33,10 +34,11 @@ float povray_grey(float r, float g, float b) {
   return s + e;
 }
 
-std::uint16_t height_sample(const Image& image, int x, int y) {
+std::uint16_t height_sample(const Image& image, int x, int y, bool png) {
   const std::uint16_t r = image.at(x, y, 0), g = image.at(x, y, 1), b = image.at(x, y, 2);
   if (image.palette) return static_cast<std::uint16_t>(256 * r);  // the index (of any bit depth)
   if (image.bits == 8) {
+    if (image.grey && !png) return static_cast<std::uint16_t>(257 * r);  // PGM: exactly v/255
     if (image.grey) {
       const float v = static_cast<float>(r) / 255.0f;
       return static_cast<std::uint16_t>(257 * static_cast<int>(static_cast<double>(povray_grey(v, v, v)) * 255));
@@ -65,6 +67,7 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   int width = 0, depth = 0;
   Where at = peek().where();
   std::filesystem::path path;
+  bool from_png = false;
   if (peek()->is_word("function")) {
     next();  // function
     const Where size_at = peek().where();
@@ -121,14 +124,16 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
       // POV-Ray takes the output file type then; the name's extension says more here.
       std::string ext = std::filesystem::path(name).extension().string();
       for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      type = ext == ".png" ? "png" : ext.empty() ? "" : ext.substr(1);
+      type = ext.empty() ? "" : ext.substr(1);
       type_at = at;
     }
-    if (type != "png")
-      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (only PNG files are; "
-                                             "convert the image to a PNG)",
+    if (type == "pnm") type = "ppm";
+    if (type != "png" && type != "pgm" && type != "ppm")
+      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, PGM and PPM files "
+                                             "are; convert the image)",
                                              type.empty() ? "file of unknown type" : "'" + type + "'")};
     path = resolve_image_file(name, at, "height_field");
+    from_png = type == "png";
   }
   bool smooth = false;
   double water_level = 0;
@@ -168,7 +173,7 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   if (!path.empty()) {
     Image image;
     try {
-      image = read_png(path, true);
+      image = from_png ? read_png(path, true) : read_pnm(path);
     } catch (const std::exception& e) {
       error(at, fmt::format("height_field: {}", e.what()));
     }
@@ -179,7 +184,7 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
     samples.resize(static_cast<std::size_t>(width) * depth);
     for (int j = 0; j < depth; ++j)
       for (int i = 0; i < width; ++i)
-        samples[static_cast<std::size_t>(j) * width + i] = height_sample(image, i, depth - 1 - j);
+        samples[static_cast<std::size_t>(j) * width + i] = height_sample(image, i, depth - 1 - j, from_png);
   }
   HeightFieldDesc d;
   try {

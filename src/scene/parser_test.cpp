@@ -388,14 +388,18 @@ TEST(ParserShapes, HeightFields) {
       for (int c = 0; c < 3; ++c) image.samples.push_back(static_cast<std::uint16_t>(c == 2 ? 0 : 10 * x + 100 * y + c));
   write_image(image, dir.path() / "hf.png", ImageFormat::png);
   dir.write("broken.png", "not a PNG at all");
+  dir.write("hf.pgm", std::string("P5 2 2 255\n") + "\x01\x02\x03\x04");
   const fs::path scene = dir.write("scene.pov",
                                    "height_field { png \"hf.png\" smooth water_level 0.2 hierarchy off translate y }\n"
                                    "height_field { \"hf.png\" hierarchy }\n"
                                    "height_field { tga \"hf.tga\" }\n"
                                    "height_field { function 5, 3 { x * 2 - 0.5 } smooth scale 2 }\n"
-                                   "height_field { function 2, 2 { pigment { rgb <0.2, 0.5, 0.9> } } }\n");
+                                   "height_field { function 2, 2 { pigment { rgb <0.2, 0.5, 0.9> } } }\n"
+                                   "height_field { pgm \"hf.pgm\" }\n");
   const auto parsed = parse_scene_file(scene, {});
-  ASSERT_EQ(parsed.objects.size(), 4u);
+  ASSERT_EQ(parsed.objects.size(), 5u);
+  // A PGM: exactly 257 v (bottom row first).
+  EXPECT_DOUBLE_EQ(std::get<HeightFieldDesc>(parsed.objects[4].primitive).data->at(1, 0), 257 * 4 / 65536.0);
   // function W, H: f(i/(W−1), (H−1−j)/(H−1), 0)·65535 truncated and wrapped to 16 bits, as in
   // POV-Ray (−0.5 wraps to 32769); a pigment gives its grey (0.4565 here).
   const auto& function = *std::get<HeightFieldDesc>(parsed.objects[2].primitive).data;

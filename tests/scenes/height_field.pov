@@ -1,6 +1,6 @@
 // Height fields from tests/scenes/make_height_field_png.py's images: 8-bit grey hills, flat
-// and smooth; the same with water_level; a 16-bit ripple, smooth; one in CSG (an
-// intersection with a sphere: the field is a solid column below its surface), one in a
+// and smooth; the same with water_level; a 16-bit ripple, smooth; one in CSG (the hills as a
+// PGM, in an intersection with a sphere: the field is a solid column below its surface), one in a
 // difference, and one made from a function.
 // reference: povray 320x240
 #version 3.7;
@@ -20,7 +20,7 @@ height_field { png "height_field16.png" smooth hierarchy off
   pigment { color rgb <0.5, 0.6, 0.95> } finish { phong 0.5 } translate <-0.5, 0, -0.5> scale <2.2, 0.7, 2.2> translate <2.4, 0, 1.3>
 }
 intersection {
-  height_field { png "height_field.png" translate <-0.5, -0.3, -0.5> scale <2.4, 1.2, 2.4> }
+  height_field { pgm "height_field.pgm" translate <-0.5, -0.3, -0.5> scale <2.4, 1.2, 2.4> }
   sphere { 0, 1 }
   pigment { color rgb <0.95, 0.85, 0.3> } translate <-1.3, 0, -1.6>
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the height maps tests/scenes/height_field.pov raises: height_field.png, 33×25 pixels of
-8-bit grey (two hills and a ridge, with a flat low corner for water_level), and
-height_field16.png, 21×17 pixels of 16-bit grey (a ripple). Row 0 is the image's top, which
+8-bit grey (two hills and a ridge, with a flat low corner for water_level), the same hills as
+a binary PGM, height_field.pgm, and height_field16.png, 21×17 pixels of 16-bit grey (a ripple). Row 0 is the image's top, which
 POV-Ray puts at z = 1; the two sizes differ along x and z, so a transposed or flipped field
 shows in the comparison.
 
@@ -32,6 +32,12 @@ def write_grey(path, width, height, bits, value):
         f.write(png)
 
 
+def write_pgm(path, width, height, value):
+    with open(path, "wb") as f:
+        f.write(b"P5\n%d %d\n255\n" % (width, height))
+        f.write(bytes(value(x, y) for y in range(height) for x in range(width)))
+
+
 def hills(x, y):
     u, v = x / 32, y / 24
     h = 0.8 * math.exp(-((u - 0.3) ** 2 + (v - 0.35) ** 2) / 0.03)
@@ -49,6 +55,7 @@ def ripple(x, y):
 def main():
     folder = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     write_grey(os.path.join(folder, "height_field.png"), 33, 25, 8, hills)
+    write_pgm(os.path.join(folder, "height_field.pgm"), 33, 25, hills)
     write_grey(os.path.join(folder, "height_field16.png"), 21, 17, 16, ripple)
 
 

@@ -7,6 +7,7 @@ add_library(solidray_image
   deflate_huffman.cpp
   ppm_writer.cpp
   pnm_reader.cpp
+  tga_reader.cpp
   exr_io.cpp
   image_compare.cpp)
 target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})

@@ -49,4 +49,9 @@ Image read_png(const std::filesystem::path& path, bool palette_indices = false);
 // 255, else 16-bit; other maxvals rescaled). grey is set for PGM. Throws std::runtime_error.
 Image read_pnm(const std::filesystem::path& path);
 
+// Reads a TGA file (colour-mapped, true-colour or grey; plain or RLE; 8 to 32 bits; alpha
+// dropped) into 8-bit RGB. grey for grey images; with palette_indices a colour-mapped one
+// gives its indices (in all three channels, `palette` set). Throws std::runtime_error.
+Image read_tga(const std::filesystem::path& path, bool palette_indices = false);
+
 }  // namespace solidray

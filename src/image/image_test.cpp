@@ -546,3 +546,45 @@ TEST_F(ImageFiles, PnmReader) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// TGA: run-length packets, the origin flag, a colour map as colours or as indices.
+TEST_F(ImageFiles, TgaReader) {
+  auto write = [&](const std::string& name, std::initializer_list<int> b) {
+    std::string s;
+    for (int v : b) s += static_cast<char>(v);
+    std::ofstream(file(name), std::ios::binary) << s;
+    return file(name);
+  };
+  // 3 × 2 true colour, RLE, bottom row first: a run of 3 (B, G, R = 1, 2, 3), then a raw
+  // packet of 3 pixels.
+  const Image rle = read_tga(write("rle.tga", {0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3, 0, 2, 0, 24, 0,  //
+                                               0x82, 1, 2, 3,                                            //
+                                               2, 10, 20, 30, 11, 21, 31, 12, 22, 32}));
+  EXPECT_EQ(rle.width, 3);
+  EXPECT_EQ(rle.height, 2);
+  EXPECT_EQ(rle.at(0, 1, 0), 3);   // the bottom row is the run: red 3
+  EXPECT_EQ(rle.at(2, 0, 0), 32);  // the top row's last pixel: red 32, green 22, blue 12
+  EXPECT_EQ(rle.at(2, 0, 1), 22);
+  EXPECT_EQ(rle.at(2, 0, 2), 12);
+  // 2 × 1 colour-mapped, top row first (descriptor 0x20), a map of 2 entries of 24 bits.
+  const auto mapped = write("map.tga", {0, 1, 1, 0, 0, 2, 0, 24, 0, 0, 0, 0, 2, 0, 1, 0, 8, 0x20,  //
+                                        0, 0, 200, 0, 100, 0,                                      //
+                                        1, 0});
+  const Image colours = read_tga(mapped);
+  EXPECT_EQ(colours.at(0, 0, 1), 100);  // entry 1: green 100
+  EXPECT_EQ(colours.at(1, 0, 0), 200);  // entry 0: red 200
+  const Image indices = read_tga(mapped, true);
+  EXPECT_TRUE(indices.palette);
+  EXPECT_EQ(indices.at(0, 0, 0), 1);
+  EXPECT_EQ(indices.at(1, 0, 0), 0);
+  EXPECT_NE(error_message([&] { read_tga(write("short.tga", {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4, 0, 4, 0, 24, 0, 1, 2})); })
+                .find("truncated"),
+            std::string::npos);
+  EXPECT_NE(error_message([&] { read_tga(write("bad.tga", {1, 2, 3})); }).find("not a TGA"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace solidray

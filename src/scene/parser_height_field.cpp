@@ -1,13 +1,13 @@
-// height_field { [png | pgm | ppm] "file" [gamma G] [premultiplied B] | function W, H { f }
+// height_field { [png | pgm | ppm | tga] "file" [gamma G] [premultiplied B] | function W, H { f }
 //                [smooth] [water_level F] [hierarchy [B]] modifiers }: the image's samples (or
 // the function's values) as heights
 // (geometry/height_field.hpp). Heights follow POV-Ray 3.7 to the bit, fitted with its trace():
 //   8-bit grey PNG   257 · trunc(255 · g), g the grey value as POV-Ray computes it in single
 //                    precision (0.297 r + 0.589 g + 0.114 b of v/255): for about a third of
 //                    the values this is one step (1/255) below v/255;
-//   8-bit PGM        257 · v (exactly: POV-Ray's PGM reader takes another path);
+//   8-bit PGM, TGA   257 · v (exactly: POV-Ray's readers of these take another path);
 //   16-bit grey      the value itself (PNG and PGM);
-//   8-bit colour     (PNG and PPM) 256 · red + green (red the high byte, green the low one: POV-Ray's
+//   8-bit colour     (PNG, PPM, TGA) 256 · red + green (red the high byte, green the low one: POV-Ray's
 //                    convention for 16-bit heights in TGA, PPM and colour PNG files);
 //   16-bit colour    (PNG and PPM) trunc(65535 · g), g the single-precision grey of the colour;
 // each out of 65536 (geometry/height_field.hpp). The file is found like an image_map's.
@@ -67,7 +67,7 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   int width = 0, depth = 0;
   Where at = peek().where();
   std::filesystem::path path;
-  bool from_png = false;
+  bool from_png = false, from_tga = false;
   if (peek()->is_word("function")) {
     next();  // function
     const Where size_at = peek().where();
@@ -128,12 +128,13 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
       type_at = at;
     }
     if (type == "pnm") type = "ppm";
-    if (type != "png" && type != "pgm" && type != "ppm")
-      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, PGM and PPM files "
-                                             "are; convert the image)",
+    if (type != "png" && type != "pgm" && type != "ppm" && type != "tga")
+      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, PGM, PPM and TGA "
+                                             "files are; convert the image)",
                                              type.empty() ? "file of unknown type" : "'" + type + "'")};
     path = resolve_image_file(name, at, "height_field");
     from_png = type == "png";
+    from_tga = type == "tga";
   }
   bool smooth = false;
   double water_level = 0;
@@ -173,7 +174,7 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   if (!path.empty()) {
     Image image;
     try {
-      image = from_png ? read_png(path, true) : read_pnm(path);
+      image = from_png ? read_png(path, true) : from_tga ? read_tga(path, true) : read_pnm(path);
     } catch (const std::exception& e) {
       error(at, fmt::format("height_field: {}", e.what()));
     }

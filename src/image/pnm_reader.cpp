@@ -54,6 +54,11 @@ Image read_pnm(const std::filesystem::path& path) {
     throw std::runtime_error("cannot read " + name + ": a damaged header (width, height and maxval up to 65535)");
   if (static_cast<double>(width) * height > 1e9) throw std::runtime_error("cannot read " + name + ": image too large");
   const std::size_t count = static_cast<std::size_t>(width) * height * channels;
+  // What the file can hold, before anything is allocated (a damaged header must not ask for
+  // gigabytes): binary samples of 1 or 2 bytes, ASCII ones of at least 2 (digit, space).
+  const std::size_t left = data.size() - pos;
+  if (count > (binary ? left / (maxval > 255 ? 2 : 1) : left / 2 + 1))
+    throw std::runtime_error("cannot read " + name + ": the file is truncated");
   Image image;
   image.width = static_cast<int>(width);
   image.height = static_cast<int>(height);

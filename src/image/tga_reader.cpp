@@ -2,6 +2,7 @@
 // uncompressed or run-length encoded, 8, 15/16, 24 or 32 bits a pixel (alpha dropped), with
 // either origin. Read into 8-bit RGB, row 0 at the top.
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -53,6 +54,12 @@ Image read_tga(const std::filesystem::path& path, bool palette_indices) {
   const unsigned pixel_bytes = (bits + 7) / 8;
   const std::size_t count = std::size_t(width) * height;
   // The pixels in file order, each as its raw value (index or grey) or 0xRRGGBB.
+  // What the remaining bytes can hold, before anything is allocated (a damaged header must
+  // not ask for gigabytes): a pixel each, or up to 128 for one run-length packet.
+  const std::size_t left = data.size() - std::min(pos, data.size());
+  const std::size_t most = rle ? left / (1 + pixel_bytes) * 128 + 128 : left / pixel_bytes;
+  if (count > most) throw std::runtime_error("cannot read " + name + ": the file is truncated");
+  if (count > (std::size_t(1) << 28)) throw std::runtime_error("cannot read " + name + ": image too large");
   std::vector<unsigned> raw;
   raw.reserve(count);
   auto pixel = [&](std::size_t at) { return kind == 2 ? colour(at, bits) : byte(at); };

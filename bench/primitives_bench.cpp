@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Lathe|Isosurface|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Lathe|Polygon|HeightField|Isosurface|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,7 +12,9 @@
 #include "geometry/bicubic_patch.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/height_field.hpp"
 #include "geometry/lathe.hpp"
+#include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/box.hpp"
@@ -239,6 +241,37 @@ void BM_LatheHit(benchmark::State& state) { run(state, bottle(), camera_rays({0,
 BENCHMARK(BM_LatheHit);
 void BM_LatheMiss(benchmark::State& state) { run(state, bottle(), camera_rays({2.5, 2.5, 0}, 0.3)); }
 BENCHMARK(BM_LatheMiss);
+
+// A 10-point star (concave) polygon facing the camera.
+Polygon star_polygon() {
+  std::vector<Vec3> points;
+  for (int i = 0; i < 10; ++i) {
+    const double r = i % 2 ? 0.45 : 1.1, a = i * std::numbers::pi / 5;
+    points.push_back({r * std::sin(a), r * std::cos(a), 0});
+  }
+  return Polygon({points}, kTilt);
+}
+void BM_PolygonHit(benchmark::State& state) { run(state, star_polygon(), camera_rays({0, 0, 0}, 0.35)); }
+BENCHMARK(BM_PolygonHit);
+void BM_PolygonMiss(benchmark::State& state) { run(state, star_polygon(), camera_rays({2.2, 2.2, 0}, 0.3)); }
+BENCHMARK(BM_PolygonMiss);
+
+// A 512 × 512 rolling field (0.5 M triangles) seen obliquely, as a landscape is: the grid
+// walk crosses a few hundred cells per ray, skipping the 8 × 8 blocks the ray passes over.
+HeightField landscape() {
+  std::vector<std::uint16_t> samples;
+  for (int j = 0; j < 512; ++j)
+    for (int i = 0; i < 512; ++i)
+      samples.push_back(static_cast<std::uint16_t>(32767 + 30000 * std::sin(i * 0.05) * std::cos(j * 0.043)));
+  const Transform place = Transform::translate({-0.5, 0, -0.5})
+                              .then(Transform::scale({4, 0.6, 4}))
+                              .then(Transform::rotate_degrees({-30, 0, 0}));
+  return HeightField(HeightFieldData::from_samples(512, 512, samples, true, 0), place);
+}
+void BM_HeightFieldHit(benchmark::State& state) { run(state, landscape(), camera_rays({0, 0, 0}, 0.8)); }
+BENCHMARK(BM_HeightFieldHit);
+void BM_HeightFieldMiss(benchmark::State& state) { run(state, landscape(), camera_rays({0, 3.5, 0}, 0.4)); }
+BENCHMARK(BM_HeightFieldMiss);
 
 // The isosurface of a torus function (R 0.6, r 0.25) in its box: the compiled program's
 // cost per step times the steps of the Lipschitz search.

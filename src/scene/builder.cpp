@@ -22,6 +22,8 @@
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
 #include "geometry/lathe.hpp"
+#include "geometry/height_field.hpp"
+#include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/text.hpp"
 #include "geometry/sor.hpp"
@@ -200,6 +202,22 @@ class ShapeBuilder {
             },
             [&](const IsosurfaceDesc& i) { return primitive(std::make_unique<Isosurface>(i.settings, world, inv)); },
             [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },
+            [&](const PolygonDesc& d) -> std::unique_ptr<Shape> {
+              std::unique_ptr<Polygon> polygon;
+              try {
+                polygon = std::make_unique<Polygon>(d.loops, world, inv);
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
+              if (polygon->degenerate())
+                scene_.warnings.push_back(format_diagnostic(
+                    object.loc, "warning", "degenerate polygon (its points lie on one line): it is never seen"));
+              return primitive(std::move(polygon));
+            },
+            [&](const HeightFieldDesc& h) -> std::unique_ptr<Shape> {
+              if (!h.data) throw InputError(object.loc, "a height_field needs its samples");
+              return primitive(std::make_unique<HeightField>(h.data, world, inv));
+            },
             [&](const TriangleDesc& t) {
               auto triangle = make_triangle(t, world, inv);
               if (static_cast<const Triangle&>(*triangle).degenerate())

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "image/image.hpp"
 #include "scene/parser_keywords.hpp"
 #include "scene/parser_test_support.hpp"
 
@@ -374,6 +375,68 @@ TEST(ParserInclude, ColorsIncMacros) {
   EXPECT_NEAR(h.rgb.r, 240, 1e-9);
 }
 
+// height_field { png "file" … }: the samples with the image's top row at z = 1 (an 8-bit
+// colour PNG: red the high byte, green the low one), smooth, water_level and hierarchy;
+// the function form; a missing or broken file is an error at the file name; other file types
+// leave the object out with a warning.
+TEST(ParserShapes, HeightFields) {
+  TempDir dir;
+  Image image;
+  image.width = 3;
+  image.height = 2;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x)
+      for (int c = 0; c < 3; ++c) image.samples.push_back(static_cast<std::uint16_t>(c == 2 ? 0 : 10 * x + 100 * y + c));
+  write_image(image, dir.path() / "hf.png", ImageFormat::png);
+  dir.write("broken.png", "not a PNG at all");
+  dir.write("hf.pgm", std::string("P5 2 2 255\n") + "\x01\x02\x03\x04");
+  const fs::path scene = dir.write("scene.pov",
+                                   "height_field { png \"hf.png\" smooth water_level 0.2 hierarchy off translate y }\n"
+                                   "height_field { \"hf.png\" hierarchy }\n"
+                                   "height_field { gif \"hf.gif\" }\n"
+                                   "height_field { function 5, 3 { x * 2 - 0.5 } smooth scale 2 }\n"
+                                   "height_field { function 2, 2 { pigment { rgb <0.2, 0.5, 0.9> } } }\n"
+                                   "height_field { pgm \"hf.pgm\" }\n");
+  const auto parsed = parse_scene_file(scene, {});
+  ASSERT_EQ(parsed.objects.size(), 5u);
+  // A PGM: exactly 257 v (bottom row first).
+  EXPECT_DOUBLE_EQ(std::get<HeightFieldDesc>(parsed.objects[4].primitive).data->at(1, 0), 257 * 4 / 65536.0);
+  // function W, H: f(i/(W−1), (H−1−j)/(H−1), 0)·65535 truncated and wrapped to 16 bits, as in
+  // POV-Ray (−0.5 wraps to 32769); a pigment gives its grey (0.4565 here).
+  const auto& function = *std::get<HeightFieldDesc>(parsed.objects[2].primitive).data;
+  EXPECT_EQ(function.width, 5);
+  EXPECT_EQ(function.depth, 3);
+  EXPECT_DOUBLE_EQ(function.at(0, 1), 32769 / 65536.0);
+  EXPECT_DOUBLE_EQ(function.at(2, 2), 32767 / 65536.0);
+  EXPECT_DOUBLE_EQ(function.at(3, 0), 65535 / 65536.0);
+  EXPECT_NEAR(std::get<HeightFieldDesc>(parsed.objects[3].primitive).data->at(1, 1), 0.4565 * 65535 / 65536, 1 / 65536.0);
+  const auto& first = std::get<HeightFieldDesc>(parsed.objects[0].primitive);
+  ASSERT_TRUE(first.data);
+  EXPECT_EQ(first.data->width, 3);
+  EXPECT_EQ(first.data->depth, 2);
+  EXPECT_TRUE(first.data->smooth);
+  EXPECT_DOUBLE_EQ(first.data->water_level, 0.2);
+  // Sample (i, j) is the pixel (i, 1 − j): red 10 i + 100 (1 − j), green one more.
+  EXPECT_DOUBLE_EQ(first.data->at(2, 0), (256 * 120 + 121) / 65536.0);
+  EXPECT_DOUBLE_EQ(first.data->at(0, 1), (256 * 0 + 1) / 65536.0);
+  EXPECT_FALSE(std::get<HeightFieldDesc>(parsed.objects[1].primitive).data->smooth);
+  std::string all;
+  for (const auto& w : parsed.warnings) all += w + "\n";
+  EXPECT_TRUE(contains(all, "scene.pov:3:16: warning: a height_field from a 'gif' file is not supported yet")) << all;
+  auto error_of = [&](const std::string& text) -> std::string {
+    try {
+      parse_scene_file(dir.write("bad.pov", text), {});
+    } catch (const InputError& e) {
+      return format_error(e);
+    }
+    return "no error";
+  };
+  const std::string missing = error_of("\n  height_field { png \"nothere.png\" }");
+  EXPECT_TRUE(contains(missing, "bad.pov:2:22: error: cannot find the height_field file \"nothere.png\"")) << missing;
+  const std::string broken = error_of("height_field { png \"broken.png\" }");
+  EXPECT_TRUE(contains(broken, "bad.pov:1:20: error: height_field: ")) << broken;
+}
+
 TEST(ParserInclude, SearchOrderAndErrors) {
   TempDir dir;
   dir.write("scene.pov", "#include \"part.inc\"\nsphere { 0, R }");
@@ -624,7 +687,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
     julia_fractal { <-0.08, 0.7, 0, 0> pigment { rgb 1 } }
     julia_fractal { <-0.08, 0.7, 0, 0> }
-    polygon { 3, <0, 0>, <1, 0>, <0, 1> }
+    ovus { 1, 0.5 }
     #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
     object { B }
     sphere { 0, 1
@@ -637,7 +700,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'julia_fractal'", "'polygon'", "'sphere_sweep'",   "'facets'",
+  std::vector<std::string> expected = {"'julia_fractal'", "'ovus'", "'sphere_sweep'",   "'facets'",
                                        "'caustics'", "'irid'", "'cells'", "'rainbow'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -1247,6 +1310,27 @@ TEST(ParserShapes, Blobs) {
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, -1, 1 } }").what(), "radius of a blob sphere must be positive"));
   EXPECT_TRUE(contains(parse_error("blob { cylinder { x, x, 1, 1 } }").what(), "two ends are the same point"));
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
+}
+
+// polygon { … }: sub-polygons closed by repeating their first point (the last closed by
+// itself, with POV-Ray's warning), 2-D points with z = 0, at least three points; points off
+// one plane are an error at the statement, points on one line a warning.
+TEST(ParserShapes, Polygons) {
+  auto scene = parse(
+      "polygon { 10, <0, 0>, <4, 0>, <4, 4>, <0, 4>, <0, 0>, <1, 1>, <3, 1>, <3, 3>, <1, 3>, <1, 1> }\n"
+      "polygon { 4 <0, 0, 1>, <1, 0, 1>, <1, 1, 1>, <0, 1, 1> pigment { rgb 1 } }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& frame = std::get<PolygonDesc>(scene.objects[0].primitive);
+  ASSERT_EQ(frame.loops.size(), 2u);
+  EXPECT_EQ(frame.loops[0].size(), 4u);
+  EXPECT_EQ(frame.loops[1][0], Vec3(1, 1, 0));
+  const auto& open = std::get<PolygonDesc>(scene.objects[1].primitive);
+  ASSERT_EQ(open.loops.size(), 1u);
+  EXPECT_EQ(open.loops[0].size(), 4u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:11: warning: the polygon is not closed")) << scene.warnings[0];
+  EXPECT_TRUE(contains(parse_error("polygon { 2, <0, 0>, <1, 0> }").what(), "at least 3"));
+  EXPECT_TRUE(contains(parse_error("polygon { 3.5, <0, 0>, <1, 0>, <1, 1> }").what(), "whole number"));
 }
 
 // lathe { … }: linear, quadratic (between the second and the last point), cubic (between

@@ -295,7 +295,11 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     } catch (const NotCompiled& e) {
       // An isosurface whose function solidray cannot compile yet, a prism of a spline kind
       // it does not draw: left out, as such objects were before they were drawn at all.
-      warn(e.at, fmt::format("{}; this {} is left out", e.what, w));
+      // Once per place: a macro that makes one 300 times (stackerday.pov's blank texts)
+      // says it once.
+      const std::string message = fmt::format("{}; this {} is left out", e.what, w);
+      warn_once(fmt::format("left out {} {} {}", static_cast<const void*>(e.at.file), e.at.offset, message), e.at,
+                message);
       skip_to_block_end(w);
       next();
       return std::nullopt;

@@ -87,6 +87,10 @@ TEST(ParserText, EmptyAndFlatTextsAreLeftOutWithAWarning) {
   EXPECT_TRUE(contains(all, "this text has no visible characters; this text is left out")) << all;
   EXPECT_TRUE(contains(all, "a text of thickness 0 is flat; this text is left out")) << all;
   ASSERT_EQ(scene.objects.size(), 1u);
+  // A macro that makes one many times warns once for its place.
+  const auto repeated = parse("#macro Blank() text { ttf \"timrom.ttf\" \" \" 1, 0 } #end\n"
+                              "#for (I, 1, 5) object { Blank() } #end\nsphere { 0, 1 }");
+  EXPECT_EQ(repeated.warnings.size(), 1u) << all_warnings(repeated);
 }
 
 TEST(ParserText, BadFontsAndTextsAreErrorsAtTheStatement) {

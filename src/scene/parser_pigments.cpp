@@ -19,7 +19,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "cells",   "density_file", "facets",  "object", "pavement", "pigment_pattern",
+      "cells",   "density_file", "facets",  "object", "pavement",
       "quilted", "spiral2",      "square",  "tiling", "triangular"};
   return patterns.contains(w);
 }
@@ -36,7 +36,8 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"agate", PatternKind::agate},       {"granite", PatternKind::granite},     {"wrinkles", PatternKind::wrinkles},
       {"ripples", PatternKind::ripples},   {"waves", PatternKind::waves},         {"crackle", PatternKind::crackle},
       {"bumps", PatternKind::bumps},       {"dents", PatternKind::dents},         {"spiral1", PatternKind::spiral1},
-      {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal}};
+      {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal},
+      {"pigment_pattern", PatternKind::pigment_pattern}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -229,6 +230,12 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     } else {
       pattern.gradient_axis = normalize(axis);
     }
+  } else if (pattern.kind == PatternKind::pigment_pattern) {
+    expect("{", "pigment_pattern");
+    Pigment inner = default_texture().pigment;
+    parse_pigment_items(inner, "}");
+    next();
+    pattern.sub_pigment = std::make_shared<const Pigment>(std::move(inner));
   } else if (pattern.kind == PatternKind::spiral1) {
     pattern.spiral_arms = parse_float("the number of arms of spiral1");
   } else if (pattern.kind == PatternKind::fractal) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <numbers>
 
+#include "scene/material.hpp"
 #include "scene/noise_patterns.hpp"
 
 namespace solidray {
@@ -127,6 +128,8 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
     }
     case PatternKind::fractal:
       return fractal_value(pattern.fractal, p);
+    case PatternKind::pigment_pattern:
+      return pattern.sub_pigment ? greyscale(pattern.sub_pigment->at(p).rgb) : 0;
     case PatternKind::onion:
       return length(p);
     case PatternKind::leopard: {

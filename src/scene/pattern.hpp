@@ -12,6 +12,8 @@
 
 namespace solidray {
 
+struct Pigment;
+
 // The patterns of POV-Ray's pigments (and later normals): a function of the point in pattern
 // space. Most give a value in [0, 1] that a colour or pigment map turns into a colour; the
 // list patterns (checker, hexagon, brick) pick one of 2–3 entries instead.
@@ -36,6 +38,8 @@ enum class PatternKind {
   spiral1,
   // mandel, julia, magnet: the fractal of the x-y plane (fractal_pattern.hpp)
   fractal,
+  // pigment_pattern { pigment }: the pigment's grey (0.297 r + 0.589 g + 0.114 b)
+  pigment_pattern,
   // value patterns built on noise
   bozo,
   spotted,
@@ -95,6 +99,9 @@ struct Pattern {
   std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
   double spiral_arms = 0;                            // spiral1
   FractalParams fractal;                             // mandel, julia, magnet
+  // pigment_pattern's pigment, evaluated at the point in this pattern's space (so the
+  // pattern's transformations move it, and transformations written inside it move it alone)
+  std::shared_ptr<const Pigment> sub_pigment;
 
   // Classic turbulence: the last displacement before the pattern is evaluated (marble, wood
   // and agate use it inside their own formulas instead).

@@ -194,6 +194,21 @@ TEST(Pigment, AverageWeighsTheMapsPigments) {
   EXPECT_TRUE(p.can_transmit());
 }
 
+// pigment_pattern: the grey of its pigment (POV-Ray: 0.297, 0.589, 0.114 for pure red,
+// green, blue; filter and transmit not counted), at the point in the pattern's space.
+TEST(Pigment, PigmentPatternIsTheGreyOfItsPigment) {
+  Pigment inner;
+  inner.kind = PatternKind::checker;
+  inner.colors = {ColorFT{Color(1, 0, 0)}, ColorFT{Color(0, 0, 1), 0.5, 0.2}};
+  Pattern p;
+  p.kind = PatternKind::pigment_pattern;
+  p.sub_pigment = std::make_shared<const Pigment>(inner);
+  EXPECT_DOUBLE_EQ(raw_pattern_value(p, {0.5, 0.5, 0.5}), 0.297);
+  EXPECT_DOUBLE_EQ(raw_pattern_value(p, {1.5, 0.5, 0.5}), 0.114);
+  p.transform(Transform::scale({2, 2, 2}));  // moves the pattern's space, and the checker in it
+  EXPECT_DOUBLE_EQ(p.value({1.5, 0.5, 0.5}), 0.297);
+}
+
 TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
   Pigment p;
   p.kind = PatternKind::gradient;

@@ -141,6 +141,11 @@ image_test(triangles 320 240 40 0.005)
 # mesh2 (smooth, declared once and instanced twice), a closed mesh2 with inside_vector in a
 # difference, a mesh { } of flat and smooth triangles (58 dB when added).
 image_test(meshes 320 240 40 0.005)
+# Interpolated normals that face away from the viewer while the true surface faces it:
+# meshes with vertex normals on both sides of their triangles, lit from beyond the surface,
+# highlights, a mirror, a smooth height_field edge-on (56.7 dB when added; 15.9 dB before
+# vertex normals kept their side and rays left smooth surfaces along their own direction).
+image_test(smooth_normals 160 120 45 0.005)
 # bicubic_patch intersected exactly against POV-Ray's 32×32 tessellation (51 dB when added).
 image_test(bicubic_patches 320 240 35 0.01)
 # nurbs_patch (a solidray extension): a rational NURBS sphere, open cylinder and torus against

@@ -195,6 +195,7 @@ std::shared_ptr<const HeightFieldData> HeightFieldData::from_samples(int width, 
 
 HeightField::HeightField(std::shared_ptr<const HeightFieldData> data, const Transform& world_from_object, bool inverted)
     : TransformedShape(world_from_object, inverted), data_(std::move(data)) {
+  attributes.smooth_normals = data_->smooth;
   // Only the surface above the water can be hit.
   if (data_->highest_height >= data_->water_level) {
     object_bounds_.grow(Vec3(0, std::max(data_->lowest_height, data_->water_level), 0));

@@ -225,6 +225,7 @@ Mesh::Mesh(std::shared_ptr<const MeshData> data, const Transform& world_from_obj
     : TransformedShape(world_from_object, inverted), data_(std::move(data)) {
   const Bounds3 b = data_->object_bounds();
   bounds_ = b.empty() ? b : world_from_object.bounds(b);
+  attributes.smooth_normals = !data_->normal_indices.empty();
 }
 
 Bounds3 Mesh::bounds() const {
@@ -274,13 +275,15 @@ Vec3 Mesh::object_normal(const Vec3& p, std::int32_t part) const {
   const double den = d00 * d11 - d01 * d01;
   const double v = (d11 * d20 - d01 * d21) / den;
   const double u = (d00 * d21 - d01 * d20) / den;
-  // As for smooth_triangle: each vertex normal is made unit and turned to the face's side
-  // (a zero one becomes the face normal), then interpolated.
+  // As POV-Ray 3.7: each vertex normal is made unit, kept on the side it was written on (a
+  // mesh, unlike a smooth_triangle, keeps a triangle whose vertex normals point to both sides;
+  // the shading turns the interpolated normal to the ray), and interpolated. A zero one
+  // becomes the face normal.
   const Vec3 unit_face = normalize(face);
   auto oriented = [&](std::uint32_t i) {
     const Vec3 vn = m.normal_at(i);
     if (!(length_squared(vn) > 0)) return unit_face;
-    return normalize(dot(vn, face) < 0 ? -vn : vn);
+    return normalize(vn);
   };
   const Vec3 n = (1 - v - u) * oriented(m.normal_indices[3 * t]) + v * oriented(m.normal_indices[3 * t + 1]) +
                  u * oriented(m.normal_indices[3 * t + 2]);

@@ -150,6 +150,26 @@ TEST(Mesh, SmoothNormalsInterpolateAsSmoothTriangles) {
   EXPECT_NEAR(length(n1 - n2), 0, 1e-12);
 }
 
+// Unlike a smooth_triangle, a mesh keeps a triangle whose vertex normals point to both sides
+// of it, and each keeps its side (POV-Ray 3.7's trace() gives (1, 0, x) normalised here).
+TEST(Mesh, VertexNormalsKeepTheirSide) {
+  auto m = std::make_shared<MeshData>();
+  for (const Vec3& p : {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0)}) m->add_vertex(p);
+  for (const Vec3& n : {Vec3(3, 0, -3), Vec3(1, 0, 1), Vec3(1, 0, 1)})
+    m->normals.insert(m->normals.end(), {float(n.x), float(n.y), float(n.z)});
+  m->indices = {0, 1, 2};
+  m->normal_indices = {0, 1, 2};
+  m->finish();
+  const Mesh mesh(m);
+  EXPECT_TRUE(mesh.attributes.smooth_normals);
+  for (double x : {-0.4, 0.0, 0.4}) {
+    const Ray ray{{x, -0.5, -5}, {0, 0, 1}};
+    const auto hit = mesh.intersect(ray, 0, inf);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(length(mesh.normal(ray, *hit) - normalize(Vec3(1, 0, x))), 0, 1e-7) << x;
+  }
+}
+
 TEST(Mesh, DropsDegenerateTrianglesAndRejectsBadIndices) {
   MeshData m;
   for (const Vec3& p : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 1, 0)}) m.add_vertex(p);

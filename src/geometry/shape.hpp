@@ -32,6 +32,10 @@ struct ObjectAttributes {
   // Some part may let light through (filter/transmit): shadow rays then look at each
   // crossing instead of stopping at the first (EmbreeScene::occluded skips such shapes).
   bool transmits_light = false;
+  // The shading normal is interpolated (smooth_triangle, a mesh with normals, a smooth
+  // height_field): it may point to the other side of the true surface than a light it faces,
+  // so shadow rays leave towards the light (see the renderer's shade_with).
+  bool smooth_normals = false;
 };
 
 // A solid or surface in world space. Every primitive implements the same five queries.

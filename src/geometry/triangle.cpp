@@ -13,17 +13,21 @@ Triangle::Triangle(const Vec3& a, const Vec3& na, const Vec3& b, const Vec3& nb,
                    const Transform& world_from_object, bool inverted)
     : TransformedShape(world_from_object, inverted), a_(a), b_(b), c_(c), na_(na), nb_(nb), nc_(nc), smooth_(true) {
   prepare();
-  // POV-Ray orients the vertex normals with the face: a normal pointing away from the
-  // face normal is flipped, so that the interpolation never passes through zero for
-  // consistently written normals of either winding.
+  // POV-Ray 3.7 keeps the vertex normals as written (made unit) and drops a smooth triangle
+  // whose vertex normals do not all point strictly to one side of its plane (a zero one
+  // counts as neither) as degenerate: its interpolated normal could lie in the plane.
+  attributes.smooth_normals = true;
   if (smooth_ && !degenerate_) {
+    int front = 0, back = 0;
     for (Vec3* n : {&na_, &nb_, &nc_}) {
-      if (length_squared(*n) == 0) {
-        *n = face_normal_;
-      } else if (dot(*n, face_normal_) < 0) {
-        *n = -*n;
-      }
-      *n = normalize(*n);
+      const double side = dot(*n, face_normal_);
+      front += side > 0;
+      back += side < 0;
+      if (length_squared(*n) > 0) *n = normalize(*n);
+    }
+    if (front != 3 && back != 3) {
+      degenerate_ = true;
+      unoriented_normals_ = true;
     }
   }
 }

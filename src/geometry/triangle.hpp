@@ -16,8 +16,11 @@ namespace solidray {
 //
 // The normal of a flat triangle is (b − a) × (c − a) normalised. A smooth triangle
 // interpolates its vertex normals barycentrically; Hit has no room for the barycentric
-// coordinates, so normal() recomputes them from the hit point. A degenerate triangle (its
-// three points on one line) has no surface: it is never hit (POV-Ray drops it with a warning).
+// coordinates, so normal() recomputes them from the hit point. The vertex normals are made
+// unit but keep the side they were written on (the shading turns the normal to the ray).
+// A degenerate triangle (its three points on one line, or a smooth one whose vertex normals
+// do not all point strictly to one side of its plane) has no surface: it is never hit
+// (POV-Ray drops it with a warning).
 class Triangle final : public TransformedShape {
  public:
   Triangle(const Vec3& a, const Vec3& b, const Vec3& c, const Transform& world_from_object = {}, bool inverted = false);
@@ -29,6 +32,8 @@ class Triangle final : public TransformedShape {
 
   bool smooth() const { return smooth_; }
   bool degenerate() const { return degenerate_; }
+  // Degenerate because the vertex normals point to both sides of the plane (or lie in it).
+  bool unoriented_normals() const { return unoriented_normals_; }
   // The barycentric weights (of a, b, c) of an object-space point on the triangle's plane.
   Vec3 barycentric(const Vec3& p) const;
 
@@ -47,6 +52,7 @@ class Triangle final : public TransformedShape {
   double d00_ = 0, d01_ = 0, d11_ = 0, inv_denominator_ = 0;
   bool smooth_ = false;
   bool degenerate_ = false;
+  bool unoriented_normals_ = false;
 };
 
 }  // namespace solidray

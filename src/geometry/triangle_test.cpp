@@ -48,6 +48,26 @@ TEST(Triangle, DegenerateIsNeverHit) {
   EXPECT_FALSE(t.intersect({{1, 1, -2}, {0, 0, 1}}, 0, inf));
 }
 
+// POV-Ray 3.7 drops a smooth_triangle whose vertex normals do not all point strictly to one
+// side of its plane ("Degenerate triangle"), and keeps the side of consistent ones.
+TEST(Triangle, SmoothWithVertexNormalsOnBothSidesIsDegenerate) {
+  const Ray ray{{0.2, 0.2, -1}, {0, 0, 1}};
+  const Triangle mixed({0, 0, 0}, {1, 0, -1}, {1, 0, 0}, {1, 0, 1}, {0, 1, 0}, {1, 0, 1});
+  EXPECT_TRUE(mixed.degenerate());
+  EXPECT_TRUE(mixed.unoriented_normals());
+  EXPECT_FALSE(mixed.intersect(ray, 0, inf));
+  const Triangle in_plane({0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 1, 0}, {1, 0, 1});
+  EXPECT_TRUE(in_plane.degenerate());
+  const Triangle zero({0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 1, 0}, {1, 0, 1});
+  EXPECT_TRUE(zero.degenerate());
+  // All against the winding's normal (+z): kept, and the normal stays on their side.
+  const Triangle back({0, 0, 0}, {0, 0, -1}, {1, 0, 0}, {0.5, 0, -1}, {0, 1, 0}, {0.5, 0, -1});
+  ASSERT_FALSE(back.degenerate());
+  const auto hit = back.intersect(ray, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_LT(back.normal(ray, *hit).z, 0);
+}
+
 TEST(Triangle, SmoothNormalsInterpolate) {
   const Vec3 na = normalize(Vec3(-1, 0, 1)), nb = normalize(Vec3(1, 0, 1)), nc = Vec3(0, 1, 1);
   const Triangle t({0, 0, 0}, na, {1, 0, 0}, nb, {0, 1, 0}, nc);

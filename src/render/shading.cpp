@@ -67,7 +67,19 @@ struct HitFrame {
   Vec3 d;     // the unit ray direction
   Vec3 n;     // the unit normal on the side the ray sees, before `normal { … }`
   Vec3 from;  // where rays leave that side: p moved just off the surface along n
+  // n is interpolated (ObjectAttributes::smooth_normals): a light n faces, or the mirror or
+  // refracted ray n gives, may lie beyond the true surface, so those rays leave from p moved
+  // along their own direction (shadow_origin).
+  bool smooth;
 };
+
+// Where the shadow ray towards a light in the unit direction l leaves. POV-Ray lights a
+// smooth surface from every light its shading normal faces, also one on the far side of the
+// true surface (a steep mesh seen edge-on): the surface never shadows itself. Moving along l
+// leaves on the light's side of whichever side that is; elsewhere n's side is the light's.
+[[gnu::always_inline]] inline Vec3 shadow_origin(const HitFrame& f, const Vec3& l) {
+  return f.smooth ? offset_from_surface(f.p, l) : f.from;
+}
 
 [[gnu::always_inline]] inline HitFrame frame_of(const Ray& ray, const Hit& hit) {
   HitFrame f;
@@ -76,6 +88,7 @@ struct HitFrame {
   f.n = surface_normal(ray, hit);
   if (dot(f.n, f.d) > 0) f.n = -f.n;  // shade the side the ray sees
   f.from = offset_from_surface(f.p, f.n);
+  f.smooth = hit.shape->attributes.smooth_normals;
   return f;
 }
 
@@ -260,7 +273,8 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
     std::uint32_t lanes = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!(lit >> i & 1u) || !(dot(frames[i].n, light.position - frames[i].p) > 0)) continue;
-      shadow_rays[i] = Ray{frames[i].from, light.position - frames[i].from};  // as shadow_filter's
+      const Vec3 from = frames[i].smooth ? shadow_origin(frames[i], normalize(light.position - frames[i].p)) : frames[i].from;
+      shadow_rays[i] = Ray{from, light.position - from};  // as shadow_filter's
       lanes |= 1u << i;
     }
     if (!lanes) continue;
@@ -349,7 +363,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
-  const Vec3& from = frame.from;
+  const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as
   // the loop's stores could alias it for the compiler).
@@ -388,6 +402,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
     if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
+      const Vec3 from = shadow_origin(frame, l);
       const Color passed = light.is_area() ? area_shadow(light, i, state.level, p, from)
                            : known && i < KnownShadows::lights && (known->traced >> i & 1u)
                                ? known_shadow_filter(*known, from, target, i)
@@ -428,7 +443,9 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   auto trace_mirror = [&](double weight) {
     ++counters_.reflected;
     RayState next{state.level + 1, weight, state.interiors};
-    return trace(Ray{from, reflected}, next);
+    // A smooth surface's mirror ray may head through the true surface (POV-Ray traces it on
+    // as it is): it leaves on the side it heads to.
+    return trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : from, reflected}, next);
   };
 
   if (reflects && deeper) {
@@ -461,12 +478,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond};
-      result += filtered * trace(Ray{offset_from_surface(p, -geometric_n), d}, next);
+      result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
     } else if (deeper) {
       if (const auto dir = refract_direction(d, n, eta)) {
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond};
-        result += filtered * trace(Ray{offset_from_surface(p, -geometric_n), *dir}, next);
+        result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -geometric_n), *dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
       }

@@ -364,6 +364,36 @@ TEST(Shading, CrandIsDeterministicGrain) {
 // colours and ray counts must be trace_found()'s, bit for bit, whatever the lights and
 // textures: point, spot, area and shadowless lights, a bumpy normal (the perturbed normal may
 // face a light the surface does not), glass (coloured shadows), a mirror, a texture_map.
+// A mesh whose vertex normals turn from facing the camera (x < 0) to facing away (x > 0):
+// POV-Ray 3.7 shades the interpolated normal turned to the ray, lights it from a light
+// beyond the true surface that this normal faces without the surface shadowing itself, and
+// traces the mirror ray on through the surface (values measured with POV-Ray 3.7).
+TEST(Shading, SmoothNormalsFacingAwayFromTheTrueSurface) {
+  const std::string mesh = R"(
+    mesh { smooth_triangle { <-1,-1,0>,<1,0,-1>, <1,-1,0>,<1,0,1>, <1,1,0>,<1,0,1> }
+           smooth_triangle { <-1,-1,0>,<1,0,-1>, <1,1,0>,<1,0,1>, <-1,1,0>,<1,0,-1> } )";
+  auto colour_at = [&](const std::string& rest, double x) {
+    const Scene s = build_scene(parse_scene_text("smooth.pov", "global_settings { assumed_gamma 1 }\n" + mesh + rest, {}));
+    RayCounters counters;
+    return trace(s, Ray{{x, -0.3, -5}, {0, 0, 1}}, counters);
+  };
+  const std::string diffuse = " pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n";
+  // A light in front: |N·L| on both halves.
+  const std::string front = "light_source { <0,0,-1000> rgb 1 parallel point_at 0 }";
+  for (double x : {-0.6, 0.6}) EXPECT_NEAR(colour_at(diffuse + front, x).r, std::abs(x) / std::sqrt(1 + x * x), 1e-9);
+  // A light behind the plane, (1, 0, 0.3): lit where N = (1, 0, x) faces it (x < 0).
+  const std::string behind = "light_source { <1000,0,300> rgb 1 parallel point_at 0 }";
+  const double x = -0.6;
+  EXPECT_NEAR(colour_at(diffuse + behind, x).r, (1 + 0.3 * x) / std::sqrt((1 + x * x) * 1.09), 1e-9);
+  EXPECT_EQ(colour_at(diffuse + behind, 0.6).r, 0);
+  // A mirror: the ray R = (−2x, 0, 1 − x²)/(1 + x²) goes on through the plane to the wall at
+  // x = 30 (x = −0.6: it reaches z = 3 first, at x = −0.6 + 3·1.2/0.64 = 5.025).
+  const std::string mirror = " pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } }\n"
+                             "plane { z, 3 pigment { gradient x color_map { [0 rgb <1,0,0>] [1 rgb <0,1,0>] } "
+                             "scale 20 translate -10*x } finish { ambient 1 diffuse 0 } }";
+  EXPECT_NEAR(colour_at(mirror, x).g, (5.025 + 10) / 20, 1e-9);
+}
+
 TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
   const std::string text = R"(
     camera { location <0, 4, -9> look_at <0, 0.5, 0> }

@@ -220,9 +220,12 @@ class ShapeBuilder {
             },
             [&](const TriangleDesc& t) {
               auto triangle = make_triangle(t, world, inv);
-              if (static_cast<const Triangle&>(*triangle).degenerate())
+              if (const auto& tri = static_cast<const Triangle&>(*triangle); tri.degenerate())
                 scene_.warnings.push_back(format_diagnostic(
-                    object.loc, "warning", "degenerate triangle (its corners lie on one line): it is never seen"));
+                    object.loc, "warning",
+                    tri.unoriented_normals()
+                        ? "degenerate smooth_triangle (its vertex normals do not all point to one side of it): it is never seen"
+                        : "degenerate triangle (its corners lie on one line): it is never seen"));
               return primitive(std::move(triangle));
             },
             [&](const CopyOnWrite<BicubicPatchDesc>& b) {

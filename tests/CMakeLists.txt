@@ -115,6 +115,8 @@ image_test(spline_prisms 320 240 40 0.005)
 image_test(fractal_patterns 320 240 40 0.005)
 # pigment_pattern choosing pigments, colours and textures (84.3 dB when added).
 image_test(pigment_pattern 160 120 40 0.005)
+# no_image and no_reflection on whole objects, a mirror, glass (97.0 dB when added).
+image_test(no_image_no_reflection 320 240 40 0.005)
 # polygon: a concave star of 2-D points, a frame and two overlapping squares (even-odd), a
 # tilted unclosed one, two in a union (94.0 dB when added).
 image_test(polygons 320 240 40 0.005)

@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -37,7 +38,6 @@ struct QueryContext {
   double t_min;
   double t_max;     // shrinks to the nearest hit found so far
   double t_offset;  // Embree's float ray starts at ray->at(t_offset), see float_ray()
-  const UserShapes* user;
   const std::vector<const Mesh*>* instances;  // by top-level geometry id: the mesh an instance shows
   std::optional<Hit> best;
   bool transmitting_only = false;  // closest hit among transmitting shadow casters only
@@ -58,7 +58,6 @@ struct PacketContext {
   double t_min[size];
   double t_max[size];  // each shrinks to its lane's nearest hit
   double t_offset[size];
-  const UserShapes* user;
   bool failed = false;
 };
 
@@ -82,7 +81,7 @@ void intersect_packet(const RTCIntersectFunctionNArguments* args) {
   RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
   RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
   try {
-    const Shape* shape = ctx->user->shapes[args->primID];
+    const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     for (unsigned i = 0; i < args->N; ++i) {
       if (!args->valid[i]) continue;
       if (auto hit = shape->intersect(ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
@@ -103,7 +102,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   if (!args->valid[0]) return;
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   try {
-    const Shape* shape = ctx->user->shapes[args->primID];
+    const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     if (ctx->transmitting_only && !(shape->attributes.casts_shadow && shape->attributes.transmits_light)) return;
     if (auto hit = shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->best = hit;
@@ -126,14 +125,13 @@ struct PacketOcclusionContext {
   double t_min, t_max;
   std::uint32_t blocked = 0;  // bit i: lane i is blocked
   const Shape* blocker = nullptr;
-  const UserShapes* user;
   bool failed = false;
 };
 
 void occluded_packet(const RTCOccludedFunctionNArguments* args) {
   auto* ctx = reinterpret_cast<PacketOcclusionContext*>(args->context);
   try {
-    const Shape* shape = ctx->user->shapes[args->primID];
+    const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     if (!shape->attributes.casts_shadow || shape->attributes.transmits_light) return;
     for (unsigned i = 0; i < args->N; ++i) {
       if (!args->valid[i] || (ctx->blocked >> i & 1u)) continue;
@@ -153,7 +151,7 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   if (!args->valid[0]) return;
   auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   try {
-    const Shape* shape = ctx->user->shapes[args->primID];
+    const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     if (shape->attributes.casts_shadow && !shape->attributes.transmits_light &&
         shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->occluded = true;
@@ -238,6 +236,14 @@ void error_callback(void* user, RTCError code, const char* message) {
 
 struct EmbreeScene::Impl {
   UserShapes bounded;
+  // Bounded shapes hidden from some rays (no_image, no_reflection): one user geometry each
+  // for hidden_from = 1, 2, 3, whose Embree geometry mask leaves out those rays' bits, so
+  // scenes without such objects traverse exactly as before.
+  std::array<UserShapes, 3> hidden;
+  bool has_bounded() const {
+    return !bounded.shapes.empty() || !hidden[0].shapes.empty() || !hidden[1].shapes.empty() ||
+           !hidden[2].shapes.empty();
+  }
   std::vector<UnboundedShape> unbounded;
   std::vector<const Mesh*> meshes;     // drawn as native Embree triangles
   std::vector<const Mesh*> instances;  // by top-level geometry id (null for the user geometry)
@@ -248,7 +254,8 @@ struct EmbreeScene::Impl {
   RTCScene scene = nullptr;
   QueryRecorder* recorder = nullptr;  // almost always null: one predictable test per query
 
-  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const;
+  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter,
+                                 std::uint32_t seen_by) const;
   // occluded() past the hint and the unbounded shapes: Embree's single-ray traversal.
   bool embree_occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
 
@@ -289,7 +296,8 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
       impl_->meshes.push_back(mesh);
       impl_->finite_bounds.grow(b);
     } else if (b.is_finite()) {
-      impl_->bounded.shapes.push_back(s);
+      const unsigned hidden = s->attributes.hidden_from & 3u;
+      (hidden ? impl_->hidden[hidden - 1] : impl_->bounded).shapes.push_back(s);
       impl_->finite_bounds.grow(b);
     } else {
       impl_->unbounded.push_back({s, dynamic_cast<const Plane*>(s)});
@@ -301,6 +309,7 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
     const Bounds3& b = impl_->finite_bounds;
     const double magnitude = std::max(max_component(abs(b.lo)), max_component(abs(b.hi)));
     impl_->bounded.pad = 1e-6 * magnitude + 1e-9;
+    for (UserShapes& h : impl_->hidden) h.pad = impl_->bounded.pad;
     impl_->finite_bounds = Bounds3{b.lo - Vec3(2 * impl_->bounded.pad), b.hi + Vec3(2 * impl_->bounded.pad)};
   }
 
@@ -310,17 +319,21 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-  if (!impl_->bounded.shapes.empty()) {
+  auto add_user_geometry = [&](UserShapes& user, unsigned hidden_from) {
+    if (user.shapes.empty()) return;
     RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(impl_->bounded.shapes.size()));
-    rtcSetGeometryUserData(geometry, &impl_->bounded);
-    rtcSetGeometryBoundsFunction(geometry, bounds_callback, &impl_->bounded);
+    rtcSetGeometryUserPrimitiveCount(geometry, static_cast<unsigned>(user.shapes.size()));
+    rtcSetGeometryUserData(geometry, &user);
+    rtcSetGeometryBoundsFunction(geometry, bounds_callback, &user);
     rtcSetGeometryIntersectFunction(geometry, intersect_callback);
     rtcSetGeometryOccludedFunction(geometry, occluded_callback);
+    rtcSetGeometryMask(geometry, ~hidden_from);
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(impl_->scene, geometry);
     rtcReleaseGeometry(geometry);
-  }
+  };
+  add_user_geometry(impl_->bounded, 0);
+  for (unsigned k = 0; k < 3; ++k) add_user_geometry(impl_->hidden[k], k + 1);
   for (const Mesh* mesh : impl_->meshes) {
     // A mesh buffer used by several objects is one Embree scene, instanced by each object.
     const MeshData& data = *mesh->data();
@@ -350,6 +363,7 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 3; ++r) xfm[3 * c + r] = static_cast<float>(m.m[r][c]);
     rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    rtcSetGeometryMask(instance, ~(mesh->attributes.hidden_from & 3u));
     rtcCommitGeometry(instance);
     const unsigned id = rtcAttachGeometry(impl_->scene, instance);
     rtcReleaseGeometry(instance);
@@ -381,12 +395,13 @@ double EmbreeScene::next_t_min(const Ray& ray, double t) {
 
 void EmbreeScene::record_queries(QueryRecorder* recorder) { impl_->recorder = recorder; }
 
-std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
+std::optional<Hit> EmbreeScene::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter,
+                                            std::uint32_t seen_by) const {
   if (impl_->recorder) [[unlikely]]
     impl_->recorder->record({ray, t_min, t_max,
                              filter == HitFilter::all ? RecordedQuery::Kind::closest
                                                       : RecordedQuery::Kind::closest_transmitting});
-  return impl_->closest_hit(ray, t_min, t_max, filter);
+  return impl_->closest_hit(ray, t_min, t_max, filter, seen_by);
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const {
@@ -408,7 +423,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, const Sha
       blocker = u.shape;
       return true;
     }
-  if (impl.bounded.shapes.empty() && impl.meshes.empty()) return false;
+  if (!impl.has_bounded() && impl.meshes.empty()) return false;
   return impl.embree_occluded(ray, t_min, t_max, blocker);
 }
 
@@ -423,7 +438,6 @@ bool EmbreeScene::Impl::embree_occluded(const Ray& ray, double t_min, double t_m
   ctx.t_min = t_min;
   ctx.t_max = t_max;
   ctx.t_offset = t_offset;
-  ctx.user = &bounded;
   ctx.instances = &instances;
   rtcOccluded1(scene, &ctx.rtc, &embree_ray);
   if (ctx.failed) throw std::runtime_error("a shape failed during an occlusion test");
@@ -462,7 +476,7 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
     if (!(blocked >> i & 1u)) open |= 1u << i;
   }
   blocker = hint;
-  if (!open || (impl.bounded.shapes.empty() && impl.meshes.empty())) return blocked;
+  if (!open || (!impl.has_bounded() && impl.meshes.empty())) return blocked;
   if (!impl.meshes.empty() || !(open & (open - 1))) {  // (one open lane)
     // Native meshes filter per single ray (as closest_hits); a lone lane is one ray.
     for (std::size_t i = 0; i < n; ++i) {
@@ -481,7 +495,6 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
   ctx.rays = rays.data();
   ctx.t_min = t_min;
   ctx.t_max = t_max;
-  ctx.user = &impl.bounded;
   alignas(32) int valid[packet_size] = {};
   RTCRay8 packet;
   bool any = false;
@@ -512,30 +525,32 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
   return blocked | ctx.blocked;
 }
 
-std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter) const {
+std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter,
+                                                  std::uint32_t seen_by) const {
   std::optional<Hit> best;
   const bool transmitting_only = filter == HitFilter::transmitting_shadow_casters;
   // Unbounded shapes first: their hit, if any, narrows the interval Embree searches.
   for (const UnboundedShape& u : unbounded) {
     const Shape* s = u.shape;
     if (transmitting_only && !(s->attributes.casts_shadow && s->attributes.transmits_light)) continue;
+    if (s->attributes.hidden_from & seen_by) continue;
     if (auto hit = u.intersect(ray, t_min, t_max)) {
       best = hit;
       t_max = hit->t;
     }
   }
-  if (bounded.shapes.empty() && meshes.empty()) return best;
+  if (!has_bounded() && meshes.empty()) return best;
 
   QueryContext ctx;
   rtcInitIntersectContext(&ctx.rtc);
   ctx.ray = &ray;
   ctx.t_min = t_min;
   ctx.t_max = t_max;
-  ctx.user = &bounded;
   ctx.instances = &instances;
   ctx.transmitting_only = transmitting_only;
   RTCRayHit rayhit;
   if (!float_ray(ray, t_min, t_max, rayhit.ray, ctx.t_offset)) return best;
+  rayhit.ray.mask = seen_by;  // the geometries of hidden shapes leave out its bit
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene, &ctx.rtc, &rayhit);
@@ -543,7 +558,8 @@ std::optional<Hit> EmbreeScene::Impl::closest_hit(const Ray& ray, double t_min, 
   return ctx.best ? ctx.best : best;
 }
 
-void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::span<std::optional<Hit>> hits) const {
+void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::span<std::optional<Hit>> hits,
+                               std::uint32_t seen_by) const {
   const std::size_t n = std::min(rays.size(), hits.size());
   if (n > packet_size) throw std::invalid_argument("closest_hits: more rays than a packet holds");
   // Native meshes filter their hits per single ray (mesh_intersect_filter); scenes with
@@ -552,7 +568,7 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
     for (std::size_t i = 0; i < n; ++i)
       impl_->recorder->record({rays[i], t_min, infinity, RecordedQuery::Kind::packet_lane, std::uint8_t(i)});
   if (!impl_->meshes.empty() || n == 1) {
-    for (std::size_t i = 0; i < n; ++i) hits[i] = impl_->closest_hit(rays[i], t_min, infinity, HitFilter::all);
+    for (std::size_t i = 0; i < n; ++i) hits[i] = impl_->closest_hit(rays[i], t_min, infinity, HitFilter::all, seen_by);
     return;
   }
   PacketContext ctx;
@@ -560,7 +576,6 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
   ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   ctx.rays = rays.data();
   ctx.best = hits.data();
-  ctx.user = &impl_->bounded;
   alignas(32) int valid[packet_size] = {};
   RTCRayHit8 packet;
   bool any = false;
@@ -576,11 +591,12 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
     Hit nearest;
     bool found = false;
     for (const UnboundedShape& u : impl_->unbounded)
-      if (auto hit = u.intersect(rays[i], t_min, t_max)) {
-        nearest = *hit;
-        found = true;
-        t_max = hit->t;
-      }
+      if (!(u.shape->attributes.hidden_from & seen_by))
+        if (auto hit = u.intersect(rays[i], t_min, t_max)) {
+          nearest = *hit;
+          found = true;
+          t_max = hit->t;
+        }
     if (found)
       hits[i].emplace(nearest);
     else
@@ -588,7 +604,7 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
     ctx.t_min[i] = t_min;
     ctx.t_max[i] = t_max;
     RTCRay one;
-    if (impl_->bounded.shapes.empty() || !impl_->float_ray(rays[i], t_min, t_max, one, ctx.t_offset[i])) continue;
+    if (!impl_->has_bounded() || !impl_->float_ray(rays[i], t_min, t_max, one, ctx.t_offset[i])) continue;
     packet.ray.org_x[i] = one.org_x;
     packet.ray.org_y[i] = one.org_y;
     packet.ray.org_z[i] = one.org_z;
@@ -598,7 +614,7 @@ void EmbreeScene::closest_hits(std::span<const Ray> rays, double t_min, std::spa
     packet.ray.tnear[i] = one.tnear;
     packet.ray.tfar[i] = one.tfar;
     packet.ray.time[i] = 0;
-    packet.ray.mask[i] = 0xFFFFFFFFu;
+    packet.ray.mask[i] = seen_by;
     packet.ray.id[i] = static_cast<unsigned>(i);
     packet.ray.flags[i] = 0;
     valid[i] = -1;

@@ -51,13 +51,21 @@ class EmbreeScene {
     transmitting_shadow_casters,
   };
 
-  // Nearest hit with t in (t_min, t_max) among the shapes the filter admits.
-  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter = HitFilter::all) const;
+  // The kind of ray a query stands for, against the objects some rays do not see
+  // (ObjectAttributes::hidden_from: bit 1 no_image, bit 2 no_reflection): a camera ray or
+  // one it refracts into, a ray after a reflection, any other (shadow rays: every object).
+  static constexpr std::uint32_t camera_rays = 1, reflected_rays = 2, other_rays = 4;
+
+  // Nearest hit with t in (t_min, t_max) among the shapes the filter admits and `seen_by`
+  // sees.
+  std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter = HitFilter::all,
+                                 std::uint32_t seen_by = other_rays) const;
   // closest_hit(rays[i], t_min, ∞) for up to packet_size rays at once, into hits[i]: Embree
   // traverses them as one packet, which pays for coherent rays (neighbouring camera rays).
   // The hits are the same as the single-ray query's.
   static constexpr std::size_t packet_size = 8;
-  void closest_hits(std::span<const Ray> rays, double t_min, std::span<std::optional<Hit>> hits) const;
+  void closest_hits(std::span<const Ray> rays, double t_min, std::span<std::optional<Hit>> hits,
+                    std::uint32_t seen_by = camera_rays) const;
   // Whether an opaque shadow-casting shape (casts_shadow and not transmits_light) is hit with
   // t in (t_min, t_max): the fast any-hit test.
   bool occluded(const Ray& ray, double t_min, double t_max) const;

@@ -69,6 +69,35 @@ TEST(EmbreeScene, CylinderBetweenPlanesIsCulledByItsBoxAndStillHit) {
   EXPECT_GT(hits, 1000);
 }
 
+// no_image and no_reflection: a hidden shape is passed by the rays it is hidden from —
+// single rays and packets, bounded shapes and planes — and still blocks shadow rays.
+TEST(EmbreeScene, HiddenShapesArePassedByTheirRaysOnly) {
+  Sphere no_image({0, 0, 5}, 1), no_reflection({0, 0, 10}, 1), behind({0, 0, 15}, 1);
+  Plane wall({0, 0, -1}, -20);  // z = 20, hidden from both
+  no_image.attributes.hidden_from = 1;
+  no_reflection.attributes.hidden_from = 2;
+  wall.attributes.hidden_from = 3;
+  const EmbreeScene scene({&no_image, &no_reflection, &behind, &wall});
+  const Ray ray{{0, 0, 0}, {0, 0, 1}};
+  EXPECT_EQ(scene.closest_hit(ray, 0, inf)->shape, &no_image);  // shadow and other rays see all
+  EXPECT_EQ(scene.closest_hit(ray, 0, inf, EmbreeScene::HitFilter::all, EmbreeScene::camera_rays)->shape,
+            &no_reflection);
+  EXPECT_EQ(scene.closest_hit(ray, 0, inf, EmbreeScene::HitFilter::all, EmbreeScene::reflected_rays)->shape,
+            &no_image);
+  EXPECT_FALSE(scene.closest_hit({{0, 0, 16}, {0, 0, 1}}, 0, inf, EmbreeScene::HitFilter::all,
+                                 EmbreeScene::camera_rays));  // the wall is hidden from both
+  EXPECT_TRUE(scene.closest_hit({{0, 0, 16}, {0, 0, 1}}, 0, inf));
+  EXPECT_TRUE(scene.occluded(ray, 0, 1e3));
+  std::array<Ray, 3> rays = {ray, ray, Ray{{0, 0, 16}, {0, 0, 1}}};
+  std::array<std::optional<Hit>, 3> hits;
+  scene.closest_hits(rays, 0, hits, EmbreeScene::camera_rays);
+  EXPECT_EQ(hits[0]->shape, &no_reflection);
+  EXPECT_EQ(hits[1]->shape, &no_reflection);
+  EXPECT_FALSE(hits[2]);
+  scene.closest_hits(rays, 0, hits, EmbreeScene::reflected_rays);
+  EXPECT_EQ(hits[0]->shape, &no_image);
+}
+
 TEST(EmbreeScene, OcclusionHonoursIntervalAndNoShadow) {
   Sphere blocker({0, 0, 5}, 1);
   const EmbreeScene scene({&blocker});

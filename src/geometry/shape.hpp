@@ -29,6 +29,9 @@ struct Hit {
 struct ObjectAttributes {
   std::uint32_t material = 0;  // index into the built scene's materials
   bool casts_shadow = true;    // false for `no_shadow`
+  // Rays that do not see the object: bit 1 camera rays and what they refract into
+  // (`no_image`), bit 2 rays after a reflection (`no_reflection`); EmbreeScene's kinds.
+  std::uint8_t hidden_from = 0;
   // Some part may let light through (filter/transmit): shadow rays then look at each
   // crossing instead of stopping at the first (EmbreeScene::occluded skips such shapes).
   bool transmits_light = false;

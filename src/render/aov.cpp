@@ -27,7 +27,8 @@ FirstHit first_hit(const Scene& scene, const std::optional<Ray>& camera_ray) {
   FirstHit result;
   if (!camera_ray) return result;
   const Ray& ray = *camera_ray;
-  const auto hit = scene.accel->closest_hit(ray, 0.0, std::numeric_limits<double>::infinity());
+  const auto hit = scene.accel->closest_hit(ray, 0.0, std::numeric_limits<double>::infinity(),
+                                           EmbreeScene::HitFilter::all, EmbreeScene::camera_rays);
   if (!hit) {
     result.albedo = sky_colour(scene, ray.direction);
     return result;

@@ -107,7 +107,10 @@ class Tracer {
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
-  Color trace(const Ray& ray, const RayState& state) { return shade_found(ray, scene_.accel->closest_hit(ray, 0.0, infinity), state); }
+  Color trace(const Ray& ray, const RayState& state) {
+    const std::uint32_t seen_by = state.reflected ? EmbreeScene::reflected_rays : EmbreeScene::camera_rays;
+    return shade_found(ray, scene_.accel->closest_hit(ray, 0.0, infinity, EmbreeScene::HitFilter::all, seen_by), state);
+  }
 
   // trace() once the nearest hit is known; `frame` and `known`, if given, are the hit's as a
   // camera packet found them ahead (trace_camera_shadows).
@@ -442,7 +445,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   auto trace_mirror = [&](double weight) {
     ++counters_.reflected;
-    RayState next{state.level + 1, weight, state.interiors};
+    RayState next{state.level + 1, weight, state.interiors, true};
     // A smooth surface's mirror ray may head through the true surface (POV-Ray traces it on
     // as it is): it leaves on the side it heads to.
     return trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : from, reflected}, next);
@@ -477,12 +480,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
-      RayState next{state.level, weight, beyond};
+      RayState next{state.level, weight, beyond, state.reflected};
       result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
     } else if (deeper) {
       if (const auto dir = refract_direction(d, n, eta)) {
         ++counters_.transmitted;
-        RayState next{state.level + 1, weight, beyond};
+        RayState next{state.level + 1, weight, beyond, state.reflected};
         result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -geometric_n), *dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered

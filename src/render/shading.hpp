@@ -44,6 +44,7 @@ struct RayState {
   int level = 1;
   double weight = 1.0;
   InteriorStack interiors;
+  bool reflected = false;  // after a reflection: no_reflection objects are hidden, no_image ones seen
 };
 
 // What a render thread keeps from one shadow ray to the next: for each light (the first

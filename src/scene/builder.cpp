@@ -59,6 +59,7 @@ class ShapeBuilder {
  public:
   explicit ShapeBuilder(Scene& scene) : scene_(scene) {}
   std::set<const MeshData*> warned_meshes_;  // one degenerate-triangle warning per shared mesh
+  bool warned_hidden_part_ = false;           // no_image / no_reflection inside CSG: one warning
 
   // A texture in world space that objects use, and an id for it (none: the default texture).
   struct TextureRef {
@@ -110,6 +111,15 @@ class ShapeBuilder {
       shape = std::make_unique<Clipped>(std::move(shape), std::move(clips));
     }
     shape->attributes.casts_shadow = !no_shadow;
+    if (!interior) {
+      shape->attributes.hidden_from = object.hidden_from;  // a top-level object: its own Embree geometry
+    } else if (object.hidden_from != 0 && !warned_hidden_part_) {
+      warned_hidden_part_ = true;
+      scene_.warnings.push_back(format_diagnostic(
+          object.loc, "warning",
+          "no_image and no_reflection on a part of a CSG object are not supported yet (on a whole object they "
+          "are); ignored"));
+    }
     // Some primitive below this object has a material that may let light through.
     if (transmitting_uses_ > transmitting_before) shape->attributes.transmits_light = true;
     interior_ = parent_interior;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "scene/parser.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -28,6 +29,26 @@ TEST(Builder, ShapesMaterialsAndCounts) {
   const auto hit = s.accel->closest_hit({{0, 0, 0}, {0, 0, 1}}, 0, 1e30);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->shape, s.shapes[0].get());
+}
+
+// no_image / no_reflection (read by the parser into hidden_from) reach a whole object's
+// shape; on a part of a CSG object they are warned about once and ignored.
+TEST(Builder, HiddenObjectsAndTheirLimits) {
+  const std::string text =
+      "sphere { <0, 0, 5>, 1 no_image }\n"
+      "sphere { <0, 0, 9>, 1 no_reflection no_image off }\n"
+      "union { sphere { <5, 0, 5>, 1 no_image } sphere { <5, 0, 9>, 1 no_reflection } }\n";
+  const SceneDescription d = parse_scene_text("test.pov", text, ParseOptions{});
+  ASSERT_EQ(d.objects.size(), 3u);
+  EXPECT_EQ(d.objects[0].hidden_from, 1);
+  EXPECT_EQ(d.objects[1].hidden_from, 2);
+  const Scene s = build_scene(d);
+  EXPECT_EQ(s.shapes[0]->attributes.hidden_from, 1);
+  EXPECT_EQ(s.shapes[1]->attributes.hidden_from, 2);
+  EXPECT_EQ(s.shapes[2]->attributes.hidden_from, 0);
+  int warned = 0;
+  for (const std::string& w : s.warnings) warned += w.find("part of a CSG object") != std::string::npos;
+  EXPECT_EQ(warned, 1);
 }
 
 // Children without a texture of their own share their parent's material (one per texture

@@ -392,6 +392,12 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       if (material.interior) object.interior = material.interior;
     } else if (w == "no_shadow") {
       object.no_shadow = true;
+    } else if (w == "no_image" || w == "no_reflection") {
+      // `no_image [on|off]`: camera rays (and what they refract into) pass it by;
+      // `no_reflection`: rays after a reflection do. Shadows are cast either way.
+      const bool on = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
+      const std::uint8_t bit = w == "no_image" ? 1 : 2;
+      object.hidden_from = on ? (object.hidden_from | bit) : (object.hidden_from & ~bit);
     } else if (w == "inverse") {
       object.inverse = !object.inverse;
     } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);

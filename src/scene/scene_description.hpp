@@ -216,6 +216,9 @@ struct ObjectDesc {
   // Absent: the parent's interior (a CSG's children share it), else the default (ior 1).
   std::optional<Interior> interior;
   bool no_shadow = false;
+  // Rays that do not see the object (ObjectAttributes::hidden_from): 1 `no_image`, 2
+  // `no_reflection`. Drawn for whole objects; on a part of a CSG object, warned and ignored.
+  std::uint8_t hidden_from = 0;
   bool inverse = false;
   // hollow: fog reaches the inside of the object (a ray inside a non-hollow object sees no
   // fog, as in POV-Ray). A CSG's children inherit it.

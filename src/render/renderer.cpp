@@ -117,9 +117,7 @@ class PixelSampler {
         for (int y = by; y < std::min(by + packet_height, y1); ++y)
           for (int x = bx; x < std::min(bx + packet_width, x1); ++x) {
             // A pixel the projection casts no ray through is black (POV-Ray's rule).
-            if (const std::optional<Ray> ray =
-                    scene_.camera.ray_through(x + 0.5, y + 0.5, options_.width, options_.height)) [[likely]] {
-              rays[n] = *ray;
+            if (scene_.camera.ray_through(x + 0.5, y + 0.5, options_.width, options_.height, rays[n])) [[likely]] {
               pixels[n++] = {x, y};
             } else {
               row.at(x, y) = Color(0.0);

@@ -99,12 +99,32 @@ struct Camera {
   // Empty where the projection casts no ray (a fisheye's corners, an omnimax frame's
   // outside): that pixel is black.
   std::optional<Ray> ray_through(double px, double py, int width, int height) const {
+    Ray ray;
+    if (!ray_through(px, py, width, height, ray)) return std::nullopt;
+    return ray;
+  }
+
+  // The same ray written into `out` (false, `out` unchanged: no ray). The packet loop's
+  // form: building the ray where it is used keeps its components from being stored in
+  // pieces and then reloaded as wider words, which the processor cannot forward (a stall of
+  // ~10 cycles per pixel, a third of an empty scene's per-pixel time).
+  bool ray_through(double px, double py, int width, int height, Ray& out) const {
     const double sx = 2.0 * px / width - 1.0;   // −1 at the left edge, +1 at the right
     const double sy = 1.0 - 2.0 * py / height;  // +1 at the top, −1 at the bottom
-    if (projection == Projection::perspective) [[likely]]
-      return Ray{eye, normalize(view + sx * right + sy * up)};
-    if (projection == Projection::orthographic) return Ray{eye + sx * right + sy * up, view};
-    return projected_ray(sx, sy);
+    if (projection == Projection::perspective) [[likely]] {
+      out.origin = eye;
+      out.direction = normalize(view + sx * right + sy * up);
+      return true;
+    }
+    if (projection == Projection::orthographic) {
+      out.origin = eye + sx * right + sy * up;
+      out.direction = view;
+      return true;
+    }
+    const std::optional<Ray> ray = projected_ray(sx, sy);
+    if (!ray) return false;
+    out = *ray;
+    return true;
   }
 
  private:

@@ -125,6 +125,7 @@ void Parser::directive_default(TokenRef d) {
   }
   (void)d;
   set_default_texture(texture);
+  scene_default_texture_ = std::move(texture);
 }
 
 void Parser::directive_undef(TokenRef d) {

@@ -397,6 +397,11 @@ class Parser {
  private:
   const ParseOptions& options_;
   SceneDescription scene_;
+  // The texture of the last #default (empty before any): what a top-level object without
+  // a texture of its own gets when it is added to the scene — POV-Ray's rule, which takes
+  // the default in force where the object is used, not where it was declared. Shared, so
+  // that a million untextured objects hold one texture.
+  CopyOnWrite<Texture> scene_default_texture_;
   SymbolTable symbols_;
   std::vector<Frame> frames_;
   std::optional<TokenRef> lookahead_;

@@ -214,6 +214,34 @@ TEST(ParserDefault, ChangesTheTextureLaterObjectsStartFrom) {
   EXPECT_EQ(parse("sphere { 0, 1 pigment { rgb 1 } }").objects[0].texture->finish.phong, 0);
 }
 
+// POV-Ray 3.7 gives an object without a texture the #default in force where the object is
+// added to the scene, not where it was declared (checked with POV-Ray: a sphere declared
+// under a white default and used under a red one is red); CSG children without a texture
+// take their parent's. These objects had been left with the stock black pigment.
+TEST(ParserDefault, ObjectsWithoutATextureTakeTheDefaultWhereTheyAreUsed) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 }
+    #default { pigment { rgb 1 } finish { phong 0.4 } }
+    sphere { 0, 1 }
+    #declare S = sphere { 0, 1 }
+    #declare U = union { sphere { 0, 1 } sphere { 0, 1 pigment { rgb <0, 0, 1> } } }
+    #default { pigment { rgb <1, 0, 0> } }
+    object { S }
+    object { U })");
+  ASSERT_EQ(scene.objects.size(), 4u);
+  EXPECT_FALSE(scene.objects[0].texture);  // before any #default: the stock texture
+  ASSERT_TRUE(scene.objects[1].texture);
+  EXPECT_EQ(scene.objects[1].texture->pigment.colors[0].rgb, Color(1));
+  EXPECT_EQ(scene.objects[1].texture->finish.phong, 0.4);
+  ASSERT_TRUE(scene.objects[2].texture);
+  EXPECT_EQ(scene.objects[2].texture->pigment.colors[0].rgb, Color(1, 0, 0));
+  EXPECT_EQ(scene.objects[2].texture->finish.phong, 0.4);  // #default keeps what it does not change
+  ASSERT_TRUE(scene.objects[3].texture);  // the union's, which its untextured child inherits
+  EXPECT_EQ(scene.objects[3].texture->pigment.colors[0].rgb, Color(1, 0, 0));
+  // The untextured objects share one texture.
+  EXPECT_TRUE(scene.objects[2].texture.shares_with(scene.objects[3].texture));
+}
+
 // ---- the standard include files ----------------------------------------------------------
 
 constexpr const char* standard_includes = "/usr/share/povray-3.7/include";

@@ -74,6 +74,7 @@ void Parser::parse_statement() {
 
 void Parser::add_to_scene(SceneObject&& object) {
   if (auto* o = std::get_if<ObjectDesc>(&object)) {
+    if (!o->texture && scene_default_texture_) o->texture = scene_default_texture_;
     scene_.objects.push_back(std::move(*o));
     return;
   }
@@ -81,6 +82,7 @@ void Parser::add_to_scene(SceneObject&& object) {
   // The light's visible shape never shadows (POV-Ray sets no_shadow on it).
   for (ObjectDesc& shape : light.looks_like) {
     shape.no_shadow = true;
+    if (!shape.texture && scene_default_texture_) shape.texture = scene_default_texture_;
     scene_.objects.push_back(std::move(shape));
   }
   light.looks_like.clear();

@@ -126,6 +126,10 @@ image_test(polygons 320 240 40 0.005)
 # with POV-Ray's to 3e-8, and what differs is the shading of smooth normals on steep fields).
 image_test(height_field 320 240 45 0.005)
 image_test(isosurfaces 320 240 40 0.005)
+# julia_fractals: quaternion sqr/cube, a slice, hypercomplex, a coarse precision: 32.9 dB,
+# 2.5 % of the pixels visibly different (silhouette and self-shadow pixels of the rough
+# surfaces, where POV-Ray's numbers differ from solidray's by ~10⁻⁷).
+image_test(julia_fractals 320 240 31 0.035)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).
 image_test(function_patterns 320 240 40 0.005)

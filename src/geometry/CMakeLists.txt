@@ -10,6 +10,7 @@ add_library(solidray_geometry
   torus.cpp
   superellipsoid.cpp
   isosurface.cpp
+  julia_fractal.cpp
   blob.cpp
   sor.cpp
   prism.cpp
@@ -39,6 +40,7 @@ solidray_add_tests(geometry_test solidray_geometry
   torus_test.cpp
   superellipsoid_test.cpp
   isosurface_test.cpp
+  julia_fractal_test.cpp
   blob_test.cpp
   sor_test.cpp
   prism_test.cpp

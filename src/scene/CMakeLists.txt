@@ -34,6 +34,7 @@ add_library(solidray_scene
   parser_scene.cpp
   parser_shapes.cpp
   parser_splines.cpp
+  parser_julia.cpp
   parser_text.cpp
   parser_texture_maps.cpp
   parser_user_functions.cpp

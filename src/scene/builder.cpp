@@ -21,6 +21,7 @@
 #include "geometry/superellipsoid.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/julia_fractal.hpp"
 #include "geometry/lathe.hpp"
 #include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
@@ -211,6 +212,13 @@ class ShapeBuilder {
               }
             },
             [&](const IsosurfaceDesc& i) { return primitive(std::make_unique<Isosurface>(i.settings, world, inv)); },
+            [&](const JuliaFractalDesc& j) -> std::unique_ptr<Shape> {
+              try {
+                return primitive(std::make_unique<JuliaFractal>(j.settings, world, inv));
+              } catch (const std::invalid_argument& e) {
+                throw InputError(object.loc, e.what());
+              }
+            },
             [&](const PolyDesc& p) { return primitive(std::make_unique<Poly>(p.order, p.coefficients, p.sturm, world, inv)); },
             [&](const PolygonDesc& d) -> std::unique_ptr<Shape> {
               std::unique_ptr<Polygon> polygon;

@@ -306,6 +306,8 @@ class Parser {
   PrismDesc parse_prism_parameters();
   // text { … } up to its modifiers (parser_text.cpp).
   TextDesc parse_text_parameters();
+  // julia_fractal { … } up to its modifiers (parser_julia.cpp).
+  JuliaFractalDesc parse_julia_fractal_parameters();
   // blob { … } up to its modifiers (parser_shapes.cpp).
   BlobDesc parse_blob_parameters();
   // isosurface { … } up to its modifiers (parser_function_compiler.cpp).

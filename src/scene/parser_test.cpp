@@ -685,8 +685,8 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    julia_fractal { <-0.08, 0.7, 0, 0> pigment { rgb 1 } }
-    julia_fractal { <-0.08, 0.7, 0, 0> }
+    lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 pigment { rgb 1 } }
+    lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
     ovus { 1, 0.5 }
     #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
     object { B }
@@ -700,12 +700,12 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'julia_fractal'", "'ovus'", "'sphere_sweep'",   "'facets'",
+  std::vector<std::string> expected = {"'lemon'", "'ovus'", "'sphere_sweep'",   "'facets'",
                                        "'caustics'", "'irid'", "'cells'", "'rainbow'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'julia_fractal' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'lemon' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);

@@ -16,6 +16,7 @@
 #include "core/vec3.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/julia_fractal.hpp"
 #include "geometry/lathe.hpp"
 #include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
@@ -134,6 +135,11 @@ struct IsosurfaceDesc {
   Isosurface::Settings settings;
 };
 
+// julia_fractal { <p> … }: the fractal's settings (geometry/julia_fractal.hpp).
+struct JuliaFractalDesc {
+  JuliaFractal::Settings settings;
+};
+
 // poly { N, <coefficients> [sturm] }, cubic { <20> }, quartic { <35> } and
 // polynomial { N, xyz(i,j,k):c … }: coefficients in POV-Ray's order (geometry/poly.hpp).
 struct PolyDesc {
@@ -200,7 +206,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include "geometry/bicubic_patch.hpp"
 #include "geometry/blob.hpp"
 #include "geometry/isosurface.hpp"
+#include "geometry/julia_fractal.hpp"
 #include "geometry/height_field.hpp"
 #include "geometry/lathe.hpp"
 #include "geometry/polygon.hpp"
@@ -326,6 +327,20 @@ void BM_IsosurfaceHit(benchmark::State& state) { run(state, torus_isosurface(), 
 BENCHMARK(BM_IsosurfaceHit);
 void BM_IsosurfaceMiss(benchmark::State& state) { run(state, torus_isosurface(), camera_rays({1.4, 1.4, 0}, 0.2)); }
 BENCHMARK(BM_IsosurfaceMiss);
+
+// objects/fractal1.pov's quaternion julia_fractal (8 iterations, precision 15): each sample
+// along the ray is one orbit of up to 8 squarings, ~27 samples across the bounding sphere.
+JuliaFractal quaternion_julia() {
+  JuliaFractal::Settings s;
+  s.parameter = {-0.083, 0.0, -0.83, -0.025};
+  s.max_iteration = 8;
+  s.precision = 15;
+  return JuliaFractal(s);
+}
+void BM_JuliaFractalHit(benchmark::State& state) { run(state, quaternion_julia(), camera_rays({0, 0, 0}, 0.25)); }
+BENCHMARK(BM_JuliaFractalHit);
+void BM_JuliaFractalMiss(benchmark::State& state) { run(state, quaternion_julia(), camera_rays({1.5, 1.5, 0}, 0.2)); }
+BENCHMARK(BM_JuliaFractalMiss);
 
 void BM_TorusSturmHit(benchmark::State& state) {
   const Torus t(1, 0.35, true, kFacing);

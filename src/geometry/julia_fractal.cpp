@@ -158,9 +158,9 @@ double JuliaFractal::narrow(const Ray& r, double lo, double hi, bool lo_inside) 
 template <class F>
 bool JuliaFractal::walk(const Ray& r, double a, double b, F&& crossed) const {
   const double speed = length(r.direction);
-  // Steps of 1/precision in object space — and at most 10⁶ of them on one chord, so that
+  // Steps of 1/precision in object space — and at most 10⁵ of them on one chord, so that
   // an absurd precision cannot stall a render.
-  const double dt = std::max(1.0 / (s_.precision * speed), (b - a) * 1e-6);
+  const double dt = std::max(1.0 / (s_.precision * speed), (b - a) * 1e-5);
   // (A grid fixed at the sphere's entry for rays that start inside it, shadow and mirror
   // rays, matched POV-Ray's renders less well: 28.7 dB against 30.2 dB on objects/fractal1.)
   double t = a;

@@ -50,7 +50,8 @@ JuliaFractalDesc Parser::parse_julia_fractal_parameters() {
       next();
       const Where at = peek().where();
       const double n = parse_float("the julia_fractal's max_iteration");
-      if (!(n >= 1) || n > 1e6) error(at, "a julia_fractal's max_iteration must be from 1 to 1000000");
+      // (A cap, so that one ray cannot take hours: 10⁵ samples of 10⁴ steps at the most.)
+      if (!(n >= 1) || n > 1e4) error(at, "a julia_fractal's max_iteration must be from 1 to 10000");
       s.max_iteration = static_cast<int>(n);
     } else if (t->is_word("precision")) {
       next();

@@ -1,5 +1,6 @@
 add_library(solidray_geometry
   shape.cpp
+  surface_uv.cpp
   sphere.cpp
   plane.cpp
   box.cpp
@@ -30,6 +31,7 @@ target_link_libraries(solidray_geometry PUBLIC solidray_core)
 
 solidray_add_tests(geometry_test solidray_geometry
   sphere_test.cpp
+  surface_uv_test.cpp
   plane_test.cpp
   box_test.cpp
   disc_test.cpp

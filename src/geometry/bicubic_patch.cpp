@@ -1,4 +1,5 @@
 #include "geometry/bicubic_patch.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -230,10 +231,11 @@ std::optional<Hit> BicubicPatch::intersect(const Ray& ray, double t_min, double 
   return Hit{best.t, this, (qu << 16) | qv};
 }
 
-Vec3 BicubicPatch::object_normal(const Vec3& p, std::int32_t part) const {
+void BicubicPatch::parameters_at(const Vec3& p, std::int32_t part, double& u, double& v) const {
   // (u, v) from the hit, refined by Gauss–Newton on |P(u, v) − p|² (a few steps: the start
   // is within 2⁻¹⁵ of the answer).
-  double u = ((part >> 16) & 0x7fff) / 32767.0, v = (part & 0xffff) / 32767.0;
+  u = ((part >> 16) & 0x7fff) / 32767.0;
+  v = (part & 0xffff) / 32767.0;
   Vec3 q, pu, pv;
   for (int iteration = 0; iteration < 4; ++iteration) {
     evaluate(u, v, q, pu, pv);
@@ -245,6 +247,21 @@ Vec3 BicubicPatch::object_normal(const Vec3& p, std::int32_t part) const {
     u = std::clamp(u + (c * ru - b * rv) / det, 0.0, 1.0);
     v = std::clamp(v + (a * rv - b * ru) / det, 0.0, 1.0);
   }
+}
+
+// POV-Ray 3.7: the patch's own parameters (u along a row of control points, v across the
+// rows), mapped bilinearly onto the corners' uv_vectors (default <0,0> <1,0> <1,1> <0,1>).
+bool BicubicPatch::object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const {
+  double u, v;
+  parameters_at(p, part, u, v);
+  uv = bilinear_uv(uv_corners_.data(), u, v);
+  return true;
+}
+
+Vec3 BicubicPatch::object_normal(const Vec3& p, std::int32_t part) const {
+  double u, v;
+  parameters_at(p, part, u, v);
+  Vec3 q, pu, pv;
   evaluate(u, v, q, pu, pv);
   Vec3 n = cross(pu, pv);
   if (length_squared(n) > 1e-30 * scale_ * scale_ * scale_ * scale_) return n;

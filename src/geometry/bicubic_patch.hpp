@@ -46,11 +46,14 @@ class BicubicPatch final : public TransformedShape {
   // The surface point and its partial derivatives at (u, v), in object space.
   void evaluate(double u, double v, Vec3& p, Vec3& dp_du, Vec3& dp_dv) const;
   Vec3 point(double u, double v) const;
+  // The uv of the corners (0, 0), (1, 0), (1, 1), (0, 1) for uv_mapping (uv_vectors).
+  void set_uv_corners(const std::array<Vec3, 4>& corners) { uv_corners_ = corners; }
 
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3&) const override { return false; }
   void object_spans(const Ray&, SpanList&) const override {}
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   using Control = std::array<Vec3, 16>;
@@ -60,12 +63,15 @@ class BicubicPatch final : public TransformedShape {
   void solve_piece(const Control& c, double u0, double v0, double size, int refine, const Ray& r,
                    const RayPlanes& planes, Best& best) const;
   bool newton(const RayPlanes& planes, double& u, double& v) const;
+  // The patch parameters of the object-space hit point p of part `part`.
+  void parameters_at(const Vec3& p, std::int32_t part, double& u, double& v) const;
 
   Control control_;
   // Quadtree boxes in level order: level L, cell (a, b) at ((4^L − 1) / 3) + a·2^L + b,
   // a along u and b along v.
   std::vector<Bounds3> boxes_;
   std::vector<Control> leaves_;  // the leaves' control points, indexed a·2^kLevels + b
+  std::array<Vec3, 4> uv_corners_{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{0, 1, 0}};
   double scale_ = 1;             // the control points' extent: the convergence tolerance's unit
 };
 

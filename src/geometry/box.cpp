@@ -1,4 +1,5 @@
 #include "geometry/box.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <limits>
 
@@ -69,6 +70,15 @@ Vec3 Box::object_normal(const Vec3&, std::int32_t part) const {
 
 bool Box::object_inside(const Vec3& p) const {
   return p.x >= lo_.x && p.x <= hi_.x && p.y >= lo_.y && p.y <= hi_.y && p.z >= lo_.z && p.z <= hi_.z;
+}
+
+}  // namespace solidray
+
+namespace solidray {
+
+bool Box::object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const {
+  uv = box_uv(p, lo_, hi_, part);
+  return true;
 }
 
 }  // namespace solidray

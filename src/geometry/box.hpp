@@ -25,6 +25,7 @@ class Box final : public TransformedShape {
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
   void object_spans(const Ray& object_ray, SpanList& out) const override;
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   // The slab method: the interval (t0, t1) where the object-space ray is inside all three

@@ -1,4 +1,5 @@
 #include "geometry/lathe.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -162,6 +163,20 @@ Vec3 Lathe::object_normal(const Vec3& p, std::int32_t part) const {
   if (length_squared(n) == 0) return {0, 1, 0};
   const Vec3 step = normalize(n) * (1e-7 * std::max(1.0, max_component(abs(p))));
   return object_inside(p + step) ? -n : n;
+}
+
+}  // namespace solidray
+
+namespace solidray {
+
+// u around y as for a sphere; v = (segment + s)/segments with s the curve parameter of the
+// nearest point of the hit segment (POV-Ray 3.7: v follows the spline's parameter, segment
+// by segment, measured on linear, quadratic, cubic and Bézier lathes).
+bool Lathe::object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const {
+  const std::size_t i = static_cast<std::size_t>(std::clamp<std::int32_t>(part, 0, static_cast<std::int32_t>(segments_.size()) - 1));
+  const double s = segments_[i].nearest(std::sqrt(p.x * p.x + p.z * p.z), p.y);
+  uv = {turn_around_y(p), (static_cast<double>(i) + s) / static_cast<double>(segments_.size()), 0};
+  return true;
 }
 
 }  // namespace solidray

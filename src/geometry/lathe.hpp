@@ -30,6 +30,7 @@ class Lathe final : public TransformedShape {
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
   void object_spans(const Ray& object_ray, SpanList& out) const override;
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   void crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const;

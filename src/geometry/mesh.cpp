@@ -1,4 +1,5 @@
 #include "geometry/mesh.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,6 +76,14 @@ std::size_t MeshData::finish() {
     if (i >= nv) throw std::invalid_argument("a mesh vertex index is out of range");
   for (std::uint32_t i : normal_indices)
     if (i != flat && i >= nn) throw std::invalid_argument("a mesh normal index is out of range");
+  const bool has_uvs = !uv_indices.empty(), has_textures = !texture_indices.empty();
+  if (has_uvs && uv_indices.size() != indices.size()) throw std::invalid_argument("mesh uv indices do not match its triangles");
+  for (std::uint32_t i : uv_indices)
+    if (i >= uvs.size() / 2) throw std::invalid_argument("a mesh uv index is out of range");
+  if (has_textures && texture_indices.size() != indices.size())
+    throw std::invalid_argument("mesh texture indices do not match its triangles");
+  for (std::uint32_t i : texture_indices)
+    if (i != own_texture && i >= texture_count) throw std::invalid_argument("a mesh texture index is out of range");
 
   // Drop degenerate triangles (zero area: they are never hit).
   std::size_t kept = 0, n = triangle_count();
@@ -85,14 +94,20 @@ std::size_t MeshData::finish() {
     for (int k = 0; k < 3; ++k) {
       indices[3 * kept + k] = indices[3 * t + k];
       if (has_normals) normal_indices[3 * kept + k] = normal_indices[3 * t + k];
+      if (has_uvs) uv_indices[3 * kept + k] = uv_indices[3 * t + k];
+      if (has_textures) texture_indices[3 * kept + k] = texture_indices[3 * t + k];
     }
     ++kept;
   }
   const std::size_t dropped = n - kept;
   indices.resize(3 * kept);
   if (has_normals) normal_indices.resize(3 * kept);
+  if (has_uvs) uv_indices.resize(3 * kept);
+  if (has_textures) texture_indices.resize(3 * kept);
   indices.shrink_to_fit();
   normal_indices.shrink_to_fit();
+  uv_indices.shrink_to_fit();
+  texture_indices.shrink_to_fit();
   bounds_ = Bounds3{};
   for (std::uint32_t v : indices) bounds_.grow(vertex(v));
   return dropped;
@@ -269,12 +284,8 @@ Vec3 Mesh::object_normal(const Vec3& p, std::int32_t part) const {
   const Vec3 e1 = b - a, e2 = c - a;
   const Vec3 face = cross(e1, e2);
   if (m.normal_indices.empty() || m.normal_indices[3 * t] == MeshData::flat) return face;
-  const Vec3 w = p - a;
-  const double d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
-  const double d20 = dot(w, e1), d21 = dot(w, e2);
-  const double den = d00 * d11 - d01 * d01;
-  const double v = (d11 * d20 - d01 * d21) / den;
-  const double u = (d00 * d21 - d01 * d20) / den;
+  double v, u;
+  m.barycentric(t, p, v, u);
   // As POV-Ray 3.7: each vertex normal is made unit, kept on the side it was written on (a
   // mesh, unlike a smooth_triangle, keeps a triangle whose vertex normals point to both sides;
   // the shading turns the interpolated normal to the ray), and interpolated. A zero one
@@ -324,6 +335,66 @@ void Mesh::object_spans(const Ray& r, SpanList& out) const {
   for (std::size_t i = 0; i + 1 < hits.size(); i += 2)
     out.push_back(Span{SpanEnd{hits[i].first, this, static_cast<std::int32_t>(hits[i].second), false},
                        SpanEnd{hits[i + 1].first, this, static_cast<std::int32_t>(hits[i + 1].second), false}});
+}
+
+void MeshData::barycentric(std::size_t t, const Vec3& p, double& wb, double& wc) const {
+  const Vec3 a = vertex(indices[3 * t]), b = vertex(indices[3 * t + 1]), c = vertex(indices[3 * t + 2]);
+  const Vec3 e1 = b - a, e2 = c - a, w = p - a;
+  const double d00 = dot(e1, e1), d01 = dot(e1, e2), d11 = dot(e2, e2);
+  const double d20 = dot(w, e1), d21 = dot(w, e2);
+  const double den = d00 * d11 - d01 * d01;  // > 0: degenerate triangles were dropped
+  wb = (d11 * d20 - d01 * d21) / den;
+  wc = (d00 * d21 - d01 * d20) / den;
+}
+
+// The corners' uvs interpolated barycentrically (POV-Ray 3.7); (0, 0) without uv_vectors.
+bool Mesh::object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const {
+  const MeshData& m = *data_;
+  uv = {0, 0, 0};
+  if (m.uv_indices.empty()) return true;
+  const std::size_t t = static_cast<std::size_t>(part);
+  double wb, wc;
+  m.barycentric(t, p, wb, wc);
+  const double w[3] = {1 - wb - wc, wb, wc};
+  for (int k = 0; k < 3; ++k) {
+    const float* c = &m.uvs[2 * static_cast<std::size_t>(m.uv_indices[3 * t + k])];
+    uv.x += w[k] * c[0];
+    uv.y += w[k] * c[1];
+  }
+  return true;
+}
+
+// One material for a triangle with one texture; for a texture per vertex, the three with
+// the hit's barycentric weights (the renderer shades each and blends the colours).
+Shape::PartMaterials Mesh::part_materials(const Ray& ray, const Hit& hit) const {
+  const MeshData& m = *data_;
+  const std::size_t t = static_cast<std::size_t>(hit.part);
+  auto material_of = [&](std::uint32_t slot) {
+    return slot == MeshData::own_texture || slot >= texture_materials_.size() ? attributes.material
+                                                                               : texture_materials_[slot];
+  };
+  PartMaterials out;
+  if (m.texture_indices.empty()) {
+    out.material[0] = attributes.material;
+    out.count = 1;
+    return out;
+  }
+  const std::uint32_t* slots = &m.texture_indices[3 * t];
+  out.material[0] = material_of(slots[0]);
+  out.count = 1;
+  if (slots[1] == slots[0] && slots[2] == slots[0]) return out;
+  double wb, wc;
+  m.barycentric(t, object_ray(ray).at(hit.t), wb, wc);
+  // Clamped into the triangle: a hit on an edge may fall a rounding error outside it.
+  wb = std::clamp(wb, 0.0, 1.0);
+  wc = std::clamp(wc, 0.0, 1.0 - wb);
+  out.material[1] = material_of(slots[1]);
+  out.material[2] = material_of(slots[2]);
+  out.weight[0] = 1 - wb - wc;
+  out.weight[1] = wb;
+  out.weight[2] = wc;
+  out.count = 3;
+  return out;
 }
 
 }  // namespace solidray

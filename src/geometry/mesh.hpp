@@ -28,6 +28,17 @@ struct MeshData {
   std::vector<float> normals;               // x, y, z per vertex normal
   std::vector<std::uint32_t> indices;       // a, b, c (vertex indices) per triangle
   std::vector<std::uint32_t> normal_indices;  // a, b, c per triangle, or `flat` three times; empty: all flat
+  // uv_vectors for uv_mapping: u, v per uv vertex, and a, b, c (indices into them) per
+  // triangle. Both empty for a mesh without them (then every point's uv is (0, 0), as in
+  // POV-Ray): a mesh without uvs stores nothing per triangle for them.
+  std::vector<float> uvs;
+  std::vector<std::uint32_t> uv_indices;
+  // texture_list: a, b, c per triangle, indices into the mesh's list of textures (the same
+  // three for a triangle with one texture, three for a texture per vertex; `own_texture`
+  // for a triangle that has none: the object's). Empty for a mesh without texture_list.
+  static constexpr std::uint32_t own_texture = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> texture_indices;
+  std::uint32_t texture_count = 0;  // the size of the list texture_indices index
   // inside_vector: the mesh is a closed solid, and a point is inside when a ray from it
   // along this vector crosses the surface an odd number of times (as POV-Ray does).
   std::optional<Vec3> inside_vector;
@@ -54,6 +65,9 @@ struct MeshData {
     const float* v = &normals[3 * static_cast<std::size_t>(i)];
     return {v[0], v[1], v[2]};
   }
+  // The barycentric weights (of corners b and c; a's is 1 − wb − wc) of the point p in the
+  // plane of triangle t.
+  void barycentric(std::size_t t, const Vec3& p, double& wb, double& wc) const;
   void add_vertex(const Vec3& p);  // before finish(): appends (keeps the padding float last)
   // Validates the indices (throws std::invalid_argument) and drops degenerate triangles
   // (returns how many); computes the bounds.
@@ -85,14 +99,20 @@ class Mesh final : public TransformedShape {
   // crosses the triangle (edges included) with t in (t_min, t_max); used by the Embree path.
   std::optional<double> triangle_t(const Ray& ray, std::uint32_t tri, double t_min, double t_max,
                                    bool lenient = false) const;
+  // The scene's material for each entry of the mesh's texture list (MeshData::texture_indices),
+  // set by the scene builder together with attributes.part_materials.
+  void set_texture_materials(std::vector<std::uint32_t> materials) { texture_materials_ = std::move(materials); }
+  PartMaterials part_materials(const Ray& ray, const Hit& hit) const override;
 
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
   void object_spans(const Ray& object_ray, SpanList& out) const override;
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   std::shared_ptr<const MeshData> data_;
+  std::vector<std::uint32_t> texture_materials_;
   Bounds3 bounds_;
 };
 

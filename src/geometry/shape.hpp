@@ -39,6 +39,9 @@ struct ObjectAttributes {
   // height_field): it may point to the other side of the true surface than a light it faces,
   // so shadow rays leave towards the light (see the renderer's shade_with).
   bool smooth_normals = false;
+  // The material differs from part to part (Shape::part_materials); `material` is then the
+  // object's own texture, which shadow rays and the albedo output use.
+  bool part_materials = false;
 };
 
 // A solid or surface in world space. Every primitive implements the same five queries.
@@ -62,6 +65,28 @@ class Shape {
   virtual Vec3 normal(const Ray& ray, const Hit& hit) const = 0;
   // Whether a world-space point is inside the solid.
   virtual bool inside(const Vec3& p) const = 0;
+  // The surface coordinates at the hit as the point (u, v, 0) where a `uv_mapping` pattern is
+  // evaluated; asked only for the hit that wins, and only when some texture is uv-mapped.
+  // Shapes without a parametrisation give what POV-Ray 3.7 gives for them: the world hit
+  // point's x and y (measured: a uv-mapped gradient x on a cylinder follows world x).
+  virtual Vec3 uv_point(const Ray& ray, const Hit& hit) const {
+    const Vec3 p = ray.at(hit.t);
+    return {p.x, p.y, 0};
+  }
+  // The materials of the part that was hit, for shapes whose parts have their own (a mesh's
+  // texture_list; attributes.part_materials says so): up to three materials with weights
+  // summing to 1 (a triangle with a texture per vertex: its barycentric coordinates).
+  struct PartMaterials {
+    std::uint32_t material[3] = {0, 0, 0};
+    double weight[3] = {1, 0, 0};
+    int count = 0;
+  };
+  virtual PartMaterials part_materials(const Ray& /*ray*/, const Hit& /*hit*/) const {
+    PartMaterials m;
+    m.material[0] = attributes.material;
+    m.count = 1;
+    return m;
+  }
 
   ObjectAttributes attributes;
 };
@@ -98,6 +123,12 @@ class TransformedShape : public Shape {
   }
   bool inside(const Vec3& p) const final { return object_inside(world_from_object_.inverse_point(p)) != inverted_; }
   void spans(const Ray& ray, SpanList& out) const override;
+  // uv lives in object space: the object-space hit point's object_uv(), else Shape's fallback.
+  Vec3 uv_point(const Ray& ray, const Hit& hit) const override {
+    Vec3 uv{0, 0, 0};
+    if (object_uv(object_ray(ray).at(hit.t), hit.part, uv)) return uv;
+    return Shape::uv_point(ray, hit);
+  }
 
   const Transform& world_from_object() const { return world_from_object_; }
   bool inverted() const { return inverted_; }
@@ -109,6 +140,9 @@ class TransformedShape : public Shape {
   virtual bool object_inside(const Vec3& p) const = 0;
   // Spans of the solid before inversion, in object space (t is shared with world space).
   virtual void object_spans(const Ray& object_ray, SpanList& out) const = 0;
+  // The surface coordinates (u, v, 0) at the object-space point p of part `part`, for shapes
+  // that POV-Ray 3.7 uv-maps; false for the others.
+  virtual bool object_uv(const Vec3& /*p*/, std::int32_t /*part*/, Vec3& /*uv*/) const { return false; }
 
  private:
   Transform world_from_object_;

@@ -1,4 +1,5 @@
 #include "geometry/sor.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -161,6 +162,31 @@ Vec3 Sor::object_normal(const Vec3& p, std::int32_t part) const {
 bool Sor::object_inside(const Vec3& p) const {
   const Segment* s = segment_at(p.y);
   return s && p.x * p.x + p.z * p.z < h(*s, p.y);
+}
+
+}  // namespace solidray
+
+namespace solidray {
+
+// u around y as for a sphere. On the side, v = (segment + (y − y_lo)/(y_hi − y_lo))/segments;
+// on the caps POV-Ray's disc mapping: r/r_bottom on the bottom cap, 1 − r/r_top on the top
+// (measured with POV-Ray 3.7).
+bool Sor::object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const {
+  if (part < 0) part = -part - 1;
+  const double r = std::sqrt(p.x * p.x + p.z * p.z);
+  double v;
+  if (part == bottom_part()) {
+    v = r_bottom_ > 0 ? r / r_bottom_ : 0;
+  } else if (part == top_part()) {
+    v = r_top_ > 0 ? 1 - r / r_top_ : 0;
+  } else {
+    const std::size_t i = static_cast<std::size_t>(std::clamp<std::int32_t>(part, 0, bottom_part() - 1));
+    const Segment& s = segments_[i];
+    const double along = s.y_hi > s.y_lo ? std::clamp((p.y - s.y_lo) / (s.y_hi - s.y_lo), 0.0, 1.0) : 0.0;
+    v = (static_cast<double>(i) + along) / static_cast<double>(segments_.size());
+  }
+  uv = {turn_around_y(p), v, 0};
+  return true;
 }
 
 }  // namespace solidray

@@ -32,6 +32,7 @@ class Sor final : public TransformedShape {
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
   void object_spans(const Ray& object_ray, SpanList& out) const override;
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   // Segment i's h(y) = c[0]·u³ + c[1]·u² + c[2]·u + c[3] with u = y − y_lo.

@@ -1,4 +1,5 @@
 #include "geometry/sphere.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <cmath>
 
@@ -89,5 +90,14 @@ void Sphere::object_spans(const Ray& r, SpanList& out) const {
 Vec3 Sphere::object_normal(const Vec3& p, std::int32_t) const { return p; }
 
 bool Sphere::object_inside(const Vec3& p) const { return dot(p, p) <= 1.0; }
+
+}  // namespace solidray
+
+namespace solidray {
+
+bool Sphere::object_uv(const Vec3& p, std::int32_t, Vec3& uv) const {
+  uv = sphere_uv(p);
+  return true;
+}
 
 }  // namespace solidray

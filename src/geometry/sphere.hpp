@@ -19,6 +19,7 @@ class Sphere final : public TransformedShape {
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
   void object_spans(const Ray& object_ray, SpanList& out) const override;
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   // Both roots of the unit-sphere quadratic for an object-space ray; false if it misses.

@@ -1,4 +1,5 @@
 #include "geometry/torus.hpp"
+#include "geometry/surface_uv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -169,6 +170,15 @@ Vec3 Torus::object_normal(const Vec3& p, std::int32_t) const {
 bool Torus::object_inside(const Vec3& p) const {
   const double radial = std::sqrt(p.x * p.x + p.z * p.z) - major_;
   return radial * radial + p.y * p.y <= minor_ * minor_;
+}
+
+}  // namespace solidray
+
+namespace solidray {
+
+bool Torus::object_uv(const Vec3& p, std::int32_t, Vec3& uv) const {
+  uv = torus_uv(p, major_);
+  return true;
 }
 
 }  // namespace solidray

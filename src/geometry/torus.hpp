@@ -38,6 +38,7 @@ class Torus final : public TransformedShape {
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
   void object_spans(const Ray& object_ray, SpanList& out) const override;
+  bool object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const override;
 
  private:
   // An object-space ray in the quartic's frame: s = t·|d| − s0 measures unit length from

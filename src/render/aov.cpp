@@ -34,7 +34,8 @@ FirstHit first_hit(const Scene& scene, const std::optional<Ray>& camera_ray) {
     return result;
   }
   const Vec3 p = ray.at(hit->t);
-  result.albedo = scene.materials[hit->shape->attributes.material].pigment.at(p).rgb;
+  const Pigment& pigment = scene.materials[hit->shape->attributes.material].pigment;
+  result.albedo = pigment.at(pigment.uv_mapping ? hit->shape->uv_point(ray, *hit) : p).rgb;
   Vec3 n = surface_normal(ray, *hit);
   if (dot(n, ray.direction) > 0) n = -n;
   result.normal = n;

@@ -120,7 +120,7 @@ class Tracer {
       const Color sky = sky_colour(scene_, ray.direction);
       return scene_.fogs.empty() ? sky : fogged(sky, ray, infinity, state);
     }
-    Color c = frame ? shade_with(ray, *hit, *frame, state, texture_of(*hit), known) : shade(ray, *hit, state);
+    Color c = frame ? shade_parts(ray, *hit, *frame, state, known) : shade(ray, *hit, state);
     if (state.interiors.size > 0) {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
@@ -131,7 +131,7 @@ class Tracer {
   }
 
   Color shade(const Ray& ray, const Hit& hit, const RayState& state) {
-    return shade_with(ray, hit, frame_of(ray, hit), state, texture_of(hit), nullptr);
+    return shade_parts(ray, hit, frame_of(ray, hit), state, nullptr);
   }
 
   // The frames of the lanes' camera hits (rays[i], hits[i]) into frames[i], and their shadow
@@ -141,6 +141,49 @@ class Tracer {
 
  private:
   const Texture& texture_of(const Hit& hit) const { return scene_.materials[hit.shape->attributes.material]; }
+
+  // shade_with() the hit's texture; for a shape whose parts have their own materials (a
+  // mesh's texture_list), the part's — or, for a texture per vertex, each of the three lit
+  // on its own and the colours blended by the weights (as a texture_map blends its entries).
+  Color shade_parts(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
+                    const KnownShadows* known) {
+    if (!hit.shape->attributes.part_materials) [[likely]]
+      return shade_with(ray, hit, frame, state, texture_of(hit), known);
+    return shade_blended_parts(ray, hit, frame, state, known);
+  }
+  [[gnu::noinline]] Color shade_blended_parts(const Ray& ray, const Hit& hit, const HitFrame& frame,
+                                              const RayState& state, const KnownShadows* known) {
+    const Shape::PartMaterials parts = hit.shape->part_materials(ray, hit);
+    if (parts.count == 1) return shade_with(ray, hit, frame, state, scene_.materials[parts.material[0]], known);
+    Color sum(0.0);
+    for (int k = 0; k < parts.count; ++k) {
+      if (!(parts.weight[k] > 0)) continue;
+      RayState part_state = state;
+      part_state.weight *= parts.weight[k];
+      sum += parts.weight[k] * shade_with(ray, hit, frame, part_state, scene_.materials[parts.material[k]], known);
+    }
+    return sum;
+  }
+
+  // The pigment a shadow ray sees where it crosses `hit` (the part's, blended for a texture
+  // per vertex), at the uv point where the pigment is uv-mapped.
+  ColorFT shadow_pigment(const Ray& ray, const Hit& hit) const {
+    const Vec3 p = ray.at(hit.t);
+    auto at = [&](const Texture& texture) {
+      return texture.pigment.uv_mapping ? texture.pigment.at(hit.shape->uv_point(ray, hit)) : texture.pigment.at(p);
+    };
+    if (!hit.shape->attributes.part_materials) return at(texture_of(hit));
+    const Shape::PartMaterials parts = hit.shape->part_materials(ray, hit);
+    ColorFT sum{Color(0.0)};
+    sum.filter = sum.transmit = 0;
+    for (int k = 0; k < parts.count; ++k) {
+      const ColorFT c = at(scene_.materials[parts.material[k]]);
+      sum.rgb += parts.weight[k] * c.rgb;
+      sum.filter += parts.weight[k] * c.filter;
+      sum.transmit += parts.weight[k] * c.transmit;
+    }
+    return sum;
+  }
 
   // The colour c seen at ray.at(t) (t = ∞: the ray left the scene) as the scene's fogs show
   // it over the ray's segment — unless the ray is inside a non-hollow object, where POV-Ray
@@ -199,7 +242,9 @@ class Tracer {
     int entered = 0;
     scene_.accel->for_each_transmitting_hit(shadow_ray, 0.0, 1.0, [&](const Hit& h) {
       const std::uint32_t material = h.shape->attributes.material;
-      const ColorFT c = scene_.materials[material].pigment.at(shadow_ray.at(h.t));
+      const ColorFT c = scene_.uv_mapping || h.shape->attributes.part_materials
+                            ? shadow_pigment(shadow_ray, h)
+                            : scene_.materials[material].pigment.at(shadow_ray.at(h.t));
       filter *= c.rgb * c.filter + Color(c.transmit);
       const std::uint32_t id = scene_.material_interior[material];
       const Interior& interior = scene_.interiors[id];
@@ -297,11 +342,20 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const Shape& shape = *hit.shape;
   const std::uint32_t material = shape.attributes.material;
   const Vec3& p = frame.p;
+  // Where the texture's patterns are evaluated: the hit point, or for a uv-mapped pattern
+  // the surface's (u, v, 0), asked of the shape only when some material is uv-mapped.
+  Vec3 map_at = p, normal_at = p, pigment_at = p;
+  if (scene_.uv_mapping) [[unlikely]] {
+    const Vec3 uv = shape.uv_point(ray, hit);
+    if (texture.map_pattern.uv_mapping) map_at = uv;
+    if (texture.normal.uv_mapping) normal_at = uv;
+    if (texture.pigment.uv_mapping) pigment_at = uv;
+  }
   if (texture.mapped()) {
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
     // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
     // and the colours are blended by the pattern's weights. A nested map recurses.
-    const Texture::Blend blend = texture.blend_at(p);
+    const Texture::Blend blend = texture.blend_at(map_at);
     if (blend.t <= 0) return shade_with(ray, hit, frame, state, *blend.first, known);
     if (blend.t >= 1) return shade_with(ray, hit, frame, state, *blend.second, known);
     RayState first = state, second = state;
@@ -315,9 +369,9 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   // `normal { … }` tilts the shading normal; rays leave from the geometric surface.
   const Vec3& geometric_n = frame.n;
   Vec3 n = geometric_n;
-  if (texture.normal.active()) n = texture.normal.perturb(n, p);
+  if (texture.normal.active()) n = texture.normal.perturb(n, normal_at);
 
-  const ColorFT pigment = texture.pigment.at(p);
+  const ColorFT pigment = texture.pigment.at(pigment_at);
   // POV-Ray 3.7: the share of light the surface itself scatters; the rest is filtered or
   // transmitted (older scenes weight the filter by the brightest channel).
   const double att = scene_.language_version >= 3.7

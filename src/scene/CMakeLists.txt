@@ -59,6 +59,7 @@ solidray_add_tests(scene_test solidray_scene
   parser_language_test.cpp
   parser_input_test.cpp
   mesh_parser_test.cpp
+  uv_mapping_test.cpp
   nurbs_parser_test.cpp
   parser_sky_and_lights_test.cpp
   parser_fog_test.cpp

@@ -93,7 +93,7 @@ class ShapeBuilder {
     TextureRef texture = inherited;
     if (object.texture) {
       own = *object.texture;
-      own->transform(parent_world);
+      own->move_with_object(parent_world);
       texture = {&*own, next_texture_id_++};
     }
     no_shadow = no_shadow || object.no_shadow;
@@ -239,7 +239,9 @@ class ShapeBuilder {
               return primitive(std::move(triangle));
             },
             [&](const CopyOnWrite<BicubicPatchDesc>& b) {
-              return primitive(std::make_unique<BicubicPatch>(b->points, world, inv));
+              auto patch = std::make_unique<BicubicPatch>(b->points, world, inv);
+              patch->set_uv_corners(b->uv_corners);
+              return primitive(std::move(patch));
             },
             [&](const NurbsPatchDesc& n) { return primitive(std::make_unique<NurbsPatch>(n.surface, world, inv)); },
             [&](const MeshDesc& m) -> std::unique_ptr<Shape> {
@@ -250,7 +252,21 @@ class ShapeBuilder {
               if (m.degenerate > 0 && warned_meshes_.insert(m.data.get()).second)
                 scene_.warnings.push_back(format_diagnostic(
                     object.loc, "warning", fmt::format("{} degenerate triangle(s) of this mesh dropped", m.degenerate)));
-              return primitive(std::make_unique<Mesh>(m.data, world, inv));
+              auto mesh = std::make_unique<Mesh>(m.data, world, inv);
+              if (m.textures && !m.data->texture_indices.empty()) {
+                // texture_list (or the textures of single triangles): each entry is a
+                // material of its own, in world space as the object's texture is.
+                std::vector<std::uint32_t> materials;
+                for (const Texture& entry : *m.textures) {
+                  Texture placed = entry;
+                  placed.move_with_object(world);
+                  materials.push_back(material({&placed, next_texture_id_++}));
+                }
+                mesh->set_texture_materials(std::move(materials));
+                mesh->attributes.part_materials = true;
+              }
+              auto shape = primitive(std::move(mesh));
+              return shape;
             },
             [&](const CsgDesc& c) -> std::unique_ptr<Shape> {
               if (c.children.empty()) throw InputError(object.loc, "a CSG object needs at least one object inside");
@@ -292,6 +308,7 @@ class ShapeBuilder {
       scene_.materials.push_back(texture.texture ? *texture.texture : Texture{});
       scene_.material_interior.push_back(interior_.value_or(0));
       if (scene_.materials.back().pigment.can_transmit()) scene_.any_transparent = true;
+      if (uses_uv_mapping(scene_.materials.back())) scene_.uv_mapping = true;
       it->second = static_cast<std::uint32_t>(scene_.materials.size() - 1);
     }
     if (scene_.materials[it->second].pigment.can_transmit()) ++transmitting_uses_;

@@ -143,6 +143,28 @@ void Texture::transform(const Transform& t) {
   for (Texture& entry : map_textures) entry.transform(t);
 }
 
+void Texture::move_with_object(const Transform& t) {
+  if (!pigment.uv_mapping) pigment.transform(t);
+  if (!normal.uv_mapping) normal.transform(t);
+  if (!map_pattern.uv_mapping) map_pattern.transform(t);
+  for (Texture& entry : map_textures) entry.move_with_object(t);
+}
+
+void set_uv_mapping(Texture& texture) {
+  texture.pigment.uv_mapping = true;
+  texture.normal.uv_mapping = true;
+  texture.map_pattern.uv_mapping = true;
+  for (Texture& entry : texture.map_textures) set_uv_mapping(entry);
+}
+
+bool uses_uv_mapping(const Texture& texture) {
+  if (texture.pigment.uv_mapping || (texture.normal.uv_mapping && texture.normal.active()) ||
+      (texture.mapped() && texture.map_pattern.uv_mapping))
+    return true;
+  return std::any_of(texture.map_textures.begin(), texture.map_textures.end(),
+                     [](const Texture& entry) { return uses_uv_mapping(entry); });
+}
+
 void add_texture_layer(Texture& base, const Texture& layer) {
   // A texture_map under further layers is reduced to its blended pigment, lit with the
   // bottom finish like every layer (the documented approximation below).

@@ -145,7 +145,17 @@ struct Texture {
   void update_blended_pigment();
   // Moves the texture as a whole: its pigment, normal, pattern and every entry.
   void transform(const Transform& t);
+  // transform() for a transformation of the object that holds the texture: uv-mapped
+  // patterns stay where they are (their uv lives on the surface, in object space).
+  void move_with_object(const Transform& t);
 };
+
+// `texture { uv_mapping … }`: the texture's pigment, normal and pattern, and every entry's,
+// are uv-mapped.
+void set_uv_mapping(Texture& texture);
+// Whether any pattern of the texture (or of an entry) is uv-mapped: shading then asks the
+// shape for its uv.
+bool uses_uv_mapping(const Texture& texture);
 
 // A layered texture (`texture { A } texture { B } …`, B on top of A) as one texture: its
 // pigment becomes `layered`, whose list_pigments are the layers from the bottom up. POV-Ray

@@ -24,8 +24,10 @@ TEST(ParserMesh2, VerticesNormalsFacesAndInsideVector) {
       vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, <0, 0, 1> }
       normal_vectors { 4, -x-y-z, x, y, z }
       uv_vectors { 2, <0, 0>, <1, 1> }
+      texture_list { 1, texture { pigment { rgb x } } }
       face_indices { 4, <0, 2, 1>, <0, 1, 3>, 0, <0, 3, 2>, <1, 2, 3> }
       normal_indices { 4, <0, 2, 1>, <0, 1, 3>, <0, 3, 2>, <1, 2, 3> }
+      uv_indices { 4, <0, 0, 1>, <1, 1, 1>, <0, 1, 0>, <1, 0, 0> }
       inside_vector <1, 2, 3>
       pigment { rgb 1 } translate x
     })");
@@ -36,11 +38,50 @@ TEST(ParserMesh2, VerticesNormalsFacesAndInsideVector) {
   EXPECT_EQ(m.normal_indices.size(), 12u);
   ASSERT_TRUE(m.inside_vector);
   EXPECT_EQ(*m.inside_vector, Vec3(1, 2, 3));
-  EXPECT_EQ(scene.warnings.size(), 1u);  // uv_vectors ignored
+  EXPECT_EQ(m.uvs, (std::vector<float>{0, 0, 1, 1}));
+  EXPECT_EQ(m.uv_indices, (std::vector<std::uint32_t>{0, 0, 1, 1, 1, 1, 0, 1, 0, 1, 0, 0}));
+  // One texture index for the second face only: the others keep the object's texture.
+  constexpr std::uint32_t own = MeshData::own_texture;
+  EXPECT_EQ(m.texture_indices, (std::vector<std::uint32_t>{own, own, own, 0, 0, 0, own, own, own, own, own, own}));
+  EXPECT_EQ(m.texture_count, 1u);
+  ASSERT_TRUE(mesh_of(scene, 0).textures);
+  EXPECT_EQ(mesh_of(scene, 0).textures->size(), 1u);
+  EXPECT_TRUE(scene.warnings.empty());
 }
 
-// uv_vectors of a mesh triangle and of a bicubic_patch (for uv_mapping, which solidray does
-// not do yet) are read and ignored, with one warning each, in POV-Ray's syntax.
+// Three texture indices give a texture per vertex; without uv_indices, as many uv_vectors as
+// vertices are indexed by the faces. POV-Ray's errors: an index past the texture_list, two
+// indices, uv_vectors that do not match the vertices without uv_indices.
+TEST(ParserMesh2, TextureListPerFaceAndPerVertexAndUvVectors) {
+  const auto scene = parse(R"(
+    #declare Red = texture { pigment { rgb x } }
+    mesh2 {
+      vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, <1, 1, 0> }
+      uv_vectors { 4, <0, 0>, <1, 0>, <0, 1>, <1, 1> }
+      texture_list { 3, texture { Red }, texture { pigment { rgb y } }, texture { pigment { rgb z } } }
+      face_indices { 2, <0, 1, 2>, 0, 1, 2, <1, 3, 2>, 2 }
+    })");
+  const MeshDesc& mesh = mesh_of(scene, 0);
+  EXPECT_EQ(mesh.data->texture_indices, (std::vector<std::uint32_t>{0, 1, 2, 2, 2, 2}));
+  EXPECT_EQ(mesh.data->uv_indices, mesh.data->indices);
+  ASSERT_TRUE(mesh.textures);
+  EXPECT_EQ(mesh.textures->size(), 3u);
+  EXPECT_EQ((*mesh.textures)[0].pigment.colors[0].rgb, Color(1, 0, 0));
+  const char* vertices = "vertex_vectors { 3, <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } ";
+  EXPECT_THROW(parse(std::string("mesh2 { ") + vertices + "face_indices { 1, <0, 1, 2>, 0 } }"), InputError);
+  EXPECT_THROW(parse(std::string("mesh2 { ") + vertices +
+                     "texture_list { 1, texture { } } face_indices { 1, <0, 1, 2>, 1 } }"),
+               InputError);
+  EXPECT_THROW(parse(std::string("mesh2 { ") + vertices +
+                     "texture_list { 2, texture { }, texture { } } face_indices { 1, <0, 1, 2>, 0, 1 } }"),
+               InputError);
+  EXPECT_THROW(parse(std::string("mesh2 { ") + vertices + "uv_vectors { 2, <0, 0>, <1, 1> } face_indices { 1, <0, 1, 2> } }"),
+               InputError);
+  EXPECT_THROW(parse(std::string("mesh2 { ") + vertices +
+                     "uv_vectors { 2, <0, 0>, <1, 1> } face_indices { 1, <0, 1, 2> } uv_indices { 1, <0, 1, 2> } }"),
+               InputError);
+}
+
 // mesh { DeclaredMesh modifiers } copies the declared mesh (sharing its buffers), with the
 // declared transform and texture, and applies the new modifiers after them.
 TEST(ParserMesh2, AMeshBlockCanNameADeclaredMesh) {
@@ -60,11 +101,17 @@ TEST(ParserMesh2, AMeshBlockCanNameADeclaredMesh) {
   EXPECT_TRUE(contains(e.what(), "Nowhere")) << e.what();
 }
 
-TEST(ParserMesh2, UvVectorsOfTrianglesAndPatchesAreReadAndIgnored) {
+// uv_vectors and textures of single mesh triangles (texture { Declared } or texture_list
+// { A B C }, a texture per corner) and a bicubic_patch's uv_vectors, in POV-Ray's syntax.
+TEST(ParserMesh2, UvVectorsAndTexturesOfTrianglesAndPatches) {
   const auto scene = parse(R"(
+    #declare A = texture { pigment { rgb x } }
+    #declare B = texture { pigment { rgb y } }
     mesh {
-      triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> uv_vectors <0, 0>, <1, 0>, <0, 1> }
+      triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }
+      triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> uv_vectors <0, 0.5>, <1, 0>, <0, 1> texture { A } }
       smooth_triangle { <0, 0, 1>, z, <1, 0, 1>, z, <0, 1, 1>, z uv_vectors <0, 0>, <1, 0>, <0, 1> texture { } }
+      triangle { <0, 0, 2>, <1, 0, 2>, <0, 1, 2> texture_list { B A B } }
     }
     bicubic_patch {
       type 1 u_steps 4 v_steps 4
@@ -73,12 +120,26 @@ TEST(ParserMesh2, UvVectorsOfTrianglesAndPatchesAreReadAndIgnored) {
       <0, 2, 0>, <1, 2, 1>, <2, 2, 1>, <3, 2, 0>, <0, 3, 0>, <1, 3, 0>, <2, 3, 0>, <3, 3, 0>
     })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  EXPECT_EQ(mesh_of(scene, 0).data->triangle_count(), 2u);
-  std::string all;
-  for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_EQ(scene.warnings.size(), 3u) << all;  // triangle uv, patch uv, the triangle's texture
-  EXPECT_NE(all.find("uv_vectors is not supported yet: read and ignored"), std::string::npos) << all;
+  const MeshDesc& mesh = mesh_of(scene, 0);
+  const MeshData& m = *mesh.data;
+  EXPECT_EQ(m.triangle_count(), 4u);
+  EXPECT_TRUE(scene.warnings.empty());
+  // The first triangle, before any with uv_vectors, and the last get the uv (0, 0).
+  ASSERT_EQ(m.uv_indices.size(), 12u);
+  for (int k : {0, 1, 2, 9, 10, 11}) {
+    EXPECT_EQ(m.uvs[2 * m.uv_indices[k]], 0.0f);
+    EXPECT_EQ(m.uvs[2 * m.uv_indices[k] + 1], 0.0f);
+  }
+  EXPECT_EQ(m.uvs[2 * m.uv_indices[3] + 1], 0.5f);
+  // A declared texture is one entry however often it is used; one written out is its own.
+  constexpr std::uint32_t own = MeshData::own_texture;
+  EXPECT_EQ(m.texture_indices, (std::vector<std::uint32_t>{own, own, own, 0, 0, 0, 1, 1, 1, 2, 0, 2}));
+  ASSERT_TRUE(mesh.textures);
+  EXPECT_EQ(mesh.textures->size(), 3u);
+  const auto& patch = std::get<CopyOnWrite<BicubicPatchDesc>>(scene.objects[1].primitive);
+  EXPECT_EQ(patch->uv_corners[2], Vec3(1, 1, 0));
   EXPECT_THROW(parse("mesh { triangle { 0, x, y uv_vectors <0, 0>, <1, 0> } }"), InputError);
+  EXPECT_THROW(parse("mesh { triangle { 0, x, y texture_list { Nowhere } } }"), InputError);
 }
 
 TEST(ParserMesh2, CountsAndIndicesAreChecked) {
@@ -129,6 +190,7 @@ TEST(ParserMesh2, AVectorIdentifierAfterAFaceIsTheNextFace) {
     #declare T = 0;
     mesh2 {
       vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, <1, 1, 0> }
+      texture_list { 1, texture { pigment { rgb 1 } } }
       face_indices { 3, F1+A, F2+A, <0, 1, 3>, T }
     })");
   const MeshData& m = *mesh_of(scene, 0).data;

@@ -310,6 +310,7 @@ void Parser::parse_texture_body(Texture& texture) {
 // The items of a texture up to (not including) `closer`: '}' for a texture block, ']' for a
 // texture_map entry.
 void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
+  bool uv_mapping = false;  // `uv_mapping` among the texture's items: all its patterns are
   while (true) {
     if (peek()->is_symbol(closer)) break;
     // After a texture's pattern: the pattern's own modifiers (turbulence, frequency, warp…).
@@ -326,6 +327,8 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
       parse_normal_body(texture.normal);
     } else if (w == "checker" || w == "hexagon" || w == "brick" || value_pattern(w)) {
       parse_texture_pattern(texture, t);
+    } else if (w == "uv_mapping") {
+      uv_mapping = true;
     } else if (w == "texture_map") {
       parse_texture_map(texture, t);
     } else if (auto tr = parse_transform_item(t)) {
@@ -345,6 +348,7 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
   if (texture.map_pattern.kind != PatternKind::solid && !texture.mapped())
     error(peek().where(), fmt::format("a texture with a {} pattern needs a texture_map before this '{}'",
                                       texture.map_pattern.is_list() ? "list" : "value", closer));
+  if (uv_mapping) set_uv_mapping(texture);
   texture.update_blended_pigment();
 }
 

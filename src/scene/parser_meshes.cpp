@@ -9,9 +9,11 @@
 #define TINYOBJLOADER_IMPLEMENTATION
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
@@ -74,8 +76,10 @@ Vec3 Parser::parse_mesh_vector(std::string_view what) {
 //         [normal_indices { n, <a,b,c>… }] [uv_indices { … }] [inside_vector <v>] modifiers }
 MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
   auto data = std::make_shared<MeshData>();
-  std::size_t normal_count = 0;
-  bool have_faces = false, have_normal_indices = false;
+  std::size_t normal_count = 0, uv_count = 0;
+  bool have_faces = false, have_normal_indices = false, have_uv_indices = false;
+  bool any_face_texture = false;
+  std::vector<Texture> textures;
   auto count_of = [&](const char* block) {
     const Where at = peek().where();
     const double n = parse_float(fmt::format("the number of {}", block));
@@ -130,29 +134,46 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
       accept(",");
       close_block("normal_vectors", n, i);
       normal_count = n;
-    } else if (item == "uv_vectors" || item == "uv_indices") {
-      const TokenRef t = next();
-      warn_once("mesh2 uv", t.where(), fmt::format("{} is not supported yet: read and ignored", item));
+    } else if (item == "uv_vectors") {
+      next();
       expect("{", item);
-      const std::size_t n = count_of(item.c_str());
-      for (std::size_t i = 0; i < n && !peek()->is_symbol("}"); ++i) {
+      const std::size_t n = count_of("uv_vectors");
+      data->uvs.reserve(2 * n);
+      std::size_t i = 0;
+      for (; i < n && !peek()->is_symbol("}"); ++i) {
         accept(",");
-        parse_expression();
+        const Vec3 uv = parse_mesh_vector("a mesh2 uv vector");
+        data->uvs.insert(data->uvs.end(), {static_cast<float>(uv.x), static_cast<float>(uv.y)});
       }
       accept(",");
-      expect("}", item);
+      close_block("uv_vectors", n, i);
+      uv_count = n;
+    } else if (item == "uv_indices") {
+      next();
+      expect("{", item);
+      const std::size_t n = count_of("uv_indices");
+      data->uv_indices.reserve(3 * n);
+      std::size_t i = 0;
+      for (; i < n && !peek()->is_symbol("}"); ++i) {
+        accept(",");
+        const auto f = index_vector("a mesh2 uv index", uv_count);
+        data->uv_indices.insert(data->uv_indices.end(), f.begin(), f.end());
+      }
+      accept(",");
+      close_block("uv_indices", n, i);
+      have_uv_indices = true;
     } else if (item == "texture_list") {
-      const TokenRef t = next();
-      warn_once("mesh2 texture_list", t.where(),
-                "mesh2 texture_list is not supported yet: the mesh's own texture is used for every triangle");
+      next();
       expect("{", item);
       const std::size_t n = count_of("texture_list");
+      textures.reserve(std::min<std::size_t>(n, 4096));
       for (std::size_t i = 0; i < n; ++i) {
         accept(",");
         const TokenRef tex = next();
         if (!(tex->kind == TokenKind::identifier && tex->text == "texture")) error_expected("'texture'", tex);
-        Texture ignored;
-        parse_texture_body(ignored);
+        Texture entry = default_texture();
+        parse_texture_body(entry);
+        textures.push_back(std::move(entry));
       }
       accept(",");
       expect("}", item);
@@ -177,10 +198,31 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
         accept(",");
         const auto f = index_vector("a mesh2 face index", vertices);
         data->indices.insert(data->indices.end(), f.begin(), f.end());
-        // Up to three texture indices may follow (into texture_list): read and ignored.
-        for (int k = 0; k < 3 && accept(","); ++k)
-          if (texture_index_follows()) parse_float("a mesh2 texture index");
-          else break;
+        // One texture index (the face's texture) or three (a texture per vertex, blended
+        // across the face) may follow, into texture_list.
+        std::uint32_t slots[3];
+        int given = 0;
+        for (int k = 0; k < 3 && accept(","); ++k) {
+          if (!texture_index_follows()) break;
+          const Where at = peek().where();
+          const double x = parse_float("a mesh2 texture index");
+          if (!(x >= 0) || x != std::floor(x) || x >= static_cast<double>(textures.size()))
+            error(at, textures.empty() ? std::string("a mesh2 texture index needs a texture_list before face_indices")
+                                       : fmt::format("a mesh2 texture index {} is out of range (0 to {})", x,
+                                                     textures.size() - 1));
+          slots[given++] = static_cast<std::uint32_t>(x);
+        }
+        if (given == 2) error(peek().where(), "a mesh2 face takes one texture index or three, not two");
+        if (given > 0 && !any_face_texture) {
+          // The faces before this one have none: the object's texture.
+          any_face_texture = true;
+          data->texture_indices.assign(data->indices.size() - 3, MeshData::own_texture);
+        }
+        if (any_face_texture) {
+          if (given == 0) slots[0] = MeshData::own_texture;
+          if (given < 3) slots[1] = slots[2] = slots[0];
+          data->texture_indices.insert(data->texture_indices.end(), slots, slots + 3);
+        }
       }
       accept(",");
       close_block("face_indices", n, i);
@@ -210,13 +252,24 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
   if (!have_faces || data->indices.empty()) error(keyword.where(), "a mesh2 needs face_indices");
   if (have_normal_indices && data->normal_indices.size() != data->indices.size())
     error(keyword.where(), "a mesh2 needs as many normal_indices as face_indices");
+  if (have_uv_indices && data->uv_indices.size() != data->indices.size())
+    error(keyword.where(), "a mesh2 needs as many uv_indices as face_indices");
+  if (!have_uv_indices && uv_count > 0) {
+    // As for normals: without uv_indices, the face indices pick the uv vectors.
+    if (uv_count != data->vertex_count())
+      error(keyword.where(), "mesh2 uv_vectors without uv_indices need one uv vector per vertex");
+    data->uv_indices = data->indices;
+  }
   if (!have_normal_indices && normal_count > 0) {
     // As POV-Ray: without normal_indices, the face indices pick the normals too.
     if (normal_count != data->vertex_count())
       error(keyword.where(), "mesh2 normal_vectors without normal_indices need one normal per vertex");
     data->normal_indices = data->indices;
   }
-  return finish_mesh(std::move(data), keyword.where());
+  data->texture_count = static_cast<std::uint32_t>(textures.size());
+  MeshDesc mesh = finish_mesh(std::move(data), keyword.where());
+  if (any_face_texture) mesh.textures = std::make_shared<const std::vector<Texture>>(std::move(textures));
+  return mesh;
 }
 
 // obj_mesh { "file.obj" [inside_vector <v>] modifiers }: a Wavefront OBJ file's faces

@@ -284,6 +284,11 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
     pattern.frequency = parse_float("frequency");
     return true;
   }
+  if (w == "uv_mapping") {
+    next();
+    pattern.uv_mapping = true;
+    return true;
+  }
   if (pattern.kind == PatternKind::fractal && (w == "exponent" || w == "exterior" || w == "interior")) {
     next();
     const Where at = peek().where();

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
@@ -561,6 +562,41 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     auto data = std::make_shared<MeshData>();
     bool any_smooth = false;
     std::size_t triangles = 0;
+    // Textures of single triangles: one entry per declared texture name (a texture written
+    // out in full gets an entry of its own), indexed per corner as a mesh2's texture_list.
+    std::vector<Texture> textures;
+    std::map<std::string, std::uint32_t> texture_by_name;
+    auto triangle_texture = [&]() -> std::uint32_t {
+      expect("{", "texture");
+      const TokenRef first = peek();
+      Texture entry = default_texture();
+      if (first->kind == TokenKind::identifier && !is_reserved_word(first->text)) {
+        const auto value = symbols_.find(first->text);
+        if (const Texture* declared = value ? value_as<Texture>(*value) : nullptr) {
+          next();
+          if (accept("}")) {
+            const auto [it, added] = texture_by_name.try_emplace(first->text, static_cast<std::uint32_t>(textures.size()));
+            if (added) textures.push_back(*declared);
+            return it->second;
+          }
+          entry = *declared;
+        }
+      }
+      parse_texture_items(entry, "}");
+      next();
+      textures.push_back(std::move(entry));
+      return static_cast<std::uint32_t>(textures.size() - 1);
+    };
+    // uv_vectors of single triangles: the triangles before the first one that has them get
+    // the uv (0, 0), POV-Ray's for a triangle without.
+    std::optional<std::uint32_t> zero_uv;
+    auto uv_of_zero = [&] {
+      if (!zero_uv) {
+        zero_uv = static_cast<std::uint32_t>(data->uvs.size() / 2);
+        data->uvs.insert(data->uvs.end(), {0.0f, 0.0f});
+      }
+      return *zero_uv;
+    };
     while (peek()->kind == TokenKind::identifier) {
       const std::string& item = peek()->text;
       if (item == "triangle" || item == "smooth_triangle") {
@@ -581,24 +617,53 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
           data->normal_indices.insert(data->normal_indices.end(), {MeshData::flat, MeshData::flat, MeshData::flat});
         }
         ++triangles;
+        std::array<std::uint32_t, 3> slots{MeshData::own_texture, MeshData::own_texture, MeshData::own_texture};
+        bool has_uv = false;
         while (!accept("}")) {
           const TokenRef mod = next();
           if (mod->kind == TokenKind::identifier && mod->text == "texture") {
-            warn_once("mesh triangle texture", mod.where(),
-                      "textures of single mesh triangles are not supported yet; the mesh's texture is used");
-            Texture ignored;
-            parse_texture_body(ignored);
+            slots.fill(triangle_texture());
+          } else if (mod->kind == TokenKind::identifier && mod->text == "texture_list") {
+            // texture_list { T1 T2 T3 }: a texture per corner, blended across the triangle.
+            expect("{", "texture_list");
+            for (std::uint32_t& slot : slots) {
+              accept(",");
+              const TokenRef name = next();
+              const auto value = name->kind == TokenKind::identifier ? symbols_.find(name->text) : nullptr;
+              const Texture* declared = value ? value_as<Texture>(*value) : nullptr;
+              if (!declared) error_expected("a declared texture (texture_list of a mesh triangle)", name);
+              const auto [it, added] = texture_by_name.try_emplace(name->text, static_cast<std::uint32_t>(textures.size()));
+              if (added) textures.push_back(*declared);
+              slot = it->second;
+            }
+            accept(",");
+            expect("}", "texture_list");
           } else if (mod->kind == TokenKind::identifier && mod->text == "uv_vectors") {
             // uv_vectors <uv1>, <uv2>, <uv3>: the corners' uv coordinates, for uv_mapping.
-            warn_once("mesh triangle uv", mod.where(), "uv_vectors is not supported yet: read and ignored");
-            for (int corner = 0; corner < 3; ++corner) {
-              if (corner > 0) expect(",", "a uv vector of uv_vectors");
-              parse_expression();
+            if (!has_uv) {
+              if (data->uv_indices.empty()) data->uv_indices.assign(3 * (triangles - 1), uv_of_zero());
+              const auto first = static_cast<std::uint32_t>(data->uvs.size() / 2);
+              for (int corner = 0; corner < 3; ++corner) {
+                if (corner > 0) expect(",", "a uv vector of uv_vectors");
+                const Vec3 uv = parse_vector("a uv vector of uv_vectors");
+                data->uvs.insert(data->uvs.end(), {static_cast<float>(uv.x), static_cast<float>(uv.y)});
+              }
+              data->uv_indices.insert(data->uv_indices.end(), {first, first + 1, first + 2});
+              has_uv = true;
+            } else {
+              for (int corner = 0; corner < 3; ++corner) {  // written twice: the first counts
+                if (corner > 0) expect(",", "a uv vector of uv_vectors");
+                parse_vector("a uv vector of uv_vectors");
+              }
             }
           } else {
-            error_expected("'texture', 'uv_vectors' or '}' in a mesh triangle", mod);
+            error_expected("'texture', 'texture_list', 'uv_vectors' or '}' in a mesh triangle", mod);
           }
         }
+        if (!has_uv && !data->uv_indices.empty()) data->uv_indices.insert(data->uv_indices.end(), 3, uv_of_zero());
+        if (slots[0] != MeshData::own_texture && data->texture_indices.empty())
+          data->texture_indices.assign(3 * (triangles - 1), MeshData::own_texture);
+        if (!data->texture_indices.empty()) data->texture_indices.insert(data->texture_indices.end(), slots.begin(), slots.end());
       } else if (item == "inside_vector") {
         next();
         data->inside_vector = parse_vector("inside_vector");
@@ -611,7 +676,11 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     }
     if (triangles == 0) error(keyword.where(), "a mesh needs at least one triangle");
     if (!any_smooth) data->normal_indices.clear();
-    o.primitive = finish_mesh(std::move(data), keyword.where());
+    data->texture_count = static_cast<std::uint32_t>(textures.size());
+    const bool any_texture = !data->texture_indices.empty();
+    MeshDesc mesh = finish_mesh(std::move(data), keyword.where());
+    if (any_texture) mesh.textures = std::make_shared<const std::vector<Texture>>(std::move(textures));
+    o.primitive = std::move(mesh);
   } else if (w == "mesh2") {
     o.primitive = parse_mesh2_body(keyword);
   } else if (w == "obj_mesh") {
@@ -645,11 +714,11 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
         patch_setting("accuracy");
       } else if (item == "uv_vectors") {
         // uv_vectors <uv00> <uv10> <uv11> <uv01>: the corners' uv coordinates, for uv_mapping.
-        const TokenRef t = next();
-        warn_once("patch uv", t.where(), "uv_vectors is not supported yet: read and ignored");
+        next();
         for (int corner = 0; corner < 4; ++corner) {
           accept(",");
-          parse_vector("a uv vector of uv_vectors");
+          const Vec3 uv = parse_vector("a uv vector of uv_vectors");
+          b.uv_corners[static_cast<std::size_t>(corner)] = {uv.x, uv.y, 0};
         }
       } else {
         break;  // a declared vector: the first control point

@@ -947,7 +947,12 @@ TEST(ParserScene, PolynomialsAndTriangles) {
   EXPECT_EQ(st.nc, Vec3(0, 0, -1));
   EXPECT_EQ(std::get<MeshDesc>(scene.objects[6].primitive).data->triangle_count(), 2u);
   EXPECT_TRUE(scene.objects[6].texture);
-  ASSERT_EQ(scene.warnings.size(), 1u);  // the triangle's texture (inside_vector is supported)
+  EXPECT_TRUE(scene.warnings.empty());  // the triangle's texture and inside_vector are supported
+  const MeshDesc& mesh = std::get<MeshDesc>(scene.objects[6].primitive);
+  ASSERT_TRUE(mesh.textures);
+  EXPECT_EQ(mesh.textures->size(), 1u);
+  EXPECT_EQ(mesh.data->texture_indices,
+            (std::vector<std::uint32_t>{MeshData::own_texture, MeshData::own_texture, MeshData::own_texture, 0, 0, 0}));
 }
 
 TEST(ParserScene, BicubicPatch) {

@@ -108,6 +108,12 @@ struct Pattern {
   Turbulence turbulence;
   std::vector<PatternWarp> warps;  // in the order written
 
+  // `uv_mapping`: the pattern is evaluated at the surface's (u, v, 0) (Shape::uv_point)
+  // instead of the hit point; world_from_pattern then holds only the pattern's and its
+  // texture's own transformations (the object's do not move a uv-mapped pattern: uv lives
+  // on the surface). The caller picks the point; nested pigments take the same point.
+  bool uv_mapping = false;
+
   double frequency = 1.0;
   double phase = 0.0;
   WaveType wave = WaveType::ramp;

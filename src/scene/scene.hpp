@@ -80,6 +80,7 @@ struct Scene {
   // Per interior: whether its object is hollow (fog reaches rays inside it).
   std::vector<std::uint8_t> interior_hollow;
   bool any_transparent = false;  // some material can let light through
+  bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
   ColorFT background;
   // sky_sphere: its pigments, bottom layer first, each with the sky's transformations
   // composed after its own, evaluated at the unit direction of a ray that escapes (as a

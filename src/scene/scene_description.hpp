@@ -167,6 +167,9 @@ struct TriangleDesc {
 struct MeshDesc {
   std::shared_ptr<const MeshData> data;
   std::size_t degenerate = 0;  // triangles dropped by MeshData::finish()
+  // The textures MeshData::texture_indices index (a mesh2's texture_list, the textures of a
+  // mesh's single triangles), in the mesh's object space; null without them.
+  std::shared_ptr<const std::vector<Texture>> textures;
 };
 
 // bicubic_patch { type … <P1> … <P16> }: 16 control points, row by row. POV-Ray's
@@ -176,6 +179,8 @@ struct BicubicPatchDesc {
   int type = 0;
   double flatness = 0;
   int u_steps = 0, v_steps = 0;
+  // uv_vectors: the uv of the corners (u, v) = (0, 0), (1, 0), (1, 1), (0, 1), for uv_mapping.
+  std::array<Vec3, 4> uv_corners{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{0, 1, 0}};
 };
 
 // nurbs_patch { … } (a solidray extension): the surface as written, already checked

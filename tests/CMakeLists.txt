@@ -58,6 +58,13 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # checker plane, seen directly, in a mirror, through non-hollow glass and a hollow sphere
 # (byte-identical to POV-Ray when added).
 image_test(fog 240 180 50 0.001)
+# uv_mapping: uv checkers on a sphere, a box, a torus, a mesh2 and a bicubic_patch, moved after
+# their textures, and a uv-mapped gradient with a uv-mapped ripples normal (40.0 dB when
+# added; the rest is the ripples normal, which differs from POV-Ray's as much without uv).
+image_test(uvmap 240 180 38 0.02)
+# Mesh textures: a mesh2 texture_list per face and per vertex, textures of single mesh
+# triangles, uv-mapped lathe, sor and mesh2 (81.5 dB when added).
+image_test(mesh_textures 240 180 70 0.001)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)

@@ -590,6 +590,7 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     // uv_vectors of single triangles: the triangles before the first one that has them get
     // the uv (0, 0), POV-Ray's for a triangle without.
     std::optional<std::uint32_t> zero_uv;
+    bool any_triangle_texture = false, any_triangle_uv = false;
     auto uv_of_zero = [&] {
       if (!zero_uv) {
         zero_uv = static_cast<std::uint32_t>(data->uvs.size() / 2);
@@ -641,7 +642,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
           } else if (mod->kind == TokenKind::identifier && mod->text == "uv_vectors") {
             // uv_vectors <uv1>, <uv2>, <uv3>: the corners' uv coordinates, for uv_mapping.
             if (!has_uv) {
-              if (data->uv_indices.empty()) data->uv_indices.assign(3 * (triangles - 1), uv_of_zero());
+              if (!any_triangle_uv) data->uv_indices.assign(3 * (triangles - 1), uv_of_zero());
+              any_triangle_uv = true;
               const auto first = static_cast<std::uint32_t>(data->uvs.size() / 2);
               for (int corner = 0; corner < 3; ++corner) {
                 if (corner > 0) expect(",", "a uv vector of uv_vectors");
@@ -660,10 +662,12 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
             error_expected("'texture', 'texture_list', 'uv_vectors' or '}' in a mesh triangle", mod);
           }
         }
-        if (!has_uv && !data->uv_indices.empty()) data->uv_indices.insert(data->uv_indices.end(), 3, uv_of_zero());
-        if (slots[0] != MeshData::own_texture && data->texture_indices.empty())
+        if (!has_uv && any_triangle_uv) data->uv_indices.insert(data->uv_indices.end(), 3, uv_of_zero());
+        if (slots[0] != MeshData::own_texture && !any_triangle_texture) {
+          any_triangle_texture = true;  // the triangles before this one keep the mesh's texture
           data->texture_indices.assign(3 * (triangles - 1), MeshData::own_texture);
-        if (!data->texture_indices.empty()) data->texture_indices.insert(data->texture_indices.end(), slots.begin(), slots.end());
+        }
+        if (any_triangle_texture) data->texture_indices.insert(data->texture_indices.end(), slots.begin(), slots.end());
       } else if (item == "inside_vector") {
         next();
         data->inside_vector = parse_vector("inside_vector");
@@ -677,9 +681,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     if (triangles == 0) error(keyword.where(), "a mesh needs at least one triangle");
     if (!any_smooth) data->normal_indices.clear();
     data->texture_count = static_cast<std::uint32_t>(textures.size());
-    const bool any_texture = !data->texture_indices.empty();
     MeshDesc mesh = finish_mesh(std::move(data), keyword.where());
-    if (any_texture) mesh.textures = std::make_shared<const std::vector<Texture>>(std::move(textures));
+    if (any_triangle_texture) mesh.textures = std::make_shared<const std::vector<Texture>>(std::move(textures));
     o.primitive = std::move(mesh);
   } else if (w == "mesh2") {
     o.primitive = parse_mesh2_body(keyword);

@@ -3,7 +3,7 @@
 // unfolded cross of POV-Ray's box map), a torus, a mesh2 with uv_vectors and a
 // bicubic_patch, each turned and moved after its texture (uv lives in object space: the
 // object's transformations move the surface under a fixed uv map), plus a sphere whose
-// uv-mapped gradient runs through a colour map and a uv-mapped bumps normal.
+// uv-mapped gradient runs through a colour map and a uv-mapped ripples normal.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3.2, -7> look_at <0, 0.3, 0> angle 52 }
@@ -40,8 +40,8 @@ bicubic_patch { type 1 flatness 0 u_steps 4 v_steps 4
 sphere { 0, 0.6
   texture {
     pigment { uv_mapping gradient x color_map { [0 rgb <1, 0.8, 0>] [0.5 rgb <0, 0.4, 1>] [1 rgb <1, 0.8, 0>] } }
-    normal { uv_mapping bumps 0.4 scale 0.05 }
+    normal { uv_mapping ripples 0.6 scale 0.3 }
     finish { ambient 0.15 specular 0.4 }
   }
-  translate <2.3, -0.4, -1.6>
+  rotate y*-40 translate <2.2, -0.4, -1.9>
 }

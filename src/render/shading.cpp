@@ -142,25 +142,31 @@ class Tracer {
  private:
   const Texture& texture_of(const Hit& hit) const { return scene_.materials[hit.shape->attributes.material]; }
 
-  // shade_with() the hit's texture; for a shape whose parts have their own materials (a
-  // mesh's texture_list), the part's — or, for a texture per vertex, each of the three lit
-  // on its own and the colours blended by the weights (as a texture_map blends its entries).
+  // shade_with() the hit's texture. Scenes with uv_mapping or per-part materials take the
+  // out-of-line shade_surface_extras(); the others pay one test of a scene flag.
   Color shade_parts(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                     const KnownShadows* known) {
-    if (!hit.shape->attributes.part_materials) [[likely]]
-      return shade_with(ray, hit, frame, state, texture_of(hit), known);
-    return shade_blended_parts(ray, hit, frame, state, known);
+    if (!scene_.uv_or_part_materials) [[likely]]
+      return shade_with<false>(ray, hit, frame, state, texture_of(hit), known, frame.p);
+    return shade_surface_extras(ray, hit, frame, state, known);
   }
-  [[gnu::noinline]] Color shade_blended_parts(const Ray& ray, const Hit& hit, const HitFrame& frame,
-                                              const RayState& state, const KnownShadows* known) {
+  // The uv point, asked of the shape once per hit, and for a shape whose parts have their
+  // own materials (a mesh's texture_list) the part's — or, for a texture per vertex, each of
+  // the three lit on its own and the colours blended by the weights (as a texture_map blends
+  // its entries; POV-Ray's blend, checked against its renders).
+  [[gnu::noinline]] Color shade_surface_extras(const Ray& ray, const Hit& hit, const HitFrame& frame,
+                                               const RayState& state, const KnownShadows* known) {
+    const Vec3 uv = scene_.uv_mapping ? hit.shape->uv_point(ray, hit) : frame.p;
+    if (!hit.shape->attributes.part_materials) return shade_with<true>(ray, hit, frame, state, texture_of(hit), known, uv);
     const Shape::PartMaterials parts = hit.shape->part_materials(ray, hit);
-    if (parts.count == 1) return shade_with(ray, hit, frame, state, scene_.materials[parts.material[0]], known);
+    if (parts.count == 1)
+      return shade_with<true>(ray, hit, frame, state, scene_.materials[parts.material[0]], known, uv);
     Color sum(0.0);
     for (int k = 0; k < parts.count; ++k) {
       if (!(parts.weight[k] > 0)) continue;
       RayState part_state = state;
       part_state.weight *= parts.weight[k];
-      sum += parts.weight[k] * shade_with(ray, hit, frame, part_state, scene_.materials[parts.material[k]], known);
+      sum += parts.weight[k] * shade_with<true>(ray, hit, frame, part_state, scene_.materials[parts.material[k]], known, uv);
     }
     return sum;
   }
@@ -201,8 +207,11 @@ class Tracer {
 
   // shade() with the hit's frame and the given texture (the object's, or an entry of its
   // texture_map); `known` (or null) answers some of the shadow rays.
+  // `uv` is the hit's uv point, where kUvMapped says the scene has uv-mapped patterns (else
+  // unused: the patterns take the hit point).
+  template <bool kUvMapped>
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
-                   const Texture& texture, const KnownShadows* known);
+                   const Texture& texture, const KnownShadows* known, const Vec3& uv);
 
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
@@ -242,7 +251,7 @@ class Tracer {
     int entered = 0;
     scene_.accel->for_each_transmitting_hit(shadow_ray, 0.0, 1.0, [&](const Hit& h) {
       const std::uint32_t material = h.shape->attributes.material;
-      const ColorFT c = scene_.uv_mapping || h.shape->attributes.part_materials
+      const ColorFT c = scene_.uv_or_part_materials
                             ? shadow_pigment(shadow_ray, h)
                             : scene_.materials[material].pigment.at(shadow_ray.at(h.t));
       filter *= c.rgb * c.filter + Color(c.transmit);
@@ -337,32 +346,29 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
   }
 }
 
+template <bool kUvMapped>
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
-                         const Texture& texture, const KnownShadows* known) {
+                         const Texture& texture, const KnownShadows* known, const Vec3& uv) {
   const Shape& shape = *hit.shape;
   const std::uint32_t material = shape.attributes.material;
   const Vec3& p = frame.p;
   // Where the texture's patterns are evaluated: the hit point, or for a uv-mapped pattern
-  // the surface's (u, v, 0), asked of the shape only when some material is uv-mapped.
-  Vec3 map_at = p, normal_at = p, pigment_at = p;
-  if (scene_.uv_mapping) [[unlikely]] {
-    const Vec3 uv = shape.uv_point(ray, hit);
-    if (texture.map_pattern.uv_mapping) map_at = uv;
-    if (texture.normal.uv_mapping) normal_at = uv;
-    if (texture.pigment.uv_mapping) pigment_at = uv;
-  }
+  // the surface's (u, v, 0).
+  const Vec3& map_at = kUvMapped && texture.map_pattern.uv_mapping ? uv : p;
+  const Vec3& normal_at = kUvMapped && texture.normal.uv_mapping ? uv : p;
+  const Vec3& pigment_at = kUvMapped && texture.pigment.uv_mapping ? uv : p;
   if (texture.mapped()) {
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
     // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
     // and the colours are blended by the pattern's weights. A nested map recurses.
     const Texture::Blend blend = texture.blend_at(map_at);
-    if (blend.t <= 0) return shade_with(ray, hit, frame, state, *blend.first, known);
-    if (blend.t >= 1) return shade_with(ray, hit, frame, state, *blend.second, known);
+    if (blend.t <= 0) return shade_with<kUvMapped>(ray, hit, frame, state, *blend.first, known, uv);
+    if (blend.t >= 1) return shade_with<kUvMapped>(ray, hit, frame, state, *blend.second, known, uv);
     RayState first = state, second = state;
     first.weight *= 1 - blend.t;
     second.weight *= blend.t;
-    return (1 - blend.t) * shade_with(ray, hit, frame, first, *blend.first, known) +
-           blend.t * shade_with(ray, hit, frame, second, *blend.second, known);
+    return (1 - blend.t) * shade_with<kUvMapped>(ray, hit, frame, first, *blend.first, known, uv) +
+           blend.t * shade_with<kUvMapped>(ray, hit, frame, second, *blend.second, known, uv);
   }
   const Finish& finish = texture.finish;
   const Vec3& d = frame.d;

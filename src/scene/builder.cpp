@@ -264,6 +264,7 @@ class ShapeBuilder {
                 }
                 mesh->set_texture_materials(std::move(materials));
                 mesh->attributes.part_materials = true;
+                scene_.uv_or_part_materials = true;
               }
               auto shape = primitive(std::move(mesh));
               return shape;
@@ -308,7 +309,7 @@ class ShapeBuilder {
       scene_.materials.push_back(texture.texture ? *texture.texture : Texture{});
       scene_.material_interior.push_back(interior_.value_or(0));
       if (scene_.materials.back().pigment.can_transmit()) scene_.any_transparent = true;
-      if (uses_uv_mapping(scene_.materials.back())) scene_.uv_mapping = true;
+      if (uses_uv_mapping(scene_.materials.back())) scene_.uv_mapping = scene_.uv_or_part_materials = true;
       it->second = static_cast<std::uint32_t>(scene_.materials.size() - 1);
     }
     if (scene_.materials[it->second].pigment.can_transmit()) ++transmitting_uses_;

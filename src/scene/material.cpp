@@ -172,6 +172,7 @@ void add_texture_layer(Texture& base, const Texture& layer) {
   if (base.pigment.kind != PatternKind::layered) {
     Pigment stack;
     stack.kind = PatternKind::layered;
+    stack.uv_mapping = base.pigment.uv_mapping;  // the layers take the bottom layer's point
     stack.list_pigments = {base.pigment};
     base.pigment = std::move(stack);
   }

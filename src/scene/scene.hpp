@@ -81,6 +81,9 @@ struct Scene {
   std::vector<std::uint8_t> interior_hollow;
   bool any_transparent = false;  // some material can let light through
   bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
+  // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):
+  // shading then asks the shape for its uv or its part's materials.
+  bool uv_or_part_materials = false;
   ColorFT background;
   // sky_sphere: its pigments, bottom layer first, each with the sky's transformations
   // composed after its own, evaluated at the unit direction of a ray that escapes (as a

@@ -3,7 +3,7 @@
 // unfolded cross of POV-Ray's box map), a torus, a mesh2 with uv_vectors and a
 // bicubic_patch, each turned and moved after its texture (uv lives in object space: the
 // object's transformations move the surface under a fixed uv map), plus a sphere whose
-// uv-mapped gradient runs through a colour map and a uv-mapped ripples normal.
+// uv-mapped gradient runs through a colour map and a uv-mapped ripples normal, and a CSG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3.2, -7> look_at <0, 0.3, 0> angle 52 }
@@ -44,4 +44,11 @@ sphere { 0, 0.6
     finish { ambient 0.15 specular 0.4 }
   }
   rotate y*-40 translate <2.2, -0.4, -1.9>
+}
+// CSG: each surface takes the uv of the primitive it belongs to (the sphere's, the cut box's).
+difference {
+  sphere { 0, 1 }
+  box { <0, 0, -2>, <2, 2, 0.2> }
+  texture { pigment { uv_mapping checker rgb 1 rgb <0.9, 0.1, 0.1> scale 0.125 } finish { ambient 0.25 } }
+  scale 0.6 rotate <-20, 20, 0> translate <-0.6, 1.75, 2.5>
 }

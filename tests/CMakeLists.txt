@@ -60,8 +60,8 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 image_test(fog 240 180 50 0.001)
 # uv_mapping: uv checkers on a sphere, a box, a torus, a mesh2 and a bicubic_patch, moved after
 # their textures, a CSG whose surfaces take their primitives' uv, and a uv-mapped gradient with
-# a uv-mapped ripples normal (40.0 dB when
-# added; the rest is the ripples normal, which differs from POV-Ray's as much without uv).
+# a uv-mapped ripples normal (40.0 dB when added; the rest is the ripples normal, which
+# differs from POV-Ray's about as much without uv).
 image_test(uvmap 240 180 38 0.02)
 # Mesh textures: a mesh2 texture_list per face and per vertex, textures of single mesh
 # triangles, uv-mapped lathe, sor and mesh2 (81.5 dB when added).

@@ -66,6 +66,9 @@ image_test(uvmap 240 180 38 0.02)
 # Mesh textures: a mesh2 texture_list per face and per vertex, textures of single mesh
 # triangles, uv-mapped lathe, sor and mesh2 (81.5 dB when added).
 image_test(mesh_textures 240 180 70 0.001)
+# Shadows through a uv-mapped transmitting checker and a per-vertex textured mesh2 triangle
+# (79 dB when added).
+image_test(uvmap_shadows 160 120 70 0.001)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)

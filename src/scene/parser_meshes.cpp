@@ -138,7 +138,7 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
       next();
       expect("{", item);
       const std::size_t n = count_of("uv_vectors");
-      data->uvs.reserve(2 * n);
+      data->uvs.reserve(2 * std::min<std::size_t>(n, 1u << 22));  // a count is not yet a list
       std::size_t i = 0;
       for (; i < n && !peek()->is_symbol("}"); ++i) {
         accept(",");
@@ -152,7 +152,7 @@ MeshDesc Parser::parse_mesh2_body(TokenRef keyword) {
       next();
       expect("{", item);
       const std::size_t n = count_of("uv_indices");
-      data->uv_indices.reserve(3 * n);
+      data->uv_indices.reserve(3 * std::min<std::size_t>(n, 1u << 22));
       std::size_t i = 0;
       for (; i < n && !peek()->is_symbol("}"); ++i) {
         accept(",");

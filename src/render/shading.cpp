@@ -301,7 +301,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
     // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
     // and the colours are blended by the pattern's weights. A nested map recurses.
-    const Texture::Blend blend = texture.blend_at(p);
+    const Texture::Blend blend = texture.blend_at(p, frame.n);
     if (blend.t <= 0) return shade_with(ray, hit, frame, state, *blend.first, known);
     if (blend.t >= 1) return shade_with(ray, hit, frame, state, *blend.second, known);
     RayState first = state, second = state;
@@ -317,7 +317,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   Vec3 n = geometric_n;
   if (texture.normal.active()) n = texture.normal.perturb(n, p);
 
-  const ColorFT pigment = texture.pigment.at(p);
+  const ColorFT pigment = texture.pigment.at(p, n);
   // POV-Ray 3.7: the share of light the surface itself scatters; the rest is filtered or
   // transmitted (older scenes weight the filter by the brightest channel).
   const double att = scene_.language_version >= 3.7

@@ -5,6 +5,9 @@ add_library(solidray_scene
   truetype.cpp
   color_map.cpp
   pattern.cpp
+  warp.cpp
+  cube_patterns.cpp
+  slope_pattern.cpp
   fractal_pattern.cpp
   noise.cpp
   noise_patterns.cpp
@@ -27,6 +30,8 @@ add_library(solidray_scene
   parser_keywords.cpp
   parser_materials.cpp
   parser_pigments.cpp
+  parser_warps.cpp
+  parser_special_patterns.cpp
   parser_image_map.cpp
   parser_height_field.cpp
   parser_meshes.cpp

@@ -56,25 +56,25 @@ const ColorMap& default_color_map(PatternKind kind) {
 namespace {
 
 // The blend of a pigment map's two entries around v (the same search as ColorMap::at).
-ColorFT pigment_map_at(const PigmentMap& map, double v, const Vec3& world_point) {
+ColorFT pigment_map_at(const PigmentMap& map, double v, const Vec3& world_point, const Vec3& normal) {
   const auto& values = map.values;
-  if (!(v > values.front())) return map.pigments.front().at(world_point);  // also NaN
-  if (v >= values.back()) return map.pigments.back().at(world_point);
+  if (!(v > values.front())) return map.pigments.front().at(world_point, normal);  // also NaN
+  if (v >= values.back()) return map.pigments.back().at(world_point, normal);
   const auto upper = std::upper_bound(values.begin(), values.end(), v);
   const std::size_t hi = static_cast<std::size_t>(upper - values.begin());
   const std::size_t lo = hi - 1;
   const double t = (v - values[lo]) / (values[hi] - values[lo]);
-  return mix(map.pigments[lo].at(world_point), map.pigments[hi].at(world_point), t);
+  return mix(map.pigments[lo].at(world_point, normal), map.pigments[hi].at(world_point, normal), t);
 }
 
 // `average`: Σ wᵢ·Pᵢ / Σ wᵢ over the map's entries, every channel (POV-Ray's rule; the
 // values of the map are the weights, in the order written).
-ColorFT average_at(const PigmentMap& map, const Vec3& world_point) {
+ColorFT average_at(const PigmentMap& map, const Vec3& world_point, const Vec3& normal) {
   ColorFT sum{Color(0.0), 0, 0};
   double total = 0;
   for (std::size_t i = 0; i < map.pigments.size(); ++i) {
     const double w = map.values[i];
-    const ColorFT c = map.pigments[i].at(world_point);
+    const ColorFT c = map.pigments[i].at(world_point, normal);
     sum.rgb += c.rgb * w;
     sum.filter += c.filter * w;
     sum.transmit += c.transmit * w;
@@ -87,10 +87,10 @@ ColorFT average_at(const PigmentMap& map, const Vec3& world_point) {
 // The layers composited, top down: what each contributes is its scattering colour
 // rgb·(1 − f − t) weighted by what the layers above let through; `through` ends as the
 // product of all layers' rgb·f + t.
-ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point) {
+ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point, const Vec3& normal) {
   Color surface(0.0), through(1.0);
   for (auto layer = layers.rbegin(); layer != layers.rend(); ++layer) {
-    const ColorFT c = layer->at(world_point);
+    const ColorFT c = layer->at(world_point, normal);
     surface += through * c.rgb * (1 - c.filter - c.transmit);
     through *= c.rgb * c.filter + Color(c.transmit);
     if (max_component(through) <= 0) break;
@@ -106,13 +106,13 @@ ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point) 
 
 }  // namespace
 
-Texture::Blend Texture::blend_at(const Vec3& world_point) const {
+Texture::Blend Texture::blend_at(const Vec3& world_point, const Vec3& normal) const {
   if (map_pattern.is_list()) {
     const std::size_t i = static_cast<std::size_t>(map_pattern.index(world_point));
     const Texture* entry = &map_textures[std::min(i, map_textures.size() - 1)];
     return {entry, entry, 0.0};
   }
-  const double v = map_pattern.value(world_point);
+  const double v = map_pattern.value(world_point, normal);
   if (!(v > map_values.front())) return {&map_textures.front(), &map_textures.front(), 0.0};  // also NaN
   if (v >= map_values.back()) return {&map_textures.back(), &map_textures.back(), 0.0};
   const auto upper = std::upper_bound(map_values.begin(), map_values.end(), v);
@@ -157,18 +157,18 @@ void add_texture_layer(Texture& base, const Texture& layer) {
   if (!base.normal.active() && layer.normal.active()) base.normal = layer.normal;
 }
 
-ColorFT Pigment::at(const Vec3& world_point) const {
+ColorFT Pigment::at(const Vec3& world_point, const Vec3& normal) const {
   if (kind == PatternKind::solid) return colors[0];
-  if (kind == PatternKind::layered) return layered_at(list_pigments, world_point);
-  if (kind == PatternKind::average) return pigment_map.empty() ? colors[0] : average_at(pigment_map, world_point);
+  if (kind == PatternKind::layered) return layered_at(list_pigments, world_point, normal);
+  if (kind == PatternKind::average) return pigment_map.empty() ? colors[0] : average_at(pigment_map, world_point, normal);
   if (kind == PatternKind::image_map) return image_map.at(pattern_point(world_point));
   if (is_list()) {
     const std::size_t i = static_cast<std::size_t>(index(world_point));
-    if (!list_pigments.empty()) return list_pigments[std::min(i, list_pigments.size() - 1)].at(world_point);
+    if (!list_pigments.empty()) return list_pigments[std::min(i, list_pigments.size() - 1)].at(world_point, normal);
     return colors[std::min(i, colors.size() - 1)];
   }
-  const double v = value(world_point);
-  if (!pigment_map.empty()) return pigment_map_at(pigment_map, v, world_point);
+  const double v = value(world_point, normal);
+  if (!pigment_map.empty()) return pigment_map_at(pigment_map, v, world_point, normal);
   return (color_map.empty() ? default_color_map(kind) : color_map).at(v);
 }
 

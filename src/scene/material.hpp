@@ -76,7 +76,8 @@ struct Pigment : Pattern {
   ColorMap color_map;
   PigmentMap pigment_map;
 
-  ColorFT at(const Vec3& world_point) const;
+  // `normal`: the unit shading normal there, for slope patterns (zero where none is known).
+  ColorFT at(const Vec3& world_point, const Vec3& normal = Vec3(0, 0, 0)) const;
   // Whether some point of the pigment lets light through (filter or transmit above 0).
   bool can_transmit() const;
   // Moves the pigment and every pigment inside it (a transformation written after it).
@@ -139,7 +140,7 @@ struct Texture {
     const Texture* second;
     double t;
   };
-  Blend blend_at(const Vec3& world_point) const;
+  Blend blend_at(const Vec3& world_point, const Vec3& normal = Vec3(0, 0, 0)) const;
   // Sets `pigment` to the pattern's blend of the entries' pigments (after the entries or
   // map_pattern change).
   void update_blended_pigment();

@@ -44,7 +44,7 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
   }
   if (mapped()) {
     // The entries around the pattern value (the same search as a colour map's).
-    const double v = value(world_point);
+    const double v = value(world_point, n);
     if (!(v > map_values.front())) return map_normals.front().perturb(n, world_point);  // also NaN
     if (v >= map_values.back()) return map_normals.back().perturb(n, world_point);
     const auto upper = std::upper_bound(map_values.begin(), map_values.end(), v);
@@ -67,7 +67,7 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     Vec3 sum{0, 0, 0};
     for (const Vec3& t : corners) {
       const Vec3 sample = world_from_pattern.point(world_from_pattern.inverse_point(world_point) + t * delta);
-      sum = sum + t * value(sample);
+      sum = sum + t * value(sample, n);
     }
     // A bump of height v pushes the normal down its slope: n − k·∇v. k for the noise normals
     // was chosen so that they tilt about as much as POV-Ray's own formulas do (compared in

@@ -335,7 +335,14 @@ class Parser {
   // height_field { … } up to its modifiers (parser_height_field.cpp).
   HeightFieldDesc parse_height_field_parameters(TokenRef keyword);
   void parse_turbulence_item(Turbulence& turbulence);
-  void parse_warp(Pattern& pattern);
+  void parse_warp(Pattern& pattern);  // parser_warps.cpp
+  // parser_special_patterns.cpp: slope's block, the object pattern (of colours or pigments,
+  // or of textures), the old tiles texture.
+  void parse_slope(SlopeParams& slope);
+  std::shared_ptr<const Shape> parse_pattern_object();
+  void parse_object_pattern(Pigment& pigment);
+  void parse_object_texture(Texture& texture);
+  void parse_tiles_texture(Texture& texture);
   bool parse_pattern_modifier(Pattern& pattern);
   // A value pattern's keyword (read) and the numbers after it: gradient's axis, spiral1's
   // arms, a fractal's set, constant and iterations. `pigment_waves`: marble, wood and

@@ -326,6 +326,10 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
       parse_normal_body(texture.normal);
     } else if (w == "checker" || w == "hexagon" || w == "brick" || value_pattern(w)) {
       parse_texture_pattern(texture, t);
+    } else if (w == "object") {
+      parse_object_texture(texture);
+    } else if (w == "tiles") {
+      parse_tiles_texture(texture);
     } else if (w == "texture_map") {
       parse_texture_map(texture, t);
     } else if (auto tr = parse_transform_item(t)) {

@@ -19,8 +19,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "cells",   "density_file", "facets",  "object", "pavement",
-      "quilted", "spiral2",      "square",  "tiling", "triangular"};
+      "density_file", "facets", "pavement", "spiral2", "square", "tiling", "triangular"};
   return patterns.contains(w);
 }
 
@@ -37,7 +36,8 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"ripples", PatternKind::ripples},   {"waves", PatternKind::waves},         {"crackle", PatternKind::crackle},
       {"bumps", PatternKind::bumps},       {"dents", PatternKind::dents},         {"spiral1", PatternKind::spiral1},
       {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal},
-      {"pigment_pattern", PatternKind::pigment_pattern}};
+      {"pigment_pattern", PatternKind::pigment_pattern}, {"quilted", PatternKind::quilted},
+      {"cells", PatternKind::cells},       {"slope", PatternKind::slope}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -115,6 +115,11 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
       }
       if (value_pattern(w)) {
         parse_value_pattern(pigment, next(), true);
+        continue;
+      }
+      if (w == "object") {
+        next();
+        parse_object_pattern(pigment);
         continue;
       }
       if (w == "function") {
@@ -236,6 +241,8 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     parse_pigment_items(inner, "}");
     next();
     pattern.sub_pigment = std::make_shared<const Pigment>(std::move(inner));
+  } else if (pattern.kind == PatternKind::slope) {
+    parse_slope(pattern.slope);
   } else if (pattern.kind == PatternKind::spiral1) {
     pattern.spiral_arms = parse_float("the number of arms of spiral1");
   } else if (pattern.kind == PatternKind::fractal) {
@@ -306,6 +313,11 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
       pattern.fractal.interior = static_cast<int>(type);
       pattern.fractal.interior_factor = factor;
     }
+    return true;
+  }
+  if (pattern.kind == PatternKind::quilted && (w == "control0" || w == "control1")) {
+    next();
+    (w == "control0" ? pattern.control0 : pattern.control1) = parse_float(w);
     return true;
   }
   if (w == "phase") {
@@ -386,38 +398,6 @@ void Parser::parse_turbulence_item(Turbulence& turbulence) {
   } else {
     turbulence.params.lambda = parse_float("lambda");
   }
-}
-
-// warp { turbulence T [octaves N] [omega F] [lambda F] }. Other warps are parsed and ignored.
-void Parser::parse_warp(Pattern& pigment) {
-  const TokenRef open = peek();
-  expect("{", "warp");
-  PatternWarp warp;
-  warp.warp_from_pattern = pigment.world_from_pattern;
-  bool turbulence = false;
-  while (true) {
-    const TokenRef t = peek();
-    if (t->is_symbol("}")) {
-      next();
-      break;
-    }
-    if (t->is_word("turbulence") || t->is_word("octaves") || t->is_word("omega") || t->is_word("lambda")) {
-      turbulence = true;
-      parse_turbulence_item(warp.turbulence);
-      continue;
-    }
-    if (t->kind == TokenKind::identifier && is_reserved_word(t->text)) {
-      next();
-      if (!warned("warp " + t->text))
-        warn_once("warp " + t->text, t.where(), fmt::format("warp '{}' is not supported yet; ignored", t->text));
-      skip_to_block_end("warp");
-      next();
-      return;
-    }
-    error_expected("turbulence, octaves, omega, lambda or '}' in warp { }", t);
-  }
-  (void)open;
-  if (turbulence && warp.turbulence.active()) pigment.warps.push_back(warp);
 }
 
 // color_map { [v colour] … } | color_map { Ident } | the old form [v0 v1 colour0 colour1].
@@ -631,7 +611,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "facets" || w == "quilted" || w == "function" || w == "average" ||
+      if (w == "facets" || w == "object" || w == "tiles" || w == "function" || w == "average" ||
           w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         skip_unsupported();  // an unsupported normal pattern: smooth
       } else {

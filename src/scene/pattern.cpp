@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "geometry/shape.hpp"
+#include "scene/cube_patterns.hpp"
 #include "scene/material.hpp"
 #include "scene/noise_patterns.hpp"
 
@@ -107,6 +109,14 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
       return hexagon_index(p);
     case PatternKind::brick:
       return brick_index(p, pattern.brick_size, pattern.mortar);
+    case PatternKind::object:
+      return pattern.object && pattern.object->inside(p) ? 1 : 0;
+    case PatternKind::quilted:
+      return quilted_value(p, pattern.control0, pattern.control1);
+    case PatternKind::cells:
+      return cells_value(p);
+    case PatternKind::slope:  // no surface here (a function of the pattern): a zero normal
+      return slope_value(pattern.slope, p, pattern.world_from_pattern.point(p), Vec3(0, 0, 0));
     case PatternKind::gradient: {
       // POV-Ray reduces values above 1 here, modulo exactly 1 (negative values wrap later).
       const double v = dot(p, pattern.gradient_axis);
@@ -182,6 +192,7 @@ int Pattern::list_size() const {
   switch (kind) {
     case PatternKind::checker:
     case PatternKind::brick:
+    case PatternKind::object:
       return 2;
     case PatternKind::hexagon:
       return 3;
@@ -192,15 +203,15 @@ int Pattern::list_size() const {
 
 Vec3 Pattern::displaced(Vec3 p) const {
   // The warps act from the outermost (written last) inwards.
-  for (auto w = warps.rbegin(); w != warps.rend(); ++w)
-    p = w->warp_from_pattern.inverse_point(w->turbulence.displace(w->warp_from_pattern.point(p)));
+  for (auto w = warps.rbegin(); w != warps.rend(); ++w) p = w->apply(p);
   const bool internal_turbulence = kind == PatternKind::marble || kind == PatternKind::wood || kind == PatternKind::agate;
   if (turbulence.active() && !internal_turbulence) p = turbulence.displace(p);
   return p;
 }
 
-double Pattern::value(const Vec3& world_point) const {
-  const double raw = raw_pattern_value(*this, pattern_point(world_point));
+double Pattern::value(const Vec3& world_point, const Vec3& normal) const {
+  const Vec3 p = pattern_point(world_point);
+  const double raw = kind == PatternKind::slope ? slope_value(slope, p, world_point, normal) : raw_pattern_value(*this, p);
   return shape_value(raw, frequency, phase, wave, wave_exponent);
 }
 
@@ -214,6 +225,8 @@ int Pattern::index(const Vec3& world_point) const {
       return hexagon_index(p);
     case PatternKind::brick:
       return brick_index(p, brick_size, mortar);
+    case PatternKind::object:
+      return object && object->inside(p) ? 1 : 0;
     default:
       return 0;
   }

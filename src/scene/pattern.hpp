@@ -9,9 +9,12 @@
 #include "scene/fractal_pattern.hpp"
 #include "scene/image_map.hpp"
 #include "scene/noise.hpp"
+#include "scene/slope_pattern.hpp"
+#include "scene/warp.hpp"
 
 namespace solidray {
 
+class Shape;
 struct Pigment;
 
 // The patterns of POV-Ray's pigments (and later normals): a function of the point in pattern
@@ -23,6 +26,7 @@ enum class PatternKind {
   checker,
   hexagon,
   brick,
+  object,  // object { OBJECT A B }: entry 1 inside the object, 0 outside
   // value patterns without noise
   gradient,
   radial,
@@ -40,6 +44,9 @@ enum class PatternKind {
   fractal,
   // pigment_pattern { pigment }: the pigment's grey (0.297 r + 0.589 g + 0.114 b)
   pigment_pattern,
+  quilted,  // cube_patterns.hpp
+  cells,    // cube_patterns.hpp
+  slope,    // slope_pattern.hpp: needs the surface normal
   // value patterns built on noise
   bozo,
   spotted,
@@ -67,22 +74,6 @@ enum class PatternKind {
 // triangle 2v then 2(1 − v), scallop |sin πv|, cubic 3v² − 2v³, poly vᵉ.
 enum class WaveType { ramp, sine, triangle, scallop, cubic, poly };
 
-// `turbulence <t> octaves n omega ω lambda λ`: the point is displaced by t ⊙ Σ ωᵏ·noise(λᵏ p).
-struct Turbulence {
-  Vec3 amount{0, 0, 0};
-  TurbulenceParams params;
-  bool active() const { return amount.x != 0 || amount.y != 0 || amount.z != 0; }
-  Vec3 displace(const Vec3& p) const { return p + amount * vector_turbulence(p, params); }
-};
-
-// `warp { turbulence … }`: a displacement applied at its place among the pattern's
-// transformations. `warp_from_pattern` holds the transformations written before the warp,
-// so that later ones move the warped pattern as a whole.
-struct PatternWarp {
-  Transform warp_from_pattern;
-  Turbulence turbulence;
-};
-
 struct Pattern {
   using Kind = PatternKind;
   Kind kind = Kind::solid;
@@ -102,6 +93,10 @@ struct Pattern {
   // pigment_pattern's pigment, evaluated at the point in this pattern's space (so the
   // pattern's transformations move it, and transformations written inside it move it alone)
   std::shared_ptr<const Pigment> sub_pigment;
+  double control0 = 1, control1 = 1;  // quilted
+  SlopeParams slope;
+  // The object pattern's solid, in pattern space (its own transformations inside it).
+  std::shared_ptr<const Shape> object;
 
   // Classic turbulence: the last displacement before the pattern is evaluated (marble, wood
   // and agate use it inside their own formulas instead).
@@ -113,7 +108,9 @@ struct Pattern {
   WaveType wave = WaveType::ramp;
   double wave_exponent = 1.0;  // poly_wave
 
-  bool is_list() const { return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick; }
+  bool is_list() const {
+    return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick || kind == Kind::object;
+  }
   // How many entries a list pattern selects among (0 for the others).
   int list_size() const;
 
@@ -127,7 +124,8 @@ struct Pattern {
   // pattern_point() past the transform: the warps, then classic turbulence.
   Vec3 displaced(Vec3 p) const;
   // The shaped value in [0, 1] (frequency, phase and wave applied) of a value pattern.
-  double value(const Vec3& world_point) const;
+  // `normal`: the unit shading normal at the point, for slope (zero where none is known).
+  double value(const Vec3& world_point, const Vec3& normal = Vec3(0, 0, 0)) const;
   // The entry a list pattern selects: 0 … list_size() − 1.
   int index(const Vec3& world_point) const;
 

@@ -54,6 +54,10 @@ target_compile_definitions(solidray_scene PRIVATE
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
   pattern_test.cpp
+  pattern_parser_test.cpp
+  warp_test.cpp
+  cube_patterns_test.cpp
+  slope_pattern_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
   truetype_test.cpp

@@ -13,6 +13,10 @@ namespace solidray {
 // 3.7's pattern function to 10⁻⁸ (cube_patterns_test.cpp).
 double quilted_value(const Vec3& p, double control0, double control1);
 
+// The quilted normal's own tilt (POV-Ray's specialised quilted normal): the offset d from
+// the cube's centre scaled by the Bézier, d·B(|d|).
+Vec3 quilted_tilt(const Vec3& p, double control0, double control1);
+
 // cells: one pseudo-random value in [0, 1) for each unit cube. POV-Ray's values come from its
 // own random table; these from solidray's hash (noise.hpp's cell_point), with the same
 // uniform distribution but other values.

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "scene/material.hpp"
+#include "scene/cube_patterns.hpp"
 #include "scene/noise_patterns.hpp"
 
 namespace solidray {
@@ -59,6 +60,13 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
   Vec3 slope;  // in pattern space
   if (kind == PatternKind::ripples || kind == PatternKind::waves) {
     slope = wave_slope(*this, pattern_point(world_point), kind == PatternKind::waves);
+  } else if (kind == PatternKind::quilted) {
+    // POV-Ray's own quilted normal: the normal leans along the offset from the cube's centre,
+    // n + amount·(2/√3)·d·B(|d|). Measured from POV-Ray 3.7's perturbed normals (read back
+    // through slope pigments on a plane, to 10⁻⁴ for amounts 0.3 … 3 and pattern scales
+    // 0.5 … 2); solidray's renders of those planes are byte-identical.
+    constexpr double two_over_root3 = 1.1547005383792515;
+    slope = quilted_tilt(pattern_point(world_point), control0, control1) * two_over_root3;
   } else {
     // The gradient of the value from four samples at the corners of a tetrahedron around the
     // point, δ = 0.02 pattern units away: Σ tᵢ·v(p + δ tᵢ) ≈ 4δ·∇v for tᵢ = (±1, ±1, ±1).

@@ -43,6 +43,30 @@ TEST(PatternParser, QuiltedControlsAndCells) {
   EXPECT_EQ(first_pigment("cells").kind, PatternKind::cells);
 }
 
+TEST(PatternParser, QuiltedNormalTiltsAsPovRays) {
+  // POV-Ray 3.7's perturbed normals of `plane { y, 0.3 normal { quilted 1 } }`, read back from
+  // 16-bit renders of slope x, y and z pigments on it.
+  const auto d = parse("plane { y, 0.3 normal { quilted 1 } }\nplane { y, 0.3 normal { quilted 1 scale 0.5 } }");
+  const Normal& n = d.objects.at(0).texture->normal;
+  struct Case {
+    Vec3 p, n;
+  };
+  const Case cases[] = {{{0.828, 0.3, 0.828}, {0.3597, 0.8609, 0.3597}},
+                        {{0.047, 0.3, 0.047}, {-0.4783, 0.7366, -0.4783}},
+                        {{0.359, 0.3, 0.516}, {-0.1059, 0.9943, 0.0118}}};
+  for (const Case& c : cases) {
+    const Vec3 got = n.perturb({0, 1, 0}, c.p);
+    EXPECT_NEAR(got.x, c.n.x, 2e-3) << c.p.x << ' ' << c.p.z;
+    EXPECT_NEAR(got.y, c.n.y, 2e-3) << c.p.x << ' ' << c.p.z;
+    EXPECT_NEAR(got.z, c.n.z, 2e-3) << c.p.x << ' ' << c.p.z;
+  }
+  // The tilt does not depend on the pattern's (uniform) scale, as in POV-Ray.
+  const Normal& half = d.objects.at(1).texture->normal;
+  const Vec3 a = n.perturb({0, 1, 0}, {0.828, 0.3, 0.828}), b = half.perturb({0, 1, 0}, {0.414, 0.15, 0.414});
+  EXPECT_NEAR(a.x, b.x, 1e-12);
+  EXPECT_NEAR(a.y, b.y, 1e-12);
+}
+
 TEST(PatternParser, ObjectPatternIsInsideOrOutside) {
   const auto d = parse(
       "#declare S = sphere { <1, 0, 0>, 0.5 }\n"

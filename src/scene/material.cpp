@@ -160,7 +160,13 @@ void add_texture_layer(Texture& base, const Texture& layer) {
 ColorFT Pigment::at(const Vec3& world_point, const Vec3& normal) const {
   if (kind == PatternKind::solid) return colors[0];
   if (kind == PatternKind::layered) return layered_at(list_pigments, world_point, normal);
-  if (kind == PatternKind::average) return pigment_map.empty() ? colors[0] : average_at(pigment_map, world_point, normal);
+  if (kind == PatternKind::average) {
+    if (pigment_map.empty()) return colors[0];
+    // The average's own warps move the point its entries see, as in POV-Ray (the black holes
+    // of its blkhole.pov example act on an average pigment).
+    if (warps.empty()) return average_at(pigment_map, world_point, normal);
+    return average_at(pigment_map, world_from_pattern.point(pattern_point(world_point)), normal);
+  }
   if (kind == PatternKind::image_map) return image_map.at(pattern_point(world_point));
   if (is_list()) {
     const std::size_t i = static_cast<std::size_t>(index(world_point));

@@ -116,6 +116,12 @@ TEST(PatternParser, WarpsInOrder) {
   EXPECT_NEAR(r.value({3, 0, 0}), 0.5, 1e-9);
 }
 
+TEST(PatternParser, AnAveragesWarpsMoveItsEntries) {
+  // As in POV-Ray's blkhole.pov, whose black holes act on an average pigment.
+  const Pigment& p = first_pigment("average pigment_map { [1 gradient x] [1 gradient x] } warp { repeat 0.5 * x }");
+  EXPECT_NEAR(p.at({0.7, 0, 0}).rgb.r, 0.2, 1e-9);
+}
+
 TEST(PatternParser, BlackHoleRepeatIsWidenedToFitTheHole) {
   const auto d = parse("sphere { 0, 1 pigment { bozo warp { black_hole <0.2, 0.5, 0>, 0.4 repeat <0.5, 1, 0> } } }");
   const BlackHoleWarp& b = d.objects.at(0).texture->pigment.warps.at(0).black_hole;

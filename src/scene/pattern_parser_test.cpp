@@ -36,11 +36,24 @@ TEST(PatternParser, SlopeTakesTheNormal) {
   EXPECT_EQ(r.slope.point, Vec3(1, 2, 3));
 }
 
+TEST(PatternParser, SlopeChoosesTexturesByTheNormal) {
+  // A slope texture_map (checked against POV-Ray's render: identical pixels).
+  const auto d = parse(
+      "sphere { 0, 1 texture { slope { y, 0.5, 1 } texture_map { [0 finish { phong 0.1 }] [1 finish { phong 0.9 }] } } }");
+  const Texture& t = first_texture(d);
+  EXPECT_EQ(t.blend_at({0, 1, 0}, {0, 1, 0}).first->finish.phong, 0.9);   // facing up: the last entry
+  EXPECT_EQ(t.blend_at({1, 0, 0}, {1, 0, 0}).first->finish.phong, 0.1);   // across: slope ½, stretched to 0
+  EXPECT_NEAR(t.blend_at({0, 0, 0}, normalize(Vec3(1, 1, 0))).t, 0.5, 1e-9);  // 45°: slope ¾ → ½
+}
+
 TEST(PatternParser, QuiltedControlsAndCells) {
   const Pigment& p = first_pigment("quilted control0 0 control1 0");
   EXPECT_EQ(p.kind, PatternKind::quilted);
   EXPECT_NEAR(p.value({0, 0, 0}), 0.375, 1e-9);  // POV-Ray's corner value for these controls
   EXPECT_EQ(first_pigment("cells").kind, PatternKind::cells);
+  const auto d = parse("sphere { 0, 1 texture { cells texture_map { [0 finish { phong 0 }] [1 finish { phong 1 }] } } }");
+  const Texture::Blend b = first_texture(d).blend_at({0.5, 0.5, 0.5});
+  EXPECT_EQ(b.t, first_texture(d).blend_at({0.9, 0.1, 0.2}).t);  // one value per unit cube
 }
 
 TEST(PatternParser, QuiltedNormalTiltsAsPovRays) {

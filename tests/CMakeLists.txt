@@ -163,6 +163,9 @@ image_test(patterns 320 240 40 0.005)
 # slope, quilted, the object pattern, the tiles texture and the warps repeat, black_hole,
 # planar, cylindrical, spherical and toroidal (101.8 dB when added).
 image_test(warps_and_patterns 320 240 60 0.001)
+# The quilted normal's own tilt, lit, and a slope pigment under it (identical to POV-Ray's
+# render when added).
+image_test(quilted_normals 240 180 60 0.001)
 # Noise patterns (bozo, spotted, marble, wood, agate, granite, wrinkles, crackle, ripples,
 # waves, warp { turbulence }, turbulence with octaves/omega/lambda) on solidray's own noise:
 # compared blurred by 8 pixels (28.1 dB when added; unblurred 16.7 dB) and by mean colour

@@ -74,7 +74,7 @@ void Parser::parse_warp(Pattern& pattern) {
       } else if (t->is_word("repeat")) {
         const Where at = peek().where();
         b.repeat = parse_vector("the black hole's repeat");
-        if (b.repeat.x < 0 || b.repeat.y < 0 || b.repeat.z < 0) error(at, "a black hole's repeat is not negative");
+        if (b.repeat.x < 0 || b.repeat.y < 0 || b.repeat.z < 0) error(at, "a black hole's repeat must not be negative");
       } else if (t->is_word("turbulence")) {
         const Numeric n = parse_numeric("a float or vector for {}", "turbulence");
         b.jitter = n.is_scalar() ? Vec3(n.value(), n.value(), n.value()) : n.as_vec3();

@@ -242,7 +242,9 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     next();
     pattern.sub_pigment = std::make_shared<const Pigment>(std::move(inner));
   } else if (pattern.kind == PatternKind::slope) {
-    parse_slope(pattern.slope);
+    SlopeParams slope;
+    parse_slope(slope);
+    pattern.slope = std::make_shared<const SlopeParams>(slope);
   } else if (pattern.kind == PatternKind::spiral1) {
     pattern.spiral_arms = parse_float("the number of arms of spiral1");
   } else if (pattern.kind == PatternKind::fractal) {

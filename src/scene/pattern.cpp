@@ -116,7 +116,7 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
     case PatternKind::cells:
       return cells_value(p);
     case PatternKind::slope:  // no surface here (a function of the pattern): a zero normal
-      return slope_value(pattern.slope, p, pattern.world_from_pattern.point(p), Vec3(0, 0, 0));
+      return pattern.slope ? slope_value(*pattern.slope, p, pattern.world_from_pattern.point(p), Vec3(0, 0, 0)) : 0;
     case PatternKind::gradient: {
       // POV-Ray reduces values above 1 here, modulo exactly 1 (negative values wrap later).
       const double v = dot(p, pattern.gradient_axis);
@@ -211,7 +211,8 @@ Vec3 Pattern::displaced(Vec3 p) const {
 
 double Pattern::value(const Vec3& world_point, const Vec3& normal) const {
   const Vec3 p = pattern_point(world_point);
-  const double raw = kind == PatternKind::slope ? slope_value(slope, p, world_point, normal) : raw_pattern_value(*this, p);
+  const double raw = kind == PatternKind::slope && slope ? slope_value(*slope, p, world_point, normal)
+                                                         : raw_pattern_value(*this, p);
   return shape_value(raw, frequency, phase, wave, wave_exponent);
 }
 

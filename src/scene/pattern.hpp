@@ -94,7 +94,9 @@ struct Pattern {
   // pattern's transformations move it, and transformations written inside it move it alone)
   std::shared_ptr<const Pigment> sub_pigment;
   double control0 = 1, control1 = 1;  // quilted
-  SlopeParams slope;
+  // slope's parameters (held apart: a pattern is copied often while scenes are built, and few
+  // are slopes); set whenever kind is slope.
+  std::shared_ptr<const SlopeParams> slope;
   // The object pattern's solid, in pattern space (its own transformations inside it).
   std::shared_ptr<const Shape> object;
 

@@ -27,13 +27,13 @@ TEST(PatternParser, SlopeTakesTheNormal) {
   EXPECT_NEAR(p.at({0, 1, 0}, {0, 1, 0}).rgb.r, 1.0, 1e-4);  // the map's end (1.00001 wrap)
   EXPECT_NEAR(p.at({1, 0, 0}, {1, 0, 0}).rgb.r, 0.5, 1e-9);
   const Pigment& q = first_pigment("slope { -y*2, 0, 0.5 altitude x*3, -1, 1 }");
-  EXPECT_EQ(q.slope.direction_length, 2);
-  EXPECT_EQ(q.slope.altitude_length, 3);
-  EXPECT_EQ(q.slope.alt_lo, -1);
-  EXPECT_EQ(q.slope.hi, 0.5);
+  EXPECT_EQ(q.slope->direction_length, 2);
+  EXPECT_EQ(q.slope->altitude_length, 3);
+  EXPECT_EQ(q.slope->alt_lo, -1);
+  EXPECT_EQ(q.slope->hi, 0.5);
   const Pigment& r = first_pigment("slope { point_at <1, 2, 3>, 0.1, 0.9 }");
-  EXPECT_TRUE(r.slope.point_at);
-  EXPECT_EQ(r.slope.point, Vec3(1, 2, 3));
+  EXPECT_TRUE(r.slope->point_at);
+  EXPECT_EQ(r.slope->point, Vec3(1, 2, 3));
 }
 
 TEST(PatternParser, SlopeChoosesTexturesByTheNormal) {

@@ -166,6 +166,10 @@ image_test(warps_and_patterns 320 240 60 0.001)
 # The quilted normal's own tilt, lit, and a slope pigment under it (identical to POV-Ray's
 # render when added).
 image_test(quilted_normals 240 180 60 0.001)
+# The facets normal (size and coords forms), whose facets come from solidray's own hash:
+# compared blurred by 8 pixels (35.9 dB when added; unblurred 27.9 dB) and by mean colour
+# (0.8 of 255 when added).
+noise_image_test(facets_normals 240 180 8 33 2)
 # Noise patterns (bozo, spotted, marble, wood, agate, granite, wrinkles, crackle, ripples,
 # waves, warp { turbulence }, turbulence with octaves/omega/lambda) on solidray's own noise:
 # compared blurred by 8 pixels (28.1 dB when added; unblurred 16.7 dB) and by mean colour

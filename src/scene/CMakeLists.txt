@@ -8,6 +8,7 @@ add_library(solidray_scene
   warp.cpp
   cube_patterns.cpp
   slope_pattern.cpp
+  facets_normal.cpp
   fractal_pattern.cpp
   noise.cpp
   noise_patterns.cpp
@@ -58,6 +59,7 @@ solidray_add_tests(scene_test solidray_scene
   warp_test.cpp
   cube_patterns_test.cpp
   slope_pattern_test.cpp
+  facets_normal_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
   truetype_test.cpp

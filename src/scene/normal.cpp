@@ -6,6 +6,7 @@
 
 #include "scene/material.hpp"
 #include "scene/cube_patterns.hpp"
+#include "scene/facets_normal.hpp"
 #include "scene/noise_patterns.hpp"
 
 namespace solidray {
@@ -56,6 +57,22 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     const double len = length(mixed);
     // Two opposite tilts can cancel: the geometric normal is then the only sensible answer.
     return len > 1e-12 && std::isfinite(len) ? mixed * (1 / len) : n;
+  }
+  if (kind == PatternKind::facets) {
+    // Not a slope: the normal (in pattern space) snaps to a facet's; the amount is unused.
+    const Vec3 in_pattern = normalize(world_from_pattern.inverse().normal(n));
+    Vec3 faceted;
+    if (facets_coords > 0) {
+      // The cell's vector across the surface only: the tilt atan(C·|v|) stays below 90°,
+      // as POV-Ray's does (43° median for C = 3).
+      const Vec3 v = facets_cell_tilt(pattern_point(world_point));
+      faceted = in_pattern + (v - in_pattern * dot(v, in_pattern)) * facets_coords;
+    } else {
+      faceted = facets_by_size(in_pattern, facets_size);
+    }
+    const Vec3 out = world_from_pattern.normal(faceted);
+    const double len = length(out);
+    return len > 1e-12 && std::isfinite(len) ? out * (1 / len) : n;
   }
   Vec3 slope;  // in pattern space
   if (kind == PatternKind::ripples || kind == PatternKind::waves) {

@@ -317,6 +317,19 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
     }
     return true;
   }
+  if (pattern.kind == PatternKind::facets && (w == "size" || w == "coords")) {
+    next();
+    const Where at = peek().where();
+    const double v = parse_float(w);
+    if (w == "size") {
+      if (!(v > 0)) error(at, "facets' size must be positive");
+      pattern.facets_size = v;
+    } else {
+      if (v < 0) error(at, "facets' coords must not be negative");
+      pattern.facets_coords = v;
+    }
+    return true;
+  }
   if (pattern.kind == PatternKind::quilted && (w == "control0" || w == "control1")) {
     next();
     (w == "control0" ? pattern.control0 : pattern.control1) = parse_float(w);
@@ -578,6 +591,18 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
       continue;
     }
+    if (w == "facets") {
+      // facets [amount] [size S | coords C]: the amount is read and unused, as in POV-Ray.
+      next();
+      normal.map_normals.clear();
+      normal.kind = PatternKind::facets;
+      normal.facets_size = 0.1;
+      normal.facets_coords = 0;
+      accept(",");
+      if (starts_expression(peek()) && !peek()->is_symbol("<")) parse_float("the facets amount");
+      normal.amount = 1;
+      continue;
+    }
     if (w == "normal_map") {
       next();
       if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick); give its normals as 'normal {…}' entries");
@@ -613,7 +638,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "facets" || w == "object" || w == "tiles" || w == "function" || w == "average" ||
+      if (w == "object" || w == "tiles" || w == "function" || w == "average" ||
           w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
         skip_unsupported();  // an unsupported normal pattern: smooth
       } else {

@@ -691,7 +691,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
     object { B }
     sphere { 0, 1
-      normal { facets 0.5 scale 0.1 }
+      normal { tiling 3 scale 0.1 }
       interior { ior 1.5 caustics 1 }
       finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic irid { 0.3 } }
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
@@ -700,7 +700,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'julia_fractal'", "'ovus'", "'sphere_sweep'",   "'facets'",
+  std::vector<std::string> expected = {"'julia_fractal'", "'ovus'", "'sphere_sweep'",   "'tiling'",
                                        "'caustics'", "'irid'", "'pavement'", "'rainbow'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)

@@ -47,6 +47,7 @@ enum class PatternKind {
   quilted,  // cube_patterns.hpp
   cells,    // cube_patterns.hpp
   slope,    // slope_pattern.hpp: needs the surface normal
+  facets,   // normals only (facets_normal.hpp)
   // value patterns built on noise
   bozo,
   spotted,
@@ -94,6 +95,7 @@ struct Pattern {
   // pattern's transformations move it, and transformations written inside it move it alone)
   std::shared_ptr<const Pigment> sub_pigment;
   double control0 = 1, control1 = 1;  // quilted
+  double facets_size = 0.1, facets_coords = 0;  // facets: the coords form when coords > 0
   // slope's parameters (held apart: a pattern is copied often while scenes are built, and few
   // are slopes); set whenever kind is slope.
   std::shared_ptr<const SlopeParams> slope;

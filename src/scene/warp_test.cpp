@@ -85,6 +85,29 @@ TEST(BlackHoleWarp, RepeatCopiesTheHoleIntoEveryBox) {
   for (const Case& c : cases) expect_near(black_hole_warp(w, c.p), c.q, 1e-6, c.p);
 }
 
+TEST(BlackHoleWarp, TurbulenceMovesEachCopyWithinItsBox) {
+  // POV-Ray's jitter comes from its random table, solidray's from its hash: only the rule is
+  // checked — each box's hole moves by turbulence ⊙ [0, 1)³, the same way every time.
+  BlackHoleWarp w;
+  w.centre = {0.5, 0.5, 0};
+  w.radius = 0.3;
+  w.repeat = {2, 2, 0};
+  w.jitter = {0.5, 0.5, 0};
+  int moved = 0;
+  for (int box = 0; box < 20; ++box) {
+    // The warp is the identity exactly outside the hole: find where the hole went by probing
+    // points of the box at the un-jittered centre and around it.
+    const Vec3 at(2.0 * box + 0.5, 0.5, 0);
+    const Vec3 q = black_hole_warp(w, at);
+    EXPECT_EQ(q, black_hole_warp(w, at));  // deterministic
+    if (!(q == at)) ++moved;
+    // Far from any possible centre (the box's corner region) nothing moves.
+    const Vec3 far(2.0 * box + 1.95, 1.95, 0);
+    EXPECT_EQ(black_hole_warp(w, far), far);
+  }
+  EXPECT_GT(moved, 0);
+}
+
 TEST(MappingWarps, MatchPovRay) {
   const Vec3 p1(0.3, 0.2, 0.1), p2(1.3, -0.7, 2.5), p3(-2, 1.5, -0.5);
   MappingWarp m;

@@ -5,6 +5,10 @@ add_library(solidray_scene
   truetype.cpp
   color_map.cpp
   pattern.cpp
+  warp.cpp
+  cube_patterns.cpp
+  slope_pattern.cpp
+  facets_normal.cpp
   fractal_pattern.cpp
   noise.cpp
   noise_patterns.cpp
@@ -27,6 +31,8 @@ add_library(solidray_scene
   parser_keywords.cpp
   parser_materials.cpp
   parser_pigments.cpp
+  parser_warps.cpp
+  parser_special_patterns.cpp
   parser_image_map.cpp
   parser_height_field.cpp
   parser_meshes.cpp
@@ -50,6 +56,11 @@ target_compile_definitions(solidray_scene PRIVATE
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
   pattern_test.cpp
+  pattern_parser_test.cpp
+  warp_test.cpp
+  cube_patterns_test.cpp
+  slope_pattern_test.cpp
+  facets_normal_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
   truetype_test.cpp

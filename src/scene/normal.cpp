@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "scene/material.hpp"
+#include "scene/cube_patterns.hpp"
+#include "scene/facets_normal.hpp"
 #include "scene/noise_patterns.hpp"
 
 namespace solidray {
@@ -44,7 +46,7 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
   }
   if (mapped()) {
     // The entries around the pattern value (the same search as a colour map's).
-    const double v = value(world_point);
+    const double v = value(world_point, n);
     if (!(v > map_values.front())) return map_normals.front().perturb(n, world_point);  // also NaN
     if (v >= map_values.back()) return map_normals.back().perturb(n, world_point);
     const auto upper = std::upper_bound(map_values.begin(), map_values.end(), v);
@@ -56,9 +58,32 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     // Two opposite tilts can cancel: the geometric normal is then the only sensible answer.
     return len > 1e-12 && std::isfinite(len) ? mixed * (1 / len) : n;
   }
+  if (kind == PatternKind::facets) {
+    // Not a slope: the normal (in pattern space) snaps to a facet's; the amount is unused.
+    const Vec3 in_pattern = normalize(world_from_pattern.inverse().normal(n));
+    Vec3 faceted;
+    if (facets_coords > 0) {
+      // The cell's vector across the surface only: the tilt atan(C·|v|) stays below 90°,
+      // as POV-Ray's does (43° median for C = 3).
+      const Vec3 v = facets_cell_tilt(pattern_point(world_point));
+      faceted = in_pattern + (v - in_pattern * dot(v, in_pattern)) * facets_coords;
+    } else {
+      faceted = facets_by_size(in_pattern, facets_size);
+    }
+    const Vec3 out = world_from_pattern.normal(faceted);
+    const double len = length(out);
+    return len > 1e-12 && std::isfinite(len) ? out * (1 / len) : n;
+  }
   Vec3 slope;  // in pattern space
   if (kind == PatternKind::ripples || kind == PatternKind::waves) {
     slope = wave_slope(*this, pattern_point(world_point), kind == PatternKind::waves);
+  } else if (kind == PatternKind::quilted) {
+    // POV-Ray's own quilted normal: the normal leans along the offset from the cube's centre,
+    // n + amount·(2/√3)·d·B(|d|). Measured from POV-Ray 3.7's perturbed normals (read back
+    // through slope pigments on a plane, to 10⁻⁴ for amounts 0.3 … 3 and pattern scales
+    // 0.5 … 2); solidray's renders of those planes are byte-identical.
+    constexpr double two_over_root3 = 1.1547005383792515;
+    slope = quilted_tilt(pattern_point(world_point), control0, control1) * two_over_root3;
   } else {
     // The gradient of the value from four samples at the corners of a tetrahedron around the
     // point, δ = 0.02 pattern units away: Σ tᵢ·v(p + δ tᵢ) ≈ 4δ·∇v for tᵢ = (±1, ±1, ±1).
@@ -67,7 +92,7 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     Vec3 sum{0, 0, 0};
     for (const Vec3& t : corners) {
       const Vec3 sample = world_from_pattern.point(world_from_pattern.inverse_point(world_point) + t * delta);
-      sum = sum + t * value(sample);
+      sum = sum + t * value(sample, n);
     }
     // A bump of height v pushes the normal down its slope: n − k·∇v. k for the noise normals
     // was chosen so that they tilt about as much as POV-Ray's own formulas do (compared in

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/bisect_change.hpp"
+
 namespace solidray {
 
 namespace {
@@ -80,19 +82,7 @@ bool Isosurface::chord(const Ray& r, double& t0, double& t1, std::int32_t& part0
 }
 
 double Isosurface::narrow(const Ray& r, double lo, double hi, bool lo_inside) const {
-  // Bisection to 10⁻¹¹ of the point's magnitude, below the renderer's 10⁻⁹ offset off a surface.
-  const double speed = length(r.direction);
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;
-    const Vec3 p = r.at(mid);
-    if ((hi - lo) * speed <= 1e-11 * std::max(1.0, max_component(abs(p)))) break;
-    if ((level(p) < 0) == lo_inside)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return 0.5 * (lo + hi);
+  return bisect_change(r, lo, hi, lo_inside, [this](const Vec3& p) { return level(p) < 0; });
 }
 
 template <class F>

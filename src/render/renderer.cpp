@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "render/radiosity_pretrace.hpp"
 #include "render/shading.hpp"
 
 namespace solidray {
@@ -98,7 +99,8 @@ class TileRowStore {
 
 class PixelSampler {
  public:
-  PixelSampler(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {}
+  PixelSampler(const Scene& scene, const RenderOptions& options, RadiosityTracing radiosity = {})
+      : scene_(scene), options_(options), radiosity_(radiosity) {}
 
   Color centre(int x, int y, ThreadState& thread) const { return at(x, y, 0.5, 0.5, thread); }
 
@@ -129,7 +131,7 @@ class PixelSampler {
         scene_.accel->closest_hits(std::span<const Ray>(rays.data(), n), 0.0, std::span(hits.data(), n));
         trace_found_packet(scene_, std::span<const Ray>(rays.data(), n),
                            std::span<const std::optional<Hit>>(hits.data(), n), std::span(colours.data(), n),
-                           thread.counters, &thread.hints);
+                           thread.counters, &thread.hints, radiosity_);
         for (std::size_t i = 0; i < n; ++i) row.at(pixels[i].first, pixels[i].second) = colours[i];
       }
   }
@@ -151,10 +153,11 @@ class PixelSampler {
   Color at(int x, int y, double dx, double dy, ThreadState& thread) const {
     const std::optional<Ray> ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
     if (!ray) return Color(0.0);  // no ray: black, as in the packet path
-    return trace(scene_, *ray, thread.counters, &thread.hints);
+    return trace(scene_, *ray, thread.counters, &thread.hints, radiosity_);
   }
   const Scene& scene_;
   const RenderOptions& options_;
+  RadiosityTracing radiosity_;  // the final pass's, read-only
 };
 
 // POV-Ray compares neighbours after encoding with the antialias gamma relative to the
@@ -207,6 +210,10 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
   const int tiles_x = (options.width + tile_size - 1) / tile_size;
   const int tiles_y = (options.height + tile_size - 1) / tile_size;
   TileRowStore rows(film ? &result.film : nullptr, options.width, tiles_y);
+  // Radiosity's pretrace passes fill its cache before any tile starts; the tiles only read it.
+  std::optional<RadiosityRender> radiosity;
+  if (scene.radiosity) radiosity.emplace(scene, options.width, options.height, result.rays, options.cancel);
+  const RadiosityTracing final_pass{radiosity ? &radiosity->final_pass() : nullptr, nullptr};
   tbb::enumerable_thread_specific<ThreadState> threads;
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -232,7 +239,10 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
     const int x0 = (tile % tiles_x) * tile_size, y0 = (tile / tiles_x) * tile_size;
     const int x1 = std::min(x0 + tile_size, options.width), y1 = std::min(y0 + tile_size, options.height);
     try {  // no exception may escape a TBB task
-      const PixelSampler sampler(scene, options);
+      // The final pass's samples made where the cache had none, kept for the rest of this tile
+      // only (its pixels run in a fixed order, so the image still does not depend on threads).
+      IrradianceCache tile_samples(scene.radiosity ? scene.radiosity->error_bound : 1.0);
+      const PixelSampler sampler(scene, options, {final_pass.pass, final_pass.pass ? &tile_samples : nullptr});
       const int ty = tile / tiles_x;
       const TileRow row = rows.take(ty);
       if (options.antialiasing.enabled) {

@@ -102,8 +102,9 @@ struct KnownShadows {
 
 class Tracer {
  public:
-  Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr)
-      : scene_(scene), counters_(counters), hints_(hints) {}
+  Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr, RadiosityTracing radiosity = {})
+      : scene_(scene), counters_(counters), hints_(hints), radiosity_(scene.radiosity ? radiosity.pass : nullptr),
+        new_samples_(radiosity.new_samples) {}
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
@@ -250,10 +251,66 @@ class Tracer {
     });
   }
 
+  // The light radiosity brings to a surface at p (radiosity.hpp): pigment × diffuse ×
+  // brightness × the gathered irradiance, `n` the normal its hemisphere is around.
+  // Out of line: scenes without radiosity never call it.
+  [[gnu::noinline]] Color radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
+                                          const RayState& state);
+  // A new irradiance sample at (p, n) for bounce `depth`: `count` gathering rays.
+  IrradianceSample gather(const Vec3& p, const Vec3& n, const RayState& state);
+
   const Scene& scene_;
   RayCounters& counters_;
   ShadowHints* hints_;  // null: no hints
+  const RadiosityPass* radiosity_;  // null: the constant ambient term (no radiosity, or no pass)
+  IrradianceCache* new_samples_;  // a pretrace grid point's or a final-pass tile's own samples
 };
+
+Color Tracer::radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
+                              const RayState& state) {
+  const RadiositySettings& settings = *radiosity_->settings;
+  const int depth = state.radiosity_depth;
+  if (depth >= settings.recursion_limit || !(finish.diffuse > 0) || !(max_component(surface) > 0)) return Color(0.0);
+  // The cache as the earlier passes left it, and this grid point's (pretrace) or tile's own
+  // samples.
+  const double error_bound = depth_error_bound(radiosity_->error_bound, depth);
+  IrradianceEstimate estimate = radiosity_->cache->lookup(p, n, depth, error_bound);
+  if (new_samples_) new_samples_->lookup_into(estimate, p, n, depth, error_bound);
+  Color e;
+  if (radiosity_->pretrace ? estimate.count >= std::max(1, settings.nearest_count >> depth) : estimate.count > 0) {
+    e = estimate.mean();
+  } else {
+    const IrradianceSample sample = gather(p, n, state);
+    if (new_samples_) new_samples_->add(std::span(&sample, 1));
+    e = sample.e;
+  }
+  return surface * (finish.diffuse * settings.brightness) * grayed(e, settings.gray_threshold);
+}
+
+IrradianceSample Tracer::gather(const Vec3& p, const Vec3& n, const RayState& state) {
+  const RadiositySettings& settings = *radiosity_->settings;
+  const int depth = state.radiosity_depth;
+  // Gathering rays continue the ray tree one level deeper (max_trace_level bounds what they
+  // reflect), inside the same interiors, in the next bounce's tree.
+  RayState next{state.level + 1, state.weight, state.interiors, state.reflected, depth + 1};
+  const double angle = sample_rotation(p, depth);
+  const Vec3 from = offset_from_surface(p, n);
+  Color sum;
+  double inverse_distances = 0;
+  const std::vector<Vec3>& directions = radiosity_->directions[std::size_t(depth)];
+  for (const Vec3& d : directions) {
+    const Ray ray{from, hemisphere_direction(d, n, angle)};
+    const std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, infinity);
+    sum += capped_sample(shade_found(ray, hit, next), settings.max_sample);
+    if (hit) inverse_distances += 1.0 / hit->t;  // the directions are unit vectors
+  }
+  const double count = double(directions.size());
+  const double eye_distance = length(p - radiosity_->eye);
+  const double harmonic = inverse_distances > 0 ? count / inverse_distances : infinity;
+  const double radius = std::clamp(harmonic, std::max(settings.minimum_reuse * eye_distance, 1e-9),
+                                   std::max(settings.maximum_reuse * eye_distance, 2e-9));
+  return {p, n, sum * (1.0 / count), radius, depth};
+}
 
 void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
                                   std::span<HitFrame> frames, std::span<KnownShadows> known) {
@@ -366,6 +423,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
+  if (radiosity_) [[unlikely]] {
+    // Radiosity replaces the ambient term (kept only for scenes older than 3.7, as POV-Ray).
+    if (scene_.language_version >= 3.7) result = surface * finish.emission;
+    result += radiosity_light(p, radiosity_->settings->normal ? n : geometric_n, surface, finish, state);
+  }
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as
@@ -445,7 +507,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   auto trace_mirror = [&](double weight) {
     ++counters_.reflected;
-    RayState next{state.level + 1, weight, state.interiors, true};
+    RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth};
     // A smooth surface's mirror ray may head through the true surface (POV-Ray traces it on
     // as it is): it leaves on the side it heads to.
     return trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : from, reflected}, next);
@@ -480,12 +542,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
-      RayState next{state.level, weight, beyond, state.reflected};
+      RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth};
       result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
     } else if (deeper) {
       if (const auto dir = refract_direction(d, n, eta)) {
         ++counters_.transmitted;
-        RayState next{state.level + 1, weight, beyond, state.reflected};
+        RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth};
         result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -geometric_n), *dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
@@ -504,9 +566,9 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
 // A camera ray's state, built once: RayState{} is some 80 bytes to clear per ray.
 constexpr RayState camera_ray_state{};
 
-Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints) {
+Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints, RadiosityTracing radiosity) {
   ++counters.camera;
-  return Tracer(scene, counters, hints).trace(ray, camera_ray_state);
+  return Tracer(scene, counters, hints, radiosity).trace(ray, camera_ray_state);
 }
 
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
@@ -516,11 +578,12 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
 }
 
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
-                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints) {
+                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints,
+                        RadiosityTracing radiosity) {
   const std::size_t n = std::min({rays.size(), hits.size(), colours.size(), EmbreeScene::packet_size});
   std::array<HitFrame, EmbreeScene::packet_size> frames;
   std::array<KnownShadows, EmbreeScene::packet_size> known;
-  Tracer tracer(scene, counters, hints);
+  Tracer tracer(scene, counters, hints, radiosity);
   tracer.trace_camera_shadows(rays.first(n), hits.first(n), std::span(frames.data(), n), std::span(known.data(), n));
   for (std::size_t i = 0; i < n; ++i) {
     ++counters.camera;

@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "core/color.hpp"
 #include "core/ray.hpp"
 #include "geometry/shape.hpp"
+#include "render/radiosity.hpp"
 #include "render/ray_counters.hpp"
 #include "scene/scene.hpp"
 
@@ -45,6 +47,16 @@ struct RayState {
   double weight = 1.0;
   InteriorStack interiors;
   bool reflected = false;  // after a reflection: no_reflection objects are hidden, no_image ones seen
+  // 0 in the camera's ray tree; k in the tree of a k-th bounce's radiosity gathering ray.
+  int radiosity_depth = 0;
+};
+
+// How a trace takes part in radiosity (render/radiosity.hpp): the pass, and where a
+// pretrace grid point's new samples go (null in the final pass). Without a pass a scene
+// with radiosity is shaded with its constant ambient term.
+struct RadiosityTracing {
+  const RadiosityPass* pass = nullptr;
+  IrradianceCache* new_samples = nullptr;
 };
 
 // What a render thread keeps from one shadow ray to the next: for each light (the first
@@ -61,7 +73,8 @@ struct ShadowHints {
 
 // The colour seen along a camera ray: the shaded nearest hit, or the background. `hints`,
 // if given, is the calling thread's own (see ShadowHints).
-Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints = nullptr);
+Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints = nullptr,
+            RadiosityTracing radiosity = {});
 // trace() for a camera ray whose nearest hit (closest_hit(ray, 0, ∞)) is already known, as a
 // packet query finds it for several rays at once.
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
@@ -72,7 +85,8 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
 // light are traced first as one packet per light (EmbreeScene::occluded_lanes), which pays
 // for neighbouring pixels; the colours are the same bits as trace_found()'s.
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
-                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints);
+                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints,
+                        RadiosityTracing radiosity = {});
 
 // POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
 // Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then

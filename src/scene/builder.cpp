@@ -441,6 +441,7 @@ Scene build_scene(const SceneDescription& desc) {
     }
   build_fogs(desc, scene);
   scene.ambient_light = desc.ambient_light;
+  scene.radiosity = desc.radiosity;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;
   scene.language_version = desc.language_version;

@@ -288,6 +288,7 @@ class Parser {
   void parse_fog(TokenRef keyword);
   void parse_fog_body(FogDesc& fog);
   void parse_global_settings();
+  void parse_radiosity_body(RadiositySettings& radiosity);  // parser_radiosity.cpp
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).
   std::optional<SceneObject> parse_object(TokenRef keyword);

@@ -251,6 +251,10 @@ void Parser::parse_global_settings() {
       const double n = parse_float("max_trace_level");
       if (n < 1 || n > 256) warn(t.where(), "max_trace_level outside 1…256; clamped");
       scene_.max_trace_level = static_cast<int>(std::clamp(n, 1.0, 256.0));
+    } else if (w == "radiosity") {
+      RadiositySettings radiosity = scene_.radiosity.value_or(RadiositySettings{});
+      parse_radiosity_body(radiosity);
+      scene_.radiosity = radiosity;
     } else if (is_reserved_word(w) && !is_object_keyword(w)) {
       skip_unsupported(t, "global_settings");
     } else if (!is_reserved_word(w) && !symbols_.find(w)) {

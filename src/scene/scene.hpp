@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "accel/embree_scene.hpp"
@@ -91,6 +92,8 @@ struct Scene {
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
+  // Radiosity's settings; absent: off, the ambient term is constant (render/radiosity.hpp).
+  std::optional<RadiositySettings> radiosity;
   double language_version = 3.7;
   OutputEncoding encoding;
   std::unique_ptr<EmbreeScene> accel;

@@ -26,6 +26,7 @@
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
 #include "scene/material.hpp"
+#include "scene/radiosity_settings.hpp"
 
 namespace solidray {
 
@@ -327,6 +328,8 @@ struct SceneDescription {
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
+  // global_settings { radiosity { … } }: absent, radiosity is off.
+  std::optional<RadiositySettings> radiosity;
   // The effective language version at the end of parsing: the last #version, or 3.62
   // when the scene never set one (POV-Ray's rule; it decides the gamma handling).
   double language_version = 3.62;

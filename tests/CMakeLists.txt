@@ -61,6 +61,16 @@ image_test(fog 240 180 50 0.001)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)
+# Radiosity (render/radiosity.hpp): its sampling is solidray's own (a cache filled on fixed
+# pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
+# pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by
+# one light, two bounces, colour bleeding and a mirror 50.1 dB (mean colour difference
+# 0.15); a glowing sphere as the only light with brightness 2, gray_threshold and normal on
+# 49.4 dB (0.18); rad_def.inc's Rad_Settings under a sky_sphere 46.5 dB (0.32). Without
+# radiosity they measure 21.5, 9.4 and 12.6 dB.
+noise_image_test(radiosity 160 120 2 48 0.5)
+noise_image_test(radiosity_emission 160 120 2 47 0.5)
+noise_image_test(radiosity_rad_def 160 120 2 44 0.7)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
@@ -201,6 +211,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
 add_test(NAME render.same_bytes_for_1_and_2_threads_fog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fog_turbulence.pov
           ${TEST_OUT}/threads_fog +A0.1 +R2)
+# Radiosity: the pretrace's batches, the final pass's tile-local samples and antialiasing.
+add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov
+          ${TEST_OUT}/threads_radiosity +A0.1 +R2)
 
 # Debian's povray-examples package (issue 5): at least 90% of its scenes parse with
 # --parse-only. Skipped when the package is not installed (scripts/install-deps installs it).

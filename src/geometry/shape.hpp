@@ -39,6 +39,9 @@ struct ObjectAttributes {
   // height_field): it may point to the other side of the true surface than a light it faces,
   // so shadow rays leave towards the light (see the renderer's shade_with).
   bool smooth_normals = false;
+  // false for `no_radiosity` (on the object or an ancestor): radiosity's gathering rays pass
+  // through it (the renderer skips its hits; Embree's masks are not involved).
+  bool seen_by_radiosity = true;
 };
 
 // A solid or surface in world space. Every primitive implements the same five queries.

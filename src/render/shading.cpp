@@ -300,7 +300,10 @@ IrradianceSample Tracer::gather(const Vec3& p, const Vec3& n, const RayState& st
   const std::vector<Vec3>& directions = radiosity_->directions[std::size_t(depth)];
   for (const Vec3& d : directions) {
     const Ray ray{from, hemisphere_direction(d, n, angle)};
-    const std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, infinity);
+    std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, infinity);
+    // no_radiosity objects: gathering rays go on past them (at most 64 of their surfaces).
+    for (int skipped = 0; hit && !hit->shape->attributes.seen_by_radiosity; ++skipped)
+      hit = skipped < 64 ? scene_.accel->closest_hit(ray, hit->t, infinity) : std::nullopt;
     sum += capped_sample(shade_found(ray, hit, next), settings.max_sample);
     if (hit) inverse_distances += 1.0 / hit->t;  // the directions are unit vectors
   }

@@ -76,6 +76,8 @@ class ShapeBuilder {
     const std::optional<std::uint32_t> parent_interior = interior_;
     const bool parent_hollow = hollow_;
     hollow_ = hollow_ || object.hollow;  // a CSG's children are hollow with it
+    const bool parent_no_radiosity = no_radiosity_;
+    no_radiosity_ = no_radiosity_ || object.no_radiosity;
     // An object's own interior, else its parent's; every top-level object has one of its
     // own, so that a ray's ior stack can tell the objects apart.
     if (object.interior || !interior) {
@@ -111,6 +113,7 @@ class ShapeBuilder {
       shape = std::make_unique<Clipped>(std::move(shape), std::move(clips));
     }
     shape->attributes.casts_shadow = !no_shadow;
+    shape->attributes.seen_by_radiosity = !no_radiosity_;
     if (!interior) {
       shape->attributes.hidden_from = object.hidden_from;  // a top-level object: its own Embree geometry
     } else if (object.hidden_from != 0 && !warned_hidden_part_) {
@@ -124,6 +127,7 @@ class ShapeBuilder {
     if (transmitting_uses_ > transmitting_before) shape->attributes.transmits_light = true;
     interior_ = parent_interior;
     hollow_ = parent_hollow;
+    no_radiosity_ = parent_no_radiosity;
     return shape;
   }
 
@@ -304,6 +308,7 @@ class ShapeBuilder {
   std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
   bool hollow_ = false;                    // the object being built, or an ancestor, is hollow
+  bool no_radiosity_ = false;              // the object being built, or an ancestor, is no_radiosity
 };
 
 OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::string>& warnings) {

@@ -289,6 +289,7 @@ class Parser {
   void parse_fog_body(FogDesc& fog);
   void parse_global_settings();
   void parse_radiosity_body(RadiositySettings& radiosity);  // parser_radiosity.cpp
+  void parse_object_radiosity(TokenRef keyword);  // an object's radiosity { importance … }
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).
   std::optional<SceneObject> parse_object(TokenRef keyword);

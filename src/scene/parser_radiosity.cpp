@@ -140,4 +140,27 @@ void Parser::parse_radiosity_body(RadiositySettings& r) {
   }
 }
 
+// An object's radiosity { importance I }: I in (0, 1], the share of gathering rays POV-Ray
+// computes fully where they meet the object. solidray computes every gathering ray, so the
+// value is checked and not used (one warning).
+void Parser::parse_object_radiosity(TokenRef keyword) {
+  expect("{", "radiosity");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->is_word("importance")) {
+      const TokenRef v = peek();
+      const double importance = parse_float("importance");
+      if (!(importance > 0 && importance <= 1))
+        error(v.where(), fmt::format("radiosity importance must be in (0, 1], not {}", importance));
+      warn_once("radiosity importance", t.where(),
+                "radiosity 'importance' is read but not used: solidray traces every gathering ray");
+    } else if (t->kind == TokenKind::identifier && !is_reserved_word(t->text) && !symbols_.find(t->text)) {
+      error_undefined(t);
+    } else {
+      error_expected(fmt::format("'importance' or '}}' in the {} block of an object", keyword->text), t);
+    }
+  }
+}
+
 }  // namespace solidray

@@ -220,6 +220,8 @@ struct ObjectDesc {
   // Rays that do not see the object (ObjectAttributes::hidden_from): 1 `no_image`, 2
   // `no_reflection`. Drawn for whole objects; on a part of a CSG object, warned and ignored.
   std::uint8_t hidden_from = 0;
+  // no_radiosity: radiosity's gathering rays do not see it (nor its CSG children).
+  bool no_radiosity = false;
   bool inverse = false;
   // hollow: fog reaches the inside of the object (a ray inside a non-hollow object sees no
   // fog, as in POV-Ray). A CSG's children inherit it.

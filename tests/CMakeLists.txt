@@ -65,9 +65,10 @@ noise_image_test(fog_turbulence 240 180 4 38 1.2)
 # pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
 # pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by
 # one light, two bounces, colour bleeding and a mirror 50.1 dB (mean colour difference
-# 0.15); a glowing sphere as the only light with brightness 2, gray_threshold and normal on
-# 49.4 dB (0.18); rad_def.inc's Rad_Settings under a sky_sphere 46.5 dB (0.32). Without
-# radiosity they measure 21.5, 9.4 and 12.6 dB.
+# 0.15); a glowing sphere as the only light with brightness 2, gray_threshold and normal on,
+# beside a no_radiosity one that lights nothing, 49.3 dB (0.10; 26.1 dB if no_radiosity were
+# ignored); rad_def.inc's Rad_Settings under a sky_sphere 46.5 dB (0.32). Without radiosity
+# they measure 21.5, 9.4 and 12.6 dB.
 noise_image_test(radiosity 160 120 2 48 0.5)
 noise_image_test(radiosity_emission 160 120 2 47 0.5)
 noise_image_test(radiosity_rad_def 160 120 2 44 0.7)

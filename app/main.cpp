@@ -258,13 +258,14 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
     fmt::print(stderr,
                "{}: {}x{} pixels, {} threads\n"
                "  objects   {} finite, {} infinite; {} lights\n"
-               "  rays      {} camera, {} shadow, {} reflected, {} transmitted, {} in all\n"
+               "  rays      {} camera, {} shadow, {} reflected, {} transmitted, {}{} in all\n"
                "  time      parse {:.3f}s, build {:.3f}s, render {:.3f}s, write {:.3f}s\n"
                "  speed     {:.2f} Mrays/s\n"
                "  wrote     {}\n",
                frame_title(scene_path, frame), cl.width, cl.height, threads, scene.finite_objects,
                scene.infinite_objects, scene.lights.size(), rays.camera, rays.shadow, rays.reflected,
-               rays.transmitted, rays.total(), parse_seconds,
+               rays.transmitted, rays.radiosity > 0 ? fmt::format("{} radiosity, ", rays.radiosity) : "", rays.total(),
+               parse_seconds,
                build_seconds, render_seconds, write_seconds, rays.total() / std::max(render_seconds, 1e-9) / 1e6, output.string());
   }
   return exit_success;

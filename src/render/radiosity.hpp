@@ -31,11 +31,12 @@
 //
 // Determinism (the image must not depend on the thread count). The cache is filled only in
 // pretrace passes: pass k traces the camera rays through the centres of a grid of blocks of
-// pretrace_start·2⁻ᵏ of the image (down to pretrace_end). Within a pass, each grid point
-// sees the cache as the previous passes left it plus the samples it made itself; a point
-// with fewer than nearest_count samples within error_bound·low_error_factor makes a new
-// one. The grid points run in parallel, each into its own list, and after the pass the
-// lists are added in grid order. The final pass only reads the cache: where no sample is
+// pretrace_start·2⁻ᵏ of the image (down to pretrace_end). A pass runs its grid points in
+// fixed batches (1, 2, 4, … up to 64 points, in grid order): each point of a batch sees the
+// cache as the earlier batches left it plus the samples it made itself, and a point with
+// fewer than nearest_count samples (nearest_count/2ᵏ at bounce k, at least 1) within
+// error_bound·low_error_factor makes a new one. The points of a batch run in parallel, each
+// into its own list, and after the batch the lists are added in grid order. The final pass only reads the cache: where no sample is
 // near enough it computes one for that point alone, and does not keep it. So every value
 // depends only on the scene, the image size and the point, never on the schedule.
 // A final-pass sample is kept for the rest of its tile (whose pixels run in a fixed order),

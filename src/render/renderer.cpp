@@ -241,8 +241,10 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
     try {  // no exception may escape a TBB task
       // The final pass's samples made where the cache had none, kept for the rest of this tile
       // only (its pixels run in a fixed order, so the image still does not depend on threads).
-      IrradianceCache tile_samples(scene.radiosity ? scene.radiosity->error_bound : 1.0);
-      const PixelSampler sampler(scene, options, {final_pass.pass, final_pass.pass ? &tile_samples : nullptr});
+      std::optional<IrradianceCache> tile_samples;
+      if (final_pass.pass) [[unlikely]]
+        tile_samples.emplace(final_pass.pass->settings->error_bound);
+      const PixelSampler sampler(scene, options, {final_pass.pass, tile_samples ? &*tile_samples : nullptr});
       const int ty = tile / tiles_x;
       const TileRow row = rows.take(ty);
       if (options.antialiasing.enabled) {

@@ -103,7 +103,7 @@ struct KnownShadows {
 class Tracer {
  public:
   Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr, RadiosityTracing radiosity = {})
-      : scene_(scene), counters_(counters), hints_(hints), radiosity_(scene.radiosity ? radiosity.pass : nullptr),
+      : scene_(scene), counters_(counters), hints_(hints), radiosity_(radiosity.pass),
         new_samples_(radiosity.new_samples) {}
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
@@ -292,13 +292,14 @@ IrradianceSample Tracer::gather(const Vec3& p, const Vec3& n, const RayState& st
   const int depth = state.radiosity_depth;
   // Gathering rays continue the ray tree one level deeper (max_trace_level bounds what they
   // reflect), inside the same interiors, in the next bounce's tree.
-  RayState next{state.level + 1, state.weight, state.interiors, state.reflected, depth + 1};
+  RayState next{state.level + 1, state.weight, state.interiors, state.reflected, std::uint8_t(depth + 1)};
   const double angle = sample_rotation(p, depth);
   const Vec3 from = offset_from_surface(p, n);
   Color sum;
   double inverse_distances = 0;
   const std::vector<Vec3>& directions = radiosity_->directions[std::size_t(depth)];
   for (const Vec3& d : directions) {
+    ++counters_.radiosity;
     const Ray ray{from, hemisphere_direction(d, n, angle)};
     std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, infinity);
     // no_radiosity objects: gathering rays go on past them (at most 64 of their surfaces).

@@ -47,13 +47,14 @@ struct RayState {
   double weight = 1.0;
   InteriorStack interiors;
   bool reflected = false;  // after a reflection: no_reflection objects are hidden, no_image ones seen
-  // 0 in the camera's ray tree; k in the tree of a k-th bounce's radiosity gathering ray.
-  int radiosity_depth = 0;
+  // 0 in the camera's ray tree; k in the tree of a k-th bounce's radiosity gathering ray
+  // (recursion_limit ≤ 20; a byte that sits in the padding after `reflected`).
+  std::uint8_t radiosity_depth = 0;
 };
 
-// How a trace takes part in radiosity (render/radiosity.hpp): the pass, and where a
-// pretrace grid point's new samples go (null in the final pass). Without a pass a scene
-// with radiosity is shaded with its constant ambient term.
+// How a trace takes part in radiosity (render/radiosity.hpp): the pass (only for a scene
+// with radiosity), and where the samples a pretrace grid point or a final-pass tile makes
+// go. Without a pass a scene is shaded with its constant ambient term.
 struct RadiosityTracing {
   const RadiosityPass* pass = nullptr;
   IrradianceCache* new_samples = nullptr;

@@ -561,14 +561,16 @@ TEST(ParserScene, BackgroundAndGlobalSettings) {
   const auto scene = parse(R"(
     background { color rgb <0.1, 0.2, 0.3> }
     global_settings { assumed_gamma 1.0 ambient_light rgb <0.5, 0.5, 0.5> max_trace_level 10
-                      adc_bailout 0.01 radiosity { count 100 } })");
+                      adc_bailout 0.01 radiosity { count 100 } photons { count 100 } })");
   EXPECT_EQ(scene.background, (ColorFT{Color(0.1, 0.2, 0.3), 0, 0}));
   EXPECT_EQ(scene.assumed_gamma, 1.0);
   EXPECT_EQ(scene.ambient_light, Color(0.5));
   EXPECT_EQ(scene.max_trace_level, 10);
   EXPECT_EQ(scene.adc_bailout, 0.01);
+  ASSERT_TRUE(scene.radiosity);  // parser_radiosity_test.cpp tests its settings
+  EXPECT_EQ(scene.radiosity->count, 100);
   ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_TRUE(contains(scene.warnings[0], "global setting 'radiosity' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "global setting 'photons' is not supported yet; ignored"));
 }
 
 TEST(ParserScene, SphereAndPlane) {

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <mutex>
 
@@ -68,11 +66,6 @@ RadiosityRender::RadiosityRender(const Scene& scene, int width, int height, RayC
     if (step <= 1.0) break;
   }
   for (const RayCounters& c : thread_counters) counters += c;
-  if (std::getenv("SOLIDRAY_RADIOSITY_DEBUG")) {
-    int per_depth[21] = {};
-    for (const IrradianceSample& s : cache_.samples()) ++per_depth[std::min(s.depth, 20)];
-    for (int d = 0; d < 21; ++d) if (per_depth[d]) std::fprintf(stderr, "radiosity: depth %d: %d samples\n", d, per_depth[d]);
-  }
 }
 
 }  // namespace solidray

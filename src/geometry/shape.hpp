@@ -42,6 +42,9 @@ struct ObjectAttributes {
   // The material differs from part to part (Shape::part_materials); `material` is then the
   // object's own texture, which shadow rays and the albedo output use.
   bool part_materials = false;
+  // false for `no_radiosity` (on the object or an ancestor): radiosity's gathering rays pass
+  // through it (the renderer skips its hits; Embree's masks are not involved).
+  bool seen_by_radiosity = true;
 };
 
 // A solid or surface in world space. Every primitive implements the same five queries.

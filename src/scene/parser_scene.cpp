@@ -253,6 +253,10 @@ void Parser::parse_global_settings() {
       const double n = parse_float("max_trace_level");
       if (n < 1 || n > 256) warn(t.where(), "max_trace_level outside 1…256; clamped");
       scene_.max_trace_level = static_cast<int>(std::clamp(n, 1.0, 256.0));
+    } else if (w == "radiosity") {
+      RadiositySettings radiosity = scene_.radiosity.value_or(RadiositySettings{});
+      parse_radiosity_body(radiosity);
+      scene_.radiosity = radiosity;
     } else if (is_reserved_word(w) && !is_object_keyword(w)) {
       skip_unsupported(t, "global_settings");
     } else if (!is_reserved_word(w) && !symbols_.find(w)) {
@@ -400,6 +404,10 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       const bool on = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
       const std::uint8_t bit = w == "no_image" ? 1 : 2;
       object.hidden_from = on ? (object.hidden_from | bit) : (object.hidden_from & ~bit);
+    } else if (w == "no_radiosity") {
+      object.no_radiosity = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
+    } else if (w == "radiosity") {
+      parse_object_radiosity(t);  // parser_radiosity.cpp
     } else if (w == "inverse") {
       object.inverse = !object.inverse;
     } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);

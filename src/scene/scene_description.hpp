@@ -27,6 +27,7 @@
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
 #include "scene/material.hpp"
+#include "scene/radiosity_settings.hpp"
 
 namespace solidray {
 
@@ -230,6 +231,8 @@ struct ObjectDesc {
   // Rays that do not see the object (ObjectAttributes::hidden_from): 1 `no_image`, 2
   // `no_reflection`. Drawn for whole objects; on a part of a CSG object, warned and ignored.
   std::uint8_t hidden_from = 0;
+  // no_radiosity: radiosity's gathering rays do not see it (nor its CSG children).
+  bool no_radiosity = false;
   bool inverse = false;
   // hollow: fog reaches the inside of the object (a ray inside a non-hollow object sees no
   // fog, as in POV-Ray). A CSG's children inherit it.
@@ -338,6 +341,8 @@ struct SceneDescription {
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
+  // global_settings { radiosity { … } }: absent, radiosity is off.
+  std::optional<RadiositySettings> radiosity;
   // The effective language version at the end of parsing: the last #version, or 3.62
   // when the scene never set one (POV-Ray's rule; it decides the gamma handling).
   double language_version = 3.62;

@@ -1,6 +1,7 @@
 add_library(solidray_render
   film.cpp
   fog.cpp
+  media.cpp
   renderer.cpp
   sky.cpp
   aov.cpp
@@ -10,6 +11,7 @@ target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVA
 solidray_add_tests(render_test solidray_render
   film_test.cpp
   fog_test.cpp
+  media_test.cpp
   highlight_power_test.cpp
   optics_test.cpp
   shading_test.cpp

@@ -8,6 +8,7 @@
 
 #include "render/fog.hpp"
 #include "render/highlight_power.hpp"
+#include "render/media.hpp"
 #include "render/optics.hpp"
 #include "render/sky.hpp"
 
@@ -117,7 +118,9 @@ class Tracer {
   Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
                     const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
     if (!hit) {
-      const Color sky = sky_colour(scene_, ray.direction);
+      Color sky = sky_colour(scene_, ray.direction);
+      if (scene_.any_media) [[unlikely]]
+        sky = through_media(sky, ray, infinity, state);
       return scene_.fogs.empty() ? sky : fogged(sky, ray, infinity, state);
     }
     Color c = frame ? shade_with(ray, *hit, *frame, state, texture_of(*hit), known) : shade(ray, *hit, state);
@@ -125,6 +128,8 @@ class Tracer {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
     }
+    if (scene_.any_media) [[unlikely]]
+      c = through_media(c, ray, hit->t, state);
     if (!scene_.fogs.empty()) [[unlikely]]
       c = fogged(c, ray, hit->t, state);
     return c;
@@ -156,6 +161,12 @@ class Tracer {
     return apply_fogs(scene_.fogs, c, ray.origin, ray.direction / speed, t * speed);
   }
 
+  // The colour c seen at ray.at(t) (t = ∞: the ray left the scene) through the media the
+  // ray crosses on its way there: those of the interiors it is inside and the atmosphere —
+  // none if one of those interiors is not hollow (POV-Ray computes no media inside solid
+  // objects). Out of line: scenes without media pay one test of any_media per ray.
+  [[gnu::noinline]] Color through_media(const Color& c, const Ray& ray, double t, const RayState& state);
+
   // shade() with the hit's frame and the given texture (the object's, or an entry of its
   // texture_map); `known` (or null) answers some of the shadow rays.
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
@@ -173,28 +184,38 @@ class Tracer {
     } else if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) {
       return Color(0.0);
     }
-    if (!scene_.any_transparent) return Color(1.0);
-    return transmitted_light(shadow_ray);
+    if (!scene_.any_transparent && !scene_.any_media) return Color(1.0);
+    return transmitted_light(shadow_ray, light);
   }
 
   // shadow_filter() for a ray whose opaque test a packet answered ahead.
   Color known_shadow_filter(const KnownShadows& known, const Vec3& from, const Vec3& to, std::size_t light) {
     ++counters_.shadow;
     if (known.blocked >> light & 1u) return Color(0.0);
-    if (!scene_.any_transparent) return Color(1.0);
-    return transmitted_light(Ray{from, to - from});
+    if (!scene_.any_transparent && !scene_.any_media) return Color(1.0);
+    return transmitted_light(Ray{from, to - from}, light);
   }
 
   // shadow_filter() past its opaque test (kept out of line: most scenes have nothing
   // transparent, and the shadow test is inlined into the light loop).
-  [[gnu::noinline]] Color transmitted_light(const Ray& shadow_ray) {
+  struct Entry {
+    std::uint32_t interior;
+    double t;
+  };
+  [[gnu::noinline]] Color transmitted_light(const Ray& shadow_ray, std::size_t light) {
     Color filter(1.0);
+    // Where the ray entered hollow objects with media: their extinction dims it between
+    // entry (or its start, inside) and exit (or the light, inside) — POV-Ray's containers of
+    // absorbing or scattering media always cast shadows.
+    std::array<Entry, InteriorStack::capacity> media_entries;
+    int media_entered = 0;
+    const double speed = length(shadow_ray.direction);
+    auto through = [&](std::uint32_t id, double t0, double t1) {
+      filter *= media_transmittance(media_of(id).view(), shadow_ray.at(t0), shadow_ray.direction / speed, (t1 - t0) * speed,
+                                    ray_seed(shadow_ray));
+    };
     // Where the ray entered the fading interiors it is inside (POV-Ray fades shadow rays
     // too, over the distance travelled inside; one that starts inside counts from t = 0).
-    struct Entry {
-      std::uint32_t interior;
-      double t;
-    };
     std::array<Entry, InteriorStack::capacity> entries;
     int entered = 0;
     scene_.accel->for_each_transmitting_hit(shadow_ray, 0.0, 1.0, [&](const Hit& h) {
@@ -203,6 +224,20 @@ class Tracer {
       filter *= c.rgb * c.filter + Color(c.transmit);
       const std::uint32_t id = scene_.material_interior[material];
       const Interior& interior = scene_.interiors[id];
+      if (scene_.any_media && !interior.media.empty() && scene_.interior_hollow[id]) [[unlikely]] {
+        if (dot(surface_normal(shadow_ray, h), shadow_ray.direction) > 0) {  // leaving it
+          double t0 = 0;
+          for (int i = media_entered - 1; i >= 0; --i)
+            if (media_entries[i].interior == id) {
+              t0 = media_entries[i].t;
+              media_entries[i] = media_entries[--media_entered];
+              break;
+            }
+          through(id, t0, h.t);
+        } else if (media_entered < InteriorStack::capacity) {
+          media_entries[media_entered++] = {id, h.t};
+        }
+      }
       if (interior.fade_power > 0 && interior.fade_distance != 0) {
         if (dot(surface_normal(shadow_ray, h), shadow_ray.direction) > 0) {  // leaving it
           double t0 = 0;
@@ -219,7 +254,44 @@ class Tracer {
       }
       return max_component(filter) > 0;
     });
+    if (scene_.any_media) [[unlikely]] {
+      for (int i = 0; i < media_entered; ++i) through(media_entries[i].interior, media_entries[i].t, 1.0);
+      if (light < scene_.lights.size() && scene_.lights[light].media_attenuation && !scene_.atmosphere.empty())
+        filter *= media_transmittance(atmosphere().view(), shadow_ray.origin, shadow_ray.direction / speed, speed,
+                                      ray_seed(shadow_ray));
+    }
     return filter;
+  }
+
+  // The media of an interior, as pointers (at most media_capacity of them).
+  static constexpr std::size_t media_capacity = 16;
+  struct MediaList {
+    std::array<const Media*, media_capacity> items;
+    std::size_t size = 0;
+    void add(const Media* m) {
+      if (size < media_capacity) items[size++] = m;
+    }
+    std::span<const Media* const> view() const { return {items.data(), size}; }
+  };
+  MediaList atmosphere() const {
+    MediaList list;
+    for (const Media& m : scene_.atmosphere) list.add(&m);
+    return list;
+  }
+  MediaList media_of(std::uint32_t id) const {
+    MediaList list;
+    for (const auto& m : scene_.interiors[id].media) list.add(m.get());
+    return list;
+  }
+
+  // A hash of a ray: the seed of its media samples' jitter.
+  static std::uint64_t ray_seed(const Ray& ray) {
+    std::uint64_t h = mix64(std::bit_cast<std::uint64_t>(ray.origin.x));
+    h = mix64(h ^ std::bit_cast<std::uint64_t>(ray.origin.y));
+    h = mix64(h ^ std::bit_cast<std::uint64_t>(ray.origin.z));
+    h = mix64(h ^ std::bit_cast<std::uint64_t>(ray.direction.x));
+    h = mix64(h ^ std::bit_cast<std::uint64_t>(ray.direction.y));
+    return mix64(h ^ std::bit_cast<std::uint64_t>(ray.direction.z));
   }
 
   // The share of an area light that reaches `from`: POV-Ray's adaptive grid of lightlets.
@@ -250,10 +322,83 @@ class Tracer {
     });
   }
 
+  class ScatteredLights;
+
   const Scene& scene_;
   RayCounters& counters_;
   ShadowHints* hints_;  // null: no hints
 };
+
+// The lights as media samples see them: a light's colour, dimmed by its spotlight or
+// cylinder beam, its fade and what lies between (shadow rays as a surface's), towards each
+// point. Lights with media_interaction off add nothing.
+class Tracer::ScatteredLights final : public MediaLights {
+ public:
+  ScatteredLights(Tracer& tracer, int level) : tracer_(tracer), level_(level) {}
+  std::size_t count() const override { return tracer_.scene_.lights.size(); }
+  Color incoming(std::size_t i, const Vec3& p, Vec3& to_light) override {
+    const Light& light = tracer_.scene_.lights[i];
+    if (!light.media_interaction) return Color(0.0);
+    double distance;
+    Vec3 target;
+    if (light.kind == LightKind::parallel || light.kind == LightKind::cylinder) {
+      to_light = -light.axis;
+      distance = dot(light.position - p, to_light);
+      if (!(distance > 0)) return Color(0.0);
+      target = p + to_light * distance;
+    } else {
+      const Vec3 v = light.position - p;
+      distance = length(v);
+      if (!(distance > 0)) return Color(0.0);
+      to_light = v / distance;
+      target = light.position;
+    }
+    Color intensity = light.color;
+    if (light.kind == LightKind::spotlight) {
+      const double k = spotlight_factor(light, -to_light);
+      if (!(k > 0)) return Color(0.0);
+      intensity *= k;
+    } else if (light.kind == LightKind::cylinder) {
+      const Vec3 from_light = p - light.position;
+      const double along = dot(from_light, light.axis);
+      const double k = cylinder_factor(light, along, length(from_light - light.axis * along));
+      if (!(k > 0)) return Color(0.0);
+      intensity *= k;
+    }
+    if (light.fade_power > 0) intensity *= light_fade(light, distance);
+    if (!light.shadowless) intensity *= tracer_.shadow_filter(p, target, i, level_);
+    return intensity;
+  }
+
+ private:
+  Tracer& tracer_;
+  int level_;
+};
+
+Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayState& state) {
+  MediaList media;
+  bool outside_solids = true;
+  for (int i = 0; i < state.interiors.size; ++i) {
+    const std::uint32_t id = state.interiors.ids[i];
+    if (id >= scene_.interior_hollow.size() || !scene_.interior_hollow[id]) {
+      outside_solids = false;
+      break;
+    }
+    bool seen = false;  // a CSG's children share their interior: count its media once
+    for (int j = 0; j < i; ++j) seen |= state.interiors.ids[j] == id;
+    if (!seen)
+      for (const auto& m : scene_.interiors[id].media) media.add(m.get());
+  }
+  if (!outside_solids) return c;
+  for (const Media& m : scene_.atmosphere) media.add(&m);
+  if (media.size == 0) return c;
+  const double speed = length(ray.direction);
+  const double distance = std::isinf(t) ? media_endless_length : t * speed;
+  ScatteredLights lights(*this, state.level);
+  const MediaSegment segment =
+      integrate_media(media.view(), ray.origin, ray.direction / speed, distance, ray_seed(ray), &lights);
+  return c * segment.transmittance + segment.added;
+}
 
 void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
                                   std::span<HitFrame> frames, std::span<KnownShadows> known) {

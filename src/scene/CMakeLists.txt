@@ -22,6 +22,7 @@ add_library(solidray_scene
   parser_directives.cpp
   parser_expressions.cpp
   parser_fog.cpp
+  parser_media.cpp
   parser_functions.cpp
   parser_input.cpp
   parser_keywords.cpp

@@ -83,6 +83,14 @@ class ShapeBuilder {
         throw InputError(object.loc, "interior ior must be positive");
       scene_.interiors.push_back(object.interior.value_or(Interior{}));
       scene_.interior_hollow.push_back(hollow_);
+      if (!scene_.interiors.back().media.empty()) {
+        if (hollow_)
+          scene_.any_media = true;
+        else
+          scene_.warnings.push_back(format_diagnostic(object.loc, "warning",
+                                                      "media in an object that is not hollow does not show (as in "
+                                                      "POV-Ray); write `hollow` in the object to see it"));
+      }
       interior_ = static_cast<std::uint32_t>(scene_.interiors.size() - 1);
     } else {
       interior_ = interior;
@@ -323,6 +331,8 @@ Light build_light(const LightDesc& l) {
   light.position = l.position;
   light.color = l.color;
   light.shadowless = l.shadowless;
+  light.media_interaction = l.media_interaction;
+  light.media_attenuation = l.media_attenuation;
   light.kind = l.kind;
   if (l.kind != LightKind::point) {
     if (length_squared(l.point_at - l.position) == 0)
@@ -380,6 +390,23 @@ void build_fogs(const SceneDescription& desc, Scene& scene) {
     fog.turb_depth = f.turb_depth;
     scene.fogs.push_back(fog);
   }
+}
+
+// The atmospheric media. POV-Ray computes no media at all, in objects or outside them, when
+// the camera is inside a non-hollow object (as for fog, builder's build_fogs).
+void build_media(const SceneDescription& desc, Scene& scene) {
+  scene.atmosphere = desc.media;
+  if (!scene.atmosphere.empty()) scene.any_media = true;
+  if (!scene.any_media) return;
+  for (std::size_t i = 0; i < desc.objects.size(); ++i)
+    if (!desc.objects[i].hollow && scene.shapes[i]->inside(scene.camera.eye)) {
+      scene.warnings.push_back(format_diagnostic(desc.objects[i].loc, "warning",
+                                                 "the camera is inside this object, which is not hollow: media do not "
+                                                 "show (as in POV-Ray); write `hollow` in the object to see them"));
+      scene.atmosphere.clear();
+      scene.any_media = false;
+      return;
+    }
 }
 
 }  // namespace
@@ -440,6 +467,7 @@ Scene build_scene(const SceneDescription& desc) {
       scene.sky.push_back(std::move(pigment));
     }
   build_fogs(desc, scene);
+  build_media(desc, scene);
   scene.ambient_light = desc.ambient_light;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;

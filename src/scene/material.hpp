@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -43,12 +44,17 @@ struct Finish {
   bool operator==(const Finish&) const = default;
 };
 
+struct Media;
+
 // POV-Ray's `interior { … }`: what is inside an object's surface.
 struct Interior {
   double ior = 1.0;
   double fade_distance = 0.0;
   double fade_power = 0.0;
   Color fade_color{0.0};
+  // The media inside (scene/media.hpp), in the order written; their effects add. Shared:
+  // interiors are copied with every object that inherits one.
+  std::vector<std::shared_ptr<const Media>> media;
   bool operator==(const Interior&) const = default;
 };
 

@@ -94,6 +94,18 @@ Value Parser::parse_rvalue() {
       parse_sky_sphere_body(sky);
       return make_value(std::move(sky));
     }
+    if (w == "media") {
+      next();
+      Media media;
+      parse_media_body(media);
+      return make_value(std::move(media));
+    }
+    if (w == "density") {
+      next();
+      Pigment density;
+      parse_density_body(density);
+      return make_value(std::move(density));
+    }
     if (w == "fog") {
       next();
       FogDesc fog;

@@ -287,6 +287,11 @@ class Parser {
   // fog { … } as a statement, and the block of a statement or a declaration (parser_fog.cpp)
   void parse_fog(TokenRef keyword);
   void parse_fog_body(FogDesc& fog);
+  // media { … } in an interior or as a statement, and density { … } (parser_media.cpp).
+  void parse_media_body(Media& media);
+  void parse_density_body(Pigment& density);
+  void parse_density_items(Pigment& density, std::string_view closer);
+  bool density_items_ = false;  // the next parse_pigment_items reads a density's items
   void parse_global_settings();
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).

@@ -249,6 +249,10 @@ void Parser::parse_interior_body(Interior& interior) {
       interior.fade_power = parse_float("fade_power");
     } else if (w == "fade_color" || w == "fade_colour") {
       interior.fade_color = parse_color(w).rgb;
+    } else if (w == "media") {
+      Media media;
+      parse_media_body(media);
+      interior.media.push_back(std::make_shared<const Media>(std::move(media)));
     } else if (is_statement_keyword(w)) {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
@@ -96,9 +97,13 @@ void Parser::parse_pigment_body(Pigment& pigment) {
 // The items of a pigment up to (not including) `closer`: '}' for a pigment block, ']' for a
 // pigment_map entry.
 void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
+  // For a density (parser_media.cpp): stop before the items it reads itself.
+  const bool in_density = std::exchange(density_items_, false);
   while (true) {
     const TokenRef t = peek();
     if (t->is_symbol(closer)) return;
+    if (in_density && (t->is_word("density_map") || t->is_word("checker") || t->is_word("hexagon") || t->is_word("brick")))
+      return;
     if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'{}' to close the pigment", closer), t);
     if (t->is_symbol(",")) {
       next();

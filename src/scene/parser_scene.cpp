@@ -29,7 +29,7 @@ std::size_t children_of(const ObjectDesc& o) {
 }
 
 // Scene-level statements other than objects that are not supported yet.
-bool is_unsupported_statement(std::string_view w) { return w == "rainbow" || w == "media"; }
+bool is_unsupported_statement(std::string_view w) { return w == "rainbow"; }
 
 }  // namespace
 
@@ -53,6 +53,10 @@ void Parser::parse_statement() {
     parse_sky_sphere(t);
   } else if (w == "fog") {
     parse_fog(t);
+  } else if (w == "media") {
+    Media media;
+    parse_media_body(media);
+    scene_.media.push_back(std::move(media));
   } else if (w == "global_settings") {
     parse_global_settings();
   } else if (w == "default" && peek()->is_symbol("{")) {
@@ -447,6 +451,10 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       transform_light(light, *tr);
     } else if (w == "shadowless") {
       light.shadowless = true;
+    } else if (w == "media_interaction" || w == "media_attenuation") {
+      // [Bool]: alone, on.
+      const bool on = starts_expression(peek()) ? parse_float(w) != 0 : true;
+      (w == "media_interaction" ? light.media_interaction : light.media_attenuation) = on;
     } else if (w == "spotlight") {
       light.kind = LightKind::spotlight;
     } else if (w == "parallel") {

@@ -20,6 +20,8 @@ struct Light {
   Vec3 position;
   Color color{1.0};
   bool shadowless = false;  // a fill light: diffuse only, no shadow test, no highlights
+  bool media_interaction = true;   // scattering media scatter its light
+  bool media_attenuation = false;  // atmospheric media dim its light on the way to surfaces
   LightKind kind = LightKind::point;
   Vec3 axis{0, 0, 1};  // spotlight, parallel, cylinder: unit direction from position to point_at
   double cos_radius = std::cos(30.0 * 3.14159265358979323846 / 180);
@@ -88,6 +90,11 @@ struct Scene {
   // Every fog, applied to each ray segment outside non-hollow objects; empty when the camera
   // is inside a non-hollow object (POV-Ray's fog then shows nowhere).
   std::vector<Fog> fogs;
+  // Atmospheric media (render/media.hpp): along rays outside non-hollow objects, as fog.
+  std::vector<Media> atmosphere;
+  // Some ray can meet media: the atmosphere, or media in a hollow object's interior (media
+  // of non-hollow objects never show, as in POV-Ray). False costs rays one test.
+  bool any_media = false;
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;

@@ -26,6 +26,7 @@
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
 #include "scene/material.hpp"
+#include "scene/media.hpp"
 
 namespace solidray {
 
@@ -254,6 +255,9 @@ struct LightDesc {
   double tightness = 0;
   double fade_distance = 0;
   double fade_power = 0;
+  // media_interaction: scattering media scatter this light (POV-Ray's default: on);
+  // media_attenuation: atmospheric media dim its light on the way to surfaces (default: off).
+  bool media_interaction = true, media_attenuation = false;
   std::optional<AreaLightDesc> area;
   // looks_like { object }: the light's visible shape, already moved to the light (and by the
   // light's later transformations). Added to the scene as an object that casts no shadow.
@@ -320,6 +324,7 @@ struct SceneDescription {
   std::optional<CameraDesc> camera;  // absent: POV-Ray's default camera
   std::optional<SkySphereDesc> sky_sphere;
   std::vector<FogDesc> fogs;  // all apply, in order
+  std::vector<Media> media;   // atmospheric media (scene-level `media { … }`); their effects add
   std::vector<LightDesc> lights;
   ObjectList objects;
   ColorFT background;  // default black

@@ -49,6 +49,7 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const Shared<Normal>&) const { return "normal"; }
     std::string_view operator()(const Shared<SkySphereDesc>&) const { return "sky_sphere"; }
     std::string_view operator()(const Shared<FogDesc>&) const { return "fog"; }
+    std::string_view operator()(const Shared<Media>&) const { return "media"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "core/color.hpp"
+#include "core/vec3.hpp"
+#include "scene/media.hpp"
+
+namespace solidray {
+
+// Participating media along a ray segment, sampled as POV-Ray 3.7's method 3 samples it
+// (fitted to its renders; docs/scene-language.md has the measurements).
+//
+// The segment [0, d] is cut into `intervals` equal intervals (1 for a medium without a
+// density block: POV-Ray ignores its intervals) of length Lᵢ = d / intervals.
+// Each interval is crossed in Q = max(2, ⌊N/2⌋ + 1) steps of length L = Lᵢ / Q (N: the
+// minimum number of samples); step k averages the media over three samples, at
+// (k + j/2)·Lᵢ/(Q + 1) from the interval's start for j = 0, 1, 2 (POV-Ray's samples sit there:
+// they cover the first Q/(Q+1) of the interval, not all of it — a spike of density probed
+// along a box shows them at exactly those places). With the step's mean emission E,
+// in-scattered light S and extinction X, and T the transmittance of the steps before it:
+//   added += T·(E + S)·L,   T ← T·exp(−X·L).
+// So a constant medium gives exactly exp(−σ·d) for what lies behind it, and its emission
+// e·L·Σₖ exp(−σ·k·L) (POV-Ray's value; the closed form e·(1 − exp(−σd))/σ is its limit as
+// N grows). `jitter J` moves each sample by up to ±J/2 of the samples' spacing, by a hash
+// of the ray (`seed`) and the sample: the same for any thread count.
+//
+// The media of one segment are sampled together at the same points, with the largest
+// intervals, samples and jitter among them; their coefficients add.
+
+// The light of one light source reaching a point, for in-scattering.
+class MediaLights {
+ public:
+  virtual std::size_t count() const = 0;
+  // The light of light `i` that reaches `p` (0: none, or the light does not interact with
+  // media), and the unit direction from p towards it.
+  virtual Color incoming(std::size_t i, const Vec3& p, Vec3& to_light) = 0;
+
+ protected:
+  ~MediaLights() = default;
+};
+
+struct MediaSegment {
+  Color transmittance{1.0};  // the share of what lies behind that passes
+  Color added{0.0};          // emitted and in-scattered light reaching the segment's start
+};
+
+// The media along origin + s·dir for s in [0, length] (dir a unit vector, length finite).
+// `lights` may be null when no medium scatters.
+MediaSegment integrate_media(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,
+                             std::uint64_t seed, MediaLights* lights);
+
+// Only the transmittance, as shadow rays see it (the same samples, no light added).
+Color media_transmittance(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,
+                          std::uint64_t seed);
+
+// POV-Ray's phase functions at cos θ, θ the angle between the light's direction of travel
+// and the direction it leaves towards the eye (cos θ = 1: straight on). Scaled as POV-Ray
+// scales them, isotropic scattering being 1 (4π times the usual normalisation):
+//  - isotropic: 1;  Henyey-Greenstein: (1 − g²) / (1 + g² − 2g·cos θ)^{3/2}, g the eccentricity
+//    (both average 1 over the sphere);
+//  - Mie haze: a·(1 + 9·((1 + cos θ)/2)⁸), Mie murky: b·(1 + 50·((1 + cos θ)/2)³²),
+//    Rayleigh: c·(1 + cos² θ), with a = 0.5766, b = 0.4958, c = 0.7992 measured from POV-Ray's
+//    renders (their averages over the sphere are 1.153, 1.247 and 1.066, not 1).
+double media_phase(ScatteringType type, double eccentricity, double cos_theta);
+
+// The distance an endless ray is sampled over (POV-Ray's atmospheric media reach past 10⁸).
+constexpr double media_endless_length = 1e10;
+
+}  // namespace solidray

@@ -58,6 +58,16 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # checker plane, seen directly, in a mirror, through non-hollow glass and a hollow sphere
 # (byte-identical to POV-Ray when added).
 image_test(fog 240 180 50 0.001)
+# Media (POV-Ray's method 3 sampling, deterministic: jitter 0): an emitting ball with a
+# spherical density through a colour map, an absorbing box (its shadow too) and a ball with
+# two media, one with a density_map: 50.3 dB, 0.11 % visibly different pixels (a few rim pixels).
+image_test(media 240 180 48 0.003)
+# Scattering media: a spotlight's beam in isotropic media with a sphere's shadow, a box of
+# Henyey-Greenstein media lit from behind, a media_interaction off light: 47.5 dB, 0 %.
+image_test(media_scattering 240 180 45 0.002)
+# Atmospheric media (Mie haze) with a spotlight cone, a media_interaction off light, a
+# media_attenuation light, a hollow box it fills and a solid sphere: 46.4 dB, 0.31 %.
+image_test(media_atmosphere 240 180 44 0.006)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)
@@ -197,6 +207,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_text
 add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/soft_shadows.pov
           ${TEST_OUT}/threads_aa +A0.1 +R2 +J)
+# Media with jittered samples (seeded from each ray) in objects and the atmosphere.
+add_test(NAME render.same_bytes_for_1_and_2_threads_media
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/media_jitter.pov
+          ${TEST_OUT}/threads_media)
 # Fog and turbulent fog (the turbulence's noise at each ray segment) with antialiasing.
 add_test(NAME render.same_bytes_for_1_and_2_threads_fog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fog_turbulence.pov

@@ -82,6 +82,7 @@ class ShapeBuilder {
       if (object.interior && !(object.interior->ior > 0))
         throw InputError(object.loc, "interior ior must be positive");
       scene_.interiors.push_back(object.interior.value_or(Interior{}));
+      transform_media(scene_.interiors.back().media, parent_world);  // like the texture, below
       scene_.interior_hollow.push_back(hollow_);
       if (!scene_.interiors.back().media.empty()) {
         if (hollow_)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/color.hpp"
@@ -56,5 +57,14 @@ struct Media {
     for (Pigment& density : densities) density.transform(t);
   }
 };
+
+// Moves shared media (an interior's, with its object): each is copied, moved and shared anew.
+inline void transform_media(std::vector<std::shared_ptr<const Media>>& media, const Transform& t) {
+  for (auto& m : media) {
+    auto moved = std::make_shared<Media>(*m);
+    moved->transform(t);
+    m = std::move(moved);
+  }
+}
 
 }  // namespace solidray

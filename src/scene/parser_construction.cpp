@@ -21,6 +21,7 @@ Texture& texture_of(ObjectDesc& object) {
 void transform_object(ObjectDesc& object, const Transform& t) {
   object.world_from_object = object.world_from_object.then(t);
   if (object.texture) transform_texture(*object.texture, t);
+  if (object.interior) transform_media(object.interior->media, t);  // media move with their object
 }
 
 void transform_light(LightDesc& light, const Transform& t) {

@@ -63,6 +63,7 @@ solidray_add_tests(scene_test solidray_scene
   nurbs_parser_test.cpp
   parser_sky_and_lights_test.cpp
   parser_fog_test.cpp
+  parser_media_test.cpp
   texture_map_test.cpp
   normal_map_test.cpp
   copy_on_write_test.cpp

@@ -1,6 +1,7 @@
 #include "render/media.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 
@@ -87,7 +88,9 @@ double media_phase(ScatteringType type, double g, double c) {
   return 0;
 }
 
-MediaSegment integrate_media(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,
+namespace {
+
+MediaSegment integrate_piece(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,
                              std::uint64_t seed, MediaLights* lights) {
   MediaSegment out;
   if (media.empty() || !(length > 0)) return out;
@@ -118,6 +121,69 @@ MediaSegment integrate_media(std::span<const Media* const> media, const Vec3& or
     out.transmittance *= exp_of(extinction * (-step_length / 3));
   });
   return out;
+}
+
+}  // namespace
+
+MediaSegment integrate_media(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,
+                             std::uint64_t seed, MediaLights* lights, std::span<const double> cuts) {
+  if (cuts.empty()) return integrate_piece(media, origin, dir, length, seed, lights);
+  std::array<double, 66> at;
+  std::size_t n = 0;
+  at[n++] = 0;
+  for (double c : cuts)
+    if (c > 0 && c < length && n < at.size() - 1) at[n++] = c;
+  std::sort(at.begin() + 1, at.begin() + n);
+  at[n++] = length;
+  MediaSegment out;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (!(at[i + 1] > at[i])) continue;
+    const MediaSegment piece = integrate_piece(media, origin + dir * at[i], dir, at[i + 1] - at[i], seed ^ mix64(i), lights);
+    out.added += out.transmittance * piece.added;
+    out.transmittance *= piece.transmittance;
+  }
+  return out;
+}
+
+int light_boundaries(const Light& light, const Vec3& origin, const Vec3& dir, double length, double (&out)[2]) {
+  double a, b, c;
+  const Vec3 w = origin - light.position;
+  const Vec3& u = light.axis;
+  if (light.kind == LightKind::spotlight) {
+    // (w·u + s·d·u)² = cos²φ·|w + s·d|² on the cone's forward half (w·u + s·d·u ≥ 0).
+    const double k = light.cos_falloff * light.cos_falloff;
+    const double du = dot(dir, u), wu = dot(w, u);
+    a = du * du - k;
+    b = 2 * (du * wu - k * dot(dir, w));
+    c = wu * wu - k * dot(w, w);
+  } else if (light.kind == LightKind::cylinder) {
+    // |w⊥ + s·d⊥|² = R², ⊥ across the axis.
+    const Vec3 dp = dir - u * dot(dir, u), wp = w - u * dot(w, u);
+    a = dot(dp, dp);
+    b = 2 * dot(dp, wp);
+    c = dot(wp, wp) - light.beam_falloff * light.beam_falloff;
+  } else {
+    return 0;
+  }
+  double roots[2];
+  int found = 0;
+  if (std::abs(a) < 1e-14) {
+    if (b != 0) roots[found++] = -c / b;
+  } else {
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) return 0;
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    if (q != 0) roots[found++] = c / q;
+    roots[found++] = q / a;
+  }
+  int n = 0;
+  for (int i = 0; i < found; ++i) {
+    const double s = roots[i];
+    if (!(s > 0 && s < length)) continue;
+    if (light.kind == LightKind::spotlight && dot(w + dir * s, u) < 0) continue;  // the mirror cone
+    out[n++] = s;
+  }
+  return n;
 }
 
 Color media_transmittance(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,

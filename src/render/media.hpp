@@ -7,6 +7,7 @@
 #include "core/color.hpp"
 #include "core/vec3.hpp"
 #include "scene/media.hpp"
+#include "scene/scene.hpp"
 
 namespace solidray {
 
@@ -26,6 +27,11 @@ namespace solidray {
 // e·L·Σₖ exp(−σ·k·L) (POV-Ray's value; the closed form e·(1 − exp(−σd))/σ is its limit as
 // N grows). `jitter J` moves each sample by up to ±J/2 of the samples' spacing, by a hash
 // of the ray (`seed`) and the sample: the same for any thread count.
+//
+// A segment that crosses a spotlight's cone or a cylinder light's beam is cut where it
+// crosses, and each piece is sampled so on its own (POV-Ray samples the lit part of a ray
+// on its own: a thin beam across a long ray adds the same light for any number of samples,
+// scattering·chord exactly).
 //
 // The media of one segment are sampled together at the same points, with the largest
 // intervals, samples and jitter among them; their coefficients add.
@@ -49,8 +55,15 @@ struct MediaSegment {
 
 // The media along origin + s·dir for s in [0, length] (dir a unit vector, length finite).
 // `lights` may be null when no medium scatters.
+// `cuts`: distances along the segment where it is cut into pieces (any order; those outside
+// (0, length) are ignored; at most 64 are used).
 MediaSegment integrate_media(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,
-                             std::uint64_t seed, MediaLights* lights);
+                             std::uint64_t seed, MediaLights* lights, std::span<const double> cuts = {});
+
+// Where the ray origin + s·dir (dir a unit vector) crosses the surface of a spotlight's
+// falloff cone (its forward half) or a cylinder light's falloff cylinder, for s in
+// (0, length): written to `out`, their number returned (0 for other lights).
+int light_boundaries(const Light& light, const Vec3& origin, const Vec3& dir, double length, double (&out)[2]);
 
 // Only the transmittance, as shadow rays see it (the same samples, no light added).
 Color media_transmittance(std::span<const Media* const> media, const Vec3& origin, const Vec3& dir, double length,

@@ -184,7 +184,7 @@ class Tracer {
     } else if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) {
       return Color(0.0);
     }
-    if (!scene_.any_transparent && !scene_.any_media) return Color(1.0);
+    if (!scene_.any_transparent && !scene_.any_media && !scene_.attenuating_lights) return Color(1.0);
     return transmitted_light(shadow_ray, light);
   }
 
@@ -192,7 +192,7 @@ class Tracer {
   Color known_shadow_filter(const KnownShadows& known, const Vec3& from, const Vec3& to, std::size_t light) {
     ++counters_.shadow;
     if (known.blocked >> light & 1u) return Color(0.0);
-    if (!scene_.any_transparent && !scene_.any_media) return Color(1.0);
+    if (!scene_.any_transparent && !scene_.any_media && !scene_.attenuating_lights) return Color(1.0);
     return transmitted_light(Ray{from, to - from}, light);
   }
 
@@ -254,11 +254,15 @@ class Tracer {
       }
       return max_component(filter) > 0;
     });
-    if (scene_.any_media) [[unlikely]] {
-      for (int i = 0; i < media_entered; ++i) through(media_entries[i].interior, media_entries[i].t, 1.0);
-      if (light < scene_.lights.size() && scene_.lights[light].media_attenuation && !scene_.atmosphere.empty())
-        filter *= media_transmittance(atmosphere().view(), shadow_ray.origin, shadow_ray.direction / speed, speed,
-                                      ray_seed(shadow_ray));
+    for (int i = 0; i < media_entered; ++i) through(media_entries[i].interior, media_entries[i].t, 1.0);
+    // media_attenuation: the atmosphere and the fogs dim the light over the whole shadow ray
+    // (POV-Ray's hollow1.pov lights its floor through 800 units of fog this way).
+    if (scene_.attenuating_lights && light < scene_.lights.size() && scene_.lights[light].media_attenuation) [[unlikely]] {
+      const Vec3 dir = shadow_ray.direction / speed;
+      if (!scene_.atmosphere.empty())
+        filter *= media_transmittance(atmosphere().view(), shadow_ray.origin, dir, speed, ray_seed(shadow_ray));
+      for (const Fog& fog : scene_.fogs)
+        filter *= std::max(fog_transmittance(fog, shadow_ray.origin, dir, speed), fog.colour.transmit);
     }
     return filter;
   }
@@ -395,8 +399,22 @@ Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayS
   const double speed = length(ray.direction);
   const double distance = std::isinf(t) ? media_endless_length : t * speed;
   ScatteredLights lights(*this, state.level);
+  const Vec3 dir = ray.direction / speed;
+  // Cut the segment where it crosses the beams of spotlights and cylinder lights that
+  // scattering media scatter (render/media.hpp).
+  std::array<double, 64> cuts;
+  std::size_t n = 0;
+  bool scatters = false;
+  for (std::size_t i = 0; i < media.size; ++i) scatters |= media.items[i]->scatters();
+  if (scatters)
+    for (const Light& light : scene_.lights) {
+      if (!light.media_interaction || n + 2 > cuts.size()) continue;
+      double at[2];
+      const int k = light_boundaries(light, ray.origin, dir, distance, at);
+      for (int j = 0; j < k; ++j) cuts[n++] = at[j];
+    }
   const MediaSegment segment =
-      integrate_media(media.view(), ray.origin, ray.direction / speed, distance, ray_seed(ray), &lights);
+      integrate_media(media.view(), ray.origin, dir, distance, ray_seed(ray), &lights, std::span<const double>(cuts.data(), n));
   return c * segment.transmittance + segment.added;
 }
 

@@ -95,6 +95,8 @@ struct Scene {
   // Some ray can meet media: the atmosphere, or media in a hollow object's interior (media
   // of non-hollow objects never show, as in POV-Ray). False costs rays one test.
   bool any_media = false;
+  // Some light has media_attenuation on and there are atmospheric media or fogs to dim it.
+  bool attenuating_lights = false;
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;

@@ -184,7 +184,7 @@ class Tracer {
     } else if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) {
       return Color(0.0);
     }
-    if (!scene_.any_transparent && !scene_.any_media && !scene_.attenuating_lights) return Color(1.0);
+    if (!scene_.filtered_shadows) return Color(1.0);
     return transmitted_light(shadow_ray, light);
   }
 
@@ -192,7 +192,7 @@ class Tracer {
   Color known_shadow_filter(const KnownShadows& known, const Vec3& from, const Vec3& to, std::size_t light) {
     ++counters_.shadow;
     if (known.blocked >> light & 1u) return Color(0.0);
-    if (!scene_.any_transparent && !scene_.any_media && !scene_.attenuating_lights) return Color(1.0);
+    if (!scene_.filtered_shadows) return Color(1.0);
     return transmitted_light(Ray{from, to - from}, light);
   }
 

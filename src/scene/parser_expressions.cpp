@@ -137,6 +137,12 @@ Value Parser::parse_rvalue() {
       parse_normal_body(normal);
       return make_value(std::move(normal));
     }
+    if (w == "density_map") {
+      next();
+      PigmentMap map;
+      parse_density_map(map);
+      return make_value(std::move(map));
+    }
     if (w == "pigment_map") {
       next();
       PigmentMap map;

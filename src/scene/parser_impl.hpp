@@ -291,6 +291,7 @@ class Parser {
   void parse_media_body(Media& media);
   void parse_density_body(Pigment& density);
   void parse_density_items(Pigment& density, std::string_view closer);
+  void parse_density_map(PigmentMap& map);  // after the keyword
   bool density_items_ = false;  // the next parse_pigment_items reads a density's items
   void parse_global_settings();
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of

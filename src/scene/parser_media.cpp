@@ -49,37 +49,7 @@ void Parser::parse_density_items(Pigment& density, std::string_view closer) {
     if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'{}' to close the density", closer), t);
     if (t->is_word("density_map")) {
       next();
-      const Where at = peek().where();
-      expect("{", "density_map");
-      if (peek()->kind == TokenKind::identifier && !is_reserved_word(peek()->text)) {
-        const TokenRef name = next();
-        const auto value = symbols_.find(name->text);
-        if (!value) error_undefined(name);
-        const auto* declared = value_as<PigmentMap>(*value);
-        if (!declared) error(name.where(), fmt::format("expected a density_map identifier but '{}' is a {}", name->text, type_name(*value)));
-        density.pigment_map = *declared;
-        expect("}", "density_map");
-        continue;
-      }
-      std::vector<std::pair<double, Pigment>> entries;
-      while (!accept("}")) {
-        const TokenRef open = next();
-        if (!open->is_symbol("[")) error_expected("'[' or '}' in density_map", open);
-        const double v = parse_float("a density_map entry's value");
-        accept(",");
-        Pigment entry = unit_density();
-        parse_density_items(entry, "]");
-        next();
-        entries.emplace_back(v, std::move(entry));
-      }
-      if (entries.empty()) error(at, "a density_map needs at least one entry");
-      std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      PigmentMap map;
-      for (auto& [v, d] : entries) {
-        map.values.push_back(v);
-        map.pigments.push_back(std::move(d));
-      }
-      density.pigment_map = std::move(map);
+      parse_density_map(density.pigment_map);
       density.color_map = {};
       continue;
     }
@@ -118,6 +88,43 @@ void Parser::parse_density_items(Pigment& density, std::string_view closer) {
     parse_pigment_items(density, closer);
   }
   default_to_value(density);
+}
+
+// density_map { [Ident] | [v density items]… }: whole densities at pattern values, sorted,
+// as a pigment_map holds whole pigments.
+void Parser::parse_density_map(PigmentMap& map) {
+  const Where at = peek().where();
+  expect("{", "density_map");
+  if (peek()->kind == TokenKind::identifier && !is_reserved_word(peek()->text)) {
+    const TokenRef name = next();
+    const auto value = symbols_.find(name->text);
+    if (!value) error_undefined(name);
+    const auto* declared = value_as<PigmentMap>(*value);
+    if (!declared)
+      error(name.where(), fmt::format("expected a density_map identifier but '{}' is a {}", name->text, type_name(*value)));
+    map = *declared;
+    expect("}", "density_map");
+    return;
+  }
+  std::vector<std::pair<double, Pigment>> entries;
+  while (!accept("}")) {
+    const TokenRef open = next();
+    if (!open->is_symbol("[")) error_expected("'[' or '}' in density_map", open);
+    const double v = parse_float("a density_map entry's value");
+    accept(",");
+    Pigment entry = unit_density();
+    parse_density_items(entry, "]");
+    next();
+    entries.emplace_back(v, std::move(entry));
+  }
+  if (entries.empty()) error(at, "a density_map needs at least one entry");
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  PigmentMap out;
+  for (auto& [v, d] : entries) {
+    out.values.push_back(v);
+    out.pigments.push_back(std::move(d));
+  }
+  map = std::move(out);
 }
 
 // A media block. A declared media named first is copied; later items change the copy.

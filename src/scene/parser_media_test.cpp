@@ -76,6 +76,11 @@ TEST(MediaBlock, DeclaredMediaAndAtmosphere) {
   EXPECT_EQ(d.media[0].densities.size(), 1u);
   EXPECT_EQ(d.media[1].scattering_type, ScatteringType::isotropic);
   EXPECT_EQ(interior_media(d).emission, Color(0.5));
+
+  const auto m = parse(
+      "#declare DM = density_map { [0 rgb 0] [1 rgb 0.5] }\n"
+      "sphere { 0, 1 hollow interior { media { density { spherical density_map { DM } } } } }");
+  EXPECT_NEAR(interior_media(m).density_at(Vec3(0.5, 0, 0)).r, 0.25, 1e-12);
 }
 
 TEST(MediaBlock, DensitiesArePatternsThroughTheirMaps) {

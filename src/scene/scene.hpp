@@ -97,6 +97,9 @@ struct Scene {
   bool any_media = false;
   // Some light has media_attenuation on and there are atmospheric media or fogs to dim it.
   bool attenuating_lights = false;
+  // any_transparent, any_media or attenuating_lights: a shadow ray that no opaque object
+  // blocks may still be dimmed (one test for the shadow rays of scenes with none of them).
+  bool filtered_shadows = false;
   Color ambient_light{1.0};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;

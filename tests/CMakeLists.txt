@@ -60,11 +60,14 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 image_test(fog 240 180 50 0.001)
 # Media (POV-Ray's method 3 sampling, deterministic: jitter 0): an emitting ball with a
 # spherical density through a colour map, an absorbing box (its shadow too) and a ball with
-# two media, one with a density_map: 50.3 dB, 0.11 % visibly different pixels (a few rim pixels).
-image_test(media 240 180 48 0.003)
+# two media, one with a density_map: 50.9 dB, 0.002 % visibly different pixels.
+image_test(media 240 180 49 0.001)
+# Media in CSG interiors (a difference in two pieces, a union of overlapping spheres): 64.1 dB,
+# 0.016 %.
+image_test(media_csg 160 120 60 0.001)
 # Scattering media: a spotlight's beam in isotropic media with a sphere's shadow, a box of
-# Henyey-Greenstein media lit from behind, a media_interaction off light: 46.6 dB, 0.005 %.
-image_test(media_scattering 240 180 45 0.002)
+# Henyey-Greenstein media lit from behind, a media_interaction off light: 50.0 dB, 0.005 %.
+image_test(media_scattering 240 180 48 0.001)
 # Atmospheric media (Mie haze) with a spotlight cone, a media_interaction off light, a
 # media_attenuation light, a hollow box it fills and a solid sphere: 41.0 dB, 1.2 % (the
 # cone is a little brighter than POV-Ray's where a second light also scatters; each light

@@ -14,8 +14,10 @@ namespace {
 // (transmittance).
 constexpr double pov = 2.5e-5;
 
+// As the POV-Ray scenes measured wrote it: `samples 1, 1` (not the default).
 Media constant_media(double emission, double absorption) {
   Media m;
+  m.samples_min = m.samples_max = 1;
   m.emission = Color(emission);
   m.absorption = Color(absorption);
   return m;
@@ -69,6 +71,19 @@ TEST(Media, ConstantEmissionIsTheStepSumAndTendsToTheClosedForm) {
   Media m = constant_media(1, 2);
   m.samples_min = m.samples_max = 10000;
   EXPECT_NEAR(along_z(m, 1).added.r, (1 - std::exp(-2.0)) / 2, 1e-3);
+}
+
+TEST(Media, TheDefaultSamplesAreTen) {
+  // POV-Ray without a `samples` statement: 0.10167 for emission 0.1, absorption 1 over depth
+  // 2, and 0.09386 with `density { rgb 0.85 }` — six steps, as samples 10 gives.
+  Media m;
+  m.emission = Color(0.1);
+  m.absorption = Color(1.0);
+  EXPECT_NEAR(along_z(m, 2).added.r, 0.10167, pov);
+  Pigment thin;
+  thin.colors = {ColorFT{Color(0.85)}};
+  m.densities = {thin};
+  EXPECT_NEAR(along_z(m, 2).added.r, 0.09386, pov);
 }
 
 TEST(Media, IntervalsCountOnlyWithADensity) {

@@ -25,7 +25,10 @@ enum class ScatteringType { none = 0, isotropic = 1, mie_haze = 2, mie_murky = 3
 struct Media {
   int method = 3;
   int intervals = 1;
-  int samples_min = 1, samples_max = 1;
+  // POV-Ray 3.7 documents `samples 1, 1` as the default, but a media without `samples`
+  // renders as with samples 10 (or 11: the same steps): a constant medium of emission 0.1 and
+  // absorption 1 over depth 2 gives 0.10167 without `samples`, 0.13678 with `samples 1, 1`.
+  int samples_min = 10, samples_max = 10;
   double confidence = 0.9;
   double variance = 1.0 / 128;
   double ratio = 0.9;

@@ -19,8 +19,8 @@ TEST(MediaBlock, EveryItemWithPovRaysDefaults) {
   const Media& m = interior_media(d);
   EXPECT_EQ(m.method, 3);
   EXPECT_EQ(m.intervals, 1);
-  EXPECT_EQ(m.samples_min, 1);
-  EXPECT_EQ(m.samples_max, 1);
+  EXPECT_EQ(m.samples_min, 10);  // POV-Ray's renders' default, not its documentation's 1
+  EXPECT_EQ(m.samples_max, 10);
   EXPECT_EQ(m.confidence, 0.9);
   EXPECT_EQ(m.variance, 1.0 / 128);
   EXPECT_EQ(m.ratio, 0.9);

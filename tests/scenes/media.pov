@@ -4,7 +4,7 @@
 // of absorbing media in front of a checker wall (it darkens the wall by exp(−σ·d), tinted:
 // absorption takes more red than blue), and a translated, scaled sphere with two media
 // (emission and absorption) whose effects add, one with a density_map. Default sampling
-// (method 3, intervals 1, samples 1), and samples 6 on the second ball.
+// (method 3, intervals 1, samples 10), and samples 6 on the second ball.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 1, -8> look_at <0, 0.5, 0> angle 45 }

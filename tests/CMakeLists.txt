@@ -70,8 +70,9 @@ image_test(media_csg 160 120 60 0.001)
 image_test(media_scattering 240 180 48 0.001)
 # Atmospheric media (Mie haze) with a spotlight cone, a media_interaction off light, a
 # media_attenuation light, a hollow box it fills and a solid sphere: 41.0 dB, 1.2 % (the
-# cone is a little brighter than POV-Ray's where a second light also scatters; each light
-# alone matches to 46.6 and 54.0 dB).
+# cone is a little brighter than POV-Ray's where a second light also scatters: POV-Ray's
+# lights do not add there, see docs/scene-language.md; each light alone matches to 46.6
+# and 54.0 dB).
 image_test(media_atmosphere 240 180 39 0.02)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).

@@ -138,7 +138,11 @@ MediaSegment integrate_media(std::span<const Media* const> media, const Vec3& or
   MediaSegment out;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     if (!(at[i + 1] > at[i])) continue;
-    const MediaSegment piece = integrate_piece(media, origin + dir * at[i], dir, at[i + 1] - at[i], seed ^ mix64(i), lights);
+    // A piece's first sample lies on the beam's surface, where the light's factor is 0:
+    // start a hair inside (POV-Ray counts that sample lit: a beam adds its full chord).
+    const double nudge = 1e-9 * std::max(1.0, at[i + 1] - at[i]);
+    const MediaSegment piece =
+        integrate_piece(media, origin + dir * (at[i] + nudge), dir, at[i + 1] - at[i], seed ^ mix64(i), lights);
     out.added += out.transmittance * piece.added;
     out.transmittance *= piece.transmittance;
   }

@@ -209,3 +209,66 @@ TEST(Media, ScatteringAddsPhaseTimesLightAndExtinguishes) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// A spotlight straight down onto the ray's path at z = 50, its falloff cone 3° wide (radius
+// = falloff: a hard edge), as POV-Ray's probe: a box 100 deep seen along z at x = −0.25,
+// y = 0.25, isotropic scattering 0.01 with extinction 0 — POV-Ray gives 0.00891 = 0.01 ×
+// the chord, for any samples.
+Light probe_spotlight() {
+  Light light;
+  light.kind = LightKind::spotlight;
+  light.position = {0, 10, 50};
+  light.axis = {0, -1, 0};
+  light.cos_radius = light.cos_falloff = std::cos(3 * M_PI / 180);
+  return light;
+}
+
+class SpotOnly final : public MediaLights {
+ public:
+  explicit SpotOnly(const Light& light) : light_(light) {}
+  std::size_t count() const override { return 1; }
+  Color incoming(std::size_t, const Vec3& p, Vec3& to_light) override {
+    const Vec3 v = light_.position - p;
+    to_light = v / length(v);
+    const double cos_phi = dot(light_.axis, -to_light);
+    return Color(cos_phi > light_.cos_falloff ? 1.0 : 0.0);
+  }
+
+ private:
+  const Light& light_;
+};
+
+TEST(Media, ABeamIsSampledOnItsOwnChord) {
+  const Light light = probe_spotlight();
+  const Vec3 origin(-0.25, 0.25, 0), dir(0, 0, 1);
+  double cuts[2];
+  ASSERT_EQ(light_boundaries(light, origin, dir, 100, cuts), 2);
+  const double half_width = std::tan(3 * M_PI / 180) * 9.75;
+  const double half_chord = std::sqrt(half_width * half_width - 0.0625);
+  EXPECT_NEAR(std::min(cuts[0], cuts[1]), 50 - half_chord, 1e-3);
+  EXPECT_NEAR(std::max(cuts[0], cuts[1]), 50 + half_chord, 1e-3);
+  Media m;
+  m.scattering_type = ScatteringType::isotropic;
+  m.scattering = Color(0.01);
+  m.extinction = 0;
+  SpotOnly lights(light);
+  const Media* list[] = {&m};
+  for (int samples : {1, 4, 20}) {
+    m.samples_min = m.samples_max = samples;
+    const MediaSegment s = integrate_media(list, origin, dir, 100, 0, &lights, cuts);
+    EXPECT_NEAR(s.added.r, 0.00891, 2.5e-5) << samples;
+  }
+  // Uncut, the one sample of six that falls in the beam (at z = 50) stands for 100/6 units.
+  m.samples_min = m.samples_max = 1;
+  EXPECT_NEAR(integrate_media(list, origin, dir, 100, 0, &lights).added.r, 0.01 * 100 / 6, 1e-12);
+  // A point light has no boundaries; a ray that misses the cone has none either.
+  Light point;
+  EXPECT_EQ(light_boundaries(point, origin, dir, 100, cuts), 0);
+  EXPECT_EQ(light_boundaries(light, Vec3(5, 0.25, 0), dir, 100, cuts), 0);
+}
+
+}  // namespace
+}  // namespace solidray

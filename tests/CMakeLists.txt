@@ -69,6 +69,22 @@ image_test(mesh_textures 240 180 70 0.001)
 # Shadows through a uv-mapped transmitting checker and a per-vertex textured mesh2 triangle
 # (79 dB when added).
 image_test(uvmap_shadows 160 120 70 0.001)
+# Media (POV-Ray's method 3 sampling, deterministic: jitter 0): an emitting ball with a
+# spherical density through a colour map, an absorbing box (its shadow too) and a ball with
+# two media, one with a density_map: 50.9 dB, 0.002 % visibly different pixels.
+image_test(media 240 180 49 0.001)
+# Media in CSG interiors (a difference in two pieces, a union of overlapping spheres): 64.1 dB,
+# 0.016 %.
+image_test(media_csg 160 120 60 0.001)
+# Scattering media: a spotlight's beam in isotropic media with a sphere's shadow, a box of
+# Henyey-Greenstein media lit from behind, a media_interaction off light: 50.0 dB, 0.005 %.
+image_test(media_scattering 240 180 48 0.001)
+# Atmospheric media (Mie haze) with a spotlight cone, a media_interaction off light, a
+# media_attenuation light, a hollow box it fills and a solid sphere: 41.0 dB, 1.2 % (the
+# cone is a little brighter than POV-Ray's where a second light also scatters: POV-Ray's
+# lights do not add there, see docs/scene-language.md; each light alone matches to 46.6
+# and 54.0 dB).
+image_test(media_atmosphere 240 180 39 0.02)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)
@@ -233,6 +249,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_text
 add_test(NAME render.same_bytes_for_1_and_2_threads_antialiased
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/soft_shadows.pov
           ${TEST_OUT}/threads_aa +A0.1 +R2 +J)
+# Media with jittered samples (seeded from each ray) in objects and the atmosphere.
+add_test(NAME render.same_bytes_for_1_and_2_threads_media
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/media_jitter.pov
+          ${TEST_OUT}/threads_media)
 # Fog and turbulent fog (the turbulence's noise at each ray segment) with antialiasing.
 add_test(NAME render.same_bytes_for_1_and_2_threads_fog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fog_turbulence.pov

@@ -3,6 +3,7 @@ add_library(solidray_render
   fog.cpp
   radiosity.cpp
   radiosity_pretrace.cpp
+  media.cpp
   renderer.cpp
   sky.cpp
   aov.cpp
@@ -13,6 +14,7 @@ solidray_add_tests(render_test solidray_render
   film_test.cpp
   fog_test.cpp
   radiosity_test.cpp
+  media_test.cpp
   highlight_power_test.cpp
   optics_test.cpp
   shading_test.cpp

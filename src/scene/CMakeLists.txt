@@ -27,6 +27,7 @@ add_library(solidray_scene
   parser_expressions.cpp
   parser_fog.cpp
   parser_radiosity.cpp
+  parser_media.cpp
   parser_functions.cpp
   parser_input.cpp
   parser_keywords.cpp
@@ -77,6 +78,7 @@ solidray_add_tests(scene_test solidray_scene
   parser_sky_and_lights_test.cpp
   parser_fog_test.cpp
   parser_radiosity_test.cpp
+  parser_media_test.cpp
   texture_map_test.cpp
   normal_map_test.cpp
   copy_on_write_test.cpp

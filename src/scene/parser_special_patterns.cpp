@@ -12,10 +12,19 @@
 namespace solidray {
 
 // { <direction> [, lo, hi] [altitude <a> [, lo_alt, hi_alt]] } | { point_at <p> [, lo, hi] }
-// after `slope` (see slope_pattern.hpp).
+// after `slope` (see slope_pattern.hpp) — or, POV-Ray 3.5's form that 3.7 still reads (the
+// examples' advanced/balcony/terrain.inc: `slope -z`), the direction alone without braces.
 void Parser::parse_slope(SlopeParams& slope) {
-  expect("{", "slope");
   slope = SlopeParams{};
+  if (!peek()->is_symbol("{")) {
+    const Where at = peek().where();
+    const Vec3 d = parse_vector("the slope direction");
+    if (!(length(d) > 0)) error(at, "the slope direction must not be a zero vector");
+    slope.direction = normalize(d);
+    slope.direction_length = length(d);
+    return;
+  }
+  expect("{", "slope");
   if (peek()->is_word("point_at")) {
     next();
     slope.point_at = true;

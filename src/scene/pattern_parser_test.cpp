@@ -34,6 +34,11 @@ TEST(PatternParser, SlopeTakesTheNormal) {
   const Pigment& r = first_pigment("slope { point_at <1, 2, 3>, 0.1, 0.9 }");
   EXPECT_TRUE(r.slope->point_at);
   EXPECT_EQ(r.slope->point, Vec3(1, 2, 3));
+  // POV-Ray 3.5's form without braces, which 3.7 still reads (advanced/balcony/terrain.inc).
+  const Pigment& old = first_pigment("slope -z*2 color_map { [0 rgb 0] [1 rgb 1] }");
+  EXPECT_EQ(old.kind, PatternKind::slope);
+  EXPECT_EQ(old.slope->direction, Vec3(0, 0, -1));
+  EXPECT_EQ(old.slope->direction_length, 2);
 }
 
 TEST(PatternParser, SlopeChoosesTexturesByTheNormal) {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "geometry/bisect_change.hpp"
+#include "geometry/sampled_surface.hpp"
 
 namespace solidray {
 
@@ -161,13 +161,7 @@ Vec3 Isosurface::object_normal(const Vec3& p, std::int32_t part) const {
     return n;
   }
   // The gradient by central differences, the step 10⁻⁶ of the point's magnitude.
-  const double h = 1e-6 * std::max(1.0, max_component(abs(p)));
-  Vec3 g;
-  for (int axis = 0; axis < 3; ++axis) {
-    Vec3 d(0.0);
-    d[axis] = h;
-    g[axis] = level(p + d) - level(p - d);
-  }
+  const Vec3 g = central_gradient(p, 1e-6, [this](const Vec3& q) { return level(q); });
   if (length_squared(g) > 0) return g;
   return Vec3(0, 1, 0);  // a flat spot: any normal is as good
 }

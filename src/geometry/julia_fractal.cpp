@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "geometry/bisect_change.hpp"
+#include "geometry/sampled_surface.hpp"
 
 namespace solidray {
 
@@ -208,14 +208,8 @@ void JuliaFractal::object_spans(const Ray& r, SpanList& out) const {
 
 Vec3 JuliaFractal::object_normal(const Vec3& p, std::int32_t part) const {
   if (part == sphere_part) return p;
-  // The gradient of |h(M)|² by central differences, the step 10⁻⁷ of the point's magnitude.
-  const double h = 1e-7 * std::max(1.0, max_component(abs(p)));
-  Vec3 g;
-  for (int axis = 0; axis < 3; ++axis) {
-    Vec3 d(0.0);
-    d[axis] = h;
-    g[axis] = end_norm(p + d) - end_norm(p - d);
-  }
+  // The gradient of |h(N)|² by central differences, the step 10⁻⁷ of the point's magnitude.
+  const Vec3 g = central_gradient(p, 1e-7, [this](const Vec3& q) { return end_norm(q); });
   if (length_squared(g) > 0 && std::isfinite(length_squared(g))) return g;
   return p;  // a flat spot or an overflow: radial is as good as any
 }

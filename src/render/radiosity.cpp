@@ -5,16 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include "core/mix64.hpp"
+
 namespace solidray {
 
 namespace {
-
-std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 

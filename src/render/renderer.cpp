@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/mix64.hpp"
 #include "render/radiosity_pretrace.hpp"
 #include "render/shading.hpp"
 
@@ -25,13 +26,6 @@ namespace solidray {
 
 namespace {
 constexpr int tile_size = 16;
-
-std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 // A number in [−0.5, 0.5) that depends only on the pixel and the sample (and which of the
 // two axes): sub-pixel jitter that is the same for any thread count or tile order.

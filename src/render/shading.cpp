@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/mix64.hpp"
 #include "render/fog.hpp"
 #include "render/highlight_power.hpp"
 #include "render/media.hpp"
@@ -25,13 +26,6 @@ Vec3 offset_from_surface(const Vec3& p, const Vec3& side) {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-
-std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
 
 // A number in [−0.5, 0.5) that depends only on the shaded point and the sample: area-light
 // jitter that is the same for any thread count or tile order.

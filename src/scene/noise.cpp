@@ -4,18 +4,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/mix64.hpp"
+
 namespace solidray {
 
 namespace {
-
-// splitmix64: a well-mixed 64-bit hash, used both to shuffle the permutation (at compile time)
-// and to place cell points.
-constexpr std::uint64_t mix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 // A permutation of 0…255 by a Fisher–Yates shuffle driven by the hash, doubled so that
 // perm[perm[i] + j] never needs a wrap.

@@ -32,53 +32,98 @@ void IrradianceEstimate::add(const IrradianceSample& s, double error, double err
   ++count;
 }
 
-int IrradianceCache::level_of(double influence) {
-  // The smallest power of two ≥ 2ρ, as an exponent (frexp: 2ρ = m·2^k, m in [0.5, 1)).
-  int k;
-  const double m = std::frexp(2 * influence, &k);
-  return m == 0.5 ? k - 1 : k;
-}
-
-std::uint64_t IrradianceCache::key(int level, std::int64_t x, std::int64_t y, std::int64_t z) {
-  std::uint64_t h = mix64(std::uint64_t(std::int64_t(level)));
-  h = mix64(h ^ std::uint64_t(x));
-  h = mix64(h ^ std::uint64_t(y));
-  return mix64(h ^ std::uint64_t(z));
-}
-
 void IrradianceCache::add(std::span<const IrradianceSample> samples) {
   for (const IrradianceSample& s : samples) {
     const auto index = static_cast<std::uint32_t>(samples_.size());
     samples_.push_back(s);
-    const int level = level_of(depth_error_bound(error_bound_, s.depth) * s.radius);
-    const double size = std::ldexp(1.0, level);
-    cells_[key(level, std::int64_t(std::floor(s.p.x / size)), std::int64_t(std::floor(s.p.y / size)),
-               std::int64_t(std::floor(s.p.z / size)))]
-        .push_back(index);
-    if (!std::binary_search(levels_.begin(), levels_.end(), level))
-      levels_.insert(std::lower_bound(levels_.begin(), levels_.end(), level), level);
+    if (bounces_.size() <= std::size_t(s.depth)) bounces_.resize(std::size_t(s.depth) + 1);
+    bounces_[std::size_t(s.depth)].entries.push_back({s.p, s.radius * s.radius, index});
   }
+  for (Bounce& bounce : bounces_)
+    if (bounce.entries.size() - bounce.built > 16) build(bounce);
+}
+
+void IrradianceCache::build(Bounce& bounce) {
+  // The leaf order is rebuilt from the insertion order each time, so the tree depends only
+  // on the samples.
+  std::sort(bounce.entries.begin(), bounce.entries.end(),
+            [](const Entry& a, const Entry& b) { return a.index < b.index; });
+  bounce.nodes.clear();
+  bounce.nodes.reserve(2 * bounce.entries.size() / leaf_size + 1);
+  bounce.nodes.emplace_back();
+  build_node(bounce, 0, 0, bounce.entries.size());
+  bounce.built = bounce.entries.size();
+}
+
+void IrradianceCache::build_node(Bounce& bounce, std::uint32_t node, std::size_t begin, std::size_t end) {
+  Vec3 lo(infinity, infinity, infinity), hi(-infinity, -infinity, -infinity);
+  Vec3 centre_lo = lo, centre_hi = hi;
+  for (std::size_t k = begin; k < end; ++k) {
+    const Entry& e = bounce.entries[k];
+    // The sphere of influence, ρ = the cache's bound at this bounce × R, grown by 10⁻⁹
+    // (far above the rounding of the tests) so that no box test drops a sample add() takes.
+    const double r = depth_error_bound(error_bound_, samples_[e.index].depth) * samples_[e.index].radius * (1 + 1e-9);
+    lo = min(lo, e.p - Vec3(r, r, r));
+    hi = max(hi, e.p + Vec3(r, r, r));
+    centre_lo = min(centre_lo, e.p);
+    centre_hi = max(centre_hi, e.p);
+  }
+  bounce.nodes[node].lo = lo;
+  bounce.nodes[node].hi = hi;
+  if (end - begin <= leaf_size) {
+    bounce.nodes[node].first = std::uint32_t(begin);
+    bounce.nodes[node].count = std::uint32_t(end - begin);
+    return;
+  }
+  // Split at the median along the centres' longest axis (ties by insertion order).
+  const Vec3 extent = centre_hi - centre_lo;
+  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+  const std::size_t middle = begin + (end - begin) / 2;
+  std::nth_element(bounce.entries.begin() + std::ptrdiff_t(begin), bounce.entries.begin() + std::ptrdiff_t(middle),
+                   bounce.entries.begin() + std::ptrdiff_t(end), [axis](const Entry& a, const Entry& b) {
+                     return a.p[axis] < b.p[axis] || (a.p[axis] == b.p[axis] && a.index < b.index);
+                   });
+  const auto children = static_cast<std::uint32_t>(bounce.nodes.size());
+  bounce.nodes.emplace_back();
+  bounce.nodes.emplace_back();
+  bounce.nodes[node].first = children;
+  build_node(bounce, children, begin, middle);
+  build_node(bounce, children + 1, middle, end);
 }
 
 void IrradianceCache::lookup_into(IrradianceEstimate& estimate, const Vec3& p, const Vec3& n, int depth,
                                   double error_bound) const {
-  for (const int level : levels_) {
-    // A sample that can reach p is within ρ ≤ size/2 of it, so in one of the cells that
-    // [p − size/2, p + size/2] touches: two per axis.
-    const double size = std::ldexp(1.0, level);
-    const auto x0 = std::int64_t(std::floor(p.x / size - 0.5));
-    const auto y0 = std::int64_t(std::floor(p.y / size - 0.5));
-    const auto z0 = std::int64_t(std::floor(p.z / size - 0.5));
-    for (int c = 0; c < 8; ++c) {
-      const auto it = cells_.find(key(level, x0 + (c & 1), y0 + (c >> 1 & 1), z0 + (c >> 2)));
-      if (it == cells_.end()) continue;
-      for (const std::uint32_t i : it->second) {
-        const IrradianceSample& s = samples_[i];
-        if (s.depth != depth) continue;
-        estimate.add(s, reuse_error(s, p, n), error_bound);
+  if (depth < 0 || std::size_t(depth) >= bounces_.size()) return;
+  const Bounce& bounce = bounces_[std::size_t(depth)];
+  // A sample farther than error_bound·Rᵢ from p cannot serve it (εᵢ ≥ |p − pᵢ|/Rᵢ): it is
+  // passed over before reuse_error()'s square roots. The margin of 10⁻⁹ is far above the
+  // test's rounding, so that it never drops a sample that IrradianceEstimate::add() takes.
+  const double reach_squared = error_bound * error_bound * (1 + 1e-9);
+  auto visit = [&](const Entry& e) {
+    if (!(length_squared(p - e.p) < reach_squared * e.radius_squared)) return;
+    const IrradianceSample& s = samples_[e.index];
+    estimate.add(s, reuse_error(s, p, n), error_bound);
+  };
+  if (!bounce.nodes.empty()) {
+    // Depth first, first child first: a fixed order. The tree is balanced (median
+    // splits), so its depth is about log₂(N/leaf_size) and 64 entries are plenty.
+    std::uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = bounce.nodes[stack[--top]];
+      if (!(p.x >= node.lo.x && p.x <= node.hi.x && p.y >= node.lo.y && p.y <= node.hi.y && p.z >= node.lo.z &&
+            p.z <= node.hi.z))
+        continue;
+      if (node.count > 0) {
+        for (std::uint32_t k = node.first; k < node.first + node.count; ++k) visit(bounce.entries[k]);
+      } else {
+        stack[top++] = node.first + 1;
+        stack[top++] = node.first;
       }
     }
   }
+  for (std::size_t k = bounce.built; k < bounce.entries.size(); ++k) visit(bounce.entries[k]);
 }
 
 std::vector<Vec3> cosine_directions(int count) {

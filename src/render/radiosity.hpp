@@ -43,13 +43,14 @@
 // for the same reason. Samples are kept per bounce (depth 0: seen from the camera tree;
 // depth k: at the hits of the k-th bounce's gathering rays) and a lookup only uses samples
 // of its own depth. Deeper bounces matter less to the picture: their error bound is
-// (1 + depth) times the pass's (solidray's choice; it keeps recursion_limit 2–3 affordable).
+// 2^depth times the pass's (solidray's choice; it keeps recursion_limit 2–3 affordable).
+// What a gathering ray hits is lit with each area light as with a point light at its centre,
+// as POV-Ray does (render/shading.cpp).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "core/color.hpp"
@@ -79,10 +80,17 @@ struct IrradianceEstimate {
   Color mean() const { return weight > 0 ? e * (1.0 / weight) : Color(0.0); }
 };
 
-// The samples, in the order they were added, under a hashed multi-level grid: a sample of
-// influence radius ρ = error_bound·R lives in the one cell of the level whose cells are at
-// least 2ρ wide that holds pᵢ; a point p then finds every sample that can reach it in the
-// 2×2×2 cells of each level around it. Read-only while a pass renders.
+// The samples, in the order they were added, and per bounce a bounding volume hierarchy
+// over their spheres of influence (radius ρᵢ = the cache's error bound at that bounce × Rᵢ:
+// a sample farther than ρᵢ from p cannot serve it, as εᵢ ≥ |p − pᵢ|/Rᵢ). A lookup visits
+// the boxes that hold p, so it reads about the samples that can serve it, whatever their
+// radii (a grid of cells sized by ρ read hundreds per lookup where radii are large against
+// the room). The samples added since the last build are searched one by one; the tree is
+// rebuilt when add() leaves more than 16 of them (the pretrace adds its samples in batches,
+// so the main cache is rebuilt once a batch; a tile's own few samples rarely need a tree).
+// Every lookup visits the samples in an order fixed by the samples alone (the tree's
+// leaves, then the rest as added), so its sums do not depend on threads. Read-only while a
+// pass renders.
 class IrradianceCache {
  public:
   explicit IrradianceCache(double error_bound = 1.0) : error_bound_(error_bound) {}
@@ -100,12 +108,33 @@ class IrradianceCache {
   std::span<const IrradianceSample> samples() const { return samples_; }
 
  private:
-  static int level_of(double influence);
-  static std::uint64_t key(int level, std::int64_t x, std::int64_t y, std::int64_t z);
+  // What a lookup reads of a sample before it knows the sample can serve: its point and
+  // squared reuse radius, beside one another.
+  struct Entry {
+    Vec3 p;
+    double radius_squared;  // Rᵢ²
+    std::uint32_t index;    // in samples_
+  };
+  // A node of a bounce's tree: the box of its entries' spheres; a leaf holds `count`
+  // entries from `first`, an inner node (count 0) its two children at `first` and first + 1.
+  struct Node {
+    Vec3 lo, hi;
+    std::uint32_t first = 0, count = 0;
+  };
+  struct Bounce {
+    std::vector<Entry> entries;  // the tree's entries in leaf order, then the newer ones as added
+    std::vector<Node> nodes;     // nodes[0] the root (none while the tree is empty)
+    std::size_t built = 0;       // entries[0, built) are in the tree
+  };
+  // Leaves of up to 32 samples: the spheres overlap much (every point lies in several), so
+  // a deeper tree tests more boxes than it saves distance tests (radiosity/cornell's lookups
+  // took 1.4× the time with leaves of 4).
+  static constexpr std::size_t leaf_size = 32;
+  void build(Bounce& bounce);
+  void build_node(Bounce& bounce, std::uint32_t node, std::size_t begin, std::size_t end);
   double error_bound_;
   std::vector<IrradianceSample> samples_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;
-  std::vector<int> levels_;  // the levels that hold samples, ascending
+  std::vector<Bounce> bounces_;  // per depth
 };
 
 // `count` unit directions in the frame whose z axis is the normal, cosine-distributed and

@@ -78,7 +78,7 @@ TEST(Radiosity, ReuseErrorAndWeights) {
   EXPECT_DOUBLE_EQ(e.mean().g, 0.125);
 }
 
-// The hashed grid finds exactly the samples a search of all of them finds.
+// The cache's tree finds exactly the samples a search of all of them finds.
 TEST(Radiosity, CacheLookupMatchesBruteForce) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-5, 5), r(0.01, 3);
@@ -154,6 +154,30 @@ TEST(Radiosity, UniformSkyGivesDiffuseTimesSkyTimesBrightness) {
     EXPECT_NEAR(c.r, 0.5 * 0.8 * brightness, 1e-9);
     EXPECT_NEAR(c.g, 0.5 * 0.8 * 0.5 * brightness, 1e-9);
   }
+}
+
+// Gathering rays light what they hit with an area light as with a point light at its
+// centre: one shadow ray, not the grid's (POV-Ray's shadow-ray counts show the same; the
+// grid made radiosity scenes with area lights 4-16 times slower). The camera sees only a
+// floor lit from below (no shadow rays there), so every shadow ray is a gathering ray's,
+// towards the ceiling the floor's gathering rays reach.
+TEST(Radiosity, GatheringRaysSeeAnAreaLightAsAPointLight) {
+  auto shadow_rays = [](const std::string& light) {
+    const Scene scene = scene_from(
+        "#version 3.7;\n"
+        "global_settings { assumed_gamma 1 radiosity { count 20 recursion_limit 1 } }\n"
+        "camera { location <0, 2, -1> look_at <0, 0, 1> }\n"
+        "plane { y, 0 pigment { rgb 0.8 } finish { diffuse 0.8 } }\n"
+        "plane { -y, -5 pigment { rgb 0.8 } finish { diffuse 0.8 } }\n"
+        "light_source { <0, -1, 2>, rgb 1 " + light + " }\n");
+    return render(scene, RenderOptions{16, 12}).rays;
+  };
+  const RayCounters point = shadow_rays("");
+  const RayCounters area = shadow_rays("area_light x, z, 4, 4");
+  EXPECT_GT(point.radiosity, 0u);
+  EXPECT_EQ(area.radiosity, point.radiosity);
+  EXPECT_GT(point.shadow, 0u);
+  EXPECT_EQ(area.shadow, point.shadow);
 }
 
 TEST(Radiosity, PretraceFillsTheCacheAndImagesDoNotDependOnThreads) {

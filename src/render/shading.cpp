@@ -689,7 +689,9 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
     if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
       const Vec3 from = shadow_origin(frame, l);
-      const Color passed = light.is_area() ? area_shadow(light, i, state.level, p, from)
+      // Radiosity's gathering rays see an area light as a point light at its centre, as
+      // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).
+      const Color passed = light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)
                            : known && i < KnownShadows::lights && (known->traced >> i & 1u)
                                ? known_shadow_filter(*known, from, target, i)
                                : shadow_filter(from, target, i, state.level);

@@ -73,6 +73,11 @@ image_test(uvmap_shadows 160 120 70 0.001)
 # spherical density through a colour map, an absorbing box (its shadow too) and a ball with
 # two media, one with a density_map: 50.9 dB, 0.002 % visibly different pixels.
 image_test(media 240 180 49 0.001)
+# A camera inside a hollow sphere of media (55.9 dB, 0.01 % when added; 15.6 dB before camera
+# rays started inside the objects holding the eye) and inside a glass box (identical; 13.8 dB
+# before).
+image_test(camera_inside_media 160 120 52 0.001)
+image_test(camera_inside_glass 160 120 60 0.001)
 # Media in CSG interiors (a difference in two pieces, a union of overlapping spheres): 64.1 dB,
 # 0.016 %.
 image_test(media_csg 160 120 60 0.001)

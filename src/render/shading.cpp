@@ -789,15 +789,29 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
 // A camera ray's state, built once: RayState{} is some 80 bytes to clear per ray.
 constexpr RayState camera_ray_state{};
 
+// The state camera rays start in when the camera is inside objects: inside their interiors
+// (Scene::camera_interiors). Other scenes use camera_ray_state.
+[[gnu::noinline]] RayState inside_camera_state(const Scene& scene) {
+  RayState state;
+  for (const std::uint32_t id : scene.camera_interiors) state.interiors.push(id);
+  return state;
+}
+
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints, RadiosityTracing radiosity) {
   ++counters.camera;
-  return Tracer(scene, counters, hints, radiosity).trace(ray, camera_ray_state);
+  Tracer tracer(scene, counters, hints, radiosity);
+  if (!scene.camera_interiors.empty()) [[unlikely]]
+    return tracer.trace(ray, inside_camera_state(scene));
+  return tracer.trace(ray, camera_ray_state);
 }
 
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
                   ShadowHints* hints) {
   ++counters.camera;
-  return Tracer(scene, counters, hints).shade_found(ray, hit, camera_ray_state);
+  Tracer tracer(scene, counters, hints);
+  if (!scene.camera_interiors.empty()) [[unlikely]]
+    return tracer.shade_found(ray, hit, inside_camera_state(scene));
+  return tracer.shade_found(ray, hit, camera_ray_state);
 }
 
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
@@ -808,6 +822,14 @@ void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span
   std::array<KnownShadows, EmbreeScene::packet_size> known;
   Tracer tracer(scene, counters, hints, radiosity);
   tracer.trace_camera_shadows(rays.first(n), hits.first(n), std::span(frames.data(), n), std::span(known.data(), n));
+  if (!scene.camera_interiors.empty()) [[unlikely]] {
+    const RayState state = inside_camera_state(scene);
+    for (std::size_t i = 0; i < n; ++i) {
+      ++counters.camera;
+      colours[i] = tracer.shade_found(rays[i], hits[i], state, &frames[i], &known[i]);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     ++counters.camera;
     colours[i] = tracer.shade_found(rays[i], hits[i], camera_ray_state, &frames[i], &known[i]);

@@ -441,6 +441,33 @@ void build_media(const SceneDescription& desc, Scene& scene) {
     }
 }
 
+// The objects the camera is inside. POV-Ray starts its camera rays inside each of them, so
+// that a ray leaves the object where it meets its surface: a camera inside a hollow sphere
+// of media sees the media, one under water sees the surface from below (Snell's window).
+// An object's interior is the one its surface reports where a ray from the eye leaves it
+// (a CSG's parts share theirs), and the objects whose surfaces that ray meets later are the
+// outer ones (pushed first). Other camera rays leave the eye too, except for cameras other
+// than perspective ones, whose rays start elsewhere: those keep the eye's interiors.
+void build_camera_interiors(Scene& scene) {
+  const Vec3 eye = scene.camera.eye;
+  std::vector<std::pair<double, std::uint32_t>> found;  // (distance to the surface, interior)
+  for (const auto& shape : scene.shapes) {
+    if (!shape->inside(eye)) continue;
+    // Along the view, or any axis where that ray never meets the surface (a half-space).
+    for (const Vec3& d : {scene.camera.view, Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0),
+                          Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
+      if (!(length_squared(d) > 0)) continue;
+      if (const auto hit = shape->intersect(Ray{eye, d}, 0.0, std::numeric_limits<double>::infinity())) {
+        found.emplace_back(d == scene.camera.view ? hit->t : std::numeric_limits<double>::infinity(),
+                           scene.material_interior[hit->shape->attributes.material]);
+        break;
+      }
+    }
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& f : found) scene.camera_interiors.push_back(f.second);
+}
+
 }  // namespace
 
 std::unique_ptr<Shape> build_object_shape(const ObjectDesc& object) {
@@ -500,6 +527,7 @@ Scene build_scene(const SceneDescription& desc) {
     }
   build_fogs(desc, scene);
   build_media(desc, scene);
+  build_camera_interiors(scene);
   if (!scene.atmosphere.empty() || !scene.fogs.empty())
     for (const Light& light : scene.lights) scene.attenuating_lights |= light.media_attenuation;
   scene.filtered_shadows = scene.any_transparent || scene.any_media || scene.attenuating_lights;

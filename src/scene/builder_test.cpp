@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "scene/parser.hpp"
+#include "scene/parser_test_support.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -182,6 +183,35 @@ TEST(Builder, GammaFollowsPovRay37) {
   s = build_scene(d);
   EXPECT_EQ(std::lround(s.encoding.encode(0.5) * 255), 188);
   EXPECT_FALSE(s.warnings.empty());
+}
+
+// Camera rays start inside the objects that hold the eye, outermost first: a hollow sphere
+// of media around a glass box around the eye gives [sphere, box]; objects that do not hold
+// the eye, and a scene whose camera is outside everything, add nothing.
+TEST(Builder, TheCameraStartsInsideTheObjectsThatHoldIt) {
+  const Scene inside = build_scene(parse(
+      "camera { location 0 look_at z }\n"
+      "sphere { 0, 20 hollow pigment { rgbt 1 } interior { media { absorption 0.1 } } }\n"
+      "sphere { <0, 0, 5>, 1 pigment { rgb 1 } }\n"
+      "box { -1, 1 pigment { rgbf 1 } interior { ior 1.4 } }\n"
+      "plane { y, -2 pigment { rgb 1 } }\n"));
+  ASSERT_EQ(inside.camera_interiors.size(), 2u);
+  EXPECT_TRUE(inside.interiors[inside.camera_interiors[0]].media.size() == 1);
+  EXPECT_DOUBLE_EQ(inside.interiors[inside.camera_interiors[1]].ior, 1.4);
+
+  const Scene outside = build_scene(parse(
+      "camera { location <0, 0, -30> look_at z }\n"
+      "sphere { 0, 20 hollow pigment { rgbt 1 } interior { media { absorption 0.1 } } }\n"
+      "plane { y, -2 pigment { rgb 1 } }\n"));
+  EXPECT_TRUE(outside.camera_interiors.empty());
+
+  // A half-space the view ray never leaves (the camera under a plane, looking along it) is
+  // found along another axis.
+  const Scene under = build_scene(parse(
+      "camera { location 0 look_at z }\n"
+      "plane { y, 1 pigment { rgbf 1 } interior { ior 1.33 } }\n"));
+  ASSERT_EQ(under.camera_interiors.size(), 1u);
+  EXPECT_DOUBLE_EQ(under.interiors[under.camera_interiors[0]].ior, 1.33);
 }
 
 }  // namespace

@@ -82,6 +82,9 @@ struct Scene {
   std::vector<Interior> interiors;
   // Per interior: whether its object is hollow (fog reaches rays inside it).
   std::vector<std::uint8_t> interior_hollow;
+  // The interiors of the objects the camera is inside, outermost first: camera rays start
+  // inside them (their media, their ior), as POV-Ray's do.
+  std::vector<std::uint32_t> camera_interiors;
   bool any_transparent = false;  // some material can let light through
   bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
   // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "render/renderer.hpp"
+#include "render/shadow_ray.hpp"
 #include "scene/parser.hpp"
 
 using namespace solidray;
@@ -70,15 +71,20 @@ std::uint64_t trace_floor(const Scene& scene, int width, int height) {
       for (const auto& light : scene.lights) {
         if (light.shadowless) continue;
         std::array<Ray, EmbreeScene::packet_size> shadow;
+        std::array<double, EmbreeScene::packet_size> t_min{}, t_max{};
         std::uint32_t lanes = 0;
         for (std::size_t i = 0; i < n; ++i) {
           if (!hits[i] || dot(normals[i], light.position - points[i]) <= 0) continue;
           shadow[i] = Ray{froms[i], light.position - froms[i]};
+          const ShadowInterval span = shadow_interval(length(shadow[i].direction));
+          if (span.empty()) continue;
+          t_min[i] = span.t_min;
+          t_max[i] = span.t_max;
           lanes |= 1u << i;
           ++local;
         }
         const Shape* no_hint = nullptr;
-        if (lanes) scene.accel->occluded_lanes(std::span<const Ray>(shadow.data(), n), lanes, 0.0, 1.0, no_hint);
+        if (lanes) scene.accel->occluded_lanes(std::span<const Ray>(shadow.data(), n), lanes, t_min, t_max, no_hint);
       }
     }
     rays += local;
@@ -120,12 +126,16 @@ std::uint64_t replay(const Scene& scene, const std::vector<std::vector<RecordedQ
       }
       if (q.kind == RecordedQuery::Kind::occluded_lane) {
         std::uint32_t lanes = 0;
+        std::array<double, EmbreeScene::packet_size> t_min{}, t_max{};
         do {
-          rays[log[i].lane] = log[i].ray;
-          lanes |= 1u << log[i++].lane;
+          const RecordedQuery& lane = log[i++];
+          rays[lane.lane] = lane.ray;
+          t_min[lane.lane] = lane.t_min;
+          t_max[lane.lane] = lane.t_max;
+          lanes |= 1u << lane.lane;
         } while (i < log.size() && log[i].kind == RecordedQuery::Kind::occluded_lane && !log[i].first_of_packet);
         const Shape* no_hint = nullptr;
-        scene.accel->occluded_lanes(rays, lanes, q.t_min, q.t_max, no_hint);
+        scene.accel->occluded_lanes(rays, lanes, t_min, t_max, no_hint);
         continue;
       }
       if (q.kind == RecordedQuery::Kind::occluded)

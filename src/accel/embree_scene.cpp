@@ -122,7 +122,8 @@ struct PacketOcclusionContext {
   static constexpr unsigned size = EmbreeScene::packet_size;
   RTCIntersectContext rtc;
   const Ray* rays;
-  double t_min, t_max;
+  const double* t_min;  // one interval per lane
+  const double* t_max;
   std::uint32_t blocked = 0;  // bit i: lane i is blocked
   const Shape* blocker = nullptr;
   bool failed = false;
@@ -135,7 +136,7 @@ void occluded_packet(const RTCOccludedFunctionNArguments* args) {
     if (!shape->attributes.casts_shadow || shape->attributes.transmits_light) return;
     for (unsigned i = 0; i < args->N; ++i) {
       if (!args->valid[i] || (ctx->blocked >> i & 1u)) continue;
-      if (shape->intersect(ctx->rays[i], ctx->t_min, ctx->t_max)) {
+      if (shape->intersect(ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
         ctx->blocked |= 1u << i;
         ctx->blocker = shape;
         RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
@@ -263,8 +264,10 @@ struct EmbreeScene::Impl {
   // scene's own size (not to a far-away eye), the float ray starts where the double ray
   // enters the scene's bounding box: origin ray.at(t_offset), parameters shifted by t_offset.
   bool float_ray(const Ray& ray, double t_min, double t_max, RTCRay& out, double& t_offset) const {
-    if (t_min <= 0 && finite_bounds.contains(ray.origin)) {
-      t_offset = 0;  // what the clip below gives a ray that starts inside the box (most do)
+    if (finite_bounds.contains(ray.origin)) {
+      // Most rays start inside the box; their float ray starts at the exact origin (shadow
+      // rays, whose t_min is a small margin, too: no clip needed).
+      t_offset = 0;
     } else {
       double t0 = t_min, t1 = t_max;
       if (!finite_bounds.clip(ray, t0, t1)) return false;
@@ -445,14 +448,14 @@ bool EmbreeScene::Impl::embree_occluded(const Ray& ray, double t_min, double t_m
   return ctx.occluded;
 }
 
-std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32_t lanes, double t_min, double t_max,
-                                          const Shape*& blocker) const {
+std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32_t lanes, std::span<const double> t_min,
+                                          std::span<const double> t_max, const Shape*& blocker) const {
   const Impl& impl = *impl_;
-  const std::size_t n = std::min(rays.size(), packet_size);
+  const std::size_t n = std::min({rays.size(), t_min.size(), t_max.size(), packet_size});
   if (impl.recorder) [[unlikely]]
     for (std::size_t i = 0; i < n; ++i)
       if (lanes >> i & 1u)
-        impl.recorder->record({rays[i], t_min, t_max, RecordedQuery::Kind::occluded_lane, std::uint8_t(i),
+        impl.recorder->record({rays[i], t_min[i], t_max[i], RecordedQuery::Kind::occluded_lane, std::uint8_t(i),
                                !(lanes & ((1u << i) - 1))});
   // As occluded(): the hint, then the unbounded shapes, lane by lane; what they leave open
   // goes to Embree. The hint passes from lane to lane as from one single-ray query to the
@@ -462,13 +465,14 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
       blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light ? blocker : nullptr;
   for (std::size_t i = 0; i < n; ++i) {
     if (!(lanes >> i & 1u)) continue;
-    if (hint && hint->intersect(rays[i], t_min, t_max)) {
+    if (hint && hint->intersect(rays[i], t_min[i], t_max[i])) {
       blocked |= 1u << i;
       continue;
     }
     hint = nullptr;
     for (const UnboundedShape& u : impl.unbounded)
-      if (u.shape->attributes.casts_shadow && !u.shape->attributes.transmits_light && u.intersect(rays[i], t_min, t_max)) {
+      if (u.shape->attributes.casts_shadow && !u.shape->attributes.transmits_light &&
+          u.intersect(rays[i], t_min[i], t_max[i])) {
         blocked |= 1u << i;
         hint = u.shape;
         break;
@@ -482,7 +486,7 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
     for (std::size_t i = 0; i < n; ++i) {
       if (!(open >> i & 1u)) continue;
       const Shape* found = nullptr;
-      if (impl.embree_occluded(rays[i], t_min, t_max, found)) {
+      if (impl.embree_occluded(rays[i], t_min[i], t_max[i], found)) {
         blocked |= 1u << i;
         blocker = found;
       }
@@ -493,8 +497,8 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
   rtcInitIntersectContext(&ctx.rtc);
   ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   ctx.rays = rays.data();
-  ctx.t_min = t_min;
-  ctx.t_max = t_max;
+  ctx.t_min = t_min.data();
+  ctx.t_max = t_max.data();
   alignas(32) int valid[packet_size] = {};
   RTCRay8 packet;
   bool any = false;
@@ -502,7 +506,7 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
     if (!(open >> i & 1u)) continue;
     RTCRay one;
     double t_offset;  // the callbacks test the exact ray: the offset only places the float one
-    if (!impl.float_ray(rays[i], t_min, t_max, one, t_offset)) continue;
+    if (!impl.float_ray(rays[i], t_min[i], t_max[i], one, t_offset)) continue;
     packet.org_x[i] = one.org_x;
     packet.org_y[i] = one.org_y;
     packet.org_z[i] = one.org_z;

@@ -75,14 +75,15 @@ class EmbreeScene {
   // does, or a native mesh. The answer is the same whatever `blocker` held; only the time
   // differs (one exact shape test instead of a traversal, when it still blocks).
   bool occluded(const Ray& ray, double t_min, double t_max, const Shape*& blocker) const;
-  // occluded(rays[i], t_min, t_max, blocker) for each lane i whose bit is set in `lanes`
-  // (up to packet_size rays), into bit i of the result: Embree traverses the lanes that the
-  // shared `blocker` and the unbounded shapes leave open as one packet, which pays for
-  // coherent shadow rays (neighbouring camera hits towards one light). Each answer is the
-  // single-ray query's. On return `blocker` is a shape that blocked a lane (the hint for the next
-  // packet), or null.
-  std::uint32_t occluded_lanes(std::span<const Ray> rays, std::uint32_t lanes, double t_min, double t_max,
-                               const Shape*& blocker) const;
+  // occluded(rays[i], t_min[i], t_max[i], blocker) for each lane i whose bit is set in
+  // `lanes` (up to packet_size rays), into bit i of the result: Embree traverses the lanes
+  // that the shared `blocker` and the unbounded shapes leave open as one packet, which pays
+  // for coherent shadow rays (neighbouring camera hits towards one light). Each lane has its
+  // own interval (shadow rays ignore a fixed distance at either end, a different t on each).
+  // Each answer is the single-ray query's. On return `blocker` is a shape that blocked a lane
+  // (the hint for the next packet), or null.
+  std::uint32_t occluded_lanes(std::span<const Ray> rays, std::uint32_t lanes, std::span<const double> t_min,
+                               std::span<const double> t_max, const Shape*& blocker) const;
 
   // Calls visit(hit) for each crossing of a transmitting shadow caster with t in
   // (t_min, t_max), nearest first, until visit returns false. Each step is a closest-hit

@@ -282,12 +282,18 @@ TEST(EmbreeScene, PacketOcclusionAgreesWithSingleRays) {
     }
     const std::uint32_t mask = packet % 3 == 0 ? std::uint32_t(rng() & 0xFFu) : 0xFFu;
     const Shape* hint = hints[packet % hints.size()];
-    const std::uint32_t answers = scene.occluded_lanes(rays, mask, 0.0, 1.0, hint);
+    // Each lane its own interval: the whole ray, or one that leaves out some of either end.
+    std::array<double, EmbreeScene::packet_size> t_min{}, t_max{};
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      t_min[i] = packet % 2 ? 0.0 : 0.2 * std::abs(u(rng)) / 10;
+      t_max[i] = packet % 2 ? 1.0 : 1.0 - 0.2 * std::abs(u(rng)) / 10;
+    }
+    const std::uint32_t answers = scene.occluded_lanes(rays, mask, t_min, t_max, hint);
     EXPECT_EQ(answers & ~mask, 0u) << "packet " << packet;
     for (std::size_t i = 0; i < rays.size(); ++i) {
       if (!(mask >> i & 1u)) continue;
       ++lanes_tested;
-      const bool alone = scene.occluded(rays[i], 0.0, 1.0);
+      const bool alone = scene.occluded(rays[i], t_min[i], t_max[i]);
       EXPECT_EQ(alone, bool(answers >> i & 1u)) << "packet " << packet << " lane " << i;
       blocked += alone;
     }
@@ -329,7 +335,8 @@ TEST(EmbreeScene, RecordsEveryQueryWhileARecorderIsSet) {
   std::array<std::optional<Hit>, 2> hits;
   scene.closest_hits(rays, 0, hits);
   const Shape* hint = nullptr;
-  scene.occluded_lanes(rays, 0b10u, 0, 1, hint);
+  const std::array<double, 2> t_min{0, 0.25}, t_max{1, 0.75};
+  scene.occluded_lanes(rays, 0b10u, t_min, t_max, hint);
   scene.record_queries(nullptr);
   scene.occluded(r1, 0, 1);
   using K = RecordedQuery::Kind;
@@ -348,6 +355,8 @@ TEST(EmbreeScene, RecordsEveryQueryWhileARecorderIsSet) {
   EXPECT_EQ(log.queries[5].lane, 1);
   EXPECT_TRUE(log.queries[5].first_of_packet);
   EXPECT_EQ(log.queries[5].ray.direction, r2.direction);
+  EXPECT_EQ(log.queries[5].t_min, 0.25);  // the lane's own interval
+  EXPECT_EQ(log.queries[5].t_max, 0.75);
   ASSERT_TRUE(hits[0] && hits[1]);
   EXPECT_EQ(hits[1]->shape, &b);
 }

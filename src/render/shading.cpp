@@ -11,6 +11,7 @@
 #include "render/highlight_power.hpp"
 #include "render/media.hpp"
 #include "render/optics.hpp"
+#include "render/shadow_ray.hpp"
 #include "render/sky.hpp"
 
 namespace solidray {
@@ -221,26 +222,34 @@ class Tracer {
 
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
-  // transmitting one. Shadow rays go straight (no refraction), as in POV-Ray.
+  // transmitting one. Shadow rays go straight (no refraction), as in POV-Ray, and do not see
+  // what lies within shadow_tolerance of either end (render/shadow_ray.hpp): `distance`
+  // is the segment's length, measured from the shaded point the caller knows (`from` lies
+  // within a millionth of a unit of it), as the camera packets measure it.
   // `light` and `level` choose the ShadowHints entry.
-  Color shadow_filter(const Vec3& from, const Vec3& to, std::size_t light, int level) {
+  Color shadow_filter(const Vec3& from, const Vec3& to, double distance, std::size_t light, int level) {
     ++counters_.shadow;
     const Ray shadow_ray{from, to - from};  // the light sits at t = 1
+    const ShadowInterval span = shadow_interval(distance);
+    if (span.empty()) return Color(1.0);  // the light touches the point
     if (hints_ && light < ShadowHints::lights) {
-      if (scene_.accel->occluded(shadow_ray, 0.0, 1.0, hints_->blocker[2 * light + (level > 1)])) return Color(0.0);
-    } else if (scene_.accel->occluded(shadow_ray, 0.0, 1.0)) {
+      if (scene_.accel->occluded(shadow_ray, span.t_min, span.t_max, hints_->blocker[2 * light + (level > 1)]))
+        return Color(0.0);
+    } else if (scene_.accel->occluded(shadow_ray, span.t_min, span.t_max)) {
       return Color(0.0);
     }
     if (!scene_.filtered_shadows) return Color(1.0);
-    return transmitted_light(shadow_ray, light);
+    return transmitted_light(shadow_ray, span, light);
   }
 
   // shadow_filter() for a ray whose opaque test a packet answered ahead.
-  Color known_shadow_filter(const KnownShadows& known, const Vec3& from, const Vec3& to, std::size_t light) {
+  Color known_shadow_filter(const KnownShadows& known, const Vec3& from, const Vec3& to, double distance,
+                            std::size_t light) {
     ++counters_.shadow;
     if (known.blocked >> light & 1u) return Color(0.0);
     if (!scene_.filtered_shadows) return Color(1.0);
-    return transmitted_light(Ray{from, to - from}, light);
+    const ShadowInterval span = shadow_interval(distance);
+    return span.empty() ? Color(1.0) : transmitted_light(Ray{from, to - from}, span, light);
   }
 
   // shadow_filter() past its opaque test (kept out of line: most scenes have nothing
@@ -249,7 +258,7 @@ class Tracer {
     std::uint32_t interior;
     double t;
   };
-  [[gnu::noinline]] Color transmitted_light(const Ray& shadow_ray, std::size_t light) {
+  [[gnu::noinline]] Color transmitted_light(const Ray& shadow_ray, const ShadowInterval& span, std::size_t light) {
     Color filter(1.0);
     // Where the ray entered hollow objects with media: their extinction dims it between
     // entry (or its start, inside) and exit (or the light, inside) — POV-Ray's containers of
@@ -265,7 +274,7 @@ class Tracer {
     // too, over the distance travelled inside; one that starts inside counts from t = 0).
     std::array<Entry, InteriorStack::capacity> entries;
     int entered = 0;
-    scene_.accel->for_each_transmitting_hit(shadow_ray, 0.0, 1.0, [&](const Hit& h) {
+    scene_.accel->for_each_transmitting_hit(shadow_ray, span.t_min, span.t_max, [&](const Hit& h) {
       const std::uint32_t material = h.shape->attributes.material;
       const ColorFT c = scene_.uv_or_part_materials
                             ? shadow_pigment(shadow_ray, h)
@@ -371,7 +380,8 @@ class Tracer {
         if (n2 > 1) sv += jitter_offset(p, 2 * sample + 1) / (n2 - 1);
       }
       if (light.circular) square_to_disc(su, sv);
-      return shadow_filter(from, light.position + a1 * su + a2 * sv, index, level);
+      const Vec3 lightlet = light.position + a1 * su + a2 * sv;
+      return shadow_filter(from, lightlet, length(lightlet - p), index, level);
     });
   }
 
@@ -479,7 +489,7 @@ class Tracer::ScatteredLights final : public MediaLights {
       intensity *= k;
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if (!light.shadowless) intensity *= tracer_.shadow_filter(p, target, i, level_);
+    if (!light.shadowless) intensity *= tracer_.shadow_filter(p, target, distance, i, level_);
     return intensity;
   }
 
@@ -539,6 +549,7 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
   }
   if (!(lit & (lit - 1))) return;  // one lit lane (or none) gains nothing from a packet
   std::array<Ray, EmbreeScene::packet_size> shadow_rays;
+  std::array<double, EmbreeScene::packet_size> t_min{}, t_max{};  // shadow_interval's, per lane
   const std::size_t light_count = std::min(scene_.lights.size(), KnownShadows::lights);
   for (std::size_t l = 0; l < light_count; ++l) {
     const Light& light = scene_.lights[l];
@@ -547,15 +558,21 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
     // towards a light the surface faces away from asks the single-ray way).
     std::uint32_t lanes = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (!(lit >> i & 1u) || !(dot(frames[i].n, light.position - frames[i].p) > 0)) continue;
-      const Vec3 from = frames[i].smooth ? shadow_origin(frames[i], normalize(light.position - frames[i].p)) : frames[i].from;
+      const Vec3 to_light = light.position - frames[i].p;
+      if (!(lit >> i & 1u) || !(dot(frames[i].n, to_light) > 0)) continue;
+      const double distance = length(to_light);  // as shade_with's
+      const Vec3 from = frames[i].smooth ? shadow_origin(frames[i], to_light / distance) : frames[i].from;
       shadow_rays[i] = Ray{from, light.position - from};  // as shadow_filter's
+      const ShadowInterval span = shadow_interval(distance);
+      if (span.empty()) continue;  // (shadow_filter answers it: lit)
+      t_min[i] = span.t_min;
+      t_max[i] = span.t_max;
       lanes |= 1u << i;
     }
     if (!lanes) continue;
     const Shape* no_hint = nullptr;
     const Shape*& blocker = hints_ && l < ShadowHints::lights ? hints_->blocker[2 * l] : no_hint;
-    const std::uint32_t blocked = scene_.accel->occluded_lanes(shadow_rays, lanes, 0.0, 1.0, blocker);
+    const std::uint32_t blocked = scene_.accel->occluded_lanes(shadow_rays, lanes, t_min, t_max, blocker);
     for (std::size_t i = 0; i < n; ++i) {
       if (!(lanes >> i & 1u)) continue;
       known[i].traced |= 1u << l;
@@ -691,8 +708,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       const Vec3 from = shadow_origin(frame, l);
       const Color passed = light.is_area() ? area_shadow(light, i, state.level, p, from)
                            : known && i < KnownShadows::lights && (known->traced >> i & 1u)
-                               ? known_shadow_filter(*known, from, target, i)
-                               : shadow_filter(from, target, i, state.level);
+                               ? known_shadow_filter(*known, from, target, distance, i)
+                               : shadow_filter(from, target, distance, i, state.level);
       if (max_component(passed) <= 0) continue;
       intensity *= passed;
     }

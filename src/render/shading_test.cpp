@@ -394,6 +394,62 @@ TEST(Shading, SmoothNormalsFacingAwayFromTheTrueSurface) {
   EXPECT_NEAR(colour_at(mirror, x).g, (5.025 + 10) / 20, 1e-9);
 }
 
+// The red channel a white floor (y = 0, ambient 0, diffuse 1) shows at the origin, lit
+// from above by `light` past `blocker` (hidden from the camera, so only its shadow counts):
+// the single-ray path, and the camera-packet path (a packet of eight rays about the origin)
+// that must agree with it.
+double floor_light_past(const std::string& light, const std::string& blocker) {
+  const std::string text = "light_source { " + light + " }\n" + blocker +
+                           "\nplane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n";
+  const Scene s = build_scene(parse_scene_text("tolerance.pov", text, {}));
+  RayCounters counters;
+  const Ray down{{0, 5, 0}, {0, -1, 0}};
+  const double single = trace(s, down, counters).r;
+  std::array<Ray, EmbreeScene::packet_size> rays;
+  for (std::size_t i = 0; i < rays.size(); ++i) rays[i] = Ray{{1e-6 * double(i), 5, 0}, {0, -1, 0}};
+  std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
+  s.accel->closest_hits(rays, 0.0, hits);
+  std::array<Color, EmbreeScene::packet_size> colours;
+  ShadowHints hints;
+  trace_found_packet(s, rays, hits, colours, counters, &hints);
+  EXPECT_NEAR(colours[0].r, single, 1e-9) << light << " / " << blocker;
+  return single;
+}
+
+// POV-Ray ignores what a shadow ray meets within 0.001 of either end (render/shadow_ray.hpp):
+// opaque and filtering blockers 0.0009 from the light or from the lit point cast no shadow,
+// 0.0011 away they do — for point, area and parallel lights, and a light in a ceiling's
+// own plane (radiosity/cornell.pov) lights the floor.
+TEST(Shading, ShadowRaysIgnoreBlockersWithinAThousandthOfEitherEnd) {
+  const std::string point = "<0, 10, 0>, rgb 1";
+  const std::string area = "<0, 10, 0>, rgb 1 area_light 4*x, 4*z, 3, 3";
+  const std::string parallel = "<0, 10, 0>, rgb 1 parallel point_at 0";
+  for (const std::string& light : {point, area, parallel}) {
+    auto plane_at = [](const std::string& y, const std::string& pigment) {
+      return "plane { y, " + y + " no_image pigment { " + pigment + " } }";
+    };
+    EXPECT_NEAR(floor_light_past(light, ""), 1.0, 1e-9);
+    EXPECT_NEAR(floor_light_past(light, plane_at("10 - 0.0009", "rgb 0")), 1.0, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, plane_at("10 - 0.0011", "rgb 0")), 0.0, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, plane_at("0.0009", "rgb 0")), 1.0, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, plane_at("0.0011", "rgb 0")), 0.0, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, plane_at("10 - 0.0009", "rgbf <1, 1, 1, 0.5>")), 1.0, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, plane_at("10 - 0.0011", "rgbf <1, 1, 1, 0.5>")), 0.5, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, plane_at("0.0011", "rgbf <1, 1, 1, 0.5>")), 0.5, 1e-9) << light;
+    // The light in the plane of a ceiling (a box's face and a triangle, as cornell.pov's).
+    EXPECT_NEAR(floor_light_past(light, "box { <-20, 10, -20>, <20, 11, 20> no_image }"), 1.0, 1e-9) << light;
+    EXPECT_NEAR(floor_light_past(light, "triangle { <-20, 10, -20>, <20, 10, -20>, <0, 10, 30> no_image }"), 1.0, 1e-9)
+        << light;
+  }
+  // A light 0.0015 above the floor: the whole ray is within the two margins.
+  EXPECT_GT(floor_light_past("<0, 0.0015, 0>, rgb 1", "plane { y, 0.00075 no_image }"), 0.0);
+  // Along an oblique ray the distance counts along the ray: at 45° a plane 0.0007 above
+  // the floor lies 0.00099 along it.
+  const std::string oblique = "<10, 10, 0>, rgb 1";
+  EXPECT_GT(floor_light_past(oblique, "plane { y, 0.0007 no_image }"), 0.7);
+  EXPECT_EQ(floor_light_past(oblique, "plane { y, 0.00072 no_image }"), 0.0);
+}
+
 TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
   const std::string text = R"(
     camera { location <0, 4, -9> look_at <0, 0.5, 0> }

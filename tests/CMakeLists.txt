@@ -58,6 +58,11 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # checker plane, seen directly, in a mirror, through non-hollow glass and a hollow sphere
 # (byte-identical to POV-Ray when added).
 image_test(fog 240 180 50 0.001)
+# Shadow rays that end on a surface: lights in the planes of a room's ceiling and wall
+# (radiosity/cornell.pov's problem), a ball and a cube resting on the floor, a filtering pane.
+# Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies
+# within 0.001 of their ends).
+image_test(shadows 160 120 80 0.001)
 # uv_mapping: uv checkers on a sphere, a box, a torus, a mesh2 and a bicubic_patch, moved after
 # their textures, a CSG whose surfaces take their primitives' uv, and a uv-mapped gradient with
 # a uv-mapped ripples normal (40.0 dB when added; the rest is the ripples normal, which
@@ -257,6 +262,11 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_media
 add_test(NAME render.same_bytes_for_1_and_2_threads_fog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fog_turbulence.pov
           ${TEST_OUT}/threads_fog +A0.1 +R2)
+# Shadow rays ending on surfaces, with antialiasing: the per-thread shadow hints (the last
+# blocker per light, tried first) see other rays in another order and must not change a pixel.
+add_test(NAME render.same_bytes_for_1_and_2_threads_shadows
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/shadows.pov
+          ${TEST_OUT}/threads_shadows +A0.1 +R2)
 # Radiosity: the pretrace's batches, the final pass's tile-local samples and antialiasing.
 add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov

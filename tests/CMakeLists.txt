@@ -63,6 +63,12 @@ image_test(fog 240 180 50 0.001)
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies
 # within 0.001 of their ends).
 image_test(shadows 160 120 80 0.001)
+# Light sources inside objects follow the object's later transformations, one set per copy
+# of a declared object: lamps placed twice, a union of only spotlights, a nested union with
+# an area light and its looks_like, a difference holding a parallel light, an unused one.
+# Measured 92.9 dB, no visibly different pixel (22.7 dB before, without the unused declared
+# light that solidray then added at its declaration: 7.2 dB with it).
+image_test(lights_in_objects 200 150 85 0.001)
 # uv_mapping: uv checkers on a sphere, a box, a torus, a mesh2 and a bicubic_patch, moved after
 # their textures, a CSG whose surfaces take their primitives' uv, and a uv-mapped gradient with
 # a uv-mapped ripples normal (40.0 dB when added; the rest is the ripples normal, which

@@ -325,7 +325,8 @@ class Parser {
   // parse_vector() with a fast path for the long lists of a mesh2 (see parser_meshes.cpp).
   Vec3 parse_mesh_vector(std::string_view what);
   std::optional<Vec3> literal_vector();
-  std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent);
+  std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent,
+                                               CopyOnWriteVector<LightDesc>* csg_lights);
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
   void parse_light_modifiers(LightDesc& light);

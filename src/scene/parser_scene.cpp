@@ -78,6 +78,17 @@ void Parser::parse_statement() {
 
 void Parser::add_to_scene(SceneObject&& object) {
   if (auto* o = std::get_if<ObjectDesc>(&object)) {
+    if (auto* csg = std::get_if<CsgDesc>(&o->primitive); csg && !csg->lights.empty()) {
+      // The lights attached to a CSG (parse_child_object hoists them all to the outermost
+      // one), moved as the object was: each object that reaches the scene adds its own.
+      for (const LightDesc& attached : csg->lights) {
+        LightDesc light = attached;
+        transform_light(light, o->world_from_object);
+        add_to_scene(std::move(light));
+      }
+      csg->lights = {};
+      if (csg->children.empty()) return;  // only lights
+    }
     if (!o->texture && scene_default_texture_) o->texture = scene_default_texture_;
     scene_.objects.push_back(std::move(*o));
     return;
@@ -351,13 +362,16 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     parse_object_modifiers(o, &skipped);
     // A CSG object needs objects to combine (an `object { Ident }` copy may add none).
     if (const auto* csg = std::get_if<CsgDesc>(&o.primitive); csg && is_csg_keyword(w)) {
+      // Only lights: valid, as in POV-Ray (a union of spotlights moved as one, media2.pov).
+      // add_to_scene and parse_child_object take the lights and leave the empty CSG out.
+      if (csg->children.empty() && !csg->lights.empty()) return object;
       if (csg->children.empty() && skipped > 0) {
-        // Only unsupported objects (already warned about) or lights: a placeholder.
+        // Only unsupported objects (already warned about): a placeholder.
         warn(keyword.where(), fmt::format("'{}' holds no object solidray can build yet; ignored", w));
         return std::nullopt;
       }
       if (csg->children.empty()) error(keyword.where(), fmt::format("'{}' needs at least one object inside", w));
-      if (csg->children.size() == 1 && children_before == 0)
+      if (csg->children.size() == 1 && children_before == 0 && csg->lights.empty())  // (lights: attached to it)
         warn(keyword.where(), fmt::format("'{}' of a single object: it is just that object", w));
     }
   }
@@ -416,7 +430,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       object.inverse = !object.inverse;
     } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);
                csg && (is_object_keyword(w) || is_unsupported_object(w))) {
-      if (auto child = parse_child_object(t, object))
+      if (auto child = parse_child_object(t, object, &csg->lights))
         csg->children.push_back(std::move(*child));
       else if (skipped_children)
         ++*skipped_children;

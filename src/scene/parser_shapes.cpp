@@ -754,18 +754,42 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
 
 // A child object inside a CSG or clipped_by block. It is stored relative to its parent's
 // space; transforms the parent has already received are undone on it, so that (as in
-// POV-Ray) a parent's transform moves only what was attached before it.
-std::optional<ObjectDesc> Parser::parse_child_object(TokenRef keyword, const ObjectDesc& parent) {
+// POV-Ray) a parent's transform moves only what was attached before it. A light source in a
+// CSG block (`csg_lights`, the parent's) is attached to the parent the same way, and so are
+// the lights of a CSG child (hoisted: only the outermost CSG holds lights); a child that held
+// only lights is then no child at all (nullopt). Elsewhere (clipped_by) a light is added to
+// the scene where it stands, with a warning.
+std::optional<ObjectDesc> Parser::parse_child_object(TokenRef keyword, const ObjectDesc& parent,
+                                                     CopyOnWriteVector<LightDesc>* csg_lights) {
   auto child = parse_object(keyword);
   if (!child) return std::nullopt;
+  const bool moved = !parent.world_from_object.is_identity();
   if (auto* light = std::get_if<LightDesc>(&*child)) {
-    warn_once("light in CSG", keyword.where(),
-              "a light_source inside an object is not supported yet; it is added to the scene where it stands");
-    add_to_scene(std::move(*light));  // with its looks_like shape, if any
+    if (!csg_lights) {
+      warn_once("light in clipped_by", keyword.where(),
+                "a light_source inside clipped_by or bounded_by is not attached to the object; it is added to the "
+                "scene where it stands");
+      add_to_scene(std::move(*light));  // with its looks_like shape, if any
+      return std::nullopt;
+    }
+    if (moved) transform_light(*light, parent.world_from_object.inverse());
+    csg_lights->push_back(std::move(*light));
     return std::nullopt;
   }
   ObjectDesc object = std::move(std::get<ObjectDesc>(*child));
-  if (!parent.world_from_object.is_identity()) transform_object(object, parent.world_from_object.inverse());
+  if (moved) transform_object(object, parent.world_from_object.inverse());
+  if (auto* csg = std::get_if<CsgDesc>(&object.primitive); csg && !csg->lights.empty()) {
+    for (const LightDesc& inner : csg->lights) {
+      LightDesc light = inner;
+      transform_light(light, object.world_from_object);  // the child's space → the parent's
+      if (csg_lights)
+        csg_lights->push_back(std::move(light));
+      else
+        add_to_scene(std::move(light));
+    }
+    csg->lights = {};
+    if (csg->children.empty()) return std::nullopt;  // it held only lights
+  }
   return object;
 }
 
@@ -775,7 +799,7 @@ void Parser::parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector
     const TokenRef t = next();
     if (t->is_symbol("}")) break;
     if (t->kind == TokenKind::identifier && (is_object_keyword(t->text) || is_unsupported_object(t->text))) {
-      if (auto clip = parse_child_object(t, object); clip && into) into->push_back(std::move(*clip));
+      if (auto clip = parse_child_object(t, object, nullptr); clip && into) into->push_back(std::move(*clip));
     } else if (t->kind == TokenKind::identifier && t->text == "bounded_by" && keyword->text == "clipped_by") {
       error(t.where(), "clipped_by { bounded_by } is not supported; repeat the clipping objects");
     } else if (keyword->text == "bounded_by" && t->kind == TokenKind::identifier && t->text == "clipped_by") {

@@ -2,6 +2,8 @@
 // that belong to light transport (conserve_energy, crand, irid).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "scene/parser.hpp"
 #include "scene/parser_test_support.hpp"
@@ -132,6 +134,76 @@ TEST(Lights, LooksLikeAddsAShadowlessShapeThatMovesWithTheLight) {
                InputError);
   EXPECT_THROW(parse("light_source { 0, 1 looks_like { Nothing } }"), InputError);
   EXPECT_THROW(parse("light_source { 0, 1 looks_like { 3 } }"), InputError);
+}
+
+void expect_near(const Vec3& a, const Vec3& b) {
+  EXPECT_NEAR(a.x, b.x, 1e-12);
+  EXPECT_NEAR(a.y, b.y, 1e-12);
+  EXPECT_NEAR(a.z, b.z, 1e-12);
+}
+
+// A light in a CSG block is attached to the object: every transformation of the object after
+// it moves the light — its position, point_at and area axes — and each copy of a declared
+// object that reaches the scene adds its own lights (POV-Ray: a declared union with a light
+// used twice lights twice, one never used not at all). Transformations the CSG received
+// before the light (solidray reads objects after them too) do not move it, as they do not
+// move objects written after them.
+TEST(Lights, LightsInsideObjectsFollowTheObjectsTransformations) {
+  const auto d = parse(
+      "#declare Lamp = union {\n"
+      "  sphere { 0, 0.1 }\n"
+      "  light_source { <0, 2, 0>, rgb 1 spotlight point_at <1, 0, 0> area_light 2*x, z, 2, 2 }\n"
+      "}\n"
+      "#declare Unused = union { sphere { 0, 1 } light_source { <0, 9, 0>, rgb 1 } }\n"
+      "object { Lamp rotate 90*y }\n"
+      "object { Lamp scale 2 translate <10, 0, 0> }\n"
+      "union { sphere { 0, 1 } translate 5*x light_source { <0, 3, 0>, rgb 1 } translate z }\n");
+  ASSERT_EQ(d.lights.size(), 3u);
+  ASSERT_EQ(d.objects.size(), 3u);
+  // rotate 90*y (left-handed: +x turns to −z).
+  expect_near(d.lights[0].position, {0, 2, 0});
+  expect_near(d.lights[0].point_at, {0, 0, -1});
+  ASSERT_TRUE(d.lights[0].area);
+  expect_near(d.lights[0].area->axis1, {0, 0, -2});
+  expect_near(d.lights[0].area->axis2, {1, 0, 0});
+  EXPECT_EQ(d.lights[0].kind, LightKind::spotlight);
+  // scale 2 translate 10x.
+  expect_near(d.lights[1].position, {10, 4, 0});
+  expect_near(d.lights[1].point_at, {12, 0, 0});
+  expect_near(d.lights[1].area->axis1, {4, 0, 0});
+  // Written after `translate 5*x`: only the later `translate z` moves it.
+  expect_near(d.lights[2].position, {0, 3, 1});
+  EXPECT_FALSE(any_warning_contains(d, "light_source"));
+  EXPECT_FALSE(any_warning_contains(d, "single object"));  // the lights make them more than that
+}
+
+// Lights in nested CSG are attached to the outermost object through every level between;
+// a union of nothing but lights is valid (interior/media/media2.pov's spotlights) and adds
+// no object; a light's looks_like shape moves with it.
+TEST(Lights, LightsInNestedCsgAndUnionsOfOnlyLights) {
+  const auto d = parse(
+      "#declare Spot = light_source { 0, rgb 1 spotlight point_at -y }\n"
+      "#declare Spots = union { object { Spot rotate 30*z } object { Spot rotate -30*z } }\n"
+      "object { Spots translate 4*y }\n"
+      "difference {\n"
+      "  box { -1, 1 }\n"
+      "  union { sphere { 0, 0.5 } light_source { <0, 2, 0>, rgb 1 looks_like { sphere { 0, 0.1 } } } scale 2 }\n"
+      "  translate <0, 0, 7>\n"
+      "}\n");
+  ASSERT_EQ(d.lights.size(), 3u);
+  expect_near(d.lights[0].position, {0, 4, 0});
+  expect_near(d.lights[0].point_at, {std::sin(M_PI / 6), 4 - std::cos(M_PI / 6), 0});
+  expect_near(d.lights[1].point_at, {-std::sin(M_PI / 6), 4 - std::cos(M_PI / 6), 0});
+  expect_near(d.lights[2].position, {0, 4, 7});
+  // The difference, and the looks_like bulb at the light.
+  ASSERT_EQ(d.objects.size(), 2u);
+  const auto* csg = std::get_if<CsgDesc>(&d.objects[1].primitive);
+  ASSERT_TRUE(csg);
+  EXPECT_EQ(csg->children.size(), 2u);
+  EXPECT_TRUE(csg->lights.empty());
+  expect_near(d.objects[0].world_from_object.point({0, 0, 0}), {0, 4, 7});
+  EXPECT_TRUE(d.objects[0].no_shadow);
+  EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
 }
 
 // Bad area lights are errors at the numbers' place, never a crash or NaN pixels.

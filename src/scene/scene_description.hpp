@@ -198,6 +198,7 @@ struct NurbsPatchDesc {
 };
 
 struct ObjectDesc;
+struct LightDesc;
 
 // union / merge / intersection / difference { children }. The children's transforms and
 // textures are relative to the CSG object's own space. Copies of the object share the
@@ -206,6 +207,11 @@ struct CsgDesc {
   enum class Kind { union_, merge, intersection, difference };
   Kind kind = Kind::union_;
   CopyOnWriteVector<ObjectDesc> children;
+  // The light sources written in the block (or in CSG children, hoisted here), in the CSG's
+  // own space: they move with every transformation of the object, and each copy of it that
+  // reaches the scene adds its own (POV-Ray's lights "attached" to an object). They take no
+  // part in the CSG's solid.
+  CopyOnWriteVector<LightDesc> lights;
 };
 
 // A variant is as large as its largest alternative and every object carries one, so the

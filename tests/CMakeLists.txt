@@ -217,7 +217,7 @@ image_test(patterns 320 240 40 0.005)
 # planar, cylindrical, spherical and toroidal (101.8 dB when added).
 image_test(warps_and_patterns 320 240 60 0.001)
 # The quilted normal's own tilt, lit, and a slope pigment under it (identical to POV-Ray's
-# render when added).
+# render when added; one pixel differs, 71.0 dB, since shadow rays ignore 0.001 at their ends).
 image_test(quilted_normals 240 180 60 0.001)
 # The facets normal (size and coords forms), whose facets come from solidray's own hash:
 # compared blurred by 8 pixels (35.9 dB when added; unblurred 27.9 dB) and by mean colour

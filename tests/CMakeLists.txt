@@ -85,6 +85,10 @@ image_test(media_scattering 240 180 48 0.001)
 # lights do not add there, see docs/scene-language.md; each light alone matches to 46.6
 # and 54.0 dB).
 image_test(media_atmosphere 240 180 39 0.02)
+# Flat boxes (two equal corner coordinates), drawn as POV-Ray draws them: rectangles (the
+# same bytes as POV-Ray when added; before, they were not drawn: 15.3 dB).
+image_test(survey_flat_box 160 120 60 0.001)
+
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)

@@ -6,7 +6,8 @@
 namespace solidray {
 
 Box::Box(const Vec3& corner1, const Vec3& corner2, const Transform& world_from_object, bool inverted)
-    : TransformedShape(world_from_object, inverted), lo_(min(corner1, corner2)), hi_(max(corner1, corner2)) {}
+    : TransformedShape(world_from_object, inverted), lo_(min(corner1, corner2)), hi_(max(corner1, corner2)),
+      flat_(lo_.x == hi_.x || lo_.y == hi_.y || lo_.z == hi_.z) {}
 
 Bounds3 Box::bounds() const {
   if (inverted()) return Bounds3::infinite();
@@ -43,8 +44,10 @@ bool Box::slabs(const Ray& r, double& t0, std::int32_t& face0, double& t1, std::
       face1 = far_face;
     }
   }
-  // Strictly: a ray along an edge or through a corner touches no volume.
-  return t0 < t1;
+  // Strictly: a ray along an edge or through a corner touches no volume. A flat box has
+  // none either, yet POV-Ray draws it: there t0 == t1 exactly where the ray crosses its
+  // plane inside the rectangle (the flat axis's near and far distances are one number).
+  return t0 < t1 || (flat_ && t0 == t1);
 }
 
 std::optional<Hit> Box::intersect(const Ray& ray, double t_min, double t_max) const {

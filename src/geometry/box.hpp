@@ -6,8 +6,9 @@ namespace solidray {
 
 // box { <corner1>, <corner2> }: the axis-aligned box between two opposite corners (sorted
 // per axis, so any pair of opposite corners works, as in POV-Ray), in object space, placed
-// by world_from_object (the object's transforms). A box that is flat along an axis has no
-// volume and is never hit.
+// by world_from_object (the object's transforms). A box that is flat along an axis (two
+// equal corner coordinates, as in `box { <-1, -1, 0>, <1, 1, 0> }`) is drawn as POV-Ray draws
+// it: a rectangle, hit where the ray crosses its plane, with a span of zero length in CSG.
 class Box final : public TransformedShape {
  public:
   // Hit::part is the face: 0 −x, 1 +x, 2 −y, 3 +y, 4 −z, 5 +z (object space).
@@ -33,6 +34,7 @@ class Box final : public TransformedShape {
   bool slabs(const Ray& r, double& t0, std::int32_t& face0, double& t1, std::int32_t& face1) const;
 
   Vec3 lo_, hi_;
+  bool flat_;  // lo_[i] == hi_[i] on some axis
 };
 
 }  // namespace solidray

@@ -65,6 +65,29 @@ TEST(Box, MissBehindAndTangent) {
   EXPECT_FALSE(b.intersect({{-2, 0, 4}, {1, -1, 0}}, 0, inf));
 }
 
+// POV-Ray draws a box with two equal corner coordinates as a rectangle (the Basic_Scenes
+// template Orthographic_scene.pov shows a pattern on `box { <-0.5, -0.5, 0>, <0.5, 0.5, 0> }`).
+TEST(Box, FlatBoxIsHitWhereTheRayCrossesItsPlane) {
+  const Box b({-1, -1, 2}, {1, 1, 2});
+  const Ray toward{{0.5, 0, 0}, {0, 0, 1}};
+  const auto hit = b.intersect(toward, 0, inf);
+  ASSERT_TRUE(hit);
+  EXPECT_DOUBLE_EQ(hit->t, 2);
+  EXPECT_EQ(b.normal(toward, *hit), Vec3(0, 0, -1));
+  const Ray back{{0, 0.5, 5}, {0, 0, -1}};
+  const auto back_hit = b.intersect(back, 0, inf);
+  ASSERT_TRUE(back_hit);
+  EXPECT_DOUBLE_EQ(back_hit->t, 3);
+  EXPECT_EQ(b.normal(back, *back_hit), Vec3(0, 0, 1));
+  SpanList spans;
+  b.spans(toward, spans);
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_DOUBLE_EQ(spans[0].enter.t, 2);
+  EXPECT_DOUBLE_EQ(spans[0].exit.t, 2);
+  EXPECT_FALSE(b.intersect({{1.5, 0, 0}, {0, 0, 1}}, 0, inf));  // beside the rectangle
+  EXPECT_FALSE(b.intersect(toward, 0, 1.5));                      // beyond t_max
+}
+
 TEST(Box, RayParallelToASlab) {
   const Box b({-1, -1, -1}, {1, 1, 1});
   EXPECT_FALSE(b.intersect({{0, 3, -5}, {0, 0, 1}}, 0, inf));  // outside the y slab

@@ -89,6 +89,12 @@ image_test(media_atmosphere 240 180 39 0.02)
 # same bytes as POV-Ray when added; before, they were not drawn: 15.3 dB).
 image_test(survey_flat_box 160 120 60 0.001)
 
+# Normals of value patterns at the large amounts of POV-Ray's textures/patterns examples
+# (onion 3.6, gradient y 3): 31.4 dB, 2.1 % visibly different pixels when added, along the
+# patterns' wrap-around lines, where the samples straddle the jump (22.3 dB, 49 % before,
+# with a slope factor three times POV-Ray's).
+image_test(survey_pattern_normals 160 120 30 0.03)
+
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)

@@ -96,8 +96,13 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     }
     // A bump of height v pushes the normal down its slope: n − k·∇v. k for the noise normals
     // was chosen so that they tilt about as much as POV-Ray's own formulas do (compared in
-    // tests/scenes/normals.pov); other patterns take POV-Ray's generic factor 5·4δ = 0.4.
-    double k = 0.4;
+    // tests/scenes/normals.pov); other patterns take POV-Ray's generic factor 2/15, measured
+    // from its perturbed normals read back through slope pigments (gradient x and
+    // <1, 1, 0> at amounts 0.1 to 4 give it to 5 digits; onion, leopard and radial agree
+    // within the sampling's own error). The whole gradient counts, also its part along n:
+    // a slope straight up the normal shortens it without turning it, and with this factor
+    // even `onion 3.6` (the textures/patterns examples) leaves it pointing outwards.
+    double k = 2.0 / 15;
     if (kind == PatternKind::bumps) k = 0.7;
     if (kind == PatternKind::dents) k = 0.35;
     if (kind == PatternKind::wrinkles) k = 0.5;

@@ -56,8 +56,8 @@ TEST(NormalMap, BetweenTwoEntriesTheirNormalsBlendLinearly) {
   const Vec3 p{0.3, 0.1, 0.1};
   const Vec3 a = m.map_normals[0].perturb(n, p), b = m.map_normals[1].perturb(n, p);
   expect_near(m.perturb(n, p), normalize(a * 0.75 + b * 0.25));
-  // gradient y tilts against +y by 0.4: a = (1, −0.4, 0)/|…|, b = (1, 0, −0.4)/|…|.
-  expect_near(a, normalize(Vec3{1, -0.4, 0}));
+  // gradient y tilts against +y by 2/15: a = (1, −2/15, 0)/|…|, b = (1, 0, −2/15)/|…|.
+  expect_near(a, normalize(Vec3{1, -2.0 / 15, 0}));
   const Vec3 mid = m.perturb(n, {0.4, 0.1, 0.1});
   EXPECT_NEAR(mid.y, mid.z, 1e-9);
   EXPECT_LT(mid.y, 0);

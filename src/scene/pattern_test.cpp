@@ -275,6 +275,30 @@ TEST(Noise, TurbulenceAndCrackle) {
   EXPECT_LT(d1, 1.8);
 }
 
+// POV-Ray 3.7's normals of value patterns, read back through `slope` pigments (16-bit, on
+// a plane y = 0.5 seen from above, 2026-12-24): `normal { gradient x 1 }` gives (−0.13213, 0.99123, 0), i.e. n − (2/15)·∇v normalised; amounts 0.1 to
+// 4 and `gradient <1, 1, 0>` (v = x + y, its normalised direction: (−0.10353, 0.99463, 0))
+// fit the same factor. (The textures/patterns examples tilt `normal { onion 3.6 }` and the
+// like with it; a factor three times larger turned their normals inside out.)
+TEST(Normal, ValuePatternsTiltAsPovRay) {
+  // At amount 4 the readback gives (−0.47060, 0.88236): a tilt of 0.53334 = 4·(2/15).
+  Normal n;
+  n.kind = PatternKind::gradient;
+  n.amount = 1;
+  const Vec3 a = n.perturb({0, 1, 0}, {0.25, 0.5, 0.25});
+  EXPECT_NEAR(a.x, -0.13213, 1e-4);  // 16-bit readback
+  EXPECT_NEAR(a.y, 0.99123, 1e-4);  // 16-bit readback
+  n.gradient_axis = normalize(Vec3{1, 1, 0});
+  const Vec3 b = n.perturb({0, 1, 0}, {0.25, 0.3, 0.25});
+  EXPECT_NEAR(b.x, -0.10353, 1e-4);  // 16-bit readback
+  EXPECT_NEAR(b.y, 0.99463, 1e-4);  // 16-bit readback
+  // Large amounts no longer turn the normal away from the surface where the slope runs
+  // along it (POV-Ray's `gradient y 3.6` on a plane y = 0.5 looks unbumped).
+  n.gradient_axis = {0, 1, 0};
+  n.amount = 3.6;
+  EXPECT_GT(n.perturb({0, 1, 0}, {0.25, 0.5, 0.25}).y, 0);
+}
+
 TEST(Normal, TiltsAgainstTheSlopeIndependentlyOfScale) {
   Normal flat;
   EXPECT_EQ(flat.perturb({0, 1, 0}, {0.3, 0, 0.2}).y, 1);  // no pattern: unchanged
@@ -282,9 +306,10 @@ TEST(Normal, TiltsAgainstTheSlopeIndependentlyOfScale) {
   n.kind = PatternKind::gradient;  // v = x: slope 1 along x
   n.amount = 0.5;
   const Vec3 a = n.perturb({0, 1, 0}, {0.3, 0, 0.2});
-  // 0.4 · 0.5 · ∇v = 0.2 against +x.
-  EXPECT_NEAR(a.x, -0.2 / std::sqrt(1.04), 1e-6);
-  EXPECT_NEAR(a.y, 1 / std::sqrt(1.04), 1e-6);
+  // (2/15) · 0.5 · ∇v = 1/15 against +x.
+  const double tilt = 1.0 / 15;
+  EXPECT_NEAR(a.x, -tilt / std::sqrt(1 + tilt * tilt), 1e-6);
+  EXPECT_NEAR(a.y, 1 / std::sqrt(1 + tilt * tilt), 1e-6);
   EXPECT_NEAR(length(a), 1, 1e-12);
   // A uniformly scaled pattern tilts as much (POV-Ray normalises in pattern space).
   n.transform(Transform::scale({4, 4, 4}));

@@ -95,6 +95,10 @@ image_test(survey_flat_box 160 120 60 0.001)
 # with a slope factor three times POV-Ray's).
 image_test(survey_pattern_normals 160 120 30 0.03)
 
+# Total internal reflection in mirroring glass: one mirror ray, as in POV-Ray (53.7 dB,
+# one pixel visibly different when added; 20.4 dB before, with the finish's mirror ray too).
+image_test(survey_total_internal 160 120 50 0.001)
+
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)

@@ -734,7 +734,22 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     return trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : from, reflected}, next);
   };
 
-  if (reflects && deeper) {
+  // The refracted direction, found before the mirror ray: at total internal reflection
+  // POV-Ray traces the one mirror ray of the refraction (below) and not the finish's
+  // reflection as well — its statistics count one reflected ray per refracted one plus
+  // one per total internal reflection, and a glass box with `reflection 0.3` or
+  // `reflection { 0, 1 fresnel }` renders the same only so (both mirror rays, each
+  // doubling at every bounce inside the glass, made glasschess.pov 85 times as many
+  // reflected rays as POV-Ray's and 18 dB off).
+  const double eta = ior_from / ior_to;
+  std::optional<Vec3> refracted;
+  bool total_internal = false;
+  if (transmits && deeper && eta != 1.0 && state.weight * max_component(filtered) >= scene_.adc_bailout) {
+    refracted = refract_direction(d, n, eta);
+    total_internal = !refracted;
+  }
+
+  if (reflects && deeper && !total_internal) {
     // POV-Ray weighs a falloff-variable mirror ray by the strongest reflection the finish
     // can give, not by this angle's (checked against its renders); a Fresnel one by its own.
     const double weight =
@@ -759,17 +774,17 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       beyond.remove(interior);
     else
       beyond.push(interior);
-    const double eta = ior_from / ior_to;
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth};
       result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
     } else if (deeper) {
-      if (const auto dir = refract_direction(d, n, eta)) {
+      if (refracted) {
+        const Vec3& dir = *refracted;
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth};
-        result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -geometric_n), *dir}, next);
+        result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? dir : -geometric_n), dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
       }

@@ -223,6 +223,39 @@ TEST(Shading, LeavingAnInteriorTakesTheIorOfTheInnermostLeft) {
   EXPECT_EQ(transmitted({b}), 0u);        // into the air: a bend too
 }
 
+// At total internal reflection POV-Ray traces one mirror ray, the refraction's, and not
+// the finish's reflection as well (its statistics: one reflected ray per refracted one,
+// plus one per total internal reflection). A ray inside a mirroring glass box meets its
+// +x wall at 43.5° (critical angle 41.8° for ior 1.5): one reflected ray, none refracted.
+TEST(Shading, TotalInternalReflectionTracesOneMirrorRay) {
+  SceneDescription d;
+  ObjectDesc glass{BoxDesc{{-1, -1, -1}, {1, 1, 1}}};
+  glass.texture = Texture{};
+  glass.texture->pigment.colors = {ColorFT{Color(1), 0, 1}};
+  glass.texture->finish.ambient = Color(0.0);
+  glass.texture->finish.diffuse = 0;
+  for (const bool fresnel : {false, true}) {
+    glass.texture->finish.reflection_min = Color(fresnel ? 0.0 : 0.3);
+    glass.texture->finish.reflection_max = Color(fresnel ? 1.0 : 0.3);
+    glass.texture->finish.reflection_fresnel = fresnel;
+    glass.interior = Interior{1.5};
+    d.objects = {glass};
+    d.max_trace_level = 2;  // the mirror ray is traced, its own secondary rays are not
+    const Scene scene = build_scene(d);
+    const Ray ray{{0, 0, 0}, {1, 0, 0.95}};
+    const auto hit = scene.accel->closest_hit(ray, 0, 1e9);
+    ASSERT_TRUE(hit);
+    ASSERT_NEAR(hit->t, 1, 1e-12);  // the +x wall
+    RayState state;
+    state.interiors.push(scene.material_interior[hit->shape->attributes.material]);
+    RayCounters counters;
+    const Color c = shade_hit(scene, ray, *hit, counters, state);
+    EXPECT_EQ(counters.reflected, 1u) << "fresnel " << fresnel;
+    EXPECT_EQ(counters.transmitted, 0u);
+    EXPECT_TRUE(std::isfinite(c.r));
+  }
+}
+
 TEST(Shading, SpotlightAndParallelLights) {
   SceneDescription d = one_sphere(Finish{}, {0, 0, 0});
   d.lights[0].kind = LightKind::spotlight;

@@ -84,8 +84,13 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
       out.insert(out.end(), {"-L", value(1)});
     } else if (plus && starts_with_ci(body, "I") && body.size() > 1) {
       out.push_back(value(1));
-    } else if (body == "D" || body == "d" || (minus && (body == "A" || body == "a"))) {
-      // +D/-D (preview window) and -A (no antialiasing, our default): nothing to do.
+    } else if (body == "D" || body == "d") {
+      // +D/-D (preview window): nothing to do.
+    } else if (minus && (body == "A" || body == "a")) {
+      // -A: antialiasing off (our default), also when an earlier +A or an INI file's
+      // Antialias=on turned it on: as in POV-Ray, the later switch wins.
+      for (std::size_t i = out.size(); i-- > 0;)
+        if (out[i] == "--antialias") out.erase(out.begin() + std::ptrdiff_t(i), out.begin() + std::ptrdiff_t(std::min(i + 2, out.size())));
     } else if (starts_with_ci(body, "AM") && body.size() > 2) {
       // +AM1 is the method solidray implements; +AM2 (adaptive) falls back to it.
       if (value(2) != "1") warnings.push_back(fmt::format("'{}': only antialiasing method 1 is supported; using it", a));
@@ -185,8 +190,8 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
 +A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FE, +KFI +KFF +KI +KF +KC
-+SF +EF +K, and -D / +D and -A are accepted (no preview window; antialiasing is off by
-default).
++SF +EF +K, and -D / +D (no preview window) and -A (antialiasing off, its default; also
+after an INI file's Antialias=on or an earlier +A) are accepted.
 
 Exit status: 0 success, 1 scene, file or render error, 2 interrupted (Ctrl-C),
 64 command-line usage error. A failed or interrupted render writes no image and leaves an

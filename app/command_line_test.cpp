@@ -54,6 +54,8 @@ TEST(CommandLine, AntialiasingSwitches) {
   cl = parse_command_line({"+A", "+J0.5"});
   EXPECT_EQ(cl.antialias_threshold, 0.3);  // POV-Ray's default threshold
   EXPECT_EQ(cl.jitter, 0.5);
+  cl = parse_command_line({"+A0.2", "-A"});  // the later switch wins, as in POV-Ray
+  EXPECT_FALSE(cl.antialias_threshold);
   cl = parse_command_line({"-A", "--samples", "3"});
   EXPECT_FALSE(cl.antialias_threshold);
   EXPECT_EQ(cl.samples, 3);

@@ -43,6 +43,10 @@ TEST(IniFile, OptionsBecomeTheCommandLine) {
   const CommandLine later = parse_command_line({ini.string(), "-W", "64", "+KFF2"});
   EXPECT_EQ(later.width, 64);
   EXPECT_EQ(later.animation.final_frame, 2);
+  // -A after the INI turns its antialiasing off, as in POV-Ray (tools/survey-examples renders
+  // the examples' animation INIs so; each of their edges differed from POV-Ray's).
+  EXPECT_FALSE(parse_command_line({ini.string(), "-A"}).antialias_threshold);
+  EXPECT_TRUE(parse_command_line({"-A", ini.string()}).antialias_threshold);  // the INI is later
   const auto quiet = write_ini("quiet.ini", "Antialias_Threshold=0.1\nOutput_File_Type=E\nOutput_File_Name=out\n"
                                             "Clock=0.5\nLibrary_Path=inc\n");
   const CommandLine q = parse_command_line({"scene.pov", quiet.string()});

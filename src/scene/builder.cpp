@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -399,13 +400,12 @@ Light build_light(const LightDesc& l) {
 // does not follow the rays out of that object.
 void build_fogs(const SceneDescription& desc, Scene& scene) {
   if (desc.fogs.empty()) return;
-  for (std::size_t i = 0; i < desc.objects.size(); ++i)
-    if (!desc.objects[i].hollow && scene.shapes[i]->inside(scene.camera.eye)) {
-      scene.warnings.push_back(format_diagnostic(desc.objects[i].loc, "warning",
-                                                 "the camera is inside this object, which is not hollow: fog does not "
-                                                 "show (as in POV-Ray); write `hollow` in the object to see it"));
-      return;
-    }
+  if (scene.camera_in_solid) {
+    scene.warnings.push_back(format_diagnostic(*scene.camera_in_solid, "warning",
+                                               "the camera is inside this object, which is not hollow: fog does not "
+                                               "show (as in POV-Ray); write `hollow` in the object to see it"));
+    return;
+  }
   for (const FogDesc& f : desc.fogs) {
     if (!(f.distance > 0)) throw InputError(f.loc, "fog distance must be positive");
     Fog fog;
@@ -430,42 +430,73 @@ void build_media(const SceneDescription& desc, Scene& scene) {
   scene.atmosphere = desc.media;
   if (!scene.atmosphere.empty()) scene.any_media = true;
   if (!scene.any_media) return;
-  for (std::size_t i = 0; i < desc.objects.size(); ++i)
-    if (!desc.objects[i].hollow && scene.shapes[i]->inside(scene.camera.eye)) {
-      scene.warnings.push_back(format_diagnostic(desc.objects[i].loc, "warning",
-                                                 "the camera is inside this object, which is not hollow: media do not "
-                                                 "show (as in POV-Ray); write `hollow` in the object to see them"));
-      scene.atmosphere.clear();
-      scene.any_media = false;
-      return;
+  if (scene.camera_in_solid) {
+    scene.warnings.push_back(format_diagnostic(*scene.camera_in_solid, "warning",
+                                               "the camera is inside this object, which is not hollow: media do not "
+                                               "show (as in POV-Ray); write `hollow` in the object to see them"));
+    scene.atmosphere.clear();
+    scene.any_media = false;
+  }
+}
+
+// The surface by which a ray from inside `shape` first leaves a part it did not enter on
+// the way (a union keeps its children's inner surfaces, so the ray may cross whole children
+// first), and that part's interior; none if the ray leaves nothing (a half-space it runs
+// along, or more than 64 crossings).
+std::optional<std::pair<double, std::uint32_t>> leaving_interior(const Scene& scene, const Shape& shape,
+                                                                 const Ray& ray) {
+  std::vector<const Shape*> entered;
+  double t = 0;
+  for (int crossings = 0; crossings < 64; ++crossings) {
+    const auto hit = shape.intersect(ray, t, std::numeric_limits<double>::infinity());
+    if (!hit) return std::nullopt;
+    if (!(dot(surface_normal(ray, *hit), ray.direction) > 0)) {
+      entered.push_back(hit->shape);
+    } else if (const auto it = std::find(entered.begin(), entered.end(), hit->shape); it != entered.end()) {
+      entered.erase(it);
+    } else {
+      return std::pair{hit->t, scene.material_interior[hit->shape->attributes.material]};
     }
+    t = std::nextafter(hit->t, std::numeric_limits<double>::infinity());
+  }
+  return std::nullopt;
 }
 
 // The objects the camera is inside. POV-Ray starts its camera rays inside each of them, so
 // that a ray leaves the object where it meets its surface: a camera inside a hollow sphere
 // of media sees the media, one under water sees the surface from below (Snell's window).
-// An object's interior is the one its surface reports where a ray from the eye leaves it
-// (a CSG's parts share theirs), and the objects whose surfaces that ray meets later are the
-// outer ones (pushed first). Other camera rays leave the eye too, except for cameras other
-// than perspective ones, whose rays start elsewhere: those keep the eye's interiors.
-void build_camera_interiors(Scene& scene) {
+// An object's interior is that of the part a ray from the eye leaves first (a CSG's parts
+// share their parent's unless they have their own), and the objects that ray leaves later
+// are the outer ones (pushed first). Other camera rays leave the eye too, except for
+// cameras other than perspective ones, whose rays start elsewhere: those keep the eye's
+// interiors. Before the fogs and media: whether those show depends on these interiors.
+void build_camera_interiors(const SceneDescription& desc, Scene& scene) {
   const Vec3 eye = scene.camera.eye;
-  std::vector<std::pair<double, std::uint32_t>> found;  // (distance to the surface, interior)
-  for (const auto& shape : scene.shapes) {
-    if (!shape->inside(eye)) continue;
+  struct Found {
+    double t;  // where the view ray leaves the object (∞: found along an axis)
+    std::uint32_t interior;
+    std::size_t object;
+  };
+  std::vector<Found> found;
+  for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const Shape& shape = *scene.shapes[i];
+    if (!shape.inside(eye)) continue;
     // Along the view, or any axis where that ray never meets the surface (a half-space).
     for (const Vec3& d : {scene.camera.view, Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0),
                           Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
       if (!(length_squared(d) > 0)) continue;
-      if (const auto hit = shape->intersect(Ray{eye, d}, 0.0, std::numeric_limits<double>::infinity())) {
-        found.emplace_back(d == scene.camera.view ? hit->t : std::numeric_limits<double>::infinity(),
-                           scene.material_interior[hit->shape->attributes.material]);
+      if (const auto leaving = leaving_interior(scene, shape, Ray{eye, d})) {
+        found.push_back({d == scene.camera.view ? leaving->first : std::numeric_limits<double>::infinity(),
+                         leaving->second, i});
         break;
       }
     }
   }
-  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& f : found) scene.camera_interiors.push_back(f.second);
+  std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.t > b.t; });
+  for (const Found& f : found) {
+    scene.camera_interiors.push_back(f.interior);
+    if (!scene.interior_hollow[f.interior] && !scene.camera_in_solid) scene.camera_in_solid = desc.objects[f.object].loc;
+  }
 }
 
 }  // namespace
@@ -525,9 +556,9 @@ Scene build_scene(const SceneDescription& desc) {
       pigment.world_from_pattern = pigment.world_from_pattern.then(desc.sky_sphere->world_from_sky);
       scene.sky.push_back(std::move(pigment));
     }
+  build_camera_interiors(desc, scene);
   build_fogs(desc, scene);
   build_media(desc, scene);
-  build_camera_interiors(scene);
   if (!scene.atmosphere.empty() || !scene.fogs.empty())
     for (const Light& light : scene.lights) scene.attenuating_lights |= light.media_attenuation;
   scene.filtered_shadows = scene.any_transparent || scene.any_media || scene.attenuating_lights;

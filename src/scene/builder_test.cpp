@@ -205,6 +205,27 @@ TEST(Builder, TheCameraStartsInsideTheObjectsThatHoldIt) {
       "plane { y, -2 pigment { rgb 1 } }\n"));
   EXPECT_TRUE(outside.camera_interiors.empty());
 
+  // A hollow sphere of media in a union that is not hollow (advanced/abyss.pov): the eye is
+  // in the sphere, not in the union's other part, which the view ray crosses whole first;
+  // the media stay (POV-Ray keeps them too).
+  const Scene in_union = build_scene(parse(
+      "camera { location 0 look_at z }\n"
+      "union {\n"
+      "  box { <-1, -1, 3>, <1, 1, 4> pigment { rgb 1 } }\n"
+      "  sphere { 0, 20 hollow pigment { rgbt 1 } interior { media { absorption 0.1 } } }\n"
+      "}\n"));
+  ASSERT_EQ(in_union.camera_interiors.size(), 1u);
+  EXPECT_EQ(in_union.interiors[in_union.camera_interiors[0]].media.size(), 1u);
+  EXPECT_FALSE(in_union.camera_in_solid);
+  EXPECT_TRUE(in_union.any_media);
+  // Inside a part that is not hollow, the media go (with a warning at the object).
+  const Scene in_solid = build_scene(parse(
+      "camera { location 0 look_at z }\n"
+      "sphere { 0, 20 hollow pigment { rgbt 1 } interior { media { absorption 0.1 } } }\n"
+      "box { -1, 1 pigment { rgbf 1 } }\n"));
+  EXPECT_TRUE(in_solid.camera_in_solid);
+  EXPECT_FALSE(in_solid.any_media);
+
   // A half-space the view ray never leaves (the camera under a plane, looking along it) is
   // found along another axis.
   const Scene under = build_scene(parse(

@@ -8,6 +8,7 @@
 
 #include "accel/embree_scene.hpp"
 #include "core/huge_pages.hpp"
+#include "core/source_loc.hpp"
 #include "core/color.hpp"
 #include "geometry/shape.hpp"
 #include "scene/camera.hpp"
@@ -85,6 +86,9 @@ struct Scene {
   // The interiors of the objects the camera is inside, outermost first: camera rays start
   // inside them (their media, their ior), as POV-Ray's do.
   std::vector<std::uint32_t> camera_interiors;
+  // Where the first object is written whose part holding the camera is not hollow: POV-Ray
+  // then shows no fog and no media (the builder drops them, with a warning there).
+  std::optional<SourceLoc> camera_in_solid;
   bool any_transparent = false;  // some material can let light through
   bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
   // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):

@@ -9,8 +9,6 @@ namespace solidray {
 
 namespace {
 
-constexpr double equality_epsilon = 1e-10;  // as the scene parser's `=`
-
 double apply(FunctionProgram::Unary f, double a) {
   using U = FunctionProgram::Unary;
   switch (f) {
@@ -152,8 +150,8 @@ double FunctionProgram::at(std::int32_t i, double* vars, long& loops_left) const
     case Op::less_equal: return at(n.a, vars, loops_left) <= at(n.b, vars, loops_left) ? 1 : 0;
     case Op::greater: return at(n.a, vars, loops_left) > at(n.b, vars, loops_left) ? 1 : 0;
     case Op::greater_equal: return at(n.a, vars, loops_left) >= at(n.b, vars, loops_left) ? 1 : 0;
-    case Op::equal: return std::abs(at(n.a, vars, loops_left) - at(n.b, vars, loops_left)) < equality_epsilon ? 1 : 0;
-    case Op::not_equal: return std::abs(at(n.a, vars, loops_left) - at(n.b, vars, loops_left)) < equality_epsilon ? 0 : 1;
+    case Op::equal: return at(n.a, vars, loops_left) == at(n.b, vars, loops_left) ? 1 : 0;
+    case Op::not_equal: return at(n.a, vars, loops_left) != at(n.b, vars, loops_left) ? 1 : 0;
     case Op::logical_and: return at(n.a, vars, loops_left) != 0 && at(n.b, vars, loops_left) != 0 ? 1 : 0;
     case Op::logical_or: return at(n.a, vars, loops_left) != 0 || at(n.b, vars, loops_left) != 0 ? 1 : 0;
     case Op::ternary: return at(n.a, vars, loops_left) != 0 ? at(n.b, vars, loops_left) : at(n.c, vars, loops_left);

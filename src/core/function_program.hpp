@@ -38,7 +38,7 @@ class FunctionProgram {
     add, sub, mul, div,                        // a ∘ b
     neg, logical_not,                          // of a
     less, less_equal, greater, greater_equal,  // a ∘ b → 0 or 1
-    equal, not_equal,                          // within 1e-10, as the parser compares
+    equal, not_equal,                          // exactly (POV-Ray's functions have no 1e-10 tolerance, unlike scene expressions)
     logical_and, logical_or,                   // a ∘ b on "non-zero"
     ternary,                                   // a ? b : c
     select,                                    // select(a, b, c[, d]): a < 0 → b, a = 0 → c (or b), a > 0 → d (or c)

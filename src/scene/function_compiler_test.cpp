@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "parser_test_support.hpp"
 #include "scene/scene.hpp"
@@ -162,6 +163,70 @@ TEST(FunctionCompiler, PatternAndPigmentFunctions) {
   EXPECT_TRUE(contains(e.what(), "'C' gives a colour: a function needs one of its components")) << e.what();
   e = parse_error(prelude + "isosurface { function { F(x).z } }");
   EXPECT_TRUE(contains(e.what(), "a vector has no component '.z'")) << e.what();
+}
+
+// What POV-Ray 3.7 allows in a function's body, compiled and at parse time alike, with its
+// values (#debug): x is u and y is v whatever the parameters are called, and a coordinate
+// name that is no parameter is 0; spline, pigment and transform functions give one component
+// through any of its names (.x .u .red, .y .v .green, .z .blue, .t .filter, .transmit,
+// .gray); comparisons are exact, unlike the scene's (parser_language_test.cpp).
+TEST(FunctionCompiler, CoordinateNamesComponentsAndExactComparisons) {
+  const std::string prelude =
+      "#declare F1 = function(x, y) { u * 10 + v }\n"
+      "#declare F2 = function(u, v) { x * 10 + y }\n"
+      "#declare F3 = function(y, x) { u * 10 + v }\n"
+      "#declare F4 = function(a, x) { u }\n"
+      "#declare F5 = function(a, b) { x + y + z + u + v + a }\n"
+      "#declare Sp = spline { linear_spline 0, <1, 2, 3>, 1, <3, 4, 5> }\n"
+      "#declare S = function { spline { Sp } }\n"
+      "#declare F6 = function(x) { S(x).x + S(x).y * 10 + S(x).z * 100 }\n"
+      "#declare F7 = function(x) { S(x).u + S(x).v * 10 }\n"
+      "#declare P = function { pigment { rgbft <0.1, 0.2, 0.3, 0.4, 0.5> } }\n"
+      "#declare F8 = function { P(x, y, z).red + P(x, y, z).green * 10 + P(x, y, z).blue * 100"
+      " + P(x, y, z).filter * 1000 + P(x, y, z).transmit * 10000 }\n"
+      "#declare F9 = function { P(x, y, z).x + P(x, y, z).y * 10 + P(x, y, z).z * 100 + P(x, y, z).t * 1000 }\n"
+      "#declare T = function { transform { translate <1, 2, 3> } }\n"
+      "#declare F10 = function { T(x, y, z).v }\n"
+      "#declare Lathe = function(x, y) { S(u).x * sin(v) / 2 }\n"  // meshmaker.inc's p_Lathe
+      "#declare EQ = function(a, b) { a = b }\n"
+      "#declare NE = function(a, b) { a != b }\n"
+      "#declare LE = function(a, b) { a <= b }\n"
+      "#declare GE = function(a, b) { a >= b }\n";
+  struct Case {
+    const char* call;  // at parse time
+    const char* body;  // compiled, with x, y, z bound below
+    double x, y, z;
+    double povray;
+  };
+  const Case cases[] = {
+      {"F1(2, 3)", "F1(x, y)", 2, 3, 0, 23},
+      {"F2(2, 3)", "F2(x, y)", 2, 3, 0, 23},
+      {"F3(2, 3)", "F3(x, y)", 2, 3, 0, 32},
+      {"F4(2, 3)", "F4(x, y)", 2, 3, 0, 3},
+      {"F5(2, 3)", "F5(x, y)", 2, 3, 0, 2},
+      {"F6(0.5)", "F6(x)", 0.5, 0, 0, 432},
+      {"F7(0.5)", "F7(x)", 0.5, 0, 0, 32},
+      {"F8(0, 0, 0)", "F8(x, y, z)", 0, 0, 0, 5432.1},
+      {"F9(0, 0, 0)", "F9(x, y, z)", 0, 0, 0, 432.1},
+      {"P(0, 0, 0).gray", "P(x, y, z).gray", 0, 0, 0, 0.1817},
+      {"F10(1, 1, 1)", "F10(x, y, z)", 1, 1, 1, 3},
+      {"Lathe(0.5, pi / 2)", "Lathe(x, y)", 0.5, std::numbers::pi / 2, 0, 1},
+      {"EQ(1 - 0.5e-10, 1) + 10 * NE(1 - 0.5e-10, 1)", "EQ(x, y) + 10 * NE(x, y)", 1 - 0.5e-10, 1, 0, 10},
+      {"LE(1 + 0.5e-10, 1) + 10 * GE(1 - 0.5e-10, 1)", "LE(x, y) + 10 * GE(z, y)", 1 + 0.5e-10, 1, 1 - 0.5e-10, 0},
+      {"EQ(2, 2) + 10 * LE(2, 2) + 100 * GE(2, 2)", "EQ(x, x) + 10 * LE(x, x) + 100 * GE(x, x)", 2, 0, 0, 111},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.call);
+    EXPECT_NEAR(eval(prelude, c.call), c.povray, 1e-4);
+    const auto program = compiled(prelude, c.body);
+    ASSERT_TRUE(program);
+    EXPECT_NEAR((*program)(c.x, c.y, c.z), c.povray, 1e-4);
+  }
+  // A vector function without a component is an error in POV-Ray too ("Expected '.'").
+  InputError e = parse_error(prelude + "#declare V = F1(S(0), 1);");
+  EXPECT_TRUE(contains(e.what(), "expected a float argument of function 'F1' but found a vector")) << e.what();
+  e = parse_error(prelude + "isosurface { function { S(x) } }");
+  EXPECT_TRUE(contains(e.what(), "'S' gives a vector: a function needs one of its components")) << e.what();
 }
 
 TEST(FunctionCompiler, Errors) {

@@ -341,17 +341,31 @@ Value Parser::parse_relational() {
     }
     const Numeric a = numeric_of(left, loc, "a number before '{}'", s);
     const Numeric b = numeric_of(right, rloc, "a number after '{}'", s);
+    // POV-Ray's scene expressions take floats within 1e-10 as equal, and `<=` and `>=`
+    // as "less (greater) or equal" in that sense: x <= y when x − y < 1e-10, so that a loop
+    // `#while (J <= 1)` stepping J by 1/50 still runs its last step when the sum of fifty
+    // 0.02s lands just above 1 (measured: (1 + 0.9e-10) <= 1 is 1, (1 + 1.1e-10) <= 1 is 0;
+    // `<` and `>` are strict). A function's body compares exactly, as POV-Ray's compiled
+    // functions do (function(a, b) { a = b } gives 0 for 1 − 0.5e-10 and 1), and it is
+    // being evaluated exactly when a call is in progress.
+    const double epsilon = functions_.empty() ? equality_epsilon : 0.0;
     bool result = false;
     if (s == "=" || s == "!=") {
       const int n = std::max(a.is_scalar() ? 1 : a.size, b.is_scalar() ? 1 : b.size);
       bool equal = true;
-      for (int i = 0; i < n; ++i) equal = equal && std::abs(a.component(i) - b.component(i)) < equality_epsilon;
+      for (int i = 0; i < n; ++i) {
+        const double d = std::abs(a.component(i) - b.component(i));
+        equal = equal && (epsilon > 0 ? d < epsilon : d == 0);
+      }
       result = (s == "=") == equal;
     } else {
       if (!a.is_scalar() || !b.is_scalar())
         error(op.where(), fmt::format("'{}' compares floats, not vectors or colours", s));
       const double x = a.value(), y = b.value();
-      result = s == "<" ? x < y : s == "<=" ? x <= y : s == ">" ? x > y : x >= y;
+      result = s == "<"    ? x < y
+               : s == ">"  ? x > y
+               : s == "<=" ? (epsilon > 0 ? x - y < epsilon : x <= y)
+                           : (epsilon > 0 ? y - x < epsilon : x >= y);
     }
     left = Numeric::scalar(result ? 1 : 0);
   }
@@ -514,9 +528,11 @@ Value Parser::identifier_value(TokenRef t) {
   const std::string_view w = t->text;
   if (!functions_.empty()) {
     // In a function's body its parameters come first (`function { x * y }` reads the
-    // arguments, not the unit vectors).
+    // arguments, not the unit vectors), and the coordinate names are floats, bound by the
+    // call (coordinate_parameter).
     const auto& params = functions_.back()->params;
-    if (std::find(params.begin(), params.end(), w) != params.end()) return *symbols_.find(w);
+    if (std::find(params.begin(), params.end(), w) != params.end() || is_coordinate_name(w))
+      if (auto bound = symbols_.find(w)) return *bound;
   }
   if (auto constant = builtin_constant(w)) return *constant;
   if (is_color_word(*t)) return parse_color_value(t);

@@ -191,10 +191,12 @@ std::shared_ptr<const FunctionProgram> Parser::compile_function_body(const std::
     error(at, fmt::format("a function compiled for the render takes at most {} parameters",
                           FunctionProgram::max_arguments));
   for (const std::string& p : params) c.names.emplace_back(p, c.variables++);
-  // `function { … }` takes x, y, z, which are also u and v (POV-Ray: x = u, y = v).
-  if (params.size() == 3 && params[0] == "x" && params[1] == "y" && params[2] == "z") {
-    c.names.emplace_back("u", 0);
-    c.names.emplace_back("v", 1);
+  // x is also u, y also v, whatever the parameters' names (coordinate_parameter); the
+  // coordinate names that stand for no parameter are 0 (compile_primary).
+  for (std::string_view coordinate : {"x", "y", "z", "u", "v"}) {
+    if (std::find(params.begin(), params.end(), coordinate) != params.end()) continue;
+    if (const auto param = coordinate_parameter(params, coordinate))
+      c.names.emplace_back(std::string(coordinate), static_cast<int>(*param));
   }
   const int parameters = c.variables;
   const std::int32_t root = compile_ternary(c);
@@ -344,6 +346,7 @@ std::int32_t Parser::compile_primary(FunctionCompilation& c) {
     return c.program->add(n);
   }
   if (is_reserved_word(w) && peek()->is_symbol("(")) return compile_builtin_call(c, t);
+  if (is_coordinate_name(w)) return c.constant(0);  // no parameter's name (see above)
   // A constant: a float, or a member of a vector or colour (`V.x`, `C.red`).
   std::optional<Value> value;
   if (auto constant = builtin_constant(w)) {

@@ -55,6 +55,14 @@ struct CallContext {
 // (parser_function_compiler.cpp).
 std::shared_ptr<const FunctionProgram> pattern_function(Pigment pattern);
 
+// In a function's body the coordinate names pair up whatever the parameters are called: x is
+// u and y is v (POV-Ray 3.7: function(x, y) { u * 10 + v } and function(u, v) { x * 10 + y }
+// both give 23 for (2, 3)), and a coordinate name that is no parameter, nor the partner of
+// one, is 0 (function(a, b) { x } gives 0). For a parameter list, the parameter `name`
+// stands for, or nullopt where it stands for 0; `name` must be one of x, y, z, u, v.
+std::optional<std::size_t> coordinate_parameter(const std::vector<std::string>& params, std::string_view name);
+bool is_coordinate_name(std::string_view name);
+
 // Object keywords: those solidray builds (shapes and CSG), and those it skips with a warning.
 bool is_shape_keyword(std::string_view w);
 bool is_csg_keyword(std::string_view w);

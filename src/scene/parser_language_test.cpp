@@ -418,6 +418,30 @@ TEST(ParserExpressions, LessAfterAFloatComparesOnlyInParentheses) {
   EXPECT_DOUBLE_EQ(eval("", "2 > 1"), 1);
 }
 
+// POV-Ray's scene expressions take floats within 1e-10 as equal, for =, != and for the
+// "or equal" of <= and >=; < and > are strict. So a #while loop stepping by a fraction runs
+// its last step where the sum lands a hair past the end, as meshmaker.inc's Coons macro needs
+// (its array is sized for 51 points a row). Values and counts printed by POV-Ray 3.7.
+TEST(ParserExpressions, ComparisonsTakeFloatsWithin1e10AsEqual) {
+  EXPECT_DOUBLE_EQ(eval("", "((1 + 0.9e-10) <= 1) + 2 * ((1 + 1.1e-10) <= 1) + 4 * ((1 - 0.9e-10) >= 1)"
+                           " + 8 * ((1 - 1.1e-10) >= 1) + 16 * ((1 - 0.5e-10) < 1) + 32 * ((1 + 0.5e-10) > 1)"
+                           " + 64 * ((1 - 0.9e-10) = 1) + 128 * ((1 - 1.1e-10) = 1) + 256 * ((1 + 0.5e-10) != 1)"),
+                   1 + 4 + 16 + 32 + 64);
+  EXPECT_DOUBLE_EQ(eval("", "((0.1 + 0.2) <= 0.3) + 2 * ((0.1 + 0.2) >= 0.3) + 4 * ((0.1 + 0.2) = 0.3)"), 7);
+  EXPECT_DOUBLE_EQ(eval("#declare J = 0; #declare N = 0;\n"
+                        "#while (J <= 1) #declare J = J + 1 / 50; #declare N = N + 1; #end",
+                        "N"),
+                   51);
+  EXPECT_DOUBLE_EQ(eval("#declare K = 1; #declare M = 0;\n"
+                        "#while (K >= 0) #declare K = K - 0.1; #declare M = M + 1; #end",
+                        "M"),
+                   11);
+  EXPECT_DOUBLE_EQ(eval("#declare J = 0; #declare N = 0;\n"
+                        "#while (J <= 1) #declare J = J + 1 / 49; #declare N = N + 1; #end",
+                        "N"),
+                   50);
+}
+
 TEST(ParserExamples, StringComparisons) {
   EXPECT_DOUBLE_EQ(eval("#declare S = \"abc\";", "(S = \"abc\") + (S != \"\") + (S = \"ab\") + 1"), 3);
   EXPECT_TRUE(contains(parse_error("#if (\"a\" = 1) #end").what(), "expected a string after '='"));

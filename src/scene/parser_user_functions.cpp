@@ -31,6 +31,19 @@ void Parser::skip_braced_body(TokenRef open, std::vector<std::string>* identifie
   }
 }
 
+bool is_coordinate_name(std::string_view name) {
+  return name == "x" || name == "y" || name == "z" || name == "u" || name == "v";
+}
+
+std::optional<std::size_t> coordinate_parameter(const std::vector<std::string>& params, std::string_view name) {
+  const std::string_view partner = name == "x" ? "u" : name == "u" ? "x" : name == "y" ? "v" : name == "v" ? "y" : "";
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (params[i] == name) return i;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (!partner.empty() && params[i] == partner) return i;
+  return std::nullopt;
+}
+
 Value Parser::parse_function_declaration(TokenRef keyword) {
   auto function = std::make_shared<FunctionDef>();
   function->loc = keyword.loc();
@@ -127,6 +140,14 @@ Value Parser::parse_function_declaration(TokenRef keyword) {
   const auto& params = function->params;
   for (const std::string& name : named) {
     if (std::find(params.begin(), params.end(), name) != params.end()) continue;
+    if (is_coordinate_name(name)) {
+      if (std::none_of(function->coordinates.begin(), function->coordinates.end(),
+                       [&](const auto& c) { return c.first == name; })) {
+        const auto param = coordinate_parameter(params, name);
+        function->coordinates.emplace_back(name, param ? static_cast<int>(*param) : -1);
+      }
+      continue;
+    }
     if (std::any_of(function->captured.begin(), function->captured.end(),
                     [&](const auto& c) { return c.first == name; }))
       continue;
@@ -183,6 +204,8 @@ Numeric Parser::call_function(TokenRef name, const std::shared_ptr<const Functio
   for (const auto& [captured_name, value] : function->captured) symbols_.bind_local(captured_name, value);
   for (std::size_t i = 0; i < args.size(); ++i)
     symbols_.bind_local(function->params[i], std::make_shared<Value>(Numeric::scalar(args[i])));
+  for (const auto& [coordinate, param] : function->coordinates)
+    symbols_.bind_local(coordinate, std::make_shared<Value>(Numeric::scalar(param >= 0 ? args[param] : 0.0)));
   functions_.push_back(function.get());
   const TokenRef body = peek();
   const LessCompares compares(*this, true);  // a function's body is one whole expression

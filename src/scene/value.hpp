@@ -99,6 +99,9 @@ struct FunctionDef {
   // The identifiers the body names, with their values at the declaration (POV-Ray compiles
   // a function there): bound again at each call.
   std::vector<std::pair<std::string, std::shared_ptr<Value>>> captured;
+  // The coordinate names (x, y, z, u, v) the body uses that are no parameter: the parameter
+  // each stands for (u for a parameter x, …), or −1 where it is 0 (coordinate_parameter).
+  std::vector<std::pair<std::string, int>> coordinates;
   // functions.inc's `function { internal(N) }`: N (its parameters are the internal
   // function's own), else −1.
   int internal = -1;

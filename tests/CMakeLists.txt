@@ -257,6 +257,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_media
 add_test(NAME render.same_bytes_for_1_and_2_threads_fog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fog_turbulence.pov
           ${TEST_OUT}/threads_fog +A0.1 +R2)
+# Media lit through a palette image's clear pixels.
+add_test(NAME render.same_bytes_for_1_and_2_threads_image_map_palette_media
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/image_map_palette_media.pov
+          ${TEST_OUT}/threads_image_map_palette_media)
 # Radiosity: the pretrace's batches, the final pass's tile-local samples and antialiasing.
 add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov
@@ -271,6 +275,13 @@ set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 
 # cylindrical maps of a small PNG (tests/scenes/make_image_map_png.py); identical to POV-Ray
 # when added.
 image_test(image_map 320 240 40 0.005)
+# image_map's palette entries (filter N, F / transmit N, T, in their order with `all`) over a
+# checkered wall and in a shadow, and a palette image read under #version 3.6 (linear values):
+# 101.8 dB, one channel one step apart, when added.
+image_test(image_map_palette 320 240 80 0.001)
+# Light shafts in media through a palette image's clear entry (as POV-Ray's media3.pov):
+# 46.7 dB, 0.05% of pixels visibly different, when added (main before it: 17.5 dB).
+image_test(image_map_palette_media 240 180 44 0.002)
 # image_pattern: the brightness of the same PNG through a colour map and a pigment map
 # (identical to POV-Ray when added).
 image_test(image_pattern 240 120 40 0.005)

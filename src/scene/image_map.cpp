@@ -30,7 +30,7 @@ int wrap_index(long long i, int n) { return static_cast<int>(((i % n) + n) % n);
 
 }  // namespace
 
-ImageMapPixels decode_image_map(const Image& image, double gamma) {
+ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices) {
   ImageMapPixels out;
   out.width = image.width;
   out.height = image.height;
@@ -48,6 +48,15 @@ ImageMapPixels decode_image_map(const Image& image, double gamma) {
     for (int i = 0; i < image.width; ++i)
       out.rgb[static_cast<std::size_t>(j) * image.width + i] =
           Color(linear[image.at(i, row, 0)], linear[image.at(i, row, 1)], linear[image.at(i, row, 2)]);
+  }
+  if (indices && indices->palette && indices->width == image.width && indices->height == image.height) {
+    out.palette_index.resize(out.rgb.size());
+    for (int row = 0; row < image.height; ++row) {
+      const int j = image.height - 1 - row;
+      for (int i = 0; i < image.width; ++i)
+        out.palette_index[static_cast<std::size_t>(j) * image.width + i] =
+            static_cast<std::uint8_t>(std::min<int>(indices->at(i, row, 0), 255));
+    }
   }
   return out;
 }
@@ -77,7 +86,13 @@ bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v) {
   return false;
 }
 
-bool ImageMap::lookup(const Vec3& p, Color& rgb) const {
+ColorFT ImageMap::texel(int i, int j) const {
+  if (palette.empty()) return {pixels->at(i, j), filter_all, transmit_all};
+  const PaletteFilterTransmit& ft = palette[pixels->index_at(i, j)];
+  return {pixels->at(i, j), ft.filter, ft.transmit};
+}
+
+bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
   double u = 0, v = 0;
   if (!pixels || pixels->width == 0 || !image_map_uv(mapping, p, u, v)) return false;
   if (once && (u < 0 || u > 1 || v < 0 || v > 1)) return false;
@@ -90,10 +105,11 @@ bool ImageMap::lookup(const Vec3& p, Color& rgb) const {
     const long long fi = static_cast<long long>(std::floor(x)), fj = static_cast<long long>(std::floor(y));
     const int i = once ? static_cast<int>(std::clamp<long long>(fi, 0, w - 1)) : wrap_index(fi, w);
     const int j = once ? static_cast<int>(std::clamp<long long>(fj, 0, h - 1)) : wrap_index(fj, h);
-    rgb = pixels->at(i, j);
+    out = texel(i, j);
     return true;
   }
-  // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½.
+  // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½. The
+  // filter and transmit of palette entries mix with the colours.
   const double cx = x - 0.5, cy = y - 0.5;
   const double fx = std::floor(cx), fy = std::floor(cy);
   const double tx = cx - fx, ty = cy - fy;
@@ -105,20 +121,31 @@ bool ImageMap::lookup(const Vec3& p, Color& rgb) const {
     return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h);
   };
   const int a = column(i0), b = column(i0 + 1), c = row(j0), d = row(j0 + 1);
-  rgb = (pixels->at(a, c) * (1 - tx) + pixels->at(b, c) * tx) * (1 - ty) +
-        (pixels->at(a, d) * (1 - tx) + pixels->at(b, d) * tx) * ty;
+  const ColorFT ac = texel(a, c), bc = texel(b, c), ad = texel(a, d), bd = texel(b, d);
+  auto mix = [&](auto ac_, auto bc_, auto ad_, auto bd_) {
+    return (ac_ * (1 - tx) + bc_ * tx) * (1 - ty) + (ad_ * (1 - tx) + bd_ * tx) * ty;
+  };
+  out.rgb = mix(ac.rgb, bc.rgb, ad.rgb, bd.rgb);
+  out.filter = mix(ac.filter, bc.filter, ad.filter, bd.filter);
+  out.transmit = mix(ac.transmit, bc.transmit, ad.transmit, bd.transmit);
   return true;
 }
 
 ColorFT ImageMap::at(const Vec3& p) const {
-  Color rgb;
-  if (!lookup(p, rgb)) return {Color(1.0), 0, 1};  // clear
-  return {rgb, filter_all, transmit_all};
+  ColorFT texel;
+  if (!lookup(p, texel)) return {Color(1.0), 0, 1};  // clear
+  return texel;
 }
 
 double ImageMap::brightness(const Vec3& p) const {
-  Color rgb;
-  return lookup(p, rgb) ? greyscale(rgb) : 0.0;
+  ColorFT texel;
+  return lookup(p, texel) ? greyscale(texel.rgb) : 0.0;
+}
+
+bool ImageMap::can_transmit() const {
+  if (once || filter_all > 0 || transmit_all > 0) return true;
+  return std::any_of(palette.begin(), palette.end(),
+                     [](const PaletteFilterTransmit& e) { return e.filter > 0 || e.transmit > 0; });
 }
 
 }  // namespace solidray

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -18,13 +19,25 @@ struct ImageMapPixels {
   int width = 0;
   int height = 0;
   std::vector<Color> rgb;      // width·height
+  // A palette image's index of each pixel (width·height, same order), what `filter N, F` and
+  // `transmit N, T` refer to; empty for other images.
+  std::vector<std::uint8_t> palette_index;
   bool alpha_dropped = false;  // the file's alpha channel, not used (Image::alpha_dropped)
   const Color& at(int i, int j) const { return rgb[static_cast<std::size_t>(j) * width + i]; }
+  std::uint8_t index_at(int i, int j) const { return palette_index[static_cast<std::size_t>(j) * width + i]; }
+  bool has_palette() const { return !palette_index.empty(); }
 };
 
 // The file's samples decoded to linear light: `gamma` 0 means the sRGB curve, else the power
 // law v^gamma (POV-Ray 3.7's `gamma G` and a PNG's gAMA chunk, as the encoding exponent).
-ImageMapPixels decode_image_map(const Image& image, double gamma);
+// `indices`, for a palette image, is the same file read as its palette indices
+// (read_png(path, true)): they are kept beside the colours.
+ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices = nullptr);
+
+// The filter and transmit of one palette entry.
+struct PaletteFilterTransmit {
+  float filter = 0, transmit = 0;
+};
 
 // How a point of pattern space finds its (u, v) in the image (POV-Ray's map_type):
 //  - planar (0): u = x, v = y: the image spans the unit square of the x–y plane, projected
@@ -40,7 +53,8 @@ enum class ImageMapping { planar = 0, spherical = 1, cylindrical = 2 };
 // spherical map) or the point is unusable (non-finite, far beyond the image).
 bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v);
 
-// `image_map { png "file" [map_type M] [once] [interpolate I] [filter all F] [transmit all T] }`.
+// `image_map { png "file" [map_type M] [once] [interpolate I] [filter all F] [transmit all T]
+//              [filter N, F] [transmit N, T] }`.
 struct ImageMap {
   std::shared_ptr<const ImageMapPixels> pixels;
   ImageMapping mapping = ImageMapping::planar;
@@ -54,8 +68,15 @@ struct ImageMap {
   // clamped at the edges of a `once` image (both measured from POV-Ray 3.7's renders).
   // Without it, the pixel containing the point.
   bool interpolate = false;
+  // The filter and transmit of every pixel: `filter all` and `transmit all`, the last given.
   double filter_all = 0;
   double transmit_all = 0;
+  // A palette image with `filter N, F` or `transmit N, T`: each palette entry's own (256
+  // entries, indexed by ImageMapPixels::palette_index), which then replace filter_all and
+  // transmit_all. The items apply in their order, `all` setting every entry: POV-Ray 3.7's
+  // `transmit all 0.5 transmit 5, 1` makes entry 5 clear and the rest half clear, while
+  // `transmit 5, 1 transmit all 0.5` makes all of them half clear. Empty otherwise.
+  std::vector<PaletteFilterTransmit> palette;
 
   // The colour at a point of pattern space. No allocation: a lookup and at most 4 pixels.
   ColorFT at(const Vec3& p) const;
@@ -63,11 +84,14 @@ struct ImageMap {
   // 0.297, 0.589, 0.114); 0 outside a `once` image. image_pattern decodes its file with
   // gamma 1 unless told otherwise, so this is the brightness of the file's values.
   double brightness(const Vec3& p) const;
-  bool can_transmit() const { return once || filter_all > 0 || transmit_all > 0; }
+  bool can_transmit() const;
 
  private:
-  // The linear colour at p; false where there is none (outside a `once` image).
-  bool lookup(const Vec3& p, Color& rgb) const;
+  // The linear colour, filter and transmit at p; false where there is none (outside a
+  // `once` image).
+  bool lookup(const Vec3& p, ColorFT& texel) const;
+  // Pixel (i, j) with its filter and transmit.
+  ColorFT texel(int i, int j) const;
 };
 
 }  // namespace solidray

@@ -123,6 +123,35 @@ TEST(ImageMap, FilterAndTransmitAll) {
   EXPECT_TRUE(m.can_transmit());
 }
 
+// A palette image's entries carry their own filter and transmit; interpolation mixes them
+// with the colours. Without a palette table the `all` values hold everywhere.
+TEST(ImageMap, PaletteEntriesCarryTheirOwnFilterAndTransmit) {
+  auto pixels = std::make_shared<ImageMapPixels>(*index_pixels(2, 1));
+  pixels->palette_index = {0, 1};
+  ImageMap m;
+  m.pixels = pixels;
+  m.transmit_all = 0.5;
+  EXPECT_EQ(m.at({0.25, 0.5, 0}).transmit, 0.5);
+  EXPECT_EQ(m.at({0.75, 0.5, 0}).transmit, 0.5);
+  m.palette.assign(256, PaletteFilterTransmit{});
+  m.palette[1] = {0.25f, 1.0f};
+  EXPECT_FALSE(ImageMap{m}.at({0.25, 0.5, 0}).transmit > 0);  // entry 0: opaque
+  const ColorFT right = m.at({0.75, 0.5, 0});
+  EXPECT_EQ(right.rgb, Color(1, 0, 0));
+  EXPECT_EQ(right.filter, 0.25);
+  EXPECT_EQ(right.transmit, 1.0);
+  EXPECT_TRUE(m.can_transmit());
+  m.interpolate = true;
+  const ColorFT middle = m.at({0.5, 0.5, 0});  // halfway between the two pixels' centres
+  EXPECT_NEAR(middle.rgb.r, 0.5, 1e-12);
+  EXPECT_NEAR(middle.transmit, 0.5, 1e-12);
+  EXPECT_NEAR(middle.filter, 0.125, 1e-12);
+  ImageMap opaque;
+  opaque.pixels = pixels;
+  opaque.palette.assign(256, PaletteFilterTransmit{});
+  EXPECT_FALSE(opaque.can_transmit());
+}
+
 TEST(ImageMap, DecodesSrgbAndPowerLawToLinearWithRowZeroAtTheBottom) {
   Image image;
   image.width = 1;
@@ -209,13 +238,106 @@ TEST_F(ImageMapParser, GammaDecidesTheDecoding) {
   image.samples = {128, 128, 128};
   write_image(image, dir / "grey.png", ImageFormat::png);
   const auto scene = parse(
+      "#version 3.7;\n"
       "plane { z, 0 pigment { image_map { png \"grey.png\" } } }\n"
       "plane { z, 0 pigment { image_map { png \"grey.png\" gamma 1 } } }\n"
+      "plane { z, 0 pigment { image_map { png \"grey.png\" gamma 2.2 } } }\n"
+      // Before 3.7 (POV-Ray 3.7 shows test.png's 85 as 156 under #version 3.6): linear.
+      "#version 3.6;\n"
+      "plane { z, 0 pigment { image_map { png \"grey.png\" } } }\n"
       "plane { z, 0 pigment { image_map { png \"grey.png\" gamma 2.2 } } }\n");
-  ASSERT_EQ(scene.objects.size(), 3u);
+  ASSERT_EQ(scene.objects.size(), 5u);
+  EXPECT_NEAR(scene.objects[3].texture->pigment.at({0.5, 0.5, 0}).rgb.g, 128.0 / 255, 1e-12);
+  EXPECT_NEAR(scene.objects[4].texture->pigment.at({0.5, 0.5, 0}).rgb.g, std::pow(128.0 / 255, 2.2), 1e-12);
+  // A scene that never sets #version counts as older than 3.7, as in POV-Ray.
+  const auto unversioned = parse("plane { z, 0 pigment { image_map { png \"grey.png\" } } }\n");
+  EXPECT_NEAR(unversioned.objects[0].texture->pigment.at({0.5, 0.5, 0}).rgb.g, 128.0 / 255, 1e-12);
   EXPECT_NEAR(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).rgb.g, 0.2158605, 1e-6);
   EXPECT_NEAR(scene.objects[1].texture->pigment.at({0.5, 0.5, 0}).rgb.g, 128.0 / 255, 1e-12);
   EXPECT_NEAR(scene.objects[2].texture->pigment.at({0.5, 0.5, 0}).rgb.g, std::pow(128.0 / 255, 2.2), 1e-12);
+}
+
+// A PNG with a palette (colour type 3), 8-bit indices, stored uncompressed: bytes written
+// here, so that the test needs no encoder with palette support.
+void write_palette_png(const std::filesystem::path& path, int width, int height,
+                       const std::vector<std::uint8_t>& indices, const std::vector<std::uint8_t>& palette) {
+  auto crc32 = [](const std::string& bytes) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (unsigned char b : bytes) {
+      c ^= b;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xFFFFFFFFu;
+  };
+  auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  };
+  auto chunk = [&](const std::string& kind, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + kind + data + be32(crc32(kind + data));
+  };
+  std::string raw;  // each row: filter byte 0, then the indices
+  for (int y = 0; y < height; ++y) {
+    raw += '\0';
+    for (int x = 0; x < width; ++x) raw += static_cast<char>(indices[static_cast<std::size_t>(y * width + x)]);
+  }
+  // zlib: one stored deflate block, then the Adler-32 of the data.
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  const auto n = static_cast<std::uint16_t>(raw.size());
+  std::string zlib = {char(0x78), char(0x01), char(0x01), char(n & 0xFF), char(n >> 8), char(~n & 0xFF),
+                      char((~n >> 8) & 0xFF)};
+  zlib += raw + be32((b << 16) | a);
+  std::string png = "\x89PNG\r\n\x1a\n";
+  png += chunk("IHDR", be32(static_cast<std::uint32_t>(width)) + be32(static_cast<std::uint32_t>(height)) +
+                           std::string{char(8), char(3), char(0), char(0), char(0)});
+  png += chunk("PLTE", std::string(palette.begin(), palette.end()));
+  png += chunk("IDAT", zlib);
+  png += chunk("IEND", "");
+  std::ofstream(path, std::ios::binary) << png;
+}
+
+// `filter N, F` and `transmit N, T` set palette entries, in their order with the `all` forms
+// (POV-Ray 3.7's renders: `transmit all 0.5 transmit 1, 1` makes entry 1 clear, `transmit 1, 1
+// transmit all 0.5` makes every entry half clear); an image without a palette ignores them
+// with a warning; an index outside 0 … 255 is an error.
+TEST_F(ImageMapParser, PaletteEntriesTakeFilterAndTransmitInTheirOrder) {
+  // 3×1: entries 0, 1, 2 (black, red, white).
+  write_palette_png(dir / "pal.png", 3, 1, {0, 1, 2}, {0, 0, 0, 255, 0, 0, 255, 255, 255});
+  const auto scene = parse(
+      "#version 3.7;\n"
+      "plane { z, 0 pigment { image_map { png \"pal.png\" transmit all 0.5 transmit 1, 1 filter 2, 0.25 } } }\n"
+      "plane { z, 0 pigment { image_map { png \"pal.png\" transmit 1, 1 transmit all 0.5 } } }\n"
+      "plane { z, 0 pigment { image_map { png \"pal.png\" transmit 2, 1 transmit 2, 0.3 } } }\n"
+      "plane { z, 0 pigment { image_map { png \"pal.png\" } } }\n");
+  ASSERT_EQ(scene.objects.size(), 4u);
+  EXPECT_TRUE(scene.warnings.empty());
+  auto at = [&](int object, double u) { return scene.objects[object].texture->pigment.at({u, 0.5, 0}); };
+  EXPECT_EQ(at(0, 0.1).transmit, 0.5);
+  EXPECT_EQ(at(0, 0.1).filter, 0);
+  EXPECT_EQ(at(0, 0.5).transmit, 1);
+  EXPECT_EQ(at(0, 0.5).rgb, Color(1, 0, 0));
+  EXPECT_EQ(at(0, 0.9).transmit, 0.5);
+  EXPECT_EQ(at(0, 0.9).filter, 0.25);
+  for (double u : {0.1, 0.5, 0.9}) EXPECT_EQ(at(1, u).transmit, 0.5);
+  EXPECT_NEAR(at(2, 0.9).transmit, 0.3, 1e-7);  // the later item wins
+  EXPECT_EQ(at(2, 0.1).transmit, 0);
+  EXPECT_EQ(at(3, 0.9).transmit, 0);
+  EXPECT_FALSE(scene.objects[3].texture->pigment.image_map.can_transmit());
+  // The indices and colours come from one decode of the file, shared.
+  EXPECT_EQ(scene.objects[0].texture->pigment.image_map.pixels.get(),
+            scene.objects[3].texture->pigment.image_map.pixels.get());
+
+  const auto rgb = parse("#version 3.7;\nplane { z, 0 pigment { image_map { png \"two.png\" transmit 1, 1 } } }\n");
+  ASSERT_EQ(rgb.warnings.size(), 1u);
+  EXPECT_TRUE(contains(rgb.warnings[0], "has no palette; ignored")) << rgb.warnings[0];
+  EXPECT_EQ(rgb.objects[0].texture->pigment.at({0.75, 0.5, 0}).transmit, 0);
+
+  const InputError e = parse_error("plane { z, 0 pigment { image_map { png \"pal.png\" transmit 256, 1 } } }");
+  EXPECT_TRUE(contains(e.what(), "a palette index is 0 to 255, not 256")) << e.what();
+  EXPECT_EQ(e.loc().column, 59);  // at the index
 }
 
 TEST_F(ImageMapParser, AnImageMapAsANormalIsIgnoredWithAWarning) {
@@ -260,6 +382,7 @@ TEST_F(ImageMapParser, AnAlphaChannelIsReportedAsNotUsed) {
                                0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
   std::ofstream(dir / "alpha.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
   const auto scene = parse(
+      "#version 3.7;\n"
       "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n"
       "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n");
   ASSERT_EQ(scene.objects.size(), 2u);

@@ -1,12 +1,14 @@
 // image_map { [png] "file.png" [gamma G | gamma srgb] [map_type 0|1|2] [once]
-//             [interpolate 0|2|4] [filter all F] [transmit all T] }, and image_pattern { … }
-// with the same items (filter and transmit do not matter to its brightness).
+//             [interpolate 0|2|4] [filter all F] [transmit all T] [filter N, F] [transmit N, T] },
+// and image_pattern { … } with the same items (filter and transmit do not matter to its
+// brightness). The index forms set one entry of a palette image (a PNG with a palette).
 // The file is found like an #include file (the scene's folder, the library paths, the
 // standard include folder) and must pass the same file-access rule; it is read and decoded
 // once per file and gamma, and shared by every pigment that maps it.
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <optional>
 #include <set>
@@ -68,11 +70,23 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
   }
 
   ImageMap map;
+  // The filter and transmit items in their order, for a palette image (ImageMap::palette).
+  struct PaletteItem {
+    bool filter = false;
+    int index = -1;  // −1: all
+    double value = 0;
+    Where at;
+  };
+  std::vector<PaletteItem> palette_items;
   // The decoding: the file's own unless given. image_pattern takes the file's values as
   // they are (gamma 1), whatever the file says: measured from POV-Ray 3.7's renders, where
   // a grey of 128 gives the value 0.502.
   std::optional<double> gamma;
   if (keyword == "image_pattern") gamma = 1.0;
+  // Scenes older than POV-Ray 3.7 (a #version below 3.7, or none) take an image_map's file
+  // values as linear, whatever the file says: POV-Ray 3.7 shows a palette entry of 85 in
+  // test.png as 156 under #version 3.6 (85/255 kept linear) and as 85 under #version 3.7.
+  if (keyword == "image_map" && (version_set_ ? version_ < 3.7 : true)) gamma = 1.0;
   while (!accept("}")) {
     const TokenRef t = next();
     if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'}}' to close the {}", kw), t);
@@ -110,18 +124,23 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
         error(m, fmt::format("{}: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)", kw));
       map.interpolate = i != 0;
     } else if (t->is_word("filter") || t->is_word("transmit")) {
-      double& target = t->is_word("filter") ? map.filter_all : map.transmit_all;
+      PaletteItem item;
+      item.filter = t->is_word("filter");
+      item.at = t.where();
       if (accept_word("all")) {
-        target = parse_float(w);
+        item.value = parse_float(w);
+        (item.filter ? map.filter_all : map.transmit_all) = item.value;
       } else {
-        // filter/transmit of one palette index: palettes are expanded to RGB when read.
-        parse_float(w);
+        // One palette entry's: `transmit N, T`.
+        const Where index_at = peek().where();
+        const double index = parse_float(fmt::format("the palette index after '{}'", w));
+        if (!(index >= 0 && index < 256))
+          error(index_at, fmt::format("{}: a palette index is 0 to 255, not {}", kw, index));
+        item.index = static_cast<int>(index);
         accept(",");
-        parse_float(w);
-        if (!warned("image_map palette " + w))
-          warn_once("image_map palette " + w, t.where(),
-                    fmt::format("{}: {} of a palette index is not supported; ignored (use '{} all')", kw, w, w));
+        item.value = parse_float(w);
       }
+      palette_items.push_back(item);
     } else if (t->is_word("use_color") || t->is_word("use_colour") || t->is_word("use_index") ||
                t->is_word("premultiplied") || t->is_word("use_alpha")) {
       // POV-Ray's colour-use switches: RGB colours are what solidray uses anyway. The alpha
@@ -144,16 +163,40 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
   const std::pair<std::string, double> cache_key{key, gamma.value_or(-1.0)};
   auto cached = image_cache_.find(cache_key);
   if (cached == image_cache_.end()) {
-    Image image;
+    Image image, indices;
     try {
       image = read_png(path);
+      // A palette image's indices too, for `filter N, F` and `transmit N, T`.
+      if (image.palette) indices = read_png(path, true);
     } catch (const std::exception& e) {
       error(at, fmt::format("{}: {}", kw, e.what()));
     }
-    auto pixels = std::make_shared<const ImageMapPixels>(decode_image_map(image, gamma.value_or(image.file_gamma)));
+    auto pixels = std::make_shared<const ImageMapPixels>(
+        decode_image_map(image, gamma.value_or(image.file_gamma), image.palette ? &indices : nullptr));
     cached = image_cache_.emplace(cache_key, std::move(pixels)).first;
   }
   map.pixels = cached->second;
+  const auto by_index = std::find_if(palette_items.begin(), palette_items.end(),
+                                     [](const PaletteItem& item) { return item.index >= 0; });
+  if (by_index != palette_items.end()) {
+    if (!map.pixels->has_palette()) {
+      if (!warned("image_map palette " + key))
+        warn_once("image_map palette " + key, by_index->at,
+                  fmt::format("{}: '{} N, …' sets a palette entry, but '{}' has no palette; ignored (use "
+                              "'{} all')",
+                              kw, by_index->filter ? "filter" : "transmit", path.string(),
+                              by_index->filter ? "filter" : "transmit"));
+    } else {
+      map.palette.assign(256, PaletteFilterTransmit{});
+      for (const PaletteItem& item : palette_items) {
+        for (int i = item.index < 0 ? 0 : item.index; i < (item.index < 0 ? 256 : item.index + 1); ++i) {
+          float& target = item.filter ? map.palette[static_cast<std::size_t>(i)].filter
+                                      : map.palette[static_cast<std::size_t>(i)].transmit;
+          target = static_cast<float>(item.value);
+        }
+      }
+    }
+  }
   // POV-Ray makes an image_map transparent where its alpha channel says so; solidray does
   // not read alpha yet, so say that such an image is drawn opaque.
   if (keyword == "image_map" && map.pixels->alpha_dropped && !warned("image alpha " + key))

@@ -66,6 +66,7 @@ void Parser::directive_declare(TokenRef d, bool local) {
   if (!lookahead_ && raw_peek().is_symbol("[")) {
     assign_array_element(name);  // #declare A[i] = …, #local likewise changes the array
     accept(";");
+    accept(";");  // as after a float (below)
     return;
   }
   expect("=", "the name {}", name->text);
@@ -93,13 +94,18 @@ void Parser::directive_declare(TokenRef d, bool local) {
     deferred_warnings_.erase(name->text);
   else
     deferred_warnings_[name->text] = std::move(deferred);
+  const bool numeric = std::holds_alternative<Numeric>(value);
   if (local)
     symbols_.declare_local(name->text, std::move(value), scope);
   else
     symbols_.declare(name->text, std::move(value));
   // The value is stored before looking for the optional ';', so that a directive read
-  // while looking already sees it.
+  // while looking already sees it. After a float, vector or colour POV-Ray 3.7 reads up
+  // to two (`#declare A = 1;;` parses, `;;;` and `#declare S = "a";;` do not): so a macro
+  // whose body ends in `expression;`, as meshmaker.inc's FindPoint, can be called as
+  // `#local P = FindPoint(u, v);`.
   accept(";");
+  if (numeric) accept(";");
 }
 
 // #default { texture { … } | pigment { … } | finish { … } | normal { … } }: changes the
@@ -492,8 +498,12 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
         args.push_back(std::make_shared<Value>(parse_rvalue()));
       }
       // Commas between the arguments are optional, as in POV-Ray (incdemo/shapes.pov:
-      // `Align_Object(Center_Object(…, x) -y, <0, 0, 0>)`).
-      if (accept(",")) continue;
+      // `Align_Object(Center_Object(…, x) -y, <0, 0, 0>)`), and one may follow the last
+      // (POV-Ray 3.7 reads M(1, 2,) as M(1, 2); meshmaker's SweepSpline templates end so).
+      if (accept(",")) {
+        if (accept(")")) break;
+        continue;
+      }
       const TokenRef after = peek();
       const bool another = after->kind == TokenKind::number || after->kind == TokenKind::string ||
                            after->kind == TokenKind::identifier || after->is_symbol("<") || after->is_symbol("(") ||

@@ -192,6 +192,24 @@ TEST(ParserStrings, MacroArgumentCommasAreOptional) {
   // `1 -2` is one argument, 1 − 2, as in POV-Ray.
   EXPECT_TRUE(contains(parse_error("#macro M(a, b) b #end #declare A = M(1 -2);").what(), "takes 2 arguments but 1"));
   EXPECT_TRUE(contains(parse_error("#macro M(a) a #end #declare A = M(1 };").what(), "expected ')'"));
+  // A comma may follow the last argument (POV-Ray 3.7: M(1, 2,) is 12); it stands for no
+  // argument of its own.
+  EXPECT_DOUBLE_EQ(eval("#macro M(a, b) (a * 10 + b) #end", "M(1, 2,)"), 12);
+  EXPECT_DOUBLE_EQ(eval("#declare X = 3; #declare Y = 4; #macro M(a, b) (a * 10 + b) #end", "M(X, Y , )"), 34);
+  EXPECT_TRUE(contains(parse_error("#macro M(a, b) b #end #declare A = M(1,);").what(), "takes 2 arguments but 1"));
+}
+
+// After a float, vector or colour declaration POV-Ray 3.7 reads up to two semicolons, so a
+// macro whose body ends in `value;` can be called as `#local P = M();` (meshmaker.inc's
+// FindPoint), inside an object too; a third, or a second after a string, is an error.
+TEST(ParserExamples, ANumericDeclarationTakesUpToTwoSemicolons) {
+  EXPECT_DOUBLE_EQ(eval("#declare A = 1;; #local V = <1, 2, 3>;;", "A + V.z"), 4);
+  EXPECT_DOUBLE_EQ(eval("#macro M() 5; #end #declare A = M();", "A"), 5);
+  EXPECT_DOUBLE_EQ(eval("#declare R = array[2]; #declare R[0] = 2;;", "R[0]"), 2);
+  const auto scene = parse("#macro M() 5; #end\nobject { #local A = M(); sphere { 0, A } }");
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects.at(0).primitive).radius, 5);
+  EXPECT_TRUE(contains(parse_error("#declare A = 1;;; sphere { 0, 1 }").what(), "but found ';'"));
+  EXPECT_TRUE(contains(parse_error("#declare S = \"a\";; sphere { 0, 1 }").what(), "but found ';'"));
 }
 
 TEST(ParserDefault, ChangesTheTextureLaterObjectsStartFrom) {

@@ -275,6 +275,10 @@ set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 
 # cylindrical maps of a small PNG (tests/scenes/make_image_map_png.py); identical to POV-Ray
 # when added.
 image_test(image_map 320 240 40 0.005)
+# templates: meshmaker.inc's p_Lathe (a spline called in a function body, u and v the
+# parameters) and Coons patch (#while (J <= 1) stepping by 1/50, which needs POV-Ray's 1e-10
+# tolerance of <=): 89.3 dB, two pixels one or two steps apart, when added.
+image_test(templates 240 180 70 0.001)
 # image_map's palette entries (filter N, F / transmit N, T, in their order with `all`) over a
 # checkered wall and in a shadow, and a palette image read under #version 3.6 (linear values):
 # 101.8 dB, one channel one step apart, when added.

@@ -86,17 +86,22 @@ bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v) {
   return false;
 }
 
-ColorFT ImageMap::texel(int i, int j) const {
-  if (palette.empty()) return {pixels->at(i, j), filter_all, transmit_all};
-  const PaletteFilterTransmit& ft = palette[pixels->index_at(i, j)];
-  return {pixels->at(i, j), ft.filter, ft.transmit};
-}
-
-bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
+// The lookup for a map whose pixels all share filter_all and transmit_all (kPalette false:
+// only colours are read and mixed) or whose palette entries have their own (true).
+template <bool kPalette>
+bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
   double u = 0, v = 0;
   if (!pixels || pixels->width == 0 || !image_map_uv(mapping, p, u, v)) return false;
   if (once && (u < 0 || u > 1 || v < 0 || v > 1)) return false;
   const int w = pixels->width, h = pixels->height;
+  auto texel = [&](int i, int j) -> ColorFT {
+    if constexpr (kPalette) {
+      const PaletteFilterTransmit& ft = palette[pixels->index_at(i, j)];
+      return {pixels->at(i, j), ft.filter, ft.transmit};
+    } else {
+      return {pixels->at(i, j), filter_all, transmit_all};
+    }
+  };
   // Image coordinates: x ∈ [0, W) across, y ∈ [0, H) up (before wrapping).
   const double x = u * w, y = v * h;
   if (!interpolate) {
@@ -108,8 +113,8 @@ bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
     out = texel(i, j);
     return true;
   }
-  // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½. The
-  // filter and transmit of palette entries mix with the colours.
+  // Bilinear between the centres around (x, y): the centre of pixel i is at i + ½. A
+  // palette entry's filter and transmit mix with the colours (as in POV-Ray's renders).
   const double cx = x - 0.5, cy = y - 0.5;
   const double fx = std::floor(cx), fy = std::floor(cy);
   const double tx = cx - fx, ty = cy - fy;
@@ -121,14 +126,22 @@ bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
     return once ? static_cast<int>(std::clamp<long long>(j, 0, h - 1)) : wrap_index(j, h);
   };
   const int a = column(i0), b = column(i0 + 1), c = row(j0), d = row(j0 + 1);
-  const ColorFT ac = texel(a, c), bc = texel(b, c), ad = texel(a, d), bd = texel(b, d);
-  auto mix = [&](auto ac_, auto bc_, auto ad_, auto bd_) {
-    return (ac_ * (1 - tx) + bc_ * tx) * (1 - ty) + (ad_ * (1 - tx) + bd_ * tx) * ty;
+  auto mix = [&](auto ac, auto bc, auto ad, auto bd) {
+    return (ac * (1 - tx) + bc * tx) * (1 - ty) + (ad * (1 - tx) + bd * tx) * ty;
   };
-  out.rgb = mix(ac.rgb, bc.rgb, ad.rgb, bd.rgb);
-  out.filter = mix(ac.filter, bc.filter, ad.filter, bd.filter);
-  out.transmit = mix(ac.transmit, bc.transmit, ad.transmit, bd.transmit);
+  if constexpr (!kPalette) {
+    out = {mix(pixels->at(a, c), pixels->at(b, c), pixels->at(a, d), pixels->at(b, d)), filter_all, transmit_all};
+  } else {
+    const ColorFT ac = texel(a, c), bc = texel(b, c), ad = texel(a, d), bd = texel(b, d);
+    out.rgb = mix(ac.rgb, bc.rgb, ad.rgb, bd.rgb);
+    out.filter = mix(ac.filter, bc.filter, ad.filter, bd.filter);
+    out.transmit = mix(ac.transmit, bc.transmit, ad.transmit, bd.transmit);
+  }
   return true;
+}
+
+bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
+  return palette.empty() ? lookup_as<false>(p, out) : lookup_as<true>(p, out);
 }
 
 ColorFT ImageMap::at(const Vec3& p) const {

@@ -90,8 +90,8 @@ struct ImageMap {
   // The linear colour, filter and transmit at p; false where there is none (outside a
   // `once` image).
   bool lookup(const Vec3& p, ColorFT& texel) const;
-  // Pixel (i, j) with its filter and transmit.
-  ColorFT texel(int i, int j) const;
+  template <bool kPalette>
+  bool lookup_as(const Vec3& p, ColorFT& texel) const;
 };
 
 }  // namespace solidray

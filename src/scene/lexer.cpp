@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "scene/parser_keywords.hpp"
 
 namespace solidray {
 
@@ -79,6 +80,10 @@ class Lexer {
         if (!is_identifier_start(peek())) continue;
         t.kind = TokenKind::directive;
         t.text = read_word();
+        // Before any other keyword the '#' means nothing: POV-Ray 3.7 reads `#union { … }`
+        // (templates/While_Loops_For_Loops/25_for_loop_circular) and `#sphere { … }` as
+        // the keyword, while `#foo` is an error.
+        if (!is_directive_name(t.text) && is_reserved_word(t.text)) t.kind = TokenKind::identifier;
       } else {
         lex_token(t);
       }

@@ -356,7 +356,13 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
         warn(keyword.where(), fmt::format("'{}' holds no object solidray can build yet; ignored", w));
         return std::nullopt;
       }
-      if (csg->children.empty()) error(keyword.where(), fmt::format("'{}' needs at least one object inside", w));
+      if (csg->children.empty()) {
+        // POV-Ray 3.7 warns ("Should have at least 2 objects in csg") and goes on; the
+        // object draws nothing (templates/Include/10_Include_File_Template_declare
+        // declares an empty union to fill in).
+        warn(keyword.where(), fmt::format("'{}' holds no object; ignored", w));
+        return std::nullopt;
+      }
       if (csg->children.size() == 1 && children_before == 0)
         warn(keyword.where(), fmt::format("'{}' of a single object: it is just that object", w));
     }

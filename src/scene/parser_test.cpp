@@ -1013,9 +1013,23 @@ TEST(ParserScene, CsgNeedsObjects) {
   const auto one = parse("union { sphere { 0, 1 } }");
   ASSERT_EQ(one.warnings.size(), 1u);
   EXPECT_TRUE(contains(one.warnings[0], "test.pov:1:1: warning: 'union' of a single object"));
-  const InputError e = parse_error("sphere { 0, 1 }\ndifference { pigment { rgb 1 } }");
-  EXPECT_EQ(e.loc().line, 2u);
-  EXPECT_EQ(std::string(e.what()), "'difference' needs at least one object inside");
+  // An empty one draws nothing, with a warning, as in POV-Ray 3.7 ("Should have at least 2
+  // objects in csg"), declared or not.
+  const auto empty = parse("sphere { 0, 1 }\ndifference { pigment { rgb 1 } }\n#declare U = union { }\nobject { U }");
+  EXPECT_EQ(empty.objects.size(), 1u);
+  ASSERT_EQ(empty.warnings.size(), 2u);
+  EXPECT_TRUE(contains(empty.warnings[0], "test.pov:2:1: warning: 'difference' holds no object; ignored"))
+      << empty.warnings[0];
+  EXPECT_TRUE(contains(empty.warnings[1], "test.pov:3:14: warning: 'union' holds no object; ignored"))
+      << empty.warnings[1];
+}
+
+// '#' before a keyword that is no directive is read as that keyword, as POV-Ray 3.7 does
+// (`#union { … }`); before an unknown word it is an error.
+TEST(ParserScene, AHashBeforeAKeywordIsTheKeyword) {
+  const auto scene = parse("#union { sphere { 0, 1 } #sphere { 2, 1 } }");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_EQ(std::string(parse_error("#frobnicate").what()), "unknown directive '#frobnicate'");
 }
 
 TEST(ParserScene, TransformBeforeAChildDoesNotMoveIt) {

@@ -96,7 +96,7 @@ bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
   const int w = pixels->width, h = pixels->height;
   auto texel = [&](int i, int j) -> ColorFT {
     if constexpr (kPalette) {
-      const PaletteFilterTransmit& ft = palette[pixels->index_at(i, j)];
+      const PaletteFilterTransmit& ft = (*palette)[pixels->index_at(i, j)];
       return {pixels->at(i, j), ft.filter, ft.transmit};
     } else {
       return {pixels->at(i, j), filter_all, transmit_all};
@@ -141,7 +141,7 @@ bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
 }
 
 bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
-  return palette.empty() ? lookup_as<false>(p, out) : lookup_as<true>(p, out);
+  return palette ? lookup_as<true>(p, out) : lookup_as<false>(p, out);
 }
 
 ColorFT ImageMap::at(const Vec3& p) const {
@@ -157,8 +157,9 @@ double ImageMap::brightness(const Vec3& p) const {
 
 bool ImageMap::can_transmit() const {
   if (once || filter_all > 0 || transmit_all > 0) return true;
-  return std::any_of(palette.begin(), palette.end(),
-                     [](const PaletteFilterTransmit& e) { return e.filter > 0 || e.transmit > 0; });
+  return palette && std::any_of(palette->begin(), palette->end(), [](const PaletteFilterTransmit& e) {
+           return e.filter > 0 || e.transmit > 0;
+         });
 }
 
 }  // namespace solidray

@@ -75,8 +75,9 @@ struct ImageMap {
   // entries, indexed by ImageMapPixels::palette_index), which then replace filter_all and
   // transmit_all. The items apply in their order, `all` setting every entry: POV-Ray 3.7's
   // `transmit all 0.5 transmit 5, 1` makes entry 5 clear and the rest half clear, while
-  // `transmit 5, 1 transmit all 0.5` makes all of them half clear. Empty otherwise.
-  std::vector<PaletteFilterTransmit> palette;
+  // `transmit 5, 1 transmit all 0.5` makes all of them half clear. Null otherwise (shared:
+  // pigments are copied often while a scene is read).
+  std::shared_ptr<const std::vector<PaletteFilterTransmit>> palette;
 
   // The colour at a point of pattern space. No allocation: a lookup and at most 4 pixels.
   ColorFT at(const Vec3& p) const;

@@ -133,8 +133,9 @@ TEST(ImageMap, PaletteEntriesCarryTheirOwnFilterAndTransmit) {
   m.transmit_all = 0.5;
   EXPECT_EQ(m.at({0.25, 0.5, 0}).transmit, 0.5);
   EXPECT_EQ(m.at({0.75, 0.5, 0}).transmit, 0.5);
-  m.palette.assign(256, PaletteFilterTransmit{});
-  m.palette[1] = {0.25f, 1.0f};
+  auto palette = std::make_shared<std::vector<PaletteFilterTransmit>>(256);
+  (*palette)[1] = {0.25f, 1.0f};
+  m.palette = palette;
   EXPECT_FALSE(ImageMap{m}.at({0.25, 0.5, 0}).transmit > 0);  // entry 0: opaque
   const ColorFT right = m.at({0.75, 0.5, 0});
   EXPECT_EQ(right.rgb, Color(1, 0, 0));
@@ -148,7 +149,7 @@ TEST(ImageMap, PaletteEntriesCarryTheirOwnFilterAndTransmit) {
   EXPECT_NEAR(middle.filter, 0.125, 1e-12);
   ImageMap opaque;
   opaque.pixels = pixels;
-  opaque.palette.assign(256, PaletteFilterTransmit{});
+  opaque.palette = std::make_shared<std::vector<PaletteFilterTransmit>>(256);
   EXPECT_FALSE(opaque.can_transmit());
 }
 

@@ -187,14 +187,14 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
                               kw, by_index->filter ? "filter" : "transmit", path.string(),
                               by_index->filter ? "filter" : "transmit"));
     } else {
-      map.palette.assign(256, PaletteFilterTransmit{});
+      auto palette = std::make_shared<std::vector<PaletteFilterTransmit>>(256);
       for (const PaletteItem& item : palette_items) {
         for (int i = item.index < 0 ? 0 : item.index; i < (item.index < 0 ? 256 : item.index + 1); ++i) {
-          float& target = item.filter ? map.palette[static_cast<std::size_t>(i)].filter
-                                      : map.palette[static_cast<std::size_t>(i)].transmit;
-          target = static_cast<float>(item.value);
+          PaletteFilterTransmit& entry = (*palette)[static_cast<std::size_t>(i)];
+          (item.filter ? entry.filter : entry.transmit) = static_cast<float>(item.value);
         }
       }
+      map.palette = std::move(palette);
     }
   }
   // POV-Ray makes an image_map transparent where its alpha channel says so; solidray does

@@ -633,7 +633,8 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
                      "#declare A = array[2]\n#declare A[0] = sphere { 0, 1 }\n#declare A[1] = U\n"
                      "object { U }\nsphere { 0, 1 }");
   EXPECT_EQ(scene.objects.size(), 1u);
-  EXPECT_TRUE(contains(parse_error("union { }").what(), "needs at least one object"));
+  // An empty one is ignored with a warning, as in POV-Ray (ParserScene.CsgNeedsObjects).
+  EXPECT_TRUE(parse("union { }").objects.empty());
   // The mesh_camera projection is parsed and drawn as perspective (one warning); the others
   // are drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a
   // cylinder's type is truncated as POV-Ray truncates it.

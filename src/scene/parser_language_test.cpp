@@ -192,6 +192,24 @@ TEST(ParserStrings, MacroArgumentCommasAreOptional) {
   // `1 -2` is one argument, 1 − 2, as in POV-Ray.
   EXPECT_TRUE(contains(parse_error("#macro M(a, b) b #end #declare A = M(1 -2);").what(), "takes 2 arguments but 1"));
   EXPECT_TRUE(contains(parse_error("#macro M(a) a #end #declare A = M(1 };").what(), "expected ')'"));
+  // A comma may follow the last argument (POV-Ray 3.7: M(1, 2,) is 12); it stands for no
+  // argument of its own.
+  EXPECT_DOUBLE_EQ(eval("#macro M(a, b) (a * 10 + b) #end", "M(1, 2,)"), 12);
+  EXPECT_DOUBLE_EQ(eval("#declare X = 3; #declare Y = 4; #macro M(a, b) (a * 10 + b) #end", "M(X, Y , )"), 34);
+  EXPECT_TRUE(contains(parse_error("#macro M(a, b) b #end #declare A = M(1,);").what(), "takes 2 arguments but 1"));
+}
+
+// After a float, vector or colour declaration POV-Ray 3.7 reads up to two semicolons, so a
+// macro whose body ends in `value;` can be called as `#local P = M();` (meshmaker.inc's
+// FindPoint), inside an object too; a third, or a second after a string, is an error.
+TEST(ParserExamples, ANumericDeclarationTakesUpToTwoSemicolons) {
+  EXPECT_DOUBLE_EQ(eval("#declare A = 1;; #local V = <1, 2, 3>;;", "A + V.z"), 4);
+  EXPECT_DOUBLE_EQ(eval("#macro M() 5; #end #declare A = M();", "A"), 5);
+  EXPECT_DOUBLE_EQ(eval("#declare R = array[2]; #declare R[0] = 2;;", "R[0]"), 2);
+  const auto scene = parse("#macro M() 5; #end\nobject { #local A = M(); sphere { 0, A } }");
+  EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects.at(0).primitive).radius, 5);
+  EXPECT_TRUE(contains(parse_error("#declare A = 1;;; sphere { 0, 1 }").what(), "but found ';'"));
+  EXPECT_TRUE(contains(parse_error("#declare S = \"a\";; sphere { 0, 1 }").what(), "but found ';'"));
 }
 
 TEST(ParserDefault, ChangesTheTextureLaterObjectsStartFrom) {
@@ -418,6 +436,30 @@ TEST(ParserExpressions, LessAfterAFloatComparesOnlyInParentheses) {
   EXPECT_DOUBLE_EQ(eval("", "2 > 1"), 1);
 }
 
+// POV-Ray's scene expressions take floats within 1e-10 as equal, for =, != and for the
+// "or equal" of <= and >=; < and > are strict. So a #while loop stepping by a fraction runs
+// its last step where the sum lands a hair past the end, as meshmaker.inc's Coons macro needs
+// (its array is sized for 51 points a row). Values and counts printed by POV-Ray 3.7.
+TEST(ParserExpressions, ComparisonsTakeFloatsWithin1e10AsEqual) {
+  EXPECT_DOUBLE_EQ(eval("", "((1 + 0.9e-10) <= 1) + 2 * ((1 + 1.1e-10) <= 1) + 4 * ((1 - 0.9e-10) >= 1)"
+                           " + 8 * ((1 - 1.1e-10) >= 1) + 16 * ((1 - 0.5e-10) < 1) + 32 * ((1 + 0.5e-10) > 1)"
+                           " + 64 * ((1 - 0.9e-10) = 1) + 128 * ((1 - 1.1e-10) = 1) + 256 * ((1 + 0.5e-10) != 1)"),
+                   1 + 4 + 16 + 32 + 64);
+  EXPECT_DOUBLE_EQ(eval("", "((0.1 + 0.2) <= 0.3) + 2 * ((0.1 + 0.2) >= 0.3) + 4 * ((0.1 + 0.2) = 0.3)"), 7);
+  EXPECT_DOUBLE_EQ(eval("#declare J = 0; #declare N = 0;\n"
+                        "#while (J <= 1) #declare J = J + 1 / 50; #declare N = N + 1; #end",
+                        "N"),
+                   51);
+  EXPECT_DOUBLE_EQ(eval("#declare K = 1; #declare M = 0;\n"
+                        "#while (K >= 0) #declare K = K - 0.1; #declare M = M + 1; #end",
+                        "M"),
+                   11);
+  EXPECT_DOUBLE_EQ(eval("#declare J = 0; #declare N = 0;\n"
+                        "#while (J <= 1) #declare J = J + 1 / 49; #declare N = N + 1; #end",
+                        "N"),
+                   50);
+}
+
 TEST(ParserExamples, StringComparisons) {
   EXPECT_DOUBLE_EQ(eval("#declare S = \"abc\";", "(S = \"abc\") + (S != \"\") + (S = \"ab\") + 1"), 3);
   EXPECT_TRUE(contains(parse_error("#if (\"a\" = 1) #end").what(), "expected a string after '='"));
@@ -591,7 +633,8 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
                      "#declare A = array[2]\n#declare A[0] = sphere { 0, 1 }\n#declare A[1] = U\n"
                      "object { U }\nsphere { 0, 1 }");
   EXPECT_EQ(scene.objects.size(), 1u);
-  EXPECT_TRUE(contains(parse_error("union { }").what(), "needs at least one object"));
+  // An empty one is ignored with a warning, as in POV-Ray (ParserScene.CsgNeedsObjects).
+  EXPECT_TRUE(parse("union { }").objects.empty());
   // The mesh_camera projection is parsed and drawn as perspective (one warning); the others
   // are drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a
   // cylinder's type is truncated as POV-Ray truncates it.

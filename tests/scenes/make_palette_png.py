@@ -8,9 +8,10 @@ their own shape. Pixels are read at their centres, row 0 at the top.
 Usage: make_palette_png.py [OUTPUT]   (default: palette.png beside this script)
 """
 import os
-import struct
 import sys
-import zlib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from png_file import write_png  # noqa: E402
 
 WIDTH, HEIGHT = 16, 8
 PALETTE = [(255, 255, 255), (220, 40, 30), (30, 60, 200), (250, 200, 20)]
@@ -27,21 +28,10 @@ def index(x, y):
     return 0
 
 
-def chunk(kind, data):
-    body = kind + data
-    return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-
-
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "palette.png")
-    raw = b"".join(b"\x00" + bytes(index(x, y) for x in range(WIDTH)) for y in range(HEIGHT))
-    png = b"\x89PNG\r\n\x1a\n"
-    png += chunk(b"IHDR", struct.pack(">IIBBBBB", WIDTH, HEIGHT, 8, 3, 0, 0, 0))
-    png += chunk(b"PLTE", bytes(c for rgb in PALETTE for c in rgb))
-    png += chunk(b"IDAT", zlib.compress(raw, 9))
-    png += chunk(b"IEND", b"")
-    with open(out, "wb") as f:
-        f.write(png)
+    rows = [bytes(index(x, y) for x in range(WIDTH)) for y in range(HEIGHT)]
+    write_png(out, WIDTH, HEIGHT, 3, rows, PALETTE)
 
 
 if __name__ == "__main__":

@@ -84,6 +84,9 @@ image_test(uvmap_shadows 160 120 70 0.001)
 # spherical density through a colour map, an absorbing box (its shadow too) and a ball with
 # two media, one with a density_map: 50.9 dB, 0.002 % visibly different pixels.
 image_test(media 240 180 49 0.001)
+# light_group: groups, a nested group, global_lights on and off, a light in a plain union
+# (identical to POV-Ray when added; 19.1 dB while light_group was skipped).
+image_test(light_group 240 180 60 0.001)
 # A camera inside a hollow sphere of media (55.9 dB, 0.01 % when added; 15.6 dB before camera
 # rays started inside the objects holding the eye) and inside a glass box (identical; 13.8 dB
 # before).

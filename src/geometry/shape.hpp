@@ -45,6 +45,10 @@ struct ObjectAttributes {
   // false for `no_radiosity` (on the object or an ancestor): radiosity's gathering rays pass
   // through it (the renderer skips its hits; Embree's masks are not involved).
   bool seen_by_radiosity = true;
+  // light_group: the groups whose lights reach the object, and whether global lights do
+  // (ObjectDesc::light_groups; Light::reaches).
+  std::uint64_t light_groups = 0;
+  bool global_lights = true;
 };
 
 // A solid or surface in world space. Every primitive implements the same five queries.

@@ -674,6 +674,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const std::size_t light_count = scene_.lights.size();
   for (std::size_t i = 0; i < light_count; ++i) {
     const Light& light = scene_.lights[i];
+    if (scene_.any_light_groups && !light.reaches(shape.attributes)) [[unlikely]]
+      continue;  // another light_group's light, or a global one the group does not take
     Vec3 l;
     double distance;
     Vec3 target;  // where the shadow ray ends

@@ -125,6 +125,8 @@ class ShapeBuilder {
     }
     shape->attributes.casts_shadow = !no_shadow;
     shape->attributes.seen_by_radiosity = !no_radiosity_;
+    shape->attributes.light_groups = object.light_groups;
+    shape->attributes.global_lights = object.global_lights;
     if (!interior) {
       shape->attributes.hidden_from = object.hidden_from;  // a top-level object: its own Embree geometry
     } else if (object.hidden_from != 0 && !warned_hidden_part_) {
@@ -149,6 +151,8 @@ class ShapeBuilder {
     auto primitive = [&](std::unique_ptr<Shape> shape) {
       // The primitive carries the material: a hit reports the primitive, even inside CSG.
       shape->attributes.material = material(texture);
+      shape->attributes.light_groups = object.light_groups;
+      shape->attributes.global_lights = object.global_lights;
       return shape;
     };
     auto positive = [&](double v, const char* what) {
@@ -364,6 +368,7 @@ Light build_light(const LightDesc& l) {
   light.position = l.position;
   light.color = l.color;
   light.shadowless = l.shadowless;
+  light.light_group = l.light_group;
   light.media_interaction = l.media_interaction;
   light.media_attenuation = l.media_attenuation;
   light.kind = l.kind;
@@ -535,7 +540,10 @@ Scene build_scene(const SceneDescription& desc) {
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
   scene.camera = camera_from_povray(camera);
 
-  for (const LightDesc& l : desc.lights) scene.lights.push_back(build_light(l));
+  for (const LightDesc& l : desc.lights) {
+    scene.lights.push_back(build_light(l));
+    scene.any_light_groups |= l.light_group != 0;
+  }
 
   // At least one material per object (a CSG's children add theirs): reserved, because a
   // material is ~1.2 KB and growing the vector by doubling moves them all and faults in

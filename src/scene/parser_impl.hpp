@@ -428,6 +428,9 @@ class Parser {
   // the default in force where the object is used, not where it was declared. Shared, so
   // that a million untextured objects hold one texture.
   CopyOnWrite<Texture> scene_default_texture_;
+  int light_groups_ = 0;  // light_group blocks read so far (each takes the next bit)
+  // A light_group's end: its lights and objects take the group's bit (parser_scene.cpp).
+  void finish_light_group(TokenRef keyword, ObjectDesc& group);
   SymbolTable symbols_;
   std::vector<Frame> frames_;
   std::optional<TokenRef> lookahead_;

@@ -15,8 +15,7 @@ namespace solidray {
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
-      "lemon",
-      "light_group",   "ovus",         "parametric",
+      "lemon",         "ovus",         "parametric",
       "sphere_sweep"};
   return words.contains(w);
 }
@@ -360,6 +359,8 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     const std::size_t children_before = children_of(o);
     int skipped = 0;
     parse_object_modifiers(o, &skipped);
+    if (const auto* csg = std::get_if<CsgDesc>(&o.primitive); csg && csg->light_group && w == "light_group")
+      finish_light_group(keyword, o);
     // A CSG object needs objects to combine (an `object { Ident }` copy may add none).
     if (const auto* csg = std::get_if<CsgDesc>(&o.primitive); csg && is_csg_keyword(w)) {
       // Only lights: valid, as in POV-Ray (a union of spotlights moved as one, media2.pov).
@@ -382,6 +383,42 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     }
   }
   return object;
+}
+
+namespace {
+
+// Adds a light group's bit to an object and everything inside it. The lights outside every
+// group reach the object only if each group around it has global_lights on (POV-Ray: an
+// inner group with global_lights on takes the outer group's lights, not the scene's, when
+// the outer one has it off).
+void join_light_group(ObjectDesc& object, std::uint64_t bit, bool global_lights) {
+  object.global_lights = object.global_lights && global_lights;
+  object.light_groups |= bit;
+  if (auto* csg = std::get_if<CsgDesc>(&object.primitive))
+    if (!csg->children.empty())
+      for (ObjectDesc& child : csg->children.mutate()) join_light_group(child, bit, global_lights);
+}
+
+}  // namespace
+
+// POV-Ray's light_group: a union whose lights light only the objects in it (an inner group's
+// objects also take the outer group's lights: the outer bit goes on them too), and whose
+// objects the lights outside every group light only with `global_lights on` (off by
+// default, as POV-Ray's renders show; see join_light_group for nested groups). Each block read takes a bit of its own; copies of a
+// declared group share theirs. Up to 64 groups; more are lit as ordinary unions, warned.
+void Parser::finish_light_group(TokenRef keyword, ObjectDesc& group) {
+  auto& csg = std::get<CsgDesc>(group.primitive);
+  if (light_groups_ >= 64) {
+    warn_once("light groups", keyword.where(),
+              "more than 64 light_group blocks: the rest light every object, as unions would");
+    return;
+  }
+  const std::uint64_t bit = std::uint64_t{1} << light_groups_++;
+  if (!csg.lights.empty())
+    for (LightDesc& light : csg.lights.mutate())
+      if (light.light_group == 0) light.light_group = bit;  // (a nested group's keep theirs)
+  if (!csg.children.empty())
+    for (ObjectDesc& child : csg.children.mutate()) join_light_group(child, bit, csg.global_lights);
 }
 
 void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
@@ -434,6 +471,8 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       parse_object_radiosity(t);  // parser_radiosity.cpp
     } else if (w == "inverse") {
       object.inverse = !object.inverse;
+    } else if (auto* group = std::get_if<CsgDesc>(&object.primitive); group && group->light_group && w == "global_lights") {
+      group->global_lights = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
     } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);
                csg && (is_object_keyword(w) || is_unsupported_object(w))) {
       if (auto child = parse_child_object(t, object, &csg->lights))

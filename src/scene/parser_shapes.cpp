@@ -22,7 +22,7 @@ bool is_shape_keyword(std::string_view w) {
 }
 
 bool is_csg_keyword(std::string_view w) {
-  return w == "union" || w == "merge" || w == "intersection" || w == "difference";
+  return w == "union" || w == "merge" || w == "intersection" || w == "difference" || w == "light_group";
 }
 
 namespace {
@@ -744,10 +744,11 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_nurbs_patch_body(keyword);
   } else if (is_csg_keyword(w)) {
     CsgDesc c;
-    c.kind = w == "union"          ? CsgDesc::Kind::union_
-             : w == "merge"        ? CsgDesc::Kind::merge
-             : w == "intersection" ? CsgDesc::Kind::intersection
-                                   : CsgDesc::Kind::difference;
+    c.kind = w == "union" || w == "light_group" ? CsgDesc::Kind::union_  // a light_group is a union
+             : w == "merge"                     ? CsgDesc::Kind::merge
+             : w == "intersection"              ? CsgDesc::Kind::intersection
+                                                : CsgDesc::Kind::difference;
+    c.light_group = w == "light_group";
     o.primitive = std::move(c);  // the children are read with the modifiers
   }
 }

@@ -206,6 +206,41 @@ TEST(Lights, LightsInNestedCsgAndUnionsOfOnlyLights) {
   EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
 }
 
+// light_group: each block's lights and objects share a bit; an inner group's objects take
+// the outer bit too and keep the scene's lights only if every group around them has
+// global_lights on; a global light and an object in no group are untouched.
+TEST(Lights, LightGroupsMarkTheirLightsAndObjects) {
+  const auto d = parse(
+      "light_source { <0, 9, 0>, rgb 1 }\n"
+      "#declare Inner = light_group { light_source { <1, 0, 0>, rgb 1 } sphere { 0, 1 } global_lights on }\n"
+      "light_group { light_source { <2, 0, 0>, rgb 1 } box { -1, 1 } object { Inner } translate y }\n"
+      "light_group { light_source { <3, 0, 0>, rgb 1 } sphere { 0, 1 } global_lights }\n"
+      "sphere { 0, 1 }\n");
+  ASSERT_EQ(d.lights.size(), 4u);
+  EXPECT_EQ(d.lights[0].light_group, 0u);
+  // The outer group's lights in the order written: its own, then Inner's (moved with it).
+  expect_near(d.lights[1].position, {2, 1, 0});
+  expect_near(d.lights[2].position, {1, 1, 0});
+  const std::uint64_t outer = d.lights[1].light_group, inner = d.lights[2].light_group;
+  EXPECT_NE(inner, 0u);
+  EXPECT_NE(outer, 0u);
+  EXPECT_NE(inner, outer);
+  ASSERT_EQ(d.objects.size(), 3u);
+  const auto& group = std::get<CsgDesc>(d.objects[0].primitive);
+  ASSERT_EQ(group.children.size(), 2u);
+  EXPECT_EQ(group.children[0].light_groups, outer);  // the box
+  EXPECT_FALSE(group.children[0].global_lights);
+  const auto& inner_group = std::get<CsgDesc>(group.children[1].primitive);  // object { Inner }
+  ASSERT_EQ(inner_group.children.size(), 1u);
+  EXPECT_EQ(inner_group.children[0].light_groups, inner | outer);  // Inner's sphere
+  EXPECT_FALSE(inner_group.children[0].global_lights);  // its `on`, but the outer group's off
+  const auto& third = std::get<CsgDesc>(d.objects[1].primitive);
+  EXPECT_TRUE(third.children[0].global_lights);
+  EXPECT_EQ(third.children[0].light_groups, d.lights[3].light_group);
+  EXPECT_EQ(d.objects[2].light_groups, 0u);
+  EXPECT_TRUE(d.objects[2].global_lights);
+}
+
 // Bad area lights are errors at the numbers' place, never a crash or NaN pixels.
 TEST(Lights, AreaLightWithoutSamplesIsAnErrorWithItsPosition) {
   for (const char* counts : {"0, 4", "4, 0", "-2, 3"}) {

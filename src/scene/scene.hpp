@@ -22,6 +22,7 @@ struct Light {
   Vec3 position;
   Color color{1.0};
   bool shadowless = false;  // a fill light: diffuse only, no shadow test, no highlights
+  std::uint64_t light_group = 0;  // 0: lights every object lit by global lights (see reaches)
   bool media_interaction = true;   // scattering media scatter its light
   bool media_attenuation = false;  // atmospheric media dim its light on the way to surfaces
   LightKind kind = LightKind::point;
@@ -39,6 +40,11 @@ struct Light {
   int adaptive = 100;
   bool jitter = false, circular = false, orient = false;
   bool is_area() const { return size1 > 1 || size2 > 1; }
+  // Whether the light falls on a shape: a group's light on the shapes inside that group, a
+  // global one on the shapes in no group and those whose group has global_lights on.
+  bool reaches(const ObjectAttributes& a) const {
+    return light_group ? (a.light_groups & light_group) != 0 : a.global_lights;
+  }
 };
 using PointLight = Light;
 
@@ -90,6 +96,7 @@ struct Scene {
   // then shows no fog and no media (the builder drops them, with a warning there).
   std::optional<SourceLoc> camera_in_solid;
   bool any_transparent = false;  // some material can let light through
+  bool any_light_groups = false;  // some light belongs to a light_group (Light::reaches)
   bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
   // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):
   // shading then asks the shape for its uv or its part's materials.

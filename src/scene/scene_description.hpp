@@ -212,6 +212,10 @@ struct CsgDesc {
   // reaches the scene adds its own (POV-Ray's lights "attached" to an object). They take no
   // part in the CSG's solid.
   CopyOnWriteVector<LightDesc> lights;
+  // A light_group: its lights light only the objects inside it (and, with global_lights,
+  // the group's objects are lit by the lights outside every group too).
+  bool light_group = false;
+  bool global_lights = false;
 };
 
 // A variant is as large as its largest alternative and every object carries one, so the
@@ -228,6 +232,12 @@ using PrimitiveDesc =
 struct ObjectDesc {
   PrimitiveDesc primitive;
   Transform world_from_object;
+  // The light groups whose lights reach the object (bit k: group k + 1; set on every object
+  // inside a light_group, nested groups adding theirs), and whether the lights outside every
+  // group do: always for an object in no group, else only if every group around it has
+  // global_lights on.
+  std::uint64_t light_groups = 0;
+  bool global_lights = true;
   // Absent: the object has no texture of its own and gets the default one (black pigment,
   // default finish) — or, inside CSG, its parent's. Shared by the copies of the object
   // until one of them changes it (a Texture is ~1.8 KB; copy_on_write.hpp).
@@ -267,6 +277,7 @@ struct LightDesc {
   Vec3 position;
   Color color{1.0};
   bool shadowless = false;
+  std::uint64_t light_group = 0;  // its light_group's bit (ObjectDesc::light_groups), 0: global
   SourceLoc loc;
   LightKind kind = LightKind::point;
   Vec3 point_at{0, 0, 1};  // spotlight and parallel: the axis points from position to here

@@ -65,8 +65,7 @@ void Parser::directive_declare(TokenRef d, bool local) {
     error(name.where(), fmt::format("'{}' is a reserved word and cannot be declared", name->text));
   if (!lookahead_ && raw_peek().is_symbol("[")) {
     assign_array_element(name);  // #declare A[i] = …, #local likewise changes the array
-    accept(";");
-    accept(";");  // as after a float (below)
+    if (accept_before_directive(";")) accept_before_directive(";");  // as after a float (below)
     return;
   }
   expect("=", "the name {}", name->text);
@@ -104,8 +103,7 @@ void Parser::directive_declare(TokenRef d, bool local) {
   // to two (`#declare A = 1;;` parses, `;;;` and `#declare S = "a";;` do not): so a macro
   // whose body ends in `expression;`, as meshmaker.inc's FindPoint, can be called as
   // `#local P = FindPoint(u, v);`.
-  accept(";");
-  if (numeric) accept(";");
+  if (accept_before_directive(";") && numeric) accept_before_directive(";");
 }
 
 // #default { texture { … } | pigment { … } | finish { … } | normal { … } }: changes the

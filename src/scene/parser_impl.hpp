@@ -145,6 +145,9 @@ class Parser {
   TokenRef next_raw();            // the next token of the current frame, nothing run
   Token raw_peek() const;         // likewise, not consumed (requires no lookahead)
   bool accept(std::string_view symbol);
+  // accept() that looks ahead without running a directive or macro call it meets there:
+  // that runs when the parser next reads a token (parser_input.cpp).
+  bool accept_before_directive(std::string_view symbol);
   // `after` describes what came before, for the message; a "{}" in it stands for `detail`
   // (formatted only when the error happens).
   void expect(std::string_view symbol, std::string_view after = {}, std::string_view detail = {});

@@ -110,7 +110,10 @@ TokenRef Parser::fetch(bool defer_directives) {
     if (lookahead_) {
       TokenRef r = std::move(*lookahead_);
       lookahead_.reset();
-      return r;
+      if (!lookahead_deferred_) return r;
+      // A directive or macro call the directive only looked at (accept_before_directive):
+      // the stream still stands before it, so it runs now, on this loop's next turn.
+      lookahead_deferred_ = false;
     }
   }
 }
@@ -141,6 +144,19 @@ bool Parser::accept(std::string_view symbol) {
   if (!peek()->is_symbol(symbol)) return false;
   next();
   return true;
+}
+
+// A #declare's optional ';' is looked for this way: had the look ahead run the directive
+// after it (the next #declare), each statement would run inside the one before — one more
+// level of C++ calls per statement, through every iteration of a #while, until the stack
+// gave out (a meshmaker.inc loop did under AddressSanitizer).
+bool Parser::accept_before_directive(std::string_view symbol) {
+  const int outer = defer_directives_;
+  defer_directives_ = 1;
+  const bool found = peek_operator()->is_symbol(symbol);
+  defer_directives_ = outer;
+  if (found) next();
+  return found;
 }
 
 void Parser::expect(std::string_view symbol, std::string_view after, std::string_view detail) {

@@ -212,6 +212,20 @@ TEST(ParserExamples, ANumericDeclarationTakesUpToTwoSemicolons) {
   EXPECT_TRUE(contains(parse_error("#declare S = \"a\";; sphere { 0, 1 }").what(), "but found ';'"));
 }
 
+// Looking for a declaration's optional ';' must not run the directive after it: each
+// statement ran inside the one before, one level of calls deeper per statement, and a loop
+// of 300,000 declarations overflowed the stack (a crash in the Release build; under
+// AddressSanitizer 100,000 did, in a meshmaker.inc loop). Declarations without ';' and a
+// macro call after one keep working.
+TEST(ParserExamples, LongRunsOfDeclarationsDoNotNest) {
+  EXPECT_DOUBLE_EQ(eval("#declare I = 0; #while (I < 300000) #declare I = I + 1; #end", "I"), 300000);
+  EXPECT_DOUBLE_EQ(eval("#declare I = 0; #while (I < 1000) #declare I = I + 1 #declare J = I #end", "J"), 1000);
+  EXPECT_DOUBLE_EQ(eval("#macro Twice(X) #declare T = 2 * X; #end #declare A = 3; Twice(A)", "T"), 6);
+  EXPECT_DOUBLE_EQ(eval("#declare R = array[1]; #declare R[0] = 0; #while (R[0] < 300000) #declare R[0] = R[0] + 1; #end",
+                        "R[0]"),
+                   300000);
+}
+
 TEST(ParserDefault, ChangesTheTextureLaterObjectsStartFrom) {
   const auto scene = parse(R"(
     sphere { 0, 1 pigment { rgb 1 } }

@@ -58,6 +58,10 @@ image_test(sky_sphere_over_background 160 120 40 0.005)
 # checker plane, seen directly, in a mirror, through non-hollow glass and a hollow sphere
 # (byte-identical to POV-Ray when added).
 image_test(fog 240 180 50 0.001)
+# rainbow: a fading arc with filter and transmit over near objects, an overlapping second
+# bow, a bow behind the camera in a mirror ball, glass and a fog in front (byte-identical
+# to POV-Ray when added).
+image_test(rainbow 240 180 50 0.001)
 # Shadow rays that end on a surface: lights in the planes of a room's ceiling and wall
 # (radiosity/cornell.pov's problem), a ball and a cube resting on the floor, a filtering pane.
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies

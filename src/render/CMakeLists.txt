@@ -1,6 +1,7 @@
 add_library(solidray_render
   film.cpp
   fog.cpp
+  rainbow.cpp
   radiosity.cpp
   radiosity_pretrace.cpp
   media.cpp
@@ -13,6 +14,7 @@ target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVA
 solidray_add_tests(render_test solidray_render
   film_test.cpp
   fog_test.cpp
+  rainbow_test.cpp
   radiosity_test.cpp
   media_test.cpp
   highlight_power_test.cpp

@@ -8,6 +8,7 @@
 
 #include "core/mix64.hpp"
 #include "render/fog.hpp"
+#include "render/rainbow.hpp"
 #include "render/highlight_power.hpp"
 #include "render/media.hpp"
 #include "render/optics.hpp"
@@ -117,7 +118,7 @@ class Tracer {
       Color sky = sky_colour(scene_, ray.direction);
       if (scene_.any_media) [[unlikely]]
         sky = through_media(sky, ray, infinity, state);
-      return scene_.fogs.empty() ? sky : fogged(sky, ray, infinity, state);
+      return scene_.fog_or_rainbow ? fogged(sky, ray, infinity, state) : sky;
     }
     Color c = frame ? shade_parts(ray, *hit, *frame, state, known) : shade(ray, *hit, state);
     if (state.interiors.size > 0) {
@@ -126,7 +127,7 @@ class Tracer {
     }
     if (scene_.any_media) [[unlikely]]
       c = through_media(c, ray, hit->t, state);
-    if (!scene_.fogs.empty()) [[unlikely]]
+    if (scene_.fog_or_rainbow) [[unlikely]]
       c = fogged(c, ray, hit->t, state);
     return c;
   }
@@ -192,18 +193,21 @@ class Tracer {
     return sum;
   }
 
-  // The colour c seen at ray.at(t) (t = ∞: the ray left the scene) as the scene's fogs show
-  // it over the ray's segment — unless the ray is inside a non-hollow object, where POV-Ray
-  // has no fog. Each ray of the tree (camera, reflected, refracted) is fogged over its own
-  // segment; shadow rays are not (POV-Ray's light reaches a surface unfogged). Out of line:
-  // scenes without fog pay one test of `fogs` per ray.
+  // The colour c seen at ray.at(t) (t = ∞: the ray left the scene) as the scene's rainbows
+  // and then its fogs show it over the ray's segment (POV-Ray's order: a fog in front of a
+  // rainbow dims it) — unless the ray is inside a non-hollow object, where POV-Ray has no
+  // fog. Each ray of the tree (camera, reflected, refracted) is fogged over its own segment;
+  // shadow rays are not (POV-Ray's light reaches a surface unfogged). Out of line: scenes
+  // without fog or rainbow pay one test per ray.
   [[gnu::noinline]] Color fogged(const Color& c, const Ray& ray, double t, const RayState& state) const {
     for (int i = 0; i < state.interiors.size; ++i) {
       const std::uint32_t id = state.interiors.ids[i];
       if (id >= scene_.interior_hollow.size() || !scene_.interior_hollow[id]) return c;  // (unknown: not hollow)
     }
     const double speed = length(ray.direction);
-    return apply_fogs(scene_.fogs, c, ray.origin, ray.direction / speed, t * speed);
+    const Vec3 dir = ray.direction / speed;
+    const Color seen = scene_.rainbows.empty() ? c : apply_rainbows(scene_.rainbows, c, dir, t * speed, ray_seed(ray));
+    return scene_.fogs.empty() ? seen : apply_fogs(scene_.fogs, seen, ray.origin, dir, t * speed);
   }
 
   // The colour c seen at ray.at(t) (t = ∞: the ray left the scene) through the media the

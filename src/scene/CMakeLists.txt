@@ -26,6 +26,7 @@ add_library(solidray_scene
   parser_directives.cpp
   parser_expressions.cpp
   parser_fog.cpp
+  parser_rainbow.cpp
   parser_radiosity.cpp
   parser_media.cpp
   parser_functions.cpp
@@ -77,6 +78,7 @@ solidray_add_tests(scene_test solidray_scene
   nurbs_parser_test.cpp
   parser_sky_and_lights_test.cpp
   parser_fog_test.cpp
+  parser_rainbow_test.cpp
   parser_radiosity_test.cpp
   parser_media_test.cpp
   texture_map_test.cpp

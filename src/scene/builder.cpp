@@ -429,6 +429,38 @@ void build_fogs(const SceneDescription& desc, Scene& scene) {
   }
 }
 
+// The scene's rainbows, with the fogs' rule for a camera inside a non-hollow object.
+void build_rainbows(const SceneDescription& desc, Scene& scene) {
+  if (desc.rainbows.empty()) return;
+  if (scene.camera_in_solid) {
+    scene.warnings.push_back(format_diagnostic(*scene.camera_in_solid, "warning",
+                                               "the camera is inside this object, which is not hollow: rainbows do not "
+                                               "show (as fog does not, in POV-Ray); write `hollow` in the object to see "
+                                               "them"));
+    return;
+  }
+  for (const RainbowDesc& d : desc.rainbows) {
+    Rainbow r;
+    r.direction = normalize(d.direction);
+    r.start = d.angle - d.width / 2;
+    r.width = d.width;
+    r.distance = d.distance;
+    r.jitter = d.jitter;
+    r.half_arc = d.arc_angle / 2;
+    r.half_falloff = d.falloff_angle / 2;
+    r.colours = d.colours;
+    // The arc is placed by `up` taken perpendicular to the direction; a full circle needs none.
+    const Vec3 up = d.up - r.direction * dot(d.up, r.direction);
+    if (length_squared(up) > 1e-24 * length_squared(d.up)) {
+      r.up = normalize(up);
+    } else if (r.half_falloff < 180) {
+      throw InputError(d.loc, "rainbow up must not be parallel to its direction when arc_angle or falloff_angle "
+                              "leaves out part of the circle");
+    }
+    scene.rainbows.push_back(std::move(r));
+  }
+}
+
 // The atmospheric media. POV-Ray computes no media at all, in objects or outside them, when
 // the camera is inside a non-hollow object (as for fog, builder's build_fogs).
 void build_media(const SceneDescription& desc, Scene& scene) {
@@ -566,6 +598,8 @@ Scene build_scene(const SceneDescription& desc) {
     }
   build_camera_interiors(desc, scene);
   build_fogs(desc, scene);
+  build_rainbows(desc, scene);
+  scene.fog_or_rainbow = !scene.fogs.empty() || !scene.rainbows.empty();
   build_media(desc, scene);
   if (!scene.atmosphere.empty() || !scene.fogs.empty())
     for (const Light& light : scene.lights) scene.attenuating_lights |= light.media_attenuation;

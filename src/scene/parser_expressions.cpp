@@ -113,6 +113,13 @@ Value Parser::parse_rvalue() {
       parse_fog_body(fog);
       return make_value(std::move(fog));
     }
+    if (w == "rainbow") {
+      next();
+      RainbowDesc rainbow;
+      rainbow.loc = t.loc();
+      parse_rainbow_body(rainbow);
+      return make_value(std::move(rainbow));
+    }
     if (is_object_keyword(w)) {
       next();
       auto object = parse_object(t);

@@ -298,6 +298,8 @@ class Parser {
   // fog { … } as a statement, and the block of a statement or a declaration (parser_fog.cpp)
   void parse_fog(TokenRef keyword);
   void parse_fog_body(FogDesc& fog);
+  void parse_rainbow(TokenRef keyword);
+  void parse_rainbow_body(RainbowDesc& rainbow);
   // media { … } in an interior or as a statement, and density { … } (parser_media.cpp).
   void parse_media_body(Media& media);
   void parse_density_body(Pigment& density);

@@ -27,9 +27,6 @@ std::size_t children_of(const ObjectDesc& o) {
   return csg ? csg->children.size() : 0;
 }
 
-// Scene-level statements other than objects that are not supported yet.
-bool is_unsupported_statement(std::string_view w) { return w == "rainbow"; }
-
 }  // namespace
 
 bool is_object_keyword(std::string_view w) { return is_shape_keyword(w) || w == "object" || w == "light_source"; }
@@ -52,6 +49,8 @@ void Parser::parse_statement() {
     parse_sky_sphere(t);
   } else if (w == "fog") {
     parse_fog(t);
+  } else if (w == "rainbow") {
+    parse_rainbow(t);
   } else if (w == "media") {
     Media media;
     parse_media_body(media);
@@ -60,7 +59,7 @@ void Parser::parse_statement() {
     parse_global_settings();
   } else if (w == "default" && peek()->is_symbol("{")) {
     directive_default(t);  // the old form of #default, which POV-Ray 3.7 still accepts
-  } else if (is_unsupported_object(w) || is_unsupported_statement(w)) {
+  } else if (is_unsupported_object(w)) {
     skip_unsupported(t, "scene");
   } else if (is_reserved_word(w)) {
     error(t.where(), fmt::format("'{}' cannot start a statement; expected an object, light_source, camera, background "
@@ -498,7 +497,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       // Lets fog reach rays inside the object (hollow on|off; alone: on).
       object.hollow = starts_expression(peek()) ? parse_float("hollow") != 0 : true;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
-               w == "global_settings" || w == "fog") {
+               w == "global_settings" || w == "fog" || w == "rainbow") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {
       skip_unsupported(t, "object");

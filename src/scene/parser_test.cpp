@@ -699,11 +699,10 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
-    rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
   std::vector<std::string> expected = {"'lemon'", "'ovus'", "'sphere_sweep'",   "'tiling'",
-                                       "'caustics'", "'irid'", "'pavement'", "'rainbow'"};
+                                       "'caustics'", "'irid'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];

@@ -62,6 +62,19 @@ struct Fog {
   double turb_depth = 0.5;
 };
 
+// A rainbow ready to apply (the formulas are in render/rainbow.hpp): unit vectors, its band
+// and arc as angles in degrees.
+struct Rainbow {
+  Vec3 direction{0, 0, 1};  // the way the (virtual) sunlight travels
+  double start = 0;         // the band's inner edge, angle − width/2 (index 0 there)
+  double width = 1;         // > 0
+  double distance = 1e7;    // > 0: tints what a ray meets at depth d by 1 − exp(−d/distance)
+  double jitter = 0;
+  Vec3 up{0, 1, 0};  // perpendicular to direction: where the arc is centred
+  double half_arc = 180, half_falloff = 180;  // the arc, full within ±half_falloff
+  ColorMap colours;
+};
+
 // How linear film values become the numbers in the file (POV-Ray 3.7's gamma rules).
 struct OutputEncoding {
   // false: values are written as they are (scenes older than 3.7 without assumed_gamma).
@@ -109,6 +122,11 @@ struct Scene {
   // Every fog, applied to each ray segment outside non-hollow objects; empty when the camera
   // is inside a non-hollow object (POV-Ray's fog then shows nowhere).
   std::vector<Fog> fogs;
+  // Every rainbow (render/rainbow.hpp), on the same rays as the fogs and before them;
+  // empty, as fogs, when the camera is inside a non-hollow object.
+  std::vector<Rainbow> rainbows;
+  // Some fog or rainbow: one test per ray for scenes without either.
+  bool fog_or_rainbow = false;
   // Atmospheric media (render/media.hpp): along rays outside non-hollow objects, as fog.
   std::vector<Media> atmosphere;
   // Some ray can meet media: the atmosphere, or media in a hollow object's interior (media

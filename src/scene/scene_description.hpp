@@ -348,6 +348,19 @@ struct FogDesc {
   SourceLoc loc;
 };
 
+// rainbow { … }: a fog-like arc of colours around the direction the (virtual) sunlight
+// travels (render/rainbow.hpp has the formulas). Angles in degrees, as written.
+struct RainbowDesc {
+  Vec3 direction{0, 0, 0};  // required (POV-Ray: "direction vector is zero")
+  double angle = 0, width = 0;
+  double distance = 1e7;  // POV-Ray's default: far enough not to tint objects
+  double jitter = 0;
+  Vec3 up{0, 1, 0};
+  double arc_angle = 360, falloff_angle = 360;
+  ColorMap colours;
+  SourceLoc loc;
+};
+
 // The scene's top-level objects, reserved large by the parser (see Parser::parse).
 using ObjectList = std::vector<ObjectDesc>;
 
@@ -355,6 +368,7 @@ struct SceneDescription {
   std::optional<CameraDesc> camera;  // absent: POV-Ray's default camera
   std::optional<SkySphereDesc> sky_sphere;
   std::vector<FogDesc> fogs;  // all apply, in order
+  std::vector<RainbowDesc> rainbows;
   std::vector<Media> media;   // atmospheric media (scene-level `media { … }`); their effects add
   std::vector<LightDesc> lights;
   ObjectList objects;

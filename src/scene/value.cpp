@@ -50,6 +50,7 @@ std::string_view type_name(const Value& v) {
     std::string_view operator()(const Shared<SkySphereDesc>&) const { return "sky_sphere"; }
     std::string_view operator()(const Shared<FogDesc>&) const { return "fog"; }
     std::string_view operator()(const Shared<Media>&) const { return "media"; }
+    std::string_view operator()(const Shared<RainbowDesc>&) const { return "rainbow"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -86,7 +86,8 @@ using ArrayRef = std::shared_ptr<ArrayValue>;
 using Value = std::variant<Numeric, std::string, Shared<SceneObject>, Shared<Pigment>, Shared<Finish>, Shared<Texture>,
                            Shared<Transform>, Shared<CameraDesc>, Shared<MacroDef>, Shared<FunctionDef>, Shared<Spline>,
                            UnsupportedValue, ArrayRef, Shared<Interior>, Shared<Material>, Shared<ColorMap>,
-                           Shared<PigmentMap>, Shared<Normal>, Shared<SkySphereDesc>, Shared<FogDesc>, Shared<Media>>;
+                           Shared<PigmentMap>, Shared<Normal>, Shared<SkySphereDesc>, Shared<FogDesc>, Shared<Media>,
+                           Shared<RainbowDesc>>;
 
 // A user-defined float function, `function (a, b) { a * b }` (`function { … }` takes x, y
 // and z): its parameters and where its body starts. A call evaluates the body's expression

@@ -62,6 +62,9 @@ image_test(fog 240 180 50 0.001)
 # bow, a bow behind the camera in a mirror ball, glass and a fog in front (byte-identical
 # to POV-Ray when added).
 image_test(rainbow 240 180 50 0.001)
+# caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
+# a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
+image_test(caustics 240 180 45 0.001)
 # Shadow rays that end on a surface: lights in the planes of a room's ceiling and wall
 # (radiosity/cornell.pov's problem), a ball and a cube resting on the floor, a filtering pane.
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies

@@ -286,6 +286,7 @@ class Tracer {
       filter *= c.rgb * c.filter + Color(c.transmit);
       const std::uint32_t id = scene_.material_interior[material];
       const Interior& interior = scene_.interiors[id];
+      if (interior.caustics > 0) filter *= faked_caustics(shadow_ray, h, interior.caustics);
       if (scene_.any_media && !interior.media.empty() && scene_.interior_hollow[id]) [[unlikely]] {
         if (dot(surface_normal(shadow_ray, h), shadow_ray.direction) > 0) {  // leaving it
           double t0 = 0;
@@ -327,6 +328,26 @@ class Tracer {
         filter *= std::max(fog_transmittance(fog, shadow_ray.origin, dir, speed), fog.colour.transmit);
     }
     return filter;
+  }
+
+  // POV-Ray's faked caustics at a shadow ray's crossing of a surface whose interior has
+  // `caustics C`: the light passes 1 + |cos θ|^(45·C) times over, θ between the ray and
+  // the normal as the texture's normal pattern tilts it — brightest where the light meets
+  // the surface head on, up to twice as bright per crossing, four times behind a ball.
+  // (Fitted to POV-Ray's 16-bit renders of a ball over a floor with caustics 0.5, 1 and 2,
+  // within 10⁻³ of the light, for filtering and transmitting pigments alike; with a
+  // gradient normal, 64.5 dB.)
+  double faked_caustics(const Ray& shadow_ray, const Hit& h, double caustics) const {
+    // Turned to face the ray's start before the normal pattern tilts it, as for shading (a
+    // gradient normal brightens one crossing of a ball on one side and the other crossing
+    // on the other in POV-Ray's renders).
+    Vec3 n = surface_normal(shadow_ray, h);
+    if (dot(n, shadow_ray.direction) > 0) n = -n;
+    const Texture& texture = texture_of(h);
+    if (texture.normal.active())
+      n = texture.normal.perturb(n, texture.normal.uv_mapping ? h.shape->uv_point(shadow_ray, h) : shadow_ray.at(h.t));
+    const double cos_theta = std::abs(dot(n, shadow_ray.direction)) / length(shadow_ray.direction);
+    return 1 + std::pow(std::min(cos_theta, 1.0), 45 * caustics);
   }
 
   // The media of an interior, as pointers (at most media_capacity of them).

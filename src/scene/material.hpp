@@ -52,6 +52,10 @@ struct Interior {
   double fade_distance = 0.0;
   double fade_power = 0.0;
   Color fade_color{0.0};
+  // `caustics C`: POV-Ray's faked caustics. A shadow ray crossing this object's surface
+  // passes 1 + |cos θ|^(45·C) times the light, θ between the ray and the (perturbed)
+  // normal (render/shading.cpp, transmitted_light). 0: off.
+  double caustics = 0.0;
   // The media inside (scene/media.hpp), in the order written; their effects add. Shared:
   // interiors are copied with every object that inherits one.
   std::vector<std::shared_ptr<const Media>> media;

@@ -347,13 +347,13 @@ TEST(ParserStandardIncludes, UnsupportedDeclarationsWarnWhereUsed) {
   const auto scene = parse(R"(#version 3.7;
 global_settings { assumed_gamma 1 }
 #include "glass.inc"
-sphere { 0, 1 interior { I_Glass_Caustics1 } }
-sphere { 0, 1 interior { I_Glass_Caustics1 } })");
-  // I_Glass_Caustics1's ior is supported; its caustics (photon-free fake caustics) are not.
+sphere { 0, 1 interior { I_Glass_Dispersion1 } }
+sphere { 0, 1 interior { I_Glass_Dispersion1 } })");
+  // I_Glass_Dispersion1's ior is supported; its dispersion (photons' prisms) is not.
   ASSERT_FALSE(scene.warnings.empty());
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:26: warning: 'caustics' is not supported yet")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:26: warning: 'dispersion' is not supported yet")) << scene.warnings[0];
   EXPECT_TRUE(contains(scene.warnings[0], "glass.inc:")) << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "in 'I_Glass_Caustics1', declared here")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "in 'I_Glass_Dispersion1', declared here")) << scene.warnings[0];
   for (const auto& w : scene.warnings) EXPECT_FALSE(contains(w, "test.pov:5:")) << w;  // once each
 }
 

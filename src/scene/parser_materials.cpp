@@ -232,7 +232,7 @@ void Parser::parse_reflection(Finish& finish) {
   }
 }
 
-// interior { ior F  fade_distance F  fade_power F  fade_color C  [unsupported items] }
+// interior { ior F  fade_distance F  fade_power F  fade_color C  caustics F  media {…}  [unsupported items] }
 void Parser::parse_interior_body(Interior& interior) {
   expect("{", "interior");
   while (true) {
@@ -249,6 +249,10 @@ void Parser::parse_interior_body(Interior& interior) {
       interior.fade_power = parse_float("fade_power");
     } else if (w == "fade_color" || w == "fade_colour") {
       interior.fade_color = parse_color(w).rgb;
+    } else if (w == "caustics") {
+      const TokenRef v = peek();
+      interior.caustics = parse_float("caustics");
+      if (interior.caustics < 0) error(v.where(), fmt::format("caustics must not be negative, not {}", interior.caustics));
     } else if (w == "media") {
       Media media;
       parse_media_body(media);

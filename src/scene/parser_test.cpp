@@ -694,7 +694,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     object { B }
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
-      interior { ior 1.5 caustics 1 }
+      interior { ior 1.5 dispersion 1.1 }
       finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic irid { 0.3 } }
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
@@ -702,7 +702,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
   std::vector<std::string> expected = {"'lemon'", "'ovus'", "'sphere_sweep'",   "'tiling'",
-                                       "'caustics'", "'irid'", "'pavement'"};
+                                       "'dispersion'", "'irid'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
@@ -846,11 +846,13 @@ TEST(ParserScene, DeclaredInteriorsAndMaterials) {
   const auto scene = parse(R"(
     #declare Water = interior { ior 1.33 }
     #declare Glass = material { texture { pigment { rgbf <1, 1, 1, 0.9> } } interior { ior 1.5 } }
-    sphere { 0, 1 interior { Water fade_power 2 } }
+    sphere { 0, 1 interior { Water fade_power 2 caustics 0.8 } }
     sphere { 0, 1 material { Glass } })");
   ASSERT_EQ(scene.objects.size(), 2u);
   EXPECT_EQ(scene.objects[0].interior->ior, 1.33);
   EXPECT_EQ(scene.objects[0].interior->fade_power, 2);
+  EXPECT_EQ(scene.objects[0].interior->caustics, 0.8);
+  EXPECT_EQ(scene.objects[1].interior->caustics, 0);
   EXPECT_EQ(scene.objects[1].interior->ior, 1.5);
   EXPECT_EQ(scene.objects[1].texture->pigment.colors[0].filter, 0.9);
   EXPECT_TRUE(scene.warnings.empty());
@@ -858,6 +860,9 @@ TEST(ParserScene, DeclaredInteriorsAndMaterials) {
 
 TEST(ParserScene, BadInteriorAndAreaLight) {
   EXPECT_THROW(parse("sphere { 0, 1 interior { ior 0 } }"), InputError);
+  const InputError caustics = parse_error("sphere { 0, 1 interior { caustics -1 } }");
+  EXPECT_EQ(caustics.loc().column, 35u);
+  EXPECT_TRUE(contains(caustics.what(), "caustics must not be negative, not -1")) << caustics.what();
   EXPECT_THROW(parse("light_source { 0, 1 area_light x, z, 0, 2 }"), InputError);
 }
 

@@ -65,6 +65,9 @@ image_test(rainbow 240 180 50 0.001)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)
+# negative_transmit: a negative transmit takes the background away (transmitfx.pov's
+# trick; 16.8 dB before, when such surfaces were opaque; 89.7 dB when added).
+image_test(negative_transmit 160 120 50 0.001)
 # Shadow rays that end on a surface: lights in the planes of a room's ceiling and wall
 # (radiosity/cornell.pov's problem), a ball and a cube resting on the floor, a filtering pane.
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies

@@ -767,7 +767,10 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     }
   }
 
-  const bool transmits = greyscale(filtered) > scene_.adc_bailout;
+  // A negative transmit (POV-Ray's "transmit -1" trick) subtracts what lies behind: the
+  // ray is traced for the size of its share, whatever its sign.
+  const Color filtered_size(std::abs(filtered.r), std::abs(filtered.g), std::abs(filtered.b));
+  const bool transmits = greyscale(filtered_size) > scene_.adc_bailout;
   if (!reflects && !transmits) return result;
 
   const bool deeper = state.level < scene_.max_trace_level;
@@ -790,7 +793,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const double eta = ior_from / ior_to;
   std::optional<Vec3> refracted;
   bool total_internal = false;
-  if (transmits && deeper && eta != 1.0 && state.weight * max_component(filtered) >= scene_.adc_bailout) {
+  if (transmits && deeper && eta != 1.0 && state.weight * max_component(filtered_size) >= scene_.adc_bailout) {
     refracted = refract_direction(d, n, eta);
     total_internal = !refracted;
   }
@@ -813,7 +816,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
 
   if (transmits) {
-    const double weight = state.weight * max_component(filtered);
+    const double weight = state.weight * max_component(filtered_size);
     if (weight < scene_.adc_bailout) return result;
     InteriorStack beyond = inside;
     if (leaving)

@@ -7,6 +7,8 @@ add_library(solidray_scene
   pattern.cpp
   warp.cpp
   cube_patterns.cpp
+  block_patterns.cpp
+  density_file.cpp
   slope_pattern.cpp
   facets_normal.cpp
   fractal_pattern.cpp
@@ -36,6 +38,7 @@ add_library(solidray_scene
   parser_warps.cpp
   parser_special_patterns.cpp
   parser_image_map.cpp
+  parser_density_file.cpp
   parser_height_field.cpp
   parser_meshes.cpp
   parser_nurbs.cpp
@@ -61,6 +64,8 @@ solidray_add_tests(scene_test solidray_scene
   pattern_parser_test.cpp
   warp_test.cpp
   cube_patterns_test.cpp
+  block_patterns_test.cpp
+  density_file_test.cpp
   slope_pattern_test.cpp
   facets_normal_test.cpp
   fractal_pattern_test.cpp

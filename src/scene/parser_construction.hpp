@@ -37,5 +37,7 @@ std::optional<Transform> povray_matrix(const std::array<double, 12>& v);
 void make_checker(Pigment& pigment);
 // The value pattern a keyword names (gradient, bozo, …), or nullopt (parser_pigments.cpp).
 std::optional<PatternKind> value_pattern(std::string_view w);
+// The list pattern a keyword names (checker, hexagon, brick, square, triangular), or nullopt.
+std::optional<PatternKind> list_pattern(std::string_view w);
 
 }  // namespace solidray

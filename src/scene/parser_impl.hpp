@@ -357,6 +357,8 @@ class Parser {
   // height_field { … } up to its modifiers (parser_height_field.cpp).
   HeightFieldDesc parse_height_field_parameters(TokenRef keyword);
   void parse_turbulence_item(Turbulence& turbulence);
+  // density_file's `df3 "file"` (the keyword has been read): reads the grid (parser_density_file.cpp).
+  void parse_density_file(Pattern& pattern);
   void parse_warp(Pattern& pattern);  // parser_warps.cpp
   // parser_special_patterns.cpp: slope's block, the object pattern (of colours or pigments,
   // or of textures), the old tiles texture.
@@ -366,9 +368,9 @@ class Parser {
   void parse_object_texture(Texture& texture);
   void parse_tiles_texture(Texture& texture);
   bool parse_pattern_modifier(Pattern& pattern);
-  // A value pattern's keyword (read) and the numbers after it: gradient's axis, spiral1's
-  // arms, a fractal's set, constant and iterations. `pigment_waves`: marble, wood and
-  // spiral1 start with a triangle wave (pigments and textures; normals keep a ramp).
+  // A value pattern's keyword (read) and the numbers after it: gradient's axis, spiral1's and spiral2's
+  // arms, a fractal's set, constant and iterations, density_file's file. `pigment_waves`: marble, wood and
+  // spiral1, spiral2 start with a triangle wave (pigments and textures; normals keep a ramp).
   void parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves);
   void parse_normal_body(Normal& normal);
   void parse_normal_items(Normal& normal, std::string_view closer);
@@ -441,6 +443,8 @@ class Parser {
   std::map<std::string, std::shared_ptr<const TokenSource>> file_cache_;
   // Decoded image maps by canonical path and decoding gamma: each file is read once.
   std::map<std::pair<std::string, double>, std::shared_ptr<const ImageMapPixels>> image_cache_;
+  // DF3 grids of density_file patterns, by canonical path: each file is read once.
+  std::map<std::string, std::shared_ptr<const DensityGrid>> density_cache_;
   // Fonts read for text objects, by canonical path: each file is read once.
   std::map<std::string, std::shared_ptr<const TrueTypeFont>> font_cache_;
   std::set<std::string, std::less<>> warned_features_;  // transparent: looked up by a token's text

@@ -329,7 +329,7 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
       parse_finish_body(texture.finish);
     } else if (w == "normal") {
       parse_normal_body(texture.normal);
-    } else if (w == "checker" || w == "hexagon" || w == "brick" || value_pattern(w)) {
+    } else if (list_pattern(w) || value_pattern(w)) {
       parse_texture_pattern(texture, t);
     } else if (w == "uv_mapping") {
       uv_mapping = true;

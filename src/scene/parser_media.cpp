@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
 
@@ -53,11 +54,9 @@ void Parser::parse_density_items(Pigment& density, std::string_view closer) {
       density.color_map = {};
       continue;
     }
-    if (t->is_word("checker") || t->is_word("hexagon") || t->is_word("brick")) {
+    if (t->kind == TokenKind::identifier && list_pattern(t->text)) {
       next();
-      density.kind = t->is_word("checker") ? PatternKind::checker
-                     : t->is_word("hexagon") ? PatternKind::hexagon
-                                             : PatternKind::brick;
+      density.kind = *list_pattern(t->text);
       density.list_pigments.clear();
       const std::size_t n = static_cast<std::size_t>(density.list_size());
       // POV-Ray's block densities default to full and empty cells in turn.

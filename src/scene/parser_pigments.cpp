@@ -20,7 +20,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "density_file", "facets", "pavement", "spiral2", "square", "tiling", "triangular"};
+      "facets", "pavement", "tiling"};
   return patterns.contains(w);
 }
 
@@ -38,10 +38,20 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"bumps", PatternKind::bumps},       {"dents", PatternKind::dents},         {"spiral1", PatternKind::spiral1},
       {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal},
       {"pigment_pattern", PatternKind::pigment_pattern}, {"quilted", PatternKind::quilted},
-      {"cells", PatternKind::cells},       {"slope", PatternKind::slope}};
+      {"cells", PatternKind::cells},       {"slope", PatternKind::slope},         {"spiral2", PatternKind::spiral2},
+      {"density_file", PatternKind::density_file}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
+}
+
+std::optional<PatternKind> list_pattern(std::string_view w) {
+  if (w == "checker") return PatternKind::checker;
+  if (w == "hexagon") return PatternKind::hexagon;
+  if (w == "brick") return PatternKind::brick;
+  if (w == "square") return PatternKind::square;
+  if (w == "triangular") return PatternKind::triangular;
+  return std::nullopt;
 }
 
 namespace {
@@ -76,6 +86,12 @@ void set_list_pattern(Pigment& pigment, PatternKind kind) {
     case PatternKind::hexagon:
       pigment.colors = {rgb(0, 0, 1), rgb(0, 1, 0), rgb(1, 0, 0)};
       break;
+    case PatternKind::square:  // measured (POV-Ray's documentation gives another order)
+      pigment.colors = {rgb(1, 0, 0), rgb(0, 1, 0), rgb(0, 0, 1), rgb(1, 1, 0)};
+      break;
+    case PatternKind::triangular:  // measured, likewise
+      pigment.colors = {rgb(1, 0, 0), rgb(0, 1, 0), rgb(0, 0, 1), rgb(1, 1, 0), rgb(0, 1, 1), rgb(1, 0, 1)};
+      break;
     default:  // brick: grey mortar, red-brown bricks
       pigment.colors = {rgb(0.5, 0.5, 0.5), rgb(0.6, 0.15, 0.15)};
       break;
@@ -102,7 +118,7 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
   while (true) {
     const TokenRef t = peek();
     if (t->is_symbol(closer)) return;
-    if (in_density && (t->is_word("density_map") || t->is_word("checker") || t->is_word("hexagon") || t->is_word("brick")))
+    if (in_density && (t->is_word("density_map") || (t->kind == TokenKind::identifier && list_pattern(t->text))))
       return;
     if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'{}' to close the pigment", closer), t);
     if (t->is_symbol(",")) {
@@ -111,10 +127,9 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
     }
     if (t->kind == TokenKind::identifier) {
       const std::string_view w = t->text;
-      if (w == "checker" || w == "hexagon" || w == "brick") {
+      if (const auto list = list_pattern(w)) {
         next();
-        set_list_pattern(pigment,
-                         w == "checker" ? PatternKind::checker : (w == "hexagon" ? PatternKind::hexagon : PatternKind::brick));
+        set_list_pattern(pigment, *list);
         parse_list_entries(pigment);
         continue;
       }
@@ -227,9 +242,9 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
   const std::string_view w = keyword->text;
   pattern.kind = *value_pattern(w);
   // marble and wood default to a triangle wave in pigments (POV-Ray's documented defaults),
-  // and so does spiral1.
+  // and so do spiral1 and spiral2.
   const bool triangle = pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood ||
-                        pattern.kind == PatternKind::spiral1;
+                        pattern.kind == PatternKind::spiral1 || pattern.kind == PatternKind::spiral2;
   pattern.wave = pigment_waves && triangle ? WaveType::triangle : WaveType::ramp;
   if (pattern.kind == PatternKind::gradient) {
     const Where at = peek().where();
@@ -250,8 +265,14 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     SlopeParams slope;
     parse_slope(slope);
     pattern.slope = std::make_shared<const SlopeParams>(slope);
-  } else if (pattern.kind == PatternKind::spiral1) {
-    pattern.spiral_arms = parse_float("the number of arms of spiral1");
+  } else if (pattern.kind == PatternKind::spiral1 || pattern.kind == PatternKind::spiral2) {
+    // POV-Ray truncates the number of arms towards zero (spiral1 2.5 has two arms: measured).
+    const Where at = peek().where();
+    const double arms = parse_float(fmt::format("the number of arms of {}", w));
+    if (!(std::abs(arms) < 2147483647.0)) error(at, fmt::format("{}'s number of arms must be below 2³¹ in size", w));
+    pattern.spiral_arms = static_cast<int>(arms);
+  } else if (pattern.kind == PatternKind::density_file) {
+    parse_density_file(pattern);
   } else if (pattern.kind == PatternKind::fractal) {
     // mandel N | julia <c>, N | magnet 1|2 (mandel N | julia <c>, N); exponent, exterior and
     // interior follow among the modifiers.
@@ -340,6 +361,15 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
     }
     return true;
   }
+  if (pattern.kind == PatternKind::density_file && w == "interpolate") {
+    next();
+    const Where at = peek().where();
+    const double v = parse_float("density_file's interpolate");
+    if (v != 0 && v != 1 && v != 2)
+      error(at, "density_file: interpolate takes 0 (none), 1 (trilinear) or 2 (tricubic)");
+    pattern.density_interpolate = static_cast<int>(v);
+    return true;
+  }
   if (pattern.kind == PatternKind::quilted && (w == "control0" || w == "control1")) {
     next();
     (w == "control0" ? pattern.control0 : pattern.control1) = parse_float(w);
@@ -379,7 +409,8 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
   return false;
 }
 
-// The entries after checker, hexagon or brick: up to 2 (3 for hexagon) colours, or as many
+// The entries after a list pattern: up to list_size() colours (2, 3 for hexagon, 4 for square,
+// 6 for triangular), or as many
 // `pigment { … }` blocks, commas optional. Entries not given keep their defaults.
 void Parser::parse_list_entries(Pigment& pigment) {
   const std::size_t n = static_cast<std::size_t>(pigment.list_size());
@@ -567,7 +598,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
           next();
       }
     };
-    if (w == "checker" || w == "hexagon" || w == "brick") {
+    if (const auto list = list_pattern(w)) {
       next();
       if (!peek()->is_word("normal")) {
         // POV-Ray's own bump shapes of these patterns (`checker 0.5`) are not supported.
@@ -578,10 +609,10 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       }
       // `checker normal {A} normal {B}`: the entry the list pattern selects perturbs alone;
       // entries not written are the default normal.
-      normal.kind = w == "checker" ? PatternKind::checker : (w == "hexagon" ? PatternKind::hexagon : PatternKind::brick);
+      normal.kind = *list;
       normal.map_values.clear();
       normal.map_normals.clear();
-      const std::size_t size = normal.kind == PatternKind::hexagon ? 3 : 2;
+      const auto size = static_cast<std::size_t>(normal.list_size());
       while (normal.map_normals.size() < size && peek()->is_word("normal")) {
         next();
         Normal entry = default_texture().normal;
@@ -615,7 +646,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     }
     if (w == "normal_map") {
       next();
-      if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick); give its normals as 'normal {…}' entries");
+      if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick, square, triangular); give its normals as 'normal {…}' entries");
       if (normal.kind == PatternKind::solid) {
         // No pattern before it (as in texture_map, the surface keeps whatever else it has).
         warn_once("normal_map without pattern", t.where(), "normal_map without a pattern before it; ignored");

@@ -1,5 +1,5 @@
 // Patterns of textures: texture { PATTERN texture_map { [v TEXTURE] … } [modifiers] } and
-// texture { checker|hexagon|brick texture {…} texture {…} … }. The entries are whole textures,
+// texture { checker|hexagon|brick|square|triangular texture {…} texture {…} … }. The entries are whole textures,
 // lit one by one where the pattern selects them (Texture::blend_at, render/shading.cpp).
 
 #include <fmt/format.h>
@@ -18,8 +18,8 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
   Pattern pattern;
   texture.map_textures.clear();
   texture.map_values.clear();
-  if (w == "checker" || w == "hexagon" || w == "brick") {
-    pattern.kind = w == "checker" ? PatternKind::checker : (w == "hexagon" ? PatternKind::hexagon : PatternKind::brick);
+  if (const auto list = list_pattern(w)) {
+    pattern.kind = *list;
     // Up to list_size() textures, commas optional; missing ones are the default texture.
     const std::size_t n = static_cast<std::size_t>(pattern.list_size());
     std::vector<Texture> entries(n, default_texture());
@@ -49,7 +49,7 @@ void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
     return;
   }
   if (texture.map_pattern.is_list())
-    error(keyword.where(), "a list pattern (checker, hexagon, brick) takes textures, not a texture_map");
+    error(keyword.where(), "a list pattern (checker, hexagon, brick, square, triangular) takes textures, not a texture_map");
   const Where at = peek().where();
   expect("{", "texture_map");
   std::vector<std::pair<double, Texture>> entries;

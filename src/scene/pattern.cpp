@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "geometry/shape.hpp"
+#include "scene/block_patterns.hpp"
 #include "scene/cube_patterns.hpp"
 #include "scene/material.hpp"
 #include "scene/noise_patterns.hpp"
@@ -109,8 +110,14 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
       return hexagon_index(p);
     case PatternKind::brick:
       return brick_index(p, pattern.brick_size, pattern.mortar);
+    case PatternKind::square:
+      return square_index(p);
+    case PatternKind::triangular:
+      return triangular_index(p);
     case PatternKind::object:
       return pattern.object && pattern.object->inside(p) ? 1 : 0;
+    case PatternKind::density_file:
+      return pattern.density_grid ? density_file_value(*pattern.density_grid, pattern.density_interpolate, p) : 0;
     case PatternKind::quilted:
       return quilted_value(p, pattern.control0, pattern.control1);
     case PatternKind::cells:
@@ -135,6 +142,20 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
       const double r = std::sqrt(p.x * p.x + p.y * p.y);
       const double turn = r > 0 ? wrap((std::atan2(p.y, p.x) + std::numbers::pi / 2) / two_pi, 1.0) : 0.0;
       return p.z + r + pattern.spiral_arms * turn;
+    }
+    case PatternKind::spiral2: {
+      // Two spirals of opposite sense: spiral1's z + r + N·θ/2π through a triangle wave of
+      // period 1 (0 → 1 → 0), plus the same wave of r alone; the sum (0 … 2) is reduced
+      // modulo 1.00001 by shape_value like every value. Measured from POV-Ray's pattern
+      // function (ramp_wave, N = ±2, 1, 3, 5, and fractional N, which it truncates): equal
+      // to 3·10⁻⁹ at 150 random points.
+      auto fold = [](double v) {
+        const double f = v - std::floor(v);
+        return f < 0.5 ? 2 * f : 2 * (1 - f);
+      };
+      const double r = std::sqrt(p.x * p.x + p.y * p.y);
+      const double turn = r > 0 ? wrap((std::atan2(p.y, p.x) + std::numbers::pi / 2) / two_pi, 1.0) : 0.0;
+      return fold(p.z + r + pattern.spiral_arms * turn) + fold(r);
     }
     case PatternKind::fractal:
       return fractal_value(pattern.fractal, p);
@@ -196,6 +217,10 @@ int Pattern::list_size() const {
       return 2;
     case PatternKind::hexagon:
       return 3;
+    case PatternKind::square:
+      return 4;
+    case PatternKind::triangular:
+      return 6;
     default:
       return 0;
   }
@@ -226,6 +251,10 @@ int Pattern::index(const Vec3& world_point) const {
       return hexagon_index(p);
     case PatternKind::brick:
       return brick_index(p, brick_size, mortar);
+    case PatternKind::square:
+      return square_index(p);
+    case PatternKind::triangular:
+      return triangular_index(p);
     case PatternKind::object:
       return object && object->inside(p) ? 1 : 0;
     default:

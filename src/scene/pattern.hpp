@@ -6,6 +6,7 @@
 #include "core/function_program.hpp"
 #include "core/transform.hpp"
 #include "core/vec3.hpp"
+#include "scene/density_file.hpp"
 #include "scene/fractal_pattern.hpp"
 #include "scene/image_map.hpp"
 #include "scene/noise.hpp"
@@ -19,13 +20,15 @@ struct Pigment;
 
 // The patterns of POV-Ray's pigments (and later normals): a function of the point in pattern
 // space. Most give a value in [0, 1] that a colour or pigment map turns into a colour; the
-// list patterns (checker, hexagon, brick) pick one of 2–3 entries instead.
+// list patterns (checker, hexagon, brick, square, triangular) pick one of 2–6 entries instead.
 enum class PatternKind {
   solid,  // no pattern: a single colour
   // list patterns
   checker,
   hexagon,
   brick,
+  square,      // block_patterns.hpp: four entries
+  triangular,  // block_patterns.hpp: six entries
   object,  // object { OBJECT A B }: entry 1 inside the object, 0 outside
   // value patterns without noise
   gradient,
@@ -40,6 +43,10 @@ enum class PatternKind {
   function,
   // spiral1 N: N arms winding around z, z + r + N·(angle from −y)/2π (triangle wave)
   spiral1,
+  // spiral2 N: spiral1's sum z + r + N·θ/2π folded by a triangle wave, plus the same fold of r
+  spiral2,
+  // density_file df3 "file": the voxels of a DF3 file in the unit cube (density_file.hpp)
+  density_file,
   // mandel, julia, magnet: the fractal of the x-y plane (fractal_pattern.hpp)
   fractal,
   // pigment_pattern { pigment }: the pigment's grey (0.297 r + 0.589 g + 0.114 b)
@@ -89,7 +96,9 @@ struct Pattern {
   double agate_turb = 1.0;
   ImageMap image_map;  // image_map pigments and image_pattern
   std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
-  double spiral_arms = 0;                            // spiral1
+  int spiral_arms = 0;                               // spiral1, spiral2 (truncated as in POV-Ray)
+  std::shared_ptr<const DensityGrid> density_grid;   // density_file
+  int density_interpolate = 0;                       // density_file: 0 nearest, 1 trilinear, 2 tricubic
   FractalParams fractal;                             // mandel, julia, magnet
   // pigment_pattern's pigment, evaluated at the point in this pattern's space (so the
   // pattern's transformations move it, and transformations written inside it move it alone)
@@ -119,7 +128,8 @@ struct Pattern {
   double wave_exponent = 1.0;  // poly_wave
 
   bool is_list() const {
-    return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick || kind == Kind::object;
+    return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick || kind == Kind::object ||
+           kind == Kind::square || kind == Kind::triangular;
   }
   // How many entries a list pattern selects among (0 for the others).
   int list_size() const;
@@ -144,7 +154,7 @@ struct Pattern {
 };
 
 // The raw pattern functions at a point of pattern space, before frequency and wave: exposed
-// for tests. checker, hexagon and brick give their entry index.
+// for tests. The list patterns give their entry index.
 double raw_pattern_value(const Pattern& pattern, const Vec3& p);
 int checker_index(const Vec3& p);
 int hexagon_index(const Vec3& p);

@@ -184,6 +184,12 @@ image_test(spline_prisms 320 240 40 0.005)
 # mandel, julia, magnet (exterior and interior types, exponents) and spiral1 (98.8 dB when
 # added: a few pixels one level apart).
 image_test(fractal_patterns 320 240 40 0.005)
+# square and triangular (colours, pigment entries, textures) and spiral2 (waves, negative arms):
+# identical to POV-Ray's render when added.
+image_test(block_patterns 320 240 60 0.001)
+# density_file: a 16-bit DF3 grid with interpolate 0, 1 and 2, spiral.df3 tricubic, and as
+# emitting media (63.2 dB when added: the patterns are identical, the media differ slightly).
+image_test(density_file 320 240 50 0.002)
 # pigment_pattern choosing pigments, colours and textures (84.3 dB when added).
 image_test(pigment_pattern 160 120 40 0.005)
 # no_image and no_reflection on whole objects, a mirror, glass (97.0 dB when added).

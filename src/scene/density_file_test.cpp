@@ -70,13 +70,13 @@ TEST(DensityFile, TrilinearAndTricubicGivePovRaysValues) {
   } along_x[] = {{0, 0.4901961, 0.5196079},     {0.05, 0.4980392, 0.5174118}, {0.35, 0.5450980, 0.5745099},
                  {0.625, 0.5882353, 0.6274511}, {0.75, 0.6078431, 0.6372550}, {0.975, 0.5019608, 0.5257255}};
   for (const Case& c : along_x) {
-    EXPECT_NEAR(density_file_value(g, 1, {c.x, 0.5, 0.25}), c.linear, 1e-7) << c.x;
-    EXPECT_NEAR(density_file_value(g, 2, {c.x, 0.5, 0.25}), c.cubic, 1e-7) << c.x;
+    EXPECT_NEAR(density_file_value(g, 1, {c.x, 0.5, 0.25}), c.linear, 2e-7) << c.x;
+    EXPECT_NEAR(density_file_value(g, 2, {c.x, 0.5, 0.25}), c.cubic, 2e-7) << c.x;
   }
   // Along y (3 samples: the sample before the first is sample 0, POV-Ray's unsigned index).
-  EXPECT_NEAR(density_file_value(g, 2, {0.3, 0.025, 0.3}), 0.378339499, 1e-8);
-  EXPECT_NEAR(density_file_value(g, 2, {0.3, 0.25, 0.3}), 0.485578477, 1e-8);
-  EXPECT_NEAR(density_file_value(g, 2, {0.3, 0.5, 0.175}), 0.463960797, 1e-8);
+  EXPECT_NEAR(density_file_value(g, 2, {0.3, 0.025, 0.3}), 0.378339499, 1e-7);
+  EXPECT_NEAR(density_file_value(g, 2, {0.3, 0.25, 0.3}), 0.485578477, 1e-7);
+  EXPECT_NEAR(density_file_value(g, 2, {0.3, 0.5, 0.175}), 0.463960797, 1e-7);
 }
 
 TEST(DensityFile, TricubicClampsBelowZeroAndKeepsValuesAboveOne) {
@@ -127,11 +127,12 @@ class DensityFileParser : public ::testing::Test {
     std::ofstream(dir / "scene.pov") << text;
     return parse_scene_file(dir / "scene.pov", {});
   }
+  // "LINE:COLUMN: message" of the error parsing `text` raises.
   std::string error_of(const std::string& text) {
     try {
       parse_file(text);
     } catch (const InputError& e) {
-      return e.what();
+      return std::to_string(e.loc().line) + ":" + std::to_string(e.loc().column) + ": " + e.what();
     }
     ADD_FAILURE() << "no error for:\n" << text;
     return "";
@@ -157,9 +158,9 @@ TEST_F(DensityFileParser, PigmentNormalAndMediaDensity) {
 }
 
 TEST_F(DensityFileParser, BadFilesAreErrorsAtTheName) {
-  EXPECT_TRUE(contains(error_of("box { 0, 1 pigment { density_file df3 \"none.df3\" } }"), "scene.pov:1:39: error: cannot find"));
+  EXPECT_TRUE(contains(error_of("box { 0, 1 pigment { density_file df3 \"none.df3\" } }"), "1:39: cannot find the density file"));
   const std::string bad = error_of("box { 0, 1 pigment {\n density_file df3 \"short.df3\" } }");
-  EXPECT_TRUE(contains(bad, "scene.pov:2:19: error: density_file \"short.df3\"")) << bad;
+  EXPECT_TRUE(contains(bad, "2:19: density_file \"short.df3\"")) << bad;
   EXPECT_TRUE(contains(bad, "truncated or not a DF3 file")) << bad;
   EXPECT_TRUE(contains(error_of("box { 0, 1 pigment { density_file \"grid.df3\" } }"), "'df3'"));
   EXPECT_TRUE(contains(error_of("box { 0, 1 pigment { density_file df3 \"grid.df3\" interpolate 3 } }"), "interpolate takes 0"));

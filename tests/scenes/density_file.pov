@@ -18,5 +18,5 @@ Slice("density_file.df3", 2, 0.5, 1.4, 0)
 Slice("density_file.df3", 2, 0.07, -4, -3)
 Slice("spiral.df3", 2, 0.5, -1.3, -3)
 box { <0, 0, 0>, <1, 1, 1> hollow pigment { rgbt 1 }
-  interior { media { emission <1, 0.6, 0.2> * 3 density { density_file df3 "density_file.df3" interpolate 1 } } }
-  scale <2.4, 2.7, 2> rotate <10, 20, 0> translate <1.5, -2.9, 0> }
+  interior { media { emission <1, 0.6, 0.2> * 1.2 density { density_file df3 "density_file.df3" interpolate 1 } } }
+  scale <2, 2.2, 1.2> rotate <10, 20, 0> translate <1.65, -2.75, 0> }

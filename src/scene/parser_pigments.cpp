@@ -241,11 +241,12 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
 void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves) {
   const std::string_view w = keyword->text;
   pattern.kind = *value_pattern(w);
-  // marble and wood default to a triangle wave in pigments (POV-Ray's documented defaults),
-  // and so do spiral1 and spiral2.
-  const bool triangle = pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood ||
-                        pattern.kind == PatternKind::spiral1 || pattern.kind == PatternKind::spiral2;
-  pattern.wave = pigment_waves && triangle ? WaveType::triangle : WaveType::ramp;
+  // marble and wood default to a triangle wave in pigments (POV-Ray's documented defaults);
+  // spiral1 and spiral2 in normals too (POV-Ray's render of `normal { spiral1 5, 1 }` is the
+  // same with and without triangle_wave, and differs with ramp_wave).
+  const bool spiral = pattern.kind == PatternKind::spiral1 || pattern.kind == PatternKind::spiral2;
+  const bool triangle = pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood;
+  pattern.wave = (pigment_waves && triangle) || spiral ? WaveType::triangle : WaveType::ramp;
   if (pattern.kind == PatternKind::gradient) {
     const Where at = peek().where();
     const Vec3 axis = parse_vector("gradient");

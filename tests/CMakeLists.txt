@@ -121,6 +121,10 @@ image_test(survey_total_internal 160 120 50 0.001)
 # Turbulent fogs, whose noise is solidray's own: 41.3 dB blurred by 4 pixels, 40.2 dB
 # unblurred, mean colour 0.41 of 255 when added (28.5 dB and 6.9 with the turbulence left out).
 noise_image_test(fog_turbulence 240 180 4 38 1.2)
+# Focal blur (scene/focal_blur.hpp): POV-Ray's lens samples are random and its adaptive test
+# its own, so the pictures are compared blurred by 2 pixels: 48.5 dB (38.5 dB unblurred), mean
+# colour 0.10 of 255 when added; drawn sharp (the feature ignored) 27.4 dB and 4.0.
+noise_image_test(focal_blur 240 180 2 45 0.5)
 # Radiosity (render/radiosity.hpp): its sampling is solidray's own (a cache filled on fixed
 # pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
 # pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by

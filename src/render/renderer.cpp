@@ -96,7 +96,54 @@ class PixelSampler {
   PixelSampler(const Scene& scene, const RenderOptions& options, RadiosityTracing radiosity = {})
       : scene_(scene), options_(options), radiosity_(radiosity) {}
 
-  Color centre(int x, int y, ThreadState& thread) const { return at(x, y, 0.5, 0.5, thread); }
+  Color centre(int x, int y, ThreadState& thread) const {
+    if (scene_.camera.focal_blur.enabled) [[unlikely]]
+      return blurred(x, y, 0.5, 0.5, 1.0, 0, thread);
+    return at(x, y, 0.5, 0.5, thread);
+  }
+
+  // centre() for every pixel of the tile when the camera has focal blur (each pixel its own
+  // adaptive run of lens rays, one at a time).
+  void blurred_centres(const TileRow& row, int x0, int y0, int x1, int y1, ThreadState& thread) const {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) row.at(x, y) = blurred(x, y, 0.5, 0.5, 1.0, 0, thread);
+  }
+
+  // Focal blur (scene/focal_blur.hpp): the mean of lens rays through points of the square of
+  // side `extent` (pixels) centred at (x + cx, y + cy), taken until the estimate passes the
+  // confidence test or there are max_samples. `sub` tells the pixel's sample sets apart (0
+  // the centre's, k + 1 an antialiasing sample's), so that each has its own rotation of the
+  // Halton points.
+  Color blurred(int x, int y, double cx, double cy, double extent, int sub, ThreadState& thread) const {
+    const FocalBlur& fb = scene_.camera.focal_blur;
+    const std::uint64_t key = (std::uint64_t(std::uint32_t(x)) << 32) ^ std::uint64_t(std::uint32_t(y));
+    const std::uint64_t h = mix64(mix64(key) ^ (std::uint64_t(sub) << 8 | 0x5a));
+    // The Cranley–Patterson shifts, 16 bits each, of the four Halton dimensions.
+    auto shift = [&](int d) { return double((h >> (16 * d)) & 0xffff) * 0x1.0p-16; };
+    const double s0 = shift(0), s1 = shift(1), s2 = shift(2), s3 = shift(3);
+    auto wrap = [](double v) { return v >= 1 ? v - 1 : v; };
+    Color sum, sum_of_squares;
+    int n = 0;
+    for (int k = 1; k <= fb.max_samples; ++k) {
+      const double u = wrap(radical_inverse(std::uint32_t(k), 2) + s0);
+      const double v = wrap(radical_inverse(std::uint32_t(k), 3) + s1);
+      const double px = wrap(radical_inverse(std::uint32_t(k), 5) + s2);
+      const double py = wrap(radical_inverse(std::uint32_t(k), 7) + s3);
+      Ray pixel_ray;
+      // Perspective and orthographic cameras only (camera.hpp): there is always a ray.
+      scene_.camera.ray_through(x + cx + (px - 0.5) * extent, y + cy + (py - 0.5) * extent, options_.width,
+                                options_.height, pixel_ray);
+      double a, b;
+      fb.lens_point(u, v, a, b);
+      const Color c = trace(scene_, fb.through_lens(pixel_ray, scene_.camera.view, a, b), thread.counters,
+                            &thread.hints, radiosity_);
+      sum += c;
+      sum_of_squares += c * c;
+      ++n;
+      if (n >= fb.min_samples && n >= 2 && fb.converged(sum, sum_of_squares, n)) break;
+    }
+    return sum * (1.0 / n);
+  }
 
   // centre() for every pixel of the tile [x0, x1) × [y0, y1), the nearest hits found for
   // blocks of packet_width × packet_height neighbouring pixels at once (one Embree packet).
@@ -136,7 +183,7 @@ class PixelSampler {
         const int k = j * n + i;
         const double dx = (i + 0.5 + jitter * jitter_of(x, y, k, 0)) / n;
         const double dy = (j + 0.5 + jitter * jitter_of(x, y, k, 1)) / n;
-        sum += at(x, y, dx, dy, thread);
+        sum += scene_.camera.focal_blur.enabled ? blurred(x, y, dx, dy, 1.0 / n, k + 1, thread) : at(x, y, dx, dy, thread);
       }
     return sum;
   }
@@ -245,6 +292,8 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
         const int n = options.samples;
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) row.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
+      } else if (scene.camera.focal_blur.enabled) [[unlikely]] {
+        sampler.blurred_centres(row, x0, y0, x1, y1, local);
       } else {
         sampler.centres(row, x0, y0, x1, y1, local);
       }

@@ -77,6 +77,70 @@ TEST(Renderer, SameBytesForOneAndTwoThreadsWithAntialiasingAndJitteredAreaLights
   }
 }
 
+TEST(Renderer, SameBytesForOneAndTwoThreadsWithFocalBlur) {
+  SceneDescription d = spheres_on_a_floor();
+  CameraDesc camera;
+  camera.aperture = 1;
+  camera.blur_samples_max = 12;
+  camera.focal_point = {0, 0, 8};
+  d.camera = camera;
+  const Scene scene = build_scene(d);
+  ASSERT_TRUE(scene.camera.focal_blur.enabled);
+  for (const bool adaptive : {false, true}) {
+    RenderOptions options{53, 41};
+    options.antialiasing.enabled = adaptive;
+    options.antialiasing.threshold = 0.1;
+    Film::Pixels one, two;
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+      one = render(scene, options).film.pixels;
+    }
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+      two = render(scene, options).film.pixels;
+    }
+    ASSERT_EQ(one.size(), two.size());
+    EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color))) << "antialiasing " << adaptive;
+  }
+}
+
+TEST(Renderer, FocalBlurKeepsTheFocalPlaneSharpAndSpreadsWhatIsOffIt) {
+  // A white half-plane x > 0 at depth z = 5 over black, seen from the origin along +z with a
+  // unit-wide view (100 pixels per unit of x/z): focused on it the edge stays within a pixel;
+  // focused at z = 10 a lens of radius 0.5 (aperture 2) spreads it over R·|1 − 10/5| = 0.5
+  // on the focal plane, 0.05 of the view, ±5 pixels around the edge, as in POV-Ray.
+  SceneDescription d;
+  ObjectDesc box{BoxDesc{{0, -100, 5}, {100, 100, 5.1}}};
+  box.texture = Texture{};
+  box.texture->pigment.colors = {ColorFT{Color(1)}};
+  box.texture->finish.ambient = Color(1);
+  box.texture->finish.diffuse = 0;
+  d.objects.push_back(box);
+  d.assumed_gamma = 1.0;
+  CameraDesc camera;
+  camera.right = {1, 0, 0};
+  camera.aperture = 2;
+  camera.blur_samples_max = 200;
+  camera.blur_samples_min = 200;
+  auto row = [&](double focus) {
+    camera.focal_point = {0, 0, focus};
+    d.camera = camera;
+    const Film film = render(build_scene(d), RenderOptions{100, 4}).film;
+    std::vector<double> r(100);
+    for (int x = 0; x < 100; ++x) r[x] = film.pixels[std::size_t(100 + x)].r;
+    return r;
+  };
+  const std::vector<double> sharp = row(5), blurred = row(10);
+  EXPECT_EQ(sharp[48], 0);
+  EXPECT_EQ(sharp[51], 1);
+  EXPECT_EQ(blurred[44], 0);
+  EXPECT_GT(blurred[45], 0);
+  EXPECT_LT(blurred[54], 1);
+  EXPECT_EQ(blurred[55], 1);
+  // The disc's profile: the share of the disc beyond a chord 0.5 pixel from its centre.
+  EXPECT_NEAR(blurred[50], 0.5 + (std::asin(0.1) + 0.1 * std::sqrt(1 - 0.01)) / std::numbers::pi, 0.02);
+}
+
 TEST(Renderer, AntialiasingRefinesOnlyWhereNeighboursDiffer) {
   SceneDescription d;  // nothing but a uniform background
   d.background.rgb = Color(0.5);

@@ -14,6 +14,7 @@ add_library(solidray_scene
   noise_patterns.cpp
   normal.cpp
   camera.cpp
+  focal_blur.cpp
   spline.cpp
   builder.cpp
   # the scene language
@@ -57,6 +58,7 @@ target_compile_definitions(solidray_scene PRIVATE
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
+  focal_blur_test.cpp
   pattern_test.cpp
   pattern_parser_test.cpp
   warp_test.cpp

@@ -539,6 +539,11 @@ Scene build_scene(const SceneDescription& desc) {
   if (!drawn_projection && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
   scene.camera = camera_from_povray(camera);
+  if (camera.aperture != 0 && camera.blur_samples_max > 0 && !scene.camera.focal_blur.enabled)
+    scene.warnings.push_back(format_diagnostic(camera.loc, "warning",
+                                               fmt::format("focal blur is drawn for perspective and orthographic "
+                                                           "cameras only; this {} camera is drawn sharp",
+                                                           camera.type.value_or("perspective"))));
 
   for (const LightDesc& l : desc.lights) {
     scene.lights.push_back(build_light(l));

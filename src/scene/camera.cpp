@@ -159,6 +159,26 @@ Camera camera_from_povray(const CameraDesc& desc) {
   // [−0.5, 0.5]; dividing by |direction| gives the same ray with a unit view vector and
   // half-axes. The other projections (camera.hpp) keep what their formula needs.
   Camera c{location, direction / ld, right / (2 * ld), up / (2 * ld), projection};
+  if (desc.aperture != 0 && desc.blur_samples_max > 0 &&
+      (projection == Projection::perspective || projection == Projection::orthographic)) {
+    FocalBlur& fb = c.focal_blur;
+    fb.enabled = true;
+    // The lens: R = |aperture|/4 (measured), across unit right and up made perpendicular.
+    const double radius = std::abs(desc.aperture) / 4;
+    const Vec3 ru = normalize(right);
+    const Vec3 uu = normalize(up - dot(up, ru) * ru);
+    fb.lens_u = ru * radius;
+    fb.lens_v = uu * radius;
+    // The focal plane lies |focal_point − location| from the eye (measured; POV-Ray's
+    // documentation says through the focal point), both moved by the camera's transformations.
+    fb.focal_distance = length(t.point(desc.focal_point) - location);
+    fb.max_samples = desc.blur_samples_max;
+    fb.min_samples = std::min(desc.blur_samples_min.value_or(desc.blur_samples_max < 7 ? 4 : 7), fb.max_samples);
+    fb.square_lens = desc.blur_samples_max == 4;
+    const double z = normal_quantile_two_sided(desc.confidence);
+    fb.quantile_squared = z * z;
+    fb.variance = desc.variance;
+  }
   // POV-Ray's angle for the projections that sweep one: 90° unless written.
   const double half_angle = desc.angle.value_or(90.0) * std::numbers::pi / 360.0;
   switch (projection) {

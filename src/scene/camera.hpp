@@ -4,6 +4,7 @@
 
 #include "core/ray.hpp"
 #include "core/vec3.hpp"
+#include "scene/focal_blur.hpp"
 #include "scene/scene_description.hpp"
 
 namespace solidray {
@@ -88,6 +89,9 @@ struct Camera {
   Projection projection = Projection::perspective;
   double half_angle_h = 0, half_angle_v = 0;  // in radians; see above
   double scale_v = 1, offset_v = 0;           // omnimax: Y = sy·scale_v + offset_v
+  // Focal blur (scene/focal_blur.hpp), perspective and orthographic cameras only; when
+  // enabled the renderer traces lens rays (FocalBlur::through_lens) instead of ray_through's.
+  FocalBlur focal_blur;
 
   // The notes' camera from eye, view direction, up direction and the two fields of view
   // (degrees). `up_hint` need not be perpendicular to the view; it is orthogonalised.
@@ -134,6 +138,9 @@ struct Camera {
 // POV-Ray's camera of any projection above, converted with POV-Ray 3.7's fixed modifier order
 // (right → direction → angle → up → sky → location → look_at → transforms), so that each
 // pixel's ray is the one POV-Ray traces.
+// Focal blur is set up when the aperture is not 0 and blur_samples is given (POV-Ray's
+// rule); for a projection other than perspective and orthographic it is not drawn (the
+// builder warns).
 Camera camera_from_povray(const CameraDesc& desc);
 
 }  // namespace solidray

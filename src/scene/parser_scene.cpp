@@ -174,6 +174,38 @@ void Parser::parse_camera_body(CameraDesc& camera) {
         if (!(n >= 1 && n < 5)) error(m, fmt::format("there is no cylinder camera type {} (1 to 4)", n));
         camera.cylinder_type = static_cast<int>(n);
       }
+    } else if (w == "aperture") {
+      camera.aperture = parse_float("aperture");
+    } else if (w == "blur_samples") {
+      // blur_samples [Min,] Max: POV-Ray rejects a count below 1 and a minimum above the maximum.
+      const Where m = peek().where();
+      const double first = parse_float("blur_samples");
+      std::optional<double> second;
+      if (accept(",")) second = parse_float("the maximum of blur_samples");
+      const double max = second.value_or(first);
+      if (!(first >= 1 && max >= 1 && max <= 1e6))
+        error(m, fmt::format("there must be 1 to 1000000 focal blur samples, not {}", second ? std::min(first, max) : max));
+      if (second && first > max)
+        error(m, fmt::format("blur_samples' minimum {} is larger than its maximum {}", first, max));
+      camera.blur_samples_max = static_cast<int>(max);
+      if (second) camera.blur_samples_min = static_cast<int>(first);
+    } else if (w == "focal_point") {
+      camera.focal_point = parse_vector("focal_point");
+    } else if (w == "confidence") {
+      const Where m = peek().where();
+      const double c = parse_float("confidence");
+      // POV-Ray: "Illegal confidence value. Default is used." for 0, 1 and outside.
+      if (c > 0 && c < 1)
+        camera.confidence = c;
+      else
+        warn(m, fmt::format("a camera's confidence must lie between 0 and 1, not {}; the default 0.9 is used", c));
+    } else if (w == "variance") {
+      const Where m = peek().where();
+      const double v = parse_float("variance");
+      if (v >= 0)
+        camera.variance = v;
+      else
+        warn(m, fmt::format("a camera's variance must not be negative ({}); the default 1/128 is used", v));
     } else if (w == "mesh_camera") {
       // Not drawn yet: parsed, rendered as a perspective camera (one warning).
       camera.type = w;

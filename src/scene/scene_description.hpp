@@ -319,6 +319,14 @@ struct CameraDesc {
   // its `angle` is then not checked.
   std::optional<std::string> type;
   int cylinder_type = 0;
+  // Focal blur (POV-Ray 3.7): `aperture A`, `blur_samples [Min,] Max`, `focal_point P`,
+  // `confidence C`, `variance V`, as written (the builder checks and converts them; see
+  // scene/camera.hpp). No blur unless both the aperture and blur_samples are given.
+  double aperture = 0;
+  int blur_samples_max = 0;             // 0: not written
+  std::optional<int> blur_samples_min;  // default 4 if Max < 7, else 7 (at most Max)
+  Vec3 focal_point{0, 0, 0};
+  double confidence = 0.9, variance = 1.0 / 128;
   SourceLoc loc;
 };
 

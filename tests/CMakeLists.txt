@@ -125,6 +125,10 @@ noise_image_test(fog_turbulence 240 180 4 38 1.2)
 # its own, so the pictures are compared blurred by 2 pixels: 48.5 dB (38.5 dB unblurred), mean
 # colour 0.10 of 255 when added; drawn sharp (the feature ignored) 27.4 dB and 4.0.
 noise_image_test(focal_blur 240 180 2 45 0.5)
+# A camera normal (onion rings) tilting every camera ray: 22.5 dB, 4.8% of the pixels visibly
+# different when added, all on the rings' one-pixel edges where the pattern jumps (12.1 dB
+# and 56% with the normal ignored).
+image_test(camera_normal 240 180 21 0.06)
 # Radiosity (render/radiosity.hpp): its sampling is solidray's own (a cache filled on fixed
 # pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
 # pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by

@@ -102,11 +102,11 @@ class PixelSampler {
     return at(x, y, 0.5, 0.5, thread);
   }
 
-  // centre() for every pixel of the tile when the camera has focal blur (each pixel its own
-  // adaptive run of lens rays, one at a time).
-  void blurred_centres(const TileRow& row, int x0, int y0, int x1, int y1, ThreadState& thread) const {
+  // centre() for every pixel of the tile, one ray at a time: for a camera with focal blur
+  // (each pixel its own adaptive run of lens rays) or a normal.
+  void pixel_centres(const TileRow& row, int x0, int y0, int x1, int y1, ThreadState& thread) const {
     for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) row.at(x, y) = blurred(x, y, 0.5, 0.5, 1.0, 0, thread);
+      for (int x = x0; x < x1; ++x) row.at(x, y) = centre(x, y, thread);
   }
 
   // Focal blur (scene/focal_blur.hpp): the mean of lens rays through points of the square of
@@ -130,8 +130,9 @@ class PixelSampler {
       const double px = wrap(radical_inverse(std::uint32_t(k), 5) + s2);
       const double py = wrap(radical_inverse(std::uint32_t(k), 7) + s3);
       Ray pixel_ray;
-      // Perspective and orthographic cameras only (camera.hpp): there is always a ray.
-      scene_.camera.ray_through(x + cx + (px - 0.5) * extent, y + cy + (py - 0.5) * extent, options_.width,
+      // Perspective and orthographic cameras only (camera.hpp): there is always a ray. The
+      // camera normal tilts it before the lens: the focal point lies along the tilted ray.
+      scene_.camera.perturbed_ray_through(x + cx + (px - 0.5) * extent, y + cy + (py - 0.5) * extent, options_.width,
                                 options_.height, pixel_ray);
       double a, b;
       fb.lens_point(u, v, a, b);
@@ -190,8 +191,10 @@ class PixelSampler {
 
  private:
   Color at(int x, int y, double dx, double dy, ThreadState& thread) const {
-    const std::optional<Ray> ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
+    std::optional<Ray> ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
     if (!ray) return Color(0.0);  // no ray: black, as in the packet path
+    if (scene_.camera.normal) [[unlikely]]
+      scene_.camera.perturb(*ray, 2.0 * (x + dx) / options_.width - 1.0, 1.0 - 2.0 * (y + dy) / options_.height);
     return trace(scene_, *ray, thread.counters, &thread.hints, radiosity_);
   }
   const Scene& scene_;
@@ -292,8 +295,8 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
         const int n = options.samples;
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) row.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
-      } else if (scene.camera.focal_blur.enabled) [[unlikely]] {
-        sampler.blurred_centres(row, x0, y0, x1, y1, local);
+      } else if (scene.camera.needs_pixel_rays()) [[unlikely]] {
+        sampler.pixel_centres(row, x0, y0, x1, y1, local);
       } else {
         sampler.centres(row, x0, y0, x1, y1, local);
       }

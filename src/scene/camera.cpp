@@ -115,6 +115,14 @@ std::optional<Ray> Camera::projected_ray(double sx, double sy) const {
   return std::nullopt;
 }
 
+void Camera::perturb(Ray& ray, double sx, double sy) const {
+  // The camera's frame: unit right, up and view (right keeps its handedness).
+  const Vec3 r = normalize(right), u = normalize(up), v = view;
+  const Vec3 local{dot(ray.direction, r), dot(ray.direction, u), dot(ray.direction, v)};
+  const Vec3 p = normal->perturb(normalize(local), Vec3(sx / 2, sy / 2, 0));
+  ray.direction = normalize(p.x * r + p.y * u + p.z * v);
+}
+
 Camera camera_from_povray(const CameraDesc& desc) {
   const Projection projection = projection_of(desc);
   Vec3 direction = desc.direction, up = desc.up, right = desc.right;
@@ -179,6 +187,7 @@ Camera camera_from_povray(const CameraDesc& desc) {
     fb.quantile_squared = z * z;
     fb.variance = desc.variance;
   }
+  if (desc.normal && desc.normal->active()) c.normal = std::make_shared<const Normal>(*desc.normal);
   // POV-Ray's angle for the projections that sweep one: 90° unless written.
   const double half_angle = desc.angle.value_or(90.0) * std::numbers::pi / 360.0;
   switch (projection) {

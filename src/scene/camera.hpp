@@ -1,10 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 
 #include "core/ray.hpp"
 #include "core/vec3.hpp"
 #include "scene/focal_blur.hpp"
+#include "scene/material.hpp"
 #include "scene/scene_description.hpp"
 
 namespace solidray {
@@ -92,6 +94,27 @@ struct Camera {
   // Focal blur (scene/focal_blur.hpp), perspective and orthographic cameras only; when
   // enabled the renderer traces lens rays (FocalBlur::through_lens) instead of ray_through's.
   FocalBlur focal_blur;
+  // The camera's `normal { … }` (null: none). POV-Ray 3.7 perturbs each camera ray's unit
+  // direction as a surface normal, in the camera's own frame: the direction's components
+  // along unit right, up and view are perturbed by the normal pattern evaluated at the
+  // image point (x0, y0, 0), x0 = sx/2 and y0 = sy/2 in [−½, ½] (whatever the lengths of
+  // right and up and the camera's orientation, as measured: an onion normal's rings sit at
+  // |(x0, y0)| = k·scale), and the result is turned back into the scene.
+  std::shared_ptr<const Normal> normal;
+
+  // Whether the renderer must trace pixel by pixel (focal blur or a camera normal), not in
+  // packets of ray_through's rays.
+  bool needs_pixel_rays() const { return focal_blur.enabled || normal; }
+
+  // `ray` (through image position sx, sy ∈ [−1, 1]) perturbed by the camera normal.
+  void perturb(Ray& ray, double sx, double sy) const;
+
+  // ray_through's ray with the camera normal's perturbation (none without a normal).
+  bool perturbed_ray_through(double px, double py, int width, int height, Ray& out) const {
+    if (!ray_through(px, py, width, height, out)) return false;
+    if (normal) perturb(out, 2.0 * px / width - 1.0, 1.0 - 2.0 * py / height);
+    return true;
+  }
 
   // The notes' camera from eye, view direction, up direction and the two fields of view
   // (degrees). `up_hint` need not be perpendicular to the view; it is orthogonalised.

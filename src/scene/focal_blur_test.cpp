@@ -161,5 +161,43 @@ TEST(FocalBlur, ParsedItemsAndTheirErrors) {
   EXPECT_TRUE(contains(w.warnings[0], "confidence"));
 }
 
+TEST(CameraNormal, TiltsRaysInTheCameraFrameByThePatternAtTheImagePoint) {
+  // POV-Ray 3.7's rays, read back from a 16-bit render of a plane z = 100 whose colour encodes
+  // where a ray meets it (200 × 100 pixels, right 2x, so x/z runs from −1 to 1): the tilted
+  // rays' x/z and y/z at four pixels.
+  const SceneDescription s = parse(
+      "camera { location 0 direction z right 2*x up y\n"
+      "  normal { onion 0.5 scale 0.35 translate <0.1, 0.2, 0> } }");
+  const Camera c = camera_from_povray(s.camera.value());
+  ASSERT_TRUE(c.normal);
+  EXPECT_TRUE(c.needs_pixel_rays());
+  struct Probe {
+    int px, py;
+    double x, y;
+  };
+  for (const Probe& p : {Probe{0, 50, -0.9060, 0.0254}, Probe{100, 50, 0.0335, 0.0556}, Probe{150, 50, 0.4609, 0.0551},
+                         Probe{125, 80, 0.2510, -0.2331}}) {
+    Ray r;
+    ASSERT_TRUE(c.perturbed_ray_through(p.px + 0.5, p.py + 0.5, 200, 100, r));
+    EXPECT_NEAR(length(r.direction), 1, 1e-12);
+    EXPECT_NEAR(r.direction.x / r.direction.z, p.x, 0.002) << p.px << ", " << p.py;
+    EXPECT_NEAR(r.direction.y / r.direction.z, p.y, 0.002) << p.px << ", " << p.py;
+  }
+  // The same tilt relative to the camera when it is turned: the pattern is not in the scene.
+  const SceneDescription turned = parse(
+      "camera { location 0 direction z right 2*x up y look_at <100, 0, 0>\n"
+      "  normal { onion 0.5 scale 0.35 translate <0.1, 0.2, 0> } }");
+  const Camera t = camera_from_povray(turned.camera.value());
+  Ray a, b;
+  ASSERT_TRUE(c.perturbed_ray_through(100.5, 50.5, 200, 100, a));
+  ASSERT_TRUE(t.perturbed_ray_through(100.5, 50.5, 200, 100, b));
+  // Turned by 90° about y: the view z becomes x, right x becomes −z.
+  EXPECT_NEAR(b.direction.x, a.direction.z, 1e-12);
+  EXPECT_NEAR(b.direction.y, a.direction.y, 1e-12);
+  EXPECT_NEAR(b.direction.z, -a.direction.x, 1e-12);
+  // No normal, or one without an amount: the packet path's rays.
+  EXPECT_FALSE(camera_from_povray(parse("camera { normal { onion 0 } }").camera.value()).normal);
+}
+
 }  // namespace
 }  // namespace solidray

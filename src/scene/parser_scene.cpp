@@ -206,6 +206,10 @@ void Parser::parse_camera_body(CameraDesc& camera) {
         camera.variance = v;
       else
         warn(m, fmt::format("a camera's variance must not be negative ({}); the default 1/128 is used", v));
+    } else if (w == "normal") {
+      Normal normal;
+      parse_normal_body(normal);
+      camera.normal = std::move(normal);
     } else if (w == "mesh_camera") {
       // Not drawn yet: parsed, rendered as a perspective camera (one warning).
       camera.type = w;

@@ -327,6 +327,8 @@ struct CameraDesc {
   std::optional<int> blur_samples_min;  // default 4 if Max < 7, else 7 (at most Max)
   Vec3 focal_point{0, 0, 0};
   double confidence = 0.9, variance = 1.0 / 128;
+  // `normal { … }`: perturbs every camera ray (scene/camera.hpp); empty when not written.
+  std::optional<Normal> normal;
   SourceLoc loc;
 };
 

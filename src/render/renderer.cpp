@@ -130,7 +130,7 @@ class PixelSampler {
       const double px = wrap(radical_inverse(std::uint32_t(k), 5) + s2);
       const double py = wrap(radical_inverse(std::uint32_t(k), 7) + s3);
       Ray pixel_ray;
-      // Perspective and orthographic cameras only (camera.hpp): there is always a ray. The
+      // Perspective cameras only (camera.hpp): there is always a ray. The
       // camera normal tilts it before the lens: the focal point lies along the tilted ray.
       scene_.camera.perturbed_ray_through(x + cx + (px - 0.5) * extent, y + cy + (py - 0.5) * extent, options_.width,
                                 options_.height, pixel_ray);

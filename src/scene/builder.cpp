@@ -541,9 +541,9 @@ Scene build_scene(const SceneDescription& desc) {
   scene.camera = camera_from_povray(camera);
   if (camera.aperture != 0 && camera.blur_samples_max > 0 && !scene.camera.focal_blur.enabled)
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning",
-                                               fmt::format("focal blur is drawn for perspective and orthographic "
-                                                           "cameras only; this {} camera is drawn sharp",
-                                                           camera.type.value_or("perspective"))));
+                                               fmt::format("focal blur is drawn for perspective cameras only; this {} "
+                                                           "camera is drawn sharp",
+                                                           camera.orthographic ? "orthographic" : camera.type.value_or("perspective"))));
 
   for (const LightDesc& l : desc.lights) {
     scene.lights.push_back(build_light(l));

@@ -167,8 +167,10 @@ Camera camera_from_povray(const CameraDesc& desc) {
   // [−0.5, 0.5]; dividing by |direction| gives the same ray with a unit view vector and
   // half-axes. The other projections (camera.hpp) keep what their formula needs.
   Camera c{location, direction / ld, right / (2 * ld), up / (2 * ld), projection};
-  if (desc.aperture != 0 && desc.blur_samples_max > 0 &&
-      (projection == Projection::perspective || projection == Projection::orthographic)) {
+  // Perspective cameras only: POV-Ray 3.7's orthographic focal blur sends every pixel's lens
+  // rays to one focal point (its renders of a half-plane come out a flat 50 % grey), and its
+  // other projections were not measured.
+  if (desc.aperture != 0 && desc.blur_samples_max > 0 && projection == Projection::perspective) {
     FocalBlur& fb = c.focal_blur;
     fb.enabled = true;
     // The lens: R = |aperture|/4 (measured), across unit right and up made perpendicular.

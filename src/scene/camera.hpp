@@ -91,7 +91,7 @@ struct Camera {
   Projection projection = Projection::perspective;
   double half_angle_h = 0, half_angle_v = 0;  // in radians; see above
   double scale_v = 1, offset_v = 0;           // omnimax: Y = sy·scale_v + offset_v
-  // Focal blur (scene/focal_blur.hpp), perspective and orthographic cameras only; when
+  // Focal blur (scene/focal_blur.hpp), perspective cameras only; when
   // enabled the renderer traces lens rays (FocalBlur::through_lens) instead of ray_through's.
   FocalBlur focal_blur;
   // The camera's `normal { … }` (null: none). POV-Ray 3.7 perturbs each camera ray's unit
@@ -162,8 +162,7 @@ struct Camera {
 // (right → direction → angle → up → sky → location → look_at → transforms), so that each
 // pixel's ray is the one POV-Ray traces.
 // Focal blur is set up when the aperture is not 0 and blur_samples is given (POV-Ray's
-// rule); for a projection other than perspective and orthographic it is not drawn (the
-// builder warns).
+// rule); for a projection other than perspective it is not drawn (the builder warns).
 Camera camera_from_povray(const CameraDesc& desc);
 
 }  // namespace solidray

@@ -132,7 +132,7 @@ TEST(FocalBlur, SampleCountDefaultsAndWhenThereIsNoBlur) {
   EXPECT_FALSE(camera_from_povray(d).focal_blur.enabled);
   d = blurred_camera();
   d.orthographic = true;
-  EXPECT_TRUE(camera_from_povray(d).focal_blur.enabled);
+  EXPECT_FALSE(camera_from_povray(d).focal_blur.enabled);
 }
 
 TEST(FocalBlur, ParsedItemsAndTheirErrors) {

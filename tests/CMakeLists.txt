@@ -327,3 +327,9 @@ image_test(image_map_palette_media 240 180 44 0.002)
 # image_pattern: the brightness of the same PNG through a colour map and a pigment map
 # (identical to POV-Ray when added).
 image_test(image_pattern 240 120 40 0.005)
+# interior_texture: inside surfaces through a clipped_by hole, an open cylinder and a mirror
+# "infinity box" (filter-1 outside, in a union beside a no_shadow part), lone triangles with
+# and without transformations, mirrored, smooth, a mesh, a polygon, a disc and a difference's
+# cut face (57.3 dB, 0.002 % visibly different when added; 20.1 dB while interior_texture
+# was ignored).
+image_test(interior_texture 240 180 55 0.001)

@@ -277,6 +277,14 @@ std::optional<double> Mesh::triangle_t(const Ray& ray, std::uint32_t tri, double
   return t;
 }
 
+Vec3 Mesh::outside_normal(const Ray&, const Hit& hit) const {
+  const MeshData& m = *data_;
+  const std::size_t t = static_cast<std::size_t>(hit.part);
+  const Vec3 a = m.vertex(m.indices[3 * t]), b = m.vertex(m.indices[3 * t + 1]), c = m.vertex(m.indices[3 * t + 2]);
+  const Vec3 n = world_from_object().normal(cross(b - a, c - a));
+  return inverted() ? n : -n;
+}
+
 Vec3 Mesh::object_normal(const Vec3& p, std::int32_t part) const {
   const MeshData& m = *data_;
   const std::size_t t = static_cast<std::size_t>(part);

@@ -103,6 +103,10 @@ class Mesh final : public TransformedShape {
   // set by the scene builder together with attributes.part_materials.
   void set_texture_materials(std::vector<std::uint32_t> materials) { texture_materials_ = std::move(materials); }
   PartMaterials part_materials(const Ray& ray, const Hit& hit) const override;
+  // POV-Ray's outside of a mesh triangle is the side −(b − a) × (c − a) points to in object
+  // space, carried to the world by the inverse transpose (a mirror does not turn it over,
+  // unlike a lone triangle's), whatever its vertex normals; `inverse` turns it over.
+  Vec3 outside_normal(const Ray& ray, const Hit& hit) const override;
 
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;

@@ -195,3 +195,25 @@ TEST(Mesh, ClosedSphereMeshInCsgTermsHasPairedSpans) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+TEST(Mesh, OutsideIsAgainstTheFaceWindingAndNotTurnedByAMirror) {
+  auto m = std::make_shared<MeshData>();
+  for (const Vec3& p : {Vec3{-1, -1, 0}, Vec3{1, -1, 0}, Vec3{0, 1, 0}}) m->add_vertex(p);
+  m->indices = {0, 1, 2};  // (b − a) × (c − a) = +z
+  m->finish();
+  const Ray ray{{0.01, 0.02, -5}, {0, 0, 1}};
+  auto inside = [&](const Mesh& mesh) {
+    const auto hit = mesh.intersect(ray, 0, 100);
+    EXPECT_TRUE(hit.has_value());
+    return hit && seen_from_inside(ray, *hit);
+  };
+  EXPECT_FALSE(inside(Mesh(m)));
+  EXPECT_FALSE(inside(Mesh(m, Transform::scale({-1, 1, 1}))));  // unlike a lone triangle
+  EXPECT_TRUE(inside(Mesh(m, Transform{}, true)));              // `inverse` turns it over
+}
+
+}  // namespace
+}  // namespace solidray

@@ -41,6 +41,8 @@ class Polygon final : public TransformedShape {
   bool degenerate() const { return degenerate_; }
   // Even-odd point-in-outline test of an object-space point of the plane.
   bool covers(const Vec3& p) const;
+  // POV-Ray's outside of a polygon is the side its normal points to; `inverse` leaves it.
+  Vec3 outside_normal(const Ray&, const Hit&) const override { return world_from_object().normal(normal_); }
 
  protected:
   Vec3 object_normal(const Vec3&, std::int32_t) const override { return normal_; }

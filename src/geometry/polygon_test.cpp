@@ -126,3 +126,21 @@ TEST(Polygon, Properties) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+TEST(Polygon, OutsideIsWhereItsNormalPointsWhateverInverseOrAMirror) {
+  const std::vector<std::vector<Vec3>> square{{{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {-1, -1, 0}}};
+  const Ray ray{{0.01, 0.02, -5}, {0, 0, 1}};
+  for (const bool inverted : {false, true})
+    for (const Transform& t : {Transform{}, Transform::scale({-1, 1, 1})}) {
+      const Polygon polygon(square, t, inverted);
+      const auto hit = polygon.intersect(ray, 0, 100);
+      ASSERT_TRUE(hit.has_value());
+      EXPECT_TRUE(seen_from_inside(ray, *hit));  // the normal is +z: the ray runs along it
+    }
+}
+
+}  // namespace
+}  // namespace solidray

@@ -72,6 +72,11 @@ class Shape {
   virtual Vec3 normal(const Ray& ray, const Hit& hit) const = 0;
   // Whether a world-space point is inside the solid.
   virtual bool inside(const Vec3& p) const = 0;
+  // A world-space normal on the side POV-Ray calls the outside of the surface at the hit
+  // (not necessarily unit): where a ray coming from that side sees the texture and one going
+  // towards it the interior_texture (seen_from_inside). normal() for solids and most open
+  // surfaces; triangles, meshes and polygons orient theirs as POV-Ray does.
+  virtual Vec3 outside_normal(const Ray& ray, const Hit& hit) const { return normal(ray, hit); }
   // The surface coordinates at the hit as the point (u, v, 0) where a `uv_mapping` pattern is
   // evaluated; asked only for the hit that wins, and only when some texture is uv-mapped.
   // Shapes without a parametrisation give what POV-Ray 3.7 gives for them: the world hit
@@ -102,6 +107,14 @@ class Shape {
 inline Vec3 surface_normal(const Ray& ray, const Hit& hit) {
   const Vec3 n = hit.shape->normal(ray, hit);
   return hit.flip ? -n : n;
+}
+
+// Whether the ray meets the surface at the hit from its inside (travelling along the
+// outside normal): where POV-Ray shows an object's interior_texture. The CSG flip of a
+// subtracted part counts, as it does for the normal.
+inline bool seen_from_inside(const Ray& ray, const Hit& hit) {
+  const double along = dot(hit.shape->outside_normal(ray, hit), ray.direction);
+  return hit.flip ? along < 0 : along > 0;
 }
 
 // The nearest end of one solid span [enter, exit] that lies on a surface of `shape` (ends with

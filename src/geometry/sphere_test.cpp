@@ -163,3 +163,25 @@ TEST(Sphere, BoundsAreTightUnderRotation) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// interior_texture's side (seen_from_inside): a ray from outside meets the outside, one from
+// the centre the inside; `inverse` and a CSG flip swap them.
+TEST(Sphere, SeenFromInsideWhereTheRayRunsAlongTheOutwardNormal) {
+  const Ray from_outside{{0, 0, -5}, {0, 0, 1}}, from_centre{{0, 0, 0}, {0, 0, 1}};
+  for (const bool inverted : {false, true}) {
+    const Sphere s({0, 0, 0}, 1, Transform{}, inverted);
+    const auto outer = s.intersect(from_outside, 0, inf), inner = s.intersect(from_centre, 0, inf);
+    ASSERT_TRUE(outer && inner);
+    EXPECT_EQ(seen_from_inside(from_outside, *outer), inverted);
+    EXPECT_EQ(seen_from_inside(from_centre, *inner), !inverted);
+    Hit flipped = *outer;
+    flipped.flip = true;
+    EXPECT_EQ(seen_from_inside(from_outside, flipped), !inverted);
+  }
+}
+
+}  // namespace
+}  // namespace solidray

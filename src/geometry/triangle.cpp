@@ -89,4 +89,22 @@ Vec3 Triangle::object_normal(const Vec3& p, std::int32_t) const {
   return length_squared(n) > 0 ? n : face_normal_;
 }
 
+Vec3 Triangle::outside_normal(const Ray& ray, const Hit& hit) const {
+  // world_from_object().normal() is the inverse transpose, which gives the world corners'
+  // (b − a) × (c − a) times the sign of the linear part's determinant.
+  const Vec3 n = world_from_object().normal(object_normal(object_ray(ray).at(hit.t), hit.part));
+  if (smooth_) return n;
+  if (outside_ != Vec3(0, 0, 0)) return outside_;
+  return world_from_object().matrix().determinant3() < 0 ? n : -n;
+}
+
+Vec3 pov_triangle_outside_after(const Vec3& a, const Vec3& b, const Vec3& c, const Transform& step) {
+  Vec3 n = cross(b - a, c - a);
+  const double x = std::abs(n.x), y = std::abs(n.y), z = std::abs(n.z);
+  const int largest = x >= y && x >= z ? 0 : (y >= z ? 1 : 2);
+  if ((largest == 1) != (n[largest] < 0)) n = -n;
+  const Vec3 carried = step.normal(n);
+  return step.matrix().determinant3() < 0 ? carried : -carried;
+}
+
 }  // namespace solidray

@@ -36,6 +36,15 @@ class Triangle final : public TransformedShape {
   bool unoriented_normals() const { return unoriented_normals_; }
   // The barycentric weights (of a, b, c) of an object-space point on the triangle's plane.
   Vec3 barycentric(const Vec3& p) const;
+  // POV-Ray keeps a triangle's corners in world space, and its outside (where the texture
+  // rather than the interior_texture shows) is the side −(b − a) × (c − a) of the world
+  // corners points to: opposite the face normal, and turned over by a mirroring transform;
+  // `inverse` leaves it. A smooth triangle's outside is where its interpolated normal points.
+  // (Measured with POV-Ray 3.7 on random triangles and cameras, mirrored and inverted ones.)
+  Vec3 outside_normal(const Ray& ray, const Hit& hit) const override;
+  // A flat triangle's outside in world space as POV-Ray's transformations left it (see
+  // pov_triangle_outside_after); zero: −(b − a) × (c − a), for one never transformed.
+  void set_outside(const Vec3& world_outside) { outside_ = world_outside; }
 
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
@@ -53,6 +62,17 @@ class Triangle final : public TransformedShape {
   bool smooth_ = false;
   bool degenerate_ = false;
   bool unoriented_normals_ = false;
+  Vec3 outside_;  // world space; zero: from the corners' order
 };
+
+// POV-Ray's outside of a lone flat triangle (corners a, b, c) after one more transformation
+// `step`, measured: an untransformed triangle's outside is −(b − a) × (c − a); every
+// transformation written on it (an identity too) first puts the corners in a canonical
+// order — the one whose n = (b − a) × (c − a) has its largest component (x, then y, then z
+// on ties) positive for x and z, negative for y — and the outside becomes −n carried by the
+// step (the corners' cross product after it: det(step) times the inverse transpose of n).
+// So a translated triangle's outside does not depend on the corners' order, and a mirror
+// turns it over (scale <-1, 1, 1> then translate 0 turns it back).
+Vec3 pov_triangle_outside_after(const Vec3& a, const Vec3& b, const Vec3& c, const Transform& step);
 
 }  // namespace solidray

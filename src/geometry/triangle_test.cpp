@@ -135,3 +135,60 @@ TEST(Triangle, Properties) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// Which side of the triangle in the plane z = 0 a ray along +z (from the camera side z < 0)
+// meets: true for the inside, where POV-Ray shows the interior_texture.
+bool seen_from_inside_along_z(const Shape& shape) {
+  const Ray ray{{0.01, 0.02, -5}, {0, 0, 1}};
+  const auto hit = shape.intersect(ray, 0, 100);
+  EXPECT_TRUE(hit.has_value());
+  return hit && seen_from_inside(ray, *hit);
+}
+
+TEST(Triangle, OutsideOfAnUntransformedTriangleIsAgainstItsWinding) {
+  // POV-Ray 3.7: (b − a) × (c − a) = +z; a ray along +z meets the outside.
+  const Triangle ccw({-1, -1, 0}, {1, -1, 0}, {0, 1, 0});
+  const Triangle cw({-1, -1, 0}, {0, 1, 0}, {1, -1, 0});
+  EXPECT_FALSE(seen_from_inside_along_z(ccw));
+  EXPECT_TRUE(seen_from_inside_along_z(cw));
+  // `inverse` does not turn a triangle over.
+  const Triangle inverted({-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, Transform{}, true);
+  EXPECT_FALSE(seen_from_inside_along_z(inverted));
+}
+
+TEST(Triangle, ATransformationPutsTheCornersInPovRaysOrderFirst) {
+  const Vec3 a{-1, -1, 0}, b{0, 1, 0}, c{1, -1, 0};  // clockwise: n = −z
+  const Transform identity;
+  // After any transformation both windings have their outside on −z (n's largest
+  // component, z, made positive); a mirror then turns it over.
+  for (const bool reversed : {false, true}) {
+    const Vec3& second = reversed ? c : b;
+    const Vec3& third = reversed ? b : c;
+    Triangle moved(a, second, third);
+    moved.set_outside(pov_triangle_outside_after(a, second, third, identity));
+    EXPECT_FALSE(seen_from_inside_along_z(moved));
+    const Transform mirror = Transform::scale({-1, 1, 1});
+    Triangle mirrored(a, second, third, mirror);
+    mirrored.set_outside(pov_triangle_outside_after(a, second, third, mirror));
+    EXPECT_TRUE(seen_from_inside_along_z(mirrored));
+  }
+  // y is the exception: there the largest component is made negative.
+  EXPECT_GT(pov_triangle_outside_after({0, 0, -1}, {1, 0, 0}, {0, 0, 1}, identity).y, 0);
+  EXPECT_GT(pov_triangle_outside_after({0, 0, -1}, {0, 0, 1}, {1, 0, 0}, identity).y, 0);
+  EXPECT_LT(pov_triangle_outside_after({0, -1, 0}, {0, 1, 0}, {0, 0, 1}, identity).x, 0);
+  EXPECT_LT(pov_triangle_outside_after({-1, 0, 0}, {0, 1, 0}, {1, 0, 0}, identity).z, 0);
+}
+
+TEST(Triangle, SmoothTriangleOutsideFollowsItsVertexNormals) {
+  const Vec3 n{0, 0, 1};
+  const Triangle towards({-1, -1, 0}, n, {1, -1, 0}, n, {0, 1, 0}, n);
+  const Triangle away({-1, -1, 0}, -n, {0, 1, 0}, -n, {1, -1, 0}, -n);
+  EXPECT_TRUE(seen_from_inside_along_z(towards));
+  EXPECT_FALSE(seen_from_inside_along_z(away));
+}
+
+}  // namespace
+}  // namespace solidray

@@ -151,40 +151,57 @@ class Tracer {
       return shade_with<false>(ray, hit, frame, state, texture_of(hit), known, frame.p);
     return shade_surface_extras(ray, hit, frame, state, known);
   }
+  // The material shown where the ray meets `hit`: m's interior_texture where the ray comes
+  // from the surface's inside (POV-Ray's rule, Shape::seen_from_inside), else m.
+  std::uint32_t material_seen(std::uint32_t m, bool from_inside) const {
+    return from_inside ? scene_.material_inside[m] : m;
+  }
+  bool meets_inside(const Ray& ray, const Hit& hit) const {
+    const std::uint32_t m = hit.shape->attributes.material;
+    return scene_.interior_textures && scene_.material_inside[m] != m && seen_from_inside(ray, hit);
+  }
+
   // The uv point, asked of the shape once per hit, and for a shape whose parts have their
   // own materials (a mesh's texture_list) the part's — or, for a texture per vertex, each of
   // the three lit on its own and the colours blended by the weights (as a texture_map blends
-  // its entries; POV-Ray's blend, checked against its renders).
+  // its entries; POV-Ray's blend, checked against its renders). A surface seen from inside
+  // shows its interior_texture (each part's: an object's interior_texture replaces its
+  // parts' textures there).
   [[gnu::noinline]] Color shade_surface_extras(const Ray& ray, const Hit& hit, const HitFrame& frame,
                                                const RayState& state, const KnownShadows* known) {
     const Vec3 uv = scene_.uv_mapping ? hit.shape->uv_point(ray, hit) : frame.p;
-    if (!hit.shape->attributes.part_materials) return shade_with<true>(ray, hit, frame, state, texture_of(hit), known, uv);
+    const bool from_inside = meets_inside(ray, hit);
+    auto texture = [&](std::uint32_t m) -> const Texture& { return scene_.materials[material_seen(m, from_inside)]; };
+    if (!hit.shape->attributes.part_materials)
+      return shade_with<true>(ray, hit, frame, state, texture(hit.shape->attributes.material), known, uv);
     const Shape::PartMaterials parts = hit.shape->part_materials(ray, hit);
-    if (parts.count == 1)
-      return shade_with<true>(ray, hit, frame, state, scene_.materials[parts.material[0]], known, uv);
+    if (parts.count == 1) return shade_with<true>(ray, hit, frame, state, texture(parts.material[0]), known, uv);
     Color sum(0.0);
     for (int k = 0; k < parts.count; ++k) {
       if (!(parts.weight[k] > 0)) continue;
       RayState part_state = state;
       part_state.weight *= parts.weight[k];
-      sum += parts.weight[k] * shade_with<true>(ray, hit, frame, part_state, scene_.materials[parts.material[k]], known, uv);
+      sum += parts.weight[k] * shade_with<true>(ray, hit, frame, part_state, texture(parts.material[k]), known, uv);
     }
     return sum;
   }
 
   // The pigment a shadow ray sees where it crosses `hit` (the part's, blended for a texture
-  // per vertex), at the uv point where the pigment is uv-mapped.
+  // per vertex; the interior_texture's where it meets the surface from inside), at the uv
+  // point where the pigment is uv-mapped.
   ColorFT shadow_pigment(const Ray& ray, const Hit& hit) const {
     const Vec3 p = ray.at(hit.t);
-    auto at = [&](const Texture& texture) {
+    const bool from_inside = meets_inside(ray, hit);
+    auto at = [&](std::uint32_t m) {
+      const Texture& texture = scene_.materials[material_seen(m, from_inside)];
       return texture.pigment.uv_mapping ? texture.pigment.at(hit.shape->uv_point(ray, hit)) : texture.pigment.at(p);
     };
-    if (!hit.shape->attributes.part_materials) return at(texture_of(hit));
+    if (!hit.shape->attributes.part_materials) return at(hit.shape->attributes.material);
     const Shape::PartMaterials parts = hit.shape->part_materials(ray, hit);
     ColorFT sum{Color(0.0)};
     sum.filter = sum.transmit = 0;
     for (int k = 0; k < parts.count; ++k) {
-      const ColorFT c = at(scene_.materials[parts.material[k]]);
+      const ColorFT c = at(parts.material[k]);
       sum.rgb += parts.weight[k] * c.rgb;
       sum.filter += parts.weight[k] * c.filter;
       sum.transmit += parts.weight[k] * c.transmit;
@@ -275,6 +292,10 @@ class Tracer {
     std::array<Entry, InteriorStack::capacity> entries;
     int entered = 0;
     scene_.accel->for_each_transmitting_hit(shadow_ray, span.t_min, span.t_max, [&](const Hit& h) {
+      // A no_shadow part of a CSG object that lets light through is reported with its
+      // object's crossings; it does not touch shadow rays (POV-Ray's no_shadow).
+      if (!h.shape->attributes.casts_shadow) [[unlikely]]
+        return true;
       const std::uint32_t material = h.shape->attributes.material;
       const ColorFT c = scene_.uv_or_part_materials
                             ? shadow_pigment(shadow_ray, h)

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <set>
 
 #include "core/error.hpp"
@@ -109,14 +110,25 @@ class ShapeBuilder {
       own->move_with_object(parent_world);
       texture = {&*own, next_texture_id_++};
     }
+    // The interior_texture is inherited on its own, as the texture is (a CSG's children
+    // without one show their parent's).
+    const TextureRef parent_inside = inside_texture_;
+    std::optional<Texture> own_inside;
+    if (object.interior_texture) {
+      own_inside = *object.interior_texture;
+      own_inside->move_with_object(parent_world);
+      inside_texture_ = {&*own_inside, next_texture_id_++};
+    }
     no_shadow = no_shadow || object.no_shadow;
     std::unique_ptr<Shape> shape;
+    ancestors_.push_back(&object);
     try {
       shape = build_primitive(object, world, texture, no_shadow);
     } catch (const InputError& e) {
       if (e.loc().valid()) throw;
       throw InputError(object.loc, e.what());  // a shape's own check: report it at the object
     }
+    ancestors_.pop_back();
     if (!object.clipped_by.empty()) {
       std::vector<std::unique_ptr<Shape>> clips;
       for (const ObjectDesc& clip : object.clipped_by)
@@ -139,6 +151,7 @@ class ShapeBuilder {
     // Some primitive below this object has a material that may let light through.
     if (transmitting_uses_ > transmitting_before) shape->attributes.transmits_light = true;
     interior_ = parent_interior;
+    inside_texture_ = parent_inside;
     hollow_ = parent_hollow;
     no_radiosity_ = parent_no_radiosity;
     return shape;
@@ -256,6 +269,7 @@ class ShapeBuilder {
             },
             [&](const TriangleDesc& t) {
               auto triangle = make_triangle(t, world, inv);
+              if (!t.smooth) static_cast<Triangle&>(*triangle).set_outside(pov_outside(t, object));
               if (const auto& tri = static_cast<const Triangle&>(*triangle); tri.degenerate())
                 scene_.warnings.push_back(format_diagnostic(
                     object.loc, "warning",
@@ -310,6 +324,26 @@ class ShapeBuilder {
         object.primitive);
   }
 
+  // A lone flat triangle's outside in world space (TriangleDesc::outside): its own
+  // transformations are in t.outside already; each CSG object around it that has
+  // transformations of its own counts as one more step (its transformations composed, a
+  // difference from POV-Ray only where they mirror and then move it: pov_triangle_outside_after
+  // re-orders the corners between steps). Zero while nothing transformed it.
+  Vec3 pov_outside(const TriangleDesc& t, const ObjectDesc& object) const {
+    Vec3 outside = t.outside;
+    Transform to_here = object.world_from_object;  // object space to the current level's space
+    for (std::size_t i = ancestors_.size() - 1; i-- > 0;) {
+      const ObjectDesc& parent = *ancestors_[i];
+      if (parent.transformed)
+        outside = pov_triangle_outside_after(to_here.point(t.a), to_here.point(t.b), to_here.point(t.c),
+                                             parent.world_from_object);
+      else if (outside != Vec3(0, 0, 0))
+        outside = parent.world_from_object.normal(outside);  // (an identity)
+      to_here = to_here.then(parent.world_from_object);
+    }
+    return outside;
+  }
+
   static std::unique_ptr<Shape> make_triangle(const TriangleDesc& t, const Transform& world, bool inv) {
     if (t.smooth) return std::make_unique<Triangle>(t.a, t.na, t.b, t.nb, t.c, t.nc, world, inv);
     return std::make_unique<Triangle>(t.a, t.b, t.c, world, inv);
@@ -325,26 +359,42 @@ class ShapeBuilder {
     return CsgOperation::union_;
   }
 
-  // The material of a primitive with this texture inside the current interior: one per
-  // (texture, interior) pair, so that the 300 dimples of a golf ball, which inherit the
-  // ball's texture, share one (1.2 KB each, and their page faults, were most of a build).
+  // The material of a primitive with this texture (and the current interior_texture) inside
+  // the current interior: one per (texture, interior_texture, interior), so that the 300
+  // dimples of a golf ball, which inherit the ball's texture, share one (1.2 KB each, and
+  // their page faults, were most of a build). An interior_texture is a material of its own
+  // that material_inside points to.
   std::uint32_t material(TextureRef texture) {
-    const std::pair key{texture.id, interior_.value_or(0)};
+    const std::tuple key{texture.id, inside_texture_.id, interior_.value_or(0)};
     auto [it, added] = materials_by_texture_.try_emplace(key, 0);
     if (added) {
-      scene_.materials.push_back(texture.texture ? *texture.texture : Texture{});
-      scene_.material_interior.push_back(interior_.value_or(0));
-      if (scene_.materials.back().pigment.can_transmit()) scene_.any_transparent = true;
-      if (uses_uv_mapping(scene_.materials.back())) scene_.uv_mapping = scene_.uv_or_part_materials = true;
-      it->second = static_cast<std::uint32_t>(scene_.materials.size() - 1);
+      it->second = add_material(texture.texture ? *texture.texture : Texture{});
+      if (inside_texture_.texture) {
+        const std::uint32_t inside = add_material(*inside_texture_.texture);
+        scene_.material_inside[it->second] = inside;
+        scene_.interior_textures = scene_.uv_or_part_materials = true;
+      }
     }
-    if (scene_.materials[it->second].pigment.can_transmit()) ++transmitting_uses_;
+    const std::uint32_t inside = scene_.material_inside[it->second];
+    if (scene_.materials[it->second].pigment.can_transmit() || scene_.materials[inside].pigment.can_transmit())
+      ++transmitting_uses_;
     return it->second;
+  }
+  std::uint32_t add_material(const Texture& texture) {
+    const auto index = static_cast<std::uint32_t>(scene_.materials.size());
+    scene_.materials.push_back(texture);
+    scene_.material_interior.push_back(interior_.value_or(0));
+    scene_.material_inside.push_back(index);
+    if (texture.pigment.can_transmit()) scene_.any_transparent = true;
+    if (uses_uv_mapping(texture)) scene_.uv_mapping = scene_.uv_or_part_materials = true;
+    return index;
   }
 
   Scene& scene_;
   std::uint32_t next_texture_id_ = 0;
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> materials_by_texture_;
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::uint32_t> materials_by_texture_;
+  std::vector<const ObjectDesc*> ancestors_;  // the object being built and those around it, outermost first
+  TextureRef inside_texture_;  // the interior_texture of the object being built (or inherited)
   std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
   bool hollow_ = false;                    // the object being built, or an ancestor, is hollow
@@ -550,6 +600,7 @@ Scene build_scene(const SceneDescription& desc) {
   // twice the memory (fresh pages cost ~10 µs each on the VM measured).
   scene.shapes.reserve(desc.objects.size());
   scene.materials.reserve(desc.objects.size());
+  scene.material_inside.reserve(desc.objects.size());
   scene.material_interior.reserve(desc.objects.size());
   ShapeBuilder builder(scene);
   for (const ObjectDesc& object : desc.objects) {

@@ -52,6 +52,64 @@ TEST(Builder, HiddenObjectsAndTheirLimits) {
   EXPECT_EQ(warned, 1);
 }
 
+// interior_texture: parsed on objects and in material {…}, inherited by CSG children on
+// its own (a child's own texture keeps the parent's interior_texture), and a second material
+// that material_inside points to; objects without one point to themselves.
+TEST(Builder, InteriorTextureIsAMaterialOfItsOwnAndInheritedOnItsOwn) {
+  const std::string text =
+      "sphere { <0, 0, 5>, 1 pigment { rgb <1, 0, 0> } interior_texture { pigment { rgb <0, 1, 0> } } }\n"
+      "union { sphere { <3, 0, 5>, 1 pigment { rgb <0, 0, 1> } } sphere { <6, 0, 5>, 1 }\n"
+      "  pigment { rgb 1 } interior_texture { pigment { rgb <1, 1, 0> } } }\n"
+      "sphere { <9, 0, 5>, 1 material { texture { pigment { rgb 0.5 } } interior_texture { pigment { rgb 0.25 } } } }\n"
+      "sphere { <12, 0, 5>, 1 }\n";
+  const SceneDescription d = parse_scene_text("test.pov", text, ParseOptions{});
+  ASSERT_EQ(d.objects.size(), 4u);
+  ASSERT_TRUE(d.objects[0].interior_texture);
+  EXPECT_EQ(d.objects[0].interior_texture->pigment.colors[0].rgb, Color(0, 1, 0));
+  ASSERT_TRUE(d.objects[2].interior_texture);
+  EXPECT_FALSE(d.objects[3].interior_texture);
+  const Scene s = build_scene(d);
+  EXPECT_TRUE(s.interior_textures);
+  EXPECT_TRUE(s.uv_or_part_materials);  // interior textures take the out-of-line shading path
+  auto inside_of = [&](const Vec3& from) {
+    const auto hit = s.accel->closest_hit({from, {0, 0, 1}}, 0, 1e30);
+    EXPECT_TRUE(hit);
+    const std::uint32_t m = hit->shape->attributes.material;
+    return std::pair{s.materials[m].pigment.colors[0].rgb, s.materials[s.material_inside[m]].pigment.colors[0].rgb};
+  };
+  EXPECT_EQ(inside_of({0, 0, 0}), std::pair(Color(1, 0, 0), Color(0, 1, 0)));
+  EXPECT_EQ(inside_of({3, 0, 0}), std::pair(Color(0, 0, 1), Color(1, 1, 0)));  // own texture, parent's inside
+  EXPECT_EQ(inside_of({6, 0, 0}), std::pair(Color(1), Color(1, 1, 0)));
+  EXPECT_EQ(inside_of({9, 0, 0}), std::pair(Color(0.5), Color(0.25)));
+  EXPECT_EQ(inside_of({12, 0, 0}), std::pair(Color(0), Color(0)));  // none: itself
+}
+
+// A lone triangle's outside (TriangleDesc::outside): from the corners' order until a
+// transformation is written on it or on a CSG object around it, then POV-Ray's canonical
+// order's.
+TEST(Builder, TransformationsSetALoneTrianglesOutside) {
+  const std::string text =
+      "triangle { <-1, -1, 0>, <0, 1, 0>, <1, -1, 0> }\n"
+      "triangle { <-1, -1, 0>, <0, 1, 0>, <1, -1, 0> translate 0 }\n"
+      "union { triangle { <-1, -1, 0>, <0, 1, 0>, <1, -1, 0> } sphere { 10*x, 1 } translate 0 }\n";
+  const SceneDescription d = parse_scene_text("test.pov", text, ParseOptions{});
+  ASSERT_EQ(d.objects.size(), 3u);
+  EXPECT_EQ(std::get<TriangleDesc>(d.objects[0].primitive).outside, Vec3(0, 0, 0));
+  EXPECT_LT(std::get<TriangleDesc>(d.objects[1].primitive).outside.z, 0);
+  EXPECT_TRUE(d.objects[2].transformed);
+  const Scene s = build_scene(d);
+  const Ray ray{{0.01, 0.02, -5}, {0, 0, 1}};
+  auto inside = [&](std::size_t i) {
+    const Shape* shape = s.shapes[i].get();
+    const auto hit = shape->intersect(ray, 0, 100);
+    EXPECT_TRUE(hit);
+    return hit && seen_from_inside(ray, *hit);
+  };
+  EXPECT_TRUE(inside(0));   // clockwise from the ray's side: its inside
+  EXPECT_FALSE(inside(1));  // transformed: the canonical order's outside, −z
+  EXPECT_FALSE(inside(2));  // the union's translate counts
+}
+
 // Children without a texture of their own share their parent's material (one per texture
 // and interior), children with their own get theirs, and a shared transparent material
 // still marks every shape that uses it as letting light through.

@@ -176,9 +176,11 @@ bool uses_uv_mapping(const Texture& texture);
 // light through is approximated with a scalar filter.
 void add_texture_layer(Texture& base, const Texture& layer);
 
-// material { texture {…} interior {…} }: either part may be absent (the object keeps its own).
+// material { texture {…} interior_texture {…} interior {…} }: any part may be absent (the
+// object keeps its own).
 struct Material {
   std::optional<Texture> texture;
+  std::optional<Texture> interior_texture;
   std::optional<Interior> interior;
 };
 

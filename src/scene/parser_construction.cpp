@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/triangle.hpp"
+
 namespace solidray {
 
 namespace {
@@ -19,8 +21,14 @@ Texture& texture_of(ObjectDesc& object) {
 }
 
 void transform_object(ObjectDesc& object, const Transform& t) {
+  if (auto* tri = std::get_if<TriangleDesc>(&object.primitive); tri && !tri->smooth) {
+    const Transform& w = object.world_from_object;
+    tri->outside = pov_triangle_outside_after(w.point(tri->a), w.point(tri->b), w.point(tri->c), t);
+  }
+  object.transformed = true;
   object.world_from_object = object.world_from_object.then(t);
   if (object.texture) object.texture->move_with_object(t);
+  if (object.interior_texture) object.interior_texture->move_with_object(t);
   if (object.interior) transform_media(object.interior->media, t);  // media move with their object
 }
 

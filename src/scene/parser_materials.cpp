@@ -281,12 +281,17 @@ void Parser::parse_material_body(Material& material) {
       Texture texture;
       parse_texture_body(texture);
       material.texture = texture;
+    } else if (w == "interior_texture") {
+      Texture texture;
+      parse_texture_body(texture);
+      material.interior_texture = texture;
     } else if (w == "interior") {
       Interior interior = material.interior.value_or(Interior{});
       parse_interior_body(interior);
       material.interior = interior;
     } else if (auto tr = parse_transform_item(t)) {
       if (material.texture) transform_texture(*material.texture, *tr);
+      if (material.interior_texture) transform_texture(*material.interior_texture, *tr);
     } else if (const auto value = symbols_.find(w); value && value_as<Material>(*value)) {
       material = *value_as<Material>(*value);
     } else if (is_statement_keyword(w)) {

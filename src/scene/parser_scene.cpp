@@ -445,6 +445,11 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
         object.texture = std::move(texture);
         has_texture_statement = true;
       }
+    } else if (w == "interior_texture") {
+      // One texture block's body (POV-Ray takes no layers here).
+      Texture texture = default_texture();
+      parse_texture_body(texture);
+      object.interior_texture = std::move(texture);
     } else if (w == "interior") {
       Interior interior = object.interior.value_or(Interior{});
       parse_interior_body(interior);
@@ -456,6 +461,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
         object.texture = std::move(*material.texture);
         has_texture_statement = true;
       }
+      if (material.interior_texture) object.interior_texture = std::move(*material.interior_texture);
       if (material.interior) object.interior = material.interior;
     } else if (w == "no_shadow") {
       object.no_shadow = true;

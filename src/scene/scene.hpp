@@ -86,6 +86,9 @@ struct Scene {
   // The interior of each material's object (CSG children share their parent's): the
   // index into `interiors`, which also identifies the interior on a ray's ior stack.
   std::vector<std::uint32_t> material_interior;
+  // The material shown where a ray meets a surface with this material from the inside
+  // (interior_texture; Shape::seen_from_inside): its own index where the object has none.
+  std::vector<std::uint32_t> material_inside;
   std::vector<Interior> interiors;
   // Per interior: whether its object is hollow (fog reaches rays inside it).
   std::vector<std::uint8_t> interior_hollow;
@@ -101,6 +104,9 @@ struct Scene {
   // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):
   // shading then asks the shape for its uv or its part's materials.
   bool uv_or_part_materials = false;
+  // Some material has an interior_texture (material_inside differs from it); sets
+  // uv_or_part_materials too, so that only such scenes ask which side a ray sees.
+  bool interior_textures = false;
   ColorFT background;
   // sky_sphere: its pigments, bottom layer first, each with the sky's transformations
   // composed after its own, evaluated at the unit direction of a ray that escapes (as a

@@ -167,6 +167,11 @@ struct TriangleDesc {
   Vec3 a, b, c;
   bool smooth = false;
   Vec3 na, nb, nc;  // smooth only
+  // A flat triangle's outside as POV-Ray keeps it (where its texture shows, its
+  // interior_texture on the other side), in the space world_from_object maps into: zero
+  // until a transformation is written on it, meaning −(b − a) × (c − a); each transformation
+  // then sets it by pov_triangle_outside_after() (geometry/triangle.hpp).
+  Vec3 outside;
 };
 
 // mesh { … }, mesh2 { … } and obj_mesh { "file.obj" }: the finished buffers (geometry/mesh.hpp),
@@ -242,6 +247,10 @@ struct ObjectDesc {
   // default finish) — or, inside CSG, its parent's. Shared by the copies of the object
   // until one of them changes it (a Texture is ~1.8 KB; copy_on_write.hpp).
   CopyOnWrite<Texture> texture;
+  // interior_texture { … }: the texture where a ray meets the surface from its inside (see
+  // Shape::seen_from_inside). Absent: the parent's (inherited on its own, as the texture
+  // is), else the texture shows on both sides.
+  CopyOnWrite<Texture> interior_texture;
   // Absent: the parent's interior (a CSG's children share it), else the default (ior 1).
   std::optional<Interior> interior;
   bool no_shadow = false;
@@ -251,6 +260,9 @@ struct ObjectDesc {
   // no_radiosity: radiosity's gathering rays do not see it (nor its CSG children).
   bool no_radiosity = false;
   bool inverse = false;
+  // Some transformation was written on the object (even an identity: POV-Ray's lone
+  // triangles inside it change their outside then; TriangleDesc::outside).
+  bool transformed = false;
   // hollow: fog reaches the inside of the object (a ray inside a non-hollow object sees no
   // fog, as in POV-Ray). A CSG's children inherit it.
   bool hollow = false;

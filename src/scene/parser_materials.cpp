@@ -283,7 +283,9 @@ void Parser::parse_material_body(Material& material) {
       material.texture = texture;
     } else if (w == "interior_texture") {
       Texture texture;
-      parse_texture_body(texture);
+      expect("{", "interior_texture");
+      parse_texture_items(texture, "}");
+      next();
       material.interior_texture = texture;
     } else if (w == "interior") {
       Interior interior = material.interior.value_or(Interior{});

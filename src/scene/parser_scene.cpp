@@ -448,7 +448,9 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
     } else if (w == "interior_texture") {
       // One texture block's body (POV-Ray takes no layers here).
       Texture texture = default_texture();
-      parse_texture_body(texture);
+      expect("{", "interior_texture");
+      parse_texture_items(texture, "}");
+      next();
       object.interior_texture = std::move(texture);
     } else if (w == "interior") {
       Interior interior = object.interior.value_or(Interior{});

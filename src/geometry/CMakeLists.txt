@@ -14,6 +14,7 @@ add_library(solidray_geometry
   julia_fractal.cpp
   blob.cpp
   sor.cpp
+  sphere_sweep.cpp
   prism.cpp
   text.cpp
   polygon.cpp
@@ -45,6 +46,7 @@ solidray_add_tests(geometry_test solidray_geometry
   julia_fractal_test.cpp
   blob_test.cpp
   sor_test.cpp
+  sphere_sweep_test.cpp
   prism_test.cpp
   text_test.cpp
   polygon_test.cpp

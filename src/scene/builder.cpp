@@ -29,6 +29,7 @@
 #include "geometry/prism.hpp"
 #include "geometry/text.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/sphere_sweep.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
 #include "scene/scene.hpp"
@@ -225,6 +226,13 @@ class ShapeBuilder {
             [&](const SorDesc& d) -> std::unique_ptr<Shape> {
               try {
                 return primitive(std::make_unique<Sor>(d.points, d.open, d.sturm, world, inv));
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
+            },
+            [&](const SphereSweepDesc& d) -> std::unique_ptr<Shape> {
+              try {
+                return primitive(std::make_unique<SphereSweep>(d.kind, d.spheres, world, inv));
               } catch (const InputError& e) {
                 throw InputError(object.loc, e.what());
               }

@@ -317,6 +317,8 @@ class Parser {
   MeshDesc parse_mesh2_body(TokenRef keyword);
   MeshDesc parse_obj_mesh_body(TokenRef keyword);
   MeshDesc finish_mesh(std::shared_ptr<MeshData> data, const Where& at);
+  // sphere_sweep { … } up to its modifiers (parser_shapes.cpp).
+  SphereSweepDesc parse_sphere_sweep_parameters();
   // lathe { … } up to its modifiers (parser_shapes.cpp).
   LatheDesc parse_lathe_parameters();
   // polygon { … } up to its modifiers (parser_shapes.cpp).

@@ -17,7 +17,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "julia_fractal" || w == "blob" || w == "sor" || w == "prism" || w == "lathe" || w == "text" || w == "polygon" || w == "height_field" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "julia_fractal" || w == "blob" || w == "sor" || w == "sphere_sweep" || w == "prism" || w == "lathe" || w == "text" || w == "polygon" || w == "height_field" ||
          is_csg_keyword(w);
 }
 
@@ -95,6 +95,47 @@ LatheDesc Parser::parse_lathe_parameters() {
     // quadratic_spline: between the second point and the last; the first sets a slope.
     for (std::size_t i = 1; i + 1 < p.size(); ++i) d.segments.push_back(PlaneCurve::quadratic_spline({p[i - 1], p[i], p[i + 1]}));
   }
+  return d;
+}
+
+SphereSweepDesc Parser::parse_sphere_sweep_parameters() {
+  // sphere_sweep { linear_spline | b_spline | cubic_spline N, <c1>, r1, … [tolerance T] }: the
+  // spline kind comes first and is required (as in POV-Ray 3.7).
+  SphereSweepDesc d;
+  const TokenRef kind = next();
+  if (kind->is_word("linear_spline")) {
+    d.kind = SphereSweep::Kind::linear_spline;
+  } else if (kind->is_word("b_spline")) {
+    d.kind = SphereSweep::Kind::b_spline;
+  } else if (kind->is_word("cubic_spline")) {
+    d.kind = SphereSweep::Kind::cubic_spline;
+  } else {
+    error_expected("linear_spline, b_spline or cubic_spline", kind);
+  }
+  const Where count_at = peek().where();
+  // Read like a vector component, so that `4 <0, 1, 0>` (no comma) is not 4 < <…>.
+  // POV-Ray truncates a fractional count (2.5 reads as 2).
+  const double n = std::trunc(
+      scalar_of(parse_additive(), count_at, "a float for the number of spheres of the sphere_sweep"));
+  const int least = SphereSweep::minimum_spheres(d.kind);
+  if (n > 1e7) error(count_at, "too many spheres for a sphere_sweep");
+  // POV-Ray's own message for too few: "Too few modeling spheres for interpolation".
+  if (n < least)
+    error(count_at, fmt::format("too few spheres for a {} sphere_sweep: {} given, at least {} needed", kind->text,
+                                static_cast<long long>(n), least));
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    accept(",");
+    const Vec3 c = parse_vector("the centre of a sphere of the sphere_sweep");
+    accept(",");
+    const Where r_at = peek().where();
+    // The radius too: `1 <2, 0, 0>` is a radius and the next centre, not a comparison.
+    const double r = scalar_of(parse_additive(), r_at, "a float for the radius of a sphere of the sphere_sweep");
+    // A negative radius is accepted, as by POV-Ray: the ball of radius |r| (the solid is where
+    // |x − c(s)|² ≤ r(s)²).
+    d.spheres.push_back({c, r});
+  }
+  // POV-Ray's self-shadowing depth; read (any value, as POV-Ray) and not needed by the exact roots.
+  if (accept_word("tolerance")) d.tolerance = parse_float("the sphere_sweep's tolerance");
   return d;
 }
 
@@ -464,6 +505,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_polygon_parameters();
   } else if (w == "height_field") {
     o.primitive = parse_height_field_parameters(keyword);
+  } else if (w == "sphere_sweep") {
+    o.primitive = parse_sphere_sweep_parameters();
   } else if (w == "sor") {
     // sor { n, <r0, y0>, … <r(n−1), y(n−1)> [open] [sturm] }
     SorDesc d;

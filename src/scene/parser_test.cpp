@@ -690,7 +690,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 pigment { rgb 1 } }
     lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
     ovus { 1, 0.5 }
-    #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
+    #declare B = lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
     object { B }
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
@@ -702,7 +702,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lemon'", "'ovus'", "'sphere_sweep'",   "'tiling'",
+  std::vector<std::string> expected = {"'lemon'", "'ovus'", "'tiling'",
                                        "'caustics'", "'irid'", "'pavement'", "'rainbow'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -1462,6 +1462,31 @@ TEST(ParserShapes, SurfacesOfRevolution) {
                        "a sor's points must rise"));
   EXPECT_TRUE(contains(parse_error("sor { 4, <0, 0>, <-1, 1>, <1, 2>, <0, 3> }").what(), "must not be negative"));
   EXPECT_TRUE(contains(parse_error("sor { 4, 0, 1, 2, 3 }").what(), "2-D vectors"));
+}
+
+// sphere_sweep { kind N, <c>, r, … [tolerance T] }: POV-Ray's minimum counts (2 linear, 4 for
+// the splines), a fractional count truncated, commas optional, negative radii accepted.
+TEST(ParserShapes, SphereSweeps) {
+  const auto scene = parse(
+      "sphere_sweep { b_spline 4.7, <0, 0, 0>, 0.5 <1, 0, 0> 0.25, <2, 1, 0>, -0.5, <3, 0, 0>, 1 tolerance 1e-4 "
+      "pigment { rgb 1 } }\n"
+      "sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 scale 2 }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& d = std::get<SphereSweepDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(d.kind, SphereSweep::Kind::b_spline);
+  ASSERT_EQ(d.spheres.size(), 4u);
+  EXPECT_DOUBLE_EQ(d.spheres[1].radius, 0.25);
+  EXPECT_DOUBLE_EQ(d.spheres[2].radius, -0.5);
+  EXPECT_DOUBLE_EQ(d.spheres[2].centre.y, 1);
+  EXPECT_DOUBLE_EQ(d.tolerance, 1e-4);
+  EXPECT_TRUE(scene.warnings.empty());
+  const auto error = parse_error("sphere_sweep { cubic_spline 3, <0, 0, 0>, 1, <1, 0, 0>, 1, <2, 0, 0>, 1 }");
+  EXPECT_TRUE(contains(error.what(), "too few spheres for a cubic_spline sphere_sweep: 3 given, at least 4"))
+      << error.what();
+  EXPECT_TRUE(contains(parse_error("sphere_sweep { linear_spline 1, <0, 0, 0>, 1 }").what(), "at least 2"));
+  EXPECT_TRUE(contains(parse_error("sphere_sweep { 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }").what(),
+                       "linear_spline, b_spline or cubic_spline"));
+  EXPECT_TRUE(contains(parse_error("sphere_sweep { linear_spline 2, <0, 0, 0>, 1 }").what(), "expected"));
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/sphere_sweep.hpp"
 #include "geometry/text.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
@@ -121,6 +122,14 @@ struct SorDesc {
   std::vector<Sor::Point> points;
   bool open = false;
   bool sturm = false;
+};
+
+// sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, … [tolerance T] }: the
+// spheres as written (geometry/sphere_sweep.hpp); the tolerance is kept, unused.
+struct SphereSweepDesc {
+  SphereSweep::Kind kind = SphereSweep::Kind::linear_spline;
+  std::vector<SphereSweep::Sphere> spheres;
+  double tolerance = 1e-6;
 };
 
 // blob { [threshold T] sphere { C, R, [strength] S … } cylinder { A, B, R, [strength] S … }
@@ -223,7 +232,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

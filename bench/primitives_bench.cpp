@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|SphereSweep|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -18,6 +18,7 @@
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/sphere_sweep.hpp"
 #include "geometry/text.hpp"
 #include "geometry/box.hpp"
 #include "geometry/cone.hpp"
@@ -217,6 +218,22 @@ void BM_SorHit(benchmark::State& state) { run(state, vase(), camera_rays({0, 0, 
 BENCHMARK(BM_SorHit);
 void BM_SorMiss(benchmark::State& state) { run(state, vase(), camera_rays({2.5, 2.5, 0}, 0.3)); }
 BENCHMARK(BM_SorMiss);
+
+// Sphere sweeps of 4 segments in a 2 × 2 region: straight segments (quadratics) and cubic ones
+// (a degree-6 and a degree-10 Sturm solve per segment the ray comes near).
+const std::vector<SphereSweep::Sphere> kSweepSpheres = {{{-1.5, -0.5, 0}, 0.25}, {{-0.8, 0.7, 0.3}, 0.35}, {{0, -0.6, -0.2}, 0.2},
+                                                       {{0.8, 0.6, 0.2}, 0.4},  {{1.5, -0.4, 0}, 0.25},  {{1.8, 0.8, 0}, 0.2},
+                                                       {{1.2, 1.5, 0}, 0.15}};
+SphereSweep linear_sweep() { return SphereSweep(SphereSweep::Kind::linear_spline, {kSweepSpheres.begin(), kSweepSpheres.begin() + 5}, kTilt); }
+SphereSweep cubic_sweep() { return SphereSweep(SphereSweep::Kind::cubic_spline, {kSweepSpheres.begin(), kSweepSpheres.begin() + 7}, kTilt); }
+void BM_SphereSweepLinearHit(benchmark::State& state) { run(state, linear_sweep(), camera_rays({0, 0, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepLinearHit);
+void BM_SphereSweepLinearMiss(benchmark::State& state) { run(state, linear_sweep(), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepLinearMiss);
+void BM_SphereSweepCubicHit(benchmark::State& state) { run(state, cubic_sweep(), camera_rays({0, 0, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepCubicHit);
+void BM_SphereSweepCubicMiss(benchmark::State& state) { run(state, cubic_sweep(), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepCubicMiss);
 
 Prism star() {
   std::vector<Prism::Segment> segments;

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/polynomial_roots.hpp"
+#include "core/roots.hpp"
 
 namespace solidray {
 
@@ -27,14 +28,38 @@ int roots_in_unit_interval(const double* p, int n, double* roots) {
   for (int j = 0; j <= n; ++j) largest = std::max(largest, std::abs(p[j]));
   while (n > 0 && std::abs(p[n]) <= 1e-12 * largest) --n;
   if (n < 1) return 0;
+  int kept = 0;
+  if (n <= 2) {
+    // A straight segment's polynomials are quadratics: the closed form (a double root counts once).
+    double q[2];
+    const int k = solve_quadratic(n == 2 ? p[2] : 0, p[1], p[0], q);
+    for (int i = 0; i < k; ++i)
+      if (q[i] > 0 && q[i] < 1 && (kept == 0 || q[i] > roots[kept - 1])) roots[kept++] = q[i];
+    return kept;
+  }
   double high_first[kMaxSturmDegree + 1];
   for (int j = 0; j <= n; ++j) high_first[j] = p[n - j];
   int k = solve_polynomial_sturm(high_first, n, 0, 1, roots);
   // Keep the open interval: the ends are examined by the callers anyway.
-  int kept = 0;
   for (int i = 0; i < k; ++i)
     if (roots[i] > 0 && roots[i] < 1) roots[kept++] = roots[i];
   return kept;
+}
+
+// The signs p takes on [0, 1], bounded by its Bernstein coefficients (p lies within their
+// range there): −1 if p ≤ 0 throughout, +1 if p > 0 throughout, 0 when undecided.
+int sign_on_unit_interval(const double* p, int n) {
+  // b_k = Σ_(j ≤ k) C(k, j)/C(n, j)·p_j.
+  static constexpr double binomial[7][7] = {{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1},
+                                            {1, 5, 10, 10, 5, 1}, {1, 6, 15, 20, 15, 6, 1}};
+  bool all_positive = true, all_nonpositive = true;
+  for (int k = 0; k <= n; ++k) {
+    double b = 0;
+    for (int j = 0; j <= k; ++j) b += binomial[k][j] / binomial[n][j] * p[j];
+    all_positive = all_positive && b > 0;
+    all_nonpositive = all_nonpositive && b <= 0;
+  }
+  return all_nonpositive ? -1 : all_positive ? 1 : 0;
 }
 
 }  // namespace
@@ -126,10 +151,14 @@ int SphereSweep::segment_intervals(const Segment& seg, const Vec3& base, const V
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) D[i + j] += seg.r[i] * seg.r[j] - dot(w[i], w[j]);
   const int dn = 2 * n;
+  // No ball of the segment meets the ray where D's Bernstein bound is ≤ 0 (most rays that
+  // pass the bounding sphere); where it is > 0 throughout, D has no roots to find.
+  const int sign = sign_on_unit_interval(D, dn);
+  if (sign < 0) return 0;
   double cuts[kMaxSturmDegree + 2];
   int m = 0;
   cuts[m++] = 0;
-  m += roots_in_unit_interval(D, dn, cuts + 1);
+  if (sign == 0) m += roots_in_unit_interval(D, dn, cuts + 1);
   cuts[m++] = 1;
   // The stationary points of a ∓ √D: 4a′²D − D′² = 0 (degree 4n − 2).
   double ad[3] = {0, 0, 0}, Dd[6] = {0, 0, 0, 0, 0, 0};

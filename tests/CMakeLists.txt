@@ -171,6 +171,9 @@ image_test(sors 320 240 40 0.005)
 # sphere_sweep: a linear_spline tube of varying radius, a b_spline coil, a cubic_spline, one in
 # a difference, under two lights (97.0 dB when added).
 image_test(sphere_sweeps 320 240 40 0.005)
+# ovus: eggs pointed up and down, one that is its top sphere, one turned, one in a difference
+# (97.0 dB when added).
+image_test(ovus 320 240 40 0.005)
 # prism: a linear frame (even-odd), an unclosed polygon, a bezier_spline outline, a conic
 # sweep, an open one, one in CSG (97.0 dB when added).
 image_test(prisms 320 240 40 0.005)

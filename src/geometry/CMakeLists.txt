@@ -14,6 +14,7 @@ add_library(solidray_geometry
   julia_fractal.cpp
   blob.cpp
   sor.cpp
+  ovus.cpp
   sphere_sweep.cpp
   prism.cpp
   text.cpp
@@ -46,6 +47,7 @@ solidray_add_tests(geometry_test solidray_geometry
   julia_fractal_test.cpp
   blob_test.cpp
   sor_test.cpp
+  ovus_test.cpp
   sphere_sweep_test.cpp
   prism_test.cpp
   text_test.cpp

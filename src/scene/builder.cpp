@@ -28,6 +28,7 @@
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/text.hpp"
+#include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/sphere_sweep.hpp"
 #include "geometry/torus.hpp"
@@ -229,6 +230,11 @@ class ShapeBuilder {
               } catch (const InputError& e) {
                 throw InputError(object.loc, e.what());
               }
+            },
+            [&](const OvusDesc& d) {
+              positive(d.bottom_radius, "ovus bottom radius");
+              positive(d.top_radius, "ovus top radius");
+              return primitive(std::make_unique<Ovus>(d.bottom_radius, d.top_radius, world, inv));
             },
             [&](const SphereSweepDesc& d) -> std::unique_ptr<Shape> {
               try {

@@ -15,7 +15,7 @@ namespace solidray {
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
-      "lemon", "ovus", "parametric"};
+      "lemon", "parametric"};
   return words.contains(w);
 }
 

@@ -689,7 +689,6 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
     lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 pigment { rgb 1 } }
     lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
-    ovus { 1, 0.5 }
     #declare B = lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
     object { B }
     sphere { 0, 1
@@ -702,7 +701,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lemon'", "'ovus'", "'tiling'",
+  std::vector<std::string> expected = {"'lemon'", "'tiling'",
                                        "'caustics'", "'irid'", "'pavement'", "'rainbow'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -1487,6 +1486,17 @@ TEST(ParserShapes, SphereSweeps) {
   EXPECT_TRUE(contains(parse_error("sphere_sweep { 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }").what(),
                        "linear_spline, b_spline or cubic_spline"));
   EXPECT_TRUE(contains(parse_error("sphere_sweep { linear_spline 2, <0, 0, 0>, 1 }").what(), "expected"));
+}
+
+// ovus { bottom_radius, top_radius }: two floats, then the object modifiers.
+TEST(ParserShapes, Ovus) {
+  const auto scene = parse("ovus { 1, 0.6 pigment { rgb 1 } translate y }\novus { 0.5 2 }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& d = std::get<OvusDesc>(scene.objects[0].primitive);
+  EXPECT_DOUBLE_EQ(d.bottom_radius, 1);
+  EXPECT_DOUBLE_EQ(d.top_radius, 0.6);
+  EXPECT_DOUBLE_EQ(std::get<OvusDesc>(scene.objects[1].primitive).top_radius, 2);
+  EXPECT_TRUE(scene.warnings.empty());
 }
 
 }  // namespace

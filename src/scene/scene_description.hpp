@@ -21,6 +21,7 @@
 #include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/sphere_sweep.hpp"
 #include "geometry/text.hpp"
@@ -122,6 +123,11 @@ struct SorDesc {
   std::vector<Sor::Point> points;
   bool open = false;
   bool sturm = false;
+};
+
+// ovus { bottom_radius, top_radius } (geometry/ovus.hpp).
+struct OvusDesc {
+  double bottom_radius = 1, top_radius = 0.5;
 };
 
 // sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, … [tolerance T] }: the
@@ -232,7 +238,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, OvusDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

@@ -174,6 +174,9 @@ image_test(sphere_sweeps 320 240 40 0.005)
 # ovus: eggs pointed up and down, one that is its top sphere, one turned, one in a difference
 # (97.0 dB when added).
 image_test(ovus 320 240 40 0.005)
+# lemon (POV-Ray 3.7.1, not in Debian's 3.7.0): the reference is solidray's render, checked
+# against POV-Ray isosurfaces of the same lemons (67.8 dB when added).
+image_test(lemons 320 240 40 0.005)
 # prism: a linear frame (even-odd), an unclosed polygon, a bezier_spline outline, a conic
 # sweep, an open one, one in CSG (97.0 dB when added).
 image_test(prisms 320 240 40 0.005)

@@ -15,6 +15,7 @@ add_library(solidray_geometry
   blob.cpp
   sor.cpp
   ovus.cpp
+  lemon.cpp
   sphere_sweep.cpp
   prism.cpp
   text.cpp
@@ -48,6 +49,7 @@ solidray_add_tests(geometry_test solidray_geometry
   blob_test.cpp
   sor_test.cpp
   ovus_test.cpp
+  lemon_test.cpp
   sphere_sweep_test.cpp
   prism_test.cpp
   text_test.cpp

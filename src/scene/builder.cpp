@@ -28,6 +28,7 @@
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
 #include "geometry/text.hpp"
+#include "geometry/lemon.hpp"
 #include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/sphere_sweep.hpp"
@@ -227,6 +228,21 @@ class ShapeBuilder {
             [&](const SorDesc& d) -> std::unique_ptr<Shape> {
               try {
                 return primitive(std::make_unique<Sor>(d.points, d.open, d.sturm, world, inv));
+              } catch (const InputError& e) {
+                throw InputError(object.loc, e.what());
+              }
+            },
+            [&](const LemonDesc& d) -> std::unique_ptr<Shape> {
+              try {
+                auto lemon = std::make_unique<Lemon>(d.base, d.base_radius, d.cap, d.cap_radius, d.inner_radius,
+                                                     d.open, world, inv);
+                // POV-Ray 3.7.1's rule: too small an inner radius is replaced by the smallest, with a warning.
+                if (lemon->used_minimal_radius())
+                  scene_.warnings.push_back(format_diagnostic(
+                      object.loc, "warning",
+                      fmt::format("the lemon's inner radius {:g} is too small; its smallest value {:.6g} is used",
+                                  d.inner_radius, lemon->inner_radius())));
+                return primitive(std::move(lemon));
               } catch (const InputError& e) {
                 throw InputError(object.loc, e.what());
               }

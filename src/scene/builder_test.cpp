@@ -235,5 +235,21 @@ TEST(Builder, TheCameraStartsInsideTheObjectsThatHoldIt) {
   EXPECT_DOUBLE_EQ(under.interiors[under.camera_interiors[0]].ior, 1.33);
 }
 
+// A lemon's inner radius too small is replaced by the smallest one, with a warning at the
+// object (POV-Ray 3.7.1's documented rule); end radii must not be negative.
+TEST(Builder, LemonInnerRadiusTooSmallWarns) {
+  SceneDescription d;
+  auto file = std::make_shared<SourceFile>(SourceFile{"s.pov", "lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 0.1 }\n"});
+  ObjectDesc lemon{LemonDesc{{0, 0, 0}, {0, 1, 0}, 0.5, 0.5, 0.1, false}};
+  lemon.loc = {file, 1, 1};
+  d.objects.push_back(lemon);
+  const Scene s = build_scene(d);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("s.pov:1:1: warning: the lemon's inner radius 0.1 is too small"), std::string::npos)
+      << s.warnings[0];
+  d.objects[0].primitive = LemonDesc{{0, 0, 0}, {0, 1, 0}, -0.5, 0.5, 1, false};
+  EXPECT_THROW(build_scene(d), InputError);
+}
+
 }  // namespace
 }  // namespace solidray

@@ -635,7 +635,7 @@ TEST(ParserExamples, TraceInsideAndExtentsUseTheObjectsGeometry) {
   EXPECT_EQ(v("min_extent(intersection { sphere { 0, 1 } box { <0.5, -2, -2>, 2 } })"), "0.5000,-1.0000,-1.0000");
   // Not an object, and an object solidray cannot draw yet.
   EXPECT_TRUE(contains(parse_error("#declare V = trace(1, 0, y);").what(), "expected an object")) << "";
-  auto scene = parse("#declare T = lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }\n#declare V = trace(T, -z, z);\nsphere { V, 1 }");
+  auto scene = parse("#declare T = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n#declare V = trace(T, -z, z);\nsphere { V, 1 }");
   std::string all;
   for (const auto& w : scene.warnings) all += w + "\n";
   EXPECT_TRUE(contains(all, "trace() of an object solidray cannot draw")) << all;
@@ -643,7 +643,7 @@ TEST(ParserExamples, TraceInsideAndExtentsUseTheObjectsGeometry) {
 
 TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
   // A union of unsupported objects only is a placeholder, and fits an array of objects.
-  auto scene = parse("#declare U = union { lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 } }\n"
+  auto scene = parse("#declare U = union { parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> } }\n"
                      "#declare A = array[2]\n#declare A[0] = sphere { 0, 1 }\n#declare A[1] = U\n"
                      "object { U }\nsphere { 0, 1 }");
   EXPECT_EQ(scene.objects.size(), 1u);

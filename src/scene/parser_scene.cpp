@@ -15,7 +15,7 @@ namespace solidray {
 // POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
 bool is_unsupported_object(std::string_view w) {
   static const std::set<std::string, std::less<>> words = {
-      "lemon", "parametric"};
+      "parametric"};
   return words.contains(w);
 }
 
@@ -487,6 +487,8 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
         c->open = true;
       else if (auto* k = std::get_if<ConeDesc>(&object.primitive))
         k->open = true;
+      else if (auto* l = std::get_if<LemonDesc>(&object.primitive))
+        l->open = true;
       else
         warn(t.where(), "'open' has no effect on this object; ignored");
     } else if (w == "sturm") {

@@ -17,7 +17,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "julia_fractal" || w == "blob" || w == "sor" || w == "sphere_sweep" || w == "ovus" || w == "prism" || w == "lathe" || w == "text" || w == "polygon" || w == "height_field" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "julia_fractal" || w == "blob" || w == "sor" || w == "sphere_sweep" || w == "ovus" || w == "lemon" || w == "prism" || w == "lathe" || w == "text" || w == "polygon" || w == "height_field" ||
          is_csg_keyword(w);
 }
 
@@ -505,6 +505,20 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = parse_polygon_parameters();
   } else if (w == "height_field") {
     o.primitive = parse_height_field_parameters(keyword);
+  } else if (w == "lemon") {
+    // lemon { <base>, base_radius, <cap>, cap_radius, inner_radius }: POV-Ray 3.7.1's syntax
+    // (its `open` and `sturm` come with the object modifiers).
+    LemonDesc d;
+    d.base = parse_vector("the lemon's base point");
+    accept(",");
+    d.base_radius = parse_float("the lemon's base radius");
+    accept(",");
+    d.cap = parse_vector("the lemon's cap point");
+    accept(",");
+    d.cap_radius = parse_float("the lemon's cap radius");
+    accept(",");
+    d.inner_radius = parse_float("the lemon's inner radius");
+    o.primitive = d;
   } else if (w == "ovus") {
     // ovus { bottom_radius, top_radius }: both positive (POV-Ray says "Ovus radii must be positive"
     // — checked in the builder like the other shapes' sizes).

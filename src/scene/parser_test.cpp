@@ -687,9 +687,9 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 pigment { rgb 1 } }
-    lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
-    #declare B = lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
+    parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> pigment { rgb 1 } }
+    parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
+    #declare B = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
     object { B }
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
@@ -701,12 +701,12 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     rainbow { angle 42.5 width 5 distance 1000 direction z color_map { [0 rgb 1] [1 rgb 0] } }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lemon'", "'tiling'",
+  std::vector<std::string> expected = {"'parametric'", "'tiling'",
                                        "'caustics'", "'irid'", "'pavement'", "'rainbow'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'lemon' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'parametric' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
@@ -1496,6 +1496,19 @@ TEST(ParserShapes, Ovus) {
   EXPECT_DOUBLE_EQ(d.bottom_radius, 1);
   EXPECT_DOUBLE_EQ(d.top_radius, 0.6);
   EXPECT_DOUBLE_EQ(std::get<OvusDesc>(scene.objects[1].primitive).top_radius, 2);
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
+// lemon { <base>, base_radius, <cap>, cap_radius, inner_radius [open] [sturm] } (POV-Ray 3.7.1).
+TEST(ParserShapes, Lemon) {
+  const auto scene = parse("lemon { <0, -1, 0>, 0.5, <0, 1, 0>, 0, 3 open sturm pigment { rgb 1 } }");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const auto& d = std::get<LemonDesc>(scene.objects[0].primitive);
+  EXPECT_DOUBLE_EQ(d.base.y, -1);
+  EXPECT_DOUBLE_EQ(d.base_radius, 0.5);
+  EXPECT_DOUBLE_EQ(d.cap_radius, 0);
+  EXPECT_DOUBLE_EQ(d.inner_radius, 3);
+  EXPECT_TRUE(d.open);
   EXPECT_TRUE(scene.warnings.empty());
 }
 

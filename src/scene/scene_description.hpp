@@ -21,6 +21,7 @@
 #include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/lemon.hpp"
 #include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/sphere_sweep.hpp"
@@ -128,6 +129,13 @@ struct SorDesc {
 // ovus { bottom_radius, top_radius } (geometry/ovus.hpp).
 struct OvusDesc {
   double bottom_radius = 1, top_radius = 0.5;
+};
+
+// lemon { <base>, base_radius, <cap>, cap_radius, inner_radius [open] } (geometry/lemon.hpp).
+struct LemonDesc {
+  Vec3 base{0, 0, 0}, cap{0, 1, 0};
+  double base_radius = 0, cap_radius = 0, inner_radius = 1;
+  bool open = false;
 };
 
 // sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, … [tolerance T] }: the
@@ -238,7 +246,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, OvusDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, OvusDesc, LemonDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

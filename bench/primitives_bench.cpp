@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|SphereSweep|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|SphereSweep|Ovus|Lemon|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,6 +17,8 @@
 #include "geometry/lathe.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/lemon.hpp"
+#include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
 #include "geometry/sphere_sweep.hpp"
 #include "geometry/text.hpp"
@@ -234,6 +236,16 @@ void BM_SphereSweepCubicHit(benchmark::State& state) { run(state, cubic_sweep(),
 BENCHMARK(BM_SphereSweepCubicHit);
 void BM_SphereSweepCubicMiss(benchmark::State& state) { run(state, cubic_sweep(), camera_rays({2.5, 2.5, 0}, 0.3)); }
 BENCHMARK(BM_SphereSweepCubicMiss);
+
+// An egg (two spheres and a spindle torus's quartic) and a lemon with flat ends.
+void BM_OvusHit(benchmark::State& state) { run(state, Ovus(1, 0.5, Transform::translate({0, -0.7, 0}).then(kTilt)), camera_rays({0, 0, 0}, 0.5)); }
+BENCHMARK(BM_OvusHit);
+void BM_OvusMiss(benchmark::State& state) { run(state, Ovus(1, 0.5, Transform::translate({0, -0.7, 0}).then(kTilt)), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_OvusMiss);
+void BM_LemonHit(benchmark::State& state) { run(state, Lemon({0, -1, 0}, 0.5, {0, 1, 0}, 0.3, 1.5, false, kTilt), camera_rays({0, 0, 0}, 0.4)); }
+BENCHMARK(BM_LemonHit);
+void BM_LemonMiss(benchmark::State& state) { run(state, Lemon({0, -1, 0}, 0.5, {0, 1, 0}, 0.3, 1.5, false, kTilt), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_LemonMiss);
 
 Prism star() {
   std::vector<Prism::Segment> segments;

@@ -73,12 +73,15 @@ void Lemon::object_spans(const Ray& r, SpanList& out) const {
   const double speed = length(r.direction);
   if (!(speed > 0)) return;
   const Vec3 u = r.direction / speed;
+  // The bounding sphere about the axis's middle (radius² = r_max² + ¼) culls most misses.
+  const Vec3 middle{0, 0, 0.5};
+  const Vec3 to_middle = middle - r.origin;
+  const double along = dot(to_middle, u);
+  if (length_squared(to_middle - along * u) > r_max_ * r_max_ + 0.25) return;
   // τ = speed·t − s0 from the ray's closest approach to the circle's centre height on the axis.
   const Vec3 centre{0, 0, h_};
   const double s0 = dot(centre - r.origin, u);
   const Vec3 o = r.origin + s0 * u;
-  const double reach = r_max_ + std::max(h_, 1 - h_) + std::abs(h_) + 1;
-  if (length_squared(o - centre) > reach * reach) return;
   std::array<Crossing, 8> found;
   std::size_t n = 0;
   auto emit = [&](double tau, std::int32_t part) { found[n++] = {(s0 + tau) / speed, part}; };

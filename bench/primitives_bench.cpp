@@ -237,6 +237,17 @@ BENCHMARK(BM_SphereSweepCubicHit);
 void BM_SphereSweepCubicMiss(benchmark::State& state) { run(state, cubic_sweep(), camera_rays({2.5, 2.5, 0}, 0.3)); }
 BENCHMARK(BM_SphereSweepCubicMiss);
 
+// A long sweep: a helix of 400 spheres (399 straight segments) around the view axis, through
+// the hierarchy over its segments.
+SphereSweep helix_sweep() {
+  std::vector<SphereSweep::Sphere> helix;
+  for (int i = 0; i < 400; ++i)
+    helix.push_back({{std::cos(0.2 * i), 0.006 * i - 1.2, std::sin(0.2 * i)}, 0.08});
+  return SphereSweep(SphereSweep::Kind::linear_spline, helix, kTilt);
+}
+void BM_SphereSweepLongHelixHit(benchmark::State& state) { run(state, helix_sweep(), camera_rays({0, 0, 0}, 0.8)); }
+BENCHMARK(BM_SphereSweepLongHelixHit);
+
 // An egg (two spheres and a spindle torus's quartic) and a lemon with flat ends.
 void BM_OvusHit(benchmark::State& state) { run(state, Ovus(1, 0.5, Transform::translate({0, -0.7, 0}).then(kTilt)), camera_rays({0, 0, 0}, 0.5)); }
 BENCHMARK(BM_OvusHit);

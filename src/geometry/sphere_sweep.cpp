@@ -121,6 +121,52 @@ SphereSweep::SphereSweep(Kind kind, const std::vector<Sphere>& spheres, const Tr
     static constexpr double w[4][4] = {{0, 1, 0, 0}, {-0.5, 0, 0.5, 0}, {1, -2.5, 2, -0.5}, {-0.5, 1.5, -1.5, 0.5}};
     for (int i = 0; i + 3 < n; ++i) add(w, i, 3);
   }
+  build_hierarchy();
+}
+
+void SphereSweep::build_hierarchy() {
+  constexpr std::size_t kLeafSize = 4;
+  if (segments_.size() <= 2 * kLeafSize) return;
+  std::vector<std::int32_t> order(segments_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int32_t>(i);
+  build_node(order, 0, static_cast<std::int32_t>(order.size()));
+  // The segments in the hierarchy's order, so that a leaf's are consecutive (a hit's part is
+  // an index into this order).
+  std::vector<Segment> sorted;
+  sorted.reserve(segments_.size());
+  for (std::int32_t i : order) sorted.push_back(segments_[static_cast<std::size_t>(i)]);
+  segments_ = std::move(sorted);
+}
+
+std::int32_t SphereSweep::build_node(std::vector<std::int32_t>& order, std::int32_t first, std::int32_t count) {
+  const std::int32_t index = static_cast<std::int32_t>(nodes_.size());
+  nodes_.emplace_back();
+  Bounds3 box, centres;
+  for (std::int32_t i = first; i < first + count; ++i) {
+    const Segment& s = segments_[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])];
+    box.grow(s.box);
+    centres.grow(s.centre);
+  }
+  nodes_[static_cast<std::size_t>(index)].box = box;
+  if (count <= 4) {
+    nodes_[static_cast<std::size_t>(index)].first = first;
+    nodes_[static_cast<std::size_t>(index)].count = count;
+    return index;
+  }
+  // Median split along the widest spread of the segments' centres.
+  const Vec3 extent = centres.hi - centres.lo;
+  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+  const std::int32_t half = count / 2;
+  std::nth_element(order.begin() + first, order.begin() + first + half, order.begin() + first + count,
+                   [&](std::int32_t a, std::int32_t b) {
+                     const double ca = segments_[static_cast<std::size_t>(a)].centre[axis];
+                     const double cb = segments_[static_cast<std::size_t>(b)].centre[axis];
+                     return ca < cb || (ca == cb && a < b);
+                   });
+  build_node(order, first, half);
+  const std::int32_t right = build_node(order, first + half, count - half);
+  nodes_[static_cast<std::size_t>(index)].right = right;
+  return index;
 }
 
 Vec3 SphereSweep::centre_at(const Segment& seg, double s) {
@@ -234,18 +280,38 @@ void SphereSweep::object_spans(const Ray& r, SpanList& out) const {
   };
   thread_local std::vector<Interval> found;
   found.clear();
-  for (std::size_t k = 0; k < segments_.size(); ++k) {
+  auto visit = [&](std::size_t k) {
     const Segment& seg = segments_[k];
     // Measure τ from the ray's closest approach to the segment's bounding sphere, so that the
     // polynomials' coefficients are O(segment size) wherever the ray starts.
     const Vec3 oc = seg.centre - r.origin;
     const double along = dot(oc, u);
     const Vec3 across = oc - along * u;
-    if (dot(across, across) > seg.reach * seg.reach) continue;
+    if (dot(across, across) > seg.reach * seg.reach) return;
     double lo[kMaxIntervals], hi[kMaxIntervals];
     const int n = segment_intervals(seg, r.origin + along * u, u, lo, hi);
     for (int i = 0; i < n; ++i)
       found.push_back({(along + lo[i]) / speed, (along + hi[i]) / speed, static_cast<std::int32_t>(k)});
+  };
+  if (nodes_.empty()) {
+    for (std::size_t k = 0; k < segments_.size(); ++k) visit(k);
+  } else {
+    // Depth-first through the boxes the whole line meets (spans are not clipped to t ≥ 0).
+    std::int32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const std::int32_t index = stack[--top];
+      const Node& node = nodes_[static_cast<std::size_t>(index)];
+      double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+      if (!node.box.clip(r, t0, t1)) continue;
+      if (node.count > 0) {
+        for (std::int32_t k = node.first; k < node.first + node.count; ++k) visit(static_cast<std::size_t>(k));
+      } else {
+        stack[top++] = node.right;
+        stack[top++] = index + 1;
+      }
+    }
   }
   if (found.empty()) return;
   // The union of the segments' intervals.

@@ -74,7 +74,18 @@ class SphereSweep final : public TransformedShape {
   static Vec3 centre_at(const Segment& seg, double s);
   static double radius_at(const Segment& seg, double s);
 
+  // A bounding-volume hierarchy over the segments' boxes for long sweeps (a leaf holds
+  // `count` > 0 segments from `first`; an inner node's children are the next node and `right`),
+  // so a ray tests O(log n) boxes instead of every segment. Empty for short sweeps.
+  struct Node {
+    Bounds3 box;
+    std::int32_t first = 0, count = 0, right = 0;
+  };
+  void build_hierarchy();
+  std::int32_t build_node(std::vector<std::int32_t>& order, std::int32_t first, std::int32_t count);
+
   std::vector<Segment> segments_;
+  std::vector<Node> nodes_;
   Bounds3 box_;
 };
 

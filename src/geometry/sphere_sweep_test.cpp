@@ -112,6 +112,21 @@ TEST(SphereSweep, Properties) {
   }
 }
 
+// Long sweeps go through the hierarchy over their segments: a helix of 40 spheres (39 straight
+// segments) and of 30 (27 Catmull–Rom ones), with the same checks.
+TEST(SphereSweep, LongSweepsThroughTheHierarchy) {
+  for (Kind kind : {Kind::linear_spline, Kind::cubic_spline}) {
+    SCOPED_TRACE(int(kind));
+    std::vector<SphereSweep::Sphere> helix;
+    const int n = kind == Kind::linear_spline ? 40 : 30;
+    for (int i = 0; i < n; ++i)
+      helix.push_back({{std::cos(0.5 * i), 0.08 * i - 1.2, std::sin(0.5 * i)}, 0.12 + 0.05 * std::sin(0.7 * i)});
+    const SphereSweep sweep(kind, helix);
+    testing::check_shape_properties(sweep, [&](const Vec3& p) { return sweep_distance(kind, helix, p); },
+                                    {sweep.bounds(), 6, 1500});
+  }
+}
+
 // A linear segment is two spheres and the cone that touches both: the ray along the axis
 // meets the bigger end sphere's far side, one across meets the cone at its tangent distance.
 TEST(SphereSweep, LinearSegmentIsSpheresAndTangentCone) {

@@ -32,7 +32,15 @@ int roots_in_unit_interval(const double* p, int n, double* roots) {
   if (n <= 2) {
     // A straight segment's polynomials are quadratics: the closed form (a double root counts once).
     double q[2];
-    const int k = solve_quadratic(n == 2 ? p[2] : 0, p[1], p[0], q);
+    int k = solve_quadratic(n == 2 ? p[2] : 0, p[1], p[0], q);
+    // A double root whose discriminant rounds below 0 is still reported, at the vertex: a
+    // constant-radius segment's stationary polynomial is a perfect square, and losing its
+    // root loses the ray's entry point (an extra candidate or cut costs nothing: callers
+    // evaluate candidates and test the sign between cuts).
+    if (k == 0 && n == 2) {
+      q[0] = -p[1] / (2 * p[2]);
+      k = 1;
+    }
     for (int i = 0; i < k; ++i)
       if (q[i] > 0 && q[i] < 1 && (kept == 0 || q[i] > roots[kept - 1])) roots[kept++] = q[i];
     return kept;

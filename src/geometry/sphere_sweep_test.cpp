@@ -164,6 +164,21 @@ TEST(SphereSweep, MissesAndStraightSplines) {
   EXPECT_NEAR(end->t, 5 + 0.2 - 0.5, 1e-12);
 }
 
+// A constant-radius straight segment: 4a′²D − D′² is a perfect square whose discriminant can
+// round below 0 (this ray, from POV-Ray's portfolio/allobjects.pov, made a crack).
+TEST(SphereSweep, ConstantRadiusSegmentsKeepTheirDoubleStationaryPoint) {
+  const Transform t = Transform::scale(Vec3(0.3)).then(Transform::translate({1.1, 1.2, 1}));
+  const SphereSweep s(Kind::linear_spline, {{{-5, -5, 0}, 0.1}, {{-5, 5, 0}, 1}, {{5, -5, 0}, 1}, {{5, 5, 0}, 0.1}}, t);
+  for (int px = 134; px <= 138; ++px) {
+    const Ray ray{{0, 0, -6}, {-0.5 + (px + 0.5) / 200, 0.5 - (199 - px + 0.5) / 200, 1}};
+    const auto hit = s.intersect(ray, 0, inf);
+    ASSERT_TRUE(hit) << px;
+    // On the tube of radius 1 around the middle segment (object space).
+    const Vec3 p = t.inverse_point(ray.at(hit->t));
+    EXPECT_NEAR(std::sqrt((p.x + p.y) * (p.x + p.y) / 2 + p.z * p.z), 1, 1e-9) << px;
+  }
+}
+
 // In CSG: a sphere cut out of the sweep leaves a hole whose wall is the sphere's.
 TEST(SphereSweep, WorksInCsg) {
   std::vector<std::unique_ptr<Shape>> children;

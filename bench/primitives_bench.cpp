@@ -1,6 +1,6 @@
 // Cost of one nearest-hit query per ray for each analytic primitive (a hit set aimed at the
 // shape and a miss set that passes close by), and of the polynomial root solvers.
-// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
+// Run: build/bench/solidray-microbench --benchmark_filter='Box|Disc|Cylinder|Cone|Quadric|Torus|Superellipsoid|Blob|Sor|SphereSweep|Ovus|Lemon|Prism|Text|Lathe|Polygon|HeightField|Isosurface|Julia|Poly|Triangle|Patch|Solve|FirstQuartic'
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -17,7 +17,10 @@
 #include "geometry/lathe.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/lemon.hpp"
+#include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/sphere_sweep.hpp"
 #include "geometry/text.hpp"
 #include "geometry/box.hpp"
 #include "geometry/cone.hpp"
@@ -217,6 +220,43 @@ void BM_SorHit(benchmark::State& state) { run(state, vase(), camera_rays({0, 0, 
 BENCHMARK(BM_SorHit);
 void BM_SorMiss(benchmark::State& state) { run(state, vase(), camera_rays({2.5, 2.5, 0}, 0.3)); }
 BENCHMARK(BM_SorMiss);
+
+// Sphere sweeps of 4 segments in a 2 × 2 region: straight segments (quadratics) and cubic ones
+// (a degree-6 and a degree-10 Sturm solve per segment the ray comes near).
+const std::vector<SphereSweep::Sphere> kSweepSpheres = {{{-1.5, -0.5, 0}, 0.25}, {{-0.8, 0.7, 0.3}, 0.35}, {{0, -0.6, -0.2}, 0.2},
+                                                       {{0.8, 0.6, 0.2}, 0.4},  {{1.5, -0.4, 0}, 0.25},  {{1.8, 0.8, 0}, 0.2},
+                                                       {{1.2, 1.5, 0}, 0.15}};
+SphereSweep linear_sweep() { return SphereSweep(SphereSweep::Kind::linear_spline, {kSweepSpheres.begin(), kSweepSpheres.begin() + 5}, kTilt); }
+SphereSweep cubic_sweep() { return SphereSweep(SphereSweep::Kind::cubic_spline, {kSweepSpheres.begin(), kSweepSpheres.begin() + 7}, kTilt); }
+void BM_SphereSweepLinearHit(benchmark::State& state) { run(state, linear_sweep(), camera_rays({0, 0, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepLinearHit);
+void BM_SphereSweepLinearMiss(benchmark::State& state) { run(state, linear_sweep(), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepLinearMiss);
+void BM_SphereSweepCubicHit(benchmark::State& state) { run(state, cubic_sweep(), camera_rays({0, 0, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepCubicHit);
+void BM_SphereSweepCubicMiss(benchmark::State& state) { run(state, cubic_sweep(), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_SphereSweepCubicMiss);
+
+// A long sweep: a helix of 400 spheres (399 straight segments) around the view axis, through
+// the hierarchy over its segments.
+SphereSweep helix_sweep() {
+  std::vector<SphereSweep::Sphere> helix;
+  for (int i = 0; i < 400; ++i)
+    helix.push_back({{std::cos(0.2 * i), 0.006 * i - 1.2, std::sin(0.2 * i)}, 0.08});
+  return SphereSweep(SphereSweep::Kind::linear_spline, helix, kTilt);
+}
+void BM_SphereSweepLongHelixHit(benchmark::State& state) { run(state, helix_sweep(), camera_rays({0, 0, 0}, 0.8)); }
+BENCHMARK(BM_SphereSweepLongHelixHit);
+
+// An egg (two spheres and a spindle torus's quartic) and a lemon with flat ends.
+void BM_OvusHit(benchmark::State& state) { run(state, Ovus(1, 0.5, Transform::translate({0, -0.7, 0}).then(kTilt)), camera_rays({0, 0, 0}, 0.5)); }
+BENCHMARK(BM_OvusHit);
+void BM_OvusMiss(benchmark::State& state) { run(state, Ovus(1, 0.5, Transform::translate({0, -0.7, 0}).then(kTilt)), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_OvusMiss);
+void BM_LemonHit(benchmark::State& state) { run(state, Lemon({0, -1, 0}, 0.5, {0, 1, 0}, 0.3, 1.5, false, kTilt), camera_rays({0, 0, 0}, 0.4)); }
+BENCHMARK(BM_LemonHit);
+void BM_LemonMiss(benchmark::State& state) { run(state, Lemon({0, -1, 0}, 0.5, {0, 1, 0}, 0.3, 1.5, false, kTilt), camera_rays({2.5, 2.5, 0}, 0.3)); }
+BENCHMARK(BM_LemonMiss);
 
 Prism star() {
   std::vector<Prism::Segment> segments;

@@ -687,10 +687,9 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 pigment { rgb 1 } }
-    lemon { <0, 0, 0>, 0.5, <0, 1, 0>, 0.5, 1 }
-    ovus { 1, 0.5 }
-    #declare B = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }
+    parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> pigment { rgb 1 } }
+    parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
+    #declare B = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
     object { B }
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
@@ -701,12 +700,11 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'lemon'", "'ovus'", "'sphere_sweep'",   "'tiling'",
-                                       "'dispersion'", "'irid'", "'pavement'"};
+  std::vector<std::string> expected = {"'parametric'", "'tiling'", "'dispersion'", "'irid'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'lemon' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'parametric' is not supported yet; ignored"));
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
@@ -1466,6 +1464,55 @@ TEST(ParserShapes, SurfacesOfRevolution) {
                        "a sor's points must rise"));
   EXPECT_TRUE(contains(parse_error("sor { 4, <0, 0>, <-1, 1>, <1, 2>, <0, 3> }").what(), "must not be negative"));
   EXPECT_TRUE(contains(parse_error("sor { 4, 0, 1, 2, 3 }").what(), "2-D vectors"));
+}
+
+// sphere_sweep { kind N, <c>, r, … [tolerance T] }: POV-Ray's minimum counts (2 linear, 4 for
+// the splines), a fractional count truncated, commas optional, negative radii accepted.
+TEST(ParserShapes, SphereSweeps) {
+  const auto scene = parse(
+      "sphere_sweep { b_spline 4.7, <0, 0, 0>, 0.5 <1, 0, 0> 0.25, <2, 1, 0>, -0.5, <3, 0, 0>, 1 tolerance 1e-4 "
+      "pigment { rgb 1 } }\n"
+      "sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 scale 2 }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& d = std::get<SphereSweepDesc>(scene.objects[0].primitive);
+  EXPECT_EQ(d.kind, SphereSweep::Kind::b_spline);
+  ASSERT_EQ(d.spheres.size(), 4u);
+  EXPECT_DOUBLE_EQ(d.spheres[1].radius, 0.25);
+  EXPECT_DOUBLE_EQ(d.spheres[2].radius, -0.5);
+  EXPECT_DOUBLE_EQ(d.spheres[2].centre.y, 1);
+  EXPECT_DOUBLE_EQ(d.tolerance, 1e-4);
+  EXPECT_TRUE(scene.warnings.empty());
+  const auto error = parse_error("sphere_sweep { cubic_spline 3, <0, 0, 0>, 1, <1, 0, 0>, 1, <2, 0, 0>, 1 }");
+  EXPECT_TRUE(contains(error.what(), "too few spheres for a cubic_spline sphere_sweep: 3 given, at least 4"))
+      << error.what();
+  EXPECT_TRUE(contains(parse_error("sphere_sweep { linear_spline 1, <0, 0, 0>, 1 }").what(), "at least 2"));
+  EXPECT_TRUE(contains(parse_error("sphere_sweep { 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }").what(),
+                       "linear_spline, b_spline or cubic_spline"));
+  EXPECT_TRUE(contains(parse_error("sphere_sweep { linear_spline 2, <0, 0, 0>, 1 }").what(), "expected"));
+}
+
+// ovus { bottom_radius, top_radius }: two floats, then the object modifiers.
+TEST(ParserShapes, Ovus) {
+  const auto scene = parse("ovus { 1, 0.6 pigment { rgb 1 } translate y }\novus { 0.5 2 }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  const auto& d = std::get<OvusDesc>(scene.objects[0].primitive);
+  EXPECT_DOUBLE_EQ(d.bottom_radius, 1);
+  EXPECT_DOUBLE_EQ(d.top_radius, 0.6);
+  EXPECT_DOUBLE_EQ(std::get<OvusDesc>(scene.objects[1].primitive).top_radius, 2);
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
+// lemon { <base>, base_radius, <cap>, cap_radius, inner_radius [open] [sturm] } (POV-Ray 3.7.1).
+TEST(ParserShapes, Lemon) {
+  const auto scene = parse("lemon { <0, -1, 0>, 0.5, <0, 1, 0>, 0, 3 open sturm pigment { rgb 1 } }");
+  ASSERT_EQ(scene.objects.size(), 1u);
+  const auto& d = std::get<LemonDesc>(scene.objects[0].primitive);
+  EXPECT_DOUBLE_EQ(d.base.y, -1);
+  EXPECT_DOUBLE_EQ(d.base_radius, 0.5);
+  EXPECT_DOUBLE_EQ(d.cap_radius, 0);
+  EXPECT_DOUBLE_EQ(d.inner_radius, 3);
+  EXPECT_TRUE(d.open);
+  EXPECT_TRUE(scene.warnings.empty());
 }
 
 }  // namespace

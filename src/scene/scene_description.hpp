@@ -21,7 +21,10 @@
 #include "geometry/height_field.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/prism.hpp"
+#include "geometry/lemon.hpp"
+#include "geometry/ovus.hpp"
 #include "geometry/sor.hpp"
+#include "geometry/sphere_sweep.hpp"
 #include "geometry/text.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
@@ -121,6 +124,26 @@ struct SorDesc {
   std::vector<Sor::Point> points;
   bool open = false;
   bool sturm = false;
+};
+
+// ovus { bottom_radius, top_radius } (geometry/ovus.hpp).
+struct OvusDesc {
+  double bottom_radius = 1, top_radius = 0.5;
+};
+
+// lemon { <base>, base_radius, <cap>, cap_radius, inner_radius [open] } (geometry/lemon.hpp).
+struct LemonDesc {
+  Vec3 base{0, 0, 0}, cap{0, 1, 0};
+  double base_radius = 0, cap_radius = 0, inner_radius = 1;
+  bool open = false;
+};
+
+// sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, … [tolerance T] }: the
+// spheres as written (geometry/sphere_sweep.hpp); the tolerance is kept, unused.
+struct SphereSweepDesc {
+  SphereSweep::Kind kind = SphereSweep::Kind::linear_spline;
+  std::vector<SphereSweep::Sphere> spheres;
+  double tolerance = 1e-6;
 };
 
 // blob { [threshold T] sphere { C, R, [strength] S … } cylinder { A, B, R, [strength] S … }
@@ -228,7 +251,7 @@ struct CsgDesc {
 // triangle's), not 416.
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
-                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
+                 SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, OvusDesc, LemonDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
                  TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the

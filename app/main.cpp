@@ -169,16 +169,11 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   if (!cl.parse_only && !streamed_png)
     film_ahead = std::async(std::launch::async, [w = cl.width, h = cl.height] { return Film(w, h); });
 
-  // Embree's and oneTBB's start-up on another core while this one parses (a few ms of the
-  // build otherwise; joined before the build, which takes the device it made).
-  std::future<void> embree_ahead = std::async(std::launch::async, [] { EmbreeScene::warm_up(); });
-
   auto start = std::chrono::steady_clock::now();
   const SceneDescription description = parse_scene_file(scene_path, parse_options);
   const double parse_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  embree_ahead.wait();
   const Scene scene = build_scene(description);
   const double build_seconds = seconds_since(start);
   if (show_warnings || cl.warnings_are_errors)

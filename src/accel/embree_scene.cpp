@@ -7,11 +7,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
-#include <utility>
 
 #include "core/float_rounding.hpp"
 #include "geometry/mesh.hpp"
@@ -230,20 +228,6 @@ struct UnboundedShape {
   }
 };
 
-// The device warm_up() made, until a scene takes it (guarded by warm_device_mutex: a scene
-// built while warm_up() runs waits for it rather than start Embree a second time).
-std::mutex warm_device_mutex;
-RTCDevice warm_device = nullptr;
-
-// A device for a new scene: the warmed-up one if there is one, else a new one.
-RTCDevice take_device() {
-  {
-    const std::lock_guard lock(warm_device_mutex);
-    if (RTCDevice d = std::exchange(warm_device, nullptr)) return d;
-  }
-  return rtcNewDevice(nullptr);
-}
-
 void error_callback(void* user, RTCError code, const char* message) {
   auto* last_error = static_cast<std::string*>(user);
   *last_error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
@@ -332,7 +316,7 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
     impl_->finite_bounds = Bounds3{b.lo - Vec3(2 * impl_->bounded.pad), b.hi + Vec3(2 * impl_->bounded.pad)};
   }
 
-  impl_->device = take_device();
+  impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) throw std::runtime_error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(impl_->device, error_callback, &impl_->last_error);
   impl_->scene = rtcNewScene(impl_->device);
@@ -391,17 +375,6 @@ EmbreeScene::EmbreeScene(std::vector<const Shape*> shapes) : impl_(std::make_uni
   }
   rtcCommitScene(impl_->scene);
   if (!impl_->last_error.empty()) throw std::runtime_error(impl_->last_error);
-}
-
-void EmbreeScene::warm_up() {
-  const std::lock_guard lock(warm_device_mutex);
-  if (warm_device) return;
-  RTCDevice device = rtcNewDevice(nullptr);
-  if (!device) return;  // the scene's own rtcNewDevice will say why
-  RTCScene scene = rtcNewScene(device);
-  rtcCommitScene(scene);
-  rtcReleaseScene(scene);
-  warm_device = device;
 }
 
 EmbreeScene::~EmbreeScene() {

@@ -39,14 +39,6 @@ class QueryRecorder {
 class EmbreeScene {
  public:
   explicit EmbreeScene(std::vector<const Shape*> shapes);
-
-  // Creates an Embree device and commits an empty scene with it — Embree's and oneTBB's
-  // start-up (the workers start, the builder's code and pages are faulted in), a few
-  // milliseconds — and keeps the device for the next EmbreeScene to take. The program calls
-  // it on another thread while the scene is parsed; calling it is never needed, and a scene
-  // built while it runs waits for it. Thread-safe; a second call before the device is taken
-  // does nothing.
-  static void warm_up();
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

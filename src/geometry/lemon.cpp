@@ -11,6 +11,7 @@
 #include "core/roots.hpp"
 #include "geometry/crossing_spans.hpp"
 #include "geometry/cylinder.hpp"
+#include "geometry/spindle_lemon.hpp"
 
 namespace solidray {
 
@@ -95,35 +96,10 @@ void Lemon::object_spans(const Ray& r, SpanList& out) const {
       if (z >= 0 && z <= 1) emit(roots[i], side);
     }
   } else {
-    // The spindle torus (|q|² + d² − R²)² = 4d²(q_x² + q_y²) about the z axis, along the ray.
-    const double b = dot(q, u), k = length_squared(q) + d_ * d_ - R_ * R_, d2 = d_ * d_;
-    const double c[5] = {1, 4 * b, 4 * b * b + 2 * k - 4 * d2 * (u.x * u.x + u.y * u.y),
-                         4 * b * k - 8 * d2 * (q.x * u.x + q.y * u.y), k * k - 4 * d2 * (q.x * q.x + q.y * q.y)};
+    // The spindle torus's lemon about the z axis, between the end planes z = 0 and 1.
     double roots[4];
-    const int m = solve_quartic(c, roots);
-    double last = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < m; ++i) {
-      // The lemon's roots have |q|² + d² − R² = −2dρ < 0 (the outer apple's +2dρ).
-      double tau = roots[i];
-      if (!(length_squared(q + tau * u) + d2 - R_ * R_ < 0)) continue;
-      for (int it = 0; it < 3; ++it) {
-        const Vec3 p = q + tau * u;
-        const double rho = std::sqrt(p.x * p.x + p.y * p.y);
-        if (!(rho > 0)) break;
-        const double g = (rho + d_) * (rho + d_) + p.z * p.z - R_ * R_;
-        const double dg = 2 * (rho + d_) * (p.x * u.x + p.y * u.y) / rho + 2 * p.z * u.z;
-        if (!(std::abs(dg) > 0)) break;
-        tau -= g / dg;
-      }
-      const Vec3 p = q + tau * u;
-      const double rho = std::sqrt(p.x * p.x + p.y * p.y);
-      const double g = (rho + d_) * (rho + d_) + p.z * p.z - R_ * R_;
-      const double z = p.z + h_;
-      if (std::abs(g) <= 1e-9 * R_ * R_ && z >= 0 && z <= 1 && tau > last + 1e-12 * R_) {
-        emit(tau, side);
-        last = tau;
-      }
-    }
+    const int m = spindle_lemon_roots(q, u, d_, R_, [&](double, double z) { return z + h_ >= 0 && z + h_ <= 1; }, roots);
+    for (int i = 0; i < m; ++i) emit(roots[i], side);
   }
   // The end discs (z = 0 radius a, z = 1 radius c); when open they bound the solid only.
   if (u.z != 0) {

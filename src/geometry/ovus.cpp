@@ -10,6 +10,7 @@
 #include "core/polynomial_roots.hpp"
 #include "core/roots.hpp"
 #include "geometry/crossing_spans.hpp"
+#include "geometry/spindle_lemon.hpp"
 
 namespace solidray {
 
@@ -78,39 +79,13 @@ void Ovus::object_spans(const Ray& r, SpanList& out) const {
   sphere({0, rb_, 0}, rt_, top);
   if (has_lemon_) {
     sphere({0, 0, 0}, rb_, bottom);
-    // The spindle torus (|q|² + d² − R²)² = 4d²(q_x² + q_z²), q = p − (0, h, 0), along the ray.
-    const Vec3 q{o.x, o.y - h_, o.z};
-    const double b = dot(q, u), k = length_squared(q) + d_ * d_ - R_ * R_, d2 = d_ * d_;
-    const double c[5] = {1, 4 * b, 4 * b * b + 2 * k - 4 * d2 * (u.x * u.x + u.z * u.z),
-                         4 * b * k - 8 * d2 * (q.x * u.x + q.z * u.z), k * k - 4 * d2 * (q.x * q.x + q.z * q.z)};
+    // The spindle torus's lemon about the y axis, q = p − (0, h, 0), between the spheres'
+    // caps: the shared solver's z axis is y here (x, z, y: the same lengths and dots).
+    const Vec3 q{o.x, o.z, o.y - h_}, along{u.x, u.z, u.y};
     double roots[4];
-    const int m = solve_quartic(c, roots);
-    double last = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < m; ++i) {
-      // The lemon's roots are those where |q|² + d² − R² = −2dρ < 0 (the apple's: +2dρ). Each
-      // is Newton-polished on the lemon's own g(τ) = (ρ + d)² + (y − h)² − R², and kept where it
-      // stays a root of g in the slab (once: as d → 0 an apple root may polish onto it).
-      double tau = roots[i];
-      const Vec3 raw = q + tau * u;
-      if (!(length_squared(raw) + d2 - R_ * R_ < 0)) continue;
-      for (int it = 0; it < 3; ++it) {
-        const Vec3 p = q + tau * u;
-        const double rho = std::sqrt(p.x * p.x + p.z * p.z);
-        if (!(rho > 0)) break;
-        const double g = (rho + d_) * (rho + d_) + p.y * p.y - R_ * R_;
-        const double dg = 2 * (rho + d_) * (p.x * u.x + p.z * u.z) / rho + 2 * p.y * u.y;
-        if (!(std::abs(dg) > 0)) break;
-        tau -= g / dg;
-      }
-      const Vec3 p = q + tau * u;
-      const double rho = std::sqrt(p.x * p.x + p.z * p.z);
-      const double g = (rho + d_) * (rho + d_) + p.y * p.y - R_ * R_;
-      const double y = p.y + h_;
-      if (std::abs(g) <= 1e-9 * R_ * R_ && y >= y_lo_ && y <= y_hi_ && tau > last + 1e-12 * R_) {
-        emit(tau, lemon);
-        last = tau;
-      }
-    }
+    const int m = spindle_lemon_roots(
+        q, along, d_, R_, [&](double, double y) { return y + h_ >= y_lo_ && y + h_ <= y_hi_; }, roots);
+    for (int i = 0; i < m; ++i) emit(roots[i], lemon);
   }
   std::sort(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
   spans_from_crossings(this, r, std::span<const Crossing>(found.data(), n), [&](const Vec3& p) { return object_inside(p); },

@@ -33,18 +33,17 @@ SceneDescription spheres_on_a_floor() {
   return d;
 }
 
+// The film of a render of `scene` with oneTBB limited to `threads` threads.
+Film::Pixels render_on_threads(int threads, const Scene& scene, const RenderOptions& options) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  return render(scene, options).film.pixels;
+}
+
 TEST(Renderer, SameBytesForOneAndTwoThreads) {
   const Scene scene = build_scene(spheres_on_a_floor());
   const RenderOptions options{97, 61};  // sizes that are not multiples of the tile size
-  Film::Pixels one, two;
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-    one = render(scene, options).film.pixels;
-  }
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    two = render(scene, options).film.pixels;
-  }
+  const Film::Pixels one = render_on_threads(1, scene, options);
+  const Film::Pixels two = render_on_threads(2, scene, options);
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color)));
 }
@@ -63,15 +62,8 @@ TEST(Renderer, SameBytesForOneAndTwoThreadsWithAntialiasingAndJitteredAreaLights
     options.antialiasing.enabled = adaptive;
     options.antialiasing.threshold = 0.1;
     options.samples = adaptive ? 1 : 2;
-    Film::Pixels one, two;
-    {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-      one = render(scene, options).film.pixels;
-    }
-    {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-      two = render(scene, options).film.pixels;
-    }
+    const Film::Pixels one = render_on_threads(1, scene, options);
+    const Film::Pixels two = render_on_threads(2, scene, options);
     ASSERT_EQ(one.size(), two.size());
     EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color))) << "antialiasing " << adaptive;
   }
@@ -90,15 +82,8 @@ TEST(Renderer, SameBytesForOneAndTwoThreadsWithFocalBlur) {
     RenderOptions options{53, 41};
     options.antialiasing.enabled = adaptive;
     options.antialiasing.threshold = 0.1;
-    Film::Pixels one, two;
-    {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-      one = render(scene, options).film.pixels;
-    }
-    {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-      two = render(scene, options).film.pixels;
-    }
+    const Film::Pixels one = render_on_threads(1, scene, options);
+    const Film::Pixels two = render_on_threads(2, scene, options);
     ASSERT_EQ(one.size(), two.size());
     EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color))) << "antialiasing " << adaptive;
   }

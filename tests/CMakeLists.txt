@@ -68,6 +68,10 @@ image_test(caustics 240 180 45 0.001)
 # negative_transmit: a negative transmit takes the background away (transmitfx.pov's
 # trick; 16.8 dB before, when such surfaces were opaque; 89.7 dB when added).
 image_test(negative_transmit 160 120 50 0.001)
+# iridescence: thin-film colours of three thicknesses under two lights, with phong and
+# specular highlights, a leopard normal, an amount above 1, a plane at grazing angles and
+# irid_wavelength set (75.5 dB when added, one step at most; 24.2 dB with irid ignored).
+image_test(iridescence 240 180 60 0.001)
 # Shadow rays that end on a surface: lights in the planes of a room's ceiling and wall
 # (radiosity/cornell.pov's problem), a ball and a cube resting on the floor, a filtering pane.
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies

@@ -18,6 +18,7 @@ solidray_add_tests(render_test solidray_render
   radiosity_test.cpp
   media_test.cpp
   highlight_power_test.cpp
+  iridescence_test.cpp
   optics_test.cpp
   shading_test.cpp
   renderer_test.cpp)

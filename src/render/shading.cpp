@@ -10,6 +10,7 @@
 #include "render/fog.hpp"
 #include "render/rainbow.hpp"
 #include "render/highlight_power.hpp"
+#include "render/iridescence.hpp"
 #include "render/media.hpp"
 #include "render/optics.hpp"
 #include "render/shadow_ray.hpp"
@@ -771,6 +772,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       const double u = jitter_offset(p, (std::uint64_t(i) << 8) ^ 0x63ull) + 0.5;
       diffuse = std::max(0.0, diffuse - finish.crand * u);
     }
+    if (finish.irid != 0) [[unlikely]]  // iridescence (render/iridescence.hpp); the film's thickness per light
+      intensity *= irid_factor(finish, irid_thickness_at(finish, p), n_dot_l, cos_i, scene_.irid_wavelength);
     result += diffuse * surface * intensity;
     if (light.shadowless) continue;  // fill lights make no highlights
 

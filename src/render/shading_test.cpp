@@ -393,6 +393,30 @@ TEST(Shading, CrandIsDeterministicGrain) {
   EXPECT_GT(different, 40);
 }
 
+// Iridescence scales each light's diffuse light and highlights, not the ambient term. Head
+// on (light at the eye, cos θ_l = cos θ_e = 1) with amount 0.5 and thickness 0.5 POV-Ray 3.7
+// renders 0.5495, 1.4427 and 1.4330 times the light in red, green and blue (measured).
+TEST(Shading, IridescenceTintsEachLightsContribution) {
+  Finish f;
+  f.ambient = Color(0.2);
+  f.diffuse = 0.5;
+  f.phong = 0.4;
+  const Scene plain = build_scene(one_sphere(f, {0, 0, 0}));
+  f.irid = 0.5;
+  f.irid_thickness = 0.5;
+  const Scene irid = build_scene(one_sphere(f, {0, 0, 0}));
+  RayCounters counters;
+  const Color a = trace(plain, centre_ray, counters);
+  const Color b = trace(irid, centre_ray, counters);
+  const Color pigment(1, 0.5, 0.25);
+  const Color ambient = 0.2 * pigment;
+  const Color lit_a = a - ambient, lit_b = b - ambient;  // diffuse 0.5·pigment + phong 0.4
+  EXPECT_NEAR(lit_a.r, 0.9, 1e-12);
+  EXPECT_NEAR(lit_b.r / lit_a.r, 0.5495, 1e-4);
+  EXPECT_NEAR(lit_b.g / lit_a.g, 1.4427, 1e-4);
+  EXPECT_NEAR(lit_b.b / lit_a.b, 1.4330, 1e-4);
+}
+
 // A camera packet traces its hits' shadow rays ahead, one packet per point light; the
 // colours and ray counts must be trace_found()'s, bit for bit, whatever the lights and
 // textures: point, spot, area and shadowless lights, a bumpy normal (the perturbed normal may

@@ -691,6 +691,7 @@ Scene build_scene(const SceneDescription& desc) {
     for (const Light& light : scene.lights) scene.attenuating_lights |= light.media_attenuation;
   scene.filtered_shadows = scene.any_transparent || scene.any_media || scene.attenuating_lights;
   scene.ambient_light = desc.ambient_light;
+  scene.irid_wavelength = desc.irid_wavelength;
   scene.radiosity = desc.radiosity;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;

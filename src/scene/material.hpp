@@ -40,6 +40,13 @@ struct Finish {
   // to point (POV-Ray draws it at random; solidray from a hash of the point and the light,
   // so renders are reproducible and do not depend on threads).
   double crand = 0.0;
+  // irid { amount thickness T turbulence U }: thin-film iridescence (render/iridescence.hpp).
+  // Each light's contribution (diffuse and highlights) is scaled per channel by
+  // 1 + amount·cos(2π·T'·(cos θ_light + cos θ_eye)/λ), λ the scene's irid_wavelength.
+  // 0: off.
+  double irid = 0.0;
+  double irid_thickness = 0.0;
+  double irid_turbulence = 0.0;
   bool reflects() const { return max_component(reflection_min) > 0 || max_component(reflection_max) > 0; }
   bool operator==(const Finish&) const = default;
 };

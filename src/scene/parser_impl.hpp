@@ -393,6 +393,7 @@ class Parser {
   void parse_interior_body(Interior& interior);
   void parse_material_body(Material& material);
   void parse_reflection(Finish& finish);
+  void parse_irid(Finish& finish);
   // A transform keyword's value (translate/rotate/scale/matrix/transform); nullopt when
   // `keyword` is not one. The keyword is already consumed.
   std::optional<Transform> parse_transform_item(TokenRef keyword);

@@ -177,6 +177,8 @@ void Parser::parse_finish_body(Finish& finish) {
       finish.conserve_energy = starts_expression(peek()) ? parse_float("conserve_energy") != 0 : true;
     else if (w == "crand")
       finish.crand = parse_float("crand");
+    else if (w == "irid")
+      parse_irid(finish);
     else if (const auto value = symbols_.find(w); value && value_as<Finish>(*value))
       finish = *value_as<Finish>(*value);
     else if (is_statement_keyword(w))
@@ -187,6 +189,27 @@ void Parser::parse_finish_body(Finish& finish) {
       error_undefined(t);
     else
       error(t.where(), fmt::format("expected a finish identifier but '{}' is a {}", w, type_name(*value)));
+  }
+}
+
+// irid { Amount [thickness T] [turbulence U] }: POV-Ray 3.7's iridescence. The amount and
+// the thickness are read as they are (POV-Ray 3.7 takes them in microns, against
+// irid_wavelength's; render/iridescence.hpp has the formula).
+void Parser::parse_irid(Finish& finish) {
+  expect("{", "irid");
+  finish.irid = parse_float("irid");
+  while (true) {
+    const TokenRef t = next();
+    if (t->is_symbol("}")) return;
+    if (t->is_symbol(",")) continue;
+    if (t->is_word("thickness")) {
+      finish.irid_thickness = parse_float("thickness");
+    } else if (t->is_word("turbulence")) {
+      // One float: the thickness is the only thing it varies (a vector is an error in POV-Ray).
+      finish.irid_turbulence = parse_float("irid turbulence");
+    } else {
+      error_expected("thickness, turbulence or '}' in irid { }", t);
+    }
   }
 }
 

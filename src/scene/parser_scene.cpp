@@ -295,6 +295,9 @@ void Parser::parse_global_settings() {
       scene_.assumed_gamma = parse_float("assumed_gamma");
     } else if (w == "ambient_light") {
       scene_.ambient_light = parse_color("ambient_light").rgb;
+    } else if (w == "irid_wavelength") {
+      // Filter and transmit are ignored, as in POV-Ray.
+      scene_.irid_wavelength = parse_color("irid_wavelength").rgb;
     } else if (w == "adc_bailout") {
       scene_.adc_bailout = parse_float("adc_bailout");
     } else if (w == "max_trace_level") {

@@ -97,11 +97,37 @@ TEST(FinishItems, ConserveEnergyCrandAndIrid) {
   const Finish& f = d.objects.at(0).texture->finish;
   EXPECT_TRUE(f.conserve_energy);
   EXPECT_DOUBLE_EQ(f.crand, 0.05);
-  EXPECT_DOUBLE_EQ(f.diffuse, 0.4);  // read after the skipped irid block
+  EXPECT_DOUBLE_EQ(f.diffuse, 0.4);  // read after the irid block
+  EXPECT_DOUBLE_EQ(f.irid, 0.35);
+  EXPECT_DOUBLE_EQ(f.irid_thickness, 0.5);
+  EXPECT_DOUBLE_EQ(f.irid_turbulence, 0.5);
   EXPECT_FALSE(d.objects.at(1).texture->finish.conserve_energy);
-  ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_NE(d.warnings[0].find("test.pov:1:66: warning: 'irid' is not supported yet; ignored"), std::string::npos)
-      << d.warnings[0];
+  EXPECT_EQ(d.objects.at(1).texture->finish.irid, 0.0);
+  EXPECT_TRUE(d.warnings.empty());
+  EXPECT_EQ(d.irid_wavelength, Color(0.70, 0.52, 0.48));  // POV-Ray 3.7's default
+}
+
+TEST(FinishItems, IridAndItsWavelengths) {
+  const auto d = parse(
+      "global_settings { irid_wavelength rgbf <0.6, 0.5, 0.4, 0.9> }\n"
+      "sphere { 0, 1 finish { irid { 0.2 } } }\n"
+      "sphere { 0, 1 finish { irid { 0.3, thickness 0.1 } irid { 0.4 turbulence 2 } } }");
+  EXPECT_EQ(d.irid_wavelength, Color(0.6, 0.5, 0.4));  // the filter is ignored
+  const Finish& a = d.objects.at(0).texture->finish;
+  EXPECT_DOUBLE_EQ(a.irid, 0.2);
+  EXPECT_EQ(a.irid_thickness, 0.0);  // POV-Ray's default thickness
+  const Finish& b = d.objects.at(1).texture->finish;
+  EXPECT_DOUBLE_EQ(b.irid, 0.4);  // a later irid sets what it names
+  EXPECT_DOUBLE_EQ(b.irid_thickness, 0.1);
+  EXPECT_DOUBLE_EQ(b.irid_turbulence, 2.0);
+  try {
+    parse("sphere { 0, 1 finish { irid { 0.3 thikness 0.1 } } }");
+    FAIL() << "a misspelt irid item is an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("thickness, turbulence or '}' in irid { }"), std::string::npos) << e.what();
+    EXPECT_EQ(e.loc().column, 35u);
+  }
+  EXPECT_THROW(parse("sphere { 0, 1 finish { irid 0.3 } }"), InputError);
 }
 
 TEST(Lights, CylinderLightsKeepTheirBeamInUnits) {

@@ -694,13 +694,13 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
       interior { ior 1.5 dispersion 1.1 }
-      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic irid { 0.3 } }
+      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic }
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'parametric'", "'tiling'", "'dispersion'", "'irid'", "'pavement'"};
+  std::vector<std::string> expected = {"'parametric'", "'tiling'", "'dispersion'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];

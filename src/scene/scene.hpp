@@ -144,6 +144,7 @@ struct Scene {
   // blocks may still be dimmed (one test for the shadow rays of scenes with none of them).
   bool filtered_shadows = false;
   Color ambient_light{1.0};
+  Color irid_wavelength{0.70, 0.52, 0.48};  // global_settings { irid_wavelength C }
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
   // Radiosity's settings; absent: off, the ambient term is constant (render/radiosity.hpp).

@@ -420,6 +420,9 @@ struct SceneDescription {
   ColorFT background;  // default black
   std::optional<double> assumed_gamma;
   Color ambient_light{1.0};
+  // global_settings { irid_wavelength C }: the wavelengths of iridescence's three channels
+  // (POV-Ray 3.7's default).
+  Color irid_wavelength{0.70, 0.52, 0.48};
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
   // global_settings { radiosity { … } }: absent, radiosity is off.

@@ -72,6 +72,9 @@ image_test(negative_transmit 160 120 50 0.001)
 # specular highlights, a leopard normal, an amount above 1, a plane at grazing angles and
 # irid_wavelength set (75.5 dB when added, one step at most; 24.2 dB with irid ignored).
 image_test(iridescence 240 180 60 0.001)
+# parametric: a Moebius strip, a torus and a sphere cut open by a sphere container (39.5 dB
+# when added: silhouette pixels, where POV-Ray stops its subdivision at `accuracy`).
+image_test(parametric 240 180 35 0.005)
 # Shadow rays that end on a surface: lights in the planes of a room's ceiling and wall
 # (radiosity/cornell.pov's problem), a ball and a cube resting on the floor, a filtering pane.
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies

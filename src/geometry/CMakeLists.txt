@@ -26,6 +26,7 @@ add_library(solidray_geometry
   poly.cpp
   triangle.cpp
   bicubic_patch.cpp
+  parametric.cpp
   nurbs_patch.cpp
   csg.cpp
   operand_bvh.cpp
@@ -45,6 +46,7 @@ solidray_add_tests(geometry_test solidray_geometry
   torus_test.cpp
   superellipsoid_test.cpp
   isosurface_test.cpp
+  parametric_test.cpp
   julia_fractal_test.cpp
   blob_test.cpp
   sor_test.cpp

@@ -313,6 +313,9 @@ class ShapeBuilder {
               patch->set_uv_corners(b->uv_corners);
               return primitive(std::move(patch));
             },
+            [&](const CopyOnWrite<ParametricDesc>& p) {
+              return primitive(std::make_unique<Parametric>(p->settings, world, inv));
+            },
             [&](const NurbsPatchDesc& n) { return primitive(std::make_unique<NurbsPatch>(n.surface, world, inv)); },
             [&](const MeshDesc& m) -> std::unique_ptr<Shape> {
               // The buffers are shared with every other object made from the same declared

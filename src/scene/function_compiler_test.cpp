@@ -295,6 +295,46 @@ TEST(FunctionCompiler, IsosurfaceSettings) {
   EXPECT_TRUE(contains(all, "'evaluate' is approximated")) << all;
 }
 
+// parametric { … }: three functions of u and v (x and y inside them), the range, the
+// container and POV-Ray's tuning items, in any order; bad input is an error at its place.
+TEST(FunctionCompiler, ParametricSettings) {
+  const auto scene = parse(
+      "parametric { function { u * 2 } function { v + x } function { y } <0, -1>, <3, 1>\n"
+      "  contained_by { sphere { <1, 0, 0>, 3 } } max_gradient 5 accuracy 0.01 precompute 12, x, y, z pigment { rgb 1 } }\n"
+      "parametric { function { u }, function { v }, function { 0 } <0, 0>, <1, 1> }");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_TRUE(scene.warnings.empty());
+  const auto& a = std::get<CopyOnWrite<ParametricDesc>>(scene.objects[0].primitive)->settings;
+  EXPECT_EQ((*a.functions[0])(1.5, 0.25, 0), 3.0);
+  EXPECT_EQ((*a.functions[1])(1.5, 0.25, 0), 1.75);  // v + x = v + u
+  EXPECT_EQ((*a.functions[2])(1.5, 0.25, 0), 0.25);  // y = v
+  EXPECT_EQ(a.u1, 0);
+  EXPECT_EQ(a.v1, -1);
+  EXPECT_EQ(a.u2, 3);
+  EXPECT_EQ(a.v2, 1);
+  EXPECT_TRUE(a.sphere_container);
+  EXPECT_EQ(a.centre, Vec3(1, 0, 0));
+  EXPECT_DOUBLE_EQ(a.radius, 3);
+  EXPECT_DOUBLE_EQ(a.max_gradient, 5);
+  EXPECT_DOUBLE_EQ(a.accuracy, 0.01);
+  const auto& b = std::get<CopyOnWrite<ParametricDesc>>(scene.objects[1].primitive)->settings;
+  EXPECT_FALSE(b.sphere_container);
+  EXPECT_EQ(b.box_lo, Vec3(-1, -1, -1));  // POV-Ray's default container
+  auto error_of = [](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string f3 = "function { u } function { v } function { 0 } ";
+  EXPECT_TRUE(contains(error_of("parametric { " + f3 + "<1, 0>, <1, 1> }"), "range <1, 0>, <1, 1> is empty"));
+  EXPECT_TRUE(contains(error_of("parametric { function { u } function { v } <0, 0>, <1, 1> }"), "(3 of 3)"));
+  EXPECT_TRUE(contains(error_of("parametric { " + f3 + "<0, 0>, <1, 1> accuracy 0 }"), "accuracy must be positive"));
+  EXPECT_TRUE(contains(error_of("parametric { " + f3 + "<0, 0>, <1, 1> precompute 30 x }"), "depth must be 0 to 20"));
+}
+
 // In CSG an isosurface is a solid like any other: a sphere minus the isosurface of a
 // cylinder is the sphere minus the cylinder (POV-Ray itself shades the isosurface's hole
 // walls differently — it finds a shadow ray's own start inside an isosurface; research note

@@ -534,6 +534,32 @@ std::shared_ptr<const FunctionProgram> Parser::parse_inline_function(TokenRef ke
   }
 }
 
+void Parser::parse_container(bool& sphere, Vec3& box_lo, Vec3& box_hi, Vec3& centre, double& radius) {
+  expect("{", "'contained_by'");
+  const TokenRef shape = next();
+  if (shape->is_word("box")) {
+    expect("{", "'box'");
+    box_lo = parse_vector("a corner of the container box");
+    accept(",");
+    box_hi = parse_vector("a corner of the container box");
+    sphere = false;
+  } else if (shape->is_word("sphere")) {
+    expect("{", "'sphere'");
+    centre = parse_vector("the container sphere's centre");
+    accept(",");
+    const Where at = peek().where();
+    radius = parse_float("the container sphere's radius");
+    if (!(radius > 0)) error(at, "the container sphere's radius must be positive");
+    sphere = true;
+  } else {
+    error_expected("a box or a sphere in 'contained_by'", shape);
+  }
+  // POV-Ray reads the container's own modifiers and ignores them.
+  skip_to_block_end(shape->text);
+  next();
+  expect("}", "'contained_by'");
+}
+
 IsosurfaceDesc Parser::parse_isosurface_parameters() {
   IsosurfaceDesc d;
   Isosurface::Settings& s = d.settings;
@@ -545,29 +571,7 @@ IsosurfaceDesc Parser::parse_isosurface_parameters() {
     const TokenRef& t = peek();
     if (t->is_word("contained_by")) {
       next();
-      expect("{", "'contained_by'");
-      const TokenRef shape = next();
-      if (shape->is_word("box")) {
-        expect("{", "'box'");
-        s.box_lo = parse_vector("a corner of the container box");
-        accept(",");
-        s.box_hi = parse_vector("a corner of the container box");
-        s.sphere_container = false;
-      } else if (shape->is_word("sphere")) {
-        expect("{", "'sphere'");
-        s.centre = parse_vector("the container sphere's centre");
-        accept(",");
-        const Where at = peek().where();
-        s.radius = parse_float("the container sphere's radius");
-        if (!(s.radius > 0)) error(at, "the container sphere's radius must be positive");
-        s.sphere_container = true;
-      } else {
-        error_expected("a box or a sphere in 'contained_by'", shape);
-      }
-      // POV-Ray reads the container's own modifiers and ignores them.
-      skip_to_block_end(shape->text);
-      next();
-      expect("}", "'contained_by'");
+      parse_container(s.sphere_container, s.box_lo, s.box_hi, s.centre, s.radius);
     } else if (t->is_word("threshold")) {
       next();
       s.threshold = parse_float("the isosurface's threshold");
@@ -603,6 +607,57 @@ IsosurfaceDesc Parser::parse_isosurface_parameters() {
       parse_float("max_trace");
     } else if (t->is_word("all_intersections")) {
       next();
+    } else {
+      return d;
+    }
+  }
+}
+
+// parametric { function { x(u, v) } function { y(u, v) } function { z(u, v) } <u1, v1>, <u2, v2>
+//              [contained_by { … }] [max_gradient F] [accuracy F] [precompute D [x] [,] [y] [,] [z]] … }
+ParametricDesc Parser::parse_parametric_parameters() {
+  ParametricDesc d;
+  Parametric::Settings& s = d.settings;
+  for (int i = 0; i < 3; ++i) {
+    const TokenRef keyword = next();
+    if (!keyword->is_word("function"))
+      error_expected(fmt::format("'function {{ … }}' ({} of 3) in a parametric", i + 1), keyword);
+    s.functions[static_cast<std::size_t>(i)] = parse_inline_function(keyword);
+    accept(",");
+  }
+  const Where range_at = peek().where();
+  const Vec3 a = parse_vector("the parametric's <u1, v1>");
+  accept(",");
+  const Vec3 b = parse_vector("the parametric's <u2, v2>");
+  s.u1 = a.x;
+  s.v1 = a.y;
+  s.u2 = b.x;
+  s.v2 = b.y;
+  if (!(s.u2 > s.u1) || !(s.v2 > s.v1))
+    error(range_at, fmt::format("the parametric's range <{}, {}>, <{}, {}> is empty: u2 must exceed u1 and v2 v1",
+                                s.u1, s.v1, s.u2, s.v2));
+  while (true) {
+    const TokenRef& t = peek();
+    if (t->is_word("contained_by")) {
+      next();
+      parse_container(s.sphere_container, s.box_lo, s.box_hi, s.centre, s.radius);
+    } else if (t->is_word("max_gradient")) {
+      next();
+      const Where at = peek().where();
+      s.max_gradient = parse_float("the parametric's max_gradient");
+      if (!(s.max_gradient > 0)) error(at, "the parametric's max_gradient must be positive");
+    } else if (t->is_word("accuracy")) {
+      next();
+      const Where at = peek().where();
+      s.accuracy = parse_float("the parametric's accuracy");
+      if (!(s.accuracy > 0)) error(at, "the parametric's accuracy must be positive");
+    } else if (t->is_word("precompute")) {
+      // POV-Ray's speed-up (precomputed ranges to depth D); solidray's quadtree does that.
+      next();
+      const Where at = peek().where();
+      const double depth = parse_float("precompute's depth");
+      if (depth < 0 || depth > 20) error(at, "precompute's depth must be 0 to 20");
+      while (peek()->is_word("x") || peek()->is_word("y") || peek()->is_word("z") || peek()->is_symbol(",")) next();
     } else {
       return d;
     }

@@ -335,6 +335,9 @@ class Parser {
   BlobDesc parse_blob_parameters();
   // isosurface { … } up to its modifiers (parser_function_compiler.cpp).
   IsosurfaceDesc parse_isosurface_parameters();
+  ParametricDesc parse_parametric_parameters();
+  // contained_by { box { A, B } | sphere { C, R } } (isosurface, parametric): the container.
+  void parse_container(bool& sphere, Vec3& box_lo, Vec3& box_hi, Vec3& centre, double& radius);
   // nurbs_patch { … } up to its modifiers (parser_nurbs.cpp).
   NurbsPatchDesc parse_nurbs_patch_body(TokenRef keyword);
   // parse_vector() with a fast path for the long lists of a mesh2 (see parser_meshes.cpp).

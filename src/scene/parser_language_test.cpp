@@ -633,26 +633,26 @@ TEST(ParserExamples, TraceInsideAndExtentsUseTheObjectsGeometry) {
   EXPECT_EQ(v("min_extent(D)"), "-1.0000,-1.0000,-1.0000");
   EXPECT_EQ(v("max_extent(Pl)"), "10000000000.0000,10000000000.0000,10000000000.0000");
   EXPECT_EQ(v("min_extent(intersection { sphere { 0, 1 } box { <0.5, -2, -2>, 2 } })"), "0.5000,-1.0000,-1.0000");
-  // Not an object, and an object solidray cannot draw yet.
+  // Not an object.
   EXPECT_TRUE(contains(parse_error("#declare V = trace(1, 0, y);").what(), "expected an object")) << "";
-  auto scene = parse("#declare T = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n#declare V = trace(T, -z, z);\nsphere { V, 1 }");
-  std::string all;
-  for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "trace() of an object solidray cannot draw")) << all;
+  // A parametric surface is traced like any object: the plane z = 0 over the unit square.
+  auto scene = parse(
+      "#declare T = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n"
+      "#declare V = trace(T, <0.25, 0.5, -3>, z);\nsphere { V, 1 }");
+  EXPECT_TRUE(scene.warnings.empty());
+  const Vec3 hit = std::get<SphereDesc>(scene.objects.at(0).primitive).centre;
+  EXPECT_NEAR(hit.x, 0.25, 1e-9);
+  EXPECT_NEAR(hit.y, 0.5, 1e-9);
+  EXPECT_NEAR(hit.z, 0, 1e-9);
 }
 
 TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
-  // A union of unsupported objects only is a placeholder, and fits an array of objects.
-  auto scene = parse("#declare U = union { parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> } }\n"
-                     "#declare A = array[2]\n#declare A[0] = sphere { 0, 1 }\n#declare A[1] = U\n"
-                     "object { U }\nsphere { 0, 1 }");
-  EXPECT_EQ(scene.objects.size(), 1u);
-  // An empty one is ignored with a warning, as in POV-Ray (ParserScene.CsgNeedsObjects).
+  // An empty union is ignored with a warning, as in POV-Ray (ParserScene.CsgNeedsObjects).
   EXPECT_TRUE(parse("union { }").objects.empty());
   // The mesh_camera projection is parsed and drawn as perspective (one warning); the others
   // are drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a
   // cylinder's type is truncated as POV-Ray truncates it.
-  scene = parse(
+  auto scene = parse(
       "camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\ncamera { omnimax angle 200 }\n"
       "camera { mesh_camera { 1, 0 } }\ncamera { cylinder 2.7 angle 90 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);

@@ -12,10 +12,11 @@
 
 namespace solidray {
 
-// POV-Ray object kinds solidray does not build yet: skipped whole with one warning.
+// POV-Ray object kinds solidray does not build: skipped whole with one warning. Every
+// object kind of POV-Ray 3.7 is built now (parametric was the last); the set stays the one
+// place where a kind that is parsed and skipped would go, with the placeholders it makes.
 bool is_unsupported_object(std::string_view w) {
-  static const std::set<std::string, std::less<>> words = {
-      "parametric"};
+  static const std::set<std::string, std::less<>> words = {};
   return words.contains(w);
 }
 

@@ -17,7 +17,7 @@ bool is_shape_keyword(std::string_view w) {
   return w == "sphere" || w == "plane" || w == "box" || w == "cylinder" || w == "cone" || w == "disc" ||
          w == "quadric" || w == "torus" || w == "poly" || w == "cubic" || w == "quartic" || w == "polynomial" ||
          w == "triangle" || w == "smooth_triangle" || w == "mesh" || w == "mesh2" || w == "obj_mesh" ||
-         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "julia_fractal" || w == "blob" || w == "sor" || w == "sphere_sweep" || w == "ovus" || w == "lemon" || w == "prism" || w == "lathe" || w == "text" || w == "polygon" || w == "height_field" ||
+         w == "bicubic_patch" || w == "nurbs_patch" || w == "superellipsoid" || w == "isosurface" || w == "parametric" || w == "julia_fractal" || w == "blob" || w == "sor" || w == "sphere_sweep" || w == "ovus" || w == "lemon" || w == "prism" || w == "lathe" || w == "text" || w == "polygon" || w == "height_field" ||
          is_csg_keyword(w);
 }
 
@@ -491,6 +491,8 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = SuperellipsoidDesc{en.x, en.y};
   } else if (w == "isosurface") {
     o.primitive = parse_isosurface_parameters();
+  } else if (w == "parametric") {
+    o.primitive = CopyOnWrite<ParametricDesc>(parse_parametric_parameters());
   } else if (w == "julia_fractal") {
     o.primitive = parse_julia_fractal_parameters();
   } else if (w == "blob") {

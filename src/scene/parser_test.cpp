@@ -687,10 +687,6 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
-    parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> pigment { rgb 1 } }
-    parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
-    #declare B = parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }
-    object { B }
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
       interior { ior 1.5 dispersion 1.1 }
@@ -698,13 +694,13 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
-    sphere { 0, 2 })");
+    sphere { 0, 2 normal { tiling 2 } interior { dispersion 1.2 } })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'parametric'", "'tiling'", "'dispersion'", "'pavement'"};
+  std::vector<std::string> expected = {"'tiling'", "'dispersion'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:2:5: warning: 'parametric' is not supported yet; ignored"));
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:3:16: warning: ")) << scene.warnings[0];
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);

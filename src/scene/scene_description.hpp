@@ -28,6 +28,7 @@
 #include "geometry/text.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/nurbs_patch.hpp"
+#include "geometry/parametric.hpp"
 #include "scene/copy_on_write.hpp"
 #include "scene/material.hpp"
 #include "scene/radiosity_settings.hpp"
@@ -160,6 +161,13 @@ struct IsosurfaceDesc {
   Isosurface::Settings settings;
 };
 
+// parametric { function {…} ×3 <u1, v1>, <u2, v2> [contained_by { box | sphere }]
+// [max_gradient] [accuracy] [precompute …] … }: the compiled functions and the settings
+// (geometry/parametric.hpp). Held by pointer in the variant (it is larger than a triangle).
+struct ParametricDesc {
+  Parametric::Settings settings;
+};
+
 // julia_fractal { <p> … }: the fractal's settings (geometry/julia_fractal.hpp).
 struct JuliaFractalDesc {
   JuliaFractal::Settings settings;
@@ -252,7 +260,7 @@ struct CsgDesc {
 using PrimitiveDesc =
     std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc, QuadricDesc, TorusDesc,
                  SuperellipsoidDesc, IsosurfaceDesc, JuliaFractalDesc, BlobDesc, SorDesc, SphereSweepDesc, OvusDesc, LemonDesc, PrismDesc, LatheDesc, TextDesc, PolyDesc, PolygonDesc, HeightFieldDesc,
-                 TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, NurbsPatchDesc, CsgDesc>;
+                 TriangleDesc, MeshDesc, CopyOnWrite<BicubicPatchDesc>, CopyOnWrite<ParametricDesc>, NurbsPatchDesc, CsgDesc>;
 
 // An object as written. Its transform and texture are relative to its parent's space (the
 // world for a top-level object). The texture already includes the transforms written after

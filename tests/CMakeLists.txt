@@ -121,8 +121,9 @@ image_test(survey_flat_box 160 120 60 0.001)
 # Normals of value patterns at the large amounts of POV-Ray's textures/patterns examples
 # (onion 3.6, gradient y 3): 31.4 dB, 2.1 % visibly different pixels when added, along the
 # patterns' wrap-around lines, where the samples straddle the jump (22.3 dB, 49 % before,
-# with a slope factor three times POV-Ray's).
-image_test(survey_pattern_normals 160 120 30 0.03)
+# with a slope factor three times POV-Ray's). 48.3 dB, 0.2 %, once the samples took POV-Ray's
+# tetrahedron (normal.cpp).
+image_test(survey_pattern_normals 160 120 45 0.005)
 
 # Total internal reflection in mirroring glass: one mirror ray, as in POV-Ray (53.7 dB,
 # one pixel visibly different when added; 20.4 dB before, with the finish's mirror ray too).
@@ -137,8 +138,8 @@ noise_image_test(fog_turbulence 240 180 4 38 1.2)
 noise_image_test(focal_blur 240 180 2 45 0.5)
 # A camera normal (onion rings) tilting every camera ray: 22.5 dB, 4.8% of the pixels visibly
 # different when added, all on the rings' one-pixel edges where the pattern jumps (12.1 dB
-# and 56% with the normal ignored).
-image_test(camera_normal 240 180 21 0.06)
+# and 56% with the normal ignored); 26.7 dB and 2.1% with POV-Ray's tetrahedron of samples.
+image_test(camera_normal 240 180 25 0.03)
 # Radiosity (render/radiosity.hpp): its sampling is solidray's own (a cache filled on fixed
 # pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
 # pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by
@@ -360,6 +361,13 @@ image_test(image_map_palette_media 240 180 44 0.002)
 # image_pattern: the brightness of the same PNG through a colour map and a pigment map
 # (identical to POV-Ray when added).
 image_test(image_pattern 240 120 40 0.005)
+# bump_map normals from the image tests' PNGs: colour heights, interpolated, palette indices,
+# a ball with a once map, a turned tile, a floor along y (55.2 dB, one pixel visibly
+# different, when added).
+image_test(bump_maps 240 180 48 0.001)
+# slope_map and accuracy on onion, mandel, leopard and sine-wave gradient normals (89.3 dB,
+# none visibly different, when added).
+image_test(normal_slopes 240 180 60 0.001)
 # interior_texture: inside surfaces through a clipped_by hole, an open cylinder and a mirror
 # "infinity box" (filter-1 outside, in a union beside a no_shadow part), lone triangles with
 # and without transformations, mirrored, smooth, a mesh, a polygon, a disc and a difference's

@@ -15,6 +15,8 @@ add_library(solidray_scene
   noise.cpp
   noise_patterns.cpp
   normal.cpp
+  bump_map.cpp
+  slope_map.cpp
   camera.cpp
   focal_blur.cpp
   spline.cpp
@@ -73,6 +75,8 @@ solidray_add_tests(scene_test solidray_scene
   facets_normal_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
+  bump_map_test.cpp
+  normal_slope_test.cpp
   truetype_test.cpp
   text_parser_test.cpp
   builder_test.cpp

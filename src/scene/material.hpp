@@ -9,6 +9,7 @@
 #include "core/vec3.hpp"
 #include "scene/color_map.hpp"
 #include "scene/pattern.hpp"
+#include "scene/slope_map.hpp"
 
 namespace solidray {
 
@@ -114,10 +115,18 @@ const ColorMap& default_color_map(PatternKind kind);
 //    decides alone, at or above the last the last. The outer amount is then unused.
 //  - `checker normal {A} normal {B}` (hexagon: three, brick: two): the list pattern selects
 //    the entry that perturbs; map_values is then empty.
+//  - `slope_map { [v <h, s>] … }` after a value pattern: the value becomes a height (and
+//    slope) through the map before it is differentiated (slope_map.hpp).
+//  - `bump_map { … }` (kind image_map): the image's brightness, or palette index, as a height
+//    field across the image (bump_map.hpp); the amount is its bump_size.
 struct Normal : Pattern {
   double amount = 0;
+  // `accuracy`: the step of the numerical slope, in pattern units (POV-Ray's default 0.02).
+  double accuracy = 0.02;
   std::vector<double> map_values;
   std::vector<Normal> map_normals;
+  SlopeMap slope_map;           // empty: the value is the height
+  bool bump_use_index = false;  // bump_map: a palette image's indices as heights
   bool mapped() const { return !map_normals.empty(); }
   bool active() const { return mapped() || (kind != PatternKind::solid && amount != 0); }
   // The perturbed unit normal at a world point; `n` is the unit geometric normal.

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "scene/material.hpp"
+#include "scene/bump_map.hpp"
 #include "scene/cube_patterns.hpp"
 #include "scene/facets_normal.hpp"
 #include "scene/noise_patterns.hpp"
@@ -58,6 +59,14 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     // Two opposite tilts can cancel: the geometric normal is then the only sensible answer.
     return len > 1e-12 && std::isfinite(len) ? mixed * (1 / len) : n;
   }
+  if (kind == PatternKind::image_map) {
+    // bump_map: the image's own slopes, in its frame across the normal (bump_map.hpp).
+    const Vec3 in_pattern = normalize(world_from_pattern.inverse().normal(n));
+    const Vec3 tilted = bump_map_normal(image_map, bump_use_index, amount, in_pattern, pattern_point(world_point));
+    const Vec3 out = world_from_pattern.normal(tilted);
+    const double len = length(out);
+    return len > 1e-12 && std::isfinite(len) ? out * (1 / len) : n;
+  }
   if (kind == PatternKind::facets) {
     // Not a slope: the normal (in pattern space) snaps to a facet's; the amount is unused.
     const Vec3 in_pattern = normalize(world_from_pattern.inverse().normal(n));
@@ -85,28 +94,42 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     constexpr double two_over_root3 = 1.1547005383792515;
     slope = quilted_tilt(pattern_point(world_point), control0, control1) * two_over_root3;
   } else {
-    // The gradient of the value from four samples at the corners of a tetrahedron around the
-    // point, δ = 0.02 pattern units away: Σ tᵢ·v(p + δ tᵢ) ≈ 4δ·∇v for tᵢ = (±1, ±1, ±1).
-    constexpr double delta = 0.02;
-    static constexpr Vec3 corners[4] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+    // The gradient of the value from four samples around the point, δ pattern units away
+    // along the unit vectors tᵢ to the corners of a regular tetrahedron: Σ tᵢ·v(p + δ tᵢ)
+    // ≈ (4/3)·δ·∇v. POV-Ray's own tetrahedron, one corner on +y and one in the x–y plane
+    // on the +x side, measured from its normals: with a sine_wave gradient along x (y) the
+    // tilt is the derivative at a point moved by δ·Σtₓ³/(2Σtₓ²) = δ/(3√2) (δ/3), and its
+    // amplitude is |Σ tₓ·e^{2πiδtₓ}|/((4/3)·2πδ), both to 10⁻⁴ for δ = 0.02 … 0.2. δ is
+    // the normal's `accuracy` (default 0.02) for the value patterns; bumps, dents and
+    // wrinkles (POV-Ray's own formulas there) keep 0.02.
+    static constexpr Vec3 corners[4] = {{0.9428090415820634, -1.0 / 3, 0},
+                                        {-0.4714045207910317, -1.0 / 3, 0.816496580927726},
+                                        {-0.4714045207910317, -1.0 / 3, -0.816496580927726},
+                                        {0, 1, 0}};
+    const bool own_formula = kind == PatternKind::bumps || kind == PatternKind::dents || kind == PatternKind::wrinkles;
+    const double delta = own_formula ? 0.02 : accuracy;
+    const Vec3 centre = world_from_pattern.inverse_point(world_point);
     Vec3 sum{0, 0, 0};
     for (const Vec3& t : corners) {
-      const Vec3 sample = world_from_pattern.point(world_from_pattern.inverse_point(world_point) + t * delta);
-      sum = sum + t * value(sample, n);
+      const Vec3 sample = world_from_pattern.point(centre + t * delta);
+      const double v = value(sample, n);
+      // slope_map: the value's height (and the map's slopes) is what is differentiated.
+      sum = sum + t * (slope_map.empty() || own_formula ? v : slope_map_height(slope_map, v));
     }
     // A bump of height v pushes the normal down its slope: n − k·∇v. k for the noise normals
     // was chosen so that they tilt about as much as POV-Ray's own formulas do (compared in
     // tests/scenes/normals.pov); other patterns take POV-Ray's generic factor 2/15, measured
     // from its perturbed normals read back through slope pigments (gradient x and
-    // <1, 1, 0> at amounts 0.1 to 4 give it to 5 digits; onion, leopard and radial agree
-    // within the sampling's own error). The whole gradient counts, also its part along n:
-    // a slope straight up the normal shortens it without turning it, and with this factor
-    // even `onion 3.6` (the textures/patterns examples) leaves it pointing outwards.
+    // <1, 1, 0> at amounts 0.1 to 4 give it to 5 digits, whatever the accuracy; onion,
+    // leopard and radial agree within the sampling's own error). The whole gradient counts,
+    // also its part along n: a slope straight up the normal shortens it without turning it,
+    // and with this factor even `onion 3.6` (the textures/patterns examples) leaves it
+    // pointing outwards.
     double k = 2.0 / 15;
     if (kind == PatternKind::bumps) k = 0.7;
     if (kind == PatternKind::dents) k = 0.35;
     if (kind == PatternKind::wrinkles) k = 0.5;
-    slope = sum * (-k / (4 * delta));
+    slope = sum * (-k * 3 / (4 * delta));
   }
   // As POV-Ray does: the unit normal is taken into pattern space (normals go by the inverse
   // transpose, here of pattern_from_world) and normalised there, tilted, and brought back, so

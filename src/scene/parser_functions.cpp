@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "scene/noise.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/scene.hpp"
 #include "scene/parser_keywords.hpp"
@@ -343,9 +344,17 @@ Value Parser::parse_function_call(TokenRef name) {
     return scalar(array->sizes[static_cast<std::size_t>(d) - 1]);
   }
   if (f == "vturbulence") {
+    // vturbulence(Lambda, Omega, Octaves, P): the displacement that `turbulence 1` with these
+    // settings gives the point P (POV-Ray 3.7: a gradient x pattern with turbulence 1 at P
+    // equals P.x + vturbulence(…).x), so the vector turbulence Σ ωᵏ·noise(λᵏP) of solidray's
+    // own noise. As POV-Ray does (measured), the octaves are truncated and kept in 1 … 10.
     arity(4, 4);
-    warn_once("vturbulence", at, "vturbulence is not supported yet; it returns <0, 0, 0>");
-    return Numeric::vector({0, 0, 0});
+    TurbulenceParams params;
+    params.lambda = num(0);
+    params.omega = num(1);
+    const double octaves = std::trunc(num(2));
+    params.octaves = octaves >= 10 ? 10 : (octaves >= 1 ? static_cast<int>(octaves) : 1);  // NaN: 1
+    return Numeric::vector(vector_turbulence(vec(3), params));
   }
   error(at, fmt::format("'{}' is not supported yet", f));
 }

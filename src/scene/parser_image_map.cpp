@@ -47,7 +47,7 @@ std::filesystem::path Parser::resolve_image_file(const std::string& name, const 
   return path;
 }
 
-ImageMap Parser::parse_image_map(std::string_view keyword) {
+ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<bool(const TokenRef&)>& extra_item) {
   const std::string kw(keyword);
   expect("{", kw);
   // The file type, optional when the name ends in .png.
@@ -78,11 +78,11 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     Where at;
   };
   std::vector<PaletteItem> palette_items;
-  // The decoding: the file's own unless given. image_pattern takes the file's values as
-  // they are (gamma 1), whatever the file says: measured from POV-Ray 3.7's renders, where
-  // a grey of 128 gives the value 0.502.
+  // The decoding: the file's own unless given. image_pattern and bump_map take the file's
+  // values as they are (gamma 1), whatever the file says: measured from POV-Ray 3.7's
+  // renders, where a grey of 128 gives the value (and the height) 0.502.
   std::optional<double> gamma;
-  if (keyword == "image_pattern") gamma = 1.0;
+  if (keyword == "image_pattern" || keyword == "bump_map") gamma = 1.0;
   // Scenes older than POV-Ray 3.7 (a #version below 3.7, or none) take an image_map's file
   // values as linear, whatever the file says: POV-Ray 3.7 shows a palette entry of 85 in
   // test.png as 156 under #version 3.6 (85/255 kept linear) and as 85 under #version 3.7.
@@ -92,6 +92,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     if (t->kind == TokenKind::end_of_file) error_expected(fmt::format("'}}' to close the {}", kw), t);
     const std::string_view w = t->text;
     if (t->is_symbol(",")) continue;
+    if (extra_item && extra_item(t)) continue;
     if (t->is_word("gamma")) {
       if (peek()->is_word("srgb")) {
         next();

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -354,7 +355,10 @@ class Parser {
   void parse_pigment_items(Pigment& pigment, std::string_view closer);
   void parse_list_entries(Pigment& pigment);
   // image_map { … } or image_pattern { … } (parser_image_map.cpp); the keyword has been read
-  ImageMap parse_image_map(std::string_view keyword);
+  // `extra_item`, when given, sees each item's first token (already read) before the
+  // common items and returns whether it took it (bump_map's bump_size and use_index).
+  ImageMap parse_image_map(std::string_view keyword,
+                           const std::function<bool(const TokenRef&)>& extra_item = {});
   // The path of an image file named in the scene, found like an #include file and allowed
   // by the file-access rule; an error at `at` otherwise (parser_image_map.cpp).
   std::filesystem::path resolve_image_file(const std::string& name, const Where& at, std::string_view what);
@@ -380,6 +384,7 @@ class Parser {
   void parse_normal_body(Normal& normal);
   void parse_normal_items(Normal& normal, std::string_view closer);
   void parse_normal_map(Normal& normal);
+  void parse_slope_map(Normal& normal);
   void parse_color_map(ColorMap& map);
   // `weights`: an average's map, whose values are optional weights kept in their order.
   void parse_pigment_map(PigmentMap& map, bool weights = false);

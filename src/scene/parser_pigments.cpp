@@ -645,6 +645,53 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       normal.amount = 1;
       continue;
     }
+    if (w == "bump_map") {
+      // bump_map { png "file" [map_type M] [once] [interpolate I] [bump_size F]
+      // [use_index | use_color] }: the image's heights tilt the normal (bump_map.hpp).
+      next();
+      normal.map_normals.clear();
+      normal.slope_map.clear();
+      normal.kind = PatternKind::image_map;
+      normal.amount = 0.5;  // POV-Ray's default bump_size
+      normal.bump_use_index = false;
+      normal.image_map = parse_image_map("bump_map", [&](const TokenRef& item) {
+        if (item->is_word("bump_size")) {
+          normal.amount = parse_float("bump_size");
+        } else if (item->is_word("use_index")) {
+          normal.bump_use_index = true;
+        } else if (item->is_word("use_color") || item->is_word("use_colour")) {
+          normal.bump_use_index = false;
+        } else {
+          return false;
+        }
+        return true;
+      });
+      continue;
+    }
+    if (w == "image_pattern") {
+      // The brightness of the image as a value pattern, differentiated like the others.
+      next();
+      normal.map_normals.clear();
+      normal.kind = PatternKind::image_pattern;
+      normal.image_map = parse_image_map("image_pattern");
+      accept(",");
+      normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
+      continue;
+    }
+    if (w == "accuracy") {
+      next();
+      const Where at = peek().where();
+      normal.accuracy = parse_float("the normal's accuracy");
+      if (!(normal.accuracy > 0))
+        error(at, fmt::format("a normal's accuracy (the step of its numerical slope) must be above 0, not {}",
+                              normal.accuracy));
+      continue;
+    }
+    if (w == "slope_map") {
+      next();
+      parse_slope_map(normal);
+      continue;
+    }
     if (w == "normal_map") {
       next();
       if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick, square, triangular); give its normals as 'normal {…}' entries");
@@ -681,7 +728,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
       if (w == "object" || w == "tiles" || w == "function" || w == "average" ||
-          w == "slope_map" || w == "image_map" || w == "image_pattern" || is_unsupported_pattern(w)) {
+          w == "image_map" || is_unsupported_pattern(w)) {
         skip_unsupported();  // an unsupported normal pattern: smooth
       } else {
         skip_arguments();
@@ -692,6 +739,35 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       error(t.where(), fmt::format("expected a normal identifier but '{}' is a {}", w, type_name(*value)));
     }
   }
+}
+
+// slope_map { [v, <h, s>] … } (or `{ Ident }` of a declared one is not supported: POV-Ray
+// has no slope_map identifiers): entries sorted by value (stable, with a warning when they
+// were not). The height and slope are the vector's first two components.
+void Parser::parse_slope_map(Normal& normal) {
+  const Where at = peek().where();
+  expect("{", "slope_map");
+  SlopeMap entries;
+  while (!accept("}")) {
+    const TokenRef open = next();
+    if (!open->is_symbol("[")) error_expected("'[' or '}' in slope_map", open);
+    SlopeMapEntry entry;
+    entry.value = parse_float("a slope_map entry's value");
+    accept(",");
+    const Vec3 hs = parse_vector("a slope_map entry's <height, slope>");
+    entry.height = hs.x;
+    entry.slope = hs.y;
+    expect("]", "slope_map entry");
+    entries.push_back(entry);
+  }
+  if (entries.empty()) error(at, "a slope_map needs at least one entry");
+  if (!std::is_sorted(entries.begin(), entries.end(),
+                      [](const SlopeMapEntry& a, const SlopeMapEntry& b) { return a.value < b.value; })) {
+    warn(at, "slope_map entries are not in increasing order of their values; sorting them");
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const SlopeMapEntry& a, const SlopeMapEntry& b) { return a.value < b.value; });
+  }
+  normal.slope_map = std::move(entries);
 }
 
 // normal_map { [v normal items] … }: entries sorted by value (stable, with a warning when

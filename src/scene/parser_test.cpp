@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "image/image.hpp"
+#include "scene/noise.hpp"
 #include "scene/parser_keywords.hpp"
 #include "scene/parser_test_support.hpp"
 
@@ -117,6 +118,35 @@ TEST(ParserExpressions, Functions) {
   expect_vec(eval_vector("", "vrotate(x, <0, 0, 90>)"), 0, 1, 0);
   EXPECT_DOUBLE_EQ(eval("strlen(concat(\"ab\", str(12.5, 0, 1), chr(65)))"), 7);
   EXPECT_DOUBLE_EQ(eval("#declare U = 1;", "defined(U) + defined(Nope)"), 1);
+}
+
+TEST(ParserExpressions, VturbulenceIsTheDisplacementOfTurbulenceOne) {
+  // vturbulence(λ, ω, octaves, P): solidray's vector turbulence at P, without a warning.
+  const Vec3 p{0.3, 0.7, 1.1};
+  const auto scene = parse("sphere { vturbulence(2, 0.5, 6, <0.3, 0.7, 1.1>), 1 }");
+  EXPECT_TRUE(scene.warnings.empty());
+  const Vec3 v = std::get<SphereDesc>(scene.objects.at(0).primitive).centre;
+  const Vec3 expected = vector_turbulence(p, TurbulenceParams{6, 0.5, 2});
+  expect_vec(v, expected.x, expected.y, expected.z);
+  EXPECT_GT(length(v), 1e-3);
+  // As POV-Ray's (measured): octaves truncated, at least 1 and at most 10.
+  auto with_octaves = [&](const char* octaves) {
+    return eval_vector("", std::string("vturbulence(3, 0.6, ") + octaves + ", <0.3, 0.7, 1.1>)");
+  };
+  const Vec3 one = vector_turbulence(p, TurbulenceParams{1, 0.6, 3});
+  const Vec3 two = vector_turbulence(p, TurbulenceParams{2, 0.6, 3});
+  const Vec3 ten = vector_turbulence(p, TurbulenceParams{10, 0.6, 3});
+  for (const char* o : {"0", "-3", "1"}) expect_vec(with_octaves(o), one.x, one.y, one.z);
+  expect_vec(with_octaves("2.7"), two.x, two.y, two.z);
+  expect_vec(with_octaves("20"), ten.x, ten.y, ten.z);
+  // POV-Ray: a gradient x pattern with turbulence 1 at P is P.x + vturbulence(…).x.
+  const auto pattern = parse(
+      "#declare F = function { pattern { gradient x turbulence 1 octaves 3 omega 0.5 lambda 2 } }\n"
+      "#declare V = vturbulence(2, 0.5, 3, <0.3, 0.7, 1.1>);\n"
+      "sphere { 0, F(0.3, 0.7, 1.1) - (0.3 + V.x) + 1 }");
+  EXPECT_NEAR(std::get<SphereDesc>(pattern.objects.at(0).primitive).radius, 1, 1e-12);
+  const InputError e = parse_error("sphere { vturbulence(2, 0.5, <1, 2, 3>), 1 }");
+  EXPECT_TRUE(contains(e.what(), "vturbulence")) << e.what();
 }
 
 TEST(ParserExpressions, VectorsAndPromotion) {

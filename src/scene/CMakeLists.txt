@@ -77,6 +77,7 @@ solidray_add_tests(scene_test solidray_scene
   image_map_test.cpp
   bump_map_test.cpp
   normal_slope_test.cpp
+  crackle_test.cpp
   truetype_test.cpp
   text_parser_test.cpp
   builder_test.cpp

@@ -38,6 +38,15 @@ double turbulence(const Vec3& p, const TurbulenceParams& params);
 // Vector turbulence Σ ωᵏ·vector_noise(λᵏ p): the displacement of `turbulence <t>`.
 Vec3 vector_turbulence(const Vec3& p, const TurbulenceParams& params);
 
+// crackle's `form <a, b, c>`, `metric M`, `offset F` and `solid` (POV-Ray's defaults).
+struct CrackleParams {
+  Vec3 form{-1, 1, 0};
+  double metric = 2;
+  double offset = 0;
+  bool solid = false;
+  bool operator==(const CrackleParams&) const = default;
+};
+
 // A pseudo-random point in the unit cube [0, 1)³ for the integer cell (i, j, k) and a salt:
 // the feature points of crackle and the wave sources of ripples and waves.
 Vec3 cell_point(long long i, long long j, long long k, unsigned salt = 0);

@@ -51,6 +51,43 @@ void crackle_distances(const Vec3& p, double& nearest, double& second) {
   second = std::sqrt(second);
 }
 
+double crackle_value(const CrackleParams& c, const Vec3& p) {
+  const double cx = std::floor(p.x), cy = std::floor(p.y), cz = std::floor(p.z);
+  const double m = c.metric;
+  // The metric's power sum, its root taken only for the three kept (the order is the same).
+  auto power_sum = [&](const Vec3& d) {
+    if (m == 2) return d.x * d.x + d.y * d.y + d.z * d.z + c.offset * c.offset;
+    if (m == 1) return std::abs(d.x) + std::abs(d.y) + std::abs(d.z) + std::abs(c.offset);
+    return std::pow(std::abs(d.x), m) + std::pow(std::abs(d.y), m) + std::pow(std::abs(d.z), m) +
+           std::pow(std::abs(c.offset), m);
+  };
+  double best[3] = {INFINITY, INFINITY, INFINITY};
+  Vec3 nearest_point{0, 0, 0};
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const double ix = cx + dx, iy = cy + dy, iz = cz + dz;
+        const Vec3 f = Vec3(ix, iy, iz) +
+                       cell_point(static_cast<long long>(ix), static_cast<long long>(iy), static_cast<long long>(iz), 5);
+        const double d = power_sum(f - p);
+        if (d < best[0]) {
+          best[2] = best[1];
+          best[1] = best[0];
+          best[0] = d;
+          nearest_point = f;
+        } else if (d < best[1]) {
+          best[2] = best[1];
+          best[1] = d;
+        } else if (d < best[2]) {
+          best[2] = d;
+        }
+      }
+  if (c.solid) return noise(nearest_point);
+  auto root = [&](double v) { return m == 2 ? std::sqrt(v) : (m == 1 ? v : std::pow(v, 1 / m)); };
+  const double v = c.form.x * root(best[0]) + c.form.y * root(best[1]) + c.form.z * root(best[2]);
+  return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
+
 double noise_pattern_value(const Pattern& pattern, const Vec3& p) {
   const Vec3& t = pattern.turbulence.amount;
   const TurbulenceParams& tp = pattern.turbulence.params;
@@ -122,6 +159,7 @@ double noise_pattern_value(const Pattern& pattern, const Vec3& p) {
       return sum / wave_sources;
     }
     case PatternKind::crackle: {
+      if (!(pattern.crackle == CrackleParams{})) return crackle_value(pattern.crackle, p);
       // POV-Ray's default form <−1, 1, 0> with the Euclidean metric: second-nearest minus
       // nearest distance, 0 on the cell borders.
       double d1 = 0, d2 = 0;

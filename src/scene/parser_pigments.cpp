@@ -325,6 +325,23 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
     pattern.uv_mapping = true;
     return true;
   }
+  if (pattern.kind == PatternKind::crackle && (w == "form" || w == "metric" || w == "offset" || w == "solid")) {
+    // crackle's modifiers (noise_patterns.hpp, crackle_value).
+    next();
+    if (w == "solid") {
+      pattern.crackle.solid = true;
+    } else if (w == "form") {
+      pattern.crackle.form = parse_vector("crackle's form");
+    } else if (w == "offset") {
+      pattern.crackle.offset = parse_float("crackle's offset");
+    } else {
+      const Where at = peek().where();
+      const double m = parse_float("crackle's metric");
+      if (!(m > 0)) error(at, fmt::format("crackle's metric (the power of its distances) must be above 0, not {}", m));
+      pattern.crackle.metric = m;
+    }
+    return true;
+  }
   if (pattern.kind == PatternKind::fractal && (w == "exponent" || w == "exterior" || w == "interior")) {
     next();
     const Where at = peek().where();

@@ -104,6 +104,7 @@ struct Pattern {
   // pattern's transformations move it, and transformations written inside it move it alone)
   std::shared_ptr<const Pigment> sub_pigment;
   double control0 = 1, control1 = 1;  // quilted
+  CrackleParams crackle;              // crackle's form, metric, offset and solid
   double facets_size = 0.1, facets_coords = 0;  // facets: the coords form when coords > 0
   // slope's parameters (held apart: a pattern is copied often while scenes are built, and few
   // are slopes); set whenever kind is slope.

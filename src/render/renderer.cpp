@@ -191,12 +191,40 @@ class PixelSampler {
 
  private:
   Color at(int x, int y, double dx, double dy, ThreadState& thread) const {
+    if (scene_.camera.mesh) [[unlikely]]
+      return mesh_camera_mean(x + dx, y + dy, thread);
     std::optional<Ray> ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
     if (!ray) return Color(0.0);  // no ray: black, as in the packet path
     if (scene_.camera.normal) [[unlikely]]
       scene_.camera.perturb(*ray, 2.0 * (x + dx) / options_.width - 1.0, 1.0 - 2.0 * (y + dy) / options_.height);
     return trace(scene_, *ray, thread.counters, &thread.hints, radiosity_);
   }
+
+  // A mesh camera's pixel (scene/mesh_camera.hpp): the mean of the rays that have a face,
+  // black without one; with a max distance each ray sees only what lies that near.
+  Color mesh_camera_mean(double px, double py, ThreadState& thread) const {
+    const MeshCamera& camera = *scene_.camera.mesh;
+    Color sum;
+    int n = 0;
+    for (int k = 0; k < camera.rays_per_pixel(); ++k) {
+      Ray ray;
+      if (!camera.ray(k, px, py, options_.width, options_.height, ray)) continue;
+      if (camera.max_distance() > 0) {
+        // The ray is unit, so t is the distance; past it, the background.
+        const std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, camera.max_distance(),
+                                                                  EmbreeScene::HitFilter::all, EmbreeScene::camera_rays);
+        Color c;
+        trace_found_packet(scene_, std::span<const Ray>(&ray, 1), std::span<const std::optional<Hit>>(&hit, 1),
+                           std::span<Color>(&c, 1), thread.counters, &thread.hints, radiosity_);
+        sum += c;
+      } else {
+        sum += trace(scene_, ray, thread.counters, &thread.hints, radiosity_);
+      }
+      ++n;
+    }
+    return n > 0 ? sum * (1.0 / n) : Color(0.0);
+  }
+
   const Scene& scene_;
   const RenderOptions& options_;
   RadiosityTracing radiosity_;  // the final pass's, read-only

@@ -16,6 +16,7 @@ add_library(solidray_scene
   noise_patterns.cpp
   normal.cpp
   camera.cpp
+  mesh_camera.cpp
   focal_blur.cpp
   spline.cpp
   builder.cpp
@@ -43,6 +44,7 @@ add_library(solidray_scene
   parser_density_file.cpp
   parser_height_field.cpp
   parser_meshes.cpp
+  parser_mesh_camera.cpp
   parser_nurbs.cpp
   parser_scene.cpp
   parser_shapes.cpp

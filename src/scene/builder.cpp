@@ -632,8 +632,8 @@ Scene build_scene(const SceneDescription& desc) {
   // two angles lie in (0, 360]; the fisheye, ultra_wide_angle and cylinder ones take any
   // angle that is not negative (a super-fisheye's 360° and more); the panoramic and omnimax
   // ones ignore it, but a negative one is an error there too (POV-Ray's "Negative viewing
-  // angle"). An unsupported projection (mesh_camera) is drawn as a perspective one: only an
-  // angle a perspective camera can have is kept.
+  // angle"). A mesh_camera takes no angle (the parser refuses one written after it); one
+  // written before it is not used.
   const bool spherical = camera.type == "spherical";
   const bool sweeps_angle = camera.type == "fisheye" || camera.type == "ultra_wide_angle" || camera.type == "cylinder";
   const bool drawn_projection = spherical || sweeps_angle || camera.type == "panoramic" || camera.type == "omnimax";
@@ -651,6 +651,9 @@ Scene build_scene(const SceneDescription& desc) {
   if (!drawn_projection && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
   scene.camera = camera_from_povray(camera);
+  if (scene.camera.projection == Projection::mesh && camera.normal && camera.normal->active())
+    scene.warnings.push_back(format_diagnostic(camera.loc, "warning", "a mesh_camera's rays are not perturbed by the "
+                                                                      "camera's normal; it is ignored"));
   if (camera.aperture != 0 && camera.blur_samples_max > 0 && !scene.camera.focal_blur.enabled)
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning",
                                                fmt::format("focal blur is drawn for perspective cameras only; this {} "
@@ -682,7 +685,9 @@ Scene build_scene(const SceneDescription& desc) {
       pigment.world_from_pattern = pigment.world_from_pattern.then(desc.sky_sphere->world_from_sky);
       scene.sky.push_back(std::move(pigment));
     }
-  build_camera_interiors(desc, scene);
+  // A mesh camera's rays start all over the scene (mesh_camera.hpp): they start outside
+  // every object, as if the camera were nowhere inside one.
+  if (scene.camera.projection != Projection::mesh) build_camera_interiors(desc, scene);
   build_fogs(desc, scene);
   build_rainbows(desc, scene);
   scene.fog_or_rainbow = !scene.fogs.empty() || !scene.rainbows.empty();

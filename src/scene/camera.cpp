@@ -27,6 +27,7 @@ Projection projection_of(const CameraDesc& desc) {
   if (t == "ultra_wide_angle") return Projection::ultra_wide_angle;
   if (t == "panoramic") return Projection::panoramic;
   if (t == "omnimax") return Projection::omnimax;
+  if (t == "mesh_camera" && desc.mesh_camera) return Projection::mesh;
   if (t == "cylinder") {
     switch (desc.cylinder_type) {
       case 1:
@@ -41,7 +42,7 @@ Projection projection_of(const CameraDesc& desc) {
         break;
     }
   }
-  return Projection::perspective;  // mesh_camera: not drawn yet (the parser warns)
+  return Projection::perspective;
 }
 }  // namespace
 
@@ -111,6 +112,8 @@ std::optional<Ray> Camera::projected_ray(double sx, double sy) const {
       const double a = sy * half_angle_h;
       return Ray{eye + sx * right, normalize(std::cos(a) * view + std::sin(a) * up)};
     }
+    case Projection::mesh:
+      break;  // ray_through asks the mesh camera itself: its rays depend on the pixel, not (sx, sy)
   }
   return std::nullopt;
 }
@@ -189,7 +192,8 @@ Camera camera_from_povray(const CameraDesc& desc) {
     fb.quantile_squared = z * z;
     fb.variance = desc.variance;
   }
-  if (desc.normal && desc.normal->active()) c.normal = std::make_shared<const Normal>(*desc.normal);
+  if (desc.normal && desc.normal->active() && projection != Projection::mesh)
+    c.normal = std::make_shared<const Normal>(*desc.normal);
   // POV-Ray's angle for the projections that sweep one: 90° unless written.
   const double half_angle = desc.angle.value_or(90.0) * std::numbers::pi / 360.0;
   switch (projection) {
@@ -248,6 +252,24 @@ Camera camera_from_povray(const CameraDesc& desc) {
       c.up = up / lu;
       c.half_angle_h = half_angle;
       break;
+    case Projection::mesh: {
+      // Only two numbers of the camera count (mesh_camera.hpp): the location's z, the offset
+      // of every ray's start along its face's normal, and whether the direction's z is
+      // negative, which reverses the rays; both after look_at and the transformations.
+      const MeshCameraDesc& m = *desc.mesh_camera;
+      MeshCamera::Settings settings;
+      settings.rays_per_pixel = m.rays_per_pixel;
+      settings.distribution = m.distribution;
+      settings.max_distance = m.max_distance;
+      settings.smooth = m.smooth;
+      settings.offset = location.z;
+      settings.reversed = direction.z < -1e-10;
+      std::vector<MeshCamera::Placed> meshes;
+      for (const MeshCameraDesc::Mesh& mesh : m.meshes) meshes.push_back({mesh.data, mesh.world_from_object});
+      c.mesh = std::make_shared<const MeshCamera>(settings, meshes);
+      c.eye = c.mesh->first_origin();
+      break;
+    }
   }
   return c;
 }

@@ -7,6 +7,7 @@
 #include "core/vec3.hpp"
 #include "scene/focal_blur.hpp"
 #include "scene/material.hpp"
+#include "scene/mesh_camera.hpp"
 #include "scene/scene_description.hpp"
 
 namespace solidray {
@@ -58,6 +59,9 @@ namespace solidray {
 //   least-squares fit over 125 000 pixels gives 1.4112689, −0.0943896, 0.2567396 and no
 //   ρ⁷, ρ⁹ or even terms; these rounded decimals fit it as well, to the colours' noise.)
 // The fisheye and omnimax are the ones with pixels that have no ray; POV-Ray draws them black.
+//
+// mesh_camera (scene/mesh_camera.hpp): each pixel's rays start on faces of the camera's
+// meshes; `eye` is then only a point among their starts, and view, right and up are not used.
 enum class Projection {
   perspective,
   orthographic,
@@ -70,6 +74,7 @@ enum class Projection {
   cylinder_3,
   cylinder_4,
   omnimax,
+  mesh,
 };
 
 // How each projection stores its frame. `view` is always the unit view direction.
@@ -101,10 +106,12 @@ struct Camera {
   // right and up and the camera's orientation, as measured: an onion normal's rings sit at
   // |(x0, y0)| = k·scale), and the result is turned back into the scene.
   std::shared_ptr<const Normal> normal;
+  // The mesh camera's faces (Projection::mesh only).
+  std::shared_ptr<const MeshCamera> mesh;
 
-  // Whether the renderer must trace pixel by pixel (focal blur or a camera normal), not in
-  // packets of ray_through's rays.
-  bool needs_pixel_rays() const { return focal_blur.enabled || normal; }
+  // Whether the renderer must trace pixel by pixel (focal blur, a camera normal, or a mesh
+  // camera that averages rays or limits their length), not in packets of ray_through's rays.
+  bool needs_pixel_rays() const { return focal_blur.enabled || normal || (mesh && !mesh->single_plain_ray()); }
 
   // `ray` (through image position sx, sy ∈ [−1, 1]) perturbed by the camera normal.
   void perturb(Ray& ray, double sx, double sy) const;
@@ -148,6 +155,7 @@ struct Camera {
       out.direction = view;
       return true;
     }
+    if (projection == Projection::mesh) return mesh->ray(0, px, py, width, height, out);  // its first ray
     const std::optional<Ray> ray = projected_ray(sx, sy);
     if (!ray) return false;
     out = *ray;

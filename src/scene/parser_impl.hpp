@@ -292,6 +292,8 @@ class Parser {
   // ---- scene statements (parser_scene.cpp) ----------------------------------------------
   void parse_statement();
   void parse_camera_body(CameraDesc& camera);
+  // mesh_camera { … } after its keyword (parser_mesh_camera.cpp).
+  MeshCameraDesc parse_mesh_camera_body();
   void parse_background();
   void parse_sky_sphere(TokenRef keyword);
   void parse_sky_sphere_body(SkySphereDesc& sky);

@@ -649,16 +649,16 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
   EXPECT_EQ(scene.objects.size(), 1u);
   // An empty one is ignored with a warning, as in POV-Ray (ParserScene.CsgNeedsObjects).
   EXPECT_TRUE(parse("union { }").objects.empty());
-  // The mesh_camera projection is parsed and drawn as perspective (one warning); the others
-  // are drawn: a fisheye's angle may be 360, a spherical camera has two angles, and a
-  // cylinder's type is truncated as POV-Ray truncates it.
+  // Every projection is drawn: a fisheye's angle may be 360, a spherical camera has two
+  // angles, and a cylinder's type is truncated as POV-Ray truncates it (the mesh camera's
+  // own tests are in mesh_camera_test.cpp).
   scene = parse(
       "camera { fisheye location <0, 0, -5> angle 360 look_at 0 }\ncamera { omnimax angle 200 }\n"
-      "camera { mesh_camera { 1, 0 } }\ncamera { cylinder 2.7 angle 90 }");
+      "camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } }\ncamera { cylinder 2.7 angle 90 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);
   EXPECT_EQ(*scene.camera->type, "cylinder");
   EXPECT_EQ(scene.camera->cylinder_type, 2);
-  EXPECT_EQ(scene.warnings.size(), 1u);  // mesh_camera only
+  EXPECT_TRUE(scene.warnings.empty());
   scene = parse("camera { omnimax angle 200 }");
   ASSERT_TRUE(scene.camera && scene.camera->type);
   EXPECT_EQ(*scene.camera->type, "omnimax");

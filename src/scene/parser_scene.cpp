@@ -153,6 +153,8 @@ void Parser::parse_camera_body(CameraDesc& camera) {
     } else if (w == "sky")
       camera.sky = parse_vector("sky");
     else if (w == "angle") {
+      // POV-Ray's mesh camera has no angle ("No matching } in 'camera', angle found").
+      if (camera.type == "mesh_camera") error(t.where(), "a mesh_camera takes no angle");
       camera.angle = parse_float("angle");
       if (accept(",")) camera.angle2 = parse_float("the vertical angle");  // spherical camera: angle H, V
     }
@@ -209,12 +211,9 @@ void Parser::parse_camera_body(CameraDesc& camera) {
       parse_normal_body(normal);
       camera.normal = std::move(normal);
     } else if (w == "mesh_camera") {
-      // Not drawn yet: parsed, rendered as a perspective camera (one warning).
       camera.type = w;
       camera.orthographic = false;
-      warn_once("camera " + w, t.where(),
-                fmt::format("the '{}' camera is not supported yet; rendered as a perspective camera", w));
-      skip_arguments();
+      camera.mesh_camera = std::make_shared<const MeshCameraDesc>(parse_mesh_camera_body());
     } else if (auto tr = parse_transform_item(t))
       camera.transform = camera.transform.then(*tr);
     else if (const auto value = symbols_.find(w); value && value_as<CameraDesc>(*value)) {

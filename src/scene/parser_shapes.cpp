@@ -608,23 +608,24 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
     o.primitive = std::move(p);
   } else if (w == "triangle" || w == "smooth_triangle") {
     o.primitive = parse_triangle_parameters(w == "smooth_triangle");
-  } else if (w == "mesh") {
-    // mesh { DeclaredMesh modifiers }: a copy of a declared mesh, as object { … } makes one
-    // (POV-Ray's mesh cameras name theirs so).
-    if (const TokenRef& first = peek(); first->kind == TokenKind::identifier && !is_reserved_word(first->text)) {
-      const auto value = symbols_.find(first->text);
-      const auto* declared = value ? value_as<SceneObject>(*value) : nullptr;
-      const auto* mesh = declared ? std::get_if<ObjectDesc>(declared) : nullptr;
-      if (!mesh || !std::holds_alternative<MeshDesc>(mesh->primitive)) {
-        if (!value) error_undefined(next());
-        error(first.where(), fmt::format("'{}' is not a mesh: 'mesh {{ Name … }}' needs a declared mesh", first->text));
-      }
-      next();
-      const SourceLoc loc = o.loc;
-      o = *mesh;
-      o.loc = loc;
-      return;
+  } else if ((w == "mesh" || w == "mesh2") && peek()->kind == TokenKind::identifier &&
+             !is_reserved_word(peek()->text)) {
+    // mesh { DeclaredMesh modifiers } or mesh2 { DeclaredMesh modifiers }: a copy of a
+    // declared mesh, as object { … } makes one (POV-Ray's mesh cameras name theirs so).
+    const TokenRef& first = peek();
+    const auto value = symbols_.find(first->text);
+    const auto* declared = value ? value_as<SceneObject>(*value) : nullptr;
+    const auto* mesh = declared ? std::get_if<ObjectDesc>(declared) : nullptr;
+    if (!mesh || !std::holds_alternative<MeshDesc>(mesh->primitive)) {
+      if (!value) error_undefined(next());
+      error(first.where(), fmt::format("'{}' is not a mesh: 'mesh {{ Name … }}' needs a declared mesh", first->text));
     }
+    next();
+    const SourceLoc loc = o.loc;
+    o = *mesh;
+    o.loc = loc;
+    return;
+  } else if (w == "mesh") {
     // mesh { triangle { … } smooth_triangle { … } … [inside_vector <v>] [hierarchy b] modifiers }
     auto data = std::make_shared<MeshData>();
     bool any_smooth = false;

@@ -331,6 +331,21 @@ struct LightDesc {
   std::vector<ObjectDesc> looks_like;
 };
 
+// mesh_camera { rays_per_pixel distribution [max_distance] mesh { … }… [smooth] } as written
+// and checked by the parser (scene/mesh_camera.hpp has what it draws): its meshes' buffers,
+// each with its transformation into the world.
+struct MeshCameraDesc {
+  struct Mesh {
+    std::shared_ptr<const MeshData> data;
+    Transform world_from_object;
+  };
+  int rays_per_pixel = 1;
+  int distribution = 0;
+  double max_distance = 0;
+  bool smooth = false;
+  std::vector<Mesh> meshes;
+};
+
 // POV-Ray's camera as written (its defaults); the builder converts it to eye, view direction,
 // up and right following POV-Ray's fixed modifier order. See research/povray.md §1.
 struct CameraDesc {
@@ -349,11 +364,11 @@ struct CameraDesc {
   bool had_right = false, had_up = false;
   bool orthographic = false;  // parallel rays; else perspective (or `type`)
   // A projection other than perspective and orthographic: "spherical", "fisheye",
-  // "ultra_wide_angle", "panoramic", "cylinder" (with cylinder_type 1–4), "omnimax", or one
-  // that is parsed but not supported yet (mesh_camera), rendered as a perspective camera;
-  // its `angle` is then not checked.
+  // "ultra_wide_angle", "panoramic", "cylinder" (with cylinder_type 1–4), "omnimax" or
+  // "mesh_camera" (with mesh_camera).
   std::optional<std::string> type;
   int cylinder_type = 0;
+  std::shared_ptr<const MeshCameraDesc> mesh_camera;
   // Focal blur (POV-Ray 3.7): `aperture A`, `blur_samples [Min,] Max`, `focal_point P`,
   // `confidence C`, `variance V`, as written (the builder checks and converts them; see
   // scene/camera.hpp). No blur unless both the aperture and blur_samples are given.

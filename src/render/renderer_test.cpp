@@ -1,10 +1,13 @@
 #include "render/renderer.hpp"
 
+#include "scene/parser.hpp"
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <mutex>
 #include <stdexcept>
 #include <numbers>
@@ -301,6 +304,89 @@ TEST(Renderer, CoincidentFacesOfADifferenceShowNoSpeckles) {
       ASSERT_EQ(shows_floor(film.at(x, y)), *first) << "pixel " << x << "," << y;
     }
   EXPECT_GT(pixels, 1000);
+}
+
+}  // namespace
+}  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// A mesh camera (scene/mesh_camera.hpp) over a lit sphere and a distant wall: rows of faces
+// looking along +z, a second, shifted mesh for a second ray per pixel, and a 9×7 image with
+// more pixels than faces, so that the last pixels have no ray.
+std::string mesh_camera_scene(const std::string& camera) {
+  std::string s = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\nbackground { rgb <0.2, 0.3, 0.4> }\n"
+                  "light_source { <-5, 5, -5> rgb 1 }\n"
+                  "sphere { <0, 0, 4>, 1.5 pigment { rgb <1, 0.5, 0.2> } }\n"
+                  "plane { z, 10 pigment { checker rgb 1 rgb 0 } }\n";
+  // M: 6 rows of 9 faces; N: its first row only.
+  for (const int rows : {6, 1}) {
+    s += rows == 6 ? "#declare M = mesh {\n" : "#declare N = mesh {\n";
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < 9; ++i) {
+        const double x = (i - 4) * 0.5, y = (2.5 - j) * 0.5;
+        // Corners ordered so that POV-Ray's outside −(b − a) × (c − a) is +z.
+        s += "triangle { <" + std::to_string(x) + "," + std::to_string(y) + ",0>, <" + std::to_string(x) + "," +
+             std::to_string(y + 0.1) + ",0>, <" + std::to_string(x + 0.1) + "," + std::to_string(y) + ",0> }\n";
+      }
+    s += "}\n";
+  }
+  return s + "camera { " + camera + " }\n";
+}
+
+Film::Pixels render_text(const std::string& text, int threads, int width = 9, int height = 7) {
+  const Scene scene = build_scene(parse_scene_text("test.pov", text, ParseOptions{}));
+  return render_on_threads(threads, scene, RenderOptions{width, height});
+}
+
+TEST(Renderer, MeshCameraPixelsWithoutAFaceAreBlackAndRaysAverage) {
+  const std::string plain = mesh_camera_scene("mesh_camera { 1 0 mesh { M } } location <0, 0, -0.01>");
+  const Film::Pixels one = render_text(plain, 1);
+  // Faces 0–53 fill rows 0–6 (rows 0 and 1 both take the first row of faces); row 6's
+  // pixels are faces 45–53, all there: every pixel has a ray. The centre sees the sphere,
+  // a corner the wall.
+  const Color& centre = one[3 * 9 + 4];
+  EXPECT_GT(centre.r, centre.b);
+  // With a shifted mesh of 9 faces for every second ray, the first two image rows average
+  // two rays and row 2 on has only the first mesh's.
+  const std::string two_rays = mesh_camera_scene(
+      "mesh_camera { 2 0 mesh { M } mesh { N translate <0, 0, 20> } } location <0, 0, -0.01>");
+  const Film::Pixels averaged = render_text(two_rays, 1);
+  // The copy starts past the wall: those rays see the background.
+  const Color background(0.2, 0.3, 0.4);
+  for (int i = 0; i < 9; ++i) {
+    const Color expected = (one[std::size_t(i)] + background) * 0.5;
+    EXPECT_NEAR(averaged[std::size_t(i)].r, expected.r, 1e-12);
+    EXPECT_NEAR(averaged[std::size_t(i)].b, expected.b, 1e-12);
+  }
+  for (std::size_t p = 2 * 9; p < one.size(); ++p) EXPECT_EQ(averaged[p].r, one[p].r);
+  // A taller image: the pixels past the last face are black, not the background.
+  const Film::Pixels tall = render_text(mesh_camera_scene("mesh_camera { 1 0 mesh { M } }"), 2, 9, 9);
+  for (int i = 0; i < 9; ++i) {
+    const Color& c = tall[std::size_t(8 * 9 + i)];
+    EXPECT_EQ(c.r + c.g + c.b, 0.0);
+  }
+  // One and two threads give the same bytes, in the packet path and the averaging one.
+  for (const std::string* text : {&plain, &two_rays}) {
+    const Film::Pixels a = render_text(*text, 1, 37, 23), b = render_text(*text, 2, 37, 23);
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(Color)));
+  }
+}
+
+TEST(Renderer, MeshCameraMaxDistanceShowsTheBackgroundBeyond) {
+  // The sphere lies 2.5 to 5.5 from the faces, the wall 10: with a limit of 7 the wall is
+  // the background, with 1 everything is.
+  const Film::Pixels near = render_text(mesh_camera_scene("mesh_camera { 1 0 7 mesh { M } }"), 2);
+  const Film::Pixels none = render_text(mesh_camera_scene("mesh_camera { 1 0 1 mesh { M } }"), 2);
+  const Film::Pixels all = render_text(mesh_camera_scene("mesh_camera { 1 0 mesh { M } }"), 2);
+  EXPECT_EQ(near[3 * 9 + 4].r, all[3 * 9 + 4].r);  // the sphere
+  for (const std::size_t corner : {std::size_t(0), std::size_t(8)}) {
+    EXPECT_NE(all[corner].b, 0.4);
+    EXPECT_NEAR(near[corner].b, 0.4, 1e-12);
+    EXPECT_NEAR(none[corner].g, 0.3, 1e-12);
+  }
+  EXPECT_NEAR(none[3 * 9 + 4].r, 0.2, 1e-12);
 }
 
 }  // namespace

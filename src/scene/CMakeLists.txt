@@ -64,6 +64,7 @@ target_compile_definitions(solidray_scene PRIVATE
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
+  mesh_camera_test.cpp
   focal_blur_test.cpp
   pattern_test.cpp
   pattern_parser_test.cpp

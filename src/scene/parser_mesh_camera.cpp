@@ -24,6 +24,8 @@ MeshCameraDesc Parser::parse_mesh_camera_body() {
     error(distribution_at, fmt::format("there is no mesh_camera distribution type {} (0 to 3)", distribution));
   camera.distribution = static_cast<int>(distribution);
   auto at_mesh = [&] { return peek()->is_word("mesh") || peek()->is_word("mesh2"); };
+  if (peek()->kind == TokenKind::identifier && !at_mesh() && is_object_keyword(peek()->text))
+    error_expected("a mesh or mesh2 in mesh_camera", peek());
   if (!at_mesh() && !peek()->is_symbol("}") && !peek()->is_word("smooth"))
     camera.max_distance = parse_float("the mesh_camera's max distance");
   while (at_mesh()) {

@@ -246,6 +246,12 @@ image_test(cylinder_1_camera 320 240 40 0.005)
 image_test(cylinder_2_camera 320 240 40 0.005)
 image_test(cylinder_3_camera 320 240 40 0.005)
 image_test(cylinder_4_camera 320 240 40 0.005)
+# mesh_camera: distribution 0 with two rays a pixel from a perspective mesh of one face per
+# pixel, black rows where the faces run out (44.1 dB when added: a row of rays along a
+# checker edge); distribution 3 baking a smooth uv-mapped ball (39.0 dB when added: the
+# ball's shading at a few face edges).
+image_test(mesh_camera 160 120 40 0.005)
+image_test(mesh_camera_uv 160 120 36 0.01)
 # polys as CSG operands: intersection, difference, inverse (75 dB when added).
 image_test(poly_csg 320 240 40 0.005)
 # triangle, smooth_triangle, mesh of triangles, a triangle in a union (80 dB when added).

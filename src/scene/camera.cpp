@@ -55,7 +55,13 @@ Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3
   return {eye, v, r * tan_half_degrees(horizontal_fov), u * tan_half_degrees(vertical_fov)};
 }
 
-std::optional<Ray> Camera::projected_ray(double sx, double sy) const {
+std::optional<Ray> Camera::projected_ray(double px, double py, int width, int height) const {
+  if (projection == Projection::mesh) {  // its first ray: it depends on the pixel, not on (sx, sy)
+    Ray ray;
+    if (!mesh->ray(0, px, py, width, height, ray)) return std::nullopt;
+    return ray;
+  }
+  const double sx = 2.0 * px / width - 1.0, sy = 1.0 - 2.0 * py / height;  // as ray_through's
   switch (projection) {
     case Projection::perspective:
       return Ray{eye, normalize(view + sx * right + sy * up)};
@@ -113,7 +119,7 @@ std::optional<Ray> Camera::projected_ray(double sx, double sy) const {
       return Ray{eye + sx * right, normalize(std::cos(a) * view + std::sin(a) * up)};
     }
     case Projection::mesh:
-      break;  // ray_through asks the mesh camera itself: its rays depend on the pixel, not (sx, sy)
+      break;  // above
   }
   return std::nullopt;
 }

@@ -155,15 +155,16 @@ struct Camera {
       out.direction = view;
       return true;
     }
-    if (projection == Projection::mesh) return mesh->ray(0, px, py, width, height, out);  // its first ray
-    const std::optional<Ray> ray = projected_ray(sx, sy);
+    const std::optional<Ray> ray = projected_ray(px, py, width, height);
     if (!ray) return false;
     out = *ray;
     return true;
   }
 
  private:
-  std::optional<Ray> projected_ray(double sx, double sy) const;
+  // The other projections' ray through (px, py), out of line: the perspective and
+  // orthographic paths above stay as short as they were.
+  std::optional<Ray> projected_ray(double px, double py, int width, int height) const;
 };
 
 // POV-Ray's camera of any projection above, converted with POV-Ray 3.7's fixed modifier order

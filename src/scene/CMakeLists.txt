@@ -18,6 +18,7 @@ add_library(solidray_scene
   bump_map.cpp
   slope_map.cpp
   camera.cpp
+  mesh_camera.cpp
   focal_blur.cpp
   spline.cpp
   builder.cpp
@@ -45,6 +46,7 @@ add_library(solidray_scene
   parser_density_file.cpp
   parser_height_field.cpp
   parser_meshes.cpp
+  parser_mesh_camera.cpp
   parser_nurbs.cpp
   parser_scene.cpp
   parser_shapes.cpp
@@ -64,6 +66,7 @@ target_compile_definitions(solidray_scene PRIVATE
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
+  mesh_camera_test.cpp
   focal_blur_test.cpp
   pattern_test.cpp
   pattern_parser_test.cpp

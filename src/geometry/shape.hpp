@@ -25,6 +25,16 @@ struct Hit {
   bool flip = false;
 };
 
+// The photon flags of a shape (ObjectAttributes::photons), as bits: what an object's
+// photons { … } block says (scene/photon_settings.hpp).
+namespace photon_flags {
+constexpr std::uint8_t collect = 1;       // photons that arrive after a bounce are stored here
+constexpr std::uint8_t reflection = 2;    // photons bounce off the surface
+constexpr std::uint8_t refraction = 4;    // photons pass into and out of the surface
+constexpr std::uint8_t pass_through = 8;  // photons go through it unchanged
+constexpr std::uint8_t default_flags = collect;
+}  // namespace photon_flags
+
 // Per-object attributes the renderer needs and geometry carries unchanged.
 struct ObjectAttributes {
   std::uint32_t material = 0;  // index into the built scene's materials
@@ -45,6 +55,7 @@ struct ObjectAttributes {
   // false for `no_radiosity` (on the object or an ancestor): radiosity's gathering rays pass
   // through it (the renderer skips its hits; Embree's masks are not involved).
   bool seen_by_radiosity = true;
+  std::uint8_t photons = photon_flags::default_flags;  // photon_flags bits
   // light_group: the groups whose lights reach the object, and whether global lights do
   // (ObjectDesc::light_groups; Light::reaches).
   std::uint64_t light_groups = 0;

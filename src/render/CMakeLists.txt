@@ -3,6 +3,8 @@ add_library(solidray_render
   fog.cpp
   rainbow.cpp
   radiosity.cpp
+  photon_map.cpp
+  photon_shooting.cpp
   radiosity_pretrace.cpp
   media.cpp
   renderer.cpp
@@ -19,5 +21,6 @@ solidray_add_tests(render_test solidray_render
   media_test.cpp
   highlight_power_test.cpp
   optics_test.cpp
+  photon_map_test.cpp
   shading_test.cpp
   renderer_test.cpp)

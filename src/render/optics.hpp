@@ -37,6 +37,20 @@ inline std::optional<Vec3> refract_direction(const Vec3& d, const Vec3& n, doubl
 }
 
 // POV-Ray's empirical metallic curve F(x), x = angle / (π/2) in [0, 1].
+// The share of the mirror ray a finish adds where light meets it at cos_i (≥ 0) from a
+// medium of ior n_from into one of n_to (ior_ratio = n_to / n_from), before `metallic`
+// tints it: Fresnel's reflectance between reflection_min and reflection_max, or the falloff
+// (1 − cos θ)^falloff between them, or the one value when they are the same.
+inline Color mirror_share(const Finish& finish, double cos_i, double ior_ratio) {
+  if (finish.reflection_fresnel) {
+    const double fr = fresnel_reflectance(cos_i, ior_ratio);
+    return fr * finish.reflection_max + (1 - fr) * finish.reflection_min;
+  }
+  if (finish.reflection_min == finish.reflection_max) return finish.reflection_max;
+  const double frac = finish.reflection_falloff == 1.0 ? 1.0 - cos_i : std::pow(1.0 - cos_i, finish.reflection_falloff);
+  return frac * finish.reflection_max + (1 - frac) * finish.reflection_min;
+}
+
 inline double metallic_curve(double x) {
   const double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
   return std::clamp(f, 0.0, 1.0);

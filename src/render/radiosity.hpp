@@ -165,7 +165,7 @@ inline int bounce_count(int count, int depth) {
 }
 
 // What tracing a pass needs to know about radiosity. The pretrace passes write new
-// samples to a list of each grid point's (RadiosityTracing), the final pass to a tile's.
+// samples to a list of each grid point's (IndirectLighting), the final pass to a tile's.
 struct RadiosityPass {
   const RadiositySettings* settings = nullptr;
   const IrradianceCache* cache = nullptr;

@@ -15,7 +15,7 @@
 namespace solidray {
 
 RadiosityRender::RadiosityRender(const Scene& scene, int width, int height, RayCounters& counters,
-                                 const std::atomic<bool>* cancel)
+                                 const std::atomic<bool>* cancel, const PhotonLighting* photons)
     : cache_(scene.radiosity->error_bound) {
   const RadiositySettings& settings = *scene.radiosity;
   for (int depth = 0; depth < settings.recursion_limit; ++depth)
@@ -53,7 +53,7 @@ RadiosityRender::RadiosityRender(const Scene& scene, int width, int height, RayC
           const double y = std::min((i / nx + 0.5) * step, height - 0.5);
           if (const std::optional<Ray> ray = scene.camera.ray_through(x, y, width, height))
             trace(scene, *ray, thread_counters.local(), nullptr,
-                  RadiosityTracing{&pretrace, &found[std::size_t(i - begin)]});
+                  IndirectLighting{&pretrace, &found[std::size_t(i - begin)], photons});
         } catch (...) {
           std::lock_guard lock(failure_mutex);
           if (!failure) failure = std::current_exception();

@@ -10,6 +10,8 @@
 
 namespace solidray {
 
+struct PhotonLighting;
+
 // A render's radiosity: the irradiance cache its pretrace passes fill (radiosity.hpp
 // describes the passes and why their result does not depend on the thread count), and the
 // final pass that reads it. For a scene with radiosity only.
@@ -18,7 +20,7 @@ class RadiosityRender {
   // Runs the pretrace passes for an image of width × height on the oneTBB pool, counting
   // their rays into `counters`; stops early (an incomplete cache) once `cancel` is set.
   RadiosityRender(const Scene& scene, int width, int height, RayCounters& counters,
-                  const std::atomic<bool>* cancel = nullptr);
+                  const std::atomic<bool>* cancel = nullptr, const PhotonLighting* photons = nullptr);
   RadiosityRender(const RadiosityRender&) = delete;
   RadiosityRender& operator=(const RadiosityRender&) = delete;
 

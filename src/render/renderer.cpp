@@ -19,6 +19,7 @@
 #include <utility>
 
 #include "core/mix64.hpp"
+#include "render/photon_shooting.hpp"
 #include "render/radiosity_pretrace.hpp"
 #include "render/shading.hpp"
 
@@ -93,7 +94,7 @@ class TileRowStore {
 
 class PixelSampler {
  public:
-  PixelSampler(const Scene& scene, const RenderOptions& options, RadiosityTracing radiosity = {})
+  PixelSampler(const Scene& scene, const RenderOptions& options, IndirectLighting radiosity = {})
       : scene_(scene), options_(options), radiosity_(radiosity) {}
 
   Color centre(int x, int y, ThreadState& thread) const {
@@ -199,7 +200,7 @@ class PixelSampler {
   }
   const Scene& scene_;
   const RenderOptions& options_;
-  RadiosityTracing radiosity_;  // the final pass's, read-only
+  IndirectLighting radiosity_;  // the final pass's, read-only
 };
 
 // POV-Ray compares neighbours after encoding with the antialias gamma relative to the
@@ -253,9 +254,13 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
   const int tiles_y = (options.height + tile_size - 1) / tile_size;
   TileRowStore rows(film ? &result.film : nullptr, options.width, tiles_y);
   // Radiosity's pretrace passes fill its cache before any tile starts; the tiles only read it.
+  // Photons are shot first (radiosity's gathering rays see their light too).
+  std::optional<PhotonLighting> photons;
+  if (scene.photons && !scene.photon_targets.empty()) photons.emplace(shoot_photons(scene));
+  const PhotonLighting* photon_map = photons ? &*photons : nullptr;
   std::optional<RadiosityRender> radiosity;
-  if (scene.radiosity) radiosity.emplace(scene, options.width, options.height, result.rays, options.cancel);
-  const RadiosityTracing final_pass{radiosity ? &radiosity->final_pass() : nullptr, nullptr};
+  if (scene.radiosity) radiosity.emplace(scene, options.width, options.height, result.rays, options.cancel, photon_map);
+  const IndirectLighting final_pass{radiosity ? &radiosity->final_pass() : nullptr, nullptr, photon_map};
   tbb::enumerable_thread_specific<ThreadState> threads;
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -286,7 +291,7 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
       std::optional<IrradianceCache> tile_samples;
       if (final_pass.pass) [[unlikely]]
         tile_samples.emplace(final_pass.pass->settings->error_bound);
-      const PixelSampler sampler(scene, options, {final_pass.pass, tile_samples ? &*tile_samples : nullptr});
+      const PixelSampler sampler(scene, options, {final_pass.pass, tile_samples ? &*tile_samples : nullptr, photon_map});
       const int ty = tile / tiles_x;
       const TileRow row = rows.take(ty);
       if (options.antialiasing.enabled) {

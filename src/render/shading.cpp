@@ -12,6 +12,7 @@
 #include "render/highlight_power.hpp"
 #include "render/media.hpp"
 #include "render/optics.hpp"
+#include "render/photon_shooting.hpp"
 #include "render/shadow_ray.hpp"
 #include "render/sky.hpp"
 
@@ -99,9 +100,9 @@ struct KnownShadows {
 
 class Tracer {
  public:
-  Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr, RadiosityTracing radiosity = {})
+  Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr, IndirectLighting radiosity = {})
       : scene_(scene), counters_(counters), hints_(hints), radiosity_(radiosity.pass),
-        new_samples_(radiosity.new_samples) {}
+        new_samples_(radiosity.new_samples), photons_(radiosity.photons) {}
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
@@ -300,6 +301,14 @@ class Tracer {
       // object's crossings; it does not touch shadow rays (POV-Ray's no_shadow).
       if (!h.shape->attributes.casts_shadow) [[unlikely]]
         return true;
+      // With photons, an object that refracts this light's photons casts a full shadow:
+      // the light it lets through arrives as photons (POV-Ray's rule; its shadow of a glass
+      // ball is black but for the caustic).
+      if (photons_ && (h.shape->attributes.photons & photon_flags::refraction) && light < scene_.lights.size() &&
+          scene_.lights[light].photon_refraction) [[unlikely]] {
+        filter = Color(0.0);
+        return false;
+      }
       const std::uint32_t material = h.shape->attributes.material;
       const ColorFT c = scene_.uv_or_part_materials
                             ? shadow_pigment(shadow_ray, h)
@@ -436,6 +445,11 @@ class Tracer {
   // Out of line: scenes without radiosity never call it.
   [[gnu::noinline]] Color radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
                                           const RayState& state);
+  // surface × diffuse × the photons' light at p (render/photon_map.hpp). Out of line: scenes
+  // without photons never call it.
+  [[gnu::noinline]] Color photon_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish) const {
+    return surface * finish.diffuse * photon_irradiance(photons_->map, photons_->gather, p, n, finish.brilliance);
+  }
   // A new irradiance sample at (p, n) for bounce `depth`: `count` gathering rays.
   IrradianceSample gather(const Vec3& p, const Vec3& n, const RayState& state);
 
@@ -446,6 +460,7 @@ class Tracer {
   ShadowHints* hints_;  // null: no hints
   const RadiosityPass* radiosity_;  // null: the constant ambient term (no radiosity, or no pass)
   IrradianceCache* new_samples_;  // a pretrace grid point's or a final-pass tile's own samples
+  const PhotonLighting* photons_;  // null: no photons
 };
 
 Color Tracer::radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
@@ -689,15 +704,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const bool reflects = finish.reflects();
   Color refl(0.0);
   if (reflects) {
-    if (finish.reflection_fresnel) {
-      const double fr = fresnel_reflectance(cos_i, ior_to / ior_from);
-      refl = fr * finish.reflection_max + (1 - fr) * finish.reflection_min;
-    } else if (finish.reflection_min == finish.reflection_max) {
-      refl = finish.reflection_max;
-    } else {
-      const double frac = finish.reflection_falloff == 1.0 ? 1.0 - cos_i : std::pow(1.0 - cos_i, finish.reflection_falloff);
-      refl = frac * finish.reflection_max + (1 - frac) * finish.reflection_min;
-    }
+    refl = mirror_share(finish, cos_i, ior_to / ior_from);
     if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
     if (finish.conserve_energy) {
       // What is reflected is not also transmitted.
@@ -711,6 +718,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // Radiosity replaces the ambient term (kept only for scenes older than 3.7, as POV-Ray).
     if (scene_.language_version >= 3.7) result = surface * finish.emission;
     result += radiosity_light(p, radiosity_->settings->normal ? n : geometric_n, surface, finish, state);
+  }
+  if (photons_) [[unlikely]] {
+    // The photons' light, lit as the lights' diffuse light is (render/photon_map.hpp).
+    if (finish.diffuse > 0 && (shape.attributes.photons & photon_flags::collect) && max_component(surface) > 0)
+      result += photon_light(p, n, surface, finish);
   }
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
@@ -880,7 +892,7 @@ constexpr RayState camera_ray_state{};
   return state;
 }
 
-Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints, RadiosityTracing radiosity) {
+Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints, IndirectLighting radiosity) {
   ++counters.camera;
   Tracer tracer(scene, counters, hints, radiosity);
   if (!scene.camera_interiors.empty()) [[unlikely]]
@@ -899,7 +911,7 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
 
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
                         std::span<Color> colours, RayCounters& counters, ShadowHints* hints,
-                        RadiosityTracing radiosity) {
+                        IndirectLighting radiosity) {
   const std::size_t n = std::min({rays.size(), hits.size(), colours.size(), EmbreeScene::packet_size});
   std::array<HitFrame, EmbreeScene::packet_size> frames;
   std::array<KnownShadows, EmbreeScene::packet_size> known;

@@ -52,12 +52,17 @@ struct RayState {
   std::uint8_t radiosity_depth = 0;
 };
 
-// How a trace takes part in radiosity (render/radiosity.hpp): the pass (only for a scene
-// with radiosity), and where the samples a pretrace grid point or a final-pass tile makes
-// go. Without a pass a scene is shaded with its constant ambient term.
-struct RadiosityTracing {
+struct PhotonLighting;
+
+// The light a trace adds beyond its lights' direct light. Radiosity (render/radiosity.hpp):
+// the pass (only for a scene with radiosity), and where the samples a pretrace grid point
+// or a final-pass tile makes go; without a pass a scene is shaded with its constant ambient
+// term. Photons (render/photon_shooting.hpp): the scene's photon map, gathered at every
+// diffuse surface with collect on; none for a scene without photons.
+struct IndirectLighting {
   const RadiosityPass* pass = nullptr;
   IrradianceCache* new_samples = nullptr;
+  const PhotonLighting* photons = nullptr;
 };
 
 // What a render thread keeps from one shadow ray to the next: for each light (the first
@@ -75,7 +80,7 @@ struct ShadowHints {
 // The colour seen along a camera ray: the shaded nearest hit, or the background. `hints`,
 // if given, is the calling thread's own (see ShadowHints).
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints = nullptr,
-            RadiosityTracing radiosity = {});
+            IndirectLighting radiosity = {});
 // trace() for a camera ray whose nearest hit (closest_hit(ray, 0, ∞)) is already known, as a
 // packet query finds it for several rays at once.
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
@@ -87,7 +92,7 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
 // for neighbouring pixels; the colours are the same bits as trace_found()'s.
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
                         std::span<Color> colours, RayCounters& counters, ShadowHints* hints,
-                        RadiosityTracing radiosity = {});
+                        IndirectLighting radiosity = {});
 
 // POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
 // Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then

@@ -31,6 +31,7 @@ add_library(solidray_scene
   parser_fog.cpp
   parser_rainbow.cpp
   parser_radiosity.cpp
+  parser_photons.cpp
   parser_media.cpp
   parser_functions.cpp
   parser_input.cpp
@@ -87,6 +88,7 @@ solidray_add_tests(scene_test solidray_scene
   parser_fog_test.cpp
   parser_rainbow_test.cpp
   parser_radiosity_test.cpp
+  parser_photons_test.cpp
   parser_media_test.cpp
   texture_map_test.cpp
   normal_map_test.cpp

@@ -84,6 +84,8 @@ class ShapeBuilder {
     hollow_ = hollow_ || object.hollow;  // a CSG's children are hollow with it
     const bool parent_no_radiosity = no_radiosity_;
     no_radiosity_ = no_radiosity_ || object.no_radiosity;
+    const std::optional<ObjectPhotons> parent_photons = photons_;
+    if (object.photons) photons_ = object.photons;
     // An object's own interior, else its parent's; every top-level object has one of its
     // own, so that a ray's ior stack can tell the objects apart.
     if (object.interior || !interior) {
@@ -140,6 +142,17 @@ class ShapeBuilder {
     }
     shape->attributes.casts_shadow = !no_shadow;
     shape->attributes.seen_by_radiosity = !no_radiosity_;
+    shape->attributes.photons = photon_flags_of(photons_, no_shadow);
+    if (object.photons && object.photons->target) {
+      // Photons are shot at the sphere around the object's world box (an infinite object's
+      // cannot be aimed at: warned, not a target).
+      const Bounds3 b = shape->bounds();
+      if (b.is_finite())
+        scene_.photon_targets.push_back({(b.lo + b.hi) * 0.5, 0.5 * length(b.hi - b.lo), object.photons->spacing_multiplier});
+      else
+        scene_.warnings.push_back(format_diagnostic(object.loc, "warning",
+                                                    "photons are not shot at an infinite object; it is no photon target"));
+    }
     shape->attributes.light_groups = object.light_groups;
     shape->attributes.global_lights = object.global_lights;
     if (!interior) {
@@ -157,6 +170,7 @@ class ShapeBuilder {
     inside_texture_ = parent_inside;
     hollow_ = parent_hollow;
     no_radiosity_ = parent_no_radiosity;
+    photons_ = parent_photons;
     return shape;
   }
 
@@ -428,6 +442,19 @@ class ShapeBuilder {
   std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
   bool hollow_ = false;                    // the object being built, or an ancestor, is hollow
+  // The photon flags of a shape: its (or its nearest ancestor's) photons block; no_shadow
+  // objects let photons pass unless the block says pass_through off (POV-Ray's rule).
+  static std::uint8_t photon_flags_of(const std::optional<ObjectPhotons>& p, bool no_shadow) {
+    namespace f = photon_flags;
+    if (!p) return no_shadow ? f::collect | f::pass_through : f::default_flags;
+    std::uint8_t flags = 0;
+    if (p->collect) flags |= f::collect;
+    if (p->reflection) flags |= f::reflection;
+    if (p->refraction) flags |= f::refraction;
+    if (p->pass_through.value_or(no_shadow)) flags |= f::pass_through;
+    return flags;
+  }
+  std::optional<ObjectPhotons> photons_;  // the photons block of the object being built, or an ancestor's
   bool no_radiosity_ = false;              // the object being built, or an ancestor, is no_radiosity
 };
 
@@ -451,6 +478,8 @@ Light build_light(const LightDesc& l) {
   light.light_group = l.light_group;
   light.media_interaction = l.media_interaction;
   light.media_attenuation = l.media_attenuation;
+  light.photon_reflection = l.photon_reflection;
+  light.photon_refraction = l.photon_refraction;
   light.kind = l.kind;
   if (l.kind != LightKind::point) {
     if (length_squared(l.point_at - l.position) == 0)
@@ -692,6 +721,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.filtered_shadows = scene.any_transparent || scene.any_media || scene.attenuating_lights;
   scene.ambient_light = desc.ambient_light;
   scene.radiosity = desc.radiosity;
+  scene.photons = desc.photons;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;
   scene.language_version = desc.language_version;

@@ -309,6 +309,9 @@ class Parser {
   void parse_global_settings();
   void parse_radiosity_body(RadiositySettings& radiosity);  // parser_radiosity.cpp
   void parse_object_radiosity(TokenRef keyword);  // an object's radiosity { importance … }
+  void parse_photons_body(PhotonSettings& photons);  // parser_photons.cpp
+  void parse_object_photons(ObjectPhotons& photons);  // an object's photons { target … }
+  void parse_light_photons(LightDesc& light);  // a light's photons { reflection … }
   // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
   // an unsupported feature (already warned about).
   std::optional<SceneObject> parse_object(TokenRef keyword);

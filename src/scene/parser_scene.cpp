@@ -305,6 +305,10 @@ void Parser::parse_global_settings() {
       RadiositySettings radiosity = scene_.radiosity.value_or(RadiositySettings{});
       parse_radiosity_body(radiosity);
       scene_.radiosity = radiosity;
+    } else if (w == "photons") {
+      PhotonSettings photons = scene_.photons.value_or(PhotonSettings{});
+      parse_photons_body(photons);
+      scene_.photons = photons;
     } else if (is_reserved_word(w) && !is_object_keyword(w)) {
       skip_unsupported(t, "global_settings");
     } else if (!is_reserved_word(w) && !symbols_.find(w)) {
@@ -511,6 +515,10 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       object.no_radiosity = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
     } else if (w == "radiosity") {
       parse_object_radiosity(t);  // parser_radiosity.cpp
+    } else if (w == "photons") {
+      ObjectPhotons photons = object.photons.value_or(ObjectPhotons{});
+      parse_object_photons(photons);  // parser_photons.cpp
+      object.photons = photons;
     } else if (w == "inverse") {
       object.inverse = !object.inverse;
     } else if (auto* group = std::get_if<CsgDesc>(&object.primitive); group && group->light_group && w == "global_lights") {
@@ -564,6 +572,8 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       transform_light(light, *tr);
     } else if (w == "shadowless") {
       light.shadowless = true;
+    } else if (w == "photons") {
+      parse_light_photons(light);  // parser_photons.cpp
     } else if (w == "media_interaction" || w == "media_attenuation") {
       // [Bool]: alone, on.
       const bool on = starts_expression(peek()) ? parse_float(w) != 0 : true;

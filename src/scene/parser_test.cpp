@@ -569,8 +569,9 @@ TEST(ParserScene, BackgroundAndGlobalSettings) {
   EXPECT_EQ(scene.adc_bailout, 0.01);
   ASSERT_TRUE(scene.radiosity);  // parser_radiosity_test.cpp tests its settings
   EXPECT_EQ(scene.radiosity->count, 100);
-  ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_TRUE(contains(scene.warnings[0], "global setting 'photons' is not supported yet; ignored"));
+  ASSERT_TRUE(scene.photons);  // parser_photons_test.cpp tests its settings
+  EXPECT_EQ(scene.photons->count, 100);
+  EXPECT_TRUE(scene.warnings.empty());
 }
 
 TEST(ParserScene, SphereAndPlane) {

@@ -39,6 +39,7 @@ struct Light {
   int size1 = 1, size2 = 1;
   int adaptive = 100;
   bool jitter = false, circular = false, orient = false;
+  bool photon_reflection = true, photon_refraction = true;  // its photons may bounce / refract
   bool is_area() const { return size1 > 1 || size2 > 1; }
   // Whether the light falls on a shape: a group's light on the shapes inside that group, a
   // global one on the shapes in no group and those whose group has global_lights on.
@@ -148,6 +149,16 @@ struct Scene {
   double adc_bailout = 1.0 / 255.0;
   // Radiosity's settings; absent: off, the ambient term is constant (render/radiosity.hpp).
   std::optional<RadiositySettings> radiosity;
+  // Photons' settings; absent: no photons are shot (render/photon_shooting.hpp).
+  std::optional<PhotonSettings> photons;
+  // The objects photons are shot at: the world bounding sphere of each object with
+  // photons { target }, and its spacing multiplier, in the order the scene writes them.
+  struct PhotonTarget {
+    Vec3 centre;
+    double radius;
+    double spacing_multiplier;
+  };
+  std::vector<PhotonTarget> photon_targets;
   double language_version = 3.7;
   OutputEncoding encoding;
   std::unique_ptr<EmbreeScene> accel;

@@ -30,6 +30,7 @@
 #include "geometry/nurbs_patch.hpp"
 #include "scene/copy_on_write.hpp"
 #include "scene/material.hpp"
+#include "scene/photon_settings.hpp"
 #include "scene/radiosity_settings.hpp"
 #include "scene/media.hpp"
 
@@ -282,6 +283,9 @@ struct ObjectDesc {
   std::uint8_t hidden_from = 0;
   // no_radiosity: radiosity's gathering rays do not see it (nor its CSG children).
   bool no_radiosity = false;
+  // photons { … }: absent, the parent's (a CSG's children take its block), else the defaults
+  // (collect on, no target, no bounces; pass_through where no_shadow).
+  std::optional<ObjectPhotons> photons;
   bool inverse = false;
   // Some transformation was written on the object (even an identity: POV-Ray's lone
   // triangles inside it change their outside then; TriangleDesc::outside).
@@ -324,6 +328,9 @@ struct LightDesc {
   // media_interaction: scattering media scatter this light (POV-Ray's default: on);
   // media_attenuation: atmospheric media dim its light on the way to surfaces (default: off).
   bool media_interaction = true, media_attenuation = false;
+  // photons { reflection … refraction … }: whether its photons may bounce off and pass
+  // through targets (POV-Ray's lights shoot both kinds unless told otherwise).
+  bool photon_reflection = true, photon_refraction = true;
   std::optional<AreaLightDesc> area;
   // looks_like { object }: the light's visible shape, already moved to the light (and by the
   // light's later transformations). Added to the scene as an object that casts no shadow.
@@ -424,6 +431,8 @@ struct SceneDescription {
   double adc_bailout = 1.0 / 255.0;
   // global_settings { radiosity { … } }: absent, radiosity is off.
   std::optional<RadiositySettings> radiosity;
+  // global_settings { photons { … } }: absent, no photons are shot.
+  std::optional<PhotonSettings> photons;
   // The effective language version at the end of parsing: the last #version, or 3.62
   // when the scene never set one (POV-Ray's rule; it decides the gamma handling).
   double language_version = 3.62;

@@ -1,0 +1,295 @@
+#include "render/photon_shooting.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "core/mix64.hpp"
+#include "render/optics.hpp"
+#include "render/shading.hpp"
+
+namespace solidray {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+// A number in [−0.5, 0.5) that depends only on its arguments: a photon's jitter.
+double hashed_offset(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
+  std::uint64_t h = mix64(a ^ 0x70686f746f6e73ull);
+  h = mix64(h ^ b);
+  h = mix64(h ^ c);
+  h = mix64(h ^ d);
+  return static_cast<double>(h >> 11) * 0x1.0p-53 - 0.5;
+}
+
+// Two unit vectors that make a right-handed frame with the unit vector w.
+void frame_around(const Vec3& w, Vec3& u, Vec3& v) {
+  const Vec3 helper = std::abs(w.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  u = normalize(cross(helper, w));
+  v = cross(w, u);
+}
+
+// The solid angle of the cone of directions from `light` that holds the sphere (the whole
+// sphere of directions when the light is inside it), and its half-angle.
+double cone_half_angle(const Vec3& light, const Scene::PhotonTarget& target) {
+  const double d = length(target.centre - light);
+  return d <= target.radius ? M_PI : std::asin(target.radius / d);
+}
+
+bool is_parallel(const Light& light) { return light.kind == LightKind::parallel || light.kind == LightKind::cylinder; }
+
+class Shooter {
+ public:
+  Shooter(const Scene& scene, const PhotonSettings& settings)
+      : scene_(scene), settings_(settings),
+        max_level_(settings.max_trace_level > 0 ? settings.max_trace_level : scene.max_trace_level),
+        bailout_(settings.adc_bailout >= 0 ? settings.adc_bailout : scene.adc_bailout) {}
+
+  // The spacing `count` asks for (PhotonSettings::count), or the one given.
+  double spacing() const {
+    if (settings_.spacing > 0) return settings_.spacing;
+    double sum = 0;  // Σ photons × spacing²
+    for (const Light& light : scene_.lights) {
+      if (!(light.photon_reflection || light.photon_refraction)) continue;
+      for (const Scene::PhotonTarget& t : scene_.photon_targets) {
+        const double m2 = t.spacing_multiplier * t.spacing_multiplier;
+        if (is_parallel(light)) {
+          sum += M_PI * t.radius * t.radius / m2;
+        } else {
+          const double d = length(t.centre - light.position);
+          sum += 2 * M_PI * (1 - std::cos(cone_half_angle(light.position, t))) * d * d / m2;
+        }
+      }
+    }
+    return sum > 0 ? std::sqrt(sum / settings_.count) : 1.0;
+  }
+
+  std::size_t shoot_all(double spacing) {
+    std::size_t shot = 0;
+    for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
+      light_ = &scene_.lights[li];
+      if (!(light_->photon_reflection || light_->photon_refraction)) continue;
+      peak_ = max_component(light_->color);
+      if (!(peak_ > 0)) continue;
+      for (std::size_t ti = 0; ti < scene_.photon_targets.size(); ++ti) {
+        const Scene::PhotonTarget& target = scene_.photon_targets[ti];
+        const double step = spacing * target.spacing_multiplier;
+        shot += is_parallel(*light_) ? shoot_parallel(li, ti, target, step) : shoot_point(li, ti, target, step);
+      }
+    }
+    return shot;
+  }
+
+  std::vector<Photon> photons;
+  std::vector<float> spacings;  // √(A) of each stored photon
+
+ private:
+  std::size_t shoot_point(std::size_t li, std::size_t ti, const Scene::PhotonTarget& target, double step) {
+    const Light& light = *light_;
+    const Vec3 toward = target.centre - light.position;
+    const double d = length(toward);
+    if (!(d > 0) && !(target.radius > 0)) return 0;
+    const double dtheta = std::min(step / std::max(d, target.radius), M_PI / 2);
+    const double alpha = cone_half_angle(light.position, target);
+    Vec3 w = d > 0 ? toward / d : Vec3(0, 0, 1), u, v;
+    frame_around(w, u, v);
+    std::size_t shot = 0;
+    for (int ring = 0; ring * dtheta <= alpha + 0.5 * dtheta && ring * dtheta <= M_PI; ++ring) {
+      const double theta0 = ring * dtheta;
+      const int count = ring == 0 ? 1 : std::max(1, int(std::lround(2 * M_PI * std::sin(theta0) / dtheta)));
+      // The solid angle of the ring's band [θ − Δθ/2, θ + Δθ/2], shared by its photons.
+      const double lo = std::max(0.0, theta0 - 0.5 * dtheta), hi = std::min(M_PI, theta0 + 0.5 * dtheta);
+      const double omega = 2 * M_PI * (std::cos(lo) - std::cos(hi)) / count;
+      for (int j = 0; j < count; ++j) {
+        const double a = hashed_offset(li, ti, std::uint64_t(ring), 2 * std::uint64_t(j));
+        const double b = hashed_offset(li, ti, std::uint64_t(ring), 2 * std::uint64_t(j) + 1);
+        const double theta = ring == 0 ? settings_.jitter * (a + 0.5) * 0.5 * dtheta
+                                       : std::clamp(theta0 + settings_.jitter * a * dtheta, 0.0, M_PI);
+        const double phi = 2 * M_PI * (j + 0.5 + settings_.jitter * b) / count;
+        const Vec3 dir = w * std::cos(theta) + (u * std::cos(phi) + v * std::sin(phi)) * std::sin(theta);
+        Color colour = light.color;
+        if (light.kind == LightKind::spotlight) {
+          const double k = spotlight_factor(light, dir);
+          if (!(k > 0)) continue;
+          colour *= k;
+        }
+        ++shot;
+        omega_ = omega;
+        follow(light.position, dir, colour, 0.0, 1, false, InteriorStack{});
+      }
+    }
+    return shot;
+  }
+
+  std::size_t shoot_parallel(std::size_t li, std::size_t ti, const Scene::PhotonTarget& target, double step) {
+    const Light& light = *light_;
+    const Vec3 w = light.axis;
+    Vec3 u, v;
+    frame_around(w, u, v);
+    // The photons leave the plane through the light square to the axis, over the disc the
+    // sphere casts on it.
+    const Vec3 centre = target.centre - w * dot(target.centre - light.position, w);
+    const int half = int(std::ceil(target.radius / step));
+    std::size_t shot = 0;
+    for (int i = -half; i <= half; ++i)
+      for (int j = -half; j <= half; ++j) {
+        const double a = hashed_offset(li, ti, std::uint64_t(i + half), 2 * std::uint64_t(j + half));
+        const double b = hashed_offset(li, ti, std::uint64_t(i + half), 2 * std::uint64_t(j + half) + 1);
+        const double x = (i + settings_.jitter * a) * step, y = (j + settings_.jitter * b) * step;
+        if (x * x + y * y > target.radius * target.radius) continue;
+        const Vec3 from = centre + u * x + v * y;
+        Color colour = light.color;
+        if (light.kind == LightKind::cylinder) {
+          const double k = cylinder_factor(light, dot(target.centre - light.position, w), length(from - light.position));
+          if (!(k > 0)) continue;
+          colour *= k;
+        }
+        ++shot;
+        omega_ = -step * step;  // negative: an area, not a solid angle (patch_area)
+        follow(from, w, colour, 0.0, 1, false, InteriorStack{});
+      }
+    return shot;
+  }
+
+  // The patch of surface a photon stands for after a path of `travelled` (photon_map.hpp),
+  // before the 1/cos θ of where it lands.
+  double patch_area(double travelled) const { return omega_ < 0 ? -omega_ : omega_ * travelled * travelled; }
+
+  // One photon from `origin` along the unit `dir`.
+  void follow(const Vec3& origin, const Vec3& dir, Color colour, double travelled, int level, bool bounced,
+              const InteriorStack& inside) {
+    const Ray ray{origin, dir};
+    std::optional<Hit> hit;
+    double t_min = 0;
+    // pass_through objects let photons by until their first bounce (at most 64 of them).
+    for (int skipped = 0;; ++skipped) {
+      hit = scene_.accel->closest_hit(ray, t_min, infinity, EmbreeScene::HitFilter::all, EmbreeScene::camera_rays);
+      if (!hit) return;
+      if (bounced || !(hit->shape->attributes.photons & photon_flags::pass_through)) break;
+      if (skipped >= 64) return;
+      t_min = EmbreeScene::next_t_min(ray, hit->t);
+    }
+    const std::uint8_t flags = hit->shape->attributes.photons;
+    const Vec3 p = ray.at(hit->t);
+    const double path = travelled + hit->t;
+    if (inside.size > 0) colour *= interior_fade(scene_.interiors[inside.ids[inside.size - 1]], hit->t);
+    Vec3 n = surface_normal(ray, *hit);
+    if (dot(n, dir) > 0) n = -n;  // the side the photon arrives on
+    if (bounced && (flags & photon_flags::collect)) store(p, dir, n, colour, path);
+    const bool reflect = (flags & photon_flags::reflection) && light_->photon_reflection;
+    const bool refract = (flags & photon_flags::refraction) && light_->photon_refraction;
+    if (!(reflect || refract) || level >= max_level_) return;
+
+    const std::uint32_t material = hit->shape->attributes.material;
+    const Texture* texture = &scene_.materials[material];
+    // A texture_map's photons take the entry that weighs most at the point.
+    while (texture->mapped()) {
+      const Texture::Blend blend = texture->blend_at(p, n);
+      texture = blend.t <= 0.5 ? blend.first : blend.second;
+    }
+    const Finish& finish = texture->finish;
+    const Vec3 ns = texture->normal.active() ? texture->normal.perturb(n, p) : n;
+    const ColorFT pigment = texture->pigment.at(p, ns);
+
+    // The ior stack, as shading keeps it (render/shading.cpp).
+    const std::uint32_t interior = scene_.material_interior[material];
+    const bool leaving = inside.contains(interior);
+    auto ior_at = [&](int depth) { return depth > 0 ? scene_.interiors[inside.ids[depth - 1]].ior : 1.0; };
+    double ior_from, ior_to;
+    if (leaving) {
+      ior_from = scene_.interiors[interior].ior;
+      ior_to = inside.ids[inside.size - 1] == interior ? ior_at(inside.size - 1) : ior_at(inside.size);
+    } else {
+      ior_from = ior_at(inside.size);
+      ior_to = scene_.interiors[interior].ior;
+    }
+    const double cos_i = std::min(1.0, -dot(dir, ns));
+    Color refl(0.0);
+    if (finish.reflects()) {
+      refl = mirror_share(finish, std::max(cos_i, 0.0), ior_to / ior_from);
+      if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
+    }
+    Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
+    if (finish.conserve_energy && finish.reflects())
+      filtered *= Color(std::max(0.0, 1 - refl.r), std::max(0.0, 1 - refl.g), std::max(0.0, 1 - refl.b));
+    const Vec3 mirrored = dir - 2.0 * dot(dir, ns) * ns;
+    const double least = bailout_ * peak_;
+
+    bool total_internal = false;
+    if (refract) {
+      const Color through = colour * filtered;
+      if (max_component(through) > least) {
+        InteriorStack beyond = inside;
+        if (leaving)
+          beyond.remove(interior);
+        else
+          beyond.push(interior);
+        const double eta = ior_from / ior_to;
+        const std::optional<Vec3> bent = eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, ns, eta);
+        if (bent) {
+          follow(offset_from_surface(p, -n), normalize(*bent), through, path, level + 1, true, beyond);
+        } else {
+          total_internal = true;
+          follow(offset_from_surface(p, n), mirrored, colour, path, level + 1, true, inside);
+        }
+      }
+    }
+    if (reflect && !total_internal) {
+      const Color bounced_colour = colour * refl;
+      if (max_component(bounced_colour) > least)
+        follow(offset_from_surface(p, n), mirrored, bounced_colour, path, level + 1, true, inside);
+    }
+  }
+
+  void store(const Vec3& p, const Vec3& dir, const Vec3& n, Color colour, double path) {
+    if (light_->fade_power > 0) colour *= light_fade(*light_, path);
+    // Grazing photons stand for long patches; 1/cos is capped at 100 (below 0.6°).
+    const double cos_theta = std::max(-dot(dir, n), 0.01);
+    const double area = patch_area(path) / cos_theta;
+    const Color power = colour * area;
+    Photon photon;
+    photon.position[0] = float(p.x), photon.position[1] = float(p.y), photon.position[2] = float(p.z);
+    photon.direction[0] = float(dir.x), photon.direction[1] = float(dir.y), photon.direction[2] = float(dir.z);
+    photon.power[0] = float(power.r), photon.power[1] = float(power.g), photon.power[2] = float(power.b);
+    photons.push_back(photon);
+    spacings.push_back(float(std::sqrt(area)));
+  }
+
+  const Scene& scene_;
+  const PhotonSettings& settings_;
+  int max_level_;
+  double bailout_;
+  const Light* light_ = nullptr;
+  double peak_ = 1;
+  double omega_ = 0;  // the photon being followed: its solid angle (< 0: minus its area)
+};
+
+}  // namespace
+
+PhotonLighting shoot_photons(const Scene& scene) {
+  const PhotonSettings& settings = *scene.photons;
+  Shooter shooter(scene, settings);
+  PhotonLighting lighting;
+  lighting.shot = shooter.shoot_all(shooter.spacing());
+  double radius = settings.radius;
+  if (!(radius > 0)) {
+    if (shooter.spacings.empty()) {
+      radius = 1;
+    } else {
+      std::vector<float>& s = shooter.spacings;
+      std::nth_element(s.begin(), s.begin() + std::ptrdiff_t(s.size() / 2), s.end());
+      radius = 4.4 * s[s.size() / 2];
+    }
+  }
+  lighting.gather.radius = radius * settings.radius_multiplier;
+  lighting.gather.gather_min = std::min(settings.gather_min, PhotonMap::max_gather);
+  lighting.gather.gather_max = std::min(settings.gather_max, PhotonMap::max_gather);
+  lighting.gather.expand_increase = settings.expand_increase;
+  lighting.gather.expand_min = settings.expand_min;
+  lighting.map = PhotonMap(std::move(shooter.photons));
+  return lighting;
+}
+
+}  // namespace solidray

@@ -88,10 +88,11 @@ TEST(PhotonMap, UniformFieldGivesTheLightsColour) {
   const double s = 0.01;
   const PhotonMap straight = uniform_field(s, Vec3(0, -1, 0));
   PhotonGather gather;
-  gather.radius = 5 * s;
+  gather.radius = 10.5 * s;  // about 350 photons: the lattice's edge effects stay near 1 %
+  gather.gather_max = 1000;
   for (const Vec3 p : {Vec3(0, 0, 0), Vec3(0.123, 0, -0.31), Vec3(0.5, 0, 0.5)}) {
     const Color e = photon_irradiance(straight, gather, p, Vec3(0, 1, 0), 1);
-    EXPECT_NEAR(e.r, 1.0, 0.08) << p;  // the grid's discreteness at a disc of ~80 photons
+    EXPECT_NEAR(e.r, 1.0, 0.03) << p.x << " " << p.z;
   }
   // Tilted photons: cos θ per photon, cos^b with brilliance b. The grid's power is per
   // patch, the field's cos would be in the patch; here only the gather's factor counts.
@@ -117,44 +118,45 @@ TEST(PhotonMap, TooFewPhotonsExpandTheRadius) {
   EXPECT_NEAR(photon_irradiance(sparse, gather, Vec3(0.01, 0, 0.02), Vec3(0, 1, 0), 1).r, 1.0, 0.15);
 }
 
-// A glass ball (ior 1.5, radius 1 at y = 2) under a far light: the paraxial focus of a ball
-// lens lies n·R / (2(n − 1)) = 1.5 from its centre, at y = 0.5.
+// A glass ball (ior 1.5, radius 1 at y = 2) under a far light, behind an opaque screen at
+// y = 3.5 with a hole of radius 0.25 over the ball's centre: the paraxial focus of a ball
+// lens lies n·R / (2(n − 1)) = 1.5 from its centre, at y = 0.5 (the hole keeps the rays
+// paraxial: the ball's spherical aberration brings its rim's rays to the axis much nearer).
 std::string glass_ball(double floor_y, const std::string& extra = "") {
-  return "global_settings { photons { spacing 0.02 jitter 0 } }\n"
+  return "global_settings { photons { spacing 0.006 jitter 0 } }\n"
          "camera { location <0, 6, -6> look_at 0 }\n"
          "light_source { <0, 1000, 0> rgb 1 }\n"
+         "difference { box { <-3, 3.5, -3>, <3, 3.6, 3> } cylinder { <0, 3, 0>, <0, 4, 0>, 0.25 } pigment { rgb 1 } }\n"
          "sphere { <0, 2, 0>, 1 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.5 }\n"
          "  photons { target refraction on reflection off collect off } " + extra + "}\n"
          "plane { y, " + std::to_string(floor_y) + " pigment { rgb 1 } }\n";
 }
 
-// The median distance from the axis of the photons stored on the floor.
-double median_spread(const PhotonLighting& lighting) {
-  std::vector<double> r;
-  for (const Photon& ph : lighting.map.photons()) r.push_back(std::hypot(ph.position[0], ph.position[2]));
-  if (r.empty()) return -1;
-  std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
-  return r[r.size() / 2];
+// The root-mean-square distance from the axis of the photons stored on the floor.
+double rms_spread(const PhotonLighting& lighting) {
+  double sum = 0;
+  for (const Photon& ph : lighting.map.photons()) sum += ph.position[0] * ph.position[0] + ph.position[2] * ph.position[2];
+  return std::sqrt(sum / double(lighting.map.size()));
 }
 
 TEST(PhotonShooting, GlassBallFocusesNearItsFocalPoint) {
-  double spread_at[4];
-  const double floors[4] = {0.9, 0.5, 0.0, -2.0};
-  for (int i = 0; i < 4; ++i) {
-    const Scene scene = scene_from(glass_ball(floors[i]));
+  const double floors[] = {1.0, 0.8, 0.6, 0.5, 0.4, 0.2, 0.0};
+  std::vector<double> spread;
+  for (const double y : floors) {
+    const Scene scene = scene_from(glass_ball(y));
     const PhotonLighting lighting = shoot_photons(scene);
     ASSERT_GT(lighting.map.size(), 1000u);
-    for (const Photon& ph : lighting.map.photons()) ASSERT_NEAR(ph.position[1], floors[i], 1e-4);
-    spread_at[i] = median_spread(lighting);
+    for (const Photon& ph : lighting.map.photons()) ASSERT_NEAR(ph.position[1], y, 1e-4);
+    spread.push_back(rms_spread(lighting));
   }
-  // Unfocused, the photons through the ball would spread over its shadow (median radius
-  // 1/√2 ≈ 0.71). Just below the ball they have begun to converge, near the focus they are
-  // tight (spherical aberration keeps the marginal ones outside), and past it they diverge.
-  EXPECT_LT(spread_at[1], 0.15);
-  EXPECT_LT(spread_at[1], 0.5 * spread_at[0]);
-  EXPECT_LT(spread_at[1], spread_at[2]);
-  EXPECT_LT(spread_at[2], spread_at[3]);
-  EXPECT_GT(spread_at[3], 0.5);
+  // The tightest spot is at the focus, y = 0.5 (the next floors are 0.1 away).
+  const std::size_t tightest = std::size_t(std::min_element(spread.begin(), spread.end()) - spread.begin());
+  EXPECT_EQ(floors[tightest], 0.5) << spread[tightest];
+  EXPECT_LT(spread[3], 0.01);
+  // A thin lens at the ball's centre: the beam through the hole (rms radius 0.25/√2) narrows
+  // linearly to the focus 1.5 below and widens past it.
+  for (std::size_t i = 0; i < spread.size(); ++i)
+    EXPECT_NEAR(spread[i], 0.25 / std::sqrt(2.0) * std::abs(floors[i] - 0.5) / 1.5, 0.01) << floors[i];
 }
 
 TEST(PhotonShooting, DirectLightStoresNoPhotons) {
@@ -171,7 +173,7 @@ TEST(PhotonShooting, DirectLightStoresNoPhotons) {
 }
 
 TEST(PhotonShooting, LightSwitchesAndCollectOffStorePhotonsOnlyWhereAsked) {
-  const std::string ball = glass_ball(0.5);
+  const std::string ball = glass_ball(0.5, "");
   EXPECT_GT(shoot_photons(scene_from(ball)).map.size(), 0u);
   // The light refracts no photons.
   std::string no_refraction = ball;
@@ -185,7 +187,7 @@ TEST(PhotonShooting, LightSwitchesAndCollectOffStorePhotonsOnlyWhereAsked) {
 
 TEST(PhotonShooting, CountChoosesTheSpacing) {
   std::string ball = glass_ball(0.5);
-  ball.replace(ball.find("spacing 0.02"), 12, "count 5000");
+  ball.replace(ball.find("spacing 0.006"), 13, "count 5000");
   const PhotonLighting lighting = shoot_photons(scene_from(ball));
   EXPECT_GT(lighting.shot, 4000u);
   EXPECT_LT(lighting.shot, 6000u);

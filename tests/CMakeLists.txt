@@ -150,6 +150,11 @@ image_test(camera_normal 240 180 21 0.06)
 noise_image_test(radiosity 160 120 2 48 0.5)
 noise_image_test(radiosity_emission 160 120 2 47 0.5)
 noise_image_test(radiosity_rad_def 160 120 2 44 0.7)
+# Photons (render/photon_shooting.hpp, photon_map.hpp): a glass ball's caustic and full
+# shadow, a mirror's reflected light, a light that shoots none. The photons are shot on
+# solidray's own grid, so the pictures are compared blurred by 2 pixels: 56.1 dB (mean
+# colour difference 0.10) when added, 49.2 dB unblurred; without photons 29.9 dB.
+noise_image_test(photons 160 120 2 52 0.3)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
@@ -336,6 +341,11 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_image_map_palette_media
 add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov
           ${TEST_OUT}/threads_radiosity +A0.1 +R2)
+
+# Photons: shot in a fixed order with hashed jitter, gathered by every tile.
+add_test(NAME render.same_bytes_for_1_and_2_threads_photons
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/photons.pov
+          ${TEST_OUT}/threads_photons +A0.1 +R2)
 
 # Debian's povray-examples package (issue 5): at least 90% of its scenes parse with
 # --parse-only. Skipped when the package is not installed (scripts/install-deps installs it).

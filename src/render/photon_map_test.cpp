@@ -193,6 +193,18 @@ TEST(PhotonShooting, CountChoosesTheSpacing) {
   EXPECT_LT(lighting.shot, 6000u);
 }
 
+TEST(PhotonShooting, ATinySpacingIsBounded) {
+  // A spacing that would shoot 10¹³ photons: raised so that at most 5 million leave. (The
+  // target is no_image, which photons do not meet: they all fly off, cheaply.)
+  const PhotonLighting lighting = shoot_photons(scene_from(
+      "global_settings { photons { spacing 1e-6 } }\n"
+      "light_source { <0, 10, 0> rgb 1 }\n"
+      "sphere { 0, 1 pigment { rgbf 1 } interior { ior 1.5 } photons { target refraction on } no_image }\n"));
+  EXPECT_LE(lighting.shot, 5'100'000u);
+  EXPECT_GT(lighting.shot, 4'000'000u);
+  EXPECT_EQ(lighting.map.size(), 0u);
+}
+
 TEST(PhotonShooting, MapAndImageDoNotDependOnThreads) {
   const Scene scene = scene_from(
       "global_settings { photons { count 20000 } }\n"

@@ -47,9 +47,9 @@ class Shooter {
         max_level_(settings.max_trace_level > 0 ? settings.max_trace_level : scene.max_trace_level),
         bailout_(settings.adc_bailout >= 0 ? settings.adc_bailout : scene.adc_bailout) {}
 
-  // The spacing `count` asks for (PhotonSettings::count), or the one given.
+  // The spacing `count` asks for (PhotonSettings::count), or the one given — raised where
+  // it would shoot more than max_shot photons.
   double spacing() const {
-    if (settings_.spacing > 0) return settings_.spacing;
     double sum = 0;  // Σ photons × spacing²
     for (const Light& light : scene_.lights) {
       if (!(light.photon_reflection || light.photon_refraction)) continue;
@@ -63,8 +63,17 @@ class Shooter {
         }
       }
     }
-    return sum > 0 ? std::sqrt(sum / settings_.count) : 1.0;
+    if (!(sum > 0)) return settings_.spacing > 0 ? settings_.spacing : 1.0;
+    const double wanted = settings_.spacing > 0 ? settings_.spacing : std::sqrt(sum / settings_.count);
+    return std::max(wanted, std::sqrt(sum / max_shot));
   }
+
+  // The most photons shot, photon segments followed (each split adds one) and photons
+  // stored (40 bytes each): a tiny spacing, or surfaces that reflect and pass all their
+  // light, end in bounded time and memory.
+  static constexpr double max_shot = 5e6;
+  static constexpr std::size_t max_segments = 50'000'000;
+  static constexpr std::size_t max_stored = 10'000'000;
 
   std::size_t shoot_all(double spacing) {
     std::size_t shot = 0;
@@ -160,6 +169,7 @@ class Shooter {
   // One photon from `origin` along the unit `dir`.
   void follow(const Vec3& origin, const Vec3& dir, Color colour, double travelled, int level, bool bounced,
               const InteriorStack& inside) {
+    if (++segments_ > max_segments) return;
     const Ray ray{origin, dir};
     std::optional<Hit> hit;
     double t_min = 0;
@@ -244,6 +254,7 @@ class Shooter {
   }
 
   void store(const Vec3& p, const Vec3& dir, const Vec3& n, Color colour, double path) {
+    if (photons.size() >= max_stored) return;
     if (light_->fade_power > 0) colour *= light_fade(*light_, path);
     // Grazing photons stand for long patches; 1/cos is capped at 100 (below 0.6°).
     const double cos_theta = std::max(-dot(dir, n), 0.01);
@@ -264,6 +275,7 @@ class Shooter {
   const Light* light_ = nullptr;
   double peak_ = 1;
   double omega_ = 0;  // the photon being followed: its solid angle (< 0: minus its area)
+  std::size_t segments_ = 0;
 };
 
 }  // namespace

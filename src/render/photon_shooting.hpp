@@ -30,7 +30,9 @@
 //    both where both apply (the photon splits). The surface's normal pattern tilts both.
 //  - everywhere else the photon ends.
 // Photons stop after the photons' max_trace_level bounces, or when their colour falls below
-// adc_bailout of the light's. Objects hidden from camera rays (no_image) do not meet
+// adc_bailout of the light's; at most 5·10⁶ photons are shot (a smaller spacing is raised
+// to that), 5·10⁷ photon segments followed and 10⁷ photons stored, so that no scene shoots
+// without end or fills the memory. Objects hidden from camera rays (no_image) do not meet
 // photons, as in POV-Ray (a no_image mirror casts no caustic there).
 
 #include "render/photon_map.hpp"

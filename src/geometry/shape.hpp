@@ -31,7 +31,7 @@ namespace photon_flags {
 constexpr std::uint8_t collect = 1;       // photons that arrive after a bounce are stored here
 constexpr std::uint8_t reflection = 2;    // photons bounce off the surface
 constexpr std::uint8_t refraction = 4;    // photons pass into and out of the surface
-constexpr std::uint8_t pass_through = 8;  // photons go through it unchanged
+constexpr std::uint8_t pass_through = 8;  // photons go through it unchanged (16: target, scene/photon_target_flag.hpp)
 constexpr std::uint8_t default_flags = collect;
 }  // namespace photon_flags
 

@@ -15,6 +15,7 @@
 #include "render/photon_shooting.hpp"
 #include "render/shadow_ray.hpp"
 #include "render/sky.hpp"
+#include "scene/photon_target_flag.hpp"
 
 namespace solidray {
 
@@ -301,11 +302,13 @@ class Tracer {
       // object's crossings; it does not touch shadow rays (POV-Ray's no_shadow).
       if (!h.shape->attributes.casts_shadow) [[unlikely]]
         return true;
-      // With photons, an object that refracts this light's photons casts a full shadow:
-      // the light it lets through arrives as photons (POV-Ray's rule; its shadow of a glass
-      // ball is black but for the caustic).
-      if (photons_ && (h.shape->attributes.photons & photon_flags::refraction) && light < scene_.lights.size() &&
-          scene_.lights[light].photon_refraction) [[unlikely]] {
+      // With photons, a target that refracts this light's photons casts a full shadow: the
+      // light it lets through arrives as photons (POV-Ray's rule; its shadow of a glass ball
+      // is black but for the caustic, and filtered as without photons where the ball is no
+      // target or the light's refraction is off).
+      constexpr std::uint8_t refracting_target = photon_flags::refraction | photon_flags::target;
+      if (photons_ && (h.shape->attributes.photons & refracting_target) == refracting_target &&
+          light < scene_.lights.size() && scene_.lights[light].photon_refraction) [[unlikely]] {
         filter = Color(0.0);
         return false;
       }

@@ -35,6 +35,7 @@
 #include "geometry/sphere_sweep.hpp"
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
+#include "scene/photon_target_flag.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -452,6 +453,7 @@ class ShapeBuilder {
     if (p->reflection) flags |= f::reflection;
     if (p->refraction) flags |= f::refraction;
     if (p->pass_through.value_or(no_shadow)) flags |= f::pass_through;
+    if (p->target) flags |= f::target;
     return flags;
   }
   std::optional<ObjectPhotons> photons_;  // the photons block of the object being built, or an ancestor's

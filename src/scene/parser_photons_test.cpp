@@ -7,6 +7,7 @@
 
 #include "scene/parser.hpp"
 #include "scene/parser_test_support.hpp"
+#include "scene/photon_target_flag.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -97,8 +98,8 @@ TEST(ObjectPhotons, BlockFlagsTargetsAndInheritance) {
   const Scene s = build_scene(d);
   namespace f = photon_flags;
   ASSERT_EQ(s.shapes.size(), 5u);
-  EXPECT_EQ(s.shapes[0]->attributes.photons, f::reflection);
-  EXPECT_EQ(s.shapes[1]->attributes.photons, f::collect | f::refraction);
+  EXPECT_EQ(s.shapes[0]->attributes.photons, f::reflection | f::target);
+  EXPECT_EQ(s.shapes[1]->attributes.photons, f::collect | f::refraction | f::target);
   EXPECT_EQ(s.shapes[2]->attributes.photons, f::collect | f::pass_through);  // no_shadow: POV-Ray's rule
   EXPECT_EQ(s.shapes[3]->attributes.photons, f::collect);
   // The targets: each object's world bounding sphere, in scene order (a union's around it all).

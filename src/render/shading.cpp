@@ -103,7 +103,8 @@ class Tracer {
  public:
   Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr, IndirectLighting radiosity = {})
       : scene_(scene), counters_(counters), hints_(hints), radiosity_(radiosity.pass),
-        new_samples_(radiosity.new_samples), photons_(radiosity.photons) {}
+        new_samples_(radiosity.new_samples), photons_(radiosity.photons),
+        indirect_(radiosity.pass != nullptr || radiosity.photons != nullptr) {}
 
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
@@ -448,8 +449,22 @@ class Tracer {
   // Out of line: scenes without radiosity never call it.
   [[gnu::noinline]] Color radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
                                           const RayState& state);
-  // surface × diffuse × the photons' light at p (render/photon_map.hpp). Out of line: scenes
-  // without photons never call it.
+  // `result` (the ambient and emission terms) with radiosity's and the photons' light.
+  // Out of line: scenes without either never call it.
+  [[gnu::noinline]] Color indirect_light(Color result, const Vec3& p, const Vec3& n, const Vec3& geometric_n,
+                                         const Color& surface, const Finish& finish, const Shape& shape,
+                                         const RayState& state) {
+    if (radiosity_) {
+      // Radiosity replaces the ambient term (kept only for scenes older than 3.7, as POV-Ray).
+      if (scene_.language_version >= 3.7) result = surface * finish.emission;
+      result += radiosity_light(p, radiosity_->settings->normal ? n : geometric_n, surface, finish, state);
+    }
+    // The photons' light, lit as the lights' diffuse light is (render/photon_map.hpp).
+    if (photons_ && finish.diffuse > 0 && (shape.attributes.photons & photon_flags::collect) && max_component(surface) > 0)
+      result += photon_light(p, n, surface, finish);
+    return result;
+  }
+  // surface × diffuse × the photons' light at p (render/photon_map.hpp).
   [[gnu::noinline]] Color photon_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish) const {
     return surface * finish.diffuse * photon_irradiance(photons_->map, photons_->gather, p, n, finish.brilliance);
   }
@@ -464,6 +479,7 @@ class Tracer {
   const RadiosityPass* radiosity_;  // null: the constant ambient term (no radiosity, or no pass)
   IrradianceCache* new_samples_;  // a pretrace grid point's or a final-pass tile's own samples
   const PhotonLighting* photons_;  // null: no photons
+  bool indirect_;                  // radiosity_ or photons_
 };
 
 Color Tracer::radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
@@ -717,16 +733,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
-  if (radiosity_) [[unlikely]] {
-    // Radiosity replaces the ambient term (kept only for scenes older than 3.7, as POV-Ray).
-    if (scene_.language_version >= 3.7) result = surface * finish.emission;
-    result += radiosity_light(p, radiosity_->settings->normal ? n : geometric_n, surface, finish, state);
-  }
-  if (photons_) [[unlikely]] {
-    // The photons' light, lit as the lights' diffuse light is (render/photon_map.hpp).
-    if (finish.diffuse > 0 && (shape.attributes.photons & photon_flags::collect) && max_component(surface) > 0)
-      result += photon_light(p, n, surface, finish);
-  }
+  if (indirect_) [[unlikely]]  // one test for both on the common path
+    result = indirect_light(result, p, n, geometric_n, surface, finish, shape, state);
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as

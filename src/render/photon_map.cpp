@@ -80,7 +80,7 @@ void PhotonMap::build(std::size_t lo, std::size_t hi) {
                        if (a.position[axis] != b.position[axis]) return a.position[axis] < b.position[axis];
                        for (int k = 0; k < 3; ++k)
                          if (a.position[k] != b.position[k]) return a.position[k] < b.position[k];
-                         return false;
+                       return false;
                      });
     photons_[mid].axis = std::uint8_t(axis);
     build(lo, mid);
@@ -89,8 +89,12 @@ void PhotonMap::build(std::size_t lo, std::size_t hi) {
 }
 
 int PhotonMap::nearest(const Vec3& p, double radius, int count, Neighbours& out, double& farthest_squared) const {
-  Search search{photons_.data(), {float(p.x), float(p.y), float(p.z)}, float(radius * radius),
-                std::clamp(count, 1, max_gather), 0, &out};
+  Search search{photons_.data(),
+                {float(p.x), float(p.y), float(p.z)},
+                float(radius * radius),
+                std::clamp(count, 1, max_gather),
+                0,
+                &out};
   search.visit(0, photons_.size());
   farthest_squared = search.found > 0 ? out[0].distance_squared : 0.0;
   return search.found;
@@ -135,7 +139,8 @@ Color photon_irradiance(const PhotonMap& map, const PhotonGather& gather, const 
   Color sum(0.0);
   // Summed in index order (the heap's order depends only on the map and p, but a fixed
   // order is plainer to reason about).
-  std::sort(found.begin(), found.begin() + count, [](const PhotonNeighbour& a, const PhotonNeighbour& b) { return a.index < b.index; });
+  std::sort(found.begin(), found.begin() + count,
+            [](const PhotonNeighbour& a, const PhotonNeighbour& b) { return a.index < b.index; });
   const std::span<const Photon> photons = map.photons();
   for (int i = 0; i < count; ++i) {
     const Photon& ph = photons[found[std::size_t(i)].index];

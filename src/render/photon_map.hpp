@@ -36,8 +36,8 @@ namespace solidray {
 
 struct Photon {
   float position[3];
-  float direction[3];  // the unit direction it travelled in
-  float power[3];      // colour × the patch it stands for (above)
+  float direction[3];     // the unit direction it travelled in
+  float power[3];         // colour × the patch it stands for (above)
   std::uint8_t axis = 0;  // the kd-tree's split axis at this photon (set by PhotonMap)
 };
 

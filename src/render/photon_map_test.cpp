@@ -54,7 +54,8 @@ TEST(PhotonMap, NearestAgreesWithBruteForce) {
     std::sort(d2.begin(), d2.end());
     ASSERT_EQ(n, std::min<int>(count, int(d2.size()))) << trial;
     std::vector<double> got;
-    for (int i = 0; i < n; ++i) got.push_back(length_squared(position_of(map.photons()[found[std::size_t(i)].index]) - p));
+    for (int i = 0; i < n; ++i)
+      got.push_back(length_squared(position_of(map.photons()[found[std::size_t(i)].index]) - p));
     std::sort(got.begin(), got.end());
     for (int i = 0; i < n; ++i) EXPECT_NEAR(got[std::size_t(i)], d2[std::size_t(i)], 1e-6) << trial;
     if (n > 0) EXPECT_NEAR(farthest2, got.back(), 1e-6);
@@ -128,14 +129,18 @@ std::string glass_ball(double floor_y, const std::string& extra = "") {
          "light_source { <0, 1000, 0> rgb 1 }\n"
          "difference { box { <-3, 3.5, -3>, <3, 3.6, 3> } cylinder { <0, 3, 0>, <0, 4, 0>, 0.25 } pigment { rgb 1 } }\n"
          "sphere { <0, 2, 0>, 1 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.5 }\n"
-         "  photons { target refraction on reflection off collect off } " + extra + "}\n"
-         "plane { y, " + std::to_string(floor_y) + " pigment { rgb 1 } }\n";
+         "  photons { target refraction on reflection off collect off } " +
+         extra +
+         "}\n"
+         "plane { y, " +
+         std::to_string(floor_y) + " pigment { rgb 1 } }\n";
 }
 
 // The root-mean-square distance from the axis of the photons stored on the floor.
 double rms_spread(const PhotonLighting& lighting) {
   double sum = 0;
-  for (const Photon& ph : lighting.map.photons()) sum += ph.position[0] * ph.position[0] + ph.position[2] * ph.position[2];
+  for (const Photon& ph : lighting.map.photons())
+    sum += ph.position[0] * ph.position[0] + ph.position[2] * ph.position[2];
   return std::sqrt(sum / double(lighting.map.size()));
 }
 

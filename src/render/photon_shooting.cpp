@@ -43,7 +43,8 @@ bool is_parallel(const Light& light) { return light.kind == LightKind::parallel 
 class Shooter {
  public:
   Shooter(const Scene& scene, const PhotonSettings& settings)
-      : scene_(scene), settings_(settings),
+      : scene_(scene),
+        settings_(settings),
         max_level_(settings.max_trace_level > 0 ? settings.max_trace_level : scene.max_trace_level),
         bailout_(settings.adc_bailout >= 0 ? settings.adc_bailout : scene.adc_bailout) {}
 
@@ -151,7 +152,8 @@ class Shooter {
         const Vec3 from = centre + u * x + v * y;
         Color colour = light.color;
         if (light.kind == LightKind::cylinder) {
-          const double k = cylinder_factor(light, dot(target.centre - light.position, w), length(from - light.position));
+          const double k =
+              cylinder_factor(light, dot(target.centre - light.position, w), length(from - light.position));
           if (!(k > 0)) continue;
           colour *= k;
         }

@@ -3,9 +3,9 @@
 // value is in render/photon_shooting.hpp and render/photon_map.hpp; those it reads but does
 // not use warn once each.
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
@@ -63,7 +63,8 @@ void Parser::parse_photons_body(PhotonSettings& p) {
       const TokenRef v = peek();
       p.gather_max = parse_count("gather", 1);
       if (p.gather_max < p.gather_min)
-        error(v.where(), fmt::format("photons gather maximum ({}) is below its minimum ({})", p.gather_max, p.gather_min));
+        error(v.where(),
+              fmt::format("photons gather maximum ({}) is below its minimum ({})", p.gather_max, p.gather_min));
     } else if (w == "media") {
       const double steps = parse_float("media");
       if (accept(",")) parse_float("media");
@@ -126,7 +127,8 @@ void Parser::parse_object_photons(ObjectPhotons& o) {
         const TokenRef v = peek();
         o.spacing_multiplier = parse_float("target");
         if (!(o.spacing_multiplier > 0))
-          error(v.where(), fmt::format("photons target spacing multiplier must be positive, not {}", o.spacing_multiplier));
+          error(v.where(),
+                fmt::format("photons target spacing multiplier must be positive, not {}", o.spacing_multiplier));
       }
     } else if (w == "reflection") {
       o.reflection = parse_switch(w);
@@ -145,7 +147,8 @@ void Parser::parse_object_photons(ObjectPhotons& o) {
     } else if (t->kind == TokenKind::identifier && !is_reserved_word(w) && !symbols_.find(w)) {
       error_undefined(t);
     } else {
-      error_expected("'target', 'reflection', 'refraction', 'collect', 'pass_through' or '}' in an object's photons", t);
+      error_expected("'target', 'reflection', 'refraction', 'collect', 'pass_through' or '}' in an object's photons",
+                     t);
     }
   }
 }

@@ -14,14 +14,14 @@ struct PhotonSettings {
   double spacing = 0;
   int count = 0;
   int gather_min = 20, gather_max = 100;  // photons gathered per estimate
-  double jitter = 0.4;  // of a step of the shooting grid, in both directions
-  int max_trace_level = -1;       // < 0: the scene's max_trace_level
-  double adc_bailout = -1;        // < 0: the scene's adc_bailout
-  double autostop = 0;            // read, not used (solidray shoots a target's whole cone)
-  double expand_increase = 0.2;   // expand_thresholds: the density rise that rejects an expansion
-  int expand_min = 40;            // … and the count below which an expansion is always kept
-  double radius = 0;              // the gather radius; 0: derived from the photons shot
-  double radius_multiplier = 1;   // scales the gather radius, given or derived
+  double jitter = 0.4;                    // of a step of the shooting grid, in both directions
+  int max_trace_level = -1;               // < 0: the scene's max_trace_level
+  double adc_bailout = -1;                // < 0: the scene's adc_bailout
+  double autostop = 0;                    // read, not used (solidray shoots a target's whole cone)
+  double expand_increase = 0.2;           // expand_thresholds: the density rise that rejects an expansion
+  int expand_min = 40;                    // … and the count below which an expansion is always kept
+  double radius = 0;                      // the gather radius; 0: derived from the photons shot
+  double radius_multiplier = 1;           // scales the gather radius, given or derived
 };
 
 // An object's photons { … } (ObjectAttributes::photons holds the flags of each shape,

@@ -357,6 +357,11 @@ image_test(image_map_palette 320 240 80 0.001)
 # Light shafts in media through a palette image's clear entry (as POV-Ray's media3.pov):
 # 46.7 dB, 0.05% of pixels visibly different, when added (main before it: 17.5 dB).
 image_test(image_map_palette_media 240 180 44 0.002)
+# Every other file type an image_map reads (tests/scenes/make_image_formats.py): a JPEG by
+# keyword and by extension, a GIF with a transparent entry and a filtered one, an HDR, an RGBA
+# PNG plain and with transmit all, a 32-bit TGA with alpha, image_pattern's use_alpha
+# (identical to POV-Ray when added).
+image_test(image_formats 320 240 60 0.001)
 # image_pattern: the brightness of the same PNG through a colour map and a pigment map
 # (identical to POV-Ray when added).
 image_test(image_pattern 240 120 40 0.005)

@@ -8,9 +8,13 @@ add_library(solidray_image
   ppm_writer.cpp
   pnm_reader.cpp
   tga_reader.cpp
+  jpeg_reader.cpp
+  gif_reader.cpp
+  hdr_reader.cpp
+  image_file.cpp
   exr_io.cpp
   image_compare.cpp)
-target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})
+target_link_libraries(solidray_image PUBLIC solidray_core PRIVATE PNG::PNG JPEG::JPEG ZLIB::ZLIB TBB::tbb ${CMAKE_DL_LIBS})
 
 # OpenEXR lives in a module that exr_io.cpp loads with dlopen when an EXR file is first
 # written or read, so that programs writing PNG do not load OpenEXR and its three libraries
@@ -26,7 +30,9 @@ target_compile_definitions(solidray_image PRIVATE
 
 solidray_add_tests(image_test solidray_image
   image_test.cpp
+  image_file_test.cpp
   image_compare_test.cpp
   zlib_bands_test.cpp
   fast_deflate_test.cpp
   png_stream_test.cpp)
+target_link_libraries(image_test PRIVATE JPEG::JPEG)  # image_file_test.cpp writes JPEGs

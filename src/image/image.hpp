@@ -15,12 +15,16 @@ struct Image {
   int bits = 8;                        // 8 or 16
   double file_gamma = 0.0;             // the encoding the samples carry: 0 sRGB, else power-law γ
   std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
-  bool alpha_dropped = false;          // read_png: the file had alpha (or tRNS), not kept
-  bool grey = false;                   // read_png: the file was greyscale (R = G = B here)
-  bool palette = false;                // read_png: the file had a palette (expanded to RGB, or its indices)
+  // The readers: the file's alpha (opacity, 0 clear to max_value() opaque, not premultiplied
+  // unless the file says so), one a pixel in the order of the samples; empty when the file has
+  // none (an alpha channel, a PNG's tRNS chunk, a GIF's transparent index). The writers ignore it.
+  std::vector<std::uint16_t> alpha;
+  bool grey = false;     // the readers: the file was greyscale (R = G = B here)
+  bool palette = false;  // the readers: the file had a palette (expanded to RGB, or its indices)
 
   std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }
   std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }
+  bool has_alpha() const { return !alpha.empty(); }
 };
 
 enum class ImageFormat { png, ppm, exr };
@@ -37,7 +41,8 @@ void write_image(const Image& image, const std::filesystem::path& path, ImageFor
 // writable, and `path` is not a folder). Throws InputError with the reason otherwise.
 void check_writable(const std::filesystem::path& path);
 
-// Reads an 8- or 16-bit PNG (grey, grey+alpha, RGB, RGBA, palette → RGB; alpha dropped).
+// Reads an 8- or 16-bit PNG (grey, grey+alpha, RGB, RGBA, palette → RGB; an alpha channel or
+// a tRNS chunk goes to Image::alpha).
 // file_gamma is the file's encoding: 0 (sRGB) unless a gAMA chunk without an sRGB chunk gives
 // another (a gAMA of 0.4545 gives 2.2).
 // Throws std::runtime_error on failure.
@@ -49,9 +54,28 @@ Image read_png(const std::filesystem::path& path, bool palette_indices = false);
 // 255, else 16-bit; other maxvals rescaled). grey is set for PGM. Throws std::runtime_error.
 Image read_pnm(const std::filesystem::path& path);
 
-// Reads a TGA file (colour-mapped, true-colour or grey; plain or RLE; 8 to 32 bits; alpha
-// dropped) into 8-bit RGB. grey for grey images; with palette_indices a colour-mapped one
-// gives its indices (in all three channels, `palette` set). Throws std::runtime_error.
+// Reads a TGA file (colour-mapped, true-colour or grey; plain or RLE; 8 to 32 bits; the alpha
+// of 32-bit pixels and colour maps in Image::alpha) into 8-bit RGB. grey for grey images; with
+// palette_indices a colour-mapped one gives its indices (in all three channels, `palette`
+// set). Throws std::runtime_error.
 Image read_tga(const std::filesystem::path& path, bool palette_indices = false);
+
+// Reads a baseline or progressive JPEG (libjpeg-turbo) into 8-bit RGB: grey files (grey set),
+// YCbCr and Adobe's CMYK/YCCK (converted as Adobe writes them, inverted). file_gamma 0: the
+// samples are taken as sRGB, as POV-Ray 3.7 takes them. Throws std::runtime_error.
+Image read_jpeg(const std::filesystem::path& path);
+
+// Reads the first image of a GIF (87a or 89a; interlaced or not; its local colour table or
+// the global one) into 8-bit RGB, `palette` set; the 89a transparent index gives that entry
+// alpha 0. The frame's own size is the image's (its offset on the logical screen is
+// ignored). With palette_indices, the indices in all three channels. Throws
+// std::runtime_error for a damaged or truncated file.
+Image read_gif(const std::filesystem::path& path, bool palette_indices = false);
+
+struct FloatImage;
+// Reads a Radiance RGBE picture (.hdr, .pic: flat, run-length encoded and old-style RLE
+// scanlines; -Y H +X W, +Y H +X W orientation) as linear floats, channels R, G, B. Throws
+// std::runtime_error.
+FloatImage read_hdr(const std::filesystem::path& path);
 
 }  // namespace solidray

@@ -112,15 +112,15 @@ struct PngLayout {
   int channels = 0;
   std::size_t row_bytes = 0;
   double file_gamma = 0.0;  // as Image::file_gamma: 0 sRGB (also when the file says nothing)
-  bool alpha_dropped = false;
+  bool alpha = false;    // a fourth channel: the file's alpha (or its tRNS chunk as alpha)
   bool grey = false;     // the file's colour type
   bool palette = false;
   bool palette_kept = false;  // the indices are read, not the colours
 };
 
 // Reads the header and sets up the conversions to 8- or 16-bit RGB: palette → RGB, grey of
-// 1/2/4 bits → 8 bits, grey → RGB, alpha (a channel or a tRNS chunk) dropped. No gamma
-// transform: the samples arrive exactly as stored.
+// 1/2/4 bits → 8 bits, grey → RGB, alpha (a channel or a tRNS chunk) kept as a fourth channel.
+// No gamma transform: the samples arrive exactly as stored.
 bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout* layout, bool palette_indices) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, file);
@@ -146,8 +146,10 @@ bool read_png_header(png_structp png, png_infop info, std::FILE* file, PngLayout
   if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
   if (((color_type & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) && !layout->palette_kept) {
-    png_set_strip_alpha(png);
-    layout->alpha_dropped = true;
+    // A tRNS chunk (a palette's per-entry alpha, or one transparent grey or colour) becomes a
+    // full alpha channel, as an alpha channel is.
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    layout->alpha = true;
   }
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
@@ -249,7 +251,7 @@ Image read_png(const std::filesystem::path& path, bool palette_indices) {
   PngLayout layout;
   if (!read_png_header(guard.png, guard.info, guard.file, &layout, palette_indices))
     throw std::runtime_error("cannot read " + name + ": " + context.message);
-  if (layout.channels != (layout.palette_kept ? 1 : 3) || (layout.bit_depth != 8 && layout.bit_depth != 16))
+  if (layout.channels != (layout.palette_kept ? 1 : layout.alpha ? 4 : 3) || (layout.bit_depth != 8 && layout.bit_depth != 16))
     throw std::runtime_error("cannot read " + name + ": unsupported PNG layout (" + std::to_string(layout.channels) +
                              " channels of " + std::to_string(layout.bit_depth) + " bits after conversion)");
 
@@ -269,7 +271,6 @@ Image read_png(const std::filesystem::path& path, bool palette_indices) {
   image.height = int(layout.height);
   image.bits = layout.bit_depth;
   image.file_gamma = layout.file_gamma;
-  image.alpha_dropped = layout.alpha_dropped;
   image.grey = layout.grey;
   image.palette = layout.palette;
   image.samples.resize(std::size_t(layout.width) * layout.height * 3);
@@ -277,8 +278,16 @@ Image read_png(const std::filesystem::path& path, bool palette_indices) {
     // The index in all three channels.
     for (std::size_t i = 0; i < image.samples.size(); ++i) image.samples[i] = pixels[i / 3];
   } else {
-    for (std::size_t i = 0; i < image.samples.size(); ++i)
-      image.samples[i] = image.bits == 16 ? std::uint16_t(pixels[2 * i] << 8 | pixels[2 * i + 1]) : pixels[i];
+    // RGB or RGBA pixels, 16-bit samples most significant byte first.
+    const std::size_t channels = layout.alpha ? 4 : 3, pixel_count = image.samples.size() / 3;
+    auto sample = [&](std::size_t k) -> std::uint16_t {
+      return image.bits == 16 ? std::uint16_t(pixels[2 * k] << 8 | pixels[2 * k + 1]) : pixels[k];
+    };
+    if (layout.alpha) image.alpha.resize(pixel_count);
+    for (std::size_t p = 0; p < pixel_count; ++p) {
+      for (std::size_t c = 0; c < 3; ++c) image.samples[3 * p + c] = sample(channels * p + c);
+      if (layout.alpha) image.alpha[p] = sample(channels * p + 3);
+    }
   }
   return image;
 }

@@ -1,6 +1,8 @@
 // Netpbm greymaps and pixmaps: P2/P5 (grey) and P3/P6 (RGB), ASCII or binary, any maxval up
 // to 65535 (binary samples of two bytes, most significant first, above 255). Samples are
 // kept as they are when maxval is 255 or 65535, else rescaled to 8 or 16 bits (rounded).
+// file_gamma 1: POV-Ray 3.7 takes a Netpbm file's values as linear (measured: an image_map of
+// a PPM it wrote with 124 everywhere renders as 185, the sRGB encoding of 124/255).
 
 #include <cctype>
 #include <cstdio>

@@ -1,6 +1,9 @@
 // Truevision TGA: colour-mapped (1, 9), true-colour (2, 10) and greyscale (3, 11) images,
-// uncompressed or run-length encoded, 8, 15/16, 24 or 32 bits a pixel (alpha dropped), with
-// either origin. Read into 8-bit RGB, row 0 at the top.
+// uncompressed or run-length encoded, 8, 15/16, 24 or 32 bits a pixel, with either origin.
+// Read into 8-bit RGB, row 0 at the top. The fourth byte of 32-bit pixels (or 32-bit colour
+// map entries) is alpha when the descriptor's alpha-bits field says there is one (POV-Ray
+// 3.7 writes 8 there with +UA); their 8-bit samples are taken as sRGB, as POV-Ray 3.7 does
+// (measured: an image_map of a TGA it wrote gives back the same bytes).
 
 #include <algorithm>
 #include <fstream>
@@ -33,14 +36,15 @@ Image read_tga(const std::filesystem::path& path, bool palette_indices) {
     throw std::runtime_error("cannot read " + name + ": unsupported TGA pixel size (" + std::to_string(bits) + " bits)");
   std::size_t pos = 18 + id_length;
   // The colour map, as RGB.
-  std::vector<unsigned> map;  // 0xRRGGBB
+  std::vector<unsigned> map;  // 0xAARRGGBB
   auto colour = [&](std::size_t at, unsigned size) -> unsigned {
     if (size == 15 || size == 16) {
       const unsigned v = word(at);
       auto five = [](unsigned c) { return (c << 3) | (c >> 2); };
-      return five((v >> 10) & 31) << 16 | five((v >> 5) & 31) << 8 | five(v & 31);
+      return 0xffu << 24 | five((v >> 10) & 31) << 16 | five((v >> 5) & 31) << 8 | five(v & 31);
     }
-    return byte(at + 2) << 16 | byte(at + 1) << 8 | byte(at);  // stored B, G, R
+    const unsigned a = size == 32 ? byte(at + 3) : 0xffu;
+    return a << 24 | byte(at + 2) << 16 | byte(at + 1) << 8 | byte(at);  // stored B, G, R (, A)
   };
   if (map_type == 1) {
     const unsigned entry = (map_bits + 7) / 8;
@@ -53,7 +57,7 @@ Image read_tga(const std::filesystem::path& path, bool palette_indices) {
   }
   const unsigned pixel_bytes = (bits + 7) / 8;
   const std::size_t count = std::size_t(width) * height;
-  // The pixels in file order, each as its raw value (index or grey) or 0xRRGGBB.
+  // The pixels in file order, each as its raw value (index or grey) or 0xAARRGGBB.
   // What the remaining bytes can hold, before anything is allocated (a damaged header must
   // not ask for gigabytes): a pixel each, or up to 128 for one run-length packet.
   const std::size_t left = data.size() - std::min(pos, data.size());
@@ -83,10 +87,13 @@ Image read_tga(const std::filesystem::path& path, bool palette_indices) {
   image.width = static_cast<int>(width);
   image.height = static_cast<int>(height);
   image.bits = 8;
-  image.file_gamma = 1;
+  image.file_gamma = 0;
   image.grey = kind == 3;
   image.palette = kind == 1;
   image.samples.resize(count * 3);
+  const bool has_alpha = (descriptor & 0x0f) != 0 && ((kind == 2 && bits == 32) || (kind == 1 && map_bits == 32)) &&
+                         !(kind == 1 && palette_indices);
+  if (has_alpha) image.alpha.resize(count);
   const bool top_first = descriptor & 0x20, right_first = descriptor & 0x10;
   for (unsigned y = 0; y < height; ++y)
     for (unsigned x = 0; x < width; ++x) {
@@ -101,6 +108,7 @@ Image read_tga(const std::filesystem::path& path, bool palette_indices) {
       } else {
         rgb = v << 16 | v << 8 | v;
       }
+      if (has_alpha) image.alpha[std::size_t(y) * width + x] = std::uint16_t(rgb >> 24);
       std::uint16_t* out = &image.samples[(std::size_t(y) * width + x) * 3];
       out[0] = std::uint16_t(rgb >> 16 & 0xff);
       out[1] = std::uint16_t(rgb >> 8 & 0xff);

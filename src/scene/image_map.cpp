@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "image/float_image.hpp"
 #include "image/image.hpp"
 
 namespace solidray {
@@ -30,11 +31,49 @@ int wrap_index(long long i, int n) { return static_cast<int>(((i % n) + n) % n);
 
 }  // namespace
 
-ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices) {
+namespace {
+
+// Keeps the clearness (1 − alpha) of a picture that is not opaque everywhere, and undoes a
+// premultiplied alpha. `alpha_of(i, row)` is the file's alpha in [0, 1] of pixel i of a file
+// row (the top one first).
+template <typename AlphaOf>
+void decode_alpha(ImageMapPixels& out, bool premultiplied, AlphaOf&& alpha_of) {
+  bool clear_somewhere = false;
+  out.clearness.resize(out.rgb.size());
+  for (int row = 0; row < out.height; ++row) {
+    const int j = out.height - 1 - row;
+    for (int i = 0; i < out.width; ++i) {
+      const double a = std::clamp(alpha_of(i, row), 0.0, 1.0);
+      const std::size_t k = static_cast<std::size_t>(j) * out.width + i;
+      out.clearness[k] = static_cast<float>(1 - a);
+      clear_somewhere = clear_somewhere || a < 1;
+      if (premultiplied && a > 0) out.rgb[k] *= 1 / a;
+    }
+  }
+  if (!clear_somewhere) out.clearness.clear();
+}
+
+}  // namespace
+
+ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied) {
   ImageMapPixels out;
   out.width = image.width;
   out.height = image.height;
-  out.alpha_dropped = image.alpha_dropped;
+  out.rgb.resize(static_cast<std::size_t>(image.width) * image.height);
+  for (int row = 0; row < image.height; ++row) {
+    const int j = image.height - 1 - row;
+    for (int i = 0; i < image.width; ++i)
+      out.rgb[static_cast<std::size_t>(j) * image.width + i] =
+          Color(image.at(i, row, 0), image.at(i, row, 1), image.at(i, row, 2));
+  }
+  if (image.channels.size() > 3) decode_alpha(out, premultiplied, [&](int i, int row) { return double(image.at(i, row, 3)); });
+  return out;
+}
+
+ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices, bool premultiplied) {
+  ImageMapPixels out;
+  out.width = image.width;
+  out.height = image.height;
   // A table per sample value: at most 65536 entries, far fewer than the pixels of most maps.
   const std::size_t levels = static_cast<std::size_t>(image.max_value()) + 1;
   std::vector<double> linear(levels);
@@ -57,6 +96,11 @@ ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* i
         out.palette_index[static_cast<std::size_t>(j) * image.width + i] =
             static_cast<std::uint8_t>(std::min<int>(indices->at(i, row, 0), 255));
     }
+  }
+  if (image.has_alpha() && image.alpha.size() == out.rgb.size()) {
+    const double scale = 1.0 / image.max_value();
+    decode_alpha(out, premultiplied,
+                 [&](int i, int row) { return image.alpha[static_cast<std::size_t>(row) * image.width + i] * scale; });
   }
   return out;
 }
@@ -87,20 +131,24 @@ bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v) {
 }
 
 // The lookup for a map whose pixels all share filter_all and transmit_all (kPalette false:
-// only colours are read and mixed) or whose palette entries have their own (true).
-template <bool kPalette>
+// only colours are read and mixed) or whose palette entries have their own (true); with
+// kAlpha each pixel's clearness (1 − alpha) is added to its transmit.
+template <bool kPalette, bool kAlpha>
 bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
   double u = 0, v = 0;
   if (!pixels || pixels->width == 0 || !image_map_uv(mapping, p, u, v)) return false;
   if (once && (u < 0 || u > 1 || v < 0 || v > 1)) return false;
   const int w = pixels->width, h = pixels->height;
   auto texel = [&](int i, int j) -> ColorFT {
+    ColorFT t;
     if constexpr (kPalette) {
       const PaletteFilterTransmit& ft = (*palette)[pixels->index_at(i, j)];
-      return {pixels->at(i, j), ft.filter, ft.transmit};
+      t = {pixels->at(i, j), ft.filter, ft.transmit};
     } else {
-      return {pixels->at(i, j), filter_all, transmit_all};
+      t = {pixels->at(i, j), filter_all, transmit_all};
     }
+    if constexpr (kAlpha) t.transmit += pixels->clearness_at(i, j);
+    return t;
   };
   // Image coordinates: x ∈ [0, W) across, y ∈ [0, H) up (before wrapping).
   const double x = u * w, y = v * h;
@@ -129,7 +177,7 @@ bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
   auto mix = [&](auto ac, auto bc, auto ad, auto bd) {
     return (ac * (1 - tx) + bc * tx) * (1 - ty) + (ad * (1 - tx) + bd * tx) * ty;
   };
-  if constexpr (!kPalette) {
+  if constexpr (!kPalette && !kAlpha) {
     out = {mix(pixels->at(a, c), pixels->at(b, c), pixels->at(a, d), pixels->at(b, d)), filter_all, transmit_all};
   } else {
     const ColorFT ac = texel(a, c), bc = texel(b, c), ad = texel(a, d), bd = texel(b, d);
@@ -141,7 +189,8 @@ bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
 }
 
 bool ImageMap::lookup(const Vec3& p, ColorFT& out) const {
-  return palette ? lookup_as<true>(p, out) : lookup_as<false>(p, out);
+  if (pixels && pixels->has_alpha()) return palette ? lookup_as<true, true>(p, out) : lookup_as<false, true>(p, out);
+  return palette ? lookup_as<true, false>(p, out) : lookup_as<false, false>(p, out);
 }
 
 ColorFT ImageMap::at(const Vec3& p) const {
@@ -152,11 +201,13 @@ ColorFT ImageMap::at(const Vec3& p) const {
 
 double ImageMap::brightness(const Vec3& p) const {
   ColorFT texel;
-  return lookup(p, texel) ? greyscale(texel.rgb) : 0.0;
+  if (!lookup(p, texel)) return 0.0;
+  if (use_alpha) return texel.transmit;  // image_pattern has no filter or transmit of its own
+  return greyscale(texel.rgb);
 }
 
 bool ImageMap::can_transmit() const {
-  if (once || filter_all > 0 || transmit_all > 0) return true;
+  if (once || filter_all > 0 || transmit_all > 0 || (pixels && pixels->has_alpha())) return true;
   return palette && std::any_of(palette->begin(), palette->end(), [](const PaletteFilterTransmit& e) {
            return e.filter > 0 || e.transmit > 0;
          });

@@ -10,6 +10,7 @@
 namespace solidray {
 
 struct Image;
+struct FloatImage;
 
 // The pixels of an image map decoded to linear RGB, row 0 at the BOTTOM: pixel (i, j) covers
 // u ∈ [i/W, (i+1)/W), v ∈ [j/H, (j+1)/H) of the image's unit square, so the file's first
@@ -22,17 +23,29 @@ struct ImageMapPixels {
   // A palette image's index of each pixel (width·height, same order), what `filter N, F` and
   // `transmit N, T` refer to; empty for other images.
   std::vector<std::uint8_t> palette_index;
-  bool alpha_dropped = false;  // the file's alpha channel, not used (Image::alpha_dropped)
+  // 1 − alpha of each pixel (same order) for a file with alpha that is not opaque everywhere:
+  // what POV-Ray 3.7 adds to an image_map's transmit (measured: a pixel of alpha a over
+  // blue gives a·colour + (1 − a)·blue, with `transmit all T` the transmit is T + 1 − a, and
+  // `filter all F` keeps its F). Empty for opaque images.
+  std::vector<float> clearness;
   const Color& at(int i, int j) const { return rgb[static_cast<std::size_t>(j) * width + i]; }
   std::uint8_t index_at(int i, int j) const { return palette_index[static_cast<std::size_t>(j) * width + i]; }
+  float clearness_at(int i, int j) const { return clearness[static_cast<std::size_t>(j) * width + i]; }
   bool has_palette() const { return !palette_index.empty(); }
+  bool has_alpha() const { return !clearness.empty(); }
 };
 
 // The file's samples decoded to linear light: `gamma` 0 means the sRGB curve, else the power
 // law v^gamma (POV-Ray 3.7's `gamma G` and a PNG's gAMA chunk, as the encoding exponent).
 // `indices`, for a palette image, is the same file read as its palette indices
-// (read_png(path, true)): they are kept beside the colours.
-ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices = nullptr);
+// (read_png(path, true)): they are kept beside the colours. The file's alpha becomes
+// `clearness`; with `premultiplied` the colours are taken as multiplied by alpha already and
+// divided by it (in linear light; a clear pixel keeps its colour).
+ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices = nullptr,
+                                bool premultiplied = false);
+// The same for linear floating-point pictures (HDR, OpenEXR: channels R, G, B and maybe A):
+// the values are used as they are, above 1 included.
+ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied = false);
 
 // The filter and transmit of one palette entry.
 struct PaletteFilterTransmit {
@@ -78,6 +91,10 @@ struct ImageMap {
   // `transmit 5, 1 transmit all 0.5` makes all of them half clear. Null otherwise (shared:
   // pigments are copied often while a scene is read).
   std::shared_ptr<const std::vector<PaletteFilterTransmit>> palette;
+  // image_pattern's `use_alpha`: the value is the image's 1 − alpha (0 where it has no alpha)
+  // instead of its brightness, as POV-Ray 3.7 gives it (measured: alpha 255, 128, 64, 0 give
+  // 0, 0.498, 0.749, 1).
+  bool use_alpha = false;
 
   // The colour at a point of pattern space. No allocation: a lookup and at most 4 pixels.
   ColorFT at(const Vec3& p) const;
@@ -91,7 +108,7 @@ struct ImageMap {
   // The linear colour, filter and transmit at p; false where there is none (outside a
   // `once` image).
   bool lookup(const Vec3& p, ColorFT& texel) const;
-  template <bool kPalette>
+  template <bool kPalette, bool kAlpha>
   bool lookup_as(const Vec3& p, ColorFT& texel) const;
 };
 

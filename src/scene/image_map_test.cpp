@@ -374,7 +374,7 @@ TEST_F(ImageMapParser, ImagePatternIsTheBrightnessOfTheFilesValues) {
   EXPECT_NEAR(scene.objects[1].texture->pigment.value({0.25, 0.5, 0}), std::pow(128.0 / 255, 2.2), 1e-9);
 }
 
-TEST_F(ImageMapParser, AnAlphaChannelIsReportedAsNotUsed) {
+TEST_F(ImageMapParser, AnAlphaChannelIsTransmit) {
   // A grey+alpha PNG (colour type 4), 1×1, written by hand: grey 200, alpha 0.
   const unsigned char png[] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
                                0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x04, 0x00, 0x00,
@@ -387,10 +387,47 @@ TEST_F(ImageMapParser, AnAlphaChannelIsReportedAsNotUsed) {
       "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n"
       "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n");
   ASSERT_EQ(scene.objects.size(), 2u);
-  ASSERT_EQ(scene.warnings.size(), 1u);  // once per file
-  EXPECT_TRUE(contains(scene.warnings[0], "alpha channel")) << scene.warnings[0];
+  EXPECT_TRUE(scene.warnings.empty());
+  // POV-Ray 3.7: the colour kept, 1 − alpha added to the transmit.
   EXPECT_NEAR(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).rgb.r, 0.5776, 1e-3);  // sRGB 200
-  EXPECT_EQ(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).transmit, 0);
+  EXPECT_EQ(scene.objects[0].texture->pigment.at({0.5, 0.5, 0}).transmit, 1);
+  EXPECT_TRUE(scene.objects[0].texture->pigment.can_transmit());
+  const auto more = parse(
+      "#version 3.7;\n"
+      "plane { z, 0 pigment { image_map { png \"alpha.png\" transmit all 0.25 filter all 0.5 } } }\n"
+      "plane { z, 0 pigment { image_pattern { png \"alpha.png\" use_alpha } } }\n"
+      "plane { z, 0 pigment { image_pattern { png \"alpha.png\" } } }\n");
+  const ColorFT both = more.objects[0].texture->pigment.at({0.5, 0.5, 0});
+  EXPECT_FLOAT_EQ(both.transmit, 1.25);
+  EXPECT_FLOAT_EQ(both.filter, 0.5);
+  EXPECT_NEAR(more.objects[1].texture->pigment.value({0.5, 0.5, 0}), 1, 1e-12);  // 1 − alpha
+  EXPECT_NEAR(more.objects[2].texture->pigment.value({0.5, 0.5, 0}), 200.0 / 255, 1e-6);  // the grey
+}
+
+TEST(ImageMap, AlphaIsAddedToTransmitAndPremultipliedIsUndone) {
+  Image image;
+  image.width = 2;
+  image.height = 1;
+  image.samples = {255, 0, 0, 100, 100, 100};
+  image.alpha = {255, 51};
+  image.file_gamma = 1;
+  const ImageMapPixels plain = decode_image_map(image, 1.0);
+  ASSERT_TRUE(plain.has_alpha());
+  EXPECT_FLOAT_EQ(plain.clearness_at(0, 0), 0);
+  EXPECT_FLOAT_EQ(plain.clearness_at(1, 0), 0.8f);
+  const ImageMapPixels premultiplied = decode_image_map(image, 1.0, nullptr, true);
+  EXPECT_NEAR(premultiplied.at(1, 0).r, (100.0 / 255) / 0.2, 1e-9);
+  ImageMap m;
+  m.pixels = std::make_shared<const ImageMapPixels>(plain);
+  m.transmit_all = 0.1;
+  EXPECT_NEAR(m.at({0.75, 0.5, 0}).transmit, 0.9, 1e-6);
+  EXPECT_NEAR(m.at({0.25, 0.5, 0}).transmit, 0.1, 1e-6);
+  m.interpolate = true;
+  EXPECT_NEAR(m.at({0.5, 0.5, 0}).transmit, 0.5, 1e-6);  // halfway between the two centres
+  EXPECT_TRUE(m.can_transmit());
+  // An alpha that is opaque everywhere is dropped: the map is opaque.
+  image.alpha = {255, 255};
+  EXPECT_FALSE(decode_image_map(image, 1.0).has_alpha());
 }
 
 TEST_F(ImageMapParser, AMissingFileIsAnErrorAtItsName) {
@@ -407,12 +444,19 @@ TEST_F(ImageMapParser, AFileThatIsNotAPngIsAnError) {
   EXPECT_EQ(e.loc().column, 40u);
 }
 
-TEST_F(ImageMapParser, OtherFormatsAreRefusedClearly) {
-  const InputError gif = parse_error("plane { z, 0 pigment { image_map { gif \"picture.gif\" } } }\n");
-  EXPECT_TRUE(contains(gif.what(), "only PNG files are supported")) << gif.what();
-  EXPECT_EQ(gif.loc().column, 36u);
-  const InputError by_name = parse_error("plane { z, 0 pigment { image_map { \"picture.gif\" } } }\n");
-  EXPECT_TRUE(contains(by_name.what(), "only PNG files are supported")) << by_name.what();
+TEST_F(ImageMapParser, UnreadableTypesAreRefusedClearly) {
+  const InputError tiff = parse_error("plane { z, 0 pigment { image_map { tiff \"picture.tif\" } } }\n");
+  EXPECT_TRUE(contains(tiff.what(), "'tiff' files are not supported")) << tiff.what();
+  EXPECT_EQ(tiff.loc().column, 36u);
+  const InputError by_name = parse_error("plane { z, 0 pigment { image_map { \"picture.bmp\" } } }\n");
+  EXPECT_TRUE(contains(by_name.what(), "cannot tell the type of \"picture.bmp\"")) << by_name.what();
+  EXPECT_EQ(by_name.loc().column, 36u);
+  // A PNG named as a GIF: read as a GIF (the keyword decides), an error at the name that
+  // says what the bytes are.
+  const InputError wrong = parse_error("plane { z, 0 pigment { image_map { gif \"two.png\" } } }\n");
+  EXPECT_TRUE(contains(wrong.what(), "not a GIF file")) << wrong.what();
+  EXPECT_TRUE(contains(wrong.what(), "look like a png file")) << wrong.what();
+  EXPECT_EQ(wrong.loc().column, 40u);
   const InputError bad_type = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 3.5 } } }\n");
   EXPECT_TRUE(contains(bad_type.what(), "there is no map_type 3.5")) << bad_type.what();
   // POV-Ray's torus map: planar, with a warning.

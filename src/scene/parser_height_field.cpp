@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "image/image.hpp"
+#include "image/image_file.hpp"
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
@@ -50,10 +51,17 @@ std::uint16_t height_sample(const Image& image, int x, int y, bool png) {
   return static_cast<std::uint16_t>(std::clamp(static_cast<double>(grey) * 65535, 0.0, 65535.0));
 }
 
-// The file types POV-Ray 3.7 reads as height fields.
-bool is_height_field_type(std::string_view w) {
-  return w == "exr" || w == "gif" || w == "hdr" || w == "iff" || w == "jpeg" || w == "pgm" || w == "png" || w == "pot" ||
-         w == "ppm" || w == "sys" || w == "tga" || w == "tiff";
+// A POT file (POV-Ray's 16-bit GIF: twice the field's width, the left half the high bytes of
+// the heights, the right half the low bytes, both as palette indices) joined into the field's
+// 16-bit samples, row 0 at the top as in the file.
+std::vector<std::uint16_t> pot_samples(const Image& indices, int& width) {
+  width = indices.width / 2;
+  std::vector<std::uint16_t> out(static_cast<std::size_t>(width) * indices.height);
+  for (int y = 0; y < indices.height; ++y)
+    for (int x = 0; x < width; ++x)
+      out[static_cast<std::size_t>(y) * width + x] =
+          static_cast<std::uint16_t>(indices.at(x, y, 0) << 8 | indices.at(x + width, y, 0));
+  return out;
 }
 
 }  // namespace
@@ -67,7 +75,7 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   int width = 0, depth = 0;
   Where at = peek().where();
   std::filesystem::path path;
-  bool from_png = false, from_tga = false;
+  ImageFileType file_type = ImageFileType::png;
   if (peek()->is_word("function")) {
     next();  // function
     const Where size_at = peek().where();
@@ -115,26 +123,27 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
         samples[static_cast<std::size_t>(j) * width + i] = static_cast<std::uint16_t>(static_cast<std::uint64_t>(whole) & 0xFFFF);
       }
   } else {
-    std::string type;
+    std::optional<ImageFileType> type;
     Where type_at = peek().where();
-    if (peek()->kind == TokenKind::identifier && is_height_field_type(peek()->text)) type = next()->text;
+    if (peek()->kind == TokenKind::identifier) {
+      type = image_file_type_from_keyword(peek()->text);
+      if (type) next();
+    }
     at = peek().where();
     const std::string name = parse_string("naming the height_field's image file");
-    if (type.empty()) {
+    if (!type) {
       // POV-Ray takes the output file type then; the name's extension says more here.
-      std::string ext = std::filesystem::path(name).extension().string();
-      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      type = ext.empty() ? "" : ext.substr(1);
+      type = image_file_type_from_extension(name);
       type_at = at;
     }
-    if (type == "pnm") type = "ppm";
-    if (type != "png" && type != "pgm" && type != "ppm" && type != "tga")
-      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, PGM, PPM and TGA "
-                                             "files are; convert the image)",
-                                             type.empty() ? "file of unknown type" : "'" + type + "'")};
+    if (!type || *type == ImageFileType::hdr || *type == ImageFileType::exr || *type == ImageFileType::tiff ||
+        *type == ImageFileType::iff || *type == ImageFileType::sys)
+      throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, JPEG, GIF, POT, "
+                                             "PGM, PPM and TGA files are; convert the image)",
+                                             type ? "'" + std::string(image_file_type_keyword(*type)) + "'"
+                                                  : std::string("file of unknown type"))};
+    file_type = *type;
     path = resolve_image_file(name, at, "height_field");
-    from_png = type == "png";
-    from_tga = type == "tga";
   }
   bool smooth = false;
   double water_level = 0;
@@ -174,18 +183,30 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
   if (!path.empty()) {
     Image image;
     try {
-      image = from_png ? read_png(path, true) : from_tga ? read_tga(path, true) : read_pnm(path);
+      image = read_image_file(path, file_type, true).image;
     } catch (const std::exception& e) {
       error(at, fmt::format("height_field: {}", e.what()));
     }
+    if (file_type == ImageFileType::pot && image.width < 4)
+      error(at, fmt::format("height_field: '{}' is too narrow for a POT file (two halves of at least 2 pixels)",
+                            path.string()));
     // Row j of the field (z = j/(depth − 1)) is the image's row depth − 1 − j: the image's
     // top lies at z = 1.
-    width = image.width;
     depth = image.height;
-    samples.resize(static_cast<std::size_t>(width) * depth);
-    for (int j = 0; j < depth; ++j)
-      for (int i = 0; i < width; ++i)
-        samples[static_cast<std::size_t>(j) * width + i] = height_sample(image, i, depth - 1 - j, from_png);
+    if (file_type == ImageFileType::pot) {
+      const std::vector<std::uint16_t> rows = pot_samples(image, width);
+      samples.resize(rows.size());
+      for (int j = 0; j < depth; ++j)
+        for (int i = 0; i < width; ++i)
+          samples[static_cast<std::size_t>(j) * width + i] = rows[static_cast<std::size_t>(depth - 1 - j) * width + i];
+    } else {
+      width = image.width;
+      samples.resize(static_cast<std::size_t>(width) * depth);
+      for (int j = 0; j < depth; ++j)
+        for (int i = 0; i < width; ++i)
+          samples[static_cast<std::size_t>(j) * width + i] =
+              height_sample(image, i, depth - 1 - j, file_type == ImageFileType::png);
+    }
   }
   HeightFieldDesc d;
   try {

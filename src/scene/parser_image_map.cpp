@@ -1,7 +1,10 @@
-// image_map { [png] "file.png" [gamma G | gamma srgb] [map_type 0|1|2] [once]
-//             [interpolate 0|2|4] [filter all F] [transmit all T] [filter N, F] [transmit N, T] },
-// and image_pattern { … } with the same items (filter and transmit do not matter to its
-// brightness). The index forms set one entry of a palette image (a PNG with a palette).
+// image_map { [png | jpeg | gif | tga | ppm | pgm | hdr | exr] "file" [gamma G | gamma srgb]
+//             [premultiplied B] [map_type 0|1|2] [once] [interpolate 0|2|4] [filter all F]
+//             [transmit all T] [filter N, F] [transmit N, T] },
+// and image_pattern { … } with the same items and use_alpha (filter and transmit do not
+// matter to its value). The index forms set one entry of a palette image (a PNG or TGA with
+// a palette, a GIF). The file is read by image/image_file.hpp as its keyword, else its
+// extension, says.
 // The file is found like an #include file (the scene's folder, the library paths, the
 // standard include folder) and must pass the same file-access rule; it is read and decoded
 // once per file and gamma, and shared by every pigment that maps it.
@@ -15,17 +18,18 @@
 #include <stdexcept>
 
 #include "image/image.hpp"
+#include "image/image_file.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
 
 namespace {
 
-// The file types POV-Ray 3.7 reads as image maps; solidray reads PNG only.
-bool is_image_type(std::string_view w) {
-  static const std::set<std::string, std::less<>> types = {"exr", "gif", "hdr", "iff", "jpeg", "pgm",
-                                                           "png", "ppm", "sys", "tga", "tiff"};
-  return types.contains(w);
+// The file types an image_map or image_pattern names (pot is a height field's).
+std::optional<ImageFileType> image_type_keyword(const Token& t) {
+  if (t.kind != TokenKind::identifier) return std::nullopt;
+  const auto type = image_file_type_from_keyword(t.text);
+  return type == ImageFileType::pot ? std::nullopt : type;
 }
 
 }  // namespace
@@ -50,22 +54,20 @@ std::filesystem::path Parser::resolve_image_file(const std::string& name, const 
 ImageMap Parser::parse_image_map(std::string_view keyword) {
   const std::string kw(keyword);
   expect("{", kw);
-  // The file type, optional when the name ends in .png.
-  std::string type;
-  if (peek()->kind == TokenKind::identifier && is_image_type(peek()->text)) {
+  // The file type: the keyword when given, else the name's extension (as POV-Ray 3.7).
+  std::optional<ImageFileType> type = image_type_keyword(*peek());
+  if (type) {
     const TokenRef t = next();
-    type = t->text;
-    if (type != "png")
-      error(t.where(), fmt::format("{}: only PNG files are supported, not '{}' (convert the image to PNG)", kw, type));
+    if (*type == ImageFileType::tiff || *type == ImageFileType::iff || *type == ImageFileType::sys)
+      error(t.where(), fmt::format("{}: '{}' files are not supported (convert the image to PNG)", kw, t->text));
   }
   const Where at = peek().where();
   const std::string name = parse_string("naming the image file");
-  if (type.empty()) {
-    std::string ext = std::filesystem::path(name).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".png")
-      error(at, fmt::format("{}: only PNG files are supported; \"{}\" does not end in .png (write 'png' "
-                            "before the name if it is one)",
+  if (!type) {
+    type = image_file_type_from_extension(name);
+    if (!type)
+      error(at, fmt::format("{}: cannot tell the type of \"{}\" from its name; write it before the name (png, jpeg, "
+                            "gif, tga, ppm, pgm, hdr or exr)",
                             kw, name));
   }
 
@@ -82,6 +84,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
   // they are (gamma 1), whatever the file says: measured from POV-Ray 3.7's renders, where
   // a grey of 128 gives the value 0.502.
   std::optional<double> gamma;
+  bool premultiplied = false;
   if (keyword == "image_pattern") gamma = 1.0;
   // Scenes older than POV-Ray 3.7 (a #version below 3.7, or none) take an image_map's file
   // values as linear, whatever the file says: POV-Ray 3.7 shows a palette entry of 85 in
@@ -141,38 +144,50 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
         item.value = parse_float(w);
       }
       palette_items.push_back(item);
-    } else if (t->is_word("use_color") || t->is_word("use_colour") || t->is_word("use_index") ||
-               t->is_word("premultiplied") || t->is_word("use_alpha")) {
-      // POV-Ray's colour-use switches: RGB colours are what solidray uses anyway. The alpha
-      // channel is dropped when the file is read, so use_alpha cannot be honoured.
-      if (t->is_word("premultiplied")) parse_float("premultiplied");
-      if (t->is_word("use_alpha") && !warned("image use_alpha"))
-        warn_once("image use_alpha", t.where(),
-                  fmt::format("{}: use_alpha is not supported yet (the alpha channel is not read); ignored", kw));
+    } else if (t->is_word("premultiplied")) {
+      // The file's colours are multiplied by its alpha already (POV-Ray's `premultiplied
+      // on`; a bare keyword means on).
+      premultiplied = starts_expression(peek()) ? parse_float("premultiplied") != 0 : true;
+    } else if (t->is_word("use_alpha")) {
+      map.use_alpha = keyword == "image_pattern";  // an image_map uses its alpha anyway
+    } else if (t->is_word("use_color") || t->is_word("use_colour") || t->is_word("use_index")) {
+      // POV-Ray's other colour-use switches of image_pattern: its brightness is of the
+      // colours (a palette image's index is not used).
     } else {
       error_expected(fmt::format("gamma, map_type, once, interpolate, filter, transmit or '}}' in {}", kw), t);
     }
+  }
+
+  if (keyword == "image_pattern") {
+    // Its value is a brightness (or 1 − alpha): filter and transmit do not take part.
+    map.filter_all = map.transmit_all = 0;
+    palette_items.clear();
   }
 
   const std::filesystem::path path = resolve_image_file(name, at, kw);
   std::error_code ec;
   std::string key = std::filesystem::weakly_canonical(path, ec).string();
   if (ec) key = path.string();
-  // The decoded pixels depend on the gamma: the cache is keyed by the path and the gamma
-  // given, −1 standing for the file's own.
-  const std::pair<std::string, double> cache_key{key, gamma.value_or(-1.0)};
+  // The decoded pixels depend on the type, the gamma and premultiplied: the cache is keyed by
+  // them and the path, −1 standing for the file's own gamma.
+  const std::pair<std::string, double> cache_key{
+      fmt::format("{}|{}|{}", key, image_file_type_keyword(*type), premultiplied ? 1 : 0), gamma.value_or(-1.0)};
   auto cached = image_cache_.find(cache_key);
   if (cached == image_cache_.end()) {
-    Image image, indices;
+    SourceImage source;
+    Image indices;
     try {
-      image = read_png(path);
+      source = read_image_file(path, *type);
       // A palette image's indices too, for `filter N, F` and `transmit N, T`.
-      if (image.palette) indices = read_png(path, true);
+      if (!source.is_float() && source.image.palette) indices = read_image_file(path, *type, true).image;
     } catch (const std::exception& e) {
       error(at, fmt::format("{}: {}", kw, e.what()));
     }
+    // HDR and OpenEXR hold linear light: no gamma applies to them.
     auto pixels = std::make_shared<const ImageMapPixels>(
-        decode_image_map(image, gamma.value_or(image.file_gamma), image.palette ? &indices : nullptr));
+        source.is_float() ? decode_image_map(source.linear, premultiplied)
+                          : decode_image_map(source.image, gamma.value_or(source.image.file_gamma),
+                                             source.image.palette ? &indices : nullptr, premultiplied));
     cached = image_cache_.emplace(cache_key, std::move(pixels)).first;
   }
   map.pixels = cached->second;
@@ -197,12 +212,6 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
       map.palette = std::move(palette);
     }
   }
-  // POV-Ray makes an image_map transparent where its alpha channel says so; solidray does
-  // not read alpha yet, so say that such an image is drawn opaque.
-  if (keyword == "image_map" && map.pixels->alpha_dropped && !warned("image alpha " + key))
-    warn_once("image alpha " + key, at,
-              fmt::format("image_map: the alpha channel of '{}' is not supported yet; the image is drawn opaque",
-                          path.string()));
   return map;
 }
 

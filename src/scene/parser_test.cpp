@@ -393,7 +393,7 @@ TEST(ParserShapes, HeightFields) {
   const fs::path scene = dir.write("scene.pov",
                                    "height_field { png \"hf.png\" smooth water_level 0.2 hierarchy off translate y }\n"
                                    "height_field { \"hf.png\" hierarchy }\n"
-                                   "height_field { gif \"hf.gif\" }\n"
+                                   "height_field { hdr \"hf.hdr\" }\n"
                                    "height_field { function 5, 3 { x * 2 - 0.5 } smooth scale 2 }\n"
                                    "height_field { function 2, 2 { pigment { rgb <0.2, 0.5, 0.9> } } }\n"
                                    "height_field { pgm \"hf.pgm\" }\n");
@@ -422,7 +422,7 @@ TEST(ParserShapes, HeightFields) {
   EXPECT_FALSE(std::get<HeightFieldDesc>(parsed.objects[1].primitive).data->smooth);
   std::string all;
   for (const auto& w : parsed.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "scene.pov:3:16: warning: a height_field from a 'gif' file is not supported yet")) << all;
+  EXPECT_TRUE(contains(all, "scene.pov:3:16: warning: a height_field from a 'hdr' file is not supported yet")) << all;
   auto error_of = [&](const std::string& text) -> std::string {
     try {
       parse_scene_file(dir.write("bad.pov", text), {});

@@ -53,9 +53,17 @@ void decode_alpha(ImageMapPixels& out, bool premultiplied, AlphaOf&& alpha_of) {
   if (!clear_somewhere) out.clearness.clear();
 }
 
+// Linear light → the scene's working space (POV-Ray 3.7's assumed_gamma G): c^(1/G).
+void to_working_space(ImageMapPixels& out, double working_gamma) {
+  if (working_gamma == 1.0) return;
+  const double e = 1 / working_gamma;
+  auto encode = [e](double c) { return c > 0 ? std::pow(c, e) : c; };
+  for (Color& c : out.rgb) c = Color(encode(c.r), encode(c.g), encode(c.b));
+}
+
 }  // namespace
 
-ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied) {
+ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied, double working_gamma) {
   ImageMapPixels out;
   out.width = image.width;
   out.height = image.height;
@@ -67,10 +75,12 @@ ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied) {
           Color(image.at(i, row, 0), image.at(i, row, 1), image.at(i, row, 2));
   }
   if (image.channels.size() > 3) decode_alpha(out, premultiplied, [&](int i, int row) { return double(image.at(i, row, 3)); });
+  to_working_space(out, working_gamma);
   return out;
 }
 
-ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices, bool premultiplied) {
+ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices, bool premultiplied,
+                                double working_gamma) {
   ImageMapPixels out;
   out.width = image.width;
   out.height = image.height;
@@ -102,6 +112,7 @@ ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* i
     decode_alpha(out, premultiplied,
                  [&](int i, int row) { return image.alpha[static_cast<std::size_t>(row) * image.width + i] * scale; });
   }
+  to_working_space(out, working_gamma);
   return out;
 }
 

@@ -40,12 +40,15 @@ struct ImageMapPixels {
 // `indices`, for a palette image, is the same file read as its palette indices
 // (read_png(path, true)): they are kept beside the colours. The file's alpha becomes
 // `clearness`; with `premultiplied` the colours are taken as multiplied by alpha already and
-// divided by it (in linear light; a clear pixel keeps its colour).
+// divided by it (in linear light; a clear pixel keeps its colour). A `working_gamma` G other
+// than 1 (the scene's assumed_gamma) re-encodes the linear colours as c^(1/G), the values
+// that stand for them in the scene's working space, as POV-Ray 3.7 does (measured: with
+// assumed_gamma 2.2 an image_map of sRGB 124 renders as 124).
 ImageMapPixels decode_image_map(const Image& image, double gamma, const Image* indices = nullptr,
-                                bool premultiplied = false);
+                                bool premultiplied = false, double working_gamma = 1.0);
 // The same for linear floating-point pictures (HDR, OpenEXR: channels R, G, B and maybe A):
 // the values are used as they are, above 1 included.
-ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied = false);
+ImageMapPixels decode_image_map(const FloatImage& image, bool premultiplied = false, double working_gamma = 1.0);
 
 // The filter and transmit of one palette entry.
 struct PaletteFilterTransmit {

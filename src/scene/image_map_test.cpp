@@ -402,6 +402,14 @@ TEST_F(ImageMapParser, AnAlphaChannelIsTransmit) {
   EXPECT_FLOAT_EQ(both.filter, 0.5);
   EXPECT_NEAR(more.objects[1].texture->pigment.value({0.5, 0.5, 0}), 1, 1e-12);  // 1 − alpha
   EXPECT_NEAR(more.objects[2].texture->pigment.value({0.5, 0.5, 0}), 200.0 / 255, 1e-6);  // the grey
+  // assumed_gamma 2.2 (POV-Ray 3.7, measured): the image_map's linear colour in the working
+  // space, c^(1/2.2); image_pattern's value is not re-encoded.
+  const auto working = parse(
+      "#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n"
+      "plane { z, 0 pigment { image_map { png \"alpha.png\" } } }\n"
+      "plane { z, 0 pigment { image_pattern { png \"alpha.png\" } } }\n");
+  EXPECT_NEAR(working.objects[0].texture->pigment.at({0.5, 0.5, 0}).rgb.r, std::pow(0.5776, 1 / 2.2), 1e-3);
+  EXPECT_NEAR(working.objects[1].texture->pigment.value({0.5, 0.5, 0}), 200.0 / 255, 1e-6);
 }
 
 TEST(ImageMap, AlphaIsAddedToTransmitAndPremultipliedIsUndone) {
@@ -425,6 +433,8 @@ TEST(ImageMap, AlphaIsAddedToTransmitAndPremultipliedIsUndone) {
   m.interpolate = true;
   EXPECT_NEAR(m.at({0.5, 0.5, 0}).transmit, 0.5, 1e-6);  // halfway between the two centres
   EXPECT_TRUE(m.can_transmit());
+  // The working gamma re-encodes the linear colours: c^(1/G).
+  EXPECT_NEAR(decode_image_map(image, 1.0, nullptr, false, 2.0).at(1, 0).r, std::sqrt(100.0 / 255), 1e-9);
   // An alpha that is opaque everywhere is dropped: the map is opaque.
   image.alpha = {255, 255};
   EXPECT_FALSE(decode_image_map(image, 1.0).has_alpha());

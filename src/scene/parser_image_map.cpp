@@ -170,8 +170,15 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
   if (ec) key = path.string();
   // The decoded pixels depend on the type, the gamma and premultiplied: the cache is keyed by
   // them and the path, −1 standing for the file's own gamma.
+  // A 3.7 scene's image_map colours are re-encoded for its working gamma (the assumed_gamma
+  // given so far); image_pattern's values and older scenes' maps are not.
+  const double working_gamma = keyword == "image_map" && version_set_ && version_ >= 3.7 && scene_.assumed_gamma &&
+                                       *scene_.assumed_gamma > 0
+                                   ? *scene_.assumed_gamma
+                                   : 1.0;
   const std::pair<std::string, double> cache_key{
-      fmt::format("{}|{}|{}", key, image_file_type_keyword(*type), premultiplied ? 1 : 0), gamma.value_or(-1.0)};
+      fmt::format("{}|{}|{}|{}", key, image_file_type_keyword(*type), premultiplied ? 1 : 0, working_gamma),
+      gamma.value_or(-1.0)};
   auto cached = image_cache_.find(cache_key);
   if (cached == image_cache_.end()) {
     SourceImage source;
@@ -185,9 +192,9 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     }
     // HDR and OpenEXR hold linear light: no gamma applies to them.
     auto pixels = std::make_shared<const ImageMapPixels>(
-        source.is_float() ? decode_image_map(source.linear, premultiplied)
+        source.is_float() ? decode_image_map(source.linear, premultiplied, working_gamma)
                           : decode_image_map(source.image, gamma.value_or(source.image.file_gamma),
-                                             source.image.palette ? &indices : nullptr, premultiplied));
+                                             source.image.palette ? &indices : nullptr, premultiplied, working_gamma));
     cached = image_cache_.emplace(cache_key, std::move(pixels)).first;
   }
   map.pixels = cached->second;

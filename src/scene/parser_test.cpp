@@ -437,6 +437,73 @@ TEST(ParserShapes, HeightFields) {
   EXPECT_TRUE(contains(broken, "bad.pov:1:20: error: height_field: ")) << broken;
 }
 
+// A GIF of palette indices (a grey palette of 256 entries), its LZW data written with a clear
+// code every 254 codes so that every code is 9 bits: enough for height-field tests.
+std::string tiny_gif(int width, int height, const std::vector<int>& indices) {
+  std::string g = "GIF89a";
+  auto word = [&](int v) { g += static_cast<char>(v & 0xff), g += static_cast<char>(v >> 8); };
+  word(width), word(height);
+  g += "\xf7";  // a global table of 256 entries
+  g += std::string(2, '\0');
+  for (int i = 0; i < 256; ++i) g += std::string(3, static_cast<char>(i));
+  g += ",";
+  word(0), word(0), word(width), word(height);
+  g += '\0';
+  g += '\x08';  // LZW minimum code size 8: 9-bit codes, clear 256, end 257
+  std::vector<int> codes = {256};
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (i % 254 == 253) codes.push_back(256);
+    codes.push_back(indices[i]);
+  }
+  codes.push_back(257);
+  std::string data;
+  unsigned acc = 0;
+  int bits = 0;
+  for (int c : codes) {
+    acc |= static_cast<unsigned>(c) << bits;
+    for (bits += 9; bits >= 8; bits -= 8, acc >>= 8) data += static_cast<char>(acc & 0xff);
+  }
+  if (bits) data += static_cast<char>(acc & 0xff);
+  for (std::size_t i = 0; i < data.size(); i += 255) {
+    const std::size_t n = std::min<std::size_t>(255, data.size() - i);
+    g += static_cast<char>(n);
+    g += data.substr(i, n);
+  }
+  g += '\0';
+  g += ';';
+  return g;
+}
+
+// height_field from a GIF (256 · index, as a palette PNG) and a POT (POV-Ray's 16-bit GIF:
+// the left half the high bytes, the right half the low bytes), both measured against
+// POV-Ray 3.7's trace(); a POT too narrow to split is an error at the name.
+TEST(ParserShapes, HeightFieldsFromGifAndPot) {
+  TempDir dir;
+  dir.write("hf.gif", tiny_gif(3, 2, {0, 10, 20, 30, 40, 255}));
+  dir.write("hf.pot", tiny_gif(6, 2, {1, 2, 3, 0x10, 0x20, 0x30, 4, 5, 6, 0x40, 0x50, 0xff}));
+  dir.write("narrow.pot", tiny_gif(2, 2, {1, 2, 3, 4}));
+  const fs::path scene = dir.write("scene.pov", "height_field { gif \"hf.gif\" }\nheight_field { \"hf.pot\" }\n");
+  const auto parsed = parse_scene_file(scene, {});
+  ASSERT_EQ(parsed.objects.size(), 2u);
+  EXPECT_TRUE(parsed.warnings.empty());
+  const auto& gif = *std::get<HeightFieldDesc>(parsed.objects[0].primitive).data;
+  EXPECT_EQ(gif.width, 3);
+  // Sample (i, j) is pixel (i, 1 − j).
+  EXPECT_DOUBLE_EQ(gif.at(1, 0), 256 * 40 / 65536.0);
+  EXPECT_DOUBLE_EQ(gif.at(2, 1), 256 * 20 / 65536.0);
+  const auto& pot = *std::get<HeightFieldDesc>(parsed.objects[1].primitive).data;
+  EXPECT_EQ(pot.width, 3);
+  EXPECT_EQ(pot.depth, 2);
+  EXPECT_DOUBLE_EQ(pot.at(0, 1), (1 * 256 + 0x10) / 65536.0);
+  EXPECT_DOUBLE_EQ(pot.at(2, 0), (6 * 256 + 0xff) / 65536.0);
+  try {
+    parse_scene_file(dir.write("bad.pov", "height_field { pot \"narrow.pot\" }"), {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(format_error(e), "bad.pov:1:20: error: height_field: ")) << format_error(e);
+  }
+}
+
 TEST(ParserInclude, SearchOrderAndErrors) {
   TempDir dir;
   dir.write("scene.pov", "#include \"part.inc\"\nsphere { 0, R }");

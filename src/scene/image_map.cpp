@@ -137,6 +137,12 @@ bool image_map_uv(ImageMapping mapping, const Vec3& p, double& u, double& v) {
       u = longitude(p);
       v = p.y;
       return true;
+    case ImageMapping::torus: {
+      u = longitude(p);
+      v = 0.5 + std::atan2(p.y, std::hypot(p.x, p.z) - 1) / (2 * std::numbers::pi);
+      if (v >= 1) v -= 1;  // the inner equator, atan2 = π: the bottom row, as in POV-Ray
+      return true;
+    }
   }
   return false;
 }

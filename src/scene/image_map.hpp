@@ -62,8 +62,12 @@ struct PaletteFilterTransmit {
 //    θ = atan2(z, x) in [0, 2π)); v = ½ + asin(y/|p|)/π, the latitude from the south pole
 //    (0) to the north pole (1);
 //  - cylindrical (2): u as for spherical, v = y: the image wraps once round the y axis
-//    between y = 0 and 1.
-enum class ImageMapping { planar = 0, spherical = 1, cylindrical = 2 };
+//    between y = 0 and 1;
+//  - torus (5): u as for spherical, v the angle round the tube of a torus of major radius 1
+//    about y, v = ½ + atan2(y, √(x² + z²) − 1)/2π in [0, 1): ½ on the outer equator, ¾ on
+//    top, 0 on the inner equator (measured with POV-Ray 3.7's eval_pigment, which takes no
+//    major_radius in an image_map).
+enum class ImageMapping { planar = 0, spherical = 1, cylindrical = 2, torus = 5 };
 
 // (u, v) of a point of pattern space; false where the mapping has none (the centre of a
 // spherical map) or the point is unusable (non-finite, far beyond the image).

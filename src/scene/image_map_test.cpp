@@ -74,6 +74,23 @@ TEST(ImageMap, SphericalAndCylindricalCoordinates) {
   ASSERT_TRUE(image_map_uv(ImageMapping::spherical, {1, -1, 0}, u, v));  // 45° south
   EXPECT_NEAR(v, 0.25, 1e-12);
   EXPECT_FALSE(image_map_uv(ImageMapping::spherical, {0, 0, 0}, u, v));
+  // Torus (POV-Ray 3.7's eval_pigment of a 256 × 256 (u, v) image at these points gave
+  // these pixels): the longitude, and the angle round a tube of major radius 1.
+  ASSERT_TRUE(image_map_uv(ImageMapping::torus, {1.5, 0, 0}, u, v));
+  EXPECT_NEAR(u, 0, 1e-12);
+  EXPECT_NEAR(v, 0.5, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::torus, {1, 0.5, 0}, u, v));
+  EXPECT_NEAR(v, 0.75, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::torus, {1, -0.5, 0}, u, v));
+  EXPECT_NEAR(v, 0.25, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::torus, {0.5, 0, 0}, u, v));
+  EXPECT_NEAR(v, 0, 1e-12);
+  ASSERT_TRUE(image_map_uv(ImageMapping::torus, {2, 0.3, 1}, u, v));
+  EXPECT_EQ(static_cast<int>(u * 256), 18);
+  EXPECT_EQ(static_cast<int>(v * 256), 137);
+  ASSERT_TRUE(image_map_uv(ImageMapping::torus, {1.2, 0.2, -0.7}, u, v));
+  EXPECT_EQ(static_cast<int>(u * 256), 234);
+  EXPECT_EQ(static_cast<int>(v * 256), 147);
   // Cylindrical: the same longitude, v = y without scaling.
   ASSERT_TRUE(image_map_uv(ImageMapping::cylindrical, {0, 0.3, 2}, u, v));
   EXPECT_NEAR(u, 0.25, 1e-12);
@@ -469,11 +486,14 @@ TEST_F(ImageMapParser, UnreadableTypesAreRefusedClearly) {
   EXPECT_EQ(wrong.loc().column, 40u);
   const InputError bad_type = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 3.5 } } }\n");
   EXPECT_TRUE(contains(bad_type.what(), "there is no map_type 3.5")) << bad_type.what();
-  // POV-Ray's torus map: planar, with a warning.
+  // POV-Ray's torus map is drawn; its omnimax map is planar, with a warning.
   const auto torus = parse("plane { z, 0 pigment { image_map { png \"two.png\" map_type 5 } } }\n");
-  ASSERT_EQ(torus.warnings.size(), 1u);
-  EXPECT_TRUE(contains(torus.warnings[0], "map_type 5 is not supported yet")) << torus.warnings[0];
-  EXPECT_EQ(torus.objects[0].texture->pigment.image_map.mapping, ImageMapping::planar);
+  EXPECT_TRUE(torus.warnings.empty());
+  EXPECT_EQ(torus.objects[0].texture->pigment.image_map.mapping, ImageMapping::torus);
+  const auto omnimax = parse("plane { z, 0 pigment { image_map { png \"two.png\" map_type 7 } } }\n");
+  ASSERT_EQ(omnimax.warnings.size(), 1u);
+  EXPECT_TRUE(contains(omnimax.warnings[0], "map_type 7 is not supported yet")) << omnimax.warnings[0];
+  EXPECT_EQ(omnimax.objects[0].texture->pigment.image_map.mapping, ImageMapping::planar);
 }
 
 TEST_F(ImageMapParser, FilesOutsideTheAllowedFoldersAreRefused) {

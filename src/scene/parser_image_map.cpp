@@ -107,16 +107,16 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
     } else if (t->is_word("map_type")) {
       const Where m = peek().where();
       const double type_number = parse_float("map_type");
-      if (type_number == 0 || type_number == 1 || type_number == 2) {
+      if (type_number == 0 || type_number == 1 || type_number == 2 || type_number == 5) {
         map.mapping = static_cast<ImageMapping>(static_cast<int>(type_number));
-      } else if (type_number == 5 || type_number == 7) {
-        // POV-Ray's torus (5) and omnimax (7) mappings: not drawn yet.
+      } else if (type_number == 7) {
+        // POV-Ray's omnimax (7) mapping: not drawn yet.
         map.mapping = ImageMapping::planar;
         if (!warned("image_map map_type"))
           warn_once("image_map map_type", m,
                     fmt::format("{}: map_type {} is not supported yet; using the planar map_type 0", kw, type_number));
       } else {
-        error(m, fmt::format("{}: there is no map_type {} (0 planar, 1 spherical, 2 cylindrical)", kw, type_number));
+        error(m, fmt::format("{}: there is no map_type {} (0 planar, 1 spherical, 2 cylindrical, 5 torus)", kw, type_number));
       }
     } else if (t->is_word("once")) {
       map.once = true;

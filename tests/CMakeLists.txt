@@ -332,6 +332,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_shadows
 add_test(NAME render.same_bytes_for_1_and_2_threads_image_map_palette_media
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/image_map_palette_media.pov
           ${TEST_OUT}/threads_image_map_palette_media)
+# Image maps of every file type, with alpha and transmit through them.
+add_test(NAME render.same_bytes_for_1_and_2_threads_image_formats
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/image_formats.pov
+          ${TEST_OUT}/threads_image_formats)
 # Radiosity: the pretrace's batches, the final pass's tile-local samples and antialiasing.
 add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov

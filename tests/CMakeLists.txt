@@ -351,6 +351,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_shadows
 add_test(NAME render.same_bytes_for_1_and_2_threads_image_map_palette_media
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/image_map_palette_media.pov
           ${TEST_OUT}/threads_image_map_palette_media)
+# Image maps of every file type, with alpha and transmit through them.
+add_test(NAME render.same_bytes_for_1_and_2_threads_image_formats
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/image_formats.pov
+          ${TEST_OUT}/threads_image_formats)
 # Radiosity: the pretrace's batches, the final pass's tile-local samples and antialiasing.
 add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov
@@ -381,6 +385,11 @@ image_test(image_map_palette 320 240 80 0.001)
 # Light shafts in media through a palette image's clear entry (as POV-Ray's media3.pov):
 # 46.7 dB, 0.05% of pixels visibly different, when added (main before it: 17.5 dB).
 image_test(image_map_palette_media 240 180 44 0.002)
+# Every other file type an image_map reads (tests/scenes/make_image_formats.py): a JPEG by
+# keyword and by extension, a GIF with a transparent entry and a filtered one, an HDR, an RGBA
+# PNG plain and with transmit all, a 32-bit TGA with alpha, image_pattern's use_alpha
+# (identical to POV-Ray when added).
+image_test(image_formats 320 240 60 0.001)
 # image_pattern: the brightness of the same PNG through a colour map and a pigment map
 # (identical to POV-Ray when added).
 image_test(image_pattern 240 120 40 0.005)

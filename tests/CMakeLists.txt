@@ -65,6 +65,8 @@ image_test(rainbow 240 180 50 0.001)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)
+# double_illuminate: discs, a union, triangles lit from behind; a thin box shadowed by its far face.
+image_test(double_illuminate 160 120 50 0.001)
 # negative_transmit: a negative transmit takes the background away (transmitfx.pov's
 # trick; 16.8 dB before, when such surfaces were opaque; 89.7 dB when added).
 image_test(negative_transmit 160 120 50 0.001)

@@ -45,6 +45,9 @@ struct ObjectAttributes {
   // false for `no_radiosity` (on the object or an ancestor): radiosity's gathering rays pass
   // through it (the renderer skips its hits; Embree's masks are not involved).
   bool seen_by_radiosity = true;
+  // `double_illuminate` (on the object or an ancestor): lights behind the surface the ray
+  // sees light it too, as if the normal turned to face them (see the renderer's shade_with).
+  bool double_illuminate = false;
   // light_group: the groups whose lights reach the object, and whether global lights do
   // (ObjectDesc::light_groups; Light::reaches).
   std::uint64_t light_groups = 0;

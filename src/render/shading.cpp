@@ -736,8 +736,18 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       l = to_light / distance;
       target = light.position;
     }
-    const double n_dot_l = dot(n, l);
-    if (!(n_dot_l > 1e-10)) continue;  // the light is behind the surface
+    double n_dot_l = dot(n, l);
+    // A light behind the surface lights it only when double_illuminate: then, as POV-Ray
+    // does (measured on discs), the diffuse term takes |n·l| and the highlights their usual
+    // formulas with the normal the ray sees (phong's r·l is the same for ±n; specular's n·h
+    // is not turned round), and the shadow ray leaves on the light's side (a thin box still
+    // shadows its own far face, as in POV-Ray).
+    bool backlit = false;
+    if (!(n_dot_l > 1e-10)) [[unlikely]] {
+      if (!shape.attributes.double_illuminate || !(n_dot_l < -1e-10)) continue;
+      backlit = true;
+      n_dot_l = -n_dot_l;
+    }
 
     Color intensity = light.color;
     if (light.kind == LightKind::spotlight) {
@@ -753,7 +763,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
     if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
-      const Vec3 from = shadow_origin(frame, l);
+      const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
       // Radiosity's gathering rays see an area light as a point light at its centre, as
       // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).
       const Color passed = light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)

@@ -82,6 +82,32 @@ TEST(Shading, LightBehindTheSurfaceAddsNothing) {
   EXPECT_EQ(counters.shadow, 0u);  // no shadow ray for a light the surface faces away from
 }
 
+// double_illuminate: a disc at z = 4 facing the camera, lit from behind by a light at
+// (0, 3, 8): from the hit (0, 0, 4), L = (0, 3, 4)/5, so |n·l| = 0.8. Diffuse takes |n·l|;
+// phong's mirror ray (the same for ±n) points back at the camera, away from the light; the
+// specular highlight keeps the normal the ray sees (POV-Ray's rule, measured): with
+// h = normalize(l − d) = (0, 3, −1)/√10, n·h = 1/√10. Without the flag: ambient alone.
+TEST(Shading, DoubleIlluminateLightsFromBehind) {
+  for (const bool both_sides : {false, true}) {
+    SceneDescription d;
+    ObjectDesc disc{DiscDesc{{0, 0, 4}, {0, 0, 1}, 2}};
+    disc.texture = Texture{};
+    disc.texture->pigment.colors = {ColorFT{Color(1, 0.5, 0.25)}};
+    disc.texture->finish.phong = 1;
+    disc.texture->finish.specular = 1;
+    disc.double_illuminate = both_sides;
+    d.objects.push_back(disc);
+    d.lights.push_back({{0, 3, 8}, Color(1, 1, 1), false});
+    d.assumed_gamma = 1.0;
+    RayCounters counters;
+    const Color c = trace(build_scene(d), centre_ray, counters);
+    const double specular = std::pow(1 / std::sqrt(10.0), 1 / 0.05);
+    EXPECT_NEAR(c.r, both_sides ? 0.1 + 0.6 * 0.8 + specular : 0.1, 1e-12);
+    EXPECT_NEAR(c.b, both_sides ? 0.025 + 0.15 * 0.8 + specular : 0.025, 1e-12);
+    EXPECT_EQ(counters.shadow, both_sides ? 1u : 0u);
+  }
+}
+
 TEST(Shading, MissShowsTheBackground) {
   SceneDescription d = one_sphere(Finish{}, {0, 0, 0});
   d.background.rgb = Color(0.2, 0.3, 0.4);

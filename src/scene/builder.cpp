@@ -84,6 +84,8 @@ class ShapeBuilder {
     hollow_ = hollow_ || object.hollow;  // a CSG's children are hollow with it
     const bool parent_no_radiosity = no_radiosity_;
     no_radiosity_ = no_radiosity_ || object.no_radiosity;
+    const bool parent_double_illuminate = double_illuminate_;
+    double_illuminate_ = double_illuminate_ || object.double_illuminate;
     // An object's own interior, else its parent's; every top-level object has one of its
     // own, so that a ray's ior stack can tell the objects apart.
     if (object.interior || !interior) {
@@ -140,6 +142,7 @@ class ShapeBuilder {
     }
     shape->attributes.casts_shadow = !no_shadow;
     shape->attributes.seen_by_radiosity = !no_radiosity_;
+    shape->attributes.double_illuminate = double_illuminate_;
     shape->attributes.light_groups = object.light_groups;
     shape->attributes.global_lights = object.global_lights;
     if (!interior) {
@@ -157,6 +160,7 @@ class ShapeBuilder {
     inside_texture_ = parent_inside;
     hollow_ = parent_hollow;
     no_radiosity_ = parent_no_radiosity;
+    double_illuminate_ = parent_double_illuminate;
     return shape;
   }
 
@@ -169,6 +173,7 @@ class ShapeBuilder {
       shape->attributes.material = material(texture);
       shape->attributes.light_groups = object.light_groups;
       shape->attributes.global_lights = object.global_lights;
+      shape->attributes.double_illuminate = double_illuminate_;  // also under a clipped_by wrapper
       return shape;
     };
     auto positive = [&](double v, const char* what) {
@@ -428,6 +433,7 @@ class ShapeBuilder {
   std::size_t transmitting_uses_ = 0;  // materials handed out that may let light through
   std::optional<std::uint32_t> interior_;  // the interior of the object being built
   bool hollow_ = false;                    // the object being built, or an ancestor, is hollow
+  bool double_illuminate_ = false;          // the object being built, or an ancestor, is double_illuminate
   bool no_radiosity_ = false;              // the object being built, or an ancestor, is no_radiosity
 };
 

@@ -52,6 +52,29 @@ TEST(Builder, HiddenObjectsAndTheirLimits) {
   EXPECT_EQ(warned, 1);
 }
 
+// double_illuminate [on|off] reaches the primitives that hits report: a CSG's children
+// inherit it, and a clipped object's primitive carries it under the clipping wrapper.
+TEST(Builder, DoubleIlluminateReachesEveryPrimitive) {
+  const std::string text =
+      "sphere { <0, 0, 5>, 1 double_illuminate }\n"
+      "sphere { <0, 0, 9>, 1 double_illuminate off }\n"
+      "union { sphere { <5, 0, 5>, 1 } sphere { <9, 0, 5>, 1 } double_illuminate }\n"
+      "sphere { <0, 5, 5>, 1 clipped_by { plane { y, 5 } } double_illuminate }\n";
+  const SceneDescription d = parse_scene_text("test.pov", text, ParseOptions{});
+  ASSERT_EQ(d.objects.size(), 4u);
+  EXPECT_TRUE(d.objects[0].double_illuminate);
+  EXPECT_FALSE(d.objects[1].double_illuminate);
+  EXPECT_TRUE(d.warnings.empty());
+  const Scene s = build_scene(d);
+  EXPECT_TRUE(s.shapes[0]->attributes.double_illuminate);
+  EXPECT_FALSE(s.shapes[1]->attributes.double_illuminate);
+  for (const Vec3& o : {Vec3(5, 0, 0), Vec3(9, 0, 0), Vec3(0, 4.5, 0)}) {
+    const auto hit = s.accel->closest_hit({o, {0, 0, 1}}, 0, 1e30);
+    ASSERT_TRUE(hit);
+    EXPECT_TRUE(hit->shape->attributes.double_illuminate);
+  }
+}
+
 // interior_texture: parsed on objects and in material {…}, inherited by CSG children on
 // its own (a child's own texture keeps the parent's interior_texture), and a second material
 // that material_inside points to; objects without one point to themselves.

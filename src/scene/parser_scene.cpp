@@ -507,6 +507,8 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       const bool on = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
       const std::uint8_t bit = w == "no_image" ? 1 : 2;
       object.hidden_from = on ? (object.hidden_from | bit) : (object.hidden_from & ~bit);
+    } else if (w == "double_illuminate") {
+      object.double_illuminate = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
     } else if (w == "no_radiosity") {
       object.no_radiosity = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
     } else if (w == "radiosity") {

@@ -282,6 +282,8 @@ struct ObjectDesc {
   std::uint8_t hidden_from = 0;
   // no_radiosity: radiosity's gathering rays do not see it (nor its CSG children).
   bool no_radiosity = false;
+  // double_illuminate: lit by the lights on both sides of its surface (its CSG children too).
+  bool double_illuminate = false;
   bool inverse = false;
   // Some transformation was written on the object (even an identity: POV-Ray's lone
   // triangles inside it change their outside then; TriangleDesc::outside).

@@ -240,6 +240,9 @@ class Tracer {
   template <bool kUvMapped>
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                    const Texture& texture, const KnownShadows* known, const Vec3& uv);
+  template <bool kUvMapped>
+  Color shade_average(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
+                      const Texture& texture, const KnownShadows* known, const Vec3& uv);
 
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
@@ -627,6 +630,27 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
   }
 }
 
+// average texture_map { [w T] … }: as POV-Ray, every entry is lit on its own (pigment,
+// finish, normal, reflection and refraction, each traced with its share of the ray's
+// weight) and the colours are weighted, Σ wᵢ·Cᵢ / Σ wᵢ (compared with POV-Ray's renders).
+template <bool kUvMapped>
+[[gnu::noinline]] Color Tracer::shade_average(const Ray& ray, const Hit& hit, const HitFrame& frame,
+                                              const RayState& state, const Texture& texture,
+                                              const KnownShadows* known, const Vec3& uv) {
+  double total = 0;
+  for (const double w : texture.map_values) total += w;
+  Color sum(0.0);
+  if (total == 0) return sum;
+  for (std::size_t i = 0; i < texture.map_textures.size(); ++i) {
+    const double share = texture.map_values[i] / total;
+    if (share == 0) continue;
+    RayState entry = state;
+    entry.weight *= std::abs(share);
+    sum += share * shade_with<kUvMapped>(ray, hit, frame, entry, texture.map_textures[i], known, uv);
+  }
+  return sum;
+}
+
 template <bool kUvMapped>
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                          const Texture& texture, const KnownShadows* known, const Vec3& uv) {
@@ -639,6 +663,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const Vec3& normal_at = kUvMapped && texture.normal.uv_mapping ? uv : p;
   const Vec3& pigment_at = kUvMapped && texture.pigment.uv_mapping ? uv : p;
   if (texture.mapped()) {
+    if (texture.map_pattern.kind == PatternKind::average) [[unlikely]]
+      return shade_average<kUvMapped>(ray, hit, frame, state, texture, known, uv);
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
     // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
     // and the colours are blended by the pattern's weights. A nested map recurses.

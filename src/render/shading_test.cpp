@@ -557,3 +557,34 @@ TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// average texture_map: each entry lit with its own finish, the colours weighted. The
+// sphere's nearest point, lit head on: entry 1 (weight 1) ambient 0 diffuse 1 → the pigment;
+// entry 2 (weight 3) ambient 1 diffuse 0 → its pigment too, but another colour.
+TEST(Shading, AverageTextureLightsEachEntryOnItsOwn) {
+  SceneDescription d = one_sphere(Finish{}, {0, 0, 0});
+  Texture a, b, avg;
+  a.pigment.colors = {ColorFT{Color(1, 0, 0)}};
+  a.finish.ambient = Color(0);
+  a.finish.diffuse = 1;
+  a.finish.phong = 1;  // R·L = 1 head on: adds 1 to every channel
+  b.pigment.colors = {ColorFT{Color(0, 0.5, 1)}};
+  b.finish.ambient = Color(1);
+  b.finish.diffuse = 0;
+  avg.map_pattern.kind = PatternKind::average;
+  avg.map_values = {1, 3};
+  avg.map_textures = {a, b};
+  avg.update_blended_pigment();
+  d.objects[0].texture = avg;
+  RayCounters counters;
+  const Color c = trace(build_scene(d), centre_ray, counters);
+  EXPECT_NEAR(c.r, (1 * 2.0 + 3 * 0.0) / 4, 1e-12);
+  EXPECT_NEAR(c.g, (1 * 1.0 + 3 * 0.5) / 4, 1e-12);
+  EXPECT_NEAR(c.b, (1 * 1.0 + 3 * 1.0) / 4, 1e-12);
+}
+
+}  // namespace
+}  // namespace solidray

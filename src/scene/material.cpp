@@ -107,6 +107,8 @@ ColorFT layered_at(const std::vector<Pigment>& layers, const Vec3& world_point, 
 }  // namespace
 
 Texture::Blend Texture::blend_at(const Vec3& world_point, const Vec3& normal) const {
+  // An average has no pattern (the renderer lights all its entries): its first entry.
+  if (map_pattern.kind == PatternKind::average) return {&map_textures.front(), &map_textures.front(), 0.0};
   if (map_pattern.is_list()) {
     const std::size_t i = static_cast<std::size_t>(map_pattern.index(world_point));
     const Texture* entry = &map_textures[std::min(i, map_textures.size() - 1)];

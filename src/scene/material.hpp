@@ -133,6 +133,9 @@ struct Normal : Pattern {
 // results by the pattern's weights (see blend_at). `pigment` of a mapped texture is the
 // same blend of the entries' pigments (a pigment_map or list pigment), what shadow rays,
 // the albedo output and the transparency checks see.
+// `average texture_map { [w T] … }`: map_pattern.kind is average and map_values hold the
+// weights in the order written; the renderer lights every entry and weighs the colours,
+// and `pigment` is the average of the entries' pigments.
 struct Texture {
   Pigment pigment;
   Finish finish;

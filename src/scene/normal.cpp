@@ -44,6 +44,15 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     const std::size_t i = static_cast<std::size_t>(index(world_point));
     return map_normals[std::min(i, map_normals.size() - 1)].perturb(n, world_point);
   }
+  if (kind == PatternKind::average) {
+    // average normal_map { [w N] … }: every entry perturbs the normal on its own and the
+    // results are weighted, Σ wᵢ·Nᵢ(n) / Σ wᵢ, then normalised (compared with POV-Ray's
+    // renders).
+    Vec3 sum(0, 0, 0);
+    for (std::size_t i = 0; i < map_normals.size(); ++i) sum += map_normals[i].perturb(n, world_point) * map_values[i];
+    const double len = length(sum);
+    return len > 1e-12 && std::isfinite(len) ? sum * (1 / len) : n;
+  }
   if (mapped()) {
     // The entries around the pattern value (the same search as a colour map's).
     const double v = value(world_point, n);

@@ -160,3 +160,37 @@ TEST(NormalList, TheSelectedEntryPerturbsAlone) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// average normal_map { [w N] … }: Σ wᵢ·Nᵢ(n) / Σ wᵢ, normalised; the weights are optional
+// (1), kept in the order written (not sorted), and declared normals may be entries.
+TEST(NormalMap, AverageWeighsTheEntriesPerturbedNormals) {
+  const auto d = parse(
+      "#declare N = normal { gradient y 1 }\n"
+      "sphere { 0, 1 normal { average normal_map { [3 gradient x 1] [N] [0.5 gradient z 2] } } }");
+  ASSERT_EQ(d.objects.size(), 1u);
+  const Normal& m = d.objects[0].texture->normal;
+  ASSERT_EQ(m.kind, PatternKind::average);
+  ASSERT_EQ(m.map_values, (std::vector<double>{3, 1, 0.5}));
+  ASSERT_TRUE(m.active());
+  EXPECT_TRUE(d.warnings.empty());
+  const Vec3 n = normalize(Vec3{1, -2, 0.5});
+  const Vec3 p{0.3, 0.45, 0.8};
+  const Vec3 sum = m.map_normals[0].perturb(n, p) * 3 + m.map_normals[1].perturb(n, p) + m.map_normals[2].perturb(n, p) * 0.5;
+  const Vec3 got = m.perturb(n, p);
+  EXPECT_NEAR(got.x, normalize(sum).x, 1e-12);
+  EXPECT_NEAR(got.y, normalize(sum).y, 1e-12);
+  EXPECT_NEAR(got.z, normalize(sum).z, 1e-12);
+  EXPECT_NEAR(length(got), 1, 1e-12);
+  // One entry: that entry's normal.
+  const auto one = parse("sphere { 0, 1 normal { average normal_map { [2 gradient x 1] } } }");
+  const Normal& o = one.objects[0].texture->normal;
+  const Vec3 a = o.perturb(n, p), b = o.map_normals[0].perturb(n, p);
+  EXPECT_NEAR(a.x, b.x, 1e-12);
+  EXPECT_NEAR(a.y, b.y, 1e-12);
+}
+
+}  // namespace
+}  // namespace solidray

@@ -379,7 +379,8 @@ class Parser {
   void parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves);
   void parse_normal_body(Normal& normal);
   void parse_normal_items(Normal& normal, std::string_view closer);
-  void parse_normal_map(Normal& normal);
+  // `weights`: an average's map (optional weights, kept in their order, as parse_pigment_map).
+  void parse_normal_map(Normal& normal, bool weights = false);
   void parse_color_map(ColorMap& map);
   // `weights`: an average's map, whose values are optional weights kept in their order.
   void parse_pigment_map(PigmentMap& map, bool weights = false);

@@ -342,6 +342,12 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
       parse_normal_body(texture.normal);
     } else if (list_pattern(w) || value_pattern(w)) {
       parse_texture_pattern(texture, t);
+    } else if (w == "average") {
+      // average texture_map { [w T] … }: every entry lit on its own, the colours weighted.
+      texture.map_pattern = Pattern{};
+      texture.map_pattern.kind = PatternKind::average;
+      texture.map_textures.clear();
+      texture.map_values.clear();
     } else if (w == "uv_mapping") {
       uv_mapping = true;
     } else if (w == "object") {

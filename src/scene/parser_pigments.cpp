@@ -645,8 +645,20 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       normal.amount = 1;
       continue;
     }
+    if (w == "average") {
+      // `average normal_map { [w N] … }`: the entries' perturbed normals, weighted.
+      next();
+      normal.kind = PatternKind::average;
+      normal.map_values.clear();
+      normal.map_normals.clear();
+      continue;
+    }
     if (w == "normal_map") {
       next();
+      if (normal.kind == PatternKind::average) {
+        parse_normal_map(normal, true);
+        continue;
+      }
       if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick, square, triangular); give its normals as 'normal {…}' entries");
       if (normal.kind == PatternKind::solid) {
         // No pattern before it (as in texture_map, the surface keeps whatever else it has).
@@ -696,14 +708,19 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
 
 // normal_map { [v normal items] … }: entries sorted by value (stable, with a warning when
 // they were not), each starting from the default normal as POV-Ray's do.
-void Parser::parse_normal_map(Normal& normal) {
+void Parser::parse_normal_map(Normal& normal, bool weights) {
   const Where at = peek().where();
   expect("{", "normal_map");
   std::vector<std::pair<double, Normal>> entries;
   while (!accept("}")) {
     const TokenRef open = next();
     if (!open->is_symbol("[")) error_expected("'[' or '}' in normal_map", open);
-    const double v = parse_float("a normal_map entry's value");
+    // An average's weight is optional (1 by default), as in an average pigment_map.
+    const auto declared = peek()->kind == TokenKind::identifier ? symbols_.find(peek()->text) : nullptr;
+    const bool valued = !weights || peek()->kind == TokenKind::number || peek()->is_symbol("(") ||
+                        (starts_expression(peek()) && !value_pattern(peek()->text) && !list_pattern(peek()->text) &&
+                         !(declared && value_as<Normal>(*declared)));
+    const double v = valued ? parse_float(weights ? "a normal_map entry's weight" : "a normal_map entry's value") : 1.0;
     accept(",");
     Normal entry = default_texture().normal;
     parse_normal_items(entry, "]");
@@ -711,7 +728,7 @@ void Parser::parse_normal_map(Normal& normal) {
     entries.emplace_back(v, std::move(entry));
   }
   if (entries.empty()) error(at, "a normal_map needs at least one entry");
-  if (!std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
+  if (!weights && !std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
     warn(at, "normal_map entries are not in increasing order of their values; sorting them");
     std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   }

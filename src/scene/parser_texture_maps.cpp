@@ -52,11 +52,17 @@ void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
     error(keyword.where(), "a list pattern (checker, hexagon, brick, square, triangular) takes textures, not a texture_map");
   const Where at = peek().where();
   expect("{", "texture_map");
+  // An average's map holds weights, optional (1) and kept in their order.
+  const bool weights = texture.map_pattern.kind == PatternKind::average;
   std::vector<std::pair<double, Texture>> entries;
   while (!accept("}")) {
     const TokenRef open = next();
     if (!open->is_symbol("[")) error_expected("'[' or '}' in texture_map", open);
-    const double v = parse_float("a texture_map entry's value");
+    const auto declared = peek()->kind == TokenKind::identifier ? symbols_.find(peek()->text) : nullptr;
+    const bool item = peek()->is_word("texture") || peek()->is_word("pigment") || peek()->is_word("finish") ||
+                      peek()->is_word("normal") || (declared && value_as<Texture>(*declared));
+    const bool valued = !weights || !item;
+    const double v = valued ? parse_float(weights ? "a texture_map entry's weight" : "a texture_map entry's value") : 1.0;
     accept(",");
     Texture entry = default_texture();
     if (peek()->is_word("texture")) {
@@ -69,7 +75,7 @@ void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
   }
   if (entries.empty()) error(at, "a texture_map needs at least one entry");
   const auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
-  if (!std::is_sorted(entries.begin(), entries.end(), by_value)) {
+  if (!weights && !std::is_sorted(entries.begin(), entries.end(), by_value)) {
     warn(at, "texture_map entries are not in increasing order of their values; sorting them");
     std::stable_sort(entries.begin(), entries.end(), by_value);
   }

@@ -72,7 +72,8 @@ enum class PatternKind {
   dents,  // noise cubed: sharp dents
   // pigments only: the pigments of a layered texture's layers, composited (material.hpp)
   layered,
-  // pigments only: `average pigment_map { [w P] … }`, the weighted mean of the entries
+  // `average pigment_map { [w P] … }`, `normal_map` and `texture_map`: the weighted mean of
+  // the entries (for textures, of the entries lit one by one)
   average,
   // pigments only: the colours of an image file (image_map.hpp)
   image_map,

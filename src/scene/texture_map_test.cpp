@@ -106,3 +106,29 @@ TEST(TextureMap, AfterAnUnsupportedPatternItIsIgnoredWithAWarning) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// average texture_map { [w T] … }: the weights kept in their order (optional: 1), entries
+// whole textures (declared ones too); the pigment that shadows and the albedo see is the
+// average of the entries' pigments. (The renderer lights each entry: shading_test.)
+TEST(TextureMap, AverageKeepsWeightsInOrderAndAveragesThePigments) {
+  const auto d = parse(
+      "#declare T = texture { pigment { rgb <0, 1, 0> } finish { phong 1 } }\n"
+      "sphere { 0, 1 texture { average texture_map {\n"
+      "  [3 pigment { rgb <1, 0, 0> }] [T] [0.5 texture { pigment { rgb <0, 0, 1> } }] } } }");
+  const Texture& t = first_texture(d);
+  EXPECT_TRUE(d.warnings.empty());
+  ASSERT_TRUE(t.mapped());
+  EXPECT_EQ(t.map_pattern.kind, PatternKind::average);
+  EXPECT_EQ(t.map_values, (std::vector<double>{3, 1, 0.5}));
+  EXPECT_EQ(t.map_textures[1].finish.phong, 1);
+  const ColorFT c = t.pigment.at({0.2, 0.3, 0.4});
+  EXPECT_NEAR(c.rgb.r, 3 / 4.5, 1e-12);
+  EXPECT_NEAR(c.rgb.g, 1 / 4.5, 1e-12);
+  EXPECT_NEAR(c.rgb.b, 0.5 / 4.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace solidray

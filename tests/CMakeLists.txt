@@ -69,6 +69,8 @@ image_test(caustics 240 180 45 0.001)
 image_test(double_illuminate 160 120 50 0.001)
 # average texture_map (each entry lit on its own, weighted) and average normal_map (weighted normals).
 image_test(average_maps 160 120 50 0.001)
+# material_map: palette indices and red samples choosing textures (modulo the count), once, map_type 1.
+image_test(material_map 160 120 50 0.001)
 # negative_transmit: a negative transmit takes the background away (transmitfx.pov's
 # trick; 16.8 dB before, when such surfaces were opaque; 89.7 dB when added).
 image_test(negative_transmit 160 120 50 0.001)

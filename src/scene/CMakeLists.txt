@@ -2,6 +2,7 @@ add_library(solidray_scene
   # scene description and construction
   material.cpp
   image_map.cpp
+  material_map.cpp
   truetype.cpp
   color_map.cpp
   pattern.cpp
@@ -73,6 +74,7 @@ solidray_add_tests(scene_test solidray_scene
   facets_normal_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
+  material_map_test.cpp
   truetype_test.cpp
   text_parser_test.cpp
   builder_test.cpp

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "image/image.hpp"
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
@@ -47,7 +48,7 @@ std::filesystem::path Parser::resolve_image_file(const std::string& name, const 
   return path;
 }
 
-ImageMap Parser::parse_image_map(std::string_view keyword) {
+ImageMap Parser::parse_image_map(std::string_view keyword, std::vector<Texture>* textures, Transform* moved) {
   const std::string kw(keyword);
   expect("{", kw);
   // The file type, optional when the name ends in .png.
@@ -83,6 +84,8 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
   // a grey of 128 gives the value 0.502.
   std::optional<double> gamma;
   if (keyword == "image_pattern") gamma = 1.0;
+  // A material_map's numbers are the file's samples as they are (an unmapped image's red).
+  if (textures) gamma = 1.0;
   // Scenes older than POV-Ray 3.7 (a #version below 3.7, or none) take an image_map's file
   // values as linear, whatever the file says: POV-Ray 3.7 shows a palette entry of 85 in
   // test.png as 156 under #version 3.6 (85/255 kept linear) and as 85 under #version 3.7.
@@ -123,6 +126,15 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
       if (i != 0 && i != 2 && i != 4)
         error(m, fmt::format("{}: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)", kw));
       map.interpolate = i != 0;
+      if (textures && map.interpolate && !warned("material_map interpolate"))
+        warn_once("material_map interpolate", m,
+                  "material_map: interpolate is not supported yet (the pixel holding the point chooses); ignored");
+    } else if (textures && t->is_word("texture")) {
+      Texture entry = default_texture();
+      parse_texture_body(entry);
+      textures->push_back(std::move(entry));
+    } else if (auto tr = textures ? parse_transform_item(t) : std::nullopt) {
+      *moved = moved->then(*tr);
     } else if (t->is_word("filter") || t->is_word("transmit")) {
       PaletteItem item;
       item.filter = t->is_word("filter");
@@ -150,6 +162,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword) {
         warn_once("image use_alpha", t.where(),
                   fmt::format("{}: use_alpha is not supported yet (the alpha channel is not read); ignored", kw));
     } else {
+      if (textures) error_expected(fmt::format("map_type, once, interpolate, a texture, a transformation or '}}' in {}", kw), t);
       error_expected(fmt::format("gamma, map_type, once, interpolate, filter, transmit or '}}' in {}", kw), t);
     }
   }

@@ -354,7 +354,10 @@ class Parser {
   void parse_pigment_items(Pigment& pigment, std::string_view closer);
   void parse_list_entries(Pigment& pigment);
   // image_map { … } or image_pattern { … } (parser_image_map.cpp); the keyword has been read
-  ImageMap parse_image_map(std::string_view keyword);
+  // `textures`: a material_map's block, whose `texture {…}` entries and transformations
+  // (composed into `*moved`) come among the image's modifiers.
+  ImageMap parse_image_map(std::string_view keyword, std::vector<Texture>* textures = nullptr,
+                           Transform* moved = nullptr);
   // The path of an image file named in the scene, found like an #include file and allowed
   // by the file-access rule; an error at `at` otherwise (parser_image_map.cpp).
   std::filesystem::path resolve_image_file(const std::string& name, const Where& at, std::string_view what);
@@ -391,6 +394,7 @@ class Parser {
   // texture patterns and texture_map (parser_texture_maps.cpp)
   void parse_texture_pattern(Texture& texture, TokenRef keyword);
   void parse_texture_map(Texture& texture, TokenRef keyword);
+  void parse_material_map(Texture& texture, TokenRef keyword);
   void parse_interior_body(Interior& interior);
   void parse_material_body(Material& material);
   void parse_reflection(Finish& finish);

@@ -356,6 +356,8 @@ void Parser::parse_texture_items(Texture& texture, std::string_view closer) {
       parse_tiles_texture(texture);
     } else if (w == "texture_map") {
       parse_texture_map(texture, t);
+    } else if (w == "material_map") {
+      parse_material_map(texture, t);
     } else if (auto tr = parse_transform_item(t)) {
       transform_texture(texture, *tr);
     } else if (const auto value = symbols_.find(w); value && value_as<Texture>(*value)) {

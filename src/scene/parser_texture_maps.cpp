@@ -36,6 +36,24 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
   texture.map_pattern = pattern;
 }
 
+// material_map { png "file" [map_type M] [once] [interpolate I] texture {…} … [transformations] }:
+// the image's pixels choose among the textures (material_map.hpp), a list pattern of
+// textures whose pattern is the image. The transformations move the image and the textures.
+void Parser::parse_material_map(Texture& texture, TokenRef keyword) {
+  std::vector<Texture> entries;
+  Transform moved;
+  Pattern pattern;
+  pattern.kind = PatternKind::material_map;
+  pattern.image_map = parse_image_map("material_map", &entries, &moved);
+  if (entries.empty()) error(keyword.where(), "a material_map needs at least one texture");
+  pattern.material_count = static_cast<int>(entries.size());
+  texture.map_pattern = std::move(pattern);
+  texture.map_values.clear();
+  texture.map_textures = std::move(entries);
+  texture.map_pattern.transform(moved);
+  for (Texture& entry : texture.map_textures) entry.transform(moved);
+}
+
 // texture_map { [v texture items] … } | texture_map { Ident }: the textures at pattern
 // values, sorted by value like a pigment_map. An entry holds texture items (`[0.5 T_Stone1]`,
 // `[0 pigment {…} finish {…}]`) or a `texture {…}` block.

@@ -13,6 +13,7 @@
 #include "scene/block_patterns.hpp"
 #include "scene/cube_patterns.hpp"
 #include "scene/material.hpp"
+#include "scene/material_map.hpp"
 #include "scene/noise_patterns.hpp"
 
 namespace solidray {
@@ -221,6 +222,8 @@ int Pattern::list_size() const {
       return 4;
     case PatternKind::triangular:
       return 6;
+    case PatternKind::material_map:
+      return material_count;
     default:
       return 0;
   }
@@ -257,6 +260,8 @@ int Pattern::index(const Vec3& world_point) const {
       return triangular_index(p);
     case PatternKind::object:
       return object && object->inside(p) ? 1 : 0;
+    case PatternKind::material_map:
+      return material_map_index(image_map, p, material_count);
     default:
       return 0;
   }

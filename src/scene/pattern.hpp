@@ -30,6 +30,9 @@ enum class PatternKind {
   square,      // block_patterns.hpp: four entries
   triangular,  // block_patterns.hpp: six entries
   object,  // object { OBJECT A B }: entry 1 inside the object, 0 outside
+  // textures only: material_map { png "file" texture {…} … }, an image's pixels choosing
+  // among material_count textures (material_map.hpp)
+  material_map,
   // value patterns without noise
   gradient,
   radial,
@@ -104,6 +107,7 @@ struct Pattern {
   // pigment_pattern's pigment, evaluated at the point in this pattern's space (so the
   // pattern's transformations move it, and transformations written inside it move it alone)
   std::shared_ptr<const Pigment> sub_pigment;
+  int material_count = 0;             // material_map: how many textures
   double control0 = 1, control1 = 1;  // quilted
   double facets_size = 0.1, facets_coords = 0;  // facets: the coords form when coords > 0
   // slope's parameters (held apart: a pattern is copied often while scenes are built, and few
@@ -130,7 +134,7 @@ struct Pattern {
 
   bool is_list() const {
     return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick || kind == Kind::object ||
-           kind == Kind::square || kind == Kind::triangular;
+           kind == Kind::square || kind == Kind::triangular || kind == Kind::material_map;
   }
   // How many entries a list pattern selects among (0 for the others).
   int list_size() const;

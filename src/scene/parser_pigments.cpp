@@ -20,7 +20,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "facets", "pavement", "tiling"};
+      "facets", "pavement"};
   return patterns.contains(w);
 }
 
@@ -39,7 +39,7 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal},
       {"pigment_pattern", PatternKind::pigment_pattern}, {"quilted", PatternKind::quilted},
       {"cells", PatternKind::cells},       {"slope", PatternKind::slope},         {"spiral2", PatternKind::spiral2},
-      {"density_file", PatternKind::density_file}};
+      {"density_file", PatternKind::density_file}, {"tiling", PatternKind::tiling}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -272,6 +272,15 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     const double arms = parse_float(fmt::format("the number of arms of {}", w));
     if (!(std::abs(arms) < 2147483647.0)) error(at, fmt::format("{}'s number of arms must be below 2³¹ in size", w));
     pattern.spiral_arms = static_cast<int>(arms);
+  } else if (pattern.kind == PatternKind::tiling) {
+    const Where at = peek().where();
+    const double n = parse_float("the tiling's number");
+    if (!(n >= 1 && n < 28)) error(at, fmt::format("tiling takes a number from 1 to 27, not {}", n));
+    pattern.tiling_type = static_cast<int>(n);
+    if (pattern.tiling_type != 1 && !warned("tiling"))
+      warn_once("tiling", at,
+                fmt::format("'tiling {}' is not supported yet (only tiling 1 is); its value is 0.5 everywhere",
+                            pattern.tiling_type));
   } else if (pattern.kind == PatternKind::density_file) {
     parse_density_file(pattern);
   } else if (pattern.kind == PatternKind::fractal) {

@@ -700,7 +700,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     }
     sphere { 0, 2 })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'parametric'", "'tiling'", "'dispersion'", "'irid'", "'pavement'"};
+  std::vector<std::string> expected = {"'parametric'", "'tiling 3'", "'dispersion'", "'irid'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];

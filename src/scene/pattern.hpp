@@ -48,6 +48,9 @@ enum class PatternKind {
   spiral1,
   // spiral2 N: spiral1's sum z + r + N·θ/2π folded by a triangle wave, plus the same fold of r
   spiral2,
+  // tiling N: POV-Ray's tilings of the x–z plane; only tiling 1 (squares) is drawn:
+  // 2·max(|x − ⌊x⌋ − ½|, |z − ⌊z⌋ − ½|), 0 at each unit square's centre, 1 on its edges
+  tiling,
   // density_file df3 "file": the voxels of a DF3 file in the unit cube (density_file.hpp)
   density_file,
   // mandel, julia, magnet: the fractal of the x-y plane (fractal_pattern.hpp)
@@ -101,6 +104,7 @@ struct Pattern {
   ImageMap image_map;  // image_map pigments and image_pattern
   std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
   int spiral_arms = 0;                               // spiral1, spiral2 (truncated as in POV-Ray)
+  int tiling_type = 1;                               // tiling: 1 … 27
   std::shared_ptr<const DensityGrid> density_grid;   // density_file
   int density_interpolate = 0;                       // density_file: 0 nearest, 1 trilinear, 2 tricubic
   FractalParams fractal;                             // mandel, julia, magnet

@@ -327,3 +327,23 @@ TEST(Normal, TiltsAgainstTheSlopeIndependentlyOfScale) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// tiling 1: 2·max(|dx|, |dz|) from each unit square's centre on the x–z plane (POV-Ray's
+// 16-bit renders: 0.025 at (0.5125, 0.4875), 0.475 at (1.2625, −0.2625)); y does not matter.
+// Other tilings are not drawn: 0.5 everywhere.
+TEST(Pattern, TilingOneIsTheChebyshevDistanceFromEachSquaresCentre) {
+  Pattern t;
+  t.kind = PatternKind::tiling;
+  EXPECT_NEAR(raw_pattern_value(t, {0.5125, 3, 0.4875}), 0.025, 1e-12);
+  EXPECT_NEAR(raw_pattern_value(t, {1.2625, -7, -0.2625}), 0.475, 1e-12);
+  EXPECT_NEAR(raw_pattern_value(t, {0.0125, 0, 0.6}), 0.975, 1e-12);
+  EXPECT_NEAR(raw_pattern_value(t, {0.5, 0, 0.5}), 0, 1e-12);
+  t.tiling_type = 3;
+  EXPECT_EQ(raw_pattern_value(t, {0.1, 0, 0.2}), 0.5);
+}
+
+}  // namespace
+}  // namespace solidray

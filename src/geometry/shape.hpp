@@ -56,6 +56,9 @@ struct ObjectAttributes {
   // through it (the renderer skips its hits; Embree's masks are not involved).
   bool seen_by_radiosity = true;
   std::uint8_t photons = photon_flags::default_flags;  // photon_flags bits
+  // `double_illuminate` (on the object or an ancestor): lights behind the surface the ray
+  // sees light it too, as if the normal turned to face them (see the renderer's shade_with).
+  bool double_illuminate = false;
   // light_group: the groups whose lights reach the object, and whether global lights do
   // (ObjectDesc::light_groups; Light::reaches).
   std::uint64_t light_groups = 0;

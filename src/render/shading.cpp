@@ -244,6 +244,9 @@ class Tracer {
   template <bool kUvMapped>
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                    const Texture& texture, const KnownShadows* known, const Vec3& uv);
+  template <bool kUvMapped>
+  Color shade_average(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
+                      const Texture& texture, const KnownShadows* known, const Vec3& uv);
 
   // The light that passes along the segment from `from` to `to`: 0 behind an opaque
   // shadow caster, else the product of (rgb·filter + transmit) at every crossing of a
@@ -662,6 +665,27 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
   }
 }
 
+// average texture_map { [w T] … }: as POV-Ray, every entry is lit on its own (pigment,
+// finish, normal, reflection and refraction, each traced with its share of the ray's
+// weight) and the colours are weighted, Σ wᵢ·Cᵢ / Σ wᵢ (compared with POV-Ray's renders).
+template <bool kUvMapped>
+[[gnu::noinline]] Color Tracer::shade_average(const Ray& ray, const Hit& hit, const HitFrame& frame,
+                                              const RayState& state, const Texture& texture,
+                                              const KnownShadows* known, const Vec3& uv) {
+  double total = 0;
+  for (const double w : texture.map_values) total += w;
+  Color sum(0.0);
+  if (total == 0) return sum;
+  for (std::size_t i = 0; i < texture.map_textures.size(); ++i) {
+    const double share = texture.map_values[i] / total;
+    if (share == 0) continue;
+    RayState entry = state;
+    entry.weight *= std::abs(share);
+    sum += share * shade_with<kUvMapped>(ray, hit, frame, entry, texture.map_textures[i], known, uv);
+  }
+  return sum;
+}
+
 template <bool kUvMapped>
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                          const Texture& texture, const KnownShadows* known, const Vec3& uv) {
@@ -674,6 +698,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const Vec3& normal_at = kUvMapped && texture.normal.uv_mapping ? uv : p;
   const Vec3& pigment_at = kUvMapped && texture.pigment.uv_mapping ? uv : p;
   if (texture.mapped()) {
+    if (texture.map_pattern.kind == PatternKind::average) [[unlikely]]
+      return shade_average<kUvMapped>(ray, hit, frame, state, texture, known, uv);
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
     // pattern value is lit on its own (pigment, finish, normal, reflection and refraction)
     // and the colours are blended by the pattern's weights. A nested map recurses.
@@ -760,8 +786,18 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       l = to_light / distance;
       target = light.position;
     }
-    const double n_dot_l = dot(n, l);
-    if (!(n_dot_l > 1e-10)) continue;  // the light is behind the surface
+    double n_dot_l = dot(n, l);
+    // A light behind the surface lights it only when double_illuminate: then, as POV-Ray
+    // does (measured on discs), the diffuse term takes |n·l| and the highlights their usual
+    // formulas with the normal the ray sees (phong's r·l is the same for ±n; specular's n·h
+    // is not turned round), and the shadow ray leaves on the light's side (a thin box still
+    // shadows its own far face, as in POV-Ray).
+    bool backlit = false;
+    if (!(n_dot_l > 1e-10)) [[unlikely]] {
+      if (!shape.attributes.double_illuminate || !(n_dot_l < -1e-10)) continue;
+      backlit = true;
+      n_dot_l = -n_dot_l;
+    }
 
     Color intensity = light.color;
     if (light.kind == LightKind::spotlight) {
@@ -777,7 +813,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
     if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
-      const Vec3 from = shadow_origin(frame, l);
+      const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
       // Radiosity's gathering rays see an area light as a point light at its centre, as
       // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).
       const Color passed = light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)

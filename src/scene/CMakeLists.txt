@@ -2,6 +2,7 @@ add_library(solidray_scene
   # scene description and construction
   material.cpp
   image_map.cpp
+  material_map.cpp
   truetype.cpp
   color_map.cpp
   pattern.cpp
@@ -82,6 +83,7 @@ solidray_add_tests(scene_test solidray_scene
   bump_map_test.cpp
   normal_slope_test.cpp
   crackle_test.cpp
+  material_map_test.cpp
   truetype_test.cpp
   text_parser_test.cpp
   builder_test.cpp

@@ -87,6 +87,8 @@ class ShapeBuilder {
     no_radiosity_ = no_radiosity_ || object.no_radiosity;
     const std::optional<ObjectPhotons> parent_photons = photons_;
     if (object.photons) photons_ = object.photons;
+    const bool parent_double_illuminate = double_illuminate_;
+    double_illuminate_ = double_illuminate_ || object.double_illuminate;
     // An object's own interior, else its parent's; every top-level object has one of its
     // own, so that a ray's ior stack can tell the objects apart.
     if (object.interior || !interior) {
@@ -154,6 +156,7 @@ class ShapeBuilder {
         scene_.warnings.push_back(format_diagnostic(object.loc, "warning",
                                                     "photons are not shot at an infinite object; it is no photon target"));
     }
+    shape->attributes.double_illuminate = double_illuminate_;
     shape->attributes.light_groups = object.light_groups;
     shape->attributes.global_lights = object.global_lights;
     if (!interior) {
@@ -172,6 +175,7 @@ class ShapeBuilder {
     hollow_ = parent_hollow;
     no_radiosity_ = parent_no_radiosity;
     photons_ = parent_photons;
+    double_illuminate_ = parent_double_illuminate;
     return shape;
   }
 
@@ -184,6 +188,7 @@ class ShapeBuilder {
       shape->attributes.material = material(texture);
       shape->attributes.light_groups = object.light_groups;
       shape->attributes.global_lights = object.global_lights;
+      shape->attributes.double_illuminate = double_illuminate_;  // also under a clipped_by wrapper
       return shape;
     };
     auto positive = [&](double v, const char* what) {
@@ -460,6 +465,7 @@ class ShapeBuilder {
     return flags;
   }
   std::optional<ObjectPhotons> photons_;  // the photons block of the object being built, or an ancestor's
+  bool double_illuminate_ = false;          // the object being built, or an ancestor, is double_illuminate
   bool no_radiosity_ = false;              // the object being built, or an ancestor, is no_radiosity
 };
 

@@ -19,6 +19,7 @@
 
 #include "image/image.hpp"
 #include "image/image_file.hpp"
+#include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 
 namespace solidray {
@@ -51,7 +52,8 @@ std::filesystem::path Parser::resolve_image_file(const std::string& name, const 
   return path;
 }
 
-ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<bool(const TokenRef&)>& extra_item) {
+ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<bool(const TokenRef&)>& extra_item,
+                                 std::vector<Texture>* textures, Transform* moved) {
   const std::string kw(keyword);
   expect("{", kw);
   // The file type: the keyword when given, else the name's extension (as POV-Ray 3.7).
@@ -86,6 +88,8 @@ ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<b
   std::optional<double> gamma;
   bool premultiplied = false;
   if (keyword == "image_pattern" || keyword == "bump_map") gamma = 1.0;
+  // A material_map's numbers are the file's samples as they are (an unmapped image's red).
+  if (textures) gamma = 1.0;
   // Scenes older than POV-Ray 3.7 (a #version below 3.7, or none) take an image_map's file
   // values as linear, whatever the file says: POV-Ray 3.7 shows a palette entry of 85 in
   // test.png as 156 under #version 3.6 (85/255 kept linear) and as 85 under #version 3.7.
@@ -127,6 +131,15 @@ ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<b
       if (i != 0 && i != 2 && i != 4)
         error(m, fmt::format("{}: interpolate takes 0 (none), 2 (bilinear) or 4 (normalised distance)", kw));
       map.interpolate = i != 0;
+      if (textures && map.interpolate && !warned("material_map interpolate"))
+        warn_once("material_map interpolate", m,
+                  "material_map: interpolate is not supported yet (the pixel holding the point chooses); ignored");
+    } else if (textures && t->is_word("texture")) {
+      Texture entry = default_texture();
+      parse_texture_body(entry);
+      textures->push_back(std::move(entry));
+    } else if (auto tr = textures ? parse_transform_item(t) : std::nullopt) {
+      *moved = moved->then(*tr);
     } else if (t->is_word("filter") || t->is_word("transmit")) {
       PaletteItem item;
       item.filter = t->is_word("filter");
@@ -155,6 +168,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<b
       // POV-Ray's other colour-use switches of image_pattern: its brightness is of the
       // colours (a palette image's index is not used).
     } else {
+      if (textures) error_expected(fmt::format("map_type, once, interpolate, a texture, a transformation or '}}' in {}", kw), t);
       error_expected(fmt::format("gamma, map_type, once, interpolate, filter, transmit or '}}' in {}", kw), t);
     }
   }

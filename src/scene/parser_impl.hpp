@@ -365,8 +365,10 @@ class Parser {
   // image_map { … } or image_pattern { … } (parser_image_map.cpp); the keyword has been read
   // `extra_item`, when given, sees each item's first token (already read) before the
   // common items and returns whether it took it (bump_map's bump_size and use_index).
-  ImageMap parse_image_map(std::string_view keyword,
-                           const std::function<bool(const TokenRef&)>& extra_item = {});
+  // `textures`: a material_map's block, whose `texture {…}` entries and transformations
+  // (composed into `*moved`) come among the image's modifiers.
+  ImageMap parse_image_map(std::string_view keyword, const std::function<bool(const TokenRef&)>& extra_item = {},
+                           std::vector<Texture>* textures = nullptr, Transform* moved = nullptr);
   // The path of an image file named in the scene, found like an #include file and allowed
   // by the file-access rule; an error at `at` otherwise (parser_image_map.cpp).
   std::filesystem::path resolve_image_file(const std::string& name, const Where& at, std::string_view what);
@@ -391,7 +393,8 @@ class Parser {
   void parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves);
   void parse_normal_body(Normal& normal);
   void parse_normal_items(Normal& normal, std::string_view closer);
-  void parse_normal_map(Normal& normal);
+  // `weights`: an average's map (optional weights, kept in their order, as parse_pigment_map).
+  void parse_normal_map(Normal& normal, bool weights = false);
   void parse_slope_map(Normal& normal);
   void parse_color_map(ColorMap& map);
   // `weights`: an average's map, whose values are optional weights kept in their order.
@@ -403,6 +406,7 @@ class Parser {
   // texture patterns and texture_map (parser_texture_maps.cpp)
   void parse_texture_pattern(Texture& texture, TokenRef keyword);
   void parse_texture_map(Texture& texture, TokenRef keyword);
+  void parse_material_map(Texture& texture, TokenRef keyword);
   void parse_interior_body(Interior& interior);
   void parse_material_body(Material& material);
   void parse_reflection(Finish& finish);

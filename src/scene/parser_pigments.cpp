@@ -20,7 +20,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "facets", "pavement", "tiling"};
+      "facets", "pavement"};
   return patterns.contains(w);
 }
 
@@ -39,7 +39,7 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal},
       {"pigment_pattern", PatternKind::pigment_pattern}, {"quilted", PatternKind::quilted},
       {"cells", PatternKind::cells},       {"slope", PatternKind::slope},         {"spiral2", PatternKind::spiral2},
-      {"density_file", PatternKind::density_file}};
+      {"density_file", PatternKind::density_file}, {"tiling", PatternKind::tiling}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -272,6 +272,15 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     const double arms = parse_float(fmt::format("the number of arms of {}", w));
     if (!(std::abs(arms) < 2147483647.0)) error(at, fmt::format("{}'s number of arms must be below 2³¹ in size", w));
     pattern.spiral_arms = static_cast<int>(arms);
+  } else if (pattern.kind == PatternKind::tiling) {
+    const Where at = peek().where();
+    const double n = parse_float("the tiling's number");
+    if (!(n >= 1 && n < 28)) error(at, fmt::format("tiling takes a number from 1 to 27, not {}", n));
+    pattern.tiling_type = static_cast<int>(n);
+    if (pattern.tiling_type != 1 && !warned("tiling"))
+      warn_once("tiling", at,
+                fmt::format("'tiling {}' is not supported yet (only tiling 1 is); its value is 0.5 everywhere",
+                            pattern.tiling_type));
   } else if (pattern.kind == PatternKind::density_file) {
     parse_density_file(pattern);
   } else if (pattern.kind == PatternKind::fractal) {
@@ -709,8 +718,20 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       parse_slope_map(normal);
       continue;
     }
+    if (w == "average") {
+      // `average normal_map { [w N] … }`: the entries' perturbed normals, weighted.
+      next();
+      normal.kind = PatternKind::average;
+      normal.map_values.clear();
+      normal.map_normals.clear();
+      continue;
+    }
     if (w == "normal_map") {
       next();
+      if (normal.kind == PatternKind::average) {
+        parse_normal_map(normal, true);
+        continue;
+      }
       if (normal.is_list()) error(t.where(), "a normal_map cannot follow a list pattern (checker, hexagon, brick, square, triangular); give its normals as 'normal {…}' entries");
       if (normal.kind == PatternKind::solid) {
         // No pattern before it (as in texture_map, the surface keeps whatever else it has).
@@ -789,14 +810,19 @@ void Parser::parse_slope_map(Normal& normal) {
 
 // normal_map { [v normal items] … }: entries sorted by value (stable, with a warning when
 // they were not), each starting from the default normal as POV-Ray's do.
-void Parser::parse_normal_map(Normal& normal) {
+void Parser::parse_normal_map(Normal& normal, bool weights) {
   const Where at = peek().where();
   expect("{", "normal_map");
   std::vector<std::pair<double, Normal>> entries;
   while (!accept("}")) {
     const TokenRef open = next();
     if (!open->is_symbol("[")) error_expected("'[' or '}' in normal_map", open);
-    const double v = parse_float("a normal_map entry's value");
+    // An average's weight is optional (1 by default), as in an average pigment_map.
+    const auto declared = peek()->kind == TokenKind::identifier ? symbols_.find(peek()->text) : nullptr;
+    const bool valued = !weights || peek()->kind == TokenKind::number || peek()->is_symbol("(") ||
+                        (starts_expression(peek()) && !value_pattern(peek()->text) && !list_pattern(peek()->text) &&
+                         !(declared && value_as<Normal>(*declared)));
+    const double v = valued ? parse_float(weights ? "a normal_map entry's weight" : "a normal_map entry's value") : 1.0;
     accept(",");
     Normal entry = default_texture().normal;
     parse_normal_items(entry, "]");
@@ -804,7 +830,7 @@ void Parser::parse_normal_map(Normal& normal) {
     entries.emplace_back(v, std::move(entry));
   }
   if (entries.empty()) error(at, "a normal_map needs at least one entry");
-  if (!std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
+  if (!weights && !std::is_sorted(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; })) {
     warn(at, "normal_map entries are not in increasing order of their values; sorting them");
     std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   }

@@ -794,11 +794,11 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     }
     sphere { 0, 2 normal { tiling 2 } interior { dispersion 1.2 } })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'tiling'", "'dispersion'", "'pavement'"};
+  std::vector<std::string> expected = {"'tiling 3'", "'dispersion'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:3:16: warning: ")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:3:23: warning: ")) << scene.warnings[0];
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
   EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);

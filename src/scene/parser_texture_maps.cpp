@@ -36,6 +36,24 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
   texture.map_pattern = pattern;
 }
 
+// material_map { png "file" [map_type M] [once] [interpolate I] texture {…} … [transformations] }:
+// the image's pixels choose among the textures (material_map.hpp), a list pattern of
+// textures whose pattern is the image. The transformations move the image and the textures.
+void Parser::parse_material_map(Texture& texture, TokenRef keyword) {
+  std::vector<Texture> entries;
+  Transform moved;
+  Pattern pattern;
+  pattern.kind = PatternKind::material_map;
+  pattern.image_map = parse_image_map("material_map", {}, &entries, &moved);
+  if (entries.empty()) error(keyword.where(), "a material_map needs at least one texture");
+  pattern.material_count = static_cast<int>(entries.size());
+  texture.map_pattern = std::move(pattern);
+  texture.map_values.clear();
+  texture.map_textures = std::move(entries);
+  texture.map_pattern.transform(moved);
+  for (Texture& entry : texture.map_textures) entry.transform(moved);
+}
+
 // texture_map { [v texture items] … } | texture_map { Ident }: the textures at pattern
 // values, sorted by value like a pigment_map. An entry holds texture items (`[0.5 T_Stone1]`,
 // `[0 pigment {…} finish {…}]`) or a `texture {…}` block.
@@ -52,11 +70,17 @@ void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
     error(keyword.where(), "a list pattern (checker, hexagon, brick, square, triangular) takes textures, not a texture_map");
   const Where at = peek().where();
   expect("{", "texture_map");
+  // An average's map holds weights, optional (1) and kept in their order.
+  const bool weights = texture.map_pattern.kind == PatternKind::average;
   std::vector<std::pair<double, Texture>> entries;
   while (!accept("}")) {
     const TokenRef open = next();
     if (!open->is_symbol("[")) error_expected("'[' or '}' in texture_map", open);
-    const double v = parse_float("a texture_map entry's value");
+    const auto declared = peek()->kind == TokenKind::identifier ? symbols_.find(peek()->text) : nullptr;
+    const bool item = peek()->is_word("texture") || peek()->is_word("pigment") || peek()->is_word("finish") ||
+                      peek()->is_word("normal") || (declared && value_as<Texture>(*declared));
+    const bool valued = !weights || !item;
+    const double v = valued ? parse_float(weights ? "a texture_map entry's weight" : "a texture_map entry's value") : 1.0;
     accept(",");
     Texture entry = default_texture();
     if (peek()->is_word("texture")) {
@@ -69,7 +93,7 @@ void Parser::parse_texture_map(Texture& texture, TokenRef keyword) {
   }
   if (entries.empty()) error(at, "a texture_map needs at least one entry");
   const auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
-  if (!std::is_sorted(entries.begin(), entries.end(), by_value)) {
+  if (!weights && !std::is_sorted(entries.begin(), entries.end(), by_value)) {
     warn(at, "texture_map entries are not in increasing order of their values; sorting them");
     std::stable_sort(entries.begin(), entries.end(), by_value);
   }

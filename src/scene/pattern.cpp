@@ -13,6 +13,7 @@
 #include "scene/block_patterns.hpp"
 #include "scene/cube_patterns.hpp"
 #include "scene/material.hpp"
+#include "scene/material_map.hpp"
 #include "scene/noise_patterns.hpp"
 
 namespace solidray {
@@ -136,6 +137,13 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
     }
     case PatternKind::function:
       return pattern.function ? (*pattern.function)(p.x, p.y, p.z) : 0;
+    case PatternKind::tiling: {
+      if (pattern.tiling_type != 1) return 0.5;
+      // Squares of unit side on the x–z plane: the Chebyshev distance from the square's
+      // centre, doubled (measured from POV-Ray's 16-bit renders of a grey map).
+      const double dx = p.x - std::floor(p.x) - 0.5, dz = p.z - std::floor(p.z) - 0.5;
+      return 2 * std::max(std::abs(dx), std::abs(dz));
+    }
     case PatternKind::spiral1: {
       // Unwrapped (shape_value reduces it as POV-Ray does, modulo 1.00001): fitted to
       // POV-Ray's pattern function to 6·10⁻⁵ at 40 points.
@@ -221,6 +229,8 @@ int Pattern::list_size() const {
       return 4;
     case PatternKind::triangular:
       return 6;
+    case PatternKind::material_map:
+      return material_count;
     default:
       return 0;
   }
@@ -257,6 +267,8 @@ int Pattern::index(const Vec3& world_point) const {
       return triangular_index(p);
     case PatternKind::object:
       return object && object->inside(p) ? 1 : 0;
+    case PatternKind::material_map:
+      return material_map_index(image_map, p, material_count);
     default:
       return 0;
   }

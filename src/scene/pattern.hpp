@@ -30,6 +30,9 @@ enum class PatternKind {
   square,      // block_patterns.hpp: four entries
   triangular,  // block_patterns.hpp: six entries
   object,  // object { OBJECT A B }: entry 1 inside the object, 0 outside
+  // textures only: material_map { png "file" texture {…} … }, an image's pixels choosing
+  // among material_count textures (material_map.hpp)
+  material_map,
   // value patterns without noise
   gradient,
   radial,
@@ -45,6 +48,9 @@ enum class PatternKind {
   spiral1,
   // spiral2 N: spiral1's sum z + r + N·θ/2π folded by a triangle wave, plus the same fold of r
   spiral2,
+  // tiling N: POV-Ray's tilings of the x–z plane; only tiling 1 (squares) is drawn:
+  // 2·max(|x − ⌊x⌋ − ½|, |z − ⌊z⌋ − ½|), 0 at each unit square's centre, 1 on its edges
+  tiling,
   // density_file df3 "file": the voxels of a DF3 file in the unit cube (density_file.hpp)
   density_file,
   // mandel, julia, magnet: the fractal of the x-y plane (fractal_pattern.hpp)
@@ -72,7 +78,8 @@ enum class PatternKind {
   dents,  // noise cubed: sharp dents
   // pigments only: the pigments of a layered texture's layers, composited (material.hpp)
   layered,
-  // pigments only: `average pigment_map { [w P] … }`, the weighted mean of the entries
+  // `average pigment_map { [w P] … }`, `normal_map` and `texture_map`: the weighted mean of
+  // the entries (for textures, of the entries lit one by one)
   average,
   // pigments only: the colours of an image file (image_map.hpp)
   image_map,
@@ -97,12 +104,14 @@ struct Pattern {
   ImageMap image_map;  // image_map pigments and image_pattern
   std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
   int spiral_arms = 0;                               // spiral1, spiral2 (truncated as in POV-Ray)
+  int tiling_type = 1;                               // tiling: 1 … 27
   std::shared_ptr<const DensityGrid> density_grid;   // density_file
   int density_interpolate = 0;                       // density_file: 0 nearest, 1 trilinear, 2 tricubic
   FractalParams fractal;                             // mandel, julia, magnet
   // pigment_pattern's pigment, evaluated at the point in this pattern's space (so the
   // pattern's transformations move it, and transformations written inside it move it alone)
   std::shared_ptr<const Pigment> sub_pigment;
+  int material_count = 0;             // material_map: how many textures
   double control0 = 1, control1 = 1;  // quilted
   CrackleParams crackle;              // crackle's form, metric, offset and solid
   double facets_size = 0.1, facets_coords = 0;  // facets: the coords form when coords > 0
@@ -130,7 +139,7 @@ struct Pattern {
 
   bool is_list() const {
     return kind == Kind::checker || kind == Kind::hexagon || kind == Kind::brick || kind == Kind::object ||
-           kind == Kind::square || kind == Kind::triangular;
+           kind == Kind::square || kind == Kind::triangular || kind == Kind::material_map;
   }
   // How many entries a list pattern selects among (0 for the others).
   int list_size() const;

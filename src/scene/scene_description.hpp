@@ -294,6 +294,8 @@ struct ObjectDesc {
   // photons { … }: absent, the parent's (a CSG's children take its block), else the defaults
   // (collect on, no target, no bounces; pass_through where no_shadow).
   std::optional<ObjectPhotons> photons;
+  // double_illuminate: lit by the lights on both sides of its surface (its CSG children too).
+  bool double_illuminate = false;
   bool inverse = false;
   // Some transformation was written on the object (even an identity: POV-Ray's lone
   // triangles inside it change their outside then; TriangleDesc::outside).

@@ -226,27 +226,12 @@ std::optional<Hit> BicubicPatch::intersect(const Ray& ray, double t_min, double 
     for (int q = 0; q < 4; ++q) stack[top++] = {node.level + 1, 2 * node.a + q / 2, 2 * node.b + q % 2};
   }
   if (!best.found) return std::nullopt;
-  const auto qu = static_cast<std::int32_t>(std::lround(best.u * 32767));
-  const auto qv = static_cast<std::int32_t>(std::lround(best.v * 32767));
-  return Hit{best.t, this, (qu << 16) | qv};
+  return Hit{best.t, this, encode_parameters(best.u, best.v)};
 }
 
 void BicubicPatch::parameters_at(const Vec3& p, std::int32_t part, double& u, double& v) const {
-  // (u, v) from the hit, refined by Gauss–Newton on |P(u, v) − p|² (a few steps: the start
-  // is within 2⁻¹⁵ of the answer).
-  u = ((part >> 16) & 0x7fff) / 32767.0;
-  v = (part & 0xffff) / 32767.0;
-  Vec3 q, pu, pv;
-  for (int iteration = 0; iteration < 4; ++iteration) {
-    evaluate(u, v, q, pu, pv);
-    const Vec3 r = p - q;
-    const double a = dot(pu, pu), b = dot(pu, pv), c = dot(pv, pv);
-    const double det = a * c - b * b;
-    if (!(det > 0)) break;
-    const double ru = dot(pu, r), rv = dot(pv, r);
-    u = std::clamp(u + (c * ru - b * rv) / det, 0.0, 1.0);
-    v = std::clamp(v + (a * rv - b * ru) / det, 0.0, 1.0);
-  }
+  refine_parameters([this](double a, double b, Vec3& q, Vec3& qa, Vec3& qb) { evaluate(a, b, q, qa, qb); }, p, part, u,
+                    v);
 }
 
 // POV-Ray 3.7: the patch's own parameters (u along a row of control points, v across the

@@ -19,8 +19,8 @@ constexpr double kStep = 1e-6;
 }  // namespace
 
 struct Parametric::Best {
-  double t;
-  double s = 0, u = 0;  // the normalised parameters (s along u, u along v) of the root
+  double t;                        // along the ray
+  double s_param = 0, t_param = 0;  // the root's normalised parameters (s along u, t along v)
   bool found = false;
 };
 
@@ -212,26 +212,12 @@ std::optional<Hit> Parametric::intersect(const Ray& ray, double t_min, double t_
     for (int q = 0; q < 4; ++q) stack[top++] = {node.level + 1, 2 * node.a + q / 2, 2 * node.b + q % 2};
   }
   if (!best.found) return std::nullopt;
-  const auto qs = static_cast<std::int32_t>(std::lround(best.s * 32767));
-  const auto qt = static_cast<std::int32_t>(std::lround(best.u * 32767));
-  return Hit{best.t, this, (qs << 16) | qt};
+  return Hit{best.t, this, encode_parameters(best.s_param, best.t_param)};
 }
 
 void Parametric::parameters_at(const Vec3& p, std::int32_t part, double& s, double& t) const {
-  // (s, t) from the hit, refined by Gauss–Newton on |S(s, t) − p|² (the start is within 2⁻¹⁵).
-  s = ((part >> 16) & 0x7fff) / 32767.0;
-  t = (part & 0xffff) / 32767.0;
-  Vec3 q, ps, pt;
-  for (int iteration = 0; iteration < 4; ++iteration) {
-    evaluate(s, t, q, ps, pt);
-    const Vec3 r = p - q;
-    const double a = dot(ps, ps), b = dot(ps, pt), c = dot(pt, pt);
-    const double det = a * c - b * b;
-    if (!(det > 0)) break;
-    const double rs = dot(ps, r), rt = dot(pt, r);
-    s = std::clamp(s + (c * rs - b * rt) / det, 0.0, 1.0);
-    t = std::clamp(t + (a * rt - b * rs) / det, 0.0, 1.0);
-  }
+  refine_parameters([this](double a, double b, Vec3& q, Vec3& qa, Vec3& qb) { evaluate(a, b, q, qa, qb); }, p, part, s,
+                    t);
 }
 
 bool Parametric::object_uv(const Vec3& p, std::int32_t part, Vec3& uv) const {

@@ -3,7 +3,9 @@
 // surface against it — the root polish shared by bicubic_patch and nurbs_patch (the method
 // the ray casting notes give for patches).
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/ray.hpp"
 #include "core/vec3.hpp"
@@ -49,6 +51,34 @@ bool newton_on_ray_planes(const RayPlanes& planes, double tolerance, const Evalu
     if (!(u > -0.5 && u < 1.5 && v > -0.5 && v < 1.5)) return false;
   }
   return false;
+}
+
+// A hit's surface parameters (u, v) ∈ [0, 1]², quantised to 15 bits each, carried in
+// Hit::part (bicubic_patch, parametric); refine_parameters() recovers them exactly.
+inline std::int32_t encode_parameters(double u, double v) {
+  const auto qu = static_cast<std::int32_t>(std::lround(u * 32767));
+  const auto qv = static_cast<std::int32_t>(std::lround(v * 32767));
+  return (qu << 16) | qv;
+}
+
+// The parameters of the surface point p from its encoded hit parameters, refined by
+// Gauss–Newton on |S(u, v) − p|² (a few steps: the start is within 2⁻¹⁵ of the answer) and
+// kept in [0, 1]².
+template <class Evaluate>
+void refine_parameters(const Evaluate& evaluate, const Vec3& p, std::int32_t part, double& u, double& v) {
+  u = ((part >> 16) & 0x7fff) / 32767.0;
+  v = (part & 0xffff) / 32767.0;
+  Vec3 q, pu, pv;
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    evaluate(u, v, q, pu, pv);
+    const Vec3 r = p - q;
+    const double a = dot(pu, pu), b = dot(pu, pv), c = dot(pv, pv);
+    const double det = a * c - b * b;
+    if (!(det > 0)) break;
+    const double ru = dot(pu, r), rv = dot(pv, r);
+    u = std::clamp(u + (c * ru - b * rv) / det, 0.0, 1.0);
+    v = std::clamp(v + (a * rv - b * ru) / det, 0.0, 1.0);
+  }
 }
 
 }  // namespace solidray

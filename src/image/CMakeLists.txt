@@ -35,4 +35,6 @@ solidray_add_tests(image_test solidray_image
   zlib_bands_test.cpp
   fast_deflate_test.cpp
   png_stream_test.cpp)
-target_link_libraries(image_test PRIVATE JPEG::JPEG)  # image_file_test.cpp writes JPEGs
+if(TARGET image_test)  # no tests in the fuzzer's build (SOLIDRAY_BUILD_TESTS=OFF)
+  target_link_libraries(image_test PRIVATE JPEG::JPEG)  # image_file_test.cpp writes JPEGs
+endif()

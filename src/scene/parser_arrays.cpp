@@ -50,7 +50,8 @@ Value Parser::parse_array(TokenRef keyword) {
     const double n = parse_float("the size of an array");
     expect("]", "the size of the array");
     if (!(n >= 1)) error(loc, fmt::format("an array size must be at least 1, not {}", n));
-    total *= static_cast<int>(n);
+    // Checked before the size becomes an int (a size beyond int's range has no int value).
+    total *= std::floor(n);
     if (total > max_array_elements)
       error(loc, fmt::format("the array would have more than {} elements", max_array_elements));
     array->sizes.push_back(static_cast<int>(n));

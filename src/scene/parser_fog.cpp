@@ -80,7 +80,7 @@ void Parser::parse_fog_body(FogDesc& fog) {
       if (length_squared(fog.up) == 0) error(v.where(), "fog up must not be the zero vector");
     } else if (auto tr = parse_transform_item(t)) {
       fog.world_from_fog = fog.world_from_fog.then(*tr);
-    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+    } else if (is_object_keyword(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "fog" || w == "sky_sphere") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {

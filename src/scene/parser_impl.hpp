@@ -64,11 +64,10 @@ std::shared_ptr<const FunctionProgram> pattern_function(Pigment pattern);
 std::optional<std::size_t> coordinate_parameter(const std::vector<std::string>& params, std::string_view name);
 bool is_coordinate_name(std::string_view name);
 
-// Object keywords: those solidray builds (shapes and CSG), and those it skips with a warning.
+// Object keywords: every POV-Ray 3.7 object kind (shapes and CSG) is built.
 bool is_shape_keyword(std::string_view w);
 bool is_csg_keyword(std::string_view w);
 bool is_object_keyword(std::string_view w);  // a shape, `object` or `light_source`
-bool is_unsupported_object(std::string_view w);
 
 // A position with the context it was read in, for diagnostics. It holds the file and the
 // byte offset, not the line and column: the parser takes a Where at the start of most
@@ -315,8 +314,9 @@ class Parser {
   void parse_photons_body(PhotonSettings& photons);  // parser_photons.cpp
   void parse_object_photons(ObjectPhotons& photons);  // an object's photons { target … }
   void parse_light_photons(LightDesc& light);  // a light's photons { reflection … }
-  // sphere/plane/object/light_source { … } after its keyword; nullopt for a placeholder of
-  // an unsupported feature (already warned about).
+  // sphere/plane/object/light_source { … } after its keyword (is_object_keyword); nullopt
+  // for an object that is left out, already warned about: an isosurface whose function
+  // cannot be compiled, a CSG of such objects only, `object { Placeholder }`.
   std::optional<SceneObject> parse_object(TokenRef keyword);
   // `skipped_children`, when given, counts CSG children that were placeholders or lights.
   void parse_object_modifiers(ObjectDesc& object, int* skipped_children = nullptr);

@@ -203,7 +203,7 @@ void Parser::parse_media_body(Media& media) {
     } else if (auto tr = parse_transform_item(t)) {
       media.transform(*tr);
     } else if (is_reserved_word(w)) {
-      if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+      if (is_object_keyword(w) || w == "camera" || w == "background" ||
           w == "global_settings" || w == "fog" || w == "sky_sphere" || w == "interior" || w == "texture")
         error_expected("'}'", t);
       skip_unsupported(t, "media");

@@ -15,7 +15,7 @@ namespace solidray {
 namespace {
 
 bool ends_block(std::string_view w) {
-  return is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+  return is_object_keyword(w) || w == "camera" || w == "background" ||
          w == "global_settings" || w == "fog" || w == "sky_sphere" || w == "light_source";
 }
 

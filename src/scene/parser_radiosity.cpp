@@ -106,7 +106,7 @@ void Parser::parse_radiosity_body(RadiositySettings& r) {
     } else if (w == "subsurface") {
       r.subsurface = parse_switch("subsurface");
       if (r.subsurface) not_used(t, "solidray has no subsurface light transport");
-    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+    } else if (is_object_keyword(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "fog" || w == "sky_sphere") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {

@@ -77,7 +77,7 @@ void Parser::parse_rainbow_body(RainbowDesc& rainbow) {
       rainbow.falloff_angle = arc("falloff_angle");
     } else if (w == "color_map" || w == "colour_map") {
       parse_color_map(rainbow.colours);
-    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+    } else if (is_object_keyword(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "fog" || w == "sky_sphere" || w == "rainbow") {
       error_expected("'}'", t);
     } else {

@@ -4,21 +4,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <set>
+#include <cassert>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
 
 namespace solidray {
-
-// POV-Ray object kinds solidray does not build: skipped whole with one warning. Every
-// object kind of POV-Ray 3.7 is built now (parametric was the last); the set stays the one
-// place where a kind that is parsed and skipped would go, with the placeholders it makes.
-bool is_unsupported_object(std::string_view w) {
-  static const std::set<std::string, std::less<>> words = {};
-  return words.contains(w);
-}
 
 namespace {
 
@@ -59,8 +51,6 @@ void Parser::parse_statement() {
     parse_global_settings();
   } else if (w == "default" && peek()->is_symbol("{")) {
     directive_default(t);  // the old form of #default, which POV-Ray 3.7 still accepts
-  } else if (is_unsupported_object(w)) {
-    skip_unsupported(t, "scene");
   } else if (is_reserved_word(w)) {
     error(t.where(), fmt::format("'{}' cannot start a statement; expected an object, light_source, camera, background "
                                  "or global_settings",
@@ -116,7 +106,7 @@ void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
   } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
     skip_to_block_end("looks_like");  // a placeholder, warned about where it was declared
   } else if (first->kind == TokenKind::identifier && first->text != "light_source" &&
-             (is_object_keyword(first->text) || is_unsupported_object(first->text))) {
+             is_object_keyword(first->text)) {
     if (auto parsed = parse_object(first); parsed && std::holds_alternative<ObjectDesc>(*parsed))
       shape = std::get<ObjectDesc>(std::move(*parsed));
   } else if (first->kind == TokenKind::identifier && !value && !is_reserved_word(first->text)) {
@@ -269,7 +259,7 @@ void Parser::parse_sky_sphere_body(SkySphereDesc& sky) {
       const SourceLoc loc = sky.loc;
       sky = *value_as<SkySphereDesc>(*value);
       sky.loc = loc;
-    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+    } else if (is_object_keyword(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "sky_sphere") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {
@@ -324,10 +314,7 @@ void Parser::parse_global_settings() {
 
 std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
   const std::string_view w = keyword->text;
-  if (!is_object_keyword(w)) {
-    skip_unsupported(keyword, "object");
-    return std::nullopt;
-  }
+  assert(is_object_keyword(w));  // callers look at the keyword first
   const NestingGuard guard(*this, keyword.where());
   const LessCompares compares(*this, false);  // an object's values, even in a macro's arguments
   expect("{", w);
@@ -377,7 +364,7 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
       next();
       return std::nullopt;
     } else if (first->kind == TokenKind::identifier &&
-               (is_object_keyword(first->text) || is_unsupported_object(first->text))) {
+               is_object_keyword(first->text)) {
       auto inner = parse_object(first);
       if (!inner) {
         skip_to_block_end("object");
@@ -408,7 +395,7 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
       // add_to_scene and parse_child_object take the lights and leave the empty CSG out.
       if (csg->children.empty() && !csg->lights.empty()) return object;
       if (csg->children.empty() && skipped > 0) {
-        // Only unsupported objects (already warned about): a placeholder.
+        // Only objects that were left out (already warned about): a placeholder.
         warn(keyword.where(), fmt::format("'{}' holds no object solidray can build yet; ignored", w));
         return std::nullopt;
       }
@@ -529,7 +516,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
     } else if (auto* group = std::get_if<CsgDesc>(&object.primitive); group && group->light_group && w == "global_lights") {
       group->global_lights = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
     } else if (auto* csg = std::get_if<CsgDesc>(&object.primitive);
-               csg && (is_object_keyword(w) || is_unsupported_object(w))) {
+               csg && (is_object_keyword(w))) {
       if (auto child = parse_child_object(t, object, &csg->lights))
         csg->children.push_back(std::move(*child));
       else if (skipped_children)
@@ -554,7 +541,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
     } else if (w == "hollow") {
       // Lets fog reach rays inside the object (hollow on|off; alone: on).
       object.hollow = starts_expression(peek()) ? parse_float("hollow") != 0 : true;
-    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera" || w == "background" ||
+    } else if (is_object_keyword(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "fog" || w == "rainbow") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {
@@ -627,7 +614,7 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       parse_looks_like(t, light);
     } else if (w == "color" || w == "colour") {
       light.color = parse_color_value(t).as_color().rgb;
-    } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera") {
+    } else if (is_object_keyword(w) || w == "camera") {
       error_expected("'}'", t);
     } else if (is_reserved_word(w)) {
       skip_unsupported(t, "light_source");

@@ -867,7 +867,7 @@ void Parser::parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector
   while (true) {
     const TokenRef t = next();
     if (t->is_symbol("}")) break;
-    if (t->kind == TokenKind::identifier && (is_object_keyword(t->text) || is_unsupported_object(t->text))) {
+    if (t->kind == TokenKind::identifier && (is_object_keyword(t->text))) {
       if (auto clip = parse_child_object(t, object, nullptr); clip && into) into->push_back(std::move(*clip));
     } else if (t->kind == TokenKind::identifier && t->text == "bounded_by" && keyword->text == "clipped_by") {
       error(t.where(), "clipped_by { bounded_by } is not supported; repeat the clipping objects");

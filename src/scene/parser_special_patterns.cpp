@@ -68,7 +68,7 @@ std::shared_ptr<const Shape> Parser::parse_pattern_object() {
     object = *value_as<SceneObject>(*value);
   } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
     return nullptr;  // warned about where it was declared: nothing is inside
-  } else if (first->kind == TokenKind::identifier && (is_object_keyword(first->text) || is_unsupported_object(first->text))) {
+  } else if (first->kind == TokenKind::identifier && is_object_keyword(first->text)) {
     object = parse_object(first);
     if (!object) return nullptr;
   } else if (first->kind == TokenKind::identifier && !value && !is_reserved_word(first->text)) {

@@ -1,24 +1,17 @@
 // OpenEXR output and input through the codec module (exr_codec.cpp → libsolidray_exr.so),
-// which is loaded the first time an EXR file is written or read. A program that writes only
-// PNG never maps OpenEXR, Iex, IlmThread and Imath: their ~3,700 symbol relocations (3.6 M
-// instructions and ~47 page faults, measured on the loader alone) are paid by EXR runs only.
-//
-// Where the module is looked for, first found wins:
-//   1. $SOLIDRAY_EXR_MODULE, when set (a test, or an installation elsewhere);
-//   2. beside the running executable (/proc/self/exe's folder), for a copied or installed program;
-//   3. where the build put it (SOLIDRAY_EXR_MODULE_PATH, a build-time absolute path).
+// which is loaded the first time an EXR file is written or read (codec_module.hpp says where
+// it is looked for). A program that writes only PNG never maps OpenEXR, Iex, IlmThread and
+// Imath: their ~3,700 symbol relocations (3.6 M instructions and ~47 page faults, measured on
+// the loader alone) are paid by EXR runs only.
 
-#include <dlfcn.h>
 #include <fmt/format.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
+#include "image/codec_module.hpp"
 #include "image/exr_module.hpp"
 #include "image/float_image.hpp"
 #include "image/image_codecs.hpp"
@@ -32,38 +25,21 @@ struct ExrModule {
   std::string error;  // why it could not be loaded (empty when loaded)
 };
 
-std::vector<std::filesystem::path> module_candidates() {
-  std::vector<std::filesystem::path> out;
-  if (const char* env = std::getenv("SOLIDRAY_EXR_MODULE"); env && *env) out.emplace_back(env);
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) out.push_back(exe.parent_path() / SOLIDRAY_EXR_MODULE_NAME);
-  out.emplace_back(SOLIDRAY_EXR_MODULE_PATH);
-  return out;
-}
-
-// Loaded once per process; the handle is never closed (the codec may be used again, and
-// OpenEXR keeps global state such as its thread pool).
+// Loaded once per process (OpenEXR keeps global state such as its thread pool).
 const ExrModule& exr_module() {
   static ExrModule module;
   static std::once_flag once;
   std::call_once(once, [] {
-    std::string tried;
-    for (const auto& path : module_candidates()) {
-      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
-        const char* why = dlerror();
-        tried += fmt::format("\n  {}: {}", path.string(), why ? why : "not loadable");
-        continue;
-      }
-      module.encode = reinterpret_cast<detail::ExrEncodeFn>(dlsym(handle, "solidray_exr_encode"));
-      module.read = reinterpret_cast<detail::ExrReadFn>(dlsym(handle, "solidray_exr_read"));
-      if (module.encode && module.read) return;
-      tried += fmt::format("\n  {}: not the solidray OpenEXR module", path.string());
-      module.encode = nullptr;
-      module.read = nullptr;
+    static constexpr const char* entries[] = {"solidray_exr_encode", "solidray_exr_read", nullptr};
+    void* found[2] = {};
+    try {
+      detail::open_codec_module(
+          {"SOLIDRAY_EXR_MODULE", SOLIDRAY_EXR_MODULE_NAME, SOLIDRAY_EXR_MODULE_PATH, "OpenEXR"}, entries, found);
+      module.encode = reinterpret_cast<detail::ExrEncodeFn>(found[0]);
+      module.read = reinterpret_cast<detail::ExrReadFn>(found[1]);
+    } catch (const std::runtime_error& e) {
+      module.error = e.what();
     }
-    module.error = "the OpenEXR module " SOLIDRAY_EXR_MODULE_NAME " could not be loaded; tried:" + tried;
   });
   if (!module.error.empty()) throw std::runtime_error(module.error);
   return module;

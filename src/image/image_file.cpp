@@ -1,5 +1,5 @@
 // Reading a scene's picture files: the file type from its keyword or extension, and the
-// dispatch to the decoders (png_io.cpp, jpeg_reader.cpp, gif_reader.cpp, tga_reader.cpp,
+// dispatch to the decoders (png_io.cpp, jpeg_codec.cpp, gif_reader.cpp, tga_reader.cpp,
 // pnm_reader.cpp, hdr_reader.cpp, exr_io.cpp).
 
 #include "image/image_file.hpp"

@@ -1,4 +1,7 @@
-// JPEG decoding with libjpeg-turbo's classic API.
+// JPEG decoding with libjpeg-turbo's classic API, built as a module of its own
+// (libsolidray_jpeg.so) that jpeg_io.cpp loads with dlopen the first time a JPEG file is read,
+// so that libjpeg is not mapped and relocated at every start of the program. No exception
+// leaves the module: solidray_jpeg_read reports a failure as a message and returns false.
 //
 // libjpeg reports errors through error_exit, which must not return: it longjmps back to the
 // function that called setjmp. As in png_io.cpp, every function that calls setjmp holds only
@@ -12,6 +15,7 @@
 #include <jpeglib.h>
 
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "image/image.hpp"
+#include "image/jpeg_module.hpp"
 
 namespace solidray {
 namespace {
@@ -88,9 +93,7 @@ struct JpegGuard {
   ~JpegGuard() { jpeg_destroy_decompress(&info); }
 };
 
-}  // namespace
-
-Image read_jpeg(const std::filesystem::path& path) {
+Image decode_jpeg_file(const std::filesystem::path& path) {
   const std::string name = "'" + path.string() + "'";
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
@@ -147,4 +150,15 @@ Image read_jpeg(const std::filesystem::path& path) {
   return image;
 }
 
+}  // namespace
 }  // namespace solidray
+
+bool solidray_jpeg_read(const char* path, solidray::Image* image, std::string* error) {
+  try {
+    *image = solidray::decode_jpeg_file(path);
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+}

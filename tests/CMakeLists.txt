@@ -408,6 +408,9 @@ image_test(bump_maps 240 180 48 0.001)
 # slope_map and accuracy on onion, mandel, leopard and sine-wave gradient normals (89.3 dB,
 # none visibly different, when added).
 image_test(normal_slopes 240 180 60 0.001)
+# no_shadow on CSG parts: a union's part casts no shadow, a merge's, intersection's or
+# difference's does (identical to POV-Ray when added; 24.2 dB while every part cast one).
+image_test(no_shadow_parts 240 180 50 0.001)
 # interior_texture: inside surfaces through a clipped_by hole, an open cylinder and a mirror
 # "infinity box" (filter-1 outside, in a union beside a no_shadow part), lone triangles with
 # and without transformations, mirrored, smooth, a mesh, a polygon, a disc and a difference's

@@ -127,7 +127,12 @@ class ShapeBuilder {
       own_inside->move_with_object(parent_world);
       inside_texture_ = {&*own_inside, next_texture_id_++};
     }
-    no_shadow = no_shadow || object.no_shadow;
+    // no_shadow inside CSG, as POV-Ray 3.7 renders it: a union's no_shadow part (at any depth
+    // of unions) casts no shadow while the rest of the union does; the parts of a merge,
+    // intersection or difference, and the unions inside those, cast the whole object's
+    // shadow whatever they say (parts_shadow_as_whole_).
+    const bool shadowless_part = object.no_shadow && !no_shadow && !parts_shadow_as_whole_ && interior.has_value();
+    no_shadow = no_shadow || (object.no_shadow && !parts_shadow_as_whole_);
     std::unique_ptr<Shape> shape;
     ancestors_.push_back(&object);
     try {
@@ -167,6 +172,12 @@ class ShapeBuilder {
           object.loc, "warning",
           "no_image and no_reflection on a part of a CSG object are not supported yet (on a whole object they "
           "are); ignored"));
+    }
+    // The unions around a shadowless part let light through where the part stands: their
+    // shadow rays take the crossing walk (the renderer's transmitted_light), which skips it.
+    if (shadowless_part) {
+      ++transmitting_uses_;
+      scene_.shadowless_parts = true;
     }
     // Some primitive below this object has a material that may let light through.
     if (transmitting_uses_ > transmitting_before) shape->attributes.transmits_light = true;
@@ -365,8 +376,11 @@ class ShapeBuilder {
             [&](const CsgDesc& c) -> std::unique_ptr<Shape> {
               if (c.children.empty()) throw InputError(object.loc, "a CSG object needs at least one object inside");
               std::vector<std::unique_ptr<Shape>> children;
+              const bool parent_as_whole = parts_shadow_as_whole_;
+              parts_shadow_as_whole_ = parts_shadow_as_whole_ || c.kind != CsgDesc::Kind::union_;
               for (const ObjectDesc& child : c.children)
                 children.push_back(build(child, world, texture, no_shadow, interior_));
+              parts_shadow_as_whole_ = parent_as_whole;
               auto csg = std::make_unique<Csg>(csg_operation(c.kind), std::move(children), inv);
               if (csg->bounds().empty())
                 scene_.warnings.push_back(format_diagnostic(
@@ -467,6 +481,7 @@ class ShapeBuilder {
   std::optional<ObjectPhotons> photons_;  // the photons block of the object being built, or an ancestor's
   bool double_illuminate_ = false;          // the object being built, or an ancestor, is double_illuminate
   bool no_radiosity_ = false;              // the object being built, or an ancestor, is no_radiosity
+  bool parts_shadow_as_whole_ = false;     // inside a merge, intersection or difference (see build)
 };
 
 OutputEncoding output_encoding(const SceneDescription& desc, std::vector<std::string>& warnings) {
@@ -734,7 +749,7 @@ Scene build_scene(const SceneDescription& desc) {
   build_media(desc, scene);
   if (!scene.atmosphere.empty() || !scene.fogs.empty())
     for (const Light& light : scene.lights) scene.attenuating_lights |= light.media_attenuation;
-  scene.filtered_shadows = scene.any_transparent || scene.any_media || scene.attenuating_lights;
+  scene.filtered_shadows = scene.any_transparent || scene.any_media || scene.attenuating_lights || scene.shadowless_parts;
   scene.ambient_light = desc.ambient_light;
   scene.irid_wavelength = desc.irid_wavelength;
   scene.radiosity = desc.radiosity;

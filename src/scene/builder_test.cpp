@@ -75,6 +75,38 @@ TEST(Builder, DoubleIlluminateReachesEveryPrimitive) {
   }
 }
 
+// no_shadow inside CSG (POV-Ray 3.7's renders, tests/scenes/no_shadow_parts.pov): a union's
+// no_shadow part casts no shadow, so the union's shadow rays walk its crossings (it counts as
+// letting light through) and the part's hits are skipped there; a difference's parts cast
+// the whole object's shadow whatever they say, and so do the unions inside it.
+TEST(Builder, NoShadowPartsOfUnionsOnly) {
+  const std::string text =
+      "union { sphere { <0, 0, 5>, 1 no_shadow } sphere { <4, 0, 5>, 1 } }\n"
+      "difference { sphere { <0, 5, 5>, 1 no_shadow } sphere { <0, 5, 4>, 0.5 } }\n"
+      "difference { union { sphere { <0, 9, 5>, 1 no_shadow } sphere { <4, 9, 5>, 1 } } sphere { <0, 9, 3>, 0.5 } }\n";
+  const SceneDescription d = parse_scene_text("test.pov", text, ParseOptions{});
+  const Scene s = build_scene(d);
+  ASSERT_EQ(s.shapes.size(), 3u);
+  auto part_at = [&](const Vec3& origin) {
+    const auto hit = s.accel->closest_hit({origin, {0, 0, 1}}, 0, 1e30);
+    EXPECT_TRUE(hit);
+    return hit ? hit->shape : nullptr;
+  };
+  EXPECT_TRUE(s.shapes[0]->attributes.casts_shadow);
+  EXPECT_TRUE(s.shapes[0]->attributes.transmits_light);  // the shadow walk
+  EXPECT_FALSE(part_at({0, 0, 0})->attributes.casts_shadow);
+  EXPECT_TRUE(part_at({4, 0, 0})->attributes.casts_shadow);
+  EXPECT_FALSE(s.shapes[1]->attributes.transmits_light);
+  EXPECT_TRUE(part_at({0, 5.9, 0})->attributes.casts_shadow);
+  EXPECT_TRUE(part_at({0, 9.9, 0})->attributes.casts_shadow);
+  EXPECT_TRUE(s.shadowless_parts);
+  EXPECT_TRUE(s.filtered_shadows);
+  // Without such a union nothing changes: no walk for opaque scenes.
+  const Scene plain = build_scene(parse_scene_text("test.pov", "union { sphere { 0, 1 } sphere { 2*x, 1 } }\n", {}));
+  EXPECT_FALSE(plain.shapes[0]->attributes.transmits_light);
+  EXPECT_FALSE(plain.filtered_shadows);
+}
+
 // interior_texture: parsed on objects and in material {…}, inherited by CSG children on
 // its own (a child's own texture keeps the parent's interior_texture), and a second material
 // that material_inside points to; objects without one point to themselves.

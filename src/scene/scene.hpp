@@ -113,6 +113,9 @@ struct Scene {
   // then shows no fog and no media (the builder drops them, with a warning there).
   std::optional<SourceLoc> camera_in_solid;
   bool any_transparent = false;  // some material can let light through
+  // Some union holds a no_shadow part: its shadow rays walk its crossings past that part
+  // (the part's shape has casts_shadow false, the union's has transmits_light).
+  bool shadowless_parts = false;
   bool any_light_groups = false;  // some light belongs to a light_group (Light::reaches)
   bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
   // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):
@@ -141,7 +144,7 @@ struct Scene {
   bool any_media = false;
   // Some light has media_attenuation on and there are atmospheric media or fogs to dim it.
   bool attenuating_lights = false;
-  // any_transparent, any_media or attenuating_lights: a shadow ray that no opaque object
+  // any_transparent, any_media, attenuating_lights or shadowless_parts: a shadow ray that no opaque object
   // blocks may still be dimmed (one test for the shadow rays of scenes with none of them).
   bool filtered_shadows = false;
   Color ambient_light{1.0};

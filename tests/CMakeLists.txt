@@ -166,6 +166,11 @@ image_test(camera_normal 240 180 25 0.03)
 noise_image_test(radiosity 160 120 2 48 0.5)
 noise_image_test(radiosity_emission 160 120 2 47 0.5)
 noise_image_test(radiosity_rad_def 160 120 2 44 0.7)
+# Media and radiosity: gathering rays pass media by unless `radiosity { media on }` — an
+# emitting ball lights nothing by default (54.7 dB blurred, mean colour 0.02; 21.0 dB and 27.6
+# while gathering rays saw media) and the floor and wall around it with media on (45.8 dB, 0.07).
+noise_image_test(radiosity_media_off 160 120 2 50 0.3)
+noise_image_test(radiosity_media_on 160 120 2 42 0.4)
 # Photons (render/photon_shooting.hpp, photon_map.hpp): a glass ball's caustic and full
 # shadow, a mirror's reflected light, a light that shoots none. The photons are shot on
 # solidray's own grid, so the pictures are compared blurred by 2 pixels: 56.1 dB (mean

@@ -120,7 +120,7 @@ class Tracer {
                     const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
     if (!hit) {
       Color sky = sky_colour(scene_, ray.direction);
-      if (scene_.any_media) [[unlikely]]
+      if (scene_.any_media && sees_media(state)) [[unlikely]]
         sky = through_media(sky, ray, infinity, state);
       return scene_.fog_or_rainbow ? fogged(sky, ray, infinity, state) : sky;
     }
@@ -129,7 +129,7 @@ class Tracer {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
     }
-    if (scene_.any_media) [[unlikely]]
+    if (scene_.any_media && sees_media(state)) [[unlikely]]
       c = through_media(c, ray, hit->t, state);
     if (scene_.fog_or_rainbow) [[unlikely]]
       c = fogged(c, ray, hit->t, state);
@@ -147,6 +147,11 @@ class Tracer {
 
  private:
   const Texture& texture_of(const Hit& hit) const { return scene_.materials[hit.shape->attributes.material]; }
+  // Radiosity's gathering rays pass media by unless `radiosity { media on }` (POV-Ray 3.7:
+  // emitting media light other objects only then); the other rays see them.
+  bool sees_media(const RayState& state) const {
+    return state.radiosity_depth == 0 || (radiosity_ && radiosity_->settings->media);
+  }
 
   // shade_with() the hit's texture. Scenes with uv_mapping or per-part materials take the
   // out-of-line shade_surface_extras(); the others pay one test of a scene flag.

@@ -96,7 +96,6 @@ void Parser::parse_radiosity_body(RadiositySettings& r) {
       r.normal = parse_switch("normal");
     } else if (w == "media") {
       r.media = parse_switch("media");
-      if (r.media) not_used(t, "media do not take part in gathering");
     } else if (w == "pretrace_start") {
       r.pretrace_start = parse_fraction("pretrace_start");
     } else if (w == "pretrace_end") {

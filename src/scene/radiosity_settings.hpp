@@ -19,7 +19,7 @@ struct RadiositySettings {
   int nearest_count = 5;       // samples the pretrace wants around each point
   int nearest_count_max = 0;   // nearest_count's second value (adaptive pretrace): not used
   bool normal = false;         // `normal { … }` tilts the gathering hemisphere
-  bool media = false;          // parsed; media are not part of gathering
+  bool media = false;          // gathering rays see media (off: they pass media by)
   double pretrace_start = 0.08;  // the pretrace passes' block sizes, fractions of the image
   double pretrace_end = 0.04;
   int recursion_limit = 2;     // bounces of diffuse light

@@ -611,23 +611,26 @@ void build_media(const SceneDescription& desc, Scene& scene) {
   }
 }
 
-// The surface by which a ray from inside `shape` first leaves a part it did not enter on
+// The surface by which a ray from inside `shape` first leaves an interior it did not enter on
 // the way (a union keeps its children's inner surfaces, so the ray may cross whole children
-// first), and that part's interior; none if the ray leaves nothing (a half-space it runs
-// along, or more than 64 crossings).
+// first), and that interior; none if the ray leaves nothing (a half-space it runs along, or
+// more than 64 crossings). Crossings are matched by interior, not by primitive: a ray may
+// enter a CSG part through one primitive (a difference's cut face, a plane) and leave it
+// through another (advanced/abyss.pov's submarine inside its hollow sphere of media).
 std::optional<std::pair<double, std::uint32_t>> leaving_interior(const Scene& scene, const Shape& shape,
                                                                  const Ray& ray) {
-  std::vector<const Shape*> entered;
+  std::vector<std::uint32_t> entered;
   double t = 0;
   for (int crossings = 0; crossings < 64; ++crossings) {
     const auto hit = shape.intersect(ray, t, std::numeric_limits<double>::infinity());
     if (!hit) return std::nullopt;
+    const std::uint32_t interior = scene.material_interior[hit->shape->attributes.material];
     if (!(dot(surface_normal(ray, *hit), ray.direction) > 0)) {
-      entered.push_back(hit->shape);
-    } else if (const auto it = std::find(entered.begin(), entered.end(), hit->shape); it != entered.end()) {
+      entered.push_back(interior);
+    } else if (const auto it = std::find(entered.begin(), entered.end(), interior); it != entered.end()) {
       entered.erase(it);
     } else {
-      return std::pair{hit->t, scene.material_interior[hit->shape->attributes.material]};
+      return std::pair{hit->t, interior};
     }
     t = std::nextafter(hit->t, std::numeric_limits<double>::infinity());
   }

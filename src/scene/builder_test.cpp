@@ -331,6 +331,19 @@ TEST(Builder, TheCameraStartsInsideTheObjectsThatHoldIt) {
   EXPECT_EQ(in_union.interiors[in_union.camera_interiors[0]].media.size(), 1u);
   EXPECT_FALSE(in_union.camera_in_solid);
   EXPECT_TRUE(in_union.any_media);
+  // The same with a part the view ray enters through one primitive and leaves through
+  // another (a ball cut by a plane, entered on the cut face: abyss.pov's submarine); the
+  // crossings are matched by interior.
+  const Scene cut_part = build_scene(parse(
+      "camera { location 0 look_at z }\n"
+      "union {\n"
+      "  difference { sphere { <0, 0, 5>, 1 } plane { z, 5 inverse } pigment { rgb 1 } }\n"
+      "  sphere { 0, 20 hollow pigment { rgbt 1 } interior { media { absorption 0.1 } } }\n"
+      "}\n"));
+  ASSERT_EQ(cut_part.camera_interiors.size(), 1u);
+  EXPECT_EQ(cut_part.interiors[cut_part.camera_interiors[0]].media.size(), 1u);
+  EXPECT_FALSE(cut_part.camera_in_solid);
+  EXPECT_TRUE(cut_part.any_media);
   // Inside a part that is not hollow, the media go (with a warning at the object).
   const Scene in_solid = build_scene(parse(
       "camera { location 0 look_at z }\n"

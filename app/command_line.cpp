@@ -58,10 +58,22 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
     } else if (plus && starts_with_ci(body, "O") && body.size() > 1) {
       out.insert(out.end(), {"-o", value(1)});
     } else if (plus && (body[0] == 'F' || body[0] == 'f') && body.size() > 1) {
-      // +F<type>[bits]: N PNG, P PPM, E OpenEXR (POV-Ray's letters); bits 8 or 16.
+      // +F<type>[bits], POV-Ray's letters: N PNG, P PPM, T TGA, C run-length encoded TGA,
+      // B BMP, J JPEG, H Radiance HDR, E OpenEXR; bits 8 or 16 (PNG and PPM hold 16).
       const char type = char(std::toupper(static_cast<unsigned char>(body[1])));
-      const char* format = type == 'N' ? "png" : type == 'P' ? "ppm" : type == 'E' ? "exr" : nullptr;
-      if (!format) throw UsageError{fmt::format("'{}': solidray writes PNG (+FN), PPM (+FP) and OpenEXR (+FE)", a)};
+      const char* format = type == 'N'   ? "png"
+                           : type == 'P' ? "ppm"
+                           : type == 'T' ? "tga"
+                           : type == 'C' ? "tga-rle"
+                           : type == 'B' ? "bmp"
+                           : type == 'J' ? "jpeg"
+                           : type == 'H' ? "hdr"
+                           : type == 'E' ? "exr"
+                                         : nullptr;
+      if (!format)
+        throw UsageError{fmt::format("'{}': solidray writes PNG (+FN), PPM (+FP), TGA (+FT, +FC), BMP (+FB), JPEG "
+                                     "(+FJ), Radiance HDR (+FH) and OpenEXR (+FE)",
+                                     a)};
       out.insert(out.end(), {"--format", format});
       if (body.size() > 2) out.insert(out.end(), {"--bit-depth", value(2)});
     } else if (plus && starts_with_ci(body, "KFI") && body.size() > 3) {
@@ -144,11 +156,13 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
   SETTINGS.ini           POV-Ray's INI file: its Key=Value options (Input_File_Name, Width,
                          Final_Frame, …) and +switches, as if given here; later options
                          override them
-  -o, --output FILE      output image (.png, .ppm or .exr); default: SCENE.png (or the
-                         --format's extension) beside the scene
-      --format F         png, ppm or exr (default: from the output's extension); OpenEXR
-                         holds linear 32-bit float RGB, unclamped (+FN, +FP, +FE)
+  -o, --output FILE      output image (.png, .ppm, .tga, .bmp, .jpg, .hdr or .exr); default:
+                         SCENE.png (or the --format's extension) beside the scene
+      --format F         png, ppm, tga, tga-rle, bmp, jpeg, hdr or exr (default: from the
+                         output's extension, a .tga uncompressed); HDR and OpenEXR hold
+                         linear float RGB, unclamped (+FN, +FP, +FT, +FC, +FB, +FJ, +FH, +FE)
       --bit-depth N      8 or 16 bits per channel for PNG and PPM (default 8; +FN16)
+      --jpeg-quality Q   JPEG quality from 2 to 100 (default 85; POV-Ray's Compression=Q)
       --file-gamma G     the gamma PNG and PPM samples are encoded for: srgb (default) or a
                          power-law gamma such as 2.2 (POV-Ray's File_Gamma=G)
       --aov LIST         also write first-hit images beside the output, LIST from albedo,
@@ -189,7 +203,7 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
       --version          the version
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
-+A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FE, +KFI +KFF +KI +KF +KC
++A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FT +FC +FB +FJ +FH +FE, +KFI +KFF +KI +KF +KC
 +SF +EF +K, and -D / +D (no preview window) and -A (antialiasing off, its default; also
 after an INI file's Antialias=on or an earlier +A) are accepted.
 
@@ -231,7 +245,9 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("--jitter", cl.jitter)->check(CLI::Range(0.0, 1.0));
   app.add_option("--samples", cl.samples)->check(CLI::Range(1, 64));
   std::string format;
-  app.add_option("--format", format)->check(CLI::IsMember({"png", "ppm", "exr"}));
+  app.add_option("--format", format)
+      ->check(CLI::IsMember({"png", "ppm", "tga", "tga-rle", "bmp", "jpeg", "hdr", "exr"}));
+  app.add_option("--jpeg-quality", cl.jpeg_quality)->check(CLI::Range(2, 100));
   app.add_option("--bit-depth", cl.bit_depth)->check(CLI::IsMember({8, 16}));
   std::string file_gamma;
   app.add_option("--file-gamma", file_gamma);

@@ -29,8 +29,10 @@ struct CommandLine {
   int antialias_depth = 3;
   double jitter = 1.0;
   int samples = 1;
-  std::optional<std::string> format;  // png, ppm or exr; absent: from the output's extension
-  int bit_depth = 8;                  // 8 or 16 for PNG and PPM (EXR is always 32-bit float)
+  // png, ppm, tga, tga-rle, bmp, jpeg, hdr or exr; absent: from the output's extension.
+  std::optional<std::string> format;
+  int bit_depth = 8;                  // 8 or 16 for PNG and PPM (the others: 8, or floats)
+  int jpeg_quality = 85;              // --jpeg-quality, POV-Ray's Compression (2–100)
   double file_gamma = 0.0;            // 0: sRGB (POV-Ray's File_Gamma default); else power-law γ
   // --aov: extra images of the first hit beside the output (albedo, normal, depth).
   bool aov_albedo = false, aov_normal = false, aov_depth = false;

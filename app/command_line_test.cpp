@@ -115,7 +115,17 @@ TEST(CommandLine, OutputFormatsBitDepthAndAovs) {
   EXPECT_THROW(parse_command_line({"--file-gamma", "2.2x"}), UsageError);
   EXPECT_THROW(parse_command_line({"--bit-depth", "12"}), UsageError);
   EXPECT_THROW(parse_command_line({"+FN12"}), UsageError);
-  EXPECT_THROW(parse_command_line({"+FT"}), UsageError);
+  // POV-Ray's other output letters: TGA, run-length TGA, BMP, JPEG, Radiance HDR.
+  EXPECT_EQ(parse_command_line({"+FT"}).format, "tga");
+  EXPECT_EQ(parse_command_line({"+fc"}).format, "tga-rle");
+  EXPECT_EQ(parse_command_line({"+FB"}).format, "bmp");
+  EXPECT_EQ(parse_command_line({"+FJ"}).format, "jpeg");
+  EXPECT_EQ(parse_command_line({"+FH"}).format, "hdr");
+  EXPECT_EQ(parse_command_line({"--jpeg-quality", "40"}).jpeg_quality, 40);
+  EXPECT_EQ(parse_command_line({}).jpeg_quality, 85);
+  EXPECT_THROW(parse_command_line({"--jpeg-quality", "1"}), UsageError);
+  EXPECT_THROW(parse_command_line({"--jpeg-quality", "101"}), UsageError);
+  EXPECT_THROW(parse_command_line({"+FX"}), UsageError);
   EXPECT_THROW(parse_command_line({"--format", "tiff"}), UsageError);
   EXPECT_THROW(parse_command_line({"--aov", "albedo,colour"}), UsageError);
 }

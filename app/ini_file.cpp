@@ -34,6 +34,22 @@ std::optional<bool> boolean(const std::string& value) {
   return std::nullopt;
 }
 
+// Compression=Q as POV-Ray 3.7 reads it for JPEG output: 0 and 1 mean its default quality
+// 85, values are clipped to 0…100 (so below 0 is 85 too); what is not a number is left for
+// --jpeg-quality to refuse.
+std::string jpeg_quality(const std::string& value) {
+  std::size_t used = 0;
+  int q = 0;
+  try {
+    q = std::stoi(value, &used);
+  } catch (const std::exception&) {
+    return value;
+  }
+  if (used != value.size()) return value;
+  q = std::clamp(q, 0, 100);
+  return std::to_string(q <= 1 ? 85 : q);
+}
+
 }  // namespace
 
 bool is_ini_argument(const std::string& arg) {
@@ -78,6 +94,7 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
     else if (key == "jitter_amount") out.insert(out.end(), {"--jitter", value});
     else if (key == "sampling_method") out.push_back("+AM" + value);
     else if (key == "file_gamma") out.insert(out.end(), {"--file-gamma", value});
+    else if (key == "compression") out.insert(out.end(), {"--jpeg-quality", jpeg_quality(value)});
     else if (key == "clock") out.insert(out.end(), {"--clock", value});
     else if (key == "initial_frame") out.insert(out.end(), {"--initial-frame", value});
     else if (key == "final_frame") out.insert(out.end(), {"--final-frame", value});
@@ -135,7 +152,13 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
       const char t = output_type && !output_type->empty()
                          ? static_cast<char>(std::toupper(static_cast<unsigned char>((*output_type)[0])))
                          : 'N';
-      name += t == 'P' ? ".ppm" : t == 'E' ? ".exr" : ".png";
+      name += t == 'P'                ? ".ppm"
+              : t == 'T' || t == 'C' ? ".tga"
+              : t == 'B'             ? ".bmp"
+              : t == 'J'             ? ".jpg"
+              : t == 'H'             ? ".hdr"
+              : t == 'E'             ? ".exr"
+                                     : ".png";
     }
     out.insert(out.end(), {"-o", name.string()});
   }

@@ -58,6 +58,26 @@ TEST(IniFile, OptionsBecomeTheCommandLine) {
   EXPECT_EQ(q.library_paths[0], quiet.parent_path() / "inc");
 }
 
+// Output_File_Type's other letters give their extensions, and Compression (JPEG quality) is
+// read as POV-Ray reads it: 0 and 1 are its default 85, values clip to 0…100.
+TEST(IniFile, OutputTypesAndJpegCompression) {
+  const auto tga = write_ini("tga.ini", "Output_File_Type=C\nOutput_File_Name=out\n");
+  const CommandLine t = parse_command_line({"scene.pov", tga.string()});
+  EXPECT_EQ(t.format, "tga-rle");
+  EXPECT_EQ(t.output->filename(), "out.tga");
+  const auto jpeg = write_ini("jpeg.ini", "Output_File_Type=J\nOutput_File_Name=out\nCompression=60\n");
+  const CommandLine j = parse_command_line({"scene.pov", jpeg.string()});
+  EXPECT_EQ(j.format, "jpeg");
+  EXPECT_EQ(j.output->filename(), "out.jpg");
+  EXPECT_EQ(j.jpeg_quality, 60);
+  for (const auto& [value, quality] : std::vector<std::pair<std::string, int>>{{"0", 85}, {"1", 85}, {"-5", 85}, {"2", 2}, {"250", 100}}) {
+    const auto ini = write_ini("q.ini", "Compression=" + value + "\n");
+    EXPECT_EQ(parse_command_line({"scene.pov", ini.string()}).jpeg_quality, quality) << value;
+  }
+  const auto bad = write_ini("bad.ini", "Compression=high\n");
+  EXPECT_THROW(parse_command_line({"scene.pov", bad.string()}), UsageError);
+}
+
 // A line of switches may hold a Key=Value too, as splinefollow.ini's
 // `+kf0.1666 +kff20 +kc declare=fp=0` does: each word is taken on its own.
 TEST(IniFile, SwitchLinesMayHoldKeyValues) {

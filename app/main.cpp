@@ -53,12 +53,39 @@ fs::path bundled_demo() {
   return fs::path(SOLIDRAY_SOURCE_DIR) / "scenes/golfball.pov";
 }
 
+// --format's names, their formats and the extension a file of each gets.
+struct FormatName {
+  const char* name;
+  ImageFormat format;
+  const char* extension;
+};
+constexpr FormatName format_names[] = {
+    {"png", ImageFormat::png, ".png"},  {"ppm", ImageFormat::ppm, ".ppm"},      {"tga", ImageFormat::tga, ".tga"},
+    {"tga-rle", ImageFormat::tga_rle, ".tga"}, {"bmp", ImageFormat::bmp, ".bmp"}, {"jpeg", ImageFormat::jpeg, ".jpg"},
+    {"hdr", ImageFormat::hdr, ".hdr"},  {"exr", ImageFormat::exr, ".exr"},
+};
+
 ImageFormat format_named(const std::string& name) {
-  return name == "exr" ? ImageFormat::exr : name == "ppm" ? ImageFormat::ppm : ImageFormat::png;
+  for (const FormatName& f : format_names)
+    if (name == f.name) return f.format;
+  return ImageFormat::png;  // (--format accepts only the names above)
 }
 
 const char* extension_of(ImageFormat format) {
-  return format == ImageFormat::exr ? ".exr" : format == ImageFormat::ppm ? ".ppm" : ".png";
+  for (const FormatName& f : format_names)
+    if (format == f.format) return f.extension;
+  return ".png";
+}
+
+// Writes a film in `format`: encoded colour (bits per channel), or linear floats.
+void write_film(const Film& film, const fs::path& path, ImageFormat format, int bits, const OutputEncoding& encoding,
+                int jpeg_quality) {
+  if (format == ImageFormat::exr)
+    write_exr(linear_film(film, encoding), path);
+  else if (format == ImageFormat::hdr)
+    write_hdr(linear_film(film, encoding), path);
+  else
+    write_image(encode_film(film, encoding, bits), path, format, jpeg_quality);
 }
 
 // OUT.png → OUT.albedo.png: the first-hit images sit beside the image, named after it.
@@ -73,25 +100,20 @@ Film film_of(const FloatImage& image) {
   return film;
 }
 
-// Writes the requested first-hit images. In PNG/PPM the albedo is encoded like the image and
-// the normal is mapped from [−1, 1] to [0, 1] without gamma; with an EXR image they are raw
-// floats. The depth is always an EXR file (a distance is not a colour, and misses are +∞).
+// Writes the requested first-hit images. The albedo is written like the image (encoded, or
+// linear in HDR and EXR); the normal is mapped from [−1, 1] to [0, 1] without gamma, except
+// in EXR, where it is the raw floats. The depth is always an EXR file (a distance is not a
+// colour, and misses are +∞).
 void write_aovs(const AovImages& aovs, const fs::path& output, ImageFormat format, int bits,
-                const OutputEncoding& encoding) {
-  if (aovs.albedo) {
-    const Film film = film_of(*aovs.albedo);
-    if (format == ImageFormat::exr)
-      write_exr(linear_film(film, encoding), aov_path(output, "albedo", format));
-    else
-      write_image(encode_film(film, encoding, bits), aov_path(output, "albedo", format), format);
-  }
+                const OutputEncoding& encoding, int jpeg_quality) {
+  if (aovs.albedo) write_film(film_of(*aovs.albedo), aov_path(output, "albedo", format), format, bits, encoding, jpeg_quality);
   if (aovs.normal) {
     if (format == ImageFormat::exr) {
       write_exr(*aovs.normal, aov_path(output, "normal", format));
     } else {
       Film film = film_of(*aovs.normal);
       for (Color& c : film.pixels) c = Color(0.5 * c.r + 0.5, 0.5 * c.g + 0.5, 0.5 * c.b + 0.5);
-      write_image(encode_film(film, OutputEncoding{false, 1.0}, bits), aov_path(output, "normal", format), format);
+      write_film(film, aov_path(output, "normal", format), format, bits, OutputEncoding{false, 1.0}, jpeg_quality);
     }
   }
   if (aovs.depth) write_exr(*aovs.depth, aov_path(output, "depth", ImageFormat::exr));
@@ -142,8 +164,10 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
     if (aov_request.albedo) check_writable(aov_path(output, "albedo", format));
     if (aov_request.normal) check_writable(aov_path(output, "normal", format));
     if (aov_request.depth) check_writable(aov_path(output, "depth", ImageFormat::exr));
-    // OpenEXR is a module loaded on demand: a missing one is found now, not after the render.
+    // OpenEXR and libjpeg are modules loaded on demand: a missing one is found now, not
+    // after the render.
     if (format == ImageFormat::exr || aov_request.depth) load_exr_codec();
+    if (format == ImageFormat::jpeg) load_jpeg_codec();
   }
   ParseOptions parse_options;
   parse_options.library_paths = cl.library_paths;
@@ -245,11 +269,9 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   start = std::chrono::steady_clock::now();
   if (png)
     png->write(output);
-  else if (format == ImageFormat::exr)
-    write_exr(linear_film(result->film, encoding), output);
   else
-    write_image(encode_film(result->film, encoding, cl.bit_depth), output, format);
-  write_aovs(aovs, output, format, cl.bit_depth, encoding);
+    write_film(result->film, output, format, cl.bit_depth, encoding, cl.jpeg_quality);
+  write_aovs(aovs, output, format, cl.bit_depth, encoding, cl.jpeg_quality);
   const double write_seconds = seconds_since(start);
   if (interrupted) return exit_interrupted;
 
@@ -281,6 +303,9 @@ int run(const CommandLine& cl) {
   const fs::path output =
       cl.output.value_or(fs::path(scene_path).replace_extension(extension_of(chosen.value_or(ImageFormat::png))));
   setup.format = chosen ? *chosen : format_from_extension(output);
+  if (cl.bit_depth != 8 && !holds_16_bits(setup.format) && !holds_floats(setup.format))
+    throw UsageError{fmt::format("--bit-depth {}: only PNG and PPM files hold more than 8 bits per channel",
+                                 cl.bit_depth)};
   setup.aov_request = AovRequest{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
   setup.show_warnings = !cl.quiet && !cl.no_warnings;
   if (setup.show_warnings)
@@ -319,6 +344,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run(cl);
+  } catch (const UsageError& e) {  // an option the chosen output cannot take (--bit-depth 16 with +FB)
+    fmt::print(stderr, "solidray: {}\nRun 'solidray --help' for the options.\n", e.message);
+    return exit_usage;
   } catch (const InputError& e) {
     fmt::print(stderr, "{}", format_error(e));
   } catch (const std::exception& e) {

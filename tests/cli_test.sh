@@ -73,7 +73,20 @@ done
 expect_status 0 "--aov with an .exr image" -- "$solidray" "$out/good.pov" -W 20 -H 15 --aov normal -o "$out/aov.exr" -q
 [ "$(exr_magic "$out/aov.normal.exr")" = 762f3101 ] || fail "--aov with .exr: no aov.normal.exr"
 expect_status 64 "--aov with an unknown image" -- "$solidray" "$out/good.pov" --aov albedo,colour
-expect_status 64 "+FT (TGA)" -- "$solidray" "$out/good.pov" +FT
+# POV-Ray's other output letters: TGA (+FT, +FC), BMP (+FB), JPEG (+FJ), Radiance HDR (+FH).
+magic() { od -An -tx1 -N"$2" "$1" | tr -d ' '; }
+expect_status 0 "+FT (TGA)" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FT -q
+[ "$(od -An -tx1 -j2 -N1 "$out/good.tga" | tr -d ' ')" = 02 ] || fail "+FT: good.tga is not an uncompressed TGA"
+expect_status 0 "+FC (RLE TGA)" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FC -o "$out/rle.tga" -q
+[ "$(od -An -tx1 -j2 -N1 "$out/rle.tga" | tr -d ' ')" = 0a ] || fail "+FC: not a run-length encoded TGA"
+expect_status 0 ".bmp output" -- "$solidray" "$out/good.pov" -W 32 -H 24 -o "$out/x.bmp" -q
+[ "$(magic "$out/x.bmp" 2)" = 424d ] || fail ".bmp output: not a BMP file"
+expect_status 0 ".jpg output" -- "$solidray" "$out/good.pov" -W 32 -H 24 -o "$out/x.jpg" --jpeg-quality 90 -q
+[ "$(magic "$out/x.jpg" 3)" = ffd8ff ] || fail ".jpg output: not a JPEG file"
+expect_status 0 "+FH (Radiance HDR)" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FH -q
+head -c 10 "$out/good.hdr" | grep -q '#?RADIANCE' || fail "+FH: good.hdr is not a Radiance file"
+expect_status 64 "+FB with 16 bits" -- "$solidray" "$out/good.pov" +FB --bit-depth 16
+expect_status 64 "+FX (no such format)" -- "$solidray" "$out/good.pov" +FX
 expect_status 1 "--aov into a missing folder" -- "$solidray" "$out/good.pov" --aov depth -o "$out/none/x.png" -q
 
 # Problems found before rendering.

@@ -6,6 +6,9 @@ add_library(solidray_image
   fast_deflate.cpp
   deflate_huffman.cpp
   ppm_writer.cpp
+  tga_writer.cpp
+  bmp_writer.cpp
+  hdr_writer.cpp
   pnm_reader.cpp
   tga_reader.cpp
   jpeg_io.cpp

@@ -29,6 +29,10 @@ struct FloatImage {
 // std::runtime_error on failure, std::invalid_argument for a malformed image.
 void write_exr(const FloatImage& image, const std::filesystem::path& path);
 
+// Writes a Radiance RGBE (.hdr) file of an R, G, B image, atomically like write_image (the
+// channels must be R, G, B; negative values are written as 0). Throws as write_exr does.
+void write_hdr(const FloatImage& image, const std::filesystem::path& path);
+
 // Loads the OpenEXR codec module now (exr_io.cpp; write_exr and read_exr otherwise load it
 // on first use), so that a program can fail before its work rather than after it. Throws
 // std::runtime_error naming the places it looked when the module cannot be loaded.

@@ -27,15 +27,35 @@ struct Image {
   bool has_alpha() const { return !alpha.empty(); }
 };
 
-enum class ImageFormat { png, ppm, exr };
+// The formats solidray writes, with POV-Ray's +F letters: PNG (N) and PPM (P), 8 or 16 bits
+// per channel; TGA (T), run-length encoded TGA (C), BMP (B) and JPEG (J), 8 bits — all
+// holding encoded colour from an Image; Radiance HDR (H) and OpenEXR (E), linear floats
+// written from a FloatImage (write_hdr, write_exr).
+enum class ImageFormat { png, ppm, tga, tga_rle, bmp, jpeg, hdr, exr };
 
-// The format named by a file extension (.png, .ppm, .exr); throws InputError for anything else.
+// Whether the format holds linear floats (written from a FloatImage), not encoded colour.
+constexpr bool holds_floats(ImageFormat format) { return format == ImageFormat::hdr || format == ImageFormat::exr; }
+// Whether the format holds 16-bit samples as well as 8-bit ones.
+constexpr bool holds_16_bits(ImageFormat format) { return format == ImageFormat::png || format == ImageFormat::ppm; }
+
+// The format named by a file extension (.png, .ppm, .tga, .bmp, .jpg/.jpeg, .hdr, .exr; a .tga
+// is uncompressed); throws InputError for anything else.
 ImageFormat format_from_extension(const std::filesystem::path& path);
 
-// Writes a PNG or PPM (exr: see float_image.hpp's write_exr) atomically: the bytes go to a temporary file in the same folder, which is renamed
-// over `path` only once complete, so an existing good image is never replaced by a partial
-// one. Throws std::runtime_error (with the reason) on failure, leaving no temporary behind.
-void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format);
+// The JPEG quality POV-Ray 3.7 writes when none is given.
+constexpr int default_jpeg_quality = 85;
+
+// Writes an image of one of the encoded-colour formats atomically: the bytes go to a
+// temporary file in the same folder, which is renamed over `path` only once complete, so an
+// existing good image is never replaced by a partial one. Throws std::runtime_error (with the
+// reason) on failure, leaving no temporary behind; std::invalid_argument for a float format
+// or a bit depth the format does not hold.
+void write_image(const Image& image, const std::filesystem::path& path, ImageFormat format,
+                 int jpeg_quality = default_jpeg_quality);
+
+// Loads the JPEG codec module now (read_jpeg and JPEG output otherwise load it on first use),
+// so that a program can fail before its work rather than after it.
+void load_jpeg_codec();
 
 // Checks, before rendering starts, that `path` can be written (its folder exists and is
 // writable, and `path` is not a folder). Throws InputError with the reason otherwise.

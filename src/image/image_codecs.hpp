@@ -33,7 +33,14 @@ void filter_png_rows(const std::uint16_t* in, int width, int bits, std::size_t r
 // Signature, IHDR, colour chunks, text, `idat` (one zlib stream) as IDAT chunks, IEND.
 std::vector<std::uint8_t> assemble_png(const PngHeader& header, const std::vector<std::uint8_t>& idat);
 std::vector<std::uint8_t> encode_ppm(const Image& image);
+// 8-bit images only (std::invalid_argument otherwise): TGA plain or run-length encoded
+// (tga_writer.cpp), BMP (bmp_writer.cpp), JPEG at quality 1–100 (jpeg_io.cpp, the module).
+std::vector<std::uint8_t> encode_tga(const Image& image, bool run_length);
+std::vector<std::uint8_t> encode_bmp(const Image& image);
+std::vector<std::uint8_t> encode_jpeg(const Image& image, int quality);
 std::vector<std::uint8_t> encode_exr(const FloatImage& image);
+// Radiance RGBE of an R, G, B float image (hdr_writer.cpp).
+std::vector<std::uint8_t> encode_hdr(const FloatImage& image);
 
 // The one place files are written: `bytes` go to a temporary file beside `path`, flushed,
 // then renamed over it. Throws std::runtime_error (with the reason), leaving no temporary.

@@ -6,6 +6,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -163,10 +165,119 @@ TEST(ImageFormat, FromExtensionIgnoresCase) {
 }
 
 TEST(ImageFormat, RejectsOtherExtensions) {
-  EXPECT_THROW(format_from_extension("x.jpg"), InputError);
+  EXPECT_EQ(format_from_extension("x.jpg"), ImageFormat::jpeg);
+  EXPECT_EQ(format_from_extension("x.JPEG"), ImageFormat::jpeg);
+  EXPECT_EQ(format_from_extension("x.tga"), ImageFormat::tga);  // uncompressed unless asked
+  EXPECT_EQ(format_from_extension("x.bmp"), ImageFormat::bmp);
+  EXPECT_EQ(format_from_extension("x.hdr"), ImageFormat::hdr);
+  EXPECT_THROW(format_from_extension("x.tif"), InputError);
   EXPECT_EQ(error_message([] { format_from_extension("x.xyz"); }),
-            "unsupported output format '.xyz' (use .png, .ppm or .exr)");
+            "unsupported output format '.xyz' (use .png, .ppm, .tga, .bmp, .jpg, .hdr or .exr)");
   EXPECT_THROW(format_from_extension("noextension"), InputError);
+}
+
+// ---- TGA, BMP, JPEG and Radiance HDR output (the layouts of POV-Ray 3.7's +FT, +FC, +FB,
+// +FJ and +FH files, measured on its renders).
+
+TEST_F(ImageFiles, TgaRoundTripPlainAndRunLength) {
+  // Rows with runs, lone pixels and a run longer than a packet holds.
+  Image image = noise_image(150, 4, 8, 7);
+  for (int x = 0; x < 150; ++x)
+    for (int c = 0; c < 3; ++c) image.samples[(std::size_t(1) * 150 + x) * 3 + c] = std::uint16_t(40 + c);
+  for (int x = 10; x < 14; ++x)
+    for (int c = 0; c < 3; ++c) image.samples[(std::size_t(2) * 150 + x) * 3 + c] = 200;
+  for (const auto& [format, type] : {std::pair{ImageFormat::tga, 2}, std::pair{ImageFormat::tga_rle, 10}}) {
+    write_image(image, file("a.tga"), format);
+    const Bytes bytes = read_bytes(file("a.tga"));
+    ASSERT_GT(bytes.size(), 18u + 26u);
+    EXPECT_EQ(bytes[2], type);
+    EXPECT_EQ(bytes[16], 24);    // bits per pixel
+    EXPECT_EQ(bytes[17], 0x20);  // rows from the top
+    EXPECT_EQ(std::string(bytes.end() - 18, bytes.end() - 1), "TRUEVISION-XFILE.");
+    const Image back = read_tga(file("a.tga"));
+    EXPECT_EQ(back.width, 150);
+    EXPECT_EQ(back.height, 4);
+    EXPECT_EQ(back.samples, image.samples) << int(type);
+  }
+  // Plain: BGR in order. Run-length: no packet crosses a row (a uniform 3×2 image is two runs).
+  write_image(rgb_image(3, 2, 8, std::vector<std::uint16_t>(18, 9)), file("u.tga"), ImageFormat::tga_rle);
+  const Bytes rle = read_bytes(file("u.tga"));
+  EXPECT_EQ(Bytes(rle.begin() + 18, rle.begin() + 26), (Bytes{0x82, 9, 9, 9, 0x82, 9, 9, 9}));
+  write_image(rgb_image(1, 1, 8, {1, 2, 3}), file("p.tga"), ImageFormat::tga);
+  const Bytes plain = read_bytes(file("p.tga"));
+  EXPECT_EQ(Bytes(plain.begin() + 18, plain.begin() + 21), (Bytes{3, 2, 1}));
+}
+
+TEST_F(ImageFiles, BmpLayoutAsPovRayWritesIt) {
+  // 2×2: rows padded to 8 bytes, bottom row first, BGR.
+  write_image(rgb_image(2, 2, 8, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}), file("a.bmp"), ImageFormat::bmp);
+  const Bytes bytes = read_bytes(file("a.bmp"));
+  ASSERT_EQ(bytes.size(), 54u + 16u);
+  EXPECT_EQ(bytes[0], 'B');
+  EXPECT_EQ(bytes[1], 'M');
+  EXPECT_EQ(bytes[2], 70);   // file size
+  EXPECT_EQ(bytes[10], 54);  // pixel offset
+  EXPECT_EQ(bytes[14], 40);  // BITMAPINFOHEADER
+  EXPECT_EQ(bytes[18], 2);   // width
+  EXPECT_EQ(bytes[22], 2);   // height (positive: bottom-up)
+  EXPECT_EQ(bytes[28], 24);  // bits per pixel
+  EXPECT_EQ(Bytes(bytes.begin() + 54, bytes.end()), (Bytes{9, 8, 7, 12, 11, 10, 0, 0, 3, 2, 1, 6, 5, 4, 0, 0}));
+}
+
+TEST_F(ImageFiles, HdrRoundTripFlatAndRunLength) {
+  for (const int width : {5, 40}) {  // below 8 pixels rows are flat, else run-length encoded
+    FloatImage image(width, 3, {"R", "G", "B"});
+    for (std::size_t i = 0; i < image.samples.size(); ++i) image.samples[i] = float(0.01 * double(i % 17) + (i % 5 == 0 ? 3.5 : 0.2));
+    for (int x = 0; x < width / 2; ++x) image.at(x, 1, 0) = image.at(x, 1, 1) = image.at(x, 1, 2) = 0.25f;  // runs
+    image.at(0, 2, 0) = -1.0f;  // no sign in RGBE: 0
+    write_hdr(image, file("a.hdr"));
+    const FloatImage back = read_hdr(file("a.hdr"));
+    ASSERT_EQ(back.width, width);
+    ASSERT_EQ(back.height, 3);
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < width; ++x) {
+        const float largest = std::max({image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)});
+        for (int c = 0; c < 3; ++c)  // within one step of the shared exponent's mantissa
+          EXPECT_NEAR(back.at(x, y, c), std::max(image.at(x, y, c), 0.0f), largest / 128) << x << "," << y << "," << c;
+      }
+  }
+  // POV-Ray's value of rgb <0.2, 0.3, 0.6>: mantissas 51, 76, 153, exponent 128.
+  FloatImage one(1, 1, {"R", "G", "B"});
+  one.samples = {0.2f, 0.3f, 0.6f};
+  write_hdr(one, file("b.hdr"));
+  const Bytes bytes = read_bytes(file("b.hdr"));
+  EXPECT_EQ(Bytes(bytes.end() - 4, bytes.end()), (Bytes{51, 76, 153, 128}));
+  EXPECT_EQ(std::string(bytes.begin(), bytes.begin() + 11), "#?RADIANCE\n");
+}
+
+TEST_F(ImageFiles, JpegOutputReadsBack) {
+  Image image = rgb_image(32, 16, 8, std::vector<std::uint16_t>(32 * 16 * 3));
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 32; ++x) {
+      image.samples[(std::size_t(y) * 32 + x) * 3] = std::uint16_t(x * 8);
+      image.samples[(std::size_t(y) * 32 + x) * 3 + 1] = std::uint16_t(y * 16);
+      image.samples[(std::size_t(y) * 32 + x) * 3 + 2] = 128;
+    }
+  write_image(image, file("a.jpg"), ImageFormat::jpeg);
+  const Bytes bytes = read_bytes(file("a.jpg"));
+  ASSERT_GT(bytes.size(), 4u);
+  EXPECT_EQ(bytes[0], 0xff);
+  EXPECT_EQ(bytes[1], 0xd8);
+  const Image back = read_jpeg(file("a.jpg"));
+  ASSERT_EQ(back.samples.size(), image.samples.size());
+  double error = 0;
+  for (std::size_t i = 0; i < back.samples.size(); ++i) error += std::abs(double(back.samples[i]) - image.samples[i]);
+  EXPECT_LT(error / double(back.samples.size()), 2.0);  // quality 85 on smooth ramps
+  write_image(image, file("low.jpg"), ImageFormat::jpeg, 10);
+  EXPECT_LT(read_bytes(file("low.jpg")).size(), bytes.size());
+}
+
+TEST_F(ImageFiles, EightBitFormatsRefuseSixteenBits) {
+  const Image deep = noise_image(4, 4, 16, 3);
+  for (const ImageFormat f : {ImageFormat::tga, ImageFormat::tga_rle, ImageFormat::bmp, ImageFormat::jpeg})
+    EXPECT_THROW(write_image(deep, file("x.out"), f), std::invalid_argument);
+  EXPECT_THROW(write_image(noise_image(4, 4, 8, 3), file("x.hdr"), ImageFormat::hdr), std::invalid_argument);
+  EXPECT_TRUE(folder_entries().empty());  // nothing half-written
 }
 
 // ---- PNG

@@ -120,10 +120,14 @@ ImageFormat format_from_extension(const fs::path& path) {
   const std::string extension = lowercase(path.extension().string());
   if (extension == ".png") return ImageFormat::png;
   if (extension == ".ppm") return ImageFormat::ppm;
+  if (extension == ".tga") return ImageFormat::tga;
+  if (extension == ".bmp") return ImageFormat::bmp;
+  if (extension == ".jpg" || extension == ".jpeg") return ImageFormat::jpeg;
+  if (extension == ".hdr") return ImageFormat::hdr;
   if (extension == ".exr") return ImageFormat::exr;
-  if (extension.empty())
-    throw InputError("output file " + quoted(path) + " has no extension (use .png, .ppm or .exr)");
-  throw InputError("unsupported output format '" + path.extension().string() + "' (use .png, .ppm or .exr)");
+  const char* choices = "(use .png, .ppm, .tga, .bmp, .jpg, .hdr or .exr)";
+  if (extension.empty()) throw InputError("output file " + quoted(path) + " has no extension " + choices);
+  throw InputError("unsupported output format '" + path.extension().string() + "' " + choices);
 }
 
 void check_writable(const fs::path& path) {
@@ -169,11 +173,25 @@ void write_file_atomically(const std::vector<std::uint8_t>& bytes, const fs::pat
 
 }  // namespace detail
 
-void write_image(const Image& image, const fs::path& path, ImageFormat format) {
-  if (format == ImageFormat::exr)
-    throw std::invalid_argument("write_image writes PNG and PPM; OpenEXR files are written by write_exr");
-  detail::write_file_atomically(format == ImageFormat::png ? detail::encode_png(image) : detail::encode_ppm(image),
-                                path);
+void write_image(const Image& image, const fs::path& path, ImageFormat format, int jpeg_quality) {
+  auto bytes = [&]() -> std::vector<std::uint8_t> {
+    switch (format) {
+      case ImageFormat::png: return detail::encode_png(image);
+      case ImageFormat::ppm: return detail::encode_ppm(image);
+      case ImageFormat::tga: return detail::encode_tga(image, false);
+      case ImageFormat::tga_rle: return detail::encode_tga(image, true);
+      case ImageFormat::bmp: return detail::encode_bmp(image);
+      case ImageFormat::jpeg: return detail::encode_jpeg(image, jpeg_quality);
+      case ImageFormat::hdr:
+      case ImageFormat::exr: break;
+    }
+    throw std::invalid_argument("write_image writes encoded colour; HDR and OpenEXR files are written by write_hdr and write_exr");
+  };
+  detail::write_file_atomically(bytes(), path);
+}
+
+void write_hdr(const FloatImage& image, const fs::path& path) {
+  detail::write_file_atomically(detail::encode_hdr(image), path);
 }
 
 }  // namespace solidray

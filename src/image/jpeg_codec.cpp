@@ -14,6 +14,7 @@
 
 #include <jpeglib.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <fstream>
@@ -150,8 +151,65 @@ Image decode_jpeg_file(const std::filesystem::path& path) {
   return image;
 }
 
+// Compression: every error longjmps back here (trivial locals only, as above).
+bool compress_rows(jpeg_compress_struct* info, JpegErrors* errors, const solidray::Image& image, int quality,
+                   unsigned char** buffer, unsigned long* size, unsigned char* row) {
+  if (setjmp(errors->jump)) return false;
+  jpeg_mem_dest(info, buffer, size);
+  info->image_width = static_cast<JDIMENSION>(image.width);
+  info->image_height = static_cast<JDIMENSION>(image.height);
+  info->input_components = 3;
+  info->in_color_space = JCS_RGB;
+  jpeg_set_defaults(info);
+  jpeg_set_quality(info, quality, TRUE);
+  for (int c = 0; c < info->num_components; ++c) {  // no chroma subsampling (4:4:4)
+    info->comp_info[c].h_samp_factor = 1;
+    info->comp_info[c].v_samp_factor = 1;
+  }
+  jpeg_start_compress(info, TRUE);
+  while (info->next_scanline < info->image_height) {
+    const std::size_t start = std::size_t(info->next_scanline) * image.width * 3;
+    for (std::size_t i = 0; i < std::size_t(image.width) * 3; ++i) row[i] = static_cast<unsigned char>(image.samples[start + i]);
+    JSAMPROW rows[1] = {row};
+    jpeg_write_scanlines(info, rows, 1);
+  }
+  jpeg_finish_compress(info);
+  return true;
+}
+
+struct CompressGuard {
+  jpeg_compress_struct info{};
+  unsigned char* buffer = nullptr;
+  ~CompressGuard() {
+    jpeg_destroy_compress(&info);
+    std::free(buffer);
+  }
+};
+
 }  // namespace
 }  // namespace solidray
+
+bool solidray_jpeg_encode(const solidray::Image* image, int quality, std::vector<std::uint8_t>* bytes,
+                          std::string* error) {
+  try {
+    if (image->bits != 8) throw std::invalid_argument("JPEG files hold 8 bits per channel");
+    solidray::JpegErrors errors;
+    solidray::CompressGuard guard;
+    guard.info.err = jpeg_std_error(&errors.manager);
+    errors.manager.error_exit = solidray::on_jpeg_error;
+    errors.manager.emit_message = solidray::on_jpeg_warning;
+    jpeg_create_compress(&guard.info);
+    std::vector<unsigned char> row(std::size_t(image->width) * 3);
+    unsigned long size = 0;
+    if (!solidray::compress_rows(&guard.info, &errors, *image, quality, &guard.buffer, &size, row.data()))
+      throw std::runtime_error(errors.message);
+    bytes->assign(guard.buffer, guard.buffer + size);
+    return true;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+}
 
 bool solidray_jpeg_read(const char* path, solidray::Image* image, std::string* error) {
   try {

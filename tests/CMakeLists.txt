@@ -112,6 +112,9 @@ image_test(media 240 180 49 0.001)
 # light_group: groups, a nested group, global_lights on and off, a light in a plain union
 # (identical to POV-Ray when added; 19.1 dB while light_group was skipped).
 image_test(light_group 240 180 60 0.001)
+# Two copies of a declared light_group are groups of their own (identical to POV-Ray when
+# added; 29.8 dB while the copies shared one group).
+image_test(light_group_copies 160 120 60 0.001)
 # A camera inside a hollow sphere of media (55.9 dB, 0.01 % when added; 15.6 dB before camera
 # rays started inside the objects holding the eye) and inside a glass box (identical; 13.8 dB
 # before).

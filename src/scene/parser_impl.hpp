@@ -459,6 +459,8 @@ class Parser {
   int light_groups_ = 0;  // light_group blocks read so far (each takes the next bit)
   // A light_group's end: its lights and objects take the group's bit (parser_scene.cpp).
   void finish_light_group(TokenRef keyword, ObjectDesc& group);
+  // A copy of a declared object takes new bits for the light groups it holds.
+  void give_light_groups_own_bits(TokenRef at, ObjectDesc& copy);
   SymbolTable symbols_;
   std::vector<Frame> frames_;
   std::optional<TokenRef> lookahead_;

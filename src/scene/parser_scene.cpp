@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 
 #include "scene/parser_construction.hpp"
@@ -359,6 +360,7 @@ std::optional<SceneObject> Parser::parse_object(TokenRef keyword) {
     const auto value = first->kind == TokenKind::identifier ? symbols_.find(first->text) : nullptr;
     if (value && value_as<SceneObject>(*value)) {
       object = *value_as<SceneObject>(*value);
+      if (auto* copy = std::get_if<ObjectDesc>(&object)) give_light_groups_own_bits(first, *copy);
     } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
       skip_to_block_end("object");  // warned about where it was declared
       next();
@@ -432,8 +434,60 @@ void join_light_group(ObjectDesc& object, std::uint64_t bit, bool global_lights)
 // POV-Ray's light_group: a union whose lights light only the objects in it (an inner group's
 // objects also take the outer group's lights: the outer bit goes on them too), and whose
 // objects the lights outside every group light only with `global_lights on` (off by
-// default, as POV-Ray's renders show; see join_light_group for nested groups). Each block read takes a bit of its own; copies of a
-// declared group share theirs. Up to 64 groups; more are lit as ordinary unions, warned.
+// default, as POV-Ray's renders show; see join_light_group for nested groups). Each block read
+// takes a bit of its own, and so does each copy of a declared group (give_light_groups_own_bits).
+// Up to 64 groups; more are lit as ordinary unions, warned.
+namespace {
+
+// Every light-group bit an object, its parts and its lights carry.
+std::uint64_t light_group_bits(const ObjectDesc& object) {
+  std::uint64_t bits = object.light_groups;
+  if (const auto* csg = std::get_if<CsgDesc>(&object.primitive)) {
+    for (const LightDesc& light : csg->lights) bits |= light.light_group;
+    for (const ObjectDesc& child : csg->children) bits |= light_group_bits(child);
+  }
+  return bits;
+}
+
+// Replaces each bit of `from` by the bit of the same position in `to` (old → new, 64 pairs).
+std::uint64_t remapped(std::uint64_t bits, const std::array<std::uint64_t, 64>& to) {
+  std::uint64_t out = 0;
+  for (int i = 0; i < 64; ++i)
+    if (bits >> i & 1u) out |= to[std::size_t(i)];
+  return out;
+}
+
+void remap_light_groups(ObjectDesc& object, const std::array<std::uint64_t, 64>& to) {
+  object.light_groups = remapped(object.light_groups, to);
+  if (auto* csg = std::get_if<CsgDesc>(&object.primitive)) {
+    if (!csg->lights.empty())
+      for (LightDesc& light : csg->lights.mutate()) light.light_group = remapped(light.light_group, to);
+    if (!csg->children.empty())
+      for (ObjectDesc& child : csg->children.mutate()) remap_light_groups(child, to);
+  }
+}
+
+}  // namespace
+
+// A copy of a declared object (`object { Lamp }`) that holds light groups gets groups of its
+// own: POV-Ray lights each copy's objects by that copy's lights only (two copies of a lamp
+// group do not light each other's shades). Out of bits (64 groups), the copy keeps sharing
+// its original's, with the warning finish_light_group gives.
+void Parser::give_light_groups_own_bits(TokenRef at, ObjectDesc& copy) {
+  const std::uint64_t bits = light_group_bits(copy);
+  if (bits == 0) return;
+  std::array<std::uint64_t, 64> to{};
+  for (int i = 0; i < 64; ++i) {
+    if (!(bits >> i & 1u)) continue;
+    if (light_groups_ >= 64) {
+      warn_once("light groups", at.where(), "more than 64 light_group blocks: the rest light every object, as unions would");
+      return;
+    }
+    to[std::size_t(i)] = std::uint64_t{1} << light_groups_++;
+  }
+  remap_light_groups(copy, to);
+}
+
 void Parser::finish_light_group(TokenRef keyword, ObjectDesc& group) {
   auto& csg = std::get<CsgDesc>(group.primitive);
   if (light_groups_ >= 64) {

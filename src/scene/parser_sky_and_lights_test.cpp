@@ -267,6 +267,27 @@ TEST(Lights, LightGroupsMarkTheirLightsAndObjects) {
   EXPECT_TRUE(d.objects[2].global_lights);
 }
 
+// Two copies of a declared light_group (a lamp placed twice) are two groups: each copy's
+// light lights only that copy's objects, as in POV-Ray; a copy of an object without groups
+// is untouched.
+TEST(Lights, CopiesOfALightGroupAreGroupsOfTheirOwn) {
+  const auto d = parse(
+      "#declare Lamp = light_group { light_source { <0, 1, 0>, rgb 1 } sphere { 0, 0.5 } }\n"
+      "#declare Ball = sphere { 0, 1 }\n"
+      "object { Lamp translate -2*x }\n"
+      "object { Lamp translate 2*x }\n"
+      "object { Ball }\n");
+  ASSERT_EQ(d.lights.size(), 2u);
+  ASSERT_EQ(d.objects.size(), 3u);
+  const std::uint64_t a = d.lights[0].light_group, b = d.lights[1].light_group;
+  EXPECT_NE(a, 0u);
+  EXPECT_NE(b, 0u);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(std::get<CsgDesc>(d.objects[0].primitive).children[0].light_groups, a);
+  EXPECT_EQ(std::get<CsgDesc>(d.objects[1].primitive).children[0].light_groups, b);
+  EXPECT_EQ(d.objects[2].light_groups, 0u);
+}
+
 // Bad area lights are errors at the numbers' place, never a crash or NaN pixels.
 TEST(Lights, AreaLightWithoutSamplesIsAnErrorWithItsPosition) {
   for (const char* counts : {"0, 4", "4, 0", "-2, 3"}) {

@@ -9,6 +9,7 @@ add_library(solidray_render
   media.cpp
   renderer.cpp
   sky.cpp
+  dispersion.cpp
   aov.cpp
   shading.cpp)
 target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVATE TBB::tbb)
@@ -21,6 +22,7 @@ solidray_add_tests(render_test solidray_render
   media_test.cpp
   highlight_power_test.cpp
   iridescence_test.cpp
+  dispersion_test.cpp
   optics_test.cpp
   photon_map_test.cpp
   shading_test.cpp

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/mix64.hpp"
+#include "render/dispersion.hpp"
 #include "render/fog.hpp"
 #include "render/rainbow.hpp"
 #include "render/highlight_power.hpp"
@@ -388,6 +389,73 @@ class Tracer {
     return 1 + std::pow(std::min(cos_theta, 1.0), 45 * caustics);
   }
 
+  // The interiors on the two sides of a surface of `interior` that a ray inside `inside`
+  // crosses (`leaving` it or entering), as indices; none (the atmosphere: ior 1, no
+  // dispersion) is -1. The same choice as shade_with's iors.
+  static std::pair<std::int64_t, std::int64_t> sides_of(const InteriorStack& inside, std::uint32_t interior,
+                                                         bool leaving) {
+    auto at = [&](int depth) -> std::int64_t { return depth > 0 ? std::int64_t(inside.ids[depth - 1]) : -1; };
+    if (leaving) return {interior, inside.ids[inside.size - 1] == interior ? at(inside.size - 1) : at(inside.size)};
+    return {at(inside.size), interior};
+  }
+
+  // For a scene with dispersion: a band of light (state.spectral_band) takes the band's
+  // iors of the interiors on both sides; white light that crosses a dispersive interior's
+  // surface is split (returns true, the iors left nominal).
+  [[gnu::noinline]] bool band_iors(const RayState& state, std::uint32_t interior, bool leaving, double& ior_from,
+                                   double& ior_to) const {
+    const auto [from, to] = sides_of(state.interiors, interior, leaving);
+    auto disperses = [&](std::int64_t id) { return id >= 0 && scene_.interiors[id].disperses(); };
+    if (state.spectral_band == 0) return disperses(from) || disperses(to);
+    const double x = spectral_position(state.spectral_band);
+    if (disperses(from)) ior_from = dispersed_ior(ior_from, scene_.interiors[from].dispersion, x);
+    if (disperses(to)) ior_to = dispersed_ior(ior_to, scene_.interiors[to].dispersion, x);
+    return false;
+  }
+
+  // White light through a surface of a dispersive interior, as POV-Ray 3.7 (measured,
+  // render/dispersion.hpp): N bands, N the dispersion_samples of the dispersive side (the
+  // one entered if both are), each refracted at its own iors and traced as its own ray tree
+  // (a band that meets total internal reflection is reflected, unfiltered as plain light
+  // is), tinted with the band's colour; the tints sum to white. Each band is traced with
+  // the whole ray's weight, and at the same trace level where its iors happen to be equal.
+  [[gnu::noinline]] Color dispersed_transmission(const HitFrame& frame, const Vec3& n, const RayState& state,
+                                                 const InteriorStack& beyond, std::uint32_t interior, bool leaving,
+                                                 double weight, const Color& filtered, const Vec3& reflected) {
+    const auto [from, to] = sides_of(state.interiors, interior, leaving);
+    auto ior_of = [&](std::int64_t id) { return id >= 0 ? scene_.interiors[id].ior : 1.0; };
+    auto dispersion_of = [&](std::int64_t id) { return id >= 0 ? scene_.interiors[id].dispersion : 1.0; };
+    const std::int64_t dispersive = to >= 0 && scene_.interiors[to].disperses() ? to : from;
+    const int bands = scene_.interiors[dispersive].dispersion_samples;
+    const bool deeper = state.level < scene_.max_trace_level;
+    const Vec3& p = frame.p;
+    const Vec3& d = frame.d;
+    Color sum(0.0);
+    for (int k = 0; k < bands; ++k) {
+      const std::uint16_t band = spectral_band(k, bands);
+      const double x = spectral_position(band);
+      const double eta = dispersed_ior(ior_of(from), dispersion_of(from), x) / dispersed_ior(ior_of(to), dispersion_of(to), x);
+      Color c;
+      if (eta == 1.0) {
+        ++counters_.transmitted;
+        const RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, band};
+        c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -frame.n), d}, next);
+      } else if (!deeper) {
+        continue;
+      } else if (const std::optional<Vec3> dir = refract_direction(d, n, eta)) {
+        ++counters_.transmitted;
+        const RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, band};
+        c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -frame.n), *dir}, next);
+      } else {
+        ++counters_.reflected;
+        const RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, band};
+        c = trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : frame.from, reflected}, next);
+      }
+      sum += dispersion_hue(k, bands) * c;
+    }
+    return sum;
+  }
+
   // The media of an interior, as pointers (at most media_capacity of them).
   static constexpr std::size_t media_capacity = 16;
   struct MediaList {
@@ -512,7 +580,8 @@ IrradianceSample Tracer::gather(const Vec3& p, const Vec3& n, const RayState& st
   const int depth = state.radiosity_depth;
   // Gathering rays continue the ray tree one level deeper (max_trace_level bounds what they
   // reflect), inside the same interiors, in the next bounce's tree.
-  RayState next{state.level + 1, state.weight, state.interiors, state.reflected, std::uint8_t(depth + 1)};
+  RayState next{state.level + 1, state.weight, state.interiors, state.reflected, std::uint8_t(depth + 1),
+                state.spectral_band};
   const double angle = sample_rotation(p, depth);
   const Vec3 from = offset_from_surface(p, n);
   Color sum;
@@ -744,6 +813,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     ior_from = ior_at(inside.size);
     ior_to = scene_.interiors[interior].ior;
   }
+  // Dispersion: a band of light refracts at its band's iors; white light that crosses into
+  // or out of a dispersive interior is split into bands (dispersed_transmission, below).
+  bool splits = false;
+  if (scene_.any_dispersion) [[unlikely]]
+    splits = band_iors(state, interior, leaving, ior_from, ior_to);
   const double cos_i = std::min(1.0, -dot(d, n));
 
   // The share of the mirror ray this surface adds at this angle.
@@ -860,7 +934,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   auto trace_mirror = [&](double weight) {
     ++counters_.reflected;
-    RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth};
+    RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, state.spectral_band};
     // A smooth surface's mirror ray may head through the true surface (POV-Ray traces it on
     // as it is): it leaves on the side it heads to.
     return trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : from, reflected}, next);
@@ -906,16 +980,18 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       beyond.remove(interior);
     else
       beyond.push(interior);
+    if (splits) [[unlikely]]
+      return result + dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, reflected);
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
-      RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth};
+      RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
       result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
     } else if (deeper) {
       if (refracted) {
         const Vec3& dir = *refracted;
         ++counters_.transmitted;
-        RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth};
+        RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
         result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? dir : -geometric_n), dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered

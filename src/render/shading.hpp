@@ -50,6 +50,11 @@ struct RayState {
   // 0 in the camera's ray tree; k in the tree of a k-th bounce's radiosity gathering ray
   // (recursion_limit ≤ 20; a byte that sits in the padding after `reflected`).
   std::uint8_t radiosity_depth = 0;
+  // 0: white light. Else the ray is one band of light a dispersive refraction split off
+  // (render/dispersion.hpp), and this is the band's centre x ∈ (0, 1) in the spectrum
+  // (violet to red) as x·2¹⁶: it refracts at that band's ior in every dispersive interior
+  // it meets, without splitting again. In the padding after radiosity_depth.
+  std::uint16_t spectral_band = 0;
 };
 
 struct PhotonLighting;

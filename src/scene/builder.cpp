@@ -97,6 +97,7 @@ class ShapeBuilder {
       scene_.interiors.push_back(object.interior.value_or(Interior{}));
       transform_media(scene_.interiors.back().media, parent_world);  // like the texture, below
       scene_.interior_hollow.push_back(hollow_);
+      scene_.any_dispersion |= scene_.interiors.back().disperses();
       if (!scene_.interiors.back().media.empty()) {
         if (hollow_)
           scene_.any_media = true;

@@ -64,6 +64,11 @@ struct Interior {
   // passes 1 + |cos θ|^(45·C) times the light, θ between the ray and the (perturbed)
   // normal (render/shading.cpp, transmitted_light). 0: off.
   double caustics = 0.0;
+  // `dispersion D dispersion_samples N`: refracted light split into N bands of the spectrum
+  // whose extreme violet and red iors have the ratio D (render/dispersion.hpp). 1: none.
+  double dispersion = 1.0;
+  int dispersion_samples = 7;
+  bool disperses() const { return dispersion != 1.0; }
   // The media inside (scene/media.hpp), in the order written; their effects add. Shared:
   // interiors are copied with every object that inherits one.
   std::vector<std::shared_ptr<const Media>> media;

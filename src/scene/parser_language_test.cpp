@@ -345,19 +345,20 @@ Sort_Array(A)
             "color rgb <   0.10, 0.20, 0.30>");
 }
 
-TEST(ParserStandardIncludes, UnsupportedDeclarationsWarnWhereUsed) {
+TEST(ParserStandardIncludes, GlassIncDispersion) {
   if (!fs::is_directory(standard_includes)) GTEST_SKIP() << standard_includes << " is not installed";
   const auto scene = parse(R"(#version 3.7;
 global_settings { assumed_gamma 1 }
 #include "glass.inc"
 sphere { 0, 1 interior { I_Glass_Dispersion1 } }
-sphere { 0, 1 interior { I_Glass_Dispersion1 } })");
-  // I_Glass_Dispersion1's ior is supported; its dispersion (photons' prisms) is not.
-  ASSERT_FALSE(scene.warnings.empty());
-  EXPECT_TRUE(contains(scene.warnings[0], "test.pov:4:26: warning: 'dispersion' is not supported yet")) << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "glass.inc:")) << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "in 'I_Glass_Dispersion1', declared here")) << scene.warnings[0];
-  for (const auto& w : scene.warnings) EXPECT_FALSE(contains(w, "test.pov:5:")) << w;  // once each
+sphere { 0, 1 interior { I_Glass_Dispersion2 dispersion_samples 12 } })");
+  EXPECT_TRUE(scene.warnings.empty()) << scene.warnings[0];
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_DOUBLE_EQ(scene.objects[0].interior->ior, 1.5);
+  EXPECT_DOUBLE_EQ(scene.objects[0].interior->dispersion, 1.02);
+  EXPECT_EQ(scene.objects[0].interior->dispersion_samples, 7);
+  EXPECT_DOUBLE_EQ(scene.objects[1].interior->dispersion, 1.15);
+  EXPECT_EQ(scene.objects[1].interior->dispersion_samples, 12);
 }
 
 TEST(ParserStandardIncludes, MisspeltColourNamesGetSuggestions) {

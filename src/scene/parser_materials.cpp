@@ -255,7 +255,8 @@ void Parser::parse_reflection(Finish& finish) {
   }
 }
 
-// interior { ior F  fade_distance F  fade_power F  fade_color C  caustics F  media {…}  [unsupported items] }
+// interior { ior F  fade_distance F  fade_power F  fade_color C  caustics F  dispersion F
+//            dispersion_samples N  media {…}  [unsupported items] }
 void Parser::parse_interior_body(Interior& interior) {
   expect("{", "interior");
   while (true) {
@@ -276,6 +277,19 @@ void Parser::parse_interior_body(Interior& interior) {
       const TokenRef v = peek();
       interior.caustics = parse_float("caustics");
       if (interior.caustics < 0) error(v.where(), fmt::format("caustics must not be negative, not {}", interior.caustics));
+    } else if (w == "dispersion") {
+      const TokenRef v = peek();
+      interior.dispersion = parse_float("dispersion");
+      if (!(interior.dispersion > 0))
+        error(v.where(), fmt::format("dispersion must be positive, not {}", interior.dispersion));
+    } else if (w == "dispersion_samples") {
+      // POV-Ray refuses fewer than 2 ("Dispersion samples minimum is 2"); the cap keeps the
+      // count in a ray's 16-bit band number (each sample is a whole refracted ray tree).
+      const TokenRef v = peek();
+      const double samples = parse_float("dispersion_samples");
+      if (!(samples >= 2) || samples > 65535)
+        error(v.where(), fmt::format("dispersion_samples must be from 2 to 65535, not {}", samples));
+      interior.dispersion_samples = static_cast<int>(samples);
     } else if (w == "media") {
       Media media;
       parse_media_body(media);

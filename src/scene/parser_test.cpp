@@ -534,6 +534,21 @@ TEST(ParserShapes, HeightFieldsFromGifAndPot) {
   }
 }
 
+// A warning met in an include file's declaration waits until the scene uses the
+// identifier, and is given there (once) with a note at the declaration.
+TEST(ParserInclude, UnsupportedDeclarationsWarnWhereUsed) {
+  TempDir dir;
+  dir.write("tiles.inc", "#declare Tiles =\n  pigment { pavement }\n");
+  const fs::path scene_file = dir.write("scene.pov", R"(#include "tiles.inc"
+sphere { 0, 1 pigment { Tiles } }
+sphere { 0, 1 pigment { Tiles } })");
+  const auto scene = parse_scene_file(scene_file, {});
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_TRUE(contains(scene.warnings[0], "scene.pov:2:25: warning: pigment pattern 'pavement' is not supported yet"))
+      << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "tiles.inc:2:13: note: in 'Tiles', declared here")) << scene.warnings[0];
+}
+
 TEST(ParserInclude, SearchOrderAndErrors) {
   TempDir dir;
   dir.write("scene.pov", "#include \"part.inc\"\nsphere { 0, R }");
@@ -788,13 +803,13 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     sphere { 0, 1
       normal { tiling 3 scale 0.1 }
       interior { ior 1.5 dispersion 1.1 }
-      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic }
+      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic diffuse albedo 0.5 }
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
-    sphere { 0, 2 normal { tiling 2 } interior { dispersion 1.2 } })");
+    sphere { 0, 2 normal { tiling 2 } interior { dispersion 1.2 } finish { diffuse albedo 1 } })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'tiling 3'", "'dispersion'", "'pavement'"};
+  std::vector<std::string> expected = {"'tiling 3'", "'albedo'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
@@ -956,6 +971,25 @@ TEST(ParserScene, BadInteriorAndAreaLight) {
   EXPECT_EQ(caustics.loc().column, 35u);
   EXPECT_TRUE(contains(caustics.what(), "caustics must not be negative, not -1")) << caustics.what();
   EXPECT_THROW(parse("light_source { 0, 1 area_light x, z, 0, 2 }"), InputError);
+  // POV-Ray: "Dispersion samples minimum is 2".
+  const InputError samples = parse_error("sphere { 0, 1 interior { dispersion 1.1 dispersion_samples 1 } }");
+  EXPECT_EQ(samples.loc().column, 60u);
+  EXPECT_TRUE(contains(samples.what(), "dispersion_samples must be from 2 to 65535, not 1")) << samples.what();
+  EXPECT_THROW(parse("sphere { 0, 1 interior { dispersion_samples 1e9 } }"), InputError);
+  const InputError dispersion = parse_error("sphere { 0, 1 interior { dispersion 0 } }");
+  EXPECT_TRUE(contains(dispersion.what(), "dispersion must be positive, not 0")) << dispersion.what();
+}
+
+TEST(ParserScene, InteriorDispersion) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 interior { ior 1.5 dispersion 1.1 } }
+    sphere { 0, 1 interior { dispersion_samples 3.7 dispersion 0.9 } })");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].interior->dispersion, 1.1);
+  EXPECT_EQ(scene.objects[0].interior->dispersion_samples, 7);  // POV-Ray's default
+  EXPECT_EQ(scene.objects[1].interior->dispersion, 0.9);
+  EXPECT_EQ(scene.objects[1].interior->dispersion_samples, 3);  // truncated
+  EXPECT_TRUE(scene.warnings.empty());
 }
 
 TEST(ParserScene, Superellipsoid) {

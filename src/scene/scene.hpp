@@ -139,6 +139,9 @@ struct Scene {
   // Some ray can meet media: the atmosphere, or media in a hollow object's interior (media
   // of non-hollow objects never show, as in POV-Ray). False costs rays one test.
   bool any_media = false;
+  // Some interior has dispersion (Interior::disperses): refraction splits white rays into
+  // bands of the spectrum (render/dispersion.hpp). False costs refracted rays one test.
+  bool any_dispersion = false;
   // Some light has media_attenuation on and there are atmospheric media or fogs to dim it.
   bool attenuating_lights = false;
   // any_transparent, any_media or attenuating_lights: a shadow ray that no opaque object

@@ -62,6 +62,11 @@ image_test(fog 240 180 50 0.001)
 # bow, a bow behind the camera in a mirror ball, glass and a fog in front (byte-identical
 # to POV-Ray when added).
 image_test(rainbow 240 180 50 0.001)
+# dispersion: prisms (7 and 3 bands) splitting white stripes into spectra, a ball of strong
+# dispersion (12 bands, total internal reflection inside), a dispersive ball inside a tinted
+# fading dispersive slab (bands are not split again) and glass.inc's I_Glass_Dispersion2
+# (49.9 dB when added; without dispersion 19.1 dB).
+image_test(dispersion 240 180 45 0.005)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)
@@ -327,6 +332,10 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/nurbs.pov
           ${TEST_OUT}/threads_nurbs)
 # Height fields: the grid walk, smooth normals, water_level and CSG.
+# Dispersion: every band of every pixel is traced in a fixed order, whatever the threads.
+add_test(NAME render.same_bytes_for_1_and_2_threads_dispersion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/dispersion.pov
+          ${TEST_OUT}/threads_dispersion)
 add_test(NAME render.same_bytes_for_1_and_2_threads_height_field
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/height_field.pov
           ${TEST_OUT}/threads_height_field)

@@ -176,6 +176,10 @@ noise_image_test(radiosity_rad_def 160 120 2 44 0.7)
 # solidray's own grid, so the pictures are compared blurred by 2 pixels: 56.1 dB (mean
 # colour difference 0.10) when added, 49.2 dB unblurred; without photons 29.9 dB.
 noise_image_test(photons 160 120 2 52 0.3)
+# dispersion_photons: a dispersive glass ball's caustic with coloured fringes (photons split
+# into bands as POV-Ray's), blurred by 2 pixels: 43.6 dB, mean colour difference 0.34 when
+# added (35.3 dB and 1.42 with neither rays nor photons dispersed).
+noise_image_test(dispersion_photons 160 120 2 40 0.8)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
@@ -336,6 +340,9 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
 add_test(NAME render.same_bytes_for_1_and_2_threads_dispersion
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/dispersion.pov
           ${TEST_OUT}/threads_dispersion)
+add_test(NAME render.same_bytes_for_1_and_2_threads_dispersion_photons
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/dispersion_photons.pov
+          ${TEST_OUT}/threads_dispersion_photons)
 add_test(NAME render.same_bytes_for_1_and_2_threads_height_field
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/height_field.pov
           ${TEST_OUT}/threads_height_field)

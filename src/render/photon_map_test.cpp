@@ -164,6 +164,36 @@ TEST(PhotonShooting, GlassBallFocusesNearItsFocalPoint) {
     EXPECT_NEAR(spread[i], 0.25 / std::sqrt(2.0) * std::abs(floors[i] - 0.5) / 1.5, 0.01) << floors[i];
 }
 
+// A dispersive ball splits every photon into its bands, each tinted by its colour: N times
+// the photons with (about) the same power, violet bands focused above the nominal focus and
+// red ones below it, so the floor at the nominal focus has its tightest spot in green.
+TEST(PhotonShooting, DispersiveBallSplitsPhotonsIntoBands) {
+  const PhotonLighting plain = shoot_photons(scene_from(glass_ball(0.5)));
+  std::string text = glass_ball(0.5);
+  text.replace(text.find("ior 1.5 }"), 9, "ior 1.5 dispersion 1.3 dispersion_samples 5 }");
+  const PhotonLighting dispersed = shoot_photons(scene_from(text));
+  ASSERT_GT(plain.map.size(), 1000u);
+  EXPECT_EQ(dispersed.map.size(), 5 * plain.map.size());
+  auto total = [](const PhotonLighting& l, int c) {
+    double sum = 0;
+    for (const Photon& ph : l.map.photons()) sum += ph.power[c];
+    return sum;
+  };
+  const double whites[] = {0.9938, 1.0, 0.9962};  // the bands' tints sum to this
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(total(dispersed, c) / total(plain, c), whites[c], 0.01) << c;
+  auto spread = [](const PhotonLighting& l, int c) {
+    double sum = 0, weight = 0;
+    for (const Photon& ph : l.map.photons()) {
+      sum += ph.power[c] * (ph.position[0] * ph.position[0] + ph.position[2] * ph.position[2]);
+      weight += ph.power[c];
+    }
+    return std::sqrt(sum / weight);
+  };
+  EXPECT_LT(spread(dispersed, 1), 0.7 * spread(dispersed, 0));
+  EXPECT_LT(spread(dispersed, 1), 0.7 * spread(dispersed, 2));
+  EXPECT_GT(spread(dispersed, 1), rms_spread(plain));
+}
+
 TEST(PhotonShooting, DirectLightStoresNoPhotons) {
   // A target that neither reflects nor refracts photons: they end at its surface, and the
   // floor gets none (its direct light is the shadow rays' business).

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/mix64.hpp"
+#include "render/dispersion.hpp"
 #include "render/optics.hpp"
 #include "render/shading.hpp"
 
@@ -168,9 +169,10 @@ class Shooter {
   // before the 1/cos θ of where it lands.
   double patch_area(double travelled) const { return omega_ < 0 ? -omega_ : omega_ * travelled * travelled; }
 
-  // One photon from `origin` along the unit `dir`.
+  // One photon from `origin` along the unit `dir`; `band` as RayState::spectral_band (0:
+  // white, else the band of the spectrum a dispersive refraction split it into).
   void follow(const Vec3& origin, const Vec3& dir, Color colour, double travelled, int level, bool bounced,
-              const InteriorStack& inside) {
+              const InteriorStack& inside, std::uint16_t band = 0) {
     if (++segments_ > max_segments) return;
     const Ray ray{origin, dir};
     std::optional<Hit> hit;
@@ -217,6 +219,20 @@ class Shooter {
       ior_from = ior_at(inside.size);
       ior_to = scene_.interiors[interior].ior;
     }
+    // Dispersion as for rays (render/shading.cpp): a band refracts at its band's iors, a
+    // white photon that crosses a dispersive interior's surface splits into bands.
+    std::int64_t split = -1;  // the dispersive interior whose dispersion_samples split it
+    if (scene_.any_dispersion) [[unlikely]] {
+      const auto [from, to] = interiors_across(inside, interior, leaving);
+      auto disperses = [&](std::int64_t id) { return id >= 0 && scene_.interiors[id].disperses(); };
+      if (band != 0) {
+        const double x = spectral_position(band);
+        if (disperses(from)) ior_from = dispersed_ior(ior_from, scene_.interiors[from].dispersion, x);
+        if (disperses(to)) ior_to = dispersed_ior(ior_to, scene_.interiors[to].dispersion, x);
+      } else if (disperses(to) || disperses(from)) {
+        split = disperses(to) ? to : from;
+      }
+    }
     const double cos_i = std::min(1.0, -dot(dir, ns));
     Color refl(0.0);
     if (finish.reflects()) {
@@ -239,19 +255,50 @@ class Shooter {
         else
           beyond.push(interior);
         const double eta = ior_from / ior_to;
-        const std::optional<Vec3> bent = eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, ns, eta);
-        if (bent) {
-          follow(offset_from_surface(p, -n), normalize(*bent), through, path, level + 1, true, beyond);
+        if (split >= 0) [[unlikely]] {
+          // One photon per band, its power tinted by the band's colour; the finish's
+          // reflection below is left out where the nominal ior reflects totally.
+          total_internal = eta != 1.0 && !refract_direction(dir, ns, eta);
+          disperse(p, n, ns, dir, mirrored, colour, through, path, level, inside, beyond, interior, leaving,
+                   scene_.interiors[split].dispersion_samples);
+        } else if (const std::optional<Vec3> bent =
+                       eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, ns, eta)) {
+          follow(offset_from_surface(p, -n), normalize(*bent), through, path, level + 1, true, beyond, band);
         } else {
           total_internal = true;
-          follow(offset_from_surface(p, n), mirrored, colour, path, level + 1, true, inside);
+          follow(offset_from_surface(p, n), mirrored, colour, path, level + 1, true, inside, band);
         }
       }
     }
     if (reflect && !total_internal) {
       const Color bounced_colour = colour * refl;
       if (max_component(bounced_colour) > least)
-        follow(offset_from_surface(p, n), mirrored, bounced_colour, path, level + 1, true, inside);
+        follow(offset_from_surface(p, n), mirrored, bounced_colour, path, level + 1, true, inside, band);
+    }
+  }
+
+  // A white photon's refraction through a dispersive surface: `bands` photons, band k
+  // refracted at its own iors (or reflected totally) with the power tinted by its colour.
+  [[gnu::noinline]] void disperse(const Vec3& p, const Vec3& n, const Vec3& ns, const Vec3& dir, const Vec3& mirrored,
+                                  const Color& colour, const Color& through, double path, int level,
+                                  const InteriorStack& inside, const InteriorStack& beyond, std::uint32_t interior,
+                                  bool leaving, int bands) {
+    const auto [from, to] = interiors_across(inside, interior, leaving);
+    auto ior_of = [&](std::int64_t id, double x) {
+      if (id < 0) return 1.0;
+      const Interior& i = scene_.interiors[id];
+      return i.disperses() ? dispersed_ior(i.ior, i.dispersion, x) : i.ior;
+    };
+    for (int k = 0; k < bands; ++k) {
+      const std::uint16_t band = spectral_band(k, bands);
+      const double x = spectral_position(band);
+      const double eta = ior_of(from, x) / ior_of(to, x);
+      const Color hue = dispersion_hue(k, bands);
+      const std::optional<Vec3> bent = eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, ns, eta);
+      if (bent)
+        follow(offset_from_surface(p, -n), normalize(*bent), through * hue, path, level + 1, true, beyond, band);
+      else
+        follow(offset_from_surface(p, n), mirrored, colour * hue, path, level + 1, true, inside, band);
     }
   }
 

@@ -389,22 +389,12 @@ class Tracer {
     return 1 + std::pow(std::min(cos_theta, 1.0), 45 * caustics);
   }
 
-  // The interiors on the two sides of a surface of `interior` that a ray inside `inside`
-  // crosses (`leaving` it or entering), as indices; none (the atmosphere: ior 1, no
-  // dispersion) is -1. The same choice as shade_with's iors.
-  static std::pair<std::int64_t, std::int64_t> sides_of(const InteriorStack& inside, std::uint32_t interior,
-                                                         bool leaving) {
-    auto at = [&](int depth) -> std::int64_t { return depth > 0 ? std::int64_t(inside.ids[depth - 1]) : -1; };
-    if (leaving) return {interior, inside.ids[inside.size - 1] == interior ? at(inside.size - 1) : at(inside.size)};
-    return {at(inside.size), interior};
-  }
-
   // For a scene with dispersion: a band of light (state.spectral_band) takes the band's
   // iors of the interiors on both sides; white light that crosses a dispersive interior's
   // surface is split (returns true, the iors left nominal).
   [[gnu::noinline]] bool band_iors(const RayState& state, std::uint32_t interior, bool leaving, double& ior_from,
                                    double& ior_to) const {
-    const auto [from, to] = sides_of(state.interiors, interior, leaving);
+    const auto [from, to] = interiors_across(state.interiors, interior, leaving);
     auto disperses = [&](std::int64_t id) { return id >= 0 && scene_.interiors[id].disperses(); };
     if (state.spectral_band == 0) return disperses(from) || disperses(to);
     const double x = spectral_position(state.spectral_band);
@@ -422,7 +412,7 @@ class Tracer {
   [[gnu::noinline]] Color dispersed_transmission(const HitFrame& frame, const Vec3& n, const RayState& state,
                                                  const InteriorStack& beyond, std::uint32_t interior, bool leaving,
                                                  double weight, const Color& filtered, const Vec3& reflected) {
-    const auto [from, to] = sides_of(state.interiors, interior, leaving);
+    const auto [from, to] = interiors_across(state.interiors, interior, leaving);
     auto ior_of = [&](std::int64_t id) { return id >= 0 ? scene_.interiors[id].ior : 1.0; };
     auto dispersion_of = [&](std::int64_t id) { return id >= 0 ? scene_.interiors[id].dispersion : 1.0; };
     const std::int64_t dispersive = to >= 0 && scene_.interiors[to].disperses() ? to : from;

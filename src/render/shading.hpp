@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/color.hpp"
@@ -39,6 +40,17 @@ struct InteriorStack {
       }
   }
 };
+
+// The interiors on the two sides of a surface of `interior` that a ray inside `inside`
+// crosses (`leaving` it, else entering), as (from, to) indices, -1 for none (the
+// atmosphere: ior 1, no dispersion): leaving takes out the innermost entry of `interior`,
+// so the ray comes out into the one below it if that entry was the top, else into the top.
+inline std::pair<std::int64_t, std::int64_t> interiors_across(const InteriorStack& inside, std::uint32_t interior,
+                                                              bool leaving) {
+  auto at = [&](int depth) -> std::int64_t { return depth > 0 ? std::int64_t(inside.ids[depth - 1]) : -1; };
+  if (leaving) return {interior, inside.ids[inside.size - 1] == interior ? at(inside.size - 1) : at(inside.size)};
+  return {at(inside.size), interior};
+}
 
 // Where a ray sits in the ray tree: POV-Ray's trace level (the camera ray is level 1), its
 // weight (the most it can still add to the pixel), and the interiors it is inside.

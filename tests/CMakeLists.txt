@@ -63,9 +63,9 @@ image_test(fog 240 180 50 0.001)
 # to POV-Ray when added).
 image_test(rainbow 240 180 50 0.001)
 # dispersion: prisms (7 and 3 bands) splitting white stripes into spectra, a ball of strong
-# dispersion (12 bands, total internal reflection inside), a dispersive ball inside a tinted
-# fading dispersive slab (bands are not split again) and glass.inc's I_Glass_Dispersion2
-# (49.9 dB when added; without dispersion 19.1 dB).
+# dispersion (12 bands, total internal reflection inside, Fresnel reflection), a dispersive
+# ball inside a tinted fading dispersive slab (bands are not split again) and glass.inc's
+# I_Glass_Dispersion2 (50.9 dB when added; without dispersion 19.6 dB).
 image_test(dispersion 240 180 45 0.005)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).

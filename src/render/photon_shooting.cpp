@@ -222,6 +222,7 @@ class Shooter {
     // Dispersion as for rays (render/shading.cpp): a band refracts at its band's iors, a
     // white photon that crosses a dispersive interior's surface splits into bands.
     std::int64_t split = -1;  // the dispersive interior whose dispersion_samples split it
+    const double nominal_ratio = ior_to / ior_from;  // for Fresnel, as for rays
     if (scene_.any_dispersion) [[unlikely]] {
       const auto [from, to] = interiors_across(inside, interior, leaving);
       auto disperses = [&](std::int64_t id) { return id >= 0 && scene_.interiors[id].disperses(); };
@@ -236,7 +237,7 @@ class Shooter {
     const double cos_i = std::min(1.0, -dot(dir, ns));
     Color refl(0.0);
     if (finish.reflects()) {
-      refl = mirror_share(finish, std::max(cos_i, 0.0), ior_to / ior_from);
+      refl = mirror_share(finish, std::max(cos_i, 0.0), nominal_ratio);
       if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
     }
     Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);

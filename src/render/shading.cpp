@@ -805,7 +805,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
   // Dispersion: a band of light refracts at its band's iors; white light that crosses into
   // or out of a dispersive interior is split into bands (dispersed_transmission, below).
+  // A Fresnel reflection takes the nominal iors also for a band: POV-Ray's renders of a
+  // dispersive prism with `reflection { 0.05, 1 fresnel }` match so (46.8 dB; 31.4 dB with
+  // the band's iors), as they do only with the band's iors for the refraction itself.
   bool splits = false;
+  const double nominal_ratio = ior_to / ior_from;
   if (scene_.any_dispersion) [[unlikely]]
     splits = band_iors(state, interior, leaving, ior_from, ior_to);
   const double cos_i = std::min(1.0, -dot(d, n));
@@ -814,7 +818,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const bool reflects = finish.reflects();
   Color refl(0.0);
   if (reflects) {
-    refl = mirror_share(finish, cos_i, ior_to / ior_from);
+    refl = mirror_share(finish, cos_i, nominal_ratio);
     if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
     if (finish.conserve_energy) {
       // What is reflected is not also transmitted.

@@ -3,7 +3,7 @@
 // bands of the spectrum, each at its own ior and tinted with its colour. A prism splits the
 // light of white stripes into spectra (7 bands, and 3 at its right end, a separate prism);
 // a ball of strong dispersion over a checker floor (colour fringes at its rim, total
-// internal reflection inside it), nested in nothing; a tinted fading slab with filter and
+// internal reflection inside it, Fresnel reflection at the nominal iors); a tinted fading slab with filter and
 // transmit, with a dispersive ball inside it (bands refract at the inner ball's iors for
 // their own band, not split again); and a ball of glass.inc's I_Glass_Dispersion2.
 #version 3.7;
@@ -25,7 +25,7 @@ prism { linear_sweep -0.4, 2.2, 4, <0, -0.5>, <0, 0.5>, <0.866, 0>, <0, -0.5>
 prism { linear_sweep -2.2, -0.5, 4, <0, -0.5>, <0, 0.5>, <0.866, 0>, <0, -0.5>
   rotate 90 * z translate <0, 1.8, -1.5>
   texture { Clear } interior { ior 1.5 dispersion 1.25 dispersion_samples 3 } }
-sphere { <-1.9, 0.7, -0.5>, 0.7 texture { Clear } interior { ior 1.6 dispersion 1.3 dispersion_samples 12 } }
+sphere { <-1.9, 0.7, -0.5>, 0.7 texture { Clear finish { reflection { 0.05, 1 fresnel } conserve_energy } } interior { ior 1.6 dispersion 1.3 dispersion_samples 12 } }
 box { <0.6, 0.02, -1>, <2.6, 1.2, 0>
   pigment { rgbft <1, 0.9, 0.7, 0.6, 0.3> } finish { ambient 0.05 diffuse 0.1 }
   interior { ior 1.3 dispersion 1.1 fade_distance 2 fade_power 2 fade_color <0.6, 0.8, 1> } }

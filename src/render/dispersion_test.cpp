@@ -45,7 +45,7 @@ TEST(Dispersion, HuesMatchPovRaysRenders) {
   expect_color_near(dispersion_hue(0, 3), Color(0.03951, 0.0015, 0.69441), 1e-4);
   expect_color_near(dispersion_hue(1, 3), Color(0.1593, 0.73486, 0.30179), 1e-4);
   expect_color_near(dispersion_hue(2, 3), Color(0.795, 0.26363, 0.0), 1e-4);
-  const Color seven[] = {{0.0365, 0.0, 0.20472},  {0.00299, 0.0, 0.36652}, {0.0, 0.1095, 0.32703},
+  const Color seven[] = {{0.0365, 0.0, 0.20472},      {0.00299, 0.0, 0.36652}, {0.0, 0.1095, 0.32703},
                          {0.00977, 0.36115, 0.09802}, {0.27082, 0.37867, 0.0}, {0.41669, 0.15058, 0.0},
                          {0.25696, 0.0, 0.0}};
   for (int k = 0; k < 7; ++k) expect_color_near(dispersion_hue(k, 7), seven[k], 1e-4);

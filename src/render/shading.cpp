@@ -407,7 +407,7 @@ class Tracer {
   // render/dispersion.hpp): N bands, N the dispersion_samples of the dispersive side (the
   // one entered if both are), each refracted at its own iors and traced as its own ray tree
   // (a band that meets total internal reflection is reflected, unfiltered as plain light
-  // is), tinted with the band's colour; the tints sum to white. Each band is traced with
+  // is), tinted with the band's colour; the tints sum to near-white. Each band is traced with
   // the whole ray's weight, and at the same trace level where its iors happen to be equal.
   [[gnu::noinline]] Color dispersed_transmission(const HitFrame& frame, const Vec3& n, const RayState& state,
                                                  const InteriorStack& beyond, std::uint32_t interior, bool leaving,
@@ -424,7 +424,8 @@ class Tracer {
     for (int k = 0; k < bands; ++k) {
       const std::uint16_t band = spectral_band(k, bands);
       const double x = spectral_position(band);
-      const double eta = dispersed_ior(ior_of(from), dispersion_of(from), x) / dispersed_ior(ior_of(to), dispersion_of(to), x);
+      const double eta =
+          dispersed_ior(ior_of(from), dispersion_of(from), x) / dispersed_ior(ior_of(to), dispersion_of(to), x);
       Color c;
       if (eta == 1.0) {
         ++counters_.transmitted;

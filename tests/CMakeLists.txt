@@ -62,6 +62,11 @@ image_test(fog 240 180 50 0.001)
 # bow, a bow behind the camera in a mirror ball, glass and a fog in front (byte-identical
 # to POV-Ray when added).
 image_test(rainbow 240 180 50 0.001)
+# dispersion: prisms (7 and 3 bands) splitting white stripes into spectra, a ball of strong
+# dispersion (12 bands, total internal reflection inside, Fresnel reflection), a dispersive
+# ball inside a tinted fading dispersive slab (bands are not split again) and glass.inc's
+# I_Glass_Dispersion2 (50.9 dB when added; without dispersion 19.6 dB).
+image_test(dispersion 240 180 45 0.005)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)
@@ -179,6 +184,10 @@ noise_image_test(radiosity_media_on 160 120 2 42 0.4)
 # solidray's own grid, so the pictures are compared blurred by 2 pixels: 56.1 dB (mean
 # colour difference 0.10) when added, 49.2 dB unblurred; without photons 29.9 dB.
 noise_image_test(photons 160 120 2 52 0.3)
+# dispersion_photons: a dispersive glass ball's caustic with coloured fringes (photons split
+# into bands as POV-Ray's), blurred by 2 pixels: 43.6 dB, mean colour difference 0.34 when
+# added (35.3 dB and 1.42 with neither rays nor photons dispersed).
+noise_image_test(dispersion_photons 160 120 2 40 0.8)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
@@ -335,6 +344,13 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/nurbs.pov
           ${TEST_OUT}/threads_nurbs)
 # Height fields: the grid walk, smooth normals, water_level and CSG.
+# Dispersion: every band of every pixel is traced in a fixed order, whatever the threads.
+add_test(NAME render.same_bytes_for_1_and_2_threads_dispersion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/dispersion.pov
+          ${TEST_OUT}/threads_dispersion)
+add_test(NAME render.same_bytes_for_1_and_2_threads_dispersion_photons
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/dispersion_photons.pov
+          ${TEST_OUT}/threads_dispersion_photons)
 add_test(NAME render.same_bytes_for_1_and_2_threads_height_field
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/height_field.pov
           ${TEST_OUT}/threads_height_field)

@@ -59,6 +59,9 @@ add_library(solidray_scene
   parser_user_functions.cpp
   parser_function_compiler.cpp
   internal_functions.cpp
+  internal_functions_algebraic.cpp
+  internal_functions_helix.cpp
+  internal_functions_shapes.cpp
   source_reader.cpp)
 # tinyobjloader: its header only (parser_meshes.cpp compiles the implementation), so that the
 # program does not load libtinyobjloader.so at every start; find_package still requires it.
@@ -104,7 +107,8 @@ solidray_add_tests(scene_test solidray_scene
   normal_map_test.cpp
   copy_on_write_test.cpp
   spline_test.cpp
-  function_compiler_test.cpp)
+  function_compiler_test.cpp
+  internal_functions_test.cpp)
 if(SOLIDRAY_BUILD_TESTS)
   target_link_libraries(scene_test PRIVATE solidray_image)  # image_map_test writes PNG files
 endif()

@@ -259,7 +259,7 @@ TEST(FunctionCompiler, Errors) {
 // with a warning, and the scene goes on.
 TEST(FunctionCompiler, WhatCannotBeCompiledDropsTheObject) {
   const auto scene = parse(
-      "#declare C = function { internal(0) }\n"
+      "#declare C = function { internal(999) }\n"
       "isosurface { function { C(x, y, z, 1, 1, 1, 1, 1) - 0.5 } pigment { rgb 1 } }\n"
       "isosurface { function { C(x, y, z, 1, 1, 1, 1, 1) } }\n"
       "sphere { 0, 1 }");

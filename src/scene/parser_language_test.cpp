@@ -542,7 +542,7 @@ TEST(ParserExamples, UserFunctionErrorsNameTheFunction) {
 // warning.
 TEST(ParserExamples, FunctionKindsNotEvaluatedArePlaceholders) {
   auto scene = parse(
-      "#declare I = function { internal(0) }\n"
+      "#declare I = function { internal(999) }\n"
       "#declare V = <0, 0, 0> + I(1, 2, 3);\n"
       "sphere { V, 1 }");
   const auto& s = std::get<SphereDesc>(scene.objects.at(0).primitive);

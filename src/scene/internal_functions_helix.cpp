@@ -1,0 +1,74 @@
+// functions.inc's coils: f_helix1, f_helix2 and f_spiral, as POV-Ray 3.7 evaluates them. They
+// are not true distances to a swept tube: each measures the point's offset from the coil in
+// a simple local frame (vertical, horizontal or radial, as below) with the cross-section's
+// norm, which is what POV-Ray's values show (measured at random points to 1e-9).
+
+#include <cmath>
+
+#include "scene/internal_functions_families.hpp"
+
+namespace solidray::internal_functions {
+
+namespace {
+
+// The cross-section types of the coils: the p-norm of (u, v) with p = 2/c, so that c = 0 is
+// the square (max |u|, |v|), 1 the circle, 2 the diamond (|u| + |v|) and 3 the concave
+// diamond; the values between round them off.
+double cross_section(double u, double v, double c) {
+  u = std::abs(u);
+  v = std::abs(v);
+  if (c == 0) return std::max(u, v);
+  if (c == 1) return std::sqrt(u * u + v * v);
+  if (c == 2) return u + v;
+  const double p = 2 / c;
+  return std::pow(std::pow(u, p) + std::pow(v, p), c / 2);
+}
+
+// x reduced into [−period/2, period/2).
+double wrap(double x, double period) { return x - period * std::floor(x / period + 0.5); }
+
+}  // namespace
+
+// f_helix1(x, y, z, n, k, r, R, s, c, angle): n helices of radius R, each turning by k radians
+// per unit of height, with tubes of radius r. At the point's azimuth θ = atan2(z, x) the
+// nearest helix passes at the height where k·y + θ ≡ π/n (mod 2π/n); the cross-section is
+// measured in the radial plane: u = √(x² + z²) − R across, v = (that height offset) / s up,
+// (u, v) turned by `angle` degrees, and the value is min(norm(u, v), √(x² + z²) + R) − r
+// (the cap is the distance across the axis, beyond which POV-Ray stops caring).
+double helix1(const double* a) {
+  const double n = a[3], k = a[4], r = a[5], R = a[6], s = a[7], c = a[8];
+  const double rho = std::sqrt(a[0] * a[0] + a[2] * a[2]);
+  const double phase = wrap(k * a[1] + std::atan2(a[2], a[0]) - M_PI / n, 2 * M_PI / n);
+  const double u0 = rho - R, v0 = phase / k / s;
+  const double t = a[9] * (M_PI / 180), ct = std::cos(t), st = std::sin(t);
+  const double d = cross_section(u0 * ct - v0 * st, u0 * st + v0 * ct, c);
+  return std::min(d, rho + R) - r;
+}
+
+// f_helix2(x, y, z, -, k, r, R, -, c, -): one coil of radius R turning by k radians per unit
+// of height, measured in the horizontal plane: (x, z) turned by −k·y about y, less (R, 0),
+// under the cross-section's norm, less r. POV-Ray 3.7 ignores P0, P4 and the rotation angle.
+double helix2(const double* a) {
+  const double k = a[4], r = a[5], R = a[6], c = a[8];
+  const double t = k * a[1], ct = std::cos(t), st = std::sin(t);
+  const double u = a[0] * ct + a[2] * st - R, w = -a[0] * st + a[2] * ct;
+  return cross_section(u, w, c) - r;
+}
+
+// f_spiral(x, y, z, p, r, D, -, -, c): a flat Archimedean spiral about y whose turns lie p
+// apart (r = p·(½ − θ/2π) + p·j at azimuth θ = atan2(z, x)), with tubes of radius r, cut
+// off by a sphere of radius D (POV-Ray's "outer diameter" acts as a radius): the radial
+// offset from the nearest turn and y under the cross-section's norm (capped, like f_helix1's,
+// at the distance from the centre), less r, or the distance outside the sphere where that
+// is larger.
+double spiral(const double* a) {
+  const double p = a[3], r = a[4], D = a[5], c = a[8];
+  const double x = a[0], y = a[1], z = a[2];
+  const double rho = std::sqrt(x * x + z * z);
+  const double u = wrap(rho + p * std::atan2(z, x) / (2 * M_PI) - p / 2, p);
+  const double centre = std::sqrt(rho * rho + y * y);
+  const double coil = std::min(cross_section(u, y, c), centre) - r;
+  return std::max(coil, centre - D);
+}
+
+}  // namespace solidray::internal_functions

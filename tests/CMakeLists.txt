@@ -256,6 +256,10 @@ image_test(polygons 320 240 40 0.005)
 # with POV-Ray's to 3e-8, and what differs is the shading of smooth normals on steep fields).
 image_test(height_field 320 240 45 0.005)
 image_test(isosurfaces 320 240 40 0.005)
+# functions.inc's internal functions in isosurfaces: f_helix1, f_torus2, f_superellipsoid,
+# f_heart, f_spiral, a swept f_witch_of_agnesi_2d (57.6 dB when added; the difference is at
+# silhouettes, where the root searches stop within `accuracy` of each other).
+image_test(internal_functions 320 240 45 0.005)
 # julia_fractals: quaternion sqr/cube, a slice, hypercomplex, a coarse precision: 32.9 dB,
 # 2.5 % of the pixels visibly different (silhouette and self-shadow pixels of the rough
 # surfaces, where POV-Ray's numbers differ from solidray's by ~10⁻⁷).

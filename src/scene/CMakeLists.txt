@@ -61,6 +61,7 @@ add_library(solidray_scene
   internal_functions.cpp
   internal_functions_algebraic.cpp
   internal_functions_helix.cpp
+  internal_functions_noise.cpp
   internal_functions_shapes.cpp
   source_reader.cpp)
 # tinyobjloader: its header only (parser_meshes.cpp compiles the implementation), so that the

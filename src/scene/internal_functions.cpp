@@ -21,6 +21,9 @@ constexpr InternalFunction table[] = {
     {51, "f_poly4", 8, internal_functions::poly4},
     {64, "f_spiral", 9, internal_functions::spiral},
     {68, "f_superellipsoid", 5, internal_functions::superellipsoid},
+    // Musgrave's fractal noises on solidray's noise (internal_functions_noise.cpp).
+    {29, "f_hetero_mf", 9, internal_functions::hetero_mf},
+    {59, "f_ridged_mf", 9, internal_functions::ridged_mf},
     // The algebraic surfaces and curves (internal_functions_algebraic.cpp).
     {0, "f_algbr_cyl1", 8, internal_functions::algbr_cyl1},
     {1, "f_algbr_cyl2", 8, internal_functions::algbr_cyl2},

@@ -63,6 +63,10 @@ double helix1(const double* a);
 double helix2(const double* a);
 double spiral(const double* a);
 
+// internal_functions_noise.cpp
+double hetero_mf(const double* a);
+double ridged_mf(const double* a);
+
 // internal_functions_shapes.cpp
 double poly4(const double* a);
 double superellipsoid(const double* a);

@@ -61,5 +61,45 @@ TEST(InternalFunctions, TwoDimensionalCurvesExtrudeOrSweep) {
   }
 }
 
+// The fractal noises run on solidray's noise, so only their character is POV-Ray's: the
+// mean, spread and range over 2000 points in [−20, 20]³ near those POV-Ray 3.7 gives at 400
+// (advanced/benchmark's f_ridged_mf: mean 0.126, sd 0.115, in [0, 0.476]; f_hetero_mf
+// (0.5, 2, 6, 0.5, 0.5): mean 1.37, sd 0.74, in [−0.83, 3.44]).
+TEST(InternalFunctions, FractalNoisesHavePovRaysCharacter) {
+  struct Case {
+    int number;
+    std::vector<double> parameters;
+    double mean_low, mean_high, sd_low, sd_high, low, high;
+  };
+  const Case cases[] = {
+      {59, {0.07, 2.2, 7, 0.6, 0.9, 1}, 0.08, 0.25, 0.08, 0.16, 0, 0.6},
+      {59, {0.1, 3.1, 8, 0.7, 0.8, 2}, 0.25, 0.42, 0.12, 0.22, 0, 0.85},
+      {29, {0.5, 2, 6, 0.5, 0.5, 1}, 1.0, 1.7, 0.5, 0.9, -1.5, 5},
+  };
+  for (const Case& c : cases) {
+    const InternalFunction* f = internal_function(c.number);
+    ASSERT_NE(f, nullptr);
+    double sum = 0, sum2 = 0;
+    const int n = 2000;
+    for (int i = 0; i < n; ++i) {
+      // A fixed scatter of points (a Weyl sequence), so the test is the same every run.
+      std::vector<double> a = {40 * std::fmod(i * 0.7548776662, 1.0) - 20, 40 * std::fmod(i * 0.5698402910, 1.0) - 20,
+                               40 * std::fmod(i * 0.3176, 1.0) - 20};
+      a.insert(a.end(), c.parameters.begin(), c.parameters.end());
+      const double v = f->evaluate(a.data());
+      EXPECT_EQ(v, f->evaluate(a.data()));
+      EXPECT_GE(v, c.low) << f->name;
+      EXPECT_LE(v, c.high) << f->name;
+      sum += v;
+      sum2 += v * v;
+    }
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_GT(mean, c.mean_low) << f->name;
+    EXPECT_LT(mean, c.mean_high) << f->name;
+    EXPECT_GT(sd, c.sd_low) << f->name;
+    EXPECT_LT(sd, c.sd_high) << f->name;
+  }
+}
+
 }  // namespace
 }  // namespace solidray

@@ -1,0 +1,69 @@
+// functions.inc's fractal noises f_ridged_mf and f_hetero_mf, written from
+// Musgrave's published multifractals ("Texturing & Modeling: A Procedural Approach", ch. 16)
+// on solidray's noise. That noise is not POV-Ray's lattice (scene/noise.hpp), so these
+// match POV-Ray 3.7's in character (ranges, how the parameters shape them, as measured at
+// 400 points), not in value. The signed noise is 2·noise − 1, POV-Ray's f_snoise3d, in
+// [−1, 1]; the noise generator parameter is ignored (solidray has one).
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/internal_functions_families.hpp"
+#include "scene/noise.hpp"
+
+namespace solidray::internal_functions {
+
+namespace {
+
+double signed_noise(const Vec3& p) { return 2 * noise(p) - 1; }
+
+// POV-Ray's octave counts are floats; whole octaves are summed, a fraction adds that share
+// of the next one (as Musgrave's code does). At most 64 octaves are looked at.
+int whole_octaves(double octaves) { return static_cast<int>(std::clamp(std::floor(octaves), 0.0, 64.0)); }
+
+}  // namespace
+
+// f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, -): Musgrave's ridged
+// multifractal. s₀ = (offset − |n(p)|)², and octave i (frequency λⁱ, amplitude λ^(−iH)) adds
+// sᵢ = (offset − |n(λⁱp)|)²·clamp(gain·sᵢ₋₁, 0, 1): ridges where the noise crosses zero,
+// rougher the higher they are. In [0, offset²·Σ λ^(−iH)]; POV-Ray's values span about the same.
+double ridged_mf(const double* a) {
+  const double H = a[3], lacunarity = a[4], offset = a[6], gain = a[7];
+  const int octaves = std::max(whole_octaves(a[5]), 1);
+  Vec3 p(a[0], a[1], a[2]);
+  double signal = offset - std::abs(signed_noise(p));
+  signal *= signal;
+  double result = signal, frequency = 1;
+  for (int i = 1; i < octaves; ++i) {
+    p = p * lacunarity;
+    frequency *= lacunarity;
+    const double weight = std::clamp(signal * gain, 0.0, 1.0);
+    signal = offset - std::abs(signed_noise(p));
+    signal *= signal * weight;
+    result += signal * std::pow(frequency, -H);
+  }
+  return result;
+}
+
+// f_hetero_mf(x, y, z, H, lacunarity, octaves, offset, T, -): Musgrave's heterogeneous terrain.
+// v₀ = offset + n(p), and octave i adds (offset + n(λⁱp))·λ^(−iH)·vᵢ₋₁: detail grows with
+// altitude. POV-Ray 3.7's values do not depend on T (measured), so neither do these.
+double hetero_mf(const double* a) {
+  const double H = a[3], lacunarity = a[4], octaves = std::clamp(a[5], 0.0, 64.0), offset = a[6];
+  const int whole = whole_octaves(octaves);
+  Vec3 p(a[0], a[1], a[2]);
+  double value = offset + signed_noise(p), frequency = 1;
+  for (int i = 1; i <= whole; ++i) {
+    p = p * lacunarity;
+    frequency *= lacunarity;
+    const double increment = (signed_noise(p) + offset) * std::pow(frequency, -H) * value;
+    if (i < whole) {
+      value += increment;
+    } else {
+      value += (octaves - whole) * increment;  // the fractional last octave
+    }
+  }
+  return value;
+}
+
+}  // namespace solidray::internal_functions

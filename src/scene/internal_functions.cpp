@@ -18,7 +18,10 @@ constexpr InternalFunction table[] = {
     // The coils (internal_functions_helix.cpp) and other closed forms (…_shapes.cpp).
     {25, "f_helix1", 10, internal_functions::helix1},
     {26, "f_helix2", 10, internal_functions::helix2},
+    {27, "f_hex_x", 4, internal_functions::hex_x},
+    {28, "f_hex_y", 4, internal_functions::hex_y},
     {51, "f_poly4", 8, internal_functions::poly4},
+    {63, "f_spikes_2d", 7, internal_functions::spikes_2d},
     {64, "f_spiral", 9, internal_functions::spiral},
     {68, "f_superellipsoid", 5, internal_functions::superellipsoid},
     // Musgrave's fractal noises on solidray's noise (internal_functions_noise.cpp).

@@ -68,7 +68,10 @@ double hetero_mf(const double* a);
 double ridged_mf(const double* a);
 
 // internal_functions_shapes.cpp
+double hex_x(const double* a);
+double hex_y(const double* a);
 double poly4(const double* a);
+double spikes_2d(const double* a);
 double superellipsoid(const double* a);
 
 }  // namespace solidray::internal_functions

@@ -1,6 +1,7 @@
 // functions.inc's other closed forms, as POV-Ray 3.7 evaluates them (measured at random
 // points to 1e-9).
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/internal_functions_families.hpp"
@@ -21,6 +22,49 @@ double superellipsoid(const double* a) {
   const double e = a[3], n = a[4];
   const double xy = std::pow(std::abs(a[0]), 2 / e) + std::pow(std::abs(a[1]), 2 / e);
   return 1 - std::pow(std::pow(xy, e / n) + std::pow(std::abs(a[2]), 2 / n), n / 2);
+}
+
+}  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+namespace {
+
+// The offset of (x, y) from the nearest centre of POV-Ray's hexagonal lattice in the x-y
+// plane: centres (√3·i, 3j) and (√3·(i + ½), 3j + 1.5), √3 apart. Each set is a rectangular
+// grid, where rounding finds the nearest point; the nearer of the two is the lattice's.
+Point2 hex_offset(double x, double y) {
+  const double w = std::sqrt(3.0), h = 3;
+  const double ax = x - w * std::round(x / w), ay = y - h * std::round(y / h);
+  const double bx = x - w * (std::round(x / w - 0.5) + 0.5), by = y - h * (std::round(y / h - 0.5) + 0.5);
+  if (ax * ax + ay * ay <= bx * bx + by * by) return {ax, ay};
+  return {bx, by};
+}
+
+}  // namespace
+
+// f_hex_x(x, y, z, -): hexagonal prisms along z, √3 apart: the hexagonal norm of the offset
+// from the nearest centre, max(|u|, |u/2 + v·√3/2|, |u/2 − v·√3/2|) (the cells' walls are
+// 0.866 = cos 30° from their centres).
+double hex_x(const double* a) {
+  const auto [u, v] = hex_offset(a[0], a[1]);
+  const double s = std::sqrt(3.0) / 2;
+  return std::max({std::abs(u), std::abs(u / 2 + v * s), std::abs(u / 2 - v * s)});
+}
+
+// f_hex_y(x, y, z, -): the same lattice's offsets measured across the directions turned by
+// 90°: min(|v|, |v/2 + u·√3/2|, |v/2 − u·√3/2|), zero on three lines through each centre.
+double hex_y(const double* a) {
+  const auto [u, v] = hex_offset(a[0], a[1]);
+  const double s = std::sqrt(3.0) / 2;
+  return std::min({std::abs(v), std::abs(v / 2 + u * s), std::abs(v / 2 - u * s)});
+}
+
+// f_spikes_2d(x, y, z, h, p, q, k): the height field y = h·cos(p·x)·cos(q·z)·e^(−k(x² + z²)),
+// as y minus that.
+double spikes_2d(const double* a) {
+  const double x = a[0], z = a[2];
+  return a[1] - a[3] * std::cos(a[4] * x) * std::cos(a[5] * z) * std::exp(-a[6] * (x * x + z * z));
 }
 
 }  // namespace solidray::internal_functions

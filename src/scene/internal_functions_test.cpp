@@ -1,0 +1,105 @@
+// functions.inc's internal functions against POV-Ray 3.7: the values it printed (#debug) at
+// random points and parameter sets, drawn and measured by tools/probe-internal-functions
+// (internal_functions_probes.inc), each matched to 1e-9 relative.
+
+#include "scene/internal_functions.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+namespace solidray {
+namespace {
+
+struct Probe {
+  int number;
+  std::vector<double> args;  // x, y, z, P0, …
+  double povray;
+};
+
+const Probe probes[] = {
+#include "scene/internal_functions_probes.inc"
+};
+
+TEST(InternalFunctions, GivePovRaysValues) {
+  std::set<int> seen;
+  for (const Probe& p : probes) {
+    const InternalFunction* f = internal_function(p.number);
+    ASSERT_NE(f, nullptr) << "internal(" << p.number << ")";
+    ASSERT_EQ(static_cast<std::size_t>(f->parameters), p.args.size()) << f->name;
+    seen.insert(p.number);
+    const double got = f->evaluate(p.args.data());
+    const double tolerance = 1e-9 * std::max(std::abs(p.povray), 1e-300);
+    std::string at;
+    for (double a : p.args) at += std::to_string(a) + " ";
+    EXPECT_NEAR(got, p.povray, tolerance) << f->name << "(" << at << ")";
+  }
+  EXPECT_GE(seen.size(), 50u);
+}
+
+// The "_2d" curves: with the SOR switch off they are extruded along z (z does not matter);
+// with it on, swept about y (the azimuth does not matter).
+TEST(InternalFunctions, TwoDimensionalCurvesExtrudeOrSweep) {
+  for (const int number : {0, 1, 2, 3, 15, 21, 34, 39, 50, 67, 75}) {
+    const InternalFunction* f = internal_function(number);
+    ASSERT_NE(f, nullptr) << number;
+    std::vector<double> a(f->parameters, 0.7);
+    a[1] = 5;  // the field limit of f_algbr_cyl*, harmless elsewhere
+    const int sor = f->parameters - 3;
+    a[0] = 0.4, a[1] = 0.3, a[2] = 0.2;
+    a[sor] = 0;
+    const double extruded = f->evaluate(a.data());
+    a[2] = -0.9;
+    EXPECT_DOUBLE_EQ(f->evaluate(a.data()), extruded) << f->name;
+    a[sor] = 1;
+    a[0] = 0.5, a[2] = 0;
+    const double swept = f->evaluate(a.data());
+    a[0] = 0.3, a[2] = 0.4;  // the same distance from the y axis
+    EXPECT_NEAR(f->evaluate(a.data()), swept, 1e-12) << f->name;
+  }
+}
+
+// The fractal noises run on solidray's noise, so only their character is POV-Ray's: the
+// mean, spread and range over 2000 points in [−20, 20]³ near those POV-Ray 3.7 gives at 400
+// (advanced/benchmark's f_ridged_mf: mean 0.126, sd 0.115, in [0, 0.476]; f_hetero_mf
+// (0.5, 2, 6, 0.5, 0.5): mean 1.37, sd 0.74, in [−0.83, 3.44]).
+TEST(InternalFunctions, FractalNoisesHavePovRaysCharacter) {
+  struct Case {
+    int number;
+    std::vector<double> parameters;
+    double mean_low, mean_high, sd_low, sd_high, low, high;
+  };
+  const Case cases[] = {
+      {59, {0.07, 2.2, 7, 0.6, 0.9, 1}, 0.08, 0.25, 0.08, 0.16, 0, 0.6},
+      {59, {0.1, 3.1, 8, 0.7, 0.8, 2}, 0.25, 0.42, 0.12, 0.22, 0, 0.85},
+      {29, {0.5, 2, 6, 0.5, 0.5, 1}, 1.0, 1.7, 0.5, 0.9, -1.5, 5},
+  };
+  for (const Case& c : cases) {
+    const InternalFunction* f = internal_function(c.number);
+    ASSERT_NE(f, nullptr);
+    double sum = 0, sum2 = 0;
+    const int n = 2000;
+    for (int i = 0; i < n; ++i) {
+      // A fixed scatter of points (a Weyl sequence), so the test is the same every run.
+      std::vector<double> a = {40 * std::fmod(i * 0.7548776662, 1.0) - 20, 40 * std::fmod(i * 0.5698402910, 1.0) - 20,
+                               40 * std::fmod(i * 0.3176, 1.0) - 20};
+      a.insert(a.end(), c.parameters.begin(), c.parameters.end());
+      const double v = f->evaluate(a.data());
+      EXPECT_EQ(v, f->evaluate(a.data()));
+      EXPECT_GE(v, c.low) << f->name;
+      EXPECT_LE(v, c.high) << f->name;
+      sum += v;
+      sum2 += v * v;
+    }
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_GT(mean, c.mean_low) << f->name;
+    EXPECT_LT(mean, c.mean_high) << f->name;
+    EXPECT_GT(sd, c.sd_low) << f->name;
+    EXPECT_LT(sd, c.sd_high) << f->name;
+  }
+}
+
+}  // namespace
+}  // namespace solidray

@@ -464,12 +464,22 @@ void Parser::finish_light_group(TokenRef keyword, ObjectDesc& group) {
 
 void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
   bool has_texture_statement = false;
+  // `uv_mapping` as an object modifier: every pattern of the texture written after it in
+  // this object is uv-mapped, as with `texture { uv_mapping … }`. POV-Ray refuses it after
+  // a texture ("uv_mapping must be specified before texture"), so it is applied to the
+  // whole texture before each transformation (a uv-mapped pattern does not move with the
+  // object) and once the modifiers end.
+  bool uv_mapped = false;
   while (true) {
     const TokenRef t = next();
-    if (t->is_symbol("}")) return;
+    if (t->is_symbol("}")) {
+      if (uv_mapped && object.texture) set_uv_mapping(*object.texture);
+      return;
+    }
     if (t->kind != TokenKind::identifier) error_expected("an object modifier or '}'", t);
     const std::string_view w = t->text;
     if (auto tr = parse_transform_item(t)) {
+      if (uv_mapped && object.texture) set_uv_mapping(*object.texture);
       transform_object(object, *tr);
     } else if (w == "pigment") {
       parse_pigment_body(texture_of(object).pigment);
@@ -506,6 +516,9 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
       }
       if (material.interior_texture) object.interior_texture = std::move(*material.interior_texture);
       if (material.interior) object.interior = material.interior;
+    } else if (w == "uv_mapping") {
+      if (object.texture) error(t.where(), "'uv_mapping' must come before the object's texture (as in POV-Ray)");
+      uv_mapped = true;
     } else if (w == "no_shadow") {
       object.no_shadow = true;
     } else if (w == "no_image" || w == "no_reflection") {

@@ -30,6 +30,26 @@ TEST(UvMapping, PigmentNormalAndTextureLevelKeywords) {
   EXPECT_TRUE(scene.warnings.empty());  // no "not supported" any more
 }
 
+// `uv_mapping` as an object modifier (portfolio/allobjects.pov's bicubic patches): the
+// texture written after it is uv-mapped, and the object's later transformations leave it
+// where it is; before it, POV-Ray refuses the keyword.
+TEST(UvMapping, ObjectModifierMapsTheTextureAfterIt) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 uv_mapping texture { pigment { checker scale 0.5 } normal { bumps } } scale 3 }
+    sphere { 0, 1 uv_mapping pigment { checker } }
+    sphere { 0, 1 uv_mapping })");
+  EXPECT_TRUE(texture_of(scene, 0).pigment.uv_mapping);
+  EXPECT_TRUE(texture_of(scene, 0).normal.uv_mapping);
+  EXPECT_EQ(texture_of(scene, 0).pigment.world_from_pattern.point({1, 1, 0}), Vec3(0.5, 0.5, 0));
+  EXPECT_TRUE(texture_of(scene, 1).pigment.uv_mapping);
+  EXPECT_FALSE(scene.objects.at(2).texture);
+  EXPECT_TRUE(scene.warnings.empty());
+  const InputError e = parse_error("sphere { 0, 1 pigment { checker } uv_mapping }");
+  EXPECT_TRUE(contains(e.what(), "'uv_mapping' must come before the object's texture")) << e.what();
+  EXPECT_EQ(e.loc().line, 1u);
+  EXPECT_EQ(e.loc().column, 35u);
+}
+
 // The pattern's own and its texture's transformations scale the uv map; the object's do not
 // (POV-Ray 3.7: turning or scaling a uv-mapped sphere leaves its uv where it was).
 TEST(UvMapping, ObjectTransformationsDoNotMoveAUvMappedPattern) {

@@ -99,6 +99,9 @@ image_test(lights_in_objects 200 150 85 0.001)
 # a uv-mapped ripples normal (40.0 dB when added; the rest is the ripples normal, which
 # differs from POV-Ray's about as much without uv).
 image_test(uvmap 240 180 38 0.02)
+# uv_mapping as an object modifier on a bicubic_patch, a sphere and a box (40.7 dB when added;
+# 18.5 dB while the modifier was ignored).
+image_test(uvmap_object_modifier 160 120 38 0.005)
 # Mesh textures: a mesh2 texture_list per face and per vertex, textures of single mesh
 # triangles, uv-mapped lathe, sor and mesh2 (81.5 dB when added).
 image_test(mesh_textures 240 180 70 0.001)

@@ -319,6 +319,11 @@ noise_image_test(normals 320 240 8 31 2)
 # Layered textures: filter and transmit layers over opaque ones, a declared layered texture,
 # woods.inc's T_Wood3 (51 dB when added).
 image_test(layered_textures 240 180 40 0.01)
+# Layered textures whose layers have finishes of their own: a top layer's phong over an opaque
+# stone, a floor with reflection on its filtering top layer, an opaque bottom layer's phong
+# and reflection through a red filter (52.4 dB when added; 17.1 dB when every layer took
+# one finish).
+image_test(layered_finishes 200 150 45 0.005)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -59,6 +59,42 @@ void square_to_disc(double& su, double& sv) {
   sv = 0.5 * r * std::sin(phi);
 }
 
+// The layers of a layered texture below its top one, as POV-Ray lights them (measured on
+// two-layer planes: a filtering top layer over an opaque one). Layer i's colour adds
+// sᵢ = rgbᵢ·(1 − fᵢ − tᵢ)·Tᵢ, Tᵢ the filter/transmit colour of the layers above it, lit
+// with its own ambient, diffuse and brilliance; its highlights add Tᵢ·(phong + specular)
+// of its own finish; its reflection adds in full, unweighted by Tᵢ, wherever the mirror
+// ray passes the bailout test weighted by Tᵢ's grey (a bottom `reflection 0.5` under a
+// top layer with filter 0.02 still adds half the sky). The composite pigment already
+// holds Σ sᵢ lit with the top finish, so only each layer's difference is added.
+struct LowerLayer {
+  const Finish* finish;
+  Color surface;  // sᵢ
+  Color above;    // Tᵢ
+  Color rgb;      // the layer's own colour (metallic tints)
+};
+// The layers nearest the top that get their own finish; further down they take the top's.
+constexpr std::size_t max_lower_layers = 8;
+struct LowerLayers {
+  std::array<LowerLayer, max_lower_layers> layer;
+  std::size_t count = 0;
+};
+
+// The lower layers' shares at a point, top down, until the layers above let nothing pass.
+LowerLayers lower_layers_at(const Texture& texture, const Vec3& at, const Vec3& n) {
+  LowerLayers out;
+  const std::vector<Pigment>& stack = texture.pigment.list_pigments;
+  const ColorFT top = stack.back().at(at, n);
+  Color above = top.rgb * top.filter + Color(top.transmit);
+  for (std::size_t i = stack.size() - 1; i-- > 0 && out.count < max_lower_layers;) {
+    if (max_component(above) <= 0) break;
+    const ColorFT c = stack[i].at(at, n);
+    out.layer[out.count++] = {&texture.lower_finishes[i], above * c.rgb * (1 - c.filter - c.transmit), above, c.rgb};
+    above *= c.rgb * c.filter + Color(c.transmit);
+  }
+  return out;
+}
+
 // The geometry of a hit that shading starts from, computed once per hit: texture_map
 // entries share it, and a camera packet computes it ahead, for the shadow rays it traces
 // before shading (trace_found_packet).
@@ -728,6 +764,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   Color surface = pigment.rgb * att;
   Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
 
+  // A layered texture whose lower layers have finishes of their own (settle_layer_finishes).
+  LowerLayers lower;
+  if (!texture.lower_finishes.empty()) [[unlikely]]
+    lower = lower_layers_at(texture, pigment_at, n);
+
   // The ior stack: a ray that is inside this object's interior leaves it, else enters.
   // `beyond`, the stack past the surface, is built only for a transmitted ray (below).
   const std::uint32_t interior = scene_.material_interior[material];
@@ -747,7 +788,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const double cos_i = std::min(1.0, -dot(d, n));
 
   // The share of the mirror ray this surface adds at this angle.
-  const bool reflects = finish.reflects();
+  bool reflects = finish.reflects();
+  for (std::size_t k = 0; k < lower.count; ++k) reflects = reflects || lower.layer[k].finish->reflects();
   Color refl(0.0);
   if (reflects) {
     refl = mirror_share(finish, cos_i, ior_to / ior_from);
@@ -760,6 +802,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
+  for (std::size_t k = 0; k < lower.count; ++k) {
+    const LowerLayer& layer = lower.layer[k];
+    result += layer.surface * ((layer.finish->ambient - finish.ambient) * scene_.ambient_light +
+                               (layer.finish->emission - finish.emission));
+  }
   if (indirect_) [[unlikely]]  // one test for both on the common path
     result = indirect_light(result, p, n, geometric_n, surface, finish, shape, state);
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
@@ -834,6 +881,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     if (finish.irid != 0) [[unlikely]]  // iridescence (render/iridescence.hpp); the film's thickness per light
       intensity *= irid_factor(finish, irid_thickness_at(finish, p), n_dot_l, cos_i, scene_.irid_wavelength);
     result += diffuse * surface * intensity;
+    for (std::size_t k = 0; k < lower.count; ++k) {
+      const Finish& own = *lower.layer[k].finish;
+      const double own_diffuse =
+          own.diffuse * (own.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, own.brilliance)) - finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
+      result += own_diffuse * lower.layer[k].surface * intensity;
+    }
     if (light.shadowless) continue;  // fill lights make no highlights
 
     // Highlights are the light's colour, tinted towards the pigment by `metallic`.
@@ -847,6 +900,21 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       const Vec3 h = normalize(l - d);  // Blinn's half vector between the light and the eye
       const double n_dot_h = dot(n, h);
       if (n_dot_h > 0) result += finish.specular * highlight_power(n_dot_h, specular_exponent) * highlight;
+    }
+    for (std::size_t k = 0; k < lower.count; ++k) {
+      const LowerLayer& layer = lower.layer[k];
+      const Finish& own = *layer.finish;
+      if (!(own.phong > 0) && !(own.specular > 0)) continue;
+      const Color tinted =
+          layer.above * (own.metallic > 0 ? intensity * metallic_tint(own.metallic, n_dot_l, layer.rgb) : intensity);
+      if (own.phong > 0) {
+        const double r_dot_l = dot(reflected, l);
+        if (r_dot_l > 0) result += own.phong * highlight_power(r_dot_l, own.phong_size) * tinted;
+      }
+      if (own.specular > 0) {
+        const double n_dot_h = dot(n, normalize(l - d));
+        if (n_dot_h > 0) result += own.specular * highlight_power(n_dot_h, 1.0 / own.roughness) * tinted;
+      }
     }
   }
 
@@ -884,17 +952,41 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   if (reflects && deeper && !total_internal) {
     // POV-Ray weighs a falloff-variable mirror ray by the strongest reflection the finish
     // can give, not by this angle's (checked against its renders); a Fresnel one by its own.
-    const double weight =
-        state.weight * (finish.reflection_fresnel
-                            ? max_component(refl)
-                            : std::max(max_component(finish.reflection_max), max_component(finish.reflection_min)));
-    if (weight >= scene_.adc_bailout) {
-      Color c = trace_mirror(weight);
-      if (finish.reflection_exponent != 1.0) {
-        const double e = 1.0 / finish.reflection_exponent;
-        c = Color(std::pow(std::max(c.r, 0.0), e), std::pow(std::max(c.g, 0.0), e), std::pow(std::max(c.b, 0.0), e));
+    auto mirror_weight = [&](const Finish& f, const Color& share) {
+      return state.weight * (f.reflection_fresnel ? max_component(share)
+                                                  : std::max(max_component(f.reflection_max), max_component(f.reflection_min)));
+    };
+    auto exponentiated = [](Color c, double exponent) {
+      if (exponent == 1.0) return c;
+      const double e = 1.0 / exponent;
+      return Color(std::pow(std::max(c.r, 0.0), e), std::pow(std::max(c.g, 0.0), e), std::pow(std::max(c.b, 0.0), e));
+    };
+    const double weight = mirror_weight(finish, refl);
+    if (lower.count == 0) [[likely]] {
+      if (weight >= scene_.adc_bailout) result += refl * exponentiated(trace_mirror(weight), finish.reflection_exponent);
+    } else {
+      // A layered texture: one mirror ray (the layers share the normal), added for each
+      // layer whose own mirror ray would pass the bailout (LowerLayer).
+      std::array<Color, max_lower_layers> shares;
+      std::uint32_t passing = 0;
+      double strongest = weight >= scene_.adc_bailout ? weight : 0.0;
+      for (std::size_t k = 0; k < lower.count; ++k) {
+        const LowerLayer& layer = lower.layer[k];
+        const Finish& own = *layer.finish;
+        if (!own.reflects()) continue;
+        shares[k] = mirror_share(own, cos_i, ior_to / ior_from);
+        if (own.reflection_metallic > 0) shares[k] *= metallic_tint(own.reflection_metallic, cos_i, layer.rgb);
+        const double w = mirror_weight(own, shares[k]);
+        if (w * greyscale(layer.above) < scene_.adc_bailout) continue;
+        passing |= 1u << k;
+        strongest = std::max(strongest, w);
       }
-      result += refl * c;
+      if (strongest > 0) {
+        const Color c = trace_mirror(strongest);
+        if (weight >= scene_.adc_bailout) result += refl * exponentiated(c, finish.reflection_exponent);
+        for (std::size_t k = 0; k < lower.count; ++k)
+          if (passing >> k & 1u) result += shares[k] * exponentiated(c, lower.layer[k].finish->reflection_exponent);
+      }
     }
   }
 

@@ -7,6 +7,8 @@
 #include <optional>
 #include <span>
 
+#include <fmt/format.h>
+
 #include "scene/parser.hpp"
 
 namespace solidray {
@@ -294,6 +296,40 @@ TEST(Shading, SpotlightAndParallelLights) {
   d.lights[0].position = {0, 0, -100};
   d.lights[0].point_at = {0, -100, 0};  // light along (0, −1, 1)/√2: N·L = √½
   EXPECT_NEAR(trace(build_scene(d), centre_ray, counters).r, 0.1 + 0.6 * std::sqrt(0.5), 1e-12);
+}
+
+// A layered texture lights each layer with its own finish, as POV-Ray 3.7 does (the values
+// measured on the same plane): an opaque bottom layer with phong 1 and reflection 0.5 under
+// a top layer filtering half of its colour <1, 0.2, 0.2>. Head on (n·l = r·l = 1):
+// diffuse 0.6·(top <0.5, 0.1, 0.1> + bottom 0.5·T), T = <0.5, 0.1, 0.1> what the top lets
+// through; the bottom's phong weighted by T; its reflection of the background in full.
+TEST(Shading, LayeredTextureLayersKeepTheirOwnFinishes) {
+  auto scene_with = [](double top_filter) {
+    return build_scene(parse_scene_text("test.pov", fmt::format(R"(
+      global_settings {{ ambient_light 0 }}
+      background {{ rgb <0.2, 0.4, 0.8> }}
+      light_source {{ <0, 0, -20> color 1 }}
+      plane {{ -z, 0
+        texture {{ pigment {{ rgb 0.5 }} finish {{ ambient 0 diffuse 0.6 phong 1 phong_size 5 reflection 0.5 }} }}
+        texture {{ pigment {{ rgbf <1, 0.2, 0.2, {}> }} finish {{ ambient 0 diffuse 0.6 }} }} }})", top_filter),
+                                        ParseOptions{}));
+  };
+  const Ray ray{{0, 0, -5}, {0, 0, 1}};
+  RayCounters counters;
+  Color c = trace(scene_with(0.5), ray, counters);
+  EXPECT_NEAR(c.r, 0.45 + 0.5 + 0.1, 1e-9);
+  EXPECT_NEAR(c.g, 0.09 + 0.1 + 0.2, 1e-9);
+  EXPECT_NEAR(c.b, 0.09 + 0.1 + 0.4, 1e-9);
+  // An opaque top layer hides the bottom one, its highlight and its reflection too.
+  c = trace(scene_with(0), ray, counters);
+  EXPECT_NEAR(c.r, 0.6, 1e-9);
+  EXPECT_NEAR(c.b, 0.12, 1e-9);
+  // Filter 0.015: the bottom's mirror ray weighs 0.5·grey(T) < adc_bailout (1/255) and is not
+  // traced (POV-Ray draws it from filter 0.02 on).
+  c = trace(scene_with(0.015), ray, counters);
+  EXPECT_NEAR(c.b, 0.6 * 0.2 * 0.985 + 0.6 * 0.5 * 0.003 + 0.003, 1e-9);
+  c = trace(scene_with(0.02), ray, counters);
+  EXPECT_NEAR(c.b, 0.6 * 0.2 * 0.98 + 0.6 * 0.5 * 0.004 + 0.004 + 0.4, 1e-9);
 }
 
 // A ray that leaves the scene sees the sky's layers, the last on top, over the background.

@@ -436,6 +436,7 @@ class ShapeBuilder {
   std::uint32_t add_material(const Texture& texture) {
     const auto index = static_cast<std::uint32_t>(scene_.materials.size());
     scene_.materials.push_back(texture);
+    settle_layer_finishes(scene_.materials.back());
     scene_.material_interior.push_back(interior_.value_or(0));
     scene_.material_inside.push_back(index);
     if (texture.pigment.can_transmit()) scene_.any_transparent = true;

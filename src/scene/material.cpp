@@ -179,7 +179,22 @@ void add_texture_layer(Texture& base, const Texture& layer) {
     base.pigment = std::move(stack);
   }
   base.pigment.list_pigments.push_back(layer.pigment);
+  base.lower_finishes.push_back(base.finish);
+  base.finish = layer.finish;
   if (!base.normal.active() && layer.normal.active()) base.normal = layer.normal;
+}
+
+void settle_layer_finishes(Texture& texture) {
+  for (Texture& entry : texture.map_textures) settle_layer_finishes(entry);
+  if (texture.lower_finishes.empty()) return;
+  const Finish& top = texture.finish;
+  const bool stacked = texture.pigment.kind == PatternKind::layered &&
+                       texture.pigment.list_pigments.size() == texture.lower_finishes.size() + 1;
+  const bool own_light = std::any_of(texture.lower_finishes.begin(), texture.lower_finishes.end(), [&](const Finish& f) {
+    return f.phong > 0 || f.specular > 0 || f.reflects() || f.ambient != top.ambient || f.emission != top.emission ||
+           f.diffuse != top.diffuse || f.brilliance != top.brilliance;
+  });
+  if (!stacked || !own_light) texture.lower_finishes.clear();
 }
 
 ColorFT Pigment::at(const Vec3& world_point, const Vec3& normal) const {

@@ -159,6 +159,11 @@ struct Texture {
   Pattern map_pattern;             // kind solid while not mapped
   std::vector<double> map_values;  // a value pattern's entry values, sorted; empty for a list
   std::vector<Texture> map_textures;
+  // A layered texture's layers below the top one, bottom first, each with its own finish
+  // (add_texture_layer); `finish` is then the top layer's — the one a later `finish {…}`
+  // changes, as in POV-Ray. Empty for one layer, and emptied by settle_layer_finishes
+  // where every layer would be lit alike.
+  std::vector<Finish> lower_finishes;
 
   bool mapped() const { return !map_textures.empty(); }
   // The entries to light at a world point: `first` with weight 1 − t and `second` with t
@@ -188,16 +193,22 @@ void set_uv_mapping(Texture& texture);
 bool uses_uv_mapping(const Texture& texture);
 
 // A layered texture (`texture { A } texture { B } …`, B on top of A) as one texture: its
-// pigment becomes `layered`, whose list_pigments are the layers from the bottom up. POV-Ray
-// lights each layer with its own finish and adds them, each weighted by the filter/transmit
-// colour (rgb·filter + transmit) of the layers above it. With one finish for all layers the
-// ambient and diffuse light are linear in the surface colour, so the layers composite into
-// one pigment colour Σᵢ rgbᵢ·(1 − fᵢ − tᵢ)·Πⱼ₍above i₎(rgbⱼ fⱼ + tⱼ), exactly POV-Ray's sum
-// when the bottom layer is opaque. The differences, documented: all layers use the bottom
-// layer's finish (and highlights are added once, not once per layer), the normal is the
-// bottom layer's (or the first layer's that has one), and a composite that still lets
-// light through is approximated with a scalar filter.
+// pigment becomes `layered`, whose list_pigments are the layers from the bottom up, and the
+// finishes below the top one go to lower_finishes. POV-Ray lights each layer with its own
+// finish and adds them, each weighted by the filter/transmit colour Tᵢ = Πⱼ₍above i₎(rgbⱼ fⱼ
+// + tⱼ) of the layers above it. The ambient and diffuse light are linear in the surface
+// colour, so the layers composite into one pigment colour Σᵢ rgbᵢ·(1 − fᵢ − tᵢ)·Tᵢ, lit with
+// the top finish — exactly POV-Ray's sum when the bottom layer is opaque and the finishes
+// agree; the renderer adds what a lower layer's own finish changes (shading.cpp). The
+// normal is the bottom layer's (or the first layer's that has one), and a composite that
+// still lets light through is approximated with a scalar filter.
 void add_texture_layer(Texture& base, const Texture& layer);
+// Empties lower_finishes where the layers' own finishes change nothing: no lower layer has
+// highlights or reflection, and all agree with the top in ambient, emission, diffuse and
+// brilliance (the composite pigment lit with the top finish is then exact). Also where the
+// pigment is no longer the layered stack (a later `pigment {…}` replaced it). Recurses
+// into texture_map entries.
+void settle_layer_finishes(Texture& texture);
 
 // material { texture {…} interior_texture {…} interior {…} }: any part may be absent (the
 // object keeps its own).

@@ -878,6 +878,32 @@ TEST(ParserScene, LayeredTextures) {
   EXPECT_NEAR(g.rgb.g, 1, 1e-12);
 }
 
+// The finishes of the layers below the top are kept (Texture::lower_finishes), bottom first;
+// `finish` is the top layer's, and a finish added to a declared layered texture changes
+// the top layer's (as in POV-Ray). The builder drops them where they would light alike.
+TEST(ParserScene, LayeredTexturesKeepTheLowerLayersFinishes) {
+  const auto scene = parse(R"(
+    #declare T = texture { pigment { rgb 1 } finish { phong 1 } } texture { pigment { rgbf <0, 1, 0, 0.5> } };
+    sphere { 0, 1 texture { T finish { reflection 0.25 } } }
+    sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbf <0, 1, 0, 1> } } })");
+  const Texture& t = *scene.objects[0].texture;
+  ASSERT_EQ(t.lower_finishes.size(), 1u);
+  EXPECT_EQ(t.lower_finishes[0].phong, 1.0);
+  EXPECT_EQ(t.finish.phong, 0.0);
+  EXPECT_EQ(t.finish.reflection_max, Color(0.25));
+  Texture settled = t;
+  settle_layer_finishes(settled);
+  EXPECT_EQ(settled.lower_finishes.size(), 1u);  // the bottom's phong is its own
+  Texture alike = *scene.objects[1].texture;
+  ASSERT_EQ(alike.lower_finishes.size(), 1u);
+  settle_layer_finishes(alike);
+  EXPECT_TRUE(alike.lower_finishes.empty());
+  Texture replaced = t;  // a later pigment that is no longer the stack of layers
+  replaced.pigment = Pigment{};
+  settle_layer_finishes(replaced);
+  EXPECT_TRUE(replaced.lower_finishes.empty());
+}
+
 TEST(ParserScene, BadPatternInput) {
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { brick brick_size <1, 0, 1> } }").what(), "brick_size must be positive"));
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { bozo color_map { } } }").what(), "at least one entry"));

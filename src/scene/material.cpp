@@ -53,6 +53,24 @@ const ColorMap& default_color_map(PatternKind kind) {
   }
 }
 
+const ColorMap& default_color_map(const Pattern& pattern) {
+  if (pattern.kind == PatternKind::fractal && pattern.fractal.set == FractalParams::Set::mandel &&
+      pattern.fractal.magnet == 0) [[unlikely]] {
+    // mandel's own map, fitted to POV-Ray 3.7's `pigment { mandel 256 }` against the same
+    // pattern through a grey ramp (16-bit linear renders; the fit reproduces them exactly):
+    // black at 0, cyan just past it, yellow at 0.012, magenta at 0.015, back to cyan at 0.1
+    // and cyan from there on (the set's inside, value 1, is cyan).
+    auto rgb = [](double r, double g, double b) { return ColorFT{Color(r, g, b)}; };
+    static const ColorMap mandel{{{0.0, rgb(0, 0, 0)},
+                                  {0.001, rgb(0, 1, 1)},
+                                  {0.012, rgb(1, 1, 0)},
+                                  {0.015, rgb(1, 0, 1)},
+                                  {0.1, rgb(0, 1, 1)}}};
+    return mandel;
+  }
+  return default_color_map(pattern.kind);
+}
+
 namespace {
 
 // The blend of a pigment map's two entries around v (the same search as ColorMap::at).
@@ -215,7 +233,7 @@ ColorFT Pigment::at(const Vec3& world_point, const Vec3& normal) const {
   }
   const double v = value(world_point, normal);
   if (!pigment_map.empty()) return pigment_map_at(pigment_map, v, world_point, normal);
-  return (color_map.empty() ? default_color_map(kind) : color_map).at(v);
+  return (color_map.empty() ? default_color_map(*this) : color_map).at(v);
 }
 
 bool Pigment::can_transmit() const {

@@ -106,6 +106,8 @@ struct Pigment : Pattern {
 // The colour map POV-Ray uses for a pattern given none: a grey ramp from black to white for
 // most, a pattern's own for bozo, marble, wood and agate.
 const ColorMap& default_color_map(PatternKind kind);
+// The same for a pattern as written: `mandel` (not julia or magnet) has its own map too.
+const ColorMap& default_color_map(const Pattern& pattern);
 
 // `normal { PATTERN [amount] … }`: perturbs the shading normal by the slope of a pattern.
 //  - bumps, dents, wrinkles and any other value pattern (gradient, onion, …): the normal is

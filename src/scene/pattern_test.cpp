@@ -225,6 +225,25 @@ TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
   const Color quarter = default_color_map(PatternKind::radial).at(0.25).rgb;  // POV-Ray: 0.751 1 0.249
   EXPECT_NEAR(quarter.r, 0.75, 1e-12);
   EXPECT_NEAR(quarter.b, 0.25, 1e-12);
+  // mandel's own map (POV-Ray 3.7, pigment.pov's mandel sphere): one iteration of 256 is
+  // <0.264, 1, 0.736>, four are <0.993, 0.007, 1>, the inside (1) is cyan; julia and magnet
+  // keep the grey ramp.
+  Pigment mandel;
+  mandel.kind = PatternKind::fractal;
+  const Color one = default_color_map(mandel).at(1.0 / 256).rgb;
+  EXPECT_NEAR(one.r, 0.264, 5e-4);
+  EXPECT_NEAR(one.b, 0.736, 5e-4);
+  const Color four = default_color_map(mandel).at(4.0 / 256).rgb;
+  EXPECT_NEAR(four.r, 0.993, 5e-4);
+  EXPECT_NEAR(four.g, 0.007, 5e-4);
+  EXPECT_EQ(default_color_map(mandel).at(1.0).rgb, Color(0, 1, 1));
+  EXPECT_EQ(default_color_map(mandel).at(0.0).rgb, Color(0, 0, 0));
+  Pigment julia = mandel;
+  julia.fractal.set = FractalParams::Set::julia;
+  EXPECT_EQ(default_color_map(julia).at(0.5).rgb, Color(0.5, 0.5, 0.5));
+  Pigment magnet = mandel;
+  magnet.fractal.magnet = 1;
+  EXPECT_EQ(default_color_map(magnet).at(0.5).rgb, Color(0.5, 0.5, 0.5));
 }
 
 TEST(Noise, RangeMeanAndSpread) {

@@ -277,7 +277,9 @@ class Tracer {
   // texture_map); `known` (or null) answers some of the shadow rays.
   // `uv` is the hit's uv point, where kUvMapped says the scene has uv-mapped patterns (else
   // unused: the patterns take the hit point).
-  template <bool kUvMapped>
+  // kLayered: the texture's lower layers have finishes of their own (Texture::lower_finishes);
+  // the other instantiation, which every other texture takes, compiles their code out.
+  template <bool kUvMapped, bool kLayered = false>
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                    const Texture& texture, const KnownShadows* known, const Vec3& uv);
   template <bool kUvMapped>
@@ -722,9 +724,13 @@ template <bool kUvMapped>
   return sum;
 }
 
-template <bool kUvMapped>
+template <bool kUvMapped, bool kLayered>
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                          const Texture& texture, const KnownShadows* known, const Vec3& uv) {
+  if constexpr (!kLayered) {
+    if (!texture.lower_finishes.empty()) [[unlikely]]
+      return shade_with<kUvMapped, true>(ray, hit, frame, state, texture, known, uv);
+  }
   const Shape& shape = *hit.shape;
   const std::uint32_t material = shape.attributes.material;
   const Vec3& p = frame.p;
@@ -765,9 +771,9 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
 
   // A layered texture whose lower layers have finishes of their own (settle_layer_finishes).
-  LowerLayers lower;
-  if (!texture.lower_finishes.empty()) [[unlikely]]
-    lower = lower_layers_at(texture, pigment_at, n);
+  std::optional<LowerLayers> lower_layers;
+  if constexpr (kLayered) lower_layers.emplace(lower_layers_at(texture, pigment_at, n));
+  const std::size_t lower_count = kLayered ? lower_layers->count : 0;
 
   // The ior stack: a ray that is inside this object's interior leaves it, else enters.
   // `beyond`, the stack past the surface, is built only for a transmitted ray (below).
@@ -789,7 +795,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   // The share of the mirror ray this surface adds at this angle.
   bool reflects = finish.reflects();
-  for (std::size_t k = 0; k < lower.count; ++k) reflects = reflects || lower.layer[k].finish->reflects();
+  for (std::size_t k = 0; k < lower_count; ++k) reflects = reflects || lower_layers->layer[k].finish->reflects();
   Color refl(0.0);
   if (reflects) {
     refl = mirror_share(finish, cos_i, ior_to / ior_from);
@@ -802,8 +808,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
 
   Color result = surface * finish.ambient * scene_.ambient_light + surface * finish.emission;
-  for (std::size_t k = 0; k < lower.count; ++k) {
-    const LowerLayer& layer = lower.layer[k];
+  for (std::size_t k = 0; k < lower_count; ++k) {
+    const LowerLayer& layer = lower_layers->layer[k];
     result += layer.surface * ((layer.finish->ambient - finish.ambient) * scene_.ambient_light +
                                (layer.finish->emission - finish.emission));
   }
@@ -881,11 +887,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     if (finish.irid != 0) [[unlikely]]  // iridescence (render/iridescence.hpp); the film's thickness per light
       intensity *= irid_factor(finish, irid_thickness_at(finish, p), n_dot_l, cos_i, scene_.irid_wavelength);
     result += diffuse * surface * intensity;
-    for (std::size_t k = 0; k < lower.count; ++k) {
-      const Finish& own = *lower.layer[k].finish;
+    for (std::size_t k = 0; k < lower_count; ++k) {
+      const Finish& own = *lower_layers->layer[k].finish;
       const double own_diffuse =
           own.diffuse * (own.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, own.brilliance)) - finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
-      result += own_diffuse * lower.layer[k].surface * intensity;
+      result += own_diffuse * lower_layers->layer[k].surface * intensity;
     }
     if (light.shadowless) continue;  // fill lights make no highlights
 
@@ -901,8 +907,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       const double n_dot_h = dot(n, h);
       if (n_dot_h > 0) result += finish.specular * highlight_power(n_dot_h, specular_exponent) * highlight;
     }
-    for (std::size_t k = 0; k < lower.count; ++k) {
-      const LowerLayer& layer = lower.layer[k];
+    for (std::size_t k = 0; k < lower_count; ++k) {
+      const LowerLayer& layer = lower_layers->layer[k];
       const Finish& own = *layer.finish;
       if (!(own.phong > 0) && !(own.specular > 0)) continue;
       const Color tinted =
@@ -962,16 +968,20 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       return Color(std::pow(std::max(c.r, 0.0), e), std::pow(std::max(c.g, 0.0), e), std::pow(std::max(c.b, 0.0), e));
     };
     const double weight = mirror_weight(finish, refl);
-    if (lower.count == 0) [[likely]] {
-      if (weight >= scene_.adc_bailout) result += refl * exponentiated(trace_mirror(weight), finish.reflection_exponent);
+    if constexpr (!kLayered) {
+      if (weight >= scene_.adc_bailout) {
+        Color c = trace_mirror(weight);
+        if (finish.reflection_exponent != 1.0) c = exponentiated(c, finish.reflection_exponent);
+        result += refl * c;
+      }
     } else {
       // A layered texture: one mirror ray (the layers share the normal), added for each
       // layer whose own mirror ray would pass the bailout (LowerLayer).
       std::array<Color, max_lower_layers> shares;
       std::uint32_t passing = 0;
       double strongest = weight >= scene_.adc_bailout ? weight : 0.0;
-      for (std::size_t k = 0; k < lower.count; ++k) {
-        const LowerLayer& layer = lower.layer[k];
+      for (std::size_t k = 0; k < lower_count; ++k) {
+        const LowerLayer& layer = lower_layers->layer[k];
         const Finish& own = *layer.finish;
         if (!own.reflects()) continue;
         shares[k] = mirror_share(own, cos_i, ior_to / ior_from);
@@ -984,8 +994,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       if (strongest > 0) {
         const Color c = trace_mirror(strongest);
         if (weight >= scene_.adc_bailout) result += refl * exponentiated(c, finish.reflection_exponent);
-        for (std::size_t k = 0; k < lower.count; ++k)
-          if (passing >> k & 1u) result += shares[k] * exponentiated(c, lower.layer[k].finish->reflection_exponent);
+        for (std::size_t k = 0; k < lower_count; ++k)
+          if (passing >> k & 1u) result += shares[k] * exponentiated(c, lower_layers->layer[k].finish->reflection_exponent);
       }
     }
   }

@@ -104,6 +104,9 @@ image_test(lights_in_objects 200 150 85 0.001)
 # a uv-mapped ripples normal (40.0 dB when added; the rest is the ripples normal, which
 # differs from POV-Ray's about as much without uv).
 image_test(uvmap 240 180 38 0.02)
+# uv_mapping as an object modifier on a bicubic_patch, a sphere and a box (40.7 dB when added;
+# 18.5 dB while the modifier was ignored).
+image_test(uvmap_object_modifier 160 120 38 0.005)
 # Mesh textures: a mesh2 texture_list per face and per vertex, textures of single mesh
 # triangles, uv-mapped lathe, sor and mesh2 (81.5 dB when added).
 image_test(mesh_textures 240 180 70 0.001)
@@ -337,6 +340,11 @@ noise_image_test(normals 320 240 8 31 2)
 # Layered textures: filter and transmit layers over opaque ones, a declared layered texture,
 # woods.inc's T_Wood3 (51 dB when added).
 image_test(layered_textures 240 180 40 0.01)
+# Layered textures whose layers have finishes of their own: a top layer's phong over an opaque
+# stone, a floor with reflection on its filtering top layer, an opaque bottom layer's phong
+# and reflection through a red filter (52.4 dB when added; 17.1 dB when every layer took
+# one finish).
+image_test(layered_finishes 200 150 45 0.005)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -9,6 +9,7 @@ add_library(solidray_scene
   warp.cpp
   cube_patterns.cpp
   block_patterns.cpp
+  tiling.cpp
   density_file.cpp
   slope_pattern.cpp
   facets_normal.cpp
@@ -75,6 +76,7 @@ solidray_add_tests(scene_test solidray_scene
   warp_test.cpp
   cube_patterns_test.cpp
   block_patterns_test.cpp
+  tiling_test.cpp
   density_file_test.cpp
   slope_pattern_test.cpp
   facets_normal_test.cpp

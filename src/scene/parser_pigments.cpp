@@ -11,6 +11,7 @@
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
+#include "scene/tiling.hpp"
 
 namespace solidray {
 
@@ -277,9 +278,10 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
     const double n = parse_float("the tiling's number");
     if (!(n >= 1 && n < 28)) error(at, fmt::format("tiling takes a number from 1 to 27, not {}", n));
     pattern.tiling_type = static_cast<int>(n);
-    if (pattern.tiling_type != 1 && !warned("tiling"))
+    if (!tiling_supported(pattern.tiling_type) && !warned("tiling"))
       warn_once("tiling", at,
-                fmt::format("'tiling {}' is not supported yet (only tiling 1 is); its value is 0.5 everywhere",
+                fmt::format("'tiling {}' is not supported yet (tilings 25 to 27 are not drawn); its value is 0.5 "
+                            "everywhere",
                             pattern.tiling_type));
   } else if (pattern.kind == PatternKind::density_file) {
     parse_density_file(pattern);

@@ -786,15 +786,15 @@ TEST(ParserScene, ObjectsAndLightsCanBeDeclared) {
 TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
   const auto scene = parse(R"(
     sphere { 0, 1
-      normal { tiling 3 scale 0.1 }
+      normal { tiling 25 scale 0.1 }
       interior { ior 1.5 dispersion 1.1 }
       finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic }
       pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
-    sphere { 0, 2 normal { tiling 2 } interior { dispersion 1.2 } })");
+    sphere { 0, 2 normal { tiling 26 } interior { dispersion 1.2 } })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'tiling 3'", "'dispersion'", "'pavement'"};
+  std::vector<std::string> expected = {"'tiling 25'", "'dispersion'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];

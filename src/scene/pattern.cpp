@@ -15,6 +15,7 @@
 #include "scene/material.hpp"
 #include "scene/material_map.hpp"
 #include "scene/noise_patterns.hpp"
+#include "scene/tiling.hpp"
 
 namespace solidray {
 
@@ -137,13 +138,8 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
     }
     case PatternKind::function:
       return pattern.function ? (*pattern.function)(p.x, p.y, p.z) : 0;
-    case PatternKind::tiling: {
-      if (pattern.tiling_type != 1) return 0.5;
-      // Squares of unit side on the x–z plane: the Chebyshev distance from the square's
-      // centre, doubled (measured from POV-Ray's 16-bit renders of a grey map).
-      const double dx = p.x - std::floor(p.x) - 0.5, dz = p.z - std::floor(p.z) - 0.5;
-      return 2 * std::max(std::abs(dx), std::abs(dz));
-    }
+    case PatternKind::tiling:
+      return tiling_value(pattern.tiling_type, p);  // tiling.hpp
     case PatternKind::spiral1: {
       // Unwrapped (shape_value reduces it as POV-Ray does, modulo 1.00001): fitted to
       // POV-Ray's pattern function to 6·10⁻⁵ at 40 points.

@@ -48,8 +48,8 @@ enum class PatternKind {
   spiral1,
   // spiral2 N: spiral1's sum z + r + N·θ/2π folded by a triangle wave, plus the same fold of r
   spiral2,
-  // tiling N: POV-Ray's tilings of the x–z plane; only tiling 1 (squares) is drawn:
-  // 2·max(|x − ⌊x⌋ − ½|, |z − ⌊z⌋ − ½|), 0 at each unit square's centre, 1 on its edges
+  // tiling N: POV-Ray's tilings of the x–z plane by polygons, bevelled from k/N at a tile's
+  // centre to (k + 1)/N on its edges (tiling.hpp); tilings 25–27 are not drawn (0.5)
   tiling,
   // density_file df3 "file": the voxels of a DF3 file in the unit cube (density_file.hpp)
   density_file,

@@ -333,7 +333,7 @@ namespace {
 
 // tiling 1: 2·max(|dx|, |dz|) from each unit square's centre on the x–z plane (POV-Ray's
 // 16-bit renders: 0.025 at (0.5125, 0.4875), 0.475 at (1.2625, −0.2625)); y does not matter.
-// Other tilings are not drawn: 0.5 everywhere.
+// Tilings 25–27 (Penrose) are not drawn: 0.5 everywhere (the others: tiling_test.cpp).
 TEST(Pattern, TilingOneIsTheChebyshevDistanceFromEachSquaresCentre) {
   Pattern t;
   t.kind = PatternKind::tiling;
@@ -341,7 +341,7 @@ TEST(Pattern, TilingOneIsTheChebyshevDistanceFromEachSquaresCentre) {
   EXPECT_NEAR(raw_pattern_value(t, {1.2625, -7, -0.2625}), 0.475, 1e-12);
   EXPECT_NEAR(raw_pattern_value(t, {0.0125, 0, 0.6}), 0.975, 1e-12);
   EXPECT_NEAR(raw_pattern_value(t, {0.5, 0, 0.5}), 0, 1e-12);
-  t.tiling_type = 3;
+  t.tiling_type = 25;
   EXPECT_EQ(raw_pattern_value(t, {0.1, 0, 0.2}), 0.5);
 }
 

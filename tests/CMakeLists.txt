@@ -71,8 +71,10 @@ image_test(double_illuminate 160 120 50 0.001)
 image_test(average_maps 160 120 50 0.001)
 # material_map: palette indices and red samples choosing textures (modulo the count), once, map_type 1.
 image_test(material_map 160 120 50 0.001)
-# tiling 1: squares on the x–z plane through colour maps (the other tilings are not drawn yet).
+# tiling 1: squares on the x–z plane through colour maps.
 image_test(tiling 160 120 50 0.001)
+# tilings 2 … 24: twelve of them on flat boxes (98.7 dB when added: only rounding differs).
+image_test(tilings 320 240 60 0.001)
 # negative_transmit: a negative transmit takes the background away (transmitfx.pov's
 # trick; 16.8 dB before, when such surfaces were opaque; 89.7 dB when added).
 image_test(negative_transmit 160 120 50 0.001)

@@ -230,7 +230,9 @@ std::array<Tiling, 28> make_tilings() {
   // 13: squares of side √2 (kind 0) on a 2√2 grid; between them isosceles trapezoids of
   // height √2/2 with 45° ends, in pairs back to back: the pairs between squares side by side
   // (kind 2) upright, the others (kind 1) lying, four trapezoid corners meeting at each
-  // point of the grid (i, j)·2√2.
+  // point of the grid (i, j)·2√2. The lying ones come first: on a diagonal edge, where an
+  // upright and a lying trapezoid meet, POV-Ray's value is more often the lying one's (its
+  // choice there follows rounding; a render's pixels exactly on those edges still differ).
   // 14: the same, each trapezoid of a pair its own kind: upright left 0 and right 1, lying
   // upper 2 and lower 3; the squares are kind 4.
   {
@@ -239,10 +241,10 @@ std::array<Tiling, 28> make_tilings() {
       const bool five = n == 14;
       t[n] = make_tiling({period, 0}, {0, period}, five ? 5 : 3,
                          {{five ? 4 : 0, rect(r, r, 3 * r, 3 * r)},
-                          {five ? 0 : 2, {{0, 0}, {0, period}, {-r, 3 * r}, {-r, r}}},
-                          {five ? 1 : 2, {{0, 0}, {r, r}, {r, 3 * r}, {0, period}}},
                           {five ? 2 : 1, {{0, 0}, {r, r}, {3 * r, r}, {period, 0}}},
-                          {five ? 3 : 1, {{0, 0}, {period, 0}, {3 * r, -r}, {r, -r}}}});
+                          {five ? 3 : 1, {{0, 0}, {period, 0}, {3 * r, -r}, {r, -r}}},
+                          {five ? 0 : 2, {{0, 0}, {0, period}, {-r, 3 * r}, {-r, r}}},
+                          {five ? 1 : 2, {{0, 0}, {r, r}, {r, 3 * r}, {0, period}}}});
     }
   }
   // 15: unit squares (kind 0) and 2 × 2 squares (kind 1), the Pythagorean tiling.

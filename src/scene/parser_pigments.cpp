@@ -21,7 +21,7 @@ namespace {
 // mean of POV-Ray's default grey colour map) and the rest of its block is skipped.
 bool is_unsupported_pattern(std::string_view w) {
   static const std::set<std::string, std::less<>> patterns = {
-      "facets", "pavement"};
+      "facets"};
   return patterns.contains(w);
 }
 
@@ -40,7 +40,8 @@ std::optional<PatternKind> value_pattern(std::string_view w) {
       {"mandel", PatternKind::fractal},    {"julia", PatternKind::fractal},       {"magnet", PatternKind::fractal},
       {"pigment_pattern", PatternKind::pigment_pattern}, {"quilted", PatternKind::quilted},
       {"cells", PatternKind::cells},       {"slope", PatternKind::slope},         {"spiral2", PatternKind::spiral2},
-      {"density_file", PatternKind::density_file}, {"tiling", PatternKind::tiling}};
+      {"density_file", PatternKind::density_file}, {"tiling", PatternKind::tiling},
+      {"pavement", PatternKind::pavement}};
   const auto it = patterns.find(w);
   if (it == patterns.end()) return std::nullopt;
   return it->second;
@@ -374,6 +375,47 @@ bool Parser::parse_pattern_modifier(Pattern& pattern) {
     } else {
       pattern.fractal.interior = static_cast<int>(type);
       pattern.fractal.interior_factor = factor;
+    }
+    return true;
+  }
+  if (pattern.kind == PatternKind::pavement && (w == "number_of_sides" || w == "number_of_tiles" || w == "pattern" ||
+                                                 w == "exterior" || w == "interior" || w == "form")) {
+    // pavement's modifiers, checked against POV-Ray's table of how many patterns each number
+    // of sides and tiles has (number_of_sides and number_of_tiles must come before pattern).
+    next();
+    const Where at = peek().where();
+    const double v = parse_float(fmt::format("pavement's {}", w));
+    if (v != std::floor(v)) error(at, fmt::format("pavement's {} is a whole number, not {}", w, v));
+    if (w == "number_of_sides") {
+      if (v != 3 && v != 4 && v != 6) error(at, fmt::format("pavement's number_of_sides is 3, 4 or 6, not {}", v));
+      pattern.pavement_sides = static_cast<int>(v);
+    } else if (w == "number_of_tiles") {
+      const int most = pattern.pavement_sides == 6 ? 5 : 6;
+      if (v < 1 || v > most)
+        error(at, fmt::format("pavement's number_of_tiles is from 1 to {} with {} sides, not {}", most,
+                              pattern.pavement_sides, v));
+      pattern.pavement_tiles = static_cast<int>(v);
+      if (!pavement_supported(pattern.pavement_sides, pattern.pavement_tiles) && !warned("pavement"))
+        warn_once("pavement", at,
+                  fmt::format("'pavement' with {} sides and number_of_tiles {} is not supported yet (drawn: 1 tile, "
+                              "or 2 with 3 or 4 sides); its value is 0.5 everywhere",
+                              pattern.pavement_sides, pattern.pavement_tiles));
+    } else if (w == "pattern") {
+      // POV-Ray 3.7's counts of polyforms (sides 3, 4, 6; tiles 1 … 6).
+      static constexpr int counts[7][7] = {{}, {}, {}, {0, 1, 1, 1, 3, 4, 12}, {0, 1, 1, 2, 5, 12, 35}, {}, {0, 1, 1, 3, 7, 22, 0}};
+      const int most = counts[pattern.pavement_sides][pattern.pavement_tiles];
+      if (v < 1 || v > most)
+        error(at, fmt::format("pavement with {} sides and {} tiles has patterns 1 to {}, not {}", pattern.pavement_sides,
+                              pattern.pavement_tiles, most, v));
+    } else {
+      const int most = w == "form" && pattern.pavement_sides == 4 ? 3 : 2;
+      if (v < 0 || v > most) error(at, fmt::format("pavement's {} is from 0 to {}, not {}", w, most, v));
+      // The corner shapes: exterior (triangles, squares) and form (hexagons) change single
+      // cells' corners in POV-Ray; interior only matters for tiles of several cells.
+      const bool matters = (w == "exterior" && pattern.pavement_sides != 6) || (w == "form" && pattern.pavement_sides == 6);
+      if (v != 0 && matters && !warned("pavement corners"))
+        warn_once("pavement corners", at,
+                  fmt::format("pavement's {} {} is not supported yet: the corners are drawn sharp ({} 0)", w, v, w));
     }
     return true;
   }

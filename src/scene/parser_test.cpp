@@ -789,7 +789,7 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
       normal { tiling 25 scale 0.1 }
       interior { ior 1.5 dispersion 1.1 }
       finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic }
-      pigment { pavement color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
+      pigment { pavement number_of_tiles 4 color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
     sphere { 0, 2 normal { tiling 26 } interior { dispersion 1.2 } })");
@@ -800,7 +800,9 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];
   EXPECT_TRUE(contains(scene.warnings[0], "test.pov:3:23: warning: ")) << scene.warnings[0];
   EXPECT_EQ(scene.objects[0].texture->finish.phong, 1);
-  EXPECT_EQ(scene.objects[0].texture->pigment.colors[0], (ColorFT{Color(0.5), 0, 0}));
+  // pavement with 4 tiles is read (its value 0.5 through the map), its turbulence too.
+  EXPECT_EQ(scene.objects[0].texture->pigment.kind, PatternKind::pavement);
+  EXPECT_EQ(scene.objects[0].texture->pigment.pavement_tiles, 4);
   EXPECT_EQ(scene.objects[0].interior->ior, 1.5);
 }
 

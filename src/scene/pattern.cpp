@@ -140,6 +140,8 @@ double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
       return pattern.function ? (*pattern.function)(p.x, p.y, p.z) : 0;
     case PatternKind::tiling:
       return tiling_value(pattern.tiling_type, p);  // tiling.hpp
+    case PatternKind::pavement:
+      return pavement_value(pattern.pavement_sides, pattern.pavement_tiles, p);
     case PatternKind::spiral1: {
       // Unwrapped (shape_value reduces it as POV-Ray does, modulo 1.00001): fitted to
       // POV-Ray's pattern function to 6·10⁻⁵ at 40 points.

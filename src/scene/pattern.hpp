@@ -51,6 +51,9 @@ enum class PatternKind {
   // tiling N: POV-Ray's tilings of the x–z plane by polygons, bevelled from k/N at a tile's
   // centre to (k + 1)/N on its edges (tiling.hpp); tilings 25–27 are not drawn (0.5)
   tiling,
+  // pavement: the plane paved with polyforms of triangles, squares or hexagons (tiling.hpp);
+  // only single cells are drawn (other numbers of tiles: 0.5)
+  pavement,
   // density_file df3 "file": the voxels of a DF3 file in the unit cube (density_file.hpp)
   density_file,
   // mandel, julia, magnet: the fractal of the x-y plane (fractal_pattern.hpp)
@@ -105,6 +108,7 @@ struct Pattern {
   std::shared_ptr<const FunctionProgram> function;  // the function pattern's, of x, y, z
   int spiral_arms = 0;                               // spiral1, spiral2 (truncated as in POV-Ray)
   int tiling_type = 1;                               // tiling: 1 … 27
+  int pavement_sides = 3, pavement_tiles = 1;        // pavement: number_of_sides, number_of_tiles
   std::shared_ptr<const DensityGrid> density_grid;   // density_file
   int density_interpolate = 0;                       // density_file: 0 nearest, 1 trilinear, 2 tricubic
   FractalParams fractal;                             // mandel, julia, magnet

@@ -94,9 +94,9 @@ TEST(TextureMap, BadInputIsAnErrorAtItsPlace) {
 }
 
 TEST(TextureMap, AfterAnUnsupportedPatternItIsIgnoredWithAWarning) {
-  // `pavement` is skipped with its own warning; the map after it then has no pattern and is
-  // skipped too, the texture keeping its pigment.
-  const auto d = parse("sphere { 0, 1 texture { pigment { rgb 0.5 } pavement texture_map { [0 pigment { rgb 1 }] } } }");
+  // `facets` (a normal only) is skipped with its own warning; the map after it then has no
+  // pattern and is skipped too, the texture keeping its pigment.
+  const auto d = parse("sphere { 0, 1 texture { pigment { rgb 0.5 } facets texture_map { [0 pigment { rgb 1 }] } } }");
   const Texture& t = first_texture(d);
   EXPECT_FALSE(t.mapped());
   EXPECT_EQ(t.pigment.at({0, 0, 0}).rgb, Color(0.5));

@@ -62,7 +62,8 @@ struct TileSpec {
   std::vector<EdgeWidth> widths = {};
 };
 
-Tiling make_tiling(Point2 a, Point2 b, int kinds, const std::vector<TileSpec>& specs) {
+// bevel_width > 0 replaces the smallest inradius as the tiling's bevel width.
+Tiling make_tiling(Point2 a, Point2 b, int kinds, const std::vector<TileSpec>& specs, double bevel_width = 0) {
   Tiling t;
   t.drawn = true;
   t.a = a;
@@ -119,6 +120,7 @@ Tiling make_tiling(Point2 a, Point2 b, int kinds, const std::vector<TileSpec>& s
     widths.push_back(width);
     t.tiles[t.count++] = tile;
   }
+  if (bevel_width > 0) bevel = bevel_width;
   for (int i = 0; i < t.count; ++i)
     for (int e = 0; e < t.tiles[i].edges; ++e) t.tiles[i].scale[e] = 1 / (widths[i][e] > 0 ? widths[i][e] : bevel);
   t.bevel = bevel;
@@ -338,13 +340,44 @@ std::array<Tiling, 28> make_tilings() {
 
 const std::array<Tiling, 28> tilings = make_tilings();
 
+// The pavements drawn so far, by number of sides and of tiles: one kind, the value
+// 1 − min(1, d/w) (measured as the tilings were). Single cells: triangles as tiling 3's (w
+// their inradius 1/(2√3)), unit squares as tiling 1's (w = ½), hexagons of side 1 with two
+// corners on the x axis about (1, 0) plus tiling 2's periods, bevelled over 1/(2√3) too (not
+// their inradius h: a flat 0 inside). Two cells: 60° rhombs (0, 0), (1, 0), (½, h), (−½, h)
+// bevelled over 1/(2√3), upright 1 × 2 dominoes [0, 1] × [0, 2] in columns over ½.
+std::array<std::array<Tiling, 3>, 7> make_pavements() {
+  std::array<std::array<Tiling, 3>, 7> t{};
+  t[3][1] = make_tiling({1, 0}, {0.5, h}, 1, {{0, {{0, 0}, {0.5, h}, {-0.5, h}}}, {0, {{-0.5, h}, {0.5, h}, {0, s3}}}});
+  t[4][1] = make_tiling({1, 0}, {0, 1}, 1, {{0, rect(0, 0, 1, 1)}});
+  t[6][1] = make_tiling({1.5, h}, {0, s3}, 1, {{0, regular(6, 1, 0, 1, 0)}}, 1 / (2 * s3));
+  t[3][2] = make_tiling({1, 0}, {0.5, h}, 1, {{0, {{0, 0}, {1, 0}, {0.5, h}, {-0.5, h}}}}, 1 / (2 * s3));
+  t[4][2] = make_tiling({1, 0}, {0, 2}, 1, {{0, rect(0, 0, 1, 2)}});
+  return t;
+}
+
+const std::array<std::array<Tiling, 3>, 7> pavements = make_pavements();
+
+// The value of tiling t at p: find the tile that holds the point, then its bevel ramp.
+double value_in(const Tiling& t, const Vec3& p);
+
 }  // namespace
 
 bool tiling_supported(int n) { return n >= 1 && n <= 27 && tilings[n].drawn; }
 
-double tiling_value(int n, const Vec3& p) {
-  if (!tiling_supported(n)) return 0.5;
-  const Tiling& t = tilings[n];
+double tiling_value(int n, const Vec3& p) { return tiling_supported(n) ? value_in(tilings[n], p) : 0.5; }
+
+bool pavement_supported(int sides, int tiles) {
+  return (sides == 3 || sides == 4 || sides == 6) && tiles >= 1 && tiles <= 2 && pavements[sides][tiles].drawn;
+}
+
+double pavement_value(int sides, int tiles, const Vec3& p) {
+  return pavement_supported(sides, tiles) ? value_in(pavements[sides][tiles], p) : 0.5;
+}
+
+namespace {
+
+double value_in(const Tiling& t, const Vec3& p) {
   // The point's cell and its position q inside it (lattice coordinates in [0, 1)²), so that
   // far from the origin the distances keep their precision.
   const double u = t.inv_u.x * p.x + t.inv_u.z * p.z, w = t.inv_w.x * p.x + t.inv_w.z * p.z;
@@ -376,6 +409,8 @@ double tiling_value(int n, const Vec3& p) {
   const double ramp = std::min(1.0, std::max(0.0, best));
   return (kind + 1 - ramp) / t.kinds;
 }
+
+}  // namespace
 
 int tiling_tiles_holding(int n, double x, double z, double margin) {
   if (!tiling_supported(n)) return 0;

@@ -27,6 +27,14 @@ bool tiling_supported(int n);
 // The value of tiling n at p, in [0, 1]; 0.5 for tilings that are not drawn.
 double tiling_value(int n, const Vec3& p);
 
+// POV-Ray 3.7's pavement pattern: the plane paved with polyforms of `tiles` cells, each a
+// triangle, square or hexagon of side 1 (`sides` 3, 4, 6), bevelled as the tilings are (one
+// kind: 0 inside, 1 on the edges). Drawn so far, with sharp corners: single cells of each
+// kind, and two triangles (rhombs) or two squares (dominoes); pavement_value gives 0.5 for
+// the others.
+bool pavement_supported(int sides, int tiles);
+double pavement_value(int sides, int tiles, const Vec3& p);
+
 // For the tests: how many tiles of tiling n, each moved by any period within a wide range,
 // hold the point (x, z) with more than `margin` to spare from their edges: 1 everywhere
 // except within `margin` of an edge, where it is 0, if the tiles cover the plane once.

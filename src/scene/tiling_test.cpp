@@ -163,6 +163,57 @@ TEST(Tiling, ValuesStayInTheUnitIntervalAndYDoesNotMatter) {
   }
 }
 
+// POV-Ray's pavement values, measured the same way.
+struct MeasuredPavement {
+  int sides, tiles;
+  double x, z, value;
+};
+constexpr MeasuredPavement measured_pavements[] = {
+    {3, 1, 2.6500, -2.4500, 0.806470},
+    {3, 1, 1.6500, 3.0500, 0.667247},
+    {3, 1, 1.6500, -0.4500, 0.729427},
+    {3, 1, 0.6500, -2.4500, 0.806470},
+    {4, 1, 0.6500, 1.0500, 0.900008},
+    {4, 1, -0.3500, -2.4500, 0.300008},
+    {4, 1, -1.3500, 3.5500, 0.300008},
+    {4, 1, 1.1500, 3.0500, 0.900008},
+    {6, 1, 0.1500, 0.5500, 0.497368},
+    {6, 1, 2.6500, 1.5500, 0.369360},
+    {6, 1, 1.6500, -1.9500, 0.327504},
+    {6, 1, -2.8500, -2.4500, 0.206470},
+    {3, 2, 0.6500, 1.0500, 0.362692},
+    {3, 2, -0.8500, -1.9500, 0.927504},
+    {3, 2, -3.3500, -0.9500, 0.709102},
+    {3, 2, -0.3500, -0.9500, 0.709102},
+    {4, 2, 0.6500, 0.0500, 0.900008},
+    {4, 2, 2.6500, -1.9500, 0.900008},
+    {4, 2, 0.6500, -3.4500, 0.300008},
+    {4, 2, -0.8500, 1.5500, 0.700008},
+};
+
+TEST(Pavement, MatchesPovRaysValuesToSixteenBits) {
+  for (const MeasuredPavement& m : measured_pavements)
+    EXPECT_NEAR(pavement_value(m.sides, m.tiles, {m.x, -3, m.z}), m.value, 1.6e-5)
+        << "pavement " << m.sides << " sides, " << m.tiles << " tiles at (" << m.x << ", " << m.z << ")";
+}
+
+TEST(Pavement, OnlySomeAreDrawnTheOthersAreHalf) {
+  for (int sides : {3, 4, 6}) EXPECT_TRUE(pavement_supported(sides, 1));
+  EXPECT_TRUE(pavement_supported(3, 2));
+  EXPECT_TRUE(pavement_supported(4, 2));
+  EXPECT_FALSE(pavement_supported(6, 2));
+  EXPECT_FALSE(pavement_supported(4, 3));
+  EXPECT_EQ(pavement_value(4, 6, {0.3, 0, 0.2}), 0.5);
+  // The values stay in [0, 1] and are 1 on the cells' edges: z = 0 is an edge of every one.
+  for (int sides : {3, 4, 6})
+    for (double x = -3; x < 3; x += 0.0625) {
+      const double v = pavement_value(sides, 1, {x, 0, 0.3});
+      EXPECT_GE(v, 0);
+      EXPECT_LE(v, 1);
+      if (sides != 6) EXPECT_NEAR(pavement_value(sides, 1, {x + 0.01, 0, 0}), 1, 1e-12);
+    }
+}
+
 TEST(Tiling, PenroseTilingsAreNotDrawn) {
   for (int n : {25, 26, 27}) {
     EXPECT_FALSE(tiling_supported(n));

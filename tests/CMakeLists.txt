@@ -75,6 +75,8 @@ image_test(material_map 160 120 50 0.001)
 image_test(tiling 160 120 50 0.001)
 # tilings 2 … 24: twelve of them on flat boxes (98.7 dB when added: only rounding differs).
 image_test(tilings 320 240 60 0.001)
+# pavement: the single cells, rhombs and dominoes (identical to POV-Ray's render when added).
+image_test(pavement 320 240 60 0.001)
 # negative_transmit: a negative transmit takes the background away (transmitfx.pov's
 # trick; 16.8 dB before, when such surfaces were opaque; 89.7 dB when added).
 image_test(negative_transmit 160 120 50 0.001)

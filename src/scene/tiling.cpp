@@ -338,7 +338,12 @@ std::array<Tiling, 28> make_tilings() {
   return t;
 }
 
-const std::array<Tiling, 28> tilings = make_tilings();
+// Built on first use (1.7 million instructions, which a scene without tilings should not pay
+// at start-up); after that each use costs one check of the guard.
+const std::array<Tiling, 28>& tilings() {
+  static const std::array<Tiling, 28> t = make_tilings();
+  return t;
+}
 
 // The pavements drawn so far, by number of sides and of tiles: one kind, the value
 // 1 − min(1, d/w) (measured as the tilings were). Single cells: triangles as tiling 3's (w
@@ -356,23 +361,26 @@ std::array<std::array<Tiling, 3>, 7> make_pavements() {
   return t;
 }
 
-const std::array<std::array<Tiling, 3>, 7> pavements = make_pavements();
+const std::array<std::array<Tiling, 3>, 7>& pavements() {
+  static const std::array<std::array<Tiling, 3>, 7> t = make_pavements();
+  return t;
+}
 
 // The value of tiling t at p: find the tile that holds the point, then its bevel ramp.
 double value_in(const Tiling& t, const Vec3& p);
 
 }  // namespace
 
-bool tiling_supported(int n) { return n >= 1 && n <= 27 && tilings[n].drawn; }
+bool tiling_supported(int n) { return n >= 1 && n <= 27 && tilings()[n].drawn; }
 
-double tiling_value(int n, const Vec3& p) { return tiling_supported(n) ? value_in(tilings[n], p) : 0.5; }
+double tiling_value(int n, const Vec3& p) { return tiling_supported(n) ? value_in(tilings()[n], p) : 0.5; }
 
 bool pavement_supported(int sides, int tiles) {
-  return (sides == 3 || sides == 4 || sides == 6) && tiles >= 1 && tiles <= 2 && pavements[sides][tiles].drawn;
+  return (sides == 3 || sides == 4 || sides == 6) && tiles >= 1 && tiles <= 2 && pavements()[sides][tiles].drawn;
 }
 
 double pavement_value(int sides, int tiles, const Vec3& p) {
-  return pavement_supported(sides, tiles) ? value_in(pavements[sides][tiles], p) : 0.5;
+  return pavement_supported(sides, tiles) ? value_in(pavements()[sides][tiles], p) : 0.5;
 }
 
 namespace {
@@ -414,7 +422,7 @@ double value_in(const Tiling& t, const Vec3& p) {
 
 int tiling_tiles_holding(int n, double x, double z, double margin) {
   if (!tiling_supported(n)) return 0;
-  const Tiling& t = tilings[n];
+  const Tiling& t = tilings()[n];
   const double u = t.inv_u.x * x + t.inv_u.z * z, w = t.inv_w.x * x + t.inv_w.z * z;
   const double fu = std::floor(u), fw = std::floor(w);
   int holding = 0;

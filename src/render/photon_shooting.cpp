@@ -125,6 +125,10 @@ class Shooter {
           if (!(k > 0)) continue;
           colour *= k;
         }
+        // projected_through: only the photons that cross the light's object leave it (POV-Ray
+        // shows no caustic of a target the object does not cover).
+        if (light.projected_through && !light.projected_through->intersect(Ray{light.position, dir}, 0.0, infinity))
+          continue;
         ++shot;
         omega_ = omega;
         follow(light.position, dir, colour, 0.0, 1, false, InteriorStack{});
@@ -157,6 +161,7 @@ class Shooter {
           if (!(k > 0)) continue;
           colour *= k;
         }
+        if (light.projected_through && !light.projected_through->intersect(Ray{from, w}, 0.0, infinity)) continue;
         ++shot;
         omega_ = -step * step;  // negative: an area, not a solid angle (patch_area)
         follow(from, w, colour, 0.0, 1, false, InteriorStack{});

@@ -256,6 +256,9 @@ class Tracer {
   // within a millionth of a unit of it), as the camera packets measure it.
   // `light` and `level` choose the ShadowHints entry.
   Color shadow_filter(const Vec3& from, const Vec3& to, double distance, std::size_t light, int level) {
+    if (scene_.any_projected_through) [[unlikely]] {
+      if (const Light& l = scene_.lights[light]; l.projected_through) return projected_shadow_filter(l, from, to, distance, light);
+    }
     ++counters_.shadow;
     const Ray shadow_ray{from, to - from};  // the light sits at t = 1
     const ShadowInterval span = shadow_interval(distance);
@@ -268,6 +271,29 @@ class Tracer {
     }
     if (!scene_.filtered_shadows) return Color(1.0);
     return transmitted_light(shadow_ray, span, light);
+  }
+
+  // shadow_filter() for a light with projected_through, as POV-Ray 3.7's renders show it
+  // (probes of a point light above a floor, a disc and small blockers between them): the
+  // light reaches the point only when the segment from the point to the light crosses the
+  // object (the line beyond either end does not count), and then only what lies between the
+  // point and the object's crossing nearest the point shadows it — blockers between the
+  // object and the light, or inside the object (between two of its shells), cast no shadow
+  // for this light. A shadowless light is still confined to the object (its other blockers
+  // ignored). Out of line: only scenes with such a light call it.
+  [[gnu::noinline]] Color projected_shadow_filter(const Light& light, const Vec3& from, const Vec3& to, double distance,
+                                                  std::size_t index) {
+    ++counters_.shadow;
+    const Ray shadow_ray{from, to - from};  // the light at t = 1
+    const std::optional<Hit> crossing = light.projected_through->intersect(shadow_ray, 0.0, 1.0);
+    if (!crossing) return Color(0.0);
+    if (light.shadowless) return Color(1.0);
+    ShadowInterval span = shadow_interval(distance);
+    span.t_max = std::min(span.t_max, crossing->t);
+    if (span.empty()) return Color(1.0);
+    if (scene_.accel->occluded(shadow_ray, span.t_min, span.t_max)) return Color(0.0);
+    if (!scene_.filtered_shadows) return Color(1.0);
+    return transmitted_light(shadow_ray, span, index);
   }
 
   // shadow_filter() for a ray whose opaque test a packet answered ahead.
@@ -573,7 +599,7 @@ class Tracer::ScatteredLights final : public MediaLights {
       intensity *= k;
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if (!light.shadowless) intensity *= tracer_.shadow_filter(p, target, distance, i, level_);
+    if (!light.shadowless || light.projected_through) intensity *= tracer_.shadow_filter(p, target, distance, i, level_);
     return intensity;
   }
 
@@ -637,7 +663,7 @@ void Tracer::trace_camera_shadows(std::span<const Ray> rays, std::span<const std
   const std::size_t light_count = std::min(scene_.lights.size(), KnownShadows::lights);
   for (std::size_t l = 0; l < light_count; ++l) {
     const Light& light = scene_.lights[l];
-    if (light.kind != LightKind::point || light.shadowless || light.is_area()) continue;
+    if (light.kind != LightKind::point || light.shadowless || light.is_area() || light.projected_through) continue;
     // The lanes that face the light by the unperturbed normal (a perturbed one that turns
     // towards a light the surface faces away from asks the single-ray way).
     std::uint32_t lanes = 0;
@@ -812,7 +838,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       intensity *= k;
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if (!light.shadowless && !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
+    if ((!light.shadowless || light.projected_through) &&
+        !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
       const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
       // Radiosity's gathering rays see an area light as a point light at its centre, as
       // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).

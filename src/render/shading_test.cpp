@@ -533,6 +533,34 @@ TEST(Shading, ShadowRaysIgnoreBlockersWithinAThousandthOfEitherEnd) {
   EXPECT_EQ(floor_light_past(oblique, "plane { y, 0.00072 no_image }"), 0.0);
 }
 
+// projected_through, as POV-Ray's renders show it: a light above the origin reaches the
+// floor only through its window (a thin disc at y = 5), on the segment between the point and
+// the light; only blockers between the point and the window shadow it; a shadowless light is
+// confined all the same. Both the single-ray and the packet path (floor_light_past).
+TEST(Shading, ProjectedThroughLightsOnlyThroughItsObject) {
+  const std::string disc = "cylinder { <0, -0.01, 0>, <0, 0.01, 0>, 1 translate <0, ";
+  const std::string through = "projected_through { " + disc + "5, 0> } }";
+  EXPECT_NEAR(floor_light_past("<0, 10, 0>, rgb 1 " + through, ""), 1, 1e-12);
+  for (const char* elsewhere : {"15", "-5"})  // beyond the light, below the floor
+    EXPECT_EQ(floor_light_past("<0, 10, 0>, rgb 1 projected_through { " + disc + elsewhere + ", 0> } }", ""), 0);
+  EXPECT_EQ(floor_light_past("<3, 10, 0>, rgb 1 " + through, ""), 0);  // the segment misses the disc
+  const std::string below = "sphere { <0, 2, 0>, 0.5 no_image }", above = "sphere { <0, 7, 0>, 0.5 no_image }";
+  EXPECT_EQ(floor_light_past("<0, 10, 0>, rgb 1 " + through, below), 0);
+  EXPECT_NEAR(floor_light_past("<0, 10, 0>, rgb 1 " + through, above), 1, 1e-12);
+  // Inside a thick window (between its entry and exit): no shadow.
+  EXPECT_NEAR(floor_light_past("<0, 10, 0>, rgb 1 projected_through { box { <-1, 4, -1>, <1, 6, 1> } }",
+                               "sphere { <0, 5, 0>, 0.5 no_image }"),
+              1, 1e-12);
+  EXPECT_EQ(floor_light_past("<3, 10, 0>, rgb 1 shadowless " + through, ""), 0);
+  EXPECT_NEAR(floor_light_past("<0, 10, 0>, rgb 1 shadowless " + through, below), 1, 1e-12);
+  // A spotlight's cone and an area light's lightlets each pass the same test.
+  EXPECT_NEAR(floor_light_past("<0, 10, 0>, rgb 1 spotlight point_at 0 radius 5 falloff 8 " + through, ""), 1, 1e-12);
+  const std::string area = "<0, 10, 0>, rgb 1 area_light x, z, 3, 3 ";
+  EXPECT_NEAR(floor_light_past(area + through, ""), 1, 1e-12);
+  EXPECT_EQ(floor_light_past(area + through, below), 0);
+  EXPECT_NEAR(floor_light_past(area + through, above), 1, 1e-12);
+}
+
 TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
   const std::string text = R"(
     camera { location <0, 4, -9> look_at <0, 0.5, 0> }

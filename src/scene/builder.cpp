@@ -703,6 +703,11 @@ Scene build_scene(const SceneDescription& desc) {
   for (const LightDesc& l : desc.lights) {
     scene.lights.push_back(build_light(l));
     scene.any_light_groups |= l.light_group != 0;
+    // Its textures and interior do nothing (POV-Ray strips them): only its geometry is built.
+    if (!l.projected_through.empty()) {
+      scene.lights.back().projected_through = build_object_shape(l.projected_through.front());
+      scene.any_projected_through = true;
+    }
   }
 
   // At least one material per object (a CSG's children add theirs): reserved, because a

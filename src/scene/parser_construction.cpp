@@ -40,6 +40,7 @@ void transform_light(LightDesc& light, const Transform& t) {
     light.area->axis2 = t.vector(light.area->axis2);
   }
   for (ObjectDesc& shape : light.looks_like) transform_object(shape, t);
+  for (ObjectDesc& shape : light.projected_through) transform_object(shape, t);
 }
 
 void transform_scene_object(SceneObject& object, const Transform& t) {

@@ -355,6 +355,8 @@ class Parser {
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
   void parse_light_modifiers(LightDesc& light);
   void parse_looks_like(TokenRef keyword, LightDesc& light);
+  void parse_projected_through(LightDesc& light);
+  std::optional<ObjectDesc> parse_light_object(std::string_view keyword);
   void add_to_scene(SceneObject&& object);  // by reference: an ObjectDesc is ~2 KB to move
 
   // ---- materials and transforms (parser_materials.cpp) ----------------------------------

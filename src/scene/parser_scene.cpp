@@ -102,11 +102,10 @@ void Parser::add_to_scene(SceneObject&& object) {
   scene_.lights.push_back(std::move(light));
 }
 
-// looks_like { object-statement | Ident }: the object is written around the origin and moved
-// to where the light is now; transformations written after it move both.
-void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
-  if (!light.looks_like.empty()) error(keyword.where(), "a light_source has at most one looks_like");
-  expect("{", "looks_like");
+// `keyword { object-statement | Ident }`, the object of a light's looks_like or
+// projected_through; none when it names a placeholder (warned about where it was declared).
+std::optional<ObjectDesc> Parser::parse_light_object(std::string_view keyword) {
+  expect("{", keyword);
   const TokenRef first = next();
   const auto value = first->kind == TokenKind::identifier ? symbols_.find(first->text) : nullptr;
   std::optional<ObjectDesc> shape;
@@ -114,7 +113,8 @@ void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
     shape = std::get<ObjectDesc>(*value_as<SceneObject>(*value));
     shape->loc = first.loc();
   } else if (value && std::holds_alternative<UnsupportedValue>(*value)) {
-    skip_to_block_end("looks_like");  // a placeholder, warned about where it was declared
+    skip_to_block_end(keyword);
+    return std::nullopt;
   } else if (first->kind == TokenKind::identifier && first->text != "light_source" &&
              (is_object_keyword(first->text) || is_unsupported_object(first->text))) {
     if (auto parsed = parse_object(first); parsed && std::holds_alternative<ObjectDesc>(*parsed))
@@ -122,12 +122,30 @@ void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
   } else if (first->kind == TokenKind::identifier && !value && !is_reserved_word(first->text)) {
     error_undefined(first);
   } else {
-    error_expected("an object in looks_like { }", first);
+    error_expected(fmt::format("an object in {} {{ }}", keyword), first);
   }
-  expect("}", "the looks_like object");
+  expect("}", fmt::format("the {} object", keyword));
+  return shape;
+}
+
+// looks_like { object-statement | Ident }: the object is written around the origin and moved
+// to where the light is now; transformations written after it move both.
+void Parser::parse_looks_like(TokenRef keyword, LightDesc& light) {
+  if (!light.looks_like.empty()) error(keyword.where(), "a light_source has at most one looks_like");
+  std::optional<ObjectDesc> shape = parse_light_object("looks_like");
   if (!shape) return;
   transform_object(*shape, Transform::translate(light.position));
   light.looks_like.push_back(std::move(*shape));
+}
+
+// projected_through { object-statement | Ident }: the object stays where it is written (not
+// moved to the light, unlike looks_like); transformations written after it move both, as
+// POV-Ray's do (measured: a light translated after its projected_through moves its spot
+// with it). A later projected_through replaces an earlier one.
+void Parser::parse_projected_through(LightDesc& light) {
+  std::optional<ObjectDesc> shape = parse_light_object("projected_through");
+  light.projected_through.clear();
+  if (shape) light.projected_through.push_back(std::move(*shape));
 }
 
 // camera { [Ident] [projection] location look_at direction up right sky angle vertical_angle
@@ -625,6 +643,8 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       light.kind = LightKind::cylinder;
     } else if (w == "looks_like") {
       parse_looks_like(t, light);
+    } else if (w == "projected_through") {
+      parse_projected_through(light);
     } else if (w == "color" || w == "colour") {
       light.color = parse_color_value(t).as_color().rgb;
     } else if (is_object_keyword(w) || is_unsupported_object(w) || w == "camera") {

@@ -162,6 +162,26 @@ TEST(Lights, LooksLikeAddsAShadowlessShapeThatMovesWithTheLight) {
   EXPECT_THROW(parse("light_source { 0, 1 looks_like { 3 } }"), InputError);
 }
 
+// projected_through takes a declared or a written object, is not drawn, stays where it is
+// written (unlike looks_like) and moves with the light's later transformations.
+TEST(Lights, ProjectedThroughKeepsItsObjectOutOfTheScene) {
+  const auto d = parse(
+      "#declare Window = sphere { <0, 5, 0>, 1 pigment { rgb 1 } }\n"
+      "light_source { <0, 10, 0> rgb 1 projected_through { Window } translate <2, 0, 0> }\n"
+      "light_source { <0, 10, 0> rgb 1 projected_through { box { -1, 1 } } }");
+  ASSERT_EQ(d.lights.size(), 2u);
+  EXPECT_TRUE(d.objects.empty());
+  ASSERT_EQ(d.lights[0].projected_through.size(), 1u);
+  const Vec3 centre = d.lights[0].projected_through[0].world_from_object.point({0, 5, 0});
+  EXPECT_DOUBLE_EQ(centre.x, 2);
+  EXPECT_DOUBLE_EQ(centre.y, 5);
+  EXPECT_TRUE(std::holds_alternative<BoxDesc>(d.lights[1].projected_through[0].primitive));
+  EXPECT_TRUE(d.warnings.empty());
+  EXPECT_THROW(parse("light_source { 0, 1 projected_through { Nothing } }"), InputError);
+  EXPECT_THROW(parse("light_source { 0, 1 projected_through { 3 } }"), InputError);
+  EXPECT_THROW(parse("light_source { 0, 1 projected_through sphere { 0, 1 } }"), InputError);
+}
+
 void expect_near(const Vec3& a, const Vec3& b) {
   EXPECT_NEAR(a.x, b.x, 1e-12);
   EXPECT_NEAR(a.y, b.y, 1e-12);

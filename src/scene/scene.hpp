@@ -40,6 +40,9 @@ struct Light {
   int adaptive = 100;
   bool jitter = false, circular = false, orient = false;
   bool photon_reflection = true, photon_refraction = true;  // its photons may bounce / refract
+  // projected_through: the light reaches a point only along shadow rays that cross this
+  // shape, which is in no acceleration structure and never drawn (null: none).
+  std::shared_ptr<const Shape> projected_through;
   bool is_area() const { return size1 > 1 || size2 > 1; }
   // Whether the light falls on a shape: a group's light on the shapes inside that group, a
   // global one on the shapes in no group and those whose group has global_lights on.
@@ -114,6 +117,7 @@ struct Scene {
   std::optional<SourceLoc> camera_in_solid;
   bool any_transparent = false;  // some material can let light through
   bool any_light_groups = false;  // some light belongs to a light_group (Light::reaches)
+  bool any_projected_through = false;  // some light has projected_through (Light)
   bool uv_mapping = false;       // some material has a uv-mapped pattern (Shape::uv_point)
   // uv_mapping, or some shape has per-part materials (ObjectAttributes::part_materials):
   // shading then asks the shape for its uv or its part's materials.

@@ -346,6 +346,9 @@ struct LightDesc {
   // light's later transformations). Added to the scene as an object that casts no shadow.
   // Zero or one element (a vector because ObjectDesc is large and often absent).
   std::vector<ObjectDesc> looks_like;
+  // projected_through { object }: the light reaches a point only along a shadow ray that
+  // crosses this object (render/shading.cpp); never drawn. Zero or one element, as above.
+  std::vector<ObjectDesc> projected_through;
 };
 
 // mesh_camera { rays_per_pixel distribution [max_distance] mesh { … }… [smooth] } as written

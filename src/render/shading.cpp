@@ -446,7 +446,9 @@ class Tracer {
   }
 
   // The share of an area light that reaches `from`: POV-Ray's adaptive grid of lightlets.
-  Color area_shadow(const Light& light, std::size_t index, int level, const Vec3& p, const Vec3& from) {
+  // Out of line: inlined into shade_with it costs every point light's shading (measured,
+  // golf ball +1.8 % instructions once projected_through made the compiler inline it).
+  [[gnu::noinline]] Color area_shadow(const Light& light, std::size_t index, int level, const Vec3& p, const Vec3& from) {
     Vec3 a1 = light.area_axis1, a2 = light.area_axis2;
     if (light.orient) {
       // Turn the grid to face the point, keeping the axes' lengths.

@@ -191,6 +191,9 @@ image_test(cylinder_and_looks_like_lights 240 180 40 0.005)
 # projected_through windows for a point, an area and a spotlight, with blockers below, above
 # and inside them (byte-identical to POV-Ray when added).
 image_test(projected_through 240 180 50 0.001)
+# warp { cubic }: an image map, a checker of the net's faces and a function on a sphere, a box
+# and a torus (byte-identical to POV-Ray when added).
+image_test(cubic_warp 240 180 50 0.001)
 # File_Gamma=2.2: a power-law encoding of the file instead of sRGB (identical when added).
 image_test(file_gamma 160 120 45 0.001)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).

@@ -14,8 +14,8 @@ namespace solidray {
 //    | { repeat <w·axis> [offset <o>] [flip <f>] }
 //    | { black_hole <c>, r [strength s] [falloff f] [inverse] [repeat <R>] [turbulence <t>] }
 //    | { planar [<n>, d] } | { cylindrical | spherical [orientation <n>] [dist_exp e] }
-//    | { toroidal [orientation <n>] [dist_exp e] [major_radius R] }
-// cubic (and anything else) is parsed and ignored with a warning.
+//    | { toroidal [orientation <n>] [dist_exp e] [major_radius R] } | { cubic }
+// Any other reserved word is parsed and ignored with a warning.
 void Parser::parse_warp(Pattern& pattern) {
   expect("{", "warp");
   PatternWarp warp;
@@ -136,6 +136,9 @@ void Parser::parse_warp(Pattern& pattern) {
         }
       }
     }
+  } else if (kind == "cubic") {
+    next();
+    warp.kind = WarpKind::cubic;  // no parameters (POV-Ray's syntax: warp { cubic })
   } else {
     bool turbulence = false;
     while (true) {
@@ -154,7 +157,7 @@ void Parser::parse_warp(Pattern& pattern) {
         next();
         return;
       }
-      error_expected("turbulence, repeat, black_hole, planar, cylindrical, spherical, toroidal or '}' in warp { }", t);
+      error_expected("turbulence, repeat, black_hole, planar, cylindrical, spherical, toroidal, cubic or '}' in warp { }", t);
     }
     next();
     if (turbulence && warp.turbulence.active()) pattern.warps.push_back(warp);

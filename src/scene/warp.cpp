@@ -99,6 +99,22 @@ Vec3 mapping_warp(WarpKind kind, const MappingWarp& w, const Vec3& p) {
   return orient(w.orientation, abc);
 }
 
+Vec3 cubic_warp(const Vec3& p) {
+  const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  if (!(m > 0)) return {0, 0, 0};
+  // The point on the cube's face, each coordinate in [−1, 1]; a face's quarter (side faces)
+  // or its third (rows) is then taken by (1 ± c)/2 across it.
+  const double x = p.x / m, y = p.y / m, z = p.z / m;
+  constexpr double third = 1.0 / 3, quarter = 0.25;
+  const double side_v = third + (1 + y) / 6;  // the middle row: the four side faces
+  if (p.x == m) return {2 * quarter + (1 - z) / 8, side_v, m};
+  if (p.y == m) return {quarter + (1 + x) / 8, 2 * third + (1 - z) / 6, m};
+  if (-p.x == m) return {(1 + z) / 8, side_v, m};
+  if (-p.y == m) return {quarter + (1 + x) / 8, (1 + z) / 6, m};
+  if (p.z == m) return {quarter + (1 + x) / 8, side_v, m};
+  return {3 * quarter + (1 - x) / 8, side_v, m};  // −z
+}
+
 Vec3 PatternWarp::warp_point(const Vec3& p) const {
   switch (kind) {
     case WarpKind::turbulence:
@@ -107,6 +123,8 @@ Vec3 PatternWarp::warp_point(const Vec3& p) const {
       return repeat_warp(repeat, p);
     case WarpKind::black_hole:
       return black_hole_warp(black_hole, p);
+    case WarpKind::cubic:
+      return cubic_warp(p);
     default:
       return mapping_warp(kind, mapping, p);
   }

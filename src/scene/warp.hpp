@@ -18,7 +18,7 @@ struct Turbulence {
   Vec3 displace(const Vec3& p) const { return p + amount * vector_turbulence(p, params); }
 };
 
-enum class WarpKind { turbulence, repeat, black_hole, planar, cylindrical, spherical, toroidal };
+enum class WarpKind { turbulence, repeat, black_hole, planar, cylindrical, spherical, toroidal, cubic };
 
 // `repeat <w·axis> [offset <o>] [flip <f>]`: the slab [0, w) along the axis is copied side
 // by side: copy n (n = ⌊p_axis / w⌋) is moved back by n·w and shifted by n·offset; odd copies
@@ -84,6 +84,13 @@ struct PatternWarp {
 Vec3 repeat_warp(const RepeatWarp& w, const Vec3& p);
 Vec3 black_hole_warp(const BlackHoleWarp& w, const Vec3& p);
 Vec3 mapping_warp(WarpKind kind, const MappingWarp& w, const Vec3& p);
+// `cubic`: p to (u, v, m), m = max(|x|, |y|, |z|), (u, v) the point p/m of the cube
+// [−1, 1]³ on POV-Ray's box uv net (four side faces in a row across v ∈ [⅓, ⅔], −x, +z,
+// +x, −z, each a quarter of u; +y above +z, −y below it). Measured from POV-Ray 3.7's
+// pattern functions (warp_test.cpp); where two faces meet, the first of +x, +y, −x, −y, +z,
+// −z whose coordinate equals m is taken (the only ties whose (u, v) differ are the top and
+// bottom faces' edges with −x, +x and −z). The origin maps to the origin.
+Vec3 cubic_warp(const Vec3& p);
 // POV-Ray's orientation map (see MappingWarp) for the unit vector n.
 Vec3 orient(const Vec3& n, const Vec3& abc);
 

@@ -161,5 +161,21 @@ TEST(PatternWarp, ActsInsideTheTransformationsWrittenBeforeIt) {
   expect_near(w.apply({0.7, 0.1, 0.1}), {0.2, 0.1, 0.1}, 1e-12, {0.7, 0.1, 0.1});
 }
 
+// warp { cubic }: POV-Ray's (u, v, max |p|) on its box uv net, read back through gradient
+// x, y and z (the values in [0, 1), so the pattern's own wrapping does not show); the last
+// five are ties between faces, which POV-Ray settles in the order +x, +y, −x, −y, +z, −z.
+TEST(CubicWarp, MatchesPovRay) {
+  const std::vector<Case> cases = {
+      {{0.3, 0.2, 0.1}, {0.5833333, 0.6111111, 0.3}},   {{-0.3, 0.2, 0.1}, {0.1666667, 0.6111111, 0.3}},
+      {{0.1, 0.3, 0.2}, {0.4166667, 0.7222222, 0.3}},   {{0.1, -0.3, 0.2}, {0.4166667, 0.2777778, 0.3}},
+      {{0.2, 0.1, 0.3}, {0.4583333, 0.5555556, 0.3}},   {{0.2, 0.1, -0.3}, {0.7916667, 0.5555556, 0.3}},
+      {{-0.6, -0.4, 0.2}, {0.1666667, 0.3888889, 0.6}}, {{0.5, 0.25, -0.1}, {0.65, 0.5833333, 0.5}},
+      {{0.25, -0.1, 0.5}, {0.4375, 0.4666667, 0.5}},    {{0.5, 0.5, 0.2}, {0.575, 0.6666667, 0.5}},
+      {{-0.5, 0.5, 0.1}, {0.25, 0.8, 0.5}},             {{0.2, -0.5, -0.5}, {0.425, 0, 0.5}},
+      {{-0.5, -0.5, 0.2}, {0.175, 0.3333333, 0.5}},     {{0.5, -0.5, 0.1}, {0.6, 0.3333333, 0.5}}};
+  for (const Case& c : cases) expect_near(cubic_warp(c.p), c.q, 1e-6, c.p);
+  expect_near(cubic_warp({0, 0, 0}), {0, 0, 0}, 0, {0, 0, 0});
+}
+
 }  // namespace
 }  // namespace solidray

@@ -486,14 +486,20 @@ TEST_F(ImageMapParser, UnreadableTypesAreRefusedClearly) {
   EXPECT_EQ(wrong.loc().column, 40u);
   const InputError bad_type = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 3.5 } } }\n");
   EXPECT_TRUE(contains(bad_type.what(), "there is no map_type 3.5")) << bad_type.what();
-  // POV-Ray's torus map is drawn; its omnimax map is planar, with a warning.
+  // POV-Ray's torus map is drawn. As in POV-Ray 3.7, an image_map has no map_type 7 (nor
+  // 3, 4, 6, …), while image_pattern, bump_map and material_map take those as planar.
   const auto torus = parse("plane { z, 0 pigment { image_map { png \"two.png\" map_type 5 } } }\n");
   EXPECT_TRUE(torus.warnings.empty());
   EXPECT_EQ(torus.objects[0].texture->pigment.image_map.mapping, ImageMapping::torus);
-  const auto omnimax = parse("plane { z, 0 pigment { image_map { png \"two.png\" map_type 7 } } }\n");
-  ASSERT_EQ(omnimax.warnings.size(), 1u);
-  EXPECT_TRUE(contains(omnimax.warnings[0], "map_type 7 is not supported yet")) << omnimax.warnings[0];
-  EXPECT_EQ(omnimax.objects[0].texture->pigment.image_map.mapping, ImageMapping::planar);
+  const InputError seven = parse_error("plane { z, 0 pigment { image_map { png \"two.png\" map_type 7 } } }\n");
+  EXPECT_TRUE(contains(seven.what(), "there is no map_type 7")) << seven.what();
+  EXPECT_EQ(seven.loc().column, 59u);
+  const auto pattern = parse("plane { z, 0 pigment { image_pattern { png \"two.png\" map_type 7 } } }\n"
+                             "plane { z, 0 normal { bump_map { png \"two.png\" map_type 7 } } }\n");
+  EXPECT_TRUE(pattern.warnings.empty());
+  EXPECT_EQ(pattern.objects[0].texture->pigment.image_map.mapping, ImageMapping::planar);
+  EXPECT_EQ(pattern.objects[1].texture->normal.image_map.mapping, ImageMapping::planar);
+  EXPECT_THROW(parse("plane { z, 0 pigment { image_pattern { png \"two.png\" map_type 7.5 } } }\n"), InputError);
 }
 
 TEST_F(ImageMapParser, FilesOutsideTheAllowedFoldersAreRefused) {

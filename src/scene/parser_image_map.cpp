@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -114,12 +115,12 @@ ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<b
       const double type_number = parse_float("map_type");
       if (type_number == 0 || type_number == 1 || type_number == 2 || type_number == 5) {
         map.mapping = static_cast<ImageMapping>(static_cast<int>(type_number));
-      } else if (type_number == 7) {
-        // POV-Ray's omnimax (7) mapping: not drawn yet.
+      } else if (keyword != "image_map" && type_number >= 3 && type_number <= 9 && type_number == std::floor(type_number)) {
+        // POV-Ray 3.7 has no other map: its image_map refuses 3, 7 and the rest ("Invalid
+        // map_type value"), while image_pattern, bump_map and material_map take them as the
+        // planar map, silently (measured: map_type 3, 4, 6, 7, 8 and 9 give image_pattern's
+        // planar values, 7 the same bump_map and material_map renders as 0).
         map.mapping = ImageMapping::planar;
-        if (!warned("image_map map_type"))
-          warn_once("image_map map_type", m,
-                    fmt::format("{}: map_type {} is not supported yet; using the planar map_type 0", kw, type_number));
       } else {
         error(m, fmt::format("{}: there is no map_type {} (0 planar, 1 spherical, 2 cylindrical, 5 torus)", kw, type_number));
       }

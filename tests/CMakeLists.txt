@@ -151,6 +151,9 @@ noise_image_test(fog_turbulence 240 180 4 38 1.2)
 # its own, so the pictures are compared blurred by 2 pixels: 48.5 dB (38.5 dB unblurred), mean
 # colour 0.10 of 255 when added; drawn sharp (the feature ignored) 27.4 dB and 4.0.
 noise_image_test(focal_blur 240 180 2 45 0.5)
+# bokeh { pigment }: the lens shaped by a pigment (an L on a dim square); POV-Ray's samples
+# are its own, so compared blurred like focal_blur.
+noise_image_test(bokeh 160 120 4 34 0.5)
 # A camera normal (onion rings) tilting every camera ray: 22.5 dB, 4.8% of the pixels visibly
 # different when added, all on the rings' one-pixel edges where the pattern jumps (12.1 dB
 # and 56% with the normal ignored); 26.7 dB and 2.1% with POV-Ray's tetrahedron of samples.

@@ -694,6 +694,10 @@ Scene build_scene(const SceneDescription& desc) {
   if (scene.camera.projection == Projection::mesh && camera.normal && camera.normal->active())
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning", "a mesh_camera's rays are not perturbed by the "
                                                                       "camera's normal; it is ignored"));
+  if (camera.bokeh && scene.camera.focal_blur.enabled && !scene.camera.focal_blur.bokeh)
+    scene.warnings.push_back(format_diagnostic(camera.bokeh_loc, "warning",
+                                               "the bokeh's pigment is black all over the unit square; the lens is "
+                                               "the disc"));
   if (camera.aperture != 0 && camera.blur_samples_max > 0 && !scene.camera.focal_blur.enabled)
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning",
                                                fmt::format("focal blur is drawn for perspective cameras only; this {} "

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace solidray {
 
@@ -197,6 +198,17 @@ Camera camera_from_povray(const CameraDesc& desc) {
     const double z = normal_quantile_two_sided(desc.confidence);
     fb.quantile_squared = z * z;
     fb.variance = desc.variance;
+    if (desc.bokeh) {
+      // The pigment's grey at the cell centres of the unit square (focal_blur.hpp).
+      constexpr int n = BokehLens::cells;
+      std::vector<double> weights(std::size_t(n) * n);
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const Color c = desc.bokeh->at(Vec3((i + 0.5) / n, (j + 0.5) / n, 0)).rgb;
+          weights[std::size_t(j) * n + i] = 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
+        }
+      fb.bokeh = BokehLens::from_weights(weights);  // null (the disc) if black everywhere
+    }
   }
   if (desc.normal && desc.normal->active() && projection != Projection::mesh)
     c.normal = std::make_shared<const Normal>(*desc.normal);

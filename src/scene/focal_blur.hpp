@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 #include "core/color.hpp"
 #include "core/ray.hpp"
@@ -29,8 +31,32 @@ namespace solidray {
 // pixel) shifted modulo 1 by a hash of the pixel and sub-sample (a Cranley–Patterson
 // rotation): well spread, the same for any thread count, and not the same pattern in every
 // pixel (which would show as structure).
+// bokeh { pigment {…} }: the lens is the unit square of the pigment's x–y plane, its points
+// drawn with a density proportional to the pigment's grey there (0.297 r + 0.589 g +
+// 0.114 b). As measured from POV-Ray 3.7's renders of a small bright ball far out of focus:
+// a white pigment gives the square lens of half-side |A|/4 (the disc's radius); a pigment
+// white on x < ½ and black beyond lights half the square at twice the brightness (the
+// samples move, their number does not); red against blue halves give 2.6 : 1 (0.297 :
+// 0.114), white against 0.25 grey 4 : 1. The pigment's (x, y) is the lens point
+// (2x − 1)·lens_u + (1 − 2y)·lens_v: its x runs along the camera's right, its y down.
+// The pigment is tabulated on cells × cells cell centres; a sample (u, v) of the unit square
+// goes through the inverse of the table's distribution (the row by v, then the column within
+// it by u, linearly inside the cell), which keeps the Halton points' strata.
+struct BokehLens {
+  static constexpr int cells = 128;
+  std::vector<double> row_cdf;     // cells + 1 values from 0 to 1, over y
+  std::vector<double> column_cdf;  // per row, cells + 1 values from 0 to 1, over x
+
+  // From the grey of cell (i, j) at weights[j·cells + i] (x = (i + ½)/cells, y likewise);
+  // null when no weight is positive (nothing to draw from).
+  static std::shared_ptr<const BokehLens> from_weights(const std::vector<double>& weights);
+  // The pigment's point (x, y) in [0, 1]² for the unit-square sample (u, v).
+  void sample(double u, double v, double& x, double& y) const;
+};
+
 struct FocalBlur {
   bool enabled = false;
+  std::shared_ptr<const BokehLens> bokeh;  // null: the disc (or the square for Max = 4)
   Vec3 lens_u{1, 0, 0}, lens_v{0, 1, 0};  // the lens's half-axes: unit right and up × R
   double focal_distance = 1;              // from the ray's origin to the focal plane, along view
   int min_samples = 0, max_samples = 0;
@@ -38,7 +64,8 @@ struct FocalBlur {
   double quantile_squared = 0;  // z_C²
   double variance = 1.0 / 128;  // V
 
-  // The lens point for the unit-square sample (u, v): the square lens's (2u − 1, 2v − 1),
+  // The lens point for the unit-square sample (u, v): the bokeh's (BokehLens), else the
+  // square lens's (2u − 1, 2v − 1),
   // the disc's by Shirley and Chiu's concentric map (which keeps the sample's strata), as a
   // multiple of lens_u and lens_v.
   void lens_point(double u, double v, double& a, double& b) const;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "scene/camera.hpp"
 #include "scene/parser_test_support.hpp"
@@ -52,6 +53,60 @@ TEST(FocalBlur, TheDiscLensIsUniformAndTheSquareLensFillsItsSquare) {
   square.lens_point(0.75, 0.25, a, b);
   EXPECT_EQ(a, 0.5);
   EXPECT_EQ(b, -0.5);
+}
+
+// A bokeh table draws its points with the density of its weights: none where the weight is
+// 0, twice as many where it is twice as large, and (x, y) becomes (2x − 1, 1 − 2y).
+TEST(FocalBlur, BokehLensDrawsWithThePigmentsDensity) {
+  constexpr int n = BokehLens::cells;
+  EXPECT_EQ(BokehLens::from_weights(std::vector<double>(n * n, 0.0)), nullptr);
+  // Weight 1 where x < ¼, 2 where ½ ≤ x < ¾, 0 elsewhere: shares ⅓ and ⅔, all on those bands.
+  std::vector<double> weights(n * n, 0.0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) weights[j * n + i] = i < n / 4 ? 1.0 : (i >= n / 2 && i < 3 * n / 4 ? 2.0 : 0.0);
+  FocalBlur fb;
+  fb.bokeh = BokehLens::from_weights(weights);
+  ASSERT_NE(fb.bokeh, nullptr);
+  int left = 0, middle = 0, total = 3000;
+  double sb = 0;
+  for (int k = 1; k <= total; ++k) {
+    double a, b;
+    fb.lens_point(radical_inverse(k, 2), radical_inverse(k, 3), a, b);
+    const double x = (a + 1) / 2;
+    ASSERT_TRUE((x >= 0 && x <= 0.25) || (x >= 0.5 && x <= 0.75)) << x;
+    ASSERT_LE(std::abs(b), 1.0);
+    (x <= 0.25 ? left : middle) += 1;
+    sb += b;
+  }
+  EXPECT_NEAR(double(left) / total, 1.0 / 3, 0.01);
+  EXPECT_NEAR(double(middle) / total, 2.0 / 3, 0.01);
+  EXPECT_NEAR(sb / total, 0, 0.01);
+  // Only the lowest row (y < 1/n, the pigment's bottom) weighted: the lens's top edge.
+  std::vector<double> bottom(n * n, 0.0);
+  for (int i = 0; i < n; ++i) bottom[i] = 1;
+  fb.bokeh = BokehLens::from_weights(bottom);
+  double a, b;
+  fb.lens_point(0.3, 0.7, a, b);
+  EXPECT_NEAR(a, -0.4, 1e-12);
+  EXPECT_NEAR(b, 1 - 2 * 0.7 / n, 1e-12);
+}
+
+// The camera tabulates the bokeh pigment's grey over the unit square.
+TEST(FocalBlur, CameraTabulatesTheBokehPigment) {
+  const SceneDescription d = parse_scene_text(
+      "bokeh.pov",
+      "camera { location 0 look_at z aperture 1 blur_samples 10 "
+      "bokeh { pigment { gradient x color_map { [0.5 rgb 0] [0.5 rgb 1] } } } }\n",
+      {});
+  ASSERT_TRUE(d.camera && d.camera->bokeh);
+  const Camera c = camera_from_povray(*d.camera);
+  ASSERT_TRUE(c.focal_blur.bokeh);
+  for (int k = 1; k <= 200; ++k) {
+    double a, b;
+    c.focal_blur.lens_point(radical_inverse(k, 2), radical_inverse(k, 3), a, b);
+    EXPECT_GE(a, -1e-12);  // only x ≥ ½ is white
+  }
+  EXPECT_THROW(parse_scene_text("bokeh.pov", "camera { bokeh { rgb 1 } }\n", {}), InputError);
 }
 
 TEST(FocalBlur, LensRaysMeetWhereThePixelRayMeetsTheFocalPlane) {

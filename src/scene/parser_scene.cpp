@@ -229,6 +229,16 @@ void Parser::parse_camera_body(CameraDesc& camera) {
       Normal normal;
       parse_normal_body(normal);
       camera.normal = std::move(normal);
+    } else if (w == "bokeh") {
+      // bokeh { pigment { … } }: a later one replaces an earlier one.
+      expect("{", "bokeh");
+      const TokenRef p = next();
+      if (!p->is_word("pigment")) error_expected("pigment { … } in bokeh { }", p);
+      Pigment pigment;
+      parse_pigment_body(pigment);
+      expect("}", "the bokeh's pigment");
+      camera.bokeh = std::move(pigment);
+      camera.bokeh_loc = t.loc();
     } else if (w == "mesh_camera") {
       camera.type = w;
       camera.orthographic = false;

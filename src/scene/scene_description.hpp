@@ -399,6 +399,9 @@ struct CameraDesc {
   double confidence = 0.9, variance = 1.0 / 128;
   // `normal { … }`: perturbs every camera ray (scene/camera.hpp); empty when not written.
   std::optional<Normal> normal;
+  // `bokeh { pigment {…} }`: focal blur's lens shape (scene/focal_blur.hpp); empty: the disc.
+  std::optional<Pigment> bokeh;
+  SourceLoc bokeh_loc;
   SourceLoc loc;
 };
 

@@ -197,6 +197,9 @@ image_test(projected_through 240 180 50 0.001)
 # warp { cubic }: an image map, a checker of the net's faces and a function on a sphere, a box
 # and a torus (byte-identical to POV-Ray when added).
 image_test(cubic_warp 240 180 50 0.001)
+# TIFF image maps from solidray's own reader: LZW with Predictor 2, 16-bit big-endian
+# PackBits, RGBA, WhiteIsZero grey, palette (identical to POV-Ray when added).
+image_test(tiff_images 240 120 50 0.001)
 # File_Gamma=2.2: a power-law encoding of the file instead of sRGB (identical when added).
 image_test(file_gamma 160 120 45 0.001)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).

@@ -8,6 +8,7 @@ add_library(solidray_image
   ppm_writer.cpp
   pnm_reader.cpp
   tga_reader.cpp
+  tiff_reader.cpp
   jpeg_reader.cpp
   gif_reader.cpp
   hdr_reader.cpp

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -384,6 +385,284 @@ TEST_F(ImageReaders, TgaAlphaFromThirtyTwoBitPixels) {
 
 // ---- The file type.
 
+// ---- TIFF files written here: one IFD, the pixels in strips after it.
+struct TiffSpec {
+  bool big_endian = false;
+  std::uint32_t width = 0, height = 0;
+  unsigned samples = 3, bits = 8, photometric = 2, compression = 1, predictor = 1;
+  std::uint32_t rows_per_strip = 0;   // 0: one strip
+  std::vector<std::uint16_t> values;  // width·height·samples, as stored before the predictor
+  std::vector<std::uint16_t> colour_map;  // photometric 3: 3 × 256
+};
+
+// TIFF's LZW, most significant bit first, widening a code "early" (at 511, 1023, 2047).
+Bytes lzw_encode(const Bytes& in) {
+  Bytes out;
+  std::uint32_t bits = 0;
+  int held = 0, width = 9;
+  auto put = [&](int code) {
+    bits = bits << width | std::uint32_t(code);
+    held += width;
+    while (held >= 8) {
+      out.push_back(std::uint8_t(bits >> (held - 8)));
+      held -= 8;
+    }
+  };
+  std::map<std::pair<int, int>, int> table;
+  int next = 258;
+  put(256);
+  int w = -1;
+  for (const std::uint8_t b : in) {
+    if (w < 0) {
+      w = b;
+      continue;
+    }
+    const auto found = table.find({w, b});
+    if (found != table.end()) {
+      w = found->second;
+      continue;
+    }
+    put(w);
+    table[{w, b}] = next++;
+    // The decoder defines each entry one code later than the encoder, so the encoder widens
+    // at 512 (libtiff's rule) for the decoder's 511.
+    if (next >= (1 << width) && width < 12) ++width;
+    if (next >= 4093) {  // full: start again
+      put(256);
+      table.clear();
+      next = 258;
+      width = 9;
+    }
+    w = b;
+  }
+  if (w >= 0) put(w);
+  put(257);
+  if (held > 0) out.push_back(std::uint8_t(bits << (8 - held)));
+  return out;
+}
+
+// PackBits with a run for every repeat of three or more, literals otherwise.
+Bytes packbits_encode(const Bytes& in) {
+  Bytes out;
+  for (std::size_t i = 0; i < in.size();) {
+    std::size_t run = 1;
+    while (i + run < in.size() && in[i + run] == in[i] && run < 128) ++run;
+    if (run >= 3) {
+      out.push_back(std::uint8_t(1 - int(run)));
+      out.push_back(in[i]);
+      i += run;
+      continue;
+    }
+    std::size_t n = 0;
+    while (i + n < in.size() && n < 128 && !(i + n + 2 < in.size() && in[i + n] == in[i + n + 1] && in[i + n] == in[i + n + 2])) ++n;
+    out.push_back(std::uint8_t(n - 1));
+    out.insert(out.end(), in.begin() + long(i), in.begin() + long(i + n));
+    i += n;
+  }
+  return out;
+}
+
+Bytes encode_tiff(const TiffSpec& t) {
+  const bool be = t.big_endian;
+  auto put16 = [&](Bytes& b, unsigned v) {
+    if (be) b.insert(b.end(), {std::uint8_t(v >> 8), std::uint8_t(v)});
+    else b.insert(b.end(), {std::uint8_t(v), std::uint8_t(v >> 8)});
+  };
+  auto put32 = [&](Bytes& b, std::uint32_t v) {
+    if (be) { put16(b, v >> 16); put16(b, v & 0xffff); }
+    else { put16(b, v & 0xffff); put16(b, v >> 16); }
+  };
+  const std::uint32_t rows = t.rows_per_strip ? t.rows_per_strip : t.height;
+  const std::uint32_t strips = (t.height + rows - 1) / rows;
+  const std::size_t row_samples = std::size_t(t.width) * t.samples;
+  std::vector<Bytes> strip_bytes;
+  for (std::uint32_t s = 0; s < strips; ++s) {
+    Bytes raw;
+    for (std::size_t y = s * rows; y < std::min<std::size_t>(t.height, (s + 1) * rows); ++y)
+      for (std::size_t i = 0; i < row_samples; ++i) {
+        const unsigned v = t.values[y * row_samples + i];
+        if (t.bits == 8) raw.push_back(std::uint8_t(v));
+        else put16(raw, v);
+      }
+    strip_bytes.push_back(t.compression == 5 ? lzw_encode(raw) : t.compression == 32773 ? packbits_encode(raw) : raw);
+  }
+  struct Entry { unsigned tag, type; std::vector<std::uint32_t> values; };
+  std::vector<Entry> entries = {{256, 4, {t.width}}, {257, 4, {t.height}},
+                                {258, 3, std::vector<std::uint32_t>(t.samples, t.bits)}, {259, 3, {t.compression}},
+                                {262, 3, {t.photometric}}, {273, 4, {}}, {277, 3, {t.samples}}, {278, 4, {rows}},
+                                {279, 4, {}}, {317, 3, {t.predictor}}};
+  if (!t.colour_map.empty()) entries.push_back({320, 3, std::vector<std::uint32_t>(t.colour_map.begin(), t.colour_map.end())});
+  if (t.samples == 2 || t.samples == 4) entries.push_back({338, 3, {2}});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.tag < b.tag; });
+  // Layout: header, IFD, out-of-line values, strips.
+  const std::size_t ifd_size = 2 + 12 * entries.size() + 4;
+  std::size_t extra = 8 + ifd_size;
+  for (Entry& e : entries)
+    if (e.tag == 273 || e.tag == 279) e.values.assign(strips, 0);
+  std::size_t extra_size = 0;
+  for (const Entry& e : entries) {
+    const std::size_t size = e.values.size() * (e.type == 3 ? 2 : 4);
+    if (size > 4) extra_size += size;
+  }
+  std::size_t strip_at = extra + extra_size;
+  for (Entry& e : entries) {
+    if (e.tag == 273)
+      for (std::uint32_t s = 0; s < strips; ++s) { e.values[s] = std::uint32_t(strip_at); strip_at += strip_bytes[s].size(); }
+    if (e.tag == 279)
+      for (std::uint32_t s = 0; s < strips; ++s) e.values[s] = std::uint32_t(strip_bytes[s].size());
+  }
+  Bytes file = be ? Bytes{'M', 'M'} : Bytes{'I', 'I'};
+  put16(file, 42);
+  put32(file, 8);
+  put16(file, unsigned(entries.size()));
+  Bytes out_of_line;
+  for (const Entry& e : entries) {
+    put16(file, e.tag);
+    put16(file, e.type);
+    put32(file, std::uint32_t(e.values.size()));
+    Bytes value;
+    for (const std::uint32_t v : e.values) e.type == 3 ? put16(value, v) : put32(value, v);
+    if (value.size() > 4) {
+      put32(file, std::uint32_t(extra + out_of_line.size()));
+      out_of_line.insert(out_of_line.end(), value.begin(), value.end());
+    } else {
+      value.resize(4, 0);
+      file.insert(file.end(), value.begin(), value.end());
+    }
+  }
+  put32(file, 0);
+  file.insert(file.end(), out_of_line.begin(), out_of_line.end());
+  for (const Bytes& s : strip_bytes) file.insert(file.end(), s.begin(), s.end());
+  return file;
+}
+
+// An RGB gradient that LZW and PackBits both have work on (runs and changes).
+TiffSpec rgb_tiff(std::uint32_t width, std::uint32_t height, unsigned bits) {
+  TiffSpec t;
+  t.width = width;
+  t.height = height;
+  t.bits = bits;
+  const unsigned top = bits == 16 ? 65535 : 255;
+  for (std::uint32_t y = 0; y < height; ++y)
+    for (std::uint32_t x = 0; x < width; ++x)
+      t.values.insert(t.values.end(), {std::uint16_t(x * top / (width - 1)), std::uint16_t(y < height / 2 ? 7 : top),
+                                       std::uint16_t((x / 4 + y) % 2 ? top / 3 : 0)});
+  return t;
+}
+
+// The image holds t's samples as POV-Ray reads them: 8 bits, 16-bit ones as round(v/257).
+void expect_pixels(const Image& image, const TiffSpec& t) {
+  ASSERT_EQ(image.width, int(t.width));
+  ASSERT_EQ(image.height, int(t.height));
+  EXPECT_EQ(image.file_gamma, 1);
+  EXPECT_EQ(image.bits, 8);
+  for (std::uint32_t y = 0; y < t.height; ++y)
+    for (std::uint32_t x = 0; x < t.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const unsigned v = t.values[(std::size_t(y) * t.width + x) * 3 + c];
+        ASSERT_EQ(image.at(int(x), int(y), c), t.bits == 16 ? (v + 128) / 257 : v) << x << ' ' << y << ' ' << c;
+      }
+}
+
+TEST_F(ImageReaders, TiffCompressionsByteOrdersAndStrips) {
+  for (const unsigned compression : {1u, 5u, 32773u})
+    for (const bool big : {false, true})
+      for (const unsigned bits : {8u, 16u}) {
+        TiffSpec t = rgb_tiff(37, 23, bits);  // LZW reaches 10-bit codes
+        t.compression = compression;
+        t.big_endian = big;
+        t.rows_per_strip = compression == 5 ? 0 : 5;
+        SCOPED_TRACE(std::to_string(compression) + (big ? " MM " : " II ") + std::to_string(bits));
+        const Image image = read_tiff(write("t.tif", encode_tiff(t)));
+        EXPECT_FALSE(image.grey);
+        expect_pixels(image, t);
+      }
+  // A long LZW strip: the table fills, codes reach 12 bits and the encoder clears it.
+  TiffSpec big = rgb_tiff(300, 40, 8);
+  for (std::size_t i = 0; i < big.values.size(); ++i) big.values[i] = std::uint16_t((i * i / 7 + i / 13) % 251);
+  big.compression = 5;
+  expect_pixels(read_tiff(write("big.tif", encode_tiff(big))), big);
+}
+
+TEST_F(ImageReaders, TiffPredictorGreyPaletteAndAlpha) {
+  // Predictor 2: each sample stored as the difference from its left neighbour (mod 2^bits).
+  TiffSpec d = rgb_tiff(9, 4, 16);
+  const TiffSpec plain = d;
+  for (std::uint32_t y = 0; y < d.height; ++y)
+    for (std::uint32_t x = d.width - 1; x > 0; --x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t i = (std::size_t(y) * d.width + x) * 3 + c;
+        d.values[i] = std::uint16_t(plain.values[i] - plain.values[i - 3]);
+      }
+  d.predictor = 2;
+  d.compression = 5;
+  expect_pixels(read_tiff(write("p.tif", encode_tiff(d))), plain);
+  // Grey: BlackIsZero as it is, WhiteIsZero inverted; grey set.
+  TiffSpec g;
+  g.width = 3;
+  g.height = 1;
+  g.samples = 1;
+  g.photometric = 1;
+  g.values = {0, 100, 255};
+  Image grey = read_tiff(write("g.tif", encode_tiff(g)));
+  EXPECT_TRUE(grey.grey);
+  EXPECT_EQ(grey.at(1, 0, 0), 100);
+  EXPECT_EQ(grey.at(1, 0, 2), 100);
+  g.photometric = 0;
+  EXPECT_EQ(read_tiff(write("w.tif", encode_tiff(g))).at(1, 0, 1), 155);
+  // An 8-bit palette with an alpha sample: the colour map's entries >> 8; with alpha the
+  // image is 16-bit, each colour c read back as round(c·a/255)/a (libtiff's premultiplied
+  // 8-bit RGBA, which POV-Ray divides out again), alpha 8-bit scaled to 16.
+  TiffSpec p;
+  p.width = 2;
+  p.height = 1;
+  p.samples = 2;
+  p.photometric = 3;
+  p.values = {1, 255, 0, 0};
+  p.colour_map.assign(3 * 256, 0);
+  p.colour_map[1] = 65535;       // red of entry 1
+  p.colour_map[256 + 1] = 1000;  // green: 3
+  p.colour_map[512 + 1] = 20;    // blue: 0
+  const Image palette = read_tiff(write("pal.tif", encode_tiff(p)));
+  EXPECT_EQ(palette.bits, 16);
+  EXPECT_EQ(palette.at(0, 0, 0), 65535);
+  EXPECT_EQ(palette.at(0, 0, 1), 3 * 257);
+  EXPECT_EQ(palette.at(0, 0, 2), 0);
+  ASSERT_TRUE(palette.has_alpha());
+  EXPECT_EQ(palette.alpha[0], 65535);
+  EXPECT_EQ(palette.alpha[1], 0);
+  EXPECT_EQ(palette.at(1, 0, 0), 0);
+  // RGBA at alpha 128: 10 → round(1280/255) = 5 → 5/128; 30 → 15/128.
+  TiffSpec a;
+  a.width = 1;
+  a.height = 1;
+  a.samples = 4;
+  a.values = {10, 20, 30, 128};
+  const Image rgba = read_tiff(write("a.tif", encode_tiff(a)));
+  EXPECT_EQ(rgba.at(0, 0, 0), 2560);
+  EXPECT_EQ(rgba.at(0, 0, 2), 7680);
+  ASSERT_TRUE(rgba.has_alpha());
+  EXPECT_EQ(rgba.alpha[0], 128 * 257);
+}
+
+TEST_F(ImageReaders, TiffsItCannotReadAreErrors) {
+  TiffSpec t = rgb_tiff(4, 2, 8);
+  Bytes file = encode_tiff(t);
+  // Deflate (8) and floats are refused by name; a truncated strip is an error.
+  TiffSpec deflate = t;
+  deflate.compression = 8;
+  EXPECT_NE(error_message([&] { read_tiff(write("d.tif", encode_tiff(deflate))); }).find("compression 8 is not supported"),
+            std::string::npos);
+  TiffSpec one_bit = t;
+  one_bit.bits = 1;
+  EXPECT_NE(error_message([&] { read_tiff(write("b.tif", encode_tiff(one_bit))); }).find("1-bit TIFF samples"),
+            std::string::npos);
+  const Bytes cut(file.begin(), file.end() - 5);
+  EXPECT_NE(error_message([&] { read_tiff(write("cut.tif", cut)); }).find("truncated"), std::string::npos);
+  EXPECT_NE(error_message([&] { read_tiff(write("no.tif", Bytes{'I', 'I', 43, 0, 8, 0, 0, 0})); }).find("BigTIFF"),
+            std::string::npos);
+}
+
 TEST(ImageFileType, KeywordsAndExtensions) {
   EXPECT_EQ(image_file_type_from_keyword("jpeg"), ImageFileType::jpeg);
   EXPECT_EQ(image_file_type_from_keyword("pot"), ImageFileType::pot);
@@ -410,7 +689,7 @@ TEST_F(ImageReaders, ReadImageFileDispatchesAndNamesWhatTheBytesAre) {
   EXPECT_EQ(read_image_file(gif, ImageFileType::gif).image.at(0, 0, 2), 6);
   const std::string wrong = error_message([&] { read_image_file(gif, ImageFileType::png); });
   EXPECT_NE(wrong.find("look like a gif file"), std::string::npos) << wrong;
-  EXPECT_NE(error_message([&] { read_image_file(gif, ImageFileType::tiff); }).find("TIFF files are not supported"),
+  EXPECT_NE(error_message([&] { read_image_file(gif, ImageFileType::tiff); }).find("look like a gif file"),
             std::string::npos);
   const SourceImage hdr = read_image_file(write("s.hdr", [] {
                                             Bytes f = hdr_header(1, 1);
@@ -445,6 +724,18 @@ TEST_F(ImageReaders, MutatedFilesNeverCrash) {
       {ImageFileType::jpeg, encode_jpeg(7, 5, 3, rgb)},
       {ImageFileType::hdr, hdr},
       {ImageFileType::tga, tga},
+      {ImageFileType::tiff, [] {
+         TiffSpec t = rgb_tiff(6, 3, 8);
+         t.compression = 5;
+         t.predictor = 2;
+         return encode_tiff(t);
+       }()},
+      {ImageFileType::tiff, [] {
+         TiffSpec t = rgb_tiff(6, 3, 16);
+         t.compression = 32773;
+         t.rows_per_strip = 1;
+         return encode_tiff(t);
+       }()},
   };
   std::mt19937 random(11);
   for (const auto& [type, good] : files) {

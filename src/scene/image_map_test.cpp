@@ -472,9 +472,9 @@ TEST_F(ImageMapParser, AFileThatIsNotAPngIsAnError) {
 }
 
 TEST_F(ImageMapParser, UnreadableTypesAreRefusedClearly) {
-  const InputError tiff = parse_error("plane { z, 0 pigment { image_map { tiff \"picture.tif\" } } }\n");
-  EXPECT_TRUE(contains(tiff.what(), "'tiff' files are not supported")) << tiff.what();
-  EXPECT_EQ(tiff.loc().column, 36u);
+  const InputError iff = parse_error("plane { z, 0 pigment { image_map { iff \"picture.iff\" } } }\n");
+  EXPECT_TRUE(contains(iff.what(), "'iff' files are not supported")) << iff.what();
+  EXPECT_EQ(iff.loc().column, 36u);
   const InputError by_name = parse_error("plane { z, 0 pigment { image_map { \"picture.bmp\" } } }\n");
   EXPECT_TRUE(contains(by_name.what(), "cannot tell the type of \"picture.bmp\"")) << by_name.what();
   EXPECT_EQ(by_name.loc().column, 36u);

@@ -61,7 +61,7 @@ ImageMap Parser::parse_image_map(std::string_view keyword, const std::function<b
   std::optional<ImageFileType> type = image_type_keyword(*peek());
   if (type) {
     const TokenRef t = next();
-    if (*type == ImageFileType::tiff || *type == ImageFileType::iff || *type == ImageFileType::sys)
+    if (*type == ImageFileType::iff || *type == ImageFileType::sys)
       error(t.where(), fmt::format("{}: '{}' files are not supported (convert the image to PNG)", kw, t->text));
   }
   const Where at = peek().where();

@@ -166,6 +166,9 @@ noise_image_test(fog_turbulence 240 180 4 38 1.2)
 # its own, so the pictures are compared blurred by 2 pixels: 48.5 dB (38.5 dB unblurred), mean
 # colour 0.10 of 255 when added; drawn sharp (the feature ignored) 27.4 dB and 4.0.
 noise_image_test(focal_blur 240 180 2 45 0.5)
+# bokeh { pigment }: the lens shaped by a pigment (an L on a dim square); POV-Ray's samples
+# are its own, so compared blurred like focal_blur.
+noise_image_test(bokeh 160 120 4 34 0.5)
 # A camera normal (onion rings) tilting every camera ray: 22.5 dB, 4.8% of the pixels visibly
 # different when added, all on the rings' one-pixel edges where the pattern jumps (12.1 dB
 # and 56% with the normal ignored); 26.7 dB and 2.1% with POV-Ray's tetrahedron of samples.
@@ -212,6 +215,15 @@ image_test(conserve_energy 240 180 40 0.005)
 # A cylinder light's beam (radius, falloff, tightness in units) and a looks_like bulb that
 # casts no shadow (99 dB when added).
 image_test(cylinder_and_looks_like_lights 240 180 40 0.005)
+# projected_through windows for a point, an area and a spotlight, with blockers below, above
+# and inside them (byte-identical to POV-Ray when added).
+image_test(projected_through 240 180 50 0.001)
+# warp { cubic }: an image map, a checker of the net's faces and a function on a sphere, a box
+# and a torus (byte-identical to POV-Ray when added).
+image_test(cubic_warp 240 180 50 0.001)
+# TIFF image maps from solidray's own reader: LZW with Predictor 2, 16-bit big-endian
+# PackBits, RGBA, WhiteIsZero grey, palette (identical to POV-Ray when added).
+image_test(tiff_images 240 120 50 0.001)
 # File_Gamma=2.2: a power-law encoding of the file instead of sRGB (identical when added).
 image_test(file_gamma 160 120 45 0.001)
 # poly/cubic/quartic/polynomial in POV-Ray's coefficient order (44 dB when added).

@@ -13,6 +13,7 @@ add_library(solidray_image
   tga_reader.cpp
   jpeg_io.cpp
   codec_module.cpp
+  tiff_reader.cpp
   gif_reader.cpp
   hdr_reader.cpp
   image_file.cpp

@@ -714,6 +714,10 @@ Scene build_scene(const SceneDescription& desc) {
   if (scene.camera.projection == Projection::mesh && camera.normal && camera.normal->active())
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning", "a mesh_camera's rays are not perturbed by the "
                                                                       "camera's normal; it is ignored"));
+  if (camera.bokeh && scene.camera.focal_blur.enabled && !scene.camera.focal_blur.bokeh)
+    scene.warnings.push_back(format_diagnostic(camera.bokeh_loc, "warning",
+                                               "the bokeh's pigment is black all over the unit square; the lens is "
+                                               "the disc"));
   if (camera.aperture != 0 && camera.blur_samples_max > 0 && !scene.camera.focal_blur.enabled)
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning",
                                                fmt::format("focal blur is drawn for perspective cameras only; this {} "
@@ -723,6 +727,11 @@ Scene build_scene(const SceneDescription& desc) {
   for (const LightDesc& l : desc.lights) {
     scene.lights.push_back(build_light(l));
     scene.any_light_groups |= l.light_group != 0;
+    // Its textures and interior do nothing (POV-Ray strips them): only its geometry is built.
+    if (!l.projected_through.empty()) {
+      scene.lights.back().projected_through = build_object_shape(l.projected_through.front());
+      scene.any_projected_through = true;
+    }
   }
 
   // At least one material per object (a CSG's children add theirs): reserved, because a

@@ -346,6 +346,9 @@ struct LightDesc {
   // light's later transformations). Added to the scene as an object that casts no shadow.
   // Zero or one element (a vector because ObjectDesc is large and often absent).
   std::vector<ObjectDesc> looks_like;
+  // projected_through { object }: the light reaches a point only along a shadow ray that
+  // crosses this object (render/shading.cpp); never drawn. Zero or one element, as above.
+  std::vector<ObjectDesc> projected_through;
 };
 
 // mesh_camera { rays_per_pixel distribution [max_distance] mesh { … }… [smooth] } as written
@@ -396,6 +399,9 @@ struct CameraDesc {
   double confidence = 0.9, variance = 1.0 / 128;
   // `normal { … }`: perturbs every camera ray (scene/camera.hpp); empty when not written.
   std::optional<Normal> normal;
+  // `bokeh { pigment {…} }`: focal blur's lens shape (scene/focal_blur.hpp); empty: the disc.
+  std::optional<Pigment> bokeh;
+  SourceLoc bokeh_loc;
   SourceLoc loc;
 };
 

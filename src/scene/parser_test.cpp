@@ -538,15 +538,14 @@ TEST(ParserShapes, HeightFieldsFromGifAndPot) {
 // identifier, and is given there (once) with a note at the declaration.
 TEST(ParserInclude, UnsupportedDeclarationsWarnWhereUsed) {
   TempDir dir;
-  dir.write("tiles.inc", "#declare Tiles =\n  pigment { pavement }\n");
+  dir.write("tiles.inc", "#declare Tiles =\n  pigment { tiling 25 }\n");
   const fs::path scene_file = dir.write("scene.pov", R"(#include "tiles.inc"
 sphere { 0, 1 pigment { Tiles } }
 sphere { 0, 1 pigment { Tiles } })");
   const auto scene = parse_scene_file(scene_file, {});
   ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_TRUE(contains(scene.warnings[0], "scene.pov:2:25: warning: pigment pattern 'pavement' is not supported yet"))
-      << scene.warnings[0];
-  EXPECT_TRUE(contains(scene.warnings[0], "tiles.inc:2:13: note: in 'Tiles', declared here")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "scene.pov:2:25: warning: 'tiling 25' is not supported yet")) << scene.warnings[0];
+  EXPECT_TRUE(contains(scene.warnings[0], "tiles.inc:2:20: note: in 'Tiles', declared here")) << scene.warnings[0];
 }
 
 TEST(ParserInclude, SearchOrderAndErrors) {

@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,29 +19,16 @@ namespace solidray {
 namespace {
 
 struct ExrModule {
-  detail::ExrEncodeFn encode = nullptr;
-  detail::ExrReadFn read = nullptr;
-  std::string error;  // why it could not be loaded (empty when loaded)
+  detail::ExrEncodeFn encode;
+  detail::ExrReadFn read;
 };
 
-// Loaded once per process (OpenEXR keeps global state such as its thread pool).
-const ExrModule& exr_module() {
-  static ExrModule module;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    static constexpr const char* entries[] = {"solidray_exr_encode", "solidray_exr_read", nullptr};
-    void* found[2] = {};
-    try {
-      detail::open_codec_module(
-          {"SOLIDRAY_EXR_MODULE", SOLIDRAY_EXR_MODULE_NAME, SOLIDRAY_EXR_MODULE_PATH, "OpenEXR"}, entries, found);
-      module.encode = reinterpret_cast<detail::ExrEncodeFn>(found[0]);
-      module.read = reinterpret_cast<detail::ExrReadFn>(found[1]);
-    } catch (const std::runtime_error& e) {
-      module.error = e.what();
-    }
-  });
-  if (!module.error.empty()) throw std::runtime_error(module.error);
-  return module;
+ExrModule exr_module() {
+  static const detail::LazyCodecModule<2> module(
+      {"SOLIDRAY_EXR_MODULE", SOLIDRAY_EXR_MODULE_NAME, SOLIDRAY_EXR_MODULE_PATH, "OpenEXR"},
+      {"solidray_exr_encode", "solidray_exr_read"});
+  const auto& entries = module.entries();
+  return {reinterpret_cast<detail::ExrEncodeFn>(entries[0]), reinterpret_cast<detail::ExrReadFn>(entries[1])};
 }
 
 void validate(const FloatImage& image) {
@@ -59,7 +45,7 @@ namespace detail {
 
 std::vector<std::uint8_t> encode_exr(const FloatImage& image) {
   validate(image);
-  const ExrModule& module = exr_module();
+  const ExrModule module = exr_module();
   std::vector<std::uint8_t> bytes;
   std::string error;
   if (!module.encode(&image, &bytes, &error)) throw std::runtime_error("OpenEXR encoding failed: " + error);
@@ -75,7 +61,7 @@ void write_exr(const FloatImage& image, const std::filesystem::path& path) {
 }
 
 FloatImage read_exr(const std::filesystem::path& path) {
-  const ExrModule& module = exr_module();
+  const ExrModule module = exr_module();
   FloatImage image;
   std::string error;
   if (!module.read(path.c_str(), &image, &error))

@@ -7,6 +7,7 @@
 
 #include "core/mix64.hpp"
 #include "render/dispersion.hpp"
+#include "render/interior_iors.hpp"
 #include "render/optics.hpp"
 #include "render/shading.hpp"
 
@@ -215,15 +216,8 @@ class Shooter {
     // The ior stack, as shading keeps it (render/shading.cpp).
     const std::uint32_t interior = scene_.material_interior[material];
     const bool leaving = inside.contains(interior);
-    auto ior_at = [&](int depth) { return depth > 0 ? scene_.interiors[inside.ids[depth - 1]].ior : 1.0; };
     double ior_from, ior_to;
-    if (leaving) {
-      ior_from = scene_.interiors[interior].ior;
-      ior_to = inside.ids[inside.size - 1] == interior ? ior_at(inside.size - 1) : ior_at(inside.size);
-    } else {
-      ior_from = ior_at(inside.size);
-      ior_to = scene_.interiors[interior].ior;
-    }
+    iors_across(scene_, inside, interior, leaving, ior_from, ior_to);
     // Dispersion as for rays (render/shading.cpp): a band refracts at its band's iors, a
     // white photon that crosses a dispersive interior's surface splits into bands.
     std::int64_t split = -1;  // the dispersive interior whose dispersion_samples split it

@@ -8,6 +8,7 @@
 
 #include "core/mix64.hpp"
 #include "render/dispersion.hpp"
+#include "render/interior_iors.hpp"
 #include "render/fog.hpp"
 #include "render/rainbow.hpp"
 #include "render/highlight_power.hpp"
@@ -873,17 +874,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const std::uint32_t interior = scene_.material_interior[material];
   const InteriorStack& inside = state.interiors;
   const bool leaving = inside.contains(interior);
-  auto ior_at = [&](int depth) { return depth > 0 ? scene_.interiors[inside.ids[depth - 1]].ior : 1.0; };
   double ior_from, ior_to;
-  if (leaving) {
-    ior_from = scene_.interiors[interior].ior;
-    // What InteriorStack::remove leaves on top: it takes out the innermost entry of this
-    // interior, so the top is the one below it if that entry was the top, else unchanged.
-    ior_to = inside.ids[inside.size - 1] == interior ? ior_at(inside.size - 1) : ior_at(inside.size);
-  } else {
-    ior_from = ior_at(inside.size);
-    ior_to = scene_.interiors[interior].ior;
-  }
+  iors_across(scene_, inside, interior, leaving, ior_from, ior_to);
   // Dispersion: a band of light refracts at its band's iors; white light that crosses into
   // or out of a dispersive interior is split into bands (dispersed_transmission, below).
   // A Fresnel reflection takes the nominal iors also for a band: POV-Ray's renders of a
@@ -1133,6 +1125,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 }
 
 }  // namespace
+
 
 Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters& counters, const RayState& state) {
   return Tracer(scene, counters).shade(ray, hit, state);

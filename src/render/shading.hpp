@@ -52,6 +52,7 @@ inline std::pair<std::int64_t, std::int64_t> interiors_across(const InteriorStac
   return {at(inside.size), interior};
 }
 
+
 // Where a ray sits in the ray tree: POV-Ray's trace level (the camera ray is level 1), its
 // weight (the most it can still add to the pixel), and the interiors it is inside.
 struct RayState {

@@ -154,7 +154,7 @@ class Tracer {
 
   // trace() once the nearest hit is known; `frame` and `known`, if given, are the hit's as a
   // camera packet found them ahead (trace_camera_shadows).
-  Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
+  [[gnu::always_inline]] Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
                     const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
     if (!hit) {
       Color sky = sky_colour(scene_, ray.direction);

@@ -361,6 +361,10 @@ image_test(layered_textures 240 180 40 0.01)
 # and reflection through a red filter (52.4 dB when added; 17.1 dB when every layer took
 # one finish).
 image_test(layered_finishes 200 150 45 0.005)
+# Mirror rays a tilted normal would send below the surface: mirrored again about the surface,
+# or the untilted mirror where the tilted normal faces away (identical to POV-Ray when added;
+# 8.5 dB before, those rays bounced inside the surface and came back black).
+image_test(mirror_below_surface 200 150 60 0.001)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -36,6 +36,23 @@ inline std::optional<Vec3> refract_direction(const Vec3& d, const Vec3& n, doubl
   return eta * d + (eta * c - std::sqrt(t)) * n;
 }
 
+// The direction a mirror ray leaves a surface in, as POV-Ray 3.7 traces it: the unit eye
+// direction d mirrored about the shading normal n (tilted by a `normal`), unless that sends
+// it behind the surface, g being the untilted normal on the eye's side. Measured from
+// POV-Ray's 16-bit renders of a plane under a constant-slope normal, its sky encoding each
+// mirror ray's direction: where the ray dips below the surface while n still faces the eye,
+// it is mirrored once more, about the surface (a dip of some angle becomes a rise of the
+// same angle); where n itself faces away from the eye (the ray is behind n too), the
+// untilted mirror direction is taken. Highlights keep the plain mirror of d about n.
+inline Vec3 mirror_direction(const Vec3& d, const Vec3& n, const Vec3& g) {
+  const Vec3 r = d - 2.0 * dot(d, n) * n;
+  const double dip = dot(r, g);
+  if (dip >= 0) [[likely]]
+    return r;
+  if (dot(d, n) > 0) return d - 2.0 * dot(d, g) * g;
+  return r - 2.0 * dip * g;
+}
+
 // POV-Ray's empirical metallic curve F(x), x = angle / (π/2) in [0, 1].
 // The share of the mirror ray a finish adds where light meets it at cos_i (≥ 0) from a
 // medium of ior n_from into one of n_to (ior_ratio = n_to / n_from), before `metallic`

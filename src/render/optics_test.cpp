@@ -46,6 +46,35 @@ TEST(Optics, TotalInternalReflectionBeyondTheCriticalAngle) {
   EXPECT_FALSE(refract_direction(dir(critical + 1e-6), n, 1.5));
 }
 
+// Mirror rays under a tilted normal, in the plane of incidence (y up, the eye looking
+// down at elevation a along +z; a tilt of b turns the normal towards −z, away from the eye
+// for b < 0). POV-Ray's renders give the mirror ray's elevation a + 2b while it stays above
+// the surface, −(a + 2b) where it would dip below while the normal still faces the eye
+// (−a < b), and the untilted mirror's a once the normal faces away (b < −a).
+TEST(Optics, MirrorRaysStayAboveTheSurface) {
+  const double a = 20 * M_PI / 180;
+  const Vec3 d(0, -std::sin(a), std::cos(a));
+  const Vec3 g(0, 1, 0);
+  auto elevation = [&](double b_degrees) {
+    const double b = b_degrees * M_PI / 180;
+    const Vec3 n(0, std::cos(b), -std::sin(b));
+    const Vec3 r = mirror_direction(d, n, g);
+    EXPECT_NEAR(length(r), 1.0, 1e-12);
+    EXPECT_NEAR(r.x, 0.0, 1e-12);
+    return std::asin(r.y) * 180 / M_PI;
+  };
+  EXPECT_NEAR(elevation(0), 20, 1e-9);
+  EXPECT_NEAR(elevation(7), 34, 1e-9);     // towards the eye: the plain mirror
+  EXPECT_NEAR(elevation(-5), 10, 1e-9);    // away, still above the surface
+  EXPECT_NEAR(elevation(-15), 10, 1e-9);   // would dip 10° below: mirrored about the surface
+  EXPECT_NEAR(elevation(-19), 18, 1e-9);
+  EXPECT_NEAR(elevation(-25), 20, 1e-9);   // the normal faces away: the untilted mirror
+  EXPECT_NEAR(elevation(-60), 20, 1e-9);
+  // Untilted, it is the plain mirror whatever the direction.
+  const Vec3 r = mirror_direction(normalize(Vec3(0.3, -0.5, 0.8)), g, g);
+  EXPECT_NEAR(r.y, 0.5 / length(Vec3(0.3, -0.5, 0.8)), 1e-12);
+}
+
 TEST(Optics, InteriorFadePolynomialAndExponential) {
   Interior i;
   EXPECT_EQ(interior_fade(i, 5.0), Color(1.0));  // no fade_power: no fade

@@ -242,7 +242,7 @@ class Shooter {
     Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
     if (finish.conserve_energy && finish.reflects())
       filtered *= Color(std::max(0.0, 1 - refl.r), std::max(0.0, 1 - refl.g), std::max(0.0, 1 - refl.b));
-    const Vec3 mirrored = dir - 2.0 * dot(dir, ns) * ns;
+    const Vec3 mirrored = mirror_direction(dir, ns, n);  // as the mirror rays of shading
     const double least = bailout_ * peak_;
 
     bool total_internal = false;

@@ -481,7 +481,7 @@ class Tracer {
   // the whole ray's weight, and at the same trace level where its iors happen to be equal.
   [[gnu::noinline]] Color dispersed_transmission(const HitFrame& frame, const Vec3& n, const RayState& state,
                                                  const InteriorStack& beyond, std::uint32_t interior, bool leaving,
-                                                 double weight, const Color& filtered, const Vec3& reflected) {
+                                                 double weight, const Color& filtered, const Vec3& mirrored) {
     const auto [from, to] = interiors_across(state.interiors, interior, leaving);
     auto ior_of = [&](std::int64_t id) { return id >= 0 ? scene_.interiors[id].ior : 1.0; };
     auto dispersion_of = [&](std::int64_t id) { return id >= 0 ? scene_.interiors[id].dispersion : 1.0; };
@@ -510,7 +510,7 @@ class Tracer {
       } else {
         ++counters_.reflected;
         const RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, band};
-        c = trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : frame.from, reflected}, next);
+        c = trace(Ray{frame.smooth ? offset_from_surface(p, mirrored) : frame.from, mirrored}, next);
       }
       sum += dispersion_hue(k, bands) * c;
     }
@@ -911,6 +911,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     result = indirect_light(result, p, n, geometric_n, surface, finish, shape, state);
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
+  const Vec3 mirrored = mirror_direction(d, n, geometric_n);  // where mirror rays go
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as
   // the loop's stores could alias it for the compiler).
   const double specular_exponent = finish.specular > 0 ? 1.0 / finish.roughness : 0.0;
@@ -1032,7 +1033,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, state.spectral_band};
     // A smooth surface's mirror ray may head through the true surface (POV-Ray traces it on
     // as it is): it leaves on the side it heads to.
-    return trace(Ray{frame.smooth ? offset_from_surface(p, reflected) : from, reflected}, next);
+    return trace(Ray{frame.smooth ? offset_from_surface(p, mirrored) : from, mirrored}, next);
   };
 
   // The refracted direction, found before the mirror ray: at total internal reflection
@@ -1104,7 +1105,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     else
       beyond.push(interior);
     if (splits) [[unlikely]]
-      return result + dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, reflected);
+      return result + dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored);
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;

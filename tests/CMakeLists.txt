@@ -365,6 +365,10 @@ image_test(layered_finishes 200 150 45 0.005)
 # or the untilted mirror where the tilted normal faces away (identical to POV-Ray when added;
 # 8.5 dB before, those rays bounced inside the surface and came back black).
 image_test(mirror_below_surface 200 150 60 0.001)
+# Refraction under normals tilted far from the surface's: by the tilted normal turned to face
+# the ray, leaving on the side the ray heads to (identical to POV-Ray when added; 11.2 dB
+# before).
+image_test(refraction_tilted_normal 200 150 60 0.001)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

@@ -53,6 +53,12 @@ inline Vec3 mirror_direction(const Vec3& d, const Vec3& n, const Vec3& g) {
   return r - 2.0 * dip * g;
 }
 
+// The normal a ray refracts by: the shading normal n, turned to face the unit direction d
+// where a `normal` tilted it away (POV-Ray 3.7, measured from its renders of a glass slab
+// under a constant-slope normal: the refracted ray then bends back out of the surface, and
+// runs on as a ray inside the object, seeing what lies above).
+inline Vec3 refraction_normal(const Vec3& d, const Vec3& n) { return dot(d, n) > 0 ? -n : n; }
+
 // POV-Ray's empirical metallic curve F(x), x = angle / (π/2) in [0, 1].
 // The share of the mirror ray a finish adds where light meets it at cos_i (≥ 0) from a
 // medium of ior n_from into one of n_to (ior_ratio = n_to / n_from), before `metallic`

@@ -75,6 +75,21 @@ TEST(Optics, MirrorRaysStayAboveTheSurface) {
   EXPECT_NEAR(r.y, 0.5 / length(Vec3(0.3, -0.5, 0.8)), 1e-12);
 }
 
+// A ray refracts by the tilted normal turned to face it: a tilt away from the eye past the
+// view's grazing angle bends the ray back out of the surface (POV-Ray's renders: a slab of
+// ior 1.33 under an 11.3° tilt, seen 9.3° below the horizon, sends the ray up at 30°).
+TEST(Optics, RefractionByATiltedNormalThatFacesAway) {
+  const double a = 9.3 * M_PI / 180, b = std::atan(0.2);
+  const Vec3 d(0, -std::sin(a), std::cos(a));
+  const Vec3 n(0, std::cos(b), std::sin(b));  // tilted away: it faces along d
+  ASSERT_GT(dot(d, n), 0);
+  EXPECT_EQ(refraction_normal(d, n), -n);
+  EXPECT_EQ(refraction_normal(d, -n), -n);
+  const std::optional<Vec3> dir = refract_direction(d, refraction_normal(d, n), 1 / 1.33);
+  ASSERT_TRUE(dir);
+  EXPECT_NEAR(std::asin(dir->y) * 180 / M_PI, 30.0, 0.1);
+}
+
 TEST(Optics, InteriorFadePolynomialAndExponential) {
   Interior i;
   EXPECT_EQ(interior_fade(i, 5.0), Color(1.0));  // no fade_power: no fade

@@ -258,12 +258,12 @@ class Shooter {
         if (split >= 0) [[unlikely]] {
           // One photon per band, its power tinted by the band's colour; the finish's
           // reflection below is left out where the nominal ior reflects totally.
-          total_internal = eta != 1.0 && !refract_direction(dir, ns, eta);
+          total_internal = eta != 1.0 && !refract_direction(dir, refraction_normal(dir, ns), eta);
           disperse(p, n, ns, dir, mirrored, colour, through, path, level, inside, beyond, interior, leaving,
                    scene_.interiors[split].dispersion_samples);
         } else if (const std::optional<Vec3> bent =
-                       eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, ns, eta)) {
-          follow(offset_from_surface(p, -n), normalize(*bent), through, path, level + 1, true, beyond, band);
+                       eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, refraction_normal(dir, ns), eta)) {
+          follow(offset_from_surface(p, dot(*bent, n) > 0 ? *bent : -n), normalize(*bent), through, path, level + 1, true, beyond, band);
         } else {
           total_internal = true;
           follow(offset_from_surface(p, n), mirrored, colour, path, level + 1, true, inside, band);
@@ -294,9 +294,9 @@ class Shooter {
       const double x = spectral_position(band);
       const double eta = ior_of(from, x) / ior_of(to, x);
       const Color hue = dispersion_hue(k, bands);
-      const std::optional<Vec3> bent = eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, ns, eta);
+      const std::optional<Vec3> bent = eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, refraction_normal(dir, ns), eta);
       if (bent)
-        follow(offset_from_surface(p, -n), normalize(*bent), through * hue, path, level + 1, true, beyond, band);
+        follow(offset_from_surface(p, dot(*bent, n) > 0 ? *bent : -n), normalize(*bent), through * hue, path, level + 1, true, beyond, band);
       else
         follow(offset_from_surface(p, n), mirrored, colour * hue, path, level + 1, true, inside, band);
     }

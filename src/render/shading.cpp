@@ -130,6 +130,12 @@ struct HitFrame {
   return f;
 }
 
+// Where a refracted ray leaves: a smooth surface's on the side it heads to, as does one a
+// tilted normal bends back out of the surface (refraction_normal); others just inside.
+[[gnu::always_inline]] inline bool leaves_ahead(const HitFrame& f, const Vec3& dir) {
+  return f.smooth || dot(dir, f.n) > 0;
+}
+
 // The answers a camera packet found ahead for one hit's shadow rays, from frame.from to
 // point lights (trace_camera_shadows).
 struct KnownShadows {
@@ -503,10 +509,10 @@ class Tracer {
         c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -frame.n), d}, next);
       } else if (!deeper) {
         continue;
-      } else if (const std::optional<Vec3> dir = refract_direction(d, n, eta)) {
+      } else if (const std::optional<Vec3> dir = refract_direction(d, refraction_normal(d, n), eta)) {
         ++counters_.transmitted;
         const RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, band};
-        c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -frame.n), *dir}, next);
+        c = filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, *dir) ? *dir : -frame.n), *dir}, next);
       } else {
         ++counters_.reflected;
         const RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, band};
@@ -1047,7 +1053,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   std::optional<Vec3> refracted;
   bool total_internal = false;
   if (transmits && deeper && eta != 1.0 && state.weight * max_component(filtered_size) >= scene_.adc_bailout) {
-    refracted = refract_direction(d, n, eta);
+    refracted = refract_direction(d, refraction_normal(d, n), eta);
     total_internal = !refracted;
   }
 
@@ -1116,7 +1122,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         const Vec3& dir = *refracted;
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
-        result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? dir : -geometric_n), dir}, next);
+        result += filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, dir) ? dir : -geometric_n), dir}, next);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
       }

@@ -16,8 +16,10 @@ const ColorMap& default_color_map(PatternKind kind) {
                               {0.8, rgb(0, 0, 1)},
                               {0.8, rgb(1, 0, 0)},
                               {1.0, rgb(1, 0, 0)}}};
-  // marble: pale pink to red at 0.9, then black.
-  static const ColorMap marble{{{0.0, rgb(0.9, 0.8, 0.8)}, {0.9, rgb(0.9, 0.08, 0.08)}, {1.0, rgb(0, 0, 0)}}};
+  // marble: pale pink to red at 0.9, then a hard step to black (POV-Ray 3.7's render of
+  // `marble` against the same pattern through a grey ramp: 0.89 is red, 0.91 black).
+  static const ColorMap marble{
+      {{0.0, rgb(0.9, 0.8, 0.8)}, {0.9, rgb(0.9, 0.08, 0.08)}, {0.9, rgb(0, 0, 0)}, {1.0, rgb(0, 0, 0)}}};
   // wood: two browns with a sharp step at 0.6.
   static const ColorMap wood{{{0.0, rgb(0.666, 0.312, 0.2)},
                               {0.6, rgb(0.666, 0.312, 0.2)},

@@ -389,10 +389,9 @@ class Parser {
   void parse_tiles_texture(Texture& texture);
   bool parse_pattern_modifier(Pattern& pattern);
   // A value pattern's keyword (read) and the numbers after it: gradient's axis, spiral1's and spiral2's
-  // arms, a fractal's set, constant and iterations, density_file's file. `pigment_waves`: marble and wood
-  // start with a triangle wave (pigments and textures; normals keep a ramp); spiral1 and
-  // spiral2 always do.
-  void parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves);
+  // arms, a fractal's set, constant and iterations, density_file's file. marble, wood, spiral1
+  // and spiral2 start with a triangle wave (in pigments, normals and texture maps alike).
+  void parse_value_pattern(Pattern& pattern, TokenRef keyword);
   void parse_normal_body(Normal& normal);
   void parse_normal_items(Normal& normal, std::string_view closer);
   // `weights`: an average's map (optional weights, kept in their order, as parse_pigment_map).

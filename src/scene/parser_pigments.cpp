@@ -136,7 +136,7 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
         continue;
       }
       if (value_pattern(w)) {
-        parse_value_pattern(pigment, next(), true);
+        parse_value_pattern(pigment, next());
         continue;
       }
       if (w == "object") {
@@ -240,15 +240,17 @@ void Parser::parse_pigment_items(Pigment& pigment, std::string_view closer) {
 
 // A modifier any pattern takes (wave type, frequency, phase, turbulence, warp, the brick and
 // agate parameters), when the next token starts one: read it and return true.
-void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigment_waves) {
+void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword) {
   const std::string_view w = keyword->text;
   pattern.kind = *value_pattern(w);
-  // marble and wood default to a triangle wave in pigments (POV-Ray's documented defaults);
-  // spiral1 and spiral2 in normals too (POV-Ray's render of `normal { spiral1 5, 1 }` is the
-  // same with and without triangle_wave, and differs with ramp_wave).
+  // marble and wood default to a triangle wave (POV-Ray's documented defaults), in normals
+  // as well as in pigments (POV-Ray 3.7's `normal { marble 1 }` and `wood 1` render as with
+  // triangle_wave and differ with ramp_wave); so do spiral1 and spiral2 (POV-Ray's render
+  // of `normal { spiral1 5, 1 }` is the same with and without triangle_wave, and differs
+  // with ramp_wave).
   const bool spiral = pattern.kind == PatternKind::spiral1 || pattern.kind == PatternKind::spiral2;
   const bool triangle = pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood;
-  pattern.wave = (pigment_waves && triangle) || spiral ? WaveType::triangle : WaveType::ramp;
+  pattern.wave = triangle || spiral ? WaveType::triangle : WaveType::ramp;
   if (pattern.kind == PatternKind::gradient) {
     const Where at = peek().where();
     const Vec3 axis = parse_vector("gradient");
@@ -696,7 +698,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     }
     if (value_pattern(w)) {
       if (normal.is_list()) normal.map_normals.clear();  // a value pattern replaces a list
-      parse_value_pattern(normal, next(), false);
+      parse_value_pattern(normal, next());
       // The amount after the pattern is optional (POV-Ray's default is 0.5), and may follow
       // a comma (`gradient x, 0.5`, as POV-Ray's example gradient.pov writes it).
       accept(",");

@@ -32,7 +32,7 @@ void Parser::parse_texture_pattern(Texture& texture, TokenRef keyword) {
     texture.map_textures = std::move(entries);
     return;
   }
-  parse_value_pattern(pattern, keyword, true);  // as for pigments
+  parse_value_pattern(pattern, keyword);
   texture.map_pattern = pattern;
 }
 

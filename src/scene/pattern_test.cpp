@@ -215,6 +215,9 @@ TEST(Pigment, PatternsWithoutAMapUseTheirDefaults) {
   EXPECT_NEAR(p.at({0.5, 0, 0}).rgb.g, 0.5, 1e-9);  // grey ramp
   EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.1).rgb, Color(1, 1, 1));
   EXPECT_EQ(default_color_map(PatternKind::bozo).at(0.9).rgb, Color(1, 0, 0));
+  // marble's: pink to red at 0.9, then black at once (POV-Ray 3.7: 0.89 red, 0.91 black).
+  EXPECT_NEAR(default_color_map(PatternKind::marble).at(0.89).rgb.g, 0.088, 1e-12);
+  EXPECT_EQ(default_color_map(PatternKind::marble).at(0.91).rgb, Color(0, 0, 0));
   // radial's own map (POV-Ray 3.7's function { pigment { radial } }): cyan at 0, yellow at
   // 1/3, magenta at 2/3, and <1, 0.5, 0.5> halfway between them at 1/2; not a grey ramp.
   EXPECT_EQ(default_color_map(PatternKind::radial).at(0.0).rgb, Color(0, 1, 1));

@@ -61,6 +61,7 @@ add_library(solidray_scene
   parser_function_compiler.cpp
   internal_functions.cpp
   internal_functions_algebraic.cpp
+  internal_functions_fields.cpp
   internal_functions_helix.cpp
   internal_functions_noise.cpp
   internal_functions_shapes.cpp

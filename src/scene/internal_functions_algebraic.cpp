@@ -339,3 +339,39 @@ double boy_surface(const double* a) {
 }
 
 }  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+// f_dupin_cyclid(x, y, z, F, R, r, X, Y, k): a Dupin cyclide as the inversion of a torus
+// (major radius R about the y axis, minor radius r, centred at (X, Y, 0)) in the sphere of
+// radius k about the origin. With q = k²p/|p|² the torus is
+// (|q − c|² + R² − r²)² = 4R²((q − c)ₓ² + (q − c)_z²); times s² (s = |p|², so |q|² = k⁴/s) it
+// is the quartic in p below. POV-Ray 3.7's polynomial differs from that in one term: its y·s term
+// has the sign of R² − r² turned (the 8k²Y(R² − r²)·y·s added below, measured), so its
+// surface is the inverted torus only for Y = 0. −F times the quartic, clamped to ±10.
+double dupin_cyclid(const double* a) {
+  const double x = a[0], y = a[1], z = a[2], F = a[3], R = a[4], r = a[5], X = a[6], Y = a[7], k = a[8];
+  const double s = x * x + y * y + z * z, k2 = k * k, k4 = k2 * k2, e = R * R - r * r;
+  const double A = k4 - 2 * k2 * (X * x + Y * y) + (X * X + Y * Y + e) * s;
+  const double quartic =
+      A * A - 4 * R * R * (sq(k2 * x - X * s) + k4 * z * z) + 8 * k2 * Y * e * y * s;
+  return limit10(-F * quartic);
+}
+
+}  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+// f_enneper(x, y, z, F): Enneper's minimal surface in the rational implicit form
+// P³ = 6Q², with u = y² − x², P = u/(2z) + 2z²/9 and Q = u/(4z) (the classic form less its
+// constant and x² + y² terms, as POV-Ray 3.7's values show). Near z = 0 the z in the
+// denominators is held at 0.2 (for |z| < 0.2, measured), so the field stays finite there.
+// F·(6Q² − P³), clamped to ±10.
+double enneper(const double* a) {
+  const double x = a[0], y = a[1], z = a[2];
+  const double d = std::abs(z) < 0.2 ? 0.2 : z, u = y * y - x * x;
+  const double P = u / (2 * d) + 2 * z * z / 9, Q = u / (4 * d);
+  return limit10(a[3] * (6 * Q * Q - P * P * P));
+}
+
+}  // namespace solidray::internal_functions

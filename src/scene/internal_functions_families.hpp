@@ -24,7 +24,9 @@ double crossed_trough(const double* a);
 double cubic_saddle(const double* a);
 double cushion(const double* a);
 double devils_curve(const double* a);
+double dupin_cyclid(const double* a);
 double devils_curve_2d(const double* a);
+double enneper(const double* a);
 double folium_surface(const double* a);
 double folium_surface_2d(const double* a);
 double glob(const double* a);
@@ -58,6 +60,14 @@ double umbrella(const double* a);
 double witch_of_agnesi(const double* a);
 double witch_of_agnesi_2d(const double* a);
 
+// internal_functions_fields.cpp
+double blob(const double* a);
+double blob2(const double* a);
+double cross_ellipsoids(const double* a);
+double flange_cover(const double* a);
+double isect_ellipsoids(const double* a);
+double spikes(const double* a);
+
 // internal_functions_helix.cpp
 double helix1(const double* a);
 double helix2(const double* a);
@@ -70,7 +80,9 @@ double ridged_mf(const double* a);
 // internal_functions_shapes.cpp
 double hex_x(const double* a);
 double hex_y(const double* a);
+double mesh1(const double* a);
 double poly4(const double* a);
+double polytubes(const double* a);
 double spikes_2d(const double* a);
 double superellipsoid(const double* a);
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "scene/internal_functions_families.hpp"
 
@@ -65,6 +66,47 @@ double hex_y(const double* a) {
 double spikes_2d(const double* a) {
   const double x = a[0], z = a[2];
   return a[1] - a[3] * std::cos(a[4] * x) * std::cos(a[5] * z) * std::exp(-a[6] * (x * x + z * z));
+}
+
+}  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+// f_mesh1(x, y, z, dx, dz, t, A, ty): a woven mesh of threads in the x-z plane, those along x
+// at z = k·dz and those along z at x = j·dx, each going up and down by A·cos(π·x/dx + kπ)
+// (resp. −A·cos(π·z/dz + jπ)), so that the two sets pass over and under each other where
+// they cross. The value is the distance from the nearest thread of each set, with the
+// across offset scaled by t and the vertical one by ty, whichever is less (0 on the
+// threads' axes; an isosurface's threshold gives them their thickness).
+double mesh1(const double* a) {
+  const double x = a[0], y = a[1], z = a[2], dx = a[3], dz = a[4], t = a[5], A = a[6], ty = a[7];
+  const double k = std::round(z / dz), j = std::round(x / dx);
+  const double along_x = std::hypot(t * (z - k * dz), ty * (y - A * std::cos(M_PI * (x / dx + k))));
+  const double along_z = std::hypot(t * (x - j * dx), ty * (y + A * std::cos(M_PI * (z / dz + j))));
+  return std::min(along_x, along_z);
+}
+
+}  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+// f_polytubes(x, y, z, n, c0, c1, c2, c3, c4): vertical tubes whose distance from the y axis
+// is the quartic ρ(y) = c0 + c1·y + … + c4·y⁴ (f_poly4's), at the azimuths j·2π/n from +z
+// (atan2(x, z)) for j = 0 … ⌊n⌋ − 1: tube j passes through (ρ·sin φⱼ, y, ρ·cos φⱼ). The value
+// is the horizontal distance from the nearest tube's centre line. For a fractional n the
+// tubes are still 2π/n apart and only ⌊n⌋ of them are there, as in POV-Ray 3.7 (measured).
+double polytubes(const double* a) {
+  const double x = a[0], y = a[1], z = a[2], n = a[3];
+  const double rho = a[4] + y * (a[5] + y * (a[6] + y * (a[7] + y * a[8])));
+  const double sector = 2 * M_PI / n;
+  double nearest = std::numeric_limits<double>::infinity();
+  // At most 10⁴ tubes are looked at (functions.inc's scenes use a handful).
+  const int count = static_cast<int>(std::clamp(std::floor(n), 0.0, 1e4));
+  for (int j = 0; j < count; ++j) {
+    const double dx = x - rho * std::sin(j * sector), dz = z - rho * std::cos(j * sector);
+    nearest = std::min(nearest, dx * dx + dz * dz);
+  }
+  return std::sqrt(nearest);
 }
 
 }  // namespace solidray::internal_functions

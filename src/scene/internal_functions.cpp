@@ -26,6 +26,7 @@ constexpr InternalFunction table[] = {
     {68, "f_superellipsoid", 5, internal_functions::superellipsoid},
     {40, "f_mesh1", 8, internal_functions::mesh1},
     {52, "f_polytubes", 9, internal_functions::polytubes},
+    {53, "f_quantum", 4, internal_functions::quantum},
     // Bumps around a few centres, less a threshold (internal_functions_fields.cpp).
     {6, "f_blob", 8, internal_functions::blob},
     {7, "f_blob2", 7, internal_functions::blob2},

@@ -83,6 +83,7 @@ double hex_y(const double* a);
 double mesh1(const double* a);
 double poly4(const double* a);
 double polytubes(const double* a);
+double quantum(const double* a);
 double spikes_2d(const double* a);
 double superellipsoid(const double* a);
 

@@ -110,3 +110,18 @@ double polytubes(const double* a) {
 }
 
 }  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+// f_quantum(x, y, z, -): 1.2 − 1.6·(3y² − r²)²·e^(−c·r), c ≈ 4/3: a level set of the
+// probability density of a hydrogen-like 3d_z² orbital (r⁴(3cos²θ − 1)² times a decaying
+// exponential, θ from the y axis): a ring around the waist and two lobes along ±y. The
+// constants are POV-Ray 3.7's, measured (c is 1.33333332, not 4/3: the values differ by
+// 10⁻⁸ with 4/3); its parameter does nothing, as functions.inc says.
+double quantum(const double* a) {
+  const double x = a[0], y = a[1], z = a[2], r2 = x * x + y * y + z * z;
+  const double lobes = 3 * y * y - r2;
+  return 1.2 - 1.6 * lobes * lobes * std::exp(-1.33333332 * std::sqrt(r2));
+}
+
+}  // namespace solidray::internal_functions

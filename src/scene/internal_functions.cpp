@@ -24,6 +24,7 @@ constexpr InternalFunction table[] = {
     {63, "f_spikes_2d", 7, internal_functions::spikes_2d},
     {64, "f_spiral", 9, internal_functions::spiral},
     {68, "f_superellipsoid", 5, internal_functions::superellipsoid},
+    {9, "f_comma", 4, internal_functions::comma},
     {40, "f_mesh1", 8, internal_functions::mesh1},
     {52, "f_polytubes", 9, internal_functions::polytubes},
     {53, "f_quantum", 4, internal_functions::quantum},

@@ -78,6 +78,7 @@ double hetero_mf(const double* a);
 double ridged_mf(const double* a);
 
 // internal_functions_shapes.cpp
+double comma(const double* a);
 double hex_x(const double* a);
 double hex_y(const double* a);
 double mesh1(const double* a);

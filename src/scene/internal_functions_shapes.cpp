@@ -125,3 +125,25 @@ double quantum(const double* a) {
 }
 
 }  // namespace solidray::internal_functions
+
+namespace solidray::internal_functions {
+
+// f_comma(x, y, z, s): a comma lying in the x-z plane: a ball of radius s/2 centred at
+// (s/2, 0, 0), and a tail curling from it over +z to (−s, 0, 0): a tube about the circle of
+// radius 3s/4 centred at (−s/4, 0, 0) (it meets the ball's centre at azimuth φ = 0), whose
+// radius s/2·cos(φ/2) shrinks to nothing at the tail's tip, with φ = atan2(z, x) seen from
+// the origin. The tail is cut off by the plane z = 0 (max with −z), and the value is the
+// lesser of the ball's and the tail's (approximate) distances. On the y axis POV-Ray 3.7
+// takes x as 10⁻⁴ (measured: its values there are those of x = 10⁻⁴), and so does this.
+double comma(const double* a) {
+  double x = a[0];
+  const double y = a[1], z = a[2], s = a[3];
+  if (x == 0 && z == 0) x = 1e-4;
+  const double ball = std::sqrt((x - s / 2) * (x - s / 2) + y * y + z * z) - s / 2;
+  const double across = std::hypot(x + s / 4, z) - 0.75 * s;
+  const double radius = s / 2 * std::cos(std::atan2(z, x) / 2);
+  const double tail = std::max(std::hypot(across, y) - radius, -z);
+  return std::min(ball, tail);
+}
+
+}  // namespace solidray::internal_functions

@@ -36,7 +36,29 @@ TEST(InternalFunctions, GivePovRaysValues) {
     for (double a : p.args) at += std::to_string(a) + " ";
     EXPECT_NEAR(got, p.povray, tolerance) << f->name << "(" << at << ")";
   }
-  EXPECT_GE(seen.size(), 50u);
+  EXPECT_GE(seen.size(), 64u);
+}
+
+// Edge cases random points do not reach, at POV-Ray 3.7's printed values: f_comma on the y
+// axis (where POV-Ray takes x as 10⁻⁴), f_enneper each side of |z| = 0.2 (inside, the z of
+// its denominators is held at 0.2; −0.2 itself is outside) and at z = 0, f_polytubes with a
+// fractional count (2.5: two tubes 144° apart, the point 106° from the nearer), and
+// f_dupin_cyclid at its clamp.
+TEST(InternalFunctions, GivePovRaysValuesAtTheirEdges) {
+  const Probe edges[] = {
+      {9, {0, 0.5, 0, 1}, 0.207036074044316},
+      {9, {0, 0, 0, 2}, -9.9999999999989e-05},
+      {18, {0.3, 0.7, -0.19, 1}, 0.475739748906656},
+      {18, {0.3, 0.7, -0.2, 1}, 2.47356966803841},
+      {18, {0.3, 0.2, 0, 1}, 0.025390625},
+      {52, {-0.469846, 0, -0.17101, 2.5, 0.5, 0, 0, 0, 0}, 0.798635234169236},
+      {16, {3, 0, 0, 1, 1, 0.25, 0, 0, 1}, -10},
+  };
+  for (const Probe& p : edges) {
+    const InternalFunction* f = internal_function(p.number);
+    ASSERT_NE(f, nullptr) << p.number;
+    EXPECT_NEAR(f->evaluate(p.args.data()), p.povray, 1e-9 * std::abs(p.povray)) << f->name;
+  }
 }
 
 // The "_2d" curves: with the SOR switch off they are extruded along z (z does not matter);

@@ -37,6 +37,7 @@ constexpr InternalFunction table[] = {
     {62, "f_spikes", 8, internal_functions::spikes},
     // Musgrave's fractal noises on solidray's noise (internal_functions_noise.cpp).
     {29, "f_hetero_mf", 9, internal_functions::hetero_mf},
+    {58, "f_ridge", 9, internal_functions::ridge},
     {59, "f_ridged_mf", 9, internal_functions::ridged_mf},
     // The algebraic surfaces and curves (internal_functions_algebraic.cpp).
     {0, "f_algbr_cyl1", 8, internal_functions::algbr_cyl1},

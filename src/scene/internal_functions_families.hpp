@@ -75,6 +75,7 @@ double spiral(const double* a);
 
 // internal_functions_noise.cpp
 double hetero_mf(const double* a);
+double ridge(const double* a);
 double ridged_mf(const double* a);
 
 // internal_functions_shapes.cpp

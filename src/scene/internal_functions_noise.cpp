@@ -1,8 +1,8 @@
-// functions.inc's fractal noises f_ridged_mf and f_hetero_mf, written from
-// Musgrave's published multifractals ("Texturing & Modeling: A Procedural Approach", ch. 16)
-// on solidray's noise. That noise is not POV-Ray's lattice (scene/noise.hpp), so these
-// match POV-Ray 3.7's in character (ranges, how the parameters shape them, as measured at
-// 400 points), not in value. The signed noise is 2·noise − 1, POV-Ray's f_snoise3d, in
+// functions.inc's fractal noises: f_ridged_mf and f_hetero_mf, written from Musgrave's
+// published multifractals ("Texturing & Modeling: A Procedural Approach", ch. 16), and
+// f_ridge, whose arrangement was measured, all on solidray's noise. That noise is not
+// POV-Ray's lattice (scene/noise.hpp), so these match POV-Ray 3.7's in character (ranges,
+// how the parameters shape them, as measured at 400 points), not in value. The signed noise is 2·noise − 1, POV-Ray's f_snoise3d, in
 // [−1, 1]; the noise generator parameter is ignored (solidray has one).
 
 #include <algorithm>
@@ -64,6 +64,31 @@ double hetero_mf(const double* a) {
     }
   }
   return value;
+}
+
+// f_ridge(x, y, z, λ, octaves, ω, offset, ridge, -): a weighted mean of folded noise over
+// octaves at frequencies λⁱ with weights ωⁱ (a fractional last octave counts with that
+// share of its weight). Each octave's noise n in [0, 1] is folded about `ridge`,
+// t = 1 − |n − ridge| / max(ridge, 1 − ridge) (1 at n = ridge, falling linearly both ways:
+// for ridge = 0.5 sharp ridges where the noise crosses its middle; for ridge ≥ 1 just
+// n / ridge), then shifted by the offset: ((1 − offset) − t) / max(offset, 1 − offset). This
+// is POV-Ray 3.7's arrangement exactly, measured against its own noise (f_noise_generator
+// at the octaves' points, to 1e-9); the noise is solidray's, so the values differ.
+double ridge(const double* a) {
+  const double lambda = a[3], omega = a[5], offset = a[6], fold = a[7];
+  const double octaves = std::clamp(a[4], 1.0, 64.0);
+  const double fold_scale = std::max(fold, 1 - fold), offset_scale = std::max(offset, 1 - offset);
+  Vec3 p(a[0], a[1], a[2]);
+  double sum = 0, weights = 0, weight = 1;
+  for (int i = 0; i < 64 && i < octaves; ++i) {
+    const double share = std::min(octaves - i, 1.0);  // the last octave's fraction
+    const double t = 1 - std::abs(noise(p) - fold) / fold_scale;
+    sum += share * weight * ((1 - offset) - t) / offset_scale;
+    weights += share * weight;
+    p = p * lambda;
+    weight *= omega;
+  }
+  return sum / weights;
 }
 
 }  // namespace solidray::internal_functions

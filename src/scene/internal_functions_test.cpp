@@ -3,6 +3,7 @@
 // (internal_functions_probes.inc), each matched to 1e-9 relative.
 
 #include "scene/internal_functions.hpp"
+#include "scene/noise.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +62,30 @@ TEST(InternalFunctions, GivePovRaysValuesAtTheirEdges) {
   }
 }
 
+// f_ridge's arrangement, which POV-Ray 3.7 showed against its own noise (f_noise_generator at
+// the octaves' points), here against solidray's: one octave with offset 1 and ridge 1 is
+// −n; the fold about `ridge` is 1 − |n − ridge| / max(ridge, 1 − ridge); the offset shifts
+// and scales; octaves are the ω-weighted mean at frequencies λⁱ, a fractional last octave
+// counting with its share of the weight; fewer than one octave count as one.
+TEST(InternalFunctions, RidgeFoldsAndAveragesNoiseOctaves) {
+  const InternalFunction* f = internal_function(58);
+  ASSERT_NE(f, nullptr);
+  const Vec3 p(1.3, -2.1, 0.7);
+  const double n0 = noise(p), n1 = noise(p * 3), n2 = noise(p * 9);
+  auto ridge = [&](double lambda, double octaves, double omega, double offset, double fold) {
+    const double a[] = {p.x, p.y, p.z, lambda, octaves, omega, offset, fold, 2};
+    return f->evaluate(a);
+  };
+  EXPECT_NEAR(ridge(3, 1, 0.5, 1, 1), -n0, 1e-12);
+  EXPECT_NEAR(ridge(3, 0, 0.5, 1, 1), -n0, 1e-12);
+  EXPECT_NEAR(ridge(3, 1, 0.5, 1, 0.3), -(1 - std::abs(n0 - 0.3) / 0.7), 1e-12);
+  EXPECT_NEAR(ridge(3, 1, 0.5, 1, 2), -n0 / 2, 1e-12);
+  EXPECT_NEAR(ridge(3, 1, 0.5, 0.3, 1), (0.7 - n0) / 0.7, 1e-12);
+  EXPECT_NEAR(ridge(3, 1, 0.5, 1.5, 1), (-0.5 - n0) / 1.5, 1e-12);
+  EXPECT_NEAR(ridge(3, 2, 0.5, 1, 1), -(n0 + 0.5 * n1) / 1.5, 1e-12);
+  EXPECT_NEAR(ridge(3, 2.5, 0.5, 1, 1), -(n0 + 0.5 * n1 + 0.125 * n2) / 1.625, 1e-12);
+}
+
 // The "_2d" curves: with the SOR switch off they are extruded along z (z does not matter);
 // with it on, swept about y (the azimuth does not matter).
 TEST(InternalFunctions, TwoDimensionalCurvesExtrudeOrSweep) {
@@ -86,7 +111,9 @@ TEST(InternalFunctions, TwoDimensionalCurvesExtrudeOrSweep) {
 // The fractal noises run on solidray's noise, so only their character is POV-Ray's: the
 // mean, spread and range over 2000 points in [−20, 20]³ near those POV-Ray 3.7 gives at 400
 // (advanced/benchmark's f_ridged_mf: mean 0.126, sd 0.115, in [0, 0.476]; f_hetero_mf
-// (0.5, 2, 6, 0.5, 0.5): mean 1.37, sd 0.74, in [−0.83, 3.44]).
+// (0.5, 2, 6, 0.5, 0.5): mean 1.37, sd 0.74, in [−0.83, 3.44]; f_ridge with noise generator
+// 2, whose spread solidray's noise has (the sd's are 0.076, 0.171 and 0.147, the means
+// −0.504, −0.590 and 0.003 in the order of the cases below)).
 TEST(InternalFunctions, FractalNoisesHavePovRaysCharacter) {
   struct Case {
     int number;
@@ -97,6 +124,9 @@ TEST(InternalFunctions, FractalNoisesHavePovRaysCharacter) {
       {59, {0.07, 2.2, 7, 0.6, 0.9, 1}, 0.08, 0.25, 0.08, 0.16, 0, 0.6},
       {59, {0.1, 3.1, 8, 0.7, 0.8, 2}, 0.25, 0.42, 0.12, 0.22, 0, 0.85},
       {29, {0.5, 2, 6, 0.5, 0.5, 1}, 1.0, 1.7, 0.5, 0.9, -1.5, 5},
+      {58, {2, 6, 0.5, 1, 1, 2}, -0.56, -0.45, 0.06, 0.09, -1, 0},
+      {58, {2, 6, 0.5, 0.5, 0.5, 2}, -0.65, -0.53, 0.14, 0.2, -1, 0.3},
+      {58, {3, 3, 0.7, 0.3, 0.3, 2}, -0.06, 0.06, 0.12, 0.17, -0.6, 0.7},
   };
   for (const Case& c : cases) {
     const InternalFunction* f = internal_function(c.number);

@@ -292,7 +292,8 @@ image_test(isosurfaces 320 240 40 0.005)
 # silhouettes, where the root searches stop within `accuracy` of each other).
 image_test(internal_functions 320 240 45 0.005)
 # More of them: f_spikes on a sphere, a woven f_mesh1, f_dupin_cyclid and f_comma, with the
-# parameters of POV-Ray's isosurface templates (61.7 dB when added), kept small for ASan runs.
+# parameters of POV-Ray's isosurface templates, and a grooved f_helical_torus (56.9 dB when
+# added), kept small for ASan runs.
 image_test(internal_functions_2 160 120 45 0.005)
 # julia_fractals: quaternion sqr/cube, a slice, hypercomplex, a coarse precision: 32.9 dB,
 # 2.5 % of the pixels visibly different (silhouette and self-shadow pixels of the rough

@@ -16,6 +16,7 @@ double radius(const double* a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[
 // their own files (internal_functions_families.hpp); the few one-liners are here.
 constexpr InternalFunction table[] = {
     // The coils (internal_functions_helix.cpp) and other closed forms (…_shapes.cpp).
+    {24, "f_helical_torus", 13, internal_functions::helical_torus},
     {25, "f_helix1", 10, internal_functions::helix1},
     {26, "f_helix2", 10, internal_functions::helix2},
     {27, "f_hex_x", 4, internal_functions::hex_x},

@@ -69,6 +69,7 @@ double isect_ellipsoids(const double* a);
 double spikes(const double* a);
 
 // internal_functions_helix.cpp
+double helical_torus(const double* a);
 double helix1(const double* a);
 double helix2(const double* a);
 double spiral(const double* a);

@@ -1,8 +1,10 @@
-// functions.inc's coils: f_helix1, f_helix2 and f_spiral, as POV-Ray 3.7 evaluates them. They
-// are not true distances to a swept tube: each measures the point's offset from the coil in
-// a simple local frame (vertical, horizontal or radial, as below) with the cross-section's
-// norm, which is what POV-Ray's values show (measured at random points to 1e-9).
+// functions.inc's coils: f_helix1, f_helix2, f_spiral and f_helical_torus, as POV-Ray 3.7
+// evaluates them. They are not true distances to a swept tube: each measures the point's
+// offset from the coil in a simple local frame (vertical, horizontal or radial, as below)
+// with the cross-section's norm, which is what POV-Ray's values show (measured at random
+// points to 1e-9).
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/internal_functions_families.hpp"
@@ -69,6 +71,30 @@ double spiral(const double* a) {
   const double centre = std::sqrt(rho * rho + y * y);
   const double coil = std::min(cross_section(u, y, c), centre) - r;
   return std::max(coil, centre - D);
+}
+
+// f_helical_torus(x, y, z, R, N, T, F, t, r, F2, gp, ga, gph): a torus (major radius R about
+// the y axis) wound with N loops, as POV-Ray 3.7 evaluates it (measured piece by piece; 300
+// random points match to 1e-9). With ρ = √(x² + z²), the distance from the ring
+// d = √((ρ − R)² + y²), the azimuth θ = atan2(x, z) and the angle around the ring's
+// cross-section φ = atan2(R − ρ, y):
+//  - the loops sit at the azimuths (k + ½)·2π/N + T·φ/N: circles of radius r around the ring
+//    for T = 0, each twisting into the T-th next one for T > 0; Δ is the azimuth offset from
+//    the nearest, and W = √((d − r)² + F2·(N·Δ)²) the (scaled) distance from it;
+//  - grooves: G = cos(gp·β + gph·θ), with β = atan2(ga·N·Δ, d − r) the angle around the
+//    loop (ga stretches it along the ring), thin the loops to F·G;
+//  - the value is min(d + r − F·G, W − F·G, ρ + R − r) − t: the central torus (of minor
+//    radius −r where r < 0), the loops, and the vertical column that replaces them as r grows.
+double helical_torus(const double* a) {
+  const double x = a[0], y = a[1], z = a[2], R = a[3], N = a[4], T = a[5], F = a[6], t = a[7];
+  const double r = a[8], F2 = a[9], gp = a[10], ga = a[11], gph = a[12];
+  const double rho = std::sqrt(x * x + z * z), d = std::hypot(rho - R, y);
+  const double theta = std::atan2(x, z), phi = std::atan2(R - rho, y);
+  const double spacing = 2 * M_PI / N;
+  const double offset = wrap(theta - (spacing / 2 + T * phi / N), spacing);
+  const double W = std::sqrt((d - r) * (d - r) + F2 * (N * offset) * (N * offset));
+  const double fatness = F * std::cos(gp * std::atan2(ga * N * offset, d - r) + gph * theta);
+  return std::min({d + r - fatness, W - fatness, rho + R - r}) - t;
 }
 
 }  // namespace solidray::internal_functions

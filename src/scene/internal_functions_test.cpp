@@ -37,7 +37,7 @@ TEST(InternalFunctions, GivePovRaysValues) {
     for (double a : p.args) at += std::to_string(a) + " ";
     EXPECT_NEAR(got, p.povray, tolerance) << f->name << "(" << at << ")";
   }
-  EXPECT_GE(seen.size(), 64u);
+  EXPECT_GE(seen.size(), 66u);
 }
 
 // Edge cases random points do not reach, at POV-Ray 3.7's printed values: f_comma on the y

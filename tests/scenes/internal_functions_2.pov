@@ -1,6 +1,7 @@
 // More of functions.inc's internal functions in isosurfaces: f_spikes on a sphere, a woven
 // f_mesh1, a Dupin cyclide (f_dupin_cyclid) and f_comma, with parameters from POV-Ray's
-// isosurface templates, as POV-Ray 3.7 renders them.
+// isosurface templates, and incdemo/i_internal.pov's grooved f_helical_torus, as POV-Ray 3.7
+// renders them.
 // reference: povray 160x120
 #version 3.7;
 #include "functions.inc"
@@ -40,4 +41,11 @@ isosurface {
   max_gradient 4
   pigment { color rgb <0.7, 1, 0> }
   rotate <-90, 0, 0> translate <-0.3, -0.9, -2.2>
+}
+isosurface {
+  function { f_helical_torus(x, y, z, 2, 7, 1, 0.1, 1, 0.5, 1, 6, 2, 0) }
+  contained_by { box { <-3.7, -1.7, -3.7>, <3.7, 1.7, 3.7> } }
+  max_gradient 12
+  pigment { color rgb <0.9, 0.5, 0.2> }
+  rotate x*-30 scale 0.4 translate <0, 2.3, 3>
 }

@@ -16,6 +16,7 @@ double radius(const double* a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[
 // their own files (internal_functions_families.hpp); the few one-liners are here.
 constexpr InternalFunction table[] = {
     // The coils (internal_functions_helix.cpp) and other closed forms (…_shapes.cpp).
+    {24, "f_helical_torus", 13, internal_functions::helical_torus},
     {25, "f_helix1", 10, internal_functions::helix1},
     {26, "f_helix2", 10, internal_functions::helix2},
     {27, "f_hex_x", 4, internal_functions::hex_x},
@@ -24,8 +25,20 @@ constexpr InternalFunction table[] = {
     {63, "f_spikes_2d", 7, internal_functions::spikes_2d},
     {64, "f_spiral", 9, internal_functions::spiral},
     {68, "f_superellipsoid", 5, internal_functions::superellipsoid},
+    {9, "f_comma", 4, internal_functions::comma},
+    {40, "f_mesh1", 8, internal_functions::mesh1},
+    {52, "f_polytubes", 9, internal_functions::polytubes},
+    {53, "f_quantum", 4, internal_functions::quantum},
+    // Bumps around a few centres, less a threshold (internal_functions_fields.cpp).
+    {6, "f_blob", 8, internal_functions::blob},
+    {7, "f_blob2", 7, internal_functions::blob2},
+    {10, "f_cross_ellipsoids", 7, internal_functions::cross_ellipsoids},
+    {19, "f_flange_cover", 7, internal_functions::flange_cover},
+    {32, "f_isect_ellipsoids", 7, internal_functions::isect_ellipsoids},
+    {62, "f_spikes", 8, internal_functions::spikes},
     // Musgrave's fractal noises on solidray's noise (internal_functions_noise.cpp).
     {29, "f_hetero_mf", 9, internal_functions::hetero_mf},
+    {58, "f_ridge", 9, internal_functions::ridge},
     {59, "f_ridged_mf", 9, internal_functions::ridged_mf},
     // The algebraic surfaces and curves (internal_functions_algebraic.cpp).
     {0, "f_algbr_cyl1", 8, internal_functions::algbr_cyl1},
@@ -40,6 +53,8 @@ constexpr InternalFunction table[] = {
     {13, "f_cushion", 4, internal_functions::cushion},
     {14, "f_devils_curve", 4, internal_functions::devils_curve},
     {15, "f_devils_curve_2d", 9, internal_functions::devils_curve_2d},
+    {16, "f_dupin_cyclid", 9, internal_functions::dupin_cyclid},
+    {18, "f_enneper", 4, internal_functions::enneper},
     {20, "f_folium_surface", 6, internal_functions::folium_surface},
     {21, "f_folium_surface_2d", 9, internal_functions::folium_surface_2d},
     {22, "f_glob", 4, internal_functions::glob},

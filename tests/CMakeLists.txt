@@ -105,9 +105,9 @@ image_test(shadows 160 120 80 0.001)
 image_test(lights_in_objects 200 150 85 0.001)
 # uv_mapping: uv checkers on a sphere, a box, a torus, a mesh2 and a bicubic_patch, moved after
 # their textures, a CSG whose surfaces take their primitives' uv, and a uv-mapped gradient with
-# a uv-mapped ripples normal (40.0 dB when added; the rest is the ripples normal, which
-# differs from POV-Ray's about as much without uv).
-image_test(uvmap 240 180 38 0.02)
+# a uv-mapped ripples normal (40.0 dB when added, the rest being the ripples normal's
+# sources; 43.9 dB with POV-Ray's measured wave sources).
+image_test(uvmap 240 180 41 0.005)
 # uv_mapping as an object modifier on a bicubic_patch, a sphere and a box (40.7 dB when added;
 # 18.5 dB while the modifier was ignored).
 image_test(uvmap_object_modifier 160 120 38 0.005)
@@ -202,8 +202,9 @@ noise_image_test(dispersion_photons 160 120 2 40 0.8)
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)
 # texture_map and list patterns of textures, each entry lit with its own finish and normal
-# and the results blended (40.8 dB when added; the rest is the ripples normal).
-image_test(texture_maps 320 240 35 0.02)
+# and the results blended (40.8 dB when added, the rest being the ripples normal's sources;
+# 76.2 dB with POV-Ray's measured wave sources).
+image_test(texture_maps 320 240 70 0.001)
 # radial without a colour map: POV-Ray's own hue wheel (54.6 dB when added; it was a grey ramp).
 image_test(radial_default_map 160 160 40 0.005)
 # Orthographic camera: the view given by right and up, and by angle and the look_at distance.
@@ -350,9 +351,17 @@ noise_image_test(facets_normals 240 180 8 33 2)
 # compared blurred by 8 pixels (28.1 dB when added; unblurred 16.7 dB) and by mean colour
 # (1.2 of 255 when added).
 noise_image_test(noise_patterns 320 240 8 26 3)
+# ripples and waves around POV-Ray's measured wave sources (src/scene/wave_sources.hpp): a
+# ripples pigment with frequency and phase (95.7 dB when added; 22.0 dB with solidray's own
+# sources), a waves normal and a ripples normal (95.7 dB; 29.5 before), and scaled, rotated
+# and translated pigments and normals with number_of_waves 3 (48.9 dB; 20.3 before).
+image_test(wave_ripples_pigment 160 120 80 0.001)
+image_test(wave_waves_normal 160 120 80 0.001)
+image_test(wave_patterns_transformed 160 120 44 0.005)
 # Normals: bumps, dents, wrinkles, ripples, waves, a gradient normal, amounts and bump_size,
-# lit (34.4 dB blurred by 8 pixels, unblurred 24.3 dB; mean colour 0.3 of 255 when added).
-noise_image_test(normals 320 240 8 31 2)
+# lit (34.4 dB blurred by 8 pixels, unblurred 24.3 dB; mean colour 0.3 of 255 when added;
+# 36.2 dB blurred, 28.5 unblurred, 0.07 with POV-Ray's wave sources: the rest is the noise).
+noise_image_test(normals 320 240 8 33 1)
 # Layered textures: filter and transmit layers over opaque ones, a declared layered texture,
 # woods.inc's T_Wood3 (51 dB when added).
 image_test(layered_textures 240 180 40 0.01)

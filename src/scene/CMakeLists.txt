@@ -16,6 +16,7 @@ add_library(solidray_scene
   fractal_pattern.cpp
   noise.cpp
   noise_patterns.cpp
+  wave_sources.cpp
   normal.cpp
   bump_map.cpp
   slope_map.cpp
@@ -84,6 +85,7 @@ solidray_add_tests(scene_test solidray_scene
   density_file_test.cpp
   slope_pattern_test.cpp
   facets_normal_test.cpp
+  wave_sources_test.cpp
   fractal_pattern_test.cpp
   image_map_test.cpp
   bump_map_test.cpp

@@ -9,6 +9,7 @@
 
 #include "scene/noise.hpp"
 #include "scene/pattern.hpp"
+#include "scene/wave_sources.hpp"
 
 namespace solidray {
 
@@ -17,16 +18,6 @@ namespace {
 constexpr double two_pi = 2 * std::numbers::pi;
 
 }  // namespace
-
-// The centre of wave source i of ripples and waves: a pseudo-random point on the unit sphere.
-Vec3 wave_source(int i) {
-  const Vec3 c = cell_point(i, 0, 0, 77) - Vec3(0.5, 0.5, 0.5);
-  const double len = length(c);
-  return len > 1e-6 ? c * (1 / len) : Vec3(1, 0, 0);
-}
-
-// Each wave source of `waves` has its own frequency in [0.5, 1.5).
-double wave_frequency(int i) { return 0.5 + cell_point(i, 1, 0, 78).x; }
 
 void crackle_distances(const Vec3& p, double& nearest, double& second) {
   const double cx = std::floor(p.x), cy = std::floor(p.y), cz = std::floor(p.z);
@@ -140,24 +131,10 @@ double noise_pattern_value(const Pattern& pattern, const Vec3& p) {
       }
       return std::clamp(sum, 0.0, 1.0);
     }
-    case PatternKind::ripples: {
-      // Concentric rings of unit spacing around each source, averaged.
-      double sum = 0;
-      for (int i = 0; i < wave_sources; ++i) {
-        const double d = length(p - wave_source(i));
-        sum += d - std::floor(d);
-      }
-      return sum / wave_sources;
-    }
-    case PatternKind::waves: {
-      // Smooth cosine waves around each source, each with its own frequency, averaged.
-      double sum = 0;
-      for (int i = 0; i < wave_sources; ++i) {
-        const double d = length(p - wave_source(i));
-        sum += 0.5 * (1 + std::cos(two_pi * d * wave_frequency(i)));
-      }
-      return sum / wave_sources;
-    }
+    case PatternKind::ripples:
+      return ripples_value(p, pattern.frequency, pattern.phase, pattern.wave_count);
+    case PatternKind::waves:
+      return waves_value(p, pattern.frequency, pattern.phase, pattern.wave_count);
     case PatternKind::crackle: {
       if (!(pattern.crackle == CrackleParams{})) return crackle_value(pattern.crackle, p);
       // POV-Ray's default form <−1, 1, 0> with the Euclidean metric: second-nearest minus

@@ -9,29 +9,9 @@
 #include "scene/cube_patterns.hpp"
 #include "scene/facets_normal.hpp"
 #include "scene/noise_patterns.hpp"
+#include "scene/wave_sources.hpp"
 
 namespace solidray {
-
-namespace {
-
-constexpr double two_pi = 2 * std::numbers::pi;
-
-// The slope of ripples or waves in pattern space: for each source s at distance d, the wave
-// sin(2π(d·f + phase)) pushes the normal along (p − s)/d; averaged over the sources
-// (POV-Ray's formula for these two normal patterns).
-Vec3 wave_slope(const Normal& normal, const Vec3& p, bool own_frequencies) {
-  Vec3 sum{0, 0, 0};
-  for (int i = 0; i < wave_sources; ++i) {
-    const Vec3 r = p - wave_source(i);
-    const double d = length(r);
-    if (d < 1e-12) continue;
-    const double f = normal.frequency * (own_frequencies ? wave_frequency(i) : 1.0);
-    sum = sum + r * (std::sin(two_pi * (d * f + normal.phase)) / d);
-  }
-  return sum * (1.0 / wave_sources);
-}
-
-}  // namespace
 
 void Normal::transform(const Transform& t) {
   Pattern::transform(t);
@@ -94,7 +74,10 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
   }
   Vec3 slope;  // in pattern space
   if (kind == PatternKind::ripples || kind == PatternKind::waves) {
-    slope = wave_slope(*this, pattern_point(world_point), kind == PatternKind::waves);
+    // POV-Ray's own formulas (wave_sources.hpp), with the pattern's frequency and phase.
+    const Vec3 p = pattern_point(world_point);
+    slope = kind == PatternKind::ripples ? ripples_slope(p, frequency, phase, wave_count)
+                                         : waves_slope(p, frequency, phase, wave_count);
   } else if (kind == PatternKind::quilted) {
     // POV-Ray's own quilted normal: the normal leans along the offset from the cube's centre,
     // n + amount·(2/√3)·d·B(|d|). Measured from POV-Ray 3.7's perturbed normals (read back

@@ -459,6 +459,10 @@ class Parser {
   // that a million untextured objects hold one texture.
   CopyOnWrite<Texture> scene_default_texture_;
   int light_groups_ = 0;  // light_group blocks read so far (each takes the next bit)
+  // global_settings' number_of_waves so far: ripples and waves patterns take it when they
+  // are read (POV-Ray's one global count applies to them all; see parse_global_settings).
+  int number_of_waves_ = 10;
+  bool wave_pattern_read_ = false;  // a ripples or waves pattern has been read
   // A light_group's end: its lights and objects take the group's bit (parser_scene.cpp).
   void finish_light_group(TokenRef keyword, ObjectDesc& group);
   // A copy of a declared object takes new bits for the light groups it holds.

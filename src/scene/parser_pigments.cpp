@@ -249,6 +249,10 @@ void Parser::parse_value_pattern(Pattern& pattern, TokenRef keyword, bool pigmen
   const bool spiral = pattern.kind == PatternKind::spiral1 || pattern.kind == PatternKind::spiral2;
   const bool triangle = pattern.kind == PatternKind::marble || pattern.kind == PatternKind::wood;
   pattern.wave = (pigment_waves && triangle) || spiral ? WaveType::triangle : WaveType::ramp;
+  if (pattern.kind == PatternKind::ripples || pattern.kind == PatternKind::waves) {
+    pattern.wave_count = number_of_waves_;
+    wave_pattern_read_ = true;
+  }
   if (pattern.kind == PatternKind::gradient) {
     const Where at = peek().where();
     const Vec3 axis = parse_vector("gradient");

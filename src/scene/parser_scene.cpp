@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 
 #include "scene/parser_construction.hpp"
 #include "scene/parser_impl.hpp"
 #include "scene/parser_keywords.hpp"
+#include "scene/wave_sources.hpp"
 
 namespace solidray {
 
@@ -301,8 +303,8 @@ void Parser::parse_sky_sphere_body(SkySphereDesc& sky) {
   }
 }
 
-// global_settings { assumed_gamma G  ambient_light C  max_trace_level N }; any other
-// setting is skipped with one warning.
+// global_settings { assumed_gamma G  ambient_light C  max_trace_level N  number_of_waves N … };
+// any other setting is skipped with one warning.
 void Parser::parse_global_settings() {
   expect("{", "global_settings");
   while (true) {
@@ -323,6 +325,22 @@ void Parser::parse_global_settings() {
       const double n = parse_float("max_trace_level");
       if (n < 1 || n > 256) warn(t.where(), "max_trace_level outside 1…256; clamped");
       scene_.max_trace_level = static_cast<int>(std::clamp(n, 1.0, 256.0));
+    } else if (w == "number_of_waves") {
+      // POV-Ray's count applies to every ripples and waves pattern of the scene; solidray's
+      // patterns take the count in force when they are read, so a count written after such
+      // a pattern is warned about (POV-Ray's own scenes set it first).
+      const Where at = peek().where();
+      // Truncated, and at least 1 (measured: POV-Ray draws 2.7 as 2, and 0 or −1 as 1).
+      const double n = parse_float("number_of_waves");
+      if (!(std::abs(n) < 2147483648.0)) error(at, fmt::format("number_of_waves must be below 2³¹, not {}", n));
+      if (n < 1) warn(at, fmt::format("number_of_waves {} is taken as 1, as POV-Ray does", n));
+      const int count = std::max(1, static_cast<int>(n));
+      if (wave_pattern_read_ && count != number_of_waves_)
+        warn(t.where(), "number_of_waves after a ripples or waves pattern: solidray applies it only to the patterns that follow");
+      if (count > static_cast<int>(measured_wave_sources.size()))
+        warn(at, fmt::format("number_of_waves {}: the sources past POV-Ray's first {} (the ones measured) are solidray's own",
+                             count, measured_wave_sources.size()));
+      number_of_waves_ = count;
     } else if (w == "radiosity") {
       RadiositySettings radiosity = scene_.radiosity.value_or(RadiositySettings{});
       parse_radiosity_body(radiosity);

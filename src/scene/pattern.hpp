@@ -109,6 +109,7 @@ struct Pattern {
   int spiral_arms = 0;                               // spiral1, spiral2 (truncated as in POV-Ray)
   int tiling_type = 1;                               // tiling: 1 … 27
   int pavement_sides = 3, pavement_tiles = 1;        // pavement: number_of_sides, number_of_tiles
+  int wave_count = 10;                               // ripples, waves: number_of_waves when parsed
   std::shared_ptr<const DensityGrid> density_grid;   // density_file
   int density_interpolate = 0;                       // density_file: 0 nearest, 1 trilinear, 2 tricubic
   FractalParams fractal;                             // mandel, julia, magnet

@@ -118,8 +118,8 @@ const ColorMap& default_color_map(const Pattern& pattern);
 //  - bumps, dents, wrinkles and any other value pattern (gradient, onion, …): the normal is
 //    tilted against the gradient of the pattern's value, taken numerically in pattern space
 //    (four tetrahedral samples, as POV-Ray does for patterns without a formula of their own);
-//  - ripples and waves: POV-Ray's formula, waves of sin(2π(d·frequency + phase)) around ten
-//    sources, whose slope tilts the normal along the direction from each source.
+//  - ripples and waves: POV-Ray's formulas, waves of sin(2π(d·frequency + phase)) around its
+//    measured sources (wave_sources.hpp), each tilting the normal along the direction from it.
 // The amount is `bump_size` or the float after the pattern; 0 (or no pattern) leaves the
 // normal alone.
 //  - `normal_map { [v0 N0] [v1 N1] … }` after a value pattern: whole normals at pattern values

@@ -358,6 +358,10 @@ noise_image_test(noise_patterns 320 240 8 26 3)
 image_test(wave_ripples_pigment 160 120 80 0.001)
 image_test(wave_waves_normal 160 120 80 0.001)
 image_test(wave_patterns_transformed 160 120 44 0.005)
+# List patterns as normals with a bump amount (checker, hexagon, brick, square, triangular):
+# the entry number differentiated numerically (identical to POV-Ray's render when added;
+# 23.6 dB while they were ignored).
+image_test(list_pattern_normals 200 150 80 0.001)
 # Normals: bumps, dents, wrinkles, ripples, waves, a gradient normal, amounts and bump_size,
 # lit (34.4 dB blurred by 8 pixels, unblurred 24.3 dB; mean colour 0.3 of 255 when added;
 # 36.2 dB blurred, 28.5 unblurred, 0.07 with POV-Ray's wave sources: the rest is the noise).

@@ -104,7 +104,10 @@ Vec3 Normal::perturb(const Vec3& n, const Vec3& world_point) const {
     Vec3 sum{0, 0, 0};
     for (const Vec3& t : corners) {
       const Vec3 sample = world_from_pattern.point(centre + t * delta);
-      const double v = value(sample, n);
+      // A list pattern with a bump amount (`hexagon 1.6`) is differentiated on its entry
+      // number itself, 0, 1, 2 …, not wrapped by the frequency (POV-Ray's edges between
+      // entries 1 and 2 tilt as much as those between 0 and 1: measured).
+      const double v = is_list() ? raw_pattern_value(*this, pattern_point(sample)) : value(sample, n);
       // slope_map: the value's height (and the map's slopes) is what is differentiated.
       sum = sum + t * (slope_map.empty() || own_formula ? v : slope_map_height(slope_map, v));
     }

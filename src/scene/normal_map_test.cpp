@@ -151,10 +151,11 @@ TEST(NormalList, TheSelectedEntryPerturbsAlone) {
   const Normal& h = d.objects[1].texture->normal;
   ASSERT_EQ(h.map_normals.size(), 3u);
   EXPECT_FALSE(h.map_normals[2].active());
-  // checker without entries (POV-Ray's checker bumps) is still ignored with a warning.
-  EXPECT_FALSE(d.objects[2].texture->normal.active());
-  ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_NE(d.warnings[0].find("'checker' in a normal is not supported yet"), std::string::npos) << d.warnings[0];
+  // checker with an amount instead of entries: a value pattern (below), no warning.
+  EXPECT_TRUE(d.objects[2].texture->normal.active());
+  EXPECT_FALSE(d.objects[2].texture->normal.mapped());
+  EXPECT_EQ(d.objects[2].texture->normal.amount, 0.5);
+  EXPECT_TRUE(d.warnings.empty());
   EXPECT_THROW(parse("sphere { 0, 1 normal { checker normal { bumps } normal_map { [0 bumps] } } }"), InputError);
 }
 
@@ -190,6 +191,33 @@ TEST(NormalMap, AverageWeighsTheEntriesPerturbedNormals) {
   const Vec3 a = o.perturb(n, p), b = o.map_normals[0].perturb(n, p);
   EXPECT_NEAR(a.x, b.x, 1e-12);
   EXPECT_NEAR(a.y, b.y, 1e-12);
+}
+
+// A list pattern with a bump amount: its entry number differentiated numerically, so the
+// surface is flat inside the cells and tilts within the slope's step of an edge. POV-Ray's
+// normals of `plane { y, 0 normal { hexagon 1.6 } }` (read back through slope pigments,
+// 16-bit); its renders of checker, brick, square, triangular and hexagon normals, scaled and
+// rotated, with an accuracy and without an amount, were the same as solidray's to 5·10⁻⁵.
+TEST(NormalList, WithABumpAmountTheEntryNumberIsDifferentiated) {
+  const auto d = parse("plane { y, 0 normal { hexagon 1.6 } }\nplane { y, 0 normal { brick, 0.7 } }");
+  const Normal& h = d.objects[0].texture->normal;
+  EXPECT_EQ(h.kind, PatternKind::hexagon);
+  EXPECT_EQ(h.amount, 1.6);
+  const Vec3 up{0, 1, 0};
+  struct Probe {
+    Vec3 p, n;
+  };
+  const Probe probes[] = {
+      {{1.995, 0, -0.005}, {0.86351, 0.07631, -0.49855}},  // near an edge
+      {{1.945, 0, -0.005}, {0.44968, 0.43722, -0.77887}},
+      {{0.995, 0, 0.995}, {0, 1, 0}},  // inside a cell
+  };
+  for (const Probe& q : probes) {
+    const Vec3 got = h.perturb(up, q.p);
+    EXPECT_NEAR(length(got - q.n), 0, 5e-5) << q.p.x << " " << q.p.z;
+  }
+  EXPECT_EQ(d.objects[1].texture->normal.kind, PatternKind::brick);
+  EXPECT_EQ(d.objects[1].texture->normal.amount, 0.7);
 }
 
 }  // namespace

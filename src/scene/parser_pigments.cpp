@@ -676,10 +676,15 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     if (const auto list = list_pattern(w)) {
       next();
       if (!peek()->is_word("normal")) {
-        // POV-Ray's own bump shapes of these patterns (`checker 0.5`) are not supported.
-        if (!warned("normal " + w))
-          warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-        skip_unsupported();
+        // `hexagon 1.6`: the pattern with a bump amount is differentiated numerically as a
+        // value pattern whose value is the entry's number (POV-Ray's normals, measured: the
+        // surface stays flat inside the cells and tilts within the slope's step of an edge).
+        normal.kind = *list;
+        normal.map_values.clear();
+        normal.map_normals.clear();
+        normal.wave = WaveType::ramp;
+        accept(",");
+        normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
         continue;
       }
       // `checker normal {A} normal {B}`: the entry the list pattern selects perturbs alone;

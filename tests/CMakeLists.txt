@@ -173,6 +173,10 @@ noise_image_test(bokeh 160 120 4 34 0.5)
 # different when added, all on the rings' one-pixel edges where the pattern jumps (12.1 dB
 # and 56% with the normal ignored); 26.7 dB and 2.1% with POV-Ray's tetrahedron of samples.
 image_test(camera_normal 240 180 25 0.03)
+# A waves camera normal on a camera turned by look_at: the tilt in scene coordinates
+# (identical to POV-Ray's render when added; 7.9 dB before, with solidray's own wave
+# sources and the tilt in the camera's frame).
+image_test(camera_normal_turned 160 120 80 0.001)
 # Radiosity (render/radiosity.hpp): its sampling is solidray's own (a cache filled on fixed
 # pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
 # pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by

@@ -126,11 +126,8 @@ std::optional<Ray> Camera::projected_ray(double px, double py, int width, int he
 }
 
 void Camera::perturb(Ray& ray, double sx, double sy) const {
-  // The camera's frame: unit right, up and view (right keeps its handedness).
-  const Vec3 r = normalize(right), u = normalize(up), v = view;
-  const Vec3 local{dot(ray.direction, r), dot(ray.direction, u), dot(ray.direction, v)};
-  const Vec3 p = normal->perturb(normalize(local), Vec3(sx / 2, sy / 2, 0));
-  ray.direction = normalize(p.x * r + p.y * u + p.z * v);
+  // In scene coordinates, not the camera's frame (measured: see `normal` in camera.hpp).
+  ray.direction = normalize(normal->perturb(normalize(ray.direction), Vec3(sx / 2, sy / 2, 0)));
 }
 
 Camera camera_from_povray(const CameraDesc& desc) {

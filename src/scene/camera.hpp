@@ -100,11 +100,12 @@ struct Camera {
   // enabled the renderer traces lens rays (FocalBlur::through_lens) instead of ray_through's.
   FocalBlur focal_blur;
   // The camera's `normal { … }` (null: none). POV-Ray 3.7 perturbs each camera ray's unit
-  // direction as a surface normal, in the camera's own frame: the direction's components
-  // along unit right, up and view are perturbed by the normal pattern evaluated at the
-  // image point (x0, y0, 0), x0 = sx/2 and y0 = sy/2 in [−½, ½] (whatever the lengths of
-  // right and up and the camera's orientation, as measured: an onion normal's rings sit at
-  // |(x0, y0)| = k·scale), and the result is turned back into the scene.
+  // direction, in scene coordinates, as a surface normal would be perturbed by the normal
+  // pattern evaluated at the image point (x0, y0, 0), x0 = sx/2 and y0 = sy/2 in [−½, ½]
+  // (whatever the lengths of right and up, as measured: an onion normal's rings sit at
+  // |(x0, y0)| = k·scale). The tilt does not turn with the camera: with a camera turned by
+  // look_at, POV-Ray's renders through gradient and waves normals are identical to
+  // solidray's this way, and 4–5 dB apart when the tilt is taken in the camera's frame.
   std::shared_ptr<const Normal> normal;
   // The mesh camera's faces (Projection::mesh only).
   std::shared_ptr<const MeshCamera> mesh;

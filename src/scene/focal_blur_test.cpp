@@ -216,7 +216,7 @@ TEST(FocalBlur, ParsedItemsAndTheirErrors) {
   EXPECT_TRUE(contains(w.warnings[0], "confidence"));
 }
 
-TEST(CameraNormal, TiltsRaysInTheCameraFrameByThePatternAtTheImagePoint) {
+TEST(CameraNormal, TiltsRaysInSceneCoordinatesByThePatternAtTheImagePoint) {
   // POV-Ray 3.7's rays, read back from a 16-bit render of a plane z = 100 whose colour encodes
   // where a ray meets it (200 × 100 pixels, right 2x, so x/z runs from −1 to 1): the tilted
   // rays' x/z and y/z at four pixels.
@@ -238,18 +238,21 @@ TEST(CameraNormal, TiltsRaysInTheCameraFrameByThePatternAtTheImagePoint) {
     EXPECT_NEAR(r.direction.x / r.direction.z, p.x, 0.002) << p.px << ", " << p.py;
     EXPECT_NEAR(r.direction.y / r.direction.z, p.y, 0.002) << p.px << ", " << p.py;
   }
-  // The same tilt relative to the camera when it is turned: the pattern is not in the scene.
+  // A turned camera's tilt stays in scene coordinates (POV-Ray's renders of checkered walls
+  // through gradient x and waves camera normals with look_at cameras are identical to
+  // solidray's so): the ray is its unperturbed direction perturbed as a normal, the pattern
+  // still at the image point.
   const SceneDescription turned = parse(
-      "camera { location 0 direction z right 2*x up y look_at <100, 0, 0>\n"
+      "camera { location 0 direction z right 2*x up y look_at <100, 0, 30>\n"
       "  normal { onion 0.5 scale 0.35 translate <0.1, 0.2, 0> } }");
   const Camera t = camera_from_povray(turned.camera.value());
-  Ray a, b;
-  ASSERT_TRUE(c.perturbed_ray_through(100.5, 50.5, 200, 100, a));
-  ASSERT_TRUE(t.perturbed_ray_through(100.5, 50.5, 200, 100, b));
-  // Turned by 90° about y: the view z becomes x, right x becomes −z.
-  EXPECT_NEAR(b.direction.x, a.direction.z, 1e-12);
-  EXPECT_NEAR(b.direction.y, a.direction.y, 1e-12);
-  EXPECT_NEAR(b.direction.z, -a.direction.x, 1e-12);
+  Ray plain, b;
+  ASSERT_TRUE(t.ray_through(125.5, 80.5, 200, 100, plain));
+  ASSERT_TRUE(t.perturbed_ray_through(125.5, 80.5, 200, 100, b));
+  const Vec3 sx_sy{2.0 * 125.5 / 200 - 1, 1 - 2.0 * 80.5 / 100, 0};
+  const Vec3 expected = normalize(t.normal->perturb(normalize(plain.direction), sx_sy * 0.5));
+  EXPECT_NEAR(length(b.direction - expected), 0, 1e-12);
+  EXPECT_GT(length(b.direction - normalize(plain.direction)), 0.01);  // it is tilted
   // No normal, or one without an amount: the packet path's rays.
   EXPECT_FALSE(camera_from_povray(parse("camera { normal { onion 0 } }").camera.value()).normal);
 }

@@ -336,9 +336,11 @@ void Parser::parse_global_settings() {
       if (n < 1) warn(at, fmt::format("number_of_waves {} is taken as 1, as POV-Ray does", n));
       const int count = std::max(1, static_cast<int>(n));
       if (wave_pattern_read_ && count != number_of_waves_)
-        warn(t.where(), "number_of_waves after a ripples or waves pattern: solidray applies it only to the patterns that follow");
+        warn(t.where(),
+             "number_of_waves after a ripples or waves pattern: solidray applies it only to the patterns that follow");
       if (count > static_cast<int>(measured_wave_sources.size()))
-        warn(at, fmt::format("number_of_waves {}: the sources past POV-Ray's first {} (the ones measured) are solidray's own",
+        warn(at, fmt::format("number_of_waves {}: the sources past POV-Ray's first {} (the ones measured) are "
+                             "solidray's own",
                              count, measured_wave_sources.size()));
       number_of_waves_ = count;
     } else if (w == "radiosity") {

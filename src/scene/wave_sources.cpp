@@ -24,7 +24,8 @@ inline const WaveSource& source_at(int i, WaveSource& extra) {
 }  // namespace
 
 WaveSource wave_source(int i) {
-  if (i >= 0 && i < static_cast<int>(measured_wave_sources.size())) return measured_wave_sources[static_cast<std::size_t>(i)];
+  if (i >= 0 && i < static_cast<int>(measured_wave_sources.size()))
+    return measured_wave_sources[static_cast<std::size_t>(i)];
   // Past the measured ones: a point of solidray's own cell noise, taken onto the unit sphere.
   const Vec3 c = cell_point(i, 0, 0, 77) - Vec3(0.5, 0.5, 0.5);
   const double len = length(c);

@@ -1,5 +1,7 @@
 // ripples and waves around POV-Ray's measured wave sources: the values and tilts at probe
 // points against numbers read from POV-Ray 3.7, and number_of_waves.
+#include "scene/wave_sources.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "scene/noise_patterns.hpp"
 #include "scene/parser_test_support.hpp"
-#include "scene/wave_sources.hpp"
 
 namespace solidray {
 namespace {
@@ -125,7 +126,12 @@ TEST(WaveSources, NumberOfWavesIsReadTruncatedAndAtLeastOne) {
   // Past the measured sources: a warning.
   const auto many = parse("global_settings { number_of_waves 40 }");
   ASSERT_EQ(many.warnings.size(), 1u);
-  EXPECT_TRUE(contains(many.warnings[0], "number_of_waves 40: the sources past POV-Ray's first 16")) << many.warnings[0];
+  EXPECT_TRUE(contains(many.warnings[0], "number_of_waves 40: the sources past POV-Ray's first 16"))
+      << many.warnings[0];
+  const InputError huge = parse_error("global_settings {\n  number_of_waves 1e12 }");
+  EXPECT_EQ(huge.loc().line, 2u);
+  EXPECT_EQ(huge.loc().column, 19u);
+  EXPECT_TRUE(contains(huge.what(), "number_of_waves must be below 2³¹")) << huge.what();
   // The default is POV-Ray's 10.
   EXPECT_EQ(parse("sphere { 0, 1 pigment { ripples } }").objects[0].texture->pigment.wave_count, 10);
 }
@@ -157,8 +163,7 @@ TEST(WaveSources, NormalsTiltAsPovRays) {
   };
   for (const Probe& q : probes) {
     const Vec3 n = tilted(waves_slope(q.p, 1.5, 0.2, 1), 0.5);
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(n[k], std::sin(std::numbers::pi * (q.slope_values[k] - 0.5)), 5e-5) << k;
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(n[k], std::sin(std::numbers::pi * (q.slope_values[k] - 0.5)), 5e-5) << k;
   }
 }
 

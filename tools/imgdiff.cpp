@@ -2,10 +2,13 @@
 //
 //   solidray-imgdiff A.png B.png [--threshold N] [--min-psnr DB] [--max-visible-share F]
 //                    [--diff-image OUT.png] [--blur RADIUS] [--max-mean-difference D]
+//                    [--min-alpha-psnr DB]
 //
 // --blur box-blurs both images (a (2R+1)² box) before comparing: renders of noise patterns made
 // with a different noise than POV-Ray's compare by structure, not pixel for pixel.
 // mean_color_difference is the largest per-channel difference of the two mean colours.
+// alpha_psnr (dB) compares the alpha channels (an image without one counts as opaque); the
+// colour measures compare the colour channels only.
 //
 // Prints one line, `psnr_db=… visible_share=… max_difference=… mean_difference=…`, on stdout.
 // Exit status: 0 when every given limit is met, 1 when one is not (the reasons go to stderr),
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
   double diff_gain = 4;
   int blur = 0;
   std::optional<double> max_mean_difference;
+  std::optional<double> min_alpha_psnr;
   app.add_option("A", path_a, "First image (PNG)")->required();
   app.add_option("B", path_b, "Second image (PNG)")->required();
   app.add_option("--threshold", threshold,
@@ -73,6 +77,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000));
   app.add_option("--max-mean-difference", max_mean_difference,
                  "Fail (exit 1) when the mean colours differ by more than this (0-255) in some channel");
+  app.add_option("--min-alpha-psnr", min_alpha_psnr,
+                 "Fail (exit 1) when the PSNR of the alpha channels (no alpha: opaque) is below this");
   app.add_option("--diff-gain", diff_gain, "Amplification of the difference image")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -95,9 +101,11 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
 
-  fmt::print("psnr_db={:.2f} visible_share={:.6f} max_difference={} mean_difference={:.4f} mean_color_difference={:.3f}\n",
-             difference.psnr_db, difference.visible_share, difference.max_difference, difference.mean_difference,
-             difference.mean_color_difference);
+  fmt::print(
+      "psnr_db={:.2f} visible_share={:.6f} max_difference={} mean_difference={:.4f} mean_color_difference={:.3f} "
+      "alpha_psnr={:.2f} max_alpha_difference={}\n",
+      difference.psnr_db, difference.visible_share, difference.max_difference, difference.mean_difference,
+      difference.mean_color_difference, difference.alpha_psnr_db, difference.max_alpha_difference);
   std::fflush(stdout);  // the measurements first, then any verdict on stderr
 
   bool met = true;
@@ -114,6 +122,11 @@ int main(int argc, char** argv) {
   if (max_mean_difference && difference.mean_color_difference > *max_mean_difference) {
     fmt::print(stderr, "solidray-imgdiff: the mean colours differ by {:.3f}, more than the allowed {}\n",
                difference.mean_color_difference, *max_mean_difference);
+    met = false;
+  }
+  if (min_alpha_psnr && !(difference.alpha_psnr_db >= *min_alpha_psnr)) {
+    fmt::print(stderr, "solidray-imgdiff: alpha PSNR {:.2f} dB is below the minimum {} dB\n", difference.alpha_psnr_db,
+               *min_alpha_psnr);
     met = false;
   }
   return met ? 0 : exit_limit_not_met;

@@ -46,6 +46,7 @@ solidray_add_tests(image_test solidray_image
   image_test.cpp
   image_file_test.cpp
   image_compare_test.cpp
+  alpha_writers_test.cpp
   zlib_bands_test.cpp
   fast_deflate_test.cpp
   png_stream_test.cpp

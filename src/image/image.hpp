@@ -17,7 +17,9 @@ struct Image {
   std::vector<std::uint16_t> samples;  // width·height·3, interleaved RGB, row-major
   // The readers: the file's alpha (opacity, 0 clear to max_value() opaque, not premultiplied
   // unless the file says so), one a pixel in the order of the samples; empty when the file has
-  // none (an alpha channel, a PNG's tRNS chunk, a GIF's transparent index). The writers ignore it.
+  // none (an alpha channel, a PNG's tRNS chunk, a GIF's transparent index). The writers of
+  // PNG, TGA and BMP write it as a fourth channel (straight alpha: the samples are not
+  // premultiplied); PPM and JPEG have none and ignore it.
   std::vector<std::uint16_t> alpha;
   bool grey = false;     // the readers: the file was greyscale (R = G = B here)
   bool palette = false;  // the readers: the file had a palette (expanded to RGB, or its indices)
@@ -35,6 +37,11 @@ enum class ImageFormat { png, ppm, tga, tga_rle, bmp, jpeg, hdr, exr };
 
 // Whether the format holds linear floats (written from a FloatImage), not encoded colour.
 constexpr bool holds_floats(ImageFormat format) { return format == ImageFormat::hdr || format == ImageFormat::exr; }
+// Whether the format has an alpha channel (POV-Ray's +UA writes one to these).
+constexpr bool holds_alpha(ImageFormat format) {
+  return format == ImageFormat::png || format == ImageFormat::tga || format == ImageFormat::tga_rle ||
+         format == ImageFormat::bmp || format == ImageFormat::exr;
+}
 // Whether the format holds 16-bit samples as well as 8-bit ones.
 constexpr bool holds_16_bits(ImageFormat format) { return format == ImageFormat::png || format == ImageFormat::ppm; }
 

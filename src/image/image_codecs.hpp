@@ -26,15 +26,21 @@ struct PngHeader {
   int height = 0;
   int bits = 8;
   double file_gamma = 0.0;  // 0: sRGB chunks; else a gAMA of 1/file_gamma
+  bool alpha = false;       // colour type RGBA (6), else RGB (2)
 };
 // `rows` rows of `width` RGB samples of `bits` (8 or 16) → PNG scanlines, each the SUB
 // filter byte then the row filtered with SUB: (width·3·bytes + 1) bytes per row.
 void filter_png_rows(const std::uint16_t* in, int width, int bits, std::size_t rows, std::uint8_t* out);
+// An RGBA PNG's IDAT stream (one zlib stream) of an image with alpha: its scanlines
+// SUB-filtered four samples a pixel, deflated by zlib (png_io.cpp).
+std::vector<std::uint8_t> rgba_png_idat(const Image& image);
 // Signature, IHDR, colour chunks, text, `idat` (one zlib stream) as IDAT chunks, IEND.
 std::vector<std::uint8_t> assemble_png(const PngHeader& header, const std::vector<std::uint8_t>& idat);
 std::vector<std::uint8_t> encode_ppm(const Image& image);
 // 8-bit images only (std::invalid_argument otherwise): TGA plain or run-length encoded
 // (tga_writer.cpp), BMP (bmp_writer.cpp), JPEG at quality 1–100 (jpeg_io.cpp, the module).
+// TGA and BMP write Image::alpha, when there is one, as a fourth byte a pixel (32 bits);
+// PPM and JPEG have no alpha and ignore it.
 std::vector<std::uint8_t> encode_tga(const Image& image, bool run_length);
 std::vector<std::uint8_t> encode_bmp(const Image& image);
 std::vector<std::uint8_t> encode_jpeg(const Image& image, int quality);

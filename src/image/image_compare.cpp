@@ -43,7 +43,7 @@ ImageDifference compare_images(const Image& a, const Image& b, int visible_thres
 
   ImageDifference result;
   if (pixels == 0) {
-    result.psnr_db = std::numeric_limits<double>::infinity();
+    result.psnr_db = result.alpha_psnr_db = std::numeric_limits<double>::infinity();
     return result;
   }
   const double channel_count = double(pixels) * 3;
@@ -55,6 +55,20 @@ ImageDifference compare_images(const Image& a, const Image& b, int visible_thres
   for (std::size_t c = 0; c < 3; ++c)
     result.mean_color_difference =
         std::max(result.mean_color_difference, std::abs(channel_sum_a[c] - channel_sum_b[c]) / double(pixels));
+
+  auto alpha_of = [&](const Image& image, double scale, std::size_t p) {
+    return image.has_alpha() && p < image.alpha.size() ? image.alpha[p] * scale : 255.0;
+  };
+  double alpha_squares = 0, alpha_largest = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const double difference = std::abs(alpha_of(a, scale_a, p) - alpha_of(b, scale_b, p));
+    alpha_squares += difference * difference;
+    alpha_largest = std::max(alpha_largest, difference);
+  }
+  const double alpha_mse = alpha_squares / double(pixels);
+  result.alpha_psnr_db =
+      alpha_mse == 0 ? std::numeric_limits<double>::infinity() : 10 * std::log10(255.0 * 255.0 / alpha_mse);
+  result.max_alpha_difference = int(std::lround(alpha_largest));
   return result;
 }
 

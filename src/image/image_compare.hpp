@@ -13,6 +13,10 @@ struct ImageDifference {
   // The largest difference, over the three channels, of the two images' mean colours: how far
   // apart they are overall, whatever their detail (for structural comparisons of noise).
   double mean_color_difference = 0;
+  // The alpha channels (Image::alpha) compared on the same scale; an image without alpha
+  // counts as opaque. +inf when both are the same (also when neither has alpha).
+  double alpha_psnr_db = 0;
+  int max_alpha_difference = 0;
 };
 
 // Compares two images of equal size (different sizes: throws std::invalid_argument).

@@ -108,8 +108,13 @@ void validate_image(const Image& image) {
   if (image.samples.size() != std::size_t(image.width) * std::size_t(image.height) * 3)
     throw std::invalid_argument("image has " + std::to_string(image.samples.size()) + " samples, expected " +
                                 std::to_string(std::size_t(image.width) * std::size_t(image.height) * 3));
+  if (!image.alpha.empty() && image.alpha.size() != std::size_t(image.width) * std::size_t(image.height))
+    throw std::invalid_argument("image has " + std::to_string(image.alpha.size()) + " alpha samples, expected " +
+                                std::to_string(std::size_t(image.width) * std::size_t(image.height)));
   const std::uint16_t limit = image.max_value();
-  if (std::any_of(image.samples.begin(), image.samples.end(), [limit](std::uint16_t s) { return s > limit; }))
+  auto above = [limit](std::uint16_t s) { return s > limit; };
+  if (std::any_of(image.samples.begin(), image.samples.end(), above) ||
+      std::any_of(image.alpha.begin(), image.alpha.end(), above))
     throw std::invalid_argument("image sample exceeds " + std::to_string(limit) + " for " + std::to_string(image.bits) +
                                 "-bit output");
 }

@@ -16,6 +16,7 @@ target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVA
 
 solidray_add_tests(render_test solidray_render
   film_test.cpp
+  alpha_test.cpp
   fog_test.cpp
   rainbow_test.cpp
   radiosity_test.cpp

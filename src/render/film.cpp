@@ -91,27 +91,52 @@ Film::Film(int w, int h) : width(w), height(h) {
   pixels.resize(n);  // zeroes, faulting the pages in
 }
 
-Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
+namespace {
+// A pixel's alpha from its background share: coverage, clamped (a negative transmit can
+// push the share outside [0, 1]).
+double alpha_of(double background_share) { return std::clamp(1.0 - background_share, 0.0, 1.0); }
+}  // namespace
+
+Image encode_film(const Film& film, const OutputEncoding& encoding, int bits, bool alpha) {
   Image image;
   image.width = film.width;
   image.height = film.height;
   image.bits = bits;
   if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
-  FilmEncoder(encoding, bits).encode_rows(rows_of(film, 0, film.height), image.samples.data());
+  const FilmEncoder encoder(encoding, bits);
+  if (film.background_share.empty() || !alpha) {
+    encoder.encode_rows(rows_of(film, 0, film.height), image.samples.data());
+    return image;
+  }
+  // Straight colour: the premultiplied colour over its alpha, then encoded as any colour.
+  std::vector<Color> straight(film.pixels.size());
+  image.alpha.resize(film.pixels.size());
+  const double max = image.max_value();
+  for (std::size_t i = 0; i < film.pixels.size(); ++i) {
+    const double a = alpha_of(film.background_share[i]);
+    straight[i] = a > 0 ? film.pixels[i] * (1.0 / a) : Color(0.0);
+    image.alpha[i] = static_cast<std::uint16_t>(std::lround(a * max));
+  }
+  encoder.encode_rows(FilmRows{film.width, 0, film.height, straight.data()}, image.samples.data());
   return image;
 }
 
-FloatImage linear_film(const Film& film, const OutputEncoding& encoding) {
-  FloatImage image(film.width, film.height, {"R", "G", "B"});
+FloatImage linear_film(const Film& film, const OutputEncoding& encoding, bool with_alpha) {
+  const bool alpha = with_alpha && !film.background_share.empty();
+  FloatImage image(film.width, film.height,
+                   alpha ? std::vector<std::string>{"R", "G", "B", "A"} : std::vector<std::string>{"R", "G", "B"});
   const bool power = encoding.gamma_correct && encoding.working_gamma != 1.0;
   auto linear = [&](double v) {
     if (!(v > 0)) return 0.0f;  // also NaN
     return static_cast<float>(power ? std::pow(v, encoding.working_gamma) : v);
   };
   std::size_t k = 0;
-  for (const Color& c : film.pixels)
+  for (std::size_t i = 0; i < film.pixels.size(); ++i) {
+    const Color& c = film.pixels[i];
     for (double v : {c.r, c.g, c.b}) image.samples[k++] = linear(v);
+    if (alpha) image.samples[k++] = static_cast<float>(alpha_of(film.background_share[i]));
+  }
   return image;
 }
 

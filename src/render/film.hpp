@@ -21,8 +21,14 @@ struct Film {
   // on the VMs measured) cost more than zeroing it.
   using Pixels = std::vector<Color, HugePageAllocator<Color>>;
   Pixels pixels;
+  // With alpha output (RenderOptions::alpha) only, else empty: per pixel, the share of it
+  // that is background — POV-Ray's transmittance of the pixel to the background, 1 where the
+  // camera ray sees nothing, 1 − transmit… through transparent objects — averaged over the
+  // pixel's samples like the colour. The colours are then premultiplied: the background
+  // adds nothing to them (it is what a compositor puts behind). Alpha is 1 − share.
+  std::vector<double> background_share;
 
-  // All pixels black.
+  // All pixels black (and no background shares).
   Film(int w, int h);
   Color& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
   const Color& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
@@ -35,17 +41,25 @@ struct FilmRows {
   int width = 0;
   int y0 = 0, y1 = 0;
   const Color* pixels = nullptr;
+  const double* background_share = nullptr;  // the rows' shares (Film::background_share), or null
   const Color& at(int x, int y) const { return pixels[static_cast<std::size_t>(y - y0) * width + x]; }
 };
 
 // The film's rows [y0, y1).
 inline FilmRows rows_of(const Film& film, int y0, int y1) {
-  return {film.width, y0, y1, film.pixels.data() + static_cast<std::size_t>(y0) * film.width};
+  return {film.width, y0, y1, film.pixels.data() + static_cast<std::size_t>(y0) * film.width,
+          film.background_share.empty() ? nullptr
+                                        : film.background_share.data() + static_cast<std::size_t>(y0) * film.width};
 }
 
 // Clamps each colour to [0, 1], encodes it (gamma) and quantises it to `bits` (8 or 16),
-// rounding to nearest as POV-Ray does.
-Image encode_film(const Film& film, const OutputEncoding& encoding, int bits = 8);
+// rounding to nearest as POV-Ray does. A film with background shares gives an image with
+// alpha, as POV-Ray's +UA PNG, TGA and BMP files hold it (measured): alpha = 1 − share,
+// linear (never gamma-encoded), and straight colour — the premultiplied linear colour
+// divided by the alpha before it is clamped and encoded; 0 where the alpha is 0. With
+// `alpha` false (for a format that has none) the image has no alpha, and the colours stay
+// premultiplied, over black, as POV-Ray writes PPM and JPEG files with +UA (measured).
+Image encode_film(const Film& film, const OutputEncoding& encoding, int bits = 8, bool alpha = true);
 
 // encode_film for some rows at a time (what a render hands to an encoder as rows finish),
 // with its 8-bit table built once. encode_rows may run on several threads at once.
@@ -68,7 +82,10 @@ class FilmEncoder {
 // The film as linear light for an HDR file (R, G, B floats, nothing clamped): the value v a
 // scene works with stands for v^assumed_gamma, so that is what is written (v itself when the
 // scene turns gamma handling off, as an old-version scene does). Negative values, which
-// no light can have, become 0; so do NaNs.
-FloatImage linear_film(const Film& film, const OutputEncoding& encoding);
+// no light can have, become 0; so do NaNs. A film with background shares gets a fourth
+// channel A = 1 − share (clamped to [0, 1]) and keeps its colours premultiplied, as
+// OpenEXR files are and as POV-Ray 3.7 writes them with +UA (measured); with `alpha` false
+// (Radiance HDR, which has no alpha) it keeps only the premultiplied colours.
+FloatImage linear_film(const Film& film, const OutputEncoding& encoding, bool alpha = true);
 
 }  // namespace solidray

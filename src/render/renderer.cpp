@@ -48,7 +48,12 @@ struct TileRow {
   Color* pixels;
   int width;
   int y0;
+  double* background_shares = nullptr;  // with alpha output: the rows' Film::background_share
   Color& at(int x, int y) const { return pixels[std::size_t(y - y0) * width + x]; }
+  // Where the pixel's background share goes, or null without alpha output.
+  double* share_at(int x, int y) const {
+    return background_shares ? background_shares + std::size_t(y - y0) * width + x : nullptr;
+  }
 };
 
 // Where each row of tiles is rendered: its rows of the film, or, when no film is kept, a
@@ -62,7 +67,10 @@ class TileRowStore {
 
   TileRow take(int ty) {
     const int y0 = ty * tile_size;
-    if (film_) return {film_->pixels.data() + std::size_t(y0) * std::size_t(width_), width_, y0};
+    if (film_)
+      return {film_->pixels.data() + std::size_t(y0) * std::size_t(width_), width_, y0,
+              film_->background_share.empty() ? nullptr
+                                              : film_->background_share.data() + std::size_t(y0) * std::size_t(width_)};
     std::lock_guard lock(mutex_);
     Color*& buffer = in_use_[std::size_t(ty)];
     if (!buffer) {
@@ -97,17 +105,19 @@ class PixelSampler {
   PixelSampler(const Scene& scene, const RenderOptions& options, IndirectLighting radiosity = {})
       : scene_(scene), options_(options), radiosity_(radiosity) {}
 
-  Color centre(int x, int y, ThreadState& thread) const {
+  // The pixel's centre sample; `share`, when not null (alpha output), gets its background
+  // share (Film::background_share). So for every sampling function below.
+  Color centre(int x, int y, ThreadState& thread, double* share = nullptr) const {
     if (scene_.camera.focal_blur.enabled) [[unlikely]]
-      return blurred(x, y, 0.5, 0.5, 1.0, 0, thread);
-    return at(x, y, 0.5, 0.5, thread);
+      return blurred(x, y, 0.5, 0.5, 1.0, 0, thread, share);
+    return at(x, y, 0.5, 0.5, thread, share);
   }
 
   // centre() for every pixel of the tile, one ray at a time: for a camera with focal blur
   // (each pixel its own adaptive run of lens rays) or a normal.
   void pixel_centres(const TileRow& row, int x0, int y0, int x1, int y1, ThreadState& thread) const {
     for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) row.at(x, y) = centre(x, y, thread);
+      for (int x = x0; x < x1; ++x) row.at(x, y) = centre(x, y, thread, row.share_at(x, y));
   }
 
   // Focal blur (scene/focal_blur.hpp): the mean of lens rays through points of the square of
@@ -115,7 +125,8 @@ class PixelSampler {
   // confidence test or there are max_samples. `sub` tells the pixel's sample sets apart (0
   // the centre's, k + 1 an antialiasing sample's), so that each has its own rotation of the
   // Halton points.
-  Color blurred(int x, int y, double cx, double cy, double extent, int sub, ThreadState& thread) const {
+  Color blurred(int x, int y, double cx, double cy, double extent, int sub, ThreadState& thread,
+                double* share = nullptr) const {
     const FocalBlur& fb = scene_.camera.focal_blur;
     const std::uint64_t key = (std::uint64_t(std::uint32_t(x)) << 32) ^ std::uint64_t(std::uint32_t(y));
     const std::uint64_t h = mix64(mix64(key) ^ (std::uint64_t(sub) << 8 | 0x5a));
@@ -124,6 +135,7 @@ class PixelSampler {
     const double s0 = shift(0), s1 = shift(1), s2 = shift(2), s3 = shift(3);
     auto wrap = [](double v) { return v >= 1 ? v - 1 : v; };
     Color sum, sum_of_squares;
+    double share_sum = 0;
     int n = 0;
     for (int k = 1; k <= fb.max_samples; ++k) {
       const double u = wrap(radical_inverse(std::uint32_t(k), 2) + s0);
@@ -137,13 +149,16 @@ class PixelSampler {
                                 options_.height, pixel_ray);
       double a, b;
       fb.lens_point(u, v, a, b);
+      double ray_share = 0;
       const Color c = trace(scene_, fb.through_lens(pixel_ray, scene_.camera.view, a, b), thread.counters,
-                            &thread.hints, radiosity_);
+                            &thread.hints, radiosity_, share ? &ray_share : nullptr);
+      share_sum += ray_share;
       sum += c;
       sum_of_squares += c * c;
       ++n;
       if (n >= fb.min_samples && n >= 2 && fb.converged(sum, sum_of_squares, n)) break;
     }
+    if (share) *share = share_sum / n;
     return sum * (1.0 / n);
   }
 
@@ -156,6 +171,8 @@ class PixelSampler {
     std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
     std::array<std::pair<int, int>, EmbreeScene::packet_size> pixels;
     std::array<Color, EmbreeScene::packet_size> colours;
+    std::array<double, EmbreeScene::packet_size> shares;
+    const bool alpha = row.background_shares != nullptr;
     for (int by = y0; by < y1; by += packet_height)
       for (int bx = x0; bx < x1; bx += packet_width) {
         std::size_t n = 0;
@@ -166,46 +183,65 @@ class PixelSampler {
               pixels[n++] = {x, y};
             } else {
               row.at(x, y) = Color(0.0);
+              if (alpha) *row.share_at(x, y) = no_ray_share;
             }
           }
         if (n == 0) continue;
         scene_.accel->closest_hits(std::span<const Ray>(rays.data(), n), 0.0, std::span(hits.data(), n));
         trace_found_packet(scene_, std::span<const Ray>(rays.data(), n),
                            std::span<const std::optional<Hit>>(hits.data(), n), std::span(colours.data(), n),
-                           thread.counters, &thread.hints, radiosity_);
+                           thread.counters, &thread.hints, radiosity_,
+                           alpha ? std::span(shares.data(), n) : std::span<double>());
         for (std::size_t i = 0; i < n; ++i) row.at(pixels[i].first, pixels[i].second) = colours[i];
+        if (alpha)
+          for (std::size_t i = 0; i < n; ++i) *row.share_at(pixels[i].first, pixels[i].second) = shares[i];
       }
   }
 
-  // The mean of n × n samples in cells of 1/n, each moved by up to ±jitter/2 of a cell.
-  Color grid_sum(int x, int y, int n, double jitter, ThreadState& thread) const {
+  // The sum of n × n samples in cells of 1/n, each moved by up to ±jitter/2 of a cell
+  // (and of their background shares into *share_sum, when not null).
+  Color grid_sum(int x, int y, int n, double jitter, ThreadState& thread, double* share_sum = nullptr) const {
     Color sum;
+    double shares = 0, sample_share = 0;
+    double* const sample = share_sum ? &sample_share : nullptr;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const int k = j * n + i;
         const double dx = (i + 0.5 + jitter * jitter_of(x, y, k, 0)) / n;
         const double dy = (j + 0.5 + jitter * jitter_of(x, y, k, 1)) / n;
-        sum += scene_.camera.focal_blur.enabled ? blurred(x, y, dx, dy, 1.0 / n, k + 1, thread) : at(x, y, dx, dy, thread);
+        sum += scene_.camera.focal_blur.enabled ? blurred(x, y, dx, dy, 1.0 / n, k + 1, thread, sample)
+                                                : at(x, y, dx, dy, thread, sample);
+        shares += sample_share;
       }
+    if (share_sum) *share_sum = shares;
     return sum;
   }
 
+  // A pixel the projection casts no ray through is black; with alpha output it is also
+  // clear (nothing is there), as in the background.
+  static constexpr double no_ray_share = 1.0;
+
  private:
-  Color at(int x, int y, double dx, double dy, ThreadState& thread) const {
+  Color at(int x, int y, double dx, double dy, ThreadState& thread, double* share) const {
     if (scene_.camera.mesh) [[unlikely]]
-      return mesh_camera_mean(x + dx, y + dy, thread);
+      return mesh_camera_mean(x + dx, y + dy, thread, share);
     std::optional<Ray> ray = scene_.camera.ray_through(x + dx, y + dy, options_.width, options_.height);
-    if (!ray) return Color(0.0);  // no ray: black, as in the packet path
+    if (!ray) {  // no ray: black, as in the packet path
+      if (share) *share = no_ray_share;
+      return Color(0.0);
+    }
     if (scene_.camera.normal) [[unlikely]]
       scene_.camera.perturb(*ray, 2.0 * (x + dx) / options_.width - 1.0, 1.0 - 2.0 * (y + dy) / options_.height);
-    return trace(scene_, *ray, thread.counters, &thread.hints, radiosity_);
+    return trace(scene_, *ray, thread.counters, &thread.hints, radiosity_, share);
   }
 
   // A mesh camera's pixel (scene/mesh_camera.hpp): the mean of the rays that have a face,
   // black without one; with a max distance each ray sees only what lies that near.
-  Color mesh_camera_mean(double px, double py, ThreadState& thread) const {
+  Color mesh_camera_mean(double px, double py, ThreadState& thread, double* share) const {
     const MeshCamera& camera = *scene_.camera.mesh;
     Color sum;
+    double share_sum = 0, ray_share = 0;
+    double* const sample = share ? &ray_share : nullptr;
     int n = 0;
     for (int k = 0; k < camera.rays_per_pixel(); ++k) {
       Ray ray;
@@ -216,13 +252,16 @@ class PixelSampler {
                                                                   EmbreeScene::HitFilter::all, EmbreeScene::camera_rays);
         Color c;
         trace_found_packet(scene_, std::span<const Ray>(&ray, 1), std::span<const std::optional<Hit>>(&hit, 1),
-                           std::span<Color>(&c, 1), thread.counters, &thread.hints, radiosity_);
+                           std::span<Color>(&c, 1), thread.counters, &thread.hints, radiosity_,
+                           sample ? std::span<double>(sample, 1) : std::span<double>());
         sum += c;
       } else {
-        sum += trace(scene_, ray, thread.counters, &thread.hints, radiosity_);
+        sum += trace(scene_, ray, thread.counters, &thread.hints, radiosity_, sample);
       }
+      share_sum += ray_share;
       ++n;
     }
+    if (share) *share = n > 0 ? share_sum / n : no_ray_share;
     return n > 0 ? sum * (1.0 / n) : Color(0.0);
   }
 
@@ -253,25 +292,45 @@ void render_tile_antialiased(const PixelSampler& sampler, const RenderOptions& o
   const int fx1 = std::min(x1 + 1, options.width), fy1 = std::min(y1 + 1, options.height);
   const int fw = fx1 - fx0;
   std::vector<Color> centre(std::size_t(fw) * (fy1 - fy0)), encoded(centre.size());
+  // With alpha output, the centres' background shares: POV-Ray adds their difference,
+  // linear (not AA-gamma encoded), to the colour distance (measured: a black sphere with
+  // transmit 0.5 over the clear background, shares 0.25 and 1, is refined at +A0.7 and not
+  // at +A0.8; an opaque black one over it, the colours all 0, at +A0.9).
+  const bool alpha = row.background_shares != nullptr;
+  std::vector<double> centre_share(alpha ? centre.size() : 0);
   const double exponent = scene.encoding.working_gamma / aa.gamma;
   for (int y = fy0; y < fy1; ++y)
     for (int x = fx0; x < fx1; ++x) {
       const std::size_t i = std::size_t(y - fy0) * fw + (x - fx0);
-      centre[i] = sampler.centre(x, y, thread);
+      centre[i] = sampler.centre(x, y, thread, alpha ? &centre_share[i] : nullptr);
       encoded[i] = aa_encoded(centre[i], exponent);
     }
   auto idx = [&](int x, int y) { return std::size_t(y - fy0) * fw + (x - fx0); };
   const int n = aa.depth;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      const Color& e = encoded[idx(x, y)];
+      const std::size_t here = idx(x, y);
+      const Color& e = encoded[here];
+      auto differs = [&](std::size_t other) {
+        const double share_distance = alpha ? std::abs(centre_share[here] - centre_share[other]) : 0.0;
+        return colour_distance(e, encoded[other]) + share_distance >= aa.threshold;
+      };
       bool refine = false;
-      if (x > fx0) refine |= colour_distance(e, encoded[idx(x - 1, y)]) >= aa.threshold;
-      if (x + 1 < fx1) refine |= colour_distance(e, encoded[idx(x + 1, y)]) >= aa.threshold;
-      if (y > fy0) refine |= colour_distance(e, encoded[idx(x, y - 1)]) >= aa.threshold;
-      if (y + 1 < fy1) refine |= colour_distance(e, encoded[idx(x, y + 1)]) >= aa.threshold;
-      const Color c = centre[idx(x, y)];
-      row.at(x, y) = refine ? (c + sampler.grid_sum(x, y, n, aa.jitter, thread)) * (1.0 / (n * n + 1)) : c;
+      if (x > fx0) refine |= differs(idx(x - 1, y));
+      if (x + 1 < fx1) refine |= differs(idx(x + 1, y));
+      if (y > fy0) refine |= differs(idx(x, y - 1));
+      if (y + 1 < fy1) refine |= differs(idx(x, y + 1));
+      const Color c = centre[here];
+      if (!refine) {
+        row.at(x, y) = c;
+        if (alpha) *row.share_at(x, y) = centre_share[here];
+        continue;
+      }
+      // The mean of the centre and the n × n samples, the shares as the colours.
+      double share_sum = 0;
+      row.at(x, y) =
+          (c + sampler.grid_sum(x, y, n, aa.jitter, thread, alpha ? &share_sum : nullptr)) * (1.0 / (n * n + 1));
+      if (alpha) *row.share_at(x, y) = (centre_share[here] + share_sum) / (n * n + 1);
     }
 }
 
@@ -327,14 +386,18 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
       } else if (options.samples > 1) {
         const int n = options.samples;
         for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) row.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local) * (1.0 / (n * n));
+          for (int x = x0; x < x1; ++x) {
+            double* share = row.share_at(x, y);
+            row.at(x, y) = sampler.grid_sum(x, y, n, 1.0, local, share) * (1.0 / (n * n));
+            if (share) *share /= n * n;
+          }
       } else if (scene.camera.needs_pixel_rays()) [[unlikely]] {
         sampler.pixel_centres(row, x0, y0, x1, y1, local);
       } else {
         sampler.centres(row, x0, y0, x1, y1, local);
       }
       if (tiles_missing && tiles_missing[ty].fetch_sub(1, std::memory_order_acq_rel) == 1) {
-        options.rows_done(FilmRows{options.width, y0, y1, row.pixels});
+        options.rows_done(FilmRows{options.width, y0, y1, row.pixels, row.background_shares});
         rows.give_back(ty);
       }
     } catch (...) {
@@ -356,6 +419,7 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
 RenderResult render(const Scene& scene, const RenderOptions& options) {
   if (options.keep_film) return render(scene, options, Film(options.width, options.height));
   if (!options.rows_done) throw std::invalid_argument("render: without a kept film the rows must go to rows_done");
+  if (options.alpha) throw std::invalid_argument("render: alpha output needs a kept film");
   return render_into(scene, options, nullptr);
 }
 
@@ -363,6 +427,10 @@ RenderResult render(const Scene& scene, const RenderOptions& options, Film film)
   if (film.width != options.width || film.height != options.height ||
       film.pixels.size() != std::size_t(options.width) * std::size_t(options.height))
     throw std::invalid_argument("render: the film is not the size of the image");
+  if (options.alpha)
+    film.background_share.assign(film.pixels.size(), 0.0);
+  else
+    film.background_share.clear();
   return render_into(scene, options, &film);
 }
 

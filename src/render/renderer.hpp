@@ -29,6 +29,10 @@ struct RenderOptions {
   // --samples N: every pixel is the mean of N × N stratified samples (jittered within their
   // cells by a hash of pixel and sample). 1: one sample at the centre. Ignored under +A.
   int samples = 1;
+  // +UA: the film also gets each pixel's background share (Film::background_share), the
+  // colours premultiplied with the background left out, for an image with alpha. Needs
+  // keep_film. Without it no ray carries a share (no cost for ordinary renders).
+  bool alpha = false;
   // Optional: advanced by the number of pixels finished (for a progress display), and a
   // flag that stops the render early when set (Ctrl-C). Both may be null.
   std::atomic<std::int64_t>* pixels_done = nullptr;

@@ -145,6 +145,21 @@ class Tracer {
         new_samples_(radiosity.new_samples), photons_(radiosity.photons),
         indirect_(radiosity.pass != nullptr || radiosity.photons != nullptr) {}
 
+  // Alpha output (+UA): from here on every trace also leaves its ray's background share in
+  // background_share() (see there). Without it no ray pays more than a test of the flag.
+  void carry_background_shares() { alpha_ = true; }
+  // After trace() or shade_found() with alpha output: the share of the returned colour that
+  // is background — the ray's transmittance to it, POV-Ray's transmit channel of the pixel.
+  // Only the camera ray and the rays it sends straight on or refracted through surfaces can
+  // see past the scene this way (background_with_share says what they see there). Each surface
+  // passes on its transmitted ray's share times greyscale(rgb·filter + transmit) — a scalar,
+  // whatever the filter's hue (measured: rgb <1, 0.5, 0> filter 0.5 leaves 0.5·0.5915 of it
+  // per surface, 0.5915 the greyscale of the rgb) — and fades, media and fogs dim it as they
+  // dim that ray's colour. Reflected rays, total internal reflection and radiosity's rays
+  // see the background's colour as without alpha, and their share is 0 (POV-Ray's mirror
+  // shows the background colour, opaque).
+  double background_share() const { return share_; }
+
   // The colour along a ray (not counted here: the caller counts it by kind). Inside an
   // interior, the colour is faded over the distance to the hit.
   Color trace(const Ray& ray, const RayState& state) {
@@ -157,12 +172,16 @@ class Tracer {
   [[gnu::always_inline]] Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
                     const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
     if (!hit) {
+      if (alpha_) [[unlikely]]
+        return background_with_share(ray, state);
       Color sky = sky_colour(scene_, ray.direction);
       if (scene_.any_media && sees_media(state)) [[unlikely]]
         sky = through_media(sky, ray, infinity, state);
       return scene_.fog_or_rainbow ? fogged(sky, ray, infinity, state) : sky;
     }
     Color c = frame ? shade_parts(ray, *hit, *frame, state, known) : shade(ray, *hit, state);
+    if (alpha_) [[unlikely]]
+      return seen_with_share(c, share_, ray, hit->t, state);
     if (state.interiors.size > 0) {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
@@ -176,6 +195,53 @@ class Tracer {
 
   Color shade(const Ray& ray, const Hit& hit, const RayState& state) {
     return shade_parts(ray, hit, frame_of(ray, hit), state, nullptr);
+  }
+
+  // shade_found()'s miss with alpha output, for a ray that can see past the scene (see
+  // background_share()): in a #version 3.7 scene the sky and the background are layers of
+  // colour with their own filter and transmit, and what they let through is clear
+  // (sky_colour_with_share; the default background is clear black); in an older scene the
+  // sky and the background add nothing and are all clear (POV-Ray 3.7 renders the two so,
+  // measured: `background { rgb c }` is opaque c with #version 3.7, clear without). Then
+  // media and fogs in front of it. Any other ray sees the sky's colour, share 0.
+  [[gnu::noinline]] Color background_with_share(const Ray& ray, const RayState& state) {
+    const bool sees_past = !state.reflected && state.radiosity_depth == 0;
+    if (!sees_past) {
+      share_ = 0;
+      Color sky = sky_colour(scene_, ray.direction);
+      if (scene_.any_media && sees_media(state)) sky = through_media(sky, ray, infinity, state);
+      return scene_.fog_or_rainbow ? fogged(sky, ray, infinity, state) : sky;
+    }
+    if (scene_.language_version < 3.7) return seen_with_share(Color(0.0), 1.0, ray, infinity, state);
+    double clear = 1.0;
+    const Color sky = sky_colour_with_share(scene_, ray.direction, clear);
+    return seen_with_share(sky, clear, ray, infinity, state);
+  }
+
+  // The colour c with background share `share` at ray.at(t) as the ray sees it (the fade of
+  // the interior it is in, media, fogs: shade_found's steps), the share dimmed by the same
+  // steps: by the greyscale of what each multiplies the colour behind by. share_ is set.
+  [[gnu::noinline]] Color seen_with_share(Color c, double share, const Ray& ray, double t, const RayState& state) {
+    if (state.interiors.size > 0 && !std::isinf(t)) {
+      const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
+      const Color fade = interior_fade(inside, t * length(ray.direction));
+      c *= fade;
+      share *= greyscale(fade);
+    }
+    if (scene_.any_media && sees_media(state)) {
+      Color passed(1.0);
+      c = through_media(c, ray, t, state, &passed);
+      share *= greyscale(passed);
+    }
+    if (scene_.fog_or_rainbow) {
+      // Fogs and rainbows are affine in the colour behind, c' = A·c + B: A's greyscale dims
+      // the share.
+      const Color behind_factor = fogged(Color(1.0), ray, t, state) - fogged(Color(0.0), ray, t, state);
+      c = fogged(c, ray, t, state);
+      share *= greyscale(behind_factor);
+    }
+    share_ = share;
+    return c;
   }
 
   // The frames of the lanes' camera hits (rays[i], hits[i]) into frames[i], and their shadow
@@ -225,12 +291,15 @@ class Tracer {
     const Shape::PartMaterials parts = hit.shape->part_materials(ray, hit);
     if (parts.count == 1) return shade_with<true>(ray, hit, frame, state, texture(parts.material[0]), known, uv);
     Color sum(0.0);
+    double shares = 0;  // (alpha output) the parts' background shares, weighted as their colours
     for (int k = 0; k < parts.count; ++k) {
       if (!(parts.weight[k] > 0)) continue;
       RayState part_state = state;
       part_state.weight *= parts.weight[k];
       sum += parts.weight[k] * shade_with<true>(ray, hit, frame, part_state, texture(parts.material[k]), known, uv);
+      shares += parts.weight[k] * share_;
     }
+    share_ = shares;
     return sum;
   }
 
@@ -278,7 +347,9 @@ class Tracer {
   // ray crosses on its way there: those of the interiors it is inside and the atmosphere —
   // none if one of those interiors is not hollow (POV-Ray computes no media inside solid
   // objects). Out of line: scenes without media pay one test of any_media per ray.
-  [[gnu::noinline]] Color through_media(const Color& c, const Ray& ray, double t, const RayState& state);
+  // With `passed`, the media's transmittance over the segment goes there too (1 without media).
+  [[gnu::noinline]] Color through_media(const Color& c, const Ray& ray, double t, const RayState& state,
+                                        Color* passed = nullptr);
 
   // shade() with the hit's frame and the given texture (the object's, or an entry of its
   // texture_map); `known` (or null) answers some of the shadow rays.
@@ -491,6 +562,7 @@ class Tracer {
     const Vec3& p = frame.p;
     const Vec3& d = frame.d;
     Color sum(0.0);
+    double shares = 0;  // (alpha output) the bands' background shares, weighted by their hues
     for (int k = 0; k < bands; ++k) {
       const std::uint16_t band = spectral_band(k, bands);
       const double x = spectral_position(band);
@@ -501,12 +573,14 @@ class Tracer {
         ++counters_.transmitted;
         const RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, band};
         c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -frame.n), d}, next);
+        shares += greyscale(dispersion_hue(k, bands) * filtered) * share_;
       } else if (!deeper) {
         continue;
       } else if (const std::optional<Vec3> dir = refract_direction(d, n, eta)) {
         ++counters_.transmitted;
         const RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, band};
         c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? *dir : -frame.n), *dir}, next);
+        shares += greyscale(dispersion_hue(k, bands) * filtered) * share_;
       } else {
         ++counters_.reflected;
         const RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, band};
@@ -514,6 +588,7 @@ class Tracer {
       }
       sum += dispersion_hue(k, bands) * c;
     }
+    share_ = shares;
     return sum;
   }
 
@@ -615,6 +690,8 @@ class Tracer {
   IrradianceCache* new_samples_;  // a pretrace grid point's or a final-pass tile's own samples
   const PhotonLighting* photons_;  // null: no photons
   bool indirect_;                  // radiosity_ or photons_
+  bool alpha_ = false;             // carry_background_shares()
+  double share_ = 0;               // background_share()
 };
 
 Color Tracer::radiosity_light(const Vec3& p, const Vec3& n, const Color& surface, const Finish& finish,
@@ -714,7 +791,7 @@ class Tracer::ScatteredLights final : public MediaLights {
   int level_;
 };
 
-Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayState& state) {
+Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayState& state, Color* passed) {
   MediaList media;
   bool outside_solids = true;
   for (int i = 0; i < state.interiors.size; ++i) {
@@ -750,6 +827,7 @@ Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayS
     }
   const MediaSegment segment =
       integrate_media(media.view(), ray.origin, dir, distance, ray_seed(ray), &lights, std::span<const double>(cuts.data(), n));
+  if (passed) *passed = segment.transmittance;
   return c * segment.transmittance + segment.added;
 }
 
@@ -807,6 +885,8 @@ template <bool kUvMapped>
   double total = 0;
   for (const double w : texture.map_values) total += w;
   Color sum(0.0);
+  double background = 0;  // (alpha output) the entries' background shares, weighted as their colours
+  share_ = 0;
   if (total == 0) return sum;
   for (std::size_t i = 0; i < texture.map_textures.size(); ++i) {
     const double share = texture.map_values[i] / total;
@@ -814,7 +894,9 @@ template <bool kUvMapped>
     RayState entry = state;
     entry.weight *= std::abs(share);
     sum += share * shade_with<kUvMapped>(ray, hit, frame, entry, texture.map_textures[i], known, uv);
+    background += share * share_;
   }
+  share_ = background;
   return sum;
 }
 
@@ -845,6 +927,15 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     RayState first = state, second = state;
     first.weight *= 1 - blend.t;
     second.weight *= blend.t;
+    if (alpha_) [[unlikely]] {
+      // The entries' background shares blend as their colours (the first's is read before
+      // the second is shaded).
+      const Color a = shade_with<kUvMapped>(ray, hit, frame, first, *blend.first, known, uv);
+      const double share_a = share_;
+      const Color b = shade_with<kUvMapped>(ray, hit, frame, second, *blend.second, known, uv);
+      share_ = (1 - blend.t) * share_a + blend.t * share_;
+      return (1 - blend.t) * a + blend.t * b;
+    }
     return (1 - blend.t) * shade_with<kUvMapped>(ray, hit, frame, first, *blend.first, known, uv) +
            blend.t * shade_with<kUvMapped>(ray, hit, frame, second, *blend.second, known, uv);
   }
@@ -1023,7 +1114,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   // ray is traced for the size of its share, whatever its sign.
   const Color filtered_size(std::abs(filtered.r), std::abs(filtered.g), std::abs(filtered.b));
   const bool transmits = greyscale(filtered_size) > scene_.adc_bailout;
-  if (!reflects && !transmits) return result;
+  // The surface's background share (alpha output) is its transmitted ray's, dimmed by the
+  // greyscale of `filtered`; 0 where no ray goes on straight or refracted.
+  if (!reflects && !transmits) {
+    share_ = 0;
+    return result;
+  }
 
   const bool deeper = state.level < scene_.max_trace_level;
 
@@ -1097,6 +1193,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   if (transmits) {
     const double weight = state.weight * max_component(filtered_size);
+    share_ = 0;
     if (weight < scene_.adc_bailout) return result;
     InteriorStack beyond = inside;
     if (leaving)
@@ -1110,17 +1207,22 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
       result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
+      share_ *= greyscale(filtered);
     } else if (deeper) {
       if (refracted) {
         const Vec3& dir = *refracted;
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
         result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? dir : -geometric_n), dir}, next);
+        share_ *= greyscale(filtered);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
+        share_ = 0;
       }
     }
+    return result;
   }
+  share_ = 0;
   return result;
 }
 
@@ -1130,6 +1232,15 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters& counters, const RayState& state) {
   return Tracer(scene, counters).shade(ray, hit, state);
 }
+
+// A camera ray's background share as POV-Ray 3.7 writes it: light the surfaces add beyond
+// their own opacity (a highlight on glass) makes the sample that much more opaque — its
+// alpha is at least the greyscale of its premultiplied colour (measured: a phong highlight
+// of colour <0.6855, 0.2056, 0.0685> on a ball of transmit 0.9, whose alpha is otherwise
+// 0.19, is written with alpha 0.3325 = its greyscale and straight colour <1, 0.618, 0.206>).
+namespace {
+double camera_share(const Color& c, double share) { return std::min(share, std::max(0.0, 1.0 - greyscale(c))); }
+}  // namespace
 
 // A camera ray's state, built once: RayState{} is some 80 bytes to clear per ray.
 constexpr RayState camera_ray_state{};
@@ -1142,9 +1253,16 @@ constexpr RayState camera_ray_state{};
   return state;
 }
 
-Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints, IndirectLighting radiosity) {
+Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints, IndirectLighting radiosity,
+            double* background_share) {
   ++counters.camera;
   Tracer tracer(scene, counters, hints, radiosity);
+  if (background_share) [[unlikely]] {
+    tracer.carry_background_shares();
+    const Color c = tracer.trace(ray, scene.camera_interiors.empty() ? camera_ray_state : inside_camera_state(scene));
+    *background_share = camera_share(c, tracer.background_share());
+    return c;
+  }
   if (!scene.camera_interiors.empty()) [[unlikely]]
     return tracer.trace(ray, inside_camera_state(scene));
   return tracer.trace(ray, camera_ray_state);
@@ -1160,13 +1278,23 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
 }
 
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
-                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints,
-                        IndirectLighting radiosity) {
+                        std::span<Color> colours, RayCounters& counters, ShadowHints* hints, IndirectLighting radiosity,
+                        std::span<double> background_shares) {
   const std::size_t n = std::min({rays.size(), hits.size(), colours.size(), EmbreeScene::packet_size});
   std::array<HitFrame, EmbreeScene::packet_size> frames;
   std::array<KnownShadows, EmbreeScene::packet_size> known;
   Tracer tracer(scene, counters, hints, radiosity);
   tracer.trace_camera_shadows(rays.first(n), hits.first(n), std::span(frames.data(), n), std::span(known.data(), n));
+  if (!background_shares.empty()) [[unlikely]] {
+    tracer.carry_background_shares();
+    const RayState state = scene.camera_interiors.empty() ? camera_ray_state : inside_camera_state(scene);
+    for (std::size_t i = 0; i < n && i < background_shares.size(); ++i) {
+      ++counters.camera;
+      colours[i] = tracer.shade_found(rays[i], hits[i], state, &frames[i], &known[i]);
+      background_shares[i] = camera_share(colours[i], tracer.background_share());
+    }
+    return;
+  }
   if (!scene.camera_interiors.empty()) [[unlikely]] {
     const RayState state = inside_camera_state(scene);
     for (std::size_t i = 0; i < n; ++i) {

@@ -96,9 +96,13 @@ struct ShadowHints {
 };
 
 // The colour seen along a camera ray: the shaded nearest hit, or the background. `hints`,
-// if given, is the calling thread's own (see ShadowHints).
+// if given, is the calling thread's own (see ShadowHints). With `background_share` (alpha
+// output, +UA) the background the ray sees adds no colour (the result is premultiplied) and
+// the share of the result that is background — the ray's transmittance to it through
+// transmitting and refracting surfaces, fades, media and fog — goes there (POV-Ray 3.7's
+// rule, measured; shading.cpp, Tracer::background_share, has it).
 Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHints* hints = nullptr,
-            IndirectLighting radiosity = {});
+            IndirectLighting radiosity = {}, double* background_share = nullptr);
 // trace() for a camera ray whose nearest hit (closest_hit(ray, 0, ∞)) is already known, as a
 // packet query finds it for several rays at once.
 Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& hit, RayCounters& counters,
@@ -107,10 +111,12 @@ Color trace_found(const Scene& scene, const Ray& ray, const std::optional<Hit>& 
 // trace_found() for the lanes of a camera packet (up to EmbreeScene::packet_size): colours[i]
 // is trace_found(scene, rays[i], hits[i], …). The lanes' shadow rays towards each point
 // light are traced first as one packet per light (EmbreeScene::occluded_lanes), which pays
-// for neighbouring pixels; the colours are the same bits as trace_found()'s.
+// for neighbouring pixels; the colours are the same bits as trace_found()'s. With
+// background_shares (one per lane), the lanes are traced for alpha output as trace() with a
+// background_share is, their shares going there.
 void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span<const std::optional<Hit>> hits,
                         std::span<Color> colours, RayCounters& counters, ShadowHints* hints,
-                        IndirectLighting radiosity = {});
+                        IndirectLighting radiosity = {}, std::span<double> background_shares = {});
 
 // POV-Ray 3.7's shading at a hit: ambient, emission and per light diffuse with brilliance,
 // Phong and Blinn highlights (metallic), shadows (tinted by transparent blockers), then

@@ -455,7 +455,8 @@ struct SceneDescription {
   std::vector<Media> media;   // atmospheric media (scene-level `media { … }`); their effects add
   std::vector<LightDesc> lights;
   ObjectList objects;
-  ColorFT background;  // default black
+  // Default: clear black, POV-Ray 3.7's rgbt <0, 0, 0, 1> (only alpha output sees the transmit).
+  ColorFT background{Color(0.0), 0.0, 1.0};
   std::optional<double> assumed_gamma;
   Color ambient_light{1.0};
   // global_settings { irid_wavelength C }: the wavelengths of iridescence's three channels

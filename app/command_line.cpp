@@ -96,6 +96,15 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
       out.insert(out.end(), {"-L", value(1)});
     } else if (plus && starts_with_ci(body, "I") && body.size() > 1) {
       out.push_back(value(1));
+    } else if (body.size() == 2 && std::toupper(static_cast<unsigned char>(body[0])) == 'U' &&
+               std::toupper(static_cast<unsigned char>(body[1])) == 'A') {
+      // +UA: an alpha channel. -UA: none, also after an INI file's Output_Alpha=on or an
+      // earlier +UA (the later switch wins, as in POV-Ray).
+      if (plus) {
+        out.push_back("--alpha");
+      } else {
+        std::erase(out, std::string("--alpha"));
+      }
     } else if (body == "D" || body == "d") {
       // +D/-D (preview window): nothing to do.
     } else if (minus && (body == "A" || body == "a")) {
@@ -165,6 +174,11 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
       --jpeg-quality Q   JPEG quality from 2 to 100 (default 85; POV-Ray's Compression=Q)
       --file-gamma G     the gamma PNG and PPM samples are encoded for: srgb (default) or a
                          power-law gamma such as 2.2 (POV-Ray's File_Gamma=G)
+      --alpha            write an alpha channel (POV-Ray's +UA, Output_Alpha=on): where the
+                         camera sees the background the image is clear, through transparent
+                         objects partly so; PNG, TGA and BMP hold straight alpha, OpenEXR
+                         premultiplied; PPM, JPEG and HDR have none (a warning; the colour
+                         is then over black)
       --aov LIST         also write first-hit images beside the output, LIST from albedo,
                          normal, depth: OUT.albedo.png (pigment colour), OUT.normal.png
                          (world normal mapped to 0…1), OUT.depth.exr (ray distance); with
@@ -203,7 +217,7 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
       --version          the version
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
-+A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FT +FC +FB +FJ +FH +FE, +KFI +KFF +KI +KF +KC
++A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FT +FC +FB +FJ +FH +FE, +UA -UA, +KFI +KFF +KI +KF +KC
 +SF +EF +K, and -D / +D (no preview window) and -A (antialiasing off, its default; also
 after an INI file's Antialias=on or an earlier +A) are accepted.
 
@@ -253,6 +267,7 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   app.add_option("--file-gamma", file_gamma);
   std::vector<std::string> aovs;
   app.add_option("--aov", aovs)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->delimiter(',')->check(CLI::IsMember({"albedo", "normal", "depth"}));
+  app.add_flag("--alpha", cl.alpha);
   app.add_flag("-q,--quiet", cl.quiet);
   app.add_flag("--parse-only", cl.parse_only);
   app.add_flag("-w,--no-warnings", cl.no_warnings);

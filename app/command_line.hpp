@@ -34,6 +34,7 @@ struct CommandLine {
   int bit_depth = 8;                  // 8 or 16 for PNG and PPM (the others: 8, or floats)
   int jpeg_quality = 85;              // --jpeg-quality, POV-Ray's Compression (2–100)
   double file_gamma = 0.0;            // 0: sRGB (POV-Ray's File_Gamma default); else power-law γ
+  bool alpha = false;                 // --alpha, +UA, Output_Alpha=on: an alpha channel
   // --aov: extra images of the first hit beside the output (albedo, normal, depth).
   bool aov_albedo = false, aov_normal = false, aov_depth = false;
   bool quiet = false;
@@ -55,7 +56,7 @@ struct UsageError {
 };
 
 // Parses solidray's options and POV-Ray's spellings of the same (+W320 +H240 +Oout.png
-// +L/dir +WT2 +Iscene.pov, +KFI1 +KFF30, -D, -A). Throws UsageError.
+// +L/dir +WT2 +Iscene.pov, +KFI1 +KFF30, +UA, -D, -A). Throws UsageError.
 CommandLine parse_command_line(const std::vector<std::string>& args);
 
 std::string help_text();

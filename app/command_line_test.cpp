@@ -28,6 +28,19 @@ TEST(CommandLine, OwnOptions) {
   EXPECT_TRUE(cl.quiet);
 }
 
+TEST(CommandLine, AlphaOutput) {
+  EXPECT_FALSE(parse_command_line({}).alpha);
+  EXPECT_TRUE(parse_command_line({"--alpha"}).alpha);
+  EXPECT_TRUE(parse_command_line({"+UA"}).alpha);
+  EXPECT_TRUE(parse_command_line({"+ua"}).alpha);
+  // The later switch wins, as in POV-Ray.
+  EXPECT_FALSE(parse_command_line({"+UA", "-UA"}).alpha);
+  EXPECT_TRUE(parse_command_line({"-UA", "+UA"}).alpha);
+  EXPECT_TRUE(parse_command_line({"+UA"}).warnings.empty());
+  EXPECT_NE(help_text().find("--alpha"), std::string::npos);
+  EXPECT_NE(help_text().find("+UA"), std::string::npos);
+}
+
 TEST(CommandLine, PovRaySpellings) {
   const CommandLine cl = parse_command_line({"+W320", "+h240", "+Oout.png", "+L/usr/share/x", "+WT1", "-D", "-A", "+Iscene.pov"});
   EXPECT_EQ(cl.width, 320);

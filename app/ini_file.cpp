@@ -83,7 +83,12 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
     else if (key == "output_file_name") output_name = path_value(value);
     else if (key == "output_file_type") output_type = value;
     else if (key == "bits_per_color") bits = value;
-    else if (key == "width") out.insert(out.end(), {"-W", value});
+    else if (key == "output_alpha") {
+      const auto b = boolean(value);
+      if (!b) throw UsageError{fmt::format("{}:{}: '{}' is not on or off", file.string(), number, value)};
+      out.push_back(*b ? "+UA" : "-UA");  // as the switches: a later -UA or +UA wins
+    } else if (key == "width")
+      out.insert(out.end(), {"-W", value});
     else if (key == "height") out.insert(out.end(), {"-H", value});
     else if (key == "work_threads") out.insert(out.end(), {"--threads", value});
     else if (key == "library_path") out.insert(out.end(), {"-L", path_value(value)});

@@ -80,6 +80,17 @@ TEST(IniFile, OutputTypesAndJpegCompression) {
 
 // A line of switches may hold a Key=Value too, as splinefollow.ini's
 // `+kf0.1666 +kff20 +kc declare=fp=0` does: each word is taken on its own.
+TEST(IniFile, OutputAlpha) {
+  EXPECT_TRUE(parse_command_line({write_ini("alpha_on.ini", "Output_Alpha=On\n").string()}).alpha);
+  EXPECT_TRUE(parse_command_line({write_ini("alpha_true.ini", "output_alpha = true\n").string()}).alpha);
+  EXPECT_FALSE(parse_command_line({write_ini("alpha_off.ini", "Output_Alpha=off\n").string()}).alpha);
+  // The command line after the INI file wins, either way.
+  EXPECT_FALSE(parse_command_line({write_ini("alpha_on2.ini", "Output_Alpha=on\n").string(), "-UA"}).alpha);
+  EXPECT_TRUE(parse_command_line({write_ini("alpha_off2.ini", "Output_Alpha=off\n").string(), "+UA"}).alpha);
+  EXPECT_TRUE(parse_command_line({write_ini("alpha_on3.ini", "Output_Alpha=on\n").string()}).warnings.empty());
+  EXPECT_THROW(parse_command_line({write_ini("alpha_bad.ini", "Output_Alpha=maybe\n").string()}), UsageError);
+}
+
 TEST(IniFile, SwitchLinesMayHoldKeyValues) {
   const auto ini = write_ini("switches.ini", "Input_File_Name=s.pov\n+kf0.1666 +kff20 +kc declare=fp=0 Width=64\n");
   const CommandLine cl = parse_command_line({ini.string()});

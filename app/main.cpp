@@ -80,12 +80,13 @@ const char* extension_of(ImageFormat format) {
 // Writes a film in `format`: encoded colour (bits per channel), or linear floats.
 void write_film(const Film& film, const fs::path& path, ImageFormat format, int bits, const OutputEncoding& encoding,
                 int jpeg_quality) {
+  // A film with background shares (--alpha) gets alpha where the format has it.
   if (format == ImageFormat::exr)
     write_exr(linear_film(film, encoding), path);
   else if (format == ImageFormat::hdr)
-    write_hdr(linear_film(film, encoding), path);
+    write_hdr(linear_film(film, encoding, false), path);
   else
-    write_image(encode_film(film, encoding, bits), path, format, jpeg_quality);
+    write_image(encode_film(film, encoding, bits, holds_alpha(format)), path, format, jpeg_quality);
 }
 
 // OUT.png → OUT.albedo.png: the first-hit images sit beside the image, named after it.
@@ -188,7 +189,7 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   // A PNG is encoded as the render goes and needs no whole film (RenderOptions::keep_film);
   // for the other formats the film is allocated (and its pages faulted in, the slow part) on
   // another thread while the scene is parsed on this one; see render() in renderer.hpp.
-  const bool streamed_png = format == ImageFormat::png;
+  const bool streamed_png = format == ImageFormat::png && !cl.alpha;  // (alpha: not streamed, film.hpp)
   std::future<Film> film_ahead;
   if (!cl.parse_only && !streamed_png)
     film_ahead = std::async(std::launch::async, [w = cl.width, h = cl.height] { return Film(w, h); });
@@ -231,6 +232,7 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   render_options.antialiasing.depth = cl.antialias_depth;
   render_options.antialiasing.jitter = cl.jitter;
   render_options.samples = cl.samples;
+  render_options.alpha = cl.alpha;
   render_options.pixels_done = &pixels_done;
   render_options.cancel = &interrupted;
 
@@ -308,8 +310,17 @@ int run(const CommandLine& cl) {
                                  cl.bit_depth)};
   setup.aov_request = AovRequest{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
   setup.show_warnings = !cl.quiet && !cl.no_warnings;
-  if (setup.show_warnings)
+  if (setup.show_warnings) {
     for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
+    // As POV-Ray 3.7 (which warns for PPM and JPEG, and writes HDR so silently): the colour
+    // is written premultiplied, the background left out — over black.
+    if (cl.alpha && !holds_alpha(setup.format))
+      fmt::print(stderr,
+                 "solidray: warning: --alpha (+UA): {} files have no alpha channel; the image is written over black\n",
+                 setup.format == ImageFormat::ppm    ? "PPM"
+                 : setup.format == ImageFormat::jpeg ? "JPEG"
+                                                     : "Radiance HDR");
+  }
   setup.threads = cl.threads > 0 ? cl.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, setup.threads);
 

@@ -17,6 +17,16 @@ function(image_test name width height min_psnr max_visible_share)
             ${TEST_OUT} ${width} ${height} ${min_psnr} ${max_visible_share})
 endfunction()
 
+# alpha_image_test(NAME WIDTH HEIGHT MIN_PSNR MAX_VISIBLE_SHARE MIN_ALPHA_PSNR): image_test for
+# a scene rendered with +UA (on its reference line): the colours as image_test compares them
+# (straight alpha: clear pixels are 0 in both), and the alpha channels at MIN_ALPHA_PSNR dB.
+function(alpha_image_test name width height min_psnr max_visible_share min_alpha_psnr)
+  add_test(NAME image.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/image_test.sh ${SOLIDRAY_BIN} ${IMGDIFF_BIN}
+            ${CMAKE_CURRENT_SOURCE_DIR}/scenes/${name}.pov ${CMAKE_CURRENT_SOURCE_DIR}/reference/${name}.png
+            ${TEST_OUT} ${width} ${height} ${min_psnr} ${max_visible_share} --min-alpha-psnr ${min_alpha_psnr})
+endfunction()
+
 # noise_image_test(NAME WIDTH HEIGHT BLUR MIN_PSNR MAX_MEAN_DIFFERENCE): the same for scenes
 # of noise patterns, whose noise is solidray's own: both images are box-blurred by BLUR
 # pixels before the PSNR, and the mean colours may differ by at most MAX_MEAN_DIFFERENCE
@@ -362,6 +372,16 @@ image_test(layered_textures 240 180 40 0.01)
 # one finish).
 image_test(layered_finishes 200 150 45 0.005)
 
+# Alpha output (+UA, docs/scene-language.md "Alpha output"). A #version 3.7 scene with a sky
+# that fades to clear over the default (clear) background, transmitting, filtering,
+# refracting, mirror and opaque balls, highlights on glass (their greyscale makes it
+# opaque): 94.7 dB colour, the alpha the same bytes as POV-Ray's.
+alpha_image_test(alpha_output 200 150 60 0.001 50)
+# A #version 3.6 scene (its background all clear) with a fog of transmit 0.4 and
+# antialiasing, which refines where the alpha differs: 60.2 dB colour, 55.1 dB alpha (four
+# pixels on one ball's edge refined here and not in POV-Ray).
+alpha_image_test(alpha_fog_antialiased 160 120 50 0.005 45)
+
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)
 add_test(NAME render.same_bytes_for_1_and_2_threads
@@ -419,6 +439,11 @@ add_test(NAME render.same_bytes_for_1_and_2_threads_image_formats
 add_test(NAME render.same_bytes_for_1_and_2_threads_radiosity
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/radiosity.pov
           ${TEST_OUT}/threads_radiosity +A0.1 +R2)
+
+# Alpha output: the background shares are traced, refined and averaged in a fixed order too.
+add_test(NAME render.same_bytes_for_1_and_2_threads_alpha
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/alpha_output.pov
+          ${TEST_OUT}/threads_alpha +UA +A0.1 +R2 +J +FN16)
 
 # Photons: shot in a fixed order with hashed jitter, gathered by every tile.
 add_test(NAME render.same_bytes_for_1_and_2_threads_photons

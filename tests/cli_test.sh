@@ -175,6 +175,27 @@ cmp -s "$out/anim10.png" "$out/sub10.png" || fail "animation subset: frame 10 di
 [ -e "$out/sub09.png" ] && fail "animation subset: frame 9 was rendered"
 expect_status 64 "animation: final frame before the initial one" -- "$solidray" "$out/moving.pov" +KFI5 +KFF2 -q
 
+# Alpha output (+UA): PNG colour type 6 at 8 and 16 bits, 32-bit TGA and BMP, an A channel in
+# OpenEXR; PPM, JPEG and HDR warn and are written without alpha; -UA after +UA turns it off;
+# an INI file's Output_Alpha=on turns it on.
+png_colour_type() { od -An -tu1 -j25 -N1 "$1" | tr -d ' '; }
+expect_status 0 "+UA PNG" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA -o "$out/alpha.png" -q
+[ "$(png_colour_type "$out/alpha.png")" = 6 ] || fail "+UA PNG: colour type is not RGBA"
+expect_status 0 "+UA +FN16" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FN16 -o "$out/alpha16.png" -q
+[ "$(png_colour_type "$out/alpha16.png")$(png_depth "$out/alpha16.png")" = 616 ] || fail "+UA +FN16: not 16-bit RGBA"
+expect_status 0 "+UA -UA" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA -UA -o "$out/no-alpha.png" -q
+[ "$(png_colour_type "$out/no-alpha.png")" = 2 ] || fail "+UA -UA: the PNG still has alpha"
+printf 'Output_Alpha=on\n' >"$out/alpha.ini"
+expect_status 0 "Output_Alpha=on" -- "$solidray" "$out/alpha.ini" "$out/good.pov" -W 32 -H 24 -o "$out/ini-alpha.png" -q
+cmp -s "$out/alpha.png" "$out/ini-alpha.png" || fail "Output_Alpha=on: not the +UA image"
+expect_status 0 "+UA +FT" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FT -o "$out/alpha.tga" -q
+[ "$(od -An -tu1 -j16 -N2 "$out/alpha.tga" | tr -s ' ')" = " 32 40" ] || fail "+UA +FT: not a 32-bit TGA with alpha bits"
+expect_status 0 "+UA +FB" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FB -o "$out/alpha.bmp" -q
+[ "$(od -An -tu1 -j28 -N1 "$out/alpha.bmp" | tr -d ' ')" = 32 ] || fail "+UA +FB: not a 32-bit BMP"
+expect_status 0 "+UA +FP" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FP -o "$out/alpha.ppm"
+grep -q "PPM files have no alpha channel" "$out/stderr" || fail "+UA +FP: no warning about the missing alpha"
+[ -s "$out/alpha.ppm" ] || fail "+UA +FP: no image"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -14,6 +14,8 @@ namespace solidray {
 // (AA-gamma encoded) differs from its left or top neighbour's by at least `threshold`
 // (|Δr|+|Δg|+|Δb|), both pixels get depth × depth more samples, jittered by `jitter` of a
 // cell from a hash of (pixel, sample), and the pixel is the mean of the 1 + depth² samples.
+// With alpha output the background shares' difference (linear) adds to that distance, and
+// the share is averaged like the colour (POV-Ray 3.7, measured).
 struct Antialiasing {
   bool enabled = false;
   double threshold = 0.3;

@@ -381,6 +381,10 @@ alpha_image_test(alpha_output 200 150 60 0.001 50)
 # antialiasing, which refines where the alpha differs: 60.2 dB colour, 55.1 dB alpha (four
 # pixels on one ball's edge refined here and not in POV-Ray).
 alpha_image_test(alpha_fog_antialiased 160 120 50 0.005 45)
+# Highlights on glass make it opaque by their greyscale, per pixel after antialiasing (per
+# sample it was 52.4 dB alpha): 87.8 dB colour, 57.4 dB alpha (antialiasing's choices at a
+# few edge pixels).
+alpha_image_test(alpha_highlights 96 96 60 0.002 50)
 
 add_test(NAME cli.exit_codes_and_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR} ${TEST_OUT}/cli)

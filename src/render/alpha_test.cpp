@@ -246,6 +246,19 @@ TEST(Alpha, StraightColourIsEncodedAfterTheDivision) {
   EXPECT_EQ(image.alpha[0], 49151);
 }
 
+TEST(Alpha, APixelIsAtLeastAsOpaqueAsItsColoursGreyscale) {
+  // The pixel's rule, after averaging: a mean colour whose greyscale passes 1 is opaque.
+  Film film(3, 1);
+  film.pixels = {Color(2.0), Color(0.5, 0.5, 0.5), Color(0.1)};
+  film.background_share = {0.25, 0.75, 0.25};
+  const Image image = encode_film(film, OutputEncoding{false, 1.0}, 16);
+  EXPECT_EQ(image.alpha[0], 65535);
+  EXPECT_NEAR(image.alpha[1], 32767.5, 1);  // greyscale 0.5 over 1 − 0.75
+  EXPECT_EQ(image.alpha[2], 49151);  // 1 − 0.25 over greyscale 0.1
+  EXPECT_EQ(image.at(1, 0, 0), 65535);
+  EXPECT_FLOAT_EQ(linear_film(film, OutputEncoding{false, 1.0}).at(1, 0, 3), 0.5f);
+}
+
 TEST(Alpha, NeedsAKeptFilm) {
   const Scene scene = scene_from("");
   RenderOptions options{8, 8};

@@ -92,9 +92,17 @@ Film::Film(int w, int h) : width(w), height(h) {
 }
 
 namespace {
-// A pixel's alpha from its background share: coverage, clamped (a negative transmit can
-// push the share outside [0, 1]).
-double alpha_of(double background_share) { return std::clamp(1.0 - background_share, 0.0, 1.0); }
+// A pixel's alpha from its background share and its (premultiplied) colour, as POV-Ray 3.7
+// writes it: 1 − share, but at least the greyscale of the colour — light a surface adds
+// beyond its own opacity (a highlight on glass) makes the pixel that much more opaque —
+// clamped to [0, 1] (a negative transmit can push the share outside). Measured: a phong
+// highlight of colour <0.6855, 0.2056, 0.0685> on a ball of transmit 0.9, alpha otherwise
+// 0.19, is written with alpha 0.3325 (its greyscale) and straight colour <1, 0.618, 0.206>;
+// and it is the pixel's rule, after antialiasing's mean, not each sample's (an antialiased
+// highlight whose samples' mean greyscale passes 1 is written opaque).
+double alpha_of(double background_share, const Color& c) {
+  return std::clamp(std::max(1.0 - background_share, greyscale(c)), 0.0, 1.0);
+}
 }  // namespace
 
 Image encode_film(const Film& film, const OutputEncoding& encoding, int bits, bool alpha) {
@@ -114,7 +122,7 @@ Image encode_film(const Film& film, const OutputEncoding& encoding, int bits, bo
   image.alpha.resize(film.pixels.size());
   const double max = image.max_value();
   for (std::size_t i = 0; i < film.pixels.size(); ++i) {
-    const double a = alpha_of(film.background_share[i]);
+    const double a = alpha_of(film.background_share[i], film.pixels[i]);
     straight[i] = a > 0 ? film.pixels[i] * (1.0 / a) : Color(0.0);
     image.alpha[i] = static_cast<std::uint16_t>(std::lround(a * max));
   }
@@ -135,7 +143,7 @@ FloatImage linear_film(const Film& film, const OutputEncoding& encoding, bool wi
   for (std::size_t i = 0; i < film.pixels.size(); ++i) {
     const Color& c = film.pixels[i];
     for (double v : {c.r, c.g, c.b}) image.samples[k++] = linear(v);
-    if (alpha) image.samples[k++] = static_cast<float>(alpha_of(film.background_share[i]));
+    if (alpha) image.samples[k++] = static_cast<float>(alpha_of(film.background_share[i], c));
   }
   return image;
 }

@@ -54,7 +54,8 @@ inline FilmRows rows_of(const Film& film, int y0, int y1) {
 
 // Clamps each colour to [0, 1], encodes it (gamma) and quantises it to `bits` (8 or 16),
 // rounding to nearest as POV-Ray does. A film with background shares gives an image with
-// alpha, as POV-Ray's +UA PNG, TGA and BMP files hold it (measured): alpha = 1 − share,
+// alpha, as POV-Ray's +UA PNG, TGA and BMP files hold it (measured): alpha = 1 − share, or
+// the greyscale of the pixel's colour where that is more (highlights on glass, film.cpp),
 // linear (never gamma-encoded), and straight colour — the premultiplied linear colour
 // divided by the alpha before it is clamped and encoded; 0 where the alpha is 0. With
 // `alpha` false (for a format that has none) the image has no alpha, and the colours stay
@@ -83,7 +84,7 @@ class FilmEncoder {
 // scene works with stands for v^assumed_gamma, so that is what is written (v itself when the
 // scene turns gamma handling off, as an old-version scene does). Negative values, which
 // no light can have, become 0; so do NaNs. A film with background shares gets a fourth
-// channel A = 1 − share (clamped to [0, 1]) and keeps its colours premultiplied, as
+// channel A (the same alpha as encode_film's) and keeps its colours premultiplied, as
 // OpenEXR files are and as POV-Ray 3.7 writes them with +UA (measured); with `alpha` false
 // (Radiance HDR, which has no alpha) it keeps only the premultiplied colours.
 FloatImage linear_film(const Film& film, const OutputEncoding& encoding, bool alpha = true);

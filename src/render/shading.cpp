@@ -1233,15 +1233,6 @@ Color shade_hit(const Scene& scene, const Ray& ray, const Hit& hit, RayCounters&
   return Tracer(scene, counters).shade(ray, hit, state);
 }
 
-// A camera ray's background share as POV-Ray 3.7 writes it: light the surfaces add beyond
-// their own opacity (a highlight on glass) makes the sample that much more opaque — its
-// alpha is at least the greyscale of its premultiplied colour (measured: a phong highlight
-// of colour <0.6855, 0.2056, 0.0685> on a ball of transmit 0.9, whose alpha is otherwise
-// 0.19, is written with alpha 0.3325 = its greyscale and straight colour <1, 0.618, 0.206>).
-namespace {
-double camera_share(const Color& c, double share) { return std::min(share, std::max(0.0, 1.0 - greyscale(c))); }
-}  // namespace
-
 // A camera ray's state, built once: RayState{} is some 80 bytes to clear per ray.
 constexpr RayState camera_ray_state{};
 
@@ -1260,7 +1251,7 @@ Color trace(const Scene& scene, const Ray& ray, RayCounters& counters, ShadowHin
   if (background_share) [[unlikely]] {
     tracer.carry_background_shares();
     const Color c = tracer.trace(ray, scene.camera_interiors.empty() ? camera_ray_state : inside_camera_state(scene));
-    *background_share = camera_share(c, tracer.background_share());
+    *background_share = tracer.background_share();
     return c;
   }
   if (!scene.camera_interiors.empty()) [[unlikely]]
@@ -1291,7 +1282,7 @@ void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span
     for (std::size_t i = 0; i < n && i < background_shares.size(); ++i) {
       ++counters.camera;
       colours[i] = tracer.shade_found(rays[i], hits[i], state, &frames[i], &known[i]);
-      background_shares[i] = camera_share(colours[i], tracer.background_share());
+      background_shares[i] = tracer.background_share();
     }
     return;
   }

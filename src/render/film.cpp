@@ -101,7 +101,8 @@ namespace {
 // and it is the pixel's rule, after antialiasing's mean, not each sample's (an antialiased
 // highlight whose samples' mean greyscale passes 1 is written opaque).
 double alpha_of(double background_share, const Color& c) {
-  return std::clamp(std::max(1.0 - background_share, greyscale(c)), 0.0, 1.0);
+  const double a = std::max(1.0 - background_share, greyscale(c));
+  return a > 0 ? std::min(a, 1.0) : 0.0;  // also NaN
 }
 }  // namespace
 

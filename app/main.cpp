@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <future>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "command_line.hpp"
 #include "core/error.hpp"
@@ -149,6 +151,7 @@ struct RunSetup {
   AovRequest aov_request;
   int threads;
   bool show_warnings;
+  std::vector<std::string> warnings;  // about the output as the options ask for it (--werror counts them)
 };
 
 // Parses, builds, renders and writes one frame (the only one of a still); prints its
@@ -203,9 +206,9 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   const double build_seconds = seconds_since(start);
   if (show_warnings || cl.warnings_are_errors)
     for (const auto& w : scene.warnings) fmt::print(stderr, "{}", w.ends_with('\n') ? w : w + "\n");
-  if (cl.warnings_are_errors && !(scene.warnings.empty() && cl.warnings.empty())) {
+  if (cl.warnings_are_errors && !(scene.warnings.empty() && cl.warnings.empty() && setup.warnings.empty())) {
     fmt::print(stderr, "solidray: error: {} warning(s) and --werror; nothing rendered\n",
-               scene.warnings.size() + cl.warnings.size());
+               scene.warnings.size() + cl.warnings.size() + setup.warnings.size());
     return exit_error;
   }
   if (cl.parse_only) {
@@ -310,16 +313,16 @@ int run(const CommandLine& cl) {
                                  cl.bit_depth)};
   setup.aov_request = AovRequest{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
   setup.show_warnings = !cl.quiet && !cl.no_warnings;
+  // As POV-Ray 3.7 (which warns for PPM and JPEG, and writes HDR so silently): the colour
+  // is written premultiplied, the background left out — over black.
+  if (cl.alpha && !holds_alpha(setup.format))
+    setup.warnings.push_back(fmt::format("--alpha (+UA): {} files have no alpha channel; the image is written over black",
+                                         setup.format == ImageFormat::ppm    ? "PPM"
+                                         : setup.format == ImageFormat::jpeg ? "JPEG"
+                                                                             : "Radiance HDR"));
   if (setup.show_warnings) {
     for (const auto& w : cl.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
-    // As POV-Ray 3.7 (which warns for PPM and JPEG, and writes HDR so silently): the colour
-    // is written premultiplied, the background left out — over black.
-    if (cl.alpha && !holds_alpha(setup.format))
-      fmt::print(stderr,
-                 "solidray: warning: --alpha (+UA): {} files have no alpha channel; the image is written over black\n",
-                 setup.format == ImageFormat::ppm    ? "PPM"
-                 : setup.format == ImageFormat::jpeg ? "JPEG"
-                                                     : "Radiance HDR");
+    for (const auto& w : setup.warnings) fmt::print(stderr, "solidray: warning: {}\n", w);
   }
   setup.threads = cl.threads > 0 ? cl.threads : tbb::info::default_concurrency();
   tbb::global_control thread_limit(tbb::global_control::max_allowed_parallelism, setup.threads);

@@ -195,6 +195,8 @@ expect_status 0 "+UA +FB" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FB -o 
 expect_status 0 "+UA +FP" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FP -o "$out/alpha.ppm"
 grep -q "PPM files have no alpha channel" "$out/stderr" || fail "+UA +FP: no warning about the missing alpha"
 [ -s "$out/alpha.ppm" ] || fail "+UA +FP: no image"
+expect_status 1 "+UA +FP --werror" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FP --werror -o "$out/alpha-werror.ppm"
+[ -e "$out/alpha-werror.ppm" ] && fail "+UA +FP --werror: an image was written"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"

@@ -379,7 +379,8 @@ image_test(layered_finishes 200 150 45 0.005)
 alpha_image_test(alpha_output 200 150 60 0.001 50)
 # A #version 3.6 scene (its background all clear) with a fog of transmit 0.4 and
 # antialiasing, which refines where the alpha differs: 60.2 dB colour, 55.1 dB alpha (four
-# pixels on one ball's edge refined here and not in POV-Ray).
+# pixels on one ball's edge that solidray refines and POV-Ray does not, with or without +UA:
+# an antialiasing difference, not alpha's).
 alpha_image_test(alpha_fog_antialiased 160 120 50 0.005 45)
 # Highlights on glass make it opaque by their greyscale, per pixel after antialiasing (per
 # sample it was 52.4 dB alpha): 87.8 dB colour, 57.4 dB alpha (antialiasing's choices at a

@@ -164,6 +164,9 @@ class PixelSampler {
 
   // centre() for every pixel of the tile [x0, x1) × [y0, y1), the nearest hits found for
   // blocks of packet_width × packet_height neighbouring pixels at once (one Embree packet).
+  // kAlpha: the row has background shares to fill (compiled apart, so that a render without
+  // alpha output tests nothing per pixel).
+  template <bool kAlpha>
   void centres(const TileRow& row, int x0, int y0, int x1, int y1, ThreadState& thread) const {
     constexpr int packet_width = 4, packet_height = 2;
     static_assert(packet_width * packet_height == EmbreeScene::packet_size);
@@ -172,7 +175,6 @@ class PixelSampler {
     std::array<std::pair<int, int>, EmbreeScene::packet_size> pixels;
     std::array<Color, EmbreeScene::packet_size> colours;
     std::array<double, EmbreeScene::packet_size> shares;
-    const bool alpha = row.background_shares != nullptr;
     for (int by = y0; by < y1; by += packet_height)
       for (int bx = x0; bx < x1; bx += packet_width) {
         std::size_t n = 0;
@@ -183,7 +185,7 @@ class PixelSampler {
               pixels[n++] = {x, y};
             } else {
               row.at(x, y) = Color(0.0);
-              if (alpha) *row.share_at(x, y) = no_ray_share;
+              if constexpr (kAlpha) *row.share_at(x, y) = no_ray_share;
             }
           }
         if (n == 0) continue;
@@ -191,9 +193,9 @@ class PixelSampler {
         trace_found_packet(scene_, std::span<const Ray>(rays.data(), n),
                            std::span<const std::optional<Hit>>(hits.data(), n), std::span(colours.data(), n),
                            thread.counters, &thread.hints, radiosity_,
-                           alpha ? std::span(shares.data(), n) : std::span<double>());
+                           kAlpha ? std::span(shares.data(), n) : std::span<double>());
         for (std::size_t i = 0; i < n; ++i) row.at(pixels[i].first, pixels[i].second) = colours[i];
-        if (alpha)
+        if constexpr (kAlpha)
           for (std::size_t i = 0; i < n; ++i) *row.share_at(pixels[i].first, pixels[i].second) = shares[i];
       }
   }
@@ -393,8 +395,10 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
           }
       } else if (scene.camera.needs_pixel_rays()) [[unlikely]] {
         sampler.pixel_centres(row, x0, y0, x1, y1, local);
+      } else if (row.background_shares) [[unlikely]] {
+        sampler.centres<true>(row, x0, y0, x1, y1, local);
       } else {
-        sampler.centres(row, x0, y0, x1, y1, local);
+        sampler.centres<false>(row, x0, y0, x1, y1, local);
       }
       if (tiles_missing && tiles_missing[ty].fetch_sub(1, std::memory_order_acq_rel) == 1) {
         options.rows_done(FilmRows{options.width, y0, y1, row.pixels, row.background_shares});

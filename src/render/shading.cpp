@@ -164,24 +164,27 @@ class Tracer {
   // interior, the colour is faded over the distance to the hit.
   Color trace(const Ray& ray, const RayState& state) {
     const std::uint32_t seen_by = state.reflected ? EmbreeScene::reflected_rays : EmbreeScene::camera_rays;
-    return shade_found(ray, scene_.accel->closest_hit(ray, 0.0, infinity, EmbreeScene::HitFilter::all, seen_by), state);
+    const std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, infinity, EmbreeScene::HitFilter::all, seen_by);
+    if (alpha_) [[unlikely]]
+      return shade_found<true>(ray, hit, state);
+    return shade_found(ray, hit, state);
   }
 
   // trace() once the nearest hit is known; `frame` and `known`, if given, are the hit's as a
-  // camera packet found them ahead (trace_camera_shadows).
+  // camera packet found them ahead (trace_camera_shadows). kAlpha: with alpha output (the
+  // caller knows; a camera packet's loop is compiled without it).
+  template <bool kAlpha = false>
   [[gnu::always_inline]] Color shade_found(const Ray& ray, const std::optional<Hit>& hit, const RayState& state,
                     const HitFrame* frame = nullptr, const KnownShadows* known = nullptr) {
     if (!hit) {
-      if (alpha_) [[unlikely]]
-        return background_with_share(ray, state);
+      if constexpr (kAlpha) return background_with_share(ray, state);
       Color sky = sky_colour(scene_, ray.direction);
       if (scene_.any_media && sees_media(state)) [[unlikely]]
         sky = through_media(sky, ray, infinity, state);
       return scene_.fog_or_rainbow ? fogged(sky, ray, infinity, state) : sky;
     }
     Color c = frame ? shade_parts(ray, *hit, *frame, state, known) : shade(ray, *hit, state);
-    if (alpha_) [[unlikely]]
-      return seen_with_share(c, share_, ray, hit->t, state);
+    if constexpr (kAlpha) return seen_with_share(c, share_, ray, hit->t, state);
     if (state.interiors.size > 0) {
       const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
       c *= interior_fade(inside, hit->t * length(ray.direction));
@@ -1207,14 +1210,14 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
       result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
-      share_ *= greyscale(filtered);
+      if (alpha_) share_ *= greyscale(filtered);
     } else if (deeper) {
       if (refracted) {
         const Vec3& dir = *refracted;
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
         result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? dir : -geometric_n), dir}, next);
-        share_ *= greyscale(filtered);
+        if (alpha_) share_ *= greyscale(filtered);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
         share_ = 0;
@@ -1281,7 +1284,7 @@ void trace_found_packet(const Scene& scene, std::span<const Ray> rays, std::span
     const RayState state = scene.camera_interiors.empty() ? camera_ray_state : inside_camera_state(scene);
     for (std::size_t i = 0; i < n && i < background_shares.size(); ++i) {
       ++counters.camera;
-      colours[i] = tracer.shade_found(rays[i], hits[i], state, &frames[i], &known[i]);
+      colours[i] = tracer.shade_found<true>(rays[i], hits[i], state, &frames[i], &known[i]);
       background_shares[i] = tracer.background_share();
     }
     return;

@@ -91,27 +91,61 @@ Film::Film(int w, int h) : width(w), height(h) {
   pixels.resize(n);  // zeroes, faulting the pages in
 }
 
-Image encode_film(const Film& film, const OutputEncoding& encoding, int bits) {
+namespace {
+// A pixel's alpha from its background share and its (premultiplied) colour, as POV-Ray 3.7
+// writes it: 1 − share, but at least the greyscale of the colour — light a surface adds
+// beyond its own opacity (a highlight on glass) makes the pixel that much more opaque —
+// clamped to [0, 1] (a negative transmit can push the share outside). Measured: a phong
+// highlight of colour <0.6855, 0.2056, 0.0685> on a ball of transmit 0.9, alpha otherwise
+// 0.19, is written with alpha 0.3325 (its greyscale) and straight colour <1, 0.618, 0.206>;
+// and it is the pixel's rule, after antialiasing's mean, not each sample's (an antialiased
+// highlight whose samples' mean greyscale passes 1 is written opaque).
+double alpha_of(double background_share, const Color& c) {
+  const double a = std::max(1.0 - background_share, greyscale(c));
+  return a > 0 ? std::min(a, 1.0) : 0.0;  // also NaN
+}
+}  // namespace
+
+Image encode_film(const Film& film, const OutputEncoding& encoding, int bits, bool alpha) {
   Image image;
   image.width = film.width;
   image.height = film.height;
   image.bits = bits;
   if (encoding.gamma_correct) image.file_gamma = encoding.file_gamma;
   image.samples.resize(film.pixels.size() * 3);
-  FilmEncoder(encoding, bits).encode_rows(rows_of(film, 0, film.height), image.samples.data());
+  const FilmEncoder encoder(encoding, bits);
+  if (film.background_share.empty() || !alpha) {
+    encoder.encode_rows(rows_of(film, 0, film.height), image.samples.data());
+    return image;
+  }
+  // Straight colour: the premultiplied colour over its alpha, then encoded as any colour.
+  std::vector<Color> straight(film.pixels.size());
+  image.alpha.resize(film.pixels.size());
+  const double max = image.max_value();
+  for (std::size_t i = 0; i < film.pixels.size(); ++i) {
+    const double a = alpha_of(film.background_share[i], film.pixels[i]);
+    straight[i] = a > 0 ? film.pixels[i] * (1.0 / a) : Color(0.0);
+    image.alpha[i] = static_cast<std::uint16_t>(std::lround(a * max));
+  }
+  encoder.encode_rows(FilmRows{film.width, 0, film.height, straight.data()}, image.samples.data());
   return image;
 }
 
-FloatImage linear_film(const Film& film, const OutputEncoding& encoding) {
-  FloatImage image(film.width, film.height, {"R", "G", "B"});
+FloatImage linear_film(const Film& film, const OutputEncoding& encoding, bool with_alpha) {
+  const bool alpha = with_alpha && !film.background_share.empty();
+  FloatImage image(film.width, film.height,
+                   alpha ? std::vector<std::string>{"R", "G", "B", "A"} : std::vector<std::string>{"R", "G", "B"});
   const bool power = encoding.gamma_correct && encoding.working_gamma != 1.0;
   auto linear = [&](double v) {
     if (!(v > 0)) return 0.0f;  // also NaN
     return static_cast<float>(power ? std::pow(v, encoding.working_gamma) : v);
   };
   std::size_t k = 0;
-  for (const Color& c : film.pixels)
+  for (std::size_t i = 0; i < film.pixels.size(); ++i) {
+    const Color& c = film.pixels[i];
     for (double v : {c.r, c.g, c.b}) image.samples[k++] = linear(v);
+    if (alpha) image.samples[k++] = static_cast<float>(alpha_of(film.background_share[i], c));
+  }
   return image;
 }
 

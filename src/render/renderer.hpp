@@ -14,6 +14,8 @@ namespace solidray {
 // (AA-gamma encoded) differs from its left or top neighbour's by at least `threshold`
 // (|Δr|+|Δg|+|Δb|), both pixels get depth × depth more samples, jittered by `jitter` of a
 // cell from a hash of (pixel, sample), and the pixel is the mean of the 1 + depth² samples.
+// With alpha output the background shares' difference (linear) adds to that distance, and
+// the share is averaged like the colour (POV-Ray 3.7, measured).
 struct Antialiasing {
   bool enabled = false;
   double threshold = 0.3;
@@ -29,6 +31,10 @@ struct RenderOptions {
   // --samples N: every pixel is the mean of N × N stratified samples (jittered within their
   // cells by a hash of pixel and sample). 1: one sample at the centre. Ignored under +A.
   int samples = 1;
+  // +UA: the film also gets each pixel's background share (Film::background_share), the
+  // colours premultiplied with the background left out, for an image with alpha. Needs
+  // keep_film. Without it no ray carries a share (no cost for ordinary renders).
+  bool alpha = false;
   // Optional: advanced by the number of pixels finished (for a progress display), and a
   // flag that stops the render early when set (Ctrl-C). Both may be null.
   std::atomic<std::int64_t>* pixels_done = nullptr;

@@ -72,6 +72,9 @@ image_test(dispersion 240 180 45 0.005)
 image_test(caustics 240 180 45 0.001)
 # double_illuminate: discs, a union, triangles lit from behind; a thin box shadowed by its far face.
 image_test(double_illuminate 160 120 50 0.001)
+# diffuse Front, Back: leaves lit from behind and in front, a no_shadow sphere, a thin box in its own
+# shadow, double_illuminate taking the front amount alone, diffuse albedo (∞ dB: identical to POV-Ray).
+image_test(diffuse_back 160 120 50 0.001)
 # average texture_map (each entry lit on its own, weighted) and average normal_map (weighted normals).
 image_test(average_maps 160 120 50 0.001)
 # material_map: palette indices and red samples choosing textures (modulo the count), once, map_type 1.

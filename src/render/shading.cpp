@@ -80,6 +80,7 @@ constexpr std::size_t max_lower_layers = 8;
 struct LowerLayers {
   std::array<LowerLayer, max_lower_layers> layer;
   std::size_t count = 0;
+  bool any_diffuse_back = false;  // a lower layer's finish has `diffuse Front, Back`
 };
 
 // The lower layers' shares at a point, top down, until the layers above let nothing pass.
@@ -92,6 +93,7 @@ LowerLayers lower_layers_at(const Texture& texture, const Vec3& at, const Vec3& 
     if (max_component(above) <= 0) break;
     const ColorFT c = stack[i].at(at, n);
     out.layer[out.count++] = {&texture.lower_finishes[i], above * c.rgb * (1 - c.filter - c.transmit), above, c.rgb};
+    out.any_diffuse_back = out.any_diffuse_back || texture.lower_finishes[i].diffuse_back != 0;
     above *= c.rgb * c.filter + Color(c.transmit);
   }
   return out;
@@ -939,10 +941,20 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // formulas with the normal the ray sees (phong's r·l is the same for ±n; specular's n·h
     // is not turned round), and the shadow ray leaves on the light's side (a thin box still
     // shadows its own far face, as in POV-Ray).
+    // Without double_illuminate, a finish with `diffuse Front, Back` takes Back·(−n·l)^b from
+    // such a light instead: the light that comes through a thin sheet (POV-Ray 3.7, measured:
+    // diffuse only, the pigment's colour, brilliance applies, the same shadow ray; with
+    // double_illuminate the front amount alone, never both).
     bool backlit = false;
+    bool through = false;  // lit by the backside amount
     if (!(n_dot_l > 1e-10)) [[unlikely]] {
-      if (!shape.attributes.double_illuminate || !(n_dot_l < -1e-10)) continue;
-      backlit = true;
+      if (!(n_dot_l < -1e-10)) continue;
+      if (shape.attributes.double_illuminate)
+        backlit = true;
+      else if (finish.diffuse_back != 0 || (kLayered && lower_layers->any_diffuse_back))
+        backlit = through = true;
+      else
+        continue;
       n_dot_l = -n_dot_l;
     }
 
@@ -972,7 +984,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       intensity *= passed;
     }
 
-    double diffuse = finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
+    double diffuse = (through ? finish.diffuse_back : finish.diffuse) *
+                     (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
     if (finish.crand > 0) {
       // crand: grain, the diffuse light of each light darkened by up to crand. POV-Ray draws
       // the amount at random; here it comes from a hash of the point and the light.
@@ -985,10 +998,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     for (std::size_t k = 0; k < lower_count; ++k) {
       const Finish& own = *lower_layers->layer[k].finish;
       const double own_diffuse =
-          own.diffuse * (own.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, own.brilliance)) - finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
+          (through ? own.diffuse_back : own.diffuse) * (own.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, own.brilliance)) -
+          (through ? finish.diffuse_back : finish.diffuse) * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
       result += own_diffuse * lower_layers->layer[k].surface * intensity;
     }
-    if (light.shadowless) continue;  // fill lights make no highlights
+    if (light.shadowless || through) continue;  // fill lights and backside light make no highlights
 
     // Highlights are the light's colour, tinted towards the pigment by `metallic`.
     const Color highlight =

@@ -303,6 +303,60 @@ TEST(Shading, SpotlightAndParallelLights) {
 // a top layer filtering half of its colour <1, 0.2, 0.2>. Head on (n·l = r·l = 1):
 // diffuse 0.6·(top <0.5, 0.1, 0.1> + bottom 0.5·T), T = <0.5, 0.1, 0.1> what the top lets
 // through; the bottom's phong weighted by T; its reflection of the background in full.
+// diffuse Front, Back: the same disc lit from behind by the light at (0, 3, 8), |n·l| = 0.8.
+// The backside amount takes Back·|n·l|^brilliance of the pigment and no highlight; with
+// double_illuminate the front amount alone lights it (POV-Ray 3.7, measured: 0.6 with
+// `diffuse 0.6, 0.3`, not 0.9); a light in front sees the front amount only.
+TEST(Shading, DiffuseBacksideLightsFromBehindWithoutHighlights) {
+  auto render = [](bool double_illuminate, const Vec3& light, double brilliance) {
+    SceneDescription d;
+    ObjectDesc disc{DiscDesc{{0, 0, 4}, {0, 0, 1}, 2}};
+    disc.texture = Texture{};
+    disc.texture->pigment.colors = {ColorFT{Color(1, 0.5, 0.25)}};
+    disc.texture->finish.ambient = Color(0);
+    disc.texture->finish.diffuse_back = 0.3;
+    disc.texture->finish.brilliance = brilliance;
+    disc.texture->finish.phong = 1;
+    disc.texture->finish.specular = 1;
+    disc.double_illuminate = double_illuminate;
+    d.objects.push_back(disc);
+    d.lights.push_back({light, Color(1, 1, 1), false});
+    d.assumed_gamma = 1.0;
+    RayCounters counters;
+    const Color c = trace(build_scene(d), centre_ray, counters);
+    EXPECT_EQ(counters.shadow, 1u);
+    return c;
+  };
+  Color c = render(false, {0, 3, 8}, 1);
+  EXPECT_NEAR(c.r, 0.3 * 0.8, 1e-12);
+  EXPECT_NEAR(c.b, 0.3 * 0.8 * 0.25, 1e-12);
+  c = render(false, {0, 3, 8}, 2);
+  EXPECT_NEAR(c.g, 0.3 * 0.64 * 0.5, 1e-12);
+  const double specular = std::pow(1 / std::sqrt(10.0), 1 / 0.05);
+  c = render(true, {0, 3, 8}, 1);
+  EXPECT_NEAR(c.r, 0.6 * 0.8 + specular, 1e-12);
+  // In front, at (0, 3, 0): n·l = 0.8 again; the front amount and the highlights.
+  c = render(false, {0, 3, 0}, 1);
+  const double phong = std::pow(0.8, 40);  // R = (0, 0, −1), R·L = 0.8
+  const double blinn = std::pow(std::cos(std::atan2(3.0, 4.0) / 2), 1 / 0.05);
+  EXPECT_NEAR(c.r, 0.6 * 0.8 + phong + blinn, 1e-12);
+}
+
+// A thin box lit from behind: the shadow ray from the face the eye sees crosses the box's
+// far face, so the box shadows itself (as in POV-Ray) unless it is no_shadow.
+TEST(Shading, DiffuseBacksideOfAThinBoxIsInItsOwnShadow) {
+  for (const bool no_shadow : {false, true}) {
+    const Scene s = build_scene(parse_scene_text("test.pov", fmt::format(R"(
+      global_settings {{ assumed_gamma 1 }}
+      light_source {{ <0, 0, 10> color 1 }}
+      box {{ <-2, -2, 0>, <2, 2, 0.1> pigment {{ rgb 1 }} finish {{ ambient 0 diffuse 0, 0.5 }} {} }})",
+                                                                 no_shadow ? "no_shadow" : ""),
+                                                     ParseOptions{}));
+    RayCounters counters;
+    EXPECT_NEAR(trace(s, Ray{{0, 0, -5}, {0, 0, 1}}, counters).r, no_shadow ? 0.5 : 0.0, 1e-12);
+  }
+}
+
 TEST(Shading, LayeredTextureLayersKeepTheirOwnFinishes) {
   auto scene_with = [](double top_filter) {
     return build_scene(parse_scene_text("test.pov", fmt::format(R"(

@@ -210,7 +210,7 @@ void settle_layer_finishes(Texture& texture) {
                        texture.pigment.list_pigments.size() == texture.lower_finishes.size() + 1;
   const bool own_light = std::any_of(texture.lower_finishes.begin(), texture.lower_finishes.end(), [&](const Finish& f) {
     return f.phong > 0 || f.specular > 0 || f.reflects() || f.ambient != top.ambient || f.emission != top.emission ||
-           f.diffuse != top.diffuse || f.brilliance != top.brilliance;
+           f.diffuse != top.diffuse || f.diffuse_back != top.diffuse_back || f.brilliance != top.brilliance;
   });
   if (!stacked || !own_light) texture.lower_finishes.clear();
 }

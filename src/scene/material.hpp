@@ -18,6 +18,12 @@ struct Finish {
   Color ambient{0.1};
   Color emission{0.0};
   double diffuse = 0.6;
+  // `diffuse Front, Back`: the share of the light from lights on the surface's other side
+  // (thin translucent things: leaves, paper, lamp shades). As in POV-Ray 3.7 (measured):
+  // Back·(−n·l)^brilliance·pigment, no highlights, the shadow ray tested from the point to
+  // the light (a thin box shadows its own far face); not added where double_illuminate
+  // already lights the surface from behind. 0: off (a `diffuse` without ", Back" resets it).
+  double diffuse_back = 0.0;
   double brilliance = 1.0;
   double phong = 0.0;
   double phong_size = 40.0;

@@ -135,10 +135,23 @@ void Parser::parse_finish_body(Finish& finish) {
     const Numeric n = parse_numeric("a float or colour for {}", what);
     return n.is_scalar() ? Color(n.value()) : n.as_color().rgb;
   };
+  // `albedo`: the amount given is the share of the light reflected over the hemisphere, so
+  // the lobe's peak is scaled by the lobe's normalisation, (e+1)/2 for a cos^e lobe: diffuse
+  // by (brilliance+1)/2 (both amounts), phong by (phong_size+1)/2. As POV-Ray 3.7 does
+  // (measured), once the body is read, with the last brilliance and phong_size, and on the
+  // last amount even when a later `diffuse` leaves the word out.
+  bool diffuse_albedo = false, phong_albedo = false;
   while (true) {
     const TokenRef t = next();
-    if (t->is_symbol("}")) return;
-    if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (`diffuse 0.7, 0.2`, texture lists)
+    if (t->is_symbol("}")) {
+      if (diffuse_albedo) {
+        finish.diffuse *= (finish.brilliance + 1) / 2;
+        finish.diffuse_back *= (finish.brilliance + 1) / 2;
+      }
+      if (phong_albedo) finish.phong *= (finish.phong_size + 1) / 2;
+      return;
+    }
+    if (t->is_symbol(",")) continue;  // POV-Ray's optional commas (texture lists)
     if (t->kind != TokenKind::identifier) error_expected("a finish item or '}'", t);
     const std::string_view w = t->text;
     if (w == "ambient")
@@ -146,27 +159,30 @@ void Parser::parse_finish_body(Finish& finish) {
     else if (w == "emission")
       finish.emission = color_or_float("emission");
     else if (w == "diffuse") {
+      // diffuse [albedo] Front [, Back]
       if (peek()->is_word("albedo")) {
-        warn_once("albedo", peek().where(), "'albedo' is not supported yet; ignored");
         next();
+        diffuse_albedo = true;
       }
       finish.diffuse = parse_float("diffuse");
-      if (accept(",")) {  // diffuse Front, Back: the back side's diffuse
-        warn_once("diffuse backside", peek().where(), "the backside diffuse amount is not supported yet; ignored");
-        parse_float("the backside diffuse");
-      }
+      finish.diffuse_back = accept(",") ? parse_float("the backside diffuse") : 0.0;
     } else if (w == "brilliance")
       finish.brilliance = parse_float("brilliance");
     else if (w == "phong") {
       if (peek()->is_word("albedo")) {
-        warn_once("albedo", peek().where(), "'albedo' is not supported yet; ignored");
         next();
+        phong_albedo = true;
       }
       finish.phong = parse_float("phong");
     } else if (w == "phong_size")
       finish.phong_size = parse_float("phong_size");
-    else if (w == "specular")
+    else if (w == "specular") {
+      if (peek()->is_word("albedo")) {
+        warn_once("specular albedo", peek().where(), "'specular albedo' is not supported yet; the amount is taken as it is");
+        next();
+      }
       finish.specular = parse_float("specular");
+    }
     else if (w == "roughness")
       finish.roughness = parse_float("roughness");
     else if (w == "metallic")

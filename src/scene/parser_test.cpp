@@ -766,6 +766,31 @@ TEST(ParserScene, PigmentFinishTexture) {
   EXPECT_EQ(scene.objects[2].texture->finish, Finish{});
 }
 
+// diffuse [albedo] Front [, Back] and phong albedo, as POV-Ray 3.7 reads them (measured):
+// albedo scales by (e+1)/2 once the body is read, with the last brilliance or phong_size and
+// on the last amount; a later `diffuse` without ", Back" turns the backside amount off.
+TEST(ParserScene, DiffuseBacksideAndAlbedo) {
+  const auto scene = parse(R"(
+    sphere { 0, 1 finish { diffuse 0.6, 0.3 } }
+    sphere { 0, 1 finish { diffuse 0.6, 0.3 diffuse 0.7 } }
+    sphere { 0, 1 finish { diffuse albedo 0.6, 0.5 brilliance 2 } }
+    sphere { 0, 1 finish { diffuse albedo 0.2 brilliance 3 diffuse 0.4 phong albedo 0.2 phong_size 3 } }
+    #declare F = finish { diffuse albedo 0.5 brilliance 3 }
+    sphere { 0, 1 finish { F brilliance 1 } })");
+  ASSERT_EQ(scene.objects.size(), 5u);
+  auto finish = [&](std::size_t i) { return scene.objects[i].texture->finish; };
+  EXPECT_EQ(finish(0).diffuse, 0.6);
+  EXPECT_EQ(finish(0).diffuse_back, 0.3);
+  EXPECT_EQ(finish(1).diffuse, 0.7);
+  EXPECT_EQ(finish(1).diffuse_back, 0.0);
+  EXPECT_DOUBLE_EQ(finish(2).diffuse, 0.9);
+  EXPECT_DOUBLE_EQ(finish(2).diffuse_back, 0.75);
+  EXPECT_DOUBLE_EQ(finish(3).diffuse, 0.8);
+  EXPECT_DOUBLE_EQ(finish(3).phong, 0.4);
+  EXPECT_DOUBLE_EQ(finish(4).diffuse, 1.0);  // scaled once, when F was read
+  EXPECT_TRUE(scene.warnings.empty());
+}
+
 TEST(ParserScene, TextureMovesWithLaterTransformsOnly) {
   const auto scene = parse(R"(
     sphere { 0, 1 translate <5, 0, 0> pigment { checker } }
@@ -802,13 +827,13 @@ TEST(ParserScene, UnsupportedFeaturesWarnOnceEach) {
     sphere { 0, 1
       normal { tiling 25 scale 0.1 }
       interior { ior 1.5 dispersion 1.1 }
-      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic diffuse albedo 0.5 }
+      finish { phong 1 reflection { 0.1, 0.5 fresnel on } metallic specular albedo 0.5 }
       pigment { pavement number_of_tiles 4 color_map { [0 rgb 0] [1 rgb 1] } turbulence 0.5 }
       hollow
     }
     sphere { 0, 2 normal { tiling 26 } interior { dispersion 1.2 } finish { diffuse albedo 1 } })");
   ASSERT_EQ(scene.objects.size(), 2u);
-  std::vector<std::string> expected = {"'tiling 25'", "'albedo'", "'pavement'"};
+  std::vector<std::string> expected = {"'tiling 25'", "'specular albedo'", "'pavement'"};
   ASSERT_EQ(scene.warnings.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)
     EXPECT_TRUE(contains(scene.warnings[i], expected[i])) << scene.warnings[i];

@@ -36,6 +36,7 @@ add_library(solidray_scene
   parser_fog.cpp
   parser_rainbow.cpp
   parser_radiosity.cpp
+  parser_subsurface.cpp
   parser_photons.cpp
   parser_media.cpp
   parser_functions.cpp
@@ -104,6 +105,7 @@ solidray_add_tests(scene_test solidray_scene
   parser_fog_test.cpp
   parser_rainbow_test.cpp
   parser_radiosity_test.cpp
+  parser_subsurface_test.cpp
   parser_photons_test.cpp
   parser_media_test.cpp
   texture_map_test.cpp

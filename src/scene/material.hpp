@@ -54,6 +54,12 @@ struct Finish {
   double irid = 0.0;
   double irid_thickness = 0.0;
   double irid_turbulence = 0.0;
+  // subsurface { translucency C anisotropy G }: POV-Ray 3.7's subsurface light transport,
+  // translucency in mm (global mm_per_unit gives the scene's scale), G the mean cosine of
+  // the scattering. Read and checked; not drawn yet (the finish renders as without it).
+  bool subsurface = false;
+  Color translucency{0.0};
+  Color anisotropy{0.0};
   bool reflects() const { return max_component(reflection_min) > 0 || max_component(reflection_max) > 0; }
   bool operator==(const Finish&) const = default;
 };

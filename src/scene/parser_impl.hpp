@@ -413,6 +413,9 @@ class Parser {
   void parse_material_body(Material& material);
   void parse_reflection(Finish& finish);
   void parse_irid(Finish& finish);
+  void parse_mm_per_unit(SubsurfaceSettings& settings);
+  void parse_subsurface_settings(SubsurfaceSettings& settings);
+  void parse_finish_subsurface(Finish& finish, TokenRef keyword);
   // A transform keyword's value (translate/rotate/scale/matrix/transform); nullopt when
   // `keyword` is not one. The keyword is already consumed.
   std::optional<Transform> parse_transform_item(TokenRef keyword);

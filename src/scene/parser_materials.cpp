@@ -195,6 +195,8 @@ void Parser::parse_finish_body(Finish& finish) {
       finish.crand = parse_float("crand");
     else if (w == "irid")
       parse_irid(finish);
+    else if (w == "subsurface")
+      parse_finish_subsurface(finish, t);
     else if (const auto value = symbols_.find(w); value && value_as<Finish>(*value))
       finish = *value_as<Finish>(*value);
     else if (is_statement_keyword(w))

@@ -327,6 +327,10 @@ void Parser::parse_global_settings() {
       RadiositySettings radiosity = scene_.radiosity.value_or(RadiositySettings{});
       parse_radiosity_body(radiosity);
       scene_.radiosity = radiosity;
+    } else if (w == "mm_per_unit") {
+      parse_mm_per_unit(scene_.subsurface);
+    } else if (w == "subsurface") {
+      parse_subsurface_settings(scene_.subsurface);
     } else if (w == "photons") {
       PhotonSettings photons = scene_.photons.value_or(PhotonSettings{});
       parse_photons_body(photons);

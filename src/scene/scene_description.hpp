@@ -33,6 +33,7 @@
 #include "scene/material.hpp"
 #include "scene/photon_settings.hpp"
 #include "scene/radiosity_settings.hpp"
+#include "scene/subsurface_settings.hpp"
 #include "scene/media.hpp"
 
 namespace solidray {
@@ -465,6 +466,9 @@ struct SceneDescription {
   double adc_bailout = 1.0 / 255.0;
   // global_settings { radiosity { … } }: absent, radiosity is off.
   std::optional<RadiositySettings> radiosity;
+  // global_settings { mm_per_unit …  subsurface { … } }: read and checked; subsurface
+  // transport is not drawn yet.
+  SubsurfaceSettings subsurface;
   // global_settings { photons { … } }: absent, no photons are shot.
   std::optional<PhotonSettings> photons;
   // The effective language version at the end of parsing: the last #version, or 3.62

@@ -11,6 +11,7 @@ add_library(solidray_render
   sky.cpp
   dispersion.cpp
   aov.cpp
+  subsurface_profile.cpp
   shading.cpp)
 target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVATE TBB::tbb)
 
@@ -24,6 +25,7 @@ solidray_add_tests(render_test solidray_render
   iridescence_test.cpp
   dispersion_test.cpp
   optics_test.cpp
+  subsurface_profile_test.cpp
   photon_map_test.cpp
   shading_test.cpp
   renderer_test.cpp)

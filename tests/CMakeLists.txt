@@ -75,6 +75,10 @@ image_test(double_illuminate 160 120 50 0.001)
 # diffuse Front, Back: leaves lit from behind and in front, a no_shadow sphere, a thin box in its own
 # shadow, double_illuminate taking the front amount alone, diffuse albedo (∞ dB: identical to POV-Ray).
 image_test(diffuse_back 160 120 50 0.001)
+# Subsurface transport's diffusion term: a translucent sphere and thin slab lit from one side. Both
+# renderers' sampling noise differs, so blurred by 4: 37.6 dB, mean colours 1.6 apart (without the
+# transport: 23.1 dB blurred, mean colours 10.2 apart; 21.5 dB unblurred, 27.8 now).
+noise_image_test(subsurface 160 120 4 35 2.5)
 # average texture_map (each entry lit on its own, weighted) and average normal_map (weighted normals).
 image_test(average_maps 160 120 50 0.001)
 # material_map: palette indices and red samples choosing textures (modulo the count), once, map_type 1.
@@ -370,6 +374,10 @@ add_test(NAME cli.exit_codes_and_errors
 add_test(NAME render.same_bytes_for_1_and_2_threads
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/golfball.pov
           ${TEST_OUT}/threads)
+# Subsurface transport samples from hashes of the shaded point: the same with 1 and 2 threads.
+add_test(NAME render.same_bytes_for_1_and_2_threads_subsurface
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/subsurface.pov
+          ${TEST_OUT}/threads_subsurface)
 # The nurbs_patch example scene (rational and free-form NURBS) renders, the same with 1 and 2 threads.
 add_test(NAME render.same_bytes_for_1_and_2_threads_nurbs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads_test.sh ${SOLIDRAY_BIN} ${PROJECT_SOURCE_DIR}/scenes/nurbs.pov

@@ -12,6 +12,7 @@ add_library(solidray_render
   dispersion.cpp
   aov.cpp
   subsurface_profile.cpp
+  subsurface.cpp
   shading.cpp)
 target_link_libraries(solidray_render PUBLIC solidray_scene solidray_image PRIVATE TBB::tbb)
 
@@ -26,6 +27,7 @@ solidray_add_tests(render_test solidray_render
   dispersion_test.cpp
   optics_test.cpp
   subsurface_profile_test.cpp
+  subsurface_test.cpp
   photon_map_test.cpp
   shading_test.cpp
   renderer_test.cpp)

@@ -18,6 +18,7 @@
 #include "render/photon_shooting.hpp"
 #include "render/shadow_ray.hpp"
 #include "render/sky.hpp"
+#include "render/subsurface.hpp"
 #include "scene/photon_target_flag.hpp"
 
 namespace solidray {
@@ -911,6 +912,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   }
   if (indirect_) [[unlikely]]  // one test for both on the common path
     result = indirect_light(result, p, n, geometric_n, surface, finish, shape, state);
+  // Subsurface light transport replaces the per-light diffuse term (render/subsurface.hpp).
+  const bool subsurface = scene_.any_subsurface && finish.subsurface && !leaving;
+  if (subsurface) [[unlikely]]
+    result += subsurface_diffusion(scene_, shape, p, geometric_n, surface, finish, nominal_ratio);
+  const double front_diffuse = subsurface ? 0.0 : finish.diffuse;
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as
@@ -984,7 +990,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       intensity *= passed;
     }
 
-    double diffuse = (through ? finish.diffuse_back : finish.diffuse) *
+    double diffuse = (through ? finish.diffuse_back : front_diffuse) *
                      (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
     if (finish.crand > 0) {
       // crand: grain, the diffuse light of each light darkened by up to crand. POV-Ray draws

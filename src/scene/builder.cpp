@@ -455,6 +455,7 @@ class ShapeBuilder {
     scene_.material_interior.push_back(interior_.value_or(0));
     scene_.material_inside.push_back(index);
     if (texture.pigment.can_transmit()) scene_.any_transparent = true;
+    if (texture.finish.subsurface) scene_.any_subsurface = true;
     if (uses_uv_mapping(texture)) scene_.uv_mapping = scene_.uv_or_part_materials = true;
     return index;
   }
@@ -768,6 +769,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.irid_wavelength = desc.irid_wavelength;
   scene.radiosity = desc.radiosity;
   scene.photons = desc.photons;
+  scene.subsurface = desc.subsurface;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;
   scene.language_version = desc.language_version;

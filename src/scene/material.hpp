@@ -56,7 +56,7 @@ struct Finish {
   double irid_turbulence = 0.0;
   // subsurface { translucency C anisotropy G }: POV-Ray 3.7's subsurface light transport,
   // translucency in mm (global mm_per_unit gives the scene's scale), G the mean cosine of
-  // the scattering. Read and checked; not drawn yet (the finish renders as without it).
+  // the scattering. Drawn by its diffusion term (render/subsurface.hpp), replacing the diffuse term.
   bool subsurface = false;
   Color translucency{0.0};
   Color anisotropy{0.0};

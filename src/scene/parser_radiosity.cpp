@@ -104,7 +104,7 @@ void Parser::parse_radiosity_body(RadiositySettings& r) {
       r.recursion_limit = parse_count("recursion_limit", 1, 20);
     } else if (w == "subsurface") {
       r.subsurface = parse_switch("subsurface");
-      if (r.subsurface) not_used(t, "solidray has no subsurface light transport");
+      if (r.subsurface) not_used(t, "radiosity's gathered light takes no part in subsurface transport");
     } else if (is_object_keyword(w) || w == "camera" || w == "background" ||
                w == "global_settings" || w == "fog" || w == "sky_sphere") {
       error_expected("'}'", t);

@@ -1,7 +1,8 @@
 // POV-Ray 3.7's subsurface light transport blocks: global_settings { mm_per_unit F
 // subsurface { samples A, B  radiosity B } } and a finish's subsurface { translucency C
-// anisotropy C }. They are read and checked; the transport itself is not drawn yet, and the
-// first finish that asks for it warns (docs/scene-language.md, "Subsurface scattering").
+// anisotropy C }, read and checked. The transport is drawn by its diffusion term
+// (render/subsurface.hpp); the first finish that asks for it warns what is left out
+// (docs/scene-language.md, "Subsurface scattering").
 
 #include <cmath>
 
@@ -78,7 +79,8 @@ void Parser::parse_finish_subsurface(Finish& finish, TokenRef keyword) {
     }
   }
   warn_once("subsurface light transport", keyword.where(),
-            "subsurface light transport is not drawn yet; the finish renders as without its subsurface block");
+            "subsurface light transport is drawn as its diffusion term only: single scattering, anisotropy and "
+            "radiosity's light inside are not drawn yet");
 }
 
 }  // namespace solidray

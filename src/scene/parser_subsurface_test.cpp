@@ -1,6 +1,6 @@
 // Parsing of POV-Ray 3.7's subsurface light transport blocks: global_settings { mm_per_unit
 // subsurface { samples radiosity } } and a finish's subsurface { translucency anisotropy }.
-// They are read and checked; the transport is not drawn (one warning per scene).
+// They are read and checked; one warning per scene says what of the transport is not drawn.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -60,7 +60,7 @@ TEST(SubsurfaceFinish, TranslucencyAndAnisotropyAreReadWithOneWarning) {
   EXPECT_EQ(d.objects[1].texture->finish.translucency, Color(2));
   EXPECT_TRUE(d.objects[2].texture->finish.subsurface);
   EXPECT_FALSE(d.objects[3].texture);  // no finish at all
-  EXPECT_EQ(warnings_with(d, "subsurface light transport is not drawn yet"), 1u);
+  EXPECT_EQ(warnings_with(d, "subsurface light transport is drawn as its diffusion term only"), 1u);
   EXPECT_EQ(d.warnings.size(), 1u);
 }
 

@@ -23,7 +23,7 @@ struct RadiositySettings {
   double pretrace_start = 0.08;  // the pretrace passes' block sizes, fractions of the image
   double pretrace_end = 0.04;
   int recursion_limit = 2;     // bounces of diffuse light
-  bool subsurface = false;     // parsed; solidray has no subsurface transport
+  bool subsurface = false;     // parsed; gathered light takes no part in subsurface transport
 };
 
 }  // namespace solidray

@@ -162,6 +162,10 @@ struct Scene {
   std::optional<RadiositySettings> radiosity;
   // Photons' settings; absent: no photons are shot (render/photon_shooting.hpp).
   std::optional<PhotonSettings> photons;
+  // mm_per_unit and subsurface { samples … } (render/subsurface.hpp); any_subsurface: some
+  // finish has a subsurface block (one test on the shading path of scenes with none).
+  SubsurfaceSettings subsurface;
+  bool any_subsurface = false;
   // The objects photons are shot at: the world bounding sphere of each object with
   // photons { target }, and its spacing multiplier, in the order the scene writes them.
   struct PhotonTarget {

@@ -466,8 +466,7 @@ struct SceneDescription {
   double adc_bailout = 1.0 / 255.0;
   // global_settings { radiosity { … } }: absent, radiosity is off.
   std::optional<RadiositySettings> radiosity;
-  // global_settings { mm_per_unit …  subsurface { … } }: read and checked; subsurface
-  // transport is not drawn yet.
+  // global_settings { mm_per_unit …  subsurface { … } } (render/subsurface.hpp).
   SubsurfaceSettings subsurface;
   // global_settings { photons { … } }: absent, no photons are shot.
   std::optional<PhotonSettings> photons;

@@ -77,6 +77,12 @@ double light_factor(const Light& light, const Vec3& x, const LightAtPoint& a) {
   return k;
 }
 
+// A subsurface finish on the texture or an entry of its texture_map or list pattern.
+bool has_subsurface(const Texture& texture) {
+  if (texture.finish.subsurface) return true;
+  return std::any_of(texture.map_textures.begin(), texture.map_textures.end(), has_subsurface);
+}
+
 // Whether an opaque shadow caster without a subsurface finish lies between x and the light:
 // POV-Ray's subsurface light is gated so (measured: no light bleeds into the shadow of an
 // ordinary object, while a slab lit from behind glows, and a translucent sphere behind a
@@ -89,7 +95,7 @@ bool blocked_by_others(const Scene& scene, const Vec3& x, const LightAtPoint& a)
     const std::optional<Hit> hit = scene.accel->closest_hit(ray, t_min, t_max);
     if (!hit) return false;
     const ObjectAttributes& blocker = hit->shape->attributes;
-    if (blocker.casts_shadow && !blocker.transmits_light && !scene.materials[blocker.material].finish.subsurface)
+    if (blocker.casts_shadow && !blocker.transmits_light && !has_subsurface(scene.materials[blocker.material]))
       return true;
     t_min = EmbreeScene::next_t_min(ray, hit->t);
   }

@@ -68,13 +68,14 @@ TEST(Subsurface, AnOrdinaryObjectsShadowIsNotBledInto) {
 // A thin translucent sheet lit from behind glows on the side in view (the object does not
 // shadow the light entering it); an ordinary sheet with the same pigment stays dark.
 TEST(Subsurface, AThinSlabLitFromBehindGlows) {
-  auto sheet = [](const std::string& finish) {
+  auto sheet = [](const std::string& finish, bool checker = false) {
+    const std::string texture = fmt::format("texture {{ pigment {{ rgb 0.8 }} finish {{ ambient 0 {} }} }}", finish);
     const Scene s = build_scene(parse_scene_text("sheet.pov", fmt::format(R"(
       global_settings {{ assumed_gamma 1 mm_per_unit 10 subsurface {{ samples 200, 10 }} }}
       camera {{ location <0, 5, -1> look_at 0 }}
       light_source {{ <0, -100, 0> color 1 parallel point_at 0 }}
-      box {{ <-50, -0.1, -50>, <50, 0, 50> pigment {{ rgb 0.8 }} finish {{ ambient 0 {} }} interior {{ ior 1.3 }} }})",
-                                                                           finish),
+      box {{ <-50, -0.1, -50>, <50, 0, 50> {} interior {{ ior 1.3 }} }})",
+                                                                           checker ? "texture { checker " + texture + " " + texture + " }" : texture),
                                                  {}));
     return seen_along_z(s, 0).r;
   };
@@ -82,6 +83,8 @@ TEST(Subsurface, AThinSlabLitFromBehindGlows) {
   // POV-Ray: 0.42 at translucency 0.5, 0.70 at 2.
   EXPECT_NEAR(sheet("diffuse 1 subsurface { translucency 0.5 }"), 0.42, 0.05);
   EXPECT_NEAR(sheet("diffuse 1 subsurface { translucency 2 }"), 0.70, 0.07);
+  // Also in the entries of a checker texture (the builder looks below the top texture).
+  EXPECT_NEAR(sheet("diffuse 1 subsurface { translucency 2 }", true), 0.70, 0.07);
 }
 
 // The samples depend on the point only: the same point gives the same colour.

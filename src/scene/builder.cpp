@@ -448,6 +448,11 @@ class ShapeBuilder {
       ++transmitting_uses_;
     return it->second;
   }
+  // A subsurface finish on the texture or any texture_map / checker entry below it.
+  static bool has_subsurface(const Texture& texture) {
+    if (texture.finish.subsurface) return true;
+    return std::any_of(texture.map_textures.begin(), texture.map_textures.end(), has_subsurface);
+  }
   std::uint32_t add_material(const Texture& texture) {
     const auto index = static_cast<std::uint32_t>(scene_.materials.size());
     scene_.materials.push_back(texture);
@@ -455,7 +460,7 @@ class ShapeBuilder {
     scene_.material_interior.push_back(interior_.value_or(0));
     scene_.material_inside.push_back(index);
     if (texture.pigment.can_transmit()) scene_.any_transparent = true;
-    if (texture.finish.subsurface) scene_.any_subsurface = true;
+    if (has_subsurface(texture)) scene_.any_subsurface = true;
     if (uses_uv_mapping(texture)) scene_.uv_mapping = scene_.uv_or_part_materials = true;
     return index;
   }

@@ -448,6 +448,11 @@ class ShapeBuilder {
       ++transmitting_uses_;
     return it->second;
   }
+  // A subsurface finish on the texture or any texture_map / checker entry below it.
+  static bool has_subsurface(const Texture& texture) {
+    if (texture.finish.subsurface) return true;
+    return std::any_of(texture.map_textures.begin(), texture.map_textures.end(), has_subsurface);
+  }
   std::uint32_t add_material(const Texture& texture) {
     const auto index = static_cast<std::uint32_t>(scene_.materials.size());
     scene_.materials.push_back(texture);
@@ -455,6 +460,7 @@ class ShapeBuilder {
     scene_.material_interior.push_back(interior_.value_or(0));
     scene_.material_inside.push_back(index);
     if (texture.pigment.can_transmit()) scene_.any_transparent = true;
+    if (has_subsurface(texture)) scene_.any_subsurface = true;
     if (uses_uv_mapping(texture)) scene_.uv_mapping = scene_.uv_or_part_materials = true;
     return index;
   }
@@ -768,6 +774,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.irid_wavelength = desc.irid_wavelength;
   scene.radiosity = desc.radiosity;
   scene.photons = desc.photons;
+  scene.subsurface = desc.subsurface;
   scene.max_trace_level = desc.max_trace_level;
   scene.adc_bailout = desc.adc_bailout;
   scene.language_version = desc.language_version;

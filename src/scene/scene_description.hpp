@@ -33,6 +33,7 @@
 #include "scene/material.hpp"
 #include "scene/photon_settings.hpp"
 #include "scene/radiosity_settings.hpp"
+#include "scene/subsurface_settings.hpp"
 #include "scene/media.hpp"
 
 namespace solidray {
@@ -466,6 +467,8 @@ struct SceneDescription {
   double adc_bailout = 1.0 / 255.0;
   // global_settings { radiosity { … } }: absent, radiosity is off.
   std::optional<RadiositySettings> radiosity;
+  // global_settings { mm_per_unit …  subsurface { … } } (render/subsurface.hpp).
+  SubsurfaceSettings subsurface;
   // global_settings { photons { … } }: absent, no photons are shot.
   std::optional<PhotonSettings> photons;
   // The effective language version at the end of parsing: the last #version, or 3.62

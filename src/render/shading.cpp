@@ -69,11 +69,17 @@ void square_to_disc(double& su, double& sv) {
 // ray passes the bailout test weighted by Tᵢ's grey (a bottom `reflection 0.5` under a
 // top layer with filter 0.02 still adds half the sky). The composite pigment already
 // holds Σ sᵢ lit with the top finish, so only each layer's difference is added.
+// Each layer's diffuse light, highlights and mirror ray take its own normal: its normal
+// pattern's tilt, or the unperturbed normal where it has none (measured with gradient
+// normals on one, two or three layers: a layer without a normal is lit as an untilted
+// surface whatever the layers around it have; two reflecting layers with different
+// normals add two mirror rays, each at its own angle and falloff).
 struct LowerLayer {
   const Finish* finish;
   Color surface;  // sᵢ
   Color above;    // Tᵢ
   Color rgb;      // the layer's own colour (metallic tints)
+  Vec3 n;         // the layer's unit shading normal
 };
 // The layers nearest the top that get their own finish; further down they take the top's.
 constexpr std::size_t max_lower_layers = 8;
@@ -83,7 +89,12 @@ struct LowerLayers {
 };
 
 // The lower layers' shares at a point, top down, until the layers above let nothing pass.
-LowerLayers lower_layers_at(const Texture& texture, const Vec3& at, const Vec3& n) {
+// `n` is the top layer's normal (the pigments' slope input, as for the composite),
+// `geometric_n` the untilted one; the pigments are evaluated at `at`, a layer's normal
+// pattern at `uv` where it is uv-mapped (and kUvMapped), else at the hit point `p`.
+template <bool kUvMapped>
+LowerLayers lower_layers_at(const Texture& texture, const Vec3& at, const Vec3& p, const Vec3& uv, const Vec3& n,
+                            const Vec3& geometric_n) {
   LowerLayers out;
   const std::vector<Pigment>& stack = texture.pigment.list_pigments;
   const ColorFT top = stack.back().at(at, n);
@@ -91,7 +102,11 @@ LowerLayers lower_layers_at(const Texture& texture, const Vec3& at, const Vec3& 
   for (std::size_t i = stack.size() - 1; i-- > 0 && out.count < max_lower_layers;) {
     if (max_component(above) <= 0) break;
     const ColorFT c = stack[i].at(at, n);
-    out.layer[out.count++] = {&texture.lower_finishes[i], above * c.rgb * (1 - c.filter - c.transmit), above, c.rgb};
+    const Normal& normal = texture.lower_normals[i];
+    const Vec3 own_n =
+        normal.active() ? normal.perturb(geometric_n, kUvMapped && normal.uv_mapping ? uv : p) : geometric_n;
+    out.layer[out.count++] = {&texture.lower_finishes[i], above * c.rgb * (1 - c.filter - c.transmit), above, c.rgb,
+                              own_n};
     above *= c.rgb * c.filter + Color(c.transmit);
   }
   return out;
@@ -966,7 +981,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   // A layered texture whose lower layers have finishes of their own (settle_layer_finishes).
   std::optional<LowerLayers> lower_layers;
-  if constexpr (kLayered) lower_layers.emplace(lower_layers_at(texture, pigment_at, n));
+  if constexpr (kLayered) lower_layers.emplace(lower_layers_at<kUvMapped>(texture, pigment_at, p, uv, n, geometric_n));
   const std::size_t lower_count = kLayered ? lower_layers->count : 0;
 
   // The ior stack: a ray that is inside this object's interior leaves it, else enters.
@@ -1041,10 +1056,21 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // is not turned round), and the shadow ray leaves on the light's side (a thin box still
     // shadows its own far face, as in POV-Ray).
     bool backlit = false;
+    // A layered texture: the top layer may face away from a light that a lower layer's
+    // normal faces; the light is then followed for the lower layers only (top_lit false).
+    bool top_lit = true;
     if (!(n_dot_l > 1e-10)) [[unlikely]] {
-      if (!shape.attributes.double_illuminate || !(n_dot_l < -1e-10)) continue;
-      backlit = true;
-      n_dot_l = -n_dot_l;
+      if (shape.attributes.double_illuminate && n_dot_l < -1e-10) {
+        backlit = true;
+        n_dot_l = -n_dot_l;
+      } else if constexpr (kLayered) {
+        bool any = false;
+        for (std::size_t k = 0; k < lower_count && !any; ++k) any = dot(lower_layers->layer[k].n, l) > 1e-10;
+        if (!any) continue;
+        top_lit = false;
+      } else {
+        continue;
+      }
     }
 
     Color intensity = light.color;
@@ -1082,39 +1108,56 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     }
     if (finish.irid != 0) [[unlikely]]  // iridescence (render/iridescence.hpp); the film's thickness per light
       intensity *= irid_factor(finish, irid_thickness_at(finish, p), n_dot_l, cos_i, scene_.irid_wavelength);
-    result += diffuse * surface * intensity;
-    for (std::size_t k = 0; k < lower_count; ++k) {
-      const Finish& own = *lower_layers->layer[k].finish;
-      const double own_diffuse =
-          own.diffuse * (own.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, own.brilliance)) - finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
-      result += own_diffuse * lower_layers->layer[k].surface * intensity;
+    if constexpr (kLayered) {
+      // The composite Σ sᵢ lit by the top's finish and normal, corrected per layer to its own
+      // finish at its own normal's angle (the top's share is taken back where the top faces
+      // away; a double_illuminate layer takes |n·l| like the top).
+      if (top_lit) result += diffuse * surface * intensity;
+      const double top_share =
+          top_lit ? finish.diffuse * (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance)) : 0.0;
+      for (std::size_t k = 0; k < lower_count; ++k) {
+        const LowerLayer& layer = lower_layers->layer[k];
+        const Finish& own = *layer.finish;
+        double own_n_dot_l = dot(layer.n, l);
+        if (shape.attributes.double_illuminate) own_n_dot_l = std::abs(own_n_dot_l);
+        const double own_share =
+            own_n_dot_l > 1e-10 ? own.diffuse * (own.brilliance == 1.0 ? own_n_dot_l : std::pow(own_n_dot_l, own.brilliance))
+                                : 0.0;
+        result += (own_share - top_share) * layer.surface * intensity;
+      }
+    } else {
+      result += diffuse * surface * intensity;
     }
     if (light.shadowless) continue;  // fill lights make no highlights
 
     // Highlights are the light's colour, tinted towards the pigment by `metallic`.
     const Color highlight =
         finish.metallic > 0 ? intensity * metallic_tint(finish.metallic, n_dot_l, pigment.rgb) : intensity;
-    if (finish.phong > 0) {
+    if (finish.phong > 0 && (!kLayered || top_lit)) {
       const double r_dot_l = dot(reflected, l);
       if (r_dot_l > 0) result += finish.phong * highlight_power(r_dot_l, finish.phong_size) * highlight;
     }
-    if (finish.specular > 0) {
+    if (finish.specular > 0 && (!kLayered || top_lit)) {
       const Vec3 h = normalize(l - d);  // Blinn's half vector between the light and the eye
       const double n_dot_h = dot(n, h);
       if (n_dot_h > 0) result += finish.specular * highlight_power(n_dot_h, specular_exponent) * highlight;
     }
     for (std::size_t k = 0; k < lower_count; ++k) {
+      // A lower layer's highlights at its own normal: its mirror of the eye ray, its n·h.
       const LowerLayer& layer = lower_layers->layer[k];
       const Finish& own = *layer.finish;
       if (!(own.phong > 0) && !(own.specular > 0)) continue;
+      double own_n_dot_l = dot(layer.n, l);
+      if (shape.attributes.double_illuminate) own_n_dot_l = std::abs(own_n_dot_l);
+      if (!(own_n_dot_l > 1e-10)) continue;
       const Color tinted =
-          layer.above * (own.metallic > 0 ? intensity * metallic_tint(own.metallic, n_dot_l, layer.rgb) : intensity);
+          layer.above * (own.metallic > 0 ? intensity * metallic_tint(own.metallic, own_n_dot_l, layer.rgb) : intensity);
       if (own.phong > 0) {
-        const double r_dot_l = dot(reflected, l);
+        const double r_dot_l = dot(d - 2.0 * dot(d, layer.n) * layer.n, l);
         if (r_dot_l > 0) result += own.phong * highlight_power(r_dot_l, own.phong_size) * tinted;
       }
       if (own.specular > 0) {
-        const double n_dot_h = dot(n, normalize(l - d));
+        const double n_dot_h = dot(layer.n, normalize(l - d));
         if (n_dot_h > 0) result += own.specular * highlight_power(n_dot_h, 1.0 / own.roughness) * tinted;
       }
     }
@@ -1133,12 +1176,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   const bool deeper = state.level < scene_.max_trace_level;
 
-  auto trace_mirror = [&](double weight) {
+  auto trace_mirror = [&](double weight, const Vec3& direction) {
     ++counters_.reflected;
     RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, state.spectral_band};
     // A smooth surface's mirror ray may head through the true surface (POV-Ray traces it on
     // as it is): it leaves on the side it heads to.
-    return trace(Ray{frame.smooth ? offset_from_surface(p, mirrored) : from, mirrored}, next);
+    return trace(Ray{frame.smooth ? offset_from_surface(p, direction) : from, direction}, next);
   };
 
   // The refracted direction, found before the mirror ray: at total internal reflection
@@ -1171,13 +1214,16 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     const double weight = mirror_weight(finish, refl);
     if constexpr (!kLayered) {
       if (weight >= scene_.adc_bailout) {
-        Color c = trace_mirror(weight);
+        Color c = trace_mirror(weight, mirrored);
         if (finish.reflection_exponent != 1.0) c = exponentiated(c, finish.reflection_exponent);
         result += refl * c;
       }
     } else {
-      // A layered texture: one mirror ray (the layers share the normal), added for each
-      // layer whose own mirror ray would pass the bailout (LowerLayer).
+      // A layered texture: each reflecting layer adds its own mirror ray, at its own normal's
+      // angle, where that ray would pass the bailout weighted by the layers above
+      // (LowerLayer). The layers whose normal is the top's share one ray with the top,
+      // traced with the strongest of their weights; a layer with a normal of its own
+      // traces its own.
       std::array<Color, max_lower_layers> shares;
       std::uint32_t passing = 0;
       double strongest = weight >= scene_.adc_bailout ? weight : 0.0;
@@ -1185,15 +1231,22 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         const LowerLayer& layer = lower_layers->layer[k];
         const Finish& own = *layer.finish;
         if (!own.reflects()) continue;
-        shares[k] = mirror_share(own, cos_i, ior_to / ior_from);
-        if (own.reflection_metallic > 0) shares[k] *= metallic_tint(own.reflection_metallic, cos_i, layer.rgb);
+        const bool own_ray = layer.n != n;
+        const double own_cos_i = own_ray ? std::min(1.0, -dot(d, layer.n)) : cos_i;
+        shares[k] = mirror_share(own, own_cos_i, ior_to / ior_from);
+        if (own.reflection_metallic > 0) shares[k] *= metallic_tint(own.reflection_metallic, own_cos_i, layer.rgb);
         const double w = mirror_weight(own, shares[k]);
         if (w * greyscale(layer.above) < scene_.adc_bailout) continue;
+        if (own_ray) {
+          const Color c = trace_mirror(w, mirror_direction(d, layer.n, geometric_n));
+          result += shares[k] * exponentiated(c, own.reflection_exponent);
+          continue;
+        }
         passing |= 1u << k;
         strongest = std::max(strongest, w);
       }
       if (strongest > 0) {
-        const Color c = trace_mirror(strongest);
+        const Color c = trace_mirror(strongest, mirrored);
         if (weight >= scene_.adc_bailout) result += refl * exponentiated(c, finish.reflection_exponent);
         for (std::size_t k = 0; k < lower_count; ++k)
           if (passing >> k & 1u) result += shares[k] * exponentiated(c, lower_layers->layer[k].finish->reflection_exponent);
@@ -1226,7 +1279,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         result += filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, dir) ? dir : -geometric_n), dir}, next);
         if (alpha_) share_ *= greyscale(filtered);
       } else {
-        result += trace_mirror(weight);  // total internal reflection, added unfiltered
+        result += trace_mirror(weight, mirrored);  // total internal reflection, added unfiltered
         share_ = 0;
       }
     }

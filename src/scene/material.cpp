@@ -161,6 +161,7 @@ void Texture::update_blended_pigment() {
 void Texture::transform(const Transform& t) {
   pigment.transform(t);
   normal.transform(t);
+  for (Normal& lower : lower_normals) lower.transform(t);
   map_pattern.transform(t);
   for (Texture& entry : map_textures) entry.transform(t);
 }
@@ -168,6 +169,8 @@ void Texture::transform(const Transform& t) {
 void Texture::move_with_object(const Transform& t) {
   if (!pigment.uv_mapping) pigment.transform(t);
   if (!normal.uv_mapping) normal.transform(t);
+  for (Normal& lower : lower_normals)
+    if (!lower.uv_mapping) lower.transform(t);
   if (!map_pattern.uv_mapping) map_pattern.transform(t);
   for (Texture& entry : map_textures) entry.move_with_object(t);
 }
@@ -175,6 +178,7 @@ void Texture::move_with_object(const Transform& t) {
 void set_uv_mapping(Texture& texture) {
   texture.pigment.uv_mapping = true;
   texture.normal.uv_mapping = true;
+  for (Normal& lower : texture.lower_normals) lower.uv_mapping = true;
   texture.map_pattern.uv_mapping = true;
   for (Texture& entry : texture.map_textures) set_uv_mapping(entry);
 }
@@ -182,6 +186,9 @@ void set_uv_mapping(Texture& texture) {
 bool uses_uv_mapping(const Texture& texture) {
   if (texture.pigment.uv_mapping || (texture.normal.uv_mapping && texture.normal.active()) ||
       (texture.mapped() && texture.map_pattern.uv_mapping))
+    return true;
+  if (std::any_of(texture.lower_normals.begin(), texture.lower_normals.end(),
+                  [](const Normal& lower) { return lower.uv_mapping && lower.active(); }))
     return true;
   return std::any_of(texture.map_textures.begin(), texture.map_textures.end(),
                      [](const Texture& entry) { return uses_uv_mapping(entry); });
@@ -201,12 +208,16 @@ void add_texture_layer(Texture& base, const Texture& layer) {
   base.pigment.list_pigments.push_back(layer.pigment);
   base.lower_finishes.push_back(base.finish);
   base.finish = layer.finish;
-  if (!base.normal.active() && layer.normal.active()) base.normal = layer.normal;
+  base.lower_normals.push_back(base.normal);
+  base.normal = layer.normal;
 }
 
 void settle_layer_finishes(Texture& texture) {
   for (Texture& entry : texture.map_textures) settle_layer_finishes(entry);
   if (texture.lower_finishes.empty()) return;
+  auto tilts = [](const Normal& normal) { return normal.active(); };
+  const bool own_normals = tilts(texture.normal) ||
+                           std::any_of(texture.lower_normals.begin(), texture.lower_normals.end(), tilts);
   const Finish& top = texture.finish;
   const bool stacked = texture.pigment.kind == PatternKind::layered &&
                        texture.pigment.list_pigments.size() == texture.lower_finishes.size() + 1;
@@ -214,7 +225,10 @@ void settle_layer_finishes(Texture& texture) {
     return f.phong > 0 || f.specular > 0 || f.reflects() || f.ambient != top.ambient || f.emission != top.emission ||
            f.diffuse != top.diffuse || f.brilliance != top.brilliance;
   });
-  if (!stacked || !own_light) texture.lower_finishes.clear();
+  if (!stacked || (!own_light && !own_normals)) {
+    texture.lower_finishes.clear();
+    texture.lower_normals.clear();
+  }
 }
 
 ColorFT Pigment::at(const Vec3& world_point, const Vec3& normal) const {

@@ -171,6 +171,10 @@ struct Texture {
   // changes, as in POV-Ray. Empty for one layer, and emptied by settle_layer_finishes
   // where every layer would be lit alike.
   std::vector<Finish> lower_finishes;
+  // The same layers' normals, bottom first, always as many as lower_finishes: POV-Ray lights
+  // each layer with its own normal, the unperturbed one where the layer has none (not the
+  // layer's below or above), and `normal` is then the top layer's.
+  std::vector<Normal> lower_normals;
 
   bool mapped() const { return !map_textures.empty(); }
   // The entries to light at a world point: `first` with weight 1 − t and `second` with t
@@ -206,13 +210,15 @@ bool uses_uv_mapping(const Texture& texture);
 // + tⱼ) of the layers above it. The ambient and diffuse light are linear in the surface
 // colour, so the layers composite into one pigment colour Σᵢ rgbᵢ·(1 − fᵢ − tᵢ)·Tᵢ, lit with
 // the top finish — exactly POV-Ray's sum when the bottom layer is opaque and the finishes
-// agree; the renderer adds what a lower layer's own finish changes (shading.cpp). The
-// normal is the bottom layer's (or the first layer's that has one), and a composite that
-// still lets light through is approximated with a scalar filter.
+// agree; the renderer adds what a lower layer's own finish and normal change (shading.cpp).
+// `normal` becomes the top layer's (the one a later `normal {…}` changes, and the one the
+// refracted ray bends by), the lower layers' go to lower_normals; a composite that still
+// lets light through is approximated with a scalar filter.
 void add_texture_layer(Texture& base, const Texture& layer);
-// Empties lower_finishes where the layers' own finishes change nothing: no lower layer has
-// highlights or reflection, and all agree with the top in ambient, emission, diffuse and
-// brilliance (the composite pigment lit with the top finish is then exact). Also where the
+// Empties lower_finishes (and lower_normals) where the layers' own finishes and normals
+// change nothing: no layer has a normal pattern, no lower layer has highlights or
+// reflection, and all agree with the top in ambient, emission, diffuse and brilliance (the
+// composite pigment lit with the top finish and normal is then exact). Also where the
 // pigment is no longer the layered stack (a later `pigment {…}` replaced it). Recurses
 // into texture_map entries.
 void settle_layer_finishes(Texture& texture);

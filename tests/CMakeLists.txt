@@ -392,6 +392,11 @@ image_test(layered_textures 240 180 40 0.01)
 # and reflection through a red filter (52.4 dB when added; 17.1 dB when every layer took
 # one finish).
 image_test(layered_finishes 200 150 45 0.005)
+# Layered textures whose layers have normals of their own: on the top layer only, on the bottom
+# only, on both with an untilted middle layer, two reflecting layers with different normals,
+# a normal added to a declared layered texture, a glass whose top layer bends the refraction
+# (58.2 dB when added; 30.3 dB when every layer took the bottom layer's normal).
+image_test(layered_normals 200 150 52 0.002)
 # Mirror rays a tilted normal would send below the surface: mirrored again about the surface,
 # or the untilted mirror where the tilted normal faces away (identical to POV-Ray when added;
 # 8.5 dB before, those rays bounced inside the surface and came back black).

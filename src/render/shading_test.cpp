@@ -332,6 +332,67 @@ TEST(Shading, LayeredTextureLayersKeepTheirOwnFinishes) {
   EXPECT_NEAR(c.b, 0.6 * 0.2 * 0.98 + 0.6 * 0.5 * 0.004 + 0.004 + 0.4, 1e-9);
 }
 
+// Each layer of a layered texture is lit with its own normal, a layer without one with the
+// untilted normal, as POV-Ray 3.7 does. The expected values are POV-Ray's 16-bit linear
+// renders of the same planes at the same points (to 1/65535), a gradient normal that tilts
+// the plane's normal evenly; one layer with it alone gives n·l = 0.52224 at these points
+// (0.87288 untilted) and mirrors the eye ray to a sky colour 0.84678 (0.5 untilted).
+TEST(Shading, LayeredTextureLayersKeepTheirOwnNormals) {
+  auto plane_with = [](const std::string& layers) {
+    return build_scene(parse_scene_text("test.pov", R"(
+      #version 3.7;
+      global_settings { assumed_gamma 1 }
+      light_source { <-1, -0.5, -2>*1e6 color 1 }
+      sky_sphere { pigment { gradient x color_map { [0 rgb <0, 1, 0>] [1 rgb <1, 1, 0>] } scale 2 translate -x } }
+      #declare N1 = normal { gradient x 0.1 scale 1000 }
+      #declare F0 = finish { ambient 0 diffuse 1 }
+      #declare K0 = finish { ambient 0 diffuse 0 }
+      plane { -z, 0 )" + layers + " }",
+                                        ParseOptions{}));
+  };
+  auto at = [](double x, double y) { return Ray{{x, y, -5}, {0, 0, 1}}; };
+  RayCounters counters;
+  // The bottom red layer tilted, the green top at half transmit not: red 0.5·0.52224,
+  // green 0.5·0.87288 (every layer took the bottom's normal before: green 0.26111).
+  Color c = trace(plane_with(R"(texture { pigment { rgb <1, 0, 0> } finish { F0 } normal { N1 } }
+                                texture { pigment { rgbt <0, 1, 0, 0.5> } finish { F0 } })"),
+                  at(4.45, 0.45), counters);
+  EXPECT_NEAR(c.r, 0.26111, 3e-5);
+  EXPECT_NEAR(c.g, 0.43644, 3e-5);
+  // The top tilted: the bottom is lit untilted.
+  c = trace(plane_with(R"(texture { pigment { rgb <1, 0, 0> } finish { F0 } }
+                          texture { pigment { rgbt <0, 1, 0, 0.5> } finish { F0 } normal { N1 } })"),
+            at(5.45, 0.45), counters);
+  EXPECT_NEAR(c.r, 0.43644, 3e-5);
+  EXPECT_NEAR(c.g, 0.26111, 3e-5);
+  // Three layers, the bottom tilted: the middle blue one is lit untilted, not as the bottom.
+  c = trace(plane_with(R"(texture { pigment { rgb <1, 0, 0> } finish { F0 } normal { N1 } }
+                          texture { pigment { rgbt <0, 0, 1, 0.5> } finish { F0 } }
+                          texture { pigment { rgbt <0, 1, 0, 0.5> } finish { F0 } })"),
+            at(7.45, 0.45), counters);
+  EXPECT_NEAR(c.r, 0.13056, 3e-5);
+  EXPECT_NEAR(c.g, 0.43644, 3e-5);
+  EXPECT_NEAR(c.b, 0.21822, 3e-5);
+  // The bottom's phong (phong_size 1: r·l) under a tilted top: untilted, 0.5·0.87288
+  // (0.01794 with the top's normal).
+  c = trace(plane_with(R"(texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 phong 1 phong_size 1 } }
+                          texture { pigment { rgbt <0, 0, 0, 0.5> } finish { K0 } normal { N1 } })"),
+            at(3.45, 1.45), counters);
+  EXPECT_NEAR(c.r, 0.43644, 3e-5);
+  // The bottom's mirror under a tilted top: the untilted mirror's sky (0.5, 1).
+  c = trace(plane_with(R"(texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } }
+                          texture { pigment { rgbt <0, 0, 0, 0.5> } finish { K0 } normal { N1 } })"),
+            at(3.45, 2.45), counters);
+  EXPECT_NEAR(c.r, 0.50001, 3e-5);
+  EXPECT_NEAR(c.g, 1.0, 3e-5);
+  // Both layers reflect 0.3, the bottom tilted: two mirror rays, 0.3·0.84678 + 0.3·0.5.
+  c = trace(plane_with(R"(texture { pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 0.3 } normal { N1 } }
+                          texture { pigment { rgbt <0, 0, 0, 0.5> } finish { ambient 0 diffuse 0 reflection 0.3 } })"),
+            at(0.45, 0.45), counters);
+  EXPECT_NEAR(c.r, 0.40403, 3e-5);
+  EXPECT_NEAR(c.g, 0.6, 3e-5);
+}
+
 // A ray that leaves the scene sees the sky's layers, the last on top, over the background.
 TEST(Sky, LayersOverTheBackgroundAtTheRaysDirection) {
   SceneDescription d;

@@ -920,6 +920,39 @@ TEST(ParserScene, LayeredTexturesKeepTheLowerLayersFinishes) {
   EXPECT_TRUE(replaced.lower_finishes.empty());
 }
 
+// The layers' normals are kept too (Texture::lower_normals, beside lower_finishes): `normal`
+// is the top layer's, a normal added to a declared layered texture goes to its top layer, and
+// a layer without one keeps none (it is lit untilted, not with a neighbour's). The builder
+// keeps the layers apart wherever some layer has a normal.
+TEST(ParserScene, LayeredTexturesKeepTheLayersNormals) {
+  const auto scene = parse(R"(
+    #declare T = texture { pigment { rgb 1 } normal { bumps 0.5 } } texture { pigment { rgbf <0, 1, 0, 0.5> } };
+    sphere { 0, 1 texture { T } }
+    sphere { 0, 1 texture { T normal { waves 0.3 } } }
+    sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt 0.5 } normal { dents 0.4 } } })");
+  const Texture& t = *scene.objects[0].texture;
+  ASSERT_EQ(t.lower_normals.size(), 1u);
+  EXPECT_EQ(t.lower_normals[0].kind, PatternKind::bumps);
+  EXPECT_FALSE(t.normal.active());
+  Texture settled = t;
+  settle_layer_finishes(settled);  // the finishes agree, the normals do not
+  EXPECT_EQ(settled.lower_finishes.size(), 1u);
+  EXPECT_EQ(settled.lower_normals.size(), 1u);
+  const Texture& topped = *scene.objects[1].texture;
+  EXPECT_EQ(topped.normal.kind, PatternKind::waves);
+  EXPECT_EQ(topped.lower_normals[0].kind, PatternKind::bumps);
+  Texture top_only = *scene.objects[2].texture;
+  EXPECT_EQ(top_only.normal.kind, PatternKind::dents);
+  EXPECT_FALSE(top_only.lower_normals[0].active());
+  settle_layer_finishes(top_only);
+  EXPECT_EQ(top_only.lower_normals.size(), 1u);
+  Texture replaced = t;  // a later pigment that is no longer the stack of layers
+  replaced.pigment = Pigment{};
+  settle_layer_finishes(replaced);
+  EXPECT_TRUE(replaced.lower_finishes.empty());
+  EXPECT_TRUE(replaced.lower_normals.empty());
+}
+
 TEST(ParserScene, BadPatternInput) {
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { brick brick_size <1, 0, 1> } }").what(), "brick_size must be positive"));
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 pigment { bozo color_map { } } }").what(), "at least one entry"));

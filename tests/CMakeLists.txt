@@ -212,6 +212,12 @@ noise_image_test(photons 160 120 2 52 0.3)
 # into bands as POV-Ray's), blurred by 2 pixels: 43.6 dB, mean colour difference 0.34 when
 # added (35.3 dB and 1.42 with neither rays nor photons dispersed).
 noise_image_test(dispersion_photons 160 120 2 40 0.8)
+# media_photons: photons stored in fog (photons { media 100 }): a spotlight's beam focused by
+# a glass ball, and one reflected by a mirror into Henyey-Greenstein fog with extinction,
+# lit only by their photons. The photons' jitter is solidray's own: 44.2 dB blurred by 2
+# pixels (38.3 dB unblurred), mean colour difference 0.57 when added; 11.2 dB and 37.9 before
+# (media photons ignored: the fog black).
+noise_image_test(media_photons 160 120 2 42 0.8)
 # A declared sky from skies.inc (S_Cloud1, noise clouds) extended by a tint layer and a turn:
 # 29.0 dB blurred by 8 pixels, 26.9 dB unblurred, mean colour 0.75 of 255 when added.
 noise_image_test(sky_sphere_declared 240 180 8 27 2)

@@ -26,5 +26,6 @@ solidray_add_tests(render_test solidray_render
   dispersion_test.cpp
   optics_test.cpp
   photon_map_test.cpp
+  media_photons_test.cpp
   shading_test.cpp
   renderer_test.cpp)

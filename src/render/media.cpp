@@ -92,6 +92,7 @@ MediaSegment integrate_piece(std::span<const Media* const> media, const Vec3& or
   bool scatters = false;
   for (const Media* m : media) scatters |= m->scatters();
   const std::size_t light_count = scatters && lights ? lights->count() : 0;
+  const bool photons = scatters && lights && lights->has_photons();
   for_each_step(sampling_of(media), length, seed, [&](double step_length, const double (&at)[3]) {
     Color emitted(0.0), scattered(0.0), extinction(0.0);
     for (double d : at) {
@@ -101,8 +102,8 @@ MediaSegment integrate_piece(std::span<const Media* const> media, const Vec3& or
         if (density.r == 0 && density.g == 0 && density.b == 0) continue;
         emitted += m->emission * density;
         extinction += m->extinction_coefficient() * density;
-        if (light_count == 0 || !m->scatters()) continue;
-        Color in(0.0);
+        if ((light_count == 0 && !photons) || !m->scatters()) continue;
+        Color in = photons ? lights->photon_light(p, dir, *m) : Color(0.0);
         for (std::size_t l = 0; l < light_count; ++l) {
           Vec3 to_light;
           const Color light = lights->incoming(l, p, to_light);

@@ -43,6 +43,14 @@ class MediaLights {
   // The light of light `i` that reaches `p` (0: none, or the light does not interact with
   // media), and the unit direction from p towards it.
   virtual Color incoming(std::size_t i, const Vec3& p, Vec3& to_light) = 0;
+  // Media photons (photon_map.hpp): whether there are any, and the light they scatter
+  // towards the eye at p for medium m, seen along the unit `dir` (before m's scattering
+  // colour and density). Asked once per segment, then per scattering sample.
+  virtual bool has_photons() const { return false; }
+  virtual Color photon_light(const Vec3& p, const Vec3& dir, const Media& m) {
+    (void)p, (void)dir, (void)m;
+    return Color(0.0);
+  }
 
  protected:
   ~MediaLights() = default;

@@ -90,4 +90,16 @@ struct PhotonGather {
 Color photon_irradiance(const PhotonMap& map, const PhotonGather& gather, const Vec3& p, const Vec3& n,
                         double brilliance);
 
+// The light media photons (photon_shooting.hpp) scatter towards the eye at p, seen along the
+// unit `dir` (the ray's direction, away from the eye), before the medium's scattering colour:
+//     S = Σ power_k · phase(−dir_k·dir) / (4/3 π r³)
+// over the (at most gather_max) nearest photons within the radius, r the farthest one's
+// distance when gather_max were found, else the radius (no expansion: a beam's edge is sharp).
+// `phase(cos θ)` is media_phase's for the medium (render/media.hpp).
+template <class Phase>
+Color media_photon_light(const PhotonMap& map, const PhotonGather& gather, const Vec3& p, const Vec3& dir,
+                         Phase&& phase);
+
 }  // namespace solidray
+
+#include "render/photon_map_media.ipp"  // IWYU pragma: keep

@@ -1,6 +1,7 @@
 #include "render/photon_shooting.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -96,6 +97,7 @@ class Shooter {
 
   std::vector<Photon> photons;
   std::vector<float> spacings;  // √(A) of each stored photon
+  std::vector<Photon> media_photons;  // stored along paths through media (deposit_in_media)
 
  private:
   std::size_t shoot_point(std::size_t li, std::size_t ti, const Scene::PhotonTarget& target, double step) {
@@ -194,6 +196,8 @@ class Shooter {
     const std::uint8_t flags = hit->shape->attributes.photons;
     const Vec3 p = ray.at(hit->t);
     const double path = travelled + hit->t;
+    if (settings_.media_steps > 0 && bounced && inside.size > 0) [[unlikely]]
+      deposit_in_media(origin, dir, hit->t, colour, travelled, inside);
     if (inside.size > 0) colour *= interior_fade(scene_.interiors[inside.ids[inside.size - 1]], hit->t);
     Vec3 n = surface_normal(ray, *hit);
     if (dot(n, dir) > 0) n = -n;  // the side the photon arrives on
@@ -302,6 +306,65 @@ class Shooter {
     }
   }
 
+  // Media photons (media.hpp's rule for which media a ray sees: those of the interiors it is
+  // in, when all of them are hollow). Along the segment origin + s·dir, s in [0, length], of
+  // a photon that has bounced (a refraction counts): n = min(media_steps, ⌈length / Δ⌉)
+  // photons, one per step of length / n, at (k + ½ + jitter/…)·step, where Δ = media_factor ×
+  // the photon's unfocused spacing √(A) at the segment's start. Each stands for its step's
+  // slice of the beam, the volume A·step with A the patch the photon's share of directions
+  // covers where it lies, so that
+  //     power = colour · A · step · (path / start)
+  // (a uniform field of them has density 1 / (A·step): Σ power / volume gives back the
+  // light's colour, as a surface's Σ power / area does, photon_map.hpp), where a point
+  // light's or spotlight's photons brighten along the segment as their path over their path
+  // at its start (1 for parallel lights: as if the beam did not widen within the segment).
+  // That factor, and what follows, are POV-Ray 3.7's, measured (docs/scene-language.md,
+  // "Media photons"): a beam reflected by a mirror 5, 10 or 20 units from the light into a
+  // fog box 1 or 5.3 units further, refracted into a box 11 from the light, or focused by a
+  // glass ball into one: this model gives 0.94 to 0.98 of POV-Ray's light, with the same
+  // profile along the beam (without the factor the beam would fade along its length where
+  // POV-Ray's does not). The
+  // photons are not dimmed along their path by the media's extinction (POV-Ray's beam in a
+  // fog with extinction is dimmed only along the camera's rays: measured the same share all
+  // along a 6-unit beam), and they are stored only in scattering media. Where the
+  // scattering density is 0 no photon is stored.
+  [[gnu::noinline]] void deposit_in_media(const Vec3& origin, const Vec3& dir, double length, const Color& colour,
+                                          double travelled, const InteriorStack& inside) {
+    std::array<const Media*, 16> media;
+    std::size_t count = 0;
+    for (int i = 0; i < inside.size; ++i) {
+      const std::uint32_t id = inside.ids[i];
+      if (id >= scene_.interior_hollow.size() || !scene_.interior_hollow[id]) return;
+      bool seen = false;  // a CSG's children share their interior
+      for (int j = 0; j < i; ++j) seen |= inside.ids[j] == id;
+      if (seen) continue;
+      for (const auto& m : scene_.interiors[id].media)
+        if (m->scatters() && count < media.size()) media[count++] = m.get();
+    }
+    if (count == 0 || !(length > 0) || !std::isfinite(length)) return;
+    const double spacing = settings_.media_factor * std::sqrt(patch_area(std::max(travelled, 1e-9)));
+    const double wanted = spacing > 0 ? std::ceil(length / spacing) : double(settings_.media_steps);
+    const int n = int(std::clamp(wanted, 1.0, double(settings_.media_steps)));
+    const double step = length / n;
+    for (int k = 0; k < n; ++k) {
+      const double jitter = settings_.jitter * hashed_offset(0x6d65646961ull, media_photons.size(), segments_, std::uint64_t(k));
+      const double s = std::clamp((k + 0.5 + jitter) * step, 0.0, length);
+      const Vec3 q = origin + dir * s;
+      Color density(0.0);  // the scattering media's summed density here: none, no photon
+      for (std::size_t i = 0; i < count; ++i)
+        density += media[i]->densities.empty() ? Color(1.0) : media[i]->density_at(q);
+      if (max_component(density) <= 0) continue;
+      if (media_photons.size() >= max_stored) return;
+      Color power = colour * (patch_area(travelled + s) * step * brightening(travelled + s, travelled));
+      if (light_->fade_power > 0) power *= light_fade(*light_, travelled + s);
+      Photon photon;
+      photon.position[0] = float(q.x), photon.position[1] = float(q.y), photon.position[2] = float(q.z);
+      photon.direction[0] = float(dir.x), photon.direction[1] = float(dir.y), photon.direction[2] = float(dir.z);
+      photon.power[0] = float(power.r), photon.power[1] = float(power.g), photon.power[2] = float(power.b);
+      media_photons.push_back(photon);
+    }
+  }
+
   void store(const Vec3& p, const Vec3& dir, const Vec3& n, Color colour, double path) {
     if (photons.size() >= max_stored) return;
     if (light_->fade_power > 0) colour *= light_fade(*light_, path);
@@ -324,6 +387,11 @@ class Shooter {
   const Light* light_ = nullptr;
   double peak_ = 1;
   double omega_ = 0;  // the photon being followed: its solid angle (< 0: minus its area)
+
+  // POV-Ray's media photons from a point light or spotlight brighten along a segment through
+  // media as their path over their path at the segment's start (measured, see
+  // deposit_in_media); a parallel light's do not.
+  double brightening(double path, double start) const { return omega_ < 0 ? 1.0 : path / std::max(start, 1e-9); }
   std::size_t segments_ = 0;
 };
 
@@ -350,6 +418,12 @@ PhotonLighting shoot_photons(const Scene& scene) {
   lighting.gather.expand_increase = settings.expand_increase;
   lighting.gather.expand_min = settings.expand_min;
   lighting.map = PhotonMap(std::move(shooter.photons));
+  if (!shooter.media_photons.empty()) {
+    lighting.media_gather = lighting.gather;
+    lighting.media_gather.radius =
+        (settings.media_radius > 0 ? settings.media_radius : lighting.gather.radius) * settings.media_radius_multiplier;
+    lighting.media_map = PhotonMap(std::move(shooter.media_photons));
+  }
   return lighting;
 }
 

@@ -44,6 +44,9 @@ namespace solidray {
 struct PhotonLighting {
   PhotonMap map;
   PhotonGather gather;
+  // Photons in media (photons { media M, F }; empty without): gathered in scattering media.
+  PhotonMap media_map;
+  PhotonGather media_gather;
   std::size_t shot = 0;  // photons that left the lights
 };
 

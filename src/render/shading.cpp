@@ -794,6 +794,13 @@ class Tracer::ScatteredLights final : public MediaLights {
     if (!light.shadowless || light.projected_through) intensity *= tracer_.shadow_filter(p, target, distance, i, level_);
     return intensity;
   }
+  bool has_photons() const override { return tracer_.photons_ && tracer_.photons_->media_map.size() > 0; }
+  Color photon_light(const Vec3& p, const Vec3& dir, const Media& m) override {
+    const PhotonLighting& photons = *tracer_.photons_;
+    return media_photon_light(photons.media_map, photons.media_gather, p, dir, [&m](double c) {
+      return media_phase(m.scattering_type, m.eccentricity, c);
+    });
+  }
 
  private:
   Tracer& tracer_;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/parser_impl.hpp"
@@ -66,9 +67,15 @@ void Parser::parse_photons_body(PhotonSettings& p) {
         error(v.where(),
               fmt::format("photons gather maximum ({}) is below its minimum ({})", p.gather_max, p.gather_min));
     } else if (w == "media") {
+      // media M [, F]: M below 1 turns media photons off, as in POV-Ray.
       const double steps = parse_float("media");
-      if (accept(",")) parse_float("media");
-      if (steps > 0) not_used(t, "media photons are not supported yet; media are lit as without photons");
+      p.media_steps = steps >= 1 ? int(std::min(steps, 1e6)) : 0;
+      if (accept(",")) {
+        const TokenRef v = peek();
+        p.media_factor = parse_float("media");
+        if (!(p.media_factor > 0))
+          error(v.where(), fmt::format("photons media spacing factor must be positive, not {}", p.media_factor));
+      }
     } else if (w == "jitter") {
       p.jitter = parse_nonnegative("jitter");
     } else if (w == "max_trace_level") {
@@ -93,8 +100,14 @@ void Parser::parse_photons_body(PhotonSettings& p) {
             error(v.where(), fmt::format("photons radius multiplier must be positive, not {}", p.radius_multiplier));
         }
         if (accept(",")) {
-          if (!peek()->is_symbol(",")) parse_float("radius");
-          if (accept(",")) parse_float("radius");
+          if (!peek()->is_symbol(",")) p.media_radius = parse_nonnegative("radius");
+          if (accept(",")) {
+            const TokenRef v = peek();
+            p.media_radius_multiplier = parse_float("radius");
+            if (!(p.media_radius_multiplier > 0))
+              error(v.where(),
+                    fmt::format("photons media radius multiplier must be positive, not {}", p.media_radius_multiplier));
+          }
         }
       }
     } else if (w == "save_file" || w == "load_file") {

@@ -50,12 +50,20 @@ TEST(PhotonSettings, DefaultsAndEverySetting) {
   EXPECT_EQ(q.expand_min, 25);
   EXPECT_EQ(q.radius, 0.4);
   EXPECT_EQ(q.radius_multiplier, 2.0);
-  // autostop, media and save_file are read and not used: one warning each.
+  EXPECT_EQ(q.media_steps, 100);
+  EXPECT_EQ(q.media_factor, 2.0);
+  // autostop and save_file are read and not used: one warning each; media is used.
   EXPECT_EQ(warnings_with(all, "photons 'autostop' is read but not used"), 1u);
-  EXPECT_EQ(warnings_with(all, "photons 'media' is read but not used"), 1u);
+  EXPECT_EQ(warnings_with(all, "photons 'media' is read but not used"), 0u);
   EXPECT_EQ(warnings_with(all, "photons 'save_file' is read but not used"), 1u);
   // radius with parts left out.
   EXPECT_EQ(parse("global_settings { photons { count 9 radius , 0.5 } }").photons->radius_multiplier, 0.5);
+  const PhotonSettings media = *parse("global_settings { photons { count 9 radius 1, 2, 0.3, 4 media 5 } }").photons;
+  EXPECT_EQ(media.media_radius, 0.3);
+  EXPECT_EQ(media.media_radius_multiplier, 4.0);
+  EXPECT_EQ(media.media_steps, 5);
+  EXPECT_EQ(media.media_factor, 1.0);
+  EXPECT_EQ(parse("global_settings { photons { count 9 media 0 } }").photons->media_steps, 0);
 }
 
 TEST(PhotonSettings, BadValuesAreErrors) {
@@ -68,6 +76,10 @@ TEST(PhotonSettings, BadValuesAreErrors) {
   EXPECT_TRUE(contains(parse_error("global_settings { photons { count 10 gather 50, 10 } }").what(),
                        "photons gather maximum (10) is below its minimum (50)"));
   EXPECT_TRUE(contains(parse_error("global_settings { photons { count 10 sphere } }").what(), "expected '}'"));
+  const InputError factor = parse_error("global_settings {\n  photons { count 10 media 100, 0 } }");
+  EXPECT_EQ(factor.loc().line, 2u);
+  EXPECT_EQ(factor.loc().column, 33u);
+  EXPECT_TRUE(contains(factor.what(), "photons media spacing factor must be positive, not 0")) << factor.what();
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 photons { target 0 } }").what(),
                        "photons target spacing multiplier must be positive"));
   EXPECT_TRUE(contains(parse_error("sphere { 0, 1 photons { bogus } }").what(), "bogus"));

@@ -22,6 +22,12 @@ struct PhotonSettings {
   int expand_min = 40;                    // … and the count below which an expansion is always kept
   double radius = 0;                      // the gather radius; 0: derived from the photons shot
   double radius_multiplier = 1;           // scales the gather radius, given or derived
+  // media M [, F]: photons are also stored along their paths through scattering media, at
+  // most media_steps per segment, F × their spacing apart (render/photon_shooting.hpp).
+  int media_steps = 0;                    // 0: no media photons
+  double media_factor = 1;
+  double media_radius = 0;                // the media gather radius; 0: the surfaces' radius
+  double media_radius_multiplier = 1;
 };
 
 // An object's photons { … } (ObjectAttributes::photons holds the flags of each shape,

@@ -176,5 +176,32 @@ TEST(MediaPhotons, ImageDoesNotDependOnThreadsAndShowsTheBeam) {
   EXPECT_GT(centre.r, 0.1);
 }
 
+TEST(MediaPhotons, ARefractingTargetInFogShadowsItOnlyFromInside) {
+  // A spotlight through a glass ball (a refracting target) inside a fog box whose photons
+  // refraction is off: the fog behind the ball is lit through the ball, filtered, as without
+  // photons (POV-Ray's render; before, it was black). A fog box with refraction on gets the
+  // light by its photons alone (none here without `media`: black).
+  auto scene = [](const std::string& global, const std::string& box_photons) {
+    return scene_from("global_settings { " + global + " }\n"
+                      "camera { location <3.5, 0, -10> look_at <3.5, 0, 0> angle 45 }\n"
+                      "light_source { <-10, 0, 0> rgb 1 spotlight point_at 0 radius 3 falloff 3 }\n"
+                      "sphere { <2, 0, 0>, 0.7 pigment { rgbf 1 } interior { ior 1.5 }\n"
+                      "  photons { target refraction on collect off } }\n"
+                      "box { <1, -0.8, -0.8>, <7, 0.8, 0.8> hollow pigment { rgbf 1 } " + box_photons + "\n"
+                      "  interior { media { scattering { 1, rgb 0.2 extinction 0 } } } }\n");
+  };
+  RenderOptions options;
+  options.width = 40;
+  options.height = 30;
+  const std::size_t behind = 15 * 40 + 30;  // the fog at x ≈ 5.5, behind the ball
+  const Color with_photons = render(scene("photons { spacing 0.05 }", ""), options).film.pixels[behind];
+  const Color without = render(scene("", ""), options).film.pixels[behind];
+  EXPECT_GT(without.r, 0.05);
+  EXPECT_NEAR(with_photons.r, without.r, 1e-6);
+  const Color refracting_box =
+      render(scene("photons { spacing 0.05 }", "photons { refraction on }"), options).film.pixels[behind];
+  EXPECT_EQ(refracting_box.r, 0.0);
+}
+
 }  // namespace
 }  // namespace solidray

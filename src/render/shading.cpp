@@ -453,6 +453,8 @@ class Tracer {
     // too, over the distance travelled inside; one that starts inside counts from t = 0).
     std::array<Entry, InteriorStack::capacity> entries;
     int entered = 0;
+    std::array<std::uint32_t, InteriorStack::capacity> entered_targets;  // photon-refracting objects, media_shadow_
+    int targets_entered = 0;
     scene_.accel->for_each_transmitting_hit(shadow_ray, span.t_min, span.t_max, [&](const Hit& h) {
       // A no_shadow part of a CSG object that lets light through is reported with its
       // object's crossings; it does not touch shadow rays (POV-Ray's no_shadow).
@@ -462,11 +464,32 @@ class Tracer {
       // light it lets through arrives as photons (POV-Ray's rule; its shadow of a glass ball
       // is black but for the caustic, and filtered as without photons where the ball is no
       // target or the light's refraction is off).
+      // For media samples (media_shadow_) the rule is another: only an object with photons
+      // refraction on (a target or not) that the sample lies inside — one the ray leaves
+      // before it entered it — shadows fully; any other lets the light through filtered, as
+      // without photons. POV-Ray's renders: a spotlight through a refracting target ball
+      // inside a fog box whose photons refraction is off lights the fog behind the ball as
+      // if the ball were no target; a fog box with refraction on, target or not, gets the
+      // light by its photons alone, with or without a refracting ball in front of it.
       constexpr std::uint8_t refracting_target = photon_flags::refraction | photon_flags::target;
-      if (photons_ && (h.shape->attributes.photons & refracting_target) == refracting_target &&
-          light < scene_.lights.size() && scene_.lights[light].photon_refraction) [[unlikely]] {
-        filter = Color(0.0);
-        return false;
+      const std::uint8_t needed = media_shadow_ ? photon_flags::refraction : refracting_target;
+      if (photons_ && (h.shape->attributes.photons & needed) == needed && light < scene_.lights.size() &&
+          scene_.lights[light].photon_refraction) [[unlikely]] {
+        if (!media_shadow_) {
+          filter = Color(0.0);
+          return false;
+        }
+        const std::uint32_t target = scene_.material_interior[h.shape->attributes.material];
+        if (dot(surface_normal(shadow_ray, h), shadow_ray.direction) > 0) {  // leaving it
+          bool entered_here = false;
+          for (int i = 0; i < targets_entered; ++i) entered_here |= entered_targets[i] == target;
+          if (!entered_here) {
+            filter = Color(0.0);
+            return false;
+          }
+        } else if (targets_entered < InteriorStack::capacity) {
+          entered_targets[targets_entered++] = target;
+        }
       }
       const std::uint32_t material = h.shape->attributes.material;
       const ColorFT c = scene_.uv_or_part_materials
@@ -698,6 +721,7 @@ class Tracer {
   const RadiosityPass* radiosity_;  // null: the constant ambient term (no radiosity, or no pass)
   IrradianceCache* new_samples_;  // a pretrace grid point's or a final-pass tile's own samples
   const PhotonLighting* photons_;  // null: no photons
+  bool media_shadow_ = false;      // shadow_filter is asked for a media sample (ScatteredLights)
   bool indirect_;                  // radiosity_ or photons_
   bool alpha_ = false;             // carry_background_shares()
   double share_ = 0;               // background_share()
@@ -791,7 +815,11 @@ class Tracer::ScatteredLights final : public MediaLights {
       intensity *= k;
     }
     if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if (!light.shadowless || light.projected_through) intensity *= tracer_.shadow_filter(p, target, distance, i, level_);
+    if (!light.shadowless || light.projected_through) {
+      tracer_.media_shadow_ = true;  // refracting photon targets shadow media samples their own way
+      intensity *= tracer_.shadow_filter(p, target, distance, i, level_);
+      tracer_.media_shadow_ = false;
+    }
     return intensity;
   }
   bool has_photons() const override { return tracer_.photons_ && tracer_.photons_->media_map.size() > 0; }

@@ -30,5 +30,6 @@ solidray_add_tests(render_test solidray_render
   subsurface_profile_test.cpp
   subsurface_test.cpp
   photon_map_test.cpp
+  media_photons_test.cpp
   shading_test.cpp
   renderer_test.cpp)

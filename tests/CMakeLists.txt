@@ -493,6 +493,11 @@ set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 
 # cylindrical maps of a small PNG (tests/scenes/make_image_map_png.py); identical to POV-Ray
 # when added.
 image_test(image_map 320 240 40 0.005)
+# Image pixels whose edges fall exactly on render pixel centres (image_map, image_pattern,
+# bump_map; once, planar): a boundary takes the pixel right of / above it, and a once image's
+# edges u = 1, v = 1 read the first column and bottom row. 21.8 dB before (the last column
+# and row were read there), identical after.
+image_test(image_map_edges 64 32 60 0.001)
 # templates: meshmaker.inc's p_Lathe (a spline called in a function body, u and v the
 # parameters) and Coons patch (#while (J <= 1) stepping by 1/50, which needs POV-Ray's 1e-10
 # tolerance of <=): 89.3 dB, two pixels one or two steps apart, when added.

@@ -57,12 +57,10 @@ Vec3 bump_map_normal(const ImageMap& map, bool use_index, double bump_size, cons
   const double x = u * w, y = v * h;
   double a = 0, b = 0;
   if (!map.interpolate) {
-    // The pixel containing the point (u = 1 of a `once` image: the last one).
-    long long i = static_cast<long long>(std::floor(x)), j = static_cast<long long>(std::floor(y));
-    if (map.once) {
-      i = std::clamp<long long>(i, 0, w - 1);
-      j = std::clamp<long long>(j, 0, h - 1);
-    }
+    // The pixel whose cell holds the point, a boundary going to the pixel right of (above)
+    // it; the indices wrap, so u = 1 and v = 1 of a `once` image read the first column and
+    // the bottom row, as for image_map (image_map.cpp).
+    const long long i = static_cast<long long>(std::floor(x)), j = static_cast<long long>(std::floor(y));
     bump_map_pixel_tilt(pixels, use_index, i, j, a, b);
   } else {
     // The heights themselves are interpolated at the three places the stencil reads: the

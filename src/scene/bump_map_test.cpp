@@ -122,6 +122,18 @@ TEST(BumpMap, NeighboursWrapRoundTheEdgesAlsoForOnce) {
               bump_map_normal(m, false, 1, {0, 0, -1}, {0.5 / 8, 0.5, 0}), 1e-12);
 }
 
+TEST(BumpMap, TheFarEdgesOfAOnceImageReadTheFirstColumnAndBottomRow) {
+  // As for image_map: u = 1 and v = 1, still inside a once image, wrap to pixel 0.
+  ImageMap m = ramp_map();
+  m.once = true;
+  const Vec3 n{0, 0, -1};
+  expect_near(bump_map_normal(m, false, 1, n, {1, 0.3, 0}), bump_map_normal(m, false, 1, n, {0, 0.3, 0}), 1e-12);
+  expect_near(bump_map_normal(m, false, 1, n, {0.45, 1, 0}), bump_map_normal(m, false, 1, n, {0.45, 0, 0}), 1e-12);
+  // ... and differ from the last column's tilt.
+  const Vec3 last = bump_map_normal(m, false, 1, n, {0.99, 0.3, 0});
+  EXPECT_GT(std::abs(last.x - bump_map_normal(m, false, 1, n, {1, 0.3, 0}).x), 0.05);
+}
+
 TEST(BumpMap, InterpolationMixesThePixelTiltsBetweenTheirCentres) {
   ImageMap m = impulse_map();
   m.interpolate = true;

@@ -170,11 +170,13 @@ bool ImageMap::lookup_as(const Vec3& p, ColorFT& out) const {
   // Image coordinates: x ∈ [0, W) across, y ∈ [0, H) up (before wrapping).
   const double x = u * w, y = v * h;
   if (!interpolate) {
-    // The pixel containing the point; u = 1 exactly (the right edge of a `once` image)
-    // belongs to the last pixel.
-    const long long fi = static_cast<long long>(std::floor(x)), fj = static_cast<long long>(std::floor(y));
-    const int i = once ? static_cast<int>(std::clamp<long long>(fi, 0, w - 1)) : wrap_index(fi, w);
-    const int j = once ? static_cast<int>(std::clamp<long long>(fj, 0, h - 1)) : wrap_index(fj, h);
+    // The pixel whose cell [i, i + 1) × [j, j + 1) holds the point: a point on a boundary
+    // between two pixels takes the one to its right (above). The place is taken modulo the
+    // image's size also for a `once` image, so its far edges u = 1 and v = 1 (which `once`
+    // still shows) read the first column and the bottom row, as POV-Ray 3.7 renders them
+    // (measured with pixel centres exactly on the edges; tests/scenes/image_map_edges.pov).
+    const int i = wrap_index(static_cast<long long>(std::floor(x)), w);
+    const int j = wrap_index(static_cast<long long>(std::floor(y)), h);
     out = texel(i, j);
     return true;
   }

@@ -44,6 +44,16 @@ TEST(ImageMap, PlanarPicksThePixelAndRepeats) {
   EXPECT_EQ(m.at({0.5, 0.5, 0}).transmit, 0);
 }
 
+TEST(ImageMap, APointOnAPixelBoundaryTakesThePixelRightOfAndAboveIt) {
+  for (bool once : {false, true}) {
+    ImageMap m = index_map(4, 2);
+    m.once = once;
+    EXPECT_EQ(m.at({0.25, 0.5, 0}).rgb, Color(1, 1, 0));
+    EXPECT_EQ(m.at({0.75, 0, 0}).rgb, Color(3, 0, 0));
+    EXPECT_EQ(m.at({0.5, 0.5, 0}).rgb, Color(2, 1, 0));
+  }
+}
+
 TEST(ImageMap, OnceIsClearOutsideTheUnitSquare) {
   ImageMap m = index_map(4, 2);
   m.once = true;
@@ -52,8 +62,12 @@ TEST(ImageMap, OnceIsClearOutsideTheUnitSquare) {
   EXPECT_EQ(outside.rgb, Color(1));
   EXPECT_EQ(outside.transmit, 1);
   EXPECT_EQ(m.at({0.5, -0.01, 0}).transmit, 1);
-  // The right and top edges belong to the last pixels.
-  EXPECT_EQ(m.at({1, 1, 0}).rgb, Color(3, 1, 0));
+  // The right and top edges are still shown, but (as in POV-Ray 3.7) the place is taken
+  // modulo the size there too: they read the first column and the bottom row.
+  EXPECT_EQ(m.at({1, 1, 0}).rgb, Color(0, 0, 0));
+  EXPECT_EQ(m.at({1, 0.75, 0}).rgb, Color(0, 1, 0));
+  EXPECT_EQ(m.at({0.6, 1, 0}).rgb, Color(2, 0, 0));
+  EXPECT_EQ(m.at({0, 0, 0}).rgb, Color(0, 0, 0));
   EXPECT_TRUE(m.can_transmit());
   EXPECT_FALSE(index_map(4, 2).can_transmit());
 }

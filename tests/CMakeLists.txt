@@ -208,6 +208,10 @@ noise_image_test(radiosity_media_on 160 120 2 42 0.4)
 # solidray's own grid, so the pictures are compared blurred by 2 pixels: 56.1 dB (mean
 # colour difference 0.10) when added, 49.2 dB unblurred; without photons 29.9 dB.
 noise_image_test(photons 160 120 2 52 0.3)
+# photons_no_image: no_image photon targets (two glass balls, a mirror): photons pass them
+# by and they shadow as without photons, as in POV-Ray (identical; 14.4 dB when solidray
+# gave the glass balls the black shadow of a refracting target).
+image_test(photons_no_image 160 120 60 0.001)
 # dispersion_photons: a dispersive glass ball's caustic with coloured fringes (photons split
 # into bands as POV-Ray's), blurred by 2 pixels: 43.6 dB, mean colour difference 0.34 when
 # added (35.3 dB and 1.42 with neither rays nor photons dispersed).

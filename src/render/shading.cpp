@@ -461,9 +461,12 @@ class Tracer {
       // With photons, a target that refracts this light's photons casts a full shadow: the
       // light it lets through arrives as photons (POV-Ray's rule; its shadow of a glass ball
       // is black but for the caustic, and filtered as without photons where the ball is no
-      // target or the light's refraction is off).
+      // target or the light's refraction is off). A no_image target is not met by photons
+      // (photon_shooting.hpp), so it filters shadow rays as without photons: POV-Ray 3.7
+      // shows its ordinary shadow there, neither a black one nor a caustic.
       constexpr std::uint8_t refracting_target = photon_flags::refraction | photon_flags::target;
       if (photons_ && (h.shape->attributes.photons & refracting_target) == refracting_target &&
+          !(h.shape->attributes.hidden_from & 1) &&
           light < scene_.lights.size() && scene_.lights[light].photon_refraction) [[unlikely]] {
         filter = Color(0.0);
         return false;

@@ -75,8 +75,13 @@ image_test(rainbow 240 180 50 0.001)
 # dispersion: prisms (7 and 3 bands) splitting white stripes into spectra, a ball of strong
 # dispersion (12 bands, total internal reflection inside, Fresnel reflection), a dispersive
 # ball inside a tinted fading dispersive slab (bands are not split again) and glass.inc's
-# I_Glass_Dispersion2 (50.9 dB when added; without dispersion 19.6 dB).
+# I_Glass_Dispersion2 (50.9 dB when added, 54.9 with the fade rule of fade_inside; without
+# dispersion 19.6 dB).
 image_test(dispersion 240 180 45 0.005)
+# fade_inside: an interior's fade dims only what a ray carries out of the faded object
+# (glowing and lit balls inside faded ones, a half-transmitting glowing ball, T_Glass1 with
+# I_Glass1); identical to POV-Ray, 31.7 dB when every colour met inside was faded.
+image_test(fade_inside 160 120 60 0.001)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)

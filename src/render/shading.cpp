@@ -166,8 +166,9 @@ class Tracer {
   // shows the background colour, opaque).
   double background_share() const { return share_; }
 
-  // The colour along a ray (not counted here: the caller counts it by kind). Inside an
-  // interior, the colour is faded over the distance to the hit.
+  // The colour along a ray (not counted here: the caller counts it by kind). An interior's
+  // fade dims only what a ray carries out of it (shade_with's transmitted ray), not what
+  // the surfaces met inside add themselves.
   Color trace(const Ray& ray, const RayState& state) {
     const std::uint32_t seen_by = state.reflected ? EmbreeScene::reflected_rays : EmbreeScene::camera_rays;
     const std::optional<Hit> hit = scene_.accel->closest_hit(ray, 0.0, infinity, EmbreeScene::HitFilter::all, seen_by);
@@ -191,10 +192,6 @@ class Tracer {
     }
     Color c = frame ? shade_parts(ray, *hit, *frame, state, known) : shade(ray, *hit, state);
     if constexpr (kAlpha) return seen_with_share(c, share_, ray, hit->t, state);
-    if (state.interiors.size > 0) {
-      const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
-      c *= interior_fade(inside, hit->t * length(ray.direction));
-    }
     if (scene_.any_media && sees_media(state)) [[unlikely]]
       c = through_media(c, ray, hit->t, state);
     if (scene_.fog_or_rainbow) [[unlikely]]
@@ -227,16 +224,10 @@ class Tracer {
     return seen_with_share(sky, clear, ray, infinity, state);
   }
 
-  // The colour c with background share `share` at ray.at(t) as the ray sees it (the fade of
-  // the interior it is in, media, fogs: shade_found's steps), the share dimmed by the same
-  // steps: by the greyscale of what each multiplies the colour behind by. share_ is set.
+  // The colour c with background share `share` at ray.at(t) as the ray sees it (media,
+  // fogs: shade_found's steps), the share dimmed by the same steps: by the greyscale of what
+  // each multiplies the colour behind by. share_ is set.
   [[gnu::noinline]] Color seen_with_share(Color c, double share, const Ray& ray, double t, const RayState& state) {
-    if (state.interiors.size > 0 && !std::isinf(t)) {
-      const Interior& inside = scene_.interiors[state.interiors.ids[state.interiors.size - 1]];
-      const Color fade = interior_fade(inside, t * length(ray.direction));
-      c *= fade;
-      share *= greyscale(fade);
-    }
     if (scene_.any_media && sees_media(state)) {
       Color passed(1.0);
       c = through_media(c, ray, t, state, &passed);
@@ -1213,21 +1204,27 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       beyond.remove(interior);
     else
       beyond.push(interior);
+    // The fade of the interior the ray leaves, over this ray's path inside it (from its
+    // start to here), dims the light it carries out — and only that: POV-Ray 3.7 (measured,
+    // tests/scenes/fade_inside.pov) fades neither what the surfaces met inside add
+    // themselves (the inner side's highlights, ambient and mirror rays) nor an object inside
+    // the faded one, whose own colour comes through undimmed.
+    const Color fade = leaving ? interior_fade(scene_.interiors[interior], hit.t * length(ray.direction)) : Color(1.0);
     if (splits) [[unlikely]]
-      return result + dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored);
+      return result + fade * dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored);
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
-      result += filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
-      if (alpha_) share_ *= greyscale(filtered);
+      result += fade * filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
+      if (alpha_) share_ *= greyscale(fade * filtered);
     } else if (deeper) {
       if (refracted) {
         const Vec3& dir = *refracted;
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
-        result += filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, dir) ? dir : -geometric_n), dir}, next);
-        if (alpha_) share_ *= greyscale(filtered);
+        result += fade * filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, dir) ? dir : -geometric_n), dir}, next);
+        if (alpha_) share_ *= greyscale(fade * filtered);
       } else {
         result += trace_mirror(weight);  // total internal reflection, added unfiltered
         share_ = 0;

@@ -710,6 +710,25 @@ Scene build_scene(const SceneDescription& desc) {
     throw InputError(camera.loc, "camera look_at is the same point as its location");
   if (!drawn_projection && camera.angle && !(*camera.angle > 0 && *camera.angle < 180))
     throw InputError(camera.loc, "camera angle must be between 0 and 180 degrees");
+  // vertical_angle (solidray's extension; POV-Ray 3.7 has no such keyword): a perspective
+  // camera's vertical field of view, a spherical camera's vertical angle (as `angle H, V`'s
+  // V, which wins when both are written); the other projections have no vertical angle that
+  // up's length could carry, so it is ignored there with a warning.
+  if (camera.vertical_angle) {
+    const Projection projection = projection_of(camera);
+    if (projection == Projection::perspective) {
+      if (!(*camera.vertical_angle > 0 && *camera.vertical_angle < 180))
+        throw InputError(camera.loc, "camera vertical_angle must be between 0 and 180 degrees");
+    } else if (projection == Projection::spherical) {
+      if (!(*camera.vertical_angle > 0 && *camera.vertical_angle <= 360))
+        throw InputError(camera.loc, "a spherical camera's vertical_angle must be above 0 and at most 360 degrees");
+    } else {
+      scene.warnings.push_back(format_diagnostic(
+          camera.loc, "warning",
+          fmt::format("vertical_angle is used by perspective and spherical cameras only; this {} camera ignores it",
+                      camera.orthographic ? "orthographic" : camera.type.value_or("perspective"))));
+    }
+  }
   scene.camera = camera_from_povray(camera);
   if (scene.camera.projection == Projection::mesh && camera.normal && camera.normal->active())
     scene.warnings.push_back(format_diagnostic(camera.loc, "warning", "a mesh_camera's rays are not perturbed by the "

@@ -52,6 +52,24 @@ TEST(Builder, HiddenObjectsAndTheirLimits) {
   EXPECT_EQ(warned, 1);
 }
 
+// vertical_angle on a camera that has no vertical angle for it is warned about; out of
+// range it is an error at the camera.
+TEST(Builder, VerticalAngleOutsidePerspectiveAndSphericalCamerasIsWarned) {
+  auto warnings_of = [](const std::string& camera) {
+    const Scene s = build_scene(parse_scene_text("test.pov", camera + "\nsphere { 0, 1 }\n", ParseOptions{}));
+    int warned = 0;
+    for (const std::string& w : s.warnings) warned += w.find("vertical_angle") != std::string::npos;
+    return warned;
+  };
+  EXPECT_EQ(warnings_of("camera { fisheye location -5*z look_at 0 vertical_angle 30 }"), 1);
+  EXPECT_EQ(warnings_of("camera { orthographic location -5*z look_at 0 vertical_angle 30 }"), 1);
+  EXPECT_EQ(warnings_of("camera { cylinder 1 location -5*z look_at 0 vertical_angle 30 }"), 1);
+  EXPECT_EQ(warnings_of("camera { spherical location -5*z look_at 0 vertical_angle 30 }"), 0);
+  EXPECT_EQ(warnings_of("camera { location -5*z look_at 0 vertical_angle 30 }"), 0);
+  EXPECT_THROW(warnings_of("camera { location -5*z look_at 0 vertical_angle 180 }"), InputError);
+  EXPECT_THROW(warnings_of("camera { spherical location -5*z look_at 0 vertical_angle 400 }"), InputError);
+}
+
 // double_illuminate [on|off] reaches the primitives that hits report: a CSG's children
 // inherit it, and a clipped object's primitive carries it under the clipping wrapper.
 TEST(Builder, DoubleIlluminateReachesEveryPrimitive) {

@@ -19,6 +19,8 @@ double omnimax_theta(double rho) {
 // The ρ where the lens looks 45° off the view: the bottom of the omnimax frame.
 constexpr double omnimax_frame_bottom = 0.5582906057151603;
 
+}  // namespace
+
 Projection projection_of(const CameraDesc& desc) {
   if (desc.orthographic) return Projection::orthographic;
   if (!desc.type) return Projection::perspective;
@@ -45,7 +47,6 @@ Projection projection_of(const CameraDesc& desc) {
   }
   return Projection::perspective;
 }
-}  // namespace
 
 Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3& up_hint, double horizontal_fov,
                                    double vertical_fov) {
@@ -137,7 +138,10 @@ Camera camera_from_povray(const CameraDesc& desc) {
   // sweep their angle directly.
   if (desc.angle && (projection == Projection::perspective || projection == Projection::orthographic))
     direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
-  if (desc.vertical_angle) up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
+  // The vertical_angle extension is a perspective camera's field of view across up (a
+  // spherical camera's vertical angle below; the other projections ignore it, warned).
+  if (desc.vertical_angle && projection == Projection::perspective)
+    up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
   if (desc.look_at) {
     const double ld = length(direction), lu = length(up), lr = length(right);
     // Left-handed only when up × direction points along right: POV-Ray takes 0 (an up
@@ -226,7 +230,7 @@ Camera camera_from_povray(const CameraDesc& desc) {
       c.up = up / lu;
       const double h = desc.angle.value_or(360.0);
       c.half_angle_h = h * std::numbers::pi / 360.0;
-      c.half_angle_v = desc.angle2.value_or(h / 2) * std::numbers::pi / 360.0;
+      c.half_angle_v = desc.angle2.value_or(desc.vertical_angle.value_or(h / 2)) * std::numbers::pi / 360.0;
       break;
     }
     case Projection::fisheye:

@@ -175,4 +175,7 @@ struct Camera {
 // rule); for a projection other than perspective it is not drawn (the builder warns).
 Camera camera_from_povray(const CameraDesc& desc);
 
+// The projection a camera description draws (perspective for an unknown type).
+Projection projection_of(const CameraDesc& desc);
+
 }  // namespace solidray

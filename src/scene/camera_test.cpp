@@ -154,6 +154,34 @@ TEST(Camera, SphericalRaysStepEquallyInLongitudeAndLatitude) {
   expect_near(narrow.ray_through(40, 0, 80, 40)->direction, {0, c, c});   // the top: 45°
 }
 
+// vertical_angle (an extension) is a spherical camera's vertical angle when `angle H, V`
+// gives none (V wins when both are written), and no other projection's: only perspective
+// cameras take it as the field of view across up.
+TEST(Camera, VerticalAngleIsASphericalCamerasVerticalAngle) {
+  CameraDesc d;
+  d.type = "spherical";
+  d.look_at = Vec3{0, 0, 1};
+  d.angle = 180;
+  d.vertical_angle = 120;
+  const double c = std::sqrt(0.5);
+  expect_near(camera_from_povray(d).ray_through(40, 0, 80, 40)->direction, {0, std::sqrt(0.75), 0.5});  // top: 60°
+  d.angle2 = 180;
+  expect_near(camera_from_povray(d).ray_through(40, 0, 80, 40)->direction, {0, 1, 0});  // angle's V wins
+  // A fisheye is not changed by it: up keeps its length.
+  CameraDesc f;
+  f.type = "fisheye";
+  f.look_at = Vec3{0, 0, 1};
+  CameraDesc g = f;
+  g.vertical_angle = 30;
+  expect_near(camera_from_povray(f).ray_through(40, 5, 80, 60)->direction,
+              camera_from_povray(g).ray_through(40, 5, 80, 60)->direction);
+  // A perspective camera's vertical field of view.
+  CameraDesc p;
+  p.look_at = Vec3{0, 0, 1};
+  p.vertical_angle = 90;
+  expect_near(camera_from_povray(p).ray_through(40, 0, 80, 60)->direction, {0, c, c});
+}
+
 // POV-Ray's other projections, against POV-Ray 3.7's own rays. Each row is a pixel of a
 // 64×48 image and two points its POV-Ray ray meets: on the unit sphere and on the sphere of
 // radius 3 around the location, read back from 16-bit renders whose colour encodes the hit

@@ -826,21 +826,23 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
 // POV-Ray) a parent's transform moves only what was attached before it. A light source in a
 // CSG block (`csg_lights`, the parent's) is attached to the parent the same way, and so are
 // the lights of a CSG child (hoisted: only the outermost CSG holds lights); a child that held
-// only lights is then no child at all (nullopt). Elsewhere (clipped_by) a light is added to
-// the scene where it stands, with a warning.
+// only lights is then no child at all (nullopt). In clipped_by and bounded_by (no
+// `csg_lights`) a light, written there or in a CSG written there, is an error, as in
+// POV-Ray 3.7 ("Illegal texture or patch in clip, bound or object pattern", also for a
+// declared light named with `object`).
+namespace {
+constexpr const char* light_in_clip_message =
+    "a light_source is not allowed in clipped_by or bounded_by (POV-Ray: \"Illegal texture or patch in clip, "
+    "bound or object pattern\")";
+}  // namespace
+
 std::optional<ObjectDesc> Parser::parse_child_object(TokenRef keyword, const ObjectDesc& parent,
                                                      CopyOnWriteVector<LightDesc>* csg_lights) {
   auto child = parse_object(keyword);
   if (!child) return std::nullopt;
   const bool moved = !parent.world_from_object.is_identity();
   if (auto* light = std::get_if<LightDesc>(&*child)) {
-    if (!csg_lights) {
-      warn_once("light in clipped_by", keyword.where(),
-                "a light_source inside clipped_by or bounded_by is not attached to the object; it is added to the "
-                "scene where it stands");
-      add_to_scene(std::move(*light));  // with its looks_like shape, if any
-      return std::nullopt;
-    }
+    if (!csg_lights) error(keyword.where(), light_in_clip_message);
     if (moved) transform_light(*light, parent.world_from_object.inverse());
     csg_lights->push_back(std::move(*light));
     return std::nullopt;
@@ -851,10 +853,8 @@ std::optional<ObjectDesc> Parser::parse_child_object(TokenRef keyword, const Obj
     for (const LightDesc& inner : csg->lights) {
       LightDesc light = inner;
       transform_light(light, object.world_from_object);  // the child's space → the parent's
-      if (csg_lights)
-        csg_lights->push_back(std::move(light));
-      else
-        add_to_scene(std::move(light));
+      if (!csg_lights) error(keyword.where(), light_in_clip_message);
+      csg_lights->push_back(std::move(light));
     }
     csg->lights = {};
     if (csg->children.empty()) return std::nullopt;  // it held only lights

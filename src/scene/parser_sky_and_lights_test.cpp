@@ -322,5 +322,25 @@ TEST(Lights, AreaLightWithoutSamplesIsAnErrorWithItsPosition) {
   }
 }
 
+// POV-Ray 3.7 refuses a light in clipped_by or bounded_by ("Illegal texture or patch in
+// clip, bound or object pattern"), written there, in a CSG there or named by `object`; so
+// does solidray, at the object that holds it.
+TEST(Lights, ALightInClippedByOrBoundedByIsAnError) {
+  for (const char* text : {
+           "sphere { 0, 1\n  clipped_by { light_source { <0, 5, 0> rgb 1 } } }",
+           "sphere { 0, 1\n  bounded_by { box { -2, 2 } light_source { <0, 5, 0> rgb 1 } } }",
+           "sphere { 0, 1\n  clipped_by { union { box { -2, 2 } light_source { <0, 5, 0> rgb 1 } } } }",
+           "#declare L = light_source { <0, 5, 0> rgb 1 }\nsphere { 0, 1 bounded_by { object { L } } }",
+       }) {
+    try {
+      parse(text);
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.loc().line, 2u) << text;
+      EXPECT_NE(std::string(e.what()).find("not allowed in clipped_by or bounded_by"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace solidray

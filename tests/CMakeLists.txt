@@ -507,6 +507,9 @@ image_test(image_map 320 240 40 0.005)
 # edges u = 1, v = 1 read the first column and bottom row. 21.8 dB before (the last column
 # and row were read there), identical after.
 image_test(image_map_edges 64 32 60 0.001)
+# orthographic_rounding: an orthographic camera at 72x54 whose pixel centres lie exactly on
+# texel corners; its ray starts rounded as POV-Ray's: 13.4 dB before, identical after.
+image_test(orthographic_rounding 72 54 60 0.001)
 # templates: meshmaker.inc's p_Lathe (a spline called in a function body, u and v the
 # parameters) and Coons patch (#while (J <= 1) stepping by 1/50, which needs POV-Ray's 1e-10
 # tolerance of <=): 89.3 dB, two pixels one or two steps apart, when added.

@@ -67,8 +67,17 @@ std::optional<Ray> Camera::projected_ray(double px, double py, int width, int he
   switch (projection) {
     case Projection::perspective:
       return Ray{eye, normalize(view + sx * right + sy * up)};
-    case Projection::orthographic:
-      return Ray{eye + sx * right + sy * up, view};
+    case Projection::orthographic: {
+      // sx·right + sy·up, computed as (px − W/2)·(2·right/W) + (H/2 − py)·(2·up/H): the
+      // same point, rounded as POV-Ray 3.7 rounds it (measured: pixel centres that should
+      // land exactly on image-map texel boundaries land on the same side as POV-Ray's, and
+      // exactly on them whenever the pixel's width in scene units is a binary fraction;
+      // 2p/W − 1 lands a rounding below for W = 72 or 100).
+      auto step = [](const Vec3& half_axis, int n) {
+        return Vec3(2 * half_axis.x / n, 2 * half_axis.y / n, 2 * half_axis.z / n);
+      };
+      return Ray{eye + (px - 0.5 * width) * step(right, width) + (0.5 * height - py) * step(up, height), view};
+    }
     case Projection::spherical: {
       const double a = sx * half_angle_h, b = sy * half_angle_v;
       const Vec3 around = std::sin(a) * right + std::cos(a) * view;  // right and up are unit here

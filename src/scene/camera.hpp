@@ -151,11 +151,6 @@ struct Camera {
       out.direction = normalize(view + sx * right + sy * up);
       return true;
     }
-    if (projection == Projection::orthographic) {
-      out.origin = eye + sx * right + sy * up;
-      out.direction = view;
-      return true;
-    }
     const std::optional<Ray> ray = projected_ray(px, py, width, height);
     if (!ray) return false;
     out = *ray;
@@ -163,8 +158,8 @@ struct Camera {
   }
 
  private:
-  // The other projections' ray through (px, py), out of line: the perspective and
-  // orthographic paths above stay as short as they were.
+  // The other projections' ray through (px, py), out of line: the perspective path above
+  // stays as short as it was (the orthographic one is here for its rounding, camera.cpp).
   std::optional<Ray> projected_ray(double px, double py, int width, int height) const;
 };
 

@@ -154,6 +154,23 @@ TEST(Camera, SphericalRaysStepEquallyInLongitudeAndLatitude) {
   expect_near(narrow.ray_through(40, 0, 80, 40)->direction, {0, c, c});   // the top: 45°
 }
 
+// An orthographic ray starts at location + (px − W/2)·(R/W) + (H/2 − py)·(U/H), rounded
+// as POV-Ray 3.7 rounds it: exact here, where the pixel is 1/16 wide (2·px/W − 1 gave
+// 0.7499999999999998 for the centre of column 16 of 72).
+TEST(Camera, OrthographicRayStartsAreRoundedAsPovRays) {
+  CameraDesc d;
+  d.orthographic = true;
+  d.location = {1.96875, 0.46875, -1};
+  d.right = {4.5, 0, 0};
+  d.up = {0, 1.5, 0};
+  d.had_right = d.had_up = true;
+  const Camera cam = camera_from_povray(d);
+  const Ray r = *cam.ray_through(16.5, 15.5, 72, 24);
+  EXPECT_EQ(r.origin.x, 0.75);
+  EXPECT_EQ(r.origin.y, 0.25);
+  EXPECT_EQ(r.origin.z, -1);
+}
+
 // vertical_angle (an extension) is a spherical camera's vertical angle when `angle H, V`
 // gives none (V wins when both are written), and no other projection's: only perspective
 // cameras take it as the field of view across up.

@@ -80,7 +80,8 @@ image_test(rainbow 240 180 50 0.001)
 image_test(dispersion 240 180 45 0.005)
 # fade_inside: an interior's fade dims only what a ray carries out of the faded object
 # (glowing and lit balls inside faded ones, a half-transmitting glowing ball, T_Glass1 with
-# I_Glass1); identical to POV-Ray, 31.7 dB when every colour met inside was faded.
+# I_Glass1, a fade_distance without fade_power); identical to POV-Ray, 29.1 dB when every
+# colour met inside was faded and fade_power 0 did nothing.
 image_test(fade_inside 160 120 60 0.001)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).

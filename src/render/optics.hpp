@@ -98,6 +98,18 @@ inline Color interior_fade(const Interior& interior, double distance) {
   return fc + (Color(1.0) - fc) * s;
 }
 
+// What a ray carries out of a faded interior after `distance` inside it (shading's exit
+// fade). As interior_fade, except that a fade_distance with fade_power 0 (not written)
+// still fades: POV-Ray 3.7 lets fade_color + (1 − fade_color)/(1 + (d/D)⁰) = (1 +
+// fade_color)/2 through at every exit, whatever the distance (measured: rgb 0.5 behind a
+// ball comes through as 0.25 for D = 0.1, 1 and 10; fade_color <1, 0.5, 0> lets <1, 0.75,
+// 0.5> through). Its shadow rays are not faded so (fade_power 0 shadows as no fade).
+inline Color interior_exit_fade(const Interior& interior, double distance) {
+  if (interior.fade_power == 0 && std::abs(interior.fade_distance) > 1e-10)
+    return (Color(1.0) + interior.fade_color) * 0.5;
+  return interior_fade(interior, distance);
+}
+
 // A light's distance attenuation: 2 / (1 + (d/D)^P) when fade_power P > 0 and D ≠ 0.
 inline double light_fade(const Light& light, double distance) {
   if (!(light.fade_power > 0) || light.fade_distance == 0) return 1.0;

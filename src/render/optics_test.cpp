@@ -107,6 +107,25 @@ TEST(Optics, InteriorFadePolynomialAndExponential) {
   EXPECT_NEAR(interior_fade(i, 3.0).b, 1.0, 1e-12);
 }
 
+// A fade_distance without a fade_power halves what leaves the interior (towards fade_color),
+// whatever the distance, as POV-Ray 3.7 renders it; interior_fade (shadow rays, photons)
+// does not fade then.
+TEST(Optics, ExitFadeWithFadePowerZeroIsHalfWayToFadeColor) {
+  Interior i;
+  EXPECT_EQ(interior_exit_fade(i, 5.0), Color(1.0));  // no fade_distance: no fade
+  i.fade_distance = 1;
+  i.fade_color = Color(1, 0.5, 0);
+  for (double d : {0.01, 1.0, 100.0}) {
+    const Color c = interior_exit_fade(i, d);
+    EXPECT_NEAR(c.r, 1.0, 1e-12);
+    EXPECT_NEAR(c.g, 0.75, 1e-12);
+    EXPECT_NEAR(c.b, 0.5, 1e-12);
+  }
+  EXPECT_EQ(interior_fade(i, 1.0), Color(1.0));
+  i.fade_power = 2;
+  EXPECT_EQ(interior_exit_fade(i, 1.0), interior_fade(i, 1.0));
+}
+
 TEST(Optics, LightFade) {
   Light l;
   EXPECT_EQ(light_fade(l, 100), 1.0);

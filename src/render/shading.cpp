@@ -1209,7 +1209,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // tests/scenes/fade_inside.pov) fades neither what the surfaces met inside add
     // themselves (the inner side's highlights, ambient and mirror rays) nor an object inside
     // the faded one, whose own colour comes through undimmed.
-    const Color fade = leaving ? interior_fade(scene_.interiors[interior], hit.t * length(ray.direction)) : Color(1.0);
+    const Color fade = leaving ? interior_exit_fade(scene_.interiors[interior], hit.t * length(ray.direction)) : Color(1.0);
     if (splits) [[unlikely]]
       return result + fade * dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored);
     if (eta == 1.0) {

@@ -75,8 +75,14 @@ image_test(rainbow 240 180 50 0.001)
 # dispersion: prisms (7 and 3 bands) splitting white stripes into spectra, a ball of strong
 # dispersion (12 bands, total internal reflection inside, Fresnel reflection), a dispersive
 # ball inside a tinted fading dispersive slab (bands are not split again) and glass.inc's
-# I_Glass_Dispersion2 (50.9 dB when added; without dispersion 19.6 dB).
+# I_Glass_Dispersion2 (50.9 dB when added, 54.9 with the fade rule of fade_inside; without
+# dispersion 19.6 dB).
 image_test(dispersion 240 180 45 0.005)
+# fade_inside: an interior's fade dims only what a ray carries out of the faded object
+# (glowing and lit balls inside faded ones, a half-transmitting glowing ball, T_Glass1 with
+# I_Glass1, a fade_distance without fade_power); identical to POV-Ray, 29.1 dB when every
+# colour met inside was faded and fade_power 0 did nothing.
+image_test(fade_inside 160 120 60 0.001)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)
@@ -215,6 +221,10 @@ noise_image_test(radiosity_media_on 160 120 2 42 0.4)
 # solidray's own grid, so the pictures are compared blurred by 2 pixels: 56.1 dB (mean
 # colour difference 0.10) when added, 49.2 dB unblurred; without photons 29.9 dB.
 noise_image_test(photons 160 120 2 52 0.3)
+# photons_no_image: no_image photon targets (two glass balls, a mirror): photons pass them
+# by and they shadow as without photons, as in POV-Ray (identical; 14.4 dB when solidray
+# gave the glass balls the black shadow of a refracting target).
+image_test(photons_no_image 160 120 60 0.001)
 # dispersion_photons: a dispersive glass ball's caustic with coloured fringes (photons split
 # into bands as POV-Ray's), blurred by 2 pixels: 43.6 dB, mean colour difference 0.34 when
 # added (35.3 dB and 1.42 with neither rays nor photons dispersed).
@@ -515,6 +525,14 @@ set_tests_properties(language.povray_examples_parse PROPERTIES SKIP_RETURN_CODE 
 # cylindrical maps of a small PNG (tests/scenes/make_image_map_png.py); identical to POV-Ray
 # when added.
 image_test(image_map 320 240 40 0.005)
+# Image pixels whose edges fall exactly on render pixel centres (image_map, image_pattern,
+# bump_map; once, planar): a boundary takes the pixel right of / above it, and a once image's
+# edges u = 1, v = 1 read the first column and bottom row. 21.8 dB before (the last column
+# and row were read there), identical after.
+image_test(image_map_edges 64 32 60 0.001)
+# orthographic_rounding: an orthographic camera at 72x54 whose pixel centres lie exactly on
+# texel corners; its ray starts rounded as POV-Ray's: 13.4 dB before, identical after.
+image_test(orthographic_rounding 72 54 60 0.001)
 # templates: meshmaker.inc's p_Lathe (a spline called in a function body, u and v the
 # parameters) and Coons patch (#while (J <= 1) stepping by 1/50, which needs POV-Ray's 1e-10
 # tolerance of <=): 89.3 dB, two pixels one or two steps apart, when added.

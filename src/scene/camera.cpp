@@ -19,6 +19,8 @@ double omnimax_theta(double rho) {
 // The ρ where the lens looks 45° off the view: the bottom of the omnimax frame.
 constexpr double omnimax_frame_bottom = 0.5582906057151603;
 
+}  // namespace
+
 Projection projection_of(const CameraDesc& desc) {
   if (desc.orthographic) return Projection::orthographic;
   if (!desc.type) return Projection::perspective;
@@ -45,7 +47,6 @@ Projection projection_of(const CameraDesc& desc) {
   }
   return Projection::perspective;
 }
-}  // namespace
 
 Camera Camera::from_fields_of_view(const Vec3& eye, const Vec3& view, const Vec3& up_hint, double horizontal_fov,
                                    double vertical_fov) {
@@ -66,8 +67,17 @@ std::optional<Ray> Camera::projected_ray(double px, double py, int width, int he
   switch (projection) {
     case Projection::perspective:
       return Ray{eye, normalize(view + sx * right + sy * up)};
-    case Projection::orthographic:
-      return Ray{eye + sx * right + sy * up, view};
+    case Projection::orthographic: {
+      // sx·right + sy·up, computed as (px − W/2)·(2·right/W) + (H/2 − py)·(2·up/H): the
+      // same point, rounded as POV-Ray 3.7 rounds it (measured: pixel centres that should
+      // land exactly on image-map texel boundaries land on the same side as POV-Ray's, and
+      // exactly on them whenever the pixel's width in scene units is a binary fraction;
+      // 2p/W − 1 lands a rounding below for W = 72 or 100).
+      auto step = [](const Vec3& half_axis, int n) {
+        return Vec3(2 * half_axis.x / n, 2 * half_axis.y / n, 2 * half_axis.z / n);
+      };
+      return Ray{eye + (px - 0.5 * width) * step(right, width) + (0.5 * height - py) * step(up, height), view};
+    }
     case Projection::spherical: {
       const double a = sx * half_angle_h, b = sy * half_angle_v;
       const Vec3 around = std::sin(a) * right + std::cos(a) * view;  // right and up are unit here
@@ -137,7 +147,10 @@ Camera camera_from_povray(const CameraDesc& desc) {
   // sweep their angle directly.
   if (desc.angle && (projection == Projection::perspective || projection == Projection::orthographic))
     direction = normalize(direction) * (0.5 * length(right) / tan_half_degrees(*desc.angle));
-  if (desc.vertical_angle) up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
+  // The vertical_angle extension is a perspective camera's field of view across up (a
+  // spherical camera's vertical angle below; the other projections ignore it, warned).
+  if (desc.vertical_angle && projection == Projection::perspective)
+    up = normalize(up) * (2.0 * length(direction) * tan_half_degrees(*desc.vertical_angle));
   if (desc.look_at) {
     const double ld = length(direction), lu = length(up), lr = length(right);
     // Left-handed only when up × direction points along right: POV-Ray takes 0 (an up
@@ -226,7 +239,7 @@ Camera camera_from_povray(const CameraDesc& desc) {
       c.up = up / lu;
       const double h = desc.angle.value_or(360.0);
       c.half_angle_h = h * std::numbers::pi / 360.0;
-      c.half_angle_v = desc.angle2.value_or(h / 2) * std::numbers::pi / 360.0;
+      c.half_angle_v = desc.angle2.value_or(desc.vertical_angle.value_or(h / 2)) * std::numbers::pi / 360.0;
       break;
     }
     case Projection::fisheye:

@@ -151,11 +151,6 @@ struct Camera {
       out.direction = normalize(view + sx * right + sy * up);
       return true;
     }
-    if (projection == Projection::orthographic) {
-      out.origin = eye + sx * right + sy * up;
-      out.direction = view;
-      return true;
-    }
     const std::optional<Ray> ray = projected_ray(px, py, width, height);
     if (!ray) return false;
     out = *ray;
@@ -163,8 +158,8 @@ struct Camera {
   }
 
  private:
-  // The other projections' ray through (px, py), out of line: the perspective and
-  // orthographic paths above stay as short as they were.
+  // The other projections' ray through (px, py), out of line: the perspective path above
+  // stays as short as it was (the orthographic one is here for its rounding, camera.cpp).
   std::optional<Ray> projected_ray(double px, double py, int width, int height) const;
 };
 
@@ -174,5 +169,8 @@ struct Camera {
 // Focal blur is set up when the aperture is not 0 and blur_samples is given (POV-Ray's
 // rule); for a projection other than perspective it is not drawn (the builder warns).
 Camera camera_from_povray(const CameraDesc& desc);
+
+// The projection a camera description draws (perspective for an unknown type).
+Projection projection_of(const CameraDesc& desc);
 
 }  // namespace solidray

@@ -154,6 +154,51 @@ TEST(Camera, SphericalRaysStepEquallyInLongitudeAndLatitude) {
   expect_near(narrow.ray_through(40, 0, 80, 40)->direction, {0, c, c});   // the top: 45°
 }
 
+// An orthographic ray starts at location + (px − W/2)·(R/W) + (H/2 − py)·(U/H), rounded
+// as POV-Ray 3.7 rounds it: exact here, where the pixel is 1/16 wide (2·px/W − 1 gave
+// 0.7499999999999998 for the centre of column 16 of 72).
+TEST(Camera, OrthographicRayStartsAreRoundedAsPovRays) {
+  CameraDesc d;
+  d.orthographic = true;
+  d.location = {1.96875, 0.46875, -1};
+  d.right = {4.5, 0, 0};
+  d.up = {0, 1.5, 0};
+  d.had_right = d.had_up = true;
+  const Camera cam = camera_from_povray(d);
+  const Ray r = *cam.ray_through(16.5, 15.5, 72, 24);
+  EXPECT_EQ(r.origin.x, 0.75);
+  EXPECT_EQ(r.origin.y, 0.25);
+  EXPECT_EQ(r.origin.z, -1);
+}
+
+// vertical_angle (an extension) is a spherical camera's vertical angle when `angle H, V`
+// gives none (V wins when both are written), and no other projection's: only perspective
+// cameras take it as the field of view across up.
+TEST(Camera, VerticalAngleIsASphericalCamerasVerticalAngle) {
+  CameraDesc d;
+  d.type = "spherical";
+  d.look_at = Vec3{0, 0, 1};
+  d.angle = 180;
+  d.vertical_angle = 120;
+  const double c = std::sqrt(0.5);
+  expect_near(camera_from_povray(d).ray_through(40, 0, 80, 40)->direction, {0, std::sqrt(0.75), 0.5});  // top: 60°
+  d.angle2 = 180;
+  expect_near(camera_from_povray(d).ray_through(40, 0, 80, 40)->direction, {0, 1, 0});  // angle's V wins
+  // A fisheye is not changed by it: up keeps its length.
+  CameraDesc f;
+  f.type = "fisheye";
+  f.look_at = Vec3{0, 0, 1};
+  CameraDesc g = f;
+  g.vertical_angle = 30;
+  expect_near(camera_from_povray(f).ray_through(40, 5, 80, 60)->direction,
+              camera_from_povray(g).ray_through(40, 5, 80, 60)->direction);
+  // A perspective camera's vertical field of view.
+  CameraDesc p;
+  p.look_at = Vec3{0, 0, 1};
+  p.vertical_angle = 90;
+  expect_near(camera_from_povray(p).ray_through(40, 0, 80, 60)->direction, {0, c, c});
+}
+
 // POV-Ray's other projections, against POV-Ray 3.7's own rays. Each row is a pixel of a
 // 64×48 image and two points its POV-Ray ray meets: on the unit sphere and on the sphere of
 // radius 3 around the location, read back from 16-bit renders whose colour encodes the hit

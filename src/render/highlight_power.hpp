@@ -12,7 +12,7 @@
 
 namespace solidray {
 
-inline double highlight_power(double x, double e) {
+[[gnu::always_inline]] inline double highlight_power(double x, double e) {
   // Within [1, 1024] the conversion truncates exactly, so `e` is an integer iff it survives
   // the round trip (the same test as e == floor(e), without floor's rounding sequence).
   if (e >= 1 && e <= 1024 && e == static_cast<double>(static_cast<unsigned>(e)) && x > 0 && x <= 1) {

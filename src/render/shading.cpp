@@ -1062,7 +1062,6 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const double front_diffuse = subsurface ? 0.0 : finish.diffuse;
   const Vec3& from = frame.from;  // where mirror rays leave (shadow rays: shadow_origin)
   const Vec3 reflected = d - 2.0 * dot(d, n) * n;  // the mirror direction of the eye ray
-  const Vec3 mirrored = mirror_direction(d, n, geometric_n);  // where mirror rays go
   // Per light, but the same for all: the Blinn exponent (the light count, read once, as
   // the loop's stores could alias it for the compiler).
   const double specular_exponent = finish.specular > 0 ? 1.0 / finish.roughness : 0.0;
@@ -1225,6 +1224,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   const bool deeper = state.level < scene_.max_trace_level;
 
+  // Where the mirror rays of the top layer go: found only where one is traced.
+  auto mirrored = [&] { return mirror_direction(d, n, geometric_n); };
   auto trace_mirror = [&](double weight, const Vec3& direction) {
     ++counters_.reflected;
     RayState next{state.level + 1, weight, state.interiors, true, state.radiosity_depth, state.spectral_band};
@@ -1263,7 +1264,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     const double weight = mirror_weight(finish, refl);
     if constexpr (!kLayered) {
       if (weight >= scene_.adc_bailout) {
-        Color c = trace_mirror(weight, mirrored);
+        Color c = trace_mirror(weight, mirrored());
         if (finish.reflection_exponent != 1.0) c = exponentiated(c, finish.reflection_exponent);
         result += refl * c;
       }
@@ -1295,7 +1296,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         strongest = std::max(strongest, w);
       }
       if (strongest > 0) {
-        const Color c = trace_mirror(strongest, mirrored);
+        const Color c = trace_mirror(strongest, mirrored());
         if (weight >= scene_.adc_bailout) result += refl * exponentiated(c, finish.reflection_exponent);
         for (std::size_t k = 0; k < lower_count; ++k)
           if (passing >> k & 1u) result += shares[k] * exponentiated(c, lower_layers->layer[k].finish->reflection_exponent);
@@ -1319,7 +1320,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // the faded one, whose own colour comes through undimmed.
     const Color fade = leaving ? interior_exit_fade(scene_.interiors[interior], hit.t * length(ray.direction)) : Color(1.0);
     if (splits) [[unlikely]]
-      return result + fade * dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored);
+      return result + fade * dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored());
     if (eta == 1.0) {
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
@@ -1334,7 +1335,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         result += fade * filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, dir) ? dir : -geometric_n), dir}, next);
         if (alpha_) share_ *= greyscale(fade * filtered);
       } else {
-        result += trace_mirror(weight, mirrored);  // total internal reflection, added unfiltered
+        result += trace_mirror(weight, mirrored());  // total internal reflection, added unfiltered
         share_ = 0;
       }
     }

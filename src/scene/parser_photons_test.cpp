@@ -13,12 +13,6 @@
 namespace solidray {
 namespace {
 
-std::size_t warnings_with(const SceneDescription& d, const std::string& text) {
-  std::size_t n = 0;
-  for (const std::string& w : d.warnings) n += contains(w, text);
-  return n;
-}
-
 TEST(PhotonSettings, DefaultsAndEverySetting) {
   EXPECT_FALSE(parse("global_settings { assumed_gamma 1 }").photons);
   const auto d = parse("global_settings { photons { spacing 0.05 } }");

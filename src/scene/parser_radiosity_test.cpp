@@ -11,12 +11,6 @@
 namespace solidray {
 namespace {
 
-std::size_t warnings_with(const SceneDescription& d, const std::string& text) {
-  std::size_t n = 0;
-  for (const std::string& w : d.warnings) n += contains(w, text);
-  return n;
-}
-
 TEST(RadiositySettings, AbsentIsOffAnEmptyBlockHasPovRaysDefaults) {
   EXPECT_FALSE(parse("global_settings { assumed_gamma 1 }").radiosity);
   const auto d = parse("global_settings { radiosity { } }");

@@ -31,4 +31,11 @@ inline bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
 
+// How many of the scene's warnings mention `text`.
+inline std::size_t warnings_with(const SceneDescription& d, const std::string& text) {
+  std::size_t n = 0;
+  for (const std::string& w : d.warnings) n += contains(w, text);
+  return n;
+}
+
 }  // namespace solidray

@@ -16,4 +16,5 @@ solidray_add_tests(core_test solidray_core
   polynomial_roots_test.cpp
   error_test.cpp
   huge_pages_test.cpp
-  float_rounding_test.cpp)
+  float_rounding_test.cpp
+  small_sort_test.cpp)

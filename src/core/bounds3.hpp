@@ -60,4 +60,7 @@ inline Bounds3 united(Bounds3 a, const Bounds3& b) {
   return a;
 }
 
+// The common part of two boxes (empty, lo > hi somewhere, when they do not overlap).
+inline Bounds3 overlap(const Bounds3& a, const Bounds3& b) { return {max(a.lo, b.lo), min(a.hi, b.hi)}; }
+
 }  // namespace solidray

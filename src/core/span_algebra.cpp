@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/small_sort.hpp"
+
 namespace solidray {
 
 void append_span(SpanList& out, std::size_t first, const Span& s) {
@@ -88,15 +90,9 @@ void unite_in_place(SpanList& spans, std::size_t first) {
   const auto begin = spans.begin() + static_cast<std::ptrdiff_t>(first);
   const auto by_entry = [](const Span& x, const Span& y) { return x.enter.t < y.enter.t; };
   if (spans.end() - begin <= 16) {
-    // The few spans of a typical query (the cutters near a ray): an insertion sort inline,
-    // without std::sort's calls. It is stable, as std::sort is on ranges this short (it
-    // then does only its own insertion sort), so equal entries keep the same order.
-    for (auto i = begin + (begin != spans.end() ? 1 : 0); i < spans.end(); ++i) {
-      const Span s = *i;
-      auto j = i;
-      for (; j > begin && by_entry(s, *(j - 1)); --j) *j = *(j - 1);
-      *j = s;
-    }
+    // The few spans of a typical query (the cutters near a ray), sorted inline without
+    // std::sort's calls; equal entries keep their order either way (core/small_sort.hpp).
+    sort_small(begin, spans.end(), by_entry);
   } else {
     std::sort(begin, spans.end(), by_entry);
   }

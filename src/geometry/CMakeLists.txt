@@ -31,6 +31,7 @@ add_library(solidray_geometry
   csg.cpp
   operand_bvh.cpp
   clipped.cpp
+  bounded.cpp
   mesh.cpp)
 target_link_libraries(solidray_geometry PUBLIC solidray_core)
 
@@ -65,4 +66,5 @@ solidray_add_tests(geometry_test solidray_geometry
   csg_test.cpp
   operand_bvh_test.cpp
   clipped_test.cpp
+  bounded_test.cpp
   mesh_test.cpp)

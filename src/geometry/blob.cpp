@@ -90,16 +90,58 @@ Bounds3 Blob::bounds() const {
   return world_from_object().bounds(b);
 }
 
+double Blob::contribution(const Prepared& p, const Vec3& point) {
+  const Vec3 q = p.moved ? p.c.placement.inverse_point(point) : point;
+  Vec3 w = q - p.c.a;
+  if (p.c.cylinder) w -= p.axis_unit * std::clamp(dot(w, p.axis_unit), 0.0, p.length);
+  const double u = 1 - dot(w, w) / (p.c.radius * p.c.radius);
+  return u > 0 ? p.c.strength * u * u : 0.0;
+}
+
 double Blob::field(const Vec3& point) const {
   double sum = 0;
-  for (const Prepared& p : parts_) {
-    const Vec3 q = p.moved ? p.c.placement.inverse_point(point) : point;
-    Vec3 w = q - p.c.a;
-    if (p.c.cylinder) w -= p.axis_unit * std::clamp(dot(w, p.axis_unit), 0.0, p.length);
-    const double u = 1 - dot(w, w) / (p.c.radius * p.c.radius);
-    if (u > 0) sum += p.c.strength * u * u;
-  }
+  for (const Prepared& p : parts_) sum += contribution(p, point);
   return sum;
+}
+
+Shape::PartMaterials Blob::part_materials(const Ray& ray, const Hit& hit) const {
+  PartMaterials out;
+  out.material[0] = attributes.material;
+  out.count = 1;
+  if (materials_.size() != parts_.size()) return out;
+  const Vec3 p = object_ray(ray).at(hit.t);
+  out.count = 0;
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const double share = std::abs(contribution(parts_[k], p));
+    if (!(share > 0)) continue;
+    const std::uint32_t m = materials_[k] == own_material ? attributes.material : materials_[k];
+    int slot = 0;
+    while (slot < out.count && out.material[slot] != m) ++slot;
+    if (slot < out.count) {
+      out.weight[slot] += share;
+    } else if (out.count < PartMaterials::capacity) {
+      out.material[out.count] = m;
+      out.weight[out.count++] = share;
+    } else {  // full: the smallest share gives way to a larger one
+      int smallest = 0;
+      for (int i = 1; i < out.count; ++i)
+        if (out.weight[i] < out.weight[smallest]) smallest = i;
+      if (share > out.weight[smallest]) {
+        out.material[smallest] = m;
+        out.weight[smallest] = share;
+      }
+    }
+  }
+  if (out.count == 0) {  // (a hit is within some component's reach; rounding aside)
+    out.material[0] = attributes.material;
+    out.weight[0] = 1;
+    out.count = 1;
+    return out;
+  }
+  double kept = 0;
+  for (int i = 0; i < out.count; ++i) kept += out.weight[i];
+  for (int i = 0; i < out.count; ++i) out.weight[i] /= kept;
+  return out;
 }
 
 Vec3 Blob::field_gradient(const Vec3& point) const {

@@ -22,6 +22,14 @@ namespace solidray {
 // form, or Sturm sequences with `sturm`) in a variable local to the piece, with the origin
 // moved to its start and the direction normalised, so the roots are O(1). The normal is
 // −∇(field).
+//
+// Components may have textures of their own (set_component_materials). POV-Ray 3.7 then
+// shades the point with each texture the point is within reach of, and blends the colours
+// by the components' shares |S·(1 − d²/R²)²| of the field there (negative components count
+// by their magnitude; components without a texture bring the blob's own). Measured on
+// 16-bit renders of overlapping red/blue/green spheres with ambient-only finishes: the
+// colour follows these weights to within 0.003 (linear), and a diffuse-only part is lit on
+// its own before the blend (not one blended finish). part_materials() gives them.
 class Blob final : public TransformedShape {
  public:
   struct Component {
@@ -40,6 +48,17 @@ class Blob final : public TransformedShape {
   Bounds3 bounds() const override;
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
 
+  // The components' materials, one per component in order: own_material for a component
+  // without a texture of its own (it shows attributes.material, the blob's). The builder sets
+  // them together with attributes.part_materials.
+  static constexpr std::uint32_t own_material = ~std::uint32_t(0);
+  void set_component_materials(std::vector<std::uint32_t> materials) { materials_ = std::move(materials); }
+  // The materials at the hit, weighted by the components' shares of the field there
+  // (|strength × falloff| of each component within reach, the shares of components with the
+  // same material summed). Where more than PartMaterials::capacity materials meet, the
+  // largest shares are kept and renormalised.
+  PartMaterials part_materials(const Ray& ray, const Hit& hit) const override;
+
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
   bool object_inside(const Vec3& p) const override;
@@ -52,6 +71,8 @@ class Blob final : public TransformedShape {
     Vec3 axis_unit;      // cylinders: (b − a)/|b − a|
     double length = 0;   // cylinders: |b − a|
   };
+  // One component's signed term S·(1 − d²/R²)² of the field at a blob-space point (0 out of reach).
+  static double contribution(const Prepared& p, const Vec3& point);
   // The summed field at a blob-space point, and its gradient.
   double field(const Vec3& p) const;
   Vec3 field_gradient(const Vec3& p) const;
@@ -59,6 +80,7 @@ class Blob final : public TransformedShape {
   void crossings(const Ray& r, std::vector<double>& t) const;
 
   std::vector<Prepared> parts_;
+  std::vector<std::uint32_t> materials_;  // per component (set_component_materials); empty: none
   double threshold_;
   bool sturm_;
 };

@@ -13,13 +13,15 @@ Clipped::Clipped(std::unique_ptr<Shape> shape, std::vector<std::unique_ptr<Shape
   if (clips.empty()) throw std::invalid_argument("clipped_by needs at least one clipping shape");
   clip_region_ = std::make_unique<Csg>(CsgOperation::intersection, std::move(clips));
   if (clip_region_->children().size() == 1) single_clip_ = csg_detail::Operand(clip_region_->children().front().get());
-  const Bounds3 a = shape_->bounds(), b = clip_region_->bounds();
-  bounds_ = {max(a.lo, b.lo), min(a.hi, b.hi)};
-  if (bounds_.empty()) bounds_ = Bounds3{};
   // The region's spans lie in its box; the body's may reach beyond its bounds (a disc).
-  const Bounds3 s = shape_->solid_bounds();
-  solid_bounds_ = {max(s.lo, b.lo), min(s.hi, b.hi)};
+  // Within the region's box the body's solid may be bounded where the body alone is not
+  // (a hyperboloid clipped by two planes, Shape::solid_bounds_within), and its surface lies
+  // in its solid's box.
+  const Bounds3 b = clip_region_->bounds();
+  solid_bounds_ = shape_->solid_bounds_within(b);
   if (solid_bounds_.empty()) solid_bounds_ = Bounds3{};
+  bounds_ = overlap(overlap(shape_->bounds(), b), solid_bounds_);
+  if (bounds_.empty()) bounds_ = Bounds3{};
 }
 
 void Clipped::window_spans(const Ray& ray, double t0, double t1, SpanList& out) const {

@@ -8,7 +8,9 @@
 #include <random>
 
 #include "core/span_algebra.hpp"
+#include "geometry/bounds_properties.hpp"
 #include "geometry/plane.hpp"
+#include "geometry/quadric.hpp"
 #include "geometry/sphere.hpp"
 
 namespace solidray {
@@ -158,6 +160,18 @@ TEST(Clipped, SpansInsideAndHitsAgreeOnRandomRays) {
     EXPECT_NEAR(dot(band->normal(ray, *hit), p), 1, 1e-9);
   }
   EXPECT_GT(hits, 500);
+}
+
+// A hyperboloid (unbounded) clipped by two planes is finite across them — its box within
+// the planes' slab — and still holds all of its clipped surface.
+TEST(Clipped, AHyperboloidBetweenTwoPlanesIsBounded) {
+  const Clipped neck(std::make_unique<Quadric>(Vec3(1, -1, 1), Vec3(0), Vec3(0), -1),
+                     testing::owned(std::make_unique<Plane>(Vec3(0, 1, 0), 1), std::make_unique<Plane>(Vec3(0, -1, 0), 2)));
+  const Bounds3 b = neck.bounds();
+  ASSERT_TRUE(b.is_finite());
+  EXPECT_NEAR(b.hi.x, std::sqrt(5.0), 1e-8);  // at y = −2
+  EXPECT_NEAR(b.lo.z, -std::sqrt(5.0), 1e-8);
+  EXPECT_GT(testing::check_bounds_hold_the_solid(neck, {Vec3(-3), Vec3(3)}, 17), 500);
 }
 
 }  // namespace

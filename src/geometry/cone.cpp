@@ -81,8 +81,18 @@ bool Cone::solid_span(const Ray& r, SpanEnd& enter, SpanEnd& exit) const {
 
 std::optional<Hit> Cone::intersect(const Ray& ray, double t_min, double t_max) const {
   SpanEnd enter, exit;
-  if (!solid_span(object_ray(ray), enter, exit)) return std::nullopt;
-  return nearest_surface_end(this, enter, exit, t_min, t_max);
+  const Ray r = object_ray(ray);
+  if (!solid_span(r, enter, exit)) return std::nullopt;
+  // POV-Ray 3.7 drops a cone's crossings farther than pov_max_distance from the ray's start
+  // as measured in its own unit cone: the larger radius across, and along the axis the
+  // distance from the wide end to the apex, length/|slope| (the length if the radii are
+  // equal). Measured: cone { 0, 1, 2z, 0.5 } is hit along its axis up to 4e7, not 1e7.
+  auto hit = nearest_surface_end(this, enter, exit, t_min, t_max);
+  if (!hit) return hit;
+  const double axial = slope_ != 0 ? std::abs(slope_) : 1.0;
+  const Ray unit_cone{r.origin, {r.direction.x, r.direction.y, r.direction.z * axial}};
+  if (beyond_reach(pov_max_distance * pov_max_distance, unit_cone, hit->t)) return std::nullopt;
+  return hit;
 }
 
 void Cone::object_spans(const Ray& r, SpanList& out) const {

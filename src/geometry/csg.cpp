@@ -33,17 +33,21 @@ Csg::Csg(CsgOperation operation, std::vector<std::unique_ptr<Shape>> children, b
       // The solid lies in every child's box, so in their component-wise overlap: finite as
       // soon as each axis is bounded by some child (an infinite cylinder along y between
       // the half-spaces y ≤ 0.75 and y ≥ 0.25).
-      for (const Operand& o : operands) {
-        const Bounds3 b = o.shape->solid_bounds();
-        bounds_.lo = max(bounds_.lo, b.lo);
-        bounds_.hi = min(bounds_.hi, b.hi);
-      }
+      for (const Operand& o : operands) bounds_ = overlap(bounds_, o.shape->solid_bounds());
+      // Then each child is bounded within that overlap, which can do better than its own
+      // box: a hyperboloid between two planes (shapes.inc's, in chess2.pov's pieces) is
+      // finite across them (Shape::solid_bounds_within). Twice: an axis one child narrows
+      // can narrow another's.
+      for (int pass = 0; pass < 2 && !bounds_.empty(); ++pass)
+        for (const Operand& o : operands) bounds_ = overlap(bounds_, o.shape->solid_bounds_within(bounds_));
       // A partly bounded box (a half-space's) is padded at least as much as the overlap:
       // the points it is asked about lie in the overlap, and the rounding of its child's
-      // inside test grows with their coordinates along its unbounded axes.
+      // inside test grows with their coordinates along its unbounded axes. Each child's box
+      // is its part of the overlap (where the product's spans all lie).
       for (const Operand& o : operands) {
-        const Bounds3 b = o.shape->solid_bounds();
-        const double min_pad = b.is_finite() || bounds_.empty() ? 0 : csg_detail::pad_for(bounds_);
+        const Bounds3 own = o.shape->solid_bounds();
+        const Bounds3 b = bounds_.empty() ? own : o.shape->solid_bounds_within(bounds_);
+        const double min_pad = own.is_finite() || bounds_.empty() ? 0 : csg_detail::pad_for(bounds_);
         factors_.emplace_back(b.is_infinite() ? b : csg_detail::padded(b, min_pad), o);
       }
       // Bounded children first, then the partly bounded ones: their boxes are the cheap

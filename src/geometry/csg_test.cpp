@@ -359,6 +359,44 @@ TEST(Csg, GolfTeeGetsFiniteBounds) {
   EXPECT_GT(testing::check_bounds_hold_the_solid(open, {Vec3(-2), Vec3(2)}, 14), 500);
 }
 
+// A hyperboloid, cone or paraboloid (shapes.inc's, unbounded) between two planes is finite
+// across them: chess2.pov's pawn neck gets POV-Ray 3.7's box (min_extent/max_extent ±1.346
+// from y = 2.5 to 5.5), holds its solid and keeps its hits (culling by the new boxes cuts
+// nothing off).
+TEST(Csg, QuadricsBetweenPlanesGetFiniteBounds) {
+  auto between = [](std::unique_ptr<Shape> quadric) {
+    return std::make_unique<Csg>(CsgOperation::intersection,
+                                 testing::owned(std::make_unique<Plane>(Vec3(0, 1, 0), 5.5), std::move(quadric),
+                                                std::make_unique<Plane>(Vec3(0, -1, 0), -2.5)));
+  };
+  const Transform neck = Transform::translate({0, 5, 0}).then(Transform::scale({0.5, 1, 0.5}));
+  const auto pawn = between(std::make_unique<Quadric>(Vec3(1, -1, 1), Vec3(0), Vec3(0), -1, neck));
+  const Bounds3 b = pawn->bounds();
+  ASSERT_TRUE(b.is_finite());
+  EXPECT_NEAR(b.hi.x, 1.346291, 1e-6);
+  EXPECT_NEAR(b.lo.z, -1.346291, 1e-6);
+  EXPECT_EQ(b.lo.y, 2.5);
+  EXPECT_EQ(b.hi.y, 5.5);
+  const Bounds3 sample{Vec3(-3, 2, -3), Vec3(3, 6, 3)};
+  EXPECT_GT(testing::check_bounds_hold_the_solid(*pawn, sample, 31), 500);
+  testing::check_shape_properties(
+      *pawn,
+      [](const Vec3& p) {
+        const double x = p.x / 0.5, y = p.y - 5, z = p.z / 0.5;
+        return std::max({x * x - y * y + z * z - 1, p.y - 5.5, 2.5 - p.y});
+      },
+      {.aim = {Vec3(-1.5, 2.3, -1.5), Vec3(1.5, 5.7, 1.5)}, .rays = 5000, .seed = 32});
+  // A cone about x (y² + z² ≤ x², both nappes) and a paraboloid (y² + z² ≤ x) between
+  // planes across x: finite, and they hold their solids.
+  for (const auto& [abc, ghi] : {std::pair{Vec3(-1, 1, 1), Vec3(0)}, std::pair{Vec3(0, 1, 1), Vec3(-1, 0, 0)}}) {
+    const Csg cut(CsgOperation::intersection,
+                  testing::owned(std::make_unique<Quadric>(abc, Vec3(0), ghi, 0),
+                                 std::make_unique<Plane>(Vec3(1, 0, 0), 2), std::make_unique<Plane>(Vec3(-1, 0, 0), 1)));
+    EXPECT_TRUE(cut.bounds().is_finite());
+    EXPECT_GT(testing::check_bounds_hold_the_solid(cut, {Vec3(-3), Vec3(3)}, 33), 500);
+  }
+}
+
 // Partly bounded children inside other nodes: every kind of node over half-spaces, slabs
 // and cylinders, inverted or not, keeps its solid and surface inside its box, and its hits
 // agree with its spans (the property tests), so that no culling by the new boxes cuts

@@ -1,5 +1,6 @@
 #include "geometry/cylinder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -84,8 +85,14 @@ bool Cylinder::solid_span(const Ray& r, SpanEnd& enter, SpanEnd& exit) const {
 
 std::optional<Hit> Cylinder::intersect(const Ray& ray, double t_min, double t_max) const {
   SpanEnd enter, exit;
-  if (!solid_span(object_ray(ray), enter, exit)) return std::nullopt;
-  return nearest_surface_end(this, enter, exit, t_min, t_max);
+  const Ray r = object_ray(ray);
+  if (!solid_span(r, enter, exit)) return std::nullopt;
+  // POV-Ray 3.7 drops a cylinder's crossings farther than pov_max_distance from the ray's
+  // start as measured in this unit space (radius 1, length 1), not in the world: a cylinder
+  // of radius 0.01 seen from the side vanishes beyond 1e5 (measured).
+  auto hit = nearest_surface_end(this, enter, exit, t_min, t_max);
+  if (hit && beyond_reach(pov_max_distance * pov_max_distance, r, hit->t)) return std::nullopt;
+  return hit;
 }
 
 void Cylinder::object_spans(const Ray& r, SpanList& out) const {

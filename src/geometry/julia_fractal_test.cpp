@@ -156,12 +156,12 @@ TEST(JuliaFractal, SpansInsideAndBounds) {
       for (std::size_t k = 0; k < spans.size(); ++k) {
         ++crossings;
         EXPECT_LT(spans[k].enter.t, spans[k].exit.t);
-        if (k + 1 < spans.size()) EXPECT_LE(spans[k].exit.t, spans[k + 1].enter.t);
+        if (k + 1 < spans.size()) { EXPECT_LE(spans[k].exit.t, spans[k + 1].enter.t); }
         // Each span end is a change of inside() (the ends are bisected to ~10⁻¹¹).
         const double eps = 1e-8;
         EXPECT_TRUE(j.inside(ray.at(spans[k].enter.t + eps)));
         EXPECT_TRUE(j.inside(ray.at(spans[k].exit.t - eps)));
-        if (spans[k].exit.part == 0) EXPECT_FALSE(j.inside(ray.at(spans[k].exit.t + eps)));
+        if (spans[k].exit.part == 0) { EXPECT_FALSE(j.inside(ray.at(spans[k].exit.t + eps))); }
       }
     }
     EXPECT_GT(crossings, 100);

@@ -33,18 +33,30 @@ Lathe::Lathe(std::vector<PlaneCurve> segments, const Transform& world_from_objec
   y_hi_ = -y_lo_;
   // The Bézier control points of each piece hold it: their box is the curve's.
   for (const PlaneCurve& c : segments_) {
+    SegmentBox box{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::infinity(), 0};
+    double r_lo = std::numeric_limits<double>::infinity(), r_hi = 0;
+    bool r_changes_sign = false;
     for (int k = 0; k < 2; ++k) {
       const auto& p = k == 0 ? c.u : c.v;
       const double b[4] = {p[3], p[3] + p[2] / 3, p[3] + 2 * p[2] / 3 + p[1] / 3, p[3] + p[2] + p[1] + p[0]};
       for (double v : b) {
         if (k == 0) {
-          r_max_ = std::max(r_max_, std::abs(v));
+          r_lo = std::min(r_lo, std::abs(v));
+          r_hi = std::max(r_hi, std::abs(v));
+          r_changes_sign |= (v < 0) != (b[0] < 0) || v == 0;
         } else {
-          y_lo_ = std::min(y_lo_, v);
-          y_hi_ = std::max(y_hi_, v);
+          box.y_lo = std::min(box.y_lo, v);
+          box.y_hi = std::max(box.y_hi, v);
         }
       }
     }
+    r_max_ = std::max(r_max_, r_hi);
+    y_lo_ = std::min(y_lo_, box.y_lo);
+    y_hi_ = std::max(y_hi_, box.y_hi);
+    box.r_lo2 = r_changes_sign ? 0 : r_lo * r_lo;
+    box.r_hi2 = r_hi * r_hi;
+    boxes_.push_back(box);
   }
 }
 
@@ -73,9 +85,22 @@ void Lathe::crossings(const Ray& ray, std::vector<std::pair<double, std::int32_t
   if (!(t0 <= t1)) return;
   const Vec3 o = ray.origin + t0 * d;
   auto emit = [&](double tau, std::size_t k) { out.emplace_back((t0 + tau) / speed, static_cast<std::int32_t>(k)); };
+  // The squared distance from the axis along the ray, ρ²(τ) = a·τ² + b·τ + c (a convex
+  // quadratic), against each segment's radii over the stretch at its heights. The tests
+  // are widened by a relative 10⁻⁹ (and a little more), far beyond their rounding.
+  const double a = d.x * d.x + d.z * d.z, b = 2 * (o.x * d.x + o.z * d.z), c0 = o.x * o.x + o.z * o.z;
+  auto rho2 = [&](double tau) { return (a * tau + b) * tau + c0; };
+  const double slack_y = 1e-9 * (std::abs(y_lo_) + std::abs(y_hi_)) + 1e-300;
+  const double slack_r2 = 1e-9 * r_max_ * r_max_ + 1e-300;
   for (std::size_t k = 0; k < segments_.size(); ++k) {
     const PlaneCurve& c = segments_[k];
+    const SegmentBox& box = boxes_[k];
     if (d.y != 0) {
+      double ta = (box.y_lo - slack_y - o.y) / d.y, tb = (box.y_hi + slack_y - o.y) / d.y;
+      if (ta > tb) std::swap(ta, tb);
+      const double nearest = a > 0 ? std::clamp(-b / (2 * a), ta, tb) : ta;
+      if (rho2(nearest) > box.r_hi2 + slack_r2) continue;                 // outside its widest circle
+      if (std::max(rho2(ta), rho2(tb)) < box.r_lo2 - slack_r2) continue;  // inside its narrowest
       // τ(s) = (y(s) − o.y)/d.y; x = o.x + τ·d.x, z likewise; x² + z² − r(s)² = 0.
       const std::array<double, 4> tau = {c.v[0] / d.y, c.v[1] / d.y, c.v[2] / d.y, (c.v[3] - o.y) / d.y};
       double x[4], z[4];
@@ -102,6 +127,7 @@ void Lathe::crossings(const Ray& ray, std::vector<std::pair<double, std::int32_t
         if (s[i] >= 0 && s[i] < 1) emit(PlaneCurve::at(tau, s[i]), k);
     } else {
       // A level ray: where the curve is at the ray's height, a circle of radius r(s).
+      if (o.y < box.y_lo - slack_y || o.y > box.y_hi + slack_y) continue;
       const double level[4] = {c.v[0], c.v[1], c.v[2], c.v[3] - o.y};
       double s[3];
       const int n = unit_cubic_roots(level, s);

@@ -36,6 +36,15 @@ class Lathe final : public TransformedShape {
   void crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const;
 
   std::vector<PlaneCurve> segments_;
+  // Each segment's box in (r, y), from its Bézier control points, which hold the piece: its
+  // heights and the least and greatest radius (r_lo 0 where the radius may change sign). A
+  // ray that is farther from the axis than r_hi, or nearer than r_lo, all the while it is
+  // at the segment's heights cannot meet it, and its degree-6 solve is skipped — most of a
+  // tall profile's segments for most rays (glasschess.pov's 39-point cubic_spline lathes).
+  struct SegmentBox {
+    double y_lo, y_hi, r_lo2, r_hi2;  // squared radii
+  };
+  std::vector<SegmentBox> boxes_;
   // The profile's two ends (r, y): where it does not end on the axis, the disc there bounds
   // the solid without being a surface (a vase's mouth), crossed with a negative part.
   std::array<std::array<double, 2>, 2> ends_;

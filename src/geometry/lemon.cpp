@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/polynomial_roots.hpp"
 #include "core/roots.hpp"
+#include "core/small_sort.hpp"
 #include "geometry/crossing_spans.hpp"
 #include "geometry/cylinder.hpp"
 #include "geometry/spindle_lemon.hpp"
@@ -109,7 +110,7 @@ void Lemon::object_spans(const Ray& r, SpanList& out) const {
       if (x * x + y * y < radius * radius) emit(tau, open_ ? -part - 1 : part);
     }
   }
-  std::sort(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
+  sort_small(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
   spans_from_crossings(this, r, std::span<const Crossing>(found.data(), n), [&](const Vec3& p) { return object_inside(p); },
                        out);
 }

@@ -73,8 +73,9 @@ void expect_visits_every_box_met(const Scene& s, const OperandBvh& bvh, const Ra
   std::set<const Shape*> visited;
   bvh.visit(ray, t0, t1, [&](const Operand& o) { visited.insert(o.shape); });
   for (const auto& shape : s.shapes)
-    if (meets(shape->solid_bounds(), ray, t0, t1))
+    if (meets(shape->solid_bounds(), ray, t0, t1)) {
       EXPECT_TRUE(visited.count(shape.get())) << "a box the segment meets was culled";
+    }
 }
 
 // Whatever the frame, the box sizes and the ray, visit() never drops a box that the exact
@@ -129,7 +130,7 @@ TEST(OperandBvh, NearestAndContainingAreConservative) {
       if (slab_clip(padded(o.shape->solid_bounds()), ray.origin, inv, t0, t1)) limit = std::max(t0, 0.0);
     });
     for (const auto& shape : s.shapes)
-      if (meets(shape->solid_bounds(), ray, 0, t_max)) EXPECT_TRUE(offered.count(shape.get()));
+      if (meets(shape->solid_bounds(), ray, 0, t_max)) { EXPECT_TRUE(offered.count(shape.get())); }
     const Vec3 p = Vec3(3, -1, 2) + 1.2 * Vec3(u(rng), u(rng), u(rng));
     std::set<const Shape*> containing;
     bvh.any_containing(p, [&](const Operand& o) {
@@ -137,7 +138,7 @@ TEST(OperandBvh, NearestAndContainingAreConservative) {
       return false;
     });
     for (const auto& shape : s.shapes)
-      if (padded(shape->solid_bounds()).contains(p)) EXPECT_TRUE(containing.count(shape.get()));
+      if (padded(shape->solid_bounds()).contains(p)) { EXPECT_TRUE(containing.count(shape.get())); }
   }
 }
 

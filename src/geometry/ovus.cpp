@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/polynomial_roots.hpp"
 #include "core/roots.hpp"
+#include "core/small_sort.hpp"
 #include "geometry/crossing_spans.hpp"
 #include "geometry/spindle_lemon.hpp"
 
@@ -87,7 +88,7 @@ void Ovus::object_spans(const Ray& r, SpanList& out) const {
         q, along, d_, R_, [&](double, double y) { return y + h_ >= y_lo_ && y + h_ <= y_hi_; }, roots);
     for (int i = 0; i < m; ++i) emit(roots[i], lemon);
   }
-  std::sort(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
+  sort_small(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
   spans_from_crossings(this, r, std::span<const Crossing>(found.data(), n), [&](const Vec3& p) { return object_inside(p); },
                        out);
 }

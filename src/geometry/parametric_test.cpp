@@ -70,7 +70,7 @@ TEST(Parametric, MatchesTheTorusItDescribes) {
     const Vec3 na = normalize(p.normal(ray, *a)), nb = normalize(exact.normal(ray, *b));
     EXPECT_NEAR(std::abs(dot(na, nb)), 1, 1e-6) << i;
     // Re-shot from just past the hit, the ray does not find the same point again.
-    if (const auto again = p.intersect(ray, a->t + 1e-6, inf)) EXPECT_GT(again->t, a->t + 1e-6);
+    if (const auto again = p.intersect(ray, a->t + 1e-6, inf)) { EXPECT_GT(again->t, a->t + 1e-6); }
   }
   EXPECT_GT(hits, 100);
   EXPECT_GT(misses, 50);

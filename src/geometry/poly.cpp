@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/polynomial_roots.hpp"
 #include "core/roots.hpp"
+#include "core/small_sort.hpp"
 
 namespace solidray {
 
@@ -153,9 +154,8 @@ int Poly::solid_spans(const Ray& r, double enter[], double exit[]) const {
     constexpr double inf = std::numeric_limits<double>::infinity();
     n = solve_polynomial_sturm(c, degree, -inf, inf, s);
   }
-  // Ascending (the solvers mostly are already; a few roots, so insertion sort).
-  for (int a = 1; a < n; ++a)
-    for (int b = a; b > 0 && s[b] < s[b - 1]; --b) std::swap(s[b], s[b - 1]);
+  // Ascending (the solvers mostly are already).
+  sort_small(s, s + n);
 
   auto g_at = [&](double x) {
     double v = c[0];

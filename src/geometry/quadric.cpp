@@ -1,5 +1,6 @@
 #include "geometry/quadric.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,6 +48,7 @@ Quadric::Quadric(const Matrix4& q, const Transform& world_from_object, bool inve
   // x² + z² − r² is the disc x² + z² ≤ r² swept along y. The same test on the sub-matrix
   // of the remaining axes then bounds those axes (an infinite cylinder is finite across
   // its axis, x² − 1 ≤ 0 is a slab); the free axes stay infinite.
+  separable_ = q_[0][1] == 0 && q_[0][2] == 0 && q_[1][2] == 0;
   const double sigma = inverted ? -1 : 1;
   int axes[3], m = 0;  // the axes f depends on
   for (int i = 0; i < 3; ++i)
@@ -115,6 +117,73 @@ Quadric::Quadric(const Matrix4& q, const Transform& world_from_object, bool inve
 Bounds3 Quadric::bounds() const {
   if (object_bounds_.empty() || object_bounds_.is_infinite()) return object_bounds_;
   return world_from_object().bounds(object_bounds_);
+}
+
+namespace {
+
+// The least value of a·x² + b·x for x in [lo, hi] (ends possibly infinite): −∞ where it
+// is unbounded below there.
+double least_over(double a, double b, double lo, double hi) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (a > 0) {
+    const double x = std::clamp(-b / (2 * a), lo, hi);  // the vertex, or the nearer end
+    return a * x * x + b * x;
+  }
+  if (a < 0) return std::isfinite(lo) && std::isfinite(hi) ? std::min(a * lo * lo + b * lo, a * hi * hi + b * hi) : -inf;
+  if (b > 0) return std::isfinite(lo) ? b * lo : -inf;
+  if (b < 0) return std::isfinite(hi) ? b * hi : -inf;
+  return 0;
+}
+
+}  // namespace
+
+// With no mixed terms, σf = Σᵢ (aᵢxᵢ² + bᵢxᵢ) + c (σ = −1 when inverted), and within the box
+// a point of the solid has, on each axis i, aᵢxᵢ² + bᵢxᵢ ≤ R = −c − Σ_{j≠i} min_j, the least
+// the other axes' terms can be in their ranges. For aᵢ > 0 that confines xᵢ to the vertex
+// ± √(R/aᵢ + (bᵢ/2aᵢ)²); for aᵢ = 0 to a half-line; aᵢ < 0 (the hyperboloid's own axis)
+// confines nothing more. A range one axis loses can shrink another's R, so the axes are
+// taken twice. Exact for the box of {σf ≤ 0} ∩ box along each axis up to that decoupling
+// (a cone between two planes gets its base disc's square), padded for rounding.
+Bounds3 Quadric::solid_bounds_within(const Bounds3& box) const {
+  const Bounds3 plain = Shape::solid_bounds_within(box);
+  if (!separable_ || plain.empty() || plain.is_infinite()) return plain;
+  Bounds3 o = world_from_object().inverse().bounds(plain);
+  const double sigma = inverted() ? -1 : 1;
+  double a[3], b[3];
+  for (int i = 0; i < 3; ++i) {
+    a[i] = sigma * q_[i][i];
+    b[i] = 2 * sigma * q_[i][3];
+  }
+  const double c = sigma * q_[3][3];
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < 3; ++i) {
+      double rest = -c;
+      for (int j = 0; j < 3; ++j)
+        if (j != i) rest -= least_over(a[j], b[j], o.lo[j], o.hi[j]);
+      if (!std::isfinite(rest)) continue;  // another axis is free to make room
+      double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+      if (a[i] > 0) {
+        const double v = -b[i] / (2 * a[i]);
+        const double half = std::sqrt(std::max(0.0, rest / a[i] + v * v));
+        const double pad = 1e-9 * (std::abs(v) + half) + 1e-300;
+        lo = v - half - pad;
+        hi = v + half + pad;
+      } else if (a[i] == 0 && b[i] != 0) {
+        // bᵢxᵢ ≤ R: xᵢ ≤ R/bᵢ for bᵢ > 0, xᵢ ≥ R/bᵢ for bᵢ < 0.
+        const double edge = rest / b[i];
+        const double pad = 1e-9 * std::abs(edge) + 1e-300;
+        if (b[i] > 0)
+          hi = edge + pad;
+        else
+          lo = edge - pad;
+      } else {
+        continue;
+      }
+      // Never past a point of the range (a solid found empty by rounding keeps a sliver).
+      o.lo[i] = std::min(std::max(o.lo[i], lo), o.hi[i]);
+      o.hi[i] = std::max(std::min(o.hi[i], hi), o.lo[i]);
+    }
+  return overlap(plain, world_from_object().bounds(o));
 }
 
 double Quadric::object_value(const Vec3& p) const {

@@ -24,6 +24,10 @@ class Quadric final : public TransformedShape {
   explicit Quadric(const Matrix4& q, const Transform& world_from_object = {}, bool inverted = false);
 
   Bounds3 bounds() const override;
+  // For a quadric without mixed terms in object space (every shapes.inc quadric: cylinders,
+  // cones, hyperboloids, paraboloids along an axis), the box of its solid within the box,
+  // by completing the square per axis (quadric.cpp); otherwise Shape's.
+  Bounds3 solid_bounds_within(const Bounds3& box) const override;
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const override;
 
   // f at an object-space point.
@@ -39,6 +43,8 @@ class Quadric final : public TransformedShape {
   int intervals(const Ray& r, double lo[2], double hi[2]) const;
 
   double q_[4][4];  // symmetric
+  // f has no mixed terms (D = E = F = 0): a sum of one quadratic per axis.
+  bool separable_ = false;
   // The object-space box of the solid: finite for an ellipsoid, empty for nothing, finite
   // along the axes f depends on for a cylinder or slab along object axes, else
   // Bounds3::infinite(). Computed once at construction.

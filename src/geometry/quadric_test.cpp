@@ -272,5 +272,69 @@ TEST(Quadric, BoundsHoldTheSolid) {
       }
 }
 
+// Within a box (a slab between two planes, or a finite box), the box solid_bounds_within
+// gives holds every point of the solid in the box — for separable quadrics, plain, inverted,
+// turned or scaled — and for a hyperboloid between two planes it is the one POV-Ray 3.7's
+// min_extent/max_extent give (chess2.pov's pawn: ±1.346 across y from 2.5 to 5.5).
+TEST(Quadric, SolidBoundsWithinABoxHoldTheSolidThere) {
+  struct Case {
+    Vec3 abc, ghi;
+    double j;
+  };
+  const Case cases[] = {
+      {{1, -1, 1}, {0, 0, 0}, -1},      // hyperboloid of one sheet about y
+      {{1, -1, 1}, {0, 0, 0}, 1},       // of two sheets
+      {{1, -0.4, 1}, {0.3, 0, 0}, 0},   // a cone, off the axis
+      {{1, 0, 1}, {0, -1, 0}, 0},       // paraboloid
+      {{0, 0, 1}, {0.5, 0, 0}, -0.25},  // parabolic cylinder
+      {{-1, -1, 1}, {0, 0, 0}, 0.5},    // hyperboloid about z, the other way round
+  };
+  const Bounds3 boxes[] = {
+      {Vec3(-inf, -1.5, -inf), Vec3(inf, 2, inf)},  // a slab in y
+      {Vec3(-inf, -inf, -0.5), Vec3(inf, inf, 1)},  // in z
+      {Vec3(-2, -1, -inf), Vec3(1, 3, inf)},        // a column
+      {Vec3(-1, -2, -3), Vec3(2, 1, 0.5)},          // finite
+  };
+  std::mt19937_64 rng(91);
+  std::uniform_real_distribution<double> u(0, 1);
+  int met = 0;
+  for (const Case& c : cases)
+    for (const bool inverted : {false, true})
+      for (const Transform& placed : {Transform(), Transform::scale({0.5, 1, 0.5}).then(Transform::translate({0, 5, 1})),
+                                      Transform::rotate_degrees({0, 90, 0}), Transform::rotate_degrees({20, 30, 0})})
+        for (const Bounds3& box : boxes) {
+          const Quadric q(c.abc, {0, 0, 0}, c.ghi, c.j, placed, inverted);
+          const Bounds3 within = q.solid_bounds_within(box);
+          // Points of the box (within ±40 along its open axes) inside the solid.
+          int inside = 0;
+          for (int n = 0; n < 20000; ++n) {
+            Vec3 p;
+            for (int i = 0; i < 3; ++i) {
+              const double lo = std::max(box.lo[i], -40.0), hi = std::min(box.hi[i], 40.0);
+              p[i] = lo + u(rng) * (hi - lo);
+            }
+            if (!q.inside(p)) continue;
+            ++inside;
+            ASSERT_TRUE(testing::in_box(within, p, 0)) << p.x << " " << p.y << " " << p.z;
+          }
+          met += inside > 0;
+        }
+  EXPECT_GE(met, 185);  // of 192 cases: most boxes meet their solid (a moved one may miss it)
+  const Quadric pawn({1, -1, 1}, {0, 0, 0}, {0, 0, 0}, -1,
+                     Transform::translate({0, 5, 0}).then(Transform::scale({0.5, 1, 0.5})));
+  const Bounds3 slab{Vec3(-inf, 2.5, -inf), Vec3(inf, 5.5, inf)};
+  const Bounds3 b = pawn.solid_bounds_within(slab);
+  const double r = 0.5 * std::sqrt(1 + 2.5 * 2.5);  // at y = 2.5, 2.5 below the waist
+  for (int i : {0, 2}) {
+    EXPECT_NEAR(b.lo[i], -r, 1e-8);
+    EXPECT_NEAR(b.hi[i], r, 1e-8);
+  }
+  EXPECT_EQ(b.lo.y, 2.5);
+  EXPECT_EQ(b.hi.y, 5.5);
+  // A quadric with mixed terms keeps Shape's box: the slab itself.
+  const Quadric mixed({1, -1, 1}, {0.5, 0, 0}, {0, 0, 0}, -1);
+  EXPECT_FALSE(mixed.solid_bounds_within(slab).is_finite());
+}
+
 }  // namespace
 }  // namespace solidray

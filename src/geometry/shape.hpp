@@ -1,7 +1,10 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 
 #include "core/bounds3.hpp"
@@ -56,6 +59,12 @@ struct ObjectAttributes {
   // through it (the renderer skips its hits; Embree's masks are not involved).
   bool seen_by_radiosity = true;
   std::uint8_t photons = photon_flags::default_flags;  // photon_flags bits
+  // The innermost photons { target } object the shape is part of (itself or a CSG around
+  // it), numbered in the order the builder enters them (Scene::PhotonTarget::first_id), or
+  // no_photon_target. Photon shooting keeps a photon aimed at a target only where it meets
+  // that target first (render/photon_shooting.cpp).
+  static constexpr std::uint32_t no_photon_target = ~std::uint32_t(0);
+  std::uint32_t photon_target = no_photon_target;
   // `double_illuminate` (on the object or an ancestor): lights behind the surface the ray
   // sees light it too, as if the normal turned to face them (see the renderer's shade_with).
   bool double_illuminate = false;
@@ -77,6 +86,11 @@ class Shape {
   // same as bounds() except where the inside reaches beyond the surface: a disc's inside is
   // the whole half-space behind it, its bounds() only the annulus that can be hit.
   virtual Bounds3 solid_bounds() const { return bounds(); }
+  // A box holding the part of the solid that lies in `box` (which may be unbounded along
+  // some axes): what an intersection knows of a child from its other children's boxes. By
+  // default solid_bounds() ∩ box; a shape unbounded on its own may do better (a hyperboloid
+  // between two planes is finite across them, quadric.hpp).
+  virtual Bounds3 solid_bounds_within(const Bounds3& box) const { return overlap(solid_bounds(), box); }
   // Nearest surface crossing with t in (t_min, t_max), if any.
   virtual std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const = 0;
   // Every crossing, as the ordered spans where the ray is inside the solid (appended to
@@ -100,11 +114,13 @@ class Shape {
     return {p.x, p.y, 0};
   }
   // The materials of the part that was hit, for shapes whose parts have their own (a mesh's
-  // texture_list; attributes.part_materials says so): up to three materials with weights
-  // summing to 1 (a triangle with a texture per vertex: its barycentric coordinates).
+  // texture_list, a blob's component textures; attributes.part_materials says so): up to
+  // `capacity` materials with weights summing to 1 (a triangle with a texture per vertex: its
+  // barycentric coordinates; a blob: its components' shares of the field, Blob's comment).
   struct PartMaterials {
-    std::uint32_t material[3] = {0, 0, 0};
-    double weight[3] = {1, 0, 0};
+    static constexpr int capacity = 8;
+    std::uint32_t material[capacity] = {};
+    double weight[capacity] = {1};
     int count = 0;
   };
   virtual PartMaterials part_materials(const Ray& /*ray*/, const Hit& /*hit*/) const {
@@ -115,7 +131,41 @@ class Shape {
   }
 
   ObjectAttributes attributes;
+  // How far from a ray's start (in world units, along the ray) the surface can be hit,
+  // squared: POV-Ray 3.7 drops the crossings of most of its primitives beyond
+  // pov_max_distance, and of some (box, poly, height_field, isosurface, …) none (∞).
+  // intersect() and spans() ignore it; the queries that see the scene as POV-Ray does apply
+  // it through beyond_reach(). Set by the scene builder, per kind of primitive.
+  double reach_squared = std::numeric_limits<double>::infinity();
 };
+
+// POV-Ray 3.7's maximum intersection distance (measured: a unit sphere is hit from
+// 1e7 − ε and missed from 1e7, a plane still hit at exactly 1e7).
+constexpr double pov_max_distance = 1e7;
+// The reach of primitives that POV-Ray still hits at exactly pov_max_distance (planes,
+// triangles, meshes, polygons): `t < reach` keeps t = 1e7.
+inline const double pov_max_distance_inclusive = std::nextafter(pov_max_distance, 2 * pov_max_distance);
+
+// Whether the crossing at `t` lies at or beyond the reach (squared) from the ray's start:
+// compared squared, so a query pays no square root, and only for the hits it finds.
+inline bool beyond_reach(double reach_squared, const Ray& ray, double t) {
+  return t * t * length_squared(ray.direction) >= reach_squared;
+}
+
+// shape.intersect(ray, t_min, t_max) without the crossings that lie beyond the reach of the
+// primitive they belong to. A composite shape's hit names its primitive; one beyond that
+// primitive's reach is dropped and the search goes on past it (POV-Ray drops the
+// primitive's far roots and keeps its operands' nearer ones, so a box behind a far sphere in
+// a union still shows). The nearest crossing of the shape itself beyond its own reach ends
+// the search: every later one is farther still.
+inline std::optional<Hit> intersect_within_reach(const Shape& shape, const Ray& ray, double t_min, double t_max) {
+  std::optional<Hit> hit = shape.intersect(ray, t_min, t_max);
+  while (hit && beyond_reach(hit->shape->reach_squared, ray, hit->t)) [[unlikely]] {
+    if (hit->shape == &shape || beyond_reach(shape.reach_squared, ray, hit->t)) return std::nullopt;
+    hit = shape.intersect(ray, hit->t, t_max);
+  }
+  return hit;
+}
 
 // The outward normal of the solid whose hit this is: hit.shape's normal, flipped if hit.flip.
 inline Vec3 surface_normal(const Ray& ray, const Hit& hit) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/small_sort.hpp"
 
 namespace solidray {
 
@@ -235,7 +236,7 @@ int Superellipsoid::crossings(const Ray& r, double* t) const {
   cut(r.origin.z, r.direction.z);
   cut(r.origin.x - r.origin.y, r.direction.x - r.direction.y);
   cut(r.origin.x + r.origin.y, r.direction.x + r.direction.y);
-  std::sort(cuts, cuts + n_cuts);
+  sort_small(cuts, cuts + n_cuts);
   double piece_lo = t0, f_piece_lo = f0;
   for (int k = 0; k <= n_cuts && count + 2 <= max_crossings; ++k) {
     const double piece_hi = k < n_cuts ? cuts[k] : t1;

@@ -66,7 +66,7 @@ TEST(Superellipsoid, KnownPoints) {
 }
 
 TEST(Superellipsoid, Properties) {
-  for (const auto [e, n] : {std::pair{1.0, 1.0}, {0.25, 0.25}, {0.5, 1.5}, {2.0, 2.0}, {1.5, 0.3}, {0.05, 1.0}}) {
+  for (const auto& [e, n] : {std::pair{1.0, 1.0}, {0.25, 0.25}, {0.5, 1.5}, {2.0, 2.0}, {1.5, 0.3}, {0.05, 1.0}}) {
     SCOPED_TRACE(::testing::Message() << "e " << e << " n " << n);
     const Superellipsoid s(e, n);
     testing::check_shape_properties(s, level_of(e, n), {{Vec3(-1.2), Vec3(1.2)}, 8, 4000});
@@ -80,7 +80,7 @@ TEST(Superellipsoid, Properties) {
 TEST(Superellipsoid, StarsAreFoundPieceByPiece) {
   // (Stars spikier than these — n = 4 — have tips narrower than the property test's finite
   // difference step, which then misjudges the normal.)
-  for (const auto [e, n] : {std::pair{3.0, 3.0}, {2.5, 0.5}, {0.5, 2.5}}) {
+  for (const auto& [e, n] : {std::pair{3.0, 3.0}, {2.5, 0.5}, {0.5, 2.5}}) {
     SCOPED_TRACE(::testing::Message() << "e " << e << " n " << n);
     const Superellipsoid s(e, n);
     testing::check_shape_properties(s, level_of(e, n), {{Vec3(-1.1), Vec3(1.1)}, 8, 3000});

@@ -37,6 +37,10 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
       out.insert(out.end(), {"--declare", a.substr(8)});
       continue;
     }
+    if (a == "--no-grayscale") {  // an INI file's Grayscale_Output=off
+      std::erase(out, std::string("--grayscale"));
+      continue;
+    }
     if (starts_with_ci(a, "DISPLAY_GAMMA=")) {
       warnings.push_back(fmt::format("'{}': solidray has no preview display; ignored", a));
       continue;
@@ -60,7 +64,9 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
     } else if (plus && (body[0] == 'F' || body[0] == 'f') && body.size() > 1) {
       // +F<type>[bits], POV-Ray's letters: N PNG, P PPM, T TGA, C run-length encoded TGA,
       // B BMP, J JPEG, H Radiance HDR, E OpenEXR; bits 8 or 16 (PNG and PPM hold 16).
+      // +FNg and +FPg: grey images (POV-Ray 3.7 takes no bits after the g).
       const char type = char(std::toupper(static_cast<unsigned char>(body[1])));
+      const bool grey = body.size() > 2 && (body[2] == 'g' || body[2] == 'G');
       const char* format = type == 'N'   ? "png"
                            : type == 'P' ? "ppm"
                            : type == 'T' ? "tga"
@@ -75,7 +81,13 @@ std::vector<std::string> translate_povray_switches(const std::vector<std::string
                                      "(+FJ), Radiance HDR (+FH) and OpenEXR (+FE)",
                                      a)};
       out.insert(out.end(), {"--format", format});
-      if (body.size() > 2) out.insert(out.end(), {"--bit-depth", value(2)});
+      if (grey) {
+        if ((type != 'N' && type != 'P') || body.size() > 3)
+          throw UsageError{fmt::format("'{}': grey output is +FNg (PNG) or +FPg (PPM), with no bit count", a)};
+        out.push_back("--grayscale");
+      } else if (body.size() > 2) {
+        out.insert(out.end(), {"--bit-depth", value(2)});
+      }
     } else if (plus && starts_with_ci(body, "KFI") && body.size() > 3) {
       out.insert(out.end(), {"--initial-frame", value(3)});
     } else if (plus && starts_with_ci(body, "KFF") && body.size() > 3) {
@@ -179,6 +191,10 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
                          objects partly so; PNG, TGA and BMP hold straight alpha, OpenEXR
                          premultiplied; PPM, JPEG and HDR have none (a warning; the colour
                          is then over black)
+      --grayscale        write one grey channel, POV-Ray's greyscale 0.297 R + 0.589 G + 0.114 B
+                         of the linear colour (+FNg, +FPg, Grayscale_Output=on): PNG 16-bit
+                         grey, encoded as the colour would be; PPM a PGM file whose grey
+                         is linear, as POV-Ray 3.7 writes it
       --aov LIST         also write first-hit images beside the output, LIST from albedo,
                          normal, depth: OUT.albedo.png (pigment colour), OUT.normal.png
                          (world normal mapped to 0…1), OUT.depth.exr (ray distance); with
@@ -211,13 +227,14 @@ Usage: solidray [SCENE.pov | SETTINGS.ini] [options]
                          functions (default 100000000)
       --declare NAME=V   declare the float identifier NAME = V before the scene is read
                          (repeatable; POV-Ray's Declare=NAME=V)
-      --allow-path DIR   let the scene read files in DIR too (repeatable); by default a scene
-                         reads only its own folder, the -L folders and the standard includes
+      --allow-path DIR   let the scene read and write (#fopen … write) files in DIR too
+                         (repeatable); by default a scene reads only its own folder, the -L
+                         folders and the standard includes, and writes only in its own folder
   -h, --help             this text
       --version          the version
 
 POV-Ray's switches are understood too: +W320 +H240 +Oout.png +L/dir +WT2 +Iscene.pov,
-+A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16] +FP[8|16] +FT +FC +FB +FJ +FH +FE, +UA -UA, +KFI +KFF +KI +KF +KC
++A[threshold] +AM1 +R<depth> +J[amount] -J, +FN[8|16|g] +FP[8|16|g] +FT +FC +FB +FJ +FH +FE, +UA -UA, +KFI +KFF +KI +KF +KC
 +SF +EF +K, and -D / +D (no preview window) and -A (antialiasing off, its default; also
 after an INI file's Antialias=on or an earlier +A) are accepted.
 
@@ -268,6 +285,7 @@ CommandLine parse_command_line(const std::vector<std::string>& raw_args) {
   std::vector<std::string> aovs;
   app.add_option("--aov", aovs)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)->delimiter(',')->check(CLI::IsMember({"albedo", "normal", "depth"}));
   app.add_flag("--alpha", cl.alpha);
+  app.add_flag("--grayscale", cl.grayscale);
   app.add_flag("-q,--quiet", cl.quiet);
   app.add_flag("--parse-only", cl.parse_only);
   app.add_flag("-w,--no-warnings", cl.no_warnings);

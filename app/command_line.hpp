@@ -35,6 +35,7 @@ struct CommandLine {
   int jpeg_quality = 85;              // --jpeg-quality, POV-Ray's Compression (2–100)
   double file_gamma = 0.0;            // 0: sRGB (POV-Ray's File_Gamma default); else power-law γ
   bool alpha = false;                 // --alpha, +UA, Output_Alpha=on: an alpha channel
+  bool grayscale = false;             // --grayscale, +FNg, +FPg, Grayscale_Output=on: one grey channel
   // --aov: extra images of the first hit beside the output (albedo, normal, depth).
   bool aov_albedo = false, aov_normal = false, aov_depth = false;
   bool quiet = false;

@@ -41,6 +41,22 @@ TEST(CommandLine, AlphaOutput) {
   EXPECT_NE(help_text().find("+UA"), std::string::npos);
 }
 
+TEST(CommandLine, GreyOutput) {
+  EXPECT_FALSE(parse_command_line({}).grayscale);
+  EXPECT_TRUE(parse_command_line({"--grayscale"}).grayscale);
+  const CommandLine png = parse_command_line({"+FNg"});
+  EXPECT_TRUE(png.grayscale);
+  EXPECT_EQ(png.format, "png");
+  const CommandLine pgm = parse_command_line({"+fpG"});
+  EXPECT_TRUE(pgm.grayscale);
+  EXPECT_EQ(pgm.format, "ppm");
+  EXPECT_FALSE(parse_command_line({"+FN16"}).grayscale);
+  // POV-Ray 3.7 refuses a bit count after the g, and grey TGA, BMP or JPEG files.
+  EXPECT_THROW(parse_command_line({"+FNg16"}), UsageError);
+  EXPECT_THROW(parse_command_line({"+FTg"}), UsageError);
+  EXPECT_NE(help_text().find("--grayscale"), std::string::npos);
+}
+
 TEST(CommandLine, PovRaySpellings) {
   const CommandLine cl = parse_command_line({"+W320", "+h240", "+Oout.png", "+L/usr/share/x", "+WT1", "-D", "-A", "+Iscene.pov"});
   EXPECT_EQ(cl.width, 320);

@@ -87,6 +87,11 @@ std::vector<std::string> ini_arguments(const std::filesystem::path& file, std::v
       const auto b = boolean(value);
       if (!b) throw UsageError{fmt::format("{}:{}: '{}' is not on or off", file.string(), number, value)};
       out.push_back(*b ? "+UA" : "-UA");  // as the switches: a later -UA or +UA wins
+    } else if (key == "grayscale_output") {
+      const auto b = boolean(value);
+      if (!b) throw UsageError{fmt::format("{}:{}: '{}' is not on or off", file.string(), number, value)};
+      // Off undoes an earlier +FNg or Grayscale_Output=on (POV-Ray then writes colour).
+      out.push_back(*b ? "--grayscale" : "--no-grayscale");
     } else if (key == "width")
       out.insert(out.end(), {"-W", value});
     else if (key == "height") out.insert(out.end(), {"-H", value});

@@ -91,6 +91,16 @@ TEST(IniFile, OutputAlpha) {
   EXPECT_THROW(parse_command_line({write_ini("alpha_bad.ini", "Output_Alpha=maybe\n").string()}), UsageError);
 }
 
+TEST(IniFile, GrayscaleOutput) {
+  EXPECT_TRUE(parse_command_line({write_ini("grey_on.ini", "Grayscale_Output=true\n").string()}).grayscale);
+  EXPECT_FALSE(parse_command_line({write_ini("grey_off.ini", "Grayscale_Output=off\n").string()}).grayscale);
+  // Off after +FNg writes colour again (POV-Ray's later setting wins); the command line after
+  // the INI file wins too.
+  EXPECT_FALSE(parse_command_line({"+FNg", write_ini("grey_off2.ini", "Grayscale_Output=off\n").string()}).grayscale);
+  EXPECT_TRUE(parse_command_line({write_ini("grey_off3.ini", "Grayscale_Output=off\n").string(), "+FNg"}).grayscale);
+  EXPECT_THROW(parse_command_line({write_ini("grey_bad.ini", "Grayscale_Output=grey\n").string()}), UsageError);
+}
+
 TEST(IniFile, SwitchLinesMayHoldKeyValues) {
   const auto ini = write_ini("switches.ini", "Input_File_Name=s.pov\n+kf0.1666 +kff20 +kc declare=fp=0 Width=64\n");
   const CommandLine cl = parse_command_line({ini.string()});

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "command_line.hpp"
+#include "core/color.hpp"
 #include "core/error.hpp"
 #include "core/huge_pages.hpp"
 #include "image/float_image.hpp"
@@ -79,9 +80,24 @@ const char* extension_of(ImageFormat format) {
   return ".png";
 }
 
-// Writes a film in `format`: encoded colour (bits per channel), or linear floats.
+// Writes a film in `format`: encoded colour (bits per channel), or linear floats; `grey`
+// (PNG and PPM only): one grey channel.
 void write_film(const Film& film, const fs::path& path, ImageFormat format, int bits, const OutputEncoding& encoding,
-                int jpeg_quality) {
+                int jpeg_quality, bool grey = false) {
+  if (grey) {
+    // POV-Ray 3.7's grey output (measured from its +FNg and +FPg files): the greyscale
+    // 0.297 R + 0.589 G + 0.114 B of the linear colour, before clamping (pure red 3 is
+    // white), then encoded as a colour would be, in a 16-bit grey PNG whatever the bit
+    // depth asked for; a PGM file's grey stays linear (pure red is 0.297·65535 in 16 bits).
+    Film grey_film = film;
+    for (Color& c : grey_film.pixels) c = Color(greyscale(c));
+    const bool pgm = format == ImageFormat::ppm;
+    Image image = encode_film(grey_film, pgm ? OutputEncoding{false, 1.0} : encoding, pgm ? bits : 16,
+                              holds_alpha(format));
+    image.grey = true;
+    write_image(image, path, format, jpeg_quality);
+    return;
+  }
   // A film with background shares (--alpha) gets alpha where the format has it.
   if (format == ImageFormat::exr)
     write_exr(linear_film(film, encoding), path);
@@ -192,7 +208,7 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   // A PNG is encoded as the render goes and needs no whole film (RenderOptions::keep_film);
   // for the other formats the film is allocated (and its pages faulted in, the slow part) on
   // another thread while the scene is parsed on this one; see render() in renderer.hpp.
-  const bool streamed_png = format == ImageFormat::png && !cl.alpha;  // (alpha: not streamed, film.hpp)
+  const bool streamed_png = format == ImageFormat::png && !cl.alpha && !cl.grayscale;  // (alpha, grey: film.hpp)
   std::future<Film> film_ahead;
   if (!cl.parse_only && !streamed_png)
     film_ahead = std::async(std::launch::async, [w = cl.width, h = cl.height] { return Film(w, h); });
@@ -275,7 +291,7 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
   if (png)
     png->write(output);
   else
-    write_film(result->film, output, format, cl.bit_depth, encoding, cl.jpeg_quality);
+    write_film(result->film, output, format, cl.bit_depth, encoding, cl.jpeg_quality, cl.grayscale);
   write_aovs(aovs, output, format, cl.bit_depth, encoding, cl.jpeg_quality);
   const double write_seconds = seconds_since(start);
   if (interrupted) return exit_interrupted;
@@ -311,6 +327,8 @@ int run(const CommandLine& cl) {
   if (cl.bit_depth != 8 && !holds_16_bits(setup.format) && !holds_floats(setup.format))
     throw UsageError{fmt::format("--bit-depth {}: only PNG and PPM files hold more than 8 bits per channel",
                                  cl.bit_depth)};
+  if (cl.grayscale && setup.format != ImageFormat::png && setup.format != ImageFormat::ppm)
+    throw UsageError{"--grayscale (+FNg, +FPg, Grayscale_Output=on): only PNG and PPM files are written grey"};
   setup.aov_request = AovRequest{cl.aov_albedo, cl.aov_normal, cl.aov_depth};
   setup.show_warnings = !cl.quiet && !cl.no_warnings;
   // As POV-Ray 3.7 (which warns for PPM and JPEG, and writes HDR so silently): the colour

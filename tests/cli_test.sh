@@ -126,6 +126,32 @@ printf '#include "/etc/passwd"\n' >"$out/snoop.pov"
 expect_status 1 "reading /etc/passwd" -- "$solidray" "$out/snoop.pov" -q
 grep -q "is not allowed" "$out/stderr" || fail "reading /etc/passwd: not refused as expected"
 
+# #fopen … write: a relative name lands beside the scene (not in the current directory);
+# a folder outside the scene's is refused at the name, unless --allow-path names it.
+mkdir -p "$out/writer/scene" "$out/writer/cwd" "$out/writer/elsewhere"
+printf '#fopen F "note.txt" write\n#write (F, "n=", 2, "\\n")\n#fclose F\n' >"$out/writer/scene/note.pov"
+expect_status 0 "#write beside the scene" -- env -C "$out/writer/cwd" "$solidray" ../scene/note.pov --parse-only -q
+[ "$(cat "$out/writer/scene/note.txt" 2>/dev/null)" = "n=2" ] || fail "#write: no note.txt with n=2 beside the scene"
+[ -e "$out/writer/cwd/note.txt" ] && fail "#write: note.txt written in the current directory"
+printf '#fopen F "../elsewhere/x.txt" write\n' >"$out/writer/scene/escape.pov"
+expect_status 1 "#write outside the scene's folder" -- "$solidray" "$out/writer/scene/escape.pov" --parse-only -q
+grep -q "escape.pov:1:10: error: writing '.*' is not allowed" "$out/stderr" ||
+  fail "#write outside: unexpected message '$(head -c 300 "$out/stderr")'"
+grep -q '^ *\^$' "$out/stderr" || fail "#write outside: no caret"
+[ -e "$out/writer/elsewhere/x.txt" ] && fail "#write outside: the file was written"
+expect_status 0 "#write into an --allow-path folder" -- \
+  "$solidray" "$out/writer/scene/escape.pov" --parse-only -q --allow-path "$out/writer/elsewhere"
+[ -e "$out/writer/elsewhere/x.txt" ] || fail "#write with --allow-path: no file"
+# Each frame of an animation parses again: `append` accumulates, `write` starts afresh
+# (POV-Ray 3.7 wrote the same two files for this scene).
+printf '#fopen A "log.txt" append\n#write (A, frame_number, " ", clock, "\\n")\n#fclose A\n#fopen W "last.txt" write\n#write (W, frame_number)\n' >"$out/writer/scene/frames.pov"
+printf 'old\n' >"$out/writer/scene/log.txt"
+expect_status 0 "#write in an animation" -- \
+  "$solidray" "$out/writer/scene/frames.pov" -W 8 -H 6 -q --initial-frame 1 --final-frame 3 -o "$out/writer/frame.png"
+[ "$(cat "$out/writer/scene/log.txt")" = "$(printf 'old\n1 0\n2 0.5\n3 1')" ] ||
+  fail "#write in an animation: log.txt is '$(cat "$out/writer/scene/log.txt")'"
+[ "$(cat "$out/writer/scene/last.txt")" = "3" ] || fail "#write in an animation: last.txt is not 3"
+
 # Ctrl-C during a render: exit 2, no image, the existing image untouched. The scene is slow
 # on purpose (24 lights, so 25 rays a pixel) so that the render is still running.
 cat >"$out/slow.pov" <<'POV'
@@ -183,6 +209,16 @@ expect_status 0 "+UA PNG" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA -o "$ou
 [ "$(png_colour_type "$out/alpha.png")" = 6 ] || fail "+UA PNG: colour type is not RGBA"
 expect_status 0 "+UA +FN16" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FN16 -o "$out/alpha16.png" -q
 [ "$(png_colour_type "$out/alpha16.png")$(png_depth "$out/alpha16.png")" = 616 ] || fail "+UA +FN16: not 16-bit RGBA"
+# Grey output: +FNg a 16-bit grey PNG (colour type 0), with +UA grey-alpha (4); +FPg a PGM;
+# other formats are refused before anything is rendered.
+expect_status 0 "+FNg" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FNg -o "$out/grey.png" -q
+[ "$(png_colour_type "$out/grey.png")$(png_depth "$out/grey.png")" = 016 ] || fail "+FNg: not a 16-bit grey PNG"
+expect_status 0 "+FNg +UA" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FNg +UA -o "$out/grey-alpha.png" -q
+[ "$(png_colour_type "$out/grey-alpha.png")" = 4 ] || fail "+FNg +UA: not grey with alpha"
+expect_status 0 "+FPg" -- "$solidray" "$out/good.pov" -W 32 -H 24 +FPg -o "$out/grey.ppm" -q
+[ "$(head -c 2 "$out/grey.ppm")" = P5 ] || fail "+FPg: not a PGM file"
+expect_status 64 "--grayscale TGA" -- "$solidray" "$out/good.pov" -W 32 -H 24 --grayscale -o "$out/grey.tga" -q
+[ -e "$out/grey.tga" ] && fail "--grayscale TGA: a file was written"
 expect_status 0 "+UA -UA" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA -UA -o "$out/no-alpha.png" -q
 [ "$(png_colour_type "$out/no-alpha.png")" = 2 ] || fail "+UA -UA: the PNG still has alpha"
 printf 'Output_Alpha=on\n' >"$out/alpha.ini"

@@ -89,7 +89,7 @@ std::string decode_lzw(const std::vector<std::uint8_t>& data, int min_code_size,
 }  // namespace
 
 Image read_gif(const std::filesystem::path& path, bool palette_indices) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name);
   const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

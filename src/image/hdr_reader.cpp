@@ -25,7 +25,7 @@
 namespace solidray {
 
 FloatImage read_hdr(const std::filesystem::path& path) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name);
   const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

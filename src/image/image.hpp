@@ -21,13 +21,23 @@ struct Image {
   // PNG, TGA and BMP write it as a fourth channel (straight alpha: the samples are not
   // premultiplied); PPM and JPEG have none and ignore it.
   std::vector<std::uint16_t> alpha;
-  bool grey = false;     // the readers: the file was greyscale (R = G = B here)
+  // The readers: the file was greyscale (R = G = B here). The PNG and PPM writers: write one
+  // grey channel, the R samples (a grey PNG or PGM file); the other writers ignore it.
+  bool grey = false;
   bool palette = false;  // the readers: the file had a palette (expanded to RGB, or its indices)
 
   std::uint16_t at(int x, int y, int channel) const { return samples[(std::size_t(y) * width + x) * 3 + channel]; }
   std::uint16_t max_value() const { return bits == 16 ? 65535 : 255; }
   bool has_alpha() const { return !alpha.empty(); }
 };
+
+// A file's name as the readers' errors give it, in single quotes: "cannot read 'a.png': …".
+inline std::string quoted_file_name(const std::filesystem::path& path) {
+  std::string name = "'";
+  name += path.string();
+  name += '\'';
+  return name;
+}
 
 // The formats solidray writes, with POV-Ray's +F letters: PNG (N) and PPM (P), 8 or 16 bits
 // per channel; TGA (T), run-length encoded TGA (C), BMP (B) and JPEG (J), 8 bits — all

@@ -27,13 +27,15 @@ struct PngHeader {
   int bits = 8;
   double file_gamma = 0.0;  // 0: sRGB chunks; else a gAMA of 1/file_gamma
   bool alpha = false;       // colour type RGBA (6), else RGB (2)
+  bool grey = false;        // grey (0) or grey with alpha (4) instead
 };
 // `rows` rows of `width` RGB samples of `bits` (8 or 16) → PNG scanlines, each the SUB
 // filter byte then the row filtered with SUB: (width·3·bytes + 1) bytes per row.
 void filter_png_rows(const std::uint16_t* in, int width, int bits, std::size_t rows, std::uint8_t* out);
-// An RGBA PNG's IDAT stream (one zlib stream) of an image with alpha: its scanlines
-// SUB-filtered four samples a pixel, deflated by zlib (png_io.cpp).
-std::vector<std::uint8_t> rgba_png_idat(const Image& image);
+// The IDAT stream (one zlib stream) of an image with alpha or a grey one, which the band
+// encoder (three samples a pixel) does not take: its scanlines SUB-filtered with the
+// image's channels — grey or RGB, then alpha if it has some — deflated by zlib (png_io.cpp).
+std::vector<std::uint8_t> unbanded_png_idat(const Image& image);
 // Signature, IHDR, colour chunks, text, `idat` (one zlib stream) as IDAT chunks, IEND.
 std::vector<std::uint8_t> assemble_png(const PngHeader& header, const std::vector<std::uint8_t>& idat);
 std::vector<std::uint8_t> encode_ppm(const Image& image);

@@ -98,7 +98,7 @@ std::optional<ImageFileType> sniff_image_file_type(const std::filesystem::path& 
 }
 
 SourceImage read_image_file(const std::filesystem::path& path, ImageFileType type, bool palette_indices) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   SourceImage out;
   out.type = type;
   try {

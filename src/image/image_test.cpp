@@ -322,6 +322,30 @@ TEST_F(ImageFiles, PngHeaderAndColourChunks) {
   EXPECT_EQ(Bytes(png.begin() + long(gama) + 4, png.begin() + long(gama) + 8), (Bytes{0, 0, 0xb1, 0x8f}));  // 45455
 }
 
+// A grey image (Image::grey, --grayscale) is written as a grey PNG of its R samples, with
+// alpha as grey-alpha; read back, R = G = B.
+TEST_F(ImageFiles, GreyPngsHoldOneChannel) {
+  for (const bool with_alpha : {false, true}) {
+    for (const int bits : {8, 16}) {
+      SCOPED_TRACE(::testing::Message() << bits << " bits, alpha " << with_alpha);
+      Image image = noise_image(7, 3, bits, 4);
+      image.grey = true;
+      if (with_alpha) image.alpha.assign(21, std::uint16_t(bits == 16 ? 40000 : 200));
+      write_image(image, file("g.png"), ImageFormat::png);
+      const Bytes png = read_bytes(file("g.png"));
+      ASSERT_GT(png.size(), 33u);
+      EXPECT_EQ(png[24], bits);
+      EXPECT_EQ(png[25], with_alpha ? 4 : 0);  // grey with alpha, grey
+      const Image back = read_png(file("g.png"));
+      EXPECT_TRUE(back.grey);
+      ASSERT_EQ(back.samples.size(), image.samples.size());
+      for (std::size_t i = 0; i < 21; ++i)
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(back.samples[3 * i + k], image.samples[3 * i]) << i;
+      EXPECT_EQ(back.alpha, image.alpha);
+    }
+  }
+}
+
 TEST_F(ImageFiles, ReadsEveryColourType) {
   struct Case {
     const char* name;
@@ -399,6 +423,21 @@ TEST_F(ImageFiles, Ppm16BitIsBigEndian) {
   Bytes expected(header.begin(), header.end());
   expected.insert(expected.end(), {0x12, 0x34, 0xff, 0x00, 0x00, 0xff});
   EXPECT_EQ(read_bytes(file("a.ppm")), expected);
+}
+
+// A grey image is a PGM file (P5) of its R samples.
+TEST_F(ImageFiles, GreyPpmIsAPgm) {
+  Image image = rgb_image(2, 1, 16, {0x1234, 7, 7, 0xff00, 9, 9});
+  image.grey = true;
+  write_image(image, file("g.ppm"), ImageFormat::ppm);
+  const std::string header = "P5\n2 1\n65535\n";
+  Bytes expected(header.begin(), header.end());
+  expected.insert(expected.end(), {0x12, 0x34, 0xff, 0x00});
+  EXPECT_EQ(read_bytes(file("g.ppm")), expected);
+  image = rgb_image(2, 1, 8, {3, 1, 1, 250, 2, 2});
+  image.grey = true;
+  write_image(image, file("g8.ppm"), ImageFormat::ppm);
+  EXPECT_EQ(read_bytes(file("g8.ppm")), (Bytes{'P', '5', '\n', '2', ' ', '1', '\n', '2', '5', '5', '\n', 3, 250}));
 }
 
 TEST_F(ImageFiles, RejectsMalformedImages) {

@@ -95,7 +95,7 @@ struct JpegGuard {
 };
 
 Image decode_jpeg_file(const std::filesystem::path& path) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name + ": " + std::strerror(errno));
   const std::vector<unsigned char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

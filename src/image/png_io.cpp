@@ -84,7 +84,9 @@ bool write_png_stream(png_structp png, png_infop info, const PngHeader& image, c
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, nullptr, append_png_bytes, flush_png_bytes);
   png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), image.bits,
-               image.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               image.grey ? (image.alpha ? PNG_COLOR_TYPE_GRAY_ALPHA : PNG_COLOR_TYPE_GRAY)
+                          : (image.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB),
+               PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (image.file_gamma > 0)
     png_set_gAMA(png, info, 1.0 / image.file_gamma);  // a power-law file gamma: gAMA alone
@@ -215,9 +217,10 @@ std::vector<std::uint8_t> assemble_png(const PngHeader& header, const std::vecto
 
 // The whole image at once goes through the same band encoder as a render's rows do (so the
 // two give the same bytes), its bands on all threads.
-std::vector<std::uint8_t> rgba_png_idat(const Image& image) {
+std::vector<std::uint8_t> unbanded_png_idat(const Image& image) {
   const std::size_t bytes_per_sample = image.bits == 16 ? 2 : 1;
-  const std::size_t pixel_bytes = 4 * bytes_per_sample;
+  const int colours = image.grey ? 1 : 3, channels = colours + (image.has_alpha() ? 1 : 0);
+  const std::size_t pixel_bytes = std::size_t(channels) * bytes_per_sample;
   const std::size_t row_bytes = std::size_t(image.width) * pixel_bytes, line_bytes = row_bytes + 1;
   std::vector<std::uint8_t> lines(line_bytes * std::size_t(image.height));
   for (int y = 0; y < image.height; ++y) {
@@ -226,9 +229,9 @@ std::vector<std::uint8_t> rgba_png_idat(const Image& image) {
     std::uint8_t* row = out + 1;
     for (int x = 0; x < image.width; ++x) {
       const std::size_t p = std::size_t(y) * image.width + x;
-      const std::uint16_t samples[4] = {image.samples[3 * p], image.samples[3 * p + 1], image.samples[3 * p + 2],
-                                        image.alpha[p]};
-      for (int k = 0; k < 4; ++k) {
+      std::uint16_t samples[4] = {image.samples[3 * p], image.samples[3 * p + 1], image.samples[3 * p + 2], 0};
+      if (image.has_alpha()) samples[colours] = image.alpha[p];  // after R, or after R G B
+      for (int k = 0; k < channels; ++k) {
         std::uint8_t* at = row + std::size_t(x) * pixel_bytes + std::size_t(k) * bytes_per_sample;
         if (bytes_per_sample == 2) {
           at[0] = std::uint8_t(samples[k] >> 8);  // most significant byte first
@@ -251,10 +254,11 @@ std::vector<std::uint8_t> rgba_png_idat(const Image& image) {
 
 std::vector<std::uint8_t> encode_png(const Image& image) {
   validate_image(image);
-  // With alpha: a plain zlib stream of RGBA scanlines (an alpha render is not streamed, and
-  // the band encoder is tuned for three samples a pixel).
-  if (image.has_alpha())
-    return assemble_png(PngHeader{image.width, image.height, image.bits, image.file_gamma, true}, rgba_png_idat(image));
+  // With alpha, or grey: a plain zlib stream of their scanlines (such a render is not
+  // streamed, and the band encoder is tuned for three samples a pixel).
+  if (image.has_alpha() || image.grey)
+    return assemble_png(PngHeader{image.width, image.height, image.bits, image.file_gamma, image.has_alpha(), image.grey},
+                        unbanded_png_idat(image));
   PngStreamEncoder encoder(image.width, image.height, image.bits, image.file_gamma);
   const int band_rows = encoder.band_rows();
   const int bands = (image.height + band_rows - 1) / band_rows;

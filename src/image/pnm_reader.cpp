@@ -42,7 +42,7 @@ long header_number(const std::string& data, std::size_t& pos) {
 }  // namespace
 
 Image read_pnm(const std::filesystem::path& path) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -16,7 +16,7 @@
 namespace solidray {
 
 Image read_tga(const std::filesystem::path& path, bool palette_indices) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -181,7 +181,7 @@ void unpack_lzw(const TiffFile& file, std::size_t at, std::size_t size, std::vec
 }  // namespace
 
 Image read_tiff(const std::filesystem::path& path) {
-  const std::string name = "'" + path.string() + "'";
+  const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name);
   const TiffFile file(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), name);

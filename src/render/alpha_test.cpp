@@ -3,11 +3,11 @@
 // File_Gamma 1; docs/scene-language.md, "Alpha output").
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cstring>
 #include <string>
 
+#include "render/render_test_support.hpp"
 #include "render/film.hpp"
 #include "render/renderer.hpp"
 #include "scene/parser.hpp"
@@ -194,15 +194,8 @@ fog { distance 20 rgbt <0.9, 0.9, 1, 0.3> }
   options.alpha = true;
   options.antialiasing.enabled = true;
   options.antialiasing.threshold = 0.1;
-  auto on = [&](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    return render(scene, options).film;
-  };
-  const Film one = on(1), two = on(2);
-  ASSERT_EQ(one.background_share.size(), two.background_share.size());
-  EXPECT_EQ(0, std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)));
-  EXPECT_EQ(0, std::memcmp(one.background_share.data(), two.background_share.data(),
-                           one.background_share.size() * sizeof(double)));
+  const Film one = render_same_on_one_and_two_threads(scene, options);
+  EXPECT_EQ(one.background_share.size(), one.pixels.size());
 }
 
 TEST(Alpha, ColoursMatchARenderWithoutAlphaWhereNoBackgroundIsSeen) {

@@ -2,12 +2,12 @@
 // carry, and the light they scatter (render/photon_shooting.hpp, photon_map.hpp).
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstring>
 #include <string>
 
+#include "render/render_test_support.hpp"
 #include "render/media.hpp"
 #include "render/photon_map.hpp"
 #include "render/photon_shooting.hpp"
@@ -164,23 +164,20 @@ TEST(MediaPhotons, ImageDoesNotDependOnThreadsAndShowsTheBeam) {
   RenderOptions options;
   options.width = 48;
   options.height = 36;
-  Film::Pixels images[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-    images[threads - 1] = render(scene, options).film.pixels;
-  }
-  ASSERT_EQ(images[0].size(), images[1].size());
-  EXPECT_EQ(std::memcmp(images[0].data(), images[1].data(), images[0].size() * sizeof(Color)), 0);
+  const Film film = render_same_on_one_and_two_threads(scene, options);
   // The box's middle shows the beam (only the photons light it: the mirror is between).
-  const Color centre = images[0][std::size_t(18 * 48 + 24)];
+  const Color centre = film.pixels[std::size_t(18 * 48 + 24)];
   EXPECT_GT(centre.r, 0.1);
 }
 
 TEST(MediaPhotons, ARefractingTargetInFogShadowsItOnlyFromInside) {
   // A spotlight through a glass ball (a refracting target) inside a fog box whose photons
   // refraction is off: the fog behind the ball is lit through the ball, filtered, as without
-  // photons (POV-Ray's render; before, it was black). A fog box with refraction on gets the
-  // light by its photons alone (none here without `media`: black).
+  // photons (POV-Ray's render; before, it was black). With the box's refraction on, the
+  // photons aimed at the ball meet the box first and are dropped (photon_shooting.cpp), so
+  // no photon is stored and the scene renders as without photons: POV-Ray 3.7's render of
+  // this scene is the same in all three cases (0.3275 at this pixel in 16-bit linear; it
+  // was black in solidray, whose photons went on through the box).
   auto scene = [](const std::string& global, const std::string& box_photons) {
     return scene_from("global_settings { " + global + " }\n"
                       "camera { location <3.5, 0, -10> look_at <3.5, 0, 0> angle 45 }\n"
@@ -200,7 +197,7 @@ TEST(MediaPhotons, ARefractingTargetInFogShadowsItOnlyFromInside) {
   EXPECT_NEAR(with_photons.r, without.r, 1e-6);
   const Color refracting_box =
       render(scene("photons { spacing 0.05 }", "photons { refraction on }"), options).film.pixels[behind];
-  EXPECT_EQ(refracting_box.r, 0.0);
+  EXPECT_NEAR(refracting_box.r, without.r, 1e-6);
 }
 
 }  // namespace

@@ -17,8 +17,11 @@
 namespace solidray {
 
 // Unpolarised Fresnel reflectance of a dielectric boundary for light arriving at angle θ
-// (cos_i = cos θ ≥ 0) where n = n_to / n_from. 1 under total internal reflection.
+// (cos_i = cos θ ≥ 0) where n = n_to / n_from. 1 under total internal reflection; 0 where
+// the iors are equal (no boundary: the formula's a = 0 for cos_i > 0, and 0/0 at grazing
+// incidence, which a Fresnel reflection leaving nested interiors meets: fresnel_ior_ratio).
 inline double fresnel_reflectance(double cos_i, double n) {
+  if (n == 1.0) return 0.0;
   const double g2 = n * n + cos_i * cos_i - 1.0;
   if (g2 < 0) return 1.0;
   const double g = std::sqrt(g2);
@@ -58,6 +61,22 @@ inline Vec3 mirror_direction(const Vec3& d, const Vec3& n, const Vec3& g) {
 // under a constant-slope normal: the refracted ray then bends back out of the surface, and
 // runs on as a ray inside the object, seeing what lies above).
 inline Vec3 refraction_normal(const Vec3& d, const Vec3& n) { return dot(d, n) > 0 ? -n : n; }
+
+// The side a refracted ray or photon leaves its surface on, for offset_from_surface: `n` is
+// the unit geometric normal on the side the ray arrived from (dot(d, n) ≤ 0 for its
+// direction d) and `dir` the new direction (refracted, or d where the iors match).
+//  - A direction that heads out of that side — a `normal` pattern tilted the surface so
+//    that refraction_normal bent it back out — leaves along itself: the ray runs on above
+//    the surface, as POV-Ray's does.
+//  - On a surface whose normal is interpolated (ObjectAttributes::smooth_normals) n may lie
+//    on either side of the true surface, so the ray always leaves along its own direction:
+//    on whatever side it heads to.
+//  - Anything else starts just behind the surface, along −n, however grazing it is (a
+//    direction almost in the tangent plane would otherwise start on the surface itself).
+// Shading's refracted rays and photon shooting's refracted photons both start so.
+inline Vec3 refracted_start_side(const Vec3& dir, const Vec3& n, bool smooth) {
+  return smooth || dot(dir, n) > 0 ? dir : -n;
+}
 
 // POV-Ray's empirical metallic curve F(x), x = angle / (π/2) in [0, 1].
 // The share of the mirror ray a finish adds where light meets it at cos_i (≥ 0) from a

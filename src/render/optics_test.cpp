@@ -12,6 +12,7 @@ TEST(Optics, FresnelAtNormalIncidenceGrazingAndTotalInternalReflection) {
   EXPECT_NEAR(fresnel_reflectance(1.0, 1.5), 0.04, 1e-12);
   EXPECT_NEAR(fresnel_reflectance(1.0, 1.0 / 1.5), 0.04, 1e-12);
   EXPECT_NEAR(fresnel_reflectance(1.0, 1.0), 0.0, 1e-12);
+  EXPECT_EQ(fresnel_reflectance(0.0, 1.0), 0.0);  // grazing with no boundary: not 0/0
   // Grazing incidence reflects everything.
   EXPECT_NEAR(fresnel_reflectance(0.0, 1.5), 1.0, 1e-12);
   // Beyond the critical angle (41.8° from glass to air) all light is reflected.
@@ -88,6 +89,24 @@ TEST(Optics, RefractionByATiltedNormalThatFacesAway) {
   const std::optional<Vec3> dir = refract_direction(d, refraction_normal(d, n), 1 / 1.33);
   ASSERT_TRUE(dir);
   EXPECT_NEAR(std::asin(dir->y) * 180 / M_PI, 30.0, 0.1);
+}
+
+// Where refracted rays and photons start (refracted_start_side): behind the surface for an
+// ordinary refraction, along the new direction where a tilted normal bent it back out or the
+// surface's normal is interpolated.
+TEST(Optics, RefractedRaysStartBehindTheSurfaceUnlessTheyHeadBackOut) {
+  const Vec3 n(0, 1, 0);  // the side the ray arrives from
+  const Vec3 d = normalize(Vec3(1, -1, 0));
+  const std::optional<Vec3> bent = refract_direction(d, n, 1 / 1.5);
+  ASSERT_TRUE(bent);
+  EXPECT_EQ(refracted_start_side(*bent, n, false), -n);
+  EXPECT_EQ(refracted_start_side(d, n, false), -n);  // straight on (equal iors)
+  const Vec3 grazing = normalize(Vec3(1, -1e-12, 0));
+  EXPECT_EQ(refracted_start_side(grazing, n, false), -n);
+  const Vec3 back_out = normalize(Vec3(1, 0.3, 0));  // refraction_normal turned it back above
+  EXPECT_EQ(refracted_start_side(back_out, n, false), back_out);
+  EXPECT_EQ(refracted_start_side(*bent, n, true), *bent);  // smooth: along its own direction
+  EXPECT_EQ(refracted_start_side(back_out, n, true), back_out);
 }
 
 TEST(Optics, InteriorFadePolynomialAndExponential) {

@@ -4,7 +4,6 @@
 #include "render/photon_map.hpp"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <string>
 
 #include "render/photon_shooting.hpp"
+#include "render/render_test_support.hpp"
 #include "render/renderer.hpp"
 #include "scene/parser.hpp"
 
@@ -58,7 +58,7 @@ TEST(PhotonMap, NearestAgreesWithBruteForce) {
       got.push_back(length_squared(position_of(map.photons()[found[std::size_t(i)].index]) - p));
     std::sort(got.begin(), got.end());
     for (int i = 0; i < n; ++i) EXPECT_NEAR(got[std::size_t(i)], d2[std::size_t(i)], 1e-6) << trial;
-    if (n > 0) EXPECT_NEAR(farthest2, got.back(), 1e-6);
+    if (n > 0) { EXPECT_NEAR(farthest2, got.back(), 1e-6); }
     // within() is the brute-force list.
     EXPECT_EQ(map.within(p, radius).size(), d2.size());
   }
@@ -164,6 +164,39 @@ TEST(PhotonShooting, GlassBallFocusesNearItsFocalPoint) {
     EXPECT_NEAR(spread[i], 0.25 / std::sqrt(2.0) * std::abs(floors[i] - 0.5) / 1.5, 0.01) << floors[i];
 }
 
+// Two clear balls one behind the other from the light: `upper` and `lower` say which are
+// targets (the other still refracts the photons that reach it).
+std::string stacked_balls(bool upper, bool lower) {
+  auto ball = [](const char* centre, bool target) {
+    return std::string("sphere { ") + centre +
+           ", 0.5 pigment { rgbf 1 } interior { ior 1.5 } photons { " + (target ? "target " : "") +
+           "refraction on collect off } }\n";
+  };
+  return "global_settings { photons { spacing 0.02 } }\n"
+         "light_source { <0, 10, 0> rgb 1 }\n" +
+         ball("<0, 4, 0>", upper) + ball("<0, 2.5, 0>", lower) + "plane { y, 0 pigment { rgb 1 } }\n";
+}
+
+double stored_power(const PhotonLighting& lighting) {
+  double sum = 0;
+  for (const Photon& ph : lighting.map.photons()) sum += ph.power[0];
+  return sum;
+}
+
+// A photon aimed at a target goes on only where it meets that target first (POV-Ray's rule):
+// the lower ball's directions all meet the upper ball first, so shooting at both stores the
+// same photons as shooting at the upper one alone (it stored both sets before: the shared
+// directions carried twice the light), and shooting at the lower one alone stores none.
+TEST(PhotonShooting, PhotonsAimedAtATargetBehindAnotherObjectAreDropped) {
+  const PhotonLighting both = shoot_photons(scene_from(stacked_balls(true, true)));
+  const PhotonLighting upper = shoot_photons(scene_from(stacked_balls(true, false)));
+  const PhotonLighting lower = shoot_photons(scene_from(stacked_balls(false, true)));
+  ASSERT_GT(upper.map.size(), 1000u);
+  EXPECT_EQ(both.map.size(), upper.map.size());
+  EXPECT_DOUBLE_EQ(stored_power(both), stored_power(upper));
+  EXPECT_EQ(lower.map.size(), 0u);
+}
+
 // A dispersive ball splits every photon into its bands, each tinted by its colour: N times
 // the photons with (about) the same power, violet bands focused above the nominal focus and
 // red ones below it, so the floor at the nominal focus has its tightest spot in green.
@@ -251,17 +284,11 @@ TEST(PhotonShooting, MapAndImageDoNotDependOnThreads) {
   RenderOptions options;
   options.width = 64;
   options.height = 48;
-  Film::Pixels images[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-    images[threads - 1] = render(scene, options).film.pixels;
-  }
-  ASSERT_EQ(images[0].size(), images[1].size());
-  EXPECT_EQ(std::memcmp(images[0].data(), images[1].data(), images[0].size() * sizeof(Color)), 0);
+  const Film film = render_same_on_one_and_two_threads(scene, options);
   // The caustic is there: under the ball the floor is brighter than where the ball's full
   // shadow would leave it.
   double brightest = 0;
-  for (const auto& c : images[0]) brightest = std::max(brightest, double(c.r));
+  for (const auto& c : film.pixels) brightest = std::max(brightest, double(c.r));
   EXPECT_GT(brightest, 1.0);
 }
 

@@ -88,6 +88,7 @@ class Shooter {
       if (!(peak_ > 0)) continue;
       for (std::size_t ti = 0; ti < scene_.photon_targets.size(); ++ti) {
         const Scene::PhotonTarget& target = scene_.photon_targets[ti];
+        aimed_at_ = &target;
         const double step = spacing * target.spacing_multiplier;
         shot += is_parallel(*light_) ? shoot_parallel(li, ti, target, step) : shoot_point(li, ti, target, step);
       }
@@ -180,8 +181,13 @@ class Shooter {
   // One photon from `origin` along the unit `dir`; `band` as RayState::spectral_band (0:
   // white, else the band of the spectrum a dispersive refraction split it into).
   void follow(const Vec3& origin, const Vec3& dir, Color colour, double travelled, int level, bool bounced,
-              const InteriorStack& inside, std::uint16_t band = 0) {
+              const InteriorStack& inside_before, std::uint16_t band = 0) {
     if (++segments_ > max_segments) return;
+    // The interiors at the hit: those at the start, and those of the pass_through objects
+    // passed on the way entered or left — POV-Ray's photons keep them in their list
+    // (measured: slabs inside a pass_through sphere of ior 1.3 refract their photons as
+    // entering from 1.3; tests/scenes/photons_pass_through.pov).
+    InteriorStack inside = inside_before;
     const Ray ray{origin, dir};
     std::optional<Hit> hit;
     double t_min = 0;
@@ -191,14 +197,29 @@ class Shooter {
       if (!hit) return;
       if (bounced || !(hit->shape->attributes.photons & photon_flags::pass_through)) break;
       if (skipped >= 64) return;
+      const std::uint32_t crossed = scene_.material_interior[hit->shape->attributes.material];
+      if (inside.contains(crossed)) inside.remove(crossed);
+      else inside.push(crossed);
       t_min = EmbreeScene::next_t_min(ray, hit->t);
+    }
+    // A photon aimed at a target goes on only where the first surface it meets is part of
+    // that target (POV-Ray 3.7's rule, measured): where targets overlap as seen from the
+    // light each direction carries one photon, the one aimed at the target it meets first,
+    // and a target behind another object gets no photons through it (docs/scene-language.md,
+    // "Photons").
+    if (!bounced) {
+      const std::uint32_t id = hit->shape->attributes.photon_target;  // no_photon_target: past any last_id
+      if (id < aimed_at_->first_id || id > aimed_at_->last_id) return;
     }
     const std::uint8_t flags = hit->shape->attributes.photons;
     const Vec3 p = ray.at(hit->t);
     const double path = travelled + hit->t;
     if (settings_.media_steps > 0 && bounced && inside.size > 0) [[unlikely]]
       deposit_in_media(origin, dir, hit->t, colour, travelled, inside);
-    if (inside.size > 0) colour *= interior_fade(scene_.interiors[inside.ids[inside.size - 1]], hit->t);
+    // The fade of the interior the segment started in (the pass_through ones entered on the
+    // way fade nothing on it, as before they were kept).
+    if (inside_before.size > 0)
+      colour *= interior_fade(scene_.interiors[inside_before.ids[inside_before.size - 1]], hit->t);
     Vec3 n = surface_normal(ray, *hit);
     if (dot(n, dir) > 0) n = -n;  // the side the photon arrives on
     if (bounced && (flags & photon_flags::collect)) store(p, dir, n, colour, path);
@@ -225,7 +246,10 @@ class Shooter {
     // Dispersion as for rays (render/shading.cpp): a band refracts at its band's iors, a
     // white photon that crosses a dispersive interior's surface splits into bands.
     std::int64_t split = -1;  // the dispersive interior whose dispersion_samples split it
-    const double nominal_ratio = ior_to / ior_from;  // for Fresnel, as for rays
+    // For Fresnel, as for rays: the nominal iors, POV-Ray's ratio (fresnel_ior_ratio; measured,
+    // a Fresnel slab in a pass_through sphere of ior 1 casts the caustic of a slab that loses
+    // nothing where its photons leave it).
+    const double fresnel_ratio = fresnel_ior_ratio(inside, interior, leaving, ior_from, ior_to);
     if (scene_.any_dispersion) [[unlikely]] {
       const auto [from, to] = interiors_across(inside, interior, leaving);
       auto disperses = [&](std::int64_t id) { return id >= 0 && scene_.interiors[id].disperses(); };
@@ -240,7 +264,7 @@ class Shooter {
     const double cos_i = std::min(1.0, -dot(dir, ns));
     Color refl(0.0);
     if (finish.reflects()) {
-      refl = mirror_share(finish, std::max(cos_i, 0.0), nominal_ratio);
+      refl = mirror_share(finish, std::max(cos_i, 0.0), fresnel_ratio);
       if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
     }
     Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
@@ -259,15 +283,17 @@ class Shooter {
         else
           beyond.push(interior);
         const double eta = ior_from / ior_to;
+        const bool smooth = hit->shape->attributes.smooth_normals;  // where it leaves: refracted_start_side
         if (split >= 0) [[unlikely]] {
           // One photon per band, its power tinted by the band's colour; the finish's
           // reflection below is left out where the nominal ior reflects totally.
           total_internal = eta != 1.0 && !refract_direction(dir, refraction_normal(dir, ns), eta);
-          disperse(p, n, ns, dir, mirrored, colour, through, path, level, inside, beyond, interior, leaving,
+          disperse(p, n, smooth, ns, dir, mirrored, colour, through, path, level, inside, beyond, interior, leaving,
                    scene_.interiors[split].dispersion_samples);
         } else if (const std::optional<Vec3> bent =
                        eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, refraction_normal(dir, ns), eta)) {
-          follow(offset_from_surface(p, dot(*bent, n) > 0 ? *bent : -n), normalize(*bent), through, path, level + 1, true, beyond, band);
+          follow(offset_from_surface(p, refracted_start_side(*bent, n, smooth)), normalize(*bent), through, path, level + 1,
+                 true, beyond, band);
         } else {
           total_internal = true;
           follow(offset_from_surface(p, n), mirrored, colour, path, level + 1, true, inside, band);
@@ -283,7 +309,7 @@ class Shooter {
 
   // A white photon's refraction through a dispersive surface: `bands` photons, band k
   // refracted at its own iors (or reflected totally) with the power tinted by its colour.
-  [[gnu::noinline]] void disperse(const Vec3& p, const Vec3& n, const Vec3& ns, const Vec3& dir, const Vec3& mirrored,
+  [[gnu::noinline]] void disperse(const Vec3& p, const Vec3& n, bool smooth, const Vec3& ns, const Vec3& dir, const Vec3& mirrored,
                                   const Color& colour, const Color& through, double path, int level,
                                   const InteriorStack& inside, const InteriorStack& beyond, std::uint32_t interior,
                                   bool leaving, int bands) {
@@ -300,7 +326,8 @@ class Shooter {
       const Color hue = dispersion_hue(k, bands);
       const std::optional<Vec3> bent = eta == 1.0 ? std::optional<Vec3>(dir) : refract_direction(dir, refraction_normal(dir, ns), eta);
       if (bent)
-        follow(offset_from_surface(p, dot(*bent, n) > 0 ? *bent : -n), normalize(*bent), through * hue, path, level + 1, true, beyond, band);
+        follow(offset_from_surface(p, refracted_start_side(*bent, n, smooth)), normalize(*bent), through * hue, path,
+               level + 1, true, beyond, band);
       else
         follow(offset_from_surface(p, n), mirrored, colour * hue, path, level + 1, true, inside, band);
     }
@@ -385,6 +412,7 @@ class Shooter {
   int max_level_;
   double bailout_;
   const Light* light_ = nullptr;
+  const Scene::PhotonTarget* aimed_at_ = nullptr;  // the target the photons being shot aim at
   double peak_ = 1;
   double omega_ = 0;  // the photon being followed: its solid angle (< 0: minus its area)
 

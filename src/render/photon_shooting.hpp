@@ -16,6 +16,12 @@
 // that about N photons leave the lights: N = Σ (solid angle of a cone) / Δθ² over lights
 // and targets (for a parallel light: the disc's area / spacing²).
 //
+// A photon aimed at a target goes on only where the first surface it meets (past
+// pass_through objects) is part of that target (ObjectAttributes::photon_target); else it is
+// dropped, as in POV-Ray 3.7: where targets overlap as seen from a light each direction then
+// carries one photon, not one per target. Where no photon is stored the renderer renders as
+// without photons (POV-Ray's targets then shadow as without photons too).
+//
 // A photon follows the light's colour (dimmed by a spotlight's or cylinder's beam and the
 // light's fade) into the scene. At each surface it meets:
 //  - pass_through objects let it go on unchanged until its first bounce;

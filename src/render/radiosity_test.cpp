@@ -1,7 +1,6 @@
 #include "render/radiosity.hpp"
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstring>
@@ -9,6 +8,7 @@
 #include <string>
 
 #include "render/radiosity_pretrace.hpp"
+#include "render/render_test_support.hpp"
 #include "render/renderer.hpp"
 #include "scene/parser.hpp"
 
@@ -198,17 +198,7 @@ TEST(Radiosity, PretraceFillsTheCacheAndImagesDoNotDependOnThreads) {
   EXPECT_TRUE(deeper);
 
   const RenderOptions options{48, 36};
-  Film::Pixels one, two;
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-    one = render(scene, options).film.pixels;
-  }
-  {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
-    two = render(scene, options).film.pixels;
-  }
-  ASSERT_EQ(one.size(), two.size());
-  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color)));
+  const Film::Pixels one = render_same_on_one_and_two_threads(scene, options).pixels;
   // In the shadowed corner under the sphere there is light only from the walls.
   double lit = 0;
   for (const Color& c : one) lit += c.r;

@@ -346,6 +346,11 @@ RenderResult render_into(const Scene& scene, const RenderOptions& options, Film*
   // Photons are shot first (radiosity's gathering rays see their light too).
   std::optional<PhotonLighting> photons;
   if (scene.photons && !scene.photon_targets.empty()) photons.emplace(shoot_photons(scene));
+  // Where no photon was stored the scene renders as without photons (POV-Ray 3.7, measured:
+  // a glass target hidden behind a clear ball that is no target, or one whose photons land
+  // only where collect is off, casts its shadow as without photons, not a black one; with
+  // photons stored elsewhere in the scene its shadow is black).
+  if (photons && photons->map.size() == 0 && photons->media_map.size() == 0) photons.reset();
   const PhotonLighting* photon_map = photons ? &*photons : nullptr;
   std::optional<RadiosityRender> radiosity;
   if (scene.radiosity) radiosity.emplace(scene, options.width, options.height, result.rays, options.cancel, photon_map);

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include "render/render_test_support.hpp"
 #include "scene/parser.hpp"
 
 #include <gtest/gtest.h>
@@ -36,19 +37,10 @@ SceneDescription spheres_on_a_floor() {
   return d;
 }
 
-// The film of a render of `scene` with oneTBB limited to `threads` threads.
-Film::Pixels render_on_threads(int threads, const Scene& scene, const RenderOptions& options) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  return render(scene, options).film.pixels;
-}
-
 TEST(Renderer, SameBytesForOneAndTwoThreads) {
   const Scene scene = build_scene(spheres_on_a_floor());
   const RenderOptions options{97, 61};  // sizes that are not multiples of the tile size
-  const Film::Pixels one = render_on_threads(1, scene, options);
-  const Film::Pixels two = render_on_threads(2, scene, options);
-  ASSERT_EQ(one.size(), two.size());
-  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color)));
+  render_same_on_one_and_two_threads(scene, options);
 }
 
 TEST(Renderer, SameBytesForOneAndTwoThreadsWithAntialiasingAndJitteredAreaLights) {
@@ -65,10 +57,7 @@ TEST(Renderer, SameBytesForOneAndTwoThreadsWithAntialiasingAndJitteredAreaLights
     options.antialiasing.enabled = adaptive;
     options.antialiasing.threshold = 0.1;
     options.samples = adaptive ? 1 : 2;
-    const Film::Pixels one = render_on_threads(1, scene, options);
-    const Film::Pixels two = render_on_threads(2, scene, options);
-    ASSERT_EQ(one.size(), two.size());
-    EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color))) << "antialiasing " << adaptive;
+    render_same_on_one_and_two_threads(scene, options, adaptive ? "antialiasing" : "no antialiasing");
   }
 }
 
@@ -85,10 +74,7 @@ TEST(Renderer, SameBytesForOneAndTwoThreadsWithFocalBlur) {
     RenderOptions options{53, 41};
     options.antialiasing.enabled = adaptive;
     options.antialiasing.threshold = 0.1;
-    const Film::Pixels one = render_on_threads(1, scene, options);
-    const Film::Pixels two = render_on_threads(2, scene, options);
-    ASSERT_EQ(one.size(), two.size());
-    EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Color))) << "antialiasing " << adaptive;
+    render_same_on_one_and_two_threads(scene, options, adaptive ? "antialiasing" : "no antialiasing");
   }
 }
 
@@ -337,7 +323,7 @@ std::string mesh_camera_scene(const std::string& camera) {
 
 Film::Pixels render_text(const std::string& text, int threads, int width = 9, int height = 7) {
   const Scene scene = build_scene(parse_scene_text("test.pov", text, ParseOptions{}));
-  return render_on_threads(threads, scene, RenderOptions{width, height});
+  return render_on_threads(threads, scene, RenderOptions{width, height}).pixels;
 }
 
 TEST(Renderer, MeshCameraPixelsWithoutAFaceAreBlackAndRaysAverage) {

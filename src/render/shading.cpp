@@ -148,12 +148,6 @@ struct HitFrame {
   return f;
 }
 
-// Where a refracted ray leaves: a smooth surface's on the side it heads to, as does one a
-// tilted normal bends back out of the surface (refraction_normal); others just inside.
-[[gnu::always_inline]] inline bool leaves_ahead(const HitFrame& f, const Vec3& dir) {
-  return f.smooth || dot(dir, f.n) > 0;
-}
-
 // The answers a camera packet found ahead for one hit's shadow rays, from frame.from to
 // point lights (trace_camera_shadows).
 struct KnownShadows {
@@ -294,9 +288,10 @@ class Tracer {
   }
 
   // The uv point, asked of the shape once per hit, and for a shape whose parts have their
-  // own materials (a mesh's texture_list) the part's — or, for a texture per vertex, each of
-  // the three lit on its own and the colours blended by the weights (as a texture_map blends
-  // its entries; POV-Ray's blend, checked against its renders). A surface seen from inside
+  // own materials (a mesh's texture_list, a blob's component textures) the part's — or, for a
+  // texture per vertex or overlapping blob components, each lit on its own and the colours
+  // blended by the weights (as a texture_map blends its entries; POV-Ray's blend, checked
+  // against its renders). A surface seen from inside
   // shows its interior_texture (each part's: an object's interior_texture replaces its
   // parts' textures there).
   [[gnu::noinline]] Color shade_surface_extras(const Ray& ray, const Hit& hit, const HitFrame& frame,
@@ -481,7 +476,8 @@ class Tracer {
       // without photons. POV-Ray's renders: a spotlight through a refracting target ball
       // inside a fog box whose photons refraction is off lights the fog behind the ball as
       // if the ball were no target; a fog box with refraction on, target or not, gets the
-      // light by its photons alone, with or without a refracting ball in front of it.
+      // light by its photons alone, with or without a refracting ball in front of it (where
+      // any photon is stored: the renderer drops a map that holds none).
       constexpr std::uint8_t refracting_target = photon_flags::refraction | photon_flags::target;
       const std::uint8_t needed = media_shadow_ ? photon_flags::refraction : refracting_target;
       if (photons_ && (h.shape->attributes.photons & needed) == needed && !(h.shape->attributes.hidden_from & 1) &&
@@ -615,14 +611,14 @@ class Tracer {
       if (eta == 1.0) {
         ++counters_.transmitted;
         const RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, band};
-        c = filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -frame.n), d}, next);
+        c = filtered * trace(Ray{offset_from_surface(p, refracted_start_side(d, frame.n, frame.smooth)), d}, next);
         shares += greyscale(dispersion_hue(k, bands) * filtered) * share_;
       } else if (!deeper) {
         continue;
       } else if (const std::optional<Vec3> dir = refract_direction(d, refraction_normal(d, n), eta)) {
         ++counters_.transmitted;
         const RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, band};
-        c = filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, *dir) ? *dir : -frame.n), *dir}, next);
+        c = filtered * trace(Ray{offset_from_surface(p, refracted_start_side(*dir, frame.n, frame.smooth)), *dir}, next);
         shares += greyscale(dispersion_hue(k, bands) * filtered) * share_;
       } else {
         ++counters_.reflected;
@@ -666,33 +662,45 @@ class Tracer {
     return mix64(h ^ std::bit_cast<std::uint64_t>(ray.direction.z));
   }
 
+  // An area light's axes as seen from p: as written, or with `orient` turned to face p,
+  // both as long as the first (as POV-Ray 3.7 does).
+  static void area_axes(const Light& light, const Vec3& p, Vec3& a1, Vec3& a2) {
+    a1 = light.area_axis1;
+    a2 = light.area_axis2;
+    if (!light.orient) return;
+    const Vec3 toward = normalize(light.position - p);
+    Vec3 side = cross(toward, a2);
+    if (length_squared(side) == 0) side = cross(toward, a1);
+    if (length_squared(side) > 0) {
+      const Vec3 u = normalize(side);
+      a1 = u * length(light.area_axis1);
+      a2 = normalize(cross(toward, u)) * length(light.area_axis1);
+    }
+  }
+  // Where lightlet (u, v) of light `index` sits relative to the grid's centre, for the point
+  // p (jitter depends on p and the lightlet only; `circular` maps the square onto a disc).
+  static Vec3 lightlet_offset(const Light& light, std::size_t index, const Vec3& a1, const Vec3& a2, int u, int v,
+                              const Vec3& p) {
+    const int n1 = light.size1, n2 = light.size2;
+    double su = n1 > 1 ? double(u) / (n1 - 1) - 0.5 : 0.0;
+    double sv = n2 > 1 ? double(v) / (n2 - 1) - 0.5 : 0.0;
+    if (light.jitter) {
+      const std::uint64_t sample = (std::uint64_t(index) << 40) ^ (std::uint64_t(u) << 20) ^ std::uint64_t(v);
+      if (n1 > 1) su += jitter_offset(p, 2 * sample) / (n1 - 1);
+      if (n2 > 1) sv += jitter_offset(p, 2 * sample + 1) / (n2 - 1);
+    }
+    if (light.circular) square_to_disc(su, sv);
+    return a1 * su + a2 * sv;
+  }
+
   // The share of an area light that reaches `from`: POV-Ray's adaptive grid of lightlets.
   // Out of line: inlined into shade_with it costs every point light's shading (measured,
   // golf ball +1.8 % instructions once projected_through made the compiler inline it).
   [[gnu::noinline]] Color area_shadow(const Light& light, std::size_t index, int level, const Vec3& p, const Vec3& from) {
-    Vec3 a1 = light.area_axis1, a2 = light.area_axis2;
-    if (light.orient) {
-      // Turn the grid to face the point, keeping the axes' lengths.
-      const Vec3 toward = normalize(light.position - p);
-      Vec3 side = cross(toward, a2);
-      if (length_squared(side) == 0) side = cross(toward, a1);
-      if (length_squared(side) > 0) {
-        const Vec3 u = normalize(side);
-        a1 = u * length(light.area_axis1);
-        a2 = normalize(cross(toward, u)) * length(light.area_axis2);
-      }
-    }
-    const int n1 = light.size1, n2 = light.size2;
-    return area_light_mean(n1, n2, light.adaptive, [&](int u, int v) {
-      double su = n1 > 1 ? double(u) / (n1 - 1) - 0.5 : 0.0;
-      double sv = n2 > 1 ? double(v) / (n2 - 1) - 0.5 : 0.0;
-      if (light.jitter) {
-        const std::uint64_t sample = (std::uint64_t(index) << 40) ^ (std::uint64_t(u) << 20) ^ std::uint64_t(v);
-        if (n1 > 1) su += jitter_offset(p, 2 * sample) / (n1 - 1);
-        if (n2 > 1) sv += jitter_offset(p, 2 * sample + 1) / (n2 - 1);
-      }
-      if (light.circular) square_to_disc(su, sv);
-      const Vec3 lightlet = light.position + a1 * su + a2 * sv;
+    Vec3 a1, a2;
+    area_axes(light, p, a1, a2);
+    return area_light_mean(light.size1, light.size2, light.adaptive, [&](int u, int v) {
+      const Vec3 lightlet = light.position + lightlet_offset(light, index, a1, a2, u, v, p);
       return shadow_filter(from, lightlet, length(lightlet - p), index, level);
     });
   }
@@ -1029,6 +1037,9 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   // the band's iors), as they do only with the band's iors for the refraction itself.
   bool splits = false;
   const double nominal_ratio = ior_to / ior_from;
+  // Fresnel's ratio: the nominal one, except leaving the innermost of nested interiors
+  // (fresnel_ior_ratio: POV-Ray reflects nothing back inside there).
+  const double fresnel_ratio = fresnel_ior_ratio(inside, interior, leaving, ior_from, ior_to);
   if (scene_.any_dispersion) [[unlikely]]
     splits = band_iors(state, interior, leaving, ior_from, ior_to);
   const double cos_i = std::min(1.0, -dot(d, n));
@@ -1038,7 +1049,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   for (std::size_t k = 0; k < lower_count; ++k) reflects = reflects || lower_layers->layer[k].finish->reflects();
   Color refl(0.0);
   if (reflects) {
-    refl = mirror_share(finish, cos_i, nominal_ratio);
+    refl = mirror_share(finish, cos_i, fresnel_ratio);
     if (finish.reflection_metallic > 0) refl *= metallic_tint(finish.reflection_metallic, cos_i, pigment.rgb);
     if (finish.conserve_energy) {
       // What is reflected is not also transmitted.
@@ -1066,39 +1077,24 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   // the loop's stores could alias it for the compiler).
   const double specular_exponent = finish.specular > 0 ? 1.0 / finish.roughness : 0.0;
   const std::size_t light_count = scene_.lights.size();
-  for (std::size_t i = 0; i < light_count; ++i) {
-    const Light& light = scene_.lights[i];
-    if (scene_.any_light_groups && !light.reaches(shape.attributes)) [[unlikely]]
-      continue;  // another light_group's light, or a global one the group does not take
-    Vec3 l;
-    double distance;
-    Vec3 target;  // where the shadow ray ends
-    if (light.kind == LightKind::parallel || light.kind == LightKind::cylinder) {
-      // Parallel rays along the axis; the shadow ray ends on the plane through the light.
-      l = -light.axis;
-      distance = dot(light.position - p, l);
-      target = p + l * distance;
-    } else {
-      const Vec3 to_light = light.position - p;
-      distance = length(to_light);
-      l = to_light / distance;
-      target = light.position;
-    }
-    double n_dot_l = dot(n, l);
-    // A light behind the surface lights it only when double_illuminate: then, as POV-Ray
-    // does (measured on discs), the diffuse term takes |n·l| and the highlights their usual
-    // formulas with the normal the ray sees (phong's r·l is the same for ±n; specular's n·h
-    // is not turned round), and the shadow ray leaves on the light's side (a thin box still
-    // shadows its own far face, as in POV-Ray).
-    // Without double_illuminate, a finish with `diffuse Front, Back` takes Back·(−n·l)^b from
-    // such a light instead: the light that comes through a thin sheet (POV-Ray 3.7, measured:
-    // diffuse only, the pigment's colour, brilliance applies, the same shadow ray; with
-    // double_illuminate the front amount alone, never both).
-    bool backlit = false;
-    bool through = false;  // lit by the backside amount
-    // A layered texture: the top layer may face away from a light that a lower layer's
-    // normal faces; the light is then followed for the lower layers only (top_lit false).
-    bool top_lit = true;
+  // How light from the unit direction l falls on the surface, n_dot_l = n·l on entry: false
+  // where it lights nothing here, else n_dot_l becomes the cosine it lights with.
+  // A light behind the surface lights it only when double_illuminate: then, as POV-Ray
+  // does (measured on discs), the diffuse term takes |n·l| and the highlights their usual
+  // formulas with the normal the ray sees (phong's r·l is the same for ±n; specular's n·h
+  // is not turned round), and the shadow ray leaves on the light's side (a thin box still
+  // shadows its own far face, as in POV-Ray).
+  // Without double_illuminate, a finish with `diffuse Front, Back` takes Back·(−n·l)^b from
+  // such a light instead: the light that comes through a thin sheet (POV-Ray 3.7, measured:
+  // diffuse only, the pigment's colour, brilliance applies, the same shadow ray; with
+  // double_illuminate the front amount alone, never both).
+  // backlit: from behind (the shadow ray leaves on the light's side); through: lit by the
+  // backside amount; top_lit false: a layered texture's top layer faces away from a light
+  // that a lower layer's normal faces, and the light is followed for the lower layers only.
+  auto faces = [&](const Vec3& l, double& n_dot_l, bool& backlit, bool& through, bool& top_lit)
+                   __attribute__((always_inline)) -> bool {
+    backlit = through = false;
+    top_lit = true;
     if (!(n_dot_l > 1e-10)) [[unlikely]] {
       if (shape.attributes.double_illuminate && n_dot_l < -1e-10) {
         backlit = true;
@@ -1109,39 +1105,20 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       } else if constexpr (kLayered) {
         bool any = false;
         for (std::size_t k = 0; k < lower_count && !any; ++k) any = dot(lower_layers->layer[k].n, l) > 1e-10;
-        if (!any) continue;
+        if (!any) return false;
         top_lit = false;
       } else {
-        continue;
+        return false;
       }
     }
+    return true;
+  };
 
-    Color intensity = light.color;
-    if (light.kind == LightKind::spotlight) {
-      const double k = spotlight_factor(light, -l);
-      if (!(k > 0)) continue;
-      intensity *= k;
-    } else if (light.kind == LightKind::cylinder) {
-      const Vec3 from_light = p - light.position;
-      const double along = dot(from_light, light.axis);
-      const double k = cylinder_factor(light, along, length(from_light - light.axis * along));
-      if (!(k > 0)) continue;
-      intensity *= k;
-    }
-    if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if ((!light.shadowless || light.projected_through) &&
-        !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
-      const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
-      // Radiosity's gathering rays see an area light as a point light at its centre, as
-      // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).
-      const Color passed = light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)
-                           : known && i < KnownShadows::lights && (known->traced >> i & 1u)
-                               ? known_shadow_filter(*known, from, target, distance, i)
-                               : shadow_filter(from, target, distance, i, state.level);
-      if (max_component(passed) <= 0) continue;
-      intensity *= passed;
-    }
-
+  // What light i adds from the unit direction l, its colour `intensity` already dimmed by
+  // the cone, the fade and the shadow (n_dot_l, through and top_lit as `faces` left them):
+  // diffuse light and highlights.
+  auto add_light = [&](std::size_t i, const Light& light, const Vec3& l, double n_dot_l, Color intensity,
+                       bool through, bool top_lit) __attribute__((always_inline)) {
     double diffuse = (through ? finish.diffuse_back : front_diffuse) *
                      (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
     if (finish.crand > 0) {
@@ -1176,7 +1153,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     } else {
       result += diffuse * surface * intensity;
     }
-    if (light.shadowless || through) continue;  // fill lights and backside light make no highlights
+    if (light.shadowless || through) return;  // fill lights and backside light make no highlights
 
     // Highlights are the light's colour, tinted towards the pigment by `metallic`.
     const Color highlight =
@@ -1209,6 +1186,102 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         if (n_dot_h > 0) result += own.specular * highlight_power(n_dot_h, 1.0 / own.roughness) * tinted;
       }
     }
+  };
+
+  for (std::size_t i = 0; i < light_count; ++i) {
+    const Light& light = scene_.lights[i];
+    if (scene_.any_light_groups && !light.reaches(shape.attributes)) [[unlikely]]
+      continue;  // another light_group's light, or a global one the group does not take
+    Vec3 l;
+    double distance;
+    Vec3 target;  // where the shadow ray ends
+    if (light.kind == LightKind::parallel || light.kind == LightKind::cylinder) {
+      // Parallel rays along the axis; the shadow ray ends on the plane through the light.
+      l = -light.axis;
+      distance = dot(light.position - p, l);
+      target = p + l * distance;
+    } else {
+      const Vec3 to_light = light.position - p;
+      distance = length(to_light);
+      l = to_light / distance;
+      target = light.position;
+    }
+    if (light.area_illumination && state.radiosity_depth == 0) [[unlikely]] {
+      // area_illumination: each lightlet lights the point from its own direction and
+      // distance (POV-Ray 3.7, measured): the light adds the grid's shadow share (sampled as
+      // for any area light) × the mean over all size1·size2 lightlets, equally weighted
+      // whatever `adaptive` sampled, of what a light of colour/count there adds — its own
+      // cosine, highlights, spotlight cone and fade. A lightlet behind the surface adds
+      // nothing, also where the centre faces it, and the others light the point where the
+      // centre is behind it. Parallel and cylinder lights' lightlets sit around the shadow
+      // ray's end on the plane through the light, and their beam is the centre's.
+      // Radiosity's gathering rays still see a point at the centre (below).
+      double centre_n_dot_l = dot(n, l);
+      bool backlit, through, top_lit;
+      faces(l, centre_n_dot_l, backlit, through, top_lit);  // only for the shadow ray's side
+      Color intensity = light.color * (1.0 / (light.size1 * light.size2));
+      if (light.kind == LightKind::cylinder) {
+        const Vec3 from_light = p - light.position;
+        const double along = dot(from_light, light.axis);
+        const double k = cylinder_factor(light, along, length(from_light - light.axis * along));
+        if (!(k > 0)) continue;
+        intensity *= k;
+      }
+      if ((!light.shadowless || light.projected_through) &&
+          !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
+        const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
+        const Color passed = area_shadow(light, i, state.level, p, from);
+        if (max_component(passed) <= 0) continue;
+        intensity *= passed;
+      }
+      Vec3 a1, a2;
+      area_axes(light, p, a1, a2);
+      for (int v = 0; v < light.size2; ++v) {
+        for (int u = 0; u < light.size1; ++u) {
+          const Vec3 to_lightlet = target + lightlet_offset(light, i, a1, a2, u, v, p) - p;
+          const double lightlet_distance = length(to_lightlet);
+          const Vec3 li = to_lightlet / lightlet_distance;
+          double n_dot_li = dot(n, li);
+          if (!faces(li, n_dot_li, backlit, through, top_lit)) continue;
+          Color lightlet = intensity;
+          if (light.kind == LightKind::spotlight) lightlet *= spotlight_factor(light, -li);
+          if (light.fade_power > 0) lightlet *= light_fade(light, lightlet_distance);
+          if (max_component(lightlet) > 0) add_light(i, light, li, n_dot_li, lightlet, through, top_lit);
+        }
+      }
+      continue;
+    }
+    double n_dot_l = dot(n, l);
+    bool backlit, through, top_lit;
+    if (!faces(l, n_dot_l, backlit, through, top_lit)) continue;
+
+    Color intensity = light.color;
+    if (light.kind == LightKind::spotlight) {
+      const double k = spotlight_factor(light, -l);
+      if (!(k > 0)) continue;
+      intensity *= k;
+    } else if (light.kind == LightKind::cylinder) {
+      const Vec3 from_light = p - light.position;
+      const double along = dot(from_light, light.axis);
+      const double k = cylinder_factor(light, along, length(from_light - light.axis * along));
+      if (!(k > 0)) continue;
+      intensity *= k;
+    }
+    if (light.fade_power > 0) intensity *= light_fade(light, distance);
+    if ((!light.shadowless || light.projected_through) &&
+        !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
+      const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
+      // Radiosity's gathering rays see an area light as a point light at its centre, as
+      // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).
+      const Color passed = light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)
+                           : known && i < KnownShadows::lights && (known->traced >> i & 1u)
+                               ? known_shadow_filter(*known, from, target, distance, i)
+                               : shadow_filter(from, target, distance, i, state.level);
+      if (max_component(passed) <= 0) continue;
+      intensity *= passed;
+    }
+
+    add_light(i, light, l, n_dot_l, intensity, through, top_lit);
   }
 
   // A negative transmit (POV-Ray's "transmit -1" trick) subtracts what lies behind: the
@@ -1283,7 +1356,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
         if (!own.reflects()) continue;
         const bool own_ray = layer.n != n;
         const double own_cos_i = own_ray ? std::min(1.0, -dot(d, layer.n)) : cos_i;
-        shares[k] = mirror_share(own, own_cos_i, ior_to / ior_from);
+        shares[k] = mirror_share(own, own_cos_i, fresnel_ratio);
         if (own.reflection_metallic > 0) shares[k] *= metallic_tint(own.reflection_metallic, own_cos_i, layer.rgb);
         const double w = mirror_weight(own, shares[k]);
         if (w * greyscale(layer.above) < scene_.adc_bailout) continue;
@@ -1317,7 +1390,10 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     // start to here), dims the light it carries out — and only that: POV-Ray 3.7 (measured,
     // tests/scenes/fade_inside.pov) fades neither what the surfaces met inside add
     // themselves (the inner side's highlights, ambient and mirror rays) nor an object inside
-    // the faded one, whose own colour comes through undimmed.
+    // the faded one, whose own colour comes through undimmed. A total internal reflection
+    // takes the place of the light that would have left, and is faded as that would have
+    // been (measured: tests/scenes/fade_nested.pov), so a path reflected totally inside is
+    // faded over its whole length, segment by segment, where the finish's mirror ray is not.
     const Color fade = leaving ? interior_exit_fade(scene_.interiors[interior], hit.t * length(ray.direction)) : Color(1.0);
     if (splits) [[unlikely]]
       return result + fade * dispersed_transmission(frame, n, state, beyond, interior, leaving, weight, filtered, mirrored());
@@ -1325,17 +1401,17 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       // Straight on, and at the same trace level (POV-Ray counts only bends).
       ++counters_.transmitted;
       RayState next{state.level, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
-      result += fade * filtered * trace(Ray{offset_from_surface(p, frame.smooth ? d : -geometric_n), d}, next);
+      result += fade * filtered * trace(Ray{offset_from_surface(p, refracted_start_side(d, geometric_n, frame.smooth)), d}, next);
       if (alpha_) share_ *= greyscale(fade * filtered);
     } else if (deeper) {
       if (refracted) {
         const Vec3& dir = *refracted;
         ++counters_.transmitted;
         RayState next{state.level + 1, weight, beyond, state.reflected, state.radiosity_depth, state.spectral_band};
-        result += fade * filtered * trace(Ray{offset_from_surface(p, leaves_ahead(frame, dir) ? dir : -geometric_n), dir}, next);
+        result += fade * filtered * trace(Ray{offset_from_surface(p, refracted_start_side(dir, geometric_n, frame.smooth)), dir}, next);
         if (alpha_) share_ *= greyscale(fade * filtered);
       } else {
-        result += trace_mirror(weight, mirrored());  // total internal reflection, added unfiltered
+        result += fade * trace_mirror(weight, mirrored());  // total internal reflection: faded, not filtered
         share_ = 0;
       }
     }

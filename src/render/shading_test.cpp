@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "render/interior_iors.hpp"
 #include "scene/parser.hpp"
 
 namespace solidray {
@@ -282,6 +283,81 @@ TEST(Shading, TotalInternalReflectionTracesOneMirrorRay) {
     EXPECT_EQ(counters.transmitted, 0u);
     EXPECT_TRUE(std::isfinite(c.r));
   }
+}
+
+// POV-Ray's Fresnel reflection takes the ior of the interior a ray leaves on both sides
+// where that interior is the innermost of two or more (fresnel_ior_ratio): a glass ball B
+// (ior 1.5, reflection { 0, 1 fresnel }) inside a clear ball S (ior 1) reflects nothing
+// back inside, so no mirror ray is traced; alone, or below S on the stack, it reflects.
+TEST(Shading, FresnelLeavingTheInnermostOfNestedInteriorsReflectsNothing) {
+  SceneDescription d;
+  for (const auto& [radius, ior] : {std::pair{1.0, 1.5}, {3.0, 1.0}}) {
+    ObjectDesc ball{SphereDesc{{0, 0, 5}, radius}};
+    ball.texture = Texture{};
+    ball.texture->pigment.colors = {ColorFT{Color(1), 1, 0}};
+    ball.texture->finish.ambient = Color(0.0);
+    ball.texture->finish.diffuse = 0;
+    ball.texture->finish.reflection_max = Color(1.0);
+    ball.texture->finish.reflection_fresnel = true;
+    ball.interior = Interior{ior, radius};  // fade_distance tells them apart (no fading)
+    d.objects.push_back(ball);
+  }
+  const Scene scene = build_scene(d);
+  const Ray ray{{0, 0, 5}, {0, 0, 1}};
+  const auto hit = scene.accel->closest_hit(ray, 0, 1e9);
+  ASSERT_TRUE(hit);
+  ASSERT_NEAR(hit->t, 1, 1e-12);  // B's wall, met head-on: 4 % reflected where it reflects
+  std::uint32_t b = 0;
+  while (scene.interiors.at(b).fade_distance != 1) ++b;
+  const std::uint32_t s = b == 0 ? 1 : 0;
+  auto reflected = [&](std::initializer_list<std::uint32_t> stack) {
+    RayState state;
+    for (std::uint32_t i : stack) state.interiors.push(i);
+    RayCounters counters;
+    shade_hit(scene, ray, *hit, counters, state);
+    return counters.reflected;
+  };
+  EXPECT_EQ(reflected({s, b}), 0u);  // B innermost inside S: ratio 1
+  EXPECT_EQ(reflected({b}), 1u);     // B alone: into the air
+  EXPECT_EQ(reflected({b, s}), 1u);  // B below S: ior(S) / ior(B)
+  EXPECT_DOUBLE_EQ(fresnel_ior_ratio(InteriorStack{{s, b}, 2}, b, true, 1.5, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(fresnel_ior_ratio(InteriorStack{{b}, 1}, b, true, 1.5, 1.0), 1.0 / 1.5);
+  EXPECT_DOUBLE_EQ(fresnel_ior_ratio(InteriorStack{{s}, 1}, b, false, 1.0, 1.5), 1.5);
+}
+
+// A total internal reflection is faded as the light that would have left: the same glass
+// box as above (ior 1.5), half filtering and glowing (ambient 1, so each wall shows 0.5 of
+// its own), with an exponential fade (fade_distance 2). At max_trace_level 2 the mirror ray
+// of the +x wall sees only the next wall's glow: 0.5 + 0.5·exp(−d/2), d = |(1, 0, 0.95)|
+// the path inside — not 0.5 + 0.5 (POV-Ray 3.7, tests/scenes/fade_nested.pov).
+TEST(Shading, TotalInternalReflectionIsFadedOverThePathInside) {
+  SceneDescription d;
+  ObjectDesc glass{BoxDesc{{-1, -1, -1}, {1, 1, 1}}};
+  glass.texture = Texture{};
+  glass.texture->pigment.colors = {ColorFT{Color(1), 0.5, 0}};
+  glass.texture->finish.ambient = Color(1.0);
+  glass.texture->finish.diffuse = 0;
+  Interior interior{1.5, 2.0};
+  interior.fade_power = 1001;
+  glass.interior = interior;
+  d.objects = {glass};
+  d.max_trace_level = 2;
+  d.assumed_gamma = 1.0;
+  const Scene scene = build_scene(d);
+  const Ray ray{{0, 0, 0}, {1, 0, 0.95}};
+  const auto hit = scene.accel->closest_hit(ray, 0, 1e9);
+  ASSERT_TRUE(hit);
+  ASSERT_NEAR(hit->t, 1, 1e-12);
+  RayState state;
+  state.interiors.push(scene.material_interior[hit->shape->attributes.material]);
+  RayCounters counters;
+  const Color c = shade_hit(scene, ray, *hit, counters, state);
+  EXPECT_EQ(counters.reflected, 1u);
+  EXPECT_EQ(counters.transmitted, 0u);
+  const double expected = 0.5 + 0.5 * std::exp(-std::sqrt(1 + 0.95 * 0.95) / 2);
+  EXPECT_NEAR(c.r, expected, 1e-9);
+  EXPECT_NEAR(c.g, expected, 1e-9);
+  EXPECT_NEAR(c.b, expected, 1e-9);
 }
 
 TEST(Shading, SpotlightAndParallelLights) {
@@ -710,6 +786,93 @@ TEST(Shading, ProjectedThroughLightsOnlyThroughItsObject) {
   EXPECT_NEAR(floor_light_past(area + through, ""), 1, 1e-12);
   EXPECT_EQ(floor_light_past(area + through, below), 0);
   EXPECT_NEAR(floor_light_past(area + through, above), 1, 1e-12);
+}
+
+// The light a white floor (ambient 0, diffuse 1, plus `finish`) sends straight up at
+// (x, 0, z) under `light`, past `blocker` (hidden from the camera).
+double floor_light_at(double x, double z, const std::string& light, const std::string& blocker = "",
+                      const std::string& finish = "") {
+  const std::string text = "light_source { " + light + " }\n" + blocker +
+                           "\nplane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 " + finish + " } }\n";
+  const Scene s = build_scene(parse_scene_text("area_illumination.pov", text, {}));
+  RayCounters counters;
+  return trace(s, Ray{{x, 5, z}, {0, -1, 0}}, counters).r;
+}
+
+// The mean over a 5 × 5 grid spanning 4 × 4 units at height 1 above the origin of what each
+// lightlet gives the floor point (x, 0, z), `term(l, d)` of its unit direction and distance:
+// POV-Ray's area_illumination, equally weighted (measured: its renders match this to the
+// last 16-bit step, whatever `adaptive` is).
+template <class Term>
+double lightlet_mean(double x, double z, Term term) {
+  double sum = 0;
+  for (int u = 0; u < 5; ++u)
+    for (int v = 0; v < 5; ++v) {
+      const Vec3 to = Vec3(u - 2.0, 1, v - 2.0) - Vec3(x, 0, z);
+      sum += term(to / length(to), length(to));
+    }
+  return sum / 25;
+}
+
+TEST(Shading, AreaIlluminationLightsFromEachLightlet) {
+  const std::string grid = "<0, 1, 0>, rgb 1 area_light <4, 0, 0>, <0, 0, 4>, 5, 5 ";
+  auto cosine = [](const Vec3& l, double) { return l.y; };
+  // Seeded points over and beyond the light: the mean of the lightlets' cosines, against
+  // the centre's cosine without the flag (and with it on a point light).
+  std::uint64_t seed = 12345;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) * 0x1.0p-53 * 8 - 4;
+  };
+  for (int k = 0; k < 12; ++k) {
+    const double x = next(), z = next();
+    const double centre = 1 / std::sqrt(x * x + 1 + z * z);
+    EXPECT_NEAR(floor_light_at(x, z, grid + "area_illumination on"), lightlet_mean(x, z, cosine), 1e-12) << x << ", " << z;
+    EXPECT_NEAR(floor_light_at(x, z, grid + "area_illumination"), lightlet_mean(x, z, cosine), 1e-12);
+    EXPECT_NEAR(floor_light_at(x, z, grid + "area_illumination on adaptive 0"), lightlet_mean(x, z, cosine), 1e-12);
+    EXPECT_NEAR(floor_light_at(x, z, grid + "area_illumination off"), centre, 1e-12);
+    EXPECT_NEAR(floor_light_at(x, z, grid), centre, 1e-12);
+    EXPECT_NEAR(floor_light_at(x, z, "<0, 1, 0>, rgb 1 area_illumination on"), centre, 1e-12);
+  }
+  // The difference is real: directly below, 0.50 instead of 1.
+  EXPECT_NEAR(floor_light_at(0, 0, grid + "area_illumination on"), 0.50105, 1e-5);
+
+  // Each lightlet fades with its own distance, and its highlights are its own.
+  EXPECT_NEAR(floor_light_at(0.3, -0.2, grid + "area_illumination on fade_distance 1 fade_power 2"),
+              lightlet_mean(0.3, -0.2, [](const Vec3& l, double d) { return l.y * 2 / (1 + d * d); }), 1e-12);
+  EXPECT_NEAR(floor_light_at(0.3, -0.2, grid + "area_illumination on", "", "diffuse 0 phong 1 phong_size 10"),
+              lightlet_mean(0.3, -0.2, [](const Vec3& l, double) { return std::pow(l.y, 10); }), 1e-12);
+
+  // Shadows: the grid's adaptive share times the unshadowed mean. A ball over the centre
+  // lightlet hides 1/16 of the grid's weight (it counts in all four quadrants); with
+  // adaptive 0 only the corners are tested and it casts no shadow.
+  const std::string ball = "sphere { <0, 0.5, 0>, 0.1 no_image }";
+  EXPECT_NEAR(floor_light_at(0, 0, grid + "area_illumination on adaptive 1", ball),
+              (1 - 1.0 / 16) * lightlet_mean(0, 0, cosine), 1e-12);
+  EXPECT_NEAR(floor_light_at(0, 0, grid + "area_illumination on adaptive 0", ball), lightlet_mean(0, 0, cosine), 1e-12);
+
+  // A grid tilted through the floor: lightlets below it add nothing, and those above still
+  // light points that the centre (0.2 below the floor) is behind.
+  const std::string tilted = "<0, -0.2, 0>, rgb 1 area_light <4, -2, 0>, <0, 0, 4>, 5, 5 area_illumination on";
+  for (const double x : {-2.5, -1.0, 0.0, 1.5}) {
+    double sum = 0;
+    for (int u = 0; u < 5; ++u)
+      for (int v = 0; v < 5; ++v) {
+        const Vec3 to = Vec3(u - 2.0, -0.2 - 0.5 * (u - 2.0), v - 2.0) - Vec3(x, 0, 0);
+        sum += std::max(0.0, to.y / length(to));
+      }
+    EXPECT_NEAR(floor_light_at(x, 0, tilted), sum / 25, 1e-12) << x;
+  }
+
+  // `orient` makes the light circular and both its turned axes as long as the first (as
+  // POV-Ray 3.7 says and renders): the second axis's length and `circular` change nothing.
+  const std::string oriented = "<1, 1, 0>, rgb 1 area_illumination on orient area_light <4, 0, 0>, ";
+  for (const double x : {-2.0, 0.5, 3.0}) {
+    const double expected = floor_light_at(x, 0, oriented + "<0, 0, 4>, 5, 3 circular");
+    EXPECT_EQ(floor_light_at(x, 0, oriented + "<0, 0, 2>, 5, 3"), expected) << x;
+    EXPECT_NE(floor_light_at(x, 0, "<1, 1, 0>, rgb 1 area_illumination on area_light <4, 0, 0>, <0, 0, 2>, 5, 3"),
+              expected);
+  }
 }
 
 TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {

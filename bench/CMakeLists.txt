@@ -4,6 +4,7 @@ add_executable(solidray-microbench
   primitives_bench.cpp
   csg_bench.cpp
   render_bench.cpp
+  noise_bench.cpp
   png_bench.cpp)
 target_link_libraries(solidray-microbench PRIVATE solidray_render solidray_image benchmark::benchmark_main)
 

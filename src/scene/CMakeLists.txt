@@ -25,6 +25,7 @@ add_library(solidray_scene
   focal_blur.cpp
   spline.cpp
   builder.cpp
+  pov_reach.cpp
   # the scene language
   lexer.cpp
   value.cpp
@@ -33,6 +34,7 @@ add_library(solidray_scene
   parser_construction.cpp
   parser_diagnostics.cpp
   parser_directives.cpp
+  parser_file_io.cpp
   parser_expressions.cpp
   parser_fog.cpp
   parser_rainbow.cpp
@@ -76,6 +78,7 @@ target_compile_definitions(solidray_scene PRIVATE
 
 solidray_add_tests(scene_test solidray_scene
   camera_test.cpp
+  noise_test.cpp
   mesh_camera_test.cpp
   focal_blur_test.cpp
   pattern_test.cpp

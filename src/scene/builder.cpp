@@ -10,6 +10,7 @@
 #include "geometry/bicubic_patch.hpp"
 #include "geometry/nurbs_patch.hpp"
 #include "geometry/box.hpp"
+#include "geometry/bounded.hpp"
 #include "geometry/clipped.hpp"
 #include "geometry/cone.hpp"
 #include "geometry/csg.hpp"
@@ -36,6 +37,7 @@
 #include "geometry/torus.hpp"
 #include "geometry/triangle.hpp"
 #include "scene/photon_target_flag.hpp"
+#include "scene/pov_reach.hpp"
 #include "scene/scene.hpp"
 
 namespace solidray {
@@ -59,6 +61,17 @@ struct Overloaded : F... {
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;
 
+// Whether POV-Ray 3.7 keeps an object's bounded_by (its default Remove_Bounds on). It
+// drops the bound of every other object with "Unnecessary bounding object removed", also
+// where the bound is smaller than the object and would cut it: measured on 26 kinds of
+// object bounded by a box that halves them — spheres, boxes, planes, quadrics, isosurfaces,
+// blobs, meshes, julia fractals, patches … are drawn whole; unions, merges,
+// intersections, differences (also through object { }), text and polys are cut.
+bool keeps_bounds(const PrimitiveDesc& primitive) {
+  return std::holds_alternative<CsgDesc>(primitive) || std::holds_alternative<TextDesc>(primitive) ||
+         std::holds_alternative<PolyDesc>(primitive);
+}
+
 // Builds the shapes of a scene description, depth first. Each object's transform and
 // texture are relative to its parent; `parent_world` maps the parent's space to the world.
 // A child without a texture takes its nearest textured ancestor's, already in world space.
@@ -67,6 +80,7 @@ class ShapeBuilder {
   explicit ShapeBuilder(Scene& scene) : scene_(scene) {}
   std::set<const MeshData*> warned_meshes_;  // one degenerate-triangle warning per shared mesh
   bool warned_hidden_part_ = false;           // no_image / no_reflection inside CSG: one warning
+  int depth_ = 0;                              // of the object being built (build())
 
   // A texture in world space that objects use, and an id for it (none: the default texture).
   struct TextureRef {
@@ -79,6 +93,11 @@ class ShapeBuilder {
   std::unique_ptr<Shape> build(const ObjectDesc& object, const Transform& parent_world, TextureRef inherited,
                                bool no_shadow, std::optional<std::uint32_t> interior = std::nullopt) {
     const Transform world = object.world_from_object.then(parent_world);
+    struct Depth {
+      int& d;
+      explicit Depth(int& depth) : d(++depth) {}
+      ~Depth() { --d; }
+    } depth(depth_);  // 1 for a top-level object; its parts, clips and bounds are deeper
     const std::size_t transmitting_before = transmitting_uses_;
     const std::optional<std::uint32_t> parent_interior = interior_;
     const bool parent_hollow = hollow_;
@@ -87,6 +106,8 @@ class ShapeBuilder {
     no_radiosity_ = no_radiosity_ || object.no_radiosity;
     const std::optional<ObjectPhotons> parent_photons = photons_;
     if (object.photons) photons_ = object.photons;
+    const std::uint32_t parent_target = photon_target_;
+    if (object.photons && object.photons->target) photon_target_ = scene_.photon_target_ids++;
     const bool parent_double_illuminate = double_illuminate_;
     double_illuminate_ = double_illuminate_ || object.double_illuminate;
     // An object's own interior, else its parent's; every top-level object has one of its
@@ -149,15 +170,19 @@ class ShapeBuilder {
         clips.push_back(build(clip, world, texture, no_shadow, interior_));
       shape = std::make_unique<Clipped>(std::move(shape), std::move(clips));
     }
+    if (!object.bounded_by.empty()) shape = bound(std::move(shape), object, world, texture, no_shadow);
     shape->attributes.casts_shadow = !no_shadow;
     shape->attributes.seen_by_radiosity = !no_radiosity_;
     shape->attributes.photons = photon_flags_of(photons_, no_shadow);
+    shape->attributes.photon_target = photon_target_;
     if (object.photons && object.photons->target) {
       // Photons are shot at the sphere around the object's world box (an infinite object's
       // cannot be aimed at: warned, not a target).
       const Bounds3 b = shape->bounds();
       if (b.is_finite())
-        scene_.photon_targets.push_back({(b.lo + b.hi) * 0.5, 0.5 * length(b.hi - b.lo), object.photons->spacing_multiplier});
+        scene_.photon_targets.push_back({(b.lo + b.hi) * 0.5, 0.5 * length(b.hi - b.lo),
+                                         object.photons->spacing_multiplier, photon_target_,
+                                         scene_.photon_target_ids - 1});
       else
         scene_.warnings.push_back(format_diagnostic(object.loc, "warning",
                                                     "photons are not shot at an infinite object; it is no photon target"));
@@ -187,11 +212,51 @@ class ShapeBuilder {
     hollow_ = parent_hollow;
     no_radiosity_ = parent_no_radiosity;
     photons_ = parent_photons;
+    photon_target_ = parent_target;
     double_illuminate_ = parent_double_illuminate;
     return shape;
   }
 
+ // Whether a top-level object's bound culls the rays that miss its box: POV-Ray's automatic
+  // bounding, which does that, is used in scenes of two objects or more (measured: a ball
+  // bounded by a smaller box is whole alone, beside a light; cut to the box's outline beside
+  // another ball, a union or a plane). A bounded part of a CSG object is culled so always
+  // (a union's part also when the union is alone, an intersection's part too).
+  bool box_culling = false;
+
  private:
+  // bounded_by on a built shape (Bounded): the exact test where POV-Ray keeps the bound, the
+  // box test on a part, and on a top-level object when box_culling; the shape itself when
+  // neither applies.
+  std::unique_ptr<Shape> bound(std::unique_ptr<Shape> shape, const ObjectDesc& object, const Transform& world,
+                               TextureRef texture, bool no_shadow) {
+    std::vector<std::unique_ptr<Shape>> bounds;
+    for (const ObjectDesc& b : object.bounded_by) bounds.push_back(build(b, world, texture, no_shadow, interior_));
+    std::optional<Bounds3> box;
+    if (box_culling || depth_ > 1) {
+      // The bounds' common box, which POV-Ray makes the object's box, also where it is larger
+      // than the object's own in some direction (measured: a ball bounded by a box longer
+      // than the ball along z shows the outline of the whole box).
+      Bounds3 b = Bounds3::infinite();
+      for (const auto& bound : bounds) {
+        const Bounds3 c = bound->bounds();
+        b = {max(b.lo, c.lo), min(b.hi, c.hi)};
+      }
+      if (!b.is_infinite()) box = b.empty() ? Bounds3{} : b;
+    }
+    // A union POV-Ray splits among the scene's objects loses its bound: measured, a union of
+    // two balls bounded by a box that halves them is cut alone, whole beside another object
+    // (POV-Ray warns "CSG union unnecessarily bounded"), and cut again with split_union off
+    // or with an infinite child (a plane), which keep it whole for the automatic bounding.
+    if (const auto* u = std::get_if<CsgDesc>(&object.primitive);
+        u && box_culling && depth_ == 1 && u->kind == CsgDesc::Kind::union_ && !u->light_group && u->split_union &&
+        shape->bounds().is_finite())
+      return shape;
+    if (!keeps_bounds(object.primitive)) bounds.clear();
+    if (bounds.empty() && !box) return shape;
+    return std::make_unique<Bounded>(std::move(shape), std::move(bounds), box);
+  }
+
   std::unique_ptr<Shape> build_primitive(const ObjectDesc& object, const Transform& world, TextureRef texture,
                                          bool no_shadow) {
     const bool inv = object.inverse;
@@ -201,6 +266,9 @@ class ShapeBuilder {
       shape->attributes.light_groups = object.light_groups;
       shape->attributes.global_lights = object.global_lights;
       shape->attributes.double_illuminate = double_illuminate_;  // also under a clipped_by wrapper
+      shape->attributes.photon_target = photon_target_;
+      const double reach = pov_reach(object.primitive);
+      shape->reach_squared = reach * reach;
       return shape;
     };
     auto positive = [&](double v, const char* what) {
@@ -249,11 +317,27 @@ class ShapeBuilder {
             },
             [&](const BlobDesc& b) -> std::unique_ptr<Shape> {
               if (b.components.empty()) throw InputError(object.loc, "a blob needs at least one component");
+              std::unique_ptr<Blob> blob;
               try {
-                return primitive(std::make_unique<Blob>(b.components, b.threshold, b.sturm, world, inv));
+                blob = std::make_unique<Blob>(b.components, b.threshold, b.sturm, world, inv);
               } catch (const InputError& e) {
                 throw InputError(object.loc, e.what());
               }
+              if (!b.textures.empty()) {
+                // Components with textures of their own: each a material, in world space as
+                // the blob's texture is; the others show the blob's (Blob::own_material).
+                std::vector<std::uint32_t> materials(b.components.size(), Blob::own_material);
+                for (std::size_t k = 0; k < b.textures.size(); ++k) {
+                  if (!b.textures[k]) continue;
+                  Texture placed = *b.textures[k];
+                  placed.move_with_object(world);
+                  materials[k] = material({&placed, next_texture_id_++});
+                }
+                blob->set_component_materials(std::move(materials));
+                blob->attributes.part_materials = true;
+                scene_.uv_or_part_materials = true;
+              }
+              return primitive(std::move(blob));
             },
             [&](const LatheDesc& d) { return primitive(std::make_unique<Lathe>(d.segments, world, inv)); },
             [&](const PrismDesc& d) -> std::unique_ptr<Shape> {
@@ -486,6 +570,7 @@ class ShapeBuilder {
     if (p->target) flags |= f::target;
     return flags;
   }
+  std::uint32_t photon_target_ = ObjectAttributes::no_photon_target;  // the innermost target being built
   std::optional<ObjectPhotons> photons_;  // the photons block of the object being built, or an ancestor's
   bool double_illuminate_ = false;          // the object being built, or an ancestor, is double_illuminate
   bool no_radiosity_ = false;              // the object being built, or an ancestor, is no_radiosity
@@ -536,8 +621,12 @@ Light build_light(const LightDesc& l) {
     light.size2 = a.size2;
     light.adaptive = a.adaptive;
     light.jitter = a.jitter;
-    light.circular = a.circular;
+    // POV-Ray 3.7 makes an oriented area light circular and sizes both of its turned axes
+    // by the first ("Orient can only be used with circular area lights", "Only the length
+    // of the first axis will be used"; its renders agree).
+    light.circular = a.circular || a.orient;
     light.orient = a.orient;
+    light.area_illumination = l.area_illumination && light.is_area();
   }
   return light;
 }
@@ -767,6 +856,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.material_inside.reserve(desc.objects.size());
   scene.material_interior.reserve(desc.objects.size());
   ShapeBuilder builder(scene);
+  builder.box_culling = desc.objects.size() >= 2;
   for (const ObjectDesc& object : desc.objects) {
     auto shape = builder.build(object, Transform{}, {}, false);
     (shape->bounds().is_finite() ? scene.finite_objects : scene.infinite_objects) += 1;

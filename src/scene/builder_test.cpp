@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "geometry/bounded.hpp"
 #include "scene/parser.hpp"
 #include "scene/parser_test_support.hpp"
 #include "scene/scene.hpp"
@@ -30,6 +31,35 @@ TEST(Builder, ShapesMaterialsAndCounts) {
   const auto hit = s.accel->closest_hit({{0, 0, 0}, {0, 0, 1}}, 0, 1e30);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->shape, s.shapes[0].get());
+}
+
+// Where bounded_by does something, as measured from POV-Ray 3.7 (builder.cpp, bound()): an
+// exact test on CSG, text and polys; a box test on a top-level object in a scene of two
+// objects or more; nothing on a split union there.
+TEST(Builder, BoundedByWhereItActs) {
+  auto bounded = [](const char* source, std::size_t i) {
+    const Scene s = build_scene(parse(source));
+    return dynamic_cast<const Bounded*>(s.shapes.at(i).get()) != nullptr;
+  };
+  // Alone: a ball's bound is dropped, a union's, a poly's and a difference's kept.
+  EXPECT_FALSE(bounded("sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } }", 0));
+  EXPECT_TRUE(bounded("union { sphere { 0, 1 } sphere { x, 1 } bounded_by { box { -0.5, 0.5 } } }", 0));
+  EXPECT_TRUE(bounded("poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, -1> bounded_by { sphere { 0, 0.5 } } }", 0));
+  EXPECT_TRUE(bounded("difference { sphere { 0, 1 } sphere { x, 1 } bounded_by { box { -0.5, 0.5 } } }", 0));
+  // Beside another object: the ball is culled by its bound's box; the union is split (no
+  // bound) unless split_union is off or a child is infinite.
+  EXPECT_TRUE(bounded("sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } } sphere { 5, 1 }", 0));
+  EXPECT_FALSE(bounded("sphere { 0, 1 } sphere { 5, 1 }", 0));
+  EXPECT_FALSE(bounded("union { sphere { 0, 1 } sphere { x, 1 } bounded_by { box { -0.5, 0.5 } } } sphere { 5, 1 }", 0));
+  EXPECT_TRUE(bounded(
+      "union { sphere { 0, 1 } sphere { x, 1 } bounded_by { box { -0.5, 0.5 } } split_union off } sphere { 5, 1 }", 0));
+  EXPECT_TRUE(bounded("union { sphere { 0, 1 } plane { y, 0 } bounded_by { box { -0.5, 0.5 } } } sphere { 5, 1 }", 0));
+  // A part of a CSG object alone in its scene: its bound's box culls rays all the same.
+  const Scene s = build_scene(parse("union { sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } } sphere { 3*x, 1 } }"));
+  EXPECT_FALSE(s.accel->closest_hit({{0.9, 0, -5}, {0, 0, 1}}, 0, 1e30));  // the ball, beside the box
+  const auto hit = s.accel->closest_hit({{0.4, 0, -5}, {0, 0, 1}}, 0, 1e30);
+  ASSERT_TRUE(hit);  // through the box: the ball's own surface, outside the box
+  EXPECT_NEAR(hit->t, 5 - std::sqrt(1 - 0.16), 1e-9);
 }
 
 // no_image / no_reflection (read by the parser into hidden_from) reach a whole object's
@@ -393,6 +423,42 @@ TEST(Builder, LemonInnerRadiusTooSmallWarns) {
       << s.warnings[0];
   d.objects[0].primitive = LemonDesc{{0, 0, 0}, {0, 1, 0}, -0.5, 0.5, 1, false};
   EXPECT_THROW(build_scene(d), InputError);
+}
+
+}  // namespace
+}  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// Blob components with textures of their own: each a material, moved with the blob into world
+// space; an untextured component shows the blob's texture (here the union's, inherited); the
+// shape takes the per-part shading path. A blob without component textures does not.
+TEST(Builder, BlobComponentTexturesAreMaterialsOfTheirOwn) {
+  const std::string text =
+      "union { blob { threshold 0.5\n"
+      "    sphere { <-0.5, 0, 0>, 1, 1 pigment { gradient x } }\n"
+      "    sphere { <0.5, 0, 0>, 1, 1 }\n"
+      "    translate <0.25, 0, 5> }\n"
+      "  pigment { rgb <0, 0, 1> } }\n"
+      "blob { threshold 0.5 sphere { <10, 0, 5>, 1, 1 } pigment { rgb 1 } }\n";
+  const Scene s = build_scene(parse_scene_text("test.pov", text, ParseOptions{}));
+  EXPECT_TRUE(s.uv_or_part_materials);
+  const Ray ray{{0, 0, 0}, {0, 0, 1}};
+  const auto hit = s.accel->closest_hit(ray, 0, 1e30);
+  ASSERT_TRUE(hit);
+  ASSERT_TRUE(hit->shape->attributes.part_materials);
+  const Shape::PartMaterials parts = hit->shape->part_materials(ray, *hit);
+  ASSERT_EQ(parts.count, 2);  // x = 0 is within reach of both (blob space x = −0.25)
+  EXPECT_NE(parts.material[0], hit->shape->attributes.material);
+  EXPECT_EQ(parts.material[1], hit->shape->attributes.material);  // the untextured one: the blob's
+  EXPECT_EQ(s.materials[parts.material[1]].pigment.at({0, 0, 5}).rgb, Color(0, 0, 1));
+  // The gradient moved with the blob: 0.75 at world x = 1 (blob space x = 0.75).
+  EXPECT_NEAR(s.materials[parts.material[0]].pigment.at({1.0, 0, 5}).rgb.r, 0.75, 1e-9);
+  EXPECT_GT(parts.weight[0], parts.weight[1]);  // nearer the first component's centre
+  const auto plain = s.accel->closest_hit({{10, 0, 0}, {0, 0, 1}}, 0, 1e30);
+  ASSERT_TRUE(plain);
+  EXPECT_FALSE(plain->shape->attributes.part_materials);
 }
 
 }  // namespace

@@ -152,12 +152,16 @@ TEST(FunctionCompiler, PatternAndPigmentFunctions) {
   EXPECT_NEAR(pigment.at({0.1, 0, 0}).rgb.r, 0.2, 1e-4);
   EXPECT_NEAR(pigment.at({0.6, 0, 0}).rgb.r, 0.2, 1e-3);
   EXPECT_NEAR(pigment.at({-0.1, 0, 0}).rgb.r, 0.8, 1e-3);
-  // A normal's function pattern is read and ignored (smooth), with a warning, and the
-  // amount after it is read too.
+  // A normal's function pattern is a value pattern (wrapped as the pigment's), its amount
+  // read after it; no warning.
   const auto normal = parse("sphere { 0, 1 normal { function { x * y } 0.8 scale 0.3 } }");
-  std::string all;
-  for (const auto& w : normal.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "'function' in a normal is not supported yet")) << all;
+  EXPECT_TRUE(normal.warnings.empty()) << normal.warnings.front();
+  const Normal& n = normal.objects.at(0).texture->normal;
+  ASSERT_EQ(n.kind, PatternKind::function);
+  EXPECT_EQ(n.amount, 0.8);
+  EXPECT_NEAR(n.value({0.3 * 2, 0.3 * 0.25, 0}), 0.5, 1e-12);  // (x/0.3)(y/0.3) = 2 · 0.25
+  EXPECT_NEAR(n.value({0.3 * 3, 0.3 * 0.5, 0}), 1.5 - 1.00001, 1e-12);  // wrapped as POV-Ray does
+  EXPECT_EQ(parse("sphere { 0, 1 normal { function { x } } }").objects.at(0).texture->normal.amount, 0.5);
   // A pigment function used whole in a compiled function is an error: it is a colour.
   InputError e = parse_error(prelude + "isosurface { function { C(x, y, z) } }");
   EXPECT_TRUE(contains(e.what(), "'C' gives a colour: a function needs one of its components")) << e.what();

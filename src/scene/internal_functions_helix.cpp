@@ -90,10 +90,18 @@ double helical_torus(const double* a) {
   const double r = a[8], F2 = a[9], gp = a[10], ga = a[11], gph = a[12];
   const double rho = std::sqrt(x * x + z * z), d = std::hypot(rho - R, y);
   const double theta = std::atan2(x, z), phi = std::atan2(R - rho, y);
-  const double spacing = 2 * M_PI / N;
-  const double offset = wrap(theta - (spacing / 2 + T * phi / N), spacing);
-  const double W = std::sqrt((d - r) * (d - r) + F2 * (N * offset) * (N * offset));
-  const double fatness = F * std::cos(gp * std::atan2(ga * N * offset, d - r) + gph * theta);
+  // N·Δ, the offset in units of the loops' spacing. For N = 0 its limit as N → 0,
+  // wrap(−(π + T·φ), 2π), which is what POV-Ray gives (measured: 0 loops leave the central
+  // torus, the column and a loop term that does not depend on the azimuth).
+  double scaled_offset;
+  if (N == 0) {
+    scaled_offset = wrap(-(M_PI + T * phi), 2 * M_PI);
+  } else {
+    const double spacing = 2 * M_PI / N;
+    scaled_offset = N * wrap(theta - (spacing / 2 + T * phi / N), spacing);
+  }
+  const double W = std::sqrt((d - r) * (d - r) + F2 * scaled_offset * scaled_offset);
+  const double fatness = F * std::cos(gp * std::atan2(ga * scaled_offset, d - r) + gph * theta);
   return std::min({d + r - fatness, W - fatness, rho + R - r}) - t;
 }
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -43,8 +44,9 @@ TEST(InternalFunctions, GivePovRaysValues) {
 // Edge cases random points do not reach, at POV-Ray 3.7's printed values: f_comma on the y
 // axis (where POV-Ray takes x as 10⁻⁴), f_enneper each side of |z| = 0.2 (inside, the z of
 // its denominators is held at 0.2; −0.2 itself is outside) and at z = 0, f_polytubes with a
-// fractional count (2.5: two tubes 144° apart, the point 106° from the nearer), and
-// f_dupin_cyclid at its clamp.
+// fractional count (2.5: two tubes 144° apart, the point 106° from the nearer),
+// f_dupin_cyclid at its clamp, and f_helical_torus with 0 loops (it gave NaN; the first point
+// lies on the ring, where the loop term wins).
 TEST(InternalFunctions, GivePovRaysValuesAtTheirEdges) {
   const Probe edges[] = {
       {9, {0, 0.5, 0, 1}, 0.207036074044316},
@@ -54,6 +56,10 @@ TEST(InternalFunctions, GivePovRaysValuesAtTheirEdges) {
       {18, {0.3, 0.2, 0, 1}, 0.025390625},
       {52, {-0.469846, 0, -0.17101, 2.5, 0.5, 0, 0, 0, 0}, 0.798635234169236},
       {16, {3, 0, 0, 1, 1, 0.25, 0, 0, 1}, -10},
+      {24, {2, 0, 0, 1, 0, 0.1, 0.1, 1, 1, 0.2, 1, 1, 0}, 0.334714798897738},
+      {24, {1, 0.2, 0.3, 1, 0, 0.1, 0.1, 1, 1, 0.2, 1, 1, 0}, 0.044030650891055},
+      {24, {-1.2, 0.3, 0.7, 1.1, 0, -1.3, 0.2, 0.05, 0.3, 1.4, 2.5, 0.7, 0.4}, 0.863698301597709},
+      {24, {0.4, -0.2, 1.3, 1.0, 0, 1.7, 0.15, 0.02, 0.25, 0.6, 1.5, 1.2, -0.3}, 0.352453413913310},
   };
   for (const Probe& p : edges) {
     const InternalFunction* f = internal_function(p.number);
@@ -150,6 +156,45 @@ TEST(InternalFunctions, FractalNoisesHavePovRaysCharacter) {
     EXPECT_LT(mean, c.mean_high) << f->name;
     EXPECT_GT(sd, c.sd_low) << f->name;
     EXPECT_LT(sd, c.sd_high) << f->name;
+  }
+}
+
+// Musgrave's multifractals as written in the book, octave by octave with λ^(−iH) from pow:
+// the functions (which keep a running product of λ^(−H) instead) agree to 1e-12.
+TEST(InternalFunctions, FractalNoisesAreMusgravesSums) {
+  const auto snoise = [](const Vec3& p) { return 2 * noise(p) - 1; };
+  const InternalFunction* ridged = internal_function(59);
+  const InternalFunction* hetero = internal_function(29);
+  ASSERT_NE(ridged, nullptr);
+  ASSERT_NE(hetero, nullptr);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 p0(10 * std::fmod(i * 0.7548776662, 1.0) - 5, 10 * std::fmod(i * 0.5698402910, 1.0) - 5,
+                  10 * std::fmod(i * 0.3176, 1.0) - 5);
+    {
+      const double H = 0.1, lacunarity = 3.1, offset = 0.7, gain = 0.8;
+      const int octaves = 8;
+      double signal = offset - std::abs(snoise(p0));
+      signal *= signal;
+      double expected = signal;
+      for (int k = 1; k < octaves; ++k) {
+        const double weight = std::clamp(signal * gain, 0.0, 1.0);
+        signal = offset - std::abs(snoise(p0 * std::pow(lacunarity, k)));
+        signal *= signal * weight;
+        expected += signal * std::pow(lacunarity, -k * H);
+      }
+      const double a[] = {p0.x, p0.y, p0.z, H, lacunarity, double(octaves), offset, gain, 1};
+      EXPECT_NEAR(ridged->evaluate(a), expected, 1e-12) << i;
+    }
+    {
+      const double H = 0.5, lacunarity = 2, octaves = 5.5, offset = 0.5;
+      double value = offset + snoise(p0);
+      for (int k = 1; k <= 5; ++k) {
+        const double increment = (snoise(p0 * std::pow(lacunarity, k)) + offset) * std::pow(lacunarity, -k * H) * value;
+        value += k < 5 ? increment : 0.5 * increment;
+      }
+      const double a[] = {p0.x, p0.y, p0.z, H, lacunarity, octaves, offset, 0.5, 1};
+      EXPECT_NEAR(hetero->evaluate(a), value, 1e-12) << i;
+    }
   }
 }
 

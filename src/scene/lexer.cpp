@@ -83,7 +83,11 @@ class Lexer {
         // Before any other keyword the '#' means nothing: POV-Ray 3.7 reads `#union { … }`
         // (templates/While_Loops_For_Loops/25_for_loop_circular) and `#sphere { … }` as
         // the keyword, while `#foo` is an error.
-        if (!is_directive_name(t.text) && is_reserved_word(t.text)) t.kind = TokenKind::identifier;
+        if (!is_directive_name(t.text) && is_reserved_word(t.text)) {
+          t.kind = TokenKind::identifier;
+          t.name_hash = hash_name(t.text);
+          t.reserved = true;
+        }
       } else {
         lex_token(t);
       }
@@ -138,6 +142,8 @@ class Lexer {
     if (is_identifier_start(c)) {
       t.kind = TokenKind::identifier;
       t.text = read_word();
+      t.name_hash = hash_name(t.text);
+      t.reserved = is_reserved_word(t.text, t.name_hash);
     } else if (is_digit(c) || (c == '.' && is_digit(peek(1)))) {
       lex_number(t);
     } else if (c == '"') {
@@ -254,11 +260,9 @@ class Lexer {
 
 Token TokenSource::lex_once(TextPos pos) const { return Lexer(*this, pos).run(); }
 
-Token TokenSource::lex(TextPos pos) const {
+Token TokenSource::lex_and_cache(TextPos pos) const {
   if (!cache_) cache_ = std::make_unique<std::array<CachedToken, cache_size>>();
-  // Fibonacci hashing spreads nearby offsets over the slots: the top bits of pos · 2³²/φ.
-  CachedToken& slot = (*cache_)[static_cast<TextPos>(pos * 2654435761u) >> (32 - cache_bits)];
-  if (slot.from == pos) return slot.token;
+  CachedToken& slot = (*cache_)[cache_slot(pos)];
   const Token t = Lexer(*this, pos).run();
   slot.from = pos;
   slot.token = t;

@@ -28,7 +28,18 @@ class TokenSource {
   // The token at or after `pos` (a position from begin(), a Token's `offset` or `end`);
   // end_of_file, with offset = end = the text's size, once only white space and comments
   // are left. The same position always gives the same token.
-  Token lex(TextPos pos) const;
+  Token lex(TextPos pos) const {
+    if (const Token* t = cached(pos)) return *t;
+    return lex_and_cache(pos);
+  }
+  // The token lexed from `pos` if the cache below holds it, else null: the parser's token
+  // path inline (a loop body read again finds every token here). The pointer is valid until
+  // the next lex() of this source.
+  const Token* cached(TextPos pos) const {
+    if (!cache_) return nullptr;
+    const CachedToken& slot = (*cache_)[cache_slot(pos)];
+    return slot.from == pos ? &slot.token : nullptr;
+  }
   // lex() without the cache of recent tokens (below), for a reader that goes straight
   // through a long run of text it will not read again.
   Token lex_once(TextPos pos) const;
@@ -59,6 +70,9 @@ class TokenSource {
   static constexpr int cache_bits = 9;
   static constexpr std::size_t cache_size = std::size_t{1} << cache_bits;
   mutable std::unique_ptr<std::array<CachedToken, cache_size>> cache_;
+  // Fibonacci hashing spreads nearby offsets over the slots: the top bits of pos · 2³²/φ.
+  static std::size_t cache_slot(TextPos pos) { return static_cast<TextPos>(pos * 2654435761u) >> (32 - cache_bits); }
+  Token lex_and_cache(TextPos pos) const;  // lex() on a cache miss
 };
 
 // Every token of a file up to and including end_of_file: for tests and tools. The parser

@@ -109,6 +109,27 @@ TEST(Lexer, SymbolAndWordTestsCompareKindLengthAndEveryCharacter) {
   EXPECT_FALSE(t[5].is_word("if"));
 }
 
+// The symbol table and the reserved-word set find an identifier by the hash the lexer gave
+// it: every identifier token carries hash_name(text), a `#keyword` read as the keyword too,
+// and a token read again from the cache keeps it; other kinds carry 0. Likewise whether the
+// identifier is a reserved word.
+TEST(Lexer, IdentifiersCarryTheHashOfTheirName) {
+  const auto lexed = lex("#declare Radius_2 = sphere; #sphere { 1 \"s\" }");
+  int identifiers = 0;
+  for (const Token& t : lexed->tokens) {
+    if (t.kind == TokenKind::identifier) {
+      ++identifiers;
+      EXPECT_EQ(t.name_hash, hash_name(t.text)) << t.text;
+      EXPECT_EQ(lexed->source->lex(t.offset).name_hash, t.name_hash) << t.text;  // from the cache
+      EXPECT_EQ(t.reserved, t.text == "sphere") << t.text;
+    } else {
+      EXPECT_EQ(t.name_hash, 0u) << t.text;
+    }
+  }
+  EXPECT_EQ(identifiers, 3);  // Radius_2, sphere and the keyword after '#'
+  EXPECT_NE(hash_name("Radius_2"), hash_name("Radius_3"));
+}
+
 TEST(Lexer, CommentsNest) {
   const auto f = lex("a // line comment\n/* outer /* inner */ still comment */ b");
   ASSERT_EQ(f->tokens.size(), 3u);

@@ -33,12 +33,31 @@ constexpr std::array<std::uint8_t, 512> perm = make_permutation();
 constexpr double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 constexpr double lerp(double t, double a, double b) { return a + t * (b - a); }
 
-// The dot product of one of Perlin's 12 edge gradients (chosen by the hash) with (x, y, z).
-constexpr double grad(int hash, double x, double y, double z) {
-  const int h = hash & 15;
-  const double u = h < 8 ? x : y;
-  const double v = h < 4 ? y : (h == 12 || h == 14 ? x : z);
-  return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
+// Perlin's 12 edge gradients (and four repeated, to index by 4 bits), as his improved noise
+// picks them from a hash h: ±u ± v with u = x for h < 8 else y, v = y for h < 4, x for
+// h = 12 or 14, else z; the signs from bits 0 and 1.
+struct Gradient {
+  double x, y, z;
+};
+constexpr std::array<Gradient, 16> gradients = [] {
+  std::array<Gradient, 16> g{};
+  for (int h = 0; h < 16; ++h) {
+    double c[3] = {0, 0, 0};
+    const int u = h < 8 ? 0 : 1;
+    const int v = h < 4 ? 1 : (h == 12 || h == 14 ? 0 : 2);
+    c[u] += (h & 1) ? -1 : 1;
+    c[v] += (h & 2) ? -1 : 1;
+    g[h] = {c[0], c[1], c[2]};
+  }
+  return g;
+}();
+
+// The dot product of the gradient the hash picks with (x, y, z): a table lookup and three
+// products by ±1 or 0, exact, so the same value as adding ±u ± v — without the branches on
+// the hash, which no predictor could guess (they were most of the noise's cost).
+inline double grad(int hash, double x, double y, double z) {
+  const Gradient& g = gradients[hash & 15];
+  return g.x * x + g.y * y + g.z * z;
 }
 
 // The lattice repeats every 256 units; a lattice index is taken modulo 256 with a floor that
@@ -55,11 +74,28 @@ constexpr double noise_gain = 0.457;
 
 }  // namespace
 
+// floor(x) and its lattice index for |x| < 2⁶², by an integer conversion (std::floor is a
+// library call on baseline x86-64): the same values as floor and lattice() there.
+inline void floor_and_lattice(double x, double& fx, int& xi) {
+  if (std::abs(x) < 0x1p62) {
+    long long i = static_cast<long long>(x);  // truncates towards 0
+    if (x < static_cast<double>(i)) --i;
+    fx = static_cast<double>(i);
+    xi = static_cast<int>(i & 255);  // two's complement: i mod 256, also for i < 0
+  } else {
+    fx = std::floor(x);
+    xi = lattice(fx);
+  }
+}
+
 double gradient_noise(const Vec3& p) {
   if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))) return 0;
   // Points far from the origin lose precision in floor/fraction; the lattice wraps anyway.
-  const double fx = std::floor(p.x), fy = std::floor(p.y), fz = std::floor(p.z);
-  const int xi = lattice(fx), yi = lattice(fy), zi = lattice(fz);
+  double fx, fy, fz;
+  int xi, yi, zi;
+  floor_and_lattice(p.x, fx, xi);
+  floor_and_lattice(p.y, fy, yi);
+  floor_and_lattice(p.z, fz, zi);
   const double x = p.x - fx, y = p.y - fy, z = p.z - fz;
   const double u = fade(x), v = fade(y), w = fade(z);
   const int a = perm[xi] + yi, aa = perm[a] + zi, ab = perm[a + 1] + zi;

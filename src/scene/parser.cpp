@@ -16,20 +16,30 @@ namespace solidray {
 Parser::Parser(const ParseOptions& options) : options_(options) { set_default_texture(Texture{}); }
 
 SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std::filesystem::path dir) {
+  // The scene file itself, which #fopen … write must not overwrite (empty for a text).
+  if (std::error_code exists; std::filesystem::is_regular_file(main_file->path, exists))
+    scene_file_ = file_cache_key(std::filesystem::absolute(main_file->path, exists));
   Frame main;
   main.kind = FrameKind::main;
   main.file = load(std::move(main_file)).get();
   main.pos = main.file->begin();
   main.dir = std::move(dir);
   std::error_code ec;
-  auto add_root = [&](const std::filesystem::path& folder) {
+  auto add_root = [&](std::vector<std::filesystem::path>& roots, const std::filesystem::path& folder) {
     const auto canonical = std::filesystem::weakly_canonical(folder.empty() ? "." : folder, ec);
-    if (!ec) readable_roots_.push_back(canonical);
+    if (!ec) roots.push_back(canonical);
   };
-  add_root(main.dir);
-  for (const auto& p : options_.library_paths) add_root(p);
-  if (!options_.standard_include_dir.empty()) add_root(options_.standard_include_dir);
-  for (const auto& p : options_.allowed_paths) add_root(p);
+  // Reading: the scene's folder, the library paths, the standard includes, --allow-path
+  // folders. Writing (#fopen … write): the scene's folder and --allow-path folders only.
+  add_root(readable_roots_, main.dir);
+  for (const auto& p : options_.library_paths) add_root(readable_roots_, p);
+  if (!options_.standard_include_dir.empty()) add_root(readable_roots_, options_.standard_include_dir);
+  add_root(writable_roots_, main.dir);
+  for (const auto& p : options_.allowed_paths) {
+    add_root(readable_roots_, p);
+    add_root(writable_roots_, p);
+  }
+  scene_dir_ = main.dir;
   push_frame(std::move(main));
   for (const auto& [name, value] : options_.declared) symbols_.declare(name, Numeric::scalar(value));
   // Room for the objects of most scenes at once: a vector grown by doubling writes each
@@ -38,6 +48,7 @@ SceneDescription Parser::parse(std::shared_ptr<const SourceFile> main_file, std:
   // core/huge_pages.hpp). Reserved memory is only address space until written.
   scene_.objects.reserve(initial_object_capacity);
   while (peek()->kind != TokenKind::end_of_file) parse_statement();
+  close_written_files();
   // POV-Ray's rule: a scene that never says #version is read as 3.62 (legacy gamma). An
   // include file that saves `version` and restores it counts as having set it.
   scene_.language_version = version_set_ ? version_ : 3.62;

@@ -134,6 +134,8 @@ TokenRef Parser::array_element_token(TokenRef name, const ArrayValue& array) {
   if (element_tokens_.size() > kept_element_tokens) element_tokens_.pop_front();
   TokenRef token = name;  // at the name's position, for diagnostics
   token.token.text = std::string_view(element_tokens_.back());
+  token.token.name_hash = hash_name(token.token.text);
+  token.token.reserved = false;  // "Name[i]" is no reserved word, whatever Name is
   return token;
 }
 

@@ -157,6 +157,7 @@ std::vector<std::filesystem::path> Parser::include_candidates(const std::string&
 
 std::filesystem::path Parser::find_file(const std::string& name) const {
   namespace fs = std::filesystem;
+  if (auto it = written_files_.find(name); it != written_files_.end()) return it->second;
   const bool has_extension = fs::path(name).has_extension();
   std::error_code ec;
   for (const auto& c : include_candidates(name)) {
@@ -170,17 +171,29 @@ std::filesystem::path Parser::find_file(const std::string& name) const {
   return {};
 }
 
-bool Parser::may_read(const std::filesystem::path& path) const {
+bool Parser::lies_below(const std::filesystem::path& path, const std::vector<std::filesystem::path>& roots) {
   std::error_code ec;
-  const auto canonical = std::filesystem::weakly_canonical(path, ec);
+  // Absolute first: weakly_canonical leaves a relative path none of whose parts exists
+  // (a file about to be written in the current folder) relative.
+  const auto canonical = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
   if (ec) return false;
-  for (const auto& root : readable_roots_) {
+  for (const auto& root : roots) {
     // `canonical` lies below `root` when root's components are a prefix of its components.
     auto [r, c] = std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
     if (r == root.end() || (std::next(r) == root.end() && r->empty())) return true;
   }
   return false;
 }
+
+std::string Parser::file_cache_key(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::string key = std::filesystem::weakly_canonical(path, ec).string();
+  return ec ? path.string() : key;
+}
+
+bool Parser::may_read(const std::filesystem::path& path) const { return lies_below(path, readable_roots_); }
+
+bool Parser::may_write(const std::filesystem::path& path) const { return lies_below(path, writable_roots_); }
 
 void Parser::count_loop_iteration(const Where& loop) {
   if (++loop_iterations_ > options_.max_iterations)
@@ -211,13 +224,12 @@ void Parser::directive_include(TokenRef d) {
     error(d.where(), fmt::format("#include nested more than {} deep (does a file include itself?)", max_include_depth));
   const std::string name = parse_string("after #include");
   const std::filesystem::path path = find_include(name, d.where());
-  std::error_code ec;
-  std::string key = std::filesystem::weakly_canonical(path, ec).string();
-  if (ec) key = path.string();
+  const std::string key = file_cache_key(path);
   std::shared_ptr<const TokenSource> tokens;
   if (auto it = file_cache_.find(key); it != file_cache_.end()) {
     tokens = it->second;
   } else {
+    flush_written_files();  // strings.inc's Parse_String includes the file it has just written
     auto text = read_whole_file(path);
     if (!text) error(d.where(), fmt::format("cannot read include file '{}'", path.string()));
     auto file = std::make_shared<SourceFile>();
@@ -521,145 +533,6 @@ void Parser::call_macro(TokenRef name, const std::shared_ptr<const MacroDef>& ma
   f.context = std::make_shared<CallContext>(CallContext{name.loc(), macro->name, name.context});
   push_frame(std::move(f));
   for (std::size_t i = 0; i < args.size(); ++i) symbols_.bind_local(macro->params[i], std::move(args[i]));
-}
-
-// ---- #fopen, #read, #write, #fclose ---------------------------------------------------------
-// Reading is real, within the folders a scene may read. Writing creates no file: what a
-// scene writes is kept in memory under the file's name (one warning), so that a scene that
-// writes a file and reads it back parses as in POV-Ray.
-
-// #fopen Id "name" read|write|append
-void Parser::directive_fopen(TokenRef d) {
-  const std::string id = expect_raw_identifier("#fopen");
-  if (is_reserved_word(id)) error(d.where(), fmt::format("'{}' is a reserved word and cannot name a file", id));
-  const std::string name = parse_string("after #fopen " + id);
-  const TokenRef mode = next();
-  if (!mode->is_word("read") && !mode->is_word("write") && !mode->is_word("append"))
-    error_expected("'read', 'write' or 'append' after the file name", mode);
-  OpenFile file;
-  file.name = name;
-  if (mode->is_word("read")) {
-    file.reading = true;
-    std::string text;
-    if (auto it = written_files_.find(name); it != written_files_.end()) {
-      text = it->second;
-    } else {
-      const std::filesystem::path path = find_include(name, d.where());
-      auto content = read_whole_file(path);
-      if (!content) error(d.where(), fmt::format("cannot read '{}'", path.string()));
-      text = std::move(*content);
-    }
-    auto source = std::make_shared<SourceFile>();
-    source->path = name;
-    source->text = std::move(text);
-    file.tokens = load(std::move(source));
-    file.pos = file.tokens->begin();
-  } else {
-    warn_once("#write", d.where(),
-              "#write creates no file yet: what the scene writes is kept for #read in this parse only");
-    if (mode->is_word("write")) written_files_[name].clear();
-  }
-  open_files_[id] = std::move(file);
-  symbols_.declare(id, UnsupportedValue{"file"});
-}
-
-// #read (Id, Var, …): each variable gets the next float, vector or string of the file; at
-// the end of the file the file identifier becomes undefined (POV-Ray's rule).
-void Parser::directive_read(TokenRef d) {
-  expect("(", "#read");
-  const TokenRef id = next();
-  auto it = open_files_.find(id->text);
-  if (id->kind != TokenKind::identifier || it == open_files_.end() || !it->second.reading)
-    error(id.where(), fmt::format("#read needs a file opened with #fopen … read, not {}", describe(*id)));
-  OpenFile& file = it->second;
-  const TokenSource& source = *file.tokens;
-  // The file's next token, not consumed; take() consumes it.
-  auto at = [&] { return source.lex(file.pos); };
-  auto take = [&] {
-    const Token t = at();
-    file.pos = t.end;
-    return t;
-  };
-  auto read_number = [&]() {
-    double sign = 1;
-    while (at().is_symbol("-") || at().is_symbol("+")) {
-      if (take().is_symbol("-")) sign = -sign;
-    }
-    if (at().kind != TokenKind::number)
-      error(id.where(), fmt::format("#read: expected a number in '{}' but found {}", file.name, describe(at())));
-    return sign * take().number;
-  };
-  while (accept(",")) {
-    const TokenRef var = lookahead_ ? next() : next_raw();
-    if (var->kind != TokenKind::identifier || is_reserved_word(var->text))
-      error_expected("an identifier to #read into", var);
-    if (at().is_symbol(",")) take();
-    if (at().kind == TokenKind::end_of_file) {
-      symbols_.undefine(id->text);
-      open_files_.erase(it);
-      // The rest of the variables stay unread, up to the ')' (the scene's end never
-      // supplies one: an error, not an endless wait).
-      for (TokenRef t = next(); !t->is_symbol(")"); t = next())
-        if (t->kind == TokenKind::end_of_file) error(d.where(), "this #read is never closed: expected ')'");
-      return;
-    }
-    Value value;
-    if (at().kind == TokenKind::string) {
-      value = std::string(take().text);
-    } else if (at().is_symbol("<")) {
-      take();
-      Numeric v;
-      v.kind = Numeric::Kind::vector;
-      v.size = 0;
-      while (!at().is_symbol(">")) {
-        if (v.size == 5) error(id.where(), fmt::format("#read: a vector in '{}' has more than 5 components", file.name));
-        v.c[v.size++] = read_number();
-        if (at().is_symbol(",")) take();
-      }
-      take();
-      if (v.size < 2) error(id.where(), fmt::format("#read: a vector in '{}' needs 2 components", file.name));
-      value = v;
-    } else {
-      value = Numeric::scalar(read_number());
-    }
-    symbols_.declare(var->text, std::move(value));
-  }
-  expect(")", "the variables of #read");
-}
-
-// #write (Id, value, …): strings as they are, floats and vectors as POV-Ray writes them.
-void Parser::directive_write(TokenRef d) {
-  expect("(", "#write");
-  const TokenRef id = next();
-  auto it = open_files_.find(id->text);
-  if (id->kind != TokenKind::identifier || it == open_files_.end() || it->second.reading)
-    error(id.where(), fmt::format("#write needs a file opened with #fopen … write, not {}", describe(*id)));
-  std::string& out = written_files_[it->second.name];
-  while (!peek()->is_symbol(")")) {  // commas between the values are optional
-    if (accept(",")) continue;
-    const Where loc = peek().where();
-    const Value v = parse_expression();
-    if (const auto* s = std::get_if<std::string>(&v)) {
-      out += *s;
-    } else {
-      const Numeric n = numeric_of(v, loc, "a string, float or vector to #write");
-      if (n.is_scalar()) {
-        out += fmt::format("{:g}", n.value());
-      } else {
-        out += "<";
-        for (int i = 0; i < n.size; ++i) out += fmt::format("{}{:g}", i ? "," : "", n.c[i]);
-        out += ">";
-      }
-    }
-  }
-  next();
-  (void)d;
-}
-
-void Parser::directive_close(TokenRef d) {
-  const std::string id = expect_raw_identifier("#fclose");
-  if (open_files_.erase(id) == 0) warn(d.where(), fmt::format("#close of '{}', which is not an open file", id));
-  symbols_.undefine(id);
 }
 
 }  // namespace solidray

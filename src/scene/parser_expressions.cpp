@@ -22,12 +22,31 @@ namespace {
 
 constexpr double equality_epsilon = 1e-10;
 
-// Whether `s` is one of POV-Ray's relational operators < <= = != >= >. By its characters:
-// every symbol after an operand (',', '>', ')', '}', …) is tested here, and six string
-// comparisons cost ~25 instructions each where the compiler does not inline them.
-bool is_relational(std::string_view s) {
-  if (s.size() == 1) return s[0] == '<' || s[0] == '=' || s[0] == '>';
-  return s.size() == 2 && s[1] == '=' && (s[0] == '<' || s[0] == '!' || s[0] == '>');
+// The binary operators' precedence levels, loosest first (Parser::parse_binary); 0 is none.
+constexpr int logical_level = 1;     // & |
+constexpr int relational_level = 2;  // < <= = != >= >
+constexpr int additive_level = 3;    // + -
+constexpr int term_level = 4;        // * /
+
+// The level of the binary operator `t` is, or 0. By its characters: every token after an
+// operand (',', '>', ')', '}', a keyword, …) is tested here.
+int binary_level(const Token& t) {
+  if (t.kind != TokenKind::symbol) return 0;
+  const std::string_view s = t.text;
+  if (s.size() == 2) return s[1] == '=' && (s[0] == '<' || s[0] == '!' || s[0] == '>') ? relational_level : 0;
+  if (s.size() != 1) return 0;
+  switch (s[0]) {
+    case '&': case '|':
+      return logical_level;
+    case '<': case '=': case '>':
+      return relational_level;
+    case '+': case '-':
+      return additive_level;
+    case '*': case '/':
+      return term_level;
+    default:
+      return 0;
+  }
 }
 
 bool is_color_keyword(const Token& t) {
@@ -70,16 +89,28 @@ Numeric combine(const Numeric& a, const Numeric& b, Op op) {
 
 double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
+// number_in's error, out of line so that its test inlines where operands are read.
+[[noreturn, gnu::cold, gnu::noinline]] void fail_not_a(const Parser& parser, const Value& v, const Where& loc,
+                                                      std::string_view what, std::string_view detail) {
+  parser.error(loc, fmt::format("expected {} but found a {}", Parser::fill(what, detail), type_name(v)));
+}
+
 }  // namespace
 
+const Numeric& Parser::number_in(const Value& v, const Where& loc, std::string_view what, std::string_view detail) {
+  if (const auto* n = std::get_if<Numeric>(&v)) [[likely]]
+    return *n;
+  fail_not_a(*this, v, loc, what, detail);
+}
+
 Numeric Parser::numeric_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail) {
-  if (const auto* n = std::get_if<Numeric>(&v)) return *n;
-  error(loc, fmt::format("expected {} but found a {}", fill(what, detail), type_name(v)));
+  return number_in(v, loc, what, detail);
 }
 
 double Parser::scalar_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail) {
-  const Numeric n = numeric_of(v, loc, what, detail);
-  if (!n.is_scalar()) error(loc, fmt::format("expected {} but found a {}", fill(what, detail), type_name(v)));
+  const Numeric& n = number_in(v, loc, what, detail);
+  if (!n.is_scalar()) [[unlikely]]
+    fail_not_a(*this, v, loc, what, detail);
   return n.value();
 }
 
@@ -204,12 +235,12 @@ Value Parser::parse_rvalue() {
       next();
       return parse_spline(t);
     }
-    if (is_reserved_word(w) && !starts_expression(t)) {
+    if (t->reserved && !starts_expression(t)) {
       next();
       skip_unsupported(t, "declaration");
       return UnsupportedValue{std::string(w)};
     }
-    if (auto value = symbols_.find(w);
+    if (auto value = symbols_.find(*t);
         value && !std::holds_alternative<Numeric>(*value) && !std::holds_alternative<std::string>(*value)) {
       // A call of a user-defined function or spline (`#declare P = S(0.5);`) is an
       // expression; the token after the identifier is looked at raw, nothing run.
@@ -232,7 +263,7 @@ Value Parser::parse_rvalue() {
 Value Parser::parse_expression() {
   // A lone number is the whole expression when the token after it is one that neither
   // continues an expression nor runs anything: `1` in `mod(I * 0.618, 1)`, `0.2` in
-  // `specular 0.2 }`. Its value is returned without the nine precedence levels below. The
+  // `specular 0.2 }`. Its value is returned without the operator loop below. The
   // token after is looked at raw (not consumed, nothing run): only a plain , ) } ] or ; in
   // the same frame qualifies — an operator, an identifier (a macro call), a directive or the
   // end of a macro body or include file takes the general path, which reads it the same way.
@@ -250,8 +281,9 @@ Value Parser::parse_expression() {
       }
     }
   }
-  const NestingGuard guard(*this, peek().where());
-  return parse_ternary();
+  const Where at = peek().where();
+  const NestingGuard guard(*this, at);
+  return parse_ternary(at);
 }
 
 Numeric Parser::parse_numeric(std::string_view what, std::string_view detail) {
@@ -278,8 +310,8 @@ std::string Parser::parse_string(std::string_view what) {
   const TokenRef t = next();
   if (t->kind == TokenKind::string) return t->text;
   Value v;
-  if (t->kind == TokenKind::identifier && !is_reserved_word(t->text)) {
-    const auto found = symbols_.find(t->text);
+  if (t->kind == TokenKind::identifier && !t->reserved) {
+    const auto found = symbols_.find(*t);
     if (!found) error_undefined(t);
     v = *found;
   } else if (t->kind == TokenKind::identifier) {
@@ -291,151 +323,144 @@ std::string Parser::parse_string(std::string_view what) {
   error(t.where(), fmt::format("expected a string {} but found a {}", what, type_name(v)));
 }
 
-Value Parser::parse_ternary() {
-  const Where loc = peek().where();
-  Value condition = parse_logical();
+Value Parser::parse_ternary(const Where& at) {
+  Value condition = parse_binary(logical_level, at);
   if (!peek_operator()->is_symbol("?")) return condition;
   next();
-  const bool chosen = scalar_of(condition, loc, "a float condition before '?'") != 0;
-  Value a = parse_ternary();
+  const bool chosen = scalar_of(condition, at, "a float condition before '?'") != 0;
+  Value a = parse_ternary(peek().where());
   expect(":", "the first branch of '?'");
-  Value b = parse_ternary();
+  Value b = parse_ternary(peek().where());
   return chosen ? a : b;
 }
 
-Value Parser::parse_logical() {
-  const Where loc = peek().where();
-  Value left = parse_relational();
-  while (peek_operator()->is_symbol("&") || peek_operator()->is_symbol("|")) {
-    const bool is_and = next()->is_symbol("&");
-    const Where rloc = peek().where();
-    const Value right = parse_relational();
-    const bool a = scalar_of(left, loc, "a float operand of a logical operator") != 0;
-    const bool b = scalar_of(right, rloc, "a float operand of a logical operator") != 0;
-    left = Numeric::scalar(is_and ? (a && b) : (a || b));
-  }
-  return left;
-}
+Value Parser::parse_additive() { return parse_binary(additive_level, peek().where()); }
 
-Value Parser::parse_relational() {
-  const Where loc = peek().where();
-  Value left = parse_additive();
+// Precedence climbing: an operand, then each operator of `min_level` or tighter with its
+// right operand, which takes only operators tighter than its own (so all four levels
+// associate to the left). It reads what the old one-function-per-level descent read, in the
+// same order: every level started at the same token, so one `at` serves as the left
+// operand's position at each, and a right operand's position is taken where it starts.
+Value Parser::parse_binary(int min_level, const Where& at) {
+  Value left = parse_unary(at);
   while (true) {
-    const TokenRef op = peek_operator();
-    if (op->kind != TokenKind::symbol) return left;
-    const std::string_view s = op->text;
-    if (!is_relational(s)) return left;
-    // A vector followed by '<' is two vectors in a row (`box { <0,0,0> <1,1,1> }`, commas
-    // being optional in POV-Ray): '<' only compares floats, so it starts the next value.
-    if (s == "<") {
+    const TokenRef& peeked = peek_operator();
+    const int level = binary_level(*peeked);
+    if (level < min_level) return left;  // 0: no binary operator
+    if (level == relational_level && peeked->is_symbol("<")) {
+      // A vector followed by '<' is two vectors in a row (`box { <0,0,0> <1,1,1> }`, commas
+      // being optional in POV-Ray): '<' only compares floats, so it starts the next value.
+      // (Declined here, it is declined again by any looser level that sees it: the
+      // expression ends at it, as when each level was a function of its own.)
       if (!less_compares_) {
-        declined_less_file_ = op.file;
-        declined_less_offset_ = op.where().offset;
+        declined_less_file_ = peeked.file;
+        declined_less_offset_ = peeked->offset;
         return left;
       }
       const auto* n = std::get_if<Numeric>(&left);
       if ((n && !n->is_scalar()) || std::holds_alternative<std::string>(left)) return left;
     }
-    next();
+    const TokenRef op = next();
     const Where rloc = peek().where();
-    const Value right = parse_additive();
-    // Strings: equal or not (`#if (Name != "")`); strcmp orders them.
-    if (const auto* sa = std::get_if<std::string>(&left); sa && (s == "=" || s == "!=")) {
-      const auto* sb = std::get_if<std::string>(&right);
-      if (!sb) error(rloc, fmt::format("expected a string after '{}' but found a {}", s, type_name(right)));
-      left = Numeric::scalar(((*sa == *sb) == (s == "=")) ? 1 : 0);
-      continue;
-    }
-    const Numeric a = numeric_of(left, loc, "a number before '{}'", s);
-    const Numeric b = numeric_of(right, rloc, "a number after '{}'", s);
-    // POV-Ray's scene expressions take floats within 1e-10 as equal, and `<=` and `>=`
-    // as "less (greater) or equal" in that sense: x <= y when x − y < 1e-10, so that a loop
-    // `#while (J <= 1)` stepping J by 1/50 still runs its last step when the sum of fifty
-    // 0.02s lands just above 1 (measured: (1 + 0.9e-10) <= 1 is 1, (1 + 1.1e-10) <= 1 is 0;
-    // `<` and `>` are strict). A function's body compares exactly, as POV-Ray's compiled
-    // functions do (function(a, b) { a = b } gives 0 for 1 − 0.5e-10 and 1), and it is
-    // being evaluated exactly when a call is in progress.
-    const double epsilon = functions_.empty() ? equality_epsilon : 0.0;
-    bool result = false;
-    if (s == "=" || s == "!=") {
-      const int n = std::max(a.is_scalar() ? 1 : a.size, b.is_scalar() ? 1 : b.size);
-      bool equal = true;
-      for (int i = 0; i < n; ++i) {
-        const double d = std::abs(a.component(i) - b.component(i));
-        equal = equal && (epsilon > 0 ? d < epsilon : d == 0);
+    const Value right = level == term_level ? parse_unary(rloc) : parse_binary(level + 1, rloc);
+    const std::string_view s = op->text;
+    switch (level) {
+      case logical_level: {
+        const bool a = scalar_of(left, at, "a float operand of a logical operator") != 0;
+        const bool b = scalar_of(right, rloc, "a float operand of a logical operator") != 0;
+        left = Numeric::scalar(op->is_symbol("&") ? (a && b) : (a || b));
+        break;
       }
-      result = (s == "=") == equal;
-    } else {
-      if (!a.is_scalar() || !b.is_scalar())
-        error(op.where(), fmt::format("'{}' compares floats, not vectors or colours", s));
-      const double x = a.value(), y = b.value();
-      result = s == "<"    ? x < y
-               : s == ">"  ? x > y
-               : s == "<=" ? (epsilon > 0 ? x - y < epsilon : x <= y)
-                           : (epsilon > 0 ? y - x < epsilon : x >= y);
+      case relational_level:
+        left = compare(op, left, at, right, rloc);
+        break;
+      case additive_level: {
+        const Numeric& a = number_in(left, at, "a number before '{}'", s);
+        const Numeric& b = number_in(right, rloc, "a number after '{}'", s);
+        left = op->is_symbol("+") ? combine(a, b, [](double x, double y) { return x + y; })
+                                  : combine(a, b, [](double x, double y) { return x - y; });
+        break;
+      }
+      default: {  // term_level
+        const Numeric& a = number_in(left, at, "a number before '{}'", s);
+        const Numeric& b = number_in(right, rloc, "a number after '{}'", s);
+        if (op->is_symbol("*")) {
+          left = combine(a, b, [](double x, double y) { return x * y; });
+          break;
+        }
+        const Numeric quotient = combine(a, b, [](double x, double y) { return x / y; });
+        for (int i = 0; i < quotient.size; ++i)
+          if (b.component(i) == 0) error(op.where(), "division by zero");
+        left = quotient;
+        break;
+      }
     }
-    left = Numeric::scalar(result ? 1 : 0);
   }
 }
 
-Value Parser::parse_additive() {
-  const Where loc = peek().where();
-  Value left = parse_term();
-  while (peek_operator()->is_symbol("+") || peek_operator()->is_symbol("-")) {
-    const TokenRef op = next();
-    const Where rloc = peek().where();
-    const Value right = parse_term();
-    const Numeric a = numeric_of(left, loc, "a number before '{}'", op->text);
-    const Numeric b = numeric_of(right, rloc, "a number after '{}'", op->text);
-    left = op->is_symbol("+") ? combine(a, b, [](double x, double y) { return x + y; })
-                              : combine(a, b, [](double x, double y) { return x - y; });
+// One of < <= = != >= > between `left` (read at `loc`) and `right` (at `rloc`).
+Value Parser::compare(const TokenRef& op, const Value& left, const Where& loc, const Value& right, const Where& rloc) {
+  const std::string_view s = op->text;
+  // Strings: equal or not (`#if (Name != "")`); strcmp orders them.
+  if (const auto* sa = std::get_if<std::string>(&left); sa && (s == "=" || s == "!=")) {
+    const auto* sb = std::get_if<std::string>(&right);
+    if (!sb) error(rloc, fmt::format("expected a string after '{}' but found a {}", s, type_name(right)));
+    return Numeric::scalar(((*sa == *sb) == (s == "=")) ? 1 : 0);
   }
-  return left;
-}
-
-Value Parser::parse_term() {
-  const Where loc = peek().where();
-  Value left = parse_unary();
-  while (peek_operator()->is_symbol("*") || peek_operator()->is_symbol("/")) {
-    const TokenRef op = next();
-    const Where rloc = peek().where();
-    const Value right = parse_unary();
-    const Numeric a = numeric_of(left, loc, "a number before '{}'", op->text);
-    const Numeric b = numeric_of(right, rloc, "a number after '{}'", op->text);
-    if (op->is_symbol("*")) {
-      left = combine(a, b, [](double x, double y) { return x * y; });
-      continue;
+  const Numeric& a = number_in(left, loc, "a number before '{}'", s);
+  const Numeric& b = number_in(right, rloc, "a number after '{}'", s);
+  // POV-Ray's scene expressions take floats within 1e-10 as equal, and `<=` and `>=`
+  // as "less (greater) or equal" in that sense: x <= y when x − y < 1e-10, so that a loop
+  // `#while (J <= 1)` stepping J by 1/50 still runs its last step when the sum of fifty
+  // 0.02s lands just above 1 (measured: (1 + 0.9e-10) <= 1 is 1, (1 + 1.1e-10) <= 1 is 0;
+  // `<` and `>` are strict). A function's body compares exactly, as POV-Ray's compiled
+  // functions do (function(a, b) { a = b } gives 0 for 1 − 0.5e-10 and 1), and it is
+  // being evaluated exactly when a call is in progress.
+  const double epsilon = functions_.empty() ? equality_epsilon : 0.0;
+  bool result = false;
+  if (s == "=" || s == "!=") {
+    const int n = std::max(a.is_scalar() ? 1 : a.size, b.is_scalar() ? 1 : b.size);
+    bool equal = true;
+    for (int i = 0; i < n; ++i) {
+      const double d = std::abs(a.component(i) - b.component(i));
+      equal = equal && (epsilon > 0 ? d < epsilon : d == 0);
     }
-    const Numeric quotient = combine(a, b, [](double x, double y) { return x / y; });
-    for (int i = 0; i < quotient.size; ++i)
-      if (b.component(i) == 0) error(op.where(), "division by zero");
-    left = quotient;
+    result = (s == "=") == equal;
+  } else {
+    if (!a.is_scalar() || !b.is_scalar())
+      error(op.where(), fmt::format("'{}' compares floats, not vectors or colours", s));
+    const double x = a.value(), y = b.value();
+    result = s == "<"    ? x < y
+             : s == ">"  ? x > y
+             : s == "<=" ? (epsilon > 0 ? x - y < epsilon : x <= y)
+                         : (epsilon > 0 ? y - x < epsilon : x >= y);
   }
-  return left;
+  return Numeric::scalar(result ? 1 : 0);
 }
 
-Value Parser::parse_unary() {
-  const TokenRef t = peek();
-  if (t->is_symbol("-") || t->is_symbol("+") || t->is_symbol("!")) {
-    next();
+Value Parser::parse_unary(const Where& at) {
+  const Token& t = peek().token;
+  if (t.is_symbol("-") || t.is_symbol("+") || t.is_symbol("!")) {
+    const TokenRef sign = next();
     const Where loc = peek().where();
-    const Value operand = parse_unary();
-    Numeric n = numeric_of(operand, loc, "a number after '{}'", t->text);
-    if (t->is_symbol("-")) {
+    const Value operand = parse_unary(loc);
+    Numeric n = numeric_of(operand, loc, "a number after '{}'", sign->text);
+    if (sign->is_symbol("-")) {
       for (double& c : n.c) c = -c;
-    } else if (t->is_symbol("!")) {
+    } else if (sign->is_symbol("!")) {
       if (!n.is_scalar()) error(loc, "'!' needs a float");
       n = Numeric::scalar(n.value() == 0 ? 1 : 0);
     }
     return n;
   }
-  return parse_postfix();
+  Value v = parse_primary();
+  if (!peek_operator()->is_symbol(".")) return v;  // nearly always: no call for the members
+  return parse_members(std::move(v), at);
 }
 
-// `.x .y .z .t .u .v` and `.red .green .blue .filter .transmit .gray` after any value.
-Value Parser::parse_postfix() {
-  const Where loc = peek().where();
-  Value v = parse_primary();
+// `.x .y .z .t .u .v` and `.red .green .blue .filter .transmit .gray` after the value `v`,
+// which was read at `loc`; the first '.' is next.
+Value Parser::parse_members(Value v, const Where& loc) {
   while (peek_operator()->is_symbol(".")) {
     next();
     const TokenRef member = next();
@@ -508,6 +533,13 @@ std::optional<Value> Parser::builtin_constant(std::string_view w) const {
 }
 
 Value Parser::parse_primary() {
+  // A number, the most common operand, read from the lookahead (peek() and skip() do what
+  // next() does) without moving the token out.
+  if (const TokenRef& p = peek(); p->kind == TokenKind::number) {
+    const double value = p->number;
+    skip();
+    return Numeric::scalar(value);
+  }
   const TokenRef t = next();
   switch (t->kind) {
     case TokenKind::number:
@@ -531,7 +563,7 @@ Value Parser::parse_primary() {
   error_expected("an expression", t);
 }
 
-Value Parser::identifier_value(TokenRef t) {
+Value Parser::identifier_value(const TokenRef& t) {
   const std::string_view w = t->text;
   if (!functions_.empty()) {
     // In a function's body its parameters come first (`function { x * y }` reads the
@@ -539,16 +571,16 @@ Value Parser::identifier_value(TokenRef t) {
     // call (coordinate_parameter).
     const auto& params = functions_.back()->params;
     if (std::find(params.begin(), params.end(), w) != params.end() || is_coordinate_name(w))
-      if (auto bound = symbols_.find(w)) return *bound;
+      if (auto bound = symbols_.find(*t)) return *bound;
   }
   if (auto constant = builtin_constant(w)) return *constant;
   if (is_color_word(*t)) return parse_color_value(t);
-  if (is_reserved_word(w)) {
+  if (t->reserved) {
     // A built-in function, or a keyword that cannot start an expression.
     if (peek()->is_symbol("(")) return parse_function_call(t);
     error(t.where(), fmt::format("expected an expression but found the keyword '{}'", w));
   }
-  const auto value = symbols_.find(w);
+  const auto value = symbols_.find(*t);
   if (!value) error_undefined(t);
   if (const auto* function = std::get_if<Shared<FunctionDef>>(value.get()); function && peek()->is_symbol("(")) {
     const Shared<FunctionDef> held = *function;  // the call may rebind the name
@@ -588,7 +620,7 @@ Numeric Parser::parse_vector_literal(TokenRef open) {
   v.size = 0;
   while (true) {
     const Where loc = peek().where();
-    const Value component = parse_additive();
+    const Value component = parse_binary(additive_level, loc);
     if (v.size == 5) error(open.where(), "a vector has at most 5 components");
     v.c[v.size++] = scalar_of(component, loc, "a float vector component");
     // POV-Ray's commas between components are optional (`<1 0 0>`), and one may follow
@@ -665,7 +697,7 @@ Numeric Parser::parse_color_value(std::optional<TokenRef> first) {
   return Numeric::color(col);
 }
 
-bool Parser::starts_expression(TokenRef t) {
+bool Parser::starts_expression(const TokenRef& t) {
   switch (t->kind) {
     case TokenKind::number:
     case TokenKind::string:
@@ -674,7 +706,7 @@ bool Parser::starts_expression(TokenRef t) {
       return t->is_symbol("<") || t->is_symbol("(") || t->is_symbol("-") || t->is_symbol("+") || t->is_symbol("!");
     case TokenKind::identifier: {
       if (builtin_constant(t->text) || is_color_word(*t)) return true;
-      if (is_reserved_word(t->text)) {
+      if (t->reserved) {
         // Built-in functions are reserved words followed by '('; peeking further is not
         // possible here, so list the ones that return values.
         static const std::set<std::string, std::less<>> functions = {
@@ -689,7 +721,7 @@ bool Parser::starts_expression(TokenRef t) {
             "vturbulence", "trace",       "inside",      "min_extent", "max_extent"};
         return functions.contains(t->text);
       }
-      const auto value = symbols_.find(t->text);
+      const auto value = symbols_.find(*t);
       return value && (std::holds_alternative<Numeric>(*value) || std::holds_alternative<std::string>(*value));
     }
     default:

@@ -37,15 +37,25 @@ std::string format_float(double value, int width, int precision) {
   return s;
 }
 
+// Whether the function's name `f` is `name`: the length, then the characters, inline (the
+// chain below asks it dozens of times a call, and string_view's == called an out-of-line
+// compare wherever two lengths matched).
+constexpr bool is(std::string_view f, std::string_view name) {
+  if (f.size() != name.size()) return false;
+  for (std::size_t i = 0; i < name.size(); ++i)
+    if (f[i] != name[i]) return false;
+  return true;
+}
+
 }  // namespace
 
-Value Parser::parse_function_call(TokenRef name) {
-  // A view, so that each of the many `f == "name"` tests below compares lengths first and
+Value Parser::parse_function_call(const TokenRef& name) {
+  // A view, so that each of the many `is(f, "name")` tests below compares lengths first and
   // runs memcmp only on a length match (std::string == const char* calls strlen and
   // compare every time): the chain is walked for every call of a built-in function.
   const std::string_view f = name->text;
   expect("(", "'{}'", f);
-  if (f == "defined") {
+  if (is(f, "defined")) {
     const TokenRef id = lookahead_ ? next() : next_raw();
     if (id->kind != TokenKind::identifier) error_expected("an identifier after 'defined('", id);
     const bool defined =
@@ -53,17 +63,19 @@ Value Parser::parse_function_call(TokenRef name) {
     expect(")", "defined(" + id->text);
     return Numeric::scalar(defined ? 1 : 0);
   }
-  if (f == "trace" || f == "inside" || f == "min_extent" || f == "max_extent") {
+  if (is(f, "trace") || is(f, "inside") || is(f, "min_extent") || is(f, "max_extent")) {
     // These ask about the object's geometry: it is built here as the scene would place it
     // at the top level (research: POV-Ray 3.7's answers, checked with #debug).
     const Where object_at = peek().where();
     const Value object = parse_rvalue();
     const Shape* shape = geometry_of(object, object_at, f);
-    if (f == "trace") {
+    if (is(f, "trace")) {
       // trace(Object, Start, Direction [, Normal]): the nearest hit of the ray Start +
       // t·Direction (t > 0), else <0, 0, 0>; Normal gets the object's outward unit normal
       // there (out of the solid that remains in CSG; not turned towards the ray, not
-      // perturbed by a normal pattern), else <0, 0, 0>.
+      // perturbed by a normal pattern), else <0, 0, 0>. As POV-Ray, it misses what lies
+      // beyond the primitives' reach (Shape::reach: 1e7 from Start for most kinds), measured
+      // in world units whatever the length of Direction.
       expect(",", "the object of 'trace'");
       const Vec3 start = parse_vector("the start of 'trace'");
       expect(",", "the start of 'trace'");
@@ -71,7 +83,7 @@ Value Parser::parse_function_call(TokenRef name) {
       Vec3 point(0), normal(0);
       if (shape && length_squared(direction) > 0) {
         const Ray ray{start, direction};
-        if (const auto hit = shape->intersect(ray, 0, std::numeric_limits<double>::infinity())) {
+        if (const auto hit = intersect_within_reach(*shape, ray, 0, std::numeric_limits<double>::infinity())) {
           point = ray.at(hit->t);
           normal = surface_normal(ray, *hit);
         }
@@ -85,7 +97,7 @@ Value Parser::parse_function_call(TokenRef name) {
       expect(")", "the arguments of 'trace'");
       return Numeric::vector(point);
     }
-    if (f == "inside") {
+    if (is(f, "inside")) {
       expect(",", "the object of 'inside'");
       const Vec3 p = parse_vector("the point of 'inside'");
       expect(")", "the arguments of 'inside'");
@@ -97,15 +109,32 @@ Value Parser::parse_function_call(TokenRef name) {
     Vec3 v(0);
     if (shape && !shape->bounds().empty()) {
       const Bounds3 b = shape->bounds();
-      v = b.is_finite() ? (f == "min_extent" ? b.lo : b.hi) : Vec3(f == "min_extent" ? -1e10 : 1e10);
+      v = b.is_finite() ? (is(f, "min_extent") ? b.lo : b.hi) : Vec3(is(f, "min_extent") ? -1e10 : 1e10);
     }
     return Numeric::vector(v);
   }
-  std::vector<Value> args;
-  std::vector<Where> locs;
-  // Most calls take one to three arguments: one allocation each instead of regrowing.
-  args.reserve(4);
-  locs.reserve(4);
+  // The argument lists come from the parser's spares and go back there, emptied, when the
+  // call returns or fails: a call in a loop allocates nothing (calls nest, so there is one
+  // spare per level of nesting reached). Most calls take one to three arguments.
+  ArgumentList list;
+  if (spare_argument_lists_.empty()) {
+    list.values.reserve(4);
+    list.locs.reserve(4);
+  } else {
+    list = std::move(spare_argument_lists_.back());
+    spare_argument_lists_.pop_back();
+  }
+  struct GiveBack {
+    Parser& parser;
+    ArgumentList& list;
+    ~GiveBack() {
+      list.values.clear();
+      list.locs.clear();
+      parser.spare_argument_lists_.push_back(std::move(list));
+    }
+  } give_back{*this, list};
+  std::vector<Value>& args = list.values;
+  std::vector<Where>& locs = list.locs;
   if (!accept(")")) {
     const LessCompares compares(*this, true);
     do {
@@ -153,107 +182,116 @@ Value Parser::parse_function_call(TokenRef name) {
       {"degrees", [](double a) { return a * degrees_per_radian; }},
       {"radians", [](double a) { return a / degrees_per_radian; }},
   };
-  for (const auto& [fn_name, fn] : unary) {
-    // The first letter before memcmp: most names of a length share none (mod against sin, cos, …).
-    if (fn_name.size() == f.size() && fn_name[0] == f[0] && fn_name == f) {
-      arity(1, 1);
-      return scalar(fn(num(0)));
+  // The table's first letters, one bit each: a name starting with none of them (mod, max,
+  // vlength, …) skips the table.
+  static const std::uint32_t unary_initials = [] {
+    std::uint32_t bits = 0;
+    for (const auto& [fn_name, fn] : unary) bits |= std::uint32_t{1} << (fn_name[0] - 'a');
+    return bits;
+  }();
+  if (f[0] >= 'a' && f[0] <= 'z' && (unary_initials >> (f[0] - 'a') & 1) != 0) {
+    for (const auto& [fn_name, fn] : unary) {
+      // The first letter before memcmp: most names of a length share none (sin against sqr, …).
+      if (fn_name.size() == f.size() && fn_name[0] == f[0] && fn_name == f) {
+        arity(1, 1);
+        return scalar(fn(num(0)));
+      }
     }
   }
-  if (f == "asin" || f == "acos" || f == "atanh") {
+  if (is(f, "asin") || is(f, "acos") || is(f, "atanh")) {
     arity(1, 1);
     const double a = num(0);
     domain(a >= -1 && a <= 1);
-    return scalar(f == "asin" ? std::asin(a) : f == "acos" ? std::acos(a) : std::atanh(a));
+    return scalar(is(f, "asin") ? std::asin(a) : is(f, "acos") ? std::acos(a) : std::atanh(a));
   }
-  if (f == "acosh") {
+  if (is(f, "acosh")) {
     arity(1, 1);
     domain(num(0) >= 1);
     return scalar(std::acosh(num(0)));
   }
-  if (f == "sqrt") {
+  if (is(f, "sqrt")) {
     arity(1, 1);
     domain(num(0) >= 0);
     return scalar(std::sqrt(num(0)));
   }
-  if (f == "ln" || f == "log") {
+  if (is(f, "ln") || is(f, "log")) {
     arity(1, 1);
     domain(num(0) > 0);
-    return scalar(f == "ln" ? std::log(num(0)) : std::log10(num(0)));
+    return scalar(is(f, "ln") ? std::log(num(0)) : std::log10(num(0)));
   }
-  if (f == "atan2") {
+  if (is(f, "atan2")) {
     arity(2, 2);
     return scalar(std::atan2(num(0), num(1)));
   }
-  if (f == "pow") {
+  if (is(f, "pow")) {
     arity(2, 2);
     return scalar(std::pow(num(0), num(1)));
   }
-  if (f == "mod" || f == "div") {
+  if (is(f, "mod") || is(f, "div")) {
     arity(2, 2);
     if (num(1) == 0) error(at, fmt::format("division by zero in '{}'", f));
-    return scalar(f == "mod" ? std::fmod(num(0), num(1)) : std::trunc(num(0) / num(1)));
+    return scalar(is(f, "mod") ? std::fmod(num(0), num(1)) : std::trunc(num(0) / num(1)));
   }
-  if (f == "min" || f == "max") {
+  if (is(f, "min") || is(f, "max")) {
     arity(1, 1000);
     double r = num(0);
-    for (std::size_t i = 1; i < args.size(); ++i) r = f == "min" ? std::min(r, num(i)) : std::max(r, num(i));
+    for (std::size_t i = 1; i < args.size(); ++i) r = is(f, "min") ? std::min(r, num(i)) : std::max(r, num(i));
     return scalar(r);
   }
-  if (f == "select") {
+  if (is(f, "select")) {
     arity(3, 4);
     const double s = num(0);
     if (args.size() == 3) return s < 0 ? args[1] : args[2];
     return s < 0 ? args[1] : (s == 0 ? args[2] : args[3]);
   }
-  if (f == "vlength") {
+  if (is(f, "vlength")) {
     arity(1, 1);
     return scalar(length(vec(0)));
   }
-  if (f == "vnormalize") {
+  if (is(f, "vnormalize")) {
     arity(1, 1);
     return Numeric::vector(normalize(vec(0)));
   }
-  if (f == "vdot") {
+  if (is(f, "vdot")) {
     arity(2, 2);
     return scalar(dot(vec(0), vec(1)));
   }
-  if (f == "vcross") {
+  if (is(f, "vcross")) {
     arity(2, 2);
     return Numeric::vector(cross(vec(0), vec(1)));
   }
-  if (f == "vrotate") {
+  if (is(f, "vrotate")) {
     arity(2, 2);
     return Numeric::vector(Transform::rotate_degrees(vec(1)).vector(vec(0)));
   }
-  if (f == "vaxis_rotate") {
+  if (is(f, "vaxis_rotate")) {
     arity(3, 3);
     return Numeric::vector(Transform::axis_rotate_degrees(vec(1), num(2)).vector(vec(0)));
   }
-  if (f == "concat") {
+  if (is(f, "concat")) {
     std::string out;
     for (std::size_t i = 0; i < args.size(); ++i) out += str(i);
     return out;
   }
-  if (f == "str") {
+  if (is(f, "str")) {
     // str(value, width, precision): width < 0 pads with zeros; precision < 0 means 6.
     arity(3, 3);
     return format_float(num(0), static_cast<int>(num(1)), static_cast<int>(num(2)));
   }
-  if (f == "chr") {
+  if (is(f, "chr")) {
     arity(1, 1);
     return std::string(1, static_cast<char>(static_cast<int>(num(0))));
   }
-  if (f == "strlen") {
+  if (is(f, "strlen")) {
     arity(1, 1);
     return scalar(static_cast<double>(str(0).size()));
   }
-  if (f == "strcmp") {
+  if (is(f, "strcmp")) {
     arity(2, 2);
     const int c = str(0).compare(str(1));
     return scalar(c < 0 ? -1 : (c > 0 ? 1 : 0));
   }
-  if (f == "substr") {
+  if (is(f, "substr")) {
     // substr(s, start, length) with a 1-based start.
     arity(3, 3);
     const std::string& s = str(0);
@@ -262,22 +300,22 @@ Value Parser::parse_function_call(TokenRef name) {
       error(at, "substr: start and length fall outside the string");
     return s.substr(static_cast<std::size_t>(start - 1), static_cast<std::size_t>(len));
   }
-  if (f == "strupr" || f == "strlwr") {
+  if (is(f, "strupr") || is(f, "strlwr")) {
     arity(1, 1);
     std::string s = str(0);
     for (char& c : s)
-      c = static_cast<char>(f == "strupr" ? std::toupper(static_cast<unsigned char>(c))
+      c = static_cast<char>(is(f, "strupr") ? std::toupper(static_cast<unsigned char>(c))
                                           : std::tolower(static_cast<unsigned char>(c)));
     return s;
   }
-  if (f == "val") {
+  if (is(f, "val")) {
     arity(1, 1);
     double v = 0;
     const std::string& s = str(0);
     std::from_chars(s.data(), s.data() + s.size(), v);
     return scalar(v);
   }
-  if (f == "seed") {
+  if (is(f, "seed")) {
     // A new random stream; the value is its number, which rand() takes.
     arity(1, 1);
     // POV-Ray converts the seed to a 32-bit int; out of that range x86 gives 0x80000000.
@@ -288,7 +326,7 @@ Value Parser::parse_function_call(TokenRef name) {
     rng_streams_.push_back(state);
     return scalar(static_cast<double>(rng_streams_.size() - 1));
   }
-  if (f == "rand") {
+  if (is(f, "rand")) {
     // POV-Ray's generator: state = state * 1812433253 + 12345 (mod 2^32), state / (2^32 - 1).
     arity(1, 1);
     const double s = num(0);
@@ -298,7 +336,7 @@ Value Parser::parse_function_call(TokenRef name) {
     state = state * 1812433253U + 12345U;
     return scalar(static_cast<double>(state) / 4294967295.0);
   }
-  if (f == "vstr") {
+  if (is(f, "vstr")) {
     // vstr(components, vector, separator, width, precision)
     arity(5, 5);
     const Numeric v = numeric_of(args[1], locs[1], "a vector argument of '{}'", f);
@@ -312,38 +350,38 @@ Value Parser::parse_function_call(TokenRef name) {
     }
     return out;
   }
-  if (f == "asc") {
+  if (is(f, "asc")) {
     arity(1, 1);
     const std::string& s = str(0);
     return scalar(s.empty() ? 0.0 : static_cast<double>(static_cast<unsigned char>(s[0])));
   }
-  if (f == "file_exists") {
+  if (is(f, "file_exists")) {
     arity(1, 1);
     // A file the scene may not read does not exist for it (no probing outside its folders).
     const auto found = find_file(str(0));
     return scalar(!found.empty() && may_read(found) ? 1 : 0);
   }
-  if (f == "bitwise_and" || f == "bitwise_or" || f == "bitwise_xor") {
+  if (is(f, "bitwise_and") || is(f, "bitwise_or") || is(f, "bitwise_xor")) {
     arity(2, 1000);
     auto r = static_cast<std::int64_t>(num(0));
     for (std::size_t i = 1; i < args.size(); ++i) {
       const auto b = static_cast<std::int64_t>(num(i));
-      r = f == "bitwise_and" ? (r & b) : f == "bitwise_or" ? (r | b) : (r ^ b);
+      r = is(f, "bitwise_and") ? (r & b) : is(f, "bitwise_or") ? (r | b) : (r ^ b);
     }
     return scalar(static_cast<double>(r));
   }
-  if (f == "dimensions" || f == "dimension_size") {
-    arity(f == "dimensions" ? 1 : 2, f == "dimensions" ? 1 : 2);
+  if (is(f, "dimensions") || is(f, "dimension_size")) {
+    arity(is(f, "dimensions") ? 1 : 2, is(f, "dimensions") ? 1 : 2);
     const auto* array = value_as<ArrayValue>(args[0]);
     if (!array) error(locs[0], fmt::format("expected an array argument of '{}' but found a {}", f, type_name(args[0])));
-    if (f == "dimensions") return scalar(static_cast<double>(array->sizes.size()));
+    if (is(f, "dimensions")) return scalar(static_cast<double>(array->sizes.size()));
     const double d = std::trunc(num(1));
     if (!(d >= 1 && d <= static_cast<double>(array->sizes.size())))
       error(locs[1], fmt::format("dimension_size: the array has {} dimension{}, not {}", array->sizes.size(),
                                  array->sizes.size() == 1 ? "" : "s", d));
     return scalar(array->sizes[static_cast<std::size_t>(d) - 1]);
   }
-  if (f == "vturbulence") {
+  if (is(f, "vturbulence")) {
     // vturbulence(Lambda, Omega, Octaves, P): the displacement that `turbulence 1` with these
     // settings gives the point P (POV-Ray 3.7: a gradient x pattern with turbulence 1 at P
     // equals P.x + vturbulence(…).x), so the vector turbulence Σ ωᵏ·noise(λᵏP) of solidray's

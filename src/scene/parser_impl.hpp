@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -134,23 +135,66 @@ class Parser {
   };
   enum class SkipStop { else_or_end, end_only, case_or_end };
 
-  TokenRef next();  // the next token after directives and macro calls have run
+  // The three below are asked for every token, several times: their common case — a
+  // lookahead that is an ordinary token (not a directive or macro call left unrun by
+  // peek_operator) — is inline, the rest in parser_input.cpp.
+  TokenRef next() {  // the next token after directives and macro calls have run
+    if (lookahead_ && !lookahead_deferred_) {
+      // Moved out, not copied: no reference count of its context taken and dropped.
+      TokenRef t = std::move(*lookahead_);
+      lookahead_.reset();
+      return t;
+    }
+    return next_fetching();
+  }
   // The lookahead, not consumed. The reference is valid until the next call of the input
   // layer: copy the TokenRef to keep it.
-  const TokenRef& peek();
-  const TokenRef& peek_operator();  // peek() for an operator after an operand (see parser_input.cpp)
+  const TokenRef& peek() {
+    if (lookahead_ && !lookahead_deferred_) return *lookahead_;
+    return peek_fetching();
+  }
+  // peek() for an operator after an operand (see parser_input.cpp)
+  const TokenRef& peek_operator() {
+    if (lookahead_) return *lookahead_;
+    return peek_operator_fetching();
+  }
+  TokenRef next_fetching();
+  const TokenRef& peek_fetching();
+  const TokenRef& peek_operator_fetching();
   TokenRef fetch(bool defer_directives = false);
   // f's token at pos, with f's context in a lexing error; `once`: TokenSource::lex_once.
-  Token lex(const Frame& f, TextPos pos, bool once = false) const;
+  // A token the file's cache holds was lexed without error before: returned inline.
+  Token lex(const Frame& f, TextPos pos, bool once = false) const {
+    if (!once)
+      if (const Token* t = f.file->cached(pos)) return *t;
+    return lex_uncached(f, pos, once);
+  }
+  Token lex_uncached(const Frame& f, TextPos pos, bool once) const;
   TokenRef next_raw();            // the next token of the current frame, nothing run
   Token raw_peek() const;         // likewise, not consumed (requires no lookahead)
-  bool accept(std::string_view symbol);
+  bool accept(std::string_view symbol) {
+    if (!peek()->is_symbol(symbol)) return false;
+    skip();
+    return true;
+  }
+  // Consumes the token next() would return, without returning it.
+  void skip() {
+    if (lookahead_ && !lookahead_deferred_)
+      lookahead_.reset();
+    else
+      next_fetching();
+  }
   // accept() that looks ahead without running a directive or macro call it meets there:
   // that runs when the parser next reads a token (parser_input.cpp).
   bool accept_before_directive(std::string_view symbol);
   // `after` describes what came before, for the message; a "{}" in it stands for `detail`
   // (formatted only when the error happens).
-  void expect(std::string_view symbol, std::string_view after = {}, std::string_view detail = {});
+  // (The same as reading next() and testing it: peek() runs what next() would run.)
+  void expect(std::string_view symbol, std::string_view after = {}, std::string_view detail = {}) {
+    if (peek()->is_symbol(symbol)) return skip();
+    error_not_expected(symbol, after, detail);
+  }
+  [[noreturn]] void error_not_expected(std::string_view symbol, std::string_view after, std::string_view detail);
   bool accept_word(std::string_view word);
   std::string expect_raw_identifier(std::string_view after);
   void push_frame(Frame frame);
@@ -229,9 +273,14 @@ class Parser {
   // Whether the scene may read `path`: inside the main scene's folder, a library path, the
   // standard include folder or an --allow-path folder (symbolic links resolved).
   bool may_read(const std::filesystem::path& path) const;
+  // Whether the scene may write `path`: inside the main scene's folder or an --allow-path
+  // folder (symbolic links resolved), a subset of what it may read.
+  bool may_write(const std::filesystem::path& path) const;
+  static bool lies_below(const std::filesystem::path& path, const std::vector<std::filesystem::path>& roots);
   void count_loop_iteration(const Where& loop);
-  // Where #include would find `name` (the current file's folder, -L folders, the standard
-  // include folder; ".inc" tried when it has no extension); empty when nowhere.
+  // Where #include would find `name` (a file this parse wrote under that name, else the
+  // current file's folder, -L folders, the standard include folder; ".inc" tried when it has
+  // no extension); empty when nowhere.
   std::filesystem::path find_file(const std::string& name) const;
   std::vector<std::filesystem::path> include_candidates(const std::string& name) const;
 
@@ -246,28 +295,33 @@ class Parser {
   std::string parse_string(std::string_view what);
 
  private:
-  Value parse_ternary();
-  Value parse_logical();
-  Value parse_relational();
-  Value parse_additive();
-  Value parse_term();
-  Value parse_unary();
-  Value parse_postfix();
+  // `at` is always where the current token (peek()) is: the start of what each reads, for
+  // its error messages, taken once by the caller rather than at every level.
+  Value parse_ternary(const Where& at);
+  // The binary operators of `min_level` (binary_level in parser_expressions.cpp) and
+  // tighter, by precedence climbing: one loop for & |, the relational operators, + - and * /.
+  Value parse_binary(int min_level, const Where& at);
+  Value parse_additive();  // + - and tighter: a vector's component, a count before '<'
+  Value compare(const TokenRef& op, const Value& left, const Where& loc, const Value& right, const Where& rloc);
+  Value parse_unary(const Where& at);  // unary + - ! and the member access of parse_members
+  Value parse_members(Value v, const Where& loc);
   Value parse_primary();
   Numeric parse_vector_literal(TokenRef open);
   // Reads a colour; `first` is an already consumed `color`/`rgb`/`red`/… keyword, if any.
   Numeric parse_color_value(std::optional<TokenRef> first);
-  Value identifier_value(TokenRef name);
+  Value identifier_value(const TokenRef& name);
   std::optional<Value> builtin_constant(std::string_view name) const;
   // The value as a number (a float for scalar_of), else an error "expected <what> but found
   // a <type>", where a "{}" in `what` stands for `detail`.
   Numeric numeric_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail = {});
+  // numeric_of without the copy: the number inside `v`, valid while `v` is.
+  const Numeric& number_in(const Value& v, const Where& loc, std::string_view what, std::string_view detail = {});
   double scalar_of(const Value& v, const Where& loc, std::string_view what, std::string_view detail = {});
-  bool starts_expression(TokenRef t);
+  bool starts_expression(const TokenRef& t);
   bool starts_color(TokenRef t);
 
   // ---- built-in functions (parser_functions.cpp) ----------------------------------------
-  Value parse_function_call(TokenRef name);
+  Value parse_function_call(const TokenRef& name);  // `name` must not be the lookahead
   // The shape of the object argument of trace(), inside(), min_extent() or max_extent(),
   // placed as at the top level; null for an object solidray cannot draw (a placeholder).
   const Shape* geometry_of(const Value& object, const Where& at, std::string_view function);
@@ -351,6 +405,9 @@ class Parser {
   std::optional<Vec3> literal_vector();
   std::optional<ObjectDesc> parse_child_object(TokenRef keyword, const ObjectDesc& parent,
                                                CopyOnWriteVector<LightDesc>* csg_lights);
+  // parse_child_object's work on an object already read (or a declared one named bare).
+  std::optional<ObjectDesc> attach_child(TokenRef keyword, std::optional<SceneObject> child, const ObjectDesc& parent,
+                                         CopyOnWriteVector<LightDesc>* csg_lights);
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
   void parse_light_modifiers(LightDesc& light);
@@ -473,7 +530,9 @@ class Parser {
   std::vector<Frame> frames_;
   std::optional<TokenRef> lookahead_;
   std::vector<std::shared_ptr<const TokenSource>> files_;  // every file read, kept alive
+  // #include files by canonical path (file_cache_key); opening a file for writing drops its entry.
   std::map<std::string, std::shared_ptr<const TokenSource>> file_cache_;
+  static std::string file_cache_key(const std::filesystem::path& path);
   // Decoded image maps by canonical path and decoding gamma: each file is read once.
   std::map<std::pair<std::string, double>, std::shared_ptr<const ImageMapPixels>> image_cache_;
   // DF3 grids of density_file patterns, by canonical path: each file is read once.
@@ -498,6 +557,9 @@ class Parser {
   int include_depth_ = 0;
   std::uint64_t loop_iterations_ = 0;
   std::vector<std::filesystem::path> readable_roots_;  // canonical folders a scene may read below
+  std::vector<std::filesystem::path> writable_roots_;  // and write below (a subset)
+  std::filesystem::path scene_dir_;  // the main scene's folder: relative #fopen … write names
+  std::string scene_file_;           // the main scene's canonical path (file_cache_key)
   int nesting_depth_ = 0;
   // Whether '<' after a float compares (inside parentheses, a directive's condition or a
   // function's arguments) or starts the next value (anywhere else: `14 <-1, -1, -1>` is a
@@ -506,15 +568,37 @@ class Parser {
   // The last '<' that did not compare for that reason: an error there says why.
   const TokenSource* declined_less_file_ = nullptr;
   TextPos declined_less_offset_ = 0;
-  // #fopen files by identifier; what #write wrote, by file name (never written to disk).
+  // #fopen files by identifier (parser_file_io.cpp). A file opened for writing is written
+  // through C stdio: its bytes reach the disk at #fclose, or when the parser ends (the end
+  // of the scene, or an error: what was written before it stays, as in POV-Ray).
   struct OpenFile {
     std::string name;
     bool reading = false;
     std::shared_ptr<const TokenSource> tokens;  // reading: the file
     TextPos pos = 0;
+    struct Close {
+      void operator()(std::FILE* f) const { std::fclose(f); }
+    };
+    std::unique_ptr<std::FILE, Close> out;  // writing: the open file
+    std::filesystem::path path;             // writing: where
+    Where opened_at;                        // the name at the #fopen
   };
   std::map<std::string, OpenFile> open_files_;
-  std::map<std::string, std::string> written_files_;
+  // Files this parse opened for writing, by the name the scene gave: a later read of that
+  // name finds the file written, whichever folder the reading file is in.
+  std::map<std::string, std::filesystem::path> written_files_;
+  // Where `#fopen … write|append` writes `name` (checked against may_write; an error at `at`).
+  std::filesystem::path output_path(const std::string& name, const Where& at) const;
+  void open_for_writing(OpenFile& file, bool append, const Where& at);
+  // Closes a file open for writing (nothing for one open for reading): an error at `at`
+  // when its bytes did not all reach the disk.
+  void close_file(OpenFile& file, const Where& at);
+  // Pushes the bytes of files open for writing to the disk, so that a read of one of them
+  // (before its #fclose) sees what was written.
+  void flush_written_files();
+  // At the end of the scene: closes the files still open for writing, checking that their
+  // bytes reached the disk.
+  void close_written_files();
   // The shapes trace(), inside() and the extents asked about last, built once each (a
   // scene traces one object many times in a loop); the object is kept alive so that its
   // address stays its key. Newest last, at most geometry_cache_size.
@@ -524,6 +608,12 @@ class Parser {
   };
   static constexpr std::size_t geometry_cache_size = 8;
   std::vector<BuiltGeometry> geometry_cache_;
+  // Argument lists of built-in function calls, kept for reuse (parse_function_call).
+  struct ArgumentList {
+    std::vector<Value> values;
+    std::vector<Where> locs;
+  };
+  std::vector<ArgumentList> spare_argument_lists_;
   int defer_directives_ = 0;  // > 0 while a #declare reads its value (see peek_operator)
   bool fetch_deferred_ = false;      // fetch() returned a directive or macro call unrun
   bool lookahead_deferred_ = false;  // the lookahead is such a token

@@ -21,26 +21,48 @@ bool opens_block(const Token& t) {
          t.text == "switch" || t.text == "macro";
 }
 
+// The token at the frame's position when its file's token cache holds it and fetch() would
+// do nothing but return it: a symbol, number or string. (A directive runs, an identifier
+// may be a macro call or an array element, the end of a file pops its frame: those go
+// through fetch().) Most tokens of a loop body read again are such: the three callers
+// below take them without fetch()'s call and the copies of its result.
+template <class FrameOfParser>
+const Token* plain_cached_token(const FrameOfParser& f) {
+  const Token* t = f.file->cached(f.pos);
+  if (!t) return nullptr;
+  return t->kind == TokenKind::symbol || t->kind == TokenKind::number || t->kind == TokenKind::string ? t : nullptr;
+}
+
 }  // namespace
 
-TokenRef Parser::next() {
+// next() without an ordinary token in the lookahead (parser_impl.hpp has the rest).
+TokenRef Parser::next_fetching() {
   if (lookahead_) {
-    // Moved out, not copied: no reference count of the context to take and drop.
-    TokenRef t = std::move(*lookahead_);
+    // A directive or macro call seen by peek_operator() has not run yet: it runs now.
     lookahead_.reset();
-    // A directive or macro call seen by peek_operator() has not run yet.
-    if (!lookahead_deferred_) return t;
     lookahead_deferred_ = false;
+  }
+  Frame& f = frame();
+  if (const Token* t = plain_cached_token(f)) {
+    f.pos = t->end;
+    return TokenRef{*t, f.file, f.context};
   }
   return fetch();
 }
 
-const TokenRef& Parser::peek() {
+const TokenRef& Parser::peek_fetching() {
   if (lookahead_deferred_) {
     lookahead_.reset();
     lookahead_deferred_ = false;
   }
-  if (!lookahead_) lookahead_ = fetch();
+  if (!lookahead_) {
+    Frame& f = frame();
+    if (const Token* t = plain_cached_token(f)) {
+      f.pos = t->end;
+      return lookahead_.emplace(TokenRef{*t, f.file, f.context});  // braces: clang 14 has no aggregate ( ) init
+    }
+    lookahead_ = fetch();
+  }
   return *lookahead_;
 }
 
@@ -48,12 +70,16 @@ const TokenRef& Parser::peek() {
 // directive or macro call without running it: the value ends there (`#declare A = 1
 // #declare B = A`, `#declare S = "" Macro(S)`) and is stored before it runs, as in POV-Ray.
 // Its first token stands in the lookahead, not consumed, until next() or peek() runs it.
-const TokenRef& Parser::peek_operator() {
-  if (!lookahead_) {
-    lookahead_ = fetch(defer_directives_ > 0);
-    lookahead_deferred_ = fetch_deferred_;
-    fetch_deferred_ = false;
+const TokenRef& Parser::peek_operator_fetching() {
+  Frame& f = frame();
+  if (const Token* t = plain_cached_token(f)) {  // never deferred
+    f.pos = t->end;
+    lookahead_deferred_ = false;
+    return lookahead_.emplace(TokenRef{*t, f.file, f.context});  // braces: clang 14 has no aggregate ( ) init
   }
+  lookahead_ = fetch(defer_directives_ > 0);
+  lookahead_deferred_ = fetch_deferred_;
+  fetch_deferred_ = false;
   return *lookahead_;
 }
 
@@ -63,7 +89,7 @@ const TokenRef& Parser::peek_operator() {
 TokenRef Parser::fetch(bool defer_directives) {
   while (true) {
     Frame& f = frame();
-    const TokenRef ref{lex(f, f.pos), f.file, f.context};
+    TokenRef ref{lex(f, f.pos), f.file, f.context};  // not const: the returns below move it
     const Token& t = ref.token;
     if (t.kind == TokenKind::end_of_file) {
       if (!f.blocks.empty()) {
@@ -90,20 +116,22 @@ TokenRef Parser::fetch(bool defer_directives) {
       run_directive(ref);
     } else if (t.kind == TokenKind::identifier) {
       if (!deferred_warnings_.empty()) use_deferred_warnings(ref);
-      const auto value = symbols_.find(t.text);
-      if (const auto* array = value ? std::get_if<ArrayRef>(value.get()) : nullptr;
-          array && raw_peek().is_symbol("[")) {
+      // Only looked at (no reference count taken): most identifiers are neither.
+      const std::shared_ptr<Value>* holder = symbols_.entry(t);
+      const Value* value = holder ? holder->get() : nullptr;
+      if (const auto* array = value ? std::get_if<ArrayRef>(value) : nullptr; array && raw_peek().is_symbol("[")) {
         const ArrayRef held = *array;
         return array_element_token(ref, *held);
       }
-      const auto* macro = value ? std::get_if<Shared<MacroDef>>(value.get()) : nullptr;
+      const auto* macro = value ? std::get_if<Shared<MacroDef>>(value) : nullptr;
       if (!macro) return ref;
       if (defer_directives) {  // likewise the macro call
         f.pos = t.offset;
         fetch_deferred_ = true;
         return ref;
       }
-      call_macro(ref, *macro);
+      const Shared<MacroDef> held = *macro;  // the call may rebind the name
+      call_macro(ref, held);
     } else {
       return ref;
     }
@@ -120,7 +148,7 @@ TokenRef Parser::fetch(bool defer_directives) {
 
 // A lexing error is reported like a parse error: with the include files and macro calls
 // the frame was entered through.
-Token Parser::lex(const Frame& f, TextPos pos, bool once) const {
+Token Parser::lex_uncached(const Frame& f, TextPos pos, bool once) const {
   try {
     return once ? f.file->lex_once(pos) : f.file->lex(pos);
   } catch (const InputError& e) {
@@ -140,11 +168,6 @@ Token Parser::raw_peek() const {
   return lex(f, f.pos);
 }
 
-bool Parser::accept(std::string_view symbol) {
-  if (!peek()->is_symbol(symbol)) return false;
-  next();
-  return true;
-}
 
 // A #declare's optional ';' is looked for this way: had the look ahead run the directive
 // after it (the next #declare), each statement would run inside the one before — one more
@@ -159,9 +182,8 @@ bool Parser::accept_before_directive(std::string_view symbol) {
   return found;
 }
 
-void Parser::expect(std::string_view symbol, std::string_view after, std::string_view detail) {
+void Parser::error_not_expected(std::string_view symbol, std::string_view after, std::string_view detail) {
   const TokenRef t = next();
-  if (t->is_symbol(symbol)) return;
   if (after.empty()) error(t.where(), fmt::format("expected '{}' but found {}", symbol, describe(*t)));
   error(t.where(), fmt::format("expected '{}' after {} but found {}", symbol, fill(after, detail), describe(*t)));
 }

@@ -4,6 +4,8 @@
 #include <array>
 #include <unordered_set>
 
+#include "scene/token.hpp"
+
 namespace solidray {
 
 namespace {
@@ -89,13 +91,40 @@ constexpr bool all_start_lower_case() {
 }
 static_assert(all_start_lower_case());
 
-bool is_reserved_word(std::string_view word) {
+namespace {
+
+// A reserved word with its hash_name, so that a token's name_hash finds it without hashing.
+struct HashedWord {
+  std::string_view word;
+  std::uint32_t hash;
+  bool operator==(const HashedWord& o) const { return hash == o.hash && word == o.word; }
+};
+struct HashedWordHash {
+  std::size_t operator()(const HashedWord& w) const noexcept { return w.hash; }
+};
+
+const std::unordered_set<HashedWord, HashedWordHash>& reserved_word_set() {
+  static const std::unordered_set<HashedWord, HashedWordHash> words = [] {
+    std::unordered_set<HashedWord, HashedWordHash> set;
+    for (const std::string_view w : kReservedWords) set.insert(HashedWord{w, hash_name(w)});
+    return set;
+  }();
+  return words;
+}
+
+}  // namespace
+
+bool is_reserved_word(std::string_view word, std::uint32_t hash) {
   // Asked for every identifier the parser reads (158,000 times for the 1,000-sphere bench
   // scene): a hash lookup instead of a binary search over 450 names, and none at all for a
   // name that does not start with a lower-case letter (the loop variable I, Red, MyTexture).
   if (word.empty() || word[0] < 'a' || word[0] > 'z') return false;
-  static const std::unordered_set<std::string_view> words(kReservedWords.begin(), kReservedWords.end());
-  return words.contains(word);
+  return reserved_word_set().contains(HashedWord{word, hash});
+}
+
+bool is_reserved_word(std::string_view word) {
+  if (word.empty() || word[0] < 'a' || word[0] > 'z') return false;
+  return is_reserved_word(word, hash_name(word));
 }
 
 std::span<const std::string_view> reserved_words() { return kReservedWords; }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -9,6 +10,8 @@ namespace solidray {
 // The parser uses the list to tell "a real feature solidray does not support yet" (a warning)
 // from "a misspelt or undeclared identifier" (an error), and for "did you mean …?" hints.
 bool is_reserved_word(std::string_view word);
+// The same for a name whose hash_name (token.hpp) is known: an identifier token's name_hash.
+bool is_reserved_word(std::string_view word, std::uint32_t hash);
 std::span<const std::string_view> reserved_words();
 
 // The directive names (#declare, #if, …) POV-Ray knows.

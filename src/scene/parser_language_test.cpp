@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "scene/parser.hpp"
 #include "scene/parser_test_support.hpp"
+#include "scene/source_reader.hpp"
 
 namespace solidray {
 namespace {
@@ -45,9 +46,9 @@ TEST(ParserRandom, SequencesEqualPovRays) {
   };
   for (const auto& c : cases) {
     std::string prelude = std::string("#declare S = seed(") + c.seed + ");\n";
-    for (std::size_t i = 0; i < c.values.size(); ++i) prelude += "#declare R" + std::to_string(i) + " = rand(S);\n";
+    for (std::size_t i = 0; i < c.values.size(); ++i) prelude += fmt::format("#declare R{} = rand(S);\n", i);
     for (std::size_t i = 0; i < c.values.size(); ++i)
-      EXPECT_NEAR(eval(prelude, "R" + std::to_string(i)), c.values[i], 6e-11) << "seed " << c.seed << " #" << i;
+      EXPECT_NEAR(eval(prelude, fmt::format("R{}", i)), c.values[i], 6e-11) << "seed " << c.seed << " #" << i;
     // And through str(), digit for digit.
     EXPECT_EQ(eval_string(std::string("#declare S = seed(") + c.seed + ");", "str(rand(S), 0, 10)"),
               fmt::format("{:.10f}", c.values[0]));
@@ -411,6 +412,33 @@ TEST(ParserExpressions, LoneNumbersAndWhatMayFollowThem) {
   EXPECT_TRUE(contains(parse_error("#declare A = 1 +;").what(), "expected an expression"));
 }
 
+// The operators' errors name the operand and point where it starts, and a '<' that does not
+// compare ends the whole expression (the messages and columns are those of the descent with
+// one function per precedence level, which precedence climbing replaced).
+TEST(ParserExpressions, OperandErrorsPointWhereTheOperandStarts) {
+  auto expect_error = [](const std::string& expr, unsigned column, const std::string& message) {
+    const InputError e = parse_error("sphere { 0, " + expr + " }");
+    EXPECT_EQ(e.loc().column, column) << expr;
+    EXPECT_TRUE(contains(e.what(), message)) << expr << ": " << e.what();
+  };
+  expect_error("1 + \"a\"", 17, "expected a number after '+' but found a string");
+  expect_error("\"a\" * 2", 13, "expected a number before '*' but found a string");
+  expect_error("1 + 2 * \"s\"", 21, "expected a number after '*' but found a string");
+  expect_error("(\"s\" + 1 = 2)", 14, "expected a number before '+' but found a string");
+  expect_error("2 - - \"x\"", 19, "expected a number after '-' but found a string");
+  expect_error("(1 & \"s\")", 18, "expected a float operand of a logical operator but found a string");
+  expect_error("(1 | <1,2,3> < 5)", 18, "expected a float operand of a logical operator but found a vector");
+  expect_error("(1 < <1,2>)", 16, "'<' compares floats, not vectors or colours");
+  expect_error("1 / (2 - 2)", 15, "division by zero");
+  // '<' after a string or a vector is not a comparison, even in parentheses.
+  expect_error("(\"s\" < 1)", 18, "expected ')' after a parenthesised expression but found '<'");
+  expect_error("(\"a\" < \"b\")", 18, "expected ')' after a parenthesised expression but found '<'");
+  expect_error("(<1,2> < 1)", 20, "expected ')' after a parenthesised expression but found '<'");
+  EXPECT_DOUBLE_EQ(eval("", "(2 < 3 < 4) + (1 & 1 | 0) + (4 - 2 - 1 = 1)"), 3);
+  EXPECT_DOUBLE_EQ(eval("", "(\"a\" = \"a\") + (\"a\" != \"b\") + (1 ? 2 : 3) * 2"), 6);
+  EXPECT_DOUBLE_EQ(eval("", "-2 * 3 + 8 / 2 / 2 - 1 - 1"), -6);
+}
+
 // Commas are optional between vector components, vectors, array elements and texture items.
 TEST(ParserExamples, OptionalCommas) {
   auto scene = parse("box { <-1, -1, -1> <1 2 3,> }");
@@ -650,6 +678,48 @@ TEST(ParserExamples, TraceInsideAndExtentsUseTheObjectsGeometry) {
   EXPECT_NEAR(hit.z, 0, 1e-9);
 }
 
+// trace() misses what lies beyond a primitive's reach, as POV-Ray 3.7 does: each case is a
+// ray from <0, 0, -D> along +z to a surface at z = 0 (so at distance D), and the expected
+// answers are POV-Ray's (probed by bisection on D): a sphere is hit up to 1e7 exclusive, a
+// plane or triangle up to 1e7 inclusive, in world units whatever the direction's length or
+// the object's scale; a box or poly has no limit; a cylinder's limit is 1e7 in its own unit
+// space (radius 0.01 seen from the side: 1e5); CSG keeps its primitives' limits.
+TEST(ParserExamples, TraceMissesWhatLiesBeyondThePrimitivesReach) {
+  auto hits = [](const std::string& object, const std::string& d, const std::string& direction = "z") {
+    return eval_string("#declare N = <0, 0, 0>;\n#declare O = " + object + ";\n#declare P = trace(O, <0, 0, -" + d + ">, " + direction + ", N);\n",
+                       "str((vlength(N) > 0), 0, 0)") == "1";
+  };
+  const std::string sphere = "sphere { z, 1 }";
+  EXPECT_TRUE(hits(sphere, "9999999.99999"));
+  EXPECT_FALSE(hits(sphere, "10000000"));
+  EXPECT_FALSE(hits(sphere, "10000000", "5 * z"));     // the direction's length does not count
+  EXPECT_FALSE(hits(sphere, "10000000", "0.001 * z"));
+  EXPECT_TRUE(hits(sphere, "9999999.99", "0.001 * z"));
+  EXPECT_FALSE(hits("sphere { 0.01 * z, 0.01 scale 100 }", "10000000"));  // world units
+  EXPECT_TRUE(hits("sphere { 100 * z, 100 scale 0.01 }", "9999999.99"));
+  EXPECT_FALSE(hits("sphere { 100 * z, 100 scale 0.01 }", "10000000.01"));
+  EXPECT_TRUE(hits("plane { z, 0 }", "10000000"));  // a plane is still hit at exactly 1e7
+  EXPECT_FALSE(hits("plane { z, 0 }", "10000000.01"));
+  EXPECT_TRUE(hits("triangle { <-1, -1, 0>, <1, -1, 0>, <0, 1, 0> }", "10000000"));
+  EXPECT_FALSE(hits("triangle { <-1, -1, 0>, <1, -1, 0>, <0, 1, 0> }", "10000000.01"));
+  EXPECT_FALSE(hits("torus { 1, 0.5 rotate 90 * x translate <-1, 0, 0.5> }", "10000000.01"));
+  EXPECT_TRUE(hits("box { <-1, -1, 0>, <1, 1, 2> }", "1e9"));  // no limit
+  EXPECT_TRUE(hits("poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, -2, 0> }", "1e9"));
+  EXPECT_TRUE(hits("cylinder { 0, 2 * z, 1 }", "19999999.99"));  // its cap: 1e7 lengths
+  EXPECT_FALSE(hits("cylinder { 0, 2 * z, 1 }", "20000000.01"));
+  EXPECT_TRUE(hits("cylinder { 0, 2 * z, 0.01 rotate 90 * x translate 0.01 * z }", "99999.99"));
+  EXPECT_FALSE(hits("cylinder { 0, 2 * z, 0.01 rotate 90 * x translate 0.01 * z }", "100000.01"));
+  EXPECT_TRUE(hits("cone { 0, 1, 2 * z, 0.5 }", "39999999.9"));  // its cap: 1e7 apex distances
+  EXPECT_FALSE(hits("cone { 0, 1, 2 * z, 0.5 }", "40000000.1"));
+  // CSG: a far sphere is dropped, a box behind it in a union still seen, a box-only CSG unlimited.
+  EXPECT_TRUE(hits("union { sphere { z, 1 } box { <-1, -1, 5>, <1, 1, 6> } }", "1e9"));
+  EXPECT_FALSE(hits("union { sphere { z, 1 } sphere { 5 * z, 1 } }", "1e9"));
+  EXPECT_FALSE(hits("intersection { sphere { z, 1 } box { <-1, -1, 0>, <1, 1, 2> } }", "10000000.01"));
+  EXPECT_TRUE(hits("difference { box { <-1, -1, 0>, <1, 1, 2> } sphere { 3 * z, 0.5 } }", "1e9"));
+  // inside() has no limit.
+  EXPECT_EQ(eval_string("", "str(inside(sphere { <0, 0, 2e7>, 1 }, <0, 0, 2e7>), 0, 0)"), "1");
+}
+
 TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
   // An empty union is ignored with a warning, as in POV-Ray (ParserScene.CsgNeedsObjects).
   EXPECT_TRUE(parse("union { }").objects.empty());
@@ -681,21 +751,183 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
   EXPECT_DOUBLE_EQ(scene.lights[0].position.x, 2);
 }
 
-// #fopen/#read/#write/#fclose: reading real files in the scene's folders; writing only into
-// memory, for reading back in the same parse.
-TEST(ParserExamples, FileInputAndOutput) {
-  const auto message = eval_string(
+// ---- #fopen, #read, #write, #fclose ------------------------------------------------------
+// Each test's scene lies in its own temporary folder, where relative names are written.
+
+// The text of a file, or "(missing)".
+std::string file_text(const fs::path& path) {
+  auto text = read_whole_file(path);
+  return text ? *text : "(missing)";
+}
+
+// Parses `text` as DIR/scene.pov; the error it raises, or an empty message when it parses.
+std::string parse_in(const TempDir& dir, const std::string& text, const ParseOptions& options = {}) {
+  try {
+    parse_scene_file(dir.write("scene.pov", text), options);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The bytes POV-Ray 3.7.0.10 (Debian 12) wrote for this #write: floats as %g, vectors as
+// <x,y,z> and a space, strings as they are (escapes already read by the string literal).
+TEST(ParserFileIo, WriteCreatesTheFileWithPovRaysBytes) {
+  TempDir dir;
+  EXPECT_EQ(parse_in(dir, "#fopen F \"fmt.txt\" write\n"
+                          "#write (F, 0, \"|\", -0, \"|\", 1, \"|\", -2.5, \"|\", 1e6, \"|\", 1234567, \"|\", 12345678, "
+                          "\"|\", 1e-5, \"|\", 0.0001, \"|\", 1/3, \"|\", 2/3, \"|\", 1e100, \"|\", -1e-100, \"|\", pi, "
+                          "\"\\n\")\n"
+                          "#write (F, <1,2>, \"|\", <1,2,3>, \"|\", <1,2,3,4>, \"|\", <1,2,3,4,5>, \"|\", "
+                          "<1/3,-2.5,1e7>, \"|\")\n"
+                          "#write (F, \"\\n\")\n"
+                          "#write (F, \"tab\\tq\\\"b\\\\s\", \"\\n\")\n"
+                          "#write (F, 1, 2, \"x\" 3 \"\\n\")\n"
+                          "#fclose F\n"),
+            "");
+  EXPECT_EQ(file_text(dir.path() / "fmt.txt"),
+            "0|-0|1|-2.5|1e+06|1.23457e+06|1.23457e+07|1e-05|0.0001|0.333333|0.666667|1e+100|-1e-100|3.14159\n"
+            "<1,2> |<1,2,3> |<1,2,3,4> |<1,2,3,4,5> |<0.333333,-2.5,1e+07> |\n"
+            "tab\tq\"b\\s\n"
+            "12x3\n");
+  // A colour is refused, as by POV-Ray ("Expected 'string', colour identifier found").
+  EXPECT_TRUE(contains(parse_in(dir, "#fopen F \"c.txt\" write\n#write (F, rgb <1, 0.5, 0>)\n"), "not a colour"));
+}
+
+// Binary values: rounded (halves up), clamped to the type, in its byte order; the bytes
+// POV-Ray 3.7 wrote for the same #write.
+TEST(ParserFileIo, WriteBinaryTypesWithPovRaysBytes) {
+  TempDir dir;
+  EXPECT_EQ(parse_in(dir, "#fopen F \"bin.dat\" write\n"
+                          "#write (F, uint8 <65,66>, \"|\", uint8 300, uint8 -1, uint8 1.7, uint8 1.5, uint8 2.5, "
+                          "uint8 -0.6, \"|\")\n"
+                          "#write (F, sint8 -1, sint8 200, sint8 -1.5, sint8 -200, \"|\", uint16be <1,258>, "
+                          "uint16le 258, sint16be -2, sint16le -2, \"|\")\n"
+                          "#write (F, uint16be 70000, uint16be -5, \"|\", sint32be -2, sint32le 16909060, \"|\", "
+                          "sint32be 3e9, \"|\")\n"),
+            "");
+  using namespace std::string_literals;  // the bytes hold NULs
+  const std::string expected = "AB|\xff\x00\x02\x02\x03\x00|\xff\x7f\xff\x80|\x00\x01\x01\x02\x02\x01\xff\xfe\xfe\xff|"s +
+                               "\xff\xff\x00\x00|\xff\xff\xff\xfe\x04\x03\x02\x01|\x7f\xff\xff\xff|"s;
+  EXPECT_EQ(file_text(dir.path() / "bin.dat"), expected);
+  EXPECT_TRUE(contains(parse_in(dir, "#fopen F \"b.dat\" write\n#write (F, uint8 \"A\")\n"), "a float or vector"));
+}
+
+// `write` empties an existing file; `append` adds to it and creates a missing one. Each
+// parse (each frame of an animation) does the same again: appended lines accumulate.
+TEST(ParserFileIo, WriteEmptiesAndAppendAdds) {
+  TempDir dir;
+  dir.write("w.txt", "old text\n");
+  dir.write("a.txt", "old\n");
+  const std::string scene =
+      "#fopen W \"w.txt\" write\n#write (W, \"new\\n\")\n#fclose W\n"
+      "#fopen A \"a.txt\" append\n#write (A, \"line\\n\")\n#fclose A\n"
+      "#fopen N \"n.txt\" append\n#write (N, \"first\\n\")\n#fclose N\n";
+  EXPECT_EQ(parse_in(dir, scene), "");
+  EXPECT_EQ(parse_in(dir, scene), "");
+  EXPECT_EQ(file_text(dir.path() / "w.txt"), "new\n");
+  EXPECT_EQ(file_text(dir.path() / "a.txt"), "old\nline\nline\n");
+  EXPECT_EQ(file_text(dir.path() / "n.txt"), "first\nfirst\n");
+}
+
+// What a parse wrote is read back by #read, #include and file_exists: from the scene's
+// folder, from an include file in a subfolder (by the name written), before its #fclose.
+TEST(ParserFileIo, WrittenFilesReadBack) {
+  TempDir dir;
+  dir.write("lib/reader.inc", "#fopen In \"data.txt\" read\n#read (In, S, N, V)\n#fclose In\n");
+  const std::string message = parse_in(
+      dir,
       "#fopen F \"data.txt\" write\n#write (F, \"\\\"s\\\",\", 5 \",\", <1, 2, 3>, \"\\n\")\n#fclose F\n"
-      "#fopen F \"data.txt\" read\n#read (F, S, N, V)\n#read (F, X)\n",
-      "concat(S, str(N, 0, 0), str(V.z, 0, 0), str(defined(F), 0, 0), str(defined(X), 0, 0))");
-  EXPECT_EQ(message, "s5300");  // the second #read met the end: F and X undefined
-  EXPECT_TRUE(contains(parse_error("#fopen F \"/etc/passwd\" read").what(), "not allowed")) ;
+      "#fopen F \"data.txt\" read\n#read (F, S, N, V)\n#read (F, X)\n"
+      "#declare First = concat(S, str(N, 0, 0), str(V.z, 0, 0), str(defined(F), 0, 0), str(defined(X), 0, 0));\n"
+      "#include \"lib/reader.inc\"\n"
+      "#fopen G \"open.txt\" write\n#write (G, \"7,\")\n#fopen R \"open.txt\" read\n#read (R, Open)\n"
+      "#error concat(First, \" \", S, str(N + Open, 0, 0), \" \", str(file_exists(\"data.txt\"), 0, 0))\n");
+  // The second #read met the end: F and X undefined.
+  EXPECT_EQ(message, "s5300 s12 1");
+  EXPECT_EQ(file_text(dir.path() / "data.txt"), "\"s\",5,<1,2,3> \n");
   // A #read that meets the end of its file without a ')' before the scene's end: an error
   // (it waited for the ')' for ever; found by the fuzzer).
-  EXPECT_TRUE(contains(parse_error("#fopen F \"data.txt\" write\n#write (F, \"1\")\n#fclose F\n"
-                                   "#fopen F \"data.txt\" read\n#read (F, A, B, C }")
-                           .what(),
+  EXPECT_TRUE(contains(parse_in(dir, "#fopen F \"data.txt\" write\n#write (F, \"1\")\n#fclose F\n"
+                                     "#fopen F \"data.txt\" read\n#read (F, A, B, C }"),
                        "this #read is never closed"));
+  EXPECT_TRUE(contains(parse_in(dir, "#fopen F \"/etc/passwd\" read"), "not allowed"));
+}
+
+// strings.inc's Parse_String writes a file and includes it, each call with a new text: the
+// #include reads the file again after each write.
+TEST(ParserFileIo, ParseStringIncludesWhatWasJustWritten) {
+  TempDir dir;
+  const std::string message = parse_in(dir,
+                                       "#include \"strings.inc\"\n"
+                                       "Parse_String(\"#declare A = 1;\")\nParse_String(\"#declare B = 20;\")\n"
+                                       "#error str(A + B, 0, 0)\n");
+  EXPECT_EQ(message, "21");
+  EXPECT_EQ(file_text(dir.path() / "parse_string.tmp"), "#declare B = 20;");
+}
+
+// The bytes reach the disk by the end of the parse, also when the scene never closes the
+// file and when the parse stops with an error after the #write (POV-Ray 3.7 leaves both
+// files complete); a file is created at its #fopen.
+TEST(ParserFileIo, BytesReachTheDiskAtCloseAtTheEndAndAtAnError) {
+  TempDir dir;
+  EXPECT_EQ(parse_in(dir, "#fopen F \"unclosed.txt\" write\n#write (F, \"never closed\\n\")\n"), "");
+  EXPECT_EQ(file_text(dir.path() / "unclosed.txt"), "never closed\n");
+  EXPECT_TRUE(contains(parse_in(dir, "#fopen F \"err.txt\" write\n#write (F, \"before\\n\")\n"
+                                     "#fopen E \"empty.txt\" write\nsphere { 0, 1 pigment { rgb 1 }\nfoo\n"),
+                       "undefined identifier 'foo'"));
+  EXPECT_EQ(file_text(dir.path() / "err.txt"), "before\n");
+  // An error inside a #write: the values before it are in the file.
+  EXPECT_TRUE(contains(parse_in(dir, "#fopen F \"mid.txt\" write\n#write (F, \"a\", 1, Undefined)\n"), "Undefined"));
+  EXPECT_EQ(file_text(dir.path() / "mid.txt"), "a1");
+  EXPECT_EQ(file_text(dir.path() / "empty.txt"), "");
+}
+
+// A scene writes only below its own folder and the --allow-path folders: an absolute path
+// elsewhere, a '..' that leaves the folder, a symbolic link out of it are errors at the
+// name, and no file appears.
+TEST(ParserFileIo, WritingOutsideTheAllowedFoldersIsAnError) {
+  TempDir dir;
+  const fs::path scene = dir.write("scene/scene.pov", "");
+  const fs::path out = dir.path() / "out";
+  fs::create_directories(out);
+  auto attempt = [&](const std::string& name, const ParseOptions& options = {}) {
+    std::ofstream(scene) << "#version 3.7;\n  #fopen F \"" << name << "\" write\n#write (F, \"x\")\n";
+    try {
+      parse_scene_file(scene, options);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.loc().line, 2u);
+      EXPECT_EQ(e.loc().column, 12u);  // the name
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(contains(attempt((out / "abs.txt").string()), "is not allowed: a scene writes files only in its own folder"));
+  EXPECT_TRUE(contains(attempt("../out/up.txt"), "is not allowed"));
+  EXPECT_TRUE(contains(attempt("sub/../../out/up.txt"), "is not allowed"));
+  std::error_code ec;
+  fs::create_directory_symlink(out, dir.path() / "scene/link", ec);
+  if (!ec) {
+    EXPECT_TRUE(contains(attempt("link/linked.txt"), "is not allowed"));
+  }
+  EXPECT_TRUE(fs::is_empty(out));
+  // --allow-path: that folder too; and the scene's subfolders.
+  ParseOptions allowed;
+  allowed.allowed_paths = {out};
+  EXPECT_EQ(attempt("../out/up.txt", allowed), "");
+  EXPECT_EQ(file_text(out / "up.txt"), "x");
+  fs::create_directories(dir.path() / "scene/sub");
+  EXPECT_EQ(attempt("sub/deep.txt"), "");
+  EXPECT_EQ(file_text(dir.path() / "scene/sub/deep.txt"), "x");
+  // A folder, a missing folder: errors that say so.
+  EXPECT_TRUE(contains(attempt("sub"), "cannot write"));
+  EXPECT_TRUE(contains(attempt("sub"), "it is a folder"));
+  EXPECT_TRUE(contains(attempt("missing/x.txt"), "No such file or directory"));
+  EXPECT_TRUE(contains(attempt(""), "needs a file name"));
+  // Not the scene file itself (POV-Ray would empty it).
+  EXPECT_TRUE(contains(attempt("scene.pov"), "would overwrite the scene file being parsed"));
+  EXPECT_TRUE(contains(attempt("sub/../scene.pov"), "would overwrite the scene file"));
+  EXPECT_TRUE(contains(file_text(scene), "#fopen F \"sub/../scene.pov\" write"));
 }
 
 }  // namespace

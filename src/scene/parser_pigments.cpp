@@ -714,6 +714,23 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
       normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
       continue;
     }
+    if (w == "function") {
+      // function { … } [amount]: the function's value as a value pattern (wrapped into [0, 1)
+      // like the pigment's), tilting the normal by its numerical slope as the others do.
+      next();
+      normal.map_normals.clear();
+      try {
+        normal.function = parse_inline_function(t);
+        normal.kind = PatternKind::function;
+        normal.wave = WaveType::ramp;
+      } catch (const NotCompiled& e) {
+        warn(e.at, fmt::format("{}; the normal stays smooth", e.what));
+        normal.kind = PatternKind::solid;
+      }
+      accept(",");
+      normal.amount = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float("the bump amount") : 0.5;
+      continue;
+    }
     if (w == "facets") {
       // facets [amount] [size S | coords C]: the amount is read and unused, as in POV-Ray.
       next();
@@ -820,7 +837,7 @@ void Parser::parse_normal_items(Normal& normal, std::string_view closer) {
     } else if (is_reserved_word(w)) {
       if (!warned("normal " + w))
         warn_once("normal " + w, t.where(), fmt::format("'{}' in a normal is not supported yet; ignored", w));
-      if (w == "object" || w == "tiles" || w == "function" || w == "average" ||
+      if (w == "object" || w == "tiles" || w == "average" ||
           w == "image_map" || is_unsupported_pattern(w)) {
         skip_unsupported();  // an unsupported normal pattern: smooth
       } else {

@@ -351,6 +351,21 @@ void Parser::parse_global_settings() {
       parse_mm_per_unit(scene_.subsurface);
     } else if (w == "subsurface") {
       parse_subsurface_settings(scene_.subsurface);
+    } else if (w == "charset") {
+      // How text objects read the bytes of their strings: solidray always decodes UTF-8.
+      const TokenRef set = next();
+      if (!set->is_word("utf8") && !set->is_word("ascii") && !set->is_word("sys"))
+        error_expected("utf8, ascii or sys after charset", set);
+      if (!set->is_word("utf8"))
+        warn_once("charset", set.where(),
+                  fmt::format("'charset {}' is not supported: strings are read as UTF-8 (which ASCII text is too)",
+                              set->text));
+    } else if (w == "hf_gray_16") {
+      // POV-Ray 3.7 ignores it too, with this advice (its images are the same bytes with it).
+      if (starts_expression(peek())) parse_float("hf_gray_16");
+      warn_once("hf_gray_16", t.where(),
+                "'hf_gray_16' is ignored, as in POV-Ray 3.7: grey output is asked for on the command line "
+                "(+FNg, --grayscale) or in an INI file (Grayscale_Output=on)");
     } else if (w == "photons") {
       PhotonSettings photons = scene_.photons.value_or(PhotonSettings{});
       parse_photons_body(photons);
@@ -643,7 +658,7 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
     } else if (w == "clipped_by") {
       parse_object_list(t, object, &object.clipped_by);
     } else if (w == "bounded_by") {
-      parse_object_list(t, object, nullptr);  // only a hint: solidray bounds every object itself
+      parse_object_list(t, object, &object.bounded_by);  // the builder keeps it where POV-Ray does
     } else if (w == "open") {
       if (auto* c = std::get_if<CylinderDesc>(&object.primitive))
         c->open = true;
@@ -653,6 +668,9 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
         l->open = true;
       else
         warn(t.where(), "'open' has no effect on this object; ignored");
+    } else if (auto* u = std::get_if<CsgDesc>(&object.primitive); u && u->kind == CsgDesc::Kind::union_ && w == "split_union") {
+      // split_union [on|off]: only what it does to bounded_by is drawn (builder.cpp, bound()).
+      u->split_union = starts_expression(peek()) && !peek()->is_symbol("<") ? parse_float(w) != 0 : true;
     } else if (w == "sturm") {
       if (auto* torus = std::get_if<TorusDesc>(&object.primitive)) torus->sturm = true;
       if (auto* poly = std::get_if<PolyDesc>(&object.primitive)) poly->sturm = true;
@@ -727,6 +745,9 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       if (w == "circular") area.circular = true;
       if (w == "orient") area.orient = true;
       light.area = area;
+    } else if (w == "area_illumination") {
+      // [Bool]: alone, on (as media_interaction).
+      light.area_illumination = starts_expression(peek()) ? parse_float(w) != 0 : true;
     } else if (w == "cylinder") {
       light.kind = LightKind::cylinder;
     } else if (w == "looks_like") {

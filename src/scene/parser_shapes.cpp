@@ -275,25 +275,54 @@ PrismDesc Parser::parse_prism_parameters() {
 
 BlobDesc Parser::parse_blob_parameters() {
   BlobDesc d;
-  // A component's own block after its leading numbers: transformations, and textures that
-  // solidray does not give single components yet.
+  // A component's own block after its leading numbers: transformations and the component's
+  // texture, as an object's (a transformation moves the texture written before it; a second
+  // `texture` is a layer over the first). Components without one show the blob's texture.
   auto component_modifiers = [&](Blob::Component& c, std::string_view kind) {
+    std::optional<Texture> texture;
+    bool has_texture_statement = false;
+    auto own = [&]() -> Texture& {
+      if (!texture) texture = default_texture();
+      return *texture;
+    };
     while (!accept("}")) {
       const TokenRef t = next();
       if (t->kind == TokenKind::identifier) {
         if (auto tr = parse_transform_item(t)) {
           c.placement = c.placement.then(*tr);
+          if (texture) texture->move_with_object(*tr);
           continue;
         }
         const std::string_view w = t->text;
-        if (w == "texture" || w == "pigment" || w == "normal" || w == "finish") {
-          warn_once("blob component texture", t.where(),
-                    "textures of single blob components are not supported yet; the blob's texture is used");
-          skip_balanced_block();
+        if (w == "pigment") {
+          parse_pigment_body(own().pigment);
+          continue;
+        }
+        if (w == "finish") {
+          parse_finish_body(own().finish);
+          continue;
+        }
+        if (w == "normal") {
+          parse_normal_body(own().normal);
+          continue;
+        }
+        if (w == "texture") {
+          Texture layer = default_texture();
+          parse_texture_body(layer);
+          if (has_texture_statement && texture) {
+            add_texture_layer(*texture, layer);
+          } else {
+            texture = std::move(layer);
+            has_texture_statement = true;
+          }
           continue;
         }
       }
-      error_expected(fmt::format("a transformation or '}}' in the blob's {}", kind), t);
+      error_expected(fmt::format("a transformation, texture or '}}' in the blob's {}", kind), t);
+    }
+    if (texture) {
+      d.textures.resize(d.components.size());
+      d.textures.push_back(std::move(texture));
     }
   };
   auto strength = [&](std::string_view kind) {
@@ -829,16 +858,33 @@ void Parser::parse_shape_parameters(TokenRef keyword, ObjectDesc& o) {
 // only lights is then no child at all (nullopt). In clipped_by and bounded_by (no
 // `csg_lights`) a light, written there or in a CSG written there, is an error, as in
 // POV-Ray 3.7 ("Illegal texture or patch in clip, bound or object pattern", also for a
-// declared light named with `object`).
+// declared light named with `object`), and so is a texture (parse_object_list).
 namespace {
 constexpr const char* light_in_clip_message =
     "a light_source is not allowed in clipped_by or bounded_by (POV-Ray: \"Illegal texture or patch in clip, "
     "bound or object pattern\")";
+
+// Whether the object or any CSG child of it, to any depth, was given a texture (a pigment,
+// normal, finish, texture, or a material holding one) or an interior_texture. POV-Ray 3.7
+// stops the parse on such an object in clipped_by or bounded_by, declared or written there,
+// with "Illegal texture or patch in clip, bound or object pattern"; an interior, photons or
+// no_shadow are allowed (measured).
+bool has_texture(const ObjectDesc& object) {
+  if (object.texture || object.interior_texture) return true;
+  if (const auto* csg = std::get_if<CsgDesc>(&object.primitive))
+    for (const ObjectDesc& child : csg->children)
+      if (has_texture(child)) return true;
+  return false;
+}
 }  // namespace
 
 std::optional<ObjectDesc> Parser::parse_child_object(TokenRef keyword, const ObjectDesc& parent,
                                                      CopyOnWriteVector<LightDesc>* csg_lights) {
-  auto child = parse_object(keyword);
+  return attach_child(keyword, parse_object(keyword), parent, csg_lights);
+}
+
+std::optional<ObjectDesc> Parser::attach_child(TokenRef keyword, std::optional<SceneObject> child,
+                                               const ObjectDesc& parent, CopyOnWriteVector<LightDesc>* csg_lights) {
   if (!child) return std::nullopt;
   const bool moved = !parent.world_from_object.is_identity();
   if (auto* light = std::get_if<LightDesc>(&*child)) {
@@ -867,8 +913,23 @@ void Parser::parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector
   while (true) {
     const TokenRef t = next();
     if (t->is_symbol("}")) break;
-    if (t->kind == TokenKind::identifier && (is_object_keyword(t->text))) {
-      if (auto clip = parse_child_object(t, object, nullptr); clip && into) into->push_back(std::move(*clip));
+    // A declared object may be named bare here, as POV-Ray 3.7 allows (`clipped_by { B }`;
+    // not in a CSG block).
+    const auto declared =
+        t->kind == TokenKind::identifier && !is_object_keyword(t->text) ? symbols_.find(t->text) : nullptr;
+    if ((t->kind == TokenKind::identifier && is_object_keyword(t->text)) ||
+        (declared && value_as<SceneObject>(*declared))) {
+      std::optional<SceneObject> read;
+      if (declared) {
+        read = *value_as<SceneObject>(*declared);
+        std::visit([&](auto& o) { o.loc = t.loc(); }, *read);
+      }
+      auto clip = declared ? attach_child(t, std::move(read), object, nullptr) : parse_child_object(t, object, nullptr);
+      if (clip && has_texture(*clip))
+        error(t.where(), fmt::format("a texture is not allowed on an object in {} (POV-Ray: \"Illegal texture or "
+                                     "patch in clip, bound or object pattern\")",
+                                     keyword->text));
+      if (clip && into) into->push_back(std::move(*clip));
     } else if (t->kind == TokenKind::identifier && t->text == "bounded_by" && keyword->text == "clipped_by") {
       error(t.where(), "clipped_by { bounded_by } is not supported; repeat the clipping objects");
     } else if (keyword->text == "bounded_by" && t->kind == TokenKind::identifier && t->text == "clipped_by") {

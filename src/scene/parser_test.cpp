@@ -366,27 +366,6 @@ TEST(ParserDirectives, WarningAndDebug) {
 
 // ---- include files ---------------------------------------------------------------------
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() /
-            ("solidray_parser_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p;
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
 TEST(ParserInclude, ColorsIncGivesRedAndVersion37) {
   const auto scene = parse("#include \"colors.inc\"\nbackground { Red }\nsphere { 0, 1 pigment { color Gray50 } }");
   EXPECT_EQ(scene.background, (ColorFT{Color(1, 0, 0), 0, 0}));
@@ -683,6 +662,22 @@ TEST(ParserScene, BackgroundAndGlobalSettings) {
   ASSERT_TRUE(scene.photons);  // parser_photons_test.cpp tests its settings
   EXPECT_EQ(scene.photons->count, 100);
   EXPECT_TRUE(scene.warnings.empty());
+}
+
+// POV-Ray 3.7 ignores hf_gray_16 (with or without its boolean) and says where grey output is
+// asked for; charset utf8 is how solidray reads strings anyway, the others are warned about.
+TEST(ParserScene, HfGray16AndCharset) {
+  auto scene = parse("global_settings { hf_gray_16 assumed_gamma 1 }\nglobal_settings { hf_gray_16 off }");
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("'hf_gray_16' is ignored, as in POV-Ray 3.7"), std::string::npos) << scene.warnings[0];
+  EXPECT_NE(scene.warnings[0].find("+FNg"), std::string::npos);
+  EXPECT_EQ(scene.assumed_gamma, 1.0);
+  EXPECT_TRUE(parse("global_settings { charset utf8 }").warnings.empty());
+  scene = parse("global_settings { charset ascii }");
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("strings are read as UTF-8"), std::string::npos) << scene.warnings[0];
+  EXPECT_NE(std::string(parse_error("global_settings { charset latin }").what()).find("expected utf8, ascii or sys"),
+            std::string::npos);
 }
 
 TEST(ParserScene, SphereAndPlane) {
@@ -1221,7 +1216,65 @@ TEST(ParserScene, CsgChildrenAndClipping) {
   // Children are relative to the CSG: the translate is the CSG's, not theirs.
   EXPECT_TRUE(csg.children[0].world_from_object.is_identity());
   EXPECT_EQ(scene.objects[0].world_from_object.point({0, 0, 0}), Vec3(1, 0, 0));
-  EXPECT_EQ(scene.objects[1].clipped_by.size(), 1u);  // bounded_by is dropped
+  EXPECT_EQ(scene.objects[1].clipped_by.size(), 1u);
+  // bounded_by is kept as read (the builder decides what it does); the clip is not a bound.
+  ASSERT_EQ(scene.objects[1].bounded_by.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<BoxDesc>(scene.objects[1].bounded_by[0].primitive));
+}
+
+TEST(ParserScene, SplitUnionIsReadOnUnions) {
+  const auto scene = parse(R"(
+    union { sphere { 0, 1 } sphere { x, 1 } }
+    union { sphere { 0, 1 } sphere { x, 1 } split_union off }
+    union { sphere { 0, 1 } sphere { x, 1 } split_union })");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  EXPECT_TRUE(scene.warnings.empty());
+  EXPECT_TRUE(std::get<CsgDesc>(scene.objects[0].primitive).split_union);
+  EXPECT_FALSE(std::get<CsgDesc>(scene.objects[1].primitive).split_union);
+  EXPECT_TRUE(std::get<CsgDesc>(scene.objects[2].primitive).split_union);
+}
+
+// POV-Ray 3.7 stops on a textured object in clipped_by or bounded_by ("Illegal texture or
+// patch in clip, bound or object pattern"): a pigment, normal, finish, texture or material
+// on it, on a CSG child of it or on the declared object named there. An interior, photons
+// or no_shadow are allowed, and so is a textured object in an `object` pattern (measured).
+TEST(ParserScene, ATexturedObjectInClippedByOrBoundedByIsAnError) {
+  for (const char* text : {
+           "sphere { 0, 1\n  clipped_by { box { -1, 2 pigment { rgb 1 } } } }",
+           "sphere { 0, 1\n  bounded_by { box { -1, 2 finish { ambient 1 } } } }",
+           "sphere { 0, 1\n  clipped_by { box { -1, 2 normal { bumps 1 } } } }",
+           "sphere { 0, 1\n  clipped_by { box { -1, 2 material { texture { pigment { rgb 1 } } } } } }",
+           "sphere { 0, 1\n  clipped_by { union { box { -1, 2 } sphere { 0, 1 texture { pigment { rgb 1 } } } } } }",
+           "#declare B = box { -1, 2 pigment { rgb 1 } }\nsphere { 0, 1 clipped_by { object { B } } }",
+           "#declare B = box { -1, 2 pigment { rgb 1 } }\nsphere { 0, 1 bounded_by { B } }",
+       }) {
+    const InputError e = parse_error(text);
+    EXPECT_EQ(e.loc().line, 2u) << text;
+    EXPECT_TRUE(contains(e.what(), "a texture is not allowed on an object in")) << e.what();
+  }
+  const auto allowed = parse(
+      "sphere { 0, 1 clipped_by { box { -1, 2 interior { ior 1.5 } photons { target } no_shadow } } }\n"
+      "sphere { 0, 1 pigment { object { box { -1, 2 pigment { rgb 1 } } rgb 0 rgb 1 } } }");
+  EXPECT_EQ(allowed.objects.size(), 2u);
+}
+
+// A declared object may be named bare in clipped_by and bounded_by, as POV-Ray 3.7 allows,
+// and is then that object, placed as `object { B }` would be.
+TEST(ParserScene, ADeclaredObjectNamedBareInClippedBy) {
+  const auto scene = parse(
+      "#declare B = box { -1, 2 }\n"
+      "sphere { 0, 1 clipped_by { B sphere { 0, 0.5 } } }\n"
+      "sphere { 0, 1 translate x clipped_by { B } }\n"
+      "sphere { 0, 1 bounded_by { B } }");
+  ASSERT_EQ(scene.objects.size(), 3u);
+  ASSERT_EQ(scene.objects[0].clipped_by.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<BoxDesc>(scene.objects[0].clipped_by[0].primitive));
+  EXPECT_TRUE(std::holds_alternative<SphereDesc>(scene.objects[0].clipped_by[1].primitive));
+  // Written after the translate: not moved by it.
+  const ObjectDesc& clip = scene.objects[1].clipped_by.at(0);
+  EXPECT_NEAR(clip.world_from_object.then(scene.objects[1].world_from_object).point({0, 0, 0}).x, 0, 1e-12);
+  // A name that is no object is still an error there.
+  EXPECT_TRUE(contains(parse_error("#declare F = 1;\nsphere { 0, 1 clipped_by { F } }").what(), "clipped_by"));
 }
 
 TEST(ParserScene, CsgNeedsObjects) {
@@ -1436,11 +1489,12 @@ TEST(ParserDocs, EveryExampleInSceneLanguageMdParses) {
   const std::string md = text.str();
   const std::regex fence("```pov\n([\\s\\S]*?)```");
   int examples = 0;
+  TempDir dir;  // each example is a scene in it: the files an example writes land there
   for (auto it = std::sregex_iterator(md.begin(), md.end(), fence); it != std::sregex_iterator(); ++it) {
     ++examples;
     const std::string source = (*it)[1].str();
     try {
-      parse_scene_text("scene-language.md example " + std::to_string(examples), source, {});
+      parse_scene_file(dir.write("scene-language.md example " + std::to_string(examples) + ".pov", source), {});
     } catch (const InputError& e) {
       ADD_FAILURE() << "example " << examples << " failed:\n" << format_error(e) << "\n" << source;
     }
@@ -1516,7 +1570,8 @@ namespace {
 
 // blob { … }: its components (sphere, cylinder, POV-Ray 1's component), strengths with or
 // without the keyword, a component's own transforms, threshold and sturm; a component's
-// texture is ignored with a warning; wrong values are errors where they stand.
+// texture is its own (moved by the transformations after it, not by those before); wrong
+// values are errors where they stand.
 TEST(ParserShapes, Blobs) {
   const auto scene = parse(
       "blob { threshold 0.6\n"
@@ -1539,13 +1594,26 @@ TEST(ParserShapes, Blobs) {
   EXPECT_EQ(b.components[2].b, Vec3(1, 0, 0));
   EXPECT_DOUBLE_EQ(b.components[3].strength, 1.5);
   EXPECT_EQ(b.components[3].a, Vec3(0, 1, 0));
-  std::string all;
-  for (const auto& w : scene.warnings) all += w + "\n";
-  EXPECT_TRUE(contains(all, "textures of single blob components are not supported yet")) << all;
+  EXPECT_TRUE(scene.warnings.empty());
+  // Only the second component has a texture: its pigment, moved by neither transformation
+  // (both come before it).
+  ASSERT_EQ(b.textures.size(), 2u);
+  EXPECT_FALSE(b.textures[0]);
+  ASSERT_TRUE(b.textures[1]);
+  EXPECT_NEAR(b.textures[1]->pigment.at({5, 0, 0}).rgb.r, 1, 1e-12);
+  const auto moved = parse(
+      "blob { sphere { 0, 1, 1 pigment { gradient x } translate 0.25 * x finish { ambient 0.5 } }\n"
+      "  sphere { x, 1, 1 } pigment { rgb <0, 0, 1> } }");
+  const auto& m = std::get<BlobDesc>(moved.objects[0].primitive);
+  ASSERT_EQ(m.textures.size(), 1u);  // the untextured last component: beyond the end
+  ASSERT_TRUE(m.textures[0]);
+  // gradient x moved by 0.25: 0.5 at x = 0.75; the finish written after it is the component's.
+  EXPECT_NEAR(m.textures[0]->pigment.at({0.75, 0, 0}).rgb.g, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(m.textures[0]->finish.ambient.r, 0.5);
   EXPECT_TRUE(contains(parse_error("blob { threshold 0 sphere { 0, 1, 1 } }").what(), "threshold must be positive"));
   EXPECT_TRUE(contains(parse_error("blob { sphere { 0, -1, 1 } }").what(), "radius of a blob sphere must be positive"));
   EXPECT_TRUE(contains(parse_error("blob { cylinder { x, x, 1, 1 } }").what(), "two ends are the same point"));
-  EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation or '}' in the blob's sphere"));
+  EXPECT_TRUE(contains(parse_error("blob { sphere { 0, 1, 1 bogus } }").what(), "a transformation, texture or '}' in the blob's sphere"));
 }
 
 // polygon { … }: sub-polygons closed by repeating their first point (the last closed by

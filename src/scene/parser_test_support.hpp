@@ -1,10 +1,12 @@
 #pragma once
 // Helpers shared by the parser's tests: a scene text parsed as the file "test.pov" (so
-// diagnostics read "test.pov:LINE:COLUMN: …"), the InputError a bad text must raise, and a
-// substring check for messages.
+// diagnostics read "test.pov:LINE:COLUMN: …"), the InputError a bad text must raise, a
+// substring check for messages, and a temporary folder for tests that read or write files.
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/error.hpp"
@@ -37,5 +39,31 @@ inline std::size_t warnings_with(const SceneDescription& d, const std::string& t
   for (const std::string& w : d.warnings) n += contains(w, text);
   return n;
 }
+
+// A fresh folder under the system's temporary folder, named after the test, removed with
+// everything in it at the end of the test: tests write files only there.
+class TempDir {
+ public:
+  TempDir() {
+    path_ = std::filesystem::temp_directory_path() /
+            ("solidray_parser_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    const std::filesystem::path p = path_ / name;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace solidray

@@ -39,6 +39,9 @@ struct Light {
   int size1 = 1, size2 = 1;
   int adaptive = 100;
   bool jitter = false, circular = false, orient = false;
+  // area_illumination on (only where is_area()): each lightlet lights the point from its own
+  // direction and distance (Tracer::shade_with).
+  bool area_illumination = false;
   bool photon_reflection = true, photon_refraction = true;  // its photons may bounce / refract
   // projected_through: the light reaches a point only along shadow rays that cross this
   // shape, which is in no acceleration structure and never drawn (null: none).
@@ -167,12 +170,19 @@ struct Scene {
   SubsurfaceSettings subsurface;
   bool any_subsurface = false;
   // The objects photons are shot at: the world bounding sphere of each object with
-  // photons { target }, and its spacing multiplier, in the order the scene writes them.
+  // photons { target }, and its spacing multiplier, in the order the builder finishes them
+  // (a CSG target after the targets inside it). Each target object has an id, numbered in
+  // the order the builder enters them (so the targets inside one have the ids after its
+  // own): the shapes that are part of it carry ObjectAttributes::photon_target in
+  // [first_id, last_id].
   struct PhotonTarget {
     Vec3 centre;
     double radius;
     double spacing_multiplier;
+    std::uint32_t first_id = 0;
+    std::uint32_t last_id = 0;
   };
+  std::uint32_t photon_target_ids = 0;  // how many target objects were numbered
   std::vector<PhotonTarget> photon_targets;
   double language_version = 3.7;
   OutputEncoding encoding;

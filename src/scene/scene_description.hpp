@@ -153,6 +153,10 @@ struct SphereSweepDesc {
 // component S, R, C … [sturm] [hierarchy] }: the components in blob space (geometry/blob.hpp).
 struct BlobDesc {
   std::vector<Blob::Component> components;
+  // Each component's own texture (pigment, finish, normal or texture in its block), in blob
+  // space, moved by the component's transformations written after it; none (or beyond the
+  // vector's end, which is empty when no component has one): the blob's.
+  std::vector<std::optional<Texture>> textures;
   double threshold = 1;
   bool sturm = false;
 };
@@ -254,6 +258,10 @@ struct CsgDesc {
   // the group's objects are lit by the lights outside every group too).
   bool light_group = false;
   bool global_lights = false;
+  // split_union (a union's, on by default): POV-Ray's automatic bounding takes such a union
+  // apart into its children, so in a scene of two objects or more its bounded_by does
+  // nothing (when no child is infinite).
+  bool split_union = true;
 };
 
 // A variant is as large as its largest alternative and every object carries one, so the
@@ -306,6 +314,9 @@ struct ObjectDesc {
   bool hollow = false;
   // clipped_by { … }: only the parts of this object's surface inside all of these remain.
   std::vector<ObjectDesc> clipped_by;
+  // bounded_by { … }: as read. The builder keeps it only on the objects POV-Ray 3.7 keeps it
+  // on (CSG, text, poly/cubic/quartic), where a ray that misses a bound misses the object.
+  std::vector<ObjectDesc> bounded_by;
   SourceLoc loc;
 };
 
@@ -343,6 +354,10 @@ struct LightDesc {
   // through targets (POV-Ray's lights shoot both kinds unless told otherwise).
   bool photon_reflection = true, photon_refraction = true;
   std::optional<AreaLightDesc> area;
+  // area_illumination on: an area light's diffuse and highlights come from each lightlet's
+  // direction and distance, not from its centre (render/shading.cpp). No effect without an
+  // area light.
+  bool area_illumination = false;
   // looks_like { object }: the light's visible shape, already moved to the light (and by the
   // light's later transformations). Added to the scene as an object that casts no shadow.
   // Zero or one element (a vector because ObjectDesc is large and often absent).

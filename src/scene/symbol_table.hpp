@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "scene/token.hpp"
 #include "scene/value.hpp"
 
 namespace solidray {
@@ -23,16 +24,17 @@ class SymbolTable {
 
   // Names are looked up as string_views (a token's text) without building a std::string.
   std::shared_ptr<Value> find(std::string_view name) const {
-    if (!name.empty() && name.back() == ']') {
-      const auto it = elements_.find(name);
-      if (it != elements_.end()) return it->second.value;
-    }
-    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
-      const auto it = s->find(name);
-      if (it != s->end()) return it->second;
-    }
-    return nullptr;
+    const auto* holder = entry(HashedName{name, hash_name(name)});
+    return holder ? *holder : nullptr;
   }
+  // The same for an identifier token, whose name the lexer hashed (Token::name_hash).
+  std::shared_ptr<Value> find(const Token& name) const {
+    const auto* holder = entry(name);
+    return holder ? *holder : nullptr;
+  }
+  // find() without taking a reference count: the holder of the value, valid until the table
+  // next changes (for a look that only asks what the identifier is).
+  const std::shared_ptr<Value>* entry(const Token& name) const { return entry(HashedName{name.text, name.name_hash}); }
 
   // #declare: changes the innermost existing identifier of that name (which may be a
   // by-reference macro parameter), or creates a global one.
@@ -100,13 +102,38 @@ class SymbolTable {
 
  private:
   static constexpr std::size_t max_elements = 256;
-  // Hashing that lets a std::string key be found by a string_view.
+  // A name and its hash_name, computed once: every scope is searched with the same hash.
+  struct HashedName {
+    std::string_view name;
+    std::uint32_t hash;
+  };
+  // Hashing that lets a std::string key be found by a string_view or a HashedName without
+  // building a std::string; all three hash alike (hash_name).
   struct NameHash {
     using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+    std::size_t operator()(std::string_view s) const noexcept { return hash_name(s); }
+    std::size_t operator()(const HashedName& h) const noexcept { return h.hash; }
+  };
+  struct NameEqual {
+    using is_transparent = void;
+    bool operator()(std::string_view a, std::string_view b) const { return a == b; }
+    bool operator()(const HashedName& a, std::string_view b) const { return a.name == b; }
+    bool operator()(std::string_view a, const HashedName& b) const { return a == b.name; }
   };
   template <class T>
-  using NameMap = std::unordered_map<std::string, T, NameHash, std::equal_to<>>;
+  using NameMap = std::unordered_map<std::string, T, NameHash, NameEqual>;
+
+  const std::shared_ptr<Value>* entry(const HashedName& name) const {
+    if (!name.name.empty() && name.name.back() == ']') {
+      const auto it = elements_.find(name);
+      if (it != elements_.end()) return &it->second.value;
+    }
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
+      const auto it = s->find(name);
+      if (it != s->end()) return &it->second;
+    }
+    return nullptr;
+  }
   struct Element {
     std::shared_ptr<Value> value;
     std::uint64_t generation = 0;

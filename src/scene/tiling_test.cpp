@@ -210,7 +210,7 @@ TEST(Pavement, OnlySomeAreDrawnTheOthersAreHalf) {
       const double v = pavement_value(sides, 1, {x, 0, 0.3});
       EXPECT_GE(v, 0);
       EXPECT_LE(v, 1);
-      if (sides != 6) EXPECT_NEAR(pavement_value(sides, 1, {x + 0.01, 0, 0}), 1, 1e-12);
+      if (sides != 6) { EXPECT_NEAR(pavement_value(sides, 1, {x + 0.01, 0, 0}), 1, 1e-12); }
     }
 }
 

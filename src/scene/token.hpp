@@ -17,6 +17,15 @@ enum class TokenKind : std::uint8_t {
   end_of_file,
 };
 
+// The hash of an identifier's name that the symbol table and the reserved-word set are keyed
+// by (FNV-1a, 32 bits). The lexer computes it once per identifier token (Token::name_hash),
+// and the token cache keeps it, so a name read again in a loop is not hashed again.
+constexpr std::uint32_t hash_name(std::string_view name) {
+  std::uint32_t h = 2166136261u;
+  for (const char c : name) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+  return h;
+}
+
 // A byte offset into a file's text: where a token starts, or where lexing resumes (white
 // space and comments before the next token included). The text of a file never changes
 // while it is parsed, so a saved offset is a position that can be read from again — this is
@@ -43,8 +52,15 @@ inline std::string operator+(TokenText a, const std::string& b) { return std::st
 // diagnostic needs them.
 struct Token {
   TokenKind kind = TokenKind::end_of_file;
+  // An identifier that is a reserved word (is_reserved_word, parser_keywords.hpp), set with
+  // name_hash below: the parser asks it of most identifiers, several times each. (Beside
+  // `kind`, in its padding: a Token is 40 bytes, copied for every token read.)
+  bool reserved = false;
   TextPos offset = 0;  // its first byte (for end_of_file: the end of the text)
   TextPos end = 0;     // just past its last byte: the position to lex the next token from
+  // An identifier's hash_name(text), set wherever an identifier token is made (the lexer, the
+  // input layer's array-element tokens); 0 for other kinds.
+  std::uint32_t name_hash = 0;
   // Views the file's text — or, for a string with escapes, the decoded copy its TokenSource
   // keeps. Valid for as long as the TokenSource lives (the parser keeps every file it reads
   // alive for the whole parse). Copy it into a std::string to keep it longer.
@@ -66,6 +82,9 @@ struct Token {
     return true;
   }
 };
+
+// Every token read is copied a few times (the cache, the lookahead, TokenRef): keep it small.
+static_assert(sizeof(Token) <= 40, "a Token grew past 40 bytes");
 
 // How a token reads in a message: 'sphere', '{', "a string", end of file.
 std::string describe(const Token& t);

@@ -53,6 +53,15 @@ image_test(mirrors 240 180 35 0.01)
 image_test(glass 240 180 35 0.01)
 image_test(spot_and_area_lights 240 180 35 0.01)
 image_test(soft_shadows 240 180 30 0.05)
+# area_illumination on and off: area lights that light from their lightlets (71.7 dB at
+# the time of writing) and from their centres; the two references must stay visibly apart
+# (25.8 dB), or the pair no longer shows what the flag does.
+image_test(area_illumination 240 180 50 0.001)
+image_test(area_illumination_off 240 180 50 0.001)
+add_test(NAME image.area_illumination_differs
+  COMMAND ${IMGDIFF_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/reference/area_illumination.png
+          ${CMAKE_CURRENT_SOURCE_DIR}/reference/area_illumination_off.png --min-psnr 35 --max-visible-share 0.05)
+set_tests_properties(image.area_illumination_differs PROPERTIES WILL_FAIL TRUE)
 image_test(include_materials 200 150 35 0.01)
 # Antialiasing method 1 (+A0.3 -J from the scene's reference line): the refined pixels may
 # differ from POV-Ray's at its 32-pixel block borders.
@@ -83,6 +92,10 @@ image_test(dispersion 240 180 45 0.005)
 # I_Glass1, a fade_distance without fade_power); identical to POV-Ray, 29.1 dB when every
 # colour met inside was faded and fade_power 0 did nothing.
 image_test(fade_inside 160 120 60 0.001)
+# fade_nested: a faded glass box with Fresnel reflection inside a clear sphere (Fresnel
+# reflects nothing back inside the innermost of nested interiors) and a tinted faded box
+# whose total internal reflections are faded; 77.6 dB against POV-Ray, 25.4 dB before.
+image_test(fade_nested 160 120 60 0.001)
 # caustics: faked caustics in the shadows of glass balls (two tightnesses, a gradient normal,
 # a tinted filtering and transmitting ball) and a box (49.6 dB when added: one edge pixel).
 image_test(caustics 240 180 45 0.001)
@@ -120,6 +133,10 @@ image_test(parametric 240 180 35 0.005)
 # Measured 84.9 dB, no visibly different pixel (13.9 dB before shadow rays ignored what lies
 # within 0.001 of their ends).
 image_test(shadows 160 120 80 0.001)
+# How far rays reach (docs/scene-language.md): far spheres, triangles and a thin cylinder are
+# not drawn, a far box is; a far sphere casts no shadow, a far box does. Identical to
+# POV-Ray's render (9.6 dB before solidray dropped far crossings).
+image_test(far_objects 160 120 80 0.001)
 # Light sources inside objects follow the object's later transformations, one set per copy
 # of a declared object: lamps placed twice, a union of only spotlights, a nested union with
 # an area light and its looks_like, a difference holding a parallel light, an unused one.
@@ -200,6 +217,8 @@ image_test(camera_normal 240 180 25 0.03)
 # (identical to POV-Ray's render when added; 7.9 dB before, with solidray's own wave
 # sources and the tilt in the camera's frame).
 image_test(camera_normal_turned 160 120 80 0.001)
+image_test(function_normal 240 180 50 0.002)
+image_test(grey_output 160 120 80 0.0005)
 # Radiosity (render/radiosity.hpp): its sampling is solidray's own (a cache filled on fixed
 # pretrace grids, hashed rotations of one set of directions), POV-Ray's its own, so the
 # pictures are compared blurred by 2 pixels. Measured against POV-Ray 3.7: a room lit by
@@ -225,10 +244,22 @@ noise_image_test(photons 160 120 2 52 0.3)
 # by and they shadow as without photons, as in POV-Ray (identical; 14.4 dB when solidray
 # gave the glass balls the black shadow of a refracting target).
 image_test(photons_no_image 160 120 60 0.001)
+# photon_targets_overlap: targets that overlap as seen from the light (a glass ball behind
+# another, a glass ball behind a mirror plate) and a target behind a clear ball that is no
+# target: a photon aimed at a target goes on only where it meets that target first
+# (render/photon_shooting.cpp). 41.7 dB blurred by 2 pixels (colour difference 0.23),
+# 40.1 dB unblurred; 27.2 dB (4.60) when every target's photons were all followed.
+noise_image_test(photon_targets_overlap 160 120 2 39 0.4)
 # dispersion_photons: a dispersive glass ball's caustic with coloured fringes (photons split
 # into bands as POV-Ray's), blurred by 2 pixels: 43.6 dB, mean colour difference 0.34 when
 # added (35.3 dB and 1.42 with neither rays nor photons dispersed).
 noise_image_test(dispersion_photons 160 120 2 40 0.8)
+# photons_pass_through: photons keep the interiors of the pass_through objects they pass (two
+# target slabs inside a pass_through sphere of ior 1.3 that holds the floor: the photons
+# enter them from ior 1.3), and leaving the innermost of nested interiors lose nothing to a
+# Fresnel reflection, as POV-Ray's; blurred by 2 pixels 39.5 dB, mean colour difference 0.95
+# (27.7 dB and 3.29 before; 33.9 dB unblurred, 26.1 before).
+noise_image_test(photons_pass_through 160 120 2 37 1.5)
 # media_photons: photons stored in fog (photons { media 100 }): a spotlight's beam focused by
 # a glass ball, and one reflected by a mirror into Henyey-Greenstein fog with extinction,
 # lit only by their photons. The photons' jitter is solidray's own: 44.2 dB blurred by 2
@@ -279,6 +310,10 @@ image_test(splines 320 240 40 0.005)
 # blob: merged spheres, a cylinder component, a negative one, turned components, sturm, a
 # blob in CSG (identical to POV-Ray's render when added).
 image_test(blobs 320 240 40 0.005)
+# blob component textures: colours blended by the components' shares of the field (negative
+# ones by magnitude, untextured ones bringing the blob's), component textures moved by the
+# component's transformations after them (62 dB against POV-Ray when added; 12 dB before).
+image_test(blob_textures 320 240 40 0.005)
 # sor: a vase, an open goblet, a turned one with sturm in a difference (93.3 dB when added).
 image_test(sors 320 240 40 0.005)
 # sphere_sweep: a linear_spline tube of varying radius, a b_spline coil, a cubic_spline, one in
@@ -568,3 +603,9 @@ image_test(no_shadow_parts 240 180 50 0.001)
 # cut face (57.3 dB, 0.002 % visibly different when added; 20.1 dB while interior_texture
 # was ignored).
 image_test(interior_texture 240 180 55 0.001)
+# bounded_by where POV-Ray 3.7 keeps it (a poly, a union, a difference and a union holding a
+# bounded quartic, each cut to its bound's outline), a ball whose dropped bound still culls
+# rays by its box, and a split union whose bound does nothing (35.8 dB, 0.42 % visibly
+# different when added; 14.7 dB while bounded_by was ignored). What differs is in the mirror:
+# POV-Ray's reflected rays see the split union cut by its bound, its camera rays do not.
+image_test(bounded_by 240 180 33 0.01)

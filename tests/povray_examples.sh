@@ -5,7 +5,9 @@
 # it that names the scene and a Final_Frame: its first frame through that INI, else clock 0), prints each
 # failure with its first error line, and fails when fewer than MIN_PERCENT (default 90) of
 # the scenes pass. Exits 77 (skipped) when the examples are not installed.
-# Examples that are gzipped (.pov.gz) are decompressed into a temporary folder first.
+# The scenes are parsed from a copy in a temporary folder: some write files beside themselves
+# (#fopen … write), which must not land in the installed examples; gzipped examples
+# (.pov.gz) are decompressed there.
 set -uo pipefail
 solidray=$(realpath "$1")
 min_percent=${2:-90}
@@ -20,12 +22,12 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# A gzipped copy of the examples (Debian has shipped both forms): decompress the whole tree,
-# so that scenes find their include files and images beside them.
+# The whole tree, so that scenes find their include files and images beside them; a gzipped
+# copy (Debian has shipped both forms) decompressed.
+cp -r "$examples" "$work/examples" || { echo "povray_examples: cannot copy $examples"; exit 1; }
+examples=$work/examples
 if [ -n "$(find "$examples" -name '*.pov.gz' -print -quit)" ]; then
-  cp -r "$examples" "$work/examples"
-  find "$work/examples" -name '*.gz' -exec gunzip -f {} +
-  examples=$work/examples
+  find "$examples" -name '*.gz' -exec gunzip -f {} +
 fi
 
 mapfile -t scenes < <(find "$examples" -name '*.pov' | LC_ALL=C sort)
@@ -53,12 +55,13 @@ parse_one() {
     local why
     if [ "$status" -eq 124 ]; then why="timed out after 20 s"
     else why=$(grep -m1 -E ': error: ' "$log" || head -n1 "$log"); fi
+    why=${why//"$examples/"/}  # the copy's folder: the paths read as the examples' own
     printf 'FAIL\t%s\t%s\n' "$scene" "${why:-exit status $status, no message}"
   fi
   rm -f "$log"
 }
 export -f parse_one
-export solidray work
+export solidray work examples
 
 printf '%s\0' "${scenes[@]}" | xargs -0 -n1 -P"$jobs" bash -c 'parse_one "$1"' _ >"$work/results"
 

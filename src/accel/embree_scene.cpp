@@ -84,7 +84,7 @@ void intersect_packet(const RTCIntersectFunctionNArguments* args) {
     const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     for (unsigned i = 0; i < args->N; ++i) {
       if (!args->valid[i]) continue;
-      if (auto hit = shape->intersect(ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
+      if (auto hit = intersect_within_reach(*shape, ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
         ctx->best[i] = hit;
         ctx->t_max[i] = hit->t;
         RTCRayN_tfar(rays, args->N, i) = float_above(hit->t - ctx->t_offset[i]);
@@ -104,7 +104,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   try {
     const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     if (ctx->transmitting_only && !(shape->attributes.casts_shadow && shape->attributes.transmits_light)) return;
-    if (auto hit = shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
+    if (auto hit = intersect_within_reach(*shape, *ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->best = hit;
       ctx->t_max = hit->t;
       RTCRayN_tfar(RTCRayHitN_RayN(args->rayhit, args->N), args->N, 0) = float_above(hit->t - ctx->t_offset);
@@ -136,7 +136,7 @@ void occluded_packet(const RTCOccludedFunctionNArguments* args) {
     if (!shape->attributes.casts_shadow || shape->attributes.transmits_light) return;
     for (unsigned i = 0; i < args->N; ++i) {
       if (!args->valid[i] || (ctx->blocked >> i & 1u)) continue;
-      if (shape->intersect(ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
+      if (intersect_within_reach(*shape, ctx->rays[i], ctx->t_min[i], ctx->t_max[i])) {
         ctx->blocked |= 1u << i;
         ctx->blocker = shape;
         RTCRayN_tfar(args->ray, args->N, i) = -std::numeric_limits<float>::infinity();
@@ -154,7 +154,7 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   try {
     const Shape* shape = static_cast<const UserShapes*>(args->geometryUserPtr)->shapes[args->primID];
     if (shape->attributes.casts_shadow && !shape->attributes.transmits_light &&
-        shape->intersect(*ctx->ray, ctx->t_min, ctx->t_max)) {
+        intersect_within_reach(*shape, *ctx->ray, ctx->t_min, ctx->t_max)) {
       ctx->occluded = true;
       ctx->blocker = shape;
       RTCRayN_tfar(args->ray, args->N, 0) = -std::numeric_limits<float>::infinity();
@@ -186,7 +186,7 @@ void mesh_intersect_filter(const RTCFilterFunctionNArguments* args) {
       }
       const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
       const auto t = mesh->triangle_t(*ctx->ray, prim, ctx->t_min, ctx->t_max, true);
-      if (!t) {
+      if (!t || beyond_reach(mesh->reach_squared, *ctx->ray, *t)) {
         args->valid[i] = 0;
         continue;
       }
@@ -205,8 +205,10 @@ void mesh_occluded_filter(const RTCFilterFunctionNArguments* args) {
     if (args->valid[i] != -1) continue;
     try {
       const Mesh* mesh = filtered_mesh(ctx, args->hit, args->N, i);
-      if (!mesh || !mesh->attributes.casts_shadow || mesh->attributes.transmits_light ||
-          !mesh->triangle_t(*ctx->ray, RTCHitN_primID(args->hit, args->N, i), ctx->t_min, ctx->t_max, true)) {
+      const auto t = mesh && mesh->attributes.casts_shadow && !mesh->attributes.transmits_light
+                         ? mesh->triangle_t(*ctx->ray, RTCHitN_primID(args->hit, args->N, i), ctx->t_min, ctx->t_max, true)
+                         : std::nullopt;
+      if (!t || beyond_reach(mesh->reach_squared, *ctx->ray, *t)) {
         args->valid[i] = 0;
         continue;
       }
@@ -224,7 +226,10 @@ struct UnboundedShape {
   const Shape* shape;
   const Plane* plane;  // null if the shape is no plane
   std::optional<Hit> intersect(const Ray& ray, double t_min, double t_max) const {
-    return plane ? plane->crossing(ray, t_min, t_max) : shape->intersect(ray, t_min, t_max);
+    if (!plane) return intersect_within_reach(*shape, ray, t_min, t_max);
+    auto hit = plane->crossing(ray, t_min, t_max);
+    if (hit && beyond_reach(plane->reach_squared, ray, hit->t)) return std::nullopt;
+    return hit;
   }
 };
 
@@ -418,11 +423,12 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max, const Sha
     impl.recorder->record({ray, t_min, t_max, RecordedQuery::Kind::occluded});
   // The same test the callbacks make, on one shape.
   if (blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light &&
-      blocker->intersect(ray, t_min, t_max))
+      intersect_within_reach(*blocker, ray, t_min, t_max))
     return true;
   blocker = nullptr;
   for (const UnboundedShape& u : impl.unbounded)
-    if (u.shape->attributes.casts_shadow && !u.shape->attributes.transmits_light && u.intersect(ray, t_min, t_max)) {
+    if (u.shape->attributes.casts_shadow && !u.shape->attributes.transmits_light &&
+        u.intersect(ray, t_min, t_max)) {
       blocker = u.shape;
       return true;
     }
@@ -465,7 +471,7 @@ std::uint32_t EmbreeScene::occluded_lanes(std::span<const Ray> rays, std::uint32
       blocker && blocker->attributes.casts_shadow && !blocker->attributes.transmits_light ? blocker : nullptr;
   for (std::size_t i = 0; i < n; ++i) {
     if (!(lanes >> i & 1u)) continue;
-    if (hint && hint->intersect(rays[i], t_min[i], t_max[i])) {
+    if (hint && intersect_within_reach(*hint, rays[i], t_min[i], t_max[i])) {
       blocked |= 1u << i;
       continue;
     }

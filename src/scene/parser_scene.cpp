@@ -59,9 +59,18 @@ void Parser::parse_statement() {
                                  "or global_settings",
                                  w));
   } else if (const auto value = symbols_.find(w)) {
-    error(t.where(),
-          fmt::format("a {} identifier cannot stand alone as a statement{}", type_name(*value),
-                      value_as<SceneObject>(*value) ? fmt::format("; write object {{ {} }}", w) : std::string()));
+    if (const SceneObject* declared = value_as<SceneObject>(*value)) {
+      // A declared object or light named alone is drawn as `object { Name }` is (POV-Ray 3.7
+      // accepts it: measured, the same picture).
+      SceneObject copy = *declared;
+      if (auto* o = std::get_if<ObjectDesc>(&copy)) give_light_groups_own_bits(t, *o);
+      std::visit([&](auto& o) { o.loc = t.loc(); }, copy);
+      add_to_scene(std::move(copy));
+    } else if (std::holds_alternative<UnsupportedValue>(*value)) {
+      // A placeholder for an object solidray cannot build: warned about where it was declared.
+    } else {
+      error(t.where(), fmt::format("a {} identifier cannot stand alone as a statement", type_name(*value)));
+    }
   } else {
     error_undefined(t);
   }

@@ -101,6 +101,20 @@ TEST(ParserScene, ObjectListIsReservedAndGrowsPastIt) {
     EXPECT_DOUBLE_EQ(std::get<SphereDesc>(scene.objects[i].primitive).centre.x, double(i + 1)) << i;
 }
 
+// A declared object or light named alone at the top level is drawn as `object { Name }`
+// (POV-Ray 3.7 accepts it); any other identifier alone is still an error.
+TEST(ParserScene, ADeclaredObjectNamedAloneIsDrawn) {
+  const auto scene = parse(
+      "#declare B = sphere { 0, 1 translate x }\n#declare L = light_source { <0, 9, 0>, 1 }\nB\nL\n"
+      "object { B translate y }\n");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.lights.size(), 1u);
+  expect_vec(scene.objects[0].world_from_object.point({0, 0, 0}), 1, 0, 0);
+  expect_vec(scene.objects[1].world_from_object.point({0, 0, 0}), 1, 1, 0);
+  const InputError e = parse_error("#declare F = 2;\nF\n");
+  EXPECT_TRUE(contains(format_error(e), "test.pov:2:1: error: a float identifier cannot stand alone")) << format_error(e);
+}
+
 TEST(ParserExpressions, Functions) {
   EXPECT_NEAR(eval("sin(pi/2) + cos(0) + tan(0)"), 2, 1e-12);
   EXPECT_NEAR(eval("asin(1) + acos(1) + atan(0)"), M_PI / 2, 1e-12);

@@ -410,6 +410,7 @@ class Parser {
                                          CopyOnWriteVector<LightDesc>* csg_lights);
   // clipped_by { objects } / bounded_by { objects }: the objects go into `into` (null: read and dropped).
   void parse_object_list(TokenRef keyword, ObjectDesc& object, std::vector<ObjectDesc>* into);
+  void check_area_light_flags(const LightDesc& light, const Where& at);
   void parse_light_modifiers(LightDesc& light);
   void parse_looks_like(TokenRef keyword, LightDesc& light);
   void parse_projected_through(LightDesc& light);

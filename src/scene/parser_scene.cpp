@@ -700,10 +700,35 @@ void Parser::parse_object_modifiers(ObjectDesc& object, int* skipped_children) {
   }
 }
 
+// What POV-Ray 3.7 checks of `circular` and `orient` at a light's closing brace, `at`
+// (measured with its parser: the warnings and the error come at that brace, the axes'
+// lengths compared exactly, after the light's transformations). `orient` makes the light
+// circular (the builder does that), so an orient-made circle with one sample along an axis
+// is only warned about, where a written `circular` with one sample along its second axis is
+// POV-Ray's error (one along the first alone is accepted).
+void Parser::check_area_light_flags(const LightDesc& light, const Where& at) {
+  if (!light.area) return;
+  const AreaLightDesc& a = *light.area;
+  if (a.orient) {
+    if (!a.circular) warn(at, "orient can only be used with circular area lights; this area light is now circular");
+    if (length(a.axis1) != length(a.axis2))
+      warn(at, "with orient the two axes of the area light must be of equal length; only the length of the first "
+               "axis is used");
+    if (a.size1 != a.size2) warn(at, "with orient the two sample counts of the area light should be equal");
+  }
+  if (a.circular && a.size2 <= 1) error(at, "a circular area light must have more than 1 point along its second axis (POV-Ray 3.7: "
+             "\"Circular area light must have more than 1 point per axis\")");
+  if (a.orient && !a.circular && (a.size1 <= 1 || a.size2 <= 1))
+    warn(at, "circular area lights must have more than one sample along each axis");
+}
+
 void Parser::parse_light_modifiers(LightDesc& light) {
   while (true) {
     const TokenRef t = next();
-    if (t->is_symbol("}")) return;
+    if (t->is_symbol("}")) {
+      check_area_light_flags(light, t.where());
+      return;
+    }
     if (t->kind != TokenKind::identifier) error_expected("a light_source modifier or '}'", t);
     const std::string_view w = t->text;
     if (auto tr = parse_transform_item(t)) {
@@ -746,6 +771,7 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       area.size1 = static_cast<int>(std::min(n1, 64.0));
       area.size2 = static_cast<int>(std::min(n2, 64.0));
       if (n1 > 64 || n2 > 64) warn(at, "area_light sample counts above 64 are reduced to 64");
+      area.written = true;
       light.area = area;
     } else if (w == "adaptive" || w == "jitter" || w == "circular" || w == "orient") {
       AreaLightDesc area = light.area.value_or(AreaLightDesc{});
@@ -753,6 +779,8 @@ void Parser::parse_light_modifiers(LightDesc& light) {
       if (w == "jitter") area.jitter = true;
       if (w == "circular") area.circular = true;
       if (w == "orient") area.orient = true;
+      if ((w == "circular" || w == "orient") && !area.written)
+        warn(t.where(), fmt::format("{} only affects area_light (POV-Ray 3.7 warns so; write it after area_light)", w));
       light.area = area;
     } else if (w == "area_illumination") {
       // [Bool]: alone, on (as media_interaction).

@@ -115,6 +115,30 @@ TEST(ParserScene, ADeclaredObjectNamedAloneIsDrawn) {
   EXPECT_TRUE(contains(format_error(e), "test.pov:2:1: error: a float identifier cannot stand alone")) << format_error(e);
 }
 
+// POV-Ray 3.7's checks of circular and orient, at the light's closing brace (its parser's
+// warnings and error, measured): orient makes the light circular, wants equal axes (after
+// the transformations) and equal counts; a written circular needs 2 points along axis 2.
+TEST(ParserScene, OrientAndCircularAreCheckedAsPovRayChecksThem) {
+  const auto light = [](const std::string& items) {
+    return "light_source { <0, 5, 0>, 1 " + items + "\n}\nplane { y, 0 }\n";
+  };
+  EXPECT_TRUE(parse(light("area_light 2*x, 2*z, 3, 3 circular orient")).warnings.empty());
+  const auto made_circular = parse(light("area_light 2*x, 2*z, 1, 3 orient"));
+  EXPECT_EQ(warnings_with(made_circular, "test.pov:2:1: warning: orient can only be used with circular"), 1u);
+  EXPECT_EQ(warnings_with(made_circular, "two sample counts of the area light should be equal"), 1u);
+  EXPECT_EQ(warnings_with(made_circular, "more than one sample along each axis"), 1u);
+  EXPECT_EQ(warnings_with(parse(light("area_light 2*x, 2*z, 3, 3 circular orient scale <1, 1, 2>")),
+                          "two axes of the area light must be of equal length"),
+            1u);
+  EXPECT_EQ(warnings_with(parse(light("orient area_light 2*x, 2*z, 3, 3 circular")),
+                          "test.pov:1:29: warning: orient only affects area_light"),
+            1u);
+  EXPECT_TRUE(parse(light("area_light 2*x, 2*z, 1, 3 circular")).warnings.empty());
+  const InputError e = parse_error(light("area_light 2*x, 2*z, 3, 1 circular"));
+  EXPECT_TRUE(contains(format_error(e), "test.pov:2:1: error: a circular area light must have more than 1 point"))
+      << format_error(e);
+}
+
 TEST(ParserExpressions, Functions) {
   EXPECT_NEAR(eval("sin(pi/2) + cos(0) + tan(0)"), 2, 1e-12);
   EXPECT_NEAR(eval("asin(1) + acos(1) + atan(0)"), M_PI / 2, 1e-12);
@@ -1003,7 +1027,7 @@ TEST(ParserScene, ReflectionInteriorMaterialAndLights) {
     light_source { <0, 10, 0> color rgb 1 spotlight point_at <0, 0, 1> radius 10 falloff 20 tightness 3
                    fade_distance 5 fade_power 2 translate x }
     light_source { <0, 10, 0> color rgb 1 parallel point_at 0
-                   area_light <2, 0, 0>, <0, 0, 2>, 5, 3 adaptive 1 jitter circular orient })");
+                   area_light <2, 0, 0>, <0, 0, 2>, 5, 5 adaptive 1 jitter circular orient })");
   ASSERT_EQ(scene.objects.size(), 4u);
   const Finish& plain = scene.objects[0].texture->finish;
   EXPECT_EQ(plain.reflection_min, Color(0.4));
@@ -1037,7 +1061,7 @@ TEST(ParserScene, ReflectionInteriorMaterialAndLights) {
   EXPECT_EQ(area.kind, LightKind::parallel);
   ASSERT_TRUE(area.area);
   EXPECT_EQ(area.area->size1, 5);
-  EXPECT_EQ(area.area->size2, 3);
+  EXPECT_EQ(area.area->size2, 5);
   EXPECT_EQ(area.area->adaptive, 1);
   EXPECT_TRUE(area.area->jitter && area.area->circular && area.area->orient);
   EXPECT_TRUE(scene.warnings.empty()) << scene.warnings[0];

@@ -332,6 +332,7 @@ struct AreaLightDesc {
   bool jitter = false;
   bool circular = false;
   bool orient = false;
+  bool written = false;  // area_light itself was written, not only these flags
 };
 
 struct LightDesc {

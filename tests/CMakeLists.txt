@@ -58,6 +58,10 @@ image_test(soft_shadows 240 180 30 0.05)
 # (25.8 dB), or the pair no longer shows what the flag does.
 image_test(area_illumination 240 180 50 0.001)
 image_test(area_illumination_off 240 180 50 0.001)
+# Parallel and cylinder area lights, whose lightlets are parallel lights along their own lines
+# from point_at: their shadows (63.8 dB) and area_illumination (72.8 dB).
+image_test(parallel_area_light 240 180 50 0.001)
+image_test(parallel_area_illumination 240 180 55 0.001)
 add_test(NAME image.area_illumination_differs
   COMMAND ${IMGDIFF_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/reference/area_illumination.png
           ${CMAKE_CURRENT_SOURCE_DIR}/reference/area_illumination_off.png --min-psnr 35 --max-visible-share 0.05)

@@ -693,6 +693,31 @@ class Tracer {
     return a1 * su + a2 * sv;
   }
 
+  // The way from p to the lightlet at `offset` from an area light's centre, and how far the
+  // shadow ray runs. For a point light or spotlight, straight to the lightlet. A parallel or
+  // cylinder light's lightlet is a parallel light of its own, whose rays run along the line
+  // from point_at to the lightlet, so its shadow ray ends on the plane through the lightlet
+  // across that line (POV-Ray 3.7's rule, measured: balls off the axis of slanted 6×6
+  // parallel and 4×4 cylinder lights, 63.8 and 96.3 dB; with the lightlet taken as a point,
+  // as solidray did, the penumbras slid away from the axis, 45.2 and 57.1 dB, and 29.4 dB
+  // seen from above under a vertical light). A point beyond that plane (distance ≤ 0) is
+  // lit along the same line, unshadowed, as by the light's centre.
+  struct LightletWay {
+    Vec3 end;        // where the shadow ray ends
+    Vec3 direction;  // unit, towards the light
+    double distance;
+  };
+  static LightletWay lightlet_way(const Light& light, const Vec3& offset, const Vec3& p) {
+    const Vec3 lightlet = light.position + offset;
+    if (light.kind != LightKind::parallel && light.kind != LightKind::cylinder) {
+      const double d = length(lightlet - p);
+      return {lightlet, (lightlet - p) / d, d};
+    }
+    const Vec3 along = normalize(lightlet - light.point_at);
+    const double d = dot(lightlet - p, along);
+    return {p + along * d, along, d};
+  }
+
   // The share of an area light that reaches `from`: POV-Ray's adaptive grid of lightlets.
   // Out of line: inlined into shade_with it costs every point light's shading (measured,
   // golf ball +1.8 % instructions once projected_through made the compiler inline it).
@@ -700,8 +725,9 @@ class Tracer {
     Vec3 a1, a2;
     area_axes(light, p, a1, a2);
     return area_light_mean(light.size1, light.size2, light.adaptive, [&](int u, int v) {
-      const Vec3 lightlet = light.position + lightlet_offset(light, index, a1, a2, u, v, p);
-      return shadow_filter(from, lightlet, length(lightlet - p), index, level);
+      const LightletWay way = lightlet_way(light, lightlet_offset(light, index, a1, a2, u, v, p), p);
+      if (!(way.distance > 0)) return Color(1.0);  // a parallel light's, beyond its plane
+      return shadow_filter(from, way.end, way.distance, index, level);
     });
   }
 
@@ -1213,8 +1239,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       // whatever `adaptive` sampled, of what a light of colour/count there adds — its own
       // cosine, highlights, spotlight cone and fade. A lightlet behind the surface adds
       // nothing, also where the centre faces it, and the others light the point where the
-      // centre is behind it. Parallel and cylinder lights' lightlets sit around the shadow
-      // ray's end on the plane through the light, and their beam is the centre's.
+      // centre is behind it. Parallel and cylinder lights' lightlets are parallel lights
+      // of their own (lightlet_way), and their beam is the centre's.
       // Radiosity's gathering rays still see a point at the centre (below).
       double centre_n_dot_l = dot(n, l);
       bool backlit, through, top_lit;
@@ -1238,9 +1264,9 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       area_axes(light, p, a1, a2);
       for (int v = 0; v < light.size2; ++v) {
         for (int u = 0; u < light.size1; ++u) {
-          const Vec3 to_lightlet = target + lightlet_offset(light, i, a1, a2, u, v, p) - p;
-          const double lightlet_distance = length(to_lightlet);
-          const Vec3 li = to_lightlet / lightlet_distance;
+          const LightletWay way = lightlet_way(light, lightlet_offset(light, i, a1, a2, u, v, p), p);
+          const Vec3& li = way.direction;
+          const double lightlet_distance = way.distance;
           double n_dot_li = dot(n, li);
           if (!faces(li, n_dot_li, backlit, through, top_lit)) continue;
           Color lightlet = intensity;

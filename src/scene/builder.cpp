@@ -604,6 +604,7 @@ Light build_light(const LightDesc& l) {
     if (length_squared(l.point_at - l.position) == 0)
       throw InputError(l.loc, "light point_at is the same point as its position");
     light.axis = normalize(l.point_at - l.position);
+    light.point_at = l.point_at;
   }
   light.cos_radius = std::cos(l.radius * degrees);
   light.cos_falloff = std::cos(l.falloff * degrees);

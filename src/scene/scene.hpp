@@ -27,6 +27,7 @@ struct Light {
   bool media_attenuation = false;  // atmospheric media dim its light on the way to surfaces
   LightKind kind = LightKind::point;
   Vec3 axis{0, 0, 1};  // spotlight, parallel, cylinder: unit direction from position to point_at
+  Vec3 point_at{0, 0, 1};
   double cos_radius = std::cos(30.0 * 3.14159265358979323846 / 180);
   double cos_falloff = std::cos(45.0 * 3.14159265358979323846 / 180);
   double tightness = 0;

@@ -62,6 +62,7 @@ image_test(area_illumination_off 240 180 50 0.001)
 # from point_at: their shadows (63.8 dB) and area_illumination (72.8 dB).
 image_test(parallel_area_light 240 180 50 0.001)
 image_test(parallel_area_illumination 240 180 55 0.001)
+image_test(parallel_area_light_orient 240 180 55 0.001)
 add_test(NAME image.area_illumination_differs
   COMMAND ${IMGDIFF_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/reference/area_illumination.png
           ${CMAKE_CURRENT_SOURCE_DIR}/reference/area_illumination_off.png --min-psnr 35 --max-visible-share 0.05)

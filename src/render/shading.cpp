@@ -662,13 +662,16 @@ class Tracer {
     return mix64(h ^ std::bit_cast<std::uint64_t>(ray.direction.z));
   }
 
-  // An area light's axes as seen from p: as written, or with `orient` turned to face p,
-  // both as long as the first (as POV-Ray 3.7 does).
+  // An area light's axes as seen from p: as written, or with `orient` turned to face p —
+  // a parallel or cylinder light's to face along its axis, the way its light comes (measured:
+  // a slanted parallel light's shadows 49.7 → 59.4 dB, as close as without orient, a
+  // cylinder's 60.9 → 63.5) — both as long as the first (as POV-Ray 3.7 does).
   static void area_axes(const Light& light, const Vec3& p, Vec3& a1, Vec3& a2) {
     a1 = light.area_axis1;
     a2 = light.area_axis2;
     if (!light.orient) return;
-    const Vec3 toward = normalize(light.position - p);
+    const bool parallel = light.kind == LightKind::parallel || light.kind == LightKind::cylinder;
+    const Vec3 toward = parallel ? -light.axis : normalize(light.position - p);
     Vec3 side = cross(toward, a2);
     if (length_squared(side) == 0) side = cross(toward, a1);
     if (length_squared(side) > 0) {

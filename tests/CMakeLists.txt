@@ -364,6 +364,9 @@ image_test(polygons 320 240 40 0.005)
 # tests/scenes/make_height_field_png.py; 50.0 dB when added: trace() points and normals agree
 # with POV-Ray's to 3e-8, and what differs is the shading of smooth normals on steep fields).
 image_test(height_field 320 240 45 0.005)
+# Height fields from TIFF files: grey, palette (its indices: 24.1 dB when the colours were
+# read), 8- and 16-bit RGB (57.5 dB when added).
+image_test(height_field_tiff 240 180 50 0.001)
 image_test(isosurfaces 320 240 40 0.005)
 # functions.inc's internal functions in isosurfaces: f_helix1, f_torus2, f_superellipsoid,
 # f_heart, f_spiral, a swept f_witch_of_agnesi_2d (57.6 dB when added; the difference is at

@@ -111,10 +111,12 @@ Image read_gif(const std::filesystem::path& path, bool palette_indices = false);
 
 // Reads the first image of a baseline TIFF file (strips; uncompressed, PackBits or LZW,
 // Predictor 1 or 2; 8 or 16 bits; grey, RGB or 8-bit palette, with or without alpha) into
-// 8- or 16-bit RGB (palette images 16-bit), file_gamma 1 (linear, as POV-Ray takes TIFF).
-// Throws std::runtime_error for what it does not read (tiles, other compressions) and for a
+// 8-bit RGB (16-bit with alpha), file_gamma 1 (linear, as POV-Ray takes TIFF). With
+// palette_indices a palette image gives its indices (in all three channels, 8 bits,
+// `palette` set, alpha dropped): what POV-Ray's height fields read. Throws
+// std::runtime_error for what it does not read (tiles, other compressions) and for a
 // damaged or truncated file.
-Image read_tiff(const std::filesystem::path& path);
+Image read_tiff(const std::filesystem::path& path, bool palette_indices = false);
 struct FloatImage;
 // Reads a Radiance RGBE picture (.hdr, .pic: flat, run-length encoded and old-style RLE
 // scanlines; -Y H +X W, +Y H +X W orientation) as linear floats, channels R, G, B. Throws

@@ -112,7 +112,7 @@ SourceImage read_image_file(const std::filesystem::path& path, ImageFileType typ
       case ImageFileType::pgm: out.image = read_pnm(path); break;
       case ImageFileType::hdr: out.linear = read_hdr(path); break;
       case ImageFileType::exr: out.linear = exr_as_rgba(read_exr(path), name); break;
-      case ImageFileType::tiff: out.image = read_tiff(path); break;
+      case ImageFileType::tiff: out.image = read_tiff(path, palette_indices); break;
       case ImageFileType::iff:
         throw std::runtime_error("cannot read " + name + ": IFF files are not supported (convert the image to PNG)");
       case ImageFileType::sys:

@@ -632,6 +632,14 @@ TEST_F(ImageReaders, TiffPredictorGreyPaletteAndAlpha) {
   EXPECT_EQ(palette.alpha[0], 65535);
   EXPECT_EQ(palette.alpha[1], 0);
   EXPECT_EQ(palette.at(1, 0, 0), 0);
+  // For a height field: the indices, 8-bit, in all three channels, the alpha dropped.
+  const Image indices = read_tiff(write("pal.tif", encode_tiff(p)), true);
+  EXPECT_TRUE(indices.palette);
+  EXPECT_EQ(indices.bits, 8);
+  EXPECT_FALSE(indices.has_alpha());
+  EXPECT_EQ(indices.at(0, 0, 0), 1);
+  EXPECT_EQ(indices.at(0, 0, 2), 1);
+  EXPECT_EQ(indices.at(1, 0, 1), 0);
   // RGBA at alpha 128: 10 → round(1280/255) = 5 → 5/128; 30 → 15/128.
   TiffSpec a;
   a.width = 1;

@@ -180,7 +180,7 @@ void unpack_lzw(const TiffFile& file, std::size_t at, std::size_t size, std::vec
 
 }  // namespace
 
-Image read_tiff(const std::filesystem::path& path) {
+Image read_tiff(const std::filesystem::path& path, bool palette_indices) {
   const std::string name = quoted_file_name(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + name);
@@ -285,8 +285,17 @@ Image read_tiff(const std::filesystem::path& path) {
   image.height = int(height);
   image.file_gamma = 1;  // linear, as POV-Ray takes TIFF files
   image.grey = colours == 1 && !palette;
-  // A palette image is expanded to its colours (palette stays false: no entry's filter or
-  // transmit, and a height field would read the colours, not the indices).
+  if (palette && palette_indices) {
+    // The indices, for a height field (POV-Ray's are 256 · index: measured with trace()).
+    image.palette = true;
+    image.bits = 8;
+    image.samples.resize(std::size_t(width) * height * 3);
+    for (std::size_t p = 0; p < std::size_t(width) * height; ++p)
+      for (unsigned c = 0; c < 3; ++c) image.samples[3 * p + c] = values[p * samples] & 0xff;
+    return image;
+  }
+  // A palette image is otherwise expanded to its colours (palette stays false: no entry has
+  // a filter or transmit of its own).
   std::vector<unsigned> map;  // the palette, 8-bit: all reds, then greens, then blues
   if (palette) {
     const Field* f = find(320);

@@ -136,10 +136,10 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
       type = image_file_type_from_extension(name);
       type_at = at;
     }
-    if (!type || *type == ImageFileType::hdr || *type == ImageFileType::exr || *type == ImageFileType::tiff ||
+    if (!type || *type == ImageFileType::hdr || *type == ImageFileType::exr ||
         *type == ImageFileType::iff || *type == ImageFileType::sys)
       throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, JPEG, GIF, POT, "
-                                             "PGM, PPM and TGA files are; convert the image)",
+                                             "PGM, PPM, TGA and TIFF files are; convert the image)",
                                              type ? "'" + std::string(image_file_type_keyword(*type)) + "'"
                                                   : std::string("file of unknown type"))};
     file_type = *type;

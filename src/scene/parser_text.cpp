@@ -7,7 +7,8 @@
 //  - the whole string is moved left by the first glyph's x_min (its header's), so that the
 //    first character starts at the origin ("AV": V's walls at 0.557 = 0.750 − 0.187 − 0.006);
 //  - it is extruded from z = 0 to z = Thickness;
-//  - its box (min_extent, max_extent) holds each blank character's origin too.
+//  - its box (min_extent, max_extent) holds each glyph's header box (which may reach past
+//    its outline) and each blank character's origin.
 
 #include <fmt/format.h>
 
@@ -167,9 +168,19 @@ TextDesc Parser::parse_text_parameters() {
       glyph.push_back(
           {x + p.x0 * scale, y + p.y0 * scale, x + p.x1 * scale, y + p.y1 * scale, x + p.x2 * scale, y + p.y2 * scale});
     any_outline = any_outline || !glyph.empty();
-    // A glyph without an outline (a space) still marks its place in the text's box, as in
-    // POV-Ray: a point of zero length.
-    if (glyph.empty()) glyph.push_back({x, y, x, y, x, y});
+    if (!glyph.empty()) {
+      // The text's box (min_extent, max_extent) holds each glyph's box from its header, as
+      // POV-Ray's does, also where that reaches past the outline (timrom.ttf's "b": 0.476
+      // wide, its outline 0.472): its corners as two points of zero length.
+      const double x_lo = x + outline.x_min * scale, y_lo = y + outline.y_min * scale;
+      const double x_hi = x + outline.x_max * scale, y_hi = y + outline.y_max * scale;
+      glyph.push_back({x_lo, y_lo, x_lo, y_lo, x_lo, y_lo});
+      glyph.push_back({x_hi, y_hi, x_hi, y_hi, x_hi, y_hi});
+    } else {
+      // A glyph without an outline (a space) still marks its place in the text's box, as in
+      // POV-Ray: a point of zero length.
+      glyph.push_back({x, y, x, y, x, y});
+    }
     d.glyphs.push_back(std::move(glyph));
     pen_x += font.advance_width(g) * scale + offset.x;
     pen_y += offset.y;

@@ -126,5 +126,18 @@ TEST(ParserText, BadFontsAndTextsAreErrorsAtTheStatement) {
   EXPECT_TRUE(contains(huge.what(), "at most 20000")) << huge.what();
 }
 
+// min_extent and max_extent hold each glyph's header box, as POV-Ray's do, also where it
+// reaches past the outline: timrom.ttf's "b" has x_max 472 in its header, 468 in its points
+// (POV-Ray: "b" 0.476 wide, "ab" 0.885; solidray gave 0.472 and 0.881).
+TEST(ParserText, ExtentsHoldTheGlyphsHeaderBoxes) {
+  const auto scene = parse(
+      "#declare B = text { ttf \"timrom.ttf\" \"b\" 1, 0 }\n"
+      "#declare AB = text { ttf \"timrom.ttf\" \"ab\" 1, 0 }\n"
+      "#if (abs(max_extent(B).x - 0.476) > 1e-9 | abs(min_extent(B).x) > 1e-9) #error \"b\" #end\n"
+      "#if (abs(max_extent(AB).x - 0.885) > 1e-9 | abs(max_extent(AB).y - 0.696) > 1e-9) #error \"ab\" #end\n"
+      "#if (abs(min_extent(AB).y + 0.010) > 1e-9) #error \"ab y\" #end\n");
+  EXPECT_TRUE(scene.warnings.empty()) << all_warnings(scene);
+}
+
 }  // namespace
 }  // namespace solidray

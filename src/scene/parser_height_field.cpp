@@ -136,8 +136,8 @@ HeightFieldDesc Parser::parse_height_field_parameters(TokenRef keyword) {
       type = image_file_type_from_extension(name);
       type_at = at;
     }
-    if (!type || *type == ImageFileType::hdr || *type == ImageFileType::exr ||
-        *type == ImageFileType::iff || *type == ImageFileType::sys)
+    if (!type || *type == ImageFileType::hdr || *type == ImageFileType::exr || *type == ImageFileType::iff ||
+        *type == ImageFileType::sys)
       throw NotCompiled{type_at, fmt::format("a height_field from a {} file is not supported yet (PNG, JPEG, GIF, POT, "
                                              "PGM, PPM, TGA and TIFF files are; convert the image)",
                                              type ? "'" + std::string(image_file_type_keyword(*type)) + "'"

@@ -716,8 +716,9 @@ void Parser::check_area_light_flags(const LightDesc& light, const Where& at) {
                "axis is used");
     if (a.size1 != a.size2) warn(at, "with orient the two sample counts of the area light should be equal");
   }
-  if (a.circular && a.size2 <= 1) error(at, "a circular area light must have more than 1 point along its second axis (POV-Ray 3.7: "
-             "\"Circular area light must have more than 1 point per axis\")");
+  if (a.circular && a.size2 <= 1)
+    error(at, "a circular area light must have more than 1 point along its second axis (POV-Ray 3.7: \"Circular "
+              "area light must have more than 1 point per axis\")");
   if (a.orient && !a.circular && (a.size1 <= 1 || a.size2 <= 1))
     warn(at, "circular area lights must have more than one sample along each axis");
 }

@@ -16,7 +16,10 @@ namespace solidray {
 
 namespace {
 
-constexpr double max_array_elements = 1e8;
+// At most 10⁷ elements in one array: each is an optional Value of 64 bytes, so 640 MB, made
+// at the declaration (the fuzzer's `array[28888888][3]`, 1e8 allowed before, asked for 5.5 GB).
+constexpr double max_array_elements = 1e7;
+static_assert(sizeof(std::optional<Value>) <= 64, "update max_array_elements' memory figure");
 constexpr std::size_t kept_element_tokens = 64;
 
 }  // namespace

@@ -136,8 +136,10 @@ TEST(ParserArrays, ErrorsNameThePlace) {
       {"#declare N = 1;\n#declare N[0] = 1;", 2, 10, "'N' is a float, not an array"},
       {"#declare A = array[0];", 1, 20, "an array size must be at least 1"},
       // A size beyond int's range is refused before it is converted (the fuzzer's UBSan find).
-      {"#declare A = array[3e75][3];", 1, 20, "more than 100000000 elements"},
-      {"#declare A = array[20000][20000];", 1, 27, "more than 100000000 elements"},
+      {"#declare A = array[3e75][3];", 1, 20, "more than 10000000 elements"},
+      {"#declare A = array[20000][20000];", 1, 27, "more than 10000000 elements"},
+      // 86.7 million elements (5.5 GB): the fuzzer's out-of-memory find.
+      {"#declare Grid = array[28888888][3]", 1, 23, "more than 10000000 elements"},
       {"#declare A = array[2] { 1, 2 }\nsphere { 0, dimension_size(A, 2) }", 2, 31, "the array has 1 dimension, not 2"},
   };
   for (const auto& c : cases) {

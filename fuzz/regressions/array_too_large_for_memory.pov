@@ -1,0 +1,1 @@
+#declare Grid = array[28888888][3]

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "render/renderer.hpp"
 #include "render/shadow_ray.hpp"
 #include "scene/parser.hpp"
@@ -151,6 +152,9 @@ std::uint64_t replay(const Scene& scene, const std::vector<std::vector<RecordedQ
   return count.load();
 }
 
+// Parses and builds the scene, then times the floor, the replayed queries and the render.
+int measure(const std::string& scene_path, int width, int height, int threads, int runs);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -169,6 +173,19 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "usage: solidray-embree-floor SCENE.pov [-W 800] [-H 600] [--threads 2] [--runs 5]\n");
     return 64;
   }
+  try {
+    return measure(scene_path, width, height, threads, runs);
+  } catch (const InputError& e) {  // a scene that does not parse: the renderer's diagnostic
+    fmt::print(stderr, "{}", format_error(e));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "solidray-embree-floor: error: {}\n", e.what());
+  }
+  return 1;
+}
+
+namespace {
+
+int measure(const std::string& scene_path, int width, int height, int threads, int runs) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   ParseOptions options;
   options.image_width = width;
@@ -206,3 +223,5 @@ int main(int argc, char** argv) {
              scene_path, f, floor_rays, floor_rays / f / 1e6, queries, q, r, render_rays, r / f, r / q);
   return 0;
 }
+
+}  // namespace

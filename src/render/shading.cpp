@@ -161,7 +161,8 @@ class Tracer {
   Tracer(const Scene& scene, RayCounters& counters, ShadowHints* hints = nullptr, IndirectLighting radiosity = {})
       : scene_(scene), counters_(counters), hints_(hints), radiosity_(radiosity.pass),
         new_samples_(radiosity.new_samples), photons_(radiosity.photons),
-        indirect_(radiosity.pass != nullptr || radiosity.photons != nullptr) {}
+        indirect_(radiosity.pass != nullptr || radiosity.photons != nullptr),
+        plain_(scene.plain_lighting && !indirect_) {}
 
   // Alpha output (+UA): from here on every trace also leaves its ray's background share in
   // background_share() (see there). Without it no ray pays more than a test of the flag.
@@ -273,8 +274,12 @@ class Tracer {
   // out-of-line shade_surface_extras(); the others pay one test of a scene flag.
   Color shade_parts(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                     const KnownShadows* known) {
-    if (!scene_.uv_or_part_materials) [[likely]]
-      return shade_with<false>(ray, hit, frame, state, texture_of(hit), known, frame.p);
+    if (!scene_.uv_or_part_materials) [[likely]] {
+      const std::uint32_t m = hit.shape->attributes.material;
+      if (plain_ && m < scene_.plain_materials.size() && scene_.plain_materials[m])
+        return shade_with<false, false, true>(ray, hit, frame, state, scene_.materials[m], known, frame.p);
+      return shade_with<false>(ray, hit, frame, state, scene_.materials[m], known, frame.p);
+    }
     return shade_surface_extras(ray, hit, frame, state, known);
   }
   // The material shown where the ray meets `hit`: m's interior_texture where the ray comes
@@ -370,7 +375,11 @@ class Tracer {
   // unused: the patterns take the hit point).
   // kLayered: the texture's lower layers have finishes of their own (Texture::lower_finishes);
   // the other instantiation, which every other texture takes, compiles their code out.
-  template <bool kUvMapped, bool kLayered = false>
+  // kPlain: a plain material in a plain-lit scene (Scene::plain_lighting; not with radiosity
+  // or photons): the features such a material or scene lacks are compiled out, and a pigment
+  // that filters or transmits here hands the hit to the general instantiation. The same
+  // source and the same operations: the colour is the general path's, bit for bit.
+  template <bool kUvMapped, bool kLayered = false, bool kPlain = false>
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                    const Texture& texture, const KnownShadows* known, const Vec3& uv);
   template <bool kUvMapped>
@@ -771,6 +780,7 @@ class Tracer {
   const PhotonLighting* photons_;  // null: no photons
   bool media_shadow_ = false;      // shadow_filter is asked for a media sample (ScatteredLights)
   bool indirect_;                  // radiosity_ or photons_
+  bool plain_;                     // Scene::plain_lighting, and not indirect_: plain materials shade plainly
   bool alpha_ = false;             // carry_background_shares()
   double share_ = 0;               // background_share()
 };
@@ -992,10 +1002,10 @@ template <bool kUvMapped>
   return sum;
 }
 
-template <bool kUvMapped, bool kLayered>
+template <bool kUvMapped, bool kLayered, bool kPlain>
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                          const Texture& texture, const KnownShadows* known, const Vec3& uv) {
-  if constexpr (!kLayered) {
+  if constexpr (!kLayered && !kPlain) {
     if (!texture.lower_finishes.empty()) [[unlikely]]
       return shade_with<kUvMapped, true>(ray, hit, frame, state, texture, known, uv);
   }
@@ -1007,7 +1017,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const Vec3& map_at = kUvMapped && texture.map_pattern.uv_mapping ? uv : p;
   const Vec3& normal_at = kUvMapped && texture.normal.uv_mapping ? uv : p;
   const Vec3& pigment_at = kUvMapped && texture.pigment.uv_mapping ? uv : p;
-  if (texture.mapped()) {
+  if (!kPlain && texture.mapped()) {
     if (texture.map_pattern.kind == PatternKind::average) [[unlikely]]
       return shade_average<kUvMapped>(ray, hit, frame, state, texture, known, uv);
     // texture_map / list pattern of textures: as POV-Ray, each of the two entries around the
@@ -1046,6 +1056,11 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
                          : 1.0 - (pigment.filter * max_component(pigment.rgb) + pigment.transmit);
   Color surface = pigment.rgb * att;
   Color filtered = pigment.rgb * pigment.filter + Color(pigment.transmit);
+  // The plain path shades opaque points only: then nothing is transmitted (filtered is 0, or
+  // NaN where the colour is, either way below any bailout ≥ 0).
+  if constexpr (kPlain)
+    if (!(pigment.filter == 0 && pigment.transmit == 0))
+      return shade_with<kUvMapped>(ray, hit, frame, state, texture, known, uv);
 
   // A layered texture whose lower layers have finishes of their own (settle_layer_finishes).
   std::optional<LowerLayers> lower_layers;
@@ -1054,11 +1069,12 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   // The ior stack: a ray that is inside this object's interior leaves it, else enters.
   // `beyond`, the stack past the surface, is built only for a transmitted ray (below).
-  const std::uint32_t interior = scene_.material_interior[material];
+  // (The plain path, which neither reflects nor transmits, needs none of it.)
+  const std::uint32_t interior = kPlain ? 0 : scene_.material_interior[material];
   const InteriorStack& inside = state.interiors;
-  const bool leaving = inside.contains(interior);
-  double ior_from, ior_to;
-  iors_across(scene_, inside, interior, leaving, ior_from, ior_to);
+  const bool leaving = !kPlain && inside.contains(interior);
+  double ior_from = 1, ior_to = 1;
+  if constexpr (!kPlain) iors_across(scene_, inside, interior, leaving, ior_from, ior_to);
   // Dispersion: a band of light refracts at its band's iors; white light that crosses into
   // or out of a dispersive interior is split into bands (dispersed_transmission, below).
   // A Fresnel reflection takes the nominal iors also for a band: POV-Ray's renders of a
@@ -1068,13 +1084,13 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   const double nominal_ratio = ior_to / ior_from;
   // Fresnel's ratio: the nominal one, except leaving the innermost of nested interiors
   // (fresnel_ior_ratio: POV-Ray reflects nothing back inside there).
-  const double fresnel_ratio = fresnel_ior_ratio(inside, interior, leaving, ior_from, ior_to);
-  if (scene_.any_dispersion) [[unlikely]]
+  const double fresnel_ratio = kPlain ? 1.0 : fresnel_ior_ratio(inside, interior, leaving, ior_from, ior_to);
+  if (!kPlain && scene_.any_dispersion) [[unlikely]]
     splits = band_iors(state, interior, leaving, ior_from, ior_to);
   const double cos_i = std::min(1.0, -dot(d, n));
 
   // The share of the mirror ray this surface adds at this angle.
-  bool reflects = finish.reflects();
+  bool reflects = !kPlain && finish.reflects();
   for (std::size_t k = 0; k < lower_count; ++k) reflects = reflects || lower_layers->layer[k].finish->reflects();
   Color refl(0.0);
   if (reflects) {
@@ -1093,10 +1109,10 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     result += layer.surface * ((layer.finish->ambient - finish.ambient) * scene_.ambient_light +
                                (layer.finish->emission - finish.emission));
   }
-  if (indirect_) [[unlikely]]  // one test for both on the common path
+  if (!kPlain && indirect_) [[unlikely]]  // one test for both on the common path
     result = indirect_light(result, p, n, geometric_n, surface, finish, shape, state);
   // Subsurface light transport replaces the per-light diffuse term (render/subsurface.hpp).
-  const bool subsurface = scene_.any_subsurface && finish.subsurface && !leaving;
+  const bool subsurface = !kPlain && scene_.any_subsurface && finish.subsurface && !leaving;
   if (subsurface) [[unlikely]]
     result += subsurface_diffusion(scene_, shape, p, geometric_n, surface, finish, nominal_ratio);
   const double front_diffuse = subsurface ? 0.0 : finish.diffuse;
@@ -1156,7 +1172,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       const double u = jitter_offset(p, (std::uint64_t(i) << 8) ^ 0x63ull) + 0.5;
       diffuse = std::max(0.0, diffuse - finish.crand * u);
     }
-    if (finish.irid != 0) [[unlikely]]  // iridescence (render/iridescence.hpp); the film's thickness per light
+    // Iridescence (render/iridescence.hpp), the film's thickness per light.
+    if (!kPlain && finish.irid != 0) [[unlikely]]
       intensity *= irid_factor(finish, irid_thickness_at(finish, p), n_dot_l, cos_i, scene_.irid_wavelength);
     if constexpr (kLayered) {
       // The composite Σ sᵢ lit by the top's finish and normal, corrected per layer to its own
@@ -1219,7 +1236,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
   for (std::size_t i = 0; i < light_count; ++i) {
     const Light& light = scene_.lights[i];
-    if (scene_.any_light_groups && !light.reaches(shape.attributes)) [[unlikely]]
+    if (!kPlain && scene_.any_light_groups && !light.reaches(shape.attributes)) [[unlikely]]
       continue;  // another light_group's light, or a global one the group does not take
     Vec3 l;
     double distance;
@@ -1235,7 +1252,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
       l = to_light / distance;
       target = light.position;
     }
-    if (light.area_illumination && state.radiosity_depth == 0) [[unlikely]] {
+    if (!kPlain && light.area_illumination && state.radiosity_depth == 0) [[unlikely]] {
       // area_illumination: each lightlet lights the point from its own direction and
       // distance (POV-Ray 3.7, measured): the light adds the grid's shadow share (sampled as
       // for any area light) × the mean over all size1·size2 lightlets, equally weighted
@@ -1311,6 +1328,10 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     }
 
     add_light(i, light, l, n_dot_l, intensity, through, top_lit);
+  }
+  if constexpr (kPlain) {  // neither mirror nor transmitted rays (see above)
+    share_ = 0;
+    return result;
   }
 
   // A negative transmit (POV-Ray's "transmit -1" trick) subtracts what lies behind: the

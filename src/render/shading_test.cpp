@@ -954,3 +954,82 @@ TEST(Shading, AverageTextureLightsEachEntryOnItsOwn) {
 
 }  // namespace
 }  // namespace solidray
+
+namespace solidray {
+namespace {
+
+// The plain path (Scene::plain_lighting, Scene::plain_materials) compiles features out of
+// the shading code: it must give the general path's colours bit for bit, also where a plain
+// material's pigment transmits at some points (there it hands over to the general path).
+TEST(Shading, PlainPathGivesTheGeneralPathsColours) {
+  const std::string text = R"(
+    camera { location <0, 4, -9> look_at <0, 0.5, 0> }
+    light_source { <-6, 9, -5> color rgb <1, 0.9, 0.8> }
+    light_source { <2, 8, 3> color rgb 0.3 spotlight point_at <0, 0, 0> radius 15 falloff 25 }
+    light_source { <0, 10, 0> color rgb 0.2 area_light x, z, 3, 3 }
+    light_source { <7, 2, -2> color rgb 0.3 shadowless fade_distance 4 fade_power 2 }
+    light_source { <1, 1, -1> color rgb 0.2 parallel point_at 0 }
+    plane { y, 0 pigment { checker color rgb 0.9 color rgbt <0.2, 0.3, 0.4, 0.5> } normal { bumps 0.8 scale 0.3 } }
+    plane { y, -1 pigment { color rgb <0.3, 0.6, 0.2> } }
+    sphere { <-1.5, 1, 0>, 1 pigment { color rgb <0.9, 0.3, 0.2> }
+             finish { phong 0.6 specular 0.3 roughness 0.05 brilliance 1.5 metallic 0.4 crand 0.1 } }
+    disc { <1.2, 0.8, -0.5>, <1, 1, -1>, 0.9 pigment { color rgb <0.4, 0.5, 0.9> } double_illuminate
+           finish { diffuse 0.5, 0.3 } }
+    sphere { <0, 1, 2>, 0.8 pigment { color rgb 1 } finish { reflection 0.4 } }
+  )";
+  Scene plain = build_scene(parse_scene_text("plain.pov", text, {}));
+  Scene general = build_scene(parse_scene_text("plain.pov", text, {}));
+  ASSERT_TRUE(plain.plain_lighting);
+  general.plain_lighting = false;
+  // The reflecting sphere's material is not plain; the others are.
+  int plain_count = 0;
+  for (const std::uint8_t p : plain.plain_materials) plain_count += p;
+  EXPECT_EQ(plain_count, int(plain.materials.size()) - 1);
+
+  constexpr int width = 64, height = 48;
+  int lit = 0;
+  for (int by = 0; by < height; by += 2)
+    for (int bx = 0; bx < width; bx += 4) {
+      std::array<Ray, EmbreeScene::packet_size> rays;
+      for (int i = 0; i < 8; ++i)
+        rays[i] = plain.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height).value();
+      std::array<std::optional<Hit>, EmbreeScene::packet_size> hits, general_hits;
+      plain.accel->closest_hits(rays, 0.0, hits);
+      general.accel->closest_hits(rays, 0.0, general_hits);
+      std::array<Color, EmbreeScene::packet_size> colours, general_colours;
+      RayCounters plain_counts, general_counts;
+      trace_found_packet(plain, rays, hits, colours, plain_counts, nullptr);
+      trace_found_packet(general, rays, general_hits, general_colours, general_counts, nullptr);
+      for (int i = 0; i < 8; ++i) {
+        EXPECT_EQ(colours[i].r, general_colours[i].r) << "pixel " << bx + i % 4 << ", " << by + i / 4;
+        EXPECT_EQ(colours[i].g, general_colours[i].g);
+        EXPECT_EQ(colours[i].b, general_colours[i].b);
+        RayCounters single;
+        const Color c = trace(plain, rays[i], single);
+        const Color g = trace(general, rays[i], single);
+        EXPECT_EQ(c.r, g.r);
+        EXPECT_EQ(c.g, g.g);
+        EXPECT_EQ(c.b, g.b);
+        lit += hits[i].has_value();
+      }
+      EXPECT_EQ(plain_counts.shadow, general_counts.shadow);
+      EXPECT_EQ(plain_counts.reflected, general_counts.reflected);
+      EXPECT_EQ(plain_counts.transmitted, general_counts.transmitted);
+    }
+  EXPECT_GT(lit, width * height / 2);
+}
+
+// What keeps a scene off the plain path: light groups, area_illumination, a negative bailout.
+TEST(Shading, PlainLightingNeedsPlainLightsAndBailout) {
+  auto plain_lighting = [](const std::string& extra) {
+    const std::string text = "camera { location -5 look_at 0 }\nsphere { 0, 1 pigment { color rgb 1 } }\n" + extra;
+    return build_scene(parse_scene_text("lights.pov", text, {})).plain_lighting;
+  };
+  EXPECT_TRUE(plain_lighting("light_source { <2, 3, -4> color rgb 1 }"));
+  EXPECT_FALSE(plain_lighting("light_group { light_source { <2, 3, -4> color rgb 1 } sphere { 2, 0.5 } }"));
+  EXPECT_FALSE(plain_lighting("light_source { <2, 3, -4> color rgb 1 area_light x, z, 2, 2 area_illumination on }"));
+  EXPECT_FALSE(plain_lighting("global_settings { adc_bailout -1 }\nlight_source { <2, 3, -4> color rgb 1 }"));
+}
+
+}  // namespace
+}  // namespace solidray

@@ -772,6 +772,19 @@ void build_camera_interiors(const SceneDescription& desc, Scene& scene) {
   }
 }
 
+// Which materials and lights the plain shading path can take (Scene::plain_lighting).
+void settle_plain_shading(Scene& scene) {
+  scene.plain_lighting = !scene.any_light_groups && scene.adc_bailout >= 0 &&
+                         std::none_of(scene.lights.begin(), scene.lights.end(),
+                                      [](const Light& l) { return l.area_illumination; });
+  scene.plain_materials.resize(scene.materials.size());
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    const Texture& t = scene.materials[m];
+    scene.plain_materials[m] = t.lower_finishes.empty() && !t.mapped() && !t.finish.reflects() && t.finish.irid == 0 &&
+                               !t.finish.subsurface;
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Shape> build_object_shape(const ObjectDesc& object) {
@@ -889,6 +902,7 @@ Scene build_scene(const SceneDescription& desc) {
   scene.adc_bailout = desc.adc_bailout;
   scene.language_version = desc.language_version;
   scene.encoding = output_encoding(desc, scene.warnings);
+  settle_plain_shading(scene);
 
   std::vector<const Shape*> shapes;
   for (const auto& s : scene.shapes) shapes.push_back(s.get());

@@ -170,6 +170,13 @@ struct Scene {
   // finish has a subsurface block (one test on the shading path of scenes with none).
   SubsurfaceSettings subsurface;
   bool any_subsurface = false;
+  // Plain shading (Tracer::shade_with's kPlain instantiation): plain_lighting, no light in a
+  // light_group or with area_illumination and a bailout of at least 0; plain_materials[m],
+  // material m has a single texture with no layered finishes, no reflection, no
+  // iridescence and no subsurface light. A ray that meets a plain material in a plain-lit
+  // scene (without radiosity or photons) is shaded by code with those features compiled out.
+  bool plain_lighting = false;
+  std::vector<std::uint8_t> plain_materials;
   // The objects photons are shot at: the world bounding sphere of each object with
   // photons { target }, and its spacing multiplier, in the order the builder finishes them
   // (a CSG target after the targets inside it). Each target object has an id, numbered in

@@ -31,6 +31,13 @@ SceneDescription one_sphere(const Finish& finish, const Vec3& light) {
 
 const Ray centre_ray{{0, 0, 0}, {0, 0, 1}};
 
+// The camera rays of the 4×2 packet whose top-left pixel is (bx, by), as a tile sends them.
+std::array<Ray, EmbreeScene::packet_size> packet_rays(const Scene& s, int bx, int by, int width, int height) {
+  std::array<Ray, EmbreeScene::packet_size> rays;
+  for (int i = 0; i < 8; ++i) rays[i] = s.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height).value();
+  return rays;
+}
+
 TEST(Shading, AmbientPlusDiffuseHeadOn) {
   const Scene s = build_scene(one_sphere(Finish{}, {0, 0, 0}));
   RayCounters counters;
@@ -897,9 +904,7 @@ TEST(Shading, CameraPacketsGiveTheSingleRaysColours) {
   int lit_lanes = 0;
   for (int by = 0; by < height; by += 2)
     for (int bx = 0; bx < width; bx += 4) {
-      std::array<Ray, EmbreeScene::packet_size> rays;
-      for (int i = 0; i < 8; ++i)
-        rays[i] = s.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height).value();
+      const std::array<Ray, EmbreeScene::packet_size> rays = packet_rays(s, bx, by, width, height);
       std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
       s.accel->closest_hits(rays, 0.0, hits);
       std::array<Color, EmbreeScene::packet_size> colours;
@@ -990,9 +995,7 @@ TEST(Shading, PlainPathGivesTheGeneralPathsColours) {
   int lit = 0;
   for (int by = 0; by < height; by += 2)
     for (int bx = 0; bx < width; bx += 4) {
-      std::array<Ray, EmbreeScene::packet_size> rays;
-      for (int i = 0; i < 8; ++i)
-        rays[i] = plain.camera.ray_through(bx + i % 4 + 0.5, by + i / 4 + 0.5, width, height).value();
+      const std::array<Ray, EmbreeScene::packet_size> rays = packet_rays(plain, bx, by, width, height);
       std::array<std::optional<Hit>, EmbreeScene::packet_size> hits, general_hits;
       plain.accel->closest_hits(rays, 0.0, hits);
       general.accel->closest_hits(rays, 0.0, general_hits);

@@ -175,6 +175,7 @@ struct Scene {
   // material m has a single texture with no layered finishes, no reflection, no
   // iridescence and no subsurface light. A ray that meets a plain material in a plain-lit
   // scene (without radiosity or photons) is shaded by code with those features compiled out.
+  // Both are set at the end of build_scene; a scene built by hand leaves them off.
   bool plain_lighting = false;
   std::vector<std::uint8_t> plain_materials;
   // The objects photons are shot at: the world bounding sphere of each object with

@@ -180,9 +180,17 @@ BoxRay OperandBvh::box_ray(const Ray& ray) const {
   const double delta = 0x1p-20 * (reach + magnitude_);
   constexpr double largest = std::numeric_limits<float>::max();
   for (int i = 0; i < 3; ++i) {
-    r.lo_origin[i] = static_cast<float>(o[i] + delta);
-    r.hi_origin[i] = static_cast<float>(o[i] - delta);
-    r.inv[i] = static_cast<float>(std::clamp(r.t_scale / ray.direction[i], -largest, largest));
+    const auto lo = static_cast<float>(o[i] + delta), hi = static_cast<float>(o[i] - delta);
+    const auto inv = static_cast<float>(std::clamp(r.t_scale / ray.direction[i], -largest, largest));
+#if defined(__SSE__)
+    r.lo_origin[i] = _mm_set1_ps(lo);
+    r.hi_origin[i] = _mm_set1_ps(hi);
+    r.inv[i] = _mm_set1_ps(inv);
+#else
+    r.lo_origin[i] = lo;
+    r.hi_origin[i] = hi;
+    r.inv[i] = inv;
+#endif
   }
   r.culls = true;
   return r;

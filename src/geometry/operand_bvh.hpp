@@ -41,9 +41,14 @@ double pad_for(const Bounds3& b);
 // b grown by its pad (at least min_pad); infinite sides stay infinite.
 Bounds3 padded(const Bounds3& b, double min_pad = 0);
 
-// A ray prepared for the float box tests of one tree.
+// A ray prepared for the float box tests of one tree. With SSE each value is broadcast to
+// the four lanes of a node once per query, not once per node.
 struct BoxRay {
+#if defined(__SSE__)
+  __m128 lo_origin[3], hi_origin[3], inv[3];
+#else
   float lo_origin[3], hi_origin[3], inv[3];
+#endif
   double t_scale = 1;   // t of the test = t_scale · t of the ray (a power of two)
   bool culls = false;   // false: the ray cannot be tested in float, visit everything
 };
@@ -196,9 +201,8 @@ inline unsigned OperandBvh::Node::hits(const BoxRay& r, float a, float b, float 
 #if defined(__SSE__)
   __m128 t_near = _mm_set1_ps(a), t_far = _mm_set1_ps(b);
   for (int i = 0; i < 3; ++i) {
-    const __m128 inv = _mm_set1_ps(r.inv[i]);
-    const __m128 t_lo = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(lo[i]), _mm_set1_ps(r.lo_origin[i])), inv);
-    const __m128 t_hi = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(hi[i]), _mm_set1_ps(r.hi_origin[i])), inv);
+    const __m128 t_lo = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(lo[i]), r.lo_origin[i]), r.inv[i]);
+    const __m128 t_hi = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(hi[i]), r.hi_origin[i]), r.inv[i]);
     t_near = _mm_max_ps(t_near, _mm_min_ps(t_lo, t_hi));
     t_far = _mm_min_ps(t_far, _mm_max_ps(t_lo, t_hi));
   }

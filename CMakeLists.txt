@@ -46,6 +46,11 @@ find_package(OpenEXR 3 REQUIRED CONFIG)
 
 # Partial aggregate initialisation (`ObjectDesc{SphereDesc{…}}`) is idiomatic here.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+# Nothing here reads errno after a math function (only after file I/O), so sqrt and its kin
+# need not keep errno: sqrt is then one instruction, not one plus a compare and a call for
+# negative arguments. Every value stays the same (the images are identical bit for bit);
+# callgrind counts 1.1–2.1% fewer instructions on the bench scenes (docs/performance.md).
+add_compile_options(-fno-math-errno)
 
 # Sanitizers: a finding stops the program (no recovery), so a test or the fuzzer fails on it.
 if(SOLIDRAY_FUZZ OR SOLIDRAY_SANITIZE)

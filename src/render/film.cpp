@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #if defined(__linux__)
@@ -33,7 +34,7 @@ double decode(double y, const OutputEncoding& encoding) {
 // of the encoding at the code boundary (k − ½)/255 and is moved ulp by ulp until it is exact,
 // so the table gives exactly direct_code's answers without two pow() calls per channel.
 struct EightBitTable {
-  std::array<double, 256> threshold{};  // threshold[k] = b_k; threshold[0] = 0
+  std::array<double, 257> threshold{};  // threshold[k] = b_k; threshold[0] = 0, threshold[256] = ∞
   // bucket[i]: the code of i/buckets, where each lookup starts before stepping up.
   static constexpr int buckets = 4096;
   std::array<std::uint8_t, buckets + 1> bucket{};
@@ -45,6 +46,7 @@ struct EightBitTable {
       while (direct_code(b, encoding, 255) < k) b = std::nextafter(b, 2.0);
       threshold[k] = b;
     }
+    threshold[256] = std::numeric_limits<double>::infinity();  // no code above 255
     int code = 0;
     for (int i = 0; i <= buckets; ++i) {
       const double v = static_cast<double>(i) / buckets;
@@ -57,7 +59,7 @@ struct EightBitTable {
     if (!(v > 0)) return 0;  // also NaN
     if (v >= 1) return 255;
     int c = bucket[static_cast<int>(v * buckets)];
-    while (c < 255 && v >= threshold[c + 1]) ++c;  // rarely more than one step
+    while (v >= threshold[c + 1]) ++c;  // rarely more than one step
     return static_cast<std::uint16_t>(c);
   }
 };

@@ -957,12 +957,6 @@ TEST(Shading, AverageTextureLightsEachEntryOnItsOwn) {
   EXPECT_NEAR(c.b, (1 * 1.0 + 3 * 1.0) / 4, 1e-12);
 }
 
-}  // namespace
-}  // namespace solidray
-
-namespace solidray {
-namespace {
-
 // The plain path (Scene::plain_lighting, Scene::plain_materials) compiles features out of
 // the shading code: it must give the general path's colours bit for bit, also where a plain
 // material's pigment transmits at some points (there it hands over to the general path).

@@ -119,7 +119,6 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
 // The context of a packet occlusion query (occluded_lanes), told from QueryContext by the
 // packet size as PacketContext is.
 struct PacketOcclusionContext {
-  static constexpr unsigned size = EmbreeScene::packet_size;
   RTCIntersectContext rtc;
   const Ray* rays;
   const double* t_min;  // one interval per lane

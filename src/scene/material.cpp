@@ -233,6 +233,11 @@ void settle_layer_finishes(Texture& texture) {
 
 ColorFT Pigment::at(const Vec3& world_point, const Vec3& normal) const {
   if (kind == PatternKind::solid) return colors[0];
+  if (kind == PatternKind::checker && list_pigments.empty()) {  // index(), inline for a checkered floor
+    const Vec3 p = pattern_point(world_point);
+    const std::size_t i = usable_pattern_point(p) ? static_cast<std::size_t>(checker_index(p)) : 0;
+    return colors[std::min(i, colors.size() - 1)];
+  }
   if (kind == PatternKind::layered) return layered_at(list_pigments, world_point, normal);
   if (kind == PatternKind::average) {
     if (pigment_map.empty()) return colors[0];

@@ -26,36 +26,7 @@ constexpr double two_pi = 2 * std::numbers::pi;
 // x − size·⌊x/size⌋: the position inside a period, in [0, size).
 double wrap(double x, double size) { return x - size * std::floor(x / size); }
 
-// Beyond 10¹⁵ units a double has no fractional digits left (and cell indices would overflow
-// the integers they are cast to); turbulence with huge lambda can also produce infinities.
-// Such points get the pattern's value 0 instead of undefined behaviour or NaN.
-bool usable(const Vec3& p) {
-  constexpr double limit = 1e15;
-  return std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit;
-}
-
 }  // namespace
-
-int checker_index(const Vec3& p) {
-  // The small bias keeps points exactly on a cell boundary (a floor at y = 0) on one side
-  // consistently, as POV-Ray does with its 1e-10 epsilon.
-  constexpr double eps = 1e-10;
-  const double x = p.x + eps, y = p.y + eps, z = p.z + eps;
-  // The entry is wrap(⌊x⌋ + ⌊y⌋ + ⌊z⌋, 2) ≥ 1: the parity of the sum of the floors. Below
-  // 2⁵⁰ in magnitude every step of that in doubles is exact (integers, their sum, its half),
-  // so the parity of the same floors taken as integers is the same answer, without the
-  // rounding sequences floor() needs on SSE2.
-  constexpr double exact = 0x1p50;
-  if (std::abs(x) < exact && std::abs(y) < exact && std::abs(z) < exact) {
-    auto floor_int = [](double v) {
-      const auto i = static_cast<std::int64_t>(v);  // toward zero
-      return i - (v < static_cast<double>(i) ? 1 : 0);
-    };
-    return static_cast<int>((floor_int(x) + floor_int(y) + floor_int(z)) & 1);
-  }
-  const double sum = std::floor(x) + std::floor(y) + std::floor(z);
-  return wrap(sum, 2.0) >= 1 ? 1 : 0;
-}
 
 // Hexagons in the x–z plane, infinitely long in y: cells of circumradius 1 with two corners on
 // the x axis, centred on the lattice (1.5·i, (√3/2)·j) with i + j even (the cells are exactly
@@ -102,7 +73,7 @@ int brick_index(const Vec3& q, const Vec3& size, double mortar) {
 }
 
 double raw_pattern_value(const Pattern& pattern, const Vec3& p) {
-  if (!usable(p)) return 0;
+  if (!usable_pattern_point(p)) return 0;
   switch (pattern.kind) {
     case PatternKind::solid:
       return 0;
@@ -251,7 +222,7 @@ double Pattern::value(const Vec3& world_point, const Vec3& normal) const {
 
 int Pattern::index(const Vec3& world_point) const {
   const Vec3 p = pattern_point(world_point);
-  if (!usable(p)) return 0;
+  if (!usable_pattern_point(p)) return 0;
   switch (kind) {
     case PatternKind::checker:
       return checker_index(p);

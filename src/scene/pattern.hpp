@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -171,7 +173,36 @@ struct Pattern {
 // The raw pattern functions at a point of pattern space, before frequency and wave: exposed
 // for tests. The list patterns give their entry index.
 double raw_pattern_value(const Pattern& pattern, const Vec3& p);
-int checker_index(const Vec3& p);
+
+// Beyond 10¹⁵ units a double has no fractional digits left (and cell indices would overflow
+// the integers they are cast to); turbulence with huge lambda can also produce infinities.
+// Such points get the pattern's value 0 instead of undefined behaviour or NaN.
+inline bool usable_pattern_point(const Vec3& p) {
+  constexpr double limit = 1e15;
+  return std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit;
+}
+
+// Inline: a checkered floor's pigment asks it for most pixels (Pigment::at).
+inline int checker_index(const Vec3& p) {
+  // The small bias keeps points exactly on a cell boundary (a floor at y = 0) on one side
+  // consistently, as POV-Ray does with its 1e-10 epsilon.
+  constexpr double eps = 1e-10;
+  const double x = p.x + eps, y = p.y + eps, z = p.z + eps;
+  // The entry is wrap(⌊x⌋ + ⌊y⌋ + ⌊z⌋, 2) ≥ 1: the parity of the sum of the floors. Below
+  // 2⁵⁰ in magnitude every step of that in doubles is exact (integers, their sum, its half),
+  // so the parity of the same floors taken as integers is the same answer, without the
+  // rounding sequences floor() needs on SSE2.
+  constexpr double exact = 0x1p50;
+  if (std::abs(x) < exact && std::abs(y) < exact && std::abs(z) < exact) [[likely]] {
+    auto floor_int = [](double v) {
+      const auto i = static_cast<std::int64_t>(v);  // toward zero
+      return i - (v < static_cast<double>(i) ? 1 : 0);
+    };
+    return static_cast<int>((floor_int(x) + floor_int(y) + floor_int(z)) & 1);
+  }
+  const double sum = std::floor(x) + std::floor(y) + std::floor(z);
+  return sum - 2.0 * std::floor(sum / 2.0) >= 1 ? 1 : 0;  // wrap(sum, 2) ≥ 1
+}
 int hexagon_index(const Vec3& p);
 int brick_index(const Vec3& p, const Vec3& brick_size, double mortar);
 

@@ -162,7 +162,7 @@ class Tracer {
       : scene_(scene), counters_(counters), hints_(hints), radiosity_(radiosity.pass),
         new_samples_(radiosity.new_samples), photons_(radiosity.photons),
         indirect_(radiosity.pass != nullptr || radiosity.photons != nullptr),
-        plain_(scene.plain_lighting && !indirect_) {}
+        plain_(scene.plain_lighting && !indirect_), point_lit_(plain_ && scene.point_lights_only) {}
 
   // Alpha output (+UA): from here on every trace also leaves its ray's background share in
   // background_share() (see there). Without it no ray pays more than a test of the flag.
@@ -276,8 +276,11 @@ class Tracer {
                     const KnownShadows* known) {
     if (!scene_.uv_or_part_materials) [[likely]] {
       const std::uint32_t m = hit.shape->attributes.material;
-      if (plain_ && m < scene_.plain_materials.size() && scene_.plain_materials[m])
+      if (plain_ && m < scene_.plain_materials.size() && scene_.plain_materials[m]) {
+        if (point_lit_ && scene_.plain_materials[m] == Scene::plain_simple)
+          return shade_with<false, false, true, true>(ray, hit, frame, state, scene_.materials[m], known, frame.p);
         return shade_with<false, false, true>(ray, hit, frame, state, scene_.materials[m], known, frame.p);
+      }
       return shade_with<false>(ray, hit, frame, state, scene_.materials[m], known, frame.p);
     }
     return shade_surface_extras(ray, hit, frame, state, known);
@@ -379,7 +382,10 @@ class Tracer {
   // or photons): the features such a material or scene lacks are compiled out, and a pigment
   // that filters or transmits here hands the hit to the general instantiation. The same
   // source and the same operations: the colour is the general path's, bit for bit.
-  template <bool kUvMapped, bool kLayered = false, bool kPlain = false>
+  // kSimple (with kPlain): also the finish is simple and every light a point light
+  // (Scene::plain_simple, Scene::point_lights_only), so the other kinds of light, fading,
+  // area grids, crand, metallic and brilliance are compiled out as well.
+  template <bool kUvMapped, bool kLayered = false, bool kPlain = false, bool kSimple = false>
   Color shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                    const Texture& texture, const KnownShadows* known, const Vec3& uv);
   template <bool kUvMapped>
@@ -781,6 +787,7 @@ class Tracer {
   bool media_shadow_ = false;      // shadow_filter is asked for a media sample (ScatteredLights)
   bool indirect_;                  // radiosity_ or photons_
   bool plain_;                     // Scene::plain_lighting, and not indirect_: plain materials shade plainly
+  bool point_lit_;                 // plain_ and Scene::point_lights_only: simple finishes shade kSimple
   bool alpha_ = false;             // carry_background_shares()
   double share_ = 0;               // background_share()
 };
@@ -1002,7 +1009,7 @@ template <bool kUvMapped>
   return sum;
 }
 
-template <bool kUvMapped, bool kLayered, bool kPlain>
+template <bool kUvMapped, bool kLayered, bool kPlain, bool kSimple>
 Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, const RayState& state,
                          const Texture& texture, const KnownShadows* known, const Vec3& uv) {
   if constexpr (!kLayered && !kPlain) {
@@ -1165,8 +1172,8 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
   auto add_light = [&](std::size_t i, const Light& light, const Vec3& l, double n_dot_l, Color intensity,
                        bool through, bool top_lit) __attribute__((always_inline)) {
     double diffuse = (through ? finish.diffuse_back : front_diffuse) *
-                     (finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
-    if (finish.crand > 0) {
+                     (kSimple || finish.brilliance == 1.0 ? n_dot_l : std::pow(n_dot_l, finish.brilliance));
+    if (!kSimple && finish.crand > 0) {
       // crand: grain, the diffuse light of each light darkened by up to crand. POV-Ray draws
       // the amount at random; here it comes from a hash of the point and the light.
       const double u = jitter_offset(p, (std::uint64_t(i) << 8) ^ 0x63ull) + 0.5;
@@ -1203,7 +1210,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
 
     // Highlights are the light's colour, tinted towards the pigment by `metallic`.
     const Color highlight =
-        finish.metallic > 0 ? intensity * metallic_tint(finish.metallic, n_dot_l, pigment.rgb) : intensity;
+        !kSimple && finish.metallic > 0 ? intensity * metallic_tint(finish.metallic, n_dot_l, pigment.rgb) : intensity;
     if (finish.phong > 0 && (!kLayered || top_lit)) {
       const double r_dot_l = dot(reflected, l);
       if (r_dot_l > 0) result += finish.phong * highlight_power(r_dot_l, finish.phong_size) * highlight;
@@ -1241,7 +1248,7 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     Vec3 l;
     double distance;
     Vec3 target;  // where the shadow ray ends
-    if (light.kind == LightKind::parallel || light.kind == LightKind::cylinder) {
+    if (!kSimple && (light.kind == LightKind::parallel || light.kind == LightKind::cylinder)) {
       // Parallel rays along the axis; the shadow ray ends on the plane through the light.
       l = -light.axis;
       distance = dot(light.position - p, l);
@@ -1302,24 +1309,24 @@ Color Tracer::shade_with(const Ray& ray, const Hit& hit, const HitFrame& frame, 
     if (!faces(l, n_dot_l, backlit, through, top_lit)) continue;
 
     Color intensity = light.color;
-    if (light.kind == LightKind::spotlight) {
+    if (!kSimple && light.kind == LightKind::spotlight) {
       const double k = spotlight_factor(light, -l);
       if (!(k > 0)) continue;
       intensity *= k;
-    } else if (light.kind == LightKind::cylinder) {
+    } else if (!kSimple && light.kind == LightKind::cylinder) {
       const Vec3 from_light = p - light.position;
       const double along = dot(from_light, light.axis);
       const double k = cylinder_factor(light, along, length(from_light - light.axis * along));
       if (!(k > 0)) continue;
       intensity *= k;
     }
-    if (light.fade_power > 0) intensity *= light_fade(light, distance);
-    if ((!light.shadowless || light.projected_through) &&
-        !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0)) {
+    if (!kSimple && light.fade_power > 0) intensity *= light_fade(light, distance);
+    if ((!light.shadowless || (!kSimple && light.projected_through)) &&
+        (kSimple || !((light.kind == LightKind::parallel || light.kind == LightKind::cylinder) && distance <= 0))) {
       const Vec3 from = backlit ? offset_from_surface(p, l) : shadow_origin(frame, l);
       // Radiosity's gathering rays see an area light as a point light at its centre, as
       // POV-Ray's do (its shadow-ray counts show one test per light there, not the grid's).
-      const Color passed = light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)
+      const Color passed = !kSimple && light.is_area() && state.radiosity_depth == 0 ? area_shadow(light, i, state.level, p, from)
                            : known && i < KnownShadows::lights && (known->traced >> i & 1u)
                                ? known_shadow_filter(*known, from, target, distance, i)
                                : shadow_filter(from, target, distance, i, state.level);

@@ -957,34 +957,11 @@ TEST(Shading, AverageTextureLightsEachEntryOnItsOwn) {
   EXPECT_NEAR(c.b, (1 * 1.0 + 3 * 1.0) / 4, 1e-12);
 }
 
-// The plain path (Scene::plain_lighting, Scene::plain_materials) compiles features out of
-// the shading code: it must give the general path's colours bit for bit, also where a plain
-// material's pigment transmits at some points (there it hands over to the general path).
-TEST(Shading, PlainPathGivesTheGeneralPathsColours) {
-  const std::string text = R"(
-    camera { location <0, 4, -9> look_at <0, 0.5, 0> }
-    light_source { <-6, 9, -5> color rgb <1, 0.9, 0.8> }
-    light_source { <2, 8, 3> color rgb 0.3 spotlight point_at <0, 0, 0> radius 15 falloff 25 }
-    light_source { <0, 10, 0> color rgb 0.2 area_light x, z, 3, 3 }
-    light_source { <7, 2, -2> color rgb 0.3 shadowless fade_distance 4 fade_power 2 }
-    light_source { <1, 1, -1> color rgb 0.2 parallel point_at 0 }
-    plane { y, 0 pigment { checker color rgb 0.9 color rgbt <0.2, 0.3, 0.4, 0.5> } normal { bumps 0.8 scale 0.3 } }
-    plane { y, -1 pigment { color rgb <0.3, 0.6, 0.2> } }
-    sphere { <-1.5, 1, 0>, 1 pigment { color rgb <0.9, 0.3, 0.2> }
-             finish { phong 0.6 specular 0.3 roughness 0.05 brilliance 1.5 metallic 0.4 crand 0.1 } }
-    disc { <1.2, 0.8, -0.5>, <1, 1, -1>, 0.9 pigment { color rgb <0.4, 0.5, 0.9> } double_illuminate
-           finish { diffuse 0.5, 0.3 } }
-    sphere { <0, 1, 2>, 0.8 pigment { color rgb 1 } finish { reflection 0.4 } }
-  )";
-  Scene plain = build_scene(parse_scene_text("plain.pov", text, {}));
-  Scene general = build_scene(parse_scene_text("plain.pov", text, {}));
-  ASSERT_TRUE(plain.plain_lighting);
+// Renders a 64×48 frame of `plain` packet by packet and ray by ray, and of the same scene
+// with plain_lighting off (the general path), expecting the same colours bit for bit and the
+// same ray counts; returns how many rays hit something.
+int expect_plain_matches_general(const Scene& plain, Scene& general) {
   general.plain_lighting = false;
-  // The reflecting sphere's material is not plain; the others are.
-  int plain_count = 0;
-  for (const std::uint8_t p : plain.plain_materials) plain_count += p;
-  EXPECT_EQ(plain_count, int(plain.materials.size()) - 1);
-
   constexpr int width = 64, height = 48;
   int lit = 0;
   for (int by = 0; by < height; by += 2)
@@ -1013,7 +990,87 @@ TEST(Shading, PlainPathGivesTheGeneralPathsColours) {
       EXPECT_EQ(plain_counts.reflected, general_counts.reflected);
       EXPECT_EQ(plain_counts.transmitted, general_counts.transmitted);
     }
-  EXPECT_GT(lit, width * height / 2);
+  return lit;
+}
+
+// The plain path (Scene::plain_lighting, Scene::plain_materials) compiles features out of
+// the shading code: it must give the general path's colours bit for bit, also where a plain
+// material's pigment transmits at some points (there it hands over to the general path).
+TEST(Shading, PlainPathGivesTheGeneralPathsColours) {
+  const std::string text = R"(
+    camera { location <0, 4, -9> look_at <0, 0.5, 0> }
+    light_source { <-6, 9, -5> color rgb <1, 0.9, 0.8> }
+    light_source { <2, 8, 3> color rgb 0.3 spotlight point_at <0, 0, 0> radius 15 falloff 25 }
+    light_source { <0, 10, 0> color rgb 0.2 area_light x, z, 3, 3 }
+    light_source { <7, 2, -2> color rgb 0.3 shadowless fade_distance 4 fade_power 2 }
+    light_source { <1, 1, -1> color rgb 0.2 parallel point_at 0 }
+    plane { y, 0 pigment { checker color rgb 0.9 color rgbt <0.2, 0.3, 0.4, 0.5> } normal { bumps 0.8 scale 0.3 } }
+    plane { y, -1 pigment { color rgb <0.3, 0.6, 0.2> } }
+    sphere { <-1.5, 1, 0>, 1 pigment { color rgb <0.9, 0.3, 0.2> }
+             finish { phong 0.6 specular 0.3 roughness 0.05 brilliance 1.5 metallic 0.4 crand 0.1 } }
+    disc { <1.2, 0.8, -0.5>, <1, 1, -1>, 0.9 pigment { color rgb <0.4, 0.5, 0.9> } double_illuminate
+           finish { diffuse 0.5, 0.3 } }
+    sphere { <0, 1, 2>, 0.8 pigment { color rgb 1 } finish { reflection 0.4 } }
+  )";
+  const Scene plain = build_scene(parse_scene_text("plain.pov", text, {}));
+  Scene general = build_scene(parse_scene_text("plain.pov", text, {}));
+  ASSERT_TRUE(plain.plain_lighting);
+  EXPECT_FALSE(plain.point_lights_only);
+  // The reflecting sphere's material is not plain; the others are.
+  int plain_count = 0;
+  for (const std::uint8_t p : plain.plain_materials) plain_count += p != 0;
+  EXPECT_EQ(plain_count, int(plain.materials.size()) - 1);
+  EXPECT_GT(expect_plain_matches_general(plain, general), 64 * 48 / 2);
+}
+
+// Under point lights alone, plain materials with a simple finish take the kSimple
+// instantiation (no light kinds, fading, area grids, crand, metallic or brilliance), the
+// others the plain one: both give the general path's colours bit for bit — with highlights,
+// a shadowless light, light from behind (double_illuminate, diffuse's back amount), a
+// perturbed normal and a pigment that transmits at some points.
+TEST(Shading, SimplePathGivesTheGeneralPathsColours) {
+  const std::string text = R"(
+    camera { location <0, 4, -9> look_at <0, 0.5, 0> }
+    light_source { <-6, 9, -5> color rgb <1, 0.9, 0.8> }
+    light_source { <2, 8, 3> color rgb 0.4 }
+    light_source { <7, 2, -2> color rgb 0.3 shadowless }
+    plane { y, 0 pigment { checker color rgb 0.9 color rgbt <0.2, 0.3, 0.4, 0.5> } normal { bumps 0.8 scale 0.3 } }
+    plane { y, -1 pigment { color rgb <0.3, 0.6, 0.2> } }
+    sphere { <-1.5, 1, 0>, 1 pigment { color rgb <0.9, 0.3, 0.2> } finish { phong 0.6 specular 0.3 roughness 0.05 } }
+    sphere { <1.6, 0.7, 1>, 0.7 pigment { color rgb <0.8, 0.7, 0.2> } finish { brilliance 1.5 metallic 0.4 } }
+    disc { <1.2, 0.8, -0.5>, <1, 1, -1>, 0.9 pigment { color rgb <0.4, 0.5, 0.9> } double_illuminate
+           finish { diffuse 0.5, 0.3 } }
+    disc { <-0.5, 1.5, -2>, <-1, 0.2, -1>, 0.6 pigment { color rgb <0.9, 0.5, 0.4> } finish { diffuse 0.6, 0.4 } }
+  )";
+  const Scene plain = build_scene(parse_scene_text("simple.pov", text, {}));
+  Scene general = build_scene(parse_scene_text("simple.pov", text, {}));
+  ASSERT_TRUE(plain.plain_lighting);
+  ASSERT_TRUE(plain.point_lights_only);
+  int simple = 0, plain_only = 0;
+  for (const std::uint8_t p : plain.plain_materials) {
+    simple += p == Scene::plain_simple;
+    plain_only += p == Scene::plain;
+  }
+  EXPECT_EQ(plain_only, 1);  // the brilliant metallic sphere
+  EXPECT_EQ(simple, int(plain.materials.size()) - 1);
+  EXPECT_GT(expect_plain_matches_general(plain, general), 64 * 48 / 2);
+}
+
+// Which lights keep a scene's simple finishes off the kSimple path.
+TEST(Shading, PointLightsOnlyMeansPlainPointLights) {
+  auto point_lights_only = [](const std::string& extra) {
+    const std::string text = "camera { location -5 look_at 0 }\nsphere { 0, 1 pigment { color rgb 1 } }\n" + extra;
+    return build_scene(parse_scene_text("lights.pov", text, {})).point_lights_only;
+  };
+  EXPECT_TRUE(point_lights_only("light_source { <2, 3, -4> color rgb 1 }"));
+  EXPECT_TRUE(point_lights_only("light_source { <2, 3, -4> color rgb 1 shadowless }"));
+  EXPECT_FALSE(point_lights_only("light_source { <2, 3, -4> color rgb 1 spotlight point_at 0 }"));
+  EXPECT_FALSE(point_lights_only("light_source { <2, 3, -4> color rgb 1 cylinder point_at 0 }"));
+  EXPECT_FALSE(point_lights_only("light_source { <2, 3, -4> color rgb 1 parallel point_at 0 }"));
+  EXPECT_FALSE(point_lights_only("light_source { <2, 3, -4> color rgb 1 fade_distance 2 fade_power 1 }"));
+  EXPECT_FALSE(point_lights_only("light_source { <2, 3, -4> color rgb 1 area_light x, z, 2, 2 }"));
+  EXPECT_FALSE(point_lights_only(
+      "light_source { <2, 3, -4> color rgb 1 projected_through { sphere { <1, 1.5, -2>, 0.5 } } }"));
 }
 
 // What keeps a scene off the plain path: light groups, area_illumination, a negative bailout.

@@ -777,11 +777,16 @@ void settle_plain_shading(Scene& scene) {
   scene.plain_lighting = !scene.any_light_groups && scene.adc_bailout >= 0 &&
                          std::none_of(scene.lights.begin(), scene.lights.end(),
                                       [](const Light& l) { return l.area_illumination; });
+  scene.point_lights_only = std::all_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
+    return l.kind == LightKind::point && !(l.fade_power > 0) && !l.is_area() && !l.projected_through;
+  });
   scene.plain_materials.resize(scene.materials.size());
   for (std::size_t m = 0; m < scene.materials.size(); ++m) {
     const Texture& t = scene.materials[m];
-    scene.plain_materials[m] = t.lower_finishes.empty() && !t.mapped() && !t.finish.reflects() && t.finish.irid == 0 &&
-                               !t.finish.subsurface;
+    const Finish& f = t.finish;
+    const bool plain = t.lower_finishes.empty() && !t.mapped() && !f.reflects() && f.irid == 0 && !f.subsurface;
+    const bool simple = !(f.crand > 0) && !(f.metallic > 0) && f.brilliance == 1.0;
+    scene.plain_materials[m] = plain ? (simple ? Scene::plain_simple : Scene::plain) : 0;
   }
 }
 

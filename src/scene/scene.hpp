@@ -175,9 +175,15 @@ struct Scene {
   // material m has a single texture with no layered finishes, no reflection, no
   // iridescence and no subsurface light. A ray that meets a plain material in a plain-lit
   // scene (without radiosity or photons) is shaded by code with those features compiled out.
-  // Both are set at the end of build_scene; a scene built by hand leaves them off.
+  // plain_materials[m] is plain_simple where the finish also has no crand, no metallic and
+  // brilliance 1; in a scene whose lights are all point lights (point_lights_only: no
+  // spotlight, cylinder or parallel light, no fade, no area grid, no projected_through)
+  // such a material takes the kSimple instantiation, which compiles those out too.
+  // All are set at the end of build_scene; a scene built by hand leaves them off.
+  static constexpr std::uint8_t plain = 1, plain_simple = 2;
   bool plain_lighting = false;
-  std::vector<std::uint8_t> plain_materials;
+  bool point_lights_only = false;
+  std::vector<std::uint8_t> plain_materials;  // 0, plain or plain_simple
   // The objects photons are shot at: the world bounding sphere of each object with
   // photons { target }, and its spacing multiplier, in the order the builder finishes them
   // (a CSG target after the targets inside it). Each target object has an id, numbered in

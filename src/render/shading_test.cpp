@@ -1056,12 +1056,15 @@ TEST(Shading, SimplePathGivesTheGeneralPathsColours) {
   EXPECT_GT(expect_plain_matches_general(plain, general), 64 * 48 / 2);
 }
 
+// A white sphere seen from −5, with `extra` (its lights) added, built.
+Scene sphere_lit_by(const std::string& extra) {
+  const std::string text = "camera { location -5 look_at 0 }\nsphere { 0, 1 pigment { color rgb 1 } }\n" + extra;
+  return build_scene(parse_scene_text("lights.pov", text, {}));
+}
+
 // Which lights keep a scene's simple finishes off the kSimple path.
 TEST(Shading, PointLightsOnlyMeansPlainPointLights) {
-  auto point_lights_only = [](const std::string& extra) {
-    const std::string text = "camera { location -5 look_at 0 }\nsphere { 0, 1 pigment { color rgb 1 } }\n" + extra;
-    return build_scene(parse_scene_text("lights.pov", text, {})).point_lights_only;
-  };
+  auto point_lights_only = [](const std::string& extra) { return sphere_lit_by(extra).point_lights_only; };
   EXPECT_TRUE(point_lights_only("light_source { <2, 3, -4> color rgb 1 }"));
   EXPECT_TRUE(point_lights_only("light_source { <2, 3, -4> color rgb 1 shadowless }"));
   EXPECT_FALSE(point_lights_only("light_source { <2, 3, -4> color rgb 1 spotlight point_at 0 }"));
@@ -1075,10 +1078,7 @@ TEST(Shading, PointLightsOnlyMeansPlainPointLights) {
 
 // What keeps a scene off the plain path: light groups, area_illumination, a negative bailout.
 TEST(Shading, PlainLightingNeedsPlainLightsAndBailout) {
-  auto plain_lighting = [](const std::string& extra) {
-    const std::string text = "camera { location -5 look_at 0 }\nsphere { 0, 1 pigment { color rgb 1 } }\n" + extra;
-    return build_scene(parse_scene_text("lights.pov", text, {})).plain_lighting;
-  };
+  auto plain_lighting = [](const std::string& extra) { return sphere_lit_by(extra).plain_lighting; };
   EXPECT_TRUE(plain_lighting("light_source { <2, 3, -4> color rgb 1 }"));
   EXPECT_FALSE(plain_lighting("light_group { light_source { <2, 3, -4> color rgb 1 } sphere { 2, 0.5 } }"));
   EXPECT_FALSE(plain_lighting("light_source { <2, 3, -4> color rgb 1 area_light x, z, 2, 2 area_illumination on }"));

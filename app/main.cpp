@@ -286,6 +286,11 @@ int render_frame(const CommandLine& cl, const RunSetup& setup, const fs::path& o
     fmt::print(stderr, "solidray: interrupted; no image written\n");
     return exit_interrupted;
   }
+  if (const std::uint64_t lost = scene.accel->untraceable_rays(); lost > 0 && show_warnings)
+    fmt::print(stderr,
+               "solidray: warning: {} ray{} had coordinates beyond ±1.8e18 or not numbers (a degenerate camera, "
+               "such as a zero-length right or up vector, or a huge scale?) and saw no bounded object\n",
+               lost, lost == 1 ? "" : "s");
   // A Ctrl-C from here on only sets the flag: the image being written is complete and good.
   start = std::chrono::steady_clock::now();
   if (png)

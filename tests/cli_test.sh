@@ -234,6 +234,18 @@ grep -q "PPM files have no alpha channel" "$out/stderr" || fail "+UA +FP: no war
 expect_status 1 "+UA +FP --werror" -- "$solidray" "$out/good.pov" -W 32 -H 24 +UA +FP --werror -o "$out/alpha-werror.ppm"
 [ -e "$out/alpha-werror.ppm" ] && fail "+UA +FP --werror: an image was written"
 
+# A degenerate camera (right of zero length with an angle: every camera ray NaN) renders the
+# background with a warning; it used to abort inside Embree (found by the render fuzzer).
+cat >"$out/flat-camera.pov" <<'POV'
+#version 3.7;
+camera { location <0, 0, -4> look_at 0 right 0 angle 50 }
+light_source { <5, 5, -5> color rgb 1 }
+sphere { 0, 1 pigment { color rgb 1 } }
+POV
+expect_status 0 "a camera with right 0" -- "$solidray" "$out/flat-camera.pov" -W 16 -H 12 -o "$out/flat-camera.png"
+grep -q "warning: 192 rays had coordinates beyond" "$out/stderr" || fail "right 0: no warning about the untraceable rays"
+[ -s "$out/flat-camera.png" ] || fail "right 0: no image"
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -258,6 +259,8 @@ struct EmbreeScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   QueryRecorder* recorder = nullptr;  // almost always null: one predictable test per query
+  // Rays float_ray refused (EmbreeScene::untraceable_rays); touched only for such rays.
+  mutable std::atomic<std::uint64_t> untraceable{0};
 
   std::optional<Hit> closest_hit(const Ray& ray, double t_min, double t_max, HitFilter filter,
                                  std::uint32_t seen_by) const;
@@ -290,7 +293,26 @@ struct EmbreeScene::Impl {
     out.mask = 0xFFFFFFFFu;
     out.id = 0;
     out.flags = 0;
+    if (!embree_can_trace(out)) [[unlikely]] {
+      untraceable.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
     return true;
+  }
+
+  // Embree's own test of a ray it is given (RayK::valid(), which Debian's build asserts on
+  // every query, aborting the process): every coordinate of origin and direction within
+  // ±FLT_LARGE = 1.844·10¹⁸, and tnear and tfar numbers. A degenerate camera (`right` of zero
+  // length with an `angle`, `right x*1e300`) or coordinates of 10¹⁸ and more make rays that
+  // fail it; they are taken to miss every bounded shape. Tested a little more strictly, in
+  // one comparison: the magnitudes' sum within FLT_LARGE (a NaN or an infinity anywhere
+  // fails it; so does a ray whose coordinates are each near 10¹⁸, which no scene has). tnear
+  // is never NaN (float_ray's max with 0 returns 0 then); tfar ≥ 0 fails for NaN.
+  static bool embree_can_trace(const RTCRay& r) {
+    constexpr float large = 1.844e18f;
+    const float sum = std::abs(r.org_x) + std::abs(r.org_y) + std::abs(r.org_z) + std::abs(r.dir_x) +
+                      std::abs(r.dir_y) + std::abs(r.dir_z);
+    return sum <= large && r.tfar >= 0.0f;
   }
 };
 
@@ -390,6 +412,7 @@ EmbreeScene::~EmbreeScene() {
 const Bounds3& EmbreeScene::finite_bounds() const { return impl_->finite_bounds; }
 std::size_t EmbreeScene::native_mesh_count() const { return impl_->mesh_scenes.size(); }
 std::size_t EmbreeScene::native_instance_count() const { return impl_->meshes.size(); }
+std::uint64_t EmbreeScene::untraceable_rays() const { return impl_->untraceable.load(std::memory_order_relaxed); }
 
 double EmbreeScene::next_t_min(const Ray& ray, double t) {
   // The root solvers place a hit within a few ulps of the hit point's magnitude; step a

@@ -107,6 +107,11 @@ class EmbreeScene {
   // MeshData, instanced once per object that uses it.
   std::size_t native_mesh_count() const;
   std::size_t native_instance_count() const;
+  // How many queries so far had a ray Embree cannot trace — a coordinate of origin or
+  // direction beyond ±1.8·10¹⁸ in float, or not a number (a degenerate camera, a huge
+  // scale): those rays miss every bounded shape (the unbounded ones are tested in double
+  // as always). 0 for any sensible scene; the program warns when it is not.
+  std::uint64_t untraceable_rays() const;
 
  private:
   struct Impl;

@@ -302,6 +302,43 @@ TEST(EmbreeScene, PacketOcclusionAgreesWithSingleRays) {
   EXPECT_LT(blocked, lanes_tested * 9 / 10);
 }
 
+// Rays Embree cannot take — a coordinate beyond ±1.8·10¹⁸ in float, or NaN — miss every
+// bounded shape and are counted, instead of reaching Embree, whose build asserts on them
+// and aborts (a camera with `right 0` and an `angle` made every camera ray NaN; found by
+// the render fuzzer). Rays beside them in a packet are answered as alone.
+TEST(EmbreeScene, RaysEmbreeCannotTraceMissAndAreCounted) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Sphere ball({0, 0, 5}, 1), other({3, 0, 5}, 1);
+  const EmbreeScene scene({&ball, &other});
+  const Ray good{{0, 0, 0}, {0, 0, 1}};
+  // (Some are refused before the float ray is made, by the scene box's clip, which no NaN
+  // passes; the count is of those that reached the float ray.)
+  const std::array<Ray, 4> bad{Ray{{0, 0, 0}, {0, 0, 1e300}}, Ray{{0, 0, 0}, {nan, 0, 1}},
+                               Ray{{nan, 0, 0}, {0, 0, 1}}, Ray{{0, 0, 0}, {0, 0, 1e39}}};
+  EXPECT_EQ(scene.untraceable_rays(), 0u);
+  for (const Ray& r : bad) {
+    EXPECT_FALSE(scene.closest_hit(r, 0, inf));
+    EXPECT_FALSE(scene.occluded(r, 0, 10));
+  }
+  EXPECT_FALSE(scene.closest_hit(good, 0, nan));  // an interval that is not one
+  const std::uint64_t alone = scene.untraceable_rays();
+  EXPECT_GE(alone, 4u);  // the two directions beyond float's range, for both queries
+
+  std::array<Ray, EmbreeScene::packet_size> rays;
+  for (std::size_t i = 0; i < rays.size(); ++i) rays[i] = i % 2 ? bad[i / 2] : good;
+  std::array<std::optional<Hit>, EmbreeScene::packet_size> hits;
+  scene.closest_hits(rays, 0, hits);
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    ASSERT_EQ(bool(hits[i]), i % 2 == 0) << "lane " << i;
+    if (hits[i]) EXPECT_DOUBLE_EQ(hits[i]->t, 4) << "lane " << i;
+  }
+  std::array<double, EmbreeScene::packet_size> t_min{}, t_max;
+  t_max.fill(10.0);
+  const Shape* hint = nullptr;
+  EXPECT_EQ(scene.occluded_lanes(rays, 0xFFu, t_min, t_max, hint), 0x55u);
+  EXPECT_GE(scene.untraceable_rays(), alone + 4);
+}
+
 TEST(EmbreeScene, PacketsOfAMeshSceneTakeTheSingleRayPath) {
   auto data = bumpy_sphere_mesh(20);
   const Mesh mesh(data, Transform::translate({0, 0, 5}));

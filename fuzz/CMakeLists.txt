@@ -6,11 +6,20 @@ if(SOLIDRAY_BUILD_TESTS)
   add_test(NAME fuzz.regressions_parse_only
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh $<TARGET_FILE:solidray>
             ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+  # The same inputs rendered at 8×6 (what the render fuzzer found is among them).
+  add_test(NAME fuzz.regressions_render
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regressions_test.sh $<TARGET_FILE:solidray>
+            ${CMAKE_CURRENT_SOURCE_DIR}/regressions --render)
 endif()
 
-# The libFuzzer target (clang, ASan + UBSan, coverage): build-fuzz/fuzz/solidray-fuzz-parser.
+# The libFuzzer targets (clang, ASan + UBSan, coverage): build-fuzz/fuzz/solidray-fuzz-parser,
+# and the same over the whole pipeline, rendering each scene that builds at 8×6 on one
+# thread, build-fuzz/fuzz/solidray-fuzz-render (scripts/fuzz --target render).
 if(SOLIDRAY_FUZZ)
   add_executable(solidray-fuzz-parser parser_fuzzer.cpp)
   target_link_libraries(solidray-fuzz-parser PRIVATE solidray_scene)
   target_link_options(solidray-fuzz-parser PRIVATE -fsanitize=fuzzer)
+  add_executable(solidray-fuzz-render render_fuzzer.cpp)
+  target_link_libraries(solidray-fuzz-render PRIVATE solidray_render TBB::tbb)
+  target_link_options(solidray-fuzz-render PRIVATE -fsanitize=fuzzer)
 endif()

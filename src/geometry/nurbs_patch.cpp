@@ -154,6 +154,7 @@ struct NurbsPatch::Best {
   int piece = 0;
   double s = 0, t_param = 0;
   bool found = false;
+  int splits_left = kSplitBudget;
 };
 
 NurbsPatch::NurbsPatch(const NurbsSurface& surface, const Transform& world_from_object, bool inverted)
@@ -417,12 +418,12 @@ void NurbsPatch::solve_piece(int piece, const Homogeneous* c, double s0, double 
       const double side = dot(d, cross(along_s, along_t));
       if (side != 0 && (side > 0) != front) silhouette = true;
     }
-    if (!silhouette || refine == 0) {
+    if (!silhouette || refine == 0 || best.splits_left <= 0) {
       keep_root(s, t);
       if (!silhouette) return;
     }
   }
-  if (refine == 0) {
+  if (refine == 0 || best.splits_left <= 0) {
     // The last level, and Newton from the centre found no root here or one beside a
     // silhouette (it may have gone to the other of two close roots): start from the corners too.
     for (int k = 0; k < 4; ++k) {
@@ -432,6 +433,7 @@ void NurbsPatch::solve_piece(int piece, const Homogeneous* c, double s0, double 
     return;
   }
   Homogeneous quarters[4 * kMaxOrder * kMaxOrder];
+  --best.splits_left;
   split(c, quarters);
   const double half = 0.5 * size;
   for (int k = 0; k < 4; ++k) {
@@ -493,6 +495,8 @@ std::optional<Hit> NurbsPatch::intersect(const Ray& ray, double t_min, double t_
     stack[top++] = static_cast<std::size_t>(node.first);
     stack[top++] = static_cast<std::size_t>(node.first + 1);
   }
+  if (best.splits_left <= 0) [[unlikely]]
+    over_budget_.fetch_add(1, std::memory_order_relaxed);
   if (!best.found) return std::nullopt;
   const double top_value = (1 << coord_bits_) - 1;
   const auto qs = static_cast<std::int32_t>(std::lround(best.s * top_value));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,8 @@ std::string nurbs_problem(const NurbsSurface& s);
 //   3. A ray walks the trees through the boxes it crosses; in each leaf Newton's method solves
 //      the ray written as two planes, n1·S(s, t) = n1·o and n2·S(s, t) = n2·o, from the leaf's
 //      centre, with the rational derivatives S_s = (A_s − S·w_s) / w. A leaf where Newton does
-//      not converge inside it is split further at query time (kRefineLevels more levels).
+//      not converge inside it is split further at query time (kRefineLevels more levels),
+//      at most kSplitBudget times a query (see there).
 // Hit::part holds the piece and its local (s, t), quantised; normal() refines (s, t) to the hit
 // point (Gauss–Newton) and returns ∂S/∂u × ∂S/∂v (the renderer shades the side the ray sees).
 //
@@ -57,6 +59,13 @@ class NurbsPatch final : public TransformedShape {
   static constexpr int kMaxDegree = 7;
   static constexpr int kMaxPieces = 4096;  // Bézier pieces: 12 bits of Hit::part
   static constexpr int kRefineLevels = 5;
+  // The query-time splits one ray may make in all. A ray costs 1.5–1.8 splits on average in
+  // tests/scenes/nurbs_quadrics.pov and scenes/nurbs.pov, at most 369 (a grazing ray, 640×480);
+  // a patch with one control point far out (a typo: 1e12 for 1) has every sub-net's hull
+  // reach it, so every ray used to split every leaf of the pieces it touches to the last level
+  // — 10⁴–10⁵ splits, near a second a ray. Past the budget a leaf is solved as at the last
+  // level (Newton from its centre and corners, no further split).
+  static constexpr int kSplitBudget = 1024;
 
   // Throws InputError (with nurbs_problem's sentence) when the definition is invalid.
   explicit NurbsPatch(const NurbsSurface& surface, const Transform& world_from_object = {}, bool inverted = false);
@@ -68,6 +77,9 @@ class NurbsPatch final : public TransformedShape {
   // range (clamped to it), in object space.
   void evaluate(double u, double v, Vec3& p, Vec3& dp_du, Vec3& dp_dv) const;
   Vec3 point(double u, double v) const;
+  // How many intersect() queries so far used up kSplitBudget (0 for any patch measured but a
+  // broken one; the tests read it).
+  std::uint64_t queries_over_budget() const { return over_budget_.load(std::memory_order_relaxed); }
   double u_min() const { return u_min_; }
   double u_max() const { return u_max_; }
   double v_min() const { return v_min_; }
@@ -124,6 +136,7 @@ class NurbsPatch final : public TransformedShape {
   std::vector<Piece> pieces_;  // a·pieces_v_ + b for the a-th span in u and the b-th in v
   std::vector<TreeNode> tree_;
   double scale_ = 1;  // the control points' extent: the convergence tolerance's unit
+  mutable std::atomic<std::uint64_t> over_budget_{0};  // touched only by queries over budget
 };
 
 }  // namespace solidray

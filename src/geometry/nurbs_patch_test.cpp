@@ -334,5 +334,46 @@ TEST(NurbsPatch, LowestAndHighestDegrees) {
     }
 }
 
+// A torus as a surface of revolution: the rational circle of radius r about (R, 0) in the
+// (ρ, y) plane, swept by the rational circle about the y axis (weights multiplied).
+NurbsSurface torus(double R, double r) {
+  NurbsSurface s;
+  s.u_degree = s.v_degree = 2;
+  s.u_count = s.v_count = 9;
+  s.u_knots = s.v_knots = {0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1};
+  const double h = std::sqrt(0.5);
+  const double unit[9][3] = {{1, 0, 1},   {1, 1, h},  {0, 1, 1},  {-1, 1, h}, {-1, 0, 1},
+                             {-1, -1, h}, {0, -1, 1}, {1, -1, h}, {1, 0, 1}};
+  for (const auto& m : unit)      // v: around the y axis
+    for (const auto& c : unit) {  // u: around the tube
+      const double rho = R + r * c[0], y = r * c[1];
+      s.points.push_back({Vec3(rho * m[0], y, rho * m[1]), c[2] * m[2]});
+    }
+  return s;
+}
+
+// A control point far out (a typo: 1e12 for −0.35, as the render fuzzer wrote into
+// tests/scenes/nurbs_quadrics.pov's torus) makes the hulls of all the sub-nets near it reach
+// it, and every ray through them used to split leaf after leaf to the last level: about 0.9 s
+// a ray (8×6 pixels of that scene took 42 s). The split budget bounds a ray's work. The
+// torus's own rays, grazing ones included, never reach the budget.
+TEST(NurbsPatch, AFarControlPointCostsABoundedNumberOfSplits) {
+  const NurbsSurface good = torus(1.25, 0.35);
+  NurbsSurface broken = good;
+  broken.points[9 * 4 + 6].p.y = 1e12;
+  const NurbsPatch exact(good), spiked(broken);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.8, 1.8);
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Ray ray{{u(rng), 4, u(rng)}, {0.3 * u(rng), -4, 0.3 * u(rng)}};
+    hits += exact.intersect(ray, 0, inf).has_value();
+    (void)spiked.intersect(ray, 0, inf);
+  }
+  EXPECT_GT(hits, 40);
+  EXPECT_EQ(exact.queries_over_budget(), 0u);
+  EXPECT_GT(spiked.queries_over_budget(), 0u);
+}
+
 }  // namespace
 }  // namespace solidray

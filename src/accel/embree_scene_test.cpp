@@ -330,7 +330,9 @@ TEST(EmbreeScene, RaysEmbreeCannotTraceMissAndAreCounted) {
   scene.closest_hits(rays, 0, hits);
   for (std::size_t i = 0; i < rays.size(); ++i) {
     ASSERT_EQ(bool(hits[i]), i % 2 == 0) << "lane " << i;
-    if (hits[i]) EXPECT_DOUBLE_EQ(hits[i]->t, 4) << "lane " << i;
+    if (hits[i]) {
+      EXPECT_DOUBLE_EQ(hits[i]->t, 4) << "lane " << i;
+    }
   }
   std::array<double, EmbreeScene::packet_size> t_min{}, t_max;
   t_max.fill(10.0);

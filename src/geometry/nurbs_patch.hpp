@@ -63,7 +63,7 @@ class NurbsPatch final : public TransformedShape {
   // tests/scenes/nurbs_quadrics.pov and scenes/nurbs.pov, at most 369 (a grazing ray, 640×480);
   // a patch with one control point far out (a typo: 1e12 for 1) has every sub-net's hull
   // reach it, so every ray used to split every leaf of the pieces it touches to the last level
-  // — 10⁴–10⁵ splits, near a second a ray. Past the budget a leaf is solved as at the last
+  // — 10³–10⁵ splits, up to near a second a ray. Past the budget a leaf is solved as at the last
   // level (Newton from its centre and corners, no further split).
   static constexpr int kSplitBudget = 1024;
 

@@ -753,6 +753,18 @@ TEST(ParserExamples, UnsupportedObjectsInCsgCamerasAndDefault) {
   EXPECT_DOUBLE_EQ(scene.lights[0].position.x, 2);
 }
 
+// An unsupported global setting written as a function, `function(a, b) { … }`, is skipped
+// with a warning; its parameter list never closed is an error at the end of the file (it
+// used to loop there forever: found by the render fuzzer).
+TEST(ParserExamples, UnsupportedFunctionSettingsAreSkippedOrAnErrorAtTheEnd) {
+  const auto scene = parse("global_settings { function(x, y) { x + y } assumed_gamma 1 }\nsphere { 0, 1 }");
+  EXPECT_EQ(scene.objects.size(), 1u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  const InputError e = parse_error("global_settings { assumed_gamma 1 function(x, y\n");
+  EXPECT_TRUE(contains(e.what(), "expected ')' to close the function's parameters but found end of file")) << e.what();
+  EXPECT_EQ(e.loc().line, 2u);
+}
+
 // ---- #fopen, #read, #write, #fclose ------------------------------------------------------
 // Each test's scene lies in its own temporary folder, where relative names are written.
 

@@ -457,8 +457,8 @@ void Parser::skip_unsupported(TokenRef keyword, std::string_view where) {
   }
   if (w == "function" && peek()->is_symbol("(")) {
     // function(a, b) { … }: the parameter list, then the body.
-    while (!next()->is_symbol(")")) {
-    }
+    for (TokenRef t = next(); !t->is_symbol(")"); t = next())
+      if (t->kind == TokenKind::end_of_file) error_expected("')' to close the function's parameters", t);
   }
   skip_arguments();
 }

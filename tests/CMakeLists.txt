@@ -376,10 +376,11 @@ image_test(internal_functions 320 240 45 0.005)
 # parameters of POV-Ray's isosurface templates, and a grooved f_helical_torus (56.9 dB when
 # added), kept small for ASan runs.
 image_test(internal_functions_2 160 120 45 0.005)
-# julia_fractals: quaternion sqr/cube, a slice, hypercomplex, a coarse precision: 32.9 dB,
-# 2.5 % of the pixels visibly different (silhouette and self-shadow pixels of the rough
-# surfaces, where POV-Ray's numbers differ from solidray's by ~10⁻⁷).
-image_test(julia_fractals 320 240 31 0.035)
+# julia_fractals: quaternion sqr/cube, a slice, hypercomplex, a coarse precision: 39.0 dB,
+# 1.3 % of the pixels visibly different (silhouette and self-shadow pixels of the rough
+# surfaces, where POV-Ray's numbers differ from solidray's by ~10⁻⁷); 32.9 dB and 2.3 %
+# while rays stepped 1/precision everywhere instead of by POV-Ray's distance estimates.
+image_test(julia_fractals 320 240 37 0.02)
 # pigment { function { … } }, pattern functions (onion, leopard) as a pigment and in an
 # isosurface, a pigment function's components shaping one (64.2 dB when added).
 image_test(function_patterns 320 240 40 0.005)

@@ -57,6 +57,10 @@ class JuliaFractal final : public TransformedShape {
 
   // The orbit test at an object-space point (exposed for tests).
   bool contains(const Vec3& p) const;
+  // contains(p), and how far a ray along the unit object-space direction may step from p
+  // (object-space length): POV-Ray 3.7's estimate for a point outside a quaternion fractal
+  // or a hypercomplex sqr (or cube) one, else 0 (the walk's 1/precision).
+  bool sample(const Vec3& p, const Vec3& direction, double& distance) const;
 
  protected:
   Vec3 object_normal(const Vec3& p, std::int32_t part) const override;
@@ -67,7 +71,9 @@ class JuliaFractal final : public TransformedShape {
   static constexpr std::int32_t surface_part = 0, sphere_part = 1;
 
   Vec4 lift(const Vec3& p) const;  // the slice's 4-D point
-  Vec4 step(const Vec4& h) const;  // f(h) + p
+  // Calls visit(step) with the function object h ↦ f(h) + p of this fractal's kind.
+  template <class Visit>
+  decltype(auto) with_step(Visit&& visit) const;
   // |h(N)|², N = max_iteration steps without escape tests (for the normal).
   double end_norm(const Vec3& p) const;
   // The ray's chord through the bounding sphere; false if none.

@@ -129,6 +129,30 @@ TEST(JuliaFractal, PrecisionIsTheStepAlongTheRay) {
   EXPECT_NEAR(ray.at(JuliaFractal(s).intersect(ray, 0, inf)->t).y, -0.962490089, 1e-7);
 }
 
+TEST(JuliaFractal, OutsideAQuaternionFractalRaysStepByPovRaysDistanceEstimate) {
+  // From a point outside, POV-Ray 3.7 steps by its distance estimate where that is longer
+  // than 1/precision, and so it steps over thin parts a walk in steps of 1/precision finds.
+  // POV-Ray's trace() on these rays; uniform steps hit 0.19 to 0.44 away from each.
+  struct Case {
+    double precision;
+    Ray ray;
+    Vec3 point;
+  };
+  const Case cases[] = {
+      {10, {{-0.958987, -2.676500, 0.957440}, {1.285282, 2.632165, -1.035683}}, {-0.032718507, -0.779568816, 0.211050856}},
+      {10, {{-2.841777, 0.477000, 0.834729}, {2.482478, -0.347544, -0.443447}}, {-0.352355605, 0.128483933, 0.390041696}},
+      {3, {{0.556170, -1.767681, -2.359232}, {-0.184765, 1.477138, 2.074714}}, {0.373800777, -0.309696482, -0.311420021}},
+      {3, {{-2.841777, 0.477000, 0.834729}, {2.482478, -0.347544, -0.443447}}, {-0.35235563, 0.128483936, 0.3900417}},
+  };
+  for (const Case& c : cases) {
+    Settings s = settings(p1, 8);
+    s.precision = c.precision;
+    const auto hit = JuliaFractal(s).intersect(c.ray, 0, inf);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(length(c.ray.at(hit->t) - c.point), 0, 1e-7) << c.point.x;
+  }
+}
+
 TEST(JuliaFractal, SpansInsideAndBounds) {
   const Transform t = Transform::scale({1, 2, 1}).then(Transform::rotate_degrees({135, -30, 0})).then(
       Transform::translate({0.5, -1, 2}));

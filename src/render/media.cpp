@@ -93,6 +93,11 @@ MediaSegment integrate_piece(std::span<const Media* const> media, const Vec3& or
   for (const Media* m : media) scatters |= m->scatters();
   const std::size_t light_count = scatters && lights ? lights->count() : 0;
   const bool photons = scatters && lights && lights->has_photons();
+  // The lights that light nothing on this piece (the first 64 lights are asked).
+  std::uint64_t dark = 0;
+  const Vec3 middle = origin + dir * (0.5 * length);
+  for (std::size_t l = 0; l < std::min<std::size_t>(light_count, 64); ++l)
+    if (lights->dark(l, middle)) dark |= std::uint64_t{1} << l;
   for_each_step(sampling_of(media), length, seed, [&](double step_length, const double (&at)[3]) {
     Color emitted(0.0), scattered(0.0), extinction(0.0);
     for (double d : at) {
@@ -105,6 +110,7 @@ MediaSegment integrate_piece(std::span<const Media* const> media, const Vec3& or
         if ((light_count == 0 && !photons) || !m->scatters()) continue;
         Color in = photons ? lights->photon_light(p, dir, *m) : Color(0.0);
         for (std::size_t l = 0; l < light_count; ++l) {
+          if (l < 64 && (dark >> l & 1)) continue;
           Vec3 to_light;
           const Color light = lights->incoming(l, p, to_light);
           if (max_component(light) <= 0) continue;

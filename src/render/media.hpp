@@ -43,6 +43,14 @@ class MediaLights {
   // The light of light `i` that reaches `p` (0: none, or the light does not interact with
   // media), and the unit direction from p towards it.
   virtual Color incoming(std::size_t i, const Vec3& p, Vec3& to_light) = 0;
+  // Whether light `i` is known to add nothing anywhere on the piece of the ray that holds
+  // `p` (one between consecutive cuts, see integrate_media): then incoming() is not asked
+  // for it at that piece's samples. Only a light whose every beam boundary along the ray
+  // is a cut may say so, from the side of its beam p lies on.
+  virtual bool dark(std::size_t i, const Vec3& p) const {
+    (void)i, (void)p;
+    return false;
+  }
   // Media photons (photon_map.hpp): whether there are any, and the light they scatter
   // towards the eye at p for medium m, seen along the unit `dir` (before m's scattering
   // colour and density). Asked once per segment, then per scattering sample.

@@ -887,6 +887,19 @@ class Tracer::ScatteredLights final : public MediaLights {
     }
     return intensity;
   }
+  // A spotlight whose cone (of at most 90°) meets the ray only at cuts lights a piece either
+  // everywhere or nowhere: nowhere when the piece's middle lies outside the cone, as
+  // spotlight_factor() measures it. Lights with media_interaction off are dark everywhere.
+  bool dark(std::size_t i, const Vec3& p) const override {
+    const Light& light = tracer_.scene_.lights[i];
+    if (!light.media_interaction) return true;
+    if (i >= 64 || !(beams_cut_ >> i & 1)) return false;
+    const Vec3 v = light.position - p;
+    const double distance = length(v);
+    return distance > 0 && !(dot(light.axis, -(v / distance)) > light.cos_falloff);
+  }
+  // The spotlights (among the first 64 lights) whose boundaries along the ray are all cuts.
+  void set_beams_cut(std::uint64_t lights) { beams_cut_ = lights; }
   bool has_photons() const override { return tracer_.photons_ && tracer_.photons_->media_map.size() > 0; }
   Color photon_light(const Vec3& p, const Vec3& dir, const Media& m) override {
     const PhotonLighting& photons = *tracer_.photons_;
@@ -898,6 +911,7 @@ class Tracer::ScatteredLights final : public MediaLights {
  private:
   Tracer& tracer_;
   int level_;
+  std::uint64_t beams_cut_ = 0;
 };
 
 Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayState& state, Color* passed) {
@@ -927,13 +941,17 @@ Color Tracer::through_media(const Color& c, const Ray& ray, double t, const RayS
   std::size_t n = 0;
   bool scatters = false;
   for (std::size_t i = 0; i < media.size; ++i) scatters |= media.items[i]->scatters();
+  std::uint64_t beams_cut = 0;
   if (scatters)
-    for (const Light& light : scene_.lights) {
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+      const Light& light = scene_.lights[i];
       if (!light.media_interaction || n + 2 > cuts.size()) continue;
       double at[2];
       const int k = light_boundaries(light, ray.origin, dir, distance, at);
       for (int j = 0; j < k; ++j) cuts[n++] = at[j];
+      if (i < 64 && light.kind == LightKind::spotlight && light.cos_falloff >= 0) beams_cut |= std::uint64_t{1} << i;
     }
+  lights.set_beams_cut(beams_cut);
   const MediaSegment segment =
       integrate_media(media.view(), ray.origin, dir, distance, ray_seed(ray), &lights, std::span<const double>(cuts.data(), n));
   if (passed) *passed = segment.transmittance;

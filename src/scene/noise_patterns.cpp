@@ -4,6 +4,9 @@
 #include "scene/noise_patterns.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -17,27 +20,50 @@ namespace {
 
 constexpr double two_pi = 2 * std::numbers::pi;
 
-}  // namespace
-
-void crackle_distances(const Vec3& p, double& nearest, double& second) {
-  const double cx = std::floor(p.x), cy = std::floor(p.y), cz = std::floor(p.z);
-  nearest = second = INFINITY;
-  // One feature point per unit cube: the two nearest lie in the 3×3×3 block around p's cube
-  // (a point further out is more than one unit away, and some point of the block is nearer).
+// Crackle's feature points, one per unit cube, of the 3×3×3 block of cubes around the cube
+// whose corner is (cx, cy, cz) (p's floor), in the order dx, dy, dz = −1 … 1 (dz fastest).
+// Each thread keeps the last 8 blocks it was asked for, by a hash of the cube (so that two
+// crackle patterns, of two media sampled along one ray, say, do not evict each other): the
+// samples of a medium along a ray, and neighbouring pixels, mostly fall in the same cube,
+// and a block is 27 hashes.
+const std::array<Vec3, 27>& crackle_block(double cx, double cy, double cz) {
+  struct Block {
+    double cx = NAN, cy = NAN, cz = NAN;
+    std::array<Vec3, 27> points;
+  };
+  thread_local std::array<Block, 8> blocks;
+  const std::uint64_t key = std::bit_cast<std::uint64_t>(cx) * 0x9e3779b97f4a7c15ULL ^
+                            std::bit_cast<std::uint64_t>(cy) * 0xc2b2ae3d27d4eb4fULL ^
+                            std::bit_cast<std::uint64_t>(cz) * 0x165667b19e3779f9ULL;
+  Block& block = blocks[key >> 61];
+  if (block.cx == cx && block.cy == cy && block.cz == cz) return block.points;
+  std::size_t n = 0;
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz) {
         const double ix = cx + dx, iy = cy + dy, iz = cz + dz;
-        const Vec3 f = Vec3(ix, iy, iz) +
-                       cell_point(static_cast<long long>(ix), static_cast<long long>(iy), static_cast<long long>(iz), 5);
-        const double d = length_squared(f - p);
-        if (d < nearest) {
-          second = nearest;
-          nearest = d;
-        } else if (d < second) {
-          second = d;
-        }
+        block.points[n++] = Vec3(ix, iy, iz) + cell_point(static_cast<long long>(ix), static_cast<long long>(iy),
+                                                          static_cast<long long>(iz), 5);
       }
+  block.cx = cx, block.cy = cy, block.cz = cz;
+  return block.points;
+}
+
+}  // namespace
+
+void crackle_distances(const Vec3& p, double& nearest, double& second) {
+  nearest = second = INFINITY;
+  // One feature point per unit cube: the two nearest lie in the 3×3×3 block around p's cube
+  // (a point further out is more than one unit away, and some point of the block is nearer).
+  for (const Vec3& f : crackle_block(std::floor(p.x), std::floor(p.y), std::floor(p.z))) {
+    const double d = length_squared(f - p);
+    if (d < nearest) {
+      second = nearest;
+      nearest = d;
+    } else if (d < second) {
+      second = d;
+    }
+  }
   nearest = std::sqrt(nearest);
   second = std::sqrt(second);
 }
@@ -54,25 +80,20 @@ double crackle_value(const CrackleParams& c, const Vec3& p) {
   };
   double best[3] = {INFINITY, INFINITY, INFINITY};
   Vec3 nearest_point{0, 0, 0};
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz) {
-        const double ix = cx + dx, iy = cy + dy, iz = cz + dz;
-        const Vec3 f = Vec3(ix, iy, iz) +
-                       cell_point(static_cast<long long>(ix), static_cast<long long>(iy), static_cast<long long>(iz), 5);
-        const double d = power_sum(f - p);
-        if (d < best[0]) {
-          best[2] = best[1];
-          best[1] = best[0];
-          best[0] = d;
-          nearest_point = f;
-        } else if (d < best[1]) {
-          best[2] = best[1];
-          best[1] = d;
-        } else if (d < best[2]) {
-          best[2] = d;
-        }
-      }
+  for (const Vec3& f : crackle_block(cx, cy, cz)) {
+    const double d = power_sum(f - p);
+    if (d < best[0]) {
+      best[2] = best[1];
+      best[1] = best[0];
+      best[0] = d;
+      nearest_point = f;
+    } else if (d < best[1]) {
+      best[2] = best[1];
+      best[1] = d;
+    } else if (d < best[2]) {
+      best[2] = d;
+    }
+  }
   if (c.solid) return noise(nearest_point);
   auto root = [&](double v) { return m == 2 ? std::sqrt(v) : (m == 1 ? v : std::pow(v, 1 / m)); };
   const double v = c.form.x * root(best[0]) + c.form.y * root(best[1]) + c.form.z * root(best[2]);

@@ -38,13 +38,19 @@ Prism::Prism(std::vector<Segment> segments, double height1, double height2, bool
     } else {
       throw InputError("a prism segment has 2 or 4 control points");
     }
+    CurveBox box{s[0].x, s[0].x, s[0].z, s[0].z};
     for (const Point& p : s) {
-      lo_x_ = std::min(lo_x_, p.x);
-      hi_x_ = std::max(hi_x_, p.x);
-      lo_z_ = std::min(lo_z_, p.z);
-      hi_z_ = std::max(hi_z_, p.z);
+      box.x_lo = std::min(box.x_lo, p.x);
+      box.x_hi = std::max(box.x_hi, p.x);
+      box.z_lo = std::min(box.z_lo, p.z);
+      box.z_hi = std::max(box.z_hi, p.z);
     }
+    lo_x_ = std::min(lo_x_, box.x_lo);
+    hi_x_ = std::max(hi_x_, box.x_hi);
+    lo_z_ = std::min(lo_z_, box.z_lo);
+    hi_z_ = std::max(hi_z_, box.z_hi);
     curves_.push_back(c);
+    boxes_.push_back(box);
   }
 }
 
@@ -62,10 +68,20 @@ Bounds3 Prism::bounds() const {
   return world_from_object().bounds(b);
 }
 
+// How far outside a curve's box a point or a line must pass for the curve to be skipped: a
+// relative 10⁻⁹ of the numbers involved, far beyond the rounding of the cubic's roots, so
+// that a skipped curve is one whose cubic has no root in [0, 1] to find.
+constexpr double box_slack = 1e-9;
+
 bool Prism::in_region(double x, double z) const {
   // Crossings of the ray from (x, z) towards +x: where a curve's z(s) = z, past x.
   int count = 0;
-  for (const Curve& c : curves_) {
+  for (std::size_t k = 0; k < curves_.size(); ++k) {
+    const Curve& c = curves_[k];
+    const CurveBox& box = boxes_[k];
+    const double slack = box_slack * (std::abs(box.z_lo) + std::abs(box.z_hi) + std::abs(z) + std::abs(box.x_hi) +
+                                      std::abs(x)) + 1e-300;
+    if (z < box.z_lo - slack || z > box.z_hi + slack || box.x_hi + slack < x) continue;
     const double poly[4] = {c.v[0], c.v[1], c.v[2], c.v[3] - z};
     double s[3];
     const int n = unit_cubic_roots(poly, s);
@@ -91,6 +107,14 @@ void Prism::crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>
   if (a != 0 || b != 0) {
     for (std::size_t k = 0; k < curves_.size(); ++k) {
       const Curve& cv = curves_[k];
+      // a·x + b·z + c over the box's corners bounds it over the curve.
+      const CurveBox& box = boxes_[k];
+      const double f[4] = {a * box.x_lo + b * box.z_lo + c, a * box.x_lo + b * box.z_hi + c,
+                           a * box.x_hi + b * box.z_lo + c, a * box.x_hi + b * box.z_hi + c};
+      const double slack = box_slack * (std::abs(a) * std::max(std::abs(box.x_lo), std::abs(box.x_hi)) +
+                                        std::abs(b) * std::max(std::abs(box.z_lo), std::abs(box.z_hi)) + std::abs(c)) +
+                           1e-300;
+      if (std::min({f[0], f[1], f[2], f[3]}) > slack || std::max({f[0], f[1], f[2], f[3]}) < -slack) continue;
       double poly[4];
       for (int i = 0; i < 4; ++i) poly[i] = a * cv.u[i] + b * cv.v[i];
       poly[3] += c;

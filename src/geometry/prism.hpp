@@ -50,7 +50,14 @@ class Prism final : public TransformedShape {
   bool in_region(double x, double z) const;
   void crossings(const Ray& r, std::vector<std::pair<double, std::int32_t>>& out) const;
 
+  // A curve's control points' box, which holds the curve (a Bézier curve lies in the hull
+  // of its control points): a curve whose box a line or a level misses has no root there.
+  struct CurveBox {
+    double x_lo, x_hi, z_lo, z_hi;
+  };
+
   std::vector<Curve> curves_;
+  std::vector<CurveBox> boxes_;  // one per curve
   double y_lo_, y_hi_;
   bool conic_, open_;
   double lo_x_, hi_x_, lo_z_, hi_z_;  // the control points' box (at full size)
